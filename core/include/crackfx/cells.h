@@ -1,0 +1,71 @@
+// Stages 3-4 (paper §4): sites inside each layer's contours, their Voronoi diagram clipped to the
+// contours (the cells, future fragments) and the graph of Voronoi edges inside the object (the
+// paths cracks run along). All coordinates canonical pixels.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "crackfx/geometry.h"
+#include "crackfx/status.h"
+
+namespace crackfx {
+
+enum class SiteDistribution { Even, Central };
+
+struct SiteParams {
+  int count = 40;                                       // sites per layer (all islands together)
+  SiteDistribution distribution = SiteDistribution::Even;
+  double falloff = 150.0;  // canonical pixels: Central density halves at this distance from impacts
+  std::uint64_t seed = 1;
+};
+SiteParams defaultSiteParams();
+Status validate(const SiteParams& params);
+constexpr int kMaxSitesPerLayer = 5000;
+
+// Seeds inside `islands`, deterministic in (seed, layer, index), shared out among islands by area.
+std::vector<Vec2> placeSites(const std::vector<Polygon>& islands, int layer, const SiteParams& params,
+                             const std::vector<Vec2>& impacts);
+
+// One 2D fragment: a Voronoi cell clipped to its island. A cell cut in pieces by a concave
+// contour gives one Cell per piece.
+struct Cell {
+  int id = -1;      // global over both layers: front cells first; = fragment id
+  int layer = 0;    // kFrontLayer / kBackLayer
+  int island = 0;   // index into that layer's islands
+  int site = 0;     // index into that layer's sites
+  Polygon shape;
+  double area = 0;  // canonical pixels^2
+  Vec2 centroid;
+};
+
+struct CrackNode {
+  Vec2 position;
+  bool onContour = false;  // where a Voronoi edge meets the outline: cracks stop here
+  int island = 0;
+};
+
+struct CrackEdge {
+  int a = -1, b = -1;   // node indices
+  double length = 0;    // canonical pixels
+  int cellLeft = -1;    // cell ids on either side (-1 if none)
+  int cellRight = -1;
+};
+
+struct CrackGraph {
+  std::vector<CrackNode> nodes;
+  std::vector<CrackEdge> edges;
+  std::vector<std::vector<int>> adjacency;  // node -> incident edge indices, ascending
+};
+
+struct LayerCells {
+  std::vector<Vec2> sites;
+  std::vector<Cell> cells;
+  CrackGraph graph;
+};
+
+// `firstCellId`: id of this layer's first cell (the front layer's cell count for the back layer).
+Status buildCells(const std::vector<Polygon>& islands, const std::vector<Vec2>& sites, int layer,
+                  int firstCellId, LayerCells& out);
+
+}  // namespace crackfx

@@ -1,0 +1,72 @@
+// Images of crackfx::core: plain float buffers, rows bottom to top (y up, as OFX canonical
+// coordinates), channels interleaved. RGBA images are premultiplied scene-linear.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+namespace crackfx {
+
+// A rectangle of pixels, x2 and y2 exclusive (as an OFX render window).
+struct PixelRect {
+  int x1 = 0, y1 = 0, x2 = 0, y2 = 0;
+
+  int width() const { return x2 > x1 ? x2 - x1 : 0; }
+  int height() const { return y2 > y1 ? y2 - y1 : 0; }
+  bool empty() const { return width() == 0 || height() == 0; }
+  bool contains(int x, int y) const { return x >= x1 && x < x2 && y >= y1 && y < y2; }
+  PixelRect intersect(const PixelRect& o) const;
+  bool operator==(const PixelRect& o) const {
+    return x1 == o.x1 && y1 == o.y1 && x2 == o.x2 && y2 == o.y2;
+  }
+};
+
+// An owning image whose pixel (0, 0) is the bottom-left pixel of the frame.
+struct Image {
+  int width = 0;     // pixels
+  int height = 0;    // pixels
+  int channels = 0;  // 1 (a matte) or 4 (RGBA)
+  std::vector<float> pixels;
+
+  Image() = default;
+  Image(int w, int h, int c, float fill = 0.0f)
+      : width(w), height(h), channels(c), pixels(std::size_t(w) * std::size_t(h) * c, fill) {}
+
+  bool empty() const { return width <= 0 || height <= 0 || channels <= 0; }
+  PixelRect rect() const { return {0, 0, width, height}; }
+  float* row(int y) { return pixels.data() + std::size_t(y) * std::size_t(width) * channels; }
+  const float* row(int y) const {
+    return pixels.data() + std::size_t(y) * std::size_t(width) * channels;
+  }
+  float* at(int x, int y) { return row(y) + std::size_t(x) * channels; }
+  const float* at(int x, int y) const { return row(y) + std::size_t(x) * channels; }
+};
+
+// A non-owning window onto pixels someone else holds (an OFX image): `bounds` in frame pixels,
+// `rowBytes` may be negative (top-first storage). Used for render outputs.
+struct ImageView {
+  float* data = nullptr;  // address of pixel (bounds.x1, bounds.y1)
+  PixelRect bounds;
+  std::ptrdiff_t rowBytes = 0;
+  int channels = 4;
+
+  float* at(int x, int y) const {
+    auto* base = reinterpret_cast<unsigned char*>(data) + std::ptrdiff_t(y - bounds.y1) * rowBytes;
+    return reinterpret_cast<float*>(base) + std::ptrdiff_t(x - bounds.x1) * channels;
+  }
+  static ImageView of(Image& image) {
+    return {image.pixels.data(), image.rect(),
+            std::ptrdiff_t(image.width) * image.channels * std::ptrdiff_t(sizeof(float)),
+            image.channels};
+  }
+};
+
+// A matte (1 channel) from any image: alpha when there are 4 channels, else the first channel.
+Image matteFrom(const Image& image);
+
+// 64-bit content hash of an image (dimensions, channels and every bit of every pixel). Stable
+// across processes and builds; used to key caches.
+std::uint64_t hashImage(const Image& image);
+
+}  // namespace crackfx

@@ -1,0 +1,40 @@
+// Stage 1 (paper §3): the plate cut into a front half (FH) and a back half (BH), and a clean
+// background. Everything at the resolution of the inputs (image pixels); `scale` converts to
+// canonical pixels.
+#pragma once
+
+#include "crackfx/image.h"
+#include "crackfx/status.h"
+
+namespace crackfx {
+
+enum LayerIndex : int { kFrontLayer = 0, kBackLayer = 1, kLayerCount = 2 };
+const char* layerName(int layer);  // "front half", "back half"
+
+struct LayerInputs {
+  const Image* plate = nullptr;        // RGBA, premultiplied; required
+  const Image* frontMatte = nullptr;   // any channels (alpha if 4, else the first); required
+  const Image* backMatte = nullptr;    // optional: without it the object has one layer
+  const Image* backTexture = nullptr;  // optional RGBA: BH colour where FH hides it
+  const Image* background = nullptr;   // optional RGBA: the clean background
+  const Image* shadowMatte = nullptr;  // optional: the painted shadow, any channels
+  double scale = 1.0;                  // image pixels per canonical pixel (OFX render scale)
+};
+
+struct Layers {
+  int width = 0, height = 0;  // image pixels, the same for every image below
+  double scale = 1.0;         // image pixels per canonical pixel
+  Image plate;                // RGBA as given
+  Image matte[kLayerCount];   // 1 channel coverage in [0, 1]; matte[kBackLayer] empty if no BH
+  Image backVisible;          // 1 channel: BH where FH does not hide it (BH x (1 - FH))
+  Image texture[kLayerCount];  // premultiplied RGBA of each layer, alpha = its matte
+  Image background;            // RGBA: Background clip, else plate with object and shadow filled
+  Image shadowMatte;           // 1 channel, empty without a ShadowMatte
+
+  bool hasBack() const { return !matte[kBackLayer].empty(); }
+};
+
+// Validates sizes and contents (names the clip that is wrong) and builds every layer image.
+Status buildLayers(const LayerInputs& inputs, Layers& out);
+
+}  // namespace crackfx

@@ -1,0 +1,4 @@
+// Keeps crackfx_geometry a valid library whatever src/cgal/ holds.
+namespace crackfx::detail {
+int cgalAnchor() { return 0; }
+}  // namespace crackfx::detail

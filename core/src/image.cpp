@@ -1,0 +1,46 @@
+#include "crackfx/image.h"
+
+#include <algorithm>
+#include <cstring>
+
+#include "crackfx/rng.h"
+
+namespace crackfx {
+
+PixelRect PixelRect::intersect(const PixelRect& o) const {
+  PixelRect r{std::max(x1, o.x1), std::max(y1, o.y1), std::min(x2, o.x2), std::min(y2, o.y2)};
+  if (r.x2 < r.x1) r.x2 = r.x1;
+  if (r.y2 < r.y1) r.y2 = r.y1;
+  return r;
+}
+
+Image matteFrom(const Image& image) {
+  Image matte(image.width, image.height, 1);
+  const int channel = image.channels == 4 ? 3 : 0;
+  const std::size_t count = std::size_t(image.width) * std::size_t(image.height);
+  for (std::size_t i = 0; i < count; ++i) {
+    matte.pixels[i] = image.pixels[i * image.channels + channel];
+  }
+  return matte;
+}
+
+std::uint64_t hashImage(const Image& image) {
+  std::uint64_t h = hashKey(std::uint64_t(image.width), std::uint64_t(image.height),
+                            std::uint64_t(image.channels));
+  // Two floats per step; the mix is a bijection so no bit of any pixel is lost.
+  const std::size_t n = image.pixels.size();
+  std::size_t i = 0;
+  for (; i + 1 < n; i += 2) {
+    std::uint64_t word;
+    std::memcpy(&word, &image.pixels[i], sizeof(word));
+    h = mix64(h ^ word);
+  }
+  if (i < n) {
+    std::uint32_t last;
+    std::memcpy(&last, &image.pixels[i], sizeof(last));
+    h = mix64(h ^ last);
+  }
+  return h;
+}
+
+}  // namespace crackfx

@@ -1,0 +1,1 @@
+# The crackfx CLI host.

@@ -1,0 +1,1 @@
+# The OFX plugin bundle CrackFX.ofx.bundle.
