@@ -32,6 +32,10 @@ add_subdirectory(core)
 add_subdirectory(plugin)
 add_subdirectory(host)
 
+if(CRACKFX_BUILD_BENCHMARKS)
+  add_subdirectory(bench)
+endif()
+
 if(CRACKFX_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
