@@ -19,6 +19,7 @@ struct LayerInputs {
   const Image* background = nullptr;   // optional RGBA: the clean background
   const Image* shadowMatte = nullptr;  // optional: the painted shadow, any channels
   double scale = 1.0;                  // image pixels per canonical pixel (OFX render scale)
+  int threads = 1;                     // worker threads; the result never depends on it
 };
 
 struct Layers {
@@ -27,14 +28,18 @@ struct Layers {
   Image plate;                // RGBA as given
   Image matte[kLayerCount];   // 1 channel coverage in [0, 1]; matte[kBackLayer] empty if no BH
   Image backVisible;          // 1 channel: BH where FH does not hide it (BH x (1 - FH))
-  Image texture[kLayerCount];  // premultiplied RGBA of each layer, alpha = its matte
-  Image background;            // RGBA: Background clip, else plate with object and shadow filled
-  Image shadowMatte;           // 1 channel, empty without a ShadowMatte
+  // Premultiplied RGBA of each layer: the plate times the layer's matte (alpha = matte x plate
+  // alpha); the back half's hidden part is filled (push-pull from its visible part, or
+  // BackTexture).
+  Image texture[kLayerCount];
+  Image background;   // RGBA: Background clip, else plate with object and shadow filled
+  Image shadowMatte;  // 1 channel, empty without a ShadowMatte
 
   bool hasBack() const { return !matte[kBackLayer].empty(); }
 };
 
-// Validates sizes and contents (names the clip that is wrong) and builds every layer image.
+// Validates sizes and contents (names the clip that is wrong: other size, NaN/inf, empty matte)
+// and builds every layer image. Deterministic; pure per-pixel work, so `threads` changes no bit.
 Status buildLayers(const LayerInputs& inputs, Layers& out);
 
 }  // namespace crackfx

@@ -1,0 +1,232 @@
+#include "crackfx/layers.h"
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+#include "crackfx/parallel.h"
+#include "push_pull.h"
+
+namespace crackfx {
+namespace {
+
+std::string sizeText(const Image& image) {
+  return std::to_string(image.width) + "x" + std::to_string(image.height);
+}
+
+// First non-finite value of `image` in row-major order (bottom row first), if any.
+bool findNonFinite(const Image& image, int& px, int& py) {
+  for (int y = 0; y < image.height; ++y) {
+    const float* row = image.row(y);
+    for (int i = 0; i < image.width * image.channels; ++i) {
+      if (!std::isfinite(row[i])) {
+        px = i / image.channels;
+        py = y;
+        return true;
+      }
+    }
+  }
+  return false;
+}
+
+Status checkClip(const Image& image, const char* clip, const Image& plate, bool rgba) {
+  if (image.empty() || image.width != plate.width || image.height != plate.height) {
+    return Status::error(std::string(clip) + " is " + sizeText(image) + " but Source is " +
+                         sizeText(plate) + ": give every input the plate's size (reformat " + clip +
+                         " to the plate)");
+  }
+  if (rgba && image.channels != 3 && image.channels != 4) {
+    return Status::error(std::string(clip) + " has " + std::to_string(image.channels) +
+                         " channels: connect an RGB or RGBA image");
+  }
+  int x = 0, y = 0;
+  if (findNonFinite(image, x, y)) {
+    return Status::error(std::string(clip) + " has NaN or infinite values (first at pixel " +
+                         std::to_string(x) + ", " + std::to_string(y) +
+                         "): clamp or fix it upstream");
+  }
+  return Status::success();
+}
+
+// RGBA copy (RGB gets alpha 1), so every texture below has four channels.
+Image toRgba(const Image& image) {
+  if (image.channels == 4) return image;
+  Image out(image.width, image.height, 4, 1.0f);
+  const std::size_t n = std::size_t(image.width) * image.height;
+  for (std::size_t i = 0; i < n; ++i) {
+    for (int c = 0; c < 3; ++c) out.pixels[i * 4 + c] = image.pixels[i * image.channels + c];
+  }
+  return out;
+}
+
+// Coverage in [0, 1]: mattes may overshoot (filtered edges) and are clamped.
+Image coverageOf(const Image& image) {
+  Image m = matteFrom(image);
+  for (float& v : m.pixels) v = std::clamp(v, 0.0f, 1.0f);
+  return m;
+}
+
+bool allZero(const Image& matte) {
+  return std::all_of(matte.pixels.begin(), matte.pixels.end(), [](float v) { return v <= 0.0f; });
+}
+
+Image multiply(const Image& rgba, const Image& matte) {
+  Image out(rgba.width, rgba.height, 4);
+  const std::size_t n = matte.pixels.size();
+  for (std::size_t i = 0; i < n; ++i) {
+    for (int c = 0; c < 4; ++c) out.pixels[i * 4 + c] = rgba.pixels[i * 4 + c] * matte.pixels[i];
+  }
+  return out;
+}
+
+// Weight of the plate's pixels as evidence of the back half's colour: only pixels where it shows
+// (almost) fully, since antialiased edge pixels mix in the front half or the background. Without
+// any such pixel, the plate inside BH is the only evidence.
+Image backFillWeight(const Image& backVisible, const Image& backMatte) {
+  Image w(backVisible.width, backVisible.height, 1);
+  double total = 0;
+  for (std::size_t i = 0; i < w.pixels.size(); ++i) {
+    w.pixels[i] = std::clamp((backVisible.pixels[i] - 0.9f) * 10.0f, 0.0f, 1.0f);
+    total += w.pixels[i];
+  }
+  if (total < 1.0) w = backMatte;
+  return w;
+}
+
+// BH texture: the plate where BH shows, the fill (or the given back texture) where FH hides it.
+Image backTexture(const Layers& l, const Image* given, int threads) {
+  const Image& front = l.matte[kFrontLayer];
+  const Image& back = l.matte[kBackLayer];
+  const Image hiddenColour =
+      given ? toRgba(*given)
+            : detail::pushPullFill(l.plate, backFillWeight(l.backVisible, back), threads);
+  Image out(l.width, l.height, 4);
+  const std::size_t n = back.pixels.size();
+  for (std::size_t i = 0; i < n; ++i) {
+    const float visible = l.backVisible.pixels[i];
+    const float hidden = back.pixels[i] * front.pixels[i];
+    for (int c = 0; c < 4; ++c) {
+      out.pixels[i * 4 + c] =
+          l.plate.pixels[i * 4 + c] * visible + hiddenColour.pixels[i * 4 + c] * hidden;
+    }
+  }
+  return out;
+}
+
+// Everything painted by the object or its shadow, grown by one pixel: the antialiased rim of a
+// matte usually under-covers the drawn outline, whose dark pixels must not leak into the fill.
+Image objectCoverage(const Layers& l) {
+  Image u(l.width, l.height, 1);
+  for (std::size_t i = 0; i < u.pixels.size(); ++i) {
+    float v = l.matte[kFrontLayer].pixels[i];
+    if (l.hasBack()) v = std::max(v, l.matte[kBackLayer].pixels[i]);
+    if (!l.shadowMatte.empty()) v = std::max(v, l.shadowMatte.pixels[i]);
+    u.pixels[i] = v;
+  }
+  Image grown(l.width, l.height, 1);
+  for (int y = 0; y < l.height; ++y) {
+    for (int x = 0; x < l.width; ++x) {
+      float v = 0;
+      for (int dy = -1; dy <= 1; ++dy) {
+        for (int dx = -1; dx <= 1; ++dx) {
+          const int sx = std::clamp(x + dx, 0, l.width - 1),
+                    sy = std::clamp(y + dy, 0, l.height - 1);
+          v = std::max(v, u.at(sx, sy)[0]);
+        }
+      }
+      grown.at(x, y)[0] = v;
+    }
+  }
+  return grown;
+}
+
+Image cleanBackground(const Layers& l, int threads) {
+  const Image covered = objectCoverage(l);
+  Image known(l.width, l.height, 1);
+  for (std::size_t i = 0; i < known.pixels.size(); ++i) {
+    const float free = 1.0f - covered.pixels[i];
+    known.pixels[i] = free * free;
+  }
+  return detail::pushPullFill(l.plate, known, threads);
+}
+
+Status checkInputs(const LayerInputs& in) {
+  if (in.plate == nullptr || in.plate->empty()) {
+    return Status::error("Source has no image: connect the plate to the Source input");
+  }
+  if (in.frontMatte == nullptr) {
+    return Status::error(
+        "FrontMatte is not connected: connect a matte of the front half of the object");
+  }
+  if (!(in.scale > 0) || !std::isfinite(in.scale)) {
+    return Status::error("the render scale must be a positive number");
+  }
+  const Image& plate = *in.plate;
+  if (plate.channels != 3 && plate.channels != 4) {
+    return Status::error("Source has " + std::to_string(plate.channels) +
+                         " channels: connect an RGB or RGBA plate");
+  }
+  int x = 0, y = 0;
+  if (findNonFinite(plate, x, y)) {
+    return Status::error("Source has NaN or infinite values (first at pixel " + std::to_string(x) +
+                         ", " + std::to_string(y) + "): clamp or fix the plate upstream");
+  }
+  struct Clip {
+    const Image* image;
+    const char* name;
+    bool rgba;
+  };
+  for (const Clip& c :
+       {Clip{in.frontMatte, "FrontMatte", false}, Clip{in.backMatte, "BackMatte", false},
+        Clip{in.backTexture, "BackTexture", true}, Clip{in.background, "Background", true},
+        Clip{in.shadowMatte, "ShadowMatte", false}}) {
+    if (c.image == nullptr) continue;
+    if (Status s = checkClip(*c.image, c.name, plate, c.rgba); !s) return s;
+  }
+  return Status::success();
+}
+
+}  // namespace
+
+const char* layerName(int layer) {
+  return layer == kBackLayer ? "back half" : "front half";
+}
+
+Status buildLayers(const LayerInputs& in, Layers& out) {
+  if (Status s = checkInputs(in); !s) return s;
+  Layers l;
+  l.width = in.plate->width;
+  l.height = in.plate->height;
+  l.scale = in.scale;
+  l.plate = toRgba(*in.plate);
+  l.matte[kFrontLayer] = coverageOf(*in.frontMatte);
+  if (allZero(l.matte[kFrontLayer])) {
+    return Status::error(
+        "FrontMatte is empty: it covers no pixel; connect a matte that is white over the front "
+        "half of the object");
+  }
+  if (in.backMatte != nullptr) {
+    l.matte[kBackLayer] = coverageOf(*in.backMatte);
+    if (allZero(l.matte[kBackLayer])) {
+      return Status::error(
+          "BackMatte is connected but empty: paint the back half of the object into it, or "
+          "disconnect BackMatte for a one-layer crack");
+    }
+  }
+  if (in.shadowMatte != nullptr) l.shadowMatte = coverageOf(*in.shadowMatte);
+  const int threads = std::max(1, in.threads);
+  l.texture[kFrontLayer] = multiply(l.plate, l.matte[kFrontLayer]);
+  if (l.hasBack()) {
+    l.backVisible = Image(l.width, l.height, 1);
+    for (std::size_t i = 0; i < l.backVisible.pixels.size(); ++i) {
+      l.backVisible.pixels[i] =
+          l.matte[kBackLayer].pixels[i] * (1.0f - l.matte[kFrontLayer].pixels[i]);
+    }
+    l.texture[kBackLayer] = backTexture(l, in.backTexture, threads);
+  }
+  l.background = in.background ? toRgba(*in.background) : cleanBackground(l, threads);
+  out = std::move(l);
+  return Status::success();
+}
+
+}  // namespace crackfx

@@ -1,0 +1,117 @@
+#include "push_pull.h"
+
+#include <algorithm>
+#include <cassert>
+#include <cmath>
+#include <vector>
+
+#include "crackfx/parallel.h"
+
+namespace crackfx::detail {
+namespace {
+
+// One pyramid level: colour premultiplied by weight, and the weight clamped to 1.
+struct Level {
+  Image colour;  // c * w
+  Image weight;
+};
+
+// Rows are independent work items; chunks of rows keep the scheduling overhead small.
+void forRows(int height, int threads, const std::function<void(int)>& row) {
+  constexpr int kRowsPerItem = 16;
+  const int items = (height + kRowsPerItem - 1) / kRowsPerItem;
+  parallelFor(items, threads, [&](int item) {
+    const int end = std::min(height, (item + 1) * kRowsPerItem);
+    for (int y = item * kRowsPerItem; y < end; ++y) row(y);
+  });
+}
+
+Level baseLevel(const Image& colour, const Image& weight, int threads) {
+  Level l{Image(colour.width, colour.height, colour.channels), weight};
+  const int nc = colour.channels;
+  forRows(colour.height, threads, [&](int y) {
+    for (int x = 0; x < colour.width; ++x) {
+      const float w = std::clamp(weight.at(x, y)[0], 0.0f, 1.0f);
+      l.weight.at(x, y)[0] = w;
+      for (int c = 0; c < nc; ++c) l.colour.at(x, y)[c] = colour.at(x, y)[c] * w;
+    }
+  });
+  return l;
+}
+
+// Sum of the (up to) four children; normalised so the weight never exceeds 1.
+Level pushDown(const Level& fine, int threads) {
+  const int w = (fine.colour.width + 1) / 2, h = (fine.colour.height + 1) / 2;
+  const int nc = fine.colour.channels;
+  Level coarse{Image(w, h, nc), Image(w, h, 1)};
+  forRows(h, threads, [&](int y) {
+    for (int x = 0; x < w; ++x) {
+      float sum[8] = {0, 0, 0, 0, 0, 0, 0, 0};
+      float wsum = 0;
+      for (int dy = 0; dy < 2; ++dy) {
+        for (int dx = 0; dx < 2; ++dx) {
+          const int fx = 2 * x + dx, fy = 2 * y + dy;
+          if (fx >= fine.colour.width || fy >= fine.colour.height) continue;
+          wsum += fine.weight.at(fx, fy)[0];
+          for (int c = 0; c < nc; ++c) sum[c] += fine.colour.at(fx, fy)[c];
+        }
+      }
+      const float norm = wsum > 1.0f ? 1.0f / wsum : 1.0f;
+      coarse.weight.at(x, y)[0] = std::min(wsum, 1.0f);
+      for (int c = 0; c < nc; ++c) coarse.colour.at(x, y)[c] = sum[c] * norm;
+    }
+  });
+  return coarse;
+}
+
+// Bilinear sample of a complete (weight 1) level at the centre of fine pixel (x, y).
+void upsample(const Image& coarse, int x, int y, float* out) {
+  const float cx = (float(x) + 0.5f) * 0.5f - 0.5f, cy = (float(y) + 0.5f) * 0.5f - 0.5f;
+  const int x0 = int(std::floor(cx)), y0 = int(std::floor(cy));
+  const float fx = cx - float(x0), fy = cy - float(y0);
+  const int xa = std::clamp(x0, 0, coarse.width - 1), xb = std::clamp(x0 + 1, 0, coarse.width - 1);
+  const int ya = std::clamp(y0, 0, coarse.height - 1),
+            yb = std::clamp(y0 + 1, 0, coarse.height - 1);
+  for (int c = 0; c < coarse.channels; ++c) {
+    const float bottom = coarse.at(xa, ya)[c] * (1 - fx) + coarse.at(xb, ya)[c] * fx;
+    const float top = coarse.at(xa, yb)[c] * (1 - fx) + coarse.at(xb, yb)[c] * fx;
+    out[c] = bottom * (1 - fy) + top * fy;
+  }
+}
+
+// Completes `fine` in place from the complete level above it: c + (1 - w) * coarse.
+void pullUp(Level& fine, const Image& coarseComplete, int threads) {
+  const int nc = fine.colour.channels;
+  forRows(fine.colour.height, threads, [&](int y) {
+    float up[8];
+    for (int x = 0; x < fine.colour.width; ++x) {
+      const float w = fine.weight.at(x, y)[0];
+      if (w >= 1.0f) continue;  // known exactly: keep its bits
+      upsample(coarseComplete, x, y, up);
+      float* c = fine.colour.at(x, y);
+      for (int k = 0; k < nc; ++k) c[k] = c[k] + (1.0f - w) * up[k];
+    }
+  });
+}
+
+}  // namespace
+
+Image pushPullFill(const Image& colour, const Image& weight, int threads) {
+  assert(colour.width == weight.width && colour.height == weight.height);
+  assert(colour.channels <= 8 && weight.channels == 1);
+  if (colour.empty()) return colour;
+  std::vector<Level> levels;
+  levels.push_back(baseLevel(colour, weight, threads));
+  while (levels.back().colour.width > 1 || levels.back().colour.height > 1) {
+    levels.push_back(pushDown(levels.back(), threads));
+  }
+  // The 1x1 top: its colour divided by its weight is the mean of everything known.
+  Level& top = levels.back();
+  const float tw = top.weight.pixels[0];
+  for (float& c : top.colour.pixels) c = tw > 0 ? c / tw : 0.0f;
+  for (int k = int(levels.size()) - 2; k >= 0; --k)
+    pullUp(levels[k], levels[k + 1].colour, threads);
+  return std::move(levels.front().colour);
+}
+
+}  // namespace crackfx::detail

@@ -1,0 +1,15 @@
+// Push-pull (pyramid) fill: colours known with a weight in [0, 1] spread smoothly into the pixels
+// where they are unknown. Used for the hidden part of the back half and for the clean background.
+#pragma once
+
+#include "crackfx/image.h"
+
+namespace crackfx::detail {
+
+// `colour`: any channel count; `weight`: 1 channel, same size, in [0, 1]. Pixels of weight 1 keep
+// their colour exactly; weight 0 are filled from the weighted neighbourhood at the coarsest scale
+// that has data; in between they blend. Pixels are independent of `threads` (each output pixel is
+// one fixed expression). Without any weight at all the result is all zero.
+Image pushPullFill(const Image& colour, const Image& weight, int threads);
+
+}  // namespace crackfx::detail

@@ -1,0 +1,86 @@
+// Small synthetic plates for the crack-model tests: shapes given as inside tests in canonical
+// pixels, mattes antialiased by 4x4 supersampling, plates with a colour gradient so that every
+// pixel differs from its neighbours.
+#pragma once
+
+#include <cmath>
+#include <functional>
+
+#include "crackfx/geometry.h"
+#include "crackfx/image.h"
+
+namespace crackfx::test {
+
+using Shape = std::function<bool(Vec2)>;
+
+inline Shape disc(Vec2 c, double r) {
+  return [=](Vec2 p) { return distance(p, c) <= r; };
+}
+inline Shape ring(Vec2 c, double r0, double r1) {
+  return [=](Vec2 p) {
+    const double d = distance(p, c);
+    return d >= r0 && d <= r1;
+  };
+}
+// A concave five-pointed star: radius between rIn and rOut with the angle.
+inline Shape star(Vec2 c, double rIn, double rOut, int points = 5) {
+  return [=](Vec2 p) {
+    const Vec2 d = p - c;
+    const double a = std::atan2(d.y, d.x);
+    const double u = std::fabs(std::fmod(a * points / (2 * M_PI) + 100.5, 1.0) - 0.5) * 2;  // 0 tip
+    return length(d) <= rOut + (rIn - rOut) * u;
+  };
+}
+inline Shape unite(Shape a, Shape b) {
+  return [=](Vec2 p) { return a(p) || b(p); };
+}
+inline Shape subtract(Shape a, Shape b) {
+  return [=](Vec2 p) { return a(p) && !b(p); };
+}
+inline Shape ellipse(Vec2 c, double rx, double ry) {
+  return [=](Vec2 p) {
+    const double x = (p.x - c.x) / rx, y = (p.y - c.y) / ry;
+    return x * x + y * y <= 1;
+  };
+}
+
+// Matte of `shape` at `scale` image px per canonical px (pixel centres sampled 4x4).
+inline Image matteOf(const Shape& shape, int w, int h, double scale = 1.0) {
+  Image m(w, h, 1);
+  for (int y = 0; y < h; ++y) {
+    for (int x = 0; x < w; ++x) {
+      int in = 0;
+      for (int sy = 0; sy < 4; ++sy) {
+        for (int sx = 0; sx < 4; ++sx) {
+          in += shape({(x + (sx + 0.5) / 4) / scale, (y + (sy + 0.5) / 4) / scale}) ? 1 : 0;
+        }
+      }
+      m.at(x, y)[0] = float(in) / 16.0f;
+    }
+  }
+  return m;
+}
+
+// Opaque plate: a background gradient, the object drawn as another gradient over `matte`.
+inline Image plateOf(const Image& matte) {
+  Image p(matte.width, matte.height, 4);
+  for (int y = 0; y < p.height; ++y) {
+    for (int x = 0; x < p.width; ++x) {
+      const float u = float(x) / p.width, v = float(y) / p.height, a = matte.at(x, y)[0];
+      const float bg[3] = {0.2f + 0.3f * u, 0.4f, 0.6f - 0.2f * v};
+      const float fg[3] = {0.9f - 0.3f * v, 0.6f + 0.2f * u, 0.2f};
+      float* px = p.at(x, y);
+      for (int c = 0; c < 3; ++c) px[c] = fg[c] * a + bg[c] * (1 - a);
+      px[3] = 1.0f;
+    }
+  }
+  return p;
+}
+
+inline double matteArea(const Image& matte, double scale = 1.0) {
+  double s = 0;
+  for (float v : matte.pixels) s += v;
+  return s / (scale * scale);
+}
+
+}  // namespace crackfx::test

@@ -1,0 +1,193 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+
+#include "crack_scenes.h"
+#include "crackfx/layers.h"
+#include "push_pull.h"
+
+namespace crackfx {
+namespace {
+
+using test::disc;
+using test::matteOf;
+using test::plateOf;
+
+TEST(PushPull, KeepsKnownPixelsAndFillsTheRestWithNearbyColours) {
+  Image colour(64, 32, 1);
+  Image weight(64, 32, 1);
+  for (int y = 0; y < 32; ++y) {
+    for (int x = 0; x < 64; ++x) {
+      const bool known = x < 10 || x >= 54;
+      colour.at(x, y)[0] = known ? (x < 10 ? 0.2f : 0.8f) : 123.0f;  // unknown: garbage
+      weight.at(x, y)[0] = known ? 1.0f : 0.0f;
+    }
+  }
+  const Image f = detail::pushPullFill(colour, weight, 1);
+  for (int y = 0; y < 32; ++y) {
+    EXPECT_EQ(f.at(3, y)[0], 0.2f);
+    EXPECT_EQ(f.at(60, y)[0], 0.8f);
+    for (int x = 10; x < 54; ++x) {
+      ASSERT_GE(f.at(x, y)[0], 0.2f - 1e-5f);
+      ASSERT_LE(f.at(x, y)[0], 0.8f + 1e-5f);
+    }
+  }
+  // Close to each side, the fill takes that side's colour.
+  EXPECT_LT(f.at(12, 16)[0], 0.5f);
+  EXPECT_GT(f.at(51, 16)[0], 0.5f);
+  EXPECT_EQ(detail::pushPullFill(colour, weight, 4).pixels, f.pixels);
+}
+
+struct Bowl {
+  Image front, back, plate;
+  LayerInputs inputs() const {
+    LayerInputs in;
+    in.plate = &plate;
+    in.frontMatte = &front;
+    in.backMatte = &back;
+    return in;
+  }
+};
+
+// A hollow bowl: BH is the whole bowl silhouette, FH its lower front wall.
+Bowl bowl() {
+  Bowl b;
+  const auto back = test::ellipse({48, 40}, 36, 26);
+  const auto front = test::subtract(back, test::ellipse({48, 48}, 30, 16));
+  b.back = matteOf(back, 96, 80);
+  b.front = matteOf(front, 96, 80);
+  b.plate = plateOf(b.back);
+  return b;
+}
+
+TEST(Layers, FrontTextureIsPlateTimesMatteAndBackFillsTheHiddenPart) {
+  const Bowl b = bowl();
+  Layers l;
+  ASSERT_TRUE(buildLayers(b.inputs(), l).ok());
+  ASSERT_TRUE(l.hasBack());
+  for (int y = 0; y < l.height; ++y) {
+    for (int x = 0; x < l.width; ++x) {
+      const float fh = b.front.at(x, y)[0], bh = b.back.at(x, y)[0];
+      for (int c = 0; c < 4; ++c) {
+        ASSERT_EQ(l.texture[kFrontLayer].at(x, y)[c], b.plate.at(x, y)[c] * fh);
+      }
+      EXPECT_FLOAT_EQ(l.backVisible.at(x, y)[0], bh * (1 - fh));
+      // The back half's alpha is its whole matte, hidden part included (the plate is opaque).
+      EXPECT_NEAR(l.texture[kBackLayer].at(x, y)[3], bh, 1e-5);
+    }
+  }
+  // Behind the front wall, the back texture carries the object's colours, not the background's.
+  const float* hidden = l.texture[kBackLayer].at(48, 20);
+  EXPECT_GT(hidden[0], 0.5f);
+  EXPECT_LT(hidden[2], 0.3f);
+}
+
+TEST(Layers, BackgroundFillsTheObjectFromOutside) {
+  const Bowl b = bowl();
+  Layers l;
+  ASSERT_TRUE(buildLayers(b.inputs(), l).ok());
+  // Far from the object the background is the plate, bit for bit.
+  EXPECT_EQ(l.background.at(1, 1)[0], b.plate.at(1, 1)[0]);
+  // Inside the object it looks like the surrounding background (blue-ish, not orange).
+  const float* in = l.background.at(48, 40);
+  EXPECT_GT(in[2], in[0] * 0.8f);
+  EXPECT_NEAR(in[1], 0.4f, 0.05f);
+}
+
+TEST(Layers, BackHalfHiddenEverywhereIsFilledFromThePlateInsideIt) {
+  Bowl b;
+  b.front = matteOf(disc({48, 40}, 34), 96, 80);
+  b.back = matteOf(disc({48, 40}, 20), 96, 80);
+  b.plate = plateOf(b.front);
+  Layers l;
+  ASSERT_TRUE(buildLayers(b.inputs(), l).ok());
+  const float* c = l.texture[kBackLayer].at(48, 40);
+  const float* p = b.plate.at(48, 40);
+  for (int k = 0; k < 3; ++k) EXPECT_NEAR(c[k], p[k], 0.05f);
+  EXPECT_FLOAT_EQ(c[3], 1.0f);
+}
+
+TEST(Layers, WithoutBackMatteThereIsOneLayer) {
+  const Bowl b = bowl();
+  LayerInputs in = b.inputs();
+  in.backMatte = nullptr;
+  Layers l;
+  ASSERT_TRUE(buildLayers(in, l).ok());
+  EXPECT_FALSE(l.hasBack());
+  EXPECT_TRUE(l.texture[kBackLayer].empty());
+}
+
+TEST(Layers, RgbaMatteUsesAlpha) {
+  Bowl b = bowl();
+  Image rgba(b.front.width, b.front.height, 4, 0.0f);
+  for (std::size_t i = 0; i < b.front.pixels.size(); ++i)
+    rgba.pixels[i * 4 + 3] = b.front.pixels[i];
+  LayerInputs in = b.inputs();
+  in.frontMatte = &rgba;
+  Layers l;
+  ASSERT_TRUE(buildLayers(in, l).ok());
+  EXPECT_EQ(l.matte[kFrontLayer].pixels, b.front.pixels);
+}
+
+TEST(Layers, ThreadsChangeNoBit) {
+  const Bowl b = bowl();
+  LayerInputs in = b.inputs();
+  Layers one, four;
+  ASSERT_TRUE(buildLayers(in, one).ok());
+  in.threads = 4;
+  ASSERT_TRUE(buildLayers(in, four).ok());
+  EXPECT_EQ(one.texture[kBackLayer].pixels, four.texture[kBackLayer].pixels);
+  EXPECT_EQ(one.background.pixels, four.background.pixels);
+}
+
+std::string errorOf(const LayerInputs& in) {
+  Layers l;
+  const Status s = buildLayers(in, l);
+  return s.ok() ? std::string("ok") : s.message();
+}
+
+TEST(Layers, BadInputsNameTheClipAndTheFix) {
+  const Bowl b = bowl();
+  LayerInputs in = b.inputs();
+
+  const Image empty(96, 80, 1, 0.0f);
+  in.frontMatte = &empty;
+  EXPECT_EQ(errorOf(in).rfind("FrontMatte is empty: ", 0), 0u) << errorOf(in);
+  in = b.inputs();
+  in.backMatte = &empty;
+  EXPECT_NE(errorOf(in).find("BackMatte is connected but empty"), std::string::npos);
+  EXPECT_NE(errorOf(in).find("disconnect BackMatte"), std::string::npos);
+
+  const Image small(48, 40, 1, 1.0f);
+  in = b.inputs();
+  in.frontMatte = &small;
+  EXPECT_NE(errorOf(in).find("FrontMatte is 48x40 but Source is 96x80"), std::string::npos)
+      << errorOf(in);
+
+  Image nan = b.back;
+  nan.at(5, 7)[0] = std::numeric_limits<float>::quiet_NaN();
+  in = b.inputs();
+  in.backMatte = &nan;
+  EXPECT_NE(errorOf(in).find("BackMatte has NaN or infinite values (first at pixel 5, 7)"),
+            std::string::npos)
+      << errorOf(in);
+
+  Image infPlate = b.plate;
+  infPlate.at(1, 2)[1] = std::numeric_limits<float>::infinity();
+  in = b.inputs();
+  in.plate = &infPlate;
+  EXPECT_NE(errorOf(in).find("Source has NaN or infinite values"), std::string::npos);
+
+  in = b.inputs();
+  in.frontMatte = nullptr;
+  EXPECT_NE(errorOf(in).find("FrontMatte is not connected"), std::string::npos);
+
+  const Image shadowSmall(10, 10, 1, 0.0f);
+  in = b.inputs();
+  in.shadowMatte = &shadowSmall;
+  EXPECT_NE(errorOf(in).find("ShadowMatte is 10x10"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace crackfx
