@@ -11,9 +11,9 @@
 namespace crackfx {
 
 struct ContourParams {
-  double threshold = 0.5;          // matte level of the outline
-  double simplifyTolerance = 0.5;  // canonical pixels: largest deviation of the simplified outline
-  double minArea = 25.0;           // canonical pixels^2: smaller islands and holes are dropped
+  double threshold = 0.5;           // matte level of the outline
+  double simplifyTolerance = 0.25;  // canonical pixels: largest deviation of the simplified outline
+  double minArea = 25.0;            // canonical pixels^2: smaller islands and holes are dropped
 };
 ContourParams defaultContourParams();
 Status validate(const ContourParams& params);
