@@ -9,6 +9,7 @@
 #include "crackfx/camera.h"
 #include "crackfx/cells.h"
 #include "crackfx/geometry.h"
+#include "crackfx/image.h"
 #include "crackfx/status.h"
 
 namespace crackfx {
@@ -17,7 +18,7 @@ enum class ObjectType { Hollow, Solid };  // thickness d, or 1.5 d (paper §6)
 
 struct FragmentParams {
   ObjectType type = ObjectType::Hollow;
-  double thickness = 0.05;  // d, as a fraction of the object's height
+  double thickness = 0.05;  // d, as a fraction of the object's height, in (0, 1]
   double backDepth = 0.5;   // BH plane behind the FH plane, as a fraction of the object's width
 };
 FragmentParams defaultFragmentParams();
@@ -37,18 +38,38 @@ struct Pose {
 
 enum FaceKind : std::uint8_t { kFaceFront = 0, kFaceBack = 1, kFaceSide = 2 };
 
+// A closed, outward-facing, watertight triangle mesh: vertices [0, n) are the front face (on the
+// layer's vertical depth plane, in the order of the cell's rings: outer, then holes), [n, 2n) the
+// back face, each back vertex on its front vertex's camera ray, so at rest the fragment projects
+// exactly onto its cell and no side face is seen.
 struct Fragment {
   int id = -1;  // = cell id; creation order of the rigid bodies
   int layer = 0;
-  Pose rest;                               // pose at t = 0
-  std::vector<Vec3> vertices;              // body space, metres, relative to the centre of mass
-  std::vector<std::array<int, 3>> triangles;  // outward facing
+  Pose rest;                                  // pose at t = 0
+  std::vector<Vec3> vertices;                 // body space, metres, relative to the centre of mass
+  std::vector<std::array<int, 3>> triangles;  // outward facing (counter-clockwise seen outside)
   std::vector<FaceKind> faceKinds;            // one per triangle
   double volume = 0;                          // cubic metres
+  double thickness = 0;                       // metres between the front and back planes
+  double planeDepth = 0;  // metres: the front face lies on the vertical plane z = -planeDepth
   float sideColour[3] = {0, 0, 0};  // scene-linear: a darker tone of the cell's own colour
 };
 
+// At most this many fragments are built (a clear error above it; the site counts set it).
+constexpr int kMaxFragments = 4000;
+
+// Layer planes: FH where the floor row meets the ground, BH `backDepth` x object width behind it;
+// a plane moves towards the camera as far as needed for its layer's lowest back edge to stand on
+// (never under) the ground. `textures[layer]`: premultiplied RGBA layer textures in image pixels at
+// `scale` image px per canonical px (either may be null: a neutral side colour), for the side
+// colour. Output in cell order; degenerate cells (no area) are skipped.
 Status buildFragments(const std::vector<Cell>& cells, const Camera& camera,
-                      const FragmentParams& params, std::vector<Fragment>& out);
+                      const FragmentParams& params, const Image* const textures[2], double scale,
+                      std::vector<Fragment>& out);
+
+// World-space position of a body-space point under a pose.
+inline Vec3 transform(const Pose& pose, Vec3 local) {
+  return rotate(pose.rotation, local) + pose.translation;
+}
 
 }  // namespace crackfx

@@ -1,0 +1,215 @@
+// Stage 6 (paper §6, Fig. 7): each cell becomes a slab on its layer's vertical depth plane, the
+// back face pushed along each vertex's own camera ray so the slab hides its sides at rest.
+#include "crackfx/fragments.h"
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+#include "crackfx/layers.h"
+#include "triangulate.h"
+
+namespace crackfx {
+
+namespace {
+
+constexpr float kSideDarkening = 0.6f;
+constexpr float kNeutralSide[3] = {0.18f, 0.18f, 0.18f};
+
+struct LayerPlane {
+  double depth = 0;      // metres: front face on z = -depth
+  double thickness = 0;  // metres
+};
+
+// The lowest row of a layer's cells, +infinity when the layer has none.
+double lowestRow(const std::vector<Cell>& cells, int layer) {
+  double y = 1e300;
+  for (const Cell& c : cells) {
+    if (c.layer != layer) continue;
+    for (const Vec2& p : c.shape.outer) y = std::min(y, p.y);
+  }
+  return y;
+}
+
+// Moves a planned plane forward until its layer's lowest back edge stands on the ground.
+double groundedDepth(const Camera& camera, double planned, double thickness, double lowest) {
+  if (lowest >= 1e300) return planned;
+  const double ground = camera.groundDepthOfRow(lowest);
+  return std::isfinite(ground) ? std::min(planned, ground - thickness) : planned;
+}
+
+void layerPlanes(const std::vector<Cell>& cells, const Camera& camera, const FragmentParams& params,
+                 LayerPlane planes[2]) {
+  const double d =
+      params.thickness * camera.objectHeight * (params.type == ObjectType::Solid ? 1.5 : 1.0);
+  const double width =
+      (camera.objectBounds.max.x - camera.objectBounds.min.x) * camera.metresPerPixelAtObject;
+  planes[kFrontLayer] = {groundedDepth(camera, camera.floorDepth, d, lowestRow(cells, kFrontLayer)),
+                         d};
+  const double back = groundedDepth(camera, camera.floorDepth + params.backDepth * width, d,
+                                    lowestRow(cells, kBackLayer));
+  // Never into the front slab: the halves overlap on the image, so they must not in depth.
+  planes[kBackLayer] = {std::max(back, planes[kFrontLayer].depth + 1.001 * d), d};
+}
+
+// Mean unpremultiplied colour of the texture inside the cell, on a grid of at most ~2000 samples.
+bool meanColour(const Image& texture, double scale, const Polygon& shape, float out[3]) {
+  if (texture.channels != 4 || texture.empty()) return false;
+  const Box2 b = bounds(shape);
+  const double x0 = std::max(0.0, std::floor(b.min.x * scale));
+  const double y0 = std::max(0.0, std::floor(b.min.y * scale));
+  const double x1 = std::min(double(texture.width), std::ceil(b.max.x * scale));
+  const double y1 = std::min(double(texture.height), std::ceil(b.max.y * scale));
+  if (!(x1 > x0 && y1 > y0)) return false;
+  const double step = std::max(1.0, std::sqrt((x1 - x0) * (y1 - y0) / 2000.0));
+  double sum[4] = {0, 0, 0, 0};
+  for (double y = y0 + 0.5 * step; y < y1; y += step) {
+    for (double x = x0 + 0.5 * step; x < x1; x += step) {
+      if (!contains(shape, {x / scale, y / scale})) continue;
+      const float* px = texture.at(int(x), int(y));
+      for (int k = 0; k < 4; ++k) sum[k] += px[k];
+    }
+  }
+  if (!(sum[3] > 1e-6)) return false;
+  for (int k = 0; k < 3; ++k) out[k] = float(std::max(0.0, sum[k] / sum[3]));
+  return true;
+}
+
+// Volume and centre of mass of a closed mesh (divergence theorem, about its first vertex).
+void massProperties(const std::vector<Vec3>& v, const std::vector<std::array<int, 3>>& tris,
+                    double& volume, Vec3& com) {
+  const Vec3 r = v.front();
+  double vol = 0;
+  Vec3 c;
+  for (const auto& t : tris) {
+    const Vec3 a = v[t[0]] - r, b = v[t[1]] - r, d = v[t[2]] - r;
+    const double w = dot(a, cross(b, d)) / 6.0;
+    vol += w;
+    c = c + (a + b + d) * (w / 4.0);
+  }
+  volume = vol;
+  com = vol > 0 ? r + c * (1.0 / vol) : r;
+}
+
+void appendSides(const Ring& ring, int first, int n, Fragment& f) {
+  const int m = int(ring.size());
+  for (int i = 0; i < m; ++i) {
+    const int a = first + i, b = first + (i + 1) % m;
+    f.triangles.push_back({a, b + n, b});
+    f.triangles.push_back({a, a + n, b + n});
+    f.faceKinds.push_back(kFaceSide);
+    f.faceKinds.push_back(kFaceSide);
+  }
+}
+
+// One slab; false when the cell has no area left after cleaning.
+bool buildOne(const Cell& cell, const Camera& camera, const LayerPlane& plane, Fragment& f) {
+  const Polygon shape = cleanPolygon(cell.shape);
+  if (shape.outer.empty()) return false;
+  std::vector<std::array<int, 3>> face;
+  triangulatePolygon(shape, face);
+
+  std::vector<Vec2> rings(shape.outer);
+  for (const Ring& h : shape.holes) rings.insert(rings.end(), h.begin(), h.end());
+  const int n = int(rings.size());
+  f.vertices.resize(2 * n);
+  for (int i = 0; i < n; ++i) {
+    f.vertices[i] = camera.onDepthPlane(rings[i], plane.depth);
+    f.vertices[i + n] = camera.onDepthPlane(rings[i], plane.depth + plane.thickness);
+  }
+  for (const auto& t : face) {
+    f.triangles.push_back(t);
+    f.faceKinds.push_back(kFaceFront);
+  }
+  for (const auto& t : face) {
+    f.triangles.push_back({t[0] + n, t[2] + n, t[1] + n});
+    f.faceKinds.push_back(kFaceBack);
+  }
+  appendSides(shape.outer, 0, n, f);
+  int first = int(shape.outer.size());
+  for (const Ring& h : shape.holes) {
+    appendSides(h, first, n, f);
+    first += int(h.size());
+  }
+
+  Vec3 com;
+  massProperties(f.vertices, f.triangles, f.volume, com);
+  if (!(f.volume > 0)) return false;
+  for (Vec3& v : f.vertices) v = v - com;
+  f.rest = Pose{Quat{}, com};
+  f.thickness = plane.thickness;
+  f.planeDepth = plane.depth;
+  return true;
+}
+
+bool finiteRing(const Ring& ring) {
+  return std::all_of(ring.begin(), ring.end(),
+                     [](Vec2 p) { return std::isfinite(p.x) && std::isfinite(p.y); });
+}
+
+std::string num(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.6g", v);
+  return buf;
+}
+
+}  // namespace
+
+FragmentParams defaultFragmentParams() {
+  return FragmentParams{};
+}
+
+Status validate(const FragmentParams& p) {
+  if (!(p.thickness > 0 && p.thickness <= 1)) {
+    return Status::error("Thickness is " + num(p.thickness) +
+                         ": set it above 0 and at most 1 (a fraction of the object's height)");
+  }
+  if (!(p.backDepth >= 0 && p.backDepth <= 10)) {
+    return Status::error("Back Depth is " + num(p.backDepth) +
+                         ": set it between 0 and 10 (a fraction of the object's width)");
+  }
+  return Status::success();
+}
+
+Status buildFragments(const std::vector<Cell>& cells, const Camera& camera,
+                      const FragmentParams& params, const Image* const textures[2], double scale,
+                      std::vector<Fragment>& out) {
+  out.clear();
+  if (Status s = validate(params); !s) return s;
+  if (!(camera.floorDepth > 0 && camera.objectHeight > 0)) {
+    return Status::error(
+        "the camera is not set up: check the Horizon, Floor Line and Object Height");
+  }
+  if (cells.size() > std::size_t(kMaxFragments)) {
+    return Status::error("the object would break into " + num(double(cells.size())) +
+                         " fragments, more than the " + num(kMaxFragments) +
+                         " supported: lower the site counts");
+  }
+  if (!(scale > 0 && std::isfinite(scale))) {
+    return Status::error("the render scale is " + num(scale) + ": it must be a positive number");
+  }
+  for (const Cell& c : cells) {
+    if (!finiteRing(c.shape.outer) ||
+        !std::all_of(c.shape.holes.begin(), c.shape.holes.end(), finiteRing)) {
+      return Status::error("a cell outline is not a number: check the mattes and site settings");
+    }
+  }
+  LayerPlane planes[2];
+  layerPlanes(cells, camera, params, planes);
+  for (const Cell& cell : cells) {
+    const int layer = cell.layer == kBackLayer ? kBackLayer : kFrontLayer;
+    Fragment f;
+    f.id = cell.id;
+    f.layer = layer;
+    if (!buildOne(cell, camera, planes[layer], f)) continue;
+    float colour[3];
+    const Image* texture = textures ? textures[layer] : nullptr;
+    const bool found = texture != nullptr && meanColour(*texture, scale, cell.shape, colour);
+    for (int k = 0; k < 3; ++k)
+      f.sideColour[k] = (found ? colour[k] : kNeutralSide[k]) * kSideDarkening;
+    out.push_back(std::move(f));
+  }
+  return Status::success();
+}
+
+}  // namespace crackfx

@@ -1,0 +1,113 @@
+// Synthetic inputs for the fragment, release and simulation tests and the simulation benchmark:
+// cells made by hand (squares, hexagons, a Voronoi-like tiling by half-plane clipping), with no
+// dependency on the crack model's own cell code.
+#pragma once
+
+#include <cmath>
+#include <vector>
+
+#include "crackfx/camera.h"
+#include "crackfx/cells.h"
+#include "crackfx/fragments.h"
+#include "crackfx/rng.h"
+
+namespace crackfx::fixtures {
+
+inline Cell makeCell(int id, int layer, Ring outer, std::vector<Ring> holes = {}) {
+  Cell c;
+  c.id = id;
+  c.layer = layer;
+  c.site = id;
+  c.shape.outer = std::move(outer);
+  c.shape.holes = std::move(holes);
+  c.area = area(c.shape);
+  c.centroid = centroid(c.shape);
+  return c;
+}
+
+// cols x rows squares of `size` canonical pixels from (x0, y0), ids from firstId, row-major.
+inline std::vector<Cell> squareCells(double x0, double y0, int cols, int rows, double size,
+                                     int layer, int firstId) {
+  std::vector<Cell> cells;
+  for (int j = 0; j < rows; ++j) {
+    for (int i = 0; i < cols; ++i) {
+      const double x = x0 + i * size, y = y0 + j * size;
+      cells.push_back(makeCell(firstId + int(cells.size()), layer,
+                               {{x, y}, {x + size, y}, {x + size, y + size}, {x, y + size}}));
+    }
+  }
+  return cells;
+}
+
+// A regular hexagon of circumradius r about c.
+inline Ring hexagon(Vec2 c, double r) {
+  Ring ring;
+  for (int k = 0; k < 6; ++k) {
+    const double a = 3.14159265358979323846 / 3.0 * k;
+    ring.push_back({c.x + r * std::cos(a), c.y + r * std::sin(a)});
+  }
+  return ring;
+}
+
+// Keeps the part of a convex ring on the side of the bisector of (site, other) nearer to site.
+inline Ring clipHalfPlane(const Ring& ring, Vec2 site, Vec2 other) {
+  const Vec2 n = other - site;
+  const double c = 0.5 * (dot(other, other) - dot(site, site));
+  Ring out;
+  for (std::size_t i = 0; i < ring.size(); ++i) {
+    const Vec2 a = ring[i], b = ring[(i + 1) % ring.size()];
+    const double da = dot(n, a) - c, db = dot(n, b) - c;
+    if (da <= 0) out.push_back(a);
+    if ((da < 0 && db > 0) || (da > 0 && db < 0)) out.push_back(a + (b - a) * (da / (da - db)));
+  }
+  return out;
+}
+
+// A Voronoi-like tiling of the rectangle [x0, x0 + w] x [y0, y0 + h]: jittered grid sites, each
+// cell the rectangle clipped by every bisector (fine for a few hundred cells).
+inline std::vector<Cell> voronoiCells(double x0, double y0, double w, double h, int cols, int rows,
+                                      int layer, int firstId, std::uint64_t seed) {
+  std::vector<Vec2> sites;
+  for (int j = 0; j < rows; ++j) {
+    for (int i = 0; i < cols; ++i) {
+      const int k = j * cols + i;
+      const double jx = uniform01(seed, kStreamDemo, 2 * k),
+                   jy = uniform01(seed, kStreamDemo, 2 * k + 1);
+      sites.push_back(
+          {x0 + w * (i + 0.15 + 0.7 * jx) / cols, y0 + h * (j + 0.15 + 0.7 * jy) / rows});
+    }
+  }
+  std::vector<Cell> cells;
+  for (std::size_t s = 0; s < sites.size(); ++s) {
+    Ring ring{{x0, y0}, {x0 + w, y0}, {x0 + w, y0 + h}, {x0, y0 + h}};
+    for (std::size_t o = 0; o < sites.size(); ++o) {
+      if (o != s && distance(sites[o], sites[s]) < 3.0 * (w / cols + h / rows)) {
+        ring = clipHalfPlane(ring, sites[s], sites[o]);
+      }
+    }
+    cells.push_back(makeCell(firstId + int(s), layer, ring));
+  }
+  return cells;
+}
+
+// A 1920 x 1080 frame, horizon at 60%, an object of `objectHeight` metres whose mattes span
+// `bounds`.
+inline Camera frameCamera(const Box2& bounds, double objectHeight, double fov = 40.0) {
+  CameraParams p;
+  p.horizonY = 0.6 * 1080;
+  p.objectHeight = objectHeight;
+  p.fovDegrees = fov;
+  Camera c;
+  buildCamera(p, 1920, 1080, bounds, c);
+  return c;
+}
+
+inline Box2 cellBounds(const std::vector<Cell>& cells) {
+  Box2 b;
+  for (const Cell& c : cells) {
+    for (const Vec2& p : c.shape.outer) b.extend(p);
+  }
+  return b;
+}
+
+}  // namespace crackfx::fixtures
