@@ -1,0 +1,69 @@
+#include "actions.h"
+
+#include <cstring>
+
+#include "crackfx/effect.h"
+#include "describe.h"
+#include "instance.h"
+#include "render.h"
+#include "suites.h"
+
+namespace crackfx::ofx {
+
+namespace {
+
+bool is(const char* action, const char* name) {
+  return std::strcmp(action, name) == 0;
+}
+
+// Actions on a live instance.
+OfxStatus instanceAction(const char* action, OfxImageEffectHandle effect, const Properties& in,
+                         const Properties& out) {
+  Instance* instance = instanceOf(effect);
+  if (instance == nullptr) return kOfxStatErrBadHandle;
+  if (is(action, kOfxImageEffectActionRender)) return render(*instance, in);
+  if (is(action, kOfxImageEffectActionGetRegionOfDefinition)) {
+    return getRegionOfDefinition(*instance, in, out);
+  }
+  if (is(action, kOfxImageEffectActionGetRegionsOfInterest)) {
+    return getRegionsOfInterest(*instance, in, out);
+  }
+  if (is(action, kOfxImageEffectActionGetClipPreferences)) {
+    return getClipPreferences(*instance, out);
+  }
+  if (is(action, kOfxActionPurgeCaches)) {
+    purgeCaches();
+    return kOfxStatOK;
+  }
+  // Nothing to prepare or tidy: every frame is independent of the others.
+  if (is(action, kOfxImageEffectActionBeginSequenceRender) ||
+      is(action, kOfxImageEffectActionEndSequenceRender) || is(action, kOfxActionInstanceChanged)) {
+    return kOfxStatOK;
+  }
+  // IsIdentity is not answered, so the host always renders: core does not promise any frame
+  // equals its input. Unknown actions: the host's default.
+  return kOfxStatReplyDefault;
+}
+
+}  // namespace
+
+OfxStatus dispatchAction(const char* action, const void* handle, OfxPropertySetHandle inArgs,
+                         OfxPropertySetHandle outArgs) {
+  if (action == nullptr) return kOfxStatErrUnknown;
+  if (is(action, kOfxActionLoad)) return loadSuites() ? kOfxStatOK : kOfxStatFailed;
+  if (is(action, kOfxActionUnload)) {
+    unloadSuites();
+    return kOfxStatOK;
+  }
+  if (suites().property == nullptr) return kOfxStatFailed;  // not loaded, or Load failed
+  auto* effect = static_cast<OfxImageEffectHandle>(const_cast<void*>(handle));
+  if (is(action, kOfxActionDescribe)) return describe(effect);
+  if (is(action, kOfxImageEffectActionDescribeInContext)) {
+    return describeInContext(effect, Properties(inArgs));
+  }
+  if (is(action, kOfxActionCreateInstance)) return createInstance(effect);
+  if (is(action, kOfxActionDestroyInstance)) return destroyInstance(effect);
+  return instanceAction(action, effect, Properties(inArgs), Properties(outArgs));
+}
+
+}  // namespace crackfx::ofx

@@ -1,0 +1,35 @@
+// Per-instance state (hung on kOfxPropInstanceData) and the instance actions other than render.
+#pragma once
+
+#include <array>
+
+#include "clips.h"
+#include "ofxImageEffect.h"
+#include "params_ofx.h"
+#include "properties.h"
+
+namespace crackfx::ofx {
+
+struct Instance {
+  OfxImageEffectHandle handle = nullptr;
+  bool general = false;                                // General context; else Filter
+  std::array<OfxImageClipHandle, kClipCount> clips{};  // null: not in this context
+  ParamHandles params;
+
+  OfxImageClipHandle clip(ClipId id) const { return clips[static_cast<std::size_t>(id)]; }
+  // In this context and connected to something.
+  bool connected(ClipId id) const;
+};
+
+// The instance data of `handle`, or null before CreateInstance / after DestroyInstance.
+Instance* instanceOf(OfxImageEffectHandle handle);
+
+OfxStatus createInstance(OfxImageEffectHandle handle);
+OfxStatus destroyInstance(OfxImageEffectHandle handle);
+OfxStatus getClipPreferences(Instance& instance, const Properties& outArgs);
+OfxStatus getRegionOfDefinition(Instance& instance, const Properties& inArgs,
+                                const Properties& outArgs);
+OfxStatus getRegionsOfInterest(Instance& instance, const Properties& inArgs,
+                               const Properties& outArgs);
+
+}  // namespace crackfx::ofx

@@ -1,0 +1,477 @@
+#include "param_table.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "crackfx/layers.h"
+
+namespace crackfx::ofx {
+
+namespace {
+
+// ---- Groups ------------------------------------------------------------------------------
+
+constexpr const char* kGroupContours = "outlineGroup";
+constexpr const char* kGroupFrontSites = "frontPiecesGroup";
+constexpr const char* kGroupBackSites = "backPiecesGroup";
+constexpr const char* kGroupImpacts = "impactsGroup";
+constexpr const char* kGroupTiming = "crackGrowthGroup";
+constexpr const char* kGroupStyle = "crackLookGroup";
+constexpr const char* kGroupCamera = "cameraGroup";
+constexpr const char* kGroupFragments = "thicknessGroup";
+constexpr const char* kGroupRelease = "releaseGroup";
+constexpr const char* kGroupSimulation = "physicsGroup";
+constexpr const char* kGroupOutput = "outputGroup";
+
+// ---- Entry builders ----------------------------------------------------------------------
+
+constexpr int kIntMax = std::numeric_limits<int>::max();
+
+ParamDef entry(const char* name, const char* label, const char* hint, ParamKind kind,
+               const char* group, BindFn bind) {
+  ParamDef d;
+  d.name = name;
+  d.label = label;
+  d.hint = hint;
+  d.kind = kind;
+  d.group = group;
+  d.bind = bind;
+  d.animates = false;
+  return d;
+}
+
+ParamDef real(const char* name, const char* label, const char* hint, const char* group,
+              ParamRange range, BindFn bind) {
+  ParamDef d = entry(name, label, hint, ParamKind::Real, group, bind);
+  d.range = range;
+  return d;
+}
+
+ParamDef integer(const char* name, const char* label, const char* hint, const char* group,
+                 ParamRange range, BindFn bind) {
+  ParamDef d = entry(name, label, hint, ParamKind::Integer, group, bind);
+  d.range = range;
+  return d;
+}
+
+ParamDef seed(const char* name, const char* label, const char* hint, const char* group,
+              BindFn bind) {
+  ParamDef d = entry(name, label, hint, ParamKind::Seed, group, bind);
+  d.range = {0, double(kIntMax), 0, 1000};
+  return d;
+}
+
+ParamDef flag(const char* name, const char* label, const char* hint, const char* group,
+              BindFn bind) {
+  return entry(name, label, hint, ParamKind::Flag, group, bind);
+}
+
+ParamDef choice(const char* name, const char* label, const char* hint, const char* group,
+                std::vector<const char*> options, BindFn bind) {
+  ParamDef d = entry(name, label, hint, ParamKind::Choice, group, bind);
+  d.options = std::move(options);
+  return d;
+}
+
+ParamDef point(const char* name, const char* label, const char* hint, const char* group,
+               BindFn bind) {
+  ParamDef d = entry(name, label, hint, ParamKind::Point, group, bind);
+  d.digits = 1;
+  return d;
+}
+
+ParamDef pointY(const char* name, const char* label, const char* hint, const char* group,
+                BindFn bind) {
+  ParamDef d = point(name, label, hint, group, bind);
+  d.kind = ParamKind::PointY;
+  return d;
+}
+
+ParamDef colour(const char* name, const char* label, const char* hint, const char* group,
+                BindFn bind) {
+  ParamDef d = entry(name, label, hint, ParamKind::Colour, group, bind);
+  d.range = {0, 1e6, 0, 1};
+  return d;
+}
+
+ParamDef folder(const char* name, const char* label, const char* hint, const char* group,
+                BindFn bind) {
+  return entry(name, label, hint, ParamKind::Folder, group, bind);
+}
+
+// Modifiers.
+ParamDef animated(ParamDef d) {
+  d.animates = true;
+  return d;
+}
+ParamDef spot(ParamDef d, Vec2 normalised) {
+  d.normalisedSpot = normalised;
+  return d;
+}
+ParamDef digits(ParamDef d, int n) {
+  d.digits = n;
+  return d;
+}
+
+// Impact slot i, present whatever the length of core's list.
+ImpactPoint& impact(EffectParams& p, int i) {
+  if (p.impacts.size() < std::size_t(kMaxImpacts)) p.impacts.resize(kMaxImpacts);
+  return p.impacts[std::size_t(i)];
+}
+
+// ---- Shared wording ----------------------------------------------------------------------
+
+constexpr const char* kHintSiteCount =
+    "How many pieces this half of the object breaks into (all its islands together). More "
+    "pieces: finer cracks and smaller fragments.";
+constexpr const char* kHintDistribution =
+    "Even: pieces of similar size everywhere. Central: small pieces near the impact points, "
+    "larger ones further away.";
+constexpr const char* kHintFalloff =
+    "Central distribution only: distance from the impacts, in pixels, at which pieces get "
+    "twice as sparse.";
+constexpr const char* kHintSiteSeed =
+    "Change to get a different, equally plausible crack pattern with the same settings.";
+constexpr const char* kHintImpactEnable =
+    "Use this impact point: cracks start from the crack-line corner nearest to it.";
+constexpr const char* kHintImpactPosition =
+    "Where the object is hit (drag the point in the viewer). Snapped to the nearest crack "
+    "vertex; a point outside the object gives a warning.";
+constexpr const char* kHintImpactStart =
+    "When this impact happens, in seconds of effect time (0 is the Start Frame).";
+constexpr const char* kHintSimSeed = "Change to vary the random spin and burst of the pieces.";
+
+// ---- The table ---------------------------------------------------------------------------
+
+std::vector<ParamDef> buildTable() {
+  using Choices = std::vector<const char*>;
+  return {
+      // Outline: how the mattes become polygons.
+      real("outlineThreshold", "Matte Threshold",
+           "Matte level, from 0 to 1, where the object's outline is traced. Lower takes in more "
+           "of a soft edge.",
+           kGroupContours, {0, 1, 0.05, 0.95}, CRACKFX_FIELD(p.contours.threshold)),
+      real("outlineSimplify", "Outline Simplify",
+           "Largest distance, in pixels, the simplified outline may stray from the matte edge. "
+           "Higher gives straighter edges and faster renders.",
+           kGroupContours, {0, 100, 0, 5}, CRACKFX_FIELD(p.contours.simplifyTolerance)),
+      real("outlineMinArea", "Smallest Island",
+           "Islands and holes of the matte smaller than this area, in square pixels, are "
+           "ignored (specks, dust).",
+           kGroupContours, {0, 1e8, 0, 1000}, CRACKFX_FIELD(p.contours.minArea)),
+
+      // Pieces of the front half (FH) and the back half (BH).
+      integer("frontPieces", "Front Pieces", kHintSiteCount, kGroupFrontSites,
+              {1, double(kMaxSitesPerLayer), 2, 300}, CRACKFX_FIELD(p.sites[kFrontLayer].count)),
+      choice("frontDistribution", "Front Distribution", kHintDistribution, kGroupFrontSites,
+             Choices{"Even", "Central"}, CRACKFX_FIELD(p.sites[kFrontLayer].distribution)),
+      real("frontFalloff", "Front Falloff", kHintFalloff, kGroupFrontSites, {0, 1e6, 10, 1000},
+           CRACKFX_FIELD(p.sites[kFrontLayer].falloff)),
+      seed("frontSeed", "Front Seed", kHintSiteSeed, kGroupFrontSites,
+           CRACKFX_FIELD(p.sites[kFrontLayer].seed)),
+      integer("backPieces", "Back Pieces", kHintSiteCount, kGroupBackSites,
+              {1, double(kMaxSitesPerLayer), 2, 300}, CRACKFX_FIELD(p.sites[kBackLayer].count)),
+      choice("backDistribution", "Back Distribution", kHintDistribution, kGroupBackSites,
+             Choices{"Even", "Central"}, CRACKFX_FIELD(p.sites[kBackLayer].distribution)),
+      real("backFalloff", "Back Falloff", kHintFalloff, kGroupBackSites, {0, 1e6, 10, 1000},
+           CRACKFX_FIELD(p.sites[kBackLayer].falloff)),
+      seed("backSeed", "Back Seed", kHintSiteSeed, kGroupBackSites,
+           CRACKFX_FIELD(p.sites[kBackLayer].seed)),
+
+      // Impact points.
+      flag("impact1", "Impact 1", kHintImpactEnable, kGroupImpacts,
+           CRACKFX_FIELD(impact(p, 0).enabled)),
+      point("impact1Position", "Impact 1 Position", kHintImpactPosition, kGroupImpacts,
+            CRACKFX_FIELD(impact(p, 0).position)),
+      real("impact1Start", "Impact 1 Start", kHintImpactStart, kGroupImpacts, {-3600, 3600, 0, 10},
+           CRACKFX_FIELD(impact(p, 0).startTime)),
+      flag("impact2", "Impact 2", kHintImpactEnable, kGroupImpacts,
+           CRACKFX_FIELD(impact(p, 1).enabled)),
+      spot(point("impact2Position", "Impact 2 Position", kHintImpactPosition, kGroupImpacts,
+                 CRACKFX_FIELD(impact(p, 1).position)),
+           {0.3, 0.45}),
+      real("impact2Start", "Impact 2 Start", kHintImpactStart, kGroupImpacts, {-3600, 3600, 0, 10},
+           CRACKFX_FIELD(impact(p, 1).startTime)),
+      flag("impact3", "Impact 3", kHintImpactEnable, kGroupImpacts,
+           CRACKFX_FIELD(impact(p, 2).enabled)),
+      spot(point("impact3Position", "Impact 3 Position", kHintImpactPosition, kGroupImpacts,
+                 CRACKFX_FIELD(impact(p, 2).position)),
+           {0.7, 0.45}),
+      real("impact3Start", "Impact 3 Start", kHintImpactStart, kGroupImpacts, {-3600, 3600, 0, 10},
+           CRACKFX_FIELD(impact(p, 2).startTime)),
+      flag("impact4", "Impact 4", kHintImpactEnable, kGroupImpacts,
+           CRACKFX_FIELD(impact(p, 3).enabled)),
+      spot(point("impact4Position", "Impact 4 Position", kHintImpactPosition, kGroupImpacts,
+                 CRACKFX_FIELD(impact(p, 3).position)),
+           {0.5, 0.3}),
+      real("impact4Start", "Impact 4 Start", kHintImpactStart, kGroupImpacts, {-3600, 3600, 0, 10},
+           CRACKFX_FIELD(impact(p, 3).startTime)),
+
+      // Crack growth (paper §5): L = L0 + dL * t along the crack lines.
+      real("crackInitialLength", "Initial Length",
+           "Length, in pixels, of the crack burst at the moment of impact.", kGroupTiming,
+           {0, 1e6, 0, 100}, CRACKFX_FIELD(p.timing.initialLength)),
+      real("crackSpeed", "Speed",
+           "How fast cracks run along the crack lines, in pixels per second.", kGroupTiming,
+           {0, 1e8, 0, 5000}, CRACKFX_FIELD(p.timing.speed)),
+      choice("backStart", "Back Half Starts",
+             "After Front: the back half starts cracking once the front half has cracked "
+             "through. Delay: it starts a fixed time after each impact.",
+             kGroupTiming, Choices{"After Front", "Delay"}, CRACKFX_FIELD(p.timing.backStart)),
+      real("backDelay", "Back Half Delay",
+           "Seconds between the front half (or the impact, with Delay) and the back half "
+           "starting to crack.",
+           kGroupTiming, {0, 3600, 0, 2}, CRACKFX_FIELD(p.timing.backDelay)),
+
+      // Crack look (paper Figs. 5-6): W = W0 + dW * age, zigzag, ink.
+      animated(real("crackWidth", "Width", "Width of a new crack line, in pixels.", kGroupStyle,
+                    {0, 1000, 0, 10}, CRACKFX_FIELD(p.style.width0))),
+      animated(real("crackWidening", "Widening",
+                    "How fast a crack line widens as it ages, in pixels per second.", kGroupStyle,
+                    {0, 1e5, 0, 20}, CRACKFX_FIELD(p.style.widthSpeed))),
+      animated(real("crackMaxWidth", "Max Width", "Widest a crack line gets, in pixels.",
+                    kGroupStyle, {0, 1000, 0, 20}, CRACKFX_FIELD(p.style.widthMax))),
+      animated(real("zigAmplitude", "Zigzag Amount",
+                    "How far, in pixels, crack lines zigzag to either side of a straight line.",
+                    kGroupStyle, {0, 1000, 0, 10}, CRACKFX_FIELD(p.style.zigAmplitude))),
+      animated(real("zigWavelength", "Zigzag Spacing",
+                    "Distance, in pixels, between the corners of a crack line's zigzag.",
+                    kGroupStyle, {0, 1e5, 1, 50}, CRACKFX_FIELD(p.style.zigWavelength))),
+      animated(real("tipTaper", "Tip Taper",
+                    "Length, in pixels, over which a growing crack narrows to a point.",
+                    kGroupStyle, {0, 1e5, 0, 50}, CRACKFX_FIELD(p.style.tipTaper))),
+      animated(colour("inkColour", "Ink Colour", "Colour of the crack lines, scene-linear RGB.",
+                      kGroupStyle, CRACKFX_FIELD(p.style.ink))),
+      animated(real("inkOpacity", "Ink Opacity",
+                    "Opacity of the crack lines, 0 (invisible) to 1 (solid ink).", kGroupStyle,
+                    {0, 1, 0, 1}, CRACKFX_FIELD(p.style.opacity))),
+      seed("crackSeed", "Zigzag Seed",
+           "Change to get different zigzags along the same crack lines.", kGroupStyle,
+           CRACKFX_FIELD(p.style.seed)),
+
+      // Camera and ground (paper §6): handles the user sees on the image.
+      pointY("horizon", "Horizon",
+             "Drag to the height of the horizon in the plate; only its height is used. Sets "
+             "the camera's tilt.",
+             kGroupCamera, CRACKFX_FIELD(YOnly{p.camera.horizonY})),
+      flag("floorFromMattes", "Floor From Mattes",
+           "The object stands on the ground at the bottom of its mattes. Untick to place the "
+           "floor line yourself.",
+           kGroupCamera, CRACKFX_FIELD(p.camera.floorFromMattes)),
+      pointY("floor", "Floor Line",
+             "With Floor From Mattes off: drag to the height where the object touches the "
+             "ground; only its height is used. Must be below the horizon.",
+             kGroupCamera, CRACKFX_FIELD(YOnly{p.camera.floorY})),
+      digits(real("fieldOfView", "Field Of View",
+                  "Horizontal field of view of the camera that shot the plate, in degrees.",
+                  kGroupCamera, {1, 170, 10, 120}, CRACKFX_FIELD(p.camera.fovDegrees)),
+             1),
+      real("objectHeight", "Object Height",
+           "Real height of the object, in metres. Sets the scale of the world: small objects "
+           "fall and bounce faster on screen.",
+           kGroupCamera, {1e-4, 1e5, 0.05, 5}, CRACKFX_FIELD(p.camera.objectHeight)),
+
+      // Thickness of the fragments (paper §6, Fig. 7).
+      choice("objectType", "Object Type",
+             "Hollow: pieces as thick as Thickness (a shell, e.g. an egg). Solid: one and a "
+             "half times as thick (e.g. a rock).",
+             kGroupFragments, Choices{"Hollow", "Solid"}, CRACKFX_FIELD(p.fragments.type)),
+      real("thickness", "Thickness",
+           "Thickness of the pieces, as a fraction of the object's height.", kGroupFragments,
+           {0, 10, 0.005, 0.3}, CRACKFX_FIELD(p.fragments.thickness)),
+      real("backDepth", "Back Half Depth",
+           "How far behind the front half the back half sits, as a fraction of the object's "
+           "width.",
+           kGroupFragments, {0, 100, 0, 2}, CRACKFX_FIELD(p.fragments.backDepth)),
+
+      // Release of the pieces.
+      choice("releaseMode", "Release",
+             "Whole Object: every piece lets go once the cracks have crossed the object. Per "
+             "Piece: each piece lets go once its own edges have cracked.",
+             kGroupRelease, Choices{"Whole Object", "Per Piece"}, CRACKFX_FIELD(p.release.mode)),
+      real("releaseDelay", "Release Delay",
+           "Seconds between the cracks completing and the pieces starting to fall.", kGroupRelease,
+           {0, 3600, 0, 1}, CRACKFX_FIELD(p.release.delay)),
+      real("burst", "Burst",
+           "Speed, in metres per second, at which pieces fly outward from the impacts.",
+           kGroupRelease, {0, 1000, 0, 3}, CRACKFX_FIELD(p.release.burst)),
+      real("spin", "Spin", "How fast pieces start to tumble, in radians per second.", kGroupRelease,
+           {0, 1000, 0, 10}, CRACKFX_FIELD(p.release.spin)),
+      seed("releaseSeed", "Release Seed", kHintSimSeed, kGroupRelease,
+           CRACKFX_FIELD(p.release.seed)),
+
+      // Physics (paper §6).
+      real("gravity", "Gravity", "Downward pull, in metres per second squared (Earth: 9.81).",
+           kGroupSimulation, {0, 1000, 0, 20}, CRACKFX_FIELD(p.sim.gravity)),
+      real("restitution", "Bounciness",
+           "How much pieces bounce: 0 no bounce, 1 bounce back to full height.", kGroupSimulation,
+           {0, 1, 0, 1}, CRACKFX_FIELD(p.sim.restitution)),
+      real("friction", "Friction",
+           "How much pieces grip the ground and each other: 0 ice, 1 rubber.", kGroupSimulation,
+           {0, 100, 0, 1.5}, CRACKFX_FIELD(p.sim.friction)),
+      real("density", "Density",
+           "Density of the material, in kilograms per cubic metre (glass 2500, wood 600).",
+           kGroupSimulation, {1e-3, 1e6, 100, 5000}, CRACKFX_FIELD(p.sim.density)),
+      real("linearDamping", "Air Drag",
+           "Fraction of their speed pieces lose per second to the air, 0 to 1.", kGroupSimulation,
+           {0, 1, 0, 1}, CRACKFX_FIELD(p.sim.linearDamping)),
+      real("angularDamping", "Spin Drag", "Fraction of their spin pieces lose per second, 0 to 1.",
+           kGroupSimulation, {0, 1, 0, 1}, CRACKFX_FIELD(p.sim.angularDamping)),
+      choice("collisionShape", "Collision Shape",
+             "Convex Hull: pieces collide with their true shape. Box: with their bounding box, "
+             "faster and rougher.",
+             kGroupSimulation, Choices{"Convex Hull", "Box"}, CRACKFX_FIELD(p.sim.shape)),
+      real("restSpeed", "Rest Speed",
+           "Pieces slower than this, in metres per second (and spinning slower than Rest "
+           "Spin), may come to rest.",
+           kGroupSimulation, {0, 100, 0, 0.2}, CRACKFX_FIELD(p.sim.restSpeed)),
+      real("restSpin", "Rest Spin",
+           "Pieces spinning slower than this, in radians per second, may come to rest.",
+           kGroupSimulation, {0, 1000, 0, 2}, CRACKFX_FIELD(p.sim.restSpin)),
+      real("restDuration", "Rest Time",
+           "Seconds a piece must stay below the rest speed and spin before it freezes, so "
+           "piles stop shimmering.",
+           kGroupSimulation, {0, 3600, 0, 1}, CRACKFX_FIELD(p.sim.restDuration)),
+
+      // Output.
+      choice("view", "View",
+             "Final: the effect. Cells: the pieces as flat colours. Crack Graph: when each "
+             "crack line cracks, as colours. Mattes: the layers and their outlines. Ground: the "
+             "ground grid and camera handles.",
+             kGroupOutput, Choices{"Final", "Cells", "Crack Graph", "Mattes", "Ground"},
+             CRACKFX_FIELD(p.view)),
+      integer("startFrame", "Start Frame",
+              "The host frame at which effect time is 0 seconds; impact start times count from "
+              "here.",
+              kGroupOutput, {-1e7, 1e7, 0, 1000}, CRACKFX_FIELD(s.startFrame)),
+      folder("cacheFolder", "Cache Folder",
+             "Optional folder where the physics simulation is cached between sessions and "
+             "render nodes. Empty: memory only. Cached results are identical to fresh ones.",
+             kGroupOutput, CRACKFX_FIELD(p.cacheDirectory)),
+  };
+}
+
+// ---- Binders -----------------------------------------------------------------------------
+
+class Reader final : public FieldBinder {
+ public:
+  ParamValue value;
+  ParamKind kind = ParamKind::Real;
+
+  void field(double& v) override { set(ParamKind::Real, v); }
+  void field(int& v) override { set(ParamKind::Integer, v); }
+  void field(std::uint64_t& v) override { set(ParamKind::Seed, double(v)); }
+  void field(bool& v) override { set(ParamKind::Flag, v ? 1 : 0); }
+  void field(Vec2& v) override {
+    kind = ParamKind::Point;
+    value.v[0] = v.x;
+    value.v[1] = v.y;
+  }
+  void field(YOnly v) override {
+    kind = ParamKind::PointY;
+    value.v[1] = v.y;
+  }
+  void field(float (&rgb)[3]) override {
+    kind = ParamKind::Colour;
+    for (int i = 0; i < 3; ++i) value.v[i] = rgb[i];
+  }
+  void field(std::string& v) override {
+    kind = ParamKind::Folder;
+    value.text = v;
+  }
+  void choice(int& index) override { set(ParamKind::Choice, index); }
+
+ private:
+  void set(ParamKind k, double v) {
+    kind = k;
+    value.v[0] = v;
+  }
+};
+
+class Writer final : public FieldBinder {
+ public:
+  Writer(const ParamDef& def, const ParamValue& value) : def_(def), value_(value) {}
+
+  void field(double& v) override { v = value_.v[0]; }
+  void field(int& v) override { v = toInt(value_.v[0]); }
+  void field(std::uint64_t& v) override {
+    v = value_.v[0] > 0 ? std::uint64_t(std::llround(value_.v[0])) : 0;
+  }
+  void field(bool& v) override { v = value_.v[0] != 0; }
+  void field(Vec2& v) override { v = {value_.v[0], value_.v[1]}; }
+  void field(YOnly v) override { v.y = value_.v[1]; }
+  void field(float (&rgb)[3]) override {
+    for (int i = 0; i < 3; ++i) rgb[i] = float(value_.v[i]);
+  }
+  void field(std::string& v) override { v = value_.text; }
+  void choice(int& index) override {
+    const int last = std::max(0, int(def_.options.size()) - 1);
+    index = std::clamp(toInt(value_.v[0]), 0, last);
+  }
+
+ private:
+  static int toInt(double v) {
+    if (!(v == v)) return 0;  // NaN
+    return int(std::clamp(std::round(v), double(std::numeric_limits<int>::min()),
+                          double(std::numeric_limits<int>::max())));
+  }
+  const ParamDef& def_;
+  const ParamValue& value_;
+};
+
+}  // namespace
+
+Settings defaultSettings(int frameWidth, int frameHeight) {
+  Settings s;
+  s.effect = defaultEffectParams(frameWidth, frameHeight);
+  if (s.effect.impacts.size() < std::size_t(kMaxImpacts)) s.effect.impacts.resize(kMaxImpacts);
+  return s;
+}
+
+const std::vector<GroupDef>& paramGroups() {
+  static const std::vector<GroupDef> groups = {
+      {kGroupImpacts, "Impacts", true},
+      {kGroupTiming, "Crack Growth", true},
+      {kGroupStyle, "Crack Look", false},
+      {kGroupFrontSites, "Front Half Pieces", false},
+      {kGroupBackSites, "Back Half Pieces", false},
+      {kGroupContours, "Outline", false},
+      {kGroupCamera, "Camera And Ground", false},
+      {kGroupFragments, "Thickness", false},
+      {kGroupRelease, "Release", false},
+      {kGroupSimulation, "Physics", false},
+      {kGroupOutput, "Output", true},
+  };
+  return groups;
+}
+
+const std::vector<ParamDef>& paramTable() {
+  static const std::vector<ParamDef> table = buildTable();
+  return table;
+}
+
+ParamValue readField(const ParamDef& def, Settings& settings, ParamKind* foundKind) {
+  Reader reader;
+  def.bind(reader, settings);
+  if (foundKind != nullptr) *foundKind = reader.kind;
+  return reader.value;
+}
+
+void writeField(const ParamDef& def, const ParamValue& value, Settings& settings) {
+  Writer writer(def, value);
+  def.bind(writer, settings);
+}
+
+double effectSeconds(double frame, double startFrame, double framesPerSecond) {
+  return (frame - startFrame) / framesPerSecond;
+}
+
+double chooseFrameRate(double instanceRate, double outputClipRate) {
+  for (double rate : {instanceRate, outputClipRate}) {
+    if (std::isfinite(rate) && rate > 0) return rate;
+  }
+  return 24.0;
+}
+
+}  // namespace crackfx::ofx

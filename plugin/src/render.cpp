@@ -1,0 +1,189 @@
+#include "render.h"
+
+#include <array>
+#include <cmath>
+#include <new>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "crackfx/effect.h"
+#include "image_copy.h"
+#include "messages.h"
+#include "suites.h"
+
+namespace crackfx::ofx {
+
+namespace {
+
+// An image fetched from a clip, released when it goes out of scope (every clipGetImage is
+// matched by clipReleaseImage, also on early returns and exceptions).
+class FetchedImage {
+ public:
+  FetchedImage() = default;
+  FetchedImage(const FetchedImage&) = delete;
+  FetchedImage& operator=(const FetchedImage&) = delete;
+  ~FetchedImage() {
+    if (handle_ != nullptr) suites().imageEffect->clipReleaseImage(handle_);
+  }
+
+  // kOfxStatFailed from the host means "no image at this time": not an error for the caller.
+  OfxStatus fetch(OfxImageClipHandle clip, OfxTime time) {
+    return suites().imageEffect->clipGetImage(clip, time, nullptr, &handle_);
+  }
+  bool valid() const { return handle_ != nullptr; }
+  Properties props() const { return Properties(handle_); }
+
+ private:
+  OfxPropertySetHandle handle_ = nullptr;
+};
+
+OfxRectI rectProperty(const Properties& props, const char* name) {
+  int v[4] = {0, 0, 0, 0};
+  props.getInts(name, v, 4);
+  return {v[0], v[1], v[2], v[3]};
+}
+
+Status describePixels(const FetchedImage& image, const char* clipLabel, OfxPixels& out) {
+  const Properties props = image.props();
+  if (props.getString(kOfxImageEffectPropPixelDepth) != kOfxBitDepthFloat) {
+    return Status::error(std::string(clipLabel) +
+                         ": the host gave non-float pixels; set the clip to 32-bit float");
+  }
+  out.data = props.getPointer(kOfxImagePropData);
+  out.bounds = rectProperty(props, kOfxImagePropBounds);
+  out.rod = rectProperty(props, kOfxImagePropRegionOfDefinition);
+  out.rowBytes = props.getInt(kOfxImagePropRowBytes);
+  out.components = componentCount(props.getString(kOfxImageEffectPropComponents).c_str());
+  return Status::success();
+}
+
+// The inputs of one render, as core images.
+struct Inputs {
+  std::array<FetchedImage, kClipCount> fetched;
+  std::array<std::optional<Image>, kClipCount> images;
+
+  const Image* image(ClipId id) const {
+    const auto& slot = images[static_cast<std::size_t>(id)];
+    return slot ? &*slot : nullptr;
+  }
+};
+
+Status fetchInputs(const Instance& instance, OfxTime time, Inputs& in) {
+  for (const ClipSpec& spec : clipSpecs()) {
+    if (spec.id == ClipId::Output || !instance.connected(spec.id)) continue;
+    const auto i = static_cast<std::size_t>(spec.id);
+    OfxStatus s = in.fetched[i].fetch(instance.clip(spec.id), time);
+    if (s == kOfxStatErrMemory) throw std::bad_alloc();
+    if (s != kOfxStatOK || !in.fetched[i].valid()) continue;  // no image here: as unconnected
+    OfxPixels pixels;
+    if (Status st = describePixels(in.fetched[i], spec.label, pixels); !st) return st;
+    in.images[i].emplace();
+    if (Status st = copyToImage(pixels, spec.label, *in.images[i]); !st) return st;
+  }
+  return Status::success();
+}
+
+Status outputView(const FetchedImage& out, ImageView& view) {
+  OfxPixels pixels;
+  if (Status s = describePixels(out, "Output", pixels); !s) return s;
+  if (pixels.components != 4) {
+    return Status::error("Output: the host asked for non-RGBA output; set the node to RGBA");
+  }
+  view.data = static_cast<float*>(const_cast<void*>(pixels.data));
+  view.bounds = {pixels.bounds.x1, pixels.bounds.y1, pixels.bounds.x2, pixels.bounds.y2};
+  view.rowBytes = pixels.rowBytes;
+  view.channels = 4;
+  return Status::success();
+}
+
+double frameRate(const Instance& instance) {
+  OfxPropertySetHandle effect = nullptr, output = nullptr;
+  suites().imageEffect->getPropertySet(instance.handle, &effect);
+  suites().imageEffect->clipGetPropertySet(instance.clip(ClipId::Output), &output);
+  return chooseFrameRate(Properties(effect).getDouble(kOfxImageEffectPropFrameRate, 0.0),
+                         Properties(output).getDouble(kOfxImageEffectPropFrameRate, 0.0));
+}
+
+int hostThreads() {
+  unsigned cpus = 1;
+  const OfxMultiThreadSuiteV1* mt = suites().multiThread;
+  if (mt == nullptr || mt->multiThreadNumCPUs(&cpus) != kOfxStatOK || cpus == 0) return 1;
+  return int(cpus);
+}
+
+std::string joined(const std::vector<std::string>& sentences) {
+  std::string text;
+  for (const std::string& s : sentences) text += (text.empty() ? "" : " ") + s;
+  return text;
+}
+
+// Renders into `view`; also reports warnings through `diagnostics`.
+Status renderInto(Instance& instance, const Properties& inArgs, const ImageView& view,
+                  Diagnostics& diagnostics) {
+  const OfxTime time = inArgs.getDouble(kOfxPropTime);
+  double scale[2] = {1.0, 1.0};
+  inArgs.getDoubles(kOfxImageEffectPropRenderScale, scale, 2);
+  const OfxRectI window = rectProperty(inArgs, kOfxImageEffectPropRenderWindow);
+
+  Inputs in;
+  if (Status s = fetchInputs(instance, time, in); !s) return s;
+  const Image* source = in.image(ClipId::Source);
+  if (source == nullptr) {
+    return Status::error("Source: no image at this frame; connect the plate to Source");
+  }
+
+  EffectInputs inputs;
+  inputs.source = source;
+  // Filter context: the plate's alpha is the front matte and there is no back half.
+  inputs.frontMatte = instance.general ? in.image(ClipId::FrontMatte) : source;
+  inputs.backMatte = in.image(ClipId::BackMatte);
+  inputs.backTexture = in.image(ClipId::BackTexture);
+  inputs.background = in.image(ClipId::Background);
+  inputs.shadowMatte = in.image(ClipId::ShadowMatte);
+  inputs.renderScale = scale[0];
+  if (std::fabs(scale[0] - scale[1]) > 1e-9) {
+    diagnostics.warn("the host renders with different x and y scales; the x scale is used");
+  }
+
+  Settings settings;
+  const int frameWidth = int(std::lround(source->width / scale[0]));
+  const int frameHeight = int(std::lround(source->height / scale[0]));
+  if (Status s = readSettings(instance.params, time, frameWidth, frameHeight, settings); !s) {
+    return s;
+  }
+
+  FrameRequest request;
+  request.time = effectSeconds(time, settings.startFrame, frameRate(instance));
+  request.window = {window.x1, window.y1, window.x2, window.y2};
+  request.threads = hostThreads();
+  return renderFrame(inputs, settings.effect, request, view, &diagnostics);
+}
+
+}  // namespace
+
+OfxStatus render(Instance& instance, const Properties& inArgs) {
+  FetchedImage output;
+  OfxStatus fetched = output.fetch(instance.clip(ClipId::Output), inArgs.getDouble(kOfxPropTime));
+  if (fetched == kOfxStatErrMemory) return kOfxStatErrMemory;
+  Status status;
+  ImageView view;
+  Diagnostics diagnostics;
+  if (fetched != kOfxStatOK || !output.valid()) {
+    status = Status::error("Output: the host gave no image to render into; render again");
+  } else if (status = outputView(output, view); status) {
+    status = renderInto(instance, inArgs, view, diagnostics);
+  }
+  if (!status) {
+    postError(instance.handle, status.message());
+    return kOfxStatFailed;
+  }
+  if (!diagnostics.warnings.empty()) {
+    postWarning(instance.handle, joined(diagnostics.warnings));
+  } else {
+    clearMessage(instance.handle);
+  }
+  return kOfxStatOK;
+}
+
+}  // namespace crackfx::ofx
