@@ -1,4 +1,9 @@
-# Tests of the OpenFX headers and of the CrackFX.ofx.bundle binary (no host involved).
+# Tests of the OpenFX headers and of the CrackFX.ofx.bundle binary and glue (no host involved;
+# host-driven tests are in tests/integration).
+
+# Every test here carries the label "bundle" (a directory label: gtest_discover_tests cannot
+# pass a list of labels); unit tests also carry "unit".
+set_property(DIRECTORY PROPERTY LABELS bundle)
 
 # The headers compile from C and from C++ and keep the layout of the specification.
 add_executable(test_ofx_headers_c test_ofx_headers_c.c)
@@ -8,5 +13,37 @@ foreach(t test_ofx_headers_c test_ofx_headers_cpp)
   target_link_libraries(${t} PRIVATE crackfx::openfx)
   crackfx_target_options(${t})
   add_test(NAME ${t} COMMAND ${t})
-  set_tests_properties(${t} PROPERTIES LABELS "unit;bundle")
+  set_tests_properties(${t} PROPERTIES LABELS unit)
 endforeach()
+
+# The plug-in's glue on its own: parameter table, image copies.
+foreach(name test_param_table test_image_copy)
+  add_executable(${name} ${name}.cpp)
+  target_link_libraries(${name} PRIVATE crackfx::plugin_glue GTest::gtest_main)
+  crackfx_target_options(${name})
+  gtest_discover_tests(${name} PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
+endforeach()
+
+# The built bundle: dlopen and entry points, exported symbols, layout, install.
+set(CRACKFX_OFX_BINARY ${CRACKFX_BUNDLE_DIR}/Contents/${CRACKFX_BUNDLE_ARCH}/CrackFX.ofx)
+add_executable(test_bundle_load test_bundle_load.cpp)
+target_link_libraries(test_bundle_load PRIVATE crackfx::openfx GTest::gtest_main ${CMAKE_DL_LIBS})
+target_compile_definitions(test_bundle_load PRIVATE CRACKFX_OFX_PATH="${CRACKFX_OFX_BINARY}")
+add_dependencies(test_bundle_load CrackFX)
+crackfx_target_options(test_bundle_load)
+gtest_discover_tests(test_bundle_load DISCOVERY_TIMEOUT 60)
+
+find_program(CRACKFX_LDD ldd)
+add_test(NAME bundle_exports
+  COMMAND ${CMAKE_COMMAND} -DNM=${CMAKE_NM} -DOFX=${CRACKFX_OFX_BINARY}
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/check_exports.cmake)
+add_test(NAME bundle_layout
+  COMMAND ${CMAKE_COMMAND} -DBUNDLE=${CRACKFX_BUNDLE_DIR} -DARCH=${CRACKFX_BUNDLE_ARCH}
+          -DPLUGIN_ID=${CRACKFX_PLUGIN_ID} -DLDD=${CRACKFX_LDD}
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/check_layout.cmake)
+add_test(NAME bundle_install
+  COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${CMAKE_BINARY_DIR}
+          -DSCRATCH=${CMAKE_CURRENT_BINARY_DIR}/install-scratch
+          -DINSTALL_DIR=${CRACKFX_OFX_INSTALL_DIR} -DARCH=${CRACKFX_BUNDLE_ARCH}
+          -DPLUGIN_ID=${CRACKFX_PLUGIN_ID} -DLDD=${CRACKFX_LDD}
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/check_install.cmake)

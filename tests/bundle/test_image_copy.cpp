@@ -1,0 +1,111 @@
+// OFX image memory to crackfx::Image: bounds, offsets, negative row bytes, components.
+#include <gtest/gtest.h>
+
+#include <vector>
+
+#include "image_copy.h"
+#include "ofxImageEffect.h"
+
+namespace crackfx::ofx {
+namespace {
+
+// An OFX-style buffer: `bounds` pixels, `channels` floats each, rows `pad` floats longer than
+// needed, value of pixel (x, y), channel c = 1000 y + 10 x + c.
+struct Buffer {
+  std::vector<float> data;
+  OfxPixels px;
+
+  Buffer(OfxRectI bounds, OfxRectI rod, int channels, int pad, bool topFirst) {
+    const int w = bounds.x2 - bounds.x1, h = bounds.y2 - bounds.y1;
+    const int stride = w * channels + pad;
+    data.assign(std::size_t(stride) * h, -1.0f);
+    for (int y = bounds.y1; y < bounds.y2; ++y) {
+      const int row = topFirst ? bounds.y2 - 1 - y : y - bounds.y1;
+      for (int x = bounds.x1; x < bounds.x2; ++x) {
+        for (int c = 0; c < channels; ++c) {
+          data[std::size_t(row) * stride + std::size_t(x - bounds.x1) * channels + c] =
+              float(1000 * y + 10 * x + c);
+        }
+      }
+    }
+    px.bounds = bounds;
+    px.rod = rod;
+    px.components = channels;
+    const std::ptrdiff_t rowBytes = std::ptrdiff_t(stride) * std::ptrdiff_t(sizeof(float));
+    if (topFirst) {
+      px.data = data.data() + std::size_t(h - 1) * stride;  // bottom row is stored last
+      px.rowBytes = -rowBytes;
+    } else {
+      px.data = data.data();
+      px.rowBytes = rowBytes;
+    }
+  }
+};
+
+TEST(ImageCopy, RgbaFullFrameWithPaddedRows) {
+  Buffer b({0, 0, 4, 3}, {0, 0, 4, 3}, 4, 3, false);
+  Image out;
+  ASSERT_TRUE(copyToImage(b.px, "Source", out));
+  ASSERT_EQ(out.width, 4);
+  ASSERT_EQ(out.height, 3);
+  ASSERT_EQ(out.channels, 4);
+  EXPECT_EQ(out.at(3, 2)[1], 2031.0f);
+  EXPECT_EQ(out.at(0, 0)[3], 3.0f);
+}
+
+TEST(ImageCopy, NegativeRowBytesAndOffsetBoundsLandInFramePixels) {
+  // The host supplies only x in [2, 5), y in [1, 3) of a 6 x 4 frame, stored top row first.
+  Buffer b({2, 1, 5, 3}, {0, 0, 6, 4}, 4, 0, true);
+  Image out;
+  ASSERT_TRUE(copyToImage(b.px, "Source", out));
+  ASSERT_EQ(out.width, 6);
+  ASSERT_EQ(out.height, 4);
+  EXPECT_EQ(out.at(2, 1)[0], 1020.0f);
+  EXPECT_EQ(out.at(4, 2)[2], 2042.0f);
+  EXPECT_EQ(out.at(1, 1)[0], 0.0f);  // not supplied: transparent black
+  EXPECT_EQ(out.at(5, 3)[3], 0.0f);
+}
+
+TEST(ImageCopy, PixelsOutsideTheFrameAreDropped) {
+  Buffer b({-2, -1, 3, 2}, {-2, -1, 3, 2}, 1, 1, false);
+  Image out;
+  ASSERT_TRUE(copyToImage(b.px, "FrontMatte", out));
+  ASSERT_EQ(out.width, 3);
+  ASSERT_EQ(out.height, 2);
+  ASSERT_EQ(out.channels, 1);
+  EXPECT_EQ(out.at(0, 0)[0], 0.0f);
+  EXPECT_EQ(out.at(2, 1)[0], 1020.0f);
+}
+
+TEST(ImageCopy, RgbGetsOpaqueAlpha) {
+  Buffer b({0, 0, 2, 2}, {0, 0, 2, 2}, 3, 0, false);
+  Image out;
+  ASSERT_TRUE(copyToImage(b.px, "Background", out));
+  ASSERT_EQ(out.channels, 4);
+  EXPECT_EQ(out.at(1, 1)[2], 1012.0f);
+  EXPECT_EQ(out.at(1, 1)[3], 1.0f);
+}
+
+TEST(ImageCopy, EmptyOrStrangeImagesFailNamingTheClip) {
+  Buffer b({0, 0, 2, 2}, {0, 0, 0, 0}, 4, 0, false);
+  Image out;
+  Status s = copyToImage(b.px, "Back Matte", out);
+  EXPECT_FALSE(s);
+  EXPECT_NE(s.message().find("Back Matte"), std::string::npos);
+  b.px.rod = {0, 0, 2, 2};
+  b.px.components = 2;
+  s = copyToImage(b.px, "Shadow Matte", out);
+  EXPECT_FALSE(s);
+  EXPECT_NE(s.message().find("Shadow Matte"), std::string::npos);
+}
+
+TEST(ImageCopy, ComponentNames) {
+  EXPECT_EQ(componentCount(kOfxImageComponentRGBA), 4);
+  EXPECT_EQ(componentCount(kOfxImageComponentRGB), 3);
+  EXPECT_EQ(componentCount(kOfxImageComponentAlpha), 1);
+  EXPECT_EQ(componentCount(kOfxImageComponentNone), 0);
+  EXPECT_EQ(componentCount(nullptr), 0);
+}
+
+}  // namespace
+}  // namespace crackfx::ofx
