@@ -14,7 +14,7 @@ namespace crackfx {
 enum class SiteDistribution { Even, Central };
 
 struct SiteParams {
-  int count = 40;                                       // sites per layer (all islands together)
+  int count = 40;  // sites per layer (all islands together)
   SiteDistribution distribution = SiteDistribution::Even;
   double falloff = 150.0;  // canonical pixels: Central density halves at this distance from impacts
   std::uint64_t seed = 1;
@@ -24,16 +24,16 @@ Status validate(const SiteParams& params);
 constexpr int kMaxSitesPerLayer = 5000;
 
 // Seeds inside `islands`, deterministic in (seed, layer, index), shared out among islands by area.
-std::vector<Vec2> placeSites(const std::vector<Polygon>& islands, int layer, const SiteParams& params,
-                             const std::vector<Vec2>& impacts);
+std::vector<Vec2> placeSites(const std::vector<Polygon>& islands, int layer,
+                             const SiteParams& params, const std::vector<Vec2>& impacts);
 
 // One 2D fragment: a Voronoi cell clipped to its island. A cell cut in pieces by a concave
 // contour gives one Cell per piece.
 struct Cell {
-  int id = -1;      // global over both layers: front cells first; = fragment id
-  int layer = 0;    // kFrontLayer / kBackLayer
-  int island = 0;   // index into that layer's islands
-  int site = 0;     // index into that layer's sites
+  int id = -1;     // global over both layers: front cells first; = fragment id
+  int layer = 0;   // kFrontLayer / kBackLayer
+  int island = 0;  // index into that layer's islands
+  int site = 0;    // index into that layer's sites
   Polygon shape;
   double area = 0;  // canonical pixels^2
   Vec2 centroid;
@@ -45,10 +45,10 @@ struct CrackNode {
   int island = 0;
 };
 
-struct CrackEdge {
-  int a = -1, b = -1;   // node indices
-  double length = 0;    // canonical pixels
-  int cellLeft = -1;    // cell ids on either side (-1 if none)
+struct CrackEdge {     // a straight piece of a Voronoi edge with the object on both sides
+  int a = -1, b = -1;  // node indices, a < b
+  double length = 0;   // canonical pixels
+  int cellLeft = -1;   // cell ids on either side of a -> b
   int cellRight = -1;
 };
 
@@ -64,8 +64,16 @@ struct LayerCells {
   CrackGraph graph;
 };
 
-// `firstCellId`: id of this layer's first cell (the front layer's cell count for the back layer).
+// The Voronoi cells of `sites` clipped to `islands` (a cell cut in pieces by a concave outline
+// gives one Cell per piece; holes of the object stay holes of the cells), and the crack graph of
+// the Voronoi edges inside the object, split where they cross the outline. Cells and graph come
+// from one exact arrangement, so they share every vertex bit for bit. Cell ids start at
+// `firstCellId` (the front layer's cell count for the back layer), ordered by site index, then
+// piece (lowest first); graph nodes are ordered by (island, y, x), edges by node pair, a < b.
 Status buildCells(const std::vector<Polygon>& islands, const std::vector<Vec2>& sites, int layer,
                   int firstCellId, LayerCells& out);
+
+// Connected components of the graph: returns their count, component index per node.
+int graphComponents(const CrackGraph& graph, std::vector<int>& componentOfNode);
 
 }  // namespace crackfx
