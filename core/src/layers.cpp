@@ -70,12 +70,16 @@ bool allZero(const Image& matte) {
   return std::all_of(matte.pixels.begin(), matte.pixels.end(), [](float v) { return v <= 0.0f; });
 }
 
-Image multiply(const Image& rgba, const Image& matte) {
+Image multiply(const Image& rgba, const Image& matte, int threads) {
   Image out(rgba.width, rgba.height, 4);
-  const std::size_t n = matte.pixels.size();
-  for (std::size_t i = 0; i < n; ++i) {
-    for (int c = 0; c < 4; ++c) out.pixels[i * 4 + c] = rgba.pixels[i * 4 + c] * matte.pixels[i];
-  }
+  detail::forRows(rgba.height, threads, [&](int y) {
+    const float* m = matte.row(y);
+    const float* in = rgba.row(y);
+    float* o = out.row(y);
+    for (int x = 0; x < rgba.width; ++x) {
+      for (int c = 0; c < 4; ++c) o[4 * x + c] = in[4 * x + c] * m[x];
+    }
+  });
   return out;
 }
 
@@ -94,60 +98,50 @@ Image backFillWeight(const Image& backVisible, const Image& backMatte) {
 }
 
 // BH texture: the plate where BH shows, the fill (or the given back texture) where FH hides it.
-Image backTexture(const Layers& l, const Image* given, int threads) {
+// The fill's buffer becomes the texture in place: one full-size allocation.
+Image backTexture(const Layers& l, const Image& plate, const Image* given, int threads) {
   const Image& front = l.matte[kFrontLayer];
   const Image& back = l.matte[kBackLayer];
-  const Image hiddenColour =
-      given ? toRgba(*given)
-            : detail::pushPullFill(l.plate, backFillWeight(l.backVisible, back), threads);
-  Image out(l.width, l.height, 4);
-  const std::size_t n = back.pixels.size();
-  for (std::size_t i = 0; i < n; ++i) {
-    const float visible = l.backVisible.pixels[i];
-    const float hidden = back.pixels[i] * front.pixels[i];
-    for (int c = 0; c < 4; ++c) {
-      out.pixels[i * 4 + c] =
-          l.plate.pixels[i * 4 + c] * visible + hiddenColour.pixels[i * 4 + c] * hidden;
+  Image out = given ? toRgba(*given)
+                    : detail::pushPullFill(plate, backFillWeight(l.backVisible, back), threads);
+  detail::forRows(l.height, threads, [&](int y) {
+    for (int x = 0; x < l.width; ++x) {
+      const std::size_t i = std::size_t(y) * l.width + x;
+      const float visible = l.backVisible.pixels[i];
+      const float hidden = back.pixels[i] * front.pixels[i];
+      for (int c = 0; c < 4; ++c) {
+        float& o = out.pixels[i * 4 + c];
+        o = plate.pixels[i * 4 + c] * visible + o * hidden;
+      }
     }
-  }
+  });
   return out;
 }
 
-// Everything painted by the object or its shadow, grown by one pixel: the antialiased rim of a
-// matte usually under-covers the drawn outline, whose dark pixels must not leak into the fill.
-Image objectCoverage(const Layers& l) {
-  Image u(l.width, l.height, 1);
-  for (std::size_t i = 0; i < u.pixels.size(); ++i) {
+// Weight of the plate as evidence of the background: (1 - coverage)^2, the coverage being
+// everything painted by the object or its shadow grown by one pixel (the antialiased rim of a
+// matte usually under-covers the drawn outline, whose dark pixels must not leak into the fill).
+Image backgroundWeight(const Layers& l, int threads) {
+  auto coverage = [&](int x, int y) {
+    const std::size_t i = std::size_t(y) * l.width + x;
     float v = l.matte[kFrontLayer].pixels[i];
     if (l.hasBack()) v = std::max(v, l.matte[kBackLayer].pixels[i]);
     if (!l.shadowMatte.empty()) v = std::max(v, l.shadowMatte.pixels[i]);
-    u.pixels[i] = v;
-  }
-  Image grown(l.width, l.height, 1);
-  for (int y = 0; y < l.height; ++y) {
+    return v;
+  };
+  Image known(l.width, l.height, 1);
+  detail::forRows(l.height, threads, [&](int y) {
     for (int x = 0; x < l.width; ++x) {
       float v = 0;
-      for (int dy = -1; dy <= 1; ++dy) {
-        for (int dx = -1; dx <= 1; ++dx) {
-          const int sx = std::clamp(x + dx, 0, l.width - 1),
-                    sy = std::clamp(y + dy, 0, l.height - 1);
-          v = std::max(v, u.at(sx, sy)[0]);
+      for (int sy = std::max(0, y - 1); sy <= std::min(l.height - 1, y + 1); ++sy) {
+        for (int sx = std::max(0, x - 1); sx <= std::min(l.width - 1, x + 1); ++sx) {
+          v = std::max(v, coverage(sx, sy));
         }
       }
-      grown.at(x, y)[0] = v;
+      known.at(x, y)[0] = (1.0f - v) * (1.0f - v);
     }
-  }
-  return grown;
-}
-
-Image cleanBackground(const Layers& l, int threads) {
-  const Image covered = objectCoverage(l);
-  Image known(l.width, l.height, 1);
-  for (std::size_t i = 0; i < known.pixels.size(); ++i) {
-    const float free = 1.0f - covered.pixels[i];
-    known.pixels[i] = free * free;
-  }
-  return detail::pushPullFill(l.plate, known, threads);
+  });
+  return known;
 }
 
 Status checkInputs(const LayerInputs& in) {
@@ -198,7 +192,6 @@ Status buildLayers(const LayerInputs& in, Layers& out) {
   l.width = in.plate->width;
   l.height = in.plate->height;
   l.scale = in.scale;
-  l.plate = toRgba(*in.plate);
   l.matte[kFrontLayer] = coverageOf(*in.frontMatte);
   if (allZero(l.matte[kFrontLayer])) {
     return Status::error(
@@ -214,18 +207,30 @@ Status buildLayers(const LayerInputs& in, Layers& out) {
     }
   }
   if (in.shadowMatte != nullptr) l.shadowMatte = coverageOf(*in.shadowMatte);
-  const int threads = std::max(1, in.threads);
-  l.texture[kFrontLayer] = multiply(l.plate, l.matte[kFrontLayer]);
   if (l.hasBack()) {
     l.backVisible = Image(l.width, l.height, 1);
     for (std::size_t i = 0; i < l.backVisible.pixels.size(); ++i) {
       l.backVisible.pixels[i] =
           l.matte[kBackLayer].pixels[i] * (1.0f - l.matte[kFrontLayer].pixels[i]);
     }
-    l.texture[kBackLayer] = backTexture(l, in.backTexture, threads);
   }
-  l.background = in.background ? toRgba(*in.background) : cleanBackground(l, threads);
   out = std::move(l);
+  return in.withTextures ? buildLayerTextures(in, out) : Status::success();
+}
+
+Status buildLayerTextures(const LayerInputs& in, Layers& l) {
+  if (l.hasTextures()) return Status::success();
+  if (in.plate == nullptr || in.plate->width != l.width || in.plate->height != l.height) {
+    return Status::error("Source changed size while the layers were built: render again");
+  }
+  const int threads = std::max(1, in.threads);
+  Image converted;  // only an RGB plate needs a converted copy
+  if (in.plate->channels != 4) converted = toRgba(*in.plate);
+  const Image& plate = in.plate->channels == 4 ? *in.plate : converted;
+  l.texture[kFrontLayer] = multiply(plate, l.matte[kFrontLayer], threads);
+  if (l.hasBack()) l.texture[kBackLayer] = backTexture(l, plate, in.backTexture, threads);
+  l.background = in.background ? toRgba(*in.background)
+                               : detail::pushPullFill(plate, backgroundWeight(l, threads), threads);
   return Status::success();
 }
 

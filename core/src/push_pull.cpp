@@ -10,55 +10,35 @@
 namespace crackfx::detail {
 namespace {
 
-// One pyramid level: colour premultiplied by weight, and the weight clamped to 1.
+// One pyramid level above the image: colour premultiplied by weight, the weight clamped to 1.
+// The full-resolution level is never copied (it is read from the inputs), which keeps the memory
+// traffic of a 1080p fill to the pyramid (a third of the image) plus the output.
 struct Level {
   Image colour;  // c * w
   Image weight;
 };
 
-// Rows are independent work items; chunks of rows keep the scheduling overhead small.
-void forRows(int height, int threads, const std::function<void(int)>& row) {
-  constexpr int kRowsPerItem = 16;
-  const int items = (height + kRowsPerItem - 1) / kRowsPerItem;
-  parallelFor(items, threads, [&](int item) {
-    const int end = std::min(height, (item + 1) * kRowsPerItem);
-    for (int y = item * kRowsPerItem; y < end; ++y) row(y);
-  });
-}
-
-Level baseLevel(const Image& colour, const Image& weight, int threads) {
-  Level l{Image(colour.width, colour.height, colour.channels), weight};
-  const int nc = colour.channels;
-  forRows(colour.height, threads, [&](int y) {
-    for (int x = 0; x < colour.width; ++x) {
-      const float w = std::clamp(weight.at(x, y)[0], 0.0f, 1.0f);
-      l.weight.at(x, y)[0] = w;
-      for (int c = 0; c < nc; ++c) l.colour.at(x, y)[c] = colour.at(x, y)[c] * w;
-    }
-  });
-  return l;
-}
-
-// Sum of the (up to) four children; normalised so the weight never exceeds 1.
-Level pushDown(const Level& fine, int threads) {
-  const int w = (fine.colour.width + 1) / 2, h = (fine.colour.height + 1) / 2;
-  const int nc = fine.colour.channels;
+// Sum of the (up to) four children given by `child(x, y, c, w)`; normalised so w <= 1.
+template <class Child>
+Level pushDown(int fineW, int fineH, int nc, int threads, const Child& child) {
+  const int w = (fineW + 1) / 2, h = (fineH + 1) / 2;
   Level coarse{Image(w, h, nc), Image(w, h, 1)};
   forRows(h, threads, [&](int y) {
+    float c[8], sum[8];
     for (int x = 0; x < w; ++x) {
-      float sum[8] = {0, 0, 0, 0, 0, 0, 0, 0};
+      std::fill(sum, sum + nc, 0.0f);
       float wsum = 0;
       for (int dy = 0; dy < 2; ++dy) {
         for (int dx = 0; dx < 2; ++dx) {
           const int fx = 2 * x + dx, fy = 2 * y + dy;
-          if (fx >= fine.colour.width || fy >= fine.colour.height) continue;
-          wsum += fine.weight.at(fx, fy)[0];
-          for (int c = 0; c < nc; ++c) sum[c] += fine.colour.at(fx, fy)[c];
+          if (fx >= fineW || fy >= fineH) continue;
+          wsum += child(fx, fy, c);
+          for (int k = 0; k < nc; ++k) sum[k] += c[k];
         }
       }
       const float norm = wsum > 1.0f ? 1.0f / wsum : 1.0f;
       coarse.weight.at(x, y)[0] = std::min(wsum, 1.0f);
-      for (int c = 0; c < nc; ++c) coarse.colour.at(x, y)[c] = sum[c] * norm;
+      for (int k = 0; k < nc; ++k) coarse.colour.at(x, y)[k] = sum[k] * norm;
     }
   });
   return coarse;
@@ -86,7 +66,7 @@ void pullUp(Level& fine, const Image& coarseComplete, int threads) {
     float up[8];
     for (int x = 0; x < fine.colour.width; ++x) {
       const float w = fine.weight.at(x, y)[0];
-      if (w >= 1.0f) continue;  // known exactly: keep its bits
+      if (w >= 1.0f) continue;
       upsample(coarseComplete, x, y, up);
       float* c = fine.colour.at(x, y);
       for (int k = 0; k < nc; ++k) c[k] = c[k] + (1.0f - w) * up[k];
@@ -96,14 +76,38 @@ void pullUp(Level& fine, const Image& coarseComplete, int threads) {
 
 }  // namespace
 
+void forRows(int height, int threads, const std::function<void(int)>& row) {
+  constexpr int kRowsPerItem = 16;
+  const int items = (height + kRowsPerItem - 1) / kRowsPerItem;
+  parallelFor(items, threads, [&](int item) {
+    const int end = std::min(height, (item + 1) * kRowsPerItem);
+    for (int y = item * kRowsPerItem; y < end; ++y) row(y);
+  });
+}
+
 Image pushPullFill(const Image& colour, const Image& weight, int threads) {
   assert(colour.width == weight.width && colour.height == weight.height);
   assert(colour.channels <= 8 && weight.channels == 1);
   if (colour.empty()) return colour;
+  const int nc = colour.channels;
+  if (colour.width == 1 && colour.height == 1) {
+    Image out = colour;
+    for (float& c : out.pixels) c *= std::clamp(weight.pixels[0], 0.0f, 1.0f);
+    return out;
+  }
   std::vector<Level> levels;
-  levels.push_back(baseLevel(colour, weight, threads));
+  levels.push_back(pushDown(colour.width, colour.height, nc, threads, [&](int x, int y, float* c) {
+    const float w = std::clamp(weight.at(x, y)[0], 0.0f, 1.0f);
+    for (int k = 0; k < nc; ++k) c[k] = colour.at(x, y)[k] * w;
+    return w;
+  }));
   while (levels.back().colour.width > 1 || levels.back().colour.height > 1) {
-    levels.push_back(pushDown(levels.back(), threads));
+    const Level& f = levels.back();
+    levels.push_back(
+        pushDown(f.colour.width, f.colour.height, nc, threads, [&](int x, int y, float* c) {
+          for (int k = 0; k < nc; ++k) c[k] = f.colour.at(x, y)[k];
+          return f.weight.at(x, y)[0];
+        }));
   }
   // The 1x1 top: its colour divided by its weight is the mean of everything known.
   Level& top = levels.back();
@@ -111,7 +115,20 @@ Image pushPullFill(const Image& colour, const Image& weight, int threads) {
   for (float& c : top.colour.pixels) c = tw > 0 ? c / tw : 0.0f;
   for (int k = int(levels.size()) - 2; k >= 0; --k)
     pullUp(levels[k], levels[k + 1].colour, threads);
-  return std::move(levels.front().colour);
+  // Full resolution, written once: known pixels keep their bits.
+  Image out = colour;
+  const Image& above = levels.front().colour;
+  forRows(colour.height, threads, [&](int y) {
+    float up[8];
+    for (int x = 0; x < colour.width; ++x) {
+      const float w = std::clamp(weight.at(x, y)[0], 0.0f, 1.0f);
+      if (w >= 1.0f) continue;
+      upsample(above, x, y, up);
+      float* c = out.at(x, y);
+      for (int k = 0; k < nc; ++k) c[k] = c[k] * w + (1.0f - w) * up[k];
+    }
+  });
+  return out;
 }
 
 }  // namespace crackfx::detail

@@ -2,6 +2,8 @@
 // where they are unknown. Used for the hidden part of the back half and for the clean background.
 #pragma once
 
+#include <functional>
+
 #include "crackfx/image.h"
 
 namespace crackfx::detail {
@@ -11,5 +13,9 @@ namespace crackfx::detail {
 // that has data; in between they blend. Pixels are independent of `threads` (each output pixel is
 // one fixed expression). Without any weight at all the result is all zero.
 Image pushPullFill(const Image& colour, const Image& weight, int threads);
+
+// Runs row(y) for every y in [0, height), rows in chunks on up to `threads` threads. For loops
+// whose rows write disjoint pixels: the result cannot depend on the thread count.
+void forRows(int height, int threads, const std::function<void(int)>& row);
 
 }  // namespace crackfx::detail

@@ -20,12 +20,12 @@ struct LayerInputs {
   const Image* shadowMatte = nullptr;  // optional: the painted shadow, any channels
   double scale = 1.0;                  // image pixels per canonical pixel (OFX render scale)
   int threads = 1;                     // worker threads; the result never depends on it
+  bool withTextures = true;  // false: mattes and backVisible only, all the crack phase needs
 };
 
 struct Layers {
   int width = 0, height = 0;  // image pixels, the same for every image below
   double scale = 1.0;         // image pixels per canonical pixel
-  Image plate;                // RGBA as given
   Image matte[kLayerCount];   // 1 channel coverage in [0, 1]; matte[kBackLayer] empty if no BH
   Image backVisible;          // 1 channel: BH where FH does not hide it (BH x (1 - FH))
   // Premultiplied RGBA of each layer: the plate times the layer's matte (alpha = matte x plate
@@ -36,10 +36,15 @@ struct Layers {
   Image shadowMatte;  // 1 channel, empty without a ShadowMatte
 
   bool hasBack() const { return !matte[kBackLayer].empty(); }
+  bool hasTextures() const { return !texture[kFrontLayer].empty(); }
 };
 
 // Validates sizes and contents (names the clip that is wrong: other size, NaN/inf, empty matte)
 // and builds every layer image. Deterministic; pure per-pixel work, so `threads` changes no bit.
 Status buildLayers(const LayerInputs& inputs, Layers& out);
+
+// Adds textures and background to layers built with `withTextures = false` (the same
+// inputs). Costs a few full-size images: the 3D phase needs them, the crack phase does not.
+Status buildLayerTextures(const LayerInputs& inputs, Layers& layers);
 
 }  // namespace crackfx
