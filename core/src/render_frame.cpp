@@ -1,0 +1,316 @@
+// prepareFractureFrame: validation, posing, face groups and outlines, projection, BVH.
+#include "render_frame.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <string>
+
+#include "render_shade.h"
+
+namespace crackfx {
+
+RenderSettings defaultRenderSettings() {
+  return RenderSettings{};
+}
+
+Status validate(const RenderSettings& s) {
+  const LightParams& l = s.light;
+  if (!std::isfinite(l.azimuthDegrees) || !std::isfinite(l.elevationDegrees)) {
+    return Status::error("Light direction: azimuth and elevation must be numbers");
+  }
+  if (l.elevationDegrees < -90.0 || l.elevationDegrees > 90.0) {
+    return Status::error("Light elevation must be between -90 and 90 degrees");
+  }
+  if (l.bands < 1 || l.bands > 8) {
+    return Status::error("Light bands must be between 1 and 8 (3 gives the usual cartoon look)");
+  }
+  if (!(l.bandContrast >= 0.0 && l.bandContrast <= 1.0)) {
+    return Status::error("Band contrast must be between 0 (flat) and 1 (darkest band black)");
+  }
+  if (!(s.ink.width >= 0.0 && s.ink.width <= 50.0)) {
+    return Status::error("Ink width must be between 0 and 50 pixels");
+  }
+  for (float c : s.ink.colour) {
+    if (!std::isfinite(c)) return Status::error("Ink colour must be a finite colour");
+  }
+  if (s.edgeSamples != 0 && s.edgeSamples != 4 && s.edgeSamples != 8 && s.edgeSamples != 16) {
+    return Status::error("Edge samples must be 0, 4, 8 or 16");
+  }
+  return Status::success();
+}
+
+namespace {
+
+using render::Edge;
+using render::FaceGroup;
+using render::FragmentState;
+
+bool finite(Vec3 v) {
+  return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z);
+}
+
+bool validImage(const Image* image) {
+  return image != nullptr && !image->empty() && image->channels == 4 &&
+         image->pixels.size() == std::size_t(image->width) * std::size_t(image->height) * 4;
+}
+
+Status validateScene(const FractureScene& scene, const std::vector<Pose>& poses) {
+  if (scene.camera == nullptr || scene.fragments == nullptr) {
+    return Status::error("fracture render: no camera or no fragments were given");
+  }
+  const Camera& c = *scene.camera;
+  if (c.frameWidth <= 0 || c.frameHeight <= 0 || !(c.focal > 0) || !std::isfinite(c.focal) ||
+      !finite(c.position) || !finite(c.right) || !finite(c.up) || !finite(c.forward)) {
+    return Status::error("fracture render: the camera is not set up; check the ground handles");
+  }
+  if (!validImage(scene.background)) {
+    return Status::error("fracture render: no background image (RGBA) was given");
+  }
+  const auto& fragments = *scene.fragments;
+  if (poses.size() != fragments.size()) {
+    return Status::error("fracture render: " + std::to_string(poses.size()) + " poses for " +
+                         std::to_string(fragments.size()) + " fragments");
+  }
+  for (std::size_t i = 0; i < fragments.size(); ++i) {
+    const Fragment& f = fragments[i];
+    const std::string name = "fracture render: fragment " + std::to_string(f.id);
+    if (f.layer < 0 || f.layer >= kLayerCount || !validImage(scene.texture[f.layer])) {
+      return Status::error(name + " has no layer texture (RGBA)");
+    }
+    if (f.faceKinds.size() != f.triangles.size()) {
+      return Status::error(name + " has a face kind count unlike its triangle count");
+    }
+    for (const Vec3& v : f.vertices) {
+      if (!finite(v)) return Status::error(name + " has a vertex that is not a number");
+    }
+    for (const auto& t : f.triangles) {
+      for (int k : t) {
+        if (k < 0 || std::size_t(k) >= f.vertices.size()) {
+          return Status::error(name + " has a triangle with a vertex out of range");
+        }
+      }
+    }
+    const Pose& p = poses[i];
+    const Quat& q = p.rotation;
+    const double norm = std::sqrt(q.w * q.w + q.x * q.x + q.y * q.y + q.z * q.z);
+    if (!finite(p.translation) || !std::isfinite(norm) || norm < 1e-9 ||
+        !finite(f.rest.translation)) {
+      return Status::error(name +
+                           " has a pose that is not a number; the simulation diverged, "
+                           "try a smaller burst or spin");
+    }
+  }
+  return Status::success();
+}
+
+Quat normalized(const Quat& q) {
+  const double n = std::sqrt(q.w * q.w + q.x * q.x + q.y * q.y + q.z * q.z);
+  return {q.w / n, q.x / n, q.y / n, q.z / n};
+}
+
+Quat conjugate(const Quat& q) {
+  return {q.w, -q.x, -q.y, -q.z};
+}
+
+// Welded vertex ids of one fragment: equal body-space positions share an id (the mesh may
+// repeat a vertex per face), so that faces meet along shared edges.
+std::vector<int> weldVertices(const std::vector<Vec3>& v) {
+  std::vector<int> order(v.size());
+  for (std::size_t i = 0; i < v.size(); ++i) order[i] = int(i);
+  auto less = [&](int a, int b) {
+    if (v[a].x != v[b].x) return v[a].x < v[b].x;
+    if (v[a].y != v[b].y) return v[a].y < v[b].y;
+    if (v[a].z != v[b].z) return v[a].z < v[b].z;
+    return a < b;
+  };
+  std::sort(order.begin(), order.end(), less);
+  std::vector<int> id(v.size());
+  for (std::size_t k = 0; k < order.size(); ++k) {
+    const int i = order[k];
+    const bool same = k > 0 && v[i].x == v[order[k - 1]].x && v[i].y == v[order[k - 1]].y &&
+                      v[i].z == v[order[k - 1]].z;
+    id[i] = same ? id[order[k - 1]] : i;
+  }
+  return id;
+}
+
+Vec3 triangleNormal(const std::vector<Vec3>& v, const std::array<int, 3>& t) {
+  return normalize(cross(v[t[1]] - v[t[0]], v[t[2]] - v[t[0]]));
+}
+
+// Face group of each triangle of one fragment (indices local to the fragment): one front group,
+// one back group, and one group per plane among the sides.
+std::vector<int> groupTriangles(const Fragment& f, std::vector<int>& groupFirstTriangle) {
+  std::vector<int> group(f.triangles.size());
+  groupFirstTriangle.clear();
+  std::vector<Vec3> normal(f.triangles.size());
+  for (std::size_t t = 0; t < f.triangles.size(); ++t) {
+    normal[t] = triangleNormal(f.vertices, f.triangles[t]);
+    const FaceKind kind = f.faceKinds[t];
+    int found = -1;
+    for (std::size_t g = 0; g < groupFirstTriangle.size() && found < 0; ++g) {
+      const int first = groupFirstTriangle[g];
+      if (f.faceKinds[first] != kind) continue;
+      if (kind != kFaceSide) {
+        found = int(g);
+        continue;
+      }
+      const Vec3 n = normal[first];
+      const double offsetHere = dot(n, f.vertices[f.triangles[t][0]]);
+      const double offsetFirst = dot(n, f.vertices[f.triangles[first][0]]);
+      if (dot(n, normal[t]) > 1.0 - 1e-9 && std::fabs(offsetHere - offsetFirst) < 1e-9) {
+        found = int(g);
+      }
+    }
+    if (found < 0) {
+      found = int(groupFirstTriangle.size());
+      groupFirstTriangle.push_back(int(t));
+    }
+    group[t] = found;
+  }
+  return group;
+}
+
+// Outline of each side and back group: the edges used by exactly one of its triangles.
+void outlineEdges(const Fragment& f, const std::vector<int>& weld, const std::vector<int>& group,
+                  int groupCount, int vertexBase, int groupBase, std::vector<FaceGroup>& groups,
+                  std::vector<Edge>& edges) {
+  std::vector<std::array<int, 3>> all;  // (group, low vertex, high vertex)
+  for (std::size_t t = 0; t < f.triangles.size(); ++t) {
+    if (f.faceKinds[t] == kFaceFront) continue;
+    for (int k = 0; k < 3; ++k) {
+      const int a = weld[f.triangles[t][k]], b = weld[f.triangles[t][(k + 1) % 3]];
+      if (a != b) all.push_back({group[t], std::min(a, b), std::max(a, b)});
+    }
+  }
+  std::sort(all.begin(), all.end());
+  std::size_t i = 0;
+  for (int g = 0; g < groupCount; ++g) {
+    FaceGroup& fg = groups[groupBase + g];
+    fg.edgeBegin = int(edges.size());
+    for (; i < all.size() && all[i][0] == g;) {
+      std::size_t j = i;
+      while (j < all.size() && all[j] == all[i]) ++j;
+      if (j - i == 1) edges.push_back({vertexBase + all[i][1], vertexBase + all[i][2]});
+      i = j;
+    }
+    fg.edgeEnd = int(edges.size());
+  }
+}
+
+using Mat3 = std::array<double, 9>;  // row major
+
+Mat3 mul(const Mat3& a, const Mat3& b) {
+  Mat3 m{};
+  for (int r = 0; r < 3; ++r) {
+    for (int c = 0; c < 3; ++c) {
+      m[3 * r + c] = a[3 * r] * b[c] + a[3 * r + 1] * b[3 + c] + a[3 * r + 2] * b[6 + c];
+    }
+  }
+  return m;
+}
+
+Mat3 rotationMatrix(const Quat& q) {
+  const Vec3 x = rotate(q, {1, 0, 0}), y = rotate(q, {0, 1, 0}), z = rotate(q, {0, 0, 1});
+  return {x.x, y.x, z.x, x.y, y.y, z.y, x.z, y.z, z.z};
+}
+
+// The homography from a canonical screen point to where the same point of a front face was at
+// rest, on screen. With D(c) = M (u, v, 1) the camera ray, the face point is O + D t with
+// t = k / (n.D), k = offset - n.O; at rest it is O + A + Rq D t, A = Rq (O - T) + T_rest - O.
+// Scaled by (n.D) / k that is G D with G = Rq + A n^T / k; projecting is K (G M (u, v, 1)).
+void restMapping(const Camera& cam, const FragmentState& f, FaceGroup& g) {
+  const Vec3 o = cam.position;
+  const double k = g.offset - dot(g.normal, o);
+  if (!(std::fabs(k) > 1e-12)) return;  // the plane passes through the camera: seen edge-on
+  const Vec3 a = rotate(f.toRest, o - f.translation) + f.restTranslation - o;
+  Mat3 gm = rotationMatrix(f.toRest);
+  const double an[3] = {a.x / k, a.y / k, a.z / k}, n[3] = {g.normal.x, g.normal.y, g.normal.z};
+  for (int r = 0; r < 3; ++r) {
+    for (int c = 0; c < 3; ++c) gm[3 * r + c] += an[r] * n[c];
+  }
+  const Vec3 R = cam.right, U = cam.up, F = cam.forward;
+  const double w2 = 0.5 * cam.frameWidth, h2 = 0.5 * cam.frameHeight, fl = cam.focal;
+  const Vec3 c3 = F * fl - R * w2 - U * h2;
+  const Mat3 m{R.x, U.x, c3.x, R.y, U.y, c3.y, R.z, U.z, c3.z};
+  const Vec3 k0 = R * fl + F * w2, k1 = U * fl + F * h2;
+  const Mat3 kk{k0.x, k0.y, k0.z, k1.x, k1.y, k1.z, F.x, F.y, F.z};
+  const Mat3 h = mul(kk, mul(gm, m));
+  std::copy(h.begin(), h.end(), g.toRest);
+  g.mapped = true;
+}
+
+constexpr double kNearDepth = 1e-4;  // metres: closer than this counts as behind the camera
+
+void poseFragment(const Fragment& f, const Pose& pose, const Vec3& toLight, FractureFrame& frame,
+                  std::vector<float>& xyz, std::vector<std::uint32_t>& indices) {
+  const Quat q = normalized(pose.rotation);
+  FragmentState state;
+  state.layer = f.layer;
+  state.toRest = multiply(normalized(f.rest.rotation), conjugate(q));
+  state.translation = pose.translation;
+  state.restTranslation = f.rest.translation;
+
+  const int vertexBase = int(frame.screen.size());
+  for (const Vec3& v : f.vertices) {
+    const Vec3 w = rotate(q, v) + pose.translation;
+    xyz.insert(xyz.end(), {float(w.x), float(w.y), float(w.z)});
+    const bool front = frame.camera.depth(w) > kNearDepth;
+    state.behindCamera = state.behindCamera || !front;
+    const Vec2 s = front ? frame.camera.project(w) : Vec2{};
+    if (front) state.screen.extend(s);
+    frame.screen.push_back(s);
+    frame.inFront.push_back(front ? 1 : 0);
+  }
+
+  std::vector<int> firstTriangle;
+  const std::vector<int> group = groupTriangles(f, firstTriangle);
+  const int groupBase = int(frame.groups.size());
+  const int fragmentIndex = int(frame.fragments.size());
+  for (int first : firstTriangle) {
+    FaceGroup g;
+    g.fragment = fragmentIndex;
+    g.kind = f.faceKinds[first];
+    g.normal = rotate(q, triangleNormal(f.vertices, f.triangles[first]));
+    g.offset = dot(g.normal, rotate(q, f.vertices[f.triangles[first][0]]) + pose.translation);
+    const double band = render::bandFactor(dot(g.normal, toLight), frame.settings.light);
+    for (int c = 0; c < 3; ++c) g.tone[c] = float(f.sideColour[c] * band);
+    if (g.kind == kFaceFront) restMapping(frame.camera, state, g);
+    frame.groups.push_back(g);
+  }
+  outlineEdges(f, weldVertices(f.vertices), group, int(firstTriangle.size()), vertexBase, groupBase,
+               frame.groups, frame.edges);
+  for (std::size_t t = 0; t < f.triangles.size(); ++t) {
+    for (int k : f.triangles[t]) indices.push_back(std::uint32_t(vertexBase + k));
+    frame.triangleGroup.push_back(groupBase + group[t]);
+  }
+  frame.fragments.push_back(state);
+}
+
+}  // namespace
+
+Status prepareFractureFrame(const FractureScene& scene, const std::vector<Pose>& poses,
+                            const RenderSettings& settings,
+                            std::shared_ptr<const FractureFrame>& out) {
+  if (Status s = validate(settings); !s) return s;
+  if (Status s = validateScene(scene, poses); !s) return s;
+  auto frame = std::make_shared<FractureFrame>();
+  frame->camera = *scene.camera;
+  for (int l = 0; l < kLayerCount; ++l) frame->texture[l] = scene.texture[l];
+  frame->background = scene.background;
+  frame->settings = settings;
+
+  const Vec3 toLight = render::towardLight(settings.light);
+  std::vector<float> xyz;
+  std::vector<std::uint32_t> indices;
+  const auto& fragments = *scene.fragments;
+  for (std::size_t i = 0; i < fragments.size(); ++i) {
+    poseFragment(fragments[i], poses[i], toLight, *frame, xyz, indices);
+  }
+  if (Status s = frame->bvh.build(xyz, indices); !s) return s;
+  out = std::move(frame);
+  return Status::success();
+}
+
+}  // namespace crackfx
