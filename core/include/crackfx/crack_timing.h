@@ -33,27 +33,48 @@ CrackTimingParams defaultCrackTimingParams();
 Status validate(const CrackTimingParams& params);
 
 struct CrackSeed {
-  int node = -1;       // activating vertex
-  double start = 0.0;  // seconds
+  int node = -1;             // activating vertex
+  double start = 0.0;        // seconds
+  double initialLength = 0;  // L0 of this seed, canonical pixels (0 for a jump)
+  int impact = -1;           // index into the impacts it comes from
+  // A part of the graph no front can reach (a concave outline or a hole cuts the Voronoi edges
+  // into pieces) is lit by a jump from the nearest cracked node, `from`, at the crack speed.
+  int from = -1;  // -1: an impact seed
+};
+
+// arrival(x) = max(start, offset + x / speed) at distance x along an edge from one of its ends:
+// one seed's front seen from that end (constant within the seed's burst, then moving on).
+struct Front {
+  double start = 0.0;   // seconds
+  double offset = 0.0;  // seconds
 };
 
 struct CrackTiming {
   std::vector<CrackSeed> seeds;
   std::vector<std::vector<double>> distance;  // [seed][node]: graph distance, canonical pixels
-  double initialLength = 0, speed = 1;
-  double start = kNever;     // first crack (seconds)
-  double complete = kNever;  // every edge cracked end to end (seconds)
+  std::vector<double> nodeTime;               // [node]: arrival, seconds (kNever: never)
+  std::vector<std::vector<Front>> frontsFromA, frontsFromB;  // [edge]: the fronts that matter
+  std::vector<int> impactIsland;  // [impact]: island containing it; -1 outside or disabled
+  double speed = 1;               // dL, canonical pixels per second
+  double start = kNever;          // first crack (seconds)
+  double complete = kNever;       // every edge cracked end to end (seconds)
 
-  double nodeArrival(int node) const;
+  double nodeArrival(int node) const { return nodeTime[node]; }
   // Arrival time of the point at arc length s (canonical pixels from node a) along edge e.
   double arrival(const CrackGraph& graph, int edge, double s) const;
   double edgeComplete(const CrackGraph& graph, int edge) const;
+  // How far the cracks have run into edge e at time t from either end (canonical pixels, each in
+  // [0, length]; together at least the length once the fronts have met).
+  void reach(const CrackGraph& graph, int edge, double t, double& fromA, double& fromB) const;
 };
 
-// Snaps each enabled impact (offset by `startOffset` seconds) to the nearest vertex of each
-// island's graph; warns when an impact lies outside the object.
-Status computeCrackTiming(const CrackGraph& graph, const std::vector<ImpactPoint>& impacts,
-                          double startOffset, const CrackTimingParams& params, CrackTiming& out,
-                          Diagnostics& diagnostics);
+// Each enabled impact (offset by `startOffset` seconds) becomes a seed at the nearest vertex of
+// the island it hits (interior Voronoi vertices preferred); an impact outside every island goes
+// to the nearest island (impactIsland says -1: the caller warns). An island no impact hits gets a
+// seed at the vertex nearest to the nearest impact, at that impact's time, so every island
+// cracks. Fails without an enabled impact.
+Status computeCrackTiming(const CrackGraph& graph, const std::vector<Polygon>& islands,
+                          const std::vector<ImpactPoint>& impacts, double startOffset,
+                          const CrackTimingParams& params, CrackTiming& out);
 
 }  // namespace crackfx
