@@ -1,0 +1,140 @@
+#include "demo/demo_scenes.h"
+
+#include <charconv>
+#include <cmath>
+
+#include "demo/scene_kit.h"
+
+namespace crackfx::demo {
+
+const Style& style() {
+  static const Style s;
+  return s;
+}
+
+std::string formatNumber(double value, int decimals) {
+  char buffer[64];
+  const auto result =
+      std::to_chars(buffer, buffer + sizeof(buffer), value, std::chars_format::fixed, decimals);
+  return std::string(buffer, result.ptr);
+}
+
+void Sketch::inked(const Shape& shape, Rgb colour, double lineWidth) {
+  fill(grow(shape, 0.5 * lineWidth), style().ink);
+  fill(grow(shape, -0.5 * lineWidth), colour);
+}
+
+void Sketch::tone(const Shape& part, const Shape& region, Rgb colour, double lineWidth) {
+  fill(intersect(region, grow(part, -0.5 * lineWidth)), colour);
+}
+
+void Sketch::paintedShadow(const Shape& shape, Rgb tint, double softnessPx) {
+  cover(frame, scene.shadowMatte, shape, softnessPx);
+  darken(frame, scene.plate, shape, tint, softnessPx);
+}
+
+void Sketch::param(const std::string& name, double value, int decimals) {
+  param(name, formatNumber(value, decimals));
+}
+
+void Sketch::pointParam(const std::string& name, V2 scenePoint) {
+  const V2 p = frame.toPixel(scenePoint);
+  param(name, formatNumber(p.x, 1) + "," + formatNumber(p.y, 1));
+}
+
+void Sketch::rowParam(const std::string& name, double sceneY) {
+  param(name, frame.toPixel({0, sceneY}).y, 1);
+}
+
+void Sketch::impact(int n, V2 scenePoint, double startSeconds) {
+  const std::string key = "impact" + std::to_string(n);
+  param(key, "true");
+  pointParam(key + "Position", scenePoint);
+  param(key + "Start", startSeconds, 2);
+}
+
+void Sketch::cameraParams(double horizonY, double floorY, double fieldOfViewDegrees,
+                          double objectHeightMetres) {
+  rowParam("horizon", horizonY);
+  param("floorFromMattes", "true");
+  rowParam("floor", floorY);
+  param("fieldOfView", fieldOfViewDegrees, 1);
+  param("objectHeight", objectHeightMetres, 2);
+}
+
+void Sketch::crackParams(double speed, double initialLength) {
+  const Style& st = style();
+  param("crackInitialLength", pixels(initialLength), 1);
+  param("crackSpeed", pixels(speed), 1);
+  // New cracks start at a third of the outline's weight and grow to it in about a second.
+  param("crackWidth", pixels(0.35 * st.inkWidth), 2);
+  param("crackWidening", pixels(0.65 * st.inkWidth), 2);
+  param("crackMaxWidth", pixels(st.inkWidth), 2);
+  param("zigAmplitude", pixels(0.0025), 2);
+  param("zigWavelength", pixels(0.022), 2);
+  param("inkColour", formatNumber(st.ink.r, 4) + "," + formatNumber(st.ink.g, 4) + "," +
+                         formatNumber(st.ink.b, 4));
+}
+
+void floorAndWall(Sketch& s, double horizonY, Rgb floor, Rgb wall) {
+  s.fill(above(horizonY), wall);
+  s.fill(below(horizonY), floor);
+  s.line(below(horizonY), style().thinWidth);
+}
+
+std::string DemoScene::param(const std::string& key) const {
+  for (const DemoParam& p : params) {
+    if (p.name == key) return p.value;
+  }
+  return {};
+}
+
+std::vector<std::string> demoSceneNames() {
+  return {"bowl", "house", "statue"};
+}
+
+namespace {
+
+constexpr int kMinSize = 16;
+constexpr int kMaxSize = 16384;
+
+void allocate(DemoScene& scene, int width, int height) {
+  scene.plate = DemoImage(width, height, 4);
+  scene.frontMatte = DemoImage(width, height, 1);
+  scene.backMatte = DemoImage(width, height, 1);
+  scene.shadowMatte = DemoImage(width, height, 1);
+  scene.background = DemoImage();
+  scene.params.clear();
+  scene.firstFrame = 0;
+  scene.lastFrame = 108;
+  scene.framesPerSecond = 24.0;
+}
+
+}  // namespace
+
+bool makeDemoScene(const std::string& name, int width, int height, DemoScene& out,
+                   std::string& error) {
+  void (*draw)(Sketch&) = nullptr;
+  if (name == "bowl") draw = drawBowl;
+  if (name == "house") draw = drawHouse;
+  if (name == "statue") draw = drawStatue;
+  if (!draw) {
+    error = "Unknown demo scene '" + name + "': choose bowl, house or statue.";
+    return false;
+  }
+  if (width < kMinSize || height < kMinSize || width > kMaxSize || height > kMaxSize) {
+    error = "Demo size " + std::to_string(width) + "x" + std::to_string(height) +
+            " is out of range: give a width and height from 16 to 16384 pixels.";
+    return false;
+  }
+  DemoScene scene;
+  scene.name = name;
+  allocate(scene, width, height);
+  Sketch sketch(Frame::of(width, height), scene);
+  draw(sketch);
+  out = std::move(scene);
+  error.clear();
+  return true;
+}
+
+}  // namespace crackfx::demo

@@ -1,0 +1,341 @@
+#include "demo/draw2d.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <utility>
+
+namespace crackfx::demo {
+
+double dot(V2 a, V2 b) {
+  return a.x * b.x + a.y * b.y;
+}
+double length(V2 a) {
+  return std::sqrt(dot(a, a));
+}
+
+Box unite(const Box& a, const Box& b) {
+  if (a.empty()) return b;
+  if (b.empty()) return a;
+  return {std::min(a.x1, b.x1), std::min(a.y1, b.y1), std::max(a.x2, b.x2), std::max(a.y2, b.y2)};
+}
+
+Box intersect(const Box& a, const Box& b) {
+  return {std::max(a.x1, b.x1), std::max(a.y1, b.y1), std::min(a.x2, b.x2), std::min(a.y2, b.y2)};
+}
+
+Box grow(const Box& b, double r) {
+  if (b.empty()) return b;
+  return {b.x1 - r, b.y1 - r, b.x2 + r, b.y2 + r};
+}
+
+Box everywhere() {
+  return {-1e6, -1e6, 1e6, 1e6};
+}
+
+// ---------------------------------------------------------------------------------------------
+// Primitives
+
+Shape circle(V2 centre, double radius) {
+  return {[=](V2 p) { return length(p - centre) - radius; },
+          {centre.x - radius, centre.y - radius, centre.x + radius, centre.y + radius}};
+}
+
+namespace {
+
+// Nearest point of the ellipse (rx, ry) to q in the first quadrant (q.x, q.y >= 0). Iterates on
+// the ellipse's evolute (the centres of curvature), which converges from any start; three
+// rounds are well below a hundredth of a pixel at any demo size.
+V2 nearestOnEllipse(V2 q, double rx, double ry) {
+  double tx = std::sqrt(0.5), ty = std::sqrt(0.5);
+  const double c = rx * rx - ry * ry;
+  for (int i = 0; i < 3; ++i) {
+    const V2 e{c * tx * tx * tx / rx, -c * ty * ty * ty / ry};  // centre of curvature
+    const V2 r = V2{rx * tx, ry * ty} - e;
+    const V2 s = q - e;
+    const double scale = length(s) > 0 ? length(r) / length(s) : 0;
+    tx = std::clamp((s.x * scale + e.x) / rx, 0.0, 1.0);
+    ty = std::clamp((s.y * scale + e.y) / ry, 0.0, 1.0);
+    const double t = std::sqrt(tx * tx + ty * ty);
+    tx /= t;
+    ty /= t;
+  }
+  return {rx * tx, ry * ty};
+}
+
+}  // namespace
+
+Shape ellipse(V2 centre, double rx, double ry) {
+  return {[=](V2 p) {
+            const V2 q{std::abs(p.x - centre.x), std::abs(p.y - centre.y)};
+            const double d = length(q - nearestOnEllipse(q, rx, ry));
+            const double k = (q.x * q.x) / (rx * rx) + (q.y * q.y) / (ry * ry);
+            return k < 1 ? -d : d;
+          },
+          {centre.x - rx, centre.y - ry, centre.x + rx, centre.y + ry}};
+}
+
+Shape box(V2 centre, V2 halfSize, double cornerRadius) {
+  const double r = std::min({cornerRadius, halfSize.x, halfSize.y});
+  return {
+      [=](V2 p) {
+        const double qx = std::abs(p.x - centre.x) - halfSize.x + r;
+        const double qy = std::abs(p.y - centre.y) - halfSize.y + r;
+        const double ox = std::max(qx, 0.0), oy = std::max(qy, 0.0);
+        const double outside = std::sqrt(ox * ox + oy * oy);
+        return outside + std::min(std::max(qx, qy), 0.0) - r;
+      },
+      {centre.x - halfSize.x, centre.y - halfSize.y, centre.x + halfSize.x, centre.y + halfSize.y}};
+}
+
+namespace {
+
+double segmentDistance(V2 p, V2 a, V2 b) {
+  const V2 ab = b - a;
+  const double len2 = dot(ab, ab);
+  const double t = len2 > 0 ? std::clamp(dot(p - a, ab) / len2, 0.0, 1.0) : 0.0;
+  return length(p - (a + ab * t));
+}
+
+Box boxOf(const std::vector<V2>& points, double r) {
+  Box b;
+  for (const V2& p : points) b = unite(b, Box{p.x, p.y, p.x, p.y});
+  return grow(b, r);
+}
+
+}  // namespace
+
+Shape capsule(V2 a, V2 b, double radius) {
+  return {[=](V2 p) { return segmentDistance(p, a, b) - radius; }, boxOf({a, b}, radius)};
+}
+
+Shape taperedCapsule(V2 a, double ra, V2 b, double rb) {
+  // In a frame where a is the origin and b lies on +y at distance h, the outline is the two
+  // circles joined by their outer tangents, whose direction follows from (ra - rb) / h.
+  const double h = length(b - a);
+  const V2 axis = h > 0 ? (b - a) * (1.0 / h) : V2{0, 1};
+  const double s = h > 0 ? std::clamp((ra - rb) / h, -1.0, 1.0) : 0.0;
+  const double c = std::sqrt(1 - s * s);
+  return {[=](V2 p) {
+            const V2 d = p - a;
+            const V2 q{std::abs(d.x * axis.y - d.y * axis.x), dot(d, axis)};
+            const double k = dot(q, V2{-s, c});
+            if (k < 0) return length(q) - ra;
+            if (k > c * h) return length(q - V2{0, h}) - rb;
+            return dot(q, V2{c, s}) - ra;
+          },
+          unite(grow(boxOf({a}, 0), ra), grow(boxOf({b}, 0), rb))};
+}
+
+Shape polygon(std::vector<V2> points) {
+  const Box bounds = boxOf(points, 0);
+  return {
+      [pts = std::move(points)](V2 p) {
+        double best = std::numeric_limits<double>::infinity();
+        bool inside = false;
+        for (std::size_t i = 0, j = pts.size() - 1; i < pts.size(); j = i++) {
+          const V2 a = pts[j], b = pts[i];
+          best = std::min(best, segmentDistance(p, a, b));
+          if ((a.y > p.y) != (b.y > p.y) && p.x < a.x + (p.y - a.y) * (b.x - a.x) / (b.y - a.y)) {
+            inside = !inside;
+          }
+        }
+        return inside ? -best : best;
+      },
+      bounds};
+}
+
+Shape below(double y) {
+  Box b = everywhere();
+  b.y2 = y;
+  return {[=](V2 p) { return p.y - y; }, b};
+}
+
+Shape above(double y) {
+  Box b = everywhere();
+  b.y1 = y;
+  return {[=](V2 p) { return y - p.y; }, b};
+}
+
+Shape halfPlane(V2 point, V2 insideNormal) {
+  return {[=](V2 p) { return -dot(p - point, insideNormal); }, everywhere()};
+}
+
+// ---------------------------------------------------------------------------------------------
+// Combinators
+
+Shape unite(const Shape& a, const Shape& b) {
+  return {[da = a.distance, db = b.distance](V2 p) { return std::min(da(p), db(p)); },
+          unite(a.bounds, b.bounds)};
+}
+
+Shape unite(const std::vector<Shape>& parts) {
+  Box bounds;
+  for (const Shape& s : parts) bounds = unite(bounds, s.bounds);
+  return {[parts](V2 p) {
+            double d = std::numeric_limits<double>::infinity();
+            for (const Shape& s : parts) d = std::min(d, s.distance(p));
+            return d;
+          },
+          bounds};
+}
+
+Shape intersect(const Shape& a, const Shape& b) {
+  return {[da = a.distance, db = b.distance](V2 p) { return std::max(da(p), db(p)); },
+          intersect(a.bounds, b.bounds)};
+}
+
+Shape subtract(const Shape& a, const Shape& b) {
+  return {[da = a.distance, db = b.distance](V2 p) { return std::max(da(p), -db(p)); }, a.bounds};
+}
+
+Shape grow(const Shape& a, double r) {
+  return {[da = a.distance, r](V2 p) { return da(p) - r; }, grow(a.bounds, std::max(r, 0.0))};
+}
+
+Shape translate(const Shape& a, V2 offset) {
+  Box b = a.bounds;
+  if (!b.empty()) b = {b.x1 + offset.x, b.y1 + offset.y, b.x2 + offset.x, b.y2 + offset.y};
+  return {[da = a.distance, offset](V2 p) { return da(p - offset); }, b};
+}
+
+Shape outline(const Shape& a, double width) {
+  return {[da = a.distance, h = 0.5 * width](V2 p) { return std::abs(da(p)) - h; },
+          grow(a.bounds, 0.5 * width)};
+}
+
+Shape shadeAway(const Shape& a, V2 toLight, double depth) {
+  return subtract(a, translate(a, toLight * depth));
+}
+
+// ---------------------------------------------------------------------------------------------
+// Colour and frames
+
+namespace {
+
+float decodeSrgb(unsigned v) {
+  const double c = v / 255.0;
+  return float(c <= 0.04045 ? c / 12.92 : std::pow((c + 0.055) / 1.055, 2.4));
+}
+
+}  // namespace
+
+Rgb srgb(std::uint32_t hex) {
+  return {decodeSrgb((hex >> 16) & 0xff), decodeSrgb((hex >> 8) & 0xff), decodeSrgb(hex & 0xff)};
+}
+
+Frame Frame::of(int width, int height) {
+  Frame f;
+  f.width = width;
+  f.height = height;
+  f.unit = std::min(double(height), width * 9.0 / 16.0);
+  f.originX = 0.5 * width;
+  f.originY = 0.5 * (height - f.unit);
+  return f;
+}
+
+// ---------------------------------------------------------------------------------------------
+// Rasterising
+
+namespace {
+
+// Blocks of 16, then 4, then single pixels: a block whose centre is farther from the edge than
+// its corners are (plus slack for rounding) is wholly inside or outside.
+constexpr int kTopBlock = 16;
+constexpr int kSubBlock = 4;
+
+double reachOf(int size) {
+  return 0.5 * size * 1.41421356 + 0.25;
+}
+
+float coverageAt(double distancePx, double softness) {
+  return float(std::clamp(0.5 - distancePx / softness, 0.0, 1.0));
+}
+
+struct Raster {
+  const Frame& frame;
+  const Shape& shape;
+  double softness;
+  int x2, y2;  // clip, exclusive
+  const std::function<void(int, int, float)>& visit;
+
+  double distancePx(double px, double py) const {
+    return shape(frame.toScene(px, py)) * frame.unit;
+  }
+  void fillAll(int bx, int by, int size) const {
+    for (int y = by; y < std::min(by + size, y2); ++y) {
+      for (int x = bx; x < std::min(bx + size, x2); ++x) visit(x, y, 1.0f);
+    }
+  }
+  // Returns true when the block was settled without looking at its pixels.
+  bool settle(int bx, int by, int size) const {
+    const double d = distancePx(bx + 0.5 * size, by + 0.5 * size);
+    const double reach = reachOf(size), edge = 0.5 * softness;
+    if (d - reach >= edge) return true;
+    if (d + reach > -edge) return false;
+    fillAll(bx, by, size);
+    return true;
+  }
+  void pixels(int bx, int by, int size) const {
+    for (int y = by; y < std::min(by + size, y2); ++y) {
+      for (int x = bx; x < std::min(bx + size, x2); ++x) {
+        const float c = coverageAt(distancePx(x + 0.5, y + 0.5), softness);
+        if (c > 0) visit(x, y, c);
+      }
+    }
+  }
+  void block(int bx, int by) const {
+    if (settle(bx, by, kTopBlock)) return;
+    for (int sy = by; sy < std::min(by + kTopBlock, y2); sy += kSubBlock) {
+      for (int sx = bx; sx < std::min(bx + kTopBlock, x2); sx += kSubBlock) {
+        if (!settle(sx, sy, kSubBlock)) pixels(sx, sy, kSubBlock);
+      }
+    }
+  }
+};
+
+}  // namespace
+
+void rasterise(const Frame& frame, const Shape& shape, double softness,
+               const std::function<void(int, int, float)>& visit) {
+  if (shape.bounds.empty()) return;
+  softness = std::max(softness, 1e-3);
+  const Box b = grow(shape.bounds, (softness + 1) / frame.unit);
+  const V2 lo = frame.toPixel({b.x1, b.y1}), hi = frame.toPixel({b.x2, b.y2});
+  const int x1 = std::clamp(int(std::floor(lo.x)), 0, frame.width);
+  const int y1 = std::clamp(int(std::floor(lo.y)), 0, frame.height);
+  const int x2 = std::clamp(int(std::ceil(hi.x)) + 1, 0, frame.width);
+  const int y2 = std::clamp(int(std::ceil(hi.y)) + 1, 0, frame.height);
+  const Raster raster{frame, shape, softness, x2, y2, visit};
+  for (int by = y1; by < y2; by += kTopBlock) {
+    for (int bx = x1; bx < x2; bx += kTopBlock) raster.block(bx, by);
+  }
+}
+
+void paint(const Frame& frame, DemoImage& canvas, const Shape& shape, Rgb colour, double softness) {
+  rasterise(frame, shape, softness, [&](int x, int y, float c) {
+    float* px = canvas.at(x, y);
+    px[0] += (colour.r - px[0]) * c;
+    px[1] += (colour.g - px[1]) * c;
+    px[2] += (colour.b - px[2]) * c;
+    px[3] += (1.0f - px[3]) * c;
+  });
+}
+
+void darken(const Frame& frame, DemoImage& canvas, const Shape& shape, Rgb tint, double softness) {
+  rasterise(frame, shape, softness, [&](int x, int y, float c) {
+    float* px = canvas.at(x, y);
+    px[0] *= 1.0f + (tint.r - 1.0f) * c;
+    px[1] *= 1.0f + (tint.g - 1.0f) * c;
+    px[2] *= 1.0f + (tint.b - 1.0f) * c;
+  });
+}
+
+void cover(const Frame& frame, DemoImage& matte, const Shape& shape, double softness) {
+  rasterise(frame, shape, softness, [&](int x, int y, float c) {
+    float* px = matte.at(x, y);
+    px[0] = std::max(px[0], c);
+  });
+}
+
+}  // namespace crackfx::demo

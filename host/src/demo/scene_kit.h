@@ -1,0 +1,72 @@
+// What the three demo scenes share: the house style (ink, light, line weights), inked painting,
+// and the bookkeeping of a scene (mattes, tuned parameters). Private to host/src/demo.
+#pragma once
+
+#include <string>
+
+#include "demo/demo_scenes.h"
+#include "demo/draw2d.h"
+
+namespace crackfx::demo {
+
+// The house style, in scene units (the picture is 1 high).
+struct Style {
+  Rgb ink = srgb(0x1f1a1c);
+  double inkWidth = 0.0065;   // outer outlines: the silhouette and the parts
+  double thinWidth = 0.0038;  // interior details: seams, patterns, faces
+  V2 toLight{-0.6, 0.8};      // unit vector towards the light: upper left
+};
+const Style& style();
+
+// A scene being drawn: the frame, the images of the DemoScene, and the shapes that make it.
+struct Sketch {
+  Frame frame;
+  DemoScene& scene;
+
+  Sketch(const Frame& f, DemoScene& s) : frame(f), scene(s) {}
+
+  void fill(const Shape& shape, Rgb colour) { paint(frame, scene.plate, shape, colour); }
+  // A part drawn the cartoon way: ink around the edge (the shape's edge is the middle of the
+  // line), then the flat fill inside the line.
+  void inked(const Shape& shape, Rgb colour, double lineWidth);
+  void inked(const Shape& shape, Rgb colour) { inked(shape, colour, style().inkWidth); }
+  // A flat tone inside a part, kept clear of the part's own outline.
+  void tone(const Shape& part, const Shape& region, Rgb colour, double lineWidth);
+  void line(const Shape& shape, double width) { fill(outline(shape, width), style().ink); }
+  void stroke(V2 a, V2 b, double width, Rgb colour) { fill(capsule(a, b, 0.5 * width), colour); }
+
+  // Finishing: the clean background is taken before the shadow and the object are drawn.
+  void keepBackground() { scene.background = scene.plate; }
+  void paintedShadow(const Shape& shape, Rgb tint, double softnessPx);
+  // Mattes: `shape` reaches out to the outer edge of the ink, so the ink belongs to the object.
+  void frontHalf(const Shape& shape) { cover(frame, scene.frontMatte, shape); }
+  void backHalf(const Shape& shape) { cover(frame, scene.backMatte, shape); }
+
+  // Parameter bookkeeping.
+  void param(const std::string& name, const std::string& value) {
+    scene.params.push_back({name, value});
+  }
+  void param(const std::string& name, double value, int decimals = 3);
+  void pointParam(const std::string& name, V2 scenePoint);  // as canonical pixels "x,y"
+  void rowParam(const std::string& name, double sceneY);    // as a canonical pixel row
+  // An enabled impact: "impactN", "impactNPosition", "impactNStart".
+  void impact(int n, V2 scenePoint, double startSeconds);
+  // The camera handles: horizon, floor line (the bottom of the mattes), field of view.
+  void cameraParams(double horizonY, double floorY, double fieldOfViewDegrees,
+                    double objectHeightMetres);
+  // Crack look matched to the drawing's ink and size; crack growth in scene units per second.
+  void crackParams(double speed, double initialLength);
+  double pixels(double sceneLength) const { return sceneLength * frame.unit; }
+};
+
+// Backgrounds: a floor under the horizon, a wall or sky above, with the horizon inked.
+void floorAndWall(Sketch& s, double horizonY, Rgb floor, Rgb wall);
+
+std::string formatNumber(double value, int decimals);
+
+// The three scenes (scene_bowl.cpp, scene_house.cpp, scene_statue.cpp).
+void drawBowl(Sketch& s);
+void drawHouse(Sketch& s);
+void drawStatue(Sketch& s);
+
+}  // namespace crackfx::demo
