@@ -140,6 +140,13 @@ constexpr const char* kHintImpactPosition =
     "vertex; a point outside the object gives a warning.";
 constexpr const char* kHintImpactStart =
     "When this impact happens, in seconds of effect time (0 is the Start Frame).";
+// Units of core's release and rest parameters (crackfx/simulation.h).
+constexpr const char* kHintBurst =
+    "Speed, in metres per second, at which pieces fly outward from the impacts.";
+constexpr const char* kHintSpin = "How fast pieces start to tumble, in radians per second.";
+constexpr const char* kHintRestSpeed =
+    "Pieces slower than this, in metres per second (and spinning slower than Rest Spin), may "
+    "come to rest.";
 constexpr const char* kHintSimSeed = "Change to vary the random spin and burst of the pieces.";
 
 // ---- The table ---------------------------------------------------------------------------
@@ -151,31 +158,31 @@ std::vector<ParamDef> buildTable() {
       real("outlineThreshold", "Matte Threshold",
            "Matte level, from 0 to 1, where the object's outline is traced. Lower takes in more "
            "of a soft edge.",
-           kGroupContours, {0, 1, 0.05, 0.95}, CRACKFX_FIELD(p.contours.threshold)),
+           kGroupContours, {0.001, 0.999, 0.05, 0.95}, CRACKFX_FIELD(p.contours.threshold)),
       real("outlineSimplify", "Outline Simplify",
            "Largest distance, in pixels, the simplified outline may stray from the matte edge. "
            "Higher gives straighter edges and faster renders.",
-           kGroupContours, {0, 100, 0, 5}, CRACKFX_FIELD(p.contours.simplifyTolerance)),
-      real("outlineMinArea", "Smallest Island",
+           kGroupContours, {0, 20, 0, 5}, CRACKFX_FIELD(p.contours.simplifyTolerance)),
+      real("outlineMinArea", "Minimum Island Area",
            "Islands and holes of the matte smaller than this area, in square pixels, are "
            "ignored (specks, dust).",
            kGroupContours, {0, 1e8, 0, 1000}, CRACKFX_FIELD(p.contours.minArea)),
 
       // Pieces of the front half (FH) and the back half (BH).
-      integer("frontPieces", "Front Pieces", kHintSiteCount, kGroupFrontSites,
+      integer("frontCellCount", "Front Cell Count", kHintSiteCount, kGroupFrontSites,
               {1, double(kMaxSitesPerLayer), 2, 300}, CRACKFX_FIELD(p.sites[kFrontLayer].count)),
       choice("frontDistribution", "Front Distribution", kHintDistribution, kGroupFrontSites,
              Choices{"Even", "Central"}, CRACKFX_FIELD(p.sites[kFrontLayer].distribution)),
-      real("frontFalloff", "Front Falloff", kHintFalloff, kGroupFrontSites, {0, 1e6, 10, 1000},
-           CRACKFX_FIELD(p.sites[kFrontLayer].falloff)),
+      real("frontFalloff", "Front Central Falloff", kHintFalloff, kGroupFrontSites,
+           {0.001, 1e6, 10, 1000}, CRACKFX_FIELD(p.sites[kFrontLayer].falloff)),
       seed("frontSeed", "Front Seed", kHintSiteSeed, kGroupFrontSites,
            CRACKFX_FIELD(p.sites[kFrontLayer].seed)),
-      integer("backPieces", "Back Pieces", kHintSiteCount, kGroupBackSites,
+      integer("backCellCount", "Back Cell Count", kHintSiteCount, kGroupBackSites,
               {1, double(kMaxSitesPerLayer), 2, 300}, CRACKFX_FIELD(p.sites[kBackLayer].count)),
       choice("backDistribution", "Back Distribution", kHintDistribution, kGroupBackSites,
              Choices{"Even", "Central"}, CRACKFX_FIELD(p.sites[kBackLayer].distribution)),
-      real("backFalloff", "Back Falloff", kHintFalloff, kGroupBackSites, {0, 1e6, 10, 1000},
-           CRACKFX_FIELD(p.sites[kBackLayer].falloff)),
+      real("backFalloff", "Back Central Falloff", kHintFalloff, kGroupBackSites,
+           {0.001, 1e6, 10, 1000}, CRACKFX_FIELD(p.sites[kBackLayer].falloff)),
       seed("backSeed", "Back Seed", kHintSiteSeed, kGroupBackSites,
            CRACKFX_FIELD(p.sites[kBackLayer].seed)),
 
@@ -263,9 +270,9 @@ std::vector<ParamDef> buildTable() {
              "With Floor From Mattes off: drag to the height where the object touches the "
              "ground; only its height is used. Must be below the horizon.",
              kGroupCamera, CRACKFX_FIELD(YOnly{p.camera.floorY})),
-      digits(real("fieldOfView", "Field Of View",
+      digits(real("fieldOfView", "Field of View",
                   "Horizontal field of view of the camera that shot the plate, in degrees.",
-                  kGroupCamera, {1, 170, 10, 120}, CRACKFX_FIELD(p.camera.fovDegrees)),
+                  kGroupCamera, {2, 165, 10, 120}, CRACKFX_FIELD(p.camera.fovDegrees)),
              1),
       real("objectHeight", "Object Height",
            "Real height of the object, in metres. Sets the scale of the world: small objects "
@@ -279,11 +286,11 @@ std::vector<ParamDef> buildTable() {
              kGroupFragments, Choices{"Hollow", "Solid"}, CRACKFX_FIELD(p.fragments.type)),
       real("thickness", "Thickness",
            "Thickness of the pieces, as a fraction of the object's height.", kGroupFragments,
-           {0, 10, 0.005, 0.3}, CRACKFX_FIELD(p.fragments.thickness)),
-      real("backDepth", "Back Half Depth",
+           {0.001, 1, 0.005, 0.3}, CRACKFX_FIELD(p.fragments.thickness)),
+      real("backDepth", "Back Depth",
            "How far behind the front half the back half sits, as a fraction of the object's "
            "width.",
-           kGroupFragments, {0, 100, 0, 2}, CRACKFX_FIELD(p.fragments.backDepth)),
+           kGroupFragments, {0, 10, 0, 2}, CRACKFX_FIELD(p.fragments.backDepth)),
 
       // Release of the pieces.
       choice("releaseMode", "Release",
@@ -293,46 +300,43 @@ std::vector<ParamDef> buildTable() {
       real("releaseDelay", "Release Delay",
            "Seconds between the cracks completing and the pieces starting to fall.", kGroupRelease,
            {0, 3600, 0, 1}, CRACKFX_FIELD(p.release.delay)),
-      real("burst", "Burst",
-           "Speed, in metres per second, at which pieces fly outward from the impacts.",
-           kGroupRelease, {0, 1000, 0, 3}, CRACKFX_FIELD(p.release.burst)),
-      real("spin", "Spin", "How fast pieces start to tumble, in radians per second.", kGroupRelease,
-           {0, 1000, 0, 10}, CRACKFX_FIELD(p.release.spin)),
+      real("burst", "Burst", kHintBurst, kGroupRelease, {0, 10, 0, 3},
+           CRACKFX_FIELD(p.release.burst)),
+      real("spin", "Spin", kHintSpin, kGroupRelease, {0, 20, 0, 10}, CRACKFX_FIELD(p.release.spin)),
       seed("releaseSeed", "Release Seed", kHintSimSeed, kGroupRelease,
            CRACKFX_FIELD(p.release.seed)),
 
       // Physics (paper §6).
       real("gravity", "Gravity", "Downward pull, in metres per second squared (Earth: 9.81).",
-           kGroupSimulation, {0, 1000, 0, 20}, CRACKFX_FIELD(p.sim.gravity)),
-      real("restitution", "Bounciness",
-           "How much pieces bounce: 0 no bounce, 1 bounce back to full height.", kGroupSimulation,
-           {0, 1, 0, 1}, CRACKFX_FIELD(p.sim.restitution)),
+           kGroupSimulation, {0, 100, 0, 20}, CRACKFX_FIELD(p.sim.gravity)),
+      real("restitution", "Restitution",
+           "How much pieces bounce: 0 not at all, 1 back to the height they fell from.",
+           kGroupSimulation, {0, 1, 0, 1}, CRACKFX_FIELD(p.sim.restitution)),
       real("friction", "Friction",
            "How much pieces grip the ground and each other: 0 ice, 1 rubber.", kGroupSimulation,
-           {0, 100, 0, 1.5}, CRACKFX_FIELD(p.sim.friction)),
+           {0, 5, 0, 1.5}, CRACKFX_FIELD(p.sim.friction)),
       real("density", "Density",
            "Density of the material, in kilograms per cubic metre (glass 2500, wood 600).",
-           kGroupSimulation, {1e-3, 1e6, 100, 5000}, CRACKFX_FIELD(p.sim.density)),
-      real("linearDamping", "Air Drag",
-           "Fraction of their speed pieces lose per second to the air, 0 to 1.", kGroupSimulation,
-           {0, 1, 0, 1}, CRACKFX_FIELD(p.sim.linearDamping)),
-      real("angularDamping", "Spin Drag", "Fraction of their spin pieces lose per second, 0 to 1.",
-           kGroupSimulation, {0, 1, 0, 1}, CRACKFX_FIELD(p.sim.angularDamping)),
+           kGroupSimulation, {1, 1e5, 100, 5000}, CRACKFX_FIELD(p.sim.density)),
+      real("linearDamping", "Linear Damping",
+           "Air drag: the fraction of their speed pieces lose per second, 0 to 0.99.",
+           kGroupSimulation, {0, 0.99, 0, 0.5}, CRACKFX_FIELD(p.sim.linearDamping)),
+      real("angularDamping", "Angular Damping",
+           "Spin drag: the fraction of their spin pieces lose per second, 0 to 0.99.",
+           kGroupSimulation, {0, 0.99, 0, 0.5}, CRACKFX_FIELD(p.sim.angularDamping)),
       choice("collisionShape", "Collision Shape",
              "Convex Hull: pieces collide with their true shape. Box: with their bounding box, "
              "faster and rougher.",
              kGroupSimulation, Choices{"Convex Hull", "Box"}, CRACKFX_FIELD(p.sim.shape)),
-      real("restSpeed", "Rest Speed",
-           "Pieces slower than this, in metres per second (and spinning slower than Rest "
-           "Spin), may come to rest.",
-           kGroupSimulation, {0, 100, 0, 0.2}, CRACKFX_FIELD(p.sim.restSpeed)),
+      real("restSpeed", "Rest Speed", kHintRestSpeed, kGroupSimulation, {1e-6, 10, 0.001, 0.2},
+           CRACKFX_FIELD(p.sim.restSpeed)),
       real("restSpin", "Rest Spin",
            "Pieces spinning slower than this, in radians per second, may come to rest.",
-           kGroupSimulation, {0, 1000, 0, 2}, CRACKFX_FIELD(p.sim.restSpin)),
-      real("restDuration", "Rest Time",
-           "Seconds a piece must stay below the rest speed and spin before it freezes, so "
+           kGroupSimulation, {1e-6, 100, 0.01, 2}, CRACKFX_FIELD(p.sim.restSpin)),
+      real("restDuration", "Rest Duration",
+           "Seconds a piece must stay below Rest Speed and Rest Spin before it freezes, so "
            "piles stop shimmering.",
-           kGroupSimulation, {0, 3600, 0, 1}, CRACKFX_FIELD(p.sim.restDuration)),
+           kGroupSimulation, {0, 10, 0, 1}, CRACKFX_FIELD(p.sim.restDuration)),
 
       // Output.
       choice("view", "View",

@@ -29,10 +29,9 @@
 #endif
 
 /* A suite is a struct of function pointers only: its size says how many it has. */
-#define OFX_SUITE_HAS(type, count)                                                     \
-  OFX_ABI_CHECK(sizeof(type) == (count) * sizeof(void (*)(void)), #type " has " #count \
-                                                                        " function"    \
-                                                                        "s")
+#define OFX_FUNCTION_SIZE sizeof(void (*)(void))
+#define OFX_SUITE_HAS(type, count) \
+  OFX_ABI_CHECK(sizeof(type) == (count)*OFX_FUNCTION_SIZE, #type " function count")
 /* The member at position `index` (0-based) of a suite. */
 #define OFX_SUITE_MEMBER_AT(type, member, index)                            \
   OFX_ABI_CHECK(offsetof(type, member) == (index) * sizeof(void (*)(void)), \

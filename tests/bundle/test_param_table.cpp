@@ -165,7 +165,7 @@ TEST(ParamTable, ValuesLandInTheEffectParams) {
   write(s, "inkColour", 0.25, 0.5, 1.0);
   EXPECT_EQ(s.effect.style.ink[0], 0.25f);
   EXPECT_EQ(s.effect.style.ink[2], 1.0f);
-  write(s, "backPieces", 77);
+  write(s, "backCellCount", 77);
   EXPECT_EQ(s.effect.sites[kBackLayer].count, 77);
   EXPECT_EQ(s.effect.sites[kFrontLayer].count, defaultSettings(1000, 500).effect.sites[0].count);
   write(s, "frontSeed", 123456);
@@ -221,6 +221,39 @@ TEST(EffectTime, FrameRateFallsBackToTheOutputClipThenTo24) {
   EXPECT_EQ(chooseFrameRate(0, 30), 30);
   EXPECT_EQ(chooseFrameRate(-1, std::nan("")), 24);
   EXPECT_EQ(chooseFrameRate(INFINITY, 0), 24);
+}
+
+}  // namespace
+}  // namespace crackfx::ofx
+
+namespace crackfx::ofx {
+namespace {
+
+// A tripwire, not a layout rule: when a field is added to core's parameter structs, its size
+// changes and this test names the struct. Add the field's entry to the table in
+// plugin/src/param_table.cpp (one entry: name, label, hint, range, CRACKFX_FIELD(p.x.y)), then
+// update the size here. Sizes are those of Linux x86-64.
+TEST(ParamTable, CoreParameterStructsHaveNoUnmappedField) {
+  struct Known {
+    const char* name;
+    std::size_t size, mapped;
+  };
+  const Known structs[] = {
+      {"ContourParams", sizeof(ContourParams), 24},
+      {"SiteParams", sizeof(SiteParams), 24},
+      {"ImpactPoint", sizeof(ImpactPoint), 32},
+      {"CrackTimingParams", sizeof(CrackTimingParams), 32},
+      {"CrackStyle", sizeof(CrackStyle), 80},
+      {"CameraParams", sizeof(CameraParams), 40},
+      {"FragmentParams", sizeof(FragmentParams), 24},
+      {"ReleaseParams", sizeof(ReleaseParams), 40},
+      {"SimParams", sizeof(SimParams), 80},
+      {"EffectParams", sizeof(EffectParams), 432},
+  };
+  for (const Known& k : structs) {
+    EXPECT_EQ(k.size, k.mapped) << k.name
+                                << " changed: map its new field in plugin/src/param_table.cpp";
+  }
 }
 
 }  // namespace
