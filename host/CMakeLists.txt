@@ -1,1 +1,59 @@
-# The crackfx CLI host.
+# The crackfx CLI: a general OpenFX host (src/ofx/), image I/O (src/io/), the commands
+# (src/cli/, src/job/) and main.cpp. crackfx::host is the library the executable and the tests
+# link; OpenImageIO and OpenColorIO stay PRIVATE so their headers never reach its users.
+
+file(GLOB CRACKFX_HOST_SOURCES CONFIGURE_DEPENDS
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/ofx/*.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/io/*.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/job/*.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/cli/*.cpp)
+list(REMOVE_ITEM CRACKFX_HOST_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/src/cli/demo_unavailable.cpp)
+
+# The OCIO config ships beside the executable and is also compiled in, so a copied binary
+# still converts colour.
+set(CRACKFX_OCIO_CONFIG ${CMAKE_CURRENT_SOURCE_DIR}/ocio/config.ocio)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${CRACKFX_OCIO_CONFIG})
+file(READ ${CRACKFX_OCIO_CONFIG} CRACKFX_OCIO_CONFIG_TEXT)
+configure_file(src/io/ocio_builtin_config.h.in
+  ${CMAKE_CURRENT_BINARY_DIR}/generated/io/ocio_builtin_config.h @ONLY)
+file(MAKE_DIRECTORY ${CMAKE_BINARY_DIR}/share/crackfx/ocio)
+configure_file(${CRACKFX_OCIO_CONFIG} ${CMAKE_BINARY_DIR}/share/crackfx/ocio/config.ocio COPYONLY)
+
+add_library(crackfx_host_lib STATIC ${CRACKFX_HOST_SOURCES})
+add_library(crackfx::host ALIAS crackfx_host_lib)
+target_include_directories(crackfx_host_lib
+  PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src
+  PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
+target_link_libraries(crackfx_host_lib
+  PUBLIC crackfx::openfx crackfx::core Threads::Threads
+  PRIVATE OpenImageIO::OpenImageIO OpenColorIO::OpenColorIO ${CMAKE_DL_LIBS})
+target_compile_definitions(crackfx_host_lib PRIVATE
+  CRACKFX_VERSION="${PROJECT_VERSION}"
+  CRACKFX_VERSION_MAJOR=${PROJECT_VERSION_MAJOR}
+  CRACKFX_VERSION_MINOR=${PROJECT_VERSION_MINOR}
+  CRACKFX_VERSION_PATCH=${PROJECT_VERSION_PATCH})
+crackfx_target_options(crackfx_host_lib)
+
+# `crackfx demo` (src/demo/, its own CMakeLists.txt) provides runDemoCommand() in a target
+# crackfx::demo, or at least in src/demo/demo_command.cpp; until then a stand-in says so.
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/src/demo/CMakeLists.txt)
+  add_subdirectory(src/demo)
+endif()
+add_executable(crackfx src/main.cpp)
+target_link_libraries(crackfx PRIVATE crackfx::host)
+if(TARGET crackfx::demo)
+  target_link_libraries(crackfx PRIVATE crackfx::demo)
+elseif(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/src/demo/demo_command.cpp)
+  target_sources(crackfx PRIVATE src/demo/demo_command.cpp)
+  if(TARGET crackfx::demo_scenes)
+    target_link_libraries(crackfx PRIVATE crackfx::demo_scenes)
+  endif()
+else()
+  target_sources(crackfx PRIVATE src/cli/demo_unavailable.cpp)
+endif()
+set_target_properties(crackfx PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CRACKFX_BIN_DIR})
+crackfx_target_options(crackfx)
+
+include(GNUInstallDirs)
+install(TARGETS crackfx RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(FILES ${CRACKFX_OCIO_CONFIG} DESTINATION ${CMAKE_INSTALL_DATADIR}/crackfx/ocio)

@@ -1,0 +1,302 @@
+// `crackfx render`: one effect, its clips from files, parameters from --set and --params,
+// frames to EXR files.
+#include <cstdio>
+#include <map>
+
+#include "cli/args.h"
+#include "cli/commands.h"
+#include "cli/console.h"
+#include "io/colour.h"
+#include "job/clip_files.h"
+#include "job/frame_range.h"
+#include "job/render_job.h"
+#include "job/session.h"
+#include "ofx/effect.h"
+
+namespace crackfx::cli {
+namespace {
+
+const std::vector<OptionSpec> kOptions = {
+    {"plugin", true, true},     {"effect", true, false},  {"clip", true, true},
+    {"set", true, true},        {"params", true, false},  {"frames", true, false},
+    {"out", true, false},       {"threads", true, false}, {"fps", true, false},
+    {"float", false, false},    {"tiles", true, false},   {"context", true, false},
+    {"colorspace", true, true}, {"size", true, false},    {"quiet", false, false},
+    {"verbose", false, false},  {"help", false, false},
+};
+
+void help() {
+  std::fputs(
+      "usage: crackfx render [options]\n"
+      "\n"
+      "Renders an OpenFX effect (default org.crackfx.CartoonCrackShatter) to EXR files.\n"
+      "\n"
+      "  --clip NAME=FILE        an input clip; FILE is any image OpenImageIO reads, or a\n"
+      "                          sequence such as plate.####.png (repeat for each clip)\n"
+      "  --set NAME=VALUE        a parameter value; NAME@FRAME=VALUE sets a key at FRAME\n"
+      "                          (keys interpolate linearly; booleans, choices, strings step).\n"
+      "                          Choices take the option label or index; booleans true/false/1/0;\n"
+      "                          2D/3D/colours comma-separated numbers: --set center=960,540\n"
+      "  --params FILE.json      parameter values, e.g. {\"gain\": 1.5, \"center\": [960, 540],\n"
+      "                          \"mode\": \"Checker\", \"size\": {\"1\": 10, \"24\": 50}} (an "
+      "object\n"
+      "                          of FRAME: VALUE keys animates); --set wins over the file\n"
+      "  --frames LIST           frames to render: 1-96, 1-96x2, 1,5,9 or a mix (default 1)\n"
+      "  --out PATH              output EXR: out/shot.####.exr or out/shot.%04d.exr\n"
+      "  --float                 32-bit float channels (default half)\n"
+      "  --threads N             CPUs the plug-in may use (default all)\n"
+      "  --tiles N               render each frame as N horizontal strips\n"
+      "  --fps FPS               frame rate of the project (default 24)\n"
+      "  --size WxH              project size when no clip gives one (default 1920x1080)\n"
+      "  --context NAME          filter, general or generator (default: from the clips given)\n"
+      "  --colorspace CLIP=NAME  the colour space a clip's file is in (default: sRGB for 8/16-bit\n"
+      "                          files, linear for EXR/HDR/float, raw for clips named *Matte*);\n"
+      "                          $OCIO selects another OpenColorIO config\n"
+      "  --plugin PATH           a NAME.ofx.bundle or a folder of bundles, searched first\n"
+      "  --effect ID             the plug-in identifier to run\n"
+      "  --quiet                 only errors      --verbose  also plug-in log messages\n",
+      stdout);
+}
+
+struct ClipArg {
+  std::string name, path;
+};
+
+Status parseNameValue(const std::string& option, const std::string& arg, ClipArg* out) {
+  auto equals = arg.find('=');
+  if (equals == std::string::npos || equals == 0 || equals + 1 == arg.size()) {
+    return Status::error("--" + option + " '" + arg + "' needs the form NAME=" +
+                         (option == "clip" ? "FILE, e.g. --clip Source=plate.png"
+                                           : "VALUE, e.g. --colorspace Source=sRGB"));
+  }
+  out->name = arg.substr(0, equals);
+  out->path = arg.substr(equals + 1);
+  return Status::success();
+}
+
+Status parseSize(const std::string& text, int* w, int* h) {
+  int width = 0, height = 0;
+  char x = 0, extra = 0;
+  if (std::sscanf(text.c_str(), "%d%c%d%c", &width, &x, &height, &extra) != 3 ||
+      (x != 'x' && x != 'X') || width <= 0 || height <= 0 || width > 65536 || height > 65536) {
+    return Status::error("--size '" + text + "' must be WIDTHxHEIGHT in pixels, e.g. 1920x1080");
+  }
+  *w = width;
+  *h = height;
+  return Status::success();
+}
+
+class RenderCommand {
+ public:
+  RenderCommand(const Args& args, Console& console) : args_(args), console_(console) {}
+
+  Status run(int* written) {
+    Status status = parseOptions();
+    if (!status.ok()) return status;
+    job::SessionOptions options;
+    options.threads = threads_;
+    options.pluginPaths = args_.values("plugin");
+    options.exeDir = executableDir();
+    options.ui = &console_;
+    status = job::Session::open(options, &session_);
+    if (!status.ok()) return status;
+    host::Plugin* plugin = nullptr;
+    status = session_->findPlugin(args_.value("effect"), &plugin);
+    if (!status.ok()) return status;
+
+    std::vector<std::string> clipNames;
+    for (const auto& clip : clips_) clipNames.push_back(clip.name);
+    std::string context;
+    status = session_->chooseContext(*plugin, args_.value("context"), clipNames, &context);
+    if (!status.ok()) return status;
+    host::Effect* descriptor = nullptr;
+    status = plugin->describeInContext(context, &descriptor);
+    if (!status.ok()) return status;
+
+    status = io::ColourConfig::loadDefault(executableDir(), &colour_);
+    if (!status.ok()) return status;
+    std::map<std::string, std::shared_ptr<host::ClipSource>> sources;
+    status = openClips(*descriptor, &sources);
+    if (!status.ok()) return status;
+
+    host::ProjectSettings project;
+    status = projectFor(sources, &project);
+    if (!status.ok()) return status;
+    status = job::checkOutput(output_, frames_);  // fail before any work
+    if (!status.ok()) return status;
+
+    std::unique_ptr<host::Instance> instance;
+    status = host::Instance::create(*plugin, context, project, sources, &instance);
+    if (!status.ok()) return status;
+    status = job::applySettings(*instance, settings_, project.firstFrame);
+    if (!status.ok()) return status;
+    status = job::renderToFiles(*instance, frames_, output_, &console_, written);
+    if (status.ok() && instance->lastTiles() < output_.tiles) {
+      console_.warning("plug-in " + plugin->id() +
+                       " does not render tiles; --tiles was ignored and whole frames rendered");
+    }
+    return status;
+  }
+
+ private:
+  Status parseOptions() {
+    Status status = intOption(args_, "threads", 0, 1, 1024, &threads_);
+    if (!status.ok()) return status;
+    status = intOption(args_, "tiles", 1, 1, 4096, &output_.tiles);
+    if (!status.ok()) return status;
+    status = doubleOption(args_, "fps", 24.0, 0.001, 1000.0, &fps_);
+    if (!status.ok()) return status;
+    output_.pattern = args_.value("out");
+    output_.floatPixels = args_.has("float");
+    if (output_.pattern.empty()) {
+      return Status::error("no output: give --out out/shot.####.exr");
+    }
+    status = job::parseFrameList(args_.value("frames", "1"), &frames_);
+    if (!status.ok()) return status;
+    if (args_.has("size")) {
+      status = parseSize(args_.value("size"), &sizeW_, &sizeH_);
+      if (!status.ok()) return status;
+    }
+    for (const auto& arg : args_.values("clip")) {
+      ClipArg clip;
+      status = parseNameValue("clip", arg, &clip);
+      if (!status.ok()) return status;
+      for (const auto& other : clips_) {
+        if (other.name == clip.name) return Status::error("clip " + clip.name + " is given twice");
+      }
+      clips_.push_back(clip);
+    }
+    for (const auto& arg : args_.values("colorspace")) {
+      ClipArg space;
+      status = parseNameValue("colorspace", arg, &space);
+      if (!status.ok()) return status;
+      bool known = false;
+      for (const auto& clip : clips_) known = known || clip.name == space.name;
+      if (!known) {
+        return Status::error("--colorspace names clip '" + space.name +
+                             "', which no --clip gives; give --clip " + space.name + "=FILE");
+      }
+      colourSpaces_[space.name] = space.path;
+    }
+    if (args_.has("params")) {
+      status = job::loadParamsFile(args_.value("params"), &settings_);
+      if (!status.ok()) return status;
+    }
+    for (const auto& arg : args_.values("set")) {
+      job::ParamSetting setting;
+      status = job::parseSetting(arg, &setting);
+      if (!status.ok()) return status;
+      settings_.push_back(setting);
+    }
+    return Status::success();
+  }
+
+  Status openClips(const host::Effect& descriptor,
+                   std::map<std::string, std::shared_ptr<host::ClipSource>>* sources) {
+    for (const auto& clip : clips_) {
+      host::Clip* ofxClip = descriptor.clip(clip.name);
+      job::ClipFile file;
+      file.clip = clip.name;
+      file.path = clip.path;
+      file.matte = clip.name.find("Matte") != std::string::npos || (ofxClip && ofxClip->isMask());
+      auto space = colourSpaces_.find(clip.name);
+      if (space != colourSpaces_.end()) {
+        if (!colour_->hasColourSpace(space->second)) {
+          std::string known;
+          for (const auto& name : colour_->colourSpaceNames())
+            known += (known.empty() ? "" : ", ") + name;
+          return Status::error("--colorspace " + clip.name + "=" + space->second +
+                               ": no such colour space in the OpenColorIO config " +
+                               colour_->origin() + "; use one of: " + known);
+        }
+        file.colourSpace = space->second;
+      }
+      std::shared_ptr<host::ClipSource> source;
+      Status status = job::openClipFile(*colour_, file, frames_.front(), &source);
+      if (!status.ok()) return status;
+      (*sources)[clip.name] = source;
+    }
+    return Status::success();
+  }
+
+  Status projectFor(const std::map<std::string, std::shared_ptr<host::ClipSource>>& sources,
+                    host::ProjectSettings* project) {
+    const host::ClipSource* reference = nullptr;
+    std::string referenceName;
+    auto source = sources.find(kOfxImageEffectSimpleSourceClipName);
+    if (source != sources.end()) {
+      reference = source->second.get();
+      referenceName = source->first;
+    } else if (!clips_.empty()) {
+      reference = sources.at(clips_.front().name).get();
+      referenceName = clips_.front().name;
+    }
+    project->width = sizeW_ > 0 ? sizeW_ : reference ? reference->width() : 1920;
+    project->height = sizeH_ > 0 ? sizeH_ : reference ? reference->height() : 1080;
+    for (const auto& [name, clip] : sources) {
+      if (reference &&
+          (clip->width() != reference->width() || clip->height() != reference->height())) {
+        console_.warning("clip " + name + " is " + std::to_string(clip->width()) + "x" +
+                         std::to_string(clip->height()) + " but " + referenceName + " is " +
+                         std::to_string(reference->width()) + "x" +
+                         std::to_string(reference->height()) +
+                         "; effects that need matching clips will fail: give images of one size");
+      }
+    }
+    project->frameRate = fps_;
+    project->firstFrame = *std::min_element(frames_.begin(), frames_.end());
+    project->lastFrame = *std::max_element(frames_.begin(), frames_.end());
+    return Status::success();
+  }
+
+  const Args& args_;
+  Console& console_;
+  int threads_ = 0;
+  double fps_ = 24.0;
+  int sizeW_ = 0, sizeH_ = 0;
+  job::OutputOptions output_;
+  std::vector<int> frames_;
+  std::vector<ClipArg> clips_;
+  std::map<std::string, std::string> colourSpaces_;
+  std::vector<job::ParamSetting> settings_;
+  std::unique_ptr<io::ColourConfig> colour_;
+  std::unique_ptr<job::Session> session_;
+};
+
+}  // namespace
+
+int runRenderCommand(int argc, char** argv) {
+  Args args;
+  Status status = parseArgs(argc, argv, 1, kOptions, &args);
+  if (!status.ok()) {
+    std::fprintf(stderr, "crackfx: error: %s\n", status.message().c_str());
+    return 2;
+  }
+  if (args.has("help")) {
+    help();
+    return 0;
+  }
+  if (!args.positional.empty()) {
+    std::fprintf(stderr, "crackfx: error: unexpected argument '%s' (options start with --)\n",
+                 args.positional.front().c_str());
+    return 2;
+  }
+  Console console(args.has("quiet"), args.has("verbose"));
+  int written = 0;
+  status = RenderCommand(args, console).run(&written);
+  if (!status.ok()) {
+    console.error(status.message());
+    if (written > 0) {
+      console.info("stopped after " + std::to_string(written) + " frame" +
+                   (written == 1 ? "" : "s") + " (the frames written are complete)");
+    }
+    return 1;
+  }
+  char summary[256];
+  std::snprintf(summary, sizeof summary, "wrote %d frame%s to %s in %.1f s", written,
+                written == 1 ? "" : "s", args.value("out").c_str(), console.elapsedSeconds());
+  console.info(summary);
+  return 0;
+}
+
+}  // namespace crackfx::cli

@@ -1,0 +1,109 @@
+#include "io/exr_write.h"
+
+#include <OpenImageIO/imageio.h>
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
+
+#include "io/temp_files.h"
+
+namespace crackfx::io {
+namespace {
+
+std::string folderOf(const std::string& path) {
+  auto slash = path.rfind('/');
+  if (slash == std::string::npos) return ".";
+  return slash == 0 ? "/" : path.substr(0, slash);
+}
+
+std::string tempPathFor(const std::string& path) {
+  auto slash = path.rfind('/');
+  std::string folder = slash == std::string::npos ? "" : path.substr(0, slash + 1);
+  std::string name = slash == std::string::npos ? path : path.substr(slash + 1);
+  return folder + "." + name + ".tmp" + std::to_string(::getpid());
+}
+
+// Flushes the file's data to disk so that the rename never exposes an empty file after a crash.
+void syncFile(const std::string& path) {
+  int fd = ::open(path.c_str(), O_RDONLY);
+  if (fd >= 0) {
+    ::fsync(fd);
+    ::close(fd);
+  }
+}
+
+OIIO::ImageSpec specFor(const Image& rgba, const ExrWriteOptions& options) {
+  OIIO::ImageSpec spec(rgba.width, rgba.height, 4,
+                       options.floatPixels ? OIIO::TypeDesc::FLOAT : OIIO::TypeDesc::HALF);
+  spec.channelnames = {"R", "G", "B", "A"};
+  spec.alpha_channel = 3;
+  spec.attribute("compression", "zip");
+  // OIIO stamps the current time (EXR capDate) unless DateTime is given: give it empty, so
+  // that two renders of a frame are the same bytes.
+  spec.attribute("DateTime", "");
+  for (const auto& [name, value] : options.attributes) spec.attribute(name, value);
+  spec.attribute("crackfx:frame", options.frame);
+  return spec;
+}
+
+}  // namespace
+
+Status checkWritableFolder(const std::string& folder) {
+  struct stat st;
+  if (::stat(folder.c_str(), &st) != 0) {
+    return Status::error("output folder '" + folder + "' does not exist; create it (mkdir -p " +
+                         folder + ") or choose another --out");
+  }
+  if (!S_ISDIR(st.st_mode)) {
+    return Status::error("output folder '" + folder + "' is not a folder; choose another --out");
+  }
+  if (::access(folder.c_str(), W_OK) != 0) {
+    return Status::error("output folder '" + folder +
+                         "' is not writable; fix its permissions or choose another --out");
+  }
+  return Status::success();
+}
+
+Status writeExrAtomic(const std::string& path, const Image& rgba, const ExrWriteOptions& options) {
+  if (rgba.channels != 4 || rgba.empty()) {
+    return Status::error("cannot write '" + path + "': the frame is empty");
+  }
+  Status status = checkWritableFolder(folderOf(path));
+  if (!status.ok()) return status;
+
+  installTempFileCleanup();
+  std::string temp = tempPathFor(path);
+  int slot = registerTempFile(temp);
+  auto fail = [&](const std::string& why) {
+    std::remove(temp.c_str());
+    unregisterTempFile(slot);
+    return Status::error("cannot write '" + path + "': " + why);
+  };
+
+  auto out = OIIO::ImageOutput::create("openexr");
+  if (!out) return fail("OpenImageIO has no OpenEXR writer (" + OIIO::geterror() + ")");
+  OIIO::ImageSpec spec = specFor(rgba, options);
+  if (!out->open(temp, spec)) return fail(out->geterror());
+  // Rows bottom to top in memory; the file stores the top row first: start at the last row and
+  // step backwards.
+  auto rowBytes = OIIO::stride_t(rgba.width) * 4 * OIIO::stride_t(sizeof(float));
+  const float* top = rgba.row(rgba.height - 1);
+  bool ok = out->write_image(OIIO::TypeDesc::FLOAT, top, OIIO::AutoStride, -rowBytes);
+  std::string writeError = ok ? std::string() : out->geterror();
+  if (!out->close() && ok) {
+    ok = false;
+    writeError = out->geterror();
+  }
+  out.reset();
+  if (!ok) return fail(writeError.empty() ? "the disk may be full" : writeError);
+  syncFile(temp);
+  if (std::rename(temp.c_str(), path.c_str()) != 0) return fail(std::strerror(errno));
+  unregisterTempFile(slot);
+  return Status::success();
+}
+
+}  // namespace crackfx::io

@@ -1,0 +1,28 @@
+// Writing rendered frames: RGBA OpenEXR, ZIP compressed, written atomically (a temporary file in
+// the same folder, renamed when complete), with metadata that makes the file reproducible: two
+// renders of the same frame are byte-identical files (no time stamps, host or user names).
+#pragma once
+
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "crackfx/image.h"
+#include "crackfx/status.h"
+
+namespace crackfx::io {
+
+struct ExrWriteOptions {
+  bool floatPixels = false;  // 32-bit float channels; default half
+  // String attributes written in this order (e.g. "crackfx:plugin", "crackfx:param:gain").
+  std::vector<std::pair<std::string, std::string>> attributes;
+  int frame = 0;  // written as the int attribute "crackfx:frame"
+};
+
+// `rgba`: 4 channels, rows bottom to top (row 0 is written last, as the bottom of the file).
+Status writeExrAtomic(const std::string& path, const Image& rgba, const ExrWriteOptions& options);
+
+// Fails with a clear message when `folder` does not exist or is not writable.
+Status checkWritableFolder(const std::string& folder);
+
+}  // namespace crackfx::io

@@ -1,0 +1,32 @@
+// Reading clip images: any file OpenImageIO reads, converted to premultiplied scene-linear RGBA
+// float, rows bottom to top (OFX canonical, y up). OIIO types stay in image_read.cpp.
+#pragma once
+
+#include <string>
+
+#include "crackfx/image.h"
+#include "crackfx/status.h"
+
+namespace crackfx::io {
+
+class ColourConfig;
+
+struct ReadRequest {
+  std::string path;
+  std::string what;         // how errors name the image, e.g. "clip FrontMatte"
+  std::string colourSpace;  // empty: by file (see defaultColourSpace)
+  bool matte = false;       // a matte: raw data by default; without alpha, alpha = first channel
+};
+
+struct ReadResult {
+  Image rgba;               // 4 channels, premultiplied scene-linear, row 0 = bottom
+  std::string colourSpace;  // the colour space the file was read as
+};
+
+// The colour space a file is read as when none is given: mattes are data; floating-point
+// files (EXR, HDR, float TIFF) are linear; 8- and 16-bit integer files are sRGB.
+std::string defaultColourSpace(const std::string& formatName, bool floatingPoint, bool matte);
+
+Status readImage(const ColourConfig& colour, const ReadRequest& request, ReadResult* result);
+
+}  // namespace crackfx::io

@@ -1,0 +1,98 @@
+#include "job/clip_files.h"
+
+#include <cmath>
+#include <map>
+#include <mutex>
+
+#include "io/image_read.h"
+#include "job/output_pattern.h"
+
+namespace crackfx::job {
+namespace {
+
+io::ReadRequest requestFor(const ClipFile& file, const std::string& path) {
+  io::ReadRequest request;
+  request.path = path;
+  request.what = "clip " + file.clip;
+  request.colourSpace = file.colourSpace;
+  request.matte = file.matte;
+  return request;
+}
+
+// Frames of a sequence, read on first use and kept (a render asks for a few frames many times).
+class SequenceSource : public host::ClipSource {
+ public:
+  SequenceSource(const io::ColourConfig& colour, ClipFile file, OutputPattern pattern, int width,
+                 int height)
+      : colour_(colour),
+        file_(std::move(file)),
+        pattern_(std::move(pattern)),
+        width_(width),
+        height_(height) {}
+
+  Status frame(double time, std::shared_ptr<const Image>* image) override {
+    int number = int(std::lround(time));
+    std::lock_guard<std::mutex> lock(mutex_);
+    auto found = frames_.find(number);
+    if (found != frames_.end()) {
+      *image = found->second;
+      return Status::success();
+    }
+    io::ReadResult result;
+    Status status = io::readImage(colour_, requestFor(file_, pattern_.pathFor(number)), &result);
+    if (!status.ok()) return status;
+    if (result.rgba.width != width_ || result.rgba.height != height_) {
+      return Status::error("clip " + file_.clip + " frame " + std::to_string(number) + " ('" +
+                           pattern_.pathFor(number) + "') is " + std::to_string(result.rgba.width) +
+                           "x" + std::to_string(result.rgba.height) + " but the sequence is " +
+                           std::to_string(width_) + "x" + std::to_string(height_) +
+                           "; give frames of one size");
+    }
+    // Keep a bounded number of frames: enough for temporal effects, not the whole shot.
+    if (frames_.size() >= 8) frames_.erase(frames_.begin());
+    auto shared = std::make_shared<const Image>(std::move(result.rgba));
+    frames_[number] = shared;
+    *image = shared;
+    return Status::success();
+  }
+  std::string identity(double time) const override {
+    return pattern_.pathFor(int(std::lround(time)));
+  }
+  int width() const override { return width_; }
+  int height() const override { return height_; }
+
+  void seed(int number, std::shared_ptr<const Image> image) { frames_[number] = std::move(image); }
+
+ private:
+  const io::ColourConfig& colour_;
+  ClipFile file_;
+  OutputPattern pattern_;
+  int width_, height_;
+  std::mutex mutex_;
+  std::map<int, std::shared_ptr<const Image>> frames_;
+};
+
+}  // namespace
+
+Status openClipFile(const io::ColourConfig& colour, const ClipFile& file, int firstFrame,
+                    std::shared_ptr<host::ClipSource>* source) {
+  OutputPattern pattern;
+  Status status = parseFramePattern(file.path, &pattern);
+  if (!status.ok()) return Status::error("clip " + file.clip + ": " + status.message());
+  std::string path = pattern.hasFrame ? pattern.pathFor(firstFrame) : file.path;
+  io::ReadResult result;
+  status = io::readImage(colour, requestFor(file, path), &result);
+  if (!status.ok()) return status;
+  auto image = std::make_shared<const Image>(std::move(result.rgba));
+  if (!pattern.hasFrame) {
+    *source = std::make_shared<host::StillSource>(image, file.path);
+    return Status::success();
+  }
+  auto sequence =
+      std::make_shared<SequenceSource>(colour, file, pattern, image->width, image->height);
+  sequence->seed(firstFrame, image);
+  *source = sequence;
+  return Status::success();
+}
+
+}  // namespace crackfx::job

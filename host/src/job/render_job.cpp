@@ -1,0 +1,200 @@
+#include "job/render_job.h"
+
+#include <algorithm>
+#include <fstream>
+#include <numeric>
+#include <sstream>
+
+#include "io/exr_write.h"
+#include "job/json.h"
+#include "job/output_pattern.h"
+#include "ofx/plugin.h"
+
+namespace crackfx::job {
+namespace {
+
+// A JSON value as --set would take it.
+bool jsonToText(const JsonValue& v, std::string* text) {
+  switch (v.kind) {
+    case JsonValue::Kind::Number:
+      *text = v.text;
+      return true;
+    case JsonValue::Kind::Bool:
+      *text = v.boolean ? "true" : "false";
+      return true;
+    case JsonValue::Kind::String:
+      *text = v.text;
+      return true;
+    case JsonValue::Kind::Array: {
+      std::string out;
+      for (const auto& item : v.items) {
+        if (item.kind != JsonValue::Kind::Number) return false;
+        out += (out.empty() ? "" : ",") + item.text;
+      }
+      *text = out;
+      return true;
+    }
+    default:
+      return false;
+  }
+}
+
+std::string folderOf(const std::string& path) {
+  auto slash = path.rfind('/');
+  if (slash == std::string::npos) return ".";
+  return slash == 0 ? "/" : path.substr(0, slash);
+}
+
+}  // namespace
+
+Status loadParamsFile(const std::string& path, std::vector<ParamSetting>* settings) {
+  std::ifstream file(path);
+  if (!file) {
+    return Status::error("cannot read the parameters file '" + path + "'; check the path");
+  }
+  std::stringstream buffer;
+  buffer << file.rdbuf();
+  JsonValue root;
+  Status status = parseJson(buffer.str(), &root);
+  if (!status.ok()) {
+    return Status::error("parameters file '" + path + "' is not valid JSON: " + status.message());
+  }
+  if (!root.isObject()) {
+    return Status::error("parameters file '" + path +
+                         "' must hold one JSON object of name: value, e.g. {\"gain\": 1.5}");
+  }
+  for (const auto& [name, value] : root.members) {
+    ParamSetting base;
+    base.name = name;
+    base.origin = path;
+    if (value.isObject()) {
+      for (const auto& [frameText, keyValue] : value.members) {
+        ParamSetting key = base;
+        char* end = nullptr;
+        key.frame = std::strtod(frameText.c_str(), &end);
+        if (frameText.empty() || *end != '\0') {
+          return Status::error("parameters file '" + path + "': key '" + frameText + "' of " +
+                               name + " is not a frame number; write {\"" + name +
+                               "\": {\"1\": 0, \"24\": 1}}");
+        }
+        key.keyed = true;
+        if (!jsonToText(keyValue, &key.text)) {
+          return Status::error("parameters file '" + path + "': the value of " + name +
+                               " at frame " + frameText +
+                               " must be a number, boolean, string or list of numbers");
+        }
+        settings->push_back(key);
+      }
+      continue;
+    }
+    if (!jsonToText(value, &base.text)) {
+      return Status::error("parameters file '" + path + "': the value of " + name +
+                           " must be a number, boolean, string, list of numbers, or an object "
+                           "of keys by frame");
+    }
+    settings->push_back(base);
+  }
+  return Status::success();
+}
+
+Status applySettings(host::Instance& instance, const std::vector<ParamSetting>& settings,
+                     double time) {
+  std::vector<std::string> changed;
+  for (const auto& setting : settings) {
+    host::Param* param = instance.param(setting.name);
+    if (!param) {
+      std::vector<std::string> names;
+      for (const auto& p : instance.params().params()) {
+        if (p->info().kind != host::ValueKind::None) names.push_back(p->name());
+      }
+      std::string message = "unknown parameter '" + setting.name + "' (" + setting.origin + ")";
+      std::string close = closestName(setting.name, names);
+      message += close.empty() ? std::string("") : "; did you mean '" + close + "'?";
+      message += " (crackfx describe " + instance.plugin()->id() + " lists the parameters)";
+      return Status::error(message);
+    }
+    host::ParamValue value;
+    Status status = parseParamValue(*param, setting.text, &value);
+    if (!status.ok()) return Status::error(status.message() + " (" + setting.origin + ")");
+    if (setting.keyed) {
+      param->setKey(setting.frame, value);
+    } else {
+      param->curve().clear();
+      param->keysChanged();
+      param->setStaticValue(value);
+    }
+    if (std::find(changed.begin(), changed.end(), param->name()) == changed.end()) {
+      changed.push_back(param->name());
+    }
+  }
+  return instance.paramsChanged(changed, time);
+}
+
+std::vector<std::pair<std::string, std::string>> frameMetadata(const host::Instance& instance,
+                                                               double time) {
+  std::vector<std::pair<std::string, std::string>> out;
+  out.emplace_back("crackfx:plugin", instance.plugin()->id());
+  out.emplace_back("crackfx:pluginVersion", instance.plugin()->version());
+  out.emplace_back("crackfx:context", host::contextLabel(instance.context()));
+  for (const auto& param : instance.params().params()) {
+    if (param->info().kind == host::ValueKind::None) continue;
+    host::ParamValue value = param->info().kind == host::ValueKind::Text
+                                 ? host::ParamValue{{}, param->textAt(time)}
+                                 : param->valueAt(time);
+    out.emplace_back("crackfx:param:" + param->name(), formatParamValue(*param, value));
+  }
+  return out;
+}
+
+Status checkOutput(const OutputOptions& output, const std::vector<int>& frames) {
+  OutputPattern pattern;
+  Status status = parseOutputPattern(output.pattern, &pattern);
+  if (!status.ok()) return status;
+  if (!pattern.hasFrame && frames.size() > 1) {
+    return Status::error("output '" + output.pattern + "' has no frame number but " +
+                         std::to_string(frames.size()) +
+                         " frames were asked; put #### or %04d in the file name");
+  }
+  if (output.tiles < 1) return Status::error("--tiles must be at least 1");
+  return io::checkWritableFolder(folderOf(output.pattern));
+}
+
+Status renderToFiles(host::Instance& instance, const std::vector<int>& frames,
+                     const OutputOptions& output, FrameObserver* observer, int* written) {
+  *written = 0;
+  Status status = checkOutput(output, frames);
+  if (!status.ok()) return status;
+  if (frames.empty()) return Status::error("no frames to render");
+  OutputPattern pattern;
+  parseOutputPattern(output.pattern, &pattern);
+
+  // One sequence over the whole list; its step is the common spacing when there is one.
+  int first = *std::min_element(frames.begin(), frames.end());
+  int last = *std::max_element(frames.begin(), frames.end());
+  int step = 0;
+  for (std::size_t i = 1; i < frames.size(); ++i)
+    step = std::gcd(step, std::abs(frames[i] - frames[i - 1]));
+  status = instance.beginSequence(first, last, step > 0 ? step : 1);
+  if (!status.ok()) return status;
+  int count = int(frames.size());
+  for (int i = 0; i < count && status.ok(); ++i) {
+    int frame = frames[std::size_t(i)];
+    if (observer) observer->frameStarted(i, count, frame);
+    Image rgba;
+    status = instance.renderFrame(frame, output.tiles, &rgba);
+    if (!status.ok()) break;
+    io::ExrWriteOptions options;
+    options.floatPixels = output.floatPixels;
+    options.attributes = frameMetadata(instance, frame);
+    options.frame = frame;
+    std::string path = pattern.pathFor(frame);
+    status = io::writeExrAtomic(path, rgba, options);
+    if (!status.ok()) break;
+    ++*written;
+    if (observer) observer->frameWritten(i, count, frame, path);
+  }
+  Status ended = instance.endSequence();
+  return status.ok() ? ended : status;
+}
+
+}  // namespace crackfx::job

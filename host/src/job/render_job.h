@@ -1,0 +1,54 @@
+// Parameters from the command line or a file, and frames rendered to EXR files.
+#pragma once
+
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "crackfx/status.h"
+#include "job/param_text.h"
+#include "ofx/instance.h"
+
+namespace crackfx::job {
+
+// Reads a --params file: one JSON object whose members are parameter names, each either a
+// value or an object of keys by frame:
+//   { "gain": 1.5, "invert": true, "center": [960, 540], "mode": "Checker",
+//     "size": { "1": 10, "24": 50 } }
+// Numbers, booleans, strings and arrays of numbers are written as --set would take them.
+Status loadParamsFile(const std::string& path, std::vector<ParamSetting>* settings);
+
+// Sets every value on the instance (keys when `keyed`), then tells the plug-in which
+// parameters changed (at time `time`). Unknown names fail with the closest known name.
+Status applySettings(host::Instance& instance, const std::vector<ParamSetting>& settings,
+                     double time);
+
+// Metadata of a frame: the plug-in and its version, the context, and every parameter's value
+// at `time` ("crackfx:param:NAME"). Deterministic: no clocks, hosts or users.
+std::vector<std::pair<std::string, std::string>> frameMetadata(const host::Instance& instance,
+                                                               double time);
+
+struct OutputOptions {
+  std::string pattern;       // "out/shot.####.exr"; without a pattern only one frame
+  bool floatPixels = false;  // 32-bit float channels instead of half
+  int tiles = 1;             // render each frame as this many horizontal strips
+};
+
+// Told about each frame; the CLI shows progress with it.
+class FrameObserver {
+ public:
+  virtual ~FrameObserver() = default;
+  virtual void frameStarted(int index, int count, int frame) {}
+  virtual void frameWritten(int index, int count, int frame, const std::string& path) {}
+};
+
+// Checks the output before any work: a pattern when there are several frames, a writable
+// folder.
+Status checkOutput(const OutputOptions& output, const std::vector<int>& frames);
+
+// Renders `frames` in order inside one Begin/EndSequenceRender and writes each as an EXR,
+// atomically. Stops at the first failure; `written` counts the frames written.
+Status renderToFiles(host::Instance& instance, const std::vector<int>& frames,
+                     const OutputOptions& output, FrameObserver* observer, int* written);
+
+}  // namespace crackfx::job

@@ -1,0 +1,115 @@
+// An image effect instance and the actions a host runs on it: create, clip preferences,
+// region of definition, identity, regions of interest, sequence and frame renders, destroy.
+// No files here: clip pixels come from ClipSource objects and frames go to memory.
+#pragma once
+
+#include <map>
+#include <memory>
+#include <mutex>
+#include <string>
+#include <vector>
+
+#include "crackfx/image.h"
+#include "crackfx/status.h"
+#include "ofx/effect.h"
+
+namespace crackfx::host {
+
+// The project an instance lives in (kOfxImageEffectPropProjectSize...).
+struct ProjectSettings {
+  int width = 0;   // pixels
+  int height = 0;  // pixels
+  double pixelAspectRatio = 1.0;
+  double frameRate = 24.0;  // frames per second
+  double firstFrame = 1.0;  // the time line (TimeLine suite, clip frame ranges)
+  double lastFrame = 1.0;
+};
+
+// What clipGetImage hands out: an image's properties plus the pixels they point at.
+class ImageObject : public PropertySet {
+ public:
+  ImageObject() : PropertySet("image") {}
+  std::shared_ptr<const Image> keepAlive;  // an input frame referenced without copying
+  std::vector<unsigned char> pixels;       // converted pixels, when a copy was needed
+  Instance* owner = nullptr;
+};
+
+class Instance : public Effect {
+ public:
+  // Builds the instance from the context's descriptor, connects `inputs` (clip name to
+  // source), sets the project, runs kOfxActionCreateInstance and the clip preferences.
+  static Status create(Plugin& plugin, const std::string& context, const ProjectSettings& project,
+                       const std::map<std::string, std::shared_ptr<ClipSource>>& inputs,
+                       std::unique_ptr<Instance>* out);
+  ~Instance() override;  // kOfxActionDestroyInstance when creation had succeeded
+  Instance* asInstance() override { return this; }
+
+  const ProjectSettings& project() const { return project_; }
+  Param* param(const std::string& name) const {
+    return const_cast<Instance*>(this)->params().find(name);
+  }
+
+  // Tells the plug-in that the user changed these parameters (kOfxActionInstanceChanged in a
+  // Begin/End bracket), then refreshes the clip preferences.
+  Status paramsChanged(const std::vector<std::string>& names, double time);
+  Status beginSequence(double first, double last, double step);
+  Status endSequence();
+  // Renders the frame at `time` as `tiles` horizontal strips (1: whole; ignored by plug-ins
+  // that do not support tiles). `out`: the project's size, RGBA premultiplied, row 0 bottom;
+  // pixels outside the effect's region of definition are transparent black.
+  Status renderFrame(double time, int tiles, Image* out);
+  // True when the last renderFrame copied an input (kOfxImageEffectActionIsIdentity).
+  bool lastFrameWasIdentity() const { return lastIdentity_; }
+  // Images the plug-in fetched and never released, over the instance's life.
+  int leakedImages() const { return leaked_; }
+  // Tiles used by the last renderFrame (1 when the plug-in cannot render tiles).
+  int lastTiles() const { return lastTiles_; }
+
+  // ---- called by the C suites ----
+  double currentTime() const { return time_; }
+  void setCurrentTime(double time) { time_ = time; }
+  OfxStatus getImage(Clip* clip, double time, PropertySet** image);
+  OfxStatus releaseImage(PropertySet* image);
+  OfxStatus clipRegionOfDefinition(Clip* clip, double time, OfxRectD* rod);
+  void postMessage(const std::string& type, const std::string& text);
+  void setPersistentMessage(const std::string& type, const std::string& text);
+  void clearPersistentMessage();
+
+ private:
+  Instance(Plugin& plugin, const Effect& descriptor, const ProjectSettings& project);
+  struct RenderTarget {
+    PixelRect bounds;
+    std::string components, depth, premultiplication;
+    std::vector<unsigned char> pixels;
+  };
+
+  void setupProject();
+  void convertNormalisedDefaults();
+  Status clipPreferencesDefaults();
+  Status clipPreferences();
+  Status regionOfDefinition(double time, OfxRectD* rod);
+  OfxRectD defaultRegionOfDefinition(double time);
+  OfxRectD inputRegion(const Clip& clip) const;
+  Status copyIdentity(const std::string& clipName, double time, const PixelRect& window,
+                      Image* out);
+  Status renderWindow(double time, const PixelRect& window, const PixelRect& strip);
+  void releaseLeakedImages(double time);
+  Status actionFailed(const std::string& what, OfxStatus status);
+  void defineSequenceArgs(PropertySet& args, double first, double last, double step) const;
+
+  ProjectSettings project_;
+  bool created_ = false;
+  double time_ = 1.0;
+  bool lastIdentity_ = false;
+  int lastTiles_ = 1;
+  int leaked_ = 0;
+  std::unique_ptr<RenderTarget> target_;
+  std::mutex imagesMutex_;
+  std::map<PropertySet*, std::unique_ptr<ImageObject>> liveImages_;
+  std::mutex messageMutex_;
+  std::string lastError_;
+  std::string persistent_;
+  std::string persistentType_;
+};
+
+}  // namespace crackfx::host
