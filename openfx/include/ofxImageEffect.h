@@ -113,10 +113,10 @@ typedef struct OfxImageMemoryStruct* OfxImageMemoryHandle;
 #define kOfxImageEffectPluginPropSingleInstance "OfxImageEffectPluginPropSingleInstance"
 /* string x 1: how many renders may run at once (default InstanceSafe). Plug-in. */
 #define kOfxImageEffectPluginRenderThreadSafety "OfxImageEffectPluginRenderThreadSafety"
-#define kOfxImageEffectRenderUnsafe "OfxImageEffectRenderUnsafe" /* one render in the process */
-#define kOfxImageEffectRenderInstanceSafe "OfxImageEffectRenderInstanceSafe" /* one per instance \
-                                                                              */
-#define kOfxImageEffectRenderFullySafe "OfxImageEffectRenderFullySafe"       /* any number */
+/* Values: one render at a time in the whole process / one per instance / any number. */
+#define kOfxImageEffectRenderUnsafe "OfxImageEffectRenderUnsafe"
+#define kOfxImageEffectRenderInstanceSafe "OfxImageEffectRenderInstanceSafe"
+#define kOfxImageEffectRenderFullySafe "OfxImageEffectRenderFullySafe"
 /* int x 1, default 1: the host may split one frame into windows rendered concurrently. */
 #define kOfxImageEffectPluginPropHostFrameThreading "OfxImageEffectPluginPropHostFrameThreading"
 /* int x 1: clips may differ in depth (plug-in default 0). Host and plug-in. Note the value. */
