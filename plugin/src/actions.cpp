@@ -63,6 +63,7 @@ OfxStatus dispatchAction(const char* action, const void* handle, OfxPropertySetH
   }
   if (is(action, kOfxActionCreateInstance)) return createInstance(effect);
   if (is(action, kOfxActionDestroyInstance)) return destroyInstance(effect);
+  if (effect == nullptr) return kOfxStatReplyDefault;  // an action of no object we know
   return instanceAction(action, effect, Properties(inArgs), Properties(outArgs));
 }
 
