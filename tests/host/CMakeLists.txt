@@ -1,0 +1,16 @@
+# Unit tests of crackfx::host (the OFX runtime, image I/O, command pieces): one executable per
+# test_*.cpp. test_session_api also loads the GainInvert test plug-in in process.
+file(GLOB CRACKFX_HOST_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
+foreach(test_source ${CRACKFX_HOST_TESTS})
+  get_filename_component(test_name ${test_source} NAME_WE)
+  add_executable(${test_name} ${test_source})
+  target_link_libraries(${test_name} PRIVATE crackfx::host GTest::gtest_main GTest::gmock
+    OpenImageIO::OpenImageIO)
+  target_compile_definitions(${test_name} PRIVATE
+    CRACKFX_TEST_PLUGIN_DIR="${CMAKE_BINARY_DIR}/tests/testplugins")
+  crackfx_target_options(${test_name})
+  gtest_discover_tests(${test_name} PROPERTIES LABELS "unit;host" DISCOVERY_TIMEOUT 60)
+endforeach()
+if(TARGET test_session_api)
+  add_dependencies(test_session_api GainInvert Checkerboard)
+endif()

@@ -1,0 +1,110 @@
+// Frame lists, output path patterns, --set entries and parameter text.
+#include <gtest/gtest.h>
+
+#include "job/frame_range.h"
+#include "job/json.h"
+#include "job/output_pattern.h"
+#include "job/param_text.h"
+
+namespace crackfx::job {
+namespace {
+
+std::vector<int> frames(const std::string& text) {
+  std::vector<int> out;
+  Status status = parseFrameList(text, &out);
+  EXPECT_TRUE(status.ok()) << text << ": " << status.message();
+  return out;
+}
+
+TEST(FrameList, RangesStepsListsAndMixes) {
+  EXPECT_EQ(frames("7"), std::vector<int>({7}));
+  EXPECT_EQ(frames("1-4"), std::vector<int>({1, 2, 3, 4}));
+  EXPECT_EQ(frames("1-9x3"), std::vector<int>({1, 4, 7}));
+  EXPECT_EQ(frames("1,5,9"), std::vector<int>({1, 5, 9}));
+  EXPECT_EQ(frames("1-3, 10, 20-30x5"), std::vector<int>({1, 2, 3, 10, 20, 25, 30}));
+  EXPECT_EQ(frames("-2-1"), std::vector<int>({-2, -1, 0, 1}));
+  EXPECT_EQ(frames("-5--3"), std::vector<int>({-5, -4, -3}));
+  EXPECT_EQ(frames("3,1-4"), std::vector<int>({3, 1, 2, 4}));  // order kept, repeats dropped
+}
+
+TEST(FrameList, BadListsSayWhatIsWrong) {
+  std::vector<int> out;
+  for (const char* bad :
+       {"", "a", "1-", "10-1", "1-10x0", "1-10x-2", "1,,2", "1-5y2", "1.5", "1-100000000"}) {
+    Status status = parseFrameList(bad, &out);
+    EXPECT_FALSE(status.ok()) << bad;
+    EXPECT_NE(status.message().find("frame range"), std::string::npos) << status.message();
+  }
+  Status reversed = parseFrameList("10-1", &out);
+  EXPECT_NE(reversed.message().find("1-10"), std::string::npos) << reversed.message();
+}
+
+TEST(OutputPattern, HashesAndPrintfPadFrameNumbers) {
+  OutputPattern p;
+  ASSERT_TRUE(parseOutputPattern("out/shot.####.exr", &p).ok());
+  EXPECT_TRUE(p.hasFrame);
+  EXPECT_EQ(p.pathFor(7), "out/shot.0007.exr");
+  EXPECT_EQ(p.pathFor(12345), "out/shot.12345.exr");
+  EXPECT_EQ(p.pathFor(-3), "out/shot.-0003.exr");
+  ASSERT_TRUE(parseOutputPattern("out/shot.%04d.exr", &p).ok());
+  EXPECT_EQ(p.pathFor(42), "out/shot.0042.exr");
+  ASSERT_TRUE(parseOutputPattern("shot_%d.EXR", &p).ok());
+  EXPECT_EQ(p.pathFor(42), "shot_42.EXR");
+  ASSERT_TRUE(parseOutputPattern("dir.v#/frame.exr", &p).ok());  // folders are not patterns
+  EXPECT_FALSE(p.hasFrame);
+  EXPECT_EQ(p.pathFor(5), "dir.v#/frame.exr");
+}
+
+TEST(OutputPattern, RejectsOtherFormatsAndTwoPatterns) {
+  OutputPattern p;
+  EXPECT_FALSE(parseOutputPattern("out/shot.####.png", &p).ok());
+  EXPECT_FALSE(parseOutputPattern("", &p).ok());
+  Status two = parseOutputPattern("out/a.##.%04d.exr", &p);
+  EXPECT_FALSE(two.ok());
+  EXPECT_NE(two.message().find("two frame numbers"), std::string::npos);
+}
+
+TEST(Settings, NameValueAndKeyframes) {
+  ParamSetting s;
+  ASSERT_TRUE(parseSetting("gain=1.5", &s).ok());
+  EXPECT_EQ(s.name, "gain");
+  EXPECT_EQ(s.text, "1.5");
+  EXPECT_FALSE(s.keyed);
+  ASSERT_TRUE(parseSetting("centre@24=10,20", &s).ok());
+  EXPECT_EQ(s.name, "centre");
+  EXPECT_TRUE(s.keyed);
+  EXPECT_EQ(s.frame, 24.0);
+  EXPECT_EQ(s.text, "10,20");
+  ASSERT_TRUE(parseSetting("label=a=b", &s).ok());  // only the first '=' splits
+  EXPECT_EQ(s.text, "a=b");
+  EXPECT_FALSE(parseSetting("gain", &s).ok());
+  EXPECT_FALSE(parseSetting("=1", &s).ok());
+  EXPECT_FALSE(parseSetting("gain@x=1", &s).ok());
+}
+
+TEST(ClosestName, SuggestsTyposOnly) {
+  EXPECT_EQ(closestName("gian", {"gain", "invert"}), "gain");
+  EXPECT_EQ(closestName("FrontMate", {"Source", "FrontMatte", "BackMatte"}), "FrontMatte");
+  EXPECT_EQ(closestName("zzzzzzzz", {"gain", "invert"}), "");
+}
+
+TEST(Json, ParsesObjectsInOrderAndReportsWhere) {
+  JsonValue v;
+  ASSERT_TRUE(parseJson(R"({"b": 1.50, "a": [1, 2], "s": "x\ny", "t": true, "n": null})", &v).ok());
+  ASSERT_TRUE(v.isObject());
+  ASSERT_EQ(v.members.size(), 5u);
+  EXPECT_EQ(v.members[0].first, "b");
+  EXPECT_EQ(v.members[0].second.text, "1.50");
+  EXPECT_EQ(v.members[1].second.items.size(), 2u);
+  EXPECT_EQ(v.members[2].second.text, "x\ny");
+  EXPECT_TRUE(v.members[3].second.boolean);
+  Status bad = parseJson("{\n  \"a\": 1,\n  \"b\" 2\n}", &v);
+  EXPECT_FALSE(bad.ok());
+  EXPECT_NE(bad.message().find("line 3"), std::string::npos) << bad.message();
+  EXPECT_EQ(jsonNumber(150.0), "150");
+  EXPECT_EQ(jsonNumber(0.1), "0.1");
+  EXPECT_EQ(jsonQuote("a\"b"), "\"a\\\"b\"");
+}
+
+}  // namespace
+}  // namespace crackfx::job

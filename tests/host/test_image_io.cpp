@@ -1,0 +1,244 @@
+// Reading clip images (colour conversion to scene-linear with the shipped OCIO config, alpha,
+// orientation, errors) and writing frames (EXR layout, metadata, reproducible bytes, atomic).
+#include <OpenImageIO/imageio.h>
+#include <dirent.h>
+#include <gtest/gtest.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <fstream>
+#include <iterator>
+
+#include "io/colour.h"
+#include "io/exr_write.h"
+#include "io/image_read.h"
+
+namespace crackfx::io {
+namespace {
+
+// The sRGB decoding curve (IEC 61966-2-1), the reference the config must reproduce.
+double srgbToLinear(double s) {
+  return s <= 0.04045 ? s / 12.92 : std::pow((s + 0.055) / 1.055, 2.4);
+}
+
+class ImageIoTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    ::unsetenv("OCIO");
+    char pattern[] = "/tmp/crackfx_io_XXXXXX";
+    ASSERT_NE(::mkdtemp(pattern), nullptr);
+    dir = pattern;
+    ASSERT_TRUE(ColourConfig::loadDefault("", &colour).ok());
+  }
+  void TearDown() override { std::system(("rm -rf '" + dir + "'").c_str()); }
+
+  // Writes `values` (rows top first, as files store them) with OIIO.
+  void writeFile(const std::string& name, int w, int h, int channels, OIIO::TypeDesc type,
+                 const std::vector<float>& values) {
+    auto out = OIIO::ImageOutput::create(name);
+    ASSERT_TRUE(out);
+    OIIO::ImageSpec spec(w, h, channels, type);
+    if (channels == 4) spec.attribute("oiio:UnassociatedAlpha", 1);
+    ASSERT_TRUE(out->open(dir + "/" + name, spec));
+    ASSERT_TRUE(out->write_image(OIIO::TypeDesc::FLOAT, values.data()));
+    out->close();
+  }
+
+  ReadResult read(const std::string& name, bool matte = false, const std::string& space = "") {
+    ReadRequest request;
+    request.path = dir + "/" + name;
+    request.what = "clip Test";
+    request.matte = matte;
+    request.colourSpace = space;
+    ReadResult result;
+    Status status = readImage(*colour, request, &result);
+    EXPECT_TRUE(status.ok()) << status.message();
+    return result;
+  }
+
+  std::string dir;
+  std::unique_ptr<ColourConfig> colour;
+};
+
+TEST_F(ImageIoTest, BuiltInConfigHasTheSpacesWeNeed) {
+  EXPECT_EQ(colour->origin(), "built-in");
+  for (const char* name : {"linear", "scene-linear", "sRGB", "Rec.709", "raw", "data"}) {
+    EXPECT_TRUE(colour->hasColourSpace(name)) << name;
+  }
+  EXPECT_TRUE(colour->isData("raw"));
+  EXPECT_FALSE(colour->hasColourSpace("ACEScg"));
+}
+
+TEST_F(ImageIoTest, Srgb8BitBecomesLinearWithKnownValues) {
+  // One row of grey levels on top, black below: the top file row is the last canonical row.
+  std::vector<float> top = {0, 0, 0, 64, 64, 64, 128, 128, 128, 255, 255, 255};
+  std::vector<float> values;
+  for (float v : top) values.push_back(v / 255.0f);
+  values.resize(values.size() * 2, 0.0f);
+  writeFile("grey.png", 4, 2, 3, OIIO::TypeDesc::UINT8, values);
+  ReadResult r = read("grey.png");
+  EXPECT_EQ(r.colourSpace, "sRGB");
+  ASSERT_EQ(r.rgba.width, 4);
+  ASSERT_EQ(r.rgba.height, 2);
+  const int levels[] = {0, 64, 128, 255};
+  for (int x = 0; x < 4; ++x) {
+    double expected = srgbToLinear(levels[x] / 255.0);
+    const float* p = r.rgba.at(x, 1);  // canonical row 1 = top of the file
+    for (int c = 0; c < 3; ++c) EXPECT_NEAR(p[c], expected, 2e-5) << "level " << levels[x];
+    EXPECT_EQ(p[3], 1.0f);
+    EXPECT_EQ(r.rgba.at(x, 0)[0], 0.0f);  // the bottom row is the black one
+  }
+  // 128/255 is 0.2158605 in linear light.
+  EXPECT_NEAR(r.rgba.at(2, 1)[0], 0.2158605, 2e-5);
+}
+
+TEST_F(ImageIoTest, StraightAlphaIsConvertedThenPremultiplied) {
+  writeFile("alpha.png", 1, 1, 4, OIIO::TypeDesc::UINT8,
+            {128 / 255.f, 128 / 255.f, 128 / 255.f, 128 / 255.f});
+  ReadResult r = read("alpha.png");
+  double alpha = 128 / 255.0;
+  EXPECT_NEAR(r.rgba.at(0, 0)[0], srgbToLinear(alpha) * alpha, 2e-5);
+  EXPECT_NEAR(r.rgba.at(0, 0)[3], alpha, 1e-6);
+}
+
+TEST_F(ImageIoTest, ExrIsLinearAndUnchanged) {
+  writeFile("linear.exr", 2, 1, 4, OIIO::TypeDesc::FLOAT,
+            {0.5f, 2.0f, 0.25f, 1.0f, 0.1f, 0.2f, 0.3f, 0.5f});
+  ReadResult r = read("linear.exr");
+  EXPECT_EQ(r.colourSpace, "linear");
+  EXPECT_EQ(r.rgba.at(0, 0)[1], 2.0f);
+  EXPECT_EQ(r.rgba.at(1, 0)[2], 0.3f);
+  EXPECT_EQ(r.rgba.at(1, 0)[3], 0.5f);
+}
+
+TEST_F(ImageIoTest, MattesAreRawDataAndLumaMattesGetAlpha) {
+  writeFile("matte.png", 1, 1, 1, OIIO::TypeDesc::UINT8, {128 / 255.f});
+  ReadResult r = read("matte.png", true);
+  EXPECT_EQ(r.colourSpace, "raw");
+  EXPECT_NEAR(r.rgba.at(0, 0)[3], 128 / 255.0, 1e-6);
+  EXPECT_NEAR(r.rgba.at(0, 0)[0], (128 / 255.0) * (128 / 255.0), 1e-6);  // premultiplied grey
+}
+
+TEST_F(ImageIoTest, ColourSpaceOverrideAndRec709) {
+  writeFile("v.png", 1, 1, 3, OIIO::TypeDesc::UINT8, {128 / 255.f, 128 / 255.f, 128 / 255.f});
+  EXPECT_NEAR(read("v.png", false, "raw").rgba.at(0, 0)[0], 128 / 255.0, 1e-6);
+  // BT.709 inverse OETF above the linear toe: ((V + 0.099) / 1.099) ^ (1 / 0.45).
+  double v = 128 / 255.0;
+  EXPECT_NEAR(read("v.png", false, "Rec.709").rgba.at(0, 0)[0],
+              std::pow((v + 0.099) / 1.099, 1.0 / 0.45), 1e-4);
+}
+
+TEST_F(ImageIoTest, BadFilesGiveOneClearSentence) {
+  ReadRequest request;
+  request.what = "clip Source";
+  ReadResult result;
+  request.path = dir + "/missing.png";
+  Status status = readImage(*colour, request, &result);
+  ASSERT_FALSE(status.ok());
+  EXPECT_NE(status.message().find("missing.png"), std::string::npos);
+  EXPECT_NE(status.message().find("check the path"), std::string::npos);
+
+  std::ofstream(dir + "/corrupt.png") << "this is not a PNG file at all";
+  request.path = dir + "/corrupt.png";
+  status = readImage(*colour, request, &result);
+  ASSERT_FALSE(status.ok());
+  EXPECT_NE(status.message().find("corrupt"), std::string::npos) << status.message();
+  EXPECT_EQ(status.message().find('\n'), std::string::npos);
+
+  writeFile("nan.exr", 2, 1, 3, OIIO::TypeDesc::FLOAT, {0, 0, 0, 0, std::nanf(""), 0});
+  request.path = dir + "/nan.exr";
+  status = readImage(*colour, request, &result);
+  ASSERT_FALSE(status.ok());
+  EXPECT_NE(status.message().find("NaN"), std::string::npos);
+
+  writeFile("ok.png", 1, 1, 3, OIIO::TypeDesc::UINT8, {0, 0, 0});
+  request.path = dir + "/ok.png";
+  request.colourSpace = "NoSuchSpace";
+  status = readImage(*colour, request, &result);
+  ASSERT_FALSE(status.ok());
+  EXPECT_NE(status.message().find("NoSuchSpace"), std::string::npos);
+}
+
+TEST(DefaultColourSpace, FollowsTheFileKind) {
+  EXPECT_EQ(defaultColourSpace("png", false, false), "sRGB");
+  EXPECT_EQ(defaultColourSpace("tiff", false, false), "sRGB");
+  EXPECT_EQ(defaultColourSpace("tiff", true, false), "linear");
+  EXPECT_EQ(defaultColourSpace("openexr", false, false), "linear");
+  EXPECT_EQ(defaultColourSpace("hdr", true, false), "linear");
+  EXPECT_EQ(defaultColourSpace("png", false, true), "raw");
+}
+
+// ---- writing ----
+
+std::string slurp(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+}
+
+int filesIn(const std::string& dir) {
+  int n = 0;
+  DIR* d = ::opendir(dir.c_str());
+  while (dirent* e = ::readdir(d)) {
+    std::string name = e->d_name;
+    if (name != "." && name != "..") ++n;
+  }
+  ::closedir(d);
+  return n;
+}
+
+TEST_F(ImageIoTest, ExrHasRowsTopFirstHalfZipAndMetadata) {
+  Image image(3, 2, 4, 0.0f);
+  image.at(0, 0)[0] = 0.25f;  // bottom-left
+  image.at(2, 1)[1] = 0.5f;   // top-right
+  ExrWriteOptions options;
+  options.attributes = {{"crackfx:plugin", "org.example.effect"}, {"crackfx:param:gain", "2"}};
+  options.frame = 12;
+  std::string path = dir + "/frame.exr";
+  ASSERT_TRUE(writeExrAtomic(path, image, options).ok());
+  auto in = OIIO::ImageInput::open(path);
+  ASSERT_TRUE(in);
+  const OIIO::ImageSpec& spec = in->spec();
+  EXPECT_EQ(spec.format, OIIO::TypeDesc::HALF);
+  EXPECT_EQ(spec.get_string_attribute("compression"), "zip");
+  EXPECT_EQ(spec.get_string_attribute("crackfx:plugin"), "org.example.effect");
+  EXPECT_EQ(spec.get_string_attribute("crackfx:param:gain"), "2");
+  EXPECT_EQ(spec.get_int_attribute("crackfx:frame"), 12);
+  std::vector<float> px(3 * 2 * 4);
+  ASSERT_TRUE(in->read_image(0, 0, 0, 4, OIIO::TypeDesc::FLOAT, px.data()));
+  EXPECT_EQ(px[(1 * 3 + 0) * 4 + 0], 0.25f);  // file row 1 (bottom), x 0
+  EXPECT_EQ(px[(0 * 3 + 2) * 4 + 1], 0.5f);   // file row 0 (top), x 2
+}
+
+TEST_F(ImageIoTest, TwoWritesAreByteIdenticalAndLeaveNoTemporaryFiles) {
+  Image image(16, 8, 4, 0.125f);
+  ExrWriteOptions options;
+  options.floatPixels = true;
+  options.attributes = {{"crackfx:plugin", "x"}};
+  ASSERT_TRUE(writeExrAtomic(dir + "/a.exr", image, options).ok());
+  ::sleep(1);  // a clock-stamped header would differ now
+  ASSERT_TRUE(writeExrAtomic(dir + "/b.exr", image, options).ok());
+  std::string a = slurp(dir + "/a.exr"), b = slurp(dir + "/b.exr");
+  EXPECT_FALSE(a.empty());
+  EXPECT_EQ(a, b);
+  EXPECT_EQ(filesIn(dir), 2);
+}
+
+TEST_F(ImageIoTest, FailedWritesLeaveNothing) {
+  Image image(4, 4, 4, 1.0f);
+  Status status = writeExrAtomic(dir + "/no/such/folder/f.exr", image, {});
+  ASSERT_FALSE(status.ok());
+  EXPECT_NE(status.message().find("does not exist"), std::string::npos);
+  // The temporary file's name is taken by a folder: opening it fails midway.
+  std::string path = dir + "/blocked.exr";
+  ::mkdir((dir + "/.blocked.exr.tmp" + std::to_string(::getpid())).c_str(), 0755);
+  ::mkdir((dir + "/.blocked.exr.tmp" + std::to_string(::getpid()) + "/x").c_str(), 0755);
+  status = writeExrAtomic(path, image, {});
+  EXPECT_FALSE(status.ok());
+  struct stat st;
+  EXPECT_NE(::stat(path.c_str(), &st), 0);  // no final file
+}
+
+}  // namespace
+}  // namespace crackfx::io

@@ -1,0 +1,233 @@
+// The C++ API commands use (job/session.h), on the test plug-ins loaded in process: finding a
+// plug-in, choosing a context, an instance with in-memory clips, parameters, frames, tiles,
+// identity, failures, and the default region of definition of a generator.
+#include <gtest/gtest.h>
+
+#include <memory>
+
+#include "job/render_job.h"
+#include "job/session.h"
+
+namespace crackfx::job {
+namespace {
+
+class RecordingUi : public host::HostUi {
+ public:
+  void message(const std::string&, const std::string& type, const std::string& text) override {
+    messages.push_back(type + ": " + text);
+  }
+  std::vector<std::string> messages;
+};
+
+std::shared_ptr<const Image> plate() {
+  auto image = std::make_shared<Image>(5, 4, 4, 0.0f);
+  for (int y = 0; y < 4; ++y) {
+    for (int x = 0; x < 5; ++x) {
+      float* p = image->at(x, y);
+      p[0] = 0.1f * float(x);
+      p[1] = 0.2f * float(y);
+      p[2] = 0.05f;
+      p[3] = 1.0f;
+    }
+  }
+  return image;
+}
+
+class SessionTest : public ::testing::Test {
+ protected:
+  void open(const std::string& bundle, int threads = 2) {
+    SessionOptions options;
+    options.threads = threads;
+    options.pluginPaths = {std::string(CRACKFX_TEST_PLUGIN_DIR) + "/" + bundle};
+    options.standardPaths = false;
+    options.ui = &ui;
+    ASSERT_TRUE(Session::open(options, &session).ok());
+    ASSERT_TRUE(session->findPlugin("", &plugin).ok());
+  }
+  void createFilter() {
+    std::string context;
+    ASSERT_TRUE(session->chooseContext(*plugin, "", {"Source"}, &context).ok());
+    EXPECT_EQ(context, kOfxImageEffectContextFilter);
+    host::ProjectSettings project;
+    project.width = 5;
+    project.height = 4;
+    project.lastFrame = 10;
+    source = plate();
+    Status status = host::Instance::create(
+        *plugin, context, project,
+        {{"Source", std::make_shared<host::StillSource>(source, "plate")}}, &instance);
+    ASSERT_TRUE(status.ok()) << status.message();
+  }
+  void set(const std::vector<std::string>& args) {
+    std::vector<ParamSetting> settings;
+    for (const auto& arg : args) {
+      ParamSetting s;
+      ASSERT_TRUE(parseSetting(arg, &s).ok());
+      settings.push_back(s);
+    }
+    Status status = applySettings(*instance, settings, 1.0);
+    ASSERT_TRUE(status.ok()) << status.message();
+  }
+  Image render(double time, int tiles = 1) {
+    Image out;
+    Status status = instance->renderFrame(time, tiles, &out);
+    EXPECT_TRUE(status.ok()) << status.message();
+    return out;
+  }
+
+  RecordingUi ui;
+  std::unique_ptr<Session> session;
+  host::Plugin* plugin = nullptr;
+  std::shared_ptr<const Image> source;
+  std::unique_ptr<host::Instance> instance;  // destroyed before the session (declared after)
+};
+
+TEST_F(SessionTest, FindsTheOnlyPluginOfTheGivenBundle) {
+  open("GainInvert.ofx.bundle");
+  EXPECT_EQ(plugin->id(), "org.crackfx.test.GainInvert");
+  EXPECT_EQ(plugin->version(), "1.0");
+  host::Plugin* other = nullptr;
+  Status missing = session->findPlugin("org.crackfx.test.GainInvrt", &other);
+  ASSERT_FALSE(missing.ok());
+  EXPECT_NE(missing.message().find("did you mean 'org.crackfx.test.GainInvert'"),
+            std::string::npos);
+}
+
+TEST_F(SessionTest, GainMultipliesAndInvertInverts) {
+  open("GainInvert.ofx.bundle");
+  createFilter();
+  set({"gain=2"});
+  Image out = render(1);
+  EXPECT_FALSE(instance->lastFrameWasIdentity());
+  EXPECT_FLOAT_EQ(out.at(3, 2)[0], 2.0f * source->at(3, 2)[0]);
+  EXPECT_FLOAT_EQ(out.at(3, 2)[1], 2.0f * source->at(3, 2)[1]);
+  EXPECT_FLOAT_EQ(out.at(3, 2)[3], 1.0f);
+  set({"invert=true"});
+  out = render(1);
+  EXPECT_FLOAT_EQ(out.at(1, 1)[0], 1.0f - 2.0f * source->at(1, 1)[0]);
+  EXPECT_EQ(instance->leakedImages(), 0);
+}
+
+TEST_F(SessionTest, IdentityCopiesTheSource) {
+  open("GainInvert.ofx.bundle");
+  createFilter();
+  Image out = render(3);
+  EXPECT_TRUE(instance->lastFrameWasIdentity());
+  EXPECT_EQ(out.pixels, source->pixels);
+}
+
+TEST_F(SessionTest, KeyframesInterpolate) {
+  open("GainInvert.ofx.bundle");
+  createFilter();
+  set({"gain@1=0", "gain@5=4"});
+  EXPECT_EQ(render(1).at(4, 0)[0], 0.0f);
+  EXPECT_FLOAT_EQ(render(2).at(4, 0)[0], 1.0f * source->at(4, 0)[0]);  // gain 1: identity
+  EXPECT_FLOAT_EQ(render(4).at(4, 0)[0], 3.0f * source->at(4, 0)[0]);
+  EXPECT_FLOAT_EQ(render(9).at(4, 0)[0], 4.0f * source->at(4, 0)[0]);  // held after the last key
+}
+
+TEST_F(SessionTest, TilesAndThreadCountsGiveTheSameBits) {
+  open("GainInvert.ofx.bundle", 3);
+  createFilter();
+  set({"gain=1.7", "invert=1"});
+  Image whole = render(1, 1);
+  for (int tiles : {2, 3, 4, 100}) {
+    Image tiled = render(1, tiles);
+    EXPECT_EQ(tiled.pixels, whole.pixels) << tiles << " tiles";
+  }
+  EXPECT_EQ(instance->lastTiles(), 4);  // at most one strip per row
+}
+
+TEST_F(SessionTest, AFailingRenderSaysWhatThePluginSaid) {
+  open("GainInvert.ofx.bundle");
+  createFilter();
+  set({"failAtFrame=2"});
+  render(1);
+  Image out;
+  Status status = instance->renderFrame(2, 1, &out);
+  ASSERT_FALSE(status.ok());
+  EXPECT_NE(status.message().find("asked to fail at frame 2"), std::string::npos)
+      << status.message();
+  EXPECT_NE(status.message().find("org.crackfx.test.GainInvert"), std::string::npos);
+}
+
+TEST_F(SessionTest, UnknownParametersSuggestTheClosest) {
+  open("GainInvert.ofx.bundle");
+  createFilter();
+  ParamSetting s;
+  parseSetting("gian=2", &s);
+  Status status = applySettings(*instance, {s}, 1.0);
+  ASSERT_FALSE(status.ok());
+  EXPECT_NE(status.message().find("did you mean 'gain'"), std::string::npos) << status.message();
+  parseSetting("gain=11", &s);
+  status = applySettings(*instance, {s}, 1.0);
+  ASSERT_FALSE(status.ok());
+  EXPECT_NE(status.message().find("out of range"), std::string::npos);
+}
+
+TEST_F(SessionTest, UnknownClipsSuggestTheClosest) {
+  open("GainInvert.ofx.bundle");
+  std::string context;
+  Status status = session->chooseContext(*plugin, "", {"Sorce"}, &context);
+  ASSERT_FALSE(status.ok());
+  EXPECT_NE(status.message().find("did you mean 'Source'"), std::string::npos) << status.message();
+  status = session->chooseContext(*plugin, "generator", {"Source"}, &context);
+  EXPECT_FALSE(status.ok());
+  EXPECT_TRUE(session->chooseContext(*plugin, "general", {"Source"}, &context).ok());
+  EXPECT_EQ(context, kOfxImageEffectContextGeneral);
+}
+
+TEST_F(SessionTest, GeneratorFillsTheProjectByDefault) {
+  open("Checkerboard.ofx.bundle");
+  std::string context;
+  ASSERT_TRUE(session->chooseContext(*plugin, "", {}, &context).ok());
+  EXPECT_EQ(context, kOfxImageEffectContextGenerator);
+  host::ProjectSettings project;
+  project.width = 8;
+  project.height = 6;
+  ASSERT_TRUE(host::Instance::create(*plugin, context, project, {}, &instance).ok());
+  set({"size=2", "colour=1,0.5,0.25", "origin=1,0"});
+  Image out = render(1);
+  ASSERT_EQ(out.width, 8);
+  for (float* p = out.pixels.data(); p < out.pixels.data() + out.pixels.size(); p += 4) {
+    EXPECT_EQ(p[3], 1.0f);  // the whole project is rendered and opaque
+  }
+  // Squares of 2 from x = 1: pixel 0 is in square -1 (dark), pixels 1 and 2 in square 0 (lit).
+  EXPECT_EQ(out.at(0, 0)[0], 0.0f);
+  EXPECT_EQ(out.at(1, 0)[0], 1.0f);
+  EXPECT_EQ(out.at(2, 0)[1], 0.5f);
+  EXPECT_EQ(out.at(2, 0)[2], 0.25f);
+  EXPECT_EQ(out.at(1, 2)[0], 0.0f);  // one square up: dark
+  set({"pattern=Ramp"});
+  out = render(1);
+  EXPECT_FLOAT_EQ(out.at(0, 0)[0], 0.5f / 8.0f);
+}
+
+TEST_F(SessionTest, FramesGoToFilesWithMetadata) {
+  open("GainInvert.ofx.bundle");
+  createFilter();
+  set({"gain=2"});
+  char dir[] = "/tmp/crackfx_job_XXXXXX";
+  ASSERT_NE(::mkdtemp(dir), nullptr);
+  OutputOptions output;
+  output.pattern = std::string(dir) + "/f.####.exr";
+  int written = 0;
+  Status status = renderToFiles(*instance, {1, 2, 3}, output, nullptr, &written);
+  ASSERT_TRUE(status.ok()) << status.message();
+  EXPECT_EQ(written, 3);
+  auto meta = frameMetadata(*instance, 2.0);
+  EXPECT_EQ(meta[0].first, "crackfx:plugin");
+  EXPECT_EQ(meta[0].second, "org.crackfx.test.GainInvert");
+  bool sawGain = false;
+  for (const auto& [name, value] : meta)
+    sawGain = sawGain || (name == "crackfx:param:gain" && value == "2");
+  EXPECT_TRUE(sawGain);
+  output.pattern = std::string(dir) + "/single.exr";
+  status = renderToFiles(*instance, {1, 2}, output, nullptr, &written);
+  EXPECT_FALSE(status.ok());
+  EXPECT_NE(status.message().find("no frame number"), std::string::npos);
+  std::system((std::string("rm -rf ") + dir).c_str());
+}
+
+}  // namespace
+}  // namespace crackfx::job
