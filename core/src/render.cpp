@@ -4,7 +4,7 @@
 // 2. Centre samples for the window and a 1-pixel apron around it: blocks in the mask are traced
 //    as one 16-ray packet each (always the whole block, so a pixel's packet never depends on the
 //    window); everything else is the ground or the sky, decided analytically.
-// 3. Per pixel: if its 3x3 neighbourhood sees one face group, it is shaded once; otherwise it
+// 3. Per pixel: if its 4 neighbours see its face group, it is shaded once; otherwise it
 //    takes `edgeSamples` more samples at fixed sub-pixel positions (one packet per pixel) and
 //    each face group seen is shaded once, weighted by its share of the samples.
 #include <algorithm>
@@ -74,7 +74,7 @@ struct Sample {
 
 // The face seen through `s` when the fragments in `excluded` are taken away.
 int keyBehind(const Context& ctx, Sample s, const int* excluded, int excludedCount) {
-  const Vec3 dir = ctx.rays.direction(s.px, s.py);
+  const Vec3 dir = normalize(ctx.rays.direction(s.px, s.py));
   bool ground = false;
   const float tfar = float(ctx.rays.groundDistance(dir, ground));
   const float d[3] = {float(dir.x), float(dir.y), float(dir.z)};
@@ -146,12 +146,14 @@ Rgba shadeSide(const Context& ctx, const FaceGroup& g, int x, int y) {
   const InkParams& ink = frame.settings.ink;
   if (!ink.enabled || !(ink.width > 0)) return opaque(g.tone);
   const Vec2 c{(x + 0.5) / ctx.scale, (y + 0.5) / ctx.scale};
-  double nearest = std::numeric_limits<double>::infinity();
+  double nearest2 = std::numeric_limits<double>::infinity();
   for (int e = g.edgeBegin; e < g.edgeEnd; ++e) {
     const Edge& edge = frame.edges[e];
     if (!frame.inFront[edge.a] || !frame.inFront[edge.b]) continue;
-    nearest = std::min(nearest, distanceToSegment(c, frame.screen[edge.a], frame.screen[edge.b]));
+    nearest2 =
+        std::min(nearest2, squaredDistanceToSegment(c, frame.screen[edge.a], frame.screen[edge.b]));
   }
+  const double nearest = std::sqrt(nearest2);
   const float cover = float(std::clamp((ink.width - nearest) * ctx.scale + 0.5, 0.0, 1.0));
   Rgba out;
   for (int k = 0; k < 3; ++k) out.v[k] = g.tone[k] + (ink.colour[k] - g.tone[k]) * cover;
@@ -167,14 +169,12 @@ Rgba shadeKey(const Context& ctx, int key, int x, int y, Sample centre, Sample o
   return shadeSide(ctx, g, x, y);
 }
 
+// A pixel is on an edge when one of its 4 neighbours' centres sees another face: a straight edge
+// through the pixel always separates its centre from one of theirs.
 bool onEdge(const Context& ctx, int x, int y) {
   const int k = ctx.centres.key(x, y);
-  for (int dy = -1; dy <= 1; ++dy) {
-    for (int dx = -1; dx <= 1; ++dx) {
-      if (ctx.centres.key(x + dx, y + dy) != k) return true;
-    }
-  }
-  return false;
+  return ctx.centres.key(x - 1, y) != k || ctx.centres.key(x + 1, y) != k ||
+         ctx.centres.key(x, y - 1) != k || ctx.centres.key(x, y + 1) != k;
 }
 
 // The edge samples of pixel (x, y) as one packet: the same packet whatever the window.
@@ -196,42 +196,53 @@ void traceEdgeSamples(const Context& ctx, int x, int y, int n, Sample* samples, 
   for (int s = 0; s < n; ++s) keys[s] = ctx.keyOfHit(prim[s], ground[s]);
 }
 
-Rgba shadePixel(const Context& ctx, int x, int y) {
-  const int centreKey = ctx.centres.key(x, y);
+// A pixel on an edge: its edge samples, then each face group seen, in order of first sample,
+// shaded once and weighted by its share of the samples. Kept out of line: most pixels are not
+// on an edge, and this frame is large.
+[[gnu::noinline]] Rgba shadeEdgePixel(const Context& ctx, int x, int y) {
   const int n = ctx.frame.settings.edgeSamples;
-  const Sample centre{x + 0.5, y + 0.5};
-  int excluded[kMaxBehind];
-  if (n == 0 || !onEdge(ctx, x, y)) {
-    if (centreKey < 0) return backgroundAt(ctx, x, y);
-    return shadeKey(ctx, centreKey, x, y, centre, centre, excluded, 0);
-  }
-
   Sample samples[kMaxSamples];
   int keys[kMaxSamples];
-  samples[0] = centre;
-  keys[0] = centreKey;
+  samples[0] = {x + 0.5, y + 0.5};
+  keys[0] = ctx.centres.key(x, y);
   traceEdgeSamples(ctx, x, y, n, samples + 1, keys + 1);
 
-  // Each face group seen, in order of first sample, shaded once and weighted by its samples.
   Rgba sum;
   bool done[kMaxSamples] = {};
   const float weight = 1.0f / float(n + 1);
+  int excluded[kMaxBehind];
   for (int s = 0; s <= n; ++s) {
     if (done[s]) continue;
     int count = 0;
     for (int t = s; t <= n; ++t) {
       if (keys[t] == keys[s]) done[t] = true, ++count;
     }
-    const Rgba c = shadeKey(ctx, keys[s], x, y, centre, samples[s], excluded, 0);
+    const Rgba c = shadeKey(ctx, keys[s], x, y, samples[0], samples[s], excluded, 0);
     for (int k = 0; k < 4; ++k) sum.v[k] += c.v[k] * (weight * float(count));
   }
   return sum;
 }
 
 void shadeRow(const Context& ctx, const PixelRect& window, int y, const ImageView& out) {
+  const bool edges = ctx.frame.settings.edgeSamples > 0;
+  const Image& bg = *ctx.frame.background;
+  const bool bgRow = y >= 0 && y < bg.height;
   for (int x = window.x1; x < window.x2; ++x) {
-    const Rgba c = shadePixel(ctx, x, y);
-    std::copy(c.v, c.v + 4, out.at(x, y));
+    float* dst = out.at(x, y);
+    const int key = ctx.centres.key(x, y);
+    if (edges && onEdge(ctx, x, y)) {
+      const Rgba c = shadeEdgePixel(ctx, x, y);
+      std::copy(c.v, c.v + 4, dst);
+    } else if (key >= 0) {
+      const Sample centre{x + 0.5, y + 0.5};
+      int excluded[kMaxBehind];
+      const Rgba c = shadeKey(ctx, key, x, y, centre, centre, excluded, 0);
+      std::copy(c.v, c.v + 4, dst);
+    } else if (bgRow && x >= 0 && x < bg.width) {
+      std::copy(bg.at(x, y), bg.at(x, y) + 4, dst);
+    } else {
+      std::fill(dst, dst + 4, 0.0f);
+    }
   }
 }
 

@@ -22,9 +22,13 @@ struct PixelRays {
   const Camera& camera;
   double scale;  // image pixels per canonical pixel
 
-  // Unit direction of the ray through image-pixel position (px, py).
+  // Direction of the ray through image-pixel position (px, py), scaled to a unit component
+  // along the view axis (so distances along it are depths): no square root per ray.
   Vec3 direction(double px, double py) const {
-    return camera.ray({px / scale, py / scale}).direction;
+    const double k = 1.0 / (scale * camera.focal);
+    const double u = (px - 0.5 * camera.frameWidth * scale) * k;
+    const double v = (py - 0.5 * camera.frameHeight * scale) * k;
+    return camera.forward + camera.right * u + camera.up * v;
   }
   // Distance to the ground plane (setting `ground`), or infinity for rays that never meet it.
   double groundDistance(const Vec3& d, bool& ground) const {

@@ -49,11 +49,4 @@ void sampleBilinear(const Image& image, double u, double v, float rgba[4]) {
   }
 }
 
-double distanceToSegment(Vec2 p, Vec2 a, Vec2 b) {
-  const Vec2 ab = b - a;
-  const double len2 = dot(ab, ab);
-  const double s = len2 > 0 ? std::clamp(dot(p - a, ab) / len2, 0.0, 1.0) : 0.0;
-  return distance(p, a + ab * s);
-}
-
 }  // namespace crackfx::render

@@ -2,6 +2,8 @@
 // functions of their arguments (per-pixel work only, so tiles and threads never matter).
 #pragma once
 
+#include <cmath>
+
 #include "crackfx/geometry.h"
 #include "crackfx/image.h"
 #include "crackfx/render.h"
@@ -19,7 +21,17 @@ double bandFactor(double cosine, const LightParams& light);
 // its centre at (i + 0.5, j + 0.5); transparent outside the image.
 void sampleBilinear(const Image& image, double u, double v, float rgba[4]);
 
-// Distance from p to the segment [a, b].
-double distanceToSegment(Vec2 p, Vec2 a, Vec2 b);
+// Squared distance from p to the segment [a, b].
+inline double squaredDistanceToSegment(Vec2 p, Vec2 a, Vec2 b) {
+  const Vec2 ab = b - a, ap = p - a;
+  const double len2 = dot(ab, ab);
+  double s = len2 > 0 ? dot(ap, ab) / len2 : 0.0;
+  s = s < 0 ? 0 : (s > 1 ? 1 : s);
+  const Vec2 d = ap - ab * s;
+  return dot(d, d);
+}
+inline double distanceToSegment(Vec2 p, Vec2 a, Vec2 b) {
+  return std::sqrt(squaredDistanceToSegment(p, a, b));
+}
 
 }  // namespace crackfx::render

@@ -32,13 +32,11 @@ void markBlocks(const FractureFrame& frame, double scale, CentreSamples& c) {
   }
 }
 
-// Ground or sky at a pixel centre no fragment can reach: only the sign of the ray's height
-// matters, and it equals that of the unit direction used for traced blocks.
-int backgroundKey(const Camera& cam, double scale, int x, int y) {
-  const double cx = (x + 0.5) / scale - 0.5 * cam.frameWidth;
-  const double cy = (y + 0.5) / scale - 0.5 * cam.frameHeight;
-  const double dy = cam.forward.y * cam.focal + cam.right.y * cx + cam.up.y * cy;
-  return cam.position.y > 0 && dy < 0 ? kKeyGround : kKeyMiss;
+// Ground or sky at a pixel centre no fragment can reach (the same test as for traced rays).
+int backgroundKey(const PixelRays& rays, int x, int y) {
+  bool ground = false;
+  rays.groundDistance(rays.direction(x + 0.5, y + 0.5), ground);
+  return ground ? kKeyGround : kKeyMiss;
 }
 
 void traceBlock(const FractureFrame& frame, const PixelRays& rays, int x0, int y0,
@@ -78,8 +76,7 @@ void traceBlockRow(const FractureFrame& frame, double scale, int by, CentreSampl
     }
     for (int y = std::max(y0, a.y1); y < std::min(y0 + kBlock, a.y2); ++y) {
       for (int x = std::max(x0, a.x1); x < std::min(x0 + kBlock, a.x2); ++x) {
-        c.keys[std::size_t(y - a.y1) * a.width() + (x - a.x1)] =
-            backgroundKey(frame.camera, scale, x, y);
+        c.keys[std::size_t(y - a.y1) * a.width() + (x - a.x1)] = backgroundKey(rays, x, y);
       }
     }
   }
