@@ -93,9 +93,8 @@ void BM_ShadeWindow(benchmark::State& state) {
     for (int x = 0; x < kWidth; ++x) {
       const int k = centres.key(x, y);
       covered += k >= 0;
-      bool edge = false;
-      for (int d = 0; d < 9; ++d) edge = edge || centres.key(x + d % 3 - 1, y + d / 3 - 1) != k;
-      edges += edge;
+      edges += centres.key(x - 1, y) != k || centres.key(x + 1, y) != k ||
+               centres.key(x, y - 1) != k || centres.key(x, y + 1) != k;
     }
   }
   Image& out = scene().out;
