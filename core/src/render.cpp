@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <string>
 
 #include "crackfx/parallel.h"
 #include "render_passes.h"
@@ -263,6 +264,32 @@ void shadeWindow(const FractureFrame& frame, const CentreSamples& centres, const
 }  // namespace crackfx::render
 
 namespace crackfx {
+namespace {
+
+// Images must be at image pixels for this scale (one pixel of rounding either way).
+Status checkImageSize(const Image& image, const Camera& camera, double scale, const char* what) {
+  const double w = camera.frameWidth * scale, h = camera.frameHeight * scale;
+  if (std::fabs(image.width - w) <= 1.0 && std::fabs(image.height - h) <= 1.0) return {};
+  return Status::error("fracture render: the " + std::string(what) + " is " +
+                       std::to_string(image.width) + "x" + std::to_string(image.height) +
+                       " pixels, not the frame at render scale " + std::to_string(scale));
+}
+
+Status checkImages(const FractureFrame& frame, double scale) {
+  if (Status s = checkImageSize(*frame.background, frame.camera, scale, "background"); !s) {
+    return s;
+  }
+  for (int l = 0; l < kLayerCount; ++l) {
+    const std::string what = std::string(layerName(l)) + " texture";
+    if (frame.texture[l] == nullptr) continue;
+    if (Status s = checkImageSize(*frame.texture[l], frame.camera, scale, what.c_str()); !s) {
+      return s;
+    }
+  }
+  return {};
+}
+
+}  // namespace
 
 Status renderFractureFrame(const FractureFrame& frame, const PixelRect& window, double scale,
                            int threads, const ImageView& out) {
@@ -272,6 +299,7 @@ Status renderFractureFrame(const FractureFrame& frame, const PixelRect& window, 
   if (out.data == nullptr || out.channels != 4 || !(out.bounds.intersect(window) == window)) {
     return Status::error("fracture render: the output image does not cover the render window");
   }
+  if (Status s = checkImages(frame, scale); !s) return s;
   if (window.empty()) return Status::success();
   render::CentreSamples centres;
   render::traceCentres(frame, window, scale, threads, centres);

@@ -297,7 +297,9 @@ Status prepareFractureFrame(const FractureScene& scene, const std::vector<Pose>&
   if (Status s = validateScene(scene, poses); !s) return s;
   auto frame = std::make_shared<FractureFrame>();
   frame->camera = *scene.camera;
-  for (int l = 0; l < kLayerCount; ++l) frame->texture[l] = scene.texture[l];
+  for (int l = 0; l < kLayerCount; ++l) {
+    frame->texture[l] = validImage(scene.texture[l]) ? scene.texture[l] : nullptr;
+  }
   frame->background = scene.background;
   frame->settings = settings;
 

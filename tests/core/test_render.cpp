@@ -337,6 +337,10 @@ TEST(Render, BadInputsFailWithAMessage) {
   s = renderFracture(noTexture, poses, scene.settings, out.rect(), 1, 1, view);
   EXPECT_NE(s.message().find("texture"), std::string::npos);
 
+  Scene halfSize = scene;  // textures at scale 1 rendered at scale 0.5
+  s = renderFracture(halfSize.view(), poses, scene.settings, {0, 0, kW / 2, kH / 2}, 0.5, 1, view);
+  EXPECT_NE(s.message().find("render scale"), std::string::npos);
+
   s = renderFracture(scene.view(), poses, scene.settings, {0, 0, kW + 1, kH}, 1, 1, view);
   EXPECT_NE(s.message().find("window"), std::string::npos);
   EXPECT_FALSE(renderFracture(scene.view(), poses, scene.settings, out.rect(), 0, 1, view).ok());
