@@ -15,7 +15,7 @@ crackfx_target_options(crackfx_demo_preview)
 
 if(CRACKFX_BUILD_TESTS)
   include(GoogleTest)
-  add_executable(test_demo_scenes test_demo_scenes.cpp)
+  add_executable(test_demo_scenes test_demo_scenes.cpp test_draw2d.cpp)
   target_link_libraries(test_demo_scenes PRIVATE crackfx::demo_scenes GTest::gtest_main)
   crackfx_target_options(test_demo_scenes)
   gtest_discover_tests(test_demo_scenes DISCOVERY_TIMEOUT 60)

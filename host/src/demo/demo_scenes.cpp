@@ -30,7 +30,7 @@ void Sketch::tone(const Shape& part, const Shape& region, Rgb colour, double lin
 
 void Sketch::paintedShadow(const Shape& shape, Rgb tint, double softnessPx) {
   cover(frame, scene.shadowMatte, shape, softnessPx);
-  darken(frame, scene.plate, shape, tint, softnessPx);
+  darken(scene.plate, scene.shadowMatte, tint);
 }
 
 void Sketch::param(const std::string& name, double value, int decimals) {

@@ -7,13 +7,6 @@
 
 namespace crackfx::demo {
 
-double dot(V2 a, V2 b) {
-  return a.x * b.x + a.y * b.y;
-}
-double length(V2 a) {
-  return std::sqrt(dot(a, a));
-}
-
 Box unite(const Box& a, const Box& b) {
   if (a.empty()) return b;
   if (b.empty()) return a;
@@ -45,7 +38,7 @@ namespace {
 
 // Nearest point of the ellipse (rx, ry) to q in the first quadrant (q.x, q.y >= 0). Iterates on
 // the ellipse's evolute (the centres of curvature), which converges from any start; three
-// rounds are well below a hundredth of a pixel at any demo size.
+// rounds put the edge within a tenth of a pixel at 1080p, even for a 15:1 ellipse.
 V2 nearestOnEllipse(V2 q, double rx, double ry) {
   double tx = std::sqrt(0.5), ty = std::sqrt(0.5);
   const double c = rx * rx - ry * ry;
@@ -164,17 +157,32 @@ Shape halfPlane(V2 point, V2 insideNormal) {
 // ---------------------------------------------------------------------------------------------
 // Combinators
 
-Shape unite(const Shape& a, const Shape& b) {
-  return {[da = a.distance, db = b.distance](V2 p) { return std::min(da(p), db(p)); },
-          unite(a.bounds, b.bounds)};
+namespace {
+
+// Squared distance from p to a box (0 inside): no part of a shape is nearer than its bounds.
+double boxDistance2(V2 p, const Box& b) {
+  const double dx = std::max({b.x1 - p.x, 0.0, p.x - b.x2});
+  const double dy = std::max({b.y1 - p.y, 0.0, p.y - b.y2});
+  return dx * dx + dy * dy;
 }
 
+}  // namespace
+
+Shape unite(const Shape& a, const Shape& b) {
+  return unite(std::vector<Shape>{a, b});
+}
+
+// A part whose bounds are outside p and farther than the nearest part found so far cannot be
+// nearer: it is skipped, which keeps unions of many small parts cheap and changes no result.
 Shape unite(const std::vector<Shape>& parts) {
   Box bounds;
   for (const Shape& s : parts) bounds = unite(bounds, s.bounds);
   return {[parts](V2 p) {
             double d = std::numeric_limits<double>::infinity();
-            for (const Shape& s : parts) d = std::min(d, s.distance(p));
+            for (const Shape& s : parts) {
+              const double outside2 = boxDistance2(p, s.bounds);
+              if (outside2 == 0 || (d > 0 && outside2 < d * d)) d = std::min(d, s.distance(p));
+            }
             return d;
           },
           bounds};
@@ -239,10 +247,9 @@ Frame Frame::of(int width, int height) {
 
 namespace {
 
-// Blocks of 16, then 4, then single pixels: a block whose centre is farther from the edge than
-// its corners are (plus slack for rounding) is wholly inside or outside.
+// A block whose centre is farther from the edge than its corners are (plus slack for rounding)
+// is wholly inside or outside; other blocks split in four, down to single pixels.
 constexpr int kTopBlock = 16;
-constexpr int kSubBlock = 4;
 
 double reachOf(int size) {
   return 0.5 * size * 1.41421356 + 0.25;
@@ -284,13 +291,16 @@ struct Raster {
       }
     }
   }
-  void block(int bx, int by) const {
-    if (settle(bx, by, kTopBlock)) return;
-    for (int sy = by; sy < std::min(by + kTopBlock, y2); sy += kSubBlock) {
-      for (int sx = bx; sx < std::min(bx + kTopBlock, x2); sx += kSubBlock) {
-        if (!settle(sx, sy, kSubBlock)) pixels(sx, sy, kSubBlock);
-      }
-    }
+  // Quadtree: a block that cannot be settled from its centre is split in four, down to pixels.
+  void block(int bx, int by, int size) const {
+    if (bx >= x2 || by >= y2) return;
+    if (size == 1) return pixels(bx, by, 1);
+    if (settle(bx, by, size)) return;
+    const int half = size / 2;
+    block(bx, by, half);
+    block(bx + half, by, half);
+    block(bx, by + half, half);
+    block(bx + half, by + half, half);
   }
 };
 
@@ -308,7 +318,7 @@ void rasterise(const Frame& frame, const Shape& shape, double softness,
   const int y2 = std::clamp(int(std::ceil(hi.y)) + 1, 0, frame.height);
   const Raster raster{frame, shape, softness, x2, y2, visit};
   for (int by = y1; by < y2; by += kTopBlock) {
-    for (int bx = x1; bx < x2; bx += kTopBlock) raster.block(bx, by);
+    for (int bx = x1; bx < x2; bx += kTopBlock) raster.block(bx, by, kTopBlock);
   }
 }
 
@@ -322,13 +332,17 @@ void paint(const Frame& frame, DemoImage& canvas, const Shape& shape, Rgb colour
   });
 }
 
-void darken(const Frame& frame, DemoImage& canvas, const Shape& shape, Rgb tint, double softness) {
-  rasterise(frame, shape, softness, [&](int x, int y, float c) {
-    float* px = canvas.at(x, y);
-    px[0] *= 1.0f + (tint.r - 1.0f) * c;
-    px[1] *= 1.0f + (tint.g - 1.0f) * c;
-    px[2] *= 1.0f + (tint.b - 1.0f) * c;
-  });
+void darken(DemoImage& canvas, const DemoImage& matte, Rgb tint) {
+  for (int y = 0; y < canvas.height; ++y) {
+    for (int x = 0; x < canvas.width; ++x) {
+      const float c = matte.at(x, y)[0];
+      if (c <= 0) continue;
+      float* px = canvas.at(x, y);
+      px[0] *= 1.0f + (tint.r - 1.0f) * c;
+      px[1] *= 1.0f + (tint.g - 1.0f) * c;
+      px[2] *= 1.0f + (tint.b - 1.0f) * c;
+    }
+  }
 }
 
 void cover(const Frame& frame, DemoImage& matte, const Shape& shape, double softness) {

@@ -10,6 +10,7 @@
 // from the edge, which is what keeps a 1080p scene in a few tens of milliseconds.
 #pragma once
 
+#include <cmath>
 #include <cstdint>
 #include <functional>
 #include <vector>
@@ -33,8 +34,12 @@ inline V2 operator*(V2 a, double s) {
 inline V2 lerp(V2 a, V2 b, double t) {
   return a + (b - a) * t;
 }
-double dot(V2 a, V2 b);
-double length(V2 a);
+inline double dot(V2 a, V2 b) {
+  return a.x * b.x + a.y * b.y;
+}
+inline double length(V2 a) {
+  return std::sqrt(dot(a, a));
+}
 
 // An axis-aligned box in scene units; an empty box has x1 > x2.
 struct Box {
@@ -105,9 +110,8 @@ void rasterise(const Frame& frame, const Shape& shape, double softness,
 // Painting on an RGBA canvas (premultiplied, opaque colours).
 void paint(const Frame& frame, DemoImage& canvas, const Shape& shape, Rgb colour,
            double softness = 1.0);
-// Multiplies the canvas by `tint` where the shape covers it (a painted shadow).
-void darken(const Frame& frame, DemoImage& canvas, const Shape& shape, Rgb tint,
-            double softness = 1.0);
+// Multiplies the canvas by `tint` in proportion to a one-channel matte (a painted shadow).
+void darken(DemoImage& canvas, const DemoImage& matte, Rgb tint);
 // Coverage into a one-channel matte, keeping the larger value where the matte already has one.
 void cover(const Frame& frame, DemoImage& matte, const Shape& shape, double softness = 1.0);
 

@@ -26,8 +26,12 @@ void drawRoom(Sketch& s) {
   }
   const V2 vanish{0, kHorizon};
   for (int i = -9; i <= 9; ++i) {
-    const V2 near{i * 0.5, -0.6};
-    s.fill(taperedCapsule(lerp(vanish, near, 0.12), 0.0008, near, 0.0045), woodLine);
+    // Boards run from near the vanishing point to just below the frame, widening as they come.
+    const double t1 = 0.12, t2 = (kHorizon + 0.05) / (kHorizon + 0.6);
+    const V2 end{i * 0.5, -0.6};
+    s.fill(taperedCapsule(lerp(vanish, end, t1), 0.0008, lerp(vanish, end, t2),
+                          0.0008 + 0.0037 * (t2 - t1) / (1 - t1)),
+           woodLine);
   }
   s.line(below(kHorizon), style().inkWidth);
 }

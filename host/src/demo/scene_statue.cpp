@@ -118,7 +118,8 @@ void drawSquare(Sketch& s) {
   for (int i = -14; i <= 14; ++i) {
     const double x = i * 2.5 + 1.25;
     const V2 far{focal * x / 60, kHorizon - focal * eye / 60};
-    const V2 near{focal * x / 4, kHorizon - focal * eye / 4};
+    const double nearZ = focal * eye / (kHorizon + 0.05);  // just below the frame
+    const V2 near{focal * x / nearZ, kHorizon - focal * eye / nearZ};
     s.fill(taperedCapsule(far, 0.0004, near, 0.0035), joint);
   }
 }
