@@ -2,6 +2,7 @@
 
 #include <charconv>
 #include <cmath>
+#include <cstdint>
 
 #include "demo/scene_kit.h"
 
@@ -17,6 +18,20 @@ std::string formatNumber(double value, int decimals) {
   const auto result =
       std::to_chars(buffer, buffer + sizeof(buffer), value, std::chars_format::fixed, decimals);
   return std::string(buffer, result.ptr);
+}
+
+double hash01(int i) {
+  std::uint32_t x = std::uint32_t(i) * 0x9E3779B9u;
+  x ^= x >> 16;
+  x *= 0x85EBCA6Bu;
+  x ^= x >> 13;
+  x *= 0xC2B2AE35u;
+  x ^= x >> 16;
+  return x / 4294967296.0;
+}
+
+Span spanOf(double from, double to, double spacing) {
+  return {int(std::floor(from / spacing)) - 1, int(std::ceil(to / spacing)) + 1};
 }
 
 void Sketch::inked(const Shape& shape, Rgb colour, double lineWidth) {

@@ -99,6 +99,8 @@ struct Frame {
   V2 toPixel(V2 p) const { return {originX + p.x * unit, originY + p.y * unit}; }
   double sceneLeft() const { return -originX / unit; }
   double sceneRight() const { return (width - originX) / unit; }
+  double sceneBottom() const { return -originY / unit; }
+  double sceneTop() const { return (height - originY) / unit; }
 };
 
 // Antialiased coverage of a shape at every pixel: the box-filtered step of the distance, over

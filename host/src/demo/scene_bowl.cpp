@@ -21,13 +21,20 @@ void drawRoom(Sketch& s) {
   const Rgb wood = srgb(0xc98f5a), woodLine = srgb(0xa8743f), wall = srgb(0xeadcb9);
   floorAndWall(s, kHorizon, wood, wall);
   // Wallpaper stripes, then floor boards converging on the vanishing point in the middle.
-  for (int i = -6; i <= 6; ++i) {
-    s.fill(intersect(box({i * 0.2, 1.0}, {0.05, 0.5}), above(kHorizon)), srgb(0xe5d5b1));
+  const Frame& f = s.frame;
+  const Span stripes = spanOf(f.sceneLeft(), f.sceneRight(), 0.2);
+  for (int i = stripes.first; i <= stripes.last; ++i) {
+    s.fill(intersect(box({i * 0.2, 0.5 * (kHorizon + f.sceneTop() + 0.1)},
+                         {0.05, 0.5 * (f.sceneTop() + 0.1 - kHorizon)}),
+                     above(kHorizon)),
+           srgb(0xe5d5b1));
   }
+  // Boards run from near the vanishing point to just below the frame, widening as they come.
+  // Board i passes through (0.5 i, -0.6); enough of them to reach the frame's sides.
   const V2 vanish{0, kHorizon};
-  for (int i = -9; i <= 9; ++i) {
-    // Boards run from near the vanishing point to just below the frame, widening as they come.
-    const double t1 = 0.12, t2 = (kHorizon + 0.05) / (kHorizon + 0.6);
+  const double t1 = 0.12, t2 = (kHorizon - f.sceneBottom() + 0.05) / (kHorizon + 0.6);
+  const double reach = std::max(-f.sceneLeft(), f.sceneRight()) / (0.5 * t1);
+  for (int i = -int(reach) - 1; i <= int(reach) + 1; ++i) {
     const V2 end{i * 0.5, -0.6};
     s.fill(taperedCapsule(lerp(vanish, end, t1), 0.0008, lerp(vanish, end, t2),
                           0.0008 + 0.0037 * (t2 - t1) / (1 - t1)),

@@ -126,10 +126,14 @@ void drawLawnAndSky(Sketch& s, const HouseFrame& h) {
     s.inked(puff, srgb(0xffffff), st.thinWidth);
     s.tone(puff, intersect(puff, below(c.y - 0.012)), srgb(0xdbeefa), st.thinWidth);
   }
-  const Shape hills = intersect(
-      unite({ellipse({-0.75, kHorizon}, 0.32, 0.075), ellipse({-0.25, kHorizon}, 0.28, 0.05),
-             ellipse({0.45, kHorizon}, 0.36, 0.085), ellipse({0.95, kHorizon}, 0.25, 0.06)}),
-      above(kHorizon - 0.01));
+  // Rolling hills along the horizon, as many as the frame is wide.
+  std::vector<Shape> humps;
+  const Span hillSpan = spanOf(s.frame.sceneLeft() - 0.4, s.frame.sceneRight() + 0.4, 0.5);
+  for (int k = hillSpan.first; k <= hillSpan.last; ++k) {
+    humps.push_back(ellipse({k * 0.5 + 0.15 * hash01(3 * k), kHorizon},
+                            0.24 + 0.12 * hash01(3 * k + 1), 0.045 + 0.04 * hash01(3 * k + 2)));
+  }
+  const Shape hills = intersect(unite(humps), above(kHorizon - 0.01));
   s.inked(hills, srgb(0x9dcf79), st.thinWidth);
   s.fill(below(kHorizon), srgb(0x8cc152));
   s.fill(intersect(below(kHorizon), above(kHorizon - 0.035)), srgb(0x7db447));

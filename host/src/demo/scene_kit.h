@@ -64,6 +64,15 @@ void floorAndWall(Sketch& s, double horizonY, Rgb floor, Rgb wall);
 
 std::string formatNumber(double value, int decimals);
 
+// A deterministic value in [0, 1) for an integer (scenery variation without a random generator).
+double hash01(int i);
+
+// Integers i with i * spacing covering [from, to], one more on each side.
+struct Span {
+  int first, last;
+};
+Span spanOf(double from, double to, double spacing);
+
 // The three scenes (scene_bowl.cpp, scene_house.cpp, scene_statue.cpp).
 void drawBowl(Sketch& s);
 void drawHouse(Sketch& s);

@@ -99,26 +99,30 @@ void drawSquare(Sketch& s) {
   s.fill(above(kHorizon), srgb(0xa9daf2));
   s.fill(intersect(above(kHorizon), below(kHorizon + 0.1)), srgb(0xcbe9f7));
   std::vector<Shape> bushes;
-  for (int i = -12; i <= 12; ++i) {
-    const double x = i * 0.085;
-    bushes.push_back(circle({x, kHorizon + 0.02 + 0.012 * ((i * 7 + 12) % 3)}, 0.06));
+  const Span row = spanOf(s.frame.sceneLeft(), s.frame.sceneRight(), 0.085);
+  for (int i = row.first; i <= row.last; ++i) {
+    bushes.push_back(circle({i * 0.085, kHorizon + 0.02 + 0.012 * (((i * 7) % 3 + 3) % 3)}, 0.06));
   }
   const Shape hedge = intersect(unite(bushes), above(kHorizon - 0.01));
   s.inked(hedge, srgb(0x6ea95a), st.thinWidth);
   s.tone(hedge, intersect(hedge, below(kHorizon + 0.03)), srgb(0x5a9149), st.thinWidth);
   s.fill(below(kHorizon), srgb(0xd9cfbc));
   s.line(below(kHorizon), st.thinWidth);
-  // Paving slabs: rows every 3 m and joints every 2.5 m seen from 1.7 m up.
-  const double eye = 1.7, focal = 1.6;
+  // Paving slabs: rows every 3 m and joints every 2.5 m seen from 1.7 m up, out to 32 m.
+  const double eye = 1.7, focal = 1.6, farZ = 32;
+  const double nearZ = focal * eye / (kHorizon - s.frame.sceneBottom() + 0.05);  // below frame
   const Rgb joint = srgb(0xb9ad97);
-  for (double z = 5; z < 32; z += 3) {
+  for (double z = 5 - 3 * std::ceil((5 - nearZ) / 3); z < farZ; z += 3) {
     const double y = kHorizon - focal * eye / z;
-    s.fill(box({0, y}, {2, 0.0006 + 0.004 / z * 5}), joint);
+    s.fill(box({0, y},
+               {2 * std::max(-s.frame.sceneLeft(), s.frame.sceneRight()), 0.0006 + 0.004 / z * 5}),
+           joint);
   }
-  for (int i = -14; i <= 14; ++i) {
+  const double halfWidth = std::max(-s.frame.sceneLeft(), s.frame.sceneRight());
+  const Span joints = spanOf(-halfWidth * nearZ / focal, halfWidth * nearZ / focal, 2.5);
+  for (int i = joints.first; i <= joints.last; ++i) {
     const double x = i * 2.5 + 1.25;
-    const V2 far{focal * x / 60, kHorizon - focal * eye / 60};
-    const double nearZ = focal * eye / (kHorizon + 0.05);  // just below the frame
+    const V2 far{focal * x / farZ, kHorizon - focal * eye / farZ};
     const V2 near{focal * x / nearZ, kHorizon - focal * eye / nearZ};
     s.fill(taperedCapsule(far, 0.0004, near, 0.0035), joint);
   }

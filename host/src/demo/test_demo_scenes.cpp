@@ -114,6 +114,18 @@ TEST(DemoScenes, EverySceneDrawsAtSeveralSizesWithValidImages) {
   }
 }
 
+TEST(DemoScenes, TinyFramesStillDraw) {
+  for (const std::string& name : demoSceneNames()) {
+    for (const auto& [w, h] : std::vector<std::pair<int, int>>{{16, 16}, {40, 16}, {16, 64}}) {
+      const DemoScene s = make(name, w, h);
+      ASSERT_EQ(s.frontMatte.pixels.size(), std::size_t(w) * h);
+      float peak = 0;
+      for (float v : s.frontMatte.pixels) peak = std::max(peak, v);
+      EXPECT_GT(peak, 0.5f) << name << " " << w << "x" << h;
+    }
+  }
+}
+
 TEST(DemoScenes, MattesHaveAntialiasedEdges) {
   for (const std::string& name : demoSceneNames()) {
     const DemoScene s = make(name, 960, 540);
