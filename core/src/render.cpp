@@ -39,13 +39,7 @@ struct Context {
   const FractureFrame& frame;
   const CentreSamples& centres;
   PixelRays rays;
-  double scale;
-  float origin[3];
-
-  int keyOfHit(int prim, bool ground) const {
-    if (prim != kNoHit) return frame.triangleGroup[prim];
-    return ground ? kKeyGround : kKeyMiss;
-  }
+  float origin[3];  // the camera, for Embree
 };
 
 struct Rgba {
@@ -98,10 +92,9 @@ int keyBehind(const Context& ctx, Sample s, const int* excluded, int excludedCou
 bool restPosition(const Context& ctx, const FaceGroup& g, Sample s, Vec2& rest) {
   if (!g.mapped) return false;
   const Camera& cam = ctx.frame.camera;
-  const double u = s.px / ctx.scale, v = s.py / ctx.scale;
-  const Vec3 d = cam.forward * cam.focal + cam.right * (u - 0.5 * cam.frameWidth) +
-                 cam.up * (v - 0.5 * cam.frameHeight);
-  const double nd = dot(g.normal, d), k = g.offset - dot(g.normal, cam.position);
+  const double u = s.px / ctx.rays.scale, v = s.py / ctx.rays.scale;
+  const double nd = dot(g.normal, ctx.rays.direction(s.px, s.py));
+  const double k = g.offset - dot(g.normal, cam.position);
   if (!(nd * k > 0)) return false;  // the plane is met behind the camera, or never
   const double* h = g.toRest;
   const double hz = h[6] * u + h[7] * v + h[8];
@@ -126,7 +119,8 @@ Rgba shadeFront(const Context& ctx, const FaceGroup& g, int x, int y, Sample cen
     if (!restPosition(ctx, g, own, rest)) return opaque(g.tone);
   }
   Rgba c;
-  sampleBilinear(*ctx.frame.texture[f.layer], rest.x * ctx.scale, rest.y * ctx.scale, c.v);
+  sampleBilinear(*ctx.frame.texture[f.layer], rest.x * ctx.rays.scale, rest.y * ctx.rays.scale,
+                 c.v);
   const float coverage = c.v[3];
   if (coverage >= 1.0f) return c;
   Rgba behind;
@@ -146,7 +140,7 @@ Rgba shadeSide(const Context& ctx, const FaceGroup& g, int x, int y) {
   const FractureFrame& frame = ctx.frame;
   const InkParams& ink = frame.settings.ink;
   if (!ink.enabled || !(ink.width > 0)) return opaque(g.tone);
-  const Vec2 c{(x + 0.5) / ctx.scale, (y + 0.5) / ctx.scale};
+  const Vec2 c{(x + 0.5) / ctx.rays.scale, (y + 0.5) / ctx.rays.scale};
   double nearest2 = std::numeric_limits<double>::infinity();
   for (int e = g.edgeBegin; e < g.edgeEnd; ++e) {
     const Edge& edge = frame.edges[e];
@@ -155,7 +149,7 @@ Rgba shadeSide(const Context& ctx, const FaceGroup& g, int x, int y) {
         std::min(nearest2, squaredDistanceToSegment(c, frame.screen[edge.a], frame.screen[edge.b]));
   }
   const double nearest = std::sqrt(nearest2);
-  const float cover = float(std::clamp((ink.width - nearest) * ctx.scale + 0.5, 0.0, 1.0));
+  const float cover = float(std::clamp((ink.width - nearest) * ctx.rays.scale + 0.5, 0.0, 1.0));
   Rgba out;
   for (int k = 0; k < 3; ++k) out.v[k] = g.tone[k] + (ink.colour[k] - g.tone[k]) * cover;
   out.v[3] = 1.0f;
@@ -194,7 +188,7 @@ void traceEdgeSamples(const Context& ctx, int x, int y, int n, Sample* samples, 
   int prim[kMaxPacket];
   std::fill(prim, prim + n, kNoHit);
   if (ctx.centres.traced(x, y)) ctx.frame.bvh.intersect(packet, true, prim);
-  for (int s = 0; s < n; ++s) keys[s] = ctx.keyOfHit(prim[s], ground[s]);
+  for (int s = 0; s < n; ++s) keys[s] = keyOfHit(ctx.frame, prim[s], ground[s]);
 }
 
 // A pixel on an edge: its edge samples, then each face group seen, in order of first sample,
@@ -226,24 +220,19 @@ void traceEdgeSamples(const Context& ctx, int x, int y, int n, Sample* samples, 
 
 void shadeRow(const Context& ctx, const PixelRect& window, int y, const ImageView& out) {
   const bool edges = ctx.frame.settings.edgeSamples > 0;
-  const Image& bg = *ctx.frame.background;
-  const bool bgRow = y >= 0 && y < bg.height;
   for (int x = window.x1; x < window.x2; ++x) {
-    float* dst = out.at(x, y);
     const int key = ctx.centres.key(x, y);
+    Rgba c;
     if (edges && onEdge(ctx, x, y)) {
-      const Rgba c = shadeEdgePixel(ctx, x, y);
-      std::copy(c.v, c.v + 4, dst);
-    } else if (key >= 0) {
+      c = shadeEdgePixel(ctx, x, y);
+    } else if (key < 0) {  // most of the frame
+      c = backgroundAt(ctx, x, y);
+    } else {
       const Sample centre{x + 0.5, y + 0.5};
       int excluded[kMaxBehind];
-      const Rgba c = shadeKey(ctx, key, x, y, centre, centre, excluded, 0);
-      std::copy(c.v, c.v + 4, dst);
-    } else if (bgRow && x >= 0 && x < bg.width) {
-      std::copy(bg.at(x, y), bg.at(x, y) + 4, dst);
-    } else {
-      std::fill(dst, dst + 4, 0.0f);
+      c = shadeKey(ctx, key, x, y, centre, centre, excluded, 0);
     }
+    std::copy(c.v, c.v + 4, out.at(x, y));
   }
 }
 
@@ -254,7 +243,6 @@ void shadeWindow(const FractureFrame& frame, const CentreSamples& centres, const
   const Context ctx{frame,
                     centres,
                     {frame.camera, scale},
-                    scale,
                     {float(frame.camera.position.x), float(frame.camera.position.y),
                      float(frame.camera.position.z)}};
   parallelFor(window.height(), threads,

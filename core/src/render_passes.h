@@ -37,6 +37,12 @@ struct PixelRays {
   }
 };
 
+// The key of a traced sample: the face group of the primitive hit, else ground or sky.
+inline int keyOfHit(const FractureFrame& frame, int prim, bool ground) {
+  if (prim != kNoHit) return frame.triangleGroup[prim];
+  return ground ? kKeyGround : kKeyMiss;
+}
+
 // What each pixel centre of a window and of the 1-pixel apron around it sees: a face group, or
 // kKeyGround / kKeyMiss.
 struct CentreSamples {
