@@ -7,5 +7,8 @@ foreach(test_source ${CRACKFX_CORE_TESTS})
   target_link_libraries(${test_name} PRIVATE crackfx::core GTest::gtest_main GTest::gmock)
   target_include_directories(${test_name} PRIVATE ${PROJECT_SOURCE_DIR}/core/src)
   crackfx_target_options(${test_name})
-  gtest_discover_tests(${test_name} PROPERTIES LABELS "unit;core" DISCOVERY_TIMEOUT 60)
+  gtest_discover_tests(${test_name} DISCOVERY_TIMEOUT 60)
 endforeach()
+
+# Labels for every test of this folder (gtest_discover_tests PROPERTIES would split a list).
+set_property(DIRECTORY PROPERTY LABELS unit core)
