@@ -13,12 +13,12 @@
 namespace crackfx {
 
 struct CrackStyle {
-  double width0 = 1.2;       // W0, canonical pixels
-  double widthSpeed = 4.0;   // dW, canonical pixels per second of age
-  double widthMax = 4.0;     // canonical pixels
-  double zigAmplitude = 1.5;   // canonical pixels, perpendicular to the edge
+  double width0 = 1.2;          // W0, canonical pixels
+  double widthSpeed = 4.0;      // dW, canonical pixels per second of age
+  double widthMax = 4.0;        // canonical pixels
+  double zigAmplitude = 1.5;    // canonical pixels, perpendicular to the edge
   double zigWavelength = 14.0;  // canonical pixels between zig corners
-  double tipTaper = 10.0;      // canonical pixels over which the growing tip narrows to nothing
+  double tipTaper = 10.0;       // canonical pixels over which the growing tip narrows to nothing
   float ink[3] = {0.015f, 0.012f, 0.01f};  // scene-linear RGB
   double opacity = 1.0;
   std::uint64_t seed = 1;
@@ -29,16 +29,44 @@ Status validate(const CrackStyle& style);
 // The zig polyline of one edge, with each point's arc length along the straight edge.
 struct CrackPath {
   int edge = -1;
-  std::vector<Vec2> points;   // canonical pixels, from node a to node b
+  std::vector<Vec2> points;   // canonical pixels, from node a to node b (exactly the nodes)
   std::vector<double> along;  // arc length along the straight edge of each point
 };
+// Deterministic in (style.seed, layer, edge id): corners alternate sides, with keyed jitter.
 std::vector<CrackPath> buildCrackPaths(const CrackGraph& graph, const CrackStyle& style, int layer);
 
-// Ink coverage in [0, 1] at time t of every pixel of `window` (image pixels at `scale` image px
-// per canonical px), written into `coverage` (1 channel, window-sized, pixel (0,0) = window
-// corner). Each pixel's value depends only on its own position: tiles agree with whole frames.
+// The stroke segments of one layer that have ink at time t, ready to rasterise any window.
+// Holds pointers to its arguments: they must outlive it.
+struct CrackStrokes {
+  struct Segment {
+    Vec2 p0, p1;            // image pixels
+    double u0 = 0, u1 = 0;  // arc length along the edge at p0, p1 (canonical pixels)
+    int edge = -1;
+    PixelRect box;  // image pixels the stroke may touch
+  };
+  std::vector<Segment> segments;
+  const CrackGraph* graph = nullptr;
+  const CrackTiming* timing = nullptr;
+  CrackStyle style;
+  double t = 0, scale = 1;
+};
+CrackStrokes strokeCracks(const CrackGraph& graph, const std::vector<CrackPath>& paths,
+                          const CrackTiming& timing, const CrackStyle& style, double t,
+                          double scale);
+
+// Ink coverage in [0, 1] of every pixel of `window` (image pixels), combined by max into
+// `coverage` (1 channel, window-sized, pixel (0,0) = window corner; must be zeroed or hold an
+// earlier coverage). Each pixel's value depends only on its own position: tiles agree with whole
+// frames and threads with one thread, bit for bit.
+void rasterizeStrokes(const CrackStrokes& strokes, const PixelRect& window, Image& coverage);
+
+// strokeCracks + rasterizeStrokes into a fresh window-sized coverage image.
 void rasterizeCracks(const CrackGraph& graph, const std::vector<CrackPath>& paths,
                      const CrackTiming& timing, const CrackStyle& style, double t, double scale,
                      const PixelRect& window, Image& coverage);
+
+// Width of the ink (canonical pixels) at a point of age `age` seconds: W0 + dW * age, clamped,
+// narrowed over the last tipTaper pixels behind a moving front (`speed`, pixels per second).
+double crackWidth(const CrackStyle& style, double age, double speed);
 
 }  // namespace crackfx

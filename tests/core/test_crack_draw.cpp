@@ -1,0 +1,175 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "crack_scenes.h"
+#include "crackfx/cells.h"
+#include "crackfx/contours.h"
+#include "crackfx/crack_draw.h"
+
+namespace crackfx {
+namespace {
+
+struct Cracked {
+  std::vector<Polygon> islands;
+  LayerCells cells;
+  CrackTiming timing;
+  std::vector<CrackPath> paths;
+  CrackStyle style;
+};
+
+// A disc of radius 80 (canonical) cracking from near its centre from t = 0.1 at 400 px/s.
+Cracked disc() {
+  Cracked c;
+  c.islands = traceContours(test::matteOf(test::disc({100, 100}, 80), 200, 200), 1.0,
+                            defaultContourParams());
+  SiteParams sp;
+  sp.count = 30;
+  EXPECT_TRUE(buildCells(c.islands, placeSites(c.islands, 0, sp, {}), 0, 0, c.cells).ok());
+  ImpactPoint i;
+  i.enabled = true;
+  i.position = {105, 95};
+  i.startTime = 0.1;
+  CrackTimingParams tp;
+  tp.initialLength = 10;
+  tp.speed = 400;
+  EXPECT_TRUE(computeCrackTiming(c.cells.graph, c.islands, {i}, 0, tp, c.timing).ok());
+  c.style = defaultCrackStyle();
+  c.style.width0 = 1.5;
+  c.style.widthSpeed = 8;
+  c.style.widthMax = 4;
+  c.style.zigAmplitude = 2;
+  c.style.zigWavelength = 10;
+  c.paths = buildCrackPaths(c.cells.graph, c.style, 0);
+  return c;
+}
+
+Image coverageAt(const Cracked& c, double t, double scale, const PixelRect& window) {
+  Image cov;
+  rasterizeCracks(c.cells.graph, c.paths, c.timing, c.style, t, scale, window, cov);
+  return cov;
+}
+
+double total(const Image& img) {
+  double s = 0;
+  for (float v : img.pixels) s += v;
+  return s;
+}
+
+TEST(CrackDraw, PathsZigAlongTheirEdgeAndEndExactlyAtTheNodes) {
+  const Cracked c = disc();
+  ASSERT_EQ(c.paths.size(), c.cells.graph.edges.size());
+  bool anyZig = false;
+  for (const CrackPath& p : c.paths) {
+    const CrackEdge& e = c.cells.graph.edges[p.edge];
+    const Vec2 a = c.cells.graph.nodes[e.a].position, b = c.cells.graph.nodes[e.b].position;
+    EXPECT_EQ(p.points.front(), a);  // bit for bit: paths of neighbouring edges join
+    EXPECT_EQ(p.points.back(), b);
+    EXPECT_EQ(p.along.front(), 0.0);
+    EXPECT_EQ(p.along.back(), e.length);
+    const Vec2 dir = (b - a) * (1.0 / e.length);
+    for (std::size_t k = 0; k < p.points.size(); ++k) {
+      if (k > 0) {
+        EXPECT_GT(p.along[k], p.along[k - 1]);
+      }
+      const double off = std::fabs(cross(dir, p.points[k] - a));
+      EXPECT_LE(off, c.style.zigAmplitude + 1e-9);
+      anyZig = anyZig || off > 0.5;
+    }
+  }
+  EXPECT_TRUE(anyZig);
+  EXPECT_EQ(buildCrackPaths(c.cells.graph, c.style, 0)[3].points, c.paths[3].points);
+  CrackStyle other = c.style;
+  other.seed = 9;
+  bool differs = false;
+  const auto o = buildCrackPaths(c.cells.graph, other, 0);
+  for (std::size_t k = 0; k < o.size(); ++k) differs = differs || o[k].points != c.paths[k].points;
+  EXPECT_TRUE(differs);
+}
+
+TEST(CrackDraw, NoInkBeforeTheStartAndCoverageNeverDecreases) {
+  const Cracked c = disc();
+  const PixelRect w{0, 0, 200, 200};
+  EXPECT_EQ(total(coverageAt(c, 0.099, 1.0, w)), 0.0);
+  EXPECT_EQ(total(coverageAt(c, 0.1, 1.0, w)), 0.0);  // age 0: the tip has no width yet
+  Image previous = coverageAt(c, 0.1, 1.0, w);
+  double previousTotal = 0;
+  for (double t : {0.11, 0.15, 0.2, 0.3, 0.5, 0.8, 2.0}) {
+    const Image cov = coverageAt(c, t, 1.0, w);
+    for (std::size_t i = 0; i < cov.pixels.size(); ++i) {
+      ASSERT_GE(cov.pixels[i], previous.pixels[i]) << "t=" << t << " pixel " << i;
+      ASSERT_LE(cov.pixels[i], 1.0f);
+    }
+    if (t <= 0.3) {  // still growing and widening
+      EXPECT_GT(total(cov), previousTotal) << t;
+    }
+    previousTotal = total(cov);
+    previous = cov;
+  }
+  // Fully cracked and widened: ink along every edge, about width x length in all.
+  double length = 0;
+  for (const CrackEdge& e : c.cells.graph.edges) length += e.length;
+  EXPECT_NEAR(previousTotal, 4.0 * length, 0.25 * 4.0 * length);
+}
+
+TEST(CrackDraw, WindowsAndTilesAgreeBitForBit) {
+  const Cracked c = disc();
+  const Image whole = coverageAt(c, 0.3, 1.0, {0, 0, 200, 200});
+  for (const PixelRect& tile : {PixelRect{0, 0, 67, 131}, PixelRect{67, 0, 200, 131},
+                                PixelRect{0, 131, 113, 200}, PixelRect{113, 131, 200, 200}}) {
+    const Image part = coverageAt(c, 0.3, 1.0, tile);
+    for (int y = tile.y1; y < tile.y2; ++y) {
+      for (int x = tile.x1; x < tile.x2; ++x) {
+        ASSERT_EQ(part.at(x - tile.x1, y - tile.y1)[0], whole.at(x, y)[0]) << x << "," << y;
+      }
+    }
+  }
+}
+
+TEST(CrackDraw, HalfScaleLooksLikeTheFullFrameDownsampled) {
+  const Cracked c = disc();
+  const Image full = coverageAt(c, 0.35, 1.0, {0, 0, 200, 200});
+  const Image half = coverageAt(c, 0.35, 0.5, {0, 0, 100, 100});
+  double diff = 0, mass = 0;
+  for (int y = 0; y < 100; ++y) {
+    for (int x = 0; x < 100; ++x) {
+      const double down = 0.25 * (full.at(2 * x, 2 * y)[0] + full.at(2 * x + 1, 2 * y)[0] +
+                                  full.at(2 * x, 2 * y + 1)[0] + full.at(2 * x + 1, 2 * y + 1)[0]);
+      diff += std::fabs(down - half.at(x, y)[0]);
+      mass += down;
+    }
+  }
+  // Loose: the same ink in the same places (a box-filtered line is not exactly the mean of four
+  // box-filtered half-pixels along diagonals).
+  EXPECT_NEAR(total(half) * 4, total(full), 0.1 * total(full));
+  EXPECT_LT(diff, 0.2 * mass);
+}
+
+TEST(CrackDraw, WidthGrowsWithAgeClampsAndTapersAtTheTip) {
+  CrackStyle s = defaultCrackStyle();
+  s.width0 = 2;
+  s.widthSpeed = 10;
+  s.widthMax = 5;
+  s.tipTaper = 10;
+  EXPECT_EQ(crackWidth(s, -0.1, 100), 0.0);
+  EXPECT_EQ(crackWidth(s, 0.0, 100), 0.0);
+  EXPECT_NEAR(crackWidth(s, 0.05, 100), 0.5 * (2 + 0.5), 1e-12);  // 5 px behind the tip
+  EXPECT_NEAR(crackWidth(s, 0.2, 100), 4.0, 1e-12);
+  EXPECT_NEAR(crackWidth(s, 5.0, 100), 5.0, 1e-12);
+}
+
+TEST(CrackDraw, ValidateNamesTheParameter) {
+  CrackStyle s;
+  s.opacity = 2;
+  EXPECT_NE(validate(s).message().find("Ink Opacity"), std::string::npos);
+  s = CrackStyle();
+  s.zigWavelength = std::nan("");
+  EXPECT_NE(validate(s).message().find("Zigzag Spacing"), std::string::npos);
+  s = CrackStyle();
+  s.ink[1] = std::nanf("");
+  EXPECT_NE(validate(s).message().find("Ink Colour"), std::string::npos);
+  EXPECT_TRUE(validate(CrackStyle()).ok());
+}
+
+}  // namespace
+}  // namespace crackfx
