@@ -156,38 +156,104 @@ class TimingBuilder {
     }
   }
 
-  // Parts of an island's graph that no front reaches (Voronoi edges cut apart by the outline) are
-  // lit one after another, earliest first, from the cracked node whose jump arrives soonest.
+  // Where each outline node sits: its ring (numbered over all islands) and arc length along it.
+  struct RingPlace {
+    int ring = -1;
+    double along = 0, ringLength = 0;
+  };
+  std::vector<RingPlace> ringPlaces() const {
+    std::vector<RingPlace> places(g_.nodes.size());
+    std::vector<const Ring*> rings;
+    std::vector<int> ringIsland;
+    for (std::size_t k = 0; k < islands_.size(); ++k) {
+      rings.push_back(&islands_[k].outer);
+      ringIsland.push_back(int(k));
+      for (const Ring& h : islands_[k].holes) {
+        rings.push_back(&h);
+        ringIsland.push_back(int(k));
+      }
+    }
+    for (std::size_t n = 0; n < g_.nodes.size(); ++n) {
+      if (!g_.nodes[n].onContour) continue;
+      const Vec2 p = g_.nodes[n].position;
+      double bestDistance = kNever;
+      for (std::size_t r = 0; r < rings.size(); ++r) {
+        if (ringIsland[r] != g_.nodes[n].island) continue;
+        const Ring& ring = *rings[r];
+        double along = 0;
+        for (std::size_t i = 0; i < ring.size(); ++i) {
+          const Vec2 a = ring[i], b = ring[(i + 1) % ring.size()];
+          const Vec2 ab = b - a;
+          const double len = length(ab);
+          const double u = len > 0 ? std::clamp(dot(p - a, ab) / (len * len), 0.0, 1.0) : 0.0;
+          const double d = distance(p, a + ab * u);
+          if (d < bestDistance) {
+            bestDistance = d;
+            places[n].ring = int(r);
+            places[n].along = along + u * len;
+          }
+          along += len;
+        }
+        if (places[n].ring == int(r)) places[n].ringLength = along;
+      }
+    }
+    return places;
+  }
+
+  // Parts of an island's graph that no front reaches (Voronoi edges cut apart by a concave
+  // outline or a hole) are lit one after another, earliest first, by a crack that runs on along
+  // the outline from a cracked outline node at the crack speed. Only a part that touches no
+  // outline a crack reached is lit by a straight jump from the nearest cracked node.
   void jumpToUnreachedParts() {
     const auto& times = out_.nodeTime;
     if (std::all_of(times.begin(), times.end(), [](double t) { return std::isfinite(t); })) return;
     std::vector<int> component;
     graphComponents(g_, component);
+    const std::vector<RingPlace> place = ringPlaces();
     const std::size_t n = g_.nodes.size();
     std::vector<double> best(n, kNever);
     std::vector<int> bestFrom(n, -1);
+    bool straight = false;
+    auto offer = [&](std::size_t m, int from, double t) {
+      if (t < best[m] || (t == best[m] && from < bestFrom[m])) {
+        best[m] = t;
+        bestFrom[m] = from;
+      }
+    };
     auto relaxFrom = [&](int from) {
+      const RingPlace& pf = place[from];
       for (std::size_t m = 0; m < n; ++m) {
         if (std::isfinite(out_.nodeTime[m]) || g_.nodes[m].island != g_.nodes[from].island)
           continue;
-        const double t = out_.nodeTime[from] +
-                         distance(g_.nodes[m].position, g_.nodes[from].position) / p_.speed;
-        if (t < best[m] || (t == best[m] && from < bestFrom[m])) {
-          best[m] = t;
-          bestFrom[m] = from;
+        if (pf.ring >= 0 && place[m].ring == pf.ring) {
+          const double d = std::fabs(place[m].along - pf.along);
+          offer(m, from, out_.nodeTime[from] + std::min(d, pf.ringLength - d) / p_.speed);
+        } else if (straight) {
+          const double d = distance(g_.nodes[m].position, g_.nodes[from].position);
+          offer(m, from, out_.nodeTime[from] + d / p_.speed);
         }
       }
     };
-    for (std::size_t k = 0; k < n; ++k) {
-      if (std::isfinite(out_.nodeTime[k])) relaxFrom(int(k));
-    }
+    auto relaxAllTimed = [&] {
+      for (std::size_t k = 0; k < n; ++k) {
+        if (std::isfinite(out_.nodeTime[k])) relaxFrom(int(k));
+      }
+    };
+    relaxAllTimed();
     for (;;) {
       int target = -1;
       for (std::size_t m = 0; m < n; ++m) {
         if (std::isfinite(out_.nodeTime[m]) || !std::isfinite(best[m])) continue;
         if (target < 0 || best[m] < best[target]) target = int(m);
       }
-      if (target < 0) return;
+      if (target < 0) {
+        const bool left =
+            std::any_of(times.begin(), times.end(), [](double t) { return !std::isfinite(t); });
+        if (!left || straight) return;
+        straight = true;  // the outline leads nowhere new: allow straight jumps
+        relaxAllTimed();
+        continue;
+      }
       CrackSeed seed;
       seed.node = target;
       seed.start = best[target];

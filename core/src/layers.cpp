@@ -161,7 +161,8 @@ Status checkInputs(const LayerInputs& in) {
                          " channels: connect an RGB or RGBA plate");
   }
   int x = 0, y = 0;
-  if (findNonFinite(plate, x, y)) {
+  // The plate matters only to the textures: the crack frame passes its pixels through.
+  if (in.withTextures && findNonFinite(plate, x, y)) {
     return Status::error("Source has NaN or infinite values (first at pixel " + std::to_string(x) +
                          ", " + std::to_string(y) + "): clamp or fix the plate upstream");
   }

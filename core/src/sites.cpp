@@ -17,12 +17,27 @@ constexpr int kCandidatesPerSite = 12;
 constexpr int kAttemptsPerCandidate = 64;    // rejection tries for one candidate inside the island
 constexpr double kMinSpacingFraction = 0.5;  // of the local spacing: closer candidates are refused
 constexpr double kCentralFloor = 1.0 / 64;   // Central density never drops below this (of its peak)
+constexpr double kDomainGrid = 8.0;          // canonical pixels: see samplingBox()
+
+// The box candidates are drawn in: the island's bounds rounded out to a coarse canonical grid.
+// The same object traced at another render scale has bounds a fraction of a pixel apart; on the
+// grid they are (almost always) the same box, so the candidates and hence the sites are the same
+// and a proxy render shows the full render's cracks.
+Box2 samplingBox(const Polygon& island) {
+  const Box2 b = bounds(island);
+  Box2 q;
+  q.extend({std::floor(b.min.x / kDomainGrid) * kDomainGrid,
+            std::floor(b.min.y / kDomainGrid) * kDomainGrid});
+  q.extend({std::ceil(b.max.x / kDomainGrid) * kDomainGrid,
+            std::ceil(b.max.y / kDomainGrid) * kDomainGrid});
+  return q;
+}
 
 // Fast inside test: a coarse grid over the island's bounds whose cells are classified once;
 // only cells the outline crosses need the exact even-odd test.
 class InsideGrid {
  public:
-  explicit InsideGrid(const Polygon& island) : island_(island), box_(bounds(island)) {
+  explicit InsideGrid(const Polygon& island) : island_(island), box_(samplingBox(island)) {
     const double w = box_.max.x - box_.min.x, h = box_.max.y - box_.min.y;
     const double cell = std::max(std::max(w, h) / 64.0, 1e-6);
     nx_ = std::max(1, int(std::ceil(w / cell)));
