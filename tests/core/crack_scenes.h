@@ -3,6 +3,7 @@
 // pixel differs from its neighbours.
 #pragma once
 
+#include <algorithm>
 #include <cmath>
 #include <functional>
 
@@ -75,6 +76,19 @@ inline Image plateOf(const Image& matte) {
     }
   }
   return p;
+}
+
+// Fast antialiased matte of an ellipse (one distance estimate per pixel), for big frames.
+inline Image ellipseMatte(Vec2 c, double rx, double ry, int w, int h, double scale = 1.0) {
+  Image m(w, h, 1);
+  for (int y = 0; y < h; ++y) {
+    for (int x = 0; x < w; ++x) {
+      const double px = ((x + 0.5) / scale - c.x) / rx, py = ((y + 0.5) / scale - c.y) / ry;
+      const double d = (std::sqrt(px * px + py * py) - 1.0) * std::min(rx, ry) * scale;
+      m.at(x, y)[0] = float(std::clamp(0.5 - d, 0.0, 1.0));
+    }
+  }
+  return m;
 }
 
 inline double matteArea(const Image& matte, double scale = 1.0) {

@@ -1,0 +1,453 @@
+#include "scene.h"
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <cstring>
+#include <exception>
+#include <functional>
+#include <future>
+#include <map>
+#include <mutex>
+#include <sstream>
+
+#include "crackfx/contours.h"
+#include "crackfx/parallel.h"
+#include "crackfx/rng.h"
+#include "raster.h"
+
+namespace crackfx::scene {
+namespace {
+
+// ---- keys -------------------------------------------------------------------------------
+
+std::uint64_t bitsOf(double v) {
+  std::uint64_t b;
+  std::memcpy(&b, &v, sizeof b);
+  return b;
+}
+
+// Content hash of an image in fixed chunks of rows combined in order: the value does not depend
+// on `threads`. A null image hashes to a marker distinct from any image.
+std::uint64_t hashInput(const Image* image, int threads) {
+  if (image == nullptr) return 0x6e6f20696d616765ull;
+  constexpr int kRows = 32;
+  const int chunks = std::max(1, (image->height + kRows - 1) / kRows);
+  std::vector<std::uint64_t> part(chunks, 0);
+  const std::size_t rowFloats = std::size_t(image->width) * image->channels;
+  parallelFor(chunks, threads, [&](int c) {
+    std::uint64_t h = mix64(std::uint64_t(c));
+    const int end = std::min(image->height, (c + 1) * kRows);
+    for (int y = c * kRows; y < end; ++y) {
+      const float* row = image->row(y);
+      std::size_t i = 0;
+      for (; i + 1 < rowFloats; i += 2) {
+        std::uint64_t word;
+        std::memcpy(&word, row + i, sizeof word);
+        h = mix64(h ^ word);
+      }
+      if (i < rowFloats) {
+        std::uint32_t last;
+        std::memcpy(&last, row + i, sizeof last);
+        h = mix64(h ^ last);
+      }
+    }
+    part[c] = h;
+  });
+  std::uint64_t h = hashKey(std::uint64_t(image->width), std::uint64_t(image->height),
+                            std::uint64_t(image->channels));
+  for (std::uint64_t p : part) h = mix64(h ^ p);
+  return h;
+}
+
+struct KeyBuilder {
+  std::uint64_t h = 0x637261636b667821ull;
+  KeyBuilder& add(std::uint64_t v) {
+    h = mix64(h ^ v);
+    return *this;
+  }
+  KeyBuilder& add(double v) { return add(bitsOf(v)); }
+  KeyBuilder& add(int v) { return add(std::uint64_t(std::int64_t(v))); }
+};
+
+// What the mattes layer set depends on: the matte clips, the plate's size, the scale.
+std::uint64_t mattesKeyOf(const EffectInputs& in, int threads) {
+  KeyBuilder k;
+  k.add(hashInput(in.frontMatte, threads)).add(hashInput(in.backMatte, threads));
+  k.add(hashInput(in.shadowMatte, threads)).add(in.renderScale);
+  if (in.source != nullptr) k.add(in.source->width).add(in.source->height).add(in.source->channels);
+  return k.h;
+}
+
+bool anyCentral(const EffectParams& p) {
+  return p.sites[kFrontLayer].distribution == SiteDistribution::Central ||
+         p.sites[kBackLayer].distribution == SiteDistribution::Central;
+}
+
+std::vector<Vec2> impactPositions(const EffectParams& p) {
+  std::vector<Vec2> out;
+  for (const ImpactPoint& i : p.impacts) {
+    if (i.enabled) out.push_back(i.position);
+  }
+  return out;
+}
+
+// What the cells depend on: the mattes, the contour and site parameters, and (for Central sites)
+// the impact positions.
+std::uint64_t sceneKeyOf(std::uint64_t mattesKey, const EffectParams& p) {
+  KeyBuilder k;
+  k.add(mattesKey);
+  k.add(p.contours.threshold).add(p.contours.simplifyTolerance).add(p.contours.minArea);
+  for (const SiteParams& s : p.sites) {
+    k.add(s.count).add(int(s.distribution)).add(s.falloff).add(s.seed);
+  }
+  if (anyCentral(p)) {
+    for (Vec2 v : impactPositions(p)) k.add(v.x).add(v.y);
+  }
+  return k.h;
+}
+
+// ---- a small LRU cache of things built once ------------------------------------------------
+
+// Entries are built outside the lock by the first caller; later callers for the same key wait
+// for that build instead of repeating it. Least recently used finished entries are dropped
+// beyond `capacity`; holders of a shared_ptr keep theirs alive.
+template <class T>
+class BuildCache {
+ public:
+  explicit BuildCache(std::size_t capacity) : capacity_(capacity) {}
+
+  using Builder = std::function<Status(std::shared_ptr<T>&)>;
+
+  Status get(std::uint64_t key, const Builder& build, std::shared_ptr<const T>& out) {
+    std::shared_ptr<Entry> entry;
+    bool mine = false;
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      auto it = entries_.find(key);
+      if (it == entries_.end()) {
+        entry = std::make_shared<Entry>();
+        entry->future = entry->promise.get_future().share();
+        entries_[key] = entry;
+        mine = true;
+      } else {
+        entry = it->second;
+      }
+      entry->lastUse = ++clock_;
+    }
+    if (mine) {
+      Result r;
+      std::shared_ptr<T> value;
+      try {
+        r.status = build(value);
+      } catch (const std::exception& e) {
+        r.status =
+            Status::error(std::string("internal error while building the scene: ") + e.what());
+      } catch (...) {
+        r.status = Status::error("internal error while building the scene");
+      }
+      r.value = std::move(value);
+      entry->promise.set_value(r);
+      std::lock_guard<std::mutex> lock(mutex_);
+      evict();
+    }
+    const Result& r = entry->future.get();
+    out = r.value;
+    return r.status;
+  }
+
+  void clear() {
+    std::lock_guard<std::mutex> lock(mutex_);
+    for (auto it = entries_.begin(); it != entries_.end();) {
+      it = ready(*it->second) ? entries_.erase(it) : std::next(it);
+    }
+  }
+
+ private:
+  struct Result {
+    Status status;
+    std::shared_ptr<const T> value;
+  };
+  struct Entry {
+    std::promise<Result> promise;
+    std::shared_future<Result> future;
+    std::uint64_t lastUse = 0;
+  };
+  static bool ready(const Entry& e) {
+    return e.future.wait_for(std::chrono::seconds(0)) == std::future_status::ready;
+  }
+  void evict() {
+    while (entries_.size() > capacity_) {
+      auto oldest = entries_.end();
+      for (auto it = entries_.begin(); it != entries_.end(); ++it) {
+        if (ready(*it->second) &&
+            (oldest == entries_.end() || it->second->lastUse < oldest->second->lastUse)) {
+          oldest = it;
+        }
+      }
+      if (oldest == entries_.end()) return;  // all still building
+      entries_.erase(oldest);
+    }
+  }
+
+  std::size_t capacity_;
+  std::mutex mutex_;
+  std::map<std::uint64_t, std::shared_ptr<Entry>> entries_;
+  std::uint64_t clock_ = 0;
+};
+
+// A 1080p layer set is ~40 MB (mattes), with textures ~150 MB; scenes are small besides.
+BuildCache<Layers>& matteCache() {
+  static BuildCache<Layers> cache(4);
+  return cache;
+}
+BuildCache<Layers>& textureCache() {
+  static BuildCache<Layers> cache(2);
+  return cache;
+}
+BuildCache<Scene>& sceneCache() {
+  static BuildCache<Scene> cache(8);
+  return cache;
+}
+
+LayerInputs layerInputs(const EffectInputs& in, int threads, bool textures) {
+  LayerInputs l;
+  l.plate = in.source;
+  l.frontMatte = in.frontMatte;
+  l.backMatte = in.backMatte;
+  l.backTexture = in.backTexture;
+  l.background = in.background;
+  l.shadowMatte = in.shadowMatte;
+  l.scale = in.renderScale;
+  l.threads = threads;
+  l.withTextures = textures;
+  return l;
+}
+
+std::string number(double v) {
+  std::ostringstream s;
+  s << v;
+  return s.str();
+}
+
+Status noIsland(int layer, const ContourParams& c) {
+  const std::string clip = layer == kFrontLayer ? "FrontMatte" : "BackMatte";
+  return Status::error(clip + " has nothing to crack: no part of it above Matte Threshold " +
+                       number(c.threshold) + " covers Minimum Island Area (" + number(c.minArea) +
+                       " square pixels); lower those or fix the matte");
+}
+
+std::atomic<int> builtScenes{0};
+
+Status buildScene(const std::shared_ptr<const Layers>& layers, const EffectParams& p,
+                  std::uint64_t key, std::uint64_t mattesKey, std::shared_ptr<Scene>& out) {
+  ++builtScenes;
+  auto s = std::make_shared<Scene>();
+  s->layers = layers;
+  s->layerCount = layers->hasBack() ? 2 : 1;
+  s->scale = layers->scale;
+  s->frameWidth = int(std::lround(layers->width / layers->scale));
+  s->frameHeight = int(std::lround(layers->height / layers->scale));
+  s->key = key;
+  s->mattesKey = mattesKey;
+  const std::vector<Vec2> impacts = impactPositions(p);
+  int firstCellId = 0;
+  for (int l = 0; l < s->layerCount; ++l) {
+    LayerGeometry& g = s->layer[l];
+    g.islands = traceContours(layers->matte[l], layers->scale, p.contours);
+    if (g.islands.empty()) return noIsland(l, p.contours);
+    const std::vector<Vec2> sites = placeSites(g.islands, l, p.sites[l], impacts);
+    if (Status st = buildCells(g.islands, sites, l, firstCellId, g.cells); !st) return st;
+    firstCellId += int(g.cells.cells.size());
+    for (const Polygon& island : g.islands) {
+      const Box2 b = bounds(island);
+      s->objectBounds.extend(b.min);
+      s->objectBounds.extend(b.max);
+    }
+  }
+  out = std::move(s);
+  return Status::success();
+}
+
+// ---- the crack frame -------------------------------------------------------------------------
+
+struct LayerStrokes {
+  CrackStrokes strokes;
+  bool any = false;
+};
+
+LayerStrokes strokesOf(const Scene& s, const Cracks& c, const CrackStyle& style, int layer,
+                       double t) {
+  LayerStrokes out;
+  if (layer >= s.layerCount || t < c.timing[layer].start) return out;
+  out.strokes =
+      strokeCracks(s.layer[layer].cells.graph, c.paths[layer], c.timing[layer], style, t, s.scale);
+  out.any = !out.strokes.segments.empty();
+  return out;
+}
+
+}  // namespace
+
+std::vector<Cell> Scene::allCells() const {
+  std::vector<Cell> cells;
+  for (int l = 0; l < layerCount; ++l) {
+    cells.insert(cells.end(), layer[l].cells.cells.begin(), layer[l].cells.cells.end());
+  }
+  return cells;
+}
+
+Status acquireScene(const EffectInputs& inputs, const EffectParams& params, int threads,
+                    std::shared_ptr<const Scene>& scene) {
+  const std::uint64_t mattesKey = mattesKeyOf(inputs, threads);
+  std::shared_ptr<const Layers> layers;
+  Status s = matteCache().get(
+      mattesKey,
+      [&](std::shared_ptr<Layers>& out) {
+        auto l = std::make_shared<Layers>();
+        Status st = buildLayers(layerInputs(inputs, threads, false), *l);
+        out = std::move(l);
+        return st;
+      },
+      layers);
+  if (!s) return s;
+  const std::uint64_t key = sceneKeyOf(mattesKey, params);
+  return sceneCache().get(
+      key,
+      [&](std::shared_ptr<Scene>& out) { return buildScene(layers, params, key, mattesKey, out); },
+      scene);
+}
+
+Status acquireTextures(const Scene& scene, const EffectInputs& inputs, int threads,
+                       std::shared_ptr<const Layers>& layers) {
+  KeyBuilder k;
+  k.add(scene.mattesKey).add(hashInput(inputs.source, threads));
+  k.add(hashInput(inputs.backTexture, threads)).add(hashInput(inputs.background, threads));
+  return textureCache().get(
+      k.h,
+      [&](std::shared_ptr<Layers>& out) {
+        auto l = std::make_shared<Layers>(*scene.layers);
+        Status st = buildLayerTextures(layerInputs(inputs, threads, true), *l);
+        out = std::move(l);
+        return st;
+      },
+      layers);
+}
+
+Status computeCracks(const Scene& scene, const EffectParams& p, Cracks& out,
+                     Diagnostics* diagnostics) {
+  out = Cracks();
+  const LayerGeometry& front = scene.layer[kFrontLayer];
+  if (Status s = computeCrackTiming(front.cells.graph, front.islands, p.impacts, 0.0, p.timing,
+                                    out.timing[kFrontLayer]);
+      !s) {
+    return s;
+  }
+  double firstImpact = kNever;
+  for (const ImpactPoint& i : p.impacts) {
+    if (i.enabled) firstImpact = std::min(firstImpact, i.startTime);
+  }
+  out.start = out.timing[kFrontLayer].start;
+  out.release = out.timing[kFrontLayer].complete;
+  if (scene.layerCount > 1) {
+    // AfterFront: the back half starts when the front half has cracked through, keeping the
+    // impacts' relative timing; Delay: a fixed delay after each impact.
+    const double offset = p.timing.backStart == BackStart::AfterFront
+                              ? out.timing[kFrontLayer].complete + p.timing.backDelay - firstImpact
+                              : p.timing.backDelay;
+    const LayerGeometry& back = scene.layer[kBackLayer];
+    if (Status s = computeCrackTiming(back.cells.graph, back.islands, p.impacts, offset, p.timing,
+                                      out.timing[kBackLayer]);
+        !s) {
+      return s;
+    }
+    out.start = std::min(out.start, out.timing[kBackLayer].start);
+    out.release = std::max(out.release, out.timing[kBackLayer].complete);
+  }
+  for (int l = 0; l < scene.layerCount; ++l) {
+    out.paths[l] = buildCrackPaths(scene.layer[l].cells.graph, p.style, l);
+  }
+  if (diagnostics == nullptr) return Status::success();
+  for (std::size_t i = 0; i < p.impacts.size(); ++i) {
+    if (!p.impacts[i].enabled) continue;
+    bool inside = false;
+    for (int l = 0; l < scene.layerCount; ++l)
+      inside = inside || out.timing[l].impactIsland[i] >= 0;
+    if (inside) continue;
+    std::string where;
+    for (const CrackSeed& seed : out.timing[kFrontLayer].seeds) {
+      if (seed.impact == int(i) && seed.from < 0) {
+        const Vec2 v = front.cells.graph.nodes[seed.node].position;
+        where = " (" + number(std::round(v.x)) + ", " + number(std::round(v.y)) + ")";
+        break;
+      }
+    }
+    const Vec2 at = p.impacts[i].position;
+    diagnostics->warn("Impact " + std::to_string(i + 1) + " at (" + number(std::round(at.x)) +
+                      ", " + number(std::round(at.y)) +
+                      ") is outside the object: the crack starts from the nearest crack vertex" +
+                      where + "; move the impact onto the object");
+  }
+  return Status::success();
+}
+
+void renderCrackFrame(const Scene& s, const Cracks& c, const CrackStyle& style, const Image& plate,
+                      double t, const PixelRect& window, int threads, const ImageView& out) {
+  const LayerStrokes front = strokesOf(s, c, style, kFrontLayer, t);
+  const LayerStrokes back = strokesOf(s, c, style, kBackLayer, t);
+  const Layers& layers = *s.layers;
+  const float opacity = float(style.opacity);
+  detail::forTiles(window, threads, [&](const PixelRect& tile) {
+    Image coverFront(tile.width(), tile.height(), 1), coverBack(tile.width(), tile.height(), 1);
+    if (front.any) rasterizeStrokes(front.strokes, tile, coverFront);
+    if (back.any) rasterizeStrokes(back.strokes, tile, coverBack);
+    for (int y = tile.y1; y < tile.y2; ++y) {
+      for (int x = tile.x1; x < tile.x2; ++x) {
+        float* dst = out.at(x, y);
+        if (x < 0 || y < 0 || x >= plate.width || y >= plate.height) {
+          std::fill(dst, dst + 4, 0.0f);
+          continue;
+        }
+        std::memcpy(dst, plate.at(x, y), 4 * sizeof(float));
+        const float cb = coverBack.at(x - tile.x1, y - tile.y1)[0];
+        const float cf = coverFront.at(x - tile.x1, y - tile.y1)[0];
+        if (cb > 0) inkAtop(dst, style.ink, cb * opacity * layers.backVisible.at(x, y)[0]);
+        if (cf > 0) inkAtop(dst, style.ink, cf * opacity * layers.matte[kFrontLayer].at(x, y)[0]);
+      }
+    }
+  });
+}
+
+void crackedTexture(const Scene& s, const Cracks& c, const Layers& textures,
+                    const CrackStyle& style, int layer, double t, int threads, Image& out) {
+  const Image& texture = textures.texture[layer];
+  if (out.width == texture.width && out.height == texture.height && out.channels == 4) {
+    std::memcpy(out.pixels.data(), texture.pixels.data(), texture.pixels.size() * sizeof(float));
+  } else {
+    out = texture;
+  }
+  const LayerStrokes strokes = strokesOf(s, c, style, layer, t);
+  if (!strokes.any) return;
+  const float opacity = float(style.opacity);
+  detail::forTiles(out.rect(), threads, [&](const PixelRect& tile) {
+    Image cover(tile.width(), tile.height(), 1);
+    rasterizeStrokes(strokes.strokes, tile, cover);
+    for (int y = tile.y1; y < tile.y2; ++y) {
+      for (int x = tile.x1; x < tile.x2; ++x) {
+        const float cv = cover.at(x - tile.x1, y - tile.y1)[0];
+        if (cv > 0) inkAtop(out.at(x, y), style.ink, cv * opacity * out.at(x, y)[3]);
+      }
+    }
+  });
+}
+
+int sceneBuilds() {
+  return builtScenes.load();
+}
+
+void purge() {
+  sceneCache().clear();
+  textureCache().clear();
+  matteCache().clear();
+}
+
+}  // namespace crackfx::scene

@@ -1,0 +1,245 @@
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <cmath>
+#include <thread>
+
+#include "crack_scenes.h"
+#include "crackfx/effect.h"
+#include "scene.h"
+
+namespace crackfx {
+namespace {
+
+// A hollow bowl at `scale`: BH the whole silhouette, FH its front wall, the inside darker.
+struct Plate {
+  Image plate, front, back;
+  EffectInputs inputs() const {
+    EffectInputs in;
+    in.source = &plate;
+    in.frontMatte = &front;
+    in.backMatte = &back;
+    return in;
+  }
+};
+
+Plate bowl(int w, int h, double scale = 1.0) {
+  Plate p;
+  const auto back = test::ellipse({100, 80}, 70, 55);
+  const auto front = test::subtract(back, test::ellipse({100, 95}, 60, 30));
+  const int iw = int(std::lround(w * scale)), ih = int(std::lround(h * scale));
+  p.back = test::matteOf(back, iw, ih, scale);
+  p.front = test::matteOf(front, iw, ih, scale);
+  p.plate = test::plateOf(p.back);
+  return p;
+}
+
+EffectParams paramsFor(int w, int h) {
+  EffectParams p = defaultEffectParams(w, h);
+  p.impacts[0].position = {95, 50};
+  p.impacts[0].startTime = 0.1;
+  p.timing.speed = 300;
+  p.sites[kFrontLayer].count = 25;
+  p.sites[kBackLayer].count = 15;
+  return p;
+}
+
+Status render(const Plate& plate, const EffectParams& p, double t, Image& out,
+              PixelRect window = {}, int threads = 1, Diagnostics* d = nullptr,
+              double scale = 1.0) {
+  if (out.empty()) out = Image(plate.plate.width, plate.plate.height, 4, -7.0f);
+  FrameRequest r;
+  r.time = t;
+  r.window = window.empty() ? out.rect() : window;
+  r.threads = threads;
+  EffectInputs in = plate.inputs();
+  in.renderScale = scale;
+  return renderFrame(in, p, r, ImageView::of(out), d);
+}
+
+TEST(Effect, BeforeTheFirstCrackTheOutputIsThePlateBitForBit) {
+  const Plate plate = bowl(200, 160);
+  const EffectParams p = paramsFor(200, 160);
+  for (double t : {-1.0, 0.0, 0.05, 0.0999}) {
+    Image out;
+    ASSERT_TRUE(render(plate, p, t, out).ok());
+    EXPECT_EQ(out.pixels, plate.plate.pixels) << t;
+  }
+  // At the start itself the tip has no width yet: still the plate.
+  Image out;
+  ASSERT_TRUE(render(plate, p, 0.1, out).ok());
+  EXPECT_EQ(out.pixels, plate.plate.pixels);
+}
+
+TEST(Effect, CracksInkTheObjectAndLeaveEverythingOutsideUntouched) {
+  const Plate plate = bowl(200, 160);
+  const EffectParams p = paramsFor(200, 160);
+  Image out;
+  ASSERT_TRUE(render(plate, p, 0.35, out).ok());
+  int inked = 0;
+  for (int y = 0; y < 160; ++y) {
+    for (int x = 0; x < 200; ++x) {
+      const float* o = out.at(x, y);
+      const float* in = plate.plate.at(x, y);
+      const bool outside = plate.front.at(x, y)[0] == 0 && plate.back.at(x, y)[0] == 0;
+      for (int c = 0; c < 4 && outside; ++c) ASSERT_EQ(o[c], in[c]) << x << "," << y;
+      EXPECT_EQ(o[3], in[3]);  // ink lies atop the plate: alpha unchanged
+      if (o[0] < in[0] - 0.2f) ++inked;
+    }
+  }
+  EXPECT_GT(inked, 150);
+}
+
+TEST(Effect, TilesAndThreadCountsAgreeBitForBit) {
+  const Plate plate = bowl(200, 160);
+  const EffectParams p = paramsFor(200, 160);
+  for (double t : {0.3, 0.9}) {
+    Image whole, tiled(200, 160, 4, -1.0f), threaded;
+    ASSERT_TRUE(render(plate, p, t, whole).ok());
+    for (const PixelRect& r : {PixelRect{0, 0, 77, 90}, PixelRect{77, 0, 200, 90},
+                               PixelRect{0, 90, 131, 160}, PixelRect{131, 90, 200, 160}}) {
+      ASSERT_TRUE(render(plate, p, t, tiled, r).ok());
+    }
+    ASSERT_TRUE(render(plate, p, t, threaded, {}, 4).ok());
+    EXPECT_EQ(tiled.pixels, whole.pixels);
+    EXPECT_EQ(threaded.pixels, whole.pixels);
+    purgeCaches();  // and a rebuilt scene gives the same bits
+    Image again;
+    ASSERT_TRUE(render(plate, p, t, again, {}, 2).ok());
+    EXPECT_EQ(again.pixels, whole.pixels);
+  }
+}
+
+TEST(Effect, HalfRenderScaleLooksLikeTheFullFrameDownsampled) {
+  const Plate full = bowl(200, 160, 1.0), half = bowl(200, 160, 0.5);
+  const EffectParams p = paramsFor(200, 160);
+  Image a, b;
+  ASSERT_TRUE(render(full, p, 0.6, a).ok());
+  ASSERT_TRUE(render(half, p, 0.6, b, {}, 1, nullptr, 0.5).ok());
+  ASSERT_EQ(b.width, 100);
+  // Loose: the half-resolution mattes give outlines a fraction of a pixel apart, so a Voronoi
+  // vertex right at the outline may fall on the other side; and a thin antialiased line is not
+  // exactly the mean of four thinner ones. Sites (hence cells and cracks) are the same.
+  double diff = 0, inkFull = 0, inkHalf = 0;
+  for (int y = 0; y < 80; ++y) {
+    for (int x = 0; x < 100; ++x) {
+      double down = 0, plateDown = 0;
+      for (int k = 0; k < 4; ++k) {
+        down += 0.25 * a.at(2 * x + k % 2, 2 * y + k / 2)[1];
+        plateDown += 0.25 * full.plate.at(2 * x + k % 2, 2 * y + k / 2)[1];
+      }
+      diff += std::fabs(down - b.at(x, y)[1]);
+      inkFull += plateDown - down;
+      inkHalf += half.plate.at(x, y)[1] - b.at(x, y)[1];
+    }
+  }
+  EXPECT_GT(inkFull, 10);
+  EXPECT_NEAR(inkHalf, inkFull, 0.1 * inkFull);
+  EXPECT_LT(diff, 0.35 * inkFull);  // disjoint ink would be 2x
+}
+
+std::string errorOf(const Plate& plate, const EffectParams& p, Diagnostics* d = nullptr) {
+  Image out;
+  const Status s = render(plate, p, 0.5, out, {}, 1, d);
+  return s.ok() ? "ok" : s.message();
+}
+
+TEST(Effect, BadInputsGiveClearMessages) {
+  Plate plate = bowl(200, 160);
+  const EffectParams good = paramsFor(200, 160);
+
+  Plate empty = plate;
+  empty.front = Image(200, 160, 1, 0.0f);
+  EXPECT_EQ(errorOf(empty, good).rfind("FrontMatte is empty: ", 0), 0u);
+
+  Plate faint = plate;
+  for (float& v : faint.front.pixels) v *= 0.3f;  // nothing above the threshold
+  EXPECT_NE(errorOf(faint, good).find("FrontMatte has nothing to crack"), std::string::npos);
+
+  Plate small = plate;
+  small.back = Image(100, 80, 1, 1.0f);
+  EXPECT_NE(errorOf(small, good).find("BackMatte is 100x80 but Source is 200x160"),
+            std::string::npos);
+
+  EffectParams p = good;
+  p.sites[kFrontLayer].count = 0;
+  EXPECT_NE(errorOf(plate, p).find("Front Cell Count is 0"), std::string::npos);
+  p = good;
+  p.sites[kBackLayer].count = 100000;
+  EXPECT_NE(errorOf(plate, p).find("Back Cell Count is 100000"), std::string::npos);
+  p = good;
+  p.timing.speed = std::nan("");
+  EXPECT_NE(errorOf(plate, p).find("Speed"), std::string::npos);
+  p = good;
+  p.style.width0 = std::nan("");
+  EXPECT_NE(errorOf(plate, p).find("Width"), std::string::npos);
+  p = good;
+  p.impacts[0].position.x = std::nan("");
+  EXPECT_NE(errorOf(plate, p).find("Impact 1 Position is not a number"), std::string::npos);
+  p = good;
+  p.impacts[0].enabled = false;
+  EXPECT_NE(errorOf(plate, p).find("enable at least one impact point"), std::string::npos);
+
+  EffectInputs none;
+  Image out(10, 10, 4);
+  FrameRequest r;
+  r.window = out.rect();
+  EXPECT_NE(renderFrame(none, good, r, ImageView::of(out), nullptr).message().find("Source"),
+            std::string::npos);
+}
+
+TEST(Effect, ImpactOutsideTheObjectIsSnappedWithAWarning) {
+  const Plate plate = bowl(200, 160);
+  EffectParams p = paramsFor(200, 160);
+  p.impacts[0].position = {190, 10};
+  Diagnostics d;
+  EXPECT_EQ(errorOf(plate, p, &d), "ok");
+  ASSERT_EQ(d.warnings.size(), 1u);
+  EXPECT_NE(d.warnings[0].find("Impact 1 at (190, 10) is outside the object"), std::string::npos)
+      << d.warnings[0];
+  Diagnostics none;
+  EXPECT_EQ(errorOf(plate, paramsFor(200, 160), &none), "ok");
+  EXPECT_TRUE(none.warnings.empty());
+}
+
+TEST(Effect, ConcurrentRendersOfOneSceneBuildItOnceAndAgree) {
+  const Plate plate = bowl(200, 160);
+  const EffectParams p = paramsFor(200, 160);
+  purgeCaches();
+  const int builds = scene::sceneBuilds();
+  std::vector<Image> outs(4, Image(200, 160, 4));
+  std::vector<std::thread> threads;
+  std::atomic<int> failures{0};
+  for (int k = 0; k < 4; ++k) {
+    threads.emplace_back([&, k] {
+      FrameRequest r;
+      r.time = 0.4;
+      r.window = outs[k].rect();
+      if (!renderFrame(plate.inputs(), p, r, ImageView::of(outs[k]), nullptr).ok()) ++failures;
+    });
+  }
+  for (auto& t : threads) t.join();
+  EXPECT_EQ(failures.load(), 0);
+  EXPECT_EQ(scene::sceneBuilds(), builds + 1);
+  for (int k = 1; k < 4; ++k) EXPECT_EQ(outs[k].pixels, outs[0].pixels);
+}
+
+TEST(Effect, DefaultsCrackA1080pObjectWithinTheFirstSecond) {
+  Plate plate;
+  plate.back = test::ellipseMatte({960, 560}, 420, 380, 1920, 1080);
+  plate.front = test::ellipseMatte({960, 500}, 400, 320, 1920, 1080);
+  plate.plate = Image(1920, 1080, 4, 0.5f);
+  const EffectParams p = defaultEffectParams(1920, 1080);
+  std::shared_ptr<const scene::Scene> sc;
+  ASSERT_TRUE(scene::acquireScene(plate.inputs(), p, 2, sc).ok());
+  scene::Cracks cracks;
+  ASSERT_TRUE(scene::computeCracks(*sc, p, cracks, nullptr).ok());
+  EXPECT_GT(cracks.start, 0.0);       // frame 0 is the plate
+  EXPECT_LT(cracks.start, 1.0 / 24);  // frame 1 already cracks
+  EXPECT_LT(cracks.release, 1.0);     // both halves cracked through within a second
+  EXPECT_GT(cracks.timing[kBackLayer].start, cracks.timing[kFrontLayer].complete);  // FH first
+  EXPECT_GT(cracks.release, 0.3);  // and the growth is visible over several frames
+}
+
+}  // namespace
+}  // namespace crackfx
