@@ -73,9 +73,20 @@ TEST_P(Views, TilesAndThreadsAgreeAndTheViewDiffersFromThePlate) {
   EXPECT_GT(changed, int(whole.pixels.size() / 2));  // the plate is dimmed everywhere
 }
 
+std::string viewName(const ::testing::TestParamInfo<ViewMode>& info) {
+  switch (info.param) {
+    case ViewMode::Cells:
+      return "Cells";
+    case ViewMode::CrackGraph:
+      return "CrackGraph";
+    default:
+      return "Mattes";
+  }
+}
+
 INSTANTIATE_TEST_SUITE_P(ArtDirection, Views,
-                         ::testing::Values(ViewMode::Cells, ViewMode::CrackGraph,
-                                           ViewMode::Mattes));
+                         ::testing::Values(ViewMode::Cells, ViewMode::CrackGraph, ViewMode::Mattes),
+                         viewName);
 
 std::shared_ptr<const scene::Scene> sceneOf(const Bowl& b, const EffectParams& p) {
   std::shared_ptr<const scene::Scene> sc;
