@@ -9,7 +9,9 @@ foreach(test_source ${CRACKFX_HOST_TESTS})
   target_compile_definitions(${test_name} PRIVATE
     CRACKFX_TEST_PLUGIN_DIR="${CMAKE_BINARY_DIR}/tests/testplugins")
   crackfx_target_options(${test_name})
-  gtest_discover_tests(${test_name} PROPERTIES LABELS "unit;host" DISCOVERY_TIMEOUT 60)
+  # One label: discovered tests drop all but the first of a list; ctest -L takes a regular
+  # expression, so "unit-host" is selected by -L unit and by -L host.
+  gtest_discover_tests(${test_name} PROPERTIES LABELS "unit-host" DISCOVERY_TIMEOUT 60)
 endforeach()
 if(TARGET test_session_api)
   add_dependencies(test_session_api GainInvert Checkerboard)

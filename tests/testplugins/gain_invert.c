@@ -2,10 +2,12 @@
  * API. Output = Source x gain, optionally inverted (alpha - colour, premultiplied). Renders tiles
  * and splits its render window across the host's threads (multithread suite). Identity when
  * gain is 1 and invert off. Parameter failAtFrame makes Render fail at that frame, with a
- * persistent message, so tests can check what a host does with a failing render. */
+ * persistent message, and delay makes each Render sleep, so that tests can check what a host does
+ * with failing and interrupted renders. */
 #include <math.h>
 #include <stdio.h>
 #include <string.h>
+#include <time.h>
 
 #include "testplugin_util.h"
 
@@ -65,7 +67,21 @@ static OfxStatus describeInContext(OfxImageEffectHandle effect) {
   gSuites.prop->propSetInt(p, kOfxParamPropDefault, 0, -1);
   gSuites.prop->propSetInt(p, kOfxParamPropMin, 0, -1);
   gSuites.prop->propSetInt(p, kOfxParamPropSecret, 0, 1);
+  p = testDefineParam(&gSuites, params, kOfxParamTypeDouble, "delay", "Delay",
+                      "Seconds each render waits first (for host tests).");
+  gSuites.prop->propSetDouble(p, kOfxParamPropMin, 0, 0.0);
+  gSuites.prop->propSetInt(p, kOfxParamPropSecret, 0, 1);
   return kOfxStatOK;
+}
+
+static double delaySeconds(OfxImageEffectHandle effect, OfxTime time) {
+  OfxParamSetHandle params = NULL;
+  OfxParamHandle param = NULL;
+  double delay = 0.0;
+  gSuites.effect->getParamSet(effect, &params);
+  gSuites.param->paramGetHandle(params, "delay", &param, NULL);
+  gSuites.param->paramGetValueAtTime(param, time, &delay);
+  return delay;
 }
 
 static void paramValues(OfxImageEffectHandle effect, OfxTime time, double* gain, int* invert,
@@ -87,7 +103,7 @@ static OfxStatus isIdentity(OfxImageEffectHandle effect, OfxPropertySetHandle in
   int invert = 0, failAt = -1;
   gSuites.prop->propGetDouble(in, kOfxPropTime, 0, &time);
   paramValues(effect, time, &gain, &invert, &failAt);
-  if (gain == 1.0 && !invert && (int)time != failAt) {
+  if (gain == 1.0 && !invert && (int)time != failAt && delaySeconds(effect, time) == 0.0) {
     gSuites.prop->propSetString(out, kOfxPropName, 0, kOfxImageEffectSimpleSourceClipName);
     return kOfxStatOK;
   }
@@ -138,6 +154,11 @@ static OfxStatus render(OfxImageEffectHandle effect, OfxPropertySetHandle in) {
   gSuites.prop->propGetDouble(in, kOfxPropTime, 0, &time);
   gSuites.prop->propGetIntN(in, kOfxImageEffectPropRenderWindow, 4, &job.window.x1);
   paramValues(effect, time, &job.gain, &job.invert, &failAt);
+  double delay = delaySeconds(effect, time);
+  if (delay > 0.0) {
+    struct timespec wait = {(time_t)delay, (long)((delay - floor(delay)) * 1e9)};
+    nanosleep(&wait, NULL);
+  }
   if ((int)time == failAt) {
     gSuites.message->setPersistentMessage(effect, kOfxMessageError, "",
                                           "Gain Invert was asked to fail at frame %d", failAt);

@@ -116,7 +116,7 @@ Status Instance::create(Plugin& plugin, const std::string& context, const Projec
   status = instance->clipPreferencesDefaults();
   if (!status.ok()) return status;
 
-  OfxStatus result = plugin.call(kOfxActionCreateInstance, instance->handle(), nullptr, nullptr);
+  OfxStatus result = instance->callAction(kOfxActionCreateInstance, nullptr, nullptr);
   if (!succeeded(result)) return instance->actionFailed("create an instance", result);
   instance->created_ = true;
   status = instance->clipPreferences();
@@ -126,7 +126,7 @@ Status Instance::create(Plugin& plugin, const std::string& context, const Projec
 }
 
 Instance::~Instance() {
-  if (created_) plugin()->call(kOfxActionDestroyInstance, handle(), nullptr, nullptr);
+  if (created_) callAction(kOfxActionDestroyInstance, nullptr, nullptr);
   std::lock_guard<std::mutex> lock(imagesMutex_);
   if (!liveImages_.empty()) {
     debugLog("%zu images were never released by %s", liveImages_.size(), plugin()->id().c_str());
@@ -218,8 +218,7 @@ Status Instance::clipPreferences() {
   out.defineInt(kOfxImageEffectFrameVarying, 1, {0});
   out.defineString(kOfxImageClipPropFieldOrder, 1, {kOfxImageFieldNone});
 
-  OfxStatus result =
-      plugin()->call(kOfxImageEffectActionGetClipPreferences, handle(), nullptr, &out);
+  OfxStatus result = callAction(kOfxImageEffectActionGetClipPreferences, nullptr, &out);
   if (!succeeded(result)) return actionFailed("give its clip preferences", result);
 
   std::string firstDepth;
@@ -252,7 +251,7 @@ Status Instance::paramsChanged(const std::vector<std::string>& names, double tim
   time_ = time;
   PropertySet bracket("instance-changed bracket arguments");
   bracket.defineString(kOfxPropChangeReason, 1, {kOfxChangeUserEdited});
-  OfxStatus result = plugin()->call(kOfxActionBeginInstanceChanged, handle(), &bracket, nullptr);
+  OfxStatus result = callAction(kOfxActionBeginInstanceChanged, &bracket, nullptr);
   if (!succeeded(result)) return actionFailed("begin a parameter change", result);
   for (const auto& name : names) {
     PropertySet in("instance-changed arguments");
@@ -261,10 +260,10 @@ Status Instance::paramsChanged(const std::vector<std::string>& names, double tim
     in.defineString(kOfxPropChangeReason, 1, {kOfxChangeUserEdited});
     in.defineDouble(kOfxPropTime, 1, {time});
     in.defineDouble(kOfxImageEffectPropRenderScale, 2, {1.0, 1.0});
-    result = plugin()->call(kOfxActionInstanceChanged, handle(), &in, nullptr);
+    result = callAction(kOfxActionInstanceChanged, &in, nullptr);
     if (!succeeded(result)) return actionFailed("accept the value of parameter " + name, result);
   }
-  result = plugin()->call(kOfxActionEndInstanceChanged, handle(), &bracket, nullptr);
+  result = callAction(kOfxActionEndInstanceChanged, &bracket, nullptr);
   if (!succeeded(result)) return actionFailed("end a parameter change", result);
   return clipPreferences();
 }
@@ -286,8 +285,7 @@ Status Instance::beginSequence(double first, double last, double step) {
   PropertySet in("begin-sequence arguments");
   defineSequenceArgs(in, first, last, step);
   time_ = first;
-  OfxStatus result =
-      plugin()->call(kOfxImageEffectActionBeginSequenceRender, handle(), &in, nullptr);
+  OfxStatus result = callAction(kOfxImageEffectActionBeginSequenceRender, &in, nullptr);
   if (!succeeded(result))
     return actionFailed("begin rendering frames " + frameName(first) + "-" + frameName(last),
                         result);
@@ -297,7 +295,7 @@ Status Instance::beginSequence(double first, double last, double step) {
 Status Instance::endSequence() {
   PropertySet in("end-sequence arguments");
   defineSequenceArgs(in, project_.firstFrame, project_.lastFrame, 1.0);
-  OfxStatus result = plugin()->call(kOfxImageEffectActionEndSequenceRender, handle(), &in, nullptr);
+  OfxStatus result = callAction(kOfxImageEffectActionEndSequenceRender, &in, nullptr);
   if (!succeeded(result)) return actionFailed("end its render sequence", result);
   return Status::success();
 }
@@ -331,8 +329,7 @@ Status Instance::regionOfDefinition(double time, OfxRectD* rod) {
   in.defineDouble(kOfxImageEffectPropRenderScale, 2, {1.0, 1.0});
   PropertySet out("region-of-definition results");
   out.defineDouble(kOfxImageEffectPropRegionOfDefinition, 4, rectValues(fallback));
-  OfxStatus result =
-      plugin()->call(kOfxImageEffectActionGetRegionOfDefinition, handle(), &in, &out);
+  OfxStatus result = callAction(kOfxImageEffectActionGetRegionOfDefinition, &in, &out);
   if (!succeeded(result))
     return actionFailed("give its region of definition at frame " + frameName(time), result);
   *rod = result == kOfxStatOK ? rectFrom(out.doubles(kOfxImageEffectPropRegionOfDefinition))
@@ -368,8 +365,7 @@ Status Instance::renderFrame(double time, int tiles, Image* out) {
   PropertySet identityOut("is-identity results");
   identityOut.defineString(kOfxPropName, 1, {""});
   identityOut.defineDouble(kOfxPropTime, 1, {time});
-  OfxStatus result =
-      plugin()->call(kOfxImageEffectActionIsIdentity, handle(), &identityIn, &identityOut);
+  OfxStatus result = callAction(kOfxImageEffectActionIsIdentity, &identityIn, &identityOut);
   if (result == kOfxStatOK) {
     lastIdentity_ = true;
     return copyIdentity(identityOut.stringAt(kOfxPropName),
@@ -388,7 +384,7 @@ Status Instance::renderFrame(double time, int tiles, Image* out) {
     if (!c->isOutput())
       roiOut.defineDouble(kOfxImageClipPropRoIPrefix + c->name(), 4, rectValues(windowD));
   }
-  result = plugin()->call(kOfxImageEffectActionGetRegionsOfInterest, handle(), &roiIn, &roiOut);
+  result = callAction(kOfxImageEffectActionGetRegionsOfInterest, &roiIn, &roiOut);
   if (!succeeded(result))
     return actionFailed("give its regions of interest at frame " + frameName(time), result);
   // Inputs are whole images in memory: every region of interest is inside them already.
@@ -437,7 +433,7 @@ Status Instance::renderWindow(double time, const PixelRect&, const PixelRect& st
   in.defineInt(kOfxImageEffectPropInteractiveRenderStatus, 1, {0});
   in.defineInt(kOfxImageEffectPropRenderQualityDraft, 1, {0});
   in.defineInt(kOfxImageEffectPropOpenGLEnabled, 1, {0});
-  OfxStatus result = plugin()->call(kOfxImageEffectActionRender, handle(), &in, nullptr);
+  OfxStatus result = callAction(kOfxImageEffectActionRender, &in, nullptr);
   if (!succeeded(result)) return actionFailed("render frame " + frameName(time), result);
   return Status::success();
 }
@@ -536,29 +532,60 @@ void Instance::releaseLeakedImages(double time) {
   }
 }
 
+OfxStatus Instance::callAction(const char* action, PropertySet* in, PropertySet* out) {
+  OfxStatus result = plugin()->call(action, handle(), in, out);
+  if (succeeded(result)) flushMessages();
+  return result;
+}
+
+// Errors a plug-in posts during an action are held until the action's result is known: a
+// failure reports them in its one error line; a success shows them as they came.
+void Instance::flushMessages() {
+  std::vector<std::string> errors;
+  {
+    std::lock_guard<std::mutex> lock(messageMutex_);
+    errors.swap(pendingErrors_);
+    if (!persistentShown_ && !persistent_.empty()) errors.push_back(persistent_);
+    persistentShown_ = true;
+  }
+  for (const auto& text : errors)
+    plugin()->host().ui().message(plugin()->id(), kOfxMessageError, text);
+}
+
 void Instance::postMessage(const std::string& type, const std::string& text) {
   std::lock_guard<std::mutex> lock(messageMutex_);
-  if (type == kOfxMessageError || type == kOfxMessageFatal) lastError_ = text;
+  if (type == kOfxMessageError || type == kOfxMessageFatal) pendingErrors_.push_back(text);
 }
 
 void Instance::setPersistentMessage(const std::string& type, const std::string& text) {
-  std::lock_guard<std::mutex> lock(messageMutex_);
-  persistentType_ = type;
-  persistent_ = text;
+  {
+    std::lock_guard<std::mutex> lock(messageMutex_);
+    persistentType_ = type;
+    persistent_ = text;
+    // Warnings and notes show at once; errors wait for the action's result (flushMessages).
+    persistentShown_ = type != kOfxMessageError;
+  }
+  if (type != kOfxMessageError) plugin()->host().ui().message(plugin()->id(), type, text);
 }
 
 void Instance::clearPersistentMessage() {
   std::lock_guard<std::mutex> lock(messageMutex_);
   persistentType_.clear();
   persistent_.clear();
+  persistentShown_ = true;
 }
 
 Status Instance::actionFailed(const std::string& what, OfxStatus status) {
   std::string said;
   {
     std::lock_guard<std::mutex> lock(messageMutex_);
-    said = !persistent_.empty() && persistentType_ != kOfxMessageMessage ? persistent_ : lastError_;
-    lastError_.clear();
+    if (!persistent_.empty() && persistentType_ != kOfxMessageMessage) {
+      said = persistent_;
+    } else if (!pendingErrors_.empty()) {
+      said = pendingErrors_.back();
+    }
+    pendingErrors_.clear();
+    persistentShown_ = true;
   }
   if (said.empty()) said = plugin()->host().takeLastError();
   std::string message = "plug-in " + plugin()->id() + " failed to " + what;

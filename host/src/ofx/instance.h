@@ -95,6 +95,8 @@ class Instance : public Effect {
   Status renderWindow(double time, const PixelRect& window, const PixelRect& strip);
   void releaseLeakedImages(double time);
   Status actionFailed(const std::string& what, OfxStatus status);
+  OfxStatus callAction(const char* action, PropertySet* in, PropertySet* out);
+  void flushMessages();
   void defineSequenceArgs(PropertySet& args, double first, double last, double step) const;
 
   ProjectSettings project_;
@@ -107,7 +109,8 @@ class Instance : public Effect {
   std::mutex imagesMutex_;
   std::map<PropertySet*, std::unique_ptr<ImageObject>> liveImages_;
   std::mutex messageMutex_;
-  std::string lastError_;
+  std::vector<std::string> pendingErrors_;
+  bool persistentShown_ = true;
   std::string persistent_;
   std::string persistentType_;
 };

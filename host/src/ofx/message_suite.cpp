@@ -36,14 +36,15 @@ OfxStatus deliver(void* handle, const char* type, const std::string& text) {
   if (!host || !type) return kOfxStatFailed;
   Effect* effect = Effect::fromHandle(handle);
   bool error = std::strcmp(type, kOfxMessageError) == 0 || std::strcmp(type, kOfxMessageFatal) == 0;
-  if (error) {
+  if (error) {  // shown with the action's result (Instance::flushMessages, Plugin::describe)
     if (effect && effect->asInstance()) {
       effect->asInstance()->postMessage(type, text);
     } else {
       host->noteError(text);
     }
+  } else {
+    host->ui().message(sourceOf(effect), type, text);
   }
-  host->ui().message(sourceOf(effect), type, text);
   if (std::strcmp(type, kOfxMessageQuestion) == 0) return kOfxStatReplyNo;
   return kOfxStatOK;
 }
@@ -65,8 +66,6 @@ OfxStatus setPersistentMessage(void* handle, const char* type, const char* id, c
   std::string text = format(fmt, args);
   va_end(args);
   effect->asInstance()->setPersistentMessage(type, text);
-  HostRuntime* host = HostRuntime::current();
-  if (host) host->ui().message(sourceOf(effect), type, text);
   return kOfxStatOK;
 }
 

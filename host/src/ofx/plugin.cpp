@@ -10,6 +10,7 @@
 #include "ofx/effect.h"
 #include "ofx/host.h"
 #include "ofxImageEffect.h"
+#include "ofxMessage.h"
 
 namespace crackfx::host {
 namespace {
@@ -172,6 +173,7 @@ Status Plugin::describe() {
   if (status != kOfxStatOK && status != kOfxStatReplyDefault)
     return fail("describe itself", status);
   describeStatus_ = Status::success();
+  showHeldError();
   return describeStatus_;
 }
 
@@ -213,7 +215,14 @@ Status Plugin::describeInContext(const std::string& context, Effect** out) {
   }
   *out = effect.get();
   contextDescriptors_[context] = std::move(effect);
+  showHeldError();
   return Status::success();
+}
+
+// An error posted during an action that then succeeded is shown as it came.
+void Plugin::showHeldError() {
+  std::string said = host_.takeLastError();
+  if (!said.empty()) host_.ui().message(id(), kOfxMessageError, said);
 }
 
 void Plugin::unload() {

@@ -65,6 +65,7 @@ class Plugin {
   void unload();
 
  private:
+  void showHeldError();
   const Binary* binary_;
   OfxPlugin* ofx_;
   HostRuntime& host_;

@@ -1,0 +1,431 @@
+// The crackfx CLI end to end: describe and render on the raw-C test plug-ins and on
+// CrackFX.ofx.bundle; output EXRs checked pixel by pixel; keyframes, tiles, reproducible files,
+// bad inputs (exit code and message), and outputs that are complete or absent.
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <fstream>
+
+#include "cli_runner.h"
+#include "job/json.h"
+
+namespace crackfx::test {
+namespace {
+
+const std::string kPlugins = CRACKFX_TEST_PLUGIN_DIR;
+const std::string kGain = kPlugins + "/GainInvert.ofx.bundle";
+const std::string kChecker = kPlugins + "/Checkerboard.ofx.bundle";
+
+double srgbToLinear(int v) {
+  double s = v / 255.0;
+  return s <= 0.04045 ? s / 12.92 : std::pow((s + 0.055) / 1.055, 2.4);
+}
+
+// Half floats keep 11 significant bits: a relative error of 2^-11 at most.
+void expectHalfNear(float actual, double expected, const std::string& where) {
+  EXPECT_NEAR(actual, expected, std::fabs(expected) * 0.0005 + 1e-6) << where;
+}
+
+class CliTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir = makeTempDir();
+    ASSERT_FALSE(dir.empty());
+    // A 6x4 plate whose pixel (x, y from top) has R = 40x, G = 60y, B = 200.
+    std::vector<int> plate;
+    for (int y = 0; y < 4; ++y) {
+      for (int x = 0; x < 6; ++x) plate.insert(plate.end(), {40 * x, 60 * y, 200});
+    }
+    writePng(dir + "/plate.png", 6, 4, 3, plate);
+    ::mkdir((dir + "/out").c_str(), 0755);
+  }
+  void TearDown() override { removeTree(dir); }
+
+  RunResult run(std::vector<std::string> args) { return runCrackfx(args, dir); }
+  RunResult gain(std::vector<std::string> extra) {
+    std::vector<std::string> args = {"render", "--plugin", kGain, "--clip", "Source=plate.png"};
+    args.insert(args.end(), extra.begin(), extra.end());
+    return run(args);
+  }
+  ExrImage exr(const std::string& name) {
+    ExrImage image;
+    EXPECT_TRUE(readExr(dir + "/" + name, &image)) << name;
+    return image;
+  }
+  std::vector<std::string> outputs() { return listDir(dir + "/out"); }
+
+  std::string dir;
+};
+
+// ---- describe ----
+
+TEST_F(CliTest, DescribeListsEveryTestPlugin) {
+  RunResult r = run({"describe", kPlugins});
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_NE(r.out.find("org.crackfx.test.GainInvert  1.0"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("context Filter"), std::string::npos);
+  EXPECT_NE(r.out.find("param gain  double  \"Gain\"  default 1  range [0, 10]"), std::string::npos)
+      << r.out;
+  EXPECT_NE(r.out.find("org.crackfx.test.Checkerboard"), std::string::npos);
+  EXPECT_NE(r.out.find("options: 0=Checker, 1=Ramp"), std::string::npos) << r.out;
+}
+
+TEST_F(CliTest, DescribeJsonIsMachineReadable) {
+  RunResult r = run({"describe", "--plugin", kChecker, "org.crackfx.test.Checkerboard", "--json"});
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  job::JsonValue root;
+  ASSERT_TRUE(job::parseJson(r.out, &root).ok()) << r.out;
+  const job::JsonValue& plugin = root.members.at(0).second.items.at(0);
+  EXPECT_EQ(plugin.members.at(0).second.text, "org.crackfx.test.Checkerboard");
+  const job::JsonValue* contexts = nullptr;
+  for (const auto& [name, value] : plugin.members) {
+    if (name == "contexts") contexts = &value;
+  }
+  ASSERT_NE(contexts, nullptr);
+  const job::JsonValue& generator = contexts->items.at(0);
+  EXPECT_EQ(generator.members.at(0).second.text, "Generator");
+  const job::JsonValue& params = generator.members.at(2).second;
+  ASSERT_EQ(params.items.size(), 4u);
+  std::vector<std::string> names, types;
+  for (const auto& p : params.items) {
+    names.push_back(p.members.at(0).second.text);
+    types.push_back(p.members.at(1).second.text);
+  }
+  EXPECT_EQ(names, (std::vector<std::string>{"pattern", "size", "origin", "colour"}));
+  EXPECT_EQ(types, (std::vector<std::string>{"choice", "double", "2D double", "RGB colour"}));
+}
+
+TEST_F(CliTest, DescribeFindsOurBundleNextToTheExecutable) {
+  if (!exists(std::string(CRACKFX_BUNDLE_DIR) + "/CrackFX.ofx.bundle")) GTEST_SKIP() << "no bundle";
+  RunResult r = run({"describe"});
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_NE(r.out.find("org.crackfx.CartoonCrackShatter"), std::string::npos) << r.out;
+}
+
+// ---- render: pixels ----
+
+TEST_F(CliTest, FilterOutputMatchesTheFormulaPixelByPixel) {
+  RunResult r = gain({"--set", "gain=0.5", "--out", "out/g.exr"});
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  ExrImage image = exr("out/g.exr");
+  ASSERT_EQ(image.width, 6);
+  ASSERT_EQ(image.height, 4);
+  EXPECT_EQ(image.pixelType, "half");
+  for (int y = 0; y < 4; ++y) {
+    for (int x = 0; x < 6; ++x) {
+      const float* p = image.at(x, y);
+      std::string where = "x " + std::to_string(x) + " y " + std::to_string(y);
+      expectHalfNear(p[0], 0.5 * srgbToLinear(40 * x), where);
+      expectHalfNear(p[1], 0.5 * srgbToLinear(60 * y), where);
+      expectHalfNear(p[2], 0.5 * srgbToLinear(200), where);
+      EXPECT_EQ(p[3], 1.0f) << where;
+    }
+  }
+}
+
+TEST_F(CliTest, FloatOutputIsExactAndIdentityCopiesTheInput) {
+  RunResult r = gain({"--float", "--out", "out/id.exr"});  // gain 1: the plug-in says identity
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  ExrImage image = exr("out/id.exr");
+  EXPECT_EQ(image.pixelType, "float");
+  EXPECT_NEAR(image.at(5, 3)[0], srgbToLinear(200), 2e-5);
+  EXPECT_NEAR(image.at(5, 3)[1], srgbToLinear(180), 2e-5);
+}
+
+TEST_F(CliTest, GeneratorDrawsTheProjectWithItsParameters) {
+  RunResult r = run({"render", "--plugin", kChecker, "--size", "8x6", "--set", "size=2", "--set",
+                     "origin=1,0", "--set", "colour=1,0.5,0.25", "--out", "out/c.exr"});
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  ExrImage image = exr("out/c.exr");
+  ASSERT_EQ(image.width, 8);
+  ASSERT_EQ(image.height, 6);
+  // Canonical y is up: the bottom file row (y from top 5) is canonical row 0.
+  for (int x = 0; x < 8; ++x) {
+    for (int row = 0; row < 6; ++row) {
+      bool lit = ((int(std::floor((x + 0.5 - 1.0) / 2.0)) + row / 2) & 1) == 0;
+      const float* p = image.at(x, 5 - row);
+      EXPECT_EQ(p[0], lit ? 1.0f : 0.0f) << x << "," << row;
+      EXPECT_EQ(p[2], lit ? 0.25f : 0.0f) << x << "," << row;
+      EXPECT_EQ(p[3], 1.0f);
+    }
+  }
+}
+
+TEST_F(CliTest, ChoicesTakeLabelOrIndex) {
+  ASSERT_EQ(run({"render", "--plugin", kChecker, "--size", "8x4", "--set", "pattern=Ramp", "--out",
+                 "out/label.exr"})
+                .exitCode,
+            0);
+  ASSERT_EQ(run({"render", "--plugin", kChecker, "--size", "8x4", "--set", "pattern=1", "--out",
+                 "out/index.exr"})
+                .exitCode,
+            0);
+  EXPECT_EQ(readFile(dir + "/out/label.exr"), readFile(dir + "/out/index.exr"));
+  EXPECT_NEAR(exr("out/label.exr").at(3, 0)[0], 3.5 / 8.0, 1e-3);
+}
+
+// ---- keyframes ----
+
+TEST_F(CliTest, KeyframesInterpolateNumbersAndStepBooleans) {
+  RunResult r = gain({"--set", "gain@1=0", "--set", "gain@5=2", "--set", "invert@1=false", "--set",
+                      "invert@4=true", "--frames", "1-5", "--float", "--out", "out/k.####.exr"});
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_EQ(outputs(), (std::vector<std::string>{"k.0001.exr", "k.0002.exr", "k.0003.exr",
+                                                 "k.0004.exr", "k.0005.exr"}));
+  double source = srgbToLinear(200);  // blue channel everywhere
+  for (int frame = 1; frame <= 5; ++frame) {
+    double g = 0.5 * (frame - 1);
+    bool invert = frame >= 4;
+    double expected = invert ? 1.0 - g * source : g * source;
+    char name[32];
+    std::snprintf(name, sizeof name, "out/k.%04d.exr", frame);
+    EXPECT_NEAR(exr(name).at(2, 2)[2], expected, 1e-6) << "frame " << frame;
+  }
+  std::string gainAt3;
+  ExrImage image;
+  ASSERT_TRUE(readExr(dir + "/out/k.0003.exr", &image, &gainAt3, "crackfx:param:gain"));
+  EXPECT_EQ(gainAt3, "1");  // every parameter's value at that frame is in the metadata
+}
+
+TEST_F(CliTest, ParamsFileMatchesTheSameSettingsOnTheCommandLine) {
+  std::ofstream(dir + "/params.json")
+      << "{\n  \"size\": {\"1\": 2, \"3\": 6},\n  \"pattern\": \"Checker\",\n"
+         "  \"origin\": [1, 2],\n  \"colour\": [0.5, 1, 0.25]\n}\n";
+  RunResult a = run({"render", "--plugin", kChecker, "--size", "16x8", "--params", "params.json",
+                     "--frames", "1-3", "--out", "out/a.####.exr"});
+  ASSERT_EQ(a.exitCode, 0) << a.err;
+  RunResult b = run({"render", "--plugin", kChecker, "--size", "16x8", "--set", "size@1=2", "--set",
+                     "size@3=6", "--set", "pattern=0", "--set", "origin=1,2", "--set",
+                     "colour=0.5,1,0.25", "--frames", "1-3", "--out", "out/b.####.exr"});
+  ASSERT_EQ(b.exitCode, 0) << b.err;
+  for (const char* frame : {"0001", "0002", "0003"}) {
+    EXPECT_EQ(readFile(dir + "/out/a." + frame + ".exr"),
+              readFile(dir + "/out/b." + frame + ".exr"))
+        << frame;
+  }
+  // Frame 2 is halfway: squares of 4 from (1, 2). Canonical (4, 2) is in square (0, 0), lit;
+  // (0, 2) in square (-1, 0) and (4, 6) in square (0, 1) are dark. Squares of 2 or 6 differ.
+  ExrImage image = exr("out/a.0002.exr");
+  EXPECT_EQ(image.at(4, 7 - 2)[1], 1.0f);
+  EXPECT_EQ(image.at(0, 7 - 2)[1], 0.0f);
+  EXPECT_EQ(image.at(4, 7 - 6)[1], 0.0f);
+}
+
+// ---- determinism ----
+
+TEST_F(CliTest, TilesThreadsAndReRendersGiveIdenticalFiles) {
+  ASSERT_EQ(gain({"--set", "gain=1.3", "--set", "invert=1", "--frames", "1-2", "--threads", "1",
+                  "--out", "out/whole.####.exr"})
+                .exitCode,
+            0);
+  ASSERT_EQ(gain({"--set", "gain=1.3", "--set", "invert=1", "--frames", "1-2", "--threads", "3",
+                  "--tiles", "3", "--out", "out/tiles.####.exr"})
+                .exitCode,
+            0);
+  ASSERT_EQ(gain({"--set", "gain=1.3", "--set", "invert=1", "--frames", "1-2", "--out",
+                  "out/again.####.exr"})
+                .exitCode,
+            0);
+  for (const char* frame : {"0001", "0002"}) {
+    std::string whole = readFile(dir + "/out/whole." + std::string(frame) + ".exr");
+    ASSERT_FALSE(whole.empty());
+    EXPECT_EQ(whole, readFile(dir + "/out/tiles." + std::string(frame) + ".exr")) << frame;
+    EXPECT_EQ(whole, readFile(dir + "/out/again." + std::string(frame) + ".exr")) << frame;
+  }
+}
+
+// ---- our effect ----
+
+class CrackfxBundleTest : public CliTest {
+ protected:
+  void SetUp() override {
+    if (!exists(std::string(CRACKFX_BUNDLE_DIR) + "/CrackFX.ofx.bundle"))
+      GTEST_SKIP() << "no bundle";
+    CliTest::SetUp();
+    // A 32x24 plate with an object in the middle: the front and back mattes cover it.
+    std::vector<int> plate, front, back;
+    for (int y = 0; y < 24; ++y) {
+      for (int x = 0; x < 32; ++x) {
+        bool inside = x >= 8 && x < 24 && y >= 6 && y < 18;
+        plate.insert(plate.end(), {inside ? 220 : 30, inside ? 120 : 90, inside ? 40 : 160});
+        front.push_back(inside && x < 16 ? 255 : 0);
+        back.push_back(inside && x >= 16 ? 255 : 0);
+      }
+    }
+    writePng(dir + "/plate.png", 32, 24, 3, plate);
+    writePng(dir + "/fh.png", 32, 24, 1, front);
+    writePng(dir + "/bh.png", 32, 24, 1, back);
+  }
+};
+
+TEST_F(CrackfxBundleTest, DescribesOurEffect) {
+  RunResult r = run({"describe", "org.crackfx.CartoonCrackShatter"});
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_NE(r.out.find("clip FrontMatte"), std::string::npos) << r.out;
+}
+
+// Before any crack has started the output is the plate (design.md): the impact is put far in
+// the future so that frame 1 is before it whatever the crack defaults are.
+TEST_F(CrackfxBundleTest, PassesThePlateThroughBeforeAnyCrack) {
+  RunResult r =
+      run({"render", "--clip", "Source=plate.png", "--clip", "FrontMatte=fh.png", "--clip",
+           "BackMatte=bh.png", "--set", "impact1Start=100", "--out", "out/f.exr"});
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  ExrImage image = exr("out/f.exr");
+  ASSERT_EQ(image.width, 32);
+  for (int y = 0; y < 24; y += 5) {  // rows top first in both files
+    for (int x = 0; x < 32; x += 3) {
+      bool inside = x >= 8 && x < 24 && y >= 6 && y < 18;
+      expectHalfNear(image.at(x, y)[0], srgbToLinear(inside ? 220 : 30), "R " + std::to_string(x));
+      expectHalfNear(image.at(x, y)[2], srgbToLinear(inside ? 40 : 160), "B " + std::to_string(x));
+      EXPECT_EQ(image.at(x, y)[3], 1.0f);
+    }
+  }
+  std::string plugin;
+  readExr(dir + "/out/f.exr", &image, &plugin, "crackfx:plugin");
+  EXPECT_EQ(plugin, "org.crackfx.CartoonCrackShatter");
+}
+
+TEST_F(CrackfxBundleTest, MissingRequiredClipIsNamed) {
+  RunResult r =
+      run({"render", "--context", "general", "--clip", "Source=plate.png", "--out", "out/f.exr"});
+  EXPECT_EQ(r.exitCode, 1);
+  EXPECT_NE(r.err.find("FrontMatte"), std::string::npos) << r.err;
+  EXPECT_TRUE(outputs().empty());
+}
+
+TEST_F(CrackfxBundleTest, MismatchedClipSizesAreReported) {
+  writePng(dir + "/small.png", 16, 12, 1, std::vector<int>(16 * 12, 255));
+  RunResult r = run({"render", "--clip", "Source=plate.png", "--clip", "FrontMatte=small.png",
+                     "--out", "out/f.exr"});
+  EXPECT_NE(r.err.find("FrontMatte is 16x12 but Source is 32x24"), std::string::npos) << r.err;
+}
+
+// ---- bad input: exit code, one clear line, nothing written ----
+
+struct BadCase {
+  std::vector<std::string> args;
+  int exitCode;
+  std::string message;
+};
+
+TEST_F(CliTest, BadInputsFailClearlyAndWriteNothing) {
+  std::ofstream(dir + "/corrupt.png") << "not an image";
+  std::ofstream(dir + "/bad.json") << "{\"gain\": }";
+  std::vector<BadCase> cases = {
+      {{"--clip", "Source=missing.png"},
+       1,
+       "missing.png': No such file or directory; check the path"},
+      {{"--clip", "Source=corrupt.png"}, 1, "corrupt.png"},
+      {{"--clip", "Sorce=plate.png"}, 1, "did you mean 'Source'"},
+      {{"--clip", "Source=plate.png", "--set", "gian=2"}, 1, "unknown parameter 'gian'"},
+      {{"--clip", "Source=plate.png", "--set", "gian=2"}, 1, "did you mean 'gain'"},
+      {{"--clip", "Source=plate.png", "--set", "gain=20"},
+       1,
+       "out of range; give a value from 0 to 10"},
+      {{"--clip", "Source=plate.png", "--set", "gain=big"},
+       1,
+       "'big' is not a number for parameter gain"},
+      {{"--clip", "Source=plate.png", "--set", "invert=maybe"}, 1, "give true or false"},
+      {{"--clip", "Source=plate.png", "--frames", "5-1"}, 1, "bad frame range '5-1'"},
+      {{"--clip", "Source=plate.png", "--frames", "1-3"}, 1, "has no frame number"},
+      {{"--clip", "Source=plate.png", "--params", "bad.json"}, 1, "not valid JSON"},
+      {{"--clip", "Source=plate.png", "--context", "generator"}, 1, "has no context 'generator'"},
+      {{"--clip", "Source=plate.png", "--colorspace", "Source=NoSuch"}, 1, "no such colour space"},
+      {{"--clip", "Source=plate.png", "--effect", "org.example.Nothing"}, 1, "no OFX plug-in"},
+      {{"--clip", "Source=plate.png", "--threads", "0"}, 1, "--threads '0' must be"},
+      {{"--clip", "Source=plate.png", "--bogus"}, 2, "unknown option --bogus"},
+  };
+  for (const auto& c : cases) {
+    std::vector<std::string> args = {"render", "--plugin", kGain};
+    args.insert(args.end(), c.args.begin(), c.args.end());
+    bool hasOut = false;
+    for (const auto& a : c.args) hasOut = hasOut || a == "--out";
+    if (!hasOut) args.insert(args.end(), {"--out", "out/x.exr"});
+    RunResult r = run(args);
+    std::string shown;
+    for (const auto& a : c.args) shown += a + " ";
+    EXPECT_EQ(r.exitCode, c.exitCode) << shown << "\n" << r.err;
+    EXPECT_NE(r.err.find(c.message), std::string::npos) << shown << "\n" << r.err;
+    EXPECT_EQ(r.err.find("crackfx: error:"), 0u) << shown << "\n" << r.err;
+    EXPECT_TRUE(outputs().empty()) << shown;
+  }
+}
+
+TEST_F(CliTest, OutputFolderProblemsAreNamed) {
+  RunResult r = gain({"--out", "nowhere/x.exr"});
+  EXPECT_EQ(r.exitCode, 1);
+  EXPECT_NE(r.err.find("output folder 'nowhere' does not exist"), std::string::npos) << r.err;
+  r = gain({"--out", "out/x.png"});
+  EXPECT_EQ(r.exitCode, 1);
+  EXPECT_NE(r.err.find("not an .exr file"), std::string::npos) << r.err;
+  std::ofstream(dir + "/afile") << "x";
+  r = gain({"--out", "afile/x.exr"});
+  EXPECT_EQ(r.exitCode, 1);
+  EXPECT_NE(r.err.find("is not a folder"), std::string::npos) << r.err;
+}
+
+TEST_F(CliTest, APluginThatFailsToLoadIsReported) {
+  std::string bundle = dir + "/Broken.ofx.bundle/Contents/Linux-x86-64";
+  std::system(("mkdir -p '" + bundle + "'").c_str());
+  std::ofstream(bundle + "/Broken.ofx") << "not a shared object";
+  RunResult r = run({"render", "--plugin", dir + "/Broken.ofx.bundle", "--out", "out/x.exr"});
+  EXPECT_EQ(r.exitCode, 1);
+  EXPECT_NE(r.err.find("cannot load plug-in"), std::string::npos) << r.err;
+  EXPECT_TRUE(outputs().empty());
+}
+
+// ---- atomic output ----
+
+TEST_F(CliTest, AFailingFrameStopsTheRenderAndLeavesOnlyCompleteFrames) {
+  RunResult r = gain(
+      {"--set", "gain=2", "--set", "failAtFrame=3", "--frames", "1-4", "--out", "out/f.####.exr"});
+  EXPECT_EQ(r.exitCode, 1);
+  EXPECT_NE(r.err.find("Gain Invert was asked to fail at frame 3"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("failed to render frame 3"), std::string::npos) << r.err;
+  EXPECT_EQ(outputs(), (std::vector<std::string>{"f.0001.exr", "f.0002.exr"}));
+  ExrImage image;
+  EXPECT_TRUE(readExr(dir + "/out/f.0002.exr", &image));
+}
+
+TEST_F(CliTest, AnInterruptedRenderLeavesNoPartialFile) {
+  std::string command =
+      "cd '" + dir + "' && exec env -u OFX_PLUGIN_PATH '" CRACKFX_EXE "' render --plugin '" +
+      kGain +
+      "' --clip Source=plate.png --set delay=0.3 --frames 1-20 --out out/s.####.exr "
+      "2>/dev/null";
+  pid_t pid = ::fork();
+  ASSERT_GE(pid, 0);
+  if (pid == 0) {
+    ::execl("/bin/sh", "sh", "-c", command.c_str(), static_cast<char*>(nullptr));
+    ::_exit(127);
+  }
+  ::usleep(1000 * 1000);  // a few frames in
+  ::kill(pid, SIGTERM);
+  int status = 0;
+  ::waitpid(pid, &status, 0);
+  EXPECT_TRUE(WIFSIGNALED(status) || (WIFEXITED(status) && WEXITSTATUS(status) != 0));
+  std::vector<std::string> files = outputs();
+  EXPECT_LT(files.size(), 20u);
+  for (const auto& name : files) {
+    EXPECT_EQ(name[0], 's') << "a temporary file was left: " << name;
+    ExrImage image;
+    EXPECT_TRUE(readExr(dir + "/out/" + name, &image)) << name << " is not a complete EXR";
+  }
+}
+
+TEST_F(CliTest, SummaryAndQuiet) {
+  RunResult r = gain({"--frames", "1-2", "--out", "out/q.####.exr"});
+  ASSERT_EQ(r.exitCode, 0);
+  EXPECT_NE(r.err.find("crackfx: wrote 2 frames to out/q.####.exr"), std::string::npos) << r.err;
+  EXPECT_EQ(r.err.find("frame 1 (1/2)"), std::string::npos);  // no progress line off a terminal
+  r = gain({"--quiet", "--frames", "1-2", "--out", "out/q2.####.exr"});
+  ASSERT_EQ(r.exitCode, 0);
+  EXPECT_TRUE(r.err.empty()) << r.err;
+}
+
+}  // namespace
+}  // namespace crackfx::test
