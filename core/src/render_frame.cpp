@@ -241,7 +241,16 @@ void restMapping(const Camera& cam, const FragmentState& f, FaceGroup& g) {
   g.mapped = true;
 }
 
-constexpr double kNearDepth = 1e-4;  // metres: closer than this counts as behind the camera
+constexpr double kNearDepth = 1e-4;
+
+// A triangle whose plane passes through the camera (to 1e-6 radians) covers no pixel: the side
+// faces of a fragment at rest lie along camera rays. Left out of the BVH, rounding in the float
+// vertices cannot turn them into stray samples.
+bool edgeOn(const Vec3& camera, const std::vector<Vec3>& v, const std::array<int, 3>& t) {
+  const Vec3 n = cross(v[t[1]] - v[t[0]], v[t[2]] - v[t[0]]);
+  const Vec3 toCamera = camera - v[t[0]];
+  return std::fabs(dot(n, toCamera)) <= 1e-6 * length(n) * length(toCamera);
+}  // metres: closer than this counts as behind the camera
 
 void poseFragment(const Fragment& f, const Pose& pose, const Vec3& toLight, FractureFrame& frame,
                   std::vector<float>& xyz, std::vector<std::uint32_t>& indices) {
@@ -253,8 +262,10 @@ void poseFragment(const Fragment& f, const Pose& pose, const Vec3& toLight, Frac
   state.restTranslation = f.rest.translation;
 
   const int vertexBase = int(frame.screen.size());
+  std::vector<Vec3> posed;
   for (const Vec3& v : f.vertices) {
     const Vec3 w = rotate(q, v) + pose.translation;
+    posed.push_back(w);
     xyz.insert(xyz.end(), {float(w.x), float(w.y), float(w.z)});
     const bool front = frame.camera.depth(w) > kNearDepth;
     state.behindCamera = state.behindCamera || !front;
@@ -282,6 +293,7 @@ void poseFragment(const Fragment& f, const Pose& pose, const Vec3& toLight, Frac
   outlineEdges(f, weldVertices(f.vertices), group, int(firstTriangle.size()), vertexBase, groupBase,
                frame.groups, frame.edges);
   for (std::size_t t = 0; t < f.triangles.size(); ++t) {
+    if (edgeOn(frame.camera.position, posed, f.triangles[t])) continue;
     for (int k : f.triangles[t]) indices.push_back(std::uint32_t(vertexBase + k));
     frame.triangleGroup.push_back(groupBase + group[t]);
   }

@@ -7,6 +7,7 @@
 #include <limits>
 
 #include "crackfx/render.h"
+#include "render_frame.h"
 #include "render_shade.h"
 #include "render_test_scene.h"
 
@@ -231,6 +232,26 @@ TEST(Render, SideFacesAreInkedAlongTheirOutline) {
   const float* ink = box.scene.settings.ink.colour;
   EXPECT_NEAR(out.at(left + 1, kH / 2)[0], ink[0], 1e-6f);  // well inside the 2 px line
   EXPECT_NEAR(out.at(kW / 2, kH / 2)[0], box.scene.fragments[0].sideColour[0], 1e-6f);
+}
+
+// At rest the sides lie along camera rays: they cover no pixel and are left out of the BVH, so
+// float rounding cannot make them stray samples. Turned, they are traced again.
+TEST(Render, EdgeOnSidesAreNotTraced) {
+  Scene scene;
+  scene.fragments.push_back(render::extrudeOutline(
+      scene.camera, render::regularPolygon({80, 60}, 30, 6), 4.0, 0.2, 0, 0));
+  scene.texture[0] = flat(kW, kH, 1, 0, 0);
+  scene.background = flat(kW, kH, 0, 0, 1);
+  const Fragment& f = scene.fragments[0];
+  std::shared_ptr<const FractureFrame> frame;
+  ASSERT_TRUE(
+      prepareFractureFrame(scene.view(), render::restPoses(scene.fragments), scene.settings, frame)
+          .ok());
+  EXPECT_EQ(frame->triangleGroup.size(), f.triangles.size() - 12);  // 6 sides, 2 triangles each
+  std::vector<Pose> turned = render::restPoses(scene.fragments);
+  turned[0].rotation = {std::cos(0.2), std::sin(0.2), 0, 0};
+  ASSERT_TRUE(prepareFractureFrame(scene.view(), turned, scene.settings, frame).ok());
+  EXPECT_EQ(frame->triangleGroup.size(), f.triangles.size());
 }
 
 TEST(Render, FragmentsOutOfViewLeaveTheBackground) {
