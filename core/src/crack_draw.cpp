@@ -17,6 +17,29 @@ PixelRect segmentBox(Vec2 a, Vec2 b, double radius) {
           int(std::ceil(std::max(a.y, b.y) + radius)) + 1};
 }
 
+void binSegments(CrackStrokes& s) {
+  constexpr int kBin = 64;
+  const auto floorDiv = [](int v) { return v >= 0 ? v / kBin : -((-v + kBin - 1) / kBin); };
+  if (s.segments.empty()) return;
+  PixelRect range{INT32_MAX, INT32_MAX, INT32_MIN, INT32_MIN};
+  for (const auto& seg : s.segments) {
+    range.x1 = std::min(range.x1, floorDiv(seg.box.x1));
+    range.y1 = std::min(range.y1, floorDiv(seg.box.y1));
+    range.x2 = std::max(range.x2, floorDiv(seg.box.x2 - 1) + 1);
+    range.y2 = std::max(range.y2, floorDiv(seg.box.y2 - 1) + 1);
+  }
+  s.binRange = range;
+  s.bins.assign(std::size_t(range.width()) * range.height(), {});
+  for (std::size_t k = 0; k < s.segments.size(); ++k) {
+    const PixelRect& b = s.segments[k].box;
+    for (int by = floorDiv(b.y1); by <= floorDiv(b.y2 - 1); ++by) {
+      for (int bx = floorDiv(b.x1); bx <= floorDiv(b.x2 - 1); ++bx) {
+        s.bins[std::size_t(by - range.y1) * range.width() + (bx - range.x1)].push_back(int(k));
+      }
+    }
+  }
+}
+
 // The zig of one edge: n pieces of about one wavelength; interior corners alternate sides with a
 // keyed magnitude and a small keyed slide along the edge. Short edges get a gentler zig, so a
 // corner never folds back.
@@ -44,6 +67,57 @@ CrackPath zigPath(const CrackGraph& g, int edge, const CrackStyle& style, int la
   path.points.push_back(b);
   path.along.push_back(e.length);
   return path;
+}
+
+// The x range of row y (pixel centres) that can lie within `reach` of segment p0 p1: the row cut
+// by the segment's strip and by its extended length; conservative, so no pixel is missed.
+void rowSpan(Vec2 p0, Vec2 p1, double reach, double y, double& x0, double& x1) {
+  const Vec2 d = p1 - p0;
+  const double len = length(d);
+  if (len == 0) return;
+  const Vec2 t = d * (1.0 / len), n{-t.y, t.x};
+  auto clip = [&](Vec2 axis, double lo, double hi) {  // lo <= axis . (c - p0) <= hi
+    const double base = axis.y * (y - p0.y);
+    if (std::fabs(axis.x) < 1e-12) {
+      if (base < lo || base > hi) x1 = x0 - 1;  // the whole row is out
+      return;
+    }
+    double a = p0.x + (lo - base) / axis.x, b = p0.x + (hi - base) / axis.x;
+    if (a > b) std::swap(a, b);
+    x0 = std::max(x0, a);
+    x1 = std::min(x1, b);
+  };
+  clip(n, -reach, reach);
+  clip(t, -reach, len + reach);
+}
+
+// Ink of one segment over `r` (already clipped to the window).
+void rasterizeSegment(const CrackStrokes& s, const CrackStrokes::Segment& seg, const PixelRect& r,
+                      const PixelRect& window, Image& coverage) {
+  const double speed = s.timing->speed;
+  const double reach = 0.5 * s.style.widthMax * s.scale + 0.5;
+  const Vec2 d = seg.p1 - seg.p0;
+  const double len2 = dot(d, d);
+  for (int y = r.y1; y < r.y2; ++y) {
+    double cx0 = r.x1 + 0.5, cx1 = r.x2 - 0.5;  // pixel centres that may be inked
+    rowSpan(seg.p0, seg.p1, reach + 1e-6, y + 0.5, cx0, cx1);
+    const int xa = std::max(r.x1, int(std::floor(cx0 - 0.5))),
+              xb = std::min(r.x2, int(std::ceil(cx1 - 0.5)) + 1);
+    float* row = coverage.row(y - window.y1);
+    for (int x = xa; x < xb; ++x) {
+      const Vec2 c{x + 0.5, y + 0.5};
+      const double lambda = len2 > 0 ? std::clamp(dot(c - seg.p0, d) / len2, 0.0, 1.0) : 0.0;
+      const double dist = distance(c, seg.p0 + d * lambda);
+      if (dist > reach) continue;
+      const double u = seg.u0 + (seg.u1 - seg.u0) * lambda;
+      const double age = s.t - s.timing->arrival(*s.graph, seg.edge, u);
+      if (age < 0) continue;
+      const double w = crackWidth(s.style, age, speed) * s.scale;
+      const float cov = float(detail::boxCoverage(dist, w));
+      float& dst = row[x - window.x1];
+      dst = std::max(dst, cov);
+    }
+  }
 }
 
 }  // namespace
@@ -118,33 +192,33 @@ CrackStrokes strokeCracks(const CrackGraph& graph, const std::vector<CrackPath>&
       s.segments.push_back(seg);
     }
   }
+  binSegments(s);
   return s;
 }
 
-void rasterizeStrokes(const CrackStrokes& s, const PixelRect& window, Image& coverage) {
-  const double speed = s.timing->speed;
-  for (const CrackStrokes::Segment& seg : s.segments) {
-    const PixelRect r = seg.box.intersect(window);
-    if (r.empty()) continue;
-    const Vec2 d = seg.p1 - seg.p0;
-    const double len2 = dot(d, d);
-    for (int y = r.y1; y < r.y2; ++y) {
-      float* row = coverage.row(y - window.y1);
-      for (int x = r.x1; x < r.x2; ++x) {
-        const Vec2 c{x + 0.5, y + 0.5};
-        const double lambda = len2 > 0 ? std::clamp(dot(c - seg.p0, d) / len2, 0.0, 1.0) : 0.0;
-        const double dist = distance(c, seg.p0 + d * lambda);
-        if (dist > 0.5 * s.style.widthMax * s.scale + 0.5) continue;
-        const double u = seg.u0 + (seg.u1 - seg.u0) * lambda;
-        const double age = s.t - s.timing->arrival(*s.graph, seg.edge, u);
-        if (age < 0) continue;
-        const double w = crackWidth(s.style, age, speed) * s.scale;
-        const float cov = float(detail::boxCoverage(dist, w));
-        float& dst = row[x - window.x1];
-        dst = std::max(dst, cov);
+bool rasterizeStrokes(const CrackStrokes& s, const PixelRect& window, Image& coverage) {
+  constexpr int kBin = 64;
+  const auto floorDiv = [](int v) { return v >= 0 ? v / kBin : -((-v + kBin - 1) / kBin); };
+  const PixelRect wanted{floorDiv(window.x1), floorDiv(window.y1), floorDiv(window.x2 - 1) + 1,
+                         floorDiv(window.y2 - 1) + 1};
+  const PixelRect bins = wanted.intersect(s.binRange);
+  bool any = false;
+  for (int by = bins.y1; by < bins.y2; ++by) {
+    for (int bx = bins.x1; bx < bins.x2; ++bx) {
+      // Each bin draws only its own pixels: a segment in several bins is drawn once per pixel.
+      const PixelRect binRect{bx * kBin, by * kBin, (bx + 1) * kBin, (by + 1) * kBin};
+      const PixelRect area = binRect.intersect(window);
+      const auto& ids =
+          s.bins[std::size_t(by - s.binRange.y1) * s.binRange.width() + (bx - s.binRange.x1)];
+      for (int id : ids) {
+        const PixelRect r = s.segments[id].box.intersect(area);
+        if (r.empty()) continue;
+        any = true;
+        rasterizeSegment(s, s.segments[id], r, window, coverage);
       }
     }
   }
+  return any;
 }
 
 void rasterizeCracks(const CrackGraph& graph, const std::vector<CrackPath>& paths,

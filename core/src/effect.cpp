@@ -147,12 +147,13 @@ EffectParams defaultEffectParams(int frameWidth, int frameHeight) {
   p.timing.speed = 2400.0 * k;
   p.timing.backDelay = 0.08;
   p.style = defaultCrackStyle();
-  p.style.width0 = 1.6 * k;
-  p.style.widthSpeed = 8.0 * k;
-  p.style.widthMax = 5.0 * k;
-  p.style.zigAmplitude = 2.2 * k;
-  p.style.zigWavelength = 16.0 * k;
-  p.style.tipTaper = 12.0 * k;
+  // Bold cartoon ink (paper Figs. 5-6): a clear line at once, twice as thick when old.
+  p.style.width0 = 2.5 * k;
+  p.style.widthSpeed = 10.0 * k;
+  p.style.widthMax = 6.0 * k;
+  p.style.zigAmplitude = 2.5 * k;
+  p.style.zigWavelength = 18.0 * k;
+  p.style.tipTaper = 14.0 * k;
   p.camera = defaultCameraParams();
   p.camera.horizonY = 0.6 * frameHeight;
   p.fragments = defaultFragmentParams();

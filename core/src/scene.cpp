@@ -28,7 +28,8 @@ std::uint64_t bitsOf(double v) {
 }
 
 // Content hash of an image in fixed chunks of rows combined in order: the value does not depend
-// on `threads`. A null image hashes to a marker distinct from any image.
+// on `threads`. Four interleaved lanes per chunk, since one mix chain is latency bound. A null
+// image hashes to a marker distinct from any image.
 std::uint64_t hashInput(const Image* image, int threads) {
   if (image == nullptr) return 0x6e6f20696d616765ull;
   constexpr int kRows = 32;
@@ -36,23 +37,24 @@ std::uint64_t hashInput(const Image* image, int threads) {
   std::vector<std::uint64_t> part(chunks, 0);
   const std::size_t rowFloats = std::size_t(image->width) * image->channels;
   parallelFor(chunks, threads, [&](int c) {
-    std::uint64_t h = mix64(std::uint64_t(c));
+    std::uint64_t h[4] = {mix64(4 * std::uint64_t(c)), mix64(4 * std::uint64_t(c) + 1),
+                          mix64(4 * std::uint64_t(c) + 2), mix64(4 * std::uint64_t(c) + 3)};
     const int end = std::min(image->height, (c + 1) * kRows);
     for (int y = c * kRows; y < end; ++y) {
       const float* row = image->row(y);
       std::size_t i = 0;
-      for (; i + 1 < rowFloats; i += 2) {
-        std::uint64_t word;
-        std::memcpy(&word, row + i, sizeof word);
-        h = mix64(h ^ word);
+      for (; i + 8 <= rowFloats; i += 8) {
+        std::uint64_t w[4];
+        std::memcpy(w, row + i, sizeof w);
+        for (int k = 0; k < 4; ++k) h[k] = mix64(h[k] ^ w[k]);
       }
-      if (i < rowFloats) {
-        std::uint32_t last;
-        std::memcpy(&last, row + i, sizeof last);
-        h = mix64(h ^ last);
+      for (; i < rowFloats; ++i) {
+        std::uint32_t v;
+        std::memcpy(&v, row + i, sizeof v);
+        h[0] = mix64(h[0] ^ v);
       }
     }
-    part[c] = h;
+    part[c] = mix64(h[0] ^ mix64(h[1] ^ mix64(h[2] ^ mix64(h[3]))));
   });
   std::uint64_t h = hashKey(std::uint64_t(image->width), std::uint64_t(image->height),
                             std::uint64_t(image->channels));
@@ -398,8 +400,16 @@ void renderCrackFrame(const Scene& s, const Cracks& c, const CrackStyle& style, 
   const float opacity = float(style.opacity);
   detail::forTiles(window, threads, [&](const PixelRect& tile) {
     Image coverFront(tile.width(), tile.height(), 1), coverBack(tile.width(), tile.height(), 1);
-    if (front.any) rasterizeStrokes(front.strokes, tile, coverFront);
-    if (back.any) rasterizeStrokes(back.strokes, tile, coverBack);
+    bool ink = false;
+    if (front.any) ink = rasterizeStrokes(front.strokes, tile, coverFront) || ink;
+    if (back.any) ink = rasterizeStrokes(back.strokes, tile, coverBack) || ink;
+    const PixelRect inPlate = tile.intersect(plate.rect());
+    if (!ink && inPlate == tile) {  // no crack here: the plate's rows as they are
+      for (int y = tile.y1; y < tile.y2; ++y) {
+        std::memcpy(out.at(tile.x1, y), plate.at(tile.x1, y), 4 * sizeof(float) * tile.width());
+      }
+      return;
+    }
     for (int y = tile.y1; y < tile.y2; ++y) {
       for (int x = tile.x1; x < tile.x2; ++x) {
         float* dst = out.at(x, y);
@@ -430,7 +440,7 @@ void crackedTexture(const Scene& s, const Cracks& c, const Layers& textures,
   const float opacity = float(style.opacity);
   detail::forTiles(out.rect(), threads, [&](const PixelRect& tile) {
     Image cover(tile.width(), tile.height(), 1);
-    rasterizeStrokes(strokes.strokes, tile, cover);
+    if (!rasterizeStrokes(strokes.strokes, tile, cover)) return;
     for (int y = tile.y1; y < tile.y2; ++y) {
       for (int x = tile.x1; x < tile.x2; ++x) {
         const float cv = cover.at(x - tile.x1, y - tile.y1)[0];

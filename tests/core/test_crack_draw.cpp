@@ -145,6 +145,38 @@ TEST(CrackDraw, HalfScaleLooksLikeTheFullFrameDownsampled) {
   EXPECT_LT(diff, 0.2 * mass);
 }
 
+TEST(CrackDraw, AnOldStraightCrackIsASolidAntialiasedBand) {
+  for (Vec2 b : {Vec2{90, 31}, Vec2{70, 85}, Vec2{12.5, 90}, Vec2{88, 88}}) {
+    CrackGraph g;
+    g.nodes = {{{10.25, 10.5}, true, 0}, {b, true, 0}};
+    g.edges.push_back({0, 1, distance(g.nodes[0].position, b), -1, -1});
+    g.adjacency = {{0}, {0}};
+    ImpactPoint i;
+    i.enabled = true;
+    i.position = {10, 10};
+    CrackTiming timing;
+    ASSERT_TRUE(computeCrackTiming(g, {Polygon{{{0, 0}, {100, 0}, {100, 100}, {0, 100}}, {}}}, {i},
+                                   0, CrackTimingParams(), timing)
+                    .ok());
+    CrackStyle style;
+    style.zigAmplitude = 0;
+    style.widthMax = 4;
+    const auto paths = buildCrackPaths(g, style, 0);
+    Image cov;
+    rasterizeCracks(g, paths, timing, style, 100.0, 1.0, {0, 0, 100, 100}, cov);
+    for (int y = 0; y < 100; ++y) {
+      for (int x = 0; x < 100; ++x) {
+        const Vec2 c{x + 0.5, y + 0.5}, a = g.nodes[0].position;
+        const Vec2 d = b - a;
+        const double l = std::clamp(dot(c - a, d) / dot(d, d), 0.0, 1.0);
+        const double dist = distance(c, a + d * l);
+        const float expected = dist < 1.5 ? 1.0f : dist > 2.5 ? 0.0f : cov.at(x, y)[0];
+        ASSERT_EQ(cov.at(x, y)[0], expected) << x << "," << y << " at " << dist;
+      }
+    }
+  }
+}
+
 TEST(CrackDraw, WidthGrowsWithAgeClampsAndTapersAtTheTip) {
   CrackStyle s = defaultCrackStyle();
   s.width0 = 2;

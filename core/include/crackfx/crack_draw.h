@@ -45,6 +45,10 @@ struct CrackStrokes {
     PixelRect box;  // image pixels the stroke may touch
   };
   std::vector<Segment> segments;
+  // Segments by 64-pixel bin of image space (bin (i, j) covers x in [64 i, 64 i + 64) and the
+  // same in y), so a window visits only the segments near it.
+  std::vector<std::vector<int>> bins;
+  PixelRect binRange;  // bins covered, in bin units
   const CrackGraph* graph = nullptr;
   const CrackTiming* timing = nullptr;
   CrackStyle style;
@@ -58,7 +62,8 @@ CrackStrokes strokeCracks(const CrackGraph& graph, const std::vector<CrackPath>&
 // `coverage` (1 channel, window-sized, pixel (0,0) = window corner; must be zeroed or hold an
 // earlier coverage). Each pixel's value depends only on its own position: tiles agree with whole
 // frames and threads with one thread, bit for bit.
-void rasterizeStrokes(const CrackStrokes& strokes, const PixelRect& window, Image& coverage);
+// Returns whether any segment came near the window (false: coverage untouched).
+bool rasterizeStrokes(const CrackStrokes& strokes, const PixelRect& window, Image& coverage);
 
 // strokeCracks + rasterizeStrokes into a fresh window-sized coverage image.
 void rasterizeCracks(const CrackGraph& graph, const std::vector<CrackPath>& paths,
