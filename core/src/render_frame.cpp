@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdio>
 #include <string>
 
 #include "render_shade.h"
@@ -14,28 +15,42 @@ RenderSettings defaultRenderSettings() {
   return RenderSettings{};
 }
 
+namespace {
+
+std::string num(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.6g", v);
+  return buf;
+}
+
+}  // namespace
+
 Status validate(const RenderSettings& s) {
   const LightParams& l = s.light;
-  if (!std::isfinite(l.azimuthDegrees) || !std::isfinite(l.elevationDegrees)) {
-    return Status::error("Light direction: azimuth and elevation must be numbers");
+  if (!std::isfinite(l.azimuthDegrees)) {
+    return Status::error("Light Azimuth is not a number: set it in degrees (0 = from the camera)");
   }
-  if (l.elevationDegrees < -90.0 || l.elevationDegrees > 90.0) {
-    return Status::error("Light elevation must be between -90 and 90 degrees");
+  if (!(l.elevationDegrees >= -90.0 && l.elevationDegrees <= 90.0)) {
+    return Status::error("Light Elevation is " + num(l.elevationDegrees) +
+                         " degrees: set it between -90 and 90 (90 = overhead)");
   }
   if (l.bands < 1 || l.bands > 8) {
-    return Status::error("Light bands must be between 1 and 8 (3 gives the usual cartoon look)");
+    return Status::error("Light Bands is " + num(l.bands) +
+                         ": set it between 1 and 8 (3 gives the usual cartoon look)");
   }
   if (!(l.bandContrast >= 0.0 && l.bandContrast <= 1.0)) {
-    return Status::error("Band contrast must be between 0 (flat) and 1 (darkest band black)");
+    return Status::error("Band Contrast is " + num(l.bandContrast) +
+                         ": set it between 0 (flat) and 1 (darkest band black)");
   }
   if (!(s.ink.width >= 0.0 && s.ink.width <= 50.0)) {
-    return Status::error("Ink width must be between 0 and 50 pixels");
+    return Status::error("Ink Width is " + num(s.ink.width) +
+                         " pixels: set it between 0 (no ink) and 50");
   }
   for (float c : s.ink.colour) {
-    if (!std::isfinite(c)) return Status::error("Ink colour must be a finite colour");
+    if (!std::isfinite(c)) return Status::error("Ink Colour is not a number: pick a colour");
   }
   if (s.edgeSamples != 0 && s.edgeSamples != 4 && s.edgeSamples != 8 && s.edgeSamples != 16) {
-    return Status::error("Edge samples must be 0, 4, 8 or 16");
+    return Status::error("Edge Samples is " + num(s.edgeSamples) + ": use 0, 4, 8 or 16");
   }
   return Status::success();
 }

@@ -348,7 +348,7 @@ TEST(Render, BadInputsFailWithAMessage) {
   RenderSettings bad = scene.settings;
   bad.light.bands = 0;
   s = renderFracture(scene.view(), poses, bad, out.rect(), 1, 1, view);
-  EXPECT_NE(s.message().find("bands"), std::string::npos);
+  EXPECT_NE(s.message().find("Light Bands is 0"), std::string::npos);
   bad = scene.settings;
   bad.edgeSamples = 5;
   EXPECT_FALSE(renderFracture(scene.view(), poses, bad, out.rect(), 1, 1, view).ok());
