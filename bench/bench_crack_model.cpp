@@ -1,0 +1,150 @@
+// The crack model at 1920x1080: a hollow object (BH ellipse, FH ellipse in front) covering about
+// a third of the frame. Stages: layers (mattes only, then textures), contours, cells and crack
+// graph per site count, the whole cached scene per site count, crack timing, and the 2D crack
+// frame with a cached scene. Goal: a scene of 300 sites per layer well under 1 s, a crack frame
+// well under 100 ms with 2 threads.
+#include <benchmark/benchmark.h>
+
+#include "../tests/core/crack_scenes.h"
+#include "crackfx/cells.h"
+#include "crackfx/contours.h"
+#include "crackfx/effect.h"
+#include "crackfx/layers.h"
+#include "scene.h"
+
+namespace crackfx {
+namespace {
+
+constexpr int kWidth = 1920, kHeight = 1080;
+
+struct Plate {
+  Image back = test::ellipseMatte({960, 560}, 560, 420, kWidth, kHeight);
+  Image front = test::ellipseMatte({960, 500}, 520, 380, kWidth, kHeight);
+  Image plate = test::plateOf(back);
+  std::vector<Polygon> islands = traceContours(front, 1.0, defaultContourParams());
+
+  EffectInputs inputs() const {
+    EffectInputs in;
+    in.source = &plate;
+    in.frontMatte = &front;
+    in.backMatte = &back;
+    return in;
+  }
+  LayerInputs layerInputs(int threads, bool textures) const {
+    LayerInputs in;
+    in.plate = &plate;
+    in.frontMatte = &front;
+    in.backMatte = &back;
+    in.threads = threads;
+    in.withTextures = textures;
+    return in;
+  }
+};
+
+Plate& plate() {
+  static Plate p;
+  return p;
+}
+
+EffectParams paramsWith(int sites) {
+  EffectParams p = defaultEffectParams(kWidth, kHeight);
+  p.sites[kFrontLayer].count = sites;
+  p.sites[kBackLayer].count = sites;
+  return p;
+}
+
+void BM_LayersMattes(benchmark::State& state) {
+  const LayerInputs in = plate().layerInputs(int(state.range(0)), false);
+  for (auto _ : state) {
+    Layers l;
+    if (!buildLayers(in, l)) std::abort();
+    benchmark::DoNotOptimize(l);
+  }
+}
+BENCHMARK(BM_LayersMattes)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond);
+
+void BM_LayersWithTextures(benchmark::State& state) {
+  const LayerInputs in = plate().layerInputs(int(state.range(0)), true);
+  for (auto _ : state) {
+    Layers l;
+    if (!buildLayers(in, l)) std::abort();
+    benchmark::DoNotOptimize(l);
+  }
+}
+BENCHMARK(BM_LayersWithTextures)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond);
+
+void BM_Contours(benchmark::State& state) {
+  for (auto _ : state) benchmark::DoNotOptimize(traceContours(plate().front, 1.0, ContourParams()));
+}
+BENCHMARK(BM_Contours)->Unit(benchmark::kMillisecond);
+
+void BM_Sites(benchmark::State& state) {
+  SiteParams p;
+  p.count = int(state.range(0));
+  for (auto _ : state) benchmark::DoNotOptimize(placeSites(plate().islands, 0, p, {}));
+}
+BENCHMARK(BM_Sites)->Arg(40)->Arg(300)->Arg(2000)->Unit(benchmark::kMillisecond);
+
+// The CGAL part: Voronoi diagram and exact arrangement with the outline.
+void BM_CellsAndGraph(benchmark::State& state) {
+  SiteParams p;
+  p.count = int(state.range(0));
+  const std::vector<Vec2> sites = placeSites(plate().islands, 0, p, {});
+  for (auto _ : state) {
+    LayerCells cells;
+    if (!buildCells(plate().islands, sites, 0, 0, cells)) std::abort();
+    benchmark::DoNotOptimize(cells);
+  }
+}
+BENCHMARK(BM_CellsAndGraph)->Arg(40)->Arg(300)->Arg(2000)->Unit(benchmark::kMillisecond);
+
+// Everything a render farm node builds once per process: hashing the inputs, mattes, contours,
+// sites and cells of both layers (the argument is the site count per layer; 2 threads).
+void BM_SceneBuild(benchmark::State& state) {
+  const EffectParams p = paramsWith(int(state.range(0)));
+  const EffectInputs in = plate().inputs();
+  for (auto _ : state) {
+    purgeCaches();
+    std::shared_ptr<const scene::Scene> sc;
+    if (!scene::acquireScene(in, p, 2, sc)) std::abort();
+    benchmark::DoNotOptimize(sc);
+  }
+}
+BENCHMARK(BM_SceneBuild)->Arg(40)->Arg(300)->Arg(2000)->Unit(benchmark::kMillisecond);
+
+void BM_CrackTiming(benchmark::State& state) {
+  const EffectParams p = paramsWith(int(state.range(0)));
+  std::shared_ptr<const scene::Scene> sc;
+  if (!scene::acquireScene(plate().inputs(), p, 2, sc)) std::abort();
+  for (auto _ : state) {
+    scene::Cracks c;
+    if (!scene::computeCracks(*sc, p, c, nullptr)) std::abort();
+    benchmark::DoNotOptimize(c);
+  }
+}
+BENCHMARK(BM_CrackTiming)->Arg(40)->Arg(300)->Arg(2000)->Unit(benchmark::kMillisecond);
+
+// One crack-phase frame at 1080p, late in the crack phase (most ink), the scene cached: includes
+// hashing the mattes to find the scene. Arguments: site count per layer, threads.
+void BM_CrackFrame(benchmark::State& state) {
+  const EffectParams p = paramsWith(int(state.range(0)));
+  Image out(kWidth, kHeight, 4);
+  FrameRequest r;
+  r.time = 0.6;
+  r.window = out.rect();
+  r.threads = int(state.range(1));
+  if (!renderFrame(plate().inputs(), p, r, ImageView::of(out), nullptr)) std::abort();
+  for (auto _ : state) {
+    if (!renderFrame(plate().inputs(), p, r, ImageView::of(out), nullptr)) std::abort();
+  }
+}
+BENCHMARK(BM_CrackFrame)
+    ->Args({40, 1})
+    ->Args({40, 2})
+    ->Args({300, 1})
+    ->Args({300, 2})
+    ->Args({2000, 2})
+    ->Unit(benchmark::kMillisecond);
+
+}  // namespace
+}  // namespace crackfx
