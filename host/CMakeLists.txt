@@ -9,15 +9,15 @@ file(GLOB CRACKFX_HOST_SOURCES CONFIGURE_DEPENDS
   ${CMAKE_CURRENT_SOURCE_DIR}/src/cli/*.cpp)
 list(REMOVE_ITEM CRACKFX_HOST_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/src/cli/demo_unavailable.cpp)
 
-# The OCIO config ships beside the executable and is also compiled in, so a copied binary
-# still converts colour.
+# The OCIO config ships beside the executable (bin/ocio/ in the build tree, share/crackfx/ocio/
+# once installed; the program looks in both) and is also compiled in, so a copied binary still
+# converts colour.
 set(CRACKFX_OCIO_CONFIG ${CMAKE_CURRENT_SOURCE_DIR}/ocio/config.ocio)
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${CRACKFX_OCIO_CONFIG})
 file(READ ${CRACKFX_OCIO_CONFIG} CRACKFX_OCIO_CONFIG_TEXT)
 configure_file(src/io/ocio_builtin_config.h.in
   ${CMAKE_CURRENT_BINARY_DIR}/generated/io/ocio_builtin_config.h @ONLY)
-file(MAKE_DIRECTORY ${CMAKE_BINARY_DIR}/share/crackfx/ocio)
-configure_file(${CRACKFX_OCIO_CONFIG} ${CMAKE_BINARY_DIR}/share/crackfx/ocio/config.ocio COPYONLY)
+configure_file(${CRACKFX_OCIO_CONFIG} ${CRACKFX_BIN_DIR}/ocio/config.ocio COPYONLY)
 
 add_library(crackfx_host_lib STATIC ${CRACKFX_HOST_SOURCES})
 add_library(crackfx::host ALIAS crackfx_host_lib)

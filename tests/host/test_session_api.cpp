@@ -151,6 +151,18 @@ TEST_F(SessionTest, AFailingRenderSaysWhatThePluginSaid) {
   EXPECT_NE(status.message().find("org.crackfx.test.GainInvert"), std::string::npos);
 }
 
+TEST_F(SessionTest, ImagesNeverReleasedAreCountedAndFreed) {
+  open("GainInvert.ofx.bundle");
+  createFilter();
+  set({"leakSource=true"});
+  render(1);
+  render(2);
+  EXPECT_EQ(instance->leakedImages(), 2);
+  set({"leakSource=false", "gain=3"});
+  render(3);
+  EXPECT_EQ(instance->leakedImages(), 2);
+}
+
 TEST_F(SessionTest, UnknownParametersSuggestTheClosest) {
   open("GainInvert.ofx.bundle");
   createFilter();

@@ -28,10 +28,12 @@ std::string quote(const std::string& s) {
 
 }  // namespace
 
-RunResult runCrackfx(const std::vector<std::string>& args, const std::string& workDir) {
+RunResult runCrackfx(const std::vector<std::string>& args, const std::string& workDir,
+                     const std::vector<std::string>& env) {
   std::string outFile = workDir + "/.stdout", errFile = workDir + "/.stderr";
-  std::string command =
-      "cd " + quote(workDir) + " && env -u OFX_PLUGIN_PATH -u OCIO " + quote(CRACKFX_EXE);
+  std::string command = "cd " + quote(workDir) + " && env -u OFX_PLUGIN_PATH -u OCIO ";
+  for (const auto& assignment : env) command += quote(assignment) + " ";
+  command += quote(CRACKFX_EXE);
   for (const auto& arg : args) command += " " + quote(arg);
   command += " >" + quote(outFile) + " 2>" + quote(errFile) + " </dev/null";
   int status = std::system(command.c_str());

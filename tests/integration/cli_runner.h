@@ -14,9 +14,10 @@ struct RunResult {
   std::string err;  // standard error
 };
 
-// Runs `crackfx ARGS...` with OFX_PLUGIN_PATH and OCIO unset (so only --plugin and the build's
-// own plug-in folder count), in `workDir`.
-RunResult runCrackfx(const std::vector<std::string>& args, const std::string& workDir);
+// Runs `crackfx ARGS...` in `workDir` with OFX_PLUGIN_PATH and OCIO unset (so only --plugin and
+// the build's own plug-in folder count), then with `env` ("NAME=value" entries) set.
+RunResult runCrackfx(const std::vector<std::string>& args, const std::string& workDir,
+                     const std::vector<std::string>& env = {});
 
 // A fresh empty folder under /tmp, removed by removeTree.
 std::string makeTempDir();

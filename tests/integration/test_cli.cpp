@@ -105,6 +105,18 @@ TEST_F(CliTest, DescribeFindsOurBundleNextToTheExecutable) {
   EXPECT_NE(r.out.find("org.crackfx.CartoonCrackShatter"), std::string::npos) << r.out;
 }
 
+TEST_F(CliTest, PluginsAreFoundOnOfxPluginPath) {
+  RunResult r = runCrackfx({"describe", "org.crackfx.test.Checkerboard"}, dir,
+                           {"OFX_PLUGIN_PATH=/nonexistent:" + kPlugins});
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_NE(r.out.find("org.crackfx.test.Checkerboard  1.0"), std::string::npos) << r.out;
+  r = run({"describe", "org.crackfx.test.Checkerboard"});
+  EXPECT_EQ(r.exitCode, 1);
+  EXPECT_NE(r.err.find("no OFX plug-in with identifier 'org.crackfx.test.Checkerboard'"),
+            std::string::npos)
+      << r.err;
+}
+
 // ---- render: pixels ----
 
 TEST_F(CliTest, FilterOutputMatchesTheFormulaPixelByPixel) {
@@ -165,6 +177,25 @@ TEST_F(CliTest, ChoicesTakeLabelOrIndex) {
             0);
   EXPECT_EQ(readFile(dir + "/out/label.exr"), readFile(dir + "/out/index.exr"));
   EXPECT_NEAR(exr("out/label.exr").at(3, 0)[0], 3.5 / 8.0, 1e-3);
+}
+
+TEST_F(CliTest, OcioEnvironmentChoosesTheConfig) {
+  // A config in which "sRGB" is data: the plate is then read without conversion.
+  std::ofstream(dir + "/raw.ocio")
+      << "ocio_profile_version: 2\n"
+         "roles: {default: sRGB, scene_linear: sRGB, data: sRGB}\n"
+         "file_rules:\n  - !<Rule> {name: Default, colorspace: default}\n"
+         "displays: {d: [!<View> {name: v, colorspace: sRGB}]}\n"
+         "colorspaces:\n  - !<ColorSpace> {name: sRGB, isdata: true}\n";
+  RunResult r = runCrackfx({"render", "--plugin", kGain, "--clip", "Source=plate.png", "--float",
+                            "--out", "out/raw.exr"},
+                           dir, {"OCIO=" + dir + "/raw.ocio"});
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_NEAR(exr("out/raw.exr").at(5, 0)[0], 200 / 255.0, 1e-6);
+  r = runCrackfx({"render", "--plugin", kGain, "--clip", "Source=plate.png", "--out", "out/x.exr"},
+                 dir, {"OCIO=" + dir + "/missing.ocio"});
+  EXPECT_EQ(r.exitCode, 1);
+  EXPECT_NE(r.err.find("cannot use the OpenColorIO config"), std::string::npos) << r.err;
 }
 
 // ---- keyframes ----

@@ -2,8 +2,9 @@
  * API. Output = Source x gain, optionally inverted (alpha - colour, premultiplied). Renders tiles
  * and splits its render window across the host's threads (multithread suite). Identity when
  * gain is 1 and invert off. Parameter failAtFrame makes Render fail at that frame, with a
- * persistent message, and delay makes each Render sleep, so that tests can check what a host does
- * with failing and interrupted renders. */
+ * persistent message, delay makes each Render sleep, and leakSource keeps the source image
+ * unreleased, so that tests can check what a host does with failing, interrupted and leaky
+ * renders. */
 #include <math.h>
 #include <stdio.h>
 #include <string.h>
@@ -71,7 +72,20 @@ static OfxStatus describeInContext(OfxImageEffectHandle effect) {
                       "Seconds each render waits first (for host tests).");
   gSuites.prop->propSetDouble(p, kOfxParamPropMin, 0, 0.0);
   gSuites.prop->propSetInt(p, kOfxParamPropSecret, 0, 1);
+  p = testDefineParam(&gSuites, params, kOfxParamTypeBoolean, "leakSource", "Leak Source",
+                      "Never releases the source image (for host tests).");
+  gSuites.prop->propSetInt(p, kOfxParamPropSecret, 0, 1);
   return kOfxStatOK;
+}
+
+static int leaks(OfxImageEffectHandle effect, OfxTime time) {
+  OfxParamSetHandle params = NULL;
+  OfxParamHandle param = NULL;
+  int leak = 0;
+  gSuites.effect->getParamSet(effect, &params);
+  gSuites.param->paramGetHandle(params, "leakSource", &param, NULL);
+  gSuites.param->paramGetValueAtTime(param, time, &leak);
+  return leak;
 }
 
 static double delaySeconds(OfxImageEffectHandle effect, OfxTime time) {
@@ -103,7 +117,8 @@ static OfxStatus isIdentity(OfxImageEffectHandle effect, OfxPropertySetHandle in
   int invert = 0, failAt = -1;
   gSuites.prop->propGetDouble(in, kOfxPropTime, 0, &time);
   paramValues(effect, time, &gain, &invert, &failAt);
-  if (gain == 1.0 && !invert && (int)time != failAt && delaySeconds(effect, time) == 0.0) {
+  if (gain == 1.0 && !invert && (int)time != failAt && delaySeconds(effect, time) == 0.0 &&
+      !leaks(effect, time)) {
     gSuites.prop->propSetString(out, kOfxPropName, 0, kOfxImageEffectSimpleSourceClipName);
     return kOfxStatOK;
   }
@@ -178,7 +193,7 @@ static OfxStatus render(OfxImageEffectHandle effect, OfxPropertySetHandle in) {
   unsigned int threads = 1;
   gSuites.thread->multiThreadNumCPUs(&threads);
   status = gSuites.thread->multiThread(renderRows, threads, &job);
-  testReleaseImage(&gSuites, &job.source);
+  if (!leaks(effect, time)) testReleaseImage(&gSuites, &job.source);
   testReleaseImage(&gSuites, &job.output);
   return status;
 }

@@ -44,6 +44,8 @@ struct ParamInfo {
   std::string name, type, label, hint, parent, defaultText, minText, maxText;
   std::vector<std::string> options;
   bool secret = false, animates = false;
+  bool normalised =
+      false;  // default given as a fraction of the project (kOfxParamCoordinatesNormalised)
 };
 
 std::string numberList(const host::Param& param, const char* prop) {
@@ -80,6 +82,8 @@ ParamInfo infoOf(const host::Param& param) {
     info.maxText = numberList(param, kOfxParamPropMax);
   }
   info.options = p.strings(kOfxParamPropChoiceOption);
+  info.normalised =
+      p.stringAt(kOfxParamPropDefaultCoordinateSystem) == kOfxParamCoordinatesNormalised;
   return info;
 }
 
@@ -115,6 +119,7 @@ void printText(host::Plugin& plugin, std::ostream& out) {
       out << "    param " << info.name << "  " << info.type;
       if (!info.label.empty() && info.label != info.name) out << "  \"" << info.label << "\"";
       if (param->info().kind != host::ValueKind::None) out << "  default " << info.defaultText;
+      if (info.normalised) out << " (fraction of the frame)";
       if (!info.minText.empty() || !info.maxText.empty()) {
         out << "  range [" << (info.minText.empty() ? "-inf" : info.minText) << ", "
             << (info.maxText.empty() ? "inf" : info.maxText) << "]";
@@ -181,6 +186,7 @@ void printJson(host::Plugin& plugin, std::ostream& out, bool summary) {
       if (!info.minText.empty()) out << ", \"min\": " << jsonQuote(info.minText);
       if (!info.maxText.empty()) out << ", \"max\": " << jsonQuote(info.maxText);
       if (!info.options.empty()) out << ", \"options\": " << jsonList(info.options);
+      if (info.normalised) out << ", \"defaultIsFractionOfFrame\": true";
       out << ", \"hint\": " << jsonQuote(info.hint) << ", \"parent\": " << jsonQuote(info.parent)
           << ", \"secret\": " << (info.secret ? "true" : "false")
           << ", \"animates\": " << (info.animates ? "true" : "false") << "}";

@@ -115,6 +115,8 @@ class RenderCommand {
 
     status = io::ColourConfig::loadDefault(executableDir(), &colour_);
     if (!status.ok()) return status;
+    if (args_.has("verbose"))
+      console_.info("colour conversion: OpenColorIO config " + colour_->origin());
     std::map<std::string, std::shared_ptr<host::ClipSource>> sources;
     status = openClips(*descriptor, &sources);
     if (!status.ok()) return status;

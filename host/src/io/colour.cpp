@@ -71,7 +71,7 @@ Status ColourConfig::loadDefault(const std::string& exeDir, std::unique_ptr<Colo
   const char* env = std::getenv("OCIO");
   if (env && *env) return loadFile(env, out);
   for (const std::string& candidate :
-       {exeDir + "/../share/crackfx/ocio/config.ocio", exeDir + "/ocio/config.ocio"}) {
+       {exeDir + "/ocio/config.ocio", exeDir + "/../share/crackfx/ocio/config.ocio"}) {
     if (!exeDir.empty() && isFile(candidate)) return loadFile(candidate, out);
   }
   return loadText(kBuiltinOcioConfig, "built-in", out);

@@ -16,9 +16,9 @@ class ColourConfig {
   ColourConfig(const ColourConfig&) = delete;
   ColourConfig& operator=(const ColourConfig&) = delete;
 
-  // The config a render uses: $OCIO when set, else crackfx's config.ocio installed beside the
-  // executable (<exeDir>/../share/crackfx/ocio/config.ocio or <exeDir>/ocio/config.ocio), else
-  // the copy of that file built into the program.
+  // The config a render uses: $OCIO when set, else crackfx's config.ocio beside the executable
+  // (<exeDir>/ocio/config.ocio in a build tree, <exeDir>/../share/crackfx/ocio/config.ocio once
+  // installed), else the copy of that file built into the program.
   static Status loadDefault(const std::string& exeDir, std::unique_ptr<ColourConfig>* out);
   static Status loadFile(const std::string& path, std::unique_ptr<ColourConfig>* out);
   static Status loadText(const std::string& text, const std::string& origin,
