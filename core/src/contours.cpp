@@ -37,7 +37,6 @@ struct EdgeIds {
   std::int64_t vertical(int i, int j) const {
     return std::int64_t(nx) * ny + std::int64_t(j + 1) * nx + (i + 1);
   }
-  std::int64_t count() const { return 2 * std::int64_t(nx) * ny; }
 };
 
 struct Segment {
@@ -119,8 +118,15 @@ std::vector<Ring> traceRings(const Samples& s) {
   for (int j = -1; j < s.height(); ++j) {
     for (int i = -1; i < s.width(); ++i) cellSegments(s, ids, i, j, segments);
   }
-  std::vector<int> startingAt(std::size_t(ids.count()), -1);
-  for (std::size_t k = 0; k < segments.size(); ++k) startingAt[segments[k].from] = int(k);
+  // Segment starting on each crossed grid edge: a sorted list (a dense table over every grid
+  // edge would cost 66 MB at 4K for a few thousand crossings).
+  std::vector<std::pair<std::int64_t, int>> byStart(segments.size());
+  for (std::size_t k = 0; k < segments.size(); ++k) byStart[k] = {segments[k].from, int(k)};
+  std::sort(byStart.begin(), byStart.end());
+  auto startingAt = [&](std::int64_t edge) {
+    const auto it = std::lower_bound(byStart.begin(), byStart.end(), std::make_pair(edge, -1));
+    return it != byStart.end() && it->first == edge ? it->second : -1;
+  };
   std::vector<bool> used(segments.size(), false);
   std::vector<Ring> rings;
   for (std::size_t first = 0; first < segments.size(); ++first) {
@@ -130,7 +136,7 @@ std::vector<Ring> traceRings(const Samples& s) {
     while (k >= 0 && !used[k]) {
       used[k] = true;
       ring.push_back(crossing(s, segments[k].from, ids));
-      k = startingAt[segments[k].to];
+      k = startingAt(segments[k].to);
     }
     if (ring.size() >= 3) rings.push_back(std::move(ring));
   }
