@@ -23,7 +23,13 @@ SiteParams defaultSiteParams();
 Status validate(const SiteParams& params);
 constexpr int kMaxSitesPerLayer = 5000;
 
-// Seeds inside `islands`, deterministic in (seed, layer, index), shared out among islands by area.
+// Seeds inside `islands`, deterministic in (seed, layer, island, index): the count shared out
+// among islands by area (largest remainders, at least one each, so more islands than the count
+// give one site each). Best-candidate blue noise; Central gathers them around `impacts` (the
+// enabled impact positions, canonical pixels) with density halving every `falloff` pixels, never
+// below 1/64 of the peak. Bounded work: a sliver the candidates cannot hit gets fewer sites (at
+// least one). Candidates come from the island's bounds rounded out to 8 canonical pixels, so the
+// same object traced at another render scale gets the same sites.
 std::vector<Vec2> placeSites(const std::vector<Polygon>& islands, int layer,
                              const SiteParams& params, const std::vector<Vec2>& impacts);
 
