@@ -9,6 +9,7 @@
 #include "job/json.h"
 #include "job/output_pattern.h"
 #include "ofx/plugin.h"
+#include "ofxImageEffect.h"
 
 namespace crackfx::job {
 namespace {
@@ -159,12 +160,18 @@ Status checkOutput(const OutputOptions& output, const std::vector<int>& frames) 
   return io::checkWritableFolder(folderOf(output.pattern));
 }
 
-Status renderToFiles(host::Instance& instance, const std::vector<int>& frames,
+Status renderToFiles(host::Instance& instance, const std::vector<int>& requested,
                      const OutputOptions& output, FrameObserver* observer, int* written) {
   *written = 0;
-  Status status = checkOutput(output, frames);
+  Status status = checkOutput(output, requested);
   if (!status.ok()) return status;
-  if (frames.empty()) return Status::error("no frames to render");
+  if (requested.empty()) return Status::error("no frames to render");
+  // A plug-in that needs its frames in order (kOfxImageEffectInstancePropSequentialRender) gets
+  // them in increasing order; others in the order asked.
+  std::vector<int> frames = requested;
+  if (instance.props().intAt(kOfxImageEffectInstancePropSequentialRender) == 1) {
+    std::sort(frames.begin(), frames.end());
+  }
   OutputPattern pattern;
   parseOutputPattern(output.pattern, &pattern);
 

@@ -20,7 +20,7 @@ const void* fetchSuiteC(OfxPropertySetHandle host, const char* name, int version
 
 HostRuntime::HostRuntime(HostUi* ui, int threads)
     : ui_(ui), props_("host properties"), pool_(threads < 1 ? 1 : threads) {
-  defineHostProps(props_, pool_.size());
+  defineHostProps(props_);
   ofxHost_.host = props_.handle();
   ofxHost_.fetchSuite = fetchSuiteC;
   gCurrent = this;

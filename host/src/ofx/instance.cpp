@@ -405,7 +405,7 @@ Status Instance::renderFrame(double time, int tiles, Image* out) {
     PixelRect strip = window;
     strip.y1 = window.y1 + int(std::int64_t(window.height()) * i / strips);
     strip.y2 = window.y1 + int(std::int64_t(window.height()) * (i + 1) / strips);
-    status = renderWindow(time, window, strip);
+    status = renderWindow(time, strip);
   }
   if (status.ok()) {
     unpackPixels(target_->pixels.data(), window, target_->components, target_->depth, out);
@@ -423,7 +423,7 @@ Status Instance::renderFrame(double time, int tiles, Image* out) {
   return status;
 }
 
-Status Instance::renderWindow(double time, const PixelRect&, const PixelRect& strip) {
+Status Instance::renderWindow(double time, const PixelRect& strip) {
   PropertySet in("render arguments");
   in.defineDouble(kOfxPropTime, 1, {time});
   in.defineString(kOfxImageEffectPropFieldToRender, 1, {kOfxImageFieldNone});

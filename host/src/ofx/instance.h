@@ -92,7 +92,7 @@ class Instance : public Effect {
   OfxRectD inputRegion(const Clip& clip) const;
   Status copyIdentity(const std::string& clipName, double time, const PixelRect& window,
                       Image* out);
-  Status renderWindow(double time, const PixelRect& window, const PixelRect& strip);
+  Status renderWindow(double time, const PixelRect& strip);
   void releaseLeakedImages(double time);
   Status actionFailed(const std::string& what, OfxStatus status);
   OfxStatus callAction(const char* action, PropertySet* in, PropertySet* out);

@@ -36,7 +36,7 @@ void defineLabels(PropertySet& props, const std::string& label) {
 
 }  // namespace
 
-void defineHostProps(PropertySet& props, int maxThreads) {
+void defineHostProps(PropertySet& props) {
   props.defineString(kOfxPropType, 1, {kOfxTypeImageEffectHost});
   props.defineString(kOfxPropName, 1, {"org.crackfx.host"});
   props.defineString(kOfxPropLabel, 1, {"crackfx"});
@@ -75,7 +75,6 @@ void defineHostProps(PropertySet& props, int maxThreads) {
   props.defineInt(kOfxParamHostPropMaxParameters, 1, {-1});
   props.defineInt(kOfxParamHostPropMaxPages, 1, {0});
   props.defineInt(kOfxParamHostPropPageRowColumnCount, 2, {0, 0});
-  (void)maxThreads;
 }
 
 void defineEffectDescriptorProps(PropertySet& props, const std::string& bundleFolder) {
@@ -102,6 +101,7 @@ void defineEffectDescriptorProps(PropertySet& props, const std::string& bundleFo
   props.defineInt(kOfxImageEffectPropSupportsMultipleClipDepths, 1, {0});
   props.defineInt(kOfxImageEffectPropSupportsMultipleClipPARs, 1, {0});
   props.defineString(kOfxImageEffectPropClipPreferencesSlaveParam, 0);
+  props.defineInt(kOfxImageEffectInstancePropSequentialRender, 1, {0});
   props.defineString(kOfxImageEffectPropOpenGLRenderSupported, 1, {"false"});
   props.defineString(kOfxPluginPropParamPageOrder, 0);
   props.defineString(kPropOpenCLRenderSupported, 1, {"false"});
@@ -120,7 +120,6 @@ void defineEffectInstanceProps(PropertySet& props) {
   props.defineDouble(kOfxImageEffectPropProjectExtent, 2);
   props.defineDouble(kOfxImageEffectPropProjectPixelAspectRatio, 1, {1.0});
   props.defineDouble(kOfxImageEffectInstancePropEffectDuration, 1, {1.0});
-  props.defineInt(kOfxImageEffectInstancePropSequentialRender, 1, {0});
   props.defineDouble(kOfxImageEffectPropFrameRate, 1, {24.0});
   props.defineInt(kOfxPropIsInteractive, 1, {0});
   props.definePointer(kOfxImageEffectPropPluginHandle);

@@ -10,7 +10,7 @@
 namespace crackfx::host {
 
 // What this host is and can do (kOfxPropName, capabilities): the host property set.
-void defineHostProps(PropertySet& props, int maxThreads);
+void defineHostProps(PropertySet& props);
 
 // An effect descriptor (kOfxActionDescribe and kOfxImageEffectActionDescribeInContext).
 void defineEffectDescriptorProps(PropertySet& props, const std::string& bundleFolder);
