@@ -9,7 +9,10 @@
 #include "crackfx/camera.h"
 #include "crackfx/cells.h"
 #include "crackfx/fragments.h"
+#include "crackfx/layers.h"
 #include "crackfx/rng.h"
+#include "crackfx/simulation.h"
+#include "release.h"
 
 namespace crackfx::fixtures {
 
@@ -108,6 +111,39 @@ inline Box2 cellBounds(const std::vector<Cell>& cells) {
     for (const Vec2& p : c.shape.outer) b.extend(p);
   }
   return b;
+}
+
+// A falling object: cols x rows Voronoi-like cells over a 600 x 700 px object in a 1080p frame,
+// every cell's crack complete at `cracked` seconds, one impact near the top, default release.
+struct FallingScene {
+  Camera camera;
+  std::vector<Fragment> fragments;
+  ReleaseSchedule schedule;
+};
+
+inline FallingScene fallingScene(int cols, int rows, double objectHeight, double cracked = 1.0,
+                                 ReleaseParams release = defaultReleaseParams(),
+                                 std::uint64_t seed = 3) {
+  const std::vector<Cell> cells =
+      voronoiCells(660, 150, 600, 700, cols, rows, kFrontLayer, 0, seed);
+  FallingScene s;
+  s.camera = frameCamera(cellBounds(cells), objectHeight);
+  const Image* textures[2] = {nullptr, nullptr};
+  buildFragments(cells, s.camera, defaultFragmentParams(), textures, 1.0, s.fragments);
+  CrackGraph graph;
+  LayerEdgeTimes layers[2];
+  for (const Fragment& f : s.fragments) {
+    CrackEdge e;
+    e.cellLeft = f.id;
+    graph.edges.push_back(e);
+    layers[kFrontLayer].complete.push_back(cracked);
+  }
+  layers[kFrontLayer].graph = &graph;
+  std::vector<ImpactPoint> impacts(1);
+  impacts[0].enabled = true;
+  impacts[0].position = {960, 700};
+  scheduleFromEdgeTimes(s.fragments, layers, s.camera, impacts, release, s.schedule);
+  return s;
 }
 
 }  // namespace crackfx::fixtures

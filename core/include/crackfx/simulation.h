@@ -1,7 +1,13 @@
 // Stage 7 (paper §6): the fragments as rigid bodies (Bullet) falling onto the ground plane.
-// Fixed 1/240 s steps, one thread, bodies created in fragment-id order, one continuous run from
-// the first release: the pose at any time comes from that run's cached transforms, so a frame
-// rendered alone equals the same frame rendered in a sequence, bit for bit.
+// Fixed 1/240 s steps, one thread, bodies created in fragment order, one continuous run from
+// the first release: the pose at any time comes from that run's recorded transforms, so a frame
+// rendered alone equals the same frame rendered in a sequence, bit for bit. The run is never
+// restarted from saved body states (Bullet's contact caches are not body state).
+//
+// World scale: the run happens in a space where the object is 1 unit tall, with gravity scaled
+// to match, which is exact for Newtonian motion and keeps Bullet's tolerances right for a 0.3 m
+// cup and a 6 m house alike. Speeds given "per object height" below use the height of the
+// fragments' rest bounds.
 #pragma once
 
 #include <cstdint>
@@ -9,6 +15,9 @@
 #include <string>
 #include <vector>
 
+#include "crackfx/camera.h"
+#include "crackfx/cells.h"
+#include "crackfx/crack_timing.h"
 #include "crackfx/fragments.h"
 #include "crackfx/status.h"
 
@@ -17,59 +26,97 @@ namespace crackfx {
 enum class CollisionShape { ConvexHull, Box };
 enum class ReleaseMode { WholeObject, PerFragment };
 
+// Speeds scale with the object so a default looks alike at any size: a unit of burst is
+// sqrt(9.81 m/s^2 x object height) (a cup: 1.7 m/s, a house: 7.7 m/s, the speed gained falling
+// half the height); a unit of spin is sqrt(9.81 m/s^2 / object height) rad/s.
 struct ReleaseParams {
   ReleaseMode mode = ReleaseMode::WholeObject;
-  double delay = 0.05;   // seconds after the cracks have crossed the object (or the fragment)
-  double burst = 0.4;    // metres per second, outward from the impact points
-  double spin = 2.0;     // radians per second, random axis
+  double delay = 0.05;  // seconds after the cracks have crossed the object (or the fragment), >= 0
+  double burst = 0.3;   // outward speed from the impact points, in burst units, in [0, 10]
+  double spin = 1.0;    // spin about a random axis, in spin units, in [0, 20]
   std::uint64_t seed = 1;
 };
 ReleaseParams defaultReleaseParams();
 Status validate(const ReleaseParams& params);
 
 struct SimParams {
-  double gravity = 9.81;       // metres per second^2
-  double restitution = 0.25;
-  double friction = 0.6;
-  double density = 1500.0;     // kilograms per cubic metre
-  double linearDamping = 0.05;
-  double angularDamping = 0.1;
-  CollisionShape shape = CollisionShape::ConvexHull;
-  double restSpeed = 0.02;      // metres per second: below this (and restSpin) a piece may rest
-  double restSpin = 0.3;        // radians per second
-  double restDuration = 0.25;   // seconds below both thresholds before a piece is frozen
+  double gravity = 9.81;        // metres per second^2, in [0, 100]
+  double restitution = 0.25;    // bounce, in [0, 1] (fragment-ground and fragment-fragment alike)
+  double friction = 0.6;        // Coulomb coefficient, in [0, 5]
+  double density = 1500.0;      // kilograms per cubic metre, > 0
+  double linearDamping = 0.05;  // fraction of speed lost per second, in [0, 1)
+  double angularDamping = 0.1;  // fraction of spin lost per second, in [0, 1)
+  CollisionShape shape = CollisionShape::ConvexHull;  // Box: an oriented box fit (the paper's)
+  double restSpeed = 0.02;     // object heights per second: below this (and restSpin) a piece rests
+  double restSpin = 0.3;       // radians per second
+  double restDuration = 0.25;  // seconds below both thresholds before a piece is frozen
+  double maxDuration = 30.0;   // seconds after the first release by which every piece is frozen
 };
 SimParams defaultSimParams();
 Status validate(const SimParams& params);
 
 constexpr double kSimStep = 1.0 / 240.0;  // seconds
 
-// Release time of each fragment (seconds), indexed by fragment id.
+// At most this many fragments are simulated (a clear error above it).
+constexpr int kMaxSimulatedFragments = 4000;
+
+// Release of each fragment, one entry per fragment, in the order of the fragments vector.
 struct ReleaseSchedule {
-  std::vector<double> time;
+  std::vector<double> time;           // seconds of effect time; kNever: stays in place
   std::vector<Vec3> linearVelocity;   // metres per second at release
   std::vector<Vec3> angularVelocity;  // radians per second at release
 };
+
+// One layer's cracks, for the release schedule. `graph` null: the layer has no cracks.
+struct LayerCracks {
+  const CrackGraph* graph = nullptr;
+  const CrackTiming* timing = nullptr;
+};
+
+// WholeObject: every fragment once the cracks of both layers have run their course (the latest
+// edge completion) + delay. PerFragment: each fragment once every crack edge on its boundary has
+// completed + delay. A fragment whose cracks are never reached stays in place. Burst: outward
+// from the nearest impact (back-projected onto the fragment's plane), mostly horizontal and a
+// little up, random factor and spin axis keyed by (seed, kStreamBurst/kStreamSpin, fragment id).
+Status computeReleaseSchedule(const std::vector<Fragment>& fragments, const LayerCracks cracks[2],
+                              const Camera& camera, const std::vector<ImpactPoint>& impacts,
+                              const ReleaseParams& params, ReleaseSchedule& out);
 
 // Poses at any time from one continuous run. Thread safe: concurrent renders share one timeline
 // and the run is advanced under a lock.
 class SimTimeline {
  public:
   virtual ~SimTimeline() = default;
-  // Poses of every fragment at time t (seconds; fractional steps interpolate deterministically).
-  virtual Status posesAt(double t, std::vector<Pose>& poses) = 0;
+  // Poses of every fragment at time t (seconds of effect time), in fragment order. Before the
+  // first release: the rest poses, without simulating. Fractional steps interpolate
+  // deterministically (lerp of positions, normalised lerp of rotations). Fails only on bad input
+  // (the message says which); `diagnostics` (may be null) gets a warning when the run had to be
+  // cut off at maxDuration.
+  virtual Status posesAt(double t, std::vector<Pose>& poses, Diagnostics* diagnostics) = 0;
+  Status posesAt(double t, std::vector<Pose>& poses) { return posesAt(t, poses, nullptr); }
+  // 64-bit hash of everything the run depends on; names the cache file.
   virtual std::uint64_t key() const = 0;
+  // Seconds of effect time after which nothing moves (every piece frozen); +infinity while the
+  // run has not reached that point yet.
+  virtual double restTime() const = 0;
 };
 
 struct SimCacheOptions {
-  std::string directory;  // empty: memory only
+  // Folder for cache files (created if missing); empty: memory only. With a folder, the first
+  // request after the first release runs the whole simulation to rest and writes
+  // crackfx-sim-<key>.bin atomically; any process that finds a valid file reads it instead.
+  std::string directory;
 };
 
 // The timeline for these fragments, schedule and parameters: from the process-wide cache, else
-// from the cache file in options.directory, else a new run.
+// from the cache file in options.directory, else a new run (started lazily by posesAt). Two
+// threads asking for the same key share one timeline and one run. Never null.
 std::shared_ptr<SimTimeline> acquireTimeline(const std::vector<Fragment>& fragments,
                                              const ReleaseSchedule& schedule,
                                              const SimParams& params,
                                              const SimCacheOptions& options);
+
+// Drops the in-memory timelines (ones still held elsewhere live on until released).
+void purgeSimulationCache();
 
 }  // namespace crackfx
