@@ -1,0 +1,527 @@
+// The timelines' caches: one process-wide map of live timelines (LRU), and cache files holding a
+// whole run to rest. The one file I/O of core. A cache file is trusted only when its header
+// (magic, format version, key, counts) and checksum match; anything else is ignored and
+// rewritten. Files are written to a temporary name in the same folder and renamed into place,
+// so readers on any farm node see a whole file or none.
+#include <LinearMath/btScalar.h>
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <map>
+#include <mutex>
+#include <thread>
+
+#include "crackfx/rng.h"
+#include "sim_internal.h"
+
+#if defined(__unix__) || defined(__APPLE__)
+#include <unistd.h>
+#endif
+
+namespace crackfx {
+
+namespace {
+
+constexpr std::uint32_t kFormatVersion = 1;
+constexpr unsigned char kMagic[8] = {'C', 'F', 'X', 'S', 'I', 'M', '\r', '\n'};
+constexpr std::uint32_t kEndianMark = 0x01020304u;
+constexpr std::size_t kHeaderBytes = 48;
+constexpr std::size_t kMaxCachedTimelines = 16;
+constexpr std::size_t kMaxCachedBytes = std::size_t(1) << 30;
+constexpr std::uint64_t kMaxFileBytes = std::uint64_t(4) << 30;
+
+class Hasher {
+ public:
+  void add(std::uint64_t x) { h_ = mix64(h_ ^ x); }
+  void add(double d) {
+    std::uint64_t b;
+    std::memcpy(&b, &d, 8);
+    add(b);
+  }
+  void add(Vec3 v) {
+    add(v.x);
+    add(v.y);
+    add(v.z);
+  }
+  void addBytes(const unsigned char* p, std::size_t n) {
+    std::size_t i = 0;
+    for (; i + 8 <= n; i += 8) {
+      std::uint64_t w;
+      std::memcpy(&w, p + i, 8);
+      add(w);
+    }
+    std::uint64_t tail = 0;
+    std::memcpy(&tail, p + i, n - i);
+    add(tail ^ (std::uint64_t(n) << 56));
+  }
+  std::uint64_t value() const { return h_; }
+
+ private:
+  std::uint64_t h_ = 0x243f6a8885a308d3ull;
+};
+
+class Writer {
+ public:
+  template <class T>
+  void put(T v) {
+    const auto* p = reinterpret_cast<const unsigned char*>(&v);
+    bytes.insert(bytes.end(), p, p + sizeof(T));
+  }
+  std::vector<unsigned char> bytes;
+};
+
+class Reader {
+ public:
+  Reader(const unsigned char* p, std::size_t n) : p_(p), n_(n) {}
+  template <class T>
+  bool get(T& v) {
+    if (n_ - at_ < sizeof(T)) return false;
+    std::memcpy(&v, p_ + at_, sizeof(T));
+    at_ += sizeof(T);
+    return true;
+  }
+  std::size_t left() const { return n_ - at_; }
+
+ private:
+  const unsigned char* p_;
+  std::size_t n_, at_ = 0;
+};
+
+bool sameBits(double a, double b) {
+  return std::memcmp(&a, &b, sizeof a) == 0;
+}
+
+// Reads a record payload (after the header), checking every count against the rest.
+bool decodePayload(Reader& in, std::size_t bodyCount, SimRecord& r) {
+  std::uint64_t flags = 0;
+  if (!in.get(r.t0) || !in.get(r.origin.x) || !in.get(r.origin.y) || !in.get(r.origin.z) ||
+      !in.get(r.scale) || !in.get(r.endStep) || !in.get(flags)) {
+    return false;
+  }
+  if (!std::isfinite(r.t0) || !(r.scale > 0 && std::isfinite(r.scale)) || r.endStep < 0)
+    return false;
+  r.finished = (flags & 1) != 0;
+  r.capped = (flags & 2) != 0;
+  if (!r.finished) return false;  // only whole runs are written
+  r.releaseStep.resize(bodyCount);
+  r.freezeStep.resize(bodyCount);
+  r.samples.assign(bodyCount, {});
+  std::vector<std::uint64_t> counts(bodyCount);
+  std::uint64_t total = 0;
+  for (std::size_t i = 0; i < bodyCount; ++i) {
+    if (!in.get(r.releaseStep[i]) || !in.get(r.freezeStep[i]) || !in.get(counts[i])) return false;
+    const std::int64_t rs = r.releaseStep[i], fs = r.freezeStep[i];
+    const bool never = rs == -1 && fs == -1 && counts[i] == 0;
+    const bool frozen = rs >= 0 && fs >= rs && fs <= r.endStep &&
+                        counts[i] == std::uint64_t(kSampleFloats) * std::uint64_t(fs - rs + 1);
+    if (!never && !frozen) return false;
+    total += counts[i];
+  }
+  if (in.left() != total * sizeof(float)) return false;
+  for (std::size_t i = 0; i < bodyCount; ++i) {
+    r.samples[i].resize(counts[i]);
+    for (float& f : r.samples[i]) {
+      if (!in.get(f) || !std::isfinite(f)) return false;
+    }
+  }
+  return true;
+}
+
+std::string hex16(std::uint64_t v) {
+  char buf[17];
+  std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(v));
+  return buf;
+}
+
+bool readFile(const std::filesystem::path& path, std::vector<unsigned char>& out) {
+  std::FILE* f = std::fopen(path.string().c_str(), "rb");
+  if (!f) return false;
+  bool ok = std::fseek(f, 0, SEEK_END) == 0;
+  const long size = ok ? std::ftell(f) : -1;
+  ok = ok && size >= 0 && std::uint64_t(size) <= kMaxFileBytes && std::fseek(f, 0, SEEK_SET) == 0;
+  if (ok) {
+    out.resize(std::size_t(size));
+    ok = std::fread(out.data(), 1, out.size(), f) == out.size();
+  }
+  std::fclose(f);
+  return ok;
+}
+
+// Writes `bytes` to `path` atomically: a uniquely named temporary file in the same folder, then
+// a rename over the target (concurrent writers of the same content are harmless).
+bool writeFileAtomically(const std::filesystem::path& path, const std::vector<unsigned char>& bytes,
+                         std::string& error) {
+  static std::atomic<std::uint64_t> counter{0};
+  std::error_code ec;
+  std::filesystem::create_directories(path.parent_path(), ec);
+  const std::uint64_t salt =
+      mix64(std::uint64_t(std::chrono::steady_clock::now().time_since_epoch().count()) ^
+            mix64(std::hash<std::thread::id>()(std::this_thread::get_id())) ^ mix64(++counter));
+  std::filesystem::path tmp = path;
+  tmp += ".tmp-" + hex16(salt);
+  std::FILE* f = std::fopen(tmp.string().c_str(), "wb");
+  if (!f) {
+    error = "cannot create a file in " + path.parent_path().string();
+    return false;
+  }
+  bool ok = std::fwrite(bytes.data(), 1, bytes.size(), f) == bytes.size() && std::fflush(f) == 0;
+#if defined(__unix__) || defined(__APPLE__)
+  ok = ok && ::fsync(::fileno(f)) == 0;
+#endif
+  ok = (std::fclose(f) == 0) && ok;
+  if (ok) {
+    std::filesystem::rename(tmp, path, ec);
+    ok = !ec;
+  }
+  if (!ok) {
+    error = "cannot write " + path.string();
+    std::filesystem::remove(tmp, ec);
+  }
+  return ok;
+}
+
+void initRecord(const SimSetup& setup, SimRecord& r) {
+  r = SimRecord{};
+  simFrame(setup, r.origin, r.scale);
+  releaseSteps(setup.schedule, r.t0, r.releaseStep);
+  r.freezeStep.assign(setup.bodies.size(), -1);
+  r.samples.assign(setup.bodies.size(), {});
+  if (!std::isfinite(r.t0)) r.finished = true;  // nothing is ever released
+}
+
+Pose lerp(const Pose& a, const Pose& b, double f) {
+  Pose p;
+  p.translation = a.translation + (b.translation - a.translation) * f;
+  Quat q = b.rotation;
+  const double d =
+      a.rotation.w * q.w + a.rotation.x * q.x + a.rotation.y * q.y + a.rotation.z * q.z;
+  if (d < 0) q = {-q.w, -q.x, -q.y, -q.z};
+  const double w = a.rotation.w + (q.w - a.rotation.w) * f,
+               x = a.rotation.x + (q.x - a.rotation.x) * f,
+               y = a.rotation.y + (q.y - a.rotation.y) * f,
+               z = a.rotation.z + (q.z - a.rotation.z) * f;
+  const double inv = 1.0 / std::sqrt(w * w + x * x + y * y + z * z);
+  p.rotation = {w * inv, x * inv, y * inv, z * inv};
+  return p;
+}
+
+bool finite(Vec3 v) {
+  return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z);
+}
+
+Status checkSetup(const std::vector<Fragment>& fragments, const ReleaseSchedule& schedule,
+                  const SimParams& params) {
+  if (Status s = validate(params); !s) return s;
+  const std::size_t n = fragments.size();
+  if (n > std::size_t(kMaxSimulatedFragments)) {
+    return Status::error("the object has " + std::to_string(n) + " fragments, more than the " +
+                         std::to_string(kMaxSimulatedFragments) +
+                         " that can be simulated: lower the site counts");
+  }
+  if (schedule.time.size() != n || schedule.linearVelocity.size() != n ||
+      schedule.angularVelocity.size() != n) {
+    return Status::error("the release schedule does not match the fragments (" +
+                         std::to_string(schedule.time.size()) + " releases for " +
+                         std::to_string(n) + " fragments)");
+  }
+  for (std::size_t i = 0; i < n; ++i) {
+    const Fragment& f = fragments[i];
+    const double t = schedule.time[i];
+    if (std::isnan(t) || t == -kNever || !finite(schedule.linearVelocity[i]) ||
+        !finite(schedule.angularVelocity[i])) {
+      return Status::error("the release of fragment " + std::to_string(f.id) +
+                           " is not a number: check Burst, Spin and Delay");
+    }
+    const bool meshOk = f.vertices.size() >= 6 && f.vertices.size() % 2 == 0 && f.volume > 0 &&
+                        std::isfinite(f.volume) && f.thickness > 0 && finite(f.rest.translation) &&
+                        std::all_of(f.vertices.begin(), f.vertices.end(), finite);
+    if (!meshOk) {
+      return Status::error("fragment " + std::to_string(f.id) +
+                           " has no valid shape: check the mattes and the thickness");
+    }
+  }
+  return Status::success();
+}
+
+class Timeline final : public SimTimeline {
+ public:
+  Timeline(SimSetup setup, std::uint64_t key, Status error, std::string directory)
+      : setup_(std::move(setup)),
+        key_(key),
+        error_(std::move(error)),
+        directory_(std::move(directory)) {
+    initRecord(setup_, record_);
+    updateBytes();
+  }
+
+  using SimTimeline::posesAt;
+  Status posesAt(double t, std::vector<Pose>& poses, Diagnostics* diagnostics) override {
+    if (!error_) return error_;
+    if (std::isnan(t)) return Status::error("the time is not a number");
+    std::lock_guard<std::mutex> lock(mutex_);
+    const std::size_t n = setup_.bodies.size();
+    poses.resize(n);
+    if (!std::isfinite(record_.t0) || t < record_.t0) {
+      for (std::size_t i = 0; i < n; ++i) poses[i] = setup_.bodies[i].rest;
+      return Status::success();
+    }
+    double u = std::min((t - record_.t0) / kSimStep, 1e15);
+    // A time on a step (up to rounding of t0 + k h) is that step exactly.
+    if (std::abs(u - std::round(u)) < 1e-6) u = std::round(u);
+    const std::int64_t k = std::int64_t(std::floor(u));
+    const double f = u - double(k);
+    ensure(f > 0 ? k + 1 : k, diagnostics);
+    for (std::size_t i = 0; i < n; ++i) {
+      const Pose& rest = setup_.bodies[i].rest;
+      const Pose a = record_.pose(int(i), k, rest);
+      poses[i] = f > 0 ? lerp(a, record_.pose(int(i), k + 1, rest), f) : a;
+    }
+    if (diagnostics && record_.capped && u >= record_.endStep) {
+      diagnostics->warn("the fragments had not all come to rest " +
+                        std::to_string(int(setup_.params.maxDuration)) +
+                        " s after the release and were stopped there: raise Rest Speed, or lower "
+                        "Burst or Restitution");
+    }
+    return Status::success();
+  }
+
+  std::uint64_t key() const override { return key_; }
+
+  double restTime() const override {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (!record_.finished) return kNever;
+    return std::isfinite(record_.t0) ? record_.t0 + double(record_.endStep) * kSimStep : -kNever;
+  }
+
+  void adoptDirectory(const std::string& directory) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (directory_.empty()) directory_ = directory;
+  }
+
+  std::size_t bytes() const { return bytes_.load(); }
+
+ private:
+  // Under the lock: makes states up to `step` known (the whole run when writing a cache file).
+  void ensure(std::int64_t step, Diagnostics* diagnostics) {
+    if (record_.finished || record_.endStep >= step) return;
+    const std::filesystem::path file =
+        directory_.empty() ? std::filesystem::path()
+                           : std::filesystem::path(directory_) / cacheFileName(key_);
+    if (!run_ && !file.empty() && tryRead(file)) return;
+    if (!run_) run_ = std::make_unique<SimRun>(setup_, record_);
+    run_->advanceTo(file.empty() ? step : std::numeric_limits<std::int64_t>::max());
+    if (record_.finished) {
+      run_.reset();  // nothing moves any more: the Bullet world is no longer needed
+      if (!file.empty()) {
+        std::string error;
+        if (!writeFileAtomically(file, encodeRecord(record_, key_), error) && diagnostics) {
+          diagnostics->warn("the simulation cache could not be saved (" + error +
+                            "): frames still render, each new process simulates again");
+        }
+      }
+    }
+    updateBytes();
+  }
+
+  bool tryRead(const std::filesystem::path& file) {
+    std::vector<unsigned char> bytes;
+    SimRecord r;
+    if (!readFile(file, bytes) || !decodeRecord(bytes, key_, setup_.bodies.size(), r)) return false;
+    // The frame must be the one this setup gives, to the bit (the key says so; be sure).
+    if (!sameBits(r.t0, record_.t0) || !sameBits(r.scale, record_.scale) ||
+        !sameBits(r.origin.x, record_.origin.x) || !sameBits(r.origin.z, record_.origin.z)) {
+      return false;
+    }
+    record_ = std::move(r);
+    updateBytes();
+    return true;
+  }
+
+  void updateBytes() { bytes_ = record_.bytes() + (run_ ? setup_.bodies.size() * 2048 : 0); }
+
+  const SimSetup setup_;
+  const std::uint64_t key_;
+  const Status error_;
+  mutable std::mutex mutex_;
+  std::string directory_;
+  SimRecord record_;
+  std::unique_ptr<SimRun> run_;
+  std::atomic<std::size_t> bytes_{0};
+};
+
+struct Cache {
+  struct Entry {
+    std::shared_ptr<Timeline> timeline;
+    std::uint64_t lastUse = 0;
+  };
+  std::mutex mutex;
+  std::map<std::uint64_t, Entry> entries;
+  std::uint64_t clock = 0;
+
+  void evict(std::uint64_t keep) {
+    for (;;) {
+      std::size_t bytes = 0;
+      auto oldest = entries.end();
+      for (auto it = entries.begin(); it != entries.end(); ++it) {
+        bytes += it->second.timeline->bytes();
+        if (it->first != keep &&
+            (oldest == entries.end() || it->second.lastUse < oldest->second.lastUse)) {
+          oldest = it;
+        }
+      }
+      const bool over = entries.size() > kMaxCachedTimelines || bytes > kMaxCachedBytes;
+      if (!over || oldest == entries.end()) return;
+      entries.erase(oldest);
+    }
+  }
+};
+
+Cache& cache() {
+  static Cache c;
+  return c;
+}
+
+SimSetup makeSetup(const std::vector<Fragment>& fragments, const ReleaseSchedule& schedule,
+                   const SimParams& params) {
+  SimSetup s;
+  s.bodies.reserve(fragments.size());
+  for (const Fragment& f : fragments)
+    s.bodies.push_back({f.id, f.vertices, f.rest, f.volume, f.thickness});
+  s.schedule = schedule;
+  s.params = params;
+  return s;
+}
+
+}  // namespace
+
+std::uint64_t simKey(const SimSetup& setup) {
+  Hasher h;
+  h.add(std::uint64_t(kFormatVersion));
+  h.add(std::uint64_t(BT_BULLET_VERSION) * 16 + sizeof(btScalar));
+  h.add(kSimStep);
+  h.add(std::uint64_t(setup.bodies.size()));
+  for (const SimSetup::Body& b : setup.bodies) {
+    h.add(std::uint64_t(std::int64_t(b.id)));
+    h.add(std::uint64_t(b.points.size()));
+    for (const Vec3& p : b.points) h.add(p);
+    h.add(b.rest.translation);
+    h.add(b.rest.rotation.w);
+    h.add(b.rest.rotation.x);
+    h.add(b.rest.rotation.y);
+    h.add(b.rest.rotation.z);
+    h.add(b.volume);
+    h.add(b.thickness);
+  }
+  const ReleaseSchedule& r = setup.schedule;
+  h.add(std::uint64_t(r.time.size()));
+  for (std::size_t i = 0; i < r.time.size(); ++i) {
+    h.add(r.time[i]);
+    if (i < r.linearVelocity.size()) h.add(r.linearVelocity[i]);
+    if (i < r.angularVelocity.size()) h.add(r.angularVelocity[i]);
+  }
+  const SimParams& p = setup.params;
+  for (double v : {p.gravity, p.restitution, p.friction, p.density, p.linearDamping,
+                   p.angularDamping, p.restSpeed, p.restSpin, p.restDuration, p.maxDuration}) {
+    h.add(v);
+  }
+  h.add(std::uint64_t(p.shape));
+  return h.value();
+}
+
+std::string cacheFileName(std::uint64_t key) {
+  return "crackfx-sim-" + hex16(key) + ".bin";
+}
+
+std::vector<unsigned char> encodeRecord(const SimRecord& r, std::uint64_t key) {
+  Writer payload;
+  payload.put(r.t0);
+  payload.put(r.origin.x);
+  payload.put(r.origin.y);
+  payload.put(r.origin.z);
+  payload.put(r.scale);
+  payload.put(r.endStep);
+  payload.put(std::uint64_t((r.finished ? 1 : 0) | (r.capped ? 2 : 0)));
+  for (std::size_t i = 0; i < r.samples.size(); ++i) {
+    payload.put(r.releaseStep[i]);
+    payload.put(r.freezeStep[i]);
+    payload.put(std::uint64_t(r.samples[i].size()));
+  }
+  for (const auto& s : r.samples) {
+    const auto* p = reinterpret_cast<const unsigned char*>(s.data());
+    payload.bytes.insert(payload.bytes.end(), p, p + s.size() * sizeof(float));
+  }
+  Hasher check;
+  check.addBytes(payload.bytes.data(), payload.bytes.size());
+  Writer out;
+  out.bytes.assign(kMagic, kMagic + 8);
+  out.put(kFormatVersion);
+  out.put(kEndianMark);
+  out.put(key);
+  out.put(std::uint64_t(r.samples.size()));
+  out.put(std::uint64_t(payload.bytes.size()));
+  out.put(check.value());
+  out.bytes.insert(out.bytes.end(), payload.bytes.begin(), payload.bytes.end());
+  return out.bytes;
+}
+
+bool decodeRecord(const std::vector<unsigned char>& bytes, std::uint64_t key, std::size_t bodyCount,
+                  SimRecord& record) {
+  if (bytes.size() < kHeaderBytes || std::memcmp(bytes.data(), kMagic, 8) != 0) return false;
+  Reader header(bytes.data() + 8, kHeaderBytes - 8);
+  std::uint32_t version = 0, endian = 0;
+  std::uint64_t fileKey = 0, count = 0, payloadBytes = 0, checksum = 0;
+  header.get(version);
+  header.get(endian);
+  header.get(fileKey);
+  header.get(count);
+  header.get(payloadBytes);
+  header.get(checksum);
+  if (version != kFormatVersion || endian != kEndianMark || fileKey != key || count != bodyCount ||
+      payloadBytes != bytes.size() - kHeaderBytes) {
+    return false;
+  }
+  Hasher check;
+  check.addBytes(bytes.data() + kHeaderBytes, payloadBytes);
+  if (check.value() != checksum) return false;
+  Reader payload(bytes.data() + kHeaderBytes, payloadBytes);
+  SimRecord r;
+  if (!decodePayload(payload, bodyCount, r)) return false;
+  record = std::move(r);
+  return true;
+}
+
+std::shared_ptr<SimTimeline> acquireTimeline(const std::vector<Fragment>& fragments,
+                                             const ReleaseSchedule& schedule,
+                                             const SimParams& params,
+                                             const SimCacheOptions& options) {
+  Status error = checkSetup(fragments, schedule, params);
+  SimSetup setup = error ? makeSetup(fragments, schedule, params) : SimSetup{};
+  const std::uint64_t key = error ? simKey(setup) : 0;
+  Cache& c = cache();
+  std::lock_guard<std::mutex> lock(c.mutex);
+  if (!error) return std::make_shared<Timeline>(SimSetup{}, 0, error, std::string());
+  auto it = c.entries.find(key);
+  if (it == c.entries.end()) {
+    auto timeline = std::make_shared<Timeline>(std::move(setup), key, Status(), options.directory);
+    it = c.entries.emplace(key, Cache::Entry{std::move(timeline), 0}).first;
+  } else {
+    it->second.timeline->adoptDirectory(options.directory);
+  }
+  it->second.lastUse = ++c.clock;
+  std::shared_ptr<Timeline> result = it->second.timeline;
+  c.evict(key);
+  return result;
+}
+
+void purgeSimulationCache() {
+  Cache& c = cache();
+  std::lock_guard<std::mutex> lock(c.mutex);
+  c.entries.clear();
+}
+
+}  // namespace crackfx
