@@ -258,6 +258,11 @@ Status buildScene(const std::shared_ptr<const Layers>& layers, const EffectParam
     LayerGeometry& g = s->layer[l];
     g.islands = traceContours(layers->matte[l], layers->scale, p.contours);
     if (g.islands.empty()) return noIsland(l, p.contours);
+    if (g.islands.size() > std::size_t(kMaxSitesPerLayer)) {  // each island needs a cell
+      return Status::error(std::string(l == kFrontLayer ? "FrontMatte" : "BackMatte") + " has " +
+                           std::to_string(g.islands.size()) +
+                           " separate specks: raise Minimum Island Area or clean the matte");
+    }
     const std::vector<Vec2> sites = placeSites(g.islands, l, p.sites[l], impacts);
     if (Status st = buildCells(g.islands, sites, l, firstCellId, g.cells); !st) return st;
     firstCellId += int(g.cells.cells.size());

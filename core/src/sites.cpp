@@ -39,7 +39,9 @@ class InsideGrid {
  public:
   explicit InsideGrid(const Polygon& island) : island_(island), box_(samplingBox(island)) {
     const double w = box_.max.x - box_.min.x, h = box_.max.y - box_.min.y;
-    const double cell = std::max(std::max(w, h) / 64.0, 1e-6);
+    // Up to 64 x 64 cells, fewer for a small island (a speck needs no grid).
+    const double divisions = std::clamp(std::ceil(std::max(w, h) / 4.0), 1.0, 64.0);
+    const double cell = std::max(std::max(w, h) / divisions, 1e-6);
     nx_ = std::max(1, int(std::ceil(w / cell)));
     ny_ = std::max(1, int(std::ceil(h / cell)));
     cell_ = cell;
@@ -194,6 +196,7 @@ std::vector<int> shareByArea(const std::vector<Polygon>& islands, int count) {
 
 // Mean density over the island, estimated on a fixed lattice (deterministic, cheap).
 double meanDensity(const InsideGrid& inside, const Density& density) {
+  if (density.distribution == SiteDistribution::Even || density.impacts.empty()) return 1.0;
   const Box2& b = inside.box();
   double sum = 0;
   int n = 0;

@@ -161,6 +161,17 @@ TEST(Effect, BadInputsGiveClearMessages) {
   EXPECT_NE(errorOf(small, good).find("BackMatte is 100x80 but Source is 200x160"),
             std::string::npos);
 
+  Plate specks = plate;
+  for (int y = 0; y < 160; ++y) {
+    for (int x = 0; x < 200; ++x)
+      specks.front.at(x, y)[0] = (x % 2 == 0 && y % 2 == 0) ? 1.0f : 0.0f;
+  }
+  EffectParams noMinimum = good;
+  noMinimum.contours.minArea = 0;
+  EXPECT_NE(errorOf(specks, noMinimum).find("FrontMatte has 8000 separate specks: raise Minimum"),
+            std::string::npos)
+      << errorOf(specks, noMinimum);
+
   EffectParams p = good;
   p.sites[kFrontLayer].count = 0;
   EXPECT_NE(errorOf(plate, p).find("Front Cell Count is 0"), std::string::npos);
