@@ -268,6 +268,25 @@ TEST_F(CliTest, TilesThreadsAndReRendersGiveIdenticalFiles) {
   }
 }
 
+// Checkerboard leaves frame threading to the host (one Render per thread on its own rows).
+TEST_F(CliTest, HostFrameThreadingGivesTheSameFileAsOneThread) {
+  std::vector<std::string> common = {"render", "--plugin", kChecker, "--size",        "37x23",
+                                     "--set",  "size=3",   "--set",  "origin=0.5,1.5"};
+  auto with = [&](std::vector<std::string> extra) {
+    std::vector<std::string> args = common;
+    args.insert(args.end(), extra.begin(), extra.end());
+    RunResult r = run(args);
+    EXPECT_EQ(r.exitCode, 0) << r.err;
+  };
+  with({"--threads", "1", "--out", "out/one.exr"});
+  with({"--threads", "4", "--out", "out/four.exr"});
+  with({"--threads", "3", "--tiles", "5", "--out", "out/tiles.exr"});
+  std::string one = readFile(dir + "/out/one.exr");
+  ASSERT_FALSE(one.empty());
+  EXPECT_EQ(one, readFile(dir + "/out/four.exr"));
+  EXPECT_EQ(one, readFile(dir + "/out/tiles.exr"));
+}
+
 // ---- our effect ----
 
 class CrackfxBundleTest : public CliTest {

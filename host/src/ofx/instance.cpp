@@ -4,6 +4,7 @@
 #include <cfloat>
 #include <cmath>
 #include <cstring>
+#include <thread>
 
 #include "ofx/debug.h"
 #include "ofx/host.h"
@@ -402,10 +403,7 @@ Status Instance::renderFrame(double time, int tiles, Image* out) {
   int strips = supportsTiles() ? std::max(1, std::min(tiles, window.height())) : 1;
   lastTiles_ = strips;
   for (int i = 0; i < strips && status.ok(); ++i) {
-    PixelRect strip = window;
-    strip.y1 = window.y1 + int(std::int64_t(window.height()) * i / strips);
-    strip.y2 = window.y1 + int(std::int64_t(window.height()) * (i + 1) / strips);
-    status = renderWindow(time, strip);
+    status = renderStrip(time, stripOf(window, i, strips));
   }
   if (status.ok()) {
     unpackPixels(target_->pixels.data(), window, target_->components, target_->depth, out);
@@ -421,6 +419,37 @@ Status Instance::renderFrame(double time, int tiles, Image* out) {
   target_.reset();
   releaseLeakedImages(time);
   return status;
+}
+
+PixelRect Instance::stripOf(const PixelRect& window, int index, int count) {
+  PixelRect strip = window;
+  strip.y1 = window.y1 + int(std::int64_t(window.height()) * index / count);
+  strip.y2 = window.y1 + int(std::int64_t(window.height()) * (index + 1) / count);
+  return strip;
+}
+
+// A fully thread-safe plug-in that asks the host to thread its frames
+// (kOfxImageEffectPluginPropHostFrameThreading, default on) gets one Render per thread, each on
+// its own rows, at once. Its threads are not the pool's, so the plug-in may still call
+// multiThread from them.
+Status Instance::renderStrip(double time, const PixelRect& strip) {
+  bool hostThreads =
+      props().intAt(kOfxImageEffectPluginPropHostFrameThreading, 0, 1) != 0 &&
+      props().stringAt(kOfxImageEffectPluginRenderThreadSafety) == kOfxImageEffectRenderFullySafe &&
+      supportsTiles();
+  int count = hostThreads ? std::min(plugin()->host().threads(), strip.height()) : 1;
+  if (count <= 1) return renderWindow(time, strip);
+  std::vector<Status> results(static_cast<std::size_t>(count));
+  std::vector<std::thread> threads;
+  for (int i = 0; i < count; ++i) {
+    threads.emplace_back(
+        [&, i] { results[std::size_t(i)] = renderWindow(time, stripOf(strip, i, count)); });
+  }
+  for (auto& thread : threads) thread.join();
+  for (const Status& result : results) {  // the first failing strip, bottom up
+    if (!result.ok()) return result;
+  }
+  return Status::success();
 }
 
 Status Instance::renderWindow(double time, const PixelRect& strip) {

@@ -92,6 +92,8 @@ class Instance : public Effect {
   OfxRectD inputRegion(const Clip& clip) const;
   Status copyIdentity(const std::string& clipName, double time, const PixelRect& window,
                       Image* out);
+  static PixelRect stripOf(const PixelRect& window, int index, int count);
+  Status renderStrip(double time, const PixelRect& strip);
   Status renderWindow(double time, const PixelRect& strip);
   void releaseLeakedImages(double time);
   Status actionFailed(const std::string& what, OfxStatus status);
