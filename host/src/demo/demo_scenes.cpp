@@ -113,12 +113,24 @@ namespace {
 constexpr int kMinSize = 16;
 constexpr int kMaxSize = 16384;
 
-void allocate(DemoScene& scene, int width, int height) {
-  scene.plate = DemoImage(width, height, 4);
-  scene.frontMatte = DemoImage(width, height, 1);
-  scene.backMatte = DemoImage(width, height, 1);
-  scene.shadowMatte = DemoImage(width, height, 1);
-  scene.background = DemoImage();
+// Clears an image to zero at the given size, reusing its storage when it is large enough.
+void reset(DemoImage& image, int width, int height, int channels) {
+  image.width = width;
+  image.height = height;
+  image.channels = channels;
+  image.pixels.assign(std::size_t(width) * std::size_t(height) * channels, 0.0f);
+}
+
+// Everything a scene sets, back to its starting state; the images keep their storage, so a
+// DemoScene used again draws without fresh memory (whose first touch is page faults).
+void reset(DemoScene& scene, const std::string& name, int width, int height) {
+  scene.name = name;
+  scene.description.clear();
+  reset(scene.plate, width, height, 4);
+  reset(scene.frontMatte, width, height, 1);
+  reset(scene.backMatte, width, height, 1);
+  reset(scene.shadowMatte, width, height, 1);
+  reset(scene.background, 0, 0, 4);
   scene.params.clear();
   scene.firstFrame = 0;
   scene.lastFrame = 108;
@@ -142,12 +154,9 @@ bool makeDemoScene(const std::string& name, int width, int height, DemoScene& ou
             " is out of range: give a width and height from 16 to 16384 pixels.";
     return false;
   }
-  DemoScene scene;
-  scene.name = name;
-  allocate(scene, width, height);
-  Sketch sketch(Frame::of(width, height), scene);
+  reset(out, name, width, height);
+  Sketch sketch(Frame::of(width, height), out);
   draw(sketch);
-  out = std::move(scene);
   error.clear();
   return true;
 }

@@ -85,8 +85,9 @@ struct DemoScene {
 std::vector<std::string> demoSceneNames();
 
 // Draws scene `name` at width x height pixels (16 to 16384 each; 960x540 is the demo's size).
-// Returns false with a one-sentence `error` for an unknown name or an absurd size.
-// Thread safety: safe to call concurrently (no shared state).
+// Returns false with a one-sentence `error` for an unknown name or an absurd size, leaving `out`
+// untouched. `out` is overwritten whole; its images' storage is reused when large enough.
+// Thread safety: safe to call concurrently on different `out` (no shared state).
 bool makeDemoScene(const std::string& name, int width, int height, DemoScene& out,
                    std::string& error);
 

@@ -30,7 +30,7 @@ Box everywhere() {
 // Primitives
 
 Shape circle(V2 centre, double radius) {
-  return {[=](V2 p) { return length(p - centre) - radius; },
+  return {[=](V2 p, double) { return length(p - centre) - radius; },
           {centre.x - radius, centre.y - radius, centre.x + radius, centre.y + radius}};
 }
 
@@ -59,10 +59,18 @@ V2 nearestOnEllipse(V2 q, double rx, double ry) {
 }  // namespace
 
 Shape ellipse(V2 centre, double rx, double ry) {
-  return {[=](V2 p) {
+  return {[=](V2 p, double tolerance) {
             const V2 q{std::abs(p.x - centre.x), std::abs(p.y - centre.y)};
-            const double d = length(q - nearestOnEllipse(q, rx, ry));
             const double k = (q.x * q.x) / (rx * rx) + (q.y * q.y) / (ry * ry);
+            // Cheap bounds first. p lies on the ellipse scaled by s = sqrt(k), and scaled
+            // ellipses are at least |s - 1| * min(rx, ry) apart; outside, the box is nearer.
+            double bound = std::abs(std::sqrt(k) - 1) * std::min(rx, ry);
+            if (k > 1) {
+              const double dx = std::max(q.x - rx, 0.0), dy = std::max(q.y - ry, 0.0);
+              bound = std::max(bound, std::sqrt(dx * dx + dy * dy));
+            }
+            if (bound > tolerance) return k < 1 ? -bound : bound;
+            const double d = length(q - nearestOnEllipse(q, rx, ry));
             return k < 1 ? -d : d;
           },
           {centre.x - rx, centre.y - ry, centre.x + rx, centre.y + ry}};
@@ -71,7 +79,7 @@ Shape ellipse(V2 centre, double rx, double ry) {
 Shape box(V2 centre, V2 halfSize, double cornerRadius) {
   const double r = std::min({cornerRadius, halfSize.x, halfSize.y});
   return {
-      [=](V2 p) {
+      [=](V2 p, double) {
         const double qx = std::abs(p.x - centre.x) - halfSize.x + r;
         const double qy = std::abs(p.y - centre.y) - halfSize.y + r;
         const double ox = std::max(qx, 0.0), oy = std::max(qy, 0.0);
@@ -90,6 +98,13 @@ double segmentDistance(V2 p, V2 a, V2 b) {
   return length(p - (a + ab * t));
 }
 
+// Squared distance from p to a box (0 inside): no part of a shape is nearer than its bounds.
+double boxDistance2(V2 p, const Box& b) {
+  const double dx = std::max({b.x1 - p.x, 0.0, p.x - b.x2});
+  const double dy = std::max({b.y1 - p.y, 0.0, p.y - b.y2});
+  return dx * dx + dy * dy;
+}
+
 Box boxOf(const std::vector<V2>& points, double r) {
   Box b;
   for (const V2& p : points) b = unite(b, Box{p.x, p.y, p.x, p.y});
@@ -99,7 +114,7 @@ Box boxOf(const std::vector<V2>& points, double r) {
 }  // namespace
 
 Shape capsule(V2 a, V2 b, double radius) {
-  return {[=](V2 p) { return segmentDistance(p, a, b) - radius; }, boxOf({a, b}, radius)};
+  return {[=](V2 p, double) { return segmentDistance(p, a, b) - radius; }, boxOf({a, b}, radius)};
 }
 
 Shape taperedCapsule(V2 a, double ra, V2 b, double rb) {
@@ -109,7 +124,7 @@ Shape taperedCapsule(V2 a, double ra, V2 b, double rb) {
   const V2 axis = h > 0 ? (b - a) * (1.0 / h) : V2{0, 1};
   const double s = h > 0 ? std::clamp((ra - rb) / h, -1.0, 1.0) : 0.0;
   const double c = std::sqrt(1 - s * s);
-  return {[=](V2 p) {
+  return {[=](V2 p, double) {
             const V2 d = p - a;
             const V2 q{std::abs(d.x * axis.y - d.y * axis.x), dot(d, axis)};
             const double k = dot(q, V2{-s, c});
@@ -123,7 +138,9 @@ Shape taperedCapsule(V2 a, double ra, V2 b, double rb) {
 Shape polygon(std::vector<V2> points) {
   const Box bounds = boxOf(points, 0);
   return {
-      [pts = std::move(points)](V2 p) {
+      [pts = std::move(points), bounds](V2 p, double tolerance) {
+        const double outside = std::sqrt(boxDistance2(p, bounds));
+        if (outside > tolerance) return outside;  // no nearer than its bounds
         double best = std::numeric_limits<double>::infinity();
         bool inside = false;
         for (std::size_t i = 0, j = pts.size() - 1; i < pts.size(); j = i++) {
@@ -141,75 +158,82 @@ Shape polygon(std::vector<V2> points) {
 Shape below(double y) {
   Box b = everywhere();
   b.y2 = y;
-  return {[=](V2 p) { return p.y - y; }, b};
+  return {[=](V2 p, double) { return p.y - y; }, b};
 }
 
 Shape above(double y) {
   Box b = everywhere();
   b.y1 = y;
-  return {[=](V2 p) { return y - p.y; }, b};
+  return {[=](V2 p, double) { return y - p.y; }, b};
 }
 
 Shape halfPlane(V2 point, V2 insideNormal) {
-  return {[=](V2 p) { return -dot(p - point, insideNormal); }, everywhere()};
+  return {[=](V2 p, double) { return -dot(p - point, insideNormal); }, everywhere()};
 }
 
 // ---------------------------------------------------------------------------------------------
 // Combinators
 
-namespace {
-
-// Squared distance from p to a box (0 inside): no part of a shape is nearer than its bounds.
-double boxDistance2(V2 p, const Box& b) {
-  const double dx = std::max({b.x1 - p.x, 0.0, p.x - b.x2});
-  const double dy = std::max({b.y1 - p.y, 0.0, p.y - b.y2});
-  return dx * dx + dy * dy;
-}
-
-}  // namespace
-
 Shape unite(const Shape& a, const Shape& b) {
   return unite(std::vector<Shape>{a, b});
 }
 
-// A part whose bounds are outside p and farther than the nearest part found so far cannot be
-// nearer: it is skipped, which keeps unions of many small parts cheap and changes no result.
+// A part no nearer than its bounds (boundedByBox) is not evaluated when its bounds are farther
+// than the nearest part so far, nor, standing in with its bounds' distance, when they are
+// farther than the tolerance: this keeps unions of many small parts cheap.
 Shape unite(const std::vector<Shape>& parts) {
   Box bounds;
-  for (const Shape& s : parts) bounds = unite(bounds, s.bounds);
-  return {[parts](V2 p) {
+  bool boxed = true;
+  for (const Shape& s : parts) {
+    bounds = unite(bounds, s.bounds);
+    boxed = boxed && s.boundedByBox;
+  }
+  return {[parts](V2 p, double tolerance) {
             double d = std::numeric_limits<double>::infinity();
             for (const Shape& s : parts) {
-              const double outside2 = boxDistance2(p, s.bounds);
-              if (outside2 == 0 || (d > 0 && outside2 < d * d)) d = std::min(d, s.distance(p));
+              if (s.boundedByBox) {
+                const double outside2 = boxDistance2(p, s.bounds);
+                if (outside2 > 0 && d > 0 && outside2 >= d * d) continue;
+                if (outside2 > tolerance * tolerance) {
+                  d = std::min(d, std::sqrt(outside2));
+                  continue;
+                }
+              }
+              d = std::min(d, s.distance(p, tolerance));
             }
             return d;
           },
-          bounds};
+          bounds, boxed};
 }
 
 Shape intersect(const Shape& a, const Shape& b) {
-  return {[da = a.distance, db = b.distance](V2 p) { return std::max(da(p), db(p)); },
-          intersect(a.bounds, b.bounds)};
+  return {
+      [da = a.distance, db = b.distance](V2 p, double t) { return std::max(da(p, t), db(p, t)); },
+      intersect(a.bounds, b.bounds), false};
 }
 
 Shape subtract(const Shape& a, const Shape& b) {
-  return {[da = a.distance, db = b.distance](V2 p) { return std::max(da(p), -db(p)); }, a.bounds};
+  return {
+      [da = a.distance, db = b.distance](V2 p, double t) { return std::max(da(p, t), -db(p, t)); },
+      a.bounds, false};
 }
 
 Shape grow(const Shape& a, double r) {
-  return {[da = a.distance, r](V2 p) { return da(p) - r; }, grow(a.bounds, std::max(r, 0.0))};
+  // An offset edge moves the band where precision matters: ask `a` for that much more.
+  return {[da = a.distance, r](V2 p, double t) { return da(p, t + std::abs(r)) - r; },
+          grow(a.bounds, std::max(r, 0.0)), a.boundedByBox};
 }
 
 Shape translate(const Shape& a, V2 offset) {
   Box b = a.bounds;
   if (!b.empty()) b = {b.x1 + offset.x, b.y1 + offset.y, b.x2 + offset.x, b.y2 + offset.y};
-  return {[da = a.distance, offset](V2 p) { return da(p - offset); }, b};
+  return {[da = a.distance, offset](V2 p, double t) { return da(p - offset, t); }, b,
+          a.boundedByBox};
 }
 
 Shape outline(const Shape& a, double width) {
-  return {[da = a.distance, h = 0.5 * width](V2 p) { return std::abs(da(p)) - h; },
-          grow(a.bounds, 0.5 * width)};
+  return {[da = a.distance, h = 0.5 * width](V2 p, double t) { return std::abs(da(p, t + h)) - h; },
+          grow(a.bounds, 0.5 * width), a.boundedByBox};
 }
 
 Shape shadeAway(const Shape& a, V2 toLight, double depth) {
@@ -259,15 +283,19 @@ float coverageAt(double distancePx, double softness) {
   return float(std::clamp(0.5 - distancePx / softness, 0.0, 1.0));
 }
 
+// Templated on the visitor so that painting a pixel is inlined, not a call per pixel.
+template <class Visit>
 struct Raster {
   const Frame& frame;
   const Shape& shape;
   double softness;
   int x2, y2;  // clip, exclusive
-  const std::function<void(int, int, float)>& visit;
+  const Visit& visit;
 
-  double distancePx(double px, double py) const {
-    return shape(frame.toScene(px, py)) * frame.unit;
+  // Distance in pixels, exact within `tolerancePx` of the edge; a little extra tolerance keeps a
+  // bound of exactly the tolerance from rounding into a sliver of coverage.
+  double distancePx(double px, double py, double tolerancePx) const {
+    return shape(frame.toScene(px, py), tolerancePx * 1.001 / frame.unit) * frame.unit;
   }
   void fillAll(int bx, int by, int size) const {
     for (int y = by; y < std::min(by + size, y2); ++y) {
@@ -276,8 +304,8 @@ struct Raster {
   }
   // Returns true when the block was settled without looking at its pixels.
   bool settle(int bx, int by, int size) const {
-    const double d = distancePx(bx + 0.5 * size, by + 0.5 * size);
     const double reach = reachOf(size), edge = 0.5 * softness;
+    const double d = distancePx(bx + 0.5 * size, by + 0.5 * size, reach + edge);
     if (d - reach >= edge) return true;
     if (d + reach > -edge) return false;
     fillAll(bx, by, size);
@@ -286,7 +314,7 @@ struct Raster {
   void pixels(int bx, int by, int size) const {
     for (int y = by; y < std::min(by + size, y2); ++y) {
       for (int x = bx; x < std::min(bx + size, x2); ++x) {
-        const float c = coverageAt(distancePx(x + 0.5, y + 0.5), softness);
+        const float c = coverageAt(distancePx(x + 0.5, y + 0.5, 0.5 * softness), softness);
         if (c > 0) visit(x, y, c);
       }
     }
@@ -304,10 +332,8 @@ struct Raster {
   }
 };
 
-}  // namespace
-
-void rasterise(const Frame& frame, const Shape& shape, double softness,
-               const std::function<void(int, int, float)>& visit) {
+template <class Visit>
+void rasteriseWith(const Frame& frame, const Shape& shape, double softness, const Visit& visit) {
   if (shape.bounds.empty()) return;
   softness = std::max(softness, 1e-3);
   const Box b = grow(shape.bounds, (softness + 1) / frame.unit);
@@ -316,14 +342,21 @@ void rasterise(const Frame& frame, const Shape& shape, double softness,
   const int y1 = std::clamp(int(std::floor(lo.y)), 0, frame.height);
   const int x2 = std::clamp(int(std::ceil(hi.x)) + 1, 0, frame.width);
   const int y2 = std::clamp(int(std::ceil(hi.y)) + 1, 0, frame.height);
-  const Raster raster{frame, shape, softness, x2, y2, visit};
+  const Raster<Visit> raster{frame, shape, softness, x2, y2, visit};
   for (int by = y1; by < y2; by += kTopBlock) {
     for (int bx = x1; bx < x2; bx += kTopBlock) raster.block(bx, by, kTopBlock);
   }
 }
 
+}  // namespace
+
+void rasterise(const Frame& frame, const Shape& shape, double softness,
+               const std::function<void(int, int, float)>& visit) {
+  rasteriseWith(frame, shape, softness, visit);
+}
+
 void paint(const Frame& frame, DemoImage& canvas, const Shape& shape, Rgb colour, double softness) {
-  rasterise(frame, shape, softness, [&](int x, int y, float c) {
+  rasteriseWith(frame, shape, softness, [&](int x, int y, float c) {
     float* px = canvas.at(x, y);
     px[0] += (colour.r - px[0]) * c;
     px[1] += (colour.g - px[1]) * c;
@@ -346,7 +379,7 @@ void darken(DemoImage& canvas, const DemoImage& matte, Rgb tint) {
 }
 
 void cover(const Frame& frame, DemoImage& matte, const Shape& shape, double softness) {
-  rasterise(frame, shape, softness, [&](int x, int y, float c) {
+  rasteriseWith(frame, shape, softness, [&](int x, int y, float c) {
     float* px = matte.at(x, y);
     px[0] = std::max(px[0], c);
   });

@@ -6,13 +6,15 @@
 // centred and whole, so every scene reads the same at any size.
 //
 // Shapes must be distance bounds (|d(p) - d(q)| <= |p - q|, as unions, intersections and
-// differences of exact distances are): the painter skips 8x8 pixel blocks whose centre is far
-// from the edge, which is what keeps a 1080p scene in a few tens of milliseconds.
+// differences of exact distances are): the painter skips pixel blocks whose centre is far from
+// the edge, and asks only as much precision as a block or pixel needs (see Shape), which is what
+// keeps a 1080p scene in a few tens of milliseconds.
 #pragma once
 
 #include <cmath>
 #include <cstdint>
 #include <functional>
+#include <limits>
 #include <vector>
 
 #include "demo/demo_scenes.h"  // DemoImage
@@ -51,11 +53,19 @@ Box intersect(const Box& a, const Box& b);
 Box grow(const Box& b, double r);
 Box everywhere();  // a box larger than any frame
 
+constexpr double kExact = std::numeric_limits<double>::infinity();
+
 // A region: signed distance in scene units (negative inside) and a box that holds it.
+// distance(p, tolerance) is exact wherever |distance| <= tolerance; farther from the edge it may
+// return any value of the right sign at least `tolerance` from zero (a cheap bound), which is
+// all the painter needs there.
 struct Shape {
-  std::function<double(V2)> distance;
+  std::function<double(V2, double)> distance;
   Box bounds;
-  double operator()(V2 p) const { return distance(p); }
+  // True when the distance is never less than the distance to `bounds` (true distances are
+  // not; intersections and differences, whose distance is a lower bound, may be less).
+  bool boundedByBox = true;
+  double operator()(V2 p, double tolerance = kExact) const { return distance(p, tolerance); }
 };
 
 // Primitives.

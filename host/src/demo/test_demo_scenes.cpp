@@ -266,22 +266,51 @@ TEST(DemoScenes, UnknownNameAndAbsurdSizesAreErrors) {
   }
 }
 
+void expectIdentical(const DemoScene& a, const DemoScene& b) {
+  EXPECT_EQ(a.name, b.name);
+  EXPECT_EQ(a.description, b.description);
+  for (auto image : {&DemoScene::plate, &DemoScene::frontMatte, &DemoScene::backMatte,
+                     &DemoScene::shadowMatte, &DemoScene::background}) {
+    const DemoImage& ia = a.*image;
+    const DemoImage& ib = b.*image;
+    ASSERT_EQ(ia.width, ib.width);
+    ASSERT_EQ(ia.height, ib.height);
+    ASSERT_EQ(ia.channels, ib.channels);
+    ASSERT_EQ(ia.pixels.size(), ib.pixels.size());
+    EXPECT_EQ(std::memcmp(ia.pixels.data(), ib.pixels.data(), ia.pixels.size() * sizeof(float)), 0)
+        << a.name;
+  }
+  ASSERT_EQ(a.params.size(), b.params.size());
+  for (std::size_t i = 0; i < a.params.size(); ++i) {
+    EXPECT_EQ(a.params[i].name, b.params[i].name);
+    EXPECT_EQ(a.params[i].value, b.params[i].value);
+  }
+}
+
 TEST(DemoScenes, TwoCallsAreBitIdentical) {
   for (const std::string& name : demoSceneNames()) {
-    const DemoScene a = make(name, 640, 360), b = make(name, 640, 360);
-    for (auto image : {&DemoScene::plate, &DemoScene::frontMatte, &DemoScene::backMatte,
-                       &DemoScene::shadowMatte, &DemoScene::background}) {
-      const std::vector<float>& pa = (a.*image).pixels;
-      const std::vector<float>& pb = (b.*image).pixels;
-      ASSERT_EQ(pa.size(), pb.size());
-      EXPECT_EQ(std::memcmp(pa.data(), pb.data(), pa.size() * sizeof(float)), 0) << name;
-    }
-    ASSERT_EQ(a.params.size(), b.params.size());
-    for (std::size_t i = 0; i < a.params.size(); ++i) {
-      EXPECT_EQ(a.params[i].name, b.params[i].name);
-      EXPECT_EQ(a.params[i].value, b.params[i].value);
-    }
+    expectIdentical(make(name, 640, 360), make(name, 640, 360));
   }
+}
+
+// A DemoScene drawn into again (another scene, another size) ends up as if fresh.
+TEST(DemoScenes, ReusedSceneEqualsFreshScene) {
+  DemoScene reused;
+  std::string error;
+  ASSERT_TRUE(makeDemoScene("statue", 800, 450, reused, error));
+  for (const std::string name : {"house", "bowl", "statue"}) {
+    ASSERT_TRUE(makeDemoScene(name, 640, 360, reused, error)) << error;
+    expectIdentical(reused, make(name, 640, 360));
+  }
+}
+
+TEST(DemoScenes, FailedCallLeavesTheSceneUntouched) {
+  DemoScene s = make("bowl", 320, 180);
+  const DemoScene before = s;
+  std::string error;
+  EXPECT_FALSE(makeDemoScene("vase", 320, 180, s, error));
+  EXPECT_FALSE(makeDemoScene("house", 8, 180, s, error));
+  expectIdentical(s, before);
 }
 
 }  // namespace

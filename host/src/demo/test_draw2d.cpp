@@ -2,7 +2,10 @@
 // rasteriser against plain per-pixel evaluation.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <functional>
+#include <utility>
 #include <vector>
 
 #include "demo/draw2d.h"
@@ -69,6 +72,51 @@ TEST(Draw2d, RasteriserEqualsPerPixelCoverage) {
       }
       EXPECT_EQ(mismatches, 0) << "shape " << i << " softness " << softness;
       EXPECT_GT(partial, 0) << "shape " << i << " has an antialiased edge in the frame";
+    }
+  }
+}
+
+// Coverage of a shape, evaluated exactly at every pixel.
+DemoImage exactCoverage(const Frame& frame, const std::function<double(V2)>& distance,
+                        double softness) {
+  DemoImage out(frame.width, frame.height, 1);
+  for (int y = 0; y < frame.height; ++y) {
+    for (int x = 0; x < frame.width; ++x) {
+      const double d = distance(frame.toScene(x + 0.5, y + 0.5)) * frame.unit;
+      out.at(x, y)[0] = float(std::clamp(0.5 - d / softness, 0.0, 1.0));
+    }
+  }
+  return out;
+}
+
+// Unions skip parts by their bounds and ask parts for less precision far from the edge; with
+// parts whose distance is below their bounds' (intersections, differences) the result must
+// still be the plain minimum over all parts, evaluated exactly.
+TEST(Draw2d, UnionCoverageEqualsTheMinimumOverAllParts) {
+  const std::vector<Shape> parts = {
+      subtract(intersect(circle({0, 0.5}, 0.25), above(0.55)), ellipse({0, 0.45}, 0.2, 0.15)),
+      ellipse({-0.02, 0.8}, 0.2, 0.08),
+      taperedCapsule({-0.1, 0.8}, 0.09, {0.2, 0.9}, 0.04),
+      polygon({{0.3, 0.1}, {0.6, 0.2}, {0.4, 0.5}}),
+      shadeAway(circle({-0.5, 0.3}, 0.12), {-0.6, 0.8}, 0.05),
+  };
+  auto plainMinimum = [&](V2 p) {
+    double d = 1e9;
+    for (const Shape& s : parts) d = std::min(d, s(p));
+    return d;
+  };
+  for (const auto& [w, h] : std::vector<std::pair<int, int>>{{320, 180}, {173, 97}, {960, 540}}) {
+    const Frame frame = Frame::of(w, h);
+    for (double softness : {1.0, 6.0}) {
+      DemoImage fast(w, h, 1);
+      cover(frame, fast, grow(unite(parts), 0.0024), softness);
+      const DemoImage expected = exactCoverage(
+          frame, [&](V2 p) { return plainMinimum(p) - 0.0024; }, softness);
+      int mismatches = 0;
+      for (std::size_t i = 0; i < fast.pixels.size(); ++i) {
+        mismatches += fast.pixels[i] != expected.pixels[i];
+      }
+      EXPECT_EQ(mismatches, 0) << w << "x" << h << " softness " << softness;
     }
   }
 }
