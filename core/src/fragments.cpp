@@ -183,7 +183,7 @@ Status buildFragments(const std::vector<Cell>& cells, const Camera& camera,
   if (cells.size() > std::size_t(kMaxFragments)) {
     return Status::error("the object would break into " + num(double(cells.size())) +
                          " fragments, more than the " + num(kMaxFragments) +
-                         " supported: lower the site counts");
+                         " that can be simulated: lower the site counts");
   }
   if (!(scale > 0 && std::isfinite(scale))) {
     return Status::error("the render scale is " + num(scale) + ": it must be a positive number");

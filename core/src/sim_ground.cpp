@@ -109,6 +109,8 @@ class GroundAlgorithm : public btCollisionAlgorithm {
     manifold_->clearManifold();
     const btScalar friction = btManifoldResult::calculateCombinedFriction(o0, o1);
     const btScalar restitution = btManifoldResult::calculateCombinedRestitution(o0, o1);
+    const btScalar rolling = btManifoldResult::calculateCombinedRollingFriction(o0, o1);
+    const btScalar spinning = btManifoldResult::calculateCombinedSpinningFriction(o0, o1);
     // The normal is on body 1 and points from body 1 towards body 0.
     const btVector3 normal = hullFirst_ ? btVector3(0, 1, 0) : btVector3(0, -1, 0);
     for (int v : chosen_) {
@@ -119,6 +121,8 @@ class GroundAlgorithm : public btCollisionAlgorithm {
       pt.m_positionWorldOnB = hullFirst_ ? onGround : onHull;
       pt.m_combinedFriction = friction;
       pt.m_combinedRestitution = restitution;
+      pt.m_combinedRollingFriction = rolling;
+      pt.m_combinedSpinningFriction = spinning;
       (hullFirst_ ? pt.m_index0 : pt.m_index1) = v;
       for (int k = 0; k < warmCount; ++k) {
         if (warm[k].vertex != v) continue;

@@ -55,8 +55,9 @@ struct Fragment {
   float sideColour[3] = {0, 0, 0};  // scene-linear: a darker tone of the cell's own colour
 };
 
-// At most this many fragments are built (a clear error above it; the site counts set it).
-constexpr int kMaxFragments = 4000;
+// At most this many fragments are built, the most the simulation takes (a clear error above
+// it; the site counts set it).
+constexpr int kMaxFragments = 2000;
 
 // Layer planes: FH where the floor row meets the ground, BH `backDepth` x object width behind it;
 // a plane moves towards the camera as far as needed for its layer's lowest back edge to stand on
