@@ -2,6 +2,7 @@
 // fifth of the frame, posed mid-fall. Stages: frame preparation (posing, face groups, BVH),
 // the BVH build alone, centre rays, shading (edge samples included), and the whole frame.
 // The argument is the thread count. Goal: the whole frame under 100 ms with 2 threads.
+// Edge samples: 8 (the default); the scene's object is painted with ink cracks along its cells.
 #include <benchmark/benchmark.h>
 
 #include <cstring>
@@ -119,9 +120,26 @@ void BM_WholeFrame(benchmark::State& state) {
 
 BENCHMARK(BM_PrepareFrame)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_BvhBuild)->Unit(benchmark::kMillisecond)->UseRealTime();
-BENCHMARK(BM_TraceCentres)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
-BENCHMARK(BM_ShadeWindow)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
-BENCHMARK(BM_WholeFrame)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
+// CPU columns are the whole process's CPU time: on a busy machine real time with 2 threads says
+// how much of the second core was free, CPU time how much work a frame is.
+BENCHMARK(BM_TraceCentres)
+    ->Arg(1)
+    ->Arg(2)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->MeasureProcessCPUTime();
+BENCHMARK(BM_ShadeWindow)
+    ->Arg(1)
+    ->Arg(2)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->MeasureProcessCPUTime();
+BENCHMARK(BM_WholeFrame)
+    ->Arg(1)
+    ->Arg(2)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->MeasureProcessCPUTime();
 
 }  // namespace
 }  // namespace crackfx
