@@ -27,6 +27,12 @@ include(CrackfxDependencies)
 set(CRACKFX_BIN_DIR "${CMAKE_BINARY_DIR}/bin")
 set(CRACKFX_PLUGIN_DIR "${CMAKE_BINARY_DIR}/plugins")
 
+# Before any add_subdirectory: every folder may register tests.
+if(CRACKFX_BUILD_TESTS)
+  enable_testing()
+  include(GoogleTest)
+endif()
+
 add_subdirectory(openfx)
 add_subdirectory(core)
 add_subdirectory(plugin)
@@ -37,6 +43,5 @@ if(CRACKFX_BUILD_BENCHMARKS)
 endif()
 
 if(CRACKFX_BUILD_TESTS)
-  enable_testing()
   add_subdirectory(tests)
 endif()

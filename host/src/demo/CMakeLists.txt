@@ -14,26 +14,11 @@ target_link_libraries(crackfx_demo_preview PRIVATE crackfx::demo_scenes OpenImag
 crackfx_target_options(crackfx_demo_preview)
 
 if(CRACKFX_BUILD_TESTS)
-  include(GoogleTest)
   add_executable(test_demo_scenes test_demo_scenes.cpp test_draw2d.cpp)
   target_link_libraries(test_demo_scenes PRIVATE crackfx::demo_scenes GTest::gtest_main)
   crackfx_target_options(test_demo_scenes)
   gtest_discover_tests(test_demo_scenes DISCOVERY_TIMEOUT 60)
-  # Labels go on after discovery: CMake 3.25's gtest_discover_tests flattens a list-valued
-  # PROPERTIES LABELS "unit;demo" into LABELS unit plus a stray property.
-  set(_demo_labels ${CMAKE_CURRENT_BINARY_DIR}/test_demo_scenes_labels.cmake)
-  file(WRITE ${_demo_labels}
-    "if(test_demo_scenes_TESTS)\n"
-    "  set_tests_properties(\${test_demo_scenes_TESTS} PROPERTIES LABELS \"unit;demo\")\n"
-    "endif()\n")
-  set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${_demo_labels})
-  # host/ is added before the top level calls enable_testing(), so this directory gets no test
-  # file of its own: hand the discovered tests to the top level's.
-  if(NOT CMAKE_TESTING_ENABLED)
-    get_property(_demo_test_files DIRECTORY PROPERTY TEST_INCLUDE_FILES)
-    set_property(DIRECTORY ${PROJECT_SOURCE_DIR} APPEND PROPERTY TEST_INCLUDE_FILES
-      ${_demo_test_files})
-  endif()
+  set_property(DIRECTORY PROPERTY LABELS unit demo)
 endif()
 
 if(CRACKFX_BUILD_BENCHMARKS)
