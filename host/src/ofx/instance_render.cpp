@@ -1,0 +1,204 @@
+// One frame: region of definition, identity, regions of interest, and the Render calls (whole,
+// tiled, or threaded by the host).
+#include <algorithm>
+#include <cfloat>
+#include <cmath>
+#include <cstring>
+#include <thread>
+
+#include "ofx/debug.h"
+#include "ofx/host.h"
+#include "ofx/instance.h"
+#include "ofx/instance_util.h"
+#include "ofx/plugin.h"
+#include "ofx/standard_props.h"
+#include "ofxOpenGLRender.h"
+
+namespace crackfx::host {
+using namespace detail;
+OfxRectD Instance::inputRegion(const Clip& clip) const {
+  if (!clip.source) return {0, 0, 0, 0};
+  return {0.0, 0.0, double(clip.source->width()), double(clip.source->height())};
+}
+
+OfxRectD Instance::defaultRegionOfDefinition(double) {
+  OfxRectD project{0.0, 0.0, double(project_.width), double(project_.height)};
+  if (context() == kOfxImageEffectContextGenerator) return project;
+  if (context() == kOfxImageEffectContextFilter) {
+    Clip* source = clip(kOfxImageEffectSimpleSourceClipName);
+    return source && source->source ? inputRegion(*source) : project;
+  }
+  bool any = false;
+  OfxRectD all{0, 0, 0, 0};
+  for (const auto& c : clips()) {
+    if (c->isOutput() || !c->source) continue;
+    all = any ? unite(all, inputRegion(*c)) : inputRegion(*c);
+    any = true;
+  }
+  return any ? all : project;
+}
+
+Status Instance::regionOfDefinition(double time, OfxRectD* rod) {
+  OfxRectD fallback = defaultRegionOfDefinition(time);
+  PropertySet in("region-of-definition arguments");
+  in.defineDouble(kOfxPropTime, 1, {time});
+  in.defineDouble(kOfxImageEffectPropRenderScale, 2, {1.0, 1.0});
+  PropertySet out("region-of-definition results");
+  out.defineDouble(kOfxImageEffectPropRegionOfDefinition, 4, rectValues(fallback));
+  OfxStatus result = callAction(kOfxImageEffectActionGetRegionOfDefinition, &in, &out);
+  if (!succeeded(result))
+    return actionFailed("give its region of definition at frame " + frameName(time), result);
+  *rod = result == kOfxStatOK ? rectFrom(out.doubles(kOfxImageEffectPropRegionOfDefinition))
+                              : fallback;
+  return Status::success();
+}
+
+OfxStatus Instance::clipRegionOfDefinition(Clip* c, double time, OfxRectD* rod) {
+  if (c->isOutput()) {
+    Status status = regionOfDefinition(time, rod);
+    return status.ok() ? kOfxStatOK : kOfxStatFailed;
+  }
+  if (!c->source) return kOfxStatFailed;
+  *rod = inputRegion(*c);
+  return kOfxStatOK;
+}
+
+Status Instance::renderFrame(double time, int tiles, Image* out) {
+  time_ = time;
+  lastIdentity_ = false;
+  *out = Image(project_.width, project_.height, 4, 0.0f);
+  OfxRectD rod;
+  Status status = regionOfDefinition(time, &rod);
+  if (!status.ok()) return status;
+  PixelRect window = pixelsOf(rod).intersect(out->rect());
+  if (window.empty()) return Status::success();  // nothing defined inside the frame
+
+  PropertySet identityIn("is-identity arguments");
+  identityIn.defineDouble(kOfxPropTime, 1, {time});
+  identityIn.defineString(kOfxImageEffectPropFieldToRender, 1, {kOfxImageFieldNone});
+  identityIn.defineInt(kOfxImageEffectPropRenderWindow, 4, rectValues(window));
+  identityIn.defineDouble(kOfxImageEffectPropRenderScale, 2, {1.0, 1.0});
+  PropertySet identityOut("is-identity results");
+  identityOut.defineString(kOfxPropName, 1, {""});
+  identityOut.defineDouble(kOfxPropTime, 1, {time});
+  OfxStatus result = callAction(kOfxImageEffectActionIsIdentity, &identityIn, &identityOut);
+  if (result == kOfxStatOK) {
+    lastIdentity_ = true;
+    return copyIdentity(identityOut.stringAt(kOfxPropName),
+                        identityOut.doubleAt(kOfxPropTime, 0, time), window, out);
+  }
+  if (!succeeded(result))
+    return actionFailed("say whether frame " + frameName(time) + " is an identity", result);
+
+  PropertySet roiIn("regions-of-interest arguments");
+  roiIn.defineDouble(kOfxPropTime, 1, {time});
+  roiIn.defineDouble(kOfxImageEffectPropRenderScale, 2, {1.0, 1.0});
+  OfxRectD windowD{double(window.x1), double(window.y1), double(window.x2), double(window.y2)};
+  roiIn.defineDouble(kOfxImageEffectPropRegionOfInterest, 4, rectValues(windowD));
+  PropertySet roiOut("regions-of-interest results");
+  for (const auto& c : clips()) {
+    if (!c->isOutput())
+      roiOut.defineDouble(kOfxImageClipPropRoIPrefix + c->name(), 4, rectValues(windowD));
+  }
+  result = callAction(kOfxImageEffectActionGetRegionsOfInterest, &roiIn, &roiOut);
+  if (!succeeded(result))
+    return actionFailed("give its regions of interest at frame " + frameName(time), result);
+  // Inputs are whole images in memory: every region of interest is inside them already.
+
+  Clip* output = clip(kOfxImageEffectOutputClipName);
+  target_ = std::make_unique<RenderTarget>();
+  target_->bounds = window;
+  target_->components = output->components();
+  target_->depth = output->pixelDepth();
+  target_->premultiplication = output->props().stringAt(kOfxImageEffectPropPreMultiplication);
+  target_->pixels.assign(
+      std::size_t(window.width()) * std::size_t(window.height()) *
+          std::size_t(componentCount(target_->components) * bytesPerComponent(target_->depth)),
+      0);
+  int strips = supportsTiles() ? std::max(1, std::min(tiles, window.height())) : 1;
+  lastTiles_ = strips;
+  for (int i = 0; i < strips && status.ok(); ++i) {
+    status = renderStrip(time, stripOf(window, i, strips));
+  }
+  if (status.ok()) {
+    unpackPixels(target_->pixels.data(), window, target_->components, target_->depth, out);
+    if (target_->premultiplication == kOfxImageUnPreMultiplied) {
+      for (int y = window.y1; y < window.y2; ++y) {
+        for (int x = window.x1; x < window.x2; ++x) {
+          float* p = out->at(x, y);
+          for (int c = 0; c < 3; ++c) p[c] *= p[3];
+        }
+      }
+    }
+  }
+  target_.reset();
+  releaseLeakedImages(time);
+  return status;
+}
+
+PixelRect Instance::stripOf(const PixelRect& window, int index, int count) {
+  PixelRect strip = window;
+  strip.y1 = window.y1 + int(std::int64_t(window.height()) * index / count);
+  strip.y2 = window.y1 + int(std::int64_t(window.height()) * (index + 1) / count);
+  return strip;
+}
+
+// A fully thread-safe plug-in that asks the host to thread its frames
+// (kOfxImageEffectPluginPropHostFrameThreading, default on) gets one Render per thread, each on
+// its own rows, at once. Its threads are not the pool's, so the plug-in may still call
+// multiThread from them.
+Status Instance::renderStrip(double time, const PixelRect& strip) {
+  bool hostThreads =
+      props().intAt(kOfxImageEffectPluginPropHostFrameThreading, 0, 1) != 0 &&
+      props().stringAt(kOfxImageEffectPluginRenderThreadSafety) == kOfxImageEffectRenderFullySafe &&
+      supportsTiles();
+  int count = hostThreads ? std::min(plugin()->host().threads(), strip.height()) : 1;
+  if (count <= 1) return renderWindow(time, strip);
+  std::vector<Status> results(static_cast<std::size_t>(count));
+  std::vector<std::thread> threads;
+  for (int i = 0; i < count; ++i) {
+    threads.emplace_back(
+        [&, i] { results[std::size_t(i)] = renderWindow(time, stripOf(strip, i, count)); });
+  }
+  for (auto& thread : threads) thread.join();
+  for (const Status& result : results) {  // the first failing strip, bottom up
+    if (!result.ok()) return result;
+  }
+  return Status::success();
+}
+
+Status Instance::renderWindow(double time, const PixelRect& strip) {
+  PropertySet in("render arguments");
+  in.defineDouble(kOfxPropTime, 1, {time});
+  in.defineString(kOfxImageEffectPropFieldToRender, 1, {kOfxImageFieldNone});
+  in.defineInt(kOfxImageEffectPropRenderWindow, 4, rectValues(strip));
+  in.defineDouble(kOfxImageEffectPropRenderScale, 2, {1.0, 1.0});
+  in.defineInt(kOfxImageEffectPropSequentialRenderStatus, 1, {1});
+  in.defineInt(kOfxImageEffectPropInteractiveRenderStatus, 1, {0});
+  in.defineInt(kOfxImageEffectPropRenderQualityDraft, 1, {0});
+  in.defineInt(kOfxImageEffectPropOpenGLEnabled, 1, {0});
+  OfxStatus result = callAction(kOfxImageEffectActionRender, &in, nullptr);
+  if (!succeeded(result)) return actionFailed("render frame " + frameName(time), result);
+  return Status::success();
+}
+
+Status Instance::copyIdentity(const std::string& clipName, double time, const PixelRect& window,
+                              Image* out) {
+  Clip* c = clip(clipName);
+  if (!c || c->isOutput()) {
+    return Status::error("plug-in " + plugin()->id() + " said frame " + frameName(time_) +
+                         " is a copy of clip '" + clipName + "', which it does not have");
+  }
+  if (!c->source) return Status::success();  // a copy of an unconnected clip: nothing
+  std::shared_ptr<const Image> image;
+  Status status = c->source->frame(time, &image);
+  if (!status.ok()) return status;
+  PixelRect area = window.intersect(image->rect());
+  for (int y = area.y1; y < area.y2; ++y) {
+    std::memcpy(out->at(area.x1, y), image->at(area.x1, y),
+                std::size_t(area.width()) * 4 * sizeof(float));
+  }
+  return Status::success();
+}
+
+}  // namespace crackfx::host
