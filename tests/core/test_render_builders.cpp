@@ -8,22 +8,14 @@
 #include "crackfx/camera.h"
 #include "crackfx/fragments.h"
 #include "crackfx/render.h"
+#include "sim_fixtures.h"
 
 namespace crackfx {
 namespace {
 
-constexpr int kW = 200, kH = 150;
+using fixtures::makeCell;
 
-Cell cell(int id, int layer, Ring outer, std::vector<Ring> holes = {}) {
-  Cell c;
-  c.id = id;
-  c.layer = layer;
-  c.shape.outer = std::move(outer);
-  c.shape.holes = std::move(holes);
-  c.area = area(c.shape);
-  c.centroid = centroid(c.shape);
-  return c;
-}
+constexpr int kW = 200, kH = 150;
 
 Ring rect(double x1, double y1, double x2, double y2) {
   return {{x1, y1}, {x2, y1}, {x2, y2}, {x1, y2}};
@@ -35,12 +27,12 @@ std::vector<Cell> testCells() {
   std::vector<Cell> cells;
   const Ring l = {{60, 70}, {100, 70}, {100, 90}, {80, 90}, {80, 110}, {60, 110}};
   const Ring hole = {{66, 76}, {66, 84}, {74, 84}, {74, 76}};  // clockwise
-  cells.push_back(cell(0, kFrontLayer, l, {hole}));
+  cells.push_back(makeCell(0, kFrontLayer, l, {hole}));
   cells.push_back(
-      cell(1, kFrontLayer, {{80, 90}, {100, 90}, {100, 70}, {140, 70}, {140, 110}, {80, 110}}));
-  cells.push_back(cell(2, kFrontLayer, rect(60, 30, 100, 70)));
-  cells.push_back(cell(3, kFrontLayer, rect(100, 30, 140, 70)));
-  cells.push_back(cell(4, kBackLayer, rect(60, 30, 140, 110)));
+      makeCell(1, kFrontLayer, {{80, 90}, {100, 90}, {100, 70}, {140, 70}, {140, 110}, {80, 110}}));
+  cells.push_back(makeCell(2, kFrontLayer, rect(60, 30, 100, 70)));
+  cells.push_back(makeCell(3, kFrontLayer, rect(100, 30, 140, 70)));
+  cells.push_back(makeCell(4, kBackLayer, rect(60, 30, 140, 110)));
   return cells;
 }
 
