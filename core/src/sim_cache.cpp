@@ -3,8 +3,6 @@
 // (magic, format version, key, counts) and checksum match; anything else is ignored and
 // rewritten. Files are written to a temporary name in the same folder and renamed into place,
 // so readers on any farm node see a whole file or none.
-#include <LinearMath/btScalar.h>
-
 #include <algorithm>
 #include <atomic>
 #include <chrono>
@@ -298,8 +296,9 @@ class Timeline final : public SimTimeline {
     return std::isfinite(record_.t0) ? record_.t0 + double(record_.endStep) * kSimStep : -kNever;
   }
 
+  // Called under the cache's lock: must not wait for a run in progress.
   void adoptDirectory(const std::string& directory) {
-    std::lock_guard<std::mutex> lock(mutex_);
+    std::lock_guard<std::mutex> lock(directoryMutex_);
     if (directory_.empty()) directory_ = directory;
   }
 
@@ -309,9 +308,7 @@ class Timeline final : public SimTimeline {
   // Under the lock: makes states up to `step` known (the whole run when writing a cache file).
   void ensure(std::int64_t step, Diagnostics* diagnostics) {
     if (record_.finished || record_.endStep >= step) return;
-    const std::filesystem::path file =
-        directory_.empty() ? std::filesystem::path()
-                           : std::filesystem::path(directory_) / cacheFileName(key_);
+    const std::filesystem::path file = cacheFile();
     if (!run_ && !file.empty() && tryRead(file)) return;
     if (!run_) run_ = std::make_unique<SimRun>(setup_, record_);
     run_->advanceTo(file.empty() ? step : std::numeric_limits<std::int64_t>::max());
@@ -326,6 +323,12 @@ class Timeline final : public SimTimeline {
       }
     }
     updateBytes();
+  }
+
+  std::filesystem::path cacheFile() const {
+    std::lock_guard<std::mutex> lock(directoryMutex_);
+    if (directory_.empty()) return {};
+    return std::filesystem::path(directory_) / cacheFileName(key_);
   }
 
   bool tryRead(const std::filesystem::path& file) {
@@ -347,7 +350,8 @@ class Timeline final : public SimTimeline {
   const SimSetup setup_;
   const std::uint64_t key_;
   const Status error_;
-  mutable std::mutex mutex_;
+  mutable std::mutex mutex_;  // the record and the run
+  mutable std::mutex directoryMutex_;
   std::string directory_;
   SimRecord record_;
   std::unique_ptr<SimRun> run_;
@@ -402,7 +406,7 @@ SimSetup makeSetup(const std::vector<Fragment>& fragments, const ReleaseSchedule
 std::uint64_t simKey(const SimSetup& setup) {
   Hasher h;
   h.add(std::uint64_t(kFormatVersion));
-  h.add(std::uint64_t(BT_BULLET_VERSION) * 16 + sizeof(btScalar));
+  for (double v : simBehaviour()) h.add(v);
   h.add(kSimStep);
   h.add(std::uint64_t(setup.bodies.size()));
   for (const SimSetup::Body& b : setup.bodies) {

@@ -81,6 +81,10 @@ bool decodeRecord(const std::vector<unsigned char>& bytes, std::uint64_t key, st
                   SimRecord& record);
 std::string cacheFileName(std::uint64_t key);  // "crackfx-sim-<16 hex digits>.bin"
 
+// Everything of the run's own making that shapes the motion (versions, tuning constants): part
+// of the key.
+std::vector<double> simBehaviour();
+
 // Number of runs started in this process (each SimRun constructed), for tests.
 std::uint64_t simRunsStarted();
 

@@ -27,6 +27,11 @@ constexpr double kSettleGrace = 3.0;         // seconds after release before the
 constexpr double kSettleRamp = 1.0;          // seconds for each further multiple of the thresholds
 constexpr double kSplitImpulseDepth = 0.04;  // of the thinnest thickness: deeper -> split impulse
 
+// Bump whenever the simulated motion changes in a way the constants above do not show (contact
+// handling, the rest rule, the order of operations): it is part of every cache key, so files
+// written by an older build are never read as this one's.
+constexpr std::uint64_t kBehaviourVersion = 1;
+
 enum class BodyState : unsigned char { Waiting, Dynamic, Frozen, Never };
 
 btVector3 toBt(Vec3 v) {
@@ -384,6 +389,22 @@ void SimRun::advanceTo(std::int64_t step) {
 
 std::uint64_t simRunsStarted() {
   return gRunsStarted.load();
+}
+
+std::vector<double> simBehaviour() {
+  return {double(kBehaviourVersion),
+          kSimHeight,
+          double(kMaxHullPointsPerFace),
+          kMarginFraction,
+          kEscapeBelow,
+          kEscapeAway,
+          kGroundLookAhead,
+          kGroundLevel,
+          kSettleGrace,
+          kSettleRamp,
+          kSplitImpulseDepth,
+          double(BT_BULLET_VERSION),
+          double(sizeof(btScalar))};
 }
 
 }  // namespace crackfx

@@ -99,7 +99,7 @@ class SimTimeline {
   // 64-bit hash of everything the run depends on; names the cache file.
   virtual std::uint64_t key() const = 0;
   // Seconds of effect time after which nothing moves (every piece frozen); +infinity while the
-  // run has not reached that point yet.
+  // run has not reached that point yet, -infinity when nothing is ever released.
   virtual double restTime() const = 0;
 };
 
