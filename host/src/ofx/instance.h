@@ -107,7 +107,9 @@ class Instance : public Effect {
   bool lastIdentity_ = false;
   int lastTiles_ = 1;
   int leaked_ = 0;
-  std::unique_ptr<RenderTarget> target_;
+  std::unique_ptr<RenderTarget> target_;  // the Output image while a frame renders
+  double renderTime_ = 0.0;               // that frame's time and region of definition
+  OfxRectD renderRod_{0, 0, 0, 0};
   std::mutex imagesMutex_;
   std::map<PropertySet*, std::unique_ptr<ImageObject>> liveImages_;
   std::mutex messageMutex_;

@@ -55,6 +55,11 @@ Status Instance::regionOfDefinition(double time, OfxRectD* rod) {
 
 OfxStatus Instance::clipRegionOfDefinition(Clip* c, double time, OfxRectD* rod) {
   if (c->isOutput()) {
+    // During a render the plug-in's own answer for this frame, without asking it again.
+    if (target_ && time == renderTime_) {
+      *rod = renderRod_;
+      return kOfxStatOK;
+    }
     Status status = regionOfDefinition(time, rod);
     return status.ok() ? kOfxStatOK : kOfxStatFailed;
   }
@@ -70,6 +75,8 @@ Status Instance::renderFrame(double time, int tiles, Image* out) {
   OfxRectD rod;
   Status status = regionOfDefinition(time, &rod);
   if (!status.ok()) return status;
+  renderTime_ = time;
+  renderRod_ = rod;
   PixelRect window = pixelsOf(rod).intersect(out->rect());
   if (window.empty()) return Status::success();  // nothing defined inside the frame
 
