@@ -5,22 +5,16 @@
 // alpha = depression of the floor row, beta = elevation of the top row, D = distance of the
 // vertical plane where the object stands.
 #include <cmath>
-#include <cstdio>
 #include <string>
 
 #include "crackfx/camera.h"
+#include "number_text.h"
 
 namespace crackfx {
 
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
-
-std::string num(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.6g", v);
-  return buf;
-}
 
 // The camera's orientation: pitched down by atan((horizon - centre) / focal) about x.
 void setOrientation(Camera& c, double horizonY) {
@@ -49,11 +43,11 @@ Status validate(const CameraParams& p) {
     return Status::error("Floor Line is not a number: set the floor handle to an image row");
   }
   if (!(p.fovDegrees > 1.0 && p.fovDegrees < 170.0)) {
-    return Status::error("Field of View is " + num(p.fovDegrees) +
+    return Status::error("Field of View is " + numberText(p.fovDegrees) +
                          " degrees: set it between 1 and 170 degrees");
   }
   if (!(p.objectHeight > 0.0 && std::isfinite(p.objectHeight))) {
-    return Status::error("Object Height is " + num(p.objectHeight) +
+    return Status::error("Object Height is " + numberText(p.objectHeight) +
                          " metres: set the object's real height, a positive number of metres");
   }
   return Status::success();
@@ -63,8 +57,8 @@ Status buildCamera(const CameraParams& params, int frameWidth, int frameHeight,
                    const Box2& objectBounds, Camera& camera) {
   if (Status s = validate(params); !s) return s;
   if (frameWidth <= 0 || frameHeight <= 0) {
-    return Status::error("the frame is empty (" + num(frameWidth) + " x " + num(frameHeight) +
-                         " pixels): connect a Source image");
+    return Status::error("the frame is empty (" + numberText(frameWidth) + " x " +
+                         numberText(frameHeight) + " pixels): connect a Source image");
   }
   const bool finiteBounds = std::isfinite(objectBounds.min.y) && std::isfinite(objectBounds.max.y);
   if (objectBounds.empty() || !finiteBounds || !(objectBounds.max.y > objectBounds.min.y)) {
@@ -73,13 +67,13 @@ Status buildCamera(const CameraParams& params, int frameWidth, int frameHeight,
   const double floorY = params.floorFromMattes ? objectBounds.min.y : params.floorY;
   const double topY = objectBounds.max.y;
   if (!(floorY < params.horizonY)) {
-    return Status::error("the Floor Line (row " + num(floorY) +
-                         ") is on or above the Horizon (row " + num(params.horizonY) +
+    return Status::error("the Floor Line (row " + numberText(floorY) +
+                         ") is on or above the Horizon (row " + numberText(params.horizonY) +
                          "): move the horizon handle above the floor line, or the floor line down");
   }
   if (!(topY > floorY)) {
-    return Status::error("the Floor Line (row " + num(floorY) +
-                         ") is above the object's top (row " + num(topY) +
+    return Status::error("the Floor Line (row " + numberText(floorY) +
+                         ") is above the object's top (row " + numberText(topY) +
                          "): move the floor line down to where the object stands");
   }
 

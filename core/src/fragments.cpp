@@ -7,6 +7,7 @@
 #include <string>
 
 #include "crackfx/layers.h"
+#include "number_text.h"
 #include "triangulate.h"
 
 namespace crackfx {
@@ -147,12 +148,6 @@ bool finiteRing(const Ring& ring) {
                      [](Vec2 p) { return std::isfinite(p.x) && std::isfinite(p.y); });
 }
 
-std::string num(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.6g", v);
-  return buf;
-}
-
 }  // namespace
 
 FragmentParams defaultFragmentParams() {
@@ -161,11 +156,11 @@ FragmentParams defaultFragmentParams() {
 
 Status validate(const FragmentParams& p) {
   if (!(p.thickness > 0 && p.thickness <= 1)) {
-    return Status::error("Thickness is " + num(p.thickness) +
+    return Status::error("Thickness is " + numberText(p.thickness) +
                          ": set it above 0 and at most 1 (a fraction of the object's height)");
   }
   if (!(p.backDepth >= 0 && p.backDepth <= 10)) {
-    return Status::error("Back Depth is " + num(p.backDepth) +
+    return Status::error("Back Depth is " + numberText(p.backDepth) +
                          ": set it between 0 and 10 (a fraction of the object's width)");
   }
   return Status::success();
@@ -181,12 +176,13 @@ Status buildFragments(const std::vector<Cell>& cells, const Camera& camera,
         "the camera is not set up: check the Horizon, Floor Line and Object Height");
   }
   if (cells.size() > std::size_t(kMaxFragments)) {
-    return Status::error("the object would break into " + num(double(cells.size())) +
-                         " fragments, more than the " + num(kMaxFragments) +
+    return Status::error("the object would break into " + numberText(double(cells.size())) +
+                         " fragments, more than the " + numberText(kMaxFragments) +
                          " that can be simulated: lower the site counts");
   }
   if (!(scale > 0 && std::isfinite(scale))) {
-    return Status::error("the render scale is " + num(scale) + ": it must be a positive number");
+    return Status::error("the render scale is " + numberText(scale) +
+                         ": it must be a positive number");
   }
   for (const Cell& c : cells) {
     if (!finiteRing(c.shape.outer) ||

@@ -7,6 +7,7 @@
 #include <string>
 
 #include "crackfx/rng.h"
+#include "number_text.h"
 
 namespace crackfx {
 
@@ -16,12 +17,6 @@ constexpr double kBurstGravity = 9.81;   // the speed scale's gravity (not the s
 constexpr double kVerticalShare = 0.35;  // how much of the in-plane offset's height is kept
 constexpr double kLift = 0.3;            // the "little up" added to every burst direction
 constexpr double kDepthJitter = 0.25;    // random toward/away from the camera
-
-std::string num(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.6g", v);
-  return buf;
-}
 
 // A random unit vector from the fragment's own stream (rejection sampling: no trigonometry, so
 // the same bits wherever the libm differs). `flat`: in the horizontal plane.
@@ -108,13 +103,14 @@ ReleaseParams defaultReleaseParams() {
 
 Status validate(const ReleaseParams& p) {
   if (!(p.delay >= 0 && p.delay <= 3600)) {
-    return Status::error("Release Delay is " + num(p.delay) + " s: set it between 0 and 3600 s");
+    return Status::error("Release Delay is " + numberText(p.delay) +
+                         " s: set it between 0 and 3600 s");
   }
   if (!(p.burst >= 0 && p.burst <= 10)) {
-    return Status::error("Burst is " + num(p.burst) + ": set it between 0 and 10");
+    return Status::error("Burst is " + numberText(p.burst) + ": set it between 0 and 10");
   }
   if (!(p.spin >= 0 && p.spin <= 20)) {
-    return Status::error("Spin is " + num(p.spin) + ": set it between 0 and 20");
+    return Status::error("Spin is " + numberText(p.spin) + ": set it between 0 and 20");
   }
   return Status::success();
 }

@@ -4,25 +4,19 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <string>
 
+#include "number_text.h"
 #include "sim_internal.h"
 
 namespace crackfx {
 
 namespace {
 
-std::string num(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.6g", v);
-  return buf;
-}
-
 Status inRange(const char* name, double v, double lo, double hi, const char* unit) {
   if (v >= lo && v <= hi) return Status::success();
-  return Status::error(std::string(name) + " is " + num(v) + unit + ": set it between " + num(lo) +
-                       " and " + num(hi) + unit);
+  return Status::error(std::string(name) + " is " + numberText(v) + unit + ": set it between " +
+                       numberText(lo) + " and " + numberText(hi) + unit);
 }
 
 }  // namespace
