@@ -2,6 +2,7 @@
 
 #include <OpenImageIO/imageio.h>
 #include <sys/stat.h>
+#include <unistd.h>
 
 #include <cerrno>
 #include <cmath>
@@ -28,6 +29,10 @@ Status fileProblem(const ReadRequest& request) {
   if (S_ISDIR(st.st_mode)) {
     return Status::error(request.what + " image '" + request.path +
                          "' is a folder; give an image file");
+  }
+  if (::access(request.path.c_str(), R_OK) != 0) {
+    return Status::error("cannot read " + request.what + " image '" + request.path +
+                         "': " + std::strerror(errno) + "; check its permissions");
   }
   return Status::success();
 }

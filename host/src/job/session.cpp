@@ -144,7 +144,7 @@ Status Session::chooseContext(host::Plugin& plugin, const std::string& requested
       message += list.empty() ? std::string(" (it takes no input clips in the ") +
                                     host::contextLabel(candidate) + " context)"
                               : " (its clips: " + list + ")";
-      lastProblem = Status::error(message);
+      if (lastProblem.ok()) lastProblem = Status::error(message);  // the likeliest context's
       break;
     }
   }
