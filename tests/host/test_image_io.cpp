@@ -113,6 +113,31 @@ TEST_F(ImageIoTest, ExrIsLinearAndUnchanged) {
   EXPECT_EQ(r.rgba.at(1, 0)[3], 0.5f);
 }
 
+TEST_F(ImageIoTest, DataWindowSitsInsideTheDisplayWindow) {
+  // A 2x1 data window at (1, 1) of a 4x3 display window: the rest is transparent.
+  auto out = OIIO::ImageOutput::create("openexr");
+  OIIO::ImageSpec spec(2, 1, 4, OIIO::TypeDesc::FLOAT);
+  spec.x = 1;
+  spec.y = 1;
+  spec.full_x = 0;
+  spec.full_y = 0;
+  spec.full_width = 4;
+  spec.full_height = 3;
+  std::vector<float> values = {0.5f, 0, 0, 1, 0.25f, 0, 0, 1};
+  ASSERT_TRUE(out->open(dir + "/window.exr", spec));
+  ASSERT_TRUE(out->write_image(OIIO::TypeDesc::FLOAT, values.data()));
+  out->close();
+  ReadResult r = read("window.exr");
+  ASSERT_EQ(r.rgba.width, 4);
+  ASSERT_EQ(r.rgba.height, 3);
+  // File row 1 of 3 (from the top) is canonical row 1; x stays.
+  EXPECT_EQ(r.rgba.at(1, 1)[0], 0.5f);
+  EXPECT_EQ(r.rgba.at(2, 1)[0], 0.25f);
+  EXPECT_EQ(r.rgba.at(0, 1)[3], 0.0f);
+  EXPECT_EQ(r.rgba.at(1, 0)[3], 0.0f);
+  EXPECT_EQ(r.rgba.at(1, 2)[3], 0.0f);
+}
+
 TEST_F(ImageIoTest, MattesAreRawDataAndLumaMattesGetAlpha) {
   writeFile("matte.png", 1, 1, 1, OIIO::TypeDesc::UINT8, {128 / 255.f});
   ReadResult r = read("matte.png", true);

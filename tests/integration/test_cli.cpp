@@ -198,6 +198,30 @@ TEST_F(CliTest, OcioEnvironmentChoosesTheConfig) {
   EXPECT_NE(r.err.find("cannot use the OpenColorIO config"), std::string::npos) << r.err;
 }
 
+TEST_F(CliTest, ImageSequencesAreReadFramePerFrame) {
+  for (int frame = 1; frame <= 3; ++frame) {
+    char name[64];
+    std::snprintf(name, sizeof name, "/seq.%04d.png", frame);
+    writePng(dir + name, 2, 2, 3, std::vector<int>(12, 50 * frame));
+  }
+  RunResult r =
+      gain({"--frames", "1-3", "--float", "--out", "out/s.####.exr"});  // Source=plate.png
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  r = run({"render", "--plugin", kGain, "--clip", "Source=seq.####.png", "--set", "gain=2",
+           "--frames", "1-3", "--float", "--out", "out/q.####.exr"});
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  for (int frame = 1; frame <= 3; ++frame) {
+    char name[64];
+    std::snprintf(name, sizeof name, "out/q.%04d.exr", frame);
+    EXPECT_NEAR(exr(name).at(1, 1)[0], 2.0 * srgbToLinear(50 * frame), 1e-5) << name;
+  }
+  r = run({"render", "--plugin", kGain, "--clip", "Source=seq.####.png", "--set", "gain=2",
+           "--frames", "2-4", "--out", "out/m.####.exr"});
+  EXPECT_EQ(r.exitCode, 1);
+  EXPECT_NE(r.err.find("seq.0004.png"), std::string::npos) << r.err;
+  EXPECT_EQ(listDir(dir + "/out").size(), 6u + 2u);  // s.* and q.*, then m.0002 and m.0003 only
+}
+
 // ---- keyframes ----
 
 TEST_F(CliTest, KeyframesInterpolateNumbersAndStepBooleans) {

@@ -246,6 +246,10 @@ Status Instance::endSequence() {
 }
 
 OfxStatus Instance::callAction(const char* action, PropertySet* in, PropertySet* out) {
+  {
+    std::lock_guard<std::mutex> lock(messageMutex_);
+    hostError_.clear();
+  }
   OfxStatus result = plugin()->call(action, handle(), in, out);
   if (succeeded(result)) flushMessages();
   return result;
@@ -258,6 +262,9 @@ void Instance::flushMessages() {
   {
     std::lock_guard<std::mutex> lock(messageMutex_);
     errors.swap(pendingErrors_);
+    // A clip image the host could not give, which the plug-in then did without.
+    if (!hostError_.empty()) errors.push_back(hostError_);
+    hostError_.clear();
     if (!persistentShown_ && !persistent_.empty()) errors.push_back(persistent_);
     persistentShown_ = true;
   }
@@ -288,8 +295,15 @@ void Instance::clearPersistentMessage() {
   persistentShown_ = true;
 }
 
+void Instance::noteHostError(const std::string& text) {
+  std::lock_guard<std::mutex> lock(messageMutex_);
+  if (hostError_.empty()) hostError_ = text;
+}
+
+// One line: what failed, the host's own reason first (a clip image it could not give), then
+// what the plug-in said (its persistent message, else its last error).
 Status Instance::actionFailed(const std::string& what, OfxStatus status) {
-  std::string said;
+  std::string said, hostSaid;
   {
     std::lock_guard<std::mutex> lock(messageMutex_);
     if (!persistent_.empty() && persistentType_ != kOfxMessageMessage) {
@@ -299,10 +313,17 @@ Status Instance::actionFailed(const std::string& what, OfxStatus status) {
     }
     pendingErrors_.clear();
     persistentShown_ = true;
+    hostSaid.swap(hostError_);
   }
   if (said.empty()) said = plugin()->host().takeLastError();
   std::string message = "plug-in " + plugin()->id() + " failed to " + what;
-  message += said.empty() ? std::string(" (") + statusName(status) + ", no message)" : ": " + said;
+  if (!hostSaid.empty()) {
+    message += ": " + hostSaid + (said.empty() ? "" : " (the plug-in said: " + said + ")");
+  } else if (!said.empty()) {
+    message += ": " + said;
+  } else {
+    message += std::string(" (") + statusName(status) + ", no message)";
+  }
   return Status::error(message);
 }
 

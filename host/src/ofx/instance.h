@@ -99,6 +99,7 @@ class Instance : public Effect {
   Status actionFailed(const std::string& what, OfxStatus status);
   OfxStatus callAction(const char* action, PropertySet* in, PropertySet* out);
   void flushMessages();
+  void noteHostError(const std::string& text);
   void defineSequenceArgs(PropertySet& args, double first, double last, double step) const;
 
   ProjectSettings project_;
@@ -114,6 +115,7 @@ class Instance : public Effect {
   std::map<PropertySet*, std::unique_ptr<ImageObject>> liveImages_;
   std::mutex messageMutex_;
   std::vector<std::string> pendingErrors_;
+  std::string hostError_;  // why the host failed the plug-in during the current action
   bool persistentShown_ = true;
   std::string persistent_;
   std::string persistentType_;

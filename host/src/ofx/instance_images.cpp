@@ -36,7 +36,7 @@ OfxStatus Instance::getImage(Clip* c, double time, PropertySet** imageOut) {
     std::shared_ptr<const Image> frame;
     Status status = c->source->frame(time, &frame);
     if (!status.ok()) {
-      postMessage(kOfxMessageError, status.message());
+      noteHostError(status.message());
       return kOfxStatFailed;
     }
     bounds = rod = frame->rect();
