@@ -3,6 +3,7 @@
 #include <embree3/rtcore.h>
 #include <tbb/task_arena.h>
 
+#include <cstdlib>
 #include <cstring>
 #include <limits>
 #include <string>
@@ -10,23 +11,66 @@
 namespace crackfx::render {
 namespace {
 
+constexpr const char* kIsaVariable = "CRACKFX_EMBREE_ISA";
+
 // One device for the whole process (Embree's advice: devices are heavy, and thread safe).
 struct Device {
   RTCDevice handle = nullptr;
-  std::string error;
+  EmbreeDeviceInfo info;
 
   Device() {
-    handle = rtcNewDevice(nullptr);
-    if (handle == nullptr) error = "the ray tracer (Embree) could not start on this machine";
+    bool fallback = false;
+    if (Status s = embreeIsaConfig(std::getenv(kIsaVariable), info.config, fallback); !s) {
+      info.error = s.message();
+      return;
+    }
+    handle = rtcNewDevice(info.config.c_str());
+    if (handle == nullptr && fallback) {
+      info.config.clear();  // no AVX2 here: Embree's own choice (see render.h)
+      handle = rtcNewDevice(nullptr);
+    }
+    if (handle == nullptr) {
+      info.error = info.config.empty()
+                       ? "the ray tracer (Embree) could not start on this machine"
+                       : std::string("the ray tracer (Embree) cannot use ") + kIsaVariable + "=" +
+                             std::getenv(kIsaVariable) +
+                             " on this machine: unset it (AVX2 by default) or set it to native";
+      return;
+    }
+    info.nativePacketWidth = packetWidth(handle);
   }
   ~Device() {
     if (handle != nullptr) rtcReleaseDevice(handle);
+  }
+
+  static int packetWidth(RTCDevice d) {
+    if (rtcGetDeviceProperty(d, RTC_DEVICE_PROPERTY_NATIVE_RAY16_SUPPORTED)) return 16;
+    if (rtcGetDeviceProperty(d, RTC_DEVICE_PROPERTY_NATIVE_RAY8_SUPPORTED)) return 8;
+    return 4;
   }
 };
 
 Device& device() {
   static Device instance;
   return instance;
+}
+
+// The occlusion context: Embree hands it back to the filter, which reads each lane's own
+// fragment (lanes carry their index as the ray id).
+struct ShadowContext {
+  RTCIntersectContext base;  // first: Embree sees only this
+  const int* own = nullptr;
+};
+
+// Occlusion filter of the shadow scene: a ray is never blocked by its own fragment.
+void ignoreOwnFragment(const RTCFilterFunctionNArguments* args) {
+  const auto* table = static_cast<const int*>(args->geometryUserPtr);
+  const auto* context = reinterpret_cast<const ShadowContext*>(args->context);
+  for (unsigned i = 0; i < args->N; ++i) {
+    if (args->valid[i] == 0) continue;
+    const unsigned lane = RTCRayN_id(args->ray, args->N, i);
+    if (table[RTCHitN_primID(args->hit, args->N, i)] == context->own[lane]) args->valid[i] = 0;
+  }
 }
 
 template <typename RayHitN>
@@ -64,9 +108,10 @@ Bvh::~Bvh() {
   if (scene_ != nullptr) rtcReleaseScene(scene_);
 }
 
-Status Bvh::build(const std::vector<float>& xyz, const std::vector<std::uint32_t>& indices) {
+Status Bvh::build(const std::vector<float>& xyz, const std::vector<std::uint32_t>& indices,
+                  const std::vector<int>* triangleFragment) {
   Device& dev = device();
-  if (dev.handle == nullptr) return Status::error(dev.error);
+  if (dev.handle == nullptr) return Status::error(dev.info.error);
   if (indices.empty()) return Status::success();  // nothing to hit: every ray misses
 
   RTCScene scene = rtcNewScene(dev.handle);
@@ -88,6 +133,10 @@ Status Bvh::build(const std::vector<float>& xyz, const std::vector<std::uint32_t
   }
   std::memcpy(vertices, xyz.data(), xyz.size() * sizeof(float));
   std::memcpy(triangles, indices.data(), indices.size() * sizeof(std::uint32_t));
+  if (triangleFragment != nullptr) {
+    rtcSetGeometryUserData(mesh, const_cast<int*>(triangleFragment->data()));
+    rtcSetGeometryOccludedFilterFunction(mesh, ignoreOwnFragment);
+  }
   rtcCommitGeometry(mesh);
   rtcAttachGeometry(scene, mesh);
   rtcReleaseGeometry(mesh);
@@ -157,6 +206,101 @@ int Bvh::intersect1(const float origin[3], const float direction[3], float tnear
   if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) return kNoHit;
   t = rh.ray.tfar;
   return int(rh.hit.primID);
+}
+
+namespace {
+
+template <typename RayN>
+void fillShadowPacket(const ShadowPacket& rays, int lanes, RayN& r, int* valid) {
+  for (int i = 0; i < lanes; ++i) {
+    const bool used = i < rays.count && rays.active[i];
+    valid[i] = used ? -1 : 0;
+    r.org_x[i] = used ? rays.ox[i] : 0.0f;
+    r.org_y[i] = used ? rays.oy[i] : 0.0f;
+    r.org_z[i] = used ? rays.oz[i] : 0.0f;
+    r.dir_x[i] = used ? rays.dx[i] : 0.0f;
+    r.dir_y[i] = used ? rays.dy[i] : 1.0f;
+    r.dir_z[i] = used ? rays.dz[i] : 0.0f;
+    r.tnear[i] = 0.0f;
+    r.tfar[i] = used ? std::numeric_limits<float>::infinity() : 0.0f;
+    r.time[i] = 0.0f;
+    r.mask[i] = 0xffffffffu;
+    r.id[i] = unsigned(i);
+    r.flags[i] = 0;
+  }
+}
+
+// Embree marks an occluded ray by setting its tfar to -infinity.
+template <typename RayN>
+void readShadowPacket(const ShadowPacket& rays, const RayN& r, bool* blocked) {
+  for (int i = 0; i < rays.count; ++i) blocked[i] = rays.active[i] && r.tfar[i] < 0.0f;
+}
+
+}  // namespace
+
+void Bvh::occluded(const ShadowPacket& rays, bool* blocked) const {
+  if (scene_ == nullptr) {
+    for (int i = 0; i < rays.count; ++i) blocked[i] = false;
+    return;
+  }
+  ShadowContext context;
+  rtcInitIntersectContext(&context.base);
+  context.base.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
+  context.own = rays.own;
+  if (rays.count <= 4) {
+    alignas(16) int valid[4];
+    RTCRay4 r;
+    fillShadowPacket(rays, 4, r, valid);
+    rtcOccluded4(valid, scene_, &context.base, &r);
+    readShadowPacket(rays, r, blocked);
+  } else if (rays.count <= 8) {
+    alignas(32) int valid[8];
+    RTCRay8 r;
+    fillShadowPacket(rays, 8, r, valid);
+    rtcOccluded8(valid, scene_, &context.base, &r);
+    readShadowPacket(rays, r, blocked);
+  } else {
+    alignas(64) int valid[16];
+    RTCRay16 r;
+    fillShadowPacket(rays, 16, r, valid);
+    rtcOccluded16(valid, scene_, &context.base, &r);
+    readShadowPacket(rays, r, blocked);
+  }
+}
+
+Status embreeIsaConfig(const char* setting, std::string& config, bool& fallback) {
+  fallback = false;
+  const std::string value = setting == nullptr ? "" : setting;
+  if (value.empty()) {
+    config = "isa=avx2";
+    fallback = true;
+    return Status::success();
+  }
+  if (value == "native") {
+    config.clear();
+    return Status::success();
+  }
+  for (const char* isa : {"avx512", "avx2", "avx", "sse4.2", "sse2"}) {
+    if (value == isa) {
+      config = std::string("isa=") + isa;
+      return Status::success();
+    }
+  }
+  return Status::error(std::string(kIsaVariable) + " is \"" + value +
+                       "\": set it to avx2 (the default), avx512, avx, sse4.2, sse2 or native, "
+                       "or unset it");
+}
+
+int embreeNativePacketWidth(const std::string& config) {
+  RTCDevice d = rtcNewDevice(config.empty() ? nullptr : config.c_str());
+  if (d == nullptr) return 0;
+  const int width = Device::packetWidth(d);
+  rtcReleaseDevice(d);
+  return width;
+}
+
+const EmbreeDeviceInfo& embreeDeviceInfo() {
+  return device().info;
 }
 
 }  // namespace crackfx::render

@@ -1,8 +1,10 @@
 // The ray-tracing structure of the fracture render (Embree 3), behind a small interface so that
-// Embree's headers stay in render_bvh.cpp. One Embree device per process, created on first use.
+// Embree's headers stay in render_bvh.cpp. One Embree device per process, created on first use,
+// with the instruction set chosen by embreeIsaConfig (see render.h: why AVX2 by default).
 #pragma once
 
 #include <cstdint>
+#include <string>
 #include <vector>
 
 #include "crackfx/status.h"
@@ -23,6 +25,21 @@ struct RayPacket {
   alignas(64) float tfar[kMaxPacket];  // the ray ends here (the ground, or infinity)
 };
 
+// Up to 16 shadow rays, each with its own origin, all running to infinity. `own[i]` is the
+// fragment the ray starts on: that fragment never blocks it (-1: none), so no face can shadow
+// itself. Lanes with `active[i]` false are not traced.
+struct ShadowPacket {
+  int count = 0;
+  alignas(64) float ox[kMaxPacket];
+  alignas(64) float oy[kMaxPacket];
+  alignas(64) float oz[kMaxPacket];
+  alignas(64) float dx[kMaxPacket];
+  alignas(64) float dy[kMaxPacket];
+  alignas(64) float dz[kMaxPacket];
+  int own[kMaxPacket];
+  bool active[kMaxPacket];
+};
+
 constexpr int kNoHit = -1;
 
 // A bounding volume hierarchy over triangles, built once and then only read: any number of
@@ -36,8 +53,10 @@ class Bvh {
 
   // `xyz`: 3 floats per vertex; `indices`: 3 per triangle. The build runs on the calling thread
   // alone, so the hierarchy (and hence which of two equally near triangles a ray reports) never
-  // depends on how many threads happened to be free.
-  Status build(const std::vector<float>& xyz, const std::vector<std::uint32_t>& indices);
+  // depends on how many threads happened to be free. `triangleFragment` (kept by pointer, must
+  // outlive the Bvh): the fragment of each triangle, for ShadowPacket::own; null if unused.
+  Status build(const std::vector<float>& xyz, const std::vector<std::uint32_t>& indices,
+               const std::vector<int>* triangleFragment = nullptr);
   bool empty() const { return scene_ == nullptr; }
 
   // Primitive index of the nearest hit of each lane in (0, tfar), or kNoHit. Each ray's answer
@@ -47,9 +66,31 @@ class Bvh {
   // One ray in (tnear, tfar); returns the primitive or kNoHit, and the distance in `t`.
   int intersect1(const float origin[3], const float direction[3], float tnear, float tfar,
                  float& t) const;
+  // Whether each active lane meets a triangle not of its own fragment (inactive lanes: false).
+  // As for intersect, callers build packets from fixed patterns.
+  void occluded(const ShadowPacket& rays, bool* blocked) const;
 
  private:
   RTCSceneTy* scene_ = nullptr;
 };
+
+// The Embree device configuration for a value of CRACKFX_EMBREE_ISA (null or empty: unset).
+// Unset: "isa=avx2", the renderer's default (`fallback` true: Embree's own choice if this CPU
+// cannot run AVX2). "native": Embree's own choice. "avx512", "avx2", "avx", "sse4.2", "sse2":
+// exactly that. Anything else fails with a message naming the variable and its values.
+Status embreeIsaConfig(const char* setting, std::string& config, bool& fallback);
+
+// What a device made with `config` reports: its native packet width (16 with AVX-512, 8 with
+// AVX or AVX2, 4 with SSE; Embree 3 has no direct ISA query), or 0 if it could not be made.
+int embreeNativePacketWidth(const std::string& config);
+
+// The process's device as it was made: the config used ("isa=avx2", or "" for Embree's own
+// choice) and an error if it failed. Makes the device on first use.
+struct EmbreeDeviceInfo {
+  std::string config;
+  std::string error;
+  int nativePacketWidth = 0;
+};
+const EmbreeDeviceInfo& embreeDeviceInfo();
 
 }  // namespace crackfx::render

@@ -7,6 +7,14 @@
 // render scale and its own coordinates. A window rendered whole equals the same window rendered
 // as tiles, and any thread count gives the same bits.
 //
+// Across machines: Embree picks its kernels by instruction set, and its AVX-512 and AVX2 kernels
+// may report a different triangle for a ray exactly on a shared edge. So the ray tracer runs on
+// AVX2 by default on every CPU that has it (AVX2 and AVX-512 farm nodes then give the same
+// bits), at a measured cost of about 12 ms per 1080p frame in primary rays on AVX-512 machines.
+// The environment variable CRACKFX_EMBREE_ISA overrides it: native (Embree's fastest for the
+// CPU), avx512, avx2, avx, sse4.2 or sse2; a CPU without AVX2 gets Embree's own choice, which
+// matches only machines like it.
+//
 // Planned auxiliary outputs (not yet produced): fragment id (-1 for background), camera depth in
 // metres, screen-space motion in image pixels (needs the previous frame's poses), and the
 // fragments alone, premultiplied over transparent.
