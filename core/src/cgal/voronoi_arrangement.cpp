@@ -5,6 +5,13 @@
 // are computed exactly.
 #include "voronoi_arrangement.h"
 
+// GCC 12 with -fsanitize reports maybe-uninitialized deep inside CGAL's templates (a std::pair
+// of Line_2 and bool built by CGAL); those instantiations happen in this file, so the warning
+// cannot be silenced at the includes alone.
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#endif
+
 #include <CGAL/Arr_consolidated_curve_data_traits_2.h>
 #include <CGAL/Arr_extended_dcel.h>
 #include <CGAL/Arr_segment_traits_2.h>
