@@ -363,6 +363,16 @@ TEST_F(CrackfxBundleTest, PassesThePlateThroughBeforeAnyCrack) {
   EXPECT_EQ(plugin, "org.crackfx.CartoonCrackShatter");
 }
 
+TEST_F(CrackfxBundleTest, ParametersThatDoNotAnimateRefuseKeys) {
+  RunResult r = run({"render", "--clip", "Source=plate.png", "--clip", "FrontMatte=fh.png", "--set",
+                     "frontSeed@1=3", "--set", "frontSeed@5=4", "--out", "out/f.exr"});
+  EXPECT_EQ(r.exitCode, 1);
+  EXPECT_NE(r.err.find("parameter frontSeed of org.crackfx.CartoonCrackShatter does not animate"),
+            std::string::npos)
+      << r.err;
+  EXPECT_TRUE(outputs().empty());
+}
+
 TEST_F(CrackfxBundleTest, MissingRequiredClipIsNamed) {
   RunResult r =
       run({"render", "--context", "general", "--clip", "Source=plate.png", "--out", "out/f.exr"});

@@ -117,6 +117,11 @@ Status applySettings(host::Instance& instance, const std::vector<ParamSetting>& 
     host::ParamValue value;
     Status status = parseParamValue(*param, setting.text, &value);
     if (!status.ok()) return Status::error(status.message() + " (" + setting.origin + ")");
+    if (setting.keyed && param->props().intAt(kOfxParamPropAnimates, 0, 1) == 0) {
+      return Status::error("parameter " + param->name() + " of " + instance.plugin()->id() +
+                           " does not animate; give it one value (--set " + param->name() +
+                           "=VALUE) (" + setting.origin + ")");
+    }
     if (setting.keyed) {
       param->setKey(setting.frame, value);
     } else {
