@@ -235,6 +235,49 @@ TEST(Effect, ConcurrentRendersOfOneSceneBuildItOnceAndAgree) {
   for (int k = 1; k < 4; ++k) EXPECT_EQ(outs[k].pixels, outs[0].pixels);
 }
 
+TEST(Effect, CrackedTexturesCarryTheCracksOverTheWholeLayer) {
+  const Plate plate = bowl(200, 160);
+  const EffectParams p = paramsFor(200, 160);
+  std::shared_ptr<const scene::Scene> sc;
+  ASSERT_TRUE(scene::acquireScene(plate.inputs(), p, 1, sc).ok());
+  scene::Cracks cracks;
+  ASSERT_TRUE(scene::computeCracks(*sc, p, cracks, nullptr).ok());
+  std::shared_ptr<const Layers> textures;
+  ASSERT_TRUE(scene::acquireTextures(*sc, plate.inputs(), 1, textures).ok());
+  ASSERT_TRUE(textures->hasTextures());
+  for (int layer : {kFrontLayer, kBackLayer}) {
+    const Image& texture = textures->texture[layer];
+    Image out;
+    scene::crackedTexture(*sc, cracks, *textures, p.style, layer, 0.0, 1, out);
+    EXPECT_EQ(out.pixels, texture.pixels);  // before the cracks: the texture itself
+    const double late = cracks.release + 1.0;
+    scene::crackedTexture(*sc, cracks, *textures, p.style, layer, late, 1, out);
+    int inked = 0;
+    for (int y = 0; y < 160; ++y) {
+      for (int x = 0; x < 200; ++x) {
+        const float* o = out.at(x, y);
+        const float* t = texture.at(x, y);
+        EXPECT_EQ(o[3], t[3]);  // atop: coverage unchanged
+        if (t[3] == 0) {
+          EXPECT_EQ(o[0], t[0]);
+        }
+        inked += o[0] < t[0] - 0.2f;
+      }
+    }
+    // The back half is cracked where the front half hides it too: the fragments reveal it.
+    EXPECT_GT(inked, 150) << layer;
+    if (layer == kBackLayer) {
+      int hidden = 0;
+      for (int y = 0; y < 160; ++y) {
+        for (int x = 0; x < 200; ++x) {
+          hidden += plate.front.at(x, y)[0] == 1.0f && out.at(x, y)[0] < texture.at(x, y)[0] - 0.2f;
+        }
+      }
+      EXPECT_GT(hidden, 50);
+    }
+  }
+}
+
 TEST(Effect, DefaultsCrackA1080pObjectWithinTheFirstSecond) {
   Plate plate;
   plate.back = test::ellipseMatte({960, 560}, 420, 380, 1920, 1080);
