@@ -17,19 +17,15 @@ namespace {
 
 constexpr int kWidth = 1920, kHeight = 1080;
 
-struct Plate {
-  Image back = test::ellipseMatte({960, 560}, 560, 420, kWidth, kHeight);
-  Image front = test::ellipseMatte({960, 500}, 520, 380, kWidth, kHeight);
-  Image plate = test::plateOf(back);
-  std::vector<Polygon> islands = traceContours(front, 1.0, defaultContourParams());
-
-  EffectInputs inputs() const {
-    EffectInputs in;
-    in.source = &plate;
-    in.frontMatte = &front;
-    in.backMatte = &back;
-    return in;
+struct Plate : test::Plates {
+  Plate() {
+    back = test::ellipseMatte({960, 560}, 560, 420, kWidth, kHeight);
+    front = test::ellipseMatte({960, 500}, 520, 380, kWidth, kHeight);
+    plate = test::plateOf(back);
+    islands = traceContours(front, 1.0, defaultContourParams());
   }
+  std::vector<Polygon> islands;
+
   LayerInputs layerInputs(int threads, bool textures) const {
     LayerInputs in;
     in.plate = &plate;

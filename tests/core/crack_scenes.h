@@ -7,6 +7,7 @@
 #include <cmath>
 #include <functional>
 
+#include "crackfx/effect.h"
 #include "crackfx/geometry.h"
 #include "crackfx/image.h"
 
@@ -95,6 +96,31 @@ inline double matteArea(const Image& matte, double scale = 1.0) {
   double s = 0;
   for (float v : matte.pixels) s += v;
   return s / (scale * scale);
+}
+
+// A plate with its front and back mattes, and the effect's inputs over them.
+struct Plates {
+  Image plate, front, back;
+  EffectInputs inputs() const {
+    EffectInputs in;
+    in.source = &plate;
+    in.frontMatte = &front;
+    in.backMatte = back.empty() ? nullptr : &back;
+    return in;
+  }
+};
+
+// A hollow bowl in a 200x160 canonical frame at `scale` image px per canonical px: BH the whole
+// silhouette, FH its front wall (so BH shows inside the bowl).
+inline Plates bowlPlates(double scale = 1.0) {
+  Plates p;
+  const auto back = ellipse({100, 80}, 70, 55);
+  const auto front = subtract(back, ellipse({100, 95}, 60, 30));
+  const int w = int(std::lround(200 * scale)), h = int(std::lround(160 * scale));
+  p.back = matteOf(back, w, h, scale);
+  p.front = matteOf(front, w, h, scale);
+  p.plate = plateOf(p.back);
+  return p;
 }
 
 }  // namespace crackfx::test

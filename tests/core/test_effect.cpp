@@ -11,27 +11,10 @@
 namespace crackfx {
 namespace {
 
-// A hollow bowl at `scale`: BH the whole silhouette, FH its front wall, the inside darker.
-struct Plate {
-  Image plate, front, back;
-  EffectInputs inputs() const {
-    EffectInputs in;
-    in.source = &plate;
-    in.frontMatte = &front;
-    in.backMatte = &back;
-    return in;
-  }
-};
+using Plate = test::Plates;
 
-Plate bowl(int w, int h, double scale = 1.0) {
-  Plate p;
-  const auto back = test::ellipse({100, 80}, 70, 55);
-  const auto front = test::subtract(back, test::ellipse({100, 95}, 60, 30));
-  const int iw = int(std::lround(w * scale)), ih = int(std::lround(h * scale));
-  p.back = test::matteOf(back, iw, ih, scale);
-  p.front = test::matteOf(front, iw, ih, scale);
-  p.plate = test::plateOf(p.back);
-  return p;
+Plate bowl(double scale = 1.0) {
+  return test::bowlPlates(scale);
 }
 
 EffectParams paramsFor(int w, int h) {
@@ -58,7 +41,7 @@ Status render(const Plate& plate, const EffectParams& p, double t, Image& out,
 }
 
 TEST(Effect, BeforeTheFirstCrackTheOutputIsThePlateBitForBit) {
-  const Plate plate = bowl(200, 160);
+  const Plate plate = bowl();
   const EffectParams p = paramsFor(200, 160);
   for (double t : {-1.0, 0.0, 0.05, 0.0999}) {
     Image out;
@@ -72,7 +55,7 @@ TEST(Effect, BeforeTheFirstCrackTheOutputIsThePlateBitForBit) {
 }
 
 TEST(Effect, CracksInkTheObjectAndLeaveEverythingOutsideUntouched) {
-  const Plate plate = bowl(200, 160);
+  const Plate plate = bowl();
   const EffectParams p = paramsFor(200, 160);
   Image out;
   ASSERT_TRUE(render(plate, p, 0.35, out).ok());
@@ -91,7 +74,7 @@ TEST(Effect, CracksInkTheObjectAndLeaveEverythingOutsideUntouched) {
 }
 
 TEST(Effect, TilesAndThreadCountsAgreeBitForBit) {
-  const Plate plate = bowl(200, 160);
+  const Plate plate = bowl();
   const EffectParams p = paramsFor(200, 160);
   for (double t : {0.3, 0.9}) {
     Image whole, tiled(200, 160, 4, -1.0f), threaded;
@@ -111,7 +94,7 @@ TEST(Effect, TilesAndThreadCountsAgreeBitForBit) {
 }
 
 TEST(Effect, HalfRenderScaleLooksLikeTheFullFrameDownsampled) {
-  const Plate full = bowl(200, 160, 1.0), half = bowl(200, 160, 0.5);
+  const Plate full = bowl(1.0), half = bowl(0.5);
   const EffectParams p = paramsFor(200, 160);
   Image a, b;
   ASSERT_TRUE(render(full, p, 0.6, a).ok());
@@ -145,7 +128,7 @@ std::string errorOf(const Plate& plate, const EffectParams& p, Diagnostics* d = 
 }
 
 TEST(Effect, BadInputsGiveClearMessages) {
-  Plate plate = bowl(200, 160);
+  Plate plate = bowl();
   const EffectParams good = paramsFor(200, 160);
 
   Plate empty = plate;
@@ -200,7 +183,7 @@ TEST(Effect, BadInputsGiveClearMessages) {
 }
 
 TEST(Effect, ImpactOutsideTheObjectIsSnappedWithAWarning) {
-  const Plate plate = bowl(200, 160);
+  const Plate plate = bowl();
   EffectParams p = paramsFor(200, 160);
   p.impacts[0].position = {190, 10};
   Diagnostics d;
@@ -214,7 +197,7 @@ TEST(Effect, ImpactOutsideTheObjectIsSnappedWithAWarning) {
 }
 
 TEST(Effect, ConcurrentRendersOfOneSceneBuildItOnceAndAgree) {
-  const Plate plate = bowl(200, 160);
+  const Plate plate = bowl();
   const EffectParams p = paramsFor(200, 160);
   purgeCaches();
   const int builds = scene::sceneBuilds();
@@ -236,7 +219,7 @@ TEST(Effect, ConcurrentRendersOfOneSceneBuildItOnceAndAgree) {
 }
 
 TEST(Effect, CrackedTexturesCarryTheCracksOverTheWholeLayer) {
-  const Plate plate = bowl(200, 160);
+  const Plate plate = bowl();
   const EffectParams p = paramsFor(200, 160);
   std::shared_ptr<const scene::Scene> sc;
   ASSERT_TRUE(scene::acquireScene(plate.inputs(), p, 1, sc).ok());

@@ -11,24 +11,10 @@
 namespace crackfx {
 namespace {
 
-struct Bowl {
-  Image plate, front, back;
-  EffectInputs inputs() const {
-    EffectInputs in;
-    in.source = &plate;
-    in.frontMatte = &front;
-    in.backMatte = &back;
-    return in;
-  }
-};
+using Bowl = test::Plates;
 
 Bowl bowl() {
-  Bowl b;
-  const auto back = test::ellipse({100, 80}, 70, 55);
-  b.back = test::matteOf(back, 200, 160);
-  b.front = test::matteOf(test::subtract(back, test::ellipse({100, 95}, 60, 30)), 200, 160);
-  b.plate = test::plateOf(b.back);
-  return b;
+  return test::bowlPlates();
 }
 
 EffectParams params(ViewMode view) {
