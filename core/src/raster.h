@@ -24,8 +24,10 @@ struct TileBuffer {
   std::vector<float> rgba;
   explicit TileBuffer(const PixelRect& r)
       : rect(r), rgba(std::size_t(r.width()) * r.height() * 4, 0.0f) {}
-  float* at(int x, int y) {
-    return rgba.data() + (std::size_t(y - rect.y1) * rect.width() + (x - rect.x1)) * 4;
+  float* at(int x, int y) { return rgba.data() + offset(x, y); }
+  const float* at(int x, int y) const { return rgba.data() + offset(x, y); }
+  std::size_t offset(int x, int y) const {
+    return (std::size_t(y - rect.y1) * rect.width() + (x - rect.x1)) * 4;
   }
 };
 

@@ -141,7 +141,7 @@ template <class Mask>
 void compositeMasked(const TileBuffer& overlay, const Mask& mask, TileBuffer& base) {
   for (int y = base.rect.y1; y < base.rect.y2; ++y) {
     for (int x = base.rect.x1; x < base.rect.x2; ++x) {
-      const float* o = const_cast<TileBuffer&>(overlay).at(x, y);
+      const float* o = overlay.at(x, y);
       if (!(o[3] > 0)) continue;
       const float m = mask(x, y);
       if (!(m > 0)) continue;
@@ -156,7 +156,7 @@ float matteAt(const Image& m, int x, int y) {
   return m.at(x, y)[0];
 }
 
-void writeTile(TileBuffer& tile, const Image& plate, const ImageView& out) {
+void writeTile(const TileBuffer& tile, const ImageView& out) {
   for (int y = tile.rect.y1; y < tile.rect.y2; ++y) {
     for (int x = tile.rect.x1; x < tile.rect.x2; ++x) {
       std::memcpy(out.at(x, y), tile.at(x, y), 4 * sizeof(float));
@@ -222,7 +222,7 @@ void renderCells(const ViewInputs& in, const PixelRect& window, int threads, con
     compositeMasked(
         front, [&](int x, int y) { return matteAt(layers.matte[kFrontLayer], x, y); }, tile);
     detail::paintStrokes(marks, tile);
-    writeTile(tile, *in.plate, out);
+    writeTile(tile, out);
   });
 }
 
@@ -292,7 +292,7 @@ void renderCrackGraph(const ViewInputs& in, const PixelRect& window, int threads
     dimmedPlate(*in.plate, 0.3f, 0.8f, tile);
     for (int l = sc.layerCount - 1; l >= 0; --l) detail::paintStrokes(layerStrokes[l], tile);
     detail::paintStrokes(seeds, tile);
-    writeTile(tile, *in.plate, out);
+    writeTile(tile, out);
   });
 }
 
@@ -329,7 +329,7 @@ void renderMattes(const ViewInputs& in, const PixelRect& window, int threads,
       }
     }
     detail::paintStrokes(lines, tile);
-    writeTile(tile, *in.plate, out);
+    writeTile(tile, out);
   });
 }
 
