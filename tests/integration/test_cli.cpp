@@ -364,8 +364,9 @@ TEST_F(CrackfxBundleTest, PassesThePlateThroughBeforeAnyCrack) {
 }
 
 TEST_F(CrackfxBundleTest, ParametersThatDoNotAnimateRefuseKeys) {
-  RunResult r = run({"render", "--clip", "Source=plate.png", "--clip", "FrontMatte=fh.png", "--set",
-                     "frontSeed@1=3", "--set", "frontSeed@5=4", "--out", "out/f.exr"});
+  RunResult r = run({"render", "--clip", "Source=plate.png", "--clip", "FrontMatte=fh.png",
+                     "--clip", "BackMatte=bh.png", "--set", "frontSeed@1=3", "--set",
+                     "frontSeed@5=4", "--out", "out/f.exr"});
   EXPECT_EQ(r.exitCode, 1);
   EXPECT_NE(r.err.find("parameter frontSeed of org.crackfx.CartoonCrackShatter does not animate"),
             std::string::npos)
