@@ -374,6 +374,49 @@ TEST_F(CrackfxBundleTest, ParametersThatDoNotAnimateRefuseKeys) {
   EXPECT_TRUE(outputs().empty());
 }
 
+// A frame with cracks drawn: the same file whole, in tiles, on more threads, and re-rendered.
+TEST_F(CrackfxBundleTest, CrackedFramesAreTheSameBitsInTilesAndThreads) {
+  std::vector<int> plate, matte;
+  for (int y = 0; y < 96; ++y) {
+    for (int x = 0; x < 128; ++x) {
+      bool inside = x >= 24 && x < 104 && y >= 16 && y < 80;
+      plate.insert(plate.end(), {inside ? 240 : 80, inside ? 200 : 140, inside ? 60 : 200});
+      matte.push_back(inside ? 255 : 0);
+    }
+  }
+  writePng(dir + "/big.png", 128, 96, 3, plate);
+  writePng(dir + "/bigmatte.png", 128, 96, 1, matte);
+  std::vector<std::string> common = {"render",
+                                     "--clip",
+                                     "Source=big.png",
+                                     "--clip",
+                                     "FrontMatte=bigmatte.png",
+                                     "--clip",
+                                     "BackMatte=bigmatte.png",
+                                     "--frames",
+                                     "12"};
+  auto render = [&](std::vector<std::string> extra) {
+    std::vector<std::string> args = common;
+    args.insert(args.end(), extra.begin(), extra.end());
+    RunResult r = run(args);
+    EXPECT_EQ(r.exitCode, 0) << r.err;
+  };
+  render({"--threads", "1", "--out", "out/whole.exr"});
+  render({"--threads", "2", "--tiles", "5", "--out", "out/tiles.exr"});
+  render({"--out", "out/again.exr"});
+  std::string whole = readFile(dir + "/out/whole.exr");
+  ASSERT_FALSE(whole.empty());
+  EXPECT_EQ(whole, readFile(dir + "/out/tiles.exr"));
+  EXPECT_EQ(whole, readFile(dir + "/out/again.exr"));
+  // The frame is not the plate any more (ink is drawn inside the object).
+  ExrImage image = exr("out/whole.exr");
+  int dark = 0;
+  for (int y = 16; y < 80; ++y) {
+    for (int x = 24; x < 104; ++x) dark += image.at(x, y)[0] < 0.2f;
+  }
+  EXPECT_GT(dark, 0);
+}
+
 TEST_F(CrackfxBundleTest, MissingRequiredClipIsNamed) {
   RunResult r =
       run({"render", "--context", "general", "--clip", "Source=plate.png", "--out", "out/f.exr"});
