@@ -230,10 +230,12 @@ Status checkSetup(const std::vector<Fragment>& fragments, const ReleaseSchedule&
   for (std::size_t i = 0; i < n; ++i) {
     const Fragment& f = fragments[i];
     const double t = schedule.time[i];
+    const bool absurd = length(schedule.linearVelocity[i]) > 1e4 ||  // m/s
+                        length(schedule.angularVelocity[i]) > 1e4;   // rad/s
     if (std::isnan(t) || t == -kNever || !finite(schedule.linearVelocity[i]) ||
-        !finite(schedule.angularVelocity[i])) {
+        !finite(schedule.angularVelocity[i]) || absurd) {
       return Status::error("the release of fragment " + std::to_string(f.id) +
-                           " is not a number: check Burst, Spin and Delay");
+                           " is not a number or absurd: check Burst, Spin and Delay");
     }
     const bool meshOk = f.vertices.size() >= 6 && f.vertices.size() % 2 == 0 && f.volume > 0 &&
                         std::isfinite(f.volume) && f.thickness > 0 && finite(f.rest.translation) &&

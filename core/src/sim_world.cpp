@@ -253,6 +253,18 @@ struct SimRun::World {
                               float(q.z()), float(q.w())});
   }
 
+  static bool finite(const btTransform& t) {
+    const btVector3& o = t.getOrigin();
+    const btQuaternion q = t.getRotation();
+    return std::isfinite(o.x() + o.y() + o.z()) && std::isfinite(q.x() + q.y() + q.z() + q.w());
+  }
+
+  void restoreLastSample(int i) {
+    const float* f = record.samples[i].data() + record.samples[i].size() - kSampleFloats;
+    btTransform t(btQuaternion(f[3], f[4], f[5], f[6]), btVector3(f[0], f[1], f[2]));
+    bodies[i]->setWorldTransform(t);
+  }
+
   // Static <-> dynamic: Bullet sorts bodies into its static and dynamic sets when they are added.
   void setMotion(int i, bool dynamic) {
     btRigidBody* b = bodies[i].get();
@@ -365,8 +377,15 @@ struct SimRun::World {
     const std::int64_t k = record.endStep + 1;
     for (std::size_t i = 0; i < bodies.size(); ++i) {
       if (state[i] != BodyState::Dynamic) continue;
+      // A body the solver blew up (absurd input) stops where it last was; never NaN poses.
+      const bool blownUp = !finite(bodies[i]->getWorldTransform());
+      if (blownUp) restoreLastSample(int(i));
       pushSample(int(i));
-      settle(int(i), k);
+      if (blownUp) {
+        freeze(int(i), k);
+      } else {
+        settle(int(i), k);
+      }
     }
     releaseDue(k);
     record.endStep = k;
