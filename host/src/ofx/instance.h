@@ -45,9 +45,7 @@ class Instance : public Effect {
   Instance* asInstance() override { return this; }
 
   const ProjectSettings& project() const { return project_; }
-  Param* param(const std::string& name) const {
-    return const_cast<Instance*>(this)->params().find(name);
-  }
+  Param* param(const std::string& name) const { return params().find(name); }
 
   // Tells the plug-in that the user changed these parameters (kOfxActionInstanceChanged in a
   // Begin/End bracket), then refreshes the clip preferences.

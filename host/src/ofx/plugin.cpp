@@ -84,7 +84,7 @@ const char* statusName(OfxStatus status) {
 
 // ---- Binary --------------------------------------------------------------------------------
 
-Status Binary::open(const std::string& bundlePath, const HostRuntime& host,
+Status Binary::open(const std::string& bundlePath, HostRuntime& host,
                     std::unique_ptr<Binary>* out) {
   std::string name = bundleName(bundlePath);
   std::string file = bundlePath + "/Contents/Linux-x86-64/" + name + ".ofx";
@@ -110,7 +110,7 @@ Status Binary::open(const std::string& bundlePath, const HostRuntime& host,
   // Optional (OFX 1.4): the host is offered before anything else; kOfxStatFailed means no.
   auto setHost = reinterpret_cast<OfxStatus (*)(const OfxHost*)>(::dlsym(library, "OfxSetHost"));
   if (setHost) {
-    OfxStatus status = setHost(const_cast<HostRuntime&>(host).ofxHost());
+    OfxStatus status = setHost(host.ofxHost());
     if (status != kOfxStatOK && status != kOfxStatReplyDefault) {
       return Status::error("plug-in '" + file + "' refused this host (OfxSetHost returned " +
                            statusName(status) + ")");

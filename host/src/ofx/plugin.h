@@ -21,7 +21,7 @@ class PropertySet;
 // other's symbols). Closed on destruction, after its plug-ins are unloaded.
 class Binary {
  public:
-  static Status open(const std::string& bundlePath, const HostRuntime& host,
+  static Status open(const std::string& bundlePath, HostRuntime& host,
                      std::unique_ptr<Binary>* out);
   ~Binary();
   const std::string& bundlePath() const { return bundlePath_; }
