@@ -171,12 +171,18 @@ struct SimRun::World {
     if (ground) world.removeRigidBody(ground.get());
   }
 
+  static double thinnestIn(const SimSetup& s) {
+    double thinnest = 1e300;
+    for (const SimSetup::Body& b : s.bodies) thinnest = std::min(thinnest, b.thickness);
+    return thinnest;
+  }
+
   static GroundContactSettings settingsFor(const SimSetup& s, const SimRecord& r,
                                            const std::vector<std::vector<btVector3>>& points) {
     // The fastest expected travel: a fall from twice the object's height plus the fastest release.
-    double release = 0, thinnest = 1e300;
+    double release = 0;
     for (const Vec3& v : s.schedule.linearVelocity) release = std::max(release, length(v));
-    for (const SimSetup::Body& b : s.bodies) thinnest = std::min(thinnest, b.thickness);
+    const double thinnest = thinnestIn(s);
     const double fastest = std::sqrt(4 * s.params.gravity * r.scale) + release * r.scale;
     GroundContactSettings g;
     g.hullPoints = &points;
@@ -206,11 +212,8 @@ struct SimRun::World {
     const btScalar friction = btScalar(std::sqrt(p.friction));        // Bullet multiplies the pair
     const btScalar restitution = btScalar(std::sqrt(p.restitution));  // likewise
     world.setGravity(btVector3(0, btScalar(-p.gravity * record.scale), 0));
-    double thinnest = 1e300;
-    for (const SimSetup::Body& b : setup.bodies) thinnest = std::min(thinnest, b.thickness);
-    btContactSolverInfo& info = world.getSolverInfo();
-    info.m_splitImpulsePenetrationThreshold =
-        btScalar(-kSplitImpulseDepth * thinnest * record.scale);
+    world.getSolverInfo().m_splitImpulsePenetrationThreshold =
+        btScalar(-kSplitImpulseDepth * thinnestIn(setup) * record.scale);
     groundContacts.registerOn(dispatcher);
 
     ground = std::make_unique<btRigidBody>(
