@@ -506,6 +506,22 @@ TEST_F(CliTest, APluginThatFailsToLoadIsReported) {
   EXPECT_TRUE(outputs().empty());
 }
 
+TEST_F(CliTest, BundlesAreOpenedOnlyWhenASearchReachesThem) {
+  std::string broken = dir + "/more/Broken.ofx.bundle/Contents/Linux-x86-64";
+  std::system(("mkdir -p '" + broken + "'").c_str());
+  std::ofstream(broken + "/Broken.ofx") << "not a shared object";
+  std::vector<std::string> env = {"OFX_PLUGIN_PATH=" + kPlugins + ":" + dir + "/more"};
+  RunResult r = runCrackfx({"render", "--effect", "org.crackfx.test.GainInvert", "--clip",
+                            "Source=plate.png", "--out", "out/x.exr"},
+                           dir, env);
+  EXPECT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_EQ(r.err.find("Broken"), std::string::npos) << r.err;  // found before reaching it
+  r = runCrackfx({"describe"}, dir, env);  // listing everything opens everything
+  EXPECT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_NE(r.err.find("cannot load plug-in"), std::string::npos) << r.err;
+  EXPECT_NE(r.out.find("org.crackfx.test.GainInvert"), std::string::npos) << r.out;
+}
+
 // ---- atomic output ----
 
 TEST_F(CliTest, AFailingFrameStopsTheRenderAndLeavesOnlyCompleteFrames) {

@@ -37,7 +37,7 @@ Status Session::open(const SessionOptions& options, std::unique_ptr<Session>* ou
   }
   if (options.standardPaths) {
     for (const auto& path : host::PluginLibrary::defaultSearchPath(options.exeDir)) {
-      session->library_->add(path);  // missing standard folders are normal
+      session->library_->add(path, false);  // opened when a search reaches them; may not exist
     }
   }
   *out = std::move(session);

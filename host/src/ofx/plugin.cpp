@@ -260,7 +260,7 @@ std::vector<std::string> PluginLibrary::defaultSearchPath(const std::string& exe
   return paths;
 }
 
-Status PluginLibrary::add(const std::string& path) {
+Status PluginLibrary::add(const std::string& path, bool loadNow) {
   if (!isDirectory(path)) {
     return Status::error("plug-in path '" + path +
                          "' does not exist or is not a folder; give a NAME.ofx.bundle or a "
@@ -268,15 +268,24 @@ Status PluginLibrary::add(const std::string& path) {
   }
   std::string clean = path;
   while (clean.size() > 1 && clean.back() == '/') clean.pop_back();
+  std::vector<std::string> bundles;
   if (endsWith(clean, ".ofx.bundle")) {
-    addBundle(clean);
+    bundles.push_back(clean);
   } else {
-    scanFolder(clean, 0);
+    scanFolder(clean, 0, &bundles);
+  }
+  for (const auto& bundle : bundles) {
+    if (loadNow) {
+      loadBundle(bundle);
+    } else {
+      pending_.push_back(bundle);
+    }
   }
   return Status::success();
 }
 
-void PluginLibrary::scanFolder(const std::string& folder, int depth) {
+void PluginLibrary::scanFolder(const std::string& folder, int depth,
+                               std::vector<std::string>* bundles) {
   // Bundles may sit in sub-folders (vendors group theirs); a few levels is plenty.
   if (depth > 4) return;
   DIR* dir = ::opendir(folder.c_str());
@@ -292,14 +301,14 @@ void PluginLibrary::scanFolder(const std::string& folder, int depth) {
     std::string path = folder + "/" + name;
     if (!isDirectory(path)) continue;
     if (endsWith(name, ".ofx.bundle")) {
-      addBundle(path);
+      bundles->push_back(path);
     } else {
-      scanFolder(path, depth + 1);
+      scanFolder(path, depth + 1, bundles);
     }
   }
 }
 
-void PluginLibrary::addBundle(const std::string& bundlePath) {
+void PluginLibrary::loadBundle(const std::string& bundlePath) {
   std::string real = canonical(bundlePath);
   if (std::find(seenBundles_.begin(), seenBundles_.end(), real) != seenBundles_.end()) return;
   seenBundles_.push_back(real);
@@ -320,7 +329,25 @@ void PluginLibrary::addBundle(const std::string& bundlePath) {
   binaries_.push_back(std::move(binary));
 }
 
-Plugin* PluginLibrary::find(const std::string& id) const {
+const std::vector<std::unique_ptr<Plugin>>& PluginLibrary::plugins() {
+  std::vector<std::string> pending;
+  pending.swap(pending_);
+  for (const auto& bundle : pending) loadBundle(bundle);
+  return plugins_;
+}
+
+Plugin* PluginLibrary::find(const std::string& id) {
+  Plugin* found = findLoaded(id);
+  while (!found && !pending_.empty()) {
+    std::string bundle = pending_.front();
+    pending_.erase(pending_.begin());
+    loadBundle(bundle);
+    found = findLoaded(id);
+  }
+  return found;
+}
+
+Plugin* PluginLibrary::findLoaded(const std::string& id) const {
   Plugin* best = nullptr;
   for (const auto& plugin : plugins_) {
     if (plugin->id() != id) continue;

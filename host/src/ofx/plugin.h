@@ -85,24 +85,29 @@ class PluginLibrary {
   // OFX_PLUGIN_PATH (colon-separated), /usr/OFX/Plugins, then <exeDir>/../plugins.
   static std::vector<std::string> defaultSearchPath(const std::string& exeDir);
 
-  // Adds the plug-ins of a NAME.ofx.bundle, or of every bundle under a folder. Bundles that
-  // fail to load are listed in problems(). Fails only when `path` itself does not exist.
-  Status add(const std::string& path);
-  const std::vector<std::unique_ptr<Plugin>>& plugins() const { return plugins_; }
+  // Adds a NAME.ofx.bundle, or every bundle under a folder, to the search order. With
+  // `loadNow` the bundles are opened at once; otherwise only when a search reaches them, so
+  // that a render does not open every plug-in installed. Bundles that fail to open are listed
+  // in problems(). Fails only when `path` itself does not exist.
+  Status add(const std::string& path, bool loadNow = true);
+  // Every plug-in of every bundle added (opening those not opened yet).
+  const std::vector<std::unique_ptr<Plugin>>& plugins();
   // The first plug-in with this identifier in search order (the highest version among those
-  // of the first bundle that has it).
-  Plugin* find(const std::string& id) const;
+  // of the first bundle that has it), opening bundles in order until one has it.
+  Plugin* find(const std::string& id);
   const std::vector<std::string>& problems() const { return problems_; }
 
  private:
-  void addBundle(const std::string& bundlePath);
-  void scanFolder(const std::string& folder, int depth);
+  void loadBundle(const std::string& bundlePath);
+  void scanFolder(const std::string& folder, int depth, std::vector<std::string>* bundles);
+  Plugin* findLoaded(const std::string& id) const;
 
   HostRuntime& host_;
   std::vector<std::unique_ptr<Binary>> binaries_;
   std::vector<std::unique_ptr<Plugin>> plugins_;
   std::vector<std::string> problems_;
   std::vector<std::string> seenBundles_;
+  std::vector<std::string> pending_;  // bundles in search order, not opened yet
 };
 
 // "OfxStatFailed"... for messages.
