@@ -50,6 +50,11 @@ Status Instance::regionOfDefinition(double time, OfxRectD* rod) {
     return actionFailed("give its region of definition at frame " + frameName(time), result);
   *rod = result == kOfxStatOK ? rectFrom(out.doubles(kOfxImageEffectPropRegionOfDefinition))
                               : fallback;
+  if (!std::isfinite(rod->x1) || !std::isfinite(rod->y1) || !std::isfinite(rod->x2) ||
+      !std::isfinite(rod->y2)) {
+    return Status::error("plug-in " + plugin()->id() + " gave a region of definition that is not " +
+                         "a number at frame " + frameName(time) + "; this is a bug of the plug-in");
+  }
   return Status::success();
 }
 
