@@ -8,6 +8,7 @@
 #include <exception>
 #include <string>
 
+#include "fracture_phase.h"
 #include "scene.h"
 #include "views.h"
 
@@ -111,15 +112,24 @@ Status render(const EffectInputs& inputs, const EffectParams& params, const Fram
       break;
     case ViewMode::Ground:
       return groundView(*sc, params, plate, window, out);
-    case ViewMode::Final:
-      // Before the first crack the frame is the plate, bit for bit. From the release time on
-      // the 3D fracture takes over; until that phase is wired in, the cracked 2D frame stays.
+    case ViewMode::Final: {
+      // Before the first crack the frame is the plate, bit for bit; while nothing has been
+      // released it is the 2D crack frame; from the first release on, the 3D fracture.
       if (t < cracks.start) {
         copyPlate(plate, window, out);
-      } else {
+        break;
+      }
+      bool fractured = false;
+      if (Status s = fracture::renderFinal(*sc, cracks, inputs, params, t, window, threads, out,
+                                           diagnostics, &fractured);
+          !s) {
+        return s;
+      }
+      if (!fractured) {
         scene::renderCrackFrame(*sc, cracks, params.style, plate, t, window, threads, out);
       }
       break;
+    }
   }
   return Status::success();
 }
@@ -157,6 +167,9 @@ EffectParams defaultEffectParams(int frameWidth, int frameHeight) {
   p.camera = defaultCameraParams();
   p.camera.horizonY = 0.6 * frameHeight;
   p.fragments = defaultFragmentParams();
+  p.release = defaultReleaseParams();
+  p.sim = defaultSimParams();
+  p.render = defaultRenderSettings();
   return p;
 }
 
@@ -170,6 +183,9 @@ Status validate(const EffectParams& p) {
   if (Status s = validate(p.style); !s) return s;
   if (Status s = validate(p.camera); !s) return s;
   if (Status s = validate(p.fragments); !s) return s;
+  if (Status s = validate(p.release); !s) return s;
+  if (Status s = validate(p.sim); !s) return s;
+  if (Status s = validate(p.render); !s) return s;
   return Status::success();
 }
 
@@ -186,6 +202,8 @@ Status renderFrame(const EffectInputs& inputs, const EffectParams& params,
 }
 
 void purgeCaches() {
+  fracture::purge();
+  purgeSimulationCache();
   scene::purge();
 }
 

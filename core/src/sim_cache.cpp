@@ -309,7 +309,9 @@ class Timeline final : public SimTimeline {
  private:
   // Under the lock: makes states up to `step` known (the whole run when writing a cache file).
   void ensure(std::int64_t step, Diagnostics* diagnostics) {
-    if (record_.finished || record_.endStep >= step) return;
+    if (record_.finished) return;
+    // Step 0 is recorded by the run itself: without a run (or a file) nothing is known yet.
+    if (run_ && record_.endStep >= step) return;
     const std::filesystem::path file = cacheFile();
     if (!run_ && !file.empty() && tryRead(file)) return;
     if (!run_) run_ = std::make_unique<SimRun>(setup_, record_);

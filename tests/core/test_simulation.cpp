@@ -299,3 +299,26 @@ TEST(Simulation, ConcurrentRendersOfOneTimelineAgree) {
 
 }  // namespace
 }  // namespace crackfx
+
+namespace crackfx {
+namespace {
+
+// The very first request of a fresh timeline may be the release time itself (a farm node whose
+// first frame is the release frame): step 0 must be simulated, not assumed known.
+TEST(Simulation, AFreshTimelineAnswersTheReleaseTimeItself) {
+  using namespace fixtures;
+  const FallingScene s = fallingScene(4, 3, 0.3, 1.0);
+  purgeSimulationCache();
+  auto timeline = acquireTimeline(s.fragments, s.schedule, defaultSimParams(), {});
+  double first = kNever;
+  for (double t : s.schedule.time) first = std::min(first, t);
+  std::vector<Pose> poses;
+  ASSERT_TRUE(timeline->posesAt(first, poses).ok());
+  ASSERT_EQ(poses.size(), s.fragments.size());
+  for (std::size_t i = 0; i < poses.size(); ++i) {
+    EXPECT_NEAR(poses[i].translation.y, s.fragments[i].rest.translation.y, 1e-6) << i;
+  }
+}
+
+}  // namespace
+}  // namespace crackfx

@@ -17,6 +17,7 @@
 #include "crackfx/crack_timing.h"
 #include "crackfx/fragments.h"
 #include "crackfx/image.h"
+#include "crackfx/render.h"
 #include "crackfx/simulation.h"
 #include "crackfx/status.h"
 
@@ -43,6 +44,7 @@ struct EffectParams {
   FragmentParams fragments;
   ReleaseParams release;
   SimParams sim;
+  RenderSettings render;
   ViewMode view = ViewMode::Final;
   std::string cacheDirectory;  // simulation cache files; empty: memory only
 };

@@ -1,0 +1,131 @@
+// The effect's Final frames across the release: 2D cracks, then the 3D fracture of the cached
+// simulation, continuous at the release and at rest in the end.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <vector>
+
+#include "crack_scenes.h"
+#include "crackfx/effect.h"
+#include "scene.h"
+
+namespace crackfx {
+namespace {
+
+struct Fixture {
+  test::Plates plates = test::bowlPlates();
+  EffectParams params = defaultEffectParams(200, 160);
+
+  Image render(double t, int threads = 1, PixelRect window = {0, 0, 200, 160}) {
+    Image out(200, 160, 4, -1.0f);
+    FrameRequest request;
+    request.time = t;
+    request.window = window;
+    request.threads = threads;
+    const EffectInputs in = plates.inputs();
+    const Status s = renderFrame(in, params, request, ImageView::of(out), nullptr);
+    EXPECT_TRUE(s.ok()) << s.message();
+    return out;
+  }
+
+  // When the cracks have crossed the whole object (both halves), from the crack model itself.
+  double cracksThrough() {
+    std::shared_ptr<const scene::Scene> sc;
+    const EffectInputs in = plates.inputs();
+    EXPECT_TRUE(scene::acquireScene(in, params, 1, sc).ok());
+    scene::Cracks cracks;
+    EXPECT_TRUE(scene::computeCracks(*sc, params, cracks, nullptr).ok());
+    return cracks.release;
+  }
+
+  Image crackFrame(double t) {
+    std::shared_ptr<const scene::Scene> sc;
+    const EffectInputs in = plates.inputs();
+    EXPECT_TRUE(scene::acquireScene(in, params, 1, sc).ok());
+    scene::Cracks cracks;
+    EXPECT_TRUE(scene::computeCracks(*sc, params, cracks, nullptr).ok());
+    Image out(200, 160, 4);
+    scene::renderCrackFrame(*sc, cracks, params.style, plates.plate, t, {0, 0, 200, 160}, 1,
+                            ImageView::of(out));
+    return out;
+  }
+};
+
+double maxChannelDifference(const Image& a, const Image& b, int x, int y) {
+  double d = 0;
+  for (int c = 0; c < 4; ++c) d = std::max(d, double(std::fabs(a.at(x, y)[c] - b.at(x, y)[c])));
+  return d;
+}
+
+int pixelsDiffering(const Image& a, const Image& b, double tolerance) {
+  int n = 0;
+  for (int y = 0; y < a.height; ++y) {
+    for (int x = 0; x < a.width; ++x) n += maxChannelDifference(a, b, x, y) > tolerance;
+  }
+  return n;
+}
+
+bool identical(const Image& a, const Image& b) {
+  return a.pixels == b.pixels;
+}
+
+TEST(EffectFracture, BeforeTheReleaseTheFrameIsTheTwoDimensionalCrackFrame) {
+  Fixture f;
+  const double through = f.cracksThrough();
+  ASSERT_TRUE(std::isfinite(through));
+  const double t = 0.5 * (f.params.impacts[0].startTime + through);
+  EXPECT_TRUE(identical(f.render(t), f.crackFrame(t)));
+}
+
+TEST(EffectFracture, TheFirstFractureFrameLooksLikeTheLastCrackFrame) {
+  Fixture f;
+  const double release = f.cracksThrough() + f.params.release.delay;
+  const Image crack = f.crackFrame(release);
+  const Image fracture = f.render(release);
+  // At rest the 3D render is the 2D frame but at antialiased silhouette pixels; the bowl's
+  // outline is ~400 px long, its front/back boundary ~200 px.
+  EXPECT_LT(pixelsDiffering(crack, fracture, 0.02), 400);
+  double sum = 0;
+  for (std::size_t i = 0; i < crack.pixels.size(); ++i) {
+    sum += std::fabs(crack.pixels[i] - fracture.pixels[i]);
+  }
+  EXPECT_LT(sum / crack.pixels.size(), 0.003);
+}
+
+TEST(EffectFracture, PiecesFallAfterTheReleaseAndRestInTheEnd) {
+  Fixture f;
+  const double release = f.cracksThrough() + f.params.release.delay;
+  const Image atRelease = f.render(release);
+  const Image falling = f.render(release + 0.4);
+  // A third of the frame is object: most of it has moved away after 0.4 s.
+  EXPECT_GT(pixelsDiffering(atRelease, falling, 0.05), 2000);
+  const Image late = f.render(12.0);
+  const Image later = f.render(13.0);
+  EXPECT_TRUE(identical(late, later));
+  EXPECT_GT(pixelsDiffering(atRelease, late, 0.05), 2000);
+}
+
+TEST(EffectFracture, FramesDoNotDependOnOrderThreadsOrTiles) {
+  Fixture f;
+  const double release = f.cracksThrough() + f.params.release.delay;
+  const double times[3] = {release + 0.1, release + 0.35, release + 0.8};
+  std::vector<Image> forward;
+  for (double t : times) forward.push_back(f.render(t));
+  purgeCaches();
+  for (int i = 2; i >= 0; --i) {
+    EXPECT_TRUE(identical(f.render(times[i], 2), forward[i])) << "frame " << i << " reversed";
+  }
+  Image tiled(200, 160, 4, -1.0f);
+  for (PixelRect tile : {PixelRect{0, 0, 100, 80}, PixelRect{100, 0, 200, 80},
+                         PixelRect{0, 80, 100, 160}, PixelRect{100, 80, 200, 160}}) {
+    FrameRequest request;
+    request.time = times[1];
+    request.window = tile;
+    const EffectInputs in = f.plates.inputs();
+    ASSERT_TRUE(renderFrame(in, f.params, request, ImageView::of(tiled), nullptr).ok());
+  }
+  EXPECT_TRUE(identical(tiled, forward[1]));
+}
+
+}  // namespace
+}  // namespace crackfx
