@@ -142,11 +142,14 @@ constexpr const char* kHintImpactStart =
     "When this impact happens, in seconds of effect time (0 is the Start Frame).";
 // Units of core's release and rest parameters (crackfx/simulation.h).
 constexpr const char* kHintBurst =
-    "Speed, in metres per second, at which pieces fly outward from the impacts.";
-constexpr const char* kHintSpin = "How fast pieces start to tumble, in radians per second.";
+    "How hard pieces fly outward from the impacts when they let go. 1 is the speed of a fall "
+    "from half the object's height, so the same value looks alike for a cup and a house.";
+constexpr const char* kHintSpin =
+    "How fast pieces start to tumble when they let go, relative to the object's size (1: "
+    "about a turn per fall through the object's height).";
 constexpr const char* kHintRestSpeed =
-    "Pieces slower than this, in metres per second (and spinning slower than Rest Spin), may "
-    "come to rest.";
+    "Pieces moving less than this, in object heights per second (and spinning slower than Rest "
+    "Spin), come to rest and stay perfectly still.";
 constexpr const char* kHintSimSeed = "Change to vary the random spin and burst of the pieces.";
 
 // ---- The table ---------------------------------------------------------------------------
@@ -337,6 +340,10 @@ std::vector<ParamDef> buildTable() {
            "Seconds a piece must stay below Rest Speed and Rest Spin before it freezes, so "
            "piles stop shimmering.",
            kGroupSimulation, {0, 10, 0, 1}, CRACKFX_FIELD(p.sim.restDuration)),
+      real("maxDuration", "Max Duration",
+           "Seconds after the first release by which every piece is stopped, even if still "
+           "moving (a safety net; a warning says when it was needed).",
+           kGroupSimulation, {0.1, 600, 1, 60}, CRACKFX_FIELD(p.sim.maxDuration)),
 
       // Output.
       choice("view", "View",

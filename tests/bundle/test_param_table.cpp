@@ -247,7 +247,7 @@ TEST(ParamTable, CoreParameterStructsHaveNoUnmappedField) {
       {"CameraParams", sizeof(CameraParams), 40},
       {"FragmentParams", sizeof(FragmentParams), 24},
       {"ReleaseParams", sizeof(ReleaseParams), 40},
-      {"SimParams", sizeof(SimParams), 80},
+      {"SimParams", sizeof(SimParams), 88},
       {"EffectParams", sizeof(EffectParams), 432},
   };
   for (const Known& k : structs) {
