@@ -222,7 +222,7 @@ void fillShadowPacket(const ShadowPacket& rays, int lanes, RayN& r, int* valid) 
     r.dir_y[i] = used ? rays.dy[i] : 1.0f;
     r.dir_z[i] = used ? rays.dz[i] : 0.0f;
     r.tnear[i] = 0.0f;
-    r.tfar[i] = used ? std::numeric_limits<float>::infinity() : 0.0f;
+    r.tfar[i] = used ? rays.tfar[i] : 0.0f;
     r.time[i] = 0.0f;
     r.mask[i] = 0xffffffffu;
     r.id[i] = unsigned(i);

@@ -25,9 +25,9 @@ struct RayPacket {
   alignas(64) float tfar[kMaxPacket];  // the ray ends here (the ground, or infinity)
 };
 
-// Up to 16 shadow rays, each with its own origin, all running to infinity. `own[i]` is the
-// fragment the ray starts on: that fragment never blocks it (-1: none), so no face can shadow
-// itself. Lanes with `active[i]` false are not traced.
+// Up to 16 shadow rays, each with its own origin and length. `own[i]` is the fragment the ray
+// starts on: that fragment never blocks it (-1: none), so no face can shadow itself. Lanes with
+// `active[i]` false are not traced.
 struct ShadowPacket {
   int count = 0;
   alignas(64) float ox[kMaxPacket];
@@ -36,6 +36,7 @@ struct ShadowPacket {
   alignas(64) float dx[kMaxPacket];
   alignas(64) float dy[kMaxPacket];
   alignas(64) float dz[kMaxPacket];
+  alignas(64) float tfar[kMaxPacket];  // nothing beyond this can block the ray
   int own[kMaxPacket];
   bool active[kMaxPacket];
 };

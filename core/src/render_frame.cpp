@@ -8,6 +8,7 @@
 #include <string>
 
 #include "render_shade.h"
+#include "render_shadow.h"
 
 namespace crackfx {
 
@@ -30,9 +31,10 @@ Status validate(const RenderSettings& s) {
   if (!std::isfinite(l.azimuthDegrees)) {
     return Status::error("Light Azimuth is not a number: set it in degrees (0 = from the camera)");
   }
-  if (!(l.elevationDegrees >= -90.0 && l.elevationDegrees <= 90.0)) {
+  if (!(l.elevationDegrees > 0.0 && l.elevationDegrees <= 90.0)) {
     return Status::error("Light Elevation is " + num(l.elevationDegrees) +
-                         " degrees: set it between -90 and 90 (90 = overhead)");
+                         " degrees: the light must be above the horizon to light the pieces and "
+                         "cast their shadows, set it above 0 and at most 90 (overhead)");
   }
   if (l.bands < 1 || l.bands > 8) {
     return Status::error("Light Bands is " + num(l.bands) +
@@ -41,6 +43,24 @@ Status validate(const RenderSettings& s) {
   if (!(l.bandContrast >= 0.0 && l.bandContrast <= 1.0)) {
     return Status::error("Band Contrast is " + num(l.bandContrast) +
                          ": set it between 0 (flat) and 1 (darkest band black)");
+  }
+  if (!(l.softnessDegrees >= 0.0 && l.softnessDegrees <= 20.0)) {
+    return Status::error("Shadow Softness is " + num(l.softnessDegrees) +
+                         " degrees: set it between 0 (hard edges) and 20");
+  }
+  if (!(0.5 * l.softnessDegrees < l.elevationDegrees)) {
+    return Status::error("Shadow Softness is " + num(l.softnessDegrees) +
+                         " degrees with the light " + num(l.elevationDegrees) +
+                         " degrees up: part of the light would be under the horizon, lower the "
+                         "softness below twice the elevation or raise the light");
+  }
+  if (!(l.shadowDarkness >= 0.0 && l.shadowDarkness <= 1.0)) {
+    return Status::error("Shadow Darkness is " + num(l.shadowDarkness) +
+                         ": set it between 0 (no shadows) and 1 (black)");
+  }
+  if (l.shadowBands < 1 || l.shadowBands > 8) {
+    return Status::error("Shadow Bands is " + num(l.shadowBands) +
+                         ": set it between 1 (one flat tone) and 8");
   }
   if (!(s.ink.width >= 0.0 && s.ink.width <= 50.0)) {
     return Status::error("Ink Width is " + num(s.ink.width) +
@@ -52,6 +72,10 @@ Status validate(const RenderSettings& s) {
   if (s.edgeSamples != 0 && s.edgeSamples != 4 && s.edgeSamples != 8 && s.edgeSamples != 16) {
     return Status::error("Edge Samples is " + num(s.edgeSamples) + ": use 0, 4, 8 or 16");
   }
+  if (s.shadowSamples != 1 && s.shadowSamples != 4 && s.shadowSamples != 8 &&
+      s.shadowSamples != 16) {
+    return Status::error("Shadow Samples is " + num(s.shadowSamples) + ": use 1, 4, 8 or 16");
+  }
   return Status::success();
 }
 
@@ -60,6 +84,7 @@ namespace {
 using render::Edge;
 using render::FaceGroup;
 using render::FragmentState;
+using render::PosedScene;
 
 bool finite(Vec3 v) {
   return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z);
@@ -70,7 +95,7 @@ bool validImage(const Image* image) {
          image->pixels.size() == std::size_t(image->width) * std::size_t(image->height) * 4;
 }
 
-Status validateScene(const FractureScene& scene, const std::vector<Pose>& poses) {
+Status validateScene(const FractureScene& scene) {
   if (scene.camera == nullptr || scene.fragments == nullptr) {
     return Status::error("fracture render: no camera or no fragments were given");
   }
@@ -82,13 +107,7 @@ Status validateScene(const FractureScene& scene, const std::vector<Pose>& poses)
   if (!validImage(scene.background)) {
     return Status::error("fracture render: no background image (RGBA) was given");
   }
-  const auto& fragments = *scene.fragments;
-  if (poses.size() != fragments.size()) {
-    return Status::error("fracture render: " + std::to_string(poses.size()) + " poses for " +
-                         std::to_string(fragments.size()) + " fragments");
-  }
-  for (std::size_t i = 0; i < fragments.size(); ++i) {
-    const Fragment& f = fragments[i];
+  for (const Fragment& f : *scene.fragments) {
     const std::string name = "fracture render: fragment " + std::to_string(f.id);
     if (f.layer < 0 || f.layer >= kLayerCount || !validImage(scene.texture[f.layer])) {
       return Status::error(name + " has no layer texture (RGBA)");
@@ -106,15 +125,51 @@ Status validateScene(const FractureScene& scene, const std::vector<Pose>& poses)
         }
       }
     }
+    if (!finite(f.rest.translation)) {
+      return Status::error(name + " has a rest pose that is not a number");
+    }
+  }
+  return Status::success();
+}
+
+// One pose set; `what` names it in messages ("poses", "later poses", ...).
+Status validatePoses(const std::vector<Fragment>& fragments, const std::vector<Pose>& poses,
+                     const std::string& what) {
+  if (poses.size() != fragments.size()) {
+    return Status::error("fracture render: " + std::to_string(poses.size()) + " " + what + " for " +
+                         std::to_string(fragments.size()) + " fragments");
+  }
+  for (std::size_t i = 0; i < fragments.size(); ++i) {
     const Pose& p = poses[i];
     const Quat& q = p.rotation;
     const double norm = std::sqrt(q.w * q.w + q.x * q.x + q.y * q.y + q.z * q.z);
-    if (!finite(p.translation) || !std::isfinite(norm) || norm < 1e-9 ||
-        !finite(f.rest.translation)) {
-      return Status::error(name +
-                           " has a pose that is not a number; the simulation diverged, "
-                           "try a smaller burst or spin");
+    if (!finite(p.translation) || !std::isfinite(norm) || norm < 1e-9) {
+      return Status::error("fracture render: fragment " + std::to_string(fragments[i].id) +
+                           " has " + what +
+                           " that are not numbers; the simulation diverged, try a smaller "
+                           "burst or spin");
     }
+  }
+  return Status::success();
+}
+
+Status validateFramePoses(const FractureScene& scene, const FramePoses& poses) {
+  const auto& fragments = *scene.fragments;
+  if (Status s = validatePoses(fragments, poses.poses, "poses"); !s) return s;
+  if (!poses.later.empty()) {
+    if (Status s = validatePoses(fragments, poses.later, "later poses"); !s) return s;
+    if (!std::isfinite(poses.motionFrames) || poses.motionFrames == 0.0) {
+      return Status::error("fracture render: the later poses are " + num(poses.motionFrames) +
+                           " frames on: give them a time other than the frame's own");
+    }
+  }
+  if (poses.shutter.size() > 64) {
+    return Status::error("fracture render: " + std::to_string(poses.shutter.size()) +
+                         " motion blur samples: use at most 64");
+  }
+  for (std::size_t k = 0; k < poses.shutter.size(); ++k) {
+    const std::string what = "poses in motion blur sample " + std::to_string(k + 1);
+    if (Status s = validatePoses(fragments, poses.shutter[k], what); !s) return s;
   }
   return Status::success();
 }
@@ -256,7 +311,7 @@ void restMapping(const Camera& cam, const FragmentState& f, FaceGroup& g) {
   g.mapped = true;
 }
 
-constexpr double kNearDepth = 1e-4;
+constexpr double kNearDepth = 1e-4;  // metres: closer than this counts as behind the camera
 
 // A triangle whose plane passes through the camera (to 1e-6 radians) covers no pixel: the side
 // faces of a fragment at rest lie along camera rays. Left out of the BVH, rounding in the float
@@ -265,81 +320,151 @@ bool edgeOn(const Vec3& camera, const std::vector<Vec3>& v, const std::array<int
   const Vec3 n = cross(v[t[1]] - v[t[0]], v[t[2]] - v[t[0]]);
   const Vec3 toCamera = camera - v[t[0]];
   return std::fabs(dot(n, toCamera)) <= 1e-6 * length(n) * length(toCamera);
-}  // metres: closer than this counts as behind the camera
+}
 
-void poseFragment(const Fragment& f, const Pose& pose, const Vec3& toLight, FractureFrame& frame,
-                  std::vector<float>& xyz, std::vector<std::uint32_t>& indices) {
+// The triangles of a scene as Embree takes them: the camera's BVH (faces seen edge-on left out)
+// and the shadow BVH (every face).
+struct Meshes {
+  std::vector<float> xyz;
+  std::vector<std::uint32_t> seen, all;
+};
+
+std::vector<Vec3> posedVertices(const Fragment& f, const Quat& q, const Vec3& translation) {
+  std::vector<Vec3> posed;
+  posed.reserve(f.vertices.size());
+  for (const Vec3& v : f.vertices) posed.push_back(rotate(q, v) + translation);
+  return posed;
+}
+
+void poseFragment(const Fragment& f, const Pose& pose, const Vec3& toLight, PosedScene& scene,
+                  Meshes& meshes, std::vector<Vec3>& posed) {
   const Quat q = normalized(pose.rotation);
   FragmentState state;
+  state.id = f.id;
   state.layer = f.layer;
+  state.rotation = q;
   state.toRest = multiply(normalized(f.rest.rotation), conjugate(q));
   state.translation = pose.translation;
   state.restTranslation = f.rest.translation;
 
-  const int vertexBase = int(frame.screen.size());
-  std::vector<Vec3> posed;
-  for (const Vec3& v : f.vertices) {
-    const Vec3 w = rotate(q, v) + pose.translation;
-    posed.push_back(w);
-    xyz.insert(xyz.end(), {float(w.x), float(w.y), float(w.z)});
-    const bool front = frame.camera.depth(w) > kNearDepth;
+  const int vertexBase = int(scene.screen.size());
+  posed = posedVertices(f, q, pose.translation);
+  const std::vector<Vec3> rest = posedVertices(f, normalized(f.rest.rotation), f.rest.translation);
+  Box2 xz, yBox;
+  for (std::size_t i = 0; i < posed.size(); ++i) {
+    const Vec3 w = posed[i];
+    meshes.xyz.insert(meshes.xyz.end(), {float(w.x), float(w.y), float(w.z)});
+    const bool front = scene.camera.depth(w) > kNearDepth;
     state.behindCamera = state.behindCamera || !front;
-    const Vec2 s = front ? frame.camera.project(w) : Vec2{};
+    const Vec2 s = front ? scene.camera.project(w) : Vec2{};
     if (front) state.screen.extend(s);
-    frame.screen.push_back(s);
-    frame.inFront.push_back(front ? 1 : 0);
+    scene.screen.push_back(s);
+    scene.inFront.push_back(front ? 1 : 0);
+    state.moved = state.moved || length(w - rest[i]) > render::kRestTolerance;
+    xz.extend({w.x, w.z});
+    yBox.extend({w.y, w.y});
+  }
+  if (!posed.empty()) {
+    const Vec3 lo{xz.min.x, yBox.min.x, xz.min.y}, hi{xz.max.x, yBox.max.x, xz.max.y};
+    state.centre = (lo + hi) * 0.5;
+    state.radius = 0.5 * length(hi - lo);
   }
 
   std::vector<int> firstTriangle;
   const std::vector<int> group = groupTriangles(f, firstTriangle);
-  const int groupBase = int(frame.groups.size());
-  const int fragmentIndex = int(frame.fragments.size());
+  const int groupBase = int(scene.groups.size());
+  const int fragmentIndex = int(scene.fragments.size());
   for (int first : firstTriangle) {
     FaceGroup g;
     g.fragment = fragmentIndex;
     g.kind = f.faceKinds[first];
     g.normal = rotate(q, triangleNormal(f.vertices, f.triangles[first]));
     g.offset = dot(g.normal, rotate(q, f.vertices[f.triangles[first][0]]) + pose.translation);
-    const double band = render::bandFactor(dot(g.normal, toLight), frame.settings.light);
+    const double band = render::bandFactor(dot(g.normal, toLight), scene.settings.light);
     for (int c = 0; c < 3; ++c) g.tone[c] = float(f.sideColour[c] * band);
-    if (g.kind == kFaceFront) restMapping(frame.camera, state, g);
-    frame.groups.push_back(g);
+    if (g.kind == kFaceFront) restMapping(scene.camera, state, g);
+    scene.groups.push_back(g);
   }
   outlineEdges(f, weldVertices(f.vertices), group, int(firstTriangle.size()), vertexBase, groupBase,
-               frame.groups, frame.edges);
+               scene.groups, scene.edges);
   for (std::size_t t = 0; t < f.triangles.size(); ++t) {
-    if (edgeOn(frame.camera.position, posed, f.triangles[t])) continue;
-    for (int k : f.triangles[t]) indices.push_back(std::uint32_t(vertexBase + k));
-    frame.triangleGroup.push_back(groupBase + group[t]);
+    for (int k : f.triangles[t]) meshes.all.push_back(std::uint32_t(vertexBase + k));
+    scene.triangleFragment.push_back(fragmentIndex);
+    if (edgeOn(scene.camera.position, posed, f.triangles[t])) continue;
+    for (int k : f.triangles[t]) meshes.seen.push_back(std::uint32_t(vertexBase + k));
+    scene.triangleGroup.push_back(groupBase + group[t]);
   }
-  frame.fragments.push_back(state);
+  scene.fragments.push_back(state);
+}
+
+Status buildPosedScene(const FractureScene& input, const std::vector<Pose>& poses,
+                       const RenderSettings& settings, PosedScene& scene) {
+  scene.camera = *input.camera;
+  for (int l = 0; l < kLayerCount; ++l) {
+    scene.texture[l] = validImage(input.texture[l]) ? input.texture[l] : nullptr;
+  }
+  scene.background = input.background;
+  scene.settings = settings;
+
+  const Vec3 toLight = render::towardLight(settings.light);
+  const auto& fragments = *input.fragments;
+  Meshes meshes;
+  std::vector<std::vector<Vec3>> posed(fragments.size());
+  for (std::size_t i = 0; i < fragments.size(); ++i) {
+    poseFragment(fragments[i], poses[i], toLight, scene, meshes, posed[i]);
+  }
+  if (Status s = scene.bvh.build(meshes.xyz, meshes.seen); !s) return s;
+  render::prepareShadows(posed, scene);
+  if (!scene.shadow.enabled) {
+    scene.triangleFragment.clear();
+    return Status::success();
+  }
+  return scene.shadowBvh.build(meshes.xyz, meshes.all, &scene.triangleFragment);
+}
+
+std::vector<render::FragmentMotion> fragmentMotion(const std::vector<Pose>& poses,
+                                                   const std::vector<Pose>& later) {
+  std::vector<render::FragmentMotion> motion;
+  for (std::size_t i = 0; i < later.size(); ++i) {
+    const Quat now = normalized(poses[i].rotation), next = normalized(later[i].rotation);
+    motion.push_back({multiply(next, conjugate(now)), poses[i].translation, later[i].translation});
+  }
+  return motion;
 }
 
 }  // namespace
 
-Status prepareFractureFrame(const FractureScene& scene, const std::vector<Pose>& poses,
+Status prepareFractureFrame(const FractureScene& scene, const FramePoses& poses,
                             const RenderSettings& settings,
                             std::shared_ptr<const FractureFrame>& out) {
   if (Status s = validate(settings); !s) return s;
-  if (Status s = validateScene(scene, poses); !s) return s;
+  if (Status s = validateScene(scene); !s) return s;
+  if (Status s = validateFramePoses(scene, poses); !s) return s;
   auto frame = std::make_shared<FractureFrame>();
-  frame->camera = *scene.camera;
-  for (int l = 0; l < kLayerCount; ++l) {
-    frame->texture[l] = validImage(scene.texture[l]) ? scene.texture[l] : nullptr;
+  if (Status s = buildPosedScene(scene, poses.poses, settings, frame->at); !s) return s;
+  for (const std::vector<Pose>& set : poses.shutter) {
+    frame->shutter.push_back(std::make_unique<PosedScene>());
+    if (Status s = buildPosedScene(scene, set, settings, *frame->shutter.back()); !s) return s;
   }
-  frame->background = scene.background;
-  frame->settings = settings;
-
-  const Vec3 toLight = render::towardLight(settings.light);
-  std::vector<float> xyz;
-  std::vector<std::uint32_t> indices;
-  const auto& fragments = *scene.fragments;
-  for (std::size_t i = 0; i < fragments.size(); ++i) {
-    poseFragment(fragments[i], poses[i], toLight, *frame, xyz, indices);
-  }
-  if (Status s = frame->bvh.build(xyz, indices); !s) return s;
+  frame->motion = fragmentMotion(poses.poses, poses.later);
+  frame->motionFrames = poses.motionFrames;
   out = std::move(frame);
   return Status::success();
+}
+
+Status prepareFractureFrame(const FractureScene& scene, const std::vector<Pose>& poses,
+                            const RenderSettings& settings,
+                            std::shared_ptr<const FractureFrame>& out) {
+  FramePoses framePoses;
+  framePoses.poses = poses;
+  return prepareFractureFrame(scene, framePoses, settings, out);
+}
+
+std::vector<Pose> restPoses(const std::vector<Fragment>& fragments) {
+  std::vector<Pose> poses;
+  poses.reserve(fragments.size());
+  for (const Fragment& f : fragments) poses.push_back(f.rest);
+  return poses;
 }
 
 }  // namespace crackfx

@@ -1,8 +1,10 @@
-// The fracture render's per-frame state: the fragments posed in world space, grouped into flat
-// faces, projected on screen, and traced by a BVH. Built by prepareFractureFrame, then only read.
+// The fracture render's per-frame state: the fragments posed in world space (once per pose set:
+// the frame's own and each motion-blur sample), grouped into flat faces, projected on screen,
+// and traced by BVHs. Built by prepareFractureFrame, then only read.
 #pragma once
 
 #include <cstdint>
+#include <memory>
 #include <vector>
 
 #include "crackfx/render.h"
@@ -28,7 +30,11 @@ struct FaceGroup {
   // plane passes through the camera.
   double toRest[9] = {1, 0, 0, 0, 1, 0, 0, 0, 1};
   bool mapped = false;
-  int edgeBegin = 0, edgeEnd = 0;  // outline edges, [begin, end) in FractureFrame::edges
+  int edgeBegin = 0, edgeEnd = 0;  // outline edges, [begin, end) in PosedScene::edges
+  // Shadow rays are cast from this face: shadows are on, it may receive them (a side or back
+  // face facing the light, or a front face moved off its rest pose) and some other fragment
+  // may stand between it and the light.
+  bool receivesShadow = false;
 };
 
 // An outline edge: indices into FractureFrame::screen.
@@ -37,30 +43,75 @@ struct Edge {
 };
 
 struct FragmentState {
+  int id = 0;  // Fragment::id
   int layer = 0;
+  Quat rotation;     // posed, body to world
   Quat toRest;       // rotation from the posed frame back to the rest pose
   Vec3 translation;  // posed centre of mass, metres
   Vec3 restTranslation;
   Box2 screen;                // canonical pixels: bounds of the projected posed vertices
   bool behindCamera = false;  // some vertex is not in front of the camera: bounds unknown
+  bool moved = false;         // some vertex is more than kRestTolerance off its rest place
+  Vec3 centre;                // posed bounding sphere (of the vertices' box), metres
+  double radius = 0;
+  // Canonical pixels: screen bounds of the part of its ground shadow in front of the camera
+  // (empty when none is), for the ground's shadow block mask.
+  Box2 groundShadow;
+  // Metres: no fragment that may shadow this one is farther than this from any of its points.
+  double shadowReach = 0;
+};
+
+constexpr double kRestTolerance = 1e-6;  // metres
+
+// The shadow rays of a scene: what each shaded point casts towards the light. The ground casts
+// RenderSettings::shadowSamples rays spread over the light (its soft, banded shadow); faces cast
+// one, the light's centre (pieces are close together: their penumbrae would be a few pixels,
+// and a hard cel shadow reads better on them and costs a quarter).
+struct ShadowSetup {
+  bool enabled = false;                        // darkness above 0
+  int bands = 1;                               // LightParams::shadowBands
+  float darkness = 0;                          // LightParams::shadowDarkness
+  std::vector<Vec3> rays;                      // unit directions towards the light, at most 17
+  std::uint32_t groundRays = 0, faceRays = 0;  // bit j: rays[j] is cast
+  double top = 0;         // metres: the highest fragment vertex (no ray need go above it)
+  double lowestRise = 1;  // the smallest y component of the rays
+};
+
+// One pose set of a frame, posed and ready to trace.
+struct PosedScene {
+  Camera camera;
+  const Image* texture[kLayerCount] = {nullptr, nullptr};
+  const Image* background = nullptr;
+  RenderSettings settings;
+
+  std::vector<FragmentState> fragments;
+  std::vector<int> triangleGroup;  // per BVH primitive: its face group
+  std::vector<FaceGroup> groups;
+  std::vector<Edge> edges;
+  std::vector<Vec2> screen;           // per posed vertex: canonical pixels
+  std::vector<std::uint8_t> inFront;  // per posed vertex: 1 if in front of the camera
+  Bvh bvh;
+
+  ShadowSetup shadow;
+  std::vector<int> triangleFragment;  // per shadow BVH primitive: its fragment
+  Bvh shadowBvh;  // every triangle, edge-on ones too (light crosses a slab at rest sideways)
+};
+
+// How a fragment moves between FramePoses::poses and FramePoses::later: a point p of its posed
+// surface is at rotate(rotation, p - from) + to after FractureFrame::motionFrames frames.
+struct FragmentMotion {
+  Quat rotation;
+  Vec3 from, to;
 };
 
 }  // namespace render
 
 class FractureFrame {
  public:
-  Camera camera;
-  const Image* texture[kLayerCount] = {nullptr, nullptr};
-  const Image* background = nullptr;
-  RenderSettings settings;
-
-  std::vector<render::FragmentState> fragments;
-  std::vector<int> triangleGroup;  // per BVH primitive: its face group
-  std::vector<render::FaceGroup> groups;
-  std::vector<render::Edge> edges;
-  std::vector<Vec2> screen;           // per posed vertex: canonical pixels
-  std::vector<std::uint8_t> inFront;  // per posed vertex: 1 if in front of the camera
-  render::Bvh bvh;
+  render::PosedScene at;                                     // FramePoses::poses
+  std::vector<std::unique_ptr<render::PosedScene>> shutter;  // FramePoses::shutter, in order
+  std::vector<render::FragmentMotion> motion;  // per fragment; empty without later poses
+  double motionFrames = 1.0;
 };
 
 }  // namespace crackfx

@@ -1,6 +1,6 @@
 // The two passes of renderFractureFrame, separate so that the benchmark can time each:
-// traceCentres (what every pixel centre of the window and its apron sees) and shadeWindow
-// (edge samples, shading, output).
+// traceCentres (what every pixel centre of the window and its apron sees, and its shadow band)
+// and shadeWindow (edge samples, shading, outputs).
 #pragma once
 
 #include <cstdint>
@@ -38,32 +38,71 @@ struct PixelRays {
 };
 
 // The key of a traced sample: the face group of the primitive hit, else ground or sky.
-inline int keyOfHit(const FractureFrame& frame, int prim, bool ground) {
+inline int keyOfHit(const PosedScene& frame, int prim, bool ground) {
   if (prim != kNoHit) return frame.triangleGroup[prim];
   return ground ? kKeyGround : kKeyMiss;
 }
 
+// Depth (metres along the view axis) where the camera ray `d` (PixelRays::direction) meets the
+// surface of `key`: a face group's plane or the ground; +infinity for the sky.
+inline double keyDepth(const PosedScene& frame, int key, const Vec3& d) {
+  const Vec3 o = frame.camera.position;
+  if (key == kKeyMiss) return std::numeric_limits<double>::infinity();
+  if (key == kKeyGround) return -o.y / d.y;
+  const FaceGroup& g = frame.groups[key];
+  return (g.offset - dot(g.normal, o)) / dot(g.normal, d);
+}
+
 // What each pixel centre of a window and of the 1-pixel apron around it sees: a face group, or
-// kKeyGround / kKeyMiss.
+// kKeyGround / kKeyMiss; and, when shadows are traced, its shadow band.
 struct CentreSamples {
   PixelRect apron;
   int bx0 = 0, by0 = 0, blocksX = 0, blocksY = 0;  // the blocks covering the apron
   std::vector<std::uint8_t> blockTraced;           // 1 where some fragment's screen bounds reach
+  std::vector<std::uint8_t> blockGroundShadow;     // 1 where some fragment's ground shadow may
+  bool shadows = false;                            // bands were traced
   std::vector<int> keys;
+  std::vector<std::uint8_t> bands;     // 0 (lit) .. bands (umbra); all 0 without shadows
+  std::vector<std::uint32_t> blocked;  // the light directions blocked (RayMask)
 
-  bool traced(int x, int y) const {
-    return blockTraced[std::size_t(floorDiv(y, kBlock) - by0) * blocksX +
-                       (floorDiv(x, kBlock) - bx0)] != 0;
+  std::size_t block(int x, int y) const {
+    return std::size_t(floorDiv(y, kBlock) - by0) * blocksX + (floorDiv(x, kBlock) - bx0);
   }
-  int key(int x, int y) const {
-    return keys[std::size_t(y - apron.y1) * apron.width() + (x - apron.x1)];
+  bool traced(int x, int y) const { return blockTraced[block(x, y)] != 0; }
+  bool groundShadow(int x, int y) const { return shadows && blockGroundShadow[block(x, y)] != 0; }
+  std::size_t index(int x, int y) const {
+    return std::size_t(y - apron.y1) * apron.width() + (x - apron.x1);
+  }
+  int key(int x, int y) const { return keys[index(x, y)]; }
+  int band(int x, int y) const { return bands[index(x, y)]; }
+  std::uint32_t blockedAt(int x, int y) const { return blocked[index(x, y)]; }
+};
+
+// The shadow rays (a ShadowSetup ray mask) a sample with `key` at pixel (x, y) casts: none,
+// the ground's or a face's.
+inline std::uint32_t shadowRaysOf(const PosedScene& frame, const CentreSamples& c, int key, int x,
+                                  int y) {
+  if (key >= 0) return c.shadows && frame.groups[key].receivesShadow ? frame.shadow.faceRays : 0;
+  return key == kKeyGround && c.groundShadow(x, y) ? frame.shadow.groundRays : 0;
+}
+
+// `shadows`: trace the bands too (only the shaded outputs need them).
+void traceCentres(const PosedScene& frame, const PixelRect& window, double scale, int threads,
+                  bool shadows, CentreSamples& out);
+
+// Which outputs a window computes, and the frame-wide data they need beyond one pose set.
+struct Outputs {
+  RenderTargets targets;
+  const std::vector<FragmentMotion>* motion = nullptr;  // for targets.motion
+  double motionFrames = 1.0;
+
+  bool shaded() const {
+    return targets.beauty.data != nullptr || targets.fragments.data != nullptr ||
+           targets.shadow.data != nullptr;
   }
 };
 
-void traceCentres(const FractureFrame& frame, const PixelRect& window, double scale, int threads,
-                  CentreSamples& out);
-
-void shadeWindow(const FractureFrame& frame, const CentreSamples& centres, const PixelRect& window,
-                 double scale, int threads, const ImageView& out);
+void shadeWindow(const PosedScene& frame, const CentreSamples& centres, const PixelRect& window,
+                 double scale, int threads, const Outputs& outputs);
 
 }  // namespace crackfx::render

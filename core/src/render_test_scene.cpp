@@ -159,12 +159,6 @@ Fragment makeBox(Vec3 half, int id, int layer) {
   return f;
 }
 
-std::vector<Pose> restPoses(const std::vector<Fragment>& fragments) {
-  std::vector<Pose> poses;
-  for (const Fragment& f : fragments) poses.push_back(f.rest);
-  return poses;
-}
-
 Ring regularPolygon(Vec2 centre, double radius, int sides, double startDegrees) {
   Ring ring;
   for (int i = 0; i < sides; ++i) {

@@ -42,8 +42,6 @@ std::vector<Pose> scatteredPoses(const std::vector<Fragment>& fragments, double 
 // front, the -z face the back, the others sides. The rest pose is left at the origin.
 Fragment makeBox(Vec3 half, int id, int layer);
 
-std::vector<Pose> restPoses(const std::vector<Fragment>& fragments);
-
 // A regular polygon of `sides` vertices, counter-clockwise (canonical pixels).
 Ring regularPolygon(Vec2 centre, double radius, int sides, double startDegrees = 0.0);
 

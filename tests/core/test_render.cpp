@@ -46,12 +46,19 @@ Image flat(int w, int h, float r, float g, float b, float a = 1.0f) {
   return im;
 }
 
+// Shadows off unless a test turns them on: most tests here are about what faces show.
+RenderSettings noShadows() {
+  RenderSettings s = defaultRenderSettings();
+  s.light.shadowDarkness = 0.0;
+  return s;
+}
+
 struct Scene {
   Camera camera = makeTestCamera(kW, kH, 40.0, 1.0, 0.0);
   std::vector<Fragment> fragments;
   Image texture[kLayerCount];
   Image background;
-  RenderSettings settings;
+  RenderSettings settings = noShadows();
 
   FractureScene view() const {
     FractureScene s;
@@ -122,7 +129,7 @@ TEST(Render, AtRestFragmentsReproduceThePlate) {
   ASSERT_GT(scene.fragments.size(), 15u);
   scene.texture[0] = pattern(kW, kH, 1, 0);
   scene.background = scene.texture[0];
-  const Image out = scene.render(render::restPoses(scene.fragments));
+  const Image out = scene.render(restPoses(scene.fragments));
   EXPECT_LT(maxDifference(out, scene.texture[0]), 2e-5f);
 }
 
@@ -148,7 +155,7 @@ TEST(Render, AtRestTexturedObjectOverBackgroundEqualsThePlate) {
       }
     }
   }
-  const Image out = scene.render(render::restPoses(scene.fragments));
+  const Image out = scene.render(restPoses(scene.fragments));
   for (int y = 1; y < kH - 1; ++y) {
     for (int x = 1; x < kW - 1; ++x) {
       bool silhouette = false;
@@ -171,7 +178,7 @@ TEST(Render, RenderScaleHalfReproducesTheHalfPlate) {
   scene.fragments = render::voronoiSlab(scene.camera, slabOutline(), 25, 4.0, 0.2, 7);
   scene.texture[0] = pattern(kW / 2, kH / 2, 0.5, 0);
   scene.background = scene.texture[0];
-  const Image out = scene.render(render::restPoses(scene.fragments), 0.5);
+  const Image out = scene.render(restPoses(scene.fragments), 0.5);
   ASSERT_EQ(out.width, kW / 2);
   EXPECT_LT(maxDifference(out, scene.texture[0]), 2e-5f);
 }
@@ -193,7 +200,7 @@ struct TurnedBox {
 };
 
 TEST(Render, TurnedBoxShowsItsSideColourInTheLitBand) {
-  TurnedBox box(0.0, 0.0);  // light from behind the camera, level: the side is fully lit
+  TurnedBox box(0.0, 10.0);  // light from behind the camera, low: the side is fully lit
   const Image out = box.scene.render(box.poses);
   const float* side = box.scene.fragments[0].sideColour;
   const float expected[4] = {side[0], side[1], side[2], 1.0f};
@@ -201,7 +208,7 @@ TEST(Render, TurnedBoxShowsItsSideColourInTheLitBand) {
 }
 
 TEST(Render, TurnedBoxAwayFromTheLightIsInTheDarkestBand) {
-  TurnedBox box(90.0, 0.0);  // light from the right: grazing the side, darkest of 3 bands
+  TurnedBox box(90.0, 10.0);  // light from the right: grazing the side, darkest of 3 bands
   const Image out = box.scene.render(box.poses);
   const float* side = box.scene.fragments[0].sideColour;
   const float k = float(1.0 - box.scene.settings.light.bandContrast);
@@ -222,7 +229,7 @@ TEST(Render, BandFactorSteps) {
 }
 
 TEST(Render, SideFacesAreInkedAlongTheirOutline) {
-  TurnedBox box(0.0, 0.0);
+  TurnedBox box(0.0, 10.0);
   box.scene.settings.ink.width = 2.0;
   const Image out = box.scene.render(box.poses);
   // The face spans 0.6 m at 4 m - 0.3 m: find its left edge along the middle row.
@@ -245,13 +252,12 @@ TEST(Render, EdgeOnSidesAreNotTraced) {
   const Fragment& f = scene.fragments[0];
   std::shared_ptr<const FractureFrame> frame;
   ASSERT_TRUE(
-      prepareFractureFrame(scene.view(), render::restPoses(scene.fragments), scene.settings, frame)
-          .ok());
-  EXPECT_EQ(frame->triangleGroup.size(), f.triangles.size() - 12);  // 6 sides, 2 triangles each
-  std::vector<Pose> turned = render::restPoses(scene.fragments);
+      prepareFractureFrame(scene.view(), restPoses(scene.fragments), scene.settings, frame).ok());
+  EXPECT_EQ(frame->at.triangleGroup.size(), f.triangles.size() - 12);  // 6 sides, 2 triangles each
+  std::vector<Pose> turned = restPoses(scene.fragments);
   turned[0].rotation = {std::cos(0.2), std::sin(0.2), 0, 0};
   ASSERT_TRUE(prepareFractureFrame(scene.view(), turned, scene.settings, frame).ok());
-  EXPECT_EQ(frame->triangleGroup.size(), f.triangles.size());
+  EXPECT_EQ(frame->at.triangleGroup.size(), f.triangles.size());
 }
 
 TEST(Render, FragmentsOutOfViewLeaveTheBackground) {
@@ -316,13 +322,13 @@ TEST(Render, EdgePixelsBlendByTheFixedSamplePattern) {
   const double edge = 60.5 + 2.0 / 16.0;
   const Ring square = {{edge, 20}, {140, 20}, {140, 100}, {edge, 100}};
   scene.fragments.push_back(render::extrudeOutline(scene.camera, square, 4.0, 0.2, 0, 0));
-  const Image out = scene.render(render::restPoses(scene.fragments));
+  const Image out = scene.render(restPoses(scene.fragments));
   const float blend[4] = {3.0f / 9, 0, 6.0f / 9, 1};
   EXPECT_TRUE(samePixel(out, 60, 60, blend, 1e-6f));
   const float red[4] = {1, 0, 0, 1};
   EXPECT_TRUE(samePixel(out, 61, 60, red, 1e-6f));
   scene.settings.edgeSamples = 0;  // centre samples only: a hard edge
-  const Image hard = scene.render(render::restPoses(scene.fragments));
+  const Image hard = scene.render(restPoses(scene.fragments));
   EXPECT_EQ(hard.at(60, 60)[0], 0.0f);
 }
 
@@ -336,7 +342,8 @@ TEST(Render, BadInputsFailWithAMessage) {
   std::vector<Pose> poses(1);
   poses[0].translation = {0, 1, -4};
 
-  Status s = renderFracture(scene.view(), {}, scene.settings, out.rect(), 1, 1, view);
+  Status s =
+      renderFracture(scene.view(), std::vector<Pose>{}, scene.settings, out.rect(), 1, 1, view);
   EXPECT_FALSE(s.ok());
   EXPECT_NE(s.message().find("poses"), std::string::npos);
 

@@ -10,14 +10,23 @@
 // Across machines: Embree picks its kernels by instruction set, and its AVX-512 and AVX2 kernels
 // may report a different triangle for a ray exactly on a shared edge. So the ray tracer runs on
 // AVX2 by default on every CPU that has it (AVX2 and AVX-512 farm nodes then give the same
-// bits), at a measured cost of about 12 ms per 1080p frame in primary rays on AVX-512 machines.
+// bits), at a measured cost on AVX-512 machines of about 12 ms per 1080p frame in primary rays
+// and about 30% in shadow rays.
 // The environment variable CRACKFX_EMBREE_ISA overrides it: native (Embree's fastest for the
 // CPU), avx512, avx2, avx, sse4.2 or sse2; a CPU without AVX2 gets Embree's own choice, which
 // matches only machines like it.
 //
-// Planned auxiliary outputs (not yet produced): fragment id (-1 for background), camera depth in
-// metres, screen-space motion in image pixels (needs the previous frame's poses), and the
-// fragments alone, premultiplied over transparent.
+// Shadows (paper §7) are ray traced from each shaded point towards the light. The virtual
+// ground (y = 0, wherever a camera ray meets it below the horizon before any fragment: there
+// the background is the painted ground) casts a few fixed rays spread over the light's angular
+// size, the blocked share quantised into flat bands: a cartoon shadow, flat inside, banded
+// across the penumbra, antialiased by the edge samples. The fragments shadow each other with
+// one ray, the light's centre: a hard cel shadow (pieces are close together, so their penumbrae
+// would be a few pixels), on side and back faces that face the light and on front faces of
+// fragments moved off their rest pose. A fragment never shadows itself; faces turned away from
+// the light are already in the darkest light band and take no cast shadow; at rest front faces
+// are the painting and stay unshadowed. The intact object's computed shadow (to crossfade with
+// the painted one): the Shadow output of a frame prepared with restPoses(fragments).
 #pragma once
 
 #include <memory>
@@ -31,13 +40,17 @@
 
 namespace crackfx {
 
-// One directional light: it bands the side and back faces (and will cast the shadows).
+// One directional light: it bands the side and back faces and casts the shadows.
 struct LightParams {
   double azimuthDegrees = -40.0;   // around the vertical axis: 0 = from behind the camera,
                                    // +90 = from the right of the frame, -90 = from the left
-  double elevationDegrees = 50.0;  // above the ground plane: 90 = straight overhead
+  double elevationDegrees = 50.0;  // above the ground plane, in (0, 90]: 90 = straight overhead
   int bands = 3;                   // flat tones per colour (1: no shading)
   double bandContrast = 0.45;      // darkest band = (1 - contrast) x the side colour
+  double softnessDegrees = 3.0;    // the light's angular diameter: 0 = hard shadow edges
+  double shadowDarkness = 0.5;     // opacity of a full shadow, 0..1 (0: no shadows are traced)
+  int shadowBands = 2;             // flat shadow tones above none: the umbra and (2 and more)
+                                   // lighter steps across the penumbra, 1..8
 };
 
 // A thin ink line along the edges of side and back faces (front faces carry the drawn cracks).
@@ -50,7 +63,8 @@ struct InkParams {
 struct RenderSettings {
   LightParams light;
   InkParams ink;
-  int edgeSamples = 8;  // extra samples in pixels on a geometric edge: 0, 4, 8 or 16
+  int edgeSamples = 8;    // extra samples in pixels on a geometric or shadow edge: 0, 4, 8, 16
+  int shadowSamples = 4;  // shadow rays per ground point: 1, 4, 8 or 16 (1 when softness is 0)
 };
 RenderSettings defaultRenderSettings();
 Status validate(const RenderSettings& settings);
@@ -65,29 +79,85 @@ struct FractureScene {
   // for every layer a fragment uses. Front faces sample it at their rest position.
   const Image* texture[kLayerCount] = {nullptr, nullptr};
   // Premultiplied RGBA, required: the clean background (the Background clip, or the plate with
-  // the object filled) seen wherever no fragment is; its alpha is carried to the output.
+  // the object filled) seen wherever no fragment is; its alpha is carried to the output, under
+  // a ground shadow composited over it as black of the shadow's opacity.
   const Image* background = nullptr;
 };
 
-// The scene posed for one frame, with its ray-tracing structure built: immutable, and safe to
+// The poses of one frame, one per fragment in each set (index i poses (*scene.fragments)[i]).
+struct FramePoses {
+  // At the frame's time: rendered when there is no motion blur; the Depth, Id and Motion
+  // outputs always come from these.
+  std::vector<Pose> poses;
+  // For the Motion output: the poses `motionFrames` frames later (negative: earlier), e.g. the
+  // simulation one frame on. Empty: no Motion output.
+  std::vector<Pose> later;
+  double motionFrames = 1.0;
+  // Motion blur: pose sets at times inside the shutter (the caller samples the simulation).
+  // When given, the Beauty, Fragments, Shadow and IdColour outputs are the plain mean of the
+  // renders of these sets, in this order; a single set equal to `poses` is no blur, bit for bit.
+  std::vector<std::vector<Pose>> shutter;
+};
+
+// The scene posed for one frame, with its ray-tracing structures built: immutable, and safe to
 // render from several threads at once (e.g. the tiles of one frame).
 class FractureFrame;
 
-// Poses the fragments (`poses[i]` for `(*scene.fragments)[i]`) and builds the frame. Fails,
-// naming the input, when something is missing or not finite. Thread safe.
+// Poses the fragments and builds the frame. Fails, naming the input, when something is missing
+// or not finite. Thread safe.
+Status prepareFractureFrame(const FractureScene& scene, const FramePoses& poses,
+                            const RenderSettings& settings,
+                            std::shared_ptr<const FractureFrame>& frame);
+// The same without motion: FramePoses{poses}.
 Status prepareFractureFrame(const FractureScene& scene, const std::vector<Pose>& poses,
                             const RenderSettings& settings,
                             std::shared_ptr<const FractureFrame>& frame);
 
-// Renders `window` (image pixels) into `out`: 4 channels, premultiplied scene-linear RGBA,
-// bounds covering the window. `scale`: image pixels per canonical pixel (the OFX render scale).
-// Uses at most `threads` threads. Thread safe: concurrent calls on one frame are fine.
+// Where one render writes: any subset of the outputs, all computed by one pass over the pixels
+// (the rays are shared). A view with data == nullptr is not computed. Each view's bounds must
+// cover the render window; its `channels` must be as stated. Image pixels, as the window.
+//
+// Compositing: Beauty = Fragments over (Background darkened by shadowDarkness x Shadow), exactly
+// (the Shadow matte is the ground's shadow behind the fragments, not reduced by their cover).
+struct RenderTargets {
+  ImageView beauty;     // 4: premultiplied RGBA, the fragments over the shadowed background
+  ImageView fragments;  // 4: premultiplied RGBA, the fragments alone (their shadows on each
+                        //    other included) over transparent: no background, no ground shadow
+  ImageView shadow;     // 1 or 4: the ground shadow matte, 1 = umbra (darkness not applied),
+                        //    in every channel; 0 where opaque fragments hide all the ground
+  ImageView idColour;   // 4: fragmentIdColour of each fragment seen, premultiplied by its share
+                        //    of the pixel's samples; alpha = the fragments' geometric coverage
+  ImageView id;         // 1: Fragment::id of the pixel's front-most sample (an exact integer
+                        //    in a float), -1 where it sees no fragment
+  ImageView depth;      // 1: metres along the view axis of the front-most sample (the virtual
+                        //    ground below the horizon), +infinity for the sky; never blended
+  ImageView motion;     // 2: screen velocity of the front-most sample's point, canonical pixels
+                        //    per frame (x right, y up), from FramePoses::later; 0 off fragments
+};
+
+// Renders `window` (image pixels) into the targets. `scale`: image pixels per canonical pixel
+// (the OFX render scale). Uses at most `threads` threads. Thread safe: concurrent calls on one
+// frame are fine (e.g. one per tile). Fails when a target does not cover the window or has the
+// wrong channel count, or the Motion output is asked of a frame prepared without later poses.
+Status renderFractureFrame(const FractureFrame& frame, const PixelRect& window, double scale,
+                           int threads, const RenderTargets& targets);
+// The Beauty output alone into `out` (4 channels).
 Status renderFractureFrame(const FractureFrame& frame, const PixelRect& window, double scale,
                            int threads, const ImageView& out);
 
 // Both steps at once, for a caller that renders a frame in one piece.
+Status renderFracture(const FractureScene& scene, const FramePoses& poses,
+                      const RenderSettings& settings, const PixelRect& window, double scale,
+                      int threads, const RenderTargets& targets);
 Status renderFracture(const FractureScene& scene, const std::vector<Pose>& poses,
                       const RenderSettings& settings, const PixelRect& window, double scale,
                       int threads, const ImageView& out);
+
+// Each fragment's rest pose: the intact object (for its computed shadow, see above).
+std::vector<Pose> restPoses(const std::vector<Fragment>& fragments);
+
+// The IdColour output's colour of a fragment id: a hash of the id, stable across versions,
+// scene-linear RGB in [0.1, 0.9] per channel.
+void fragmentIdColour(int id, float rgb[3]);
 
 }  // namespace crackfx
