@@ -71,9 +71,7 @@ OfxStatus clipGetImage(OfxImageClipHandle handle, OfxTime time, const OfxRectD*,
 }
 
 OfxStatus clipReleaseImage(OfxPropertySetHandle handle) {
-  auto* image = dynamic_cast<ImageObject*>(PropertySet::fromHandle(handle));
-  if (!image || !image->owner) return kOfxStatErrBadHandle;
-  return image->owner->releaseImage(image);
+  return Instance::releaseImage(PropertySet::fromHandle(handle));
 }
 
 OfxStatus clipGetRegionOfDefinition(OfxImageClipHandle handle, OfxTime time, OfxRectD* bounds) {

@@ -72,10 +72,8 @@ Status Instance::create(Plugin& plugin, const std::string& context, const Projec
 
 Instance::~Instance() {
   if (created_) callAction(kOfxActionDestroyInstance, nullptr, nullptr);
-  std::lock_guard<std::mutex> lock(imagesMutex_);
-  if (!liveImages_.empty()) {
-    debugLog("%zu images were never released by %s", liveImages_.size(), plugin()->id().c_str());
-  }
+  // Images still out (fetched outside a render and never released) go with the instance.
+  releaseLeakedImages(time_);
 }
 
 void Instance::setupProject() {

@@ -25,13 +25,13 @@ struct ProjectSettings {
   double lastFrame = 1.0;
 };
 
-// What clipGetImage hands out: an image's properties plus the pixels they point at.
+// What clipGetImage hands out: an image's properties plus the pixels they point at. Owned by
+// its instance (never deleted through a PropertySet pointer).
 class ImageObject : public PropertySet {
  public:
   ImageObject() : PropertySet("image") {}
   std::shared_ptr<const Image> keepAlive;  // an input frame referenced without copying
   std::vector<unsigned char> pixels;       // converted pixels, when a copy was needed
-  Instance* owner = nullptr;
 };
 
 class Instance : public Effect {
@@ -67,7 +67,9 @@ class Instance : public Effect {
   double currentTime() const { return time_; }
   void setCurrentTime(double time) { time_ = time; }
   OfxStatus getImage(Clip* clip, double time, PropertySet** image);
-  OfxStatus releaseImage(PropertySet* image);
+  // clipReleaseImage: finds the instance that handed `image` out; kOfxStatErrBadHandle for
+  // anything else (an image released twice, a foreign pointer).
+  static OfxStatus releaseImage(PropertySet* image);
   OfxStatus clipRegionOfDefinition(Clip* clip, double time, OfxRectD* rod);
   void postMessage(const std::string& type, const std::string& text);
   void setPersistentMessage(const std::string& type, const std::string& text);

@@ -3,6 +3,8 @@
 #include <cfloat>
 #include <cmath>
 #include <cstring>
+#include <map>
+#include <mutex>
 
 #include "ofx/debug.h"
 #include "ofx/host.h"
@@ -14,9 +16,16 @@
 
 namespace crackfx::host {
 using namespace detail;
+namespace {
+
+// Every image handed out and not yet released, with the instance that owns it: a released
+// handle is only ever looked up here, never dereferenced.
+std::mutex gOwnersMutex;
+std::map<const PropertySet*, Instance*> gOwners;
+
+}  // namespace
 OfxStatus Instance::getImage(Clip* c, double time, PropertySet** imageOut) {
   auto image = std::make_unique<ImageObject>();
-  image->owner = this;
   image->setWhat("image of clip " + c->name());
   PixelRect bounds, rod;
   std::string components = c->components(), depth = c->pixelDepth();
@@ -69,22 +78,35 @@ OfxStatus Instance::getImage(Clip* c, double time, PropertySet** imageOut) {
     std::lock_guard<std::mutex> lock(imagesMutex_);
     liveImages_[raw] = std::move(image);
   }
+  {
+    std::lock_guard<std::mutex> lock(gOwnersMutex);
+    gOwners[raw] = this;
+  }
   *imageOut = raw;
   return kOfxStatOK;
 }
 
+// Lock order: gOwnersMutex, then an instance's imagesMutex_.
 OfxStatus Instance::releaseImage(PropertySet* image) {
-  std::lock_guard<std::mutex> lock(imagesMutex_);
-  return liveImages_.erase(image) ? kOfxStatOK : kOfxStatErrBadHandle;
+  std::lock_guard<std::mutex> owners(gOwnersMutex);
+  auto found = gOwners.find(image);
+  if (!image || found == gOwners.end()) return kOfxStatErrBadHandle;
+  Instance* owner = found->second;
+  gOwners.erase(found);
+  std::lock_guard<std::mutex> lock(owner->imagesMutex_);
+  owner->liveImages_.erase(image);
+  return kOfxStatOK;
 }
 
 void Instance::releaseLeakedImages(double time) {
+  std::lock_guard<std::mutex> owners(gOwnersMutex);
   std::lock_guard<std::mutex> lock(imagesMutex_);
   // Output images point into the render target, which is gone: those must not outlive it.
   for (auto it = liveImages_.begin(); it != liveImages_.end();) {
     ++leaked_;
     debugLog("plug-in %s did not release an %s at frame %g", plugin()->id().c_str(),
              it->first->what().c_str(), time);
+    gOwners.erase(it->first);
     it = liveImages_.erase(it);
   }
 }

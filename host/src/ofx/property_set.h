@@ -29,7 +29,8 @@ class PropertySet {
   explicit PropertySet(std::string what = "properties");
   PropertySet(const PropertySet& other) = default;
   PropertySet& operator=(const PropertySet& other) = default;
-  virtual ~PropertySet();
+  // Not virtual: a handle is checked by reading its tag, which must not depend on a vtable.
+  ~PropertySet();
 
   OfxPropertySetHandle handle() { return reinterpret_cast<OfxPropertySetHandle>(this); }
   // The set behind a handle, or nullptr for null or foreign pointers.
