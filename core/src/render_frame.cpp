@@ -72,9 +72,8 @@ Status validate(const RenderSettings& s) {
   if (s.edgeSamples != 0 && s.edgeSamples != 4 && s.edgeSamples != 8 && s.edgeSamples != 16) {
     return Status::error("Edge Samples is " + num(s.edgeSamples) + ": use 0, 4, 8 or 16");
   }
-  if (s.shadowSamples != 1 && s.shadowSamples != 4 && s.shadowSamples != 8 &&
-      s.shadowSamples != 16) {
-    return Status::error("Shadow Samples is " + num(s.shadowSamples) + ": use 1, 4, 8 or 16");
+  if (s.shadowSamples != 1 && s.shadowSamples != 4 && s.shadowSamples != 8) {
+    return Status::error("Shadow Samples is " + num(s.shadowSamples) + ": use 1, 4 or 8");
   }
   return Status::success();
 }

@@ -54,9 +54,9 @@ struct FragmentState {
   bool moved = false;         // some vertex is more than kRestTolerance off its rest place
   Vec3 centre;                // posed bounding sphere (of the vertices' box), metres
   double radius = 0;
-  // Canonical pixels: screen bounds of the part of its ground shadow in front of the camera
-  // (empty when none is), for the ground's shadow block mask.
-  Box2 groundShadow;
+  // Canonical pixels: the outline on screen (convex) of the part of its ground shadow in front
+  // of the camera (empty when none is), for the ground's shadow block mask.
+  std::vector<Vec2> groundShadow;
   // Metres: no fragment that may shadow this one is farther than this from any of its points.
   double shadowReach = 0;
 };
@@ -71,8 +71,8 @@ struct ShadowSetup {
   bool enabled = false;                        // darkness above 0
   int bands = 1;                               // LightParams::shadowBands
   float darkness = 0;                          // LightParams::shadowDarkness
-  std::vector<Vec3> rays;                      // unit directions towards the light, at most 17
-  std::uint32_t groundRays = 0, faceRays = 0;  // bit j: rays[j] is cast
+  std::vector<Vec3> rays;                      // unit directions towards the light, at most 9
+  std::uint16_t groundRays = 0, faceRays = 0;  // bit j: rays[j] is cast
   double top = 0;         // metres: the highest fragment vertex (no ray need go above it)
   double lowestRise = 1;  // the smallest y component of the rays
 };

@@ -5,6 +5,7 @@
 
 #include <cstdint>
 #include <limits>
+#include <memory>
 #include <vector>
 
 #include "render_frame.h"
@@ -61,9 +62,12 @@ struct CentreSamples {
   std::vector<std::uint8_t> blockTraced;           // 1 where some fragment's screen bounds reach
   std::vector<std::uint8_t> blockGroundShadow;     // 1 where some fragment's ground shadow may
   bool shadows = false;                            // bands were traced
-  std::vector<int> keys;
-  std::vector<std::uint8_t> bands;     // 0 (lit) .. bands (umbra); all 0 without shadows
-  std::vector<std::uint32_t> blocked;  // the light directions blocked (RayMask)
+  // Per apron pixel, every one written by traceCentres (so never zero-filled: fresh memory is
+  // slow to touch twice); bands and blocked only when shadows are traced.
+  std::unique_ptr<int[]> keys;
+  // The shadow: the light directions blocked (a RayMask, 9 bits) and, above them, the band
+  // (0 = lit .. ShadowSetup::bands = umbra).
+  std::unique_ptr<std::uint16_t[]> shade;
 
   std::size_t block(int x, int y) const {
     return std::size_t(floorDiv(y, kBlock) - by0) * blocksX + (floorDiv(x, kBlock) - bx0);
@@ -74,13 +78,16 @@ struct CentreSamples {
     return std::size_t(y - apron.y1) * apron.width() + (x - apron.x1);
   }
   int key(int x, int y) const { return keys[index(x, y)]; }
-  int band(int x, int y) const { return bands[index(x, y)]; }
-  std::uint32_t blockedAt(int x, int y) const { return blocked[index(x, y)]; }
+  static constexpr int kBandShift = 12;
+  int band(int x, int y) const { return shadows ? shade[index(x, y)] >> kBandShift : 0; }
+  std::uint16_t blockedAt(int x, int y) const {
+    return shadows ? shade[index(x, y)] & ((1u << kBandShift) - 1) : 0;
+  }
 };
 
 // The shadow rays (a ShadowSetup ray mask) a sample with `key` at pixel (x, y) casts: none,
 // the ground's or a face's.
-inline std::uint32_t shadowRaysOf(const PosedScene& frame, const CentreSamples& c, int key, int x,
+inline std::uint16_t shadowRaysOf(const PosedScene& frame, const CentreSamples& c, int key, int x,
                                   int y) {
   if (key >= 0) return c.shadows && frame.groups[key].receivesShadow ? frame.shadow.faceRays : 0;
   return key == kKeyGround && c.groundShadow(x, y) ? frame.shadow.groundRays : 0;

@@ -2,9 +2,10 @@
 //
 // Per pixel: if its 4 neighbours see its face group and its shadow band, it is shaded once;
 // otherwise it takes `edgeSamples` more samples at fixed sub-pixel positions (one packet per
-// pixel, and one shadow packet per light direction) and each (face group, band) seen is shaded
-// once, weighted by its share of the samples. The geometric outputs (IdColour, Id, Depth,
-// Motion) look only at face groups, so they never depend on whether shadows were traced.
+// pixel; at most 4 on a shadow edge alone, which needs no packet) with their shadow rays, and
+// each (face group, band) seen is shaded once, weighted by its share of the samples. The geometric
+// outputs (IdColour, Id, Depth, Motion) look only at face groups, so they never depend on whether
+// shadows were traced.
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -18,8 +19,9 @@
 namespace crackfx::render {
 namespace {
 
-constexpr int kMaxBehind = 3;        // layers seen through a partly transparent front face
-constexpr int kMaxSamples = 1 + 16;  // centre + edge samples
+constexpr int kMaxBehind = 3;          // layers seen through a partly transparent front face
+constexpr int kMaxSamples = 1 + 16;    // centre + edge samples
+constexpr int kShadowEdgeSamples = 4;  // at most, in a pixel on a shadow edge only
 
 // Sub-pixel sample offsets in 1/16 pixel from the pixel centre: the common MSAA patterns.
 constexpr int kPattern4[4][2] = {{-2, -6}, {6, -2}, {-6, 2}, {2, 6}};
@@ -279,13 +281,13 @@ void traceEdgeBands(const Context& ctx, int x, int y, int n, const Sample* sampl
     for (int k = 0; k < 5; ++k) {
       if (c.key(x + kNx[k], y + kNy[k]) != keys[s]) continue;
       const RayMask m = c.blockedAt(x + kNx[k], y + kNy[k]);
-      if (seen) agreed &= ~(m ^ value);
+      if (seen) agreed &= RayMask(~(m ^ value));
       value = seen ? value : m;
       seen = true;
     }
     if (!seen) agreed = 0;
     blocked[s] = value & agreed;
-    todo[s] = cast[s] & ~agreed;
+    todo[s] = cast[s] & RayMask(~agreed);
     if (todo[s] != 0) {
       origins[s] =
           surfaceOrigin(ctx.frame, keys[s], ctx.rays.direction(samples[s].px, samples[s].py));
@@ -329,10 +331,22 @@ PixelSamples pixelSamples(const Context& ctx, int x, int y) {
   const bool shadowEdge = c.shadows && (bandDiffers(c, x, y, -1, 0) || bandDiffers(c, x, y, 1, 0) ||
                                         bandDiffers(c, x, y, 0, -1) || bandDiffers(c, x, y, 0, 1));
   if (!p.geometricEdge && !shadowEdge) return p;
-  p.count = n + 1;
-  traceEdgeSamples(ctx, x, y, n, p.at + 1, p.keys + 1);
+  if (p.geometricEdge) {
+    p.count = n + 1;
+    traceEdgeSamples(ctx, x, y, n, p.at + 1, p.keys + 1);
+  } else {
+    // Only a shadow edge: as for any pixel inside a face, every sample sees its face. Band
+    // outlines are soft by design; 4 samples antialias them well at half the shadow rays.
+    const int m = std::min(n, kShadowEdgeSamples);
+    p.count = m + 1;
+    const int(*pattern)[2] = samplePattern(m);
+    for (int s = 1; s <= m; ++s) {
+      p.at[s] = {x + 0.5 + pattern[s - 1][0] / 16.0, y + 0.5 + pattern[s - 1][1] / 16.0};
+      p.keys[s] = p.keys[0];
+    }
+  }
   if (c.shadows) {
-    traceEdgeBands(ctx, x, y, n, p.at + 1, p.keys + 1, p.bands + 1);
+    traceEdgeBands(ctx, x, y, p.count - 1, p.at + 1, p.keys + 1, p.bands + 1);
   } else {
     std::fill(p.bands + 1, p.bands + p.count, 0);
   }

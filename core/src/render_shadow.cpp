@@ -51,10 +51,11 @@ std::vector<Vec2> convexHull(std::vector<Vec2> p) {
   return hull;
 }
 
-// Screen bounds (canonical pixels) of the part in front of the camera of a fragment's shadow on
-// the ground: the hull of its vertices dropped straight down and along every ray direction.
-Box2 groundShadowBounds(const std::vector<Vec3>& posed, const std::vector<Vec3>& rays,
-                        const Camera& camera) {
+// The outline on screen (canonical pixels) of the part in front of the camera of a fragment's
+// shadow on the ground: the hull of its vertices dropped straight down and along every ray
+// direction, clipped to the camera's near plane and projected (still convex).
+std::vector<Vec2> groundShadowOutline(const std::vector<Vec3>& posed, const std::vector<Vec3>& rays,
+                                      const Camera& camera) {
   std::vector<Vec2> xz;  // ground points (x, z)
   for (const Vec3& w : posed) {
     xz.push_back({w.x, w.z});
@@ -63,17 +64,17 @@ Box2 groundShadowBounds(const std::vector<Vec3>& posed, const std::vector<Vec3>&
   }
   const std::vector<Vec2> hull = convexHull(xz);
   auto depth = [&](Vec2 p) { return camera.depth({p.x, 0, p.y}) - kNearDepth; };
-  Box2 box;
+  std::vector<Vec2> outline;
   for (std::size_t i = 0; i < hull.size(); ++i) {  // the hull clipped to depth >= kNearDepth
     const Vec2 a = hull[i], b = hull[(i + 1) % hull.size()];
     const double da = depth(a), db = depth(b);
-    if (da >= 0) box.extend(camera.project({a.x, 0, a.y}));
+    if (da >= 0) outline.push_back(camera.project({a.x, 0, a.y}));
     if ((da < 0) != (db < 0)) {
       const Vec2 c = a + (b - a) * (da / (da - db));
-      box.extend(camera.project({c.x, 0, c.y}));
+      outline.push_back(camera.project({c.x, 0, c.y}));
     }
   }
-  return box;
+  return outline;
 }
 
 // How far along a ray from `a` fragment `b` can be.
@@ -102,9 +103,9 @@ void prepareShadows(const std::vector<std::vector<Vec3>>& posed, PosedScene& sce
   shadow.darkness = float(light.shadowDarkness);
   if (!shadow.enabled) return;
   shadow.rays = rayDirections(light, scene.settings.shadowSamples);
-  shadow.groundRays = (1u << shadow.rays.size()) - 1u;
+  shadow.groundRays = RayMask((1u << shadow.rays.size()) - 1u);
   if (shadow.rays.size() > 1) shadow.rays.push_back(towardLight(light));
-  shadow.faceRays = 1u << (shadow.rays.size() - 1);
+  shadow.faceRays = RayMask(1u << (shadow.rays.size() - 1));
 
   const Vec3 toLight = towardLight(light);
   const double spread = std::tan(0.5 * light.softnessDegrees * kPi / 180.0) * 1.01;
@@ -117,7 +118,7 @@ void prepareShadows(const std::vector<std::vector<Vec3>>& posed, PosedScene& sce
   std::vector<std::uint8_t> receives(scene.fragments.size(), 0);
   for (std::size_t a = 0; a < scene.fragments.size(); ++a) {
     FragmentState& f = scene.fragments[a];
-    f.groundShadow = groundShadowBounds(posed[a], shadow.rays, scene.camera);
+    f.groundShadow = groundShadowOutline(posed[a], shadow.rays, scene.camera);
     for (std::size_t b = 0; b < scene.fragments.size(); ++b) {
       if (b == a || !mayShadow(f, scene.fragments[b], toLight, spread)) continue;
       receives[a] = 1;
@@ -150,37 +151,38 @@ ShadowOrigin surfaceOrigin(const PosedScene& scene, int key, const Vec3& directi
   return origin;
 }
 
-int bandOfBlocked(int blocked, int rays, int bands) {
-  return (2 * blocked * bands + rays) / (2 * rays);
-}
-
 void traceBlocked(const PosedScene& scene, const ShadowOrigin* origins, const RayMask* todo,
                   int count, RayMask* blocked) {
-  ShadowPacket packet;
-  packet.count = count;
-  RayMask any = 0;
-  for (int i = 0; i < count; ++i) {
-    packet.ox[i] = float(origins[i].point.x);
-    packet.oy[i] = float(origins[i].point.y);
-    packet.oz[i] = float(origins[i].point.z);
-    packet.tfar[i] = float(origins[i].reach);
-    packet.own[i] = origins[i].own;
-    any |= todo[i];
-  }
   const auto& rays = scene.shadow.rays;
-  for (std::size_t j = 0; j < rays.size(); ++j) {
-    const RayMask bit = 1u << j;
-    if (!(any & bit)) continue;
-    for (int i = 0; i < count; ++i) packet.active[i] = (todo[i] & bit) != 0;
-    std::fill(packet.dx, packet.dx + count, float(rays[j].x));
-    std::fill(packet.dy, packet.dy + count, float(rays[j].y));
-    std::fill(packet.dz, packet.dz + count, float(rays[j].z));
+  ShadowPacket packet;
+  int point[kMaxPacket], ray[kMaxPacket];
+  auto trace = [&] {
     bool hit[kMaxPacket];
     scene.shadowBvh.occluded(packet, hit);
+    for (int i = 0; i < packet.count; ++i) {
+      if (hit[i]) blocked[point[i]] |= RayMask(1u << ray[i]);
+    }
+    packet.count = 0;
+  };
+  // Direction by direction, point by point: neighbouring lanes run alike.
+  packet.count = 0;
+  for (std::size_t j = 0; j < rays.size(); ++j) {
     for (int i = 0; i < count; ++i) {
-      if (hit[i]) blocked[i] |= bit;
+      if (!(todo[i] & (1u << j))) continue;
+      const int k = packet.count++;
+      point[k] = i, ray[k] = int(j);
+      packet.ox[k] = float(origins[i].point.x);
+      packet.oy[k] = float(origins[i].point.y);
+      packet.oz[k] = float(origins[i].point.z);
+      packet.dx[k] = float(rays[j].x), packet.dy[k] = float(rays[j].y);
+      packet.dz[k] = float(rays[j].z);
+      packet.tfar[k] = float(origins[i].reach);
+      packet.own[k] = origins[i].own;
+      packet.active[k] = true;
+      if (packet.count == kMaxPacket) trace();
     }
   }
+  if (packet.count > 0) trace();
 }
 
 std::uint8_t shadowBandAt(const PosedScene& scene, const ShadowOrigin& origin, RayMask rays) {
@@ -204,7 +206,7 @@ std::uint8_t shadowBandAt(const PosedScene& scene, const ShadowOrigin& origin, R
   scene.shadowBvh.occluded(packet, hit);
   RayMask blocked = 0;
   for (int i = 0; i < packet.count; ++i) {
-    if (hit[i]) blocked |= 1u << lane[i];
+    if (hit[i]) blocked |= RayMask(1u << lane[i]);
   }
   return bandOf(scene.shadow, rays, blocked);
 }

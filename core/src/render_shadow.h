@@ -27,22 +27,34 @@ struct ShadowOrigin {
 ShadowOrigin surfaceOrigin(const PosedScene& scene, int key, const Vec3& direction);
 
 // A set of ray directions: bit j for ShadowSetup::rays[j].
-using RayMask = std::uint32_t;
+using RayMask = std::uint16_t;  // at most 9 directions
 
 // Traces, for each of the `count` points (at most 16), the directions in todo[i], and sets
-// those found blocked in blocked[i] (other bits are left as they are). One packet per
-// direction, its lanes the points that trace it.
+// those found blocked in blocked[i] (other bits are left as they are). The rays are packed 16
+// to a packet in a fixed order (direction by direction, point by point), so the packets depend
+// only on the points and their todo sets.
 void traceBlocked(const PosedScene& scene, const ShadowOrigin* origins, const RayMask* todo,
                   int count, RayMask* blocked);
 // The band of one point casting the rays `rays`: one packet over them.
 std::uint8_t shadowBandAt(const PosedScene& scene, const ShadowOrigin& origin, RayMask rays);
 
 // `blocked` of `rays` directions blocked -> band: the nearest of bands + 1 even steps.
-int bandOfBlocked(int blocked, int rays, int bands);
+inline int bandOfBlocked(int blocked, int rays, int bands) {
+  return (2 * blocked * bands + rays) / (2 * rays);
+}
+
+// Set bits of a ray mask (the baseline x86-64 target has no popcount instruction).
+inline int countRays(RayMask m) {
+  unsigned v = m;
+  v = v - ((v >> 1) & 0x5555u);
+  v = (v & 0x3333u) + ((v >> 2) & 0x3333u);
+  v = (v + (v >> 4)) & 0x0f0fu;
+  return int((v + (v >> 8)) & 0x1fu);
+}
+
 // The band of a point casting `rays`, `blocked` of them blocked.
 inline std::uint8_t bandOf(const ShadowSetup& shadow, RayMask rays, RayMask blocked) {
-  return std::uint8_t(
-      bandOfBlocked(__builtin_popcount(blocked & rays), __builtin_popcount(rays), shadow.bands));
+  return std::uint8_t(bandOfBlocked(countRays(blocked & rays), countRays(rays), shadow.bands));
 }
 
 // How much shadow a band is: 0 (lit) to 1 (umbra).

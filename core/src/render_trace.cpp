@@ -32,6 +32,44 @@ void markBox(const Box2& box, bool everywhere, double scale, const CentreSamples
   }
 }
 
+// The x range of the convex polygon `outline` between heights y0 and y1, or false if it does
+// not reach there.
+bool xRangeBetween(const std::vector<Vec2>& outline, double y0, double y1, double& x0, double& x1) {
+  x0 = 1e300, x1 = -1e300;
+  const std::size_t n = outline.size();
+  for (std::size_t i = 0; i < n; ++i) {  // each edge clipped to the band
+    Vec2 a = outline[i], b = outline[(i + 1) % n];
+    if (a.y > b.y) std::swap(a, b);
+    if (b.y < y0 || a.y > y1) continue;
+    const double dy = b.y - a.y;
+    const Vec2 lo = dy > 0 && a.y < y0 ? a + (b - a) * ((y0 - a.y) / dy) : a;
+    const Vec2 hi = dy > 0 && b.y > y1 ? a + (b - a) * ((y1 - a.y) / dy) : b;
+    x0 = std::min({x0, lo.x, hi.x});
+    x1 = std::max({x1, lo.x, hi.x});
+  }
+  return x0 <= x1;
+}
+
+// Marks the blocks whose pixels (widened by a pixel, for safety) the convex outline (canonical
+// pixels) may touch, block row by block row.
+void markOutline(const std::vector<Vec2>& outline, double scale, const CentreSamples& c,
+                 std::vector<std::uint8_t>& mask) {
+  if (outline.empty()) return;
+  const PixelRect& a = c.apron;
+  for (int by = 0; by < c.blocksY; ++by) {
+    const double y0 = (c.by0 + by) * kBlock - 1.0, y1 = y0 + kBlock + 2.0;  // image pixels
+    double x0 = 0, x1 = 0;
+    if (!xRangeBetween(outline, y0 / scale, y1 / scale, x0, x1)) continue;
+    auto block = [&](double v) {
+      return floorDiv(int(std::clamp(std::floor(v), double(a.x1 - 1), double(a.x2))), kBlock);
+    };
+    const int bx0 = std::max(block(x0 * scale - 1) - c.bx0, 0);
+    const int bx1 = std::min(block(x1 * scale + 1) - c.bx0, c.blocksX - 1);
+    auto row = mask.begin() + std::ptrdiff_t(by) * c.blocksX;
+    if (bx0 <= bx1) std::fill(row + bx0, row + bx1 + 1, 1);
+  }
+}
+
 // The blocks some fragment's projected bounds may touch (a fragment partly behind the camera
 // marks every block), and those its ground shadow may touch.
 void markBlocks(const PosedScene& frame, double scale, CentreSamples& c) {
@@ -40,7 +78,7 @@ void markBlocks(const PosedScene& frame, double scale, CentreSamples& c) {
   c.blockGroundShadow.assign(blocks, 0);
   for (const FragmentState& f : frame.fragments) {
     markBox(f.screen, f.behindCamera, scale, c, c.blockTraced);
-    if (c.shadows) markBox(f.groundShadow, false, scale, c, c.blockGroundShadow);
+    if (c.shadows) markOutline(f.groundShadow, scale, c, c.blockGroundShadow);
   }
 }
 
@@ -106,9 +144,10 @@ void traceBlockRow(const PosedScene& frame, double scale, int by, CentreSamples&
       const int x = x0 + i % kBlock, y = y0 + i / kBlock;
       if (!a.contains(x, y)) continue;
       c.keys[c.index(x, y)] = keys[i];
-      c.blocked[c.index(x, y)] = blocked[i];
-      const RayMask cast = c.shadows ? shadowRaysOf(frame, c, keys[i], x, y) : 0;
-      c.bands[c.index(x, y)] = cast != 0 ? bandOf(frame.shadow, cast, blocked[i]) : 0;
+      if (!c.shadows) continue;
+      const RayMask cast = shadowRaysOf(frame, c, keys[i], x, y);
+      const int band = cast != 0 ? bandOf(frame.shadow, cast, blocked[i]) : 0;
+      c.shade[c.index(x, y)] = std::uint16_t(band << CentreSamples::kBandShift | blocked[i]);
     }
   }
 }
@@ -124,9 +163,9 @@ void traceCentres(const PosedScene& frame, const PixelRect& window, double scale
   c.blocksY = floorDiv(c.apron.y2 - 1, kBlock) - c.by0 + 1;
   c.shadows = shadows && frame.shadow.enabled;
   markBlocks(frame, scale, c);
-  c.keys.resize(std::size_t(c.apron.width()) * c.apron.height());
-  c.bands.assign(c.keys.size(), 0);
-  c.blocked.assign(c.keys.size(), 0);
+  const std::size_t pixels = std::size_t(c.apron.width()) * c.apron.height();
+  c.keys.reset(new int[pixels]);
+  c.shade.reset(c.shadows ? new std::uint16_t[pixels] : nullptr);
   parallelFor(c.blocksY, threads, [&](int by) { traceBlockRow(frame, scale, by, c); });
 }
 

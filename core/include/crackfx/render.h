@@ -64,7 +64,7 @@ struct RenderSettings {
   LightParams light;
   InkParams ink;
   int edgeSamples = 8;    // extra samples in pixels on a geometric or shadow edge: 0, 4, 8, 16
-  int shadowSamples = 4;  // shadow rays per ground point: 1, 4, 8 or 16 (1 when softness is 0)
+  int shadowSamples = 4;  // shadow rays per ground point: 1, 4 or 8 (1 when softness is 0)
 };
 RenderSettings defaultRenderSettings();
 Status validate(const RenderSettings& settings);
