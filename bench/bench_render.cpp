@@ -1,11 +1,16 @@
 // The fracture render at 1920x1080: ~300 prism fragments of a painted object covering about a
-// fifth of the frame, posed mid-fall. Stages: frame preparation (posing, face groups, BVH),
-// the BVH build alone, centre rays, shading (edge samples included), and the whole frame.
-// The argument is the thread count. Goal: the whole frame under 100 ms with 2 threads.
-// Edge samples: 8 (the default); the scene's object is painted with ink cracks along its cells.
+// fifth of the frame, posed mid-fall. Stages: frame preparation (posing, face groups, BVHs, the
+// shadow setup), the BVH build alone, centre rays (with and without shadow bands), shading (edge
+// samples included), and the whole frame without shadows, with shadows, and with shadows and
+// every output. The argument is the thread count.
+//
+// Goal: shadows at most double the frame's render time. BM_ShadowCost renders the frame without
+// and with shadows alternately in each iteration and reports the ratio of their process CPU
+// times, so that a busy machine slows both alike. Edge samples: 8 (the default); the object is
+// painted with ink cracks along its cells.
 #include <benchmark/benchmark.h>
 
-#include <cstring>
+#include <ctime>
 
 #include "crackfx/render.h"
 #include "render_passes.h"
@@ -16,16 +21,42 @@ namespace {
 
 constexpr int kWidth = 1920, kHeight = 1080;
 
+RenderSettings withShadows(bool on) {
+  RenderSettings s = defaultRenderSettings();
+  if (!on) s.light.shadowDarkness = 0.0;
+  return s;
+}
+
 struct BenchScene {
   render::TestShatter shatter = render::makeTestShatter(kWidth, kHeight, 390, 11);
-  std::vector<Pose> poses = render::scatteredPoses(shatter.fragments, 0.5, 3);
-  RenderSettings settings = defaultRenderSettings();
-  Image out{kWidth, kHeight, 4};
+  FramePoses poses;
+  Image beauty{kWidth, kHeight, 4}, fragments{kWidth, kHeight, 4}, shadow{kWidth, kHeight, 1};
+  Image idColour{kWidth, kHeight, 4}, id{kWidth, kHeight, 1}, depth{kWidth, kHeight, 1};
+  Image motion{kWidth, kHeight, 2};
 
+  BenchScene() {
+    poses.poses = render::scatteredPoses(shatter.fragments, 0.5, 3);
+    poses.later = render::scatteredPoses(shatter.fragments, 0.51, 3);
+  }
   int triangles() const {
     int n = 0;
     for (const Fragment& f : shatter.fragments) n += int(f.triangles.size());
     return n;
+  }
+  RenderTargets beautyOnly() {
+    RenderTargets t;
+    t.beauty = ImageView::of(beauty);
+    return t;
+  }
+  RenderTargets all() {
+    RenderTargets t = beautyOnly();
+    t.fragments = ImageView::of(fragments);
+    t.shadow = ImageView::of(shadow);
+    t.idColour = ImageView::of(idColour);
+    t.id = ImageView::of(id);
+    t.depth = ImageView::of(depth);
+    t.motion = ImageView::of(motion);
+    return t;
   }
 };
 
@@ -34,10 +65,10 @@ BenchScene& scene() {
   return s;
 }
 
-std::shared_ptr<const FractureFrame> prepared() {
+std::shared_ptr<const FractureFrame> prepared(bool shadows) {
   std::shared_ptr<const FractureFrame> frame;
   BenchScene& s = scene();
-  if (!prepareFractureFrame(s.shatter.view(), s.poses, s.settings, frame)) std::abort();
+  if (!prepareFractureFrame(s.shatter.view(), s.poses, withShadows(shadows), frame)) std::abort();
   return frame;
 }
 
@@ -48,7 +79,7 @@ void sceneCounters(benchmark::State& state) {
 
 void BM_PrepareFrame(benchmark::State& state) {
   scene();  // built before timing
-  for (auto _ : state) benchmark::DoNotOptimize(prepared());
+  for (auto _ : state) benchmark::DoNotOptimize(prepared(state.range(0) != 0));
   sceneCounters(state);
 }
 
@@ -60,7 +91,7 @@ void BM_BvhBuild(benchmark::State& state) {
     const Fragment& f = s.shatter.fragments[i];
     const std::uint32_t base = std::uint32_t(xyz.size() / 3);
     for (const Vec3& v : f.vertices) {
-      const Vec3 w = transform(s.poses[i], v);
+      const Vec3 w = transform(s.poses.poses[i], v);
       xyz.insert(xyz.end(), {float(w.x), float(w.y), float(w.z)});
     }
     for (const auto& t : f.triangles) {
@@ -74,72 +105,130 @@ void BM_BvhBuild(benchmark::State& state) {
   sceneCounters(state);
 }
 
+const PixelRect kWindow{0, 0, kWidth, kHeight};
+
+// Arguments: threads, shadows (0/1).
 void BM_TraceCentres(benchmark::State& state) {
-  const auto frame = prepared();
-  const PixelRect window{0, 0, kWidth, kHeight};
+  const bool shadows = state.range(1) != 0;
+  const auto frame = prepared(shadows);
   for (auto _ : state) {
     render::CentreSamples centres;
-    render::traceCentres(*frame, window, 1.0, int(state.range(0)), centres);
-    benchmark::DoNotOptimize(centres.keys.data());
+    render::traceCentres(frame->at, kWindow, 1.0, int(state.range(0)), shadows, centres);
+    benchmark::DoNotOptimize(centres.keys.get());
   }
 }
 
+// Arguments: threads, shadows (0/1). Counters: covered and edge pixels (geometric or shadow).
 void BM_ShadeWindow(benchmark::State& state) {
-  const auto frame = prepared();
-  const PixelRect window{0, 0, kWidth, kHeight};
+  const bool shadows = state.range(1) != 0;
+  const auto frame = prepared(shadows);
   render::CentreSamples centres;
-  render::traceCentres(*frame, window, 1.0, 1, centres);
-  int edges = 0, covered = 0;
+  render::traceCentres(frame->at, kWindow, 1.0, 1, shadows, centres);
+  int edges = 0, covered = 0, shadowed = 0, casting = 0, castingGround = 0, shadowedGround = 0;
   for (int y = 0; y < kHeight; ++y) {
     for (int x = 0; x < kWidth; ++x) {
-      const int k = centres.key(x, y);
+      const int k = centres.key(x, y), b = centres.band(x, y);
       covered += k >= 0;
+      shadowed += b > 0;
+      casting += (render::shadowRaysOf(frame->at, centres, k, x, y) != 0);
+      castingGround += k < 0 && (render::shadowRaysOf(frame->at, centres, k, x, y) != 0);
+      shadowedGround += k < 0 && b > 0;
       edges += centres.key(x - 1, y) != k || centres.key(x + 1, y) != k ||
-               centres.key(x, y - 1) != k || centres.key(x, y + 1) != k;
+               centres.key(x, y - 1) != k || centres.key(x, y + 1) != k ||
+               centres.band(x - 1, y) != b || centres.band(x + 1, y) != b ||
+               centres.band(x, y - 1) != b || centres.band(x, y + 1) != b;
     }
   }
-  Image& out = scene().out;
+  const render::Outputs outputs{scene().beautyOnly(), nullptr, 1.0};
   for (auto _ : state) {
-    render::shadeWindow(*frame, centres, window, 1.0, int(state.range(0)), ImageView::of(out));
+    render::shadeWindow(frame->at, centres, kWindow, 1.0, int(state.range(0)), outputs);
     benchmark::ClobberMemory();
   }
   state.counters["covered%"] = 100.0 * covered / (kWidth * kHeight);
+  state.counters["shadowed%"] = 100.0 * shadowed / (kWidth * kHeight);
+  state.counters["casting%"] = 100.0 * casting / (kWidth * kHeight);
+  state.counters["castingGround%"] = 100.0 * castingGround / (kWidth * kHeight);
+  state.counters["shadowedGround%"] = 100.0 * shadowedGround / (kWidth * kHeight);
   state.counters["edge%"] = 100.0 * edges / (kWidth * kHeight);
 }
 
+// Arguments: threads, mode (0: no shadows, 1: shadows, 2: shadows and every output).
 void BM_WholeFrame(benchmark::State& state) {
   BenchScene& s = scene();
+  const int mode = int(state.range(1));
+  const RenderSettings settings = withShadows(mode > 0);
+  const RenderTargets targets = mode == 2 ? s.all() : s.beautyOnly();
   for (auto _ : state) {
-    const Status st = renderFracture(s.shatter.view(), s.poses, s.settings, s.out.rect(), 1.0,
-                                     int(state.range(0)), ImageView::of(s.out));
+    const Status st = renderFracture(s.shatter.view(), s.poses, settings, kWindow, 1.0,
+                                     int(state.range(0)), targets);
     if (!st) std::abort();
     benchmark::ClobberMemory();
   }
   sceneCounters(state);
 }
 
-BENCHMARK(BM_PrepareFrame)->Unit(benchmark::kMillisecond)->UseRealTime();
+double processSeconds() {
+  timespec t;
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+  return double(t.tv_sec) + 1e-9 * double(t.tv_nsec);
+}
+
+// The goal's measure: each iteration renders the whole frame without, then with shadows (and
+// then with every output), timing each by process CPU time.
+void BM_ShadowCost(benchmark::State& state) {
+  BenchScene& s = scene();
+  const int threads = int(state.range(0));
+  double plain = 0, shadowed = 0, everything = 0;
+  auto run = [&](bool shadows, const RenderTargets& t) {
+    const double start = processSeconds();
+    if (!renderFracture(s.shatter.view(), s.poses, withShadows(shadows), kWindow, 1.0, threads,
+                        t)) {
+      std::abort();
+    }
+    return processSeconds() - start;
+  };
+  for (auto _ : state) {
+    plain += run(false, s.beautyOnly());
+    shadowed += run(true, s.beautyOnly());
+    everything += run(true, s.all());
+  }
+  const double n = double(state.iterations());
+  state.counters["plainCpuMs"] = 1e3 * plain / n;
+  state.counters["shadowCpuMs"] = 1e3 * shadowed / n;
+  state.counters["allOutputsCpuMs"] = 1e3 * everything / n;
+  state.counters["shadowRatio"] = shadowed / plain;
+  state.counters["allOutputsRatio"] = everything / plain;
+}
+
+BENCHMARK(BM_PrepareFrame)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_BvhBuild)->Unit(benchmark::kMillisecond)->UseRealTime();
 // CPU columns are the whole process's CPU time: on a busy machine real time with 2 threads says
 // how much of the second core was free, CPU time how much work a frame is.
 BENCHMARK(BM_TraceCentres)
-    ->Arg(1)
-    ->Arg(2)
+    ->Args({1, 0})
+    ->Args({1, 1})
+    ->Args({2, 1})
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime()
     ->MeasureProcessCPUTime();
 BENCHMARK(BM_ShadeWindow)
-    ->Arg(1)
-    ->Arg(2)
+    ->Args({1, 0})
+    ->Args({1, 1})
+    ->Args({2, 1})
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime()
     ->MeasureProcessCPUTime();
 BENCHMARK(BM_WholeFrame)
-    ->Arg(1)
-    ->Arg(2)
+    ->Args({1, 0})
+    ->Args({1, 1})
+    ->Args({1, 2})
+    ->Args({2, 0})
+    ->Args({2, 1})
+    ->Args({2, 2})
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime()
     ->MeasureProcessCPUTime();
+BENCHMARK(BM_ShadowCost)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 }  // namespace
 }  // namespace crackfx
