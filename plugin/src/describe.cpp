@@ -26,7 +26,10 @@ OfxStatus describe(OfxImageEffectHandle descriptor) {
 
   p.setStrings(kOfxImageEffectPropSupportedContexts,
                {kOfxImageEffectContextGeneral, kOfxImageEffectContextFilter});
-  p.setStrings(kOfxImageEffectPropSupportedPixelDepths, {kOfxBitDepthFloat});
+  // Float is asked for in the clip preferences; 8 and 16-bit are converted, for hosts that
+  // work in them.
+  p.setStrings(kOfxImageEffectPropSupportedPixelDepths,
+               {kOfxBitDepthFloat, kOfxBitDepthShort, kOfxBitDepthByte});
   p.set(kOfxImageEffectPluginPropSingleInstance, 0);
   // crackfx::renderFrame may run concurrently (its caches are locked); it threads itself.
   p.set(kOfxImageEffectPluginRenderThreadSafety, kOfxImageEffectRenderFullySafe);

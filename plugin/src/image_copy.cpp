@@ -1,6 +1,7 @@
 #include "image_copy.h"
 
 #include <algorithm>
+#include <cstdint>
 #include <cstring>
 #include <string>
 
@@ -16,14 +17,75 @@ int componentCount(const char* components) {
   return 0;
 }
 
+int depthBytes(const char* depth) {
+  if (depth == nullptr) return 0;
+  if (std::strcmp(depth, kOfxBitDepthFloat) == 0) return 4;
+  if (std::strcmp(depth, kOfxBitDepthShort) == 0) return 2;
+  if (std::strcmp(depth, kOfxBitDepthByte) == 0) return 1;
+  return 0;
+}
+
 namespace {
 
-const float* rowAt(const OfxPixels& px, int y) {
-  const auto* base = static_cast<const unsigned char*>(px.data);
-  return reinterpret_cast<const float*>(base + std::ptrdiff_t(y - px.bounds.y1) * px.rowBytes);
+const unsigned char* rowAt(const OfxPixels& px, int y) {
+  return static_cast<const unsigned char*>(px.data) +
+         std::ptrdiff_t(y - px.bounds.y1) * px.rowBytes;
+}
+
+// Sample i of a row, as a float.
+float sampleAt(const unsigned char* row, std::ptrdiff_t i, int bytes) {
+  switch (bytes) {
+    case 1:
+      return float(row[i]) * (1.0f / 255.0f);
+    case 2: {
+      std::uint16_t v;
+      std::memcpy(&v, row + 2 * i, sizeof v);
+      return float(v) * (1.0f / 65535.0f);
+    }
+    default: {
+      float v;
+      std::memcpy(&v, row + 4 * i, sizeof v);
+      return v;
+    }
+  }
+}
+
+void storeSample(unsigned char* row, std::ptrdiff_t i, int bytes, float v) {
+  if (bytes == 4) {
+    std::memcpy(row + 4 * i, &v, sizeof v);
+    return;
+  }
+  const float top = bytes == 1 ? 255.0f : 65535.0f;
+  const float clamped = v > 0 ? (v < 1 ? v : 1.0f) : 0.0f;  // NaN -> 0
+  const auto q = static_cast<std::uint32_t>(clamped * top + 0.5f);
+  if (bytes == 1) {
+    row[i] = static_cast<unsigned char>(q);
+  } else {
+    const auto s = static_cast<std::uint16_t>(q);
+    std::memcpy(row + 2 * i, &s, sizeof s);
+  }
 }
 
 }  // namespace
+
+Status checkLayout(OfxPixels& px, const char* clipLabel, std::string& note) {
+  const std::ptrdiff_t width = std::ptrdiff_t(px.bounds.x2) - px.bounds.x1;
+  if (width <= 0 || px.bounds.y2 <= px.bounds.y1 || px.components == 0) return Status::success();
+  const std::ptrdiff_t row = px.rowBytes < 0 ? -px.rowBytes : px.rowBytes;
+  if (row >= width * px.components * px.bytesPerSample) return Status::success();
+  for (int bytes : {2, 1}) {
+    if (bytes < px.bytesPerSample && row == width * px.components * bytes) {
+      note = std::string(clipLabel) + ": the host's pixels are " + std::to_string(8 * bytes) +
+             "-bit though it says otherwise; they are read as " + std::to_string(8 * bytes) +
+             "-bit";
+      px.bytesPerSample = bytes;
+      return Status::success();
+    }
+  }
+  return Status::error(std::string(clipLabel) +
+                       ": the host's image rows are shorter than its pixels need; check the "
+                       "node's bit depth and channels");
+}
 
 Status copyToImage(const OfxPixels& px, const char* clipLabel, Image& out) {
   const std::string clip = clipLabel;
@@ -34,6 +96,9 @@ Status copyToImage(const OfxPixels& px, const char* clipLabel, Image& out) {
   if (px.components != 1 && px.components != 3 && px.components != 4) {
     return Status::error(clip + ": unsupported channels; give it an RGBA or Alpha image");
   }
+  if (px.bytesPerSample != 1 && px.bytesPerSample != 2 && px.bytesPerSample != 4) {
+    return Status::error(clip + ": unsupported bit depth; give it 8-bit, 16-bit or float pixels");
+  }
   if (px.data == nullptr && px.bounds.x2 > px.bounds.x1 && px.bounds.y2 > px.bounds.y1) {
     return Status::error(clip + ": the host gave an image without pixel data");
   }
@@ -42,21 +107,34 @@ Status copyToImage(const OfxPixels& px, const char* clipLabel, Image& out) {
   // Only pixels both supplied and inside the frame [0, width) x [0, height).
   const int x1 = std::max(px.bounds.x1, 0), x2 = std::min(px.bounds.x2, width);
   const int y1 = std::max(px.bounds.y1, 0), y2 = std::min(px.bounds.y2, height);
+  const int n = px.components;
   for (int y = y1; y < y2; ++y) {
-    const float* src = rowAt(px, y) + std::ptrdiff_t(x1 - px.bounds.x1) * px.components;
+    const unsigned char* row = rowAt(px, y);
     float* dst = out.at(x1, y);
-    if (px.components == 3) {
-      for (int x = x1; x < x2; ++x, src += 3, dst += 4) {
-        dst[0] = src[0];
-        dst[1] = src[1];
-        dst[2] = src[2];
-        dst[3] = 1.0f;
-      }
-    } else if (x2 > x1) {
-      std::memcpy(dst, src, std::size_t(x2 - x1) * std::size_t(channels) * sizeof(float));
+    if (px.bytesPerSample == 4 && n == channels) {  // the common case: a plain copy
+      std::memcpy(dst, row + std::ptrdiff_t(x1 - px.bounds.x1) * n * 4,
+                  std::size_t(std::max(0, x2 - x1)) * std::size_t(channels) * sizeof(float));
+      continue;
+    }
+    for (int x = x1; x < x2; ++x, dst += channels) {
+      const std::ptrdiff_t i = std::ptrdiff_t(x - px.bounds.x1) * n;
+      for (int c = 0; c < n; ++c) dst[c] = sampleAt(row, i + c, px.bytesPerSample);
+      if (n == 3) dst[3] = 1.0f;
     }
   }
   return Status::success();
+}
+
+void copyFromImage(const Image& src, int originX, int originY, const OfxRectI& window,
+                   const OfxPixels& dst) {
+  for (int y = window.y1; y < window.y2; ++y) {
+    auto* row = const_cast<unsigned char*>(rowAt(dst, y));
+    const float* in = src.at(window.x1 - originX, y - originY);
+    for (int x = window.x1; x < window.x2; ++x, in += 4) {
+      const std::ptrdiff_t i = std::ptrdiff_t(x - dst.bounds.x1) * 4;
+      for (int c = 0; c < 4; ++c) storeSample(row, i + c, dst.bytesPerSample, in[c]);
+    }
+  }
 }
 
 }  // namespace crackfx::ofx

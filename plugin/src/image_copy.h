@@ -2,6 +2,7 @@
 #pragma once
 
 #include <cstddef>
+#include <string>
 
 #include "crackfx/image.h"
 #include "crackfx/status.h"
@@ -9,14 +10,18 @@
 
 namespace crackfx::ofx {
 
-// What an OFX image handle says about its pixels (float samples only).
+// What an OFX image handle says about its pixels.
 struct OfxPixels {
   const void* data = nullptr;   // kOfxImagePropData: pixel (bounds.x1, bounds.y1)
   OfxRectI bounds{0, 0, 0, 0};  // kOfxImagePropBounds, pixel coordinates
   OfxRectI rod{0, 0, 0, 0};     // kOfxImagePropRegionOfDefinition, pixel coordinates
   std::ptrdiff_t rowBytes = 0;  // kOfxImagePropRowBytes, may be negative
   int components = 0;           // 1 (Alpha), 3 (RGB) or 4 (RGBA)
+  int bytesPerSample = 4;       // 1 (kOfxBitDepthByte), 2 (Short) or 4 (Float)
 };
+
+// Bytes per sample of a kOfxBitDepth* string; 0 if unknown (or Half, which we do not take).
+int depthBytes(const char* depth);
 
 // Number of float samples per pixel of a kOfxImageComponent* string; 0 if unknown.
 int componentCount(const char* components);
@@ -25,6 +30,18 @@ int componentCount(const char* components);
 // region of definition (x2, y2); pixels the host did not supply (outside `bounds`) are
 // transparent black. Alpha images give 1 channel, RGB and RGBA give 4 (RGB gets alpha 1).
 // Fails, naming `clipLabel`, when the image has no pixels or an unsupported layout.
+// Checks that rows hold what the depth and components say, so no copy reads or writes past a
+// row. A host whose rows are exactly as long as 8 or 16-bit pixels while it says float (some
+// hosts ignore the depth the effect asks for but still report it) is read at the depth its rows
+// show, with a warning in `note`; any other mismatch fails, naming `clipLabel`.
+Status checkLayout(OfxPixels& pixels, const char* clipLabel, std::string& note);
+
+// 8 and 16-bit samples are scaled to [0, 1].
 Status copyToImage(const OfxPixels& pixels, const char* clipLabel, Image& out);
+
+// Writes `window` of `src` (4 channels, pixel (x, y) of the frame at src.at(x - origin.x, ...))
+// into an RGBA output image of any depth: float as is, 8 and 16-bit clamped to [0, 1], rounded.
+void copyFromImage(const Image& src, int originX, int originY, const OfxRectI& window,
+                   const OfxPixels& dst);
 
 }  // namespace crackfx::ofx

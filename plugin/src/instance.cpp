@@ -3,6 +3,7 @@
 #include <memory>
 #include <string>
 
+#include "messages.h"
 #include "suites.h"
 
 namespace crackfx::ofx {
@@ -36,6 +37,8 @@ Instance* instanceOf(OfxImageEffectHandle handle) {
   return static_cast<Instance*>(effectProperties(handle).getPointer(kOfxPropInstanceData));
 }
 
+// CreateInstance may answer only OK, Failed, ErrFatal or ErrMemory: anything else the host's
+// suites report becomes Failed, with a message saying what was missing.
 OfxStatus createInstance(OfxImageEffectHandle handle) {
   auto instance = std::make_unique<Instance>();
   instance->handle = handle;
@@ -46,14 +49,21 @@ OfxStatus createInstance(OfxImageEffectHandle handle) {
     OfxImageClipHandle clip = nullptr;
     if (OfxStatus s = suites().imageEffect->clipGetHandle(handle, spec.name, &clip, nullptr);
         s != kOfxStatOK) {
-      return s;
+      if (s == kOfxStatErrMemory) return s;
+      postError(handle, std::string("the host did not create the ") + spec.name +
+                            " clip; recreate the node");
+      return kOfxStatFailed;
     }
     instance->clips[static_cast<std::size_t>(spec.id)] = clip;
   }
-  if (OfxStatus s = fetchParamHandles(handle, instance->params); s != kOfxStatOK) return s;
-  if (OfxStatus s = props.set(kOfxPropInstanceData, static_cast<void*>(instance.get()));
-      s != kOfxStatOK) {
-    return s;
+  if (OfxStatus s = fetchParamHandles(handle, instance->params); s != kOfxStatOK) {
+    if (s == kOfxStatErrMemory) return s;
+    postError(handle, "the host gave the effect no parameters; recreate the node");
+    return kOfxStatFailed;
+  }
+  if (props.set(kOfxPropInstanceData, static_cast<void*>(instance.get())) != kOfxStatOK) {
+    postError(handle, "the host cannot keep the effect's instance data; recreate the node");
+    return kOfxStatFailed;
   }
   instance.release();  // owned by the host's instance now; freed in destroyInstance
   return kOfxStatOK;
@@ -89,10 +99,10 @@ OfxStatus getRegionOfDefinition(Instance& instance, const Properties& inArgs,
   if (!instance.connected(ClipId::Source)) return kOfxStatReplyDefault;
   OfxRectD rod{0, 0, 0, 0};
   const OfxTime time = inArgs.getDouble(kOfxPropTime);
-  if (OfxStatus s = suites().imageEffect->clipGetRegionOfDefinition(instance.clip(ClipId::Source),
-                                                                    time, &rod);
-      s != kOfxStatOK) {
-    return s;
+  // Without the Source's region the host's default (the Source's, or the inputs' union) holds.
+  if (suites().imageEffect->clipGetRegionOfDefinition(instance.clip(ClipId::Source), time, &rod) !=
+      kOfxStatOK) {
+    return kOfxStatReplyDefault;
   }
   const double values[4] = {rod.x1, rod.y1, rod.x2, rod.y2};
   outArgs.setDoubles(kOfxImageEffectPropRegionOfDefinition, values, 4);

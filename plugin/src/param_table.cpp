@@ -437,6 +437,14 @@ Settings defaultSettings(int frameWidth, int frameHeight) {
   Settings s;
   s.effect = defaultEffectParams(frameWidth, frameHeight);
   if (s.effect.impacts.size() < std::size_t(kMaxImpacts)) s.effect.impacts.resize(kMaxImpacts);
+  // Spare impact slots sit where their handles are described (hosts show them there).
+  for (const ParamDef& def : paramTable()) {
+    if (!def.normalisedSpot) continue;
+    ParamValue spot;
+    spot.v[0] = def.normalisedSpot->x * frameWidth;
+    spot.v[1] = def.normalisedSpot->y * frameHeight;
+    writeField(def, spot, s);
+  }
   return s;
 }
 

@@ -1,5 +1,6 @@
 #include "params_ofx.h"
 
+#include <algorithm>
 #include <cfloat>
 #include <climits>
 #include <cmath>
@@ -126,15 +127,19 @@ void describeValue(const Properties& p, const ParamDef& def, const ParamValue& v
   }
 }
 
-OfxStatus defineGroups(OfxParamSetHandle paramSet) {
+// A host that cannot make some parameter type (a group, a string) still gets the effect: the
+// parameter is left out and keeps its default. Only running out of memory stops the describe.
+OfxStatus defineGroups(OfxParamSetHandle paramSet, std::vector<std::string>& defined) {
   for (const GroupDef& group : paramGroups()) {
     OfxPropertySetHandle handle = nullptr;
     OfxStatus status =
         suites().parameter->paramDefine(paramSet, kOfxParamTypeGroup, group.name, &handle);
-    if (status != kOfxStatOK) return status;
+    if (status == kOfxStatErrMemory) return status;
+    if (status != kOfxStatOK) continue;
     Properties p(handle);
     p.set(kOfxPropLabel, group.label);
     p.set(kOfxParamPropGroupOpen, group.open ? 1 : 0);
+    defined.push_back(group.name);
   }
   return kOfxStatOK;
 }
@@ -160,17 +165,21 @@ OfxStatus describeParams(OfxImageEffectHandle descriptor) {
   if (OfxStatus s = suites().imageEffect->getParamSet(descriptor, &paramSet); s != kOfxStatOK) {
     return s;
   }
-  if (OfxStatus s = defineGroups(paramSet); s != kOfxStatOK) return s;
+  std::vector<std::string> groups;
+  if (OfxStatus s = defineGroups(paramSet, groups); s != kOfxStatOK) return s;
   Settings defaults = defaultSettings(kReferenceWidth, kReferenceHeight);
   for (const ParamDef& def : paramTable()) {
     OfxPropertySetHandle handle = nullptr;
     OfxStatus status =
         suites().parameter->paramDefine(paramSet, ofxType(def.kind), def.name, &handle);
-    if (status != kOfxStatOK) return status;
+    if (status == kOfxStatErrMemory) return status;
+    if (status != kOfxStatOK) continue;
     Properties p(handle);
     p.set(kOfxPropLabel, def.label);
     p.set(kOfxParamPropHint, def.hint);
-    p.set(kOfxParamPropParent, def.group);
+    if (std::find(groups.begin(), groups.end(), def.group) != groups.end()) {
+      p.set(kOfxParamPropParent, def.group);
+    }
     p.set(kOfxParamPropAnimates, def.animates ? 1 : 0);
     describeValue(p, def, readField(def, defaults));
   }
@@ -186,8 +195,9 @@ OfxStatus fetchParamHandles(OfxImageEffectHandle instance, ParamHandles& out) {
   out.handles.clear();
   for (const ParamDef& def : paramTable()) {
     OfxParamHandle handle = nullptr;
-    OfxStatus s = suites().parameter->paramGetHandle(paramSet, def.name, &handle, nullptr);
-    if (s != kOfxStatOK) return s;
+    if (suites().parameter->paramGetHandle(paramSet, def.name, &handle, nullptr) != kOfxStatOK) {
+      handle = nullptr;  // the host could not make it: the entry keeps its default
+    }
     out.handles.push_back(handle);
   }
   return kOfxStatOK;
@@ -226,20 +236,36 @@ OfxStatus readValue(OfxParamHandle h, const ParamDef& def, OfxTime t, ParamValue
 
 }  // namespace
 
+// Hard limits of numeric entries (a host should clamp; not every host does).
+void clampToRange(const ParamDef& def, ParamValue& value) {
+  if (def.kind != ParamKind::Real && def.kind != ParamKind::Integer) return;
+  if (!(value.v[0] == value.v[0])) return;  // NaN: core's validate() names it
+  value.v[0] = std::clamp(value.v[0], def.range.min, def.range.max);
+}
+
 Status readSettings(const ParamHandles& params, OfxTime time, int frameWidth, int frameHeight,
-                    Settings& out) {
+                    double pixelAspect, Settings& out, Diagnostics& diagnostics) {
   const std::vector<ParamDef>& table = paramTable();
   if (params.handles.size() != table.size()) {
     return Status::error("the effect's parameters were not set up; recreate the node");
   }
+  if (!(pixelAspect > 0) || !std::isfinite(pixelAspect)) pixelAspect = 1.0;
   out = defaultSettings(frameWidth, frameHeight);
+  std::string unreadable;
   for (std::size_t i = 0; i < table.size(); ++i) {
     ParamValue value;
-    if (readValue(params.handles[i], table[i], time, value) != kOfxStatOK) {
-      return Status::error(std::string("parameter '") + table[i].label +
-                           "' could not be read from the host; reset it or recreate the node");
+    if (params.handles[i] == nullptr ||
+        readValue(params.handles[i], table[i], time, value) != kOfxStatOK) {
+      unreadable += std::string(unreadable.empty() ? "" : ", ") + table[i].label;
+      continue;
     }
+    clampToRange(table[i], value);
+    if (table[i].kind == ParamKind::Point) value.v[0] /= pixelAspect;
     writeField(table[i], value, out);
+  }
+  if (!unreadable.empty()) {
+    diagnostics.warn("the host did not provide these parameters, their defaults are used: " +
+                     unreadable);
   }
   return Status::success();
 }

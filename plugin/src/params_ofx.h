@@ -14,17 +14,22 @@ namespace crackfx::ofx {
 // defaults) and, on hosts with paged layout, one page holding them all.
 OfxStatus describeParams(OfxImageEffectHandle descriptor);
 
-// One handle per table entry, in table order.
+// One handle per table entry, in table order; null where the host has no such parameter (a
+// limited host may lack a parameter type): that entry keeps core's default.
 struct ParamHandles {
   std::vector<OfxParamHandle> handles;
 };
 
-// kOfxActionCreateInstance: looks every table entry up in the instance.
+// kOfxActionCreateInstance: looks every table entry up in the instance. Fails only without a
+// parameter set at all.
 OfxStatus fetchParamHandles(OfxImageEffectHandle instance, ParamHandles& out);
 
-// Every parameter's value at `time` (frames) over core's defaults for this frame size (canonical
-// pixels), so fields without an entry still get core's default.
+// Every parameter's value at `time` (frames) over core's defaults for this frame size (core
+// pixels), so fields without an entry still get core's default. Values outside an entry's hard
+// limits are clamped into them (a host should have done so). `pixelAspect`: OFX canonical x is
+// pixel x times the pixel aspect ratio; core works in square full-resolution pixels, so handle
+// positions are divided by it. A value the host cannot give keeps its default, with a warning.
 Status readSettings(const ParamHandles& params, OfxTime time, int frameWidth, int frameHeight,
-                    Settings& out);
+                    double pixelAspect, Settings& out, Diagnostics& diagnostics);
 
 }  // namespace crackfx::ofx

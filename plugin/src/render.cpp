@@ -1,5 +1,6 @@
 #include "render.h"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <new>
@@ -44,17 +45,24 @@ OfxRectI rectProperty(const Properties& props, const char* name) {
   return {v[0], v[1], v[2], v[3]};
 }
 
-Status describePixels(const FetchedImage& image, const char* clipLabel, OfxPixels& out) {
+// Float is what the effect asks for; hosts that hand out 8 or 16-bit images anyway are served
+// through a conversion.
+Status describePixels(const FetchedImage& image, const char* clipLabel, OfxPixels& out,
+                      Diagnostics& diagnostics) {
   const Properties props = image.props();
-  if (props.getString(kOfxImageEffectPropPixelDepth) != kOfxBitDepthFloat) {
+  out.bytesPerSample = depthBytes(props.getString(kOfxImageEffectPropPixelDepth).c_str());
+  if (out.bytesPerSample == 0) {
     return Status::error(std::string(clipLabel) +
-                         ": the host gave non-float pixels; set the clip to 32-bit float");
+                         ": the host gave pixels of an unsupported depth; set the clip to float");
   }
   out.data = props.getPointer(kOfxImagePropData);
   out.bounds = rectProperty(props, kOfxImagePropBounds);
   out.rod = rectProperty(props, kOfxImagePropRegionOfDefinition);
   out.rowBytes = props.getInt(kOfxImagePropRowBytes);
   out.components = componentCount(props.getString(kOfxImageEffectPropComponents).c_str());
+  std::string note;
+  if (Status s = checkLayout(out, clipLabel, note); !s) return s;
+  if (!note.empty()) diagnostics.warn(note);
   return Status::success();
 }
 
@@ -69,7 +77,7 @@ struct Inputs {
   }
 };
 
-Status fetchInputs(const Instance& instance, OfxTime time, Inputs& in) {
+Status fetchInputs(const Instance& instance, OfxTime time, Inputs& in, Diagnostics& diagnostics) {
   for (const ClipSpec& spec : clipSpecs()) {
     if (spec.id == ClipId::Output || !instance.connected(spec.id)) continue;
     const auto i = static_cast<std::size_t>(spec.id);
@@ -77,23 +85,18 @@ Status fetchInputs(const Instance& instance, OfxTime time, Inputs& in) {
     if (s == kOfxStatErrMemory) throw std::bad_alloc();
     if (s != kOfxStatOK || !in.fetched[i].valid()) continue;  // no image here: as unconnected
     OfxPixels pixels;
-    if (Status st = describePixels(in.fetched[i], spec.label, pixels); !st) return st;
+    if (Status st = describePixels(in.fetched[i], spec.label, pixels, diagnostics); !st) return st;
     in.images[i].emplace();
     if (Status st = copyToImage(pixels, spec.label, *in.images[i]); !st) return st;
   }
   return Status::success();
 }
 
-Status outputView(const FetchedImage& out, ImageView& view) {
-  OfxPixels pixels;
-  if (Status s = describePixels(out, "Output", pixels); !s) return s;
+Status outputPixels(const FetchedImage& out, OfxPixels& pixels, Diagnostics& diagnostics) {
+  if (Status s = describePixels(out, "Output", pixels, diagnostics); !s) return s;
   if (pixels.components != 4) {
     return Status::error("Output: the host asked for non-RGBA output; set the node to RGBA");
   }
-  view.data = static_cast<float*>(const_cast<void*>(pixels.data));
-  view.bounds = {pixels.bounds.x1, pixels.bounds.y1, pixels.bounds.x2, pixels.bounds.y2};
-  view.rowBytes = pixels.rowBytes;
-  view.channels = 4;
   return Status::success();
 }
 
@@ -118,8 +121,16 @@ std::string joined(const std::vector<std::string>& sentences) {
   return text;
 }
 
-// Renders into `view`; also reports warnings through `diagnostics`.
-Status renderInto(Instance& instance, const Properties& inArgs, const ImageView& view,
+// The pixel aspect ratio of the plate (canonical x = pixel x x PAR / render scale).
+double pixelAspect(const Inputs& in) {
+  const FetchedImage& source = in.fetched[static_cast<std::size_t>(ClipId::Source)];
+  const double par = source.props().getDouble(kOfxImagePropPixelAspectRatio, 1.0);
+  return par > 0 && std::isfinite(par) ? par : 1.0;
+}
+
+// Renders the render window into the output image; also reports warnings through
+// `diagnostics`.
+Status renderInto(Instance& instance, const Properties& inArgs, const OfxPixels& output,
                   Diagnostics& diagnostics) {
   const OfxTime time = inArgs.getDouble(kOfxPropTime);
   double scale[2] = {1.0, 1.0};
@@ -127,7 +138,7 @@ Status renderInto(Instance& instance, const Properties& inArgs, const ImageView&
   const OfxRectI window = rectProperty(inArgs, kOfxImageEffectPropRenderWindow);
 
   Inputs in;
-  if (Status s = fetchInputs(instance, time, in); !s) return s;
+  if (Status s = fetchInputs(instance, time, in, diagnostics); !s) return s;
   const Image* source = in.image(ClipId::Source);
   if (source == nullptr) {
     return Status::error("Source: no image at this frame; connect the plate to Source");
@@ -149,7 +160,9 @@ Status renderInto(Instance& instance, const Properties& inArgs, const ImageView&
   Settings settings;
   const int frameWidth = int(std::lround(source->width / scale[0]));
   const int frameHeight = int(std::lround(source->height / scale[0]));
-  if (Status s = readSettings(instance.params, time, frameWidth, frameHeight, settings); !s) {
+  if (Status s = readSettings(instance.params, time, frameWidth, frameHeight, pixelAspect(in),
+                              settings, diagnostics);
+      !s) {
     return s;
   }
 
@@ -157,7 +170,25 @@ Status renderInto(Instance& instance, const Properties& inArgs, const ImageView&
   request.time = effectSeconds(time, settings.startFrame, frameRate(instance));
   request.window = {window.x1, window.y1, window.x2, window.y2};
   request.threads = hostThreads();
-  return renderFrame(inputs, settings.effect, request, view, &diagnostics);
+  if (output.bytesPerSample == 4) {
+    ImageView view;
+    view.data = static_cast<float*>(const_cast<void*>(output.data));
+    view.bounds = {output.bounds.x1, output.bounds.y1, output.bounds.x2, output.bounds.y2};
+    view.rowBytes = output.rowBytes;
+    view.channels = 4;
+    return renderFrame(inputs, settings.effect, request, view, &diagnostics);
+  }
+  // An 8 or 16-bit output: render the window in float, then convert.
+  const PixelRect clipped = request.window.intersect(
+      {output.bounds.x1, output.bounds.y1, output.bounds.x2, output.bounds.y2});
+  Image buffer(std::max(1, clipped.width()), std::max(1, clipped.height()), 4);
+  ImageView view = ImageView::of(buffer);
+  view.bounds = {clipped.x1, clipped.y1, clipped.x1 + buffer.width, clipped.y1 + buffer.height};
+  request.window = clipped;
+  if (Status s = renderFrame(inputs, settings.effect, request, view, &diagnostics); !s) return s;
+  copyFromImage(buffer, clipped.x1, clipped.y1, {clipped.x1, clipped.y1, clipped.x2, clipped.y2},
+                output);
+  return Status::success();
 }
 
 }  // namespace
@@ -167,12 +198,12 @@ OfxStatus render(Instance& instance, const Properties& inArgs) {
   OfxStatus fetched = output.fetch(instance.clip(ClipId::Output), inArgs.getDouble(kOfxPropTime));
   if (fetched == kOfxStatErrMemory) return kOfxStatErrMemory;
   Status status;
-  ImageView view;
+  OfxPixels pixels;
   Diagnostics diagnostics;
   if (fetched != kOfxStatOK || !output.valid()) {
     status = Status::error("Output: the host gave no image to render into; render again");
-  } else if (status = outputView(output, view); status) {
-    status = renderInto(instance, inArgs, view, diagnostics);
+  } else if (status = outputPixels(output, pixels, diagnostics); status) {
+    status = renderInto(instance, inArgs, pixels, diagnostics);
   }
   if (!status) {
     postError(instance.handle, status.message());

@@ -1,6 +1,8 @@
 // OFX image memory to crackfx::Image: bounds, offsets, negative row bytes, components.
 #include <gtest/gtest.h>
 
+#include <cstdint>
+#include <string>
 #include <vector>
 
 #include "image_copy.h"
@@ -105,6 +107,66 @@ TEST(ImageCopy, ComponentNames) {
   EXPECT_EQ(componentCount(kOfxImageComponentAlpha), 1);
   EXPECT_EQ(componentCount(kOfxImageComponentNone), 0);
   EXPECT_EQ(componentCount(nullptr), 0);
+}
+
+}  // namespace
+}  // namespace crackfx::ofx
+
+namespace crackfx::ofx {
+namespace {
+
+TEST(ImageCopy, EightAndSixteenBitSamplesBecomeUnitFloatsAndBack) {
+  const unsigned char bytes[8] = {0, 51, 255, 255, 128, 0, 0, 64};
+  OfxPixels px;
+  px.data = bytes;
+  px.bounds = px.rod = {0, 0, 2, 1};
+  px.rowBytes = 8;
+  px.components = 4;
+  px.bytesPerSample = 1;
+  Image image;
+  ASSERT_TRUE(copyToImage(px, "Source", image));
+  EXPECT_FLOAT_EQ(image.at(0, 0)[1], 0.2f);
+  EXPECT_FLOAT_EQ(image.at(0, 0)[3], 1.0f);
+  EXPECT_FLOAT_EQ(image.at(1, 0)[3], 64.0f / 255.0f);
+
+  std::uint16_t shorts[4] = {0, 0, 0, 0};
+  OfxPixels out;
+  out.data = shorts;
+  out.bounds = out.rod = {0, 0, 1, 1};
+  out.rowBytes = 8;
+  out.components = 4;
+  out.bytesPerSample = 2;
+  Image src(1, 1, 4);
+  src.pixels = {0.5f, 2.0f, -1.0f, 1.0f};
+  copyFromImage(src, 0, 0, {0, 0, 1, 1}, out);
+  EXPECT_EQ(shorts[0], 32768);  // 0.5 x 65535 rounded
+  EXPECT_EQ(shorts[1], 65535);  // clamped
+  EXPECT_EQ(shorts[2], 0);
+  EXPECT_EQ(shorts[3], 65535);
+}
+
+TEST(ImageCopy, RowsTooShortForTheSaidDepthAreReadAtTheDepthTheyShowOrRefused) {
+  OfxPixels px;
+  px.bounds = px.rod = {0, 0, 720, 576};
+  px.components = 4;
+  px.bytesPerSample = 4;  // "float", but rows of 8-bit RGBA
+  px.rowBytes = 720 * 4;
+  std::string note;
+  ASSERT_TRUE(checkLayout(px, "Source", note));
+  EXPECT_EQ(px.bytesPerSample, 1);
+  EXPECT_NE(note.find("8-bit"), std::string::npos);
+
+  px.bytesPerSample = 4;
+  px.rowBytes = 720 * 4 * 4;  // consistent: untouched
+  note.clear();
+  ASSERT_TRUE(checkLayout(px, "Source", note));
+  EXPECT_EQ(px.bytesPerSample, 4);
+  EXPECT_TRUE(note.empty());
+
+  px.rowBytes = 1000;  // neither: never read past a row
+  const Status s = checkLayout(px, "FrontMatte", note);
+  EXPECT_FALSE(s.ok());
+  EXPECT_NE(s.message().find("FrontMatte"), std::string::npos);
 }
 
 }  // namespace
