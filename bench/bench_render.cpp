@@ -23,7 +23,7 @@ constexpr int kWidth = 1920, kHeight = 1080;
 
 RenderSettings withShadows(bool on) {
   RenderSettings s = defaultRenderSettings();
-  if (!on) s.light.shadowDarkness = 0.0;
+  s.light.shadowDarkness = on ? 0.5 : 0.0;
   return s;
 }
 

@@ -48,7 +48,7 @@ Status validate(const RenderSettings& s) {
     return Status::error("Shadow Softness is " + num(l.softnessDegrees) +
                          " degrees: set it between 0 (hard edges) and 20");
   }
-  if (!(0.5 * l.softnessDegrees < l.elevationDegrees)) {
+  if (l.shadowDarkness > 0 && !(0.5 * l.softnessDegrees < l.elevationDegrees)) {
     return Status::error("Shadow Softness is " + num(l.softnessDegrees) +
                          " degrees with the light " + num(l.elevationDegrees) +
                          " degrees up: part of the light would be under the horizon, lower the "

@@ -30,6 +30,12 @@ Ring clipHalfPlane(const Ring& ring, Vec2 n, double c) {
 
 }  // namespace
 
+RenderSettings settingsWithShadows(double darkness) {
+  RenderSettings s = defaultRenderSettings();
+  s.light.shadowDarkness = darkness;
+  return s;
+}
+
 Camera makeTestCamera(int frameWidth, int frameHeight, double fovDegrees, double height,
                       double pitchDegrees) {
   Camera c;

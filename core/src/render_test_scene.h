@@ -14,6 +14,9 @@
 
 namespace crackfx::render {
 
+// The default settings with shadows on at the given darkness.
+RenderSettings settingsWithShadows(double darkness = 0.5);
+
 // A camera `height` metres above the ground looking towards -z, pitched down by `pitchDegrees`,
 // with the given horizontal field of view.
 Camera makeTestCamera(int frameWidth, int frameHeight, double fovDegrees, double height,

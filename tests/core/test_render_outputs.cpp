@@ -47,7 +47,7 @@ bool sameBits(const Image& a, const Image& b) {
 struct Fixture {
   render::TestShatter shatter = render::makeTestShatter(kW, kH, 70, 5);
   FramePoses poses;
-  RenderSettings settings = defaultRenderSettings();
+  RenderSettings settings = render::settingsWithShadows();
 
   Fixture() {
     // Half-transparent strips in the texture, so front faces also show what is behind them.
@@ -204,8 +204,8 @@ struct MovingBox {
     s.texture[0] = &texture;
     s.background = &background;
     Outputs o;
-    const Status st =
-        renderFracture(s, poses, defaultRenderSettings(), {0, 0, kW, kH}, 1.0, 1, o.targets());
+    const Status st = renderFracture(s, poses, render::settingsWithShadows(), {0, 0, kW, kH}, 1.0,
+                                     1, o.targets());
     EXPECT_TRUE(st.ok()) << st.message();
     return o;
   }

@@ -38,7 +38,7 @@ struct BoxOnGround {
   std::vector<Fragment> fragments;
   Image texture = flat(kW, kH, 0.8f, 0.2f, 0.2f);
   Image background = flat(kW, kH, 0.3f, 0.6f, 0.3f);
-  RenderSettings settings = defaultRenderSettings();
+  RenderSettings settings = render::settingsWithShadows();
   Vec3 centre{0.3, 0.3, -3.5};
   Vec3 half{0.3, 0.3, 0.3};
 
@@ -240,7 +240,7 @@ TEST(RenderShadows, BlockedRaysRoundToTheNearestBand) {
 }
 
 TEST(RenderShadows, TheLightMustBeAboveTheHorizon) {
-  RenderSettings s = defaultRenderSettings();
+  RenderSettings s = render::settingsWithShadows();
   for (double elevation : {0.0, -10.0, 90.5}) {
     s.light.elevationDegrees = elevation;
     const Status st = validate(s);
@@ -254,6 +254,15 @@ TEST(RenderShadows, TheLightMustBeAboveTheHorizon) {
   const Status st = validate(s);
   ASSERT_FALSE(st.ok());
   EXPECT_NE(st.message().find("Shadow Softness"), std::string::npos) << st.message();
+  s.light.shadowDarkness = 0.0;  // no shadows: the softness does not matter
+  EXPECT_TRUE(validate(s).ok());
+}
+
+TEST(RenderShadows, ShadowsAreOffByDefault) {
+  EXPECT_EQ(defaultRenderSettings().light.shadowDarkness, 0.0);
+  BoxOnGround scene;
+  scene.settings = defaultRenderSettings();
+  EXPECT_EQ(matteSum(scene.shadow()), 0.0);
 }
 
 TEST(RenderShadows, BadShadowSettingsFailNamingTheSetting) {
@@ -372,7 +381,7 @@ struct StackedBoxes {
   std::vector<Fragment> fragments;
   Image texture = flat(kW, kH, 0.9f, 0.9f, 0.9f);
   Image background = flat(kW, kH, 0.2f, 0.3f, 0.6f);
-  RenderSettings settings = defaultRenderSettings();
+  RenderSettings settings = render::settingsWithShadows();
   std::vector<Pose> poses;
 
   StackedBoxes() {
@@ -432,7 +441,7 @@ TEST(RenderShadows, FrontFacesAtRestStayUnshadowed) {
 // (the one to crossfade with the painted shadow) falls on the ground beside it.
 TEST(RenderShadows, TheIntactObjectCastsAShadowButNotOnItself) {
   render::TestShatter t = render::makeTestShatter(kW, kH, 40, 3);
-  const RenderSettings settings = defaultRenderSettings();
+  const RenderSettings settings = render::settingsWithShadows();
   Image beauty(kW, kH, 4), matte(kW, kH, 1), fragments(kW, kH, 4);
   RenderTargets targets;
   targets.beauty = ImageView::of(beauty);

@@ -48,9 +48,12 @@ struct LightParams {
   int bands = 3;                   // flat tones per colour (1: no shading)
   double bandContrast = 0.45;      // darkest band = (1 - contrast) x the side colour
   double softnessDegrees = 3.0;    // the light's angular diameter: 0 = hard shadow edges
-  double shadowDarkness = 0.5;     // opacity of a full shadow, 0..1 (0: no shadows are traced)
-  int shadowBands = 2;             // flat shadow tones above none: the umbra and (2 and more)
-                                   // lighter steps across the penumbra, 1..8
+  // Opacity of a full shadow, 0..1; 0 traces no shadows. Off by default: the effect turns them
+  // on as it fades out the painted shadow (so the first fracture frame still matches the last
+  // crack frame); 0.5 reads well.
+  double shadowDarkness = 0.0;
+  int shadowBands = 2;  // flat shadow tones above none: the umbra and (2 and more)
+                        // lighter steps across the penumbra, 1..8
 };
 
 // A thin ink line along the edges of side and back faces (front faces carry the drawn cracks).
