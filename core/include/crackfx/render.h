@@ -11,7 +11,7 @@
 // may report a different triangle for a ray exactly on a shared edge. So the ray tracer runs on
 // AVX2 by default on every CPU that has it (AVX2 and AVX-512 farm nodes then give the same
 // bits), at a measured cost on AVX-512 machines of about 12 ms per 1080p frame in primary rays
-// and about 30% in shadow rays.
+// and 30% in shadow rays: about 15% of a whole frame.
 // The environment variable CRACKFX_EMBREE_ISA overrides it: native (Embree's fastest for the
 // CPU), avx512, avx2, avx, sse4.2 or sse2; a CPU without AVX2 gets Embree's own choice, which
 // matches only machines like it.
@@ -52,8 +52,9 @@ struct LightParams {
   // on as it fades out the painted shadow (so the first fracture frame still matches the last
   // crack frame); 0.5 reads well.
   double shadowDarkness = 0.0;
-  int shadowBands = 2;  // flat shadow tones above none: the umbra and (2 and more)
-                        // lighter steps across the penumbra, 1..8
+  // Flat shadow tones, 1..8: 1 = one tone, its outline at the middle of the penumbra; 2 = the
+  // umbra and a half tone across the penumbra; n = n even steps.
+  int shadowBands = 2;
 };
 
 // A thin ink line along the edges of side and back faces (front faces carry the drawn cracks).
@@ -120,8 +121,10 @@ Status prepareFractureFrame(const FractureScene& scene, const std::vector<Pose>&
 // (the rays are shared). A view with data == nullptr is not computed. Each view's bounds must
 // cover the render window; its `channels` must be as stated. Image pixels, as the window.
 //
-// Compositing: Beauty = Fragments over (Background darkened by shadowDarkness x Shadow), exactly
-// (the Shadow matte is the ground's shadow behind the fragments, not reduced by their cover).
+// Compositing: Beauty = Fragments over (Background darkened by shadowDarkness x Shadow), to
+// float rounding (the Shadow matte is the ground's shadow behind the fragments, not reduced by
+// their cover). The "front-most sample" of Id, Depth and Motion is the pixel centre's, or on a
+// geometric edge the nearest to the camera of its samples.
 struct RenderTargets {
   ImageView beauty;     // 4: premultiplied RGBA, the fragments over the shadowed background
   ImageView fragments;  // 4: premultiplied RGBA, the fragments alone (their shadows on each
