@@ -341,7 +341,6 @@ void poseFragment(const Fragment& f, const Pose& pose, const Vec3& toLight, Pose
   FragmentState state;
   state.id = f.id;
   state.layer = f.layer;
-  state.rotation = q;
   state.toRest = multiply(normalized(f.rest.rotation), conjugate(q));
   state.translation = pose.translation;
   state.restTranslation = f.rest.translation;

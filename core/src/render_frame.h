@@ -45,7 +45,6 @@ struct Edge {
 struct FragmentState {
   int id = 0;  // Fragment::id
   int layer = 0;
-  Quat rotation;     // posed, body to world
   Quat toRest;       // rotation from the posed frame back to the rest pose
   Vec3 translation;  // posed centre of mass, metres
   Vec3 restTranslation;

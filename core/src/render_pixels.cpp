@@ -77,6 +77,11 @@ struct Sample {
   double px, py;
 };
 
+// Sample s of a pattern in pixel (x, y).
+Sample subSample(int x, int y, const int (*pattern)[2], int s) {
+  return {x + 0.5 + pattern[s][0] / 16.0, y + 0.5 + pattern[s][1] / 16.0};
+}
+
 // What one sample sees, front to back: the fragments' colour (premultiplied, composited front
 // over back), how much of what lies beyond them shows through, and what that is.
 struct Layers {
@@ -251,7 +256,7 @@ void traceEdgeSamples(const Context& ctx, int x, int y, int n, Sample* samples, 
   std::copy(ctx.origin, ctx.origin + 3, packet.origin);
   bool ground[kMaxPacket];
   for (int s = 0; s < n; ++s) {
-    samples[s] = {x + 0.5 + pattern[s][0] / 16.0, y + 0.5 + pattern[s][1] / 16.0};
+    samples[s] = subSample(x, y, pattern, s);
     const Vec3 d = ctx.rays.direction(samples[s].px, samples[s].py);
     packet.tfar[s] = float(ctx.rays.groundDistance(d, ground[s]));
     packet.dx[s] = float(d.x), packet.dy[s] = float(d.y), packet.dz[s] = float(d.z);
@@ -341,7 +346,7 @@ PixelSamples pixelSamples(const Context& ctx, int x, int y) {
     p.count = m + 1;
     const int(*pattern)[2] = samplePattern(m);
     for (int s = 1; s <= m; ++s) {
-      p.at[s] = {x + 0.5 + pattern[s - 1][0] / 16.0, y + 0.5 + pattern[s - 1][1] / 16.0};
+      p.at[s] = subSample(x, y, pattern, s - 1);
       p.keys[s] = p.keys[0];
     }
   }
