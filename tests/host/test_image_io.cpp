@@ -146,6 +146,51 @@ TEST_F(ImageIoTest, MattesAreRawDataAndLumaMattesGetAlpha) {
   EXPECT_NEAR(r.rgba.at(0, 0)[0], (128 / 255.0) * (128 / 255.0), 1e-6);  // premultiplied grey
 }
 
+// An alpha-only file (`oiiotool in.exr --ch A`) is black with its alpha, pixel by pixel: no
+// colour taken from a neighbour, nothing read past the last pixel (ASan checks that).
+TEST_F(ImageIoTest, AlphaOnlyFilesAreBlackWithTheirAlpha) {
+  auto out = OIIO::ImageOutput::create("openexr");
+  ASSERT_TRUE(out);
+  OIIO::ImageSpec spec(3, 2, 1, OIIO::TypeDesc::FLOAT);
+  spec.channelnames = {"A"};
+  spec.alpha_channel = 0;
+  std::vector<float> alphas = {0.1f, 0.2f, 0.3f, 0.4f, 0.5f, 1.0f};  // rows top first
+  ASSERT_TRUE(out->open(dir + "/a.exr", spec));
+  ASSERT_TRUE(out->write_image(OIIO::TypeDesc::FLOAT, alphas.data()));
+  out->close();
+  for (bool matte : {false, true}) {
+    ReadResult r = read("a.exr", matte);
+    ASSERT_EQ(r.rgba.width, 3);
+    ASSERT_EQ(r.rgba.height, 2);
+    for (int i = 0; i < 6; ++i) {
+      const float* p = r.rgba.at(i % 3, 1 - i / 3);
+      EXPECT_EQ(p[0], 0.0f) << "pixel " << i << (matte ? " (matte)" : "");
+      EXPECT_EQ(p[1], 0.0f) << "pixel " << i;
+      EXPECT_EQ(p[2], 0.0f) << "pixel " << i;
+      EXPECT_EQ(p[3], alphas[std::size_t(i)]) << "pixel " << i;
+    }
+  }
+}
+
+// Grey and alpha (two channels): grey premultiplied by its own alpha, not by the neighbour's.
+TEST_F(ImageIoTest, GreyAndAlphaFilesKeepEachPixel) {
+  auto out = OIIO::ImageOutput::create("openexr");
+  ASSERT_TRUE(out);
+  OIIO::ImageSpec spec(2, 1, 2, OIIO::TypeDesc::FLOAT);
+  spec.channelnames = {"Y", "A"};
+  spec.alpha_channel = 1;
+  std::vector<float> values = {0.25f, 0.5f, 0.75f, 1.0f};
+  ASSERT_TRUE(out->open(dir + "/ya.exr", spec));
+  ASSERT_TRUE(out->write_image(OIIO::TypeDesc::FLOAT, values.data()));
+  out->close();
+  ReadResult r = read("ya.exr");
+  EXPECT_EQ(r.rgba.at(0, 0)[0], 0.25f);  // EXR colour is associated already: kept as is
+  EXPECT_EQ(r.rgba.at(0, 0)[2], 0.25f);
+  EXPECT_EQ(r.rgba.at(0, 0)[3], 0.5f);
+  EXPECT_EQ(r.rgba.at(1, 0)[1], 0.75f);
+  EXPECT_EQ(r.rgba.at(1, 0)[3], 1.0f);
+}
+
 TEST_F(ImageIoTest, ColourSpaceOverrideAndRec709) {
   writeFile("v.png", 1, 1, 3, OIIO::TypeDesc::UINT8, {128 / 255.f, 128 / 255.f, 128 / 255.f});
   EXPECT_NEAR(read("v.png", false, "raw").rgba.at(0, 0)[0], 128 / 255.0, 1e-6);

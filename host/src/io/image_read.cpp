@@ -37,27 +37,28 @@ Status fileProblem(const ReadRequest& request) {
   return Status::success();
 }
 
-// Expands the file's channels to straight (unassociated) RGBA; returns the alpha-present flag.
+// Expands the file's channels to straight (unassociated) RGBA. Colour comes from the channels
+// that are not alpha: the first three of them, or one as grey. A file with no colour channel
+// (alpha only, e.g. `oiiotool in.exr --ch A`) is black with that alpha, as a compositor reads
+// it: a premultiplied holdout (Nuke shows it so; OpenEXR's RGBA reader fills missing colour
+// with 0). Alpha comes from the alpha channel; without one, a matte is a luma matte and
+// anything else is opaque.
 void toRgba(const std::vector<float>& src, int nchannels, int alphaChannel, bool matte,
             std::size_t pixels, std::vector<float>* rgba) {
   rgba->assign(pixels * 4, 0.0f);
+  int colour[3] = {-1, -1, -1};  // the file channel of R, G, B (-1: none, stays 0)
+  int found = 0;
+  for (int k = 0; k < nchannels && found < 3; ++k) {
+    if (k != alphaChannel) colour[found++] = k;
+  }
+  if (found > 0 && found < 3) colour[1] = colour[2] = colour[0];  // grey
   for (std::size_t i = 0; i < pixels; ++i) {
     const float* s = src.data() + i * std::size_t(nchannels);
     float* d = rgba->data() + i * 4;
-    int colourChannels = alphaChannel >= 0 ? nchannels - 1 : nchannels;
-    if (colourChannels >= 3) {
-      int c = 0;
-      for (int k = 0; k < nchannels && c < 3; ++k) {
-        if (k != alphaChannel) d[c++] = s[k];
-      }
-    } else {
-      float grey = s[alphaChannel == 0 ? 1 : 0];
-      d[0] = d[1] = d[2] = grey;
-    }
+    for (int c = 0; c < 3; ++c) d[c] = colour[c] >= 0 ? s[colour[c]] : 0.0f;
     if (alphaChannel >= 0) {
       d[3] = s[alphaChannel];
     } else {
-      // A matte without alpha is a luma matte; anything else is opaque.
       d[3] = matte ? d[0] : 1.0f;
     }
   }
@@ -113,7 +114,8 @@ Status readImage(const ColourConfig& colour, const ReadRequest& request, ReadRes
                           : request.colourSpace;
 
   std::vector<float> rgba;
-  toRgba(file, spec.nchannels, spec.alpha_channel, request.matte, pixels, &rgba);
+  int alphaChannel = spec.alpha_channel < spec.nchannels ? spec.alpha_channel : -1;
+  toRgba(file, spec.nchannels, alphaChannel, request.matte, pixels, &rgba);
 
   bool convert = !colour.isData(space);
   if (convert && !straight) {  // associated file data: unpremultiply, convert, premultiply
