@@ -111,6 +111,25 @@ TEST_F(ParamSuiteTest, DefinesOnceAndRejectsUnknownTypes) {
             kOfxStatErrUnknown);
 }
 
+// OFX 1.5 makes the interact minimum size double x 2 (the preferred size stays int x 2);
+// Support-library plug-ins read it with propGetDouble and set it with propSetInt.
+TEST_F(ParamSuiteTest, InteractSizesHaveTheTypesOfTheSpecification) {
+  const OfxPropertySuiteV1* props = propertySuiteV1();
+  OfxPropertySetHandle amount = descriptor.find("amount")->props().handle();
+  double size[2] = {0, 0};
+  ASSERT_EQ(props->propGetDoubleN(amount, kOfxParamPropInteractMinimumSize, 2, size), kOfxStatOK);
+  EXPECT_EQ(size[0], 10.0);
+  EXPECT_EQ(size[1], 10.0);
+  EXPECT_EQ(props->propSetInt(amount, kOfxParamPropInteractMinimumSize, 1, 24), kOfxStatOK);
+  EXPECT_EQ(descriptor.find("amount")->props().doubles(kOfxParamPropInteractMinimumSize),
+            (std::vector<double>{10.0, 24.0}));
+  int preferred[2] = {0, 0};
+  ASSERT_EQ(props->propGetIntN(amount, kOfxParamPropInteractPreferedSize, 2, preferred),
+            kOfxStatOK);
+  EXPECT_EQ(preferred[1], 10);
+  EXPECT_EQ(descriptor.find("amount")->props().intAt(kOfxParamPropInteractPreferedSize, 1), 10);
+}
+
 TEST_F(ParamSuiteTest, InstanceStartsAtTheDefault) {
   double v = 0;
   ASSERT_EQ(suite->paramGetValue(get("amount"), &v), kOfxStatOK);

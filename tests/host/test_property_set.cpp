@@ -2,6 +2,7 @@
 // status codes of the specification, and the host's own properties.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <string>
 
 #include "ofx/host.h"
@@ -80,11 +81,44 @@ TEST_F(PropertySuiteTest, UnknownPropertiesAnswerErrUnknown) {
   EXPECT_EQ(suite->propReset(handle, "nope"), kOfxStatErrUnknown);
 }
 
-TEST_F(PropertySuiteTest, WrongTypeAnswersErrValue) {
+// Int and double properties take and give either number type, as hosts on other libraries do
+// (the Support library sets the double interact minimum size with propSetInt).
+TEST_F(PropertySuiteTest, NumbersCrossBetweenIntAndDouble) {
   double d = 0;
-  EXPECT_EQ(suite->propGetDouble(handle, "count", 0, &d), kOfxStatErrValue);
+  EXPECT_EQ(suite->propGetDouble(handle, "count", 0, &d), kOfxStatOK);
+  EXPECT_EQ(d, 7.0);
+  int i = 0;
+  EXPECT_EQ(suite->propGetInt(handle, "size", 1, &i), kOfxStatOK);
+  EXPECT_EQ(i, 3);  // 2.5 to the nearest int (half away from zero)
+  EXPECT_EQ(suite->propSetInt(handle, "size", 0, 4), kOfxStatOK);
+  EXPECT_EQ(set.doubleAt("size", 0), 4.0);  // stored as a double
+  EXPECT_EQ(suite->propSetDouble(handle, "count", 0, 8.6), kOfxStatOK);
+  EXPECT_EQ(set.intAt("count"), 9);  // stored as an int
+  double both[2] = {0, 0};
+  EXPECT_EQ(suite->propGetDoubleN(handle, "count", 1, both), kOfxStatOK);
+  EXPECT_EQ(both[0], 9.0);
+  const int ints[2] = {1, 2};
+  EXPECT_EQ(suite->propSetIntN(handle, "size", 2, ints), kOfxStatOK);
+  EXPECT_EQ(set.doubles("size"), (std::vector<double>{1.0, 2.0}));
+  // The index rules still hold, and a double with no nearest int is refused.
+  EXPECT_EQ(suite->propGetDouble(handle, "count", 1, &d), kOfxStatErrBadIndex);
+  EXPECT_EQ(suite->propSetInt(handle, "size", 2, 1), kOfxStatErrBadIndex);
+  EXPECT_EQ(suite->propSetDouble(handle, "count", 0, std::nan("")), kOfxStatErrValue);
+  EXPECT_EQ(suite->propSetDouble(handle, "count", 0, 1e12), kOfxStatErrValue);
+  set.setDoubles("size", {-3e10, 1.0});
+  EXPECT_EQ(suite->propGetInt(handle, "size", 0, &i), kOfxStatErrValue);
+  EXPECT_EQ(set.intAt("count"), 9);  // unchanged by the refused sets
+}
+
+TEST_F(PropertySuiteTest, StringsAndPointersDoNotConvert) {
   EXPECT_EQ(suite->propSetString(handle, "count", 0, "7"), kOfxStatErrValue);
-  EXPECT_EQ(suite->propSetInt(handle, "size", 0, 1), kOfxStatErrValue);
+  char* text = nullptr;
+  EXPECT_EQ(suite->propGetString(handle, "size", 0, &text), kOfxStatErrValue);
+  int i = 0;
+  EXPECT_EQ(suite->propGetInt(handle, "names", 0, &i), kOfxStatErrValue);
+  double d = 0;
+  EXPECT_EQ(suite->propGetDouble(handle, "data", 0, &d), kOfxStatErrValue);
+  EXPECT_EQ(suite->propSetPointer(handle, "count", 0, nullptr), kOfxStatErrValue);
 }
 
 TEST_F(PropertySuiteTest, ResetRestoresDefaults) {

@@ -1,5 +1,8 @@
 #include "ofx/property_set.h"
 
+#include <climits>
+#include <cmath>
+
 #include "ofx/debug.h"
 
 namespace crackfx::host {
@@ -58,6 +61,13 @@ void resizeTo(PropValues& v, PropType type, std::size_t n) {
       v.ints.resize(n, 0);
       break;
   }
+}
+
+// The nearest int to `v`; false when there is none (not a number, or outside the int range).
+bool nearestInt(double v, int* out) {
+  if (!std::isfinite(v) || v <= double(INT_MIN) - 0.5 || v >= double(INT_MAX) + 0.5) return false;
+  *out = int(std::lround(v));
+  return true;
 }
 
 }  // namespace
@@ -171,10 +181,25 @@ OfxStatus PropertySet::setPointer(const char* name, int index, void* value) {
 OfxStatus PropertySet::setString(const char* name, int index, const char* value) {
   return setValue<std::string>(name, PropType::String, index, value ? value : "");
 }
+// Numbers cross between int and double properties the way hosts built on other libraries let
+// them (plug-ins disagree with each other about a few types, e.g. the interact sizes): an int
+// becomes the exact double, a double the nearest int when it has one.
 OfxStatus PropertySet::setDouble(const char* name, int index, double value) {
+  const Property* p = find(name);
+  if (p && p->type == PropType::Int) {
+    int converted = 0;
+    if (!nearestInt(value, &converted)) return kOfxStatErrValue;
+    debugLog("set of int property %s on %s as double", name, what_.c_str());
+    return setValue<int>(name, PropType::Int, index, converted);
+  }
   return setValue<double>(name, PropType::Double, index, value);
 }
 OfxStatus PropertySet::setInt(const char* name, int index, int value) {
+  const Property* p = find(name);
+  if (p && p->type == PropType::Double) {
+    debugLog("set of double property %s on %s as int", name, what_.c_str());
+    return setValue<double>(name, PropType::Double, index, double(value));
+  }
   return setValue<int>(name, PropType::Int, index, value);
 }
 OfxStatus PropertySet::getPointer(const char* name, int index, void** value) const {
@@ -193,9 +218,23 @@ OfxStatus PropertySet::getString(const char* name, int index, char** value) cons
   return kOfxStatOK;
 }
 OfxStatus PropertySet::getDouble(const char* name, int index, double* value) const {
+  const Property* p = find(name);
+  if (p && p->type == PropType::Int) {
+    int v = 0;
+    OfxStatus status = getValue<int>(name, PropType::Int, index, &v);
+    if (status == kOfxStatOK) *value = double(v);
+    return status;
+  }
   return getValue<double>(name, PropType::Double, index, value);
 }
 OfxStatus PropertySet::getInt(const char* name, int index, int* value) const {
+  const Property* p = find(name);
+  if (p && p->type == PropType::Double) {
+    double v = 0.0;
+    OfxStatus status = getValue<double>(name, PropType::Double, index, &v);
+    if (status != kOfxStatOK) return status;
+    return nearestInt(v, value) ? kOfxStatOK : kOfxStatErrValue;
+  }
   return getValue<int>(name, PropType::Int, index, value);
 }
 

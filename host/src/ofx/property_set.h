@@ -50,7 +50,9 @@ class PropertySet {
   void remove(const std::string& name) { props_.erase(name); }
 
   // The C API contract: kOfxStatOK, kOfxStatErrUnknown (no such property), kOfxStatErrValue
-  // (wrong type), kOfxStatErrBadIndex (index outside the values).
+  // (wrong type), kOfxStatErrBadIndex (index outside the values). Int and double properties
+  // take and give either number type: an int as the exact double, a double as the nearest int
+  // (kOfxStatErrValue when there is none: NaN, infinite or outside the int range).
   OfxStatus setPointer(const char* name, int index, void* value);
   OfxStatus setString(const char* name, int index, const char* value);
   OfxStatus setDouble(const char* name, int index, double value);

@@ -171,7 +171,8 @@ void defineParamDescriptorProps(PropertySet& props, const std::string& type,
   props.definePointer(kOfxParamPropInteractV1);
   props.defineDouble(kOfxParamPropInteractSize, 2, {0.0, 0.0});
   props.defineDouble(kOfxParamPropInteractSizeAspect, 1, {1.0});
-  props.defineInt(kOfxParamPropInteractMinimumSize, 2, {10, 10});
+  // Double x 2 as OFX 1.5 defines it (1.4 said int; the property suite converts either way).
+  props.defineDouble(kOfxParamPropInteractMinimumSize, 2, {10.0, 10.0});
   props.defineInt(kOfxParamPropInteractPreferedSize, 2, {10, 10});
   props.defineInt(kOfxParamPropHasHostOverlayHandle, 1, {0});
   props.defineInt(kOfxParamPropUseHostOverlayHandle, 1, {0});
