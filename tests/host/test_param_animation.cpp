@@ -130,6 +130,30 @@ TEST_F(ParamSuiteTest, InteractSizesHaveTheTypesOfTheSpecification) {
   EXPECT_EQ(descriptor.find("amount")->props().intAt(kOfxParamPropInteractPreferedSize, 1), 10);
 }
 
+// The specification's Animation section: numbers and colours animate by default; booleans,
+// choices, strings and custom parameters, which this host can animate, do not unless the
+// plug-in says so; groups, pages and buttons have no value to animate.
+TEST_F(ParamSuiteTest, OnlyNumbersAndColoursAnimateByDefault) {
+  OfxPropertySetHandle props = nullptr;
+  ASSERT_EQ(suite->paramDefine(descriptor.handle(), kOfxParamTypeCustom, "blob", &props),
+            kOfxStatOK);
+  ASSERT_EQ(suite->paramDefine(descriptor.handle(), kOfxParamTypeInteger3D, "cell", &props),
+            kOfxStatOK);
+  for (const char* name : {"amount", "count", "centre", "tint", "cell"}) {
+    EXPECT_EQ(descriptor.find(name)->props().intAt(kOfxParamPropAnimates, 0, -1), 1) << name;
+  }
+  for (const char* name : {"enabled", "mode", "label", "blob"}) {
+    EXPECT_EQ(descriptor.find(name)->props().intAt(kOfxParamPropAnimates, 0, -1), 0) << name;
+  }
+  EXPECT_FALSE(descriptor.find("reset")->props().has(kOfxParamPropAnimates));
+  // A plug-in may still ask for animation; the instance keeps what its descriptor said.
+  propertySuiteV1()->propSetInt(descriptor.find("mode")->props().handle(), kOfxParamPropAnimates, 0,
+                                1);
+  ParamSet copy(descriptor, true);
+  EXPECT_EQ(copy.find("mode")->props().intAt(kOfxParamPropAnimates), 1);
+  EXPECT_EQ(copy.find("enabled")->props().intAt(kOfxParamPropAnimates), 0);
+}
+
 TEST_F(ParamSuiteTest, InstanceStartsAtTheDefault) {
   double v = 0;
   ASSERT_EQ(suite->paramGetValue(get("amount"), &v), kOfxStatOK);

@@ -245,6 +245,17 @@ TEST_F(CliTest, KeyframesInterpolateNumbersAndStepBooleans) {
   EXPECT_EQ(gainAt3, "1");  // every parameter's value at that frame is in the metadata
 }
 
+// Checkerboard's "pattern" choice does not say it animates: by the specification it does not.
+TEST_F(CliTest, ChoicesThatDoNotSayTheyAnimateRefuseKeys) {
+  RunResult r = run({"render", "--plugin", kChecker, "--size", "4x4", "--set", "pattern@1=Checker",
+                     "--set", "pattern@3=Ramp", "--frames", "1-3", "--out", "out/p.####.exr"});
+  EXPECT_EQ(r.exitCode, 1);
+  EXPECT_NE(r.err.find("parameter pattern of org.crackfx.test.Checkerboard does not animate"),
+            std::string::npos)
+      << r.err;
+  EXPECT_TRUE(outputs().empty());
+}
+
 TEST_F(CliTest, ParamsFileMatchesTheSameSettingsOnTheCommandLine) {
   std::ofstream(dir + "/params.json")
       << "{\n  \"size\": {\"1\": 2, \"3\": 6},\n  \"pattern\": \"Checker\",\n"

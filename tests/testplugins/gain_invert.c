@@ -63,6 +63,8 @@ static OfxStatus describeInContext(OfxImageEffectHandle effect) {
   p = testDefineParam(&gSuites, params, kOfxParamTypeBoolean, "invert", "Invert",
                       "Inverts the colour (alpha minus colour).");
   gSuites.prop->propSetInt(p, kOfxParamPropDefault, 0, 0);
+  /* Booleans do not animate unless the plug-in asks (the host supports it). */
+  gSuites.prop->propSetInt(p, kOfxParamPropAnimates, 0, 1);
   p = testDefineParam(&gSuites, params, kOfxParamTypeInteger, "failAtFrame", "Fail At Frame",
                       "Render fails at this frame (for host tests); -1 never.");
   gSuites.prop->propSetInt(p, kOfxParamPropDefault, 0, -1);

@@ -181,7 +181,12 @@ void defineParamDescriptorProps(PropertySet& props, const std::string& type,
   if (type == kOfxParamTypePage) props.defineString(kOfxParamPropPageChild, 0);
   if (info.kind == ValueKind::None) return;
 
-  props.defineInt(kOfxParamPropAnimates, 1, {type == kOfxParamTypeCustom ? 0 : 1});
+  // The specification (Parameters, Animation): numbers and colours animate by default; custom,
+  // string, boolean and choice parameters may animate when the host can (this one can) and
+  // then do not animate by default.
+  bool animatesByDefault = type != kOfxParamTypeCustom && type != kOfxParamTypeString &&
+                           type != kOfxParamTypeBoolean && type != kOfxParamTypeChoice;
+  props.defineInt(kOfxParamPropAnimates, 1, {animatesByDefault ? 1 : 0});
   props.defineInt(kOfxParamPropIsAnimating, 1, {0});
   props.defineInt(kOfxParamPropIsAutoKeying, 1, {0});
   props.defineInt(kOfxParamPropPersistant, 1, {1});
