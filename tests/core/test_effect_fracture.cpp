@@ -2,6 +2,7 @@
 // simulation, continuous at the release and at rest in the end.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <vector>
 
@@ -77,14 +78,45 @@ TEST(EffectFracture, BeforeTheReleaseTheFrameIsTheTwoDimensionalCrackFrame) {
   EXPECT_TRUE(identical(f.render(t), f.crackFrame(t)));
 }
 
+// Ramanujan's approximation of the perimeter of an ellipse of semi-axes a and b (pixels).
+double ellipsePerimeter(double a, double b) {
+  return M_PI * (3 * (a + b) - std::sqrt((3 * a + b) * (a + 3 * b)));
+}
+
+// A pixel within a pixel of an outline of the mattes: some matte is not the same over its 3x3
+// neighbourhood.
+bool nearOutline(const test::Plates& p, int x, int y) {
+  for (const Image* m : {&p.front, &p.back}) {
+    const float v = m->at(x, y)[0];
+    for (int dy = -1; dy <= 1; ++dy) {
+      for (int dx = -1; dx <= 1; ++dx) {
+        const int u = std::clamp(x + dx, 0, m->width - 1), w = std::clamp(y + dy, 0, m->height - 1);
+        if (m->at(u, w)[0] != v) return true;
+      }
+    }
+  }
+  return false;
+}
+
 TEST(EffectFracture, TheFirstFractureFrameLooksLikeTheLastCrackFrame) {
   Fixture f;
   const double release = f.cracksThrough() + f.params.release.delay;
   const Image crack = f.crackFrame(release);
   const Image fracture = f.render(release);
-  // At rest the 3D render is the 2D frame but at antialiased silhouette pixels; the bowl's
-  // outline is ~400 px long, its front/back boundary ~200 px.
-  EXPECT_LT(pixelsDiffering(crack, fracture, 0.02), 400);
+  // At rest the 3D render is the 2D frame but at antialiased silhouette pixels, where the
+  // render's edge samples meet the mattes' 4x4 coverage: only pixels an outline crosses may
+  // differ. A curve of length L crosses at most sqrt(2) L + 1 pixels; the bowl's outlines are
+  // its silhouette (ellipse 70 x 55, 394 px) and the front half's upper edge (60 x 30, 291 px).
+  const double outlines = ellipsePerimeter(70, 55) + ellipsePerimeter(60, 30);
+  int differing = 0;
+  for (int y = 0; y < crack.height; ++y) {
+    for (int x = 0; x < crack.width; ++x) {
+      if (maxChannelDifference(crack, fracture, x, y) <= 0.02) continue;
+      ++differing;
+      EXPECT_TRUE(nearOutline(f.plates, x, y)) << "pixel " << x << ", " << y << " differs";
+    }
+  }
+  EXPECT_LT(differing, std::sqrt(2.0) * outlines + 2);
   double sum = 0;
   for (std::size_t i = 0; i < crack.pixels.size(); ++i) {
     sum += std::fabs(crack.pixels[i] - fracture.pixels[i]);
