@@ -58,7 +58,8 @@ void Sketch::pointParam(const std::string& name, V2 scenePoint) {
 }
 
 void Sketch::rowParam(const std::string& name, double sceneY) {
-  param(name, frame.toPixel({0, sceneY}).y, 1);
+  // The plugin's handle is a 2D point of which only the height counts: put it mid-frame.
+  pointParam(name, {0.5 * (frame.sceneLeft() + frame.sceneRight()), sceneY});
 }
 
 void Sketch::impact(int n, V2 scenePoint, double startSeconds) {
@@ -132,6 +133,7 @@ void reset(DemoScene& scene, const std::string& name, int width, int height) {
   reset(scene.shadowMatte, width, height, 1);
   reset(scene.background, 0, 0, 4);
   scene.params.clear();
+  scene.keyFrames.clear();
   scene.firstFrame = 0;
   scene.lastFrame = 108;
   scene.framesPerSecond = 24.0;

@@ -53,12 +53,16 @@ struct DemoScene {
   int firstFrame = 0;  // frame range to render, inclusive
   int lastFrame = 108;
   double framesPerSecond = 24.0;
+  // The frames a contact sheet shows, in order, like the strips of the paper's figures: the
+  // crack phase, the release, the fall, the pile, the rest (tuned with the parameters below).
+  std::vector<int> keyFrames;
 
   // Tuned values for the effect, by the plugin's parameter names (plugin/src/param_table.cpp
   // when these scenes were made; the demo command should check each name against the plugin
-  // and fail loudly on one it does not know). Points are "x,y" and heights "y" in canonical
-  // pixels of this plate (origin bottom-left, y up); lengths in pixels; times in seconds of
-  // effect time (0 is the start frame); flags "true" / "false"; choices by their label.
+  // and fail loudly on one it does not know). Points are "x,y" in canonical pixels of this
+  // plate (origin bottom-left, y up; of the horizon and floor handles only y counts, x is
+  // mid-frame); lengths in pixels; times in seconds of effect time (0 is the start frame);
+  // flags "true" / "false"; choices by their label.
   //
   //   objectType                        "Hollow" | "Solid" (thickness d or 1.5 d, paper §6)
   //   impact1, impact1Position, impact1Start    the first impact (impact2... in some scenes)

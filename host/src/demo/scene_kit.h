@@ -48,7 +48,7 @@ struct Sketch {
   }
   void param(const std::string& name, double value, int decimals = 3);
   void pointParam(const std::string& name, V2 scenePoint);  // as canonical pixels "x,y"
-  void rowParam(const std::string& name, double sceneY);    // as a canonical pixel row
+  void rowParam(const std::string& name, double sceneY);    // "x,y": a row, mid-frame
   // An enabled impact: "impactN", "impactNPosition", "impactNStart".
   void impact(int n, V2 scenePoint, double startSeconds);
   // The camera handles: horizon, floor line (the bottom of the mattes), field of view.

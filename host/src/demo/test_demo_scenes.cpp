@@ -186,7 +186,7 @@ TEST(DemoScenes, PaintedShadowIsOnTheFloorAtTheObjectsBase) {
     SCOPED_TRACE(name);
     const int w = 960, h = 540;
     const DemoScene s = make(name, w, h);
-    const double horizon = std::atof(s.param("horizon").c_str());
+    const double horizon = parsePoint(s.param("horizon")).second;
     ASSERT_GT(horizon, 0.0);
     int objectLow = h, objectHigh = -1;
     for (int y = 0; y < h; ++y) {
@@ -218,7 +218,7 @@ TEST(DemoScenes, PaintedShadowIsOnTheFloorAtTheObjectsBase) {
     }
     EXPECT_TRUE(touches);
     // The floor handle sits at the bottom of the mattes.
-    const double floorY = std::atof(s.param("floor").c_str());
+    const double floorY = parsePoint(s.param("floor")).second;
     EXPECT_NEAR(floorY, objectLow, 0.01 * h);
   }
 }

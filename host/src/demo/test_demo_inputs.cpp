@@ -1,0 +1,88 @@
+// Unit tests of the demo's reusable inputs: params.json reads back as the same settings, frame
+// lists print as --frames takes them, and a scene's settings put the user's values last.
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <cstdio>
+#include <fstream>
+
+#include "demo/demo_inputs.h"
+#include "demo/demo_render.h"
+#include "job/frame_range.h"
+#include "job/render_job.h"
+
+namespace crackfx::demo {
+namespace {
+
+job::ParamSetting setting(const std::string& name, const std::string& text, bool keyed = false,
+                          double frame = 0) {
+  job::ParamSetting s;
+  s.name = name;
+  s.text = text;
+  s.keyed = keyed;
+  s.frame = frame;
+  return s;
+}
+
+TEST(DemoInputs, ParamsJsonReadsBackAsTheSameSettings) {
+  const std::vector<job::ParamSetting> settings = {setting("objectType", "Hollow"),
+                                                   setting("impact1", "true"),
+                                                   setting("impact1Position", "442.2,183.6"),
+                                                   setting("crackSpeed", "216.0"),
+                                                   setting("inkColour", "0.0137,0.0103,0.0116"),
+                                                   setting("frontSeed", "7"),
+                                                   setting("crackWidth", "1", true, 0),
+                                                   setting("crackWidth", "3.5", true, 24),
+                                                   setting("label", "a \"quoted\", text")};
+  const std::string path = "demo_inputs_test_" + std::to_string(::getpid()) + ".json";
+  {
+    std::ofstream file(path);
+    file << paramsJson(settings);
+  }
+  std::vector<job::ParamSetting> back;
+  ASSERT_TRUE(job::loadParamsFile(path, &back).ok());
+  std::remove(path.c_str());
+  ASSERT_EQ(back.size(), settings.size());
+  for (std::size_t i = 0; i < settings.size(); ++i) {
+    SCOPED_TRACE(settings[i].name);
+    EXPECT_EQ(back[i].name, settings[i].name);
+    EXPECT_EQ(back[i].keyed, settings[i].keyed);
+    EXPECT_EQ(back[i].frame, settings[i].frame);
+    // Numbers come back in their shortest exact form.
+    EXPECT_EQ(std::strtod(back[i].text.c_str(), nullptr),
+              std::strtod(settings[i].text.c_str(), nullptr));
+    if (std::strtod(settings[i].text.c_str(), nullptr) == 0.0) {
+      EXPECT_EQ(back[i].text, settings[i].text);
+    }
+  }
+  EXPECT_EQ(back[2].text, "442.2,183.6");
+}
+
+TEST(DemoInputs, FrameListsPrintAsFramesTakesThem) {
+  for (const std::vector<int>& frames : std::vector<std::vector<int>>{
+           {0, 1, 2, 3}, {20, 74, 108}, {108, 74, 20}, {5}, {0, 1, 2, 10, 11, 40}, {-3, -2, 7}}) {
+    std::vector<int> parsed;
+    ASSERT_TRUE(job::parseFrameList(frameListText(frames), &parsed).ok()) << frameListText(frames);
+    EXPECT_EQ(parsed, frames);
+  }
+  EXPECT_EQ(frameListText({0, 1, 2, 3, 4}), "0-4");
+  EXPECT_EQ(frameListText({20, 74, 108}), "20,74,108");
+}
+
+TEST(DemoInputs, UserValuesReplaceTheScenesAndKeysComeLast) {
+  DemoScene scene;
+  scene.name = "test";
+  scene.params = {{"crackSpeed", "216.0"}, {"frontSeed", "7"}};
+  const auto settings =
+      sceneSettings(scene, {setting("crackSpeed", "226.8"), setting("burst", "0.5"),
+                            setting("frontSeed", "9", true, 12)});
+  ASSERT_EQ(settings.size(), 4u);
+  EXPECT_EQ(settings[0].name, "crackSpeed");
+  EXPECT_EQ(settings[0].text, "226.8");
+  EXPECT_EQ(settings[1].text, "7");
+  EXPECT_EQ(settings[2].name, "burst");
+  EXPECT_TRUE(settings[3].keyed);
+}
+
+}  // namespace
+}  // namespace crackfx::demo
