@@ -106,6 +106,16 @@ Status validateScene(const FractureScene& scene) {
   if (!validImage(scene.background)) {
     return Status::error("fracture render: no background image (RGBA) was given");
   }
+  if (scene.paintedBackground != nullptr &&
+      (!validImage(scene.paintedBackground) ||
+       scene.paintedBackground->width != scene.background->width ||
+       scene.paintedBackground->height != scene.background->height)) {
+    return Status::error(
+        "fracture render: the painted background is not an RGBA image of the background's size");
+  }
+  if (!(scene.backgroundFade >= 0.0f && scene.backgroundFade <= 1.0f)) {
+    return Status::error("fracture render: the background fade must be between 0 and 1");
+  }
   for (const Fragment& f : *scene.fragments) {
     const std::string name = "fracture render: fragment " + std::to_string(f.id);
     if (f.layer < 0 || f.layer >= kLayerCount || !validImage(scene.texture[f.layer])) {
@@ -402,6 +412,8 @@ Status buildPosedScene(const FractureScene& input, const std::vector<Pose>& pose
     scene.texture[l] = validImage(input.texture[l]) ? input.texture[l] : nullptr;
   }
   scene.background = input.background;
+  scene.paintedBackground = input.backgroundFade < 1.0f ? input.paintedBackground : nullptr;
+  scene.backgroundFade = input.backgroundFade;
   scene.settings = settings;
 
   const Vec3 toLight = render::towardLight(settings.light);

@@ -81,6 +81,8 @@ struct PosedScene {
   Camera camera;
   const Image* texture[kLayerCount] = {nullptr, nullptr};
   const Image* background = nullptr;
+  const Image* paintedBackground = nullptr;  // FractureScene::paintedBackground
+  float backgroundFade = 1.0f;
   RenderSettings settings;
 
   std::vector<FragmentState> fragments;

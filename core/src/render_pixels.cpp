@@ -50,12 +50,19 @@ struct Rgba {
   float v[4] = {0, 0, 0, 0};
 };
 
+// The background, crossfaded from the painted one (whose bits it is at fade 0).
 Rgba backgroundAt(const Context& ctx, int x, int y) {
   const Image& bg = *ctx.frame.background;
   Rgba c;
-  if (x >= 0 && y >= 0 && x < bg.width && y < bg.height) {
+  if (x < 0 || y < 0 || x >= bg.width || y >= bg.height) return c;
+  const Image* painted = ctx.frame.paintedBackground;
+  if (painted == nullptr) {
     std::copy(bg.at(x, y), bg.at(x, y) + 4, c.v);
+    return c;
   }
+  const float fade = ctx.frame.backgroundFade;
+  const float *p = painted->at(x, y), *b = bg.at(x, y);
+  for (int k = 0; k < 4; ++k) c.v[k] = fade > 0.0f ? p[k] + (b[k] - p[k]) * fade : p[k];
   return c;
 }
 

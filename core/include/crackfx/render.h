@@ -48,9 +48,9 @@ struct LightParams {
   int bands = 3;                   // flat tones per colour (1: no shading)
   double bandContrast = 0.45;      // darkest band = (1 - contrast) x the side colour
   double softnessDegrees = 3.0;    // the light's angular diameter: 0 = hard shadow edges
-  // Opacity of a full shadow, 0..1; 0 traces no shadows. Off by default: the effect turns them
-  // on as it fades out the painted shadow (so the first fracture frame still matches the last
-  // crack frame); 0.5 reads well.
+  // Opacity of a full shadow, 0..1; 0 traces no shadows. Off by default here: the effect
+  // (defaultEffectParams: 0.5) fades it in from 0 as it fades the painted shadow out, so the
+  // first fracture frame still matches the last crack frame.
   double shadowDarkness = 0.0;
   // Flat shadow tones, 1..8: 1 = one tone, its outline at the middle of the penumbra; 2 = the
   // umbra and a half tone across the penumbra; n = n even steps.
@@ -86,6 +86,12 @@ struct FractureScene {
   // the object filled) seen wherever no fragment is; its alpha is carried to the output, under
   // a ground shadow composited over it as black of the shadow's opacity.
   const Image* background = nullptr;
+  // Optional premultiplied RGBA of the background's size: the background as painted (e.g. with
+  // a painted shadow in it), crossfaded with `background`: seen = painted x (1 - fade) +
+  // background x fade, per channel, before any ground shadow; a fade of 0 gives `painted`'s bits
+  // and 1 (or no painted image) `background`'s.
+  const Image* paintedBackground = nullptr;
+  float backgroundFade = 1.0f;  // 0..1
 };
 
 // The poses of one frame, one per fragment in each set (index i poses (*scene.fragments)[i]).
