@@ -119,14 +119,16 @@ Image backTexture(const Layers& l, const Image& plate, const Image* given, int t
 }
 
 // Weight of the plate as evidence of the background: (1 - coverage)^2, the coverage being
-// everything painted by the object or its shadow grown by one pixel (the antialiased rim of a
-// matte usually under-covers the drawn outline, whose dark pixels must not leak into the fill).
-Image backgroundWeight(const Layers& l, int threads) {
+// everything painted by the object (and its shadow, with `withShadow`) grown by one pixel (the
+// antialiased rim of a matte usually under-covers the drawn outline, whose dark pixels must not
+// leak into the fill).
+Image backgroundWeight(const Layers& l, bool withShadow, int threads) {
+  const bool shadow = withShadow && !l.shadowMatte.empty();
   auto coverage = [&](int x, int y) {
     const std::size_t i = std::size_t(y) * l.width + x;
     float v = l.matte[kFrontLayer].pixels[i];
     if (l.hasBack()) v = std::max(v, l.matte[kBackLayer].pixels[i]);
-    if (!l.shadowMatte.empty()) v = std::max(v, l.shadowMatte.pixels[i]);
+    if (shadow) v = std::max(v, l.shadowMatte.pixels[i]);
     return v;
   };
   Image known(l.width, l.height, 1);
@@ -230,8 +232,12 @@ Status buildLayerTextures(const LayerInputs& in, Layers& l) {
   const Image& plate = in.plate->channels == 4 ? *in.plate : converted;
   l.texture[kFrontLayer] = multiply(plate, l.matte[kFrontLayer], threads);
   if (l.hasBack()) l.texture[kBackLayer] = backTexture(l, plate, in.backTexture, threads);
-  l.background = in.background ? toRgba(*in.background)
-                               : detail::pushPullFill(plate, backgroundWeight(l, threads), threads);
+  l.background = in.background
+                     ? toRgba(*in.background)
+                     : detail::pushPullFill(plate, backgroundWeight(l, true, threads), threads);
+  if (in.background != nullptr || !l.shadowMatte.empty()) {
+    l.paintedBackground = detail::pushPullFill(plate, backgroundWeight(l, false, threads), threads);
+  }
   return Status::success();
 }
 

@@ -95,6 +95,56 @@ TEST(Layers, BackgroundFillsTheObjectFromOutside) {
   EXPECT_NEAR(in[1], 0.4f, 0.05f);
 }
 
+// The bowl with a painted shadow on its right: the plate darkened under a shadow matte.
+struct ShadowedBowl {
+  Bowl bowl_ = bowl();
+  Image shadow = matteOf(test::ellipse({80, 14}, 14, 6), 96, 80);
+  Image plate = bowl_.plate;
+  ShadowedBowl() {
+    for (std::size_t i = 0; i < shadow.pixels.size(); ++i) {
+      for (int c = 0; c < 3; ++c) plate.pixels[i * 4 + c] *= 1.0f - 0.5f * shadow.pixels[i];
+    }
+  }
+  LayerInputs inputs() const {
+    LayerInputs in = bowl_.inputs();
+    in.plate = &plate;
+    in.shadowMatte = &shadow;
+    return in;
+  }
+};
+
+TEST(Layers, ThePaintedBackgroundKeepsThePaintedShadowTheCleanOneFillsIt) {
+  const ShadowedBowl b;
+  Layers l;
+  ASSERT_TRUE(buildLayers(b.inputs(), l).ok());
+  ASSERT_FALSE(l.paintedBackground.empty());
+  // In the shadow's middle: the painted background is the plate, the clean one is lighter,
+  // close to the unshadowed plate around it.
+  const float* plate = b.plate.at(80, 14);
+  EXPECT_EQ(l.paintedBackground.at(80, 14)[0], plate[0]);
+  EXPECT_GT(l.background.at(80, 14)[0], plate[0] * 1.5f);
+  EXPECT_NEAR(l.background.at(80, 14)[0], b.bowl_.plate.at(80, 14)[0], 0.05f);
+  // Both fill the object the same way from what surrounds it, and keep the plate far from it.
+  EXPECT_EQ(l.paintedBackground.at(2, 70)[1], b.plate.at(2, 70)[1]);
+  EXPECT_EQ(l.background.at(2, 70)[1], b.plate.at(2, 70)[1]);
+  EXPECT_NEAR(l.paintedBackground.at(48, 40)[1], 0.4f, 0.05f);
+}
+
+TEST(Layers, WithoutShadowMatteOrBackgroundThereIsNoSeparatePaintedBackground) {
+  const Bowl b = bowl();
+  Layers l;
+  ASSERT_TRUE(buildLayers(b.inputs(), l).ok());
+  EXPECT_TRUE(l.paintedBackground.empty());
+  // With a Background clip, the painted background is the plate with the object filled.
+  const Image clean(96, 80, 4, 0.25f);
+  LayerInputs in = b.inputs();
+  in.background = &clean;
+  ASSERT_TRUE(buildLayers(in, l).ok());
+  EXPECT_EQ(l.background.pixels, clean.pixels);
+  ASSERT_FALSE(l.paintedBackground.empty());
+  EXPECT_EQ(l.paintedBackground.at(2, 70)[0], b.plate.at(2, 70)[0]);
+}
+
 TEST(Layers, BackHalfHiddenEverywhereIsFilledFromThePlateInsideIt) {
   Bowl b;
   b.front = matteOf(disc({48, 40}, 34), 96, 80);

@@ -32,7 +32,11 @@ struct Layers {
   // alpha); the back half's hidden part is filled (push-pull from its visible part, or
   // BackTexture).
   Image texture[kLayerCount];
-  Image background;   // RGBA: Background clip, else plate with object and shadow filled
+  Image background;  // RGBA, clean: Background clip, else plate with object and shadow filled
+  // RGBA: the plate with only the object filled, its painted shadow kept: what the background
+  // looks like until the painted shadow fades out. Empty when it would equal `background` (no
+  // Background clip and no ShadowMatte).
+  Image paintedBackground;
   Image shadowMatte;  // 1 channel, empty without a ShadowMatte
 
   bool hasBack() const { return !matte[kBackLayer].empty(); }
