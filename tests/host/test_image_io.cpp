@@ -231,6 +231,36 @@ TEST_F(ImageIoTest, BadFilesGiveOneClearSentence) {
   EXPECT_NE(status.message().find("NoSuchSpace"), std::string::npos);
 }
 
+TEST_F(ImageIoTest, PixelAspectRatioIsReadFromTheFile) {
+  writeFile("square.exr", 1, 1, 3, OIIO::TypeDesc::FLOAT, {0, 0, 0});
+  EXPECT_EQ(read("square.exr").pixelAspectRatio, 1.0);
+  for (float par : {2.0f, 0.9f}) {
+    auto out = OIIO::ImageOutput::create("openexr");
+    OIIO::ImageSpec spec(2, 1, 3, OIIO::TypeDesc::FLOAT);
+    spec.attribute("PixelAspectRatio", par);
+    std::vector<float> values(6, 0.5f);
+    ASSERT_TRUE(out->open(dir + "/wide.exr", spec));
+    ASSERT_TRUE(out->write_image(OIIO::TypeDesc::FLOAT, values.data()));
+    out->close();
+    EXPECT_EQ(read("wide.exr").pixelAspectRatio, double(par));
+  }
+  auto out = OIIO::ImageOutput::create("openexr");
+  OIIO::ImageSpec spec(1, 1, 3, OIIO::TypeDesc::FLOAT);
+  spec.attribute("PixelAspectRatio", 1000.0f);  // a corrupt header: no such pixels
+  std::vector<float> values(3, 0.5f);
+  ASSERT_TRUE(out->open(dir + "/flat.exr", spec));
+  ASSERT_TRUE(out->write_image(OIIO::TypeDesc::FLOAT, values.data()));
+  out->close();
+  ReadRequest request;
+  request.path = dir + "/flat.exr";
+  request.what = "clip Source";
+  ReadResult result;
+  Status status = readImage(*colour, request, &result);
+  ASSERT_FALSE(status.ok());
+  EXPECT_NE(status.message().find("pixel aspect ratio"), std::string::npos) << status.message();
+  EXPECT_NE(status.message().find("--par"), std::string::npos) << status.message();
+}
+
 TEST(DefaultColourSpace, FollowsTheFileKind) {
   EXPECT_EQ(defaultColourSpace("png", false, false), "sRGB");
   EXPECT_EQ(defaultColourSpace("tiff", false, false), "sRGB");
@@ -272,6 +302,7 @@ TEST_F(ImageIoTest, ExrHasRowsTopFirstHalfZipAndMetadata) {
   const OIIO::ImageSpec& spec = in->spec();
   EXPECT_EQ(spec.format, OIIO::TypeDesc::HALF);
   EXPECT_EQ(spec.get_string_attribute("compression"), "zip");
+  EXPECT_EQ(spec.get_float_attribute("PixelAspectRatio", 0.0f), 1.0f);
   EXPECT_EQ(spec.get_string_attribute("crackfx:plugin"), "org.example.effect");
   EXPECT_EQ(spec.get_string_attribute("crackfx:param:gain"), "2");
   EXPECT_EQ(spec.get_int_attribute("crackfx:frame"), 12);
@@ -279,6 +310,18 @@ TEST_F(ImageIoTest, ExrHasRowsTopFirstHalfZipAndMetadata) {
   ASSERT_TRUE(in->read_image(0, 0, 0, 4, OIIO::TypeDesc::FLOAT, px.data()));
   EXPECT_EQ(px[(1 * 3 + 0) * 4 + 0], 0.25f);  // file row 1 (bottom), x 0
   EXPECT_EQ(px[(0 * 3 + 2) * 4 + 1], 0.5f);   // file row 0 (top), x 2
+}
+
+TEST_F(ImageIoTest, ExrCarriesThePixelAspectRatio) {
+  Image image(2, 2, 4, 0.5f);
+  ExrWriteOptions options;
+  options.pixelAspectRatio = 2.0;
+  ASSERT_TRUE(writeExrAtomic(dir + "/wide.exr", image, options).ok());
+  auto in = OIIO::ImageInput::open(dir + "/wide.exr");
+  ASSERT_TRUE(in);
+  EXPECT_EQ(in->spec().get_float_attribute("PixelAspectRatio", 0.0f), 2.0f);
+  in->close();
+  EXPECT_EQ(read("wide.exr").pixelAspectRatio, 2.0);  // and is read back
 }
 
 TEST_F(ImageIoTest, TwoWritesAreByteIdenticalAndLeaveNoTemporaryFiles) {

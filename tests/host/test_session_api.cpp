@@ -215,6 +215,75 @@ TEST_F(SessionTest, GeneratorFillsTheProjectByDefault) {
   EXPECT_FLOAT_EQ(out.at(0, 0)[0], 0.5f / 8.0f);
 }
 
+// Pixel aspect ratio 2: canonical x = pixel x * 2 for the project size, normalised defaults,
+// the default region of definition and the pixels of a plug-in's own region.
+TEST_F(SessionTest, PixelAspectRatioMakesCanonicalCoordinates) {
+  open("Checkerboard.ofx.bundle");
+  std::string context;
+  ASSERT_TRUE(session->chooseContext(*plugin, "", {}, &context).ok());
+  host::ProjectSettings project;
+  project.width = 8;
+  project.height = 4;
+  project.pixelAspectRatio = 2.0;
+  ASSERT_TRUE(host::Instance::create(*plugin, context, project, {}, &instance).ok());
+  EXPECT_EQ(instance->props().doubles(kOfxImageEffectPropProjectSize),
+            (std::vector<double>{16.0, 4.0}));
+  EXPECT_EQ(instance->props().doubles(kOfxImageEffectPropProjectExtent),
+            (std::vector<double>{16.0, 4.0}));
+  EXPECT_EQ(instance->props().doubleAt(kOfxImageEffectPropProjectPixelAspectRatio), 2.0);
+  EXPECT_EQ(instance->clip("Output")->props().doubleAt(kOfxImagePropPixelAspectRatio), 2.0);
+  // The normalised default (0.5, 0.5) is the middle of the canonical project.
+  EXPECT_EQ(instance->param("centre")->valueAt(1.0).numbers, (std::vector<double>{8.0, 2.0}));
+
+  // Squares of 4 canonical units are 2 pixels wide: pixels 0-1 lit, 2-3 dark, 4-5 lit.
+  set({"size=4"});
+  Image out = render(1);
+  ASSERT_EQ(out.width, 8);
+  for (int x = 0; x < 8; ++x) EXPECT_EQ(out.at(x, 0)[0], (x / 2) % 2 == 0 ? 1.0f : 0.0f) << x;
+  // The ramp runs over the canonical project (16 wide): pixel 0's centre is at canonical 1.
+  set({"pattern=Ramp"});
+  out = render(1);
+  EXPECT_FLOAT_EQ(out.at(0, 0)[0], 1.0f / 16.0f);
+  EXPECT_FLOAT_EQ(out.at(7, 0)[0], 15.0f / 16.0f);
+  // A region of definition up to canonical x 8 is pixels 0-3; the rest stays transparent.
+  set({"extent=8"});
+  out = render(1);
+  for (int x = 0; x < 8; ++x) EXPECT_EQ(out.at(x, 1)[3], x < 4 ? 1.0f : 0.0f) << x;
+}
+
+TEST_F(SessionTest, FilterRegionsAreTheSourceInCanonicalCoordinates) {
+  open("GainInvert.ofx.bundle");
+  std::string context;
+  ASSERT_TRUE(session->chooseContext(*plugin, "", {"Source"}, &context).ok());
+  host::ProjectSettings project;
+  project.width = 5;
+  project.height = 4;
+  project.pixelAspectRatio = 0.5;
+  source = plate();
+  ASSERT_TRUE(host::Instance::create(
+                  *plugin, context, project,
+                  {{"Source", std::make_shared<host::StillSource>(source, "plate", 0.5)}},
+                  &instance)
+                  .ok());
+  host::Clip* clip = instance->clip("Source");
+  OfxRectD rod{0, 0, 0, 0};
+  ASSERT_EQ(instance->clipRegionOfDefinition(clip, 1.0, &rod), kOfxStatOK);
+  EXPECT_EQ(rod.x2, 2.5);  // 5 pixels of aspect 0.5
+  EXPECT_EQ(rod.y2, 4.0);
+  set({"gain=2"});
+  Image out = render(1);
+  for (int y = 0; y < 4; ++y) {
+    for (int x = 0; x < 5; ++x) {
+      EXPECT_FLOAT_EQ(out.at(x, y)[0], 2.0f * source->at(x, y)[0]) << x << "," << y;
+    }
+  }
+  host::ProjectSettings bad = project;
+  bad.pixelAspectRatio = 0.0;
+  std::unique_ptr<host::Instance> other;
+  Status status = host::Instance::create(*plugin, context, bad, {}, &other);
+  EXPECT_FALSE(status.ok());
+}
+
 TEST_F(SessionTest, FramesGoToFilesWithMetadata) {
   open("GainInvert.ofx.bundle");
   createFilter();

@@ -1,6 +1,7 @@
 // The crackfx CLI end to end: describe and render on the raw-C test plug-ins and on
 // CrackFX.ofx.bundle; output EXRs checked pixel by pixel; keyframes, tiles, reproducible files,
 // bad inputs (exit code and message), and outputs that are complete or absent.
+#include <OpenImageIO/imageio.h>
 #include <gtest/gtest.h>
 #include <signal.h>
 #include <sys/wait.h>
@@ -88,14 +89,16 @@ TEST_F(CliTest, DescribeJsonIsMachineReadable) {
   const job::JsonValue& generator = contexts->items.at(0);
   EXPECT_EQ(generator.members.at(0).second.text, "Generator");
   const job::JsonValue& params = generator.members.at(2).second;
-  ASSERT_EQ(params.items.size(), 4u);
+  ASSERT_EQ(params.items.size(), 6u);
   std::vector<std::string> names, types;
   for (const auto& p : params.items) {
     names.push_back(p.members.at(0).second.text);
     types.push_back(p.members.at(1).second.text);
   }
-  EXPECT_EQ(names, (std::vector<std::string>{"pattern", "size", "origin", "colour"}));
-  EXPECT_EQ(types, (std::vector<std::string>{"choice", "double", "2D double", "RGB colour"}));
+  EXPECT_EQ(names,
+            (std::vector<std::string>{"pattern", "size", "origin", "extent", "centre", "colour"}));
+  EXPECT_EQ(types, (std::vector<std::string>{"choice", "double", "2D double", "double", "2D double",
+                                             "RGB colour"}));
 }
 
 TEST_F(CliTest, DescribeFindsOurBundleNextToTheExecutable) {
@@ -280,6 +283,57 @@ TEST_F(CliTest, ParamsFileMatchesTheSameSettingsOnTheCommandLine) {
   EXPECT_EQ(image.at(4, 7 - 6)[1], 0.0f);
 }
 
+// ---- pixel aspect ratio ----
+
+// Writes a linear RGB EXR whose every pixel is `value`, with a pixel aspect ratio.
+void writeFlatExr(const std::string& path, int width, int height, float value, float par) {
+  OIIO::ImageSpec spec(width, height, 3, OIIO::TypeDesc::FLOAT);
+  spec.attribute("PixelAspectRatio", par);
+  std::vector<float> values(std::size_t(width) * height * 3, value);
+  auto out = OIIO::ImageOutput::create(path);
+  ASSERT_TRUE(out && out->open(path, spec));
+  out->write_image(OIIO::TypeDesc::FLOAT, values.data());
+  out->close();
+}
+
+float fileParOf(const std::string& path) {
+  auto in = OIIO::ImageInput::open(path);
+  return in ? in->spec().get_float_attribute("PixelAspectRatio", -1.0f) : -2.0f;
+}
+
+TEST_F(CliTest, PixelAspectRatioComesFromTheSourceFileOrPar) {
+  writeFlatExr(dir + "/wide.exr", 6, 4, 0.25f, 2.0f);
+  RunResult r = run({"render", "--plugin", kGain, "--clip", "Source=wide.exr", "--set", "gain=2",
+                     "--float", "--out", "out/w.exr"});
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_EQ(fileParOf(dir + "/out/w.exr"), 2.0f);
+  ExrImage image = exr("out/w.exr");
+  EXPECT_EQ(image.width, 6);  // pixels, not canonical units
+  EXPECT_EQ(image.at(5, 3)[0], 0.5f);
+  r = run({"render", "--plugin", kGain, "--clip", "Source=wide.exr", "--par", "0.5", "--out",
+           "out/n.exr"});
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_EQ(fileParOf(dir + "/out/n.exr"), 0.5f);
+  r = run({"render", "--plugin", kGain, "--clip", "Source=plate.png", "--out", "out/p.exr"});
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_EQ(fileParOf(dir + "/out/p.exr"), 1.0f);
+  r = run({"render", "--plugin", kGain, "--clip", "Source=plate.png", "--par", "0", "--out",
+           "out/z.exr"});
+  EXPECT_EQ(r.exitCode, 1);
+  EXPECT_NE(r.err.find("--par '0' must be a number from 0.01 to 100"), std::string::npos) << r.err;
+}
+
+// A generator's squares are in canonical units: with --par 2 a square of 4 is 2 pixels wide.
+TEST_F(CliTest, ParMakesGeneratorsDrawInCanonicalUnits) {
+  RunResult r = run({"render", "--plugin", kChecker, "--size", "8x2", "--par", "2", "--set",
+                     "size=4", "--out", "out/c.exr"});
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  ExrImage image = exr("out/c.exr");
+  ASSERT_EQ(image.width, 8);
+  for (int x = 0; x < 8; ++x) EXPECT_EQ(image.at(x, 1)[1], (x / 2) % 2 == 0 ? 1.0f : 0.0f) << x;
+  EXPECT_EQ(fileParOf(dir + "/out/c.exr"), 2.0f);
+}
+
 // ---- determinism ----
 
 TEST_F(CliTest, TilesThreadsAndReRendersGiveIdenticalFiles) {
@@ -426,6 +480,18 @@ TEST_F(CrackfxBundleTest, CrackedFramesAreTheSameBitsInTilesAndThreads) {
     for (int x = 24; x < 104; ++x) dark += image.at(x, y)[0] < 0.2f;
   }
   EXPECT_GT(dark, 0);
+}
+
+TEST_F(CrackfxBundleTest, ClipsOfDifferentPixelAspectRatiosAreRefused) {
+  writeFlatExr(dir + "/wide.exr", 32, 24, 0.5f, 2.0f);
+  RunResult r = run({"render", "--clip", "Source=wide.exr", "--clip", "FrontMatte=fh.png", "--clip",
+                     "BackMatte=bh.png", "--out", "out/f.exr"});
+  EXPECT_EQ(r.exitCode, 1);
+  EXPECT_NE(r.err.find("clip BackMatte has pixel aspect ratio 1 but Source has 2"),
+            std::string::npos)
+      << r.err;
+  EXPECT_NE(r.err.find("--par"), std::string::npos) << r.err;
+  EXPECT_TRUE(outputs().empty());
 }
 
 TEST_F(CrackfxBundleTest, MissingRequiredClipIsNamed) {

@@ -1,7 +1,10 @@
 /* Test plug-in "Checkerboard" (org.crackfx.test.Checkerboard): a Generator written on the raw
  * OpenFX C API. Draws a checkerboard or a horizontal ramp in a colour, from an origin
- * (Double2D, canonical pixels) with a square size. Answers kOfxStatReplyDefault to the region
- * of definition, so the host's default (the project) is what it fills. Opaque output. */
+ * (Double2D, canonical coordinates) with a square size, at pixel centres in canonical
+ * coordinates (x = (pixel x + 0.5) * the image's pixel aspect ratio). Answers
+ * kOfxStatReplyDefault to the region of definition, so the host's default (the project) is what
+ * it fills, unless "extent" (canonical x) is set: then the region is x in [0, extent). Opaque
+ * output. "centre" has a normalised default (the project's middle) for host tests. */
 #include <math.h>
 #include <string.h>
 
@@ -52,6 +55,19 @@ static OfxStatus describeInContext(OfxImageEffectHandle effect) {
   gSuites.prop->propSetString(p, kOfxParamPropDoubleType, 0, kOfxParamDoubleTypeXYAbsolute);
   gSuites.prop->propSetDouble(p, kOfxParamPropDefault, 0, 0.0);
   gSuites.prop->propSetDouble(p, kOfxParamPropDefault, 1, 0.0);
+  p = testDefineParam(&gSuites, params, kOfxParamTypeDouble, "extent", "Extent",
+                      "Right edge of the region of definition (canonical x); 0: the project.");
+  gSuites.prop->propSetString(p, kOfxParamPropDoubleType, 0, kOfxParamDoubleTypeXAbsolute);
+  gSuites.prop->propSetDouble(p, kOfxParamPropMin, 0, 0.0);
+  gSuites.prop->propSetInt(p, kOfxParamPropSecret, 0, 1);
+  p = testDefineParam(&gSuites, params, kOfxParamTypeDouble2D, "centre", "Centre",
+                      "Unused; its default is the middle of the project (for host tests).");
+  gSuites.prop->propSetString(p, kOfxParamPropDoubleType, 0, kOfxParamDoubleTypeXYAbsolute);
+  gSuites.prop->propSetString(p, kOfxParamPropDefaultCoordinateSystem, 0,
+                              kOfxParamCoordinatesNormalised);
+  gSuites.prop->propSetDouble(p, kOfxParamPropDefault, 0, 0.5);
+  gSuites.prop->propSetDouble(p, kOfxParamPropDefault, 1, 0.5);
+  gSuites.prop->propSetInt(p, kOfxParamPropSecret, 0, 1);
   p = testDefineParam(&gSuites, params, kOfxParamTypeRGB, "colour", "Colour",
                       "Colour of the light squares (scene-linear).");
   gSuites.prop->propSetDouble(p, kOfxParamPropDefault, 0, 1.0);
@@ -87,18 +103,21 @@ static OfxStatus render(OfxImageEffectHandle effect, OfxPropertySetHandle in) {
   TestImage output;
   OfxStatus status = testGetImage(&gSuites, outputClip, time, &output);
   if (status != kOfxStatOK) return status;
+  double par = 1.0;
+  gSuites.prop->propGetDouble(output.handle, kOfxImagePropPixelAspectRatio, 0, &par);
   double width = rod.x2 - rod.x1 > 0 ? rod.x2 - rod.x1 : 1.0;
   for (int y = window.y1; y < window.y2; ++y) {
     for (int x = window.x1; x < window.x2; ++x) {
       float* dst = testPixel(&output, x, y);
       if (!dst) continue;
       double v;
+      double canonicalX = (x + 0.5) * par;
       if (pattern == 0) {
-        long cx = (long)floor((x + 0.5 - ox) / size);
+        long cx = (long)floor((canonicalX - ox) / size);
         long cy = (long)floor((y + 0.5 - oy) / size);
         v = ((cx + cy) & 1) == 0 ? 1.0 : 0.0;
       } else {
-        v = (x + 0.5 - rod.x1) / width;
+        v = (canonicalX - rod.x1) / width;
       }
       dst[0] = (float)(r * v);
       dst[1] = (float)(g * v);
@@ -107,6 +126,25 @@ static OfxStatus render(OfxImageEffectHandle effect, OfxPropertySetHandle in) {
     }
   }
   testReleaseImage(&gSuites, &output);
+  return kOfxStatOK;
+}
+
+static OfxStatus regionOfDefinition(OfxImageEffectHandle effect, OfxPropertySetHandle in,
+                                    OfxPropertySetHandle out) {
+  double time = 0, extent = 0;
+  OfxParamSetHandle params = NULL;
+  OfxParamHandle param = NULL;
+  gSuites.prop->propGetDouble(in, kOfxPropTime, 0, &time);
+  gSuites.effect->getParamSet(effect, &params);
+  gSuites.param->paramGetHandle(params, "extent", &param, NULL);
+  gSuites.param->paramGetValueAtTime(param, time, &extent);
+  if (extent <= 0.0) return kOfxStatReplyDefault;
+  OfxPropertySetHandle props = NULL;
+  double size[2] = {0, 0};
+  gSuites.effect->getPropertySet(effect, &props);
+  gSuites.prop->propGetDoubleN(props, kOfxImageEffectPropProjectSize, 2, size);
+  double rod[4] = {0.0, 0.0, extent, size[1]};
+  gSuites.prop->propSetDoubleN(out, kOfxImageEffectPropRegionOfDefinition, 4, rod);
   return kOfxStatOK;
 }
 
@@ -123,6 +161,9 @@ static OfxStatus mainEntry(const char* action, const void* handle, OfxPropertySe
   if (strcmp(action, kOfxImageEffectActionDescribeInContext) == 0) return describeInContext(effect);
   if (strcmp(action, kOfxImageEffectActionGetClipPreferences) == 0) return clipPreferences(out);
   if (strcmp(action, kOfxImageEffectActionRender) == 0) return render(effect, in);
+  if (strcmp(action, kOfxImageEffectActionGetRegionOfDefinition) == 0) {
+    return regionOfDefinition(effect, in, out);
+  }
   return kOfxStatReplyDefault;
 }
 

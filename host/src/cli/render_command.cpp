@@ -22,7 +22,7 @@ const std::vector<OptionSpec> kOptions = {
     {"out", true, false},       {"threads", true, false}, {"fps", true, false},
     {"float", false, false},    {"tiles", true, false},   {"context", true, false},
     {"colorspace", true, true}, {"size", true, false},    {"quiet", false, false},
-    {"verbose", false, false},  {"help", false, false},
+    {"verbose", false, false},  {"help", false, false},   {"par", true, false},
 };
 
 void help() {
@@ -48,6 +48,9 @@ void help() {
       "  --tiles N               render each frame as N horizontal strips\n"
       "  --fps FPS               frame rate of the project (default 24)\n"
       "  --size WxH              project size when no clip gives one (default 1920x1080)\n"
+      "  --par RATIO             pixel aspect ratio (pixel width / height) of the project and\n"
+      "                          of every clip (default: the clip files', else 1); canonical\n"
+      "                          x (positions in --set) = pixel x * RATIO\n"
       "  --context NAME          filter, general or generator (default: from the clips given)\n"
       "  --colorspace CLIP=NAME  the colour space a clip's file is in (default: sRGB for 8/16-bit\n"
       "                          files, linear for EXR/HDR/float, raw for clips named *Matte*);\n"
@@ -148,6 +151,8 @@ class RenderCommand {
     if (!status.ok()) return status;
     status = doubleOption(args_, "fps", 24.0, 0.001, 1000.0, &fps_);
     if (!status.ok()) return status;
+    status = doubleOption(args_, "par", 0.0, 0.01, 100.0, &par_);
+    if (!status.ok()) return status;
     output_.pattern = args_.value("out");
     output_.floatPixels = args_.has("float");
     if (output_.pattern.empty()) {
@@ -245,6 +250,18 @@ class RenderCommand {
                          "; effects that need matching clips will fail: give images of one size");
       }
     }
+    // One pixel aspect ratio for every clip (the host does not resample): --par, else the files'.
+    project->pixelAspectRatio = par_ > 0.0 ? par_ : reference ? reference->pixelAspectRatio() : 1.0;
+    for (const auto& [name, clip] : sources) {
+      if (par_ == 0.0 && clip->pixelAspectRatio() != project->pixelAspectRatio) {
+        char text[160];
+        std::snprintf(text, sizeof text, "clip %s has pixel aspect ratio %g but %s has %g",
+                      name.c_str(), clip->pixelAspectRatio(), referenceName.c_str(),
+                      project->pixelAspectRatio);
+        return Status::error(std::string(text) +
+                             "; give images of one pixel aspect ratio, or choose one with --par");
+      }
+    }
     project->frameRate = fps_;
     project->firstFrame = *std::min_element(frames_.begin(), frames_.end());
     project->lastFrame = *std::max_element(frames_.begin(), frames_.end());
@@ -255,6 +272,7 @@ class RenderCommand {
   Console& console_;
   int threads_ = 0;
   double fps_ = 24.0;
+  double par_ = 0.0;  // --par; 0: from the clip files
   int sizeW_ = 0, sizeH_ = 0;
   job::OutputOptions output_;
   std::vector<int> frames_;

@@ -42,6 +42,7 @@ OIIO::ImageSpec specFor(const Image& rgba, const ExrWriteOptions& options) {
   spec.channelnames = {"R", "G", "B", "A"};
   spec.alpha_channel = 3;
   spec.attribute("compression", "zip");
+  spec.attribute("PixelAspectRatio", float(options.pixelAspectRatio));
   // OIIO stamps the current time (EXR capDate) unless DateTime is given: give it empty, so
   // that two renders of a frame are the same bytes.
   spec.attribute("DateTime", "");

@@ -16,7 +16,8 @@ struct ExrWriteOptions {
   bool floatPixels = false;  // 32-bit float channels; default half
   // String attributes written in this order (e.g. "crackfx:plugin", "crackfx:param:gain").
   std::vector<std::pair<std::string, std::string>> attributes;
-  int frame = 0;  // written as the int attribute "crackfx:frame"
+  int frame = 0;                  // written as the int attribute "crackfx:frame"
+  double pixelAspectRatio = 1.0;  // the EXR pixelAspectRatio attribute: pixel width / height
 };
 
 // `rgba`: 4 channels, rows bottom to top (row 0 is written last, as the bottom of the file).

@@ -105,6 +105,13 @@ Status readImage(const ColourConfig& colour, const ReadRequest& request, ReadRes
                            " from the top); clean the file, e.g. oiiotool --fixnan black");
     }
   }
+  float par = spec.get_float_attribute("PixelAspectRatio", 1.0f);
+  if (!std::isfinite(par) || par < 0.01f || par > 100.0f) {
+    return Status::error(request.what + " image '" + request.path +
+                         "' has an unusable pixel aspect ratio (" + std::to_string(par) +
+                         "); fix the file or give the project's with --par");
+  }
+  result->pixelAspectRatio = double(par);
   bool floatingPoint = spec.format.basetype == OIIO::TypeDesc::FLOAT ||
                        spec.format.basetype == OIIO::TypeDesc::HALF ||
                        spec.format.basetype == OIIO::TypeDesc::DOUBLE;

@@ -19,8 +19,9 @@ struct ReadRequest {
 };
 
 struct ReadResult {
-  Image rgba;               // 4 channels, premultiplied scene-linear, row 0 = bottom
-  std::string colourSpace;  // the colour space the file was read as
+  Image rgba;                     // 4 channels, premultiplied scene-linear, row 0 = bottom
+  std::string colourSpace;        // the colour space the file was read as
+  double pixelAspectRatio = 1.0;  // the file's (OIIO "PixelAspectRatio"): pixel width / height
 };
 
 // The colour space a file is read as when none is given: mattes are data; floating-point

@@ -1,6 +1,7 @@
 #include "job/clip_files.h"
 
 #include <cmath>
+#include <cstdio>
 #include <map>
 #include <mutex>
 
@@ -19,16 +20,23 @@ io::ReadRequest requestFor(const ClipFile& file, const std::string& path) {
   return request;
 }
 
+std::string parText(double par) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%g", par);
+  return text;
+}
+
 // Frames of a sequence, read on first use and kept (a render asks for a few frames many times).
 class SequenceSource : public host::ClipSource {
  public:
   SequenceSource(const io::ColourConfig& colour, ClipFile file, OutputPattern pattern, int width,
-                 int height)
+                 int height, double pixelAspectRatio)
       : colour_(colour),
         file_(std::move(file)),
         pattern_(std::move(pattern)),
         width_(width),
-        height_(height) {}
+        height_(height),
+        pixelAspectRatio_(pixelAspectRatio) {}
 
   Status frame(double time, std::shared_ptr<const Image>* image) override {
     int number = int(std::lround(time));
@@ -48,6 +56,12 @@ class SequenceSource : public host::ClipSource {
                            std::to_string(width_) + "x" + std::to_string(height_) +
                            "; give frames of one size");
     }
+    if (result.pixelAspectRatio != pixelAspectRatio_) {
+      return Status::error("clip " + file_.clip + " frame " + std::to_string(number) + " ('" +
+                           pattern_.pathFor(number) + "') has pixel aspect ratio " +
+                           parText(result.pixelAspectRatio) + " but the sequence has " +
+                           parText(pixelAspectRatio_) + "; give frames of one pixel aspect ratio");
+    }
     // Keep a bounded number of frames: enough for temporal effects, not the whole shot.
     if (frames_.size() >= 8) frames_.erase(frames_.begin());
     auto shared = std::make_shared<const Image>(std::move(result.rgba));
@@ -60,6 +74,7 @@ class SequenceSource : public host::ClipSource {
   }
   int width() const override { return width_; }
   int height() const override { return height_; }
+  double pixelAspectRatio() const override { return pixelAspectRatio_; }
 
   void seed(int number, std::shared_ptr<const Image> image) { frames_[number] = std::move(image); }
 
@@ -68,6 +83,7 @@ class SequenceSource : public host::ClipSource {
   ClipFile file_;
   OutputPattern pattern_;
   int width_, height_;
+  double pixelAspectRatio_;
   std::mutex mutex_;
   std::map<int, std::shared_ptr<const Image>> frames_;
 };
@@ -85,11 +101,11 @@ Status openClipFile(const io::ColourConfig& colour, const ClipFile& file, int fi
   if (!status.ok()) return status;
   auto image = std::make_shared<const Image>(std::move(result.rgba));
   if (!pattern.hasFrame) {
-    *source = std::make_shared<host::StillSource>(image, file.path);
+    *source = std::make_shared<host::StillSource>(image, file.path, result.pixelAspectRatio);
     return Status::success();
   }
-  auto sequence =
-      std::make_shared<SequenceSource>(colour, file, pattern, image->width, image->height);
+  auto sequence = std::make_shared<SequenceSource>(colour, file, pattern, image->width,
+                                                   image->height, result.pixelAspectRatio);
   sequence->seed(firstFrame, image);
   *source = sequence;
   return Status::success();

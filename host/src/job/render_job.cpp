@@ -199,6 +199,7 @@ Status renderToFiles(host::Instance& instance, const std::vector<int>& requested
     options.floatPixels = output.floatPixels;
     options.attributes = frameMetadata(instance, frame);
     options.frame = frame;
+    options.pixelAspectRatio = instance.project().pixelAspectRatio;
     std::string path = pattern.pathFor(frame);
     status = io::writeExrAtomic(path, rgba, options);
     if (!status.ok()) break;

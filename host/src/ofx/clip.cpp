@@ -8,8 +8,9 @@
 
 namespace crackfx::host {
 
-StillSource::StillSource(std::shared_ptr<const Image> image, std::string name)
-    : image_(std::move(image)), name_(std::move(name)) {}
+StillSource::StillSource(std::shared_ptr<const Image> image, std::string name,
+                         double pixelAspectRatio)
+    : image_(std::move(image)), name_(std::move(name)), pixelAspectRatio_(pixelAspectRatio) {}
 
 Status StillSource::frame(double, std::shared_ptr<const Image>* image) {
   *image = image_;

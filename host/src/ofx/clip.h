@@ -27,20 +27,25 @@ class ClipSource {
   // Size in pixels of every frame (the clip's region of definition).
   virtual int width() const = 0;
   virtual int height() const = 0;
+  // The pixel aspect ratio the frames were made for (pixel width / height; from the file).
+  // The host gives clips the project's: this is what a program compares it with.
+  virtual double pixelAspectRatio() const { return 1.0; }
 };
 
 // A still image (the same pixels at every time), held in memory.
 class StillSource : public ClipSource {
  public:
-  StillSource(std::shared_ptr<const Image> image, std::string name);
+  StillSource(std::shared_ptr<const Image> image, std::string name, double pixelAspectRatio = 1.0);
   Status frame(double time, std::shared_ptr<const Image>* image) override;
   std::string identity(double time) const override { return name_; }
   int width() const override { return image_->width; }
   int height() const override { return image_->height; }
+  double pixelAspectRatio() const override { return pixelAspectRatio_; }
 
  private:
   std::shared_ptr<const Image> image_;
   std::string name_;
+  double pixelAspectRatio_;
 };
 
 class Clip {

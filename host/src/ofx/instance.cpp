@@ -34,6 +34,9 @@ Status Instance::create(Plugin& plugin, const std::string& context, const Projec
   if (project.width <= 0 || project.height <= 0) {
     return Status::error("the project has no size; give input images or a size");
   }
+  if (!(project.pixelAspectRatio >= 0.01 && project.pixelAspectRatio <= 100.0)) {
+    return Status::error("the project's pixel aspect ratio must be a number from 0.01 to 100");
+  }
   std::unique_ptr<Instance> instance(new Instance(plugin, *descriptor, project));
   for (const auto& [name, source] : inputs) {
     Clip* clip = instance->clip(name);
@@ -80,8 +83,10 @@ void Instance::setupProject() {
   PropertySet& p = props();
   defineEffectInstanceProps(p);
   p.set(kOfxImageEffectPropContext, context());
-  p.setDoubles(kOfxImageEffectPropProjectSize, {double(project_.width), double(project_.height)});
-  p.setDoubles(kOfxImageEffectPropProjectExtent, {double(project_.width), double(project_.height)});
+  // Project size and extent are canonical: the width in pixels times the pixel aspect ratio.
+  OfxRectD extent = canonicalOf({0, 0, project_.width, project_.height}, project_.pixelAspectRatio);
+  p.setDoubles(kOfxImageEffectPropProjectSize, {extent.x2, extent.y2});
+  p.setDoubles(kOfxImageEffectPropProjectExtent, {extent.x2, extent.y2});
   p.setDoubles(kOfxImageEffectPropProjectOffset, {0.0, 0.0});
   p.set(kOfxImageEffectPropProjectPixelAspectRatio, project_.pixelAspectRatio);
   p.set(kOfxImageEffectInstancePropEffectDuration, project_.lastFrame - project_.firstFrame + 1.0);
@@ -100,14 +105,15 @@ void Instance::setupProject() {
 }
 
 // Spatial double parameters may give defaults as fractions of the project
-// (kOfxParamCoordinatesNormalised); the host turns them into canonical coordinates.
+// (kOfxParamCoordinatesNormalised); the host turns them into canonical coordinates (fractions
+// of the project's canonical size).
 void Instance::convertNormalisedDefaults() {
   for (const auto& param : params().params()) {
     PropertySet& p = param->props();
     if (p.stringAt(kOfxParamPropDefaultCoordinateSystem) != kOfxParamCoordinatesNormalised)
       continue;
     std::string type = p.stringAt(kOfxParamPropDoubleType);
-    double w = project_.width, h = project_.height;
+    double w = project_.width * project_.pixelAspectRatio, h = project_.height;  // canonical
     std::vector<double> scale, offset;
     if (type == kOfxParamDoubleTypeX || type == kOfxParamDoubleTypeXAbsolute) {
       scale = {w};

@@ -17,11 +17,11 @@ namespace crackfx::host {
 
 // The project an instance lives in (kOfxImageEffectPropProjectSize...).
 struct ProjectSettings {
-  int width = 0;   // pixels
-  int height = 0;  // pixels
-  double pixelAspectRatio = 1.0;
-  double frameRate = 24.0;  // frames per second
-  double firstFrame = 1.0;  // the time line (TimeLine suite, clip frame ranges)
+  int width = 0;                  // pixels
+  int height = 0;                 // pixels
+  double pixelAspectRatio = 1.0;  // pixel width / height; canonical x = pixel x * this
+  double frameRate = 24.0;        // frames per second
+  double firstFrame = 1.0;        // the time line (TimeLine suite, clip frame ranges)
   double lastFrame = 1.0;
 };
 

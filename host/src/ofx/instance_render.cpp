@@ -18,11 +18,13 @@ namespace crackfx::host {
 using namespace detail;
 OfxRectD Instance::inputRegion(const Clip& clip) const {
   if (!clip.source) return {0, 0, 0, 0};
-  return {0.0, 0.0, double(clip.source->width()), double(clip.source->height())};
+  return canonicalOf({0, 0, clip.source->width(), clip.source->height()},
+                     project_.pixelAspectRatio);
 }
 
 OfxRectD Instance::defaultRegionOfDefinition(double) {
-  OfxRectD project{0.0, 0.0, double(project_.width), double(project_.height)};
+  OfxRectD project =
+      canonicalOf({0, 0, project_.width, project_.height}, project_.pixelAspectRatio);
   if (context() == kOfxImageEffectContextGenerator) return project;
   if (context() == kOfxImageEffectContextFilter) {
     Clip* source = clip(kOfxImageEffectSimpleSourceClipName);
@@ -82,7 +84,7 @@ Status Instance::renderFrame(double time, int tiles, Image* out) {
   if (!status.ok()) return status;
   renderTime_ = time;
   renderRod_ = rod;
-  PixelRect window = pixelsOf(rod).intersect(out->rect());
+  PixelRect window = pixelsOf(rod, project_.pixelAspectRatio).intersect(out->rect());
   if (window.empty()) return Status::success();  // nothing defined inside the frame
 
   PropertySet identityIn("is-identity arguments");
@@ -105,7 +107,7 @@ Status Instance::renderFrame(double time, int tiles, Image* out) {
   PropertySet roiIn("regions-of-interest arguments");
   roiIn.defineDouble(kOfxPropTime, 1, {time});
   roiIn.defineDouble(kOfxImageEffectPropRenderScale, 2, {1.0, 1.0});
-  OfxRectD windowD{double(window.x1), double(window.y1), double(window.x2), double(window.y2)};
+  OfxRectD windowD = canonicalOf(window, project_.pixelAspectRatio);
   roiIn.defineDouble(kOfxImageEffectPropRegionOfInterest, 4, rectValues(windowD));
   PropertySet roiOut("regions-of-interest results");
   for (const auto& c : clips()) {

@@ -32,11 +32,18 @@ inline OfxRectD unite(const OfxRectD& a, const OfxRectD& b) {
   return {std::min(a.x1, b.x1), std::min(a.y1, b.y1), std::max(a.x2, b.x2), std::max(a.y2, b.y2)};
 }
 
-// Pixels touched by a canonical rectangle at render scale 1 and pixel aspect 1.
-inline PixelRect pixelsOf(const OfxRectD& r) {
+// Canonical coordinates at render scale 1: x = pixel x * pixel aspect ratio, y = pixel y.
+
+// Pixels touched by a canonical rectangle.
+inline PixelRect pixelsOf(const OfxRectD& r, double pixelAspectRatio) {
   auto lo = [](double v) { return int(std::max(-1e9, std::floor(v))); };
   auto hi = [](double v) { return int(std::min(1e9, std::ceil(v))); };
-  return {lo(r.x1), lo(r.y1), hi(r.x2), hi(r.y2)};
+  return {lo(r.x1 / pixelAspectRatio), lo(r.y1), hi(r.x2 / pixelAspectRatio), hi(r.y2)};
+}
+
+// The canonical rectangle of a pixel rectangle.
+inline OfxRectD canonicalOf(const PixelRect& r, double pixelAspectRatio) {
+  return {r.x1 * pixelAspectRatio, double(r.y1), r.x2 * pixelAspectRatio, double(r.y2)};
 }
 
 // The first depth in the host's order of preference that the plug-in also lists.
