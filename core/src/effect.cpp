@@ -8,7 +8,9 @@
 #include <exception>
 #include <string>
 
+#include "crackfx/rng.h"
 #include "fracture_phase.h"
+#include "number_text.h"
 #include "scene.h"
 #include "views.h"
 
@@ -83,55 +85,157 @@ Status groundView(const scene::Scene& sc, const EffectParams& p, const Image& pl
   return Status::success();
 }
 
+// Everything one frame is drawn from.
+struct Frame {
+  const scene::Scene* scene = nullptr;
+  const scene::Cracks* cracks = nullptr;
+  const EffectInputs* inputs = nullptr;
+  const EffectParams* params = nullptr;
+  double t = 0;
+  PixelRect window;
+  int threads = 1;
+};
+
+void fillWindow(const PixelRect& window, const ImageView& out, const float value[4]) {
+  for (int y = window.y1; y < window.y2; ++y) {
+    for (int x = window.x1; x < window.x2; ++x) std::copy(value, value + 4, out.at(x, y));
+  }
+}
+
+// The painted shadow matte in every channel (0 without a ShadowMatte or outside it).
+void paintedShadow(const Image& matte, const PixelRect& window, const ImageView& out) {
+  for (int y = window.y1; y < window.y2; ++y) {
+    for (int x = window.x1; x < window.x2; ++x) {
+      const bool inside = x >= 0 && y >= 0 && x < matte.width && y < matte.height;
+      const float v = inside ? matte.at(x, y)[0] : 0.0f;
+      std::fill(out.at(x, y), out.at(x, y) + 4, v);
+    }
+  }
+}
+
+// The crack phase (everything before the first release): 2D, except the geometric outputs,
+// which come from the intact object so that they continue into the fracture phase.
+Status crackPhase(const Frame& f, const FrameOutputs& o) {
+  const scene::Scene& sc = *f.scene;
+  const EffectParams& p = *f.params;
+  const Image& plate = *f.inputs->source;
+  const ImageView& beauty = o[OutputLayer::Beauty];
+  // Before the first crack Beauty is the plate, bit for bit.
+  const bool plateOnly = f.t < f.cracks->start;
+  if (beauty.data != nullptr && plateOnly) copyPlate(plate, f.window, beauty);
+  if ((beauty.data != nullptr && !plateOnly) || o[OutputLayer::CrackMatte].data != nullptr) {
+    scene::renderCrackFrame(sc, *f.cracks, p.style, plate, f.t, f.window, f.threads,
+                            plateOnly ? ImageView() : beauty, o[OutputLayer::CrackMatte]);
+  }
+  if (o[OutputLayer::Fragments].data != nullptr) {
+    std::shared_ptr<const Layers> textures;
+    if (Status s = scene::acquireTextures(sc, *f.inputs, f.threads, textures); !s) return s;
+    scene::renderLayerStack(sc, *f.cracks, *textures, p.style, f.t, f.window, f.threads,
+                            o[OutputLayer::Fragments]);
+  }
+  if (o[OutputLayer::Shadow].data != nullptr) {
+    paintedShadow(sc.layers->shadowMatte, f.window, o[OutputLayer::Shadow]);
+  }
+  if (o[OutputLayer::Motion].data != nullptr) {
+    const float still[4] = {0, 0, 0, 1};
+    fillWindow(f.window, o[OutputLayer::Motion], still);
+  }
+  return fracture::renderRestGeometry(sc, *f.inputs, p, f.window, f.threads, o);
+}
+
+Status finalFrame(const Frame& f, const FrameRequest& request, const FrameOutputs& o,
+                  Diagnostics* diagnostics) {
+  bool fractured = false;
+  const fracture::FrameTime time{f.t, request.frameDuration};
+  if (Status s = fracture::renderFinal(*f.scene, *f.cracks, *f.inputs, *f.params, time, f.window,
+                                       f.threads, o, diagnostics, &fractured);
+      !s) {
+    return s;
+  }
+  return fractured ? Status::success() : crackPhase(f, o);
+}
+
+// The views other than Final are one image: drawn into the first view given, copied to the rest.
+Status artView(const Frame& f, const FrameOutputs& o) {
+  const ImageView* first = nullptr;
+  for (const ImageView& v : o.layer) {
+    if (v.data != nullptr && first == nullptr) first = &v;
+  }
+  if (first == nullptr) return Status::success();
+  const views::ViewInputs view{f.scene, f.cracks, f.params, f.inputs->source, f.t};
+  switch (f.params->view) {
+    case ViewMode::Cells:
+      views::renderCells(view, f.window, f.threads, *first);
+      break;
+    case ViewMode::CrackGraph:
+      views::renderCrackGraph(view, f.window, f.threads, *first);
+      break;
+    case ViewMode::Mattes:
+      views::renderMattes(view, f.window, f.threads, *first);
+      break;
+    case ViewMode::Ground:
+      if (Status s = groundView(*f.scene, *f.params, *f.inputs->source, f.window, *first); !s) {
+        return s;
+      }
+      break;
+    case ViewMode::Final:
+      break;
+  }
+  for (const ImageView& v : o.layer) {
+    if (v.data == nullptr || &v == first) continue;
+    for (int y = f.window.y1; y < f.window.y2; ++y) {
+      for (int x = f.window.x1; x < f.window.x2; ++x) {
+        std::memcpy(v.at(x, y), first->at(x, y), 4 * sizeof(float));
+      }
+    }
+  }
+  return Status::success();
+}
+
+Status checkRequest(const FrameRequest& request) {
+  if (Status s = finite(request.time, "the frame time"); !s) return s;
+  if (!(request.frameDuration > 0) || !std::isfinite(request.frameDuration)) {
+    return Status::error(
+        "the frame duration is not a positive number of seconds: the host's frame rate must be "
+        "above 0");
+  }
+  return Status::success();
+}
+
+Status checkOutputs(const FrameOutputs& o, const PixelRect& window) {
+  for (int i = 0; i < kOutputLayerCount; ++i) {
+    const ImageView& v = o.layer[i];
+    if (v.data == nullptr) continue;
+    if (v.channels != 4) {
+      return Status::error(std::string("the ") + outputLayerName(OutputLayer(i)) +
+                           " output image is not RGBA");
+    }
+    if (!(v.bounds.intersect(window) == window)) {
+      return Status::error(std::string("the ") + outputLayerName(OutputLayer(i)) +
+                           " output image does not cover the render window");
+    }
+  }
+  return Status::success();
+}
+
 Status render(const EffectInputs& inputs, const EffectParams& params, const FrameRequest& request,
-              const ImageView& out, Diagnostics* diagnostics) {
+              const FrameOutputs& outputs, Diagnostics* diagnostics) {
   if (Status s = checkSource(inputs); !s) return s;
   if (Status s = validate(params); !s) return s;
-  if (Status s = finite(request.time, "the frame time"); !s) return s;
-  if (out.data == nullptr || out.channels != 4) {
-    return Status::error("the output image is missing or not RGBA");
-  }
+  if (Status s = checkRequest(request); !s) return s;
   const int threads = std::max(1, request.threads);
-  const PixelRect window = request.window.intersect(out.bounds);
+  PixelRect window = request.window;
+  for (const ImageView& v : outputs.layer) {
+    if (v.data != nullptr) window = window.intersect(v.bounds);
+  }
+  if (Status s = checkOutputs(outputs, window); !s) return s;
   std::shared_ptr<const scene::Scene> sc;
   if (Status s = scene::acquireScene(inputs, params, threads, sc); !s) return s;
   scene::Cracks cracks;
   if (Status s = scene::computeCracks(*sc, params, cracks, diagnostics); !s) return s;
-  const Image& plate = *inputs.source;
-  const double t = request.time;
-  const views::ViewInputs view{sc.get(), &cracks, &params, &plate, t};
-  switch (params.view) {
-    case ViewMode::Cells:
-      views::renderCells(view, window, threads, out);
-      break;
-    case ViewMode::CrackGraph:
-      views::renderCrackGraph(view, window, threads, out);
-      break;
-    case ViewMode::Mattes:
-      views::renderMattes(view, window, threads, out);
-      break;
-    case ViewMode::Ground:
-      return groundView(*sc, params, plate, window, out);
-    case ViewMode::Final: {
-      // Before the first crack the frame is the plate, bit for bit; while nothing has been
-      // released it is the 2D crack frame; from the first release on, the 3D fracture.
-      if (t < cracks.start) {
-        copyPlate(plate, window, out);
-        break;
-      }
-      bool fractured = false;
-      if (Status s = fracture::renderFinal(*sc, cracks, inputs, params, t, window, threads, out,
-                                           diagnostics, &fractured);
-          !s) {
-        return s;
-      }
-      if (!fractured) {
-        scene::renderCrackFrame(*sc, cracks, params.style, plate, t, window, threads, out);
-      }
-      break;
-    }
-  }
-  return Status::success();
+  const Frame frame{sc.get(), &cracks, &inputs, &params, request.time, window, threads};
+  if (params.view != ViewMode::Final) return artView(frame, outputs);
+  return finalFrame(frame, request, outputs, diagnostics);
 }
 
 }  // namespace
@@ -170,6 +274,7 @@ EffectParams defaultEffectParams(int frameWidth, int frameHeight) {
   p.release = defaultReleaseParams();
   p.sim = defaultSimParams();
   p.render = defaultRenderSettings();
+  p.render.light.shadowDarkness = 0.5;  // faded in from the first release
   return p;
 }
 
@@ -186,19 +291,89 @@ Status validate(const EffectParams& p) {
   if (Status s = validate(p.release); !s) return s;
   if (Status s = validate(p.sim); !s) return s;
   if (Status s = validate(p.render); !s) return s;
+  if (Status s = validate(p.shadows); !s) return s;
+  if (Status s = validate(p.motionBlur); !s) return s;
+  if (!(p.output >= OutputLayer::Beauty && p.output <= OutputLayer::Motion)) {
+    return Status::error("Output is not one of the effect's outputs: pick one from the list");
+  }
   return Status::success();
 }
 
-Status renderFrame(const EffectInputs& inputs, const EffectParams& params,
-                   const FrameRequest& request, const ImageView& out, Diagnostics* diagnostics) {
+Status renderFrameOutputs(const EffectInputs& inputs, const EffectParams& params,
+                          const FrameRequest& request, const FrameOutputs& outputs,
+                          Diagnostics* diagnostics) {
   // No exception may cross into the OFX plugin: anything thrown becomes an error message.
   try {
-    return render(inputs, params, request, out, diagnostics);
+    return render(inputs, params, request, outputs, diagnostics);
   } catch (const std::bad_alloc&) {
     return Status::error("out of memory while rendering: lower the resolution or Cell Count");
   } catch (const std::exception& e) {
     return Status::error(std::string("internal error while rendering: ") + e.what());
   }
+}
+
+Status renderFrame(const EffectInputs& inputs, const EffectParams& params,
+                   const FrameRequest& request, const ImageView& out, Diagnostics* diagnostics) {
+  if (out.data == nullptr || out.channels != 4) {
+    return Status::error("the output image is missing or not RGBA");
+  }
+  if (!(params.output >= OutputLayer::Beauty && params.output <= OutputLayer::Motion)) {
+    return Status::error("Output is not one of the effect's outputs: pick one from the list");
+  }
+  FrameOutputs outputs;
+  outputs[params.output] = out;
+  return renderFrameOutputs(inputs, params, request, outputs, diagnostics);
+}
+
+std::uint64_t hashInputs(const EffectInputs& in, int threads) {
+  std::uint64_t h = 0x696e70757473ull;
+  for (const Image* image :
+       {in.source, in.frontMatte, in.backMatte, in.backTexture, in.background, in.shadowMatte}) {
+    h = mix64(h ^ scene::hashInput(image, threads));
+  }
+  std::uint64_t scale;
+  std::memcpy(&scale, &in.renderScale, sizeof scale);
+  return mix64(h ^ scale);
+}
+
+const char* outputLayerName(OutputLayer layer) {
+  switch (layer) {
+    case OutputLayer::Beauty:
+      return "Beauty";
+    case OutputLayer::Fragments:
+      return "Fragments";
+    case OutputLayer::Shadow:
+      return "Shadow";
+    case OutputLayer::CrackMatte:
+      return "Crack Matte";
+    case OutputLayer::FragmentId:
+      return "Fragment ID";
+    case OutputLayer::Depth:
+      return "Depth";
+    case OutputLayer::Motion:
+      return "Motion";
+  }
+  return "unknown";
+}
+
+Status validate(const ShadowParams& p) {
+  if (!(p.fadeSeconds >= 0 && p.fadeSeconds <= 3600)) {
+    return Status::error("Shadow Fade is " + numberText(p.fadeSeconds) +
+                         " seconds: set it between 0 (at once) and 3600");
+  }
+  return Status::success();
+}
+
+Status validate(const MotionBlurParams& p) {
+  if (!(p.shutterDegrees >= 0 && p.shutterDegrees <= 360)) {
+    return Status::error("Shutter Angle is " + numberText(p.shutterDegrees) +
+                         " degrees: set it between 0 (no motion blur) and 360");
+  }
+  if (p.samples < 1 || p.samples > 16) {
+    return Status::error("Motion Blur Samples is " + std::to_string(p.samples) +
+                         ": set it between 1 and 16");
+  }
+  return Status::success();
 }
 
 void purgeCaches() {

@@ -1,6 +1,7 @@
 #include "fracture_phase.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstring>
 #include <list>
 #include <memory>
@@ -8,6 +9,7 @@
 
 #include "crackfx/render.h"
 #include "crackfx/rng.h"
+#include "painted_shadow.h"
 
 namespace crackfx::fracture {
 namespace {
@@ -30,11 +32,14 @@ std::uint64_t fragmentsKey(const scene::Scene& sc, const EffectParams& p) {
   return h;
 }
 
-// The camera, textures and fragments of one scene and set-up: built once, shared by every frame.
+// The camera, textures and fragments of one scene and set-up, and the light of its painted
+// shadow: built once, shared by every frame.
 struct Rig {
   Camera camera;
   std::shared_ptr<const Layers> textures;
   std::vector<Fragment> fragments;
+  std::vector<Fragment> inkFragments;  // the same with black sides: the Crack Matte render's
+  shadow::PaintedLight painted;        // estimated when there is a ShadowMatte
 };
 
 class RigCache {
@@ -67,7 +72,7 @@ class RigCache {
     if (!slot->rig) {
       auto rig = std::make_shared<Rig>();
       rig->textures = textures;
-      if (Status s = buildRig(sc, p, *rig); !s) return s;
+      if (Status s = buildRig(sc, *inputs.source, p, *rig); !s) return s;
       slot->rig = std::move(rig);
     }
     out = slot->rig;
@@ -88,7 +93,10 @@ class RigCache {
     std::shared_ptr<const Rig> rig;
   };
 
-  static Status buildRig(const scene::Scene& sc, const EffectParams& p, Rig& rig) {
+  // The painted light depends on the camera (the key), the mattes (the scene's key) and the
+  // plate and clean background (the textures, compared by identity).
+  static Status buildRig(const scene::Scene& sc, const Image& plate, const EffectParams& p,
+                         Rig& rig) {
     if (Status s =
             buildCamera(p.camera, sc.frameWidth, sc.frameHeight, sc.objectBounds, rig.camera);
         !s) {
@@ -96,8 +104,17 @@ class RigCache {
     }
     const Image* textures[2] = {&rig.textures->texture[kFrontLayer],
                                 sc.layerCount > 1 ? &rig.textures->texture[kBackLayer] : nullptr};
-    return buildFragments(sc.allCells(), rig.camera, p.fragments, textures, sc.scale,
-                          rig.fragments);
+    if (Status s = buildFragments(sc.allCells(), rig.camera, p.fragments, textures, sc.scale,
+                                  rig.fragments);
+        !s) {
+      return s;
+    }
+    rig.inkFragments = rig.fragments;
+    for (Fragment& f : rig.inkFragments) std::fill(f.sideColour, f.sideColour + 3, 0.0f);
+    if (!rig.textures->shadowMatte.empty()) {
+      rig.painted = shadow::estimateLight(rig.camera, *rig.textures, plate);
+    }
+    return Status::success();
   }
 
   std::mutex mutex_;
@@ -139,45 +156,279 @@ double earliest(const ReleaseSchedule& schedule) {
   return first;
 }
 
-// Per-thread buffers for the cracked textures: a fresh full-frame buffer costs more in page
-// faults than drawing the cracks into it.
-Image& textureBuffer(int layer) {
-  thread_local Image buffers[kLayerCount];
-  return buffers[layer];
+// Per-thread buffers for the cracked textures (and the ink coverage textures): a fresh
+// full-frame buffer costs more in page faults than drawing the cracks into it.
+Image& textureBuffer(int layer, bool coverage) {
+  thread_local Image buffers[2][kLayerCount];
+  return buffers[coverage ? 1 : 0][layer];
+}
+
+bool wanted(const FrameOutputs& o, OutputLayer l) {
+  return o[l].data != nullptr;
+}
+
+// How far the painted shadow has faded out (and the computed one in), 0..1.
+float fadeAt(double sinceRelease, double fadeSeconds) {
+  if (!(fadeSeconds > 0)) return 1.0f;
+  return float(std::clamp(sinceRelease / fadeSeconds, 0.0, 1.0));
+}
+
+// The frame's render settings: the light from the painted shadow when asked and possible, the
+// shadows faded in by `fade`.
+RenderSettings frameSettings(const Rig& rig, const EffectParams& p, float fade,
+                             Diagnostics* diagnostics) {
+  RenderSettings s = p.render;
+  if (p.shadows.lightFromPaintedShadow && !rig.textures->shadowMatte.empty()) {
+    const shadow::PaintedLight& painted = rig.painted;
+    if (painted.hasDirection) {
+      if (std::isfinite(painted.azimuthDegrees)) s.light.azimuthDegrees = painted.azimuthDegrees;
+      s.light.elevationDegrees = painted.elevationDegrees;
+    }
+    if (painted.hasDarkness) s.light.shadowDarkness = painted.darkness;
+    if (!painted.warning.empty() && diagnostics != nullptr) diagnostics->warn(painted.warning);
+  }
+  s.light.shadowDarkness *= fade;
+  return s;
+}
+
+// A window-sized image and a view of it at the window's place.
+struct Scratch {
+  Image image;
+  ImageView view;
+  Scratch(const PixelRect& window, int channels)
+      : image(std::max(1, window.width()), std::max(1, window.height()), channels) {
+    view = ImageView::of(image);
+    view.bounds = {window.x1, window.y1, window.x1 + image.width, window.y1 + image.height};
+  }
+};
+
+template <class Fn>
+void forPixels(const PixelRect& window, Fn fn) {
+  for (int y = window.y1; y < window.y2; ++y) {
+    for (int x = window.x1; x < window.x2; ++x) fn(x, y);
+  }
+}
+
+// Depth output: R depth, G fragment id, B 0, A 1.
+void packDepth(const Scratch& depth, const Scratch& id, const PixelRect& window,
+               const ImageView& out) {
+  forPixels(window, [&](int x, int y) {
+    float* o = out.at(x, y);
+    o[0] = *depth.view.at(x, y);
+    o[1] = *id.view.at(x, y);
+    o[2] = 0.0f;
+    o[3] = 1.0f;
+  });
+}
+
+// Motion output: R, G canonical pixels per frame, B 0, A 1.
+void packMotion(const Scratch& motion, const PixelRect& window, const ImageView& out) {
+  forPixels(window, [&](int x, int y) {
+    const float* m = motion.view.at(x, y);
+    float* o = out.at(x, y);
+    o[0] = m[0];
+    o[1] = m[1];
+    o[2] = 0.0f;
+    o[3] = 1.0f;
+  });
+}
+
+// Shadow output: the painted matte faded out, the computed one (already in `out`) faded in.
+void fadeShadow(const Image& painted, float fade, const PixelRect& window, const ImageView& out) {
+  if (fade >= 1.0f) return;
+  forPixels(window, [&](int x, int y) {
+    float* o = out.at(x, y);
+    const bool inside = x >= 0 && y >= 0 && x < painted.width && y < painted.height;
+    const float p = inside ? painted.at(x, y)[0] : 0.0f;
+    const float v = p * (1.0f - fade) + o[0] * fade;
+    std::fill(o, o + 4, v);
+  });
+}
+
+// Crack Matte output: the coverage render's R in every channel.
+void spreadRed(const PixelRect& window, const ImageView& out) {
+  forPixels(window, [&](int x, int y) {
+    float* o = out.at(x, y);
+    std::fill(o + 1, o + 4, o[0]);
+  });
+}
+
+// The poses a frame renders: its own, a frame on (Motion), and the shutter's (motion blur).
+Status framePoses(SimTimeline& timeline, const EffectParams& p, const FrameTime& time, bool motion,
+                  bool blurred, FramePoses& out, Diagnostics* diagnostics) {
+  if (Status s = timeline.posesAt(time.t, out.poses, diagnostics); !s) return s;
+  if (motion) {
+    if (Status s = timeline.posesAt(time.t + time.frameDuration, out.later, nullptr); !s) return s;
+    out.motionFrames = 1.0;
+  }
+  if (!blurred) return Status::success();
+  // Sample i at the centre of the i-th of `samples` equal parts of a shutter centred on t: one
+  // sample is the frame's own time exactly.
+  const int n = p.motionBlur.samples;
+  const double open = p.motionBlur.shutterDegrees / 360.0 * time.frameDuration;
+  out.shutter.resize(std::size_t(n));
+  for (int i = 0; i < n; ++i) {
+    const double ti = time.t + ((i + 0.5) / n - 0.5) * open;
+    if (Status s = timeline.posesAt(ti, out.shutter[std::size_t(i)], nullptr); !s) return s;
+  }
+  return Status::success();
+}
+
+// Everything one fracture frame renders from, besides its targets.
+struct FrameSetup {
+  const Rig* rig = nullptr;
+  FramePoses poses;
+  RenderSettings settings;
+  float fade = 1.0f;
+};
+
+Status renderMain(const scene::Scene& sc, const scene::Cracks& cracks, const EffectParams& p,
+                  const FrameSetup& f, double t, const PixelRect& window, int threads,
+                  const FrameOutputs& outputs) {
+  const Rig& rig = *f.rig;
+  const bool depth = wanted(outputs, OutputLayer::Depth);
+  const bool motion = wanted(outputs, OutputLayer::Motion);
+  RenderTargets targets;
+  targets.beauty = outputs[OutputLayer::Beauty];
+  targets.fragments = outputs[OutputLayer::Fragments];
+  targets.shadow = outputs[OutputLayer::Shadow];
+  targets.idColour = outputs[OutputLayer::FragmentId];
+  std::unique_ptr<Scratch> depthImage, idImage, motionImage;
+  if (depth) {
+    depthImage = std::make_unique<Scratch>(window, 1);
+    idImage = std::make_unique<Scratch>(window, 1);
+    targets.depth = depthImage->view;
+    targets.id = idImage->view;
+  }
+  if (motion) {
+    motionImage = std::make_unique<Scratch>(window, 2);
+    targets.motion = motionImage->view;
+  }
+  if (!targets.beauty.data && !targets.fragments.data && !targets.shadow.data &&
+      !targets.idColour.data && !depth && !motion) {
+    return Status::success();
+  }
+  FractureScene frame;
+  frame.camera = &rig.camera;
+  frame.fragments = &rig.fragments;
+  frame.background = &rig.textures->background;
+  if (!rig.textures->paintedBackground.empty()) {
+    frame.paintedBackground = &rig.textures->paintedBackground;
+    frame.backgroundFade = f.fade;
+  }
+  // Only Beauty and Fragments show the textures' colours; the other outputs see their alpha,
+  // which the ink leaves as it is.
+  const bool colours = targets.beauty.data != nullptr || targets.fragments.data != nullptr;
+  for (int l = 0; l < sc.layerCount; ++l) {
+    frame.texture[l] = &rig.textures->texture[l];
+    if (!colours) continue;
+    Image& texture = textureBuffer(l, false);
+    scene::crackedTexture(sc, cracks, *rig.textures, p.style, l, t, threads, texture);
+    frame.texture[l] = &texture;
+  }
+  if (Status s = renderFracture(frame, f.poses, f.settings, window, sc.scale, threads, targets);
+      !s) {
+    return s;
+  }
+  if (targets.shadow.data != nullptr) {
+    fadeShadow(sc.layers->shadowMatte, f.fade, window, targets.shadow);
+  }
+  if (depth) packDepth(*depthImage, *idImage, window, outputs[OutputLayer::Depth]);
+  if (motion) packMotion(*motionImage, window, outputs[OutputLayer::Motion]);
+  return Status::success();
+}
+
+// The Crack Matte: the pieces again, with the ink's coverage as their textures, black sides, no
+// ink outline and no shadows, so that the Fragments target holds the coverage they carry.
+Status renderCrackMatte(const scene::Scene& sc, const scene::Cracks& cracks, const EffectParams& p,
+                        const FrameSetup& f, double t, const PixelRect& window, int threads,
+                        const ImageView& out) {
+  const Rig& rig = *f.rig;
+  FractureScene frame;
+  frame.camera = &rig.camera;
+  frame.fragments = &rig.inkFragments;
+  frame.background = &rig.textures->background;
+  for (int l = 0; l < sc.layerCount; ++l) {
+    Image& texture = textureBuffer(l, true);
+    scene::crackCoverageTexture(sc, cracks, *rig.textures, p.style, l, t, threads, texture);
+    frame.texture[l] = &texture;
+  }
+  RenderSettings settings = f.settings;
+  settings.ink.enabled = false;
+  settings.light.shadowDarkness = 0.0;
+  FramePoses poses;
+  poses.poses = f.poses.poses;
+  poses.shutter = f.poses.shutter;
+  RenderTargets targets;
+  targets.fragments = out;
+  if (Status s = renderFracture(frame, poses, settings, window, sc.scale, threads, targets); !s) {
+    return s;
+  }
+  spreadRed(window, out);
+  return Status::success();
 }
 
 }  // namespace
 
 Status renderFinal(const scene::Scene& sc, const scene::Cracks& cracks, const EffectInputs& inputs,
-                   const EffectParams& params, double t, const PixelRect& window, int threads,
-                   const ImageView& out, Diagnostics* diagnostics, bool* rendered) {
+                   const EffectParams& params, const FrameTime& time, const PixelRect& window,
+                   int threads, const FrameOutputs& outputs, Diagnostics* diagnostics,
+                   bool* rendered) {
   *rendered = false;
+  const double t = time.t;
   if (!(t >= releaseLowerBound(sc, cracks, params))) return Status::success();
   std::shared_ptr<const Rig> rig;
   if (Status s = rigCache().acquire(sc, inputs, params, threads, rig); !s) return s;
   ReleaseSchedule schedule;
   if (Status s = releaseSchedule(sc, cracks, *rig, params, schedule); !s) return s;
-  if (!(t >= earliest(schedule))) return Status::success();
+  const double first = earliest(schedule);
+  if (!(t >= first)) return Status::success();
 
   std::shared_ptr<SimTimeline> timeline =
       acquireTimeline(rig->fragments, schedule, params.sim, SimCacheOptions{params.cacheDirectory});
-  std::vector<Pose> poses;
-  if (Status s = timeline->posesAt(t, poses, diagnostics); !s) return s;
-
-  FractureScene frame;
-  frame.camera = &rig->camera;
-  frame.fragments = &rig->fragments;
-  frame.background = &rig->textures->background;
-  for (int l = 0; l < sc.layerCount; ++l) {
-    Image& texture = textureBuffer(l);
-    scene::crackedTexture(sc, cracks, *rig->textures, params.style, l, t, threads, texture);
-    frame.texture[l] = &texture;
-  }
-  if (Status s = renderFracture(frame, poses, params.render, window, sc.scale, threads, out); !s) {
+  FrameSetup setup;
+  setup.rig = rig.get();
+  setup.fade = fadeAt(t - first, params.shadows.fadeSeconds);
+  setup.settings = frameSettings(*rig, params, setup.fade, diagnostics);
+  const bool blurred =
+      params.motionBlur.shutterDegrees > 0 &&
+      (wanted(outputs, OutputLayer::Beauty) || wanted(outputs, OutputLayer::Fragments) ||
+       wanted(outputs, OutputLayer::Shadow) || wanted(outputs, OutputLayer::FragmentId) ||
+       wanted(outputs, OutputLayer::CrackMatte));
+  if (Status s = framePoses(*timeline, params, time, wanted(outputs, OutputLayer::Motion), blurred,
+                            setup.poses, diagnostics);
+      !s) {
     return s;
+  }
+  if (Status s = renderMain(sc, cracks, params, setup, t, window, threads, outputs); !s) return s;
+  if (wanted(outputs, OutputLayer::CrackMatte)) {
+    if (Status s = renderCrackMatte(sc, cracks, params, setup, t, window, threads,
+                                    outputs[OutputLayer::CrackMatte]);
+        !s) {
+      return s;
+    }
   }
   *rendered = true;
   return Status::success();
+}
+
+Status renderRestGeometry(const scene::Scene& sc, const EffectInputs& inputs,
+                          const EffectParams& params, const PixelRect& window, int threads,
+                          const FrameOutputs& outputs) {
+  if (!wanted(outputs, OutputLayer::FragmentId) && !wanted(outputs, OutputLayer::Depth)) {
+    return Status::success();
+  }
+  std::shared_ptr<const Rig> rig;
+  if (Status s = rigCache().acquire(sc, inputs, params, threads, rig); !s) return s;
+  FrameSetup setup;
+  setup.rig = rig.get();
+  setup.poses.poses = restPoses(rig->fragments);
+  setup.settings = params.render;
+  setup.settings.light.shadowDarkness = 0.0;  // geometric outputs trace no shadows
+  FrameOutputs geometry;
+  geometry[OutputLayer::FragmentId] = outputs[OutputLayer::FragmentId];
+  geometry[OutputLayer::Depth] = outputs[OutputLayer::Depth];
+  return renderMain(sc, scene::Cracks(), params, setup, 0.0, window, threads, geometry);
 }
 
 void purge() {

@@ -1,6 +1,7 @@
 // The fracture phase of a Final frame: once the first fragment is released, the posed fragments
-// of the cached simulation are rendered in 3D over the clean background. Before that, the frame
-// is the 2D crack frame (the caller draws it).
+// of the cached simulation are rendered in 3D over the background, the painted shadow fading out
+// and the computed shadows fading in. Before that, the frame is the 2D crack frame (the caller
+// draws it), whose Fragment ID and Depth outputs come from here too (the intact object).
 #pragma once
 
 #include "crackfx/effect.h"
@@ -8,12 +9,24 @@
 
 namespace crackfx::fracture {
 
-// Renders `window` of the fracture frame at time t into `out` and sets `*rendered`; leaves
-// `out` alone and `*rendered` false while no fragment has been released yet. Thread safe.
+struct FrameTime {
+  double t = 0;                     // seconds of effect time
+  double frameDuration = 1.0 / 24;  // seconds per frame
+};
+
+// Renders `window` of every output wanted in `outputs` (views with data) at time.t and sets
+// `*rendered`; leaves the outputs alone and `*rendered` false while no fragment has been
+// released yet. Thread safe.
 Status renderFinal(const scene::Scene& scene, const scene::Cracks& cracks,
-                   const EffectInputs& inputs, const EffectParams& params, double t,
-                   const PixelRect& window, int threads, const ImageView& out,
+                   const EffectInputs& inputs, const EffectParams& params, const FrameTime& time,
+                   const PixelRect& window, int threads, const FrameOutputs& outputs,
                    Diagnostics* diagnostics, bool* rendered);
+
+// The FragmentId and Depth outputs of the intact object (every fragment at rest), as the
+// fracture phase gives them at the first release; other views of `outputs` are left alone.
+Status renderRestGeometry(const scene::Scene& scene, const EffectInputs& inputs,
+                          const EffectParams& params, const PixelRect& window, int threads,
+                          const FrameOutputs& outputs);
 
 // Drops the cached fragment sets (the simulation cache has its own purge).
 void purge();

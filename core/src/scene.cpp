@@ -14,6 +14,7 @@
 #include "crackfx/contours.h"
 #include "crackfx/parallel.h"
 #include "crackfx/rng.h"
+#include "push_pull.h"
 #include "raster.h"
 
 namespace crackfx::scene {
@@ -25,41 +26,6 @@ std::uint64_t bitsOf(double v) {
   std::uint64_t b;
   std::memcpy(&b, &v, sizeof b);
   return b;
-}
-
-// Content hash of an image in fixed chunks of rows combined in order: the value does not depend
-// on `threads`. Four interleaved lanes per chunk, since one mix chain is latency bound. A null
-// image hashes to a marker distinct from any image.
-std::uint64_t hashInput(const Image* image, int threads) {
-  if (image == nullptr) return 0x6e6f20696d616765ull;
-  constexpr int kRows = 32;
-  const int chunks = std::max(1, (image->height + kRows - 1) / kRows);
-  std::vector<std::uint64_t> part(chunks, 0);
-  const std::size_t rowFloats = std::size_t(image->width) * image->channels;
-  parallelFor(chunks, threads, [&](int c) {
-    std::uint64_t h[4] = {mix64(4 * std::uint64_t(c)), mix64(4 * std::uint64_t(c) + 1),
-                          mix64(4 * std::uint64_t(c) + 2), mix64(4 * std::uint64_t(c) + 3)};
-    const int end = std::min(image->height, (c + 1) * kRows);
-    for (int y = c * kRows; y < end; ++y) {
-      const float* row = image->row(y);
-      std::size_t i = 0;
-      for (; i + 8 <= rowFloats; i += 8) {
-        std::uint64_t w[4];
-        std::memcpy(w, row + i, sizeof w);
-        for (int k = 0; k < 4; ++k) h[k] = mix64(h[k] ^ w[k]);
-      }
-      for (; i < rowFloats; ++i) {
-        std::uint32_t v;
-        std::memcpy(&v, row + i, sizeof v);
-        h[0] = mix64(h[0] ^ v);
-      }
-    }
-    part[c] = mix64(h[0] ^ mix64(h[1] ^ mix64(h[2] ^ mix64(h[3]))));
-  });
-  std::uint64_t h = hashKey(std::uint64_t(image->width), std::uint64_t(image->height),
-                            std::uint64_t(image->channels));
-  for (std::uint64_t p : part) h = mix64(h ^ p);
-  return h;
 }
 
 struct KeyBuilder {
@@ -295,6 +261,41 @@ LayerStrokes strokesOf(const Scene& s, const Cracks& c, const CrackStyle& style,
 
 }  // namespace
 
+// Content hash of an image in fixed chunks of rows combined in order: the value does not depend
+// on `threads`. Four interleaved lanes per chunk, since one mix chain is latency bound. A null
+// image hashes to a marker distinct from any image.
+std::uint64_t hashInput(const Image* image, int threads) {
+  if (image == nullptr) return 0x6e6f20696d616765ull;
+  constexpr int kRows = 32;
+  const int chunks = std::max(1, (image->height + kRows - 1) / kRows);
+  std::vector<std::uint64_t> part(chunks, 0);
+  const std::size_t rowFloats = std::size_t(image->width) * image->channels;
+  parallelFor(chunks, threads, [&](int c) {
+    std::uint64_t h[4] = {mix64(4 * std::uint64_t(c)), mix64(4 * std::uint64_t(c) + 1),
+                          mix64(4 * std::uint64_t(c) + 2), mix64(4 * std::uint64_t(c) + 3)};
+    const int end = std::min(image->height, (c + 1) * kRows);
+    for (int y = c * kRows; y < end; ++y) {
+      const float* row = image->row(y);
+      std::size_t i = 0;
+      for (; i + 8 <= rowFloats; i += 8) {
+        std::uint64_t w[4];
+        std::memcpy(w, row + i, sizeof w);
+        for (int k = 0; k < 4; ++k) h[k] = mix64(h[k] ^ w[k]);
+      }
+      for (; i < rowFloats; ++i) {
+        std::uint32_t v;
+        std::memcpy(&v, row + i, sizeof v);
+        h[0] = mix64(h[0] ^ v);
+      }
+    }
+    part[c] = mix64(h[0] ^ mix64(h[1] ^ mix64(h[2] ^ mix64(h[3]))));
+  });
+  std::uint64_t h = hashKey(std::uint64_t(image->width), std::uint64_t(image->height),
+                            std::uint64_t(image->channels));
+  for (std::uint64_t p : part) h = mix64(h ^ p);
+  return h;
+}
+
 std::vector<Cell> Scene::allCells() const {
   std::vector<Cell> cells;
   for (int l = 0; l < layerCount; ++l) {
@@ -397,49 +398,109 @@ Status computeCracks(const Scene& scene, const EffectParams& p, Cracks& out,
   return Status::success();
 }
 
+namespace {
+
+// The ink's share of a pixel after `inkAtop(px, ink, a)` with `share` before (alpha the pixel's).
+float inkShareAfter(float share, float a, float alpha) {
+  if (!(a > 0) || !(alpha > 0)) return share;
+  a = a < alpha ? a : alpha;
+  return share * (1.0f - a / alpha) + a;
+}
+
+// Each layer's crack coverage over one tile (zero where a layer has no crack).
+struct TileCover {
+  Image front, back;
+  bool ink = false;
+  TileCover(const LayerStrokes& f, const LayerStrokes& b, const PixelRect& tile)
+      : front(tile.width(), tile.height(), 1), back(tile.width(), tile.height(), 1) {
+    if (f.any) ink = rasterizeStrokes(f.strokes, tile, front) || ink;
+    if (b.any) ink = rasterizeStrokes(b.strokes, tile, back) || ink;
+  }
+};
+
+}  // namespace
+
 void renderCrackFrame(const Scene& s, const Cracks& c, const CrackStyle& style, const Image& plate,
-                      double t, const PixelRect& window, int threads, const ImageView& out) {
+                      double t, const PixelRect& window, int threads, const ImageView& out,
+                      const ImageView& crackMatte) {
   const LayerStrokes front = strokesOf(s, c, style, kFrontLayer, t);
   const LayerStrokes back = strokesOf(s, c, style, kBackLayer, t);
   const Layers& layers = *s.layers;
   const float opacity = float(style.opacity);
+  const bool beauty = out.data != nullptr, matte = crackMatte.data != nullptr;
   detail::forTiles(window, threads, [&](const PixelRect& tile) {
-    Image coverFront(tile.width(), tile.height(), 1), coverBack(tile.width(), tile.height(), 1);
-    bool ink = false;
-    if (front.any) ink = rasterizeStrokes(front.strokes, tile, coverFront) || ink;
-    if (back.any) ink = rasterizeStrokes(back.strokes, tile, coverBack) || ink;
+    const TileCover cover(front, back, tile);
     const PixelRect inPlate = tile.intersect(plate.rect());
-    if (!ink && inPlate == tile) {  // no crack here: the plate's rows as they are
+    if (!cover.ink && inPlate == tile) {  // no crack here: the plate's rows as they are
       for (int y = tile.y1; y < tile.y2; ++y) {
-        std::memcpy(out.at(tile.x1, y), plate.at(tile.x1, y), 4 * sizeof(float) * tile.width());
+        if (beauty) {
+          std::memcpy(out.at(tile.x1, y), plate.at(tile.x1, y), 4 * sizeof(float) * tile.width());
+        }
+        if (matte) std::fill(crackMatte.at(tile.x1, y), crackMatte.at(tile.x2, y), 0.0f);
       }
       return;
     }
     for (int y = tile.y1; y < tile.y2; ++y) {
       for (int x = tile.x1; x < tile.x2; ++x) {
-        float* dst = out.at(x, y);
-        if (x < 0 || y < 0 || x >= plate.width || y >= plate.height) {
-          std::fill(dst, dst + 4, 0.0f);
-          continue;
+        float px[4] = {0, 0, 0, 0};
+        float share = 0.0f;
+        if (x >= 0 && y >= 0 && x < plate.width && y < plate.height) {
+          std::memcpy(px, plate.at(x, y), sizeof px);
+          const float cb = cover.back.at(x - tile.x1, y - tile.y1)[0];
+          const float cf = cover.front.at(x - tile.x1, y - tile.y1)[0];
+          if (cb > 0) {
+            const float a = cb * opacity * layers.backVisible.at(x, y)[0];
+            share = inkShareAfter(share, a, px[3]);
+            inkAtop(px, style.ink, a);
+          }
+          if (cf > 0) {
+            const float a = cf * opacity * layers.matte[kFrontLayer].at(x, y)[0];
+            share = inkShareAfter(share, a, px[3]);
+            inkAtop(px, style.ink, a);
+          }
         }
-        std::memcpy(dst, plate.at(x, y), 4 * sizeof(float));
-        const float cb = coverBack.at(x - tile.x1, y - tile.y1)[0];
-        const float cf = coverFront.at(x - tile.x1, y - tile.y1)[0];
-        if (cb > 0) inkAtop(dst, style.ink, cb * opacity * layers.backVisible.at(x, y)[0]);
-        if (cf > 0) inkAtop(dst, style.ink, cf * opacity * layers.matte[kFrontLayer].at(x, y)[0]);
+        if (beauty) std::memcpy(out.at(x, y), px, sizeof px);
+        if (matte) std::fill(crackMatte.at(x, y), crackMatte.at(x, y) + 4, share);
       }
     }
   });
 }
 
-void crackedTexture(const Scene& s, const Cracks& c, const Layers& textures,
-                    const CrackStyle& style, int layer, double t, int threads, Image& out) {
-  const Image& texture = textures.texture[layer];
-  if (out.width == texture.width && out.height == texture.height && out.channels == 4) {
-    std::memcpy(out.pixels.data(), texture.pixels.data(), texture.pixels.size() * sizeof(float));
-  } else {
-    out = texture;
-  }
+void renderLayerStack(const Scene& s, const Cracks& c, const Layers& textures,
+                      const CrackStyle& style, double t, const PixelRect& window, int threads,
+                      const ImageView& out) {
+  const LayerStrokes front = strokesOf(s, c, style, kFrontLayer, t);
+  const LayerStrokes back = strokesOf(s, c, style, kBackLayer, t);
+  const float opacity = float(style.opacity);
+  const Image& frontTexture = textures.texture[kFrontLayer];
+  const Image* backTexture = s.layerCount > 1 ? &textures.texture[kBackLayer] : nullptr;
+  detail::forTiles(window, threads, [&](const PixelRect& tile) {
+    const TileCover cover(front, back, tile);
+    for (int y = tile.y1; y < tile.y2; ++y) {
+      for (int x = tile.x1; x < tile.x2; ++x) {
+        float* dst = out.at(x, y);
+        std::fill(dst, dst + 4, 0.0f);
+        if (x < 0 || y < 0 || x >= frontTexture.width || y >= frontTexture.height) continue;
+        float f[4], b[4] = {0, 0, 0, 0};
+        std::memcpy(f, frontTexture.at(x, y), sizeof f);
+        const float cf = cover.front.at(x - tile.x1, y - tile.y1)[0];
+        if (cf > 0) inkAtop(f, style.ink, cf * opacity * f[3]);
+        if (backTexture != nullptr) {
+          std::memcpy(b, backTexture->at(x, y), sizeof b);
+          const float cb = cover.back.at(x - tile.x1, y - tile.y1)[0];
+          if (cb > 0) inkAtop(b, style.ink, cb * opacity * b[3]);
+        }
+        for (int k = 0; k < 4; ++k) dst[k] = f[k] + (1.0f - f[3]) * b[k];
+      }
+    }
+  });
+}
+
+namespace {
+
+// Draws `layer`'s cracks at t atop `out` (the layer's size) in `ink`, within each pixel's alpha.
+void inkLayer(const Scene& s, const Cracks& c, const CrackStyle& style, int layer, double t,
+              const float ink[3], int threads, Image& out) {
   const LayerStrokes strokes = strokesOf(s, c, style, layer, t);
   if (!strokes.any) return;
   const float opacity = float(style.opacity);
@@ -449,10 +510,44 @@ void crackedTexture(const Scene& s, const Cracks& c, const Layers& textures,
     for (int y = tile.y1; y < tile.y2; ++y) {
       for (int x = tile.x1; x < tile.x2; ++x) {
         const float cv = cover.at(x - tile.x1, y - tile.y1)[0];
-        if (cv > 0) inkAtop(out.at(x, y), style.ink, cv * opacity * out.at(x, y)[3]);
+        if (cv > 0) inkAtop(out.at(x, y), ink, cv * opacity * out.at(x, y)[3]);
       }
     }
   });
+}
+
+void copyInto(const Image& texture, Image& out) {
+  if (out.width == texture.width && out.height == texture.height && out.channels == 4) {
+    std::memcpy(out.pixels.data(), texture.pixels.data(), texture.pixels.size() * sizeof(float));
+  } else {
+    out = texture;
+  }
+}
+
+}  // namespace
+
+void crackedTexture(const Scene& s, const Cracks& c, const Layers& textures,
+                    const CrackStyle& style, int layer, double t, int threads, Image& out) {
+  copyInto(textures.texture[layer], out);
+  inkLayer(s, c, style, layer, t, style.ink, threads, out);
+}
+
+void crackCoverageTexture(const Scene& s, const Cracks& c, const Layers& textures,
+                          const CrackStyle& style, int layer, double t, int threads, Image& out) {
+  const Image& texture = textures.texture[layer];
+  if (out.width != texture.width || out.height != texture.height || out.channels != 4) {
+    out = Image(texture.width, texture.height, 4);
+  }
+  detail::forRows(out.height, threads, [&](int y) {
+    const float* in = texture.row(y);
+    float* o = out.row(y);
+    for (int x = 0; x < texture.width; ++x) {
+      o[4 * x] = o[4 * x + 1] = o[4 * x + 2] = 0.0f;
+      o[4 * x + 3] = in[4 * x + 3];
+    }
+  });
+  const float white[3] = {1.0f, 1.0f, 1.0f};
+  inkLayer(s, c, style, layer, t, white, threads, out);
 }
 
 int sceneBuilds() {

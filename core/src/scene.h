@@ -60,15 +60,31 @@ Status acquireTextures(const Scene& scene, const EffectInputs& inputs, int threa
 
 // The 2D crack frame: the plate with each layer's cracks inked where that layer shows (FH, and
 // BH x (1 - FH)). Pixels without ink are the plate's bits; pixels of `window` outside the plate
-// are transparent black. `plate` and `out` in image pixels.
+// are transparent black. `plate` and `out` in image pixels. `crackMatte` (when its data is not
+// null; 4 channels): the ink's share of each pixel of `out`, in every channel.
 void renderCrackFrame(const Scene& scene, const Cracks& cracks, const CrackStyle& style,
                       const Image& plate, double t, const PixelRect& window, int threads,
+                      const ImageView& out, const ImageView& crackMatte = {});
+
+// The crack phase's Fragments output: each layer's texture with its cracks (as crackedTexture),
+// the front half over the back half, premultiplied over transparent; 0 outside the layers.
+void renderLayerStack(const Scene& scene, const Cracks& cracks, const Layers& textures,
+                      const CrackStyle& style, double t, const PixelRect& window, int threads,
                       const ImageView& out);
 
 // `layer`'s texture (from `textures`) with its cracks at time t over the whole layer, hidden part
 // included, as the fracture renderer samples it. Reuses `out`'s buffer when it has the size.
 void crackedTexture(const Scene& scene, const Cracks& cracks, const Layers& textures,
                     const CrackStyle& style, int layer, double t, int threads, Image& out);
+
+// The same layer's crack ink as a texture: RGB the ink's premultiplied coverage (white ink on
+// black), alpha the texture's; for the fracture phase's Crack Matte output.
+void crackCoverageTexture(const Scene& scene, const Cracks& cracks, const Layers& textures,
+                          const CrackStyle& style, int layer, double t, int threads, Image& out);
+
+// Content hash of an image (fixed chunks, combined in order: the same for any `threads`); a
+// null image hashes to a marker distinct from any image.
+std::uint64_t hashInput(const Image* image, int threads);
 
 // Ink over a premultiplied pixel within its own coverage ("atop"): `a` is the ink's share of the
 // pixel (clamped to the pixel's alpha); alpha is unchanged, a = 0 leaves every bit.

@@ -8,6 +8,7 @@
 
 #include "crack_scenes.h"
 #include "crackfx/effect.h"
+#include "effect_fixtures.h"
 #include "scene.h"
 
 namespace crackfx {
@@ -52,22 +53,12 @@ struct Fixture {
   }
 };
 
-double maxChannelDifference(const Image& a, const Image& b, int x, int y) {
-  double d = 0;
-  for (int c = 0; c < 4; ++c) d = std::max(d, double(std::fabs(a.at(x, y)[c] - b.at(x, y)[c])));
-  return d;
-}
-
 int pixelsDiffering(const Image& a, const Image& b, double tolerance) {
   int n = 0;
   for (int y = 0; y < a.height; ++y) {
-    for (int x = 0; x < a.width; ++x) n += maxChannelDifference(a, b, x, y) > tolerance;
+    for (int x = 0; x < a.width; ++x) n += test::maxChannelDifference(a, b, x, y) > tolerance;
   }
   return n;
-}
-
-bool identical(const Image& a, const Image& b) {
-  return a.pixels == b.pixels;
 }
 
 TEST(EffectFracture, BeforeTheReleaseTheFrameIsTheTwoDimensionalCrackFrame) {
@@ -75,27 +66,7 @@ TEST(EffectFracture, BeforeTheReleaseTheFrameIsTheTwoDimensionalCrackFrame) {
   const double through = f.cracksThrough();
   ASSERT_TRUE(std::isfinite(through));
   const double t = 0.5 * (f.params.impacts[0].startTime + through);
-  EXPECT_TRUE(identical(f.render(t), f.crackFrame(t)));
-}
-
-// Ramanujan's approximation of the perimeter of an ellipse of semi-axes a and b (pixels).
-double ellipsePerimeter(double a, double b) {
-  return M_PI * (3 * (a + b) - std::sqrt((3 * a + b) * (a + 3 * b)));
-}
-
-// A pixel within a pixel of an outline of the mattes: some matte is not the same over its 3x3
-// neighbourhood.
-bool nearOutline(const test::Plates& p, int x, int y) {
-  for (const Image* m : {&p.front, &p.back}) {
-    const float v = m->at(x, y)[0];
-    for (int dy = -1; dy <= 1; ++dy) {
-      for (int dx = -1; dx <= 1; ++dx) {
-        const int u = std::clamp(x + dx, 0, m->width - 1), w = std::clamp(y + dy, 0, m->height - 1);
-        if (m->at(u, w)[0] != v) return true;
-      }
-    }
-  }
-  return false;
+  EXPECT_TRUE(test::identical(f.render(t), f.crackFrame(t)));
 }
 
 TEST(EffectFracture, TheFirstFractureFrameLooksLikeTheLastCrackFrame) {
@@ -107,16 +78,15 @@ TEST(EffectFracture, TheFirstFractureFrameLooksLikeTheLastCrackFrame) {
   // render's edge samples meet the mattes' 4x4 coverage: only pixels an outline crosses may
   // differ. A curve of length L crosses at most sqrt(2) L + 1 pixels; the bowl's outlines are
   // its silhouette (ellipse 70 x 55, 394 px) and the front half's upper edge (60 x 30, 291 px).
-  const double outlines = ellipsePerimeter(70, 55) + ellipsePerimeter(60, 30);
   int differing = 0;
   for (int y = 0; y < crack.height; ++y) {
     for (int x = 0; x < crack.width; ++x) {
-      if (maxChannelDifference(crack, fracture, x, y) <= 0.02) continue;
+      if (test::maxChannelDifference(crack, fracture, x, y) <= 0.02) continue;
       ++differing;
-      EXPECT_TRUE(nearOutline(f.plates, x, y)) << "pixel " << x << ", " << y << " differs";
+      EXPECT_TRUE(test::nearOutline(f.plates, x, y)) << "pixel " << x << ", " << y << " differs";
     }
   }
-  EXPECT_LT(differing, std::sqrt(2.0) * outlines + 2);
+  EXPECT_LT(differing, std::sqrt(2.0) * test::bowlOutlineLength() + 2);
   double sum = 0;
   for (std::size_t i = 0; i < crack.pixels.size(); ++i) {
     sum += std::fabs(crack.pixels[i] - fracture.pixels[i]);
@@ -133,7 +103,7 @@ TEST(EffectFracture, PiecesFallAfterTheReleaseAndRestInTheEnd) {
   EXPECT_GT(pixelsDiffering(atRelease, falling, 0.05), 2000);
   const Image late = f.render(12.0);
   const Image later = f.render(13.0);
-  EXPECT_TRUE(identical(late, later));
+  EXPECT_TRUE(test::identical(late, later));
   EXPECT_GT(pixelsDiffering(atRelease, late, 0.05), 2000);
 }
 
@@ -145,7 +115,7 @@ TEST(EffectFracture, FramesDoNotDependOnOrderThreadsOrTiles) {
   for (double t : times) forward.push_back(f.render(t));
   purgeCaches();
   for (int i = 2; i >= 0; --i) {
-    EXPECT_TRUE(identical(f.render(times[i], 2), forward[i])) << "frame " << i << " reversed";
+    EXPECT_TRUE(test::identical(f.render(times[i], 2), forward[i])) << "frame " << i << " reversed";
   }
   Image tiled(200, 160, 4, -1.0f);
   for (PixelRect tile : {PixelRect{0, 0, 100, 80}, PixelRect{100, 0, 200, 80},
@@ -156,7 +126,7 @@ TEST(EffectFracture, FramesDoNotDependOnOrderThreadsOrTiles) {
     const EffectInputs in = f.plates.inputs();
     ASSERT_TRUE(renderFrame(in, f.params, request, ImageView::of(tiled), nullptr).ok());
   }
-  EXPECT_TRUE(identical(tiled, forward[1]));
+  EXPECT_TRUE(test::identical(tiled, forward[1]));
 }
 
 }  // namespace

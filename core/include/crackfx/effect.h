@@ -7,6 +7,7 @@
 // what it depends on; a cache can make a frame faster, never different.
 #pragma once
 
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -34,9 +35,67 @@ enum class ViewMode {
 
 constexpr int kMaxImpacts = 4;
 
+// Which image a Final frame outputs. Every one is defined in both phases (the crack phase, 2D,
+// and the fracture phase, 3D, from the first release on) and fills the output's four channels:
+enum class OutputLayer {
+  // Premultiplied RGBA: the effect. Crack phase: the crack frame (before the first crack the
+  // plate, bit for bit). Fracture phase: Fragments over the background darkened by the shadows.
+  Beauty,
+  // Premultiplied RGBA, the object alone over transparent (no background, no ground shadow).
+  // Crack phase: each layer's texture with its cracks, the front half over the back half.
+  // Fracture phase: the pieces, their shadows on each other included.
+  Fragments,
+  // The shadow matte in R, G, B and A alike, 0..1, darkness not applied: the painted ShadowMatte
+  // x (1 - fade) + the computed ground shadow x fade, the fade going from 0 at the first release
+  // to 1 ShadowParams::fadeSeconds later (so the crack phase gives the painted matte, 0 without
+  // a ShadowMatte). The computed part is the ground's shadow behind the pieces, not reduced by
+  // their cover, and 0 where opaque pieces hide all the ground.
+  Shadow,
+  // The crack ink's coverage of the pixel in R, G, B and A alike, 0..1. Crack phase: as inked
+  // in Beauty. Fracture phase: as carried by the moving pieces (a second render of the pieces
+  // with textures holding the ink's coverage, black sides, no ink outline and no shadows: about
+  // the cost of a Fragments render without shadows, paid only when this output is wanted).
+  CrackMatte,
+  // RGB: fragmentIdColour of each piece seen, premultiplied by its share of the pixel's
+  // samples; A: the pieces' coverage. In both phases from the pieces (at rest before the first
+  // release, so a cell's colour never jumps). The raw id is the Depth output's G channel.
+  FragmentId,
+  // R: metres along the view axis of the pixel's front-most sample (the layers' planes at rest,
+  // the pieces, the virtual ground below the horizon), +infinity where it sees nothing (sky);
+  // G: that sample's fragment id, an exact integer, -1 where it sees no piece; B: 0; A: 1.
+  // Never blended (the front-most sample of the pixel centre, or of its edge samples).
+  Depth,
+  // R, G: screen velocity of the front-most sample's point, canonical pixels per frame (x right,
+  // y up), from the poses one frame later; 0 off the pieces and through the crack phase; B: 0;
+  // A: 1. Not motion blurred.
+  Motion,
+};
+constexpr int kOutputLayerCount = 7;
+const char* outputLayerName(OutputLayer layer);  // "Beauty", ..., "Crack Matte", ...
+
+// The painted shadow (the ShadowMatte clip) and the computed shadows (paper §7).
+struct ShadowParams {
+  // With a ShadowMatte: the light's direction (azimuth and elevation) and the shadow darkness
+  // are estimated from the painted shadow, replacing those of RenderSettings::light. Without a
+  // ShadowMatte the light parameters rule.
+  bool lightFromPaintedShadow = true;
+  // Seconds, >= 0: from the first release the painted shadow fades out (the background under it
+  // filled) and the computed shadows fade in, linearly over this time; 0: at once.
+  double fadeSeconds = 0.25;
+};
+Status validate(const ShadowParams& params);
+
+// Motion blur of the fracture phase: the mean of the frame rendered at evenly spaced times in
+// a shutter centred on the frame's time, each pose set from the same cached simulation.
+struct MotionBlurParams {
+  double shutterDegrees = 0.0;  // open share of a frame x 360, in [0, 360]; 0: no motion blur
+  int samples = 5;              // pose sets within the shutter, 1..16 (1: the frame's own poses)
+};
+Status validate(const MotionBlurParams& params);
+
 struct EffectParams {
   ContourParams contours;
-  SiteParams sites[2];  // [kFrontLayer], [kBackLayer]
+  SiteParams sites[2];               // [kFrontLayer], [kBackLayer]
   std::vector<ImpactPoint> impacts;  // at most kMaxImpacts
   CrackTimingParams timing;
   CrackStyle style;
@@ -44,9 +103,12 @@ struct EffectParams {
   FragmentParams fragments;
   ReleaseParams release;
   SimParams sim;
-  RenderSettings render;
+  RenderSettings render;  // the light's shadowDarkness is 0.5 by default (shadows on)
+  ShadowParams shadows;
+  MotionBlurParams motionBlur;
   ViewMode view = ViewMode::Final;
-  std::string cacheDirectory;  // simulation cache files; empty: memory only
+  OutputLayer output = OutputLayer::Beauty;  // Final only: the other views are one image
+  std::string cacheDirectory;                // simulation cache files; empty: memory only
 };
 
 // Defaults that work on any reasonable plate of this size (canonical pixels).
@@ -64,15 +126,38 @@ struct EffectInputs {
 };
 
 struct FrameRequest {
-  double time = 0.0;   // seconds of effect time (may be fractional)
-  PixelRect window;    // image pixels to render
-  int threads = 1;     // worker threads this render may use; the result never depends on it
+  double time = 0.0;  // seconds of effect time (may be fractional)
+  PixelRect window;   // image pixels to render
+  int threads = 1;    // worker threads this render may use; the result never depends on it
+  // Seconds per frame (1 / frame rate), > 0: the motion blur shutter and the Motion output's
+  // unit (pixels per frame) follow it.
+  double frameDuration = 1.0 / 24.0;
 };
 
-// Renders `request.window` into `out` (4 channels, bounds covering the window).
+// Renders `request.window` of `params.output` (or of the view) into `out` (4 channels, bounds
+// covering the window).
 // Thread safety: may be called concurrently from several threads (caches are locked).
 Status renderFrame(const EffectInputs& inputs, const EffectParams& params,
                    const FrameRequest& request, const ImageView& out, Diagnostics* diagnostics);
+
+// Several outputs of one frame, computed together (one render pass: the rays are shared). One
+// view per OutputLayer, 4 channels covering the window; a view with data == nullptr is not
+// computed. Each view gets, bit for bit, what renderFrame gives with params.output set to its
+// layer (params.output itself is ignored). Views other than Final write their one image into
+// every view given. Thread safety as renderFrame.
+struct FrameOutputs {
+  ImageView layer[kOutputLayerCount];
+  ImageView& operator[](OutputLayer l) { return layer[static_cast<int>(l)]; }
+  const ImageView& operator[](OutputLayer l) const { return layer[static_cast<int>(l)]; }
+};
+Status renderFrameOutputs(const EffectInputs& inputs, const EffectParams& params,
+                          const FrameRequest& request, const FrameOutputs& outputs,
+                          Diagnostics* diagnostics);
+
+// A 64-bit hash of the content of every input image (bits, sizes, which are connected) and of
+// the render scale, the same on every run and for any `threads`: with the parameters and the
+// request, everything a frame depends on (for a caller's cache of finished frames).
+std::uint64_t hashInputs(const EffectInputs& inputs, int threads);
 
 // Drops every in-memory cache (scene and simulation). For tests and for hosts under memory
 // pressure (OFX kOfxActionPurgeCaches).
