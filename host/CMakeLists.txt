@@ -1,6 +1,7 @@
 # The crackfx CLI: a general OpenFX host (src/ofx/), image I/O (src/io/), the commands
 # (src/cli/, src/job/) and main.cpp. crackfx::host is the library the executable and the tests
-# link; OpenImageIO and OpenColorIO stay PRIVATE so their headers never reach its users.
+# link; OpenImageIO, OpenColorIO and OpenEXR (multi-layer files) stay PRIVATE so their headers
+# never reach its users.
 
 file(GLOB CRACKFX_HOST_SOURCES CONFIGURE_DEPENDS
   ${CMAKE_CURRENT_SOURCE_DIR}/src/ofx/*.cpp
@@ -26,7 +27,8 @@ target_include_directories(crackfx_host_lib
   PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_link_libraries(crackfx_host_lib
   PUBLIC crackfx::openfx crackfx::core Threads::Threads
-  PRIVATE OpenImageIO::OpenImageIO OpenColorIO::OpenColorIO ${CMAKE_DL_LIBS})
+  PRIVATE OpenImageIO::OpenImageIO OpenColorIO::OpenColorIO OpenEXR::OpenEXR Imath::Imath
+          ${CMAKE_DL_LIBS})
 target_compile_definitions(crackfx_host_lib PRIVATE
   CRACKFX_VERSION="${PROJECT_VERSION}"
   CRACKFX_VERSION_MAJOR=${PROJECT_VERSION_MAJOR}

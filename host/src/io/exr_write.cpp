@@ -8,6 +8,7 @@
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
+#include <functional>
 
 #include "io/temp_files.h"
 
@@ -69,13 +70,10 @@ Status checkWritableFolder(const std::string& folder) {
   return Status::success();
 }
 
-Status writeExrAtomic(const std::string& path, const Image& rgba, const ExrWriteOptions& options) {
-  if (rgba.channels != 4 || rgba.empty()) {
-    return Status::error("cannot write '" + path + "': the frame is empty");
-  }
+Status writeFileAtomically(const std::string& path,
+                           const std::function<Status(const std::string& temp)>& write) {
   Status status = checkWritableFolder(folderOf(path));
   if (!status.ok()) return status;
-
   installTempFileCleanup();
   std::string temp = tempPathFor(path);
   int slot = registerTempFile(temp);
@@ -84,27 +82,36 @@ Status writeExrAtomic(const std::string& path, const Image& rgba, const ExrWrite
     unregisterTempFile(slot);
     return Status::error("cannot write '" + path + "': " + why);
   };
-
-  auto out = OIIO::ImageOutput::create("openexr");
-  if (!out) return fail("OpenImageIO has no OpenEXR writer (" + OIIO::geterror() + ")");
-  OIIO::ImageSpec spec = specFor(rgba, options);
-  if (!out->open(temp, spec)) return fail(out->geterror());
-  // Rows bottom to top in memory; the file stores the top row first: start at the last row and
-  // step backwards.
-  auto rowBytes = OIIO::stride_t(rgba.width) * 4 * OIIO::stride_t(sizeof(float));
-  const float* top = rgba.row(rgba.height - 1);
-  bool ok = out->write_image(OIIO::TypeDesc::FLOAT, top, OIIO::AutoStride, -rowBytes);
-  std::string writeError = ok ? std::string() : out->geterror();
-  if (!out->close() && ok) {
-    ok = false;
-    writeError = out->geterror();
-  }
-  out.reset();
-  if (!ok) return fail(writeError.empty() ? "the disk may be full" : writeError);
+  status = write(temp);
+  if (!status.ok()) return fail(status.message());
   syncFile(temp);
   if (std::rename(temp.c_str(), path.c_str()) != 0) return fail(std::strerror(errno));
   unregisterTempFile(slot);
   return Status::success();
+}
+
+Status writeExrAtomic(const std::string& path, const Image& rgba, const ExrWriteOptions& options) {
+  if (rgba.channels != 4 || rgba.empty()) {
+    return Status::error("cannot write '" + path + "': the frame is empty");
+  }
+  return writeFileAtomically(path, [&](const std::string& temp) {
+    auto out = OIIO::ImageOutput::create("openexr");
+    if (!out) return Status::error("OpenImageIO has no OpenEXR writer (" + OIIO::geterror() + ")");
+    OIIO::ImageSpec spec = specFor(rgba, options);
+    if (!out->open(temp, spec)) return Status::error(out->geterror());
+    // Rows bottom to top in memory; the file stores the top row first: start at the last row
+    // and step backwards.
+    auto rowBytes = OIIO::stride_t(rgba.width) * 4 * OIIO::stride_t(sizeof(float));
+    const float* top = rgba.row(rgba.height - 1);
+    bool ok = out->write_image(OIIO::TypeDesc::FLOAT, top, OIIO::AutoStride, -rowBytes);
+    std::string writeError = ok ? std::string() : out->geterror();
+    if (!out->close() && ok) {
+      ok = false;
+      writeError = out->geterror();
+    }
+    if (!ok) return Status::error(writeError.empty() ? "the disk may be full" : writeError);
+    return Status::success();
+  });
 }
 
 }  // namespace crackfx::io

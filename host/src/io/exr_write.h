@@ -3,6 +3,7 @@
 // renders of the same frame are byte-identical files (no time stamps, host or user names).
 #pragma once
 
+#include <functional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -22,6 +23,11 @@ struct ExrWriteOptions {
 
 // `rgba`: 4 channels, rows bottom to top (row 0 is written last, as the bottom of the file).
 Status writeExrAtomic(const std::string& path, const Image& rgba, const ExrWriteOptions& options);
+
+// Writes `path` through a hidden temporary file in the same folder: `write(temp)` fills it, and
+// it is renamed to `path` when complete; on a failure or a signal it is removed.
+Status writeFileAtomically(const std::string& path,
+                           const std::function<Status(const std::string& temp)>& write);
 
 // Fails with a clear message when `folder` does not exist or is not writable.
 Status checkWritableFolder(const std::string& folder);
