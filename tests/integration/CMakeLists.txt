@@ -1,12 +1,13 @@
 # Integration tests: run the built crackfx executable on the test plug-ins and on
 # CrackFX.ofx.bundle, and check its exit codes, messages and output EXRs (read with OIIO).
 add_executable(test_cli test_cli.cpp cli_runner.cpp)
-target_link_libraries(test_cli PRIVATE crackfx::host GTest::gtest_main OpenImageIO::OpenImageIO)
+target_link_libraries(test_cli PRIVATE crackfx::host GTest::gtest_main OpenImageIO::OpenImageIO
+  OpenEXR::OpenEXR)
 target_compile_definitions(test_cli PRIVATE
   CRACKFX_EXE="$<TARGET_FILE:crackfx>"
   CRACKFX_TEST_PLUGIN_DIR="${CMAKE_BINARY_DIR}/tests/testplugins"
   CRACKFX_BUNDLE_DIR="${CRACKFX_PLUGIN_DIR}")
-add_dependencies(test_cli crackfx GainInvert Checkerboard)
+add_dependencies(test_cli crackfx GainInvert Checkerboard Passes)
 if(TARGET CrackFX)
   add_dependencies(test_cli CrackFX)
 endif()

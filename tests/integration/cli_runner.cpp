@@ -95,6 +95,27 @@ bool readExr(const std::string& path, ExrImage* image, std::string* attribute,
   return true;
 }
 
+bool readExrChannels(const std::string& path, ExrChannels* channels) {
+  auto in = OIIO::ImageInput::open(path);
+  if (!in) return false;
+  const OIIO::ImageSpec& spec = in->spec();
+  *channels = ExrChannels();
+  channels->width = spec.width;
+  channels->height = spec.height;
+  std::size_t n = std::size_t(spec.nchannels);
+  std::vector<float> all(std::size_t(spec.width) * std::size_t(spec.height) * n);
+  if (!in->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::FLOAT, all.data())) return false;
+  for (std::size_t c = 0; c < n; ++c) {
+    const std::string& name = spec.channelnames[c];
+    OIIO::TypeDesc type = spec.channelformat(int(c));
+    channels->names.push_back(name);
+    channels->types[name] = type == OIIO::TypeDesc::HALF ? "half" : type.c_str();
+    std::vector<float>& v = channels->values[name];
+    for (std::size_t i = c; i < all.size(); i += n) v.push_back(all[i]);
+  }
+  return true;
+}
+
 void writePng(const std::string& path, int width, int height, int channels,
               const std::vector<int>& values) {
   std::vector<unsigned char> bytes(values.begin(), values.end());

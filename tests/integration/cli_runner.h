@@ -1,6 +1,7 @@
 // Runs the crackfx executable the way a user or a farm does, and reads what it wrote.
 #pragma once
 
+#include <map>
 #include <string>
 #include <vector>
 
@@ -37,6 +38,18 @@ struct ExrImage {
 };
 bool readExr(const std::string& path, ExrImage* image, std::string* attribute = nullptr,
              const std::string& attributeName = "");
+
+// Every channel of an EXR by name, as float (row 0 = the top row), with its stored type.
+struct ExrChannels {
+  int width = 0, height = 0;
+  std::vector<std::string> names;  // in the file's order
+  std::map<std::string, std::vector<float>> values;
+  std::map<std::string, std::string> types;  // "half" or "float"
+  float at(const std::string& name, int x, int yFromTop) const {
+    return values.at(name)[std::size_t(yFromTop) * std::size_t(width) + std::size_t(x)];
+  }
+};
+bool readExrChannels(const std::string& path, ExrChannels* channels);
 
 // Writes an 8-bit PNG (RGB or RGBA) whose rows are given top first, values 0..255.
 void writePng(const std::string& path, int width, int height, int channels,

@@ -1,14 +1,19 @@
 // The crackfx CLI end to end: describe and render on the raw-C test plug-ins and on
 // CrackFX.ofx.bundle; output EXRs checked pixel by pixel; keyframes, tiles, reproducible files,
 // bad inputs (exit code and message), and outputs that are complete or absent.
+#include <OpenEXR/ImfChannelList.h>
+#include <OpenEXR/ImfHeader.h>
+#include <OpenEXR/ImfInputFile.h>
 #include <OpenImageIO/imageio.h>
 #include <gtest/gtest.h>
 #include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <map>
 
 #include "cli_runner.h"
 #include "job/json.h"
@@ -332,6 +337,220 @@ TEST_F(CliTest, ParMakesGeneratorsDrawInCanonicalUnits) {
   ASSERT_EQ(image.width, 8);
   for (int x = 0; x < 8; ++x) EXPECT_EQ(image.at(x, 1)[1], (x / 2) % 2 == 0 ? 1.0f : 0.0f) << x;
   EXPECT_EQ(fileParOf(dir + "/out/c.exr"), 2.0f);
+}
+
+// ---- layers ----
+
+const std::string kPasses = kPlugins + "/Passes.ofx.bundle";
+const std::vector<std::string> kPassLabels = {"Beauty",      "Fragments", "Shadow", "Crack Matte",
+                                              "Fragment ID", "Depth",     "Motion", "Edge Glow"};
+
+// The channels OpenEXR itself lists (its header keeps them sorted by name), with their types.
+std::vector<std::string> exrHeaderChannels(const std::string& path) {
+  std::vector<std::string> out;
+  Imf::InputFile file(path.c_str());
+  for (auto it = file.header().channels().begin(); it != file.header().channels().end(); ++it) {
+    out.push_back(std::string(it.name()) + (it.channel().type == Imf::FLOAT ? ":float" : ":half"));
+  }
+  return out;
+}
+
+class LayersTest : public CliTest {
+ protected:
+  void SetUp() override {
+    CliTest::SetUp();
+    // A 6x4 float source with distinct values everywhere.
+    OIIO::ImageSpec spec(6, 4, 4, OIIO::TypeDesc::FLOAT);
+    std::vector<float> values;
+    for (int i = 0; i < 24; ++i) {
+      values.insert(values.end(), {0.01f * i, 0.5f - 0.013f * i, 0.3f + 0.007f * i, 1.0f});
+    }
+    auto out = OIIO::ImageOutput::create(dir + "/src.exr");
+    ASSERT_TRUE(out && out->open(dir + "/src.exr", spec));
+    out->write_image(OIIO::TypeDesc::FLOAT, values.data());
+    out->close();
+  }
+  RunResult passes(std::vector<std::string> extra) {
+    std::vector<std::string> args = {"render", "--plugin", kPasses, "--clip", "Source=src.exr"};
+    args.insert(args.end(), extra.begin(), extra.end());
+    return run(args);
+  }
+  // The single-output render of option `label` at `frame` (float or half); frames 1 and 2 are
+  // rendered at the first call.
+  ExrImage single(const std::string& label, int frame, bool floatPixels) {
+    std::string name = "single/" + std::string(floatPixels ? "f" : "h") + label;
+    for (char& c : name) c = c == ' ' ? '_' : c;
+    if (!exists(dir + "/" + name + ".0001.exr")) {
+      ::mkdir((dir + "/single").c_str(), 0755);
+      std::vector<std::string> args = {"--set", "output=" + label, "--frames",
+                                       "1-2",   "--out",           name + ".####.exr"};
+      if (floatPixels) args.push_back("--float");
+      RunResult r = passes(args);
+      EXPECT_EQ(r.exitCode, 0) << r.err;
+    }
+    return exr(name + ".000" + std::to_string(frame) + ".exr");
+  }
+};
+
+// Each layer's channels are the single-output render's, bit for bit, half and float; depth and
+// motion are 32-bit float even in a half file and equal the float render.
+TEST_F(LayersTest, EveryLayerIsItsSingleOutputRenderBitForBit) {
+  struct Expect {
+    std::string label, channel;
+    int component;
+    bool alwaysFloat;
+  };
+  std::vector<Expect> expected = {
+      {"Beauty", "R", 0, false},
+      {"Beauty", "G", 1, false},
+      {"Beauty", "B", 2, false},
+      {"Beauty", "A", 3, false},
+      {"Fragments", "fragments.R", 0, false},
+      {"Fragments", "fragments.G", 1, false},
+      {"Fragments", "fragments.B", 2, false},
+      {"Fragments", "fragments.A", 3, false},
+      {"Shadow", "shadow.Y", 0, false},
+      {"Crack Matte", "crack.A", 3, false},
+      {"Fragment ID", "id.R", 0, false},
+      {"Fragment ID", "id.G", 1, false},
+      {"Fragment ID", "id.B", 2, false},
+      {"Fragment ID", "id.A", 3, false},
+      {"Depth", "Z", 0, true},
+      {"Motion", "motion.X", 0, true},
+      {"Motion", "motion.Y", 1, true},
+      {"Edge Glow", "edgeglow.R", 0, false},
+      {"Edge Glow", "edgeglow.G", 1, false},
+      {"Edge Glow", "edgeglow.B", 2, false},
+      {"Edge Glow", "edgeglow.A", 3, false},
+  };
+  for (bool floatPixels : {false, true}) {
+    std::vector<std::string> args = {"--layers", "--frames", "1-2", "--out", "out/l.####.exr"};
+    if (floatPixels) args.push_back("--float");
+    RunResult r = passes(args);
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    for (int frame : {1, 2}) {
+      std::string path = dir + "/out/l.000" + std::to_string(frame) + ".exr";
+      ExrChannels file;
+      ASSERT_TRUE(readExrChannels(path, &file)) << path;
+      ASSERT_EQ(file.width, 6);
+      ASSERT_EQ(file.names.size(), expected.size());
+      std::map<std::string, ExrImage> singles;
+      for (const auto& e : expected) {
+        std::string key = e.label + (floatPixels || e.alwaysFloat ? "f" : "h");
+        if (!singles.count(key))
+          singles[key] = single(e.label, frame, floatPixels || e.alwaysFloat);
+        const ExrImage& one = singles[key];
+        EXPECT_EQ(file.types.at(e.channel), floatPixels || e.alwaysFloat ? "float" : "half")
+            << e.channel;
+        for (int y = 0; y < 4; ++y) {
+          for (int x = 0; x < 6; ++x) {
+            ASSERT_EQ(file.at(e.channel, x, y), one.at(x, y)[e.component])
+                << e.channel << " at " << x << "," << y << " frame " << frame;
+          }
+        }
+      }
+    }
+  }
+  // Depth needs the float: 1000.123 + x + ... is not a half.
+  ExrChannels file;
+  ASSERT_TRUE(readExrChannels(dir + "/out/l.0002.exr", &file));
+  EXPECT_FLOAT_EQ(file.at("Z", 1, 3), float(1000.123 + 1 + 0.001 * 0 + 2));
+}
+
+TEST_F(LayersTest, TheFileListsItsChannelsSortedWithDeterministicMetadata) {
+  ASSERT_EQ(passes({"--layers", "--out", "out/a.exr"}).exitCode, 0);
+  ASSERT_EQ(passes({"--layers", "--threads", "1", "--tiles", "3", "--out", "out/b.exr"}).exitCode,
+            0);
+  EXPECT_EQ(readFile(dir + "/out/a.exr"), readFile(dir + "/out/b.exr"));
+  EXPECT_EQ(outputs(), (std::vector<std::string>{"a.exr", "b.exr"}));  // no temporary files
+  EXPECT_EQ(exrHeaderChannels(dir + "/out/a.exr"),
+            (std::vector<std::string>{"A:half",           "B:half",           "G:half",
+                                      "R:half",           "Z:float",          "crack.A:half",
+                                      "edgeglow.A:half",  "edgeglow.B:half",  "edgeglow.G:half",
+                                      "edgeglow.R:half",  "fragments.A:half", "fragments.B:half",
+                                      "fragments.G:half", "fragments.R:half", "id.A:half",
+                                      "id.B:half",        "id.G:half",        "id.R:half",
+                                      "motion.X:float",   "motion.Y:float",   "shadow.Y:half"}));
+  auto in = OIIO::ImageInput::open(dir + "/out/a.exr");
+  ASSERT_TRUE(in);
+  const OIIO::ImageSpec& spec = in->spec();
+  EXPECT_EQ(spec.get_string_attribute("compression"), "zip");
+  EXPECT_EQ(spec.get_string_attribute("crackfx:plugin"), "org.crackfx.test.Passes");
+  EXPECT_EQ(spec.get_string_attribute("crackfx:param:look"), "Warm");
+  EXPECT_EQ(spec.find_attribute("crackfx:param:output"), nullptr);  // one value per layer
+  EXPECT_EQ(spec.get_string_attribute("crackfx:layers"),
+            "output: Beauty=R,G,B,A; Fragments=fragments.R,fragments.G,fragments.B,fragments.A; "
+            "Shadow=shadow.Y; Crack Matte=crack.A; Fragment ID=id.R,id.G,id.B,id.A; Depth=Z; "
+            "Motion=motion.X,motion.Y; Edge Glow=edgeglow.R,edgeglow.G,edgeglow.B,edgeglow.A");
+  EXPECT_EQ(spec.get_int_attribute("crackfx:frame"), 1);
+}
+
+TEST_F(LayersTest, SomeOptionsOrAnotherChoiceParameter) {
+  // Typed out of order, rendered and listed in option order.
+  RunResult r = passes({"--layers", "output=Shadow,0", "--out", "out/s.exr"});
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_EQ(exrHeaderChannels(dir + "/out/s.exr"),
+            (std::vector<std::string>{"A:half", "B:half", "G:half", "R:half", "shadow.Y:half"}));
+  // Without Beauty, known labels keep their names and the first other label is R,G,B,A.
+  r = passes({"--layers=output=Depth,Edge Glow", "--out", "out/d.exr"});
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_EQ(exrHeaderChannels(dir + "/out/d.exr"),
+            (std::vector<std::string>{"A:half", "B:half", "G:half", "R:half", "Z:float"}));
+  // Another choice: Warm is R,G,B,A, "Cool Blue" coolblue.*, both of the Beauty output.
+  r = passes({"--layers", "look", "--set", "output=Beauty", "--float", "--out", "out/k.exr"});
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  ExrChannels file;
+  ASSERT_TRUE(readExrChannels(dir + "/out/k.exr", &file));
+  EXPECT_EQ(
+      exrHeaderChannels(dir + "/out/k.exr"),
+      (std::vector<std::string>{"A:float", "B:float", "G:float", "R:float", "coolblue.A:float",
+                                "coolblue.B:float", "coolblue.G:float", "coolblue.R:float"}));
+  ASSERT_EQ(passes({"--set", "look=Cool Blue", "--float", "--out", "out/cool.exr"}).exitCode, 0);
+  ExrImage cool = exr("out/cool.exr");
+  EXPECT_EQ(file.at("coolblue.B", 2, 1), cool.at(2, 1)[2]);
+  EXPECT_NE(file.at("B", 2, 1), cool.at(2, 1)[2]);
+}
+
+TEST_F(LayersTest, BadLayerRequestsFailClearlyAndWriteNothing) {
+  struct Case {
+    std::vector<std::string> args;
+    std::string message;
+  };
+  std::vector<Case> cases = {
+      {{"--layers", "outpt"}, "has no parameter 'outpt'; did you mean 'output'?"},
+      {{"--layers", "amount"},
+       "parameter amount of org.crackfx.test.Passes is a double, not a "
+       "choice; name a choice parameter (output, look)"},
+      {{"--layers", "output=Beauty,Shadw"}, "'Shadw' is not an option of parameter output"},
+      {{"--layers", "output=Shadow,2"}, "option 'Shadow' is given twice"},
+      {{"--layers", "output=Beauty,"}, "has an empty option"},
+      {{"--layers", "=Beauty"}, "names no parameter"},
+      {{"--layers", "--set", "output=Depth"}, "do not also set it (--set output=Depth)"},
+  };
+  for (const auto& c : cases) {
+    std::vector<std::string> args = c.args;
+    args.insert(args.end(), {"--out", "out/x.exr"});
+    RunResult r = passes(args);
+    EXPECT_EQ(r.exitCode, 1) << c.message;
+    EXPECT_NE(r.err.find(c.message), std::string::npos) << r.err;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;  // one line
+  }
+  // An effect without an "output" parameter: --layers says which choices it has.
+  RunResult r = gain({"--layers", "--out", "out/x.exr"});
+  EXPECT_EQ(r.exitCode, 1);
+  EXPECT_NE(r.err.find("org.crackfx.test.GainInvert has no parameter 'output'"), std::string::npos)
+      << r.err;
+  EXPECT_NE(r.err.find("it has none"), std::string::npos) << r.err;
+  EXPECT_TRUE(outputs().empty());
+}
+
+TEST_F(LayersTest, HelpDocumentsTheChannelNames) {
+  RunResult r = run({"render", "--help"});
+  ASSERT_EQ(r.exitCode, 0);
+  for (const char* text : {"--layers [PARAM[=OPTIONS]]", "Shadow shadow.Y", "Depth Z (red)",
+                           "Crack Matte crack.A (alpha)", "motion.X,Y"}) {
+    EXPECT_NE(r.out.find(text), std::string::npos) << text;
+  }
 }
 
 // ---- determinism ----

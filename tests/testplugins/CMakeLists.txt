@@ -1,6 +1,8 @@
 # Two small OFX plug-ins on the raw C API, each in its own bundle under this build folder:
 #   GainInvert.ofx.bundle   (Filter/General; tiles; multithread suite; identity; failAtFrame)
-#   Checkerboard.ofx.bundle (Generator; Double2D, choice, RGB; default region of definition)
+#   Checkerboard.ofx.bundle (Generator; Double2D, choice, RGB; default region of definition,
+#                            pixel aspect ratio)
+#   Passes.ofx.bundle       (Filter; an "output" choice of passes, for render --layers)
 # The integration tests run the crackfx CLI on them.
 set(CRACKFX_TESTPLUGIN_DIR ${CMAKE_CURRENT_BINARY_DIR})
 
@@ -16,3 +18,4 @@ endfunction()
 
 crackfx_add_test_plugin(GainInvert gain_invert.c)
 crackfx_add_test_plugin(Checkerboard checkerboard.c)
+crackfx_add_test_plugin(Passes passes.c)

@@ -55,7 +55,11 @@ Status parseArgs(int argc, char** argv, int first, const std::vector<OptionSpec>
                            (close.empty() ? std::string("") : "; did you mean --" + close + "?") +
                            " (--help lists the options)");
     }
-    if (spec->takesValue && !inlineValue) {
+    if (spec->optionalValue) {
+      if (!inlineValue && i + 1 < argc && std::string(argv[i + 1]).compare(0, 2, "--") != 0) {
+        value = argv[++i];
+      }
+    } else if (spec->takesValue && !inlineValue) {
       if (i + 1 >= argc) return Status::error("option --" + name + " needs a value");
       value = argv[++i];
     } else if (!spec->takesValue && inlineValue) {

@@ -14,6 +14,9 @@ struct OptionSpec {
   std::string name;  // without the dashes
   bool takesValue = true;
   bool repeatable = false;
+  // --name alone, or with the next argument as its value when that is not an option
+  // (--name=VALUE also works); `takesValue` is then ignored.
+  bool optionalValue = false;
 };
 
 struct Args {

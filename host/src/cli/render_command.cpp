@@ -17,12 +17,16 @@ namespace crackfx::cli {
 namespace {
 
 const std::vector<OptionSpec> kOptions = {
-    {"plugin", true, true},     {"effect", true, false},  {"clip", true, true},
-    {"set", true, true},        {"params", true, false},  {"frames", true, false},
-    {"out", true, false},       {"threads", true, false}, {"fps", true, false},
-    {"float", false, false},    {"tiles", true, false},   {"context", true, false},
-    {"colorspace", true, true}, {"size", true, false},    {"quiet", false, false},
-    {"verbose", false, false},  {"help", false, false},   {"par", true, false},
+    {"plugin", true, true},         {"effect", true, false},
+    {"clip", true, true},           {"set", true, true},
+    {"params", true, false},        {"frames", true, false},
+    {"out", true, false},           {"threads", true, false},
+    {"fps", true, false},           {"float", false, false},
+    {"tiles", true, false},         {"context", true, false},
+    {"colorspace", true, true},     {"size", true, false},
+    {"quiet", false, false},        {"verbose", false, false},
+    {"help", false, false},         {"par", true, false},
+    {"layers", false, false, true},
 };
 
 void help() {
@@ -44,6 +48,16 @@ void help() {
       "  --frames LIST           frames to render: 1-96, 1-96x2, 1,5,9 or a mix (default 1)\n"
       "  --out PATH              output EXR: out/shot.####.exr or out/shot.%04d.exr\n"
       "  --float                 32-bit float channels (default half)\n"
+      "  --layers [PARAM[=OPTIONS]]\n"
+      "                          one multi-channel EXR per frame: the frame is rendered once per\n"
+      "                          option of the choice parameter PARAM (default output), in\n"
+      "                          option order; OPTIONS (labels or indices, comma-separated)\n"
+      "                          picks some, e.g. --layers output=Beauty,Shadow. Channels:\n"
+      "                          Beauty R,G,B,A; Fragments fragments.R,G,B,A; Shadow shadow.Y\n"
+      "                          (red); Crack Matte crack.A (alpha); Fragment ID id.R,G,B,A;\n"
+      "                          Depth Z (red); Motion motion.X,Y (red, green); other labels\n"
+      "                          LABEL.R,G,B,A (lower case, no spaces), or R,G,B,A for the first\n"
+      "                          of them when there is no Beauty. Z and motion are always float\n"
       "  --threads N             CPUs the plug-in may use (default all)\n"
       "  --tiles N               render each frame as N horizontal strips\n"
       "  --fps FPS               frame rate of the project (default 24)\n"
@@ -115,6 +129,16 @@ class RenderCommand {
     host::Effect* descriptor = nullptr;
     status = plugin->describeInContext(context, &descriptor);
     if (!status.ok()) return status;
+    if (layered_) {  // before any file is read: a bad --layers fails at once
+      status = job::planLayers(descriptor->params(), plugin->id(), layerRequest_, &layers_);
+      if (!status.ok()) return status;
+      for (const auto& setting : settings_) {
+        if (setting.name == layers_.param) {
+          return Status::error("--layers renders parameter " + layers_.param +
+                               " once per option; do not also set it (" + setting.origin + ")");
+        }
+      }
+    }
 
     status = io::ColourConfig::loadDefault(executableDir(), &colour_);
     if (!status.ok()) return status;
@@ -135,7 +159,9 @@ class RenderCommand {
     if (!status.ok()) return status;
     status = job::applySettings(*instance, settings_, project.firstFrame);
     if (!status.ok()) return status;
-    status = job::renderToFiles(*instance, frames_, output_, &console_, written);
+    status = layered_ ? job::renderLayersToFiles(*instance, frames_, output_, layers_, &console_,
+                                                 written)
+                      : job::renderToFiles(*instance, frames_, output_, &console_, written);
     if (status.ok() && instance->lastTiles() < output_.tiles) {
       console_.warning("plug-in " + plugin->id() +
                        " does not render tiles; --tiles was ignored and whole frames rendered");
@@ -160,6 +186,11 @@ class RenderCommand {
     }
     status = job::parseFrameList(args_.value("frames", "1"), &frames_);
     if (!status.ok()) return status;
+    layered_ = args_.has("layers");
+    if (layered_) {
+      status = job::parseLayerRequest(args_.value("layers"), &layerRequest_);
+      if (!status.ok()) return status;
+    }
     if (args_.has("size")) {
       status = parseSize(args_.value("size"), &sizeW_, &sizeH_);
       if (!status.ok()) return status;
@@ -279,6 +310,9 @@ class RenderCommand {
   std::vector<ClipArg> clips_;
   std::map<std::string, std::string> colourSpaces_;
   std::vector<job::ParamSetting> settings_;
+  bool layered_ = false;  // --layers
+  job::LayerRequest layerRequest_;
+  job::LayerPlan layers_;
   std::unique_ptr<io::ColourConfig> colour_;
   std::unique_ptr<job::Session> session_;
 };

@@ -2,9 +2,11 @@
 
 #include <algorithm>
 #include <fstream>
+#include <functional>
 #include <numeric>
 #include <sstream>
 
+#include "io/exr_layers.h"
 #include "io/exr_write.h"
 #include "job/json.h"
 #include "job/output_pattern.h"
@@ -165,8 +167,13 @@ Status checkOutput(const OutputOptions& output, const std::vector<int>& frames) 
   return io::checkWritableFolder(folderOf(output.pattern));
 }
 
-Status renderToFiles(host::Instance& instance, const std::vector<int>& requested,
-                     const OutputOptions& output, FrameObserver* observer, int* written) {
+namespace {
+
+// Renders `requested` in order inside one Begin/EndSequenceRender; `frame(number, path)` renders
+// and writes one. Stops at the first failure; `written` counts the frames written.
+Status renderSequence(host::Instance& instance, const std::vector<int>& requested,
+                      const OutputOptions& output, FrameObserver* observer, int* written,
+                      const std::function<Status(int, const std::string&)>& frame) {
   *written = 0;
   Status status = checkOutput(output, requested);
   if (!status.ok()) return status;
@@ -190,24 +197,92 @@ Status renderToFiles(host::Instance& instance, const std::vector<int>& requested
   if (!status.ok()) return status;
   int count = int(frames.size());
   for (int i = 0; i < count && status.ok(); ++i) {
-    int frame = frames[std::size_t(i)];
-    if (observer) observer->frameStarted(i, count, frame);
-    Image rgba;
-    status = instance.renderFrame(frame, output.tiles, &rgba);
-    if (!status.ok()) break;
-    io::ExrWriteOptions options;
-    options.floatPixels = output.floatPixels;
-    options.attributes = frameMetadata(instance, frame);
-    options.frame = frame;
-    options.pixelAspectRatio = instance.project().pixelAspectRatio;
-    std::string path = pattern.pathFor(frame);
-    status = io::writeExrAtomic(path, rgba, options);
+    int number = frames[std::size_t(i)];
+    if (observer) observer->frameStarted(i, count, number);
+    std::string path = pattern.pathFor(number);
+    status = frame(number, path);
     if (!status.ok()) break;
     ++*written;
-    if (observer) observer->frameWritten(i, count, frame, path);
+    if (observer) observer->frameWritten(i, count, number, path);
   }
   Status ended = instance.endSequence();
   return status.ok() ? ended : status;
+}
+
+io::ExrWriteOptions writeOptions(const host::Instance& instance, const OutputOptions& output,
+                                 int frame) {
+  io::ExrWriteOptions options;
+  options.floatPixels = output.floatPixels;
+  options.attributes = frameMetadata(instance, frame);
+  options.frame = frame;
+  options.pixelAspectRatio = instance.project().pixelAspectRatio;
+  return options;
+}
+
+}  // namespace
+
+Status renderToFiles(host::Instance& instance, const std::vector<int>& requested,
+                     const OutputOptions& output, FrameObserver* observer, int* written) {
+  return renderSequence(
+      instance, requested, output, observer, written, [&](int frame, const std::string& path) {
+        Image rgba;
+        Status status = instance.renderFrame(frame, output.tiles, &rgba);
+        if (!status.ok()) return status;
+        return io::writeExrAtomic(path, rgba, writeOptions(instance, output, frame));
+      });
+}
+
+Status renderLayersToFiles(host::Instance& instance, const std::vector<int>& requested,
+                           const OutputOptions& output, const LayerPlan& plan,
+                           FrameObserver* observer, int* written) {
+  *written = 0;
+  host::Param* param = instance.param(plan.param);
+  if (!param || plan.layers.empty()) {
+    return Status::error("--layers: nothing to render for parameter '" + plan.param + "'");
+  }
+  if (!param->curve().empty()) {
+    return Status::error("--layers renders parameter " + plan.param +
+                         " once per option; give it no keys");
+  }
+  std::vector<std::string> slaves =
+      instance.props().strings(kOfxImageEffectPropClipPreferencesSlaveParam);
+  bool slave = std::find(slaves.begin(), slaves.end(), plan.param) != slaves.end();
+  host::ParamValue original = param->valueAt(instance.project().firstFrame);
+
+  Status status = renderSequence(
+      instance, requested, output, observer, written, [&](int frame, const std::string& path) {
+        // The host sets the parameter itself, so no instance-changed action (nothing was
+        // edited); the plug-in reads the value when it renders.
+        std::vector<Image> images(plan.layers.size());
+        for (std::size_t i = 0; i < plan.layers.size(); ++i) {
+          param->setStaticValue({{double(plan.layers[i].option)}, ""});
+          if (slave) {
+            if (Status s = instance.refreshClipPreferences(); !s.ok()) return s;
+          }
+          Status s = instance.renderFrame(frame, output.tiles, &images[i]);
+          if (!s.ok()) {
+            return Status::error(s.message() + " (layer " + plan.layers[i].label + ")");
+          }
+        }
+        std::vector<io::ExrChannel> channels;
+        for (std::size_t i = 0; i < plan.layers.size(); ++i) {
+          for (const auto& c : plan.layers[i].channels) {
+            channels.push_back(
+                {c.name, &images[i], c.component, output.floatPixels || c.alwaysFloat});
+          }
+        }
+        io::ExrWriteOptions options = writeOptions(instance, output, frame);
+        std::string own = "crackfx:param:" + plan.param;  // one value per layer: named below
+        options.attributes.erase(
+            std::remove_if(options.attributes.begin(), options.attributes.end(),
+                           [&](const auto& attribute) { return attribute.first == own; }),
+            options.attributes.end());
+        options.attributes.emplace_back("crackfx:layers", describeLayers(plan));
+        return io::writeChannelsExrAtomic(path, channels, options);
+      });
+  param->setStaticValue(original);
+  if (slave && status.ok()) status = instance.refreshClipPreferences();
+  return status;
 }
 
 }  // namespace crackfx::job

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "crackfx/status.h"
+#include "job/layers.h"
 #include "job/param_text.h"
 #include "ofx/instance.h"
 
@@ -50,5 +51,12 @@ Status checkOutput(const OutputOptions& output, const std::vector<int>& frames);
 // atomically. Stops at the first failure; `written` counts the frames written.
 Status renderToFiles(host::Instance& instance, const std::vector<int>& frames,
                      const OutputOptions& output, FrameObserver* observer, int* written);
+
+// The same, but each frame is rendered once per layer of `plan` (the layer parameter set to
+// that option before its render, in the plan's order) and written as one EXR whose channels
+// are the layers' (layers.h). The parameter is not keyed: it must have no keys.
+Status renderLayersToFiles(host::Instance& instance, const std::vector<int>& frames,
+                           const OutputOptions& output, const LayerPlan& plan,
+                           FrameObserver* observer, int* written);
 
 }  // namespace crackfx::job

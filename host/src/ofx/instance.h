@@ -50,6 +50,9 @@ class Instance : public Effect {
   // Tells the plug-in that the user changed these parameters (kOfxActionInstanceChanged in a
   // Begin/End bracket), then refreshes the clip preferences.
   Status paramsChanged(const std::vector<std::string>& names, double time);
+  // Asks the plug-in for its clip preferences again (after the host itself changed a parameter
+  // the plug-in lists in kOfxImageEffectPropClipPreferencesSlaveParam).
+  Status refreshClipPreferences() { return clipPreferences(); }
   Status beginSequence(double first, double last, double step);
   Status endSequence();
   // Renders the frame at `time` as `tiles` horizontal strips (1: whole; ignored by plug-ins
