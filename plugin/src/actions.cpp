@@ -32,6 +32,7 @@ OfxStatus instanceAction(const char* action, OfxImageEffectHandle effect, const 
     return getClipPreferences(*instance, out);
   }
   if (is(action, kOfxActionPurgeCaches)) {
+    instance->outputs.clear();
     purgeCaches();
     return kOfxStatOK;
   }

@@ -5,6 +5,7 @@
 
 #include "clips.h"
 #include "ofxImageEffect.h"
+#include "output_cache.h"
 #include "params_ofx.h"
 #include "properties.h"
 
@@ -15,6 +16,7 @@ struct Instance {
   bool general = false;                                // General context; else Filter
   std::array<OfxImageClipHandle, kClipCount> clips{};  // null: not in this context
   ParamHandles params;
+  OutputCache outputs;  // the last frame's outputs, for a host going through the Output options
 
   OfxImageClipHandle clip(ClipId id) const { return clips[static_cast<std::size_t>(id)]; }
   // In this context and connected to something.

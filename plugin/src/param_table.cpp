@@ -2,9 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <limits>
 
 #include "crackfx/layers.h"
+#include "crackfx/rng.h"
 
 namespace crackfx::ofx {
 
@@ -22,7 +24,14 @@ constexpr const char* kGroupCamera = "cameraGroup";
 constexpr const char* kGroupFragments = "thicknessGroup";
 constexpr const char* kGroupRelease = "releaseGroup";
 constexpr const char* kGroupSimulation = "physicsGroup";
+constexpr const char* kGroupLight = "lightGroup";
+constexpr const char* kGroupPieceLook = "pieceLookGroup";
+constexpr const char* kGroupRendering = "renderingGroup";
 constexpr const char* kGroupOutput = "outputGroup";
+
+// The values of the renderer's sample-count settings (crackfx/render.h).
+constexpr int kEdgeSampleValues[] = {0, 4, 8, 16};
+constexpr int kShadowSampleValues[] = {1, 4, 8};
 
 // ---- Entry builders ----------------------------------------------------------------------
 
@@ -345,6 +354,85 @@ std::vector<ParamDef> buildTable() {
            "moving (a safety net; a warning says when it was needed).",
            kGroupSimulation, {0.1, 600, 1, 60}, CRACKFX_FIELD(p.sim.maxDuration)),
 
+      // Light and shadows (paper §7).
+      flag("lightFromShadow", "Light From Painted Shadow",
+           "With a Shadow Matte connected: the light's direction and the shadow darkness are "
+           "taken from the painted shadow (Light Azimuth, Light Elevation and Shadow Darkness "
+           "are then not used). Off, or without a Shadow Matte: the parameters below rule.",
+           kGroupLight, CRACKFX_FIELD(p.shadows.lightFromPaintedShadow)),
+      animated(digits(
+          real("lightAzimuth", "Light Azimuth",
+               "Where the light comes from, in degrees around the vertical: 0 from behind the "
+               "camera, 90 from the right of the frame, -90 from the left, 180 from behind the "
+               "object.",
+               kGroupLight, {-180, 180, -180, 180}, CRACKFX_FIELD(p.render.light.azimuthDegrees)),
+          1)),
+      animated(
+          digits(real("lightElevation", "Light Elevation",
+                      "Height of the light above the ground, in degrees: 90 is straight "
+                      "overhead, low lights cast long shadows. It must be above 0 (above "
+                      "the horizon).",
+                      kGroupLight, {0, 90, 5, 90}, CRACKFX_FIELD(p.render.light.elevationDegrees)),
+                 1)),
+      animated(real("shadowSoftness", "Shadow Softness",
+                    "Angular size of the light, in degrees: 0 gives hard shadow edges, more a "
+                    "wider penumbra in flat bands. At most twice the Light Elevation.",
+                    kGroupLight, {0, 20, 0, 10}, CRACKFX_FIELD(p.render.light.softnessDegrees))),
+      animated(real("shadowDarkness", "Shadow Darkness",
+                    "Opacity of a full computed shadow, from 0 (no shadows) to 1 (black).",
+                    kGroupLight, {0, 1, 0, 1}, CRACKFX_FIELD(p.render.light.shadowDarkness))),
+      integer("shadowBands", "Shadow Bands",
+              "Flat tones of a shadow: 1 one tone, 2 the shadow and a half tone across its "
+              "penumbra, more for finer steps (up to 8).",
+              kGroupLight, {1, 8, 1, 8}, CRACKFX_FIELD(p.render.light.shadowBands)),
+      real("shadowFade", "Shadow Fade",
+           "Seconds over which, from the first piece letting go, the painted shadow fades out "
+           "(the background under it filled) and the computed shadows fade in. 0: at once.",
+           kGroupLight, {0, 3600, 0, 2}, CRACKFX_FIELD(p.shadows.fadeSeconds)),
+
+      // Look of the pieces' sides in 3D.
+      integer("lightBands", "Light Bands",
+              "Flat light tones on the sides and backs of the pieces: 1 no shading, 3 the usual "
+              "cartoon look (up to 8).",
+              kGroupPieceLook, {1, 8, 1, 8}, CRACKFX_FIELD(p.render.light.bands)),
+      animated(real("bandContrast", "Band Contrast",
+                    "How much darker the darkest light band is than a side's colour, from 0 "
+                    "(flat) to 1 (black).",
+                    kGroupPieceLook, {0, 1, 0, 1}, CRACKFX_FIELD(p.render.light.bandContrast))),
+      flag("pieceOutline", "Piece Outline",
+           "Ink a thin line along the edges of the pieces' sides and backs (their fronts carry "
+           "the drawn cracks).",
+           kGroupPieceLook, CRACKFX_FIELD(p.render.ink.enabled)),
+      animated(real("pieceOutlineWidth", "Outline Width",
+                    "Width of the pieces' outline, in pixels, measured into each face.",
+                    kGroupPieceLook, {0, 50, 0, 5}, CRACKFX_FIELD(p.render.ink.width))),
+      animated(colour("pieceOutlineColour", "Outline Colour",
+                      "Colour of the pieces' outline, scene-linear RGB.", kGroupPieceLook,
+                      CRACKFX_FIELD(p.render.ink.colour))),
+
+      // Rendering quality and motion blur.
+      choice("edgeSamples", "Edge Samples",
+             "Extra samples in pixels on an edge of a piece or a shadow band: more gives "
+             "smoother edges and slower renders. 0 turns antialiasing off.",
+             kGroupRendering, Choices{"0", "4", "8", "16"},
+             CRACKFX_FIELD(IntChoice(p.render.edgeSamples, kEdgeSampleValues))),
+      choice("shadowSamples", "Shadow Samples",
+             "Rays per ground point towards the light, spread over its Shadow Softness: more "
+             "gives more tones across a soft shadow's edge.",
+             kGroupRendering, Choices{"1", "4", "8"},
+             CRACKFX_FIELD(IntChoice(p.render.shadowSamples, kShadowSampleValues))),
+      animated(digits(
+          real("shutterAngle", "Shutter Angle",
+               "Motion blur of the falling pieces: the share of a frame the "
+               "shutter is open, in degrees (180: half a frame), centred on the "
+               "frame. 0 turns motion blur off.",
+               kGroupRendering, {0, 360, 0, 360}, CRACKFX_FIELD(p.motionBlur.shutterDegrees)),
+          1)),
+      integer("motionBlurSamples", "Motion Blur Samples",
+              "Moments within the shutter the pieces are rendered at and averaged, 1 to 16: "
+              "more gives smoother blur and slower renders.",
+              kGroupRendering, {1, 16, 1, 16}, CRACKFX_FIELD(p.motionBlur.samples)),
+
       // Output.
       choice("view", "View",
              "Final: the effect. Cells: the pieces as flat colours. Crack Graph: when each "
@@ -352,6 +440,18 @@ std::vector<ParamDef> buildTable() {
              "ground grid and camera handles.",
              kGroupOutput, Choices{"Final", "Cells", "Crack Graph", "Mattes", "Ground"},
              CRACKFX_FIELD(p.view)),
+      choice(
+          "output", "Output",
+          "What the Final view outputs, in RGBA. Beauty: the effect. Fragments: the object "
+          "alone over transparent. Shadow: the shadow matte in all four channels (the "
+          "painted one, then the computed one). Crack Matte: the crack ink's coverage in "
+          "all four channels. Fragment ID: a colour per piece in RGB, coverage in A. Depth: "
+          "metres from the camera in R (infinite where nothing), the piece's id in G (-1 "
+          "where none), A 1. Motion: the pieces' screen motion in pixels per frame in R and "
+          "G, A 1.",
+          kGroupOutput,
+          Choices{"Beauty", "Fragments", "Shadow", "Crack Matte", "Fragment ID", "Depth", "Motion"},
+          CRACKFX_FIELD(p.output)),
       integer("startFrame", "Start Frame",
               "The host frame at which effect time is 0 seconds; impact start times count from "
               "here.",
@@ -391,6 +491,13 @@ class Reader final : public FieldBinder {
     kind = ParamKind::Folder;
     value.text = v;
   }
+  void field(IntChoice v) override {
+    int index = 0;
+    for (int i = 0; i < v.count; ++i) {
+      if (v.values[i] == v.value) index = i;
+    }
+    set(ParamKind::Choice, index);
+  }
   void choice(int& index) override { set(ParamKind::Choice, index); }
 
  private:
@@ -416,6 +523,9 @@ class Writer final : public FieldBinder {
     for (int i = 0; i < 3; ++i) rgb[i] = float(value_.v[i]);
   }
   void field(std::string& v) override { v = value_.text; }
+  void field(IntChoice v) override {
+    v.value = v.values[std::clamp(toInt(value_.v[0]), 0, v.count - 1)];
+  }
   void choice(int& index) override {
     const int last = std::max(0, int(def_.options.size()) - 1);
     index = std::clamp(toInt(value_.v[0]), 0, last);
@@ -460,6 +570,9 @@ const std::vector<GroupDef>& paramGroups() {
       {kGroupFragments, "Thickness", false},
       {kGroupRelease, "Release", false},
       {kGroupSimulation, "Physics", false},
+      {kGroupLight, "Light And Shadows", false},
+      {kGroupPieceLook, "Piece Look", false},
+      {kGroupRendering, "Rendering", false},
       {kGroupOutput, "Output", true},
   };
   return groups;
@@ -480,6 +593,24 @@ ParamValue readField(const ParamDef& def, Settings& settings, ParamKind* foundKi
 void writeField(const ParamDef& def, const ParamValue& value, Settings& settings) {
   Writer writer(def, value);
   def.bind(writer, settings);
+}
+
+std::uint64_t settingsKey(const Settings& settings, const char* except) {
+  Settings copy = settings;  // the binders take fields by reference
+  std::uint64_t h = 0x73657474696e6773ull;
+  auto add = [&h](std::uint64_t v) { h = mix64(h ^ v); };
+  for (const ParamDef& def : paramTable()) {
+    if (std::strcmp(def.name, except) == 0) continue;
+    const ParamValue value = readField(def, copy);
+    for (double v : value.v) {
+      std::uint64_t bits;
+      std::memcpy(&bits, &v, sizeof bits);
+      add(bits);
+    }
+    add(value.text.size());
+    for (char c : value.text) add(static_cast<unsigned char>(c));
+  }
+  return h;
 }
 
 double effectSeconds(double frame, double startFrame, double framesPerSecond) {

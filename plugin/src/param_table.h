@@ -10,6 +10,7 @@
 // pick it up from there.
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -41,7 +42,7 @@ enum class ParamKind {
   Integer,  // kOfxParamTypeInteger       <- int
   Seed,     // kOfxParamTypeInteger >= 0  <- std::uint64_t
   Flag,     // kOfxParamTypeBoolean       <- bool
-  Choice,   // kOfxParamTypeChoice        <- an enum (option i = enumerator i)
+  Choice,   // kOfxParamTypeChoice        <- an enum (option i = enumerator i), or IntChoice
   Point,    // kOfxParamTypeDouble2D, XYAbsolute, canonical pixels <- Vec2
   PointY,   // the same handle, of which only y is used            <- double (YOnly)
   Colour,   // kOfxParamTypeRGB, scene-linear <- float[3]
@@ -51,6 +52,15 @@ enum class ParamKind {
 // A 2D handle of which only the y coordinate feeds the effect (e.g. the horizon line).
 struct YOnly {
   double& y;
+};
+
+// An int field that takes one of a few values, shown as a choice: option i is values[i].
+struct IntChoice {
+  int& value;
+  const int* values;
+  int count;
+  template <std::size_t N>
+  IntChoice(int& v, const int (&options)[N]) : value(v), values(options), count(int(N)) {}
 };
 
 // Visits the one field an entry binds; implemented by a reader (defaults) and a writer (values
@@ -66,6 +76,7 @@ class FieldBinder {
   virtual void field(YOnly value) = 0;
   virtual void field(float (&rgb)[3]) = 0;
   virtual void field(std::string& value) = 0;
+  virtual void field(IntChoice value) = 0;
   virtual void choice(int& index) = 0;
 
   template <class Enum, class = std::enable_if_t<std::is_enum_v<Enum>>>
@@ -126,6 +137,10 @@ struct ParamValue {
 ParamValue readField(const ParamDef& def, Settings& settings, ParamKind* foundKind = nullptr);
 // Stores `value` in `def`'s field (clamping choices and seeds into range).
 void writeField(const ParamDef& def, const ParamValue& value, Settings& settings);
+
+// A hash of every parameter's value in `settings` (as the table reads it) but the entry named
+// `except`: with the inputs and the request, what a frame depends on besides that parameter.
+std::uint64_t settingsKey(const Settings& settings, const char* except);
 
 // Effect time of a host frame: seconds since `startFrame` at `framesPerSecond`.
 double effectSeconds(double frame, double startFrame, double framesPerSecond);

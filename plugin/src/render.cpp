@@ -166,17 +166,30 @@ Status renderInto(Instance& instance, const Properties& inArgs, const OfxPixels&
     return s;
   }
 
+  const double rate = frameRate(instance);
   FrameRequest request;
-  request.time = effectSeconds(time, settings.startFrame, frameRate(instance));
+  request.time = effectSeconds(time, settings.startFrame, rate);
+  request.frameDuration = 1.0 / rate;
   request.window = {window.x1, window.y1, window.x2, window.y2};
   request.threads = hostThreads();
+  FrameKeyParts key;
+  key.settings = settingsKey(settings, "output");
+  key.inputs = hashInputs(inputs, request.threads);
+  key.time = request.time;
+  key.frameDuration = request.frameDuration;
+  key.window = request.window;
+  key.renderScale[0] = scale[0];
+  key.renderScale[1] = scale[1];
+  key.pixelAspect = pixelAspect(in);
+  key.general = instance.general;
+  const std::uint64_t frame = frameKey(key);
   if (output.bytesPerSample == 4) {
     ImageView view;
     view.data = static_cast<float*>(const_cast<void*>(output.data));
     view.bounds = {output.bounds.x1, output.bounds.y1, output.bounds.x2, output.bounds.y2};
     view.rowBytes = output.rowBytes;
     view.channels = 4;
-    return renderFrame(inputs, settings.effect, request, view, &diagnostics);
+    return instance.outputs.render(frame, inputs, settings.effect, request, view, &diagnostics);
   }
   // An 8 or 16-bit output: render the window in float, then convert.
   const PixelRect clipped = request.window.intersect(
@@ -185,7 +198,11 @@ Status renderInto(Instance& instance, const Properties& inArgs, const OfxPixels&
   ImageView view = ImageView::of(buffer);
   view.bounds = {clipped.x1, clipped.y1, clipped.x1 + buffer.width, clipped.y1 + buffer.height};
   request.window = clipped;
-  if (Status s = renderFrame(inputs, settings.effect, request, view, &diagnostics); !s) return s;
+  if (Status s =
+          instance.outputs.render(frame, inputs, settings.effect, request, view, &diagnostics);
+      !s) {
+    return s;
+  }
   copyFromImage(buffer, clipped.x1, clipped.y1, {clipped.x1, clipped.y1, clipped.x2, clipped.y2},
                 output);
   return Status::success();

@@ -16,13 +16,16 @@ foreach(t test_ofx_headers_c test_ofx_headers_cpp)
   set_tests_properties(${t} PROPERTIES LABELS unit)
 endforeach()
 
-# The plug-in's glue on its own: parameter table, image copies.
-foreach(name test_param_table test_image_copy)
+# The plug-in's glue on its own: parameter table, image copies, the outputs cache (over core's
+# test fixtures).
+foreach(name test_param_table test_image_copy test_output_cache)
   add_executable(${name} ${name}.cpp)
   target_link_libraries(${name} PRIVATE crackfx::plugin_glue GTest::gtest_main)
   crackfx_target_options(${name})
   gtest_discover_tests(${name} PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
 endforeach()
+target_include_directories(test_output_cache PRIVATE ${PROJECT_SOURCE_DIR}/tests/core
+                                                     ${PROJECT_SOURCE_DIR}/core/src)
 
 # The built bundle: dlopen and entry points, exported symbols, layout, install.
 set(CRACKFX_OFX_BINARY ${CRACKFX_BUNDLE_DIR}/Contents/${CRACKFX_BUNDLE_ARCH}/CrackFX.ofx)

@@ -210,6 +210,65 @@ TEST(ParamTable, DefaultsComeFromCore) {
   EXPECT_EQ(readField(entry("impact2"), copy).v[0], 0);
 }
 
+TEST(ParamTable, TheOutputChoiceListsTheLayersInOrder) {
+  const ParamDef& output = entry("output");
+  EXPECT_STREQ(output.label, "Output");
+  ASSERT_EQ(output.options.size(), std::size_t(kOutputLayerCount));
+  for (int i = 0; i < kOutputLayerCount; ++i) {
+    EXPECT_STREQ(output.options[std::size_t(i)], outputLayerName(OutputLayer(i)));
+  }
+  EXPECT_STREQ(output.options[3], "Crack Matte");
+  Settings s = defaultSettings(100, 100);
+  EXPECT_EQ(s.effect.output, OutputLayer::Beauty);
+  write(s, "output", 5);
+  EXPECT_EQ(s.effect.output, OutputLayer::Depth);
+}
+
+TEST(ParamTable, SampleCountsAreChoicesOfTheRenderersValues) {
+  Settings s = defaultSettings(100, 100);
+  EXPECT_EQ(readField(entry("edgeSamples"), s).v[0], 2);  // 8, the renderer's default
+  write(s, "edgeSamples", 3);
+  EXPECT_EQ(s.effect.render.edgeSamples, 16);
+  write(s, "edgeSamples", 0);
+  EXPECT_EQ(s.effect.render.edgeSamples, 0);
+  write(s, "edgeSamples", 9);  // out of range: the last option
+  EXPECT_EQ(s.effect.render.edgeSamples, 16);
+  write(s, "shadowSamples", 0);
+  EXPECT_EQ(s.effect.render.shadowSamples, 1);
+  EXPECT_TRUE(validate(s.effect).ok());
+}
+
+TEST(ParamTable, LightShadowAndMotionBlurValuesLandInTheEffectParams) {
+  Settings s = defaultSettings(100, 100);
+  EXPECT_EQ(s.effect.render.light.shadowDarkness, 0.5);  // shadows on by default
+  EXPECT_TRUE(s.effect.shadows.lightFromPaintedShadow);
+  write(s, "lightAzimuth", 75);
+  write(s, "lightElevation", 20);
+  write(s, "shadowSoftness", 4);
+  write(s, "shadowDarkness", 0.3);
+  write(s, "lightBands", 4);
+  write(s, "shadowFade", 0.5);
+  write(s, "lightFromShadow", 0);
+  write(s, "shutterAngle", 180);
+  write(s, "motionBlurSamples", 6);
+  write(s, "pieceOutlineWidth", 2);
+  const LightParams& l = s.effect.render.light;
+  EXPECT_EQ(l.azimuthDegrees, 75);
+  EXPECT_EQ(l.elevationDegrees, 20);
+  EXPECT_EQ(l.softnessDegrees, 4);
+  EXPECT_EQ(l.shadowDarkness, 0.3);
+  EXPECT_EQ(l.bands, 4);
+  EXPECT_EQ(s.effect.shadows.fadeSeconds, 0.5);
+  EXPECT_FALSE(s.effect.shadows.lightFromPaintedShadow);
+  EXPECT_EQ(s.effect.motionBlur.shutterDegrees, 180);
+  EXPECT_EQ(s.effect.motionBlur.samples, 6);
+  EXPECT_EQ(s.effect.render.ink.width, 2);
+  // The hints say the units.
+  EXPECT_NE(std::string(entry("lightElevation").hint).find("degrees"), std::string::npos);
+  EXPECT_NE(std::string(entry("shadowFade").hint).find("Seconds"), std::string::npos);
+  EXPECT_NE(std::string(entry("shutterAngle").hint).find("degrees"), std::string::npos);
+}
+
 TEST(EffectTime, SecondsCountFromTheStartFrame) {
   EXPECT_DOUBLE_EQ(effectSeconds(48, 24, 24), 1.0);
   EXPECT_DOUBLE_EQ(effectSeconds(1001.5, 1001, 25), 0.02);
@@ -248,7 +307,12 @@ TEST(ParamTable, CoreParameterStructsHaveNoUnmappedField) {
       {"FragmentParams", sizeof(FragmentParams), 24},
       {"ReleaseParams", sizeof(ReleaseParams), 40},
       {"SimParams", sizeof(SimParams), 88},
-      {"EffectParams", sizeof(EffectParams), 432},
+      {"LightParams", sizeof(LightParams), 56},
+      {"InkParams", sizeof(InkParams), 32},
+      {"RenderSettings", sizeof(RenderSettings), 96},
+      {"ShadowParams", sizeof(ShadowParams), 16},
+      {"MotionBlurParams", sizeof(MotionBlurParams), 16},
+      {"EffectParams", sizeof(EffectParams), 568},
   };
   for (const Known& k : structs) {
     EXPECT_EQ(k.size, k.mapped) << k.name

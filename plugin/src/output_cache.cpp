@@ -1,0 +1,127 @@
+#include "output_cache.h"
+
+#include <algorithm>
+#include <cstring>
+
+#include "crackfx/rng.h"
+
+namespace crackfx::ofx {
+
+namespace {
+
+std::uint64_t bitsOf(double v) {
+  std::uint64_t b;
+  std::memcpy(&b, &v, sizeof b);
+  return b;
+}
+
+void copyWindow(const ImageView& from, const PixelRect& window, const ImageView& to) {
+  for (int y = window.y1; y < window.y2; ++y) {
+    std::memcpy(to.at(window.x1, y), from.at(window.x1, y),
+                std::size_t(window.width()) * 4 * sizeof(float));
+  }
+}
+
+ImageView windowView(Image& image, const PixelRect& window) {
+  ImageView v = ImageView::of(image);
+  v.bounds = window;
+  return v;
+}
+
+void replay(const std::vector<std::string>& warnings, Diagnostics* diagnostics) {
+  if (diagnostics == nullptr) return;
+  for (const std::string& w : warnings) diagnostics->warn(w);
+}
+
+}  // namespace
+
+std::uint64_t frameKey(const FrameKeyParts& k) {
+  std::uint64_t h = 0x6672616d656b6579ull;
+  for (std::uint64_t v :
+       {k.settings, k.inputs, bitsOf(k.time), bitsOf(k.frameDuration),
+        std::uint64_t(std::int64_t(k.window.x1)), std::uint64_t(std::int64_t(k.window.y1)),
+        std::uint64_t(std::int64_t(k.window.x2)), std::uint64_t(std::int64_t(k.window.y2)),
+        bitsOf(k.renderScale[0]), bitsOf(k.renderScale[1]), bitsOf(k.pixelAspect),
+        std::uint64_t(k.general ? 1 : 0)}) {
+    h = mix64(h ^ v);
+  }
+  return h;
+}
+
+bool OutputCache::serve(std::uint64_t key, OutputLayer output, const PixelRect& window,
+                        const ImageView& out, Diagnostics* diagnostics) {
+  Frame& f = frame_;
+  if (!f.valid || !f.combined || f.key != key || !(f.window == window)) return false;
+  const auto i = static_cast<std::size_t>(output);
+  copyWindow(windowView(f.layers[i], window), window, out);
+  replay(f.warnings, diagnostics);
+  f.served[i] = true;
+  ++counts_.copied;
+  if (std::all_of(f.served.begin(), f.served.end(), [](bool s) { return s; })) frame_ = Frame();
+  return true;
+}
+
+Status OutputCache::renderCombined(std::uint64_t key, const EffectInputs& inputs,
+                                   const EffectParams& params, const FrameRequest& request,
+                                   const ImageView& out, Diagnostics* diagnostics) {
+  const PixelRect window = request.window.intersect(out.bounds);
+  Frame f;
+  f.key = key;
+  f.valid = f.combined = true;
+  f.window = window;
+  FrameOutputs views;
+  for (int i = 0; i < kOutputLayerCount; ++i) {
+    f.layers[std::size_t(i)] = Image(window.width(), window.height(), 4);
+    views.layer[i] = windowView(f.layers[std::size_t(i)], window);
+  }
+  FrameRequest combined = request;
+  combined.window = window;
+  Diagnostics warnings;
+  if (Status s = renderFrameOutputs(inputs, params, combined, views, &warnings); !s) return s;
+  const auto wanted = static_cast<std::size_t>(params.output);
+  copyWindow(views.layer[wanted], window, out);
+  replay(warnings.warnings, diagnostics);
+  f.served[wanted] = true;
+  f.warnings = std::move(warnings.warnings);
+  std::lock_guard<std::mutex> lock(mutex_);
+  frame_ = std::move(f);
+  ++counts_.combined;
+  return Status::success();
+}
+
+Status OutputCache::render(std::uint64_t key, const EffectInputs& inputs,
+                           const EffectParams& params, const FrameRequest& request,
+                           const ImageView& out, Diagnostics* diagnostics) {
+  const PixelRect window = request.window.intersect(out.bounds);
+  if (params.view != ViewMode::Final || window.empty() || out.channels != 4) {
+    return renderFrame(inputs, params, request, out, diagnostics);
+  }
+  bool combine = false;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (serve(key, params.output, window, out, diagnostics)) return Status::success();
+    // The same frame again, with another output: the host is going through the outputs.
+    combine = frame_.valid && !frame_.combined && frame_.key == key && frame_.last != params.output;
+    if (!combine) {
+      frame_ = Frame();
+      frame_.key = key;
+      frame_.valid = true;
+      frame_.last = params.output;
+      ++counts_.single;
+    }
+  }
+  if (combine) return renderCombined(key, inputs, params, request, out, diagnostics);
+  return renderFrame(inputs, params, request, out, diagnostics);
+}
+
+void OutputCache::clear() {
+  std::lock_guard<std::mutex> lock(mutex_);
+  frame_ = Frame();
+}
+
+OutputCache::Counts OutputCache::counts() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return counts_;
+}
+
+}  // namespace crackfx::ofx

@@ -1,0 +1,127 @@
+// The plug-in's cache of a frame's outputs: a host going through the Output options of one
+// frame gets, for every output, the bits it would get rendering that output alone; the key
+// covers everything but the Output choice.
+#include <gtest/gtest.h>
+
+#include <vector>
+
+#include "effect_fixtures.h"
+#include "output_cache.h"
+#include "param_table.h"
+
+namespace crackfx::ofx {
+namespace {
+
+using test::kBowlHeight;
+using test::kBowlWidth;
+
+constexpr OutputLayer kInOrder[] = {
+    OutputLayer::Beauty,     OutputLayer::Fragments, OutputLayer::Shadow, OutputLayer::CrackMatte,
+    OutputLayer::FragmentId, OutputLayer::Depth,     OutputLayer::Motion};
+
+std::uint64_t keyOf(const test::Bowl& b, double t) {
+  Settings settings = defaultSettings(kBowlWidth, kBowlHeight);
+  settings.effect = b.params;
+  FrameKeyParts parts;
+  parts.settings = settingsKey(settings, "output");
+  parts.inputs = hashInputs(b.inputs(), 1);
+  parts.time = t;
+  parts.frameDuration = b.frameDuration;
+  parts.window = {0, 0, kBowlWidth, kBowlHeight};
+  return frameKey(parts);
+}
+
+Image throughCache(OutputCache& cache, const test::Bowl& b, double t, OutputLayer output) {
+  test::Bowl with = b;
+  with.params.output = output;
+  Image out(kBowlWidth, kBowlHeight, 4, -1.0f);
+  Diagnostics diagnostics;
+  const Status s = cache.render(keyOf(b, t), with.inputs(), with.params, with.request(t),
+                                ImageView::of(out), &diagnostics);
+  EXPECT_TRUE(s.ok()) << s.message();
+  return out;
+}
+
+TEST(OutputCache, EveryOutputThroughTheCacheIsItsUncachedRenderBitForBit) {
+  test::Bowl b;
+  test::paintShadow(b, -40, 40, 0.6);
+  b.params.motionBlur.shutterDegrees = 180;
+  b.params.motionBlur.samples = 2;
+  const double release = b.release();
+  OutputCache cache;
+  for (double t : {0.5 * release, release + 0.1, release + 0.3}) {
+    const OutputCache::Counts before = cache.counts();
+    for (OutputLayer o : kInOrder) {
+      EXPECT_TRUE(test::identical(throughCache(cache, b, t, o), b.render(t, o)))
+          << outputLayerName(o) << " at " << t;
+    }
+    // The first output alone, the second computes them all, the other five are copies.
+    const OutputCache::Counts after = cache.counts();
+    EXPECT_EQ(after.single - before.single, 1);
+    EXPECT_EQ(after.combined - before.combined, 1);
+    EXPECT_EQ(after.copied - before.copied, 5);
+  }
+}
+
+TEST(OutputCache, AnotherFrameIsNeverServedFromTheCache) {
+  test::Bowl b;
+  const double t = b.release() + 0.2;
+  OutputCache cache;
+  throughCache(cache, b, t, OutputLayer::Beauty);
+  throughCache(cache, b, t, OutputLayer::Shadow);  // computes every output of t
+  EXPECT_EQ(cache.counts().combined, 1);
+  // A later time, another light, another input: rendered afresh, as they should look.
+  const double later = t + 1.0 / 24;
+  EXPECT_TRUE(test::identical(throughCache(cache, b, later, OutputLayer::Fragments),
+                              b.render(later, OutputLayer::Fragments)));
+  test::Bowl lit = b;
+  lit.params.render.light.azimuthDegrees += 30;
+  EXPECT_NE(keyOf(lit, t), keyOf(b, t));
+  EXPECT_TRUE(test::identical(throughCache(cache, lit, t, OutputLayer::Depth),
+                              lit.render(t, OutputLayer::Depth)));
+  test::Bowl moved = b;
+  moved.plates.plate.at(3, 3)[0] += 0.25f;
+  EXPECT_NE(keyOf(moved, t), keyOf(b, t));
+  EXPECT_EQ(cache.counts().combined, 1);
+  EXPECT_EQ(cache.counts().copied, 0);
+}
+
+TEST(OutputCache, TheKeyCoversEverythingButTheOutputChoice) {
+  Settings s = defaultSettings(640, 480);
+  const std::uint64_t base = settingsKey(s, "output");
+  s.effect.output = OutputLayer::Motion;
+  EXPECT_EQ(settingsKey(s, "output"), base);
+  // Every other entry changes the key.
+  for (const ParamDef& def : paramTable()) {
+    if (std::string(def.name) == "output") continue;
+    Settings changed = defaultSettings(640, 480);
+    ParamValue v = readField(def, changed);
+    const bool toggle = def.kind == ParamKind::Choice || def.kind == ParamKind::Flag;
+    v.v[0] = toggle ? (v.v[0] > 0 ? 0 : 1) : v.v[0] + 1;
+    v.v[1] += 1;
+    v.v[2] += 0.5;
+    v.text += "x";
+    writeField(def, v, changed);
+    EXPECT_NE(settingsKey(changed, "output"), base) << def.name;
+  }
+  FrameKeyParts parts;
+  const std::uint64_t k = frameKey(parts);
+  FrameKeyParts p = parts;
+  p.time = 1;
+  EXPECT_NE(frameKey(p), k);
+  p = parts;
+  p.window.x2 = 5;
+  EXPECT_NE(frameKey(p), k);
+  p = parts;
+  p.renderScale[1] = 0.5;
+  EXPECT_NE(frameKey(p), k);
+  p = parts;
+  p.frameDuration = 1.0 / 25;
+  EXPECT_NE(frameKey(p), k);
+  p = parts;
+  p.inputs = 7;
+  EXPECT_NE(frameKey(p), k);
+}
+
+}  // namespace
+}  // namespace crackfx::ofx
