@@ -1,0 +1,222 @@
+// The effect's one entry point at 1920x1080 mid-fall: a hollow object (BH ellipse, FH ellipse in
+// front) of about 300 pieces, 0.3 s after the first release (the painted shadow faded out, the
+// pieces in the air). Benchmarks: the whole frame through renderFrame (Beauty, the default), all
+// seven outputs at once, Beauty with motion blur, a crack-phase frame; the frame's stages timed
+// one by one as renderFrame runs them (scene and cracks from the cache, the cracked textures,
+// the poses, preparing the posed scene, ray tracing and shading); the plug-in's per-frame key
+// (the inputs' content hash); and the cost of all outputs against Beauty alone as a CPU-time
+// ratio within each iteration, so that a busy machine slows both alike.
+//
+// The first frame of a timeline simulates up to its time (~0.7 s of one core for 300 pieces to
+// rest): every benchmark renders once before timing.
+#include <benchmark/benchmark.h>
+
+#include <ctime>
+#include <vector>
+
+#include "../tests/core/crack_scenes.h"
+#include "crackfx/effect.h"
+#include "crackfx/render.h"
+#include "scene.h"
+
+namespace crackfx {
+namespace {
+
+constexpr int kWidth = 1920, kHeight = 1080;
+const PixelRect kWindow{0, 0, kWidth, kHeight};
+
+struct Bench {
+  test::Plates plates;
+  EffectParams params = defaultEffectParams(kWidth, kHeight);
+  double release = 0;
+
+  Bench() {
+    plates.back = test::ellipseMatte({960, 560}, 560, 420, kWidth, kHeight);
+    plates.front = test::ellipseMatte({960, 500}, 520, 380, kWidth, kHeight);
+    plates.plate = test::plateOf(plates.back);
+    params.sites[kFrontLayer].count = 200;
+    params.sites[kBackLayer].count = 100;
+    std::shared_ptr<const scene::Scene> sc;
+    if (!scene::acquireScene(plates.inputs(), params, 2, sc)) std::abort();
+    scene::Cracks cracks;
+    if (!scene::computeCracks(*sc, params, cracks, nullptr)) std::abort();
+    release = cracks.release + params.release.delay;
+  }
+  double midFall() const { return release + 0.3; }
+
+  FrameRequest request(double t, int threads) const {
+    FrameRequest r;
+    r.time = t;
+    r.window = kWindow;
+    r.threads = threads;
+    return r;
+  }
+};
+
+Bench& bench() {
+  static Bench b;
+  return b;
+}
+
+struct Outputs {
+  std::vector<Image> images;
+  FrameOutputs views;
+  explicit Outputs(bool all) {
+    const int n = all ? kOutputLayerCount : 1;
+    images.assign(std::size_t(n), Image(kWidth, kHeight, 4));
+    for (int i = 0; i < n; ++i) views.layer[i] = ImageView::of(images[std::size_t(i)]);
+  }
+};
+
+void renderOnce(const EffectParams& p, double t, int threads, const Outputs& out) {
+  const Bench& b = bench();
+  if (!renderFrameOutputs(b.plates.inputs(), p, b.request(t, threads), out.views, nullptr)) {
+    std::abort();
+  }
+}
+
+// Arguments: threads, mode (0: Beauty, 1: all seven outputs, 2: Beauty with 180-degree motion
+// blur of 5 samples, 3: a crack-phase Beauty frame).
+void BM_EffectFrame(benchmark::State& state) {
+  const Bench& b = bench();
+  const int threads = int(state.range(0)), mode = int(state.range(1));
+  EffectParams p = b.params;
+  if (mode == 2) p.motionBlur.shutterDegrees = 180;
+  const double t = mode == 3 ? 0.5 * (p.impacts[0].startTime + b.release) : b.midFall();
+  const Outputs out(mode == 1);
+  renderOnce(p, t, threads, out);  // simulation and caches warm
+  for (auto _ : state) {
+    renderOnce(p, t, threads, out);
+    benchmark::ClobberMemory();
+  }
+}
+
+double processSeconds() {
+  timespec t;
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+  return double(t.tv_sec) + 1e-9 * double(t.tv_nsec);
+}
+
+template <class Fn>
+double cpuSeconds(Fn fn) {
+  const double start = processSeconds();
+  fn();
+  return processSeconds() - start;
+}
+
+// The stages of one Beauty frame mid-fall, as the fracture phase runs them, each timed by
+// process CPU time (counters in ms). Argument: threads.
+void BM_FrameStages(benchmark::State& state) {
+  const Bench& b = bench();
+  const int threads = int(state.range(0));
+  const EffectInputs in = b.plates.inputs();
+  const double t = b.midFall();
+  renderOnce(b.params, t, threads, Outputs(false));
+  std::shared_ptr<const scene::Scene> sc;
+  std::shared_ptr<const Layers> textures;
+  scene::Cracks cracks;
+  Camera camera;
+  std::vector<Fragment> fragments;
+  if (!scene::acquireScene(in, b.params, threads, sc) ||
+      !scene::acquireTextures(*sc, in, threads, textures) ||
+      !buildCamera(b.params.camera, kWidth, kHeight, sc->objectBounds, camera)) {
+    std::abort();
+  }
+  const Image* layerTextures[2] = {&textures->texture[0], &textures->texture[1]};
+  if (!buildFragments(sc->allCells(), camera, b.params.fragments, layerTextures, 1.0, fragments)) {
+    std::abort();
+  }
+  LayerCracks layerCracks[2];
+  if (!scene::computeCracks(*sc, b.params, cracks, nullptr)) std::abort();
+  for (int l = 0; l < 2; ++l) layerCracks[l] = {&sc->layer[l].cells.graph, &cracks.timing[l]};
+  ReleaseSchedule schedule;
+  if (!computeReleaseSchedule(fragments, layerCracks, camera, b.params.impacts, b.params.release,
+                              schedule)) {
+    std::abort();
+  }
+  auto timeline = acquireTimeline(fragments, schedule, b.params.sim, SimCacheOptions{});
+  std::vector<Pose> poses;
+  Image cracked[2], beauty(kWidth, kHeight, 4);
+  RenderSettings settings = b.params.render;  // after the fade: full darkness
+  double sceneMs = 0, texturesMs = 0, posesMs = 0, prepareMs = 0, renderMs = 0;
+  for (auto _ : state) {
+    sceneMs += cpuSeconds([&] {
+      std::shared_ptr<const scene::Scene> again;
+      scene::Cracks c;
+      if (!scene::acquireScene(in, b.params, threads, again) ||
+          !scene::computeCracks(*again, b.params, c, nullptr)) {
+        std::abort();
+      }
+    });
+    texturesMs += cpuSeconds([&] {
+      for (int l = 0; l < 2; ++l) {
+        scene::crackedTexture(*sc, cracks, *textures, b.params.style, l, t, threads, cracked[l]);
+      }
+    });
+    posesMs += cpuSeconds([&] {
+      if (!timeline->posesAt(t, poses)) std::abort();
+    });
+    FractureScene frame;
+    frame.camera = &camera;
+    frame.fragments = &fragments;
+    frame.texture[0] = &cracked[0];
+    frame.texture[1] = &cracked[1];
+    frame.background = &textures->background;
+    std::shared_ptr<const FractureFrame> prepared;
+    prepareMs += cpuSeconds([&] {
+      if (!prepareFractureFrame(frame, poses, settings, prepared)) std::abort();
+    });
+    renderMs += cpuSeconds([&] {
+      if (!renderFractureFrame(*prepared, kWindow, 1.0, threads, ImageView::of(beauty))) {
+        std::abort();
+      }
+    });
+  }
+  const double n = 1e-3 * double(state.iterations());
+  state.counters["fragments"] = double(fragments.size());
+  state.counters["sceneCpuMs"] = sceneMs / n;
+  state.counters["texturesCpuMs"] = texturesMs / n;
+  state.counters["posesCpuMs"] = posesMs / n;
+  state.counters["prepareCpuMs"] = prepareMs / n;
+  state.counters["renderCpuMs"] = renderMs / n;
+}
+
+// The plug-in hashes every input's content per frame for its outputs cache. Argument: threads.
+void BM_HashInputs(benchmark::State& state) {
+  const EffectInputs in = bench().plates.inputs();
+  for (auto _ : state) benchmark::DoNotOptimize(hashInputs(in, int(state.range(0))));
+}
+
+// All seven outputs at once against Beauty alone, alternately in each iteration, by process
+// CPU time. Argument: threads.
+void BM_AllOutputsCost(benchmark::State& state) {
+  const Bench& b = bench();
+  const int threads = int(state.range(0));
+  const Outputs beauty(false), all(true);
+  renderOnce(b.params, b.midFall(), threads, beauty);
+  double one = 0, seven = 0;
+  for (auto _ : state) {
+    one += cpuSeconds([&] { renderOnce(b.params, b.midFall(), threads, beauty); });
+    seven += cpuSeconds([&] { renderOnce(b.params, b.midFall(), threads, all); });
+  }
+  const double n = double(state.iterations());
+  state.counters["beautyCpuMs"] = 1e3 * one / n;
+  state.counters["allOutputsCpuMs"] = 1e3 * seven / n;
+  state.counters["allOutputsRatio"] = seven / one;
+}
+
+BENCHMARK(BM_EffectFrame)
+    ->Args({1, 0})
+    ->Args({2, 0})
+    ->Args({2, 1})
+    ->Args({2, 2})
+    ->Args({2, 3})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->MeasureProcessCPUTime();
+BENCHMARK(BM_FrameStages)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_HashInputs)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_AllOutputsCost)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+}  // namespace
+}  // namespace crackfx
