@@ -82,14 +82,36 @@ void Sketch::crackParams(double speed, double initialLength) {
   const Style& st = style();
   param("crackInitialLength", pixels(initialLength), 1);
   param("crackSpeed", pixels(speed), 1);
-  // New cracks start at a third of the outline's weight and grow to it in about a second.
-  param("crackWidth", pixels(0.35 * st.inkWidth), 2);
-  param("crackWidening", pixels(0.65 * st.inkWidth), 2);
-  param("crackMaxWidth", pixels(st.inkWidth), 2);
+  // New cracks start at 40% of the outline's weight and in half a second grow a little past
+  // it: cartoon-bold by the time the pieces let go.
+  param("crackWidth", pixels(0.4 * st.inkWidth), 2);
+  param("crackWidening", pixels(1.5 * st.inkWidth), 2);
+  param("crackMaxWidth", pixels(1.15 * st.inkWidth), 2);
   param("zigAmplitude", pixels(0.0025), 2);
   param("zigWavelength", pixels(0.022), 2);
+  param("tipTaper", pixels(0.025), 2);
   param("inkColour", formatNumber(st.ink.r, 4) + "," + formatNumber(st.ink.g, 4) + "," +
                          formatNumber(st.ink.b, 4));
+}
+
+void Sketch::backAfterDelay(double seconds) {
+  param("backStart", "Delay");
+  param("backDelay", seconds, 2);
+}
+
+void Sketch::centralFalloff(const char* layerName, double falloff) {
+  param(std::string(layerName) + "Distribution", "Central");
+  param(std::string(layerName) + "Falloff", pixels(falloff), 1);
+}
+
+void Sketch::physicsParams(const Physics& p) {
+  param("burst", p.burst, 2);
+  param("spin", p.spin, 2);
+  param("friction", p.friction, 2);
+  param("restitution", p.restitution, 2);
+  param("linearDamping", p.linearDamping, 2);
+  param("angularDamping", p.angularDamping, 2);
+  param("restSpin", p.restSpin, 2);
 }
 
 void floorAndWall(Sketch& s, double horizonY, Rgb floor, Rgb wall) {

@@ -137,18 +137,22 @@ void drawBowl(Sketch& s) {
       subtract(grow(unite(body, foot), 0.5 * st.inkWidth), grow(inside, -0.5 * st.thinWidth)));
   s.backHalf(grow(silhouette, 0.5 * st.inkWidth));
 
+  // A 16 cm bowl: thin shards (a 5 mm wall) that fall in a few frames and scatter a little;
+  // the crack phase gets the time, as in the paper's Fig. 8.
   s.param("objectType", "Hollow");
-  s.impact(1, {-0.07, 0.34}, 0.5);
+  s.impact(1, {-0.07, 0.34}, 0.25);
   s.cameraParams(kHorizon, kFloorY, 40.0, 0.16);
-  s.param("thickness", 0.05, 3);
+  s.param("thickness", 0.03, 3);
   s.param("backDepth", 0.6, 2);
   s.param("frontCellCount", "36");
   s.param("backCellCount", "28");
-  s.param("frontDistribution", "Central");
+  s.centralFalloff("front", 0.25);
   s.param("backDistribution", "Even");
   s.param("frontSeed", "7");
   s.param("backSeed", "8");
-  s.crackParams(0.4, 0.02);
+  s.crackParams(0.5, 0.02);
+  s.physicsParams({0.1, 0.5, 1.5, 0.1, 0.05, 0.5, 0.6});
+  s.scene.keyFrames = {0, 12, 24, 40, 54, 56, 57, 59, 108};
 }
 
 }  // namespace crackfx::demo

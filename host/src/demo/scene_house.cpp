@@ -304,9 +304,11 @@ void drawHouse(Sketch& s) {
   s.backHalf(grow(whole, 0.5 * st.inkWidth));
 
   const double halfFov = std::atan(0.5 * s.frame.width / (kFocal * s.frame.unit));
+  // A 6 m house takes seconds to fall and settle, so its cracks run fast, both halves at once
+  // (the back half a quarter second behind), and it lets go after about a second.
   s.param("objectType", "Solid");
-  s.impact(1, h.project({-0.9, 3.1, 0}), 0.5);
-  s.impact(2, h.project({kHalfWidth, 2.0, -3.5}), 0.8);
+  s.impact(1, h.project({-0.9, 3.1, 0}), 0.15);
+  s.impact(2, h.project({kHalfWidth, 2.0, -3.5}), 0.3);
   s.cameraParams(kHorizon, h.project({kHalfWidth, 0, 0}).y, 2 * halfFov * 180 / kPi,
                  kRidge + kTrim);
   s.param("thickness", 0.04, 3);
@@ -317,7 +319,12 @@ void drawHouse(Sketch& s) {
   s.param("backDistribution", "Even");
   s.param("frontSeed", "11");
   s.param("backSeed", "12");
-  s.crackParams(0.45, 0.02);
+  s.crackParams(1.1, 0.02);
+  s.backAfterDelay(0.25);
+  // Spin topples the walls of pieces, which would otherwise stand as stacks.
+  s.physicsParams({0.3, 2.5, 0.6, 0.25, 0.05, 0.1, 0.3});
+  s.param("releaseSeed", "6");  // of those tried, the pile that settles soonest
+  s.scene.keyFrames = {0, 8, 14, 22, 26, 30, 38, 56, 108};
 }
 
 }  // namespace crackfx::demo

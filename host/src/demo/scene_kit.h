@@ -56,6 +56,17 @@ struct Sketch {
                     double objectHeightMetres);
   // Crack look matched to the drawing's ink and size; crack growth in scene units per second.
   void crackParams(double speed, double initialLength);
+  // The back half starts cracking `seconds` after each impact (while the front still cracks),
+  // so a short shot still shows the front half first.
+  void backAfterDelay(double seconds);
+  // Central distribution: pieces twice as sparse `falloff` scene units from the impacts.
+  void centralFalloff(const char* layerName, double falloff);
+  // How the pieces let go, fall and settle, in the plugin's units (burst and spin relative to
+  // the object's size; friction, restitution; damping and rest thresholds per second).
+  struct Physics {
+    double burst, spin, friction, restitution, linearDamping, angularDamping, restSpin;
+  };
+  void physicsParams(const Physics& physics);
   double pixels(double sceneLength) const { return sceneLength * frame.unit; }
 };
 

@@ -215,18 +215,24 @@ void drawStatue(Sketch& s) {
                     subtract(grow(p.cap, h), grow(p.capTop, -0.5 * kPartWidth))));
   s.backHalf(grow(whole, h));
 
+  // A 2.4 m sandstone statue: chunky pieces that grip (no bounce, high friction) so the pile
+  // stays near the plinth; the back half cracks a third of a second behind the front.
   s.param("objectType", "Solid");
-  s.impact(1, at(-0.02, 0.33), 0.5);
+  s.impact(1, at(-0.02, 0.33), 0.2);
   s.cameraParams(kHorizon, kFloorY, 45.0, 2.4);
   s.param("thickness", 0.05, 3);
   s.param("backDepth", 0.3, 2);
   s.param("frontCellCount", "60");
   s.param("backCellCount", "24");
-  s.param("frontDistribution", "Central");
+  s.centralFalloff("front", 0.3);
   s.param("backDistribution", "Even");
   s.param("frontSeed", "3");
   s.param("backSeed", "4");
-  s.crackParams(0.5, 0.02);
+  s.crackParams(1.0, 0.02);
+  s.backAfterDelay(0.3);
+  s.physicsParams({0.1, 0.5, 2.0, 0.0, 0.05, 0.5, 0.3});
+  s.param("releaseSeed", "6");  // of those tried, the pile that settles soonest
+  s.scene.keyFrames = {0, 8, 14, 24, 30, 33, 38, 50, 108};
 }
 
 }  // namespace crackfx::demo

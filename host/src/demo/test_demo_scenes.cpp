@@ -243,6 +243,21 @@ TEST(DemoScenes, ParametersNameTheObjectTypeAndImpactsInsideTheObject) {
   }
 }
 
+// The contact sheet's frames: 8 or 9 like the paper's strips, in order, from the intact plate
+// to the last frame (the pile at rest).
+TEST(DemoScenes, KeyFramesSpanTheShotInOrder) {
+  for (const std::string& name : demoSceneNames()) {
+    SCOPED_TRACE(name);
+    const DemoScene s = make(name, 320, 180);
+    ASSERT_GE(s.keyFrames.size(), 8u);
+    ASSERT_LE(s.keyFrames.size(), 9u);
+    EXPECT_EQ(s.keyFrames.front(), s.firstFrame);
+    EXPECT_EQ(s.keyFrames.back(), s.lastFrame);
+    EXPECT_TRUE(std::is_sorted(s.keyFrames.begin(), s.keyFrames.end()));
+    EXPECT_EQ(std::adjacent_find(s.keyFrames.begin(), s.keyFrames.end()), s.keyFrames.end());
+  }
+}
+
 TEST(DemoScenes, GeometryScalesWithTheFrame) {
   for (const std::string& name : demoSceneNames()) {
     const DemoScene small = make(name, 480, 270), large = make(name, 1920, 1080);
