@@ -45,8 +45,8 @@ void help() {
       "  --out DIR           the folder to write into (created if missing)\n"
       "  --size WxH          frame size in pixels (default 960x540)\n"
       "  --frames LIST       frames to render, e.g. 0-108, 0-108x2, 20,74,108 (default: the\n"
-      "                      scene's range, 0-108 at 24 fps); the sheet shows the key frames\n"
-      "                      rendered (else up to 9 of those rendered), the GIF all of them\n"
+      "                      scene's range, 0-108 at 24 fps); the sheet shows the scene's key\n"
+      "                      frames when they were all rendered, else up to 9 of those rendered\n"
       "  --set NAME=VALUE    a parameter value over the scene's tuned one (NAME@FRAME=VALUE: a\n"
       "                      key); `crackfx describe org.crackfx.CartoonCrackShatter` lists them\n"
       "  --threads N         CPUs the plug-in may use (default all)\n"
@@ -129,8 +129,8 @@ Status makeFolder(const std::string& path) {
   return Status::success();
 }
 
-// The contact sheet's frames: the scene's key frames that were rendered, else up to nine of
-// the rendered frames, evenly spread.
+// The contact sheet's frames: the scene's key frames when all of them were rendered, else up
+// to nine of the rendered frames, evenly spread.
 std::vector<FrameFile> sheetFrames(const DemoScene& scene, std::vector<FrameFile> rendered) {
   std::sort(rendered.begin(), rendered.end(),
             [](const FrameFile& a, const FrameFile& b) { return a.frame < b.frame; });
@@ -140,7 +140,8 @@ std::vector<FrameFile> sheetFrames(const DemoScene& scene, std::vector<FrameFile
       if (f.frame == key) chosen.push_back(f);
     }
   }
-  if (!chosen.empty()) return chosen;
+  if (!scene.keyFrames.empty() && chosen.size() == scene.keyFrames.size()) return chosen;
+  chosen.clear();
   const std::size_t n = std::min<std::size_t>(9, rendered.size());
   for (std::size_t i = 0; i < n; ++i) {
     chosen.push_back(rendered[n == 1 ? 0 : i * (rendered.size() - 1) / (n - 1)]);
