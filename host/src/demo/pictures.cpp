@@ -140,7 +140,7 @@ Picture contactSheet(const std::vector<LinearRgb>& frames, const std::vector<int
   const SheetLayout l =
       layoutSheet(int(frames.size()), frames[0].width, frames[0].height, sheetWidth);
   Picture sheet(l.width, l.height, 0x1f);  // the ink colour between the cells
-  const int scale = std::max(1, l.cellHeight / 90);
+  const int scale = std::max(1, int(std::lround(l.cellHeight / 80.0)));  // digits ~1/11 of a cell
   for (std::size_t i = 0; i < frames.size(); ++i) {
     const Picture cell = encodeSrgb(resample(frames[i], l.cellWidth, l.cellHeight));
     const int x0 = l.cellX(int(i)), y0 = l.cellY(int(i));
