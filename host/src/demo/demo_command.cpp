@@ -179,9 +179,10 @@ Status writeGif(const DemoScene& scene, std::vector<FrameFile> rendered, int wid
   return demo::writeAnimatedGif(path, pictures, fps);
 }
 
-// One scene: its inputs, its frames, its pictures. `frames` counts the frames written.
+// One scene: its inputs, its frames, its pictures. `frames` counts the frames written;
+// `progress` ("1/3") is for the line that announces the scene.
 Status runScene(job::Session& session, const DemoOptions& o, const std::string& name,
-                cli::Console& console, int* frames) {
+                const std::string& progress, cli::Console& console, int* frames) {
   DemoScene scene;
   std::string error;
   if (!demo::makeDemoScene(name, o.width, o.height, scene, error)) return Status::error(error);
@@ -195,6 +196,8 @@ Status runScene(job::Session& session, const DemoOptions& o, const std::string& 
   render.frames = o.frames.empty() ? demo::sceneFrames(scene) : o.frames;
   render.tiles = o.tiles;
   render.extra = o.settings;
+  console.info(name + " (" + progress + "): " + std::to_string(render.frames.size()) +
+               " frames at " + std::to_string(o.width) + "x" + std::to_string(o.height));
 
   std::vector<std::string> inputs;
   Status status = demo::writeSceneInputs(
@@ -222,10 +225,9 @@ Status runDemo(const DemoOptions& o, cli::Console& console, std::vector<std::str
   for (std::size_t i = 0; i < o.scenes.size(); ++i) {
     const std::string& name = o.scenes[i];
     const double start = console.elapsedSeconds();
-    console.info(name + " (" + std::to_string(i + 1) + "/" + std::to_string(o.scenes.size()) +
-                 "): " + std::to_string(o.width) + "x" + std::to_string(o.height));
+    const std::string progress = std::to_string(i + 1) + "/" + std::to_string(o.scenes.size());
     int count = 0;
-    status = runScene(*session, o, name, console, &count);
+    status = runScene(*session, o, name, progress, console, &count);
     *frames += count;
     if (!status.ok()) return Status::error(name + ": " + status.message());
     char line[256];
