@@ -713,6 +713,84 @@ TEST_F(CrackfxBundleTest, ClipsOfDifferentPixelAspectRatiosAreRefused) {
   EXPECT_TRUE(outputs().empty());
 }
 
+// Our effect's "output" choice through --layers: every pass of a shattering frame, each channel
+// the single-output render's bits (depth and motion from float renders).
+TEST_F(CrackfxBundleTest, LayersHoldEveryOutputOfTheEffect) {
+  std::vector<int> plate, matte;
+  for (int y = 0; y < 96; ++y) {
+    for (int x = 0; x < 128; ++x) {
+      bool inside = x >= 24 && x < 104 && y >= 16 && y < 80;
+      plate.insert(plate.end(), {inside ? 240 : 80, inside ? 200 : 140, inside ? 60 : 200});
+      matte.push_back(inside ? 255 : 0);
+    }
+  }
+  writePng(dir + "/big.png", 128, 96, 3, plate);
+  writePng(dir + "/bigmatte.png", 128, 96, 1, matte);
+  std::vector<std::string> common = {"render",
+                                     "--clip",
+                                     "Source=big.png",
+                                     "--clip",
+                                     "FrontMatte=bigmatte.png",
+                                     "--clip",
+                                     "BackMatte=bigmatte.png",
+                                     "--frames",
+                                     "12"};
+  auto render = [&](std::vector<std::string> extra) {
+    std::vector<std::string> args = common;
+    args.insert(args.end(), extra.begin(), extra.end());
+    RunResult r = run(args);
+    EXPECT_EQ(r.exitCode, 0) << r.err;
+  };
+  render({"--layers", "--out", "out/layers.exr"});
+  ExrChannels file;
+  ASSERT_TRUE(readExrChannels(dir + "/out/layers.exr", &file));
+  EXPECT_EQ(
+      exrHeaderChannels(dir + "/out/layers.exr"),
+      (std::vector<std::string>{"A:half", "B:half", "G:half", "R:half", "Z:float", "crack.A:half",
+                                "fragments.A:half", "fragments.B:half", "fragments.G:half",
+                                "fragments.R:half", "id.A:half", "id.B:half", "id.G:half",
+                                "id.R:half", "motion.X:float", "motion.Y:float", "shadow.Y:half"}));
+  struct Expect {
+    std::string label, channel;
+    int component;
+    bool floatRender;
+  };
+  std::vector<Expect> expected = {
+      {"Beauty", "R", 0, false},
+      {"Beauty", "A", 3, false},
+      {"Fragments", "fragments.G", 1, false},
+      {"Fragments", "fragments.A", 3, false},
+      {"Shadow", "shadow.Y", 0, false},
+      {"Crack Matte", "crack.A", 3, false},
+      {"Fragment ID", "id.B", 2, false},
+      {"Depth", "Z", 0, true},
+      {"Motion", "motion.X", 0, true},
+      {"Motion", "motion.Y", 1, true},
+  };
+  std::map<std::string, ExrImage> singles;
+  int moving = 0;
+  for (const auto& e : expected) {
+    std::string name = "out/" + std::string(e.floatRender ? "f" : "h") + e.label + ".exr";
+    for (char& c : name) c = c == ' ' ? '_' : c;
+    if (!singles.count(name)) {
+      std::vector<std::string> extra = {"--set", "output=" + e.label, "--out", name};
+      if (e.floatRender) extra.push_back("--float");
+      render(extra);
+      singles[name] = exr(name);
+    }
+    const ExrImage& one = singles[name];
+    ASSERT_EQ(one.width, 128) << name;
+    for (int y = 0; y < 96; ++y) {
+      for (int x = 0; x < 128; ++x) {
+        ASSERT_EQ(file.at(e.channel, x, y), one.at(x, y)[e.component])
+            << e.channel << " at " << x << "," << y;
+        if (e.channel == "motion.X") moving += one.at(x, y)[0] != 0.0f;
+      }
+    }
+  }
+  EXPECT_GT(moving, 0);  // frame 12 has pieces in motion: the passes are not all empty
+}
+
 TEST_F(CrackfxBundleTest, MissingRequiredClipIsNamed) {
   RunResult r =
       run({"render", "--context", "general", "--clip", "Source=plate.png", "--out", "out/f.exr"});
