@@ -20,7 +20,7 @@ crackfx_target_options(crackfx_demo)
 # Art-direction tool, not built by default: writes each scene's plate and mattes as PNGs
 # (cmake --build <dir> --target crackfx_demo_preview; crackfx_demo_preview OUTDIR [W H]).
 add_executable(crackfx_demo_preview EXCLUDE_FROM_ALL tools/demo_preview.cpp)
-target_link_libraries(crackfx_demo_preview PRIVATE crackfx::demo_scenes OpenImageIO::OpenImageIO)
+target_link_libraries(crackfx_demo_preview PRIVATE crackfx::demo)
 crackfx_target_options(crackfx_demo_preview)
 
 if(CRACKFX_BUILD_TESTS)
