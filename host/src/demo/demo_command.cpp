@@ -129,11 +129,20 @@ Status makeFolder(const std::string& path) {
   return Status::success();
 }
 
+bool byFrame(const FrameFile& a, const FrameFile& b) {
+  return a.frame < b.frame;
+}
+
+std::string joined(const std::vector<std::string>& names) {
+  std::string out;
+  for (const auto& n : names) out += (out.empty() ? "" : ", ") + n;
+  return out;
+}
+
 // The contact sheet's frames: the scene's key frames when all of them were rendered, else up
 // to nine of the rendered frames, evenly spread.
 std::vector<FrameFile> sheetFrames(const DemoScene& scene, std::vector<FrameFile> rendered) {
-  std::sort(rendered.begin(), rendered.end(),
-            [](const FrameFile& a, const FrameFile& b) { return a.frame < b.frame; });
+  std::sort(rendered.begin(), rendered.end(), byFrame);
   std::vector<FrameFile> chosen;
   for (int key : scene.keyFrames) {
     for (const FrameFile& f : rendered) {
@@ -164,8 +173,7 @@ Status writeSheet(const DemoScene& scene, const std::vector<FrameFile>& rendered
 
 Status writeGif(const DemoScene& scene, std::vector<FrameFile> rendered, int width, int step,
                 const std::string& path) {
-  std::sort(rendered.begin(), rendered.end(),
-            [](const FrameFile& a, const FrameFile& b) { return a.frame < b.frame; });
+  std::sort(rendered.begin(), rendered.end(), byFrame);
   std::vector<demo::Picture> pictures;
   for (std::size_t i = 0; i < rendered.size(); i += std::size_t(step)) {
     demo::LinearRgb frame;
@@ -199,9 +207,8 @@ Status runScene(job::Session& session, const DemoOptions& o, const std::string& 
   console.info(name + " (" + progress + "): " + std::to_string(render.frames.size()) +
                " frames at " + std::to_string(o.width) + "x" + std::to_string(o.height));
 
-  std::vector<std::string> inputs;
-  Status status = demo::writeSceneInputs(
-      dir + "/inputs", scene, demo::sceneSettings(scene, o.settings), render.frames, &inputs);
+  Status status = demo::writeSceneInputs(dir + "/inputs", scene,
+                                         demo::sceneSettings(scene, o.settings), render.frames);
   if (!status.ok()) return status;
   std::vector<FrameFile> written;
   status = demo::renderScene(session, scene, render, &console, &written);
@@ -265,14 +272,11 @@ int runDemoCommand(int argc, char** argv) {
   if (!status.ok()) {
     console.error(status.message());
     if (!done.empty()) {
-      std::string names;
-      for (const auto& n : done) names += (names.empty() ? "" : ", ") + n;
-      console.info("the scenes finished before the error are complete: " + names);
+      console.info("the scenes finished before the error are complete: " + joined(done));
     }
     return 1;
   }
-  std::string names;
-  for (const auto& n : done) names += (names.empty() ? "" : ", ") + n;
+  const std::string names = joined(done);
   char summary[512];
   std::snprintf(summary, sizeof summary,
                 "wrote %s to %s/ in %.1f s: %d frames, %zu contact sheet%s and GIF%s, and the "

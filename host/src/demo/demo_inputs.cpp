@@ -127,7 +127,7 @@ std::string frameListText(const std::vector<int>& frames) {
 
 Status writeSceneInputs(const std::string& dir, const DemoScene& scene,
                         const std::vector<job::ParamSetting>& settings,
-                        const std::vector<int>& frames, std::vector<std::string>* written) {
+                        const std::vector<int>& frames) {
   const std::pair<const char*, const DemoImage*> images[] = {{"plate", &scene.plate},
                                                              {"background", &scene.background},
                                                              {"fh", &scene.frontMatte},
@@ -138,7 +138,6 @@ Status writeSceneInputs(const std::string& dir, const DemoScene& scene,
       const std::string path = dir + "/" + name + ext;
       Status status = writeDemoImage(path, *image);
       if (!status.ok()) return status;
-      written->push_back(path);
     }
   }
   const std::pair<std::string, std::string> texts[] = {{"params.json", paramsJson(settings)},
@@ -147,7 +146,6 @@ Status writeSceneInputs(const std::string& dir, const DemoScene& scene,
     const std::string path = dir + "/" + name;
     Status status = writeTextFile(path, text, name == "render.sh");
     if (!status.ok()) return status;
-    written->push_back(path);
   }
   return Status::success();
 }

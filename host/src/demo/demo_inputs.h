@@ -17,11 +17,10 @@ namespace crackfx::demo {
 std::string paramsJson(const std::vector<job::ParamSetting>& settings);
 
 // Writes DIR/{plate,background,fh,bh,shadow}.{png,exr}, params.json and render.sh, which
-// renders `frames` into its argument (default DIR/../rerender/NAME.####.exr). `written` gets the
-// paths written.
+// renders `frames` into its argument (default DIR/../rerender/NAME.####.exr).
 Status writeSceneInputs(const std::string& dir, const DemoScene& scene,
                         const std::vector<job::ParamSetting>& settings,
-                        const std::vector<int>& frames, std::vector<std::string>* written);
+                        const std::vector<int>& frames);
 
 // "0-108" or "20,74,108": the frames as a --frames list.
 std::string frameListText(const std::vector<int>& frames);
