@@ -15,6 +15,7 @@
 #include <thread>
 
 #include "crackfx/rng.h"
+#include "number_text.h"
 #include "sim_internal.h"
 
 #if defined(__unix__) || defined(__APPLE__)
@@ -281,11 +282,14 @@ class Timeline final : public SimTimeline {
       const Pose a = record_.pose(int(i), k, rest);
       poses[i] = f > 0 ? lerp(a, record_.pose(int(i), k + 1, rest), f) : a;
     }
-    if (diagnostics && record_.capped && u >= record_.endStep) {
+    // On every frame at or after the cut-off, and on no other: like the pixels, the warning is a
+    // function of the frame alone, so a farm node rendering one frame reports it too (a host
+    // that logs a sequence may fold repeats of the same text).
+    if (diagnostics && record_.capped && u >= double(record_.endStep)) {
       diagnostics->warn("the fragments had not all come to rest " +
-                        std::to_string(int(setup_.params.maxDuration)) +
-                        " s after the release and were stopped there: raise Rest Speed, or lower "
-                        "Burst or Restitution");
+                        numberText(setup_.params.maxDuration) +
+                        " s after the release and were stopped there: raise Max Duration or Rest "
+                        "Speed, or lower Burst or Restitution");
     }
     return Status::success();
   }

@@ -225,6 +225,30 @@ TEST(Simulation, TheHangGuardStopsEverythingAndWarns) {
   EXPECT_NEAR(timeline->restTime(), s.schedule.time[0] + 0.2, 1e-9);
 }
 
+// The cut-off warning says the time as set (not truncated to whole seconds) and is given on the
+// frames at and after the cut-off only, each once, whatever order they are asked in.
+TEST(Simulation, TheHangGuardWarningNamesTheTimeOnTheFramesFromTheCutOffOn) {
+  ReleaseParams release = defaultReleaseParams();
+  release.burst = 3;
+  const FallingScene s = fallingScene(6, 5, 0.3, 1.0, release);
+  SimParams p = defaultSimParams();
+  p.maxDuration = 0.5;
+  purgeSimulationCache();
+  auto timeline = acquireTimeline(s.fragments, s.schedule, p, {});
+  const double cut = s.schedule.time[0] + 0.5;
+  std::vector<Pose> poses;
+  for (double t : {cut + 1.0, cut - 0.1, cut, s.schedule.time[0] - 0.5, cut + 0.01, cut - 0.01}) {
+    Diagnostics d;
+    ASSERT_TRUE(timeline->posesAt(t, poses, &d).ok());
+    if (t < cut - 1e-9) {
+      EXPECT_TRUE(d.warnings.empty()) << t;
+      continue;
+    }
+    ASSERT_EQ(d.warnings.size(), 1u) << t;
+    EXPECT_NE(d.warnings[0].find(" 0.5 s after the release"), std::string::npos) << d.warnings[0];
+  }
+}
+
 TEST(Simulation, APieceFlyingOffIsFrozenAndTheRunEnds) {
   FallingScene s = fallingScene(2, 2, 0.3);
   s.schedule.linearVelocity[1] = {500.0, 0, 0};  // leaves the scene sideways at once
