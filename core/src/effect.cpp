@@ -11,6 +11,7 @@
 #include "crackfx/rng.h"
 #include "fracture_phase.h"
 #include "number_text.h"
+#include "profile.h"
 #include "scene.h"
 #include "views.h"
 
@@ -232,7 +233,10 @@ Status render(const EffectInputs& inputs, const EffectParams& params, const Fram
   std::shared_ptr<const scene::Scene> sc;
   if (Status s = scene::acquireScene(inputs, params, threads, sc); !s) return s;
   scene::Cracks cracks;
-  if (Status s = scene::computeCracks(*sc, params, cracks, diagnostics); !s) return s;
+  {
+    const profile::Scope timer("crack timing");
+    if (Status s = scene::computeCracks(*sc, params, cracks, diagnostics); !s) return s;
+  }
   const Frame frame{sc.get(), &cracks, &inputs, &params, request.time, window, threads};
   if (params.view != ViewMode::Final) return artView(frame, outputs);
   return finalFrame(frame, request, outputs, diagnostics);
@@ -302,6 +306,7 @@ Status validate(const EffectParams& p) {
 Status renderFrameOutputs(const EffectInputs& inputs, const EffectParams& params,
                           const FrameRequest& request, const FrameOutputs& outputs,
                           Diagnostics* diagnostics) {
+  const profile::Scope timer("effect render (total)");
   // No exception may cross into the OFX plugin: anything thrown becomes an error message.
   try {
     return render(inputs, params, request, outputs, diagnostics);
@@ -326,6 +331,7 @@ Status renderFrame(const EffectInputs& inputs, const EffectParams& params,
 }
 
 std::uint64_t hashInputs(const EffectInputs& in, int threads) {
+  const profile::Scope timer("hash inputs");
   std::uint64_t h = 0x696e70757473ull;
   for (const Image* image :
        {in.source, in.frontMatte, in.backMatte, in.backTexture, in.background, in.shadowMatte}) {

@@ -10,6 +10,7 @@
 #include "crackfx/render.h"
 #include "crackfx/rng.h"
 #include "painted_shadow.h"
+#include "profile.h"
 
 namespace crackfx::fracture {
 namespace {
@@ -70,6 +71,7 @@ class RigCache {
     // One build per slot, even when several renders ask at once; a failure is not kept.
     std::lock_guard<std::mutex> build(slot->mutex);
     if (!slot->rig) {
+      const profile::Scope timer("camera, fragments");
       auto rig = std::make_shared<Rig>();
       rig->textures = textures;
       if (Status s = buildRig(sc, *inputs.source, p, *rig); !s) return s;
@@ -322,13 +324,17 @@ Status renderMain(const scene::Scene& sc, const scene::Cracks& cracks, const Eff
   for (int l = 0; l < sc.layerCount; ++l) {
     frame.texture[l] = &rig.textures->texture[l];
     if (!colours) continue;
+    const profile::Scope timer("cracked texture");
     Image& texture = textureBuffer(l, false);
     scene::crackedTexture(sc, cracks, *rig.textures, p.style, l, t, threads, texture);
     frame.texture[l] = &texture;
   }
-  if (Status s = renderFracture(frame, f.poses, f.settings, window, sc.scale, threads, targets);
-      !s) {
-    return s;
+  {
+    const profile::Scope timer("render fracture");
+    if (Status s = renderFracture(frame, f.poses, f.settings, window, sc.scale, threads, targets);
+        !s) {
+      return s;
+    }
   }
   if (targets.shadow.data != nullptr) {
     fadeShadow(sc.layers->shadowMatte, f.fade, window, targets.shadow);
@@ -380,10 +386,15 @@ Status renderFinal(const scene::Scene& sc, const scene::Cracks& cracks, const Ef
   std::shared_ptr<const Rig> rig;
   if (Status s = rigCache().acquire(sc, inputs, params, threads, rig); !s) return s;
   ReleaseSchedule schedule;
-  if (Status s = releaseSchedule(sc, cracks, *rig, params, schedule); !s) return s;
+  {
+    const profile::Scope timer("release schedule");
+    if (Status s = releaseSchedule(sc, cracks, *rig, params, schedule); !s) return s;
+  }
   const double first = earliest(schedule);
   if (!(t >= first)) return Status::success();
 
+  std::unique_ptr<profile::Scope> simTimer =
+      std::make_unique<profile::Scope>("simulation or cache");
   std::shared_ptr<SimTimeline> timeline =
       acquireTimeline(rig->fragments, schedule, params.sim, SimCacheOptions{params.cacheDirectory});
   FrameSetup setup;
@@ -400,6 +411,7 @@ Status renderFinal(const scene::Scene& sc, const scene::Cracks& cracks, const Ef
       !s) {
     return s;
   }
+  simTimer.reset();
   if (Status s = renderMain(sc, cracks, params, setup, t, window, threads, outputs); !s) return s;
   if (wanted(outputs, OutputLayer::CrackMatte)) {
     if (Status s = renderCrackMatte(sc, cracks, params, setup, t, window, threads,

@@ -14,6 +14,7 @@
 #include "crackfx/contours.h"
 #include "crackfx/parallel.h"
 #include "crackfx/rng.h"
+#include "profile.h"
 #include "push_pull.h"
 #include "raster.h"
 
@@ -306,11 +307,16 @@ std::vector<Cell> Scene::allCells() const {
 
 Status acquireScene(const EffectInputs& inputs, const EffectParams& params, int threads,
                     std::shared_ptr<const Scene>& scene) {
-  const std::uint64_t mattesKey = mattesKeyOf(inputs, threads);
+  std::uint64_t mattesKey = 0;
+  {
+    const profile::Scope timer("hash mattes");
+    mattesKey = mattesKeyOf(inputs, threads);
+  }
   std::shared_ptr<const Layers> layers;
   Status s = matteCache().get(
       mattesKey,
       [&](std::shared_ptr<Layers>& out) {
+        const profile::Scope timer("mattes (layers)");
         auto l = std::make_shared<Layers>();
         Status st = buildLayers(layerInputs(inputs, threads, false), *l);
         out = std::move(l);
@@ -321,18 +327,25 @@ Status acquireScene(const EffectInputs& inputs, const EffectParams& params, int 
   const std::uint64_t key = sceneKeyOf(mattesKey, params);
   return sceneCache().get(
       key,
-      [&](std::shared_ptr<Scene>& out) { return buildScene(layers, params, key, mattesKey, out); },
+      [&](std::shared_ptr<Scene>& out) {
+        const profile::Scope timer("contours and cells");
+        return buildScene(layers, params, key, mattesKey, out);
+      },
       scene);
 }
 
 Status acquireTextures(const Scene& scene, const EffectInputs& inputs, int threads,
                        std::shared_ptr<const Layers>& layers) {
   KeyBuilder k;
-  k.add(scene.mattesKey).add(hashInput(inputs.source, threads));
-  k.add(hashInput(inputs.backTexture, threads)).add(hashInput(inputs.background, threads));
+  {
+    const profile::Scope timer("hash texture inputs");
+    k.add(scene.mattesKey).add(hashInput(inputs.source, threads));
+    k.add(hashInput(inputs.backTexture, threads)).add(hashInput(inputs.background, threads));
+  }
   return textureCache().get(
       k.h,
       [&](std::shared_ptr<Layers>& out) {
+        const profile::Scope timer("textures, background");
         auto l = std::make_shared<Layers>(*scene.layers);
         Status st = buildLayerTextures(layerInputs(inputs, threads, true), *l);
         out = std::move(l);
