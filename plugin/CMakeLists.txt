@@ -60,3 +60,12 @@ install(FILES ${CRACKFX_BUNDLE_DIR}/Contents/Info.plist
   DESTINATION ${CRACKFX_BUNDLE_INSTALL}/Contents COMPONENT bundle)
 install(FILES resources/${CRACKFX_PLUGIN_ID}.svg
   DESTINATION ${CRACKFX_BUNDLE_INSTALL}/Contents/Resources COMPONENT bundle)
+
+# The README's parameter guide, written from the parameter table (tests/bundle checks that the
+# README holds the current one): `cmake --build <build> --target update_param_guide`.
+add_executable(crackfx_param_guide tools/param_guide.cpp)
+target_link_libraries(crackfx_param_guide PRIVATE crackfx_plugin_glue)
+crackfx_target_options(crackfx_param_guide)
+add_custom_target(update_param_guide
+  COMMAND crackfx_param_guide --update ${PROJECT_SOURCE_DIR}/README.md
+  COMMENT "Writing the parameter guide into README.md")

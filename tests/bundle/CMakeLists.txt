@@ -50,3 +50,9 @@ add_test(NAME bundle_install
           -DINSTALL_DIR=${CRACKFX_OFX_INSTALL_DIR} -DARCH=${CRACKFX_BUNDLE_ARCH}
           -DPLUGIN_ID=${CRACKFX_PLUGIN_ID} -DLDD=${CRACKFX_LDD}
           -P ${CMAKE_CURRENT_SOURCE_DIR}/check_install.cmake)
+
+# The README's parameter guide is the one the parameter table writes (every parameter, its
+# default, range and hint); `cmake --build <build> --target update_param_guide` refreshes it.
+add_test(NAME readme_param_guide
+  COMMAND crackfx_param_guide --check ${PROJECT_SOURCE_DIR}/README.md)
+set_tests_properties(readme_param_guide PROPERTIES LABELS unit)
