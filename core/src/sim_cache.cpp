@@ -402,14 +402,21 @@ SimSetup makeSetup(const std::vector<Fragment>& fragments, const ReleaseSchedule
                    const SimParams& params) {
   SimSetup s;
   s.bodies.reserve(fragments.size());
-  for (const Fragment& f : fragments)
-    s.bodies.push_back({f.id, f.vertices, f.rest, f.volume, f.thickness});
+  for (const Fragment& f : fragments) s.bodies.push_back(simBody(f));
   s.schedule = schedule;
   s.params = params;
   return s;
 }
 
 }  // namespace
+
+SimSetup::Body simBody(const Fragment& f) {
+  SimSetup::Body b{f.id, f.vertices, f.rest, f.volume, f.thickness, {}};
+  for (std::size_t t = 0; t < f.triangles.size() && t < f.faceKinds.size(); ++t) {
+    if (f.faceKinds[t] == kFaceFront) b.face.push_back(f.triangles[t]);
+  }
+  return b;
+}
 
 std::uint64_t simKey(const SimSetup& setup) {
   Hasher h;
@@ -428,6 +435,10 @@ std::uint64_t simKey(const SimSetup& setup) {
     h.add(b.rest.rotation.z);
     h.add(b.volume);
     h.add(b.thickness);
+    h.add(std::uint64_t(b.face.size()));
+    for (const auto& t : b.face) {
+      for (int v : t) h.add(std::uint64_t(std::int64_t(v)));
+    }
   }
   const ReleaseSchedule& r = setup.schedule;
   h.add(std::uint64_t(r.time.size()));

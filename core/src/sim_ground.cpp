@@ -165,10 +165,11 @@ GroundContacts::GroundContacts(const GroundContactSettings& settings) {
 GroundContacts::~GroundContacts() = default;
 
 void GroundContacts::registerOn(btCollisionDispatcher& dispatcher) {
-  dispatcher.registerCollisionCreateFunc(CONVEX_HULL_SHAPE_PROXYTYPE, STATIC_PLANE_PROXYTYPE,
-                                         funcs_[0].get());
-  dispatcher.registerCollisionCreateFunc(STATIC_PLANE_PROXYTYPE, CONVEX_HULL_SHAPE_PROXYTYPE,
-                                         funcs_[1].get());
+  // Bodies are compounds of convex parts; the ground meets the whole body's points at once.
+  for (int shape : {int(CONVEX_HULL_SHAPE_PROXYTYPE), int(COMPOUND_SHAPE_PROXYTYPE)}) {
+    dispatcher.registerCollisionCreateFunc(shape, STATIC_PLANE_PROXYTYPE, funcs_[0].get());
+    dispatcher.registerCollisionCreateFunc(STATIC_PLANE_PROXYTYPE, shape, funcs_[1].get());
+  }
 }
 
 }  // namespace crackfx

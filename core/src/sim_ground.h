@@ -1,9 +1,10 @@
-// Private to the simulation: contacts between convex hulls and the ground plane y = 0, rebuilt
-// every step from the hull's own vertices. Bullet's generic convex-plane test adds one contact per
-// step and merges nearby ones, so a thin slab landing on a corner rocks into the ground before
-// its other corners touch; this one gives each hull the (up to) four vertices it stands on, and
-// finds them one step of travel early (a contact at positive distance is speculative in Bullet's
-// solver: it only stops the approach that would close it within the step).
+// Private to the simulation: contacts between bodies (convex hulls or compounds of them) and the
+// ground plane y = 0, rebuilt every step from the body's hull vertices. Bullet's generic
+// convex-plane test adds one contact per step and merges nearby ones, so a thin slab landing on a
+// corner rocks into the ground before its other corners touch; this one gives each hull the (up to)
+// four vertices it stands on, and finds them one step of travel early (a contact at positive
+// distance is speculative in Bullet's solver: it only stops the approach that would close it within
+// the step).
 #pragma once
 
 #include <btBulletCollisionCommon.h>

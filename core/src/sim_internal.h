@@ -2,6 +2,7 @@
 // the live Bullet run that fills it. Tests reach in here.
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <memory>
 #include <string>
@@ -19,6 +20,8 @@ struct SimSetup {
     Pose rest;
     double volume = 0;     // cubic metres
     double thickness = 0;  // metres
+    // The front face's triangles over points [0, n): the convex parts and the mass properties.
+    std::vector<std::array<int, 3>> face;
   };
   std::vector<Body> bodies;  // fragment order
   ReleaseSchedule schedule;
@@ -71,6 +74,9 @@ class SimRun {
   struct World;
   std::unique_ptr<World> world_;
 };
+
+// A fragment as a body of the run.
+SimSetup::Body simBody(const Fragment& fragment);
 
 // Key of a setup: a hash of every bit the run depends on and of the format and Bullet versions.
 std::uint64_t simKey(const SimSetup& setup);

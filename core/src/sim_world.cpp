@@ -9,6 +9,7 @@
 
 #include "sim_ground.h"
 #include "sim_internal.h"
+#include "sim_shapes.h"
 
 namespace crackfx {
 
@@ -16,9 +17,10 @@ namespace {
 
 std::atomic<std::uint64_t> gRunsStarted{0};
 
-constexpr int kMaxHullPointsPerFace = 24;  // collision cost grows with the hull's vertex count
-constexpr double kMarginFraction = 0.01;   // collision margin, of the thickness (kept tiny: the
+constexpr double kMarginFraction = 0.01;  // collision margin, of the thickness (kept tiny: the
                                           // polyhedral contacts and the ground use the hull itself)
+constexpr double kGapFraction = 0.005;    // of the thickness: the parts' inset beyond the margin,
+                                          // so pieces touching at rest start this far apart
 constexpr double kEscapeBelow = -1.0 * kSimHeight;  // one object height under the ground
 constexpr double kEscapeAway = 60.0 * kSimHeight;   // object heights away, sideways or up
 constexpr double kGroundLookAhead = 1.25;           // steps of the fastest expected travel
@@ -30,7 +32,7 @@ constexpr double kSplitImpulseDepth = 0.04;  // of the thinnest thickness: deepe
 // Bump whenever the simulated motion changes in a way the constants above do not show (contact
 // handling, the rest rule, the order of operations): it is part of every cache key, so files
 // written by an older build are never read as this one's.
-constexpr std::uint64_t kBehaviourVersion = 1;
+constexpr std::uint64_t kBehaviourVersion = 2;
 
 enum class BodyState : unsigned char { Waiting, Dynamic, Frozen, Never };
 
@@ -38,95 +40,8 @@ btVector3 toBt(Vec3 v) {
   return btVector3(btScalar(v.x), btScalar(v.y), btScalar(v.z));
 }
 
-// Counter-clockwise 2D convex hull (x, y) of points [0, n), as indices; ties by index.
-std::vector<int> hull2d(const std::vector<Vec3>& p, int n) {
-  std::vector<int> idx(n);
-  for (int i = 0; i < n; ++i) idx[i] = i;
-  std::sort(idx.begin(), idx.end(), [&](int a, int b) {
-    if (p[a].x != p[b].x) return p[a].x < p[b].x;
-    return p[a].y != p[b].y ? p[a].y < p[b].y : a < b;
-  });
-  auto turn = [&](int o, int a, int b) {
-    return (p[a].x - p[o].x) * (p[b].y - p[o].y) - (p[a].y - p[o].y) * (p[b].x - p[o].x);
-  };
-  std::vector<int> h(2 * std::size_t(n) + 1);
-  int k = 0;
-  for (int i = 0; i < n; ++i) {
-    while (k >= 2 && turn(h[k - 2], h[k - 1], idx[i]) <= 0) --k;
-    h[k++] = idx[i];
-  }
-  for (int i = n - 2, lower = k + 1; i >= 0; --i) {
-    while (k >= lower && turn(h[k - 2], h[k - 1], idx[i]) <= 0) --k;
-    h[k++] = idx[i];
-  }
-  h.resize(std::size_t(std::max(0, k - 1)));
-  return h;
-}
-
-// Drops the hull vertices that add the least area until at most `limit` remain.
-void decimate(const std::vector<Vec3>& p, std::vector<int>& h, std::size_t limit) {
-  while (h.size() > limit) {
-    std::size_t best = 0;
-    double bestArea = 1e300;
-    for (std::size_t i = 0; i < h.size(); ++i) {
-      const Vec3 a = p[h[(i + h.size() - 1) % h.size()]], b = p[h[i]], c = p[h[(i + 1) % h.size()]];
-      const double area = std::abs((b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x));
-      if (area < bestArea) {
-        bestArea = area;
-        best = i;
-      }
-    }
-    h.erase(h.begin() + std::ptrdiff_t(best));
-  }
-}
-
-// The collision points of a slab (body space, metres): its convex hull, which is the 2D hull of
-// the front face and the same vertices on the back face (the back face is the front's central
-// projection, so its hull has the same vertices).
-std::vector<Vec3> slabHull(const std::vector<Vec3>& v) {
-  const int n = int(v.size() / 2);
-  std::vector<int> h = hull2d(v, n);
-  decimate(v, h, kMaxHullPointsPerFace);
-  std::vector<Vec3> out;
-  for (int side = 0; side < 2; ++side) {
-    for (int i : h) out.push_back(v[i + side * n]);
-  }
-  return out;
-}
-
-// The paper's box: the smallest-area rectangle around the face (rotating calipers over its hull)
-// times the slab's depth, as its eight corners (body space, metres).
-std::vector<Vec3> slabBox(const std::vector<Vec3>& v) {
-  const std::vector<int> h = hull2d(v, int(v.size() / 2));
-  double bestArea = 1e300, bestC = 1, bestS = 0;
-  Vec3 bestLo, bestHi;
-  for (std::size_t e = 0; e < h.size(); ++e) {
-    const Vec3 a = v[h[e]], c = v[h[(e + 1) % h.size()]];
-    const double len = std::hypot(c.x - a.x, c.y - a.y);
-    if (!(len > 0)) continue;
-    const double cs = (c.x - a.x) / len, sn = (c.y - a.y) / len;
-    Vec3 lo{1e300, 1e300, 1e300}, hi{-1e300, -1e300, -1e300};
-    for (const Vec3& p : v) {
-      const Vec3 q{cs * p.x + sn * p.y, -sn * p.x + cs * p.y, p.z};
-      lo = {std::min(lo.x, q.x), std::min(lo.y, q.y), std::min(lo.z, q.z)};
-      hi = {std::max(hi.x, q.x), std::max(hi.y, q.y), std::max(hi.z, q.z)};
-    }
-    const double area = (hi.x - lo.x) * (hi.y - lo.y);
-    if (area < bestArea) {
-      bestArea = area;
-      bestLo = lo;
-      bestHi = hi;
-      bestC = cs;
-      bestS = sn;
-    }
-  }
-  std::vector<Vec3> corners;
-  for (int k = 0; k < 8; ++k) {
-    const Vec3 q{k & 1 ? bestHi.x : bestLo.x, k & 2 ? bestHi.y : bestLo.y,
-                 k & 4 ? bestHi.z : bestLo.z};
-    corners.push_back({bestC * q.x - bestS * q.y, bestS * q.x + bestC * q.y, q.z});
-  }
-  return corners;
+btQuaternion toBt(const Quat& q) {
+  return btQuaternion(btScalar(q.x), btScalar(q.y), btScalar(q.z), btScalar(q.w));
 }
 
 }  // namespace
@@ -138,13 +53,16 @@ struct SimRun::World {
   btCollisionDispatcher dispatcher{&config};
   bt32BitAxisSweep3 broadphase;
   btSequentialImpulseConstraintSolver solver;
-  std::vector<std::vector<btVector3>> hullPoints;  // body space, sim units: for the ground
+  std::vector<std::vector<btVector3>> hullPoints;  // principal frame, sim units: for the ground
   GroundContactSettings groundSettings;
   GroundContacts groundContacts{groundSettings};
   btDiscreteDynamicsWorld world{&dispatcher, &broadphase, &solver, &config};
   btStaticPlaneShape groundShape{btVector3(0, 1, 0), 0};
   std::unique_ptr<btRigidBody> ground;
-  std::vector<std::unique_ptr<btConvexHullShape>> shapes;
+  std::vector<std::unique_ptr<btConvexHullShape>> parts;
+  std::vector<std::unique_ptr<btCompoundShape>> shapes;
+  std::vector<btTransform> principal;  // principal frame -> body frame (Bullet's body frame is
+                                       // the principal one: its inertia is diagonal)
   std::vector<std::unique_ptr<btRigidBody>> bodies;
   std::vector<btScalar> mass;
   std::vector<btVector3> inertia;
@@ -192,19 +110,32 @@ struct SimRun::World {
     return g;
   }
 
-  btConvexHullShape* makeShape(const SimSetup::Body& b, CollisionShape kind) {
-    std::vector<btVector3> points;
-    for (const Vec3& p : kind == CollisionShape::Box ? slabBox(b.points) : slabHull(b.points)) {
-      points.push_back(toBt(p * record.scale));
+  // The body's collision shape: its convex parts (each a hull, inset by the margin and a gap)
+  // in a compound, in the principal frame; sets the body's inertia per kilogram.
+  btCompoundShape* makeShape(const SimSetup::Body& b, CollisionShape kind, btVector3& inertia) {
+    const double margin = kMarginFraction * b.thickness;
+    const BodyGeometry g =
+        bodyGeometry(b.points, b.face, kind, margin + kGapFraction * b.thickness);
+    const double s = record.scale;
+    auto* compound = new btCompoundShape(g.parts.size() > 1);
+    btTransform identity;
+    identity.setIdentity();
+    for (const std::vector<Vec3>& part : g.parts) {
+      auto* hull = new btConvexHullShape();
+      for (const Vec3& p : part) hull->addPoint(toBt(p * s), false);
+      hull->recalcLocalAabb();
+      hull->setMargin(btScalar(margin * s));
+      hull->initializePolyhedralFeatures();  // full contact manifolds between pieces: stable piles
+      parts.emplace_back(hull);
+      compound->addChildShape(identity, hull);
     }
-    auto* shape = new btConvexHullShape();
-    for (const btVector3& p : points) shape->addPoint(p, false);
-    shape->recalcLocalAabb();
-    shape->setMargin(btScalar(kMarginFraction * b.thickness * record.scale));
-    shape->initializePolyhedralFeatures();  // full contact manifolds between pieces: stable piles
-    shapes.emplace_back(shape);
-    hullPoints.push_back(std::move(points));
-    return shape;
+    std::vector<btVector3> ground;
+    for (const Vec3& p : g.groundPoints) ground.push_back(toBt(p * s));
+    hullPoints.push_back(std::move(ground));
+    shapes.emplace_back(compound);
+    principal.emplace_back(toBt(g.principal));
+    inertia = toBt(g.inertia * (s * s));
+    return compound;
   }
 
   void createBodies() {
@@ -225,18 +156,17 @@ struct SimRun::World {
 
     const double s3 = record.scale * record.scale * record.scale;
     for (const SimSetup::Body& b : setup.bodies) {
-      btCollisionShape* shape = makeShape(b, p.shape);
+      btVector3 perKilogram;
+      btCollisionShape* shape = makeShape(b, p.shape, perKilogram);
       const btScalar m = btScalar(p.density * b.volume * s3);
-      btVector3 localInertia(0, 0, 0);
-      shape->calculateLocalInertia(m, localInertia);
       mass.push_back(m);
-      inertia.push_back(localInertia);
+      inertia.push_back(perKilogram * m);
       auto body = std::make_unique<btRigidBody>(
           btRigidBody::btRigidBodyConstructionInfo(0, nullptr, shape, btVector3(0, 0, 0)));
       body->setUserIndex(int(bodies.size()));
-      btTransform t;
-      t.setIdentity();
-      t.setOrigin(toBt((b.rest.translation - record.origin) * record.scale));
+      btTransform rest(toBt(b.rest.rotation),
+                       toBt((b.rest.translation - record.origin) * record.scale));
+      const btTransform t = rest * principal.back();
       body->setWorldTransform(t);
       body->setInterpolationWorldTransform(t);
       body->setFriction(friction);
@@ -247,8 +177,9 @@ struct SimRun::World {
     }
   }
 
+  // Samples are poses of the fragment's own body frame.
   void pushSample(int i) {
-    const btTransform& t = bodies[i]->getWorldTransform();
+    const btTransform t = bodies[i]->getWorldTransform() * principal[i].inverse();
     const btQuaternion q = t.getRotation();
     const btVector3& o = t.getOrigin();
     record.samples[i].insert(record.samples[i].end(),
@@ -265,7 +196,7 @@ struct SimRun::World {
   void restoreLastSample(int i) {
     const float* f = record.samples[i].data() + record.samples[i].size() - kSampleFloats;
     btTransform t(btQuaternion(f[3], f[4], f[5], f[6]), btVector3(f[0], f[1], f[2]));
-    bodies[i]->setWorldTransform(t);
+    bodies[i]->setWorldTransform(t * principal[i]);
   }
 
   // Static <-> dynamic: Bullet sorts bodies into its static and dynamic sets when they are added.
@@ -418,6 +349,7 @@ std::vector<double> simBehaviour() {
           kSimHeight,
           double(kMaxHullPointsPerFace),
           kMarginFraction,
+          kGapFraction,
           kEscapeBelow,
           kEscapeAway,
           kGroundLookAhead,

@@ -121,11 +121,11 @@ struct FallingScene {
   ReleaseSchedule schedule;
 };
 
-inline FallingScene fallingScene(int cols, int rows, double objectHeight, double cracked = 1.0,
-                                 ReleaseParams release = defaultReleaseParams(),
-                                 std::uint64_t seed = 3) {
-  const std::vector<Cell> cells =
-      voronoiCells(660, 150, 600, 700, cols, rows, kFrontLayer, 0, seed);
+// The scene of these cells in a 1080p frame: every cell's crack complete at `cracked` seconds,
+// one impact near the top.
+inline FallingScene sceneOfCells(const std::vector<Cell>& cells, double objectHeight,
+                                 double cracked = 1.0,
+                                 ReleaseParams release = defaultReleaseParams()) {
   FallingScene s;
   s.camera = frameCamera(cellBounds(cells), objectHeight);
   const Image* textures[2] = {nullptr, nullptr};
@@ -144,6 +144,46 @@ inline FallingScene fallingScene(int cols, int rows, double objectHeight, double
   impacts[0].position = {960, 700};
   scheduleFromEdgeTimes(s.fragments, layers, s.camera, impacts, release, s.schedule);
   return s;
+}
+
+inline FallingScene fallingScene(int cols, int rows, double objectHeight, double cracked = 1.0,
+                                 ReleaseParams release = defaultReleaseParams(),
+                                 std::uint64_t seed = 3) {
+  return sceneOfCells(voronoiCells(660, 150, 600, 700, cols, rows, kFrontLayer, 0, seed),
+                      objectHeight, cracked, release);
+}
+
+// Cells that are not convex, each touching its neighbours along whole edges, over a 600 x 700 px
+// object of 100 px squares: at the bottom two 3 x 3 blocks, each a square ring (a cell with a
+// hole) around its centre square; above them six 2 x 2 blocks, each an L of three squares and
+// the square in its notch. The convex hull of every ring and L covers a neighbour.
+inline std::vector<Cell> concaveCells() {
+  const double s = 100, x0 = 660, y0 = 150;
+  std::vector<Cell> cells;
+  auto add = [&](Ring outer, std::vector<Ring> holes = {}) {
+    cells.push_back(makeCell(int(cells.size()), kFrontLayer, std::move(outer), std::move(holes)));
+  };
+  for (int b = 0; b < 2; ++b) {
+    const double x = x0 + 3 * s * b, y = y0;
+    const Ring centre{
+        {x + s, y + s}, {x + 2 * s, y + s}, {x + 2 * s, y + 2 * s}, {x + s, y + 2 * s}};
+    add({{x, y}, {x + 3 * s, y}, {x + 3 * s, y + 3 * s}, {x, y + 3 * s}},
+        {Ring(centre.rbegin(), centre.rend())});
+    add(centre);
+  }
+  for (int j = 0; j < 2; ++j) {
+    for (int i = 0; i < 3; ++i) {
+      const double x = x0 + 2 * s * i, y = y0 + 3 * s + 2 * s * j;
+      add({{x, y},
+           {x + 2 * s, y},
+           {x + 2 * s, y + s},
+           {x + s, y + s},
+           {x + s, y + 2 * s},
+           {x, y + 2 * s}});
+      add({{x + s, y + s}, {x + 2 * s, y + s}, {x + 2 * s, y + 2 * s}, {x + s, y + 2 * s}});
+    }
+  }
+  return cells;
 }
 
 }  // namespace crackfx::fixtures

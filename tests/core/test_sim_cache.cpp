@@ -161,7 +161,7 @@ TEST(SimCache, ACorruptCacheFileIsIgnoredAndRewritten) {
 TEST(SimCache, EncodedRecordsRoundTripAndMismatchesAreRejected) {
   SimSetup setup;
   for (const Fragment& f : scene().fragments) {
-    setup.bodies.push_back({f.id, f.vertices, f.rest, f.volume, f.thickness});
+    setup.bodies.push_back(simBody(f));
   }
   setup.schedule = scene().schedule;
   setup.params = defaultSimParams();

@@ -16,9 +16,7 @@ using fixtures::fallingScene;
 
 SimSetup setupOf(const FallingScene& s, const SimParams& params = defaultSimParams()) {
   SimSetup setup;
-  for (const Fragment& f : s.fragments) {
-    setup.bodies.push_back({f.id, f.vertices, f.rest, f.volume, f.thickness});
-  }
+  for (const Fragment& f : s.fragments) setup.bodies.push_back(simBody(f));
   setup.schedule = s.schedule;
   setup.params = params;
   return setup;
