@@ -25,14 +25,17 @@ constexpr double kEscapeBelow = -1.0 * kSimHeight;  // one object height under t
 constexpr double kEscapeAway = 60.0 * kSimHeight;   // object heights away, sideways or up
 constexpr double kGroundLookAhead = 1.25;           // steps of the fastest expected travel
 constexpr double kGroundLevel = 0.05;               // of the thinnest thickness
-constexpr double kSettleGrace = 3.0;         // seconds after release before the rest rule loosens
-constexpr double kSettleRamp = 1.0;          // seconds for each further multiple of the thresholds
+// The rest rule's clock runs in fall times, sqrt(object height / gravity) (a cup: 0.17 s, a
+// house: 0.78 s), so pieces of any size settle in proportion.
+constexpr double kSettleGrace = 2.0;    // fall times after release before the rest rule loosens
+constexpr double kSettleRamp = 0.15;    // fall times for each further multiple of the thresholds
+constexpr double kStillGravity = 9.81;  // m/s^2: the fall time's gravity when there is none
 constexpr double kSplitImpulseDepth = 0.04;  // of the thinnest thickness: deeper -> split impulse
 
 // Bump whenever the simulated motion changes in a way the constants above do not show (contact
 // handling, the rest rule, the order of operations): it is part of every cache key, so files
 // written by an older build are never read as this one's.
-constexpr std::uint64_t kBehaviourVersion = 2;
+constexpr std::uint64_t kBehaviourVersion = 3;
 
 enum class BodyState : unsigned char { Waiting, Dynamic, Frozen, Never };
 
@@ -73,6 +76,7 @@ struct SimRun::World {
   std::size_t nextRelease = 0;
   int dynamicCount = 0;
   int calmNeeded = 1;
+  double fallTime = 1;  // seconds: sqrt(object height / gravity)
   std::int64_t capStep = 0;
 
   World(const SimSetup& s, SimRecord& r)
@@ -250,12 +254,14 @@ struct SimRun::World {
   // The rest rule, after each step: a body that has stayed within restSpeed x restDuration of
   // where its calm window began, and turned less than restSpin x restDuration, for a whole
   // window, is frozen. Judging the net motion over the window (not the speed) also settles the
-  // contact jitter of a pile. A body still moving kSettleGrace s after its release has its
-  // thresholds raised steadily, so every run ends.
+  // contact jitter of a pile. A body still moving kSettleGrace fall times after its release has
+  // its thresholds raised steadily (one more multiple every kSettleRamp fall times), so every run
+  // ends.
   void settle(int i, std::int64_t step) {
     const btTransform& t = bodies[i]->getWorldTransform();
     const double age = double(step - record.releaseStep[i]) * kSimStep;
-    const double loosen = 1.0 + std::max(0.0, age - kSettleGrace) / kSettleRamp;
+    const double loosen =
+        1.0 + std::max(0.0, age - kSettleGrace * fallTime) / (kSettleRamp * fallTime);
     const double window = calmNeeded * kSimStep * loosen;
     const double moved = (t.getOrigin() - anchor[i].getOrigin()).length();
     const double turned = t.getRotation().angleShortestPath(anchor[i].getRotation());
@@ -284,6 +290,8 @@ struct SimRun::World {
     std::stable_sort(releaseOrder.begin(), releaseOrder.end(),
                      [&](int a, int b) { return record.releaseStep[a] < record.releaseStep[b]; });
     calmNeeded = std::max(1, int(std::ceil(setup.params.restDuration / kSimStep)));
+    const double gravity = setup.params.gravity > 0 ? setup.params.gravity : kStillGravity;
+    fallTime = std::sqrt(kSimHeight / record.scale / gravity);
     capStep = std::int64_t(std::ceil(setup.params.maxDuration / kSimStep));
     createBodies();
     releaseDue(0);
@@ -356,6 +364,7 @@ std::vector<double> simBehaviour() {
           kGroundLevel,
           kSettleGrace,
           kSettleRamp,
+          kStillGravity,
           kSplitImpulseDepth,
           double(BT_BULLET_VERSION),
           double(sizeof(btScalar))};

@@ -100,6 +100,23 @@ TEST(Simulation, NoFragmentSinksIntoTheGroundBeyondAFractionOfItsThickness) {
   }
 }
 
+// The rest rule's clock runs in fall times, sqrt(height / g): a 30 cm cup and a 6 m house of the
+// same pieces come to rest after a like number of them (with the rule in absolute seconds the
+// cup took 21 fall times to the house's 4.5).
+TEST(Simulation, ACupAndAHouseComeToRestInProportionToTheirFallTimes) {
+  double falls[2];
+  for (int k = 0; k < 2; ++k) {
+    const double height = k == 0 ? 0.3 : 6.0;
+    const WholeRun run(setupOf(fallingScene(20, 15, height)));
+    ASSERT_TRUE(run.record.finished);
+    EXPECT_FALSE(run.record.capped);
+    falls[k] = double(run.record.endStep) * kSimStep / std::sqrt(height / 9.81);
+    EXPECT_LT(falls[k], 8.0) << height << " m";
+  }
+  EXPECT_LT(std::max(falls[0], falls[1]), 2.0 * std::min(falls[0], falls[1]))
+      << "cup " << falls[0] << ", house " << falls[1] << " fall times";
+}
+
 TEST(Simulation, TwoFreshWorldsGiveTheSameBits) {
   const FallingScene s = fallingScene(10, 8, 0.3);
   const WholeRun a(setupOf(s));
