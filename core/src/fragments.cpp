@@ -16,6 +16,10 @@ namespace {
 
 constexpr float kSideDarkening = 0.6f;
 constexpr float kNeutralSide[3] = {0.18f, 0.18f, 0.18f};
+constexpr float kMinCoverage = 1e-3f;    // texture samples less covered than this are empty
+constexpr float kInkLuma = 0.25f;        // of a bright tone's luma: darker samples are ink
+constexpr double kBrightQuantile = 0.9;  // the cell's bright tone: this quantile of its lumas
+constexpr int kColourLevels = 8;         // per channel, for the fill colour's histogram
 
 struct LayerPlane {
   double depth = 0;      // metres: front face on z = -depth
@@ -53,26 +57,78 @@ void layerPlanes(const std::vector<Cell>& cells, const Camera& camera, const Fra
   planes[kBackLayer] = {std::max(back, planes[kFrontLayer].depth + 1.001 * d), d};
 }
 
-// Mean unpremultiplied colour of the texture inside the cell, on a grid of at most ~2000 samples.
-bool meanColour(const Image& texture, double scale, const Polygon& shape, float out[3]) {
-  if (texture.channels != 4 || texture.empty()) return false;
+// A sample of the texture inside a cell: its unpremultiplied colour and coverage.
+struct ColourSample {
+  float rgb[3];
+  float alpha;
+};
+
+// The texture's samples inside the cell, on a grid of at most ~2000 (empty pixels skipped).
+std::vector<ColourSample> cellSamples(const Image& texture, double scale, const Polygon& shape) {
+  std::vector<ColourSample> out;
+  if (texture.channels != 4 || texture.empty()) return out;
   const Box2 b = bounds(shape);
   const double x0 = std::max(0.0, std::floor(b.min.x * scale));
   const double y0 = std::max(0.0, std::floor(b.min.y * scale));
   const double x1 = std::min(double(texture.width), std::ceil(b.max.x * scale));
   const double y1 = std::min(double(texture.height), std::ceil(b.max.y * scale));
-  if (!(x1 > x0 && y1 > y0)) return false;
+  if (!(x1 > x0 && y1 > y0)) return out;
   const double step = std::max(1.0, std::sqrt((x1 - x0) * (y1 - y0) / 2000.0));
-  double sum[4] = {0, 0, 0, 0};
   for (double y = y0 + 0.5 * step; y < y1; y += step) {
     for (double x = x0 + 0.5 * step; x < x1; x += step) {
       if (!contains(shape, {x / scale, y / scale})) continue;
       const float* px = texture.at(int(x), int(y));
-      for (int k = 0; k < 4; ++k) sum[k] += px[k];
+      if (!(px[3] > kMinCoverage)) continue;
+      ColourSample c{};
+      for (int k = 0; k < 3; ++k) c.rgb[k] = std::max(0.0f, px[k] / px[3]);
+      c.alpha = px[3];
+      out.push_back(c);
     }
   }
-  if (!(sum[3] > 1e-6)) return false;
-  for (int k = 0; k < 3; ++k) out[k] = float(std::max(0.0, sum[k] / sum[3]));
+  return out;
+}
+
+float luma(const float rgb[3]) {
+  return 0.2126f * rgb[0] + 0.7152f * rgb[1] + 0.0722f * rgb[2];
+}
+
+// Histogram bin of a colour: kColourLevels levels per channel, even in the square root (so dark
+// tones are told apart as well as light ones); highlights above 1 share the top level.
+int colourBin(const float rgb[3]) {
+  int bin = 0;
+  for (int k = 0; k < 3; ++k) {
+    const double q = std::sqrt(std::min(1.0, double(rgb[k]))) * kColourLevels;
+    bin = bin * kColourLevels + std::min(kColourLevels - 1, int(q));
+  }
+  return bin;
+}
+
+// The cell's fill colour: the most covered colour bin (ties: the lowest bin) once ink lines are
+// left out (samples far darker than a bright tone of the cell: its 90th percentile of luma, which
+// small highlights do not reach); the coverage-weighted mean of the samples in that bin. Unlike
+// the mean of the whole cell, ink lines and highlights do not pull it to grey.
+bool fillColour(const Image& texture, double scale, const Polygon& shape, float out[3]) {
+  const std::vector<ColourSample> samples = cellSamples(texture, scale, shape);
+  if (samples.empty()) return false;
+  std::vector<float> lumas;
+  for (const ColourSample& c : samples) lumas.push_back(luma(c.rgb));
+  const std::size_t bright = std::size_t(kBrightQuantile * double(lumas.size() - 1));
+  std::nth_element(lumas.begin(), lumas.begin() + std::ptrdiff_t(bright), lumas.end());
+  const float ink = kInkLuma * lumas[bright];
+  std::vector<double> weight(std::size_t(kColourLevels * kColourLevels * kColourLevels), 0.0);
+  for (const ColourSample& c : samples) {
+    // Never all left out: the bright quantile's own sample is above the ink level.
+    if (luma(c.rgb) >= ink) weight[std::size_t(colourBin(c.rgb))] += c.alpha;
+  }
+  const int mode = int(std::max_element(weight.begin(), weight.end()) - weight.begin());
+  double sum[3] = {0, 0, 0}, cover = 0;
+  for (const ColourSample& c : samples) {
+    if (colourBin(c.rgb) != mode) continue;
+    for (int k = 0; k < 3; ++k) sum[k] += double(c.rgb[k]) * c.alpha;
+    cover += c.alpha;
+  }
+  if (!(cover > 0)) return false;
+  for (int k = 0; k < 3; ++k) out[k] = float(sum[k] / cover);
   return true;
 }
 
@@ -200,7 +256,7 @@ Status buildFragments(const std::vector<Cell>& cells, const Camera& camera,
     if (!buildOne(cell, camera, planes[layer], f)) continue;
     float colour[3];
     const Image* texture = textures ? textures[layer] : nullptr;
-    const bool found = texture != nullptr && meanColour(*texture, scale, cell.shape, colour);
+    const bool found = texture != nullptr && fillColour(*texture, scale, cell.shape, colour);
     for (int k = 0; k < 3; ++k)
       f.sideColour[k] = (found ? colour[k] : kNeutralSide[k]) * kSideDarkening;
     out.push_back(std::move(f));

@@ -261,6 +261,34 @@ TEST(Fragments, SideColourIsADarkerToneOfTheCellsOwnColour) {
   EXPECT_LT(out[0].sideColour[0], 0.18f);
 }
 
+// A hand-drawn cell: an orange fill, a black ink border (of `border` px around a 100 px square)
+// and a white highlight stripe 10 px wide: the side colour is the fill's, darkened, whatever
+// share of the cell the ink and the highlight take (the mean would be a greyish brown).
+TEST(Fragments, SideColourIsTheFillColourNotPulledToGreyByInkOrHighlights) {
+  const std::vector<Cell> cells = fixtures::squareCells(800, 200, 1, 1, 100, kFrontLayer, 0);
+  const Camera camera = fixtures::frameCamera(fixtures::cellBounds(cells), 1.0);
+  const float fill[3] = {0.8f, 0.3f, 0.1f};
+  for (int border : {6, 25}) {  // ink: 23% and 75% of the cell
+    Image texture(1920, 1080, 4, 0.0f);
+    for (int y = 200; y < 300; ++y) {
+      for (int x = 800; x < 900; ++x) {
+        float* px = texture.at(x, y);
+        const bool ink = std::min({x - 800, 899 - x, y - 200, 299 - y}) < border;
+        const bool highlight = !ink && x >= 800 + border && x < 810 + border;
+        for (int k = 0; k < 3; ++k) px[k] = ink ? 0.01f : highlight ? 1.0f : fill[k];
+        px[3] = 1.0f;
+      }
+    }
+    const Image* textures[2] = {&texture, nullptr};
+    std::vector<Fragment> out;
+    ASSERT_TRUE(buildFragments(cells, camera, defaultFragmentParams(), textures, 1.0, out).ok());
+    ASSERT_EQ(out.size(), 1u);
+    for (int k = 0; k < 3; ++k) {
+      EXPECT_NEAR(out[0].sideColour[k], 0.6f * fill[k], 1e-6) << "border " << border << " px";
+    }
+  }
+}
+
 TEST(Fragments, BadInputGivesAClearMessage) {
   const std::vector<Cell> cells = fixtures::squareCells(800, 200, 2, 2, 50, kFrontLayer, 0);
   const Camera camera = fixtures::frameCamera(fixtures::cellBounds(cells), 1.0);
