@@ -27,8 +27,8 @@ constexpr double kGroundLookAhead = 1.25;           // steps of the fastest expe
 constexpr double kGroundLevel = 0.05;               // of the thinnest thickness
 // The rest rule's clock runs in fall times, sqrt(object height / gravity) (a cup: 0.17 s, a
 // house: 0.78 s), so pieces of any size settle in proportion.
-constexpr double kSettleGrace = 2.0;    // fall times after release before the rest rule loosens
-constexpr double kSettleRamp = 0.15;    // fall times for each further multiple of the thresholds
+constexpr double kSettleGrace = 1.5;    // fall times after release before the rest rule loosens
+constexpr double kSettleRamp = 0.1;     // fall times for each further multiple of the thresholds
 constexpr double kStillGravity = 9.81;  // m/s^2: the fall time's gravity when there is none
 constexpr double kSplitImpulseDepth = 0.04;  // of the thinnest thickness: deeper -> split impulse
 
