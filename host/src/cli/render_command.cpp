@@ -9,6 +9,7 @@
 #include "io/colour.h"
 #include "job/clip_files.h"
 #include "job/frame_range.h"
+#include "job/profile.h"
 #include "job/render_job.h"
 #include "job/session.h"
 #include "ofx/effect.h"
@@ -115,11 +116,14 @@ class RenderCommand {
     options.pluginPaths = args_.values("plugin");
     options.exeDir = executableDir();
     options.ui = &console_;
-    status = job::Session::open(options, &session_);
-    if (!status.ok()) return status;
     host::Plugin* plugin = nullptr;
-    status = session_->findPlugin(args_.value("effect"), &plugin);
-    if (!status.ok()) return status;
+    {
+      const job::profile::Scope timer("plug-in load");
+      status = job::Session::open(options, &session_);
+      if (!status.ok()) return status;
+      status = session_->findPlugin(args_.value("effect"), &plugin);
+      if (!status.ok()) return status;
+    }
 
     std::vector<std::string> clipNames;
     for (const auto& clip : clips_) clipNames.push_back(clip.name);
@@ -127,8 +131,11 @@ class RenderCommand {
     status = session_->chooseContext(*plugin, args_.value("context"), clipNames, &context);
     if (!status.ok()) return status;
     host::Effect* descriptor = nullptr;
-    status = plugin->describeInContext(context, &descriptor);
-    if (!status.ok()) return status;
+    {
+      const job::profile::Scope timer("plug-in describe");
+      status = plugin->describeInContext(context, &descriptor);
+      if (!status.ok()) return status;
+    }
     if (layered_) {  // before any file is read: a bad --layers fails at once
       status = job::planLayers(descriptor->params(), plugin->id(), layerRequest_, &layers_);
       if (!status.ok()) return status;
@@ -140,8 +147,11 @@ class RenderCommand {
       }
     }
 
-    status = io::ColourConfig::loadDefault(executableDir(), &colour_);
-    if (!status.ok()) return status;
+    {
+      const job::profile::Scope timer("colour config");
+      status = io::ColourConfig::loadDefault(executableDir(), &colour_);
+      if (!status.ok()) return status;
+    }
     if (args_.has("verbose"))
       console_.info("colour conversion: OpenColorIO config " + colour_->origin());
     std::map<std::string, std::shared_ptr<host::ClipSource>> sources;
@@ -155,10 +165,13 @@ class RenderCommand {
     if (!status.ok()) return status;
 
     std::unique_ptr<host::Instance> instance;
-    status = host::Instance::create(*plugin, context, project, sources, &instance);
-    if (!status.ok()) return status;
-    status = job::applySettings(*instance, settings_, project.firstFrame);
-    if (!status.ok()) return status;
+    {
+      const job::profile::Scope timer("plug-in instance");
+      status = host::Instance::create(*plugin, context, project, sources, &instance);
+      if (!status.ok()) return status;
+      status = job::applySettings(*instance, settings_, project.firstFrame);
+      if (!status.ok()) return status;
+    }
     status = layered_ ? job::renderLayersToFiles(*instance, frames_, output_, layers_, &console_,
                                                  written)
                       : job::renderToFiles(*instance, frames_, output_, &console_, written);
@@ -166,6 +179,9 @@ class RenderCommand {
       console_.warning("plug-in " + plugin->id() +
                        " does not render tiles; --tiles was ignored and whole frames rendered");
     }
+    const job::profile::Scope timer("plug-in teardown");
+    instance.reset();
+    session_.reset();
     return status;
   }
 
@@ -250,6 +266,7 @@ class RenderCommand {
         file.colourSpace = space->second;
       }
       std::shared_ptr<host::ClipSource> source;
+      const job::profile::Scope timer("read clip " + clip.name);
       Status status = job::openClipFile(*colour_, file, frames_.front(), &source);
       if (!status.ok()) return status;
       (*sources)[clip.name] = source;
@@ -335,6 +352,7 @@ int runRenderCommand(int argc, char** argv) {
                  args.positional.front().c_str());
     return 2;
   }
+  job::profile::reportSinceProcessStart("start (to render)");
   Console console(args.has("quiet"), args.has("verbose"));
   int written = 0;
   status = RenderCommand(args, console).run(&written);

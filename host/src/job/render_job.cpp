@@ -10,6 +10,7 @@
 #include "io/exr_write.h"
 #include "job/json.h"
 #include "job/output_pattern.h"
+#include "job/profile.h"
 #include "ofx/plugin.h"
 #include "ofxImageEffect.h"
 
@@ -226,8 +227,12 @@ Status renderToFiles(host::Instance& instance, const std::vector<int>& requested
   return renderSequence(
       instance, requested, output, observer, written, [&](int frame, const std::string& path) {
         Image rgba;
-        Status status = instance.renderFrame(frame, output.tiles, &rgba);
-        if (!status.ok()) return status;
+        {
+          const profile::Scope timer("render frame");
+          Status status = instance.renderFrame(frame, output.tiles, &rgba);
+          if (!status.ok()) return status;
+        }
+        const profile::Scope timer("write EXR");
         return io::writeExrAtomic(path, rgba, writeOptions(instance, output, frame));
       });
 }
@@ -259,7 +264,10 @@ Status renderLayersToFiles(host::Instance& instance, const std::vector<int>& req
           if (slave) {
             if (Status s = instance.refreshClipPreferences(); !s.ok()) return s;
           }
-          Status s = instance.renderFrame(frame, output.tiles, &images[i]);
+          Status s = [&] {
+            const profile::Scope timer("render frame (" + plan.layers[i].label + ")");
+            return instance.renderFrame(frame, output.tiles, &images[i]);
+          }();
           if (!s.ok()) {
             return Status::error(s.message() + " (layer " + plan.layers[i].label + ")");
           }
@@ -278,6 +286,7 @@ Status renderLayersToFiles(host::Instance& instance, const std::vector<int>& req
                            [&](const auto& attribute) { return attribute.first == own; }),
             options.attributes.end());
         options.attributes.emplace_back("crackfx:layers", describeLayers(plan));
+        const profile::Scope timer("write EXR (layers)");
         return io::writeChannelsExrAtomic(path, channels, options);
       });
   param->setStaticValue(original);
