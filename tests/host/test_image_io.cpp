@@ -8,6 +8,7 @@
 
 #include <cmath>
 #include <cstdlib>
+#include <cstring>
 #include <fstream>
 #include <iterator>
 
@@ -136,6 +137,52 @@ TEST_F(ImageIoTest, DataWindowSitsInsideTheDisplayWindow) {
   EXPECT_EQ(r.rgba.at(0, 1)[3], 0.0f);
   EXPECT_EQ(r.rgba.at(1, 0)[3], 0.0f);
   EXPECT_EQ(r.rgba.at(1, 2)[3], 0.0f);
+}
+
+// An EXR whose data window is its display window is read in one buffer; one with a larger
+// display window by the general path. Both must give the same bits for every channel set and
+// sample type (alpha 0, partial and 1 included, so the unpremultiply round trip is exercised).
+TEST_F(ImageIoTest, PlainExrsReadAsTheGeneralPathDoes) {
+  const int w = 5, h = 3;
+  const std::vector<std::vector<std::string>> sets = {
+      {"R", "G", "B", "A"}, {"R", "G", "B"}, {"Y"}, {"Y", "A"}, {"A"}};
+  for (const auto& names : sets) {
+    for (OIIO::TypeDesc type : {OIIO::TypeDesc::HALF, OIIO::TypeDesc::FLOAT}) {
+      const int n = int(names.size());
+      std::vector<float> values(std::size_t(w * h * n));
+      for (std::size_t i = 0; i < values.size(); ++i) {
+        values[i] = float((i * 7919) % 101) / 97.0f;  // 0 to a little over 1
+      }
+      for (bool framed : {false, true}) {
+        auto out = OIIO::ImageOutput::create("openexr");
+        ASSERT_TRUE(out);
+        OIIO::ImageSpec spec(w, h, n, type);
+        spec.channelnames = names;
+        spec.alpha_channel = names.back() == "A" ? n - 1 : -1;
+        if (framed) {  // the same samples at the top left of a larger display window
+          spec.full_width = w + 1;
+          spec.full_height = h + 1;
+        }
+        ASSERT_TRUE(out->open(dir + (framed ? "/framed.exr" : "/plain.exr"), spec));
+        ASSERT_TRUE(out->write_image(OIIO::TypeDesc::FLOAT, values.data()));
+        out->close();
+      }
+      for (bool matte : {false, true}) {
+        const ReadResult plain = read("plain.exr", matte);
+        const ReadResult framed = read("framed.exr", matte);
+        ASSERT_EQ(plain.rgba.width, w);
+        ASSERT_EQ(framed.rgba.width, w + 1);
+        for (int y = 0; y < h; ++y) {
+          for (int x = 0; x < w; ++x) {
+            // Framed rows sit one higher: the extra display row is at the bottom.
+            EXPECT_EQ(std::memcmp(plain.rgba.at(x, y), framed.rgba.at(x, y + 1), 16), 0)
+                << names.size() << " channels, " << type.c_str() << ", pixel " << x << "," << y
+                << (matte ? " (matte)" : "");
+          }
+        }
+      }
+    }
+  }
 }
 
 TEST_F(ImageIoTest, MattesAreRawDataAndLumaMattesGetAlpha) {

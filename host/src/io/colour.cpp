@@ -86,6 +86,16 @@ bool ColourConfig::isData(const std::string& name) const {
   return space && space->isData();
 }
 
+bool ColourConfig::isNoOp(const std::string& name) const {
+  if (!hasColourSpace(name)) return false;
+  if (isData(name)) return true;
+  try {
+    return impl_->config->getProcessor(name.c_str(), OCIO::ROLE_SCENE_LINEAR)->isNoOp();
+  } catch (const OCIO::Exception&) {
+    return false;
+  }
+}
+
 std::vector<std::string> ColourConfig::colourSpaceNames() const {
   std::vector<std::string> names;
   int count = impl_->config->getNumColorSpaces();

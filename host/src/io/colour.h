@@ -28,6 +28,8 @@ class ColourConfig {
   const std::string& origin() const { return origin_; }
   bool hasColourSpace(const std::string& name) const;
   bool isData(const std::string& name) const;
+  // True when converting `name` to scene-linear changes no value (data, or the same space).
+  bool isNoOp(const std::string& name) const;
   std::vector<std::string> colourSpaceNames() const;
 
   // Converts `pixels` RGBA pixels in place from `colourSpace` to the scene-linear role; alpha

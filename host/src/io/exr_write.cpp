@@ -1,6 +1,5 @@
 #include "io/exr_write.h"
 
-#include <OpenImageIO/imageio.h>
 #include <fcntl.h>
 #include <sys/stat.h>
 #include <unistd.h>
@@ -10,6 +9,7 @@
 #include <cstring>
 #include <functional>
 
+#include "io/exr_layers.h"
 #include "io/temp_files.h"
 
 namespace crackfx::io {
@@ -35,21 +35,6 @@ void syncFile(const std::string& path) {
     ::fsync(fd);
     ::close(fd);
   }
-}
-
-OIIO::ImageSpec specFor(const Image& rgba, const ExrWriteOptions& options) {
-  OIIO::ImageSpec spec(rgba.width, rgba.height, 4,
-                       options.floatPixels ? OIIO::TypeDesc::FLOAT : OIIO::TypeDesc::HALF);
-  spec.channelnames = {"R", "G", "B", "A"};
-  spec.alpha_channel = 3;
-  spec.attribute("compression", "zip");
-  spec.attribute("PixelAspectRatio", float(options.pixelAspectRatio));
-  // OIIO stamps the current time (EXR capDate) unless DateTime is given: give it empty, so
-  // that two renders of a frame are the same bytes.
-  spec.attribute("DateTime", "");
-  for (const auto& [name, value] : options.attributes) spec.attribute(name, value);
-  spec.attribute("crackfx:frame", options.frame);
-  return spec;
 }
 
 }  // namespace
@@ -94,24 +79,11 @@ Status writeExrAtomic(const std::string& path, const Image& rgba, const ExrWrite
   if (rgba.channels != 4 || rgba.empty()) {
     return Status::error("cannot write '" + path + "': the frame is empty");
   }
-  return writeFileAtomically(path, [&](const std::string& temp) {
-    auto out = OIIO::ImageOutput::create("openexr");
-    if (!out) return Status::error("OpenImageIO has no OpenEXR writer (" + OIIO::geterror() + ")");
-    OIIO::ImageSpec spec = specFor(rgba, options);
-    if (!out->open(temp, spec)) return Status::error(out->geterror());
-    // Rows bottom to top in memory; the file stores the top row first: start at the last row
-    // and step backwards.
-    auto rowBytes = OIIO::stride_t(rgba.width) * 4 * OIIO::stride_t(sizeof(float));
-    const float* top = rgba.row(rgba.height - 1);
-    bool ok = out->write_image(OIIO::TypeDesc::FLOAT, top, OIIO::AutoStride, -rowBytes);
-    std::string writeError = ok ? std::string() : out->geterror();
-    if (!out->close() && ok) {
-      ok = false;
-      writeError = out->geterror();
-    }
-    if (!ok) return Status::error(writeError.empty() ? "the disk may be full" : writeError);
-    return Status::success();
-  });
+  // OpenEXR's own writer (as for layered files): R, G, B, A of the one image.
+  std::vector<ExrChannel> channels;
+  const char* names[4] = {"R", "G", "B", "A"};
+  for (int c = 0; c < 4; ++c) channels.push_back({names[c], &rgba, c, options.floatPixels});
+  return writeChannelsExrAtomic(path, channels, options);
 }
 
 }  // namespace crackfx::io

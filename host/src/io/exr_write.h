@@ -1,6 +1,7 @@
-// Writing rendered frames: RGBA OpenEXR, ZIP compressed, written atomically (a temporary file in
-// the same folder, renamed when complete), with metadata that makes the file reproducible: two
-// renders of the same frame are byte-identical files (no time stamps, host or user names).
+// Writing rendered frames: RGBA OpenEXR (written with OpenEXR's own API), ZIP compressed,
+// written atomically (a temporary file in the same folder, renamed when complete), with metadata
+// that makes the file reproducible: two renders of the same frame are byte-identical files (no
+// time stamps, host or user names).
 #pragma once
 
 #include <functional>

@@ -1,14 +1,24 @@
 #include "io/image_read.h"
 
+#include <OpenEXR/ImfChannelList.h>
+#include <OpenEXR/ImfFrameBuffer.h>
+#include <OpenEXR/ImfHeader.h>
+#include <OpenEXR/ImfInputFile.h>
+#include <OpenEXR/ImfTestFile.h>
 #include <OpenImageIO/imageio.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cmath>
 #include <cstring>
+#include <exception>
+#include <memory>
+#include <thread>
 
 #include "io/colour.h"
+#include "job/profile.h"
 
 namespace crackfx::io {
 namespace {
@@ -64,6 +74,254 @@ void toRgba(const std::vector<float>& src, int nchannels, int alphaChannel, bool
   }
 }
 
+// A file's pixels as read: the data window's channels interleaved as float, rows top first,
+// with what the conversion to RGBA needs to know (OpenImageIO's spec, in its terms).
+struct Decoded {
+  int width = 0, height = 0, nchannels = 0;        // the data window
+  int x = 0, y = 0;                                // its origin (y down, as the file's)
+  int fullX = 0, fullY = 0, fullW = 0, fullH = 0;  // the display window
+  int alphaChannel = -1;
+  float pixelAspectRatio = 1.0f;
+  bool floatingPoint = false;
+  bool straight = false;  // the file's colour is unassociated
+  std::string formatName;
+  std::vector<float> pixels;
+};
+
+Status notAnImage(const ReadRequest& request, const std::string& why) {
+  return Status::error("cannot read " + request.what + " image '" + request.path +
+                       "': " + firstLine(why) + "; the file is corrupt or not an image");
+}
+
+Status truncated(const ReadRequest& request, const std::string& why) {
+  return Status::error("cannot read " + request.what + " image '" + request.path +
+                       "': " + firstLine(why) + "; the file is corrupt or truncated");
+}
+
+Status notFlat(const ReadRequest& request) {
+  return Status::error(request.what + " image '" + request.path +
+                       "' is not a 2D image; give a flat image file");
+}
+
+// Any format OpenImageIO reads.
+Status decodeWithOiio(const ReadRequest& request, Decoded* out) {
+  // Ask for straight colour so that colour conversion happens before premultiplication.
+  OIIO::ImageSpec config;
+  config.attribute("oiio:UnassociatedAlpha", 1);
+  auto input = OIIO::ImageInput::open(request.path, &config);
+  if (!input) return notAnImage(request, OIIO::geterror());
+  const OIIO::ImageSpec& spec = input->spec();
+  if (spec.width <= 0 || spec.height <= 0 || spec.nchannels <= 0 || spec.depth > 1) {
+    return notFlat(request);
+  }
+  out->width = spec.width;
+  out->height = spec.height;
+  out->nchannels = spec.nchannels;
+  out->x = spec.x;
+  out->y = spec.y;
+  out->fullX = spec.full_x;
+  out->fullY = spec.full_y;
+  out->fullW = spec.full_width > 0 ? spec.full_width : spec.width;
+  out->fullH = spec.full_height > 0 ? spec.full_height : spec.height;
+  out->alphaChannel = spec.alpha_channel < spec.nchannels ? spec.alpha_channel : -1;
+  out->pixelAspectRatio = spec.get_float_attribute("PixelAspectRatio", 1.0f);
+  out->floatingPoint = spec.format.basetype == OIIO::TypeDesc::FLOAT ||
+                       spec.format.basetype == OIIO::TypeDesc::HALF ||
+                       spec.format.basetype == OIIO::TypeDesc::DOUBLE;
+  out->straight = spec.get_int_attribute("oiio:UnassociatedAlpha", 0) != 0;
+  out->formatName = input->format_name();
+  out->pixels.resize(std::size_t(spec.width) * std::size_t(spec.height) *
+                     std::size_t(spec.nchannels));
+  if (!input->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::FLOAT, out->pixels.data())) {
+    return truncated(request, input->geterror());
+  }
+  return Status::success();
+}
+
+// The channels of an ordinary EXR in the order OpenImageIO gives them (R, G, B, A; Y, A), or
+// false for any other set (layers, other names, integer samples), which OpenImageIO reads.
+bool plainExrChannels(const Imf::ChannelList& list, std::vector<std::string>* names) {
+  bool seen[5] = {false, false, false, false, false};
+  const char* order[5] = {"R", "G", "B", "Y", "A"};
+  for (auto c = list.begin(); c != list.end(); ++c) {
+    if (c.channel().type != Imf::HALF && c.channel().type != Imf::FLOAT) return false;
+    if (c.channel().xSampling != 1 || c.channel().ySampling != 1) return false;
+    int k = 0;
+    while (k < 5 && std::strcmp(c.name(), order[k]) != 0) ++k;
+    if (k == 5) return false;
+    seen[k] = true;
+  }
+  if (seen[3] && (seen[0] || seen[1] || seen[2])) return false;  // Y with colour: unusual
+  for (int k = 0; k < 5; ++k) {
+    if (seen[k]) names->push_back(order[k]);
+  }
+  return !names->empty();
+}
+
+// An ordinary single-part EXR with OpenEXR's own reader (the same samples as OpenImageIO's:
+// half and float to float are exact); `*handled` false leaves the file to OpenImageIO.
+Status decodeExr(const ReadRequest& request, Decoded* out, bool* handled) {
+  *handled = false;
+  bool tiled = false, deep = false, multiPart = false;
+  if (!Imf::isOpenExrFile(request.path.c_str(), tiled, deep, multiPart) || deep || multiPart) {
+    return Status::success();
+  }
+  try {
+    // Decompression on every core (the samples do not depend on it).
+    Imf::InputFile file(request.path.c_str(),
+                        int(std::max(1u, std::thread::hardware_concurrency())));
+    const Imf::Header& header = file.header();
+    std::vector<std::string> names;
+    if (!plainExrChannels(header.channels(), &names)) return Status::success();
+    *handled = true;
+    const Imath::Box2i& data = header.dataWindow();
+    const Imath::Box2i& display = header.displayWindow();
+    out->width = data.max.x - data.min.x + 1;
+    out->height = data.max.y - data.min.y + 1;
+    if (out->width <= 0 || out->height <= 0) return notFlat(request);
+    out->nchannels = int(names.size());
+    out->x = data.min.x;
+    out->y = data.min.y;
+    out->fullX = display.min.x;
+    out->fullY = display.min.y;
+    out->fullW = display.max.x - display.min.x + 1;
+    out->fullH = display.max.y - display.min.y + 1;
+    if (out->fullW <= 0) out->fullW = out->width;
+    if (out->fullH <= 0) out->fullH = out->height;
+    out->alphaChannel = names.back() == "A" ? out->nchannels - 1 : -1;
+    out->pixelAspectRatio = header.pixelAspectRatio();
+    out->floatingPoint = true;
+    out->formatName = "openexr";
+    const std::size_t xStride = sizeof(float) * std::size_t(out->nchannels);
+    const std::size_t yStride = xStride * std::size_t(out->width);
+    out->pixels.resize(std::size_t(out->height) * yStride / sizeof(float));
+    // Slices address pixel (0, 0) of the file's coordinates: the data window's origin offsets.
+    char* origin = reinterpret_cast<char*>(out->pixels.data()) -
+                   std::ptrdiff_t(data.min.x) * std::ptrdiff_t(xStride) -
+                   std::ptrdiff_t(data.min.y) * std::ptrdiff_t(yStride);
+    Imf::FrameBuffer frameBuffer;
+    for (std::size_t c = 0; c < names.size(); ++c) {
+      frameBuffer.insert(names[c],
+                         Imf::Slice(Imf::FLOAT, origin + c * sizeof(float), xStride, yStride));
+    }
+    file.setFrameBuffer(frameBuffer);
+    if (!file.isComplete()) return truncated(request, "some pixels are missing");
+    file.readPixels(data.min.y, data.max.y);
+  } catch (const std::exception& e) {
+    *handled = true;
+    return truncated(request, e.what());
+  }
+  return Status::success();
+}
+
+// Flips `image`'s rows in place (top first <-> bottom first).
+void flipRows(Image& image) {
+  const std::size_t rowFloats = std::size_t(image.width) * std::size_t(image.channels);
+  for (int top = 0, bottom = image.height - 1; top < bottom; ++top, --bottom) {
+    std::swap_ranges(image.row(top), image.row(top) + rowFloats, image.row(bottom));
+  }
+}
+
+// The common case in one buffer: a single-part EXR of R,G,B[,A], Y[,A] or A whose data window
+// is its display window, in a colour space that needs no conversion. The samples go straight
+// into the result; every step after is the general path's, pixel by pixel, so the values are
+// the same bits. `*handled` false leaves the file to the general path.
+Status readPlainExr(const ColourConfig& colour, const ReadRequest& request, ReadResult* result,
+                    bool* handled) {
+  *handled = false;
+  const std::string space = request.colourSpace.empty()
+                                ? defaultColourSpace("openexr", true, request.matte)
+                                : request.colourSpace;
+  bool tiled = false, deep = false, multiPart = false;
+  if (!colour.isNoOp(space) || !Imf::isOpenExrFile(request.path.c_str(), tiled, deep, multiPart) ||
+      deep || multiPart) {
+    return Status::success();
+  }
+  Image image;
+  bool alpha = false, grey = false;
+  try {
+    // Decompression on every core (the samples do not depend on it).
+    Imf::InputFile file(request.path.c_str(),
+                        int(std::max(1u, std::thread::hardware_concurrency())));
+    const Imf::Header& header = file.header();
+    std::vector<std::string> names;
+    if (!plainExrChannels(header.channels(), &names)) return Status::success();
+    const Imath::Box2i& data = header.dataWindow();
+    if (!(data == header.displayWindow())) return Status::success();
+    const bool rgb = names.size() >= 3;
+    grey = names.front() == "Y";
+    alpha = names.back() == "A";
+    if (!(rgb || grey || names == std::vector<std::string>{"A"})) return Status::success();
+    const int width = data.max.x - data.min.x + 1, height = data.max.y - data.min.y + 1;
+    if (width <= 0 || height <= 0) return Status::success();
+    *handled = true;
+    const float par = header.pixelAspectRatio();
+    if (!std::isfinite(par) || par < 0.01f || par > 100.0f) {
+      return Status::error(request.what + " image '" + request.path +
+                           "' has an unusable pixel aspect ratio (" + std::to_string(par) +
+                           "); fix the file or give the project's with --par");
+    }
+    result->pixelAspectRatio = double(par);
+    image = Image(width, height, 4, 0.0f);
+    // Read top row first into rows 0.., flipped below.
+    const std::size_t xStride = 4 * sizeof(float), yStride = xStride * std::size_t(width);
+    char* origin = reinterpret_cast<char*>(image.pixels.data()) -
+                   std::ptrdiff_t(data.min.x) * std::ptrdiff_t(xStride) -
+                   std::ptrdiff_t(data.min.y) * std::ptrdiff_t(yStride);
+    Imf::FrameBuffer frameBuffer;
+    for (const std::string& name : names) {
+      const int slot = name == "G" ? 1 : name == "B" ? 2 : name == "A" ? 3 : 0;
+      frameBuffer.insert(name,
+                         Imf::Slice(Imf::FLOAT, origin + slot * sizeof(float), xStride, yStride));
+    }
+    file.setFrameBuffer(frameBuffer);
+    if (!file.isComplete()) return truncated(request, "some pixels are missing");
+    file.readPixels(data.min.y, data.max.y);
+    // The first non-finite sample in file order (rows top first), named as the general path.
+    const int colourSlots = rgb ? 3 : grey ? 1 : 0;
+    for (int fy = 0; fy < height; ++fy) {
+      for (int fx = 0; fx < width; ++fx) {
+        const float* p = image.at(fx, fy);
+        bool finite = !alpha || std::isfinite(p[3]);
+        for (int c = 0; c < colourSlots; ++c) finite = finite && std::isfinite(p[c]);
+        if (finite) continue;
+        return Status::error(
+            request.what + " image '" + request.path + "' has a NaN or infinite value (pixel x " +
+            std::to_string(data.min.x + fx) + ", y " + std::to_string(data.min.y + fy) +
+            " from the top); clean the file, e.g. oiiotool --fixnan black");
+      }
+    }
+  } catch (const std::exception& e) {
+    *handled = true;
+    return truncated(request, e.what());
+  }
+  flipRows(image);
+  // As toRgba: grey to R, G, B; without alpha a matte is a luma matte, anything else opaque.
+  const std::size_t pixels = std::size_t(image.width) * std::size_t(image.height);
+  for (std::size_t i = 0; i < pixels; ++i) {
+    float* d = image.pixels.data() + i * 4;
+    if (grey) d[1] = d[2] = d[0];
+    if (!alpha) d[3] = request.matte ? d[0] : 1.0f;
+  }
+  // As the general path for an associated (EXR) file; the conversion itself changes nothing.
+  const bool convert = !colour.isData(space);
+  if (convert) {
+    for (std::size_t i = 0; i < pixels; ++i) {
+      float* p = image.pixels.data() + i * 4;
+      if (p[3] > 0.0f) {
+        for (int c = 0; c < 3; ++c) p[c] /= p[3];
+      }
+    }
+    for (std::size_t i = 0; i < pixels; ++i) {
+      float* p = image.pixels.data() + i * 4;
+      for (int c = 0; c < 3; ++c) p[c] *= p[3];
+    }
+  }
+  result->rgba = std::move(image);
+  result->colourSpace = space;
+  return Status::success();
+}
+
 }  // namespace
 
 std::string defaultColourSpace(const std::string& formatName, bool floatingPoint, bool matte) {
@@ -76,53 +334,44 @@ Status readImage(const ColourConfig& colour, const ReadRequest& request, ReadRes
   Status status = fileProblem(request);
   if (!status.ok()) return status;
 
-  // Ask for straight colour so that colour conversion happens before premultiplication.
-  OIIO::ImageSpec config;
-  config.attribute("oiio:UnassociatedAlpha", 1);
-  auto input = OIIO::ImageInput::open(request.path, &config);
-  if (!input) {
-    return Status::error("cannot read " + request.what + " image '" + request.path + "': " +
-                         firstLine(OIIO::geterror()) + "; the file is corrupt or not an image");
-  }
-  const OIIO::ImageSpec& spec = input->spec();
-  if (spec.width <= 0 || spec.height <= 0 || spec.nchannels <= 0 || spec.depth > 1) {
-    return Status::error(request.what + " image '" + request.path +
-                         "' is not a 2D image; give a flat image file");
-  }
-  std::size_t pixels = std::size_t(spec.width) * std::size_t(spec.height);
-  std::vector<float> file(pixels * std::size_t(spec.nchannels));
-  if (!input->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::FLOAT, file.data())) {
-    return Status::error("cannot read " + request.what + " image '" + request.path + "': " +
-                         firstLine(input->geterror()) + "; the file is corrupt or truncated");
-  }
-  for (std::size_t i = 0; i < file.size(); ++i) {
-    if (!std::isfinite(file[i])) {
-      std::size_t pixel = i / std::size_t(spec.nchannels);
+  std::unique_ptr<job::profile::Scope> timer =
+      std::make_unique<job::profile::Scope>("decode " + request.what);
+  bool plain = false;
+  status = readPlainExr(colour, request, result, &plain);
+  if (plain) return status;
+  Decoded file;
+  bool exr = false;
+  status = decodeExr(request, &file, &exr);
+  if (!status.ok()) return status;
+  if (!exr) status = decodeWithOiio(request, &file);
+  if (!status.ok()) return status;
+  for (std::size_t i = 0; i < file.pixels.size(); ++i) {
+    if (!std::isfinite(file.pixels[i])) {
+      std::size_t pixel = i / std::size_t(file.nchannels);
       return Status::error(request.what + " image '" + request.path +
                            "' has a NaN or infinite value (pixel x " +
-                           std::to_string(spec.x + int(pixel % std::size_t(spec.width))) + ", y " +
-                           std::to_string(spec.y + int(pixel / std::size_t(spec.width))) +
+                           std::to_string(file.x + int(pixel % std::size_t(file.width))) + ", y " +
+                           std::to_string(file.y + int(pixel / std::size_t(file.width))) +
                            " from the top); clean the file, e.g. oiiotool --fixnan black");
     }
   }
-  float par = spec.get_float_attribute("PixelAspectRatio", 1.0f);
+  float par = file.pixelAspectRatio;
   if (!std::isfinite(par) || par < 0.01f || par > 100.0f) {
     return Status::error(request.what + " image '" + request.path +
                          "' has an unusable pixel aspect ratio (" + std::to_string(par) +
                          "); fix the file or give the project's with --par");
   }
   result->pixelAspectRatio = double(par);
-  bool floatingPoint = spec.format.basetype == OIIO::TypeDesc::FLOAT ||
-                       spec.format.basetype == OIIO::TypeDesc::HALF ||
-                       spec.format.basetype == OIIO::TypeDesc::DOUBLE;
-  bool straight = spec.get_int_attribute("oiio:UnassociatedAlpha", 0) != 0;
+  bool straight = file.straight;
   std::string space = request.colourSpace.empty()
-                          ? defaultColourSpace(input->format_name(), floatingPoint, request.matte)
+                          ? defaultColourSpace(file.formatName, file.floatingPoint, request.matte)
                           : request.colourSpace;
+  std::size_t pixels = std::size_t(file.width) * std::size_t(file.height);
 
+  timer = std::make_unique<job::profile::Scope>("convert " + request.what);
   std::vector<float> rgba;
-  int alphaChannel = spec.alpha_channel < spec.nchannels ? spec.alpha_channel : -1;
-  toRgba(file, spec.nchannels, alphaChannel, request.matte, pixels, &rgba);
+  toRgba(file.pixels, file.nchannels, file.alphaChannel, request.matte, pixels, &rgba);
+  std::vector<float>().swap(file.pixels);
 
   bool convert = !colour.isData(space);
   if (convert && !straight) {  // associated file data: unpremultiply, convert, premultiply
@@ -145,18 +394,17 @@ Status readImage(const ColourConfig& colour, const ReadRequest& request, ReadRes
   }
 
   // Place the data window in the display window, flipping to rows bottom to top.
-  int fullW = spec.full_width > 0 ? spec.full_width : spec.width;
-  int fullH = spec.full_height > 0 ? spec.full_height : spec.height;
+  const int fullW = file.fullW, fullH = file.fullH;
   result->rgba = Image(fullW, fullH, 4, 0.0f);
   result->colourSpace = space;
-  for (int fy = 0; fy < spec.height; ++fy) {
-    int yFromTop = spec.y + fy - spec.full_y;
+  for (int fy = 0; fy < file.height; ++fy) {
+    int yFromTop = file.y + fy - file.fullY;
     int y = fullH - 1 - yFromTop;
     if (y < 0 || y >= fullH) continue;
-    for (int fx = 0; fx < spec.width; ++fx) {
-      int x = spec.x + fx - spec.full_x;
+    for (int fx = 0; fx < file.width; ++fx) {
+      int x = file.x + fx - file.fullX;
       if (x < 0 || x >= fullW) continue;
-      const float* s = rgba.data() + (std::size_t(fy) * std::size_t(spec.width) + fx) * 4;
+      const float* s = rgba.data() + (std::size_t(fy) * std::size_t(file.width) + fx) * 4;
       std::copy(s, s + 4, result->rgba.at(x, y));
     }
   }

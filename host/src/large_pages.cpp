@@ -1,0 +1,45 @@
+// The program's operator new: large blocks (whole images) are backed by transparent huge pages.
+// A 1080p frame allocates some twenty float images of up to 33 MB; filled 4 KiB page by page,
+// the page faults and their zeroing cost more than the effect's own work (the measured frame
+// spends a third of its time in the kernel). With THP in "madvise" mode (Debian's default) a
+// block is only given huge pages when asked for them, before its first touch. Everything else
+// is the standard behaviour: memory comes from malloc, so the standard operator delete (free)
+// releases it, and failures call the new-handler or throw std::bad_alloc. It lives in the
+// executable, so it serves every allocation of the process, the loaded plug-ins' included.
+#include <sys/mman.h>
+
+#include <cstdint>
+#include <cstdlib>
+#include <new>
+
+namespace {
+
+constexpr std::size_t kHugePage = std::size_t(2) << 20;
+constexpr std::size_t kLargeBlock = kHugePage;  // a smaller block holds no whole huge page
+
+void adviseHugePages(void* block, std::size_t size) {
+  const auto begin = reinterpret_cast<std::uintptr_t>(block);
+  const std::uintptr_t first = (begin + kHugePage - 1) & ~(kHugePage - 1);
+  const std::uintptr_t last = (begin + size) & ~(kHugePage - 1);
+  // Advice only: when the kernel has no huge pages the block keeps small ones.
+  if (last > first) ::madvise(reinterpret_cast<void*>(first), last - first, MADV_HUGEPAGE);
+}
+
+}  // namespace
+
+void* operator new(std::size_t size) {
+  if (size == 0) size = 1;
+  for (;;) {
+    if (void* block = std::malloc(size)) {
+      if (size >= kLargeBlock) adviseHugePages(block, size);
+      return block;
+    }
+    std::new_handler handler = std::get_new_handler();
+    if (handler == nullptr) throw std::bad_alloc();
+    handler();
+  }
+}
+
+void* operator new[](std::size_t size) {
+  return ::operator new(size);
+}
