@@ -1,7 +1,8 @@
 # The crackfx CLI: a general OpenFX host (src/ofx/), image I/O (src/io/), the commands
 # (src/cli/, src/job/) and main.cpp. crackfx::host is the library the executable and the tests
-# link; OpenImageIO, OpenColorIO and OpenEXR (multi-layer files) stay PRIVATE so their headers
-# never reach its users.
+# link; OpenColorIO and OpenEXR stay PRIVATE so their headers never reach its users. OpenImageIO
+# is only in the module crackfx_oiio.so (src/oiio/), loaded when a file needs it: linked, its
+# ~250 shared libraries cost more start-up time than an EXR render takes.
 
 file(GLOB CRACKFX_HOST_SOURCES CONFIGURE_DEPENDS
   ${CMAKE_CURRENT_SOURCE_DIR}/src/ofx/*.cpp
@@ -27,14 +28,27 @@ target_include_directories(crackfx_host_lib
   PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_link_libraries(crackfx_host_lib
   PUBLIC crackfx::openfx crackfx::core Threads::Threads
-  PRIVATE OpenImageIO::OpenImageIO OpenColorIO::OpenColorIO OpenEXR::OpenEXR Imath::Imath
-          ${CMAKE_DL_LIBS})
+  PRIVATE OpenColorIO::OpenColorIO OpenEXR::OpenEXR Imath::Imath ${CMAKE_DL_LIBS})
 target_compile_definitions(crackfx_host_lib PRIVATE
   CRACKFX_VERSION="${PROJECT_VERSION}"
   CRACKFX_VERSION_MAJOR=${PROJECT_VERSION_MAJOR}
   CRACKFX_VERSION_MINOR=${PROJECT_VERSION_MINOR}
   CRACKFX_VERSION_PATCH=${PROJECT_VERSION_PATCH})
 crackfx_target_options(crackfx_host_lib)
+
+include(GNUInstallDirs)
+add_library(crackfx_oiio MODULE src/oiio/oiio_module.cpp)
+target_include_directories(crackfx_oiio PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_link_libraries(crackfx_oiio PRIVATE OpenImageIO::OpenImageIO)
+set_target_properties(crackfx_oiio PROPERTIES PREFIX "" SUFFIX ".so"
+  LIBRARY_OUTPUT_DIRECTORY ${CRACKFX_BIN_DIR} CXX_VISIBILITY_PRESET hidden)
+crackfx_target_options(crackfx_oiio)
+target_compile_definitions(crackfx_host_lib PRIVATE
+  CRACKFX_OIIO_MODULE_INSTALL_DIR="${CMAKE_INSTALL_LIBDIR}/crackfx"
+  CRACKFX_OIIO_MODULE_BUILD_PATH="${CRACKFX_BIN_DIR}/crackfx_oiio.so")
+# Whatever links the host may read a non-EXR file: the module is built with it.
+add_dependencies(crackfx_host_lib crackfx_oiio)
+install(TARGETS crackfx_oiio LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/crackfx)
 
 # `crackfx demo` (src/demo/, its own CMakeLists.txt) provides runDemoCommand() in a target
 # crackfx::demo, or at least in src/demo/demo_command.cpp; until then a stand-in says so.
@@ -56,6 +70,5 @@ endif()
 set_target_properties(crackfx PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CRACKFX_BIN_DIR})
 crackfx_target_options(crackfx)
 
-include(GNUInstallDirs)
 install(TARGETS crackfx RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(FILES ${CRACKFX_OCIO_CONFIG} DESTINATION ${CMAKE_INSTALL_DATADIR}/crackfx/ocio)

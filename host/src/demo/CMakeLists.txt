@@ -12,9 +12,7 @@ crackfx_target_options(crackfx_demo_scenes)
 add_library(crackfx_demo STATIC
   demo_command.cpp demo_render.cpp demo_inputs.cpp pictures.cpp picture_files.cpp)
 add_library(crackfx::demo ALIAS crackfx_demo)
-target_link_libraries(crackfx_demo
-  PUBLIC crackfx::demo_scenes crackfx::host
-  PRIVATE OpenImageIO::OpenImageIO)
+target_link_libraries(crackfx_demo PUBLIC crackfx::demo_scenes crackfx::host)
 crackfx_target_options(crackfx_demo)
 
 # Art-direction tool, not built by default: writes each scene's plate and mattes as PNGs

@@ -1,6 +1,5 @@
 #include "demo/picture_files.h"
 
-#include <OpenImageIO/imageio.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -13,6 +12,7 @@
 #include <functional>
 #include <memory>
 
+#include "io/oiio_module.h"
 #include "io/temp_files.h"
 
 namespace crackfx::demo {
@@ -59,17 +59,24 @@ Status oiioError(const std::string& path, const std::string& what, const std::st
                        "; check the folder exists, is writable and has space");
 }
 
+// The OpenImageIO module, or why it is missing.
+Status moduleFor(const std::string& path, const io::OiioApi** oiio) {
+  std::string error;
+  *oiio = io::oiioApi(&error);
+  if (*oiio != nullptr) return Status::success();
+  return Status::error("could not write '" + path + "': " + error + "; reinstall crackfx");
+}
+
 // Writes one image whose first row in memory is `firstRow` and rows are `rowStride` bytes apart
 // (negative: bottom-to-top storage).
-Status writeImage(const std::string& path, const OIIO::ImageSpec& spec, OIIO::TypeDesc format,
-                  const void* firstRow, std::ptrdiff_t rowStride) {
+Status writeImage(const std::string& path, io::WriteRequest request) {
+  const io::OiioApi* oiio = nullptr;
+  if (Status s = moduleFor(path, &oiio); !s.ok()) return s;
+  request.format = extensionOf(path);
   return writeAtomically(path, [&](const std::string& temporary) {
-    auto out = OIIO::ImageOutput::create(extensionOf(path));
-    if (!out) return oiioError(path, "write", OIIO::geterror());
-    if (!out->open(temporary, spec) ||
-        !out->write_image(format, firstRow, OIIO::AutoStride, rowStride) || !out->close()) {
-      return oiioError(path, "write", out->geterror());
-    }
+    request.path = temporary;
+    std::string error;
+    if (!oiio->write(request, &error)) return oiioError(path, "write", error);
     return Status::success();
   });
 }
@@ -84,14 +91,18 @@ Status writeDemoImage(const std::string& path, const DemoImage& image) {
   }
   const bool matte = image.channels == 1;
   const int channels = matte ? 1 : exr ? 4 : 3;
-  OIIO::ImageSpec spec(image.width, image.height, channels,
-                       exr ? OIIO::TypeDesc::FLOAT : OIIO::TypeDesc::UINT8);
-  if (matte) spec.channelnames = {"Y"};
-  if (exr) spec.attribute("compression", "zip");
+  io::WriteRequest request;
+  request.width = image.width;
+  request.height = image.height;
+  request.channels = channels;
+  request.floatSamples = exr;
+  if (matte) request.names = {"Y"};
+  request.zip = exr;
   if (exr) {
     // Float data as it is; the last row in memory is the top of the picture.
-    const std::ptrdiff_t row = std::ptrdiff_t(image.width) * image.channels * sizeof(float);
-    return writeImage(path, spec, OIIO::TypeDesc::FLOAT, image.at(0, image.height - 1), -row);
+    request.firstRow = image.at(0, image.height - 1);
+    request.rowStride = -std::ptrdiff_t(image.width) * image.channels * sizeof(float);
+    return writeImage(path, request);
   }
   std::vector<std::uint8_t> bytes(std::size_t(image.width) * image.height * channels);
   for (int y = 0; y < image.height; ++y) {
@@ -106,56 +117,52 @@ Status writeDemoImage(const std::string& path, const DemoImage& image) {
       }
     }
   }
-  return writeImage(path, spec, OIIO::TypeDesc::UINT8, bytes.data(),
-                    std::ptrdiff_t(image.width) * channels);
+  request.firstRow = bytes.data();
+  request.rowStride = std::ptrdiff_t(image.width) * channels;
+  return writeImage(path, request);
 }
 
 Status readFrameRgb(const std::string& path, LinearRgb* out) {
-  auto in = OIIO::ImageInput::open(path);
-  if (!in) {
-    return Status::error("could not read the rendered frame '" + path + "': " + OIIO::geterror() +
+  std::string error;
+  const io::OiioApi* oiio = io::oiioApi(&error);
+  int width = 0, height = 0, channels = 0;
+  std::vector<float> rgb;
+  if (oiio == nullptr || !oiio->readRgb(path, &width, &height, &channels, &rgb, &error)) {
+    return Status::error("could not read the rendered frame '" + path + "': " + error +
                          "; render it again");
   }
-  const OIIO::ImageSpec& spec = in->spec();
-  if (spec.nchannels < 3) {
-    return Status::error("rendered frame '" + path + "' has " + std::to_string(spec.nchannels) +
+  if (channels < 3) {
+    return Status::error("rendered frame '" + path + "' has " + std::to_string(channels) +
                          " channels, not RGBA; render it again");
   }
-  *out = LinearRgb(spec.width, spec.height);
-  if (!in->read_image(0, 0, 0, 3, OIIO::TypeDesc::FLOAT, out->rgb.data())) {
-    return Status::error("could not read the rendered frame '" + path + "': " + in->geterror() +
-                         "; render it again");
-  }
+  *out = LinearRgb(width, height);
+  out->rgb = std::move(rgb);
   return Status::success();
 }
 
 Status writePicture(const std::string& path, const Picture& picture) {
-  OIIO::ImageSpec spec(picture.width, picture.height, 3, OIIO::TypeDesc::UINT8);
-  return writeImage(path, spec, OIIO::TypeDesc::UINT8, picture.bytes.data(),
-                    std::ptrdiff_t(picture.width) * 3);
+  io::WriteRequest request;
+  request.width = picture.width;
+  request.height = picture.height;
+  request.channels = 3;
+  request.firstRow = picture.bytes.data();
+  request.rowStride = std::ptrdiff_t(picture.width) * 3;
+  return writeImage(path, request);
 }
 
 Status writeAnimatedGif(const std::string& path, const std::vector<Picture>& pictures,
                         int framesPerSecond) {
   if (pictures.empty()) return Status::error("no frames for the animated GIF '" + path + "'");
+  const io::OiioApi* oiio = nullptr;
+  if (Status s = moduleFor(path, &oiio); !s.ok()) return s;
+  std::vector<const std::uint8_t*> frames;
+  for (const Picture& p : pictures) frames.push_back(p.bytes.data());
   return writeAtomically(path, [&](const std::string& temporary) {
-    auto out = OIIO::ImageOutput::create("gif");
-    if (!out || !out->supports("appendsubimage")) {
-      return oiioError(path, "write the animated GIF", OIIO::geterror());
+    std::string error;
+    if (!oiio->writeGif(temporary, pictures[0].width, pictures[0].height, frames, framesPerSecond,
+                        &error)) {
+      return oiioError(path, "write the animated GIF", error);
     }
-    OIIO::ImageSpec spec(pictures[0].width, pictures[0].height, 3, OIIO::TypeDesc::UINT8);
-    const int fps[2] = {framesPerSecond, 1};
-    spec.attribute("FramesPerSecond", OIIO::TypeRational, fps);
-    spec.attribute("oiio:LoopCount", 0);  // forever
-    spec.attribute("gif:LoopCount", 0);
-    for (std::size_t i = 0; i < pictures.size(); ++i) {
-      const auto mode = i == 0 ? OIIO::ImageOutput::Create : OIIO::ImageOutput::AppendSubimage;
-      if (!out->open(temporary, spec, mode) ||
-          !out->write_image(OIIO::TypeDesc::UINT8, pictures[i].bytes.data())) {
-        return oiioError(path, "write the animated GIF", out->geterror());
-      }
-    }
-    if (!out->close()) return oiioError(path, "write the animated GIF", out->geterror());
     return Status::success();
   });
 }

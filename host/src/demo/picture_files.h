@@ -1,6 +1,7 @@
-// Files of the demo (OpenImageIO): the scene's inputs as PNG and EXR, rendered frames read
-// back, PNG pictures and animated GIFs. Every file is written to a hidden temporary file in its
-// folder and renamed when complete, so a failed or interrupted demo leaves no half file.
+// Files of the demo (OpenImageIO, through its module): the scene's inputs as PNG and EXR,
+// rendered frames read back, PNG pictures and animated GIFs. Every file is written to a hidden
+// temporary file in its folder and renamed when complete, so a failed or interrupted demo leaves
+// no half file.
 #pragma once
 
 #include <string>

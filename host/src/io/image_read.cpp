@@ -5,7 +5,6 @@
 #include <OpenEXR/ImfHeader.h>
 #include <OpenEXR/ImfInputFile.h>
 #include <OpenEXR/ImfTestFile.h>
-#include <OpenImageIO/imageio.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -18,6 +17,7 @@
 #include <thread>
 
 #include "io/colour.h"
+#include "io/oiio_module.h"
 #include "job/profile.h"
 
 namespace crackfx::io {
@@ -74,20 +74,6 @@ void toRgba(const std::vector<float>& src, int nchannels, int alphaChannel, bool
   }
 }
 
-// A file's pixels as read: the data window's channels interleaved as float, rows top first,
-// with what the conversion to RGBA needs to know (OpenImageIO's spec, in its terms).
-struct Decoded {
-  int width = 0, height = 0, nchannels = 0;        // the data window
-  int x = 0, y = 0;                                // its origin (y down, as the file's)
-  int fullX = 0, fullY = 0, fullW = 0, fullH = 0;  // the display window
-  int alphaChannel = -1;
-  float pixelAspectRatio = 1.0f;
-  bool floatingPoint = false;
-  bool straight = false;  // the file's colour is unassociated
-  std::string formatName;
-  std::vector<float> pixels;
-};
-
 Status notAnImage(const ReadRequest& request, const std::string& why) {
   return Status::error("cannot read " + request.what + " image '" + request.path +
                        "': " + firstLine(why) + "; the file is corrupt or not an image");
@@ -103,39 +89,25 @@ Status notFlat(const ReadRequest& request) {
                        "' is not a 2D image; give a flat image file");
 }
 
-// Any format OpenImageIO reads.
-Status decodeWithOiio(const ReadRequest& request, Decoded* out) {
-  // Ask for straight colour so that colour conversion happens before premultiplication.
-  OIIO::ImageSpec config;
-  config.attribute("oiio:UnassociatedAlpha", 1);
-  auto input = OIIO::ImageInput::open(request.path, &config);
-  if (!input) return notAnImage(request, OIIO::geterror());
-  const OIIO::ImageSpec& spec = input->spec();
-  if (spec.width <= 0 || spec.height <= 0 || spec.nchannels <= 0 || spec.depth > 1) {
-    return notFlat(request);
+// Any format OpenImageIO reads, through its module.
+Status decodeWithOiio(const ReadRequest& request, DecodedImage* out) {
+  std::string error;
+  const OiioApi* oiio = oiioApi(&error);
+  if (oiio == nullptr) {
+    return Status::error("cannot read " + request.what + " image '" + request.path + "': " + error +
+                         "; reinstall crackfx");
   }
-  out->width = spec.width;
-  out->height = spec.height;
-  out->nchannels = spec.nchannels;
-  out->x = spec.x;
-  out->y = spec.y;
-  out->fullX = spec.full_x;
-  out->fullY = spec.full_y;
-  out->fullW = spec.full_width > 0 ? spec.full_width : spec.width;
-  out->fullH = spec.full_height > 0 ? spec.full_height : spec.height;
-  out->alphaChannel = spec.alpha_channel < spec.nchannels ? spec.alpha_channel : -1;
-  out->pixelAspectRatio = spec.get_float_attribute("PixelAspectRatio", 1.0f);
-  out->floatingPoint = spec.format.basetype == OIIO::TypeDesc::FLOAT ||
-                       spec.format.basetype == OIIO::TypeDesc::HALF ||
-                       spec.format.basetype == OIIO::TypeDesc::DOUBLE;
-  out->straight = spec.get_int_attribute("oiio:UnassociatedAlpha", 0) != 0;
-  out->formatName = input->format_name();
-  out->pixels.resize(std::size_t(spec.width) * std::size_t(spec.height) *
-                     std::size_t(spec.nchannels));
-  if (!input->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::FLOAT, out->pixels.data())) {
-    return truncated(request, input->geterror());
+  switch (oiio->decode(request.path, out, &error)) {
+    case DecodeResult::Ok:
+      return Status::success();
+    case DecodeResult::CannotOpen:
+      return notAnImage(request, error);
+    case DecodeResult::NotFlat:
+      return notFlat(request);
+    case DecodeResult::CannotRead:
+      break;
   }
-  return Status::success();
+  return truncated(request, error);
 }
 
 // The channels of an ordinary EXR in the order OpenImageIO gives them (R, G, B, A; Y, A), or
@@ -160,7 +132,7 @@ bool plainExrChannels(const Imf::ChannelList& list, std::vector<std::string>* na
 
 // An ordinary single-part EXR with OpenEXR's own reader (the same samples as OpenImageIO's:
 // half and float to float are exact); `*handled` false leaves the file to OpenImageIO.
-Status decodeExr(const ReadRequest& request, Decoded* out, bool* handled) {
+Status decodeExr(const ReadRequest& request, DecodedImage* out, bool* handled) {
   *handled = false;
   bool tiled = false, deep = false, multiPart = false;
   if (!Imf::isOpenExrFile(request.path.c_str(), tiled, deep, multiPart) || deep || multiPart) {
@@ -339,7 +311,7 @@ Status readImage(const ColourConfig& colour, const ReadRequest& request, ReadRes
   bool plain = false;
   status = readPlainExr(colour, request, result, &plain);
   if (plain) return status;
-  Decoded file;
+  DecodedImage file;
   bool exr = false;
   status = decodeExr(request, &file, &exr);
   if (!status.ok()) return status;

@@ -1,5 +1,6 @@
 // Reading clip images: any file OpenImageIO reads, converted to premultiplied scene-linear RGBA
-// float, rows bottom to top (OFX canonical, y up). OIIO types stay in image_read.cpp.
+// float, rows bottom to top (OFX canonical, y up). EXR files are read with OpenEXR; other
+// formats through the OpenImageIO module (io/oiio_module.h), loaded when one is read.
 #pragma once
 
 #include <string>

@@ -1,0 +1,69 @@
+#include <dlfcn.h>
+#include <unistd.h>
+
+#include <climits>
+#include <mutex>
+
+#include "io/oiio_module.h"
+
+namespace crackfx::io {
+namespace {
+
+std::string executableDir() {
+  char path[PATH_MAX];
+  const ssize_t n = ::readlink("/proc/self/exe", path, sizeof path - 1);
+  if (n <= 0) return ".";
+  std::string exe(path, std::size_t(n));
+  const auto slash = exe.rfind('/');
+  return slash == std::string::npos ? "." : exe.substr(0, slash);
+}
+
+// Beside the program (build tree), in its installed library folder, then where this build put
+// it (test programs live in other folders of the build tree).
+std::vector<std::string> candidates() {
+  const std::string dir = executableDir();
+  return {dir + "/crackfx_oiio.so", dir + "/../" CRACKFX_OIIO_MODULE_INSTALL_DIR "/crackfx_oiio.so",
+          CRACKFX_OIIO_MODULE_BUILD_PATH};
+}
+
+struct Loaded {
+  const OiioApi* api = nullptr;
+  std::string error;
+};
+
+Loaded load() {
+  Loaded out;
+  std::string tried;
+  for (const std::string& path : candidates()) {
+    if (::access(path.c_str(), R_OK) != 0) continue;
+    void* module = ::dlopen(path.c_str(), RTLD_NOW | RTLD_LOCAL);
+    if (module == nullptr) {
+      const char* why = ::dlerror();
+      out.error = "cannot load the OpenImageIO module '" + path + "': " + (why ? why : "unknown");
+      return out;
+    }
+    using Entry = const OiioApi* (*)();
+    auto entry = reinterpret_cast<Entry>(::dlsym(module, "crackfx_oiio_api"));
+    const OiioApi* api = entry ? entry() : nullptr;
+    if (api == nullptr || api->version != kOiioApiVersion) {
+      out.error = "the OpenImageIO module '" + path + "' is from another build of crackfx";
+      return out;
+    }
+    out.api = api;
+    return out;
+  }
+  out.error = "the OpenImageIO module crackfx_oiio.so is not installed beside crackfx";
+  return out;
+}
+
+}  // namespace
+
+const OiioApi* oiioApi(std::string* error) {
+  static std::once_flag once;
+  static Loaded loaded;
+  std::call_once(once, [] { loaded = load(); });
+  if (loaded.api == nullptr && error != nullptr) *error = loaded.error;
+  return loaded.api;
+}
+
+}  // namespace crackfx::io
