@@ -83,7 +83,8 @@ class Instance : public Effect {
   struct RenderTarget {
     PixelRect bounds;
     std::string components, depth, premultiplication;
-    std::vector<unsigned char> pixels;
+    unsigned char* data = nullptr;      // the Output image's pixels: `pixels`, or the frame's
+    std::vector<unsigned char> pixels;  // when the plug-in's layout is not the frame's
   };
 
   void setupProject();

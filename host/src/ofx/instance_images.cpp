@@ -38,7 +38,7 @@ OfxStatus Instance::getImage(Clip* c, double time, PropertySet** imageOut) {
     components = target_->components;
     depth = target_->depth;
     premultiplication = target_->premultiplication;
-    data = target_->pixels.data();
+    data = target_->data;
     identity = "Output@" + frameName(time);
   } else {
     if (!c->source) return kOfxStatFailed;

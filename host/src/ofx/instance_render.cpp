@@ -125,17 +125,29 @@ Status Instance::renderFrame(double time, int tiles, Image* out) {
   target_->components = output->components();
   target_->depth = output->pixelDepth();
   target_->premultiplication = output->props().stringAt(kOfxImageEffectPropPreMultiplication);
-  target_->pixels.assign(
-      std::size_t(window.width()) * std::size_t(window.height()) *
-          std::size_t(componentCount(target_->components) * bytesPerComponent(target_->depth)),
-      0);
+  // RGBA float over the whole frame is the frame's own layout (rows bottom to top, no padding):
+  // the plug-in renders straight into it, which saves a frame-sized buffer and a copy.
+  const bool direct = window == out->rect() && target_->components == kOfxImageComponentRGBA &&
+                      target_->depth == kOfxBitDepthFloat;
+  if (direct) {
+    target_->data = reinterpret_cast<unsigned char*>(out->pixels.data());
+  } else {
+    target_->pixels.assign(
+        std::size_t(window.width()) * std::size_t(window.height()) *
+            std::size_t(componentCount(target_->components) * bytesPerComponent(target_->depth)),
+        0);
+    target_->data = target_->pixels.data();
+  }
   int strips = supportsTiles() ? std::max(1, std::min(tiles, window.height())) : 1;
   lastTiles_ = strips;
   for (int i = 0; i < strips && status.ok(); ++i) {
     status = renderStrip(time, stripOf(window, i, strips));
   }
+  if (!status.ok() && direct) {  // as without: a failed frame leaves nothing
+    std::fill(out->pixels.begin(), out->pixels.end(), 0.0f);
+  }
   if (status.ok()) {
-    unpackPixels(target_->pixels.data(), window, target_->components, target_->depth, out);
+    if (!direct) unpackPixels(target_->data, window, target_->components, target_->depth, out);
     if (target_->premultiplication == kOfxImageUnPreMultiplied) {
       for (int y = window.y1; y < window.y2; ++y) {
         for (int x = window.x1; x < window.x2; ++x) {
