@@ -5,6 +5,7 @@
 #include <string>
 
 #include "crackfx/parallel.h"
+#include "profile.h"
 #include "push_pull.h"
 
 namespace crackfx {
@@ -230,12 +231,22 @@ Status buildLayerTextures(const LayerInputs& in, Layers& l) {
   Image converted;  // only an RGB plate needs a converted copy
   if (in.plate->channels != 4) converted = toRgba(*in.plate);
   const Image& plate = in.plate->channels == 4 ? *in.plate : converted;
-  l.texture[kFrontLayer] = multiply(plate, l.matte[kFrontLayer], threads);
-  if (l.hasBack()) l.texture[kBackLayer] = backTexture(l, plate, in.backTexture, threads);
-  l.background = in.background
-                     ? toRgba(*in.background)
-                     : detail::pushPullFill(plate, backgroundWeight(l, true, threads), threads);
+  {
+    const profile::Scope timer("front texture");
+    l.texture[kFrontLayer] = multiply(plate, l.matte[kFrontLayer], threads);
+  }
+  if (l.hasBack()) {
+    const profile::Scope timer("back texture");
+    l.texture[kBackLayer] = backTexture(l, plate, in.backTexture, threads);
+  }
+  {
+    const profile::Scope timer("background");
+    l.background = in.background
+                       ? toRgba(*in.background)
+                       : detail::pushPullFill(plate, backgroundWeight(l, true, threads), threads);
+  }
   if (in.background != nullptr || !l.shadowMatte.empty()) {
+    const profile::Scope timer("painted background");
     l.paintedBackground = detail::pushPullFill(plate, backgroundWeight(l, false, threads), threads);
   }
   return Status::success();

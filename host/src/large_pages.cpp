@@ -6,6 +6,12 @@
 // is the standard behaviour: memory comes from malloc, so the standard operator delete (free)
 // releases it, and failures call the new-handler or throw std::bad_alloc. It lives in the
 // executable, so it serves every allocation of the process, the loaded plug-ins' included.
+//
+// For the same reason freed blocks stay with malloc for the next ones: by default each block of
+// more than 128 KiB to 32 MiB is a mapping of its own, returned to the kernel when freed, so the
+// next image of that size is faulted and zeroed again (measured: a third of the system time of
+// a 1080p frame).
+#include <malloc.h>
 #include <sys/mman.h>
 
 #include <cstdint>
@@ -24,6 +30,13 @@ void adviseHugePages(void* block, std::size_t size) {
   // Advice only: when the kernel has no huge pages the block keeps small ones.
   if (last > first) ::madvise(reinterpret_cast<void*>(first), last - first, MADV_HUGEPAGE);
 }
+
+// Before main(): every block from the heap, which keeps up to 1 GiB of freed memory.
+const bool kHeapTuned = [] {
+  ::mallopt(M_MMAP_MAX, 0);
+  ::mallopt(M_TRIM_THRESHOLD, 1 << 30);
+  return true;
+}();
 
 }  // namespace
 
