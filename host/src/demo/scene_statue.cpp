@@ -215,12 +215,13 @@ void drawStatue(Sketch& s) {
                     subtract(grow(p.cap, h), grow(p.capTop, -0.5 * kPartWidth))));
   s.backHalf(grow(whole, h));
 
-  // A 2.4 m sandstone statue: chunky pieces that grip (no bounce, high friction) so the pile
-  // stays near the plinth; the back half cracks a third of a second behind the front.
+  // A 2.4 m sandstone statue: pieces that grip (no bounce, high friction) and, as slabs 11 cm
+  // thick (thicker ones tumbled like dice and spread the pile across the frame), come to lie
+  // flat near the plinth; the back half cracks a third of a second behind the front.
   s.param("objectType", "Solid");
   s.impact(1, at(-0.02, 0.33), 0.2);
   s.cameraParams(kHorizon, kFloorY, 45.0, 2.4);
-  s.param("thickness", 0.05, 3);
+  s.param("thickness", 0.03, 3);
   s.param("backDepth", 0.3, 2);
   s.param("frontCellCount", "60");
   s.param("backCellCount", "24");
