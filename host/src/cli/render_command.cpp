@@ -2,6 +2,8 @@
 // frames to EXR files.
 #include <cstdio>
 #include <map>
+#include <thread>
+#include <vector>
 
 #include "cli/args.h"
 #include "cli/commands.h"
@@ -247,6 +249,8 @@ class RenderCommand {
 
   Status openClips(const host::Effect& descriptor,
                    std::map<std::string, std::shared_ptr<host::ClipSource>>* sources) {
+    std::vector<job::ClipFile> files;
+    Status spaceProblem = Status::success();  // reported after the clips before it are read
     for (const auto& clip : clips_) {
       host::Clip* ofxClip = descriptor.clip(clip.name);
       job::ClipFile file;
@@ -259,19 +263,32 @@ class RenderCommand {
           std::string known;
           for (const auto& name : colour_->colourSpaceNames())
             known += (known.empty() ? "" : ", ") + name;
-          return Status::error("--colorspace " + clip.name + "=" + space->second +
-                               ": no such colour space in the OpenColorIO config " +
-                               colour_->origin() + "; use one of: " + known);
+          spaceProblem = Status::error("--colorspace " + clip.name + "=" + space->second +
+                                       ": no such colour space in the OpenColorIO config " +
+                                       colour_->origin() + "; use one of: " + known);
+          break;
         }
         file.colourSpace = space->second;
       }
-      std::shared_ptr<host::ClipSource> source;
-      const job::profile::Scope timer("read clip " + clip.name);
-      Status status = job::openClipFile(*colour_, file, frames_.front(), &source);
-      if (!status.ok()) return status;
-      (*sources)[clip.name] = source;
+      files.push_back(file);
     }
-    return Status::success();
+    // The files at once (decoding is most of a render's start); the first failure in clip
+    // order is the one reported, as when they were read one by one.
+    std::vector<std::shared_ptr<host::ClipSource>> opened(files.size());
+    std::vector<Status> results(files.size(), Status::success());
+    std::vector<std::thread> readers;
+    for (std::size_t i = 0; i < files.size(); ++i) {
+      readers.emplace_back([&, i] {
+        const job::profile::Scope timer("read clip " + files[i].clip);
+        results[i] = job::openClipFile(*colour_, files[i], frames_.front(), &opened[i]);
+      });
+    }
+    for (auto& reader : readers) reader.join();
+    for (std::size_t i = 0; i < files.size(); ++i) {
+      if (!results[i].ok()) return results[i];
+      (*sources)[files[i].clip] = opened[i];
+    }
+    return spaceProblem;
   }
 
   Status projectFor(const std::map<std::string, std::shared_ptr<host::ClipSource>>& sources,

@@ -8,10 +8,10 @@
 #include <OpenEXR/ImfOutputFile.h>
 #include <OpenEXR/ImfStringAttribute.h>
 
-#include <algorithm>
 #include <exception>
 #include <set>
-#include <thread>
+
+#include "io/exr_threads.h"
 
 namespace crackfx::io {
 namespace {
@@ -91,9 +91,8 @@ Status writeTo(const std::string& temp, const std::vector<ExrChannel>& channels,
     frameBuffer.insert(channel.name,
                        Imf::Slice(type, base, sample, sample * std::size_t(first.width)));
   }
-  // Compression on every core: the bytes do not depend on it.
-  Imf::OutputFile file(temp.c_str(), header,
-                       int(std::max(1u, std::thread::hardware_concurrency())));
+  useEveryCoreForExr();
+  Imf::OutputFile file(temp.c_str(), header);
   file.setFrameBuffer(frameBuffer);
   file.writePixels(first.height);
   return Status::success();

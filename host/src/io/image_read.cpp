@@ -14,9 +14,9 @@
 #include <cstring>
 #include <exception>
 #include <memory>
-#include <thread>
 
 #include "io/colour.h"
+#include "io/exr_threads.h"
 #include "io/oiio_module.h"
 #include "job/profile.h"
 
@@ -139,9 +139,8 @@ Status decodeExr(const ReadRequest& request, DecodedImage* out, bool* handled) {
     return Status::success();
   }
   try {
-    // Decompression on every core (the samples do not depend on it).
-    Imf::InputFile file(request.path.c_str(),
-                        int(std::max(1u, std::thread::hardware_concurrency())));
+    useEveryCoreForExr();
+    Imf::InputFile file(request.path.c_str());
     const Imf::Header& header = file.header();
     std::vector<std::string> names;
     if (!plainExrChannels(header.channels(), &names)) return Status::success();
@@ -212,9 +211,8 @@ Status readPlainExr(const ColourConfig& colour, const ReadRequest& request, Read
   Image image;
   bool alpha = false, grey = false;
   try {
-    // Decompression on every core (the samples do not depend on it).
-    Imf::InputFile file(request.path.c_str(),
-                        int(std::max(1u, std::thread::hardware_concurrency())));
+    useEveryCoreForExr();
+    Imf::InputFile file(request.path.c_str());
     const Imf::Header& header = file.header();
     std::vector<std::string> names;
     if (!plainExrChannels(header.channels(), &names)) return Status::success();
