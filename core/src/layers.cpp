@@ -98,24 +98,63 @@ Image backFillWeight(const Image& backVisible, const Image& backMatte) {
   return w;
 }
 
-// BH texture: the plate where BH shows, the fill (or the given back texture) where FH hides it.
-// The fill's buffer becomes the texture in place: one full-size allocation.
-Image backTexture(const Layers& l, const Image& plate, const Image* given, int threads) {
+// out = plate x visible + fill x hidden per channel; `fillAt(i, fill)` gives pixel i's fill (4
+// floats) and is only asked where its value can show (see backTexture). `out` may be the fill.
+template <class FillAt>
+void combineBack(const Layers& l, const Image& plate, int threads, const FillAt& fillAt,
+                 Image& out) {
   const Image& front = l.matte[kFrontLayer];
   const Image& back = l.matte[kBackLayer];
-  Image out = given ? toRgba(*given)
-                    : detail::pushPullFill(plate, backFillWeight(l.backVisible, back), threads);
   detail::forRows(l.height, threads, [&](int y) {
     for (int x = 0; x < l.width; ++x) {
       const std::size_t i = std::size_t(y) * l.width + x;
       const float visible = l.backVisible.pixels[i];
       const float hidden = back.pixels[i] * front.pixels[i];
+      float shown[4];
+      bool needed = hidden != 0.0f;
       for (int c = 0; c < 4; ++c) {
-        float& o = out.pixels[i * 4 + c];
-        o = plate.pixels[i * 4 + c] * visible + o * hidden;
+        shown[c] = plate.pixels[i * 4 + c] * visible;
+        needed = needed || (shown[c] == 0.0f && std::signbit(shown[c]));
       }
+      float* o = &out.pixels[i * 4];
+      if (!needed) {
+        std::copy(shown, shown + 4, o);
+        continue;
+      }
+      float fill[4];
+      fillAt(i, fill);
+      for (int c = 0; c < 4; ++c) o[c] = shown[c] + fill[c] * hidden;
     }
   });
+}
+
+// BH texture: the plate where BH shows, the fill (or the given back texture) where FH hides it:
+// plate x visible + fill x hidden. Where FH hides nothing (hidden = 0, most of the frame) the sum
+// is plate x visible, the same bits whatever the fill (adding a zero changes no value but -0), so
+// the fill is only computed where it shows or where the sign of a zero depends on it.
+Image backTexture(const Layers& l, const Image& plate, const Image* given, int threads) {
+  const Image& back = l.matte[kBackLayer];
+  if (given != nullptr || (plate.width == 1 && plate.height == 1)) {
+    Image out = given ? toRgba(*given)
+                      : detail::pushPullFill(plate, backFillWeight(l.backVisible, back), threads);
+    combineBack(
+        l, plate, threads,
+        [&](std::size_t i, float* fill) {
+          std::copy(&out.pixels[i * 4], &out.pixels[i * 4] + 4, fill);
+        },
+        out);
+    return out;
+  }
+  const Image weight = backFillWeight(l.backVisible, back);
+  const Image above = detail::pushPullAbove(plate, weight, threads);
+  Image out(l.width, l.height, 4);
+  combineBack(
+      l, plate, threads,
+      [&](std::size_t i, float* fill) {
+        const int x = int(i % std::size_t(l.width)), y = int(i / std::size_t(l.width));
+        detail::pushPullPixel(plate, weight, above, x, y, fill);
+      },
+      out);
   return out;
 }
 

@@ -85,16 +85,11 @@ void forRows(int height, int threads, const std::function<void(int)>& row) {
   });
 }
 
-Image pushPullFill(const Image& colour, const Image& weight, int threads) {
+Image pushPullAbove(const Image& colour, const Image& weight, int threads) {
   assert(colour.width == weight.width && colour.height == weight.height);
   assert(colour.channels <= 8 && weight.channels == 1);
-  if (colour.empty()) return colour;
+  assert(colour.width > 1 || colour.height > 1);
   const int nc = colour.channels;
-  if (colour.width == 1 && colour.height == 1) {
-    Image out = colour;
-    for (float& c : out.pixels) c *= std::clamp(weight.pixels[0], 0.0f, 1.0f);
-    return out;
-  }
   std::vector<Level> levels;
   levels.push_back(pushDown(colour.width, colour.height, nc, threads, [&](int x, int y, float* c) {
     const float w = std::clamp(weight.at(x, y)[0], 0.0f, 1.0f);
@@ -115,17 +110,39 @@ Image pushPullFill(const Image& colour, const Image& weight, int threads) {
   for (float& c : top.colour.pixels) c = tw > 0 ? c / tw : 0.0f;
   for (int k = int(levels.size()) - 2; k >= 0; --k)
     pullUp(levels[k], levels[k + 1].colour, threads);
+  return std::move(levels.front().colour);
+}
+
+void pushPullPixel(const Image& colour, const Image& weight, const Image& above, int x, int y,
+                   float* out) {
+  const int nc = colour.channels;
+  const float* c = colour.at(x, y);
+  const float w = std::clamp(weight.at(x, y)[0], 0.0f, 1.0f);
+  if (w >= 1.0f) {
+    std::copy(c, c + nc, out);
+    return;
+  }
+  float up[8];
+  upsample(above, x, y, up);
+  for (int k = 0; k < nc; ++k) out[k] = c[k] * w + (1.0f - w) * up[k];
+}
+
+Image pushPullFill(const Image& colour, const Image& weight, int threads) {
+  assert(colour.width == weight.width && colour.height == weight.height);
+  assert(colour.channels <= 8 && weight.channels == 1);
+  if (colour.empty()) return colour;
+  if (colour.width == 1 && colour.height == 1) {
+    Image out = colour;
+    for (float& c : out.pixels) c *= std::clamp(weight.pixels[0], 0.0f, 1.0f);
+    return out;
+  }
+  const Image above = pushPullAbove(colour, weight, threads);
   // Full resolution, written once: known pixels keep their bits.
   Image out = colour;
-  const Image& above = levels.front().colour;
   forRows(colour.height, threads, [&](int y) {
-    float up[8];
     for (int x = 0; x < colour.width; ++x) {
-      const float w = std::clamp(weight.at(x, y)[0], 0.0f, 1.0f);
-      if (w >= 1.0f) continue;
-      upsample(above, x, y, up);
-      float* c = out.at(x, y);
-      for (int k = 0; k < nc; ++k) c[k] = c[k] * w + (1.0f - w) * up[k];
+      if (std::clamp(weight.at(x, y)[0], 0.0f, 1.0f) >= 1.0f) continue;
+      pushPullPixel(colour, weight, above, x, y, out.at(x, y));
     }
   });
   return out;

@@ -14,6 +14,13 @@ namespace crackfx::detail {
 // one fixed expression). Without any weight at all the result is all zero.
 Image pushPullFill(const Image& colour, const Image& weight, int threads);
 
+// The same fill one pixel at a time, for callers that need it at a few pixels only: `above` is
+// the completed pyramid level above full resolution (pushPullAbove; images larger than 1x1),
+// and pushPullPixel writes pixel (x, y) of pushPullFill's result, the same bits.
+Image pushPullAbove(const Image& colour, const Image& weight, int threads);
+void pushPullPixel(const Image& colour, const Image& weight, const Image& above, int x, int y,
+                   float* out);
+
 // Runs row(y) for every y in [0, height), rows in chunks on up to `threads` threads. For loops
 // whose rows write disjoint pixels: the result cannot depend on the thread count.
 void forRows(int height, int threads, const std::function<void(int)>& row);

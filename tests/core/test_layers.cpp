@@ -1,6 +1,8 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <limits>
 
 #include "crack_scenes.h"
@@ -37,6 +39,26 @@ TEST(PushPull, KeepsKnownPixelsAndFillsTheRestWithNearbyColours) {
   EXPECT_LT(f.at(12, 16)[0], 0.5f);
   EXPECT_GT(f.at(51, 16)[0], 0.5f);
   EXPECT_EQ(detail::pushPullFill(colour, weight, 4).pixels, f.pixels);
+}
+
+// One pixel at a time, the fill is pushPullFill's, bit for bit (odd sizes, partial weights).
+TEST(PushPull, OnePixelAtATimeIsTheWholeFill) {
+  Image colour(37, 23, 4), weight(37, 23, 1);
+  for (int y = 0; y < 23; ++y) {
+    for (int x = 0; x < 37; ++x) {
+      for (int c = 0; c < 4; ++c) colour.at(x, y)[c] = float((x * 13 + y * 7 + c * 5) % 17) / 9.0f;
+      weight.at(x, y)[0] = std::clamp(float((x * 3 + y * 11) % 23) / 10.0f - 0.6f, 0.0f, 1.0f);
+    }
+  }
+  const Image f = detail::pushPullFill(colour, weight, 2);
+  const Image above = detail::pushPullAbove(colour, weight, 2);
+  for (int y = 0; y < 23; ++y) {
+    for (int x = 0; x < 37; ++x) {
+      float px[4];
+      detail::pushPullPixel(colour, weight, above, x, y, px);
+      ASSERT_EQ(std::memcmp(px, f.at(x, y), sizeof px), 0) << x << "," << y;
+    }
+  }
 }
 
 struct Bowl {
@@ -81,6 +103,38 @@ TEST(Layers, FrontTextureIsPlateTimesMatteAndBackFillsTheHiddenPart) {
   const float* hidden = l.texture[kBackLayer].at(48, 20);
   EXPECT_GT(hidden[0], 0.5f);
   EXPECT_LT(hidden[2], 0.3f);
+}
+
+// The back texture is plate x visible + fill x hidden with the whole fill, bit for bit, though
+// the fill is only computed where it can show; negative plate values make -0 products, whose
+// sign the fill decides.
+TEST(Layers, BackTextureIsTheFormulaWithTheWholeFill) {
+  Bowl b = bowl();
+  for (int y = 0; y < b.plate.height; ++y) {
+    for (int x = 0; x < b.plate.width; x += 3) b.plate.at(x, y)[1] = -b.plate.at(x, y)[1] - 0.01f;
+  }
+  Layers l;
+  ASSERT_TRUE(buildLayers(b.inputs(), l).ok());
+  Image weight(l.width, l.height, 1);
+  for (std::size_t i = 0; i < weight.pixels.size(); ++i) {
+    weight.pixels[i] = std::clamp((l.backVisible.pixels[i] - 0.9f) * 10.0f, 0.0f, 1.0f);
+  }
+  const Image fill = detail::pushPullFill(b.plate, weight, 1);
+  int negativeZeros = 0;
+  for (int y = 0; y < l.height; ++y) {
+    for (int x = 0; x < l.width; ++x) {
+      const float visible = l.backVisible.at(x, y)[0];
+      const float hidden = l.matte[kBackLayer].at(x, y)[0] * l.matte[kFrontLayer].at(x, y)[0];
+      for (int c = 0; c < 4; ++c) {
+        const float shown = b.plate.at(x, y)[c] * visible;
+        const float expected = shown + fill.at(x, y)[c] * hidden;
+        negativeZeros += shown == 0.0f && std::signbit(shown);
+        ASSERT_EQ(std::memcmp(&expected, l.texture[kBackLayer].at(x, y) + c, sizeof expected), 0)
+            << x << "," << y << " channel " << c;
+      }
+    }
+  }
+  EXPECT_GT(negativeZeros, 0);  // the sign case is exercised
 }
 
 TEST(Layers, BackgroundFillsTheObjectFromOutside) {
