@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <string>
+#include <vector>
 
 #include "crackfx/parallel.h"
 #include "profile.h"
@@ -172,13 +173,17 @@ Image backgroundWeight(const Layers& l, bool withShadow, int threads) {
     return v;
   };
   Image known(l.width, l.height, 1);
+  // The 3x3 maximum as a column maximum then a row maximum: the same value (the mattes are
+  // finite, and a sign of zero does not change (1 - v)^2).
   detail::forRows(l.height, threads, [&](int y) {
+    std::vector<float> column(std::size_t(l.width), 0.0f);
+    for (int sy = std::max(0, y - 1); sy <= std::min(l.height - 1, y + 1); ++sy) {
+      for (int x = 0; x < l.width; ++x) column[x] = std::max(column[x], coverage(x, sy));
+    }
     for (int x = 0; x < l.width; ++x) {
       float v = 0;
-      for (int sy = std::max(0, y - 1); sy <= std::min(l.height - 1, y + 1); ++sy) {
-        for (int sx = std::max(0, x - 1); sx <= std::min(l.width - 1, x + 1); ++sx) {
-          v = std::max(v, coverage(sx, sy));
-        }
+      for (int sx = std::max(0, x - 1); sx <= std::min(l.width - 1, x + 1); ++sx) {
+        v = std::max(v, column[sx]);
       }
       known.at(x, y)[0] = (1.0f - v) * (1.0f - v);
     }
