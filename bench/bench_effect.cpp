@@ -4,8 +4,9 @@
 // seven outputs at once, Beauty with motion blur, a crack-phase frame; the frame's stages timed
 // one by one as renderFrame runs them (scene and cracks from the cache, the cracked textures,
 // the poses, preparing the posed scene, ray tracing and shading); the plug-in's per-frame key
-// (the inputs' content hash); and the cost of all outputs against Beauty alone as a CPU-time
-// ratio within each iteration, so that a busy machine slows both alike.
+// (the inputs' content hash); the layers and their textures built cold; and the cost of all
+// outputs against Beauty alone as a CPU-time ratio within each iteration, so that a busy machine
+// slows both alike.
 //
 // The first frame of a timeline simulates up to its time (~0.7 s of one core for 300 pieces to
 // rest): every benchmark renders once before timing.
@@ -16,6 +17,7 @@
 
 #include "../tests/core/crack_scenes.h"
 #include "crackfx/effect.h"
+#include "crackfx/layers.h"
 #include "crackfx/render.h"
 #include "scene.h"
 
@@ -187,6 +189,22 @@ void BM_HashInputs(benchmark::State& state) {
   for (auto _ : state) benchmark::DoNotOptimize(hashInputs(in, int(state.range(0))));
 }
 
+// The layers of the bench's plates with their textures (front, back with its fill, clean
+// background), as the first fracture frame of a process builds them. Argument: threads.
+void BM_LayerTextures(benchmark::State& state) {
+  const Bench& b = bench();
+  LayerInputs in;
+  in.plate = &b.plates.plate;
+  in.frontMatte = &b.plates.front;
+  in.backMatte = &b.plates.back;
+  in.threads = int(state.range(0));
+  for (auto _ : state) {
+    Layers layers;
+    if (!buildLayers(in, layers)) std::abort();
+    benchmark::DoNotOptimize(layers.background.pixels.data());
+  }
+}
+
 // All seven outputs at once against Beauty alone, alternately in each iteration, by process
 // CPU time. Argument: threads.
 void BM_AllOutputsCost(benchmark::State& state) {
@@ -216,6 +234,7 @@ BENCHMARK(BM_EffectFrame)
     ->MeasureProcessCPUTime();
 BENCHMARK(BM_FrameStages)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_HashInputs)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_LayerTextures)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_AllOutputsCost)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 }  // namespace
