@@ -321,9 +321,11 @@ void drawHouse(Sketch& s) {
   s.param("backSeed", "12");
   s.crackParams(1.1, 0.02);
   s.backAfterDelay(0.25);
-  // Spin topples the walls of pieces, which would otherwise stand as stacks.
-  s.physicsParams({0.3, 2.5, 0.6, 0.25, 0.05, 0.1, 0.3});
-  s.param("releaseSeed", "6");  // of those tried, the pile that settles soonest
+  // Pieces collide as their true (convex-part) shapes and no longer push apart at release, so
+  // spin alone leaves walls and columns standing edge on edge: a burst twice the default
+  // throws them off each other and the house comes down to a low pile (all at rest by frame 82).
+  s.physicsParams({0.6, 2.5, 0.6, 0.25, 0.05, 0.1, 0.3});
+  s.param("releaseSeed", "8");  // of those tried, the lowest pile
   s.scene.keyFrames = {0, 8, 14, 22, 26, 30, 38, 56, 108};
 }
 

@@ -2,7 +2,7 @@
 #   crackfx demo house --size 320x180 --frames 18,34,108 --out OUT --quiet
 # frame 18: both halves cracking, the front's lines older and wider (2D crack phase);
 # frame 34: seven frames after the release, the walls collapsing (3D);
-# frame 108: the pile (at this size a few pieces are still settling; at 960x540 all rest).
+# frame 108: the low pile, every piece at rest (by frame 96 at this size, from 82 at 960x540).
 set(CASE_SCENE house)
 set(CASE_ARGS --size 320x180)
 set(CASE_FRAMES 18 34 108)
