@@ -8,10 +8,10 @@
 #include <exception>
 #include <string>
 
+#include "crackfx/profile.h"
 #include "crackfx/rng.h"
 #include "fracture_phase.h"
 #include "number_text.h"
-#include "profile.h"
 #include "scene.h"
 #include "views.h"
 

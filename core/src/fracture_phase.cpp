@@ -7,10 +7,10 @@
 #include <memory>
 #include <mutex>
 
+#include "crackfx/profile.h"
 #include "crackfx/render.h"
 #include "crackfx/rng.h"
 #include "painted_shadow.h"
-#include "profile.h"
 
 namespace crackfx::fracture {
 namespace {

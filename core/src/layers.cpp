@@ -6,7 +6,7 @@
 #include <vector>
 
 #include "crackfx/parallel.h"
-#include "profile.h"
+#include "crackfx/profile.h"
 #include "push_pull.h"
 
 namespace crackfx {

@@ -1,10 +1,11 @@
-#include "profile.h"
+#include "crackfx/profile.h"
 
 #include <time.h>
 
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <utility>
 
 namespace crackfx::profile {
 namespace {
@@ -25,19 +26,37 @@ bool enabled() {
   return on;
 }
 
-Scope::Scope(const char* name) : name_(name) {
+double cpuSeconds() {
+  return seconds(CLOCK_PROCESS_CPUTIME_ID);
+}
+
+void report(const char* area, const std::string& name, double wallSeconds, double cpu) {
   if (!enabled()) return;
+  // One fprintf per line: lines of concurrent scopes do not interleave.
+  std::fprintf(stderr, "crackfx-profile: %s: %-22s wall %8.1f ms  cpu %8.1f ms\n", area,
+               name.c_str(), 1e3 * wallSeconds, 1e3 * cpu);
+}
+
+Scope::Scope(const char* name, const char* area) : area_(area) {
+  if (!enabled()) return;
+  name_ = name;
+  start();
+}
+
+Scope::Scope(std::string name, const char* area) : area_(area) {
+  if (!enabled()) return;
+  name_ = std::move(name);
+  start();
+}
+
+void Scope::start() {
   wall_ = seconds(CLOCK_MONOTONIC);
-  cpu_ = seconds(CLOCK_PROCESS_CPUTIME_ID);
+  cpu_ = cpuSeconds();
 }
 
 Scope::~Scope() {
   if (!enabled()) return;
-  const double wall = seconds(CLOCK_MONOTONIC) - wall_;
-  const double cpu = seconds(CLOCK_PROCESS_CPUTIME_ID) - cpu_;
-  // One fprintf per line: lines of concurrent scopes do not interleave.
-  std::fprintf(stderr, "crackfx-profile: core: %-22s wall %8.1f ms  cpu %8.1f ms\n", name_,
-               1e3 * wall, 1e3 * cpu);
+  report(area_, name_, seconds(CLOCK_MONOTONIC) - wall_, cpuSeconds() - cpu_);
 }
 
 }  // namespace crackfx::profile

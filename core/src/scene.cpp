@@ -13,8 +13,8 @@
 
 #include "crackfx/contours.h"
 #include "crackfx/parallel.h"
+#include "crackfx/profile.h"
 #include "crackfx/rng.h"
-#include "profile.h"
 #include "push_pull.h"
 #include "raster.h"
 

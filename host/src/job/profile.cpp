@@ -3,9 +3,7 @@
 #include <time.h>
 #include <unistd.h>
 
-#include <cstdio>
 #include <cstdlib>
-#include <cstring>
 #include <fstream>
 #include <sstream>
 
@@ -16,12 +14,6 @@ double seconds(clockid_t clock) {
   timespec ts{};
   clock_gettime(clock, &ts);
   return double(ts.tv_sec) + 1e-9 * double(ts.tv_nsec);
-}
-
-void print(const std::string& name, double wall, double cpu) {
-  // One fprintf per line: lines of concurrent scopes do not interleave.
-  std::fprintf(stderr, "crackfx-profile: host: %-22s wall %8.1f ms  cpu %8.1f ms\n", name.c_str(),
-               1e3 * wall, 1e3 * cpu);
 }
 
 // Seconds since boot at which this process started (/proc/self/stat field 22, in clock ticks);
@@ -41,32 +33,13 @@ double processStart() {
 
 }  // namespace
 
-bool enabled() {
-  static const bool on = [] {
-    const char* v = std::getenv("CRACKFX_PROFILE");
-    return v != nullptr && *v != '\0' && std::strcmp(v, "0") != 0;
-  }();
-  return on;
-}
-
-Scope::Scope(std::string name) {
-  if (!enabled()) return;
-  name_ = std::move(name);
-  wall_ = seconds(CLOCK_MONOTONIC);
-  cpu_ = seconds(CLOCK_PROCESS_CPUTIME_ID);
-}
-
-Scope::~Scope() {
-  if (!enabled()) return;
-  print(name_, seconds(CLOCK_MONOTONIC) - wall_, seconds(CLOCK_PROCESS_CPUTIME_ID) - cpu_);
-}
-
 void reportSinceProcessStart(const char* name) {
   if (!enabled()) return;
   const double start = processStart();
   if (start < 0) return;
   // The start time is in clock ticks (10 ms) of CLOCK_BOOTTIME.
-  print(name, seconds(CLOCK_BOOTTIME) - start, seconds(CLOCK_PROCESS_CPUTIME_ID));
+  crackfx::profile::report("host", name, seconds(CLOCK_BOOTTIME) - start,
+                           crackfx::profile::cpuSeconds());
 }
 
 }  // namespace crackfx::job::profile

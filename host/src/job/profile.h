@@ -1,26 +1,21 @@
-// Host stage timings, the counterpart of the effect's (core/src/profile.h): with CRACKFX_PROFILE=1
-// in the environment each measured stage prints one line to stderr ("crackfx-profile: host: NAME
-// wall W ms cpu C ms"), CPU time being the whole process's (all threads), so that a frame's whole
-// run is accounted for. Without the variable a scope costs one load; nothing else depends on it.
+// The host's stage timings, in the effect's format (crackfx/profile.h) and area "host", so that
+// with CRACKFX_PROFILE=1 a frame's whole run is accounted for: start-up, plug-in load, each
+// clip's decode and conversion, the render, the EXR write.
 #pragma once
 
 #include <string>
+#include <utility>
+
+#include "crackfx/profile.h"
 
 namespace crackfx::job::profile {
 
-bool enabled();
+using crackfx::profile::enabled;
 
 // Times its own lifetime.
-class Scope {
+class Scope : public crackfx::profile::Scope {
  public:
-  explicit Scope(std::string name);
-  ~Scope();
-  Scope(const Scope&) = delete;
-  Scope& operator=(const Scope&) = delete;
-
- private:
-  std::string name_;
-  double wall_ = 0, cpu_ = 0;  // seconds at the start (only when enabled)
+  explicit Scope(std::string name) : crackfx::profile::Scope(std::move(name), "host") {}
 };
 
 // The time from the start of the process to now (loading the program and its shared libraries),
