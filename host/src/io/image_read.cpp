@@ -14,6 +14,7 @@
 #include <cstring>
 #include <exception>
 #include <memory>
+#include <optional>
 
 #include "io/colour.h"
 #include "io/exr_threads.h"
@@ -130,21 +131,27 @@ bool plainExrChannels(const Imf::ChannelList& list, std::vector<std::string>* na
   return !names->empty();
 }
 
+// An ordinary EXR (single part, not deep, plain channels) opened in `file`, its channels in
+// `names`; false for any other file, which the general path reads. Throws what OpenEXR throws.
+bool openPlainExr(const std::string& path, std::optional<Imf::InputFile>& file,
+                  std::vector<std::string>& names) {
+  bool tiled = false, deep = false, multiPart = false;
+  if (!Imf::isOpenExrFile(path.c_str(), tiled, deep, multiPart) || deep || multiPart) return false;
+  useEveryCoreForExr();
+  file.emplace(path.c_str());
+  return plainExrChannels(file->header().channels(), &names);
+}
+
 // An ordinary single-part EXR with OpenEXR's own reader (the same samples as OpenImageIO's:
 // half and float to float are exact); `*handled` false leaves the file to OpenImageIO.
 Status decodeExr(const ReadRequest& request, DecodedImage* out, bool* handled) {
   *handled = false;
-  bool tiled = false, deep = false, multiPart = false;
-  if (!Imf::isOpenExrFile(request.path.c_str(), tiled, deep, multiPart) || deep || multiPart) {
-    return Status::success();
-  }
   try {
-    useEveryCoreForExr();
-    Imf::InputFile file(request.path.c_str());
-    const Imf::Header& header = file.header();
+    std::optional<Imf::InputFile> file;
     std::vector<std::string> names;
-    if (!plainExrChannels(header.channels(), &names)) return Status::success();
+    if (!openPlainExr(request.path, file, names)) return Status::success();
     *handled = true;
+    const Imf::Header& header = file->header();
     const Imath::Box2i& data = header.dataWindow();
     const Imath::Box2i& display = header.displayWindow();
     out->width = data.max.x - data.min.x + 1;
@@ -175,9 +182,9 @@ Status decodeExr(const ReadRequest& request, DecodedImage* out, bool* handled) {
       frameBuffer.insert(names[c],
                          Imf::Slice(Imf::FLOAT, origin + c * sizeof(float), xStride, yStride));
     }
-    file.setFrameBuffer(frameBuffer);
-    if (!file.isComplete()) return truncated(request, "some pixels are missing");
-    file.readPixels(data.min.y, data.max.y);
+    file->setFrameBuffer(frameBuffer);
+    if (!file->isComplete()) return truncated(request, "some pixels are missing");
+    file->readPixels(data.min.y, data.max.y);
   } catch (const std::exception& e) {
     *handled = true;
     return truncated(request, e.what());
@@ -203,19 +210,14 @@ Status readPlainExr(const ColourConfig& colour, const ReadRequest& request, Read
   const std::string space = request.colourSpace.empty()
                                 ? defaultColourSpace("openexr", true, request.matte)
                                 : request.colourSpace;
-  bool tiled = false, deep = false, multiPart = false;
-  if (!colour.isNoOp(space) || !Imf::isOpenExrFile(request.path.c_str(), tiled, deep, multiPart) ||
-      deep || multiPart) {
-    return Status::success();
-  }
+  if (!colour.isNoOp(space)) return Status::success();
   Image image;
   bool alpha = false, grey = false;
   try {
-    useEveryCoreForExr();
-    Imf::InputFile file(request.path.c_str());
-    const Imf::Header& header = file.header();
+    std::optional<Imf::InputFile> file;
     std::vector<std::string> names;
-    if (!plainExrChannels(header.channels(), &names)) return Status::success();
+    if (!openPlainExr(request.path, file, names)) return Status::success();
+    const Imf::Header& header = file->header();
     const Imath::Box2i& data = header.dataWindow();
     if (!(data == header.displayWindow())) return Status::success();
     const bool rgb = names.size() >= 3;
@@ -244,9 +246,9 @@ Status readPlainExr(const ColourConfig& colour, const ReadRequest& request, Read
       frameBuffer.insert(name,
                          Imf::Slice(Imf::FLOAT, origin + slot * sizeof(float), xStride, yStride));
     }
-    file.setFrameBuffer(frameBuffer);
-    if (!file.isComplete()) return truncated(request, "some pixels are missing");
-    file.readPixels(data.min.y, data.max.y);
+    file->setFrameBuffer(frameBuffer);
+    if (!file->isComplete()) return truncated(request, "some pixels are missing");
+    file->readPixels(data.min.y, data.max.y);
     // The first non-finite sample in file order (rows top first), named as the general path.
     const int colourSlots = rgb ? 3 : grey ? 1 : 0;
     for (int fy = 0; fy < height; ++fy) {
