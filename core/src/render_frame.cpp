@@ -251,10 +251,48 @@ std::vector<int> groupTriangles(const Fragment& f, std::vector<int>& groupFirstT
   return group;
 }
 
-// Outline of each side and back group: the edges used by exactly one of its triangles.
+// Side faces meeting at less than this angle are one smooth surface: no ink between them. A
+// cell's corners turn by more; the many short edges of a traced curve (a bowl's rim, a ring)
+// turn by less, and inked they would stripe the side like a barcode.
+constexpr double kCreaseDegrees = 30.0;
+
+// The welded edges (low, high) between two side triangles of different groups that meet at
+// less than kCreaseDegrees, sorted.
+std::vector<std::array<int, 2>> smoothSideEdges(const Fragment& f, const std::vector<int>& weld,
+                                                const std::vector<int>& group) {
+  std::vector<std::array<int, 3>> uses;  // (low vertex, high vertex, triangle)
+  for (std::size_t t = 0; t < f.triangles.size(); ++t) {
+    if (f.faceKinds[t] == kFaceFront) continue;
+    for (int k = 0; k < 3; ++k) {
+      const int a = weld[f.triangles[t][k]], b = weld[f.triangles[t][(k + 1) % 3]];
+      if (a != b) uses.push_back({std::min(a, b), std::max(a, b), int(t)});
+    }
+  }
+  std::sort(uses.begin(), uses.end());
+  const double minCos = std::cos(kCreaseDegrees * 3.14159265358979323846 / 180.0);
+  std::vector<std::array<int, 2>> smooth;
+  for (std::size_t i = 0; i < uses.size();) {
+    std::size_t j = i;
+    while (j < uses.size() && uses[j][0] == uses[i][0] && uses[j][1] == uses[i][1]) ++j;
+    if (j - i == 2) {
+      const int t0 = uses[i][2], t1 = uses[i + 1][2];
+      if (f.faceKinds[t0] == kFaceSide && f.faceKinds[t1] == kFaceSide && group[t0] != group[t1] &&
+          dot(triangleNormal(f.vertices, f.triangles[t0]),
+              triangleNormal(f.vertices, f.triangles[t1])) >= minCos) {
+        smooth.push_back({uses[i][0], uses[i][1]});
+      }
+    }
+    i = j;
+  }
+  return smooth;
+}
+
+// Outline of each side and back group: the edges used by exactly one of its triangles, but for
+// the smooth joints between sides.
 void outlineEdges(const Fragment& f, const std::vector<int>& weld, const std::vector<int>& group,
                   int groupCount, int vertexBase, int groupBase, std::vector<FaceGroup>& groups,
                   std::vector<Edge>& edges) {
+  const std::vector<std::array<int, 2>> smooth = smoothSideEdges(f, weld, group);
   std::vector<std::array<int, 3>> all;  // (group, low vertex, high vertex)
   for (std::size_t t = 0; t < f.triangles.size(); ++t) {
     if (f.faceKinds[t] == kFaceFront) continue;
@@ -271,7 +309,10 @@ void outlineEdges(const Fragment& f, const std::vector<int>& weld, const std::ve
     for (; i < all.size() && all[i][0] == g;) {
       std::size_t j = i;
       while (j < all.size() && all[j] == all[i]) ++j;
-      if (j - i == 1) edges.push_back({vertexBase + all[i][1], vertexBase + all[i][2]});
+      const std::array<int, 2> key{all[i][1], all[i][2]};
+      if (j - i == 1 && !std::binary_search(smooth.begin(), smooth.end(), key)) {
+        edges.push_back({vertexBase + all[i][1], vertexBase + all[i][2]});
+      }
       i = j;
     }
     fg.edgeEnd = int(edges.size());

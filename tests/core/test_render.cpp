@@ -260,6 +260,27 @@ TEST(Render, EdgeOnSidesAreNotTraced) {
   EXPECT_EQ(frame->at.triangleGroup.size(), f.triangles.size());
 }
 
+// Ink runs along a piece's corners, not between the many short sides of a traced curve: a
+// 6-sided slab (corners of 60 degrees) is outlined on every side edge, a 48-sided one (7.5
+// degrees) only along its front and back rims.
+TEST(Render, SidesAreOutlinedAtCornersNotAlongCurves) {
+  auto edgeCount = [](int sides) {
+    Scene scene;
+    scene.fragments.push_back(render::extrudeOutline(
+        scene.camera, render::regularPolygon({80, 60}, 30, sides), 4.0, 0.2, 0, 0));
+    scene.texture[0] = flat(kW, kH, 1, 0, 0);
+    scene.background = flat(kW, kH, 0, 0, 1);
+    std::shared_ptr<const FractureFrame> frame;
+    EXPECT_TRUE(
+        prepareFractureFrame(scene.view(), restPoses(scene.fragments), scene.settings, frame).ok());
+    return frame ? frame->at.edges.size() : std::size_t(0);
+  };
+  // The back face's rim, plus each side quad's front and back edges and, at corners, its two
+  // edges along the camera rays.
+  EXPECT_EQ(edgeCount(6), std::size_t(6 + 6 * 4));
+  EXPECT_EQ(edgeCount(48), std::size_t(48 + 48 * 2));
+}
+
 TEST(Render, FragmentsOutOfViewLeaveTheBackground) {
   Scene scene;
   scene.texture[0] = flat(kW, kH, 1, 0, 0);
