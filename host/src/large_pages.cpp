@@ -3,8 +3,9 @@
 // the page faults and their zeroing cost more than the effect's own work (the measured frame
 // spends a third of its time in the kernel). With THP in "madvise" mode (Debian's default) a
 // block is only given huge pages when asked for them, before its first touch. Everything else
-// is the standard behaviour: memory comes from malloc, so the standard operator delete (free)
-// releases it, and failures call the new-handler or throw std::bad_alloc. It lives in the
+// is the standard behaviour: memory comes from malloc and goes back with free (the deletes are
+// defined here too, so that a checker such as AddressSanitizer sees matching pairs), and
+// failures call the new-handler or throw std::bad_alloc. It lives in the
 // executable, so it serves every allocation of the process, the loaded plug-ins' included.
 //
 // For the same reason freed blocks stay with malloc for the next ones: by default each block of
@@ -55,4 +56,40 @@ void* operator new(std::size_t size) {
 
 void* operator new[](std::size_t size) {
   return ::operator new(size);
+}
+
+void* operator new(std::size_t size, const std::nothrow_t&) noexcept {
+  try {
+    return ::operator new(size);
+  } catch (...) {
+    return nullptr;
+  }
+}
+
+void* operator new[](std::size_t size, const std::nothrow_t&) noexcept {
+  return ::operator new(size, std::nothrow);
+}
+
+void operator delete(void* block) noexcept {
+  std::free(block);
+}
+
+void operator delete[](void* block) noexcept {
+  std::free(block);
+}
+
+void operator delete(void* block, std::size_t) noexcept {
+  std::free(block);
+}
+
+void operator delete[](void* block, std::size_t) noexcept {
+  std::free(block);
+}
+
+void operator delete(void* block, const std::nothrow_t&) noexcept {
+  std::free(block);
+}
+
+void operator delete[](void* block, const std::nothrow_t&) noexcept {
+  std::free(block);
 }
