@@ -9,12 +9,6 @@ namespace crackfx::ofx {
 
 namespace {
 
-std::uint64_t bitsOf(double v) {
-  std::uint64_t b;
-  std::memcpy(&b, &v, sizeof b);
-  return b;
-}
-
 void copyWindow(const ImageView& from, const PixelRect& window, const ImageView& to) {
   for (int y = window.y1; y < window.y2; ++y) {
     std::memcpy(to.at(window.x1, y), from.at(window.x1, y),
@@ -61,9 +55,10 @@ bool OutputCache::serve(std::uint64_t key, OutputLayer output, const PixelRect& 
   return true;
 }
 
-Status OutputCache::renderCombined(std::uint64_t key, const EffectInputs& inputs,
-                                   const EffectParams& params, const FrameRequest& request,
-                                   const ImageView& out, Diagnostics* diagnostics) {
+Status OutputCache::renderCombined(std::uint64_t key, OutputLayer alreadyServed,
+                                   const EffectInputs& inputs, const EffectParams& params,
+                                   const FrameRequest& request, const ImageView& out,
+                                   Diagnostics* diagnostics) {
   const PixelRect window = request.window.intersect(out.bounds);
   Frame f;
   f.key = key;
@@ -82,6 +77,7 @@ Status OutputCache::renderCombined(std::uint64_t key, const EffectInputs& inputs
   copyWindow(views.layer[wanted], window, out);
   replay(warnings.warnings, diagnostics);
   f.served[wanted] = true;
+  f.served[static_cast<std::size_t>(alreadyServed)] = true;  // rendered alone before
   f.warnings = std::move(warnings.warnings);
   std::lock_guard<std::mutex> lock(mutex_);
   frame_ = std::move(f);
@@ -97,11 +93,13 @@ Status OutputCache::render(std::uint64_t key, const EffectInputs& inputs,
     return renderFrame(inputs, params, request, out, diagnostics);
   }
   bool combine = false;
+  OutputLayer alreadyServed = params.output;
   {
     std::lock_guard<std::mutex> lock(mutex_);
     if (serve(key, params.output, window, out, diagnostics)) return Status::success();
     // The same frame again, with another output: the host is going through the outputs.
     combine = frame_.valid && !frame_.combined && frame_.key == key && frame_.last != params.output;
+    alreadyServed = frame_.last;
     if (!combine) {
       frame_ = Frame();
       frame_.key = key;
@@ -110,7 +108,9 @@ Status OutputCache::render(std::uint64_t key, const EffectInputs& inputs,
       ++counts_.single;
     }
   }
-  if (combine) return renderCombined(key, inputs, params, request, out, diagnostics);
+  if (combine) {
+    return renderCombined(key, alreadyServed, inputs, params, request, out, diagnostics);
+  }
   return renderFrame(inputs, params, request, out, diagnostics);
 }
 

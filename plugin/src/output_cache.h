@@ -62,9 +62,10 @@ class OutputCache {
   };
   bool serve(std::uint64_t key, OutputLayer output, const PixelRect& window, const ImageView& out,
              Diagnostics* diagnostics);
-  Status renderCombined(std::uint64_t key, const EffectInputs& inputs, const EffectParams& params,
-                        const FrameRequest& request, const ImageView& out,
-                        Diagnostics* diagnostics);
+  // `alreadyServed`: the output the frame was first rendered alone for.
+  Status renderCombined(std::uint64_t key, OutputLayer alreadyServed, const EffectInputs& inputs,
+                        const EffectParams& params, const FrameRequest& request,
+                        const ImageView& out, Diagnostics* diagnostics);
 
   mutable std::mutex mutex_;
   Frame frame_;
