@@ -22,9 +22,7 @@ namespace {
 constexpr int kWidth = 1920, kHeight = 1080;
 
 RenderSettings withShadows(bool on) {
-  RenderSettings s = defaultRenderSettings();
-  s.light.shadowDarkness = on ? 0.5 : 0.0;
-  return s;
+  return render::settingsWithShadows(on ? 0.5 : 0.0);
 }
 
 struct BenchScene {
@@ -204,20 +202,15 @@ BENCHMARK(BM_PrepareFrame)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->UseRe
 BENCHMARK(BM_BvhBuild)->Unit(benchmark::kMillisecond)->UseRealTime();
 // CPU columns are the whole process's CPU time: on a busy machine real time with 2 threads says
 // how much of the second core was free, CPU time how much work a frame is.
-BENCHMARK(BM_TraceCentres)
-    ->Args({1, 0})
-    ->Args({1, 1})
-    ->Args({2, 1})
-    ->Unit(benchmark::kMillisecond)
-    ->UseRealTime()
-    ->MeasureProcessCPUTime();
-BENCHMARK(BM_ShadeWindow)
-    ->Args({1, 0})
-    ->Args({1, 1})
-    ->Args({2, 1})
-    ->Unit(benchmark::kMillisecond)
-    ->UseRealTime()
-    ->MeasureProcessCPUTime();
+void cpuTimed(benchmark::internal::Benchmark* b) {
+  b->Unit(benchmark::kMillisecond)->UseRealTime()->MeasureProcessCPUTime();
+}
+// (threads, shadows): one thread without and with shadows, two threads with.
+void passArgs(benchmark::internal::Benchmark* b) {
+  cpuTimed(b->Args({1, 0})->Args({1, 1})->Args({2, 1}));
+}
+BENCHMARK(BM_TraceCentres)->Apply(passArgs);
+BENCHMARK(BM_ShadeWindow)->Apply(passArgs);
 BENCHMARK(BM_WholeFrame)
     ->Args({1, 0})
     ->Args({1, 1})
@@ -225,9 +218,7 @@ BENCHMARK(BM_WholeFrame)
     ->Args({2, 0})
     ->Args({2, 1})
     ->Args({2, 2})
-    ->Unit(benchmark::kMillisecond)
-    ->UseRealTime()
-    ->MeasureProcessCPUTime();
+    ->Apply(cpuTimed);
 BENCHMARK(BM_ShadowCost)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 }  // namespace

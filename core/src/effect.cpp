@@ -282,6 +282,15 @@ EffectParams defaultEffectParams(int frameWidth, int frameHeight) {
   return p;
 }
 
+namespace {
+
+Status checkOutput(OutputLayer output) {
+  if (int(output) >= 0 && int(output) < kOutputLayerCount) return Status::success();
+  return Status::error("Output is not one of the effect's outputs: pick one from the list");
+}
+
+}  // namespace
+
 Status validate(const EffectParams& p) {
   if (Status s = validate(p.contours); !s) return s;
   for (int l = 0; l < kLayerCount; ++l) {
@@ -297,9 +306,7 @@ Status validate(const EffectParams& p) {
   if (Status s = validate(p.render); !s) return s;
   if (Status s = validate(p.shadows); !s) return s;
   if (Status s = validate(p.motionBlur); !s) return s;
-  if (!(p.output >= OutputLayer::Beauty && p.output <= OutputLayer::Motion)) {
-    return Status::error("Output is not one of the effect's outputs: pick one from the list");
-  }
+  if (Status s = checkOutput(p.output); !s) return s;
   return Status::success();
 }
 
@@ -322,9 +329,7 @@ Status renderFrame(const EffectInputs& inputs, const EffectParams& params,
   if (out.data == nullptr || out.channels != 4) {
     return Status::error("the output image is missing or not RGBA");
   }
-  if (!(params.output >= OutputLayer::Beauty && params.output <= OutputLayer::Motion)) {
-    return Status::error("Output is not one of the effect's outputs: pick one from the list");
-  }
+  if (Status s = checkOutput(params.output); !s) return s;
   FrameOutputs outputs;
   outputs[params.output] = out;
   return renderFrameOutputs(inputs, params, request, outputs, diagnostics);
@@ -337,9 +342,7 @@ std::uint64_t hashInputs(const EffectInputs& in, int threads) {
        {in.source, in.frontMatte, in.backMatte, in.backTexture, in.background, in.shadowMatte}) {
     h = mix64(h ^ scene::hashInput(image, threads));
   }
-  std::uint64_t scale;
-  std::memcpy(&scale, &in.renderScale, sizeof scale);
-  return mix64(h ^ scale);
+  return mix64(h ^ bitsOf(in.renderScale));
 }
 
 const char* outputLayerName(OutputLayer layer) {

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstring>
 #include <list>
 #include <memory>
 #include <mutex>
@@ -19,16 +18,10 @@ namespace {
 // identity): the cells (scene key), the camera set-up and the thickness parameters.
 std::uint64_t fragmentsKey(const scene::Scene& sc, const EffectParams& p) {
   std::uint64_t h = hashKey(sc.key, 0xf7a9, 1);
-  auto mix = [&h](double v) {
-    std::uint64_t bits;
-    static_assert(sizeof(bits) == sizeof(v));
-    std::memcpy(&bits, &v, sizeof(bits));
-    h = mix64(h ^ bits);
-  };
   const CameraParams& c = p.camera;
   for (double v : {c.horizonY, c.floorY, c.fovDegrees, c.objectHeight, double(c.floorFromMattes),
                    double(p.fragments.type), p.fragments.thickness, p.fragments.backDepth}) {
-    mix(v);
+    h = mix64(h ^ bitsOf(v));
   }
   return h;
 }

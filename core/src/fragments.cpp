@@ -111,19 +111,25 @@ bool fillColour(const Image& texture, double scale, const Polygon& shape, float 
   const std::vector<ColourSample> samples = cellSamples(texture, scale, shape);
   if (samples.empty()) return false;
   std::vector<float> lumas;
-  for (const ColourSample& c : samples) lumas.push_back(luma(c.rgb));
-  const std::size_t bright = std::size_t(kBrightQuantile * double(lumas.size() - 1));
-  std::nth_element(lumas.begin(), lumas.begin() + std::ptrdiff_t(bright), lumas.end());
-  const float ink = kInkLuma * lumas[bright];
-  std::vector<double> weight(std::size_t(kColourLevels * kColourLevels * kColourLevels), 0.0);
+  std::vector<int> bins;
   for (const ColourSample& c : samples) {
+    lumas.push_back(luma(c.rgb));
+    bins.push_back(colourBin(c.rgb));
+  }
+  std::vector<float> ranked = lumas;
+  const std::size_t bright = std::size_t(kBrightQuantile * double(ranked.size() - 1));
+  std::nth_element(ranked.begin(), ranked.begin() + std::ptrdiff_t(bright), ranked.end());
+  const float ink = kInkLuma * ranked[bright];
+  std::vector<double> weight(std::size_t(kColourLevels * kColourLevels * kColourLevels), 0.0);
+  for (std::size_t i = 0; i < samples.size(); ++i) {
     // Never all left out: the bright quantile's own sample is above the ink level.
-    if (luma(c.rgb) >= ink) weight[std::size_t(colourBin(c.rgb))] += c.alpha;
+    if (lumas[i] >= ink) weight[std::size_t(bins[i])] += samples[i].alpha;
   }
   const int mode = int(std::max_element(weight.begin(), weight.end()) - weight.begin());
   double sum[3] = {0, 0, 0}, cover = 0;
-  for (const ColourSample& c : samples) {
-    if (colourBin(c.rgb) != mode) continue;
+  for (std::size_t i = 0; i < samples.size(); ++i) {
+    if (bins[i] != mode) continue;
+    const ColourSample& c = samples[i];
     for (int k = 0; k < 3; ++k) sum[k] += double(c.rgb[k]) * c.alpha;
     cover += c.alpha;
   }

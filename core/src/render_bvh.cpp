@@ -213,7 +213,7 @@ namespace {
 template <typename RayN>
 void fillShadowPacket(const ShadowPacket& rays, int lanes, RayN& r, int* valid) {
   for (int i = 0; i < lanes; ++i) {
-    const bool used = i < rays.count && rays.active[i];
+    const bool used = i < rays.count;
     valid[i] = used ? -1 : 0;
     r.org_x[i] = used ? rays.ox[i] : 0.0f;
     r.org_y[i] = used ? rays.oy[i] : 0.0f;
@@ -233,7 +233,7 @@ void fillShadowPacket(const ShadowPacket& rays, int lanes, RayN& r, int* valid) 
 // Embree marks an occluded ray by setting its tfar to -infinity.
 template <typename RayN>
 void readShadowPacket(const ShadowPacket& rays, const RayN& r, bool* blocked) {
-  for (int i = 0; i < rays.count; ++i) blocked[i] = rays.active[i] && r.tfar[i] < 0.0f;
+  for (int i = 0; i < rays.count; ++i) blocked[i] = r.tfar[i] < 0.0f;
 }
 
 }  // namespace

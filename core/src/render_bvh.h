@@ -26,8 +26,7 @@ struct RayPacket {
 };
 
 // Up to 16 shadow rays, each with its own origin and length. `own[i]` is the fragment the ray
-// starts on: that fragment never blocks it (-1: none), so no face can shadow itself. Lanes with
-// `active[i]` false are not traced.
+// starts on: that fragment never blocks it (-1: none), so no face can shadow itself.
 struct ShadowPacket {
   int count = 0;
   alignas(64) float ox[kMaxPacket];
@@ -38,7 +37,6 @@ struct ShadowPacket {
   alignas(64) float dz[kMaxPacket];
   alignas(64) float tfar[kMaxPacket];  // nothing beyond this can block the ray
   int own[kMaxPacket];
-  bool active[kMaxPacket];
 };
 
 constexpr int kNoHit = -1;
@@ -67,7 +65,7 @@ class Bvh {
   // One ray in (tnear, tfar); returns the primitive or kNoHit, and the distance in `t`.
   int intersect1(const float origin[3], const float direction[3], float tnear, float tfar,
                  float& t) const;
-  // Whether each active lane meets a triangle not of its own fragment (inactive lanes: false).
+  // Whether each of the packet's `count` lanes meets a triangle not of its own fragment.
   // As for intersect, callers build packets from fixed patterns.
   void occluded(const ShadowPacket& rays, bool* blocked) const;
 

@@ -4,9 +4,9 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <cstdio>
 #include <string>
 
+#include "number_text.h"
 #include "render_shade.h"
 #include "render_shadow.h"
 
@@ -16,64 +16,54 @@ RenderSettings defaultRenderSettings() {
   return RenderSettings{};
 }
 
-namespace {
-
-std::string num(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.6g", v);
-  return buf;
-}
-
-}  // namespace
-
 Status validate(const RenderSettings& s) {
   const LightParams& l = s.light;
   if (!std::isfinite(l.azimuthDegrees)) {
     return Status::error("Light Azimuth is not a number: set it in degrees (0 = from the camera)");
   }
   if (!(l.elevationDegrees > 0.0 && l.elevationDegrees <= 90.0)) {
-    return Status::error("Light Elevation is " + num(l.elevationDegrees) +
+    return Status::error("Light Elevation is " + numberText(l.elevationDegrees) +
                          " degrees: the light must be above the horizon to light the pieces and "
                          "cast their shadows, set it above 0 and at most 90 (overhead)");
   }
   if (l.bands < 1 || l.bands > 8) {
-    return Status::error("Light Bands is " + num(l.bands) +
+    return Status::error("Light Bands is " + numberText(l.bands) +
                          ": set it between 1 and 8 (3 gives the usual cartoon look)");
   }
   if (!(l.bandContrast >= 0.0 && l.bandContrast <= 1.0)) {
-    return Status::error("Band Contrast is " + num(l.bandContrast) +
+    return Status::error("Band Contrast is " + numberText(l.bandContrast) +
                          ": set it between 0 (flat) and 1 (darkest band black)");
   }
   if (!(l.softnessDegrees >= 0.0 && l.softnessDegrees <= 20.0)) {
-    return Status::error("Shadow Softness is " + num(l.softnessDegrees) +
+    return Status::error("Shadow Softness is " + numberText(l.softnessDegrees) +
                          " degrees: set it between 0 (hard edges) and 20");
   }
   if (l.shadowDarkness > 0 && !(0.5 * l.softnessDegrees < l.elevationDegrees)) {
-    return Status::error("Shadow Softness is " + num(l.softnessDegrees) +
-                         " degrees with the light " + num(l.elevationDegrees) +
+    return Status::error("Shadow Softness is " + numberText(l.softnessDegrees) +
+                         " degrees with the light " + numberText(l.elevationDegrees) +
                          " degrees up: part of the light would be under the horizon, lower the "
                          "softness below twice the elevation or raise the light");
   }
   if (!(l.shadowDarkness >= 0.0 && l.shadowDarkness <= 1.0)) {
-    return Status::error("Shadow Darkness is " + num(l.shadowDarkness) +
+    return Status::error("Shadow Darkness is " + numberText(l.shadowDarkness) +
                          ": set it between 0 (no shadows) and 1 (black)");
   }
   if (l.shadowBands < 1 || l.shadowBands > 8) {
-    return Status::error("Shadow Bands is " + num(l.shadowBands) +
+    return Status::error("Shadow Bands is " + numberText(l.shadowBands) +
                          ": set it between 1 (one flat tone) and 8");
   }
   if (!(s.ink.width >= 0.0 && s.ink.width <= 50.0)) {
-    return Status::error("Ink Width is " + num(s.ink.width) +
+    return Status::error("Ink Width is " + numberText(s.ink.width) +
                          " pixels: set it between 0 (no ink) and 50");
   }
   for (float c : s.ink.colour) {
     if (!std::isfinite(c)) return Status::error("Ink Colour is not a number: pick a colour");
   }
   if (s.edgeSamples != 0 && s.edgeSamples != 4 && s.edgeSamples != 8 && s.edgeSamples != 16) {
-    return Status::error("Edge Samples is " + num(s.edgeSamples) + ": use 0, 4, 8 or 16");
+    return Status::error("Edge Samples is " + numberText(s.edgeSamples) + ": use 0, 4, 8 or 16");
   }
   if (s.shadowSamples != 1 && s.shadowSamples != 4 && s.shadowSamples != 8) {
-    return Status::error("Shadow Samples is " + num(s.shadowSamples) + ": use 1, 4 or 8");
+    return Status::error("Shadow Samples is " + numberText(s.shadowSamples) + ": use 1, 4 or 8");
   }
   return Status::success();
 }
@@ -168,7 +158,8 @@ Status validateFramePoses(const FractureScene& scene, const FramePoses& poses) {
   if (!poses.later.empty()) {
     if (Status s = validatePoses(fragments, poses.later, "later poses"); !s) return s;
     if (!std::isfinite(poses.motionFrames) || poses.motionFrames == 0.0) {
-      return Status::error("fracture render: the later poses are " + num(poses.motionFrames) +
+      return Status::error("fracture render: the later poses are " +
+                           numberText(poses.motionFrames) +
                            " frames on: give them a time other than the frame's own");
     }
   }
@@ -186,10 +177,6 @@ Status validateFramePoses(const FractureScene& scene, const FramePoses& poses) {
 Quat normalized(const Quat& q) {
   const double n = std::sqrt(q.w * q.w + q.x * q.x + q.y * q.y + q.z * q.z);
   return {q.w / n, q.x / n, q.y / n, q.z / n};
-}
-
-Quat conjugate(const Quat& q) {
-  return {q.w, -q.x, -q.y, -q.z};
 }
 
 // Welded vertex ids of one fragment: equal body-space positions share an id (the mesh may

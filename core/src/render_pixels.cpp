@@ -370,11 +370,6 @@ PixelSamples pixelSamples(const Context& ctx, int x, int y) {
 Shade shadeSamples(const Context& ctx, const PixelSamples& p, int x, int y) {
   Shade shade;
   int excluded[kMaxBehind];
-  if (p.count == 1) {
-    shade.add(ctx, shadeKey(ctx, p.keys[0], p.bands[0], x, y, p.at[0], p.at[0], excluded, 0), x, y,
-              1.0f);
-    return shade;
-  }
   bool done[kMaxSamples] = {};
   const float weight = 1.0f / float(p.count);
   for (int s = 0; s < p.count; ++s) {

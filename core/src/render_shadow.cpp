@@ -178,7 +178,6 @@ void traceBlocked(const PosedScene& scene, const ShadowOrigin* origins, const Ra
       packet.dz[k] = float(rays[j].z);
       packet.tfar[k] = float(origins[i].reach);
       packet.own[k] = origins[i].own;
-      packet.active[k] = true;
       if (packet.count == kMaxPacket) trace();
     }
   }
@@ -200,7 +199,6 @@ std::uint8_t shadowBandAt(const PosedScene& scene, const ShadowOrigin& origin, R
     packet.dx[i] = float(d.x), packet.dy[i] = float(d.y), packet.dz[i] = float(d.z);
     packet.tfar[i] = float(origin.reach);
     packet.own[i] = origin.own;
-    packet.active[i] = true;
   }
   bool hit[kMaxPacket];
   scene.shadowBvh.occluded(packet, hit);

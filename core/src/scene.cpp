@@ -23,12 +23,6 @@ namespace {
 
 // ---- keys -------------------------------------------------------------------------------
 
-std::uint64_t bitsOf(double v) {
-  std::uint64_t b;
-  std::memcpy(&b, &v, sizeof b);
-  return b;
-}
-
 struct KeyBuilder {
   std::uint64_t h = 0x637261636b667821ull;
   KeyBuilder& add(std::uint64_t v) {

@@ -37,11 +37,7 @@ constexpr std::uint64_t kMaxFileBytes = std::uint64_t(4) << 30;
 class Hasher {
  public:
   void add(std::uint64_t x) { h_ = mix64(h_ ^ x); }
-  void add(double d) {
-    std::uint64_t b;
-    std::memcpy(&b, &d, 8);
-    add(b);
-  }
+  void add(double d) { add(bitsOf(d)); }
   void add(Vec3 v) {
     add(v.x);
     add(v.y);

@@ -71,9 +71,8 @@ std::vector<Vec3> extrude(const std::vector<Vec3>& v, const std::vector<int>& lo
 }
 
 // The paper's box: the smallest-area rectangle around the face (rotating calipers over its hull)
-// times the slab's depth, as its eight corners (body space, metres).
-std::vector<Vec3> slabBox(const std::vector<Vec3>& v) {
-  const std::vector<int> h = hull2d(v, firstN(int(v.size() / 2)));
+// times the slab's depth, as its eight corners (body space, metres). `h`: the face's hull.
+std::vector<Vec3> slabBox(const std::vector<Vec3>& v, const std::vector<int>& h) {
   double bestArea = 1e300, bestC = 1, bestS = 0;
   Vec3 bestLo, bestHi;
   for (std::size_t e = 0; e < h.size(); ++e) {
@@ -133,14 +132,16 @@ bool intersect(const Plane& a, const Plane& b, const Plane& c, Vec3& out) {
   return true;
 }
 
-// A slab part (front loop counter-clockwise, then the back loop) with every face plane moved
-// `inset` inwards: each new vertex where its three shifted planes meet. False when an edge is
-// too short to survive the inset (the caller drops a vertex and tries again).
-bool insetSlab(const std::vector<Vec3>& part, double inset, std::vector<Vec3>& out) {
-  const std::size_t k = part.size() / 2;
+Vec3 centreOf(const std::vector<Vec3>& part) {
   Vec3 centre;
   for (const Vec3& p : part) centre = centre + p;
-  centre = centre * (1.0 / double(part.size()));
+  return centre * (1.0 / double(part.size()));
+}
+
+// The planes of a slab part (front loop, then the back loop): front, back, then one per side
+// quad, each facing away from `centre`.
+std::vector<Plane> slabPlanes(const std::vector<Vec3>& part, Vec3 centre) {
+  const std::size_t k = part.size() / 2;
   std::vector<Plane> planes;
   planes.push_back(planeOf({part.begin(), part.begin() + std::ptrdiff_t(k)}, centre));
   planes.push_back(planeOf({part.begin() + std::ptrdiff_t(k), part.end()}, centre));
@@ -148,6 +149,16 @@ bool insetSlab(const std::vector<Vec3>& part, double inset, std::vector<Vec3>& o
     const std::size_t j = (i + 1) % k;
     planes.push_back(planeOf({part[i], part[j], part[j + k], part[i + k]}, centre));
   }
+  return planes;
+}
+
+// A slab part (front loop counter-clockwise, then the back loop) with every face plane moved
+// `inset` inwards: each new vertex where its three shifted planes meet. False when an edge is
+// too short to survive the inset (the caller drops a vertex and tries again).
+bool insetSlab(const std::vector<Vec3>& part, double inset, std::vector<Vec3>& out) {
+  const std::size_t k = part.size() / 2;
+  const Vec3 centre = centreOf(part);
+  std::vector<Plane> planes = slabPlanes(part, centre);
   double size = 0;
   for (const Vec3& p : part) size = std::max(size, length(p - centre));
   for (Plane& p : planes) p.d -= inset;
@@ -169,21 +180,10 @@ bool insetSlab(const std::vector<Vec3>& part, double inset, std::vector<Vec3>& o
 // The part scaled about its centre until every face is at least `inset` inside: the fallback
 // for slivers thinner than a few insets.
 std::vector<Vec3> shrinkSlab(const std::vector<Vec3>& part, double inset) {
-  Vec3 centre;
-  for (const Vec3& p : part) centre = centre + p;
-  centre = centre * (1.0 / double(part.size()));
-  const std::size_t k = part.size() / 2;
+  const Vec3 centre = centreOf(part);
   double nearest = 1e300;
-  const std::vector<Vec3> front(part.begin(), part.begin() + std::ptrdiff_t(k));
-  const std::vector<Vec3> back(part.begin() + std::ptrdiff_t(k), part.end());
-  for (const Plane& p : {planeOf(front, centre), planeOf(back, centre)}) {
+  for (const Plane& p : slabPlanes(part, centre))
     nearest = std::min(nearest, p.d - dot(p.n, centre));
-  }
-  for (std::size_t i = 0; i < k; ++i) {
-    const std::size_t j = (i + 1) % k;
-    const Plane p = planeOf({part[i], part[j], part[j + k], part[i + k]}, centre);
-    nearest = std::min(nearest, p.d - dot(p.n, centre));
-  }
   const double s = nearest > 0 ? std::max(0.05, 1.0 - inset / nearest) : 0.05;
   std::vector<Vec3> out;
   for (const Vec3& p : part) out.push_back(centre + (p - centre) * s);
@@ -200,7 +200,7 @@ std::vector<Vec3> partHull(const std::vector<Vec3>& v, const std::vector<int>& l
     if (h.size() == 3) break;
     decimate(v, h, h.size() - 1);
   }
-  return shrinkSlab(extrude(v, h.size() >= 3 ? h : hull2d(v, loop)), inset);
+  return shrinkSlab(extrude(v, h), inset);
 }
 
 // Whether the turn a -> b -> c (x, y) is convex or straight, within the tolerance.
@@ -321,7 +321,7 @@ Quat quatOf(const Mat3& m) {
 }
 
 std::vector<Vec3> toPrincipal(const Quat& principal, const std::vector<Vec3>& points) {
-  const Quat back = inverseRotation(principal);
+  const Quat back = conjugate(principal);
   std::vector<Vec3> out;
   out.reserve(points.size());
   for (const Vec3& p : points) out.push_back(rotate(back, p));
@@ -394,7 +394,7 @@ BodyGeometry bodyGeometry(const std::vector<Vec3>& points,
 
   std::vector<std::vector<Vec3>> parts;
   if (kind == CollisionShape::Box) {
-    const std::vector<Vec3> box = slabBox(points);
+    const std::vector<Vec3> box = slabBox(points, whole);
     g.groundPoints = toPrincipal(g.principal, box);
     // The box's corners in slab order (front loop, back loop) for the inset.
     const std::vector<Vec3> slab{box[0], box[1], box[3], box[2], box[4], box[5], box[7], box[6]};

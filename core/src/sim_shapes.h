@@ -40,9 +40,4 @@ BodyGeometry bodyGeometry(const std::vector<Vec3>& points,
 std::vector<std::vector<int>> convexParts(const std::vector<Vec3>& points,
                                           const std::vector<std::array<int, 3>>& face);
 
-// Inverse rotation.
-inline Quat inverseRotation(const Quat& q) {
-  return {q.w, -q.x, -q.y, -q.z};
-}
-
 }  // namespace crackfx

@@ -23,20 +23,20 @@ struct OfxPixels {
 // Bytes per sample of a kOfxBitDepth* string; 0 if unknown (or Half, which we do not take).
 int depthBytes(const char* depth);
 
-// Number of float samples per pixel of a kOfxImageComponent* string; 0 if unknown.
+// Number of samples per pixel of a kOfxImageComponent* string; 0 if unknown.
 int componentCount(const char* components);
 
-// A frame image of the clip: pixel (0, 0) is the frame's bottom-left, its size is the image's
-// region of definition (x2, y2); pixels the host did not supply (outside `bounds`) are
-// transparent black. Alpha images give 1 channel, RGB and RGBA give 4 (RGB gets alpha 1).
-// Fails, naming `clipLabel`, when the image has no pixels or an unsupported layout.
 // Checks that rows hold what the depth and components say, so no copy reads or writes past a
 // row. A host whose rows are exactly as long as 8 or 16-bit pixels while it says float (some
 // hosts ignore the depth the effect asks for but still report it) is read at the depth its rows
 // show, with a warning in `note`; any other mismatch fails, naming `clipLabel`.
 Status checkLayout(OfxPixels& pixels, const char* clipLabel, std::string& note);
 
-// 8 and 16-bit samples are scaled to [0, 1].
+// A frame image of the clip: pixel (0, 0) is the frame's bottom-left, its size is the image's
+// region of definition (x2, y2); pixels the host did not supply (outside `bounds`) are
+// transparent black. Alpha images give 1 channel, RGB and RGBA give 4 (RGB gets alpha 1); 8 and
+// 16-bit samples are scaled to [0, 1]. Fails, naming `clipLabel`, when the image has no pixels
+// or an unsupported layout.
 Status copyToImage(const OfxPixels& pixels, const char* clipLabel, Image& out);
 
 // Writes `window` of `src` (4 channels, pixel (x, y) of the frame at src.at(x - origin.x, ...))

@@ -602,11 +602,7 @@ std::uint64_t settingsKey(const Settings& settings, const char* except) {
   for (const ParamDef& def : paramTable()) {
     if (std::strcmp(def.name, except) == 0) continue;
     const ParamValue value = readField(def, copy);
-    for (double v : value.v) {
-      std::uint64_t bits;
-      std::memcpy(&bits, &v, sizeof bits);
-      add(bits);
-    }
+    for (double v : value.v) add(bitsOf(v));
     add(value.text.size());
     for (char c : value.text) add(static_cast<unsigned char>(c));
   }

@@ -158,10 +158,11 @@ Status renderInto(Instance& instance, const Properties& inArgs, const OfxPixels&
   }
 
   Settings settings;
+  const double par = pixelAspect(in);
   const int frameWidth = int(std::lround(source->width / scale[0]));
   const int frameHeight = int(std::lround(source->height / scale[0]));
-  if (Status s = readSettings(instance.params, time, frameWidth, frameHeight, pixelAspect(in),
-                              settings, diagnostics);
+  if (Status s =
+          readSettings(instance.params, time, frameWidth, frameHeight, par, settings, diagnostics);
       !s) {
     return s;
   }
@@ -180,7 +181,7 @@ Status renderInto(Instance& instance, const Properties& inArgs, const OfxPixels&
   key.window = request.window;
   key.renderScale[0] = scale[0];
   key.renderScale[1] = scale[1];
-  key.pixelAspect = pixelAspect(in);
+  key.pixelAspect = par;
   key.general = instance.general;
   const std::uint64_t frame = frameKey(key);
   if (output.bytesPerSample == 4) {

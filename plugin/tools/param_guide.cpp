@@ -47,7 +47,6 @@ std::string defaultText(const ParamDef& def, crackfx::ofx::Settings& defaults) {
   const ParamValue v = crackfx::ofx::readField(def, defaults);
   switch (def.kind) {
     case ParamKind::Real:
-      return number(v.v[0]);
     case ParamKind::Integer:
     case ParamKind::Seed:
       return number(v.v[0]);

@@ -70,7 +70,7 @@ enum class OutputLayer {
   // A: 1. Not motion blurred.
   Motion,
 };
-constexpr int kOutputLayerCount = 7;
+constexpr int kOutputLayerCount = int(OutputLayer::Motion) + 1;
 const char* outputLayerName(OutputLayer layer);  // "Beauty", ..., "Crack Matte", ...
 
 // The painted shadow (the ShadowMatte clip) and the computed shadows (paper §7).

@@ -29,6 +29,7 @@ struct Quat {
 };
 Vec3 rotate(const Quat& q, Vec3 v);
 Quat multiply(const Quat& a, const Quat& b);
+Quat conjugate(const Quat& q);  // the inverse rotation of a unit quaternion
 
 // Body to world: world = rotate(rotation, local) + translation.
 struct Pose {

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstdint>
+#include <cstring>
 
 namespace crackfx {
 
@@ -13,6 +14,14 @@ constexpr std::uint64_t mix64(std::uint64_t z) {
   z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ull;
   z = (z ^ (z >> 27)) * 0x94d049bb133111ebull;
   return z ^ (z >> 31);
+}
+
+// The bits of a double, for hashing a value exactly (every bit of it counts).
+inline std::uint64_t bitsOf(double v) {
+  std::uint64_t bits;
+  static_assert(sizeof bits == sizeof v);
+  std::memcpy(&bits, &v, sizeof bits);
+  return bits;
 }
 
 constexpr std::uint64_t hashKey(std::uint64_t seed, std::uint64_t stream, std::uint64_t index) {
@@ -40,7 +49,9 @@ class Rng {
  public:
   constexpr Rng(std::uint64_t seed, std::uint64_t stream, std::uint64_t entity)
       : key_(hashKey(seed, stream, entity)) {}
-  constexpr double next01() { return double(mix64(key_ + counter_++) >> 11) * (1.0 / 9007199254740992.0); }
+  constexpr double next01() {
+    return double(mix64(key_ + counter_++) >> 11) * (1.0 / 9007199254740992.0);
+  }
   constexpr double range(double lo, double hi) { return lo + (hi - lo) * next01(); }
 
  private:

@@ -1,9 +1,6 @@
 #include "cli/args.h"
 
-#include <unistd.h>
-
 #include <cerrno>
-#include <climits>
 #include <cmath>
 #include <cstdlib>
 
@@ -104,15 +101,6 @@ Status doubleOption(const Args& args, const std::string& name, double fallback, 
   }
   *value = v;
   return Status::success();
-}
-
-std::string executableDir() {
-  char buffer[PATH_MAX];
-  ssize_t n = ::readlink("/proc/self/exe", buffer, sizeof buffer - 1);
-  if (n <= 0) return "";
-  std::string path(buffer, std::size_t(n));
-  auto slash = path.rfind('/');
-  return slash == std::string::npos ? "" : path.substr(0, slash);
 }
 
 }  // namespace crackfx::cli

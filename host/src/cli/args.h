@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "crackfx/status.h"
+#include "io/executable_dir.h"
 
 namespace crackfx::cli {
 
@@ -38,7 +39,6 @@ Status intOption(const Args& args, const std::string& name, int fallback, int mi
 Status doubleOption(const Args& args, const std::string& name, double fallback, double minimum,
                     double maximum, double* value);
 
-// The folder of the running executable ("" when unknown).
-std::string executableDir();
+using io::executableDir;
 
 }  // namespace crackfx::cli

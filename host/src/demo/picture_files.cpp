@@ -1,19 +1,15 @@
 #include "demo/picture_files.h"
 
 #include <sys/stat.h>
-#include <unistd.h>
 
 #include <algorithm>
 #include <cerrno>
 #include <cmath>
-#include <cstdio>
 #include <cstring>
 #include <fstream>
-#include <functional>
-#include <memory>
 
+#include "io/exr_write.h"
 #include "io/oiio_module.h"
-#include "io/temp_files.h"
 
 namespace crackfx::demo {
 namespace {
@@ -25,37 +21,12 @@ std::string extensionOf(const std::string& path) {
   return path.substr(dot + 1);
 }
 
-// "dir/.name.tmp-PID.ext": hidden, beside the final file (so the rename is atomic), same
-// extension (so tools that look at it see the right format).
-std::string temporaryPathFor(const std::string& path) {
-  const std::size_t slash = path.find_last_of('/');
-  const std::string dir = slash == std::string::npos ? "" : path.substr(0, slash + 1);
-  const std::string name = slash == std::string::npos ? path : path.substr(slash + 1);
-  const std::string ext = extensionOf(name);
-  return dir + "." + name + ".tmp-" + std::to_string(::getpid()) + (ext.empty() ? "" : "." + ext);
-}
-
-// Runs `write` on a temporary path and renames it to `path` when it succeeded.
-Status writeAtomically(const std::string& path,
-                       const std::function<Status(const std::string&)>& write) {
-  io::installTempFileCleanup();
-  const std::string temporary = temporaryPathFor(path);
-  const int slot = io::registerTempFile(temporary);
-  Status status = write(temporary);
-  if (status.ok() && std::rename(temporary.c_str(), path.c_str()) != 0) {
-    status = Status::error("could not rename '" + temporary + "' to '" + path +
-                           "': " + std::strerror(errno) + "; check the folder's permissions");
-  }
-  if (!status.ok()) std::remove(temporary.c_str());
-  io::unregisterTempFile(slot);
-  return status;
-}
-
-Status oiioError(const std::string& path, const std::string& what, const std::string& detail) {
+// What a failed write says after "cannot write 'PATH': " (the first line of `detail`).
+Status failure(const std::string& what, const std::string& detail) {
   std::string text = detail;
   const std::size_t newline = text.find('\n');
   if (newline != std::string::npos) text.resize(newline);
-  return Status::error("could not " + what + " '" + path + "'" + (text.empty() ? "" : ": " + text) +
+  return Status::error(what + (text.empty() ? "" : ": " + text) +
                        "; check the folder exists, is writable and has space");
 }
 
@@ -73,10 +44,10 @@ Status writeImage(const std::string& path, io::WriteRequest request) {
   const io::OiioApi* oiio = nullptr;
   if (Status s = moduleFor(path, &oiio); !s.ok()) return s;
   request.format = extensionOf(path);
-  return writeAtomically(path, [&](const std::string& temporary) {
+  return io::writeFileAtomically(path, [&](const std::string& temporary) {
     request.path = temporary;
     std::string error;
-    if (!oiio->write(request, &error)) return oiioError(path, "write", error);
+    if (!oiio->write(request, &error)) return failure("the image", error);
     return Status::success();
   });
 }
@@ -157,24 +128,24 @@ Status writeAnimatedGif(const std::string& path, const std::vector<Picture>& pic
   if (Status s = moduleFor(path, &oiio); !s.ok()) return s;
   std::vector<const std::uint8_t*> frames;
   for (const Picture& p : pictures) frames.push_back(p.bytes.data());
-  return writeAtomically(path, [&](const std::string& temporary) {
+  return io::writeFileAtomically(path, [&](const std::string& temporary) {
     std::string error;
     if (!oiio->writeGif(temporary, pictures[0].width, pictures[0].height, frames, framesPerSecond,
                         &error)) {
-      return oiioError(path, "write the animated GIF", error);
+      return failure("the animated GIF", error);
     }
     return Status::success();
   });
 }
 
 Status writeTextFile(const std::string& path, const std::string& text, bool executable) {
-  return writeAtomically(path, [&](const std::string& temporary) {
+  return io::writeFileAtomically(path, [&](const std::string& temporary) {
     std::ofstream file(temporary, std::ios::binary);
     file << text;
     file.close();
-    if (!file) return oiioError(path, "write", std::strerror(errno));
+    if (!file) return failure("the file", std::strerror(errno));
     if (executable && ::chmod(temporary.c_str(), 0755) != 0) {
-      return oiioError(path, "make executable", std::strerror(errno));
+      return failure("making it executable", std::strerror(errno));
     }
     return Status::success();
   });

@@ -1,27 +1,19 @@
 #include <dlfcn.h>
 #include <unistd.h>
 
-#include <climits>
 #include <mutex>
 
+#include "io/executable_dir.h"
 #include "io/oiio_module.h"
 
 namespace crackfx::io {
 namespace {
 
-std::string executableDir() {
-  char path[PATH_MAX];
-  const ssize_t n = ::readlink("/proc/self/exe", path, sizeof path - 1);
-  if (n <= 0) return ".";
-  std::string exe(path, std::size_t(n));
-  const auto slash = exe.rfind('/');
-  return slash == std::string::npos ? "." : exe.substr(0, slash);
-}
-
 // Beside the program (build tree), in its installed library folder, then where this build put
 // it (test programs live in other folders of the build tree).
 std::vector<std::string> candidates() {
-  const std::string dir = executableDir();
+  const std::string found = executableDir();
+  const std::string dir = found.empty() ? "." : found;
   return {dir + "/crackfx_oiio.so", dir + "/../" CRACKFX_OIIO_MODULE_INSTALL_DIR "/crackfx_oiio.so",
           CRACKFX_OIIO_MODULE_BUILD_PATH};
 }
@@ -33,7 +25,6 @@ struct Loaded {
 
 Loaded load() {
   Loaded out;
-  std::string tried;
   for (const std::string& path : candidates()) {
     if (::access(path.c_str(), R_OK) != 0) continue;
     void* module = ::dlopen(path.c_str(), RTLD_NOW | RTLD_LOCAL);

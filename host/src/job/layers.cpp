@@ -8,11 +8,6 @@
 namespace crackfx::job {
 namespace {
 
-std::string lower(std::string s) {
-  for (char& c : s) c = char(std::tolower(static_cast<unsigned char>(c)));
-  return s;
-}
-
 // The standard channels of the passes compositors know by name (the CrackFX "output" options).
 struct KnownLayer {
   const char* label;  // lower case
@@ -66,12 +61,6 @@ std::vector<std::string> split(const std::string& text) {
     start = comma + 1;
   }
   return parts;
-}
-
-std::string trim(const std::string& s) {
-  std::size_t b = s.find_first_not_of(" \t");
-  if (b == std::string::npos) return "";
-  return s.substr(b, s.find_last_not_of(" \t") - b + 1);
 }
 
 std::string choiceNames(const host::ParamSet& params) {

@@ -14,18 +14,6 @@
 namespace crackfx::job {
 namespace {
 
-std::string lower(std::string s) {
-  for (char& c : s) c = char(std::tolower(static_cast<unsigned char>(c)));
-  return s;
-}
-
-std::string trim(const std::string& s) {
-  std::size_t b = s.find_first_not_of(" \t");
-  if (b == std::string::npos) return "";
-  std::size_t e = s.find_last_not_of(" \t");
-  return s.substr(b, e - b + 1);
-}
-
 bool parseDouble(const std::string& text, double* out) {
   std::string t = trim(text);
   if (t.empty()) return false;
@@ -125,6 +113,18 @@ Status parseBool(const host::Param& param, const std::string& text, host::ParamV
 }
 
 }  // namespace
+
+std::string lower(std::string s) {
+  for (char& c : s) c = char(std::tolower(static_cast<unsigned char>(c)));
+  return s;
+}
+
+std::string trim(const std::string& s) {
+  std::size_t b = s.find_first_not_of(" \t");
+  if (b == std::string::npos) return "";
+  std::size_t e = s.find_last_not_of(" \t");
+  return s.substr(b, e - b + 1);
+}
 
 std::string paramTypeLabel(const std::string& type) {
   struct Row {

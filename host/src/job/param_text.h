@@ -19,6 +19,10 @@ Status parseParamValue(const host::Param& param, const std::string& text, host::
 std::string formatParamValue(const host::Param& param, const host::ParamValue& value);
 
 // Short names of parameter types for people ("double", "2D double", "choice"...).
+// ASCII lower case; `s` without leading and trailing spaces and tabs.
+std::string lower(std::string s);
+std::string trim(const std::string& s);
+
 std::string paramTypeLabel(const std::string& ofxType);
 
 // The closest of `candidates` to `name` (edit distance), or "" when nothing is close.

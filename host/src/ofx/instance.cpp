@@ -2,10 +2,8 @@
 // and the plug-in's messages.
 #include "ofx/instance.h"
 
-#include <algorithm>
 #include <cfloat>
 #include <cmath>
-#include <cstring>
 
 #include "ofx/debug.h"
 #include "ofx/host.h"

@@ -1,18 +1,11 @@
 // The images clipGetImage hands out and clipReleaseImage takes back.
-#include <algorithm>
-#include <cfloat>
-#include <cmath>
-#include <cstring>
 #include <map>
 #include <mutex>
 
 #include "ofx/debug.h"
-#include "ofx/host.h"
 #include "ofx/instance.h"
 #include "ofx/instance_util.h"
 #include "ofx/plugin.h"
-#include "ofx/standard_props.h"
-#include "ofxOpenGLRender.h"
 
 namespace crackfx::host {
 using namespace detail;

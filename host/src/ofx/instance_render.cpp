@@ -1,7 +1,6 @@
 // One frame: region of definition, identity, regions of interest, and the Render calls (whole,
 // tiled, or threaded by the host).
 #include <algorithm>
-#include <cfloat>
 #include <cmath>
 #include <cstring>
 #include <thread>
@@ -11,7 +10,6 @@
 #include "ofx/instance.h"
 #include "ofx/instance_util.h"
 #include "ofx/plugin.h"
-#include "ofx/standard_props.h"
 #include "ofxOpenGLRender.h"
 
 namespace crackfx::host {
