@@ -47,12 +47,14 @@ class ImageIoTest : public ::testing::Test {
     out->close();
   }
 
-  ReadResult read(const std::string& name, bool matte = false, const std::string& space = "") {
+  ReadResult read(const std::string& name, bool matte = false, const std::string& space = "",
+                  bool alphaOnly = false) {
     ReadRequest request;
     request.path = dir + "/" + name;
     request.what = "clip Test";
     request.matte = matte;
     request.colourSpace = space;
+    request.alphaOnly = alphaOnly;
     ReadResult result;
     Status status = readImage(*colour, request, &result);
     EXPECT_TRUE(status.ok()) << status.message();
@@ -81,18 +83,18 @@ TEST_F(ImageIoTest, Srgb8BitBecomesLinearWithKnownValues) {
   writeFile("grey.png", 4, 2, 3, OIIO::TypeDesc::UINT8, values);
   ReadResult r = read("grey.png");
   EXPECT_EQ(r.colourSpace, "sRGB");
-  ASSERT_EQ(r.rgba.width, 4);
-  ASSERT_EQ(r.rgba.height, 2);
+  ASSERT_EQ(r.image.width, 4);
+  ASSERT_EQ(r.image.height, 2);
   const int levels[] = {0, 64, 128, 255};
   for (int x = 0; x < 4; ++x) {
     double expected = srgbToLinear(levels[x] / 255.0);
-    const float* p = r.rgba.at(x, 1);  // canonical row 1 = top of the file
+    const float* p = r.image.at(x, 1);  // canonical row 1 = top of the file
     for (int c = 0; c < 3; ++c) EXPECT_NEAR(p[c], expected, 2e-5) << "level " << levels[x];
     EXPECT_EQ(p[3], 1.0f);
-    EXPECT_EQ(r.rgba.at(x, 0)[0], 0.0f);  // the bottom row is the black one
+    EXPECT_EQ(r.image.at(x, 0)[0], 0.0f);  // the bottom row is the black one
   }
   // 128/255 is 0.2158605 in linear light.
-  EXPECT_NEAR(r.rgba.at(2, 1)[0], 0.2158605, 2e-5);
+  EXPECT_NEAR(r.image.at(2, 1)[0], 0.2158605, 2e-5);
 }
 
 TEST_F(ImageIoTest, StraightAlphaIsConvertedThenPremultiplied) {
@@ -100,8 +102,8 @@ TEST_F(ImageIoTest, StraightAlphaIsConvertedThenPremultiplied) {
             {128 / 255.f, 128 / 255.f, 128 / 255.f, 128 / 255.f});
   ReadResult r = read("alpha.png");
   double alpha = 128 / 255.0;
-  EXPECT_NEAR(r.rgba.at(0, 0)[0], srgbToLinear(alpha) * alpha, 2e-5);
-  EXPECT_NEAR(r.rgba.at(0, 0)[3], alpha, 1e-6);
+  EXPECT_NEAR(r.image.at(0, 0)[0], srgbToLinear(alpha) * alpha, 2e-5);
+  EXPECT_NEAR(r.image.at(0, 0)[3], alpha, 1e-6);
 }
 
 TEST_F(ImageIoTest, ExrIsLinearAndUnchanged) {
@@ -109,9 +111,9 @@ TEST_F(ImageIoTest, ExrIsLinearAndUnchanged) {
             {0.5f, 2.0f, 0.25f, 1.0f, 0.1f, 0.2f, 0.3f, 0.5f});
   ReadResult r = read("linear.exr");
   EXPECT_EQ(r.colourSpace, "linear");
-  EXPECT_EQ(r.rgba.at(0, 0)[1], 2.0f);
-  EXPECT_EQ(r.rgba.at(1, 0)[2], 0.3f);
-  EXPECT_EQ(r.rgba.at(1, 0)[3], 0.5f);
+  EXPECT_EQ(r.image.at(0, 0)[1], 2.0f);
+  EXPECT_EQ(r.image.at(1, 0)[2], 0.3f);
+  EXPECT_EQ(r.image.at(1, 0)[3], 0.5f);
 }
 
 TEST_F(ImageIoTest, DataWindowSitsInsideTheDisplayWindow) {
@@ -129,14 +131,14 @@ TEST_F(ImageIoTest, DataWindowSitsInsideTheDisplayWindow) {
   ASSERT_TRUE(out->write_image(OIIO::TypeDesc::FLOAT, values.data()));
   out->close();
   ReadResult r = read("window.exr");
-  ASSERT_EQ(r.rgba.width, 4);
-  ASSERT_EQ(r.rgba.height, 3);
+  ASSERT_EQ(r.image.width, 4);
+  ASSERT_EQ(r.image.height, 3);
   // File row 1 of 3 (from the top) is canonical row 1; x stays.
-  EXPECT_EQ(r.rgba.at(1, 1)[0], 0.5f);
-  EXPECT_EQ(r.rgba.at(2, 1)[0], 0.25f);
-  EXPECT_EQ(r.rgba.at(0, 1)[3], 0.0f);
-  EXPECT_EQ(r.rgba.at(1, 0)[3], 0.0f);
-  EXPECT_EQ(r.rgba.at(1, 2)[3], 0.0f);
+  EXPECT_EQ(r.image.at(1, 1)[0], 0.5f);
+  EXPECT_EQ(r.image.at(2, 1)[0], 0.25f);
+  EXPECT_EQ(r.image.at(0, 1)[3], 0.0f);
+  EXPECT_EQ(r.image.at(1, 0)[3], 0.0f);
+  EXPECT_EQ(r.image.at(1, 2)[3], 0.0f);
 }
 
 // An EXR whose data window is its display window is read in one buffer; one with a larger
@@ -170,14 +172,29 @@ TEST_F(ImageIoTest, PlainExrsReadAsTheGeneralPathDoes) {
       for (bool matte : {false, true}) {
         const ReadResult plain = read("plain.exr", matte);
         const ReadResult framed = read("framed.exr", matte);
-        ASSERT_EQ(plain.rgba.width, w);
-        ASSERT_EQ(framed.rgba.width, w + 1);
+        ASSERT_EQ(plain.image.width, w);
+        ASSERT_EQ(framed.image.width, w + 1);
         for (int y = 0; y < h; ++y) {
           for (int x = 0; x < w; ++x) {
             // Framed rows sit one higher: the extra display row is at the bottom.
-            EXPECT_EQ(std::memcmp(plain.rgba.at(x, y), framed.rgba.at(x, y + 1), 16), 0)
+            EXPECT_EQ(std::memcmp(plain.image.at(x, y), framed.image.at(x, y + 1), 16), 0)
                 << names.size() << " channels, " << type.c_str() << ", pixel " << x << "," << y
                 << (matte ? " (matte)" : "");
+          }
+        }
+      }
+      // The alpha alone (a matte clip taking Alpha images): the RGBA read's alpha, bit for bit,
+      // from either path.
+      const ReadResult rgba = read("plain.exr", true);
+      for (const char* file : {"plain.exr", "framed.exr"}) {
+        const ReadResult alpha = read(file, true, "", true);
+        ASSERT_EQ(alpha.image.channels, 1) << file;
+        const int dy = std::string(file) == "framed.exr" ? 1 : 0;
+        for (int y = 0; y < h; ++y) {
+          for (int x = 0; x < w; ++x) {
+            EXPECT_EQ(std::memcmp(&rgba.image.at(x, y)[3], alpha.image.at(x, y + dy), 4), 0)
+                << file << ", " << names.size() << " channels, " << type.c_str() << ", pixel " << x
+                << "," << y;
           }
         }
       }
@@ -185,12 +202,34 @@ TEST_F(ImageIoTest, PlainExrsReadAsTheGeneralPathDoes) {
   }
 }
 
+// The alpha alone of a file OpenImageIO reads (a luma matte from a grey PNG) and the error for
+// a NaN in the channel that becomes alpha.
+TEST_F(ImageIoTest, AlphaOnlyReadsKeepTheMatte) {
+  writeFile("matte.png", 2, 1, 1, OIIO::TypeDesc::UINT8, {128 / 255.f, 1.0f});
+  const ReadResult r = read("matte.png", true, "", true);
+  ASSERT_EQ(r.image.channels, 1);
+  EXPECT_NEAR(r.image.at(0, 0)[0], 128 / 255.0, 1e-6);
+  EXPECT_EQ(r.image.at(1, 0)[0], 1.0f);
+
+  writeFile("nan.exr", 2, 2, 1, OIIO::TypeDesc::FLOAT, {0.5f, 0.5f, 0.5f, std::nanf("")});
+  ReadRequest request;
+  request.path = dir + "/nan.exr";
+  request.what = "clip FrontMatte";
+  request.matte = request.alphaOnly = true;
+  ReadResult bad;
+  const Status status = readImage(*colour, request, &bad);
+  ASSERT_FALSE(status.ok());
+  EXPECT_NE(status.message().find("NaN or infinite value (pixel x 1, y 1 from the top)"),
+            std::string::npos)
+      << status.message();
+}
+
 TEST_F(ImageIoTest, MattesAreRawDataAndLumaMattesGetAlpha) {
   writeFile("matte.png", 1, 1, 1, OIIO::TypeDesc::UINT8, {128 / 255.f});
   ReadResult r = read("matte.png", true);
   EXPECT_EQ(r.colourSpace, "raw");
-  EXPECT_NEAR(r.rgba.at(0, 0)[3], 128 / 255.0, 1e-6);
-  EXPECT_NEAR(r.rgba.at(0, 0)[0], (128 / 255.0) * (128 / 255.0), 1e-6);  // premultiplied grey
+  EXPECT_NEAR(r.image.at(0, 0)[3], 128 / 255.0, 1e-6);
+  EXPECT_NEAR(r.image.at(0, 0)[0], (128 / 255.0) * (128 / 255.0), 1e-6);  // premultiplied grey
 }
 
 // An alpha-only file (`oiiotool in.exr --ch A`) is black with its alpha, pixel by pixel: no
@@ -207,10 +246,10 @@ TEST_F(ImageIoTest, AlphaOnlyFilesAreBlackWithTheirAlpha) {
   out->close();
   for (bool matte : {false, true}) {
     ReadResult r = read("a.exr", matte);
-    ASSERT_EQ(r.rgba.width, 3);
-    ASSERT_EQ(r.rgba.height, 2);
+    ASSERT_EQ(r.image.width, 3);
+    ASSERT_EQ(r.image.height, 2);
     for (int i = 0; i < 6; ++i) {
-      const float* p = r.rgba.at(i % 3, 1 - i / 3);
+      const float* p = r.image.at(i % 3, 1 - i / 3);
       EXPECT_EQ(p[0], 0.0f) << "pixel " << i << (matte ? " (matte)" : "");
       EXPECT_EQ(p[1], 0.0f) << "pixel " << i;
       EXPECT_EQ(p[2], 0.0f) << "pixel " << i;
@@ -231,19 +270,19 @@ TEST_F(ImageIoTest, GreyAndAlphaFilesKeepEachPixel) {
   ASSERT_TRUE(out->write_image(OIIO::TypeDesc::FLOAT, values.data()));
   out->close();
   ReadResult r = read("ya.exr");
-  EXPECT_EQ(r.rgba.at(0, 0)[0], 0.25f);  // EXR colour is associated already: kept as is
-  EXPECT_EQ(r.rgba.at(0, 0)[2], 0.25f);
-  EXPECT_EQ(r.rgba.at(0, 0)[3], 0.5f);
-  EXPECT_EQ(r.rgba.at(1, 0)[1], 0.75f);
-  EXPECT_EQ(r.rgba.at(1, 0)[3], 1.0f);
+  EXPECT_EQ(r.image.at(0, 0)[0], 0.25f);  // EXR colour is associated already: kept as is
+  EXPECT_EQ(r.image.at(0, 0)[2], 0.25f);
+  EXPECT_EQ(r.image.at(0, 0)[3], 0.5f);
+  EXPECT_EQ(r.image.at(1, 0)[1], 0.75f);
+  EXPECT_EQ(r.image.at(1, 0)[3], 1.0f);
 }
 
 TEST_F(ImageIoTest, ColourSpaceOverrideAndRec709) {
   writeFile("v.png", 1, 1, 3, OIIO::TypeDesc::UINT8, {128 / 255.f, 128 / 255.f, 128 / 255.f});
-  EXPECT_NEAR(read("v.png", false, "raw").rgba.at(0, 0)[0], 128 / 255.0, 1e-6);
+  EXPECT_NEAR(read("v.png", false, "raw").image.at(0, 0)[0], 128 / 255.0, 1e-6);
   // BT.709 inverse OETF above the linear toe: ((V + 0.099) / 1.099) ^ (1 / 0.45).
   double v = 128 / 255.0;
-  EXPECT_NEAR(read("v.png", false, "Rec.709").rgba.at(0, 0)[0],
+  EXPECT_NEAR(read("v.png", false, "Rec.709").image.at(0, 0)[0],
               std::pow((v + 0.099) / 1.099, 1.0 / 0.45), 1e-4);
 }
 

@@ -44,7 +44,7 @@ class SessionTest : public ::testing::Test {
     ASSERT_TRUE(Session::open(options, &session).ok());
     ASSERT_TRUE(session->findPlugin("", &plugin).ok());
   }
-  void createFilter() {
+  void createFilter(std::shared_ptr<const Image> sourceImage = plate()) {
     std::string context;
     ASSERT_TRUE(session->chooseContext(*plugin, "", {"Source"}, &context).ok());
     EXPECT_EQ(context, kOfxImageEffectContextFilter);
@@ -52,7 +52,7 @@ class SessionTest : public ::testing::Test {
     project.width = 5;
     project.height = 4;
     project.lastFrame = 10;
-    source = plate();
+    source = std::move(sourceImage);
     Status status = host::Instance::create(
         *plugin, context, project,
         {{"Source", std::make_shared<host::StillSource>(source, "plate")}}, &instance);
@@ -114,6 +114,44 @@ TEST_F(SessionTest, IdentityCopiesTheSource) {
   Image out = render(3);
   EXPECT_TRUE(instance->lastFrameWasIdentity());
   EXPECT_EQ(out.pixels, source->pixels);
+}
+
+// A clip whose frames are an alpha alone (a matte file read for a clip that takes Alpha) is
+// given as Alpha to a plug-in that takes it, and as R = G = B = A to one that does not.
+std::shared_ptr<const Image> alphaPlate() {
+  auto image = std::make_shared<Image>(5, 4, 1);
+  for (int y = 0; y < 4; ++y) {
+    for (int x = 0; x < 5; ++x) image->at(x, y)[0] = 0.1f * float(x) + 0.05f * float(y);
+  }
+  return image;
+}
+
+TEST_F(SessionTest, AlphaFramesGoAsAlphaWhereTheClipTakesIt) {
+  open("GainInvert.ofx.bundle");  // its Source takes RGBA and Alpha
+  createFilter(alphaPlate());
+  const host::PropertySet& clip = instance->clip("Source")->props();
+  EXPECT_EQ(clip.stringAt(kOfxImageEffectPropComponents), kOfxImageComponentAlpha);
+  EXPECT_EQ(clip.stringAt(kOfxImageClipPropUnmappedComponents), kOfxImageComponentAlpha);
+  set({"gain=2"});
+  Image out = render(1);
+  const float v = source->at(3, 2)[0];
+  EXPECT_FLOAT_EQ(out.at(3, 2)[0], 2.0f * v);
+  EXPECT_FLOAT_EQ(out.at(3, 2)[2], 2.0f * v);
+  EXPECT_FLOAT_EQ(out.at(3, 2)[3], v);
+  set({"gain=1"});  // an identity: the host copies the alpha into every channel
+  out = render(1);
+  EXPECT_TRUE(instance->lastFrameWasIdentity());
+  for (int c = 0; c < 4; ++c) EXPECT_EQ(out.at(4, 3)[c], source->at(4, 3)[0]) << c;
+}
+
+TEST_F(SessionTest, AlphaFramesGoAsRgbaWhereTheClipTakesOnlyRgba) {
+  open("Passes.ofx.bundle");  // its Source takes RGBA only
+  createFilter(alphaPlate());
+  const host::PropertySet& clip = instance->clip("Source")->props();
+  EXPECT_EQ(clip.stringAt(kOfxImageEffectPropComponents), kOfxImageComponentRGBA);
+  EXPECT_EQ(clip.stringAt(kOfxImageClipPropUnmappedComponents), kOfxImageComponentAlpha);
+  render(1);
+  EXPECT_EQ(instance->leakedImages(), 0);
 }
 
 TEST_F(SessionTest, KeyframesInterpolate) {

@@ -1,5 +1,6 @@
 // `crackfx render`: one effect, its clips from files, parameters from --set and --params,
 // frames to EXR files.
+#include <algorithm>
 #include <cstdio>
 #include <map>
 #include <thread>
@@ -257,6 +258,12 @@ class RenderCommand {
       file.clip = clip.name;
       file.path = clip.path;
       file.matte = clip.name.find("Matte") != std::string::npos || (ofxClip && ofxClip->isMask());
+      // A matte clip that takes Alpha images gets the alpha alone: a quarter of the memory.
+      if (file.matte && ofxClip != nullptr) {
+        const std::vector<std::string> taken = ofxClip->supportedComponents();
+        file.alphaOnly =
+            std::find(taken.begin(), taken.end(), kOfxImageComponentAlpha) != taken.end();
+      }
       auto space = colourSpaces_.find(clip.name);
       if (space != colourSpaces_.end()) {
         if (!colour_->hasColourSpace(space->second)) {

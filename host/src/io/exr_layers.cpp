@@ -8,6 +8,7 @@
 #include <OpenEXR/ImfOutputFile.h>
 #include <OpenEXR/ImfStringAttribute.h>
 
+#include <algorithm>
 #include <exception>
 #include <set>
 
@@ -15,36 +16,6 @@
 
 namespace crackfx::io {
 namespace {
-
-// One channel's samples in file order (top row first), in the type the file stores.
-struct ChannelData {
-  std::vector<float> floats;
-  std::vector<Imath::half> halves;
-};
-
-ChannelData samplesOf(const ExrChannel& channel) {
-  const Image& image = *channel.image;
-  std::size_t count = std::size_t(image.width) * std::size_t(image.height);
-  ChannelData data;
-  if (channel.floatPixels) {
-    data.floats.resize(count);
-  } else {
-    data.halves.resize(count);
-  }
-  std::size_t i = 0;
-  for (int fileRow = 0; fileRow < image.height; ++fileRow) {
-    const float* row = image.row(image.height - 1 - fileRow);
-    for (int x = 0; x < image.width; ++x, ++i) {
-      float v = row[std::size_t(x) * 4 + std::size_t(channel.component)];
-      if (channel.floatPixels) {
-        data.floats[i] = v;
-      } else {
-        data.halves[i] = Imath::half(v);  // round to nearest even, as OpenImageIO converts
-      }
-    }
-  }
-  return data;
-}
 
 Status checkChannels(const std::vector<ExrChannel>& channels) {
   if (channels.empty()) return Status::error("no channels to write");
@@ -67,34 +38,66 @@ Status checkChannels(const std::vector<ExrChannel>& channels) {
   return Status::success();
 }
 
+// Rows per call to OpenEXR: a few of its 16-line ZIP blocks, compressed on its worker threads.
+constexpr int kStripRows = 64;
+
+// Float channels are written straight from their images; half channels go through a strip of
+// rows converted here (round to nearest even, as OpenImageIO converts), since OpenEXR's writer
+// does not convert sample types. Rows are bottom to top in the images, top first in the file.
 Status writeTo(const std::string& temp, const std::vector<ExrChannel>& channels,
                const ExrWriteOptions& options) {
   const Image& first = *channels.front().image;
-  Imf::Header header(first.width, first.height, float(options.pixelAspectRatio));
+  const int width = first.width, height = first.height;
+  Imf::Header header(width, height, float(options.pixelAspectRatio));
   header.compression() = Imf::ZIP_COMPRESSION;
   for (const auto& [name, value] : options.attributes) {
     header.insert(name, Imf::StringAttribute(value));
   }
   header.insert("crackfx:frame", Imf::IntAttribute(options.frame));
-
-  std::vector<ChannelData> data;
-  data.reserve(channels.size());
-  Imf::FrameBuffer frameBuffer;
+  std::vector<const ExrChannel*> halves;
   for (const auto& channel : channels) {
-    Imf::PixelType type = channel.floatPixels ? Imf::FLOAT : Imf::HALF;
-    header.channels().insert(channel.name, Imf::Channel(type));
-    data.push_back(samplesOf(channel));
-    ChannelData& d = data.back();
-    char* base = channel.floatPixels ? reinterpret_cast<char*>(d.floats.data())
-                                     : reinterpret_cast<char*>(d.halves.data());
-    std::size_t sample = channel.floatPixels ? sizeof(float) : sizeof(Imath::half);
-    frameBuffer.insert(channel.name,
-                       Imf::Slice(type, base, sample, sample * std::size_t(first.width)));
+    header.channels().insert(channel.name,
+                             Imf::Channel(channel.floatPixels ? Imf::FLOAT : Imf::HALF));
+    if (!channel.floatPixels) halves.push_back(&channel);
   }
   useEveryCoreForExr();
   Imf::OutputFile file(temp.c_str(), header);
-  file.setFrameBuffer(frameBuffer);
-  file.writePixels(first.height);
+
+  const std::ptrdiff_t floatRow = std::ptrdiff_t(width) * 4 * std::ptrdiff_t(sizeof(float));
+  const std::ptrdiff_t halfPixel =
+      std::ptrdiff_t(halves.size()) * std::ptrdiff_t(sizeof(Imath::half));
+  const std::ptrdiff_t halfRow = halfPixel * width;
+  std::vector<Imath::half> strip(std::size_t(halves.size()) * std::size_t(width) * kStripRows);
+  for (int y0 = 0; y0 < height; y0 += kStripRows) {
+    const int rows = std::min(kStripRows, height - y0);
+    // Slices address file row y as base + y * yStride: the strip holds rows y0 ... y0 + rows.
+    char* stripBase = reinterpret_cast<char*>(strip.data()) - std::ptrdiff_t(y0) * halfRow;
+    for (int r = 0; r < rows; ++r) {
+      Imath::half* out = strip.data() + std::size_t(r) * std::size_t(width) * halves.size();
+      for (std::size_t h = 0; h < halves.size(); ++h) {
+        const Image& image = *halves[h]->image;
+        const float* in = image.row(height - 1 - (y0 + r)) + halves[h]->component;
+        for (int x = 0; x < width; ++x)
+          out[std::size_t(x) * halves.size() + h] = Imath::half(in[4 * x]);
+      }
+    }
+    Imf::FrameBuffer frameBuffer;
+    std::size_t h = 0;
+    for (const auto& channel : channels) {
+      if (channel.floatPixels) {
+        const Image& image = *channel.image;
+        const char* top = reinterpret_cast<const char*>(image.row(height - 1) + channel.component);
+        frameBuffer.insert(channel.name, Imf::Slice(Imf::FLOAT, const_cast<char*>(top),
+                                                    4 * sizeof(float), -floatRow));
+      } else {
+        frameBuffer.insert(channel.name, Imf::Slice(Imf::HALF, stripBase + h * sizeof(Imath::half),
+                                                    std::size_t(halfPixel), std::size_t(halfRow)));
+        ++h;
+      }
+    }
+    file.setFrameBuffer(frameBuffer);
+    file.writePixels(rows);
+  }
   return Status::success();
 }
 

@@ -192,18 +192,11 @@ Status decodeExr(const ReadRequest& request, DecodedImage* out, bool* handled) {
   return Status::success();
 }
 
-// Flips `image`'s rows in place (top first <-> bottom first).
-void flipRows(Image& image) {
-  const std::size_t rowFloats = std::size_t(image.width) * std::size_t(image.channels);
-  for (int top = 0, bottom = image.height - 1; top < bottom; ++top, --bottom) {
-    std::swap_ranges(image.row(top), image.row(top) + rowFloats, image.row(bottom));
-  }
-}
-
 // The common case in one buffer: a single-part EXR of R,G,B[,A], Y[,A] or A whose data window
 // is its display window, in a colour space that needs no conversion. The samples go straight
-// into the result; every step after is the general path's, pixel by pixel, so the values are
-// the same bits. `*handled` false leaves the file to the general path.
+// into the result, rows flipped by the slices' negative row stride; every step after is the
+// general path's, pixel by pixel, so the values are the same bits. With `request.alphaOnly` only
+// the channel that becomes alpha is read. `*handled` false leaves the file to the general path.
 Status readPlainExr(const ColourConfig& colour, const ReadRequest& request, ReadResult* result,
                     bool* handled) {
   *handled = false;
@@ -212,7 +205,8 @@ Status readPlainExr(const ColourConfig& colour, const ReadRequest& request, Read
                                 : request.colourSpace;
   if (!colour.isNoOp(space)) return Status::success();
   Image image;
-  bool alpha = false, grey = false;
+  bool alpha = false, grey = false, rgb = false;
+  int width = 0, height = 0, left = 0, top = 0;
   try {
     std::optional<Imf::InputFile> file;
     std::vector<std::string> names;
@@ -220,11 +214,14 @@ Status readPlainExr(const ColourConfig& colour, const ReadRequest& request, Read
     const Imf::Header& header = file->header();
     const Imath::Box2i& data = header.dataWindow();
     if (!(data == header.displayWindow())) return Status::success();
-    const bool rgb = names.size() >= 3;
+    rgb = names.size() >= 3;
     grey = names.front() == "Y";
     alpha = names.back() == "A";
     if (!(rgb || grey || names == std::vector<std::string>{"A"})) return Status::success();
-    const int width = data.max.x - data.min.x + 1, height = data.max.y - data.min.y + 1;
+    width = data.max.x - data.min.x + 1;
+    height = data.max.y - data.min.y + 1;
+    left = data.min.x;
+    top = data.min.y;
     if (width <= 0 || height <= 0) return Status::success();
     *handled = true;
     const float par = header.pixelAspectRatio();
@@ -234,62 +231,62 @@ Status readPlainExr(const ColourConfig& colour, const ReadRequest& request, Read
                            "); fix the file or give the project's with --par");
     }
     result->pixelAspectRatio = double(par);
-    image = Image(width, height, 4, 0.0f);
-    // Read top row first into rows 0.., flipped below.
-    const std::size_t xStride = 4 * sizeof(float), yStride = xStride * std::size_t(width);
-    char* origin = reinterpret_cast<char*>(image.pixels.data()) -
-                   std::ptrdiff_t(data.min.x) * std::ptrdiff_t(xStride) -
-                   std::ptrdiff_t(data.min.y) * std::ptrdiff_t(yStride);
+    const int channels = request.alphaOnly ? 1 : 4;
+    image = Image(width, height, channels, 0.0f);
+    // File row data.min.y (the top) goes to image row height - 1, and down from there.
+    const std::ptrdiff_t xStride = channels * std::ptrdiff_t(sizeof(float));
+    const std::ptrdiff_t yStride = -xStride * width;
+    char* origin = reinterpret_cast<char*>(image.row(height - 1)) -
+                   std::ptrdiff_t(data.min.x) * xStride - std::ptrdiff_t(data.min.y) * yStride;
     Imf::FrameBuffer frameBuffer;
+    // Alpha alone: the alpha channel, else (a luma matte, as toRgba) the first one.
+    const std::string alphaSource = alpha ? "A" : names.front();
     for (const std::string& name : names) {
-      const int slot = name == "G" ? 1 : name == "B" ? 2 : name == "A" ? 3 : 0;
-      frameBuffer.insert(name,
-                         Imf::Slice(Imf::FLOAT, origin + slot * sizeof(float), xStride, yStride));
+      int slot = name == "G" ? 1 : name == "B" ? 2 : name == "A" ? 3 : 0;
+      if (request.alphaOnly) {
+        if (name != alphaSource) continue;
+        slot = 0;
+      }
+      frameBuffer.insert(name, Imf::Slice(Imf::FLOAT, origin + slot * sizeof(float),
+                                          std::size_t(xStride), std::size_t(yStride)));
     }
     file->setFrameBuffer(frameBuffer);
     if (!file->isComplete()) return truncated(request, "some pixels are missing");
     file->readPixels(data.min.y, data.max.y);
-    // The first non-finite sample in file order (rows top first), named as the general path.
-    const int colourSlots = rgb ? 3 : grey ? 1 : 0;
-    for (int fy = 0; fy < height; ++fy) {
-      for (int fx = 0; fx < width; ++fx) {
-        const float* p = image.at(fx, fy);
-        bool finite = !alpha || std::isfinite(p[3]);
-        for (int c = 0; c < colourSlots; ++c) finite = finite && std::isfinite(p[c]);
-        if (finite) continue;
-        return Status::error(
-            request.what + " image '" + request.path + "' has a NaN or infinite value (pixel x " +
-            std::to_string(data.min.x + fx) + ", y " + std::to_string(data.min.y + fy) +
-            " from the top); clean the file, e.g. oiiotool --fixnan black");
-      }
-    }
   } catch (const std::exception& e) {
     *handled = true;
     return truncated(request, e.what());
   }
-  flipRows(image);
-  // As toRgba: grey to R, G, B; without alpha a matte is a luma matte, anything else opaque.
-  const std::size_t pixels = std::size_t(image.width) * std::size_t(image.height);
-  for (std::size_t i = 0; i < pixels; ++i) {
-    float* d = image.pixels.data() + i * 4;
-    if (grey) d[1] = d[2] = d[0];
-    if (!alpha) d[3] = request.matte ? d[0] : 1.0f;
-  }
-  // As the general path for an associated (EXR) file; the conversion itself changes nothing.
-  const bool convert = !colour.isData(space);
-  if (convert) {
-    for (std::size_t i = 0; i < pixels; ++i) {
-      float* p = image.pixels.data() + i * 4;
-      if (p[3] > 0.0f) {
-        for (int c = 0; c < 3; ++c) p[c] /= p[3];
+  // One pass in file order (rows top first): the first non-finite sample is named as the
+  // general path names it; then, as toRgba, grey to R, G, B and without alpha a luma matte or
+  // opaque; then, as the general path does for an associated (EXR) file, unpremultiply and
+  // premultiply (the conversion itself changes nothing).
+  const int colourSlots = request.alphaOnly ? 0 : rgb ? 3 : grey ? 1 : 0;
+  const bool checkAlpha = request.alphaOnly || alpha;
+  const bool convert = !request.alphaOnly && !colour.isData(space);
+  for (int fy = 0; fy < height; ++fy) {
+    float* p = image.row(height - 1 - fy);
+    for (int fx = 0; fx < width; ++fx, p += image.channels) {
+      bool finite = !checkAlpha || std::isfinite(p[request.alphaOnly ? 0 : 3]);
+      for (int c = 0; c < colourSlots; ++c) finite = finite && std::isfinite(p[c]);
+      if (!finite) {
+        return Status::error(request.what + " image '" + request.path +
+                             "' has a NaN or infinite value (pixel x " + std::to_string(left + fx) +
+                             ", y " + std::to_string(top + fy) +
+                             " from the top); clean the file, e.g. oiiotool --fixnan black");
+      }
+      if (request.alphaOnly) continue;
+      if (grey) p[1] = p[2] = p[0];
+      if (!alpha) p[3] = request.matte ? p[0] : 1.0f;
+      if (convert) {
+        if (p[3] > 0.0f) {
+          for (int c = 0; c < 3; ++c) p[c] /= p[3];
+        }
+        for (int c = 0; c < 3; ++c) p[c] *= p[3];
       }
     }
-    for (std::size_t i = 0; i < pixels; ++i) {
-      float* p = image.pixels.data() + i * 4;
-      for (int c = 0; c < 3; ++c) p[c] *= p[3];
-    }
   }
-  result->rgba = std::move(image);
+  result->image = std::move(image);
   result->colourSpace = space;
   return Status::success();
 }
@@ -367,7 +364,7 @@ Status readImage(const ColourConfig& colour, const ReadRequest& request, ReadRes
 
   // Place the data window in the display window, flipping to rows bottom to top.
   const int fullW = file.fullW, fullH = file.fullH;
-  result->rgba = Image(fullW, fullH, 4, 0.0f);
+  result->image = Image(fullW, fullH, 4, 0.0f);
   result->colourSpace = space;
   for (int fy = 0; fy < file.height; ++fy) {
     int yFromTop = file.y + fy - file.fullY;
@@ -377,9 +374,10 @@ Status readImage(const ColourConfig& colour, const ReadRequest& request, ReadRes
       int x = file.x + fx - file.fullX;
       if (x < 0 || x >= fullW) continue;
       const float* s = rgba.data() + (std::size_t(fy) * std::size_t(file.width) + fx) * 4;
-      std::copy(s, s + 4, result->rgba.at(x, y));
+      std::copy(s, s + 4, result->image.at(x, y));
     }
   }
+  if (request.alphaOnly) result->image = matteFrom(result->image);
   return Status::success();
 }
 

@@ -1,6 +1,7 @@
 // Reading clip images: any file OpenImageIO reads, converted to premultiplied scene-linear RGBA
-// float, rows bottom to top (OFX canonical, y up). EXR files are read with OpenEXR; other
-// formats through the OpenImageIO module (io/oiio_module.h), loaded when one is read.
+// float (or its alpha alone), rows bottom to top (OFX canonical, y up). EXR files are read with
+// OpenEXR; other formats through the OpenImageIO module (io/oiio_module.h), loaded when one is
+// read.
 #pragma once
 
 #include <string>
@@ -17,11 +18,12 @@ struct ReadRequest {
   std::string what;         // how errors name the image, e.g. "clip FrontMatte"
   std::string colourSpace;  // empty: by file (see defaultColourSpace)
   bool matte = false;       // a matte: raw data by default; without alpha, alpha = first channel
+  bool alphaOnly = false;   // the result is the alpha alone (1 channel): for a matte clip
 };
 
 struct ReadResult {
-  Image rgba;                     // 4 channels, premultiplied scene-linear, row 0 = bottom
-  std::string colourSpace;        // the colour space the file was read as
+  Image image;              // RGBA premultiplied scene-linear, or the alpha alone; row 0 = bottom
+  std::string colourSpace;  // the colour space the file was read as
   double pixelAspectRatio = 1.0;  // the file's (OIIO "PixelAspectRatio"): pixel width / height
 };
 

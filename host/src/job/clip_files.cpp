@@ -17,6 +17,7 @@ io::ReadRequest requestFor(const ClipFile& file, const std::string& path) {
   request.what = "clip " + file.clip;
   request.colourSpace = file.colourSpace;
   request.matte = file.matte;
+  request.alphaOnly = file.alphaOnly;
   return request;
 }
 
@@ -49,12 +50,12 @@ class SequenceSource : public host::ClipSource {
     io::ReadResult result;
     Status status = io::readImage(colour_, requestFor(file_, pattern_.pathFor(number)), &result);
     if (!status.ok()) return status;
-    if (result.rgba.width != width_ || result.rgba.height != height_) {
-      return Status::error("clip " + file_.clip + " frame " + std::to_string(number) + " ('" +
-                           pattern_.pathFor(number) + "') is " + std::to_string(result.rgba.width) +
-                           "x" + std::to_string(result.rgba.height) + " but the sequence is " +
-                           std::to_string(width_) + "x" + std::to_string(height_) +
-                           "; give frames of one size");
+    if (result.image.width != width_ || result.image.height != height_) {
+      return Status::error(
+          "clip " + file_.clip + " frame " + std::to_string(number) + " ('" +
+          pattern_.pathFor(number) + "') is " + std::to_string(result.image.width) + "x" +
+          std::to_string(result.image.height) + " but the sequence is " + std::to_string(width_) +
+          "x" + std::to_string(height_) + "; give frames of one size");
     }
     if (result.pixelAspectRatio != pixelAspectRatio_) {
       return Status::error("clip " + file_.clip + " frame " + std::to_string(number) + " ('" +
@@ -64,7 +65,7 @@ class SequenceSource : public host::ClipSource {
     }
     // Keep a bounded number of frames: enough for temporal effects, not the whole shot.
     if (frames_.size() >= 8) frames_.erase(frames_.begin());
-    auto shared = std::make_shared<const Image>(std::move(result.rgba));
+    auto shared = std::make_shared<const Image>(std::move(result.image));
     frames_[number] = shared;
     *image = shared;
     return Status::success();
@@ -75,6 +76,7 @@ class SequenceSource : public host::ClipSource {
   int width() const override { return width_; }
   int height() const override { return height_; }
   double pixelAspectRatio() const override { return pixelAspectRatio_; }
+  int channels() const override { return file_.alphaOnly ? 1 : 4; }
 
   void seed(int number, std::shared_ptr<const Image> image) { frames_[number] = std::move(image); }
 
@@ -99,7 +101,7 @@ Status openClipFile(const io::ColourConfig& colour, const ClipFile& file, int fi
   io::ReadResult result;
   status = io::readImage(colour, requestFor(file, path), &result);
   if (!status.ok()) return status;
-  auto image = std::make_shared<const Image>(std::move(result.rgba));
+  auto image = std::make_shared<const Image>(std::move(result.image));
   if (!pattern.hasFrame) {
     *source = std::make_shared<host::StillSource>(image, file.path, result.pixelAspectRatio);
     return Status::success();

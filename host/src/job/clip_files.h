@@ -19,6 +19,7 @@ struct ClipFile {
   std::string path;         // file, or sequence pattern
   std::string colourSpace;  // empty: the default for the file (io::defaultColourSpace)
   bool matte = false;       // mattes are raw data and luma mattes by default
+  bool alphaOnly = false;   // keep the alpha alone (a matte clip that takes Alpha images)
 };
 
 // Opens the file (for a sequence: the frame `firstFrame`) so that bad files fail now, before

@@ -91,7 +91,9 @@ void packPixels(const Image& src, const PixelRect& rect, const std::string& comp
   for (int y = rect.y1; y < rect.y2; ++y) {
     for (int x = rect.x1; x < rect.x2; ++x) {
       const float* p = src.at(x, y);
-      if (n == 1) {
+      if (src.channels == 1) {  // the alpha alone: in every component
+        for (int c = 0; c < n; ++c) storeComponent(p[0], depth, out + c * b);
+      } else if (n == 1) {
         storeComponent(p[3], depth, out);
       } else {
         for (int c = 0; c < n; ++c) storeComponent(p[c], depth, out + c * b);

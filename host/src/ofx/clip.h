@@ -30,6 +30,9 @@ class ClipSource {
   // The pixel aspect ratio the frames were made for (pixel width / height; from the file).
   // The host gives clips the project's: this is what a program compares it with.
   virtual double pixelAspectRatio() const { return 1.0; }
+  // Channels of every frame: 4 (RGBA), or 1 (a matte's alpha alone, given as Alpha to a clip
+  // that supports it and expanded to R = G = B = A for one that does not).
+  virtual int channels() const { return 4; }
 };
 
 // A still image (the same pixels at every time), held in memory.
@@ -41,6 +44,7 @@ class StillSource : public ClipSource {
   int width() const override { return image_->width; }
   int height() const override { return image_->height; }
   double pixelAspectRatio() const override { return pixelAspectRatio_; }
+  int channels() const override { return image_->channels; }
 
  private:
   std::shared_ptr<const Image> image_;

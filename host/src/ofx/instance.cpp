@@ -139,10 +139,14 @@ Status Instance::clipPreferencesDefaults() {
   std::string sourceComponents = kOfxImageComponentRGBA;
   for (const auto& clip : clips()) {
     PropertySet& c = clip->props();
-    std::string components = bestComponents(clip->supportedComponents(), sourceComponents);
+    // What the clip's frames hold, when the plug-in takes it; else the best it takes.
+    const bool alphaFrames = clip->source && clip->source->channels() == 1;
+    std::string components = bestComponents(
+        clip->supportedComponents(), alphaFrames ? kOfxImageComponentAlpha : sourceComponents);
     c.set(kOfxImageEffectPropComponents, components);
     c.set(kOfxImageEffectPropPixelDepth, depth);
-    c.set(kOfxImageClipPropUnmappedComponents, std::string(kOfxImageComponentRGBA));
+    c.set(kOfxImageClipPropUnmappedComponents,
+          std::string(alphaFrames ? kOfxImageComponentAlpha : kOfxImageComponentRGBA));
     c.set(kOfxImageClipPropUnmappedPixelDepth, std::string(kOfxBitDepthFloat));
     c.set(kOfxImageEffectPropPreMultiplication, std::string(kOfxImagePreMultiplied));
   }

@@ -42,7 +42,9 @@ OfxStatus Instance::getImage(Clip* c, double time, PropertySet** imageOut) {
       return kOfxStatFailed;
     }
     bounds = rod = frame->rect();
-    if (components == kOfxImageComponentRGBA && depth == kOfxBitDepthFloat) {
+    const bool same =
+        components == (frame->channels == 1 ? kOfxImageComponentAlpha : kOfxImageComponentRGBA);
+    if (same && depth == kOfxBitDepthFloat) {
       data = const_cast<float*>(frame->pixels.data());  // plug-ins only read inputs
       image->keepAlive = frame;
     } else {

@@ -219,8 +219,14 @@ Status Instance::copyIdentity(const std::string& clipName, double time, const Pi
   if (!status.ok()) return status;
   PixelRect area = window.intersect(image->rect());
   for (int y = area.y1; y < area.y2; ++y) {
-    std::memcpy(out->at(area.x1, y), image->at(area.x1, y),
-                std::size_t(area.width()) * 4 * sizeof(float));
+    if (image->channels == 4) {
+      std::memcpy(out->at(area.x1, y), image->at(area.x1, y),
+                  std::size_t(area.width()) * 4 * sizeof(float));
+      continue;
+    }
+    for (int x = area.x1; x < area.x2; ++x) {  // the alpha alone, as an Alpha image reads
+      std::fill(out->at(x, y), out->at(x, y) + 4, image->at(x, y)[0]);
+    }
   }
   return Status::success();
 }
