@@ -202,8 +202,32 @@ Status noIsland(int layer, const ContourParams& c) {
 
 std::atomic<int> builtScenes{0};
 
+// One layer's outline, sites, cells and crack graph, its cell ids from 0.
+Status buildLayerGeometry(const Image& matte, double scale, int l, const EffectParams& p,
+                          const std::vector<Vec2>& impacts, LayerGeometry& g) {
+  g.islands = traceContours(matte, scale, p.contours);
+  if (g.islands.empty()) return noIsland(l, p.contours);
+  if (g.islands.size() > std::size_t(kMaxSitesPerLayer)) {  // each island needs a cell
+    return Status::error(std::string(l == kFrontLayer ? "FrontMatte" : "BackMatte") + " has " +
+                         std::to_string(g.islands.size()) +
+                         " separate specks: raise Minimum Island Area or clean the matte");
+  }
+  const std::vector<Vec2> sites = placeSites(g.islands, l, p.sites[l], impacts);
+  return buildCells(g.islands, sites, l, 0, g.cells);
+}
+
+// Renumbers a layer's cells (and the graph's references to them) to start at `firstId`.
+void offsetCellIds(int firstId, LayerCells& cells) {
+  for (Cell& c : cells.cells) c.id += firstId;
+  for (CrackEdge& e : cells.graph.edges) {
+    if (e.cellLeft >= 0) e.cellLeft += firstId;
+    if (e.cellRight >= 0) e.cellRight += firstId;
+  }
+}
+
 Status buildScene(const std::shared_ptr<const Layers>& layers, const EffectParams& p,
-                  std::uint64_t key, std::uint64_t mattesKey, std::shared_ptr<Scene>& out) {
+                  std::uint64_t key, std::uint64_t mattesKey, int threads,
+                  std::shared_ptr<Scene>& out) {
   ++builtScenes;
   auto s = std::make_shared<Scene>();
   s->layers = layers;
@@ -214,18 +238,20 @@ Status buildScene(const std::shared_ptr<const Layers>& layers, const EffectParam
   s->key = key;
   s->mattesKey = mattesKey;
   const std::vector<Vec2> impacts = impactPositions(p);
+  // The layers are independent (exact geometry, one thread each); the back layer's cell ids
+  // follow the front's, and the first failure in layer order is the one reported.
+  std::vector<Status> built(std::size_t(s->layerCount), Status::success());
+  parallelFor(s->layerCount, threads, [&](int l) {
+    built[std::size_t(l)] =
+        buildLayerGeometry(layers->matte[l], layers->scale, l, p, impacts, s->layer[l]);
+  });
+  for (const Status& st : built) {
+    if (!st) return st;
+  }
   int firstCellId = 0;
   for (int l = 0; l < s->layerCount; ++l) {
     LayerGeometry& g = s->layer[l];
-    g.islands = traceContours(layers->matte[l], layers->scale, p.contours);
-    if (g.islands.empty()) return noIsland(l, p.contours);
-    if (g.islands.size() > std::size_t(kMaxSitesPerLayer)) {  // each island needs a cell
-      return Status::error(std::string(l == kFrontLayer ? "FrontMatte" : "BackMatte") + " has " +
-                           std::to_string(g.islands.size()) +
-                           " separate specks: raise Minimum Island Area or clean the matte");
-    }
-    const std::vector<Vec2> sites = placeSites(g.islands, l, p.sites[l], impacts);
-    if (Status st = buildCells(g.islands, sites, l, firstCellId, g.cells); !st) return st;
+    offsetCellIds(firstCellId, g.cells);
     firstCellId += int(g.cells.cells.size());
     for (const Polygon& island : g.islands) {
       const Box2 b = bounds(island);
@@ -323,7 +349,7 @@ Status acquireScene(const EffectInputs& inputs, const EffectParams& params, int 
       key,
       [&](std::shared_ptr<Scene>& out) {
         const profile::Scope timer("contours and cells");
-        return buildScene(layers, params, key, mattesKey, out);
+        return buildScene(layers, params, key, mattesKey, threads, out);
       },
       scene);
 }
