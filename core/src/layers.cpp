@@ -61,10 +61,18 @@ Image toRgba(const Image& image) {
   return out;
 }
 
-// Coverage in [0, 1]: mattes may overshoot (filtered edges) and are clamped.
-Image coverageOf(const Image& image) {
-  Image m = matteFrom(image);
-  for (float& v : m.pixels) v = std::clamp(v, 0.0f, 1.0f);
+// Coverage in [0, 1] from a matte (its alpha, as matteFrom takes it): mattes may overshoot
+// (filtered edges) and are clamped.
+Image coverageOf(const Image& image, int threads) {
+  Image m(image.width, image.height, 1);
+  const int channel = image.channels == 4 ? 3 : 0;
+  detail::forRows(image.height, threads, [&](int y) {
+    const float* in = image.row(y) + channel;
+    float* out = m.row(y);
+    for (int x = 0; x < image.width; ++x) {
+      out[x] = std::clamp(in[std::size_t(x) * std::size_t(image.channels)], 0.0f, 1.0f);
+    }
+  });
   return m;
 }
 
@@ -236,31 +244,34 @@ const char* layerName(int layer) {
 
 Status buildLayers(const LayerInputs& in, Layers& out) {
   if (Status s = checkInputs(in); !s) return s;
+  const int threads = std::max(1, in.threads);
   Layers l;
   l.width = in.plate->width;
   l.height = in.plate->height;
   l.scale = in.scale;
-  l.matte[kFrontLayer] = coverageOf(*in.frontMatte);
+  l.matte[kFrontLayer] = coverageOf(*in.frontMatte, threads);
   if (allZero(l.matte[kFrontLayer])) {
     return Status::error(
         "FrontMatte is empty: it covers no pixel; connect a matte that is white over the front "
         "half of the object");
   }
   if (in.backMatte != nullptr) {
-    l.matte[kBackLayer] = coverageOf(*in.backMatte);
+    l.matte[kBackLayer] = coverageOf(*in.backMatte, threads);
     if (allZero(l.matte[kBackLayer])) {
       return Status::error(
           "BackMatte is connected but empty: paint the back half of the object into it, or "
           "disconnect BackMatte for a one-layer crack");
     }
   }
-  if (in.shadowMatte != nullptr) l.shadowMatte = coverageOf(*in.shadowMatte);
+  if (in.shadowMatte != nullptr) l.shadowMatte = coverageOf(*in.shadowMatte, threads);
   if (l.hasBack()) {
     l.backVisible = Image(l.width, l.height, 1);
-    for (std::size_t i = 0; i < l.backVisible.pixels.size(); ++i) {
-      l.backVisible.pixels[i] =
-          l.matte[kBackLayer].pixels[i] * (1.0f - l.matte[kFrontLayer].pixels[i]);
-    }
+    detail::forRows(l.height, threads, [&](int y) {
+      const float* back = l.matte[kBackLayer].row(y);
+      const float* front = l.matte[kFrontLayer].row(y);
+      float* visible = l.backVisible.row(y);
+      for (int x = 0; x < l.width; ++x) visible[x] = back[x] * (1.0f - front[x]);
+    });
   }
   out = std::move(l);
   return in.withTextures ? buildLayerTextures(in, out) : Status::success();
