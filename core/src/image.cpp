@@ -14,12 +14,33 @@ PixelRect PixelRect::intersect(const PixelRect& o) const {
   return r;
 }
 
+Image::Image(const Image& other)
+    : width(other.width), height(other.height), channels(other.channels), pixels(other.pixels) {
+  if (other.borrowed_ != nullptr) {
+    pixels.assign(other.borrowed_, other.borrowed_ + other.sampleCount());
+  }
+}
+
+Image& Image::operator=(const Image& other) {
+  if (this != &other) *this = Image(other);
+  return *this;
+}
+
+Image Image::borrow(const float* samples, int w, int h, int c) {
+  Image image;
+  image.width = w;
+  image.height = h;
+  image.channels = c;
+  image.borrowed_ = samples;
+  return image;
+}
+
 Image matteFrom(const Image& image) {
   Image matte(image.width, image.height, 1);
   const int channel = image.channels == 4 ? 3 : 0;
   const std::size_t count = std::size_t(image.width) * std::size_t(image.height);
   for (std::size_t i = 0; i < count; ++i) {
-    matte.pixels[i] = image.pixels[i * image.channels + channel];
+    matte.pixels[i] = image.data()[i * image.channels + channel];
   }
   return matte;
 }
@@ -28,16 +49,17 @@ std::uint64_t hashImage(const Image& image) {
   std::uint64_t h = hashKey(std::uint64_t(image.width), std::uint64_t(image.height),
                             std::uint64_t(image.channels));
   // Two floats per step; the mix is a bijection so no bit of any pixel is lost.
-  const std::size_t n = image.pixels.size();
+  const std::size_t n = image.sampleCount();
+  const float* samples = image.data();
   std::size_t i = 0;
   for (; i + 1 < n; i += 2) {
     std::uint64_t word;
-    std::memcpy(&word, &image.pixels[i], sizeof(word));
+    std::memcpy(&word, samples + i, sizeof(word));
     h = mix64(h ^ word);
   }
   if (i < n) {
     std::uint32_t last;
-    std::memcpy(&last, &image.pixels[i], sizeof(last));
+    std::memcpy(&last, samples + i, sizeof(last));
     h = mix64(h ^ last);
   }
   return h;

@@ -56,7 +56,7 @@ Image toRgba(const Image& image) {
   Image out(image.width, image.height, 4, 1.0f);
   const std::size_t n = std::size_t(image.width) * image.height;
   for (std::size_t i = 0; i < n; ++i) {
-    for (int c = 0; c < 3; ++c) out.pixels[i * 4 + c] = image.pixels[i * image.channels + c];
+    for (int c = 0; c < 3; ++c) out.pixels[i * 4 + c] = image.data()[i * image.channels + c];
   }
   return out;
 }
@@ -122,7 +122,7 @@ void combineBack(const Layers& l, const Image& plate, int threads, const FillAt&
       float shown[4];
       bool needed = hidden != 0.0f;
       for (int c = 0; c < 4; ++c) {
-        shown[c] = plate.pixels[i * 4 + c] * visible;
+        shown[c] = plate.data()[i * 4 + c] * visible;
         needed = needed || (shown[c] == 0.0f && std::signbit(shown[c]));
       }
       float* o = &out.pixels[i * 4];

@@ -125,6 +125,20 @@ Status copyToImage(const OfxPixels& px, const char* clipLabel, Image& out) {
   return Status::success();
 }
 
+bool borrowFrameImage(const OfxPixels& px, Image& out) {
+  const int width = px.rod.x2, height = px.rod.y2;
+  if (width <= 0 || height <= 0 || px.data == nullptr || px.bytesPerSample != 4) return false;
+  if (px.components != 1 && px.components != 4) return false;
+  if (px.bounds.x1 != 0 || px.bounds.y1 != 0 || px.bounds.x2 != width || px.bounds.y2 != height) {
+    return false;
+  }
+  if (px.rowBytes != std::ptrdiff_t(width) * px.components * std::ptrdiff_t(sizeof(float))) {
+    return false;
+  }
+  out = Image::borrow(static_cast<const float*>(px.data), width, height, px.components);
+  return true;
+}
+
 void copyFromImage(const Image& src, int originX, int originY, const OfxRectI& window,
                    const OfxPixels& dst) {
   for (int y = window.y1; y < window.y2; ++y) {

@@ -39,6 +39,11 @@ Status checkLayout(OfxPixels& pixels, const char* clipLabel, std::string& note);
 // or an unsupported layout.
 Status copyToImage(const OfxPixels& pixels, const char* clipLabel, Image& out);
 
+// The same frame image without a copy, when the host's pixels already are one: float RGBA or
+// Alpha, bounds the whole region of definition from (0, 0), rows bottom to top without padding.
+// `out` then borrows them (valid while the host's image is held); false leaves `out` alone.
+bool borrowFrameImage(const OfxPixels& pixels, Image& out);
+
 // Writes `window` of `src` (4 channels, pixel (x, y) of the frame at src.at(x - origin.x, ...))
 // into an RGBA output image of any depth: float as is, 8 and 16-bit clamped to [0, 1], rounded.
 void copyFromImage(const Image& src, int originX, int originY, const OfxRectI& window,

@@ -66,7 +66,8 @@ Status describePixels(const FetchedImage& image, const char* clipLabel, OfxPixel
   return Status::success();
 }
 
-// The inputs of one render, as core images.
+// The inputs of one render, as core images: copies, or the host's pixels in place (declared
+// after `fetched`, so destroyed before the host's images are released).
 struct Inputs {
   std::array<FetchedImage, kClipCount> fetched;
   std::array<std::optional<Image>, kClipCount> images;
@@ -87,6 +88,7 @@ Status fetchInputs(const Instance& instance, OfxTime time, Inputs& in, Diagnosti
     OfxPixels pixels;
     if (Status st = describePixels(in.fetched[i], spec.label, pixels, diagnostics); !st) return st;
     in.images[i].emplace();
+    if (borrowFrameImage(pixels, *in.images[i])) continue;  // used in place, held in `fetched`
     if (Status st = copyToImage(pixels, spec.label, *in.images[i]); !st) return st;
   }
   return Status::success();

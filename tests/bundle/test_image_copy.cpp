@@ -55,6 +55,37 @@ TEST(ImageCopy, RgbaFullFrameWithPaddedRows) {
   EXPECT_EQ(out.at(0, 0)[3], 3.0f);
 }
 
+// Float RGBA or Alpha covering the frame, bottom row first, unpadded: used in place. Any other
+// layout is copied (copyToImage).
+TEST(ImageCopy, FrameImagesAreBorrowedOnlyWhenTheirLayoutIsAnImages) {
+  for (int channels : {4, 1}) {
+    Buffer b({0, 0, 4, 3}, {0, 0, 4, 3}, channels, 0, false);
+    Image out;
+    ASSERT_TRUE(borrowFrameImage(b.px, out)) << channels;
+    const Image& in = out;  // a borrowed image is read through const access only
+    EXPECT_TRUE(in.borrowed());
+    EXPECT_EQ(in.data(), b.data.data());
+    EXPECT_EQ(in.channels, channels);
+    EXPECT_EQ(in.at(3, 2)[0], 2030.0f);
+    Image copied;
+    ASSERT_TRUE(copyToImage(b.px, "FrontMatte", copied));
+    EXPECT_EQ(copied.pixels, std::vector<float>(out.data(), out.data() + out.sampleCount()));
+  }
+  const Buffer padded({0, 0, 4, 3}, {0, 0, 4, 3}, 4, 1, false);
+  const Buffer topFirst({0, 0, 4, 3}, {0, 0, 4, 3}, 4, 0, true);
+  const Buffer part({0, 0, 4, 2}, {0, 0, 4, 3}, 4, 0, false);
+  const Buffer rgb({0, 0, 4, 3}, {0, 0, 4, 3}, 3, 0, false);
+  for (const Buffer* b : {&padded, &topFirst, &part, &rgb}) {
+    Image out;
+    EXPECT_FALSE(borrowFrameImage(b->px, out));
+    EXPECT_TRUE(out.empty());
+  }
+  Buffer shorts({0, 0, 4, 3}, {0, 0, 4, 3}, 4, 0, false);
+  shorts.px.bytesPerSample = 2;
+  Image out;
+  EXPECT_FALSE(borrowFrameImage(shorts.px, out));
+}
+
 TEST(ImageCopy, NegativeRowBytesAndOffsetBoundsLandInFramePixels) {
   // The host supplies only x in [2, 5), y in [1, 3) of a 6 x 4 frame, stored top row first.
   Buffer b({2, 1, 5, 3}, {0, 0, 6, 4}, 4, 0, true);

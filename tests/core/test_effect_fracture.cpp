@@ -129,5 +129,31 @@ TEST(EffectFracture, FramesDoNotDependOnOrderThreadsOrTiles) {
   EXPECT_TRUE(test::identical(tiled, forward[1]));
 }
 
+// Inputs the effect reads in place (an OFX host's pixels) give the frame their copies give.
+TEST(EffectFracture, BorrowedInputsGiveTheFramesOfOwnedOnes) {
+  Fixture f;
+  const double t = f.cracksThrough() + f.params.release.delay + 0.35;
+  const Image owned = f.render(t, 2);
+  const Image before = f.render(t - 0.4, 2);  // the crack phase
+  purgeCaches();
+  const test::Plates& p = f.plates;
+  const Image plate = Image::borrow(p.plate.data(), p.plate.width, p.plate.height, 4);
+  const Image front = Image::borrow(p.front.data(), p.front.width, p.front.height, 1);
+  const Image back = Image::borrow(p.back.data(), p.back.width, p.back.height, 1);
+  EffectInputs in;
+  in.source = &plate;
+  in.frontMatte = &front;
+  in.backMatte = &back;
+  for (double time : {t, t - 0.4}) {
+    Image out(200, 160, 4, -1.0f);
+    FrameRequest request;
+    request.time = time;
+    request.window = {0, 0, 200, 160};
+    request.threads = 2;
+    ASSERT_TRUE(renderFrame(in, f.params, request, ImageView::of(out), nullptr).ok());
+    EXPECT_TRUE(test::identical(out, time == t ? owned : before)) << "t = " << time;
+  }
+}
+
 }  // namespace
 }  // namespace crackfx

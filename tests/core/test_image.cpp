@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <vector>
 
 #include "crackfx/geometry.h"
 #include "crackfx/image.h"
@@ -18,6 +19,31 @@ TEST(Image, MatteFromTakesAlphaOfRgbaAndFirstChannelOtherwise) {
   Image grey(2, 1, 1);
   grey.at(0, 0)[0] = 0.5f;
   EXPECT_FLOAT_EQ(matteFrom(grey).at(0, 0)[0], 0.5f);
+}
+
+// A borrowed image reads the lender's samples in place; any copy owns its samples.
+TEST(Image, BorrowedImagesReadInPlaceAndCopiesOwnTheirSamples) {
+  std::vector<float> samples(3 * 2 * 4);
+  for (std::size_t i = 0; i < samples.size(); ++i) samples[i] = float(i);
+  const Image borrowed = Image::borrow(samples.data(), 3, 2, 4);
+  EXPECT_TRUE(borrowed.borrowed());
+  EXPECT_EQ(borrowed.data(), samples.data());
+  EXPECT_EQ(borrowed.at(2, 1)[3], 23.0f);
+  const Image copy = borrowed;
+  Image assigned(1, 1, 1);
+  assigned = borrowed;
+  samples[23] = -1.0f;  // the lender changes: the borrower sees it, the copies do not
+  EXPECT_EQ(borrowed.at(2, 1)[3], -1.0f);
+  for (const Image* c : {&copy, static_cast<const Image*>(&assigned)}) {
+    EXPECT_FALSE(c->borrowed());
+    ASSERT_EQ(c->pixels.size(), samples.size());
+    EXPECT_EQ(c->at(2, 1)[3], 23.0f);
+    EXPECT_EQ(c->at(1, 0)[2], 6.0f);
+  }
+  Image owned = copy;
+  owned.at(2, 1)[3] = -1.0f;
+  EXPECT_EQ(hashImage(owned), hashImage(borrowed));  // the hash is of the content
+  EXPECT_EQ(matteFrom(borrowed).at(2, 1)[0], -1.0f);
 }
 
 TEST(Image, HashChangesWithOneBitOfOnePixel) {

@@ -2,6 +2,7 @@
 // coordinates), channels interleaved. RGBA images are premultiplied scene-linear.
 #pragma once
 
+#include <cassert>
 #include <cstddef>
 #include <cstdint>
 #include <vector>
@@ -22,25 +23,48 @@ struct PixelRect {
   }
 };
 
-// An owning image whose pixel (0, 0) is the bottom-left pixel of the frame.
+// An image whose pixel (0, 0) is the bottom-left pixel of the frame. It owns its samples, or
+// borrows someone else's read-only (Image::borrow: an OFX host's input, used in place); a copy
+// always owns its samples.
 struct Image {
-  int width = 0;     // pixels
-  int height = 0;    // pixels
-  int channels = 0;  // 1 (a matte) or 4 (RGBA)
-  std::vector<float> pixels;
+  int width = 0;              // pixels
+  int height = 0;             // pixels
+  int channels = 0;           // 1 (a matte) or 4 (RGBA)
+  std::vector<float> pixels;  // the samples of an owning image (empty when borrowing)
 
   Image() = default;
   Image(int w, int h, int c, float fill = 0.0f)
       : width(w), height(h), channels(c), pixels(std::size_t(w) * std::size_t(h) * c, fill) {}
+  Image(const Image& other);
+  Image& operator=(const Image& other);
+  Image(Image&&) noexcept = default;
+  Image& operator=(Image&&) noexcept = default;
+
+  // `samples`: w x h pixels of c channels, rows bottom to top, no padding; they must outlive
+  // the image and every image moved from it. Only ever read.
+  static Image borrow(const float* samples, int w, int h, int c);
+  bool borrowed() const { return borrowed_ != nullptr; }
+
+  // Every sample, w x h x c floats (read-only for a borrowed image).
+  const float* data() const { return borrowed_ != nullptr ? borrowed_ : pixels.data(); }
+  std::size_t sampleCount() const {
+    return std::size_t(width) * std::size_t(height) * std::size_t(channels);
+  }
 
   bool empty() const { return width <= 0 || height <= 0 || channels <= 0; }
   PixelRect rect() const { return {0, 0, width, height}; }
-  float* row(int y) { return pixels.data() + std::size_t(y) * std::size_t(width) * channels; }
-  const float* row(int y) const {
+  // Writable rows and pixels: owning images only (a borrowed image is read through const
+  // access; these would address its empty `pixels`).
+  float* row(int y) {
+    assert(borrowed_ == nullptr);
     return pixels.data() + std::size_t(y) * std::size_t(width) * channels;
   }
+  const float* row(int y) const { return data() + std::size_t(y) * std::size_t(width) * channels; }
   float* at(int x, int y) { return row(y) + std::size_t(x) * channels; }
   const float* at(int x, int y) const { return row(y) + std::size_t(x) * channels; }
+
+ private:
+  const float* borrowed_ = nullptr;
 };
 
 // A non-owning window onto pixels someone else holds (an OFX image): `bounds` in frame pixels,
