@@ -139,6 +139,7 @@ void BM_FrameStages(benchmark::State& state) {
   auto timeline = acquireTimeline(fragments, schedule, b.params.sim, SimCacheOptions{});
   std::vector<Pose> poses;
   Image cracked[2], beauty(kWidth, kHeight, 4);
+  PixelRect covered[2];
   RenderSettings settings = b.params.render;  // after the fade: full darkness
   double sceneMs = 0, texturesMs = 0, posesMs = 0, prepareMs = 0, renderMs = 0;
   for (auto _ : state) {
@@ -152,7 +153,8 @@ void BM_FrameStages(benchmark::State& state) {
     });
     texturesMs += cpuSeconds([&] {
       for (int l = 0; l < 2; ++l) {
-        scene::crackedTexture(*sc, cracks, *textures, b.params.style, l, t, threads, cracked[l]);
+        covered[l] = scene::crackedTexture(*sc, cracks, *textures, b.params.style, l, t, threads,
+                                           cracked[l]);
       }
     });
     posesMs += cpuSeconds([&] {
@@ -161,8 +163,11 @@ void BM_FrameStages(benchmark::State& state) {
     FractureScene frame;
     frame.camera = &camera;
     frame.fragments = &fragments;
-    frame.texture[0] = &cracked[0];
-    frame.texture[1] = &cracked[1];
+    for (int l = 0; l < 2; ++l) {
+      frame.texture[l] = &cracked[l];
+      frame.textureOrigin[l][0] = covered[l].x1;
+      frame.textureOrigin[l][1] = covered[l].y1;
+    }
     frame.background = &textures->background;
     std::shared_ptr<const FractureFrame> prepared;
     prepareMs += cpuSeconds([&] {

@@ -319,8 +319,11 @@ Status renderMain(const scene::Scene& sc, const scene::Cracks& cracks, const Eff
     if (!colours) continue;
     const profile::Scope timer("cracked texture");
     Image& texture = textureBuffer(l, false);
-    scene::crackedTexture(sc, cracks, *rig.textures, p.style, l, t, threads, texture);
+    const PixelRect covered =
+        scene::crackedTexture(sc, cracks, *rig.textures, p.style, l, t, threads, texture);
     frame.texture[l] = &texture;
+    frame.textureOrigin[l][0] = covered.x1;
+    frame.textureOrigin[l][1] = covered.y1;
   }
   {
     const profile::Scope timer("render fracture");

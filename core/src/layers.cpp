@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <string>
 #include <vector>
 
@@ -91,6 +93,35 @@ Image multiply(const Image& rgba, const Image& matte, int threads) {
     }
   });
   return out;
+}
+
+// The smallest rectangle holding every sample whose bits are not all zero (+0).
+PixelRect supportOf(const Image& image, int threads) {
+  if (image.empty()) return {};
+  std::vector<PixelRect> rows(std::size_t(image.height));  // empty: nothing in that row
+  detail::forRows(image.height, threads, [&](int y) {
+    const float* row = image.row(y);
+    int first = -1, last = -1;
+    for (int x = 0; x < image.width; ++x) {
+      for (int c = 0; c < image.channels; ++c) {
+        std::uint32_t bits;
+        std::memcpy(&bits, row + std::size_t(x) * std::size_t(image.channels) + c, sizeof bits);
+        if (bits == 0) continue;
+        if (first < 0) first = x;
+        last = x;
+        break;
+      }
+    }
+    if (first >= 0) rows[std::size_t(y)] = {first, y, last + 1, y + 1};
+  });
+  PixelRect support;
+  for (const PixelRect& r : rows) {
+    if (r.empty()) continue;
+    support = support.empty() ? r
+                              : PixelRect{std::min(support.x1, r.x1), std::min(support.y1, r.y1),
+                                          std::max(support.x2, r.x2), std::max(support.y2, r.y2)};
+  }
+  return support;
 }
 
 // Weight of the plate's pixels as evidence of the back half's colour: only pixels where it shows
@@ -293,6 +324,9 @@ Status buildLayerTextures(const LayerInputs& in, Layers& l) {
   if (l.hasBack()) {
     const profile::Scope timer("back texture");
     l.texture[kBackLayer] = backTexture(l, plate, in.backTexture, threads);
+  }
+  for (int layer = 0; layer < kLayerCount; ++layer) {
+    l.textureSupport[layer] = supportOf(l.texture[layer], threads);
   }
   {
     const profile::Scope timer("background");

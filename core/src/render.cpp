@@ -26,9 +26,17 @@ Status checkImages(const render::PosedScene& frame, double scale) {
   }
   for (int l = 0; l < kLayerCount; ++l) {
     const std::string what = std::string(layerName(l)) + " texture";
-    if (frame.texture[l] == nullptr) continue;
-    if (Status s = checkImageSize(*frame.texture[l], frame.camera, scale, what.c_str()); !s) {
-      return s;
+    const Image* texture = frame.texture[l];
+    if (texture == nullptr) continue;
+    const int x0 = frame.textureOrigin[l][0], y0 = frame.textureOrigin[l][1];
+    if (x0 == 0 && y0 == 0) {
+      if (Status s = checkImageSize(*texture, frame.camera, scale, what.c_str()); !s) return s;
+      continue;
+    }
+    // A window of the frame: inside it.
+    const double w = frame.camera.frameWidth * scale, h = frame.camera.frameHeight * scale;
+    if (x0 < 0 || y0 < 0 || x0 + texture->width > w + 1.0 || y0 + texture->height > h + 1.0) {
+      return Status::error("fracture render: the " + what + " window is not inside the frame");
     }
   }
   return {};

@@ -81,7 +81,7 @@ bool finite(Vec3 v) {
 
 bool validImage(const Image* image) {
   return image != nullptr && !image->empty() && image->channels == 4 &&
-         image->pixels.size() == std::size_t(image->width) * std::size_t(image->height) * 4;
+         (image->borrowed() || image->pixels.size() == image->sampleCount());
 }
 
 Status validateScene(const FractureScene& scene) {
@@ -438,6 +438,8 @@ Status buildPosedScene(const FractureScene& input, const std::vector<Pose>& pose
   scene.camera = *input.camera;
   for (int l = 0; l < kLayerCount; ++l) {
     scene.texture[l] = validImage(input.texture[l]) ? input.texture[l] : nullptr;
+    scene.textureOrigin[l][0] = input.textureOrigin[l][0];
+    scene.textureOrigin[l][1] = input.textureOrigin[l][1];
   }
   scene.background = input.background;
   scene.paintedBackground = input.backgroundFade < 1.0f ? input.paintedBackground : nullptr;

@@ -80,6 +80,7 @@ struct ShadowSetup {
 struct PosedScene {
   Camera camera;
   const Image* texture[kLayerCount] = {nullptr, nullptr};
+  int textureOrigin[kLayerCount][2] = {{0, 0}, {0, 0}};  // FractureScene::textureOrigin
   const Image* background = nullptr;
   const Image* paintedBackground = nullptr;  // FractureScene::paintedBackground
   float backgroundFade = 1.0f;

@@ -168,8 +168,10 @@ Layers shadeFront(const Context& ctx, const FaceGroup& g, int band, int x, int y
   }
   Layers out;
   Rgba& c = out.colour;
-  sampleBilinear(*ctx.frame.texture[f.layer], rest.x * ctx.rays.scale, rest.y * ctx.rays.scale,
-                 c.v);
+  // The origin is an integer: subtracting it changes neither the bilinear weights nor the texels.
+  const int* origin = ctx.frame.textureOrigin[f.layer];
+  sampleBilinear(*ctx.frame.texture[f.layer], rest.x * ctx.rays.scale - origin[0],
+                 rest.y * ctx.rays.scale - origin[1], c.v);
   if (band > 0) {
     const float keep = 1.0f - shadowOpacity(ctx, band);
     for (int k = 0; k < 3; ++k) c.v[k] *= keep;

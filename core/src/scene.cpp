@@ -531,38 +531,49 @@ void renderLayerStack(const Scene& s, const Cracks& c, const Layers& textures,
 
 namespace {
 
-// Draws `layer`'s cracks at t atop `out` (the layer's size) in `ink`, within each pixel's alpha.
+// Draws `layer`'s cracks at t atop `out` in `ink`, within each pixel's alpha. `out` covers the
+// layer's pixels from (x0, y0) on (its pixel (0, 0) is the layer's (x0, y0)).
 void inkLayer(const Scene& s, const Cracks& c, const CrackStyle& style, int layer, double t,
-              const float ink[3], int threads, Image& out) {
+              const float ink[3], int threads, Image& out, int x0 = 0, int y0 = 0) {
   const LayerStrokes strokes = strokesOf(s, c, style, layer, t);
   if (!strokes.any) return;
   const float opacity = float(style.opacity);
-  detail::forTiles(out.rect(), threads, [&](const PixelRect& tile) {
+  const PixelRect window{x0, y0, x0 + out.width, y0 + out.height};
+  detail::forTiles(window, threads, [&](const PixelRect& tile) {
     Image cover(tile.width(), tile.height(), 1);
     if (!rasterizeStrokes(strokes.strokes, tile, cover)) return;
     for (int y = tile.y1; y < tile.y2; ++y) {
       for (int x = tile.x1; x < tile.x2; ++x) {
         const float cv = cover.at(x - tile.x1, y - tile.y1)[0];
-        if (cv > 0) inkAtop(out.at(x, y), ink, cv * opacity * out.at(x, y)[3]);
+        float* p = out.at(x - x0, y - y0);
+        if (cv > 0) inkAtop(p, ink, cv * opacity * p[3]);
       }
     }
   });
 }
 
-void copyInto(const Image& texture, Image& out) {
-  if (out.width == texture.width && out.height == texture.height && out.channels == 4) {
-    std::memcpy(out.pixels.data(), texture.pixels.data(), texture.pixels.size() * sizeof(float));
-  } else {
-    out = texture;
+// `window` of `texture` into `out` (resized to the window when it is not), row by row.
+void copyWindow(const Image& texture, const PixelRect& window, int threads, Image& out) {
+  if (out.width != window.width() || out.height != window.height() || out.channels != 4) {
+    out = Image(window.width(), window.height(), 4);
   }
+  detail::forRows(window.height(), threads, [&](int y) {
+    std::memcpy(out.row(y), texture.at(window.x1, window.y1 + y),
+                std::size_t(window.width()) * 4 * sizeof(float));
+  });
 }
 
 }  // namespace
 
-void crackedTexture(const Scene& s, const Cracks& c, const Layers& textures,
-                    const CrackStyle& style, int layer, double t, int threads, Image& out) {
-  copyInto(textures.texture[layer], out);
-  inkLayer(s, c, style, layer, t, style.ink, threads, out);
+PixelRect crackedTexture(const Scene& s, const Cracks& c, const Layers& textures,
+                         const CrackStyle& style, int layer, double t, int threads, Image& out) {
+  // The ink lies within the texture's alpha, so within its support; a texture of +0 alone
+  // keeps one pixel of it.
+  PixelRect window = textures.textureSupport[layer];
+  if (window.empty()) window = {0, 0, 1, 1};
+  copyWindow(textures.texture[layer], window, threads, out);
+  inkLayer(s, c, style, layer, t, style.ink, threads, out, window.x1, window.y1);
+  return window;
 }
 
 void crackCoverageTexture(const Scene& s, const Cracks& c, const Layers& textures,

@@ -72,10 +72,12 @@ void renderLayerStack(const Scene& scene, const Cracks& cracks, const Layers& te
                       const CrackStyle& style, double t, const PixelRect& window, int threads,
                       const ImageView& out);
 
-// `layer`'s texture (from `textures`) with its cracks at time t over the whole layer, hidden part
-// included, as the fracture renderer samples it. Reuses `out`'s buffer when it has the size.
-void crackedTexture(const Scene& scene, const Cracks& cracks, const Layers& textures,
-                    const CrackStyle& style, int layer, double t, int threads, Image& out);
+// `layer`'s texture (from `textures`) with its cracks at time t, hidden part included, as the
+// fracture renderer samples it: only the window returned (the texture's support), which `out`
+// then covers (its pixel (0, 0) is the window's (x1, y1)); outside it the texture is +0. Reuses
+// `out`'s buffer when it has the size.
+PixelRect crackedTexture(const Scene& scene, const Cracks& cracks, const Layers& textures,
+                         const CrackStyle& style, int layer, double t, int threads, Image& out);
 
 // The same layer's crack ink as a texture: RGB the ink's premultiplied coverage (white ink on
 // black), alpha the texture's; for the fracture phase's Crack Matte output.

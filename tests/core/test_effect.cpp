@@ -1,7 +1,9 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <atomic>
 #include <cmath>
+#include <cstring>
 #include <thread>
 
 #include "crack_scenes.h"
@@ -218,6 +220,8 @@ TEST(Effect, ConcurrentRendersOfOneSceneBuildItOnceAndAgree) {
   for (int k = 1; k < 4; ++k) EXPECT_EQ(outs[k].pixels, outs[0].pixels);
 }
 
+// The cracked texture covers the texture's support (every sample that is not +0) and is the
+// texture itself before the cracks; later it carries them over the whole layer.
 TEST(Effect, CrackedTexturesCarryTheCracksOverTheWholeLayer) {
   const Plate plate = bowl();
   const EffectParams p = paramsFor(200, 160);
@@ -230,11 +234,28 @@ TEST(Effect, CrackedTexturesCarryTheCracksOverTheWholeLayer) {
   ASSERT_TRUE(textures->hasTextures());
   for (int layer : {kFrontLayer, kBackLayer}) {
     const Image& texture = textures->texture[layer];
-    Image out;
-    scene::crackedTexture(*sc, cracks, *textures, p.style, layer, 0.0, 1, out);
-    EXPECT_EQ(out.pixels, texture.pixels);  // before the cracks: the texture itself
+    Image cracked;
+    const PixelRect w =
+        scene::crackedTexture(*sc, cracks, *textures, p.style, layer, 0.0, 1, cracked);
+    EXPECT_TRUE(w == textures->textureSupport[layer]);
+    EXPECT_GT(w.width() * w.height(), 2000);
+    EXPECT_LT(w.width() * w.height(), 200 * 160);
+    // The whole layer again: the window where it is, +0 elsewhere.
+    auto whole = [&](const Image& window) {
+      Image out(200, 160, 4, 0.0f);
+      for (int y = w.y1; y < w.y2; ++y) {
+        for (int x = w.x1; x < w.x2; ++x)
+          std::copy_n(window.at(x - w.x1, y - w.y1), 4, out.at(x, y));
+      }
+      return out;
+    };
+    Image out = whole(cracked);
+    EXPECT_EQ(std::memcmp(out.pixels.data(), texture.pixels.data(), texture.pixels.size() * 4), 0)
+        << "before the cracks: the texture itself, to the bit";
     const double late = cracks.release + 1.0;
-    scene::crackedTexture(*sc, cracks, *textures, p.style, layer, late, 1, out);
+    EXPECT_TRUE(scene::crackedTexture(*sc, cracks, *textures, p.style, layer, late, 1, cracked) ==
+                w);
+    out = whole(cracked);
     int inked = 0;
     for (int y = 0; y < 160; ++y) {
       for (int x = 0; x < 200; ++x) {

@@ -32,6 +32,9 @@ struct Layers {
   // alpha); the back half's hidden part is filled (push-pull from its visible part, or
   // BackTexture).
   Image texture[kLayerCount];
+  // Image pixels holding every sample of texture[l] that is not +0: outside it the texture is
+  // transparent black to the bit (a window a copy of the texture needs no more than).
+  PixelRect textureSupport[kLayerCount];
   Image background;  // RGBA, clean: Background clip, else plate with object and shadow filled
   // RGBA: the plate with only the object filled, its painted shadow kept: what the background
   // looks like until the painted shadow fades out. Empty when it would equal `background` (no

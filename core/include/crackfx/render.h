@@ -80,8 +80,11 @@ struct FractureScene {
   const Camera* camera = nullptr;                    // required
   const std::vector<Fragment>* fragments = nullptr;  // required, may be empty
   // Premultiplied RGBA per layer with the cracks already drawn at this frame's time; required
-  // for every layer a fragment uses. Front faces sample it at their rest position.
+  // for every layer a fragment uses. Front faces sample it at their rest position. A texture
+  // may cover only a window of the frame: its pixel (0, 0) is the frame pixel textureOrigin[l]
+  // (image pixels), and it is transparent black outside.
   const Image* texture[kLayerCount] = {nullptr, nullptr};
+  int textureOrigin[kLayerCount][2] = {{0, 0}, {0, 0}};
   // Premultiplied RGBA, required: the clean background (the Background clip, or the plate with
   // the object filled) seen wherever no fragment is; its alpha is carried to the output, under
   // a ground shadow composited over it as black of the shadow's opacity.
