@@ -10,6 +10,7 @@
 #include "crackfx/parallel.h"
 #include "crackfx/profile.h"
 #include "push_pull.h"
+#include "row_fill.h"
 
 namespace crackfx {
 namespace {
@@ -332,11 +333,11 @@ Status buildLayerTextures(const LayerInputs& in, Layers& l) {
     const profile::Scope timer("background");
     l.background = in.background
                        ? toRgba(*in.background)
-                       : detail::pushPullFill(plate, backgroundWeight(l, true, threads), threads);
+                       : detail::rowFill(plate, backgroundWeight(l, true, threads), threads);
   }
   if (in.background != nullptr || !l.shadowMatte.empty()) {
     const profile::Scope timer("painted background");
-    l.paintedBackground = detail::pushPullFill(plate, backgroundWeight(l, false, threads), threads);
+    l.paintedBackground = detail::rowFill(plate, backgroundWeight(l, false, threads), threads);
   }
   return Status::success();
 }

@@ -35,7 +35,9 @@ struct Layers {
   // Image pixels holding every sample of texture[l] that is not +0: outside it the texture is
   // transparent black to the bit (a window a copy of the texture needs no more than).
   PixelRect textureSupport[kLayerCount];
-  Image background;  // RGBA, clean: Background clip, else plate with object and shadow filled
+  // RGBA, clean: the Background clip, else the plate with the object and its painted shadow
+  // filled row by row from either side (detail::rowFill).
+  Image background;
   // RGBA: the plate with only the object filled, its painted shadow kept: what the background
   // looks like until the painted shadow fades out. Empty when it would equal `background` (no
   // Background clip and no ShadowMatte).

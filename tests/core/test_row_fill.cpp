@@ -1,0 +1,130 @@
+// The clean background's row fill: bands run on across the hole, unlike sides meet halfway, a
+// thin outline at the hole's edge does not streak, known pixels keep their bits.
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cstring>
+#include <vector>
+
+#include "push_pull.h"
+#include "row_fill.h"
+
+namespace crackfx::detail {
+namespace {
+
+using Rgba = std::array<float, 4>;
+
+void paint(Image& image, int x, int y, const Rgba& c) {
+  std::copy(c.begin(), c.end(), image.at(x, y));
+}
+
+bool same(const float* p, const Rgba& c) {
+  return std::memcmp(p, c.data(), sizeof(float) * 4) == 0;
+}
+
+// Weight 1 everywhere but the rectangle [x1, x2) x [y1, y2), which is 0.
+Image holeWeight(int w, int h, int x1, int y1, int x2, int y2) {
+  Image weight(w, h, 1, 1.0f);
+  for (int y = y1; y < y2; ++y) {
+    for (int x = x1; x < x2; ++x) weight.at(x, y)[0] = 0.0f;
+  }
+  return weight;
+}
+
+const Rgba kSky = {0.4f, 0.6f, 0.9f, 1.0f};
+const Rgba kLine = {0.02f, 0.02f, 0.03f, 1.0f};
+const Rgba kGrass = {0.2f, 0.55f, 0.15f, 1.0f};
+const Rgba kObject = {0.9f, 0.5f, 0.1f, 1.0f};
+
+// Sky above a one-pixel horizon line above grass; an object (orange) in the middle.
+Image landscape(int w, int h, int horizon) {
+  Image plate(w, h, 4);
+  for (int y = 0; y < h; ++y) {
+    for (int x = 0; x < w; ++x) {
+      paint(plate, x, y, y > horizon ? kSky : y == horizon ? kLine : kGrass);
+    }
+  }
+  return plate;
+}
+
+TEST(RowFill, BandsAndTheHorizonRunOnAcrossTheHole) {
+  Image plate = landscape(40, 30, 12);
+  for (int y = 5; y < 25; ++y) {
+    for (int x = 10; x < 30; ++x) paint(plate, x, y, kObject);
+  }
+  const Image filled = rowFill(plate, holeWeight(40, 30, 10, 5, 30, 25), 1);
+  for (int y = 0; y < 30; ++y) {
+    const Rgba& band = y > 12 ? kSky : y == 12 ? kLine : kGrass;
+    for (int x = 0; x < 40; ++x) EXPECT_TRUE(same(filled.at(x, y), band)) << x << "," << y;
+  }
+}
+
+TEST(RowFill, UnlikeSidesMeetHalfwayWithOnePixelEdge) {
+  Image plate(21, 3, 4);
+  for (int y = 0; y < 3; ++y) {
+    for (int x = 0; x < 21; ++x) paint(plate, x, y, x < 10 ? kSky : kGrass);
+  }
+  // The hole [4, 17): sides sky and grass, halfway at x = 10.5, the pixel centred on it shared.
+  const Image filled = rowFill(plate, holeWeight(21, 3, 4, 0, 17, 3), 1);
+  for (int x = 0; x < 10; ++x) EXPECT_TRUE(same(filled.at(x, 1), kSky)) << x;
+  for (int x = 11; x < 21; ++x) EXPECT_TRUE(same(filled.at(x, 1), kGrass)) << x;
+  for (int c = 0; c < 3; ++c) {
+    EXPECT_FLOAT_EQ(filled.at(10, 1)[c], 0.5f * (kSky[c] + kGrass[c])) << c;
+  }
+}
+
+TEST(RowFill, AThinOutlineAtTheEdgeOfTheHoleDoesNotStreak) {
+  Image plate(30, 2, 4);
+  for (int y = 0; y < 2; ++y) {
+    for (int x = 0; x < 30; ++x) paint(plate, x, y, x == 8 || x == 9 ? kLine : kSky);
+  }
+  const Image filled = rowFill(plate, holeWeight(30, 2, 10, 0, 20, 2), 1);
+  for (int x = 10; x < 20; ++x) EXPECT_TRUE(same(filled.at(x, 0), kSky)) << x;
+  EXPECT_TRUE(same(filled.at(9, 0), kLine));  // known pixels keep their bits
+}
+
+TEST(RowFill, PartialWeightsBlendThePlateWithTheFill) {
+  Image plate = landscape(12, 1, -1);  // one row of sky
+  paint(plate, 5, 0, kObject);
+  paint(plate, 6, 0, kObject);
+  Image weight(12, 1, 1, 1.0f);
+  weight.at(5, 0)[0] = 0.25f;
+  weight.at(6, 0)[0] = 0.0f;
+  const Image filled = rowFill(plate, weight, 1);
+  for (int c = 0; c < 4; ++c) {
+    EXPECT_FLOAT_EQ(filled.at(5, 0)[c], kObject[c] * 0.25f + 0.75f * kSky[c]) << c;
+  }
+  EXPECT_TRUE(same(filled.at(6, 0), kSky));
+}
+
+TEST(RowFill, RowsWithoutAKnownPixelTakeThePushPullFill) {
+  Image plate = landscape(16, 12, 5);
+  Image weight = holeWeight(16, 12, 0, 3, 16, 8);  // rows 3..7 wholly unknown
+  for (int y = 0; y < 12; ++y) weight.at(15, y)[0] = y == 9 ? 0.5f : weight.at(15, y)[0];
+  const Image filled = rowFill(plate, weight, 1);
+  const Image smooth = pushPullFill(plate, weight, 1);
+  for (int y = 3; y < 8; ++y) {
+    for (int x = 0; x < 16; ++x) {
+      EXPECT_EQ(std::memcmp(filled.at(x, y), smooth.at(x, y), 16), 0) << x << "," << y;
+    }
+  }
+  EXPECT_TRUE(same(filled.at(3, 10), kSky));  // the other rows are the row fill's
+}
+
+TEST(RowFill, ThreadsChangeNoBit) {
+  Image plate = landscape(101, 77, 40);
+  Image weight(101, 77, 1, 1.0f);
+  for (int y = 0; y < 77; ++y) {
+    for (int x = 0; x < 101; ++x) {
+      const int dx = x - 50, dy = y - 38;
+      if (dx * dx + dy * dy < 900) weight.at(x, y)[0] = float((dx * dx + dy * dy) % 7) / 7.0f;
+      if (y % 5 == 0) paint(plate, x, y, kObject);
+    }
+  }
+  const Image one = rowFill(plate, weight, 1);
+  const Image four = rowFill(plate, weight, 4);
+  EXPECT_EQ(std::memcmp(one.pixels.data(), four.pixels.data(), one.pixels.size() * 4), 0);
+}
+
+}  // namespace
+}  // namespace crackfx::detail
