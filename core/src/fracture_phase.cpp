@@ -67,7 +67,7 @@ class RigCache {
       const profile::Scope timer("camera, fragments");
       auto rig = std::make_shared<Rig>();
       rig->textures = textures;
-      if (Status s = buildRig(sc, *inputs.source, p, *rig); !s) return s;
+      if (Status s = buildRig(sc, *inputs.source, p, threads, *rig); !s) return s;
       slot->rig = std::move(rig);
     }
     out = slot->rig;
@@ -91,7 +91,7 @@ class RigCache {
   // The painted light depends on the camera (the key), the mattes (the scene's key) and the
   // plate and clean background (the textures, compared by identity).
   static Status buildRig(const scene::Scene& sc, const Image& plate, const EffectParams& p,
-                         Rig& rig) {
+                         int threads, Rig& rig) {
     if (Status s =
             buildCamera(p.camera, sc.frameWidth, sc.frameHeight, sc.objectBounds, rig.camera);
         !s) {
@@ -100,7 +100,7 @@ class RigCache {
     const Image* textures[2] = {&rig.textures->texture[kFrontLayer],
                                 sc.layerCount > 1 ? &rig.textures->texture[kBackLayer] : nullptr};
     if (Status s = buildFragments(sc.allCells(), rig.camera, p.fragments, textures, sc.scale,
-                                  rig.fragments);
+                                  rig.fragments, threads);
         !s) {
       return s;
     }

@@ -7,6 +7,7 @@
 #include <string>
 
 #include "crackfx/layers.h"
+#include "crackfx/parallel.h"
 #include "number_text.h"
 #include "triangulate.h"
 
@@ -230,7 +231,7 @@ Status validate(const FragmentParams& p) {
 
 Status buildFragments(const std::vector<Cell>& cells, const Camera& camera,
                       const FragmentParams& params, const Image* const textures[2], double scale,
-                      std::vector<Fragment>& out) {
+                      std::vector<Fragment>& out, int threads) {
   out.clear();
   if (Status s = validate(params); !s) return s;
   if (!(camera.floorDepth > 0 && camera.objectHeight > 0)) {
@@ -254,18 +255,25 @@ Status buildFragments(const std::vector<Cell>& cells, const Camera& camera,
   }
   LayerPlane planes[2];
   layerPlanes(cells, camera, params, planes);
-  for (const Cell& cell : cells) {
+  // Each fragment from its own cell alone, then kept in cell order.
+  std::vector<Fragment> built(cells.size());
+  std::vector<char> kept(cells.size(), 0);
+  parallelFor(int(cells.size()), threads, [&](int i) {
+    const Cell& cell = cells[std::size_t(i)];
     const int layer = cell.layer == kBackLayer ? kBackLayer : kFrontLayer;
-    Fragment f;
+    Fragment& f = built[std::size_t(i)];
     f.id = cell.id;
     f.layer = layer;
-    if (!buildOne(cell, camera, planes[layer], f)) continue;
+    if (!buildOne(cell, camera, planes[layer], f)) return;
     float colour[3];
     const Image* texture = textures ? textures[layer] : nullptr;
     const bool found = texture != nullptr && fillColour(*texture, scale, cell.shape, colour);
     for (int k = 0; k < 3; ++k)
       f.sideColour[k] = (found ? colour[k] : kNeutralSide[k]) * kSideDarkening;
-    out.push_back(std::move(f));
+    kept[std::size_t(i)] = 1;
+  });
+  for (std::size_t i = 0; i < cells.size(); ++i) {
+    if (kept[i]) out.push_back(std::move(built[i]));
   }
   return Status::success();
 }
