@@ -61,10 +61,13 @@ TEST(LayerChannels, KnownLabelsHaveStandardNames) {
   EXPECT_EQ(names(layerChannels("Fragment ID", 4, false)),
             (std::vector<std::string>{"id.R", "id.G", "id.B", "id.A"}));
   std::vector<LayerChannel> depth = layerChannels("Depth", 5, false);
-  ASSERT_EQ(depth.size(), 1u);
+  ASSERT_EQ(depth.size(), 2u);
   EXPECT_EQ(depth[0].name, "Z");
   EXPECT_EQ(depth[0].component, 0);
   EXPECT_TRUE(depth[0].alwaysFloat);
+  EXPECT_EQ(depth[1].name, "piece.id");  // the raw piece id: an exact integer, -1 for none
+  EXPECT_EQ(depth[1].component, 1);
+  EXPECT_TRUE(depth[1].alwaysFloat);
   std::vector<LayerChannel> motion = layerChannels("Motion", 6, false);
   ASSERT_EQ(names(motion), (std::vector<std::string>{"motion.X", "motion.Y"}));
   EXPECT_EQ(motion[1].component, 1);  // green
@@ -115,8 +118,8 @@ TEST_F(LayerPlanTest, EveryOptionInOptionOrder) {
   EXPECT_EQ(p.layers[2].channels[0].name, "shadow.Y");
   EXPECT_EQ(describeLayers(p),
             "output: Beauty=R,G,B,A; Fragments=fragments.R,fragments.G,fragments.B,fragments.A; "
-            "Shadow=shadow.Y; Crack Matte=crack.A; Fragment ID=id.R,id.G,id.B,id.A; Depth=Z; "
-            "Motion=motion.X,motion.Y");
+            "Shadow=shadow.Y; Crack Matte=crack.A; Fragment ID=id.R,id.G,id.B,id.A; "
+            "Depth=Z,piece.id; Motion=motion.X,motion.Y");
 }
 
 TEST_F(LayerPlanTest, SomeOptionsByLabelOrIndexSorted) {

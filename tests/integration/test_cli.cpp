@@ -416,6 +416,7 @@ TEST_F(LayersTest, EveryLayerIsItsSingleOutputRenderBitForBit) {
       {"Fragment ID", "id.B", 2, false},
       {"Fragment ID", "id.A", 3, false},
       {"Depth", "Z", 0, true},
+      {"Depth", "piece.id", 1, true},
       {"Motion", "motion.X", 0, true},
       {"Motion", "motion.Y", 1, true},
       {"Edge Glow", "edgeglow.R", 0, false},
@@ -464,13 +465,13 @@ TEST_F(LayersTest, TheFileListsItsChannelsSortedWithDeterministicMetadata) {
   EXPECT_EQ(readFile(dir + "/out/a.exr"), readFile(dir + "/out/b.exr"));
   EXPECT_EQ(outputs(), (std::vector<std::string>{"a.exr", "b.exr"}));  // no temporary files
   EXPECT_EQ(exrHeaderChannels(dir + "/out/a.exr"),
-            (std::vector<std::string>{"A:half",           "B:half",           "G:half",
-                                      "R:half",           "Z:float",          "crack.A:half",
-                                      "edgeglow.A:half",  "edgeglow.B:half",  "edgeglow.G:half",
-                                      "edgeglow.R:half",  "fragments.A:half", "fragments.B:half",
-                                      "fragments.G:half", "fragments.R:half", "id.A:half",
-                                      "id.B:half",        "id.G:half",        "id.R:half",
-                                      "motion.X:float",   "motion.Y:float",   "shadow.Y:half"}));
+            (std::vector<std::string>{
+                "A:half",           "B:half",           "G:half",           "R:half",
+                "Z:float",          "crack.A:half",     "edgeglow.A:half",  "edgeglow.B:half",
+                "edgeglow.G:half",  "edgeglow.R:half",  "fragments.A:half", "fragments.B:half",
+                "fragments.G:half", "fragments.R:half", "id.A:half",        "id.B:half",
+                "id.G:half",        "id.R:half",        "motion.X:float",   "motion.Y:float",
+                "piece.id:float",   "shadow.Y:half"}));
   auto in = OIIO::ImageInput::open(dir + "/out/a.exr");
   ASSERT_TRUE(in);
   const OIIO::ImageSpec& spec = in->spec();
@@ -480,8 +481,9 @@ TEST_F(LayersTest, TheFileListsItsChannelsSortedWithDeterministicMetadata) {
   EXPECT_EQ(spec.find_attribute("crackfx:param:output"), nullptr);  // one value per layer
   EXPECT_EQ(spec.get_string_attribute("crackfx:layers"),
             "output: Beauty=R,G,B,A; Fragments=fragments.R,fragments.G,fragments.B,fragments.A; "
-            "Shadow=shadow.Y; Crack Matte=crack.A; Fragment ID=id.R,id.G,id.B,id.A; Depth=Z; "
-            "Motion=motion.X,motion.Y; Edge Glow=edgeglow.R,edgeglow.G,edgeglow.B,edgeglow.A");
+            "Shadow=shadow.Y; Crack Matte=crack.A; Fragment ID=id.R,id.G,id.B,id.A; "
+            "Depth=Z,piece.id; Motion=motion.X,motion.Y; "
+            "Edge Glow=edgeglow.R,edgeglow.G,edgeglow.B,edgeglow.A");
   EXPECT_EQ(spec.get_int_attribute("crackfx:frame"), 1);
 }
 
@@ -495,7 +497,8 @@ TEST_F(LayersTest, SomeOptionsOrAnotherChoiceParameter) {
   r = passes({"--layers=output=Depth,Edge Glow", "--out", "out/d.exr"});
   ASSERT_EQ(r.exitCode, 0) << r.err;
   EXPECT_EQ(exrHeaderChannels(dir + "/out/d.exr"),
-            (std::vector<std::string>{"A:half", "B:half", "G:half", "R:half", "Z:float"}));
+            (std::vector<std::string>{"A:half", "B:half", "G:half", "R:half", "Z:float",
+                                      "piece.id:float"}));
   // Another choice: Warm is R,G,B,A, "Cool Blue" coolblue.*, both of the Beauty output.
   r = passes({"--layers", "look", "--set", "output=Beauty", "--float", "--out", "out/k.exr"});
   ASSERT_EQ(r.exitCode, 0) << r.err;
@@ -744,12 +747,12 @@ TEST_F(CrackfxBundleTest, LayersHoldEveryOutputOfTheEffect) {
   render({"--layers", "--out", "out/layers.exr"});
   ExrChannels file;
   ASSERT_TRUE(readExrChannels(dir + "/out/layers.exr", &file));
-  EXPECT_EQ(
-      exrHeaderChannels(dir + "/out/layers.exr"),
-      (std::vector<std::string>{"A:half", "B:half", "G:half", "R:half", "Z:float", "crack.A:half",
-                                "fragments.A:half", "fragments.B:half", "fragments.G:half",
-                                "fragments.R:half", "id.A:half", "id.B:half", "id.G:half",
-                                "id.R:half", "motion.X:float", "motion.Y:float", "shadow.Y:half"}));
+  EXPECT_EQ(exrHeaderChannels(dir + "/out/layers.exr"),
+            (std::vector<std::string>{"A:half", "B:half", "G:half", "R:half", "Z:float",
+                                      "crack.A:half", "fragments.A:half", "fragments.B:half",
+                                      "fragments.G:half", "fragments.R:half", "id.A:half",
+                                      "id.B:half", "id.G:half", "id.R:half", "motion.X:float",
+                                      "motion.Y:float", "piece.id:float", "shadow.Y:half"}));
   struct Expect {
     std::string label, channel;
     int component;
@@ -764,11 +767,12 @@ TEST_F(CrackfxBundleTest, LayersHoldEveryOutputOfTheEffect) {
       {"Crack Matte", "crack.A", 3, false},
       {"Fragment ID", "id.B", 2, false},
       {"Depth", "Z", 0, true},
+      {"Depth", "piece.id", 1, true},
       {"Motion", "motion.X", 0, true},
       {"Motion", "motion.Y", 1, true},
   };
   std::map<std::string, ExrImage> singles;
-  int moving = 0;
+  int moving = 0, pieces = 0;
   for (const auto& e : expected) {
     std::string name = "out/" + std::string(e.floatRender ? "f" : "h") + e.label + ".exr";
     for (char& c : name) c = c == ' ' ? '_' : c;
@@ -785,10 +789,16 @@ TEST_F(CrackfxBundleTest, LayersHoldEveryOutputOfTheEffect) {
         ASSERT_EQ(file.at(e.channel, x, y), one.at(x, y)[e.component])
             << e.channel << " at " << x << "," << y;
         if (e.channel == "motion.X") moving += one.at(x, y)[0] != 0.0f;
+        if (e.channel == "piece.id") {
+          const float id = file.at(e.channel, x, y);
+          EXPECT_TRUE(id == std::floor(id) && id >= -1.0f) << id << " at " << x << "," << y;
+          pieces += id >= 0.0f;
+        }
       }
     }
   }
   EXPECT_GT(moving, 0);  // frame 12 has pieces in motion: the passes are not all empty
+  EXPECT_GT(pieces, 0);
 }
 
 TEST_F(CrackfxBundleTest, MissingRequiredClipIsNamed) {

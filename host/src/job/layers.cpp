@@ -26,8 +26,8 @@ const std::vector<KnownLayer>& knownLayers() {
       {"crack matte", {{"crack.A", 3, false}}},
       {"fragment id",
        {{"id.R", 0, false}, {"id.G", 1, false}, {"id.B", 2, false}, {"id.A", 3, false}}},
-      // Depth in metres and motion in pixels need more than half's 11 bits.
-      {"depth", {{"Z", 0, true}}},
+      // Depth in metres, piece ids and motion in pixels need more than half's 11 bits.
+      {"depth", {{"Z", 0, true}, {"piece.id", 1, true}}},
       {"motion", {{"motion.X", 0, true}, {"motion.Y", 1, true}}},
   };
   return known;
