@@ -550,8 +550,9 @@ TEST_F(LayersTest, BadLayerRequestsFailClearlyAndWriteNothing) {
 TEST_F(LayersTest, HelpDocumentsTheChannelNames) {
   RunResult r = run({"render", "--help"});
   ASSERT_EQ(r.exitCode, 0);
-  for (const char* text : {"--layers [PARAM[=OPTIONS]]", "Shadow shadow.Y", "Depth Z (red)",
-                           "Crack Matte crack.A (alpha)", "motion.X,Y"}) {
+  for (const char* text :
+       {"--layers [PARAM[=OPTIONS]]", "Shadow shadow.Y", "Depth Z, piece.id (red, green)",
+        "Crack Matte crack.A (alpha)", "motion.X,Y"}) {
     EXPECT_NE(r.out.find(text), std::string::npos) << text;
   }
 }
