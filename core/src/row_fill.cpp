@@ -75,7 +75,7 @@ bool fillRun(const float* colour, const float* weight, int width, int a, int b, 
       const float fill = s <= 0.0f   ? left[k]
                          : s >= 1.0f ? right[k]
                                      : left[k] + (right[k] - left[k]) * s;
-      o[k] = hasLeft || hasRight ? c[k] * w + (1.0f - w) * fill : c[k];
+      o[k] = c[k] * w + (1.0f - w) * fill;
     }
   }
   return true;
