@@ -8,6 +8,8 @@
 #include <cstring>
 #include <fstream>
 
+#include "crackfx/image.h"
+#include "io/exr_layers.h"
 #include "io/exr_write.h"
 #include "io/oiio_module.h"
 
@@ -70,10 +72,20 @@ Status writeDemoImage(const std::string& path, const DemoImage& image) {
   if (matte) request.names = {"Y"};
   request.zip = exr;
   if (exr) {
-    // Float data as it is; the last row in memory is the top of the picture.
-    request.firstRow = image.at(0, image.height - 1);
-    request.rowStride = -std::ptrdiff_t(image.width) * image.channels * sizeof(float);
-    return writeImage(path, request);
+    // Float data as it is, through OpenEXR's own writer: no time stamp, so a demo's inputs are
+    // the same bytes on every run. Rows bottom to top, as an Image's.
+    const Image samples =
+        Image::borrow(image.pixels.data(), image.width, image.height, image.channels);
+    std::vector<io::ExrChannel> exrChannels;
+    if (matte) {
+      exrChannels.push_back({"Y", &samples, 0, true});
+    } else {
+      for (int c = 0; c < 4; ++c)
+        exrChannels.push_back({std::string(1, "RGBA"[c]), &samples, c, true});
+    }
+    io::ExrWriteOptions options;
+    options.frame.reset();
+    return io::writeChannelsExrAtomic(path, exrChannels, options);
   }
   std::vector<std::uint8_t> bytes(std::size_t(image.width) * image.height * channels);
   for (int y = 0; y < image.height; ++y) {

@@ -5,9 +5,14 @@
 
 #include <cstdio>
 #include <fstream>
+#include <iterator>
+#include <memory>
 
 #include "demo/demo_inputs.h"
 #include "demo/demo_render.h"
+#include "demo/picture_files.h"
+#include "io/colour.h"
+#include "io/image_read.h"
 #include "job/frame_range.h"
 #include "job/render_job.h"
 
@@ -56,6 +61,42 @@ TEST(DemoInputs, ParamsJsonReadsBackAsTheSameSettings) {
     }
   }
   EXPECT_EQ(back[2].text, "442.2,183.6");
+}
+
+// The demo's EXR inputs (RGBA and 1-channel mattes) hold the samples bit for bit and no time
+// stamp, so two demo runs write the same input files.
+TEST(DemoInputs, ExrInputsHoldTheSamplesAndNoTimeStamp) {
+  DemoImage rgba(3, 2, 4), matte(3, 2, 1);
+  for (std::size_t i = 0; i < rgba.pixels.size(); ++i) rgba.pixels[i] = 0.1f * float(i) + 0.013f;
+  for (std::size_t i = 0; i < matte.pixels.size(); ++i) matte.pixels[i] = 0.2f * float(i);
+  const std::string base = "demo_inputs_test_" + std::to_string(::getpid());
+  ASSERT_TRUE(writeDemoImage(base + "_rgba.exr", rgba).ok());
+  ASSERT_TRUE(writeDemoImage(base + "_matte.exr", matte).ok());
+  std::unique_ptr<io::ColourConfig> colour;
+  ASSERT_TRUE(io::ColourConfig::loadDefault("", &colour).ok());
+  for (const DemoImage* image : {&rgba, &matte}) {
+    const bool isMatte = image == &matte;
+    const std::string path = base + (isMatte ? "_matte.exr" : "_rgba.exr");
+    std::ifstream in(path, std::ios::binary);
+    const std::string bytes{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+    EXPECT_EQ(bytes.find("capDate"), std::string::npos) << path;
+    io::ReadRequest request;
+    request.path = path;
+    request.what = "clip Test";
+    request.colourSpace = "raw";  // the samples as stored
+    request.matte = request.alphaOnly = isMatte;
+    io::ReadResult result;
+    ASSERT_TRUE(io::readImage(*colour, request, &result).ok()) << path;
+    ASSERT_EQ(result.image.channels, image->channels);
+    for (int y = 0; y < 2; ++y) {
+      for (int x = 0; x < 3; ++x) {
+        for (int c = 0; c < image->channels; ++c) {
+          EXPECT_EQ(result.image.at(x, y)[c], image->at(x, y)[c]) << path << " " << x << "," << y;
+        }
+      }
+    }
+    std::remove(path.c_str());
+  }
 }
 
 TEST(DemoInputs, FrameListsPrintAsFramesTakesThem) {

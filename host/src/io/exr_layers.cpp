@@ -22,14 +22,16 @@ Status checkChannels(const std::vector<ExrChannel>& channels) {
   std::set<std::string> names;
   const Image* first = channels.front().image;
   for (const auto& channel : channels) {
-    if (!channel.image || channel.image->channels != 4 || channel.image->empty()) {
+    if (!channel.image || channel.image->empty() ||
+        (channel.image->channels != 4 && channel.image->channels != 1)) {
       return Status::error("channel " + channel.name + " has no frame");
     }
     if (channel.image->width != first->width || channel.image->height != first->height) {
       return Status::error("channel " + channel.name + " is not the size of the others");
     }
-    if (channel.component < 0 || channel.component > 3 || channel.name.empty()) {
-      return Status::error("channel '" + channel.name + "' is not one of an RGBA image's");
+    if (channel.component < 0 || channel.component >= channel.image->channels ||
+        channel.name.empty()) {
+      return Status::error("channel '" + channel.name + "' is not one of its image's");
     }
     if (!names.insert(channel.name).second) {
       return Status::error("channel " + channel.name + " is given twice");
@@ -53,7 +55,7 @@ Status writeTo(const std::string& temp, const std::vector<ExrChannel>& channels,
   for (const auto& [name, value] : options.attributes) {
     header.insert(name, Imf::StringAttribute(value));
   }
-  header.insert("crackfx:frame", Imf::IntAttribute(options.frame));
+  if (options.frame) header.insert("crackfx:frame", Imf::IntAttribute(*options.frame));
   std::vector<const ExrChannel*> halves;
   for (const auto& channel : channels) {
     header.channels().insert(channel.name,
@@ -63,7 +65,6 @@ Status writeTo(const std::string& temp, const std::vector<ExrChannel>& channels,
   useEveryCoreForExr();
   Imf::OutputFile file(temp.c_str(), header);
 
-  const std::ptrdiff_t floatRow = std::ptrdiff_t(width) * 4 * std::ptrdiff_t(sizeof(float));
   const std::ptrdiff_t halfPixel =
       std::ptrdiff_t(halves.size()) * std::ptrdiff_t(sizeof(Imath::half));
   const std::ptrdiff_t halfRow = halfPixel * width;
@@ -77,8 +78,10 @@ Status writeTo(const std::string& temp, const std::vector<ExrChannel>& channels,
       for (std::size_t h = 0; h < halves.size(); ++h) {
         const Image& image = *halves[h]->image;
         const float* in = image.row(height - 1 - (y0 + r)) + halves[h]->component;
-        for (int x = 0; x < width; ++x)
-          out[std::size_t(x) * halves.size() + h] = Imath::half(in[4 * x]);
+        const std::size_t step = std::size_t(image.channels);
+        for (int x = 0; x < width; ++x) {
+          out[std::size_t(x) * halves.size() + h] = Imath::half(in[step * std::size_t(x)]);
+        }
       }
     }
     Imf::FrameBuffer frameBuffer;
@@ -87,8 +90,9 @@ Status writeTo(const std::string& temp, const std::vector<ExrChannel>& channels,
       if (channel.floatPixels) {
         const Image& image = *channel.image;
         const char* top = reinterpret_cast<const char*>(image.row(height - 1) + channel.component);
+        const std::ptrdiff_t pixel = image.channels * std::ptrdiff_t(sizeof(float));
         frameBuffer.insert(channel.name, Imf::Slice(Imf::FLOAT, const_cast<char*>(top),
-                                                    4 * sizeof(float), -floatRow));
+                                                    std::size_t(pixel), -pixel * width));
       } else {
         frameBuffer.insert(channel.name, Imf::Slice(Imf::HALF, stripBase + h * sizeof(Imath::half),
                                                     std::size_t(halfPixel), std::size_t(halfRow)));

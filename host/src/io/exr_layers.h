@@ -15,8 +15,8 @@ namespace crackfx::io {
 
 struct ExrChannel {
   std::string name;              // e.g. "R", "shadow.Y", "motion.X"
-  const Image* image = nullptr;  // RGBA, rows bottom to top; every image the same size
-  int component = 0;             // 0..3: which of the image's channels
+  const Image* image = nullptr;  // RGBA or 1 channel, rows bottom to top; all the same size
+  int component = 0;             // which of the image's channels
   bool floatPixels = false;      // 32-bit float; else half
 };
 

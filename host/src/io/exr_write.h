@@ -5,6 +5,7 @@
 #pragma once
 
 #include <functional>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -18,7 +19,7 @@ struct ExrWriteOptions {
   bool floatPixels = false;  // 32-bit float channels; default half
   // String attributes written in this order (e.g. "crackfx:plugin", "crackfx:param:gain").
   std::vector<std::pair<std::string, std::string>> attributes;
-  int frame = 0;                  // written as the int attribute "crackfx:frame"
+  std::optional<int> frame = 0;   // written as the int attribute "crackfx:frame" when set
   double pixelAspectRatio = 1.0;  // the EXR pixelAspectRatio attribute: pixel width / height
 };
 
