@@ -164,6 +164,18 @@ double crackWidth(const CrackStyle& style, double age, double speed) {
   return w * taper;
 }
 
+double inkSettledAt(const CrackTiming& timing, const CrackStyle& style) {
+  if (!(timing.complete < kNever) || !(timing.speed > 0)) return kNever;
+  // Past these ages crackWidth is widthMax x 1 (or width0 for good): the min()s pick their
+  // constants, whatever the age.
+  double age = 0;
+  if (style.widthSpeed > 0 && style.widthMax > style.width0) {
+    age = (style.widthMax - style.width0) / style.widthSpeed;
+  }
+  if (style.tipTaper > 0) age = std::max(age, style.tipTaper / timing.speed);
+  return timing.complete + age * 1.001 + 1e-6;
+}
+
 CrackStrokes strokeCracks(const CrackGraph& graph, const std::vector<CrackPath>& paths,
                           const CrackTiming& timing, const CrackStyle& style, double t,
                           double scale) {

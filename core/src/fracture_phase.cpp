@@ -151,11 +151,61 @@ double earliest(const ReleaseSchedule& schedule) {
   return first;
 }
 
-// Per-thread buffers for the cracked textures (and the ink coverage textures): a fresh
-// full-frame buffer costs more in page faults than drawing the cracks into it.
-Image& textureBuffer(int layer, bool coverage) {
-  thread_local Image buffers[2][kLayerCount];
-  return buffers[coverage ? 1 : 0][layer];
+// Per-thread buffers for the ink coverage textures: a fresh full-frame buffer costs more in
+// page faults than drawing the cracks into it.
+Image& coverageBuffer(int layer) {
+  thread_local Image buffers[kLayerCount];
+  return buffers[layer];
+}
+
+// What a cracked texture is drawn from besides the textures (compared by identity): the cells
+// (scene key), the crack parameters and the ink's time. A field added to these structs must
+// join the key (the sizes below fail to compile until it does).
+static_assert(sizeof(CrackStyle) == 80, "CrackStyle changed");  // 7 doubles, ink, seed
+static_assert(sizeof(CrackTimingParams) == 4 * sizeof(double), "CrackTimingParams changed");
+static_assert(sizeof(ImpactPoint) == 4 * sizeof(double), "ImpactPoint changed");
+std::uint64_t crackedTextureKey(const scene::Scene& sc, const EffectParams& p, int layer,
+                                double inkTime) {
+  std::uint64_t h = hashKey(sc.key, 0xc7ac, std::uint64_t(layer));
+  const CrackStyle& s = p.style;
+  const CrackTimingParams& t = p.timing;
+  for (double v : {s.width0, s.widthSpeed, s.widthMax, s.zigAmplitude, s.zigWavelength, s.tipTaper,
+                   double(s.ink[0]), double(s.ink[1]), double(s.ink[2]), s.opacity, double(s.seed),
+                   t.initialLength, t.speed, double(t.backStart), t.backDelay, sc.scale, inkTime}) {
+    h = mix64(h ^ bitsOf(v));
+  }
+  for (const ImpactPoint& i : p.impacts) {
+    for (double v : {double(i.enabled), i.position.x, i.position.y, i.startTime}) {
+      h = mix64(h ^ bitsOf(v));
+    }
+  }
+  return mix64(h ^ std::uint64_t(p.impacts.size()));
+}
+
+// A cracked texture kept by the thread that drew it. From inkSettledAt on, a layer's ink is
+// the same at every time, so a later frame with the same key and textures is served as is.
+struct CrackedTexture {
+  Image image;
+  PixelRect covered;
+  std::uint64_t key = 0;
+  std::weak_ptr<const Layers> textures;  // identity only: an expired one never matches
+};
+
+const CrackedTexture& crackedTextureAt(const scene::Scene& sc, const scene::Cracks& cracks,
+                                       const EffectParams& p, const Rig& rig, int layer, double t,
+                                       int threads) {
+  thread_local CrackedTexture kept[kLayerCount];
+  CrackedTexture& c = kept[layer];
+  // The ink at any time past the settling time is the ink at that time, bit for bit.
+  const double inkTime = std::min(t, inkSettledAt(cracks.timing[layer], p.style));
+  const std::uint64_t key = crackedTextureKey(sc, p, layer, inkTime);
+  if (c.key == key && !c.image.empty() && c.textures.lock() == rig.textures) return c;
+  c.key = 0;
+  c.covered =
+      scene::crackedTexture(sc, cracks, *rig.textures, p.style, layer, inkTime, threads, c.image);
+  c.textures = rig.textures;
+  c.key = key;
+  return c;
 }
 
 bool wanted(const FrameOutputs& o, OutputLayer l) {
@@ -318,12 +368,10 @@ Status renderMain(const scene::Scene& sc, const scene::Cracks& cracks, const Eff
     frame.texture[l] = &rig.textures->texture[l];
     if (!colours) continue;
     const profile::Scope timer("cracked texture");
-    Image& texture = textureBuffer(l, false);
-    const PixelRect covered =
-        scene::crackedTexture(sc, cracks, *rig.textures, p.style, l, t, threads, texture);
-    frame.texture[l] = &texture;
-    frame.textureOrigin[l][0] = covered.x1;
-    frame.textureOrigin[l][1] = covered.y1;
+    const CrackedTexture& cracked = crackedTextureAt(sc, cracks, p, rig, l, t, threads);
+    frame.texture[l] = &cracked.image;
+    frame.textureOrigin[l][0] = cracked.covered.x1;
+    frame.textureOrigin[l][1] = cracked.covered.y1;
   }
   {
     const profile::Scope timer("render fracture");
@@ -351,7 +399,7 @@ Status renderCrackMatte(const scene::Scene& sc, const scene::Cracks& cracks, con
   frame.fragments = &rig.inkFragments;
   frame.background = &rig.textures->background;
   for (int l = 0; l < sc.layerCount; ++l) {
-    Image& texture = textureBuffer(l, true);
+    Image& texture = coverageBuffer(l);
     scene::crackCoverageTexture(sc, cracks, *rig.textures, p.style, l, t, threads, texture);
     frame.texture[l] = &texture;
   }

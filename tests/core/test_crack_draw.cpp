@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstring>
 
 #include "crack_scenes.h"
 #include "crackfx/cells.h"
@@ -110,6 +111,33 @@ TEST(CrackDraw, NoInkBeforeTheStartAndCoverageNeverDecreases) {
   double length = 0;
   for (const CrackEdge& e : c.cells.graph.edges) length += e.length;
   EXPECT_NEAR(previousTotal, 4.0 * length, 0.25 * 4.0 * length);
+}
+
+// From inkSettledAt on the ink is the same at every time, to the bit; just before, it is not.
+TEST(CrackDraw, InkIsTheSameAtEveryTimeFromItsSettlingTime) {
+  const Cracked c = disc();
+  const PixelRect w{0, 0, 200, 200};
+  const double settled = inkSettledAt(c.timing, c.style);
+  ASSERT_LT(settled, kNever);
+  EXPECT_GT(settled, c.timing.complete);
+  // (4 - 1.5) / 8 = 0.3125 s of widening, more than the tip taper's 10 / 400 s.
+  EXPECT_NEAR(settled, c.timing.complete + 0.3125, 0.001);
+  const Image at = coverageAt(c, settled, 1.0, w);
+  for (double later : {settled + 1e-3, settled + 0.5, settled + 60.0}) {
+    const Image cov = coverageAt(c, later, 1.0, w);
+    EXPECT_EQ(std::memcmp(cov.pixels.data(), at.pixels.data(), at.pixels.size() * 4), 0) << later;
+  }
+  const Image before = coverageAt(c, c.timing.complete + 0.2, 1.0, w);
+  EXPECT_NE(std::memcmp(before.pixels.data(), at.pixels.data(), at.pixels.size() * 4), 0);
+  // Without widening or taper only the cracks' completion counts; a layer that never cracks
+  // through never settles.
+  CrackStyle fixed = c.style;
+  fixed.widthSpeed = 0;
+  fixed.tipTaper = 0;
+  EXPECT_NEAR(inkSettledAt(c.timing, fixed), c.timing.complete, 1e-5);
+  CrackTiming never = c.timing;
+  never.complete = kNever;
+  EXPECT_EQ(inkSettledAt(never, c.style), kNever);
 }
 
 TEST(CrackDraw, WindowsAndTilesAgreeBitForBit) {

@@ -129,6 +129,22 @@ TEST(EffectFracture, FramesDoNotDependOnOrderThreadsOrTiles) {
   EXPECT_TRUE(test::identical(tiled, forward[1]));
 }
 
+// Once the ink has settled, a thread reuses the cracked textures it drew for a later frame; the
+// frames are those of fresh renders, and another ink colour is not served the old textures.
+TEST(EffectFracture, SettledInkIsReusedOnlyForTheSameCracks) {
+  Fixture f;
+  const double t = f.cracksThrough() + f.params.release.delay + 2.0;
+  f.render(t);  // draws the settled ink
+  const Image later = f.render(t + 0.5);
+  purgeCaches();  // new textures: nothing kept matches them
+  EXPECT_TRUE(test::identical(later, f.render(t + 0.5)));
+  f.params.style.ink[0] = 0.9f;
+  const Image red = f.render(t + 0.5);
+  EXPECT_GT(pixelsDiffering(red, later, 0.05), 20);
+  purgeCaches();
+  EXPECT_TRUE(test::identical(red, f.render(t + 0.5)));
+}
+
 // Inputs the effect reads in place (an OFX host's pixels) give the frame their copies give.
 TEST(EffectFracture, BorrowedInputsGiveTheFramesOfOwnedOnes) {
   Fixture f;

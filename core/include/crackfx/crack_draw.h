@@ -74,4 +74,9 @@ void rasterizeCracks(const CrackGraph& graph, const std::vector<CrackPath>& path
 // narrowed over the last tipTaper pixels behind a moving front (`speed`, pixels per second).
 double crackWidth(const CrackStyle& style, double age, double speed);
 
+// A time from which the layer of `timing` is inked alike at every later time, to the bit: every
+// edge cracked end to end and every point of it past its widening and its tip taper (with a
+// margin over rounding). kNever when the layer never cracks through.
+double inkSettledAt(const CrackTiming& timing, const CrackStyle& style);
+
 }  // namespace crackfx
