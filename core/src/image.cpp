@@ -37,7 +37,7 @@ Image Image::borrow(const float* samples, int w, int h, int c) {
 
 Image matteFrom(const Image& image) {
   Image matte(image.width, image.height, 1);
-  const int channel = image.channels == 4 ? 3 : 0;
+  const int channel = matteChannel(image);
   const std::size_t count = std::size_t(image.width) * std::size_t(image.height);
   for (std::size_t i = 0; i < count; ++i) {
     matte.pixels[i] = image.data()[i * image.channels + channel];

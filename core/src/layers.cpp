@@ -64,11 +64,11 @@ Image toRgba(const Image& image) {
   return out;
 }
 
-// Coverage in [0, 1] from a matte (its alpha, as matteFrom takes it): mattes may overshoot
-// (filtered edges) and are clamped.
+// Coverage in [0, 1] from a matte (its matteChannel): mattes may overshoot (filtered edges)
+// and are clamped.
 Image coverageOf(const Image& image, int threads) {
   Image m(image.width, image.height, 1);
-  const int channel = image.channels == 4 ? 3 : 0;
+  const int channel = matteChannel(image);
   detail::forRows(image.height, threads, [&](int y) {
     const float* in = image.row(y) + channel;
     float* out = m.row(y);

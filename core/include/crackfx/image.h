@@ -88,6 +88,10 @@ struct ImageView {
 
 // A matte (1 channel) from any image: alpha when there are 4 channels, else the first channel.
 Image matteFrom(const Image& image);
+// The channel a matte is read from: alpha (3) of 4 channels, else the first (0).
+inline int matteChannel(const Image& image) {
+  return image.channels == 4 ? 3 : 0;
+}
 
 // 64-bit content hash of an image (dimensions, channels and every bit of every pixel). Stable
 // across processes and builds; used to key caches.

@@ -63,30 +63,24 @@ Status writeDemoImage(const std::string& path, const DemoImage& image) {
     return Status::error("demo inputs are .png or .exr files, not '" + path + "'");
   }
   const bool matte = image.channels == 1;
-  const int channels = matte ? 1 : exr ? 4 : 3;
-  io::WriteRequest request;
-  request.width = image.width;
-  request.height = image.height;
-  request.channels = channels;
-  request.floatSamples = exr;
-  if (matte) request.names = {"Y"};
-  request.zip = exr;
   if (exr) {
     // Float data as it is, through OpenEXR's own writer: no time stamp, so a demo's inputs are
     // the same bytes on every run. Rows bottom to top, as an Image's.
     const Image samples =
         Image::borrow(image.pixels.data(), image.width, image.height, image.channels);
-    std::vector<io::ExrChannel> exrChannels;
-    if (matte) {
-      exrChannels.push_back({"Y", &samples, 0, true});
-    } else {
-      for (int c = 0; c < 4; ++c)
-        exrChannels.push_back({std::string(1, "RGBA"[c]), &samples, c, true});
-    }
     io::ExrWriteOptions options;
+    options.floatPixels = true;
     options.frame.reset();
-    return io::writeChannelsExrAtomic(path, exrChannels, options);
+    if (!matte) return io::writeExrAtomic(path, samples, options);
+    return io::writeChannelsExrAtomic(path, {{"Y", &samples, 0, true}}, options);
   }
+  // An 8-bit PNG: a matte's one channel, or RGB.
+  const int channels = matte ? 1 : 3;
+  io::WriteRequest request;
+  request.width = image.width;
+  request.height = image.height;
+  request.channels = channels;
+  if (matte) request.names = {"Y"};
   std::vector<std::uint8_t> bytes(std::size_t(image.width) * image.height * channels);
   for (int y = 0; y < image.height; ++y) {
     const float* s = image.at(0, image.height - 1 - y);
