@@ -125,7 +125,8 @@ void BM_FrameStages(benchmark::State& state) {
     std::abort();
   }
   const Image* layerTextures[2] = {&textures->texture[0], &textures->texture[1]};
-  if (!buildFragments(sc->allCells(), camera, b.params.fragments, layerTextures, 1.0, fragments)) {
+  if (!buildFragments(sc->allCells(), camera, b.params.fragments, layerTextures, 1.0, fragments, 1,
+                      textures->textureWindow)) {
     std::abort();
   }
   LayerCracks layerCracks[2];

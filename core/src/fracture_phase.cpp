@@ -100,7 +100,7 @@ class RigCache {
     const Image* textures[2] = {&rig.textures->texture[kFrontLayer],
                                 sc.layerCount > 1 ? &rig.textures->texture[kBackLayer] : nullptr};
     if (Status s = buildFragments(sc.allCells(), rig.camera, p.fragments, textures, sc.scale,
-                                  rig.fragments, threads);
+                                  rig.fragments, threads, rig.textures->textureWindow);
         !s) {
       return s;
     }
@@ -366,6 +366,8 @@ Status renderMain(const scene::Scene& sc, const scene::Cracks& cracks, const Eff
   const bool colours = targets.beauty.data != nullptr || targets.fragments.data != nullptr;
   for (int l = 0; l < sc.layerCount; ++l) {
     frame.texture[l] = &rig.textures->texture[l];
+    frame.textureOrigin[l][0] = rig.textures->textureWindow[l].x1;
+    frame.textureOrigin[l][1] = rig.textures->textureWindow[l].y1;
     if (!colours) continue;
     const profile::Scope timer("cracked texture");
     const CrackedTexture& cracked = crackedTextureAt(sc, cracks, p, rig, l, t, threads);
@@ -400,8 +402,11 @@ Status renderCrackMatte(const scene::Scene& sc, const scene::Cracks& cracks, con
   frame.background = &rig.textures->background;
   for (int l = 0; l < sc.layerCount; ++l) {
     Image& texture = coverageBuffer(l);
-    scene::crackCoverageTexture(sc, cracks, *rig.textures, p.style, l, t, threads, texture);
+    const PixelRect covered =
+        scene::crackCoverageTexture(sc, cracks, *rig.textures, p.style, l, t, threads, texture);
     frame.texture[l] = &texture;
+    frame.textureOrigin[l][0] = covered.x1;
+    frame.textureOrigin[l][1] = covered.y1;
   }
   RenderSettings settings = f.settings;
   settings.ink.enabled = false;

@@ -83,119 +83,101 @@ bool allZero(const Image& matte) {
   return std::all_of(matte.pixels.begin(), matte.pixels.end(), [](float v) { return v <= 0.0f; });
 }
 
-Image multiply(const Image& rgba, const Image& matte, int threads) {
-  Image out(rgba.width, rgba.height, 4);
-  detail::forRows(rgba.height, threads, [&](int y) {
-    const float* m = matte.row(y);
-    const float* in = rgba.row(y);
+// The smallest rectangle holding every pixel a matte covers (> 0); a 1x1 rectangle at the
+// origin when it covers none.
+PixelRect coveredBox(const Image& matte, int threads) {
+  std::vector<PixelRect> rows(std::size_t(matte.height));  // empty: nothing in that row
+  detail::forRows(matte.height, threads, [&](int y) {
+    const float* row = matte.row(y);
+    int first = -1, last = -1;
+    for (int x = 0; x < matte.width; ++x) {
+      if (!(row[x] > 0.0f)) continue;
+      if (first < 0) first = x;
+      last = x;
+    }
+    if (first >= 0) rows[std::size_t(y)] = {first, y, last + 1, y + 1};
+  });
+  PixelRect box;
+  for (const PixelRect& r : rows) {
+    if (r.empty()) continue;
+    box = box.empty() ? r
+                      : PixelRect{std::min(box.x1, r.x1), std::min(box.y1, r.y1),
+                                  std::max(box.x2, r.x2), std::max(box.y2, r.y2)};
+  }
+  return box.empty() ? PixelRect{0, 0, 1, 1} : box;
+}
+
+// The plate times the matte over `window`.
+Image multiply(const Image& rgba, const Image& matte, const PixelRect& window, int threads) {
+  Image out(window.width(), window.height(), 4);
+  detail::forRows(window.height(), threads, [&](int y) {
+    const float* m = matte.row(window.y1 + y) + window.x1;
+    const float* in = rgba.row(window.y1 + y) + std::size_t(window.x1) * 4;
     float* o = out.row(y);
-    for (int x = 0; x < rgba.width; ++x) {
+    for (int x = 0; x < window.width(); ++x) {
       for (int c = 0; c < 4; ++c) o[4 * x + c] = in[4 * x + c] * m[x];
     }
   });
   return out;
 }
 
-// The smallest rectangle holding every sample whose bits are not all zero (+0).
-PixelRect supportOf(const Image& image, int threads) {
-  if (image.empty()) return {};
-  std::vector<PixelRect> rows(std::size_t(image.height));  // empty: nothing in that row
-  detail::forRows(image.height, threads, [&](int y) {
-    const float* row = image.row(y);
-    int first = -1, last = -1;
-    for (int x = 0; x < image.width; ++x) {
-      for (int c = 0; c < image.channels; ++c) {
-        std::uint32_t bits;
-        std::memcpy(&bits, row + std::size_t(x) * std::size_t(image.channels) + c, sizeof bits);
-        if (bits == 0) continue;
-        if (first < 0) first = x;
-        last = x;
-        break;
-      }
-    }
-    if (first >= 0) rows[std::size_t(y)] = {first, y, last + 1, y + 1};
-  });
-  PixelRect support;
-  for (const PixelRect& r : rows) {
-    if (r.empty()) continue;
-    support = support.empty() ? r
-                              : PixelRect{std::min(support.x1, r.x1), std::min(support.y1, r.y1),
-                                          std::max(support.x2, r.x2), std::max(support.y2, r.y2)};
-  }
-  return support;
-}
-
-// Weight of the plate's pixels as evidence of the back half's colour: only pixels where it shows
-// (almost) fully, since antialiased edge pixels mix in the front half or the background. Without
-// any such pixel, the plate inside BH is the only evidence.
-Image backFillWeight(const Image& backVisible, const Image& backMatte) {
-  Image w(backVisible.width, backVisible.height, 1);
+// Weight of the plate's pixels as evidence of the back half's colour, over `window`: only
+// pixels where it shows (almost) fully, since antialiased edge pixels mix in the front half or
+// the background. Without any such pixel, the plate inside BH is the only evidence.
+Image backFillWeight(const Layers& l, const PixelRect& window) {
+  Image w(window.width(), window.height(), 1);
   double total = 0;
-  for (std::size_t i = 0; i < w.pixels.size(); ++i) {
-    w.pixels[i] = std::clamp((backVisible.pixels[i] - 0.9f) * 10.0f, 0.0f, 1.0f);
-    total += w.pixels[i];
+  for (int y = 0; y < window.height(); ++y) {
+    const float* visible = l.backVisible.row(window.y1 + y) + window.x1;
+    float* o = w.row(y);
+    for (int x = 0; x < window.width(); ++x) {
+      o[x] = std::clamp((visible[x] - 0.9f) * 10.0f, 0.0f, 1.0f);
+      total += o[x];
+    }
   }
-  if (total < 1.0) w = backMatte;
+  if (total < 1.0) {
+    for (int y = 0; y < window.height(); ++y) {
+      const float* back = l.matte[kBackLayer].row(window.y1 + y) + window.x1;
+      std::copy(back, back + window.width(), w.row(y));
+    }
+  }
   return w;
 }
 
-// out = plate x visible + fill x hidden per channel; `fillAt(i, fill)` gives pixel i's fill (4
-// floats) and is only asked where its value can show (see backTexture). `out` may be the fill.
-template <class FillAt>
-void combineBack(const Layers& l, const Image& plate, int threads, const FillAt& fillAt,
-                 Image& out) {
-  const Image& front = l.matte[kFrontLayer];
-  const Image& back = l.matte[kBackLayer];
-  detail::forRows(l.height, threads, [&](int y) {
-    for (int x = 0; x < l.width; ++x) {
-      const std::size_t i = std::size_t(y) * l.width + x;
-      const float visible = l.backVisible.pixels[i];
-      const float hidden = back.pixels[i] * front.pixels[i];
-      float shown[4];
-      bool needed = hidden != 0.0f;
-      for (int c = 0; c < 4; ++c) {
-        shown[c] = plate.data()[i * 4 + c] * visible;
-        needed = needed || (shown[c] == 0.0f && std::signbit(shown[c]));
-      }
-      float* o = &out.pixels[i * 4];
-      if (!needed) {
-        std::copy(shown, shown + 4, o);
-        continue;
-      }
+// BH texture over `window`: the plate where BH shows, the fill where FH hides it, plate x
+// visible + fill x hidden. The fill (push-pull from the visible part over the window, or the
+// given back texture) is only computed where FH hides something.
+Image backTexture(const Layers& l, const Image& plate, const Image* given, const PixelRect& window,
+                  int threads) {
+  const Image weight = backFillWeight(l, window);
+  Image above;
+  const bool pyramid = given == nullptr && (window.width() > 1 || window.height() > 1);
+  if (pyramid) above = detail::pushPullAbove(plate, weight, threads, window.x1, window.y1);
+  Image out(window.width(), window.height(), 4);
+  detail::forRows(window.height(), threads, [&](int wy) {
+    const int y = window.y1 + wy;
+    const float* visible = l.backVisible.row(y);
+    const float* back = l.matte[kBackLayer].row(y);
+    const float* front = l.matte[kFrontLayer].row(y);
+    for (int wx = 0; wx < window.width(); ++wx) {
+      const int x = window.x1 + wx;
+      const float* p = plate.at(x, y);
+      float* o = out.at(wx, wy);
+      for (int c = 0; c < 4; ++c) o[c] = p[c] * visible[x];
+      const float hidden = back[x] * front[x];
+      if (hidden == 0.0f) continue;
       float fill[4];
-      fillAt(i, fill);
-      for (int c = 0; c < 4; ++c) o[c] = shown[c] + fill[c] * hidden;
+      if (given != nullptr) {
+        const float* g = given->at(x, y);
+        for (int c = 0; c < 4; ++c) fill[c] = given->channels == 4 ? g[c] : c < 3 ? g[c] : 1.0f;
+      } else if (pyramid) {
+        detail::pushPullPixel(plate, weight, above, wx, wy, fill, window.x1, window.y1);
+      } else {  // a single pixel: the fill is its own weighted colour
+        for (int c = 0; c < 4; ++c) fill[c] = p[c] * std::clamp(weight.pixels[0], 0.0f, 1.0f);
+      }
+      for (int c = 0; c < 4; ++c) o[c] += fill[c] * hidden;
     }
   });
-}
-
-// BH texture: the plate where BH shows, the fill (or the given back texture) where FH hides it:
-// plate x visible + fill x hidden. Where FH hides nothing (hidden = 0, most of the frame) the sum
-// is plate x visible, the same bits whatever the fill (adding a zero changes no value but -0), so
-// the fill is only computed where it shows or where the sign of a zero depends on it.
-Image backTexture(const Layers& l, const Image& plate, const Image* given, int threads) {
-  const Image& back = l.matte[kBackLayer];
-  if (given != nullptr || (plate.width == 1 && plate.height == 1)) {
-    Image out = given ? toRgba(*given)
-                      : detail::pushPullFill(plate, backFillWeight(l.backVisible, back), threads);
-    combineBack(
-        l, plate, threads,
-        [&](std::size_t i, float* fill) {
-          std::copy(&out.pixels[i * 4], &out.pixels[i * 4] + 4, fill);
-        },
-        out);
-    return out;
-  }
-  const Image weight = backFillWeight(l.backVisible, back);
-  const Image above = detail::pushPullAbove(plate, weight, threads);
-  Image out(l.width, l.height, 4);
-  combineBack(
-      l, plate, threads,
-      [&](std::size_t i, float* fill) {
-        const int x = int(i % std::size_t(l.width)), y = int(i / std::size_t(l.width));
-        detail::pushPullPixel(plate, weight, above, x, y, fill);
-      },
-      out);
   return out;
 }
 
@@ -207,9 +189,9 @@ Image backgroundWeight(const Layers& l, bool withShadow, int threads) {
   const bool shadow = withShadow && !l.shadowMatte.empty();
   auto coverage = [&](int x, int y) {
     const std::size_t i = std::size_t(y) * l.width + x;
-    float v = l.matte[kFrontLayer].pixels[i];
-    if (l.hasBack()) v = std::max(v, l.matte[kBackLayer].pixels[i]);
-    if (shadow) v = std::max(v, l.shadowMatte.pixels[i]);
+    float v = l.matte[kFrontLayer].data()[i];
+    if (l.hasBack()) v = std::max(v, l.matte[kBackLayer].data()[i]);
+    if (shadow) v = std::max(v, l.shadowMatte.data()[i]);
     return v;
   };
   Image known(l.width, l.height, 1);
@@ -309,6 +291,21 @@ Status buildLayers(const LayerInputs& in, Layers& out) {
   return in.withTextures ? buildLayerTextures(in, out) : Status::success();
 }
 
+Layers borrowMattes(const Layers& from) {
+  auto borrow = [](const Image& image) {
+    return image.empty() ? Image()
+                         : Image::borrow(image.data(), image.width, image.height, image.channels);
+  };
+  Layers l;
+  l.width = from.width;
+  l.height = from.height;
+  l.scale = from.scale;
+  for (int layer = 0; layer < kLayerCount; ++layer) l.matte[layer] = borrow(from.matte[layer]);
+  l.backVisible = borrow(from.backVisible);
+  l.shadowMatte = borrow(from.shadowMatte);
+  return l;
+}
+
 Status buildLayerTextures(const LayerInputs& in, Layers& l) {
   if (l.hasTextures()) return Status::success();
   if (in.plate == nullptr || in.plate->width != l.width || in.plate->height != l.height) {
@@ -320,14 +317,15 @@ Status buildLayerTextures(const LayerInputs& in, Layers& l) {
   const Image& plate = in.plate->channels == 4 ? *in.plate : converted;
   {
     const profile::Scope timer("front texture");
-    l.texture[kFrontLayer] = multiply(plate, l.matte[kFrontLayer], threads);
+    l.textureWindow[kFrontLayer] = coveredBox(l.matte[kFrontLayer], threads);
+    l.texture[kFrontLayer] =
+        multiply(plate, l.matte[kFrontLayer], l.textureWindow[kFrontLayer], threads);
   }
   if (l.hasBack()) {
     const profile::Scope timer("back texture");
-    l.texture[kBackLayer] = backTexture(l, plate, in.backTexture, threads);
-  }
-  for (int layer = 0; layer < kLayerCount; ++layer) {
-    l.textureSupport[layer] = supportOf(l.texture[layer], threads);
+    l.textureWindow[kBackLayer] = coveredBox(l.matte[kBackLayer], threads);
+    l.texture[kBackLayer] =
+        backTexture(l, plate, in.backTexture, l.textureWindow[kBackLayer], threads);
   }
   {
     const profile::Scope timer("background");

@@ -85,15 +85,17 @@ void forRows(int height, int threads, const std::function<void(int)>& row) {
   });
 }
 
-Image pushPullAbove(const Image& colour, const Image& weight, int threads) {
-  assert(colour.width == weight.width && colour.height == weight.height);
+Image pushPullAbove(const Image& colour, const Image& weight, int threads, int x0, int y0) {
+  assert(x0 >= 0 && y0 >= 0 && x0 + weight.width <= colour.width &&
+         y0 + weight.height <= colour.height);
   assert(colour.channels <= 8 && weight.channels == 1);
-  assert(colour.width > 1 || colour.height > 1);
+  assert(weight.width > 1 || weight.height > 1);
   const int nc = colour.channels;
   std::vector<Level> levels;
-  levels.push_back(pushDown(colour.width, colour.height, nc, threads, [&](int x, int y, float* c) {
+  levels.push_back(pushDown(weight.width, weight.height, nc, threads, [&](int x, int y, float* c) {
     const float w = std::clamp(weight.at(x, y)[0], 0.0f, 1.0f);
-    for (int k = 0; k < nc; ++k) c[k] = colour.at(x, y)[k] * w;
+    const float* in = colour.at(x + x0, y + y0);
+    for (int k = 0; k < nc; ++k) c[k] = in[k] * w;
     return w;
   }));
   while (levels.back().colour.width > 1 || levels.back().colour.height > 1) {
@@ -114,9 +116,9 @@ Image pushPullAbove(const Image& colour, const Image& weight, int threads) {
 }
 
 void pushPullPixel(const Image& colour, const Image& weight, const Image& above, int x, int y,
-                   float* out) {
+                   float* out, int x0, int y0) {
   const int nc = colour.channels;
-  const float* c = colour.at(x, y);
+  const float* c = colour.at(x + x0, y + y0);
   const float w = std::clamp(weight.at(x, y)[0], 0.0f, 1.0f);
   if (w >= 1.0f) {
     std::copy(c, c + nc, out);

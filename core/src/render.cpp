@@ -28,15 +28,14 @@ Status checkImages(const render::PosedScene& frame, double scale) {
     const std::string what = std::string(layerName(l)) + " texture";
     const Image* texture = frame.texture[l];
     if (texture == nullptr) continue;
+    // The frame or a window of it (one pixel of rounding beyond).
     const int x0 = frame.textureOrigin[l][0], y0 = frame.textureOrigin[l][1];
-    if (x0 == 0 && y0 == 0) {
-      if (Status s = checkImageSize(*texture, frame.camera, scale, what.c_str()); !s) return s;
-      continue;
-    }
-    // A window of the frame: inside it.
     const double w = frame.camera.frameWidth * scale, h = frame.camera.frameHeight * scale;
     if (x0 < 0 || y0 < 0 || x0 + texture->width > w + 1.0 || y0 + texture->height > h + 1.0) {
-      return Status::error("fracture render: the " + what + " window is not inside the frame");
+      return Status::error("fracture render: the " + what + " (" + std::to_string(texture->width) +
+                           "x" + std::to_string(texture->height) + " pixels at " +
+                           std::to_string(x0) + ", " + std::to_string(y0) +
+                           ") is not inside the frame at render scale " + std::to_string(scale));
     }
   }
   return {};

@@ -366,9 +366,16 @@ Status acquireTextures(const Scene& scene, const EffectInputs& inputs, int threa
       k.h,
       [&](std::shared_ptr<Layers>& out) {
         const profile::Scope timer("textures, background");
-        auto l = std::make_shared<Layers>(*scene.layers);
-        Status st = buildLayerTextures(layerInputs(inputs, threads, true), *l);
-        out = std::move(l);
+        // The scene's mattes, read in place (the textured layers keep the scene's alive).
+        struct Textured {
+          std::shared_ptr<const Layers> mattes;
+          Layers layers;
+        };
+        auto t = std::make_shared<Textured>();
+        t->mattes = scene.layers;
+        t->layers = borrowMattes(*scene.layers);
+        Status st = buildLayerTextures(layerInputs(inputs, threads, true), t->layers);
+        out = std::shared_ptr<Layers>(t, &t->layers);
         return st;
       },
       layers);
@@ -505,21 +512,20 @@ void renderLayerStack(const Scene& s, const Cracks& c, const Layers& textures,
   const LayerStrokes front = strokesOf(s, c, style, kFrontLayer, t);
   const LayerStrokes back = strokesOf(s, c, style, kBackLayer, t);
   const float opacity = float(style.opacity);
-  const Image& frontTexture = textures.texture[kFrontLayer];
-  const Image* backTexture = s.layerCount > 1 ? &textures.texture[kBackLayer] : nullptr;
+  const bool hasBack = s.layerCount > 1;
   detail::forTiles(window, threads, [&](const PixelRect& tile) {
     const TileCover cover(front, back, tile);
     for (int y = tile.y1; y < tile.y2; ++y) {
       for (int x = tile.x1; x < tile.x2; ++x) {
         float* dst = out.at(x, y);
         std::fill(dst, dst + 4, 0.0f);
-        if (x < 0 || y < 0 || x >= frontTexture.width || y >= frontTexture.height) continue;
-        float f[4], b[4] = {0, 0, 0, 0};
-        std::memcpy(f, frontTexture.at(x, y), sizeof f);
+        if (x < 0 || y < 0 || x >= textures.width || y >= textures.height) continue;
+        float f[4] = {0, 0, 0, 0}, b[4] = {0, 0, 0, 0};
+        if (const float* px = textures.texel(kFrontLayer, x, y)) std::memcpy(f, px, sizeof f);
         const float cf = cover.front.at(x - tile.x1, y - tile.y1)[0];
         if (cf > 0) inkAtop(f, style.ink, cf * opacity * f[3]);
-        if (backTexture != nullptr) {
-          std::memcpy(b, backTexture->at(x, y), sizeof b);
+        if (hasBack) {
+          if (const float* px = textures.texel(kBackLayer, x, y)) std::memcpy(b, px, sizeof b);
           const float cb = cover.back.at(x - tile.x1, y - tile.y1)[0];
           if (cb > 0) inkAtop(b, style.ink, cb * opacity * b[3]);
         }
@@ -552,36 +558,32 @@ void inkLayer(const Scene& s, const Cracks& c, const CrackStyle& style, int laye
   });
 }
 
-// `window` of `texture` into `out` (resized to the window when it is not), row by row.
-void copyWindow(const Image& texture, const PixelRect& window, int threads, Image& out) {
-  if (out.width != window.width() || out.height != window.height() || out.channels != 4) {
-    out = Image(window.width(), window.height(), 4);
-  }
-  detail::forRows(window.height(), threads, [&](int y) {
-    std::memcpy(out.row(y), texture.at(window.x1, window.y1 + y),
-                std::size_t(window.width()) * 4 * sizeof(float));
-  });
+// Resizes `out` to w x h RGBA unless it already is (its samples are then left as they are).
+void fitRgba(int w, int h, Image& out) {
+  if (out.width != w || out.height != h || out.channels != 4) out = Image(w, h, 4);
 }
 
 }  // namespace
 
 PixelRect crackedTexture(const Scene& s, const Cracks& c, const Layers& textures,
                          const CrackStyle& style, int layer, double t, int threads, Image& out) {
-  // The ink lies within the texture's alpha, so within its support; a texture of +0 alone
-  // keeps one pixel of it.
-  PixelRect window = textures.textureSupport[layer];
-  if (window.empty()) window = {0, 0, 1, 1};
-  copyWindow(textures.texture[layer], window, threads, out);
+  // The ink lies within the texture's alpha, so within its window.
+  const PixelRect window = textures.textureWindow[layer];
+  const Image& texture = textures.texture[layer];
+  fitRgba(texture.width, texture.height, out);
+  detail::forRows(texture.height, threads, [&](int y) {
+    std::memcpy(out.row(y), texture.row(y), std::size_t(texture.width) * 4 * sizeof(float));
+  });
   inkLayer(s, c, style, layer, t, style.ink, threads, out, window.x1, window.y1);
   return window;
 }
 
-void crackCoverageTexture(const Scene& s, const Cracks& c, const Layers& textures,
-                          const CrackStyle& style, int layer, double t, int threads, Image& out) {
+PixelRect crackCoverageTexture(const Scene& s, const Cracks& c, const Layers& textures,
+                               const CrackStyle& style, int layer, double t, int threads,
+                               Image& out) {
+  const PixelRect window = textures.textureWindow[layer];
   const Image& texture = textures.texture[layer];
-  if (out.width != texture.width || out.height != texture.height || out.channels != 4) {
-    out = Image(texture.width, texture.height, 4);
-  }
+  fitRgba(texture.width, texture.height, out);
   detail::forRows(out.height, threads, [&](int y) {
     const float* in = texture.row(y);
     float* o = out.row(y);
@@ -591,7 +593,8 @@ void crackCoverageTexture(const Scene& s, const Cracks& c, const Layers& texture
     }
   });
   const float white[3] = {1.0f, 1.0f, 1.0f};
-  inkLayer(s, c, style, layer, t, white, threads, out);
+  inkLayer(s, c, style, layer, t, white, threads, out, window.x1, window.y1);
+  return window;
 }
 
 int sceneBuilds() {

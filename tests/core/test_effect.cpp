@@ -220,8 +220,8 @@ TEST(Effect, ConcurrentRendersOfOneSceneBuildItOnceAndAgree) {
   for (int k = 1; k < 4; ++k) EXPECT_EQ(outs[k].pixels, outs[0].pixels);
 }
 
-// The cracked texture covers the texture's support (every sample that is not +0) and is the
-// texture itself before the cracks; later it carries them over the whole layer.
+// The cracked texture covers the texture's window (the box its matte covers) and is the texture
+// itself before the cracks; later it carries them over the whole layer.
 TEST(Effect, CrackedTexturesCarryTheCracksOverTheWholeLayer) {
   const Plate plate = bowl();
   const EffectParams p = paramsFor(200, 160);
@@ -237,46 +237,32 @@ TEST(Effect, CrackedTexturesCarryTheCracksOverTheWholeLayer) {
     Image cracked;
     const PixelRect w =
         scene::crackedTexture(*sc, cracks, *textures, p.style, layer, 0.0, 1, cracked);
-    EXPECT_TRUE(w == textures->textureSupport[layer]);
+    EXPECT_TRUE(w == textures->textureWindow[layer]);
     EXPECT_GT(w.width() * w.height(), 2000);
     EXPECT_LT(w.width() * w.height(), 200 * 160);
-    // The whole layer again: the window where it is, +0 elsewhere.
-    auto whole = [&](const Image& window) {
-      Image out(200, 160, 4, 0.0f);
-      for (int y = w.y1; y < w.y2; ++y) {
-        for (int x = w.x1; x < w.x2; ++x)
-          std::copy_n(window.at(x - w.x1, y - w.y1), 4, out.at(x, y));
-      }
-      return out;
-    };
-    Image out = whole(cracked);
-    EXPECT_EQ(std::memcmp(out.pixels.data(), texture.pixels.data(), texture.pixels.size() * 4), 0)
+    ASSERT_EQ(cracked.width, texture.width);
+    ASSERT_EQ(cracked.height, texture.height);
+    EXPECT_EQ(std::memcmp(cracked.data(), texture.data(), texture.sampleCount() * 4), 0)
         << "before the cracks: the texture itself, to the bit";
     const double late = cracks.release + 1.0;
     EXPECT_TRUE(scene::crackedTexture(*sc, cracks, *textures, p.style, layer, late, 1, cracked) ==
                 w);
-    out = whole(cracked);
-    int inked = 0;
-    for (int y = 0; y < 160; ++y) {
-      for (int x = 0; x < 200; ++x) {
-        const float* o = out.at(x, y);
-        const float* t = texture.at(x, y);
+    int inked = 0, hidden = 0;
+    for (int y = w.y1; y < w.y2; ++y) {
+      for (int x = w.x1; x < w.x2; ++x) {
+        const float* o = cracked.at(x - w.x1, y - w.y1);
+        const float* t = textures->texel(layer, x, y);
         EXPECT_EQ(o[3], t[3]);  // atop: coverage unchanged
         if (t[3] == 0) {
           EXPECT_EQ(o[0], t[0]);
         }
         inked += o[0] < t[0] - 0.2f;
+        hidden += plate.front.at(x, y)[0] == 1.0f && o[0] < t[0] - 0.2f;
       }
     }
-    // The back half is cracked where the front half hides it too: the fragments reveal it.
     EXPECT_GT(inked, 150) << layer;
+    // The back half is cracked where the front half hides it too: the fragments reveal it.
     if (layer == kBackLayer) {
-      int hidden = 0;
-      for (int y = 0; y < 160; ++y) {
-        for (int x = 0; x < 200; ++x) {
-          hidden += plate.front.at(x, y)[0] == 1.0f && out.at(x, y)[0] < texture.at(x, y)[0] - 0.2f;
-        }
-      }
       EXPECT_GT(hidden, 50);
     }
   }

@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstring>
 #include <limits>
@@ -83,58 +84,98 @@ Bowl bowl() {
   return b;
 }
 
+// Layer `layer`'s texture at (x, y): transparent black outside its window.
+std::array<float, 4> texelOf(const Layers& l, int layer, int x, int y) {
+  std::array<float, 4> out{0, 0, 0, 0};
+  if (const float* t = l.texel(layer, x, y)) std::copy(t, t + 4, out.begin());
+  return out;
+}
+
+// The box of the pixels a matte covers, found the plain way.
+PixelRect boxOf(const Image& matte) {
+  PixelRect box{matte.width, matte.height, 0, 0};
+  for (int y = 0; y < matte.height; ++y) {
+    for (int x = 0; x < matte.width; ++x) {
+      if (!(matte.at(x, y)[0] > 0)) continue;
+      box = {std::min(box.x1, x), std::min(box.y1, y), std::max(box.x2, x + 1),
+             std::max(box.y2, y + 1)};
+    }
+  }
+  return box;
+}
+
 TEST(Layers, FrontTextureIsPlateTimesMatteAndBackFillsTheHiddenPart) {
   const Bowl b = bowl();
   Layers l;
   ASSERT_TRUE(buildLayers(b.inputs(), l).ok());
   ASSERT_TRUE(l.hasBack());
+  // Each texture covers exactly the box of its matte.
+  for (int layer : {kFrontLayer, kBackLayer}) {
+    const PixelRect box = boxOf(layer == kFrontLayer ? b.front : b.back);
+    EXPECT_TRUE(l.textureWindow[layer] == box) << layerName(layer);
+    EXPECT_LT(box.width() * box.height(), l.width * l.height);
+    EXPECT_EQ(l.texture[layer].width, box.width());
+    EXPECT_EQ(l.texture[layer].height, box.height());
+  }
   for (int y = 0; y < l.height; ++y) {
     for (int x = 0; x < l.width; ++x) {
       const float fh = b.front.at(x, y)[0], bh = b.back.at(x, y)[0];
-      for (int c = 0; c < 4; ++c) {
-        ASSERT_EQ(l.texture[kFrontLayer].at(x, y)[c], b.plate.at(x, y)[c] * fh);
-      }
+      const std::array<float, 4> front = texelOf(l, kFrontLayer, x, y);
+      for (int c = 0; c < 4; ++c) ASSERT_EQ(front[c], b.plate.at(x, y)[c] * fh);
       EXPECT_FLOAT_EQ(l.backVisible.at(x, y)[0], bh * (1 - fh));
       // The back half's alpha is its whole matte, hidden part included (the plate is opaque).
-      EXPECT_NEAR(l.texture[kBackLayer].at(x, y)[3], bh, 1e-5);
+      EXPECT_NEAR(texelOf(l, kBackLayer, x, y)[3], bh, 1e-5);
     }
   }
   // Behind the front wall, the back texture carries the object's colours, not the background's.
-  const float* hidden = l.texture[kBackLayer].at(48, 20);
+  const std::array<float, 4> hidden = texelOf(l, kBackLayer, 48, 20);
   EXPECT_GT(hidden[0], 0.5f);
   EXPECT_LT(hidden[2], 0.3f);
 }
 
-// The back texture is plate x visible + fill x hidden with the whole fill, bit for bit, though
-// the fill is only computed where it can show; negative plate values make -0 products, whose
-// sign the fill decides.
-TEST(Layers, BackTextureIsTheFormulaWithTheWholeFill) {
+// The back texture is plate x visible + fill x hidden, bit for bit, the fill being the push-pull
+// fill of the back matte's box alone (computed only where it is needed); where the front half
+// hides nothing it is plate x visible to the bit, the -0 of negative plate values included.
+TEST(Layers, BackTextureIsTheFormulaWithTheFillOfItsWindow) {
   Bowl b = bowl();
   for (int y = 0; y < b.plate.height; ++y) {
     for (int x = 0; x < b.plate.width; x += 3) b.plate.at(x, y)[1] = -b.plate.at(x, y)[1] - 0.01f;
   }
   Layers l;
   ASSERT_TRUE(buildLayers(b.inputs(), l).ok());
-  Image weight(l.width, l.height, 1);
-  for (std::size_t i = 0; i < weight.pixels.size(); ++i) {
-    weight.pixels[i] = std::clamp((l.backVisible.pixels[i] - 0.9f) * 10.0f, 0.0f, 1.0f);
+  const PixelRect w = l.textureWindow[kBackLayer];
+  Image colour(w.width(), w.height(), 4), weight(w.width(), w.height(), 1);
+  for (int y = 0; y < w.height(); ++y) {
+    for (int x = 0; x < w.width(); ++x) {
+      std::copy_n(b.plate.at(x + w.x1, y + w.y1), 4, colour.at(x, y));
+      weight.at(x, y)[0] =
+          std::clamp((l.backVisible.at(x + w.x1, y + w.y1)[0] - 0.9f) * 10.0f, 0.0f, 1.0f);
+    }
   }
-  const Image fill = detail::pushPullFill(b.plate, weight, 1);
-  int negativeZeros = 0;
+  const Image fill = detail::pushPullFill(colour, weight, 1);
+  int negativeZeros = 0, filled = 0;
   for (int y = 0; y < l.height; ++y) {
     for (int x = 0; x < l.width; ++x) {
       const float visible = l.backVisible.at(x, y)[0];
       const float hidden = l.matte[kBackLayer].at(x, y)[0] * l.matte[kFrontLayer].at(x, y)[0];
+      const std::array<float, 4> texel = texelOf(l, kBackLayer, x, y);
+      if (!w.contains(x, y)) {
+        EXPECT_TRUE(visible == 0 && hidden == 0) << x << "," << y << ": outside the window";
+        continue;
+      }
+      filled += hidden != 0.0f;
       for (int c = 0; c < 4; ++c) {
         const float shown = b.plate.at(x, y)[c] * visible;
-        const float expected = shown + fill.at(x, y)[c] * hidden;
+        const float expected =
+            hidden != 0.0f ? shown + fill.at(x - w.x1, y - w.y1)[c] * hidden : shown;
         negativeZeros += shown == 0.0f && std::signbit(shown);
-        ASSERT_EQ(std::memcmp(&expected, l.texture[kBackLayer].at(x, y) + c, sizeof expected), 0)
+        ASSERT_EQ(std::memcmp(&expected, &texel[c], sizeof expected), 0)
             << x << "," << y << " channel " << c;
       }
     }
   }
   EXPECT_GT(negativeZeros, 0);  // the sign case is exercised
+  EXPECT_GT(filled, 100);       // and the fill
 }
 
 TEST(Layers, BackgroundFillsTheObjectFromOutside) {
@@ -206,7 +247,7 @@ TEST(Layers, BackHalfHiddenEverywhereIsFilledFromThePlateInsideIt) {
   b.plate = plateOf(b.front);
   Layers l;
   ASSERT_TRUE(buildLayers(b.inputs(), l).ok());
-  const float* c = l.texture[kBackLayer].at(48, 40);
+  const std::array<float, 4> c = texelOf(l, kBackLayer, 48, 40);
   const float* p = b.plate.at(48, 40);
   for (int k = 0; k < 3; ++k) EXPECT_NEAR(c[k], p[k], 0.05f);
   EXPECT_FLOAT_EQ(c[3], 1.0f);

@@ -30,11 +30,11 @@ struct Layers {
   Image backVisible;          // 1 channel: BH where FH does not hide it (BH x (1 - FH))
   // Premultiplied RGBA of each layer: the plate times the layer's matte (alpha = matte x plate
   // alpha); the back half's hidden part is filled (push-pull from its visible part, or
-  // BackTexture).
+  // BackTexture). texture[l] covers textureWindow[l] of the frame, the box of the pixels its
+  // matte covers (its pixel (0, 0) is the window's corner); outside it the layer is transparent
+  // black.
   Image texture[kLayerCount];
-  // Image pixels holding every sample of texture[l] that is not +0: outside it the texture is
-  // transparent black to the bit (a window a copy of the texture needs no more than).
-  PixelRect textureSupport[kLayerCount];
+  PixelRect textureWindow[kLayerCount];
   // RGBA, clean: the Background clip, else the plate with the object and its painted shadow
   // filled row by row from either side (detail::rowFill).
   Image background;
@@ -46,6 +46,11 @@ struct Layers {
 
   bool hasBack() const { return !matte[kBackLayer].empty(); }
   bool hasTextures() const { return !texture[kFrontLayer].empty(); }
+  // Layer `layer`'s texture at frame pixel (x, y), or null where the layer is transparent black.
+  const float* texel(int layer, int x, int y) const {
+    const PixelRect& w = textureWindow[layer];
+    return w.contains(x, y) ? texture[layer].at(x - w.x1, y - w.y1) : nullptr;
+  }
 };
 
 // Validates sizes and contents (names the clip that is wrong: other size, NaN/inf, empty matte)
@@ -55,5 +60,9 @@ Status buildLayers(const LayerInputs& inputs, Layers& out);
 // Adds textures and background to layers built with `withTextures = false` (the same
 // inputs). Costs a few full-size images: the 3D phase needs them, the crack phase does not.
 Status buildLayerTextures(const LayerInputs& inputs, Layers& layers);
+
+// Layers whose mattes, backVisible and shadow matte read those of `layers` in place (borrowed:
+// `layers` must outlive them), without textures: for buildLayerTextures without copying them.
+Layers borrowMattes(const Layers& layers);
 
 }  // namespace crackfx
