@@ -8,6 +8,7 @@
 // shadows were traced.
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <limits>
 
 #include "crackfx/parallel.h"
@@ -449,8 +450,53 @@ void writeGeometric(const Context& ctx, const PixelSamples& p, int x, int y) {
   }
 }
 
+// Whether pixel (x, y) shows the background as it is: its centre sees the ground or the sky
+// unshadowed, and it takes no edge samples (pixelSamples would give that centre alone).
+bool plainBackground(const Context& ctx, int x, int y) {
+  const CentreSamples& c = ctx.centres;
+  const int key = c.key(x, y);
+  if (key >= 0 || c.band(x, y) != 0) return false;
+  if (ctx.frame.settings.edgeSamples == 0) return true;
+  return c.key(x - 1, y) == key && c.key(x + 1, y) == key && c.key(x, y - 1) == key &&
+         c.key(x, y + 1) == key &&
+         (!c.shadows || (c.band(x - 1, y) == 0 && c.band(x + 1, y) == 0 &&
+                         c.band(x, y - 1) == 0 && c.band(x, y + 1) == 0));
+}
+
+// The shaded outputs of the plain background pixels [x1, x2) of row y: what shadeRow writes for
+// each of them (Beauty the background, Fragments and Shadow 0), a run at a time.
+void writeBackgroundRun(const Context& ctx, int x1, int x2, int y) {
+  const RenderTargets& t = ctx.outputs.targets;
+  if (t.beauty.data != nullptr) {
+    const Image& bg = *ctx.frame.background;
+    if (ctx.frame.paintedBackground == nullptr && y >= 0 && y < bg.height && x1 >= 0 &&
+        x2 <= bg.width) {
+      std::memcpy(t.beauty.at(x1, y), bg.at(x1, y), std::size_t(x2 - x1) * 4 * sizeof(float));
+    } else {
+      for (int x = x1; x < x2; ++x) {
+        const Rgba c = backgroundAt(ctx, x, y);
+        std::copy(c.v, c.v + 4, t.beauty.at(x, y));
+      }
+    }
+  }
+  if (t.fragments.data != nullptr) {
+    std::fill(t.fragments.at(x1, y), t.fragments.at(x1, y) + std::size_t(x2 - x1) * 4, 0.0f);
+  }
+  if (t.shadow.data != nullptr) {
+    std::fill(t.shadow.at(x1, y),
+              t.shadow.at(x1, y) + std::size_t(x2 - x1) * std::size_t(t.shadow.channels), 0.0f);
+  }
+}
+
 void shadeRow(const Context& ctx, const PixelRect& window, int y) {
   for (int x = window.x1; x < window.x2; ++x) {
+    if (ctx.shaded && !ctx.geometric && plainBackground(ctx, x, y)) {
+      int end = x + 1;
+      while (end < window.x2 && plainBackground(ctx, end, y)) ++end;
+      writeBackgroundRun(ctx, x, end, y);
+      x = end - 1;
+      continue;
+    }
     const PixelSamples p = pixelSamples(ctx, x, y);
     if (ctx.shaded) {
       Shade shade;
