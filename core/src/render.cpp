@@ -82,9 +82,11 @@ Status checkTargets(const FractureFrame& frame, const PixelRect& window, const R
   return {};
 }
 
+// The centre samples' buffers are the calling thread's, kept from frame to frame (a 1080p frame
+// needs 12 MB, whose first touch costs more than filling it).
 void renderPoseSet(const render::PosedScene& scene, const PixelRect& window, double scale,
                    int threads, const render::Outputs& outputs) {
-  render::CentreSamples centres;
+  thread_local render::CentreSamples centres;
   render::traceCentres(scene, window, scale, threads, outputs.shaded(), centres);
   render::shadeWindow(scene, centres, window, scale, threads, outputs);
 }

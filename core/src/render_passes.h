@@ -63,11 +63,13 @@ struct CentreSamples {
   std::vector<std::uint8_t> blockGroundShadow;     // 1 where some fragment's ground shadow may
   bool shadows = false;                            // bands were traced
   // Per apron pixel, every one written by traceCentres (so never zero-filled: fresh memory is
-  // slow to touch twice); bands and blocked only when shadows are traced.
+  // slow to touch twice); bands and blocked only when shadows are traced. The buffers are kept
+  // for the next window (`capacity` pixels each) when the samples are reused.
   std::unique_ptr<int[]> keys;
   // The shadow: the light directions blocked (a RayMask, 9 bits) and, above them, the band
   // (0 = lit .. ShadowSetup::bands = umbra).
   std::unique_ptr<std::uint16_t[]> shade;
+  std::size_t capacity = 0;
 
   std::size_t block(int x, int y) const {
     return std::size_t(floorDiv(y, kBlock) - by0) * blocksX + (floorDiv(x, kBlock) - bx0);

@@ -164,8 +164,11 @@ void traceCentres(const PosedScene& frame, const PixelRect& window, double scale
   c.shadows = shadows && frame.shadow.enabled;
   markBlocks(frame, scale, c);
   const std::size_t pixels = std::size_t(c.apron.width()) * c.apron.height();
-  c.keys.reset(new int[pixels]);
-  c.shade.reset(c.shadows ? new std::uint16_t[pixels] : nullptr);
+  if (c.capacity < pixels) {
+    c.keys.reset(new int[pixels]);
+    c.shade.reset(new std::uint16_t[pixels]);
+    c.capacity = pixels;
+  }
   parallelFor(c.blocksY, threads, [&](int by) { traceBlockRow(frame, scale, by, c); });
 }
 
