@@ -335,12 +335,16 @@ Status renderFrame(const EffectInputs& inputs, const EffectParams& params,
   return renderFrameOutputs(inputs, params, request, outputs, diagnostics);
 }
 
-std::uint64_t hashInputs(const EffectInputs& in, int threads) {
+std::uint64_t hashInputs(const EffectInputs& in, int threads, InputHashes* each) {
   const profile::Scope timer("hash inputs");
   std::uint64_t h = 0x696e70757473ull;
+  int i = 0;
   for (const Image* image :
        {in.source, in.frontMatte, in.backMatte, in.backTexture, in.background, in.shadowMatte}) {
-    h = mix64(h ^ scene::hashInput(image, threads));
+    const std::uint64_t one = scene::hashInput(image, threads);
+    if (each != nullptr) each->image[i] = one;
+    h = mix64(h ^ one);
+    ++i;
   }
   return mix64(h ^ bitsOf(in.renderScale));
 }

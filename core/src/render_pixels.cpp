@@ -459,8 +459,8 @@ bool plainBackground(const Context& ctx, int x, int y) {
   if (ctx.frame.settings.edgeSamples == 0) return true;
   return c.key(x - 1, y) == key && c.key(x + 1, y) == key && c.key(x, y - 1) == key &&
          c.key(x, y + 1) == key &&
-         (!c.shadows || (c.band(x - 1, y) == 0 && c.band(x + 1, y) == 0 &&
-                         c.band(x, y - 1) == 0 && c.band(x, y + 1) == 0));
+         (!c.shadows || (c.band(x - 1, y) == 0 && c.band(x + 1, y) == 0 && c.band(x, y - 1) == 0 &&
+                         c.band(x, y + 1) == 0));
 }
 
 // The shaded outputs of the plain background pixels [x1, x2) of row y: what shadeRow writes for

@@ -177,7 +177,9 @@ Status renderInto(Instance& instance, const Properties& inArgs, const OfxPixels&
   request.threads = hostThreads();
   FrameKeyParts key;
   key.settings = settingsKey(settings, "output");
-  key.inputs = hashInputs(inputs, request.threads);
+  InputHashes hashes;
+  key.inputs = hashInputs(inputs, request.threads, &hashes);
+  inputs.hashes = &hashes;
   key.time = request.time;
   key.frameDuration = request.frameDuration;
   key.window = request.window;

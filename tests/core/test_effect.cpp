@@ -220,6 +220,35 @@ TEST(Effect, ConcurrentRendersOfOneSceneBuildItOnceAndAgree) {
   for (int k = 1; k < 4; ++k) EXPECT_EQ(outs[k].pixels, outs[0].pixels);
 }
 
+// Hashes handed in by the caller (hashInputs') key the caches as the images' own would: the same
+// frame, and the scene built once for both renders; a wrong matte hash is believed (a new scene),
+// which shows that they are used.
+TEST(Effect, GivenInputHashesKeyTheCachesLikeTheImages) {
+  const Plate plate = bowl();
+  const EffectParams p = paramsFor(200, 160);
+  purgeCaches();
+  FrameRequest r;
+  r.time = 1.2;  // the fracture phase: the textures are keyed too
+  r.window = {0, 0, 200, 160};
+  Image plain(200, 160, 4), hashed(200, 160, 4), wrong(200, 160, 4);
+  const int builds = scene::sceneBuilds();
+  ASSERT_TRUE(renderFrame(plate.inputs(), p, r, ImageView::of(plain), nullptr).ok());
+  EffectInputs in = plate.inputs();
+  InputHashes hashes;
+  const std::uint64_t all = hashInputs(in, 1, &hashes);
+  EXPECT_EQ(all, hashInputs(in, 1));
+  in.hashes = &hashes;
+  ASSERT_TRUE(renderFrame(in, p, r, ImageView::of(hashed), nullptr).ok());
+  EXPECT_EQ(scene::sceneBuilds(), builds + 1);
+  EXPECT_EQ(hashed.pixels, plain.pixels);
+  InputHashes other = hashes;
+  other.image[1] ^= 1;  // the front matte's
+  in.hashes = &other;
+  ASSERT_TRUE(renderFrame(in, p, r, ImageView::of(wrong), nullptr).ok());
+  EXPECT_EQ(scene::sceneBuilds(), builds + 2);
+  EXPECT_EQ(wrong.pixels, plain.pixels);
+}
+
 // The cracked texture covers the texture's window (the box its matte covers) and is the texture
 // itself before the cracks; later it carries them over the whole layer.
 TEST(Effect, CrackedTexturesCarryTheCracksOverTheWholeLayer) {

@@ -115,6 +115,12 @@ struct EffectParams {
 EffectParams defaultEffectParams(int frameWidth, int frameHeight);
 Status validate(const EffectParams& params);
 
+// The content hash of each input image, in the order of EffectInputs (source, frontMatte,
+// backMatte, backTexture, background, shadowMatte), as hashInputs finds them.
+struct InputHashes {
+  std::uint64_t image[6] = {0, 0, 0, 0, 0, 0};
+};
+
 struct EffectInputs {
   const Image* source = nullptr;       // the plate, RGBA premultiplied scene-linear
   const Image* frontMatte = nullptr;   // required
@@ -123,6 +129,9 @@ struct EffectInputs {
   const Image* background = nullptr;   // optional
   const Image* shadowMatte = nullptr;  // optional
   double renderScale = 1.0;            // image pixels per canonical pixel
+  // Optional: the images' hashes from hashInputs of these very images, so that the caches'
+  // keys need not hash them again; null: hashed where needed.
+  const InputHashes* hashes = nullptr;
 };
 
 struct FrameRequest {
@@ -157,7 +166,8 @@ Status renderFrameOutputs(const EffectInputs& inputs, const EffectParams& params
 // A 64-bit hash of the content of every input image (bits, sizes, which are connected) and of
 // the render scale, the same on every run and for any `threads`: with the parameters and the
 // request, everything a frame depends on (for a caller's cache of finished frames).
-std::uint64_t hashInputs(const EffectInputs& inputs, int threads);
+// `each` (optional): every image's own hash, for EffectInputs::hashes.
+std::uint64_t hashInputs(const EffectInputs& inputs, int threads, InputHashes* each = nullptr);
 
 // Drops every in-memory cache (scene and simulation). For tests and for hosts under memory
 // pressure (OFX kOfxActionPurgeCaches).
