@@ -185,27 +185,8 @@ void traceBlocked(const PosedScene& scene, const ShadowOrigin* origins, const Ra
 }
 
 std::uint8_t shadowBandAt(const PosedScene& scene, const ShadowOrigin& origin, RayMask rays) {
-  ShadowPacket packet;
-  int lane[kMaxPacket];
-  packet.count = 0;
-  for (std::size_t j = 0; j < scene.shadow.rays.size(); ++j) {
-    if (!(rays & (1u << j))) continue;
-    const int i = packet.count++;
-    lane[i] = int(j);
-    const Vec3& d = scene.shadow.rays[j];
-    packet.ox[i] = float(origin.point.x);
-    packet.oy[i] = float(origin.point.y);
-    packet.oz[i] = float(origin.point.z);
-    packet.dx[i] = float(d.x), packet.dy[i] = float(d.y), packet.dz[i] = float(d.z);
-    packet.tfar[i] = float(origin.reach);
-    packet.own[i] = origin.own;
-  }
-  bool hit[kMaxPacket];
-  scene.shadowBvh.occluded(packet, hit);
   RayMask blocked = 0;
-  for (int i = 0; i < packet.count; ++i) {
-    if (hit[i]) blocked |= RayMask(1u << lane[i]);
-  }
+  traceBlocked(scene, &origin, &rays, 1, &blocked);
   return bandOf(scene.shadow, rays, blocked);
 }
 

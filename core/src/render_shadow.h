@@ -35,7 +35,7 @@ using RayMask = std::uint16_t;  // at most 9 directions
 // only on the points and their todo sets.
 void traceBlocked(const PosedScene& scene, const ShadowOrigin* origins, const RayMask* todo,
                   int count, RayMask* blocked);
-// The band of one point casting the rays `rays`: one packet over them.
+// The band of one point casting the rays `rays` (traceBlocked over it alone: one packet).
 std::uint8_t shadowBandAt(const PosedScene& scene, const ShadowOrigin& origin, RayMask rays);
 
 // `blocked` of `rays` directions blocked -> band: the nearest of bands + 1 even steps.
