@@ -169,7 +169,11 @@ void BM_FrameStages(benchmark::State& state) {
       frame.textureOrigin[l][0] = covered[l].x1;
       frame.textureOrigin[l][1] = covered[l].y1;
     }
-    frame.background = &textures->background;
+    // The clean background as the fracture phase gives it: the plate, the fill as its patch.
+    frame.background = in.source;
+    frame.backgroundPatch = &textures->background;
+    frame.backgroundPatchOrigin[0] = textures->backgroundWindow.x1;
+    frame.backgroundPatchOrigin[1] = textures->backgroundWindow.y1;
     std::shared_ptr<const FractureFrame> prepared;
     prepareMs += cpuSeconds([&] {
       if (!prepareFractureFrame(frame, poses, settings, prepared)) std::abort();

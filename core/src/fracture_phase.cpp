@@ -322,10 +322,33 @@ Status framePoses(SimTimeline& timeline, const EffectParams& p, const FrameTime&
 // Everything one fracture frame renders from, besides its targets.
 struct FrameSetup {
   const Rig* rig = nullptr;
+  const Image* plate = nullptr;  // the Source the rig's layers were built from
   FramePoses poses;
   RenderSettings settings;
   float fade = 1.0f;
 };
+
+// The layers' clean background (and with `painted`, their painted one): a fill over a window of
+// the plate is the plate with that fill as its patch.
+void setBackgrounds(const Layers& l, const Image& plate, bool painted, FractureScene& frame) {
+  auto place = [&](const Image& fill, const PixelRect& window, const Image*& base,
+                   const Image*& patch, int* origin) {
+    if (window == PixelRect{0, 0, l.width, l.height}) {
+      base = &fill;  // the whole frame
+      return;
+    }
+    base = &plate;
+    patch = &fill;
+    origin[0] = window.x1;
+    origin[1] = window.y1;
+  };
+  place(l.background, l.backgroundWindow, frame.background, frame.backgroundPatch,
+        frame.backgroundPatchOrigin);
+  if (painted && !l.paintedBackground.empty()) {
+    place(l.paintedBackground, l.paintedWindow, frame.paintedBackground, frame.paintedPatch,
+          frame.paintedPatchOrigin);
+  }
+}
 
 Status renderMain(const scene::Scene& sc, const scene::Cracks& cracks, const EffectParams& p,
                   const FrameSetup& f, double t, const PixelRect& window, int threads,
@@ -356,11 +379,8 @@ Status renderMain(const scene::Scene& sc, const scene::Cracks& cracks, const Eff
   FractureScene frame;
   frame.camera = &rig.camera;
   frame.fragments = &rig.fragments;
-  frame.background = &rig.textures->background;
-  if (!rig.textures->paintedBackground.empty()) {
-    frame.paintedBackground = &rig.textures->paintedBackground;
-    frame.backgroundFade = f.fade;
-  }
+  setBackgrounds(*rig.textures, *f.plate, true, frame);
+  if (frame.paintedBackground != nullptr) frame.backgroundFade = f.fade;
   // Only Beauty and Fragments show the textures' colours; the other outputs see their alpha,
   // which the ink leaves as it is.
   const bool colours = targets.beauty.data != nullptr || targets.fragments.data != nullptr;
@@ -399,7 +419,7 @@ Status renderCrackMatte(const scene::Scene& sc, const scene::Cracks& cracks, con
   FractureScene frame;
   frame.camera = &rig.camera;
   frame.fragments = &rig.inkFragments;
-  frame.background = &rig.textures->background;
+  setBackgrounds(*rig.textures, *f.plate, false, frame);
   for (int l = 0; l < sc.layerCount; ++l) {
     Image& texture = coverageBuffer(l);
     const PixelRect covered =
@@ -448,6 +468,7 @@ Status renderFinal(const scene::Scene& sc, const scene::Cracks& cracks, const Ef
       acquireTimeline(rig->fragments, schedule, params.sim, SimCacheOptions{params.cacheDirectory});
   FrameSetup setup;
   setup.rig = rig.get();
+  setup.plate = inputs.source;
   setup.fade = fadeAt(t - first, params.shadows.fadeSeconds);
   setup.settings = frameSettings(*rig, params, setup.fade, diagnostics);
   const bool blurred =
@@ -483,6 +504,7 @@ Status renderRestGeometry(const scene::Scene& sc, const EffectInputs& inputs,
   if (Status s = rigCache().acquire(sc, inputs, params, threads, rig); !s) return s;
   FrameSetup setup;
   setup.rig = rig.get();
+  setup.plate = inputs.source;
   setup.poses.poses = restPoses(rig->fragments);
   setup.settings = params.render;
   setup.settings.light.shadowDarkness = 0.0;  // geometric outputs trace no shadows

@@ -327,15 +327,26 @@ Status buildLayerTextures(const LayerInputs& in, Layers& l) {
     l.texture[kBackLayer] =
         backTexture(l, plate, in.backTexture, l.textureWindow[kBackLayer], threads);
   }
+  // The fills cover the holes' boxes alone, the plate showing around them (the renderer reads
+  // an RGBA Source in place; an RGB one is converted here, so its fills cover the frame).
+  const bool inPlace = in.plate->channels == 4;
+  auto fill = [&](bool withShadow, PixelRect& window) {
+    const Image weight = backgroundWeight(l, withShadow, threads);
+    window = inPlace ? detail::unknownBox(weight) : plate.rect();
+    return detail::rowFillWindow(plate, weight, window, threads);
+  };
   {
     const profile::Scope timer("background");
-    l.background = in.background
-                       ? toRgba(*in.background)
-                       : detail::rowFill(plate, backgroundWeight(l, true, threads), threads);
+    if (in.background != nullptr) {
+      l.background = toRgba(*in.background);
+      l.backgroundWindow = l.background.rect();
+    } else {
+      l.background = fill(true, l.backgroundWindow);
+    }
   }
   if (in.background != nullptr || !l.shadowMatte.empty()) {
     const profile::Scope timer("painted background");
-    l.paintedBackground = detail::rowFill(plate, backgroundWeight(l, false, threads), threads);
+    l.paintedBackground = fill(false, l.paintedWindow);
   }
   return Status::success();
 }

@@ -64,7 +64,7 @@ ShadowSums sumShadow(const Camera& camera, const Layers& l, const Image& plate) 
       addGround(camera, canonicalCentre(l, x, y), s, sums);
       // plate = clean x (1 - d s): least squares on luminance, outside the object and its rim.
       const double q = s * (1.0 - grownCoverage(l, x, y));
-      const double clean = luminance(l.background.at(x, y));
+      const double clean = luminance(l.backgroundAt(plate, x, y));
       const double painted = luminance(plate.at(x, y));
       sums.fitNumerator += q * s * clean * (clean - painted);
       sums.fitDenominator += q * (s * clean) * (s * clean);

@@ -106,6 +106,24 @@ Status validateScene(const FractureScene& scene) {
   if (!(scene.backgroundFade >= 0.0f && scene.backgroundFade <= 1.0f)) {
     return Status::error("fracture render: the background fade must be between 0 and 1");
   }
+  struct Patch {
+    const Image* image;
+    const int* origin;
+    const Image* over;
+    const char* name;
+  };
+  for (const Patch& p :
+       {Patch{scene.backgroundPatch, scene.backgroundPatchOrigin, scene.background, "background"},
+        Patch{scene.paintedPatch, scene.paintedPatchOrigin, scene.paintedBackground,
+              "painted background"}}) {
+    if (p.image == nullptr) continue;
+    if (p.over == nullptr || !validImage(p.image) || p.origin[0] < 0 || p.origin[1] < 0 ||
+        p.origin[0] + p.image->width > p.over->width ||
+        p.origin[1] + p.image->height > p.over->height) {
+      return Status::error(std::string("fracture render: the ") + p.name +
+                           " patch is not an RGBA window inside the " + p.name);
+    }
+  }
   for (const Fragment& f : *scene.fragments) {
     const std::string name = "fracture render: fragment " + std::to_string(f.id);
     if (f.layer < 0 || f.layer >= kLayerCount || !validImage(scene.texture[f.layer])) {
@@ -444,6 +462,12 @@ Status buildPosedScene(const FractureScene& input, const std::vector<Pose>& pose
   scene.background = input.background;
   scene.paintedBackground = input.backgroundFade < 1.0f ? input.paintedBackground : nullptr;
   scene.backgroundFade = input.backgroundFade;
+  scene.backgroundPatch = input.backgroundPatch;
+  scene.paintedPatch = scene.paintedBackground != nullptr ? input.paintedPatch : nullptr;
+  for (int k = 0; k < 2; ++k) {
+    scene.backgroundPatchOrigin[k] = input.backgroundPatchOrigin[k];
+    scene.paintedPatchOrigin[k] = input.paintedPatchOrigin[k];
+  }
   scene.settings = settings;
 
   const Vec3 toLight = render::towardLight(settings.light);

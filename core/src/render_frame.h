@@ -84,6 +84,10 @@ struct PosedScene {
   const Image* background = nullptr;
   const Image* paintedBackground = nullptr;  // FractureScene::paintedBackground
   float backgroundFade = 1.0f;
+  const Image* backgroundPatch = nullptr;  // FractureScene::backgroundPatch, its origin
+  int backgroundPatchOrigin[2] = {0, 0};
+  const Image* paintedPatch = nullptr;  // FractureScene::paintedPatch, its origin
+  int paintedPatchOrigin[2] = {0, 0};
   RenderSettings settings;
 
   std::vector<FragmentState> fragments;

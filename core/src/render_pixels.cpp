@@ -51,18 +51,28 @@ struct Rgba {
   float v[4] = {0, 0, 0, 0};
 };
 
+// Pixel (x, y) of `image` (inside it), or of `patch` where that covers it.
+const float* patched(const Image& image, const Image* patch, const int* origin, int x, int y) {
+  if (patch != nullptr) {
+    const int px = x - origin[0], py = y - origin[1];
+    if (px >= 0 && py >= 0 && px < patch->width && py < patch->height) return patch->at(px, py);
+  }
+  return image.at(x, y);
+}
+
 // The background, crossfaded from the painted one (whose bits it is at fade 0).
 Rgba backgroundAt(const Context& ctx, int x, int y) {
-  const Image& bg = *ctx.frame.background;
+  const PosedScene& f = ctx.frame;
+  const Image& bg = *f.background;
   Rgba c;
   if (x < 0 || y < 0 || x >= bg.width || y >= bg.height) return c;
-  const Image* painted = ctx.frame.paintedBackground;
-  if (painted == nullptr) {
-    std::copy(bg.at(x, y), bg.at(x, y) + 4, c.v);
+  const float* b = patched(bg, f.backgroundPatch, f.backgroundPatchOrigin, x, y);
+  if (f.paintedBackground == nullptr) {
+    std::copy(b, b + 4, c.v);
     return c;
   }
-  const float fade = ctx.frame.backgroundFade;
-  const float *p = painted->at(x, y), *b = bg.at(x, y);
+  const float fade = f.backgroundFade;
+  const float* p = patched(*f.paintedBackground, f.paintedPatch, f.paintedPatchOrigin, x, y);
   for (int k = 0; k < 4; ++k) c.v[k] = fade > 0.0f ? p[k] + (b[k] - p[k]) * fade : p[k];
   return c;
 }
@@ -468,10 +478,23 @@ bool plainBackground(const Context& ctx, int x, int y) {
 void writeBackgroundRun(const Context& ctx, int x1, int x2, int y) {
   const RenderTargets& t = ctx.outputs.targets;
   if (t.beauty.data != nullptr) {
-    const Image& bg = *ctx.frame.background;
-    if (ctx.frame.paintedBackground == nullptr && y >= 0 && y < bg.height && x1 >= 0 &&
-        x2 <= bg.width) {
-      std::memcpy(t.beauty.at(x1, y), bg.at(x1, y), std::size_t(x2 - x1) * 4 * sizeof(float));
+    const PosedScene& f = ctx.frame;
+    const Image& bg = *f.background;
+    if (f.paintedBackground == nullptr && y >= 0 && y < bg.height && x1 >= 0 && x2 <= bg.width) {
+      // The background's row, and the patch's where it covers the run.
+      int p1 = x2, p2 = x2;
+      const Image* patch = f.backgroundPatch;
+      const int* o = f.backgroundPatchOrigin;
+      if (patch != nullptr && y >= o[1] && y < o[1] + patch->height) {
+        p1 = std::clamp(o[0], x1, x2);
+        p2 = std::clamp(o[0] + patch->width, x1, x2);
+      }
+      auto copy = [&](const float* from, int a, int b) {
+        if (b > a) std::memcpy(t.beauty.at(a, y), from, std::size_t(b - a) * 4 * sizeof(float));
+      };
+      copy(bg.at(x1, y), x1, p1);
+      if (p2 > p1) copy(patch->at(p1 - o[0], y - o[1]), p1, p2);
+      copy(bg.at(std::max(p2, x1), y), std::max(p2, x1), x2);
     } else {
       for (int x = x1; x < x2; ++x) {
         const Rgba c = backgroundAt(ctx, x, y);

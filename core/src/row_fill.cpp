@@ -51,8 +51,10 @@ bool alike(const Rgba& a, const Rgba& b) {
   return true;
 }
 
-// Fills the run [a, b) of `out` (a row, RGBA) from its sides; false when it has none.
-bool fillRun(const float* colour, const float* weight, int width, int a, int b, float* out) {
+// Fills the run [a, b) of a row from its sides into `out`, the RGBA row from pixel x0 on; false
+// when it has none.
+bool fillRun(const float* colour, const float* weight, int width, int a, int b, float* out,
+             int x0) {
   Rgba left, right;
   const bool hasLeft = sideColour(colour, weight, width, a - 1, -1, left);
   const bool hasRight = sideColour(colour, weight, width, b, +1, right);
@@ -69,7 +71,7 @@ bool fillRun(const float* colour, const float* weight, int width, int a, int b, 
     }
     const float w = clamped(weight[x]);
     const float* c = colour + std::size_t(x) * 4;
-    float* o = out + std::size_t(x) * 4;
+    float* o = out + std::size_t(x - x0) * 4;
     for (int k = 0; k < 4; ++k) {
       // Exactly one side's colour at either end of the ramp (alike sides are often the same).
       const float fill = s <= 0.0f   ? left[k]
@@ -83,27 +85,49 @@ bool fillRun(const float* colour, const float* weight, int width, int a, int b, 
 
 }  // namespace
 
-Image rowFill(const Image& colour, const Image& weight, int threads) {
+PixelRect unknownBox(const Image& weight) {
+  PixelRect box{weight.width, weight.height, 0, 0};
+  for (int y = 0; y < weight.height; ++y) {
+    const float* w = weight.row(y);
+    int first = -1, last = -1;
+    for (int x = 0; x < weight.width; ++x) {
+      if (clamped(w[x]) >= 1.0f) continue;
+      if (first < 0) first = x;
+      last = x;
+    }
+    if (first < 0) continue;
+    box = {std::min(box.x1, first), std::min(box.y1, y), std::max(box.x2, last + 1),
+           std::max(box.y2, y + 1)};
+  }
+  return box.empty() ? PixelRect{0, 0, 1, 1} : box;
+}
+
+Image rowFillWindow(const Image& colour, const Image& weight, const PixelRect& window,
+                    int threads) {
   assert(colour.channels == 4 && weight.channels == 1);
   assert(colour.width == weight.width && colour.height == weight.height);
-  Image out = colour;
-  if (colour.empty()) return out;
+  assert(window.x1 >= 0 && window.y1 >= 0 && window.x2 <= colour.width &&
+         window.y2 <= colour.height);
+  Image out(window.width(), window.height(), 4);
+  if (window.empty()) return out;
   const int width = colour.width;
-  std::vector<char> unfilled(std::size_t(colour.height), 0);  // rows without a known pixel
+  std::vector<char> unfilled(std::size_t(window.height()), 0);  // rows without a known pixel
   std::atomic<bool> anyUnfilled{false};
-  forRows(colour.height, threads, [&](int y) {
+  forRows(window.height(), threads, [&](int wy) {
+    const int y = window.y1 + wy;
     const float* c = colour.row(y);
     const float* w = weight.row(y);
-    float* o = out.row(y);
-    for (int x = 0; x < width;) {
+    float* o = out.row(wy);
+    std::copy(c + std::size_t(window.x1) * 4, c + std::size_t(window.x2) * 4, o);
+    for (int x = window.x1; x < window.x2;) {
       if (clamped(w[x]) >= 1.0f) {
         ++x;
         continue;
       }
       const int a = x;
       while (x < width && clamped(w[x]) < 1.0f) ++x;
-      if (!fillRun(c, w, width, a, x, o)) {
-        unfilled[std::size_t(y)] = 1;
+      if (!fillRun(c, w, width, a, x, o, window.x1)) {
+        unfilled[std::size_t(wy)] = 1;
         anyUnfilled = true;
       }
     }
@@ -111,13 +135,26 @@ Image rowFill(const Image& colour, const Image& weight, int threads) {
   if (!anyUnfilled) return out;
   if (colour.width == 1 && colour.height == 1) return pushPullFill(colour, weight, threads);
   const Image above = pushPullAbove(colour, weight, threads);
-  forRows(colour.height, threads, [&](int y) {
-    if (!unfilled[std::size_t(y)]) return;
-    for (int x = 0; x < width; ++x) {
+  forRows(window.height(), threads, [&](int wy) {
+    if (!unfilled[std::size_t(wy)]) return;
+    const int y = window.y1 + wy;
+    for (int x = window.x1; x < window.x2; ++x) {
       if (clamped(weight.at(x, y)[0]) < 1.0f)
-        pushPullPixel(colour, weight, above, x, y, out.at(x, y));
+        pushPullPixel(colour, weight, above, x, y, out.at(x - window.x1, wy));
     }
   });
+  return out;
+}
+
+Image rowFill(const Image& colour, const Image& weight, int threads) {
+  Image out = colour;
+  if (colour.empty()) return out;
+  const PixelRect window = unknownBox(weight);
+  const Image patch = rowFillWindow(colour, weight, window, threads);
+  for (int y = 0; y < patch.height; ++y) {
+    std::copy(patch.row(y), patch.row(y) + std::size_t(patch.width) * 4,
+              out.at(window.x1, window.y1 + y));
+  }
   return out;
 }
 

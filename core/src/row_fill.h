@@ -19,4 +19,13 @@ namespace crackfx::detail {
 // is computed alone: the result does not depend on `threads`.
 Image rowFill(const Image& colour, const Image& weight, int threads);
 
+// The same fill over `window` alone (rowFill's pixels there; the window must hold every pixel
+// of weight below 1, outside which rowFill is `colour` itself): the image pixel (0, 0) is the
+// window's corner.
+Image rowFillWindow(const Image& colour, const Image& weight, const PixelRect& window, int threads);
+
+// The box of the pixels of weight below 1 (rowFill's hole), or a 1x1 box at the origin when
+// there is none.
+PixelRect unknownBox(const Image& weight);
+
 }  // namespace crackfx::detail

@@ -78,10 +78,17 @@ struct Bowl {
   double release() const { return cracks().release + params.release.delay; }
 
   // The clean background (object and painted shadow filled), as the fracture phase shows it.
+  // The whole clean background: the layers' fill, and the plate around it.
   Image cleanBackground() const {
     std::shared_ptr<const Layers> layers;
     EXPECT_TRUE(scene::acquireTextures(*scene(), inputs(), 1, layers).ok());
-    return layers->background;
+    Image clean(kBowlWidth, kBowlHeight, 4);
+    for (int y = 0; y < kBowlHeight; ++y) {
+      for (int x = 0; x < kBowlWidth; ++x) {
+        std::copy_n(layers->backgroundAt(plate(), x, y), 4, clean.at(x, y));
+      }
+    }
+    return clean;
   }
 };
 

@@ -178,14 +178,29 @@ TEST(Layers, BackTextureIsTheFormulaWithTheFillOfItsWindow) {
   EXPECT_GT(filled, 100);       // and the fill
 }
 
+// The painted background at (x, y): its fill, or the plate around it.
+const float* paintedAt(const Layers& l, const Image& plate, int x, int y) {
+  const PixelRect& w = l.paintedWindow;
+  return w.contains(x, y) ? l.paintedBackground.at(x - w.x1, y - w.y1) : plate.at(x, y);
+}
+
 TEST(Layers, BackgroundFillsTheObjectFromOutside) {
   const Bowl b = bowl();
   Layers l;
   ASSERT_TRUE(buildLayers(b.inputs(), l).ok());
+  // The fill covers the box of the object grown by a pixel, not the frame; it is the row fill
+  // there, and the plate is the background around it.
+  const PixelRect box = boxOf(b.back);
+  const PixelRect& w = l.backgroundWindow;
+  EXPECT_TRUE(w == (PixelRect{box.x1 - 1, box.y1 - 1, box.x2 + 1, box.y2 + 1}))
+      << w.x1 << " " << w.y1;
+  EXPECT_EQ(l.background.width, w.width());
+  EXPECT_EQ(l.background.height, w.height());
+  EXPECT_EQ(l.backgroundAt(b.plate, 1, 1), b.plate.at(1, 1));
   // Far from the object the background is the plate, bit for bit.
-  EXPECT_EQ(l.background.at(1, 1)[0], b.plate.at(1, 1)[0]);
+  EXPECT_EQ(l.backgroundAt(b.plate, w.x1, w.y1)[0], b.plate.at(w.x1, w.y1)[0]);
   // Inside the object it looks like the surrounding background (blue-ish, not orange).
-  const float* in = l.background.at(48, 40);
+  const float* in = l.backgroundAt(b.plate, 48, 40);
   EXPECT_GT(in[2], in[0] * 0.8f);
   EXPECT_NEAR(in[1], 0.4f, 0.05f);
 }
@@ -216,13 +231,16 @@ TEST(Layers, ThePaintedBackgroundKeepsThePaintedShadowTheCleanOneFillsIt) {
   // In the shadow's middle: the painted background is the plate, the clean one is lighter,
   // close to the unshadowed plate around it.
   const float* plate = b.plate.at(80, 14);
-  EXPECT_EQ(l.paintedBackground.at(80, 14)[0], plate[0]);
-  EXPECT_GT(l.background.at(80, 14)[0], plate[0] * 1.5f);
-  EXPECT_NEAR(l.background.at(80, 14)[0], b.bowl_.plate.at(80, 14)[0], 0.05f);
+  EXPECT_EQ(paintedAt(l, b.plate, 80, 14)[0], plate[0]);
+  EXPECT_GT(l.backgroundAt(b.plate, 80, 14)[0], plate[0] * 1.5f);
+  EXPECT_NEAR(l.backgroundAt(b.plate, 80, 14)[0], b.bowl_.plate.at(80, 14)[0], 0.05f);
+  // The painted fill leaves the shadow out of its window.
+  EXPECT_LT(l.paintedWindow.width() * l.paintedWindow.height(),
+            l.backgroundWindow.width() * l.backgroundWindow.height());
   // Both fill the object the same way from what surrounds it, and keep the plate far from it.
-  EXPECT_EQ(l.paintedBackground.at(2, 70)[1], b.plate.at(2, 70)[1]);
-  EXPECT_EQ(l.background.at(2, 70)[1], b.plate.at(2, 70)[1]);
-  EXPECT_NEAR(l.paintedBackground.at(48, 40)[1], 0.4f, 0.05f);
+  EXPECT_EQ(paintedAt(l, b.plate, 2, 70)[1], b.plate.at(2, 70)[1]);
+  EXPECT_EQ(l.backgroundAt(b.plate, 2, 70)[1], b.plate.at(2, 70)[1]);
+  EXPECT_NEAR(paintedAt(l, b.plate, 48, 40)[1], 0.4f, 0.05f);
 }
 
 TEST(Layers, WithoutShadowMatteOrBackgroundThereIsNoSeparatePaintedBackground) {
@@ -236,8 +254,9 @@ TEST(Layers, WithoutShadowMatteOrBackgroundThereIsNoSeparatePaintedBackground) {
   in.background = &clean;
   ASSERT_TRUE(buildLayers(in, l).ok());
   EXPECT_EQ(l.background.pixels, clean.pixels);
+  EXPECT_TRUE(l.backgroundWindow == clean.rect());
   ASSERT_FALSE(l.paintedBackground.empty());
-  EXPECT_EQ(l.paintedBackground.at(2, 70)[0], b.plate.at(2, 70)[0]);
+  EXPECT_EQ(paintedAt(l, b.plate, 2, 70)[0], b.plate.at(2, 70)[0]);
 }
 
 TEST(Layers, BackHalfHiddenEverywhereIsFilledFromThePlateInsideIt) {

@@ -126,5 +126,29 @@ TEST(RowFill, ThreadsChangeNoBit) {
   EXPECT_EQ(std::memcmp(one.pixels.data(), four.pixels.data(), one.pixels.size() * 4), 0);
 }
 
+// The fill of a window: the box of the unknown pixels is found, and any window holding it gives
+// rowFill's pixels there, bit for bit (rows wholly unknown included); outside it rowFill is the
+// plate.
+TEST(RowFill, AWindowHoldingTheHoleGivesTheSameFill) {
+  Image plate = landscape(40, 30, 12);
+  Image weight = holeWeight(40, 30, 10, 5, 30, 25);
+  for (int x = 0; x < 40; ++x) weight.at(x, 20)[0] = 0.0f;  // a row without a known pixel
+  weight.at(12, 26)[0] = 0.5f;
+  EXPECT_TRUE(unknownBox(weight) == (PixelRect{0, 5, 40, 27}));
+  EXPECT_TRUE(unknownBox(Image(5, 4, 1, 1.0f)) == (PixelRect{0, 0, 1, 1}));
+  const Image whole = rowFill(plate, weight, 1);
+  for (const PixelRect& w : {unknownBox(weight), PixelRect{0, 3, 40, 29}, plate.rect()}) {
+    const Image patch = rowFillWindow(plate, weight, w, 2);
+    ASSERT_EQ(patch.width, w.width());
+    ASSERT_EQ(patch.height, w.height());
+    for (int y = 0; y < 30; ++y) {
+      for (int x = 0; x < 40; ++x) {
+        const float* expected = w.contains(x, y) ? patch.at(x - w.x1, y - w.y1) : plate.at(x, y);
+        ASSERT_EQ(std::memcmp(whole.at(x, y), expected, 16), 0) << x << "," << y;
+      }
+    }
+  }
+}
+
 }  // namespace
 }  // namespace crackfx::detail

@@ -95,6 +95,14 @@ struct FractureScene {
   // and 1 (or no painted image) `background`'s.
   const Image* paintedBackground = nullptr;
   float backgroundFade = 1.0f;  // 0..1
+  // Optional premultiplied RGBA over a window of the frame, seen there instead of `background`
+  // (e.g. only the object's place filled, `background` being the plate): its pixel (0, 0) is
+  // the frame pixel backgroundPatchOrigin (image pixels); it lies inside the frame.
+  const Image* backgroundPatch = nullptr;
+  int backgroundPatchOrigin[2] = {0, 0};
+  // The same over paintedBackground.
+  const Image* paintedPatch = nullptr;
+  int paintedPatchOrigin[2] = {0, 0};
 };
 
 // The poses of one frame, one per fragment in each set (index i poses (*scene.fragments)[i]).
