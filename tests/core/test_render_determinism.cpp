@@ -108,5 +108,57 @@ TEST(RenderDeterminism, HalfScaleTilesEqualTheWholeFrame) {
   EXPECT_EQ(tiled.pixels, reference.pixels);
 }
 
+// A background given as a base with a patch over a window renders exactly as the same picture
+// given whole, for the clean and the painted background alike (shadows, pieces in front,
+// half-transparent texture); a patch outside its base is refused.
+TEST(RenderDeterminism, BackgroundPatchesAreTheBackgroundsTheyMake) {
+  const Fixture f;
+  const PixelRect window{60, 40, 250, 170};
+  auto shifted = [&](const Image& in, float add) {
+    Image out = in;
+    for (float& v : out.pixels) v = v * 0.5f + add;
+    return out;
+  };
+  const Image base = shifted(f.shatter.background, 0.1f);
+  const Image paintedBase = shifted(f.shatter.background, 0.3f);
+  Image patch(window.width(), window.height(), 4), paintedPatch = patch;
+  Image whole = base, paintedWhole = paintedBase;
+  for (int y = window.y1; y < window.y2; ++y) {
+    for (int x = window.x1; x < window.x2; ++x) {
+      for (int c = 0; c < 4; ++c) {
+        const float v = f.shatter.background.at(x, y)[c];
+        patch.at(x - window.x1, y - window.y1)[c] = whole.at(x, y)[c] = v;
+        paintedPatch.at(x - window.x1, y - window.y1)[c] = paintedWhole.at(x, y)[c] = 0.8f * v;
+      }
+    }
+  }
+  for (float fade : {1.0f, 0.5f}) {
+    FractureScene given = f.shatter.view();
+    given.background = &whole;
+    given.paintedBackground = &paintedWhole;
+    given.backgroundFade = fade;
+    FractureScene patched = given;
+    patched.background = &base;
+    patched.backgroundPatch = &patch;
+    patched.paintedBackground = &paintedBase;
+    patched.paintedPatch = &paintedPatch;
+    for (int k = 0; k < 2; ++k) {
+      patched.backgroundPatchOrigin[k] = patched.paintedPatchOrigin[k] = k == 0 ? 60 : 40;
+    }
+    Image a(kW, kH, 4), b(kW, kH, 4);
+    ASSERT_TRUE(renderFracture(given, f.poses, f.settings, a.rect(), 1.0, 2, ImageView::of(a)));
+    ASSERT_TRUE(renderFracture(patched, f.poses, f.settings, b.rect(), 1.0, 2, ImageView::of(b)));
+    EXPECT_EQ(std::memcmp(a.pixels.data(), b.pixels.data(), a.pixels.size() * 4), 0) << fade;
+  }
+  FractureScene outside = f.shatter.view();
+  outside.backgroundPatch = &patch;
+  outside.backgroundPatchOrigin[0] = kW - 10;
+  Image out(kW, kH, 4);
+  const Status s = renderFracture(outside, f.poses, f.settings, out.rect(), 1.0, 1,
+                                  ImageView::of(out));
+  EXPECT_FALSE(s.ok());
+  EXPECT_NE(s.message().find("background patch"), std::string::npos) << s.message();
+}
+
 }  // namespace
 }  // namespace crackfx
