@@ -86,8 +86,9 @@ struct FractureScene {
   const Image* texture[kLayerCount] = {nullptr, nullptr};
   int textureOrigin[kLayerCount][2] = {{0, 0}, {0, 0}};
   // Premultiplied RGBA, required: the clean background (the Background clip, or the plate with
-  // the object filled) seen wherever no fragment is; its alpha is carried to the output, under
-  // a ground shadow composited over it as black of the shadow's opacity.
+  // the object filled, or the plate itself under a backgroundPatch of that fill) seen wherever
+  // no fragment is; its alpha is carried to the output, under a ground shadow composited over it
+  // as black of the shadow's opacity.
   const Image* background = nullptr;
   // Optional premultiplied RGBA of the background's size: the background as painted (e.g. with
   // a painted shadow in it), crossfaded with `background`: seen = painted x (1 - fade) +
