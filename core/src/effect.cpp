@@ -338,7 +338,7 @@ Status renderFrame(const EffectInputs& inputs, const EffectParams& params,
 std::uint64_t hashInputs(const EffectInputs& in, int threads, InputHashes* each) {
   const profile::Scope timer("hash inputs");
   std::uint64_t h = 0x696e70757473ull;
-  int i = 0;
+  int i = 0;  // InputHashes::Index order
   for (const Image* image :
        {in.source, in.frontMatte, in.backMatte, in.backTexture, in.background, in.shadowMatte}) {
     const std::uint64_t one = scene::hashInput(image, threads);

@@ -185,8 +185,7 @@ std::uint64_t crackedTextureKey(const scene::Scene& sc, const EffectParams& p, i
 // A cracked texture kept by the thread that drew it. From inkSettledAt on, a layer's ink is
 // the same at every time, so a later frame with the same key and textures is served as is.
 struct CrackedTexture {
-  Image image;
-  PixelRect covered;
+  Image image;  // over the layer's texture window
   std::uint64_t key = 0;
   std::weak_ptr<const Layers> textures;  // identity only: an expired one never matches
 };
@@ -201,8 +200,7 @@ const CrackedTexture& crackedTextureAt(const scene::Scene& sc, const scene::Crac
   const std::uint64_t key = crackedTextureKey(sc, p, layer, inkTime);
   if (c.key == key && !c.image.empty() && c.textures.lock() == rig.textures) return c;
   c.key = 0;
-  c.covered =
-      scene::crackedTexture(sc, cracks, *rig.textures, p.style, layer, inkTime, threads, c.image);
+  scene::crackedTexture(sc, cracks, *rig.textures, p.style, layer, inkTime, threads, c.image);
   c.textures = rig.textures;
   c.key = key;
   return c;
@@ -385,15 +383,13 @@ Status renderMain(const scene::Scene& sc, const scene::Cracks& cracks, const Eff
   // which the ink leaves as it is.
   const bool colours = targets.beauty.data != nullptr || targets.fragments.data != nullptr;
   for (int l = 0; l < sc.layerCount; ++l) {
+    // The texture, or the same window of it with its cracks.
     frame.texture[l] = &rig.textures->texture[l];
     frame.textureOrigin[l][0] = rig.textures->textureWindow[l].x1;
     frame.textureOrigin[l][1] = rig.textures->textureWindow[l].y1;
     if (!colours) continue;
     const profile::Scope timer("cracked texture");
-    const CrackedTexture& cracked = crackedTextureAt(sc, cracks, p, rig, l, t, threads);
-    frame.texture[l] = &cracked.image;
-    frame.textureOrigin[l][0] = cracked.covered.x1;
-    frame.textureOrigin[l][1] = cracked.covered.y1;
+    frame.texture[l] = &crackedTextureAt(sc, cracks, p, rig, l, t, threads).image;
   }
   {
     const profile::Scope timer("render fracture");

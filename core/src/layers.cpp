@@ -83,28 +83,9 @@ bool allZero(const Image& matte) {
   return std::all_of(matte.pixels.begin(), matte.pixels.end(), [](float v) { return v <= 0.0f; });
 }
 
-// The smallest rectangle holding every pixel a matte covers (> 0); a 1x1 rectangle at the
-// origin when it covers none.
+// The box of the pixels a matte covers (> 0).
 PixelRect coveredBox(const Image& matte, int threads) {
-  std::vector<PixelRect> rows(std::size_t(matte.height));  // empty: nothing in that row
-  detail::forRows(matte.height, threads, [&](int y) {
-    const float* row = matte.row(y);
-    int first = -1, last = -1;
-    for (int x = 0; x < matte.width; ++x) {
-      if (!(row[x] > 0.0f)) continue;
-      if (first < 0) first = x;
-      last = x;
-    }
-    if (first >= 0) rows[std::size_t(y)] = {first, y, last + 1, y + 1};
-  });
-  PixelRect box;
-  for (const PixelRect& r : rows) {
-    if (r.empty()) continue;
-    box = box.empty() ? r
-                      : PixelRect{std::min(box.x1, r.x1), std::min(box.y1, r.y1),
-                                  std::max(box.x2, r.x2), std::max(box.y2, r.y2)};
-  }
-  return box.empty() ? PixelRect{0, 0, 1, 1} : box;
+  return detail::boxWhere(matte, threads, [](float v) { return v > 0.0f; });
 }
 
 // The plate times the matte over `window`.
@@ -332,7 +313,7 @@ Status buildLayerTextures(const LayerInputs& in, Layers& l) {
   const bool inPlace = in.plate->channels == 4;
   auto fill = [&](bool withShadow, PixelRect& window) {
     const Image weight = backgroundWeight(l, withShadow, threads);
-    window = inPlace ? detail::unknownBox(weight) : plate.rect();
+    window = inPlace ? detail::unknownBox(weight, threads) : plate.rect();
     return detail::rowFillWindow(plate, weight, window, threads);
   };
   {

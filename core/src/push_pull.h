@@ -3,7 +3,9 @@
 // background the row fill cannot fill (row_fill.h).
 #pragma once
 
+#include <algorithm>
 #include <functional>
+#include <vector>
 
 #include "crackfx/image.h"
 
@@ -27,5 +29,31 @@ void pushPullPixel(const Image& colour, const Image& weight, const Image& above,
 // Runs row(y) for every y in [0, height), rows in chunks on up to `threads` threads. For loops
 // whose rows write disjoint pixels: the result cannot depend on the thread count.
 void forRows(int height, int threads, const std::function<void(int)>& row);
+
+// The smallest rectangle holding every pixel of the 1-channel `image` whose value `keep`
+// accepts (rows in parallel: the result cannot depend on `threads`); a 1x1 rectangle at the
+// origin when there is none.
+template <class Keep>
+PixelRect boxWhere(const Image& image, int threads, const Keep& keep) {
+  std::vector<PixelRect> rows(std::size_t(image.height));  // empty: nothing in that row
+  forRows(image.height, threads, [&](int y) {
+    const float* row = image.row(y);
+    int first = -1, last = -1;
+    for (int x = 0; x < image.width; ++x) {
+      if (!keep(row[x])) continue;
+      if (first < 0) first = x;
+      last = x;
+    }
+    if (first >= 0) rows[std::size_t(y)] = {first, y, last + 1, y + 1};
+  });
+  PixelRect box;
+  for (const PixelRect& r : rows) {
+    if (r.empty()) continue;
+    box = box.empty() ? r
+                      : PixelRect{std::min(box.x1, r.x1), std::min(box.y1, r.y1),
+                                  std::max(box.x2, r.x2), std::max(box.y2, r.y2)};
+  }
+  return box.empty() ? PixelRect{0, 0, 1, 1} : box;
+}
 
 }  // namespace crackfx::detail

@@ -494,7 +494,7 @@ void writeBackgroundRun(const Context& ctx, int x1, int x2, int y) {
       };
       copy(bg.at(x1, y), x1, p1);
       if (p2 > p1) copy(patch->at(p1 - o[0], y - o[1]), p1, p2);
-      copy(bg.at(std::max(p2, x1), y), std::max(p2, x1), x2);
+      copy(bg.at(p2, y), p2, x2);
     } else {
       for (int x = x1; x < x2; ++x) {
         const Rgba c = backgroundAt(ctx, x, y);

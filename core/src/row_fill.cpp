@@ -85,21 +85,8 @@ bool fillRun(const float* colour, const float* weight, int width, int a, int b, 
 
 }  // namespace
 
-PixelRect unknownBox(const Image& weight) {
-  PixelRect box{weight.width, weight.height, 0, 0};
-  for (int y = 0; y < weight.height; ++y) {
-    const float* w = weight.row(y);
-    int first = -1, last = -1;
-    for (int x = 0; x < weight.width; ++x) {
-      if (clamped(w[x]) >= 1.0f) continue;
-      if (first < 0) first = x;
-      last = x;
-    }
-    if (first < 0) continue;
-    box = {std::min(box.x1, first), std::min(box.y1, y), std::max(box.x2, last + 1),
-           std::max(box.y2, y + 1)};
-  }
-  return box.empty() ? PixelRect{0, 0, 1, 1} : box;
+PixelRect unknownBox(const Image& weight, int threads) {
+  return boxWhere(weight, threads, [](float w) { return clamped(w) < 1.0f; });
 }
 
 Image rowFillWindow(const Image& colour, const Image& weight, const PixelRect& window,
@@ -149,7 +136,7 @@ Image rowFillWindow(const Image& colour, const Image& weight, const PixelRect& w
 Image rowFill(const Image& colour, const Image& weight, int threads) {
   Image out = colour;
   if (colour.empty()) return out;
-  const PixelRect window = unknownBox(weight);
+  const PixelRect window = unknownBox(weight, threads);
   const Image patch = rowFillWindow(colour, weight, window, threads);
   for (int y = 0; y < patch.height; ++y) {
     std::copy(patch.row(y), patch.row(y) + std::size_t(patch.width) * 4,

@@ -26,6 +26,6 @@ Image rowFillWindow(const Image& colour, const Image& weight, const PixelRect& w
 
 // The box of the pixels of weight below 1 (rowFill's hole), or a 1x1 box at the origin when
 // there is none.
-PixelRect unknownBox(const Image& weight);
+PixelRect unknownBox(const Image& weight, int threads = 1);
 
 }  // namespace crackfx::detail

@@ -33,16 +33,18 @@ struct KeyBuilder {
   KeyBuilder& add(int v) { return add(std::uint64_t(std::int64_t(v))); }
 };
 
-// Input image `index` (InputHashes order) hashed, or its hash as the caller found it.
-std::uint64_t imageHash(const EffectInputs& in, int index, const Image* image, int threads) {
+// Input image `index` hashed, or its hash as the caller found it.
+std::uint64_t imageHash(const EffectInputs& in, InputHashes::Index index, const Image* image,
+                        int threads) {
   return in.hashes != nullptr ? in.hashes->image[index] : hashInput(image, threads);
 }
 
 // What the mattes layer set depends on: the matte clips, the plate's size, the scale.
 std::uint64_t mattesKeyOf(const EffectInputs& in, int threads) {
   KeyBuilder k;
-  k.add(imageHash(in, 1, in.frontMatte, threads)).add(imageHash(in, 2, in.backMatte, threads));
-  k.add(imageHash(in, 5, in.shadowMatte, threads)).add(in.renderScale);
+  k.add(imageHash(in, InputHashes::kFrontMatte, in.frontMatte, threads));
+  k.add(imageHash(in, InputHashes::kBackMatte, in.backMatte, threads));
+  k.add(imageHash(in, InputHashes::kShadowMatte, in.shadowMatte, threads)).add(in.renderScale);
   if (in.source != nullptr) k.add(in.source->width).add(in.source->height).add(in.source->channels);
   return k.h;
 }
@@ -364,9 +366,9 @@ Status acquireTextures(const Scene& scene, const EffectInputs& inputs, int threa
   KeyBuilder k;
   {
     const profile::Scope timer("hash texture inputs");
-    k.add(scene.mattesKey).add(imageHash(inputs, 0, inputs.source, threads));
-    k.add(imageHash(inputs, 3, inputs.backTexture, threads))
-        .add(imageHash(inputs, 4, inputs.background, threads));
+    k.add(scene.mattesKey).add(imageHash(inputs, InputHashes::kSource, inputs.source, threads));
+    k.add(imageHash(inputs, InputHashes::kBackTexture, inputs.backTexture, threads));
+    k.add(imageHash(inputs, InputHashes::kBackground, inputs.background, threads));
   }
   return textureCache().get(
       k.h,

@@ -154,8 +154,8 @@ TEST(RenderDeterminism, BackgroundPatchesAreTheBackgroundsTheyMake) {
   outside.backgroundPatch = &patch;
   outside.backgroundPatchOrigin[0] = kW - 10;
   Image out(kW, kH, 4);
-  const Status s = renderFracture(outside, f.poses, f.settings, out.rect(), 1.0, 1,
-                                  ImageView::of(out));
+  const Status s =
+      renderFracture(outside, f.poses, f.settings, out.rect(), 1.0, 1, ImageView::of(out));
   EXPECT_FALSE(s.ok());
   EXPECT_NE(s.message().find("background patch"), std::string::npos) << s.message();
 }

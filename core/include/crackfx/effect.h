@@ -118,6 +118,7 @@ Status validate(const EffectParams& params);
 // The content hash of each input image, in the order of EffectInputs (source, frontMatte,
 // backMatte, backTexture, background, shadowMatte), as hashInputs finds them.
 struct InputHashes {
+  enum Index { kSource, kFrontMatte, kBackMatte, kBackTexture, kBackground, kShadowMatte };
   std::uint64_t image[6] = {0, 0, 0, 0, 0, 0};
 };
 
