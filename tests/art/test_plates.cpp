@@ -1,0 +1,197 @@
+// The test plates: deterministic, well formed, the same picture at two sizes, and their
+// outlines where their facts say.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+
+#include "drawing.h"
+#include "measures.h"
+#include "plates.h"
+
+namespace crackfx::art {
+namespace {
+
+Plate plateNamed(const std::string& name) {
+  Plate p;
+  EXPECT_TRUE(makePlate(name, &p)) << name;
+  return p;
+}
+
+void expectSameBits(const Plane& a, const Plane& b, const std::string& what) {
+  ASSERT_TRUE(a.sameSize(b)) << what;
+  ASSERT_EQ(a.samples.size(), b.samples.size()) << what;
+  EXPECT_TRUE(std::equal(a.samples.begin(), a.samples.end(), b.samples.begin(),
+                         [](float x, float y) { return std::memcmp(&x, &y, sizeof x) == 0; }))
+      << what;
+}
+
+TEST(Plates, ThereAreNineWithTheirWords) {
+  ASSERT_EQ(plateNames().size(), 9u);
+  for (const std::string& name : plateNames()) {
+    const Plate p = plateNamed(name);
+    EXPECT_EQ(p.name, name);
+    EXPECT_FALSE(p.summary.empty()) << name;
+    EXPECT_FALSE(p.background.empty()) << name;
+    EXPECT_FALSE(p.objects.empty()) << name;
+  }
+  Plate none;
+  EXPECT_FALSE(makePlate("no such plate", &none));
+}
+
+TEST(Plates, AreDrawnTheSameBitsTwiceAndOnAnyNumberOfThreads) {
+  for (const std::string& name : plateNames()) {
+    const Plate p = plateNamed(name);
+    const PlatePlanes a = render(p.drawing, 72);
+    RenderOptions threads;
+    threads.threads = 3;
+    const PlatePlanes b = render(p.drawing, 72, threads);
+    expectSameBits(a.plate, b.plate, name + " plate");
+    expectSameBits(a.clean, b.clean, name + " clean");
+    expectSameBits(a.front, b.front, name + " fh");
+    expectSameBits(a.back, b.back, name + " bh");
+    expectSameBits(a.shadow, b.shadow, name + " shadow");
+    const PlatePlanes again = render(plateNamed(name).drawing, 72);
+    expectSameBits(a.plate, again.plate, name + " plate, drawn again");
+  }
+}
+
+// Opaque plates, mattes in 0..1 with the front half inside the back half, and the whole
+// drawing of the object (its ink outside the matte included) inside the hole the measures use:
+// wherever the plate is not the clean background, the mattes grown by 6 px at 512 lines cover
+// it, or the painted shadow's matte does.
+TEST(Plates, AreOpaqueAndTheirObjectsLieInTheHole) {
+  const int height = 256;
+  for (const std::string& name : plateNames()) {
+    const Plate p = plateNamed(name);
+    const PlatePlanes planes = render(p.drawing, height);
+    EXPECT_EQ(planes.plate.width, 455);
+    EXPECT_EQ(planes.shadow.empty(), !p.drawing.shadowMatte.has_value()) << name;
+    const Plane hole = holeMask(planes.front, planes.back, holeRadius(height));
+    long long object = 0;
+    for (int y = 0; y < height; ++y) {
+      for (int x = 0; x < planes.plate.width; ++x) {
+        const float* plate = planes.plate.at(x, y);
+        const float* clean = planes.clean.at(x, y);
+        ASSERT_EQ(plate[3], 1.0f);
+        ASSERT_EQ(clean[3], 1.0f);
+        const float fh = *planes.front.at(x, y), bh = *planes.back.at(x, y);
+        ASSERT_TRUE(fh >= 0 && fh <= 1 && bh >= 0 && bh <= 1) << name;
+        ASSERT_LE(fh, bh + 1e-6f) << name << " at " << x << "," << y;
+        const bool drawn = plate[0] != clean[0] || plate[1] != clean[1] || plate[2] != clean[2];
+        const bool shadowed = !planes.shadow.empty() && *planes.shadow.at(x, y) > 0;
+        if (!drawn || shadowed) continue;
+        ++object;
+        ASSERT_GT(*hole.at(x, y), 0) << name << ": drawn outside the hole at " << x << "," << y;
+      }
+    }
+    EXPECT_GT(object, 1000) << name;
+  }
+}
+
+double meanAbsolute(const Plane& a, const Plane& b, int channels) {
+  double sum = 0;
+  for (std::size_t i = 0; i < a.pixelCount(); ++i) {
+    for (int c = 0; c < channels; ++c) {
+      sum += std::abs(a.samples[i * a.channels + c] - b.samples[i * b.channels + c]);
+    }
+  }
+  return sum / double(a.pixelCount() * channels);
+}
+
+float largestDifference(const Plane& a, const Plane& b, int channels) {
+  float largest = 0;
+  for (std::size_t i = 0; i < a.pixelCount(); ++i) {
+    for (int c = 0; c < channels; ++c) {
+      largest = std::max(largest,
+                         std::abs(a.samples[i * a.channels + c] - b.samples[i * b.channels + c]));
+    }
+  }
+  return largest;
+}
+
+// At H lines with 2n samples a side and at 2H with n, the samples are the same points: the
+// larger plate box-downsized by 2 is the smaller one, up to float rounding, except where a
+// feathered ramp is measured at pixel centres (a centre at H is not the mean of four at 2H).
+TEST(Plates, AtTwiceTheHeightAreTheSamePicture) {
+  for (const std::string& name : plateNames()) {
+    const Plate p = plateNamed(name);
+    RenderOptions small, large;
+    small.samples = 8;
+    small.width = 114;
+    large.samples = 4;
+    large.width = 228;
+    const PlatePlanes a = render(p.drawing, 64, small);
+    const PlatePlanes b = render(p.drawing, 128, large);
+    const Plane plate = boxDownsize2(b.plate), clean = boxDownsize2(b.clean);
+    const bool ramps = p.matte == "feathered" || p.drawing.shadowMatte.has_value();
+    // Behind are flat bands and gradients; a gradient's clamp at its ends is not linear across
+    // a pixel, hence the looser bound for the clean background.
+    EXPECT_LT(largestDifference(clean, a.clean, 3), 5e-4f) << name;
+    if (!ramps) {
+      EXPECT_LT(largestDifference(plate, a.plate, 3), 2e-5f) << name;
+      if (p.matte == "soft") {
+        EXPECT_LT(largestDifference(boxDownsize2(b.front), a.front, 1), 2e-5f) << name;
+        EXPECT_LT(largestDifference(boxDownsize2(b.back), a.back, 1), 2e-5f) << name;
+      }
+    } else {
+      EXPECT_LT(meanAbsolute(plate, a.plate, 3), 2e-3) << name;
+    }
+  }
+}
+
+// An ink outline's place against the matte's edge, on one row across the object's left edge
+// (chosen clear of inner lines) at 1080 lines. The ink's coverage of each pixel is found by
+// drawing the plate again with the outline in another colour: the difference is that coverage
+// times the difference of the colours, exactly.
+struct EdgeRow {
+  const char* plate;
+  double y, x1, x2;  // plate heights: the row and the stretch that holds one left edge
+};
+
+TEST(Plates, OutlinesLieWhereTheirFactsSay) {
+  const EdgeRow rows[] = {
+      {"ball", 0.20, 0.20, 0.33}, {"bottle", 0.45, 0.85, 1.0},  {"egg", 0.40, 1.10, 1.25},
+      {"jug", 0.45, 0.50, 0.65},  {"mug", 0.25, 0.58, 0.70},    {"pair", 0.30, 0.30, 0.45},
+      {"pot", 0.25, 0.45, 0.60},  {"teapot", 0.19, 0.45, 0.55}, {"vase", 0.30, 0.85, 1.0},
+  };
+  const int height = 1080;
+  for (const EdgeRow& r : rows) {
+    Plate p = plateNamed(r.plate);
+    RenderOptions one;
+    one.rowFrom = int(r.y * height);
+    one.rowTo = one.rowFrom + 1;
+    const PlatePlanes drawn = render(p.drawing, height, one);
+    const ObjectFacts& facts = p.objects.front();  // the object whose edge the row crosses
+    const std::size_t outline = facts.outlinePaint;
+    const Fill ink = p.drawing.objects[outline].fill;
+    p.drawing.objects[outline].fill = Fill(Rgb{1, 0, 1});
+    const PlatePlanes recoloured = render(p.drawing, height, one);
+    const float green = ink.from.g;  // the ink's green; the new colour's is 0
+    const double w = facts.outlinePxAt1080;
+    double inkSum = 0, inkMoment = 0, matte = 0;
+    const int x1 = int(r.x1 * height), x2 = int(r.x2 * height), y = one.rowFrom;
+    for (int x = x1; x < x2; ++x) {
+      const double coverage = (drawn.plate.at(x, y)[1] - recoloured.plate.at(x, y)[1]) / green;
+      inkSum += coverage;
+      inkMoment += coverage * (x + 0.5);
+      matte += *drawn.front.at(x, y);
+    }
+    ASSERT_GT(inkSum, 0.5) << r.plate;
+    const double inkCentre = inkMoment / inkSum;
+    const double edge = x2 - matte;  // the matte covers the stretch from its edge to x2
+    double expected = edge;          // straddle
+    if (facts.placement == Placement::Inside) expected = edge + 0.5 * inkSum;
+    if (facts.placement == Placement::Outside) expected = edge - 0.5 * inkSum;
+    // A hard matte's edge is known to half a pixel; soft and feathered ones to a few hundredths.
+    const double tolerance = p.matte == "hard" ? 0.55 : 0.12;
+    EXPECT_NEAR(inkCentre, expected, tolerance) << r.plate << " " << placementName(facts.placement);
+    // Across the row the line is at least its width wide, more where the edge slants.
+    EXPECT_GE(inkSum, 0.97 * w) << r.plate;
+    EXPECT_LE(inkSum, 1.35 * w) << r.plate;
+  }
+}
+
+}  // namespace
+}  // namespace crackfx::art
