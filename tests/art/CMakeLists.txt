@@ -23,3 +23,13 @@ add_executable(test_art test_measures.cpp test_plates.cpp)
 target_link_libraries(test_art PRIVATE crackfx_art_lib GTest::gtest_main)
 crackfx_target_options(test_art)
 gtest_discover_tests(test_art PROPERTIES LABELS art DISCOVERY_TIMEOUT 60)
+
+# The tools' files and messages; measure.sh end to end on one small plate (a few seconds).
+add_test(NAME art.cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh ${CRACKFX_BIN_DIR}
+                              ${CMAKE_CURRENT_BINARY_DIR}/cli)
+add_test(NAME art.measure_script COMMAND ${CMAKE_COMMAND} -E env PLATES=ball "HEIGHTS=40 80"
+                                         SWEEP=8 REST=12 COMPARE=4,12
+         bash ${CMAKE_CURRENT_SOURCE_DIR}/measure.sh ${CMAKE_BINARY_DIR}
+              ${CMAKE_CURRENT_BINARY_DIR}/measure)
+set_tests_properties(art.measure_script PROPERTIES
+  PASS_REGULAR_EXPRESSION "\\| ball \\| 40 \\| 1 \\| [0-9]+ \\| [0-9]+ \\|.*\\| ball \\| 80 \\|.*same/matched.*\\| ball \\| [0-9.]+ \\|")

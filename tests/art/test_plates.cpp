@@ -43,16 +43,17 @@ TEST(Plates, ThereAreNineWithTheirWords) {
 TEST(Plates, AreDrawnTheSameBitsTwiceAndOnAnyNumberOfThreads) {
   for (const std::string& name : plateNames()) {
     const Plate p = plateNamed(name);
-    const PlatePlanes a = render(p.drawing, 72);
-    RenderOptions threads;
-    threads.threads = 3;
-    const PlatePlanes b = render(p.drawing, 72, threads);
+    RenderOptions one, three;
+    one.samples = three.samples = 4;  // few samples: quick, and as deterministic as many
+    three.threads = 3;
+    const PlatePlanes a = render(p.drawing, 72, one);
+    const PlatePlanes b = render(p.drawing, 72, three);
     expectSameBits(a.plate, b.plate, name + " plate");
     expectSameBits(a.clean, b.clean, name + " clean");
     expectSameBits(a.front, b.front, name + " fh");
     expectSameBits(a.back, b.back, name + " bh");
     expectSameBits(a.shadow, b.shadow, name + " shadow");
-    const PlatePlanes again = render(plateNamed(name).drawing, 72);
+    const PlatePlanes again = render(plateNamed(name).drawing, 72, one);
     expectSameBits(a.plate, again.plate, name + " plate, drawn again");
   }
 }
@@ -65,7 +66,9 @@ TEST(Plates, AreOpaqueAndTheirObjectsLieInTheHole) {
   const int height = 256;
   for (const std::string& name : plateNames()) {
     const Plate p = plateNamed(name);
-    const PlatePlanes planes = render(p.drawing, height);
+    RenderOptions quick;
+    quick.samples = 4;
+    const PlatePlanes planes = render(p.drawing, height, quick);
     EXPECT_EQ(planes.plate.width, 455);
     EXPECT_EQ(planes.shadow.empty(), !p.drawing.shadowMatte.has_value()) << name;
     const Plane hole = holeMask(planes.front, planes.back, holeRadius(height));
