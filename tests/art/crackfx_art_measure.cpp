@@ -20,11 +20,12 @@ const char kUsage[] =
     "       crackfx_art_measure compare SMALL_RUN LARGE_RUN --sweep FIRST-LAST --frames F,F...\n"
     "                           --cells F --pile F [--label TEXT] [--header]\n"
     "       crackfx_art_measure hole ART FRAME.exr\n"
+    "       crackfx_art_measure phase RUN --sweep FIRST-LAST\n"
     "\n"
     "A RUN folder holds art/ (what `crackfx_art write` wrote) and frames/f.####.exr, rendered\n"
-    "from it with `crackfx render --layers`: Beauty and Motion on the sweep's frames, every\n"
-    "output on the others. Each command prints one row of a Markdown table (--header: its\n"
-    "header first).\n"
+    "from it with `crackfx render --layers`: at least Beauty and Motion on the sweep's frames\n"
+    "(up to the first whose Motion is not 0), every output on the others. run and compare\n"
+    "print one row of a Markdown table (--header: its header first).\n"
     "\n"
     "  run      the crack phase over the sweep (the first frame that differs from the plate, the\n"
     "           first whose Motion is not 0, the frames between), and at each --rest frame the\n"
@@ -38,7 +39,9 @@ const char kUsage[] =
     "           pixels off by more than 0.06), the piece ids (Depth's piece.id) at --cells and\n"
     "           --pile compared pixel by pixel (share with the same id; share after matching\n"
     "           each cell to the one it overlaps most), and the crack phases' lengths\n"
-    "  hole     the hole share of one frame, with the counts behind it\n";
+    "  hole     the hole share of one frame, with the counts behind it\n"
+    "  phase    the first frame that differs from the plate and the first whose Motion is not\n"
+    "           0, as two numbers (-1: not in the sweep)\n";
 
 int usageError(const std::string& message) {
   std::fprintf(stderr, "crackfx_art_measure: %s\n%s", message.c_str(), kUsage);
@@ -329,6 +332,20 @@ int compare(const Options& o) {
   return 0;
 }
 
+int phase(const Options& o) {
+  if (o.positional.size() != 1) return usageError("phase takes one RUN folder");
+  if (o.sweepLast < 0) return usageError("phase needs --sweep");
+  Art art;
+  CrackPhase p;
+  std::string error;
+  if (!readArt(o.positional[0] + "/art", &art, &error) ||
+      !sweep(o.positional[0], art, o.sweepFirst, o.sweepLast, &p, &error)) {
+    return fail(error);
+  }
+  std::printf("%d %d\n", p.firstCracked, p.firstMoving);
+  return 0;
+}
+
 int hole(const Options& o) {
   if (o.positional.size() != 2) return usageError("hole takes ART and FRAME.exr");
   Art art;
@@ -364,5 +381,6 @@ int main(int argc, char** argv) {
   if (args[0] == "run") return run(o);
   if (args[0] == "compare") return compare(o);
   if (args[0] == "hole") return hole(o);
+  if (args[0] == "phase") return phase(o);
   return usageError("unknown command '" + args[0] + "'");
 }
