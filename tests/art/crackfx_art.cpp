@@ -7,6 +7,7 @@
 
 #include "plate_files.h"
 #include "plates.h"
+#include "tool_cli.h"
 
 namespace {
 
@@ -30,13 +31,11 @@ const char kUsage[] =
     "  --threads N      rows drawn on N threads (default 1; the same bits for any N)\n";
 
 int usageError(const std::string& message) {
-  std::fprintf(stderr, "crackfx_art: %s\n%s", message.c_str(), kUsage);
-  return 2;
+  return crackfx::art::usageError("crackfx_art", kUsage, message);
 }
 
 int fail(const std::string& message) {
-  std::fprintf(stderr, "crackfx_art: error: %s\n", message.c_str());
-  return 1;
+  return crackfx::art::inputError("crackfx_art", message);
 }
 
 std::string outlines(const Plate& p) {
@@ -59,14 +58,6 @@ int list() {
                 p.summary.c_str(), p.drawing.shadowMatte ? " (painted shadow)" : "");
   }
   return 0;
-}
-
-bool parseInt(const std::string& text, int lo, int hi, int* out) {
-  char* end = nullptr;
-  const long v = std::strtol(text.c_str(), &end, 10);
-  if (text.empty() || *end != '\0' || v < lo || v > hi) return false;
-  *out = int(v);
-  return true;
 }
 
 int writeOne(const std::string& name, int height, int threads, const std::string& folder) {
@@ -95,14 +86,14 @@ int write(const std::vector<std::string>& args) {
       return usageError(a + " needs a value");
     }
     if (a == "--height") {
-      if (!parseInt(args[++i], 16, 8192, &height)) {
+      if (!parseWhole(args[++i], 16, 8192, &height)) {
         return usageError("--height must be a whole number of lines from 16 to 8192, not '" +
                           args[i] + "'");
       }
     } else if (a == "--out") {
       out = args[++i];
     } else if (a == "--threads") {
-      if (!parseInt(args[++i], 1, 256, &threads)) {
+      if (!parseWhole(args[++i], 1, 256, &threads)) {
         return usageError("--threads must be a whole number from 1 to 256, not '" + args[i] + "'");
       }
     } else if (!a.empty() && a[0] == '-') {

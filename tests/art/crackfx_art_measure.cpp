@@ -9,6 +9,7 @@
 
 #include "measures.h"
 #include "plane.h"
+#include "tool_cli.h"
 
 namespace {
 
@@ -44,13 +45,11 @@ const char kUsage[] =
     "           0, as two numbers (-1: not in the sweep)\n";
 
 int usageError(const std::string& message) {
-  std::fprintf(stderr, "crackfx_art_measure: %s\n%s", message.c_str(), kUsage);
-  return 2;
+  return crackfx::art::usageError("crackfx_art_measure", kUsage, message);
 }
 
 int fail(const std::string& message) {
-  std::fprintf(stderr, "crackfx_art_measure: error: %s\n", message.c_str());
-  return 1;
+  return crackfx::art::inputError("crackfx_art_measure", message);
 }
 
 std::string framePath(const std::string& run, int frame) {
@@ -129,11 +128,7 @@ bool readRestFrame(const std::string& path, const Plane& like, RestFrame* f, std
 }
 
 bool parseInt(const std::string& text, int* out) {
-  char* end = nullptr;
-  const long v = std::strtol(text.c_str(), &end, 10);
-  if (text.empty() || *end != '\0' || v < -1000000 || v > 1000000) return false;
-  *out = int(v);
-  return true;
+  return parseWhole(text, -1000000, 1000000, out);
 }
 
 bool parseList(const std::string& text, std::vector<int>* out) {

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cstddef>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -26,6 +27,13 @@ struct Plane {
   }
   bool sameSize(const Plane& o) const { return width == o.width && height == o.height; }
 };
+
+// Writes `path` through `write`, given a temporary file beside it that is renamed to `path` once
+// `write` returns true: a failed or killed write never leaves a partial file. False with a
+// message naming `path` otherwise (`write` may set *error first).
+bool writeAtomically(const std::string& path,
+                     const std::function<bool(const std::string& temp, std::string* error)>& write,
+                     std::string* error);
 
 // Writes `plane` as an EXR (ZIP, half floats): 4 channels as R, G, B, A; 1 channel as Y.
 // Returns false with a message naming the file on failure.

@@ -30,32 +30,14 @@ Imf::Slice flippedSlice(Imf::PixelType type, T* data, int width, int height, int
 
 }  // namespace
 
-bool writeExr(const std::string& path, const Plane& plane, std::string* error) {
-  if (plane.channels != 1 && plane.channels != 4) {
-    *error = "cannot write '" + path + "': only 1 or 4 channels";
-    return false;
-  }
-  std::vector<Imath::half> halves(plane.samples.begin(), plane.samples.end());
-  // A temporary file beside the target, renamed when complete: never a half-written EXR.
+bool writeAtomically(const std::string& path,
+                     const std::function<bool(const std::string& temp, std::string* error)>& write,
+                     std::string* error) {
   const std::string temp = path + ".tmp" + std::to_string(::getpid());
-  try {
-    Imf::Header header(plane.width, plane.height);
-    header.compression() = Imf::ZIP_COMPRESSION;
-    Imf::FrameBuffer frame;
-    for (int c = 0; c < plane.channels; ++c) {
-      const char* name = plane.channels == 1 ? "Y" : kRgbaNames[c];
-      header.channels().insert(name, Imf::Channel(Imf::HALF));
-      frame.insert(name, flippedSlice(Imf::HALF, halves.data(), plane.width, plane.height,
-                                      plane.channels, c));
-    }
-    {
-      Imf::OutputFile file(temp.c_str(), header, 1);
-      file.setFrameBuffer(frame);
-      file.writePixels(plane.height);
-    }
-  } catch (const std::exception& e) {
+  error->clear();
+  if (!write(temp, error)) {
     std::remove(temp.c_str());
-    *error = "cannot write '" + path + "': " + e.what();
+    if (error->empty()) *error = "cannot write '" + path + "'";
     return false;
   }
   if (std::rename(temp.c_str(), path.c_str()) != 0) {
@@ -64,6 +46,37 @@ bool writeExr(const std::string& path, const Plane& plane, std::string* error) {
     return false;
   }
   return true;
+}
+
+bool writeExr(const std::string& path, const Plane& plane, std::string* error) {
+  if (plane.channels != 1 && plane.channels != 4) {
+    *error = "cannot write '" + path + "': only 1 or 4 channels";
+    return false;
+  }
+  std::vector<Imath::half> halves(plane.samples.begin(), plane.samples.end());
+  return writeAtomically(
+      path,
+      [&](const std::string& temp, std::string* message) {
+        try {
+          Imf::Header header(plane.width, plane.height);
+          header.compression() = Imf::ZIP_COMPRESSION;
+          Imf::FrameBuffer frame;
+          for (int c = 0; c < plane.channels; ++c) {
+            const char* name = plane.channels == 1 ? "Y" : kRgbaNames[c];
+            header.channels().insert(name, Imf::Channel(Imf::HALF));
+            frame.insert(name, flippedSlice(Imf::HALF, halves.data(), plane.width, plane.height,
+                                            plane.channels, c));
+          }
+          Imf::OutputFile file(temp.c_str(), header, 1);
+          file.setFrameBuffer(frame);
+          file.writePixels(plane.height);
+          return true;
+        } catch (const std::exception& e) {
+          *message = "cannot write '" + path + "': " + e.what();
+          return false;
+        }
+      },
+      error);
 }
 
 bool readExr(const std::string& path, const std::vector<std::string>& channels, Plane* out,

@@ -1,7 +1,5 @@
 #include "plate_files.h"
 
-#include <unistd.h>
-
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -105,23 +103,14 @@ bool writePlateFiles(const Plate& plate, const PlatePlanes& planes, const std::s
     if (plane->empty()) std::remove((folder + "/" + name).c_str());
     if (!plane->empty() && !writeExr(folder + "/" + name, *plane, error)) return false;
   }
-  const std::string path = folder + "/facts.json";
-  const std::string temp = path + ".tmp" + std::to_string(::getpid());
-  {
-    std::ofstream out(temp);
-    out << factsJson(plate, planes);
-    if (!out.flush()) {
-      std::remove(temp.c_str());
-      *error = "cannot write '" + path + "'";
-      return false;
-    }
-  }
-  if (std::rename(temp.c_str(), path.c_str()) != 0) {
-    std::remove(temp.c_str());
-    *error = "cannot write '" + path + "'";
-    return false;
-  }
-  return true;
+  return writeAtomically(
+      folder + "/facts.json",
+      [&](const std::string& temp, std::string*) {
+        std::ofstream out(temp);
+        out << factsJson(plate, planes);
+        return bool(out.flush());
+      },
+      error);
 }
 
 }  // namespace crackfx::art

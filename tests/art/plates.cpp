@@ -57,19 +57,20 @@ class Inker {
   void innerEdge(const Shape& matte, const Shape& region) {
     innerLine(matte, band(region, 0, innerWidth()));
   }
-  // The outline along every edge of the matte (its holes' too).
+  // The outline along every edge of the matte (its holes' too), drawn last: the object is
+  // done, and its facts join the plate's.
   void outline(const Shape& matte) {
     facts_.outlinePaint = plate_.drawing.objects.size();
     plate_.drawing.paintObject(band(matte, offset_, width_), ink());
     const double reach = std::max(offset_ + 0.5 * width_, 0.0);
-    facts_.box = unite(facts_.box, grow(matte.bounds(), reach));
+    facts_.box = grow(matte.bounds(), reach);
+    plate_.objects.push_back(facts_);
   }
   // A cel-shaded body: base colour, a shade crescent away from the light, a highlight.
   void celBody(const Shape& matte, Rgb base, Rgb shade, double depth) {
     fill(matte, base);
     tone(matte, shadeAway(painted(matte), kTowardsLight, depth), shade);
   }
-  void done() { plate_.objects.push_back(facts_); }
 
  private:
   Plate& plate_;
@@ -136,7 +137,6 @@ void drawPot(Plate& p) {
   k.innerEdge(pot, above(0.65));
   setMattes(p, pot, pot);
   k.outline(pot);
-  k.done();
 }
 
 void drawVase(Plate& p) {
@@ -173,7 +173,6 @@ void drawVase(Plate& p) {
   k.innerEdge(front, onOrAboveArc({cx, 0.11}, 0.09, 0.015));
   setMattes(p, front, vase);
   k.outline(front);
-  k.done();
 }
 
 void drawMug(Plate& p) {
@@ -202,7 +201,6 @@ void drawMug(Plate& p) {
   k.innerEdge(front, ellipse({cx, 0.53}, 0.16, 0.04));
   setMattes(p, front, mug);
   k.outline(front);
-  k.done();
 }
 
 void drawBall(Plate& p) {
@@ -226,7 +224,6 @@ void drawBall(Plate& p) {
   k.innerEdge(ball, circle({c.x, c.y + 0.01}, 0.03));
   setMattes(p, ball, ball);
   k.outline(ball);
-  k.done();
 }
 
 void drawPair(Plate& p) {
@@ -251,7 +248,6 @@ void drawPair(Plate& p) {
   j.innerEdge(jar, lid);
   j.tone(jar, glint({jx - 0.14, 0.25}, {jx - 0.14, 0.55}, 0.012), srgb(0xe07a84));
   j.outline(jar);
-  j.done();
 
   const V2 a{0.70 * kW, 0.30};
   const Shape apple = unite({circle({a.x - 0.05, a.y}, 0.11), circle({a.x + 0.05, a.y}, 0.11),
@@ -264,7 +260,6 @@ void drawPair(Plate& p) {
   k.tone(apple, capsule({a.x, a.y + 0.08}, {a.x + 0.015, a.y + 0.16}, 0.008), srgb(0x6b4424));
   k.tone(apple, glint({a.x - 0.09, a.y + 0.03}, {a.x - 0.06, a.y + 0.07}, 0.014), srgb(0xef8a7c));
   k.outline(apple);
-  k.done();
   setMattes(p, unite({jar, apple}), unite({jar, apple}));
 }
 
@@ -286,7 +281,6 @@ void drawBottle(Plate& p) {
   k.tone(bottle, glint({cx - 0.07, 0.42}, {cx - 0.07, 0.52}, 0.012), srgb(0x8fd0a6));
   setMattes(p, bottle, bottle);
   k.outline(bottle);
-  k.done();
 }
 
 void drawJug(Plate& p) {
@@ -315,7 +309,6 @@ void drawJug(Plate& p) {
   }
   setMattes(p, jug, jug);
   k.outline(jug);
-  k.done();
 }
 
 void drawEgg(Plate& p) {
@@ -335,7 +328,6 @@ void drawEgg(Plate& p) {
   k.tone(egg, glint({cx - 0.08, base + 0.28}, {cx - 0.06, base + 0.33}, 0.015), srgb(0xfff6e6));
   setMattes(p, egg, egg);
   k.outline(egg);
-  k.done();
 }
 
 void drawTeapot(Plate& p) {
@@ -364,7 +356,6 @@ void drawTeapot(Plate& p) {
   k.tone(pot, glint({cx - 0.14, 0.40}, {cx - 0.10, 0.46}, 0.016), srgb(0x9ae0d6));
   setMattes(p, pot, pot);
   k.outline(pot);
-  k.done();
 }
 
 using DrawFn = void (*)(Plate&);
