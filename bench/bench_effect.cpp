@@ -64,9 +64,9 @@ struct Outputs {
   std::vector<Image> images;
   FrameOutputs views;
   explicit Outputs(bool all) {
-    const int n = all ? kOutputLayerCount : 1;
+    const int n = all ? kOutputPassCount : 1;
     images.assign(std::size_t(n), Image(kWidth, kHeight, 4));
-    for (int i = 0; i < n; ++i) views.layer[i] = ImageView::of(images[std::size_t(i)]);
+    for (int i = 0; i < n; ++i) views.pass[i] = ImageView::of(images[std::size_t(i)]);
   }
 };
 

@@ -120,26 +120,26 @@ Status crackPhase(const Frame& f, const FrameOutputs& o) {
   const scene::Scene& sc = *f.scene;
   const EffectParams& p = *f.params;
   const Image& plate = *f.inputs->source;
-  const ImageView& beauty = o[OutputLayer::Beauty];
+  const ImageView& beauty = o[OutputPass::Beauty];
   // Before the first crack Beauty is the plate, bit for bit.
   const bool plateOnly = f.t < f.cracks->start;
   if (beauty.data != nullptr && plateOnly) copyPlate(plate, f.window, beauty);
-  if ((beauty.data != nullptr && !plateOnly) || o[OutputLayer::CrackMatte].data != nullptr) {
+  if ((beauty.data != nullptr && !plateOnly) || o[OutputPass::CrackMatte].data != nullptr) {
     scene::renderCrackFrame(sc, *f.cracks, p.style, plate, f.t, f.window, f.threads,
-                            plateOnly ? ImageView() : beauty, o[OutputLayer::CrackMatte]);
+                            plateOnly ? ImageView() : beauty, o[OutputPass::CrackMatte]);
   }
-  if (o[OutputLayer::Fragments].data != nullptr) {
+  if (o[OutputPass::Fragments].data != nullptr) {
     std::shared_ptr<const Layers> textures;
     if (Status s = scene::acquireTextures(sc, *f.inputs, f.threads, textures); !s) return s;
     scene::renderLayerStack(sc, *f.cracks, *textures, p.style, f.t, f.window, f.threads,
-                            o[OutputLayer::Fragments]);
+                            o[OutputPass::Fragments]);
   }
-  if (o[OutputLayer::Shadow].data != nullptr) {
-    paintedShadow(sc.layers->shadowMatte, f.window, o[OutputLayer::Shadow]);
+  if (o[OutputPass::Shadow].data != nullptr) {
+    paintedShadow(sc.layers->shadowMatte, f.window, o[OutputPass::Shadow]);
   }
-  if (o[OutputLayer::Motion].data != nullptr) {
+  if (o[OutputPass::Motion].data != nullptr) {
     const float still[4] = {0, 0, 0, 1};
-    fillWindow(f.window, o[OutputLayer::Motion], still);
+    fillWindow(f.window, o[OutputPass::Motion], still);
   }
   return fracture::renderRestGeometry(sc, *f.inputs, p, f.window, f.threads, o);
 }
@@ -159,7 +159,7 @@ Status finalFrame(const Frame& f, const FrameRequest& request, const FrameOutput
 // The views other than Final are one image: drawn into the first view given, copied to the rest.
 Status artView(const Frame& f, const FrameOutputs& o) {
   const ImageView* first = nullptr;
-  for (const ImageView& v : o.layer) {
+  for (const ImageView& v : o.pass) {
     if (v.data != nullptr && first == nullptr) first = &v;
   }
   if (first == nullptr) return Status::success();
@@ -182,7 +182,7 @@ Status artView(const Frame& f, const FrameOutputs& o) {
     case ViewMode::Final:
       break;
   }
-  for (const ImageView& v : o.layer) {
+  for (const ImageView& v : o.pass) {
     if (v.data == nullptr || &v == first) continue;
     for (int y = f.window.y1; y < f.window.y2; ++y) {
       for (int x = f.window.x1; x < f.window.x2; ++x) {
@@ -204,15 +204,15 @@ Status checkRequest(const FrameRequest& request) {
 }
 
 Status checkOutputs(const FrameOutputs& o, const PixelRect& window) {
-  for (int i = 0; i < kOutputLayerCount; ++i) {
-    const ImageView& v = o.layer[i];
+  for (int i = 0; i < kOutputPassCount; ++i) {
+    const ImageView& v = o.pass[i];
     if (v.data == nullptr) continue;
     if (v.channels != 4) {
-      return Status::error(std::string("the ") + outputLayerName(OutputLayer(i)) +
+      return Status::error(std::string("the ") + outputPassName(OutputPass(i)) +
                            " output image is not RGBA");
     }
     if (!(v.bounds.intersect(window) == window)) {
-      return Status::error(std::string("the ") + outputLayerName(OutputLayer(i)) +
+      return Status::error(std::string("the ") + outputPassName(OutputPass(i)) +
                            " output image does not cover the render window");
     }
   }
@@ -226,7 +226,7 @@ Status render(const EffectInputs& inputs, const EffectParams& params, const Fram
   if (Status s = checkRequest(request); !s) return s;
   const int threads = std::max(1, request.threads);
   PixelRect window = request.window;
-  for (const ImageView& v : outputs.layer) {
+  for (const ImageView& v : outputs.pass) {
     if (v.data != nullptr) window = window.intersect(v.bounds);
   }
   if (Status s = checkOutputs(outputs, window); !s) return s;
@@ -284,8 +284,8 @@ EffectParams defaultEffectParams(int frameWidth, int frameHeight) {
 
 namespace {
 
-Status checkOutput(OutputLayer output) {
-  if (int(output) >= 0 && int(output) < kOutputLayerCount) return Status::success();
+Status checkOutput(OutputPass output) {
+  if (int(output) >= 0 && int(output) < kOutputPassCount) return Status::success();
   return Status::error("Output is not one of the effect's outputs: pick one from the list");
 }
 
@@ -349,21 +349,21 @@ std::uint64_t hashInputs(const EffectInputs& in, int threads, InputHashes* each)
   return mix64(h ^ bitsOf(in.renderScale));
 }
 
-const char* outputLayerName(OutputLayer layer) {
-  switch (layer) {
-    case OutputLayer::Beauty:
+const char* outputPassName(OutputPass pass) {
+  switch (pass) {
+    case OutputPass::Beauty:
       return "Beauty";
-    case OutputLayer::Fragments:
+    case OutputPass::Fragments:
       return "Fragments";
-    case OutputLayer::Shadow:
+    case OutputPass::Shadow:
       return "Shadow";
-    case OutputLayer::CrackMatte:
+    case OutputPass::CrackMatte:
       return "Crack Matte";
-    case OutputLayer::FragmentId:
+    case OutputPass::FragmentId:
       return "Fragment ID";
-    case OutputLayer::Depth:
+    case OutputPass::Depth:
       return "Depth";
-    case OutputLayer::Motion:
+    case OutputPass::Motion:
       return "Motion";
   }
   return "unknown";

@@ -206,7 +206,7 @@ const CrackedTexture& crackedTextureAt(const scene::Scene& sc, const scene::Crac
   return c;
 }
 
-bool wanted(const FrameOutputs& o, OutputLayer l) {
+bool wanted(const FrameOutputs& o, OutputPass l) {
   return o[l].data != nullptr;
 }
 
@@ -352,13 +352,13 @@ Status renderMain(const scene::Scene& sc, const scene::Cracks& cracks, const Eff
                   const FrameSetup& f, double t, const PixelRect& window, int threads,
                   const FrameOutputs& outputs) {
   const Rig& rig = *f.rig;
-  const bool depth = wanted(outputs, OutputLayer::Depth);
-  const bool motion = wanted(outputs, OutputLayer::Motion);
+  const bool depth = wanted(outputs, OutputPass::Depth);
+  const bool motion = wanted(outputs, OutputPass::Motion);
   RenderTargets targets;
-  targets.beauty = outputs[OutputLayer::Beauty];
-  targets.fragments = outputs[OutputLayer::Fragments];
-  targets.shadow = outputs[OutputLayer::Shadow];
-  targets.idColour = outputs[OutputLayer::FragmentId];
+  targets.beauty = outputs[OutputPass::Beauty];
+  targets.fragments = outputs[OutputPass::Fragments];
+  targets.shadow = outputs[OutputPass::Shadow];
+  targets.idColour = outputs[OutputPass::FragmentId];
   std::unique_ptr<Scratch> depthImage, idImage, motionImage;
   if (depth) {
     depthImage = std::make_unique<Scratch>(window, 1);
@@ -401,8 +401,8 @@ Status renderMain(const scene::Scene& sc, const scene::Cracks& cracks, const Eff
   if (targets.shadow.data != nullptr) {
     fadeShadow(sc.layers->shadowMatte, f.fade, window, targets.shadow);
   }
-  if (depth) packDepth(*depthImage, *idImage, window, outputs[OutputLayer::Depth]);
-  if (motion) packMotion(*motionImage, window, outputs[OutputLayer::Motion]);
+  if (depth) packDepth(*depthImage, *idImage, window, outputs[OutputPass::Depth]);
+  if (motion) packMotion(*motionImage, window, outputs[OutputPass::Motion]);
   return Status::success();
 }
 
@@ -469,19 +469,19 @@ Status renderFinal(const scene::Scene& sc, const scene::Cracks& cracks, const Ef
   setup.settings = frameSettings(*rig, params, setup.fade, diagnostics);
   const bool blurred =
       params.motionBlur.shutterDegrees > 0 &&
-      (wanted(outputs, OutputLayer::Beauty) || wanted(outputs, OutputLayer::Fragments) ||
-       wanted(outputs, OutputLayer::Shadow) || wanted(outputs, OutputLayer::FragmentId) ||
-       wanted(outputs, OutputLayer::CrackMatte));
-  if (Status s = framePoses(*timeline, params, time, wanted(outputs, OutputLayer::Motion), blurred,
+      (wanted(outputs, OutputPass::Beauty) || wanted(outputs, OutputPass::Fragments) ||
+       wanted(outputs, OutputPass::Shadow) || wanted(outputs, OutputPass::FragmentId) ||
+       wanted(outputs, OutputPass::CrackMatte));
+  if (Status s = framePoses(*timeline, params, time, wanted(outputs, OutputPass::Motion), blurred,
                             setup.poses, diagnostics);
       !s) {
     return s;
   }
   simTimer.reset();
   if (Status s = renderMain(sc, cracks, params, setup, t, window, threads, outputs); !s) return s;
-  if (wanted(outputs, OutputLayer::CrackMatte)) {
+  if (wanted(outputs, OutputPass::CrackMatte)) {
     if (Status s = renderCrackMatte(sc, cracks, params, setup, t, window, threads,
-                                    outputs[OutputLayer::CrackMatte]);
+                                    outputs[OutputPass::CrackMatte]);
         !s) {
       return s;
     }
@@ -493,7 +493,7 @@ Status renderFinal(const scene::Scene& sc, const scene::Cracks& cracks, const Ef
 Status renderRestGeometry(const scene::Scene& sc, const EffectInputs& inputs,
                           const EffectParams& params, const PixelRect& window, int threads,
                           const FrameOutputs& outputs) {
-  if (!wanted(outputs, OutputLayer::FragmentId) && !wanted(outputs, OutputLayer::Depth)) {
+  if (!wanted(outputs, OutputPass::FragmentId) && !wanted(outputs, OutputPass::Depth)) {
     return Status::success();
   }
   std::shared_ptr<const Rig> rig;
@@ -505,8 +505,8 @@ Status renderRestGeometry(const scene::Scene& sc, const EffectInputs& inputs,
   setup.settings = params.render;
   setup.settings.light.shadowDarkness = 0.0;  // geometric outputs trace no shadows
   FrameOutputs geometry;
-  geometry[OutputLayer::FragmentId] = outputs[OutputLayer::FragmentId];
-  geometry[OutputLayer::Depth] = outputs[OutputLayer::Depth];
+  geometry[OutputPass::FragmentId] = outputs[OutputPass::FragmentId];
+  geometry[OutputPass::Depth] = outputs[OutputPass::Depth];
   return renderMain(sc, scene::Cracks(), params, setup, 0.0, window, threads, geometry);
 }
 

@@ -42,12 +42,12 @@ std::uint64_t frameKey(const FrameKeyParts& k) {
   return h;
 }
 
-bool OutputCache::serve(std::uint64_t key, OutputLayer output, const PixelRect& window,
+bool OutputCache::serve(std::uint64_t key, OutputPass output, const PixelRect& window,
                         const ImageView& out, Diagnostics* diagnostics) {
   Frame& f = frame_;
   if (!f.valid || !f.combined || f.key != key || !(f.window == window)) return false;
   const auto i = static_cast<std::size_t>(output);
-  copyWindow(windowView(f.layers[i], window), window, out);
+  copyWindow(windowView(f.passes[i], window), window, out);
   replay(f.warnings, diagnostics);
   f.served[i] = true;
   ++counts_.copied;
@@ -55,7 +55,7 @@ bool OutputCache::serve(std::uint64_t key, OutputLayer output, const PixelRect& 
   return true;
 }
 
-Status OutputCache::renderCombined(std::uint64_t key, OutputLayer alreadyServed,
+Status OutputCache::renderCombined(std::uint64_t key, OutputPass alreadyServed,
                                    const EffectInputs& inputs, const EffectParams& params,
                                    const FrameRequest& request, const ImageView& out,
                                    Diagnostics* diagnostics) {
@@ -65,16 +65,16 @@ Status OutputCache::renderCombined(std::uint64_t key, OutputLayer alreadyServed,
   f.valid = f.combined = true;
   f.window = window;
   FrameOutputs views;
-  for (int i = 0; i < kOutputLayerCount; ++i) {
-    f.layers[std::size_t(i)] = Image(window.width(), window.height(), 4);
-    views.layer[i] = windowView(f.layers[std::size_t(i)], window);
+  for (int i = 0; i < kOutputPassCount; ++i) {
+    f.passes[std::size_t(i)] = Image(window.width(), window.height(), 4);
+    views.pass[i] = windowView(f.passes[std::size_t(i)], window);
   }
   FrameRequest combined = request;
   combined.window = window;
   Diagnostics warnings;
   if (Status s = renderFrameOutputs(inputs, params, combined, views, &warnings); !s) return s;
   const auto wanted = static_cast<std::size_t>(params.output);
-  copyWindow(views.layer[wanted], window, out);
+  copyWindow(views.pass[wanted], window, out);
   replay(warnings.warnings, diagnostics);
   f.served[wanted] = true;
   f.served[static_cast<std::size_t>(alreadyServed)] = true;  // rendered alone before
@@ -93,7 +93,7 @@ Status OutputCache::render(std::uint64_t key, const EffectInputs& inputs,
     return renderFrame(inputs, params, request, out, diagnostics);
   }
   bool combine = false;
-  OutputLayer alreadyServed = params.output;
+  OutputPass alreadyServed = params.output;
   {
     std::lock_guard<std::mutex> lock(mutex_);
     if (serve(key, params.output, window, out, diagnostics)) return Status::success();

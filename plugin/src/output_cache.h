@@ -53,17 +53,17 @@ class OutputCache {
   struct Frame {
     std::uint64_t key = 0;
     bool valid = false;
-    OutputLayer last = OutputLayer::Beauty;  // the output rendered alone for this key
-    bool combined = false;                   // `layers` hold every output
+    OutputPass last = OutputPass::Beauty;  // the output rendered alone for this key
+    bool combined = false;                 // `passes` hold every output
     PixelRect window;
-    std::array<Image, kOutputLayerCount> layers;
-    std::array<bool, kOutputLayerCount> served{};
+    std::array<Image, kOutputPassCount> passes;
+    std::array<bool, kOutputPassCount> served{};
     std::vector<std::string> warnings;  // the combined render's, replayed with each copy
   };
-  bool serve(std::uint64_t key, OutputLayer output, const PixelRect& window, const ImageView& out,
+  bool serve(std::uint64_t key, OutputPass output, const PixelRect& window, const ImageView& out,
              Diagnostics* diagnostics);
   // `alreadyServed`: the output the frame was first rendered alone for.
-  Status renderCombined(std::uint64_t key, OutputLayer alreadyServed, const EffectInputs& inputs,
+  Status renderCombined(std::uint64_t key, OutputPass alreadyServed, const EffectInputs& inputs,
                         const EffectParams& params, const FrameRequest& request,
                         const ImageView& out, Diagnostics* diagnostics);
 

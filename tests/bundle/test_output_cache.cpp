@@ -15,9 +15,9 @@ namespace {
 using test::kBowlHeight;
 using test::kBowlWidth;
 
-constexpr OutputLayer kInOrder[] = {
-    OutputLayer::Beauty,     OutputLayer::Fragments, OutputLayer::Shadow, OutputLayer::CrackMatte,
-    OutputLayer::FragmentId, OutputLayer::Depth,     OutputLayer::Motion};
+constexpr OutputPass kInOrder[] = {
+    OutputPass::Beauty,     OutputPass::Fragments, OutputPass::Shadow, OutputPass::CrackMatte,
+    OutputPass::FragmentId, OutputPass::Depth,     OutputPass::Motion};
 
 std::uint64_t keyOf(const test::Bowl& b, double t) {
   Settings settings = defaultSettings(kBowlWidth, kBowlHeight);
@@ -31,7 +31,7 @@ std::uint64_t keyOf(const test::Bowl& b, double t) {
   return frameKey(parts);
 }
 
-Image throughCache(OutputCache& cache, const test::Bowl& b, double t, OutputLayer output) {
+Image throughCache(OutputCache& cache, const test::Bowl& b, double t, OutputPass output) {
   test::Bowl with = b;
   with.params.output = output;
   Image out(kBowlWidth, kBowlHeight, 4, -1.0f);
@@ -51,9 +51,9 @@ TEST(OutputCache, EveryOutputThroughTheCacheIsItsUncachedRenderBitForBit) {
   OutputCache cache;
   for (double t : {0.5 * release, release + 0.1, release + 0.3}) {
     const OutputCache::Counts before = cache.counts();
-    for (OutputLayer o : kInOrder) {
+    for (OutputPass o : kInOrder) {
       EXPECT_TRUE(test::identical(throughCache(cache, b, t, o), b.render(t, o)))
-          << outputLayerName(o) << " at " << t;
+          << outputPassName(o) << " at " << t;
     }
     // The first output alone, the second computes them all, the other five are copies.
     const OutputCache::Counts after = cache.counts();
@@ -67,18 +67,18 @@ TEST(OutputCache, AnotherFrameIsNeverServedFromTheCache) {
   test::Bowl b;
   const double t = b.release() + 0.2;
   OutputCache cache;
-  throughCache(cache, b, t, OutputLayer::Beauty);
-  throughCache(cache, b, t, OutputLayer::Shadow);  // computes every output of t
+  throughCache(cache, b, t, OutputPass::Beauty);
+  throughCache(cache, b, t, OutputPass::Shadow);  // computes every output of t
   EXPECT_EQ(cache.counts().combined, 1);
   // A later time, another light, another input: rendered afresh, as they should look.
   const double later = t + 1.0 / 24;
-  EXPECT_TRUE(test::identical(throughCache(cache, b, later, OutputLayer::Fragments),
-                              b.render(later, OutputLayer::Fragments)));
+  EXPECT_TRUE(test::identical(throughCache(cache, b, later, OutputPass::Fragments),
+                              b.render(later, OutputPass::Fragments)));
   test::Bowl lit = b;
   lit.params.render.light.azimuthDegrees += 30;
   EXPECT_NE(keyOf(lit, t), keyOf(b, t));
-  EXPECT_TRUE(test::identical(throughCache(cache, lit, t, OutputLayer::Depth),
-                              lit.render(t, OutputLayer::Depth)));
+  EXPECT_TRUE(test::identical(throughCache(cache, lit, t, OutputPass::Depth),
+                              lit.render(t, OutputPass::Depth)));
   test::Bowl moved = b;
   moved.plates.plate.at(3, 3)[0] += 0.25f;
   EXPECT_NE(keyOf(moved, t), keyOf(b, t));
@@ -89,7 +89,7 @@ TEST(OutputCache, AnotherFrameIsNeverServedFromTheCache) {
 TEST(OutputCache, TheKeyCoversEverythingButTheOutputChoice) {
   Settings s = defaultSettings(640, 480);
   const std::uint64_t base = settingsKey(s, "output");
-  s.effect.output = OutputLayer::Motion;
+  s.effect.output = OutputPass::Motion;
   EXPECT_EQ(settingsKey(s, "output"), base);
   // Every other entry changes the key.
   for (const ParamDef& def : paramTable()) {

@@ -213,15 +213,15 @@ TEST(ParamTable, DefaultsComeFromCore) {
 TEST(ParamTable, TheOutputChoiceListsTheLayersInOrder) {
   const ParamDef& output = entry("output");
   EXPECT_STREQ(output.label, "Output");
-  ASSERT_EQ(output.options.size(), std::size_t(kOutputLayerCount));
-  for (int i = 0; i < kOutputLayerCount; ++i) {
-    EXPECT_STREQ(output.options[std::size_t(i)], outputLayerName(OutputLayer(i)));
+  ASSERT_EQ(output.options.size(), std::size_t(kOutputPassCount));
+  for (int i = 0; i < kOutputPassCount; ++i) {
+    EXPECT_STREQ(output.options[std::size_t(i)], outputPassName(OutputPass(i)));
   }
   EXPECT_STREQ(output.options[3], "Crack Matte");
   Settings s = defaultSettings(100, 100);
-  EXPECT_EQ(s.effect.output, OutputLayer::Beauty);
+  EXPECT_EQ(s.effect.output, OutputPass::Beauty);
   write(s, "output", 5);
-  EXPECT_EQ(s.effect.output, OutputLayer::Depth);
+  EXPECT_EQ(s.effect.output, OutputPass::Depth);
 }
 
 TEST(ParamTable, SampleCountsAreChoicesOfTheRenderersValues) {

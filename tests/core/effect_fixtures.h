@@ -43,7 +43,7 @@ struct Bowl {
   }
 
   // One output of the frame at t (the parameters' other settings as they are).
-  Image render(double t, OutputLayer output, Diagnostics* diagnostics = nullptr) const {
+  Image render(double t, OutputPass output, Diagnostics* diagnostics = nullptr) const {
     EffectParams p = params;
     p.output = output;
     Image out(kBowlWidth, kBowlHeight, 4, -1.0f);
@@ -55,9 +55,9 @@ struct Bowl {
   // Every output of the frame at t from one call.
   std::vector<Image> renderAll(double t, PixelRect window = {0, 0, kBowlWidth, kBowlHeight},
                                int threads = 1) const {
-    std::vector<Image> images(kOutputLayerCount, Image(kBowlWidth, kBowlHeight, 4, -1.0f));
+    std::vector<Image> images(kOutputPassCount, Image(kBowlWidth, kBowlHeight, 4, -1.0f));
     FrameOutputs outputs;
-    for (int i = 0; i < kOutputLayerCount; ++i) outputs.layer[i] = ImageView::of(images[i]);
+    for (int i = 0; i < kOutputPassCount; ++i) outputs.pass[i] = ImageView::of(images[i]);
     const Status s =
         renderFrameOutputs(inputs(), params, request(t, window, threads), outputs, nullptr);
     EXPECT_TRUE(s.ok()) << s.message();
@@ -101,7 +101,7 @@ inline void paintShadow(Bowl& bowl, double azimuth, double elevation, double dar
   intact.params.render.light.azimuthDegrees = azimuth;
   intact.params.render.light.elevationDegrees = elevation;
   intact.params.shadows.fadeSeconds = 0;  // the computed shadow at once, at the first release
-  const Image shadow = intact.render(intact.release(), OutputLayer::Shadow);
+  const Image shadow = intact.render(intact.release(), OutputPass::Shadow);
   bowl.shadowMatte = Image(kBowlWidth, kBowlHeight, 1);
   bowl.painted = bowl.plates.plate;
   for (int y = 0; y < kBowlHeight; ++y) {

@@ -15,9 +15,9 @@ using test::Bowl;
 using test::kBowlHeight;
 using test::kBowlWidth;
 
-const OutputLayer kAll[] = {OutputLayer::Beauty,     OutputLayer::Fragments,  OutputLayer::Shadow,
-                            OutputLayer::CrackMatte, OutputLayer::FragmentId, OutputLayer::Depth,
-                            OutputLayer::Motion};
+const OutputPass kAll[] = {OutputPass::Beauty,     OutputPass::Fragments,  OutputPass::Shadow,
+                           OutputPass::CrackMatte, OutputPass::FragmentId, OutputPass::Depth,
+                           OutputPass::Motion};
 
 // A bowl with a painted shadow and motion blur: every path of every output.
 Bowl fullBowl() {
@@ -34,11 +34,11 @@ std::vector<double> phaseTimes(const Bowl& b) {
   return {0.5 * (b.params.impacts[0].startTime + r), r, r + 0.1, r + 0.3, r + 10};
 }
 
-TEST(EffectOutputs, TheOutputChoiceNamesItsLayers) {
+TEST(EffectOutputs, TheOutputChoiceNamesItsPasses) {
   const char* names[] = {"Beauty",      "Fragments", "Shadow", "Crack Matte",
                          "Fragment ID", "Depth",     "Motion"};
-  for (int i = 0; i < kOutputLayerCount; ++i) {
-    EXPECT_STREQ(outputLayerName(OutputLayer(i)), names[i]);
+  for (int i = 0; i < kOutputPassCount; ++i) {
+    EXPECT_STREQ(outputPassName(OutputPass(i)), names[i]);
   }
 }
 
@@ -46,9 +46,9 @@ TEST(EffectOutputs, OutputsComputedTogetherEqualEachAloneBitForBit) {
   const Bowl b = fullBowl();
   for (double t : phaseTimes(b)) {
     const std::vector<Image> together = b.renderAll(t);
-    for (OutputLayer o : kAll) {
+    for (OutputPass o : kAll) {
       EXPECT_TRUE(test::identical(together[int(o)], b.render(t, o)))
-          << outputLayerName(o) << " at " << t;
+          << outputPassName(o) << " at " << t;
     }
   }
 }
@@ -57,31 +57,31 @@ TEST(EffectOutputs, EveryOutputIsTheSameWholeTiledOrThreaded) {
   const Bowl b = fullBowl();
   for (double t : {b.release() + 0.1, b.release() + 0.3}) {
     const std::vector<Image> whole = b.renderAll(t);
-    std::vector<Image> tiled(kOutputLayerCount, Image(kBowlWidth, kBowlHeight, 4, -1.0f));
+    std::vector<Image> tiled(kOutputPassCount, Image(kBowlWidth, kBowlHeight, 4, -1.0f));
     for (PixelRect tile : {PixelRect{0, 0, 90, 70}, PixelRect{90, 0, 200, 70},
                            PixelRect{0, 70, 90, 160}, PixelRect{90, 70, 200, 160}}) {
       FrameOutputs outputs;
-      for (int i = 0; i < kOutputLayerCount; ++i) outputs.layer[i] = ImageView::of(tiled[i]);
+      for (int i = 0; i < kOutputPassCount; ++i) outputs.pass[i] = ImageView::of(tiled[i]);
       ASSERT_TRUE(renderFrameOutputs(b.inputs(), b.params, b.request(t, tile), outputs, nullptr));
     }
     const std::vector<Image> threaded = b.renderAll(t, {0, 0, kBowlWidth, kBowlHeight}, 2);
-    for (OutputLayer o : kAll) {
-      EXPECT_TRUE(test::identical(whole[int(o)], tiled[int(o)])) << outputLayerName(o);
-      EXPECT_TRUE(test::identical(whole[int(o)], threaded[int(o)])) << outputLayerName(o);
+    for (OutputPass o : kAll) {
+      EXPECT_TRUE(test::identical(whole[int(o)], tiled[int(o)])) << outputPassName(o);
+      EXPECT_TRUE(test::identical(whole[int(o)], threaded[int(o)])) << outputPassName(o);
     }
   }
 }
 
-TEST(EffectOutputs, InTheCrackPhaseTheOutputsAreTheCrackFramesLayers) {
+TEST(EffectOutputs, InTheCrackPhaseTheOutputsAreTheCrackFramesPasses) {
   Bowl b;
   test::paintShadow(b, -40, 40, 0.6);
   const double t = 0.5 * (b.params.impacts[0].startTime + b.release());
   const std::vector<Image> out = b.renderAll(t);
-  const Image& beauty = out[int(OutputLayer::Beauty)];
-  const Image& fragments = out[int(OutputLayer::Fragments)];
-  const Image& crack = out[int(OutputLayer::CrackMatte)];
-  const Image& motion = out[int(OutputLayer::Motion)];
-  const Image& shadow = out[int(OutputLayer::Shadow)];
+  const Image& beauty = out[int(OutputPass::Beauty)];
+  const Image& fragments = out[int(OutputPass::Fragments)];
+  const Image& crack = out[int(OutputPass::CrackMatte)];
+  const Image& motion = out[int(OutputPass::Motion)];
+  const Image& shadow = out[int(OutputPass::Shadow)];
   int inked = 0;
   for (int y = 0; y < kBowlHeight; ++y) {
     for (int x = 0; x < kBowlWidth; ++x) {
@@ -125,7 +125,7 @@ TEST(EffectOutputs, FragmentIdAndDepthContinueAcrossTheRelease) {
   const double release = b.release();
   // The simulation's first poses are the rest poses to its float rounding (found: depths
   // within 7e-5 m, 3 of 128000 Fragment ID values at edges).
-  for (OutputLayer o : {OutputLayer::FragmentId, OutputLayer::Depth}) {
+  for (OutputPass o : {OutputPass::FragmentId, OutputPass::Depth}) {
     const Image before = b.render(std::nextafter(release, 0.0), o);
     const Image after = b.render(release, o);
     int unequal = 0;
@@ -133,15 +133,15 @@ TEST(EffectOutputs, FragmentIdAndDepthContinueAcrossTheRelease) {
       const float u = before.pixels[i], v = after.pixels[i];
       if (u == v) continue;
       ++unequal;
-      if (o == OutputLayer::Depth) {
+      if (o == OutputPass::Depth) {
         ASSERT_NEAR(u, v, 1e-4 * std::fabs(v)) << i;
       }
     }
-    EXPECT_LT(unequal, 200) << outputLayerName(o);
+    EXPECT_LT(unequal, 200) << outputPassName(o);
   }
   // And so does the ink carried by the pieces, but for the outlines' antialiasing.
-  const Image before = b.render(std::nextafter(release, 0.0), OutputLayer::CrackMatte);
-  const Image after = b.render(release, OutputLayer::CrackMatte);
+  const Image before = b.render(std::nextafter(release, 0.0), OutputPass::CrackMatte);
+  const Image after = b.render(release, OutputPass::CrackMatte);
   int differing = 0;
   double sum = 0;
   for (int y = 0; y < kBowlHeight; ++y) {
@@ -160,8 +160,8 @@ TEST(EffectOutputs, DepthHoldsMetresAndTheFragmentIdTheirPieces) {
   const Bowl b = sharpBowl();
   const double t = b.release() + 0.3;
   const std::vector<Image> out = b.renderAll(t);
-  const Image& depth = out[int(OutputLayer::Depth)];
-  const Image& ids = out[int(OutputLayer::FragmentId)];
+  const Image& depth = out[int(OutputPass::Depth)];
+  const Image& ids = out[int(OutputPass::FragmentId)];
   const int cells = int(b.scene()->allCells().size());
   int pieces = 0, sky = 0;
   for (int y = 0; y < kBowlHeight; ++y) {
@@ -205,8 +205,8 @@ double meanFall(const Bowl& b, double t) {
   int n = 0;
   for (int y = 0; y < kBowlHeight; ++y) {
     for (int x = 0; x < kBowlWidth; ++x) {
-      const float* m = out[int(OutputLayer::Motion)].at(x, y);
-      if (out[int(OutputLayer::Depth)].at(x, y)[1] < 0) {
+      const float* m = out[int(OutputPass::Motion)].at(x, y);
+      if (out[int(OutputPass::Depth)].at(x, y)[1] < 0) {
         EXPECT_EQ(m[0], 0.0f);
         EXPECT_EQ(m[1], 0.0f);
         continue;
@@ -238,8 +238,8 @@ TEST(EffectOutputs, OneMotionBlurSampleIsNoMotionBlurBitForBit) {
   one.params.motionBlur.samples = 1;
   const double t = sharp.release() + 0.15;
   const std::vector<Image> a = sharp.renderAll(t), c = one.renderAll(t);
-  for (OutputLayer o : kAll) {
-    EXPECT_TRUE(test::identical(a[int(o)], c[int(o)])) << outputLayerName(o);
+  for (OutputPass o : kAll) {
+    EXPECT_TRUE(test::identical(a[int(o)], c[int(o)])) << outputPassName(o);
   }
 }
 
@@ -249,8 +249,8 @@ TEST(EffectOutputs, MotionBlurSmearsTheFallAndKeepsWhatDoesNotMove) {
   blurred.params.motionBlur.shutterDegrees = 360;
   blurred.params.motionBlur.samples = 8;
   const double falling = sharp.release() + 0.15;
-  const Image a = sharp.render(falling, OutputLayer::Fragments);
-  const Image c = blurred.render(falling, OutputLayer::Fragments);
+  const Image a = sharp.render(falling, OutputPass::Fragments);
+  const Image c = blurred.render(falling, OutputPass::Fragments);
   // Partly covered pixels: antialiased edges only when sharp, whole smears when blurred.
   auto partial = [](const Image& im) {
     int n = 0;
@@ -261,12 +261,12 @@ TEST(EffectOutputs, MotionBlurSmearsTheFallAndKeepsWhatDoesNotMove) {
   };
   EXPECT_GT(partial(c), 2 * partial(a));
   // Geometric data is never blurred; pieces at rest are the same blurred or not.
-  EXPECT_TRUE(test::identical(sharp.render(falling, OutputLayer::Depth),
-                              blurred.render(falling, OutputLayer::Depth)));
+  EXPECT_TRUE(test::identical(sharp.render(falling, OutputPass::Depth),
+                              blurred.render(falling, OutputPass::Depth)));
   // (the mean of 8 equal values rounds: to float precision).
   const double rest = sharp.release() + 12;
-  const Image still = sharp.render(rest, OutputLayer::Beauty);
-  const Image mean = blurred.render(rest, OutputLayer::Beauty);
+  const Image still = sharp.render(rest, OutputPass::Beauty);
+  const Image mean = blurred.render(rest, OutputPass::Beauty);
   for (std::size_t i = 0; i < still.pixels.size(); ++i) {
     ASSERT_NEAR(mean.pixels[i], still.pixels[i], 1e-6 * std::fabs(still.pixels[i]) + 1e-7);
   }

@@ -47,8 +47,8 @@ TEST(EffectShadows, ThePaintedShadowIsWhatWasPaintedAndBigEnoughToTest) {
 TEST(EffectShadows, WhileTheObjectCracksThePaintedShadowStaysAsPainted) {
   const Bowl b = paintedBowl();
   const double t = 0.5 * (b.params.impacts[0].startTime + b.release());
-  const Image beauty = b.render(t, OutputLayer::Beauty);
-  const Image shadow = b.render(t, OutputLayer::Shadow);
+  const Image beauty = b.render(t, OutputPass::Beauty);
+  const Image shadow = b.render(t, OutputPass::Shadow);
   forPaintedShadow(b, 0.0f, [&](int x, int y) {
     for (int c = 0; c < 4; ++c) ASSERT_EQ(beauty.at(x, y)[c], b.painted.at(x, y)[c]);
     for (int c = 0; c < 4; ++c) ASSERT_EQ(shadow.at(x, y)[c], b.shadowMatte.at(x, y)[0]);
@@ -58,8 +58,8 @@ TEST(EffectShadows, WhileTheObjectCracksThePaintedShadowStaysAsPainted) {
 TEST(EffectShadows, AtTheReleaseOnlyTheOutlinesDifferFromTheLastCrackFrame) {
   const Bowl b = paintedBowl();
   const double release = b.release();
-  const Image before = b.render(std::nextafter(release, 0.0), OutputLayer::Beauty);
-  const Image after = b.render(release, OutputLayer::Beauty);
+  const Image before = b.render(std::nextafter(release, 0.0), OutputPass::Beauty);
+  const Image after = b.render(release, OutputPass::Beauty);
   int differing = 0;
   for (int y = 0; y < kBowlHeight; ++y) {
     for (int x = 0; x < kBowlWidth; ++x) {
@@ -71,7 +71,7 @@ TEST(EffectShadows, AtTheReleaseOnlyTheOutlinesDifferFromTheLastCrackFrame) {
   EXPECT_GT(differing, 0) << "the release frame should be the 3D render";
   EXPECT_LT(differing, std::sqrt(2.0) * test::bowlOutlineLength() + 2);
   // The painted shadow, away from the object, is the painting's bits.
-  const Image shadow = b.render(release, OutputLayer::Shadow);
+  const Image shadow = b.render(release, OutputPass::Shadow);
   forPaintedShadow(b, 0.0f, [&](int x, int y) {
     if (test::nearOutline(b.plates, x, y)) return;
     for (int c = 0; c < 4; ++c) ASSERT_EQ(after.at(x, y)[c], b.painted.at(x, y)[c]);
@@ -82,9 +82,9 @@ TEST(EffectShadows, AtTheReleaseOnlyTheOutlinesDifferFromTheLastCrackFrame) {
 // After the fade, wherever no piece is: Beauty = clean x (1 - darkness x Shadow).
 void expectOnlyComputedShadows(const Bowl& b, double t, double darkness, int* shadowed) {
   const std::vector<Image> out = b.renderAll(t);
-  const Image& beauty = out[int(OutputLayer::Beauty)];
-  const Image& fragments = out[int(OutputLayer::Fragments)];
-  const Image& shadow = out[int(OutputLayer::Shadow)];
+  const Image& beauty = out[int(OutputPass::Beauty)];
+  const Image& fragments = out[int(OutputPass::Fragments)];
+  const Image& shadow = out[int(OutputPass::Shadow)];
   const Image clean = b.cleanBackground();
   *shadowed = 0;
   for (int y = 0; y < kBowlHeight; ++y) {
@@ -116,9 +116,9 @@ TEST(EffectShadows, AfterTheFadeThePaintedShadowIsGoneAndTheComputedShadowsAreTh
   expectOnlyComputedShadows(b, t, 0.5, &shadowed);
   EXPECT_GT(shadowed, 100);
   // Where the painted shadow was and no computed shadow falls: the clean background.
-  const Image beauty = b.render(t, OutputLayer::Beauty);
-  const Image shadow = b.render(t, OutputLayer::Shadow);
-  const Image fragments = b.render(t, OutputLayer::Fragments);
+  const Image beauty = b.render(t, OutputPass::Beauty);
+  const Image shadow = b.render(t, OutputPass::Shadow);
+  const Image fragments = b.render(t, OutputPass::Fragments);
   const Image clean = b.cleanBackground();
   int cleaned = 0;
   forPaintedShadow(b, 0.5f, [&](int x, int y) {
@@ -141,9 +141,9 @@ TEST(EffectShadows, HalfwayThroughTheFadeThePaintedShadowIsHalfGone) {
   const double fade = b.params.shadows.fadeSeconds;
   const double t = b.release() + 0.5 * fade;
   const std::vector<Image> out = b.renderAll(t);
-  const Image& beauty = out[int(OutputLayer::Beauty)];
-  const Image& shadow = out[int(OutputLayer::Shadow)];
-  const Image& fragments = out[int(OutputLayer::Fragments)];
+  const Image& beauty = out[int(OutputPass::Beauty)];
+  const Image& shadow = out[int(OutputPass::Shadow)];
+  const Image& fragments = out[int(OutputPass::Fragments)];
   const Image clean = b.cleanBackground();
   int halfway = 0;
   forPaintedShadow(b, 0.5f, [&](int x, int y) {
@@ -164,14 +164,14 @@ TEST(EffectShadows, HalfwayThroughTheFadeThePaintedShadowIsHalfGone) {
 TEST(EffectShadows, WithoutAShadowMatteTheComputedShadowsFadeIn) {
   Bowl b;
   const double release = b.release(), fade = b.params.shadows.fadeSeconds;
-  const Image atRelease = b.render(release, OutputLayer::Shadow);
+  const Image atRelease = b.render(release, OutputPass::Shadow);
   EXPECT_TRUE(std::all_of(atRelease.pixels.begin(), atRelease.pixels.end(),
                           [](float v) { return v == 0.0f; }));
   Bowl atOnce = b;
   atOnce.params.shadows.fadeSeconds = 0;
   const double mid = release + 0.5 * fade;
-  const Image half = b.render(mid, OutputLayer::Shadow);
-  const Image full = atOnce.render(mid, OutputLayer::Shadow);
+  const Image half = b.render(mid, OutputPass::Shadow);
+  const Image full = atOnce.render(mid, OutputPass::Shadow);
   double total = 0;
   for (std::size_t i = 0; i < full.pixels.size(); ++i) {
     ASSERT_NEAR(half.pixels[i], 0.5f * full.pixels[i], 1e-5);
@@ -179,8 +179,8 @@ TEST(EffectShadows, WithoutAShadowMatteTheComputedShadowsFadeIn) {
   }
   EXPECT_GT(total, 100.0);
   const double after = release + fade + 0.1;
-  EXPECT_TRUE(test::identical(b.render(after, OutputLayer::Beauty),
-                              atOnce.render(after, OutputLayer::Beauty)));
+  EXPECT_TRUE(test::identical(b.render(after, OutputPass::Beauty),
+                              atOnce.render(after, OutputPass::Beauty)));
 }
 
 TEST(EffectShadows, TheLightIsTakenFromThePaintedShadow) {
@@ -190,10 +190,10 @@ TEST(EffectShadows, TheLightIsTakenFromThePaintedShadow) {
   b.params.render.light.elevationDegrees = 70;
   b.params.shadows.fadeSeconds = 0;
   const double release = b.release();
-  const Image computed = b.render(release, OutputLayer::Shadow);
+  const Image computed = b.render(release, OutputPass::Shadow);
   Bowl ruled = b;
   ruled.params.shadows.lightFromPaintedShadow = false;
-  const Image elsewhere = ruled.render(release, OutputLayer::Shadow);
+  const Image elsewhere = ruled.render(release, OutputPass::Shadow);
   // The intact object's computed shadow overlaps the painted one (the estimate is close, not
   // exact: the object hides part of its painted shadow).
   auto overlap = [&](const Image& s) {
@@ -210,8 +210,8 @@ TEST(EffectShadows, TheLightIsTakenFromThePaintedShadow) {
   EXPECT_GT(overlap(computed), 0.6);
   EXPECT_LT(overlap(elsewhere), 0.3);
   // As dark as painted: in the computed umbra outside the object, Beauty / clean = 1 - darkness.
-  const Image beauty = b.render(release + 0.01, OutputLayer::Beauty);
-  const Image shadow = b.render(release + 0.01, OutputLayer::Shadow);
+  const Image beauty = b.render(release + 0.01, OutputPass::Beauty);
+  const Image shadow = b.render(release + 0.01, OutputPass::Shadow);
   const Image clean = b.cleanBackground();
   double ratio = 0;
   int n = 0;
@@ -230,7 +230,7 @@ TEST(EffectShadows, AShadowMatteOffTheGroundWarnsAndTheLightParametersRule) {
   b.painted = b.plates.plate;
   const double t = b.release() + 0.3;
   Diagnostics diagnostics;
-  const Image estimated = b.render(t, OutputLayer::Beauty, &diagnostics);
+  const Image estimated = b.render(t, OutputPass::Beauty, &diagnostics);
   ASSERT_EQ(diagnostics.warnings.size(), 1u);
   EXPECT_NE(diagnostics.warnings[0].find("ShadowMatte does not touch the ground"),
             std::string::npos)
@@ -238,7 +238,7 @@ TEST(EffectShadows, AShadowMatteOffTheGroundWarnsAndTheLightParametersRule) {
   Bowl ruled = b;
   ruled.params.shadows.lightFromPaintedShadow = false;
   Diagnostics none;
-  EXPECT_TRUE(test::identical(estimated, ruled.render(t, OutputLayer::Beauty, &none)));
+  EXPECT_TRUE(test::identical(estimated, ruled.render(t, OutputPass::Beauty, &none)));
   EXPECT_TRUE(none.warnings.empty());
 }
 

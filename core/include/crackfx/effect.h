@@ -37,7 +37,7 @@ constexpr int kMaxImpacts = 4;
 
 // Which image a Final frame outputs. Every one is defined in both phases (the crack phase, 2D,
 // and the fracture phase, 3D, from the first release on) and fills the output's four channels:
-enum class OutputLayer {
+enum class OutputPass {
   // Premultiplied RGBA: the effect. Crack phase: the crack frame (before the first crack the
   // plate, bit for bit). Fracture phase: Fragments over the background darkened by the shadows.
   Beauty,
@@ -70,8 +70,8 @@ enum class OutputLayer {
   // A: 1. Not motion blurred.
   Motion,
 };
-constexpr int kOutputLayerCount = int(OutputLayer::Motion) + 1;
-const char* outputLayerName(OutputLayer layer);  // "Beauty", ..., "Crack Matte", ...
+constexpr int kOutputPassCount = int(OutputPass::Motion) + 1;
+const char* outputPassName(OutputPass pass);  // "Beauty", ..., "Crack Matte", ...
 
 // The painted shadow (the ShadowMatte clip) and the computed shadows (paper §7).
 struct ShadowParams {
@@ -107,8 +107,8 @@ struct EffectParams {
   ShadowParams shadows;
   MotionBlurParams motionBlur;
   ViewMode view = ViewMode::Final;
-  OutputLayer output = OutputLayer::Beauty;  // Final only: the other views are one image
-  std::string cacheDirectory;                // simulation cache files; empty: memory only
+  OutputPass output = OutputPass::Beauty;  // Final only: the other views are one image
+  std::string cacheDirectory;              // simulation cache files; empty: memory only
 };
 
 // Defaults that work on any reasonable plate of this size (canonical pixels).
@@ -151,14 +151,14 @@ Status renderFrame(const EffectInputs& inputs, const EffectParams& params,
                    const FrameRequest& request, const ImageView& out, Diagnostics* diagnostics);
 
 // Several outputs of one frame, computed together (one render pass: the rays are shared). One
-// view per OutputLayer, 4 channels covering the window; a view with data == nullptr is not
+// view per OutputPass, 4 channels covering the window; a view with data == nullptr is not
 // computed. Each view gets, bit for bit, what renderFrame gives with params.output set to its
-// layer (params.output itself is ignored). Views other than Final write their one image into
+// pass (params.output itself is ignored). Views other than Final write their one image into
 // every view given. Thread safety as renderFrame.
 struct FrameOutputs {
-  ImageView layer[kOutputLayerCount];
-  ImageView& operator[](OutputLayer l) { return layer[static_cast<int>(l)]; }
-  const ImageView& operator[](OutputLayer l) const { return layer[static_cast<int>(l)]; }
+  ImageView pass[kOutputPassCount];
+  ImageView& operator[](OutputPass p) { return pass[static_cast<int>(p)]; }
+  const ImageView& operator[](OutputPass p) const { return pass[static_cast<int>(p)]; }
 };
 Status renderFrameOutputs(const EffectInputs& inputs, const EffectParams& params,
                           const FrameRequest& request, const FrameOutputs& outputs,
