@@ -141,7 +141,7 @@ void BM_FrameStages(benchmark::State& state) {
   std::vector<Pose> poses;
   Image cracked[2], beauty(kWidth, kHeight, 4);
   PixelRect covered[2];
-  RenderSettings settings = b.params.render;  // after the fade: full darkness
+  RenderParams settings = b.params.render;  // after the fade: full darkness
   double sceneMs = 0, texturesMs = 0, posesMs = 0, prepareMs = 0, renderMs = 0;
   for (auto _ : state) {
     sceneMs += cpuSeconds([&] {
@@ -154,7 +154,7 @@ void BM_FrameStages(benchmark::State& state) {
     });
     texturesMs += cpuSeconds([&] {
       for (int l = 0; l < 2; ++l) {
-        covered[l] = scene::crackedTexture(*sc, cracks, *textures, b.params.style, l, t, threads,
+        covered[l] = scene::crackedTexture(*sc, cracks, *textures, b.params.drawing, l, t, threads,
                                            cracked[l]);
       }
     });

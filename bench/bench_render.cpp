@@ -21,8 +21,8 @@ namespace {
 
 constexpr int kWidth = 1920, kHeight = 1080;
 
-RenderSettings withShadows(bool on) {
-  return render::settingsWithShadows(on ? 0.5 : 0.0);
+RenderParams withShadows(bool on) {
+  return render::renderParamsWithShadows(on ? 0.5 : 0.0);
 }
 
 struct BenchScene {
@@ -154,7 +154,7 @@ void BM_ShadeWindow(benchmark::State& state) {
 void BM_WholeFrame(benchmark::State& state) {
   BenchScene& s = scene();
   const int mode = int(state.range(1));
-  const RenderSettings settings = withShadows(mode > 0);
+  const RenderParams settings = withShadows(mode > 0);
   const RenderTargets targets = mode == 2 ? s.all() : s.beautyOnly();
   for (auto _ : state) {
     const Status st = renderFracture(s.shatter.view(), s.poses, settings, kWindow, 1.0,

@@ -43,7 +43,7 @@ void binSegments(CrackStrokes& s) {
 // The zig of one edge: n pieces of about one wavelength; interior corners alternate sides with a
 // keyed magnitude and a small keyed slide along the edge. Short edges get a gentler zig, so a
 // corner never folds back.
-CrackPath zigPath(const CrackGraph& g, int edge, const CrackStyle& style, int layer) {
+CrackPath zigPath(const CrackGraph& g, int edge, const CrackDrawParams& style, int layer) {
   const CrackEdge& e = g.edges[edge];
   const Vec2 a = g.nodes[e.a].position, b = g.nodes[e.b].position;
   CrackPath path;
@@ -122,11 +122,11 @@ void rasterizeSegment(const CrackStrokes& s, const CrackStrokes::Segment& seg, c
 
 }  // namespace
 
-CrackStyle defaultCrackStyle() {
-  return CrackStyle();
+CrackDrawParams defaultCrackDrawParams() {
+  return CrackDrawParams();
 }
 
-Status validate(const CrackStyle& s) {
+Status validate(const CrackDrawParams& s) {
   auto bad = [](double v) { return !std::isfinite(v) || v < 0; };
   if (bad(s.width0)) return Status::error("Width must be 0 or more pixels");
   if (bad(s.widthSpeed)) return Status::error("Widening must be 0 or more pixels per second");
@@ -146,7 +146,7 @@ Status validate(const CrackStyle& s) {
   return Status::success();
 }
 
-std::vector<CrackPath> buildCrackPaths(const CrackGraph& graph, const CrackStyle& style,
+std::vector<CrackPath> buildCrackPaths(const CrackGraph& graph, const CrackDrawParams& style,
                                        int layer) {
   std::vector<CrackPath> paths;
   paths.reserve(graph.edges.size());
@@ -156,7 +156,7 @@ std::vector<CrackPath> buildCrackPaths(const CrackGraph& graph, const CrackStyle
   return paths;
 }
 
-double crackWidth(const CrackStyle& style, double age, double speed) {
+double crackWidth(const CrackDrawParams& style, double age, double speed) {
   if (age < 0) return 0.0;
   const double w = std::min(style.widthMax, style.width0 + style.widthSpeed * age);
   const double behindTip = age * speed;  // how far the front has moved on since
@@ -164,7 +164,7 @@ double crackWidth(const CrackStyle& style, double age, double speed) {
   return w * taper;
 }
 
-double inkSettledAt(const CrackTiming& timing, const CrackStyle& style) {
+double inkSettledAt(const CrackTiming& timing, const CrackDrawParams& style) {
   if (!(timing.complete < kNever) || !(timing.speed > 0)) return kNever;
   // Past these ages crackWidth is widthMax x 1 (or width0 for good): the min()s pick their
   // constants, whatever the age.
@@ -177,7 +177,7 @@ double inkSettledAt(const CrackTiming& timing, const CrackStyle& style) {
 }
 
 CrackStrokes strokeCracks(const CrackGraph& graph, const std::vector<CrackPath>& paths,
-                          const CrackTiming& timing, const CrackStyle& style, double t,
+                          const CrackTiming& timing, const CrackDrawParams& style, double t,
                           double scale) {
   CrackStrokes s;
   s.graph = &graph;
@@ -234,8 +234,8 @@ bool rasterizeStrokes(const CrackStrokes& s, const PixelRect& window, Image& cov
 }
 
 void rasterizeCracks(const CrackGraph& graph, const std::vector<CrackPath>& paths,
-                     const CrackTiming& timing, const CrackStyle& style, double t, double scale,
-                     const PixelRect& window, Image& coverage) {
+                     const CrackTiming& timing, const CrackDrawParams& style, double t,
+                     double scale, const PixelRect& window, Image& coverage) {
   coverage = Image(window.width(), window.height(), 1);
   rasterizeStrokes(strokeCracks(graph, paths, timing, style, t, scale), window, coverage);
 }

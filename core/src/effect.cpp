@@ -125,13 +125,13 @@ Status crackPhase(const Frame& f, const FrameOutputs& o) {
   const bool plateOnly = f.t < f.cracks->start;
   if (beauty.data != nullptr && plateOnly) copyPlate(plate, f.window, beauty);
   if ((beauty.data != nullptr && !plateOnly) || o[OutputPass::CrackMatte].data != nullptr) {
-    scene::renderCrackFrame(sc, *f.cracks, p.style, plate, f.t, f.window, f.threads,
+    scene::renderCrackFrame(sc, *f.cracks, p.drawing, plate, f.t, f.window, f.threads,
                             plateOnly ? ImageView() : beauty, o[OutputPass::CrackMatte]);
   }
   if (o[OutputPass::Fragments].data != nullptr) {
     std::shared_ptr<const Layers> textures;
     if (Status s = scene::acquireTextures(sc, *f.inputs, f.threads, textures); !s) return s;
-    scene::renderLayerStack(sc, *f.cracks, *textures, p.style, f.t, f.window, f.threads,
+    scene::renderLayerStack(sc, *f.cracks, *textures, p.drawing, f.t, f.window, f.threads,
                             o[OutputPass::Fragments]);
   }
   if (o[OutputPass::Shadow].data != nullptr) {
@@ -264,20 +264,20 @@ EffectParams defaultEffectParams(int frameWidth, int frameHeight) {
   p.timing.initialLength = 20.0 * k;
   p.timing.speed = 2400.0 * k;
   p.timing.backDelay = 0.08;
-  p.style = defaultCrackStyle();
+  p.drawing = defaultCrackDrawParams();
   // Bold cartoon ink (paper Figs. 5-6): a clear line at once, twice as thick when old.
-  p.style.width0 = 2.5 * k;
-  p.style.widthSpeed = 10.0 * k;
-  p.style.widthMax = 6.0 * k;
-  p.style.zigAmplitude = 2.5 * k;
-  p.style.zigWavelength = 18.0 * k;
-  p.style.tipTaper = 14.0 * k;
+  p.drawing.width0 = 2.5 * k;
+  p.drawing.widthSpeed = 10.0 * k;
+  p.drawing.widthMax = 6.0 * k;
+  p.drawing.zigAmplitude = 2.5 * k;
+  p.drawing.zigWavelength = 18.0 * k;
+  p.drawing.tipTaper = 14.0 * k;
   p.camera = defaultCameraParams();
   p.camera.horizonY = 0.6 * frameHeight;
   p.fragments = defaultFragmentParams();
   p.release = defaultReleaseParams();
   p.sim = defaultSimParams();
-  p.render = defaultRenderSettings();
+  p.render = defaultRenderParams();
   p.render.light.shadowDarkness = 0.5;  // faded in from the first release
   return p;
 }
@@ -298,7 +298,7 @@ Status validate(const EffectParams& p) {
   }
   if (Status s = validateImpacts(p.impacts); !s) return s;
   if (Status s = validate(p.timing); !s) return s;
-  if (Status s = validate(p.style); !s) return s;
+  if (Status s = validate(p.drawing); !s) return s;
   if (Status s = validate(p.camera); !s) return s;
   if (Status s = validate(p.fragments); !s) return s;
   if (Status s = validate(p.release); !s) return s;

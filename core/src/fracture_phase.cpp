@@ -161,13 +161,13 @@ Image& coverageBuffer(int layer) {
 // What a cracked texture is drawn from besides the textures (compared by identity): the cells
 // (scene key), the crack parameters and the ink's time. A field added to these structs must
 // join the key (the sizes below fail to compile until it does).
-static_assert(sizeof(CrackStyle) == 80, "CrackStyle changed");  // 7 doubles, ink, seed
+static_assert(sizeof(CrackDrawParams) == 80, "CrackDrawParams changed");  // 7 doubles, ink, seed
 static_assert(sizeof(CrackTimingParams) == 4 * sizeof(double), "CrackTimingParams changed");
 static_assert(sizeof(ImpactPoint) == 4 * sizeof(double), "ImpactPoint changed");
 std::uint64_t crackedTextureKey(const scene::Scene& sc, const EffectParams& p, int layer,
                                 double inkTime) {
   std::uint64_t h = hashKey(sc.key, 0xc7ac, std::uint64_t(layer));
-  const CrackStyle& s = p.style;
+  const CrackDrawParams& s = p.drawing;
   const CrackTimingParams& t = p.timing;
   for (double v : {s.width0, s.widthSpeed, s.widthMax, s.zigAmplitude, s.zigWavelength, s.tipTaper,
                    double(s.ink[0]), double(s.ink[1]), double(s.ink[2]), s.opacity, double(s.seed),
@@ -196,11 +196,11 @@ const CrackedTexture& crackedTextureAt(const scene::Scene& sc, const scene::Crac
   thread_local CrackedTexture kept[kLayerCount];
   CrackedTexture& c = kept[layer];
   // The ink at any time past the settling time is the ink at that time, bit for bit.
-  const double inkTime = std::min(t, inkSettledAt(cracks.timing[layer], p.style));
+  const double inkTime = std::min(t, inkSettledAt(cracks.timing[layer], p.drawing));
   const std::uint64_t key = crackedTextureKey(sc, p, layer, inkTime);
   if (c.key == key && !c.image.empty() && c.textures.lock() == rig.textures) return c;
   c.key = 0;
-  scene::crackedTexture(sc, cracks, *rig.textures, p.style, layer, inkTime, threads, c.image);
+  scene::crackedTexture(sc, cracks, *rig.textures, p.drawing, layer, inkTime, threads, c.image);
   c.textures = rig.textures;
   c.key = key;
   return c;
@@ -218,9 +218,9 @@ float fadeAt(double sinceRelease, double fadeSeconds) {
 
 // The frame's render settings: the light from the painted shadow when asked and possible, the
 // shadows faded in by `fade`.
-RenderSettings frameSettings(const Rig& rig, const EffectParams& p, float fade,
-                             Diagnostics* diagnostics) {
-  RenderSettings s = p.render;
+RenderParams frameSettings(const Rig& rig, const EffectParams& p, float fade,
+                           Diagnostics* diagnostics) {
+  RenderParams s = p.render;
   if (p.shadows.lightFromPaintedShadow && !rig.textures->shadowMatte.empty()) {
     const shadow::PaintedLight& painted = rig.painted;
     if (painted.hasDirection) {
@@ -322,7 +322,7 @@ struct FrameSetup {
   const Rig* rig = nullptr;
   const Image* plate = nullptr;  // the Source the rig's layers were built from
   FramePoses poses;
-  RenderSettings settings;
+  RenderParams settings;
   float fade = 1.0f;
 };
 
@@ -419,13 +419,13 @@ Status renderCrackMatte(const scene::Scene& sc, const scene::Cracks& cracks, con
   for (int l = 0; l < sc.layerCount; ++l) {
     Image& texture = coverageBuffer(l);
     const PixelRect covered =
-        scene::crackCoverageTexture(sc, cracks, *rig.textures, p.style, l, t, threads, texture);
+        scene::crackCoverageTexture(sc, cracks, *rig.textures, p.drawing, l, t, threads, texture);
     frame.texture[l] = &texture;
     frame.textureOrigin[l][0] = covered.x1;
     frame.textureOrigin[l][1] = covered.y1;
   }
-  RenderSettings settings = f.settings;
-  settings.ink.enabled = false;
+  RenderParams settings = f.settings;
+  settings.outline.enabled = false;
   settings.light.shadowDarkness = 0.0;
   FramePoses poses;
   poses.poses = f.poses.poses;

@@ -193,7 +193,7 @@ Status renderFractureFrame(const FractureFrame& frame, const PixelRect& window, 
 }
 
 Status renderFracture(const FractureScene& scene, const FramePoses& poses,
-                      const RenderSettings& settings, const PixelRect& window, double scale,
+                      const RenderParams& settings, const PixelRect& window, double scale,
                       int threads, const RenderTargets& targets) {
   std::shared_ptr<const FractureFrame> frame;
   if (Status s = prepareFractureFrame(scene, poses, settings, frame); !s) return s;
@@ -201,7 +201,7 @@ Status renderFracture(const FractureScene& scene, const FramePoses& poses,
 }
 
 Status renderFracture(const FractureScene& scene, const std::vector<Pose>& poses,
-                      const RenderSettings& settings, const PixelRect& window, double scale,
+                      const RenderParams& settings, const PixelRect& window, double scale,
                       int threads, const ImageView& out) {
   std::shared_ptr<const FractureFrame> frame;
   if (Status s = prepareFractureFrame(scene, poses, settings, frame); !s) return s;

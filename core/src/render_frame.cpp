@@ -12,11 +12,11 @@
 
 namespace crackfx {
 
-RenderSettings defaultRenderSettings() {
-  return RenderSettings{};
+RenderParams defaultRenderParams() {
+  return RenderParams{};
 }
 
-Status validate(const RenderSettings& s) {
+Status validate(const RenderParams& s) {
   const LightParams& l = s.light;
   if (!std::isfinite(l.azimuthDegrees)) {
     return Status::error("Light Azimuth is not a number: set it in degrees (0 = from the camera)");
@@ -52,12 +52,12 @@ Status validate(const RenderSettings& s) {
     return Status::error("Shadow Bands is " + numberText(l.shadowBands) +
                          ": set it between 1 (one flat tone) and 8");
   }
-  if (!(s.ink.width >= 0.0 && s.ink.width <= 50.0)) {
-    return Status::error("Ink Width is " + numberText(s.ink.width) +
+  if (!(s.outline.width >= 0.0 && s.outline.width <= 50.0)) {
+    return Status::error("Outline Width is " + numberText(s.outline.width) +
                          " pixels: set it between 0 (no ink) and 50");
   }
-  for (float c : s.ink.colour) {
-    if (!std::isfinite(c)) return Status::error("Ink Colour is not a number: pick a colour");
+  for (float c : s.outline.colour) {
+    if (!std::isfinite(c)) return Status::error("Outline Colour is not a number: pick a colour");
   }
   if (s.edgeSamples != 0 && s.edgeSamples != 4 && s.edgeSamples != 8 && s.edgeSamples != 16) {
     return Status::error("Edge Samples is " + numberText(s.edgeSamples) + ": use 0, 4, 8 or 16");
@@ -452,7 +452,7 @@ void poseFragment(const Fragment& f, const Pose& pose, const Vec3& toLight, Pose
 }
 
 Status buildPosedScene(const FractureScene& input, const std::vector<Pose>& poses,
-                       const RenderSettings& settings, PosedScene& scene) {
+                       const RenderParams& settings, PosedScene& scene) {
   scene.camera = *input.camera;
   for (int l = 0; l < kLayerCount; ++l) {
     scene.texture[l] = validImage(input.texture[l]) ? input.texture[l] : nullptr;
@@ -499,7 +499,7 @@ std::vector<render::FragmentMotion> fragmentMotion(const std::vector<Pose>& pose
 }  // namespace
 
 Status prepareFractureFrame(const FractureScene& scene, const FramePoses& poses,
-                            const RenderSettings& settings,
+                            const RenderParams& settings,
                             std::shared_ptr<const FractureFrame>& out) {
   if (Status s = validate(settings); !s) return s;
   if (Status s = validateScene(scene); !s) return s;
@@ -517,7 +517,7 @@ Status prepareFractureFrame(const FractureScene& scene, const FramePoses& poses,
 }
 
 Status prepareFractureFrame(const FractureScene& scene, const std::vector<Pose>& poses,
-                            const RenderSettings& settings,
+                            const RenderParams& settings,
                             std::shared_ptr<const FractureFrame>& out) {
   FramePoses framePoses;
   framePoses.poses = poses;

@@ -63,7 +63,7 @@ struct FragmentState {
 constexpr double kRestTolerance = 1e-6;  // metres
 
 // The shadow rays of a scene: what each shaded point casts towards the light. The ground casts
-// RenderSettings::shadowSamples rays spread over the light (its soft, banded shadow); faces cast
+// RenderParams::shadowSamples rays spread over the light (its soft, banded shadow); faces cast
 // one, the light's centre (pieces are close together: their penumbrae would be a few pixels,
 // and a hard cel shadow reads better on them and costs a quarter).
 struct ShadowSetup {
@@ -88,7 +88,7 @@ struct PosedScene {
   int backgroundPatchOrigin[2] = {0, 0};
   const Image* paintedPatch = nullptr;  // FractureScene::paintedPatch, its origin
   int paintedPatchOrigin[2] = {0, 0};
-  RenderSettings settings;
+  RenderParams settings;
 
   std::vector<FragmentState> fragments;
   std::vector<int> triangleGroup;  // per BVH primitive: its face group

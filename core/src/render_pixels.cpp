@@ -206,8 +206,8 @@ Layers shadeFront(const Context& ctx, const FaceGroup& g, int band, int x, int y
   return out;
 }
 
-// A side or back face: its banded tone (darkened where in shadow), inked within the ink width
-// of its outline.
+// A side or back face: its banded tone (darkened where in shadow), inked within the outline's
+// width of its edges.
 Layers shadeSide(const Context& ctx, const FaceGroup& g, int band, int x, int y) {
   float tone[3] = {g.tone[0], g.tone[1], g.tone[2]};
   if (band > 0) {
@@ -215,8 +215,8 @@ Layers shadeSide(const Context& ctx, const FaceGroup& g, int band, int x, int y)
     for (float& t : tone) t *= keep;
   }
   const PosedScene& frame = ctx.frame;
-  const InkParams& ink = frame.settings.ink;
-  if (!ink.enabled || !(ink.width > 0)) return opaque(tone);
+  const OutlineParams& outline = frame.settings.outline;
+  if (!outline.enabled || !(outline.width > 0)) return opaque(tone);
   const Vec2 c{(x + 0.5) / ctx.rays.scale, (y + 0.5) / ctx.rays.scale};
   double nearest2 = std::numeric_limits<double>::infinity();
   for (int e = g.edgeBegin; e < g.edgeEnd; ++e) {
@@ -226,9 +226,9 @@ Layers shadeSide(const Context& ctx, const FaceGroup& g, int band, int x, int y)
         std::min(nearest2, squaredDistanceToSegment(c, frame.screen[edge.a], frame.screen[edge.b]));
   }
   const double nearest = std::sqrt(nearest2);
-  const float cover = float(std::clamp((ink.width - nearest) * ctx.rays.scale + 0.5, 0.0, 1.0));
+  const float cover = float(std::clamp((outline.width - nearest) * ctx.rays.scale + 0.5, 0.0, 1.0));
   float inked[3];
-  for (int k = 0; k < 3; ++k) inked[k] = tone[k] + (ink.colour[k] - tone[k]) * cover;
+  for (int k = 0; k < 3; ++k) inked[k] = tone[k] + (outline.colour[k] - tone[k]) * cover;
   return opaque(inked);
 }
 

@@ -30,8 +30,8 @@ Ring clipHalfPlane(const Ring& ring, Vec2 n, double c) {
 
 }  // namespace
 
-RenderSettings settingsWithShadows(double darkness) {
-  RenderSettings s = defaultRenderSettings();
+RenderParams renderParamsWithShadows(double darkness) {
+  RenderParams s = defaultRenderParams();
   s.light.shadowDarkness = darkness;
   return s;
 }

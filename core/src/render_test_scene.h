@@ -15,7 +15,7 @@
 namespace crackfx::render {
 
 // The default settings with shadows on at the given darkness.
-RenderSettings settingsWithShadows(double darkness = 0.5);
+RenderParams renderParamsWithShadows(double darkness = 0.5);
 
 // A camera `height` metres above the ground looking towards -z, pitched down by `pitchDegrees`,
 // with the given horizontal field of view.

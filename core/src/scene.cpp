@@ -277,7 +277,7 @@ struct LayerStrokes {
   bool any = false;
 };
 
-LayerStrokes strokesOf(const Scene& s, const Cracks& c, const CrackStyle& style, int layer,
+LayerStrokes strokesOf(const Scene& s, const Cracks& c, const CrackDrawParams& style, int layer,
                        double t) {
   LayerStrokes out;
   if (layer >= s.layerCount || t < c.timing[layer].start) return out;
@@ -420,7 +420,7 @@ Status computeCracks(const Scene& scene, const EffectParams& p, Cracks& out,
     out.release = std::max(out.release, out.timing[kBackLayer].complete);
   }
   for (int l = 0; l < scene.layerCount; ++l) {
-    out.paths[l] = buildCrackPaths(scene.layer[l].cells.graph, p.style, l);
+    out.paths[l] = buildCrackPaths(scene.layer[l].cells.graph, p.drawing, l);
   }
   if (diagnostics == nullptr) return Status::success();
   for (std::size_t i = 0; i < p.impacts.size(); ++i) {
@@ -468,9 +468,9 @@ struct TileCover {
 
 }  // namespace
 
-void renderCrackFrame(const Scene& s, const Cracks& c, const CrackStyle& style, const Image& plate,
-                      double t, const PixelRect& window, int threads, const ImageView& out,
-                      const ImageView& crackMatte) {
+void renderCrackFrame(const Scene& s, const Cracks& c, const CrackDrawParams& style,
+                      const Image& plate, double t, const PixelRect& window, int threads,
+                      const ImageView& out, const ImageView& crackMatte) {
   const LayerStrokes front = strokesOf(s, c, style, kFrontLayer, t);
   const LayerStrokes back = strokesOf(s, c, style, kBackLayer, t);
   const Layers& layers = *s.layers;
@@ -515,7 +515,7 @@ void renderCrackFrame(const Scene& s, const Cracks& c, const CrackStyle& style, 
 }
 
 void renderLayerStack(const Scene& s, const Cracks& c, const Layers& textures,
-                      const CrackStyle& style, double t, const PixelRect& window, int threads,
+                      const CrackDrawParams& style, double t, const PixelRect& window, int threads,
                       const ImageView& out) {
   const LayerStrokes front = strokesOf(s, c, style, kFrontLayer, t);
   const LayerStrokes back = strokesOf(s, c, style, kBackLayer, t);
@@ -547,7 +547,7 @@ namespace {
 
 // Draws `layer`'s cracks at t atop `out` in `ink`, within each pixel's alpha. `out` covers the
 // layer's pixels from (x0, y0) on (its pixel (0, 0) is the layer's (x0, y0)).
-void inkLayer(const Scene& s, const Cracks& c, const CrackStyle& style, int layer, double t,
+void inkLayer(const Scene& s, const Cracks& c, const CrackDrawParams& style, int layer, double t,
               const float ink[3], int threads, Image& out, int x0 = 0, int y0 = 0) {
   const LayerStrokes strokes = strokesOf(s, c, style, layer, t);
   if (!strokes.any) return;
@@ -574,7 +574,8 @@ void fitRgba(int w, int h, Image& out) {
 }  // namespace
 
 PixelRect crackedTexture(const Scene& s, const Cracks& c, const Layers& textures,
-                         const CrackStyle& style, int layer, double t, int threads, Image& out) {
+                         const CrackDrawParams& style, int layer, double t, int threads,
+                         Image& out) {
   // The ink lies within the texture's alpha, so within its window.
   const PixelRect window = textures.textureWindow[layer];
   const Image& texture = textures.texture[layer];
@@ -587,7 +588,7 @@ PixelRect crackedTexture(const Scene& s, const Cracks& c, const Layers& textures
 }
 
 PixelRect crackCoverageTexture(const Scene& s, const Cracks& c, const Layers& textures,
-                               const CrackStyle& style, int layer, double t, int threads,
+                               const CrackDrawParams& style, int layer, double t, int threads,
                                Image& out) {
   const PixelRect window = textures.textureWindow[layer];
   const Image& texture = textures.texture[layer];

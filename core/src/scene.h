@@ -62,14 +62,14 @@ Status acquireTextures(const Scene& scene, const EffectInputs& inputs, int threa
 // BH x (1 - FH)). Pixels without ink are the plate's bits; pixels of `window` outside the plate
 // are transparent black. `plate` and `out` in image pixels. `crackMatte` (when its data is not
 // null; 4 channels): the ink's share of each pixel of `out`, in every channel.
-void renderCrackFrame(const Scene& scene, const Cracks& cracks, const CrackStyle& style,
+void renderCrackFrame(const Scene& scene, const Cracks& cracks, const CrackDrawParams& style,
                       const Image& plate, double t, const PixelRect& window, int threads,
                       const ImageView& out, const ImageView& crackMatte = {});
 
 // The crack phase's Fragments output: each layer's texture with its cracks (as crackedTexture),
 // the front half over the back half, premultiplied over transparent; 0 outside the layers.
 void renderLayerStack(const Scene& scene, const Cracks& cracks, const Layers& textures,
-                      const CrackStyle& style, double t, const PixelRect& window, int threads,
+                      const CrackDrawParams& style, double t, const PixelRect& window, int threads,
                       const ImageView& out);
 
 // `layer`'s texture (from `textures`) with its cracks at time t, hidden part included, as the
@@ -77,13 +77,14 @@ void renderLayerStack(const Scene& scene, const Cracks& cracks, const Layers& te
 // then covers (its pixel (0, 0) is the window's (x1, y1)); outside it the layer is transparent
 // black. Reuses `out`'s buffer when it has the size.
 PixelRect crackedTexture(const Scene& scene, const Cracks& cracks, const Layers& textures,
-                         const CrackStyle& style, int layer, double t, int threads, Image& out);
+                         const CrackDrawParams& style, int layer, double t, int threads,
+                         Image& out);
 
 // The same layer's crack ink as a texture over the same window (returned): RGB the ink's
 // premultiplied coverage (white ink on black), alpha the texture's; for the fracture phase's
 // Crack Matte output.
 PixelRect crackCoverageTexture(const Scene& scene, const Cracks& cracks, const Layers& textures,
-                               const CrackStyle& style, int layer, double t, int threads,
+                               const CrackDrawParams& style, int layer, double t, int threads,
                                Image& out);
 
 // Content hash of an image (fixed chunks, combined in order: the same for any `threads`); a

@@ -163,8 +163,8 @@ TEST(ParamTable, ValuesLandInTheEffectParams) {
   write(s, "horizon", 999, 321);  // only y is used
   EXPECT_EQ(s.effect.camera.horizonY, 321);
   write(s, "inkColour", 0.25, 0.5, 1.0);
-  EXPECT_EQ(s.effect.style.ink[0], 0.25f);
-  EXPECT_EQ(s.effect.style.ink[2], 1.0f);
+  EXPECT_EQ(s.effect.drawing.ink[0], 0.25f);
+  EXPECT_EQ(s.effect.drawing.ink[2], 1.0f);
   write(s, "backCellCount", 77);
   EXPECT_EQ(s.effect.sites[kBackLayer].count, 77);
   EXPECT_EQ(s.effect.sites[kFrontLayer].count, defaultSettings(1000, 500).effect.sites[0].count);
@@ -262,7 +262,7 @@ TEST(ParamTable, LightShadowAndMotionBlurValuesLandInTheEffectParams) {
   EXPECT_FALSE(s.effect.shadows.lightFromPaintedShadow);
   EXPECT_EQ(s.effect.motionBlur.shutterDegrees, 180);
   EXPECT_EQ(s.effect.motionBlur.samples, 6);
-  EXPECT_EQ(s.effect.render.ink.width, 2);
+  EXPECT_EQ(s.effect.render.outline.width, 2);
   // The hints say the units.
   EXPECT_NE(std::string(entry("lightElevation").hint).find("degrees"), std::string::npos);
   EXPECT_NE(std::string(entry("shadowFade").hint).find("Seconds"), std::string::npos);
@@ -302,14 +302,14 @@ TEST(ParamTable, CoreParameterStructsHaveNoUnmappedField) {
       {"SiteParams", sizeof(SiteParams), 24},
       {"ImpactPoint", sizeof(ImpactPoint), 32},
       {"CrackTimingParams", sizeof(CrackTimingParams), 32},
-      {"CrackStyle", sizeof(CrackStyle), 80},
+      {"CrackDrawParams", sizeof(CrackDrawParams), 80},
       {"CameraParams", sizeof(CameraParams), 40},
       {"FragmentParams", sizeof(FragmentParams), 24},
       {"ReleaseParams", sizeof(ReleaseParams), 40},
       {"SimParams", sizeof(SimParams), 88},
       {"LightParams", sizeof(LightParams), 56},
-      {"InkParams", sizeof(InkParams), 32},
-      {"RenderSettings", sizeof(RenderSettings), 96},
+      {"OutlineParams", sizeof(OutlineParams), 32},
+      {"RenderParams", sizeof(RenderParams), 96},
       {"ShadowParams", sizeof(ShadowParams), 16},
       {"MotionBlurParams", sizeof(MotionBlurParams), 16},
       {"EffectParams", sizeof(EffectParams), 568},

@@ -16,7 +16,7 @@ struct Cracked {
   LayerCells cells;
   CrackTiming timing;
   std::vector<CrackPath> paths;
-  CrackStyle style;
+  CrackDrawParams style;
 };
 
 // A disc of radius 80 (canonical) cracking from near its centre from t = 0.1 at 400 px/s.
@@ -35,7 +35,7 @@ Cracked disc() {
   tp.initialLength = 10;
   tp.speed = 400;
   EXPECT_TRUE(computeCrackTiming(c.cells.graph, c.islands, {i}, 0, tp, c.timing).ok());
-  c.style = defaultCrackStyle();
+  c.style = defaultCrackDrawParams();
   c.style.width0 = 1.5;
   c.style.widthSpeed = 8;
   c.style.widthMax = 4;
@@ -80,7 +80,7 @@ TEST(CrackDraw, PathsZigAlongTheirEdgeAndEndExactlyAtTheNodes) {
   }
   EXPECT_TRUE(anyZig);
   EXPECT_EQ(buildCrackPaths(c.cells.graph, c.style, 0)[3].points, c.paths[3].points);
-  CrackStyle other = c.style;
+  CrackDrawParams other = c.style;
   other.seed = 9;
   bool differs = false;
   const auto o = buildCrackPaths(c.cells.graph, other, 0);
@@ -131,7 +131,7 @@ TEST(CrackDraw, InkIsTheSameAtEveryTimeFromItsSettlingTime) {
   EXPECT_NE(std::memcmp(before.pixels.data(), at.pixels.data(), at.pixels.size() * 4), 0);
   // Without widening or taper only the cracks' completion counts; a layer that never cracks
   // through never settles.
-  CrackStyle fixed = c.style;
+  CrackDrawParams fixed = c.style;
   fixed.widthSpeed = 0;
   fixed.tipTaper = 0;
   EXPECT_NEAR(inkSettledAt(c.timing, fixed), c.timing.complete, 1e-5);
@@ -186,7 +186,7 @@ TEST(CrackDraw, AnOldStraightCrackIsASolidAntialiasedBand) {
     ASSERT_TRUE(computeCrackTiming(g, {Polygon{{{0, 0}, {100, 0}, {100, 100}, {0, 100}}, {}}}, {i},
                                    0, CrackTimingParams(), timing)
                     .ok());
-    CrackStyle style;
+    CrackDrawParams style;
     style.zigAmplitude = 0;
     style.widthMax = 4;
     const auto paths = buildCrackPaths(g, style, 0);
@@ -206,7 +206,7 @@ TEST(CrackDraw, AnOldStraightCrackIsASolidAntialiasedBand) {
 }
 
 TEST(CrackDraw, WidthGrowsWithAgeClampsAndTapersAtTheTip) {
-  CrackStyle s = defaultCrackStyle();
+  CrackDrawParams s = defaultCrackDrawParams();
   s.width0 = 2;
   s.widthSpeed = 10;
   s.widthMax = 5;
@@ -219,16 +219,16 @@ TEST(CrackDraw, WidthGrowsWithAgeClampsAndTapersAtTheTip) {
 }
 
 TEST(CrackDraw, ValidateNamesTheParameter) {
-  CrackStyle s;
+  CrackDrawParams s;
   s.opacity = 2;
   EXPECT_NE(validate(s).message().find("Ink Opacity"), std::string::npos);
-  s = CrackStyle();
+  s = CrackDrawParams();
   s.zigWavelength = std::nan("");
   EXPECT_NE(validate(s).message().find("Zigzag Spacing"), std::string::npos);
-  s = CrackStyle();
+  s = CrackDrawParams();
   s.ink[1] = std::nanf("");
   EXPECT_NE(validate(s).message().find("Ink Colour"), std::string::npos);
-  EXPECT_TRUE(validate(CrackStyle()).ok());
+  EXPECT_TRUE(validate(CrackDrawParams()).ok());
 }
 
 }  // namespace

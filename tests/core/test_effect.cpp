@@ -167,7 +167,7 @@ TEST(Effect, BadInputsGiveClearMessages) {
   p.timing.speed = std::nan("");
   EXPECT_NE(errorOf(plate, p).find("Speed"), std::string::npos);
   p = good;
-  p.style.width0 = std::nan("");
+  p.drawing.width0 = std::nan("");
   EXPECT_NE(errorOf(plate, p).find("Width"), std::string::npos);
   p = good;
   p.impacts[0].position.x = std::nan("");
@@ -265,7 +265,7 @@ TEST(Effect, CrackedTexturesCarryTheCracksOverTheWholeLayer) {
     const Image& texture = textures->texture[layer];
     Image cracked;
     const PixelRect w =
-        scene::crackedTexture(*sc, cracks, *textures, p.style, layer, 0.0, 1, cracked);
+        scene::crackedTexture(*sc, cracks, *textures, p.drawing, layer, 0.0, 1, cracked);
     EXPECT_TRUE(w == textures->textureWindow[layer]);
     EXPECT_GT(w.width() * w.height(), 2000);
     EXPECT_LT(w.width() * w.height(), 200 * 160);
@@ -274,7 +274,7 @@ TEST(Effect, CrackedTexturesCarryTheCracksOverTheWholeLayer) {
     EXPECT_EQ(std::memcmp(cracked.data(), texture.data(), texture.sampleCount() * 4), 0)
         << "before the cracks: the texture itself, to the bit";
     const double late = cracks.release + 1.0;
-    EXPECT_TRUE(scene::crackedTexture(*sc, cracks, *textures, p.style, layer, late, 1, cracked) ==
+    EXPECT_TRUE(scene::crackedTexture(*sc, cracks, *textures, p.drawing, layer, late, 1, cracked) ==
                 w);
     int inked = 0, hidden = 0;
     for (int y = w.y1; y < w.y2; ++y) {

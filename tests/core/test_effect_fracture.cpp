@@ -47,7 +47,7 @@ struct Fixture {
     scene::Cracks cracks;
     EXPECT_TRUE(scene::computeCracks(*sc, params, cracks, nullptr).ok());
     Image out(200, 160, 4);
-    scene::renderCrackFrame(*sc, cracks, params.style, plates.plate, t, {0, 0, 200, 160}, 1,
+    scene::renderCrackFrame(*sc, cracks, params.drawing, plates.plate, t, {0, 0, 200, 160}, 1,
                             ImageView::of(out));
     return out;
   }
@@ -138,7 +138,7 @@ TEST(EffectFracture, SettledInkIsReusedOnlyForTheSameCracks) {
   const Image later = f.render(t + 0.5);
   purgeCaches();  // new textures: nothing kept matches them
   EXPECT_TRUE(test::identical(later, f.render(t + 0.5)));
-  f.params.style.ink[0] = 0.9f;
+  f.params.drawing.ink[0] = 0.9f;
   const Image red = f.render(t + 0.5);
   EXPECT_GT(pixelsDiffering(red, later, 0.05), 20);
   purgeCaches();

@@ -103,7 +103,7 @@ TEST(EffectOutputs, InTheCrackPhaseTheOutputsAreTheCrackFramesPasses) {
       const float front = b.plates.front.at(x, y)[0];
       ASSERT_NEAR(fragments.at(x, y)[3], front + (1 - front) * object, 1e-5);
       // Beauty is the plate with ink of the ink's share: plate + share x (ink - plate).
-      const float* inkColour = b.params.style.ink;
+      const float* inkColour = b.params.drawing.ink;
       for (int c = 0; c < 3; ++c) {
         ASSERT_NEAR(beauty.at(x, y)[c], plate[c] + ink * (inkColour[c] - plate[c]), 1e-5);
       }

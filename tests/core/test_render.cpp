@@ -47,8 +47,8 @@ Image flat(int w, int h, float r, float g, float b, float a = 1.0f) {
 }
 
 // Shadows off unless a test turns them on: most tests here are about what faces show.
-RenderSettings noShadows() {
-  RenderSettings s = defaultRenderSettings();
+RenderParams noShadows() {
+  RenderParams s = defaultRenderParams();
   s.light.shadowDarkness = 0.0;
   return s;
 }
@@ -58,7 +58,7 @@ struct Scene {
   std::vector<Fragment> fragments;
   Image texture[kLayerCount];
   Image background;
-  RenderSettings settings = noShadows();
+  RenderParams settings = noShadows();
 
   FractureScene view() const {
     FractureScene s;
@@ -230,13 +230,13 @@ TEST(Render, BandFactorSteps) {
 
 TEST(Render, SideFacesAreInkedAlongTheirOutline) {
   TurnedBox box(0.0, 10.0);
-  box.scene.settings.ink.width = 2.0;
+  box.scene.settings.outline.width = 2.0;
   const Image out = box.scene.render(box.poses);
   // The face spans 0.6 m at 4 m - 0.3 m: find its left edge along the middle row.
   int left = 0;
   while (left < kW && out.at(left, kH / 2)[2] > 0.5f) ++left;  // background is blue
   ASSERT_LT(left, kW / 2);
-  const float* ink = box.scene.settings.ink.colour;
+  const float* ink = box.scene.settings.outline.colour;
   EXPECT_NEAR(out.at(left + 1, kH / 2)[0], ink[0], 1e-6f);  // well inside the 2 px line
   EXPECT_NEAR(out.at(kW / 2, kH / 2)[0], box.scene.fragments[0].sideColour[0], 1e-6f);
 }
@@ -373,7 +373,7 @@ TEST(Render, BadInputsFailWithAMessage) {
   s = renderFracture(scene.view(), nan, scene.settings, out.rect(), 1, 1, view);
   EXPECT_NE(s.message().find("fragment 0"), std::string::npos);
 
-  RenderSettings bad = scene.settings;
+  RenderParams bad = scene.settings;
   bad.light.bands = 0;
   s = renderFracture(scene.view(), poses, bad, out.rect(), 1, 1, view);
   EXPECT_NE(s.message().find("Light Bands is 0"), std::string::npos);

@@ -81,7 +81,7 @@ Image render(const Built& b, const Image& front, const Image& back, const Image&
   scene.texture[kBackLayer] = &back;
   scene.background = &background;
   Image out(kW, kH, 4);
-  RenderSettings settings = defaultRenderSettings();
+  RenderParams settings = defaultRenderParams();
   settings.light.shadowDarkness = 0.0;  // the plate's own pixels, without a computed shadow
   const Status s =
       renderFracture(scene, b.rest(), settings, out.rect(), 1.0, 2, ImageView::of(out));

@@ -16,7 +16,7 @@ constexpr int kW = 320, kH = 240;
 struct Fixture {
   render::TestShatter shatter = render::makeTestShatter(kW, kH, 70, 5);
   std::vector<Pose> poses = render::scatteredPoses(shatter.fragments, 0.45, 9);
-  RenderSettings settings = render::settingsWithShadows();
+  RenderParams settings = render::renderParamsWithShadows();
 
   Fixture() {
     // Half-transparent strips in the texture, so front faces also show what is behind them.

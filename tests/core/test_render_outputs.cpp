@@ -47,7 +47,7 @@ bool sameBits(const Image& a, const Image& b) {
 struct Fixture {
   render::TestShatter shatter = render::makeTestShatter(kW, kH, 70, 5);
   FramePoses poses;
-  RenderSettings settings = render::settingsWithShadows();
+  RenderParams settings = render::renderParamsWithShadows();
 
   Fixture() {
     // Half-transparent strips in the texture, so front faces also show what is behind them.
@@ -204,8 +204,8 @@ struct MovingBox {
     s.texture[0] = &texture;
     s.background = &background;
     Outputs o;
-    const Status st = renderFracture(s, poses, render::settingsWithShadows(), {0, 0, kW, kH}, 1.0,
-                                     1, o.targets());
+    const Status st = renderFracture(s, poses, render::renderParamsWithShadows(), {0, 0, kW, kH},
+                                     1.0, 1, o.targets());
     EXPECT_TRUE(st.ok()) << st.message();
     return o;
   }
@@ -268,7 +268,7 @@ TEST(RenderOutputs, BadTargetsAndPosesFailWithAMessage) {
   s.fragments = &box.fragments;
   s.texture[0] = &box.texture;
   s.background = &box.background;
-  const RenderSettings settings = defaultRenderSettings();
+  const RenderParams settings = defaultRenderParams();
   const PixelRect window{0, 0, kW, kH};
   auto message = [&](const FramePoses& p, const RenderTargets& t) {
     return renderFracture(s, p, settings, window, 1.0, 1, t).message();

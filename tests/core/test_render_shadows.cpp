@@ -38,7 +38,7 @@ struct BoxOnGround {
   std::vector<Fragment> fragments;
   Image texture = flat(kW, kH, 0.8f, 0.2f, 0.2f);
   Image background = flat(kW, kH, 0.3f, 0.6f, 0.3f);
-  RenderSettings settings = render::settingsWithShadows();
+  RenderParams settings = render::renderParamsWithShadows();
   Vec3 centre{0.3, 0.3, -3.5};
   Vec3 half{0.3, 0.3, 0.3};
 
@@ -240,7 +240,7 @@ TEST(RenderShadows, BlockedRaysRoundToTheNearestBand) {
 }
 
 TEST(RenderShadows, TheLightMustBeAboveTheHorizon) {
-  RenderSettings s = render::settingsWithShadows();
+  RenderParams s = render::renderParamsWithShadows();
   for (double elevation : {0.0, -10.0, 90.5}) {
     s.light.elevationDegrees = elevation;
     const Status st = validate(s);
@@ -259,25 +259,25 @@ TEST(RenderShadows, TheLightMustBeAboveTheHorizon) {
 }
 
 TEST(RenderShadows, ShadowsAreOffByDefault) {
-  EXPECT_EQ(defaultRenderSettings().light.shadowDarkness, 0.0);
+  EXPECT_EQ(defaultRenderParams().light.shadowDarkness, 0.0);
   BoxOnGround scene;
-  scene.settings = defaultRenderSettings();
+  scene.settings = defaultRenderParams();
   EXPECT_EQ(matteSum(scene.shadow()), 0.0);
 }
 
 TEST(RenderShadows, BadShadowSettingsFailNamingTheSetting) {
   const struct {
-    void (*set)(RenderSettings&);
+    void (*set)(RenderParams&);
     const char* name;
   } cases[] = {
-      {[](RenderSettings& s) { s.light.shadowDarkness = 1.5; }, "Shadow Darkness"},
-      {[](RenderSettings& s) { s.light.shadowDarkness = std::nan(""); }, "Shadow Darkness"},
-      {[](RenderSettings& s) { s.light.softnessDegrees = -1; }, "Shadow Softness"},
-      {[](RenderSettings& s) { s.light.shadowBands = 0; }, "Shadow Bands"},
-      {[](RenderSettings& s) { s.shadowSamples = 16; }, "Shadow Samples"},
+      {[](RenderParams& s) { s.light.shadowDarkness = 1.5; }, "Shadow Darkness"},
+      {[](RenderParams& s) { s.light.shadowDarkness = std::nan(""); }, "Shadow Darkness"},
+      {[](RenderParams& s) { s.light.softnessDegrees = -1; }, "Shadow Softness"},
+      {[](RenderParams& s) { s.light.shadowBands = 0; }, "Shadow Bands"},
+      {[](RenderParams& s) { s.shadowSamples = 16; }, "Shadow Samples"},
   };
   for (const auto& c : cases) {
-    RenderSettings s = defaultRenderSettings();
+    RenderParams s = defaultRenderParams();
     c.set(s);
     const Status st = validate(s);
     ASSERT_FALSE(st.ok()) << c.name;
@@ -381,7 +381,7 @@ struct StackedBoxes {
   std::vector<Fragment> fragments;
   Image texture = flat(kW, kH, 0.9f, 0.9f, 0.9f);
   Image background = flat(kW, kH, 0.2f, 0.3f, 0.6f);
-  RenderSettings settings = render::settingsWithShadows();
+  RenderParams settings = render::renderParamsWithShadows();
   std::vector<Pose> poses;
 
   StackedBoxes() {
@@ -441,7 +441,7 @@ TEST(RenderShadows, FrontFacesAtRestStayUnshadowed) {
 // (the one to crossfade with the painted shadow) falls on the ground beside it.
 TEST(RenderShadows, TheIntactObjectCastsAShadowButNotOnItself) {
   render::TestShatter t = render::makeTestShatter(kW, kH, 40, 3);
-  const RenderSettings settings = render::settingsWithShadows();
+  const RenderParams settings = render::renderParamsWithShadows();
   Image beauty(kW, kH, 4), matte(kW, kH, 1), fragments(kW, kH, 4);
   RenderTargets targets;
   targets.beauty = ImageView::of(beauty);

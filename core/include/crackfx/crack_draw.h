@@ -12,7 +12,7 @@
 
 namespace crackfx {
 
-struct CrackStyle {
+struct CrackDrawParams {
   double width0 = 1.2;          // W0, canonical pixels
   double widthSpeed = 4.0;      // dW, canonical pixels per second of age
   double widthMax = 4.0;        // canonical pixels
@@ -23,8 +23,8 @@ struct CrackStyle {
   double opacity = 1.0;
   std::uint64_t seed = 1;
 };
-CrackStyle defaultCrackStyle();
-Status validate(const CrackStyle& style);
+CrackDrawParams defaultCrackDrawParams();
+Status validate(const CrackDrawParams& style);
 
 // The zig polyline of one edge, with each point's arc length along the straight edge.
 struct CrackPath {
@@ -33,7 +33,8 @@ struct CrackPath {
   std::vector<double> along;  // arc length along the straight edge of each point
 };
 // Deterministic in (style.seed, layer, edge id): corners alternate sides, with keyed jitter.
-std::vector<CrackPath> buildCrackPaths(const CrackGraph& graph, const CrackStyle& style, int layer);
+std::vector<CrackPath> buildCrackPaths(const CrackGraph& graph, const CrackDrawParams& style,
+                                       int layer);
 
 // The stroke segments of one layer that have ink at time t, ready to rasterise any window.
 // Holds pointers to its arguments: they must outlive it.
@@ -51,11 +52,11 @@ struct CrackStrokes {
   PixelRect binRange;  // bins covered, in bin units
   const CrackGraph* graph = nullptr;
   const CrackTiming* timing = nullptr;
-  CrackStyle style;
+  CrackDrawParams style;
   double t = 0, scale = 1;
 };
 CrackStrokes strokeCracks(const CrackGraph& graph, const std::vector<CrackPath>& paths,
-                          const CrackTiming& timing, const CrackStyle& style, double t,
+                          const CrackTiming& timing, const CrackDrawParams& style, double t,
                           double scale);
 
 // Ink coverage in [0, 1] of every pixel of `window` (image pixels), combined by max into
@@ -67,16 +68,16 @@ bool rasterizeStrokes(const CrackStrokes& strokes, const PixelRect& window, Imag
 
 // strokeCracks + rasterizeStrokes into a fresh window-sized coverage image.
 void rasterizeCracks(const CrackGraph& graph, const std::vector<CrackPath>& paths,
-                     const CrackTiming& timing, const CrackStyle& style, double t, double scale,
-                     const PixelRect& window, Image& coverage);
+                     const CrackTiming& timing, const CrackDrawParams& style, double t,
+                     double scale, const PixelRect& window, Image& coverage);
 
 // Width of the ink (canonical pixels) at a point of age `age` seconds: W0 + dW * age, clamped,
 // narrowed over the last tipTaper pixels behind a moving front (`speed`, pixels per second).
-double crackWidth(const CrackStyle& style, double age, double speed);
+double crackWidth(const CrackDrawParams& style, double age, double speed);
 
 // A time from which the layer of `timing` is inked alike at every later time, to the bit: every
 // edge cracked end to end and every point of it past its widening and its tip taper (with a
 // margin over rounding). kNever when the layer never cracks through.
-double inkSettledAt(const CrackTiming& timing, const CrackStyle& style);
+double inkSettledAt(const CrackTiming& timing, const CrackDrawParams& style);
 
 }  // namespace crackfx

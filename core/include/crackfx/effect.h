@@ -76,7 +76,7 @@ const char* outputPassName(OutputPass pass);  // "Beauty", ..., "Crack Matte", .
 // The painted shadow (the ShadowMatte clip) and the computed shadows (paper §7).
 struct ShadowParams {
   // With a ShadowMatte: the light's direction (azimuth and elevation) and the shadow darkness
-  // are estimated from the painted shadow, replacing those of RenderSettings::light. Without a
+  // are estimated from the painted shadow, replacing those of RenderParams::light. Without a
   // ShadowMatte the light parameters rule.
   bool lightFromPaintedShadow = true;
   // Seconds, >= 0: from the first release the painted shadow fades out (the background under it
@@ -98,12 +98,12 @@ struct EffectParams {
   SiteParams sites[2];               // [kFrontLayer], [kBackLayer]
   std::vector<ImpactPoint> impacts;  // at most kMaxImpacts
   CrackTimingParams timing;
-  CrackStyle style;
+  CrackDrawParams drawing;
   CameraParams camera;
   FragmentParams fragments;
   ReleaseParams release;
   SimParams sim;
-  RenderSettings render;  // the light's shadowDarkness is 0.5 by default (shadows on)
+  RenderParams render;  // the light's shadowDarkness is 0.5 by default (shadows on)
   ShadowParams shadows;
   MotionBlurParams motionBlur;
   ViewMode view = ViewMode::Final;

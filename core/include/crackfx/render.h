@@ -58,20 +58,20 @@ struct LightParams {
 };
 
 // A thin ink line along the edges of side and back faces (front faces carry the drawn cracks).
-struct InkParams {
+struct OutlineParams {
   bool enabled = true;
   double width = 1.0;                       // canonical pixels, measured into each face
   float colour[3] = {0.02f, 0.02f, 0.02f};  // scene-linear
 };
 
-struct RenderSettings {
+struct RenderParams {
   LightParams light;
-  InkParams ink;
+  OutlineParams outline;
   int edgeSamples = 8;    // extra samples in pixels on a geometric or shadow edge: 0, 4, 8, 16
   int shadowSamples = 4;  // shadow rays per ground point: 1, 4 or 8 (1 when softness is 0)
 };
-RenderSettings defaultRenderSettings();
-Status validate(const RenderSettings& settings);
+RenderParams defaultRenderParams();
+Status validate(const RenderParams& settings);
 
 // What the caller prepares for one frame. Nothing is copied: everything pointed to must outlive
 // the FractureFrame built from it. Images are at image pixels = canonical pixels x scale, the
@@ -128,11 +128,11 @@ class FractureFrame;
 // Poses the fragments and builds the frame. Fails, naming the input, when something is missing
 // or not finite. Thread safe.
 Status prepareFractureFrame(const FractureScene& scene, const FramePoses& poses,
-                            const RenderSettings& settings,
+                            const RenderParams& settings,
                             std::shared_ptr<const FractureFrame>& frame);
 // The same without motion: FramePoses{poses}.
 Status prepareFractureFrame(const FractureScene& scene, const std::vector<Pose>& poses,
-                            const RenderSettings& settings,
+                            const RenderParams& settings,
                             std::shared_ptr<const FractureFrame>& frame);
 
 // Where one render writes: any subset of the outputs, all computed by one pass over the pixels
@@ -171,10 +171,10 @@ Status renderFractureFrame(const FractureFrame& frame, const PixelRect& window, 
 
 // Both steps at once, for a caller that renders a frame in one piece.
 Status renderFracture(const FractureScene& scene, const FramePoses& poses,
-                      const RenderSettings& settings, const PixelRect& window, double scale,
+                      const RenderParams& settings, const PixelRect& window, double scale,
                       int threads, const RenderTargets& targets);
 Status renderFracture(const FractureScene& scene, const std::vector<Pose>& poses,
-                      const RenderSettings& settings, const PixelRect& window, double scale,
+                      const RenderParams& settings, const PixelRect& window, double scale,
                       int threads, const ImageView& out);
 
 // Each fragment's rest pose: the intact object (for its computed shadow, see above).
