@@ -34,7 +34,7 @@ struct BenchScene {
 
   BenchScene() {
     poses.poses = render::scatteredPoses(shatter.fragments, 0.5, 3);
-    poses.later = render::scatteredPoses(shatter.fragments, 0.51, 3);
+    poses.motionEndPoses = render::scatteredPoses(shatter.fragments, 0.51, 3);
   }
   int triangles() const {
     int n = 0;
@@ -111,7 +111,7 @@ void BM_TraceCentres(benchmark::State& state) {
   const auto frame = prepared(shadows);
   for (auto _ : state) {
     render::CentreSamples centres;
-    render::traceCentres(frame->at, kWindow, 1.0, int(state.range(0)), shadows, centres);
+    render::traceCentres(frame->atFrameTime, kWindow, 1.0, int(state.range(0)), shadows, centres);
     benchmark::DoNotOptimize(centres.keys.get());
   }
 }
@@ -121,15 +121,15 @@ void BM_ShadeWindow(benchmark::State& state) {
   const bool shadows = state.range(1) != 0;
   const auto frame = prepared(shadows);
   render::CentreSamples centres;
-  render::traceCentres(frame->at, kWindow, 1.0, 1, shadows, centres);
+  render::traceCentres(frame->atFrameTime, kWindow, 1.0, 1, shadows, centres);
   int edges = 0, covered = 0, shadowed = 0, casting = 0, castingGround = 0, shadowedGround = 0;
   for (int y = 0; y < kHeight; ++y) {
     for (int x = 0; x < kWidth; ++x) {
       const int k = centres.key(x, y), b = centres.band(x, y);
       covered += k >= 0;
       shadowed += b > 0;
-      casting += (render::shadowRaysOf(frame->at, centres, k, x, y) != 0);
-      castingGround += k < 0 && (render::shadowRaysOf(frame->at, centres, k, x, y) != 0);
+      casting += (render::shadowRaysOf(frame->atFrameTime, centres, k, x, y) != 0);
+      castingGround += k < 0 && (render::shadowRaysOf(frame->atFrameTime, centres, k, x, y) != 0);
       shadowedGround += k < 0 && b > 0;
       edges += centres.key(x - 1, y) != k || centres.key(x + 1, y) != k ||
                centres.key(x, y - 1) != k || centres.key(x, y + 1) != k ||
@@ -139,7 +139,7 @@ void BM_ShadeWindow(benchmark::State& state) {
   }
   const render::Outputs outputs{scene().beautyOnly(), nullptr, 1.0};
   for (auto _ : state) {
-    render::shadeWindow(frame->at, centres, kWindow, 1.0, int(state.range(0)), outputs);
+    render::shadeWindow(frame->atFrameTime, centres, kWindow, 1.0, int(state.range(0)), outputs);
     benchmark::ClobberMemory();
   }
   state.counters["covered%"] = 100.0 * covered / (kWidth * kHeight);

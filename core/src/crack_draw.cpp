@@ -211,9 +211,9 @@ CrackStrokes strokeCracks(const CrackGraph& graph, const std::vector<CrackPath>&
 bool rasterizeStrokes(const CrackStrokes& s, const PixelRect& window, Image& coverage) {
   constexpr int kBin = 64;
   const auto floorDiv = [](int v) { return v >= 0 ? v / kBin : -((-v + kBin - 1) / kBin); };
-  const PixelRect wanted{floorDiv(window.x1), floorDiv(window.y1), floorDiv(window.x2 - 1) + 1,
-                         floorDiv(window.y2 - 1) + 1};
-  const PixelRect bins = wanted.intersect(s.binRange);
+  const PixelRect touched{floorDiv(window.x1), floorDiv(window.y1), floorDiv(window.x2 - 1) + 1,
+                          floorDiv(window.y2 - 1) + 1};
+  const PixelRect bins = touched.intersect(s.binRange);
   bool any = false;
   for (int by = bins.y1; by < bins.y2; ++by) {
     for (int bx = bins.x1; bx < bins.x2; ++bx) {

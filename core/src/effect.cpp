@@ -87,7 +87,7 @@ Status groundView(const scene::Scene& sc, const EffectParams& p, const Image& pl
 }
 
 // Everything one frame is drawn from.
-struct Frame {
+struct FrameContext {
   const scene::Scene* scene = nullptr;
   const scene::Cracks* cracks = nullptr;
   const EffectInputs* inputs = nullptr;
@@ -104,7 +104,7 @@ void fillWindow(const PixelRect& window, const ImageView& out, const float value
 }
 
 // The painted shadow matte in every channel (0 without a ShadowMatte or outside it).
-void paintedShadow(const Image& matte, const PixelRect& window, const ImageView& out) {
+void copyPaintedShadow(const Image& matte, const PixelRect& window, const ImageView& out) {
   for (int y = window.y1; y < window.y2; ++y) {
     for (int x = window.x1; x < window.x2; ++x) {
       const bool inside = x >= 0 && y >= 0 && x < matte.width && y < matte.height;
@@ -116,7 +116,7 @@ void paintedShadow(const Image& matte, const PixelRect& window, const ImageView&
 
 // The crack phase (everything before the first release): 2D, except the geometric outputs,
 // which come from the intact object so that they continue into the fracture phase.
-Status crackPhase(const Frame& f, const FrameOutputs& o) {
+Status crackPhase(const FrameContext& f, const FrameOutputs& o) {
   const scene::Scene& sc = *f.scene;
   const EffectParams& p = *f.params;
   const Image& plate = *f.inputs->source;
@@ -135,7 +135,7 @@ Status crackPhase(const Frame& f, const FrameOutputs& o) {
                             o[OutputPass::Fragments]);
   }
   if (o[OutputPass::Shadow].data != nullptr) {
-    paintedShadow(sc.layers->shadowMatte, f.window, o[OutputPass::Shadow]);
+    copyPaintedShadow(sc.layers->shadowMatte, f.window, o[OutputPass::Shadow]);
   }
   if (o[OutputPass::Motion].data != nullptr) {
     const float still[4] = {0, 0, 0, 1};
@@ -144,7 +144,7 @@ Status crackPhase(const Frame& f, const FrameOutputs& o) {
   return fracture::renderRestGeometry(sc, *f.inputs, p, f.window, f.threads, o);
 }
 
-Status finalFrame(const Frame& f, const FrameRequest& request, const FrameOutputs& o,
+Status finalFrame(const FrameContext& f, const FrameRequest& request, const FrameOutputs& o,
                   Diagnostics* diagnostics) {
   bool fractured = false;
   const fracture::FrameTime time{f.t, request.frameDuration};
@@ -157,7 +157,7 @@ Status finalFrame(const Frame& f, const FrameRequest& request, const FrameOutput
 }
 
 // The views other than Final are one image: drawn into the first view given, copied to the rest.
-Status artView(const Frame& f, const FrameOutputs& o) {
+Status artView(const FrameContext& f, const FrameOutputs& o) {
   const ImageView* first = nullptr;
   for (const ImageView& v : o.pass) {
     if (v.data != nullptr && first == nullptr) first = &v;
@@ -237,7 +237,7 @@ Status render(const EffectInputs& inputs, const EffectParams& params, const Fram
     const profile::Scope timer("crack timing");
     if (Status s = scene::computeCracks(*sc, params, cracks, diagnostics); !s) return s;
   }
-  const Frame frame{sc.get(), &cracks, &inputs, &params, request.time, window, threads};
+  const FrameContext frame{sc.get(), &cracks, &inputs, &params, request.time, window, threads};
   if (params.view != ViewMode::Final) return artView(frame, outputs);
   return finalFrame(frame, request, outputs, diagnostics);
 }

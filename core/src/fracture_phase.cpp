@@ -28,18 +28,19 @@ std::uint64_t fragmentsKey(const scene::Scene& sc, const EffectParams& p) {
 
 // The camera, textures and fragments of one scene and set-up, and the light of its painted
 // shadow: built once, shared by every frame.
-struct Rig {
+struct FractureModel {
   Camera camera;
   std::shared_ptr<const Layers> textures;
   std::vector<Fragment> fragments;
-  std::vector<Fragment> inkFragments;  // the same with black sides: the Crack Matte render's
-  shadow::PaintedLight painted;        // estimated when there is a ShadowMatte
+  std::vector<Fragment>
+      inkCoverageFragments;           // the same with black sides: the Crack Matte render's
+  shadow::PaintedLight paintedLight;  // estimated when there is a ShadowMatte
 };
 
-class RigCache {
+class FractureModelCache {
  public:
   Status acquire(const scene::Scene& sc, const EffectInputs& inputs, const EffectParams& p,
-                 int threads, std::shared_ptr<const Rig>& out) {
+                 int threads, std::shared_ptr<const FractureModel>& out) {
     std::shared_ptr<const Layers> textures;
     if (Status s = scene::acquireTextures(sc, inputs, threads, textures); !s) return s;
     const std::uint64_t key = fragmentsKey(sc, p);
@@ -63,14 +64,14 @@ class RigCache {
     }
     // One build per slot, even when several renders ask at once; a failure is not kept.
     std::lock_guard<std::mutex> build(slot->mutex);
-    if (!slot->rig) {
+    if (!slot->model) {
       const profile::Scope timer("camera, fragments");
-      auto rig = std::make_shared<Rig>();
-      rig->textures = textures;
-      if (Status s = buildRig(sc, *inputs.source, p, threads, *rig); !s) return s;
-      slot->rig = std::move(rig);
+      auto model = std::make_shared<FractureModel>();
+      model->textures = textures;
+      if (Status s = buildFractureModel(sc, *inputs.source, p, threads, *model); !s) return s;
+      slot->model = std::move(model);
     }
-    out = slot->rig;
+    out = slot->model;
     return Status::success();
   }
 
@@ -85,29 +86,29 @@ class RigCache {
     std::uint64_t key = 0;
     std::shared_ptr<const Layers> textures;
     std::mutex mutex;
-    std::shared_ptr<const Rig> rig;
+    std::shared_ptr<const FractureModel> model;
   };
 
   // The painted light depends on the camera (the key), the mattes (the scene's key) and the
   // plate and clean background (the textures, compared by identity).
-  static Status buildRig(const scene::Scene& sc, const Image& plate, const EffectParams& p,
-                         int threads, Rig& rig) {
+  static Status buildFractureModel(const scene::Scene& sc, const Image& plate,
+                                   const EffectParams& p, int threads, FractureModel& model) {
     if (Status s =
-            buildCamera(p.camera, sc.frameWidth, sc.frameHeight, sc.objectBounds, rig.camera);
+            buildCamera(p.camera, sc.frameWidth, sc.frameHeight, sc.objectBounds, model.camera);
         !s) {
       return s;
     }
-    const Image* textures[2] = {&rig.textures->texture[kFrontLayer],
-                                sc.layerCount > 1 ? &rig.textures->texture[kBackLayer] : nullptr};
-    if (Status s = buildFragments(sc.allCells(), rig.camera, p.fragments, textures, sc.scale,
-                                  rig.fragments, threads, rig.textures->textureWindow);
+    const Image* textures[2] = {&model.textures->texture[kFrontLayer],
+                                sc.layerCount > 1 ? &model.textures->texture[kBackLayer] : nullptr};
+    if (Status s = buildFragments(sc.allCells(), model.camera, p.fragments, textures, sc.scale,
+                                  model.fragments, threads, model.textures->textureWindow);
         !s) {
       return s;
     }
-    rig.inkFragments = rig.fragments;
-    for (Fragment& f : rig.inkFragments) std::fill(f.sideColour, f.sideColour + 3, 0.0f);
-    if (!rig.textures->shadowMatte.empty()) {
-      rig.painted = shadow::estimateLight(rig.camera, *rig.textures, plate);
+    model.inkCoverageFragments = model.fragments;
+    for (Fragment& f : model.inkCoverageFragments) std::fill(f.sideColour, f.sideColour + 3, 0.0f);
+    if (!model.textures->shadowMatte.empty()) {
+      model.paintedLight = shadow::estimateLight(model.camera, *model.textures, plate);
     }
     return Status::success();
   }
@@ -116,18 +117,19 @@ class RigCache {
   std::list<std::shared_ptr<Slot>> slots_;
 };
 
-RigCache& rigCache() {
-  static RigCache cache;
+FractureModelCache& fractureModels() {
+  static FractureModelCache cache;
   return cache;
 }
 
-Status releaseSchedule(const scene::Scene& sc, const scene::Cracks& cracks, const Rig& rig,
-                       const EffectParams& p, ReleaseSchedule& schedule) {
+Status releaseSchedule(const scene::Scene& sc, const scene::Cracks& cracks,
+                       const FractureModel& model, const EffectParams& p,
+                       ReleaseSchedule& schedule) {
   LayerCracks layerCracks[2];
   for (int l = 0; l < sc.layerCount; ++l) {
     layerCracks[l] = {&sc.layer[l].cells.graph, &cracks.timing[l]};
   }
-  return computeReleaseSchedule(rig.fragments, layerCracks, rig.camera, p.impacts, p.release,
+  return computeReleaseSchedule(model.fragments, layerCracks, model.camera, p.impacts, p.release,
                                 schedule);
 }
 
@@ -191,23 +193,23 @@ struct CrackedTexture {
 };
 
 const CrackedTexture& crackedTextureAt(const scene::Scene& sc, const scene::Cracks& cracks,
-                                       const EffectParams& p, const Rig& rig, int layer, double t,
-                                       int threads) {
+                                       const EffectParams& p, const FractureModel& model, int layer,
+                                       double t, int threads) {
   thread_local CrackedTexture kept[kLayerCount];
   CrackedTexture& c = kept[layer];
   // The ink at any time past the settling time is the ink at that time, bit for bit.
   const double inkTime = std::min(t, inkSettledAt(cracks.timing[layer], p.drawing));
   const std::uint64_t key = crackedTextureKey(sc, p, layer, inkTime);
-  if (c.key == key && !c.image.empty() && c.textures.lock() == rig.textures) return c;
+  if (c.key == key && !c.image.empty() && c.textures.lock() == model.textures) return c;
   c.key = 0;
-  scene::crackedTexture(sc, cracks, *rig.textures, p.drawing, layer, inkTime, threads, c.image);
-  c.textures = rig.textures;
+  scene::crackedTexture(sc, cracks, *model.textures, p.drawing, layer, inkTime, threads, c.image);
+  c.textures = model.textures;
   c.key = key;
   return c;
 }
 
-bool wanted(const FrameOutputs& o, OutputPass l) {
-  return o[l].data != nullptr;
+bool requested(const FrameOutputs& o, OutputPass pass) {
+  return o[pass].data != nullptr;
 }
 
 // How far the painted shadow has faded out (and the computed one in), 0..1.
@@ -218,11 +220,11 @@ float fadeAt(double sinceRelease, double fadeSeconds) {
 
 // The frame's render settings: the light from the painted shadow when asked and possible, the
 // shadows faded in by `fade`.
-RenderParams frameSettings(const Rig& rig, const EffectParams& p, float fade,
-                           Diagnostics* diagnostics) {
+RenderParams frameRenderParams(const FractureModel& model, const EffectParams& p, float fade,
+                               Diagnostics* diagnostics) {
   RenderParams s = p.render;
-  if (p.shadows.lightFromPaintedShadow && !rig.textures->shadowMatte.empty()) {
-    const shadow::PaintedLight& painted = rig.painted;
+  if (p.shadows.lightFromPaintedShadow && !model.textures->shadowMatte.empty()) {
+    const shadow::PaintedLight& painted = model.paintedLight;
     if (painted.hasDirection) {
       if (std::isfinite(painted.azimuthDegrees)) s.light.azimuthDegrees = painted.azimuthDegrees;
       s.light.elevationDegrees = painted.elevationDegrees;
@@ -235,10 +237,10 @@ RenderParams frameSettings(const Rig& rig, const EffectParams& p, float fade,
 }
 
 // A window-sized image and a view of it at the window's place.
-struct Scratch {
+struct WindowImage {
   Image image;
   ImageView view;
-  Scratch(const PixelRect& window, int channels)
+  WindowImage(const PixelRect& window, int channels)
       : image(std::max(1, window.width()), std::max(1, window.height()), channels) {
     view = ImageView::of(image);
     view.bounds = {window.x1, window.y1, window.x1 + image.width, window.y1 + image.height};
@@ -253,7 +255,7 @@ void forPixels(const PixelRect& window, Fn fn) {
 }
 
 // Depth output: R depth, G fragment id, B 0, A 1.
-void packDepth(const Scratch& depth, const Scratch& id, const PixelRect& window,
+void packDepth(const WindowImage& depth, const WindowImage& id, const PixelRect& window,
                const ImageView& out) {
   forPixels(window, [&](int x, int y) {
     float* o = out.at(x, y);
@@ -265,7 +267,7 @@ void packDepth(const Scratch& depth, const Scratch& id, const PixelRect& window,
 }
 
 // Motion output: R, G canonical pixels per frame, B 0, A 1.
-void packMotion(const Scratch& motion, const PixelRect& window, const ImageView& out) {
+void packMotion(const WindowImage& motion, const PixelRect& window, const ImageView& out) {
   forPixels(window, [&](int x, int y) {
     const float* m = motion.view.at(x, y);
     float* o = out.at(x, y);
@@ -289,7 +291,7 @@ void fadeShadow(const Image& painted, float fade, const PixelRect& window, const
 }
 
 // Crack Matte output: the coverage render's R in every channel.
-void spreadRed(const PixelRect& window, const ImageView& out) {
+void copyRedToAllChannels(const PixelRect& window, const ImageView& out) {
   forPixels(window, [&](int x, int y) {
     float* o = out.at(x, y);
     std::fill(o + 1, o + 4, o[0]);
@@ -301,7 +303,8 @@ Status framePoses(SimTimeline& timeline, const EffectParams& p, const FrameTime&
                   bool blurred, FramePoses& out, Diagnostics* diagnostics) {
   if (Status s = timeline.posesAt(time.t, out.poses, diagnostics); !s) return s;
   if (motion) {
-    if (Status s = timeline.posesAt(time.t + time.frameDuration, out.later, nullptr); !s) return s;
+    if (Status s = timeline.posesAt(time.t + time.frameDuration, out.motionEndPoses, nullptr); !s)
+      return s;
     out.motionFrames = 1.0;
   }
   if (!blurred) return Status::success();
@@ -319,8 +322,8 @@ Status framePoses(SimTimeline& timeline, const EffectParams& p, const FrameTime&
 
 // Everything one fracture frame renders from, besides its targets.
 struct FrameSetup {
-  const Rig* rig = nullptr;
-  const Image* plate = nullptr;  // the Source the rig's layers were built from
+  const FractureModel* model = nullptr;
+  const Image* plate = nullptr;  // the Source the model's layers were built from
   FramePoses poses;
   RenderParams settings;
   float fade = 1.0f;
@@ -348,26 +351,26 @@ void setBackgrounds(const Layers& l, const Image& plate, bool painted, FractureS
   }
 }
 
-Status renderMain(const scene::Scene& sc, const scene::Cracks& cracks, const EffectParams& p,
-                  const FrameSetup& f, double t, const PixelRect& window, int threads,
-                  const FrameOutputs& outputs) {
-  const Rig& rig = *f.rig;
-  const bool depth = wanted(outputs, OutputPass::Depth);
-  const bool motion = wanted(outputs, OutputPass::Motion);
+Status renderAllButCrackMatte(const scene::Scene& sc, const scene::Cracks& cracks,
+                              const EffectParams& p, const FrameSetup& f, double t,
+                              const PixelRect& window, int threads, const FrameOutputs& outputs) {
+  const FractureModel& model = *f.model;
+  const bool depth = requested(outputs, OutputPass::Depth);
+  const bool motion = requested(outputs, OutputPass::Motion);
   RenderTargets targets;
   targets.beauty = outputs[OutputPass::Beauty];
   targets.fragments = outputs[OutputPass::Fragments];
   targets.shadow = outputs[OutputPass::Shadow];
   targets.idColour = outputs[OutputPass::FragmentId];
-  std::unique_ptr<Scratch> depthImage, idImage, motionImage;
+  std::unique_ptr<WindowImage> depthImage, idImage, motionImage;
   if (depth) {
-    depthImage = std::make_unique<Scratch>(window, 1);
-    idImage = std::make_unique<Scratch>(window, 1);
+    depthImage = std::make_unique<WindowImage>(window, 1);
+    idImage = std::make_unique<WindowImage>(window, 1);
     targets.depth = depthImage->view;
     targets.id = idImage->view;
   }
   if (motion) {
-    motionImage = std::make_unique<Scratch>(window, 2);
+    motionImage = std::make_unique<WindowImage>(window, 2);
     targets.motion = motionImage->view;
   }
   if (!targets.beauty.data && !targets.fragments.data && !targets.shadow.data &&
@@ -375,21 +378,21 @@ Status renderMain(const scene::Scene& sc, const scene::Cracks& cracks, const Eff
     return Status::success();
   }
   FractureScene frame;
-  frame.camera = &rig.camera;
-  frame.fragments = &rig.fragments;
-  setBackgrounds(*rig.textures, *f.plate, true, frame);
+  frame.camera = &model.camera;
+  frame.fragments = &model.fragments;
+  setBackgrounds(*model.textures, *f.plate, true, frame);
   if (frame.paintedBackground != nullptr) frame.backgroundFade = f.fade;
   // Only Beauty and Fragments show the textures' colours; the other outputs see their alpha,
   // which the ink leaves as it is.
   const bool colours = targets.beauty.data != nullptr || targets.fragments.data != nullptr;
   for (int l = 0; l < sc.layerCount; ++l) {
     // The texture, or the same window of it with its cracks.
-    frame.texture[l] = &rig.textures->texture[l];
-    frame.textureOrigin[l][0] = rig.textures->textureWindow[l].x1;
-    frame.textureOrigin[l][1] = rig.textures->textureWindow[l].y1;
+    frame.texture[l] = &model.textures->texture[l];
+    frame.textureOrigin[l][0] = model.textures->textureWindow[l].x1;
+    frame.textureOrigin[l][1] = model.textures->textureWindow[l].y1;
     if (!colours) continue;
     const profile::Scope timer("cracked texture");
-    frame.texture[l] = &crackedTextureAt(sc, cracks, p, rig, l, t, threads).image;
+    frame.texture[l] = &crackedTextureAt(sc, cracks, p, model, l, t, threads).image;
   }
   {
     const profile::Scope timer("render fracture");
@@ -411,15 +414,15 @@ Status renderMain(const scene::Scene& sc, const scene::Cracks& cracks, const Eff
 Status renderCrackMatte(const scene::Scene& sc, const scene::Cracks& cracks, const EffectParams& p,
                         const FrameSetup& f, double t, const PixelRect& window, int threads,
                         const ImageView& out) {
-  const Rig& rig = *f.rig;
+  const FractureModel& model = *f.model;
   FractureScene frame;
-  frame.camera = &rig.camera;
-  frame.fragments = &rig.inkFragments;
-  setBackgrounds(*rig.textures, *f.plate, false, frame);
+  frame.camera = &model.camera;
+  frame.fragments = &model.inkCoverageFragments;
+  setBackgrounds(*model.textures, *f.plate, false, frame);
   for (int l = 0; l < sc.layerCount; ++l) {
     Image& texture = coverageBuffer(l);
     const PixelRect covered =
-        scene::crackCoverageTexture(sc, cracks, *rig.textures, p.drawing, l, t, threads, texture);
+        scene::crackCoverageTexture(sc, cracks, *model.textures, p.drawing, l, t, threads, texture);
     frame.texture[l] = &texture;
     frame.textureOrigin[l][0] = covered.x1;
     frame.textureOrigin[l][1] = covered.y1;
@@ -435,7 +438,7 @@ Status renderCrackMatte(const scene::Scene& sc, const scene::Cracks& cracks, con
   if (Status s = renderFracture(frame, poses, settings, window, sc.scale, threads, targets); !s) {
     return s;
   }
-  spreadRed(window, out);
+  copyRedToAllChannels(window, out);
   return Status::success();
 }
 
@@ -448,38 +451,39 @@ Status renderFinal(const scene::Scene& sc, const scene::Cracks& cracks, const Ef
   *rendered = false;
   const double t = time.t;
   if (!(t >= releaseLowerBound(sc, cracks, params))) return Status::success();
-  std::shared_ptr<const Rig> rig;
-  if (Status s = rigCache().acquire(sc, inputs, params, threads, rig); !s) return s;
+  std::shared_ptr<const FractureModel> model;
+  if (Status s = fractureModels().acquire(sc, inputs, params, threads, model); !s) return s;
   ReleaseSchedule schedule;
   {
     const profile::Scope timer("release schedule");
-    if (Status s = releaseSchedule(sc, cracks, *rig, params, schedule); !s) return s;
+    if (Status s = releaseSchedule(sc, cracks, *model, params, schedule); !s) return s;
   }
   const double first = earliest(schedule);
   if (!(t >= first)) return Status::success();
 
   std::unique_ptr<profile::Scope> simTimer =
       std::make_unique<profile::Scope>("simulation or cache");
-  std::shared_ptr<SimTimeline> timeline =
-      acquireTimeline(rig->fragments, schedule, params.sim, SimCacheOptions{params.cacheDirectory});
+  std::shared_ptr<SimTimeline> timeline = acquireTimeline(model->fragments, schedule, params.sim,
+                                                          SimCacheOptions{params.cacheDirectory});
   FrameSetup setup;
-  setup.rig = rig.get();
+  setup.model = model.get();
   setup.plate = inputs.source;
   setup.fade = fadeAt(t - first, params.shadows.fadeSeconds);
-  setup.settings = frameSettings(*rig, params, setup.fade, diagnostics);
+  setup.settings = frameRenderParams(*model, params, setup.fade, diagnostics);
   const bool blurred =
       params.motionBlur.shutterDegrees > 0 &&
-      (wanted(outputs, OutputPass::Beauty) || wanted(outputs, OutputPass::Fragments) ||
-       wanted(outputs, OutputPass::Shadow) || wanted(outputs, OutputPass::FragmentId) ||
-       wanted(outputs, OutputPass::CrackMatte));
-  if (Status s = framePoses(*timeline, params, time, wanted(outputs, OutputPass::Motion), blurred,
-                            setup.poses, diagnostics);
+      (requested(outputs, OutputPass::Beauty) || requested(outputs, OutputPass::Fragments) ||
+       requested(outputs, OutputPass::Shadow) || requested(outputs, OutputPass::FragmentId) ||
+       requested(outputs, OutputPass::CrackMatte));
+  if (Status s = framePoses(*timeline, params, time, requested(outputs, OutputPass::Motion),
+                            blurred, setup.poses, diagnostics);
       !s) {
     return s;
   }
   simTimer.reset();
-  if (Status s = renderMain(sc, cracks, params, setup, t, window, threads, outputs); !s) return s;
-  if (wanted(outputs, OutputPass::CrackMatte)) {
+  if (Status s = renderAllButCrackMatte(sc, cracks, params, setup, t, window, threads, outputs); !s)
+    return s;
+  if (requested(outputs, OutputPass::CrackMatte)) {
     if (Status s = renderCrackMatte(sc, cracks, params, setup, t, window, threads,
                                     outputs[OutputPass::CrackMatte]);
         !s) {
@@ -493,25 +497,25 @@ Status renderFinal(const scene::Scene& sc, const scene::Cracks& cracks, const Ef
 Status renderRestGeometry(const scene::Scene& sc, const EffectInputs& inputs,
                           const EffectParams& params, const PixelRect& window, int threads,
                           const FrameOutputs& outputs) {
-  if (!wanted(outputs, OutputPass::FragmentId) && !wanted(outputs, OutputPass::Depth)) {
+  if (!requested(outputs, OutputPass::FragmentId) && !requested(outputs, OutputPass::Depth)) {
     return Status::success();
   }
-  std::shared_ptr<const Rig> rig;
-  if (Status s = rigCache().acquire(sc, inputs, params, threads, rig); !s) return s;
+  std::shared_ptr<const FractureModel> model;
+  if (Status s = fractureModels().acquire(sc, inputs, params, threads, model); !s) return s;
   FrameSetup setup;
-  setup.rig = rig.get();
+  setup.model = model.get();
   setup.plate = inputs.source;
-  setup.poses.poses = restPoses(rig->fragments);
+  setup.poses.poses = restPoses(model->fragments);
   setup.settings = params.render;
   setup.settings.light.shadowDarkness = 0.0;  // geometric outputs trace no shadows
   FrameOutputs geometry;
   geometry[OutputPass::FragmentId] = outputs[OutputPass::FragmentId];
   geometry[OutputPass::Depth] = outputs[OutputPass::Depth];
-  return renderMain(sc, scene::Cracks(), params, setup, 0.0, window, threads, geometry);
+  return renderAllButCrackMatte(sc, scene::Cracks(), params, setup, 0.0, window, threads, geometry);
 }
 
 void purge() {
-  rigCache().purge();
+  fractureModels().purge();
 }
 
 }  // namespace crackfx::fracture

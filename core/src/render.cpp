@@ -77,7 +77,7 @@ Status checkTargets(const FractureFrame& frame, const PixelRect& window, const R
   if (t.motion.data != nullptr && frame.motion.empty()) {
     return Status::error(
         "fracture render: the Motion output needs the poses a moment later: prepare the frame "
-        "with FramePoses::later");
+        "with FramePoses::motionEndPoses");
   }
   return {};
 }
@@ -109,13 +109,13 @@ ImageView* targetList(RenderTargets& t, int i) {
 }
 
 // Window-sized images like the averaged targets, for the second and later shutter samples.
-struct Scratch {
+struct ShutterSampleTargets {
   Image images[4];
   RenderTargets targets;
 
-  Scratch(RenderTargets wanted, const PixelRect& window) {
+  ShutterSampleTargets(RenderTargets like, const PixelRect& window) {
     for (int i = 0; i < 4; ++i) {
-      const ImageView* v = targetList(wanted, i);
+      const ImageView* v = targetList(like, i);
       if (v->data == nullptr) continue;
       images[i] = Image(window.width(), window.height(), v->channels);
       ImageView view = ImageView::of(images[i]);
@@ -138,12 +138,12 @@ Status renderBlurred(const FractureFrame& frame, const PixelRect& window, double
   const int n = int(frame.shutter.size());
   renderPoseSet(*frame.shutter[0], window, scale, threads, {mean, nullptr, 1.0});
   if (n > 1) {
-    Scratch scratch(mean, window);
+    ShutterSampleTargets sample(mean, window);
     for (int s = 1; s < n; ++s) {
-      renderPoseSet(*frame.shutter[s], window, scale, threads, {scratch.targets, nullptr, 1.0});
+      renderPoseSet(*frame.shutter[s], window, scale, threads, {sample.targets, nullptr, 1.0});
       for (int i = 0; i < 4; ++i) {
         const ImageView* sum = targetList(mean, i);
-        const ImageView* add = targetList(scratch.targets, i);
+        const ImageView* add = targetList(sample.targets, i);
         if (sum->data == nullptr) continue;
         forEachValue(*sum, window, [&](float* v, int channels, int x, int y) {
           const float* a = add->at(x, y);
@@ -162,7 +162,8 @@ Status renderBlurred(const FractureFrame& frame, const PixelRect& window, double
   const RenderTargets instant = instantTargets(targets);
   if (instant.id.data != nullptr || instant.depth.data != nullptr ||
       instant.motion.data != nullptr) {
-    renderPoseSet(frame.at, window, scale, threads, {instant, &frame.motion, frame.motionFrames});
+    renderPoseSet(frame.atFrameTime, window, scale, threads,
+                  {instant, &frame.motion, frame.motionFrames});
   }
   return Status::success();
 }
@@ -175,10 +176,11 @@ Status renderFractureFrame(const FractureFrame& frame, const PixelRect& window, 
     return Status::error("fracture render: the render scale must be above 0 (at most 64)");
   }
   if (Status s = checkTargets(frame, window, targets); !s) return s;
-  if (Status s = checkImages(frame.at, scale); !s) return s;
+  if (Status s = checkImages(frame.atFrameTime, scale); !s) return s;
   if (window.empty()) return Status::success();
   if (!frame.shutter.empty()) return renderBlurred(frame, window, scale, threads, targets);
-  renderPoseSet(frame.at, window, scale, threads, {targets, &frame.motion, frame.motionFrames});
+  renderPoseSet(frame.atFrameTime, window, scale, threads,
+                {targets, &frame.motion, frame.motionFrames});
   return Status::success();
 }
 

@@ -173,10 +173,10 @@ Status validatePoses(const std::vector<Fragment>& fragments, const std::vector<P
 Status validateFramePoses(const FractureScene& scene, const FramePoses& poses) {
   const auto& fragments = *scene.fragments;
   if (Status s = validatePoses(fragments, poses.poses, "poses"); !s) return s;
-  if (!poses.later.empty()) {
-    if (Status s = validatePoses(fragments, poses.later, "later poses"); !s) return s;
+  if (!poses.motionEndPoses.empty()) {
+    if (Status s = validatePoses(fragments, poses.motionEndPoses, "motion end poses"); !s) return s;
     if (!std::isfinite(poses.motionFrames) || poses.motionFrames == 0.0) {
-      return Status::error("fracture render: the later poses are " +
+      return Status::error("fracture render: the motion end poses are " +
                            numberText(poses.motionFrames) +
                            " frames on: give them a time other than the frame's own");
     }
@@ -487,11 +487,12 @@ Status buildPosedScene(const FractureScene& input, const std::vector<Pose>& pose
 }
 
 std::vector<render::FragmentMotion> fragmentMotion(const std::vector<Pose>& poses,
-                                                   const std::vector<Pose>& later) {
+                                                   const std::vector<Pose>& motionEnd) {
   std::vector<render::FragmentMotion> motion;
-  for (std::size_t i = 0; i < later.size(); ++i) {
-    const Quat now = normalized(poses[i].rotation), next = normalized(later[i].rotation);
-    motion.push_back({multiply(next, conjugate(now)), poses[i].translation, later[i].translation});
+  for (std::size_t i = 0; i < motionEnd.size(); ++i) {
+    const Quat now = normalized(poses[i].rotation), next = normalized(motionEnd[i].rotation);
+    motion.push_back(
+        {multiply(next, conjugate(now)), poses[i].translation, motionEnd[i].translation});
   }
   return motion;
 }
@@ -505,12 +506,12 @@ Status prepareFractureFrame(const FractureScene& scene, const FramePoses& poses,
   if (Status s = validateScene(scene); !s) return s;
   if (Status s = validateFramePoses(scene, poses); !s) return s;
   auto frame = std::make_shared<FractureFrame>();
-  if (Status s = buildPosedScene(scene, poses.poses, settings, frame->at); !s) return s;
+  if (Status s = buildPosedScene(scene, poses.poses, settings, frame->atFrameTime); !s) return s;
   for (const std::vector<Pose>& set : poses.shutter) {
     frame->shutter.push_back(std::make_unique<PosedScene>());
     if (Status s = buildPosedScene(scene, set, settings, *frame->shutter.back()); !s) return s;
   }
-  frame->motion = fragmentMotion(poses.poses, poses.later);
+  frame->motion = fragmentMotion(poses.poses, poses.motionEndPoses);
   frame->motionFrames = poses.motionFrames;
   out = std::move(frame);
   return Status::success();

@@ -103,8 +103,8 @@ struct PosedScene {
   Bvh shadowBvh;  // every triangle, edge-on ones too (light crosses a slab at rest sideways)
 };
 
-// How a fragment moves between FramePoses::poses and FramePoses::later: a point p of its posed
-// surface is at rotate(rotation, p - from) + to after FractureFrame::motionFrames frames.
+// How a fragment moves between FramePoses::poses and FramePoses::motionEndPoses: a point p of its
+// posed surface is at rotate(rotation, p - from) + to after FractureFrame::motionFrames frames.
 struct FragmentMotion {
   Quat rotation;
   Vec3 from, to;
@@ -114,7 +114,7 @@ struct FragmentMotion {
 
 class FractureFrame {
  public:
-  render::PosedScene at;                                     // FramePoses::poses
+  render::PosedScene atFrameTime;                            // FramePoses::poses
   std::vector<std::unique_ptr<render::PosedScene>> shutter;  // FramePoses::shutter, in order
   std::vector<render::FragmentMotion> motion;  // per fragment; empty without later poses
   double motionFrames = 1.0;

@@ -253,11 +253,12 @@ TEST(Render, EdgeOnSidesAreNotTraced) {
   std::shared_ptr<const FractureFrame> frame;
   ASSERT_TRUE(
       prepareFractureFrame(scene.view(), restPoses(scene.fragments), scene.settings, frame).ok());
-  EXPECT_EQ(frame->at.triangleGroup.size(), f.triangles.size() - 12);  // 6 sides, 2 triangles each
+  EXPECT_EQ(frame->atFrameTime.triangleGroup.size(),
+            f.triangles.size() - 12);  // 6 sides, 2 triangles each
   std::vector<Pose> turned = restPoses(scene.fragments);
   turned[0].rotation = {std::cos(0.2), std::sin(0.2), 0, 0};
   ASSERT_TRUE(prepareFractureFrame(scene.view(), turned, scene.settings, frame).ok());
-  EXPECT_EQ(frame->at.triangleGroup.size(), f.triangles.size());
+  EXPECT_EQ(frame->atFrameTime.triangleGroup.size(), f.triangles.size());
 }
 
 // Ink runs along a piece's corners, not between the many short sides of a traced curve: a
@@ -273,7 +274,7 @@ TEST(Render, SidesAreOutlinedAtCornersNotAlongCurves) {
     std::shared_ptr<const FractureFrame> frame;
     EXPECT_TRUE(
         prepareFractureFrame(scene.view(), restPoses(scene.fragments), scene.settings, frame).ok());
-    return frame ? frame->at.edges.size() : std::size_t(0);
+    return frame ? frame->atFrameTime.edges.size() : std::size_t(0);
   };
   // The back face's rim, plus each side quad's front and back edges and, at corners, its two
   // edges along the camera rays.

@@ -57,7 +57,7 @@ struct Fixture {
       }
     }
     poses.poses = render::scatteredPoses(shatter.fragments, 0.6, 9);
-    poses.later = render::scatteredPoses(shatter.fragments, 0.62, 9);
+    poses.motionEndPoses = render::scatteredPoses(shatter.fragments, 0.62, 9);
   }
   void render(const FramePoses& p, const RenderTargets& t, int threads = 2) const {
     const Status s = renderFracture(shatter.view(), p, settings, {0, 0, kW, kH}, 1.0, threads, t);
@@ -193,8 +193,8 @@ struct MovingBox {
     fragments.push_back(render::makeBox({0.3, 0.3, 0.3}, 7, 0));
     fragments[0].rest.translation = {0, 1, -4};
     poses.poses = restPoses(fragments);
-    poses.later = poses.poses;
-    poses.later[0].translation.x += 0.1;
+    poses.motionEndPoses = poses.poses;
+    poses.motionEndPoses[0].translation.x += 0.1;
     poses.motionFrames = 2.0;
   }
   Outputs render() const {
@@ -284,12 +284,12 @@ TEST(RenderOutputs, BadTargetsAndPosesFailWithAMessage) {
   Image motion(kW, kH, 2);
   t = {};
   t.motion = ImageView::of(motion);
-  FramePoses noLater = box.poses;
-  noLater.later.clear();
-  EXPECT_NE(message(noLater, t).find("FramePoses::later"), std::string::npos);
+  FramePoses noMotionEnd = box.poses;
+  noMotionEnd.motionEndPoses.clear();
+  EXPECT_NE(message(noMotionEnd, t).find("FramePoses::motionEndPoses"), std::string::npos);
   FramePoses p = box.poses;
-  p.later.push_back(p.later[0]);
-  EXPECT_NE(message(p, t).find("2 later poses for 1 fragments"), std::string::npos);
+  p.motionEndPoses.push_back(p.motionEndPoses[0]);
+  EXPECT_NE(message(p, t).find("2 motion end poses for 1 fragments"), std::string::npos);
   p = box.poses;
   p.motionFrames = 0.0;
   EXPECT_NE(message(p, t).find("frames on"), std::string::npos);
@@ -297,8 +297,8 @@ TEST(RenderOutputs, BadTargetsAndPosesFailWithAMessage) {
   p.shutter = {p.poses, {}};
   EXPECT_NE(message(p, t).find("motion blur sample 2"), std::string::npos);
   p = box.poses;
-  p.later[0].translation.z = std::numeric_limits<double>::quiet_NaN();
-  EXPECT_NE(message(p, t).find("fragment 7 has later poses that are not numbers"),
+  p.motionEndPoses[0].translation.z = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_NE(message(p, t).find("fragment 7 has motion end poses that are not numbers"),
             std::string::npos);
 }
 

@@ -111,9 +111,9 @@ struct FramePoses {
   // At the frame's time: rendered when there is no motion blur; the Depth, Id and Motion
   // outputs always come from these.
   std::vector<Pose> poses;
-  // For the Motion output: the poses `motionFrames` frames later (negative: earlier), e.g. the
-  // simulation one frame on. Empty: no Motion output.
-  std::vector<Pose> later;
+  // For the Motion output: the poses at the other end of the motion, `motionFrames` frames on
+  // (negative: earlier), e.g. the simulation one frame on. Empty: no Motion output.
+  std::vector<Pose> motionEndPoses;
   double motionFrames = 1.0;
   // Motion blur: pose sets at times inside the shutter (the caller samples the simulation).
   // When given, the Beauty, Fragments, Shadow and IdColour outputs are the plain mean of the
@@ -155,14 +155,16 @@ struct RenderTargets {
                         //    in a float), -1 where it sees no fragment
   ImageView depth;      // 1: metres along the view axis of the front-most sample (the virtual
                         //    ground below the horizon), +infinity for the sky; never blended
-  ImageView motion;     // 2: screen velocity of the front-most sample's point, canonical pixels
-                        //    per frame (x right, y up), from FramePoses::later; 0 off fragments
+  ImageView
+      motion;  // 2: screen velocity of the front-most sample's point, canonical pixels
+               //    per frame (x right, y up), from FramePoses::motionEndPoses; 0 off fragments
 };
 
 // Renders `window` (image pixels) into the targets. `scale`: image pixels per canonical pixel
 // (the OFX render scale). Uses at most `threads` threads. Thread safe: concurrent calls on one
 // frame are fine (e.g. one per tile). Fails when a target does not cover the window or has the
-// wrong channel count, or the Motion output is asked of a frame prepared without later poses.
+// wrong channel count, or the Motion output is asked of a frame prepared without motion end
+// poses.
 Status renderFractureFrame(const FractureFrame& frame, const PixelRect& window, double scale,
                            int threads, const RenderTargets& targets);
 // The Beauty output alone into `out` (4 channels).
