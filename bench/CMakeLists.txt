@@ -1,9 +1,7 @@
-# Benchmarks (Google Benchmark): one program per bench_*.cpp. Speed is measured here, never in
+# Benchmarks (Google Benchmark): one program per benchmark file. Speed is measured here, never in
 # unit tests; compare ratios within one run, the machine is noisy.
-file(GLOB CRACKFX_BENCHES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bench_*.cpp)
-foreach(bench_source ${CRACKFX_BENCHES})
-  get_filename_component(bench_name ${bench_source} NAME_WE)
-  add_executable(${bench_name} ${bench_source})
+foreach(bench_name bench_crack_model bench_effect bench_render bench_simulation)
+  add_executable(${bench_name} ${bench_name}.cpp)
   target_link_libraries(${bench_name} PRIVATE crackfx::core benchmark::benchmark_main)
   target_include_directories(${bench_name} PRIVATE ${PROJECT_SOURCE_DIR}/core/src)
   crackfx_target_options(${bench_name})

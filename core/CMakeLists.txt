@@ -2,11 +2,9 @@
 # Heavy headers stay inside: CGAL code lives in src/cgal/ (its own target, linked PRIVATE, so
 # -frounding-math does not spread); Embree and Bullet are PRIVATE dependencies.
 
-file(GLOB CRACKFX_CGAL_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/cgal/*.cpp)
-file(GLOB CRACKFX_CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
-list(REMOVE_ITEM CRACKFX_CORE_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/src/cgal_anchor.cpp)
-
-add_library(crackfx_geometry STATIC ${CRACKFX_CGAL_SOURCES} src/cgal_anchor.cpp)
+add_library(crackfx_geometry STATIC
+  src/cgal/voronoi_arrangement.cpp
+  src/cgal_anchor.cpp)
 target_include_directories(crackfx_geometry PUBLIC include PRIVATE src)
 target_link_libraries(crackfx_geometry PRIVATE CGAL::CGAL)
 crackfx_target_options(crackfx_geometry)
@@ -15,7 +13,46 @@ if(CRACKFX_SANITIZE)
   target_compile_options(crackfx_geometry PRIVATE -fno-sanitize=vptr)
 endif()
 
-add_library(crackfx_core STATIC ${CRACKFX_CORE_SOURCES})
+add_library(crackfx_core STATIC
+  src/camera.cpp
+  src/camera_solve.cpp
+  src/cells.cpp
+  src/contours.cpp
+  src/crack_draw.cpp
+  src/crack_timing.cpp
+  src/effect.cpp
+  src/fracture_phase.cpp
+  src/fragments.cpp
+  src/geometry.cpp
+  src/ground_view.cpp
+  src/image.cpp
+  src/layers.cpp
+  src/painted_shadow.cpp
+  src/parallel.cpp
+  src/pose.cpp
+  src/profile.cpp
+  src/push_pull.cpp
+  src/raster.cpp
+  src/release.cpp
+  src/release_cracks.cpp
+  src/render.cpp
+  src/render_bvh.cpp
+  src/render_frame.cpp
+  src/render_pixels.cpp
+  src/render_shade.cpp
+  src/render_shadow.cpp
+  src/render_test_scene.cpp
+  src/render_trace.cpp
+  src/row_fill.cpp
+  src/scene.cpp
+  src/sim_cache.cpp
+  src/sim_ground.cpp
+  src/sim_shapes.cpp
+  src/sim_world.cpp
+  src/simulation.cpp
+  src/sites.cpp
+  src/triangulate.cpp
+  src/views.cpp)
 add_library(crackfx::core ALIAS crackfx_core)
 target_include_directories(crackfx_core PUBLIC include PRIVATE src)
 target_link_libraries(crackfx_core

@@ -20,9 +20,19 @@ set(CRACKFX_BUNDLE_ARCH ${CRACKFX_BUNDLE_ARCH} PARENT_SCOPE)
 set(CRACKFX_PLUGIN_ID ${CRACKFX_PLUGIN_ID} PARENT_SCOPE)
 
 # Everything but the exported entry points, as a static library the unit tests link too.
-file(GLOB CRACKFX_PLUGIN_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
-list(REMOVE_ITEM CRACKFX_PLUGIN_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/src/entry.cpp)
-add_library(crackfx_plugin_glue STATIC ${CRACKFX_PLUGIN_SOURCES})
+add_library(crackfx_plugin_glue STATIC
+  src/actions.cpp
+  src/clips.cpp
+  src/describe.cpp
+  src/image_copy.cpp
+  src/instance.cpp
+  src/messages.cpp
+  src/output_cache.cpp
+  src/param_table.cpp
+  src/params_ofx.cpp
+  src/properties.cpp
+  src/render.cpp
+  src/suites.cpp)
 add_library(crackfx::plugin_glue ALIAS crackfx_plugin_glue)
 target_include_directories(crackfx_plugin_glue PUBLIC src)
 target_link_libraries(crackfx_plugin_glue PUBLIC crackfx::core crackfx::openfx)

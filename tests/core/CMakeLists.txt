@@ -1,9 +1,35 @@
-# Unit tests of crackfx::core: one executable per test_*.cpp file, so each stage builds and runs
-# on its own (cmake --build build --target test_cells).
-file(GLOB CRACKFX_CORE_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
-foreach(test_source ${CRACKFX_CORE_TESTS})
-  get_filename_component(test_name ${test_source} NAME_WE)
-  add_executable(${test_name} ${test_source})
+# Unit tests of crackfx::core: one executable per test file, so each stage builds and runs on its
+# own (cmake --build build --target test_cells).
+set(CRACKFX_CORE_TESTS
+  test_camera
+  test_camera_model
+  test_cells
+  test_contours
+  test_crack_draw
+  test_crack_timing
+  test_effect
+  test_effect_fracture
+  test_effect_outputs
+  test_effect_shadows
+  test_fragments
+  test_image
+  test_layers
+  test_painted_shadow
+  test_release
+  test_render
+  test_render_builders
+  test_render_determinism
+  test_render_isa
+  test_render_outputs
+  test_render_shadows
+  test_row_fill
+  test_sim_cache
+  test_sim_shapes
+  test_simulation
+  test_sites
+  test_views)
+foreach(test_name ${CRACKFX_CORE_TESTS})
+  add_executable(${test_name} ${test_name}.cpp)
   target_link_libraries(${test_name} PRIVATE crackfx::core GTest::gtest_main GTest::gmock)
   target_include_directories(${test_name} PRIVATE ${PROJECT_SOURCE_DIR}/core/src)
   crackfx_target_options(${test_name})
