@@ -12,11 +12,11 @@
 
 namespace crackfx {
 
-RenderSettings defaultRenderSettings() {
-  return RenderSettings{};
+RenderParams defaultRenderParams() {
+  return RenderParams{};
 }
 
-Status validate(const RenderSettings& s) {
+Status validate(const RenderParams& s) {
   const LightParams& l = s.light;
   if (!std::isfinite(l.azimuthDegrees)) {
     return Status::error("Light Azimuth is not a number: set it in degrees (0 = from the camera)");
@@ -52,12 +52,12 @@ Status validate(const RenderSettings& s) {
     return Status::error("Shadow Bands is " + numberText(l.shadowBands) +
                          ": set it between 1 (one flat tone) and 8");
   }
-  if (!(s.ink.width >= 0.0 && s.ink.width <= 50.0)) {
-    return Status::error("Ink Width is " + numberText(s.ink.width) +
+  if (!(s.outline.width >= 0.0 && s.outline.width <= 50.0)) {
+    return Status::error("Outline Width is " + numberText(s.outline.width) +
                          " pixels: set it between 0 (no ink) and 50");
   }
-  for (float c : s.ink.colour) {
-    if (!std::isfinite(c)) return Status::error("Ink Colour is not a number: pick a colour");
+  for (float c : s.outline.colour) {
+    if (!std::isfinite(c)) return Status::error("Outline Colour is not a number: pick a colour");
   }
   if (s.edgeSamples != 0 && s.edgeSamples != 4 && s.edgeSamples != 8 && s.edgeSamples != 16) {
     return Status::error("Edge Samples is " + numberText(s.edgeSamples) + ": use 0, 4, 8 or 16");
@@ -173,10 +173,10 @@ Status validatePoses(const std::vector<Fragment>& fragments, const std::vector<P
 Status validateFramePoses(const FractureScene& scene, const FramePoses& poses) {
   const auto& fragments = *scene.fragments;
   if (Status s = validatePoses(fragments, poses.poses, "poses"); !s) return s;
-  if (!poses.later.empty()) {
-    if (Status s = validatePoses(fragments, poses.later, "later poses"); !s) return s;
+  if (!poses.motionEndPoses.empty()) {
+    if (Status s = validatePoses(fragments, poses.motionEndPoses, "motion end poses"); !s) return s;
     if (!std::isfinite(poses.motionFrames) || poses.motionFrames == 0.0) {
-      return Status::error("fracture render: the later poses are " +
+      return Status::error("fracture render: the motion end poses are " +
                            numberText(poses.motionFrames) +
                            " frames on: give them a time other than the frame's own");
     }
@@ -452,7 +452,7 @@ void poseFragment(const Fragment& f, const Pose& pose, const Vec3& toLight, Pose
 }
 
 Status buildPosedScene(const FractureScene& input, const std::vector<Pose>& poses,
-                       const RenderSettings& settings, PosedScene& scene) {
+                       const RenderParams& settings, PosedScene& scene) {
   scene.camera = *input.camera;
   for (int l = 0; l < kLayerCount; ++l) {
     scene.texture[l] = validImage(input.texture[l]) ? input.texture[l] : nullptr;
@@ -487,11 +487,12 @@ Status buildPosedScene(const FractureScene& input, const std::vector<Pose>& pose
 }
 
 std::vector<render::FragmentMotion> fragmentMotion(const std::vector<Pose>& poses,
-                                                   const std::vector<Pose>& later) {
+                                                   const std::vector<Pose>& motionEnd) {
   std::vector<render::FragmentMotion> motion;
-  for (std::size_t i = 0; i < later.size(); ++i) {
-    const Quat now = normalized(poses[i].rotation), next = normalized(later[i].rotation);
-    motion.push_back({multiply(next, conjugate(now)), poses[i].translation, later[i].translation});
+  for (std::size_t i = 0; i < motionEnd.size(); ++i) {
+    const Quat now = normalized(poses[i].rotation), next = normalized(motionEnd[i].rotation);
+    motion.push_back(
+        {multiply(next, conjugate(now)), poses[i].translation, motionEnd[i].translation});
   }
   return motion;
 }
@@ -499,25 +500,25 @@ std::vector<render::FragmentMotion> fragmentMotion(const std::vector<Pose>& pose
 }  // namespace
 
 Status prepareFractureFrame(const FractureScene& scene, const FramePoses& poses,
-                            const RenderSettings& settings,
+                            const RenderParams& settings,
                             std::shared_ptr<const FractureFrame>& out) {
   if (Status s = validate(settings); !s) return s;
   if (Status s = validateScene(scene); !s) return s;
   if (Status s = validateFramePoses(scene, poses); !s) return s;
   auto frame = std::make_shared<FractureFrame>();
-  if (Status s = buildPosedScene(scene, poses.poses, settings, frame->at); !s) return s;
+  if (Status s = buildPosedScene(scene, poses.poses, settings, frame->atFrameTime); !s) return s;
   for (const std::vector<Pose>& set : poses.shutter) {
     frame->shutter.push_back(std::make_unique<PosedScene>());
     if (Status s = buildPosedScene(scene, set, settings, *frame->shutter.back()); !s) return s;
   }
-  frame->motion = fragmentMotion(poses.poses, poses.later);
+  frame->motion = fragmentMotion(poses.poses, poses.motionEndPoses);
   frame->motionFrames = poses.motionFrames;
   out = std::move(frame);
   return Status::success();
 }
 
 Status prepareFractureFrame(const FractureScene& scene, const std::vector<Pose>& poses,
-                            const RenderSettings& settings,
+                            const RenderParams& settings,
                             std::shared_ptr<const FractureFrame>& out) {
   FramePoses framePoses;
   framePoses.poses = poses;

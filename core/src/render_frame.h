@@ -63,7 +63,7 @@ struct FragmentState {
 constexpr double kRestTolerance = 1e-6;  // metres
 
 // The shadow rays of a scene: what each shaded point casts towards the light. The ground casts
-// RenderSettings::shadowSamples rays spread over the light (its soft, banded shadow); faces cast
+// RenderParams::shadowSamples rays spread over the light (its soft, banded shadow); faces cast
 // one, the light's centre (pieces are close together: their penumbrae would be a few pixels,
 // and a hard cel shadow reads better on them and costs a quarter).
 struct ShadowSetup {
@@ -88,7 +88,7 @@ struct PosedScene {
   int backgroundPatchOrigin[2] = {0, 0};
   const Image* paintedPatch = nullptr;  // FractureScene::paintedPatch, its origin
   int paintedPatchOrigin[2] = {0, 0};
-  RenderSettings settings;
+  RenderParams settings;
 
   std::vector<FragmentState> fragments;
   std::vector<int> triangleGroup;  // per BVH primitive: its face group
@@ -103,8 +103,8 @@ struct PosedScene {
   Bvh shadowBvh;  // every triangle, edge-on ones too (light crosses a slab at rest sideways)
 };
 
-// How a fragment moves between FramePoses::poses and FramePoses::later: a point p of its posed
-// surface is at rotate(rotation, p - from) + to after FractureFrame::motionFrames frames.
+// How a fragment moves between FramePoses::poses and FramePoses::motionEndPoses: a point p of its
+// posed surface is at rotate(rotation, p - from) + to after FractureFrame::motionFrames frames.
 struct FragmentMotion {
   Quat rotation;
   Vec3 from, to;
@@ -114,7 +114,7 @@ struct FragmentMotion {
 
 class FractureFrame {
  public:
-  render::PosedScene at;                                     // FramePoses::poses
+  render::PosedScene atFrameTime;                            // FramePoses::poses
   std::vector<std::unique_ptr<render::PosedScene>> shutter;  // FramePoses::shutter, in order
   std::vector<render::FragmentMotion> motion;  // per fragment; empty without later poses
   double motionFrames = 1.0;

@@ -47,8 +47,8 @@ Image flat(int w, int h, float r, float g, float b, float a = 1.0f) {
 }
 
 // Shadows off unless a test turns them on: most tests here are about what faces show.
-RenderSettings noShadows() {
-  RenderSettings s = defaultRenderSettings();
+RenderParams noShadows() {
+  RenderParams s = defaultRenderParams();
   s.light.shadowDarkness = 0.0;
   return s;
 }
@@ -58,7 +58,7 @@ struct Scene {
   std::vector<Fragment> fragments;
   Image texture[kLayerCount];
   Image background;
-  RenderSettings settings = noShadows();
+  RenderParams settings = noShadows();
 
   FractureScene view() const {
     FractureScene s;
@@ -230,13 +230,13 @@ TEST(Render, BandFactorSteps) {
 
 TEST(Render, SideFacesAreInkedAlongTheirOutline) {
   TurnedBox box(0.0, 10.0);
-  box.scene.settings.ink.width = 2.0;
+  box.scene.settings.outline.width = 2.0;
   const Image out = box.scene.render(box.poses);
   // The face spans 0.6 m at 4 m - 0.3 m: find its left edge along the middle row.
   int left = 0;
   while (left < kW && out.at(left, kH / 2)[2] > 0.5f) ++left;  // background is blue
   ASSERT_LT(left, kW / 2);
-  const float* ink = box.scene.settings.ink.colour;
+  const float* ink = box.scene.settings.outline.colour;
   EXPECT_NEAR(out.at(left + 1, kH / 2)[0], ink[0], 1e-6f);  // well inside the 2 px line
   EXPECT_NEAR(out.at(kW / 2, kH / 2)[0], box.scene.fragments[0].sideColour[0], 1e-6f);
 }
@@ -253,11 +253,12 @@ TEST(Render, EdgeOnSidesAreNotTraced) {
   std::shared_ptr<const FractureFrame> frame;
   ASSERT_TRUE(
       prepareFractureFrame(scene.view(), restPoses(scene.fragments), scene.settings, frame).ok());
-  EXPECT_EQ(frame->at.triangleGroup.size(), f.triangles.size() - 12);  // 6 sides, 2 triangles each
+  EXPECT_EQ(frame->atFrameTime.triangleGroup.size(),
+            f.triangles.size() - 12);  // 6 sides, 2 triangles each
   std::vector<Pose> turned = restPoses(scene.fragments);
   turned[0].rotation = {std::cos(0.2), std::sin(0.2), 0, 0};
   ASSERT_TRUE(prepareFractureFrame(scene.view(), turned, scene.settings, frame).ok());
-  EXPECT_EQ(frame->at.triangleGroup.size(), f.triangles.size());
+  EXPECT_EQ(frame->atFrameTime.triangleGroup.size(), f.triangles.size());
 }
 
 // Ink runs along a piece's corners, not between the many short sides of a traced curve: a
@@ -273,7 +274,7 @@ TEST(Render, SidesAreOutlinedAtCornersNotAlongCurves) {
     std::shared_ptr<const FractureFrame> frame;
     EXPECT_TRUE(
         prepareFractureFrame(scene.view(), restPoses(scene.fragments), scene.settings, frame).ok());
-    return frame ? frame->at.edges.size() : std::size_t(0);
+    return frame ? frame->atFrameTime.edges.size() : std::size_t(0);
   };
   // The back face's rim, plus each side quad's front and back edges and, at corners, its two
   // edges along the camera rays.
@@ -373,7 +374,7 @@ TEST(Render, BadInputsFailWithAMessage) {
   s = renderFracture(scene.view(), nan, scene.settings, out.rect(), 1, 1, view);
   EXPECT_NE(s.message().find("fragment 0"), std::string::npos);
 
-  RenderSettings bad = scene.settings;
+  RenderParams bad = scene.settings;
   bad.light.bands = 0;
   s = renderFracture(scene.view(), poses, bad, out.rect(), 1, 1, view);
   EXPECT_NE(s.message().find("Light Bands is 0"), std::string::npos);

@@ -58,20 +58,20 @@ struct LightParams {
 };
 
 // A thin ink line along the edges of side and back faces (front faces carry the drawn cracks).
-struct InkParams {
+struct OutlineParams {
   bool enabled = true;
   double width = 1.0;                       // canonical pixels, measured into each face
   float colour[3] = {0.02f, 0.02f, 0.02f};  // scene-linear
 };
 
-struct RenderSettings {
+struct RenderParams {
   LightParams light;
-  InkParams ink;
+  OutlineParams outline;
   int edgeSamples = 8;    // extra samples in pixels on a geometric or shadow edge: 0, 4, 8, 16
   int shadowSamples = 4;  // shadow rays per ground point: 1, 4 or 8 (1 when softness is 0)
 };
-RenderSettings defaultRenderSettings();
-Status validate(const RenderSettings& settings);
+RenderParams defaultRenderParams();
+Status validate(const RenderParams& settings);
 
 // What the caller prepares for one frame. Nothing is copied: everything pointed to must outlive
 // the FractureFrame built from it. Images are at image pixels = canonical pixels x scale, the
@@ -111,9 +111,9 @@ struct FramePoses {
   // At the frame's time: rendered when there is no motion blur; the Depth, Id and Motion
   // outputs always come from these.
   std::vector<Pose> poses;
-  // For the Motion output: the poses `motionFrames` frames later (negative: earlier), e.g. the
-  // simulation one frame on. Empty: no Motion output.
-  std::vector<Pose> later;
+  // For the Motion output: the poses at the other end of the motion, `motionFrames` frames on
+  // (negative: earlier), e.g. the simulation one frame on. Empty: no Motion output.
+  std::vector<Pose> motionEndPoses;
   double motionFrames = 1.0;
   // Motion blur: pose sets at times inside the shutter (the caller samples the simulation).
   // When given, the Beauty, Fragments, Shadow and IdColour outputs are the plain mean of the
@@ -128,11 +128,11 @@ class FractureFrame;
 // Poses the fragments and builds the frame. Fails, naming the input, when something is missing
 // or not finite. Thread safe.
 Status prepareFractureFrame(const FractureScene& scene, const FramePoses& poses,
-                            const RenderSettings& settings,
+                            const RenderParams& settings,
                             std::shared_ptr<const FractureFrame>& frame);
 // The same without motion: FramePoses{poses}.
 Status prepareFractureFrame(const FractureScene& scene, const std::vector<Pose>& poses,
-                            const RenderSettings& settings,
+                            const RenderParams& settings,
                             std::shared_ptr<const FractureFrame>& frame);
 
 // Where one render writes: any subset of the outputs, all computed by one pass over the pixels
@@ -155,14 +155,16 @@ struct RenderTargets {
                         //    in a float), -1 where it sees no fragment
   ImageView depth;      // 1: metres along the view axis of the front-most sample (the virtual
                         //    ground below the horizon), +infinity for the sky; never blended
-  ImageView motion;     // 2: screen velocity of the front-most sample's point, canonical pixels
-                        //    per frame (x right, y up), from FramePoses::later; 0 off fragments
+  ImageView
+      motion;  // 2: screen velocity of the front-most sample's point, canonical pixels
+               //    per frame (x right, y up), from FramePoses::motionEndPoses; 0 off fragments
 };
 
 // Renders `window` (image pixels) into the targets. `scale`: image pixels per canonical pixel
 // (the OFX render scale). Uses at most `threads` threads. Thread safe: concurrent calls on one
 // frame are fine (e.g. one per tile). Fails when a target does not cover the window or has the
-// wrong channel count, or the Motion output is asked of a frame prepared without later poses.
+// wrong channel count, or the Motion output is asked of a frame prepared without motion end
+// poses.
 Status renderFractureFrame(const FractureFrame& frame, const PixelRect& window, double scale,
                            int threads, const RenderTargets& targets);
 // The Beauty output alone into `out` (4 channels).
@@ -171,10 +173,10 @@ Status renderFractureFrame(const FractureFrame& frame, const PixelRect& window, 
 
 // Both steps at once, for a caller that renders a frame in one piece.
 Status renderFracture(const FractureScene& scene, const FramePoses& poses,
-                      const RenderSettings& settings, const PixelRect& window, double scale,
+                      const RenderParams& settings, const PixelRect& window, double scale,
                       int threads, const RenderTargets& targets);
 Status renderFracture(const FractureScene& scene, const std::vector<Pose>& poses,
-                      const RenderSettings& settings, const PixelRect& window, double scale,
+                      const RenderParams& settings, const PixelRect& window, double scale,
                       int threads, const ImageView& out);
 
 // Each fragment's rest pose: the intact object (for its computed shadow, see above).
