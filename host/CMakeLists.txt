@@ -1,15 +1,24 @@
 # The crackfx CLI: a general OpenFX host (src/ofx/), image I/O (src/io/), the commands
 # (src/cli/, src/job/) and main.cpp. crackfx::host is the library the executable and the tests
-# link; OpenColorIO and OpenEXR stay PRIVATE so their headers never reach its users. OpenImageIO
-# is only in the module crackfx_oiio.so (src/oiio/), loaded when a file needs it: linked, its
-# ~250 shared libraries cost more start-up time than an EXR render takes.
+# link; of the effect it uses only crackfx::base (Status, Image, timings). OpenColorIO and
+# OpenEXR stay PRIVATE so their headers never reach its users. OpenImageIO is only in the
+# module crackfx_oiio.so (src/oiio/), loaded when a file needs it: linked, its ~250 shared
+# libraries cost more start-up time than an EXR render takes.
 
-file(GLOB CRACKFX_HOST_SOURCES CONFIGURE_DEPENDS
-  ${CMAKE_CURRENT_SOURCE_DIR}/src/ofx/*.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/src/io/*.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/src/job/*.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/src/cli/*.cpp)
-list(REMOVE_ITEM CRACKFX_HOST_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/src/cli/demo_unavailable.cpp)
+set(CRACKFX_HOST_SOURCES
+  src/ofx/animation.cpp src/ofx/clip.cpp src/ofx/debug.cpp src/ofx/effect.cpp src/ofx/host.cpp
+  src/ofx/image_effect_suite.cpp src/ofx/instance.cpp src/ofx/instance_images.cpp
+  src/ofx/instance_render.cpp src/ofx/memory_suite.cpp src/ofx/message_suite.cpp
+  src/ofx/multithread_suite.cpp src/ofx/param.cpp src/ofx/param_suite.cpp src/ofx/plugin.cpp
+  src/ofx/progress_suite.cpp src/ofx/property_set.cpp src/ofx/property_suite.cpp
+  src/ofx/standard_props.cpp src/ofx/thread_pool.cpp
+  src/io/colour.cpp src/io/executable_dir.cpp src/io/exr_layers.cpp src/io/exr_threads.cpp
+  src/io/exr_write.cpp src/io/image_read.cpp src/io/oiio_loader.cpp src/io/temp_files.cpp
+  src/job/clip_files.cpp src/job/frame_range.cpp src/job/json.cpp src/job/layers.cpp
+  src/job/output_pattern.cpp src/job/param_text.cpp src/job/profile.cpp src/job/render_job.cpp
+  src/job/session.cpp
+  src/cli/args.cpp src/cli/commands.cpp src/cli/console.cpp src/cli/describe_command.cpp
+  src/cli/render_command.cpp)
 
 # The OCIO config ships beside the executable (bin/ocio/ in the build tree, share/crackfx/ocio/
 # once installed; the program looks in both) and is also compiled in, so a copied binary still
@@ -27,7 +36,7 @@ target_include_directories(crackfx_host_lib
   PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src
   PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_link_libraries(crackfx_host_lib
-  PUBLIC crackfx::openfx crackfx::core Threads::Threads
+  PUBLIC crackfx::openfx crackfx::base Threads::Threads
   PRIVATE OpenColorIO::OpenColorIO OpenEXR::OpenEXR Imath::Imath ${CMAKE_DL_LIBS})
 target_compile_definitions(crackfx_host_lib PRIVATE
   CRACKFX_VERSION="${PROJECT_VERSION}"
