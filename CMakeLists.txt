@@ -37,6 +37,8 @@ add_subdirectory(openfx)
 add_subdirectory(core)
 add_subdirectory(plugin)
 add_subdirectory(host)
+add_subdirectory(demo)
+add_subdirectory(app)
 
 if(CRACKFX_BUILD_BENCHMARKS)
   add_subdirectory(bench)

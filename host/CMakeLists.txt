@@ -1,7 +1,7 @@
-# The crackfx CLI: a general OpenFX host (src/ofx/), image I/O (src/io/), the commands
-# (src/cli/, src/job/) and main.cpp. crackfx::host is the library the executable and the tests
-# link; of the effect it uses only crackfx::base (Status, Image, timings). OpenColorIO and
-# OpenEXR stay PRIVATE so their headers never reach its users. OpenImageIO is only in the
+# crackfx::host: a general OpenFX host (src/ofx/), image I/O (src/io/), the C++ API of jobs
+# (src/job/) and the render and describe commands (src/cli/). The crackfx program (app/), the
+# demo (demo/) and the tests link it; of the effect it uses only crackfx::base (Status, Image,
+# timings). OpenColorIO and OpenEXR stay PRIVATE so their headers never reach its users. OpenImageIO is only in the
 # module crackfx_oiio.so (src/oiio/), loaded when a file needs it: linked, its ~250 shared
 # libraries cost more start-up time than an EXR render takes.
 
@@ -59,25 +59,4 @@ target_compile_definitions(crackfx_host_lib PRIVATE
 add_dependencies(crackfx_host_lib crackfx_oiio)
 install(TARGETS crackfx_oiio LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/crackfx)
 
-# `crackfx demo` (src/demo/, its own CMakeLists.txt) provides runDemoCommand() in a target
-# crackfx::demo, or at least in src/demo/demo_command.cpp; until then a stand-in says so.
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/src/demo/CMakeLists.txt)
-  add_subdirectory(src/demo)
-endif()
-add_executable(crackfx src/main.cpp src/large_pages.cpp)
-target_link_libraries(crackfx PRIVATE crackfx::host)
-if(TARGET crackfx::demo)
-  target_link_libraries(crackfx PRIVATE crackfx::demo)
-elseif(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/src/demo/demo_command.cpp)
-  target_sources(crackfx PRIVATE src/demo/demo_command.cpp)
-  if(TARGET crackfx::demo_scenes)
-    target_link_libraries(crackfx PRIVATE crackfx::demo_scenes)
-  endif()
-else()
-  target_sources(crackfx PRIVATE src/cli/demo_unavailable.cpp)
-endif()
-set_target_properties(crackfx PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CRACKFX_BIN_DIR})
-crackfx_target_options(crackfx)
-
-install(TARGETS crackfx RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(FILES ${CRACKFX_OCIO_CONFIG} DESTINATION ${CMAKE_INSTALL_DATADIR}/crackfx/ocio)

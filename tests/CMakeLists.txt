@@ -1,8 +1,6 @@
 # Test suites, one folder each. ctest runs them all; labels select groups (ctest -L unit).
 include(GoogleTest)
 
-foreach(suite core host testplugins bundle integration render)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${suite}/CMakeLists.txt)
-    add_subdirectory(${suite})
-  endif()
+foreach(suite core host testplugins bundle integration demo render)
+  add_subdirectory(${suite})
 endforeach()

@@ -15,3 +15,8 @@ crackfx_target_options(test_cli)
 # One label: discovered tests drop all but the first of a list; ctest -L takes a regular
 # expression, so "integration-host" is selected by -L integration and by -L host.
 gtest_discover_tests(test_cli PROPERTIES LABELS "integration-host" DISCOVERY_TIMEOUT 60)
+
+# Which part includes which: the host and the demo of the effect only crackfx::base.
+add_test(NAME parts.includes
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/check_parts.cmake)
+set_tests_properties(parts.includes PROPERTIES LABELS "integration-host")

@@ -868,6 +868,26 @@ TEST_F(CliTest, BadInputsFailClearlyAndWriteNothing) {
   }
 }
 
+// The program's usage: every command, the demo's --out as required, and where the options are.
+TEST_F(CliTest, HelpShowsEveryCommandAndPointsToTheirOwnHelp) {
+  RunResult r = run({"--help"});
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  for (const char* text : {"crackfx render --clip", "crackfx describe [PLUGIN-ID",
+                           "crackfx demo [bowl|house|statue...] --out DIR", "crackfx demo --help",
+                           "crackfx render --help", "crackfx describe --help"}) {
+    EXPECT_NE(r.out.find(text), std::string::npos) << text << "\n" << r.out;
+  }
+  EXPECT_EQ(r.out.find("[--out"), std::string::npos) << "--out is not optional\n" << r.out;
+  r = run({"demo"});
+  EXPECT_EQ(r.exitCode, 2);
+  EXPECT_NE(r.err.find("give --out DIR"), std::string::npos) << r.err;
+  r = run({"shatter"});
+  EXPECT_EQ(r.exitCode, 2);
+  EXPECT_NE(r.err.find("unknown command 'shatter'; use render, describe or demo"),
+            std::string::npos)
+      << r.err;
+}
+
 TEST_F(CliTest, OutputFolderProblemsAreNamed) {
   RunResult r = gain({"--out", "nowhere/x.exr"});
   EXPECT_EQ(r.exitCode, 1);

@@ -1,55 +1,56 @@
 #include "cli/commands.h"
 
 #include <cstdio>
-#include <cstring>
-
-#include "demo/demo_command.h"
 
 #ifndef CRACKFX_VERSION
 #define CRACKFX_VERSION "0.0.0"
 #endif
 
 namespace crackfx::cli {
+
 namespace {
 
-void usage(std::FILE* out) {
-  std::fputs(
-      "crackfx " CRACKFX_VERSION
-      " - the Cartoon Crack & Shatter effect, and an OpenFX host\n"
-      "\n"
-      "usage:\n"
-      "  crackfx render --clip Source=plate.png [--clip NAME=FILE...] [--set NAME=VALUE...]\n"
-      "                 [--frames 1-96] --out out/shot.####.exr [options]\n"
-      "  crackfx describe [PLUGIN-ID | BUNDLE-OR-FOLDER] [--json]\n"
-      "  crackfx demo [--out out/demo]\n"
-      "  crackfx --version\n"
-      "\n"
-      "`crackfx render --help` and `crackfx describe --help` give every option.\n",
-      out);
+void usage(const std::vector<Command>& commands, std::FILE* out) {
+  std::fputs("crackfx " CRACKFX_VERSION
+             " - the Cartoon Crack & Shatter effect, and an OpenFX host\n\nusage:\n",
+             out);
+  std::string names;
+  for (const Command& command : commands) {
+    std::fprintf(out, "%s\n", command.usage.c_str());
+    names += (names.empty() ? "" : ", ") + ("crackfx " + command.name + " --help");
+  }
+  std::fprintf(out, "  crackfx --version\n\nEvery option of a command: %s.\n", names.c_str());
+}
+
+std::string commandList(const std::vector<Command>& commands) {
+  std::string list;
+  for (std::size_t i = 0; i < commands.size(); ++i) {
+    list += (i == 0 ? "" : i + 1 == commands.size() ? " or " : ", ") + commands[i].name;
+  }
+  return list;
 }
 
 }  // namespace
 
-int runCli(int argc, char** argv) {
+int runCommand(int argc, char** argv, const std::vector<Command>& commands) {
   if (argc < 2) {
-    usage(stderr);
+    usage(commands, stderr);
     return 2;
   }
-  const char* command = argv[1];
-  if (!std::strcmp(command, "render")) return runRenderCommand(argc - 1, argv + 1);
-  if (!std::strcmp(command, "describe")) return runDescribeCommand(argc - 1, argv + 1);
-  if (!std::strcmp(command, "demo")) return crackfx::runDemoCommand(argc - 1, argv + 1);
-  if (!std::strcmp(command, "--version") || !std::strcmp(command, "version")) {
+  const std::string name = argv[1];
+  for (const Command& command : commands) {
+    if (command.name == name) return command.run(argc - 1, argv + 1);
+  }
+  if (name == "--version" || name == "version") {
     std::printf("crackfx %s\n", CRACKFX_VERSION);
     return 0;
   }
-  if (!std::strcmp(command, "--help") || !std::strcmp(command, "-h") ||
-      !std::strcmp(command, "help")) {
-    usage(stdout);
+  if (name == "--help" || name == "-h" || name == "help") {
+    usage(commands, stdout);
     return 0;
   }
-  std::fprintf(stderr, "crackfx: error: unknown command '%s'; use render, describe or demo\n",
-               command);
+  std::fprintf(stderr, "crackfx: error: unknown command '%s'; use %s\n", name.c_str(),
+               commandList(commands).c_str());
   return 2;
 }
 

@@ -1,11 +1,25 @@
-// The crackfx commands. Each returns the process exit code: 0 only when everything asked for
-// was done, 1 for a failed render or bad input, 2 for a bad command line.
+// The commands of a crackfx program, and `crackfx COMMAND ...` dispatched to them. Each
+// command returns the process exit code: 0 only when everything asked for was done, 1 for a
+// failed render or bad input, 2 for a bad command line. The host has two (render, describe);
+// a program puts them beside its own (the demo's) in main().
 #pragma once
+
+#include <string>
+#include <vector>
 
 namespace crackfx::cli {
 
-int runCli(int argc, char** argv);
-int runRenderCommand(int argc, char** argv);    // argv[0] == "render"
-int runDescribeCommand(int argc, char** argv);  // argv[0] == "describe"
+struct Command {
+  std::string name;   // "render"
+  std::string usage;  // its lines of `crackfx --help`, each starting with "crackfx NAME"
+  int (*run)(int argc, char** argv) = nullptr;  // argv[0] is the command's name
+};
+
+Command renderCommand();
+Command describeCommand();
+
+// Runs the command named by argv[1] with the arguments after the program's name; also
+// --help (every command's usage) and --version.
+int runCommand(int argc, char** argv, const std::vector<Command>& commands);
 
 }  // namespace crackfx::cli

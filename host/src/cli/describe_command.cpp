@@ -196,8 +196,6 @@ void printJson(host::Plugin& plugin, std::ostream& out, bool summary) {
   out << "]}";
 }
 
-}  // namespace
-
 int runDescribeCommand(int argc, char** argv) {
   Args args;
   Status status = parseArgs(argc, argv, 1, kOptions, &args);
@@ -276,6 +274,13 @@ int runDescribeCommand(int argc, char** argv) {
   std::fputs(out.str().c_str(), stdout);
   if (!json && shown == 0 && failures == 0) console.info("no OFX image effect plug-ins found");
   return failures > 0 ? 1 : 0;
+}
+
+}  // namespace
+
+Command describeCommand() {
+  return {"describe", "  crackfx describe [PLUGIN-ID | BUNDLE-OR-FOLDER] [--json]",
+          runDescribeCommand};
 }
 
 }  // namespace crackfx::cli

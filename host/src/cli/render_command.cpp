@@ -359,8 +359,6 @@ class RenderCommand {
   std::unique_ptr<job::Session> session_;
 };
 
-}  // namespace
-
 int runRenderCommand(int argc, char** argv) {
   Args args;
   Status status = parseArgs(argc, argv, 1, kOptions, &args);
@@ -394,6 +392,15 @@ int runRenderCommand(int argc, char** argv) {
                 written == 1 ? "" : "s", args.value("out").c_str(), console.elapsedSeconds());
   console.info(summary);
   return 0;
+}
+
+}  // namespace
+
+Command renderCommand() {
+  return {"render",
+          "  crackfx render --clip Source=plate.png [--clip NAME=FILE...] [--set NAME=VALUE...]\n"
+          "                 [--frames 1-96] --out out/shot.####.exr [options]",
+          runRenderCommand};
 }
 
 }  // namespace crackfx::cli

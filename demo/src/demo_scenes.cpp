@@ -1,10 +1,10 @@
-#include "demo/demo_scenes.h"
+#include "demo_scenes.h"
 
 #include <charconv>
 #include <cmath>
 #include <cstdint>
 
-#include "demo/scene_kit.h"
+#include "scene_kit.h"
 
 namespace crackfx::demo {
 

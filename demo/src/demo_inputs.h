@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "crackfx/status.h"
-#include "demo/demo_scenes.h"
+#include "demo_scenes.h"
 #include "job/param_text.h"
 
 namespace crackfx::demo {

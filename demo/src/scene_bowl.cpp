@@ -5,7 +5,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "demo/scene_kit.h"
+#include "scene_kit.h"
 
 namespace crackfx::demo {
 namespace {

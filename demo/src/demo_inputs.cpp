@@ -1,9 +1,9 @@
-#include "demo/demo_inputs.h"
+#include "demo_inputs.h"
 
 #include <cstdlib>
 
-#include "demo/picture_files.h"
 #include "job/json.h"
+#include "picture_files.h"
 
 namespace crackfx::demo {
 namespace {

@@ -7,7 +7,7 @@
 #include <cmath>
 #include <vector>
 
-#include "demo/scene_kit.h"
+#include "scene_kit.h"
 
 namespace crackfx::demo {
 namespace {

@@ -8,13 +8,13 @@
 #include <iterator>
 #include <memory>
 
-#include "demo/demo_inputs.h"
-#include "demo/demo_render.h"
-#include "demo/picture_files.h"
+#include "demo_inputs.h"
+#include "demo_render.h"
 #include "io/colour.h"
 #include "io/image_read.h"
 #include "job/frame_range.h"
 #include "job/render_job.h"
+#include "picture_files.h"
 
 namespace crackfx::demo {
 namespace {

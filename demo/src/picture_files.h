@@ -8,8 +8,8 @@
 #include <vector>
 
 #include "crackfx/status.h"
-#include "demo/demo_scenes.h"
-#include "demo/pictures.h"
+#include "demo_scenes.h"
+#include "pictures.h"
 
 namespace crackfx::demo {
 

@@ -3,7 +3,7 @@
 
 #include <numeric>
 
-#include "demo/pictures.h"
+#include "pictures.h"
 
 namespace crackfx::demo {
 namespace {

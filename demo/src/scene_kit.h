@@ -4,8 +4,8 @@
 
 #include <string>
 
-#include "demo/demo_scenes.h"
-#include "demo/draw2d.h"
+#include "demo_scenes.h"
+#include "draw2d.h"
 
 namespace crackfx::demo {
 

@@ -10,7 +10,7 @@
 #include <utility>
 #include <vector>
 
-#include "demo/demo_scenes.h"
+#include "demo_scenes.h"
 
 namespace crackfx::demo {
 namespace {

@@ -6,7 +6,7 @@
 #include <vector>
 
 #include "crackfx/status.h"
-#include "demo/demo_scenes.h"
+#include "demo_scenes.h"
 #include "job/param_text.h"
 #include "job/render_job.h"
 #include "job/session.h"

@@ -17,7 +17,7 @@
 #include <limits>
 #include <vector>
 
-#include "demo/demo_scenes.h"  // DemoImage
+#include "demo_scenes.h"  // DemoImage
 
 namespace crackfx::demo {
 

@@ -5,7 +5,7 @@
 
 #include <string>
 
-#include "demo/demo_scenes.h"
+#include "demo_scenes.h"
 
 namespace {
 

@@ -8,7 +8,7 @@
 #include <utility>
 #include <vector>
 
-#include "demo/draw2d.h"
+#include "draw2d.h"
 
 namespace crackfx::demo {
 namespace {

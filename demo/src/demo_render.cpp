@@ -1,4 +1,4 @@
-#include "demo/demo_render.h"
+#include "demo_render.h"
 
 #include <map>
 #include <memory>

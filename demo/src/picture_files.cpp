@@ -1,4 +1,4 @@
-#include "demo/picture_files.h"
+#include "picture_files.h"
 
 #include <sys/stat.h>
 

@@ -1,4 +1,4 @@
-#include "demo/draw2d.h"
+#include "draw2d.h"
 
 #include <algorithm>
 #include <cmath>

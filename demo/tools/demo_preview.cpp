@@ -11,8 +11,8 @@
 #include <string>
 #include <vector>
 
-#include "demo/demo_scenes.h"
-#include "demo/picture_files.h"
+#include "demo_scenes.h"
+#include "picture_files.h"
 
 namespace {
 

@@ -1,4 +1,4 @@
-#include "demo/pictures.h"
+#include "pictures.h"
 
 #include <algorithm>
 #include <cmath>

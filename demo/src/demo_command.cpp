@@ -1,6 +1,6 @@
 // `crackfx demo`: draws the built-in scenes, renders each through the OFX plugin, and makes
 // the pictures people look at (a contact sheet and an animated GIF per scene).
-#include "demo/demo_command.h"
+#include "demo_command.h"
 
 #include <algorithm>
 #include <cstdio>
@@ -9,17 +9,14 @@
 
 #include "cli/args.h"
 #include "cli/console.h"
-#include "demo/demo_inputs.h"
-#include "demo/demo_render.h"
-#include "demo/demo_scenes.h"
-#include "demo/picture_files.h"
+#include "demo_inputs.h"
+#include "demo_render.h"
+#include "demo_scenes.h"
 #include "job/frame_range.h"
+#include "picture_files.h"
 
-namespace crackfx {
+namespace crackfx::demo {
 namespace {
-
-using demo::DemoScene;
-using demo::FrameFile;
 
 const std::vector<cli::OptionSpec> kOptions = {
     {"out", true, false},         {"size", true, false},      {"frames", true, false},
@@ -85,7 +82,7 @@ Status parseSize(const std::string& text, int* w, int* h) {
 }
 
 Status parseOptions(const cli::Args& args, DemoOptions* o) {
-  const std::vector<std::string> known = demo::demoSceneNames();
+  const std::vector<std::string> known = demoSceneNames();
   for (const std::string& name : args.positional) {
     if (std::find(known.begin(), known.end(), name) == known.end()) {
       return Status::error("unknown demo scene '" + name + "'; choose from bowl, house, statue");
@@ -160,31 +157,31 @@ std::vector<FrameFile> sheetFrames(const DemoScene& scene, std::vector<FrameFile
 
 Status writeSheet(const DemoScene& scene, const std::vector<FrameFile>& rendered, int width,
                   const std::string& path) {
-  std::vector<demo::LinearRgb> frames;
+  std::vector<LinearRgb> frames;
   std::vector<int> labels;
   for (const FrameFile& f : sheetFrames(scene, rendered)) {
     frames.emplace_back();
-    Status status = demo::readFrameRgb(f.path, &frames.back());
+    Status status = readFrameRgb(f.path, &frames.back());
     if (!status.ok()) return status;
     labels.push_back(f.frame);
   }
-  return demo::writePicture(path, demo::contactSheet(frames, labels, width));
+  return writePicture(path, contactSheet(frames, labels, width));
 }
 
 Status writeGif(const DemoScene& scene, std::vector<FrameFile> rendered, int width, int step,
                 const std::string& path) {
   std::sort(rendered.begin(), rendered.end(), byFrame);
-  std::vector<demo::Picture> pictures;
+  std::vector<Picture> pictures;
   for (std::size_t i = 0; i < rendered.size(); i += std::size_t(step)) {
-    demo::LinearRgb frame;
-    Status status = demo::readFrameRgb(rendered[i].path, &frame);
+    LinearRgb frame;
+    Status status = readFrameRgb(rendered[i].path, &frame);
     if (!status.ok()) return status;
     int w = 0, h = 0;
-    demo::fitWidth(frame.width, frame.height, width, &w, &h);
-    pictures.push_back(demo::encodeSrgb(demo::resample(frame, w, h)));
+    fitWidth(frame.width, frame.height, width, &w, &h);
+    pictures.push_back(encodeSrgb(resample(frame, w, h)));
   }
   const int fps = std::max(1, int(scene.framesPerSecond / step + 0.5));
-  return demo::writeAnimatedGif(path, pictures, fps);
+  return writeAnimatedGif(path, pictures, fps);
 }
 
 // One scene: its inputs, its frames, its pictures. `frames` counts the frames written;
@@ -193,25 +190,25 @@ Status runScene(job::Session& session, const DemoOptions& o, const std::string& 
                 const std::string& progress, cli::Console& console, int* frames) {
   DemoScene scene;
   std::string error;
-  if (!demo::makeDemoScene(name, o.width, o.height, scene, error)) return Status::error(error);
+  if (!makeDemoScene(name, o.width, o.height, scene, error)) return Status::error(error);
   const std::string dir = o.out + "/" + name;
   for (const std::string& folder : {dir + "/inputs", dir + "/frames"}) {
     Status status = makeFolder(folder);
     if (!status.ok()) return status;
   }
-  demo::SceneRenderOptions render;
+  SceneRenderOptions render;
   render.framePattern = dir + "/frames/" + name + ".####.exr";
-  render.frames = o.frames.empty() ? demo::sceneFrames(scene) : o.frames;
+  render.frames = o.frames.empty() ? sceneFrames(scene) : o.frames;
   render.tiles = o.tiles;
   render.extra = o.settings;
   console.info(name + " (" + progress + "): " + std::to_string(render.frames.size()) +
                " frames at " + std::to_string(o.width) + "x" + std::to_string(o.height));
 
-  Status status = demo::writeSceneInputs(dir + "/inputs", scene,
-                                         demo::sceneSettings(scene, o.settings), render.frames);
+  Status status =
+      writeSceneInputs(dir + "/inputs", scene, sceneSettings(scene, o.settings), render.frames);
   if (!status.ok()) return status;
   std::vector<FrameFile> written;
-  status = demo::renderScene(session, scene, render, &console, &written);
+  status = renderScene(session, scene, render, &console, &written);
   *frames = int(written.size());
   if (!status.ok()) return status;
   status = writeSheet(scene, written, o.sheetWidth, dir + "/" + name + "_sheet.png");
@@ -245,8 +242,6 @@ Status runDemo(const DemoOptions& o, cli::Console& console, std::vector<std::str
   }
   return Status::success();
 }
-
-}  // namespace
 
 int runDemoCommand(int argc, char** argv) {
   cli::Args args;
@@ -287,4 +282,10 @@ int runDemoCommand(int argc, char** argv) {
   return 0;
 }
 
-}  // namespace crackfx
+}  // namespace
+
+cli::Command demoCommand() {
+  return {"demo", "  crackfx demo [bowl|house|statue...] --out DIR [options]", runDemoCommand};
+}
+
+}  // namespace crackfx::demo
