@@ -12,6 +12,7 @@
 #include "demo_inputs.h"
 #include "demo_render.h"
 #include "demo_scenes.h"
+#include "io/executable_dir.h"
 #include "job/frame_range.h"
 #include "picture_files.h"
 
@@ -34,7 +35,8 @@ void help() {
       "given) through the Cartoon Crack & Shatter plug-in. For each scene NAME it writes\n"
       "  DIR/NAME/inputs/      plate, background and FH/BH/shadow mattes (.png to look at, float\n"
       "                        .exr to render from), params.json, and render.sh, which renders\n"
-      "                        the same frames from those files with `crackfx render`\n"
+      "                        the same frames from those files with `crackfx render` (this\n"
+      "                        crackfx, else $CRACKFX or crackfx on the PATH)\n"
       "  DIR/NAME/frames/      NAME.####.exr, the frames (RGBA half float, scene-linear)\n"
       "  DIR/NAME/NAME_sheet.png   a contact sheet of the key frames, labelled with their numbers\n"
       "  DIR/NAME/NAME.gif     the animation, looping\n"
@@ -204,8 +206,8 @@ Status runScene(job::Session& session, const DemoOptions& o, const std::string& 
   console.info(name + " (" + progress + "): " + std::to_string(render.frames.size()) +
                " frames at " + std::to_string(o.width) + "x" + std::to_string(o.height));
 
-  Status status =
-      writeSceneInputs(dir + "/inputs", scene, sceneSettings(scene, o.settings), render.frames);
+  Status status = writeSceneInputs(dir + "/inputs", scene, sceneSettings(scene, o.settings),
+                                   render.frames, io::executablePath());
   if (!status.ok()) return status;
   std::vector<FrameFile> written;
   status = renderScene(session, scene, render, &console, &written);

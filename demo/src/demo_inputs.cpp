@@ -42,44 +42,6 @@ std::string shellQuote(const std::string& text) {
   return out + "'";
 }
 
-std::string renderScript(const DemoScene& scene, const std::vector<int>& frames) {
-  const std::string d = "\"$here\"/";
-  return "#!/bin/sh\n"
-         "# The " +
-         scene.name +
-         " demo rendered from these files with `crackfx render`: the same\n"
-         "# frames, bit for bit, as `crackfx demo " +
-         scene.name +
-         "` made.\n"
-         "#   sh render.sh [OUTPUT]   (default: ../rerender/" +
-         scene.name +
-         ".####.exr)\n"
-         "# CRACKFX names the program (default: crackfx on the PATH); render options may follow\n"
-         "# OUTPUT, e.g. --threads 1 or --tiles 4.\n"
-         "set -e\n"
-         "here=$(dirname \"$0\")\n"
-         "out=${1:-\"$here\"/../rerender/" +
-         scene.name +
-         ".####.exr}\n"
-         "[ $# -gt 0 ] && shift\n"
-         "mkdir -p \"$(dirname \"$out\")\"\n"
-         "exec \"${CRACKFX:-crackfx}\" render \\\n"
-         "  --clip Source=" +
-         d + "plate.exr --clip Background=" + d +
-         "background.exr \\\n"
-         "  --clip FrontMatte=" +
-         d + "fh.exr --clip BackMatte=" + d +
-         "bh.exr \\\n"
-         "  --clip ShadowMatte=" +
-         d +
-         "shadow.exr \\\n"
-         "  --params " +
-         d + "params.json --fps " + job::jsonNumber(scene.framesPerSecond) + " --frames " +
-         shellQuote(frameListText(frames)) +
-         " \\\n"
-         "  --out \"$out\" \"$@\"\n";
-}
-
 }  // namespace
 
 std::string paramsJson(const std::vector<job::ParamSetting>& settings) {
@@ -113,6 +75,57 @@ std::string paramsJson(const std::vector<job::ParamSetting>& settings) {
   return out + "\n}\n";
 }
 
+std::string renderScript(const DemoScene& scene, const std::vector<int>& frames,
+                         const std::string& program) {
+  const std::string d = "\"$here\"/";
+  return "#!/bin/sh\n"
+         "# The " +
+         scene.name +
+         " demo rendered from these files with `crackfx render`: the same\n"
+         "# frames, bit for bit, as `crackfx demo " +
+         scene.name +
+         "` made.\n"
+         "#   sh render.sh [OUTPUT]   (default: ../rerender/" +
+         scene.name +
+         ".####.exr)\n"
+         "# The program: $CRACKFX when set, else the crackfx that wrote these files, else crackfx\n"
+         "# on the PATH. Render options may follow OUTPUT, e.g. --threads 1 or --tiles 4.\n"
+         "set -e\n"
+         "here=$(dirname \"$0\")\n"
+         "writer=" +
+         shellQuote(program) +
+         "\n"
+         "if [ -n \"${CRACKFX:-}\" ]; then program=$CRACKFX\n"
+         "elif [ -x \"$writer\" ]; then program=$writer\n"
+         "elif command -v crackfx >/dev/null 2>&1; then program=crackfx\n"
+         "else\n"
+         "  echo \"render.sh: no crackfx: the one that wrote these files ($writer) is gone and "
+         "\"\\\n"
+         "\"none is on the PATH; set CRACKFX=/path/to/crackfx or add its folder to the PATH\" >&2\n"
+         "  exit 127\n"
+         "fi\n"
+         "out=${1:-\"$here\"/../rerender/" +
+         scene.name +
+         ".####.exr}\n"
+         "[ $# -gt 0 ] && shift\n"
+         "mkdir -p \"$(dirname \"$out\")\"\n"
+         "exec \"$program\" render \\\n"
+         "  --clip Source=" +
+         d + "plate.exr --clip Background=" + d +
+         "background.exr \\\n"
+         "  --clip FrontMatte=" +
+         d + "fh.exr --clip BackMatte=" + d +
+         "bh.exr \\\n"
+         "  --clip ShadowMatte=" +
+         d +
+         "shadow.exr \\\n"
+         "  --params " +
+         d + "params.json --fps " + job::jsonNumber(scene.framesPerSecond) + " --frames " +
+         shellQuote(frameListText(frames)) +
+         " \\\n"
+         "  --out \"$out\" \"$@\"\n";
+}
+
 std::string frameListText(const std::vector<int>& frames) {
   std::string out;
   for (std::size_t i = 0; i < frames.size();) {
@@ -127,7 +140,7 @@ std::string frameListText(const std::vector<int>& frames) {
 
 Status writeSceneInputs(const std::string& dir, const DemoScene& scene,
                         const std::vector<job::ParamSetting>& settings,
-                        const std::vector<int>& frames) {
+                        const std::vector<int>& frames, const std::string& program) {
   const std::pair<const char*, const DemoImage*> images[] = {{"plate", &scene.plate},
                                                              {"background", &scene.background},
                                                              {"fh", &scene.frontMatte},
@@ -140,8 +153,8 @@ Status writeSceneInputs(const std::string& dir, const DemoScene& scene,
       if (!status.ok()) return status;
     }
   }
-  const std::pair<std::string, std::string> texts[] = {{"params.json", paramsJson(settings)},
-                                                       {"render.sh", renderScript(scene, frames)}};
+  const std::pair<std::string, std::string> texts[] = {
+      {"params.json", paramsJson(settings)}, {"render.sh", renderScript(scene, frames, program)}};
   for (const auto& [name, text] : texts) {
     const std::string path = dir + "/" + name;
     Status status = writeTextFile(path, text, name == "render.sh");

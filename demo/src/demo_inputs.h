@@ -16,11 +16,17 @@ namespace crackfx::demo {
 // colours, strings for choices; keyed settings as {"FRAME": value} objects.
 std::string paramsJson(const std::vector<job::ParamSetting>& settings);
 
-// Writes DIR/{plate,background,fh,bh,shadow}.{png,exr}, params.json and render.sh, which
-// renders `frames` into its argument (default DIR/../rerender/NAME.####.exr).
+// render.sh: `crackfx render` of `frames` from the files beside it, into its argument (default
+// ../rerender/NAME.####.exr). The program it runs: $CRACKFX when set, else `program` (the
+// crackfx that wrote the files) when it still exists, else crackfx on the PATH; without any it
+// fails saying how to name one.
+std::string renderScript(const DemoScene& scene, const std::vector<int>& frames,
+                         const std::string& program);
+
+// Writes DIR/{plate,background,fh,bh,shadow}.{png,exr}, params.json and render.sh (above).
 Status writeSceneInputs(const std::string& dir, const DemoScene& scene,
                         const std::vector<job::ParamSetting>& settings,
-                        const std::vector<int>& frames);
+                        const std::vector<int>& frames, const std::string& program);
 
 // "0-108" or "20,74,108": the frames as a --frames list.
 std::string frameListText(const std::vector<int>& frames);

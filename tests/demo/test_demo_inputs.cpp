@@ -1,9 +1,11 @@
 // Unit tests of the demo's reusable inputs: params.json reads back as the same settings, frame
 // lists print as --frames takes them, and a scene's settings put the user's values last.
 #include <gtest/gtest.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <cstdio>
+#include <cstdlib>
 #include <fstream>
 #include <iterator>
 #include <memory>
@@ -108,6 +110,67 @@ TEST(DemoInputs, FrameListsPrintAsFramesTakesThem) {
   }
   EXPECT_EQ(frameListText({0, 1, 2, 3, 4}), "0-4");
   EXPECT_EQ(frameListText({20, 74, 108}), "20,74,108");
+}
+
+// render.sh runs the crackfx that wrote it when none is on the PATH, $CRACKFX before it, and
+// says how to name one when neither exists. A stand-in program records how it was called.
+class RenderScript : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir = "render_script_test_" + std::to_string(::getpid());
+    ASSERT_EQ(::mkdir(dir.c_str(), 0755), 0);
+  }
+  void TearDown() override { std::system(("rm -rf '" + dir + "'").c_str()); }
+
+  // A program that writes "NAME ARGS..." into DIR/called.
+  std::string standIn(const std::string& name) {
+    const std::string path = dir + "/" + name;
+    std::ofstream(path) << "#!/bin/sh\necho " << name << " \"$@\" > \"$(dirname \"$0\")/called\"\n";
+    ::chmod(path.c_str(), 0755);
+    return path;
+  }
+  // Runs render.sh written for `program` with a PATH that holds no crackfx; returns the exit
+  // status and what the stand-in recorded (or the script's error output).
+  int run(const std::string& program, const std::string& env, std::string* said) {
+    DemoScene scene;
+    scene.name = "bowl";
+    std::ofstream(dir + "/render.sh") << renderScript(scene, {3, 4, 5}, program);
+    std::remove((dir + "/called").c_str());
+    const int status = std::system(("env -i PATH=/usr/bin:/bin " + env + " sh " + dir +
+                                    "/render.sh " + dir + "/out.####.exr 2> " + dir + "/err")
+                                       .c_str());
+    std::ifstream called(dir + "/called"), err(dir + "/err");
+    std::getline(called.good() ? called : err, *said);
+    return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  }
+  std::string dir;
+};
+
+TEST_F(RenderScript, RunsTheProgramThatWroteIt) {
+  const std::string writer = standIn("writer");
+  std::string said;
+  char cwd[4096];
+  ASSERT_NE(::getcwd(cwd, sizeof cwd), nullptr);
+  ASSERT_EQ(run(std::string(cwd) + "/" + writer, "", &said), 0);
+  EXPECT_EQ(said.rfind("writer render --clip Source=", 0), 0u) << said;
+  EXPECT_NE(said.find("--frames 3-5 --out " + dir + "/out.####.exr"), std::string::npos) << said;
+}
+
+TEST_F(RenderScript, CrackfxEnvironmentComesFirst) {
+  const std::string writer = standIn("writer"), chosen = standIn("chosen");
+  std::string said;
+  ASSERT_EQ(run(writer, "CRACKFX=" + chosen, &said), 0);
+  EXPECT_EQ(said.rfind("chosen render ", 0), 0u) << said;
+}
+
+TEST_F(RenderScript, WithoutAnyProgramItSaysHowToNameOne) {
+  std::string said;
+  EXPECT_EQ(run(dir + "/gone/crackfx", "", &said), 127);
+  EXPECT_NE(said.find("render.sh: no crackfx: the one that wrote these files (" + dir +
+                      "/gone/crackfx) is gone"),
+            std::string::npos)
+      << said;
+  EXPECT_NE(said.find("set CRACKFX=/path/to/crackfx"), std::string::npos) << said;
 }
 
 TEST(DemoInputs, UserValuesReplaceTheScenesAndKeysComeLast) {

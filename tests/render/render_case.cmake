@@ -6,8 +6,8 @@
 #             reverse     the frames in reverse order, one thread, another process: the same bytes
 #             tiles       the frames as 4 strips each: the same bytes
 #             nudged      one frame with a parameter nudged must FAIL the reference comparison
-#             inputs      inputs/render.sh (`crackfx render` on the files the demo wrote): the
-#                         same bytes as the demo's frames
+#             inputs      inputs/render.sh (`crackfx render` on the files the demo wrote, by
+#                         the crackfx that wrote them): the same bytes as the demo's frames
 #             pictures    the demo's contact sheet, GIF and inputs exist and are readable
 #             regenerate  renders the frames again and replaces ref/ (after an intended change)
 cmake_minimum_required(VERSION 3.20)
@@ -123,7 +123,8 @@ elseif(MODE STREQUAL "nudged")
   message(STATUS "${name} ${tuned} -> ${value}: the comparison fails, as it must")
 
 elseif(MODE STREQUAL "inputs")
-  execute_process(COMMAND ${CMAKE_COMMAND} -E env CRACKFX=${CRACKFX}
+  # No CRACKFX and no crackfx on the PATH: the script runs the crackfx that wrote it.
+  execute_process(COMMAND ${CMAKE_COMMAND} -E env --unset=CRACKFX PATH=/usr/bin:/bin
                           sh ${forward}/${scene}/inputs/render.sh
                           "${WORK}/rerender/${scene}.####.exr" --quiet
                   RESULT_VARIABLE rc)

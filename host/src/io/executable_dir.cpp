@@ -6,11 +6,14 @@
 
 namespace crackfx::io {
 
-std::string executableDir() {
+std::string executablePath() {
   char buffer[PATH_MAX];
   const ssize_t n = ::readlink("/proc/self/exe", buffer, sizeof buffer - 1);
-  if (n <= 0) return "";
-  const std::string path(buffer, std::size_t(n));
+  return n <= 0 ? "" : std::string(buffer, std::size_t(n));
+}
+
+std::string executableDir() {
+  const std::string path = executablePath();
   const auto slash = path.rfind('/');
   return slash == std::string::npos ? "" : path.substr(0, slash);
 }

@@ -6,6 +6,9 @@
 
 namespace crackfx::io {
 
+// The running executable's absolute path ("" when unknown).
+std::string executablePath();
+
 // The folder of the running executable ("" when unknown).
 std::string executableDir();
 
