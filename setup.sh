@@ -3,6 +3,7 @@
 #   ./setup.sh demo   install what is missing, build, render the built-in demo into out/demo/
 #   ./setup.sh test   install what is missing, build, run the whole test suite
 #   ./setup.sh build  install what is missing and build (build/bin/crackfx, build/plugins/)
+# demo and build compile the program and the plug-in only; test also the tests and benchmarks.
 # Environment: BUILD_DIR (default build), BUILD_TYPE (default Release), JOBS (default: all cores),
 # DEMO_OUT (default out/demo).
 set -euo pipefail
@@ -18,7 +19,7 @@ PACKAGES=(
   build-essential cmake ninja-build pkg-config ccache
   libopenimageio-dev openimageio-tools libopenexr-dev openexr
   libopencolorio-dev opencolorio-tools libcgal-dev libembree-dev libbullet-dev libtbb-dev
-  libgtest-dev libgmock-dev libbenchmark-dev
+  libgtest-dev libgmock-dev libbenchmark-dev nlohmann-json3-dev
 )
 
 install_missing_packages() {
@@ -39,30 +40,36 @@ install_missing_packages() {
   "${sudo[@]}" env DEBIAN_FRONTEND=noninteractive apt-get install -y -q --no-install-recommends "${missing[@]}"
 }
 
-configure_and_build() {
+configure() {
   local launcher=()
   command -v ccache >/dev/null && launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache -DCMAKE_C_COMPILER_LAUNCHER=ccache)
   cmake -S . -B "$BUILD_DIR" -G Ninja -DCMAKE_BUILD_TYPE="$BUILD_TYPE" "${launcher[@]}" "$@"
-  cmake --build "$BUILD_DIR" -j "$JOBS"
+}
+
+# The program (with its image module) and the plug-in: what the demo and an install need.
+build_product() {
+  configure
+  cmake --build "$BUILD_DIR" -j "$JOBS" --target crackfx CrackFX
 }
 
 case "${1:-}" in
   demo)
     install_missing_packages
-    configure_and_build
+    build_product
     "$BUILD_DIR/bin/crackfx" demo --out "$DEMO_OUT"
     ;;
   test)
     install_missing_packages
-    configure_and_build -DCRACKFX_BUILD_TESTS=ON
+    configure -DCRACKFX_BUILD_TESTS=ON -DCRACKFX_BUILD_BENCHMARKS=ON
+    cmake --build "$BUILD_DIR" -j "$JOBS"
     ctest --test-dir "$BUILD_DIR" --output-on-failure -j "$JOBS"
     ;;
   build)
     install_missing_packages
-    configure_and_build
+    build_product
     ;;
   *)
-    sed -n '2,7p' "$0" | sed 's/^# \{0,1\}//'
+    sed -n '2,8p' "$0" | sed 's/^# \{0,1\}//'
     exit 2
     ;;
 esac

@@ -20,3 +20,10 @@ gtest_discover_tests(test_cli PROPERTIES LABELS "integration-host" DISCOVERY_TIM
 add_test(NAME parts.includes
   COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/check_parts.cmake)
 set_tests_properties(parts.includes PROPERTIES LABELS "integration-host")
+
+# What ./setup.sh builds for each command (stand-ins for cmake and ctest): demo and build no
+# tests or benchmarks.
+add_test(NAME setup.commands
+  COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/check_setup.sh ${PROJECT_SOURCE_DIR}
+             ${CMAKE_CURRENT_BINARY_DIR}/setup_check)
+set_tests_properties(setup.commands PROPERTIES LABELS "integration-host")
