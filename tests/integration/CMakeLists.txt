@@ -7,7 +7,7 @@ target_compile_definitions(test_cli PRIVATE
   CRACKFX_EXE="$<TARGET_FILE:crackfx>"
   CRACKFX_TEST_PLUGIN_DIR="${CMAKE_BINARY_DIR}/tests/testplugins"
   CRACKFX_BUNDLE_DIR="${CRACKFX_PLUGIN_DIR}")
-add_dependencies(test_cli crackfx GainInvert Checkerboard Passes)
+add_dependencies(test_cli crackfx GainInvert Checkerboard Passes ApiVersions)
 if(TARGET CrackFX)
   add_dependencies(test_cli CrackFX)
 endif()

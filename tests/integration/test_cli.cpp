@@ -125,6 +125,82 @@ TEST_F(CliTest, PluginsAreFoundOnOfxPluginPath) {
       << r.err;
 }
 
+// A plug-in written for an image effect API version this host does not run is skipped with a
+// note, never loaded: describe does not list it and render --plugin without --effect picks the
+// bundle's other effect.
+TEST_F(CliTest, PluginsOfAnotherApiVersionAreSkippedWithANote) {
+  const std::string bundle = kPlugins + "/ApiVersions.ofx.bundle";
+  const std::string note = "skipped plug-in org.crackfx.test.FutureApi of '" + bundle +
+                           "': it is written for OFX image effect API version 2, and this host "
+                           "runs version 1";
+  RunResult r = run({"describe", bundle});
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_NE(r.out.find("org.crackfx.test.Grey"), std::string::npos) << r.out;
+  EXPECT_EQ(r.out.find("FutureApi"), std::string::npos) << r.out;
+  EXPECT_NE(r.err.find(note), std::string::npos) << r.err;
+  r = run({"render", "--plugin", bundle, "--size", "4x2", "--float", "--verbose", "--out",
+           "out/g.exr"});
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_NE(r.err.find(note), std::string::npos) << r.err;
+  EXPECT_EQ(exr("out/g.exr").at(3, 1)[0], 0.25f);
+  r = run({"render", "--plugin", bundle, "--effect", "org.crackfx.test.FutureApi", "--out",
+           "out/f.exr"});
+  EXPECT_EQ(r.exitCode, 1);
+  EXPECT_NE(r.err.find("no OFX plug-in with identifier 'org.crackfx.test.FutureApi'"),
+            std::string::npos)
+      << r.err;
+  EXPECT_NE(r.err.find("also: " + note), std::string::npos) << r.err;
+  EXPECT_FALSE(exists(dir + "/out/f.exr"));
+}
+
+// The same bundle in two folders of the search path: the first found renders, describe lists
+// it once and names both copies, render --verbose says which copy renders.
+TEST_F(CliTest, OfTwoCopiesOfABundleTheFirstFoundWins) {
+  for (const char* folder : {"first", "second"}) {
+    ASSERT_EQ(std::system(("mkdir -p '" + dir + "/" + folder + "' && cp -r '" + kGain + "' '" +
+                           dir + "/" + folder + "/'")
+                              .c_str()),
+              0);
+  }
+  const std::string first = dir + "/first/GainInvert.ofx.bundle";
+  const std::string second = dir + "/second/GainInvert.ofx.bundle";
+  const std::vector<std::string> env = {"OFX_PLUGIN_PATH=" + dir + "/first:" + dir + "/second"};
+  RunResult r = runCrackfx({"describe"}, dir, env);
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  const std::size_t at = r.out.find("org.crackfx.test.GainInvert");
+  ASSERT_NE(at, std::string::npos) << r.out;
+  EXPECT_EQ(r.out.find("org.crackfx.test.GainInvert", at + 1), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find(first), std::string::npos) << r.out;
+  EXPECT_EQ(r.out.find(second), std::string::npos) << r.out;
+  const std::string note = "org.crackfx.test.GainInvert: the copy in '" + first +
+                           "' is used (the first found on the search path); the one in '" + second +
+                           "' is ignored";
+  EXPECT_NE(r.err.find(note), std::string::npos) << r.err;
+  r = runCrackfx({"render", "--effect", "org.crackfx.test.GainInvert", "--clip", "Source=plate.png",
+                  "--verbose", "--out", "out/x.exr"},
+                 dir, env);
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_NE(r.err.find("rendering org.crackfx.test.GainInvert 1.0 from '" + first + "'"),
+            std::string::npos)
+      << r.err;
+}
+
+// describe PATH fails as render --plugin PATH does when the path is no bundle.
+TEST_F(CliTest, DescribeOfABadPathSaysWhatRenderSays) {
+  const std::string binary = kGain + "/Contents/Linux-x86-64/GainInvert.ofx";
+  for (const std::string& path : {dir + "/missing/Foo.ofx.bundle", binary}) {
+    RunResult described = run({"describe", path});
+    RunResult rendered = run({"render", "--plugin", path, "--out", "out/x.exr"});
+    EXPECT_EQ(described.exitCode, 1) << described.err;
+    EXPECT_EQ(rendered.exitCode, 1) << rendered.err;
+    EXPECT_EQ(described.err, rendered.err) << path;
+    EXPECT_NE(described.err.find("plug-in path '" + path + "'"), std::string::npos)
+        << described.err;
+  }
+  EXPECT_NE(run({"describe", binary}).err.find("is a plug-in binary, not its bundle"),
+            std::string::npos);
+}
+
 // ---- render: pixels ----
 
 TEST_F(CliTest, FilterOutputMatchesTheFormulaPixelByPixel) {

@@ -3,6 +3,8 @@
 #   Checkerboard.ofx.bundle (Generator; Double2D, choice, RGB; default region of definition,
 #                            pixel aspect ratio)
 #   Passes.ofx.bundle       (Filter; an "output" choice of passes, for render --layers)
+#   ApiVersions.ofx.bundle  (Grey, a Generator of API version 1, and a plug-in of API version 2
+#                            that the host must skip)
 # The integration tests run the crackfx CLI on them.
 set(CRACKFX_TESTPLUGIN_DIR ${CMAKE_CURRENT_BINARY_DIR})
 
@@ -19,3 +21,4 @@ endfunction()
 crackfx_add_test_plugin(GainInvert gain_invert.c)
 crackfx_add_test_plugin(Checkerboard checkerboard.c)
 crackfx_add_test_plugin(Passes passes.c)
+crackfx_add_test_plugin(ApiVersions api_versions.c)

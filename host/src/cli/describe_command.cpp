@@ -30,14 +30,24 @@ void help() {
       "usage: crackfx describe [PLUGIN-ID | BUNDLE-OR-FOLDER] [--plugin PATH] [--json]\n"
       "\n"
       "Without an argument: every OFX image effect found on --plugin, OFX_PLUGIN_PATH,\n"
-      "/usr/OFX/Plugins and next to crackfx. With a plug-in identifier or a bundle path: its\n"
-      "contexts, clips and parameters (type, label, default, range, hint, options).\n",
+      "/usr/OFX/Plugins and next to crackfx, in that order; an effect found in several bundles\n"
+      "is listed once, from the first (the one that renders), and the others are named. With a\n"
+      "plug-in identifier or a bundle path: its contexts, clips and parameters (type, label,\n"
+      "default, range, hint, options).\n",
       stdout);
 }
 
-bool isDirectory(const std::string& path) {
+bool endsWith(const std::string& s, const std::string& suffix) {
+  return s.size() >= suffix.size() &&
+         s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
+}
+
+// A bundle or folder rather than an identifier (reverse DNS, no slash): searched as --plugin
+// PATH is, so a path that is wrong fails as it would there.
+bool isPluginPath(const std::string& target) {
   struct stat st;
-  return ::stat(path.c_str(), &st) == 0 && S_ISDIR(st.st_mode);
+  return target.find('/') != std::string::npos || endsWith(target, ".ofx.bundle") ||
+         ::stat(target.c_str(), &st) == 0;
 }
 
 struct ParamInfo {
@@ -215,7 +225,7 @@ int runDescribeCommand(int argc, char** argv) {
   job::SessionOptions options;
   options.pluginPaths = args.values("plugin");
   std::string target = args.positional.empty() ? "" : args.positional[0];
-  bool byPath = !target.empty() && isDirectory(target);
+  bool byPath = !target.empty() && isPluginPath(target);
   if (byPath) options.pluginPaths.insert(options.pluginPaths.begin(), target);
   options.standardPaths = !byPath;
   options.exeDir = executableDir();
@@ -271,6 +281,7 @@ int runDescribeCommand(int argc, char** argv) {
   }
   if (json) out << "\n]}\n";
   for (const auto& problem : session->library().problems()) console.warning(problem);
+  for (const auto& copy : session->library().ignoredCopies()) console.info(copy);
   std::fputs(out.str().c_str(), stdout);
   if (!json && shown == 0 && failures == 0) console.info("no OFX image effect plug-ins found");
   return failures > 0 ? 1 : 0;

@@ -76,7 +76,9 @@ void help() {
       "                          $OCIO selects another OpenColorIO config\n"
       "  --plugin PATH           a NAME.ofx.bundle or a folder of bundles, searched first\n"
       "  --effect ID             the plug-in identifier to run\n"
-      "  --quiet                 only errors      --verbose  also plug-in log messages\n",
+      "  --quiet                 only errors\n"
+      "  --verbose               also the bundle that renders, what the plug-in search passed\n"
+      "                          over, and plug-in log messages\n",
       stdout);
 }
 
@@ -128,6 +130,7 @@ class RenderCommand {
       status = session_->findPlugin(args_.value("effect"), &plugin);
       if (!status.ok()) return status;
     }
+    if (args_.has("verbose")) reportPlugin(*plugin);
 
     std::vector<std::string> clipNames;
     for (const auto& clip : clips_) clipNames.push_back(clip.name);
@@ -190,6 +193,14 @@ class RenderCommand {
   }
 
  private:
+  // Which copy of the effect renders, and what the search passed over.
+  void reportPlugin(const host::Plugin& plugin) {
+    console_.info("rendering " + plugin.id() + " " + plugin.version() + " from '" +
+                  plugin.bundlePath() + "'");
+    for (const auto& problem : session_->library().problems()) console_.warning(problem);
+    for (const auto& copy : session_->library().ignoredCopies()) console_.info(copy);
+  }
+
   Status parseOptions() {
     Status status = intOption(args_, "threads", 0, 1, 1024, &threads_);
     if (!status.ok()) return status;

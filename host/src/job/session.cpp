@@ -20,13 +20,15 @@ Status Session::open(const SessionOptions& options, std::unique_ptr<Session>* ou
   session->host_ = std::make_unique<host::HostRuntime>(options.ui, threads);
   session->library_ = std::make_unique<host::PluginLibrary>(*session->host_);
   for (const auto& path : options.pluginPaths) {
-    std::size_t before = session->library_->plugins().size();
-    std::size_t problemsBefore = session->library_->problems().size();
-    Status status = session->library_->add(path);
+    host::PluginLibrary& library = *session->library_;
+    const std::size_t before = library.plugins().size();
+    const std::size_t problemsBefore = library.problems().size();
+    const std::size_t copiesBefore = library.ignoredCopies().size();
+    Status status = library.add(path);
     if (!status.ok()) return status;
-    const auto& plugins = session->library_->plugins();
-    if (plugins.size() == before) {
-      const auto& problems = session->library_->problems();
+    const auto& plugins = library.plugins();
+    if (plugins.size() == before && library.ignoredCopies().size() == copiesBefore) {
+      const auto& problems = library.problems();
       if (problems.size() > problemsBefore) return Status::error(problems.back());
       return Status::error("no OFX image effect plug-in found in '" + path +
                            "'; give a NAME.ofx.bundle or a folder that holds bundles");

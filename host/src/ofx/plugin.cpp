@@ -262,6 +262,12 @@ std::vector<std::string> PluginLibrary::defaultSearchPath(const std::string& exe
 
 Status PluginLibrary::add(const std::string& path, bool loadNow) {
   if (!isDirectory(path)) {
+    struct stat st;
+    if (endsWith(path, ".ofx") && ::stat(path.c_str(), &st) == 0) {
+      return Status::error("plug-in path '" + path +
+                           "' is a plug-in binary, not its bundle; give the NAME.ofx.bundle "
+                           "folder that holds it (NAME.ofx.bundle/Contents/Linux-x86-64/NAME.ofx)");
+    }
     return Status::error("plug-in path '" + path +
                          "' does not exist or is not a folder; give a NAME.ofx.bundle or a "
                          "folder of bundles");
@@ -320,13 +326,36 @@ void PluginLibrary::loadBundle(const std::string& bundlePath) {
   }
   for (int i = 0; i < binary->pluginCount(); ++i) {
     OfxPlugin* ofx = binary->plugin(i);
-    if (!ofx || !ofx->pluginApi || std::string(ofx->pluginApi) != kOfxImageEffectPluginApi) {
-      continue;  // another kind of OFX plug-in
+    if (accept(ofx, bundlePath)) {
+      plugins_.push_back(std::make_unique<Plugin>(binary.get(), ofx, host_));
     }
-    if (ofx->apiVersion < 1) continue;
-    plugins_.push_back(std::make_unique<Plugin>(binary.get(), ofx, host_));
   }
   binaries_.push_back(std::move(binary));
+}
+
+bool PluginLibrary::accept(const OfxPlugin* ofx, const std::string& bundlePath) {
+  if (!ofx || !ofx->pluginApi || std::string(ofx->pluginApi) != kOfxImageEffectPluginApi) {
+    return false;  // another kind of OFX plug-in
+  }
+  const std::string id = ofx->pluginIdentifier ? ofx->pluginIdentifier : "";
+  if (ofx->apiVersion != kOfxImageEffectPluginApiVersion) {
+    problems_.push_back("skipped plug-in " + id + " of '" + bundlePath +
+                        "': it is written for OFX image effect API version " +
+                        std::to_string(ofx->apiVersion) + ", and this host runs version " +
+                        std::to_string(kOfxImageEffectPluginApiVersion));
+    return false;
+  }
+  const Plugin* first = findLoaded(id);
+  if (first != nullptr && first->bundlePath() != bundlePath) {
+    const std::string note = id + ": the copy in '" + first->bundlePath() +
+                             "' is used (the first found on the search path); the one in '" +
+                             bundlePath + "' is ignored";
+    if (std::find(ignoredCopies_.begin(), ignoredCopies_.end(), note) == ignoredCopies_.end()) {
+      ignoredCopies_.push_back(note);  // once for all the versions it holds
+    }
+    return false;
+  }
+  return true;
 }
 
 const std::vector<std::unique_ptr<Plugin>>& PluginLibrary::plugins() {

@@ -76,7 +76,11 @@ class Plugin {
   std::map<std::string, std::unique_ptr<Effect>> contextDescriptors_;
 };
 
-// Every image effect plug-in found on a search path.
+// Every image effect plug-in found on a search path. As OFX hosts do, the first bundle found
+// that holds an identifier wins: the same effect in a later bundle (another copy of it, e.g.
+// one in /usr/OFX/Plugins and one beside crackfx) is not loaded but listed in ignoredCopies().
+// Plug-ins of an image effect API version other than the one this host runs (1) are skipped,
+// each with a note in problems().
 class PluginLibrary {
  public:
   explicit PluginLibrary(HostRuntime& host) : host_(host) {}
@@ -88,17 +92,24 @@ class PluginLibrary {
   // Adds a NAME.ofx.bundle, or every bundle under a folder, to the search order. With
   // `loadNow` the bundles are opened at once; otherwise only when a search reaches them, so
   // that a render does not open every plug-in installed. Bundles that fail to open are listed
-  // in problems(). Fails only when `path` itself does not exist.
+  // in problems(). Fails only when `path` is not a folder (missing, or a plug-in binary given
+  // instead of its bundle).
   Status add(const std::string& path, bool loadNow = true);
   // Every plug-in of every bundle added (opening those not opened yet).
   const std::vector<std::unique_ptr<Plugin>>& plugins();
   // The first plug-in with this identifier in search order (the highest version among those
   // of the first bundle that has it), opening bundles in order until one has it.
   Plugin* find(const std::string& id);
+  // Bundles that could not be opened and plug-ins skipped, one sentence each.
   const std::vector<std::string>& problems() const { return problems_; }
+  // Plug-ins not loaded because an earlier bundle on the search path holds the same identifier,
+  // one sentence each naming both copies.
+  const std::vector<std::string>& ignoredCopies() const { return ignoredCopies_; }
 
  private:
   void loadBundle(const std::string& bundlePath);
+  // Whether `ofx` from `bundlePath` joins plugins_ (else the reason is noted).
+  bool accept(const OfxPlugin* ofx, const std::string& bundlePath);
   void scanFolder(const std::string& folder, int depth, std::vector<std::string>* bundles);
   Plugin* findLoaded(const std::string& id) const;
 
@@ -106,6 +117,7 @@ class PluginLibrary {
   std::vector<std::unique_ptr<Binary>> binaries_;
   std::vector<std::unique_ptr<Plugin>> plugins_;
   std::vector<std::string> problems_;
+  std::vector<std::string> ignoredCopies_;
   std::vector<std::string> seenBundles_;
   std::vector<std::string> pending_;  // bundles in search order, not opened yet
 };
