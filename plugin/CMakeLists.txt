@@ -25,7 +25,7 @@ list(REMOVE_ITEM CRACKFX_PLUGIN_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/src/entry.cp
 add_library(crackfx_plugin_glue STATIC ${CRACKFX_PLUGIN_SOURCES})
 add_library(crackfx::plugin_glue ALIAS crackfx_plugin_glue)
 target_include_directories(crackfx_plugin_glue PUBLIC src)
-target_link_libraries(crackfx_plugin_glue PUBLIC crackfx::core crackfx::openfx)
+target_link_libraries(crackfx_plugin_glue PUBLIC crackfx::core crackfx::openfx PRIVATE TBB::tbb)
 set_target_properties(crackfx_plugin_glue PROPERTIES
   CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON POSITION_INDEPENDENT_CODE ON)
 crackfx_target_options(crackfx_plugin_glue)

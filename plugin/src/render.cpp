@@ -1,5 +1,7 @@
 #include "render.h"
 
+#include <tbb/global_control.h>
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -110,11 +112,15 @@ double frameRate(const Instance& instance) {
                          Properties(output).getDouble(kOfxImageEffectPropFrameRate, 0.0));
 }
 
+// The CPUs the host offers, but no more than TBB lets this process use (its CPU affinity, or a
+// limit the host set): asked for more, TBB prints a warning on the host's stderr.
 int hostThreads() {
   unsigned cpus = 1;
   const OfxMultiThreadSuiteV1* mt = suites().multiThread;
   if (mt == nullptr || mt->multiThreadNumCPUs(&cpus) != kOfxStatOK || cpus == 0) return 1;
-  return int(cpus);
+  const std::size_t usable =
+      tbb::global_control::active_value(tbb::global_control::max_allowed_parallelism);
+  return int(std::max<std::size_t>(1, std::min<std::size_t>(cpus, usable)));
 }
 
 std::string joined(const std::vector<std::string>& sentences) {

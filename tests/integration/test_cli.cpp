@@ -6,6 +6,7 @@
 #include <OpenEXR/ImfInputFile.h>
 #include <OpenImageIO/imageio.h>
 #include <gtest/gtest.h>
+#include <sched.h>
 #include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -779,6 +780,37 @@ TEST_F(CrackfxBundleTest, CrackedFramesAreTheSameBitsInTilesAndThreads) {
     for (int x = 24; x < 104; ++x) dark += image.at(x, y)[0] < 0.2f;
   }
   EXPECT_GT(dark, 0);
+}
+
+// Offered more threads than the process may run on (here one CPU), the plug-in asks TBB for no
+// more than it allows, so TBB prints nothing on the host's stderr.
+TEST_F(CrackfxBundleTest, MoreThreadsThanCpusLeaveStderrQuiet) {
+  std::vector<int> plate, matte;
+  for (int y = 0; y < 96; ++y) {
+    for (int x = 0; x < 128; ++x) {
+      bool inside = x >= 24 && x < 104 && y >= 16 && y < 80;
+      plate.insert(plate.end(), {inside ? 240 : 80, inside ? 200 : 140, inside ? 60 : 200});
+      matte.push_back(inside ? 255 : 0);
+    }
+  }
+  writePng(dir + "/big.png", 128, 96, 3, plate);
+  writePng(dir + "/bigmatte.png", 128, 96, 1, matte);
+  cpu_set_t all, one;
+  ASSERT_EQ(::sched_getaffinity(0, sizeof all, &all), 0);
+  CPU_ZERO(&one);
+  for (int cpu = 0; cpu < CPU_SETSIZE; ++cpu) {
+    if (CPU_ISSET(cpu, &all)) {
+      CPU_SET(cpu, &one);
+      break;
+    }
+  }
+  ASSERT_EQ(::sched_setaffinity(0, sizeof one, &one), 0);  // the child inherits it
+  RunResult r = run({"render", "--clip", "Source=big.png", "--clip", "FrontMatte=bigmatte.png",
+                     "--clip", "BackMatte=bigmatte.png", "--frames", "6,12,40", "--threads", "4",
+                     "--quiet", "--out", "out/f.####.exr"});
+  ::sched_setaffinity(0, sizeof all, &all);
+  EXPECT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_EQ(r.err, "");
 }
 
 TEST_F(CrackfxBundleTest, ClipsOfDifferentPixelAspectRatiosAreRefused) {
