@@ -1,9 +1,11 @@
 // Unit tests of the built-in demo scenes: sizes, matte ranges and consistency with the plate,
-// the statue's holes, the painted shadow's place, parameters, errors and determinism.
+// the statue's holes, the painted shadow's place, parameters, errors, and the same bits in
+// another process.
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <string>
@@ -11,6 +13,7 @@
 #include <vector>
 
 #include "demo_scenes.h"
+#include "scene_digest.h"
 
 namespace crackfx::demo {
 namespace {
@@ -302,9 +305,20 @@ void expectIdentical(const DemoScene& a, const DemoScene& b) {
   }
 }
 
-TEST(DemoScenes, TwoCallsAreBitIdentical) {
+// Each scene drawn in another process (demo_scene_digest) has the same bits as here.
+TEST(DemoScenes, AnotherProcessDrawsTheSameBits) {
   for (const std::string& name : demoSceneNames()) {
-    expectIdentical(make(name, 640, 360), make(name, 640, 360));
+    char expected[32];
+    std::snprintf(expected, sizeof expected, "%016llx\n",
+                  static_cast<unsigned long long>(sceneDigest(make(name, 640, 360))));
+    const std::string command = std::string(CRACKFX_SCENE_DIGEST) + " " + name + " 640 360";
+    std::FILE* child = ::popen(command.c_str(), "r");
+    ASSERT_NE(child, nullptr) << command;
+    char printed[32] = {0};
+    const bool read = std::fgets(printed, sizeof printed, child) != nullptr;
+    EXPECT_EQ(::pclose(child), 0) << command;
+    ASSERT_TRUE(read) << command;
+    EXPECT_STREQ(printed, expected) << name;
   }
 }
 

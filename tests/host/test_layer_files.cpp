@@ -253,11 +253,6 @@ TEST_F(LayerFileTest, ChannelsSortedTypedAndExact) {
   EXPECT_NE(value("Z", 0, 0), float(Imath::half(images[1].at(0, 1)[0])));  // half would round
 }
 
-std::string slurp(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
-}
-
 int filesIn(const std::string& dir) {
   int n = 0;
   DIR* d = ::opendir(dir.c_str());
@@ -269,14 +264,13 @@ int filesIn(const std::string& dir) {
   return n;
 }
 
-TEST_F(LayerFileTest, ReproducibleAndNothingLeftOnFailure) {
+// (Files that are the same bytes in another process: test_cli's LayersTest.)
+TEST_F(LayerFileTest, NothingIsLeftOnFailure) {
   std::vector<io::ExrChannel> channels = {{"R", &images[0], 0, false}, {"Z", &images[1], 0, true}};
   io::ExrWriteOptions options;
   options.attributes = {{"crackfx:plugin", "org.example.fx"}};
   ASSERT_TRUE(io::writeChannelsExrAtomic(dir + "/a.exr", channels, options).ok());
-  ASSERT_TRUE(io::writeChannelsExrAtomic(dir + "/b.exr", channels, options).ok());
-  EXPECT_EQ(slurp(dir + "/a.exr"), slurp(dir + "/b.exr"));
-  EXPECT_EQ(filesIn(dir), 2);
+  EXPECT_EQ(filesIn(dir), 1);
 
   channels.push_back({"R", &images[1], 1, false});
   Status status = io::writeChannelsExrAtomic(dir + "/c.exr", channels, options);
@@ -291,7 +285,7 @@ TEST_F(LayerFileTest, ReproducibleAndNothingLeftOnFailure) {
       io::writeChannelsExrAtomic(dir + "/missing/c.exr", {{"R", &images[0], 0, false}}, options);
   ASSERT_FALSE(status.ok());
   EXPECT_NE(status.message().find("does not exist"), std::string::npos) << status.message();
-  EXPECT_EQ(filesIn(dir), 2);  // no partial or temporary file
+  EXPECT_EQ(filesIn(dir), 1);  // no partial or temporary file
 }
 
 }  // namespace

@@ -7,10 +7,7 @@ target_compile_definitions(test_cli PRIVATE
   CRACKFX_EXE="$<TARGET_FILE:crackfx>"
   CRACKFX_TEST_PLUGIN_DIR="${CMAKE_BINARY_DIR}/tests/testplugins"
   CRACKFX_BUNDLE_DIR="${CRACKFX_PLUGIN_DIR}")
-add_dependencies(test_cli crackfx GainInvert Checkerboard Passes ApiVersions)
-if(TARGET CrackFX)
-  add_dependencies(test_cli CrackFX)
-endif()
+add_dependencies(test_cli crackfx CrackFX GainInvert Checkerboard Passes ApiVersions)
 crackfx_target_options(test_cli)
 # One label: discovered tests drop all but the first of a list; ctest -L takes a regular
 # expression, so "integration-host" is selected by -L integration and by -L host.

@@ -25,6 +25,8 @@ namespace {
 const std::string kPlugins = CRACKFX_TEST_PLUGIN_DIR;
 const std::string kGain = kPlugins + "/GainInvert.ofx.bundle";
 const std::string kChecker = kPlugins + "/Checkerboard.ofx.bundle";
+// Our effect: every test of it fails, never skips, when the build has no bundle.
+const std::string kBundle = std::string(CRACKFX_BUNDLE_DIR) + "/CrackFX.ofx.bundle";
 
 double srgbToLinear(int v) {
   double s = v / 255.0;
@@ -108,7 +110,7 @@ TEST_F(CliTest, DescribeJsonIsMachineReadable) {
 }
 
 TEST_F(CliTest, DescribeFindsOurBundleNextToTheExecutable) {
-  if (!exists(std::string(CRACKFX_BUNDLE_DIR) + "/CrackFX.ofx.bundle")) GTEST_SKIP() << "no bundle";
+  ASSERT_TRUE(exists(kBundle)) << "no " << kBundle << ": build the CrackFX target";
   RunResult r = run({"describe"});
   ASSERT_EQ(r.exitCode, 0) << r.err;
   EXPECT_NE(r.out.find("org.crackfx.CartoonCrackShatter"), std::string::npos) << r.out;
@@ -681,8 +683,7 @@ TEST_F(CliTest, HostFrameThreadingGivesTheSameFileAsOneThread) {
 class CrackfxBundleTest : public CliTest {
  protected:
   void SetUp() override {
-    if (!exists(std::string(CRACKFX_BUNDLE_DIR) + "/CrackFX.ofx.bundle"))
-      GTEST_SKIP() << "no bundle";
+    ASSERT_TRUE(exists(kBundle)) << "no " << kBundle << ": build the CrackFX target";
     CliTest::SetUp();
     // A 32x24 plate with an object in the middle: the front and back mattes cover it.
     std::vector<int> plate, front, back;
