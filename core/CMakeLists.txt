@@ -2,6 +2,13 @@
 # Heavy headers stay inside: CGAL code lives in src/cgal/ (its own target, linked PRIVATE, so
 # -frounding-math does not spread); Embree and Bullet are PRIVATE dependencies.
 
+# crackfx::base: the vocabulary the effect and the host share (Status, Image, stage timings),
+# so that the host links this and not the effect.
+add_library(crackfx_base STATIC src/image.cpp src/profile.cpp)
+add_library(crackfx::base ALIAS crackfx_base)
+target_include_directories(crackfx_base PUBLIC include)
+crackfx_target_options(crackfx_base)
+
 add_library(crackfx_geometry STATIC
   src/cgal/voronoi_arrangement.cpp
   src/cgal_anchor.cpp)
@@ -25,12 +32,10 @@ add_library(crackfx_core STATIC
   src/fragments.cpp
   src/geometry.cpp
   src/ground_view.cpp
-  src/image.cpp
   src/layers.cpp
   src/painted_shadow.cpp
   src/parallel.cpp
   src/pose.cpp
-  src/profile.cpp
   src/push_pull.cpp
   src/raster.cpp
   src/release.cpp
@@ -55,6 +60,6 @@ add_library(crackfx_core STATIC
   src/views.cpp)
 add_library(crackfx::core ALIAS crackfx_core)
 target_include_directories(crackfx_core PUBLIC include PRIVATE src)
-target_link_libraries(crackfx_core
+target_link_libraries(crackfx_core PUBLIC crackfx::base
   PRIVATE crackfx_geometry TBB::tbb embree crackfx::bullet Threads::Threads)
 crackfx_target_options(crackfx_core)

@@ -7,11 +7,20 @@ target_compile_definitions(test_cli PRIVATE
   CRACKFX_EXE="$<TARGET_FILE:crackfx>"
   CRACKFX_TEST_PLUGIN_DIR="${CMAKE_BINARY_DIR}/tests/testplugins"
   CRACKFX_BUNDLE_DIR="${CRACKFX_PLUGIN_DIR}")
-add_dependencies(test_cli crackfx GainInvert Checkerboard Passes)
-if(TARGET CrackFX)
-  add_dependencies(test_cli CrackFX)
-endif()
+add_dependencies(test_cli crackfx CrackFX GainInvert Checkerboard Passes ApiVersions)
 crackfx_target_options(test_cli)
 # One label: discovered tests drop all but the first of a list; ctest -L takes a regular
 # expression, so "integration-host" is selected by -L integration and by -L host.
 gtest_discover_tests(test_cli PROPERTIES LABELS "integration-host" DISCOVERY_TIMEOUT 60)
+
+# Which part includes which: the host and the demo of the effect only crackfx::base.
+add_test(NAME parts.includes
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/check_parts.cmake)
+set_tests_properties(parts.includes PROPERTIES LABELS "integration-host")
+
+# What ./setup.sh builds for each command (stand-ins for cmake and ctest): demo and build no
+# tests or benchmarks.
+add_test(NAME setup.commands
+  COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/check_setup.sh ${PROJECT_SOURCE_DIR}
+             ${CMAKE_CURRENT_BINARY_DIR}/setup_check)
+set_tests_properties(setup.commands PROPERTIES LABELS "integration-host")

@@ -6,6 +6,7 @@
 #include <OpenEXR/ImfInputFile.h>
 #include <OpenImageIO/imageio.h>
 #include <gtest/gtest.h>
+#include <sched.h>
 #include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -24,6 +25,8 @@ namespace {
 const std::string kPlugins = CRACKFX_TEST_PLUGIN_DIR;
 const std::string kGain = kPlugins + "/GainInvert.ofx.bundle";
 const std::string kChecker = kPlugins + "/Checkerboard.ofx.bundle";
+// Our effect: every test of it fails, never skips, when the build has no bundle.
+const std::string kBundle = std::string(CRACKFX_BUNDLE_DIR) + "/CrackFX.ofx.bundle";
 
 double srgbToLinear(int v) {
   double s = v / 255.0;
@@ -107,7 +110,7 @@ TEST_F(CliTest, DescribeJsonIsMachineReadable) {
 }
 
 TEST_F(CliTest, DescribeFindsOurBundleNextToTheExecutable) {
-  if (!exists(std::string(CRACKFX_BUNDLE_DIR) + "/CrackFX.ofx.bundle")) GTEST_SKIP() << "no bundle";
+  ASSERT_TRUE(exists(kBundle)) << "no " << kBundle << ": build the CrackFX target";
   RunResult r = run({"describe"});
   ASSERT_EQ(r.exitCode, 0) << r.err;
   EXPECT_NE(r.out.find("org.crackfx.CartoonCrackShatter"), std::string::npos) << r.out;
@@ -123,6 +126,82 @@ TEST_F(CliTest, PluginsAreFoundOnOfxPluginPath) {
   EXPECT_NE(r.err.find("no OFX plug-in with identifier 'org.crackfx.test.Checkerboard'"),
             std::string::npos)
       << r.err;
+}
+
+// A plug-in written for an image effect API version this host does not run is skipped with a
+// note, never loaded: describe does not list it and render --plugin without --effect picks the
+// bundle's other effect.
+TEST_F(CliTest, PluginsOfAnotherApiVersionAreSkippedWithANote) {
+  const std::string bundle = kPlugins + "/ApiVersions.ofx.bundle";
+  const std::string note = "skipped plug-in org.crackfx.test.FutureApi of '" + bundle +
+                           "': it is written for OFX image effect API version 2, and this host "
+                           "runs version 1";
+  RunResult r = run({"describe", bundle});
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_NE(r.out.find("org.crackfx.test.Grey"), std::string::npos) << r.out;
+  EXPECT_EQ(r.out.find("FutureApi"), std::string::npos) << r.out;
+  EXPECT_NE(r.err.find(note), std::string::npos) << r.err;
+  r = run({"render", "--plugin", bundle, "--size", "4x2", "--float", "--verbose", "--out",
+           "out/g.exr"});
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_NE(r.err.find(note), std::string::npos) << r.err;
+  EXPECT_EQ(exr("out/g.exr").at(3, 1)[0], 0.25f);
+  r = run({"render", "--plugin", bundle, "--effect", "org.crackfx.test.FutureApi", "--out",
+           "out/f.exr"});
+  EXPECT_EQ(r.exitCode, 1);
+  EXPECT_NE(r.err.find("no OFX plug-in with identifier 'org.crackfx.test.FutureApi'"),
+            std::string::npos)
+      << r.err;
+  EXPECT_NE(r.err.find("also: " + note), std::string::npos) << r.err;
+  EXPECT_FALSE(exists(dir + "/out/f.exr"));
+}
+
+// The same bundle in two folders of the search path: the first found renders, describe lists
+// it once and names both copies, render --verbose says which copy renders.
+TEST_F(CliTest, OfTwoCopiesOfABundleTheFirstFoundWins) {
+  for (const char* folder : {"first", "second"}) {
+    ASSERT_EQ(std::system(("mkdir -p '" + dir + "/" + folder + "' && cp -r '" + kGain + "' '" +
+                           dir + "/" + folder + "/'")
+                              .c_str()),
+              0);
+  }
+  const std::string first = dir + "/first/GainInvert.ofx.bundle";
+  const std::string second = dir + "/second/GainInvert.ofx.bundle";
+  const std::vector<std::string> env = {"OFX_PLUGIN_PATH=" + dir + "/first:" + dir + "/second"};
+  RunResult r = runCrackfx({"describe"}, dir, env);
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  const std::size_t at = r.out.find("org.crackfx.test.GainInvert");
+  ASSERT_NE(at, std::string::npos) << r.out;
+  EXPECT_EQ(r.out.find("org.crackfx.test.GainInvert", at + 1), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find(first), std::string::npos) << r.out;
+  EXPECT_EQ(r.out.find(second), std::string::npos) << r.out;
+  const std::string note = "org.crackfx.test.GainInvert: the copy in '" + first +
+                           "' is used (the first found on the search path); the one in '" + second +
+                           "' is ignored";
+  EXPECT_NE(r.err.find(note), std::string::npos) << r.err;
+  r = runCrackfx({"render", "--effect", "org.crackfx.test.GainInvert", "--clip", "Source=plate.png",
+                  "--verbose", "--out", "out/x.exr"},
+                 dir, env);
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_NE(r.err.find("rendering org.crackfx.test.GainInvert 1.0 from '" + first + "'"),
+            std::string::npos)
+      << r.err;
+}
+
+// describe PATH fails as render --plugin PATH does when the path is no bundle.
+TEST_F(CliTest, DescribeOfABadPathSaysWhatRenderSays) {
+  const std::string binary = kGain + "/Contents/Linux-x86-64/GainInvert.ofx";
+  for (const std::string& path : {dir + "/missing/Foo.ofx.bundle", binary}) {
+    RunResult described = run({"describe", path});
+    RunResult rendered = run({"render", "--plugin", path, "--out", "out/x.exr"});
+    EXPECT_EQ(described.exitCode, 1) << described.err;
+    EXPECT_EQ(rendered.exitCode, 1) << rendered.err;
+    EXPECT_EQ(described.err, rendered.err) << path;
+    EXPECT_NE(described.err.find("plug-in path '" + path + "'"), std::string::npos)
+        << described.err;
+  }
+  EXPECT_NE(run({"describe", binary}).err.find("is a plug-in binary, not its bundle"),
+            std::string::npos);
 }
 
 // ---- render: pixels ----
@@ -604,8 +683,7 @@ TEST_F(CliTest, HostFrameThreadingGivesTheSameFileAsOneThread) {
 class CrackfxBundleTest : public CliTest {
  protected:
   void SetUp() override {
-    if (!exists(std::string(CRACKFX_BUNDLE_DIR) + "/CrackFX.ofx.bundle"))
-      GTEST_SKIP() << "no bundle";
+    ASSERT_TRUE(exists(kBundle)) << "no " << kBundle << ": build the CrackFX target";
     CliTest::SetUp();
     // A 32x24 plate with an object in the middle: the front and back mattes cover it.
     std::vector<int> plate, front, back;
@@ -703,6 +781,37 @@ TEST_F(CrackfxBundleTest, CrackedFramesAreTheSameBitsInTilesAndThreads) {
     for (int x = 24; x < 104; ++x) dark += image.at(x, y)[0] < 0.2f;
   }
   EXPECT_GT(dark, 0);
+}
+
+// Offered more threads than the process may run on (here one CPU), the plug-in asks TBB for no
+// more than it allows, so TBB prints nothing on the host's stderr.
+TEST_F(CrackfxBundleTest, MoreThreadsThanCpusLeaveStderrQuiet) {
+  std::vector<int> plate, matte;
+  for (int y = 0; y < 96; ++y) {
+    for (int x = 0; x < 128; ++x) {
+      bool inside = x >= 24 && x < 104 && y >= 16 && y < 80;
+      plate.insert(plate.end(), {inside ? 240 : 80, inside ? 200 : 140, inside ? 60 : 200});
+      matte.push_back(inside ? 255 : 0);
+    }
+  }
+  writePng(dir + "/big.png", 128, 96, 3, plate);
+  writePng(dir + "/bigmatte.png", 128, 96, 1, matte);
+  cpu_set_t all, one;
+  ASSERT_EQ(::sched_getaffinity(0, sizeof all, &all), 0);
+  CPU_ZERO(&one);
+  for (int cpu = 0; cpu < CPU_SETSIZE; ++cpu) {
+    if (CPU_ISSET(cpu, &all)) {
+      CPU_SET(cpu, &one);
+      break;
+    }
+  }
+  ASSERT_EQ(::sched_setaffinity(0, sizeof one, &one), 0);  // the child inherits it
+  RunResult r = run({"render", "--clip", "Source=big.png", "--clip", "FrontMatte=bigmatte.png",
+                     "--clip", "BackMatte=bigmatte.png", "--frames", "6,12,40", "--threads", "4",
+                     "--quiet", "--out", "out/f.####.exr"});
+  ::sched_setaffinity(0, sizeof all, &all);
+  EXPECT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_EQ(r.err, "");
 }
 
 TEST_F(CrackfxBundleTest, ClipsOfDifferentPixelAspectRatiosAreRefused) {
@@ -866,6 +975,26 @@ TEST_F(CliTest, BadInputsFailClearlyAndWriteNothing) {
     EXPECT_EQ(r.err.find("crackfx: error:"), 0u) << shown << "\n" << r.err;
     EXPECT_TRUE(outputs().empty()) << shown;
   }
+}
+
+// The program's usage: every command, the demo's --out as required, and where the options are.
+TEST_F(CliTest, HelpShowsEveryCommandAndPointsToTheirOwnHelp) {
+  RunResult r = run({"--help"});
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  for (const char* text : {"crackfx render --clip", "crackfx describe [PLUGIN-ID",
+                           "crackfx demo [bowl|house|statue...] --out DIR", "crackfx demo --help",
+                           "crackfx render --help", "crackfx describe --help"}) {
+    EXPECT_NE(r.out.find(text), std::string::npos) << text << "\n" << r.out;
+  }
+  EXPECT_EQ(r.out.find("[--out"), std::string::npos) << "--out is not optional\n" << r.out;
+  r = run({"demo"});
+  EXPECT_EQ(r.exitCode, 2);
+  EXPECT_NE(r.err.find("give --out DIR"), std::string::npos) << r.err;
+  r = run({"shatter"});
+  EXPECT_EQ(r.exitCode, 2);
+  EXPECT_NE(r.err.find("unknown command 'shatter'; use render, describe or demo"),
+            std::string::npos)
+      << r.err;
 }
 
 TEST_F(CliTest, OutputFolderProblemsAreNamed) {
