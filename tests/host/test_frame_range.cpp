@@ -55,6 +55,16 @@ TEST(OutputPattern, HashesAndPrintfPadFrameNumbers) {
   EXPECT_EQ(p.pathFor(5), "dir.v#/frame.exr");
 }
 
+TEST(OutputPattern, RefusesMoreDigitsThanAnIntHolds) {
+  OutputPattern p;
+  Status huge = parseOutputPattern("out/x.%0005928711492781677681d.exr", &p);
+  ASSERT_FALSE(huge.ok());
+  EXPECT_NE(huge.message().find("asks for over 999 digits"), std::string::npos) << huge.message();
+  EXPECT_FALSE(parseOutputPattern("out/x.%4294967297d.exr", &p).ok());
+  ASSERT_TRUE(parseOutputPattern("out/x.%012d.exr", &p).ok());
+  EXPECT_EQ(p.padding, 12);
+}
+
 TEST(OutputPattern, RejectsOtherFormatsAndTwoPatterns) {
   OutputPattern p;
   EXPECT_FALSE(parseOutputPattern("out/shot.####.png", &p).ok());

@@ -1,7 +1,7 @@
 #include "job/output_pattern.h"
 
+#include <algorithm>
 #include <cctype>
-#include <cstdlib>
 
 namespace crackfx::job {
 namespace {
@@ -25,8 +25,12 @@ std::size_t tokenAt(const std::string& s, std::size_t pos, int* padding) {
     std::size_t end = pos + 1;
     while (end < s.size() && std::isdigit(static_cast<unsigned char>(s[end]))) ++end;
     if (end < s.size() && s[end] == 'd') {
-      std::string digits = s.substr(pos + 1, end - pos - 1);
-      *padding = digits.empty() ? 0 : std::atoi(digits.c_str());
+      // Saturated, not atoi: "%99999999999d" is too many digits, never a wrapped-round count.
+      int digits = 0;
+      for (std::size_t i = pos + 1; i < end; ++i) {
+        digits = std::min(digits * 10 + (s[i] - '0'), 1000);
+      }
+      *padding = digits;
       return end + 1 - pos;
     }
   }
@@ -65,7 +69,8 @@ Status parseFramePattern(const std::string& path, OutputPattern* pattern) {
                            "' has two frame numbers; use one pattern such as #### or %04d");
     }
     if (padding > 12) {
-      return Status::error("'" + path + "' asks for " + std::to_string(padding) +
+      return Status::error("'" + path + "' asks for " +
+                           (padding >= 1000 ? "over 999" : std::to_string(padding)) +
                            " digits; use at most 12, e.g. ####");
     }
     pattern->hasFrame = true;
