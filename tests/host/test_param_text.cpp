@@ -61,6 +61,14 @@ TEST(ParamText, ChoicesByLabelOrIndex) {
   EXPECT_EQ(formatParamValue(mode, parse(mode, "1")), "Ramp");
 }
 
+TEST(ParamText, ChoicesAreWrittenSoThatTheyReadBackAsTheSameOption) {
+  host::Param mode(kOfxParamTypeChoice, "mode");
+  mode.props().setStrings(kOfxParamPropChoiceOption, {"Even", "1", "even "});
+  EXPECT_EQ(formatParamValue(mode, parse(mode, "0")), "Even");
+  EXPECT_EQ(formatParamValue(mode, parse(mode, "2")), "2");  // "even " would read as Even
+  EXPECT_EQ(parse(mode, formatParamValue(mode, parse(mode, "2"))).numbers[0], 2.0);
+}
+
 TEST(ParamText, VectorsNeedEveryComponent) {
   host::Param centre(kOfxParamTypeDouble2D, "centre");
   EXPECT_EQ(parse(centre, "10,20.5").numbers, std::vector<double>({10, 20.5}));

@@ -201,7 +201,12 @@ std::string formatParamValue(const host::Param& param, const host::ParamValue& v
   if (param.type() == kOfxParamTypeChoice) {
     std::vector<std::string> options = param.props().strings(kOfxParamPropChoiceOption);
     long index = std::lround(value.numbers[0]);
-    if (index >= 0 && index < long(options.size())) return options[std::size_t(index)];
+    if (index < 0 || index >= long(options.size())) return std::to_string(index);
+    // By label when the label reads back as this option (an earlier one may differ only in
+    // case or spaces, or the label may be a number); else by index.
+    const std::string& label = options[std::size_t(index)];
+    host::ParamValue again;
+    if (parseChoice(param, label, &again).ok() && again.numbers == value.numbers) return label;
     return std::to_string(index);
   }
   std::string out;
