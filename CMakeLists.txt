@@ -6,6 +6,9 @@ option(CRACKFX_BUILD_TESTS "Build the unit, integration and render tests" ${PROJ
 option(CRACKFX_BUILD_BENCHMARKS "Build the Google Benchmark programs" ${PROJECT_IS_TOP_LEVEL})
 option(CRACKFX_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(CRACKFX_WERROR "Treat warnings in crackfx's own code as errors" ON)
+# libFuzzer targets (tests/fuzz): needs clang; builds everything with ASan, UBSan and fuzzer
+# coverage, so use a folder of its own (tests/fuzz/run.sh configures build-fuzz).
+option(CRACKFX_BUILD_FUZZERS "Build the libFuzzer targets of tests/fuzz (clang only)" OFF)
 set(CRACKFX_OFX_INSTALL_DIR "/usr/OFX/Plugins" CACHE PATH
     "Where `cmake --install` puts CrackFX.ofx.bundle (the standard OFX plugin folder)")
 
@@ -44,4 +47,6 @@ endif()
 
 if(CRACKFX_BUILD_TESTS)
   add_subdirectory(tests)
+elseif(CRACKFX_BUILD_FUZZERS)
+  add_subdirectory(tests/fuzz)
 endif()

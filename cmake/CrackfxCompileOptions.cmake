@@ -8,9 +8,19 @@ add_library(crackfx_options INTERFACE)
 add_library(crackfx::options ALIAS crackfx_options)
 target_compile_options(crackfx_options INTERFACE
   -ffp-contract=off -fno-fast-math
-  -Wall -Wextra -Wpedantic -Wshadow=local -Wno-unused-parameter)
+  -Wall -Wextra -Wpedantic $<$<CXX_COMPILER_ID:GNU>:-Wshadow=local> -Wno-unused-parameter)
 if(CRACKFX_WERROR)
   target_compile_options(crackfx_options INTERFACE -Werror)
+endif()
+
+# The fuzz build: clang's libFuzzer coverage on every target of ours, with ASan and UBSan.
+if(CRACKFX_BUILD_FUZZERS)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "CRACKFX_BUILD_FUZZERS needs clang (libFuzzer): configure a separate "
+      "folder with -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_C_COMPILER=clang, or run tests/fuzz/run.sh")
+  endif()
+  set(CRACKFX_SANITIZE ON)
+  target_compile_options(crackfx_options INTERFACE -fsanitize=fuzzer-no-link)
 endif()
 
 if(CRACKFX_SANITIZE)
