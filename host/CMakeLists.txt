@@ -38,7 +38,8 @@ crackfx_target_options(crackfx_host_lib)
 
 include(GNUInstallDirs)
 add_library(crackfx_oiio MODULE src/oiio/oiio_module.cpp)
-target_include_directories(crackfx_oiio PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_include_directories(crackfx_oiio PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src
+  $<TARGET_PROPERTY:crackfx::core,INTERFACE_INCLUDE_DIRECTORIES>)  # memory_limit.h, no code
 target_link_libraries(crackfx_oiio PRIVATE OpenImageIO::OpenImageIO)
 set_target_properties(crackfx_oiio PROPERTIES PREFIX "" SUFFIX ".so"
   LIBRARY_OUTPUT_DIRECTORY ${CRACKFX_BIN_DIR} CXX_VISIBILITY_PRESET hidden)

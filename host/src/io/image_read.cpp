@@ -16,6 +16,7 @@
 #include <memory>
 #include <optional>
 
+#include "crackfx/memory_limit.h"
 #include "io/colour.h"
 #include "io/exr_threads.h"
 #include "io/oiio_module.h"
@@ -85,6 +86,24 @@ Status truncated(const ReadRequest& request, const std::string& why) {
                        "': " + firstLine(why) + "; the file is corrupt or truncated");
 }
 
+// The image a read makes must fit: `bytesPerPixel` over width x height (file pixels), checked
+// before any of it is allocated.
+Status checkSize(const ReadRequest& request, std::int64_t width, std::int64_t height,
+                 double bytesPerPixel) {
+  return checkImageSize(request.what + " image '" + request.path + "'", width, height,
+                        bytesPerPixel);
+}
+
+// The general path holds the file's channels and their RGBA expansion over the data window,
+// then the frame over the display window.
+Status checkDecodedSize(const ReadRequest& request, const DecodedImage& file) {
+  if (Status s = checkSize(request, file.fullW, file.fullH, 16.0); !s) return s;
+  const double dataPixels = double(file.width) * double(file.height);
+  const double framePixels = double(file.fullW) * double(file.fullH);
+  return checkSize(request, file.width, file.height,
+                   4.0 * file.nchannels + 16.0 + 16.0 * framePixels / dataPixels);
+}
+
 Status notFlat(const ReadRequest& request) {
   return Status::error(request.what + " image '" + request.path +
                        "' is not a 2D image; give a flat image file");
@@ -98,9 +117,14 @@ Status decodeWithOiio(const ReadRequest& request, DecodedImage* out) {
     return Status::error("cannot read " + request.what + " image '" + request.path + "': " + error +
                          "; reinstall crackfx");
   }
+  out->maxPixelBytes = double(usableMemoryBytes());
   switch (oiio->decode(request.path, out, &error)) {
     case DecodeResult::Ok:
       return Status::success();
+    case DecodeResult::TooBig: {
+      Status size = checkSize(request, out->width, out->height, 4.0 * out->nchannels);
+      return size ? Status::error(request.what + " image '" + request.path + "' is too big") : size;
+    }
     case DecodeResult::CannotOpen:
       return notAnImage(request, error);
     case DecodeResult::NotFlat:
@@ -154,18 +178,28 @@ Status decodeExr(const ReadRequest& request, DecodedImage* out, bool* handled) {
     const Imf::Header& header = file->header();
     const Imath::Box2i& data = header.dataWindow();
     const Imath::Box2i& display = header.displayWindow();
-    out->width = data.max.x - data.min.x + 1;
-    out->height = data.max.y - data.min.y + 1;
-    if (out->width <= 0 || out->height <= 0) return notFlat(request);
+    // Windows in 64 bits: a header may declare any ints, and their spans overflow an int.
+    const std::int64_t width = std::int64_t(data.max.x) - data.min.x + 1;
+    const std::int64_t height = std::int64_t(data.max.y) - data.min.y + 1;
+    if (width <= 0 || height <= 0) return notFlat(request);
+    std::int64_t fullW = std::int64_t(display.max.x) - display.min.x + 1;
+    std::int64_t fullH = std::int64_t(display.max.y) - display.min.y + 1;
+    if (fullW <= 0) fullW = width;
+    if (fullH <= 0) fullH = height;
+    // Each within kMaxImagePixels, so every side fits an int.
+    if (Status s = checkSize(request, fullW, fullH, 16.0); !s) return s;
+    if (Status s = checkSize(request, width, height, 16.0); !s) return s;
+    out->width = int(width);
+    out->height = int(height);
     out->nchannels = int(names.size());
     out->x = data.min.x;
     out->y = data.min.y;
     out->fullX = display.min.x;
     out->fullY = display.min.y;
-    out->fullW = display.max.x - display.min.x + 1;
-    out->fullH = display.max.y - display.min.y + 1;
-    if (out->fullW <= 0) out->fullW = out->width;
-    if (out->fullH <= 0) out->fullH = out->height;
+    out->fullW = int(fullW);
+    out->fullH = int(fullH);
+    if (Status s = checkDecodedSize(request, *out); !s) return s;
+    if (!file->isComplete()) return truncated(request, "some pixels are missing");
     out->alphaChannel = names.back() == "A" ? out->nchannels - 1 : -1;
     out->pixelAspectRatio = header.pixelAspectRatio();
     out->floatingPoint = true;
@@ -183,7 +217,6 @@ Status decodeExr(const ReadRequest& request, DecodedImage* out, bool* handled) {
                          Imf::Slice(Imf::FLOAT, origin + c * sizeof(float), xStride, yStride));
     }
     file->setFrameBuffer(frameBuffer);
-    if (!file->isComplete()) return truncated(request, "some pixels are missing");
     file->readPixels(data.min.y, data.max.y);
   } catch (const std::exception& e) {
     *handled = true;
@@ -218,12 +251,18 @@ Status readPlainExr(const ColourConfig& colour, const ReadRequest& request, Read
     grey = names.front() == "Y";
     alpha = names.back() == "A";
     if (!(rgb || grey || names == std::vector<std::string>{"A"})) return Status::success();
-    width = data.max.x - data.min.x + 1;
-    height = data.max.y - data.min.y + 1;
+    const std::int64_t width64 = std::int64_t(data.max.x) - data.min.x + 1;
+    const std::int64_t height64 = std::int64_t(data.max.y) - data.min.y + 1;
+    if (width64 <= 0 || height64 <= 0) return Status::success();
+    *handled = true;
+    if (Status s = checkSize(request, width64, height64, request.alphaOnly ? 4.0 : 16.0); !s) {
+      return s;
+    }
+    if (!file->isComplete()) return truncated(request, "some pixels are missing");
+    width = int(width64);
+    height = int(height64);
     left = data.min.x;
     top = data.min.y;
-    if (width <= 0 || height <= 0) return Status::success();
-    *handled = true;
     const float par = header.pixelAspectRatio();
     if (!std::isfinite(par) || par < 0.01f || par > 100.0f) {
       return Status::error(request.what + " image '" + request.path +
@@ -251,7 +290,6 @@ Status readPlainExr(const ColourConfig& colour, const ReadRequest& request, Read
                                           std::size_t(xStride), std::size_t(yStride)));
     }
     file->setFrameBuffer(frameBuffer);
-    if (!file->isComplete()) return truncated(request, "some pixels are missing");
     file->readPixels(data.min.y, data.max.y);
   } catch (const std::exception& e) {
     *handled = true;
@@ -313,6 +351,7 @@ Status readImage(const ColourConfig& colour, const ReadRequest& request, ReadRes
   status = decodeExr(request, &file, &exr);
   if (!status.ok()) return status;
   if (!exr) status = decodeWithOiio(request, &file);
+  if (status.ok() && !exr) status = checkDecodedSize(request, file);
   if (!status.ok()) return status;
   for (std::size_t i = 0; i < file.pixels.size(); ++i) {
     if (!std::isfinite(file.pixels[i])) {

@@ -24,9 +24,12 @@ struct DecodedImage {
   bool straight = false;  // the file's colour is unassociated
   std::string formatName;
   std::vector<float> pixels;
+  // In: a file whose pixels (width x height x nchannels floats) need more bytes, or that has
+  // more than kMaxImagePixels, is not read (TooBig, the fields above set).
+  double maxPixelBytes = 0;
 };
 
-enum class DecodeResult { Ok, CannotOpen, NotFlat, CannotRead };
+enum class DecodeResult { Ok, CannotOpen, NotFlat, CannotRead, TooBig };
 
 // One image to write: rows `rowStride` bytes apart from `firstRow` (negative: bottom to top).
 struct WriteRequest {
@@ -54,7 +57,7 @@ struct OiioApi {
                    std::string* error);
 };
 
-constexpr int kOiioApiVersion = 1;
+constexpr int kOiioApiVersion = 2;
 
 // The module's interface, loaded on the first call; null with `error` saying why (the module
 // is missing or from another build).

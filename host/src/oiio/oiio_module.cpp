@@ -4,6 +4,8 @@
 
 #include <OpenImageIO/imageio.h>
 
+#include "crackfx/memory_limit.h"
+
 namespace crackfx::io {
 namespace {
 
@@ -36,6 +38,11 @@ DecodeResult decode(const std::string& path, DecodedImage* out, std::string* err
                        spec.format.basetype == OIIO::TypeDesc::DOUBLE;
   out->straight = spec.get_int_attribute("oiio:UnassociatedAlpha", 0) != 0;
   out->formatName = input->format_name();
+  const double pixels = double(spec.width) * double(spec.height);
+  if (pixels > double(kMaxImagePixels) ||
+      pixels * spec.nchannels * sizeof(float) > out->maxPixelBytes) {
+    return DecodeResult::TooBig;  // before allocating: the header may be all there is
+  }
   out->pixels.resize(std::size_t(spec.width) * std::size_t(spec.height) *
                      std::size_t(spec.nchannels));
   if (!input->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::FLOAT, out->pixels.data())) {

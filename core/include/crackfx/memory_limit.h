@@ -1,0 +1,31 @@
+// How much memory this process may use, and the refusal of an image too big for it. A size that
+// comes from outside (a file's header, an OFX host's image bounds) is checked with
+// checkImageSize before anything of that size is allocated: a few-KB file whose header declares
+// 60000 x 60000 pixels gets a message naming its size and the memory it needs, not bad_alloc.
+#pragma once
+
+#include <cstdint>
+#include <string>
+
+#include "crackfx/status.h"
+
+namespace crackfx {
+
+// The most pixels an image may have: pixel counts are plain ints in places.
+constexpr std::int64_t kMaxImagePixels = 2147483647;
+
+// Bytes this process may allocate: the least of the machine's physical memory, the address
+// space and data size limits (ulimit -v, -d), the cgroup's memory.max, and CRACKFX_MEMORY_LIMIT
+// when it is set (bytes, or a number with K, M, G or T: "8G").
+std::uint64_t usableMemoryBytes();
+
+// "53.6 GiB", "512 MiB": for messages.
+std::string memoryText(double bytes);
+
+// An image of `width` x `height` pixels that takes `bytesPerPixel` bytes a pixel to make: fails,
+// naming `what`, the size and the memory needed, when a side is not positive, the pixel count is
+// over kMaxImagePixels, or the memory is over usableMemoryBytes().
+Status checkImageSize(const std::string& what, std::int64_t width, std::int64_t height,
+                      double bytesPerPixel);
+
+}  // namespace crackfx
