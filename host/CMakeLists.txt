@@ -28,7 +28,8 @@ target_include_directories(crackfx_host_lib
   PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_link_libraries(crackfx_host_lib
   PUBLIC crackfx::openfx crackfx::core Threads::Threads
-  PRIVATE OpenColorIO::OpenColorIO OpenEXR::OpenEXR Imath::Imath ${CMAKE_DL_LIBS})
+  PRIVATE OpenColorIO::OpenColorIO OpenEXR::OpenEXR OpenEXR::OpenEXRCore Imath::Imath
+    ${CMAKE_DL_LIBS})
 target_compile_definitions(crackfx_host_lib PRIVATE
   CRACKFX_VERSION="${PROJECT_VERSION}"
   CRACKFX_VERSION_MAJOR=${PROJECT_VERSION_MAJOR}

@@ -19,7 +19,8 @@ namespace {
 
 // A scanline EXR header (R, G, B, A half, ZIP) with these windows and a zeroed line offset
 // table: what a few-KB file declaring any size looks like.
-std::string exrHeader(int dx0, int dy0, int dx1, int dy1, int fx0, int fy0, int fx1, int fy1) {
+std::string exrHeader(int dx0, int dy0, int dx1, int dy1, int fx0, int fy0, int fx1, int fy1,
+                      std::int32_t commentBytes = -1) {
   std::string out;
   auto i32 = [&](std::int32_t v) { out.append(reinterpret_cast<const char*>(&v), 4); };
   auto attribute = [&](const char* name, const char* type, int size) {
@@ -50,6 +51,10 @@ std::string exrHeader(int dx0, int dy0, int dx1, int dy1, int fx0, int fy0, int 
   out.append(8, '\0');
   attribute("screenWindowWidth", "float", 4);
   out.append(reinterpret_cast<const char*>(&one), 4);
+  if (commentBytes >= 0) {  // a string attribute that says it is this long, followed by little
+    attribute("comments", "string", commentBytes);
+    out.append("a short comment");
+  }
   out.push_back('\0');
   const std::int64_t chunks = (std::int64_t(dy1) - dy0 + 16) / 16;
   out.append(std::size_t(chunks > 0 && chunks < 100000 ? chunks : 1) * 8, '\0');
@@ -113,6 +118,16 @@ TEST_F(ImageLimitsTest, AHeaderOf60000By60000PixelsIsRefusedWithItsSizeBeforeAll
     EXPECT_EQ(status.message().find("bad_alloc"), std::string::npos) << status.message();
   }
   EXPECT_LT(peakKilobytes() - before, 100 * 1024);  // nothing near the declared size was made
+}
+
+TEST_F(ImageLimitsTest, AnAttributeLongerThanTheFileIsRefusedAtOnce) {
+  const std::string path = file("comment.exr", exrHeader(0, 0, 7, 7, 0, 0, 7, 7, 1694498884));
+  const long before = peakKilobytes();
+  Status status = read(path);
+  ASSERT_FALSE(status.ok());
+  EXPECT_NE(status.message().find("Invalid size 1694498884"), std::string::npos) << status.message()
+      << status.message();
+  EXPECT_LT(peakKilobytes() - before, 100 * 1024);  // OpenEXR's C++ reader would make 1.6 GB
 }
 
 TEST_F(ImageLimitsTest, WindowsSpanningTheWholeIntRangeAreRefusedNotOverflowed) {

@@ -18,6 +18,7 @@
 
 #include "crackfx/memory_limit.h"
 #include "io/colour.h"
+#include "io/exr_header_check.h"
 #include "io/exr_threads.h"
 #include "io/oiio_module.h"
 #include "job/profile.h"
@@ -343,6 +344,8 @@ Status readImage(const ColourConfig& colour, const ReadRequest& request, ReadRes
 
   std::unique_ptr<job::profile::Scope> timer =
       std::make_unique<job::profile::Scope>("decode " + request.what);
+  status = checkExrHeaders(request.path, request.what + " image '" + request.path + "'");
+  if (!status.ok()) return status;
   bool plain = false;
   status = readPlainExr(colour, request, result, &plain);
   if (plain) return status;

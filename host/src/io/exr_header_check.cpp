@@ -1,0 +1,77 @@
+#include "io/exr_header_check.h"
+
+#include <OpenEXR/openexr.h>
+
+#include <cstdint>
+#include <cstdio>
+#include <cstring>
+
+#include "crackfx/memory_limit.h"
+
+namespace crackfx::io {
+namespace {
+
+bool startsLikeExr(const std::string& path) {
+  unsigned char magic[4] = {0, 0, 0, 0};
+  std::FILE* file = std::fopen(path.c_str(), "rb");
+  if (file == nullptr) return false;
+  const bool read = std::fread(magic, 1, 4, file) == 4;
+  std::fclose(file);
+  return read && magic[0] == 0x76 && magic[1] == 0x2f && magic[2] == 0x31 && magic[3] == 0x01;
+}
+
+// The core library reports through a callback: keep its first message.
+thread_local std::string tError;
+
+extern "C" void keepError(exr_const_context_t, exr_result_t, const char* message) {
+  if (tError.empty() && message != nullptr) tError = message;
+}
+
+std::int64_t span(int low, int high) {
+  return std::int64_t(high) - std::int64_t(low) + 1;
+}
+
+Status checkWindows(exr_context_t context, int parts, const std::string& what) {
+  for (int part = 0; part < parts; ++part) {
+    exr_attr_box2i_t data, display;
+    if (exr_get_data_window(context, part, &data) != EXR_ERR_SUCCESS ||
+        exr_get_display_window(context, part, &display) != EXR_ERR_SUCCESS) {
+      return Status::error("cannot read " + what + ": a part has no data or display window");
+    }
+    // Decoding holds the data window's channels, the frame its display window.
+    const std::int64_t dataW = span(data.min.x, data.max.x), dataH = span(data.min.y, data.max.y);
+    const std::int64_t fullW = span(display.min.x, display.max.x);
+    const std::int64_t fullH = span(display.min.y, display.max.y);
+    if (dataW > 0 && dataH > 0) {
+      if (Status s = checkImageSize(what, dataW, dataH, 16.0); !s) return s;
+    }
+    if (fullW > 0 && fullH > 0) {
+      if (Status s = checkImageSize(what, fullW, fullH, 16.0); !s) return s;
+    }
+  }
+  return Status::success();
+}
+
+}  // namespace
+
+Status checkExrHeaders(const std::string& path, const std::string& what) {
+  if (!startsLikeExr(path)) return Status::success();
+  exr_context_initializer_t init = EXR_DEFAULT_CONTEXT_INITIALIZER;
+  init.error_handler_fn = keepError;
+  exr_context_t context = nullptr;
+  tError.clear();
+  // The core reads on past some damage, reporting it: a file it complains about is refused.
+  if (exr_start_read(&context, path.c_str(), &init) != EXR_ERR_SUCCESS || !tError.empty()) {
+    exr_finish(&context);
+    const std::string why = tError.empty() ? std::string("its header is damaged") : tError;
+    return Status::error("cannot read " + what + ": " + why + "; the file is corrupt or truncated");
+  }
+  int parts = 0;
+  Status status = exr_get_count(context, &parts) == EXR_ERR_SUCCESS
+                      ? checkWindows(context, parts, what)
+                      : Status::error("cannot read " + what + ": it has no parts");
+  exr_finish(&context);
+  return status;
+}
+
+}  // namespace crackfx::io

@@ -1,0 +1,17 @@
+// A first look at an EXR's headers with OpenEXR's core library, which checks every attribute's
+// size against the file and reads no pixel: what it refuses (a string attribute declaring 1.6
+// GB, a window beyond the memory) never reaches OpenEXR's C++ reader, which allocates what a
+// header declares before it checks it (seconds and gigabytes for a 400-byte file).
+#pragma once
+
+#include <string>
+
+#include "crackfx/status.h"
+
+namespace crackfx::io {
+
+// Ok for a file that is not an EXR (other readers check it). `what` names the file in messages,
+// e.g. "clip Source image 'plate.exr'".
+Status checkExrHeaders(const std::string& path, const std::string& what);
+
+}  // namespace crackfx::io
