@@ -1,8 +1,12 @@
 #!/usr/bin/env bash
 # One command from a fresh Debian 12 machine to a result:
 #   ./setup.sh demo   install what is missing, build, render the built-in demo into out/demo/
-#   ./setup.sh test   install what is missing, build, run the whole test suite
+#   ./setup.sh test   install what is missing, build, run the whole test suite, then build the
+#                     fuzz targets with clang (build-fuzz/) and run each for FUZZ_SECONDS (10)
 #   ./setup.sh build  install what is missing and build (build/bin/crackfx, build/plugins/)
+#   ./setup.sh fuzz [SECONDS] [TARGET...]  runs the fuzz targets for as long as asked (default
+#                     600 s each; tests/fuzz/run.sh --list names them)
+#   ./setup.sh sanitize  the whole test suite built with ASan and UBSan, in build-asan/
 # Environment: BUILD_DIR (default build), BUILD_TYPE (default Release), JOBS (default: all cores),
 # DEMO_OUT (default out/demo).
 set -euo pipefail
@@ -19,6 +23,7 @@ PACKAGES=(
   libopenimageio-dev openimageio-tools libopenexr-dev openexr
   libopencolorio-dev opencolorio-tools libcgal-dev libembree-dev libbullet-dev libtbb-dev
   libgtest-dev libgmock-dev libbenchmark-dev
+  clang libfuzzer-14-dev
 )
 
 install_missing_packages() {
@@ -56,13 +61,30 @@ case "${1:-}" in
     install_missing_packages
     configure_and_build -DCRACKFX_BUILD_TESTS=ON
     ctest --test-dir "$BUILD_DIR" --output-on-failure -j "$JOBS"
+    JOBS="$JOBS" FUZZ_NICE=0 tests/fuzz/run.sh --seconds "${FUZZ_SECONDS:-10}"
+    ;;
+  fuzz)
+    install_missing_packages
+    shift
+    seconds=600
+    if [[ "${1:-}" =~ ^[0-9]+$ ]]; then seconds=$1; shift; fi
+    JOBS="$JOBS" tests/fuzz/run.sh --seconds "$seconds" "$@"
+    ;;
+  sanitize)
+    install_missing_packages
+    BUILD_DIR=${SANITIZE_BUILD_DIR:-build-asan}
+    configure_and_build -DCRACKFX_BUILD_TESTS=ON -DCRACKFX_SANITIZE=ON -DCRACKFX_BUILD_BENCHMARKS=OFF
+    # Leaks inside the libraries we call are theirs (tests/fuzz/lsan.supp says which).
+    LSAN_OPTIONS="suppressions=$PWD/tests/fuzz/lsan.supp:print_suppressions=0" \
+      UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1" \
+      ctest --test-dir "$BUILD_DIR" --output-on-failure -j "$JOBS"
     ;;
   build)
     install_missing_packages
     configure_and_build
     ;;
   *)
-    sed -n '2,7p' "$0" | sed 's/^# \{0,1\}//'
+    sed -n '2,11p' "$0" | sed 's/^# \{0,1\}//'
     exit 2
     ;;
 esac
