@@ -10,6 +10,7 @@
 #include "cli/commands.h"
 #include "cli/console.h"
 #include "io/colour.h"
+#include "io/temp_files.h"
 #include "job/clip_files.h"
 #include "job/frame_range.h"
 #include "job/profile.h"
@@ -378,6 +379,7 @@ int runRenderCommand(int argc, char** argv) {
     return 2;
   }
   job::profile::reportSinceProcessStart("start (to render)");
+  io::installTempFileCleanup();  // from the start: a signal during the first frame is told too
   Console console(args.has("quiet"), args.has("verbose"));
   int written = 0;
   status = RenderCommand(args, console).run(&written);

@@ -17,10 +17,29 @@ char gPaths[kSlots][kPathMax];
 std::atomic<bool> gUsed[kSlots];
 std::mutex gRegisterMutex;
 
+// One line on stderr (write(2) is async-signal-safe), so a farm log says why the render ended.
+void sayWhy(int signal) {
+  static const char kTerm[] =
+      "crackfx: stopped by SIGTERM; the frame in progress was not "
+      "written (frames already written are complete)\n";
+  static const char kInt[] =
+      "crackfx: stopped by SIGINT; the frame in progress was not "
+      "written (frames already written are complete)\n";
+  static const char kHup[] =
+      "crackfx: stopped by SIGHUP; the frame in progress was not "
+      "written (frames already written are complete)\n";
+  const char* text = signal == SIGTERM ? kTerm : signal == SIGINT ? kInt : kHup;
+  const std::size_t size = signal == SIGTERM  ? sizeof kTerm
+                           : signal == SIGINT ? sizeof kInt
+                                              : sizeof kHup;
+  [[maybe_unused]] ssize_t ignored = ::write(2, text, size - 1);
+}
+
 extern "C" void removeTempFilesAndDie(int signal) {
   for (int i = 0; i < kSlots; ++i) {
     if (gUsed[i].load()) ::unlink(gPaths[i]);
   }
+  sayWhy(signal);
   std::signal(signal, SIG_DFL);
   std::raise(signal);
 }

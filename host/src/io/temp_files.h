@@ -1,6 +1,7 @@
 // Temporary output files that must not survive a failure: a render writes each frame to a
 // temporary file beside its final name and renames it when complete. If the process is
-// interrupted (SIGINT, SIGTERM, SIGHUP), the handler removes every registered temporary file.
+// interrupted (SIGINT, SIGTERM, SIGHUP), the handler removes every registered temporary file,
+// says so on stderr, and the process ends by that signal at once (a farm node's preemption).
 #pragma once
 
 #include <string>
