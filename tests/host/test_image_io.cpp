@@ -15,6 +15,7 @@
 #include "io/colour.h"
 #include "io/exr_write.h"
 #include "io/image_read.h"
+#include "io/temp_files.h"
 
 namespace crackfx::io {
 namespace {
@@ -431,8 +432,8 @@ TEST_F(ImageIoTest, FailedWritesLeaveNothing) {
   EXPECT_NE(status.message().find("does not exist"), std::string::npos);
   // The temporary file's name is taken by a folder: opening it fails midway.
   std::string path = dir + "/blocked.exr";
-  ::mkdir((dir + "/.blocked.exr.tmp" + std::to_string(::getpid())).c_str(), 0755);
-  ::mkdir((dir + "/.blocked.exr.tmp" + std::to_string(::getpid()) + "/x").c_str(), 0755);
+  ::mkdir(tempPathFor(path).c_str(), 0755);
+  ::mkdir((tempPathFor(path) + "/x").c_str(), 0755);
   status = writeExrAtomic(path, image, {});
   EXPECT_FALSE(status.ok());
   struct stat st;

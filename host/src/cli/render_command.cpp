@@ -10,6 +10,8 @@
 #include "cli/commands.h"
 #include "cli/console.h"
 #include "io/colour.h"
+#include "io/exr_write.h"
+#include "io/temp_files.h"
 #include "job/clip_files.h"
 #include "job/frame_range.h"
 #include "job/profile.h"
@@ -167,6 +169,7 @@ class RenderCommand {
     if (!status.ok()) return status;
     status = job::checkOutput(output_, frames_);  // fail before any work
     if (!status.ok()) return status;
+    removeTempFilesOfDeadRenders();
 
     std::unique_ptr<host::Instance> instance;
     {
@@ -247,6 +250,16 @@ class RenderCommand {
       settings_.push_back(setting);
     }
     return Status::success();
+  }
+
+  // Temporary frames of renders killed outright (SIGKILL, a dead node) are removed; those of
+  // renders still running, on this host or another, stay (io/temp_files.h).
+  void removeTempFilesOfDeadRenders() {
+    std::vector<std::string> removed;
+    io::removeDeadTempFiles(io::folderOf(output_.pattern), &removed);
+    for (const auto& name : removed) {
+      console_.info("removed " + name + ", the temporary file of a render that no longer runs");
+    }
   }
 
   Status openClips(const host::Effect& descriptor,

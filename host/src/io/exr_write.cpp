@@ -15,19 +15,6 @@
 namespace crackfx::io {
 namespace {
 
-std::string folderOf(const std::string& path) {
-  auto slash = path.rfind('/');
-  if (slash == std::string::npos) return ".";
-  return slash == 0 ? "/" : path.substr(0, slash);
-}
-
-std::string tempPathFor(const std::string& path) {
-  auto slash = path.rfind('/');
-  std::string folder = slash == std::string::npos ? "" : path.substr(0, slash + 1);
-  std::string name = slash == std::string::npos ? path : path.substr(slash + 1);
-  return folder + "." + name + ".tmp" + std::to_string(::getpid());
-}
-
 // Flushes the file's data to disk so that the rename never exposes an empty file after a crash.
 void syncFile(const std::string& path) {
   int fd = ::open(path.c_str(), O_RDONLY);
@@ -38,6 +25,12 @@ void syncFile(const std::string& path) {
 }
 
 }  // namespace
+
+std::string folderOf(const std::string& path) {
+  auto slash = path.rfind('/');
+  if (slash == std::string::npos) return ".";
+  return slash == 0 ? "/" : path.substr(0, slash);
+}
 
 Status checkWritableFolder(const std::string& folder) {
   struct stat st;

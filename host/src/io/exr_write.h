@@ -31,6 +31,9 @@ Status writeExrAtomic(const std::string& path, const Image& rgba, const ExrWrite
 Status writeFileAtomically(const std::string& path,
                            const std::function<Status(const std::string& temp)>& write);
 
+// The folder part of `path`: "." for a bare file name, "/" for a file at the root.
+std::string folderOf(const std::string& path);
+
 // Fails with a clear message when `folder` does not exist or is not writable.
 Status checkWritableFolder(const std::string& folder);
 

@@ -43,12 +43,6 @@ bool jsonToText(const JsonValue& v, std::string* text) {
   }
 }
 
-std::string folderOf(const std::string& path) {
-  auto slash = path.rfind('/');
-  if (slash == std::string::npos) return ".";
-  return slash == 0 ? "/" : path.substr(0, slash);
-}
-
 }  // namespace
 
 Status loadParamsFile(const std::string& path, std::vector<ParamSetting>* settings) {
@@ -165,7 +159,7 @@ Status checkOutput(const OutputOptions& output, const std::vector<int>& frames) 
                          " frames were asked; put #### or %04d in the file name");
   }
   if (output.tiles < 1) return Status::error("--tiles must be at least 1");
-  return io::checkWritableFolder(folderOf(output.pattern));
+  return io::checkWritableFolder(io::folderOf(output.pattern));
 }
 
 namespace {
