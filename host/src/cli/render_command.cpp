@@ -1,5 +1,5 @@
 // `crackfx render`: one effect, its clips from files, parameters from --set and --params,
-// frames to EXR files.
+// frames to EXR files (the shot itself is built by RenderSetup, render_setup.h).
 #include <algorithm>
 #include <cstdio>
 #include <map>
@@ -9,6 +9,7 @@
 #include "cli/args.h"
 #include "cli/commands.h"
 #include "cli/console.h"
+#include "cli/render_setup.h"
 #include "io/colour.h"
 #include "io/exr_write.h"
 #include "io/temp_files.h"
@@ -16,6 +17,7 @@
 #include "job/frame_range.h"
 #include "job/profile.h"
 #include "job/render_job.h"
+#include "job/resume.h"
 #include "job/session.h"
 #include "ofx/effect.h"
 
@@ -32,7 +34,7 @@ const std::vector<OptionSpec> kOptions = {
     {"colorspace", true, true},     {"size", true, false},
     {"quiet", false, false},        {"verbose", false, false},
     {"help", false, false},         {"par", true, false},
-    {"layers", false, false, true},
+    {"layers", false, false, true}, {"resume", false, false},
 };
 
 void help() {
@@ -40,7 +42,15 @@ void help() {
       "usage: crackfx render [options]\n"
       "\n"
       "Renders an OpenFX effect (default org.crackfx.CartoonCrackShatter) to EXR files.\n"
-      "\n"
+      "\n",
+      stdout);
+  printRenderOptions();
+}
+
+}  // namespace
+
+void printRenderOptions() {
+  std::fputs(
       "  --clip NAME=FILE        an input clip; FILE is any image OpenImageIO reads, or a\n"
       "                          sequence such as plate.####.png (repeat for each clip)\n"
       "  --set NAME=VALUE        a parameter value; NAME@FRAME=VALUE sets a key at FRAME\n"
@@ -78,15 +88,24 @@ void help() {
       "                          $OCIO selects another OpenColorIO config\n"
       "  --plugin PATH           a NAME.ofx.bundle or a folder of bundles, searched first\n"
       "  --effect ID             the plug-in identifier to run\n"
+      "  --resume                leave the frames already finished (a whole EXR whose shot key\n"
+      "                          is this render's for that frame) and render the rest; half-\n"
+      "                          written, foreign or stale files are rendered again\n"
       "  --quiet                 only errors      --verbose  also plug-in log messages\n",
       stdout);
 }
 
-struct ClipArg {
+const std::vector<OptionSpec>& renderOptionSpecs() {
+  return kOptions;
+}
+
+namespace {
+
+struct NameValue {
   std::string name, path;
 };
 
-Status parseNameValue(const std::string& option, const std::string& arg, ClipArg* out) {
+Status parseNameValue(const std::string& option, const std::string& arg, NameValue* out) {
   auto equals = arg.find('=');
   if (equals == std::string::npos || equals == 0 || equals + 1 == arg.size()) {
     return Status::error("--" + option + " '" + arg + "' needs the form NAME=" +
@@ -110,267 +129,295 @@ Status parseSize(const std::string& text, int* w, int* h) {
   return Status::success();
 }
 
-class RenderCommand {
- public:
-  RenderCommand(const Args& args, Console& console) : args_(args), console_(console) {}
+}  // namespace
 
-  Status run(int* written) {
-    Status status = parseOptions();
-    if (!status.ok()) return status;
-    job::SessionOptions options;
-    options.threads = threads_;
-    options.pluginPaths = args_.values("plugin");
-    options.exeDir = executableDir();
-    options.ui = &console_;
-    host::Plugin* plugin = nullptr;
-    {
-      const job::profile::Scope timer("plug-in load");
-      status = job::Session::open(options, &session_);
-      if (!status.ok()) return status;
-      status = session_->findPlugin(args_.value("effect"), &plugin);
-      if (!status.ok()) return status;
-    }
+RenderSetup::RenderSetup(const Args& args, Console& console) : args_(args), console_(console) {}
 
-    std::vector<std::string> clipNames;
-    for (const auto& clip : clips_) clipNames.push_back(clip.name);
-    std::string context;
-    status = session_->chooseContext(*plugin, args_.value("context"), clipNames, &context);
+RenderSetup::~RenderSetup() {
+  close();
+}
+
+Status RenderSetup::open(Purpose purpose) {
+  Status status = parseOptions(purpose);
+  if (!status.ok()) return status;
+  job::SessionOptions options;
+  options.threads = threads_;
+  options.pluginPaths = args_.values("plugin");
+  options.exeDir = executableDir();
+  options.ui = &console_;
+  {
+    const job::profile::Scope timer("plug-in load");
+    status = job::Session::open(options, &session_);
     if (!status.ok()) return status;
-    host::Effect* descriptor = nullptr;
-    {
-      const job::profile::Scope timer("plug-in describe");
-      status = plugin->describeInContext(context, &descriptor);
-      if (!status.ok()) return status;
-    }
-    if (layered_) {  // before any file is read: a bad --layers fails at once
-      status = job::planLayers(descriptor->params(), plugin->id(), layerRequest_, &layers_);
-      if (!status.ok()) return status;
-      for (const auto& setting : settings_) {
-        if (setting.name == layers_.param) {
-          return Status::error("--layers renders parameter " + layers_.param +
-                               " once per option; do not also set it (" + setting.origin + ")");
-        }
+    status = session_->findPlugin(args_.value("effect"), &plugin_);
+    if (!status.ok()) return status;
+  }
+
+  std::vector<std::string> clipNames;
+  for (const auto& clip : clips_) clipNames.push_back(clip.name);
+  std::string context;
+  status = session_->chooseContext(*plugin_, args_.value("context"), clipNames, &context);
+  if (!status.ok()) return status;
+  host::Effect* descriptor = nullptr;
+  {
+    const job::profile::Scope timer("plug-in describe");
+    status = plugin_->describeInContext(context, &descriptor);
+    if (!status.ok()) return status;
+  }
+  if (layered_) {  // before any file is read: a bad --layers fails at once
+    status = job::planLayers(descriptor->params(), plugin_->id(), layerRequest_, &layers_);
+    if (!status.ok()) return status;
+    for (const auto& setting : settings_) {
+      if (setting.name == layers_.param) {
+        return Status::error("--layers renders parameter " + layers_.param +
+                             " once per option; do not also set it (" + setting.origin + ")");
       }
     }
+  }
 
-    {
-      const job::profile::Scope timer("colour config");
-      status = io::ColourConfig::loadDefault(executableDir(), &colour_);
-      if (!status.ok()) return status;
-    }
-    if (args_.has("verbose"))
-      console_.info("colour conversion: OpenColorIO config " + colour_->origin());
-    std::map<std::string, std::shared_ptr<host::ClipSource>> sources;
-    status = openClips(*descriptor, &sources);
+  {
+    const job::profile::Scope timer("colour config");
+    status = io::ColourConfig::loadDefault(executableDir(), &colour_);
     if (!status.ok()) return status;
+  }
+  if (args_.has("verbose"))
+    console_.info("colour conversion: OpenColorIO config " + colour_->origin());
+  std::map<std::string, std::shared_ptr<host::ClipSource>> sources;
+  status = openClips(*descriptor, &sources);
+  if (!status.ok()) return status;
 
-    host::ProjectSettings project;
-    status = projectFor(sources, &project);
-    if (!status.ok()) return status;
+  host::ProjectSettings project;
+  status = projectFor(sources, &project);
+  if (!status.ok()) return status;
+  if (purpose == Purpose::Render) {
     status = job::checkOutput(output_, frames_);  // fail before any work
     if (!status.ok()) return status;
     removeTempFilesOfDeadRenders();
-
-    std::unique_ptr<host::Instance> instance;
-    {
-      const job::profile::Scope timer("plug-in instance");
-      status = host::Instance::create(*plugin, context, project, sources, &instance);
-      if (!status.ok()) return status;
-      status = job::applySettings(*instance, settings_, project.firstFrame);
-      if (!status.ok()) return status;
-    }
-    status = layered_ ? job::renderLayersToFiles(*instance, frames_, output_, layers_, &console_,
-                                                 written)
-                      : job::renderToFiles(*instance, frames_, output_, &console_, written);
-    if (status.ok() && instance->lastTiles() < output_.tiles) {
-      console_.warning("plug-in " + plugin->id() +
-                       " does not render tiles; --tiles was ignored and whole frames rendered");
-    }
-    const job::profile::Scope timer("plug-in teardown");
-    instance.reset();
-    session_.reset();
-    return status;
   }
 
- private:
-  Status parseOptions() {
-    Status status = intOption(args_, "threads", 0, 1, 1024, &threads_);
-    if (!status.ok()) return status;
-    status = intOption(args_, "tiles", 1, 1, 4096, &output_.tiles);
-    if (!status.ok()) return status;
-    status = doubleOption(args_, "fps", 24.0, 0.001, 1000.0, &fps_);
-    if (!status.ok()) return status;
-    status = doubleOption(args_, "par", 0.0, 0.01, 100.0, &par_);
-    if (!status.ok()) return status;
-    output_.pattern = args_.value("out");
-    output_.floatPixels = args_.has("float");
-    if (output_.pattern.empty()) {
-      return Status::error("no output: give --out out/shot.####.exr");
-    }
-    status = job::parseFrameList(args_.value("frames", "1"), &frames_);
-    if (!status.ok()) return status;
-    layered_ = args_.has("layers");
-    if (layered_) {
-      status = job::parseLayerRequest(args_.value("layers"), &layerRequest_);
-      if (!status.ok()) return status;
-    }
-    if (args_.has("size")) {
-      status = parseSize(args_.value("size"), &sizeW_, &sizeH_);
-      if (!status.ok()) return status;
-    }
-    for (const auto& arg : args_.values("clip")) {
-      ClipArg clip;
-      status = parseNameValue("clip", arg, &clip);
-      if (!status.ok()) return status;
-      for (const auto& other : clips_) {
-        if (other.name == clip.name) return Status::error("clip " + clip.name + " is given twice");
-      }
-      clips_.push_back(clip);
-    }
-    for (const auto& arg : args_.values("colorspace")) {
-      ClipArg space;
-      status = parseNameValue("colorspace", arg, &space);
-      if (!status.ok()) return status;
-      bool known = false;
-      for (const auto& clip : clips_) known = known || clip.name == space.name;
-      if (!known) {
-        return Status::error("--colorspace names clip '" + space.name +
-                             "', which no --clip gives; give --clip " + space.name + "=FILE");
-      }
-      colourSpaces_[space.name] = space.path;
-    }
-    if (args_.has("params")) {
-      status = job::loadParamsFile(args_.value("params"), &settings_);
-      if (!status.ok()) return status;
-    }
-    for (const auto& arg : args_.values("set")) {
-      job::ParamSetting setting;
-      status = job::parseSetting(arg, &setting);
-      if (!status.ok()) return status;
-      settings_.push_back(setting);
-    }
-    return Status::success();
-  }
+  const job::profile::Scope timer("plug-in instance");
+  status = host::Instance::create(*plugin_, context, project, sources, &instance_);
+  if (!status.ok()) return status;
+  return job::applySettings(*instance_, settings_, project.firstFrame);
+}
 
-  // Temporary frames of renders killed outright (SIGKILL, a dead node) are removed; those of
-  // renders still running, on this host or another, stay (io/temp_files.h).
-  void removeTempFilesOfDeadRenders() {
-    std::vector<std::string> removed;
-    io::removeDeadTempFiles(io::folderOf(output_.pattern), &removed);
-    for (const auto& name : removed) {
-      console_.info("removed " + name + ", the temporary file of a render that no longer runs");
+Status RenderSetup::render(int* written) {
+  *written = 0;
+  Status status =
+      layered_ ? job::renderLayersToFiles(*instance_, frames_, output_, layers_, &console_, written)
+               : job::renderToFiles(*instance_, frames_, output_, &console_, written);
+  if (status.ok() && instance_->lastTiles() < output_.tiles) {
+    console_.warning("plug-in " + plugin_->id() +
+                     " does not render tiles; --tiles was ignored and whole frames rendered");
+  }
+  return status;
+}
+
+void RenderSetup::close() {
+  if (!instance_ && !session_) return;
+  const job::profile::Scope timer("plug-in teardown");
+  instance_.reset();
+  session_.reset();
+}
+
+Status RenderSetup::parseOptions(Purpose purpose) {
+  Status status = intOption(args_, "threads", 0, 1, 1024, &threads_);
+  if (!status.ok()) return status;
+  status = intOption(args_, "tiles", 1, 1, 4096, &output_.tiles);
+  if (!status.ok()) return status;
+  status = doubleOption(args_, "fps", 24.0, 0.001, 1000.0, &fps_);
+  if (!status.ok()) return status;
+  status = doubleOption(args_, "par", 0.0, 0.01, 100.0, &par_);
+  if (!status.ok()) return status;
+  output_.pattern = args_.value("out");
+  output_.floatPixels = args_.has("float");
+  if (output_.pattern.empty() && purpose == Purpose::Render) {
+    return Status::error("no output: give --out out/shot.####.exr");
+  }
+  status = job::parseFrameList(args_.value("frames", "1"), &frames_);
+  if (!status.ok()) return status;
+  layered_ = args_.has("layers");
+  if (layered_) {
+    status = job::parseLayerRequest(args_.value("layers"), &layerRequest_);
+    if (!status.ok()) return status;
+  }
+  if (args_.has("size")) {
+    status = parseSize(args_.value("size"), &sizeW_, &sizeH_);
+    if (!status.ok()) return status;
+  }
+  for (const auto& arg : args_.values("clip")) {
+    NameValue parsed;
+    status = parseNameValue("clip", arg, &parsed);
+    if (!status.ok()) return status;
+    const ClipArg clip{parsed.name, parsed.path};
+    for (const auto& other : clips_) {
+      if (other.name == clip.name) return Status::error("clip " + clip.name + " is given twice");
+    }
+    clips_.push_back(clip);
+  }
+  for (const auto& arg : args_.values("colorspace")) {
+    NameValue space;
+    status = parseNameValue("colorspace", arg, &space);
+    if (!status.ok()) return status;
+    bool known = false;
+    for (const auto& clip : clips_) known = known || clip.name == space.name;
+    if (!known) {
+      return Status::error("--colorspace names clip '" + space.name +
+                           "', which no --clip gives; give --clip " + space.name + "=FILE");
+    }
+    colourSpaces_[space.name] = space.path;
+  }
+  for (const auto& clip : clips_) {
+    const auto space = colourSpaces_.find(clip.name);
+    output_.inputs.push_back(
+        {clip.name, clip.path, space == colourSpaces_.end() ? "" : space->second});
+  }
+  if (args_.has("params")) {
+    status = job::loadParamsFile(args_.value("params"), &settings_);
+    if (!status.ok()) return status;
+  }
+  for (const auto& arg : args_.values("set")) {
+    job::ParamSetting setting;
+    status = job::parseSetting(arg, &setting);
+    if (!status.ok()) return status;
+    settings_.push_back(setting);
+  }
+  return Status::success();
+}
+
+// Temporary frames of renders killed outright (SIGKILL, a dead node) are removed; those of
+// renders still running, on this host or another, stay (io/temp_files.h).
+void RenderSetup::removeTempFilesOfDeadRenders() {
+  std::vector<std::string> removed;
+  io::removeDeadTempFiles(io::folderOf(output_.pattern), &removed);
+  for (const auto& name : removed) {
+    console_.info("removed " + name + ", the temporary file of a render that no longer runs");
+  }
+}
+
+Status RenderSetup::openClips(const host::Effect& descriptor,
+                              std::map<std::string, std::shared_ptr<host::ClipSource>>* sources) {
+  std::vector<job::ClipFile> files;
+  Status spaceProblem = Status::success();  // reported after the clips before it are read
+  for (const auto& clip : clips_) {
+    host::Clip* ofxClip = descriptor.clip(clip.name);
+    job::ClipFile file;
+    file.clip = clip.name;
+    file.path = clip.path;
+    file.matte = clip.name.find("Matte") != std::string::npos || (ofxClip && ofxClip->isMask());
+    // A matte clip that takes Alpha images gets the alpha alone: a quarter of the memory.
+    if (file.matte && ofxClip != nullptr) {
+      const std::vector<std::string> taken = ofxClip->supportedComponents();
+      file.alphaOnly =
+          std::find(taken.begin(), taken.end(), kOfxImageComponentAlpha) != taken.end();
+    }
+    auto space = colourSpaces_.find(clip.name);
+    if (space != colourSpaces_.end()) {
+      if (!colour_->hasColourSpace(space->second)) {
+        std::string known;
+        for (const auto& name : colour_->colourSpaceNames())
+          known += (known.empty() ? "" : ", ") + name;
+        spaceProblem = Status::error("--colorspace " + clip.name + "=" + space->second +
+                                     ": no such colour space in the OpenColorIO config " +
+                                     colour_->origin() + "; use one of: " + known);
+        break;
+      }
+      file.colourSpace = space->second;
+    }
+    files.push_back(file);
+  }
+  // The files at once (decoding is most of a render's start); the first failure in clip
+  // order is the one reported, as when they were read one by one.
+  std::vector<std::shared_ptr<host::ClipSource>> opened(files.size());
+  std::vector<Status> results(files.size(), Status::success());
+  std::vector<std::thread> readers;
+  for (std::size_t i = 0; i < files.size(); ++i) {
+    readers.emplace_back([&, i] {
+      const job::profile::Scope timer("read clip " + files[i].clip);
+      results[i] = job::openClipFile(*colour_, files[i], frames_.front(), &opened[i]);
+    });
+  }
+  for (auto& reader : readers) reader.join();
+  for (std::size_t i = 0; i < files.size(); ++i) {
+    if (!results[i].ok()) return results[i];
+    (*sources)[files[i].clip] = opened[i];
+  }
+  return spaceProblem;
+}
+
+Status RenderSetup::projectFor(
+    const std::map<std::string, std::shared_ptr<host::ClipSource>>& sources,
+    host::ProjectSettings* project) {
+  const host::ClipSource* reference = nullptr;
+  std::string referenceName;
+  auto source = sources.find(kOfxImageEffectSimpleSourceClipName);
+  if (source != sources.end()) {
+    reference = source->second.get();
+    referenceName = source->first;
+  } else if (!clips_.empty()) {
+    reference = sources.at(clips_.front().name).get();
+    referenceName = clips_.front().name;
+  }
+  project->width = sizeW_ > 0 ? sizeW_ : reference ? reference->width() : 1920;
+  project->height = sizeH_ > 0 ? sizeH_ : reference ? reference->height() : 1080;
+  for (const auto& [name, clip] : sources) {
+    if (reference &&
+        (clip->width() != reference->width() || clip->height() != reference->height())) {
+      console_.warning("clip " + name + " is " + std::to_string(clip->width()) + "x" +
+                       std::to_string(clip->height()) + " but " + referenceName + " is " +
+                       std::to_string(reference->width()) + "x" +
+                       std::to_string(reference->height()) +
+                       "; effects that need matching clips will fail: give images of one size");
     }
   }
-
-  Status openClips(const host::Effect& descriptor,
-                   std::map<std::string, std::shared_ptr<host::ClipSource>>* sources) {
-    std::vector<job::ClipFile> files;
-    Status spaceProblem = Status::success();  // reported after the clips before it are read
-    for (const auto& clip : clips_) {
-      host::Clip* ofxClip = descriptor.clip(clip.name);
-      job::ClipFile file;
-      file.clip = clip.name;
-      file.path = clip.path;
-      file.matte = clip.name.find("Matte") != std::string::npos || (ofxClip && ofxClip->isMask());
-      // A matte clip that takes Alpha images gets the alpha alone: a quarter of the memory.
-      if (file.matte && ofxClip != nullptr) {
-        const std::vector<std::string> taken = ofxClip->supportedComponents();
-        file.alphaOnly =
-            std::find(taken.begin(), taken.end(), kOfxImageComponentAlpha) != taken.end();
-      }
-      auto space = colourSpaces_.find(clip.name);
-      if (space != colourSpaces_.end()) {
-        if (!colour_->hasColourSpace(space->second)) {
-          std::string known;
-          for (const auto& name : colour_->colourSpaceNames())
-            known += (known.empty() ? "" : ", ") + name;
-          spaceProblem = Status::error("--colorspace " + clip.name + "=" + space->second +
-                                       ": no such colour space in the OpenColorIO config " +
-                                       colour_->origin() + "; use one of: " + known);
-          break;
-        }
-        file.colourSpace = space->second;
-      }
-      files.push_back(file);
+  // One pixel aspect ratio for every clip (the host does not resample): --par, else the files'.
+  project->pixelAspectRatio = par_ > 0.0 ? par_ : reference ? reference->pixelAspectRatio() : 1.0;
+  for (const auto& [name, clip] : sources) {
+    if (par_ == 0.0 && clip->pixelAspectRatio() != project->pixelAspectRatio) {
+      char text[160];
+      std::snprintf(text, sizeof text, "clip %s has pixel aspect ratio %g but %s has %g",
+                    name.c_str(), clip->pixelAspectRatio(), referenceName.c_str(),
+                    project->pixelAspectRatio);
+      return Status::error(std::string(text) +
+                           "; give images of one pixel aspect ratio, or choose one with --par");
     }
-    // The files at once (decoding is most of a render's start); the first failure in clip
-    // order is the one reported, as when they were read one by one.
-    std::vector<std::shared_ptr<host::ClipSource>> opened(files.size());
-    std::vector<Status> results(files.size(), Status::success());
-    std::vector<std::thread> readers;
-    for (std::size_t i = 0; i < files.size(); ++i) {
-      readers.emplace_back([&, i] {
-        const job::profile::Scope timer("read clip " + files[i].clip);
-        results[i] = job::openClipFile(*colour_, files[i], frames_.front(), &opened[i]);
-      });
-    }
-    for (auto& reader : readers) reader.join();
-    for (std::size_t i = 0; i < files.size(); ++i) {
-      if (!results[i].ok()) return results[i];
-      (*sources)[files[i].clip] = opened[i];
-    }
-    return spaceProblem;
   }
+  project->frameRate = fps_;
+  project->firstFrame = *std::min_element(frames_.begin(), frames_.end());
+  project->lastFrame = *std::max_element(frames_.begin(), frames_.end());
+  return Status::success();
+}
 
-  Status projectFor(const std::map<std::string, std::shared_ptr<host::ClipSource>>& sources,
-                    host::ProjectSettings* project) {
-    const host::ClipSource* reference = nullptr;
-    std::string referenceName;
-    auto source = sources.find(kOfxImageEffectSimpleSourceClipName);
-    if (source != sources.end()) {
-      reference = source->second.get();
-      referenceName = source->first;
-    } else if (!clips_.empty()) {
-      reference = sources.at(clips_.front().name).get();
-      referenceName = clips_.front().name;
+namespace {
+
+std::string framesText(std::size_t count) {
+  return std::to_string(count) + (count == 1 ? " frame" : " frames");
+}
+
+// Opens the shot and renders its frames; with --resume only those not finished yet. `kept`
+// counts the frames left as they were.
+Status renderShot(const Args& args, Console& console, int* written, std::size_t* kept) {
+  *written = 0;
+  *kept = 0;
+  RenderSetup shot(args, console);
+  Status status = shot.open(RenderSetup::Purpose::Render);
+  if (!status.ok()) return status;
+  if (args.has("resume")) {
+    job::FrameSplit split;
+    status = job::splitFinishedFrames(shot.instance(), shot.frames(), shot.output(), shot.layers(),
+                                      &split);
+    if (!status.ok()) return status;
+    *kept = split.finished.size();
+    if (split.missing.empty()) return Status::success();
+    if (*kept > 0) {
+      console.info("--resume: " + std::to_string(*kept) + " of " +
+                   framesText(shot.frames().size()) + " already finished; rendering " +
+                   framesText(split.missing.size()));
     }
-    project->width = sizeW_ > 0 ? sizeW_ : reference ? reference->width() : 1920;
-    project->height = sizeH_ > 0 ? sizeH_ : reference ? reference->height() : 1080;
-    for (const auto& [name, clip] : sources) {
-      if (reference &&
-          (clip->width() != reference->width() || clip->height() != reference->height())) {
-        console_.warning("clip " + name + " is " + std::to_string(clip->width()) + "x" +
-                         std::to_string(clip->height()) + " but " + referenceName + " is " +
-                         std::to_string(reference->width()) + "x" +
-                         std::to_string(reference->height()) +
-                         "; effects that need matching clips will fail: give images of one size");
-      }
-    }
-    // One pixel aspect ratio for every clip (the host does not resample): --par, else the files'.
-    project->pixelAspectRatio = par_ > 0.0 ? par_ : reference ? reference->pixelAspectRatio() : 1.0;
-    for (const auto& [name, clip] : sources) {
-      if (par_ == 0.0 && clip->pixelAspectRatio() != project->pixelAspectRatio) {
-        char text[160];
-        std::snprintf(text, sizeof text, "clip %s has pixel aspect ratio %g but %s has %g",
-                      name.c_str(), clip->pixelAspectRatio(), referenceName.c_str(),
-                      project->pixelAspectRatio);
-        return Status::error(std::string(text) +
-                             "; give images of one pixel aspect ratio, or choose one with --par");
-      }
-    }
-    project->frameRate = fps_;
-    project->firstFrame = *std::min_element(frames_.begin(), frames_.end());
-    project->lastFrame = *std::max_element(frames_.begin(), frames_.end());
-    return Status::success();
+    shot.setFrames(split.missing);
   }
-
-  const Args& args_;
-  Console& console_;
-  int threads_ = 0;
-  double fps_ = 24.0;
-  double par_ = 0.0;  // --par; 0: from the clip files
-  int sizeW_ = 0, sizeH_ = 0;
-  job::OutputOptions output_;
-  std::vector<int> frames_;
-  std::vector<ClipArg> clips_;
-  std::map<std::string, std::string> colourSpaces_;
-  std::vector<job::ParamSetting> settings_;
-  bool layered_ = false;  // --layers
-  job::LayerRequest layerRequest_;
-  job::LayerPlan layers_;
-  std::unique_ptr<io::ColourConfig> colour_;
-  std::unique_ptr<job::Session> session_;
-};
+  return shot.render(written);
+}
 
 }  // namespace
 
@@ -393,19 +440,27 @@ int runRenderCommand(int argc, char** argv) {
   job::profile::reportSinceProcessStart("start (to render)");
   Console console(args.has("quiet"), args.has("verbose"));
   int written = 0;
-  status = RenderCommand(args, console).run(&written);
+  std::size_t kept = 0;
+  status = renderShot(args, console, &written, &kept);
   if (!status.ok()) {
     console.error(status.message());
     if (written > 0) {
-      console.info("stopped after " + std::to_string(written) + " frame" +
-                   (written == 1 ? "" : "s") + " (the frames written are complete)");
+      console.info("stopped after " + framesText(std::size_t(written)) +
+                   " (the frames written are complete)");
     }
     return 1;
   }
+  if (written == 0 && kept > 0) {
+    console.info("all " + framesText(kept) + " of " + args.value("out") +
+                 " were already finished (--resume): nothing to render");
+    return 0;
+  }
   char summary[256];
-  std::snprintf(summary, sizeof summary, "wrote %d frame%s to %s in %.1f s", written,
-                written == 1 ? "" : "s", args.value("out").c_str(), console.elapsedSeconds());
-  console.info(summary);
+  std::snprintf(summary, sizeof summary, "wrote %s to %s in %.1f s",
+                framesText(std::size_t(written)).c_str(), args.value("out").c_str(),
+                console.elapsedSeconds());
+  console.info(summary +
+               (kept > 0 ? " (" + std::to_string(kept) + " already finished)" : std::string()));
   return 0;
 }
 

@@ -204,17 +204,30 @@ Status renderSequence(host::Instance& instance, const std::vector<int>& requeste
   return status.ok() ? ended : status;
 }
 
-io::ExrWriteOptions writeOptions(const host::Instance& instance, const OutputOptions& output,
-                                 int frame) {
-  io::ExrWriteOptions options;
-  options.floatPixels = output.floatPixels;
-  options.attributes = frameMetadata(instance, frame);
-  options.frame = frame;
-  options.pixelAspectRatio = instance.project().pixelAspectRatio;
-  return options;
-}
-
 }  // namespace
+
+Status frameWriteOptions(const host::Instance& instance, const OutputOptions& output,
+                         const LayerPlan* plan, int frame, io::ExrWriteOptions* options) {
+  *options = io::ExrWriteOptions();
+  options->floatPixels = output.floatPixels;
+  options->attributes = frameMetadata(instance, frame);
+  options->frame = frame;
+  options->pixelAspectRatio = instance.project().pixelAspectRatio;
+  if (plan != nullptr) {
+    const std::string own = "crackfx:param:" + plan->param;  // one value per layer: named below
+    options->attributes.erase(
+        std::remove_if(options->attributes.begin(), options->attributes.end(),
+                       [&](const auto& attribute) { return attribute.first == own; }),
+        options->attributes.end());
+    options->attributes.emplace_back("crackfx:layers", describeLayers(*plan));
+  }
+  Status status = inputAttributes(output.inputs, frame, &options->attributes);
+  if (!status.ok()) return status;
+  options->attributes.emplace_back(
+      kShotKeyAttribute,
+      shotKey(options->attributes, frame, instance.project().frameRate, output.floatPixels));
+  return Status::success();
+}
 
 Status renderToFiles(host::Instance& instance, const std::vector<int>& requested,
                      const OutputOptions& output, FrameObserver* observer, int* written) {
@@ -227,7 +240,10 @@ Status renderToFiles(host::Instance& instance, const std::vector<int>& requested
           if (!status.ok()) return status;
         }
         const profile::Scope timer("write EXR");
-        return io::writeExrAtomic(path, rgba, writeOptions(instance, output, frame));
+        io::ExrWriteOptions options;
+        Status status = frameWriteOptions(instance, output, nullptr, frame, &options);
+        if (!status.ok()) return status;
+        return io::writeExrAtomic(path, rgba, options);
       });
 }
 
@@ -273,13 +289,9 @@ Status renderLayersToFiles(host::Instance& instance, const std::vector<int>& req
                 {c.name, &images[i], c.component, output.floatPixels || c.alwaysFloat});
           }
         }
-        io::ExrWriteOptions options = writeOptions(instance, output, frame);
-        std::string own = "crackfx:param:" + plan.param;  // one value per layer: named below
-        options.attributes.erase(
-            std::remove_if(options.attributes.begin(), options.attributes.end(),
-                           [&](const auto& attribute) { return attribute.first == own; }),
-            options.attributes.end());
-        options.attributes.emplace_back("crackfx:layers", describeLayers(plan));
+        io::ExrWriteOptions options;
+        Status s = frameWriteOptions(instance, output, &plan, frame, &options);
+        if (!s.ok()) return s;
         const profile::Scope timer("write EXR (layers)");
         return io::writeChannelsExrAtomic(path, channels, options);
       });

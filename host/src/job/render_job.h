@@ -6,8 +6,10 @@
 #include <vector>
 
 #include "crackfx/status.h"
+#include "io/exr_write.h"
 #include "job/layers.h"
 #include "job/param_text.h"
+#include "job/shot_key.h"
 #include "ofx/instance.h"
 
 namespace crackfx::job {
@@ -33,7 +35,14 @@ struct OutputOptions {
   std::string pattern;       // "out/shot.####.exr"; without a pattern only one frame
   bool floatPixels = false;  // 32-bit float channels instead of half
   int tiles = 1;             // render each frame as this many horizontal strips
+  // The input clips' files: their content goes into each frame's shot key (shot_key.h).
+  std::vector<InputFile> inputs;
 };
+
+// What frame `frame`'s file carries besides its pixels: frameMetadata (less the layer parameter
+// and plus "crackfx:layers" when `plan` is given), the inputs' identity and, last, the shot key.
+Status frameWriteOptions(const host::Instance& instance, const OutputOptions& output,
+                         const LayerPlan* plan, int frame, io::ExrWriteOptions* options);
 
 // Told about each frame; the CLI shows progress with it.
 class FrameObserver {
