@@ -151,6 +151,12 @@ double earliest(const ReleaseSchedule& schedule) {
   return first;
 }
 
+std::shared_ptr<SimTimeline> timelineOf(const Rig& rig, const ReleaseSchedule& schedule,
+                                        const EffectParams& params) {
+  return acquireTimeline(rig.fragments, schedule, params.sim,
+                         SimCacheOptions{params.cacheDirectory});
+}
+
 // Per-thread buffers for the ink coverage textures: a fresh full-frame buffer costs more in
 // page faults than drawing the cracks into it.
 Image& coverageBuffer(int layer) {
@@ -460,8 +466,7 @@ Status renderFinal(const scene::Scene& sc, const scene::Cracks& cracks, const Ef
 
   std::unique_ptr<profile::Scope> simTimer =
       std::make_unique<profile::Scope>("simulation or cache");
-  std::shared_ptr<SimTimeline> timeline =
-      acquireTimeline(rig->fragments, schedule, params.sim, SimCacheOptions{params.cacheDirectory});
+  std::shared_ptr<SimTimeline> timeline = timelineOf(*rig, schedule, params);
   FrameSetup setup;
   setup.rig = rig.get();
   setup.plate = inputs.source;
@@ -508,6 +513,19 @@ Status renderRestGeometry(const scene::Scene& sc, const EffectInputs& inputs,
   geometry[OutputLayer::FragmentId] = outputs[OutputLayer::FragmentId];
   geometry[OutputLayer::Depth] = outputs[OutputLayer::Depth];
   return renderMain(sc, scene::Cracks(), params, setup, 0.0, window, threads, geometry);
+}
+
+Status simulationOf(const scene::Scene& sc, const scene::Cracks& cracks, const EffectInputs& inputs,
+                    const EffectParams& params, int threads, std::shared_ptr<SimTimeline>* timeline,
+                    int* pieces) {
+  timeline->reset();
+  std::shared_ptr<const Rig> rig;
+  if (Status s = rigCache().acquire(sc, inputs, params, threads, rig); !s) return s;
+  ReleaseSchedule schedule;
+  if (Status s = releaseSchedule(sc, cracks, *rig, params, schedule); !s) return s;
+  *pieces = int(rig->fragments.size());
+  if (std::isfinite(earliest(schedule))) *timeline = timelineOf(*rig, schedule, params);
+  return Status::success();
 }
 
 void purge() {

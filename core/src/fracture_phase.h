@@ -4,6 +4,8 @@
 // draws it), whose Fragment ID and Depth outputs come from here too (the intact object).
 #pragma once
 
+#include <memory>
+
 #include "crackfx/effect.h"
 #include "scene.h"
 
@@ -27,6 +29,12 @@ Status renderFinal(const scene::Scene& scene, const scene::Cracks& cracks,
 Status renderRestGeometry(const scene::Scene& scene, const EffectInputs& inputs,
                           const EffectParams& params, const PixelRect& window, int threads,
                           const FrameOutputs& outputs);
+
+// The simulation of this scene's fragments (the timeline a Final frame is posed from), and how
+// many fragments there are; `timeline` null when no fragment is ever released. Thread safe.
+Status simulationOf(const scene::Scene& scene, const scene::Cracks& cracks,
+                    const EffectInputs& inputs, const EffectParams& params, int threads,
+                    std::shared_ptr<SimTimeline>* timeline, int* pieces);
 
 // Drops the cached fragment sets (the simulation cache has its own purge).
 void purge();

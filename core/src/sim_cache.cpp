@@ -306,7 +306,54 @@ class Timeline final : public SimTimeline {
 
   std::size_t bytes() const { return bytes_.load(); }
 
+  Status bake(const std::filesystem::path& file, const std::function<bool(double)>& progress,
+              bool* written) {
+    *written = false;
+    if (!error_) return error_;
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (tryRead(file)) {
+      run_.reset();
+      return Status::success();
+    }
+    if (!record_.finished) {
+      if (!run_) run_ = std::make_unique<SimRun>(setup_, record_);
+      while (!record_.finished) {
+        run_->advanceTo(record_.endStep + kBakeStepsPerReport);
+        updateBytes();
+        if (progress && !progress(bakedFraction())) {
+          return Status::error(
+              "the bake was stopped before the pieces came to rest: nothing "
+              "was written");
+        }
+      }
+      run_.reset();
+      updateBytes();
+    }
+    std::string error;
+    if (!writeFileAtomically(file, encodeRecord(record_, key_), error)) {
+      return Status::error("the simulation could not be written to the cache (" + error +
+                           "): check that Cache Folder is a writable folder");
+    }
+    *written = true;
+    return Status::success();
+  }
+
  private:
+  static constexpr std::int64_t kBakeStepsPerReport = 60;  // a quarter of a simulated second
+
+  // Under the lock: how far a run is, by the larger of the time simulated against maxDuration
+  // and the share of released pieces that are frozen.
+  double bakedFraction() const {
+    const double time = double(record_.endStep) * kSimStep / setup_.params.maxDuration;
+    std::size_t released = 0, frozen = 0;
+    for (std::size_t i = 0; i < record_.releaseStep.size(); ++i) {
+      released += record_.releaseStep[i] >= 0 ? 1 : 0;
+      frozen += record_.freezeStep[i] >= 0 ? 1 : 0;
+    }
+    const double rested = released > 0 ? double(frozen) / double(released) : 0.0;
+    return record_.finished ? 1.0 : std::min(1.0, std::max(time, rested));
+  }
+
   // Under the lock: makes states up to `step` known (the whole run when writing a cache file).
   void ensure(std::int64_t step, Diagnostics* diagnostics) {
     if (record_.finished) return;
@@ -454,6 +501,23 @@ std::uint64_t simKey(const SimSetup& setup) {
 
 std::string cacheFileName(std::uint64_t key) {
   return "crackfx-sim-" + hex16(key) + ".bin";
+}
+
+std::string simCacheFileName(std::uint64_t key) {
+  return cacheFileName(key);
+}
+
+Status bakeTimeline(SimTimeline& timeline, const std::string& directory,
+                    const std::function<bool(double)>& progress, bool* written) {
+  *written = false;
+  auto* own = dynamic_cast<Timeline*>(&timeline);
+  if (own == nullptr) return Status::error("this timeline was not made by acquireTimeline");
+  if (directory.empty()) return Status::error("no cache folder to bake the simulation into");
+  return own->bake(std::filesystem::path(directory) / cacheFileName(own->key()), progress, written);
+}
+
+std::uint64_t simulationRunsStarted() {
+  return simRunsStarted();
 }
 
 std::vector<unsigned char> encodeRecord(const SimRecord& r, std::uint64_t key) {

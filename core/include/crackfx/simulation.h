@@ -11,6 +11,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -120,5 +121,20 @@ std::shared_ptr<SimTimeline> acquireTimeline(const std::vector<Fragment>& fragme
 
 // Drops the in-memory timelines (ones still held elsewhere live on until released).
 void purgeSimulationCache();
+
+// The name of a timeline's cache file in a cache folder: "crackfx-sim-<16 hex digits of key>.bin".
+std::string simCacheFileName(std::uint64_t key);
+
+// Runs `timeline`'s whole simulation to rest, unless it is known already, and writes it into
+// `directory` (created if missing) as its cache file, atomically. A valid cache file already
+// there is kept as it is and `*written` is false. `progress` (may be empty) is told the fraction
+// done (0..1) after each quarter of a simulated second; returning false stops the bake, nothing
+// written.
+// `timeline` must come from acquireTimeline. Thread safe as posesAt.
+Status bakeTimeline(SimTimeline& timeline, const std::string& directory,
+                    const std::function<bool(double)>& progress, bool* written);
+
+// Simulation runs started in this process so far (a render that reads a cache file starts none).
+std::uint64_t simulationRunsStarted();
 
 }  // namespace crackfx
