@@ -20,8 +20,8 @@ Status bake(const EffectInputs& inputs, const EffectParams& params, int threads,
   if (Status s = validate(params); !s) return s;
   if (params.cacheDirectory.empty()) {
     return Status::error(
-        "Bake Simulation writes the simulation into the Cache Folder: set Cache "
-        "Folder to a folder every render node sees");
+        "a simulation is baked into the Cache Folder: set Cache Folder to a "
+        "folder every render node sees");
   }
   if (progress && !progress(0.0)) return Status::error("the bake was stopped: nothing was written");
   std::shared_ptr<const scene::Scene> sc;

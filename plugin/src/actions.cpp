@@ -2,6 +2,7 @@
 
 #include <cstring>
 
+#include "bake.h"
 #include "crackfx/effect.h"
 #include "describe.h"
 #include "instance.h"
@@ -36,9 +37,10 @@ OfxStatus instanceAction(const char* action, OfxImageEffectHandle effect, const 
     purgeCaches();
     return kOfxStatOK;
   }
+  if (is(action, kOfxActionInstanceChanged)) return instanceChanged(*instance, in);
   // Nothing to prepare or tidy: every frame is independent of the others.
   if (is(action, kOfxImageEffectActionBeginSequenceRender) ||
-      is(action, kOfxImageEffectActionEndSequenceRender) || is(action, kOfxActionInstanceChanged)) {
+      is(action, kOfxImageEffectActionEndSequenceRender)) {
     return kOfxStatOK;
   }
   // IsIdentity is not answered, so the host always renders: core does not promise any frame

@@ -26,6 +26,18 @@ void postWarning(OfxImageEffectHandle instance, const std::string& text) {
   post(instance, kOfxMessageWarning, text);
 }
 
+void postMessage(OfxImageEffectHandle instance, const std::string& text) {
+  const HostSuites& s = suites();
+  if (s.messageV1 != nullptr)
+    s.messageV1->message(instance, kOfxMessageMessage, "", "%s", text.c_str());
+}
+
+void postLog(OfxImageEffectHandle instance, const std::string& text) {
+  const HostSuites& s = suites();
+  if (s.messageV1 != nullptr)
+    s.messageV1->message(instance, kOfxMessageLog, "", "%s", text.c_str());
+}
+
 void clearMessage(OfxImageEffectHandle instance) {
   const HostSuites& s = suites();
   if (s.messageV2 != nullptr && instance != nullptr) s.messageV2->clearPersistentMessage(instance);

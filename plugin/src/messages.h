@@ -10,6 +10,11 @@ namespace crackfx::ofx {
 
 void postError(OfxImageEffectHandle instance, const std::string& text);
 void postWarning(OfxImageEffectHandle instance, const std::string& text);
+// A message that needs no answer (the outcome of an action the user asked for).
+void postMessage(OfxImageEffectHandle instance, const std::string& text);
+// A line for the host's log (kOfxMessageLog: a host shows it when asked to, e.g. crackfx
+// --verbose).
+void postLog(OfxImageEffectHandle instance, const std::string& text);
 // Clears a persistent message posted earlier (no-op on hosts without v2).
 void clearMessage(OfxImageEffectHandle instance);
 

@@ -6,6 +6,8 @@
 #include <cmath>
 #include <string>
 
+#include "bake.h"
+#include "bake.h"
 #include "properties.h"
 #include "suites.h"
 
@@ -156,6 +158,7 @@ void definePage(OfxParamSetHandle paramSet) {
   page.set(kOfxPropLabel, kPageLabel);
   int index = 0;
   for (const ParamDef& def : paramTable()) page.set(kOfxParamPropPageChild, def.name, index++);
+  page.set(kOfxParamPropPageChild, kBakeButton, index);
 }
 
 }  // namespace
@@ -183,6 +186,7 @@ OfxStatus describeParams(OfxImageEffectHandle descriptor) {
     p.set(kOfxParamPropAnimates, def.animates ? 1 : 0);
     describeValue(p, def, readField(def, defaults));
   }
+  if (OfxStatus s = describeBakeButton(paramSet, groups); s != kOfxStatOK) return s;
   definePage(paramSet);
   return kOfxStatOK;
 }

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdint>
+#include <functional>
 #include <new>
 #include <optional>
 #include <string>
@@ -130,23 +132,25 @@ double pixelAspect(const Inputs& in) {
   return par > 0 && std::isfinite(par) ? par : 1.0;
 }
 
-// Renders the render window into the output image; also reports warnings through
-// `diagnostics`.
-Status renderInto(Instance& instance, const Properties& inArgs, const OfxPixels& output,
-                  Diagnostics& diagnostics) {
-  const OfxTime time = inArgs.getDouble(kOfxPropTime);
-  double scale[2] = {1.0, 1.0};
-  inArgs.getDoubles(kOfxImageEffectPropRenderScale, scale, 2);
-  const OfxRectI window = rectProperty(inArgs, kOfxImageEffectPropRenderWindow);
-
+// The effect's inputs at one time as core takes them (the host's images are held by `in`), and
+// every parameter's value then.
+struct Shot {
   Inputs in;
+  EffectInputs inputs;
+  Settings settings;
+  double par = 1.0;  // the plate's pixel aspect ratio
+};
+
+Status fetchShot(const Instance& instance, OfxTime time, const double scale[2], Shot& shot,
+                 Diagnostics& diagnostics) {
+  Inputs& in = shot.in;
   if (Status s = fetchInputs(instance, time, in, diagnostics); !s) return s;
   const Image* source = in.image(ClipId::Source);
   if (source == nullptr) {
     return Status::error("Source: no image at this frame; connect the plate to Source");
   }
 
-  EffectInputs inputs;
+  EffectInputs& inputs = shot.inputs;
   inputs.source = source;
   // Filter context: the plate's alpha is the front matte and there is no back half.
   inputs.frontMatte = instance.general ? in.image(ClipId::FrontMatte) : source;
@@ -159,15 +163,27 @@ Status renderInto(Instance& instance, const Properties& inArgs, const OfxPixels&
     diagnostics.warn("the host renders with different x and y scales; the x scale is used");
   }
 
-  Settings settings;
-  const double par = pixelAspect(in);
+  shot.par = pixelAspect(in);
   const int frameWidth = int(std::lround(source->width / scale[0]));
   const int frameHeight = int(std::lround(source->height / scale[0]));
-  if (Status s =
-          readSettings(instance.params, time, frameWidth, frameHeight, par, settings, diagnostics);
-      !s) {
-    return s;
-  }
+  return readSettings(instance.params, time, frameWidth, frameHeight, shot.par, shot.settings,
+                      diagnostics);
+}
+
+// Renders the render window into the output image; also reports warnings through
+// `diagnostics`.
+Status renderInto(Instance& instance, const Properties& inArgs, const OfxPixels& output,
+                  Diagnostics& diagnostics) {
+  const OfxTime time = inArgs.getDouble(kOfxPropTime);
+  double scale[2] = {1.0, 1.0};
+  inArgs.getDoubles(kOfxImageEffectPropRenderScale, scale, 2);
+  const OfxRectI window = rectProperty(inArgs, kOfxImageEffectPropRenderWindow);
+
+  Shot shot;
+  if (Status s = fetchShot(instance, time, scale, shot, diagnostics); !s) return s;
+  EffectInputs& inputs = shot.inputs;
+  const Settings& settings = shot.settings;
+  const double par = shot.par;
 
   const double rate = frameRate(instance);
   FrameRequest request;
@@ -215,7 +231,20 @@ Status renderInto(Instance& instance, const Properties& inArgs, const OfxPixels&
 
 }  // namespace
 
+Status withShotAt(const Instance& instance, OfxTime time, const double scale[2],
+                  const std::function<Status(const EffectInputs&, const Settings&)>& use,
+                  Diagnostics& diagnostics) {
+  Shot shot;
+  if (Status s = fetchShot(instance, time, scale, shot, diagnostics); !s) return s;
+  return use(shot.inputs, shot.settings);
+}
+
+int hostThreadCount() {
+  return hostThreads();
+}
+
 OfxStatus render(Instance& instance, const Properties& inArgs) {
+  const std::uint64_t runsBefore = simulationRunsStarted();
   FetchedImage output;
   OfxStatus fetched = output.fetch(instance.clip(ClipId::Output), inArgs.getDouble(kOfxPropTime));
   if (fetched == kOfxStatErrMemory) return kOfxStatErrMemory;
@@ -230,6 +259,11 @@ OfxStatus render(Instance& instance, const Properties& inArgs) {
   if (!status) {
     postError(instance.handle, status.message());
     return kOfxStatFailed;
+  }
+  if (simulationRunsStarted() > runsBefore) {
+    postLog(instance.handle,
+            "this render simulated the pieces' fall (no baked simulation of the "
+            "shot in Cache Folder)");
   }
   if (!diagnostics.warnings.empty()) {
     postWarning(instance.handle, joined(diagnostics.warnings));

@@ -2,11 +2,25 @@
 // crackfx::renderFrame, report its status to the user.
 #pragma once
 
+#include <functional>
+
+#include "crackfx/effect.h"
 #include "instance.h"
+#include "param_table.h"
 #include "properties.h"
 
 namespace crackfx::ofx {
 
 OfxStatus render(Instance& instance, const Properties& inArgs);
+
+// Fetches the inputs and every parameter's value at `time` and render `scale`, as a render then
+// reads them, and calls `use` with them; the host's images are released when it returns. For the
+// actions other than Render in which a plug-in may fetch images (InstanceChanged on a user edit).
+Status withShotAt(const Instance& instance, OfxTime time, const double scale[2],
+                  const std::function<Status(const EffectInputs&, const Settings&)>& use,
+                  Diagnostics& diagnostics);
+
+// CPUs the host lets the effect use (its multithread suite), 1 without one.
+int hostThreadCount();
 
 }  // namespace crackfx::ofx

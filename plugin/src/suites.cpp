@@ -26,6 +26,7 @@ bool loadSuites() {
   s.multiThread = fetch<OfxMultiThreadSuiteV1>(host, kOfxMultiThreadSuite, 1);
   s.messageV1 = fetch<OfxMessageSuiteV1>(host, kOfxMessageSuite, 1);
   s.messageV2 = fetch<OfxMessageSuiteV2>(host, kOfxMessageSuite, 2);
+  s.progress = fetch<OfxProgressSuiteV1>(host, kOfxProgressSuite, 1);
   if (s.property == nullptr || s.imageEffect == nullptr || s.parameter == nullptr) return false;
   int pages = 0;
   if (s.property->propGetInt(host->host, kOfxParamHostPropMaxPages, 0, &pages) == kOfxStatOK) {

@@ -6,6 +6,7 @@
 #include "ofxMessage.h"
 #include "ofxMultiThread.h"
 #include "ofxParam.h"
+#include "ofxProgress.h"
 #include "ofxProperty.h"
 
 namespace crackfx::ofx {
@@ -20,6 +21,7 @@ struct HostSuites {
   const OfxMultiThreadSuiteV1* multiThread = nullptr;
   const OfxMessageSuiteV1* messageV1 = nullptr;
   const OfxMessageSuiteV2* messageV2 = nullptr;
+  const OfxProgressSuiteV1* progress = nullptr;  // without it a bake shows no progress
   // Host capabilities read at Load.
   int maxPages = 0;  // 0: the host has no paged layout
 };

@@ -212,7 +212,12 @@ Status Instance::paramsChanged(const std::vector<std::string>& names, double tim
     in.defineDouble(kOfxPropTime, 1, {time});
     in.defineDouble(kOfxImageEffectPropRenderScale, 2, {1.0, 1.0});
     result = callAction(kOfxActionInstanceChanged, &in, nullptr);
-    if (!succeeded(result)) return actionFailed("accept the value of parameter " + name, result);
+    const Param* changed = param(name);
+    const bool button = changed && changed->type() == kOfxParamTypePushButton;
+    if (!succeeded(result)) {
+      return actionFailed((button ? "carry out " : "accept the value of parameter ") + name,
+                          result);
+    }
   }
   result = callAction(kOfxActionEndInstanceChanged, &bracket, nullptr);
   if (!succeeded(result)) return actionFailed("end a parameter change", result);
