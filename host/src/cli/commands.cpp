@@ -21,10 +21,12 @@ void usage(std::FILE* out) {
       "  crackfx render --clip Source=plate.png [--clip NAME=FILE...] [--set NAME=VALUE...]\n"
       "                 [--frames 1-96] --out out/shot.####.exr [options]\n"
       "  crackfx describe [PLUGIN-ID | BUNDLE-OR-FOLDER] [--json]\n"
+      "  crackfx bake [render options]          (the shot's simulation into its Cache Folder)\n"
+      "  crackfx farm slurm|chunks [farm options] -- [render options]\n"
       "  crackfx demo [--out out/demo]\n"
       "  crackfx --version\n"
       "\n"
-      "`crackfx render --help` and `crackfx describe --help` give every option.\n",
+      "`crackfx COMMAND --help` gives every option of a command.\n",
       out);
 }
 
@@ -38,6 +40,8 @@ int runCli(int argc, char** argv) {
   const char* command = argv[1];
   if (!std::strcmp(command, "render")) return runRenderCommand(argc - 1, argv + 1);
   if (!std::strcmp(command, "describe")) return runDescribeCommand(argc - 1, argv + 1);
+  if (!std::strcmp(command, "bake")) return runBakeCommand(argc - 1, argv + 1);
+  if (!std::strcmp(command, "farm")) return runFarmCommand(argc - 1, argv + 1);
   if (!std::strcmp(command, "demo")) return crackfx::runDemoCommand(argc - 1, argv + 1);
   if (!std::strcmp(command, "--version") || !std::strcmp(command, "version")) {
     std::printf("crackfx %s\n", CRACKFX_VERSION);
@@ -48,7 +52,8 @@ int runCli(int argc, char** argv) {
     usage(stdout);
     return 0;
   }
-  std::fprintf(stderr, "crackfx: error: unknown command '%s'; use render, describe or demo\n",
+  std::fprintf(stderr,
+               "crackfx: error: unknown command '%s'; use render, bake, farm, describe or demo\n",
                command);
   return 2;
 }

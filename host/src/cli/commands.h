@@ -7,5 +7,7 @@ namespace crackfx::cli {
 int runCli(int argc, char** argv);
 int runRenderCommand(int argc, char** argv);    // argv[0] == "render"
 int runDescribeCommand(int argc, char** argv);  // argv[0] == "describe"
+int runBakeCommand(int argc, char** argv);      // argv[0] == "bake"
+int runFarmCommand(int argc, char** argv);      // argv[0] == "farm"
 
 }  // namespace crackfx::cli

@@ -26,10 +26,14 @@ void Console::clearLine() {
 }
 
 void Console::drawLine() {
-  if (!terminal_ || quiet_ || count_ == 0) return;
-  double overall = (index_ + fraction_) / count_;
-  std::fprintf(stderr, "\r\033[Kcrackfx: frame %d (%d/%d) %3.0f%%%s%s", frame_, index_ + 1, count_,
-               overall * 100.0, label_.empty() ? "" : "  ", label_.c_str());
+  if (!terminal_ || quiet_ || (count_ == 0 && label_.empty())) return;
+  if (count_ == 0) {  // progress outside a frame (a bake)
+    std::fprintf(stderr, "\r\033[Kcrackfx: %s %3.0f%%", label_.c_str(), fraction_ * 100.0);
+  } else {
+    double overall = (index_ + fraction_) / count_;
+    std::fprintf(stderr, "\r\033[Kcrackfx: frame %d (%d/%d) %3.0f%%%s%s", frame_, index_ + 1,
+                 count_, overall * 100.0, label_.empty() ? "" : "  ", label_.c_str());
+  }
   std::fflush(stderr);
   lineShown_ = true;
   lastDraw_ = std::chrono::steady_clock::now();
@@ -70,6 +74,7 @@ bool Console::progressUpdate(double fraction) {
 
 void Console::progressEnd() {
   std::lock_guard<std::mutex> lock(mutex_);
+  if (count_ == 0) clearLine();
   label_.clear();
   fraction_ = 0.0;
 }
