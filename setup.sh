@@ -19,6 +19,7 @@ PACKAGES=(
   libopenimageio-dev openimageio-tools libopenexr-dev openexr
   libopencolorio-dev opencolorio-tools libcgal-dev libembree-dev libbullet-dev libtbb-dev
   libgtest-dev libgmock-dev libbenchmark-dev
+  slurmctld slurmd slurm-client munge  # the render farm tests (tests/farm/) run a Slurm cluster
 )
 
 install_missing_packages() {

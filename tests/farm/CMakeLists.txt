@@ -17,3 +17,11 @@ crackfx_target_options(test_farm_cli)
 # One label: discovered tests drop all but the first of a list (-L farm and -L integration both
 # select "integration-farm").
 gtest_discover_tests(test_farm_cli PROPERTIES LABELS "integration-farm" DISCOVERY_TIMEOUT 60)
+
+# The Slurm tests: each starts its own cluster and tears it down by the PIDs it started (also
+# when it fails or is interrupted). Run one at a time: they time a real scheduler.
+foreach(name shot kill)
+  add_test(NAME FarmSlurm.${name} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_farm_${name}.sh
+    $<TARGET_FILE:crackfx>)
+  set_tests_properties(FarmSlurm.${name} PROPERTIES LABELS farm RUN_SERIAL ON TIMEOUT 150)
+endforeach()

@@ -127,6 +127,10 @@ cluster_start() {
     return 1
 }
 
+cluster_no_jobs() {
+  [ -z "$(squeue -h -o %i 2>/dev/null)" ]
+}
+
 cluster_alive() {
   [ -n "$1" ] && kill -0 "$1" 2>/dev/null
 }
@@ -136,8 +140,8 @@ cluster_alive() {
 cluster_stop() {
   local status=$?
   if cluster_alive "$CLUSTER_SLURMCTLD_PID"; then
-    scancel --full --quiet --cluster=crackfxtest --user=root 2>/dev/null || scancel --quiet --user=root 2>/dev/null
-    cluster_wait_for 20 test -z "$(squeue -h -o %i 2>/dev/null)"
+    scancel --quiet --user=root 2>/dev/null
+    cluster_wait_for 20 cluster_no_jobs
   fi
   local pid
   for pid in "$CLUSTER_SLURMD_PID" "$CLUSTER_SLURMCTLD_PID" "$CLUSTER_MUNGED_PID"; do
