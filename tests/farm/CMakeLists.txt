@@ -2,7 +2,7 @@
 # (test_farm_cli, label integration-farm), and a real one-node Slurm cluster started on loopback
 # by each test script (label farm; needs root and Debian's Slurm and MUNGE packages, which
 # ./setup.sh installs: without them the tests fail and say why).
-add_executable(test_farm_cli test_resume.cpp ../integration/cli_runner.cpp)
+add_executable(test_farm_cli test_resume.cpp test_bake_cli.cpp ../integration/cli_runner.cpp)
 target_include_directories(test_farm_cli PRIVATE ../integration)
 target_link_libraries(test_farm_cli PRIVATE crackfx::host GTest::gtest_main OpenImageIO::OpenImageIO)
 target_compile_definitions(test_farm_cli PRIVATE
