@@ -46,23 +46,10 @@ Status bake(const Args& args, Console& console) {
 
 int runBakeCommand(int argc, char** argv) {
   Args args;
-  Status status = parseArgs(argc, argv, 1, renderOptionSpecs(), &args);
-  if (!status.ok()) {
-    std::fprintf(stderr, "crackfx: error: %s\n", status.message().c_str());
-    return 2;
-  }
-  if (args.has("help")) {
-    help();
-    return 0;
-  }
-  if (!args.positional.empty()) {
-    std::fprintf(stderr, "crackfx: error: unexpected argument '%s' (options start with --)\n",
-                 args.positional.front().c_str());
-    return 2;
-  }
+  if (int exit = parseRenderCommandLine(argc, argv, help, &args); exit >= 0) return exit;
   job::profile::reportSinceProcessStart("start (to bake)");
   Console console(args.has("quiet"), args.has("verbose"));
-  status = bake(args, console);
+  const Status status = bake(args, console);
   if (!status.ok()) {
     console.error(status.message());
     return 1;

@@ -421,27 +421,32 @@ Status renderShot(const Args& args, Console& console, int* written, std::size_t*
 
 }  // namespace
 
-int runRenderCommand(int argc, char** argv) {
-  Args args;
-  Status status = parseArgs(argc, argv, 1, kOptions, &args);
+int parseRenderCommandLine(int argc, char** argv, void (*help)(), Args* args) {
+  Status status = parseArgs(argc, argv, 1, kOptions, args);
   if (!status.ok()) {
     std::fprintf(stderr, "crackfx: error: %s\n", status.message().c_str());
     return 2;
   }
-  if (args.has("help")) {
+  if (args->has("help")) {
     help();
     return 0;
   }
-  if (!args.positional.empty()) {
+  if (!args->positional.empty()) {
     std::fprintf(stderr, "crackfx: error: unexpected argument '%s' (options start with --)\n",
-                 args.positional.front().c_str());
+                 args->positional.front().c_str());
     return 2;
   }
+  return -1;
+}
+
+int runRenderCommand(int argc, char** argv) {
+  Args args;
+  if (int exit = parseRenderCommandLine(argc, argv, help, &args); exit >= 0) return exit;
   job::profile::reportSinceProcessStart("start (to render)");
   Console console(args.has("quiet"), args.has("verbose"));
   int written = 0;
   std::size_t kept = 0;
-  status = renderShot(args, console, &written, &kept);
+  const Status status = renderShot(args, console, &written, &kept);
   if (!status.ok()) {
     console.error(status.message());
     if (written > 0) {

@@ -27,6 +27,11 @@ namespace crackfx::cli {
 const std::vector<OptionSpec>& renderOptionSpecs();
 void printRenderOptions();
 
+// Parses the command line of a command taking render's options (argv[0] is the command): on a
+// bad command line prints the error and returns 2, on --help prints `help` and returns 0;
+// returns -1 when the command should go on with `args`.
+int parseRenderCommandLine(int argc, char** argv, void (*help)(), Args* args);
+
 class RenderSetup {
  public:
   enum class Purpose {
