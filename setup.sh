@@ -25,6 +25,7 @@ PACKAGES=(
   libopencolorio-dev opencolorio-tools libcgal-dev libembree-dev libbullet-dev libtbb-dev
   libgtest-dev libgmock-dev libbenchmark-dev nlohmann-json3-dev
   clang libfuzzer-14-dev
+  slurmctld slurmd slurm-client munge  # the render farm tests (tests/farm/) run a Slurm cluster
 )
 
 install_missing_packages() {

@@ -6,5 +6,6 @@
 int main(int argc, char** argv) {
   using namespace crackfx;
   return cli::runCommand(argc, argv,
-                         {cli::renderCommand(), cli::describeCommand(), demo::demoCommand()});
+                         {cli::renderCommand(), cli::describeCommand(), cli::bakeCommand(),
+                          cli::farmCommand(), demo::demoCommand()});
 }

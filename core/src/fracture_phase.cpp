@@ -153,6 +153,13 @@ double earliest(const ReleaseSchedule& schedule) {
   return first;
 }
 
+std::shared_ptr<SimTimeline> timelineOf(const FractureModel& model,
+                                        const ReleaseSchedule& schedule,
+                                        const EffectParams& params) {
+  return acquireTimeline(model.fragments, schedule, params.sim,
+                         SimCacheOptions{params.cacheDirectory});
+}
+
 // Per-thread buffers for the ink coverage textures: a fresh full-frame buffer costs more in
 // page faults than drawing the cracks into it.
 Image& coverageBuffer(int layer) {
@@ -463,8 +470,7 @@ Status renderFinal(const scene::Scene& sc, const scene::Cracks& cracks, const Ef
 
   std::unique_ptr<profile::Scope> simTimer =
       std::make_unique<profile::Scope>("simulation or cache");
-  std::shared_ptr<SimTimeline> timeline = acquireTimeline(model->fragments, schedule, params.sim,
-                                                          SimCacheOptions{params.cacheDirectory});
+  std::shared_ptr<SimTimeline> timeline = timelineOf(*model, schedule, params);
   FrameSetup setup;
   setup.model = model.get();
   setup.plate = inputs.source;
@@ -512,6 +518,19 @@ Status renderRestGeometry(const scene::Scene& sc, const EffectInputs& inputs,
   geometry[OutputPass::FragmentId] = outputs[OutputPass::FragmentId];
   geometry[OutputPass::Depth] = outputs[OutputPass::Depth];
   return renderAllButCrackMatte(sc, scene::Cracks(), params, setup, 0.0, window, threads, geometry);
+}
+
+Status simulationOf(const scene::Scene& sc, const scene::Cracks& cracks, const EffectInputs& inputs,
+                    const EffectParams& params, int threads, std::shared_ptr<SimTimeline>* timeline,
+                    int* pieces) {
+  timeline->reset();
+  std::shared_ptr<const FractureModel> model;
+  if (Status s = fractureModels().acquire(sc, inputs, params, threads, model); !s) return s;
+  ReleaseSchedule schedule;
+  if (Status s = releaseSchedule(sc, cracks, *model, params, schedule); !s) return s;
+  *pieces = int(model->fragments.size());
+  if (std::isfinite(earliest(schedule))) *timeline = timelineOf(*model, schedule, params);
+  return Status::success();
 }
 
 void purge() {

@@ -43,12 +43,6 @@ bool jsonToText(const JsonValue& v, std::string* text) {
   }
 }
 
-std::string folderOf(const std::string& path) {
-  auto slash = path.rfind('/');
-  if (slash == std::string::npos) return ".";
-  return slash == 0 ? "/" : path.substr(0, slash);
-}
-
 }  // namespace
 
 Status loadParamsFile(const std::string& path, std::vector<ParamSetting>* settings) {
@@ -165,7 +159,7 @@ Status checkOutput(const OutputOptions& output, const std::vector<int>& frames) 
                          " frames were asked; put #### or %04d in the file name");
   }
   if (output.tiles < 1) return Status::error("--tiles must be at least 1");
-  return io::checkWritableFolder(folderOf(output.pattern));
+  return io::checkWritableFolder(io::folderOf(output.pattern));
 }
 
 namespace {
@@ -210,17 +204,30 @@ Status renderSequence(host::Instance& instance, const std::vector<int>& requeste
   return status.ok() ? ended : status;
 }
 
-io::ExrWriteOptions writeOptions(const host::Instance& instance, const OutputOptions& output,
-                                 int frame) {
-  io::ExrWriteOptions options;
-  options.floatPixels = output.floatPixels;
-  options.attributes = frameMetadata(instance, frame);
-  options.frame = frame;
-  options.pixelAspectRatio = instance.project().pixelAspectRatio;
-  return options;
-}
-
 }  // namespace
+
+Status frameWriteOptions(const host::Instance& instance, const OutputOptions& output,
+                         const LayerPlan* plan, int frame, io::ExrWriteOptions* options) {
+  *options = io::ExrWriteOptions();
+  options->floatPixels = output.floatPixels;
+  options->attributes = frameMetadata(instance, frame);
+  options->frame = frame;
+  options->pixelAspectRatio = instance.project().pixelAspectRatio;
+  if (plan != nullptr) {
+    const std::string own = "crackfx:param:" + plan->param;  // one value per layer: named below
+    options->attributes.erase(
+        std::remove_if(options->attributes.begin(), options->attributes.end(),
+                       [&](const auto& attribute) { return attribute.first == own; }),
+        options->attributes.end());
+    options->attributes.emplace_back("crackfx:layers", describeLayers(*plan));
+  }
+  Status status = inputAttributes(output.inputs, frame, &options->attributes);
+  if (!status.ok()) return status;
+  options->attributes.emplace_back(
+      kShotKeyAttribute,
+      shotKey(options->attributes, frame, instance.project().frameRate, output.floatPixels));
+  return Status::success();
+}
 
 Status renderToFiles(host::Instance& instance, const std::vector<int>& requested,
                      const OutputOptions& output, FrameObserver* observer, int* written) {
@@ -233,7 +240,10 @@ Status renderToFiles(host::Instance& instance, const std::vector<int>& requested
           if (!status.ok()) return status;
         }
         const profile::Scope timer("write EXR");
-        return io::writeExrAtomic(path, rgba, writeOptions(instance, output, frame));
+        io::ExrWriteOptions options;
+        Status status = frameWriteOptions(instance, output, nullptr, frame, &options);
+        if (!status.ok()) return status;
+        return io::writeExrAtomic(path, rgba, options);
       });
 }
 
@@ -279,13 +289,9 @@ Status renderLayersToFiles(host::Instance& instance, const std::vector<int>& req
                 {c.name, &images[i], c.component, output.floatPixels || c.alwaysFloat});
           }
         }
-        io::ExrWriteOptions options = writeOptions(instance, output, frame);
-        std::string own = "crackfx:param:" + plan.param;  // one value per layer: named below
-        options.attributes.erase(
-            std::remove_if(options.attributes.begin(), options.attributes.end(),
-                           [&](const auto& attribute) { return attribute.first == own; }),
-            options.attributes.end());
-        options.attributes.emplace_back("crackfx:layers", describeLayers(plan));
+        io::ExrWriteOptions options;
+        Status s = frameWriteOptions(instance, output, &plan, frame, &options);
+        if (!s.ok()) return s;
         const profile::Scope timer("write EXR (layers)");
         return io::writeChannelsExrAtomic(path, channels, options);
       });
