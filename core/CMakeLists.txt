@@ -4,7 +4,7 @@
 
 # crackfx::base: the vocabulary the effect and the host share (Status, Image, stage timings),
 # so that the host links this and not the effect.
-add_library(crackfx_base STATIC src/image.cpp src/profile.cpp)
+add_library(crackfx_base STATIC src/image.cpp src/memory_limit.cpp src/profile.cpp)
 add_library(crackfx::base ALIAS crackfx_base)
 target_include_directories(crackfx_base PUBLIC include)
 crackfx_target_options(crackfx_base)
@@ -27,6 +27,7 @@ add_library(crackfx_core STATIC
   src/contours.cpp
   src/crack_draw.cpp
   src/crack_timing.cpp
+  src/bake.cpp
   src/effect.cpp
   src/fracture_phase.cpp
   src/fragments.cpp

@@ -14,11 +14,13 @@ set(CRACKFX_HOST_SOURCES
   src/ofx/standard_props.cpp src/ofx/thread_pool.cpp
   src/io/colour.cpp src/io/executable_dir.cpp src/io/exr_layers.cpp src/io/exr_threads.cpp
   src/io/exr_write.cpp src/io/image_read.cpp src/io/oiio_loader.cpp src/io/temp_files.cpp
+  src/io/exr_check.cpp src/io/exr_header_check.cpp
   src/job/clip_files.cpp src/job/frame_range.cpp src/job/json.cpp src/job/layers.cpp
   src/job/output_pattern.cpp src/job/param_text.cpp src/job/profile.cpp src/job/render_job.cpp
-  src/job/session.cpp
+  src/job/session.cpp src/job/farm_plan.cpp src/job/resume.cpp src/job/shot_key.cpp
   src/cli/args.cpp src/cli/commands.cpp src/cli/console.cpp src/cli/describe_command.cpp
-  src/cli/render_command.cpp)
+  src/cli/render_command.cpp src/cli/bake_command.cpp src/cli/farm_command.cpp
+  src/cli/slurm_client.cpp)
 
 # The OCIO config ships beside the executable (bin/ocio/ in the build tree, share/crackfx/ocio/
 # once installed; the program looks in both) and is also compiled in, so a copied binary still
@@ -49,7 +51,7 @@ crackfx_target_options(crackfx_host_lib)
 include(GNUInstallDirs)
 add_library(crackfx_oiio MODULE src/oiio/oiio_module.cpp)
 target_include_directories(crackfx_oiio PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src
-  $<TARGET_PROPERTY:crackfx::core,INTERFACE_INCLUDE_DIRECTORIES>)  # memory_limit.h, no code
+  $<TARGET_PROPERTY:crackfx::base,INTERFACE_INCLUDE_DIRECTORIES>)  # memory_limit.h, no code
 target_link_libraries(crackfx_oiio PRIVATE OpenImageIO::OpenImageIO)
 set_target_properties(crackfx_oiio PROPERTIES PREFIX "" SUFFIX ".so"
   LIBRARY_OUTPUT_DIRECTORY ${CRACKFX_BIN_DIR} CXX_VISIBILITY_PRESET hidden)

@@ -22,6 +22,7 @@ set(CRACKFX_PLUGIN_ID ${CRACKFX_PLUGIN_ID} PARENT_SCOPE)
 # Everything but the exported entry points, as a static library the unit tests link too.
 add_library(crackfx_plugin_glue STATIC
   src/actions.cpp
+  src/bake.cpp
   src/clips.cpp
   src/describe.cpp
   src/image_copy.cpp
