@@ -81,14 +81,14 @@ TEST(Bake, ARenderAfterTheBakeNeverSimulatesAndGivesTheSameFrames) {
   test::Bowl unbaked;  // no cache folder: simulated by the render itself
   purgeCaches();
   const double t = unbaked.release() + 0.5;
-  const Image simulated = unbaked.render(t, OutputLayer::Beauty);
+  const Image simulated = unbaked.render(t, OutputPass::Beauty);
 
   test::Bowl bowl = freshBowl(folder);
   BakeResult result;
   ASSERT_TRUE(bakeSimulation(bowl.inputs(), bowl.params, 1, {}, &result).ok());
   bowl = freshBowl(folder);
   const std::uint64_t runs = simulationRunsStarted();
-  const Image fromBake = bowl.render(t, OutputLayer::Beauty);
+  const Image fromBake = bowl.render(t, OutputPass::Beauty);
   EXPECT_EQ(simulationRunsStarted(), runs);
   EXPECT_TRUE(test::identical(fromBake, simulated));
 
@@ -96,14 +96,14 @@ TEST(Bake, ARenderAfterTheBakeNeverSimulatesAndGivesTheSameFrames) {
   const BakeFolder other;
   bowl.params.cacheDirectory = other.path.string();
   purgeCaches();
-  bowl.render(t, OutputLayer::Beauty);
+  bowl.render(t, OutputPass::Beauty);
   EXPECT_EQ(simulationRunsStarted(), runs + 1);
 }
 
 TEST(Bake, TheBakedFileIsTheFileARenderWrites) {
   const BakeFolder rendered, baked;
   test::Bowl bowl = freshBowl(rendered);
-  bowl.render(bowl.release() + 0.2, OutputLayer::Beauty);  // runs to rest and writes the cache file
+  bowl.render(bowl.release() + 0.2, OutputPass::Beauty);  // runs to rest and writes the cache file
   bowl = freshBowl(baked);
   BakeResult result;
   ASSERT_TRUE(bakeSimulation(bowl.inputs(), bowl.params, 1, {}, &result).ok());
