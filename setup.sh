@@ -69,7 +69,10 @@ case "${1:-}" in
     configure -DCRACKFX_BUILD_TESTS=ON -DCRACKFX_BUILD_BENCHMARKS=ON
     cmake --build "$BUILD_DIR" -j "$JOBS"
     ctest --test-dir "$BUILD_DIR" --output-on-failure -j "$JOBS"
-    JOBS="$JOBS" FUZZ_NICE=0 tests/fuzz/run.sh --seconds "${FUZZ_SECONDS:-10}"
+    # FUZZ_SECONDS=0 leaves out the libFuzzer runs (ctest above has replayed every corpus).
+    if [ "${FUZZ_SECONDS:-10}" != 0 ]; then
+      JOBS="$JOBS" FUZZ_NICE=0 tests/fuzz/run.sh --seconds "${FUZZ_SECONDS:-10}"
+    fi
     ;;
   fuzz)
     install_missing_packages

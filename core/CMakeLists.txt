@@ -2,7 +2,8 @@
 # Heavy headers stay inside: CGAL code lives in src/cgal/ (its own target, linked PRIVATE, so
 # -frounding-math does not spread); Embree and Bullet are PRIVATE dependencies.
 
-# crackfx::base: the vocabulary the effect and the host share (Status, Image, stage timings),
+# crackfx::base: the vocabulary the effect and the host share (Status, Image, stage timings, the
+# memory a process may use, and the header-only hashes of rng.h),
 # so that the host links this and not the effect.
 add_library(crackfx_base STATIC src/image.cpp src/memory_limit.cpp src/profile.cpp)
 add_library(crackfx::base ALIAS crackfx_base)

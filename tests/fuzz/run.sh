@@ -33,7 +33,8 @@ if [ ! -f "$BUILD_DIR/build.ninja" ]; then
   command -v ccache >/dev/null && launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache -DCMAKE_C_COMPILER_LAUNCHER=ccache)
   cmake -S . -B "$BUILD_DIR" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
     -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++ "${launcher[@]}" \
-    -DCRACKFX_BUILD_FUZZERS=ON -DCRACKFX_BUILD_TESTS=OFF -DCRACKFX_BUILD_BENCHMARKS=OFF >/dev/null
+    -DCRACKFX_BUILD_FUZZERS=ON -DCRACKFX_BUILD_TESTS=OFF -DCRACKFX_BUILD_BENCHMARKS=OFF \
+    -DCRACKFX_WERROR=OFF >/dev/null
 fi
 cmake --build "$BUILD_DIR" -j "$JOBS" --target fuzzers
 

@@ -2,7 +2,7 @@
 # What ./setup.sh runs for each of its commands, with cmake, ctest, dpkg-query and the built
 # crackfx replaced by stand-ins that log their arguments: demo and build compile only the
 # program and the plug-in (no test, no benchmark), test configures and builds everything and
-# runs ctest. Usage: check_setup.sh SOURCE_DIR SCRATCH_DIR
+# runs ctest (FUZZ_SECONDS=0: without the libFuzzer runs, which build with clang). Usage: check_setup.sh SOURCE_DIR SCRATCH_DIR
 set -eu
 src=$1
 work=$2
@@ -24,7 +24,7 @@ fail() {
 
 for command in build demo test; do
   : > "$log"
-  PATH="$work/bin:$PATH" BUILD_DIR="$work/build" DEMO_OUT="$work/demo" JOBS=2 \
+  PATH="$work/bin:$PATH" FUZZ_SECONDS=0 BUILD_DIR="$work/build" DEMO_OUT="$work/demo" JOBS=2 \
     "$src/setup.sh" "$command" > "$work/out" 2>&1 || fail "exited non-zero"
   builds=$(grep -c '^cmake --build' "$log" || true)
   [ "$builds" -eq 1 ] || fail "$builds builds instead of one"

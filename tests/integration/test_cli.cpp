@@ -992,7 +992,7 @@ TEST_F(CliTest, HelpShowsEveryCommandAndPointsToTheirOwnHelp) {
   EXPECT_NE(r.err.find("give --out DIR"), std::string::npos) << r.err;
   r = run({"shatter"});
   EXPECT_EQ(r.exitCode, 2);
-  EXPECT_NE(r.err.find("unknown command 'shatter'; use render, describe or demo"),
+  EXPECT_NE(r.err.find("unknown command 'shatter'; use render, describe, bake, farm or demo"),
             std::string::npos)
       << r.err;
 }

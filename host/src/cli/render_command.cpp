@@ -166,6 +166,7 @@ Status RenderSetup::open(Purpose purpose) {
     status = session_->findPlugin(args_.value("effect"), &plugin_);
     if (!status.ok()) return status;
   }
+  if (args_.has("verbose")) reportPlugin(console_, *session_, *plugin_);
 
   std::vector<std::string> clipNames;
   for (const auto& clip : clips_) clipNames.push_back(clip.name);
@@ -186,7 +187,6 @@ Status RenderSetup::open(Purpose purpose) {
         return Status::error("--layers renders parameter " + layers_.param +
                              " once per option; do not also set it (" + setting.origin + ")");
       }
-    if (args_.has("verbose")) reportPlugin(console_, *session_, *plugin_);
     }
   }
 
