@@ -7,6 +7,7 @@
 #include <OpenImageIO/imageio.h>
 #include <gtest/gtest.h>
 #include <signal.h>
+#include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -918,6 +919,18 @@ TEST_F(CliTest, AFailingFrameStopsTheRenderAndLeavesOnlyCompleteFrames) {
   EXPECT_EQ(outputs(), (std::vector<std::string>{"f.0001.exr", "f.0002.exr"}));
   ExrImage image;
   EXPECT_TRUE(readExr(dir + "/out/f.0002.exr", &image));
+}
+
+TEST_F(CliTest, AFailedWriteStopsTheRenderAtThatFrame) {
+  // A folder where frame 3 should go: its rename fails, while frames 4 and 5 would render.
+  ASSERT_EQ(::mkdir((dir + "/out/w.0003.exr").c_str(), 0755), 0);
+  RunResult r = gain({"--set", "gain=2", "--frames", "1-5", "--out", "out/w.####.exr"});
+  EXPECT_EQ(r.exitCode, 1);
+  EXPECT_NE(r.err.find("cannot write 'out/w.0003.exr'"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("stopped after 2 frames"), std::string::npos) << r.err;
+  EXPECT_EQ(outputs(), (std::vector<std::string>{"w.0001.exr", "w.0002.exr", "w.0003.exr"}));
+  ExrImage image;
+  EXPECT_TRUE(readExr(dir + "/out/w.0002.exr", &image));
 }
 
 TEST_F(CliTest, AnInterruptedRenderLeavesNoPartialFile) {

@@ -85,9 +85,7 @@ void Console::frameStarted(int index, int count, int frame) {
 
 void Console::frameWritten(int index, int count, int, const std::string&) {
   std::lock_guard<std::mutex> lock(mutex_);
-  index_ = index;
-  fraction_ = 1.0;
-  drawLine();
+  // Frames are written while the next one renders: the line goes on showing that one.
   if (index + 1 == count) clearLine();
 }
 

@@ -3,11 +3,13 @@
 #include <algorithm>
 #include <fstream>
 #include <functional>
+#include <memory>
 #include <numeric>
 #include <sstream>
 
 #include "io/exr_layers.h"
 #include "io/exr_write.h"
+#include "job/frame_writer.h"
 #include "job/json.h"
 #include "job/output_pattern.h"
 #include "job/profile.h"
@@ -170,11 +172,21 @@ Status checkOutput(const OutputOptions& output, const std::vector<int>& frames) 
 
 namespace {
 
-// Renders `requested` in order inside one Begin/EndSequenceRender; `frame(number, path)` renders
-// and writes one. Stops at the first failure; `written` counts the frames written.
+// Frames rendered but not yet written: the one being written. A sequence holds it and the frame
+// being rendered (1080p: 33 MB of float RGBA each, 7 x 33 MB with every --layers output).
+constexpr int kPendingWrites = 1;
+
+// Renders one frame and gives, in *write, what writes it to `path` (run on the writer thread:
+// it must not touch the instance).
+using FrameRender =
+    std::function<Status(int frame, const std::string& path, FrameWriter::Write* write)>;
+
+// Renders `requested` in order inside one Begin/EndSequenceRender, each frame's write running
+// while the next renders (frame_writer.h). Stops at the first failure, in frame order: a failed
+// write wins over the render of a later frame; `written` counts the frames written.
 Status renderSequence(host::Instance& instance, const std::vector<int>& requested,
                       const OutputOptions& output, FrameObserver* observer, int* written,
-                      const std::function<Status(int, const std::string&)>& frame) {
+                      const FrameRender& render) {
   *written = 0;
   Status status = checkOutput(output, requested);
   if (!status.ok()) return status;
@@ -196,17 +208,28 @@ Status renderSequence(host::Instance& instance, const std::vector<int>& requeste
     step = std::gcd(step, std::abs(frames[i] - frames[i - 1]));
   status = instance.beginSequence(first, last, step > 0 ? step : 1);
   if (!status.ok()) return status;
-  int count = int(frames.size());
+  const int count = int(frames.size());
+  int done = 0;  // counted on the writer thread, read after finish()
+  FrameWriter writer(kPendingWrites);
   for (int i = 0; i < count && status.ok(); ++i) {
-    int number = frames[std::size_t(i)];
+    const int number = frames[std::size_t(i)];
     if (observer) observer->frameStarted(i, count, number);
-    std::string path = pattern.pathFor(number);
-    status = frame(number, path);
+    const std::string path = pattern.pathFor(number);
+    FrameWriter::Write write;
+    status = render(number, path, &write);
     if (!status.ok()) break;
-    ++*written;
-    if (observer) observer->frameWritten(i, count, number, path);
+    status = writer.submit([=, &done, write = std::move(write)] {
+      Status wrote = write();
+      if (!wrote.ok()) return wrote;
+      ++done;
+      if (observer) observer->frameWritten(i, count, number, path);
+      return wrote;
+    });
   }
+  Status wrote = writer.finish();
+  *written = done;
   Status ended = instance.endSequence();
+  if (!wrote.ok()) return wrote;  // the earlier frame: submitted before the one that failed
   return status.ok() ? ended : status;
 }
 
@@ -224,17 +247,20 @@ io::ExrWriteOptions writeOptions(const host::Instance& instance, const OutputOpt
 
 Status renderToFiles(host::Instance& instance, const std::vector<int>& requested,
                      const OutputOptions& output, FrameObserver* observer, int* written) {
-  return renderSequence(
-      instance, requested, output, observer, written, [&](int frame, const std::string& path) {
-        Image rgba;
-        {
-          const profile::Scope timer("render frame");
-          Status status = instance.renderFrame(frame, output.tiles, &rgba);
-          if (!status.ok()) return status;
-        }
-        const profile::Scope timer("write EXR");
-        return io::writeExrAtomic(path, rgba, writeOptions(instance, output, frame));
-      });
+  return renderSequence(instance, requested, output, observer, written,
+                        [&](int frame, const std::string& path, FrameWriter::Write* write) {
+                          auto rgba = std::make_shared<Image>();
+                          {
+                            const profile::Scope timer("render frame");
+                            Status status = instance.renderFrame(frame, output.tiles, rgba.get());
+                            if (!status.ok()) return status;
+                          }
+                          *write = [path, rgba, options = writeOptions(instance, output, frame)] {
+                            const profile::Scope timer("write EXR");
+                            return io::writeExrAtomic(path, *rgba, options);
+                          };
+                          return Status::success();
+                        });
 }
 
 Status renderLayersToFiles(host::Instance& instance, const std::vector<int>& requested,
@@ -255,10 +281,11 @@ Status renderLayersToFiles(host::Instance& instance, const std::vector<int>& req
   host::ParamValue original = param->valueAt(instance.project().firstFrame);
 
   Status status = renderSequence(
-      instance, requested, output, observer, written, [&](int frame, const std::string& path) {
+      instance, requested, output, observer, written,
+      [&](int frame, const std::string& path, FrameWriter::Write* write) {
         // The host sets the parameter itself, so no instance-changed action (nothing was
         // edited); the plug-in reads the value when it renders.
-        std::vector<Image> images(plan.layers.size());
+        auto images = std::make_shared<std::vector<Image>>(plan.layers.size());
         for (std::size_t i = 0; i < plan.layers.size(); ++i) {
           param->setStaticValue({{double(plan.layers[i].option)}, ""});
           if (slave) {
@@ -266,7 +293,7 @@ Status renderLayersToFiles(host::Instance& instance, const std::vector<int>& req
           }
           Status s = [&] {
             const profile::Scope timer("render frame (" + plan.layers[i].label + ")");
-            return instance.renderFrame(frame, output.tiles, &images[i]);
+            return instance.renderFrame(frame, output.tiles, &(*images)[i]);
           }();
           if (!s.ok()) {
             return Status::error(s.message() + " (layer " + plan.layers[i].label + ")");
@@ -276,7 +303,7 @@ Status renderLayersToFiles(host::Instance& instance, const std::vector<int>& req
         for (std::size_t i = 0; i < plan.layers.size(); ++i) {
           for (const auto& c : plan.layers[i].channels) {
             channels.push_back(
-                {c.name, &images[i], c.component, output.floatPixels || c.alwaysFloat});
+                {c.name, &(*images)[i], c.component, output.floatPixels || c.alwaysFloat});
           }
         }
         io::ExrWriteOptions options = writeOptions(instance, output, frame);
@@ -286,8 +313,11 @@ Status renderLayersToFiles(host::Instance& instance, const std::vector<int>& req
                            [&](const auto& attribute) { return attribute.first == own; }),
             options.attributes.end());
         options.attributes.emplace_back("crackfx:layers", describeLayers(plan));
-        const profile::Scope timer("write EXR (layers)");
-        return io::writeChannelsExrAtomic(path, channels, options);
+        *write = [path, images, channels = std::move(channels), options = std::move(options)] {
+          const profile::Scope timer("write EXR (layers)");
+          return io::writeChannelsExrAtomic(path, channels, options);
+        };
+        return Status::success();
       });
   param->setStaticValue(original);
   if (slave && status.ok()) status = instance.refreshClipPreferences();
