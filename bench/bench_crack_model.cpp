@@ -6,6 +6,7 @@
 #include <benchmark/benchmark.h>
 
 #include "../tests/core/crack_scenes.h"
+#include "bench_status.h"
 #include "crackfx/cells.h"
 #include "crackfx/contours.h"
 #include "crackfx/effect.h"
@@ -14,6 +15,8 @@
 
 namespace crackfx {
 namespace {
+
+using bench::skipped;
 
 constexpr int kWidth = 1920, kHeight = 1080;
 
@@ -53,7 +56,7 @@ void BM_LayersMattes(benchmark::State& state) {
   const LayerInputs in = plate().layerInputs(int(state.range(0)), false);
   for (auto _ : state) {
     Layers l;
-    if (!buildLayers(in, l)) std::abort();
+    if (skipped(state, buildLayers(in, l))) break;
     benchmark::DoNotOptimize(l);
   }
 }
@@ -63,7 +66,7 @@ void BM_LayersWithTextures(benchmark::State& state) {
   const LayerInputs in = plate().layerInputs(int(state.range(0)), true);
   for (auto _ : state) {
     Layers l;
-    if (!buildLayers(in, l)) std::abort();
+    if (skipped(state, buildLayers(in, l))) break;
     benchmark::DoNotOptimize(l);
   }
 }
@@ -88,7 +91,7 @@ void BM_CellsAndGraph(benchmark::State& state) {
   const std::vector<Vec2> sites = placeSites(plate().islands, 0, p, {});
   for (auto _ : state) {
     LayerCells cells;
-    if (!buildCells(plate().islands, sites, 0, 0, cells)) std::abort();
+    if (skipped(state, buildCells(plate().islands, sites, 0, 0, cells))) break;
     benchmark::DoNotOptimize(cells);
   }
 }
@@ -102,7 +105,7 @@ void BM_SceneBuild(benchmark::State& state) {
   for (auto _ : state) {
     purgeCaches();
     std::shared_ptr<const scene::Scene> sc;
-    if (!scene::acquireScene(in, p, 2, sc)) std::abort();
+    if (skipped(state, scene::acquireScene(in, p, 2, sc))) break;
     benchmark::DoNotOptimize(sc);
   }
 }
@@ -111,17 +114,18 @@ BENCHMARK(BM_SceneBuild)->Arg(40)->Arg(300)->Arg(2000)->Unit(benchmark::kMillise
 void BM_CrackTiming(benchmark::State& state) {
   const EffectParams p = paramsWith(int(state.range(0)));
   std::shared_ptr<const scene::Scene> sc;
-  if (!scene::acquireScene(plate().inputs(), p, 2, sc)) std::abort();
+  if (skipped(state, scene::acquireScene(plate().inputs(), p, 2, sc))) return;
   for (auto _ : state) {
     scene::Cracks c;
-    if (!scene::computeCracks(*sc, p, c, nullptr)) std::abort();
+    if (skipped(state, scene::computeCracks(*sc, p, c, nullptr))) break;
     benchmark::DoNotOptimize(c);
   }
 }
 BENCHMARK(BM_CrackTiming)->Arg(40)->Arg(300)->Arg(2000)->Unit(benchmark::kMillisecond);
 
 // One crack-phase frame at 1080p, late in the crack phase (most ink), the scene cached: includes
-// hashing the mattes to find the scene. Arguments: site count per layer, threads.
+// hashing the mattes to find the scene. Arguments: site count per layer, threads; 1000 per layer
+// is the most a render takes (kMaxFragments pieces over the two layers).
 void BM_CrackFrame(benchmark::State& state) {
   const EffectParams p = paramsWith(int(state.range(0)));
   Image out(kWidth, kHeight, 4);
@@ -129,9 +133,9 @@ void BM_CrackFrame(benchmark::State& state) {
   r.time = 0.6;
   r.window = out.rect();
   r.threads = int(state.range(1));
-  if (!renderFrame(plate().inputs(), p, r, ImageView::of(out), nullptr)) std::abort();
+  if (skipped(state, renderFrame(plate().inputs(), p, r, ImageView::of(out), nullptr))) return;
   for (auto _ : state) {
-    if (!renderFrame(plate().inputs(), p, r, ImageView::of(out), nullptr)) std::abort();
+    if (skipped(state, renderFrame(plate().inputs(), p, r, ImageView::of(out), nullptr))) break;
   }
 }
 BENCHMARK(BM_CrackFrame)
@@ -139,7 +143,7 @@ BENCHMARK(BM_CrackFrame)
     ->Args({40, 2})
     ->Args({300, 1})
     ->Args({300, 2})
-    ->Args({2000, 2})
+    ->Args({1000, 2})
     ->Unit(benchmark::kMillisecond);
 
 }  // namespace

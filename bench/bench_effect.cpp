@@ -8,14 +8,16 @@
 // outputs against Beauty alone as a CPU-time ratio within each iteration, so that a busy machine
 // slows both alike.
 //
-// The first frame of a timeline simulates up to its time (~0.7 s of one core for 300 pieces to
-// rest): every benchmark renders once before timing.
+// The first frame of a timeline simulates up to its time (about 1.2 s of one core for 300 pieces
+// of a house to t = 5 s: BM_HouseColdTo5s, 1.20 s of CPU time on the 2-core machine): every
+// benchmark renders once before timing. A case that cannot render is skipped with its error.
 #include <benchmark/benchmark.h>
 
 #include <ctime>
 #include <vector>
 
 #include "../tests/core/crack_scenes.h"
+#include "bench_status.h"
 #include "crackfx/effect.h"
 #include "crackfx/layers.h"
 #include "crackfx/render.h"
@@ -24,6 +26,8 @@
 namespace crackfx {
 namespace {
 
+using bench::skipped;
+
 constexpr int kWidth = 1920, kHeight = 1080;
 const PixelRect kWindow{0, 0, kWidth, kHeight};
 
@@ -31,6 +35,7 @@ struct Bench {
   test::Plates plates;
   EffectParams params = defaultEffectParams(kWidth, kHeight);
   double release = 0;
+  Status ready;  // why the scene could not be built, if it could not
 
   Bench() {
     plates.back = test::ellipseMatte({960, 560}, 560, 420, kWidth, kHeight);
@@ -39,9 +44,10 @@ struct Bench {
     params.sites[kFrontLayer].count = 200;
     params.sites[kBackLayer].count = 100;
     std::shared_ptr<const scene::Scene> sc;
-    if (!scene::acquireScene(plates.inputs(), params, 2, sc)) std::abort();
+    ready = scene::acquireScene(plates.inputs(), params, 2, sc);
+    if (!ready) return;
     scene::Cracks cracks;
-    if (!scene::computeCracks(*sc, params, cracks, nullptr)) std::abort();
+    ready = scene::computeCracks(*sc, params, cracks, nullptr);
     release = cracks.release + params.release.delay;
   }
   double midFall() const { return release + 0.3; }
@@ -70,11 +76,10 @@ struct Outputs {
   }
 };
 
-void renderOnce(const EffectParams& p, double t, int threads, const Outputs& out) {
+Status renderOnce(const EffectParams& p, double t, int threads, const Outputs& out) {
   const Bench& b = bench();
-  if (!renderFrameOutputs(b.plates.inputs(), p, b.request(t, threads), out.views, nullptr)) {
-    std::abort();
-  }
+  if (!b.ready) return b.ready;
+  return renderFrameOutputs(b.plates.inputs(), p, b.request(t, threads), out.views, nullptr);
 }
 
 // Arguments: threads, mode (0: Beauty, 1: all seven outputs, 2: Beauty with 180-degree motion
@@ -86,9 +91,9 @@ void BM_EffectFrame(benchmark::State& state) {
   if (mode == 2) p.motionBlur.shutterDegrees = 180;
   const double t = mode == 3 ? 0.5 * (p.impacts[0].startTime + b.release) : b.midFall();
   const Outputs out(mode == 1);
-  renderOnce(p, t, threads, out);  // simulation and caches warm
+  if (skipped(state, renderOnce(p, t, threads, out))) return;  // simulation and caches warm
   for (auto _ : state) {
-    renderOnce(p, t, threads, out);
+    if (skipped(state, renderOnce(p, t, threads, out))) break;
     benchmark::ClobberMemory();
   }
 }
@@ -113,29 +118,29 @@ void BM_FrameStages(benchmark::State& state) {
   const int threads = int(state.range(0));
   const EffectInputs in = b.plates.inputs();
   const double t = b.midFall();
-  renderOnce(b.params, t, threads, Outputs(false));
+  if (skipped(state, renderOnce(b.params, t, threads, Outputs(false)))) return;
   std::shared_ptr<const scene::Scene> sc;
   std::shared_ptr<const Layers> textures;
   scene::Cracks cracks;
   Camera camera;
   std::vector<Fragment> fragments;
-  if (!scene::acquireScene(in, b.params, threads, sc) ||
-      !scene::acquireTextures(*sc, in, threads, textures) ||
-      !buildCamera(b.params.camera, kWidth, kHeight, sc->objectBounds, camera)) {
-    std::abort();
+  if (skipped(state, scene::acquireScene(in, b.params, threads, sc)) ||
+      skipped(state, scene::acquireTextures(*sc, in, threads, textures)) ||
+      skipped(state, buildCamera(b.params.camera, kWidth, kHeight, sc->objectBounds, camera))) {
+    return;
   }
   const Image* layerTextures[2] = {&textures->texture[0], &textures->texture[1]};
-  if (!buildFragments(sc->allCells(), camera, b.params.fragments, layerTextures, 1.0, fragments, 1,
-                      textures->textureWindow)) {
-    std::abort();
+  if (skipped(state, buildFragments(sc->allCells(), camera, b.params.fragments, layerTextures, 1.0,
+                                    fragments, 1, textures->textureWindow))) {
+    return;
   }
   LayerCracks layerCracks[2];
-  if (!scene::computeCracks(*sc, b.params, cracks, nullptr)) std::abort();
+  if (skipped(state, scene::computeCracks(*sc, b.params, cracks, nullptr))) return;
   for (int l = 0; l < 2; ++l) layerCracks[l] = {&sc->layer[l].cells.graph, &cracks.timing[l]};
   ReleaseSchedule schedule;
-  if (!computeReleaseSchedule(fragments, layerCracks, camera, b.params.impacts, b.params.release,
-                              schedule)) {
-    std::abort();
+  if (skipped(state, computeReleaseSchedule(fragments, layerCracks, camera, b.params.impacts,
+                                            b.params.release, schedule))) {
+    return;
   }
   auto timeline = acquireTimeline(fragments, schedule, b.params.sim, SimCacheOptions{});
   std::vector<Pose> poses;
@@ -143,24 +148,23 @@ void BM_FrameStages(benchmark::State& state) {
   PixelRect covered[2];
   RenderSettings settings = b.params.render;  // after the fade: full darkness
   double sceneMs = 0, texturesMs = 0, posesMs = 0, prepareMs = 0, renderMs = 0;
+  Status stage;  // the first failure of a timed stage
   for (auto _ : state) {
     sceneMs += cpuSeconds([&] {
       std::shared_ptr<const scene::Scene> again;
       scene::Cracks c;
-      if (!scene::acquireScene(in, b.params, threads, again) ||
-          !scene::computeCracks(*again, b.params, c, nullptr)) {
-        std::abort();
-      }
+      stage = scene::acquireScene(in, b.params, threads, again);
+      if (stage) stage = scene::computeCracks(*again, b.params, c, nullptr);
     });
+    if (skipped(state, stage)) break;
     texturesMs += cpuSeconds([&] {
       for (int l = 0; l < 2; ++l) {
         covered[l] = scene::crackedTexture(*sc, cracks, *textures, b.params.style, l, t, threads,
                                            cracked[l]);
       }
     });
-    posesMs += cpuSeconds([&] {
-      if (!timeline->posesAt(t, poses)) std::abort();
-    });
+    posesMs += cpuSeconds([&] { stage = timeline->posesAt(t, poses); });
+    if (skipped(state, stage)) break;
     FractureScene frame;
     frame.camera = &camera;
     frame.fragments = &fragments;
@@ -175,14 +179,13 @@ void BM_FrameStages(benchmark::State& state) {
     frame.backgroundPatchOrigin[0] = textures->backgroundWindow.x1;
     frame.backgroundPatchOrigin[1] = textures->backgroundWindow.y1;
     std::shared_ptr<const FractureFrame> prepared;
-    prepareMs += cpuSeconds([&] {
-      if (!prepareFractureFrame(frame, poses, settings, prepared)) std::abort();
-    });
+    prepareMs +=
+        cpuSeconds([&] { stage = prepareFractureFrame(frame, poses, settings, prepared); });
+    if (skipped(state, stage)) break;
     renderMs += cpuSeconds([&] {
-      if (!renderFractureFrame(*prepared, kWindow, 1.0, threads, ImageView::of(beauty))) {
-        std::abort();
-      }
+      stage = renderFractureFrame(*prepared, kWindow, 1.0, threads, ImageView::of(beauty));
     });
+    if (skipped(state, stage)) break;
   }
   const double n = 1e-3 * double(state.iterations());
   state.counters["fragments"] = double(fragments.size());
@@ -210,7 +213,7 @@ void BM_LayerTextures(benchmark::State& state) {
   in.threads = int(state.range(0));
   for (auto _ : state) {
     Layers layers;
-    if (!buildLayers(in, layers)) std::abort();
+    if (skipped(state, buildLayers(in, layers))) break;
     benchmark::DoNotOptimize(layers.background.pixels.data());
   }
 }
@@ -221,11 +224,14 @@ void BM_AllOutputsCost(benchmark::State& state) {
   const Bench& b = bench();
   const int threads = int(state.range(0));
   const Outputs beauty(false), all(true);
-  renderOnce(b.params, b.midFall(), threads, beauty);
+  if (skipped(state, renderOnce(b.params, b.midFall(), threads, beauty))) return;
   double one = 0, seven = 0;
+  Status rendered;
   for (auto _ : state) {
-    one += cpuSeconds([&] { renderOnce(b.params, b.midFall(), threads, beauty); });
-    seven += cpuSeconds([&] { renderOnce(b.params, b.midFall(), threads, all); });
+    one += cpuSeconds([&] { rendered = renderOnce(b.params, b.midFall(), threads, beauty); });
+    if (skipped(state, rendered)) break;
+    seven += cpuSeconds([&] { rendered = renderOnce(b.params, b.midFall(), threads, all); });
+    if (skipped(state, rendered)) break;
   }
   const double n = double(state.iterations());
   state.counters["beautyCpuMs"] = 1e3 * one / n;

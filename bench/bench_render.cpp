@@ -12,12 +12,15 @@
 
 #include <ctime>
 
+#include "bench_status.h"
 #include "crackfx/render.h"
 #include "render_passes.h"
 #include "render_test_scene.h"
 
 namespace crackfx {
 namespace {
+
+using bench::skipped;
 
 constexpr int kWidth = 1920, kHeight = 1080;
 
@@ -63,11 +66,9 @@ BenchScene& scene() {
   return s;
 }
 
-std::shared_ptr<const FractureFrame> prepared(bool shadows) {
-  std::shared_ptr<const FractureFrame> frame;
+Status prepare(bool shadows, std::shared_ptr<const FractureFrame>& frame) {
   BenchScene& s = scene();
-  if (!prepareFractureFrame(s.shatter.view(), s.poses, withShadows(shadows), frame)) std::abort();
-  return frame;
+  return prepareFractureFrame(s.shatter.view(), s.poses, withShadows(shadows), frame);
 }
 
 void sceneCounters(benchmark::State& state) {
@@ -77,7 +78,11 @@ void sceneCounters(benchmark::State& state) {
 
 void BM_PrepareFrame(benchmark::State& state) {
   scene();  // built before timing
-  for (auto _ : state) benchmark::DoNotOptimize(prepared(state.range(0) != 0));
+  for (auto _ : state) {
+    std::shared_ptr<const FractureFrame> frame;
+    if (skipped(state, prepare(state.range(0) != 0, frame))) break;
+    benchmark::DoNotOptimize(frame);
+  }
   sceneCounters(state);
 }
 
@@ -98,7 +103,7 @@ void BM_BvhBuild(benchmark::State& state) {
   }
   for (auto _ : state) {
     render::Bvh bvh;
-    if (!bvh.build(xyz, indices)) std::abort();
+    if (skipped(state, bvh.build(xyz, indices))) break;
   }
   sceneCounters(state);
 }
@@ -108,7 +113,8 @@ const PixelRect kWindow{0, 0, kWidth, kHeight};
 // Arguments: threads, shadows (0/1).
 void BM_TraceCentres(benchmark::State& state) {
   const bool shadows = state.range(1) != 0;
-  const auto frame = prepared(shadows);
+  std::shared_ptr<const FractureFrame> frame;
+  if (skipped(state, prepare(shadows, frame))) return;
   for (auto _ : state) {
     render::CentreSamples centres;
     render::traceCentres(frame->at, kWindow, 1.0, int(state.range(0)), shadows, centres);
@@ -119,7 +125,8 @@ void BM_TraceCentres(benchmark::State& state) {
 // Arguments: threads, shadows (0/1). Counters: covered and edge pixels (geometric or shadow).
 void BM_ShadeWindow(benchmark::State& state) {
   const bool shadows = state.range(1) != 0;
-  const auto frame = prepared(shadows);
+  std::shared_ptr<const FractureFrame> frame;
+  if (skipped(state, prepare(shadows, frame))) return;
   render::CentreSamples centres;
   render::traceCentres(frame->at, kWindow, 1.0, 1, shadows, centres);
   int edges = 0, covered = 0, shadowed = 0, casting = 0, castingGround = 0, shadowedGround = 0;
@@ -159,7 +166,7 @@ void BM_WholeFrame(benchmark::State& state) {
   for (auto _ : state) {
     const Status st = renderFracture(s.shatter.view(), s.poses, settings, kWindow, 1.0,
                                      int(state.range(0)), targets);
-    if (!st) std::abort();
+    if (skipped(state, st)) break;
     benchmark::ClobberMemory();
   }
   sceneCounters(state);
@@ -177,18 +184,20 @@ void BM_ShadowCost(benchmark::State& state) {
   BenchScene& s = scene();
   const int threads = int(state.range(0));
   double plain = 0, shadowed = 0, everything = 0;
+  Status rendered;
   auto run = [&](bool shadows, const RenderTargets& t) {
     const double start = processSeconds();
-    if (!renderFracture(s.shatter.view(), s.poses, withShadows(shadows), kWindow, 1.0, threads,
-                        t)) {
-      std::abort();
-    }
+    rendered =
+        renderFracture(s.shatter.view(), s.poses, withShadows(shadows), kWindow, 1.0, threads, t);
     return processSeconds() - start;
   };
   for (auto _ : state) {
     plain += run(false, s.beautyOnly());
+    if (skipped(state, rendered)) break;
     shadowed += run(true, s.beautyOnly());
+    if (skipped(state, rendered)) break;
     everything += run(true, s.all());
+    if (skipped(state, rendered)) break;
   }
   const double n = double(state.iterations());
   state.counters["plainCpuMs"] = 1e3 * plain / n;

@@ -7,10 +7,13 @@
 #include <string>
 
 #include "../tests/core/sim_fixtures.h"
+#include "bench_status.h"
 #include "sim_internal.h"
 
 namespace crackfx {
 namespace {
+
+using bench::skipped;
 
 using Scene = fixtures::FallingScene;
 
@@ -19,16 +22,20 @@ Scene makeScene(double objectHeight) {
   return fixtures::fallingScene(20, 15, objectHeight);
 }
 
-void coldRun(benchmark::State& state, double objectHeight, double t) {
-  const Scene s = makeScene(objectHeight);
+void coldRun(benchmark::State& state, const Scene& s, double t) {
   std::vector<Pose> poses;
   for (auto _ : state) {
     purgeSimulationCache();
     auto timeline = acquireTimeline(s.fragments, s.schedule, defaultSimParams(), {});
-    timeline->posesAt(t, poses);
+    if (skipped(state, timeline->posesAt(t, poses))) break;
     benchmark::DoNotOptimize(poses.data());
     state.counters["restTime"] = timeline->restTime();
   }
+  state.counters["pieces"] = double(s.fragments.size());
+}
+
+void coldRun(benchmark::State& state, double objectHeight, double t) {
+  coldRun(state, makeScene(objectHeight), t);
 }
 
 void BM_CupColdTo5s(benchmark::State& state) {
@@ -39,6 +46,12 @@ void BM_HouseColdTo5s(benchmark::State& state) {
 }
 void BM_CupColdToRest(benchmark::State& state) {
   coldRun(state, 0.3, 60.0);
+}
+
+// A 6 m house of cols x rows cells run to rest: what a shot of that many pieces simulates
+// before its first fracture frame. Arguments: cells across, cells down.
+void BM_HouseColdToRestByPieces(benchmark::State& state) {
+  coldRun(state, fixtures::fallingScene(int(state.range(0)), int(state.range(1)), 6.0), 60.0);
 }
 
 std::string scratchDirectory() {
@@ -97,6 +110,13 @@ void BM_CupPosesFromMemory(benchmark::State& state) {
 BENCHMARK(BM_CupColdTo5s)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_HouseColdTo5s)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_CupColdToRest)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_HouseColdToRestByPieces)
+    ->Args({20, 15})
+    ->Args({50, 40})
+    ->Args({100, 50})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->Iterations(1);
 BENCHMARK(BM_CupColdWritingCacheFile)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_CupFromCacheFile)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_CupPosesFromMemory)->Unit(benchmark::kMicrosecond);
