@@ -5,6 +5,7 @@
 #include <list>
 #include <memory>
 #include <mutex>
+#include <thread>
 
 #include "crackfx/profile.h"
 #include "crackfx/render.h"
@@ -74,6 +75,15 @@ class RigCache {
     return Status::success();
   }
 
+  // True when a rig of this scene and set-up is kept (with whatever textures): its frames are
+  // not the cold first one.
+  bool holds(const scene::Scene& sc, const EffectParams& p) {
+    const std::uint64_t key = fragmentsKey(sc, p);
+    std::lock_guard<std::mutex> lock(mutex_);
+    return std::any_of(slots_.begin(), slots_.end(),
+                       [&](const std::shared_ptr<Slot>& slot) { return slot->key == key; });
+  }
+
   void purge() {
     std::lock_guard<std::mutex> lock(mutex_);
     slots_.clear();
@@ -121,15 +131,56 @@ RigCache& rigCache() {
   return cache;
 }
 
-Status releaseSchedule(const scene::Scene& sc, const scene::Cracks& cracks, const Rig& rig,
-                       const EffectParams& p, ReleaseSchedule& schedule) {
+Status releaseSchedule(const scene::Scene& sc, const scene::Cracks& cracks, const Camera& camera,
+                       const std::vector<Fragment>& fragments, const EffectParams& p,
+                       ReleaseSchedule& schedule) {
   LayerCracks layerCracks[2];
   for (int l = 0; l < sc.layerCount; ++l) {
     layerCracks[l] = {&sc.layer[l].cells.graph, &cracks.timing[l]};
   }
-  return computeReleaseSchedule(rig.fragments, layerCracks, rig.camera, p.impacts, p.release,
-                                schedule);
+  return computeReleaseSchedule(fragments, layerCracks, camera, p.impacts, p.release, schedule);
 }
+
+// Runs the simulation of a scene up to time t, from fragments built without textures: their
+// bodies are the rig's (only the side colours, which the simulation does not see, differ), so
+// the run is the one the frame then asks for (the same key, timeline and cache file). A failure
+// is left for the frame's own path to report.
+void simulateAhead(const scene::Scene& sc, const scene::Cracks& cracks, const EffectParams& p,
+                   double t) {
+  const profile::Scope timer("simulation ahead");
+  Camera camera;
+  std::vector<Fragment> bodies;
+  ReleaseSchedule schedule;
+  if (!buildCamera(p.camera, sc.frameWidth, sc.frameHeight, sc.objectBounds, camera) ||
+      !buildFragments(sc.allCells(), camera, p.fragments, nullptr, sc.scale, bodies) ||
+      !releaseSchedule(sc, cracks, camera, bodies, p, schedule)) {
+    return;
+  }
+  std::vector<Pose> poses;
+  acquireTimeline(bodies, schedule, p.sim, SimCacheOptions{p.cacheDirectory})->posesAt(t, poses);
+}
+
+// On the cold first fracture frame of a scene the simulation, one core's work and most of the
+// frame, runs on a thread of its own while the caller builds the textures and the rig (which
+// the simulation does not depend on); the frame waits for both. Nothing else changes: the run
+// and every pose are the same, whoever runs them. Joined when it goes out of scope.
+class SimulationAhead {
+ public:
+  SimulationAhead(const scene::Scene& sc, const scene::Cracks& cracks, const EffectParams& p,
+                  double t, int threads) {
+    if (threads > 1 && !rigCache().holds(sc, p)) {
+      thread_ = std::thread([&sc, &cracks, &p, t] { simulateAhead(sc, cracks, p, t); });
+    }
+  }
+  ~SimulationAhead() {
+    if (thread_.joinable()) thread_.join();
+  }
+  SimulationAhead(const SimulationAhead&) = delete;
+  SimulationAhead& operator=(const SimulationAhead&) = delete;
+
+ private:
+  std::thread thread_;
+};
 
 // No fragment lets go before the first crack edge has run end to end (plus the delay): until
 // then the frame is 2D and needs neither textures nor fragments.
@@ -448,12 +499,15 @@ Status renderFinal(const scene::Scene& sc, const scene::Cracks& cracks, const Ef
   *rendered = false;
   const double t = time.t;
   if (!(t >= releaseLowerBound(sc, cracks, params))) return Status::success();
+  const SimulationAhead ahead(sc, cracks, params, t, threads);
   std::shared_ptr<const Rig> rig;
   if (Status s = rigCache().acquire(sc, inputs, params, threads, rig); !s) return s;
   ReleaseSchedule schedule;
   {
     const profile::Scope timer("release schedule");
-    if (Status s = releaseSchedule(sc, cracks, *rig, params, schedule); !s) return s;
+    if (Status s = releaseSchedule(sc, cracks, rig->camera, rig->fragments, params, schedule); !s) {
+      return s;
+    }
   }
   const double first = earliest(schedule);
   if (!(t >= first)) return Status::success();

@@ -10,6 +10,7 @@
 #include "crackfx/effect.h"
 #include "effect_fixtures.h"
 #include "scene.h"
+#include "sim_internal.h"
 
 namespace crackfx {
 namespace {
@@ -127,6 +128,20 @@ TEST(EffectFracture, FramesDoNotDependOnOrderThreadsOrTiles) {
     ASSERT_TRUE(renderFrame(in, f.params, request, ImageView::of(tiled), nullptr).ok());
   }
   EXPECT_TRUE(test::identical(tiled, forward[1]));
+}
+
+// A cold fracture frame on several threads runs its simulation on a thread of its own while the
+// textures are built: one run, and the frame of a one-thread cold render, bit for bit.
+TEST(EffectFracture, AColdFrameSimulatedAheadIsTheFrameOfOneThread) {
+  Fixture f;
+  const double t = f.cracksThrough() + f.params.release.delay + 0.4;
+  purgeCaches();
+  const Image alone = f.render(t, 1);
+  purgeCaches();
+  const std::uint64_t runs = simRunsStarted();
+  const Image ahead = f.render(t, 2);
+  EXPECT_EQ(simRunsStarted(), runs + 1) << "the frame did not use the run started ahead";
+  EXPECT_TRUE(test::identical(ahead, alone));
 }
 
 // Once the ink has settled, a thread reuses the cracked textures it drew for a later frame; the
