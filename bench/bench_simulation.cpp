@@ -51,7 +51,16 @@ void BM_CupColdToRest(benchmark::State& state) {
 // A 6 m house of cols x rows cells run to rest: what a shot of that many pieces simulates
 // before its first fracture frame. Arguments: cells across, cells down.
 void BM_HouseColdToRestByPieces(benchmark::State& state) {
-  coldRun(state, fixtures::fallingScene(int(state.range(0)), int(state.range(1)), 6.0), 60.0);
+  const int cells = int(state.range(0) * state.range(1));
+  const Scene s = fixtures::fallingScene(int(state.range(0)), int(state.range(1)), 6.0);
+  if (int(s.fragments.size()) != cells) {
+    const std::string why = std::to_string(cells) + " cells gave " +
+                            std::to_string(s.fragments.size()) + " pieces: more than " +
+                            std::to_string(kMaxFragments) + " are refused (kMaxFragments)";
+    state.SkipWithError(why.c_str());
+    return;
+  }
+  coldRun(state, s, 60.0);
 }
 
 std::string scratchDirectory() {
