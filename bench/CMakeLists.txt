@@ -9,3 +9,8 @@ foreach(bench_source ${CRACKFX_BENCHES})
   crackfx_target_options(${bench_name})
   set_target_properties(${bench_name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CRACKFX_BIN_DIR})
 endforeach()
+# bench_exr times the host's EXR writer (crackfx::host, OpenEXR) on a frame file.
+if(TARGET bench_exr)
+  target_link_libraries(bench_exr PRIVATE crackfx::host OpenEXR::OpenEXR Imath::Imath)
+  target_include_directories(bench_exr PRIVATE ${PROJECT_SOURCE_DIR}/host/src)
+endif()

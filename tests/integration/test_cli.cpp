@@ -340,6 +340,27 @@ TEST_F(CliTest, ParMakesGeneratorsDrawInCanonicalUnits) {
   EXPECT_EQ(fileParOf(dir + "/out/c.exr"), 2.0f);
 }
 
+TEST_F(CliTest, TheCompressionIsChosenByNameAndZipByDefault) {
+  auto compressionOf = [&](const std::string& name) {
+    return Imf::InputFile((dir + "/out/" + name).c_str()).header().compression();
+  };
+  ASSERT_EQ(gain({"--set", "gain=2", "--out", "out/zip.exr"}).exitCode, 0);
+  EXPECT_EQ(compressionOf("zip.exr"), Imf::ZIP_COMPRESSION);
+  RunResult r = gain({"--set", "gain=2", "--compression", "piz", "--out", "out/piz.exr"});
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_EQ(compressionOf("piz.exr"), Imf::PIZ_COMPRESSION);
+  ExrImage zip, piz;
+  ASSERT_TRUE(readExr(dir + "/out/zip.exr", &zip));
+  ASSERT_TRUE(readExr(dir + "/out/piz.exr", &piz));
+  EXPECT_EQ(piz.rgba, zip.rgba);  // lossless: the same samples
+  r = gain({"--compression", "lzma", "--out", "out/bad.exr"});
+  EXPECT_EQ(r.exitCode, 1);
+  EXPECT_NE(r.err.find("--compression 'lzma' is not an EXR compression; use none, rle, zips, zip, "
+                       "piz, dwaa, dwab"),
+            std::string::npos)
+      << r.err;
+}
+
 // ---- layers ----
 
 const std::string kPasses = kPlugins + "/Passes.ofx.bundle";

@@ -10,6 +10,7 @@
 #include "cli/commands.h"
 #include "cli/console.h"
 #include "io/colour.h"
+#include "io/exr_write.h"
 #include "job/clip_files.h"
 #include "job/frame_range.h"
 #include "job/profile.h"
@@ -30,7 +31,7 @@ const std::vector<OptionSpec> kOptions = {
     {"colorspace", true, true},     {"size", true, false},
     {"quiet", false, false},        {"verbose", false, false},
     {"help", false, false},         {"par", true, false},
-    {"layers", false, false, true},
+    {"layers", false, false, true}, {"compression", true, false},
 };
 
 void help() {
@@ -52,6 +53,8 @@ void help() {
       "  --frames LIST           frames to render: 1-96, 1-96x2, 1,5,9 or a mix (default 1)\n"
       "  --out PATH              output EXR: out/shot.####.exr or out/shot.%04d.exr\n"
       "  --float                 32-bit float channels (default half)\n"
+      "  --compression NAME      EXR compression: zip (default), zips, piz, rle, none (all\n"
+      "                          lossless), dwaa, dwab (lossy for half R, G, B, Y channels)\n"
       "  --layers [PARAM[=OPTIONS]]\n"
       "                          one multi-channel EXR per frame: the frame is rendered once per\n"
       "                          option of the choice parameter PARAM (default output), in\n"
@@ -201,6 +204,11 @@ class RenderCommand {
     if (!status.ok()) return status;
     output_.pattern = args_.value("out");
     output_.floatPixels = args_.has("float");
+    const std::string compression = args_.value("compression", "zip");
+    if (!io::parseExrCompression(compression, &output_.compression)) {
+      return Status::error("--compression '" + compression + "' is not an EXR compression; use " +
+                           io::exrCompressionNames());
+    }
     if (output_.pattern.empty()) {
       return Status::error("no output: give --out out/shot.####.exr");
     }

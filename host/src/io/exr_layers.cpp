@@ -40,7 +40,28 @@ Status checkChannels(const std::vector<ExrChannel>& channels) {
   return Status::success();
 }
 
-// Rows per call to OpenEXR: a few of its 16-line ZIP blocks, compressed on its worker threads.
+Imf::Compression openExrCompression(ExrCompression compression) {
+  switch (compression) {
+    case ExrCompression::None:
+      return Imf::NO_COMPRESSION;
+    case ExrCompression::Rle:
+      return Imf::RLE_COMPRESSION;
+    case ExrCompression::Zips:
+      return Imf::ZIPS_COMPRESSION;
+    case ExrCompression::Zip:
+      return Imf::ZIP_COMPRESSION;
+    case ExrCompression::Piz:
+      return Imf::PIZ_COMPRESSION;
+    case ExrCompression::Dwaa:
+      return Imf::DWAA_COMPRESSION;
+    case ExrCompression::Dwab:
+      return Imf::DWAB_COMPRESSION;
+  }
+  return Imf::ZIP_COMPRESSION;
+}
+
+// Rows per call to OpenEXR: a few of its blocks (16 lines for ZIP, 32 for PIZ), compressed on its
+// worker threads.
 constexpr int kStripRows = 64;
 
 // Float channels are written straight from their images; half channels go through a strip of
@@ -51,7 +72,7 @@ Status writeTo(const std::string& temp, const std::vector<ExrChannel>& channels,
   const Image& first = *channels.front().image;
   const int width = first.width, height = first.height;
   Imf::Header header(width, height, float(options.pixelAspectRatio));
-  header.compression() = Imf::ZIP_COMPRESSION;
+  header.compression() = openExrCompression(options.compression);
   for (const auto& [name, value] : options.attributes) {
     header.insert(name, Imf::StringAttribute(value));
   }

@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <cstring>
 #include <functional>
+#include <iterator>
 
 #include "io/exr_layers.h"
 #include "io/temp_files.h"
@@ -37,7 +38,26 @@ void syncFile(const std::string& path) {
   }
 }
 
+constexpr const char* kCompressionNames[] = {"none", "rle", "zips", "zip", "piz", "dwaa", "dwab"};
+
 }  // namespace
+
+bool parseExrCompression(const std::string& name, ExrCompression* compression) {
+  for (std::size_t i = 0; i < std::size(kCompressionNames); ++i) {
+    if (name == kCompressionNames[i]) {
+      *compression = ExrCompression(i);
+      return true;
+    }
+  }
+  return false;
+}
+
+std::string exrCompressionNames() {
+  std::string names;
+  for (const char* name : kCompressionNames)
+    names += (names.empty() ? "" : ", ") + std::string(name);
+  return names;
+}
 
 Status checkWritableFolder(const std::string& folder) {
   struct stat st;

@@ -1,4 +1,5 @@
-// Writing rendered frames: RGBA OpenEXR (written with OpenEXR's own API), ZIP compressed,
+// Writing rendered frames: RGBA OpenEXR (written with OpenEXR's own API), ZIP compressed unless
+// asked otherwise,
 // written atomically (a temporary file in the same folder, renamed when complete), with metadata
 // that makes the file reproducible: two renders of the same frame are byte-identical files (no
 // time stamps, host or user names).
@@ -15,8 +16,18 @@
 
 namespace crackfx::io {
 
+// How the pixels are compressed; all but DWAA and DWAB are lossless. DWAA and DWAB are lossy for
+// half channels named R, G, B or Y (32- and 16-line blocks), lossless for the others.
+enum class ExrCompression { None, Rle, Zips, Zip, Piz, Dwaa, Dwab };
+
+// "zip" -> ExrCompression::Zip (lower case names, as --compression takes them); false when
+// `name` is none of them.
+bool parseExrCompression(const std::string& name, ExrCompression* compression);
+std::string exrCompressionNames();  // "none, rle, zips, zip, piz, dwaa, dwab"
+
 struct ExrWriteOptions {
   bool floatPixels = false;  // 32-bit float channels; default half
+  ExrCompression compression = ExrCompression::Zip;
   // String attributes written in this order (e.g. "crackfx:plugin", "crackfx:param:gain").
   std::vector<std::pair<std::string, std::string>> attributes;
   std::optional<int> frame = 0;   // written as the int attribute "crackfx:frame" when set

@@ -237,6 +237,7 @@ io::ExrWriteOptions writeOptions(const host::Instance& instance, const OutputOpt
                                  int frame) {
   io::ExrWriteOptions options;
   options.floatPixels = output.floatPixels;
+  options.compression = output.compression;
   options.attributes = frameMetadata(instance, frame);
   options.frame = frame;
   options.pixelAspectRatio = instance.project().pixelAspectRatio;

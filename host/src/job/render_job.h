@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "crackfx/status.h"
+#include "io/exr_write.h"
 #include "job/layers.h"
 #include "job/param_text.h"
 #include "ofx/instance.h"
@@ -32,7 +33,8 @@ std::vector<std::pair<std::string, std::string>> frameMetadata(const host::Insta
 struct OutputOptions {
   std::string pattern;       // "out/shot.####.exr"; without a pattern only one frame
   bool floatPixels = false;  // 32-bit float channels instead of half
-  int tiles = 1;             // render each frame as this many horizontal strips
+  io::ExrCompression compression = io::ExrCompression::Zip;
+  int tiles = 1;  // render each frame as this many horizontal strips
 };
 
 // Told about each frame; the CLI shows progress with it.
