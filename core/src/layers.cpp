@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <cstring>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "crackfx/parallel.h"
@@ -296,18 +297,23 @@ Status buildLayerTextures(const LayerInputs& in, Layers& l) {
   Image converted;  // only an RGB plate needs a converted copy
   if (in.plate->channels != 4) converted = toRgba(*in.plate);
   const Image& plate = in.plate->channels == 4 ? *in.plate : converted;
-  {
-    const profile::Scope timer("front texture");
-    l.textureWindow[kFrontLayer] = coveredBox(l.matte[kFrontLayer], threads);
-    l.texture[kFrontLayer] =
-        multiply(plate, l.matte[kFrontLayer], l.textureWindow[kFrontLayer], threads);
-  }
-  if (l.hasBack()) {
-    const profile::Scope timer("back texture");
-    l.textureWindow[kBackLayer] = coveredBox(l.matte[kBackLayer], threads);
-    l.texture[kBackLayer] =
-        backTexture(l, plate, in.backTexture, l.textureWindow[kBackLayer], threads);
-  }
+  // The textures and the backgrounds are independent: on several threads the backgrounds are
+  // built beside the textures (each on all the threads it is given), so that the serial parts of
+  // either keep the other core busy. Each writes its own fields of `l`.
+  auto textures = [&] {
+    {
+      const profile::Scope timer("front texture");
+      l.textureWindow[kFrontLayer] = coveredBox(l.matte[kFrontLayer], threads);
+      l.texture[kFrontLayer] =
+          multiply(plate, l.matte[kFrontLayer], l.textureWindow[kFrontLayer], threads);
+    }
+    if (l.hasBack()) {
+      const profile::Scope timer("back texture");
+      l.textureWindow[kBackLayer] = coveredBox(l.matte[kBackLayer], threads);
+      l.texture[kBackLayer] =
+          backTexture(l, plate, in.backTexture, l.textureWindow[kBackLayer], threads);
+    }
+  };
   // The fills cover the holes' boxes alone, the plate showing around them (the renderer reads
   // an RGBA Source in place; an RGB one is converted here, so its fills cover the frame).
   const bool inPlace = in.plate->channels == 4;
@@ -316,18 +322,28 @@ Status buildLayerTextures(const LayerInputs& in, Layers& l) {
     window = inPlace ? detail::unknownBox(weight, threads) : plate.rect();
     return detail::rowFillWindow(plate, weight, window, threads);
   };
-  {
-    const profile::Scope timer("background");
-    if (in.background != nullptr) {
-      l.background = toRgba(*in.background);
-      l.backgroundWindow = l.background.rect();
-    } else {
-      l.background = fill(true, l.backgroundWindow);
+  auto backgrounds = [&] {
+    {
+      const profile::Scope timer("background");
+      if (in.background != nullptr) {
+        l.background = toRgba(*in.background);
+        l.backgroundWindow = l.background.rect();
+      } else {
+        l.background = fill(true, l.backgroundWindow);
+      }
     }
-  }
-  if (in.background != nullptr || !l.shadowMatte.empty()) {
-    const profile::Scope timer("painted background");
-    l.paintedBackground = fill(false, l.paintedWindow);
+    if (in.background != nullptr || !l.shadowMatte.empty()) {
+      const profile::Scope timer("painted background");
+      l.paintedBackground = fill(false, l.paintedWindow);
+    }
+  };
+  if (threads > 1) {
+    std::thread beside(backgrounds);
+    textures();
+    beside.join();
+  } else {
+    textures();
+    backgrounds();
   }
   return Status::success();
 }

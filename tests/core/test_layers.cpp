@@ -294,15 +294,28 @@ TEST(Layers, RgbaMatteUsesAlpha) {
   EXPECT_EQ(l.matte[kFrontLayer].pixels, b.front.pixels);
 }
 
+// On several threads the backgrounds are built beside the textures: every output is the same.
 TEST(Layers, ThreadsChangeNoBit) {
   const Bowl b = bowl();
+  const Image shadow = test::ellipseMatte({48, 70}, 30, 6, b.front.width, b.front.height);
   LayerInputs in = b.inputs();
-  Layers one, four;
+  in.shadowMatte = &shadow;  // the painted background is built too
+  Layers one;
   ASSERT_TRUE(buildLayers(in, one).ok());
-  in.threads = 4;
-  ASSERT_TRUE(buildLayers(in, four).ok());
-  EXPECT_EQ(one.texture[kBackLayer].pixels, four.texture[kBackLayer].pixels);
-  EXPECT_EQ(one.background.pixels, four.background.pixels);
+  ASSERT_FALSE(one.paintedBackground.empty());
+  for (int threads : {2, 4}) {
+    in.threads = threads;
+    Layers many;
+    ASSERT_TRUE(buildLayers(in, many).ok());
+    for (int layer : {kFrontLayer, kBackLayer}) {
+      EXPECT_EQ(one.texture[layer].pixels, many.texture[layer].pixels) << threads;
+      EXPECT_EQ(one.textureWindow[layer], many.textureWindow[layer]) << threads;
+    }
+    EXPECT_EQ(one.background.pixels, many.background.pixels) << threads;
+    EXPECT_EQ(one.backgroundWindow, many.backgroundWindow) << threads;
+    EXPECT_EQ(one.paintedBackground.pixels, many.paintedBackground.pixels) << threads;
+    EXPECT_EQ(one.paintedWindow, many.paintedWindow) << threads;
+  }
 }
 
 std::string errorOf(const LayerInputs& in) {
