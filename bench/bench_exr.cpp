@@ -94,12 +94,16 @@ Status write(int compression, const std::string& path) {
   return io::writeChannelsExrAtomic(path, channels, options);
 }
 
+// True, after skipping the case, when there is no frame to write.
+bool noFrame(benchmark::State& state) {
+  if (frame().problem.empty()) return false;
+  state.SkipWithError(frame().problem.c_str());
+  return true;
+}
+
 void BM_WriteExr(benchmark::State& state) {
   const int compression = int(state.range(0));
-  if (!frame().problem.empty()) {
-    state.SkipWithError(frame().problem.c_str());
-    return;
-  }
+  if (noFrame(state)) return;
   const std::string path = outputPath(compression);
   for (auto _ : state) {
     Status status = write(compression, path);
@@ -116,10 +120,7 @@ void BM_WriteExr(benchmark::State& state) {
 
 void BM_ReadExr(benchmark::State& state) {
   const int compression = int(state.range(0));
-  if (!frame().problem.empty()) {
-    state.SkipWithError(frame().problem.c_str());
-    return;
-  }
+  if (noFrame(state)) return;
   const std::string path = outputPath(compression);
   if (Status status = write(compression, path); !status.ok()) {
     state.SkipWithError(status.message().c_str());

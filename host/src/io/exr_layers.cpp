@@ -10,6 +10,7 @@
 
 #include <algorithm>
 #include <exception>
+#include <iterator>
 #include <set>
 
 #include "io/exr_threads.h"
@@ -40,25 +41,12 @@ Status checkChannels(const std::vector<ExrChannel>& channels) {
   return Status::success();
 }
 
-Imf::Compression openExrCompression(ExrCompression compression) {
-  switch (compression) {
-    case ExrCompression::None:
-      return Imf::NO_COMPRESSION;
-    case ExrCompression::Rle:
-      return Imf::RLE_COMPRESSION;
-    case ExrCompression::Zips:
-      return Imf::ZIPS_COMPRESSION;
-    case ExrCompression::Zip:
-      return Imf::ZIP_COMPRESSION;
-    case ExrCompression::Piz:
-      return Imf::PIZ_COMPRESSION;
-    case ExrCompression::Dwaa:
-      return Imf::DWAA_COMPRESSION;
-    case ExrCompression::Dwab:
-      return Imf::DWAB_COMPRESSION;
-  }
-  return Imf::ZIP_COMPRESSION;
-}
+// In ExrCompression's order.
+constexpr Imf::Compression kOpenExrCompressions[] = {
+    Imf::NO_COMPRESSION,  Imf::RLE_COMPRESSION,  Imf::ZIPS_COMPRESSION, Imf::ZIP_COMPRESSION,
+    Imf::PIZ_COMPRESSION, Imf::DWAA_COMPRESSION, Imf::DWAB_COMPRESSION};
+static_assert(std::size(kOpenExrCompressions) == std::size_t(ExrCompression::Dwab) + 1,
+              "one OpenEXR compression per ExrCompression");
 
 // Rows per call to OpenEXR: a few of its blocks (16 lines for ZIP, 32 for PIZ), compressed on its
 // worker threads.
@@ -72,7 +60,7 @@ Status writeTo(const std::string& temp, const std::vector<ExrChannel>& channels,
   const Image& first = *channels.front().image;
   const int width = first.width, height = first.height;
   Imf::Header header(width, height, float(options.pixelAspectRatio));
-  header.compression() = openExrCompression(options.compression);
+  header.compression() = kOpenExrCompressions[int(options.compression)];
   for (const auto& [name, value] : options.attributes) {
     header.insert(name, Imf::StringAttribute(value));
   }
