@@ -58,8 +58,9 @@ Status validate(const SimParams& params);
 constexpr double kSimStep = 1.0 / 240.0;  // seconds
 
 // At most this many fragments are simulated (a clear error above it). On one core of this
-// project's 2-core build machine a 300-piece run to rest costs ~0.7 s, 1000 pieces ~5 s, 2000
-// pieces ~15 s.
+// project's 2-core build machine a 6 m house falling to rest (about 3.6 s of effect time) costs
+// 1.0 s of CPU time in 300 pieces and 20.9 s in 2000 (BM_HouseColdToRestByPieces, measured on a
+// heavily loaded machine); 300 pieces to t = 5 s cost 1.2 s (BM_HouseColdTo5s).
 constexpr int kMaxSimulatedFragments = kMaxFragments;
 
 // Release of each fragment, one entry per fragment, in the order of the fragments vector.
