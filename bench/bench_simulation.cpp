@@ -1,16 +1,22 @@
 // The simulation of ~300 fragments of a 1080p object (a 0.3 m cup and a 6 m house) falling onto
 // the ground: a cold run from the release to t = 5 s without a cache file, the same run to rest
-// writing the cache file, and a fresh process's path that reads the file instead.
+// writing the cache file, and a fresh process's path that reads the file instead; and the house
+// run to rest in 300, 2000 and 5000 pieces (the last over kMaxFragments: skipped, with why).
+// Measured on the 2-core machine under a heavy load (CPU time): the house in 300 pieces to
+// t = 5 s 1.20 s, to rest 1.0 s; in 2000 pieces to rest 20.9 s.
 #include <benchmark/benchmark.h>
 
 #include <filesystem>
 #include <string>
 
 #include "../tests/core/sim_fixtures.h"
+#include "bench_status.h"
 #include "sim_internal.h"
 
 namespace crackfx {
 namespace {
+
+using bench::skipped;
 
 using Scene = fixtures::FallingScene;
 
@@ -19,16 +25,20 @@ Scene makeScene(double objectHeight) {
   return fixtures::fallingScene(20, 15, objectHeight);
 }
 
-void coldRun(benchmark::State& state, double objectHeight, double t) {
-  const Scene s = makeScene(objectHeight);
+void coldRun(benchmark::State& state, const Scene& s, double t) {
   std::vector<Pose> poses;
   for (auto _ : state) {
     purgeSimulationCache();
     auto timeline = acquireTimeline(s.fragments, s.schedule, defaultSimParams(), {});
-    timeline->posesAt(t, poses);
+    if (skipped(state, timeline->posesAt(t, poses))) break;
     benchmark::DoNotOptimize(poses.data());
     state.counters["restTime"] = timeline->restTime();
   }
+  state.counters["pieces"] = double(s.fragments.size());
+}
+
+void coldRun(benchmark::State& state, double objectHeight, double t) {
+  coldRun(state, makeScene(objectHeight), t);
 }
 
 void BM_CupColdTo5s(benchmark::State& state) {
@@ -39,6 +49,21 @@ void BM_HouseColdTo5s(benchmark::State& state) {
 }
 void BM_CupColdToRest(benchmark::State& state) {
   coldRun(state, 0.3, 60.0);
+}
+
+// A 6 m house of cols x rows cells run to rest: what a shot of that many pieces simulates
+// before its first fracture frame. Arguments: cells across, cells down.
+void BM_HouseColdToRestByPieces(benchmark::State& state) {
+  const int cells = int(state.range(0) * state.range(1));
+  const Scene s = fixtures::fallingScene(int(state.range(0)), int(state.range(1)), 6.0);
+  if (int(s.fragments.size()) != cells) {
+    const std::string why = std::to_string(cells) + " cells gave " +
+                            std::to_string(s.fragments.size()) + " pieces: more than " +
+                            std::to_string(kMaxFragments) + " are refused (kMaxFragments)";
+    state.SkipWithError(why.c_str());
+    return;
+  }
+  coldRun(state, s, 60.0);
 }
 
 std::string scratchDirectory() {
@@ -97,6 +122,13 @@ void BM_CupPosesFromMemory(benchmark::State& state) {
 BENCHMARK(BM_CupColdTo5s)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_HouseColdTo5s)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_CupColdToRest)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_HouseColdToRestByPieces)
+    ->Args({20, 15})
+    ->Args({50, 40})
+    ->Args({100, 50})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->Iterations(1);
 BENCHMARK(BM_CupColdWritingCacheFile)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_CupFromCacheFile)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_CupPosesFromMemory)->Unit(benchmark::kMicrosecond);

@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 #include <sched.h>
 #include <signal.h>
+#include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -416,6 +417,27 @@ TEST_F(CliTest, ParMakesGeneratorsDrawInCanonicalUnits) {
   ASSERT_EQ(image.width, 8);
   for (int x = 0; x < 8; ++x) EXPECT_EQ(image.at(x, 1)[1], (x / 2) % 2 == 0 ? 1.0f : 0.0f) << x;
   EXPECT_EQ(fileParOf(dir + "/out/c.exr"), 2.0f);
+}
+
+TEST_F(CliTest, TheCompressionIsChosenByNameAndZipByDefault) {
+  auto compressionOf = [&](const std::string& name) {
+    return Imf::InputFile((dir + "/out/" + name).c_str()).header().compression();
+  };
+  ASSERT_EQ(gain({"--set", "gain=2", "--out", "out/zip.exr"}).exitCode, 0);
+  EXPECT_EQ(compressionOf("zip.exr"), Imf::ZIP_COMPRESSION);
+  RunResult r = gain({"--set", "gain=2", "--compression", "piz", "--out", "out/piz.exr"});
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_EQ(compressionOf("piz.exr"), Imf::PIZ_COMPRESSION);
+  ExrImage zip, piz;
+  ASSERT_TRUE(readExr(dir + "/out/zip.exr", &zip));
+  ASSERT_TRUE(readExr(dir + "/out/piz.exr", &piz));
+  EXPECT_EQ(piz.rgba, zip.rgba);  // lossless: the same samples
+  r = gain({"--compression", "lzma", "--out", "out/bad.exr"});
+  EXPECT_EQ(r.exitCode, 1);
+  EXPECT_NE(r.err.find("--compression 'lzma' is not an EXR compression; use none, rle, zips, zip, "
+                       "piz, dwaa, dwab"),
+            std::string::npos)
+      << r.err;
 }
 
 // ---- layers ----
@@ -1047,6 +1069,18 @@ TEST_F(CliTest, AFailingFrameStopsTheRenderAndLeavesOnlyCompleteFrames) {
   EXPECT_EQ(outputs(), (std::vector<std::string>{"f.0001.exr", "f.0002.exr"}));
   ExrImage image;
   EXPECT_TRUE(readExr(dir + "/out/f.0002.exr", &image));
+}
+
+TEST_F(CliTest, AFailedWriteStopsTheRenderAtThatFrame) {
+  // A folder where frame 3 should go: its rename fails, while frames 4 and 5 would render.
+  ASSERT_EQ(::mkdir((dir + "/out/w.0003.exr").c_str(), 0755), 0);
+  RunResult r = gain({"--set", "gain=2", "--frames", "1-5", "--out", "out/w.####.exr"});
+  EXPECT_EQ(r.exitCode, 1);
+  EXPECT_NE(r.err.find("cannot write 'out/w.0003.exr'"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("stopped after 2 frames"), std::string::npos) << r.err;
+  EXPECT_EQ(outputs(), (std::vector<std::string>{"w.0001.exr", "w.0002.exr", "w.0003.exr"}));
+  ExrImage image;
+  EXPECT_TRUE(readExr(dir + "/out/w.0002.exr", &image));
 }
 
 TEST_F(CliTest, AnInterruptedRenderLeavesNoPartialFile) {

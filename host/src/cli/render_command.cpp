@@ -35,6 +35,7 @@ const std::vector<OptionSpec> kOptions = {
     {"quiet", false, false},        {"verbose", false, false},
     {"help", false, false},         {"par", true, false},
     {"layers", false, false, true}, {"resume", false, false},
+    {"compression", true, false},
 };
 
 void help() {
@@ -64,6 +65,8 @@ void printRenderOptions() {
       "  --frames LIST           frames to render: 1-96, 1-96x2, 1,5,9 or a mix (default 1)\n"
       "  --out PATH              output EXR: out/shot.####.exr or out/shot.%04d.exr\n"
       "  --float                 32-bit float channels (default half)\n"
+      "  --compression NAME      EXR compression: zip (default), zips, piz, rle, none (all\n"
+      "                          lossless), dwaa, dwab (lossy for half R, G, B, Y channels)\n"
       "  --layers [PARAM[=OPTIONS]]\n"
       "                          one multi-channel EXR per frame: the frame is rendered once per\n"
       "                          option of the choice parameter PARAM (default output), in\n"
@@ -246,6 +249,11 @@ Status RenderSetup::parseOptions(Purpose purpose) {
   if (!status.ok()) return status;
   output_.pattern = args_.value("out");
   output_.floatPixels = args_.has("float");
+  const std::string compression = args_.value("compression", "zip");
+  if (!io::parseExrCompression(compression, &output_.compression)) {
+    return Status::error("--compression '" + compression + "' is not an EXR compression; use " +
+                         io::exrCompressionNames());
+  }
   if (output_.pattern.empty() && purpose == Purpose::Render) {
     return Status::error("no output: give --out out/shot.####.exr");
   }

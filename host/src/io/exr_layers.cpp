@@ -10,6 +10,7 @@
 
 #include <algorithm>
 #include <exception>
+#include <iterator>
 #include <set>
 
 #include "io/exr_threads.h"
@@ -40,7 +41,15 @@ Status checkChannels(const std::vector<ExrChannel>& channels) {
   return Status::success();
 }
 
-// Rows per call to OpenEXR: a few of its 16-line ZIP blocks, compressed on its worker threads.
+// In ExrCompression's order.
+constexpr Imf::Compression kOpenExrCompressions[] = {
+    Imf::NO_COMPRESSION,  Imf::RLE_COMPRESSION,  Imf::ZIPS_COMPRESSION, Imf::ZIP_COMPRESSION,
+    Imf::PIZ_COMPRESSION, Imf::DWAA_COMPRESSION, Imf::DWAB_COMPRESSION};
+static_assert(std::size(kOpenExrCompressions) == std::size_t(ExrCompression::Dwab) + 1,
+              "one OpenEXR compression per ExrCompression");
+
+// Rows per call to OpenEXR: a few of its blocks (16 lines for ZIP, 32 for PIZ), compressed on its
+// worker threads.
 constexpr int kStripRows = 64;
 
 // Float channels are written straight from their images; half channels go through a strip of
@@ -51,7 +60,7 @@ Status writeTo(const std::string& temp, const std::vector<ExrChannel>& channels,
   const Image& first = *channels.front().image;
   const int width = first.width, height = first.height;
   Imf::Header header(width, height, float(options.pixelAspectRatio));
-  header.compression() = Imf::ZIP_COMPRESSION;
+  header.compression() = kOpenExrCompressions[int(options.compression)];
   for (const auto& [name, value] : options.attributes) {
     header.insert(name, Imf::StringAttribute(value));
   }

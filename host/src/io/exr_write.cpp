@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <cstring>
 #include <functional>
+#include <iterator>
 
 #include "io/exr_layers.h"
 #include "io/temp_files.h"
@@ -24,12 +25,31 @@ void syncFile(const std::string& path) {
   }
 }
 
+constexpr const char* kCompressionNames[] = {"none", "rle", "zips", "zip", "piz", "dwaa", "dwab"};
+
 }  // namespace
 
 std::string folderOf(const std::string& path) {
   auto slash = path.rfind('/');
   if (slash == std::string::npos) return ".";
   return slash == 0 ? "/" : path.substr(0, slash);
+}
+
+bool parseExrCompression(const std::string& name, ExrCompression* compression) {
+  for (std::size_t i = 0; i < std::size(kCompressionNames); ++i) {
+    if (name == kCompressionNames[i]) {
+      *compression = ExrCompression(i);
+      return true;
+    }
+  }
+  return false;
+}
+
+std::string exrCompressionNames() {
+  std::string names;
+  for (const char* name : kCompressionNames)
+    names += (names.empty() ? "" : ", ") + std::string(name);
+  return names;
 }
 
 Status checkWritableFolder(const std::string& folder) {

@@ -34,6 +34,7 @@ std::vector<std::pair<std::string, std::string>> frameMetadata(const host::Insta
 struct OutputOptions {
   std::string pattern;       // "out/shot.####.exr"; without a pattern only one frame
   bool floatPixels = false;  // 32-bit float channels instead of half
+  io::ExrCompression compression = io::ExrCompression::Zip;
   int tiles = 1;             // render each frame as this many horizontal strips
   // The input clips' files: their content goes into each frame's shot key (shot_key.h).
   std::vector<InputFile> inputs;
