@@ -77,7 +77,7 @@ MailProg=/bin/true
 ReturnToService=2
 MinJobAge=300
 KillWait=5
-NodeName=$CLUSTER_NODE NodeAddr=127.0.0.1 NodeHostname=$(hostname) CPUs=$cpus RealMemory=$memory State=UNKNOWN
+NodeName=$CLUSTER_NODE NodeAddr=127.0.0.1 CPUs=$cpus RealMemory=$memory State=UNKNOWN
 PartitionName=test Nodes=$CLUSTER_NODE Default=YES MaxTime=INFINITE State=UP
 CONF
 }

@@ -27,7 +27,7 @@ until [ -n "$victim" ]; do
   if [ -f farm/h.0036.exr ]; then
     [ -f farm/h.0041.exr ] && fail "chunk 1 finished before it could be killed"
     task=$(squeue -h -j "${array}_1" -o %A 2>/dev/null)
-    for pid in $(scontrol listpids "$task" 2>/dev/null | awk 'NR > 1 { print $1 }'); do
+    for pid in $(scontrol listpids "$task" "$CLUSTER_NODE" 2>/dev/null | awk 'NR > 1 { print $1 }'); do
       [ "$(cat /proc/$pid/comm 2>/dev/null)" = crackfx ] && victim=$pid
     done
   fi
