@@ -51,7 +51,7 @@ cluster_write_conf() {
   slurmd_port=$(cluster_free_port) || return 1
   cat >"$CLUSTER_DIR/slurm.conf" <<CONF
 ClusterName=crackfxtest
-SlurmctldHost=localhost
+SlurmctldHost=localhost(127.0.0.1)
 SlurmctldPort=$ctld_port
 SlurmdPort=$slurmd_port
 SlurmUser=root
