@@ -7,7 +7,6 @@
 #include <string>
 
 #include "bake.h"
-#include "bake.h"
 #include "properties.h"
 #include "suites.h"
 

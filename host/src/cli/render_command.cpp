@@ -267,11 +267,6 @@ Status RenderSetup::parseOptions(Purpose purpose) {
     }
     colourSpaces_[space.name] = space.path;
   }
-  for (const auto& clip : clips_) {
-    const auto space = colourSpaces_.find(clip.name);
-    output_.inputs.push_back(
-        {clip.name, clip.path, space == colourSpaces_.end() ? "" : space->second});
-  }
   if (args_.has("params")) {
     status = job::loadParamsFile(args_.value("params"), &settings_);
     if (!status.ok()) return status;

@@ -221,7 +221,7 @@ Status frameWriteOptions(const host::Instance& instance, const OutputOptions& ou
         options->attributes.end());
     options->attributes.emplace_back("crackfx:layers", describeLayers(*plan));
   }
-  Status status = inputAttributes(output.inputs, frame, &options->attributes);
+  Status status = inputAttributes(instance, frame, &options->attributes);
   if (!status.ok()) return status;
   options->attributes.emplace_back(
       kShotKeyAttribute,

@@ -35,8 +35,6 @@ struct OutputOptions {
   std::string pattern;       // "out/shot.####.exr"; without a pattern only one frame
   bool floatPixels = false;  // 32-bit float channels instead of half
   int tiles = 1;             // render each frame as this many horizontal strips
-  // The input clips' files: their content goes into each frame's shot key (shot_key.h).
-  std::vector<InputFile> inputs;
 };
 
 // What frame `frame`'s file carries besides its pixels: frameMetadata (less the layer parameter

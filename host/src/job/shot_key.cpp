@@ -1,15 +1,14 @@
 #include "job/shot_key.h"
 
-#include <sys/stat.h>
-
 #include <cstdio>
 #include <cstring>
+#include <iterator>
 #include <map>
+#include <memory>
 #include <mutex>
-#include <tuple>
+#include <vector>
 
 #include "crackfx/rng.h"
-#include "job/output_pattern.h"
 
 #ifndef CRACKFX_VERSION
 #define CRACKFX_VERSION "0.0.0"
@@ -46,56 +45,54 @@ class Hash {
   std::uint64_t h_ = 0x63726b6678736874ull;
 };
 
-// A file's content hash, remembered while its size and modification time stay the same (a still
-// plate is hashed once per render, not once per frame).
-Status fileHash(const std::string& path, std::string* hex) {
-  struct stat st;
-  if (::stat(path.c_str(), &st) != 0) {
-    return Status::error("cannot read input '" + path + "'; check the path");
+// An image's samples, but a one-channel matte's for an RGBA image whose every pixel is
+// (m, m, m, m): the host expands a one-channel matte so for a clip that takes RGBA, and both
+// give the plug-in the same matte.
+std::vector<float> canonicalSamples(const Image& image) {
+  const std::vector<float>& p = image.pixels;
+  if (image.channels != 4) return p;
+  std::vector<float> matte(p.size() / 4);
+  for (std::size_t i = 0; i < matte.size(); ++i) {
+    const float* px = &p[4 * i];
+    if (std::memcmp(px, px + 1, sizeof(float)) != 0 ||
+        std::memcmp(px, px + 2, sizeof(float)) != 0 ||
+        std::memcmp(px, px + 3, sizeof(float)) != 0) {
+      return p;
+    }
+    matte[i] = px[0];
   }
-  using Stamp = std::tuple<long long, long long, long long>;
-  const Stamp stamp{st.st_size, st.st_mtim.tv_sec, st.st_mtim.tv_nsec};
+  return matte;
+}
+
+// The hash of an image's size and sample bits, remembered for as long as the image lives (a
+// still is hashed once per render, not once per frame).
+std::string imageHash(const std::shared_ptr<const Image>& image) {
   static std::mutex mutex;
-  static std::map<std::string, std::pair<Stamp, std::string>> known;
+  static std::map<const Image*, std::pair<std::weak_ptr<const Image>, std::string>> known;
   std::lock_guard<std::mutex> lock(mutex);
-  auto found = known.find(path);
-  if (found != known.end() && found->second.first == stamp) {
-    *hex = found->second.second;
-    return Status::success();
-  }
-  std::FILE* file = std::fopen(path.c_str(), "rb");
-  if (file == nullptr) return Status::error("cannot read input '" + path + "'; check the path");
+  auto found = known.find(image.get());
+  if (found != known.end() && found->second.first.lock() == image) return found->second.second;
   Hash hash;
-  std::vector<char> buffer(std::size_t(1) << 20);
-  std::size_t total = 0;
-  for (;;) {
-    const std::size_t n = std::fread(buffer.data(), 1, buffer.size(), file);
-    if (n == 0) break;
-    hash.addBytes(buffer.data(), n);
-    total += n;
+  const std::vector<float> samples = canonicalSamples(*image);
+  const int channels = samples.size() == image->pixels.size() ? image->channels : 1;
+  for (int v : {image->width, image->height, channels}) hash.add(std::uint64_t(v));
+  hash.addBytes(reinterpret_cast<const char*>(samples.data()), samples.size() * sizeof(float));
+  for (auto it = known.begin(); it != known.end();) {
+    it = it->second.first.expired() ? known.erase(it) : std::next(it);
   }
-  const bool failed = std::ferror(file) != 0;
-  std::fclose(file);
-  if (failed) return Status::error("cannot read input '" + path + "' to the end");
-  hash.add(std::uint64_t(total));
-  *hex = hash.hex();
-  known[path] = {stamp, *hex};
-  return Status::success();
+  known[image.get()] = {image, hash.hex()};
+  return hash.hex();
 }
 
 }  // namespace
 
-Status inputAttributes(const std::vector<InputFile>& inputs, int frame, Attributes* out) {
-  for (const InputFile& input : inputs) {
-    OutputPattern pattern;
-    Status status = parseFramePattern(input.path, &pattern);
-    if (!status.ok()) return Status::error("clip " + input.clip + ": " + status.message());
-    std::string hex;
-    status = fileHash(pattern.hasFrame ? pattern.pathFor(frame) : input.path, &hex);
-    if (!status.ok()) return Status::error("clip " + input.clip + ": " + status.message());
-    std::string value = hex;
-    if (!input.colourSpace.empty()) value += " colorspace " + input.colourSpace;
-    out->emplace_back("crackfx:input:" + input.clip, value);
+Status inputAttributes(const host::Instance& instance, int frame, Attributes* out) {
+  for (const auto& clip : instance.clips()) {
+    if (clip->isOutput() || !clip->source) continue;
+    std::shared_ptr<const Image> image;
+    Status status = clip->source->frame(frame, &image);
+    if (!status.ok()) return status;
+    out->emplace_back("crackfx:input:" + clip->name(), imageHash(image));
   }
   return Status::success();
 }

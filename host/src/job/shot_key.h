@@ -8,25 +8,20 @@
 #include <vector>
 
 #include "crackfx/status.h"
+#include "ofx/instance.h"
 
 namespace crackfx::job {
 
 using Attributes = std::vector<std::pair<std::string, std::string>>;
 
-// An input clip as the command line gives it.
-struct InputFile {
-  std::string clip;         // OFX clip name, e.g. "Source"
-  std::string path;         // file, or sequence pattern (plate.####.png)
-  std::string colourSpace;  // as given with --colorspace; empty: the file's default
-};
-
 // The attribute holding the shot key.
 inline constexpr const char* kShotKeyAttribute = "crackfx:shot";
 
-// One "crackfx:input:CLIP" attribute per input, in the order given: the 64-bit content hash of
-// the clip's file at `frame` (16 hex digits), then " colorspace NAME" when one was given. A file
-// is hashed once per process while its size and modification time stay the same.
-Status inputAttributes(const std::vector<InputFile>& inputs, int frame, Attributes* out);
+// One "crackfx:input:CLIP" attribute per connected input clip of `instance`, in its clips' order:
+// the 64-bit hash (16 hex digits) of the image the clip gives the plug-in at `frame`, as decoded
+// and colour converted, so a file saved again with the same pixels, or the same pixels given
+// without a file, name the same input. A still's image is hashed once.
+Status inputAttributes(const host::Instance& instance, int frame, Attributes* out);
 
 // The shot key of a frame file, 16 hex digits: a hash of its attributes (plug-in identity and
 // version, context, every parameter value, the inputs' identity, in order), the frame, the
