@@ -51,7 +51,7 @@ cluster_write_conf() {
   slurmd_port=$(cluster_free_port) || return 1
   cat >"$CLUSTER_DIR/slurm.conf" <<CONF
 ClusterName=crackfxtest
-SlurmctldHost=localhost
+SlurmctldHost=localhost(127.0.0.1)
 SlurmctldPort=$ctld_port
 SlurmdPort=$slurmd_port
 SlurmUser=root
@@ -77,7 +77,7 @@ MailProg=/bin/true
 ReturnToService=2
 MinJobAge=300
 KillWait=5
-NodeName=$CLUSTER_NODE NodeAddr=127.0.0.1 NodeHostname=$(hostname) CPUs=$cpus RealMemory=$memory State=UNKNOWN
+NodeName=$CLUSTER_NODE NodeAddr=127.0.0.1 CPUs=$cpus RealMemory=$memory State=UNKNOWN
 PartitionName=test Nodes=$CLUSTER_NODE Default=YES MaxTime=INFINITE State=UP
 CONF
 }
