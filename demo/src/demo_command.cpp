@@ -203,13 +203,6 @@ Status runScene(job::Session& session, const DemoOptions& o, const std::string& 
   render.frames = o.frames.empty() ? sceneFrames(scene) : o.frames;
   render.tiles = o.tiles;
   render.extra = o.settings;
-  for (const auto& [clip, file] : {std::pair<const char*, const char*>{"Source", "plate.exr"},
-                                   {"Background", "background.exr"},
-                                   {"FrontMatte", "fh.exr"},
-                                   {"BackMatte", "bh.exr"},
-                                   {"ShadowMatte", "shadow.exr"}}) {
-    render.inputs.push_back({clip, dir + "/inputs/" + file, ""});
-  }
   console.info(name + " (" + progress + "): " + std::to_string(render.frames.size()) +
                " frames at " + std::to_string(o.width) + "x" + std::to_string(o.height));
 

@@ -109,7 +109,6 @@ Status renderScene(job::Session& session, const DemoScene& scene, const SceneRen
   job::OutputOptions output;
   output.pattern = options.framePattern;
   output.tiles = options.tiles;
-  output.inputs = options.inputs;
   const std::vector<int> frames = options.frames.empty() ? sceneFrames(scene) : options.frames;
   Recorder recorder(observer, written);
   int count = 0;

@@ -24,9 +24,6 @@ struct SceneRenderOptions {
   std::vector<int> frames;               // in render order; empty: the scene's whole range
   int tiles = 1;                         // horizontal strips per frame (same bits as whole)
   std::vector<job::ParamSetting> extra;  // --set values, applied after the scene's own
-  // The scene's input files as inputs/render.sh gives them: their identity goes into every
-  // frame's header, so render.sh writes these very bytes again.
-  std::vector<job::InputFile> inputs;
 };
 
 // The scene's tuned values as settings, with `extra` replacing same-named unkeyed values and
