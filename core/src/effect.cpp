@@ -246,9 +246,11 @@ Status render(const EffectInputs& inputs, const EffectParams& params, const Fram
 
 EffectParams defaultEffectParams(int frameWidth, int frameHeight) {
   EffectParams p;
-  // Lengths are tuned on a 1080-line frame and follow the frame height.
+  // Lengths are tuned on a 1080-line frame and follow the frame height (the plug-in's rule:
+  // lengths are given in pixels at 1080 lines).
   const double k = frameHeight > 0 ? frameHeight / 1080.0 : 1.0;
   p.contours = defaultContourParams();
+  p.contours.minArea *= k * k;
   for (int l = 0; l < kLayerCount; ++l) {
     p.sites[l] = defaultSiteParams();
     p.sites[l].falloff = 150.0 * k;
@@ -279,6 +281,7 @@ EffectParams defaultEffectParams(int frameWidth, int frameHeight) {
   p.sim = defaultSimParams();
   p.render = defaultRenderSettings();
   p.render.light.shadowDarkness = 0.5;  // faded in from the first release
+  p.render.ink.width *= k;
   return p;
 }
 

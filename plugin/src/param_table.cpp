@@ -122,6 +122,15 @@ ParamDef digits(ParamDef d, int n) {
   d.digits = n;
   return d;
 }
+// A length (or a speed) in pixels at 1080 lines, an area in square pixels at 1080 lines.
+ParamDef length(ParamDef d) {
+  d.unit = ParamUnit::Length;
+  return d;
+}
+ParamDef area(ParamDef d) {
+  d.unit = ParamUnit::Area;
+  return d;
+}
 
 // Impact slot i, present whatever the length of core's list.
 ImpactPoint& impact(EffectParams& p, int i) {
@@ -138,8 +147,8 @@ constexpr const char* kHintDistribution =
     "Even: pieces of similar size everywhere. Central: small pieces near the impact points, "
     "larger ones further away.";
 constexpr const char* kHintFalloff =
-    "Central distribution only: distance from the impacts, in pixels, at which pieces get "
-    "twice as sparse.";
+    "Central distribution only: distance from the impacts, in pixels at 1080 lines, at which "
+    "pieces get twice as sparse.";
 constexpr const char* kHintSiteSeed =
     "Change to get a different, equally plausible crack pattern with the same settings.";
 constexpr const char* kHintImpactEnable =
@@ -171,30 +180,31 @@ std::vector<ParamDef> buildTable() {
            "Matte level, from 0 to 1, where the object's outline is traced. Lower takes in more "
            "of a soft edge.",
            kGroupContours, {0.001, 0.999, 0.05, 0.95}, CRACKFX_FIELD(p.contours.threshold)),
+      // A precision of the tracing, not a look: in pixels of the plate itself.
       real("outlineSimplify", "Outline Simplify",
-           "Largest distance, in pixels, the simplified outline may stray from the matte edge. "
-           "Higher gives straighter edges and faster renders.",
+           "Largest distance, in pixels of the plate, the simplified outline may stray from the "
+           "matte edge. Higher gives straighter edges and faster renders.",
            kGroupContours, {0, 20, 0, 5}, CRACKFX_FIELD(p.contours.simplifyTolerance)),
-      real("outlineMinArea", "Minimum Island Area",
-           "Islands and holes of the matte smaller than this area, in square pixels, are "
-           "ignored (specks, dust).",
-           kGroupContours, {0, 1e8, 0, 1000}, CRACKFX_FIELD(p.contours.minArea)),
+      area(real("outlineMinArea", "Minimum Island Area",
+                "Islands and holes of the matte smaller than this area, in square pixels at 1080 "
+                "lines, are ignored (specks, dust).",
+                kGroupContours, {0, 1e8, 0, 1000}, CRACKFX_FIELD(p.contours.minArea))),
 
       // Pieces of the front half (FH) and the back half (BH).
       integer("frontCellCount", "Front Cell Count", kHintSiteCount, kGroupFrontSites,
               {1, double(kMaxSitesPerLayer), 2, 300}, CRACKFX_FIELD(p.sites[kFrontLayer].count)),
       choice("frontDistribution", "Front Distribution", kHintDistribution, kGroupFrontSites,
              Choices{"Even", "Central"}, CRACKFX_FIELD(p.sites[kFrontLayer].distribution)),
-      real("frontFalloff", "Front Central Falloff", kHintFalloff, kGroupFrontSites,
-           {0.001, 1e6, 10, 1000}, CRACKFX_FIELD(p.sites[kFrontLayer].falloff)),
+      length(real("frontFalloff", "Front Central Falloff", kHintFalloff, kGroupFrontSites,
+                  {0.001, 1e6, 10, 1000}, CRACKFX_FIELD(p.sites[kFrontLayer].falloff))),
       seed("frontSeed", "Front Seed", kHintSiteSeed, kGroupFrontSites,
            CRACKFX_FIELD(p.sites[kFrontLayer].seed)),
       integer("backCellCount", "Back Cell Count", kHintSiteCount, kGroupBackSites,
               {1, double(kMaxSitesPerLayer), 2, 300}, CRACKFX_FIELD(p.sites[kBackLayer].count)),
       choice("backDistribution", "Back Distribution", kHintDistribution, kGroupBackSites,
              Choices{"Even", "Central"}, CRACKFX_FIELD(p.sites[kBackLayer].distribution)),
-      real("backFalloff", "Back Central Falloff", kHintFalloff, kGroupBackSites,
-           {0.001, 1e6, 10, 1000}, CRACKFX_FIELD(p.sites[kBackLayer].falloff)),
+      length(real("backFalloff", "Back Central Falloff", kHintFalloff, kGroupBackSites,
+                  {0.001, 1e6, 10, 1000}, CRACKFX_FIELD(p.sites[kBackLayer].falloff))),
       seed("backSeed", "Back Seed", kHintSiteSeed, kGroupBackSites,
            CRACKFX_FIELD(p.sites[kBackLayer].seed)),
 
@@ -228,12 +238,13 @@ std::vector<ParamDef> buildTable() {
            CRACKFX_FIELD(impact(p, 3).startTime)),
 
       // Crack growth (paper §5): L = L0 + dL * t along the crack lines.
-      real("crackInitialLength", "Initial Length",
-           "Length, in pixels, of the crack burst at the moment of impact.", kGroupTiming,
-           {0, 1e6, 0, 100}, CRACKFX_FIELD(p.timing.initialLength)),
-      real("crackSpeed", "Speed",
-           "How fast cracks run along the crack lines, in pixels per second.", kGroupTiming,
-           {0, 1e8, 0, 5000}, CRACKFX_FIELD(p.timing.speed)),
+      length(real("crackInitialLength", "Initial Length",
+                  "Length, in pixels at 1080 lines, of the crack burst at the moment of impact.",
+                  kGroupTiming, {0, 1e6, 0, 100}, CRACKFX_FIELD(p.timing.initialLength))),
+      length(real("crackSpeed", "Speed",
+                  "How fast cracks run along the crack lines, in pixels at 1080 lines per "
+                  "second.",
+                  kGroupTiming, {0, 1e8, 0, 5000}, CRACKFX_FIELD(p.timing.speed))),
       choice("backStart", "Back Half Starts",
              "After Front: the back half starts cracking once the front half has cracked "
              "through. Delay: it starts a fixed time after each impact.",
@@ -244,22 +255,28 @@ std::vector<ParamDef> buildTable() {
            kGroupTiming, {0, 3600, 0, 2}, CRACKFX_FIELD(p.timing.backDelay)),
 
       // Crack look (paper Figs. 5-6): W = W0 + dW * age, zigzag, ink.
-      animated(real("crackWidth", "Width", "Width of a new crack line, in pixels.", kGroupStyle,
-                    {0, 1000, 0, 10}, CRACKFX_FIELD(p.style.width0))),
-      animated(real("crackWidening", "Widening",
-                    "How fast a crack line widens as it ages, in pixels per second.", kGroupStyle,
-                    {0, 1e5, 0, 20}, CRACKFX_FIELD(p.style.widthSpeed))),
-      animated(real("crackMaxWidth", "Max Width", "Widest a crack line gets, in pixels.",
-                    kGroupStyle, {0, 1000, 0, 20}, CRACKFX_FIELD(p.style.widthMax))),
-      animated(real("zigAmplitude", "Zigzag Amount",
-                    "How far, in pixels, crack lines zigzag to either side of a straight line.",
-                    kGroupStyle, {0, 1000, 0, 10}, CRACKFX_FIELD(p.style.zigAmplitude))),
-      animated(real("zigWavelength", "Zigzag Spacing",
-                    "Distance, in pixels, between the corners of a crack line's zigzag.",
-                    kGroupStyle, {0, 1e5, 1, 50}, CRACKFX_FIELD(p.style.zigWavelength))),
-      animated(real("tipTaper", "Tip Taper",
-                    "Length, in pixels, over which a growing crack narrows to a point.",
-                    kGroupStyle, {0, 1e5, 0, 50}, CRACKFX_FIELD(p.style.tipTaper))),
+      animated(
+          length(real("crackWidth", "Width", "Width of a new crack line, in pixels at 1080 lines.",
+                      kGroupStyle, {0, 1000, 0, 10}, CRACKFX_FIELD(p.style.width0)))),
+      animated(length(real("crackWidening", "Widening",
+                           "How fast a crack line widens as it ages, in pixels at 1080 lines "
+                           "per second.",
+                           kGroupStyle, {0, 1e5, 0, 20}, CRACKFX_FIELD(p.style.widthSpeed)))),
+      animated(length(real("crackMaxWidth", "Max Width",
+                           "Widest a crack line gets, in pixels at 1080 lines.", kGroupStyle,
+                           {0, 1000, 0, 20}, CRACKFX_FIELD(p.style.widthMax)))),
+      animated(length(real("zigAmplitude", "Zigzag Amount",
+                           "How far, in pixels at 1080 lines, crack lines zigzag to either side "
+                           "of a straight line.",
+                           kGroupStyle, {0, 1000, 0, 10}, CRACKFX_FIELD(p.style.zigAmplitude)))),
+      animated(length(real("zigWavelength", "Zigzag Spacing",
+                           "Distance, in pixels at 1080 lines, between the corners of a crack "
+                           "line's zigzag.",
+                           kGroupStyle, {0, 1e5, 1, 50}, CRACKFX_FIELD(p.style.zigWavelength)))),
+      animated(length(real("tipTaper", "Tip Taper",
+                           "Length, in pixels at 1080 lines, over which a growing crack narrows "
+                           "to a point.",
+                           kGroupStyle, {0, 1e5, 0, 50}, CRACKFX_FIELD(p.style.tipTaper)))),
       animated(colour("inkColour", "Ink Colour", "Colour of the crack lines, scene-linear RGB.",
                       kGroupStyle, CRACKFX_FIELD(p.style.ink))),
       animated(real("inkOpacity", "Ink Opacity",
@@ -403,9 +420,10 @@ std::vector<ParamDef> buildTable() {
            "Ink a thin line along the edges of the pieces' sides and backs (their fronts carry "
            "the drawn cracks).",
            kGroupPieceLook, CRACKFX_FIELD(p.render.ink.enabled)),
-      animated(real("pieceOutlineWidth", "Outline Width",
-                    "Width of the pieces' outline, in pixels, measured into each face.",
-                    kGroupPieceLook, {0, 50, 0, 5}, CRACKFX_FIELD(p.render.ink.width))),
+      animated(length(real("pieceOutlineWidth", "Outline Width",
+                           "Width of the pieces' outline, in pixels at 1080 lines, measured "
+                           "into each face.",
+                           kGroupPieceLook, {0, 50, 0, 5}, CRACKFX_FIELD(p.render.ink.width)))),
       animated(colour("pieceOutlineColour", "Outline Colour",
                       "Colour of the pieces' outline, scene-linear RGB.", kGroupPieceLook,
                       CRACKFX_FIELD(p.render.ink.colour))),
@@ -607,6 +625,36 @@ std::uint64_t settingsKey(const Settings& settings, const char* except) {
     for (char c : value.text) add(static_cast<unsigned char>(c));
   }
   return h;
+}
+
+double lengthScale(double frameHeight) {
+  return frameHeight > 0 && std::isfinite(frameHeight) ? frameHeight / kLengthReferenceLines : 1.0;
+}
+
+double toCanonical(ParamUnit unit, double value, double frameHeight) {
+  const double k = lengthScale(frameHeight);
+  switch (unit) {
+    case ParamUnit::Plain:
+      return value;
+    case ParamUnit::Length:
+      return value * k;
+    case ParamUnit::Area:
+      return value * k * k;
+  }
+  return value;
+}
+
+double fromCanonical(ParamUnit unit, double value, double frameHeight) {
+  const double k = lengthScale(frameHeight);
+  switch (unit) {
+    case ParamUnit::Plain:
+      return value;
+    case ParamUnit::Length:
+      return value / k;
+    case ParamUnit::Area:
+      return value / (k * k);
+  }
+  return value;
 }
 
 double effectSeconds(double frame, double startFrame, double framesPerSecond) {

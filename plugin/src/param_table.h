@@ -101,6 +101,26 @@ struct ParamRange {
   double displayMin = -1e300, displayMax = 1e300;  // slider range
 };
 
+// What a Real entry's value is measured in, when it depends on the plate's size. Lengths are
+// "pixels at 1080 lines": the effect works in canonical pixels = value x frameHeight / 1080, so a
+// value means the same share of the frame on any plate and at any proxy scale.
+enum class ParamUnit {
+  Plain,   // no conversion (seconds, degrees, fractions, metres, counts)
+  Length,  // pixels (or pixels per second) at 1080 lines
+  Area,    // square pixels at 1080 lines
+};
+
+// The reference height of ParamUnit::Length and Area: a value is in pixels of a plate this tall.
+inline constexpr double kLengthReferenceLines = 1080.0;
+
+// Canonical pixels per "pixel at 1080 lines" on a frame `frameHeight` canonical pixels tall.
+double lengthScale(double frameHeight);
+
+// `value` in `unit` (at 1080 lines) as the effect's canonical pixels on a frame this tall, and
+// back.
+double toCanonical(ParamUnit unit, double value, double frameHeight);
+double fromCanonical(ParamUnit unit, double value, double frameHeight);
+
 struct ParamDef {
   const char* name = "";   // script name; never change it within a major version
   const char* label = "";  // what the user reads
@@ -114,7 +134,8 @@ struct ParamDef {
   // Point kinds whose field has no meaningful core default (spare impact slots): where to put
   // the handle, normalised to the frame.
   std::optional<Vec2> normalisedSpot;
-  int digits = 3;  // decimals shown (Real, Point)
+  int digits = 3;                     // decimals shown (Real, Point)
+  ParamUnit unit = ParamUnit::Plain;  // Real: how the value follows the plate's size
 };
 
 struct GroupDef {

@@ -261,6 +261,7 @@ Status readSettings(const ParamHandles& params, OfxTime time, int frameWidth, in
     }
     clampToRange(table[i], value);
     if (table[i].kind == ParamKind::Point) value.v[0] /= pixelAspect;
+    value.v[0] = toCanonical(table[i].unit, value.v[0], frameHeight);
     writeField(table[i], value, out);
   }
   if (!unreadable.empty()) {

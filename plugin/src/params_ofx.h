@@ -28,7 +28,9 @@ OfxStatus fetchParamHandles(OfxImageEffectHandle instance, ParamHandles& out);
 // pixels), so fields without an entry still get core's default. Values outside an entry's hard
 // limits are clamped into them (a host should have done so). `pixelAspect`: OFX canonical x is
 // pixel x times the pixel aspect ratio; core works in square full-resolution pixels, so handle
-// positions are divided by it. A value the host cannot give keeps its default, with a warning.
+// positions are divided by it. Lengths and areas (ParamDef::unit) come from the host in pixels at
+// 1080 lines and are converted to canonical pixels of this frame height. A value the host cannot
+// give keeps its default, with a warning.
 Status readSettings(const ParamHandles& params, OfxTime time, int frameWidth, int frameHeight,
                     double pixelAspect, Settings& out, Diagnostics& diagnostics);
 

@@ -320,5 +320,42 @@ TEST(ParamTable, CoreParameterStructsHaveNoUnmappedField) {
   }
 }
 
+TEST(ParamTable, LengthsAreInPixelsAt1080LinesAndSayIt) {
+  int lengths = 0;
+  for (const ParamDef& def : paramTable()) {
+    const bool saysIt = std::strstr(def.hint, "at 1080 lines") != nullptr;
+    EXPECT_EQ(saysIt, def.unit != ParamUnit::Plain) << def.name;
+    if (def.unit != ParamUnit::Plain) {
+      EXPECT_EQ(def.kind, ParamKind::Real) << def.name;
+      ++lengths;
+    }
+  }
+  EXPECT_EQ(entry("crackWidth").unit, ParamUnit::Length);
+  EXPECT_EQ(entry("crackSpeed").unit, ParamUnit::Length);
+  EXPECT_EQ(entry("outlineMinArea").unit, ParamUnit::Area);
+  EXPECT_GE(lengths, 12);
+}
+
+TEST(ParamTable, ALengthMeansTheSameShareOfAnyFrame) {
+  EXPECT_DOUBLE_EQ(toCanonical(ParamUnit::Length, 2.5, 540), 1.25);
+  EXPECT_DOUBLE_EQ(toCanonical(ParamUnit::Length, 2.5, 2160), 5.0);
+  EXPECT_DOUBLE_EQ(toCanonical(ParamUnit::Area, 25, 540), 6.25);
+  EXPECT_DOUBLE_EQ(toCanonical(ParamUnit::Plain, 0.3, 540), 0.3);
+  EXPECT_DOUBLE_EQ(toCanonical(ParamUnit::Length, 7, 1080), 7.0);  // 1080-line projects unchanged
+  EXPECT_DOUBLE_EQ(fromCanonical(ParamUnit::Area, toCanonical(ParamUnit::Area, 3, 512), 512), 3.0);
+}
+
+// A host that lacks a parameter leaves core's default for the frame; it must be the value the
+// host would have given (its 1080-line default) converted to that frame.
+TEST(ParamTable, CoreDefaultsOfAFrameAreThe1080DefaultsConverted) {
+  Settings at1080 = defaultSettings(kReferenceWidth, kReferenceHeight);
+  Settings at540 = defaultSettings(960, 540);
+  for (const ParamDef& def : paramTable()) {
+    if (def.unit == ParamUnit::Plain) continue;
+    const double given = readField(def, at1080).v[0];
+    EXPECT_DOUBLE_EQ(readField(def, at540).v[0], toCanonical(def.unit, given, 540)) << def.name;
+  }
+}
+
 }  // namespace
 }  // namespace crackfx::ofx

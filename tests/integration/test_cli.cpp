@@ -696,11 +696,12 @@ TEST_F(CrackfxBundleTest, CrackedFramesAreTheSameBitsInTilesAndThreads) {
   ASSERT_FALSE(whole.empty());
   EXPECT_EQ(whole, readFile(dir + "/out/tiles.exr"));
   EXPECT_EQ(whole, readFile(dir + "/out/again.exr"));
-  // The frame is not the plate any more (ink is drawn inside the object).
+  // The frame is not the plate any more (ink is drawn inside the object, whose red is 0.87:
+  // thin, as lengths are in pixels at 1080 lines and this plate has 96).
   ExrImage image = exr("out/whole.exr");
   int dark = 0;
   for (int y = 16; y < 80; ++y) {
-    for (int x = 24; x < 104; ++x) dark += image.at(x, y)[0] < 0.2f;
+    for (int x = 24; x < 104; ++x) dark += image.at(x, y)[0] < 0.7f;
   }
   EXPECT_GT(dark, 0);
 }
@@ -738,7 +739,7 @@ TEST_F(CrackfxBundleTest, LayersHoldEveryOutputOfTheEffect) {
                                      "--clip",
                                      "BackMatte=bigmatte.png",
                                      "--frames",
-                                     "12"};
+                                     "24"};
   auto render = [&](std::vector<std::string> extra) {
     std::vector<std::string> args = common;
     args.insert(args.end(), extra.begin(), extra.end());
@@ -798,7 +799,7 @@ TEST_F(CrackfxBundleTest, LayersHoldEveryOutputOfTheEffect) {
       }
     }
   }
-  EXPECT_GT(moving, 0);  // frame 12 has pieces in motion: the passes are not all empty
+  EXPECT_GT(moving, 0);  // frame 24 has pieces in motion: the passes are not all empty
   EXPECT_GT(pieces, 0);
 }
 

@@ -80,16 +80,18 @@ void Sketch::cameraParams(double horizonY, double floorY, double fieldOfViewDegr
 
 void Sketch::crackParams(double speed, double initialLength) {
   const Style& st = style();
-  param("crackInitialLength", pixels(initialLength), 1);
-  param("crackSpeed", pixels(speed), 1);
+  param("crackInitialLength", pixelsAt1080(initialLength), 1);
+  param("crackSpeed", pixelsAt1080(speed), 1);
   // New cracks start at 40% of the outline's weight and in half a second grow a little past
   // it: cartoon-bold by the time the pieces let go.
-  param("crackWidth", pixels(0.4 * st.inkWidth), 2);
-  param("crackWidening", pixels(1.5 * st.inkWidth), 2);
-  param("crackMaxWidth", pixels(1.15 * st.inkWidth), 2);
-  param("zigAmplitude", pixels(0.0025), 2);
-  param("zigWavelength", pixels(0.022), 2);
-  param("tipTaper", pixels(0.025), 2);
+  param("crackWidth", pixelsAt1080(0.4 * st.inkWidth), 2);
+  param("crackWidening", pixelsAt1080(1.5 * st.inkWidth), 2);
+  param("crackMaxWidth", pixelsAt1080(1.15 * st.inkWidth), 2);
+  param("zigAmplitude", pixelsAt1080(0.0025), 2);
+  param("zigWavelength", pixelsAt1080(0.022), 2);
+  param("tipTaper", pixelsAt1080(0.025), 2);
+  // The pieces' ink outline: one pixel of the 540-line frame the scenes were drawn for.
+  param("pieceOutlineWidth", pixelsAt1080(1.0 / 540), 2);
   param("inkColour", formatNumber(st.ink.r, 4) + "," + formatNumber(st.ink.g, 4) + "," +
                          formatNumber(st.ink.b, 4));
 }
@@ -101,7 +103,7 @@ void Sketch::backAfterDelay(double seconds) {
 
 void Sketch::centralFalloff(const char* layerName, double falloff) {
   param(std::string(layerName) + "Distribution", "Central");
-  param(std::string(layerName) + "Falloff", pixels(falloff), 1);
+  param(std::string(layerName) + "Falloff", pixelsAt1080(falloff), 1);
 }
 
 void Sketch::physicsParams(const Physics& p) {

@@ -68,6 +68,10 @@ struct Sketch {
   };
   void physicsParams(const Physics& physics);
   double pixels(double sceneLength) const { return sceneLength * frame.unit; }
+  // A length parameter's value: the plug-in takes lengths in pixels at 1080 lines.
+  double pixelsAt1080(double sceneLength) const {
+    return pixels(sceneLength) * 1080.0 / frame.height;
+  }
 };
 
 // Backgrounds: a floor under the horizon, a wall or sky above, with the horizon inked.
