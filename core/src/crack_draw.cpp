@@ -133,8 +133,10 @@ Status validate(const CrackStyle& s) {
   if (bad(s.widthMax)) return Status::error("Max Width must be 0 or more pixels");
   if (s.widthMax > 1000) return Status::error("Max Width must be at most 1000 pixels");
   if (bad(s.zigAmplitude)) return Status::error("Zigzag Amount must be 0 or more pixels");
-  if (bad(s.zigWavelength) || s.zigWavelength < 1) {
-    return Status::error("Zigzag Spacing must be at least 1 pixel");
+  // Lengths follow the plate's height, so a small plate has a short spacing; the floor only
+  // bounds the corners per crack line.
+  if (bad(s.zigWavelength) || s.zigWavelength < 0.01) {
+    return Status::error("Zigzag Spacing must be at least 0.01 pixel of the plate: raise it");
   }
   if (bad(s.tipTaper)) return Status::error("Tip Taper must be 0 or more pixels");
   for (float c : s.ink) {

@@ -84,10 +84,12 @@ class TimingBuilder {
 
   void run() {
     out_ = CrackTiming();
-    out_.speed = p_.speed;
     out_.nodeTime.assign(g_.nodes.size(), kNever);
     out_.impactIsland.assign(impacts_.size(), -1);
     impactSeeds();
+    for (std::size_t s = 0; s < out_.seeds.size(); ++s) measureSeed(int(s));
+    speed_ = p_.speed > 0 ? p_.speed : autoSpeed();
+    out_.speed = speed_;
     for (std::size_t s = 0; s < out_.seeds.size(); ++s) lightSeed(int(s));
     jumpToUnreachedParts();
     edgeFronts();
@@ -147,12 +149,41 @@ class TimingBuilder {
     addSeed(seed);
   }
 
-  void lightSeed(int s) {
+  void measureSeed(int s) {
     if (int(out_.distance.size()) <= s) out_.distance.resize(s + 1);
-    out_.distance[s] = shortestDistances(g_, out_.seeds[s].node);
+    if (out_.distance[s].empty()) out_.distance[s] = shortestDistances(g_, out_.seeds[s].node);
+  }
+
+  // Auto: the speed at which the impact seeds' fronts reach the farthest point they reach in
+  // crackTime (each point by its nearest seed, past the seed's burst; the farthest point of an
+  // edge is where the fronts from its ends meet). Scales with the graph, so a half takes the
+  // same time at any size, resolution or impact place; a graph inside the burst takes its
+  // longest edge as its span.
+  double autoSpeed() const {
+    std::vector<double> reach(g_.nodes.size(), kNever);
+    for (std::size_t n = 0; n < g_.nodes.size(); ++n) {
+      for (std::size_t s = 0; s < out_.seeds.size(); ++s) {
+        const double d = out_.distance[s][n];
+        if (std::isfinite(d))
+          reach[n] = std::min(reach[n], std::max(0.0, d - out_.seeds[s].initialLength));
+      }
+    }
+    double span = 0, longestEdge = 0;
+    for (const CrackEdge& e : g_.edges) {
+      longestEdge = std::max(longestEdge, e.length);
+      const double a = reach[e.a], b = reach[e.b];
+      if (!std::isfinite(a) || !std::isfinite(b)) continue;
+      span = std::max({span, a, b, 0.5 * (a + b + e.length)});
+    }
+    const double path = span > 0 ? span : longestEdge;
+    return std::max(path, 1e-9) / p_.crackTime;
+  }
+
+  void lightSeed(int s) {
+    measureSeed(s);
     for (std::size_t n = 0; n < g_.nodes.size(); ++n) {
       out_.nodeTime[n] =
-          std::min(out_.nodeTime[n], seedArrival(out_.seeds[s], out_.distance[s][n], p_.speed));
+          std::min(out_.nodeTime[n], seedArrival(out_.seeds[s], out_.distance[s][n], speed_));
     }
   }
 
@@ -227,10 +258,10 @@ class TimingBuilder {
           continue;
         if (pf.ring >= 0 && place[m].ring == pf.ring) {
           const double d = std::fabs(place[m].along - pf.along);
-          offer(m, from, out_.nodeTime[from] + std::min(d, pf.ringLength - d) / p_.speed);
+          offer(m, from, out_.nodeTime[from] + std::min(d, pf.ringLength - d) / speed_);
         } else if (straight) {
           const double d = distance(g_.nodes[m].position, g_.nodes[from].position);
-          offer(m, from, out_.nodeTime[from] + d / p_.speed);
+          offer(m, from, out_.nodeTime[from] + d / speed_);
         }
       }
     };
@@ -287,7 +318,7 @@ class TimingBuilder {
         const CrackSeed& seed = out_.seeds[s];
         auto front = [&](int node) {
           return Front{seed.start,
-                       seed.start + (out_.distance[s][node] - seed.initialLength) / p_.speed};
+                       seed.start + (out_.distance[s][node] - seed.initialLength) / speed_};
         };
         if (std::isfinite(out_.distance[s][g_.edges[e].a])) fa.push_back(front(g_.edges[e].a));
         if (std::isfinite(out_.distance[s][g_.edges[e].b])) fb.push_back(front(g_.edges[e].b));
@@ -316,6 +347,7 @@ class TimingBuilder {
   double offset_;
   const CrackTimingParams& p_;
   CrackTiming& out_;
+  double speed_ = 1;  // dL: the parameter's, or Auto's
 };
 
 double frontArrival(const std::vector<Front>& fronts, double x, double speed) {
@@ -342,8 +374,15 @@ Status validate(const CrackTimingParams& p) {
   if (!std::isfinite(p.initialLength) || p.initialLength < 0) {
     return Status::error("Initial Crack Length must be 0 or more pixels");
   }
-  if (!std::isfinite(p.speed) || p.speed <= 0) {
-    return Status::error("Crack Speed must be a positive number of pixels per second");
+  if (!std::isfinite(p.speed) || p.speed < 0) {
+    return Status::error(
+        "Crack Speed must be a positive number of pixels per second, or 0 for Auto (Crack "
+        "Time)");
+  }
+  if (p.speed == 0 && (!std::isfinite(p.crackTime) || p.crackTime <= 0)) {
+    return Status::error(
+        "Crack Time must be a positive number of seconds (with Speed 0, Auto): set it, or set "
+        "a Speed");
   }
   if (!std::isfinite(p.backDelay) || p.backDelay < 0) {
     return Status::error("Back Half Delay must be 0 or more seconds");

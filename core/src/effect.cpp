@@ -261,10 +261,12 @@ EffectParams defaultEffectParams(int frameWidth, int frameHeight) {
   impact.position = {0.5 * frameWidth, 0.55 * frameHeight};
   impact.startTime = 1.0 / 48;  // half a frame at 24 fps: frame 0 is the untouched plate
   p.impacts.push_back(impact);
-  // A 1080p object of ~800 pixels cracks through in ~0.35 s, the back half by ~0.8 s.
+  // Auto speed: each half cracks through in 0.35 s whatever its size or the impact's place, so
+  // the first impact to the release takes about 0.85 s (20 frames at 24 fps) on any plate.
   p.timing = defaultCrackTimingParams();
   p.timing.initialLength = 20.0 * k;
-  p.timing.speed = 2400.0 * k;
+  p.timing.speed = 0.0;
+  p.timing.crackTime = 0.35;
   p.timing.backDelay = 0.08;
   p.style = defaultCrackStyle();
   // Bold cartoon ink (paper Figs. 5-6): a clear line at once, twice as thick when old.

@@ -162,7 +162,7 @@ Image& coverageBuffer(int layer) {
 // (scene key), the crack parameters and the ink's time. A field added to these structs must
 // join the key (the sizes below fail to compile until it does).
 static_assert(sizeof(CrackStyle) == 80, "CrackStyle changed");  // 7 doubles, ink, seed
-static_assert(sizeof(CrackTimingParams) == 4 * sizeof(double), "CrackTimingParams changed");
+static_assert(sizeof(CrackTimingParams) == 5 * sizeof(double), "CrackTimingParams changed");
 static_assert(sizeof(ImpactPoint) == 4 * sizeof(double), "ImpactPoint changed");
 std::uint64_t crackedTextureKey(const scene::Scene& sc, const EffectParams& p, int layer,
                                 double inkTime) {
@@ -171,7 +171,8 @@ std::uint64_t crackedTextureKey(const scene::Scene& sc, const EffectParams& p, i
   const CrackTimingParams& t = p.timing;
   for (double v : {s.width0, s.widthSpeed, s.widthMax, s.zigAmplitude, s.zigWavelength, s.tipTaper,
                    double(s.ink[0]), double(s.ink[1]), double(s.ink[2]), s.opacity, double(s.seed),
-                   t.initialLength, t.speed, double(t.backStart), t.backDelay, sc.scale, inkTime}) {
+                   t.initialLength, t.speed, double(t.backStart), t.backDelay, t.crackTime,
+                   sc.scale, inkTime}) {
     h = mix64(h ^ bitsOf(v));
   }
   for (const ImpactPoint& i : p.impacts) {

@@ -243,8 +243,12 @@ std::vector<ParamDef> buildTable() {
                   kGroupTiming, {0, 1e6, 0, 100}, CRACKFX_FIELD(p.timing.initialLength))),
       length(real("crackSpeed", "Speed",
                   "How fast cracks run along the crack lines, in pixels at 1080 lines per "
-                  "second.",
+                  "second. 0: Auto, each half cracks through in Crack Time.",
                   kGroupTiming, {0, 1e8, 0, 5000}, CRACKFX_FIELD(p.timing.speed))),
+      real("crackTime", "Crack Time",
+           "With Speed 0 (Auto): seconds the cracks take to run from the impact across each "
+           "half of the object, whatever its size on the plate or where it is hit.",
+           kGroupTiming, {0.001, 3600, 0.05, 2}, CRACKFX_FIELD(p.timing.crackTime)),
       choice("backStart", "Back Half Starts",
              "After Front: the back half starts cracking once the front half has cracked "
              "through. Delay: it starts a fixed time after each impact.",

@@ -301,7 +301,7 @@ TEST(ParamTable, CoreParameterStructsHaveNoUnmappedField) {
       {"ContourParams", sizeof(ContourParams), 24},
       {"SiteParams", sizeof(SiteParams), 24},
       {"ImpactPoint", sizeof(ImpactPoint), 32},
-      {"CrackTimingParams", sizeof(CrackTimingParams), 32},
+      {"CrackTimingParams", sizeof(CrackTimingParams), 40},
       {"CrackStyle", sizeof(CrackStyle), 80},
       {"CameraParams", sizeof(CameraParams), 40},
       {"FragmentParams", sizeof(FragmentParams), 24},
@@ -312,7 +312,7 @@ TEST(ParamTable, CoreParameterStructsHaveNoUnmappedField) {
       {"RenderSettings", sizeof(RenderSettings), 96},
       {"ShadowParams", sizeof(ShadowParams), 16},
       {"MotionBlurParams", sizeof(MotionBlurParams), 16},
-      {"EffectParams", sizeof(EffectParams), 568},
+      {"EffectParams", sizeof(EffectParams), 576},
   };
   for (const Known& k : structs) {
     EXPECT_EQ(k.size, k.mapped) << k.name

@@ -189,10 +189,53 @@ TEST(CrackTiming, EveryIslandCracksAndOutsideImpactsAreFlagged) {
   expectConsistentArrivals(b.cells.graph, t);
 }
 
+CrackTimingParams autoParams(double l0, double crackTime) {
+  CrackTimingParams p = params(l0, 0);
+  p.crackTime = crackTime;
+  return p;
+}
+
+// Auto speed: a single impact's fronts reach the farthest point of the graph (here where the
+// fronts from both ends of the triangle's far edge meet) exactly crackTime after the impact.
+TEST(CrackTiming, AutoSpeedCracksTheGraphThroughInCrackTime) {
+  const CrackGraph g = graphOf({{0, 0}, {40, 0}, {0, 30}}, {{0, 1}, {1, 2}, {0, 2}});
+  CrackTiming t;
+  ASSERT_TRUE(computeCrackTiming(g, {box(-5, -5, 45, 35)}, {impactAt({0, 0}, 0.5)}, 0,
+                                 autoParams(10, 0.4), t)
+                  .ok());
+  EXPECT_NEAR(t.complete - t.start, 0.4, 1e-12);
+  // Along the far edge the fronts meet (40 + 50 + 30) / 2 = 60 px out, 50 px past the burst.
+  EXPECT_NEAR(t.speed, 50 / 0.4, 1e-9);
+  expectConsistentArrivals(g, t);
+}
+
+// The same art at another size, or hit off the object, takes the same time at Auto.
+TEST(CrackTiming, AutoTimingIsTheSameAtAnySizeAndForAnImpactOffTheObject) {
+  const Built small = build(test::disc({100, 100}, 80), 200, 200, 40);
+  const Built big = build(test::disc({200, 200}, 160), 400, 400, 40);
+  CrackTiming ts, tb, off;
+  ASSERT_TRUE(computeCrackTiming(small.cells.graph, small.islands, {impactAt({90, 110}, 0)}, 0,
+                                 autoParams(5, 0.35), ts)
+                  .ok());
+  ASSERT_TRUE(computeCrackTiming(big.cells.graph, big.islands, {impactAt({180, 220}, 0)}, 0,
+                                 autoParams(10, 0.35), tb)
+                  .ok());
+  ASSERT_TRUE(computeCrackTiming(small.cells.graph, small.islands, {impactAt({100, 195}, 0)}, 0,
+                                 autoParams(5, 0.35), off)
+                  .ok());
+  EXPECT_EQ(off.impactIsland[0], -1);  // snapped from outside to the nearest vertex
+  for (const CrackTiming* t : {&ts, &tb, &off}) EXPECT_NEAR(t->complete - t->start, 0.35, 1e-9);
+  expectConsistentArrivals(small.cells.graph, off);
+}
+
 TEST(CrackTiming, ValidateNamesTheParameter) {
   CrackTimingParams p;
-  p.speed = 0;
+  p.speed = -1;
   EXPECT_NE(validate(p).message().find("Crack Speed"), std::string::npos);
+  p.speed = 0;  // Auto
+  EXPECT_TRUE(validate(p).ok());
+  p.crackTime = 0;
+  EXPECT_NE(validate(p).message().find("Crack Time"), std::string::npos);
   p = CrackTimingParams();
   p.backDelay = std::nan("");
   EXPECT_NE(validate(p).message().find("Back Half Delay"), std::string::npos);

@@ -25,9 +25,13 @@ enum class BackStart { AfterFront, Delay };
 
 struct CrackTimingParams {
   double initialLength = 15.0;  // L0, canonical pixels: the crack burst at the impact
-  double speed = 1800.0;        // dL, canonical pixels per second
+  double speed = 1800.0;        // dL, canonical pixels per second; 0: Auto, from crackTime
   BackStart backStart = BackStart::AfterFront;
   double backDelay = 0.1;  // seconds: after the front half completes, or after each impact
+  // Auto speed (speed 0): seconds the fronts take from the impact seeds (past their burst) to
+  // the farthest point of the graph they reach, so a half cracks through in about this time
+  // whatever its size on the frame or where it is hit.
+  double crackTime = 0.35;
 };
 CrackTimingParams defaultCrackTimingParams();
 Status validate(const CrackTimingParams& params);
@@ -55,7 +59,7 @@ struct CrackTiming {
   std::vector<double> nodeTime;               // [node]: arrival, seconds (kNever: never)
   std::vector<std::vector<Front>> frontsFromA, frontsFromB;  // [edge]: the fronts that matter
   std::vector<int> impactIsland;  // [impact]: island containing it; -1 outside or disabled
-  double speed = 1;               // dL, canonical pixels per second
+  double speed = 1;               // dL, canonical pixels per second (Auto: as chosen)
   double start = kNever;          // first crack (seconds)
   double complete = kNever;       // every edge cracked end to end (seconds)
 
