@@ -77,7 +77,8 @@ BENCHMARK(BM_Contours)->Unit(benchmark::kMillisecond);
 void BM_Sites(benchmark::State& state) {
   SiteParams p;
   p.count = int(state.range(0));
-  for (auto _ : state) benchmark::DoNotOptimize(placeSites(plate().islands, 0, p, {}));
+  for (auto _ : state)
+    benchmark::DoNotOptimize(placeSites(plate().islands, plate().front.height, 0, p, {}));
 }
 BENCHMARK(BM_Sites)->Arg(40)->Arg(300)->Arg(2000)->Unit(benchmark::kMillisecond);
 
@@ -85,7 +86,7 @@ BENCHMARK(BM_Sites)->Arg(40)->Arg(300)->Arg(2000)->Unit(benchmark::kMillisecond)
 void BM_CellsAndGraph(benchmark::State& state) {
   SiteParams p;
   p.count = int(state.range(0));
-  const std::vector<Vec2> sites = placeSites(plate().islands, 0, p, {});
+  const std::vector<Vec2> sites = placeSites(plate().islands, plate().front.height, 0, p, {});
   for (auto _ : state) {
     LayerCells cells;
     if (!buildCells(plate().islands, sites, 0, 0, cells)) std::abort();

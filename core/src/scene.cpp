@@ -219,7 +219,8 @@ Status buildLayerGeometry(const Image& matte, double scale, int l, const EffectP
                          std::to_string(g.islands.size()) +
                          " separate specks: raise Minimum Island Area or clean the matte");
   }
-  const std::vector<Vec2> sites = placeSites(g.islands, l, p.sites[l], impacts);
+  const double frameHeight = matte.height / scale;  // canonical: the sites' unit
+  const std::vector<Vec2> sites = placeSites(g.islands, frameHeight, l, p.sites[l], impacts);
   return buildCells(g.islands, sites, l, 0, g.cells);
 }
 

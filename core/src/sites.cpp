@@ -1,10 +1,21 @@
-// Stage 3 (paper §4): seed points of the Voronoi cells. Best-candidate sampling (Mitchell): each
-// new site is the best of a few random candidates inside the island, "best" being farthest from
-// the sites already placed relative to the local spacing. That gives blue noise with exactly the
-// requested count, in bounded time, whatever the shape.
+// Stage 3 (paper §4): seed points of the Voronoi cells, as a function of the art rather than of
+// its pixels, so that the same drawing at another resolution or render scale gets the same sites
+// (scaled). Three parts, each in frame-height units:
+//   - blocks: a grid of kBlocksPerFrameHeight rows per frame height, anchored at the frame's
+//     origin; a block belongs to the island when the island covers at least half its area (an
+//     area average, which two resolutions of the same art agree on to ~1e-3, so a block near
+//     exactly half is rare and a flip stays local);
+//   - candidates: a few per block, at positions hashed from (seed, layer, block, index), their
+//     number following the wanted count and the density by a hashed threshold (a small change
+//     of the number adds or drops a few candidates, never reshuffles them);
+//   - selection: farthest-point (every prefix of the sites is well spread), a candidate's score
+//     being its distance to the sites placed and to the outside blocks (x2), times the square
+//     root of the density; ties by candidate index. A change in one place changes the picks
+//     there, not all the picks after it.
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <queue>
 #include <string>
 
 #include "crackfx/cells.h"
@@ -13,80 +24,12 @@
 namespace crackfx {
 namespace {
 
-constexpr int kCandidatesPerSite = 12;
-constexpr int kAttemptsPerCandidate = 64;    // rejection tries for one candidate inside the island
-constexpr double kMinSpacingFraction = 0.5;  // of the local spacing: closer candidates are refused
-constexpr double kCentralFloor = 1.0 / 64;   // Central density never drops below this (of its peak)
-constexpr double kDomainGrid = 8.0;          // canonical pixels: see samplingBox()
-
-// The box candidates are drawn in: the island's bounds rounded out to a coarse canonical grid.
-// The same object traced at another render scale has bounds a fraction of a pixel apart; on the
-// grid they are (almost always) the same box, so the candidates and hence the sites are the same
-// and a proxy render shows the full render's cracks.
-Box2 samplingBox(const Polygon& island) {
-  const Box2 b = bounds(island);
-  Box2 q;
-  q.extend({std::floor(b.min.x / kDomainGrid) * kDomainGrid,
-            std::floor(b.min.y / kDomainGrid) * kDomainGrid});
-  q.extend({std::ceil(b.max.x / kDomainGrid) * kDomainGrid,
-            std::ceil(b.max.y / kDomainGrid) * kDomainGrid});
-  return q;
-}
-
-// Fast inside test: a coarse grid over the island's bounds whose cells are classified once;
-// only cells the outline crosses need the exact even-odd test.
-class InsideGrid {
- public:
-  explicit InsideGrid(const Polygon& island) : island_(island), box_(samplingBox(island)) {
-    const double w = box_.max.x - box_.min.x, h = box_.max.y - box_.min.y;
-    // Up to 64 x 64 cells, fewer for a small island (a speck needs no grid).
-    const double divisions = std::clamp(std::ceil(std::max(w, h) / 4.0), 1.0, 64.0);
-    const double cell = std::max(std::max(w, h) / divisions, 1e-6);
-    nx_ = std::max(1, int(std::ceil(w / cell)));
-    ny_ = std::max(1, int(std::ceil(h / cell)));
-    cell_ = cell;
-    state_.assign(std::size_t(nx_) * ny_, kUnknown);
-    markRing(island.outer);
-    for (const Ring& hole : island.holes) markRing(hole);
-    for (int j = 0; j < ny_; ++j) {
-      for (int i = 0; i < nx_; ++i) {
-        auto& s = state_[std::size_t(j) * nx_ + i];
-        if (s == kUnknown) s = contains(island_, centre(i, j)) ? kIn : kOut;
-      }
-    }
-  }
-  const Box2& box() const { return box_; }
-  bool inside(Vec2 p) const {
-    const int i = std::clamp(int((p.x - box_.min.x) / cell_), 0, nx_ - 1);
-    const int j = std::clamp(int((p.y - box_.min.y) / cell_), 0, ny_ - 1);
-    const auto s = state_[std::size_t(j) * nx_ + i];
-    return s == kBoundary ? contains(island_, p) : s == kIn;
-  }
-
- private:
-  enum : unsigned char { kUnknown, kIn, kOut, kBoundary };
-  Vec2 centre(int i, int j) const {
-    return {box_.min.x + (i + 0.5) * cell_, box_.min.y + (j + 0.5) * cell_};
-  }
-  // Conservative: every grid cell touched by a segment's bounding box.
-  void markRing(const Ring& ring) {
-    for (std::size_t k = 0, prev = ring.size() - 1; k < ring.size(); prev = k++) {
-      const Vec2 a = ring[prev], b = ring[k];
-      const int i0 = std::clamp(int((std::min(a.x, b.x) - box_.min.x) / cell_), 0, nx_ - 1);
-      const int i1 = std::clamp(int((std::max(a.x, b.x) - box_.min.x) / cell_), 0, nx_ - 1);
-      const int j0 = std::clamp(int((std::min(a.y, b.y) - box_.min.y) / cell_), 0, ny_ - 1);
-      const int j1 = std::clamp(int((std::max(a.y, b.y) - box_.min.y) / cell_), 0, ny_ - 1);
-      for (int j = j0; j <= j1; ++j) {
-        for (int i = i0; i <= i1; ++i) state_[std::size_t(j) * nx_ + i] = kBoundary;
-      }
-    }
-  }
-  const Polygon& island_;
-  Box2 box_;
-  int nx_ = 1, ny_ = 1;
-  double cell_ = 1;
-  std::vector<unsigned char> state_;
-};
+constexpr int kBlocksPerFrameHeight = 64;
+constexpr double kCandidatesPerSite = 10;  // the pool the selection picks from, per site
+constexpr double kMaxCandidatesPerBlock = 64;
+constexpr double kEdgeWeight = 2.0;         // an outside block counts as a site this much nearer
+constexpr double kCentralFloor = 1.0 / 64;  // Central density never drops below this (of its peak)
+constexpr double kMinInsideShare = 0.5;     // of a block's area, for the block to be inside
 
 // Relative site density: 1 for Even; for Central, halving every `falloff` pixels away from the
 // nearest impact, with a floor so the far side of the object still gets (large) cells.
@@ -194,62 +137,215 @@ std::vector<int> shareByArea(const std::vector<Polygon>& islands, int count) {
   return share;
 }
 
-// Mean density over the island, estimated on a fixed lattice (deterministic, cheap).
-double meanDensity(const InsideGrid& inside, const Density& density) {
-  if (density.distribution == SiteDistribution::Even || density.impacts.empty()) return 1.0;
-  const Box2& b = inside.box();
-  double sum = 0;
-  int n = 0;
-  for (int j = 0; j < 48; ++j) {
-    for (int i = 0; i < 48; ++i) {
-      const Vec2 p{b.min.x + (i + 0.5) / 48 * (b.max.x - b.min.x),
-                   b.min.y + (j + 0.5) / 48 * (b.max.y - b.min.y)};
-      if (!inside.inside(p)) continue;
-      sum += density(p);
-      ++n;
+// The part of `ring` inside `box` (Sutherland-Hodgman: one pass per side of the box), as an
+// area, canonical pixels^2.
+double clippedArea(const Ring& ring, const Box2& box) {
+  std::vector<Vec2> poly(ring.begin(), ring.end()), next;
+  auto clip = [&](auto inside, auto cross) {
+    next.clear();
+    for (std::size_t k = 0; k < poly.size(); ++k) {
+      const Vec2 a = poly[k], b = poly[(k + 1) % poly.size()];
+      const bool ia = inside(a), ib = inside(b);
+      if (ia) next.push_back(a);
+      if (ia != ib) next.push_back(cross(a, b));
     }
+    poly.swap(next);
+  };
+  auto atX = [](double x) {
+    return [x](Vec2 a, Vec2 b) { return Vec2{x, a.y + (x - a.x) * (b.y - a.y) / (b.x - a.x)}; };
+  };
+  auto atY = [](double y) {
+    return [y](Vec2 a, Vec2 b) { return Vec2{a.x + (y - a.y) * (b.x - a.x) / (b.y - a.y), y}; };
+  };
+  clip([&](Vec2 p) { return p.x >= box.min.x; }, atX(box.min.x));
+  clip([&](Vec2 p) { return p.x <= box.max.x; }, atX(box.max.x));
+  clip([&](Vec2 p) { return p.y >= box.min.y; }, atY(box.min.y));
+  clip([&](Vec2 p) { return p.y <= box.max.y; }, atY(box.max.y));
+  double twice = 0;
+  for (std::size_t k = 0; k < poly.size(); ++k) {
+    const Vec2 a = poly[k], b = poly[(k + 1) % poly.size()];
+    twice += a.x * b.y - b.x * a.y;
   }
-  return n > 0 ? sum / n : 1.0;
+  return 0.5 * std::fabs(twice);
 }
 
-std::vector<Vec2> placeInIsland(const Polygon& island, int islandIndex, int layer, int count,
-                                const SiteParams& params, const Density& density) {
-  const InsideGrid inside(island);
-  const Box2& box = inside.box();
-  const double islandArea = std::max(area(island), 1e-9);
-  // Spacing where the density is 1: area per site at the mean density.
-  const double spacing1 = std::sqrt(islandArea * meanDensity(inside, density) / count);
-  SiteGrid grid(box, std::max(0.7 * spacing1, 1e-3));  // the spacing at peak density
-  std::vector<Vec2> sites;
-  for (int s = 0; s < count; ++s) {
-    Rng rng(params.seed, kStreamSites,
-            hashKey(std::uint64_t(layer), std::uint64_t(islandIndex), std::uint64_t(s)));
-    Vec2 best;
-    double bestScore = -1;
-    for (int c = 0;
-         c < kCandidatesPerSite || (bestScore < kMinSpacingFraction && c < 4 * kCandidatesPerSite);
-         ++c) {
-      for (int attempt = 0; attempt < kAttemptsPerCandidate; ++attempt) {
-        const Vec2 p{rng.range(box.min.x, box.max.x), rng.range(box.min.y, box.max.y)};
-        if (!inside.inside(p)) continue;
-        // Central: thin out candidates where the density is low, so sites gather at impacts.
-        const double rho = density(p);
-        if (rng.next01() >= rho) continue;
-        const double score = grid.nearest(p) * std::sqrt(rho) / spacing1;
-        if (score > bestScore) {
-          bestScore = score;
-          best = p;
-        }
-        break;
+// The blocks of one island: which are inside (covered at least kMinInsideShare), over the
+// island's bounds grown by one block. Blocks no outline crosses are classified by their centre
+// (one scanline per row); the others by the exact area of the island in them.
+class Blocks {
+ public:
+  Blocks(const Polygon& island, double frameHeight) : size_(frameHeight / kBlocksPerFrameHeight) {
+    const Box2 b = bounds(island);
+    i0_ = int(std::floor(b.min.x / size_)) - 1;
+    j0_ = int(std::floor(b.min.y / size_)) - 1;
+    nx_ = int(std::floor(b.max.x / size_)) + 2 - i0_;
+    ny_ = int(std::floor(b.max.y / size_)) + 2 - j0_;
+    inside_.assign(std::size_t(nx_) * ny_, 0);
+    std::vector<unsigned char> crossed(inside_.size(), 0);
+    markCrossed(island.outer, crossed);
+    for (const Ring& hole : island.holes) markCrossed(hole, crossed);
+    for (int j = 0; j < ny_; ++j) classifyRow(island, j, crossed);
+  }
+  int columns() const { return nx_; }
+  int rows() const { return ny_; }
+  bool inside(int i, int j) const {
+    return i >= 0 && j >= 0 && i < nx_ && j < ny_ && inside_[std::size_t(j) * nx_ + i] != 0;
+  }
+  // Global block indices (the grid is anchored at the frame's origin).
+  int globalI(int i) const { return i0_ + i; }
+  int globalJ(int j) const { return j0_ + j; }
+  Vec2 corner(int i, int j) const { return {(i0_ + i) * size_, (j0_ + j) * size_}; }
+  Vec2 centre(int i, int j) const { return corner(i, j) + Vec2{0.5 * size_, 0.5 * size_}; }
+  double size() const { return size_; }
+
+ private:
+  void markCrossed(const Ring& ring, std::vector<unsigned char>& crossed) const {
+    for (std::size_t k = 0, prev = ring.size() - 1; k < ring.size(); prev = k++) {
+      const Vec2 a = ring[prev], b = ring[k];
+      const int ia = column(std::min(a.x, b.x)), ib = column(std::max(a.x, b.x));
+      const int ja = row(std::min(a.y, b.y)), jb = row(std::max(a.y, b.y));
+      for (int j = ja; j <= jb; ++j) {
+        for (int i = ia; i <= ib; ++i) crossed[std::size_t(j) * nx_ + i] = 1;
       }
     }
-    if (bestScore < 0) {
-      if (s > 0) break;  // a sliver the candidates cannot hit: fewer sites, never a hang
-      best = interiorPoint(island);
-    }
-    sites.push_back(best);
-    grid.add(best);
   }
+  int column(double x) const { return std::clamp(int(std::floor(x / size_)) - i0_, 0, nx_ - 1); }
+  int row(double y) const { return std::clamp(int(std::floor(y / size_)) - j0_, 0, ny_ - 1); }
+
+  void classifyRow(const Polygon& island, int j, const std::vector<unsigned char>& crossed) {
+    const double y = centre(0, j).y;
+    std::vector<double> xs;
+    auto collect = [&](const Ring& ring) {
+      for (std::size_t k = 0, prev = ring.size() - 1; k < ring.size(); prev = k++) {
+        const Vec2 a = ring[prev], b = ring[k];
+        if ((a.y > y) != (b.y > y)) xs.push_back(a.x + (y - a.y) * (b.x - a.x) / (b.y - a.y));
+      }
+    };
+    collect(island.outer);
+    for (const Ring& hole : island.holes) collect(hole);
+    std::sort(xs.begin(), xs.end());
+    for (int i = 0; i < nx_; ++i) {
+      const std::size_t k = std::size_t(j) * nx_ + i;
+      if (crossed[k] != 0) {
+        inside_[k] = coveredShare(island, i, j) >= kMinInsideShare;
+      } else {
+        const double x = centre(i, j).x;
+        inside_[k] = (std::upper_bound(xs.begin(), xs.end(), x) - xs.begin()) % 2 == 1;
+      }
+    }
+  }
+  double coveredShare(const Polygon& island, int i, int j) const {
+    Box2 box;
+    box.extend(corner(i, j));
+    box.extend(corner(i + 1, j + 1));
+    double a = clippedArea(island.outer, box);
+    for (const Ring& hole : island.holes) a -= clippedArea(hole, box);
+    return a / (size_ * size_);
+  }
+
+  double size_;
+  int i0_ = 0, j0_ = 0, nx_ = 1, ny_ = 1;
+  std::vector<unsigned char> inside_;
+};
+
+struct Candidate {
+  Vec2 position;
+  double weight = 1;  // sqrt of the density there
+  double edge = 0;    // kEdgeWeight x distance to the nearest outside block
+};
+
+// The candidates of one island, block by block (rows, then columns, then index).
+std::vector<Candidate> candidates(const Blocks& blocks, int layer, int count,
+                                  const SiteParams& params, const Density& density) {
+  double total = 0;
+  for (int j = 0; j < blocks.rows(); ++j) {
+    for (int i = 0; i < blocks.columns(); ++i) {
+      if (blocks.inside(i, j)) total += density(blocks.centre(i, j));
+    }
+  }
+  std::vector<Candidate> out;
+  if (!(total > 0)) return out;
+  const double perDensity = kCandidatesPerSite * count / total;
+  for (int j = 0; j < blocks.rows(); ++j) {
+    for (int i = 0; i < blocks.columns(); ++i) {
+      if (!blocks.inside(i, j)) continue;
+      const double wanted =
+          std::min(kMaxCandidatesPerBlock, perDensity * density(blocks.centre(i, j)));
+      const std::uint64_t block =
+          hashKey(std::uint64_t(layer), std::uint64_t(std::int64_t(blocks.globalI(i))),
+                  std::uint64_t(std::int64_t(blocks.globalJ(j))));
+      for (int k = 0; k < int(std::ceil(wanted)); ++k) {
+        Rng rng(params.seed, kStreamSites, hashKey(block, 0x63616e64, std::uint64_t(k)));
+        const double presence = rng.next01();
+        const double u = rng.next01(), v = rng.next01();
+        if (k + presence >= wanted) continue;  // the last one by the fraction wanted
+        Candidate c;
+        c.position = blocks.corner(i, j) + Vec2{u * blocks.size(), v * blocks.size()};
+        c.weight = std::sqrt(density(c.position));
+        out.push_back(c);
+      }
+    }
+  }
+  return out;
+}
+
+// Every candidate's distance to the blocks outside the island that touch an inside one.
+void measureEdges(const Blocks& blocks, std::vector<Candidate>& pool) {
+  Box2 box;
+  box.extend(blocks.corner(0, 0));
+  box.extend(blocks.corner(blocks.columns(), blocks.rows()));
+  SiteGrid outside(box, 2 * blocks.size());
+  for (int j = 0; j < blocks.rows(); ++j) {
+    for (int i = 0; i < blocks.columns(); ++i) {
+      if (blocks.inside(i, j)) continue;
+      bool touches = false;
+      for (int dj = -1; dj <= 1; ++dj) {
+        for (int di = -1; di <= 1; ++di) touches = touches || blocks.inside(i + di, j + dj);
+      }
+      if (touches) outside.add(blocks.centre(i, j));
+    }
+  }
+  for (Candidate& c : pool) c.edge = kEdgeWeight * outside.nearest(c.position);
+}
+
+// Farthest-point selection of up to `count` candidates, lazily: a candidate's score only falls
+// as sites are added, so a popped candidate whose fresh score still beats the best stale one
+// is the true best (ties by index).
+std::vector<Vec2> selectFarthest(const std::vector<Candidate>& pool, int count, const Box2& box,
+                                 double spacing) {
+  using Entry = std::pair<double, int>;  // (score, -index): the greatest is the best
+  std::priority_queue<Entry> queue;
+  for (std::size_t k = 0; k < pool.size(); ++k) {
+    queue.push({pool[k].edge * pool[k].weight, -int(k)});
+  }
+  SiteGrid placed(box, std::max(spacing, 1e-3));
+  std::vector<Vec2> sites;
+  while (int(sites.size()) < count && !queue.empty()) {
+    const Entry top = queue.top();
+    queue.pop();
+    const Candidate& c = pool[std::size_t(-top.second)];
+    const Entry fresh{std::min(c.edge, placed.nearest(c.position)) * c.weight, top.second};
+    if (!queue.empty() && fresh < queue.top()) {
+      queue.push(fresh);
+      continue;
+    }
+    sites.push_back(c.position);
+    placed.add(c.position);
+  }
+  return sites;
+}
+
+std::vector<Vec2> placeInIsland(const Polygon& island, int layer, int count, double frameHeight,
+                                const SiteParams& params, const Density& density) {
+  const Blocks blocks(island, frameHeight);
+  std::vector<Candidate> pool = candidates(blocks, layer, count, params, density);
+  measureEdges(blocks, pool);
+  Box2 box;
+  box.extend(blocks.corner(0, 0));
+  box.extend(blocks.corner(blocks.columns(), blocks.rows()));
+  const double spacing = std::sqrt(std::max(area(island), 1e-9) / count);
+  std::vector<Vec2> sites = selectFarthest(pool, count, box, 0.7 * spacing);
+  if (sites.empty()) sites.push_back(interiorPoint(island));  // smaller than a block
   return sites;
 }
 
@@ -275,14 +371,14 @@ Status validate(const SiteParams& p) {
   return Status::success();
 }
 
-std::vector<Vec2> placeSites(const std::vector<Polygon>& islands, int layer,
+std::vector<Vec2> placeSites(const std::vector<Polygon>& islands, double frameHeight, int layer,
                              const SiteParams& params, const std::vector<Vec2>& impacts) {
   const Density density{params.distribution, params.falloff, impacts};
   const std::vector<int> share =
       shareByArea(islands, std::clamp(params.count, 1, kMaxSitesPerLayer));
   std::vector<Vec2> sites;
   for (std::size_t k = 0; k < islands.size(); ++k) {
-    const auto island = placeInIsland(islands[k], int(k), layer, share[k], params, density);
+    const auto island = placeInIsland(islands[k], layer, share[k], frameHeight, params, density);
     sites.insert(sites.end(), island.begin(), island.end());
   }
   return sites;

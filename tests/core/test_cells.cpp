@@ -24,7 +24,7 @@ Built build(const test::Shape& shape, int w, int h, int count, std::uint64_t see
   SiteParams p;
   p.count = count;
   p.seed = seed;
-  const auto sites = placeSites(b.islands, 0, p, {});
+  const auto sites = placeSites(b.islands, h, 0, p, {});
   EXPECT_TRUE(buildCells(b.islands, sites, 0, 0, b.cells).ok());
   return b;
 }

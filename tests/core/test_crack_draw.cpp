@@ -26,7 +26,7 @@ Cracked disc() {
                             defaultContourParams());
   SiteParams sp;
   sp.count = 30;
-  EXPECT_TRUE(buildCells(c.islands, placeSites(c.islands, 0, sp, {}), 0, 0, c.cells).ok());
+  EXPECT_TRUE(buildCells(c.islands, placeSites(c.islands, 200, 0, sp, {}), 0, 0, c.cells).ok());
   ImpactPoint i;
   i.enabled = true;
   i.position = {105, 95};

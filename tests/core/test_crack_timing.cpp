@@ -109,7 +109,7 @@ Built build(const test::Shape& shape, int w, int h, int count) {
   b.islands = traceContours(test::matteOf(shape, w, h), 1.0, defaultContourParams());
   SiteParams p;
   p.count = count;
-  EXPECT_TRUE(buildCells(b.islands, placeSites(b.islands, 0, p, {}), 0, 0, b.cells).ok());
+  EXPECT_TRUE(buildCells(b.islands, placeSites(b.islands, h, 0, p, {}), 0, 0, b.cells).ok());
   return b;
 }
 

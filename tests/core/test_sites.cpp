@@ -14,6 +14,11 @@ std::vector<Polygon> islandsOf(const test::Shape& shape, int w, int h) {
   return traceContours(test::matteOf(shape, w, h), 1.0, defaultContourParams());
 }
 
+// Sites lie inside the island or at most a block (1/64 of the frame height) outside it.
+bool withinABlock(const Polygon& island, Vec2 p, double frameHeight) {
+  return contains(island, p) || distanceToBoundary(island, p) < frameHeight / 64;
+}
+
 double nearestNeighbour(const std::vector<Vec2>& sites, std::size_t k) {
   double best = std::numeric_limits<double>::infinity();
   for (std::size_t j = 0; j < sites.size(); ++j) {
@@ -26,12 +31,12 @@ TEST(Sites, EvenGivesTheCountInsideWithBlueNoiseSpacing) {
   const auto islands = islandsOf(test::disc({150, 150}, 120), 300, 300);
   SiteParams p;
   p.count = 300;
-  const auto sites = placeSites(islands, 0, p, {});
+  const auto sites = placeSites(islands, 300, 0, p, {});
   ASSERT_EQ(sites.size(), 300u);
   const double spacing = std::sqrt(area(islands[0]) / 300);
   double minNn = 1e9, meanNn = 0;
   for (std::size_t k = 0; k < sites.size(); ++k) {
-    EXPECT_TRUE(contains(islands[0], sites[k]));
+    EXPECT_TRUE(withinABlock(islands[0], sites[k], 300));
     const double nn = nearestNeighbour(sites, k);
     minNn = std::min(minNn, nn);
     meanNn += nn / sites.size();
@@ -45,11 +50,21 @@ TEST(Sites, KeyedBySeedAndLayerAndReproducible) {
   const auto islands = islandsOf(test::disc({100, 100}, 80), 200, 200);
   SiteParams p;
   p.count = 50;
-  const auto a = placeSites(islands, 0, p, {});
-  EXPECT_EQ(placeSites(islands, 0, p, {}), a);
-  EXPECT_NE(placeSites(islands, 1, p, {}), a);
+  const auto a = placeSites(islands, 200, 0, p, {});
+  EXPECT_EQ(placeSites(islands, 200, 0, p, {}), a);
+  EXPECT_NE(placeSites(islands, 200, 1, p, {}), a);
   p.seed = 2;
-  EXPECT_NE(placeSites(islands, 0, p, {}), a);
+  const auto b = placeSites(islands, 200, 0, p, {});
+  // Another seed is another pattern, not the same one jittered: most sites move by more than a
+  // tenth of the spacing.
+  const double spacing = std::sqrt(area(islands[0]) / 50);
+  int moved = 0;
+  for (Vec2 s : b) {
+    double nearest = 1e9;
+    for (Vec2 t : a) nearest = std::min(nearest, distance(s, t));
+    moved += nearest > 0.1 * spacing;
+  }
+  EXPECT_GT(moved, 25);
 }
 
 TEST(Sites, CentralGathersSitesAtTheImpact) {
@@ -59,7 +74,7 @@ TEST(Sites, CentralGathersSitesAtTheImpact) {
   p.distribution = SiteDistribution::Central;
   p.falloff = 40;
   const Vec2 impact{100, 180};
-  const auto sites = placeSites(islands, 0, p, {impact});
+  const auto sites = placeSites(islands, 300, 0, p, {impact});
   ASSERT_EQ(sites.size(), 200u);
   auto nearImpact = [&](const std::vector<Vec2>& v) {
     int n = 0;
@@ -69,7 +84,7 @@ TEST(Sites, CentralGathersSitesAtTheImpact) {
   // A disc of radius 50 is 13% of the object: an even spread puts ~26 of 200 sites there; the
   // density 2^(-d/40) puts ~21% of its mass there, and best-candidate spacing concentrates more.
   p.distribution = SiteDistribution::Even;
-  const int even = nearImpact(placeSites(islands, 0, p, {impact}));
+  const int even = nearImpact(placeSites(islands, 300, 0, p, {impact}));
   EXPECT_NEAR(even, 26, 6);
   EXPECT_GT(nearImpact(sites), 2 * even);
   // Still a minimum spacing: no two sites on top of each other.
@@ -82,7 +97,7 @@ TEST(Sites, IslandsShareTheCountByAreaWithAtLeastOneEach) {
   ASSERT_EQ(islands.size(), 2u);
   SiteParams p;
   p.count = 40;
-  const auto sites = placeSites(islands, 0, p, {});
+  const auto sites = placeSites(islands, 120, 0, p, {});
   int inBig = 0, inSmall = 0;
   for (Vec2 s : sites) {
     inBig +=
@@ -93,7 +108,7 @@ TEST(Sites, IslandsShareTheCountByAreaWithAtLeastOneEach) {
   EXPECT_EQ(inSmall, 2);  // 100/2600 of the area: 1.5 sites, rounded by largest remainder
   EXPECT_EQ(inBig + inSmall, 40);
   p.count = 1;
-  EXPECT_EQ(placeSites(islands, 0, p, {}).size(), 2u);  // each island has a cell
+  EXPECT_EQ(placeSites(islands, 120, 0, p, {}).size(), 2u);  // each island has a cell
 }
 
 TEST(Sites, ThinSliverStillGetsItsSitesOrAtLeastOne) {
@@ -101,9 +116,70 @@ TEST(Sites, ThinSliverStillGetsItsSitesOrAtLeastOne) {
   sliver.outer = {{0, 0}, {400, 300}, {399, 301}};  // a needle across a big bounding box
   SiteParams p;
   p.count = 20;
-  const auto sites = placeSites({sliver}, 0, p, {});
+  const auto sites = placeSites({sliver}, 300, 0, p, {});
   ASSERT_GE(sites.size(), 1u);
   for (Vec2 s : sites) EXPECT_TRUE(contains(sliver, s));
+}
+
+// Sites of `shape` drawn on a frame `lines` tall (the shape given on a 300-line frame), in
+// 300-line canonical pixels; `renderScale`: traced from a proxy matte of that scale.
+std::vector<Vec2> sitesAt(const test::Shape& shape300, int lines, double renderScale,
+                          const SiteParams& p, std::vector<Vec2> impacts300 = {}) {
+  const double k = lines / 300.0;
+  const test::Shape shape = [=](Vec2 q) { return shape300(q * (1 / k)); };
+  const int w = int(std::lround(400 * k * renderScale)), h = int(std::lround(lines * renderScale));
+  const auto islands =
+      traceContours(test::matteOf(shape, w, h, renderScale), renderScale, defaultContourParams());
+  for (Vec2& i : impacts300) i = i * k;
+  SiteParams scaled = p;
+  scaled.falloff *= k;  // a length
+  std::vector<Vec2> sites = placeSites(islands, lines, 0, scaled, impacts300);
+  for (Vec2& s : sites) s = s * (1 / k);
+  return sites;
+}
+
+// How many of `a` have no site of `b` within `tolerance`.
+int unmatched(const std::vector<Vec2>& a, const std::vector<Vec2>& b, double tolerance) {
+  int n = 0;
+  for (Vec2 s : a) {
+    double nearest = 1e9;
+    for (Vec2 t : b) nearest = std::min(nearest, distance(s, t));
+    n += nearest > tolerance;
+  }
+  return n;
+}
+
+const test::Shape kVase =
+    test::unite(test::ellipse({200, 130}, 90, 100),
+                test::subtract(test::disc({200, 240}, 45), test::disc({200, 262}, 20)));
+
+TEST(Sites, TheSameArtAtAnotherResolutionGetsTheSameSites) {
+  SiteParams p;
+  p.count = 60;
+  const auto at300 = sitesAt(kVase, 300, 1.0, p);
+  ASSERT_EQ(at300.size(), 60u);
+  for (int lines : {600, 1080}) {
+    const auto other = sitesAt(kVase, lines, 1.0, p);
+    EXPECT_EQ(other.size(), at300.size()) << lines;
+    EXPECT_EQ(unmatched(other, at300, 1e-6), 0) << lines << " lines";
+  }
+  // At 150 lines a block is 2.3 pixels: its covered share is only as good as the matte's
+  // antialiasing, a few blocks flip, and the sites near them move (found: 5 of 60).
+  EXPECT_LE(unmatched(sitesAt(kVase, 150, 1.0, p), at300, 1e-6), 8);
+  p.distribution = SiteDistribution::Central;
+  p.falloff = 40;
+  const auto central = sitesAt(kVase, 300, 1.0, p, {{180, 150}});
+  // Central: one flip of 60 found (the density's rounding between the two frames).
+  EXPECT_LE(unmatched(sitesAt(kVase, 600, 1.0, p, {{180, 150}}), central, 1e-6), 2);
+}
+
+TEST(Sites, AProxyRenderGetsTheFullRendersSites) {
+  SiteParams p;
+  p.count = 60;
+  const auto full = sitesAt(kVase, 600, 1.0, p);
+  for (double scale : {0.5, 0.25}) {
+    EXPECT_EQ(unmatched(sitesAt(kVase, 600, scale, p), full, 1e-6), 0) << "scale " << scale;
+  }
 }
 
 TEST(Sites, ValidateRefusesZeroAndAbsurdCounts) {

@@ -23,14 +23,16 @@ SiteParams defaultSiteParams();
 Status validate(const SiteParams& params);
 constexpr int kMaxSitesPerLayer = 5000;
 
-// Seeds inside `islands`, deterministic in (seed, layer, island, index): the count shared out
-// among islands by area (largest remainders, at least one each, so more islands than the count
-// give one site each). Best-candidate blue noise; Central gathers them around `impacts` (the
-// enabled impact positions, canonical pixels) with density halving every `falloff` pixels, never
-// below 1/64 of the peak. Bounded work: a sliver the candidates cannot hit gets fewer sites (at
-// least one). Candidates come from the island's bounds rounded out to 8 canonical pixels, so the
-// same object traced at another render scale gets the same sites.
-std::vector<Vec2> placeSites(const std::vector<Polygon>& islands, int layer,
+// Seeds inside `islands`, deterministic in (seed, layer, position in frame-height units): the
+// count shared out among islands by area (largest remainders, at least one each, so more islands
+// than the count give one site each). Blue noise by farthest-point selection among hashed
+// candidates in the blocks (1/64 of the frame height) the island covers at least half of;
+// Central gathers them around `impacts` (the enabled impact positions, canonical pixels) with
+// density halving every `falloff` pixels, never below 1/64 of the peak. `frameHeight` (canonical
+// pixels) is the unit: the same art at another resolution or render scale gets the same sites,
+// scaled, but where a block's cover is within rounding of one half. Bounded work; an island
+// smaller than a block gets one site, and sites may lie within a block of the outline.
+std::vector<Vec2> placeSites(const std::vector<Polygon>& islands, double frameHeight, int layer,
                              const SiteParams& params, const std::vector<Vec2>& impacts);
 
 // One 2D fragment: a Voronoi cell clipped to its island. A cell cut in pieces by a concave
