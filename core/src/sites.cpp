@@ -346,6 +346,10 @@ std::vector<Vec2> placeInIsland(const Polygon& island, int layer, int count, dou
   const double spacing = std::sqrt(std::max(area(island), 1e-9) / count);
   std::vector<Vec2> sites = selectFarthest(pool, count, box, 0.7 * spacing);
   if (sites.empty()) sites.push_back(interiorPoint(island));  // smaller than a block
+  // Numbered by place (bottom to top, then left to right), not by the order of the picks: two
+  // picks of near-equal score may come in either order at another scale, the same two sites.
+  std::sort(sites.begin(), sites.end(),
+            [](Vec2 a, Vec2 b) { return a.y != b.y ? a.y < b.y : a.x < b.x; });
   return sites;
 }
 

@@ -28,7 +28,7 @@ gtest_discover_tests(test_art PROPERTIES LABELS art DISCOVERY_TIMEOUT 60)
 add_test(NAME art.cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh ${CRACKFX_BIN_DIR}
                               ${CMAKE_CURRENT_BINARY_DIR}/cli)
 add_test(NAME art.measure_script COMMAND ${CMAKE_COMMAND} -E env PLATES=ball "HEIGHTS=40 80"
-                                         SWEEP=8 REST=12 COMPARE=4,12
+                                         SWEEP=36 REST=48 COMPARE=4,12
          bash ${CMAKE_CURRENT_SOURCE_DIR}/measure.sh ${CMAKE_BINARY_DIR}
               ${CMAKE_CURRENT_BINARY_DIR}/measure)
 set_tests_properties(art.measure_script PROPERTIES

@@ -123,6 +123,39 @@ TEST(Effect, HalfRenderScaleLooksLikeTheFullFrameDownsampled) {
   EXPECT_LT(diff, 0.35 * inkFull);  // disjoint ink would be 2x
 }
 
+// A proxy render (render scale 0.5, 0.25: the host's inputs downsized) is the full render's
+// animation: the same sites, hence cells and crack graph, and at the defaults (Auto speed) the
+// same crack timing; the crack graph's lengths in proportion.
+TEST(Effect, ProxyScalesHaveTheFullRendersSitesAndTiming) {
+  // The bowl drawn 4x (800 x 640): its quarter-scale proxy still has 160 lines, a block of the
+  // sites' grid (1/64 of the height) 2.5 pixels.
+  EffectParams p = defaultEffectParams(800, 640);
+  p.impacts[0].position = {380, 200};
+  auto sceneAt = [&](double scale, const Plate& plate) {
+    EffectInputs in = plate.inputs();
+    in.renderScale = scale;
+    std::shared_ptr<const scene::Scene> sc;
+    EXPECT_TRUE(scene::acquireScene(in, p, 1, sc).ok());
+    scene::Cracks cracks;
+    EXPECT_TRUE(scene::computeCracks(*sc, p, cracks, nullptr).ok());
+    return std::make_pair(sc, cracks);
+  };
+  const Plate full = bowl(4.0);
+  const auto [fullScene, fullCracks] = sceneAt(1.0, full);
+  for (double scale : {0.5, 0.25}) {
+    const Plate proxy = bowl(4.0 * scale);
+    const auto [sc, cracks] = sceneAt(scale, proxy);
+    for (int l = 0; l < kLayerCount; ++l) {
+      const auto& a = fullScene->layer[l].cells.sites;
+      const auto& b = sc->layer[l].cells.sites;
+      ASSERT_EQ(a.size(), b.size()) << scale;
+      for (std::size_t k = 0; k < a.size(); ++k) EXPECT_LT(distance(a[k], b[k]), 1e-9) << scale;
+    }
+    // The outline traced from fewer pixels moves the graph's ends by a fraction of a pixel.
+    EXPECT_NEAR(cracks.release, fullCracks.release, 0.01) << scale;
+  }
+}
+
 std::string errorOf(const Plate& plate, const EffectParams& p, Diagnostics* d = nullptr) {
   Image out;
   const Status s = render(plate, p, 0.5, out, {}, 1, d);
