@@ -86,11 +86,9 @@ class SiteGrid {
   std::vector<std::vector<Vec2>> buckets_;
 };
 
-// A point surely inside the island: the middle of the widest inside span of the horizontal line
-// through the middle of its bounds (used when random candidates keep missing a sliver).
-Vec2 interiorPoint(const Polygon& island) {
-  const Box2 box = bounds(island);
-  const double y = 0.5 * (box.min.y + box.max.y);
+// Where the horizontal line at height y crosses the island's rings, left to right: inside
+// between crossings 0 and 1, 2 and 3...
+std::vector<double> rowCrossings(const Polygon& island, double y) {
   std::vector<double> xs;
   auto collect = [&](const Ring& ring) {
     for (std::size_t k = 0, prev = ring.size() - 1; k < ring.size(); prev = k++) {
@@ -101,6 +99,15 @@ Vec2 interiorPoint(const Polygon& island) {
   collect(island.outer);
   for (const Ring& hole : island.holes) collect(hole);
   std::sort(xs.begin(), xs.end());
+  return xs;
+}
+
+// A point surely inside the island: the middle of the widest inside span of the horizontal line
+// through the middle of its bounds (used when random candidates keep missing a sliver).
+Vec2 interiorPoint(const Polygon& island) {
+  const Box2 box = bounds(island);
+  const double y = 0.5 * (box.min.y + box.max.y);
+  const std::vector<double> xs = rowCrossings(island, y);
   Vec2 best = centroid(island);
   double widest = -1;
   for (std::size_t k = 0; k + 1 < xs.size(); k += 2) {
@@ -213,17 +220,7 @@ class Blocks {
   int row(double y) const { return std::clamp(int(std::floor(y / size_)) - j0_, 0, ny_ - 1); }
 
   void classifyRow(const Polygon& island, int j, const std::vector<unsigned char>& crossed) {
-    const double y = centre(0, j).y;
-    std::vector<double> xs;
-    auto collect = [&](const Ring& ring) {
-      for (std::size_t k = 0, prev = ring.size() - 1; k < ring.size(); prev = k++) {
-        const Vec2 a = ring[prev], b = ring[k];
-        if ((a.y > y) != (b.y > y)) xs.push_back(a.x + (y - a.y) * (b.x - a.x) / (b.y - a.y));
-      }
-    };
-    collect(island.outer);
-    for (const Ring& hole : island.holes) collect(hole);
-    std::sort(xs.begin(), xs.end());
+    const std::vector<double> xs = rowCrossings(island, centre(0, j).y);
     for (int i = 0; i < nx_; ++i) {
       const std::size_t k = std::size_t(j) * nx_ + i;
       if (crossed[k] != 0) {
