@@ -283,7 +283,7 @@ EffectParams defaultEffectParams(int frameWidth, int frameHeight) {
   p.sim = defaultSimParams();
   p.render = defaultRenderParams();
   p.render.light.shadowDarkness = 0.5;  // faded in from the first release
-  p.render.ink.width *= k;
+  p.render.outline.width *= k;
   return p;
 }
 
