@@ -292,6 +292,7 @@ Status checkOutput(OutputLayer output) {
 }  // namespace
 
 Status validate(const EffectParams& p) {
+  if (Status s = validate(p.outline); !s) return s;
   if (Status s = validate(p.contours); !s) return s;
   for (int l = 0; l < kLayerCount; ++l) {
     if (Status s = forLayer(validate(p.sites[l]), l); !s) return s;

@@ -9,6 +9,7 @@
 
 #include "crackfx/parallel.h"
 #include "crackfx/profile.h"
+#include "outline_band.h"
 #include "push_pull.h"
 #include "row_fill.h"
 
@@ -162,10 +163,13 @@ Image backTexture(const Layers& l, const Image& plate, const Image* given, const
   return out;
 }
 
-// Weight of the plate as evidence of the background: (1 - coverage)^2, the coverage being
-// everything painted by the object (and its shadow, with `withShadow`) grown by one pixel (the
-// antialiased rim of a matte usually under-covers the drawn outline, whose dark pixels must not
-// leak into the fill).
+constexpr float kNoCoverage = 1.0f / 512.0f;  // less of the object than this: none, invisible
+
+// Weight of the plate as evidence of the background, 0 or 1: 0 on everything painted by the
+// object (its mattes with the outline band, and its shadow with `withShadow`) grown by one
+// pixel, 1 elsewhere. Hard, since a pixel partly covered by the object is best replaced whole
+// by the fill: a share of its colour kept would keep a share of the object (the clean
+// background has none), and the rows' sides are then clean background only.
 Image backgroundWeight(const Layers& l, bool withShadow, int threads) {
   const bool shadow = withShadow && !l.shadowMatte.empty();
   auto coverage = [&](int x, int y) {
@@ -176,8 +180,7 @@ Image backgroundWeight(const Layers& l, bool withShadow, int threads) {
     return v;
   };
   Image known(l.width, l.height, 1);
-  // The 3x3 maximum as a column maximum then a row maximum: the same value (the mattes are
-  // finite, and a sign of zero does not change (1 - v)^2).
+  // The 3x3 maximum as a column maximum then a row maximum.
   detail::forRows(l.height, threads, [&](int y) {
     std::vector<float> column(std::size_t(l.width), 0.0f);
     for (int sy = std::max(0, y - 1); sy <= std::min(l.height - 1, y + 1); ++sy) {
@@ -188,7 +191,7 @@ Image backgroundWeight(const Layers& l, bool withShadow, int threads) {
       for (int sx = std::max(0, x - 1); sx <= std::min(l.width - 1, x + 1); ++sx) {
         v = std::max(v, column[sx]);
       }
-      known.at(x, y)[0] = (1.0f - v) * (1.0f - v);
+      known.at(x, y)[0] = v > kNoCoverage ? 0.0f : 1.0f;
     }
   });
   return known;
@@ -231,7 +234,24 @@ Status checkInputs(const LayerInputs& in) {
   return Status::success();
 }
 
+// The plate's drawn outline added to the mattes (kept in `outline` for the Mattes view).
+void addOutline(const Image& plate, const OutlineParams& params, int threads, Layers& l) {
+  if (params.mode == OutlineMode::Off) return;
+  const profile::Scope timer("outline band");
+  detail::OutlineBand band = detail::findOutlineBand(
+      plate, l.matte[kFrontLayer], l.matte[kBackLayer], l.shadowMatte, params, threads);
+  detail::addOutlineBand(band, l.matte[kFrontLayer], l.matte[kBackLayer], threads);
+  l.outline = std::move(band.coverage);
+}
+
 }  // namespace
+
+Status validate(const OutlineParams& p) {
+  if (!(p.width >= 0.0 && p.width <= 200.0)) {
+    return Status::error("Outline Width must be between 0 and 200 pixels (at 1080 lines)");
+  }
+  return Status::success();
+}
 
 const char* layerName(int layer) {
   return layer == kBackLayer ? "back half" : "front half";
@@ -259,6 +279,7 @@ Status buildLayers(const LayerInputs& in, Layers& out) {
     }
   }
   if (in.shadowMatte != nullptr) l.shadowMatte = coverageOf(*in.shadowMatte, threads);
+  addOutline(*in.plate, in.outline, threads, l);
   if (l.hasBack()) {
     l.backVisible = Image(l.width, l.height, 1);
     detail::forRows(l.height, threads, [&](int y) {
@@ -283,6 +304,7 @@ Layers borrowMattes(const Layers& from) {
   l.scale = from.scale;
   for (int layer = 0; layer < kLayerCount; ++layer) l.matte[layer] = borrow(from.matte[layer]);
   l.backVisible = borrow(from.backVisible);
+  l.outline = borrow(from.outline);
   l.shadowMatte = borrow(from.shadowMatte);
   return l;
 }

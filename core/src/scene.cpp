@@ -39,9 +39,15 @@ std::uint64_t imageHash(const EffectInputs& in, InputHashes::Index index, const 
   return in.hashes != nullptr ? in.hashes->image[index] : hashInput(image, threads);
 }
 
-// What the mattes layer set depends on: the matte clips, the plate's size, the scale.
-std::uint64_t mattesKeyOf(const EffectInputs& in, int threads) {
+// What the mattes layer set depends on: the matte clips, the plate's size, the scale, and the
+// outline band's parameters and the plate when it is on.
+std::uint64_t mattesKeyOf(const EffectInputs& in, const OutlineParams& outline, int threads) {
   KeyBuilder k;
+  // The outline band is found in the plate: with it, the mattes depend on the Source too.
+  if (outline.mode != OutlineMode::Off) {
+    k.add(int(outline.mode)).add(outline.width);
+    k.add(imageHash(in, InputHashes::kSource, in.source, threads));
+  }
   k.add(imageHash(in, InputHashes::kFrontMatte, in.frontMatte, threads));
   k.add(imageHash(in, InputHashes::kBackMatte, in.backMatte, threads));
   k.add(imageHash(in, InputHashes::kShadowMatte, in.shadowMatte, threads)).add(in.renderScale);
@@ -180,8 +186,10 @@ BuildCache<Scene>& sceneCache() {
   return cache;
 }
 
-LayerInputs layerInputs(const EffectInputs& in, int threads, bool textures) {
+LayerInputs layerInputs(const EffectInputs& in, int threads, bool textures,
+                        const OutlineParams& outline = {}) {
   LayerInputs l;
+  l.outline = outline;
   l.plate = in.source;
   l.frontMatte = in.frontMatte;
   l.backMatte = in.backMatte;
@@ -337,7 +345,7 @@ Status acquireScene(const EffectInputs& inputs, const EffectParams& params, int 
   std::uint64_t mattesKey = 0;
   {
     const profile::Scope timer("hash mattes");
-    mattesKey = mattesKeyOf(inputs, threads);
+    mattesKey = mattesKeyOf(inputs, params.outline, threads);
   }
   std::shared_ptr<const Layers> layers;
   Status s = matteCache().get(
@@ -345,7 +353,7 @@ Status acquireScene(const EffectInputs& inputs, const EffectParams& params, int 
       [&](std::shared_ptr<Layers>& out) {
         const profile::Scope timer("mattes (layers)");
         auto l = std::make_shared<Layers>();
-        Status st = buildLayers(layerInputs(inputs, threads, false), *l);
+        Status st = buildLayers(layerInputs(inputs, threads, false, params.outline), *l);
         out = std::move(l);
         return st;
       },

@@ -310,7 +310,7 @@ void renderMattes(const ViewInputs& in, const PixelRect& window, int threads,
   addOutline(sc.layer[kFrontLayer].islands, s, {1, 1, 1}, lineWidth(1.5, s), 1.0f, lines);
   addImpactMarks(*in.params, s, lines);
   const float red[3] = {0.95f, 0.12f, 0.08f}, green[3] = {0.15f, 0.8f, 0.2f},
-              blue[3] = {0.15f, 0.35f, 1.0f};
+              blue[3] = {0.15f, 0.35f, 1.0f}, yellow[3] = {1.0f, 0.85f, 0.05f};
   detail::forTiles(window, threads, [&](const PixelRect& r) {
     TileBuffer tile(r);
     dimmedPlate(*in.plate, 0.25f, 0.6f, tile);
@@ -326,6 +326,8 @@ void renderMattes(const ViewInputs& in, const PixelRect& window, int threads,
         detail::over(d, green, 0.55f * matteAt(layers.backVisible, x, y));
         detail::over(d, red, 0.5f * fh);
         if (stripe) detail::over(d, green, 0.6f * bh * fh);
+        // The ink outline band added to the mattes, over them in its own colour.
+        detail::over(d, yellow, 0.85f * matteAt(layers.outline, x, y));
       }
     }
     detail::paintStrokes(lines, tile);

@@ -180,6 +180,19 @@ std::vector<ParamDef> buildTable() {
            "ignored (specks, dust).",
            kGroupContours, {0, 1e8, 0, 1000}, CRACKFX_FIELD(p.contours.minArea)),
 
+      choice("inkOutline", "Ink Outline",
+             "The ink line drawn around the object belongs to it: the pieces carry it and the "
+             "hole they leave includes it. Auto: the ink just outside the mattes (darker than "
+             "both the background beyond and the object inside), up to Ink Outline Width. "
+             "Fixed Width: every pixel within that width of the mattes. Off: the mattes as "
+             "given. View Mattes shows it.",
+             kGroupContours, Choices{"Auto", "Off", "Fixed Width"}, CRACKFX_FIELD(p.outline.mode)),
+      real("inkOutlineWidth", "Ink Outline Width",
+           "Auto: how far beyond the mattes the ink may reach; Fixed Width: the width taken. In "
+           "pixels at 1080 lines (on a 540-line plate, 10 is 5 pixels), so any resolution "
+           "gives the same band.",
+           kGroupContours, {0, 200, 0, 30}, CRACKFX_FIELD(p.outline.width)),
+
       // Pieces of the front half (FH) and the back half (BH).
       integer("frontCellCount", "Front Cell Count", kHintSiteCount, kGroupFrontSites,
               {1, double(kMaxSitesPerLayer), 2, 300}, CRACKFX_FIELD(p.sites[kFrontLayer].count)),
@@ -436,8 +449,8 @@ std::vector<ParamDef> buildTable() {
       // Output.
       choice("view", "View",
              "Final: the effect. Cells: the pieces as flat colours. Crack Graph: when each "
-             "crack line cracks, as colours. Mattes: the layers and their outlines. Ground: the "
-             "ground grid and camera handles.",
+             "crack line cracks, as colours. Mattes: the layers, their outlines and the ink "
+             "outline band (yellow). Ground: the ground grid and camera handles.",
              kGroupOutput, Choices{"Final", "Cells", "Crack Graph", "Mattes", "Ground"},
              CRACKFX_FIELD(p.view)),
       choice(

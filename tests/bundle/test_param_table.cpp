@@ -298,6 +298,7 @@ TEST(ParamTable, CoreParameterStructsHaveNoUnmappedField) {
     std::size_t size, mapped;
   };
   const Known structs[] = {
+      {"OutlineParams", sizeof(OutlineParams), 16},
       {"ContourParams", sizeof(ContourParams), 24},
       {"SiteParams", sizeof(SiteParams), 24},
       {"ImpactPoint", sizeof(ImpactPoint), 32},
@@ -312,7 +313,7 @@ TEST(ParamTable, CoreParameterStructsHaveNoUnmappedField) {
       {"RenderSettings", sizeof(RenderSettings), 96},
       {"ShadowParams", sizeof(ShadowParams), 16},
       {"MotionBlurParams", sizeof(MotionBlurParams), 16},
-      {"EffectParams", sizeof(EffectParams), 568},
+      {"EffectParams", sizeof(EffectParams), 584},
   };
   for (const Known& k : structs) {
     EXPECT_EQ(k.size, k.mapped) << k.name

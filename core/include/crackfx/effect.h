@@ -18,6 +18,7 @@
 #include "crackfx/crack_timing.h"
 #include "crackfx/fragments.h"
 #include "crackfx/image.h"
+#include "crackfx/layers.h"
 #include "crackfx/render.h"
 #include "crackfx/simulation.h"
 #include "crackfx/status.h"
@@ -94,6 +95,7 @@ struct MotionBlurParams {
 Status validate(const MotionBlurParams& params);
 
 struct EffectParams {
+  OutlineParams outline;  // the drawn outline added to the mattes
   ContourParams contours;
   SiteParams sites[2];               // [kFrontLayer], [kBackLayer]
   std::vector<ImpactPoint> impacts;  // at most kMaxImpacts

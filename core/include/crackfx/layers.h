@@ -11,6 +11,19 @@ namespace crackfx {
 enum LayerIndex : int { kFrontLayer = 0, kBackLayer = 1, kLayerCount = 2 };
 const char* layerName(int layer);  // "front half", "back half"
 
+// The ink outline drawn around the object (outline_band): it belongs to the object, so it is
+// added to the mattes (the pieces carry it, the hole left behind includes it).
+enum class OutlineMode {
+  Auto,   // find the ink outside the mattes, up to `width` from their edge
+  Off,    // the mattes as given
+  Fixed,  // every pixel within `width` of the mattes' edge
+};
+struct OutlineParams {
+  OutlineMode mode = OutlineMode::Auto;
+  double width = 10.0;  // pixels at 1080 lines (image pixels = width x image height / 1080)
+};
+Status validate(const OutlineParams& params);
+
 struct LayerInputs {
   const Image* plate = nullptr;        // RGBA, premultiplied; required
   const Image* frontMatte = nullptr;   // any channels (alpha if 4, else the first); required
@@ -21,13 +34,17 @@ struct LayerInputs {
   double scale = 1.0;                  // image pixels per canonical pixel (OFX render scale)
   int threads = 1;                     // worker threads; the result never depends on it
   bool withTextures = true;  // false: mattes and backVisible only, all the crack phase needs
+  OutlineParams outline;     // the plate's drawn outline added to the mattes
 };
 
 struct Layers {
   int width = 0, height = 0;  // image pixels, the same for every image below
   double scale = 1.0;         // image pixels per canonical pixel
-  Image matte[kLayerCount];   // 1 channel coverage in [0, 1]; matte[kBackLayer] empty if no BH
-  Image backVisible;          // 1 channel: BH where FH does not hide it (BH x (1 - FH))
+  // 1 channel coverage in [0, 1], the given mattes with the outline band; matte[kBackLayer]
+  // empty if no BH.
+  Image matte[kLayerCount];
+  Image outline;      // 1 channel: the outline band added to them; empty if none
+  Image backVisible;  // 1 channel: BH where FH does not hide it (BH x (1 - FH))
   // Premultiplied RGBA of each layer: the plate times the layer's matte (alpha = matte x plate
   // alpha); the back half's hidden part is filled (push-pull from its visible part, or
   // BackTexture). texture[l] covers textureWindow[l] of the frame, the box of the pixels its

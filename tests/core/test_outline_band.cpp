@@ -1,0 +1,355 @@
+// The drawn outline band: ink outside the mattes found with its known width and soft rim, for
+// mattes traced at the middle, inside or outside of the line, soft or hard; a handle's hole keeps
+// its background; a painted shadow is not ink; the fill carries no ink into the hole.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstring>
+#include <functional>
+
+#include "crackfx/layers.h"
+#include "outline_band.h"
+
+namespace crackfx {
+namespace {
+
+using Rgb = std::array<float, 3>;
+const Rgb kSky = {0.45f, 0.62f, 0.9f};
+const Rgb kGround = {0.25f, 0.5f, 0.18f};
+const Rgb kBody = {0.85f, 0.45f, 0.2f};
+const Rgb kInk = {0.015f, 0.012f, 0.02f};
+constexpr int kHorizon = 40;  // rows below it are ground
+
+// Signed distance to a shape's edge, in pixels, negative inside.
+using Distance = std::function<double(double, double)>;
+
+Distance discAt(double cx, double cy, double r) {
+  return [=](double x, double y) { return std::hypot(x - cx, y - cy) - r; };
+}
+// A ring, as a mug's handle: the hole inside r0 shows the background.
+Distance ringAt(double cx, double cy, double r0, double r1) {
+  return [=](double x, double y) {
+    const double d = std::hypot(x - cx, y - cy);
+    return std::max(d - r1, r0 - d);
+  };
+}
+
+struct Drawing {
+  Image plate, clean, matte, shadow;
+};
+
+struct Style {
+  double ink = 4.0;     // the line's width, centred on the shape's edge
+  double traced = 0.0;  // where the matte runs: 0 the line's middle, -ink/2 inside, +ink/2 out
+  bool hardMatte = false;
+  Rgb body = kBody;
+  // A painted shadow: ground darkened to this share below the object, 0: none.
+  double shadowShare = 0.0;
+};
+
+Rgb backgroundAt(double x, double y, const Style& s, double cx) {
+  Rgb c = y < kHorizon ? kGround : kSky;
+  const bool shadowed =
+      s.shadowShare > 0 && y < kHorizon && y > kHorizon - 12 && std::fabs(x - cx) < 30 && y >= 0;
+  if (shadowed) {
+    for (float& v : c) v *= float(s.shadowShare);
+  }
+  return c;
+}
+
+// A cartoon plate at 4x4 samples a pixel: the background (sky over ground), the object's body,
+// its ink line; the clean background beside it, and the matte traced where `style` says.
+Drawing draw(const Distance& sd, const Style& s, int w = 96, int h = 80, double cx = 48) {
+  Drawing d;
+  d.plate = Image(w, h, 4, 1.0f);
+  d.clean = Image(w, h, 4, 1.0f);
+  d.matte = Image(w, h, 1);
+  if (s.shadowShare > 0) d.shadow = Image(w, h, 1);
+  for (int y = 0; y < h; ++y) {
+    for (int x = 0; x < w; ++x) {
+      Rgb plate{0, 0, 0}, clean{0, 0, 0};
+      int inMatte = 0, inShadow = 0;
+      for (int k = 0; k < 16; ++k) {
+        const double px = x + (k % 4 + 0.5) / 4, py = y + (k / 4 + 0.5) / 4;
+        const double dist = sd(px, py);
+        const Rgb bg = backgroundAt(px, py, s, cx);
+        const Rgb& c = std::fabs(dist) <= s.ink / 2 ? kInk : dist < 0 ? s.body : bg;
+        for (int i = 0; i < 3; ++i) {
+          plate[i] += c[i] / 16;
+          clean[i] += bg[i] / 16;
+        }
+        inMatte += dist <= s.traced ? 1 : 0;
+        inShadow += bg[0] < backgroundAt(px, py, Style{}, cx)[0] ? 1 : 0;
+      }
+      std::copy(plate.begin(), plate.end(), d.plate.at(x, y));
+      std::copy(clean.begin(), clean.end(), d.clean.at(x, y));
+      const bool centreIn = sd(x + 0.5, y + 0.5) <= s.traced;
+      d.matte.at(x, y)[0] = s.hardMatte ? (centreIn ? 1.0f : 0.0f) : inMatte / 16.0f;
+      if (!d.shadow.empty()) d.shadow.at(x, y)[0] = inShadow / 16.0f;
+    }
+  }
+  return d;
+}
+
+// Outline parameters for `pixels` image pixels of band on an `height`-line plate.
+OutlineParams outlineOf(double pixels, int height, OutlineMode mode = OutlineMode::Auto) {
+  OutlineParams p;
+  p.mode = mode;
+  p.width = pixels * 1080.0 / height;
+  return p;
+}
+
+detail::OutlineBand bandOf(const Drawing& d, const OutlineParams& p, int threads = 1) {
+  return detail::findOutlineBand(d.plate, d.matte, Image(), d.shadow, p, threads);
+}
+
+// The ink's share of the samples of pixel (x, y); `withBody`: the body's and the ink's.
+double inkShareOf(const Distance& sd, const Style& s, int x, int y, bool withBody = false) {
+  int ink = 0;
+  for (int k = 0; k < 16; ++k) {
+    const double d = sd(x + (k % 4 + 0.5) / 4, y + (k / 4 + 0.5) / 4);
+    ink += std::fabs(d) <= s.ink / 2 || (withBody && d < 0) ? 1 : 0;
+  }
+  return ink / 16.0;
+}
+
+TEST(OutlineBand, AHardLineOfKnownWidthIsFoundExactly) {
+  // A square with a 4-pixel line on pixel boundaries, the matte traced at its middle: the band
+  // is the 2 pixels of line outside the matte, all of them and nothing else.
+  const Distance square = [](double x, double y) {
+    return std::max(std::fabs(x - 48.0), std::fabs(y - 40.0)) - 20.0;
+  };
+  Style s;
+  s.hardMatte = true;
+  const Drawing d = draw(square, s);
+  const detail::OutlineBand band = bandOf(d, outlineOf(6, 80));
+  ASSERT_FALSE(band.coverage.empty());
+  for (int y = 0; y < 80; ++y) {
+    for (int x = 0; x < 96; ++x) {
+      const double out = std::max(std::fabs(x + 0.5 - 48.0), std::fabs(y + 0.5 - 40.0));
+      const float expected = out > 20 && out < 22 ? 1.0f : 0.0f;
+      ASSERT_EQ(band.coverage.at(x, y)[0], expected) << x << "," << y;
+    }
+  }
+}
+
+TEST(OutlineBand, TheOuterRimGetsTheInkShareOfItsColour) {
+  const Distance disc = discAt(48.3, 41.7, 22.4);
+  for (double traced : {0.0, -1.5}) {
+    Style s;
+    s.ink = 3.0;
+    s.traced = traced;
+    const Drawing d = draw(disc, s);
+    const detail::OutlineBand band = bandOf(d, outlineOf(6, 80));
+    double worst = 0;
+    int rim = 0;
+    for (int y = 0; y < 80; ++y) {
+      for (int x = 0; x < 96; ++x) {
+        if (d.matte.at(x, y)[0] >= 0.5f) continue;
+        const double expected = inkShareOf(disc, s, x, y, true);
+        worst = std::max(worst, std::fabs(band.coverage.at(x, y)[0] - expected));
+        rim += expected > 0.1 && expected < 0.9 ? 1 : 0;
+      }
+    }
+    EXPECT_GT(rim, 50) << "traced at " << traced;
+    EXPECT_LT(worst, 0.05) << "traced at " << traced;
+  }
+}
+
+TEST(OutlineBand, AMatteTracedOutsideTheLineHasNoBand) {
+  Style s;
+  s.traced = s.ink / 2 + 0.5;
+  const Drawing d = draw(discAt(48, 40, 22), s);
+  const detail::OutlineBand band = bandOf(d, outlineOf(6, 80));
+  double total = 0;
+  for (float v : band.coverage.pixels) total += v;
+  EXPECT_LT(total, 1.0);
+}
+
+TEST(OutlineBand, ADarkObjectsDarkerInkIsFound) {
+  Style s;
+  s.body = {0.06f, 0.05f, 0.07f};  // darker than both bands, lighter than the ink
+  const Distance disc = discAt(48, 40, 22);
+  const Drawing d = draw(disc, s);
+  const detail::OutlineBand band = bandOf(d, outlineOf(6, 80));
+  // Every pixel of the line outside the matte, with at least half its area ink, is taken.
+  for (int y = 0; y < 80; ++y) {
+    for (int x = 0; x < 96; ++x) {
+      if (d.matte.at(x, y)[0] >= 0.5f || inkShareOf(disc, s, x, y) < 0.5) continue;
+      EXPECT_GT(band.coverage.at(x, y)[0], 0.4f) << x << "," << y;
+    }
+  }
+}
+
+// The handle: the line around the hole belongs to the object, the background seen through the
+// hole stays known (the fill keeps it bit for bit).
+TEST(OutlineBand, AHandlesHoleKeepsItsBackgroundAndLosesItsRim) {
+  Style s;
+  const Distance handle = ringAt(48, 44, 12, 26);
+  const Drawing d = draw(handle, s);
+  LayerInputs in;
+  in.plate = &d.plate;
+  in.frontMatte = &d.matte;
+  in.outline = outlineOf(6, 80);
+  Layers l;
+  ASSERT_TRUE(buildLayers(in, l).ok());
+  // The rim of the hole (radius 12 minus the line's outer half) is in the matte now.
+  EXPECT_EQ(l.matte[kFrontLayer].at(48 + 10, 44)[0], 1.0f);
+  EXPECT_EQ(l.matte[kFrontLayer].at(48 - 11, 44)[0], 1.0f);
+  // The hole's middle is no band, and the clean background there is the plate's own.
+  for (int y = 40; y < 48; ++y) {
+    for (int x = 44; x < 52; ++x) {
+      EXPECT_EQ(l.outline.at(x, y)[0], 0.0f);
+      EXPECT_EQ(std::memcmp(l.backgroundAt(d.plate, x, y), d.plate.at(x, y), 4 * sizeof(float)), 0);
+    }
+  }
+}
+
+// Summed RGB difference of the filled background from the clean one, worst over the frame.
+float worstFillError(const Layers& l, const Drawing& d) {
+  float worst = 0;
+  for (int y = 0; y < d.plate.height; ++y) {
+    for (int x = 0; x < d.plate.width; ++x) {
+      const float* b = l.backgroundAt(d.plate, x, y);
+      float e = 0;
+      for (int c = 0; c < 3; ++c) e += std::fabs(b[c] - d.clean.at(x, y)[c]);
+      worst = std::max(worst, e);
+    }
+  }
+  return worst;
+}
+
+Layers texturedLayers(const Drawing& d, const OutlineParams& p) {
+  LayerInputs in;
+  in.plate = &d.plate;
+  in.frontMatte = &d.matte;
+  in.shadowMatte = d.shadow.empty() ? nullptr : &d.shadow;
+  in.outline = p;
+  Layers l;
+  EXPECT_TRUE(buildLayers(in, l).ok());
+  return l;
+}
+
+TEST(OutlineBand, TheFillCarriesNoInkIntoTheHole) {
+  for (double traced : {0.0, -2.0}) {
+    for (bool hard : {false, true}) {
+      Style s;
+      s.traced = traced;
+      s.hardMatte = hard;
+      const Drawing d = draw(discAt(48.4, 38.6, 21), s);
+      const Layers l = texturedLayers(d, outlineOf(6, 80));
+      // Sky over ground with a horizon through the hole: the rows continue, exactly but at
+      // the horizon's own antialiased row.
+      EXPECT_LT(worstFillError(l, d), 0.06f) << "traced " << traced << " hard " << hard;
+    }
+  }
+}
+
+TEST(OutlineBand, WithTheOutlineOffTheFillLeavesTheLineOutsideTheMatte) {
+  const Drawing d = draw(discAt(48.4, 38.6, 21), Style{});
+  OutlineParams off;
+  off.mode = OutlineMode::Off;
+  const Layers l = texturedLayers(d, off);
+  EXPECT_GT(worstFillError(l, d), 0.3f);  // the failure the band is there to mend
+}
+
+TEST(OutlineBand, APaintedShadowBesideTheObjectIsNotInk) {
+  Style s;
+  s.shadowShare = 0.35;
+  // The object stands on the ground, its bottom in the painted shadow.
+  const Distance disc = discAt(48, 50, 22);
+  const Drawing d = draw(disc, s);
+  const detail::OutlineBand band = bandOf(d, outlineOf(8, 80));
+  int shadowTaken = 0, inkMissed = 0;
+  for (int y = 0; y < 80; ++y) {
+    for (int x = 0; x < 96; ++x) {
+      if (d.matte.at(x, y)[0] >= 0.5f) continue;
+      const double ink = inkShareOf(disc, s, x, y);
+      const float a = band.coverage.at(x, y)[0];
+      if (ink == 0 && a > 0) ++shadowTaken;
+      if (ink >= 0.5 && a < 0.4f) ++inkMissed;
+    }
+  }
+  EXPECT_EQ(shadowTaken, 0);
+  EXPECT_EQ(inkMissed, 0);
+  // And the fill restores the shadowless ground (the clean background) around the object.
+  const Layers l = texturedLayers(d, outlineOf(8, 80));
+  Drawing unshadowed = d;
+  unshadowed.clean = draw(disc, Style{}).clean;
+  EXPECT_LT(worstFillError(l, unshadowed), 0.06f);
+}
+
+TEST(OutlineBand, OffGivesTheMattesAsGiven) {
+  const Drawing d = draw(discAt(48, 40, 22), Style{});
+  LayerInputs in;
+  in.plate = &d.plate;
+  in.frontMatte = &d.matte;
+  in.outline.mode = OutlineMode::Off;
+  Layers l;
+  ASSERT_TRUE(buildLayers(in, l).ok());
+  EXPECT_TRUE(l.outline.empty());
+  EXPECT_EQ(l.matte[kFrontLayer].pixels, d.matte.pixels);
+}
+
+TEST(OutlineBand, FixedWidthTakesEveryPixelWithinIt) {
+  const Drawing d = draw(discAt(48, 40, 22), Style{});
+  const detail::OutlineBand band = bandOf(d, outlineOf(3, 80, OutlineMode::Fixed));
+  for (int y = 0; y < 80; ++y) {
+    for (int x = 0; x < 96; ++x) {
+      if (d.matte.at(x, y)[0] >= 0.5f) continue;
+      const double out = std::hypot(x + 0.5 - 48, y + 0.5 - 40) - 22;
+      const float a = band.coverage.at(x, y)[0];
+      if (out < 2.0) {
+        EXPECT_EQ(a, 1.0f) << x << "," << y;
+      } else if (out > 5.0) {
+        EXPECT_EQ(a, 0.0f) << x << "," << y;
+      }
+    }
+  }
+}
+
+TEST(OutlineBand, TheBandGoesToTheHalfItBorders) {
+  // A bowl: BH the whole ellipse, FH its lower part; the line below goes to both, the line
+  // around the rim above to the back half alone.
+  const Distance bowl = [](double x, double y) {
+    const double ex = (x - 48) / 30, ey = (y - 40) / 24;
+    return (std::sqrt(ex * ex + ey * ey) - 1.0) * 24;
+  };
+  const Drawing d = draw(bowl, Style{});
+  Image front = d.matte;
+  for (int y = 40; y < 80; ++y) {
+    for (int x = 0; x < 96; ++x) front.at(x, y)[0] = 0.0f;
+  }
+  Image back = d.matte;
+  detail::OutlineBand band =
+      detail::findOutlineBand(d.plate, front, back, Image(), outlineOf(6, 80), 1);
+  detail::addOutlineBand(band, front, back, 1);
+  EXPECT_EQ(front.at(48, 15)[0], 1.0f);  // the line below the bowl: the front half's
+  EXPECT_EQ(back.at(48, 15)[0], 1.0f);
+  EXPECT_EQ(front.at(48, 65)[0], 0.0f);  // the line above it: the back half's alone
+  EXPECT_EQ(back.at(48, 65)[0], 1.0f);
+}
+
+TEST(OutlineBand, TheBandDoesNotDependOnTheThreadCount) {
+  Style s;
+  s.ink = 3.3;
+  const Drawing d = draw(ringAt(47.2, 41.9, 9.5, 27.3), s);
+  const detail::OutlineBand one = bandOf(d, outlineOf(6, 80), 1);
+  const detail::OutlineBand four = bandOf(d, outlineOf(6, 80), 4);
+  EXPECT_EQ(one.coverage.pixels, four.coverage.pixels);
+  EXPECT_EQ(one.front, four.front);
+}
+
+TEST(OutlineBand, TheWidthIsInPixelsAt1080Lines) {
+  OutlineParams p;
+  p.width = 10;
+  EXPECT_DOUBLE_EQ(detail::outlineWidthPixels(p, 1080), 10.0);
+  EXPECT_DOUBLE_EQ(detail::outlineWidthPixels(p, 540), 5.0);
+  p.width = -1;
+  EXPECT_FALSE(validate(p).ok());
+}
+
+}  // namespace
+}  // namespace crackfx
