@@ -15,13 +15,17 @@ namespace crackfx::fracture {
 namespace {
 
 // What the fragments of a scene depend on besides the textures (side colours, compared by
-// identity): the cells (scene key), the camera set-up and the thickness parameters.
+// identity): the cells (scene key), the camera set-up, the thickness and side colours.
 std::uint64_t fragmentsKey(const scene::Scene& sc, const EffectParams& p) {
   std::uint64_t h = hashKey(sc.key, 0xf7a9, 1);
   const CameraParams& c = p.camera;
   for (double v : {c.horizonY, c.floorY, c.fovDegrees, c.objectHeight, double(c.floorFromMattes),
                    double(p.fragments.type), p.fragments.thickness, p.fragments.backDepth}) {
     h = mix64(h ^ bitsOf(v));
+  }
+  for (const SideFaces& s : p.fragments.sides) {
+    h = hashKey(h, int(s.tone),
+                hashKey(bitsOf(s.colour[0]), bitsOf(s.colour[1]), bitsOf(s.colour[2])));
   }
   return h;
 }

@@ -229,6 +229,15 @@ Status validate(const FragmentParams& p) {
     return Status::error("Back Depth is " + numberText(p.backDepth) +
                          ": set it between 0 and 10 (a fraction of the object's width)");
   }
+  for (int layer = 0; layer < 2; ++layer) {
+    for (float c : p.sides[layer].colour) {
+      if (!(c >= 0 && std::isfinite(c))) {
+        return Status::error(std::string(layer == 0 ? "Front" : "Back") +
+                             " Side Colour has a negative or infinite channel: set each of R, G "
+                             "and B to 0 or more");
+      }
+    }
+  }
   return Status::success();
 }
 
@@ -268,6 +277,12 @@ Status buildFragments(const std::vector<Cell>& cells, const Camera& camera,
     f.id = cell.id;
     f.layer = layer;
     if (!buildOne(cell, camera, planes[layer], f)) return;
+    const SideFaces& sides = params.sides[layer];
+    if (sides.tone == SideTone::Colour) {
+      std::copy(sides.colour, sides.colour + 3, f.sideColour);
+      kept[std::size_t(i)] = 1;
+      return;
+    }
     float colour[3];
     const Image* texture = textures ? textures[layer] : nullptr;
     const PixelRect window = windows != nullptr ? windows[layer] : PixelRect{};

@@ -159,6 +159,13 @@ constexpr const char* kHintSpin =
 constexpr const char* kHintRestSpeed =
     "Pieces moving less than this, in object heights per second (and spinning slower than Rest "
     "Spin), come to rest and stay perfectly still.";
+constexpr const char* kHintSides =
+    "The sides and backs of this half's pieces. Auto: a darker tone of each piece's own "
+    "colour. Colour: the Side Colour below for every piece (e.g. the terracotta inside of a "
+    "vase); light bands and the piece outline shade it either way.";
+constexpr const char* kHintSideColour =
+    "With Sides set to Colour: the colour of the sides and backs of this half's pieces, "
+    "scene-linear RGB, as lit by the brightest light band.";
 constexpr const char* kHintSimSeed = "Change to vary the random spin and burst of the pieces.";
 
 // ---- The table ---------------------------------------------------------------------------
@@ -422,6 +429,14 @@ std::vector<ParamDef> buildTable() {
       animated(colour("pieceOutlineColour", "Outline Colour",
                       "Colour of the pieces' outline, scene-linear RGB.", kGroupPieceLook,
                       CRACKFX_FIELD(p.render.ink.colour))),
+      choice("frontSides", "Front Sides", kHintSides, kGroupPieceLook, Choices{"Auto", "Colour"},
+             CRACKFX_FIELD(p.fragments.sides[kFrontLayer].tone)),
+      colour("frontSideColour", "Front Side Colour", kHintSideColour, kGroupPieceLook,
+             CRACKFX_FIELD(p.fragments.sides[kFrontLayer].colour)),
+      choice("backSides", "Back Sides", kHintSides, kGroupPieceLook, Choices{"Auto", "Colour"},
+             CRACKFX_FIELD(p.fragments.sides[kBackLayer].tone)),
+      colour("backSideColour", "Back Side Colour", kHintSideColour, kGroupPieceLook,
+             CRACKFX_FIELD(p.fragments.sides[kBackLayer].colour)),
 
       // Rendering quality and motion blur.
       choice("edgeSamples", "Edge Samples",

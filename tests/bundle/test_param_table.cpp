@@ -305,7 +305,8 @@ TEST(ParamTable, CoreParameterStructsHaveNoUnmappedField) {
       {"CrackTimingParams", sizeof(CrackTimingParams), 32},
       {"CrackStyle", sizeof(CrackStyle), 80},
       {"CameraParams", sizeof(CameraParams), 40},
-      {"FragmentParams", sizeof(FragmentParams), 24},
+      {"SideFaces", sizeof(SideFaces), 16},
+      {"FragmentParams", sizeof(FragmentParams), 56},
       {"ReleaseParams", sizeof(ReleaseParams), 40},
       {"SimParams", sizeof(SimParams), 88},
       {"LightParams", sizeof(LightParams), 56},
@@ -313,7 +314,7 @@ TEST(ParamTable, CoreParameterStructsHaveNoUnmappedField) {
       {"RenderSettings", sizeof(RenderSettings), 96},
       {"ShadowParams", sizeof(ShadowParams), 16},
       {"MotionBlurParams", sizeof(MotionBlurParams), 16},
-      {"EffectParams", sizeof(EffectParams), 584},
+      {"EffectParams", sizeof(EffectParams), 616},
   };
   for (const Known& k : structs) {
     EXPECT_EQ(k.size, k.mapped) << k.name

@@ -1,7 +1,9 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <map>
+#include <string>
 #include <utility>
 
 #include "crackfx/fragments.h"
@@ -259,6 +261,37 @@ TEST(Fragments, SideColourIsADarkerToneOfTheCellsOwnColour) {
   ASSERT_TRUE(buildFragments(cells, camera, defaultFragmentParams(), none, scale, out).ok());
   EXPECT_GT(out[0].sideColour[0], 0.0f);
   EXPECT_LT(out[0].sideColour[0], 0.18f);
+}
+
+// Sides assigned by the artist: each half's pieces take their half's colour as it is (the light
+// bands shade it later), the other half keeps its automatic tone.
+TEST(Fragments, SideColourOfAHalfIsTheArtistsWhenAssigned) {
+  std::vector<Cell> cells = fixtures::squareCells(800, 200, 2, 1, 50, kFrontLayer, 0);
+  std::vector<Cell> back = fixtures::squareCells(800, 300, 2, 1, 50, kBackLayer, 2);
+  cells.insert(cells.end(), back.begin(), back.end());
+  const Camera camera = fixtures::frameCamera(fixtures::cellBounds(cells), 1.0);
+  Image texture(1920, 1080, 4, 1.0f);
+  for (std::size_t i = 0; i < texture.pixels.size(); ++i) {
+    if (i % 4 != 3) texture.pixels[i] = 0.5f;  // opaque mid grey
+  }
+  const Image* textures[2] = {&texture, &texture};
+  FragmentParams p = defaultFragmentParams();
+  const float terracotta[3] = {0.5f, 0.2f, 0.1f};
+  p.sides[kBackLayer].tone = SideTone::Colour;
+  std::copy(terracotta, terracotta + 3, p.sides[kBackLayer].colour);
+  std::vector<Fragment> out;
+  ASSERT_TRUE(buildFragments(cells, camera, p, textures, 1.0, out).ok());
+  ASSERT_EQ(out.size(), 4u);
+  for (const Fragment& f : out) {
+    for (int k = 0; k < 3; ++k) {
+      const float expected = f.layer == kBackLayer ? terracotta[k] : 0.6f * 0.5f;
+      EXPECT_EQ(f.sideColour[k], expected) << "fragment " << f.id;
+    }
+  }
+  p.sides[kFrontLayer].colour[1] = -0.1f;
+  const Status s = validate(p);
+  ASSERT_FALSE(s.ok());
+  EXPECT_NE(s.message().find("Front Side Colour"), std::string::npos) << s.message();
 }
 
 // A hand-drawn cell: an orange fill, a black ink border (of `border` px around a 100 px square)

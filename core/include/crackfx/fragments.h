@@ -16,10 +16,22 @@ namespace crackfx {
 
 enum class ObjectType { Hollow, Solid };  // thickness d, or 1.5 d (paper §6)
 
+// The colour of the sides and backs of one half's pieces (paper §6: "faces other than the
+// front one are assigned by the user"); cel bands and outlines shade it as any side.
+enum class SideTone {
+  Auto,    // a darker tone of each cell's own colour
+  Colour,  // `colour`, for every piece of the half (e.g. the terracotta inside of a vase)
+};
+struct SideFaces {
+  SideTone tone = SideTone::Auto;
+  float colour[3] = {0.55f, 0.3f, 0.18f};  // scene-linear RGB, >= 0
+};
+
 struct FragmentParams {
   ObjectType type = ObjectType::Hollow;
   double thickness = 0.05;  // d, as a fraction of the object's height, in (0, 1]
   double backDepth = 0.5;   // BH plane behind the FH plane, as a fraction of the object's width
+  SideFaces sides[2];       // [kFrontLayer], [kBackLayer]
 };
 FragmentParams defaultFragmentParams();
 Status validate(const FragmentParams& params);
@@ -53,7 +65,8 @@ struct Fragment {
   double volume = 0;                          // cubic metres
   double thickness = 0;                       // metres between the front and back planes
   double planeDepth = 0;  // metres: the front face lies on the vertical plane z = -planeDepth
-  float sideColour[3] = {0, 0, 0};  // scene-linear: a darker tone of the cell's own colour
+  // Scene-linear: a darker tone of the cell's own colour, or its half's SideFaces colour.
+  float sideColour[3] = {0, 0, 0};
 };
 
 // At most this many fragments are built, the most the simulation takes (a clear error above
