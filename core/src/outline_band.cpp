@@ -39,25 +39,32 @@ struct Nearest {
   }
 };
 
-// Column pass: the nearest object row of each pixel in its own column.
-std::vector<int> nearestRowInColumn(const Image& u, const PixelRect& box, int threads) {
+// Column pass: the nearest object row of each pixel in its own column (the rows swept up and
+// then down, every column at once, for the cache's sake; ties go to the row below).
+std::vector<int> nearestRowInColumn(const Image& u, const PixelRect& box) {
   const int w = box.width(), h = box.height();
   std::vector<int> row(std::size_t(w) * std::size_t(h), kNoPixel);
-  forRows(w, threads, [&](int bx) {
-    const int x = box.x1 + bx;
-    int last = kNoPixel;
-    for (int by = 0; by < h; ++by) {
-      if (u.at(x, box.y1 + by)[0] >= kInside) last = box.y1 + by;
-      row[std::size_t(by) * w + bx] = last;
+  std::vector<int> last(std::size_t(w), kNoPixel);
+  for (int by = 0; by < h; ++by) {
+    const float* in = u.row(box.y1 + by) + box.x1;
+    int* out = row.data() + std::size_t(by) * w;
+    for (int bx = 0; bx < w; ++bx) {
+      if (in[bx] >= kInside) last[bx] = box.y1 + by;
+      out[bx] = last[bx];
     }
-    last = kNoPixel;
-    for (int by = h - 1; by >= 0; --by) {
-      const int y = box.y1 + by;
-      if (u.at(x, y)[0] >= kInside) last = y;
-      int& best = row[std::size_t(by) * w + bx];
-      if (last != kNoPixel && (best == kNoPixel || last - y < y - best)) best = last;
+  }
+  std::fill(last.begin(), last.end(), kNoPixel);
+  for (int by = h - 1; by >= 0; --by) {
+    const int y = box.y1 + by;
+    const float* in = u.row(y) + box.x1;
+    int* out = row.data() + std::size_t(by) * w;
+    for (int bx = 0; bx < w; ++bx) {
+      if (in[bx] >= kInside) last[bx] = y;
+      if (last[bx] != kNoPixel && (out[bx] == kNoPixel || last[bx] - y < y - out[bx])) {
+        out[bx] = last[bx];
+      }
     }
-  });
+  }
   return row;
 }
 
@@ -65,7 +72,7 @@ Nearest nearestObjectPixel(const Image& u, const PixelRect& box, int threads) {
   Nearest n;
   n.box = box;
   const int w = box.width(), h = box.height();
-  const std::vector<int> column = nearestRowInColumn(u, box, threads);
+  const std::vector<int> column = nearestRowInColumn(u, box);
   n.x.assign(std::size_t(w) * h, kNoPixel);
   n.y.assign(std::size_t(w) * h, kNoPixel);
   n.distance.assign(std::size_t(w) * h, std::numeric_limits<float>::infinity());
@@ -126,7 +133,10 @@ Brightest brightestAlong(const Image& plate, double fx, double fy, double dx, do
 struct EdgeSample {
   float luma = 0;
   Brightest background, object;
-  bool dark = false;  // darker than both sides: ink
+  int x = 0, y = 0;       // the pixel
+  bool dark = false;      // darker than both sides: ink
+  bool mayBeInk = false;  // within the width (else only the ink's outer rim)
+  bool ink = false;       // dark and connected to the edge through dark pixels
 };
 
 struct Masks {
@@ -167,6 +177,8 @@ struct Masks {
 
 EdgeSample sampleEdge(const Masks& m, const Nearest& n, int x, int y, double width) {
   EdgeSample e;
+  e.x = x;
+  e.y = y;
   const std::size_t i = n.index(x, y);
   const double qx = n.x[i], qy = n.y[i];
   const double d = n.distance[i];
@@ -229,21 +241,29 @@ class BandFinder {
   }
 
   Image autoBand() {
-    samples_.assign(std::size_t(box_.width()) * box_.height(), EdgeSample());
-    near_.assign(samples_.size(), 0);
-    forEachOutside([&](int x, int y, float d) {
-      if (d > width_ + 1.5) return;
-      const std::size_t i = n_.index(x, y);
-      samples_[i] = sampleEdge(m_, n_, x, y, width_);
-      near_[i] = d <= width_ ? 2 : 1;  // 2: may be ink; 1: may be its outer rim
-    });
-    std::vector<unsigned char> ink = connectedInk();
-    Image band(m_.u.width, m_.u.height, 1);
+    // Samples for the pixels near the edge alone (a few per cent of the box), in row order,
+    // and the antialiased matte pixels beside which ink may lie.
+    slot_.assign(std::size_t(box_.width()) * box_.height(), kNoPixel);
+    samples_.clear();
+    std::vector<std::array<int, 2>> soft;
     for (int y = box_.y1; y < box_.y2; ++y) {
       for (int x = box_.x1; x < box_.x2; ++x) {
-        band.at(x, y)[0] = coverage(ink, x, y);
+        const float u = m_.u.at(x, y)[0];
+        const float d = n_.distance[n_.index(x, y)];
+        if (u >= kInside) {
+          if (u < 1.0f) soft.push_back({x, y});
+          continue;
+        }
+        if (!(d <= width_ + 1.5)) continue;
+        slot_[n_.index(x, y)] = int(samples_.size());
+        samples_.push_back(sampleEdge(m_, n_, x, y, width_));
+        samples_.back().mayBeInk = d <= width_;  // else at most its outer rim
       }
     }
+    markConnectedInk();
+    Image band(m_.u.width, m_.u.height, 1);
+    for (const EdgeSample& e : samples_) band.at(e.x, e.y)[0] = coverage(e.x, e.y);
+    for (const auto& [x, y] : soft) band.at(x, y)[0] = coverage(x, y);
     return band;
   }
 
@@ -258,34 +278,38 @@ class BandFinder {
     }
   }
 
-  bool inkCandidate(std::size_t i) const { return near_[i] == 2 && samples_[i].dark; }
+  int slotAt(int x, int y) const { return box_.contains(x, y) ? slot_[n_.index(x, y)] : kNoPixel; }
+  const EdgeSample* sampleAt(int x, int y) const {
+    const int slot = slotAt(x, y);
+    return slot == kNoPixel ? nullptr : &samples_[std::size_t(slot)];
+  }
+  static bool inkCandidate(const EdgeSample* e) { return e != nullptr && e->mayBeInk && e->dark; }
+  bool isInk(int x, int y) const {
+    const EdgeSample* e = sampleAt(x, y);
+    return e != nullptr && e->ink;
+  }
 
-  // Ink pixels reached from the object's edge through ink pixels (8-connected): a set, the
-  // same whatever order it is found in.
-  std::vector<unsigned char> connectedInk() const {
-    std::vector<unsigned char> ink(samples_.size(), 0);
+  // Marks the ink pixels reached from the object's edge through ink pixels (8-connected): a
+  // set, the same whatever order it is found in.
+  void markConnectedInk() {
     std::vector<std::array<int, 2>> stack;
-    for (int y = box_.y1; y < box_.y2; ++y) {
-      for (int x = box_.x1; x < box_.x2; ++x) {
-        const std::size_t i = n_.index(x, y);
-        if (!inkCandidate(i) || !touchesObject(x, y)) continue;
-        ink[i] = 1;
-        stack.push_back({x, y});
-      }
+    for (EdgeSample& e : samples_) {
+      if (!inkCandidate(&e) || !touchesObject(e.x, e.y)) continue;
+      e.ink = true;
+      stack.push_back({e.x, e.y});
     }
     while (!stack.empty()) {
       const auto [x, y] = stack.back();
       stack.pop_back();
       for (const auto& o : kNeighbours) {
-        const int nx = x + o[0], ny = y + o[1];
-        if (!box_.contains(nx, ny)) continue;
-        const std::size_t j = n_.index(nx, ny);
-        if (ink[j] || !inkCandidate(j)) continue;
-        ink[j] = 1;
-        stack.push_back({nx, ny});
+        const int slot = slotAt(x + o[0], y + o[1]);
+        if (slot == kNoPixel) continue;
+        EdgeSample& e = samples_[std::size_t(slot)];
+        if (!inkCandidate(&e) || e.ink) continue;
+        e.ink = true;
+        stack.push_back({x + o[0], y + o[1]});
       }
     }
-    return ink;
   }
 
   bool touchesObject(int x, int y) const {
@@ -299,28 +323,28 @@ class BandFinder {
   // The object's coverage of band pixel (x, y), its matte's share and its ink's: the ink's
   // share of the colour against the darkest ink pixel around it (itself included) and the
   // background beyond; an antialiased matte pixel as dark as the ink beside it is taken whole.
-  float coverage(const std::vector<unsigned char>& ink, int x, int y) const {
-    const std::size_t i = n_.index(x, y);
+  float coverage(int x, int y) const {
     const float u = m_.u.at(x, y)[0];
-    if (u >= 1.0f) return 0.0f;
-    const float* darkest = ink[i] ? m_.plate.at(x, y) : nullptr;
-    std::size_t darkestAt = i;
+    const EdgeSample* own = sampleAt(x, y);
+    if (u >= 1.0f || (u < kInside && own == nullptr)) return 0.0f;
+    const float* darkest = own != nullptr && own->ink ? m_.plate.at(x, y) : nullptr;
+    const EdgeSample* darkestSample = own;
     for (const auto& o : kNeighbours) {
       const int nx = x + o[0], ny = y + o[1];
-      if (!box_.contains(nx, ny) || !ink[n_.index(nx, ny)]) continue;
+      if (!isInk(nx, ny)) continue;
       const float* p = m_.plate.at(nx, ny);
       if (darkest == nullptr || lumaOf(p) < lumaOf(darkest)) {
         darkest = p;
-        darkestAt = n_.index(nx, ny);
+        darkestSample = sampleAt(nx, ny);
       }
     }
     if (darkest == nullptr) return 0.0f;
     if (u >= kInside) {
-      const float bgLuma = samples_[darkestAt].background.luma;
+      const float bgLuma = darkestSample->background.luma;
       return lumaOf(m_.plate.at(x, y)) < kInkShare * bgLuma ? 1.0f : 0.0f;
     }
-    const EdgeSample& e = samples_[i];
-    if (near_[i] == 0 || e.background.luma < 0) return 0.0f;
+    if (own->background.luma < 0) return 0.0f;
+    const EdgeSample& e = *own;
     // The object's own share u (its colour: the brightest just inside) taken out first.
     const float* c = m_.plate.at(x, y);
     Rgb rest{c[0], c[1], c[2]};
@@ -334,8 +358,8 @@ class BandFinder {
   const Nearest& n_;
   double width_;
   PixelRect box_;
+  std::vector<int> slot_;  // per box pixel: its sample's index, kNoPixel where none
   std::vector<EdgeSample> samples_;
-  std::vector<unsigned char> near_;
 };
 
 PixelRect grownBox(const Image& u, int margin, int threads) {
