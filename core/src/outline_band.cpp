@@ -240,25 +240,39 @@ class BandFinder {
     return band;
   }
 
-  Image autoBand() {
+  Image autoBand(int threads) {
     // Samples for the pixels near the edge alone (a few per cent of the box), in row order,
-    // and the antialiased matte pixels beside which ink may lie.
-    slot_.assign(std::size_t(box_.width()) * box_.height(), kNoPixel);
-    samples_.clear();
-    std::vector<std::array<int, 2>> soft;
-    for (int y = box_.y1; y < box_.y2; ++y) {
+    // and the antialiased matte pixels beside which ink may lie: each row sampled alone, the
+    // rows then joined in order, so `threads` changes nothing.
+    struct Row {
+      std::vector<EdgeSample> samples;
+      std::vector<std::array<int, 2>> soft;
+    };
+    std::vector<Row> rows(std::size_t(box_.height()));
+    forRows(box_.height(), threads, [&](int by) {
+      const int y = box_.y1 + by;
+      Row& row = rows[std::size_t(by)];
       for (int x = box_.x1; x < box_.x2; ++x) {
         const float u = m_.u.at(x, y)[0];
         const float d = n_.distance[n_.index(x, y)];
         if (u >= kInside) {
-          if (u < 1.0f) soft.push_back({x, y});
+          if (u < 1.0f) row.soft.push_back({x, y});
           continue;
         }
         if (!(d <= width_ + 1.5)) continue;
-        slot_[n_.index(x, y)] = int(samples_.size());
-        samples_.push_back(sampleEdge(m_, n_, x, y, width_));
-        samples_.back().mayBeInk = d <= width_;  // else at most its outer rim
+        row.samples.push_back(sampleEdge(m_, n_, x, y, width_));
+        row.samples.back().mayBeInk = d <= width_;  // else at most its outer rim
       }
+    });
+    slot_.assign(std::size_t(box_.width()) * box_.height(), kNoPixel);
+    samples_.clear();
+    std::vector<std::array<int, 2>> soft;
+    for (Row& row : rows) {
+      for (EdgeSample& e : row.samples) {
+        slot_[n_.index(e.x, e.y)] = int(samples_.size());
+        samples_.push_back(e);
+      }
+      soft.insert(soft.end(), row.soft.begin(), row.soft.end());
     }
     markConnectedInk();
     Image band(m_.u.width, m_.u.height, 1);
@@ -388,7 +402,7 @@ OutlineBand findOutlineBand(const Image& plate, const Image& front, const Image&
   const Nearest n = nearestObjectPixel(u, box, threads);
   const Masks masks{plate, u, shadow};
   BandFinder finder(masks, n, width);
-  out.coverage = params.mode == OutlineMode::Fixed ? finder.fixedBand() : finder.autoBand();
+  out.coverage = params.mode == OutlineMode::Fixed ? finder.fixedBand() : finder.autoBand(threads);
   // Which half each band pixel borders: that of its nearest object pixel (its own, inside).
   out.front.assign(std::size_t(u.width) * u.height, 0);
   forRows(box.height(), threads, [&](int by) {
