@@ -168,6 +168,13 @@ constexpr const char* kHintSpin =
 constexpr const char* kHintRestSpeed =
     "Pieces moving less than this, in object heights per second (and spinning slower than Rest "
     "Spin), come to rest and stay perfectly still.";
+constexpr const char* kHintSides =
+    "The sides and backs of this half's pieces. Auto: a darker tone of each piece's own "
+    "colour. Colour: the Side Colour below for every piece (e.g. the terracotta inside of a "
+    "vase); light bands and the piece outline shade it either way.";
+constexpr const char* kHintSideColour =
+    "With Sides set to Colour: the colour of the sides and backs of this half's pieces, "
+    "scene-linear RGB, as lit by the brightest light band.";
 constexpr const char* kHintSimSeed = "Change to vary the random spin and burst of the pieces.";
 
 // ---- The table ---------------------------------------------------------------------------
@@ -189,6 +196,19 @@ std::vector<ParamDef> buildTable() {
                 "Islands and holes of the matte smaller than this area, in square pixels at 1080 "
                 "lines, are ignored (specks, dust).",
                 kGroupContours, {0, 1e8, 0, 1000}, CRACKFX_FIELD(p.contours.minArea))),
+
+      choice("inkOutline", "Ink Outline",
+             "The ink line drawn around the object belongs to it: the pieces carry it and the "
+             "hole they leave includes it. Auto: the ink just outside the mattes (darker than "
+             "both the background beyond and the object inside), up to Ink Outline Width. "
+             "Fixed Width: every pixel within that width of the mattes. Off: the mattes as "
+             "given. View Mattes shows it.",
+             kGroupContours, Choices{"Auto", "Off", "Fixed Width"}, CRACKFX_FIELD(p.outline.mode)),
+      real("inkOutlineWidth", "Ink Outline Width",
+           "Auto: how far beyond the mattes the ink may reach; Fixed Width: the width taken. In "
+           "pixels at 1080 lines (on a 540-line plate, 10 is 5 pixels), so any resolution "
+           "gives the same band.",
+           kGroupContours, {0, 200, 0, 30}, CRACKFX_FIELD(p.outline.width)),
 
       // Pieces of the front half (FH) and the back half (BH).
       integer("frontCellCount", "Front Cell Count", kHintSiteCount, kGroupFrontSites,
@@ -431,6 +451,14 @@ std::vector<ParamDef> buildTable() {
       animated(colour("pieceOutlineColour", "Outline Colour",
                       "Colour of the pieces' outline, scene-linear RGB.", kGroupPieceLook,
                       CRACKFX_FIELD(p.render.outline.colour))),
+      choice("frontSides", "Front Sides", kHintSides, kGroupPieceLook, Choices{"Auto", "Colour"},
+             CRACKFX_FIELD(p.fragments.sides[kFrontLayer].tone)),
+      colour("frontSideColour", "Front Side Colour", kHintSideColour, kGroupPieceLook,
+             CRACKFX_FIELD(p.fragments.sides[kFrontLayer].colour)),
+      choice("backSides", "Back Sides", kHintSides, kGroupPieceLook, Choices{"Auto", "Colour"},
+             CRACKFX_FIELD(p.fragments.sides[kBackLayer].tone)),
+      colour("backSideColour", "Back Side Colour", kHintSideColour, kGroupPieceLook,
+             CRACKFX_FIELD(p.fragments.sides[kBackLayer].colour)),
 
       // Rendering quality and motion blur.
       choice("edgeSamples", "Edge Samples",
@@ -458,8 +486,8 @@ std::vector<ParamDef> buildTable() {
       // Output.
       choice("view", "View",
              "Final: the effect. Cells: the pieces as flat colours. Crack Graph: when each "
-             "crack line cracks, as colours. Mattes: the layers and their outlines. Ground: the "
-             "ground grid and camera handles.",
+             "crack line cracks, as colours. Mattes: the layers, their outlines and the ink "
+             "outline band (yellow). Ground: the ground grid and camera handles.",
              kGroupOutput, Choices{"Final", "Cells", "Crack Graph", "Mattes", "Ground"},
              CRACKFX_FIELD(p.view)),
       choice(

@@ -298,13 +298,15 @@ TEST(ParamTable, CoreParameterStructsHaveNoUnmappedField) {
     std::size_t size, mapped;
   };
   const Known structs[] = {
+      {"OutlineParams", sizeof(OutlineParams), 16},
       {"ContourParams", sizeof(ContourParams), 24},
       {"SiteParams", sizeof(SiteParams), 24},
       {"ImpactPoint", sizeof(ImpactPoint), 32},
       {"CrackTimingParams", sizeof(CrackTimingParams), 40},
       {"CrackDrawParams", sizeof(CrackDrawParams), 80},
       {"CameraParams", sizeof(CameraParams), 40},
-      {"FragmentParams", sizeof(FragmentParams), 24},
+      {"SideFaces", sizeof(SideFaces), 16},
+      {"FragmentParams", sizeof(FragmentParams), 56},
       {"ReleaseParams", sizeof(ReleaseParams), 40},
       {"SimParams", sizeof(SimParams), 88},
       {"LightParams", sizeof(LightParams), 56},
@@ -312,7 +314,7 @@ TEST(ParamTable, CoreParameterStructsHaveNoUnmappedField) {
       {"RenderParams", sizeof(RenderParams), 96},
       {"ShadowParams", sizeof(ShadowParams), 16},
       {"MotionBlurParams", sizeof(MotionBlurParams), 16},
-      {"EffectParams", sizeof(EffectParams), 576},
+      {"EffectParams", sizeof(EffectParams), 624},
   };
   for (const Known& k : structs) {
     EXPECT_EQ(k.size, k.mapped) << k.name
