@@ -35,6 +35,7 @@ add_library(crackfx_core STATIC
   src/geometry.cpp
   src/ground_view.cpp
   src/layers.cpp
+  src/outline_band.cpp
   src/painted_shadow.cpp
   src/parallel.cpp
   src/pose.cpp

@@ -236,7 +236,7 @@ Status checkInputs(const LayerInputs& in) {
 }
 
 // The plate's drawn outline added to the mattes (kept in `outline` for the Mattes view).
-void addOutline(const Image& plate, const OutlineParams& params, int threads, Layers& l) {
+void addOutline(const Image& plate, const InkOutlineParams& params, int threads, Layers& l) {
   if (params.mode == OutlineMode::Off) return;
   const profile::Scope timer("outline band");
   detail::OutlineBand band = detail::findOutlineBand(
@@ -247,7 +247,7 @@ void addOutline(const Image& plate, const OutlineParams& params, int threads, La
 
 }  // namespace
 
-Status validate(const OutlineParams& p) {
+Status validate(const InkOutlineParams& p) {
   if (!(p.width >= 0.0 && p.width <= 200.0)) {
     return Status::error("Outline Width must be between 0 and 200 pixels (at 1080 lines)");
   }

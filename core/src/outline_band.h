@@ -13,7 +13,7 @@ namespace crackfx::detail {
 
 // Image pixels the outline may reach beyond the mattes: `params.width` is in pixels at 1080
 // lines, so the band is the same share of the picture at any resolution.
-double outlineWidthPixels(const OutlineParams& params, int imageHeight);
+double outlineWidthPixels(const InkOutlineParams& params, int imageHeight);
 
 // The outline band of the union U = max(front, back) of the mattes (1 channel coverage, the
 // plate's size; `back` may be empty, `shadow` the painted shadow or empty), as coverage in
@@ -31,7 +31,7 @@ struct OutlineBand {
   std::vector<unsigned char> front;  // per pixel, row by row: 1 where the band is the front's
 };
 OutlineBand findOutlineBand(const Image& plate, const Image& front, const Image& back,
-                            const Image& shadow, const OutlineParams& params, int threads);
+                            const Image& shadow, const InkOutlineParams& params, int threads);
 
 // Adds `band` to the mattes: the back matte (the whole object) takes all of it, the front
 // matte the band pixels whose nearest matte pixel is the front half's (all of it without a

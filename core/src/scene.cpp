@@ -41,7 +41,7 @@ std::uint64_t imageHash(const EffectInputs& in, InputHashes::Index index, const 
 
 // What the mattes layer set depends on: the matte clips, the plate's size, the scale, and the
 // outline band's parameters and the plate when it is on.
-std::uint64_t mattesKeyOf(const EffectInputs& in, const OutlineParams& outline, int threads) {
+std::uint64_t mattesKeyOf(const EffectInputs& in, const InkOutlineParams& outline, int threads) {
   KeyBuilder k;
   // The outline band is found in the plate: with it, the mattes depend on the Source too.
   if (outline.mode != OutlineMode::Off) {
@@ -187,7 +187,7 @@ BuildCache<Scene>& sceneCache() {
 }
 
 LayerInputs layerInputs(const EffectInputs& in, int threads, bool textures,
-                        const OutlineParams& outline = {}) {
+                        const InkOutlineParams& outline = {}) {
   LayerInputs l;
   l.outline = outline;
   l.plate = in.source;

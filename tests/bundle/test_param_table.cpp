@@ -298,7 +298,7 @@ TEST(ParamTable, CoreParameterStructsHaveNoUnmappedField) {
     std::size_t size, mapped;
   };
   const Known structs[] = {
-      {"OutlineParams", sizeof(OutlineParams), 16},
+      {"InkOutlineParams", sizeof(InkOutlineParams), 16},
       {"ContourParams", sizeof(ContourParams), 24},
       {"SiteParams", sizeof(SiteParams), 24},
       {"ImpactPoint", sizeof(ImpactPoint), 32},

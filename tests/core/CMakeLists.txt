@@ -15,6 +15,7 @@ set(CRACKFX_CORE_TESTS
   test_fragments
   test_image
   test_layers
+  test_outline_band
   test_painted_shadow
   test_release
   test_render

@@ -94,14 +94,14 @@ Drawing draw(const Distance& sd, const Style& s, int w = 96, int h = 80, double 
 }
 
 // Outline parameters for `pixels` image pixels of band on an `height`-line plate.
-OutlineParams outlineOf(double pixels, int height, OutlineMode mode = OutlineMode::Auto) {
-  OutlineParams p;
+InkOutlineParams outlineOf(double pixels, int height, OutlineMode mode = OutlineMode::Auto) {
+  InkOutlineParams p;
   p.mode = mode;
   p.width = pixels * 1080.0 / height;
   return p;
 }
 
-detail::OutlineBand bandOf(const Drawing& d, const OutlineParams& p, int threads = 1) {
+detail::OutlineBand bandOf(const Drawing& d, const InkOutlineParams& p, int threads = 1) {
   return detail::findOutlineBand(d.plate, d.matte, Image(), d.shadow, p, threads);
 }
 
@@ -221,7 +221,7 @@ float worstFillError(const Layers& l, const Drawing& d) {
   return worst;
 }
 
-Layers texturedLayers(const Drawing& d, const OutlineParams& p) {
+Layers texturedLayers(const Drawing& d, const InkOutlineParams& p) {
   LayerInputs in;
   in.plate = &d.plate;
   in.frontMatte = &d.matte;
@@ -249,7 +249,7 @@ TEST(OutlineBand, TheFillCarriesNoInkIntoTheHole) {
 
 TEST(OutlineBand, WithTheOutlineOffTheFillLeavesTheLineOutsideTheMatte) {
   const Drawing d = draw(discAt(48.4, 38.6, 21), Style{});
-  OutlineParams off;
+  InkOutlineParams off;
   off.mode = OutlineMode::Off;
   const Layers l = texturedLayers(d, off);
   EXPECT_GT(worstFillError(l, d), 0.3f);  // the failure the band is there to mend
@@ -343,7 +343,7 @@ TEST(OutlineBand, TheBandDoesNotDependOnTheThreadCount) {
 }
 
 TEST(OutlineBand, TheWidthIsInPixelsAt1080Lines) {
-  OutlineParams p;
+  InkOutlineParams p;
   p.width = 10;
   EXPECT_DOUBLE_EQ(detail::outlineWidthPixels(p, 1080), 10.0);
   EXPECT_DOUBLE_EQ(detail::outlineWidthPixels(p, 540), 5.0);

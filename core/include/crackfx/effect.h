@@ -95,7 +95,7 @@ struct MotionBlurParams {
 Status validate(const MotionBlurParams& params);
 
 struct EffectParams {
-  OutlineParams outline;  // the drawn outline added to the mattes
+  InkOutlineParams outline;  // the drawn outline added to the mattes
   ContourParams contours;
   SiteParams sites[2];               // [kFrontLayer], [kBackLayer]
   std::vector<ImpactPoint> impacts;  // at most kMaxImpacts

@@ -18,11 +18,11 @@ enum class OutlineMode {
   Off,    // the mattes as given
   Fixed,  // every pixel within `width` of the mattes' edge
 };
-struct OutlineParams {
+struct InkOutlineParams {
   OutlineMode mode = OutlineMode::Auto;
   double width = 10.0;  // pixels at 1080 lines (image pixels = width x image height / 1080)
 };
-Status validate(const OutlineParams& params);
+Status validate(const InkOutlineParams& params);
 
 struct LayerInputs {
   const Image* plate = nullptr;        // RGBA, premultiplied; required
@@ -34,7 +34,7 @@ struct LayerInputs {
   double scale = 1.0;                  // image pixels per canonical pixel (OFX render scale)
   int threads = 1;                     // worker threads; the result never depends on it
   bool withTextures = true;  // false: mattes and backVisible only, all the crack phase needs
-  OutlineParams outline;     // the plate's drawn outline added to the mattes
+  InkOutlineParams outline;     // the plate's drawn outline added to the mattes
 };
 
 struct Layers {
