@@ -1,9 +1,10 @@
 # Unit tests of crackfx::host (the OFX runtime, image I/O, command pieces): one executable per
-# test_*.cpp. test_session_api also loads the GainInvert test plug-in in process.
-file(GLOB CRACKFX_HOST_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
-foreach(test_source ${CRACKFX_HOST_TESTS})
-  get_filename_component(test_name ${test_source} NAME_WE)
-  add_executable(${test_name} ${test_source})
+# name below, from NAME.cpp. test_session_api also loads the GainInvert test plug-in in process.
+set(CRACKFX_HOST_TESTS
+  test_frame_range test_image_io test_layer_files test_param_animation
+  test_param_text test_pixels test_property_set test_session_api test_suites)
+foreach(test_name ${CRACKFX_HOST_TESTS})
+  add_executable(${test_name} ${test_name}.cpp)
   target_link_libraries(${test_name} PRIVATE crackfx::host GTest::gtest_main GTest::gmock
     OpenImageIO::OpenImageIO)
   target_compile_definitions(${test_name} PRIVATE
