@@ -721,6 +721,19 @@ class CrackfxBundleTest : public CliTest {
     writePng(dir + "/fh.png", 32, 24, 1, front);
     writePng(dir + "/bh.png", 32, 24, 1, back);
   }
+  // big.png, 128x96, with an object that bigmatte.png covers: large enough for cracks.
+  void writeBigObject() {
+    std::vector<int> plate, matte;
+    for (int y = 0; y < 96; ++y) {
+      for (int x = 0; x < 128; ++x) {
+        bool inside = x >= 24 && x < 104 && y >= 16 && y < 80;
+        plate.insert(plate.end(), {inside ? 240 : 80, inside ? 200 : 140, inside ? 60 : 200});
+        matte.push_back(inside ? 255 : 0);
+      }
+    }
+    writePng(dir + "/big.png", 128, 96, 3, plate);
+    writePng(dir + "/bigmatte.png", 128, 96, 1, matte);
+  }
 };
 
 TEST_F(CrackfxBundleTest, DescribesOurEffect) {
@@ -764,16 +777,7 @@ TEST_F(CrackfxBundleTest, ParametersThatDoNotAnimateRefuseKeys) {
 
 // A frame with cracks drawn: the same file whole, in tiles, on more threads, and re-rendered.
 TEST_F(CrackfxBundleTest, CrackedFramesAreTheSameBitsInTilesAndThreads) {
-  std::vector<int> plate, matte;
-  for (int y = 0; y < 96; ++y) {
-    for (int x = 0; x < 128; ++x) {
-      bool inside = x >= 24 && x < 104 && y >= 16 && y < 80;
-      plate.insert(plate.end(), {inside ? 240 : 80, inside ? 200 : 140, inside ? 60 : 200});
-      matte.push_back(inside ? 255 : 0);
-    }
-  }
-  writePng(dir + "/big.png", 128, 96, 3, plate);
-  writePng(dir + "/bigmatte.png", 128, 96, 1, matte);
+  writeBigObject();
   std::vector<std::string> common = {"render",
                                      "--clip",
                                      "Source=big.png",
@@ -809,16 +813,7 @@ TEST_F(CrackfxBundleTest, CrackedFramesAreTheSameBitsInTilesAndThreads) {
 // Offered more threads than the process may run on (here one CPU), the plug-in asks TBB for no
 // more than it allows, so TBB prints nothing on the host's stderr.
 TEST_F(CrackfxBundleTest, MoreThreadsThanCpusLeaveStderrQuiet) {
-  std::vector<int> plate, matte;
-  for (int y = 0; y < 96; ++y) {
-    for (int x = 0; x < 128; ++x) {
-      bool inside = x >= 24 && x < 104 && y >= 16 && y < 80;
-      plate.insert(plate.end(), {inside ? 240 : 80, inside ? 200 : 140, inside ? 60 : 200});
-      matte.push_back(inside ? 255 : 0);
-    }
-  }
-  writePng(dir + "/big.png", 128, 96, 3, plate);
-  writePng(dir + "/bigmatte.png", 128, 96, 1, matte);
+  writeBigObject();
   cpu_set_t all, one;
   ASSERT_EQ(::sched_getaffinity(0, sizeof all, &all), 0);
   CPU_ZERO(&one);
@@ -852,16 +847,7 @@ TEST_F(CrackfxBundleTest, ClipsOfDifferentPixelAspectRatiosAreRefused) {
 // Our effect's "output" choice through --layers: every pass of a shattering frame, each channel
 // the single-output render's bits (depth and motion from float renders).
 TEST_F(CrackfxBundleTest, LayersHoldEveryOutputOfTheEffect) {
-  std::vector<int> plate, matte;
-  for (int y = 0; y < 96; ++y) {
-    for (int x = 0; x < 128; ++x) {
-      bool inside = x >= 24 && x < 104 && y >= 16 && y < 80;
-      plate.insert(plate.end(), {inside ? 240 : 80, inside ? 200 : 140, inside ? 60 : 200});
-      matte.push_back(inside ? 255 : 0);
-    }
-  }
-  writePng(dir + "/big.png", 128, 96, 3, plate);
-  writePng(dir + "/bigmatte.png", 128, 96, 1, matte);
+  writeBigObject();
   std::vector<std::string> common = {"render",
                                      "--clip",
                                      "Source=big.png",
