@@ -45,6 +45,9 @@ target_include_directories(crackfx_bullet SYSTEM INTERFACE ${CRACKFX_BULLET_INCL
 target_link_libraries(crackfx_bullet INTERFACE
   ${CRACKFX_BulletDynamics_LIBRARY} ${CRACKFX_BulletCollision_LIBRARY} ${CRACKFX_LinearMath_LIBRARY})
 
+# nlohmann::json (header only): the host reads --params files with it.
+find_package(nlohmann_json 3.11 CONFIG REQUIRED)
+
 if(CRACKFX_BUILD_TESTS)
   find_package(GTest CONFIG REQUIRED)
 endif()

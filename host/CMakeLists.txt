@@ -1,7 +1,8 @@
 # crackfx::host: a general OpenFX host (src/ofx/), image I/O (src/io/), the C++ API of jobs
 # (src/job/) and the render and describe commands (src/cli/). The crackfx program (app/), the
 # demo (demo/) and the tests link it; of the effect it uses only crackfx::base (Status, Image,
-# timings). OpenColorIO and OpenEXR stay PRIVATE so their headers never reach its users. OpenImageIO is only in the
+# timings). OpenColorIO, OpenEXR and nlohmann::json stay PRIVATE so their headers never reach
+# its users. OpenImageIO is only in the
 # module crackfx_oiio.so (src/oiio/), loaded when a file needs it: linked, its ~250 shared
 # libraries cost more start-up time than an EXR render takes.
 
@@ -16,7 +17,7 @@ set(CRACKFX_HOST_SOURCES
   src/io/exr_write.cpp src/io/image_read.cpp src/io/oiio_loader.cpp src/io/temp_files.cpp
   src/io/exr_check.cpp src/io/exr_header_check.cpp
   src/job/clip_files.cpp src/job/frame_range.cpp src/job/json.cpp src/job/layers.cpp
-  src/job/output_pattern.cpp src/job/param_text.cpp src/job/profile.cpp src/job/render_job.cpp
+  src/job/output_pattern.cpp src/job/param_text.cpp src/job/params_file.cpp src/job/profile.cpp src/job/render_job.cpp
   src/job/session.cpp src/job/farm_plan.cpp src/job/frame_writer.cpp src/job/resume.cpp
   src/job/shot_key.cpp
   src/cli/args.cpp src/cli/commands.cpp src/cli/console.cpp src/cli/describe_command.cpp
@@ -41,7 +42,7 @@ target_include_directories(crackfx_host_lib
 target_link_libraries(crackfx_host_lib
   PUBLIC crackfx::openfx crackfx::base Threads::Threads
   PRIVATE OpenColorIO::OpenColorIO OpenEXR::OpenEXR OpenEXR::OpenEXRCore Imath::Imath
-    ${CMAKE_DL_LIBS})
+    nlohmann_json::nlohmann_json ${CMAKE_DL_LIBS})
 target_compile_definitions(crackfx_host_lib PRIVATE
   CRACKFX_VERSION="${PROJECT_VERSION}"
   CRACKFX_VERSION_MAJOR=${PROJECT_VERSION_MAJOR}

@@ -15,7 +15,7 @@
 #include "io/colour.h"
 #include "io/image_read.h"
 #include "job/frame_range.h"
-#include "job/render_job.h"
+#include "job/params_file.h"
 #include "picture_files.h"
 
 namespace crackfx::demo {

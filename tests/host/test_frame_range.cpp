@@ -1,10 +1,13 @@
 // Frame lists, output path patterns, --set entries and parameter text.
 #include <gtest/gtest.h>
 
+#include <cstdlib>
+
 #include "job/frame_range.h"
 #include "job/json.h"
 #include "job/output_pattern.h"
 #include "job/param_text.h"
+#include "job/params_file.h"
 
 namespace crackfx::job {
 namespace {
@@ -98,22 +101,64 @@ TEST(ClosestName, SuggestsTyposOnly) {
   EXPECT_EQ(closestName("zzzzzzzz", {"gain", "invert"}), "");
 }
 
-TEST(Json, ParsesObjectsInOrderAndReportsWhere) {
-  JsonValue v;
-  ASSERT_TRUE(parseJson(R"({"b": 1.50, "a": [1, 2], "s": "x\ny", "t": true, "n": null})", &v).ok());
-  ASSERT_TRUE(v.isObject());
-  ASSERT_EQ(v.members.size(), 5u);
-  EXPECT_EQ(v.members[0].first, "b");
-  EXPECT_EQ(v.members[0].second.text, "1.50");
-  EXPECT_EQ(v.members[1].second.items.size(), 2u);
-  EXPECT_EQ(v.members[2].second.text, "x\ny");
-  EXPECT_TRUE(v.members[3].second.boolean);
-  Status bad = parseJson("{\n  \"a\": 1,\n  \"b\" 2\n}", &v);
-  EXPECT_FALSE(bad.ok());
-  EXPECT_NE(bad.message().find("line 3"), std::string::npos) << bad.message();
+TEST(ParamsJson, ReadsMembersInOrderAsSetWouldTakeThem) {
+  std::vector<ParamSetting> got;
+  ASSERT_TRUE(parseParamsJson(R"({"b": 1.50, "a": [1, -2, 0.25], "s": "x\ny", "t": true,
+                                  "k": {"1": 0, "24.5": 2.5}, "big": 18446744073709551615})",
+                              "p.json", &got)
+                  .ok());
+  ASSERT_EQ(got.size(), 7u);
+  const std::vector<std::pair<std::string, std::string>> expected = {
+      {"b", "1.5"},
+      {"a", "1,-2,0.25"},
+      {"s", "x\ny"},
+      {"t", "true"},
+      {"k", "0"},
+      {"k", "2.5"},
+      {"big", "18446744073709551615"}};
+  for (std::size_t i = 0; i < expected.size(); ++i) {
+    EXPECT_EQ(got[i].name, expected[i].first) << i;
+    EXPECT_EQ(got[i].text, expected[i].second) << i;
+    EXPECT_EQ(got[i].origin, "p.json");
+  }
+  EXPECT_FALSE(got[0].keyed);
+  EXPECT_TRUE(got[4].keyed);
+  EXPECT_EQ(got[5].frame, 24.5);
+  // The text of a number reads back as the very double the file wrote.
+  got.clear();
+  ASSERT_TRUE(parseParamsJson(R"({"x": 0.1000000000000000055511151231257827})", "p", &got).ok());
+  EXPECT_EQ(std::strtod(got[0].text.c_str(), nullptr), 0.1);
   EXPECT_EQ(jsonNumber(150.0), "150");
   EXPECT_EQ(jsonNumber(0.1), "0.1");
   EXPECT_EQ(jsonQuote("a\"b"), "\"a\\\"b\"");
+}
+
+// Every mistake names the file, where it is and what was expected.
+TEST(ParamsJson, ErrorsSayWhereAndWhatWasExpected) {
+  struct Case {
+    std::string text, message;
+  };
+  const std::vector<Case> cases = {
+      {"{\n  \"a\": 1,\n  \"b\" 2\n}",
+       "parameters file 'p.json' is not valid JSON: syntax error while parsing object separator "
+       "- unexpected number literal; expected ':' at line 3, column 7"},
+      {"{\"a\": }", "unexpected '}'; expected '[', '{', or a literal at line 1, column 7"},
+      {"[1, 2]", "must hold one JSON object of name: value"},
+      {R"({"gain": null})", "the value of gain must be a number, boolean, string, list of"},
+      {R"({"gain": [1, "x"]})", "the value of gain must be"},
+      {R"({"gain": 1e999})", "is not valid JSON: number overflow parsing '1e999'"},
+      {"{\"gain\": 1,\n \"x\": tru}",
+       "invalid literal; last read: '\"x\": tru}' at line 2, column 10"},
+      {R"({"size": {"one": 2}})", "key 'one' of size is not a frame number"},
+      {R"({"size": {"1": {"2": 3}}})", "the value of size at frame 1 must be a number"},
+  };
+  for (const Case& c : cases) {
+    std::vector<ParamSetting> got;
+    Status status = parseParamsJson(c.text, "p.json", &got);
+    EXPECT_FALSE(status.ok()) << c.text;
+    EXPECT_NE(status.message().find(c.message), std::string::npos) << status.message();
+    EXPECT_EQ(status.message().rfind("parameters file 'p.json'", 0), 0u) << status.message();
+  }
 }
 
 }  // namespace

@@ -2,7 +2,7 @@
 # CrackFX.ofx.bundle, and check its exit codes, messages and output EXRs (read with OIIO).
 add_executable(test_cli test_cli.cpp cli_runner.cpp)
 target_link_libraries(test_cli PRIVATE crackfx::host GTest::gtest_main OpenImageIO::OpenImageIO
-  OpenEXR::OpenEXR)
+  OpenEXR::OpenEXR nlohmann_json::nlohmann_json)
 target_compile_definitions(test_cli PRIVATE
   CRACKFX_EXE="$<TARGET_FILE:crackfx>"
   CRACKFX_TEST_PLUGIN_DIR="${CMAKE_BINARY_DIR}/tests/testplugins"

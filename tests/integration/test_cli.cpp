@@ -16,9 +16,9 @@
 #include <cmath>
 #include <fstream>
 #include <map>
+#include <nlohmann/json.hpp>
 
 #include "cli_runner.h"
-#include "job/json.h"
 
 namespace crackfx::test {
 namespace {
@@ -86,23 +86,17 @@ TEST_F(CliTest, DescribeListsEveryTestPlugin) {
 TEST_F(CliTest, DescribeJsonIsMachineReadable) {
   RunResult r = run({"describe", "--plugin", kChecker, "org.crackfx.test.Checkerboard", "--json"});
   ASSERT_EQ(r.exitCode, 0) << r.err;
-  job::JsonValue root;
-  ASSERT_TRUE(job::parseJson(r.out, &root).ok()) << r.out;
-  const job::JsonValue& plugin = root.members.at(0).second.items.at(0);
-  EXPECT_EQ(plugin.members.at(0).second.text, "org.crackfx.test.Checkerboard");
-  const job::JsonValue* contexts = nullptr;
-  for (const auto& [name, value] : plugin.members) {
-    if (name == "contexts") contexts = &value;
-  }
-  ASSERT_NE(contexts, nullptr);
-  const job::JsonValue& generator = contexts->items.at(0);
-  EXPECT_EQ(generator.members.at(0).second.text, "Generator");
-  const job::JsonValue& params = generator.members.at(2).second;
-  ASSERT_EQ(params.items.size(), 6u);
+  const auto root = nlohmann::ordered_json::parse(r.out);  // throws (fails) when invalid
+  const auto& plugin = root.at("plugins").at(0);
+  EXPECT_EQ(plugin.at("id"), "org.crackfx.test.Checkerboard");
+  const auto& generator = plugin.at("contexts").at(0);
+  EXPECT_EQ(generator.at("name"), "Generator");
+  const auto& params = generator.at("params");
+  ASSERT_EQ(params.size(), 6u);
   std::vector<std::string> names, types;
-  for (const auto& p : params.items) {
-    names.push_back(p.members.at(0).second.text);
-    types.push_back(p.members.at(1).second.text);
+  for (const auto& p : params) {
+    names.push_back(p.at("name"));
+    types.push_back(p.at("type"));
   }
   EXPECT_EQ(names,
             (std::vector<std::string>{"pattern", "size", "origin", "extent", "centre", "colour"}));

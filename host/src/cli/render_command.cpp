@@ -15,6 +15,7 @@
 #include "io/temp_files.h"
 #include "job/clip_files.h"
 #include "job/frame_range.h"
+#include "job/params_file.h"
 #include "job/profile.h"
 #include "job/render_job.h"
 #include "job/resume.h"

@@ -10,7 +10,6 @@
 #include "io/exr_layers.h"
 #include "io/exr_write.h"
 #include "job/frame_writer.h"
-#include "job/json.h"
 #include "job/output_pattern.h"
 #include "job/profile.h"
 #include "ofx/plugin.h"
@@ -19,83 +18,9 @@
 namespace crackfx::job {
 namespace {
 
-// A JSON value as --set would take it.
-bool jsonToText(const JsonValue& v, std::string* text) {
-  switch (v.kind) {
-    case JsonValue::Kind::Number:
-      *text = v.text;
-      return true;
-    case JsonValue::Kind::Bool:
-      *text = v.boolean ? "true" : "false";
-      return true;
-    case JsonValue::Kind::String:
-      *text = v.text;
-      return true;
-    case JsonValue::Kind::Array: {
-      std::string out;
-      for (const auto& item : v.items) {
-        if (item.kind != JsonValue::Kind::Number) return false;
-        out += (out.empty() ? "" : ",") + item.text;
-      }
-      *text = out;
-      return true;
-    }
-    default:
-      return false;
-  }
 }
 
 }  // namespace
-
-Status loadParamsFile(const std::string& path, std::vector<ParamSetting>* settings) {
-  std::ifstream file(path);
-  if (!file) {
-    return Status::error("cannot read the parameters file '" + path + "'; check the path");
-  }
-  std::stringstream buffer;
-  buffer << file.rdbuf();
-  JsonValue root;
-  Status status = parseJson(buffer.str(), &root);
-  if (!status.ok()) {
-    return Status::error("parameters file '" + path + "' is not valid JSON: " + status.message());
-  }
-  if (!root.isObject()) {
-    return Status::error("parameters file '" + path +
-                         "' must hold one JSON object of name: value, e.g. {\"gain\": 1.5}");
-  }
-  for (const auto& [name, value] : root.members) {
-    ParamSetting base;
-    base.name = name;
-    base.origin = path;
-    if (value.isObject()) {
-      for (const auto& [frameText, keyValue] : value.members) {
-        ParamSetting key = base;
-        char* end = nullptr;
-        key.frame = std::strtod(frameText.c_str(), &end);
-        if (frameText.empty() || *end != '\0') {
-          return Status::error("parameters file '" + path + "': key '" + frameText + "' of " +
-                               name + " is not a frame number; write {\"" + name +
-                               "\": {\"1\": 0, \"24\": 1}}");
-        }
-        key.keyed = true;
-        if (!jsonToText(keyValue, &key.text)) {
-          return Status::error("parameters file '" + path + "': the value of " + name +
-                               " at frame " + frameText +
-                               " must be a number, boolean, string or list of numbers");
-        }
-        settings->push_back(key);
-      }
-      continue;
-    }
-    if (!jsonToText(value, &base.text)) {
-      return Status::error("parameters file '" + path + "': the value of " + name +
-                           " must be a number, boolean, string, list of numbers, or an object "
-                           "of keys by frame");
-    }
-    settings->push_back(base);
-  }
-  return Status::success();
-}
 
 Status applySettings(host::Instance& instance, const std::vector<ParamSetting>& settings,
                      double time) {

@@ -1,4 +1,4 @@
-// Parameters from the command line or a file, and frames rendered to EXR files.
+// Parameters set on an instance, and frames rendered to EXR files.
 #pragma once
 
 #include <string>
@@ -13,13 +13,6 @@
 #include "ofx/instance.h"
 
 namespace crackfx::job {
-
-// Reads a --params file: one JSON object whose members are parameter names, each either a
-// value or an object of keys by frame:
-//   { "gain": 1.5, "invert": true, "center": [960, 540], "mode": "Checker",
-//     "size": { "1": 10, "24": 50 } }
-// Numbers, booleans, strings and arrays of numbers are written as --set would take them.
-Status loadParamsFile(const std::string& path, std::vector<ParamSetting>* settings);
 
 // Sets every value on the instance (keys when `keyed`), then tells the plug-in which
 // parameters changed (at time `time`). Unknown names fail with the closest known name.
