@@ -4,7 +4,8 @@
 # ./setup.sh installs: without them the tests fail and say why).
 add_executable(test_farm_cli test_resume.cpp test_bake_cli.cpp ../integration/cli_runner.cpp)
 target_include_directories(test_farm_cli PRIVATE ../integration)
-target_link_libraries(test_farm_cli PRIVATE crackfx::host GTest::gtest_main OpenImageIO::OpenImageIO)
+target_link_libraries(test_farm_cli PRIVATE crackfx::host GTest::gtest_main OpenImageIO::OpenImageIO
+  nlohmann_json::nlohmann_json)
 target_compile_definitions(test_farm_cli PRIVATE
   CRACKFX_EXE="$<TARGET_FILE:crackfx>"
   CRACKFX_TEST_PLUGIN_DIR="${CMAKE_BINARY_DIR}/tests/testplugins"

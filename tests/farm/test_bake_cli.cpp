@@ -5,11 +5,11 @@
 #include <gtest/gtest.h>
 
 #include <cstdlib>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
 #include "cli_runner.h"
-#include "job/json.h"
 
 namespace crackfx::test {
 namespace {
@@ -101,31 +101,20 @@ TEST_F(BakeCliTest, FarmChunksGivesTheBakeAndEachFrameOnce) {
   }
   RunResult r = runCrackfx(args, dir);
   ASSERT_EQ(r.exitCode, 0) << r.err;
-  job::JsonValue plan;
-  ASSERT_TRUE(job::parseJson(r.out, &plan).ok()) << r.out;
-  const job::JsonValue* chunks = nullptr;
-  const job::JsonValue* bake = nullptr;
-  for (const auto& [name, value] : plan.members) {
-    if (name == "chunks") chunks = &value;
-    if (name == "bake") bake = &value;
-  }
-  ASSERT_NE(chunks, nullptr);
-  ASSERT_NE(bake, nullptr);
+  const nlohmann::json plan = nlohmann::json::parse(r.out, nullptr, false);
+  ASSERT_FALSE(plan.is_discarded()) << r.out;
+  ASSERT_TRUE(plan.contains("chunks") && plan.contains("bake")) << r.out;
   std::vector<std::string> frames;
-  for (const auto& chunk : chunks->items) {
-    for (const auto& [name, value] : chunk.members) {
-      if (name == "frames") frames.push_back(value.text);
-    }
-  }
+  for (const auto& chunk : plan["chunks"]) frames.push_back(chunk.value("frames", ""));
   EXPECT_EQ(frames, (std::vector<std::string>{"10-13", "14-17", "18-19"}));
   EXPECT_NE(r.out.find("\"--resume\""), std::string::npos);
   EXPECT_NE(r.out.find("cacheFolder=" + dir + "/cache"), std::string::npos) << r.out;
 
   // The commands run as printed: the bake, then the chunks, give the shot.
-  for (const auto& [name, value] : bake->members) {
-    if (name != "argv") continue;
+  {
+    const auto& words = plan["bake"]["argv"];
     std::vector<std::string> argv;
-    for (std::size_t i = 1; i < value.items.size(); ++i) argv.push_back(value.items[i].text);
+    for (std::size_t i = 1; i < words.size(); ++i) argv.push_back(words[i].get<std::string>());
     RunResult baked = runCrackfx(argv, dir);
     ASSERT_EQ(baked.exitCode, 0) << baked.err;
   }

@@ -16,11 +16,6 @@
 #include "ofxImageEffect.h"
 
 namespace crackfx::job {
-namespace {
-
-}
-
-}  // namespace
 
 Status applySettings(host::Instance& instance, const std::vector<ParamSetting>& settings,
                      double time) {
