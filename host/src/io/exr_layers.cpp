@@ -12,6 +12,7 @@
 #include <exception>
 #include <set>
 
+#include "io/exr_file_stream.h"
 #include "io/exr_threads.h"
 
 namespace crackfx::io {
@@ -43,27 +44,17 @@ Status checkChannels(const std::vector<ExrChannel>& channels) {
 // Rows per call to OpenEXR: a few of its 16-line ZIP blocks, compressed on its worker threads.
 constexpr int kStripRows = 64;
 
-// Float channels are written straight from their images; half channels go through a strip of
-// rows converted here (round to nearest even, as OpenImageIO converts), since OpenEXR's writer
-// does not convert sample types. Rows are bottom to top in the images, top first in the file.
-Status writeTo(const std::string& temp, const std::vector<ExrChannel>& channels,
-               const ExrWriteOptions& options) {
+// The frame's rows through OpenEXR into `stream`: failures come out as exceptions, except those
+// of the line offset table, written when `file` is destroyed (the stream keeps them). Float
+// channels are written straight from their images; half channels go through a strip of rows
+// converted here (round to nearest even, as OpenImageIO converts), since OpenEXR's writer does
+// not convert sample types. Rows are bottom to top in the images, top first in the file.
+void writePixels(ExrFileStream& stream, const Imf::Header& header,
+                 const std::vector<ExrChannel>& channels,
+                 const std::vector<const ExrChannel*>& halves) {
   const Image& first = *channels.front().image;
   const int width = first.width, height = first.height;
-  Imf::Header header(width, height, float(options.pixelAspectRatio));
-  header.compression() = Imf::ZIP_COMPRESSION;
-  for (const auto& [name, value] : options.attributes) {
-    header.insert(name, Imf::StringAttribute(value));
-  }
-  if (options.frame) header.insert("crackfx:frame", Imf::IntAttribute(*options.frame));
-  std::vector<const ExrChannel*> halves;
-  for (const auto& channel : channels) {
-    header.channels().insert(channel.name,
-                             Imf::Channel(channel.floatPixels ? Imf::FLOAT : Imf::HALF));
-    if (!channel.floatPixels) halves.push_back(&channel);
-  }
-  useEveryCoreForExr();
-  Imf::OutputFile file(temp.c_str(), header);
+  Imf::OutputFile file(stream, header);
 
   const std::ptrdiff_t halfPixel =
       std::ptrdiff_t(halves.size()) * std::ptrdiff_t(sizeof(Imath::half));
@@ -102,7 +93,29 @@ Status writeTo(const std::string& temp, const std::vector<ExrChannel>& channels,
     file.setFrameBuffer(frameBuffer);
     file.writePixels(rows);
   }
-  return Status::success();
+}
+
+// The header, then the rows into a stream that reports every failure, closed and checked.
+Status writeTo(const std::string& temp, const std::vector<ExrChannel>& channels,
+               const ExrWriteOptions& options) {
+  const Image& first = *channels.front().image;
+  const int width = first.width, height = first.height;
+  Imf::Header header(width, height, float(options.pixelAspectRatio));
+  header.compression() = Imf::ZIP_COMPRESSION;
+  for (const auto& [name, value] : options.attributes) {
+    header.insert(name, Imf::StringAttribute(value));
+  }
+  if (options.frame) header.insert("crackfx:frame", Imf::IntAttribute(*options.frame));
+  std::vector<const ExrChannel*> halves;
+  for (const auto& channel : channels) {
+    header.channels().insert(channel.name,
+                             Imf::Channel(channel.floatPixels ? Imf::FLOAT : Imf::HALF));
+    if (!channel.floatPixels) halves.push_back(&channel);
+  }
+  useEveryCoreForExr();
+  ExrFileStream stream(temp);
+  writePixels(stream, header, channels, halves);
+  return stream.close();
 }
 
 }  // namespace
