@@ -1,12 +1,13 @@
 #include "render_bvh.h"
 
 #include <embree3/rtcore.h>
-#include <tbb/task_arena.h>
 
 #include <cstdlib>
 #include <cstring>
 #include <limits>
 #include <string>
+
+#include "task_arenas.h"
 
 namespace crackfx::render {
 namespace {
@@ -142,8 +143,7 @@ Status Bvh::build(const std::vector<float>& xyz, const std::vector<std::uint32_t
   rtcReleaseGeometry(mesh);
 
   // A one-thread arena: Embree's builder then runs serially, whatever the caller's TBB pool.
-  tbb::task_arena serial(1);
-  serial.execute([&] { rtcCommitScene(scene); });
+  sharedArena(1).execute([&] { rtcCommitScene(scene); });
   if (rtcGetDeviceError(dev.handle) != RTC_ERROR_NONE) {
     rtcReleaseScene(scene);
     return Status::error("the ray tracer (Embree) could not build the fragments' scene");

@@ -12,3 +12,10 @@ add_dependencies(test_faults crackfx GainInvert CrackFX)
 crackfx_target_options(test_faults)
 gtest_discover_tests(test_faults PROPERTIES LABELS "stress" DISCOVERY_TIMEOUT 60)
 
+# The load test: the bundle in process through crackfx::host (CRACKFX_SOAK=N for a longer soak).
+add_executable(test_load test_load.cpp)
+target_link_libraries(test_load PRIVATE crackfx::host GTest::gtest_main)
+target_compile_definitions(test_load PRIVATE CRACKFX_BUNDLE_DIR="${CRACKFX_PLUGIN_DIR}")
+add_dependencies(test_load CrackFX)
+crackfx_target_options(test_load)
+gtest_discover_tests(test_load PROPERTIES LABELS "stress" TIMEOUT 300 DISCOVERY_TIMEOUT 60)
