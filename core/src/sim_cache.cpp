@@ -91,6 +91,23 @@ bool sameBits(double a, double b) {
   return std::memcmp(&a, &b, sizeof a) == 0;
 }
 
+// Every sample is one a run can write: a position within a billion object heights and a unit
+// rotation (to float rounding). Anything else would turn the piece's pose into NaN or infinity.
+bool plausibleSamples(const std::vector<float>& samples) {
+  const float farthest = float(1e9 * kSimHeight);
+  for (std::size_t at = 0; at + kSampleFloats <= samples.size(); at += kSampleFloats) {
+    const float* p = samples.data() + at;
+    if (std::fabs(p[0]) > farthest || std::fabs(p[1]) > farthest || std::fabs(p[2]) > farthest) {
+      return false;
+    }
+    const float* q = p + 3;
+    const double norm =
+        double(q[0]) * q[0] + double(q[1]) * q[1] + double(q[2]) * q[2] + double(q[3]) * q[3];
+    if (!(norm > 0.99 && norm < 1.01)) return false;
+  }
+  return true;
+}
+
 // Reads a record payload (after the header), checking every count against the rest.
 bool decodePayload(Reader& in, std::size_t bodyCount, SimRecord& r) {
   std::uint64_t flags = 0;
@@ -98,8 +115,10 @@ bool decodePayload(Reader& in, std::size_t bodyCount, SimRecord& r) {
       !in.get(r.scale) || !in.get(r.endStep) || !in.get(flags)) {
     return false;
   }
-  if (!std::isfinite(r.t0) || !(r.scale > 0 && std::isfinite(r.scale)) || r.endStep < 0)
-    return false;
+  // The scale is kSimHeight over the object's height (Object Height: 0.0001 to 100000 m).
+  const bool frame = std::isfinite(r.origin.x) && std::isfinite(r.origin.y) &&
+                     std::isfinite(r.origin.z) && r.scale >= 1e-6 && r.scale <= 1e9;
+  if (!std::isfinite(r.t0) || !frame || r.endStep < 0) return false;
   r.finished = (flags & 1) != 0;
   r.capped = (flags & 2) != 0;
   if (!r.finished) return false;  // only whole runs are written
@@ -112,9 +131,14 @@ bool decodePayload(Reader& in, std::size_t bodyCount, SimRecord& r) {
     if (!in.get(r.releaseStep[i]) || !in.get(r.freezeStep[i]) || !in.get(counts[i])) return false;
     const std::int64_t rs = r.releaseStep[i], fs = r.freezeStep[i];
     const bool never = rs == -1 && fs == -1 && counts[i] == 0;
-    const bool frozen = rs >= 0 && fs >= rs && fs <= r.endStep &&
-                        counts[i] == std::uint64_t(kSampleFloats) * std::uint64_t(fs - rs + 1);
+    // Counts are checked against the bytes left before any arithmetic can wrap.
+    const std::uint64_t floatsLeft = in.left() / sizeof(float);
+    const bool frozen =
+        rs >= 0 && fs >= rs && fs <= r.endStep &&
+        std::uint64_t(fs) - std::uint64_t(rs) < floatsLeft / kSampleFloats &&
+        counts[i] == std::uint64_t(kSampleFloats) * (std::uint64_t(fs) - std::uint64_t(rs) + 1);
     if (!never && !frozen) return false;
+    if (counts[i] > floatsLeft - std::min(total, floatsLeft)) return false;
     total += counts[i];
   }
   if (in.left() != total * sizeof(float)) return false;
@@ -123,6 +147,7 @@ bool decodePayload(Reader& in, std::size_t bodyCount, SimRecord& r) {
     for (float& f : r.samples[i]) {
       if (!in.get(f) || !std::isfinite(f)) return false;
     }
+    if (!plausibleSamples(r.samples[i])) return false;
   }
   return true;
 }
@@ -454,6 +479,12 @@ std::uint64_t simKey(const SimSetup& setup) {
 
 std::string cacheFileName(std::uint64_t key) {
   return "crackfx-sim-" + hex16(key) + ".bin";
+}
+
+std::uint64_t payloadChecksum(const unsigned char* bytes, std::size_t size) {
+  Hasher check;
+  check.addBytes(bytes, size);
+  return check.value();
 }
 
 std::vector<unsigned char> encodeRecord(const SimRecord& r, std::uint64_t key) {

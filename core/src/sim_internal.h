@@ -86,6 +86,8 @@ std::vector<unsigned char> encodeRecord(const SimRecord& record, std::uint64_t k
 bool decodeRecord(const std::vector<unsigned char>& bytes, std::uint64_t key, std::size_t bodyCount,
                   SimRecord& record);
 std::string cacheFileName(std::uint64_t key);  // "crackfx-sim-<16 hex digits>.bin"
+// The header's checksum of a payload (for tests that build files byte by byte).
+std::uint64_t payloadChecksum(const unsigned char* bytes, std::size_t size);
 
 // Everything of the run's own making that shapes the motion (versions, tuning constants): part
 // of the key.

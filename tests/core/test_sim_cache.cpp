@@ -195,6 +195,35 @@ TEST(SimCache, EncodedRecordsRoundTripAndMismatchesAreRejected) {
   EXPECT_FALSE(decodeRecord(encodeRecord(partial, key), key, setup.bodies.size(), back));
 }
 
+// Records with a valid checksum but contents no run writes (a file damaged before it was
+// summed, or made to look valid): each is refused, never read into NaN poses or a huge buffer.
+TEST(SimCache, RecordsNoRunWritesAreRefusedWhateverTheirChecksum) {
+  SimRecord r;
+  r.t0 = 0.5;
+  r.scale = 100;
+  r.endStep = 2;
+  r.finished = true;
+  r.releaseStep = {0};
+  r.freezeStep = {2};
+  r.samples = {std::vector<float>(21, 0.0f)};
+  for (int k = 0; k < 3; ++k) r.samples[0][std::size_t(7 * k + 6)] = 1.0f;  // w = 1
+  SimRecord back;
+  ASSERT_TRUE(decodeRecord(encodeRecord(r, 7), 7, 1, back));
+  SimRecord zero = r;
+  zero.samples[0][13] = 0.0f;  // the last sample's rotation is (0, 0, 0, 0)
+  EXPECT_FALSE(decodeRecord(encodeRecord(zero, 7), 7, 1, back));
+  SimRecord far = r;
+  far.samples[0][0] = 3e38f;
+  EXPECT_FALSE(decodeRecord(encodeRecord(far, 7), 7, 1, back));
+  SimRecord tiny = r;
+  tiny.scale = 1e-300;
+  EXPECT_FALSE(decodeRecord(encodeRecord(tiny, 7), 7, 1, back));
+  // A frozen span of 2^63 steps, whose sample count wraps round 64 bits: refused at the count.
+  SimRecord span = r;
+  span.endStep = span.freezeStep[0] = std::numeric_limits<std::int64_t>::max();
+  EXPECT_FALSE(decodeRecord(encodeRecord(span, 7), 7, 1, back));
+}
+
 TEST(SimCache, AnUnwritableFolderOnlyWarns) {
   const TempDir dir;
   fs::create_directories(dir.path.parent_path());
