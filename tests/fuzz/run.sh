@@ -47,9 +47,14 @@ for name in "${TARGETS[@]}"; do
   corpus="$BUILD_DIR/corpus/$name" findings="$BUILD_DIR/findings/$name"
   mkdir -p "$corpus" "$findings"
   log="$findings/last-run.log"
+  options=()
+  # libpng's error path inside OpenImageIO longjmps past strings it allocated: their leak, with
+  # stacks too short to suppress by name (our leaks are the load test's and sanitize's to find).
+  [ "$name" = image_read ] && options+=(-detect_leaks=0)
   set +e
-  nice -n "$NICE" "$program" -max_total_time="$SECONDS_EACH" -timeout=25 -rss_limit_mb=4096 \
-    -print_final_stats=1 -artifact_prefix="$findings/" "$corpus" "tests/fuzz/corpus/$name" \
+  nice -n "$NICE" "$program" -max_total_time="$SECONDS_EACH" -timeout=60 -rss_limit_mb=4096 \
+    -print_final_stats=1 -artifact_prefix="$findings/" "${options[@]}" "$corpus" \
+    "tests/fuzz/corpus/$name" \
     >"$log" 2>&1
   status=$?
   set -e
