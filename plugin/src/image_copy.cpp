@@ -5,6 +5,7 @@
 #include <cstring>
 #include <string>
 
+#include "crackfx/memory_limit.h"
 #include "ofxImageEffect.h"
 
 namespace crackfx::ofx {
@@ -103,6 +104,10 @@ Status copyToImage(const OfxPixels& px, const char* clipLabel, Image& out) {
     return Status::error(clip + ": the host gave an image without pixel data");
   }
   const int channels = px.components == 1 ? 1 : 4;
+  // The frame is as big as the host says: checked against the memory before it is made.
+  if (Status s = checkImageSize(clip + ": the host's image", width, height, 4.0 * channels); !s) {
+    return s;
+  }
   out = Image(width, height, channels, 0.0f);
   // Only pixels both supplied and inside the frame [0, width) x [0, height).
   const int x1 = std::max(px.bounds.x1, 0), x2 = std::min(px.bounds.x2, width);

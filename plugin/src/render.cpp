@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "crackfx/effect.h"
+#include "crackfx/memory_limit.h"
 #include "image_copy.h"
 #include "messages.h"
 #include "suites.h"
@@ -16,6 +17,11 @@
 namespace crackfx::ofx {
 
 namespace {
+
+// A lower bound of the effect's memory a frame pixel: crackfx render peaks at 341 MB on a 1080p
+// frame mid-fall, 164 bytes a pixel with the host's own images; its buffers alone take more
+// than this.
+constexpr double kEffectBytesPerPixel = 64.0;
 
 // An image fetched from a clip, released when it goes out of scope (every clipGetImage is
 // matched by clipReleaseImage, also on early returns and exceptions).
@@ -159,10 +165,22 @@ Status renderInto(Instance& instance, const Properties& inArgs, const OfxPixels&
     diagnostics.warn("the host renders with different x and y scales; the x scale is used");
   }
 
+  if (!(scale[0] > 0 && scale[0] <= 1e6 && std::isfinite(scale[1]) && scale[1] > 0)) {
+    return Status::error("the host asked for a render scale of " + std::to_string(scale[0]) +
+                         " x " + std::to_string(scale[1]) + "; render at a positive scale");
+  }
+  // The effect's buffers (layers, textures, samples) take at least kEffectBytesPerPixel a pixel
+  // of the full-size frame: refused before they are made when the memory cannot hold them.
+  const double fullWidth = source->width / scale[0], fullHeight = source->height / scale[0];
+  if (Status s = checkImageSize("the frame", std::int64_t(std::ceil(fullWidth)),
+                                std::int64_t(std::ceil(fullHeight)), kEffectBytesPerPixel);
+      !s) {
+    return s;
+  }
   Settings settings;
   const double par = pixelAspect(in);
-  const int frameWidth = int(std::lround(source->width / scale[0]));
-  const int frameHeight = int(std::lround(source->height / scale[0]));
+  const int frameWidth = int(std::lround(fullWidth));
+  const int frameHeight = int(std::lround(fullHeight));
   if (Status s =
           readSettings(instance.params, time, frameWidth, frameHeight, par, settings, diagnostics);
       !s) {
@@ -199,6 +217,11 @@ Status renderInto(Instance& instance, const Properties& inArgs, const OfxPixels&
   // An 8 or 16-bit output: render the window in float, then convert.
   const PixelRect clipped = request.window.intersect(
       {output.bounds.x1, output.bounds.y1, output.bounds.x2, output.bounds.y2});
+  if (Status s = checkImageSize("Output: the render window", std::max(1, clipped.width()),
+                                std::max(1, clipped.height()), 16.0);
+      !s) {
+    return s;
+  }
   Image buffer(std::max(1, clipped.width()), std::max(1, clipped.height()), 4);
   ImageView view = ImageView::of(buffer);
   view.bounds = {clipped.x1, clipped.y1, clipped.x1 + buffer.width, clipped.y1 + buffer.height};

@@ -55,6 +55,20 @@ TEST(ImageCopy, RgbaFullFrameWithPaddedRows) {
   EXPECT_EQ(out.at(0, 0)[3], 3.0f);
 }
 
+// A host's image whose region of definition is absurd (a few pixels of data in a frame of
+// 2^31 - 1 pixels a side): refused with its size and the memory it needs, nothing allocated.
+TEST(ImageCopy, AnAbsurdRegionOfDefinitionIsRefusedBeforeTheFrameIsMade) {
+  Buffer b({0, 0, 4, 3}, {0, 0, 2147483647, 2147483647}, 4, 0, false);
+  Image out;
+  Status status = copyToImage(b.px, "Source", out);
+  ASSERT_FALSE(status.ok());
+  EXPECT_NE(status.message().find("Source: the host's image is 2147483647 x 2147483647 pixels"),
+            std::string::npos)
+      << status.message();
+  EXPECT_NE(status.message().find("EiB of memory"), std::string::npos) << status.message();
+  EXPECT_TRUE(out.empty());
+}
+
 // Float RGBA or Alpha covering the frame, bottom row first, unpadded: used in place. Any other
 // layout is copied (copyToImage).
 TEST(ImageCopy, FrameImagesAreBorrowedOnlyWhenTheirLayoutIsAnImages) {

@@ -146,6 +146,25 @@ TEST_F(FaultTest, SigtermDuringTheEffectsSimulationEndsItWithinASecond) {
   EXPECT_TRUE(listDir(dir + "/out").empty());
 }
 
+// A plate whose frame needs more than the process may use is refused by the effect before its
+// buffers are made, naming the frame's size and the memory (the limit here is set small).
+TEST_F(FaultTest, AFrameTooBigForTheMemoryIsRefusedWithItsSize) {
+  writeShot(2000, 1000);
+  RunResult r = runCrackfx({"render", "--clip", "Source=plate.png", "--clip", "FrontMatte=fh.png",
+                            "--clip", "BackMatte=bh.png", "--out", "out/big.exr"},
+                           dir, {"CRACKFX_MEMORY_LIMIT=100M"});
+  EXPECT_EQ(r.exitCode, 1) << r.err;
+  EXPECT_NE(r.err.find("the frame is 2000 x 1000 pixels and needs 122.1 MiB of memory, more than "
+                       "the 100.0 MiB this process may use"),
+            std::string::npos)
+      << r.err;
+  EXPECT_TRUE(listDir(dir + "/out").empty());
+  r = runCrackfx({"render", "--clip", "Source=plate.png", "--clip", "FrontMatte=fh.png", "--clip",
+                  "BackMatte=bh.png", "--set", "impact1Start=100", "--out", "out/big.exr"},
+                 dir, {"CRACKFX_MEMORY_LIMIT=2G"});
+  EXPECT_EQ(r.exitCode, 0) << r.err;
+}
+
 // The frame is written into a disk with less room than it needs, at many fill levels: the
 // write fails in the header, among the pixels, in the offset table or when the file closes.
 TEST_F(FaultTest, AFullDiskLeavesNoPartialFrameAndNamesTheCause) {
