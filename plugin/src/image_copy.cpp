@@ -113,6 +113,7 @@ Status copyToImage(const OfxPixels& px, const char* clipLabel, Image& out) {
   const int x1 = std::max(px.bounds.x1, 0), x2 = std::min(px.bounds.x2, width);
   const int y1 = std::max(px.bounds.y1, 0), y2 = std::min(px.bounds.y2, height);
   const int n = px.components;
+  if (x1 >= x2 || y1 >= y2) return Status::success();  // no pixel supplied (maybe no data)
   for (int y = y1; y < y2; ++y) {
     const unsigned char* row = rowAt(px, y);
     float* dst = out.at(x1, y);

@@ -69,6 +69,20 @@ TEST(ImageCopy, AnAbsurdRegionOfDefinitionIsRefusedBeforeTheFrameIsMade) {
   EXPECT_TRUE(out.empty());
 }
 
+// Bounds without columns (or outside the frame) supply no pixel, and a host may give no data
+// for them: the frame is transparent, nothing is read.
+TEST(ImageCopy, BoundsWithoutPixelsGiveATransparentFrameWithoutReadingData) {
+  OfxPixels px;
+  px.bounds = {3, 0, 3, 2};  // two rows of no columns
+  px.rod = {0, 0, 4, 2};
+  px.components = 4;
+  px.rowBytes = 64;
+  Image out;
+  ASSERT_TRUE(copyToImage(px, "Source", out));
+  EXPECT_EQ(out.width, 4);
+  EXPECT_EQ(out.at(3, 1)[3], 0.0f);
+}
+
 // Float RGBA or Alpha covering the frame, bottom row first, unpadded: used in place. Any other
 // layout is copied (copyToImage).
 TEST(ImageCopy, FrameImagesAreBorrowedOnlyWhenTheirLayoutIsAnImages) {
