@@ -125,7 +125,7 @@ TEST_F(ImageLimitsTest, AnAttributeLongerThanTheFileIsRefusedAtOnce) {
   const long before = peakKilobytes();
   Status status = read(path);
   ASSERT_FALSE(status.ok());
-  EXPECT_NE(status.message().find("Invalid size 1694498884"), std::string::npos) << status.message()
+  EXPECT_NE(status.message().find("Invalid size 1694498884"), std::string::npos)
       << status.message();
   EXPECT_LT(peakKilobytes() - before, 100 * 1024);  // OpenEXR's C++ reader would make 1.6 GB
 }
