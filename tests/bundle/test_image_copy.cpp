@@ -55,6 +55,34 @@ TEST(ImageCopy, RgbaFullFrameWithPaddedRows) {
   EXPECT_EQ(out.at(0, 0)[3], 3.0f);
 }
 
+// A host's image whose region of definition is absurd (a few pixels of data in a frame of
+// 2^31 - 1 pixels a side): refused with its size and the memory it needs, nothing allocated.
+TEST(ImageCopy, AnAbsurdRegionOfDefinitionIsRefusedBeforeTheFrameIsMade) {
+  Buffer b({0, 0, 4, 3}, {0, 0, 2147483647, 2147483647}, 4, 0, false);
+  Image out;
+  Status status = copyToImage(b.px, "Source", out);
+  ASSERT_FALSE(status.ok());
+  EXPECT_NE(status.message().find("Source: the host's image is 2147483647 x 2147483647 pixels"),
+            std::string::npos)
+      << status.message();
+  EXPECT_NE(status.message().find("EiB of memory"), std::string::npos) << status.message();
+  EXPECT_TRUE(out.empty());
+}
+
+// Bounds without columns (or outside the frame) supply no pixel, and a host may give no data
+// for them: the frame is transparent, nothing is read.
+TEST(ImageCopy, BoundsWithoutPixelsGiveATransparentFrameWithoutReadingData) {
+  OfxPixels px;
+  px.bounds = {3, 0, 3, 2};  // two rows of no columns
+  px.rod = {0, 0, 4, 2};
+  px.components = 4;
+  px.rowBytes = 64;
+  Image out;
+  ASSERT_TRUE(copyToImage(px, "Source", out));
+  EXPECT_EQ(out.width, 4);
+  EXPECT_EQ(out.at(3, 1)[3], 0.0f);
+}
+
 // Float RGBA or Alpha covering the frame, bottom row first, unpadded: used in place. Any other
 // layout is copied (copyToImage).
 TEST(ImageCopy, FrameImagesAreBorrowedOnlyWhenTheirLayoutIsAnImages) {
