@@ -1,7 +1,8 @@
 # Unit tests of crackfx::host (the OFX runtime, image I/O, command pieces): one executable per
 # name below, from NAME.cpp. test_session_api also loads the GainInvert test plug-in in process.
 set(CRACKFX_HOST_TESTS
-  test_frame_range test_image_io test_layer_files test_param_animation
+  test_frame_range test_frame_writer test_image_io test_image_limits test_layer_files
+  test_param_animation test_temp_files
   test_param_text test_pixels test_property_set test_session_api test_suites)
 foreach(test_name ${CRACKFX_HOST_TESTS})
   add_executable(${test_name} ${test_name}.cpp)
