@@ -284,6 +284,7 @@ EffectParams defaultEffectParams(int frameWidth, int frameHeight) {
   p.render = defaultRenderParams();
   p.render.light.shadowDarkness = 0.5;  // faded in from the first release
   p.render.outline.width *= k;
+  p.outline.width *= k;
   return p;
 }
 

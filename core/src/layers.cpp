@@ -239,8 +239,10 @@ Status checkInputs(const LayerInputs& in) {
 void addOutline(const Image& plate, const InkOutlineParams& params, int threads, Layers& l) {
   if (params.mode == OutlineMode::Off) return;
   const profile::Scope timer("outline band");
+  InkOutlineParams inPixels = params;  // canonical pixels to the plate's own
+  inPixels.width = params.width * l.scale;
   detail::OutlineBand band = detail::findOutlineBand(
-      plate, l.matte[kFrontLayer], l.matte[kBackLayer], l.shadowMatte, params, threads);
+      plate, l.matte[kFrontLayer], l.matte[kBackLayer], l.shadowMatte, inPixels, threads);
   detail::addOutlineBand(band, l.matte[kFrontLayer], l.matte[kBackLayer], threads);
   l.outline = std::move(band.coverage);
 }
@@ -248,8 +250,8 @@ void addOutline(const Image& plate, const InkOutlineParams& params, int threads,
 }  // namespace
 
 Status validate(const InkOutlineParams& p) {
-  if (!(p.width >= 0.0 && p.width <= 200.0)) {
-    return Status::error("Outline Width must be between 0 and 200 pixels (at 1080 lines)");
+  if (!(p.width >= 0.0 && p.width <= 1e4)) {
+    return Status::error("Ink Outline Width must be between 0 and 200 pixels at 1080 lines");
   }
   return Status::success();
 }

@@ -387,15 +387,11 @@ PixelRect grownBox(const Image& u, int margin, int threads) {
 
 }  // namespace
 
-double outlineWidthPixels(const InkOutlineParams& params, int imageHeight) {
-  return params.width * double(imageHeight) / 1080.0;
-}
-
 OutlineBand findOutlineBand(const Image& plate, const Image& front, const Image& back,
                             const Image& shadow, const InkOutlineParams& params, int threads) {
   OutlineBand out;
   if (params.mode == OutlineMode::Off || params.width <= 0) return out;
-  const double width = outlineWidthPixels(params, plate.height);
+  const double width = params.width;  // image pixels
   const Image u = unionOf(front, back, threads);
   const PixelRect box = grownBox(u, int(std::ceil(width)) + 5, threads);
   if (box.empty()) return out;

@@ -11,12 +11,9 @@
 
 namespace crackfx::detail {
 
-// Image pixels the outline may reach beyond the mattes: `params.width` is in pixels at 1080
-// lines, so the band is the same share of the picture at any resolution.
-double outlineWidthPixels(const InkOutlineParams& params, int imageHeight);
-
 // The outline band of the union U = max(front, back) of the mattes (1 channel coverage, the
-// plate's size; `back` may be empty, `shadow` the painted shadow or empty), as coverage in
+// plate's size; `back` may be empty, `shadow` the painted shadow or empty; `params.width` in
+// the plate's own pixels), as coverage in
 // [0, 1] of the plate's pixels (0 off the band). Auto: pixels outside U (U < 0.5), within the
 // width of its edge, darker than both the background just beyond them and the object just
 // inside (sampled along the edge's normal; a pixel under the painted shadow is compared with

@@ -204,11 +204,12 @@ std::vector<ParamDef> buildTable() {
              "Fixed Width: every pixel within that width of the mattes. Off: the mattes as "
              "given. View Mattes shows it.",
              kGroupContours, Choices{"Auto", "Off", "Fixed Width"}, CRACKFX_FIELD(p.outline.mode)),
-      real("inkOutlineWidth", "Ink Outline Width",
-           "Auto: how far beyond the mattes the ink may reach; Fixed Width: the width taken. In "
-           "pixels at 1080 lines (on a 540-line plate, 10 is 5 pixels), so any resolution "
-           "gives the same band.",
-           kGroupContours, {0, 200, 0, 30}, CRACKFX_FIELD(p.outline.width)),
+      length(real(
+          "inkOutlineWidth", "Ink Outline Width",
+          "Auto: how far beyond the mattes the ink may reach; Fixed Width: the width taken. In "
+          "pixels at 1080 lines (on a 540-line plate, 10 is 5 pixels), so any resolution "
+          "gives the same band.",
+          kGroupContours, {0, 200, 0, 30}, CRACKFX_FIELD(p.outline.width))),
 
       // Pieces of the front half (FH) and the back half (BH).
       integer("frontCellCount", "Front Cell Count", kHintSiteCount, kGroupFrontSites,

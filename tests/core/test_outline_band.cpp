@@ -93,11 +93,12 @@ Drawing draw(const Distance& sd, const Style& s, int w = 96, int h = 80, double 
   return d;
 }
 
-// Outline parameters for `pixels` image pixels of band on an `height`-line plate.
+// Outline parameters for `pixels` image pixels of band (at render scale 1; `height` only says
+// which plate the figure is for).
 InkOutlineParams outlineOf(double pixels, int height, OutlineMode mode = OutlineMode::Auto) {
   InkOutlineParams p;
   p.mode = mode;
-  p.width = pixels * 1080.0 / height;
+  p.width = pixels;  // canonical = image pixels at render scale 1
   return p;
 }
 
@@ -342,11 +343,8 @@ TEST(OutlineBand, TheBandDoesNotDependOnTheThreadCount) {
   EXPECT_EQ(one.front, four.front);
 }
 
-TEST(OutlineBand, TheWidthIsInPixelsAt1080Lines) {
+TEST(OutlineBand, ANegativeWidthIsRefused) {
   InkOutlineParams p;
-  p.width = 10;
-  EXPECT_DOUBLE_EQ(detail::outlineWidthPixels(p, 1080), 10.0);
-  EXPECT_DOUBLE_EQ(detail::outlineWidthPixels(p, 540), 5.0);
   p.width = -1;
   EXPECT_FALSE(validate(p).ok());
 }

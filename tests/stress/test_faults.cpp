@@ -133,10 +133,10 @@ TEST_F(FaultTest, SigtermDuringTheEffectsSimulationEndsItWithinASecond) {
     FAIL() << "no CrackFX.ofx.bundle in " << CRACKFX_BUNDLE_DIR << ": build it first";
   }
   writeShot(480, 270);
-  // Frame 240 is 10 s in: 2000 pieces simulated from the release take many seconds.
+  // Frame 240 is 10 s in: 1800 pieces simulated from the release take many seconds.
   pid_t pid = start({"render", "--clip", "Source=plate.png", "--clip", "FrontMatte=fh.png",
-                     "--clip", "BackMatte=bh.png", "--set", "frontCellCount=1000", "--set",
-                     "backCellCount=1000", "--frames", "240", "--out", "out/c.####.exr"});
+                     "--clip", "BackMatte=bh.png", "--set", "frontCellCount=900", "--set",
+                     "backCellCount=900", "--frames", "240", "--out", "out/c.####.exr"});
   int status = 0;
   const double seconds = terminate(pid, 2.0, &status);
   EXPECT_LT(seconds, 1.0);

@@ -20,7 +20,7 @@ enum class OutlineMode {
 };
 struct InkOutlineParams {
   OutlineMode mode = OutlineMode::Auto;
-  double width = 10.0;  // pixels at 1080 lines (image pixels = width x image height / 1080)
+  double width = 10.0;  // canonical pixels (the plug-in's value in pixels at 1080 lines)
 };
 Status validate(const InkOutlineParams& params);
 
