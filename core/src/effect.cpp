@@ -8,8 +8,8 @@
 #include <exception>
 #include <string>
 
+#include "crackfx/key.h"
 #include "crackfx/profile.h"
-#include "crackfx/rng.h"
 #include "fracture_phase.h"
 #include "number_text.h"
 #include "scene.h"
@@ -337,16 +337,16 @@ Status renderFrame(const EffectInputs& inputs, const EffectParams& params,
 
 std::uint64_t hashInputs(const EffectInputs& in, int threads, InputHashes* each) {
   const profile::Scope timer("hash inputs");
-  std::uint64_t h = 0x696e70757473ull;
+  KeyBuilder key(0x696e70757473ull);
   int i = 0;  // InputHashes::Index order
   for (const Image* image :
        {in.source, in.frontMatte, in.backMatte, in.backTexture, in.background, in.shadowMatte}) {
     const std::uint64_t one = scene::hashInput(image, threads);
     if (each != nullptr) each->image[i] = one;
-    h = mix64(h ^ one);
+    key.add(one);
     ++i;
   }
-  return mix64(h ^ bitsOf(in.renderScale));
+  return key.add(in.renderScale).value();
 }
 
 const char* outputPassName(OutputPass pass) {

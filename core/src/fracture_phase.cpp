@@ -6,25 +6,14 @@
 #include <memory>
 #include <mutex>
 
+#include "build_cache.h"
+#include "crackfx/key.h"
 #include "crackfx/profile.h"
 #include "crackfx/render.h"
-#include "crackfx/rng.h"
 #include "painted_shadow.h"
 
 namespace crackfx::fracture {
 namespace {
-
-// What the fragments of a scene depend on besides the textures (side colours, compared by
-// identity): the cells (scene key), the camera set-up and the thickness parameters.
-std::uint64_t fragmentsKey(const scene::Scene& sc, const EffectParams& p) {
-  std::uint64_t h = hashKey(sc.key, 0xf7a9, 1);
-  const CameraParams& c = p.camera;
-  for (double v : {c.horizonY, c.floorY, c.fovDegrees, c.objectHeight, double(c.floorFromMattes),
-                   double(p.fragments.type), p.fragments.thickness, p.fragments.backDepth}) {
-    h = mix64(h ^ bitsOf(v));
-  }
-  return h;
-}
 
 // The camera, textures and fragments of one scene and set-up, and the light of its painted
 // shadow: built once, shared by every frame.
@@ -32,94 +21,66 @@ struct FractureModel {
   Camera camera;
   std::shared_ptr<const Layers> textures;
   std::vector<Fragment> fragments;
-  std::vector<Fragment>
-      inkCoverageFragments;           // the same with black sides: the Crack Matte render's
-  shadow::PaintedLight paintedLight;  // estimated when there is a ShadowMatte
+  std::vector<Fragment> inkCoverageFragments;  // the same with black sides: the Crack Matte's
+  shadow::PaintedLight paintedLight;           // estimated when there is a ShadowMatte
 };
 
-class FractureModelCache {
- public:
-  Status acquire(const scene::Scene& sc, const EffectInputs& inputs, const EffectParams& p,
-                 int threads, std::shared_ptr<const FractureModel>& out) {
-    std::shared_ptr<const Layers> textures;
-    if (Status s = scene::acquireTextures(sc, inputs, threads, textures); !s) return s;
-    const std::uint64_t key = fragmentsKey(sc, p);
-    std::shared_ptr<Slot> slot;
-    {
-      std::lock_guard<std::mutex> lock(mutex_);
-      for (auto it = slots_.begin(); it != slots_.end(); ++it) {
-        if ((*it)->key == key && (*it)->textures == textures) {
-          slot = *it;
-          slots_.splice(slots_.begin(), slots_, it);  // most recently used first
-          break;
-        }
-      }
-      if (!slot) {
-        slot = std::make_shared<Slot>();
-        slot->key = key;
-        slot->textures = textures;
-        slots_.push_front(slot);
-        if (slots_.size() > kCapacity) slots_.pop_back();
-      }
-    }
-    // One build per slot, even when several renders ask at once; a failure is not kept.
-    std::lock_guard<std::mutex> build(slot->mutex);
-    if (!slot->model) {
-      const profile::Scope timer("camera, fragments");
-      auto model = std::make_shared<FractureModel>();
-      model->textures = textures;
-      if (Status s = buildFractureModel(sc, *inputs.source, p, threads, *model); !s) return s;
-      slot->model = std::move(model);
-    }
-    out = slot->model;
-    return Status::success();
+// What a model depends on: the cells (scene key), the textures (side colours, and the painted
+// light with the plate and clean background), the camera set-up and the thickness parameters.
+std::uint64_t fractureModelKey(const scene::Scene& sc, std::uint64_t texturesKey,
+                               const EffectParams& p) {
+  return KeyBuilder(0x66726163747572)
+      .add(sc.key)
+      .add(texturesKey)
+      .add(p.camera)
+      .add(p.fragments)
+      .value();
+}
+
+Status buildFractureModel(const scene::Scene& sc, const Image& plate, const EffectParams& p,
+                          int threads, FractureModel& model) {
+  if (Status s =
+          buildCamera(p.camera, sc.frameWidth, sc.frameHeight, sc.objectBounds, model.camera);
+      !s) {
+    return s;
   }
-
-  void purge() {
-    std::lock_guard<std::mutex> lock(mutex_);
-    slots_.clear();
+  const Image* textures[2] = {&model.textures->texture[kFrontLayer],
+                              sc.layerCount > 1 ? &model.textures->texture[kBackLayer] : nullptr};
+  if (Status s = buildFragments(sc.allCells(), model.camera, p.fragments, textures, sc.scale,
+                                model.fragments, threads, model.textures->textureWindow);
+      !s) {
+    return s;
   }
-
- private:
-  static constexpr std::size_t kCapacity = 4;
-  struct Slot {
-    std::uint64_t key = 0;
-    std::shared_ptr<const Layers> textures;
-    std::mutex mutex;
-    std::shared_ptr<const FractureModel> model;
-  };
-
-  // The painted light depends on the camera (the key), the mattes (the scene's key) and the
-  // plate and clean background (the textures, compared by identity).
-  static Status buildFractureModel(const scene::Scene& sc, const Image& plate,
-                                   const EffectParams& p, int threads, FractureModel& model) {
-    if (Status s =
-            buildCamera(p.camera, sc.frameWidth, sc.frameHeight, sc.objectBounds, model.camera);
-        !s) {
-      return s;
-    }
-    const Image* textures[2] = {&model.textures->texture[kFrontLayer],
-                                sc.layerCount > 1 ? &model.textures->texture[kBackLayer] : nullptr};
-    if (Status s = buildFragments(sc.allCells(), model.camera, p.fragments, textures, sc.scale,
-                                  model.fragments, threads, model.textures->textureWindow);
-        !s) {
-      return s;
-    }
-    model.inkCoverageFragments = model.fragments;
-    for (Fragment& f : model.inkCoverageFragments) std::fill(f.sideColour, f.sideColour + 3, 0.0f);
-    if (!model.textures->shadowMatte.empty()) {
-      model.paintedLight = shadow::estimateLight(model.camera, *model.textures, plate);
-    }
-    return Status::success();
+  model.inkCoverageFragments = model.fragments;
+  for (Fragment& f : model.inkCoverageFragments) std::fill(f.sideColour, f.sideColour + 3, 0.0f);
+  if (!model.textures->shadowMatte.empty()) {
+    model.paintedLight = shadow::estimateLight(model.camera, *model.textures, plate);
   }
+  return Status::success();
+}
 
-  std::mutex mutex_;
-  std::list<std::shared_ptr<Slot>> slots_;
-};
-
-FractureModelCache& fractureModels() {
-  static FractureModelCache cache;
+detail::BuildCache<const FractureModel>& fractureModels() {
+  static detail::BuildCache<const FractureModel> cache("the fragments", 4);
   return cache;
+}
+
+Status acquireFractureModel(const scene::Scene& sc, const EffectInputs& inputs,
+                            const EffectParams& p, int threads,
+                            std::shared_ptr<const FractureModel>& out) {
+  std::shared_ptr<const Layers> textures;
+  std::uint64_t texturesKey = 0;
+  if (Status s = scene::acquireTextures(sc, inputs, threads, textures, &texturesKey); !s) return s;
+  return fractureModels().get(
+      fractureModelKey(sc, texturesKey, p),
+      [&](std::shared_ptr<const FractureModel>& built) {
+        const profile::Scope timer("camera, fragments");
+        auto model = std::make_shared<FractureModel>();
+        model->textures = textures;
+        Status s = buildFractureModel(sc, *inputs.source, p, threads, *model);
+        built = std::move(model);
+        return s;
+      },
+      out);
 }
 
 Status releaseSchedule(const scene::Scene& sc, const scene::Cracks& cracks,
@@ -161,27 +122,12 @@ Image& coverageBuffer(int layer) {
 }
 
 // What a cracked texture is drawn from besides the textures (compared by identity): the cells
-// (scene key), the crack parameters and the ink's time. A field added to these structs must
-// join the key (the sizes below fail to compile until it does).
-static_assert(sizeof(CrackDrawParams) == 80, "CrackDrawParams changed");  // 7 doubles, ink, seed
-static_assert(sizeof(CrackTimingParams) == 4 * sizeof(double), "CrackTimingParams changed");
-static_assert(sizeof(ImpactPoint) == 4 * sizeof(double), "ImpactPoint changed");
+// (scene key), the crack parameters, the render scale and the ink's time.
 std::uint64_t crackedTextureKey(const scene::Scene& sc, const EffectParams& p, int layer,
                                 double inkTime) {
-  std::uint64_t h = hashKey(sc.key, 0xc7ac, std::uint64_t(layer));
-  const CrackDrawParams& s = p.drawing;
-  const CrackTimingParams& t = p.timing;
-  for (double v : {s.width0, s.widthSpeed, s.widthMax, s.zigAmplitude, s.zigWavelength, s.tipTaper,
-                   double(s.ink[0]), double(s.ink[1]), double(s.ink[2]), s.opacity, double(s.seed),
-                   t.initialLength, t.speed, double(t.backStart), t.backDelay, sc.scale, inkTime}) {
-    h = mix64(h ^ bitsOf(v));
-  }
-  for (const ImpactPoint& i : p.impacts) {
-    for (double v : {double(i.enabled), i.position.x, i.position.y, i.startTime}) {
-      h = mix64(h ^ bitsOf(v));
-    }
-  }
-  return mix64(h ^ std::uint64_t(p.impacts.size()));
+  KeyBuilder k(0x637261636b6564);
+  k.add(sc.key).add(layer).add(p.drawing).add(p.timing).add(p.impacts).add(sc.scale).add(inkTime);
+  return k.value();
 }
 
 // A cracked texture kept by the thread that drew it. From inkSettledAt on, a layer's ink is
@@ -452,7 +398,7 @@ Status renderFinal(const scene::Scene& sc, const scene::Cracks& cracks, const Ef
   const double t = time.t;
   if (!(t >= releaseLowerBound(sc, cracks, params))) return Status::success();
   std::shared_ptr<const FractureModel> model;
-  if (Status s = fractureModels().acquire(sc, inputs, params, threads, model); !s) return s;
+  if (Status s = acquireFractureModel(sc, inputs, params, threads, model); !s) return s;
   ReleaseSchedule schedule;
   {
     const profile::Scope timer("release schedule");
@@ -501,7 +447,7 @@ Status renderRestGeometry(const scene::Scene& sc, const EffectInputs& inputs,
     return Status::success();
   }
   std::shared_ptr<const FractureModel> model;
-  if (Status s = fractureModels().acquire(sc, inputs, params, threads, model); !s) return s;
+  if (Status s = acquireFractureModel(sc, inputs, params, threads, model); !s) return s;
   FrameSetup setup;
   setup.model = model.get();
   setup.plate = inputs.source;
@@ -515,7 +461,7 @@ Status renderRestGeometry(const scene::Scene& sc, const EffectInputs& inputs,
 }
 
 void purge() {
-  fractureModels().purge();
+  fractureModels().clear();
 }
 
 }  // namespace crackfx::fracture

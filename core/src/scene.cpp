@@ -11,7 +11,9 @@
 #include <mutex>
 #include <sstream>
 
+#include "build_cache.h"
 #include "crackfx/contours.h"
+#include "crackfx/key.h"
 #include "crackfx/parallel.h"
 #include "crackfx/profile.h"
 #include "crackfx/rng.h"
@@ -23,16 +25,6 @@ namespace {
 
 // ---- keys -------------------------------------------------------------------------------
 
-struct KeyBuilder {
-  std::uint64_t h = 0x637261636b667821ull;
-  KeyBuilder& add(std::uint64_t v) {
-    h = mix64(h ^ v);
-    return *this;
-  }
-  KeyBuilder& add(double v) { return add(bitsOf(v)); }
-  KeyBuilder& add(int v) { return add(std::uint64_t(std::int64_t(v))); }
-};
-
 // Input image `index` hashed, or its hash as the caller found it.
 std::uint64_t imageHash(const EffectInputs& in, InputHashes::Index index, const Image* image,
                         int threads) {
@@ -41,12 +33,12 @@ std::uint64_t imageHash(const EffectInputs& in, InputHashes::Index index, const 
 
 // What the mattes layer set depends on: the matte clips, the plate's size, the scale.
 std::uint64_t mattesKeyOf(const EffectInputs& in, int threads) {
-  KeyBuilder k;
+  KeyBuilder k(0x6d6174746573);
   k.add(imageHash(in, InputHashes::kFrontMatte, in.frontMatte, threads));
   k.add(imageHash(in, InputHashes::kBackMatte, in.backMatte, threads));
   k.add(imageHash(in, InputHashes::kShadowMatte, in.shadowMatte, threads)).add(in.renderScale);
   if (in.source != nullptr) k.add(in.source->width).add(in.source->height).add(in.source->channels);
-  return k.h;
+  return k.value();
 }
 
 bool anyCentral(const EffectParams& p) {
@@ -65,118 +57,23 @@ std::vector<Vec2> impactPositions(const EffectParams& p) {
 // What the cells depend on: the mattes, the contour and site parameters, and (for Central sites)
 // the impact positions.
 std::uint64_t sceneKeyOf(std::uint64_t mattesKey, const EffectParams& p) {
-  KeyBuilder k;
-  k.add(mattesKey);
-  k.add(p.contours.threshold).add(p.contours.simplifyTolerance).add(p.contours.minArea);
-  for (const SiteParams& s : p.sites) {
-    k.add(s.count).add(int(s.distribution)).add(s.falloff).add(s.seed);
-  }
-  if (anyCentral(p)) {
-    for (Vec2 v : impactPositions(p)) k.add(v.x).add(v.y);
-  }
-  return k.h;
+  KeyBuilder k(0x7363656e65);
+  k.add(mattesKey).add(p.contours).add(p.sites);
+  if (anyCentral(p)) k.add(impactPositions(p));
+  return k.value();
 }
-
-// ---- a small LRU cache of things built once ------------------------------------------------
-
-// Entries are built outside the lock by the first caller; later callers for the same key wait
-// for that build instead of repeating it. Least recently used finished entries are dropped
-// beyond `capacity`; holders of a shared_ptr keep theirs alive.
-template <class T>
-class BuildCache {
- public:
-  explicit BuildCache(std::size_t capacity) : capacity_(capacity) {}
-
-  using Builder = std::function<Status(std::shared_ptr<T>&)>;
-
-  Status get(std::uint64_t key, const Builder& build, std::shared_ptr<const T>& out) {
-    std::shared_ptr<Entry> entry;
-    bool mine = false;
-    {
-      std::lock_guard<std::mutex> lock(mutex_);
-      auto it = entries_.find(key);
-      if (it == entries_.end()) {
-        entry = std::make_shared<Entry>();
-        entry->future = entry->promise.get_future().share();
-        entries_[key] = entry;
-        mine = true;
-      } else {
-        entry = it->second;
-      }
-      entry->lastUse = ++clock_;
-    }
-    if (mine) {
-      Result r;
-      std::shared_ptr<T> value;
-      try {
-        r.status = build(value);
-      } catch (const std::exception& e) {
-        r.status =
-            Status::error(std::string("internal error while building the scene: ") + e.what());
-      } catch (...) {
-        r.status = Status::error("internal error while building the scene");
-      }
-      r.value = std::move(value);
-      entry->promise.set_value(r);
-      std::lock_guard<std::mutex> lock(mutex_);
-      evict();
-    }
-    const Result& r = entry->future.get();
-    out = r.value;
-    return r.status;
-  }
-
-  void clear() {
-    std::lock_guard<std::mutex> lock(mutex_);
-    for (auto it = entries_.begin(); it != entries_.end();) {
-      it = ready(*it->second) ? entries_.erase(it) : std::next(it);
-    }
-  }
-
- private:
-  struct Result {
-    Status status;
-    std::shared_ptr<const T> value;
-  };
-  struct Entry {
-    std::promise<Result> promise;
-    std::shared_future<Result> future;
-    std::uint64_t lastUse = 0;
-  };
-  static bool ready(const Entry& e) {
-    return e.future.wait_for(std::chrono::seconds(0)) == std::future_status::ready;
-  }
-  void evict() {
-    while (entries_.size() > capacity_) {
-      auto oldest = entries_.end();
-      for (auto it = entries_.begin(); it != entries_.end(); ++it) {
-        if (ready(*it->second) &&
-            (oldest == entries_.end() || it->second->lastUse < oldest->second->lastUse)) {
-          oldest = it;
-        }
-      }
-      if (oldest == entries_.end()) return;  // all still building
-      entries_.erase(oldest);
-    }
-  }
-
-  std::size_t capacity_;
-  std::mutex mutex_;
-  std::map<std::uint64_t, std::shared_ptr<Entry>> entries_;
-  std::uint64_t clock_ = 0;
-};
 
 // A 1080p layer set is ~40 MB (mattes), with textures ~150 MB; scenes are small besides.
-BuildCache<Layers>& matteCache() {
-  static BuildCache<Layers> cache(4);
+detail::BuildCache<const Layers>& matteCache() {
+  static detail::BuildCache<const Layers> cache("the layers", 4);
   return cache;
 }
-BuildCache<Layers>& textureCache() {
-  static BuildCache<Layers> cache(2);
+detail::BuildCache<const Layers>& textureCache() {
+  static detail::BuildCache<const Layers> cache("the layer textures", 2);
   return cache;
 }
-BuildCache<Scene>& sceneCache() {
-  static BuildCache<Scene> cache(8);
+detail::BuildCache<const Scene>& sceneCache() {
+  static detail::BuildCache<const Scene> cache("the scene", 8);
   return cache;
 }
 
@@ -234,7 +131,7 @@ void offsetCellIds(int firstId, LayerCells& cells) {
 
 Status buildScene(const std::shared_ptr<const Layers>& layers, const EffectParams& p,
                   std::uint64_t key, std::uint64_t mattesKey, int threads,
-                  std::shared_ptr<Scene>& out) {
+                  std::shared_ptr<const Scene>& out) {
   ++builtScenes;
   auto s = std::make_shared<Scene>();
   s->layers = layers;
@@ -318,10 +215,10 @@ std::uint64_t hashInput(const Image* image, int threads) {
     }
     part[c] = mix64(h[0] ^ mix64(h[1] ^ mix64(h[2] ^ mix64(h[3]))));
   });
-  std::uint64_t h = hashKey(std::uint64_t(image->width), std::uint64_t(image->height),
-                            std::uint64_t(image->channels));
-  for (std::uint64_t p : part) h = mix64(h ^ p);
-  return h;
+  KeyBuilder key(0x696d616765);
+  key.add(image->width).add(image->height).add(image->channels);
+  for (std::uint64_t p : part) key.add(p);
+  return key.value();
 }
 
 std::vector<Cell> Scene::allCells() const {
@@ -342,7 +239,7 @@ Status acquireScene(const EffectInputs& inputs, const EffectParams& params, int 
   std::shared_ptr<const Layers> layers;
   Status s = matteCache().get(
       mattesKey,
-      [&](std::shared_ptr<Layers>& out) {
+      [&](std::shared_ptr<const Layers>& out) {
         const profile::Scope timer("mattes (layers)");
         auto l = std::make_shared<Layers>();
         Status st = buildLayers(layerInputs(inputs, threads, false), *l);
@@ -354,25 +251,35 @@ Status acquireScene(const EffectInputs& inputs, const EffectParams& params, int 
   const std::uint64_t key = sceneKeyOf(mattesKey, params);
   return sceneCache().get(
       key,
-      [&](std::shared_ptr<Scene>& out) {
+      [&](std::shared_ptr<const Scene>& out) {
         const profile::Scope timer("contours and cells");
         return buildScene(layers, params, key, mattesKey, threads, out);
       },
       scene);
 }
 
+namespace {
+
+// What the layers with textures are built from: the mattes (the scene's), the plate, BackTexture
+// and Background.
+std::uint64_t texturesKeyOf(const Scene& scene, const EffectInputs& inputs, int threads) {
+  const profile::Scope timer("hash texture inputs");
+  KeyBuilder k(0x7465787475726573);
+  k.add(scene.mattesKey).add(imageHash(inputs, InputHashes::kSource, inputs.source, threads));
+  k.add(imageHash(inputs, InputHashes::kBackTexture, inputs.backTexture, threads));
+  k.add(imageHash(inputs, InputHashes::kBackground, inputs.background, threads));
+  return k.value();
+}
+
+}  // namespace
+
 Status acquireTextures(const Scene& scene, const EffectInputs& inputs, int threads,
-                       std::shared_ptr<const Layers>& layers) {
-  KeyBuilder k;
-  {
-    const profile::Scope timer("hash texture inputs");
-    k.add(scene.mattesKey).add(imageHash(inputs, InputHashes::kSource, inputs.source, threads));
-    k.add(imageHash(inputs, InputHashes::kBackTexture, inputs.backTexture, threads));
-    k.add(imageHash(inputs, InputHashes::kBackground, inputs.background, threads));
-  }
+                       std::shared_ptr<const Layers>& layers, std::uint64_t* key) {
+  const std::uint64_t texturesKey = texturesKeyOf(scene, inputs, threads);
+  if (key != nullptr) *key = texturesKey;
   return textureCache().get(
-      k.h,
-      [&](std::shared_ptr<Layers>& out) {
+      texturesKey,
+      [&](std::shared_ptr<const Layers>& out) {
         const profile::Scope timer("textures, background");
         // The scene's mattes, read in place (the textured layers keep the scene's alive).
         struct Textured {
@@ -383,7 +290,7 @@ Status acquireTextures(const Scene& scene, const EffectInputs& inputs, int threa
         t->mattes = scene.layers;
         t->layers = borrowMattes(*scene.layers);
         Status st = buildLayerTextures(layerInputs(inputs, threads, true), t->layers);
-        out = std::shared_ptr<Layers>(t, &t->layers);
+        out = std::shared_ptr<const Layers>(t, &t->layers);
         return st;
       },
       layers);

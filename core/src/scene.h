@@ -54,9 +54,11 @@ Status acquireScene(const EffectInputs& inputs, const EffectParams& params, int 
 Status computeCracks(const Scene& scene, const EffectParams& params, Cracks& cracks,
                      Diagnostics* diagnostics);
 
-// The layers with textures and clean background (built on first use and cached). Thread safe.
+// The layers with textures and clean background (built on first use and cached). `key`
+// (optional): the key of what they were built from (the mattes, the plate, BackTexture and
+// Background), for the caches of what is built from them. Thread safe.
 Status acquireTextures(const Scene& scene, const EffectInputs& inputs, int threads,
-                       std::shared_ptr<const Layers>& layers);
+                       std::shared_ptr<const Layers>& layers, std::uint64_t* key = nullptr);
 
 // The 2D crack frame: the plate with each layer's cracks inked where that layer shows (FH, and
 // BH x (1 - FH)). Pixels without ink are the plate's bits; pixels of `window` outside the plate

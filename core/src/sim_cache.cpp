@@ -14,6 +14,8 @@
 #include <mutex>
 #include <thread>
 
+#include "build_cache.h"
+#include "crackfx/key.h"
 #include "crackfx/rng.h"
 #include "number_text.h"
 #include "sim_internal.h"
@@ -33,32 +35,7 @@ constexpr std::size_t kHeaderBytes = 48;
 constexpr std::size_t kMaxCachedTimelines = 16;
 constexpr std::size_t kMaxCachedBytes = std::size_t(1) << 30;
 constexpr std::uint64_t kMaxFileBytes = std::uint64_t(4) << 30;
-
-class Hasher {
- public:
-  void add(std::uint64_t x) { h_ = mix64(h_ ^ x); }
-  void add(double d) { add(bitsOf(d)); }
-  void add(Vec3 v) {
-    add(v.x);
-    add(v.y);
-    add(v.z);
-  }
-  void addBytes(const unsigned char* p, std::size_t n) {
-    std::size_t i = 0;
-    for (; i + 8 <= n; i += 8) {
-      std::uint64_t w;
-      std::memcpy(&w, p + i, 8);
-      add(w);
-    }
-    std::uint64_t tail = 0;
-    std::memcpy(&tail, p + i, n - i);
-    add(tail ^ (std::uint64_t(n) << 56));
-  }
-  std::uint64_t value() const { return h_; }
-
- private:
-  std::uint64_t h_ = 0x243f6a8885a308d3ull;
-};
+constexpr std::uint64_t kChecksumDomain = 0x243f6a8885a308d3ull;
 
 class Writer {
  public:
@@ -298,7 +275,8 @@ class Timeline final : public SimTimeline {
     return std::isfinite(record_.t0) ? record_.t0 + double(record_.endStep) * kSimStep : -kNever;
   }
 
-  // Called under the cache's lock: must not wait for a run in progress.
+  // A timeline made without a folder takes the first one a later request gives; never waits
+  // for a run in progress.
   void adoptDirectory(const std::string& directory) {
     std::lock_guard<std::mutex> lock(directoryMutex_);
     if (directory_.empty()) directory_ = directory;
@@ -362,36 +340,11 @@ class Timeline final : public SimTimeline {
   std::atomic<std::size_t> bytes_{0};
 };
 
-struct Cache {
-  struct Entry {
-    std::shared_ptr<Timeline> timeline;
-    std::uint64_t lastUse = 0;
-  };
-  std::mutex mutex;
-  std::map<std::uint64_t, Entry> entries;
-  std::uint64_t clock = 0;
-
-  void evict(std::uint64_t keep) {
-    for (;;) {
-      std::size_t bytes = 0;
-      auto oldest = entries.end();
-      for (auto it = entries.begin(); it != entries.end(); ++it) {
-        bytes += it->second.timeline->bytes();
-        if (it->first != keep &&
-            (oldest == entries.end() || it->second.lastUse < oldest->second.lastUse)) {
-          oldest = it;
-        }
-      }
-      const bool over = entries.size() > kMaxCachedTimelines || bytes > kMaxCachedBytes;
-      if (!over || oldest == entries.end()) return;
-      entries.erase(oldest);
-    }
-  }
-};
-
-Cache& cache() {
-  static Cache c;
-  return c;
+// The live timelines, least recently used dropped beyond a count or a memory budget.
+detail::BuildCache<Timeline>& timelines() {
+  static detail::BuildCache<Timeline> cache("the simulation", kMaxCachedTimelines, kMaxCachedBytes,
+                                            [](const Timeline& t) { return t.bytes(); });
+  return cache;
 }
 
 SimSetup makeSetup(const std::vector<Fragment>& fragments, const ReleaseSchedule& schedule,
@@ -415,40 +368,18 @@ SimSetup::Body simBody(const Fragment& f) {
 }
 
 std::uint64_t simKey(const SimSetup& setup) {
-  Hasher h;
-  h.add(std::uint64_t(kFormatVersion));
-  for (double v : simBehaviour()) h.add(v);
-  h.add(kSimStep);
-  h.add(std::uint64_t(setup.bodies.size()));
+  KeyBuilder h(0x73696d756c617465);
+  h.add(kFormatVersion).add(simBehaviour()).add(kSimStep);
+  h.add(setup.bodies.size());
   for (const SimSetup::Body& b : setup.bodies) {
-    h.add(std::uint64_t(std::int64_t(b.id)));
-    h.add(std::uint64_t(b.points.size()));
-    for (const Vec3& p : b.points) h.add(p);
-    h.add(b.rest.translation);
-    h.add(b.rest.rotation.w);
-    h.add(b.rest.rotation.x);
-    h.add(b.rest.rotation.y);
-    h.add(b.rest.rotation.z);
-    h.add(b.volume);
-    h.add(b.thickness);
-    h.add(std::uint64_t(b.face.size()));
-    for (const auto& t : b.face) {
-      for (int v : t) h.add(std::uint64_t(std::int64_t(v)));
-    }
+    h.add(b.id).add(b.points).add(b.rest.translation);
+    h.add(b.rest.rotation.w).add(b.rest.rotation.x).add(b.rest.rotation.y).add(b.rest.rotation.z);
+    h.add(b.volume).add(b.thickness).add(b.face.size());
+    for (const auto& t : b.face) h.add(t[0]).add(t[1]).add(t[2]);
   }
   const ReleaseSchedule& r = setup.schedule;
-  h.add(std::uint64_t(r.time.size()));
-  for (std::size_t i = 0; i < r.time.size(); ++i) {
-    h.add(r.time[i]);
-    if (i < r.linearVelocity.size()) h.add(r.linearVelocity[i]);
-    if (i < r.angularVelocity.size()) h.add(r.angularVelocity[i]);
-  }
-  const SimParams& p = setup.params;
-  for (double v : {p.gravity, p.restitution, p.friction, p.density, p.linearDamping,
-                   p.angularDamping, p.restSpeed, p.restSpin, p.restDuration, p.maxDuration}) {
-    h.add(v);
-  }
-  h.add(std::uint64_t(p.shape));
+  h.add(r.time).add(r.linearVelocity).add(r.angularVelocity);
+  h.add(setup.params);
   return h.value();
 }
 
@@ -474,7 +405,7 @@ std::vector<unsigned char> encodeRecord(const SimRecord& r, std::uint64_t key) {
     const auto* p = reinterpret_cast<const unsigned char*>(s.data());
     payload.bytes.insert(payload.bytes.end(), p, p + s.size() * sizeof(float));
   }
-  Hasher check;
+  KeyBuilder check(kChecksumDomain);
   check.addBytes(payload.bytes.data(), payload.bytes.size());
   Writer out;
   out.bytes.assign(kMagic, kMagic + 8);
@@ -504,7 +435,7 @@ bool decodeRecord(const std::vector<unsigned char>& bytes, std::uint64_t key, st
       payloadBytes != bytes.size() - kHeaderBytes) {
     return false;
   }
-  Hasher check;
+  KeyBuilder check(kChecksumDomain);
   check.addBytes(bytes.data() + kHeaderBytes, payloadBytes);
   if (check.value() != checksum) return false;
   Reader payload(bytes.data() + kHeaderBytes, payloadBytes);
@@ -519,28 +450,23 @@ std::shared_ptr<SimTimeline> acquireTimeline(const std::vector<Fragment>& fragme
                                              const SimParams& params,
                                              const SimCacheOptions& options) {
   Status error = checkSetup(fragments, schedule, params);
-  SimSetup setup = error ? makeSetup(fragments, schedule, params) : SimSetup{};
-  const std::uint64_t key = error ? simKey(setup) : 0;
-  Cache& c = cache();
-  std::lock_guard<std::mutex> lock(c.mutex);
   if (!error) return std::make_shared<Timeline>(SimSetup{}, 0, error, std::string());
-  auto it = c.entries.find(key);
-  if (it == c.entries.end()) {
-    auto timeline = std::make_shared<Timeline>(std::move(setup), key, Status(), options.directory);
-    it = c.entries.emplace(key, Cache::Entry{std::move(timeline), 0}).first;
-  } else {
-    it->second.timeline->adoptDirectory(options.directory);
-  }
-  it->second.lastUse = ++c.clock;
-  std::shared_ptr<Timeline> result = it->second.timeline;
-  c.evict(key);
-  return result;
+  SimSetup setup = makeSetup(fragments, schedule, params);
+  const std::uint64_t key = simKey(setup);
+  std::shared_ptr<Timeline> timeline;
+  timelines().get(
+      key,
+      [&](std::shared_ptr<Timeline>& made) {
+        made = std::make_shared<Timeline>(std::move(setup), key, Status(), options.directory);
+        return Status::success();
+      },
+      timeline);
+  timeline->adoptDirectory(options.directory);
+  return timeline;
 }
 
 void purgeSimulationCache() {
-  Cache& c = cache();
-  std::lock_guard<std::mutex> lock(c.mutex);
-  c.entries.clear();
+  timelines().clear();
 }
 
 }  // namespace crackfx

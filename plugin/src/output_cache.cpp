@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cstring>
 
-#include "crackfx/rng.h"
+#include "crackfx/key.h"
 
 namespace crackfx::ofx {
 
@@ -30,16 +30,10 @@ void replay(const std::vector<std::string>& warnings, Diagnostics* diagnostics) 
 }  // namespace
 
 std::uint64_t frameKey(const FrameKeyParts& k) {
-  std::uint64_t h = 0x6672616d656b6579ull;
-  for (std::uint64_t v :
-       {k.settings, k.inputs, bitsOf(k.time), bitsOf(k.frameDuration),
-        std::uint64_t(std::int64_t(k.window.x1)), std::uint64_t(std::int64_t(k.window.y1)),
-        std::uint64_t(std::int64_t(k.window.x2)), std::uint64_t(std::int64_t(k.window.y2)),
-        bitsOf(k.renderScale[0]), bitsOf(k.renderScale[1]), bitsOf(k.pixelAspect),
-        std::uint64_t(k.general ? 1 : 0)}) {
-    h = mix64(h ^ v);
-  }
-  return h;
+  KeyBuilder key(0x6672616d656b6579ull);
+  key.add(k.settings).add(k.inputs).add(k.time).add(k.frameDuration);
+  key.add(k.window.x1).add(k.window.y1).add(k.window.x2).add(k.window.y2);
+  return key.add(k.renderScale).add(k.pixelAspect).add(k.general).value();
 }
 
 bool OutputCache::serve(std::uint64_t key, OutputPass output, const PixelRect& window,

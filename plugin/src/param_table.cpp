@@ -5,8 +5,8 @@
 #include <cstring>
 #include <limits>
 
+#include "crackfx/key.h"
 #include "crackfx/layers.h"
-#include "crackfx/rng.h"
 
 namespace crackfx::ofx {
 
@@ -597,16 +597,13 @@ void writeField(const ParamDef& def, const ParamValue& value, Settings& settings
 
 std::uint64_t settingsKey(const Settings& settings, const char* except) {
   Settings copy = settings;  // the binders take fields by reference
-  std::uint64_t h = 0x73657474696e6773ull;
-  auto add = [&h](std::uint64_t v) { h = mix64(h ^ v); };
+  KeyBuilder key(0x73657474696e6773ull);
   for (const ParamDef& def : paramTable()) {
     if (std::strcmp(def.name, except) == 0) continue;
     const ParamValue value = readField(def, copy);
-    for (double v : value.v) add(bitsOf(v));
-    add(value.text.size());
-    for (char c : value.text) add(static_cast<unsigned char>(c));
+    key.add(value.v).add(value.text);
   }
-  return h;
+  return key.value();
 }
 
 double effectSeconds(double frame, double startFrame, double framesPerSecond) {

@@ -13,6 +13,7 @@ set(CRACKFX_CORE_TESTS
   test_effect_shadows
   test_fragments
   test_image
+  test_keys
   test_layers
   test_painted_shadow
   test_release

@@ -5,6 +5,7 @@
 
 #include "crackfx/geometry.h"
 #include "crackfx/image.h"
+#include "crackfx/key.h"
 #include "crackfx/status.h"
 
 namespace crackfx {
@@ -18,6 +19,9 @@ struct CameraParams {
 };
 CameraParams defaultCameraParams();
 Status validate(const CameraParams& params);
+inline void hashFields(KeyBuilder& key, const CameraParams& p) {
+  key.add(p.horizonY).add(p.floorFromMattes).add(p.floorY).add(p.fovDegrees).add(p.objectHeight);
+}
 
 struct Ray {
   Vec3 origin;

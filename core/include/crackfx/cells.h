@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "crackfx/geometry.h"
+#include "crackfx/key.h"
 #include "crackfx/status.h"
 
 namespace crackfx {
@@ -21,6 +22,9 @@ struct SiteParams {
 };
 SiteParams defaultSiteParams();
 Status validate(const SiteParams& params);
+inline void hashFields(KeyBuilder& key, const SiteParams& p) {
+  key.add(p.count).add(p.distribution).add(p.falloff).add(p.seed);
+}
 constexpr int kMaxSitesPerLayer = 5000;
 
 // Seeds inside `islands`, deterministic in (seed, layer, island, index): the count shared out

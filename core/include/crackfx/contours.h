@@ -6,6 +6,7 @@
 
 #include "crackfx/geometry.h"
 #include "crackfx/image.h"
+#include "crackfx/key.h"
 #include "crackfx/status.h"
 
 namespace crackfx {
@@ -17,6 +18,9 @@ struct ContourParams {
 };
 ContourParams defaultContourParams();
 Status validate(const ContourParams& params);
+inline void hashFields(KeyBuilder& key, const ContourParams& p) {
+  key.add(p.threshold).add(p.simplifyTolerance).add(p.minArea);
+}
 
 // Islands of `matte` (1 channel, image pixels at `scale` image px per canonical px) in canonical
 // coordinates, sorted by (bottom, left) of their bounds so island ids are stable.

@@ -8,6 +8,7 @@
 #include "crackfx/cells.h"
 #include "crackfx/crack_timing.h"
 #include "crackfx/image.h"
+#include "crackfx/key.h"
 #include "crackfx/status.h"
 
 namespace crackfx {
@@ -25,6 +26,10 @@ struct CrackDrawParams {
 };
 CrackDrawParams defaultCrackDrawParams();
 Status validate(const CrackDrawParams& style);
+inline void hashFields(KeyBuilder& key, const CrackDrawParams& p) {
+  key.add(p.width0).add(p.widthSpeed).add(p.widthMax).add(p.zigAmplitude).add(p.zigWavelength);
+  key.add(p.tipTaper).add(p.ink).add(p.opacity).add(p.seed);
+}
 
 // The zig polyline of one edge, with each point's arc length along the straight edge.
 struct CrackPath {

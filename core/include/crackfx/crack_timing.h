@@ -9,6 +9,7 @@
 
 #include "crackfx/cells.h"
 #include "crackfx/geometry.h"
+#include "crackfx/key.h"
 #include "crackfx/status.h"
 
 namespace crackfx {
@@ -20,6 +21,9 @@ struct ImpactPoint {
   Vec2 position;           // canonical pixels
   double startTime = 0.0;  // seconds of effect time
 };
+inline void hashFields(KeyBuilder& key, const ImpactPoint& p) {
+  key.add(p.enabled).add(p.position).add(p.startTime);
+}
 
 enum class BackStart { AfterFront, Delay };
 
@@ -31,6 +35,9 @@ struct CrackTimingParams {
 };
 CrackTimingParams defaultCrackTimingParams();
 Status validate(const CrackTimingParams& params);
+inline void hashFields(KeyBuilder& key, const CrackTimingParams& p) {
+  key.add(p.initialLength).add(p.speed).add(p.backStart).add(p.backDelay);
+}
 
 struct CrackSeed {
   int node = -1;             // activating vertex

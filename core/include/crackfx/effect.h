@@ -18,6 +18,7 @@
 #include "crackfx/crack_timing.h"
 #include "crackfx/fragments.h"
 #include "crackfx/image.h"
+#include "crackfx/key.h"
 #include "crackfx/render.h"
 #include "crackfx/simulation.h"
 #include "crackfx/status.h"
@@ -84,6 +85,9 @@ struct ShadowParams {
   double fadeSeconds = 0.25;
 };
 Status validate(const ShadowParams& params);
+inline void hashFields(KeyBuilder& key, const ShadowParams& p) {
+  key.add(p.lightFromPaintedShadow).add(p.fadeSeconds);
+}
 
 // Motion blur of the fracture phase: the mean of the frame rendered at evenly spaced times in
 // a shutter centred on the frame's time, each pose set from the same cached simulation.
@@ -92,6 +96,9 @@ struct MotionBlurParams {
   int samples = 5;              // pose sets within the shutter, 1..16 (1: the frame's own poses)
 };
 Status validate(const MotionBlurParams& params);
+inline void hashFields(KeyBuilder& key, const MotionBlurParams& p) {
+  key.add(p.shutterDegrees).add(p.samples);
+}
 
 struct EffectParams {
   ContourParams contours;
@@ -114,6 +121,12 @@ struct EffectParams {
 // Defaults that work on any reasonable plate of this size (canonical pixels).
 EffectParams defaultEffectParams(int frameWidth, int frameHeight);
 Status validate(const EffectParams& params);
+// Every field: with the inputs and the request, everything a frame depends on.
+inline void hashFields(KeyBuilder& key, const EffectParams& p) {
+  key.add(p.contours).add(p.sites).add(p.impacts).add(p.timing).add(p.drawing).add(p.camera);
+  key.add(p.fragments).add(p.release).add(p.sim).add(p.render).add(p.shadows).add(p.motionBlur);
+  key.add(p.view).add(p.output).add(p.cacheDirectory);
+}
 
 // The content hash of each input image, in the order of EffectInputs (source, frontMatte,
 // backMatte, backTexture, background, shadowMatte), as hashInputs finds them.

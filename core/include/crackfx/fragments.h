@@ -10,6 +10,7 @@
 #include "crackfx/cells.h"
 #include "crackfx/geometry.h"
 #include "crackfx/image.h"
+#include "crackfx/key.h"
 #include "crackfx/status.h"
 
 namespace crackfx {
@@ -23,6 +24,9 @@ struct FragmentParams {
 };
 FragmentParams defaultFragmentParams();
 Status validate(const FragmentParams& params);
+inline void hashFields(KeyBuilder& key, const FragmentParams& p) {
+  key.add(p.type).add(p.thickness).add(p.backDepth);
+}
 
 struct Quat {
   double w = 1, x = 0, y = 0, z = 0;

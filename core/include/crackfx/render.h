@@ -35,6 +35,7 @@
 #include "crackfx/camera.h"
 #include "crackfx/fragments.h"
 #include "crackfx/image.h"
+#include "crackfx/key.h"
 #include "crackfx/layers.h"
 #include "crackfx/status.h"
 
@@ -56,6 +57,10 @@ struct LightParams {
   // umbra and a half tone across the penumbra; n = n even steps.
   int shadowBands = 2;
 };
+inline void hashFields(KeyBuilder& key, const LightParams& p) {
+  key.add(p.azimuthDegrees).add(p.elevationDegrees).add(p.bands).add(p.bandContrast);
+  key.add(p.softnessDegrees).add(p.shadowDarkness).add(p.shadowBands);
+}
 
 // A thin ink line along the edges of side and back faces (front faces carry the drawn cracks).
 struct OutlineParams {
@@ -63,6 +68,9 @@ struct OutlineParams {
   double width = 1.0;                       // canonical pixels, measured into each face
   float colour[3] = {0.02f, 0.02f, 0.02f};  // scene-linear
 };
+inline void hashFields(KeyBuilder& key, const OutlineParams& p) {
+  key.add(p.enabled).add(p.width).add(p.colour);
+}
 
 struct RenderParams {
   LightParams light;
@@ -72,6 +80,9 @@ struct RenderParams {
 };
 RenderParams defaultRenderParams();
 Status validate(const RenderParams& settings);
+inline void hashFields(KeyBuilder& key, const RenderParams& p) {
+  key.add(p.light).add(p.outline).add(p.edgeSamples).add(p.shadowSamples);
+}
 
 // What the caller prepares for one frame. Nothing is copied: everything pointed to must outlive
 // the FractureFrame built from it. Images are at image pixels = canonical pixels x scale, the

@@ -19,6 +19,7 @@
 #include "crackfx/cells.h"
 #include "crackfx/crack_timing.h"
 #include "crackfx/fragments.h"
+#include "crackfx/key.h"
 #include "crackfx/status.h"
 
 namespace crackfx {
@@ -38,6 +39,9 @@ struct ReleaseParams {
 };
 ReleaseParams defaultReleaseParams();
 Status validate(const ReleaseParams& params);
+inline void hashFields(KeyBuilder& key, const ReleaseParams& p) {
+  key.add(p.mode).add(p.delay).add(p.burst).add(p.spin).add(p.seed);
+}
 
 struct SimParams {
   double gravity = 9.81;        // metres per second^2, in [0, 100]
@@ -54,6 +58,11 @@ struct SimParams {
 };
 SimParams defaultSimParams();
 Status validate(const SimParams& params);
+inline void hashFields(KeyBuilder& key, const SimParams& p) {
+  key.add(p.gravity).add(p.restitution).add(p.friction).add(p.density).add(p.linearDamping);
+  key.add(p.angularDamping).add(p.shape).add(p.restSpeed).add(p.restSpin).add(p.restDuration);
+  key.add(p.maxDuration);
+}
 
 constexpr double kSimStep = 1.0 / 240.0;  // seconds
 
