@@ -98,7 +98,7 @@ void BM_BvhBuild(benchmark::State& state) {
   }
   for (auto _ : state) {
     render::Bvh bvh;
-    if (!bvh.build(xyz, indices)) std::abort();
+    if (!bvh.build(xyz, indices, RayTracerIsa::Avx2)) std::abort();
   }
   sceneCounters(state);
 }

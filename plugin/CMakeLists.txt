@@ -24,6 +24,7 @@ add_library(crackfx_plugin_glue STATIC
   src/actions.cpp
   src/clips.cpp
   src/describe.cpp
+  src/environment.cpp
   src/image_copy.cpp
   src/instance.cpp
   src/messages.cpp

@@ -3,28 +3,26 @@
 #include <embree3/rtcore.h>
 #include <tbb/task_arena.h>
 
-#include <cstdlib>
 #include <cstring>
 #include <limits>
+#include <map>
+#include <memory>
+#include <mutex>
 #include <string>
+#include <utility>
 
 namespace crackfx::render {
 namespace {
-
-constexpr const char* kIsaVariable = "CRACKFX_EMBREE_ISA";
 
 // One device for the whole process (Embree's advice: devices are heavy, and thread safe).
 struct Device {
   RTCDevice handle = nullptr;
   EmbreeDeviceInfo info;
 
-  Device() {
+  explicit Device(RayTracerIsa isa) {
     bool fallback = false;
-    if (Status s = embreeIsaConfig(std::getenv(kIsaVariable), info.config, fallback); !s) {
-      info.error = s.message();
-      return;
-    }
-    handle = rtcNewDevice(info.config.c_str());
+    embreeIsaConfig(isa, info.config, fallback);
+    handle = rtcNewDevice(info.config.empty() ? nullptr : info.config.c_str());
     if (handle == nullptr && fallback) {
       info.config.clear();  // no AVX2 here: Embree's own choice (see render.h)
       handle = rtcNewDevice(nullptr);
@@ -32,9 +30,9 @@ struct Device {
     if (handle == nullptr) {
       info.error = info.config.empty()
                        ? "the ray tracer (Embree) could not start on this machine"
-                       : std::string("the ray tracer (Embree) cannot use ") + kIsaVariable + "=" +
-                             std::getenv(kIsaVariable) +
-                             " on this machine: unset it (AVX2 by default) or set it to native";
+                       : std::string("the ray tracer (Embree) cannot run ") +
+                             rayTracerIsaName(isa) +
+                             " on this machine: ask for avx2 (the default) or native";
       return;
     }
     info.nativePacketWidth = packetWidth(handle);
@@ -50,9 +48,14 @@ struct Device {
   }
 };
 
-Device& device() {
-  static Device instance;
-  return instance;
+// One device per instruction set asked for, made on first use and kept for the process.
+Device& device(RayTracerIsa isa) {
+  static std::mutex mutex;
+  static std::map<RayTracerIsa, std::unique_ptr<Device>> devices;
+  std::lock_guard<std::mutex> lock(mutex);
+  std::unique_ptr<Device>& d = devices[isa];
+  if (!d) d = std::make_unique<Device>(isa);
+  return *d;
 }
 
 // The occlusion context: Embree hands it back to the filter, which reads each lane's own
@@ -109,8 +112,8 @@ Bvh::~Bvh() {
 }
 
 Status Bvh::build(const std::vector<float>& xyz, const std::vector<std::uint32_t>& indices,
-                  const std::vector<int>* triangleFragment) {
-  Device& dev = device();
+                  RayTracerIsa isa, const std::vector<int>* triangleFragment) {
+  Device& dev = device(isa);
   if (dev.handle == nullptr) return Status::error(dev.info.error);
   if (indices.empty()) return Status::success();  // nothing to hit: every ray misses
 
@@ -268,27 +271,9 @@ void Bvh::occluded(const ShadowPacket& rays, bool* blocked) const {
   }
 }
 
-Status embreeIsaConfig(const char* setting, std::string& config, bool& fallback) {
-  fallback = false;
-  const std::string value = setting == nullptr ? "" : setting;
-  if (value.empty()) {
-    config = "isa=avx2";
-    fallback = true;
-    return Status::success();
-  }
-  if (value == "native") {
-    config.clear();
-    return Status::success();
-  }
-  for (const char* isa : {"avx512", "avx2", "avx", "sse4.2", "sse2"}) {
-    if (value == isa) {
-      config = std::string("isa=") + isa;
-      return Status::success();
-    }
-  }
-  return Status::error(std::string(kIsaVariable) + " is \"" + value +
-                       "\": set it to avx2 (the default), avx512, avx, sse4.2, sse2 or native, "
-                       "or unset it");
+void embreeIsaConfig(RayTracerIsa isa, std::string& config, bool& fallback) {
+  fallback = isa == RayTracerIsa::Avx2;
+  config = isa == RayTracerIsa::Native ? "" : std::string("isa=") + rayTracerIsaName(isa);
 }
 
 int embreeNativePacketWidth(const std::string& config) {
@@ -299,8 +284,36 @@ int embreeNativePacketWidth(const std::string& config) {
   return width;
 }
 
-const EmbreeDeviceInfo& embreeDeviceInfo() {
-  return device().info;
+const EmbreeDeviceInfo& embreeDeviceInfo(RayTracerIsa isa) {
+  return device(isa).info;
 }
 
 }  // namespace crackfx::render
+
+namespace crackfx {
+
+namespace {
+constexpr std::pair<RayTracerIsa, const char*> kIsaNames[] = {
+    {RayTracerIsa::Avx2, "avx2"},     {RayTracerIsa::Native, "native"},
+    {RayTracerIsa::Avx512, "avx512"}, {RayTracerIsa::Avx, "avx"},
+    {RayTracerIsa::Sse42, "sse4.2"},  {RayTracerIsa::Sse2, "sse2"}};
+}  // namespace
+
+const char* rayTracerIsaName(RayTracerIsa isa) {
+  for (const auto& [value, name] : kIsaNames) {
+    if (value == isa) return name;
+  }
+  return "avx2";
+}
+
+bool rayTracerIsaFromName(const std::string& name, RayTracerIsa& isa) {
+  for (const auto& [value, text] : kIsaNames) {
+    if (name == text) {
+      isa = value;
+      return true;
+    }
+  }
+  return false;
+}
+
+}  // namespace crackfx

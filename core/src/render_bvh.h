@@ -1,12 +1,13 @@
 // The ray-tracing structure of the fracture render (Embree 3), behind a small interface so that
 // Embree's headers stay in render_bvh.cpp. One Embree device per process, created on first use,
-// with the instruction set chosen by embreeIsaConfig (see render.h: why AVX2 by default).
+// per instruction set asked for (RenderParams::isa; see render.h: why AVX2 by default).
 #pragma once
 
 #include <cstdint>
 #include <string>
 #include <vector>
 
+#include "crackfx/render.h"
 #include "crackfx/status.h"
 
 struct RTCSceneTy;  // Embree's scene handle (RTCScene)
@@ -55,7 +56,7 @@ class Bvh {
   // depends on how many threads happened to be free. `triangleFragment` (kept by pointer, must
   // outlive the Bvh): the fragment of each triangle, for ShadowPacket::own; null if unused.
   Status build(const std::vector<float>& xyz, const std::vector<std::uint32_t>& indices,
-               const std::vector<int>* triangleFragment = nullptr);
+               RayTracerIsa isa, const std::vector<int>* triangleFragment = nullptr);
   bool empty() const { return scene_ == nullptr; }
 
   // Primitive index of the nearest hit of each lane in (0, tfar), or kNoHit. Each ray's answer
@@ -73,11 +74,10 @@ class Bvh {
   RTCSceneTy* scene_ = nullptr;
 };
 
-// The Embree device configuration for a value of CRACKFX_EMBREE_ISA (null or empty: unset).
-// Unset: "isa=avx2", the renderer's default (`fallback` true: Embree's own choice if this CPU
-// cannot run AVX2). "native": Embree's own choice. "avx512", "avx2", "avx", "sse4.2", "sse2":
-// exactly that. Anything else fails with a message naming the variable and its values.
-Status embreeIsaConfig(const char* setting, std::string& config, bool& fallback);
+// The Embree device configuration for an instruction set: "isa=avx2" for Avx2, the default
+// (`fallback` true: Embree's own choice if this CPU cannot run AVX2); "" (Embree's own choice)
+// for Native; exactly the one asked for otherwise.
+void embreeIsaConfig(RayTracerIsa isa, std::string& config, bool& fallback);
 
 // What a device made with `config` reports: its native packet width (16 with AVX-512, 8 with
 // AVX or AVX2, 4 with SSE; Embree 3 has no direct ISA query), or 0 if it could not be made.
@@ -90,6 +90,6 @@ struct EmbreeDeviceInfo {
   std::string error;
   int nativePacketWidth = 0;
 };
-const EmbreeDeviceInfo& embreeDeviceInfo();
+const EmbreeDeviceInfo& embreeDeviceInfo(RayTracerIsa isa = RayTracerIsa::Avx2);
 
 }  // namespace crackfx::render

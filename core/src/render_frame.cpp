@@ -477,13 +477,13 @@ Status buildPosedScene(const FractureScene& input, const std::vector<Pose>& pose
   for (std::size_t i = 0; i < fragments.size(); ++i) {
     poseFragment(fragments[i], poses[i], toLight, scene, meshes, posed[i]);
   }
-  if (Status s = scene.bvh.build(meshes.xyz, meshes.seen); !s) return s;
+  if (Status s = scene.bvh.build(meshes.xyz, meshes.seen, settings.isa); !s) return s;
   render::prepareShadows(posed, scene);
   if (!scene.shadow.enabled) {
     scene.triangleFragment.clear();
     return Status::success();
   }
-  return scene.shadowBvh.build(meshes.xyz, meshes.all, &scene.triangleFragment);
+  return scene.shadowBvh.build(meshes.xyz, meshes.all, settings.isa, &scene.triangleFragment);
 }
 
 std::vector<render::FragmentMotion> fragmentMotion(const std::vector<Pose>& poses,

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "crackfx/effect.h"
+#include "environment.h"
 #include "image_copy.h"
 #include "messages.h"
 #include "suites.h"
@@ -168,6 +169,7 @@ Status renderInto(Instance& instance, const Properties& inArgs, const OfxPixels&
       !s) {
     return s;
   }
+  if (Status s = rayTracerIsaFromEnvironment(settings.effect.render.isa); !s) return s;
 
   const double rate = frameRate(instance);
   FrameRequest request;

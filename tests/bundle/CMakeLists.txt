@@ -18,7 +18,7 @@ endforeach()
 
 # The plug-in's glue on its own: parameter table, image copies, the outputs cache (over core's
 # test fixtures).
-foreach(name test_param_table test_image_copy test_output_cache)
+foreach(name test_param_table test_image_copy test_output_cache test_environment)
   add_executable(${name} ${name}.cpp)
   target_link_libraries(${name} PRIVATE crackfx::plugin_glue GTest::gtest_main)
   crackfx_target_options(${name})

@@ -309,10 +309,10 @@ TEST(ParamTable, CoreParameterStructsHaveNoUnmappedField) {
       {"SimParams", sizeof(SimParams), 88},
       {"LightParams", sizeof(LightParams), 56},
       {"OutlineParams", sizeof(OutlineParams), 32},
-      {"RenderParams", sizeof(RenderParams), 96},
+      {"RenderParams", sizeof(RenderParams), 104},  // isa: from CRACKFX_EMBREE_ISA, no parameter
       {"ShadowParams", sizeof(ShadowParams), 16},
       {"MotionBlurParams", sizeof(MotionBlurParams), 16},
-      {"EffectParams", sizeof(EffectParams), 568},
+      {"EffectParams", sizeof(EffectParams), 576},
   };
   for (const Known& k : structs) {
     EXPECT_EQ(k.size, k.mapped) << k.name

@@ -160,7 +160,8 @@ TEST(Keys, EveryRenderFieldIsKeyed) {
   expectEveryFieldKeyed<RenderParams>(
       defaultRenderParams(),
       {[](auto& p) { p.light.bands += 1; }, [](auto& p) { p.outline.enabled = !p.outline.enabled; },
-       [](auto& p) { p.edgeSamples = 16; }, [](auto& p) { p.shadowSamples = 8; }});
+       [](auto& p) { p.edgeSamples = 16; }, [](auto& p) { p.shadowSamples = 8; },
+       [](auto& p) { p.isa = RayTracerIsa::Native; }});
   expectEveryFieldKeyed<ShadowParams>(
       ShadowParams{}, {[](auto& p) { p.lightFromPaintedShadow = !p.lightFromPaintedShadow; },
                        [](auto& p) { p.fadeSeconds = next(p.fadeSeconds); }});

@@ -12,9 +12,9 @@
 // AVX2 by default on every CPU that has it (AVX2 and AVX-512 farm nodes then give the same
 // bits), at a measured cost on AVX-512 machines of about 12 ms per 1080p frame in primary rays
 // and 30% in shadow rays: about 15% of a whole frame.
-// The environment variable CRACKFX_EMBREE_ISA overrides it: native (Embree's fastest for the
-// CPU), avx512, avx2, avx, sse4.2 or sse2; a CPU without AVX2 gets Embree's own choice, which
-// matches only machines like it.
+// RenderParams::isa overrides it (the plug-in reads it from CRACKFX_EMBREE_ISA): native
+// (Embree's fastest for the CPU), avx512, avx2, avx, sse4.2 or sse2; a CPU without AVX2 gets
+// Embree's own choice for avx2, which matches only machines like it. Core reads no environment.
 //
 // Shadows (paper §7) are ray traced from each shaded point towards the light. The virtual
 // ground (y = 0, wherever a camera ray meets it below the horizon before any fragment: there
@@ -30,6 +30,7 @@
 #pragma once
 
 #include <memory>
+#include <string>
 #include <vector>
 
 #include "crackfx/camera.h"
@@ -72,16 +73,23 @@ inline void hashFields(KeyBuilder& key, const OutlineParams& p) {
   key.add(p.enabled).add(p.width).add(p.colour);
 }
 
+// The ray tracer's instruction set; the output bits may depend on it (see above).
+enum class RayTracerIsa { Avx2, Native, Avx512, Avx, Sse42, Sse2 };
+const char* rayTracerIsaName(RayTracerIsa isa);  // "avx2", "native", ..., "sse4.2", "sse2"
+// The instruction set of a name rayTracerIsaName gives; false for any other text.
+bool rayTracerIsaFromName(const std::string& name, RayTracerIsa& isa);
+
 struct RenderParams {
   LightParams light;
   OutlineParams outline;
   int edgeSamples = 8;    // extra samples in pixels on a geometric or shadow edge: 0, 4, 8, 16
   int shadowSamples = 4;  // shadow rays per ground point: 1, 4 or 8 (1 when softness is 0)
+  RayTracerIsa isa = RayTracerIsa::Avx2;  // AVX2 on every machine that has it: the same bits
 };
 RenderParams defaultRenderParams();
 Status validate(const RenderParams& settings);
 inline void hashFields(KeyBuilder& key, const RenderParams& p) {
-  key.add(p.light).add(p.outline).add(p.edgeSamples).add(p.shadowSamples);
+  key.add(p.light).add(p.outline).add(p.edgeSamples).add(p.shadowSamples).add(p.isa);
 }
 
 // What the caller prepares for one frame. Nothing is copied: everything pointed to must outlive
