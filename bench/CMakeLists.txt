@@ -7,3 +7,5 @@ foreach(bench_name bench_crack_model bench_effect bench_render bench_simulation)
   crackfx_target_options(${bench_name})
   set_target_properties(${bench_name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CRACKFX_BIN_DIR})
 endforeach()
+# The simulation cache's files are the plug-in's (its SimulationStore).
+target_link_libraries(bench_simulation PRIVATE crackfx::plugin_glue)

@@ -137,7 +137,7 @@ void BM_FrameStages(benchmark::State& state) {
                               schedule)) {
     std::abort();
   }
-  auto timeline = acquireTimeline(fragments, schedule, b.params.sim, SimCacheOptions{});
+  auto timeline = acquireTimeline(fragments, schedule, b.params.sim);
   std::vector<Pose> poses;
   Image cracked[2], beauty(kWidth, kHeight, 4);
   PixelRect covered[2];

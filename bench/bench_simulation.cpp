@@ -8,6 +8,7 @@
 
 #include "../tests/core/sim_fixtures.h"
 #include "sim_internal.h"
+#include "sim_store.h"
 
 namespace crackfx {
 namespace {
@@ -24,7 +25,7 @@ void coldRun(benchmark::State& state, double objectHeight, double t) {
   std::vector<Pose> poses;
   for (auto _ : state) {
     purgeSimulationCache();
-    auto timeline = acquireTimeline(s.fragments, s.schedule, defaultSimParams(), {});
+    auto timeline = acquireTimeline(s.fragments, s.schedule, defaultSimParams());
     timeline->posesAt(t, poses);
     benchmark::DoNotOptimize(poses.data());
     state.counters["restTime"] = timeline->restTime();
@@ -48,42 +49,42 @@ std::string scratchDirectory() {
 // A run with a cache folder: simulates to rest and writes the file (removed first each time).
 void BM_CupColdWritingCacheFile(benchmark::State& state) {
   const Scene s = makeScene(0.3);
-  const SimCacheOptions options{scratchDirectory()};
+  const auto store = ofx::folderStore(scratchDirectory());
   std::vector<Pose> poses;
   for (auto _ : state) {
     state.PauseTiming();
-    std::filesystem::remove_all(options.directory);
+    std::filesystem::remove_all(scratchDirectory());
     purgeSimulationCache();
     state.ResumeTiming();
-    acquireTimeline(s.fragments, s.schedule, defaultSimParams(), options)->posesAt(5.0, poses);
+    acquireTimeline(s.fragments, s.schedule, defaultSimParams(), store)->posesAt(5.0, poses);
   }
 }
 
 // What a fresh process does when the file exists: key, read, check, pose.
 void BM_CupFromCacheFile(benchmark::State& state) {
   const Scene s = makeScene(0.3);
-  const SimCacheOptions options{scratchDirectory()};
+  const auto store = ofx::folderStore(scratchDirectory());
   std::vector<Pose> poses;
-  std::filesystem::remove_all(options.directory);
+  std::filesystem::remove_all(scratchDirectory());
   purgeSimulationCache();
-  acquireTimeline(s.fragments, s.schedule, defaultSimParams(), options)->posesAt(5.0, poses);
+  acquireTimeline(s.fragments, s.schedule, defaultSimParams(), store)->posesAt(5.0, poses);
   const std::uint64_t runs = simRunsStarted();
   for (auto _ : state) {
     purgeSimulationCache();
-    acquireTimeline(s.fragments, s.schedule, defaultSimParams(), options)->posesAt(5.0, poses);
+    acquireTimeline(s.fragments, s.schedule, defaultSimParams(), store)->posesAt(5.0, poses);
     benchmark::DoNotOptimize(poses.data());
   }
   if (simRunsStarted() != runs) state.SkipWithError("the cache file was not used");
   const auto file =
-      std::filesystem::path(options.directory) /
-      cacheFileName(acquireTimeline(s.fragments, s.schedule, defaultSimParams(), options)->key());
+      std::filesystem::path(scratchDirectory()) /
+      cacheFileName(acquireTimeline(s.fragments, s.schedule, defaultSimParams(), store)->key());
   state.counters["fileBytes"] = double(std::filesystem::file_size(file));
 }
 
 // A frame from the memory cache (a sequence render after the first frame).
 void BM_CupPosesFromMemory(benchmark::State& state) {
   const Scene s = makeScene(0.3);
-  auto timeline = acquireTimeline(s.fragments, s.schedule, defaultSimParams(), {});
+  auto timeline = acquireTimeline(s.fragments, s.schedule, defaultSimParams());
   std::vector<Pose> poses;
   timeline->posesAt(5.0, poses);
   double t = 1.0;

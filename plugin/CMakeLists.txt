@@ -33,6 +33,7 @@ add_library(crackfx_plugin_glue STATIC
   src/params_ofx.cpp
   src/properties.cpp
   src/render.cpp
+  src/sim_store.cpp
   src/suites.cpp)
 add_library(crackfx::plugin_glue ALIAS crackfx_plugin_glue)
 target_include_directories(crackfx_plugin_glue PUBLIC src)

@@ -147,7 +147,7 @@ Status crackPhase(const FrameContext& f, const FrameOutputs& o) {
 Status finalFrame(const FrameContext& f, const FrameRequest& request, const FrameOutputs& o,
                   Diagnostics* diagnostics) {
   bool fractured = false;
-  const fracture::FrameTime time{f.t, request.frameDuration};
+  const fracture::FrameTime time{f.t, request.frameDuration, request.simulationStore};
   if (Status s = fracture::renderFinal(*f.scene, *f.cracks, *f.inputs, *f.params, time, f.window,
                                        f.threads, o, diagnostics, &fractured);
       !s) {

@@ -409,8 +409,8 @@ Status renderFinal(const scene::Scene& sc, const scene::Cracks& cracks, const Ef
 
   std::unique_ptr<profile::Scope> simTimer =
       std::make_unique<profile::Scope>("simulation or cache");
-  std::shared_ptr<SimTimeline> timeline = acquireTimeline(model->fragments, schedule, params.sim,
-                                                          SimCacheOptions{params.cacheDirectory});
+  std::shared_ptr<SimTimeline> timeline =
+      acquireTimeline(model->fragments, schedule, params.sim, time.simulationStore);
   FrameSetup setup;
   setup.model = model.get();
   setup.plate = inputs.source;

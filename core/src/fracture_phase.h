@@ -10,8 +10,9 @@
 namespace crackfx::fracture {
 
 struct FrameTime {
-  double t = 0;                     // seconds of effect time
-  double frameDuration = 1.0 / 24;  // seconds per frame
+  double t = 0;                                      // seconds of effect time
+  double frameDuration = 1.0 / 24;                   // seconds per frame
+  std::shared_ptr<SimulationStore> simulationStore;  // FrameRequest::simulationStore
 };
 
 // Renders `window` of every output wanted in `outputs` (views with data) at time.t and sets

@@ -1,28 +1,19 @@
-// The timelines' caches: one process-wide map of live timelines (LRU), and cache files holding a
-// whole run to rest. The one file I/O of core. A cache file is trusted only when its header
-// (magic, format version, key, counts) and checksum match; anything else is ignored and
-// rewritten. Files are written to a temporary name in the same folder and renamed into place,
-// so readers on any farm node see a whole file or none.
+// The timelines' caches: one process-wide map of live timelines (LRU), and whole runs to rest
+// kept in the caller's SimulationStore. A stored run is trusted only when its header (magic,
+// format version, key, counts) and checksum match; anything else is ignored and saved again.
 #include <algorithm>
 #include <atomic>
-#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
-#include <filesystem>
 #include <map>
 #include <mutex>
-#include <thread>
 
 #include "build_cache.h"
 #include "crackfx/key.h"
 #include "crackfx/rng.h"
 #include "number_text.h"
 #include "sim_internal.h"
-
-#if defined(__unix__) || defined(__APPLE__)
-#include <unistd.h>
-#endif
 
 namespace crackfx {
 
@@ -110,53 +101,6 @@ std::string hex16(std::uint64_t v) {
   return buf;
 }
 
-bool readFile(const std::filesystem::path& path, std::vector<unsigned char>& out) {
-  std::FILE* f = std::fopen(path.string().c_str(), "rb");
-  if (!f) return false;
-  bool ok = std::fseek(f, 0, SEEK_END) == 0;
-  const long size = ok ? std::ftell(f) : -1;
-  ok = ok && size >= 0 && std::uint64_t(size) <= kMaxFileBytes && std::fseek(f, 0, SEEK_SET) == 0;
-  if (ok) {
-    out.resize(std::size_t(size));
-    ok = std::fread(out.data(), 1, out.size(), f) == out.size();
-  }
-  std::fclose(f);
-  return ok;
-}
-
-// Writes `bytes` to `path` atomically: a uniquely named temporary file in the same folder, then
-// a rename over the target (concurrent writers of the same content are harmless).
-bool writeFileAtomically(const std::filesystem::path& path, const std::vector<unsigned char>& bytes,
-                         std::string& error) {
-  static std::atomic<std::uint64_t> counter{0};
-  std::error_code ec;
-  std::filesystem::create_directories(path.parent_path(), ec);
-  const std::uint64_t salt =
-      mix64(std::uint64_t(std::chrono::steady_clock::now().time_since_epoch().count()) ^
-            mix64(std::hash<std::thread::id>()(std::this_thread::get_id())) ^ mix64(++counter));
-  std::filesystem::path tmp = path;
-  tmp += ".tmp-" + hex16(salt);
-  std::FILE* f = std::fopen(tmp.string().c_str(), "wb");
-  if (!f) {
-    error = "cannot create a file in " + path.parent_path().string();
-    return false;
-  }
-  bool ok = std::fwrite(bytes.data(), 1, bytes.size(), f) == bytes.size() && std::fflush(f) == 0;
-#if defined(__unix__) || defined(__APPLE__)
-  ok = ok && ::fsync(::fileno(f)) == 0;
-#endif
-  ok = (std::fclose(f) == 0) && ok;
-  if (ok) {
-    std::filesystem::rename(tmp, path, ec);
-    ok = !ec;
-  }
-  if (!ok) {
-    error = "cannot write " + path.string();
-    std::filesystem::remove(tmp, ec);
-  }
-  return ok;
-}
-
 void initRecord(const SimSetup& setup, SimRecord& r) {
   r = SimRecord{};
   simFrame(setup, r.origin, r.scale);
@@ -224,11 +168,8 @@ Status checkSetup(const std::vector<Fragment>& fragments, const ReleaseSchedule&
 
 class Timeline final : public SimTimeline {
  public:
-  Timeline(SimSetup setup, std::uint64_t key, Status error, std::string directory)
-      : setup_(std::move(setup)),
-        key_(key),
-        error_(std::move(error)),
-        directory_(std::move(directory)) {
+  Timeline(SimSetup setup, std::uint64_t key, Status error, std::shared_ptr<SimulationStore> store)
+      : setup_(std::move(setup)), key_(key), error_(std::move(error)), store_(std::move(store)) {
     initRecord(setup_, record_);
     updateBytes();
   }
@@ -275,31 +216,31 @@ class Timeline final : public SimTimeline {
     return std::isfinite(record_.t0) ? record_.t0 + double(record_.endStep) * kSimStep : -kNever;
   }
 
-  // A timeline made without a folder takes the first one a later request gives; never waits
+  // A timeline made without a store takes the first one a later request gives; never waits
   // for a run in progress.
-  void adoptDirectory(const std::string& directory) {
-    std::lock_guard<std::mutex> lock(directoryMutex_);
-    if (directory_.empty()) directory_ = directory;
+  void adoptStore(const std::shared_ptr<SimulationStore>& store) {
+    std::lock_guard<std::mutex> lock(storeMutex_);
+    if (!store_) store_ = store;
   }
 
   std::size_t bytes() const { return bytes_.load(); }
 
  private:
-  // Under the lock: makes states up to `step` known (the whole run when writing a cache file).
+  // Under the lock: makes states up to `step` known (the whole run when there is a store).
   void ensure(std::int64_t step, Diagnostics* diagnostics) {
     if (record_.finished) return;
-    // Step 0 is recorded by the run itself: without a run (or a file) nothing is known yet.
+    // Step 0 is recorded by the run itself: without a run (or a stored one) nothing is known.
     if (run_ && record_.endStep >= step) return;
-    const std::filesystem::path file = cacheFile();
-    if (!run_ && !file.empty() && tryRead(file)) return;
+    const std::shared_ptr<SimulationStore> store = currentStore();
+    if (!run_ && store && tryLoad(*store)) return;
     if (!run_) run_ = std::make_unique<SimRun>(setup_, record_);
-    run_->advanceTo(file.empty() ? step : std::numeric_limits<std::int64_t>::max());
+    run_->advanceTo(store ? std::numeric_limits<std::int64_t>::max() : step);
     if (record_.finished) {
       run_.reset();  // nothing moves any more: the Bullet world is no longer needed
-      if (!file.empty()) {
-        std::string error;
-        if (!writeFileAtomically(file, encodeRecord(record_, key_), error) && diagnostics) {
-          diagnostics->warn("the simulation cache could not be saved (" + error +
+      if (store) {
+        const Status saved = store->save(cacheFileName(key_), encodeRecord(record_, key_));
+        if (!saved && diagnostics) {
+          diagnostics->warn("the simulation cache could not be saved (" + saved.message() +
                             "): frames still render, each new process simulates again");
         }
       }
@@ -307,16 +248,18 @@ class Timeline final : public SimTimeline {
     updateBytes();
   }
 
-  std::filesystem::path cacheFile() const {
-    std::lock_guard<std::mutex> lock(directoryMutex_);
-    if (directory_.empty()) return {};
-    return std::filesystem::path(directory_) / cacheFileName(key_);
+  std::shared_ptr<SimulationStore> currentStore() const {
+    std::lock_guard<std::mutex> lock(storeMutex_);
+    return store_;
   }
 
-  bool tryRead(const std::filesystem::path& file) {
+  bool tryLoad(SimulationStore& store) {
     std::vector<unsigned char> bytes;
     SimRecord r;
-    if (!readFile(file, bytes) || !decodeRecord(bytes, key_, setup_.bodies.size(), r)) return false;
+    if (!store.load(cacheFileName(key_), bytes) ||
+        !decodeRecord(bytes, key_, setup_.bodies.size(), r)) {
+      return false;
+    }
     // The frame must be the one this setup gives, to the bit (the key says so; be sure).
     if (!sameBits(r.t0, record_.t0) || !sameBits(r.scale, record_.scale) ||
         !sameBits(r.origin.x, record_.origin.x) || !sameBits(r.origin.z, record_.origin.z)) {
@@ -333,8 +276,8 @@ class Timeline final : public SimTimeline {
   const std::uint64_t key_;
   const Status error_;
   mutable std::mutex mutex_;  // the record and the run
-  mutable std::mutex directoryMutex_;
-  std::string directory_;
+  mutable std::mutex storeMutex_;
+  std::shared_ptr<SimulationStore> store_;
   SimRecord record_;
   std::unique_ptr<SimRun> run_;
   std::atomic<std::size_t> bytes_{0};
@@ -448,20 +391,20 @@ bool decodeRecord(const std::vector<unsigned char>& bytes, std::uint64_t key, st
 std::shared_ptr<SimTimeline> acquireTimeline(const std::vector<Fragment>& fragments,
                                              const ReleaseSchedule& schedule,
                                              const SimParams& params,
-                                             const SimCacheOptions& options) {
+                                             std::shared_ptr<SimulationStore> store) {
   Status error = checkSetup(fragments, schedule, params);
-  if (!error) return std::make_shared<Timeline>(SimSetup{}, 0, error, std::string());
+  if (!error) return std::make_shared<Timeline>(SimSetup{}, 0, error, nullptr);
   SimSetup setup = makeSetup(fragments, schedule, params);
   const std::uint64_t key = simKey(setup);
   std::shared_ptr<Timeline> timeline;
   timelines().get(
       key,
       [&](std::shared_ptr<Timeline>& made) {
-        made = std::make_shared<Timeline>(std::move(setup), key, Status(), options.directory);
+        made = std::make_shared<Timeline>(std::move(setup), key, Status(), store);
         return Status::success();
       },
       timeline);
-  timeline->adoptDirectory(options.directory);
+  if (store) timeline->adoptStore(store);
   return timeline;
 }
 

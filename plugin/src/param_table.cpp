@@ -459,7 +459,7 @@ std::vector<ParamDef> buildTable() {
       folder("cacheFolder", "Cache Folder",
              "Optional folder where the physics simulation is cached between sessions and "
              "render nodes. Empty: memory only. Cached results are identical to fresh ones.",
-             kGroupOutput, CRACKFX_FIELD(p.cacheDirectory)),
+             kGroupOutput, CRACKFX_FIELD(s.cacheFolder)),
   };
 }
 

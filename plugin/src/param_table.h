@@ -24,7 +24,8 @@ namespace crackfx::ofx {
 // Everything the parameters set: the core's parameters plus the plug-in's own.
 struct Settings {
   EffectParams effect;
-  int startFrame = 0;  // host frame at which effect time is 0 seconds
+  int startFrame = 0;       // host frame at which effect time is 0 seconds
+  std::string cacheFolder;  // where simulation runs are kept (sim_store.h); empty: memory only
 };
 
 // Core's defaults for a frame of this size (canonical pixels), with all kMaxImpacts impact

@@ -12,6 +12,7 @@
 #include "environment.h"
 #include "image_copy.h"
 #include "messages.h"
+#include "sim_store.h"
 #include "suites.h"
 
 namespace crackfx::ofx {
@@ -177,6 +178,7 @@ Status renderInto(Instance& instance, const Properties& inArgs, const OfxPixels&
   request.frameDuration = 1.0 / rate;
   request.window = {window.x1, window.y1, window.x2, window.y2};
   request.threads = hostThreads();
+  request.simulationStore = folderStore(settings.cacheFolder);
   FrameKeyParts key;
   key.settings = settingsKey(settings, "output");
   InputHashes hashes;

@@ -27,6 +27,22 @@ endforeach()
 target_include_directories(test_output_cache PRIVATE ${PROJECT_SOURCE_DIR}/tests/core
                                                      ${PROJECT_SOURCE_DIR}/core/src)
 
+# The simulation store's files, and processes sharing them: sim_store_child is the other process
+# (a program of its own, so no test of it shows up as skipped).
+add_executable(sim_store_child sim_store_child.cpp)
+add_executable(test_sim_store test_sim_store.cpp)
+target_link_libraries(sim_store_child PRIVATE crackfx::plugin_glue)
+target_link_libraries(test_sim_store PRIVATE crackfx::plugin_glue GTest::gtest_main)
+foreach(name sim_store_child test_sim_store)
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests/core
+                                             ${PROJECT_SOURCE_DIR}/core/src)
+  crackfx_target_options(${name})
+endforeach()
+target_compile_definitions(test_sim_store PRIVATE
+  CRACKFX_SIM_STORE_CHILD="$<TARGET_FILE:sim_store_child>")
+add_dependencies(test_sim_store sim_store_child)
+gtest_discover_tests(test_sim_store PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
+
 # The built bundle: dlopen and entry points, exported symbols, layout, install.
 set(CRACKFX_OFX_BINARY ${CRACKFX_BUNDLE_DIR}/Contents/${CRACKFX_BUNDLE_ARCH}/CrackFX.ofx)
 add_executable(test_bundle_load test_bundle_load.cpp)

@@ -175,7 +175,7 @@ TEST(ParamTable, ValuesLandInTheEffectParams) {
   ParamValue folder;
   folder.text = "/tmp/sim cache";
   writeField(entry("cacheFolder"), folder, s);
-  EXPECT_EQ(s.effect.cacheDirectory, "/tmp/sim cache");
+  EXPECT_EQ(s.cacheFolder, "/tmp/sim cache");
 }
 
 TEST(ParamTable, ChoicesAndSeedsAreClampedIntoRange) {
@@ -312,7 +312,7 @@ TEST(ParamTable, CoreParameterStructsHaveNoUnmappedField) {
       {"RenderParams", sizeof(RenderParams), 104},  // isa: from CRACKFX_EMBREE_ISA, no parameter
       {"ShadowParams", sizeof(ShadowParams), 16},
       {"MotionBlurParams", sizeof(MotionBlurParams), 16},
-      {"EffectParams", sizeof(EffectParams), 576},
+      {"EffectParams", sizeof(EffectParams), 544},
   };
   for (const Known& k : structs) {
     EXPECT_EQ(k.size, k.mapped) << k.name

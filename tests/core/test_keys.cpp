@@ -184,7 +184,7 @@ TEST(Keys, EveryEffectFieldIsKeyed) {
        [](auto& p) { p.render.edgeSamples = 0; },
        [](auto& p) { p.shadows.fadeSeconds = next(p.shadows.fadeSeconds); },
        [](auto& p) { p.motionBlur.samples += 1; }, [](auto& p) { p.view = ViewMode::Cells; },
-       [](auto& p) { p.output = OutputPass::Depth; }, [](auto& p) { p.cacheDirectory = "/tmp"; }});
+       [](auto& p) { p.output = OutputPass::Depth; }});
 }
 
 TEST(Keys, OrderAndDomainMatter) {

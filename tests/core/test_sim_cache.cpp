@@ -1,11 +1,8 @@
 #include <gtest/gtest.h>
-#include <unistd.h>
 
-#include <cstdio>
-#include <cstdlib>
 #include <cstring>
-#include <filesystem>
-#include <fstream>
+#include <map>
+#include <mutex>
 #include <thread>
 
 #include "sim_fixtures.h"
@@ -14,7 +11,6 @@
 namespace crackfx {
 namespace {
 
-namespace fs = std::filesystem;
 using fixtures::FallingScene;
 
 const FallingScene& scene() {
@@ -23,62 +19,71 @@ const FallingScene& scene() {
 }
 
 std::uint64_t poseHash(const std::vector<Pose>& poses) {
-  std::uint64_t h = 0;
-  const auto* p = reinterpret_cast<const unsigned char*>(poses.data());
-  for (std::size_t i = 0; i + 8 <= poses.size() * sizeof(Pose); i += 8) {
-    std::uint64_t w;
-    std::memcpy(&w, p + i, 8);
-    h = mix64(h ^ w);
-  }
-  return h;
+  KeyBuilder h;
+  h.addBytes(poses.data(), poses.size() * sizeof(Pose));
+  return h.value();
 }
 
-std::vector<Pose> posesAt(const SimCacheOptions& options, double t) {
+// A store in memory: what core saves and loads, and nothing else (the plug-in's files are
+// tested in tests/bundle).
+class MemoryStore final : public SimulationStore {
+ public:
+  bool load(const std::string& name, std::vector<unsigned char>& bytes) override {
+    std::lock_guard<std::mutex> lock(mutex);
+    auto it = kept.find(name);
+    if (it == kept.end()) return false;
+    bytes = it->second;
+    return true;
+  }
+  Status save(const std::string& name, const std::vector<unsigned char>& bytes) override {
+    std::lock_guard<std::mutex> lock(mutex);
+    ++saves;
+    if (failSaves) return Status::error("the store is full");
+    kept[name] = bytes;
+    return Status::success();
+  }
+  std::mutex mutex;
+  std::map<std::string, std::vector<unsigned char>> kept;
+  int saves = 0;
+  bool failSaves = false;
+};
+
+std::vector<Pose> posesAt(const std::shared_ptr<SimulationStore>& store, double t) {
   std::vector<Pose> poses;
-  const Status s = acquireTimeline(scene().fragments, scene().schedule, defaultSimParams(), options)
+  const Status s = acquireTimeline(scene().fragments, scene().schedule, defaultSimParams(), store)
                        ->posesAt(t, poses);
   EXPECT_TRUE(s.ok()) << s.message();
   return poses;
 }
 
-struct TempDir {
-  fs::path path;
-  TempDir() {
-    path = fs::temp_directory_path() /
-           ("crackfx-simcache-test-" + std::to_string(::getpid()) + "-" +
-            ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(path);
-  }
-  ~TempDir() { fs::remove_all(path); }
-  fs::path file() const {
-    auto t = acquireTimeline(scene().fragments, scene().schedule, defaultSimParams(), {});
-    return path / cacheFileName(t->key());
-  }
-};
+std::string runName() {
+  return cacheFileName(
+      acquireTimeline(scene().fragments, scene().schedule, defaultSimParams())->key());
+}
 
 TEST(SimCache, SameInputsShareOneTimelineOtherInputsDoNot) {
   purgeSimulationCache();
-  auto a = acquireTimeline(scene().fragments, scene().schedule, defaultSimParams(), {});
-  auto b = acquireTimeline(scene().fragments, scene().schedule, defaultSimParams(), {});
+  auto a = acquireTimeline(scene().fragments, scene().schedule, defaultSimParams());
+  auto b = acquireTimeline(scene().fragments, scene().schedule, defaultSimParams());
   EXPECT_EQ(a.get(), b.get());
   SimParams p = defaultSimParams();
   p.friction = 0.61;
-  auto c = acquireTimeline(scene().fragments, scene().schedule, p, {});
+  auto c = acquireTimeline(scene().fragments, scene().schedule, p);
   EXPECT_NE(a->key(), c->key());
   ReleaseSchedule later = scene().schedule;
   later.time[3] += 1e-9;
-  EXPECT_NE(acquireTimeline(scene().fragments, later, defaultSimParams(), {})->key(), a->key());
+  EXPECT_NE(acquireTimeline(scene().fragments, later, defaultSimParams())->key(), a->key());
   std::vector<Fragment> moved = scene().fragments;
   moved[0].vertices[0].x = std::nextafter(moved[0].vertices[0].x, 1.0);
-  EXPECT_NE(acquireTimeline(moved, scene().schedule, defaultSimParams(), {})->key(), a->key());
+  EXPECT_NE(acquireTimeline(moved, scene().schedule, defaultSimParams())->key(), a->key());
 }
 
 TEST(SimCache, TwoThreadsAskingForTheSameRunShareOneSimulation) {
   purgeSimulationCache();
   const std::uint64_t before = simRunsStarted();
   std::vector<Pose> a, b;
-  std::thread t1([&] { a = posesAt({}, 4.0); });
-  std::thread t2([&] { b = posesAt({}, 3.0); });
+  std::thread t1([&] { a = posesAt(nullptr, 4.0); });
+  std::thread t2([&] { b = posesAt(nullptr, 3.0); });
   t1.join();
   t2.join();
   EXPECT_EQ(simRunsStarted(), before + 1);
@@ -87,14 +92,14 @@ TEST(SimCache, TwoThreadsAskingForTheSameRunShareOneSimulation) {
 
 TEST(SimCache, TheLeastRecentlyUsedTimelinesAreDropped) {
   purgeSimulationCache();
-  auto first = acquireTimeline(scene().fragments, scene().schedule, defaultSimParams(), {});
+  auto first = acquireTimeline(scene().fragments, scene().schedule, defaultSimParams());
   const SimTimeline* firstAddress = first.get();
   for (int i = 0; i < 40; ++i) {
     SimParams p = defaultSimParams();
     p.density = 1000 + i;
-    acquireTimeline(scene().fragments, scene().schedule, p, {});
+    acquireTimeline(scene().fragments, scene().schedule, p);
   }
-  auto again = acquireTimeline(scene().fragments, scene().schedule, defaultSimParams(), {});
+  auto again = acquireTimeline(scene().fragments, scene().schedule, defaultSimParams());
   EXPECT_NE(again.get(), firstAddress);  // evicted: a new timeline (the old one is still held)
   std::vector<Pose> a, b;
   ASSERT_TRUE(first->posesAt(3.0, a).ok());
@@ -102,60 +107,55 @@ TEST(SimCache, TheLeastRecentlyUsedTimelinesAreDropped) {
   EXPECT_EQ(poseHash(a), poseHash(b));
 }
 
-TEST(SimCache, ATimelineReadFromTheCacheFileEqualsTheSimulatedOne) {
-  const TempDir dir;
+TEST(SimCache, ATimelineReadFromTheStoreEqualsTheSimulatedOne) {
+  auto store = std::make_shared<MemoryStore>();
   purgeSimulationCache();
   std::vector<std::vector<Pose>> simulated;
-  for (double t : {0.5, 1.2, 1.7, 2.0 + 1.0 / 3, 9.0}) simulated.push_back(posesAt({}, t));
+  for (double t : {0.5, 1.2, 1.7, 2.0 + 1.0 / 3, 9.0}) simulated.push_back(posesAt(nullptr, t));
 
   purgeSimulationCache();
-  posesAt({dir.path.string()}, 1.2);  // a run to rest, written to the file
-  ASSERT_TRUE(fs::exists(dir.file()));
+  posesAt(store, 1.2);  // a run to rest, saved
+  ASSERT_EQ(store->kept.size(), 1u);
+  EXPECT_EQ(store->kept.begin()->first, runName());
 
   purgeSimulationCache();
   const std::uint64_t runs = simRunsStarted();
   int k = 0;
   for (double t : {0.5, 1.2, 1.7, 2.0 + 1.0 / 3, 9.0}) {
-    EXPECT_EQ(poseHash(posesAt({dir.path.string()}, t)), poseHash(simulated[k++])) << t;
+    EXPECT_EQ(poseHash(posesAt(store, t)), poseHash(simulated[k++])) << t;
   }
-  EXPECT_EQ(simRunsStarted(), runs);  // read, not simulated
-  for (const auto& entry : fs::directory_iterator(dir.path)) {
-    EXPECT_EQ(entry.path(), dir.file()) << "no temporary file is left behind";
-  }
+  EXPECT_EQ(simRunsStarted(), runs);  // loaded, not simulated
+  EXPECT_EQ(store->saves, 1);
 }
 
-void corrupt(const fs::path& file, std::size_t at, bool truncate) {
-  std::vector<char> bytes(fs::file_size(file));
-  std::ifstream(file, std::ios::binary).read(bytes.data(), std::streamsize(bytes.size()));
-  if (truncate) {
-    bytes.resize(at);
-  } else {
-    bytes[at] = char(bytes[at] ^ 0x5a);
-  }
-  std::ofstream(file, std::ios::binary | std::ios::trunc)
-      .write(bytes.data(), std::streamsize(bytes.size()));
-}
-
-TEST(SimCache, ACorruptCacheFileIsIgnoredAndRewritten) {
-  const TempDir dir;
+TEST(SimCache, ADamagedStoredRunIsIgnoredAndSavedAgain) {
+  auto store = std::make_shared<MemoryStore>();
   purgeSimulationCache();
-  const std::uint64_t expected = poseHash(posesAt({dir.path.string()}, 3.0));
-  const std::size_t size = fs::file_size(dir.file());
+  const std::uint64_t expected = poseHash(posesAt(store, 3.0));
+  const std::string name = runName();
+  const std::vector<unsigned char> good = store->kept[name];
+  const std::size_t size = good.size();
   const std::pair<std::size_t, bool> damages[] = {
       {0, false},        {9, false},       {20, false}, {60, false}, {size / 2, false},
       {size - 1, false}, {size / 2, true}, {30, true},  {0, true}};
   for (const auto& [at, truncate] : damages) {
-    corrupt(dir.file(), at, truncate);
+    std::vector<unsigned char> bad = good;
+    if (truncate) {
+      bad.resize(at);
+    } else {
+      bad[at] ^= 0x5a;
+    }
+    store->kept[name] = bad;
     purgeSimulationCache();
     const std::uint64_t runs = simRunsStarted();
-    EXPECT_EQ(poseHash(posesAt({dir.path.string()}, 3.0)), expected) << at << " " << truncate;
-    EXPECT_EQ(simRunsStarted(), runs + 1) << "a damaged file is never trusted";
-    EXPECT_EQ(fs::file_size(dir.file()), size) << "and is written again whole";
+    EXPECT_EQ(poseHash(posesAt(store, 3.0)), expected) << at << " " << truncate;
+    EXPECT_EQ(simRunsStarted(), runs + 1) << "a damaged run is never trusted";
+    EXPECT_EQ(store->kept[name], good) << "and is saved again whole";
   }
-  // Garbage of the right size, and a file of another run under this name.
-  { std::ofstream(dir.file(), std::ios::binary | std::ios::trunc) << std::string(size, 'x'); }
+  // Garbage of the right size, under this run's name.
+  store->kept[name] = std::vector<unsigned char>(size, 'x');
   purgeSimulationCache();
-  EXPECT_EQ(poseHash(posesAt({dir.path.string()}, 3.0)), expected);
+  EXPECT_EQ(poseHash(posesAt(store, 3.0)), expected);
 }
 
 TEST(SimCache, EncodedRecordsRoundTripAndMismatchesAreRejected) {
@@ -195,73 +195,29 @@ TEST(SimCache, EncodedRecordsRoundTripAndMismatchesAreRejected) {
   EXPECT_FALSE(decodeRecord(encodeRecord(partial, key), key, setup.bodies.size(), back));
 }
 
-TEST(SimCache, AnUnwritableFolderOnlyWarns) {
-  const TempDir dir;
-  fs::create_directories(dir.path.parent_path());
-  { std::ofstream(dir.path) << "a file where the folder should be"; }
+TEST(SimCache, AStoreThatCannotSaveOnlyWarns) {
+  auto store = std::make_shared<MemoryStore>();
+  store->failSaves = true;
   purgeSimulationCache();
   std::vector<Pose> poses;
   Diagnostics d;
-  auto t = acquireTimeline(scene().fragments, scene().schedule, defaultSimParams(),
-                           {(dir.path / "sub").string()});
+  auto t = acquireTimeline(scene().fragments, scene().schedule, defaultSimParams(), store);
   ASSERT_TRUE(t->posesAt(3.0, poses, &d).ok());
   ASSERT_EQ(d.warnings.size(), 1u);
-  EXPECT_NE(d.warnings[0].find("cache"), std::string::npos);
-  fs::remove(dir.path);
+  EXPECT_NE(d.warnings[0].find("the simulation cache could not be saved (the store is full)"),
+            std::string::npos)
+      << d.warnings[0];
 }
 
-// Processes: a child (this program again) prints the hash of the poses at t = 3 s and how many
-// runs it started; the parent compares with its own.
-struct ChildResult {
-  std::uint64_t hash = 0;
-  int runs = -1;
-};
-
-ChildResult runChild(const std::string& directory) {
-  const std::string command = "CRACKFX_SIM_CHILD=1 CRACKFX_SIM_CHILD_DIR='" + directory +
-                              "' /proc/" + std::to_string(::getpid()) +
-                              "/exe --gtest_filter=SimCacheChild.* 2>&1";
-  ChildResult r;
-  FILE* pipe = ::popen(command.c_str(), "r");
-  if (!pipe) return r;
-  char line[512];
-  while (std::fgets(line, sizeof line, pipe)) {
-    unsigned long long h;
-    int runs;
-    if (std::sscanf(line, "POSEHASH %llx RUNS %d", &h, &runs) == 2) r = {h, runs};
-  }
-  ::pclose(pipe);
-  return r;
-}
-
-TEST(SimCacheChild, PrintsThePoseHash) {
-  if (!std::getenv("CRACKFX_SIM_CHILD")) GTEST_SKIP() << "run by SimCache.AnotherProcess*";
-  const char* dir = std::getenv("CRACKFX_SIM_CHILD_DIR");
-  const std::uint64_t before = simRunsStarted();
-  const std::vector<Pose> poses = posesAt({dir ? dir : ""}, 3.0);
-  std::printf("POSEHASH %016llx RUNS %d\n", static_cast<unsigned long long>(poseHash(poses)),
-              int(simRunsStarted() - before));
-}
-
-TEST(SimCache, AnotherProcessGetsTheSameBitsSimulatingOrReadingTheFile) {
-  if (std::getenv("CRACKFX_SIM_CHILD")) GTEST_SKIP();
-  const TempDir dir;
+// A timeline first asked for without a store takes the store a later request gives.
+TEST(SimCache, ATimelineMadeWithoutAStoreSavesToTheFirstOneGiven) {
+  auto store = std::make_shared<MemoryStore>();
   purgeSimulationCache();
-  const std::uint64_t mine = poseHash(posesAt({}, 3.0));
-  const ChildResult fresh = runChild("");
-  EXPECT_EQ(fresh.runs, 1);
-  EXPECT_EQ(fresh.hash, mine);
-  // Two processes writing the same cache file at once, then one reading it.
-  ChildResult a, b;
-  std::thread ta([&] { a = runChild(dir.path.string()); });
-  std::thread tb([&] { b = runChild(dir.path.string()); });
-  ta.join();
-  tb.join();
-  EXPECT_EQ(a.hash, mine);
-  EXPECT_EQ(b.hash, mine);
-  const ChildResult reader = runChild(dir.path.string());
-  EXPECT_EQ(reader.runs, 0);
-  EXPECT_EQ(reader.hash, mine);
+  auto memoryOnly = acquireTimeline(scene().fragments, scene().schedule, defaultSimParams());
+  auto withStore = acquireTimeline(scene().fragments, scene().schedule, defaultSimParams(), store);
+  EXPECT_EQ(memoryOnly.get(), withStore.get());
+  posesAt(store, 3.0);
+  EXPECT_EQ(store->kept.count(runName()), 1u);
 }
 
 }  // namespace

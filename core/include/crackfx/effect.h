@@ -8,6 +8,7 @@
 #pragma once
 
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -115,7 +116,6 @@ struct EffectParams {
   MotionBlurParams motionBlur;
   ViewMode view = ViewMode::Final;
   OutputPass output = OutputPass::Beauty;  // Final only: the other views are one image
-  std::string cacheDirectory;              // simulation cache files; empty: memory only
 };
 
 // Defaults that work on any reasonable plate of this size (canonical pixels).
@@ -125,7 +125,7 @@ Status validate(const EffectParams& params);
 inline void hashFields(KeyBuilder& key, const EffectParams& p) {
   key.add(p.contours).add(p.sites).add(p.impacts).add(p.timing).add(p.drawing).add(p.camera);
   key.add(p.fragments).add(p.release).add(p.sim).add(p.render).add(p.shadows).add(p.motionBlur);
-  key.add(p.view).add(p.output).add(p.cacheDirectory);
+  key.add(p.view).add(p.output);
 }
 
 // The content hash of each input image, in the order of EffectInputs (source, frontMatte,
@@ -155,6 +155,9 @@ struct FrameRequest {
   // Seconds per frame (1 / frame rate), > 0: the motion blur shutter and the Motion output's
   // unit (pixels per frame) follow it.
   double frameDuration = 1.0 / 24.0;
+  // Optional: where whole simulation runs are kept between processes (SimulationStore); null:
+  // memory only. Changes no bit of any frame.
+  std::shared_ptr<SimulationStore> simulationStore;
 };
 
 // Renders `request.window` of `params.output` (or of the view) into `out` (4 channels, bounds

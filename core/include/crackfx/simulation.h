@@ -105,27 +105,38 @@ class SimTimeline {
   // cut off at maxDuration.
   virtual Status posesAt(double t, std::vector<Pose>& poses, Diagnostics* diagnostics) = 0;
   Status posesAt(double t, std::vector<Pose>& poses) { return posesAt(t, poses, nullptr); }
-  // 64-bit hash of everything the run depends on; names the cache file.
+  // 64-bit hash of everything the run depends on; names the stored run.
   virtual std::uint64_t key() const = 0;
   // Seconds of effect time after which nothing moves (every piece frozen); +infinity while the
   // run has not reached that point yet, -infinity when nothing is ever released.
   virtual double restTime() const = 0;
 };
 
-struct SimCacheOptions {
-  // Folder for cache files (created if missing); empty: memory only. With a folder, the first
-  // request after the first release runs the whole simulation to rest and writes
-  // crackfx-sim-<key>.bin atomically; any process that finds a valid file reads it instead.
-  std::string directory;
+// Where whole runs are kept between processes and render nodes (a farm's shared Cache Folder):
+// core encodes a run's bytes, checks them when they come back (anything that does not match
+// exactly is ignored and written again) and decides when to save; the store only keeps bytes
+// under a name, "crackfx-sim-<key>.bin". The caller provides it (the plug-in keeps files in
+// the Cache Folder, written atomically); core does no file I/O. Called from several threads at
+// once: implementations must be thread safe.
+class SimulationStore {
+ public:
+  virtual ~SimulationStore() = default;
+  // The bytes kept under `name`; false when there are none or they cannot be read.
+  virtual bool load(const std::string& name, std::vector<unsigned char>& bytes) = 0;
+  // Keeps `bytes` under `name` so that a reader sees all of them or none; on failure a message
+  // that says what could not be written.
+  virtual Status save(const std::string& name, const std::vector<unsigned char>& bytes) = 0;
 };
 
 // The timeline for these fragments, schedule and parameters: from the process-wide cache, else
-// from the cache file in options.directory, else a new run (started lazily by posesAt). Two
-// threads asking for the same key share one timeline and one run. Never null.
+// from `store` (optional), else a new run (started lazily by posesAt). With a store, the first
+// request after the first release runs the whole simulation to rest and saves it; any process
+// that finds a valid run in the store reads it instead. Two threads asking for the same key
+// share one timeline and one run. Never null.
 std::shared_ptr<SimTimeline> acquireTimeline(const std::vector<Fragment>& fragments,
                                              const ReleaseSchedule& schedule,
                                              const SimParams& params,
-                                             const SimCacheOptions& options);
+                                             std::shared_ptr<SimulationStore> store = nullptr);
 
 // Drops the in-memory timelines (ones still held elsewhere live on until released).
 void purgeSimulationCache();

@@ -1,0 +1,77 @@
+#include "sim_store.h"
+
+#include <unistd.h>
+
+#include <atomic>
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <thread>
+
+#include "crackfx/key.h"
+
+namespace crackfx::ofx {
+
+namespace {
+
+constexpr std::uint64_t kMaxFileBytes = std::uint64_t(4) << 30;
+
+std::string hex16(std::uint64_t v) {
+  char buf[17];
+  std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(v));
+  return buf;
+}
+
+// A name no other writer (thread or process) uses at the same time.
+std::string temporarySuffix() {
+  static std::atomic<std::uint64_t> counter{0};
+  KeyBuilder salt(0x74656d70);
+  salt.add(std::uint64_t(std::chrono::steady_clock::now().time_since_epoch().count()));
+  salt.add(std::uint64_t(std::hash<std::thread::id>()(std::this_thread::get_id())));
+  salt.add(std::uint64_t(::getpid())).add(++counter);
+  return ".tmp-" + hex16(salt.value());
+}
+
+}  // namespace
+
+bool FolderStore::load(const std::string& name, std::vector<unsigned char>& out) {
+  const std::filesystem::path path = std::filesystem::path(folder_) / name;
+  std::FILE* f = std::fopen(path.string().c_str(), "rb");
+  if (!f) return false;
+  bool ok = std::fseek(f, 0, SEEK_END) == 0;
+  const long size = ok ? std::ftell(f) : -1;
+  ok = ok && size >= 0 && std::uint64_t(size) <= kMaxFileBytes && std::fseek(f, 0, SEEK_SET) == 0;
+  if (ok) {
+    out.resize(std::size_t(size));
+    ok = std::fread(out.data(), 1, out.size(), f) == out.size();
+  }
+  std::fclose(f);
+  return ok;
+}
+
+Status FolderStore::save(const std::string& name, const std::vector<unsigned char>& bytes) {
+  std::error_code ec;
+  const std::filesystem::path path = std::filesystem::path(folder_) / name;
+  std::filesystem::create_directories(path.parent_path(), ec);
+  std::filesystem::path tmp = path;
+  tmp += temporarySuffix();
+  std::FILE* f = std::fopen(tmp.string().c_str(), "wb");
+  if (!f) return Status::error("cannot create a file in " + path.parent_path().string());
+  bool ok = std::fwrite(bytes.data(), 1, bytes.size(), f) == bytes.size() && std::fflush(f) == 0;
+  ok = ok && ::fsync(::fileno(f)) == 0;
+  ok = (std::fclose(f) == 0) && ok;
+  if (ok) {
+    std::filesystem::rename(tmp, path, ec);
+    ok = !ec;
+  }
+  if (ok) return Status::success();
+  std::filesystem::remove(tmp, ec);
+  return Status::error("cannot write " + path.string());
+}
+
+std::shared_ptr<SimulationStore> folderStore(const std::string& folder) {
+  if (folder.empty()) return nullptr;
+  return std::make_shared<FolderStore>(folder);
+}
+
+}  // namespace crackfx::ofx
