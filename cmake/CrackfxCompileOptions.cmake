@@ -2,7 +2,8 @@
 # crackfx_target_options(<target>).
 #
 # Determinism: no fast-math, and no contraction of a*b+c into FMA, so that a frame is the same
-# bits whatever the optimiser decides (see docs/architecture.md, "the one rule").
+# bits whatever the optimiser decides (a frame is a pure function of its inputs, parameters and
+# time: README, "Rendering on a farm").
 
 add_library(crackfx_options INTERFACE)
 add_library(crackfx::options ALIAS crackfx_options)

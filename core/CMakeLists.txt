@@ -1,4 +1,5 @@
-# crackfx::core: the effect's stages as pure functions over plain structs. No OFX, no file I/O.
+# crackfx::core: the effect's stages as pure functions over plain structs. No OFX, no file I/O, no
+# environment: the plug-in gives it the simulation store and the ray tracer's setting.
 # Heavy headers stay inside: CGAL code lives in src/cgal/ (its own target, linked PRIVATE, so
 # -frounding-math does not spread); Embree and Bullet are PRIVATE dependencies.
 
