@@ -12,3 +12,5 @@ if(TARGET bench_exr)
   target_link_libraries(bench_exr PRIVATE crackfx::host OpenEXR::OpenEXR Imath::Imath)
   target_include_directories(bench_exr PRIVATE ${PROJECT_SOURCE_DIR}/host/src)
 endif()
+# The simulation cache's files are the plug-in's (its SimulationStore).
+target_link_libraries(bench_simulation PRIVATE crackfx::plugin_glue)

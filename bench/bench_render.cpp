@@ -103,7 +103,7 @@ void BM_BvhBuild(benchmark::State& state) {
   }
   for (auto _ : state) {
     render::Bvh bvh;
-    if (skipped(state, bvh.build(xyz, indices))) break;
+    if (skipped(state, bvh.build(xyz, indices, RayTracerIsa::Avx2))) break;
   }
   sceneCounters(state);
 }

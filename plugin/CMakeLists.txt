@@ -25,6 +25,7 @@ add_library(crackfx_plugin_glue STATIC
   src/bake.cpp
   src/clips.cpp
   src/describe.cpp
+  src/environment.cpp
   src/image_copy.cpp
   src/instance.cpp
   src/messages.cpp
@@ -33,6 +34,7 @@ add_library(crackfx_plugin_glue STATIC
   src/params_ofx.cpp
   src/properties.cpp
   src/render.cpp
+  src/sim_store.cpp
   src/suites.cpp)
 add_library(crackfx::plugin_glue ALIAS crackfx_plugin_glue)
 target_include_directories(crackfx_plugin_glue PUBLIC src)

@@ -1,7 +1,7 @@
 #include "crackfx/bake.h"
 
 #include <exception>
-#include <filesystem>
+#include <memory>
 #include <new>
 
 #include "fracture_phase.h"
@@ -13,12 +13,13 @@ namespace {
 constexpr double kSceneShare = 0.1;  // of the progress: the scene and fragments, before the run
 
 Status bake(const EffectInputs& inputs, const EffectParams& params, int threads,
+            const std::shared_ptr<SimulationStore>& store,
             const std::function<bool(double)>& progress, BakeResult* result) {
   if (inputs.source == nullptr || inputs.source->empty()) {
     return Status::error("Source has no image: connect the plate to the Source input");
   }
   if (Status s = validate(params); !s) return s;
-  if (params.cacheDirectory.empty()) {
+  if (!store) {
     return Status::error(
         "a simulation is baked into the Cache Folder: set Cache Folder to a "
         "folder every render node sees");
@@ -29,8 +30,8 @@ Status bake(const EffectInputs& inputs, const EffectParams& params, int threads,
   scene::Cracks cracks;
   if (Status s = scene::computeCracks(*sc, params, cracks, nullptr); !s) return s;
   std::shared_ptr<SimTimeline> timeline;
-  if (Status s =
-          fracture::simulationOf(*sc, cracks, inputs, params, threads, &timeline, &result->pieces);
+  if (Status s = fracture::simulationOf(*sc, cracks, inputs, params, threads, store, &timeline,
+                                        &result->pieces);
       !s) {
     return s;
   }
@@ -39,13 +40,12 @@ Status bake(const EffectInputs& inputs, const EffectParams& params, int threads,
     return Status::success();
   }
   result->key = timeline->key();
-  result->file =
-      (std::filesystem::path(params.cacheDirectory) / simCacheFileName(result->key)).string();
+  result->file = simCacheFileName(result->key);
   const auto runProgress = [&](double fraction) {
     return !progress || progress(kSceneShare + (1.0 - kSceneShare) * fraction);
   };
   bool written = false;
-  if (Status s = bakeTimeline(*timeline, params.cacheDirectory, runProgress, &written); !s) {
+  if (Status s = bakeTimeline(*timeline, *store, runProgress, &written); !s) {
     return s;
   }
   result->alreadyBaked = !written;
@@ -56,11 +56,12 @@ Status bake(const EffectInputs& inputs, const EffectParams& params, int threads,
 }  // namespace
 
 Status bakeSimulation(const EffectInputs& inputs, const EffectParams& params, int threads,
+                      const std::shared_ptr<SimulationStore>& store,
                       const std::function<bool(double)>& progress, BakeResult* result) {
   *result = BakeResult();
   // No exception may cross into the OFX plugin: anything thrown becomes an error message.
   try {
-    return bake(inputs, params, std::max(1, threads), progress, result);
+    return bake(inputs, params, std::max(1, threads), store, progress, result);
   } catch (const std::bad_alloc&) {
     return Status::error("out of memory while baking: lower Cell Count or the resolution");
   } catch (const std::exception& e) {

@@ -8,8 +8,8 @@
 #include <exception>
 #include <string>
 
+#include "crackfx/key.h"
 #include "crackfx/profile.h"
-#include "crackfx/rng.h"
 #include "fracture_phase.h"
 #include "number_text.h"
 #include "scene.h"
@@ -147,7 +147,7 @@ Status crackPhase(const FrameContext& f, const FrameOutputs& o) {
 Status finalFrame(const FrameContext& f, const FrameRequest& request, const FrameOutputs& o,
                   Diagnostics* diagnostics) {
   bool fractured = false;
-  const fracture::FrameTime time{f.t, request.frameDuration};
+  const fracture::FrameTime time{f.t, request.frameDuration, request.simulationStore};
   if (Status s = fracture::renderFinal(*f.scene, *f.cracks, *f.inputs, *f.params, time, f.window,
                                        f.threads, o, diagnostics, &fractured);
       !s) {
@@ -344,16 +344,16 @@ Status renderFrame(const EffectInputs& inputs, const EffectParams& params,
 
 std::uint64_t hashInputs(const EffectInputs& in, int threads, InputHashes* each) {
   const profile::Scope timer("hash inputs");
-  std::uint64_t h = 0x696e70757473ull;
+  KeyBuilder key(0x696e70757473ull);
   int i = 0;  // InputHashes::Index order
   for (const Image* image :
        {in.source, in.frontMatte, in.backMatte, in.backTexture, in.background, in.shadowMatte}) {
     const std::uint64_t one = scene::hashInput(image, threads);
     if (each != nullptr) each->image[i] = one;
-    h = mix64(h ^ one);
+    key.add(one);
     ++i;
   }
-  return mix64(h ^ bitsOf(in.renderScale));
+  return key.add(in.renderScale).value();
 }
 
 const char* outputPassName(OutputPass pass) {

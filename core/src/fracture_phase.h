@@ -12,8 +12,9 @@
 namespace crackfx::fracture {
 
 struct FrameTime {
-  double t = 0;                     // seconds of effect time
-  double frameDuration = 1.0 / 24;  // seconds per frame
+  double t = 0;                                      // seconds of effect time
+  double frameDuration = 1.0 / 24;                   // seconds per frame
+  std::shared_ptr<SimulationStore> simulationStore;  // FrameRequest::simulationStore
 };
 
 // Renders `window` of every output wanted in `outputs` (views with data) at time.t and sets
@@ -34,6 +35,7 @@ Status renderRestGeometry(const scene::Scene& scene, const EffectInputs& inputs,
 // many fragments there are; `timeline` null when no fragment is ever released. Thread safe.
 Status simulationOf(const scene::Scene& scene, const scene::Cracks& cracks,
                     const EffectInputs& inputs, const EffectParams& params, int threads,
+                    const std::shared_ptr<SimulationStore>& store,
                     std::shared_ptr<SimTimeline>* timeline, int* pieces);
 
 // Drops the cached fragment sets (the simulation cache has its own purge).

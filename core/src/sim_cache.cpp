@@ -1,26 +1,19 @@
-// The timelines' caches: one process-wide map of live timelines (LRU), and cache files holding a
-// whole run to rest. The one file I/O of core. A cache file is trusted only when its header
-// (magic, format version, key, counts) and checksum match; anything else is ignored and
-// rewritten. Files are written to a temporary name in the same folder and renamed into place,
-// so readers on any farm node see a whole file or none.
+// The timelines' caches: one process-wide map of live timelines (LRU), and whole runs to rest
+// kept in the caller's SimulationStore. A stored run is trusted only when its header (magic,
+// format version, key, counts) and checksum match; anything else is ignored and saved again.
 #include <algorithm>
 #include <atomic>
-#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
-#include <filesystem>
 #include <map>
 #include <mutex>
-#include <thread>
 
+#include "build_cache.h"
+#include "crackfx/key.h"
 #include "crackfx/rng.h"
 #include "number_text.h"
 #include "sim_internal.h"
-
-#if defined(__unix__) || defined(__APPLE__)
-#include <unistd.h>
-#endif
 
 namespace crackfx {
 
@@ -33,32 +26,7 @@ constexpr std::size_t kHeaderBytes = 48;
 constexpr std::size_t kMaxCachedTimelines = 16;
 constexpr std::size_t kMaxCachedBytes = std::size_t(1) << 30;
 constexpr std::uint64_t kMaxFileBytes = std::uint64_t(4) << 30;
-
-class Hasher {
- public:
-  void add(std::uint64_t x) { h_ = mix64(h_ ^ x); }
-  void add(double d) { add(bitsOf(d)); }
-  void add(Vec3 v) {
-    add(v.x);
-    add(v.y);
-    add(v.z);
-  }
-  void addBytes(const unsigned char* p, std::size_t n) {
-    std::size_t i = 0;
-    for (; i + 8 <= n; i += 8) {
-      std::uint64_t w;
-      std::memcpy(&w, p + i, 8);
-      add(w);
-    }
-    std::uint64_t tail = 0;
-    std::memcpy(&tail, p + i, n - i);
-    add(tail ^ (std::uint64_t(n) << 56));
-  }
-  std::uint64_t value() const { return h_; }
-
- private:
-  std::uint64_t h_ = 0x243f6a8885a308d3ull;
-};
+constexpr std::uint64_t kChecksumDomain = 0x243f6a8885a308d3ull;
 
 class Writer {
  public:
@@ -158,53 +126,6 @@ std::string hex16(std::uint64_t v) {
   return buf;
 }
 
-bool readFile(const std::filesystem::path& path, std::vector<unsigned char>& out) {
-  std::FILE* f = std::fopen(path.string().c_str(), "rb");
-  if (!f) return false;
-  bool ok = std::fseek(f, 0, SEEK_END) == 0;
-  const long size = ok ? std::ftell(f) : -1;
-  ok = ok && size >= 0 && std::uint64_t(size) <= kMaxFileBytes && std::fseek(f, 0, SEEK_SET) == 0;
-  if (ok) {
-    out.resize(std::size_t(size));
-    ok = std::fread(out.data(), 1, out.size(), f) == out.size();
-  }
-  std::fclose(f);
-  return ok;
-}
-
-// Writes `bytes` to `path` atomically: a uniquely named temporary file in the same folder, then
-// a rename over the target (concurrent writers of the same content are harmless).
-bool writeFileAtomically(const std::filesystem::path& path, const std::vector<unsigned char>& bytes,
-                         std::string& error) {
-  static std::atomic<std::uint64_t> counter{0};
-  std::error_code ec;
-  std::filesystem::create_directories(path.parent_path(), ec);
-  const std::uint64_t salt =
-      mix64(std::uint64_t(std::chrono::steady_clock::now().time_since_epoch().count()) ^
-            mix64(std::hash<std::thread::id>()(std::this_thread::get_id())) ^ mix64(++counter));
-  std::filesystem::path tmp = path;
-  tmp += ".tmp-" + hex16(salt);
-  std::FILE* f = std::fopen(tmp.string().c_str(), "wb");
-  if (!f) {
-    error = "cannot create a file in " + path.parent_path().string();
-    return false;
-  }
-  bool ok = std::fwrite(bytes.data(), 1, bytes.size(), f) == bytes.size() && std::fflush(f) == 0;
-#if defined(__unix__) || defined(__APPLE__)
-  ok = ok && ::fsync(::fileno(f)) == 0;
-#endif
-  ok = (std::fclose(f) == 0) && ok;
-  if (ok) {
-    std::filesystem::rename(tmp, path, ec);
-    ok = !ec;
-  }
-  if (!ok) {
-    error = "cannot write " + path.string();
-    std::filesystem::remove(tmp, ec);
-  }
-  return ok;
-}
-
 void initRecord(const SimSetup& setup, SimRecord& r) {
   r = SimRecord{};
   simFrame(setup, r.origin, r.scale);
@@ -272,11 +193,8 @@ Status checkSetup(const std::vector<Fragment>& fragments, const ReleaseSchedule&
 
 class Timeline final : public SimTimeline {
  public:
-  Timeline(SimSetup setup, std::uint64_t key, Status error, std::string directory)
-      : setup_(std::move(setup)),
-        key_(key),
-        error_(std::move(error)),
-        directory_(std::move(directory)) {
+  Timeline(SimSetup setup, std::uint64_t key, Status error, std::shared_ptr<SimulationStore> store)
+      : setup_(std::move(setup)), key_(key), error_(std::move(error)), store_(std::move(store)) {
     initRecord(setup_, record_);
     updateBytes();
   }
@@ -323,20 +241,20 @@ class Timeline final : public SimTimeline {
     return std::isfinite(record_.t0) ? record_.t0 + double(record_.endStep) * kSimStep : -kNever;
   }
 
-  // Called under the cache's lock: must not wait for a run in progress.
-  void adoptDirectory(const std::string& directory) {
-    std::lock_guard<std::mutex> lock(directoryMutex_);
-    if (directory_.empty()) directory_ = directory;
+  // A timeline made without a store takes the first one a later request gives; never waits
+  // for a run in progress.
+  void adoptStore(const std::shared_ptr<SimulationStore>& store) {
+    std::lock_guard<std::mutex> lock(storeMutex_);
+    if (!store_) store_ = store;
   }
 
   std::size_t bytes() const { return bytes_.load(); }
 
-  Status bake(const std::filesystem::path& file, const std::function<bool(double)>& progress,
-              bool* written) {
+  Status bake(SimulationStore& store, const std::function<bool(double)>& progress, bool* written) {
     *written = false;
     if (!error_) return error_;
     std::lock_guard<std::mutex> lock(mutex_);
-    if (tryRead(file)) {
+    if (tryLoad(store)) {
       run_.reset();
       return Status::success();
     }
@@ -354,9 +272,8 @@ class Timeline final : public SimTimeline {
       run_.reset();
       updateBytes();
     }
-    std::string error;
-    if (!writeFileAtomically(file, encodeRecord(record_, key_), error)) {
-      return Status::error("the simulation could not be written to the cache (" + error +
+    if (Status saved = store.save(cacheFileName(key_), encodeRecord(record_, key_)); !saved) {
+      return Status::error("the simulation could not be written to the cache (" + saved.message() +
                            "): check that Cache Folder is a writable folder");
     }
     *written = true;
@@ -379,21 +296,21 @@ class Timeline final : public SimTimeline {
     return record_.finished ? 1.0 : std::min(1.0, std::max(time, rested));
   }
 
-  // Under the lock: makes states up to `step` known (the whole run when writing a cache file).
+  // Under the lock: makes states up to `step` known (the whole run when there is a store).
   void ensure(std::int64_t step, Diagnostics* diagnostics) {
     if (record_.finished) return;
-    // Step 0 is recorded by the run itself: without a run (or a file) nothing is known yet.
+    // Step 0 is recorded by the run itself: without a run (or a stored one) nothing is known.
     if (run_ && record_.endStep >= step) return;
-    const std::filesystem::path file = cacheFile();
-    if (!run_ && !file.empty() && tryRead(file)) return;
+    const std::shared_ptr<SimulationStore> store = currentStore();
+    if (!run_ && store && tryLoad(*store)) return;
     if (!run_) run_ = std::make_unique<SimRun>(setup_, record_);
-    run_->advanceTo(file.empty() ? step : std::numeric_limits<std::int64_t>::max());
+    run_->advanceTo(store ? std::numeric_limits<std::int64_t>::max() : step);
     if (record_.finished) {
       run_.reset();  // nothing moves any more: the Bullet world is no longer needed
-      if (!file.empty()) {
-        std::string error;
-        if (!writeFileAtomically(file, encodeRecord(record_, key_), error) && diagnostics) {
-          diagnostics->warn("the simulation cache could not be saved (" + error +
+      if (store) {
+        const Status saved = store->save(cacheFileName(key_), encodeRecord(record_, key_));
+        if (!saved && diagnostics) {
+          diagnostics->warn("the simulation cache could not be saved (" + saved.message() +
                             "): frames still render, each new process simulates again");
         }
       }
@@ -401,16 +318,18 @@ class Timeline final : public SimTimeline {
     updateBytes();
   }
 
-  std::filesystem::path cacheFile() const {
-    std::lock_guard<std::mutex> lock(directoryMutex_);
-    if (directory_.empty()) return {};
-    return std::filesystem::path(directory_) / cacheFileName(key_);
+  std::shared_ptr<SimulationStore> currentStore() const {
+    std::lock_guard<std::mutex> lock(storeMutex_);
+    return store_;
   }
 
-  bool tryRead(const std::filesystem::path& file) {
+  bool tryLoad(SimulationStore& store) {
     std::vector<unsigned char> bytes;
     SimRecord r;
-    if (!readFile(file, bytes) || !decodeRecord(bytes, key_, setup_.bodies.size(), r)) return false;
+    if (!store.load(cacheFileName(key_), bytes) ||
+        !decodeRecord(bytes, key_, setup_.bodies.size(), r)) {
+      return false;
+    }
     // The frame must be the one this setup gives, to the bit (the key says so; be sure).
     if (!sameBits(r.t0, record_.t0) || !sameBits(r.scale, record_.scale) ||
         !sameBits(r.origin.x, record_.origin.x) || !sameBits(r.origin.z, record_.origin.z)) {
@@ -427,43 +346,18 @@ class Timeline final : public SimTimeline {
   const std::uint64_t key_;
   const Status error_;
   mutable std::mutex mutex_;  // the record and the run
-  mutable std::mutex directoryMutex_;
-  std::string directory_;
+  mutable std::mutex storeMutex_;
+  std::shared_ptr<SimulationStore> store_;
   SimRecord record_;
   std::unique_ptr<SimRun> run_;
   std::atomic<std::size_t> bytes_{0};
 };
 
-struct Cache {
-  struct Entry {
-    std::shared_ptr<Timeline> timeline;
-    std::uint64_t lastUse = 0;
-  };
-  std::mutex mutex;
-  std::map<std::uint64_t, Entry> entries;
-  std::uint64_t clock = 0;
-
-  void evict(std::uint64_t keep) {
-    for (;;) {
-      std::size_t bytes = 0;
-      auto oldest = entries.end();
-      for (auto it = entries.begin(); it != entries.end(); ++it) {
-        bytes += it->second.timeline->bytes();
-        if (it->first != keep &&
-            (oldest == entries.end() || it->second.lastUse < oldest->second.lastUse)) {
-          oldest = it;
-        }
-      }
-      const bool over = entries.size() > kMaxCachedTimelines || bytes > kMaxCachedBytes;
-      if (!over || oldest == entries.end()) return;
-      entries.erase(oldest);
-    }
-  }
-};
-
-Cache& cache() {
-  static Cache c;
-  return c;
+// The live timelines, least recently used dropped beyond a count or a memory budget.
+detail::BuildCache<Timeline>& timelines() {
+  static detail::BuildCache<Timeline> cache("the simulation", kMaxCachedTimelines, kMaxCachedBytes,
+                                            [](const Timeline& t) { return t.bytes(); });
+  return cache;
 }
 
 SimSetup makeSetup(const std::vector<Fragment>& fragments, const ReleaseSchedule& schedule,
@@ -487,40 +381,18 @@ SimSetup::Body simBody(const Fragment& f) {
 }
 
 std::uint64_t simKey(const SimSetup& setup) {
-  Hasher h;
-  h.add(std::uint64_t(kFormatVersion));
-  for (double v : simBehaviour()) h.add(v);
-  h.add(kSimStep);
-  h.add(std::uint64_t(setup.bodies.size()));
+  KeyBuilder h(0x73696d756c617465);
+  h.add(kFormatVersion).add(simBehaviour()).add(kSimStep);
+  h.add(setup.bodies.size());
   for (const SimSetup::Body& b : setup.bodies) {
-    h.add(std::uint64_t(std::int64_t(b.id)));
-    h.add(std::uint64_t(b.points.size()));
-    for (const Vec3& p : b.points) h.add(p);
-    h.add(b.rest.translation);
-    h.add(b.rest.rotation.w);
-    h.add(b.rest.rotation.x);
-    h.add(b.rest.rotation.y);
-    h.add(b.rest.rotation.z);
-    h.add(b.volume);
-    h.add(b.thickness);
-    h.add(std::uint64_t(b.face.size()));
-    for (const auto& t : b.face) {
-      for (int v : t) h.add(std::uint64_t(std::int64_t(v)));
-    }
+    h.add(b.id).add(b.points).add(b.rest.translation);
+    h.add(b.rest.rotation.w).add(b.rest.rotation.x).add(b.rest.rotation.y).add(b.rest.rotation.z);
+    h.add(b.volume).add(b.thickness).add(b.face.size());
+    for (const auto& t : b.face) h.add(t[0]).add(t[1]).add(t[2]);
   }
   const ReleaseSchedule& r = setup.schedule;
-  h.add(std::uint64_t(r.time.size()));
-  for (std::size_t i = 0; i < r.time.size(); ++i) {
-    h.add(r.time[i]);
-    if (i < r.linearVelocity.size()) h.add(r.linearVelocity[i]);
-    if (i < r.angularVelocity.size()) h.add(r.angularVelocity[i]);
-  }
-  const SimParams& p = setup.params;
-  for (double v : {p.gravity, p.restitution, p.friction, p.density, p.linearDamping,
-                   p.angularDamping, p.restSpeed, p.restSpin, p.restDuration, p.maxDuration}) {
-    h.add(v);
-  }
-  h.add(std::uint64_t(p.shape));
+  h.add(r.time).add(r.linearVelocity).add(r.angularVelocity);
+  h.add(setup.params);
   return h.value();
 }
 
@@ -532,13 +404,12 @@ std::string simCacheFileName(std::uint64_t key) {
   return cacheFileName(key);
 }
 
-Status bakeTimeline(SimTimeline& timeline, const std::string& directory,
+Status bakeTimeline(SimTimeline& timeline, SimulationStore& store,
                     const std::function<bool(double)>& progress, bool* written) {
   *written = false;
   auto* own = dynamic_cast<Timeline*>(&timeline);
   if (own == nullptr) return Status::error("this timeline was not made by acquireTimeline");
-  if (directory.empty()) return Status::error("no cache folder to bake the simulation into");
-  return own->bake(std::filesystem::path(directory) / cacheFileName(own->key()), progress, written);
+  return own->bake(store, progress, written);
 }
 
 std::uint64_t simulationRunsStarted() {
@@ -546,7 +417,7 @@ std::uint64_t simulationRunsStarted() {
 }
 
 std::uint64_t payloadChecksum(const unsigned char* bytes, std::size_t size) {
-  Hasher check;
+  KeyBuilder check(kChecksumDomain);
   check.addBytes(bytes, size);
   return check.value();
 }
@@ -569,8 +440,7 @@ std::vector<unsigned char> encodeRecord(const SimRecord& r, std::uint64_t key) {
     const auto* p = reinterpret_cast<const unsigned char*>(s.data());
     payload.bytes.insert(payload.bytes.end(), p, p + s.size() * sizeof(float));
   }
-  Hasher check;
-  check.addBytes(payload.bytes.data(), payload.bytes.size());
+  const std::uint64_t checksum = payloadChecksum(payload.bytes.data(), payload.bytes.size());
   Writer out;
   out.bytes.assign(kMagic, kMagic + 8);
   out.put(kFormatVersion);
@@ -578,7 +448,7 @@ std::vector<unsigned char> encodeRecord(const SimRecord& r, std::uint64_t key) {
   out.put(key);
   out.put(std::uint64_t(r.samples.size()));
   out.put(std::uint64_t(payload.bytes.size()));
-  out.put(check.value());
+  out.put(checksum);
   out.bytes.insert(out.bytes.end(), payload.bytes.begin(), payload.bytes.end());
   return out.bytes;
 }
@@ -599,9 +469,7 @@ bool decodeRecord(const std::vector<unsigned char>& bytes, std::uint64_t key, st
       payloadBytes != bytes.size() - kHeaderBytes) {
     return false;
   }
-  Hasher check;
-  check.addBytes(bytes.data() + kHeaderBytes, payloadBytes);
-  if (check.value() != checksum) return false;
+  if (payloadChecksum(bytes.data() + kHeaderBytes, payloadBytes) != checksum) return false;
   Reader payload(bytes.data() + kHeaderBytes, payloadBytes);
   SimRecord r;
   if (!decodePayload(payload, bodyCount, r)) return false;
@@ -612,30 +480,25 @@ bool decodeRecord(const std::vector<unsigned char>& bytes, std::uint64_t key, st
 std::shared_ptr<SimTimeline> acquireTimeline(const std::vector<Fragment>& fragments,
                                              const ReleaseSchedule& schedule,
                                              const SimParams& params,
-                                             const SimCacheOptions& options) {
+                                             std::shared_ptr<SimulationStore> store) {
   Status error = checkSetup(fragments, schedule, params);
-  SimSetup setup = error ? makeSetup(fragments, schedule, params) : SimSetup{};
-  const std::uint64_t key = error ? simKey(setup) : 0;
-  Cache& c = cache();
-  std::lock_guard<std::mutex> lock(c.mutex);
-  if (!error) return std::make_shared<Timeline>(SimSetup{}, 0, error, std::string());
-  auto it = c.entries.find(key);
-  if (it == c.entries.end()) {
-    auto timeline = std::make_shared<Timeline>(std::move(setup), key, Status(), options.directory);
-    it = c.entries.emplace(key, Cache::Entry{std::move(timeline), 0}).first;
-  } else {
-    it->second.timeline->adoptDirectory(options.directory);
-  }
-  it->second.lastUse = ++c.clock;
-  std::shared_ptr<Timeline> result = it->second.timeline;
-  c.evict(key);
-  return result;
+  if (!error) return std::make_shared<Timeline>(SimSetup{}, 0, error, nullptr);
+  SimSetup setup = makeSetup(fragments, schedule, params);
+  const std::uint64_t key = simKey(setup);
+  std::shared_ptr<Timeline> timeline;
+  timelines().get(
+      key,
+      [&](std::shared_ptr<Timeline>& made) {
+        made = std::make_shared<Timeline>(std::move(setup), key, Status(), store);
+        return Status::success();
+      },
+      timeline);
+  if (store) timeline->adoptStore(store);
+  return timeline;
 }
 
 void purgeSimulationCache() {
-  Cache& c = cache();
-  std::lock_guard<std::mutex> lock(c.mutex);
-  c.entries.clear();
+  timelines().clear();
 }
 
 }  // namespace crackfx

@@ -8,6 +8,7 @@
 #include "messages.h"
 #include "param_table.h"
 #include "render.h"
+#include "sim_store.h"
 #include "suites.h"
 
 namespace crackfx::ofx {
@@ -69,14 +70,21 @@ OfxStatus bake(Instance& instance, const Properties& inArgs) {
   inArgs.getDoubles(kOfxImageEffectPropRenderScale, scale, 2);
   Diagnostics diagnostics;
   BakeResult result;
+  std::string folder;  // the Cache Folder baked into
   Status status;
   {
     Progress progress(instance.handle);
     status = withShotAt(
         instance, time, scale,
         [&](const EffectInputs& inputs, const Settings& settings) {
+          if (settings.cacheFolder.empty()) {
+            return Status::error(
+                "a simulation is baked into the Cache Folder: set Cache Folder to a folder every "
+                "render node sees");
+          }
+          folder = settings.cacheFolder;
           return bakeSimulation(
-              inputs, settings.effect, hostThreadCount(),
+              inputs, settings.effect, hostThreadCount(), folderStore(settings.cacheFolder),
               [&](double fraction) { return progress.update(fraction); }, &result);
         },
         diagnostics);
@@ -85,6 +93,7 @@ OfxStatus bake(Instance& instance, const Properties& inArgs) {
     postError(instance.handle, std::string(kBakeLabel) + ": " + status.message());
     return kOfxStatFailed;
   }
+  if (!result.file.empty()) result.file = folder + "/" + result.file;
   postMessage(instance.handle, report(result));
   return kOfxStatOK;
 }

@@ -14,8 +14,10 @@
 
 #include "crackfx/effect.h"
 #include "crackfx/memory_limit.h"
+#include "environment.h"
 #include "image_copy.h"
 #include "messages.h"
+#include "sim_store.h"
 #include "suites.h"
 
 namespace crackfx::ofx {
@@ -190,8 +192,12 @@ Status fetchShot(const Instance& instance, OfxTime time, const double scale[2], 
   shot.par = pixelAspect(in);
   const int frameWidth = int(std::lround(fullWidth));
   const int frameHeight = int(std::lround(fullHeight));
-  return readSettings(instance.params, time, frameWidth, frameHeight, shot.par, shot.settings,
-                      diagnostics);
+  if (Status s = readSettings(instance.params, time, frameWidth, frameHeight, shot.par,
+                              shot.settings, diagnostics);
+      !s) {
+    return s;
+  }
+  return rayTracerIsaFromEnvironment(shot.settings.effect.render.isa);
 }
 
 // Renders the render window into the output image; also reports warnings through
@@ -215,6 +221,7 @@ Status renderInto(Instance& instance, const Properties& inArgs, const OfxPixels&
   request.frameDuration = 1.0 / rate;
   request.window = {window.x1, window.y1, window.x2, window.y2};
   request.threads = hostThreads();
+  request.simulationStore = folderStore(settings.cacheFolder);
   FrameKeyParts key;
   key.settings = settingsKey(settings, "output");
   InputHashes hashes;

@@ -18,7 +18,7 @@ endforeach()
 
 # The plug-in's glue on its own: parameter table, image copies, the outputs cache (over core's
 # test fixtures).
-foreach(name test_param_table test_image_copy test_output_cache)
+foreach(name test_param_table test_image_copy test_output_cache test_environment)
   add_executable(${name} ${name}.cpp)
   target_link_libraries(${name} PRIVATE crackfx::plugin_glue GTest::gtest_main)
   crackfx_target_options(${name})
@@ -26,6 +26,26 @@ foreach(name test_param_table test_image_copy test_output_cache)
 endforeach()
 target_include_directories(test_output_cache PRIVATE ${PROJECT_SOURCE_DIR}/tests/core
                                                      ${PROJECT_SOURCE_DIR}/core/src)
+
+# The simulation store's files, and processes sharing them: sim_store_child is the other process
+# (a program of its own, so no test of it shows up as skipped).
+add_executable(sim_store_child sim_store_child.cpp)
+add_executable(test_sim_store test_sim_store.cpp)
+# The bake of a shot into the Cache Folder's files.
+add_executable(test_bake test_bake.cpp)
+target_link_libraries(sim_store_child PRIVATE crackfx::plugin_glue)
+target_link_libraries(test_sim_store PRIVATE crackfx::plugin_glue GTest::gtest_main)
+target_link_libraries(test_bake PRIVATE crackfx::plugin_glue GTest::gtest_main)
+foreach(name sim_store_child test_sim_store test_bake)
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests/core
+                                             ${PROJECT_SOURCE_DIR}/core/src)
+  crackfx_target_options(${name})
+endforeach()
+target_compile_definitions(test_sim_store PRIVATE
+  CRACKFX_SIM_STORE_CHILD="$<TARGET_FILE:sim_store_child>")
+add_dependencies(test_sim_store sim_store_child)
+gtest_discover_tests(test_sim_store PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
+gtest_discover_tests(test_bake PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
 
 # The built bundle: dlopen and entry points, exported symbols, layout, install.
 set(CRACKFX_OFX_BINARY ${CRACKFX_BUNDLE_DIR}/Contents/${CRACKFX_BUNDLE_ARCH}/CrackFX.ofx)

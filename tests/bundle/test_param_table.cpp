@@ -175,7 +175,7 @@ TEST(ParamTable, ValuesLandInTheEffectParams) {
   ParamValue folder;
   folder.text = "/tmp/sim cache";
   writeField(entry("cacheFolder"), folder, s);
-  EXPECT_EQ(s.effect.cacheDirectory, "/tmp/sim cache");
+  EXPECT_EQ(s.cacheFolder, "/tmp/sim cache");
 }
 
 TEST(ParamTable, ChoicesAndSeedsAreClampedIntoRange) {
@@ -311,10 +311,10 @@ TEST(ParamTable, CoreParameterStructsHaveNoUnmappedField) {
       {"SimParams", sizeof(SimParams), 88},
       {"LightParams", sizeof(LightParams), 56},
       {"OutlineParams", sizeof(OutlineParams), 32},
-      {"RenderParams", sizeof(RenderParams), 96},
+      {"RenderParams", sizeof(RenderParams), 104},  // isa: from CRACKFX_EMBREE_ISA, no parameter
       {"ShadowParams", sizeof(ShadowParams), 16},
       {"MotionBlurParams", sizeof(MotionBlurParams), 16},
-      {"EffectParams", sizeof(EffectParams), 624},
+      {"EffectParams", sizeof(EffectParams), 600},
   };
   for (const Known& k : structs) {
     EXPECT_EQ(k.size, k.mapped) << k.name

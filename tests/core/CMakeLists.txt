@@ -1,7 +1,6 @@
 # Unit tests of crackfx::core: one executable per test file, so each stage builds and runs on its
 # own (cmake --build build --target test_cells).
 set(CRACKFX_CORE_TESTS
-  test_bake
   test_camera
   test_camera_model
   test_cells
@@ -14,6 +13,7 @@ set(CRACKFX_CORE_TESTS
   test_effect_shadows
   test_fragments
   test_image
+  test_keys
   test_layers
   test_outline_band
   test_painted_shadow

@@ -23,6 +23,7 @@ struct Bowl {
   Image shadowMatte;  // empty: none
   EffectParams params = defaultEffectParams(kBowlWidth, kBowlHeight);
   double frameDuration = 1.0 / 24;
+  std::shared_ptr<SimulationStore> store;  // where the simulation is kept; null: memory only
 
   EffectInputs inputs() const {
     EffectInputs in = plates.inputs();
@@ -39,6 +40,7 @@ struct Bowl {
     r.window = window;
     r.threads = threads;
     r.frameDuration = frameDuration;
+    r.simulationStore = store;
     return r;
   }
 

@@ -8,6 +8,7 @@
 #pragma once
 
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -18,6 +19,7 @@
 #include "crackfx/crack_timing.h"
 #include "crackfx/fragments.h"
 #include "crackfx/image.h"
+#include "crackfx/key.h"
 #include "crackfx/layers.h"
 #include "crackfx/render.h"
 #include "crackfx/simulation.h"
@@ -85,6 +87,9 @@ struct ShadowParams {
   double fadeSeconds = 0.25;
 };
 Status validate(const ShadowParams& params);
+inline void hashFields(KeyBuilder& key, const ShadowParams& p) {
+  key.add(p.lightFromPaintedShadow).add(p.fadeSeconds);
+}
 
 // Motion blur of the fracture phase: the mean of the frame rendered at evenly spaced times in
 // a shutter centred on the frame's time, each pose set from the same cached simulation.
@@ -93,6 +98,9 @@ struct MotionBlurParams {
   int samples = 5;              // pose sets within the shutter, 1..16 (1: the frame's own poses)
 };
 Status validate(const MotionBlurParams& params);
+inline void hashFields(KeyBuilder& key, const MotionBlurParams& p) {
+  key.add(p.shutterDegrees).add(p.samples);
+}
 
 struct EffectParams {
   InkOutlineParams outline;  // the drawn outline added to the mattes
@@ -110,12 +118,23 @@ struct EffectParams {
   MotionBlurParams motionBlur;
   ViewMode view = ViewMode::Final;
   OutputPass output = OutputPass::Beauty;  // Final only: the other views are one image
-  std::string cacheDirectory;              // simulation cache files; empty: memory only
 };
 
 // Defaults that work on any reasonable plate of this size (canonical pixels).
 EffectParams defaultEffectParams(int frameWidth, int frameHeight);
 Status validate(const EffectParams& params);
+// Every field: with the inputs and the request, everything a frame depends on.
+inline void hashFields(KeyBuilder& key, const EffectParams& p) {
+  key.add(p.outline)
+      .add(p.contours)
+      .add(p.sites)
+      .add(p.impacts)
+      .add(p.timing)
+      .add(p.drawing)
+      .add(p.camera);
+  key.add(p.fragments).add(p.release).add(p.sim).add(p.render).add(p.shadows).add(p.motionBlur);
+  key.add(p.view).add(p.output);
+}
 
 // The content hash of each input image, in the order of EffectInputs (source, frontMatte,
 // backMatte, backTexture, background, shadowMatte), as hashInputs finds them.
@@ -144,6 +163,9 @@ struct FrameRequest {
   // Seconds per frame (1 / frame rate), > 0: the motion blur shutter and the Motion output's
   // unit (pixels per frame) follow it.
   double frameDuration = 1.0 / 24.0;
+  // Optional: where whole simulation runs are kept between processes (SimulationStore); null:
+  // memory only. Changes no bit of any frame.
+  std::shared_ptr<SimulationStore> simulationStore;
 };
 
 // Renders `request.window` of `params.output` (or of the view) into `out` (4 channels, bounds

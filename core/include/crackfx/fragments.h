@@ -10,6 +10,7 @@
 #include "crackfx/cells.h"
 #include "crackfx/geometry.h"
 #include "crackfx/image.h"
+#include "crackfx/key.h"
 #include "crackfx/status.h"
 
 namespace crackfx {
@@ -27,6 +28,10 @@ struct SideFaces {
   float colour[3] = {0.55f, 0.3f, 0.18f};  // scene-linear RGB, >= 0
 };
 
+inline void hashFields(KeyBuilder& key, const SideFaces& s) {
+  key.add(s.tone).add(s.colour);
+}
+
 struct FragmentParams {
   ObjectType type = ObjectType::Hollow;
   double thickness = 0.05;  // d, as a fraction of the object's height, in (0, 1]
@@ -35,6 +40,9 @@ struct FragmentParams {
 };
 FragmentParams defaultFragmentParams();
 Status validate(const FragmentParams& params);
+inline void hashFields(KeyBuilder& key, const FragmentParams& p) {
+  key.add(p.type).add(p.thickness).add(p.backDepth).add(p.sides);
+}
 
 struct Quat {
   double w = 1, x = 0, y = 0, z = 0;

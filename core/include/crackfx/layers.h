@@ -4,6 +4,7 @@
 #pragma once
 
 #include "crackfx/image.h"
+#include "crackfx/key.h"
 #include "crackfx/status.h"
 
 namespace crackfx {
@@ -23,6 +24,9 @@ struct InkOutlineParams {
   double width = 10.0;  // canonical pixels (the plug-in's value in pixels at 1080 lines)
 };
 Status validate(const InkOutlineParams& params);
+inline void hashFields(KeyBuilder& key, const InkOutlineParams& p) {
+  key.add(p.mode).add(p.width);
+}
 
 struct LayerInputs {
   const Image* plate = nullptr;        // RGBA, premultiplied; required
@@ -34,7 +38,7 @@ struct LayerInputs {
   double scale = 1.0;                  // image pixels per canonical pixel (OFX render scale)
   int threads = 1;                     // worker threads; the result never depends on it
   bool withTextures = true;  // false: mattes and backVisible only, all the crack phase needs
-  InkOutlineParams outline;     // the plate's drawn outline added to the mattes
+  InkOutlineParams outline;  // the plate's drawn outline added to the mattes
 };
 
 struct Layers {

@@ -12,9 +12,9 @@
 // AVX2 by default on every CPU that has it (AVX2 and AVX-512 farm nodes then give the same
 // bits), at a measured cost on AVX-512 machines of about 12 ms per 1080p frame in primary rays
 // and 30% in shadow rays: about 15% of a whole frame.
-// The environment variable CRACKFX_EMBREE_ISA overrides it: native (Embree's fastest for the
-// CPU), avx512, avx2, avx, sse4.2 or sse2; a CPU without AVX2 gets Embree's own choice, which
-// matches only machines like it.
+// RenderParams::isa overrides it (the plug-in reads it from CRACKFX_EMBREE_ISA): native
+// (Embree's fastest for the CPU), avx512, avx2, avx, sse4.2 or sse2; a CPU without AVX2 gets
+// Embree's own choice for avx2, which matches only machines like it. Core reads no environment.
 //
 // Shadows (paper §7) are ray traced from each shaded point towards the light. The virtual
 // ground (y = 0, wherever a camera ray meets it below the horizon before any fragment: there
@@ -30,11 +30,13 @@
 #pragma once
 
 #include <memory>
+#include <string>
 #include <vector>
 
 #include "crackfx/camera.h"
 #include "crackfx/fragments.h"
 #include "crackfx/image.h"
+#include "crackfx/key.h"
 #include "crackfx/layers.h"
 #include "crackfx/status.h"
 
@@ -56,6 +58,10 @@ struct LightParams {
   // umbra and a half tone across the penumbra; n = n even steps.
   int shadowBands = 2;
 };
+inline void hashFields(KeyBuilder& key, const LightParams& p) {
+  key.add(p.azimuthDegrees).add(p.elevationDegrees).add(p.bands).add(p.bandContrast);
+  key.add(p.softnessDegrees).add(p.shadowDarkness).add(p.shadowBands);
+}
 
 // A thin ink line along the edges of side and back faces (front faces carry the drawn cracks).
 struct OutlineParams {
@@ -63,15 +69,28 @@ struct OutlineParams {
   double width = 1.0;                       // canonical pixels, measured into each face
   float colour[3] = {0.02f, 0.02f, 0.02f};  // scene-linear
 };
+inline void hashFields(KeyBuilder& key, const OutlineParams& p) {
+  key.add(p.enabled).add(p.width).add(p.colour);
+}
+
+// The ray tracer's instruction set; the output bits may depend on it (see above).
+enum class RayTracerIsa { Avx2, Native, Avx512, Avx, Sse42, Sse2 };
+const char* rayTracerIsaName(RayTracerIsa isa);  // "avx2", "native", ..., "sse4.2", "sse2"
+// The instruction set of a name rayTracerIsaName gives; false for any other text.
+bool rayTracerIsaFromName(const std::string& name, RayTracerIsa& isa);
 
 struct RenderParams {
   LightParams light;
   OutlineParams outline;
   int edgeSamples = 8;    // extra samples in pixels on a geometric or shadow edge: 0, 4, 8, 16
   int shadowSamples = 4;  // shadow rays per ground point: 1, 4 or 8 (1 when softness is 0)
+  RayTracerIsa isa = RayTracerIsa::Avx2;  // AVX2 on every machine that has it: the same bits
 };
 RenderParams defaultRenderParams();
 Status validate(const RenderParams& settings);
+inline void hashFields(KeyBuilder& key, const RenderParams& p) {
+  key.add(p.light).add(p.outline).add(p.edgeSamples).add(p.shadowSamples).add(p.isa);
+}
 
 // What the caller prepares for one frame. Nothing is copied: everything pointed to must outlive
 // the FractureFrame built from it. Images are at image pixels = canonical pixels x scale, the

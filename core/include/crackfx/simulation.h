@@ -20,6 +20,7 @@
 #include "crackfx/cells.h"
 #include "crackfx/crack_timing.h"
 #include "crackfx/fragments.h"
+#include "crackfx/key.h"
 #include "crackfx/status.h"
 
 namespace crackfx {
@@ -39,6 +40,9 @@ struct ReleaseParams {
 };
 ReleaseParams defaultReleaseParams();
 Status validate(const ReleaseParams& params);
+inline void hashFields(KeyBuilder& key, const ReleaseParams& p) {
+  key.add(p.mode).add(p.delay).add(p.burst).add(p.spin).add(p.seed);
+}
 
 struct SimParams {
   double gravity = 9.81;        // metres per second^2, in [0, 100]
@@ -55,6 +59,11 @@ struct SimParams {
 };
 SimParams defaultSimParams();
 Status validate(const SimParams& params);
+inline void hashFields(KeyBuilder& key, const SimParams& p) {
+  key.add(p.gravity).add(p.restitution).add(p.friction).add(p.density).add(p.linearDamping);
+  key.add(p.angularDamping).add(p.shape).add(p.restSpeed).add(p.restSpin).add(p.restDuration);
+  key.add(p.maxDuration);
+}
 
 constexpr double kSimStep = 1.0 / 240.0;  // seconds
 
@@ -98,27 +107,38 @@ class SimTimeline {
   // cut off at maxDuration.
   virtual Status posesAt(double t, std::vector<Pose>& poses, Diagnostics* diagnostics) = 0;
   Status posesAt(double t, std::vector<Pose>& poses) { return posesAt(t, poses, nullptr); }
-  // 64-bit hash of everything the run depends on; names the cache file.
+  // 64-bit hash of everything the run depends on; names the stored run.
   virtual std::uint64_t key() const = 0;
   // Seconds of effect time after which nothing moves (every piece frozen); +infinity while the
   // run has not reached that point yet, -infinity when nothing is ever released.
   virtual double restTime() const = 0;
 };
 
-struct SimCacheOptions {
-  // Folder for cache files (created if missing); empty: memory only. With a folder, the first
-  // request after the first release runs the whole simulation to rest and writes
-  // crackfx-sim-<key>.bin atomically; any process that finds a valid file reads it instead.
-  std::string directory;
+// Where whole runs are kept between processes and render nodes (a farm's shared Cache Folder):
+// core encodes a run's bytes, checks them when they come back (anything that does not match
+// exactly is ignored and written again) and decides when to save; the store only keeps bytes
+// under a name, "crackfx-sim-<key>.bin". The caller provides it (the plug-in keeps files in
+// the Cache Folder, written atomically); core does no file I/O. Called from several threads at
+// once: implementations must be thread safe.
+class SimulationStore {
+ public:
+  virtual ~SimulationStore() = default;
+  // The bytes kept under `name`; false when there are none or they cannot be read.
+  virtual bool load(const std::string& name, std::vector<unsigned char>& bytes) = 0;
+  // Keeps `bytes` under `name` so that a reader sees all of them or none; on failure a message
+  // that says what could not be written.
+  virtual Status save(const std::string& name, const std::vector<unsigned char>& bytes) = 0;
 };
 
 // The timeline for these fragments, schedule and parameters: from the process-wide cache, else
-// from the cache file in options.directory, else a new run (started lazily by posesAt). Two
-// threads asking for the same key share one timeline and one run. Never null.
+// from `store` (optional), else a new run (started lazily by posesAt). With a store, the first
+// request after the first release runs the whole simulation to rest and saves it; any process
+// that finds a valid run in the store reads it instead. Two threads asking for the same key
+// share one timeline and one run. Never null.
 std::shared_ptr<SimTimeline> acquireTimeline(const std::vector<Fragment>& fragments,
                                              const ReleaseSchedule& schedule,
                                              const SimParams& params,
-                                             const SimCacheOptions& options);
+                                             std::shared_ptr<SimulationStore> store = nullptr);
 
 // Drops the in-memory timelines (ones still held elsewhere live on until released).
 void purgeSimulationCache();
@@ -126,13 +146,13 @@ void purgeSimulationCache();
 // The name of a timeline's cache file in a cache folder: "crackfx-sim-<16 hex digits of key>.bin".
 std::string simCacheFileName(std::uint64_t key);
 
-// Runs `timeline`'s whole simulation to rest, unless it is known already, and writes it into
-// `directory` (created if missing) as its cache file, atomically. A valid cache file already
-// there is kept as it is and `*written` is false. `progress` (may be empty) is told the fraction
+// Runs `timeline`'s whole simulation to rest, unless it is known already, and saves it in
+// `store` under its cache file name. A valid record already there is kept as it is and
+// `*written` is false. `progress` (may be empty) is told the fraction
 // done (0..1) after each quarter of a simulated second; returning false stops the bake, nothing
 // written.
 // `timeline` must come from acquireTimeline. Thread safe as posesAt.
-Status bakeTimeline(SimTimeline& timeline, const std::string& directory,
+Status bakeTimeline(SimTimeline& timeline, SimulationStore& store,
                     const std::function<bool(double)>& progress, bool* written);
 
 // Simulation runs started in this process so far (a render that reads a cache file starts none).

@@ -11,6 +11,7 @@
 #include "crackfx/bake.h"
 #include "effect_fixtures.h"
 #include "sim_internal.h"
+#include "sim_store.h"
 
 namespace crackfx {
 namespace {
@@ -37,7 +38,7 @@ std::string bytesOf(const std::string& path) {
 test::Bowl freshBowl(const BakeFolder& folder) {
   purgeCaches();
   test::Bowl bowl;
-  bowl.params.cacheDirectory = folder.path.string();
+  bowl.store = ofx::folderStore(folder.path.string());
   return bowl;
 }
 
@@ -47,7 +48,7 @@ TEST(Bake, WritesTheWholeRunOnceAndSaysSoTheSecondTime) {
   std::vector<double> fractions;
   BakeResult result;
   const Status s = bakeSimulation(
-      bowl.inputs(), bowl.params, 2,
+      bowl.inputs(), bowl.params, 2, bowl.store,
       [&](double f) {
         fractions.push_back(f);
         return true;
@@ -58,22 +59,23 @@ TEST(Bake, WritesTheWholeRunOnceAndSaysSoTheSecondTime) {
   EXPECT_FALSE(result.alreadyBaked);
   EXPECT_GT(result.pieces, 10);
   EXPECT_TRUE(std::isfinite(result.restTime));
-  EXPECT_EQ(result.file, (folder.path / simCacheFileName(result.key)).string());
-  ASSERT_TRUE(fs::exists(result.file));
+  EXPECT_EQ(result.file, simCacheFileName(result.key));
+  const std::string file = (folder.path / result.file).string();
+  ASSERT_TRUE(fs::exists(file));
   ASSERT_GE(fractions.size(), 3u);
   EXPECT_EQ(fractions.front(), 0.0);
   EXPECT_DOUBLE_EQ(fractions.back(), 1.0);
   EXPECT_TRUE(std::is_sorted(fractions.begin(), fractions.end()));
-  const std::string baked = bytesOf(result.file);
+  const std::string baked = bytesOf(file);
 
   bowl = freshBowl(folder);
   const std::uint64_t runs = simulationRunsStarted();
   BakeResult again;
-  ASSERT_TRUE(bakeSimulation(bowl.inputs(), bowl.params, 1, {}, &again).ok());
+  ASSERT_TRUE(bakeSimulation(bowl.inputs(), bowl.params, 1, bowl.store, {}, &again).ok());
   EXPECT_TRUE(again.alreadyBaked);
   EXPECT_EQ(again.key, result.key);
   EXPECT_EQ(simulationRunsStarted(), runs);  // read, not simulated
-  EXPECT_EQ(bytesOf(result.file), baked);
+  EXPECT_EQ(bytesOf(file), baked);
 }
 
 TEST(Bake, ARenderAfterTheBakeNeverSimulatesAndGivesTheSameFrames) {
@@ -85,7 +87,7 @@ TEST(Bake, ARenderAfterTheBakeNeverSimulatesAndGivesTheSameFrames) {
 
   test::Bowl bowl = freshBowl(folder);
   BakeResult result;
-  ASSERT_TRUE(bakeSimulation(bowl.inputs(), bowl.params, 1, {}, &result).ok());
+  ASSERT_TRUE(bakeSimulation(bowl.inputs(), bowl.params, 1, bowl.store, {}, &result).ok());
   bowl = freshBowl(folder);
   const std::uint64_t runs = simulationRunsStarted();
   const Image fromBake = bowl.render(t, OutputPass::Beauty);
@@ -94,7 +96,7 @@ TEST(Bake, ARenderAfterTheBakeNeverSimulatesAndGivesTheSameFrames) {
 
   // A render in a fresh folder simulates (the counter can tell).
   const BakeFolder other;
-  bowl.params.cacheDirectory = other.path.string();
+  bowl.store = ofx::folderStore(other.path.string());
   purgeCaches();
   bowl.render(t, OutputPass::Beauty);
   EXPECT_EQ(simulationRunsStarted(), runs + 1);
@@ -106,7 +108,7 @@ TEST(Bake, TheBakedFileIsTheFileARenderWrites) {
   bowl.render(bowl.release() + 0.2, OutputPass::Beauty);  // runs to rest and writes the cache file
   bowl = freshBowl(baked);
   BakeResult result;
-  ASSERT_TRUE(bakeSimulation(bowl.inputs(), bowl.params, 1, {}, &result).ok());
+  ASSERT_TRUE(bakeSimulation(bowl.inputs(), bowl.params, 1, bowl.store, {}, &result).ok());
   const std::string name = simCacheFileName(result.key);
   EXPECT_EQ(bytesOf((baked.path / name).string()), bytesOf((rendered.path / name).string()));
 }
@@ -117,25 +119,26 @@ TEST(Bake, AStoppedBakeWritesNothingAndADamagedFileIsReplaced) {
   BakeResult result;
   int calls = 0;
   Status s = bakeSimulation(
-      bowl.inputs(), bowl.params, 1, [&](double) { return ++calls < 2; }, &result);
+      bowl.inputs(), bowl.params, 1, bowl.store, [&](double) { return ++calls < 2; }, &result);
   EXPECT_FALSE(s.ok());
   EXPECT_NE(s.message().find("nothing was written"), std::string::npos) << s.message();
   EXPECT_FALSE(fs::exists(folder.path) && !fs::is_empty(folder.path));
 
-  s = bakeSimulation(bowl.inputs(), bowl.params, 1, {}, &result);
+  s = bakeSimulation(bowl.inputs(), bowl.params, 1, bowl.store, {}, &result);
   ASSERT_TRUE(s.ok()) << s.message();
-  const std::string whole = bytesOf(result.file);
-  std::ofstream(result.file, std::ios::binary) << whole.substr(0, whole.size() / 2);
+  const std::string file = (folder.path / result.file).string();
+  const std::string whole = bytesOf(file);
+  std::ofstream(file, std::ios::binary) << whole.substr(0, whole.size() / 2);
   bowl = freshBowl(folder);
-  ASSERT_TRUE(bakeSimulation(bowl.inputs(), bowl.params, 1, {}, &result).ok());
+  ASSERT_TRUE(bakeSimulation(bowl.inputs(), bowl.params, 1, bowl.store, {}, &result).ok());
   EXPECT_FALSE(result.alreadyBaked);
-  EXPECT_EQ(bytesOf(result.file), whole);
+  EXPECT_EQ(bytesOf(file), whole);
 }
 
 TEST(Bake, NeedsACacheFolder) {
   test::Bowl bowl;
   BakeResult result;
-  const Status s = bakeSimulation(bowl.inputs(), bowl.params, 1, {}, &result);
+  const Status s = bakeSimulation(bowl.inputs(), bowl.params, 1, bowl.store, {}, &result);
   ASSERT_FALSE(s.ok());
   EXPECT_NE(s.message().find("set Cache Folder"), std::string::npos) << s.message();
 }
