@@ -24,7 +24,7 @@ PACKAGES=(
   libopenimageio-dev openimageio-tools libopenexr-dev openexr
   libopencolorio-dev opencolorio-tools libcgal-dev libembree-dev libbullet-dev libtbb-dev
   libgtest-dev libgmock-dev libbenchmark-dev nlohmann-json3-dev
-  clang libfuzzer-14-dev
+  clang libfuzzer-14-dev libclang-rt-14-dev
   slurmctld slurmd slurm-client munge  # the render farm tests (tests/farm/) run a Slurm cluster
 )
 
