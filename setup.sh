@@ -2,7 +2,7 @@
 # One command from a fresh Debian 12 machine to a result:
 #   ./setup.sh demo   install what is missing, build, render the built-in demo into out/demo/
 #   ./setup.sh test   install what is missing, build, run the whole test suite, then build the
-#                     fuzz targets with clang (build-fuzz/) and run each for FUZZ_SECONDS (10)
+#                     fuzz targets with clang (build-fuzz/) and run each over its corpus
 #   ./setup.sh build  install what is missing and build (build/bin/crackfx, build/plugins/)
 #   ./setup.sh fuzz [SECONDS] [TARGET...]  runs the fuzz targets for as long as asked (default
 #                     600 s each; tests/fuzz/run.sh --list names them)
@@ -69,10 +69,13 @@ case "${1:-}" in
     configure -DCRACKFX_BUILD_TESTS=ON -DCRACKFX_BUILD_BENCHMARKS=ON
     cmake --build "$BUILD_DIR" -j "$JOBS"
     ctest --test-dir "$BUILD_DIR" --output-on-failure -j "$JOBS"
-    # FUZZ_SECONDS=0 leaves out the libFuzzer runs (ctest above has replayed every corpus).
-    if [ "${FUZZ_SECONDS:-10}" != 0 ]; then
-      JOBS="$JOBS" FUZZ_NICE=0 tests/fuzz/run.sh --seconds "${FUZZ_SECONDS:-10}"
-    fi
+    # Every fuzz target over its committed corpus under ASan and UBSan (the same inputs each
+    # run); FUZZ_SECONDS=N fuzzes each for N seconds instead, FUZZ_SECONDS=0 leaves them out.
+    case "${FUZZ_SECONDS:-replay}" in
+      0) ;;
+      replay) JOBS="$JOBS" FUZZ_NICE=0 tests/fuzz/run.sh --replay ;;
+      *) JOBS="$JOBS" FUZZ_NICE=0 tests/fuzz/run.sh --seconds "$FUZZ_SECONDS" ;;
+    esac
     ;;
   fuzz)
     install_missing_packages

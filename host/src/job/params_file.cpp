@@ -107,6 +107,11 @@ Status parseParamsJson(const std::string& text, const std::string& path,
                          "' must hold one JSON object of name: value, e.g. {\"gain\": 1.5}");
   }
   for (const auto& [name, value] : root.items()) {
+    if (name.empty()) {
+      return Status::error("parameters file '" + path +
+                           "': a value has an empty name; give each value a parameter's script "
+                           "name (crackfx describe lists them)");
+    }
     if (value.is_object()) {
       Status status = keysOf(path, name, value, settings);
       if (!status.ok()) return status;
