@@ -61,7 +61,9 @@ int runBakeCommand(int argc, char** argv) {
 }
 
 Command bakeCommand() {
-  return {"bake", "  crackfx bake [render options]          (the shot's simulation into its Cache Folder)", runBakeCommand};
+  return {"bake",
+          "  crackfx bake [render options]          (the shot's simulation into its Cache Folder)",
+          runBakeCommand};
 }
 
 }  // namespace crackfx::cli

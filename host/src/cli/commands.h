@@ -1,7 +1,7 @@
 // The commands of a crackfx program, and `crackfx COMMAND ...` dispatched to them. Each
 // command returns the process exit code: 0 only when everything asked for was done, 1 for a
-// failed render or bad input, 2 for a bad command line. The host has four (render, describe, bake, farm);
-// a program puts them beside its own (the demo's) in main().
+// failed render or bad input, 2 for a bad command line. The host has four (render, describe, bake,
+// farm); a program puts them beside its own (the demo's) in main().
 #pragma once
 
 #include <string>

@@ -28,7 +28,7 @@ struct OutputOptions {
   std::string pattern;       // "out/shot.####.exr"; without a pattern only one frame
   bool floatPixels = false;  // 32-bit float channels instead of half
   io::ExrCompression compression = io::ExrCompression::Zip;
-  int tiles = 1;             // render each frame as this many horizontal strips
+  int tiles = 1;  // render each frame as this many horizontal strips
 };
 
 // What frame `frame`'s file carries besides its pixels: frameMetadata (less the layer parameter
