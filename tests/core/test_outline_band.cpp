@@ -93,9 +93,8 @@ Drawing draw(const Distance& sd, const Style& s, int w = 96, int h = 80, double 
   return d;
 }
 
-// Outline parameters for `pixels` image pixels of band (at render scale 1; `height` only says
-// which plate the figure is for).
-InkOutlineParams outlineOf(double pixels, int height, OutlineMode mode = OutlineMode::Auto) {
+// Outline parameters for `pixels` image pixels of band (at render scale 1).
+InkOutlineParams outlineOf(double pixels, OutlineMode mode = OutlineMode::Auto) {
   InkOutlineParams p;
   p.mode = mode;
   p.width = pixels;  // canonical = image pixels at render scale 1
@@ -125,7 +124,7 @@ TEST(OutlineBand, AHardLineOfKnownWidthIsFoundExactly) {
   Style s;
   s.hardMatte = true;
   const Drawing d = draw(square, s);
-  const detail::OutlineBand band = bandOf(d, outlineOf(6, 80));
+  const detail::OutlineBand band = bandOf(d, outlineOf(6));
   ASSERT_FALSE(band.coverage.empty());
   for (int y = 0; y < 80; ++y) {
     for (int x = 0; x < 96; ++x) {
@@ -143,7 +142,7 @@ TEST(OutlineBand, TheOuterRimGetsTheInkShareOfItsColour) {
     s.ink = 3.0;
     s.traced = traced;
     const Drawing d = draw(disc, s);
-    const detail::OutlineBand band = bandOf(d, outlineOf(6, 80));
+    const detail::OutlineBand band = bandOf(d, outlineOf(6));
     double worst = 0;
     int rim = 0;
     for (int y = 0; y < 80; ++y) {
@@ -163,7 +162,7 @@ TEST(OutlineBand, AMatteTracedOutsideTheLineHasNoBand) {
   Style s;
   s.traced = s.ink / 2 + 0.5;
   const Drawing d = draw(discAt(48, 40, 22), s);
-  const detail::OutlineBand band = bandOf(d, outlineOf(6, 80));
+  const detail::OutlineBand band = bandOf(d, outlineOf(6));
   double total = 0;
   for (float v : band.coverage.pixels) total += v;
   EXPECT_LT(total, 1.0);
@@ -174,7 +173,7 @@ TEST(OutlineBand, ADarkObjectsDarkerInkIsFound) {
   s.body = {0.06f, 0.05f, 0.07f};  // darker than both bands, lighter than the ink
   const Distance disc = discAt(48, 40, 22);
   const Drawing d = draw(disc, s);
-  const detail::OutlineBand band = bandOf(d, outlineOf(6, 80));
+  const detail::OutlineBand band = bandOf(d, outlineOf(6));
   // Every pixel of the line outside the matte, with at least half its area ink, is taken.
   for (int y = 0; y < 80; ++y) {
     for (int x = 0; x < 96; ++x) {
@@ -193,7 +192,7 @@ TEST(OutlineBand, AHandlesHoleKeepsItsBackgroundAndLosesItsRim) {
   LayerInputs in;
   in.plate = &d.plate;
   in.frontMatte = &d.matte;
-  in.outline = outlineOf(6, 80);
+  in.outline = outlineOf(6);
   Layers l;
   ASSERT_TRUE(buildLayers(in, l).ok());
   // The rim of the hole (radius 12 minus the line's outer half) is in the matte now.
@@ -240,7 +239,7 @@ TEST(OutlineBand, TheFillCarriesNoInkIntoTheHole) {
       s.traced = traced;
       s.hardMatte = hard;
       const Drawing d = draw(discAt(48.4, 38.6, 21), s);
-      const Layers l = texturedLayers(d, outlineOf(6, 80));
+      const Layers l = texturedLayers(d, outlineOf(6));
       // Sky over ground with a horizon through the hole: the rows continue, exactly but at
       // the horizon's own antialiased row.
       EXPECT_LT(worstFillError(l, d), 0.06f) << "traced " << traced << " hard " << hard;
@@ -262,7 +261,7 @@ TEST(OutlineBand, APaintedShadowBesideTheObjectIsNotInk) {
   // The object stands on the ground, its bottom in the painted shadow.
   const Distance disc = discAt(48, 50, 22);
   const Drawing d = draw(disc, s);
-  const detail::OutlineBand band = bandOf(d, outlineOf(8, 80));
+  const detail::OutlineBand band = bandOf(d, outlineOf(8));
   int shadowTaken = 0, inkMissed = 0;
   for (int y = 0; y < 80; ++y) {
     for (int x = 0; x < 96; ++x) {
@@ -276,7 +275,7 @@ TEST(OutlineBand, APaintedShadowBesideTheObjectIsNotInk) {
   EXPECT_EQ(shadowTaken, 0);
   EXPECT_EQ(inkMissed, 0);
   // And the fill restores the shadowless ground (the clean background) around the object.
-  const Layers l = texturedLayers(d, outlineOf(8, 80));
+  const Layers l = texturedLayers(d, outlineOf(8));
   Drawing unshadowed = d;
   unshadowed.clean = draw(disc, Style{}).clean;
   EXPECT_LT(worstFillError(l, unshadowed), 0.06f);
@@ -296,7 +295,7 @@ TEST(OutlineBand, OffGivesTheMattesAsGiven) {
 
 TEST(OutlineBand, FixedWidthTakesEveryPixelWithinIt) {
   const Drawing d = draw(discAt(48, 40, 22), Style{});
-  const detail::OutlineBand band = bandOf(d, outlineOf(3, 80, OutlineMode::Fixed));
+  const detail::OutlineBand band = bandOf(d, outlineOf(3, OutlineMode::Fixed));
   for (int y = 0; y < 80; ++y) {
     for (int x = 0; x < 96; ++x) {
       if (d.matte.at(x, y)[0] >= 0.5f) continue;
@@ -325,7 +324,7 @@ TEST(OutlineBand, TheBandGoesToTheHalfItBorders) {
   }
   Image back = d.matte;
   detail::OutlineBand band =
-      detail::findOutlineBand(d.plate, front, back, Image(), outlineOf(6, 80), 1);
+      detail::findOutlineBand(d.plate, front, back, Image(), outlineOf(6), 1);
   detail::addOutlineBand(band, front, back, 1);
   EXPECT_EQ(front.at(48, 15)[0], 1.0f);  // the line below the bowl: the front half's
   EXPECT_EQ(back.at(48, 15)[0], 1.0f);
@@ -337,8 +336,8 @@ TEST(OutlineBand, TheBandDoesNotDependOnTheThreadCount) {
   Style s;
   s.ink = 3.3;
   const Drawing d = draw(ringAt(47.2, 41.9, 9.5, 27.3), s);
-  const detail::OutlineBand one = bandOf(d, outlineOf(6, 80), 1);
-  const detail::OutlineBand four = bandOf(d, outlineOf(6, 80), 4);
+  const detail::OutlineBand one = bandOf(d, outlineOf(6), 1);
+  const detail::OutlineBand four = bandOf(d, outlineOf(6), 4);
   EXPECT_EQ(one.coverage.pixels, four.coverage.pixels);
   EXPECT_EQ(one.front, four.front);
 }
