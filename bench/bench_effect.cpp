@@ -131,7 +131,7 @@ void BM_FrameStages(benchmark::State& state) {
   }
   const Image* layerTextures[2] = {&textures->texture[0], &textures->texture[1]};
   if (skipped(state, buildFragments(sc->allCells(), camera, b.params.fragments, layerTextures, 1.0,
-                                    fragments, 1, textures->textureWindow))) {
+                                    fragments, 1))) {
     return;
   }
   LayerCracks layerCracks[2];
@@ -145,7 +145,6 @@ void BM_FrameStages(benchmark::State& state) {
   auto timeline = acquireTimeline(fragments, schedule, b.params.sim);
   std::vector<Pose> poses;
   Image cracked[2], beauty(kWidth, kHeight, 4);
-  PixelRect covered[2];
   RenderParams settings = b.params.render;  // after the fade: full darkness
   double sceneMs = 0, texturesMs = 0, posesMs = 0, prepareMs = 0, renderMs = 0;
   Status stage;  // the first failure of a timed stage
@@ -159,8 +158,7 @@ void BM_FrameStages(benchmark::State& state) {
     if (skipped(state, stage)) break;
     texturesMs += cpuSeconds([&] {
       for (int l = 0; l < 2; ++l) {
-        covered[l] = scene::crackedTexture(*sc, cracks, *textures, b.params.drawing, l, t, threads,
-                                           cracked[l]);
+        scene::crackedTexture(*sc, cracks, *textures, b.params.drawing, l, t, threads, cracked[l]);
       }
     });
     posesMs += cpuSeconds([&] { stage = timeline->posesAt(t, poses); });
@@ -168,16 +166,10 @@ void BM_FrameStages(benchmark::State& state) {
     FractureScene frame;
     frame.camera = &camera;
     frame.fragments = &fragments;
-    for (int l = 0; l < 2; ++l) {
-      frame.texture[l] = &cracked[l];
-      frame.textureOrigin[l][0] = covered[l].x1;
-      frame.textureOrigin[l][1] = covered[l].y1;
-    }
+    for (int l = 0; l < 2; ++l) frame.texture[l] = &cracked[l];
     // The clean background as the fracture phase gives it: the plate, the fill as its patch.
     frame.background = in.source;
     frame.backgroundPatch = &textures->background;
-    frame.backgroundPatchOrigin[0] = textures->backgroundWindow.x1;
-    frame.backgroundPatchOrigin[1] = textures->backgroundWindow.y1;
     std::shared_ptr<const FractureFrame> prepared;
     prepareMs +=
         cpuSeconds([&] { stage = prepareFractureFrame(frame, poses, settings, prepared); });

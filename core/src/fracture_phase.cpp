@@ -49,7 +49,7 @@ Status buildFractureModel(const scene::Scene& sc, const Image& plate, const Effe
   const Image* textures[2] = {&model.textures->texture[kFrontLayer],
                               sc.layerCount > 1 ? &model.textures->texture[kBackLayer] : nullptr};
   if (Status s = buildFragments(sc.allCells(), model.camera, p.fragments, textures, sc.scale,
-                                model.fragments, threads, model.textures->textureWindow);
+                                model.fragments, threads);
       !s) {
     return s;
   }
@@ -200,7 +200,7 @@ std::uint64_t crackedTextureKey(const scene::Scene& sc, const EffectParams& p, i
 // A cracked texture kept by the thread that drew it. From inkSettledAt on, a layer's ink is
 // the same at every time, so a later frame with the same key and textures is served as is.
 struct CrackedTexture {
-  Image image;  // over the layer's texture window
+  Image image;  // over the layer's texture's rectangle
   std::uint64_t key = 0;
   std::weak_ptr<const Layers> textures;  // identity only: an expired one never matches
 };
@@ -249,16 +249,12 @@ RenderParams frameRenderParams(const FractureModel& model, const EffectParams& p
   return s;
 }
 
-// A window-sized image and a view of it at the window's place.
-struct WindowImage {
-  Image image;
-  ImageView view;
-  WindowImage(const PixelRect& window, int channels)
-      : image(std::max(1, window.width()), std::max(1, window.height()), channels) {
-    view = ImageView::of(image);
-    view.bounds = {window.x1, window.y1, window.x1 + image.width, window.y1 + image.height};
-  }
-};
+// An image over `window` (at least one pixel), for a render target of its own.
+Image imageOver(const PixelRect& window, int channels) {
+  return Image(PixelRect{window.x1, window.y1, window.x1 + std::max(1, window.width()),
+                         window.y1 + std::max(1, window.height())},
+               channels);
+}
 
 template <class Fn>
 void forPixels(const PixelRect& window, Fn fn) {
@@ -268,21 +264,20 @@ void forPixels(const PixelRect& window, Fn fn) {
 }
 
 // Depth output: R depth, G fragment id, B 0, A 1.
-void packDepth(const WindowImage& depth, const WindowImage& id, const PixelRect& window,
-               const ImageView& out) {
+void packDepth(const Image& depth, const Image& id, const PixelRect& window, const ImageView& out) {
   forPixels(window, [&](int x, int y) {
     float* o = out.at(x, y);
-    o[0] = *depth.view.at(x, y);
-    o[1] = *id.view.at(x, y);
+    o[0] = *depth.atFrame(x, y);
+    o[1] = *id.atFrame(x, y);
     o[2] = 0.0f;
     o[3] = 1.0f;
   });
 }
 
 // Motion output: R, G canonical pixels per frame, B 0, A 1.
-void packMotion(const WindowImage& motion, const PixelRect& window, const ImageView& out) {
+void packMotion(const Image& motion, const PixelRect& window, const ImageView& out) {
   forPixels(window, [&](int x, int y) {
-    const float* m = motion.view.at(x, y);
+    const float* m = motion.atFrame(x, y);
     float* o = out.at(x, y);
     o[0] = m[0];
     o[1] = m[1];
@@ -342,25 +337,20 @@ struct FrameSetup {
   float fade = 1.0f;
 };
 
-// The layers' clean background (and with `painted`, their painted one): a fill over a window of
-// the plate is the plate with that fill as its patch.
+// The layers' clean background (and with `painted`, their painted one): a fill over a rectangle
+// of the plate is the plate with that fill as its patch.
 void setBackgrounds(const Layers& l, const Image& plate, bool painted, FractureScene& frame) {
-  auto place = [&](const Image& fill, const PixelRect& window, const Image*& base,
-                   const Image*& patch, int* origin) {
-    if (window == PixelRect{0, 0, l.width, l.height}) {
+  auto place = [&](const Image& fill, const Image*& base, const Image*& patch) {
+    if (fill.rect() == PixelRect{0, 0, l.width, l.height}) {
       base = &fill;  // the whole frame
       return;
     }
     base = &plate;
     patch = &fill;
-    origin[0] = window.x1;
-    origin[1] = window.y1;
   };
-  place(l.background, l.backgroundWindow, frame.background, frame.backgroundPatch,
-        frame.backgroundPatchOrigin);
+  place(l.background, frame.background, frame.backgroundPatch);
   if (painted && !l.paintedBackground.empty()) {
-    place(l.paintedBackground, l.paintedWindow, frame.paintedBackground, frame.paintedPatch,
-          frame.paintedPatchOrigin);
+    place(l.paintedBackground, frame.paintedBackground, frame.paintedPatch);
   }
 }
 
@@ -375,16 +365,16 @@ Status renderAllButCrackMatte(const scene::Scene& sc, const scene::Cracks& crack
   targets.fragments = outputs[OutputPass::Fragments];
   targets.shadow = outputs[OutputPass::Shadow];
   targets.idColour = outputs[OutputPass::FragmentId];
-  std::unique_ptr<WindowImage> depthImage, idImage, motionImage;
+  Image depthImage, idImage, motionImage;
   if (depth) {
-    depthImage = std::make_unique<WindowImage>(window, 1);
-    idImage = std::make_unique<WindowImage>(window, 1);
-    targets.depth = depthImage->view;
-    targets.id = idImage->view;
+    depthImage = imageOver(window, 1);
+    idImage = imageOver(window, 1);
+    targets.depth = ImageView::of(depthImage);
+    targets.id = ImageView::of(idImage);
   }
   if (motion) {
-    motionImage = std::make_unique<WindowImage>(window, 2);
-    targets.motion = motionImage->view;
+    motionImage = imageOver(window, 2);
+    targets.motion = ImageView::of(motionImage);
   }
   if (!targets.beauty.data && !targets.fragments.data && !targets.shadow.data &&
       !targets.idColour.data && !depth && !motion) {
@@ -399,10 +389,8 @@ Status renderAllButCrackMatte(const scene::Scene& sc, const scene::Cracks& crack
   // which the ink leaves as it is.
   const bool colours = targets.beauty.data != nullptr || targets.fragments.data != nullptr;
   for (int l = 0; l < sc.layerCount; ++l) {
-    // The texture, or the same window of it with its cracks.
+    // The texture, or the same rectangle of it with its cracks.
     frame.texture[l] = &model.textures->texture[l];
-    frame.textureOrigin[l][0] = model.textures->textureWindow[l].x1;
-    frame.textureOrigin[l][1] = model.textures->textureWindow[l].y1;
     if (!colours) continue;
     const profile::Scope timer("cracked texture");
     frame.texture[l] = &crackedTextureAt(sc, cracks, p, model, l, t, threads).image;
@@ -417,8 +405,8 @@ Status renderAllButCrackMatte(const scene::Scene& sc, const scene::Cracks& crack
   if (targets.shadow.data != nullptr) {
     fadeShadow(sc.layers->shadowMatte, f.fade, window, targets.shadow);
   }
-  if (depth) packDepth(*depthImage, *idImage, window, outputs[OutputPass::Depth]);
-  if (motion) packMotion(*motionImage, window, outputs[OutputPass::Motion]);
+  if (depth) packDepth(depthImage, idImage, window, outputs[OutputPass::Depth]);
+  if (motion) packMotion(motionImage, window, outputs[OutputPass::Motion]);
   return Status::success();
 }
 
@@ -434,11 +422,8 @@ Status renderCrackMatte(const scene::Scene& sc, const scene::Cracks& cracks, con
   setBackgrounds(*model.textures, *f.plate, false, frame);
   for (int l = 0; l < sc.layerCount; ++l) {
     Image& texture = coverageBuffer(l);
-    const PixelRect covered =
-        scene::crackCoverageTexture(sc, cracks, *model.textures, p.drawing, l, t, threads, texture);
+    scene::crackCoverageTexture(sc, cracks, *model.textures, p.drawing, l, t, threads, texture);
     frame.texture[l] = &texture;
-    frame.textureOrigin[l][0] = covered.x1;
-    frame.textureOrigin[l][1] = covered.y1;
   }
   RenderParams settings = f.settings;
   settings.outline.enabled = false;

@@ -65,22 +65,21 @@ struct ColourSample {
 };
 
 // The texture's samples inside the cell, on a grid of at most ~2000 (empty pixels skipped).
-// The texture covers `window` of the frame (its pixel (0, 0) is the window's corner).
-std::vector<ColourSample> cellSamples(const Image& texture, const PixelRect& window, double scale,
-                                      const Polygon& shape) {
+std::vector<ColourSample> cellSamples(const Image& texture, double scale, const Polygon& shape) {
   std::vector<ColourSample> out;
   if (texture.channels != 4 || texture.empty()) return out;
+  const PixelRect window = texture.rect();
   const Box2 b = bounds(shape);
   const double x0 = std::max(double(window.x1), std::floor(b.min.x * scale));
   const double y0 = std::max(double(window.y1), std::floor(b.min.y * scale));
-  const double x1 = std::min(double(window.x1 + texture.width), std::ceil(b.max.x * scale));
-  const double y1 = std::min(double(window.y1 + texture.height), std::ceil(b.max.y * scale));
+  const double x1 = std::min(double(window.x2), std::ceil(b.max.x * scale));
+  const double y1 = std::min(double(window.y2), std::ceil(b.max.y * scale));
   if (!(x1 > x0 && y1 > y0)) return out;
   const double step = std::max(1.0, std::sqrt((x1 - x0) * (y1 - y0) / 2000.0));
   for (double y = y0 + 0.5 * step; y < y1; y += step) {
     for (double x = x0 + 0.5 * step; x < x1; x += step) {
       if (!contains(shape, {x / scale, y / scale})) continue;
-      const float* px = texture.at(int(x) - window.x1, int(y) - window.y1);
+      const float* px = texture.atFrame(int(x), int(y));
       if (!(px[3] > kMinCoverage)) continue;
       ColourSample c{};
       for (int k = 0; k < 3; ++k) c.rgb[k] = std::max(0.0f, px[k] / px[3]);
@@ -110,9 +109,8 @@ int colourBin(const float rgb[3]) {
 // left out (samples far darker than a bright tone of the cell: its 90th percentile of luma, which
 // small highlights do not reach); the coverage-weighted mean of the samples in that bin. Unlike
 // the mean of the whole cell, ink lines and highlights do not pull it to grey.
-bool fillColour(const Image& texture, const PixelRect& window, double scale, const Polygon& shape,
-                float out[3]) {
-  const std::vector<ColourSample> samples = cellSamples(texture, window, scale, shape);
+bool fillColour(const Image& texture, double scale, const Polygon& shape, float out[3]) {
+  const std::vector<ColourSample> samples = cellSamples(texture, scale, shape);
   if (samples.empty()) return false;
   std::vector<float> lumas;
   std::vector<int> bins;
@@ -243,7 +241,7 @@ Status validate(const FragmentParams& p) {
 
 Status buildFragments(const std::vector<Cell>& cells, const Camera& camera,
                       const FragmentParams& params, const Image* const textures[2], double scale,
-                      std::vector<Fragment>& out, int threads, const PixelRect* windows) {
+                      std::vector<Fragment>& out, int threads) {
   out.clear();
   if (Status s = validate(params); !s) return s;
   if (!(camera.floorDepth > 0 && camera.objectHeight > 0)) {
@@ -285,9 +283,7 @@ Status buildFragments(const std::vector<Cell>& cells, const Camera& camera,
     }
     float colour[3];
     const Image* texture = textures ? textures[layer] : nullptr;
-    const PixelRect window = windows != nullptr ? windows[layer] : PixelRect{};
-    const bool found =
-        texture != nullptr && fillColour(*texture, window, scale, cell.shape, colour);
+    const bool found = texture != nullptr && fillColour(*texture, scale, cell.shape, colour);
     for (int k = 0; k < 3; ++k)
       f.sideColour[k] = (found ? colour[k] : kNeutralSide[k]) * kSideDarkening;
     kept[std::size_t(i)] = 1;

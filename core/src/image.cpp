@@ -15,7 +15,12 @@ PixelRect PixelRect::intersect(const PixelRect& o) const {
 }
 
 Image::Image(const Image& other)
-    : width(other.width), height(other.height), channels(other.channels), pixels(other.pixels) {
+    : width(other.width),
+      height(other.height),
+      channels(other.channels),
+      x0(other.x0),
+      y0(other.y0),
+      pixels(other.pixels) {
   if (other.borrowed_ != nullptr) {
     pixels.assign(other.borrowed_, other.borrowed_ + other.sampleCount());
   }
@@ -36,7 +41,7 @@ Image Image::borrow(const float* samples, int w, int h, int c) {
 }
 
 Image matteFrom(const Image& image) {
-  Image matte(image.width, image.height, 1);
+  Image matte(image.rect(), 1);
   const int channel = matteChannel(image);
   const std::size_t count = std::size_t(image.width) * std::size_t(image.height);
   for (std::size_t i = 0; i < count; ++i) {
@@ -48,6 +53,10 @@ Image matteFrom(const Image& image) {
 std::uint64_t hashImage(const Image& image) {
   std::uint64_t h = hashKey(std::uint64_t(image.width), std::uint64_t(image.height),
                             std::uint64_t(image.channels));
+  // An image at the frame's origin (every input) hashes by its size and samples alone.
+  if (image.x0 != 0 || image.y0 != 0) {
+    h = hashKey(h, std::uint64_t(std::uint32_t(image.x0)), std::uint64_t(std::uint32_t(image.y0)));
+  }
   // Two floats per step; the mix is a bijection so no bit of any pixel is lost.
   const std::size_t n = image.sampleCount();
   const float* samples = image.data();

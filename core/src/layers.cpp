@@ -92,7 +92,7 @@ PixelRect coveredBox(const Image& matte, int threads) {
 
 // The plate times the matte over `window`.
 Image multiply(const Image& rgba, const Image& matte, const PixelRect& window, int threads) {
-  Image out(window.width(), window.height(), 4);
+  Image out(window, 4);
   detail::forRows(window.height(), threads, [&](int y) {
     const float* m = matte.row(window.y1 + y) + window.x1;
     const float* in = rgba.row(window.y1 + y) + std::size_t(window.x1) * 4;
@@ -108,7 +108,7 @@ Image multiply(const Image& rgba, const Image& matte, const PixelRect& window, i
 // pixels where it shows (almost) fully, since antialiased edge pixels mix in the front half or
 // the background. Without any such pixel, the plate inside BH is the only evidence.
 Image backFillWeight(const Layers& l, const PixelRect& window) {
-  Image w(window.width(), window.height(), 1);
+  Image w(window, 1);
   double total = 0;
   for (int y = 0; y < window.height(); ++y) {
     const float* visible = l.backVisible.row(window.y1 + y) + window.x1;
@@ -135,8 +135,8 @@ Image backTexture(const Layers& l, const Image& plate, const Image* given, const
   const Image weight = backFillWeight(l, window);
   Image above;
   const bool pyramid = given == nullptr && (window.width() > 1 || window.height() > 1);
-  if (pyramid) above = detail::pushPullAbove(plate, weight, threads, window.x1, window.y1);
-  Image out(window.width(), window.height(), 4);
+  if (pyramid) above = detail::pushPullAbove(plate, weight, threads);
+  Image out(window, 4);
   detail::forRows(window.height(), threads, [&](int wy) {
     const int y = window.y1 + wy;
     const float* visible = l.backVisible.row(y);
@@ -154,7 +154,7 @@ Image backTexture(const Layers& l, const Image& plate, const Image* given, const
         const float* g = given->at(x, y);
         for (int c = 0; c < 4; ++c) fill[c] = given->channels == 4 ? g[c] : c < 3 ? g[c] : 1.0f;
       } else if (pyramid) {
-        detail::pushPullPixel(plate, weight, above, wx, wy, fill, window.x1, window.y1);
+        detail::pushPullPixel(plate, weight, above, wx, wy, fill);
       } else {  // a single pixel: the fill is its own weighted colour
         for (int c = 0; c < 4; ++c) fill[c] = p[c] * std::clamp(weight.pixels[0], 0.0f, 1.0f);
       }
@@ -327,38 +327,35 @@ Status buildLayerTextures(const LayerInputs& in, Layers& l) {
   auto textures = [&] {
     {
       const profile::Scope timer("front texture");
-      l.textureWindow[kFrontLayer] = coveredBox(l.matte[kFrontLayer], threads);
       l.texture[kFrontLayer] =
-          multiply(plate, l.matte[kFrontLayer], l.textureWindow[kFrontLayer], threads);
+          multiply(plate, l.matte[kFrontLayer], coveredBox(l.matte[kFrontLayer], threads), threads);
     }
     if (l.hasBack()) {
       const profile::Scope timer("back texture");
-      l.textureWindow[kBackLayer] = coveredBox(l.matte[kBackLayer], threads);
       l.texture[kBackLayer] =
-          backTexture(l, plate, in.backTexture, l.textureWindow[kBackLayer], threads);
+          backTexture(l, plate, in.backTexture, coveredBox(l.matte[kBackLayer], threads), threads);
     }
   };
   // The fills cover the holes' boxes alone, the plate showing around them (the renderer reads
   // an RGBA Source in place; an RGB one is converted here, so its fills cover the frame).
   const bool inPlace = in.plate->channels == 4;
-  auto fill = [&](bool withShadow, PixelRect& window) {
+  auto fill = [&](bool withShadow, Image& filled) {
     const Image weight = backgroundWeight(l, withShadow, threads);
-    window = inPlace ? detail::unknownBox(weight, threads) : plate.rect();
-    return detail::rowFillWindow(plate, weight, window, threads);
+    const PixelRect roi = inPlace ? detail::unknownBox(weight, threads) : plate.rect();
+    detail::rowFill(filled, plate, weight, roi, threads);
   };
   auto backgrounds = [&] {
     {
       const profile::Scope timer("background");
       if (in.background != nullptr) {
         l.background = toRgba(*in.background);
-        l.backgroundWindow = l.background.rect();
       } else {
-        l.background = fill(true, l.backgroundWindow);
+        fill(true, l.background);
       }
     }
     if (in.background != nullptr || !l.shadowMatte.empty()) {
       const profile::Scope timer("painted background");
-      l.paintedBackground = fill(false, l.paintedWindow);
+      fill(false, l.paintedBackground);
     }
   };
   if (threads > 1) {

@@ -85,7 +85,8 @@ void forRows(int height, int threads, const std::function<void(int)>& row) {
   });
 }
 
-Image pushPullAbove(const Image& colour, const Image& weight, int threads, int x0, int y0) {
+Image pushPullAbove(const Image& colour, const Image& weight, int threads) {
+  const int x0 = weight.x0, y0 = weight.y0;
   assert(x0 >= 0 && y0 >= 0 && x0 + weight.width <= colour.width &&
          y0 + weight.height <= colour.height);
   assert(colour.channels <= 8 && weight.channels == 1);
@@ -116,9 +117,9 @@ Image pushPullAbove(const Image& colour, const Image& weight, int threads, int x
 }
 
 void pushPullPixel(const Image& colour, const Image& weight, const Image& above, int x, int y,
-                   float* out, int x0, int y0) {
+                   float* out) {
   const int nc = colour.channels;
-  const float* c = colour.at(x + x0, y + y0);
+  const float* c = colour.at(x + weight.x0, y + weight.y0);
   const float w = std::clamp(weight.at(x, y)[0], 0.0f, 1.0f);
   if (w >= 1.0f) {
     std::copy(c, c + nc, out);

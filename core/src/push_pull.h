@@ -20,11 +20,11 @@ Image pushPullFill(const Image& colour, const Image& weight, int threads);
 // The same fill one pixel at a time, for callers that need it at a few pixels only: `above` is
 // the completed pyramid level above full resolution (pushPullAbove; images larger than 1x1),
 // and pushPullPixel writes pixel (x, y) of pushPullFill's result, the same bits.
-// The fill may cover a window of `colour` alone: `weight` is the window's size and its pixel
-// (x, y) weighs colour pixel (x + x0, y + y0); (x, y) in pushPullPixel are window pixels too.
-Image pushPullAbove(const Image& colour, const Image& weight, int threads, int x0 = 0, int y0 = 0);
+// The fill may cover a rectangle of `colour` alone (which covers the frame from pixel (0, 0)):
+// the one `weight` covers; (x, y) in pushPullPixel are the weight's own pixel indices.
+Image pushPullAbove(const Image& colour, const Image& weight, int threads);
 void pushPullPixel(const Image& colour, const Image& weight, const Image& above, int x, int y,
-                   float* out, int x0 = 0, int y0 = 0);
+                   float* out);
 
 // Runs row(y) for every y in [0, height), rows in chunks on up to `threads` threads. For loops
 // whose rows write disjoint pixels: the result cannot depend on the thread count.

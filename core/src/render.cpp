@@ -29,7 +29,7 @@ Status checkImages(const render::PosedScene& frame, double scale) {
     const Image* texture = frame.texture[l];
     if (texture == nullptr) continue;
     // The frame or a window of it (one pixel of rounding beyond).
-    const int x0 = frame.textureOrigin[l][0], y0 = frame.textureOrigin[l][1];
+    const int x0 = texture->x0, y0 = texture->y0;
     const double w = frame.camera.frameWidth * scale, h = frame.camera.frameHeight * scale;
     if (x0 < 0 || y0 < 0 || x0 + texture->width > w + 1.0 || y0 + texture->height > h + 1.0) {
       return Status::error("fracture render: the " + what + " (" + std::to_string(texture->width) +

@@ -96,6 +96,11 @@ Status validateScene(const FractureScene& scene) {
   if (!validImage(scene.background)) {
     return Status::error("fracture render: no background image (RGBA) was given");
   }
+  if (scene.background->x0 != 0 || scene.background->y0 != 0) {
+    return Status::error(
+        "fracture render: the background must cover the frame from pixel (0, 0); give a part of "
+        "it as the background patch");
+  }
   if (scene.paintedBackground != nullptr &&
       (!validImage(scene.paintedBackground) ||
        scene.paintedBackground->width != scene.background->width ||
@@ -108,18 +113,15 @@ Status validateScene(const FractureScene& scene) {
   }
   struct Patch {
     const Image* image;
-    const int* origin;
     const Image* over;
     const char* name;
   };
   for (const Patch& p :
-       {Patch{scene.backgroundPatch, scene.backgroundPatchOrigin, scene.background, "background"},
-        Patch{scene.paintedPatch, scene.paintedPatchOrigin, scene.paintedBackground,
-              "painted background"}}) {
+       {Patch{scene.backgroundPatch, scene.background, "background"},
+        Patch{scene.paintedPatch, scene.paintedBackground, "painted background"}}) {
     if (p.image == nullptr) continue;
-    if (p.over == nullptr || !validImage(p.image) || p.origin[0] < 0 || p.origin[1] < 0 ||
-        p.origin[0] + p.image->width > p.over->width ||
-        p.origin[1] + p.image->height > p.over->height) {
+    if (p.over == nullptr || !validImage(p.image) ||
+        !(p.image->rect().intersect(p.over->rect()) == p.image->rect())) {
       return Status::error(std::string("fracture render: the ") + p.name +
                            " patch is not an RGBA window inside the " + p.name);
     }
@@ -456,18 +458,12 @@ Status buildPosedScene(const FractureScene& input, const std::vector<Pose>& pose
   scene.camera = *input.camera;
   for (int l = 0; l < kLayerCount; ++l) {
     scene.texture[l] = validImage(input.texture[l]) ? input.texture[l] : nullptr;
-    scene.textureOrigin[l][0] = input.textureOrigin[l][0];
-    scene.textureOrigin[l][1] = input.textureOrigin[l][1];
   }
   scene.background = input.background;
   scene.paintedBackground = input.backgroundFade < 1.0f ? input.paintedBackground : nullptr;
   scene.backgroundFade = input.backgroundFade;
   scene.backgroundPatch = input.backgroundPatch;
   scene.paintedPatch = scene.paintedBackground != nullptr ? input.paintedPatch : nullptr;
-  for (int k = 0; k < 2; ++k) {
-    scene.backgroundPatchOrigin[k] = input.backgroundPatchOrigin[k];
-    scene.paintedPatchOrigin[k] = input.paintedPatchOrigin[k];
-  }
   scene.settings = settings;
 
   const Vec3 toLight = render::towardLight(settings.light);

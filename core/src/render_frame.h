@@ -79,15 +79,12 @@ struct ShadowSetup {
 // One pose set of a frame, posed and ready to trace.
 struct PosedScene {
   Camera camera;
-  const Image* texture[kLayerCount] = {nullptr, nullptr};
-  int textureOrigin[kLayerCount][2] = {{0, 0}, {0, 0}};  // FractureScene::textureOrigin
+  const Image* texture[kLayerCount] = {nullptr, nullptr};  // FractureScene::texture
   const Image* background = nullptr;
   const Image* paintedBackground = nullptr;  // FractureScene::paintedBackground
   float backgroundFade = 1.0f;
-  const Image* backgroundPatch = nullptr;  // FractureScene::backgroundPatch, its origin
-  int backgroundPatchOrigin[2] = {0, 0};
-  const Image* paintedPatch = nullptr;  // FractureScene::paintedPatch, its origin
-  int paintedPatchOrigin[2] = {0, 0};
+  const Image* backgroundPatch = nullptr;  // FractureScene::backgroundPatch
+  const Image* paintedPatch = nullptr;     // FractureScene::paintedPatch
   RenderParams settings;
 
   std::vector<FragmentState> fragments;

@@ -52,11 +52,8 @@ struct Rgba {
 };
 
 // Pixel (x, y) of `image` (inside it), or of `patch` where that covers it.
-const float* patched(const Image& image, const Image* patch, const int* origin, int x, int y) {
-  if (patch != nullptr) {
-    const int px = x - origin[0], py = y - origin[1];
-    if (px >= 0 && py >= 0 && px < patch->width && py < patch->height) return patch->at(px, py);
-  }
+const float* patched(const Image& image, const Image* patch, int x, int y) {
+  if (patch != nullptr && patch->covers(x, y)) return patch->atFrame(x, y);
   return image.at(x, y);
 }
 
@@ -66,13 +63,13 @@ Rgba backgroundAt(const Context& ctx, int x, int y) {
   const Image& bg = *f.background;
   Rgba c;
   if (x < 0 || y < 0 || x >= bg.width || y >= bg.height) return c;
-  const float* b = patched(bg, f.backgroundPatch, f.backgroundPatchOrigin, x, y);
+  const float* b = patched(bg, f.backgroundPatch, x, y);
   if (f.paintedBackground == nullptr) {
     std::copy(b, b + 4, c.v);
     return c;
   }
   const float fade = f.backgroundFade;
-  const float* p = patched(*f.paintedBackground, f.paintedPatch, f.paintedPatchOrigin, x, y);
+  const float* p = patched(*f.paintedBackground, f.paintedPatch, x, y);
   for (int k = 0; k < 4; ++k) c.v[k] = fade > 0.0f ? p[k] + (b[k] - p[k]) * fade : p[k];
   return c;
 }
@@ -180,9 +177,9 @@ Layers shadeFront(const Context& ctx, const FaceGroup& g, int band, int x, int y
   Layers out;
   Rgba& c = out.colour;
   // The origin is an integer: subtracting it changes neither the bilinear weights nor the texels.
-  const int* origin = ctx.frame.textureOrigin[f.layer];
-  sampleBilinear(*ctx.frame.texture[f.layer], rest.x * ctx.rays.scale - origin[0],
-                 rest.y * ctx.rays.scale - origin[1], c.v);
+  const Image& texture = *ctx.frame.texture[f.layer];
+  sampleBilinear(texture, rest.x * ctx.rays.scale - texture.x0,
+                 rest.y * ctx.rays.scale - texture.y0, c.v);
   if (band > 0) {
     const float keep = 1.0f - shadowOpacity(ctx, band);
     for (int k = 0; k < 3; ++k) c.v[k] *= keep;
@@ -484,16 +481,15 @@ void writeBackgroundRun(const Context& ctx, int x1, int x2, int y) {
       // The background's row, and the patch's where it covers the run.
       int p1 = x2, p2 = x2;
       const Image* patch = f.backgroundPatch;
-      const int* o = f.backgroundPatchOrigin;
-      if (patch != nullptr && y >= o[1] && y < o[1] + patch->height) {
-        p1 = std::clamp(o[0], x1, x2);
-        p2 = std::clamp(o[0] + patch->width, x1, x2);
+      if (patch != nullptr && y >= patch->y0 && y < patch->y0 + patch->height) {
+        p1 = std::clamp(patch->x0, x1, x2);
+        p2 = std::clamp(patch->x0 + patch->width, x1, x2);
       }
       auto copy = [&](const float* from, int a, int b) {
         if (b > a) std::memcpy(t.beauty.at(a, y), from, std::size_t(b - a) * 4 * sizeof(float));
       };
       copy(bg.at(x1, y), x1, p1);
-      if (p2 > p1) copy(patch->at(p1 - o[0], y - o[1]), p1, p2);
+      if (p2 > p1) copy(patch->atFrame(p1, y), p1, p2);
       copy(bg.at(p2, y), p2, x2);
     } else {
       for (int x = x1; x < x2; ++x) {

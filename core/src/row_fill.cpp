@@ -89,60 +89,49 @@ PixelRect unknownBox(const Image& weight, int threads) {
   return boxWhere(weight, threads, [](float w) { return clamped(w) < 1.0f; });
 }
 
-Image rowFillWindow(const Image& colour, const Image& weight, const PixelRect& window,
-                    int threads) {
+void rowFill(Image& dst, const Image& colour, const Image& weight, const PixelRect& roi,
+             int threads) {
   assert(colour.channels == 4 && weight.channels == 1);
-  assert(colour.width == weight.width && colour.height == weight.height);
-  assert(window.x1 >= 0 && window.y1 >= 0 && window.x2 <= colour.width &&
-         window.y2 <= colour.height);
-  Image out(window.width(), window.height(), 4);
-  if (window.empty()) return out;
+  assert(colour.rect() == weight.rect() && colour.x0 == 0 && colour.y0 == 0);
+  assert(roi.intersect(colour.rect()) == roi);
+  dst = Image(roi, 4);
+  if (roi.empty()) return;
   const int width = colour.width;
-  std::vector<char> unfilled(std::size_t(window.height()), 0);  // rows without a known pixel
+  std::vector<char> unfilled(std::size_t(roi.height()), 0);  // rows without a known pixel
   std::atomic<bool> anyUnfilled{false};
-  forRows(window.height(), threads, [&](int wy) {
-    const int y = window.y1 + wy;
+  forRows(roi.height(), threads, [&](int wy) {
+    const int y = roi.y1 + wy;
     const float* c = colour.row(y);
     const float* w = weight.row(y);
-    float* o = out.row(wy);
-    std::copy(c + std::size_t(window.x1) * 4, c + std::size_t(window.x2) * 4, o);
-    for (int x = window.x1; x < window.x2;) {
+    float* o = dst.row(wy);
+    std::copy(c + std::size_t(roi.x1) * 4, c + std::size_t(roi.x2) * 4, o);
+    for (int x = roi.x1; x < roi.x2;) {
       if (clamped(w[x]) >= 1.0f) {
         ++x;
         continue;
       }
       const int a = x;
       while (x < width && clamped(w[x]) < 1.0f) ++x;
-      if (!fillRun(c, w, width, a, x, o, window.x1)) {
+      if (!fillRun(c, w, width, a, x, o, roi.x1)) {
         unfilled[std::size_t(wy)] = 1;
         anyUnfilled = true;
       }
     }
   });
-  if (!anyUnfilled) return out;
-  if (colour.width == 1 && colour.height == 1) return pushPullFill(colour, weight, threads);
+  if (!anyUnfilled) return;
+  if (colour.width == 1 && colour.height == 1) {
+    dst = pushPullFill(colour, weight, threads);
+    return;
+  }
   const Image above = pushPullAbove(colour, weight, threads);
-  forRows(window.height(), threads, [&](int wy) {
+  forRows(roi.height(), threads, [&](int wy) {
     if (!unfilled[std::size_t(wy)]) return;
-    const int y = window.y1 + wy;
-    for (int x = window.x1; x < window.x2; ++x) {
+    const int y = roi.y1 + wy;
+    for (int x = roi.x1; x < roi.x2; ++x) {
       if (clamped(weight.at(x, y)[0]) < 1.0f)
-        pushPullPixel(colour, weight, above, x, y, out.at(x - window.x1, wy));
+        pushPullPixel(colour, weight, above, x, y, dst.at(x - roi.x1, wy));
     }
   });
-  return out;
-}
-
-Image rowFill(const Image& colour, const Image& weight, int threads) {
-  Image out = colour;
-  if (colour.empty()) return out;
-  const PixelRect window = unknownBox(weight, threads);
-  const Image patch = rowFillWindow(colour, weight, window, threads);
-  for (int y = 0; y < patch.height; ++y) {
-    std::copy(patch.row(y), patch.row(y) + std::size_t(patch.width) * 4,
-              out.at(window.x1, window.y1 + y));
-  }
-  return out;
 }
 
 }  // namespace crackfx::detail

@@ -9,20 +9,20 @@
 
 namespace crackfx::detail {
 
-// `colour`: RGBA; `weight`: 1 channel, same size, the share of each pixel that is background
-// (clamped to [0, 1]). Pixels of weight 1 keep their colour exactly. In each row, a run of
-// pixels below weight 1 is filled from the known pixels on either side of it (each side the
-// median by luma of its nearest known pixels, so a thin outline at the hole's edge does not
-// streak across): alike sides are blended across the run, unlike ones meet halfway with a
-// one-pixel edge; a run at the frame's edge takes its one side. A pixel of weight w is
-// colour x w + fill x (1 - w). Rows without any known pixel take the push-pull fill. Each row
-// is computed alone: the result does not depend on `threads`.
-Image rowFill(const Image& colour, const Image& weight, int threads);
-
-// The same fill over `window` alone (rowFill's pixels there; the window must hold every pixel
-// of weight below 1, outside which rowFill is `colour` itself): the image pixel (0, 0) is the
-// window's corner.
-Image rowFillWindow(const Image& colour, const Image& weight, const PixelRect& window, int threads);
+// Fills the region `roi` of the frame into `dst`, which then covers `roi` (like an image
+// operation of OpenImageIO: op(dst, src, roi, threads)). `colour`: RGBA; `weight`: 1 channel,
+// same size, the share of each pixel that is background (clamped to [0, 1]); both cover the
+// frame from pixel (0, 0). `roi` lies in the frame and holds every pixel of weight below 1
+// (unknownBox; colour.rect() fills the whole frame): outside it the fill is `colour` itself.
+// Pixels of weight 1 keep their colour exactly. In each row, a run of pixels below weight 1 is
+// filled from the known pixels on either side of it (each side the median by luma of its
+// nearest known pixels, so a thin outline at the hole's edge does not streak across): alike
+// sides are blended across the run, unlike ones meet halfway with a one-pixel edge; a run at the
+// frame's edge takes its one side. A pixel of weight w is colour x w + fill x (1 - w). Rows
+// without any known pixel take the push-pull fill. Each row is computed alone: the result does
+// not depend on `threads`, and a pixel's value not on `roi`.
+void rowFill(Image& dst, const Image& colour, const Image& weight, const PixelRect& roi,
+             int threads);
 
 // The box of the pixels of weight below 1 (rowFill's hole), or a 1x1 box at the origin when
 // there is none.

@@ -461,54 +461,53 @@ void renderLayerStack(const Scene& s, const Cracks& c, const Layers& textures,
 
 namespace {
 
-// Draws `layer`'s cracks at t atop `out` in `ink`, within each pixel's alpha. `out` covers the
-// layer's pixels from (x0, y0) on (its pixel (0, 0) is the layer's (x0, y0)).
+// Draws `layer`'s cracks at t atop `out` in `ink`, within each pixel's alpha, over the rectangle
+// of the frame `out` covers.
 void inkLayer(const Scene& s, const Cracks& c, const CrackDrawParams& style, int layer, double t,
-              const float ink[3], int threads, Image& out, int x0 = 0, int y0 = 0) {
+              const float ink[3], int threads, Image& out) {
   const LayerStrokes strokes = strokesOf(s, c, style, layer, t);
   if (!strokes.any) return;
   const float opacity = float(style.opacity);
-  const PixelRect window{x0, y0, x0 + out.width, y0 + out.height};
-  detail::forTiles(window, threads, [&](const PixelRect& tile) {
+  detail::forTiles(out.rect(), threads, [&](const PixelRect& tile) {
     Image cover(tile.width(), tile.height(), 1);
     if (!rasterizeStrokes(strokes.strokes, tile, cover)) return;
     for (int y = tile.y1; y < tile.y2; ++y) {
       for (int x = tile.x1; x < tile.x2; ++x) {
         const float cv = cover.at(x - tile.x1, y - tile.y1)[0];
-        float* p = out.at(x - x0, y - y0);
+        float* p = out.atFrame(x, y);
         if (cv > 0) inkAtop(p, ink, cv * opacity * p[3]);
       }
     }
   });
 }
 
-// Resizes `out` to w x h RGBA unless it already is (its samples are then left as they are).
-void fitRgba(int w, int h, Image& out) {
-  if (out.width != w || out.height != h || out.channels != 4) out = Image(w, h, 4);
+// Makes `out` RGBA over `rect`, keeping its buffer (and samples) when it has the size.
+void fitRgba(const PixelRect& rect, Image& out) {
+  if (out.width != rect.width() || out.height != rect.height() || out.channels != 4) {
+    out = Image(rect, 4);
+  }
+  out.x0 = rect.x1;
+  out.y0 = rect.y1;
 }
 
 }  // namespace
 
-PixelRect crackedTexture(const Scene& s, const Cracks& c, const Layers& textures,
-                         const CrackDrawParams& style, int layer, double t, int threads,
-                         Image& out) {
-  // The ink lies within the texture's alpha, so within its window.
-  const PixelRect window = textures.textureWindow[layer];
+void crackedTexture(const Scene& s, const Cracks& c, const Layers& textures,
+                    const CrackDrawParams& style, int layer, double t, int threads, Image& out) {
+  // The ink lies within the texture's alpha, so within its rectangle.
   const Image& texture = textures.texture[layer];
-  fitRgba(texture.width, texture.height, out);
+  fitRgba(texture.rect(), out);
   detail::forRows(texture.height, threads, [&](int y) {
     std::memcpy(out.row(y), texture.row(y), std::size_t(texture.width) * 4 * sizeof(float));
   });
-  inkLayer(s, c, style, layer, t, style.ink, threads, out, window.x1, window.y1);
-  return window;
+  inkLayer(s, c, style, layer, t, style.ink, threads, out);
 }
 
-PixelRect crackCoverageTexture(const Scene& s, const Cracks& c, const Layers& textures,
-                               const CrackDrawParams& style, int layer, double t, int threads,
-                               Image& out) {
-  const PixelRect window = textures.textureWindow[layer];
+void crackCoverageTexture(const Scene& s, const Cracks& c, const Layers& textures,
+                          const CrackDrawParams& style, int layer, double t, int threads,
+                          Image& out) {
   const Image& texture = textures.texture[layer];
-  fitRgba(texture.width, texture.height, out);
+  fitRgba(texture.rect(), out);
   detail::forRows(out.height, threads, [&](int y) {
     const float* in = texture.row(y);
     float* o = out.row(y);
@@ -518,8 +517,7 @@ PixelRect crackCoverageTexture(const Scene& s, const Cracks& c, const Layers& te
     }
   });
   const float white[3] = {1.0f, 1.0f, 1.0f};
-  inkLayer(s, c, style, layer, t, white, threads, out, window.x1, window.y1);
-  return window;
+  inkLayer(s, c, style, layer, t, white, threads, out);
 }
 
 int sceneBuilds() {

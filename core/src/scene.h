@@ -75,19 +75,17 @@ void renderLayerStack(const Scene& scene, const Cracks& cracks, const Layers& te
                       const ImageView& out);
 
 // `layer`'s texture (from `textures`) with its cracks at time t, hidden part included, as the
-// fracture renderer samples it: over the texture's window, which is returned and which `out`
-// then covers (its pixel (0, 0) is the window's (x1, y1)); outside it the layer is transparent
-// black. Reuses `out`'s buffer when it has the size.
-PixelRect crackedTexture(const Scene& scene, const Cracks& cracks, const Layers& textures,
-                         const CrackDrawParams& style, int layer, double t, int threads,
-                         Image& out);
+// fracture renderer samples it: `out` then covers the texture's rectangle of the frame; outside
+// it the layer is transparent black. Reuses `out`'s buffer when it has the size.
+void crackedTexture(const Scene& scene, const Cracks& cracks, const Layers& textures,
+                    const CrackDrawParams& style, int layer, double t, int threads, Image& out);
 
-// The same layer's crack ink as a texture over the same window (returned): RGB the ink's
-// premultiplied coverage (white ink on black), alpha the texture's; for the fracture phase's
-// Crack Matte output.
-PixelRect crackCoverageTexture(const Scene& scene, const Cracks& cracks, const Layers& textures,
-                               const CrackDrawParams& style, int layer, double t, int threads,
-                               Image& out);
+// The same layer's crack ink as a texture over the same rectangle: RGB the ink's premultiplied
+// coverage (white ink on black), alpha the texture's; for the fracture phase's Crack Matte
+// output.
+void crackCoverageTexture(const Scene& scene, const Cracks& cracks, const Layers& textures,
+                          const CrackDrawParams& style, int layer, double t, int threads,
+                          Image& out);
 
 // Content hash of an image (fixed chunks, combined in order: the same for any `threads`); a
 // null image hashes to a marker distinct from any image.

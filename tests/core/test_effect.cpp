@@ -297,9 +297,9 @@ TEST(Effect, CrackedTexturesCarryTheCracksOverTheWholeLayer) {
   for (int layer : {kFrontLayer, kBackLayer}) {
     const Image& texture = textures->texture[layer];
     Image cracked;
-    const PixelRect w =
-        scene::crackedTexture(*sc, cracks, *textures, p.drawing, layer, 0.0, 1, cracked);
-    EXPECT_TRUE(w == textures->textureWindow[layer]);
+    scene::crackedTexture(*sc, cracks, *textures, p.drawing, layer, 0.0, 1, cracked);
+    const PixelRect w = cracked.rect();
+    EXPECT_TRUE(w == texture.rect());
     EXPECT_GT(w.width() * w.height(), 2000);
     EXPECT_LT(w.width() * w.height(), 200 * 160);
     ASSERT_EQ(cracked.width, texture.width);
@@ -307,12 +307,12 @@ TEST(Effect, CrackedTexturesCarryTheCracksOverTheWholeLayer) {
     EXPECT_EQ(std::memcmp(cracked.data(), texture.data(), texture.sampleCount() * 4), 0)
         << "before the cracks: the texture itself, to the bit";
     const double late = cracks.release + 1.0;
-    EXPECT_TRUE(scene::crackedTexture(*sc, cracks, *textures, p.drawing, layer, late, 1, cracked) ==
-                w);
+    scene::crackedTexture(*sc, cracks, *textures, p.drawing, layer, late, 1, cracked);
+    EXPECT_TRUE(cracked.rect() == w);
     int inked = 0, hidden = 0;
     for (int y = w.y1; y < w.y2; ++y) {
       for (int x = w.x1; x < w.x2; ++x) {
-        const float* o = cracked.at(x - w.x1, y - w.y1);
+        const float* o = cracked.atFrame(x, y);
         const float* t = textures->texel(layer, x, y);
         EXPECT_EQ(o[3], t[3]);  // atop: coverage unchanged
         if (t[3] == 0) {

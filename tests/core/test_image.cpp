@@ -56,6 +56,28 @@ TEST(Image, HashChangesWithOneBitOfOnePixel) {
   EXPECT_NE(hashImage(a), hashImage(c));
 }
 
+// An image over a rectangle of the frame: its own indices start at the rectangle's corner, its
+// copies and mattes keep the place, and the place is part of its identity.
+TEST(Image, APlacedImageCoversItsRectangleAndKeepsItThroughCopies) {
+  Image placed(PixelRect{10, 20, 13, 22}, 4);
+  EXPECT_EQ(placed.width, 3);
+  EXPECT_EQ(placed.height, 2);
+  EXPECT_TRUE(placed.covers(10, 20));
+  EXPECT_TRUE(placed.covers(12, 21));
+  EXPECT_FALSE(placed.covers(13, 21));
+  EXPECT_FALSE(placed.covers(9, 20));
+  placed.atFrame(12, 21)[3] = 0.5f;
+  EXPECT_EQ(placed.at(2, 1)[3], 0.5f);
+  const Image copy = placed;
+  EXPECT_TRUE(copy.rect() == (PixelRect{10, 20, 13, 22}));
+  EXPECT_EQ(matteFrom(copy).atFrame(12, 21)[0], 0.5f);
+  EXPECT_TRUE(ImageView::of(placed).at(12, 21) == placed.atFrame(12, 21));
+  Image atOrigin = placed;
+  atOrigin.x0 = atOrigin.y0 = 0;
+  EXPECT_NE(hashImage(atOrigin), hashImage(placed));
+  EXPECT_TRUE(Image(3, 2, 4).rect() == (PixelRect{0, 0, 3, 2}));
+}
+
 TEST(Geometry, AreaAndCentroidOfSquareWithHole) {
   Polygon p;
   p.outer = {{0, 0}, {10, 0}, {10, 10}, {0, 10}};

@@ -112,10 +112,8 @@ TEST(Layers, FrontTextureIsPlateTimesMatteAndBackFillsTheHiddenPart) {
   // Each texture covers exactly the box of its matte.
   for (int layer : {kFrontLayer, kBackLayer}) {
     const PixelRect box = boxOf(layer == kFrontLayer ? b.front : b.back);
-    EXPECT_TRUE(l.textureWindow[layer] == box) << layerName(layer);
+    EXPECT_TRUE(l.texture[layer].rect() == box) << layerName(layer);
     EXPECT_LT(box.width() * box.height(), l.width * l.height);
-    EXPECT_EQ(l.texture[layer].width, box.width());
-    EXPECT_EQ(l.texture[layer].height, box.height());
   }
   for (int y = 0; y < l.height; ++y) {
     for (int x = 0; x < l.width; ++x) {
@@ -143,7 +141,7 @@ TEST(Layers, BackTextureIsTheFormulaWithTheFillOfItsWindow) {
   }
   Layers l;
   ASSERT_TRUE(buildLayers(b.inputs(), l).ok());
-  const PixelRect w = l.textureWindow[kBackLayer];
+  const PixelRect w = l.texture[kBackLayer].rect();
   Image colour(w.width(), w.height(), 4), weight(w.width(), w.height(), 1);
   for (int y = 0; y < w.height(); ++y) {
     for (int x = 0; x < w.width(); ++x) {
@@ -180,8 +178,8 @@ TEST(Layers, BackTextureIsTheFormulaWithTheFillOfItsWindow) {
 
 // The painted background at (x, y): its fill, or the plate around it.
 const float* paintedAt(const Layers& l, const Image& plate, int x, int y) {
-  const PixelRect& w = l.paintedWindow;
-  return w.contains(x, y) ? l.paintedBackground.at(x - w.x1, y - w.y1) : plate.at(x, y);
+  const Image& painted = l.paintedBackground;
+  return painted.covers(x, y) ? painted.atFrame(x, y) : plate.at(x, y);
 }
 
 TEST(Layers, BackgroundFillsTheObjectFromOutside) {
@@ -191,11 +189,9 @@ TEST(Layers, BackgroundFillsTheObjectFromOutside) {
   // The fill covers the box of the object grown by a pixel, not the frame; it is the row fill
   // there, and the plate is the background around it.
   const PixelRect box = boxOf(b.back);
-  const PixelRect& w = l.backgroundWindow;
+  const PixelRect w = l.background.rect();
   EXPECT_TRUE(w == (PixelRect{box.x1 - 1, box.y1 - 1, box.x2 + 1, box.y2 + 1}))
       << w.x1 << " " << w.y1;
-  EXPECT_EQ(l.background.width, w.width());
-  EXPECT_EQ(l.background.height, w.height());
   EXPECT_EQ(l.backgroundAt(b.plate, 1, 1), b.plate.at(1, 1));
   // Far from the object the background is the plate, bit for bit.
   EXPECT_EQ(l.backgroundAt(b.plate, w.x1, w.y1)[0], b.plate.at(w.x1, w.y1)[0]);
@@ -235,8 +231,8 @@ TEST(Layers, ThePaintedBackgroundKeepsThePaintedShadowTheCleanOneFillsIt) {
   EXPECT_GT(l.backgroundAt(b.plate, 80, 14)[0], plate[0] * 1.5f);
   EXPECT_NEAR(l.backgroundAt(b.plate, 80, 14)[0], b.bowl_.plate.at(80, 14)[0], 0.05f);
   // The painted fill leaves the shadow out of its window.
-  EXPECT_LT(l.paintedWindow.width() * l.paintedWindow.height(),
-            l.backgroundWindow.width() * l.backgroundWindow.height());
+  const PixelRect painted = l.paintedBackground.rect(), clean = l.background.rect();
+  EXPECT_LT(painted.width() * painted.height(), clean.width() * clean.height());
   // Both fill the object the same way from what surrounds it, and keep the plate far from it.
   EXPECT_EQ(paintedAt(l, b.plate, 2, 70)[1], b.plate.at(2, 70)[1]);
   EXPECT_EQ(l.backgroundAt(b.plate, 2, 70)[1], b.plate.at(2, 70)[1]);
@@ -254,7 +250,7 @@ TEST(Layers, WithoutShadowMatteOrBackgroundThereIsNoSeparatePaintedBackground) {
   in.background = &clean;
   ASSERT_TRUE(buildLayers(in, l).ok());
   EXPECT_EQ(l.background.pixels, clean.pixels);
-  EXPECT_TRUE(l.backgroundWindow == clean.rect());
+  EXPECT_TRUE(l.background.rect() == clean.rect());
   ASSERT_FALSE(l.paintedBackground.empty());
   EXPECT_EQ(paintedAt(l, b.plate, 2, 70)[0], b.plate.at(2, 70)[0]);
 }
@@ -309,12 +305,12 @@ TEST(Layers, ThreadsChangeNoBit) {
     ASSERT_TRUE(buildLayers(in, many).ok());
     for (int layer : {kFrontLayer, kBackLayer}) {
       EXPECT_EQ(one.texture[layer].pixels, many.texture[layer].pixels) << threads;
-      EXPECT_EQ(one.textureWindow[layer], many.textureWindow[layer]) << threads;
+      EXPECT_EQ(one.texture[layer].rect(), many.texture[layer].rect()) << threads;
     }
     EXPECT_EQ(one.background.pixels, many.background.pixels) << threads;
-    EXPECT_EQ(one.backgroundWindow, many.backgroundWindow) << threads;
+    EXPECT_EQ(one.background.rect(), many.background.rect()) << threads;
     EXPECT_EQ(one.paintedBackground.pixels, many.paintedBackground.pixels) << threads;
-    EXPECT_EQ(one.paintedWindow, many.paintedWindow) << threads;
+    EXPECT_EQ(one.paintedBackground.rect(), many.paintedBackground.rect()) << threads;
   }
 }
 

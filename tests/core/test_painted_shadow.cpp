@@ -40,7 +40,6 @@ struct FlatObject {
     const Vec3 toLight = render::towardLight(light);
     layers.shadowMatte = Image(kW, kH, 1);
     layers.background = Image(kW, kH, 4, 0.5f);
-    layers.backgroundWindow = layers.background.rect();
     plate = layers.background;
     for (int y = 0; y < kH; ++y) {
       for (int x = 0; x < kW; ++x) {

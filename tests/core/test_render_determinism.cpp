@@ -121,14 +121,14 @@ TEST(RenderDeterminism, BackgroundPatchesAreTheBackgroundsTheyMake) {
   };
   const Image base = shifted(f.shatter.background, 0.1f);
   const Image paintedBase = shifted(f.shatter.background, 0.3f);
-  Image patch(window.width(), window.height(), 4), paintedPatch = patch;
+  Image patch(window, 4), paintedPatch = patch;
   Image whole = base, paintedWhole = paintedBase;
   for (int y = window.y1; y < window.y2; ++y) {
     for (int x = window.x1; x < window.x2; ++x) {
       for (int c = 0; c < 4; ++c) {
         const float v = f.shatter.background.at(x, y)[c];
-        patch.at(x - window.x1, y - window.y1)[c] = whole.at(x, y)[c] = v;
-        paintedPatch.at(x - window.x1, y - window.y1)[c] = paintedWhole.at(x, y)[c] = 0.8f * v;
+        patch.atFrame(x, y)[c] = whole.at(x, y)[c] = v;
+        paintedPatch.atFrame(x, y)[c] = paintedWhole.at(x, y)[c] = 0.8f * v;
       }
     }
   }
@@ -142,17 +142,15 @@ TEST(RenderDeterminism, BackgroundPatchesAreTheBackgroundsTheyMake) {
     patched.backgroundPatch = &patch;
     patched.paintedBackground = &paintedBase;
     patched.paintedPatch = &paintedPatch;
-    for (int k = 0; k < 2; ++k) {
-      patched.backgroundPatchOrigin[k] = patched.paintedPatchOrigin[k] = k == 0 ? 60 : 40;
-    }
     Image a(kW, kH, 4), b(kW, kH, 4);
     ASSERT_TRUE(renderFracture(given, f.poses, f.settings, a.rect(), 1.0, 2, ImageView::of(a)));
     ASSERT_TRUE(renderFracture(patched, f.poses, f.settings, b.rect(), 1.0, 2, ImageView::of(b)));
     EXPECT_EQ(std::memcmp(a.pixels.data(), b.pixels.data(), a.pixels.size() * 4), 0) << fade;
   }
+  Image beyond = patch;
+  beyond.x0 = kW - 10;
   FractureScene outside = f.shatter.view();
-  outside.backgroundPatch = &patch;
-  outside.backgroundPatchOrigin[0] = kW - 10;
+  outside.backgroundPatch = &beyond;
   Image out(kW, kH, 4);
   const Status s =
       renderFracture(outside, f.poses, f.settings, out.rect(), 1.0, 1, ImageView::of(out));

@@ -14,6 +14,13 @@ namespace {
 
 using Rgba = std::array<float, 4>;
 
+// The fill of the whole frame.
+Image filledFrame(const Image& plate, const Image& weight, int threads) {
+  Image filled;
+  rowFill(filled, plate, weight, plate.rect(), threads);
+  return filled;
+}
+
 void paint(Image& image, int x, int y, const Rgba& c) {
   std::copy(c.begin(), c.end(), image.at(x, y));
 }
@@ -52,7 +59,7 @@ TEST(RowFill, BandsAndTheHorizonRunOnAcrossTheHole) {
   for (int y = 5; y < 25; ++y) {
     for (int x = 10; x < 30; ++x) paint(plate, x, y, kObject);
   }
-  const Image filled = rowFill(plate, holeWeight(40, 30, 10, 5, 30, 25), 1);
+  const Image filled = filledFrame(plate, holeWeight(40, 30, 10, 5, 30, 25), 1);
   for (int y = 0; y < 30; ++y) {
     const Rgba& band = y > 12 ? kSky : y == 12 ? kLine : kGrass;
     for (int x = 0; x < 40; ++x) EXPECT_TRUE(same(filled.at(x, y), band)) << x << "," << y;
@@ -65,7 +72,7 @@ TEST(RowFill, UnlikeSidesMeetHalfwayWithOnePixelEdge) {
     for (int x = 0; x < 21; ++x) paint(plate, x, y, x < 10 ? kSky : kGrass);
   }
   // The hole [4, 17): sides sky and grass, halfway at x = 10.5, the pixel centred on it shared.
-  const Image filled = rowFill(plate, holeWeight(21, 3, 4, 0, 17, 3), 1);
+  const Image filled = filledFrame(plate, holeWeight(21, 3, 4, 0, 17, 3), 1);
   for (int x = 0; x < 10; ++x) EXPECT_TRUE(same(filled.at(x, 1), kSky)) << x;
   for (int x = 11; x < 21; ++x) EXPECT_TRUE(same(filled.at(x, 1), kGrass)) << x;
   for (int c = 0; c < 3; ++c) {
@@ -78,7 +85,7 @@ TEST(RowFill, AThinOutlineAtTheEdgeOfTheHoleDoesNotStreak) {
   for (int y = 0; y < 2; ++y) {
     for (int x = 0; x < 30; ++x) paint(plate, x, y, x == 8 || x == 9 ? kLine : kSky);
   }
-  const Image filled = rowFill(plate, holeWeight(30, 2, 10, 0, 20, 2), 1);
+  const Image filled = filledFrame(plate, holeWeight(30, 2, 10, 0, 20, 2), 1);
   for (int x = 10; x < 20; ++x) EXPECT_TRUE(same(filled.at(x, 0), kSky)) << x;
   EXPECT_TRUE(same(filled.at(9, 0), kLine));  // known pixels keep their bits
 }
@@ -90,7 +97,7 @@ TEST(RowFill, PartialWeightsBlendThePlateWithTheFill) {
   Image weight(12, 1, 1, 1.0f);
   weight.at(5, 0)[0] = 0.25f;
   weight.at(6, 0)[0] = 0.0f;
-  const Image filled = rowFill(plate, weight, 1);
+  const Image filled = filledFrame(plate, weight, 1);
   for (int c = 0; c < 4; ++c) {
     EXPECT_FLOAT_EQ(filled.at(5, 0)[c], kObject[c] * 0.25f + 0.75f * kSky[c]) << c;
   }
@@ -101,7 +108,7 @@ TEST(RowFill, RowsWithoutAKnownPixelTakeThePushPullFill) {
   Image plate = landscape(16, 12, 5);
   Image weight = holeWeight(16, 12, 0, 3, 16, 8);  // rows 3..7 wholly unknown
   for (int y = 0; y < 12; ++y) weight.at(15, y)[0] = y == 9 ? 0.5f : weight.at(15, y)[0];
-  const Image filled = rowFill(plate, weight, 1);
+  const Image filled = filledFrame(plate, weight, 1);
   const Image smooth = pushPullFill(plate, weight, 1);
   for (int y = 3; y < 8; ++y) {
     for (int x = 0; x < 16; ++x) {
@@ -121,8 +128,8 @@ TEST(RowFill, ThreadsChangeNoBit) {
       if (y % 5 == 0) paint(plate, x, y, kObject);
     }
   }
-  const Image one = rowFill(plate, weight, 1);
-  const Image four = rowFill(plate, weight, 4);
+  const Image one = filledFrame(plate, weight, 1);
+  const Image four = filledFrame(plate, weight, 4);
   EXPECT_EQ(std::memcmp(one.pixels.data(), four.pixels.data(), one.pixels.size() * 4), 0);
 }
 
@@ -136,14 +143,14 @@ TEST(RowFill, AWindowHoldingTheHoleGivesTheSameFill) {
   weight.at(12, 26)[0] = 0.5f;
   EXPECT_TRUE(unknownBox(weight) == (PixelRect{0, 5, 40, 27}));
   EXPECT_TRUE(unknownBox(Image(5, 4, 1, 1.0f)) == (PixelRect{0, 0, 1, 1}));
-  const Image whole = rowFill(plate, weight, 1);
+  const Image whole = filledFrame(plate, weight, 1);
   for (const PixelRect& w : {unknownBox(weight), PixelRect{0, 3, 40, 29}, plate.rect()}) {
-    const Image patch = rowFillWindow(plate, weight, w, 2);
-    ASSERT_EQ(patch.width, w.width());
-    ASSERT_EQ(patch.height, w.height());
+    Image patch;
+    rowFill(patch, plate, weight, w, 2);
+    ASSERT_TRUE(patch.rect() == w);
     for (int y = 0; y < 30; ++y) {
       for (int x = 0; x < 40; ++x) {
-        const float* expected = w.contains(x, y) ? patch.at(x - w.x1, y - w.y1) : plate.at(x, y);
+        const float* expected = patch.covers(x, y) ? patch.atFrame(x, y) : plate.at(x, y);
         ASSERT_EQ(std::memcmp(whole.at(x, y), expected, 16), 0) << x << "," << y;
       }
     }

@@ -85,13 +85,12 @@ constexpr int kMaxFragments = 2000;
 // a plane moves towards the camera as far as needed for its layer's lowest back edge to stand on
 // (never under) the ground. `textures[layer]`: premultiplied RGBA layer textures in image pixels at
 // `scale` image px per canonical px (either may be null: a neutral side colour), for the side
-// colour; each covers windows[layer] of the frame (null `windows`: the frame from pixel (0, 0)).
+// colour; each covers its own rectangle of the frame (Image::rect).
 // Output in cell order; degenerate cells (no area) are skipped. Each fragment is built from its
 // cell alone, on up to `threads` threads: the result does not depend on them.
 Status buildFragments(const std::vector<Cell>& cells, const Camera& camera,
                       const FragmentParams& params, const Image* const textures[2], double scale,
-                      std::vector<Fragment>& out, int threads = 1,
-                      const PixelRect* windows = nullptr);
+                      std::vector<Fragment>& out, int threads = 1);
 
 // World-space position of a body-space point under a pose.
 inline Vec3 transform(const Pose& pose, Vec3 local) {

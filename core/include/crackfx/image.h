@@ -23,18 +23,27 @@ struct PixelRect {
   }
 };
 
-// An image whose pixel (0, 0) is the bottom-left pixel of the frame. It owns its samples, or
-// borrows someone else's read-only (Image::borrow: an OFX host's input, used in place); a copy
-// always owns its samples.
+// An image and the rectangle of frame pixels it covers (rect()): its own pixel (0, 0) is the
+// frame pixel (x0, y0), by default the bottom-left pixel of the frame. A layer's texture covers
+// the box of its matte, a fill the box of its hole; outside it the image says nothing, and
+// whoever reads it decides what is there. It owns its samples, or borrows someone else's
+// read-only (Image::borrow: an OFX host's input, used in place); a copy always owns its samples.
 struct Image {
   int width = 0;              // pixels
   int height = 0;             // pixels
   int channels = 0;           // 1 (a matte) or 4 (RGBA)
+  int x0 = 0, y0 = 0;         // the frame pixel of the image's pixel (0, 0)
   std::vector<float> pixels;  // the samples of an owning image (empty when borrowing)
 
   Image() = default;
   Image(int w, int h, int c, float fill = 0.0f)
       : width(w), height(h), channels(c), pixels(std::size_t(w) * std::size_t(h) * c, fill) {}
+  // An image covering `covers` of the frame.
+  Image(const PixelRect& covers, int c, float fill = 0.0f)
+      : Image(covers.width(), covers.height(), c, fill) {
+    x0 = covers.x1;
+    y0 = covers.y1;
+  }
   Image(const Image& other);
   Image& operator=(const Image& other);
   Image(Image&&) noexcept = default;
@@ -52,9 +61,12 @@ struct Image {
   }
 
   bool empty() const { return width <= 0 || height <= 0 || channels <= 0; }
-  PixelRect rect() const { return {0, 0, width, height}; }
-  // Writable rows and pixels: owning images only (a borrowed image is read through const
-  // access; these would address its empty `pixels`).
+  // The frame pixels the image covers.
+  PixelRect rect() const { return {x0, y0, x0 + width, y0 + height}; }
+  bool covers(int x, int y) const { return rect().contains(x, y); }
+  // Rows and pixels by the image's own indices (0 to width - 1, 0 to height - 1); the writable
+  // ones for owning images only (a borrowed image is read through const access; these would
+  // address its empty `pixels`).
   float* row(int y) {
     assert(borrowed_ == nullptr);
     return pixels.data() + std::size_t(y) * std::size_t(width) * channels;
@@ -62,13 +74,17 @@ struct Image {
   const float* row(int y) const { return data() + std::size_t(y) * std::size_t(width) * channels; }
   float* at(int x, int y) { return row(y) + std::size_t(x) * channels; }
   const float* at(int x, int y) const { return row(y) + std::size_t(x) * channels; }
+  // The pixel at frame pixel (x, y), which the image must cover.
+  float* atFrame(int x, int y) { return at(x - x0, y - y0); }
+  const float* atFrame(int x, int y) const { return at(x - x0, y - y0); }
 
  private:
   const float* borrowed_ = nullptr;
 };
 
 // A non-owning window onto pixels someone else holds (an OFX image): `bounds` in frame pixels,
-// `rowBytes` may be negative (top-first storage). Used for render outputs.
+// `rowBytes` may be negative (top-first storage). Used for render outputs; ImageView::of views
+// an image where it lies in the frame.
 struct ImageView {
   float* data = nullptr;  // address of pixel (bounds.x1, bounds.y1)
   PixelRect bounds;
@@ -86,15 +102,16 @@ struct ImageView {
   }
 };
 
-// A matte (1 channel) from any image: alpha when there are 4 channels, else the first channel.
+// A matte (1 channel) from any image, over the same rectangle: alpha when there are 4
+// channels, else the first channel.
 Image matteFrom(const Image& image);
 // The channel a matte is read from: alpha (3) of 4 channels, else the first (0).
 inline int matteChannel(const Image& image) {
   return image.channels == 4 ? 3 : 0;
 }
 
-// 64-bit content hash of an image (dimensions, channels and every bit of every pixel). Stable
-// across processes and builds; used to key caches.
+// 64-bit content hash of an image (dimensions, channels, its place when not at the frame's
+// origin, and every bit of every pixel). Stable across processes and builds; used to key caches.
 std::uint64_t hashImage(const Image& image);
 
 }  // namespace crackfx

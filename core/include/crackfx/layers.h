@@ -51,36 +51,29 @@ struct Layers {
   Image backVisible;  // 1 channel: BH where FH does not hide it (BH x (1 - FH))
   // Premultiplied RGBA of each layer: the plate times the layer's matte (alpha = matte x plate
   // alpha); the back half's hidden part is filled (push-pull from its visible part, or
-  // BackTexture). texture[l] covers textureWindow[l] of the frame, the box of the pixels its
-  // matte covers (its pixel (0, 0) is the window's corner); outside it the layer is transparent
-  // black.
+  // BackTexture). texture[l] covers the box of the pixels its matte covers; outside it the
+  // layer is transparent black.
   Image texture[kLayerCount];
-  PixelRect textureWindow[kLayerCount];
   // RGBA, clean: the Background clip, else the plate with the object and its painted shadow
-  // filled row by row from either side (detail::rowFill). It covers backgroundWindow (its pixel
-  // (0, 0) is the window's corner): the frame with a Background clip or an RGB plate, else the
-  // box of the filled pixels, outside which the clean background is the plate itself.
+  // filled row by row from either side (detail::rowFill). It covers the frame with a Background
+  // clip or an RGB plate, else the box of the filled pixels, outside which the clean background
+  // is the plate itself.
   Image background;
-  PixelRect backgroundWindow;
   // RGBA: the plate with only the object filled, its painted shadow kept: what the background
-  // looks like until the painted shadow fades out; over paintedWindow, outside which it is the
-  // plate itself. Empty when it would equal the clean background (no Background clip and no
-  // ShadowMatte).
+  // looks like until the painted shadow fades out; outside its rectangle it is the plate itself.
+  // Empty when it would equal the clean background (no Background clip and no ShadowMatte).
   Image paintedBackground;
-  PixelRect paintedWindow;
   Image shadowMatte;  // 1 channel, empty without a ShadowMatte
 
   bool hasBack() const { return !matte[kBackLayer].empty(); }
   bool hasTextures() const { return !texture[kFrontLayer].empty(); }
   // The clean background at frame pixel (x, y); `plate`: the Source these layers were built from.
   const float* backgroundAt(const Image& plate, int x, int y) const {
-    const PixelRect& w = backgroundWindow;
-    return w.contains(x, y) ? background.at(x - w.x1, y - w.y1) : plate.at(x, y);
+    return background.covers(x, y) ? background.atFrame(x, y) : plate.at(x, y);
   }
   // Layer `layer`'s texture at frame pixel (x, y), or null where the layer is transparent black.
   const float* texel(int layer, int x, int y) const {
-    const PixelRect& w = textureWindow[layer];
-    return w.contains(x, y) ? texture[layer].at(x - w.x1, y - w.y1) : nullptr;
+    return texture[layer].covers(x, y) ? texture[layer].atFrame(x, y) : nullptr;
   }
 };
 

@@ -100,14 +100,13 @@ struct FractureScene {
   const std::vector<Fragment>* fragments = nullptr;  // required, may be empty
   // Premultiplied RGBA per layer with the cracks already drawn at this frame's time; required
   // for every layer a fragment uses. Front faces sample it at their rest position. A texture
-  // may cover only a window of the frame: its pixel (0, 0) is the frame pixel textureOrigin[l]
-  // (image pixels), and it is transparent black outside.
+  // may cover only a rectangle of the frame (Image::rect, image pixels), and the layer is
+  // transparent black outside it.
   const Image* texture[kLayerCount] = {nullptr, nullptr};
-  int textureOrigin[kLayerCount][2] = {{0, 0}, {0, 0}};
-  // Premultiplied RGBA, required: the clean background (the Background clip, or the plate with
-  // the object filled, or the plate itself under a backgroundPatch of that fill) seen wherever
-  // no fragment is; its alpha is carried to the output, under a ground shadow composited over it
-  // as black of the shadow's opacity.
+  // Premultiplied RGBA covering the frame from pixel (0, 0), required: the clean background (the
+  // Background clip, or the plate with the object filled, or the plate itself under a
+  // backgroundPatch of that fill) seen wherever no fragment is; its alpha is carried to the output,
+  // under a ground shadow composited over it as black of the shadow's opacity.
   const Image* background = nullptr;
   // Optional premultiplied RGBA of the background's size: the background as painted (e.g. with
   // a painted shadow in it), crossfaded with `background`: seen = painted x (1 - fade) +
@@ -115,14 +114,12 @@ struct FractureScene {
   // and 1 (or no painted image) `background`'s.
   const Image* paintedBackground = nullptr;
   float backgroundFade = 1.0f;  // 0..1
-  // Optional premultiplied RGBA over a window of the frame, seen there instead of `background`
-  // (e.g. only the object's place filled, `background` being the plate): its pixel (0, 0) is
-  // the frame pixel backgroundPatchOrigin (image pixels); it lies inside the frame.
+  // Optional premultiplied RGBA over a rectangle of the frame (Image::rect, image pixels, inside
+  // the frame), seen there instead of `background` (e.g. only the object's place filled,
+  // `background` being the plate).
   const Image* backgroundPatch = nullptr;
-  int backgroundPatchOrigin[2] = {0, 0};
   // The same over paintedBackground.
   const Image* paintedPatch = nullptr;
-  int paintedPatchOrigin[2] = {0, 0};
 };
 
 // The poses of one frame, one per fragment in each set (index i poses (*scene.fragments)[i]).
