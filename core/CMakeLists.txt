@@ -28,14 +28,21 @@ add_library(crackfx_core STATIC
   src/cells.cpp
   src/contours.cpp
   src/crack_draw.cpp
+  src/crack_composite.cpp
+  src/crack_state.cpp
   src/crack_timing.cpp
+  src/cracked_texture_cache.cpp
   src/bake.cpp
   src/effect.cpp
+  src/fracture_model.cpp
   src/fracture_phase.cpp
+  src/frame_poses.cpp
   src/fragments.cpp
   src/geometry.cpp
+  src/input_hash.cpp
   src/ground_view.cpp
   src/layers.cpp
+  src/output_packing.cpp
   src/outline_band.cpp
   src/painted_shadow.cpp
   src/parallel.cpp
@@ -53,7 +60,9 @@ add_library(crackfx_core STATIC
   src/render_test_scene.cpp
   src/render_trace.cpp
   src/row_fill.cpp
-  src/scene.cpp
+  src/scene_build.cpp
+  src/scene_cache.cpp
+  src/scene_keys.cpp
   src/sim_cache.cpp
   src/sim_ground.cpp
   src/sim_shapes.cpp

@@ -2,158 +2,17 @@
 
 #include <algorithm>
 #include <cmath>
-#include <list>
 #include <memory>
-#include <mutex>
-#include <set>
-#include <thread>
 
-#include "build_cache.h"
-#include "crackfx/key.h"
+#include "cracked_texture_cache.h"
 #include "crackfx/profile.h"
 #include "crackfx/render.h"
-#include "painted_shadow.h"
+#include "fracture_model.h"
+#include "frame_poses.h"
+#include "output_packing.h"
 
 namespace crackfx::fracture {
 namespace {
-
-// The camera, textures and fragments of one scene and set-up, and the light of its painted
-// shadow: built once, shared by every frame.
-struct FractureModel {
-  Camera camera;
-  std::shared_ptr<const Layers> textures;
-  std::vector<Fragment> fragments;
-  std::vector<Fragment> inkCoverageFragments;  // the same with black sides: the Crack Matte's
-  shadow::PaintedLight paintedLight;           // estimated when there is a ShadowMatte
-};
-
-// What a model depends on: the cells (scene key), the textures (side colours, and the painted
-// light with the plate and clean background), the camera set-up and the thickness parameters.
-std::uint64_t fractureModelKey(const scene::Scene& sc, std::uint64_t texturesKey,
-                               const EffectParams& p) {
-  return KeyBuilder(0x66726163747572)
-      .add(sc.key)
-      .add(texturesKey)
-      .add(p.camera)
-      .add(p.fragments)
-      .value();
-}
-
-Status buildFractureModel(const scene::Scene& sc, const Image& plate, const EffectParams& p,
-                          int threads, FractureModel& model) {
-  if (Status s =
-          buildCamera(p.camera, sc.frameWidth, sc.frameHeight, sc.objectBounds, model.camera);
-      !s) {
-    return s;
-  }
-  const Image* textures[2] = {&model.textures->texture[kFrontLayer],
-                              sc.layerCount > 1 ? &model.textures->texture[kBackLayer] : nullptr};
-  if (Status s = buildFragments(sc.allCells(), model.camera, p.fragments, textures, sc.scale,
-                                model.fragments, threads);
-      !s) {
-    return s;
-  }
-  model.inkCoverageFragments = model.fragments;
-  for (Fragment& f : model.inkCoverageFragments) std::fill(f.sideColour, f.sideColour + 3, 0.0f);
-  if (!model.textures->shadowMatte.empty()) {
-    model.paintedLight = shadow::estimateLight(model.camera, *model.textures, plate);
-  }
-  return Status::success();
-}
-
-detail::BuildCache<const FractureModel>& fractureModels() {
-  static detail::BuildCache<const FractureModel> cache("the fragments", 4);
-  return cache;
-}
-
-Status acquireFractureModel(const scene::Scene& sc, const EffectInputs& inputs,
-                            const EffectParams& p, int threads,
-                            std::shared_ptr<const FractureModel>& out) {
-  std::shared_ptr<const Layers> textures;
-  std::uint64_t texturesKey = 0;
-  if (Status s = scene::acquireTextures(sc, inputs, threads, textures, &texturesKey); !s) return s;
-  return fractureModels().get(
-      fractureModelKey(sc, texturesKey, p),
-      [&](std::shared_ptr<const FractureModel>& built) {
-        const profile::Scope timer("camera, fragments");
-        auto model = std::make_shared<FractureModel>();
-        model->textures = textures;
-        Status s = buildFractureModel(sc, *inputs.source, p, threads, *model);
-        built = std::move(model);
-        return s;
-      },
-      out);
-}
-
-Status releaseSchedule(const scene::Scene& sc, const scene::Cracks& cracks, const Camera& camera,
-                       const std::vector<Fragment>& fragments, const EffectParams& p,
-                       ReleaseSchedule& schedule) {
-  LayerCracks layerCracks[2];
-  for (int l = 0; l < sc.layerCount; ++l) {
-    layerCracks[l] = {&sc.layer[l].cells.graph, &cracks.timing[l]};
-  }
-  return computeReleaseSchedule(fragments, layerCracks, camera, p.impacts, p.release, schedule);
-}
-
-// Runs the simulation of a scene up to time t, from fragments built without textures: their
-// bodies are the fracture model's (only the side colours, which the simulation does not see,
-// differ), so the run is the one the frame then asks for (the same key, timeline and cache file). A
-// failure is left for the frame's own path to report.
-void simulateAhead(const scene::Scene& sc, const scene::Cracks& cracks, const EffectParams& p,
-                   double t, const std::shared_ptr<SimulationStore>& store) {
-  const profile::Scope timer("simulation ahead");
-  Camera camera;
-  std::vector<Fragment> bodies;
-  ReleaseSchedule schedule;
-  if (!buildCamera(p.camera, sc.frameWidth, sc.frameHeight, sc.objectBounds, camera) ||
-      !buildFragments(sc.allCells(), camera, p.fragments, nullptr, sc.scale, bodies) ||
-      !releaseSchedule(sc, cracks, camera, bodies, p, schedule)) {
-    return;
-  }
-  std::vector<Pose> poses;
-  acquireTimeline(bodies, schedule, p.sim, store)->posesAt(t, poses);
-}
-
-// On the cold first fracture frame of a scene the simulation, one core's work and most of the
-// frame, runs on a thread of its own while the caller builds the textures and the fracture model
-// (which the simulation does not depend on); the frame waits for both. Nothing else changes: the
-// run and every pose are the same, whoever runs them. Joined when it goes out of scope.
-class SimulationAhead {
- public:
-  SimulationAhead(const scene::Scene& sc, const scene::Cracks& cracks, const EffectParams& p,
-                  double t, int threads, const std::shared_ptr<SimulationStore>& store) {
-    if (threads > 1 && firstAskFor(sc, p)) {
-      thread_ =
-          std::thread([&sc, &cracks, &p, t, store] { simulateAhead(sc, cracks, p, t, store); });
-    }
-  }
-  ~SimulationAhead() {
-    if (thread_.joinable()) thread_.join();
-  }
-
-  // True the first time a scene and set-up ask (later frames find their model and timeline
-  // built): what the simulation depends on, kept for the process's life.
-  static bool firstAskFor(const scene::Scene& sc, const EffectParams& p) {
-    static std::mutex mutex;
-    static std::set<std::uint64_t> asked;
-    const std::uint64_t key = KeyBuilder(0x61686561640a)
-                                  .add(sc.key)
-                                  .add(p.camera)
-                                  .add(p.fragments)
-                                  .add(p.timing)
-                                  .add(p.impacts)
-                                  .add(p.release)
-                                  .add(p.sim)
-                                  .value();
-    std::lock_guard<std::mutex> lock(mutex);
-    return asked.insert(key).second;
-  }
-  SimulationAhead(const SimulationAhead&) = delete;
-  SimulationAhead& operator=(const SimulationAhead&) = delete;
-
- private:
-  std::thread thread_;
-};
 
 // No fragment lets go before the first crack edge has run end to end (plus the delay): until
 // then the frame is 2D and needs neither textures nor fragments.
@@ -173,52 +32,6 @@ double earliest(const ReleaseSchedule& schedule) {
   double first = kNever;
   for (double t : schedule.time) first = std::min(first, t);
   return first;
-}
-
-std::shared_ptr<SimTimeline> timelineOf(const FractureModel& model, const ReleaseSchedule& schedule,
-                                        const EffectParams& params,
-                                        std::shared_ptr<SimulationStore> store) {
-  return acquireTimeline(model.fragments, schedule, params.sim, std::move(store));
-}
-
-// Per-thread buffers for the ink coverage textures: a fresh full-frame buffer costs more in
-// page faults than drawing the cracks into it.
-Image& coverageBuffer(int layer) {
-  thread_local Image buffers[kLayerCount];
-  return buffers[layer];
-}
-
-// What a cracked texture is drawn from besides the textures (compared by identity): the cells
-// (scene key), the crack parameters, the render scale and the ink's time.
-std::uint64_t crackedTextureKey(const scene::Scene& sc, const EffectParams& p, int layer,
-                                double inkTime) {
-  KeyBuilder k(0x637261636b6564);
-  k.add(sc.key).add(layer).add(p.drawing).add(p.timing).add(p.impacts).add(sc.scale).add(inkTime);
-  return k.value();
-}
-
-// A cracked texture kept by the thread that drew it. From inkSettledAt on, a layer's ink is
-// the same at every time, so a later frame with the same key and textures is served as is.
-struct CrackedTexture {
-  Image image;  // over the layer's texture's rectangle
-  std::uint64_t key = 0;
-  std::weak_ptr<const Layers> textures;  // identity only: an expired one never matches
-};
-
-const CrackedTexture& crackedTextureAt(const scene::Scene& sc, const scene::Cracks& cracks,
-                                       const EffectParams& p, const FractureModel& model, int layer,
-                                       double t, int threads) {
-  thread_local CrackedTexture kept[kLayerCount];
-  CrackedTexture& c = kept[layer];
-  // The ink at any time past the settling time is the ink at that time, bit for bit.
-  const double inkTime = std::min(t, inkSettledAt(cracks.timing[layer], p.drawing));
-  const std::uint64_t key = crackedTextureKey(sc, p, layer, inkTime);
-  if (c.key == key && !c.image.empty() && c.textures.lock() == model.textures) return c;
-  c.key = 0;
-  scene::crackedTexture(sc, cracks, *model.textures, p.drawing, layer, inkTime, threads, c.image);
-  c.textures = model.textures;
-  c.key = key;
-  return c;
 }
 
 bool requested(const FrameOutputs& o, OutputPass pass) {
@@ -247,85 +60,6 @@ RenderParams frameRenderParams(const FractureModel& model, const EffectParams& p
   }
   s.light.shadowDarkness *= fade;
   return s;
-}
-
-// An image over `window` (at least one pixel), for a render target of its own.
-Image imageOver(const PixelRect& window, int channels) {
-  return Image(PixelRect{window.x1, window.y1, window.x1 + std::max(1, window.width()),
-                         window.y1 + std::max(1, window.height())},
-               channels);
-}
-
-template <class Fn>
-void forPixels(const PixelRect& window, Fn fn) {
-  for (int y = window.y1; y < window.y2; ++y) {
-    for (int x = window.x1; x < window.x2; ++x) fn(x, y);
-  }
-}
-
-// Depth output: R depth, G fragment id, B 0, A 1.
-void packDepth(const Image& depth, const Image& id, const PixelRect& window, const ImageView& out) {
-  forPixels(window, [&](int x, int y) {
-    float* o = out.at(x, y);
-    o[0] = *depth.atFrame(x, y);
-    o[1] = *id.atFrame(x, y);
-    o[2] = 0.0f;
-    o[3] = 1.0f;
-  });
-}
-
-// Motion output: R, G canonical pixels per frame, B 0, A 1.
-void packMotion(const Image& motion, const PixelRect& window, const ImageView& out) {
-  forPixels(window, [&](int x, int y) {
-    const float* m = motion.atFrame(x, y);
-    float* o = out.at(x, y);
-    o[0] = m[0];
-    o[1] = m[1];
-    o[2] = 0.0f;
-    o[3] = 1.0f;
-  });
-}
-
-// Shadow output: the painted matte faded out, the computed one (already in `out`) faded in.
-void fadeShadow(const Image& painted, float fade, const PixelRect& window, const ImageView& out) {
-  if (fade >= 1.0f) return;
-  forPixels(window, [&](int x, int y) {
-    float* o = out.at(x, y);
-    const bool inside = x >= 0 && y >= 0 && x < painted.width && y < painted.height;
-    const float p = inside ? painted.at(x, y)[0] : 0.0f;
-    const float v = p * (1.0f - fade) + o[0] * fade;
-    std::fill(o, o + 4, v);
-  });
-}
-
-// Crack Matte output: the coverage render's R in every channel.
-void copyRedToAllChannels(const PixelRect& window, const ImageView& out) {
-  forPixels(window, [&](int x, int y) {
-    float* o = out.at(x, y);
-    std::fill(o + 1, o + 4, o[0]);
-  });
-}
-
-// The poses a frame renders: its own, a frame on (Motion), and the shutter's (motion blur).
-Status framePoses(SimTimeline& timeline, const EffectParams& p, const FrameTime& time, bool motion,
-                  bool blurred, FramePoses& out, Diagnostics* diagnostics) {
-  if (Status s = timeline.posesAt(time.t, out.poses, diagnostics); !s) return s;
-  if (motion) {
-    if (Status s = timeline.posesAt(time.t + time.frameDuration, out.motionEndPoses, nullptr); !s)
-      return s;
-    out.motionFrames = 1.0;
-  }
-  if (!blurred) return Status::success();
-  // Sample i at the centre of the i-th of `samples` equal parts of a shutter centred on t: one
-  // sample is the frame's own time exactly.
-  const int n = p.motionBlur.samples;
-  const double open = p.motionBlur.shutterDegrees / 360.0 * time.frameDuration;
-  out.shutter.resize(std::size_t(n));
-  for (int i = 0; i < n; ++i) {
-    const double ti = time.t + ((i + 0.5) / n - 0.5) * open;
-    if (Status s = timeline.posesAt(ti, out.shutter[std::size_t(i)], nullptr); !s) return s;
-  }
-  return Status::success();
 }
 
 // Everything one fracture frame renders from, besides its targets.
@@ -393,7 +127,7 @@ Status renderAllButCrackMatte(const scene::Scene& sc, const scene::Cracks& crack
     frame.texture[l] = &model.textures->texture[l];
     if (!colours) continue;
     const profile::Scope timer("cracked texture");
-    frame.texture[l] = &crackedTextureAt(sc, cracks, p, model, l, t, threads).image;
+    frame.texture[l] = &crackedTextureAt(sc, cracks, p, model, l, t, threads);
   }
   {
     const profile::Scope timer("render fracture");
@@ -532,7 +266,7 @@ Status simulationOf(const scene::Scene& sc, const scene::Cracks& cracks, const E
 }
 
 void purge() {
-  fractureModels().clear();
+  purgeFractureModels();
 }
 
 }  // namespace crackfx::fracture
