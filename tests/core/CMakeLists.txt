@@ -38,5 +38,9 @@ foreach(test_name ${CRACKFX_CORE_TESTS})
   gtest_discover_tests(${test_name} DISCOVERY_TIMEOUT 60)
 endforeach()
 
+# Every .cpp of the code folders is named in a build list (they are listed, never globbed).
+add_test(NAME SourcesAreListed COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_sources_listed.sh
+                                       ${PROJECT_SOURCE_DIR})
+
 # Labels for every test of this folder (gtest_discover_tests PROPERTIES would split a list).
 set_property(DIRECTORY PROPERTY LABELS unit core)
