@@ -99,7 +99,7 @@ Sample subSample(int x, int y, const int (*pattern)[2], int s) {
 
 // What one sample sees, front to back: the fragments' colour (premultiplied, composited front
 // over back), how much of what lies beyond them shows through, and what that is.
-struct Layers {
+struct Shaded {
   Rgba colour;
   float transmit = 1.0f;
   bool ground = false;  // beyond is the ground, at shadow `level`; else the plain background
@@ -150,11 +150,11 @@ bool restPosition(const Context& ctx, const FaceGroup& g, Sample s, Vec2& rest) 
   return true;
 }
 
-Layers shadeKey(const Context& ctx, int key, int band, int x, int y, Sample centre, Sample own,
+Shaded shadeKey(const Context& ctx, int key, int band, int x, int y, Sample centre, Sample own,
                 int* excluded, int excludedCount);
 
-Layers opaque(const float* rgb) {
-  Layers l;
+Shaded opaque(const float* rgb) {
+  Shaded l;
   std::copy(rgb, rgb + 3, l.colour.v);
   l.colour.v[3] = 1.0f;
   l.transmit = 0.0f;
@@ -165,7 +165,7 @@ Layers opaque(const float* rgb) {
 // shadow), over what lies behind it. Shaded through the pixel centre (so that at rest every face
 // gives the plate's own pixel), or through the face's own sample when the centre does not meet
 // its plane.
-Layers shadeFront(const Context& ctx, const FaceGroup& g, int band, int x, int y, Sample centre,
+Shaded shadeFront(const Context& ctx, const FaceGroup& g, int band, int x, int y, Sample centre,
                   Sample own, int* excluded, int excludedCount) {
   const FragmentState& f = ctx.frame.fragments[g.fragment];
   Vec2 rest;
@@ -174,7 +174,7 @@ Layers shadeFront(const Context& ctx, const FaceGroup& g, int band, int x, int y
     through = own;
     if (!restPosition(ctx, g, own, rest)) return opaque(g.tone);
   }
-  Layers out;
+  Shaded out;
   Rgba& c = out.colour;
   // The origin is an integer: subtracting it changes neither the bilinear weights nor the texels.
   const Image& texture = *ctx.frame.texture[f.layer];
@@ -194,7 +194,7 @@ Layers shadeFront(const Context& ctx, const FaceGroup& g, int band, int x, int y
   excluded[excludedCount] = g.fragment;
   const int key = keyBehind(ctx, through, excluded, excludedCount + 1);
   const int behindBand = bandBehind(ctx, key, through, x, y);
-  const Layers behind =
+  const Shaded behind =
       shadeKey(ctx, key, behindBand, x, y, through, through, excluded, excludedCount + 1);
   for (int k = 0; k < 4; ++k) c.v[k] += out.transmit * behind.colour.v[k];
   out.transmit *= behind.transmit;
@@ -205,7 +205,7 @@ Layers shadeFront(const Context& ctx, const FaceGroup& g, int band, int x, int y
 
 // A side or back face: its banded tone (darkened where in shadow), inked within the outline's
 // width of its edges.
-Layers shadeSide(const Context& ctx, const FaceGroup& g, int band, int x, int y) {
+Shaded shadeSide(const Context& ctx, const FaceGroup& g, int band, int x, int y) {
   float tone[3] = {g.tone[0], g.tone[1], g.tone[2]};
   if (band > 0) {
     const float keep = 1.0f - shadowOpacity(ctx, band);
@@ -229,10 +229,10 @@ Layers shadeSide(const Context& ctx, const FaceGroup& g, int band, int x, int y)
   return opaque(inked);
 }
 
-Layers shadeKey(const Context& ctx, int key, int band, int x, int y, Sample centre, Sample own,
+Shaded shadeKey(const Context& ctx, int key, int band, int x, int y, Sample centre, Sample own,
                 int* excluded, int excludedCount) {
   if (key < 0) {
-    Layers l;
+    Shaded l;
     l.ground = key == kKeyGround;
     l.level = l.ground ? shadowLevel(ctx.frame.shadow, band) : 0.0f;
     return l;
@@ -249,7 +249,7 @@ struct Shade {
   Rgba beauty, fragments;
   float shadowSum = 0, seenSum = 0;  // the Shadow output is shadowSum / seenSum
 
-  void add(const Context& ctx, const Layers& l, int x, int y, float weight) {
+  void add(const Context& ctx, const Shaded& l, int x, int y, float weight) {
     Rgba behind;
     if (ctx.outputs.targets.beauty.data != nullptr) {
       behind = l.ground ? shadowedBackground(ctx, x, y, ctx.frame.shadow.darkness * l.level)
@@ -388,7 +388,7 @@ Shade shadeSamples(const Context& ctx, const PixelSamples& p, int x, int y) {
     for (int t = s; t < p.count; ++t) {
       if (p.keys[t] == p.keys[s] && p.bands[t] == p.bands[s]) done[t] = true, ++count;
     }
-    const Layers l = shadeKey(ctx, p.keys[s], p.bands[s], x, y, p.at[0], p.at[s], excluded, 0);
+    const Shaded l = shadeKey(ctx, p.keys[s], p.bands[s], x, y, p.at[0], p.at[s], excluded, 0);
     shade.add(ctx, l, x, y, weight * float(count));
   }
   return shade;
@@ -449,9 +449,9 @@ void writeGeometric(const Context& ctx, const PixelSamples& p, int x, int y) {
     const Camera& cam = ctx.frame.camera;
     const Vec3 now = cam.position + frontDirection * nearest;
     const FragmentMotion& fm = (*ctx.outputs.motion)[ctx.frame.groups[key].fragment];
-    const Vec3 later = rotate(fm.rotation, now - fm.from) + fm.to;
-    if (!(cam.depth(later) > 1e-4)) return;  // gone behind the camera: no screen velocity
-    const Vec2 move = cam.project(later) - cam.project(now);
+    const Vec3 moved = rotate(fm.rotation, now - fm.from) + fm.to;
+    if (!(cam.depth(moved) > 1e-4)) return;  // gone behind the camera: no screen velocity
+    const Vec2 move = cam.project(moved) - cam.project(now);
     m[0] = float(move.x / ctx.outputs.motionFrames);
     m[1] = float(move.y / ctx.outputs.motionFrames);
   }

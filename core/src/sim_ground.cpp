@@ -12,7 +12,7 @@ constexpr int kMaxGroundContacts = 4;  // Bullet's manifold size
 class GroundAlgorithm : public btCollisionAlgorithm {
  public:
   GroundAlgorithm(const btCollisionAlgorithmConstructionInfo& ci, bool hullFirst,
-                  const GroundContactSettings& settings)
+                  const GroundContactParams& settings)
       : btCollisionAlgorithm(ci), hullFirst_(hullFirst), settings_(settings) {}
   ~GroundAlgorithm() override {
     if (manifold_) m_dispatcher->releaseManifold(manifold_);
@@ -137,7 +137,7 @@ class GroundAlgorithm : public btCollisionAlgorithm {
 
   btPersistentManifold* manifold_ = nullptr;
   bool hullFirst_;
-  const GroundContactSettings& settings_;
+  const GroundContactParams& settings_;
   std::vector<btVector3> world_;
   std::vector<int> candidates_, chosen_;
 };
@@ -145,7 +145,7 @@ class GroundAlgorithm : public btCollisionAlgorithm {
 }  // namespace
 
 struct GroundContacts::CreateFunc : btCollisionAlgorithmCreateFunc {
-  CreateFunc(bool hullFirst, const GroundContactSettings& settings)
+  CreateFunc(bool hullFirst, const GroundContactParams& settings)
       : hullFirst(hullFirst), settings(settings) {}
   btCollisionAlgorithm* CreateCollisionAlgorithm(btCollisionAlgorithmConstructionInfo& ci,
                                                  const btCollisionObjectWrapper*,
@@ -154,10 +154,10 @@ struct GroundContacts::CreateFunc : btCollisionAlgorithmCreateFunc {
     return new (mem) GroundAlgorithm(ci, hullFirst, settings);
   }
   bool hullFirst;
-  GroundContactSettings settings;
+  GroundContactParams settings;
 };
 
-GroundContacts::GroundContacts(const GroundContactSettings& settings) {
+GroundContacts::GroundContacts(const GroundContactParams& settings) {
   funcs_.push_back(std::make_unique<CreateFunc>(true, settings));
   funcs_.push_back(std::make_unique<CreateFunc>(false, settings));
 }

@@ -14,7 +14,7 @@
 
 namespace crackfx {
 
-struct GroundContactSettings {
+struct GroundContactParams {
   const std::vector<std::vector<btVector3>>* hullPoints = nullptr;  // by collision user index
   btScalar lookAhead = 0;  // sim units: vertices nearer the ground than this are candidates
   btScalar level = 0;      // sim units: vertices this close to the deepest count as level with it
@@ -24,7 +24,7 @@ struct GroundContactSettings {
 // outlive the dispatcher's use of it.
 class GroundContacts {
  public:
-  explicit GroundContacts(const GroundContactSettings& settings);
+  explicit GroundContacts(const GroundContactParams& settings);
   ~GroundContacts();
   void registerOn(btCollisionDispatcher& dispatcher);
 

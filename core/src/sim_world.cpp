@@ -57,8 +57,8 @@ struct SimRun::World {
   bt32BitAxisSweep3 broadphase;
   btSequentialImpulseConstraintSolver solver;
   std::vector<std::vector<btVector3>> hullPoints;  // principal frame, sim units: for the ground
-  GroundContactSettings groundSettings;
-  GroundContacts groundContacts{groundSettings};
+  GroundContactParams groundParams;
+  GroundContacts groundContacts{groundParams};
   btDiscreteDynamicsWorld world{&dispatcher, &broadphase, &solver, &config};
   btStaticPlaneShape groundShape{btVector3(0, 1, 0), 0};
   std::unique_ptr<btRigidBody> ground;
@@ -85,8 +85,8 @@ struct SimRun::World {
         broadphase(btVector3(-2 * kEscapeAway, 2 * kEscapeBelow, -2 * kEscapeAway),
                    btVector3(2 * kEscapeAway, 2 * kEscapeAway, 2 * kEscapeAway),
                    unsigned(s.bodies.size() + 2)),
-        groundSettings(settingsFor(s, r, hullPoints)),
-        groundContacts(groundSettings) {}
+        groundParams(groundParamsFor(s, r, hullPoints)),
+        groundContacts(groundParams) {}
 
   ~World() {
     for (auto& b : bodies) world.removeRigidBody(b.get());
@@ -99,14 +99,14 @@ struct SimRun::World {
     return thinnest;
   }
 
-  static GroundContactSettings settingsFor(const SimSetup& s, const SimRecord& r,
-                                           const std::vector<std::vector<btVector3>>& points) {
+  static GroundContactParams groundParamsFor(const SimSetup& s, const SimRecord& r,
+                                             const std::vector<std::vector<btVector3>>& points) {
     // The fastest expected travel: a fall from twice the object's height plus the fastest release.
     double release = 0;
     for (const Vec3& v : s.schedule.linearVelocity) release = std::max(release, length(v));
     const double thinnest = thinnestIn(s);
     const double fastest = std::sqrt(4 * s.params.gravity * r.scale) + release * r.scale;
-    GroundContactSettings g;
+    GroundContactParams g;
     g.hullPoints = &points;
     g.lookAhead =
         btScalar(kGroundLookAhead * fastest * kSimStep + kGroundLevel * thinnest * r.scale);

@@ -6,8 +6,8 @@
 //     area average, which two resolutions of the same art agree on to ~1e-3, so a block near
 //     exactly half is rare and a flip stays local);
 //   - candidates: a few per block, at positions hashed from (seed, layer, block, index), their
-//     number following the wanted count and the density by a hashed threshold (a small change
-//     of the number adds or drops a few candidates, never reshuffles them);
+//     number following the expectedCandidates count and the density by a hashed threshold (a small
+//     change of the number adds or drops a few candidates, never reshuffles them);
 //   - selection: farthest-point (every prefix of the sites is well spread), a candidate's score
 //     being its distance to the sites placed and to the outside blocks (x2), times the square
 //     root of the density; ties by candidate index. A change in one place changes the picks
@@ -266,16 +266,16 @@ std::vector<Candidate> candidates(const Blocks& blocks, int layer, int count,
   for (int j = 0; j < blocks.rows(); ++j) {
     for (int i = 0; i < blocks.columns(); ++i) {
       if (!blocks.inside(i, j)) continue;
-      const double wanted =
+      const double expectedCandidates =
           std::min(kMaxCandidatesPerBlock, perDensity * density(blocks.centre(i, j)));
       const std::uint64_t block =
           hashKey(std::uint64_t(layer), std::uint64_t(std::int64_t(blocks.globalI(i))),
                   std::uint64_t(std::int64_t(blocks.globalJ(j))));
-      for (int k = 0; k < int(std::ceil(wanted)); ++k) {
+      for (int k = 0; k < int(std::ceil(expectedCandidates)); ++k) {
         Rng rng(params.seed, kStreamSites, hashKey(block, 0x63616e64, std::uint64_t(k)));
         const double presence = rng.next01();
         const double u = rng.next01(), v = rng.next01();
-        if (k + presence >= wanted) continue;  // the last one by the fraction wanted
+        if (k + presence >= expectedCandidates) continue;  // the last one by its fraction
         Candidate c;
         c.position = blocks.corner(i, j) + Vec2{u * blocks.size(), v * blocks.size()};
         c.weight = std::sqrt(density(c.position));
