@@ -44,7 +44,7 @@ float fadeAt(double sinceRelease, double fadeSeconds) {
   return float(std::clamp(sinceRelease / fadeSeconds, 0.0, 1.0));
 }
 
-// The frame's render settings: the light from the painted shadow when asked and possible, the
+// The frame's render parameters: the light from the painted shadow when asked and possible, the
 // shadows faded in by `fade`.
 RenderParams frameRenderParams(const FractureModel& model, const EffectParams& p, float fade,
                                Diagnostics* diagnostics) {
@@ -67,7 +67,7 @@ struct FrameSetup {
   const FractureModel* model = nullptr;
   const Image* plate = nullptr;  // the Source the model's layers were built from
   FramePoses poses;
-  RenderParams settings;
+  RenderParams render;
   float fade = 1.0f;
 };
 
@@ -131,7 +131,7 @@ Status renderAllButCrackMatte(const scene::Scene& sc, const scene::Cracks& crack
   }
   {
     const profile::Scope timer("render fracture");
-    if (Status s = renderFracture(frame, f.poses, f.settings, window, sc.scale, threads, targets);
+    if (Status s = renderFracture(frame, f.poses, f.render, window, sc.scale, threads, targets);
         !s) {
       return s;
     }
@@ -159,15 +159,15 @@ Status renderCrackMatte(const scene::Scene& sc, const scene::Cracks& cracks, con
     scene::crackCoverageTexture(sc, cracks, *model.textures, p.drawing, l, t, threads, texture);
     frame.texture[l] = &texture;
   }
-  RenderParams settings = f.settings;
-  settings.outline.enabled = false;
-  settings.light.shadowDarkness = 0.0;
+  RenderParams coverage = f.render;
+  coverage.outline.enabled = false;
+  coverage.light.shadowDarkness = 0.0;
   FramePoses poses;
   poses.poses = f.poses.poses;
   poses.shutter = f.poses.shutter;
   RenderTargets targets;
   targets.fragments = out;
-  if (Status s = renderFracture(frame, poses, settings, window, sc.scale, threads, targets); !s) {
+  if (Status s = renderFracture(frame, poses, coverage, window, sc.scale, threads, targets); !s) {
     return s;
   }
   copyRedToAllChannels(window, out);
@@ -205,7 +205,7 @@ Status renderFinal(const scene::Scene& sc, const scene::Cracks& cracks, const Ef
   setup.model = model.get();
   setup.plate = inputs.source;
   setup.fade = fadeAt(t - first, params.shadows.fadeSeconds);
-  setup.settings = frameRenderParams(*model, params, setup.fade, diagnostics);
+  setup.render = frameRenderParams(*model, params, setup.fade, diagnostics);
   const bool blurred =
       params.motionBlur.shutterDegrees > 0 &&
       (requested(outputs, OutputPass::Beauty) || requested(outputs, OutputPass::Fragments) ||
@@ -242,8 +242,8 @@ Status renderRestGeometry(const scene::Scene& sc, const EffectInputs& inputs,
   setup.model = model.get();
   setup.plate = inputs.source;
   setup.poses.poses = restPoses(model->fragments);
-  setup.settings = params.render;
-  setup.settings.light.shadowDarkness = 0.0;  // geometric outputs trace no shadows
+  setup.render = params.render;
+  setup.render.light.shadowDarkness = 0.0;  // geometric outputs trace no shadows
   FrameOutputs geometry;
   geometry[OutputPass::FragmentId] = outputs[OutputPass::FragmentId];
   geometry[OutputPass::Depth] = outputs[OutputPass::Depth];

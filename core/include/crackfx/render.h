@@ -3,7 +3,7 @@
 // place (so at rest the render is the 2D frame), side and back faces a flat cartoon tone in a few
 // light bands with an ink outline, and everything else is the clean background.
 //
-// Determinism: every output pixel is a pure function of the scene, the poses, the settings, the
+// Determinism: every output pixel is a pure function of the scene, the poses, the parameters, the
 // render scale and its own coordinates. A window rendered whole equals the same window rendered
 // as tiles, and any thread count gives the same bits.
 //
@@ -87,7 +87,7 @@ struct RenderParams {
   RayTracerIsa isa = RayTracerIsa::Avx2;  // AVX2 on every machine that has it: the same bits
 };
 RenderParams defaultRenderParams();
-Status validate(const RenderParams& settings);
+Status validate(const RenderParams& params);
 inline void hashFields(KeyBuilder& key, const RenderParams& p) {
   key.add(p.light).add(p.outline).add(p.edgeSamples).add(p.shadowSamples).add(p.isa);
 }
@@ -144,11 +144,11 @@ class FractureFrame;
 // Poses the fragments and builds the frame. Fails, naming the input, when something is missing
 // or not finite. Thread safe.
 Status prepareFractureFrame(const FractureScene& scene, const FramePoses& poses,
-                            const RenderParams& settings,
+                            const RenderParams& params,
                             std::shared_ptr<const FractureFrame>& frame);
 // The same without motion: FramePoses{poses}.
 Status prepareFractureFrame(const FractureScene& scene, const std::vector<Pose>& poses,
-                            const RenderParams& settings,
+                            const RenderParams& params,
                             std::shared_ptr<const FractureFrame>& frame);
 
 // Where one render writes: any subset of the outputs, all computed by one pass over the pixels
@@ -189,10 +189,10 @@ Status renderFractureFrame(const FractureFrame& frame, const PixelRect& window, 
 
 // Both steps at once, for a caller that renders a frame in one piece.
 Status renderFracture(const FractureScene& scene, const FramePoses& poses,
-                      const RenderParams& settings, const PixelRect& window, double scale,
+                      const RenderParams& params, const PixelRect& window, double scale,
                       int threads, const RenderTargets& targets);
 Status renderFracture(const FractureScene& scene, const std::vector<Pose>& poses,
-                      const RenderParams& settings, const PixelRect& window, double scale,
+                      const RenderParams& params, const PixelRect& window, double scale,
                       int threads, const ImageView& out);
 
 // Each fragment's rest pose: the intact object (for its computed shadow, see above).
