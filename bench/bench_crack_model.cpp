@@ -11,7 +11,7 @@
 #include "crackfx/contours.h"
 #include "crackfx/effect.h"
 #include "crackfx/layers.h"
-#include "scene.h"
+#include "scene/scene.h"
 
 namespace crackfx {
 namespace {

@@ -21,7 +21,7 @@
 #include "crackfx/effect.h"
 #include "crackfx/layers.h"
 #include "crackfx/render.h"
-#include "scene.h"
+#include "scene/scene.h"
 
 namespace crackfx {
 namespace {

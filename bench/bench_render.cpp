@@ -14,8 +14,8 @@
 
 #include "bench_status.h"
 #include "crackfx/render.h"
-#include "render_passes.h"
-#include "render_test_scene.h"
+#include "render/render_passes.h"
+#include "render/render_test_scene.h"
 
 namespace crackfx {
 namespace {

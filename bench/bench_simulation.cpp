@@ -11,8 +11,8 @@
 
 #include "../tests/core/sim_fixtures.h"
 #include "bench_status.h"
-#include "sim_internal.h"
 #include "sim_store.h"
+#include "simulation/sim_internal.h"
 
 namespace crackfx {
 namespace {

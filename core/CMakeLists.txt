@@ -6,14 +6,14 @@
 # crackfx::base: the vocabulary the effect and the host share (Status, Image, stage timings, the
 # memory a process may use, and the header-only hashes of rng.h),
 # so that the host links this and not the effect.
-add_library(crackfx_base STATIC src/image.cpp src/memory_limit.cpp src/profile.cpp)
+add_library(crackfx_base STATIC src/common/image.cpp src/common/memory_limit.cpp src/common/profile.cpp)
 add_library(crackfx::base ALIAS crackfx_base)
 target_include_directories(crackfx_base PUBLIC include)
 crackfx_target_options(crackfx_base)
 
 add_library(crackfx_geometry STATIC
-  src/cgal/voronoi_arrangement.cpp
-  src/cgal_anchor.cpp)
+  src/cells/cgal/voronoi_arrangement.cpp
+  src/cells/cgal_anchor.cpp)
 target_include_directories(crackfx_geometry PUBLIC include PRIVATE src)
 target_link_libraries(crackfx_geometry PRIVATE CGAL::CGAL)
 crackfx_target_options(crackfx_geometry)
@@ -23,54 +23,54 @@ if(CRACKFX_SANITIZE)
 endif()
 
 add_library(crackfx_core STATIC
-  src/camera.cpp
-  src/camera_solve.cpp
-  src/cells.cpp
-  src/contours.cpp
-  src/crack_draw.cpp
-  src/crack_composite.cpp
-  src/crack_state.cpp
-  src/crack_timing.cpp
-  src/cracked_texture_cache.cpp
-  src/bake.cpp
-  src/effect.cpp
-  src/fracture_model.cpp
-  src/fracture_phase.cpp
-  src/frame_poses.cpp
-  src/fragments.cpp
-  src/geometry.cpp
-  src/input_hash.cpp
-  src/ground_view.cpp
-  src/layers.cpp
-  src/output_packing.cpp
-  src/outline_band.cpp
-  src/painted_shadow.cpp
-  src/parallel.cpp
-  src/pose.cpp
-  src/push_pull.cpp
-  src/raster.cpp
-  src/release.cpp
-  src/release_cracks.cpp
-  src/render.cpp
-  src/render_bvh.cpp
-  src/render_frame.cpp
-  src/render_pixels.cpp
-  src/render_shade.cpp
-  src/render_shadow.cpp
-  src/render_test_scene.cpp
-  src/render_trace.cpp
-  src/row_fill.cpp
-  src/scene_build.cpp
-  src/scene_cache.cpp
-  src/scene_keys.cpp
-  src/sim_cache.cpp
-  src/sim_ground.cpp
-  src/sim_shapes.cpp
-  src/sim_world.cpp
-  src/simulation.cpp
-  src/sites.cpp
-  src/triangulate.cpp
-  src/views.cpp)
+  src/camera/camera.cpp
+  src/camera/camera_solve.cpp
+  src/cells/cells.cpp
+  src/contours/contours.cpp
+  src/cracks/crack_draw.cpp
+  src/cracks/crack_composite.cpp
+  src/cracks/crack_state.cpp
+  src/cracks/crack_timing.cpp
+  src/effect/cracked_texture_cache.cpp
+  src/effect/bake.cpp
+  src/effect/effect.cpp
+  src/effect/fracture_model.cpp
+  src/effect/fracture_phase.cpp
+  src/effect/frame_poses.cpp
+  src/fragments/fragments.cpp
+  src/common/geometry.cpp
+  src/scene/input_hash.cpp
+  src/views/ground_view.cpp
+  src/layers/layers.cpp
+  src/effect/output_packing.cpp
+  src/layers/outline_band.cpp
+  src/layers/painted_shadow.cpp
+  src/common/parallel.cpp
+  src/fragments/pose.cpp
+  src/layers/push_pull.cpp
+  src/common/raster.cpp
+  src/fragments/release.cpp
+  src/fragments/release_cracks.cpp
+  src/render/render.cpp
+  src/render/render_bvh.cpp
+  src/render/render_frame.cpp
+  src/render/render_pixels.cpp
+  src/render/render_shade.cpp
+  src/render/render_shadow.cpp
+  src/render/render_test_scene.cpp
+  src/render/render_trace.cpp
+  src/layers/row_fill.cpp
+  src/scene/scene_build.cpp
+  src/scene/scene_cache.cpp
+  src/scene/scene_keys.cpp
+  src/simulation/sim_cache.cpp
+  src/simulation/sim_ground.cpp
+  src/simulation/sim_shapes.cpp
+  src/simulation/sim_world.cpp
+  src/simulation/simulation.cpp
+  src/cells/sites.cpp
+  src/fragments/triangulate.cpp
+  src/views/views.cpp)
 add_library(crackfx::core ALIAS crackfx_core)
 target_include_directories(crackfx_core PUBLIC include PRIVATE src)
 target_link_libraries(crackfx_core PUBLIC crackfx::base

@@ -6,8 +6,8 @@
 
 #include "crackfx/key.h"
 #include "sim_fixtures.h"
-#include "sim_internal.h"
 #include "sim_store.h"
+#include "simulation/sim_internal.h"
 
 int main(int argc, char** argv) {
   using namespace crackfx;

@@ -10,8 +10,8 @@
 
 #include "crackfx/bake.h"
 #include "effect_fixtures.h"
-#include "sim_internal.h"
 #include "sim_store.h"
+#include "simulation/sim_internal.h"
 
 namespace crackfx {
 namespace {

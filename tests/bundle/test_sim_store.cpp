@@ -12,8 +12,8 @@
 
 #include "crackfx/key.h"
 #include "sim_fixtures.h"
-#include "sim_internal.h"
 #include "sim_store.h"
+#include "simulation/sim_internal.h"
 
 namespace crackfx::ofx {
 namespace {

@@ -11,7 +11,7 @@
 
 #include "crack_scenes.h"
 #include "crackfx/effect.h"
-#include "scene.h"
+#include "scene/scene.h"
 
 namespace crackfx::test {
 

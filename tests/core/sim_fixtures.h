@@ -12,7 +12,7 @@
 #include "crackfx/layers.h"
 #include "crackfx/rng.h"
 #include "crackfx/simulation.h"
-#include "release.h"
+#include "fragments/release.h"
 
 namespace crackfx::fixtures {
 

@@ -9,8 +9,8 @@
 #include "crack_scenes.h"
 #include "crackfx/effect.h"
 #include "effect_fixtures.h"
-#include "scene.h"
-#include "sim_internal.h"
+#include "scene/scene.h"
+#include "simulation/sim_internal.h"
 
 namespace crackfx {
 namespace {

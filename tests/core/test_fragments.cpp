@@ -8,8 +8,8 @@
 
 #include "crackfx/fragments.h"
 #include "crackfx/layers.h"
+#include "fragments/triangulate.h"
 #include "sim_fixtures.h"
-#include "triangulate.h"
 
 namespace crackfx {
 namespace {

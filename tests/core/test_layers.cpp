@@ -8,7 +8,7 @@
 
 #include "crack_scenes.h"
 #include "crackfx/layers.h"
-#include "push_pull.h"
+#include "layers/push_pull.h"
 
 namespace crackfx {
 namespace {

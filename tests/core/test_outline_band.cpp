@@ -10,7 +10,7 @@
 #include <functional>
 
 #include "crackfx/layers.h"
-#include "outline_band.h"
+#include "layers/outline_band.h"
 
 namespace crackfx {
 namespace {

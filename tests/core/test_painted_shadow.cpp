@@ -7,8 +7,8 @@
 #include "crack_scenes.h"
 #include "crackfx/camera.h"
 #include "crackfx/layers.h"
-#include "painted_shadow.h"
-#include "render_shade.h"
+#include "layers/painted_shadow.h"
+#include "render/render_shade.h"
 
 namespace crackfx {
 namespace {

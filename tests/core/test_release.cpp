@@ -4,7 +4,7 @@
 #include <cmath>
 #include <cstring>
 
-#include "release.h"
+#include "fragments/release.h"
 #include "sim_fixtures.h"
 
 namespace crackfx {

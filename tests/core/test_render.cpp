@@ -7,9 +7,9 @@
 #include <limits>
 
 #include "crackfx/render.h"
-#include "render_frame.h"
-#include "render_shade.h"
-#include "render_test_scene.h"
+#include "render/render_frame.h"
+#include "render/render_shade.h"
+#include "render/render_test_scene.h"
 
 namespace crackfx {
 namespace {

@@ -6,7 +6,7 @@
 #include <cstring>
 
 #include "crackfx/render.h"
-#include "render_test_scene.h"
+#include "render/render_test_scene.h"
 
 namespace crackfx {
 namespace {

@@ -4,7 +4,7 @@
 // ISA directly, but its native packet width tells AVX-512 (16), AVX/AVX2 (8) and SSE (4) apart.
 #include <gtest/gtest.h>
 
-#include "render_bvh.h"
+#include "render/render_bvh.h"
 
 namespace crackfx::render {
 namespace {

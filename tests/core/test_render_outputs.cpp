@@ -9,7 +9,7 @@
 #include <limits>
 
 #include "crackfx/render.h"
-#include "render_test_scene.h"
+#include "render/render_test_scene.h"
 
 namespace crackfx {
 namespace {

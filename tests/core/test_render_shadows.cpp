@@ -9,8 +9,8 @@
 #include <cmath>
 
 #include "crackfx/render.h"
-#include "render_shadow.h"
-#include "render_test_scene.h"
+#include "render/render_shadow.h"
+#include "render/render_test_scene.h"
 
 namespace crackfx {
 namespace {

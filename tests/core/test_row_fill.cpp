@@ -6,8 +6,8 @@
 #include <cstring>
 #include <vector>
 
-#include "push_pull.h"
-#include "row_fill.h"
+#include "layers/push_pull.h"
+#include "layers/row_fill.h"
 
 namespace crackfx::detail {
 namespace {

@@ -6,7 +6,7 @@
 #include <thread>
 
 #include "sim_fixtures.h"
-#include "sim_internal.h"
+#include "simulation/sim_internal.h"
 
 namespace crackfx {
 namespace {

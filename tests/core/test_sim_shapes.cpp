@@ -4,8 +4,8 @@
 #include <cmath>
 
 #include "sim_fixtures.h"
-#include "sim_internal.h"
-#include "sim_shapes.h"
+#include "simulation/sim_internal.h"
+#include "simulation/sim_shapes.h"
 
 namespace crackfx {
 namespace {

@@ -6,7 +6,7 @@
 
 #include "crack_scenes.h"
 #include "crackfx/effect.h"
-#include "scene.h"
+#include "scene/scene.h"
 
 namespace crackfx {
 namespace {

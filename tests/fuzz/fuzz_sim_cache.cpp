@@ -7,7 +7,7 @@
 #include <cstring>
 
 #include "fuzz_check.h"
-#include "sim_internal.h"
+#include "simulation/sim_internal.h"
 
 namespace {
 

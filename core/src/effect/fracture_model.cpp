@@ -1,0 +1,145 @@
+#include "effect/fracture_model.h"
+
+#include <mutex>
+#include <set>
+
+#include "common/build_cache.h"
+#include "crackfx/key.h"
+#include "crackfx/profile.h"
+
+namespace crackfx::fracture {
+namespace {
+
+// What a model depends on: the cells (scene key), the textures (side colours, and the painted
+// light with the plate and clean background), the camera set-up and the thickness parameters.
+std::uint64_t fractureModelKey(const scene::Scene& sc, std::uint64_t texturesKey,
+                               const EffectParams& p) {
+  return KeyBuilder(0x66726163747572)
+      .add(sc.key)
+      .add(texturesKey)
+      .add(p.camera)
+      .add(p.fragments)
+      .value();
+}
+
+Status buildFractureModel(const scene::Scene& sc, const Image& plate, const EffectParams& p,
+                          int threads, FractureModel& model) {
+  if (Status s =
+          buildCamera(p.camera, sc.frameWidth, sc.frameHeight, sc.objectBounds, model.camera);
+      !s) {
+    return s;
+  }
+  const Image* textures[2] = {&model.textures->texture[kFrontLayer],
+                              sc.layerCount > 1 ? &model.textures->texture[kBackLayer] : nullptr};
+  if (Status s = buildFragments(sc.allCells(), model.camera, p.fragments, textures, sc.scale,
+                                model.fragments, threads);
+      !s) {
+    return s;
+  }
+  model.inkCoverageFragments = model.fragments;
+  for (Fragment& f : model.inkCoverageFragments) std::fill(f.sideColour, f.sideColour + 3, 0.0f);
+  if (!model.textures->shadowMatte.empty()) {
+    model.paintedLight = shadow::estimateLight(model.camera, *model.textures, plate);
+  }
+  return Status::success();
+}
+
+detail::BuildCache<const FractureModel>& fractureModels() {
+  static detail::BuildCache<const FractureModel> cache("the fragments", 4);
+  return cache;
+}
+
+}  // namespace
+
+Status acquireFractureModel(const scene::Scene& sc, const EffectInputs& inputs,
+                            const EffectParams& p, int threads,
+                            std::shared_ptr<const FractureModel>& out) {
+  std::shared_ptr<const Layers> textures;
+  std::uint64_t texturesKey = 0;
+  if (Status s = scene::acquireTextures(sc, inputs, threads, textures, &texturesKey); !s) return s;
+  return fractureModels().get(
+      fractureModelKey(sc, texturesKey, p),
+      [&](std::shared_ptr<const FractureModel>& built) {
+        const profile::Scope timer("camera, fragments");
+        auto model = std::make_shared<FractureModel>();
+        model->textures = textures;
+        Status s = buildFractureModel(sc, *inputs.source, p, threads, *model);
+        built = std::move(model);
+        return s;
+      },
+      out);
+}
+
+Status releaseSchedule(const scene::Scene& sc, const scene::Cracks& cracks, const Camera& camera,
+                       const std::vector<Fragment>& fragments, const EffectParams& p,
+                       ReleaseSchedule& schedule) {
+  LayerCracks layerCracks[2];
+  for (int l = 0; l < sc.layerCount; ++l) {
+    layerCracks[l] = {&sc.layer[l].cells.graph, &cracks.timing[l]};
+  }
+  return computeReleaseSchedule(fragments, layerCracks, camera, p.impacts, p.release, schedule);
+}
+
+std::shared_ptr<SimTimeline> timelineOf(const FractureModel& model, const ReleaseSchedule& schedule,
+                                        const EffectParams& params,
+                                        std::shared_ptr<SimulationStore> store) {
+  return acquireTimeline(model.fragments, schedule, params.sim, std::move(store));
+}
+
+namespace {
+
+// Runs the simulation of a scene up to time t, from fragments built without textures: their
+// bodies are the fracture model's (only the side colours, which the simulation does not see,
+// differ), so the run is the one the frame then asks for (the same key, timeline and cache file). A
+// failure is left for the frame's own path to report.
+void simulateAhead(const scene::Scene& sc, const scene::Cracks& cracks, const EffectParams& p,
+                   double t, const std::shared_ptr<SimulationStore>& store) {
+  const profile::Scope timer("simulation ahead");
+  Camera camera;
+  std::vector<Fragment> bodies;
+  ReleaseSchedule schedule;
+  if (!buildCamera(p.camera, sc.frameWidth, sc.frameHeight, sc.objectBounds, camera) ||
+      !buildFragments(sc.allCells(), camera, p.fragments, nullptr, sc.scale, bodies) ||
+      !releaseSchedule(sc, cracks, camera, bodies, p, schedule)) {
+    return;
+  }
+  std::vector<Pose> poses;
+  acquireTimeline(bodies, schedule, p.sim, store)->posesAt(t, poses);
+}
+
+// True the first time a scene and set-up ask (later frames find their model and timeline
+// built): what the simulation depends on, kept for the process's life.
+bool firstAskFor(const scene::Scene& sc, const EffectParams& p) {
+  static std::mutex mutex;
+  static std::set<std::uint64_t> asked;
+  const std::uint64_t key = KeyBuilder(0x61686561640a)
+                                .add(sc.key)
+                                .add(p.camera)
+                                .add(p.fragments)
+                                .add(p.timing)
+                                .add(p.impacts)
+                                .add(p.release)
+                                .add(p.sim)
+                                .value();
+  std::lock_guard<std::mutex> lock(mutex);
+  return asked.insert(key).second;
+}
+}  // namespace
+
+SimulationAhead::SimulationAhead(const scene::Scene& sc, const scene::Cracks& cracks,
+                                 const EffectParams& p, double t, int threads,
+                                 const std::shared_ptr<SimulationStore>& store) {
+  if (threads > 1 && firstAskFor(sc, p)) {
+    thread_ = std::thread([&sc, &cracks, &p, t, store] { simulateAhead(sc, cracks, p, t, store); });
+  }
+}
+
+SimulationAhead::~SimulationAhead() {
+  if (thread_.joinable()) thread_.join();
+}
+
+void purgeFractureModels() {
+  fractureModels().clear();
+}
+
+}  // namespace crackfx::fracture

@@ -1,0 +1,62 @@
+// The fracture phase's model of a scene: the camera, the textured layers, the fragments and the
+// painted shadow's light, built once per scene and set-up and shared by every frame; the release
+// schedule and simulation timeline posed from it.
+#pragma once
+
+#include <memory>
+#include <thread>
+#include <vector>
+
+#include "crackfx/effect.h"
+#include "crackfx/fragments.h"
+#include "crackfx/simulation.h"
+#include "layers/painted_shadow.h"
+#include "scene/scene.h"
+
+namespace crackfx::fracture {
+
+// The camera, textures and fragments of one scene and set-up, and the light of its painted
+// shadow: built once, shared by every frame.
+struct FractureModel {
+  Camera camera;
+  std::shared_ptr<const Layers> textures;
+  std::vector<Fragment> fragments;
+  std::vector<Fragment> inkCoverageFragments;  // the same with black sides: the Crack Matte's
+  shadow::PaintedLight paintedLight;           // estimated when there is a ShadowMatte
+};
+
+// The model for this scene and set-up, from the cache or built (once). Thread safe.
+Status acquireFractureModel(const scene::Scene& sc, const EffectInputs& inputs,
+                            const EffectParams& p, int threads,
+                            std::shared_ptr<const FractureModel>& out);
+
+// When each fragment lets go, from the crack timing of its layer.
+Status releaseSchedule(const scene::Scene& sc, const scene::Cracks& cracks, const Camera& camera,
+                       const std::vector<Fragment>& fragments, const EffectParams& p,
+                       ReleaseSchedule& schedule);
+
+// The simulation of the model's fragments under `schedule` (cached, or read from `store`).
+std::shared_ptr<SimTimeline> timelineOf(const FractureModel& model, const ReleaseSchedule& schedule,
+                                        const EffectParams& params,
+                                        std::shared_ptr<SimulationStore> store);
+
+// On the cold first fracture frame of a scene the simulation, one core's work and most of the
+// frame, runs on a thread of its own while the caller builds the textures and the fracture model
+// (which the simulation does not depend on); the frame waits for both. Nothing else changes: the
+// run and every pose are the same, whoever runs them. Joined when it goes out of scope.
+class SimulationAhead {
+ public:
+  SimulationAhead(const scene::Scene& sc, const scene::Cracks& cracks, const EffectParams& p,
+                  double t, int threads, const std::shared_ptr<SimulationStore>& store);
+  ~SimulationAhead();
+  SimulationAhead(const SimulationAhead&) = delete;
+  SimulationAhead& operator=(const SimulationAhead&) = delete;
+
+ private:
+  std::thread thread_;
+};
+
+// Drops the cached models.
+void purgeFractureModels();
+
+}  // namespace crackfx::fracture

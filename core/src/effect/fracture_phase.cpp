@@ -1,0 +1,272 @@
+#include "effect/fracture_phase.h"
+
+#include <algorithm>
+#include <cmath>
+#include <memory>
+
+#include "crackfx/profile.h"
+#include "crackfx/render.h"
+#include "effect/cracked_texture_cache.h"
+#include "effect/fracture_model.h"
+#include "effect/frame_poses.h"
+#include "effect/output_packing.h"
+
+namespace crackfx::fracture {
+namespace {
+
+// No fragment lets go before the first crack edge has run end to end (plus the delay): until
+// then the frame is 2D and needs neither textures nor fragments.
+double releaseLowerBound(const scene::Scene& sc, const scene::Cracks& cracks,
+                         const EffectParams& p) {
+  double first = kNever;
+  for (int l = 0; l < sc.layerCount; ++l) {
+    const CrackGraph& graph = sc.layer[l].cells.graph;
+    for (std::size_t e = 0; e < graph.edges.size(); ++e) {
+      first = std::min(first, cracks.timing[l].edgeComplete(graph, int(e)));
+    }
+  }
+  return first + p.release.delay;
+}
+
+double earliest(const ReleaseSchedule& schedule) {
+  double first = kNever;
+  for (double t : schedule.time) first = std::min(first, t);
+  return first;
+}
+
+bool requested(const FrameOutputs& o, OutputPass pass) {
+  return o[pass].data != nullptr;
+}
+
+// How far the painted shadow has faded out (and the computed one in), 0..1.
+float fadeAt(double sinceRelease, double fadeSeconds) {
+  if (!(fadeSeconds > 0)) return 1.0f;
+  return float(std::clamp(sinceRelease / fadeSeconds, 0.0, 1.0));
+}
+
+// The frame's render parameters: the light from the painted shadow when asked and possible, the
+// shadows faded in by `fade`.
+RenderParams frameRenderParams(const FractureModel& model, const EffectParams& p, float fade,
+                               Diagnostics* diagnostics) {
+  RenderParams s = p.render;
+  if (p.shadows.lightFromPaintedShadow && !model.textures->shadowMatte.empty()) {
+    const shadow::PaintedLight& painted = model.paintedLight;
+    if (painted.hasDirection) {
+      if (std::isfinite(painted.azimuthDegrees)) s.light.azimuthDegrees = painted.azimuthDegrees;
+      s.light.elevationDegrees = painted.elevationDegrees;
+    }
+    if (painted.hasDarkness) s.light.shadowDarkness = painted.darkness;
+    if (!painted.warning.empty() && diagnostics != nullptr) diagnostics->warn(painted.warning);
+  }
+  s.light.shadowDarkness *= fade;
+  return s;
+}
+
+// Everything one fracture frame renders from, besides its targets.
+struct FrameSetup {
+  const FractureModel* model = nullptr;
+  const Image* plate = nullptr;  // the Source the model's layers were built from
+  FramePoses poses;
+  RenderParams render;
+  float fade = 1.0f;
+};
+
+// The layers' clean background (and with `painted`, their painted one): a fill over a rectangle
+// of the plate is the plate with that fill as its patch.
+void setBackgrounds(const Layers& l, const Image& plate, bool painted, FractureScene& frame) {
+  auto place = [&](const Image& fill, const Image*& base, const Image*& patch) {
+    if (fill.rect() == PixelRect{0, 0, l.width, l.height}) {
+      base = &fill;  // the whole frame
+      return;
+    }
+    base = &plate;
+    patch = &fill;
+  };
+  place(l.background, frame.background, frame.backgroundPatch);
+  if (painted && !l.paintedBackground.empty()) {
+    place(l.paintedBackground, frame.paintedBackground, frame.paintedPatch);
+  }
+}
+
+Status renderAllButCrackMatte(const scene::Scene& sc, const scene::Cracks& cracks,
+                              const EffectParams& p, const FrameSetup& f, double t,
+                              const PixelRect& window, int threads, const FrameOutputs& outputs) {
+  const FractureModel& model = *f.model;
+  const bool depth = requested(outputs, OutputPass::Depth);
+  const bool motion = requested(outputs, OutputPass::Motion);
+  RenderTargets targets;
+  targets.beauty = outputs[OutputPass::Beauty];
+  targets.fragments = outputs[OutputPass::Fragments];
+  targets.shadow = outputs[OutputPass::Shadow];
+  targets.idColour = outputs[OutputPass::FragmentId];
+  Image depthImage, idImage, motionImage;
+  if (depth) {
+    depthImage = imageOver(window, 1);
+    idImage = imageOver(window, 1);
+    targets.depth = ImageView::of(depthImage);
+    targets.id = ImageView::of(idImage);
+  }
+  if (motion) {
+    motionImage = imageOver(window, 2);
+    targets.motion = ImageView::of(motionImage);
+  }
+  if (!targets.beauty.data && !targets.fragments.data && !targets.shadow.data &&
+      !targets.idColour.data && !depth && !motion) {
+    return Status::success();
+  }
+  FractureScene frame;
+  frame.camera = &model.camera;
+  frame.fragments = &model.fragments;
+  setBackgrounds(*model.textures, *f.plate, true, frame);
+  if (frame.paintedBackground != nullptr) frame.backgroundFade = f.fade;
+  // Only Beauty and Fragments show the textures' colours; the other outputs see their alpha,
+  // which the ink leaves as it is.
+  const bool colours = targets.beauty.data != nullptr || targets.fragments.data != nullptr;
+  for (int l = 0; l < sc.layerCount; ++l) {
+    // The texture, or the same rectangle of it with its cracks.
+    frame.texture[l] = &model.textures->texture[l];
+    if (!colours) continue;
+    const profile::Scope timer("cracked texture");
+    frame.texture[l] = &crackedTextureAt(sc, cracks, p, model, l, t, threads);
+  }
+  {
+    const profile::Scope timer("render fracture");
+    if (Status s = renderFracture(frame, f.poses, f.render, window, sc.scale, threads, targets);
+        !s) {
+      return s;
+    }
+  }
+  if (targets.shadow.data != nullptr) {
+    fadeShadow(sc.layers->shadowMatte, f.fade, window, targets.shadow);
+  }
+  if (depth) packDepth(depthImage, idImage, window, outputs[OutputPass::Depth]);
+  if (motion) packMotion(motionImage, window, outputs[OutputPass::Motion]);
+  return Status::success();
+}
+
+// The Crack Matte: the pieces again, with the ink's coverage as their textures, black sides, no
+// ink outline and no shadows, so that the Fragments target holds the coverage they carry.
+Status renderCrackMatte(const scene::Scene& sc, const scene::Cracks& cracks, const EffectParams& p,
+                        const FrameSetup& f, double t, const PixelRect& window, int threads,
+                        const ImageView& out) {
+  const FractureModel& model = *f.model;
+  FractureScene frame;
+  frame.camera = &model.camera;
+  frame.fragments = &model.inkCoverageFragments;
+  setBackgrounds(*model.textures, *f.plate, false, frame);
+  for (int l = 0; l < sc.layerCount; ++l) {
+    Image& texture = coverageBuffer(l);
+    scene::crackCoverageTexture(sc, cracks, *model.textures, p.drawing, l, t, threads, texture);
+    frame.texture[l] = &texture;
+  }
+  RenderParams coverage = f.render;
+  coverage.outline.enabled = false;
+  coverage.light.shadowDarkness = 0.0;
+  FramePoses poses;
+  poses.poses = f.poses.poses;
+  poses.shutter = f.poses.shutter;
+  RenderTargets targets;
+  targets.fragments = out;
+  if (Status s = renderFracture(frame, poses, coverage, window, sc.scale, threads, targets); !s) {
+    return s;
+  }
+  copyRedToAllChannels(window, out);
+  return Status::success();
+}
+
+}  // namespace
+
+Status renderFinal(const scene::Scene& sc, const scene::Cracks& cracks, const EffectInputs& inputs,
+                   const EffectParams& params, const FrameTime& time, const PixelRect& window,
+                   int threads, const FrameOutputs& outputs, Diagnostics* diagnostics,
+                   bool* rendered) {
+  *rendered = false;
+  const double t = time.t;
+  if (!(t >= releaseLowerBound(sc, cracks, params))) return Status::success();
+  const SimulationAhead ahead(sc, cracks, params, t, threads, time.simulationStore);
+  std::shared_ptr<const FractureModel> model;
+  if (Status s = acquireFractureModel(sc, inputs, params, threads, model); !s) return s;
+  ReleaseSchedule schedule;
+  {
+    const profile::Scope timer("release schedule");
+    if (Status s = releaseSchedule(sc, cracks, model->camera, model->fragments, params, schedule);
+        !s) {
+      return s;
+    }
+  }
+  const double first = earliest(schedule);
+  if (!(t >= first)) return Status::success();
+
+  std::unique_ptr<profile::Scope> simTimer =
+      std::make_unique<profile::Scope>("simulation or cache");
+  std::shared_ptr<SimTimeline> timeline =
+      timelineOf(*model, schedule, params, time.simulationStore);
+  FrameSetup setup;
+  setup.model = model.get();
+  setup.plate = inputs.source;
+  setup.fade = fadeAt(t - first, params.shadows.fadeSeconds);
+  setup.render = frameRenderParams(*model, params, setup.fade, diagnostics);
+  const bool blurred =
+      params.motionBlur.shutterDegrees > 0 &&
+      (requested(outputs, OutputPass::Beauty) || requested(outputs, OutputPass::Fragments) ||
+       requested(outputs, OutputPass::Shadow) || requested(outputs, OutputPass::FragmentId) ||
+       requested(outputs, OutputPass::CrackMatte));
+  if (Status s = framePoses(*timeline, params, time, requested(outputs, OutputPass::Motion),
+                            blurred, setup.poses, diagnostics);
+      !s) {
+    return s;
+  }
+  simTimer.reset();
+  if (Status s = renderAllButCrackMatte(sc, cracks, params, setup, t, window, threads, outputs); !s)
+    return s;
+  if (requested(outputs, OutputPass::CrackMatte)) {
+    if (Status s = renderCrackMatte(sc, cracks, params, setup, t, window, threads,
+                                    outputs[OutputPass::CrackMatte]);
+        !s) {
+      return s;
+    }
+  }
+  *rendered = true;
+  return Status::success();
+}
+
+Status renderRestGeometry(const scene::Scene& sc, const EffectInputs& inputs,
+                          const EffectParams& params, const PixelRect& window, int threads,
+                          const FrameOutputs& outputs) {
+  if (!requested(outputs, OutputPass::FragmentId) && !requested(outputs, OutputPass::Depth)) {
+    return Status::success();
+  }
+  std::shared_ptr<const FractureModel> model;
+  if (Status s = acquireFractureModel(sc, inputs, params, threads, model); !s) return s;
+  FrameSetup setup;
+  setup.model = model.get();
+  setup.plate = inputs.source;
+  setup.poses.poses = restPoses(model->fragments);
+  setup.render = params.render;
+  setup.render.light.shadowDarkness = 0.0;  // geometric outputs trace no shadows
+  FrameOutputs geometry;
+  geometry[OutputPass::FragmentId] = outputs[OutputPass::FragmentId];
+  geometry[OutputPass::Depth] = outputs[OutputPass::Depth];
+  return renderAllButCrackMatte(sc, scene::Cracks(), params, setup, 0.0, window, threads, geometry);
+}
+
+Status simulationOf(const scene::Scene& sc, const scene::Cracks& cracks, const EffectInputs& inputs,
+                    const EffectParams& params, int threads,
+                    const std::shared_ptr<SimulationStore>& store,
+                    std::shared_ptr<SimTimeline>* timeline, int* pieces) {
+  timeline->reset();
+  std::shared_ptr<const FractureModel> model;
+  if (Status s = acquireFractureModel(sc, inputs, params, threads, model); !s) return s;
+  ReleaseSchedule schedule;
+  if (Status s = releaseSchedule(sc, cracks, model->camera, model->fragments, params, schedule); !s)
+    return s;
+  *pieces = int(model->fragments.size());
+  if (std::isfinite(earliest(schedule))) *timeline = timelineOf(*model, schedule, params, store);
+  return Status::success();
+}
+
+void purge() {
+  purgeFractureModels();
+}
+
+}  // namespace crackfx::fracture

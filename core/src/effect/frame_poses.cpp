@@ -1,0 +1,25 @@
+#include "effect/frame_poses.h"
+
+namespace crackfx::fracture {
+Status framePoses(SimTimeline& timeline, const EffectParams& p, const FrameTime& time, bool motion,
+                  bool blurred, FramePoses& out, Diagnostics* diagnostics) {
+  if (Status s = timeline.posesAt(time.t, out.poses, diagnostics); !s) return s;
+  if (motion) {
+    if (Status s = timeline.posesAt(time.t + time.frameDuration, out.motionEndPoses, nullptr); !s)
+      return s;
+    out.motionFrames = 1.0;
+  }
+  if (!blurred) return Status::success();
+  // Sample i at the centre of the i-th of `samples` equal parts of a shutter centred on t: one
+  // sample is the frame's own time exactly.
+  const int n = p.motionBlur.samples;
+  const double open = p.motionBlur.shutterDegrees / 360.0 * time.frameDuration;
+  out.shutter.resize(std::size_t(n));
+  for (int i = 0; i < n; ++i) {
+    const double ti = time.t + ((i + 0.5) / n - 0.5) * open;
+    if (Status s = timeline.posesAt(ti, out.shutter[std::size_t(i)], nullptr); !s) return s;
+  }
+  return Status::success();
+}
+
+}  // namespace crackfx::fracture

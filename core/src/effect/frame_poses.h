@@ -1,0 +1,16 @@
+// The poses a fracture frame renders, sampled from the simulation timeline.
+#pragma once
+
+#include "crackfx/effect.h"
+#include "crackfx/render.h"
+#include "crackfx/simulation.h"
+#include "effect/fracture_phase.h"
+
+namespace crackfx::fracture {
+
+// The poses a frame renders: its own, a frame on (with `motion`, for the Motion output), and the
+// shutter's (with `blurred`, for motion blur).
+Status framePoses(SimTimeline& timeline, const EffectParams& p, const FrameTime& time, bool motion,
+                  bool blurred, FramePoses& out, Diagnostics* diagnostics);
+
+}  // namespace crackfx::fracture

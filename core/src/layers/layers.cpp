@@ -1,0 +1,372 @@
+#include "crackfx/layers.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <cstring>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "crackfx/parallel.h"
+#include "crackfx/profile.h"
+#include "layers/outline_band.h"
+#include "layers/push_pull.h"
+#include "layers/row_fill.h"
+
+namespace crackfx {
+namespace {
+
+std::string sizeText(const Image& image) {
+  return std::to_string(image.width) + "x" + std::to_string(image.height);
+}
+
+// First non-finite value of `image` in row-major order (bottom row first), if any.
+bool findNonFinite(const Image& image, int& px, int& py) {
+  for (int y = 0; y < image.height; ++y) {
+    const float* row = image.row(y);
+    for (int i = 0; i < image.width * image.channels; ++i) {
+      if (!std::isfinite(row[i])) {
+        px = i / image.channels;
+        py = y;
+        return true;
+      }
+    }
+  }
+  return false;
+}
+
+Status checkClip(const Image& image, const char* clip, const Image& plate, bool rgba) {
+  if (image.empty() || image.width != plate.width || image.height != plate.height) {
+    return Status::error(std::string(clip) + " is " + sizeText(image) + " but Source is " +
+                         sizeText(plate) + ": give every input the plate's size (reformat " + clip +
+                         " to the plate)");
+  }
+  if (rgba && image.channels != 3 && image.channels != 4) {
+    return Status::error(std::string(clip) + " has " + std::to_string(image.channels) +
+                         " channels: connect an RGB or RGBA image");
+  }
+  int x = 0, y = 0;
+  if (findNonFinite(image, x, y)) {
+    return Status::error(std::string(clip) + " has NaN or infinite values (first at pixel " +
+                         std::to_string(x) + ", " + std::to_string(y) +
+                         "): clamp or fix it upstream");
+  }
+  return Status::success();
+}
+
+// RGBA copy (RGB gets alpha 1), so every texture below has four channels.
+Image toRgba(const Image& image) {
+  if (image.channels == 4) return image;
+  Image out(image.width, image.height, 4, 1.0f);
+  const std::size_t n = std::size_t(image.width) * image.height;
+  for (std::size_t i = 0; i < n; ++i) {
+    for (int c = 0; c < 3; ++c) out.pixels[i * 4 + c] = image.data()[i * image.channels + c];
+  }
+  return out;
+}
+
+// Coverage in [0, 1] from a matte (its matteChannel): mattes may overshoot (filtered edges)
+// and are clamped.
+Image coverageOf(const Image& image, int threads) {
+  Image m(image.width, image.height, 1);
+  const int channel = matteChannel(image);
+  detail::forRows(image.height, threads, [&](int y) {
+    const float* in = image.row(y) + channel;
+    float* out = m.row(y);
+    for (int x = 0; x < image.width; ++x) {
+      out[x] = std::clamp(in[std::size_t(x) * std::size_t(image.channels)], 0.0f, 1.0f);
+    }
+  });
+  return m;
+}
+
+bool allZero(const Image& matte) {
+  return std::all_of(matte.pixels.begin(), matte.pixels.end(), [](float v) { return v <= 0.0f; });
+}
+
+// The box of the pixels a matte covers (> 0).
+PixelRect coveredBox(const Image& matte, int threads) {
+  return detail::boxWhere(matte, threads, [](float v) { return v > 0.0f; });
+}
+
+// The plate times the matte over `window`.
+Image multiply(const Image& rgba, const Image& matte, const PixelRect& window, int threads) {
+  Image out(window, 4);
+  detail::forRows(window.height(), threads, [&](int y) {
+    const float* m = matte.row(window.y1 + y) + window.x1;
+    const float* in = rgba.row(window.y1 + y) + std::size_t(window.x1) * 4;
+    float* o = out.row(y);
+    for (int x = 0; x < window.width(); ++x) {
+      for (int c = 0; c < 4; ++c) o[4 * x + c] = in[4 * x + c] * m[x];
+    }
+  });
+  return out;
+}
+
+// Weight of the plate's pixels as evidence of the back half's colour, over `window`: only
+// pixels where it shows (almost) fully, since antialiased edge pixels mix in the front half or
+// the background. Without any such pixel, the plate inside BH is the only evidence.
+Image backFillWeight(const Layers& l, const PixelRect& window) {
+  Image w(window, 1);
+  double total = 0;
+  for (int y = 0; y < window.height(); ++y) {
+    const float* visible = l.backVisible.row(window.y1 + y) + window.x1;
+    float* o = w.row(y);
+    for (int x = 0; x < window.width(); ++x) {
+      o[x] = std::clamp((visible[x] - 0.9f) * 10.0f, 0.0f, 1.0f);
+      total += o[x];
+    }
+  }
+  if (total < 1.0) {
+    for (int y = 0; y < window.height(); ++y) {
+      const float* back = l.matte[kBackLayer].row(window.y1 + y) + window.x1;
+      std::copy(back, back + window.width(), w.row(y));
+    }
+  }
+  return w;
+}
+
+// BH texture over `window`: the plate where BH shows, the fill where FH hides it, plate x
+// visible + fill x hidden. The fill (push-pull from the visible part over the window, or the
+// given back texture) is only computed where FH hides something.
+Image backTexture(const Layers& l, const Image& plate, const Image* given, const PixelRect& window,
+                  int threads) {
+  const Image weight = backFillWeight(l, window);
+  Image above;
+  const bool pyramid = given == nullptr && (window.width() > 1 || window.height() > 1);
+  if (pyramid) above = detail::pushPullAbove(plate, weight, threads);
+  Image out(window, 4);
+  detail::forRows(window.height(), threads, [&](int wy) {
+    const int y = window.y1 + wy;
+    const float* visible = l.backVisible.row(y);
+    const float* back = l.matte[kBackLayer].row(y);
+    const float* front = l.matte[kFrontLayer].row(y);
+    for (int wx = 0; wx < window.width(); ++wx) {
+      const int x = window.x1 + wx;
+      const float* p = plate.at(x, y);
+      float* o = out.at(wx, wy);
+      for (int c = 0; c < 4; ++c) o[c] = p[c] * visible[x];
+      const float hidden = back[x] * front[x];
+      if (hidden == 0.0f) continue;
+      float fill[4];
+      if (given != nullptr) {
+        const float* g = given->at(x, y);
+        for (int c = 0; c < 4; ++c) fill[c] = given->channels == 4 ? g[c] : c < 3 ? g[c] : 1.0f;
+      } else if (pyramid) {
+        detail::pushPullPixel(plate, weight, above, wx, wy, fill);
+      } else {  // a single pixel: the fill is its own weighted colour
+        for (int c = 0; c < 4; ++c) fill[c] = p[c] * std::clamp(weight.pixels[0], 0.0f, 1.0f);
+      }
+      for (int c = 0; c < 4; ++c) o[c] += fill[c] * hidden;
+    }
+  });
+  return out;
+}
+
+constexpr float kNoCoverage = 1.0f / 512.0f;  // less of the object than this: none, invisible
+
+// Weight of the plate as evidence of the background, 0 or 1: 0 on everything painted by the
+// object (its mattes with the outline band, and its shadow with `withShadow`) grown by one
+// pixel, 1 elsewhere. Hard, since a pixel partly covered by the object is best replaced whole
+// by the fill: a share of its colour kept would keep a share of the object (the clean
+// background has none), and the rows' sides are then clean background only.
+Image backgroundWeight(const Layers& l, bool withShadow, int threads) {
+  const bool shadow = withShadow && !l.shadowMatte.empty();
+  auto coverage = [&](int x, int y) {
+    const std::size_t i = std::size_t(y) * l.width + x;
+    float v = l.matte[kFrontLayer].data()[i];
+    if (l.hasBack()) v = std::max(v, l.matte[kBackLayer].data()[i]);
+    if (shadow) v = std::max(v, l.shadowMatte.data()[i]);
+    return v;
+  };
+  Image known(l.width, l.height, 1);
+  // The 3x3 maximum as a column maximum then a row maximum.
+  detail::forRows(l.height, threads, [&](int y) {
+    std::vector<float> column(std::size_t(l.width), 0.0f);
+    for (int sy = std::max(0, y - 1); sy <= std::min(l.height - 1, y + 1); ++sy) {
+      for (int x = 0; x < l.width; ++x) column[x] = std::max(column[x], coverage(x, sy));
+    }
+    for (int x = 0; x < l.width; ++x) {
+      float v = 0;
+      for (int sx = std::max(0, x - 1); sx <= std::min(l.width - 1, x + 1); ++sx) {
+        v = std::max(v, column[sx]);
+      }
+      known.at(x, y)[0] = v > kNoCoverage ? 0.0f : 1.0f;
+    }
+  });
+  return known;
+}
+
+Status checkInputs(const LayerInputs& in) {
+  if (in.plate == nullptr || in.plate->empty()) {
+    return Status::error("Source has no image: connect the plate to the Source input");
+  }
+  if (in.frontMatte == nullptr) {
+    return Status::error(
+        "FrontMatte is not connected: connect a matte of the front half of the object");
+  }
+  if (!(in.scale > 0) || !std::isfinite(in.scale)) {
+    return Status::error("the render scale must be a positive number");
+  }
+  const Image& plate = *in.plate;
+  if (plate.channels != 3 && plate.channels != 4) {
+    return Status::error("Source has " + std::to_string(plate.channels) +
+                         " channels: connect an RGB or RGBA plate");
+  }
+  int x = 0, y = 0;
+  // The plate matters only to the textures: the crack frame passes its pixels through.
+  if (in.withTextures && findNonFinite(plate, x, y)) {
+    return Status::error("Source has NaN or infinite values (first at pixel " + std::to_string(x) +
+                         ", " + std::to_string(y) + "): clamp or fix the plate upstream");
+  }
+  struct Clip {
+    const Image* image;
+    const char* name;
+    bool rgba;
+  };
+  for (const Clip& c :
+       {Clip{in.frontMatte, "FrontMatte", false}, Clip{in.backMatte, "BackMatte", false},
+        Clip{in.backTexture, "BackTexture", true}, Clip{in.background, "Background", true},
+        Clip{in.shadowMatte, "ShadowMatte", false}}) {
+    if (c.image == nullptr) continue;
+    if (Status s = checkClip(*c.image, c.name, plate, c.rgba); !s) return s;
+  }
+  return Status::success();
+}
+
+// The plate's drawn outline added to the mattes (kept in `outline` for the Mattes view).
+void addOutline(const Image& plate, const InkOutlineParams& params, int threads, Layers& l) {
+  if (params.mode == OutlineMode::Off) return;
+  const profile::Scope timer("outline band");
+  InkOutlineParams inPixels = params;  // canonical pixels to the plate's own
+  inPixels.width = params.width * l.scale;
+  detail::OutlineBand band = detail::findOutlineBand(
+      plate, l.matte[kFrontLayer], l.matte[kBackLayer], l.shadowMatte, inPixels, threads);
+  detail::addOutlineBand(band, l.matte[kFrontLayer], l.matte[kBackLayer], threads);
+  l.outline = std::move(band.coverage);
+}
+
+}  // namespace
+
+Status validate(const InkOutlineParams& p) {
+  if (!(p.width >= 0.0 && p.width <= 1e4)) {
+    return Status::error("Ink Outline Width must be between 0 and 200 pixels at 1080 lines");
+  }
+  return Status::success();
+}
+
+const char* layerName(int layer) {
+  return layer == kBackLayer ? "back half" : "front half";
+}
+
+Status buildLayers(const LayerInputs& in, Layers& out) {
+  if (Status s = checkInputs(in); !s) return s;
+  const int threads = std::max(1, in.threads);
+  Layers l;
+  l.width = in.plate->width;
+  l.height = in.plate->height;
+  l.scale = in.scale;
+  l.matte[kFrontLayer] = coverageOf(*in.frontMatte, threads);
+  if (allZero(l.matte[kFrontLayer])) {
+    return Status::error(
+        "FrontMatte is empty: it covers no pixel; connect a matte that is white over the front "
+        "half of the object");
+  }
+  if (in.backMatte != nullptr) {
+    l.matte[kBackLayer] = coverageOf(*in.backMatte, threads);
+    if (allZero(l.matte[kBackLayer])) {
+      return Status::error(
+          "BackMatte is connected but empty: paint the back half of the object into it, or "
+          "disconnect BackMatte for a one-layer crack");
+    }
+  }
+  if (in.shadowMatte != nullptr) l.shadowMatte = coverageOf(*in.shadowMatte, threads);
+  addOutline(*in.plate, in.outline, threads, l);
+  if (l.hasBack()) {
+    l.backVisible = Image(l.width, l.height, 1);
+    detail::forRows(l.height, threads, [&](int y) {
+      const float* back = l.matte[kBackLayer].row(y);
+      const float* front = l.matte[kFrontLayer].row(y);
+      float* visible = l.backVisible.row(y);
+      for (int x = 0; x < l.width; ++x) visible[x] = back[x] * (1.0f - front[x]);
+    });
+  }
+  out = std::move(l);
+  return in.withTextures ? buildLayerTextures(in, out) : Status::success();
+}
+
+Layers borrowMattes(const Layers& from) {
+  auto borrow = [](const Image& image) {
+    return image.empty() ? Image()
+                         : Image::borrow(image.data(), image.width, image.height, image.channels);
+  };
+  Layers l;
+  l.width = from.width;
+  l.height = from.height;
+  l.scale = from.scale;
+  for (int layer = 0; layer < kLayerCount; ++layer) l.matte[layer] = borrow(from.matte[layer]);
+  l.backVisible = borrow(from.backVisible);
+  l.outline = borrow(from.outline);
+  l.shadowMatte = borrow(from.shadowMatte);
+  return l;
+}
+
+Status buildLayerTextures(const LayerInputs& in, Layers& l) {
+  if (l.hasTextures()) return Status::success();
+  if (in.plate == nullptr || in.plate->width != l.width || in.plate->height != l.height) {
+    return Status::error("Source changed size while the layers were built: render again");
+  }
+  const int threads = std::max(1, in.threads);
+  Image converted;  // only an RGB plate needs a converted copy
+  if (in.plate->channels != 4) converted = toRgba(*in.plate);
+  const Image& plate = in.plate->channels == 4 ? *in.plate : converted;
+  // The textures and the backgrounds are independent: on several threads the backgrounds are
+  // built beside the textures (each on all the threads it is given), so that the serial parts of
+  // either keep the other core busy. Each writes its own fields of `l`.
+  auto textures = [&] {
+    {
+      const profile::Scope timer("front texture");
+      l.texture[kFrontLayer] =
+          multiply(plate, l.matte[kFrontLayer], coveredBox(l.matte[kFrontLayer], threads), threads);
+    }
+    if (l.hasBack()) {
+      const profile::Scope timer("back texture");
+      l.texture[kBackLayer] =
+          backTexture(l, plate, in.backTexture, coveredBox(l.matte[kBackLayer], threads), threads);
+    }
+  };
+  // The fills cover the holes' boxes alone, the plate showing around them (the renderer reads
+  // an RGBA Source in place; an RGB one is converted here, so its fills cover the frame).
+  const bool inPlace = in.plate->channels == 4;
+  auto fill = [&](bool withShadow, Image& filled) {
+    const Image weight = backgroundWeight(l, withShadow, threads);
+    const PixelRect roi = inPlace ? detail::unknownBox(weight, threads) : plate.rect();
+    detail::rowFill(filled, plate, weight, roi, threads);
+  };
+  auto backgrounds = [&] {
+    {
+      const profile::Scope timer("background");
+      if (in.background != nullptr) {
+        l.background = toRgba(*in.background);
+      } else {
+        fill(true, l.background);
+      }
+    }
+    if (in.background != nullptr || !l.shadowMatte.empty()) {
+      const profile::Scope timer("painted background");
+      fill(false, l.paintedBackground);
+    }
+  };
+  if (threads > 1) {
+    std::thread beside(backgrounds);
+    textures();
+    beside.join();
+  } else {
+    textures();
+    backgrounds();
+  }
+  return Status::success();
+}
+
+}  // namespace crackfx

@@ -1,0 +1,432 @@
+#include "layers/outline_band.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <utility>
+#include <vector>
+
+#include "layers/push_pull.h"
+
+namespace crackfx::detail {
+namespace {
+
+constexpr float kInside = 0.5f;    // U at or above it: the object; below: the outside
+constexpr float kInkShare = 0.5f;  // ink is darker than this share of both sides' luma
+constexpr int kNoPixel = -1;
+
+using Rgb = std::array<float, 3>;
+
+float lumaOf(const float* p) {
+  return 0.2126f * p[0] + 0.7152f * p[1] + 0.0722f * p[2];
+}
+
+Rgb rgbOf(const float* p) {
+  return {p[0], p[1], p[2]};
+}
+
+// The nearest object pixel (U >= kInside) of every pixel of a box: an exact Euclidean feature
+// transform, columns then rows (Felzenszwalb and Huttenlocher's lower envelope of parabolas).
+struct Nearest {
+  PixelRect box;
+  std::vector<int> x, y;        // frame pixel, kNoPixel where the box holds no object pixel
+  std::vector<float> distance;  // pixels to it
+
+  std::size_t index(int fx, int fy) const {
+    return std::size_t(fy - box.y1) * std::size_t(box.width()) + std::size_t(fx - box.x1);
+  }
+};
+
+// Column pass: the nearest object row of each pixel in its own column (the rows swept up and
+// then down, every column at once, for the cache's sake; ties go to the row below).
+std::vector<int> nearestRowInColumn(const Image& u, const PixelRect& box) {
+  const int w = box.width(), h = box.height();
+  std::vector<int> row(std::size_t(w) * std::size_t(h), kNoPixel);
+  std::vector<int> last(std::size_t(w), kNoPixel);
+  for (int by = 0; by < h; ++by) {
+    const float* in = u.row(box.y1 + by) + box.x1;
+    int* out = row.data() + std::size_t(by) * w;
+    for (int bx = 0; bx < w; ++bx) {
+      if (in[bx] >= kInside) last[bx] = box.y1 + by;
+      out[bx] = last[bx];
+    }
+  }
+  std::fill(last.begin(), last.end(), kNoPixel);
+  for (int by = h - 1; by >= 0; --by) {
+    const int y = box.y1 + by;
+    const float* in = u.row(y) + box.x1;
+    int* out = row.data() + std::size_t(by) * w;
+    for (int bx = 0; bx < w; ++bx) {
+      if (in[bx] >= kInside) last[bx] = y;
+      if (last[bx] != kNoPixel && (out[bx] == kNoPixel || last[bx] - y < y - out[bx])) {
+        out[bx] = last[bx];
+      }
+    }
+  }
+  return row;
+}
+
+Nearest nearestObjectPixel(const Image& u, const PixelRect& box, int threads) {
+  Nearest n;
+  n.box = box;
+  const int w = box.width(), h = box.height();
+  const std::vector<int> column = nearestRowInColumn(u, box);
+  n.x.assign(std::size_t(w) * h, kNoPixel);
+  n.y.assign(std::size_t(w) * h, kNoPixel);
+  n.distance.assign(std::size_t(w) * h, std::numeric_limits<float>::infinity());
+  forRows(h, threads, [&](int by) {
+    const int y = box.y1 + by;
+    const int* nearRow = column.data() + std::size_t(by) * w;
+    auto f = [&](int bx) { return double(nearRow[bx] - y) * double(nearRow[bx] - y); };
+    std::vector<int> v;     // columns whose parabolas form the lower envelope
+    std::vector<double> z;  // where each starts
+    for (int q = 0; q < w; ++q) {
+      if (nearRow[q] == kNoPixel) continue;
+      double s = -std::numeric_limits<double>::infinity();
+      while (!v.empty()) {
+        const int p = v.back();
+        s = ((f(q) + double(q) * q) - (f(p) + double(p) * p)) / (2.0 * (q - p));
+        if (s > z.back()) break;
+        v.pop_back();
+        z.pop_back();
+      }
+      if (v.empty()) s = -std::numeric_limits<double>::infinity();
+      v.push_back(q);
+      z.push_back(s);
+    }
+    if (v.empty()) return;
+    std::size_t j = 0;
+    for (int q = 0; q < w; ++q) {
+      while (j + 1 < v.size() && z[j + 1] <= q) ++j;
+      const int p = v[j];
+      const std::size_t i = std::size_t(by) * w + q;
+      n.x[i] = box.x1 + p;
+      n.y[i] = nearRow[p];
+      n.distance[i] = float(std::sqrt(double(q - p) * (q - p) + f(p)));
+    }
+  });
+  return n;
+}
+
+// The brightest pixel met from the edge point (fx, fy) along (dx, dy), steps first..last, while
+// `keep` accepts the pixels met (the walk stops at the first it refuses).
+struct Brightest {
+  float luma = -1.0f;  // -1: no pixel met
+  Rgb rgb{0, 0, 0};
+};
+template <class Keep>
+Brightest brightestAlong(const Image& plate, double fx, double fy, double dx, double dy, int first,
+                         int last, const Keep& keep) {
+  Brightest b;
+  for (int s = first; s <= last; ++s) {
+    const int x = int(std::floor(fx + dx * s + 0.5)), y = int(std::floor(fy + dy * s + 0.5));
+    if (x < 0 || y < 0 || x >= plate.width || y >= plate.height || !keep(x, y)) break;
+    const float* p = plate.at(x, y);
+    if (lumaOf(p) > b.luma) b = {lumaOf(p), rgbOf(p)};
+  }
+  return b;
+}
+
+// What a pixel near the edge looks like beside its two sides.
+struct EdgeSample {
+  float luma = 0;
+  Brightest background, object;
+  int x = 0, y = 0;       // the pixel
+  bool dark = false;      // darker than both sides: ink
+  bool mayBeInk = false;  // within the width (else only the ink's outer rim)
+  bool ink = false;       // dark and connected to the edge through dark pixels
+};
+
+struct Masks {
+  const Image& plate;
+  const Image& u;
+  const Image& shadow;
+  bool shadowed(int x, int y) const { return !shadow.empty() && shadow.at(x, y)[0] >= 0.5f; }
+
+  // Close to the edge the way to the nearest object pixel is a poor normal (on a pixel grid it
+  // often runs along the edge): there the matte's gradient at that pixel (Sobel) gives it.
+  void normalNear(int qx, int qy, double distance, double& dx, double& dy) const {
+    if (distance >= 2.0 || qx < 1 || qy < 1 || qx + 1 >= u.width || qy + 1 >= u.height) return;
+    auto v = [&](int ox, int oy) { return double(u.at(qx + ox, qy + oy)[0]); };
+    const double gx = (v(1, -1) + 2 * v(1, 0) + v(1, 1)) - (v(-1, -1) + 2 * v(-1, 0) + v(-1, 1));
+    const double gy = (v(-1, 1) + 2 * v(0, 1) + v(1, 1)) - (v(-1, -1) + 2 * v(0, -1) + v(1, -1));
+    const double g = std::hypot(gx, gy);
+    if (!(g > 1e-6)) return;
+    dx = -gx / g;
+    dy = -gy / g;
+  }
+
+  // The median by luma of the shadowed pixels outside the object within `radius` of (x, y).
+  Brightest shadowAround(int x, int y, int radius) const {
+    std::vector<std::pair<float, const float*>> seen;
+    for (int sy = std::max(0, y - radius); sy <= std::min(plate.height - 1, y + radius); ++sy) {
+      for (int sx = std::max(0, x - radius); sx <= std::min(plate.width - 1, x + radius); ++sx) {
+        if (!shadowed(sx, sy) || u.at(sx, sy)[0] > 0.0f) continue;
+        seen.emplace_back(lumaOf(plate.at(sx, sy)), plate.at(sx, sy));
+      }
+    }
+    if (seen.empty()) return {};
+    // Ties by address (the pixel's place): the same median whatever the order seen.
+    auto middle = seen.begin() + std::ptrdiff_t(seen.size() / 2);
+    std::nth_element(seen.begin(), middle, seen.end());
+    return {middle->first, rgbOf(middle->second)};
+  }
+};
+
+EdgeSample sampleEdge(const Masks& m, const Nearest& n, int x, int y, double width) {
+  EdgeSample e;
+  e.x = x;
+  e.y = y;
+  const std::size_t i = n.index(x, y);
+  const double qx = n.x[i], qy = n.y[i];
+  const double d = n.distance[i];
+  double dx = (x - qx) / d, dy = (y - qy) / d;
+  m.normalNear(n.x[i], n.y[i], d, dx, dy);
+  const int reach = int(std::ceil(width)) + 3;
+  const bool shade = m.shadowed(x, y);
+  e.luma = lumaOf(m.plate.at(x, y));
+  // Under the painted shadow the background is the shadow's colour (the median of the shadow
+  // around the pixel, outside the object): the shadow is darker than the ground, not ink.
+  e.background = shade
+                     ? m.shadowAround(x, y, reach)
+                     : brightestAlong(m.plate, qx, qy, dx, dy, int(std::ceil(d)) + 1, reach,
+                                      [&](int sx, int sy) { return m.u.at(sx, sy)[0] < kInside; });
+  e.object = brightestAlong(m.plate, qx, qy, -dx, -dy, 0, reach - 1,
+                            [&](int sx, int sy) { return m.u.at(sx, sy)[0] >= kInside; });
+  if (e.background.luma < 0) return e;
+  const float objectLuma = e.object.luma < 0 ? e.background.luma : e.object.luma;
+  e.dark = e.luma < kInkShare * std::min(e.background.luma, objectLuma);
+  return e;
+}
+
+// The share of ink in colour c, between the ink and the background: c = a x ink + (1 - a) x bg.
+float inkShare(const float* c, const Rgb& ink, const Rgb& bg) {
+  double num = 0, den = 0;
+  for (int k = 0; k < 3; ++k) {
+    num += double(bg[k] - c[k]) * (bg[k] - ink[k]);
+    den += double(bg[k] - ink[k]) * (bg[k] - ink[k]);
+  }
+  const double a = den > 1e-12 ? num / den : 0.0;
+  return std::isfinite(a) ? float(std::clamp(a, 0.0, 1.0)) : 0.0f;
+}
+
+// The union of the mattes, and the box of its object pixels grown by `margin`.
+Image unionOf(const Image& front, const Image& back, int threads) {
+  Image u = front;
+  if (back.empty()) return u;
+  forRows(u.height, threads, [&](int y) {
+    float* o = u.row(y);
+    const float* b = back.row(y);
+    for (int x = 0; x < u.width; ++x) o[x] = std::max(o[x], b[x]);
+  });
+  return u;
+}
+
+constexpr int kNeighbours[8][2] = {{-1, -1}, {0, -1}, {1, -1}, {-1, 0},
+                                   {1, 0},   {-1, 1}, {0, 1},  {1, 1}};
+
+class BandFinder {
+ public:
+  BandFinder(const Masks& m, const Nearest& n, double width)
+      : m_(m), n_(n), width_(width), box_(n.box) {}
+
+  Image fixedBand() const {
+    Image band(m_.u.width, m_.u.height, 1);
+    forEachOutside([&](int x, int y, float d) {
+      band.at(x, y)[0] = float(std::clamp(width_ + 0.5 - d, 0.0, 1.0));
+    });
+    return band;
+  }
+
+  Image autoBand(int threads) {
+    // Samples for the pixels near the edge alone (a few per cent of the box), in row order,
+    // and the antialiased matte pixels beside which ink may lie: each row sampled alone, the
+    // rows then joined in order, so `threads` changes nothing.
+    struct Row {
+      std::vector<EdgeSample> samples;
+      std::vector<std::array<int, 2>> soft;
+    };
+    std::vector<Row> rows(std::size_t(box_.height()));
+    forRows(box_.height(), threads, [&](int by) {
+      const int y = box_.y1 + by;
+      Row& row = rows[std::size_t(by)];
+      for (int x = box_.x1; x < box_.x2; ++x) {
+        const float u = m_.u.at(x, y)[0];
+        const float d = n_.distance[n_.index(x, y)];
+        if (u >= kInside) {
+          if (u < 1.0f) row.soft.push_back({x, y});
+          continue;
+        }
+        if (!(d <= width_ + 1.5)) continue;
+        row.samples.push_back(sampleEdge(m_, n_, x, y, width_));
+        row.samples.back().mayBeInk = d <= width_;  // else at most its outer rim
+      }
+    });
+    slot_.assign(std::size_t(box_.width()) * box_.height(), kNoPixel);
+    samples_.clear();
+    std::vector<std::array<int, 2>> soft;
+    for (Row& row : rows) {
+      for (EdgeSample& e : row.samples) {
+        slot_[n_.index(e.x, e.y)] = int(samples_.size());
+        samples_.push_back(e);
+      }
+      soft.insert(soft.end(), row.soft.begin(), row.soft.end());
+    }
+    markConnectedInk();
+    Image band(m_.u.width, m_.u.height, 1);
+    for (const EdgeSample& e : samples_) band.at(e.x, e.y)[0] = coverage(e.x, e.y);
+    for (const auto& [x, y] : soft) band.at(x, y)[0] = coverage(x, y);
+    return band;
+  }
+
+ private:
+  template <class Fn>
+  void forEachOutside(const Fn& fn) const {
+    for (int y = box_.y1; y < box_.y2; ++y) {
+      for (int x = box_.x1; x < box_.x2; ++x) {
+        const float d = n_.distance[n_.index(x, y)];
+        if (m_.u.at(x, y)[0] < kInside && d <= width_ + 1.5) fn(x, y, d);
+      }
+    }
+  }
+
+  int slotAt(int x, int y) const { return box_.contains(x, y) ? slot_[n_.index(x, y)] : kNoPixel; }
+  const EdgeSample* sampleAt(int x, int y) const {
+    const int slot = slotAt(x, y);
+    return slot == kNoPixel ? nullptr : &samples_[std::size_t(slot)];
+  }
+  static bool inkCandidate(const EdgeSample* e) { return e != nullptr && e->mayBeInk && e->dark; }
+  bool isInk(int x, int y) const {
+    const EdgeSample* e = sampleAt(x, y);
+    return e != nullptr && e->ink;
+  }
+
+  // Marks the ink pixels reached from the object's edge through ink pixels (8-connected): a
+  // set, the same whatever order it is found in.
+  void markConnectedInk() {
+    std::vector<std::array<int, 2>> stack;
+    for (EdgeSample& e : samples_) {
+      if (!inkCandidate(&e) || !touchesObject(e.x, e.y)) continue;
+      e.ink = true;
+      stack.push_back({e.x, e.y});
+    }
+    while (!stack.empty()) {
+      const auto [x, y] = stack.back();
+      stack.pop_back();
+      for (const auto& o : kNeighbours) {
+        const int slot = slotAt(x + o[0], y + o[1]);
+        if (slot == kNoPixel) continue;
+        EdgeSample& e = samples_[std::size_t(slot)];
+        if (!inkCandidate(&e) || e.ink) continue;
+        e.ink = true;
+        stack.push_back({x + o[0], y + o[1]});
+      }
+    }
+  }
+
+  bool touchesObject(int x, int y) const {
+    for (const auto& o : kNeighbours) {
+      const int nx = x + o[0], ny = y + o[1];
+      if (box_.contains(nx, ny) && m_.u.at(nx, ny)[0] >= kInside) return true;
+    }
+    return false;
+  }
+
+  // The object's coverage of band pixel (x, y), its matte's share and its ink's: the ink's
+  // share of the colour against the darkest ink pixel around it (itself included) and the
+  // background beyond; an antialiased matte pixel as dark as the ink beside it is taken whole.
+  float coverage(int x, int y) const {
+    const float u = m_.u.at(x, y)[0];
+    const EdgeSample* own = sampleAt(x, y);
+    if (u >= 1.0f || (u < kInside && own == nullptr)) return 0.0f;
+    const float* darkest = own != nullptr && own->ink ? m_.plate.at(x, y) : nullptr;
+    const EdgeSample* darkestSample = own;
+    for (const auto& o : kNeighbours) {
+      const int nx = x + o[0], ny = y + o[1];
+      if (!isInk(nx, ny)) continue;
+      const float* p = m_.plate.at(nx, ny);
+      if (darkest == nullptr || lumaOf(p) < lumaOf(darkest)) {
+        darkest = p;
+        darkestSample = sampleAt(nx, ny);
+      }
+    }
+    if (darkest == nullptr) return 0.0f;
+    if (u >= kInside) {
+      const float bgLuma = darkestSample->background.luma;
+      return lumaOf(m_.plate.at(x, y)) < kInkShare * bgLuma ? 1.0f : 0.0f;
+    }
+    if (own->background.luma < 0) return 0.0f;
+    const EdgeSample& e = *own;
+    // The object's own share u (its colour: the brightest just inside) taken out first.
+    const float* c = m_.plate.at(x, y);
+    Rgb rest{c[0], c[1], c[2]};
+    if (e.object.luma >= 0 && u > 0.0f) {
+      for (int k = 0; k < 3; ++k) rest[k] = (c[k] - u * e.object.rgb[k]) / (1.0f - u);
+    }
+    return u + (1.0f - u) * inkShare(rest.data(), rgbOf(darkest), e.background.rgb);
+  }
+
+  const Masks& m_;
+  const Nearest& n_;
+  double width_;
+  PixelRect box_;
+  std::vector<int> slot_;  // per box pixel: its sample's index, kNoPixel where none
+  std::vector<EdgeSample> samples_;
+};
+
+PixelRect grownBox(const Image& u, int margin, int threads) {
+  const PixelRect object = boxWhere(u, threads, [](float v) { return v >= kInside; });
+  if (u.at(object.x1, object.y1)[0] < kInside && object.width() == 1 && object.height() == 1) {
+    return {};
+  }
+  return PixelRect{object.x1 - margin, object.y1 - margin, object.x2 + margin, object.y2 + margin}
+      .intersect(u.rect());
+}
+
+}  // namespace
+
+OutlineBand findOutlineBand(const Image& plate, const Image& front, const Image& back,
+                            const Image& shadow, const InkOutlineParams& params, int threads) {
+  OutlineBand out;
+  if (params.mode == OutlineMode::Off || params.width <= 0) return out;
+  const double width = params.width;  // image pixels
+  const Image u = unionOf(front, back, threads);
+  const PixelRect box = grownBox(u, int(std::ceil(width)) + 5, threads);
+  if (box.empty()) return out;
+  const Nearest n = nearestObjectPixel(u, box, threads);
+  const Masks masks{plate, u, shadow};
+  BandFinder finder(masks, n, width);
+  out.coverage = params.mode == OutlineMode::Fixed ? finder.fixedBand() : finder.autoBand(threads);
+  // Which half each band pixel borders: that of its nearest object pixel (its own, inside).
+  out.front.assign(std::size_t(u.width) * u.height, 0);
+  forRows(box.height(), threads, [&](int by) {
+    const int y = box.y1 + by;
+    for (int x = box.x1; x < box.x2; ++x) {
+      const std::size_t i = n.index(x, y);
+      if (out.coverage.at(x, y)[0] <= 0.0f || n.x[i] == kNoPixel) continue;
+      const bool inside = u.at(x, y)[0] >= kInside;
+      const float f = inside ? front.at(x, y)[0] : front.at(n.x[i], n.y[i])[0];
+      out.front[std::size_t(y) * u.width + x] = f >= kInside ? 1 : 0;
+    }
+  });
+  return out;
+}
+
+void addOutlineBand(const OutlineBand& band, Image& front, Image& back, int threads) {
+  if (band.coverage.empty()) return;
+  const bool hasBack = !back.empty();
+  forRows(front.height, threads, [&](int y) {
+    const float* a = band.coverage.row(y);
+    float* f = front.row(y);
+    float* b = hasBack ? back.row(y) : nullptr;
+    for (int x = 0; x < front.width; ++x) {
+      if (a[x] <= 0.0f) continue;
+      if (!hasBack || band.front[std::size_t(y) * front.width + x]) f[x] = std::max(f[x], a[x]);
+      if (hasBack) b[x] = std::max(b[x], a[x]);
+    }
+  });
+}
+
+}  // namespace crackfx::detail

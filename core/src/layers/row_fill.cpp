@@ -1,0 +1,137 @@
+#include "layers/row_fill.h"
+
+#include <algorithm>
+#include <array>
+#include <atomic>
+#include <cassert>
+#include <cmath>
+
+#include "layers/push_pull.h"
+
+namespace crackfx::detail {
+namespace {
+
+using Rgba = std::array<float, 4>;
+
+constexpr int kSideSamples = 5;       // known pixels looked at on each side of a run
+constexpr float kAlikeSides = 0.08f;  // largest channel difference of sides that blend
+
+float clamped(float w) {
+  return std::clamp(w, 0.0f, 1.0f);
+}
+
+float luma(const float* p) {
+  return 0.2126f * p[0] + 0.7152f * p[1] + 0.0722f * p[2];
+}
+
+// The median by luma of up to kSideSamples known pixels of `row` from x on, stepping `step`;
+// false when x itself is not a known pixel.
+bool sideColour(const float* colour, const float* weight, int width, int x, int step, Rgba& out) {
+  const float* picked[kSideSamples];
+  int n = 0;
+  for (int k = 0; k < kSideSamples; ++k, x += step) {
+    if (x < 0 || x >= width || clamped(weight[x]) < 1.0f) break;
+    picked[n++] = colour + std::size_t(x) * 4;
+  }
+  if (n == 0) return false;
+  // Insertion sort by luma (stable: ties keep the nearer pixel first).
+  for (int i = 1; i < n; ++i) {
+    for (int j = i; j > 0 && luma(picked[j]) < luma(picked[j - 1]); --j) {
+      std::swap(picked[j], picked[j - 1]);
+    }
+  }
+  std::copy(picked[n / 2], picked[n / 2] + 4, out.begin());
+  return true;
+}
+
+bool alike(const Rgba& a, const Rgba& b) {
+  for (int c = 0; c < 4; ++c) {
+    if (!(std::fabs(a[c] - b[c]) <= kAlikeSides)) return false;
+  }
+  return true;
+}
+
+// Fills the run [a, b) of a row from its sides into `out`, the RGBA row from pixel x0 on; false
+// when it has none.
+bool fillRun(const float* colour, const float* weight, int width, int a, int b, float* out,
+             int x0) {
+  Rgba left, right;
+  const bool hasLeft = sideColour(colour, weight, width, a - 1, -1, left);
+  const bool hasRight = sideColour(colour, weight, width, b, +1, right);
+  if (!hasLeft && !hasRight) return false;
+  const bool blend = hasLeft && hasRight && alike(left, right);
+  const double middle = 0.5 * (double(a) + double(b));
+  for (int x = a; x < b; ++x) {
+    // The share of the right side at this pixel: a ramp across the run for alike sides, else a
+    // one-pixel edge halfway.
+    float s = hasLeft ? 0.0f : 1.0f;
+    if (hasLeft && hasRight) {
+      s = blend ? float((x - a + 1) / double(b - a + 1))
+                : float(std::clamp(double(x) + 0.5 - middle + 0.5, 0.0, 1.0));
+    }
+    const float w = clamped(weight[x]);
+    const float* c = colour + std::size_t(x) * 4;
+    float* o = out + std::size_t(x - x0) * 4;
+    for (int k = 0; k < 4; ++k) {
+      // Exactly one side's colour at either end of the ramp (alike sides are often the same).
+      const float fill = s <= 0.0f   ? left[k]
+                         : s >= 1.0f ? right[k]
+                                     : left[k] + (right[k] - left[k]) * s;
+      o[k] = c[k] * w + (1.0f - w) * fill;
+    }
+  }
+  return true;
+}
+
+}  // namespace
+
+PixelRect unknownBox(const Image& weight, int threads) {
+  return boxWhere(weight, threads, [](float w) { return clamped(w) < 1.0f; });
+}
+
+void rowFill(Image& dst, const Image& colour, const Image& weight, const PixelRect& roi,
+             int threads) {
+  assert(colour.channels == 4 && weight.channels == 1);
+  assert(colour.rect() == weight.rect() && colour.x0 == 0 && colour.y0 == 0);
+  assert(roi.intersect(colour.rect()) == roi);
+  dst = Image(roi, 4);
+  if (roi.empty()) return;
+  const int width = colour.width;
+  std::vector<char> unfilled(std::size_t(roi.height()), 0);  // rows without a known pixel
+  std::atomic<bool> anyUnfilled{false};
+  forRows(roi.height(), threads, [&](int wy) {
+    const int y = roi.y1 + wy;
+    const float* c = colour.row(y);
+    const float* w = weight.row(y);
+    float* o = dst.row(wy);
+    std::copy(c + std::size_t(roi.x1) * 4, c + std::size_t(roi.x2) * 4, o);
+    for (int x = roi.x1; x < roi.x2;) {
+      if (clamped(w[x]) >= 1.0f) {
+        ++x;
+        continue;
+      }
+      const int a = x;
+      while (x < width && clamped(w[x]) < 1.0f) ++x;
+      if (!fillRun(c, w, width, a, x, o, roi.x1)) {
+        unfilled[std::size_t(wy)] = 1;
+        anyUnfilled = true;
+      }
+    }
+  });
+  if (!anyUnfilled) return;
+  if (colour.width == 1 && colour.height == 1) {
+    dst = pushPullFill(colour, weight, threads);
+    return;
+  }
+  const Image above = pushPullAbove(colour, weight, threads);
+  forRows(roi.height(), threads, [&](int wy) {
+    if (!unfilled[std::size_t(wy)]) return;
+    const int y = roi.y1 + wy;
+    for (int x = roi.x1; x < roi.x2; ++x) {
+      if (clamped(weight.at(x, y)[0]) < 1.0f)
+        pushPullPixel(colour, weight, above, x, y, dst.at(x - roi.x1, wy));
+    }
+  });
+}
+
+}  // namespace crackfx::detail
