@@ -1,12 +1,18 @@
 # crackfx::core: the effect's stages as pure functions over plain structs. No OFX, no file I/O, no
 # environment: the plug-in gives it the simulation store and the ray tracer's setting.
-# Heavy headers stay inside: CGAL code lives in src/cgal/ (its own target, linked PRIVATE, so
-# -frounding-math does not spread); Embree and Bullet are PRIVATE dependencies.
+# src/ has one folder per stage of the pipeline (the README's Development section lists them);
+# sources are listed by name (tests/core/check_sources_listed.sh checks that none is left out).
+# Heavy headers stay inside: CGAL code lives in src/cells/cgal/ (its own target, linked PRIVATE,
+# so -frounding-math does not spread); Embree (src/render/) and Bullet (src/simulation/) are
+# PRIVATE dependencies.
 
 # crackfx::base: the vocabulary the effect and the host share (Status, Image, stage timings, the
 # memory a process may use, and the header-only hashes of rng.h),
 # so that the host links this and not the effect.
-add_library(crackfx_base STATIC src/common/image.cpp src/common/memory_limit.cpp src/common/profile.cpp)
+add_library(crackfx_base STATIC
+  src/common/image.cpp
+  src/common/memory_limit.cpp
+  src/common/profile.cpp)
 add_library(crackfx::base ALIAS crackfx_base)
 target_include_directories(crackfx_base PUBLIC include)
 crackfx_target_options(crackfx_base)
@@ -23,34 +29,47 @@ if(CRACKFX_SANITIZE)
 endif()
 
 add_library(crackfx_core STATIC
-  src/camera/camera.cpp
-  src/camera/camera_solve.cpp
-  src/cells/cells.cpp
-  src/contours/contours.cpp
-  src/cracks/crack_draw.cpp
-  src/cracks/crack_composite.cpp
-  src/cracks/crack_state.cpp
-  src/cracks/crack_timing.cpp
-  src/effect/cracked_texture_cache.cpp
-  src/effect/bake.cpp
-  src/effect/effect.cpp
-  src/effect/fracture_model.cpp
-  src/effect/fracture_phase.cpp
-  src/effect/frame_poses.cpp
-  src/fragments/fragments.cpp
+  # common/: what every stage uses
   src/common/geometry.cpp
-  src/scene/input_hash.cpp
-  src/views/ground_view.cpp
+  src/common/parallel.cpp
+  src/common/raster.cpp
+  # layers/: stage 1: front and back halves, outline band, clean background
   src/layers/layers.cpp
-  src/effect/output_packing.cpp
   src/layers/outline_band.cpp
   src/layers/painted_shadow.cpp
-  src/common/parallel.cpp
-  src/fragments/pose.cpp
   src/layers/push_pull.cpp
-  src/common/raster.cpp
+  src/layers/row_fill.cpp
+  # contours/: mattes traced into polygons
+  src/contours/contours.cpp
+  # cells/: Voronoi sites and cells
+  src/cells/cells.cpp
+  src/cells/sites.cpp
+  # cracks/: crack timing, strokes, the crack frame
+  src/cracks/crack_composite.cpp
+  src/cracks/crack_draw.cpp
+  src/cracks/crack_state.cpp
+  src/cracks/crack_timing.cpp
+  # scene/: the cached crack model, its keys and hashes
+  src/scene/input_hash.cpp
+  src/scene/scene_build.cpp
+  src/scene/scene_cache.cpp
+  src/scene/scene_keys.cpp
+  # fragments/: 3D pieces, poses, release
+  src/fragments/fragments.cpp
+  src/fragments/pose.cpp
   src/fragments/release.cpp
   src/fragments/release_cracks.cpp
+  src/fragments/triangulate.cpp
+  # simulation/: Bullet run, cache and timeline
+  src/simulation/sim_cache.cpp
+  src/simulation/sim_ground.cpp
+  src/simulation/sim_shapes.cpp
+  src/simulation/sim_world.cpp
+  src/simulation/simulation.cpp
+  # camera/: the camera from the ground handles
+  src/camera/camera.cpp
+  src/camera/camera_solve.cpp
+  # render/: the fracture renderer (Embree)
   src/render/render.cpp
   src/render/render_bvh.cpp
   src/render/render_frame.cpp
@@ -59,17 +78,16 @@ add_library(crackfx_core STATIC
   src/render/render_shadow.cpp
   src/render/render_test_scene.cpp
   src/render/render_trace.cpp
-  src/layers/row_fill.cpp
-  src/scene/scene_build.cpp
-  src/scene/scene_cache.cpp
-  src/scene/scene_keys.cpp
-  src/simulation/sim_cache.cpp
-  src/simulation/sim_ground.cpp
-  src/simulation/sim_shapes.cpp
-  src/simulation/sim_world.cpp
-  src/simulation/simulation.cpp
-  src/cells/sites.cpp
-  src/fragments/triangulate.cpp
+  # effect/: the frame, the fracture phase, baking
+  src/effect/bake.cpp
+  src/effect/cracked_texture_cache.cpp
+  src/effect/effect.cpp
+  src/effect/fracture_model.cpp
+  src/effect/fracture_phase.cpp
+  src/effect/frame_poses.cpp
+  src/effect/output_packing.cpp
+  # views/: the View pictures
+  src/views/ground_view.cpp
   src/views/views.cpp)
 add_library(crackfx::core ALIAS crackfx_core)
 target_include_directories(crackfx_core PUBLIC include PRIVATE src)

@@ -1,4 +1,6 @@
-// Keeps crackfx_geometry a valid library whatever src/cgal/ holds.
+// Keeps crackfx_geometry a valid library whatever src/cells/cgal/ holds.
 namespace crackfx::detail {
-int cgalAnchor() { return 0; }
+int cgalAnchor() {
+  return 0;
+}
 }  // namespace crackfx::detail

@@ -1,6 +1,6 @@
 // Push-pull (pyramid) fill: colours known with a weight in [0, 1] spread smoothly into the pixels
 // where they are unknown. Used for the hidden part of the back half, and for rows of the clean
-// background the row fill cannot fill (row_fill.h).
+// background the row fill cannot fill (layers/row_fill.h).
 #pragma once
 
 #include <algorithm>
