@@ -36,46 +36,94 @@ std::uint64_t frameKey(const FrameKeyParts& k) {
   return key.add(k.renderScale).add(k.pixelAspect).add(k.general).value();
 }
 
-bool OutputCache::serve(std::uint64_t key, OutputPass output, const PixelRect& window,
-                        const ImageView& out, Diagnostics* diagnostics) {
+namespace {
+
+constexpr unsigned bitOf(OutputPass output) {
+  return 1u << static_cast<unsigned>(output);
+}
+
+int outputsIn(unsigned set) {
+  int n = 0;
+  for (; set != 0; set &= set - 1) ++n;
+  return n;
+}
+
+constexpr unsigned kEveryOutput = (1u << kOutputPassCount) - 1;
+
+}  // namespace
+
+bool OutputCache::serve(OutputPass output, const PixelRect& window, const ImageView& out,
+                        Diagnostics* diagnostics) {
   Frame& f = frame_;
-  if (!f.valid || !f.combined || f.key != key || !(f.window == window)) return false;
-  const auto i = static_cast<std::size_t>(output);
-  copyWindow(windowView(f.passes[i], window), window, out);
+  if ((f.computed & bitOf(output)) == 0) return false;
+  Image& pass = f.passes[static_cast<std::size_t>(output)];
+  copyWindow(windowView(pass, window), window, out);
   replay(f.warnings, diagnostics);
-  f.served[i] = true;
+  // Freed at once: the host's image of the next output may take its place.
+  pass = Image();
+  f.computed &= ~bitOf(output);
+  f.served |= bitOf(output);
   ++counts_.copied;
-  if (std::all_of(f.served.begin(), f.served.end(), [](bool s) { return s; })) frame_ = Frame();
   return true;
 }
 
-Status OutputCache::renderCombined(std::uint64_t key, OutputPass alreadyServed,
+OutputCache::Action OutputCache::plan(std::uint64_t key, OutputPass output, const PixelRect& window,
+                                      const ImageView& out, Diagnostics* diagnostics,
+                                      OutputSet* combine) {
+  Frame& f = frame_;
+  if (f.valid && f.key == key && f.window == window) {
+    f.asked |= bitOf(output);
+    if (serve(output, window, out, diagnostics)) return Action::Copied;
+    // The same frame again with another output: the host is going through the outputs.
+    if (!f.combined && outputsIn(f.asked) >= 2) {
+      *combine = kEveryOutput;
+      return Action::Combine;
+    }
+    return Action::Single;  // asked again, or outside the set computed
+  }
+  // A new frame: asked for what the previous one was asked for, most likely.
+  const OutputSet previous = f.valid ? f.asked : 0;
+  f = Frame();
+  f.key = key;
+  f.valid = true;
+  f.window = window;
+  f.asked = bitOf(output);
+  if (outputsIn(previous) >= 2) {
+    *combine = previous | bitOf(output);
+    return Action::Combine;
+  }
+  return Action::Single;
+}
+
+Status OutputCache::renderCombined(std::uint64_t key, OutputSet set, OutputSet served,
                                    const EffectInputs& inputs, const EffectParams& params,
                                    const FrameRequest& request, const ImageView& out,
                                    Diagnostics* diagnostics) {
   const PixelRect window = request.window.intersect(out.bounds);
-  Frame f;
-  f.key = key;
-  f.valid = f.combined = true;
-  f.window = window;
+  std::array<Image, kOutputPassCount> passes;
   FrameOutputs views;
   for (int i = 0; i < kOutputPassCount; ++i) {
-    f.passes[std::size_t(i)] = Image(window.width(), window.height(), 4);
-    views.pass[i] = windowView(f.passes[std::size_t(i)], window);
+    if ((set & bitOf(OutputPass(i))) == 0) continue;
+    passes[std::size_t(i)] = Image(window.width(), window.height(), 4);
+    views.pass[i] = windowView(passes[std::size_t(i)], window);
   }
   FrameRequest combined = request;
   combined.window = window;
   Diagnostics warnings;
   if (Status s = renderFrameOutputs(inputs, params, combined, views, &warnings); !s) return s;
-  const auto wanted = static_cast<std::size_t>(params.output);
-  copyWindow(views.pass[wanted], window, out);
+  copyWindow(views[params.output], window, out);
   replay(warnings.warnings, diagnostics);
-  f.served[wanted] = true;
-  f.served[static_cast<std::size_t>(alreadyServed)] = true;  // rendered alone before
-  f.warnings = std::move(warnings.warnings);
   std::lock_guard<std::mutex> lock(mutex_);
-  frame_ = std::move(f);
   ++counts_.combined;
+  Frame& f = frame_;
+  if (!f.valid || f.key != key) return Status::success();  // another frame came meanwhile
+  f.combined = true;
+  f.served |= served | bitOf(params.output);
+  f.computed = set & ~f.served;
+  for (int i = 0; i < kOutputPassCount; ++i) {
+    if ((f.computed & bitOf(OutputPass(i))) != 0) f.passes[std::size_t(i)] = std::move(passes[i]);
+  }
+  f.warnings = std::move(warnings.warnings);
   return Status::success();
 }
 
@@ -86,26 +134,24 @@ Status OutputCache::render(std::uint64_t key, const EffectInputs& inputs,
   if (params.view != ViewMode::Final || window.empty() || out.channels != 4) {
     return renderFrame(inputs, params, request, out, diagnostics);
   }
-  bool combine = false;
-  OutputPass alreadyServed = params.output;
+  OutputSet combine = 0, served = 0;
+  Action action;
   {
     std::lock_guard<std::mutex> lock(mutex_);
-    if (serve(key, params.output, window, out, diagnostics)) return Status::success();
-    // The same frame again, with another output: the host is going through the outputs.
-    combine = frame_.valid && !frame_.combined && frame_.key == key && frame_.last != params.output;
-    alreadyServed = frame_.last;
-    if (!combine) {
-      frame_ = Frame();
-      frame_.key = key;
-      frame_.valid = true;
-      frame_.last = params.output;
-      ++counts_.single;
-    }
+    action = plan(key, params.output, window, out, diagnostics, &combine);
+    if (action == Action::Copied) return Status::success();
+    if (action == Action::Single) ++counts_.single;
+    served = frame_.served;
   }
-  if (combine) {
-    return renderCombined(key, alreadyServed, inputs, params, request, out, diagnostics);
+  if (action == Action::Combine) {
+    return renderCombined(key, combine, served, inputs, params, request, out, diagnostics);
   }
-  return renderFrame(inputs, params, request, out, diagnostics);
+  Status status = renderFrame(inputs, params, request, out, diagnostics);
+  if (status) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (frame_.valid && frame_.key == key) frame_.served |= bitOf(params.output);
+  }
+  return status;
 }
 
 void OutputCache::clear() {

@@ -1,14 +1,24 @@
-// The last frame's outputs, for hosts that render one frame once per option of the Output choice
-// in a row (the crackfx CLI's --layers): when the same frame comes back with another output,
-// every output is computed in one pass (crackfx::renderFrameOutputs) and the following ones are
-// copies. A frame rendered once costs nothing extra. Pure (no OFX calls), unit tested.
+// The outputs of the frame being rendered, for hosts that render a frame once per option of the
+// Output choice in a row (the crackfx CLI's --layers, a compositor showing several passes):
+// no output of a frame is computed twice.
+//
+// - The first output of a frame is rendered alone: a frame rendered once costs nothing extra.
+// - When the same frame comes back with another output, every output is computed in one pass
+//   (crackfx::renderFrameOutputs) and the following ones are copies.
+// - When the previous frame was asked for several outputs, the next frame's first request
+//   computes those outputs at once (the host is going through them frame after frame), and the
+//   others of that set are copies: a host rendering N outputs a frame pays one combined render
+//   a frame, not one alone and then a combined one. An output outside the set is rendered
+//   alone; a frame asked for one output teaches the next that one is enough.
+// Pure (no OFX calls), unit tested.
 //
 // The key is the caller's: it must cover everything the frame depends on except the Output
 // choice (every other parameter, the inputs' content, the time, the frame duration, the window
 // and the render scale), since a stale hit would be a wrong frame (see frameKey).
 //
-// Memory: while a combined frame is kept, one RGBA float image of the window per output (seven:
-// about 230 MB at 1920x1080), released once every output has been served or another frame comes.
+// Memory: after a combined render, one RGBA float image of the window per output computed and
+// not yet served (at most six: 200 MB at 1920x1080), each released once it has been served, all
+// when another frame comes.
 // Thread safe: concurrent renders (tiles) share it under a lock; computing happens outside it.
 #pragma once
 
@@ -44,28 +54,37 @@ class OutputCache {
 
   struct Counts {
     int single = 0;    // renders of one output
-    int combined = 0;  // renders of every output at once
+    int combined = 0;  // renders of several outputs at once
     int copied = 0;    // outputs served from a combined render
   };
   Counts counts() const;
 
  private:
+  using OutputSet = unsigned;  // bit i: OutputPass(i)
+
   struct Frame {
     std::uint64_t key = 0;
     bool valid = false;
-    OutputPass last = OutputPass::Beauty;  // the output rendered alone for this key
-    bool combined = false;                 // `passes` hold every output
     PixelRect window;
+    OutputSet asked = 0;     // the outputs requested for this key so far
+    OutputSet computed = 0;  // the outputs `passes` hold
+    OutputSet served = 0;    // the outputs already given to the host (alone or copied)
+    bool combined = false;   // a combined render was made for this key
     std::array<Image, kOutputPassCount> passes;
-    std::array<bool, kOutputPassCount> served{};
     std::vector<std::string> warnings;  // the combined render's, replayed with each copy
   };
-  bool serve(std::uint64_t key, OutputPass output, const PixelRect& window, const ImageView& out,
+  // What to do with a request, decided under the lock.
+  enum class Action { Copied, Single, Combine };
+  Action plan(std::uint64_t key, OutputPass output, const PixelRect& window, const ImageView& out,
+              Diagnostics* diagnostics, OutputSet* combine);
+  bool serve(OutputPass output, const PixelRect& window, const ImageView& out,
              Diagnostics* diagnostics);
-  // `alreadyServed`: the output the frame was first rendered alone for.
-  Status renderCombined(std::uint64_t key, OutputPass alreadyServed, const EffectInputs& inputs,
-                        const EffectParams& params, const FrameRequest& request,
-                        const ImageView& out, Diagnostics* diagnostics);
+  // Computes the outputs of `set` (params.output among them) in one pass and keeps them for
+  // `key`; `served` are those the host already has.
+  Status renderCombined(std::uint64_t key, OutputSet set, OutputSet served,
+                        const EffectInputs& inputs, const EffectParams& params,
+                        const FrameRequest& request, const ImageView& out,
+                        Diagnostics* diagnostics);
 
   mutable std::mutex mutex_;
   Frame frame_;

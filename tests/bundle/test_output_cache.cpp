@@ -49,18 +49,59 @@ TEST(OutputCache, EveryOutputThroughTheCacheIsItsUncachedRenderBitForBit) {
   b.params.motionBlur.samples = 2;
   const double release = b.release();
   OutputCache cache;
+  bool first = true;
   for (double t : {0.5 * release, release + 0.1, release + 0.3}) {
     const OutputCache::Counts before = cache.counts();
     for (OutputPass o : kInOrder) {
       EXPECT_TRUE(test::identical(throughCache(cache, b, t, o), b.render(t, o)))
           << outputPassName(o) << " at " << t;
     }
-    // The first output alone, the second computes them all, the other five are copies.
+    // The first frame: the first output alone, the second computes them all, the other five
+    // are copies. The next frames: the first request computes all seven, six are copies.
     const OutputCache::Counts after = cache.counts();
-    EXPECT_EQ(after.single - before.single, 1);
+    EXPECT_EQ(after.single - before.single, first ? 1 : 0);
     EXPECT_EQ(after.combined - before.combined, 1);
-    EXPECT_EQ(after.copied - before.copied, 5);
+    EXPECT_EQ(after.copied - before.copied, first ? 5 : 6);
+    first = false;
   }
+}
+
+TEST(OutputCache, TheNextFrameComputesTheOutputsThePreviousOneWasAskedFor) {
+  test::Bowl b;
+  const double t = b.release() + 0.2, dt = 1.0 / 24;
+  OutputCache cache;
+  const OutputPass asked[] = {OutputPass::Beauty, OutputPass::Depth};
+  for (OutputPass o : asked) throughCache(cache, b, t, o);
+  // The next frame: Beauty and Depth in one render, the Depth a copy.
+  for (OutputPass o : asked) {
+    EXPECT_TRUE(test::identical(throughCache(cache, b, t + dt, o), b.render(t + dt, o)))
+        << outputPassName(o);
+  }
+  EXPECT_EQ(cache.counts().single, 1);
+  EXPECT_EQ(cache.counts().combined, 2);
+  EXPECT_EQ(cache.counts().copied, 1);  // the second frame's Depth
+  // An output outside the set is rendered alone, as it looks.
+  EXPECT_TRUE(test::identical(throughCache(cache, b, t + dt, OutputPass::Shadow),
+                              b.render(t + dt, OutputPass::Shadow)));
+  EXPECT_EQ(cache.counts().single, 2);
+  EXPECT_EQ(cache.counts().combined, 2);
+}
+
+TEST(OutputCache, AFrameAskedForOneOutputTeachesTheNextThatOneIsEnough) {
+  test::Bowl b;
+  const double t = b.release() + 0.2, dt = 1.0 / 24;
+  OutputCache cache;
+  throughCache(cache, b, t, OutputPass::Beauty);
+  throughCache(cache, b, t, OutputPass::Shadow);       // every output of t
+  throughCache(cache, b, t + dt, OutputPass::Beauty);  // predicted: Beauty and Shadow
+  EXPECT_EQ(cache.counts().combined, 2);
+  // t + dt was asked for Beauty alone: the frames after it are single renders again.
+  for (int k = 2; k < 4; ++k) {
+    EXPECT_TRUE(test::identical(throughCache(cache, b, t + k * dt, OutputPass::Beauty),
+                                b.render(t + k * dt, OutputPass::Beauty)));
+  }
+  EXPECT_EQ(cache.counts().combined, 2);
+  EXPECT_EQ(cache.counts().single, 1 + 2);
 }
 
 TEST(OutputCache, AnotherFrameIsNeverServedFromTheCache) {
@@ -82,7 +123,8 @@ TEST(OutputCache, AnotherFrameIsNeverServedFromTheCache) {
   test::Bowl moved = b;
   moved.plates.plate.at(3, 3)[0] += 0.25f;
   EXPECT_NE(keyOf(moved, t), keyOf(b, t));
-  EXPECT_EQ(cache.counts().combined, 1);
+  // `later` computed the outputs t was asked for (with its own), none of them a copy.
+  EXPECT_EQ(cache.counts().combined, 2);
   EXPECT_EQ(cache.counts().copied, 0);
 }
 
