@@ -87,7 +87,8 @@ Status checkOutput(const OutputOptions& output, const std::vector<int>& frames) 
 namespace {
 
 // Frames rendered but not yet written: the one being written. A sequence holds it and the frame
-// being rendered (1080p: 33 MB of float RGBA each, 7 x 33 MB with every --layers output).
+// being rendered (1080p: 33 MB of float RGBA each; 18 channels, 150 MB, with every --layers
+// output).
 constexpr int kPendingWrites = 1;
 
 // Renders one frame and gives, in *write, what writes it to `path` (run on the writer thread:
@@ -146,6 +147,32 @@ Status renderSequence(host::Instance& instance, const std::vector<int>& requeste
   if (!wrote.ok()) return wrote;  // the earlier frame: submitted before the one that failed
   return status.ok() ? ended : status;
 }
+
+// The channels of one --layers frame until written. A layer that writes every channel of its
+// RGBA render keeps it; the others keep only the channels they write, one image each (Shadow
+// one of four, Depth and Motion two): a frame holds 18 channels of the seven outputs, not 28.
+struct LayerImages {
+  std::vector<std::unique_ptr<Image>> images;
+  std::vector<io::ExrChannel> channels;
+
+  void keep(const Layer& layer, Image rgba, bool floatPixels) {
+    const bool whole = layer.channels.size() == std::size_t(rgba.channels);
+    if (whole) images.push_back(std::make_unique<Image>(std::move(rgba)));
+    for (const LayerChannel& c : layer.channels) {
+      if (!whole) images.push_back(std::make_unique<Image>(channelOf(rgba, c.component)));
+      channels.push_back(
+          {c.name, images.back().get(), whole ? c.component : 0, floatPixels || c.alwaysFloat});
+    }
+  }
+
+  static Image channelOf(const Image& rgba, int component) {
+    Image one(rgba.width, rgba.height, 1);
+    const std::size_t count = std::size_t(rgba.width) * std::size_t(rgba.height);
+    const float* in = rgba.data() + component;
+    for (std::size_t i = 0; i < count; ++i) one.pixels[i] = in[i * std::size_t(rgba.channels)];
+    return one;
+  }
+};
 
 }  // namespace
 
@@ -212,41 +239,35 @@ Status renderLayersToFiles(host::Instance& instance, const std::vector<int>& req
   bool slave = std::find(slaves.begin(), slaves.end(), plan.param) != slaves.end();
   host::ParamValue original = param->valueAt(instance.project().firstFrame);
 
-  Status status = renderSequence(
-      instance, requested, output, observer, written,
-      [&](int frame, const std::string& path, FrameWriter::Write* write) {
-        // The host sets the parameter itself, so no instance-changed action (nothing was
-        // edited); the plug-in reads the value when it renders.
-        auto images = std::make_shared<std::vector<Image>>(plan.layers.size());
-        for (std::size_t i = 0; i < plan.layers.size(); ++i) {
-          param->setStaticValue({{double(plan.layers[i].option)}, ""});
-          if (slave) {
-            if (Status s = instance.refreshClipPreferences(); !s.ok()) return s;
-          }
-          Status s = [&] {
-            const profile::Scope timer("render frame (" + plan.layers[i].label + ")");
-            return instance.renderFrame(frame, output.tiles, &(*images)[i]);
-          }();
-          if (!s.ok()) {
-            return Status::error(s.message() + " (layer " + plan.layers[i].label + ")");
-          }
-        }
-        std::vector<io::ExrChannel> channels;
-        for (std::size_t i = 0; i < plan.layers.size(); ++i) {
-          for (const auto& c : plan.layers[i].channels) {
-            channels.push_back(
-                {c.name, &(*images)[i], c.component, output.floatPixels || c.alwaysFloat});
-          }
-        }
-        io::ExrWriteOptions options;
-        Status s = frameWriteOptions(instance, output, &plan, frame, &options);
-        if (!s.ok()) return s;
-        *write = [path, images, channels = std::move(channels), options = std::move(options)] {
-          const profile::Scope timer("write EXR (layers)");
-          return io::writeChannelsExrAtomic(path, channels, options);
-        };
-        return Status::success();
-      });
+  Status status =
+      renderSequence(instance, requested, output, observer, written,
+                     [&](int frame, const std::string& path, FrameWriter::Write* write) {
+                       // The host sets the parameter itself, so no instance-changed action (nothing
+                       // was edited); the plug-in reads the value when it renders.
+                       auto images = std::make_shared<LayerImages>();
+                       for (const Layer& layer : plan.layers) {
+                         param->setStaticValue({{double(layer.option)}, ""});
+                         if (slave) {
+                           if (Status s = instance.refreshClipPreferences(); !s.ok()) return s;
+                         }
+                         Image rgba;
+                         Status s = [&] {
+                           const profile::Scope timer("render frame (" + layer.label + ")");
+                           return instance.renderFrame(frame, output.tiles, &rgba);
+                         }();
+                         if (!s.ok())
+                           return Status::error(s.message() + " (layer " + layer.label + ")");
+                         images->keep(layer, std::move(rgba), output.floatPixels);
+                       }
+                       io::ExrWriteOptions options;
+                       Status s = frameWriteOptions(instance, output, &plan, frame, &options);
+                       if (!s.ok()) return s;
+                       *write = [path, images, options = std::move(options)] {
+                         const profile::Scope timer("write EXR (layers)");
+                         return io::writeChannelsExrAtomic(path, images->channels, options);
+                       };
+                       return Status::success();
+                     });
   param->setStaticValue(original);
   if (slave && status.ok()) status = instance.refreshClipPreferences();
   return status;
