@@ -45,22 +45,27 @@ class Hash {
   std::uint64_t h_ = 0x63726b6678736874ull;
 };
 
-// An image's samples, but a one-channel matte's for an RGBA image whose every pixel is
-// (m, m, m, m): the host expands a one-channel matte so for a clip that takes RGBA, and both
-// give the plug-in the same matte.
-std::vector<float> canonicalSamples(const Image& image) {
+// True for an RGBA image whose every pixel is (m, m, m, m): the host expands a one-channel matte
+// so for a clip that takes RGBA, and both give the plug-in the same matte, so both hash as the
+// one-channel matte.
+bool expandedMatte(const Image& image) {
   const std::vector<float>& p = image.pixels;
-  if (image.channels != 4) return p;
-  std::vector<float> matte(p.size() / 4);
-  for (std::size_t i = 0; i < matte.size(); ++i) {
-    const float* px = &p[4 * i];
+  if (image.channels != 4 || p.empty()) return false;
+  for (std::size_t i = 0; i < p.size(); i += 4) {
+    const float* px = &p[i];
     if (std::memcmp(px, px + 1, sizeof(float)) != 0 ||
         std::memcmp(px, px + 2, sizeof(float)) != 0 ||
         std::memcmp(px, px + 3, sizeof(float)) != 0) {
-      return p;
+      return false;
     }
-    matte[i] = px[0];
   }
+  return true;
+}
+
+std::vector<float> matteOf(const Image& image) {
+  const std::vector<float>& p = image.pixels;
+  std::vector<float> matte(p.size() / 4);
+  for (std::size_t i = 0; i < matte.size(); ++i) matte[i] = p[4 * i];
   return matte;
 }
 
@@ -73,8 +78,12 @@ std::string imageHash(const std::shared_ptr<const Image>& image) {
   auto found = known.find(image.get());
   if (found != known.end() && found->second.first.lock() == image) return found->second.second;
   Hash hash;
-  const std::vector<float> samples = canonicalSamples(*image);
-  const int channels = samples.size() == image->pixels.size() ? image->channels : 1;
+  // The image's own samples are hashed in place: a copy of a 4K plate would be 133 MB more at
+  // the first frame's peak.
+  const bool matte = expandedMatte(*image);
+  const std::vector<float> matteSamples = matte ? matteOf(*image) : std::vector<float>();
+  const std::vector<float>& samples = matte ? matteSamples : image->pixels;
+  const int channels = matte ? 1 : image->channels;
   for (int v : {image->width, image->height, channels}) hash.add(std::uint64_t(v));
   hash.addBytes(reinterpret_cast<const char*>(samples.data()), samples.size() * sizeof(float));
   for (auto it = known.begin(); it != known.end();) {
