@@ -1,6 +1,7 @@
 #include "job/render_job.h"
 
 #include <algorithm>
+#include <cstdint>
 #include <fstream>
 #include <functional>
 #include <memory>
@@ -91,6 +92,17 @@ namespace {
 // output).
 constexpr int kPendingWrites = 1;
 
+// Frames of up to this many pixels (2K, 2048 x 1080) are written while the next one renders; a
+// larger one is written before the next renders, so that a sequence holds one frame, not two:
+// a UHD frame is 133 MB of float RGBA (600 MB with every --layers output), and with its inputs
+// and the effect's buffers two of them would take a 4K render over 1 GiB.
+constexpr std::int64_t kPipelinedPixels = 2048 * 1080;
+
+bool pipelined(const host::Instance& instance) {
+  const auto& project = instance.project();
+  return std::int64_t(project.width) * project.height <= kPipelinedPixels;
+}
+
 // Renders one frame and gives, in *write, what writes it to `path` (run on the writer thread:
 // it must not touch the instance).
 using FrameRender =
@@ -126,6 +138,7 @@ Status renderSequence(host::Instance& instance, const std::vector<int>& requeste
   const int count = int(frames.size());
   int done = 0;  // counted on the writer thread, read after finish()
   FrameWriter writer(kPendingWrites);
+  const bool overlap = pipelined(instance);
   for (int i = 0; i < count && status.ok(); ++i) {
     const int number = frames[std::size_t(i)];
     if (observer) observer->frameStarted(i, count, number);
@@ -140,6 +153,7 @@ Status renderSequence(host::Instance& instance, const std::vector<int>& requeste
       if (observer) observer->frameWritten(i, count, number, path);
       return wrote;
     });
+    if (status.ok() && !overlap) status = writer.finish();
   }
   Status wrote = writer.finish();
   *written = done;
