@@ -342,13 +342,15 @@ Status renderFrame(const EffectInputs& inputs, const EffectParams& params,
   return renderFrameOutputs(inputs, params, request, outputs, diagnostics);
 }
 
-std::uint64_t hashInputs(const EffectInputs& in, int threads, InputHashes* each) {
+std::uint64_t hashInputs(const EffectInputs& in, int threads, InputHashes* each,
+                         const InputHashes* known) {
   const profile::Scope timer("hash inputs");
   KeyBuilder key(0x696e70757473ull);
   int i = 0;  // InputHashes::Index order
   for (const Image* image :
        {in.source, in.frontMatte, in.backMatte, in.backTexture, in.background, in.shadowMatte}) {
-    const std::uint64_t one = scene::hashInput(image, threads);
+    const std::uint64_t given = known != nullptr ? known->image[i] : 0;
+    const std::uint64_t one = given != 0 ? given : scene::hashInput(image, threads);
     if (each != nullptr) each->image[i] = one;
     key.add(one);
     ++i;

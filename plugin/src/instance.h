@@ -17,6 +17,7 @@ struct Instance {
   std::array<OfxImageClipHandle, kClipCount> clips{};  // null: not in this context
   ParamHandles params;
   OutputCache outputs;  // the last frame's outputs, for a host going through the Output options
+  InputHashMemo inputHashes;  // the content hash of each clip's last image
 
   OfxImageClipHandle clip(ClipId id) const { return clips[static_cast<std::size_t>(id)]; }
   // In this context and connected to something.

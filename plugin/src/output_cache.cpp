@@ -154,6 +154,20 @@ Status OutputCache::render(std::uint64_t key, const EffectInputs& inputs,
   return status;
 }
 
+std::uint64_t InputHashMemo::known(int clip, const std::string& identity) const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  if (identity.empty() || clip < 0 || std::size_t(clip) >= entries_.size()) return 0;
+  const Entry& e = entries_[std::size_t(clip)];
+  return e.identity == identity ? e.hash : 0;
+}
+
+void InputHashMemo::remember(int clip, const std::string& identity, std::uint64_t hash) {
+  if (identity.empty() || clip < 0) return;
+  std::lock_guard<std::mutex> lock(mutex_);
+  if (std::size_t(clip) >= entries_.size()) entries_.resize(std::size_t(clip) + 1);
+  entries_[std::size_t(clip)] = {identity, hash};
+}
+
 void OutputCache::clear() {
   std::lock_guard<std::mutex> lock(mutex_);
   frame_ = Frame();

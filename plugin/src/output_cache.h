@@ -45,6 +45,26 @@ struct FrameKeyParts {
 };
 std::uint64_t frameKey(const FrameKeyParts& parts);
 
+// The content hash of each clip's last image, by the host's word for it: an image whose
+// identity (kOfxImagePropUniqueIdentifier, which a host changes when the image changes, with
+// its bounds, row bytes, depth and components) is the last one's is not hashed again. A host
+// going through the outputs of a frame hands the same images for each: with six inputs at
+// 1080p, 13 ms a request. Images without an identifier are always hashed. Thread safe.
+class InputHashMemo {
+ public:
+  // The hash remembered for `identity` of clip `clip`, or 0 (unknown; also for "").
+  std::uint64_t known(int clip, const std::string& identity) const;
+  void remember(int clip, const std::string& identity, std::uint64_t hash);
+
+ private:
+  struct Entry {
+    std::string identity;
+    std::uint64_t hash = 0;
+  };
+  mutable std::mutex mutex_;
+  std::vector<Entry> entries_;  // by clip
+};
+
 class OutputCache {
  public:
   // Renders request.window of params.output into `out` through the cache; `key` from frameKey.

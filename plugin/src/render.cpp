@@ -200,6 +200,44 @@ Status fetchShot(const Instance& instance, OfxTime time, const double scale[2], 
   return rayTracerIsaFromEnvironment(shot.settings.effect.render.isa);
 }
 
+// The clip each image of EffectInputs comes from, in InputHashes order (Filter: the Source is
+// also the front matte).
+std::array<ClipId, 6> inputClips(bool general) {
+  return {ClipId::Source,     general ? ClipId::FrontMatte : ClipId::Source,
+          ClipId::BackMatte,  ClipId::BackTexture,
+          ClipId::Background, ClipId::ShadowMatte};
+}
+
+// The host's identity of a fetched image and its layout, or "" when the host gives none.
+std::string imageIdentity(const FetchedImage& image) {
+  if (!image.valid()) return "";
+  const Properties props = image.props();
+  const std::string id = props.getString(kOfxImagePropUniqueIdentifier);
+  if (id.empty()) return "";
+  const OfxRectI b = rectProperty(props, kOfxImagePropBounds);
+  return id + "|" + std::to_string(b.x1) + "," + std::to_string(b.y1) + "," + std::to_string(b.x2) +
+         "," + std::to_string(b.y2) + "|" + std::to_string(props.getInt(kOfxImagePropRowBytes)) +
+         "|" + props.getString(kOfxImageEffectPropPixelDepth) + "|" +
+         props.getString(kOfxImageEffectPropComponents);
+}
+
+// The inputs' hash for the frame key, each image hashed only when the host gives another one
+// than last time (InputHashMemo).
+std::uint64_t inputsKey(Instance& instance, const Shot& shot, int threads, InputHashes* hashes) {
+  const std::array<ClipId, 6> clips = inputClips(instance.general);
+  std::array<std::string, 6> identities;
+  InputHashes known;
+  for (std::size_t i = 0; i < clips.size(); ++i) {
+    identities[i] = imageIdentity(shot.in.fetched[static_cast<std::size_t>(clips[i])]);
+    known.image[i] = instance.inputHashes.known(int(clips[i]), identities[i]);
+  }
+  const std::uint64_t key = hashInputs(shot.inputs, threads, hashes, &known);
+  for (std::size_t i = 0; i < clips.size(); ++i) {
+    instance.inputHashes.remember(int(clips[i]), identities[i], hashes->image[i]);
+  }
+  return key;
+}
+
 // Renders the render window into the output image; also reports warnings through
 // `diagnostics`.
 Status renderInto(Instance& instance, const Properties& inArgs, const OfxPixels& output,
@@ -225,7 +263,7 @@ Status renderInto(Instance& instance, const Properties& inArgs, const OfxPixels&
   FrameKeyParts key;
   key.settings = settingsKey(settings, "output");
   InputHashes hashes;
-  key.inputs = hashInputs(inputs, request.threads, &hashes);
+  key.inputs = inputsKey(instance, shot, request.threads, &hashes);
   inputs.hashes = &hashes;
   key.time = request.time;
   key.frameDuration = request.frameDuration;

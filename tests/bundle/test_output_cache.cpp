@@ -167,3 +167,28 @@ TEST(OutputCache, TheKeyCoversEverythingButTheOutputChoice) {
 
 }  // namespace
 }  // namespace crackfx::ofx
+
+namespace crackfx::ofx {
+namespace {
+
+TEST(InputHashMemo, AnImageTheHostNamesAsBeforeKeepsItsHashAnotherOneIsHashedAgain) {
+  InputHashMemo memo;
+  EXPECT_EQ(memo.known(0, "plate|0,0,8,8"), 0u);
+  memo.remember(0, "plate|0,0,8,8", 42);
+  memo.remember(2, "matte|0,0,8,8", 7);
+  EXPECT_EQ(memo.known(0, "plate|0,0,8,8"), 42u);
+  EXPECT_EQ(memo.known(2, "matte|0,0,8,8"), 7u);
+  // Another image of the clip, another clip, or no identity from the host: unknown.
+  EXPECT_EQ(memo.known(0, "plate|0,0,8,9"), 0u);
+  EXPECT_EQ(memo.known(1, "plate|0,0,8,8"), 0u);
+  EXPECT_EQ(memo.known(0, ""), 0u);
+  memo.remember(0, "", 5);
+  EXPECT_EQ(memo.known(0, ""), 0u);
+  // The clip's new image replaces the old one.
+  memo.remember(0, "plate@2|0,0,8,8", 43);
+  EXPECT_EQ(memo.known(0, "plate|0,0,8,8"), 0u);
+  EXPECT_EQ(memo.known(0, "plate@2|0,0,8,8"), 43u);
+}
+
+}  // namespace
+}  // namespace crackfx::ofx

@@ -270,6 +270,11 @@ TEST(Effect, GivenInputHashesKeyTheCachesLikeTheImages) {
   InputHashes hashes;
   const std::uint64_t all = hashInputs(in, 1, &hashes);
   EXPECT_EQ(all, hashInputs(in, 1));
+  // Known hashes are taken as they are: the true ones give the same key, another one another.
+  EXPECT_EQ(hashInputs(in, 1, nullptr, &hashes), all);
+  InputHashes source{};
+  source.image[InputHashes::kSource] = hashes.image[InputHashes::kSource] ^ 1;
+  EXPECT_NE(hashInputs(in, 1, nullptr, &source), all);
   in.hashes = &hashes;
   ASSERT_TRUE(renderFrame(in, p, r, ImageView::of(hashed), nullptr).ok());
   EXPECT_EQ(scene::sceneBuilds(), builds + 1);

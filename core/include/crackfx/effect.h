@@ -191,8 +191,11 @@ Status renderFrameOutputs(const EffectInputs& inputs, const EffectParams& params
 // A 64-bit hash of the content of every input image (bits, sizes, which are connected) and of
 // the render scale, the same on every run and for any `threads`: with the parameters and the
 // request, everything a frame depends on (for a caller's cache of finished frames).
-// `each` (optional): every image's own hash, for EffectInputs::hashes.
-std::uint64_t hashInputs(const EffectInputs& inputs, int threads, InputHashes* each = nullptr);
+// `each` (optional): every image's own hash, for EffectInputs::hashes. `known` (optional): the
+// hashes the caller already knows (nonzero entries), taken as they are instead of hashing those
+// images again, e.g. when the host says an image is the one it gave before.
+std::uint64_t hashInputs(const EffectInputs& inputs, int threads, InputHashes* each = nullptr,
+                         const InputHashes* known = nullptr);
 
 // Drops every in-memory cache (scene and simulation). For tests and for hosts under memory
 // pressure (OFX kOfxActionPurgeCaches).
