@@ -1,6 +1,7 @@
 // The public entry points of the fracture render: inputs and outputs checked, then per pose set
 // traceCentres (render_trace.cpp) and shadeWindow (render_pixels.cpp); motion blur is the mean
 // of the shutter samples' renders, summed in their order.
+#include <algorithm>
 #include <cmath>
 #include <functional>
 #include <initializer_list>
@@ -82,13 +83,25 @@ Status checkTargets(const FractureFrame& frame, const PixelRect& window, const R
   return {};
 }
 
-// The centre samples' buffers are the calling thread's, kept from frame to frame (a 1080p frame
-// needs 12 MB, whose first touch costs more than filling it).
+// Rows of one strip of a window, on the image pixel grid (a multiple of the packet block).
+constexpr int kStripRows = 128;
+static_assert(kStripRows % render::kBlock == 0, "strips of whole blocks");
+
+// The window in strips of kStripRows rows, each traced and shaded as a tile of its own (which
+// gives the same bits as the whole window): the centre samples of a strip, not of the frame,
+// are held (at 3840x2160, 3 MB instead of 50 MB), and they are still in the cache when shaded.
+// Their buffers are the calling thread's, kept from strip to strip and frame to frame (fresh
+// memory costs more to touch than to fill).
 void renderPoseSet(const render::PosedScene& scene, const PixelRect& window, double scale,
                    int threads, const render::Outputs& outputs) {
   thread_local render::CentreSamples centres;
-  render::traceCentres(scene, window, scale, threads, outputs.shaded(), centres);
-  render::shadeWindow(scene, centres, window, scale, threads, outputs);
+  for (int y = window.y1; y < window.y2;) {
+    const int next = std::min(window.y2, (render::floorDiv(y, kStripRows) + 1) * kStripRows);
+    const PixelRect strip{window.x1, y, window.x2, next};
+    render::traceCentres(scene, strip, scale, threads, outputs.shaded(), centres);
+    render::shadeWindow(scene, centres, strip, scale, threads, outputs);
+    y = next;
+  }
 }
 
 // The outputs that motion blur averages, and those taken from the frame's own poses.
