@@ -50,6 +50,11 @@ int outputsIn(unsigned set) {
 
 constexpr unsigned kEveryOutput = (1u << kOutputPassCount) - 1;
 
+// The bytes of the outputs of `set` over `window`.
+double bytesOf(unsigned set, const PixelRect& window) {
+  return outputsIn(set) * double(window.width()) * window.height() * 4 * sizeof(float);
+}
+
 }  // namespace
 
 bool OutputCache::serve(OutputPass output, const PixelRect& window, const ImageView& out,
@@ -75,7 +80,8 @@ OutputCache::Action OutputCache::plan(std::uint64_t key, OutputPass output, cons
     f.asked |= bitOf(output);
     if (serve(output, window, out, diagnostics)) return Action::Copied;
     // The same frame again with another output: the host is going through the outputs.
-    if (!f.combined && outputsIn(f.asked) >= 2) {
+    if (!f.combined && outputsIn(f.asked) >= 2 &&
+        bytesOf(kEveryOutput, window) <= maxCombinedBytes_) {
       *combine = kEveryOutput;
       return Action::Combine;
     }
@@ -88,7 +94,7 @@ OutputCache::Action OutputCache::plan(std::uint64_t key, OutputPass output, cons
   f.valid = true;
   f.window = window;
   f.asked = bitOf(output);
-  if (outputsIn(previous) >= 2) {
+  if (outputsIn(previous) >= 2 && bytesOf(previous | bitOf(output), window) <= maxCombinedBytes_) {
     *combine = previous | bitOf(output);
     return Action::Combine;
   }

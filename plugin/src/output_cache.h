@@ -16,9 +16,9 @@
 // choice (every other parameter, the inputs' content, the time, the frame duration, the window
 // and the render scale), since a stale hit would be a wrong frame (see frameKey).
 //
-// Memory: after a combined render, one RGBA float image of the window per output computed and
-// not yet served (at most six: 200 MB at 1920x1080), each released once it has been served, all
-// when another frame comes.
+// Memory: a combined render allocates one RGBA float image of the window per output computed,
+// at most 512 MB (all seven of a 2K frame; a larger window is rendered one output at a time);
+// each is released once it has been served, all when another frame comes.
 // Thread safe: concurrent renders (tiles) share it under a lock; computing happens outside it.
 #pragma once
 
@@ -67,6 +67,13 @@ class InputHashMemo {
 
 class OutputCache {
  public:
+  // All seven outputs of a 2K frame (250 MB), not of a UHD one (930 MB).
+  static constexpr double kMaxCombinedBytes = 512.0 * 1024 * 1024;
+  // `maxCombinedBytes`: the most a combined render may allocate for its outputs; a frame whose
+  // outputs would take more is rendered one output at a time.
+  explicit OutputCache(double maxCombinedBytes = kMaxCombinedBytes)
+      : maxCombinedBytes_(maxCombinedBytes) {}
+
   // Renders request.window of params.output into `out` through the cache; `key` from frameKey.
   Status render(std::uint64_t key, const EffectInputs& inputs, const EffectParams& params,
                 const FrameRequest& request, const ImageView& out, Diagnostics* diagnostics);
@@ -106,6 +113,7 @@ class OutputCache {
                         const FrameRequest& request, const ImageView& out,
                         Diagnostics* diagnostics);
 
+  const double maxCombinedBytes_;
   mutable std::mutex mutex_;
   Frame frame_;
   Counts counts_;

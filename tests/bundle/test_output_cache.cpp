@@ -104,6 +104,21 @@ TEST(OutputCache, AFrameAskedForOneOutputTeachesTheNextThatOneIsEnough) {
   EXPECT_EQ(cache.counts().single, 1 + 2);
 }
 
+TEST(OutputCache, AFrameWhoseOutputsWouldTakeMoreThanTheBudgetIsRenderedOneOutputAtATime) {
+  test::Bowl b;
+  const double t = b.release() + 0.2, dt = 1.0 / 24;
+  const double onePass = double(kBowlWidth) * kBowlHeight * 4 * sizeof(float);
+  OutputCache cache(1.5 * onePass);
+  for (double time : {t, t + dt}) {
+    for (OutputPass o : {OutputPass::Beauty, OutputPass::Depth}) {
+      EXPECT_TRUE(test::identical(throughCache(cache, b, time, o), b.render(time, o)))
+          << outputPassName(o);
+    }
+  }
+  EXPECT_EQ(cache.counts().single, 4);
+  EXPECT_EQ(cache.counts().combined, 0);
+}
+
 TEST(OutputCache, AnotherFrameIsNeverServedFromTheCache) {
   test::Bowl b;
   const double t = b.release() + 0.2;
