@@ -253,6 +253,36 @@ TEST_F(LayerFileTest, ChannelsSortedTypedAndExact) {
   EXPECT_NE(value("Z", 0, 0), float(Imath::half(images[1].at(0, 1)[0])));  // half would round
 }
 
+// A channel given already as half samples is the same file, byte for byte, as the float
+// channel the writer rounds to half itself; a half channel of another size is refused.
+TEST_F(LayerFileTest, HalfSamplesWriteTheFileTheirFloatsWould) {
+  io::HalfSamples half;
+  half.width = 3;
+  half.height = 2;
+  for (int y = 0; y < 2; ++y) {
+    for (int x = 0; x < 3; ++x) half.bits.push_back(Imath::half(images[1].at(x, y)[2]).bits());
+  }
+  std::vector<io::ExrChannel> fromFloat = {
+      {"R", &images[0], 0, false}, {"Z", &images[1], 0, true}, {"shadow.Y", &images[1], 2, false}};
+  std::vector<io::ExrChannel> fromHalf = fromFloat;
+  fromHalf[2] = {"shadow.Y", nullptr, 0, false, &half};
+  io::ExrWriteOptions options;
+  options.frame = 3;
+  ASSERT_TRUE(io::writeChannelsExrAtomic(dir + "/float.exr", fromFloat, options).ok());
+  ASSERT_TRUE(io::writeChannelsExrAtomic(dir + "/half.exr", fromHalf, options).ok());
+  auto bytes = [](const std::string& path) {
+    std::ifstream in(path, std::ios::binary);
+    return std::string(std::istreambuf_iterator<char>(in), {});
+  };
+  EXPECT_FALSE(bytes(dir + "/float.exr").empty());
+  EXPECT_EQ(bytes(dir + "/half.exr"), bytes(dir + "/float.exr"));
+
+  half.bits.pop_back();
+  Status s = io::writeChannelsExrAtomic(dir + "/short.exr", fromHalf, options);
+  ASSERT_FALSE(s.ok());
+  EXPECT_NE(s.message().find("channel shadow.Y has no frame"), std::string::npos) << s.message();
+}
+
 int filesIn(const std::string& dir) {
   int n = 0;
   DIR* d = ::opendir(dir.c_str());

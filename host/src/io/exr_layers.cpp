@@ -19,20 +19,40 @@
 namespace crackfx::io {
 namespace {
 
+// The size of a channel's frame; false when it has none.
+bool channelSize(const ExrChannel& channel, int* width, int* height) {
+  if (channel.half != nullptr) {
+    const HalfSamples& h = *channel.half;
+    *width = h.width;
+    *height = h.height;
+    return h.width > 0 && h.height > 0 && !channel.floatPixels &&
+           h.bits.size() == std::size_t(h.width) * std::size_t(h.height);
+  }
+  if (!channel.image || channel.image->empty() ||
+      (channel.image->channels != 4 && channel.image->channels != 1)) {
+    return false;
+  }
+  *width = channel.image->width;
+  *height = channel.image->height;
+  return true;
+}
+
 Status checkChannels(const std::vector<ExrChannel>& channels) {
   if (channels.empty()) return Status::error("no channels to write");
   std::set<std::string> names;
-  const Image* first = channels.front().image;
+  int width = 0, height = 0;
   for (const auto& channel : channels) {
-    if (!channel.image || channel.image->empty() ||
-        (channel.image->channels != 4 && channel.image->channels != 1)) {
+    int w = 0, h = 0;
+    if (!channelSize(channel, &w, &h)) {
       return Status::error("channel " + channel.name + " has no frame");
     }
-    if (channel.image->width != first->width || channel.image->height != first->height) {
+    if (&channel == &channels.front()) width = w, height = h;
+    if (w != width || h != height) {
       return Status::error("channel " + channel.name + " is not the size of the others");
     }
-    if (channel.component < 0 || channel.component >= channel.image->channels ||
-        channel.name.empty()) {
+    if (channel.name.empty() ||
+        (channel.half == nullptr &&
+         (channel.component < 0 || channel.component >= channel.image->channels))) {
       return Status::error("channel '" + channel.name + "' is not one of its image's");
     }
     if (!names.insert(channel.name).second) {
@@ -61,8 +81,8 @@ constexpr int kStripRows = 64;
 void writePixels(ExrFileStream& stream, const Imf::Header& header,
                  const std::vector<ExrChannel>& channels,
                  const std::vector<const ExrChannel*>& halves) {
-  const Image& first = *channels.front().image;
-  const int width = first.width, height = first.height;
+  const Imath::Box2i& box = header.dataWindow();
+  const int width = box.max.x - box.min.x + 1, height = box.max.y - box.min.y + 1;
   Imf::OutputFile file(stream, header);
 
   const std::ptrdiff_t halfPixel =
@@ -87,7 +107,14 @@ void writePixels(ExrFileStream& stream, const Imf::Header& header,
     Imf::FrameBuffer frameBuffer;
     std::size_t h = 0;
     for (const auto& channel : channels) {
-      if (channel.floatPixels) {
+      if (channel.half != nullptr) {
+        const std::uint16_t* top = channel.half->bits.data() + std::size_t(height - 1) * width;
+        const std::ptrdiff_t pixel = sizeof(std::uint16_t);
+        frameBuffer.insert(
+            channel.name,
+            Imf::Slice(Imf::HALF, reinterpret_cast<char*>(const_cast<std::uint16_t*>(top)),
+                       std::size_t(pixel), -pixel * width));
+      } else if (channel.floatPixels) {
         const Image& image = *channel.image;
         const char* top = reinterpret_cast<const char*>(image.row(height - 1) + channel.component);
         const std::ptrdiff_t pixel = image.channels * std::ptrdiff_t(sizeof(float));
@@ -107,8 +134,8 @@ void writePixels(ExrFileStream& stream, const Imf::Header& header,
 // The header, then the rows into a stream that reports every failure, closed and checked.
 Status writeTo(const std::string& temp, const std::vector<ExrChannel>& channels,
                const ExrWriteOptions& options) {
-  const Image& first = *channels.front().image;
-  const int width = first.width, height = first.height;
+  int width = 0, height = 0;
+  channelSize(channels.front(), &width, &height);
   Imf::Header header(width, height, float(options.pixelAspectRatio));
   header.compression() = kOpenExrCompressions[int(options.compression)];
   for (const auto& [name, value] : options.attributes) {
@@ -119,7 +146,7 @@ Status writeTo(const std::string& temp, const std::vector<ExrChannel>& channels,
   for (const auto& channel : channels) {
     header.channels().insert(channel.name,
                              Imf::Channel(channel.floatPixels ? Imf::FLOAT : Imf::HALF));
-    if (!channel.floatPixels) halves.push_back(&channel);
+    if (!channel.floatPixels && channel.half == nullptr) halves.push_back(&channel);
   }
   useEveryCoreForExr();
   ExrFileStream stream(temp);

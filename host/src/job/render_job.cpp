@@ -1,5 +1,7 @@
 #include "job/render_job.h"
 
+#include <Imath/half.h>
+
 #include <algorithm>
 #include <cstdint>
 #include <fstream>
@@ -88,8 +90,8 @@ Status checkOutput(const OutputOptions& output, const std::vector<int>& frames) 
 namespace {
 
 // Frames rendered but not yet written: the one being written. A sequence holds it and the frame
-// being rendered (1080p: 33 MB of float RGBA each; 18 channels, 150 MB, with every --layers
-// output).
+// being rendered (1080p: 33 MB of float RGBA each; 91 MB of half and float channels with every
+// --layers output).
 constexpr int kPendingWrites = 1;
 
 // Frames of up to this many pixels (2K, 2048 x 1080) are written while the next one renders; a
@@ -162,20 +164,34 @@ Status renderSequence(host::Instance& instance, const std::vector<int>& requeste
   return status.ok() ? ended : status;
 }
 
-// The channels of one --layers frame until written. A layer that writes every channel of its
-// RGBA render keeps it; the others keep only the channels they write, one image each (Shadow
-// one of four, Depth and Motion two): a frame holds 18 channels of the seven outputs, not 28.
+// The channels of one --layers frame until written, each as the file stores it: a half channel
+// rounded to half at once (a quarter of its float RGBA render), a float one as a one-channel
+// image, or the RGBA render itself when the layer writes all four of its channels in float.
+// With every output a frame holds 14 half and 4 float channels: 365 MB at 3840x2160 instead of
+// 930 MB of RGBA renders.
 struct LayerImages {
   std::vector<std::unique_ptr<Image>> images;
+  std::vector<std::unique_ptr<io::HalfSamples>> halves;
   std::vector<io::ExrChannel> channels;
 
   void keep(const Layer& layer, Image rgba, bool floatPixels) {
-    const bool whole = layer.channels.size() == std::size_t(rgba.channels);
+    auto isFloat = [&](const LayerChannel& c) { return floatPixels || c.alwaysFloat; };
+    const bool whole = layer.channels.size() == std::size_t(rgba.channels) &&
+                       std::all_of(layer.channels.begin(), layer.channels.end(), isFloat);
     if (whole) images.push_back(std::make_unique<Image>(std::move(rgba)));
     for (const LayerChannel& c : layer.channels) {
-      if (!whole) images.push_back(std::make_unique<Image>(channelOf(rgba, c.component)));
-      channels.push_back(
-          {c.name, images.back().get(), whole ? c.component : 0, floatPixels || c.alwaysFloat});
+      io::ExrChannel channel{c.name, nullptr, 0, isFloat(c)};
+      if (whole) {
+        channel.image = images.back().get();
+        channel.component = c.component;
+      } else if (channel.floatPixels) {
+        images.push_back(std::make_unique<Image>(channelOf(rgba, c.component)));
+        channel.image = images.back().get();
+      } else {
+        halves.push_back(std::make_unique<io::HalfSamples>(halfOf(rgba, c.component)));
+        channel.half = halves.back().get();
+      }
+      channels.push_back(channel);
     }
   }
 
@@ -185,6 +201,20 @@ struct LayerImages {
     const float* in = rgba.data() + component;
     for (std::size_t i = 0; i < count; ++i) one.pixels[i] = in[i * std::size_t(rgba.channels)];
     return one;
+  }
+
+  // Rounded as the EXR writer rounds a float channel it writes as half.
+  static io::HalfSamples halfOf(const Image& rgba, int component) {
+    io::HalfSamples half;
+    half.width = rgba.width;
+    half.height = rgba.height;
+    const std::size_t count = std::size_t(rgba.width) * std::size_t(rgba.height);
+    half.bits.resize(count);
+    const float* in = rgba.data() + component;
+    for (std::size_t i = 0; i < count; ++i) {
+      half.bits[i] = Imath::half(in[i * std::size_t(rgba.channels)]).bits();
+    }
+    return half;
   }
 };
 
