@@ -8,8 +8,8 @@
 // outputs against Beauty alone as a CPU-time ratio within each iteration, so that a busy machine
 // slows both alike.
 //
-// The first frame of a timeline simulates up to its time (about 1.2 s of one core for 300 pieces
-// of a house to t = 5 s: BM_HouseColdTo5s, 1.20 s of CPU time on the 2-core machine): every
+// The first frame of a timeline simulates up to its time (about 1 s of one core for 300 pieces
+// of a house to t = 5 s: BM_HouseColdTo5s, 0.96 s of CPU time on the 2-core machine): every
 // benchmark renders once before timing. A case that cannot render is skipped with its error.
 #include <benchmark/benchmark.h>
 

@@ -2,8 +2,9 @@
 // the ground: a cold run from the release to t = 5 s without a cache file, the same run to rest
 // writing the cache file, and a fresh process's path that reads the file instead; and the house
 // run to rest in 300, 2000 and 5000 pieces (the last over kMaxFragments: skipped, with why).
-// Measured on the 2-core machine under a heavy load (CPU time): the house in 300 pieces to
-// t = 5 s 1.20 s, to rest 1.0 s; in 2000 pieces to rest 20.9 s.
+// Measured on the 2-core machine (2 x 2.6 GHz, load average 9-11, --benchmark_min_time=0.05, one
+// iteration each; CPU time): the house in 300 pieces to t = 5 s 0.96 s, to rest (3.6 s of effect
+// time) 0.96 s; in 2000 pieces to rest 17.8 s (70 s of wall time on that load).
 #include <benchmark/benchmark.h>
 
 #include <filesystem>

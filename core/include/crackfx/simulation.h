@@ -68,9 +68,9 @@ inline void hashFields(KeyBuilder& key, const SimParams& p) {
 constexpr double kSimStep = 1.0 / 240.0;  // seconds
 
 // At most this many fragments are simulated (a clear error above it). On one core of this
-// project's 2-core build machine a 6 m house falling to rest (about 3.6 s of effect time) costs
-// 1.0 s of CPU time in 300 pieces and 20.9 s in 2000 (BM_HouseColdToRestByPieces, measured on a
-// heavily loaded machine); 300 pieces to t = 5 s cost 1.2 s (BM_HouseColdTo5s).
+// project's 2-core build machine (2.6 GHz, heavily loaded) a 6 m house falling to rest (about
+// 3.6 s of effect time) costs 0.96 s of CPU time in 300 pieces and 17.8 s in 2000
+// (BM_HouseColdToRestByPieces); 300 pieces to t = 5 s cost 0.96 s (BM_HouseColdTo5s).
 constexpr int kMaxSimulatedFragments = kMaxFragments;
 
 // Release of each fragment, one entry per fragment, in the order of the fragments vector.
