@@ -1,6 +1,9 @@
 #include "job/render_job.h"
 
+#include <Imath/half.h>
+
 #include <algorithm>
+#include <cstdint>
 #include <fstream>
 #include <functional>
 #include <memory>
@@ -87,8 +90,20 @@ Status checkOutput(const OutputOptions& output, const std::vector<int>& frames) 
 namespace {
 
 // Frames rendered but not yet written: the one being written. A sequence holds it and the frame
-// being rendered (1080p: 33 MB of float RGBA each, 7 x 33 MB with every --layers output).
+// being rendered (1080p: 33 MB of float RGBA each; 91 MB of half and float channels with every
+// --layers output).
 constexpr int kPendingWrites = 1;
+
+// Frames of up to this many pixels (2K, 2048 x 1080) are written while the next one renders; a
+// larger one is written before the next renders, so that a sequence holds one frame, not two:
+// a UHD frame is 133 MB of float RGBA (600 MB with every --layers output), and with its inputs
+// and the effect's buffers two of them would take a 4K render over 1 GiB.
+constexpr std::int64_t kPipelinedPixels = 2048 * 1080;
+
+bool pipelined(const host::Instance& instance) {
+  const auto& project = instance.project();
+  return std::int64_t(project.width) * project.height <= kPipelinedPixels;
+}
 
 // Renders one frame and gives, in *write, what writes it to `path` (run on the writer thread:
 // it must not touch the instance).
@@ -125,6 +140,7 @@ Status renderSequence(host::Instance& instance, const std::vector<int>& requeste
   const int count = int(frames.size());
   int done = 0;  // counted on the writer thread, read after finish()
   FrameWriter writer(kPendingWrites);
+  const bool overlap = pipelined(instance);
   for (int i = 0; i < count && status.ok(); ++i) {
     const int number = frames[std::size_t(i)];
     if (observer) observer->frameStarted(i, count, number);
@@ -139,6 +155,7 @@ Status renderSequence(host::Instance& instance, const std::vector<int>& requeste
       if (observer) observer->frameWritten(i, count, number, path);
       return wrote;
     });
+    if (status.ok() && !overlap) status = writer.finish();
   }
   Status wrote = writer.finish();
   *written = done;
@@ -146,6 +163,60 @@ Status renderSequence(host::Instance& instance, const std::vector<int>& requeste
   if (!wrote.ok()) return wrote;  // the earlier frame: submitted before the one that failed
   return status.ok() ? ended : status;
 }
+
+// The channels of one --layers frame until written, each as the file stores it: a half channel
+// rounded to half at once (a quarter of its float RGBA render), a float one as a one-channel
+// image, or the RGBA render itself when the layer writes all four of its channels in float.
+// With every output a frame holds 14 half and 4 float channels: 365 MB at 3840x2160 instead of
+// 930 MB of RGBA renders.
+struct LayerImages {
+  std::vector<std::unique_ptr<Image>> images;
+  std::vector<std::unique_ptr<io::HalfSamples>> halves;
+  std::vector<io::ExrChannel> channels;
+
+  void keep(const Layer& layer, Image rgba, bool floatPixels) {
+    auto isFloat = [&](const LayerChannel& c) { return floatPixels || c.alwaysFloat; };
+    const bool whole = layer.channels.size() == std::size_t(rgba.channels) &&
+                       std::all_of(layer.channels.begin(), layer.channels.end(), isFloat);
+    if (whole) images.push_back(std::make_unique<Image>(std::move(rgba)));
+    for (const LayerChannel& c : layer.channels) {
+      io::ExrChannel channel{c.name, nullptr, 0, isFloat(c)};
+      if (whole) {
+        channel.image = images.back().get();
+        channel.component = c.component;
+      } else if (channel.floatPixels) {
+        images.push_back(std::make_unique<Image>(channelOf(rgba, c.component)));
+        channel.image = images.back().get();
+      } else {
+        halves.push_back(std::make_unique<io::HalfSamples>(halfOf(rgba, c.component)));
+        channel.half = halves.back().get();
+      }
+      channels.push_back(channel);
+    }
+  }
+
+  static Image channelOf(const Image& rgba, int component) {
+    Image one(rgba.width, rgba.height, 1);
+    const std::size_t count = std::size_t(rgba.width) * std::size_t(rgba.height);
+    const float* in = rgba.data() + component;
+    for (std::size_t i = 0; i < count; ++i) one.pixels[i] = in[i * std::size_t(rgba.channels)];
+    return one;
+  }
+
+  // Rounded as the EXR writer rounds a float channel it writes as half.
+  static io::HalfSamples halfOf(const Image& rgba, int component) {
+    io::HalfSamples half;
+    half.width = rgba.width;
+    half.height = rgba.height;
+    const std::size_t count = std::size_t(rgba.width) * std::size_t(rgba.height);
+    half.bits.resize(count);
+    const float* in = rgba.data() + component;
+    for (std::size_t i = 0; i < count; ++i) {
+      half.bits[i] = Imath::half(in[i * std::size_t(rgba.channels)]).bits();
+    }
+    return half;
+  }
+};
 
 }  // namespace
 
@@ -212,41 +283,35 @@ Status renderLayersToFiles(host::Instance& instance, const std::vector<int>& req
   bool slave = std::find(slaves.begin(), slaves.end(), plan.param) != slaves.end();
   host::ParamValue original = param->valueAt(instance.project().firstFrame);
 
-  Status status = renderSequence(
-      instance, requested, output, observer, written,
-      [&](int frame, const std::string& path, FrameWriter::Write* write) {
-        // The host sets the parameter itself, so no instance-changed action (nothing was
-        // edited); the plug-in reads the value when it renders.
-        auto images = std::make_shared<std::vector<Image>>(plan.layers.size());
-        for (std::size_t i = 0; i < plan.layers.size(); ++i) {
-          param->setStaticValue({{double(plan.layers[i].option)}, ""});
-          if (slave) {
-            if (Status s = instance.refreshClipPreferences(); !s.ok()) return s;
-          }
-          Status s = [&] {
-            const profile::Scope timer("render frame (" + plan.layers[i].label + ")");
-            return instance.renderFrame(frame, output.tiles, &(*images)[i]);
-          }();
-          if (!s.ok()) {
-            return Status::error(s.message() + " (layer " + plan.layers[i].label + ")");
-          }
-        }
-        std::vector<io::ExrChannel> channels;
-        for (std::size_t i = 0; i < plan.layers.size(); ++i) {
-          for (const auto& c : plan.layers[i].channels) {
-            channels.push_back(
-                {c.name, &(*images)[i], c.component, output.floatPixels || c.alwaysFloat});
-          }
-        }
-        io::ExrWriteOptions options;
-        Status s = frameWriteOptions(instance, output, &plan, frame, &options);
-        if (!s.ok()) return s;
-        *write = [path, images, channels = std::move(channels), options = std::move(options)] {
-          const profile::Scope timer("write EXR (layers)");
-          return io::writeChannelsExrAtomic(path, channels, options);
-        };
-        return Status::success();
-      });
+  Status status =
+      renderSequence(instance, requested, output, observer, written,
+                     [&](int frame, const std::string& path, FrameWriter::Write* write) {
+                       // The host sets the parameter itself, so no instance-changed action (nothing
+                       // was edited); the plug-in reads the value when it renders.
+                       auto images = std::make_shared<LayerImages>();
+                       for (const Layer& layer : plan.layers) {
+                         param->setStaticValue({{double(layer.option)}, ""});
+                         if (slave) {
+                           if (Status s = instance.refreshClipPreferences(); !s.ok()) return s;
+                         }
+                         Image rgba;
+                         Status s = [&] {
+                           const profile::Scope timer("render frame (" + layer.label + ")");
+                           return instance.renderFrame(frame, output.tiles, &rgba);
+                         }();
+                         if (!s.ok())
+                           return Status::error(s.message() + " (layer " + layer.label + ")");
+                         images->keep(layer, std::move(rgba), output.floatPixels);
+                       }
+                       io::ExrWriteOptions options;
+                       Status s = frameWriteOptions(instance, output, &plan, frame, &options);
+                       if (!s.ok()) return s;
+                       *write = [path, images, options = std::move(options)] {
+                         const profile::Scope timer("write EXR (layers)");
+                         return io::writeChannelsExrAtomic(path, images->channels, options);
+                       };
+                       return Status::success();
+                     });
   param->setStaticValue(original);
   if (slave && status.ok()) status = instance.refreshClipPreferences();
   return status;
