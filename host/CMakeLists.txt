@@ -19,7 +19,7 @@ set(CRACKFX_HOST_SOURCES
   src/job/clip_files.cpp src/job/frame_range.cpp src/job/json.cpp src/job/layers.cpp
   src/job/output_pattern.cpp src/job/param_text.cpp src/job/params_file.cpp src/job/profile.cpp src/job/render_job.cpp
   src/job/session.cpp src/job/farm_plan.cpp src/job/frame_writer.cpp src/job/resume.cpp
-  src/job/shot_key.cpp
+  src/job/shot_key.cpp src/job/proxy.cpp
   src/cli/args.cpp src/cli/commands.cpp src/cli/console.cpp src/cli/describe_command.cpp
   src/cli/render_command.cpp src/cli/bake_command.cpp src/cli/farm_command.cpp
   src/cli/slurm_client.cpp)

@@ -17,6 +17,7 @@
 #include "job/frame_range.h"
 #include "job/params_file.h"
 #include "job/profile.h"
+#include "job/proxy.h"
 #include "job/render_job.h"
 #include "job/resume.h"
 #include "job/session.h"
@@ -36,7 +37,7 @@ const std::vector<OptionSpec> kOptions = {
     {"quiet", false, false},        {"verbose", false, false},
     {"help", false, false},         {"par", true, false},
     {"layers", false, false, true}, {"resume", false, false},
-    {"compression", true, false},
+    {"compression", true, false},   {"render-scale", true, false},
 };
 
 void help() {
@@ -79,6 +80,13 @@ void printRenderOptions() {
       "                          green); other labels LABEL.R,G,B,A (lower case, no spaces), or\n"
       "                          R,G,B,A for the first of them when there is no Beauty. Z,\n"
       "                          piece.id and motion are always float\n"
+      "  --render-scale S        render a proxy, as a compositor in proxy mode does: every OFX\n"
+      "                          action gets render scale S (0 < S <= 1, default 1), the inputs\n"
+      "                          are resized to S times their size (box filter: each pixel the\n"
+      "                          mean of the area it covers) and the frames are written at S\n"
+      "                          times the project's size, e.g. 960x540 for 0.5 of 1920x1080.\n"
+      "                          Positions in --set stay in full-size pixels. crackfx bake\n"
+      "                          ignores it\n"
       "  --threads N             CPUs the plug-in may use (default all)\n"
       "  --tiles N               render each frame as N horizontal strips\n"
       "  --fps FPS               frame rate of the project (default 24)\n"
@@ -217,6 +225,11 @@ Status RenderSetup::open(Purpose purpose) {
   const job::profile::Scope timer("plug-in instance");
   status = host::Instance::create(*plugin_, context, project, sources, &instance_);
   if (!status.ok()) return status;
+  // A baked simulation is the full-size shot's: the bake runs at full size.
+  if (purpose == Purpose::Render && renderScale_ != 1.0) {
+    status = instance_->setRenderScale(renderScale_, job::resizeForProxy);
+    if (!status.ok()) return status;
+  }
   return job::applySettings(*instance_, settings_, project.firstFrame);
 }
 
@@ -248,6 +261,10 @@ Status RenderSetup::parseOptions(Purpose purpose) {
   if (!status.ok()) return status;
   status = doubleOption(args_, "par", 0.0, 0.01, 100.0, &par_);
   if (!status.ok()) return status;
+  if (args_.has("render-scale")) {
+    status = job::parseRenderScale(args_.value("render-scale"), &renderScale_);
+    if (!status.ok()) return status;
+  }
   output_.pattern = args_.value("out");
   output_.floatPixels = args_.has("float");
   const std::string compression = args_.value("compression", "zip");

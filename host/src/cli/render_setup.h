@@ -72,7 +72,8 @@ class RenderSetup {
   Console& console_;
   int threads_ = 0;
   double fps_ = 24.0;
-  double par_ = 0.0;  // --par; 0: from the clip files
+  double par_ = 0.0;          // --par; 0: from the clip files
+  double renderScale_ = 1.0;  // --render-scale
   int sizeW_ = 0, sizeH_ = 0;
   job::OutputOptions output_;
   std::vector<int> frames_;

@@ -55,9 +55,14 @@ struct OiioApi {
   bool (*writeGif)(const std::string& path, int width, int height,
                    const std::vector<const std::uint8_t*>& frames, int framesPerSecond,
                    std::string* error);
+  // Resizes `src` (srcWidth x srcHeight pixels of `channels` interleaved floats, rows in any
+  // order, kept) to `dst` (dstWidth x dstHeight) with a box filter one destination pixel wide:
+  // each pixel the mean of the source area under it. The same bytes on every run.
+  bool (*resize)(const float* src, int srcWidth, int srcHeight, int channels, float* dst,
+                 int dstWidth, int dstHeight, std::string* error);
 };
 
-constexpr int kOiioApiVersion = 2;
+constexpr int kOiioApiVersion = 3;
 
 // The module's interface, loaded on the first call; null with `error` saying why (the module
 // is missing or from another build).

@@ -1,6 +1,7 @@
 #include "job/render_job.h"
 
 #include <algorithm>
+#include <cstdio>
 #include <fstream>
 #include <functional>
 #include <memory>
@@ -164,6 +165,12 @@ Status frameWriteOptions(const host::Instance& instance, const OutputOptions& ou
                        [&](const auto& attribute) { return attribute.first == own; }),
         options->attributes.end());
     options->attributes.emplace_back("crackfx:layers", describeLayers(*plan));
+  }
+  // A proxy is another picture of the shot: named, and so keyed apart from the full frames.
+  if (instance.renderScale() != 1.0) {
+    char scale[32];
+    std::snprintf(scale, sizeof scale, "%.17g", instance.renderScale());
+    options->attributes.emplace_back("crackfx:renderScale", scale);
   }
   Status status = inputAttributes(instance, frame, &options->attributes);
   if (!status.ok()) return status;

@@ -210,7 +210,7 @@ Status Instance::paramsChanged(const std::vector<std::string>& names, double tim
     in.defineString(kOfxPropName, 1, {name});
     in.defineString(kOfxPropChangeReason, 1, {kOfxChangeUserEdited});
     in.defineDouble(kOfxPropTime, 1, {time});
-    in.defineDouble(kOfxImageEffectPropRenderScale, 2, {1.0, 1.0});
+    in.defineDouble(kOfxImageEffectPropRenderScale, 2, {scale_, scale_});
     result = callAction(kOfxActionInstanceChanged, &in, nullptr);
     const Param* changed = param(name);
     const bool button = changed && changed->type() == kOfxParamTypePushButton;
@@ -228,7 +228,7 @@ void Instance::defineSequenceArgs(PropertySet& args, double first, double last, 
   args.defineDouble(kOfxImageEffectPropFrameRange, 2, {first, last});
   args.defineDouble(kOfxImageEffectPropFrameStep, 1, {step});
   args.defineInt(kOfxPropIsInteractive, 1, {0});
-  args.defineDouble(kOfxImageEffectPropRenderScale, 2, {1.0, 1.0});
+  args.defineDouble(kOfxImageEffectPropRenderScale, 2, {scale_, scale_});
   args.defineInt(kOfxImageEffectPropSequentialRenderStatus, 1, {1});
   args.defineInt(kOfxImageEffectPropInteractiveRenderStatus, 1, {0});
   args.defineInt(kOfxImageEffectPropRenderQualityDraft, 1, {0});

@@ -3,6 +3,7 @@
 // No files here: clip pixels come from ClipSource objects and frames go to memory.
 #pragma once
 
+#include <functional>
 #include <map>
 #include <memory>
 #include <mutex>
@@ -34,6 +35,12 @@ class ImageObject : public PropertySet {
   std::vector<unsigned char> pixels;       // converted pixels, when a copy was needed
 };
 
+// Makes the `width` x `height` pixel image of a full-size input image at render scale `scale`
+// (pixel (x, y) covers the full image's [x / scale, (x + 1) / scale) x [y / scale, ...)): the
+// host's filter for proxy renders. Must give the same pixels on every call.
+using ImageResizer =
+    std::function<Status(const Image& full, double scale, int width, int height, Image* out)>;
+
 class Instance : public Effect {
  public:
   // Builds the instance from the context's descriptor, connects `inputs` (clip name to
@@ -55,9 +62,18 @@ class Instance : public Effect {
   Status refreshClipPreferences() { return clipPreferences(); }
   Status beginSequence(double first, double last, double step);
   Status endSequence();
+  // The OFX render scale every action carries from now on (kOfxImageEffectPropRenderScale,
+  // image pixels per canonical pixel): 1 renders at full size, below 1 is a compositor's proxy
+  // mode. Input images are handed out at scaledSize() of their size, made by `resize`; regions
+  // of definition and interest stay canonical. Fails unless 0 < scale <= 1.
+  Status setRenderScale(double scale, ImageResizer resize);
+  double renderScale() const { return scale_; }
+  // Pixels, at the render scale, of `fullPixels` pixels at full size (rounded up, at least 1).
+  int scaledSize(int fullPixels) const;
   // Renders the frame at `time` as `tiles` horizontal strips (1: whole; ignored by plug-ins
-  // that do not support tiles). `out`: the project's size, RGBA premultiplied, row 0 bottom;
-  // pixels outside the effect's region of definition are transparent black.
+  // that do not support tiles). `out`: the project's size at the render scale, RGBA
+  // premultiplied, row 0 bottom; pixels outside the effect's region of definition are
+  // transparent black.
   Status renderFrame(double time, int tiles, Image* out);
   // True when the last renderFrame copied an input (kOfxImageEffectActionIsIdentity).
   bool lastFrameWasIdentity() const { return lastIdentity_; }
@@ -94,6 +110,7 @@ class Instance : public Effect {
   Status regionOfDefinition(double time, OfxRectD* rod);
   OfxRectD defaultRegionOfDefinition(double time);
   OfxRectD inputRegion(const Clip& clip) const;
+  Status inputFrame(Clip& clip, double time, std::shared_ptr<const Image>* image);
   Status copyIdentity(const std::string& clipName, double time, const PixelRect& window,
                       Image* out);
   static PixelRect stripOf(const PixelRect& window, int index, int count);
@@ -106,7 +123,17 @@ class Instance : public Effect {
   void noteHostError(const std::string& text);
   void defineSequenceArgs(PropertySet& args, double first, double last, double step) const;
 
+  // An input frame at the render scale, kept while its source says it is the same.
+  struct ScaledFrame {
+    std::string identity;
+    std::shared_ptr<const Image> image;
+  };
+
   ProjectSettings project_;
+  double scale_ = 1.0;
+  ImageResizer resize_;
+  std::mutex scaledMutex_;
+  std::map<std::string, ScaledFrame> scaled_;  // by clip name
   bool created_ = false;
   double time_ = 1.0;
   bool lastIdentity_ = false;

@@ -36,7 +36,7 @@ OfxStatus Instance::getImage(Clip* c, double time, PropertySet** imageOut) {
   } else {
     if (!c->source) return kOfxStatFailed;
     std::shared_ptr<const Image> frame;
-    Status status = c->source->frame(time, &frame);
+    Status status = inputFrame(*c, time, &frame);
     if (!status.ok()) {
       noteHostError(status.message());
       return kOfxStatFailed;
@@ -52,6 +52,7 @@ OfxStatus Instance::getImage(Clip* c, double time, PropertySet** imageOut) {
       data = image->pixels.data();
     }
     identity = c->name() + ":" + c->source->identity(time) + ":" + components + ":" + depth;
+    if (scale_ != 1.0) identity += "@" + frameName(scale_);
   }
   int rowBytes = bounds.width() * componentCount(components) * bytesPerComponent(depth);
   PropertySet& p = *image;
@@ -64,7 +65,7 @@ OfxStatus Instance::getImage(Clip* c, double time, PropertySet** imageOut) {
   p.defineString(kOfxImageEffectPropPixelDepth, 1, {depth});
   p.defineString(kOfxImageEffectPropComponents, 1, {components});
   p.defineString(kOfxImageEffectPropPreMultiplication, 1, {premultiplication});
-  p.defineDouble(kOfxImageEffectPropRenderScale, 2, {1.0, 1.0});
+  p.defineDouble(kOfxImageEffectPropRenderScale, 2, {scale_, scale_});
   p.defineDouble(kOfxImagePropPixelAspectRatio, 1, {project_.pixelAspectRatio});
   p.defineString(kOfxImagePropField, 1, {kOfxImageFieldNone});
   p.defineString(kOfxImagePropUniqueIdentifier, 1, {identity});

@@ -2,6 +2,7 @@
 // tiled, or threaded by the host).
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 #include <thread>
 
@@ -38,11 +39,60 @@ OfxRectD Instance::defaultRegionOfDefinition(double) {
   return any ? all : project;
 }
 
+Status Instance::setRenderScale(double scale, ImageResizer resize) {
+  if (!(scale > 0.0 && scale <= 1.0)) {
+    return Status::error("render scale " + frameName(scale) +
+                         " is not in (0, 1]; give 1 for full size or e.g. 0.5 for a half proxy");
+  }
+  const int shortSide = std::min(project_.width, project_.height);
+  if (double(shortSide) * scale < 1.0) {
+    char least[32];
+    std::snprintf(least, sizeof least, "%.6g", 1.0 / shortSide);
+    return Status::error("render scale " + frameName(scale) + " makes the " +
+                         std::to_string(project_.width) + "x" + std::to_string(project_.height) +
+                         " frame smaller than a pixel; give at least " + least);
+  }
+  if (scale < 1.0 && !resize) return Status::error("a render scale below 1 needs a resizer");
+  std::lock_guard<std::mutex> lock(scaledMutex_);
+  scale_ = scale;
+  resize_ = std::move(resize);
+  scaled_.clear();
+  return Status::success();
+}
+
+int Instance::scaledSize(int fullPixels) const {
+  if (scale_ == 1.0) return fullPixels;
+  // The small tolerance keeps exact products (960 x 0.25) from rounding up.
+  return std::max(1, int(std::ceil(double(fullPixels) * scale_ - 1e-9)));
+}
+
+// The clip's frame at `time` as the plug-in gets it: at full size, or resized to the render
+// scale (once per clip and source content).
+Status Instance::inputFrame(Clip& c, double time, std::shared_ptr<const Image>* image) {
+  std::shared_ptr<const Image> full;
+  Status status = c.source->frame(time, &full);
+  if (!status.ok() || scale_ == 1.0) {
+    *image = full;
+    return status;
+  }
+  const std::string identity = c.source->identity(time);
+  std::lock_guard<std::mutex> lock(scaledMutex_);
+  ScaledFrame& cached = scaled_[c.name()];
+  if (!cached.image || cached.identity != identity) {
+    auto small = std::make_shared<Image>();
+    status = resize_(*full, scale_, scaledSize(full->width), scaledSize(full->height), small.get());
+    if (!status.ok()) return status;
+    cached = {identity, small};
+  }
+  *image = cached.image;
+  return Status::success();
+}
+
 Status Instance::regionOfDefinition(double time, OfxRectD* rod) {
   OfxRectD fallback = defaultRegionOfDefinition(time);
   PropertySet in("region-of-definition arguments");
   in.defineDouble(kOfxPropTime, 1, {time});
-  in.defineDouble(kOfxImageEffectPropRenderScale, 2, {1.0, 1.0});
+  in.defineDouble(kOfxImageEffectPropRenderScale, 2, {scale_, scale_});
   PropertySet out("region-of-definition results");
   out.defineDouble(kOfxImageEffectPropRegionOfDefinition, 4, rectValues(fallback));
   OfxStatus result = callAction(kOfxImageEffectActionGetRegionOfDefinition, &in, &out);
@@ -76,20 +126,20 @@ OfxStatus Instance::clipRegionOfDefinition(Clip* c, double time, OfxRectD* rod) 
 Status Instance::renderFrame(double time, int tiles, Image* out) {
   time_ = time;
   lastIdentity_ = false;
-  *out = Image(project_.width, project_.height, 4, 0.0f);
+  *out = Image(scaledSize(project_.width), scaledSize(project_.height), 4, 0.0f);
   OfxRectD rod;
   Status status = regionOfDefinition(time, &rod);
   if (!status.ok()) return status;
   renderTime_ = time;
   renderRod_ = rod;
-  PixelRect window = pixelsOf(rod, project_.pixelAspectRatio).intersect(out->rect());
+  PixelRect window = pixelsOf(rod, project_.pixelAspectRatio, scale_).intersect(out->rect());
   if (window.empty()) return Status::success();  // nothing defined inside the frame
 
   PropertySet identityIn("is-identity arguments");
   identityIn.defineDouble(kOfxPropTime, 1, {time});
   identityIn.defineString(kOfxImageEffectPropFieldToRender, 1, {kOfxImageFieldNone});
   identityIn.defineInt(kOfxImageEffectPropRenderWindow, 4, rectValues(window));
-  identityIn.defineDouble(kOfxImageEffectPropRenderScale, 2, {1.0, 1.0});
+  identityIn.defineDouble(kOfxImageEffectPropRenderScale, 2, {scale_, scale_});
   PropertySet identityOut("is-identity results");
   identityOut.defineString(kOfxPropName, 1, {""});
   identityOut.defineDouble(kOfxPropTime, 1, {time});
@@ -104,8 +154,8 @@ Status Instance::renderFrame(double time, int tiles, Image* out) {
 
   PropertySet roiIn("regions-of-interest arguments");
   roiIn.defineDouble(kOfxPropTime, 1, {time});
-  roiIn.defineDouble(kOfxImageEffectPropRenderScale, 2, {1.0, 1.0});
-  OfxRectD windowD = canonicalOf(window, project_.pixelAspectRatio);
+  roiIn.defineDouble(kOfxImageEffectPropRenderScale, 2, {scale_, scale_});
+  OfxRectD windowD = canonicalOf(window, project_.pixelAspectRatio, scale_);
   roiIn.defineDouble(kOfxImageEffectPropRegionOfInterest, 4, rectValues(windowD));
   PropertySet roiOut("regions-of-interest results");
   for (const auto& c : clips()) {
@@ -196,7 +246,7 @@ Status Instance::renderWindow(double time, const PixelRect& strip) {
   in.defineDouble(kOfxPropTime, 1, {time});
   in.defineString(kOfxImageEffectPropFieldToRender, 1, {kOfxImageFieldNone});
   in.defineInt(kOfxImageEffectPropRenderWindow, 4, rectValues(strip));
-  in.defineDouble(kOfxImageEffectPropRenderScale, 2, {1.0, 1.0});
+  in.defineDouble(kOfxImageEffectPropRenderScale, 2, {scale_, scale_});
   in.defineInt(kOfxImageEffectPropSequentialRenderStatus, 1, {1});
   in.defineInt(kOfxImageEffectPropInteractiveRenderStatus, 1, {0});
   in.defineInt(kOfxImageEffectPropRenderQualityDraft, 1, {0});
@@ -215,7 +265,7 @@ Status Instance::copyIdentity(const std::string& clipName, double time, const Pi
   }
   if (!c->source) return Status::success();  // a copy of an unconnected clip: nothing
   std::shared_ptr<const Image> image;
-  Status status = c->source->frame(time, &image);
+  Status status = inputFrame(*c, time, &image);
   if (!status.ok()) return status;
   PixelRect area = window.intersect(image->rect());
   for (int y = area.y1; y < area.y2; ++y) {

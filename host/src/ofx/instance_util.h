@@ -32,18 +32,22 @@ inline OfxRectD unite(const OfxRectD& a, const OfxRectD& b) {
   return {std::min(a.x1, b.x1), std::min(a.y1, b.y1), std::max(a.x2, b.x2), std::max(a.y2, b.y2)};
 }
 
-// Canonical coordinates at render scale 1: x = pixel x * pixel aspect ratio, y = pixel y.
+// Canonical coordinates: x = pixel x * pixel aspect ratio / render scale, y = pixel y / render
+// scale (the scale is image pixels per canonical pixel: 1 at full size, 0.5 for a half proxy).
 
 // Pixels touched by a canonical rectangle.
-inline PixelRect pixelsOf(const OfxRectD& r, double pixelAspectRatio) {
+inline PixelRect pixelsOf(const OfxRectD& r, double pixelAspectRatio, double scale = 1.0) {
   auto lo = [](double v) { return int(std::max(-1e9, std::floor(v))); };
   auto hi = [](double v) { return int(std::min(1e9, std::ceil(v))); };
-  return {lo(r.x1 / pixelAspectRatio), lo(r.y1), hi(r.x2 / pixelAspectRatio), hi(r.y2)};
+  // Multiplied before dividing, so that at scale 1 these are x / ratio exactly.
+  return {lo(r.x1 * scale / pixelAspectRatio), lo(r.y1 * scale),
+          hi(r.x2 * scale / pixelAspectRatio), hi(r.y2 * scale)};
 }
 
 // The canonical rectangle of a pixel rectangle.
-inline OfxRectD canonicalOf(const PixelRect& r, double pixelAspectRatio) {
-  return {r.x1 * pixelAspectRatio, double(r.y1), r.x2 * pixelAspectRatio, double(r.y2)};
+inline OfxRectD canonicalOf(const PixelRect& r, double pixelAspectRatio, double scale = 1.0) {
+  return {r.x1 * pixelAspectRatio / scale, r.y1 / scale, r.x2 * pixelAspectRatio / scale,
+          r.y2 / scale};
 }
 
 // The first depth in the host's order of preference that the plug-in also lists.

@@ -2,6 +2,8 @@
 // a file needs it.
 #include "io/oiio_module.h"
 
+#include <OpenImageIO/imagebuf.h>
+#include <OpenImageIO/imagebufalgo.h>
 #include <OpenImageIO/imageio.h>
 
 #include "crackfx/memory_limit.h"
@@ -118,7 +120,21 @@ bool writeGif(const std::string& path, int width, int height,
   return true;
 }
 
-const OiioApi kApi{kOiioApiVersion, decode, write, readRgb, writeGif};
+// One thread: every output pixel is computed alone, but a fixed thread count keeps the work (and
+// any future change in how OpenImageIO splits it) out of the result.
+bool resize(const float* src, int srcWidth, int srcHeight, int channels, float* dst, int dstWidth,
+            int dstHeight, std::string* error) {
+  const OIIO::ImageBuf in(OIIO::ImageSpec(srcWidth, srcHeight, channels, OIIO::TypeDesc::FLOAT),
+                          const_cast<float*>(src));
+  OIIO::ImageBuf out(OIIO::ImageSpec(dstWidth, dstHeight, channels, OIIO::TypeDesc::FLOAT), dst);
+  if (!OIIO::ImageBufAlgo::resize(out, in, "box", 1.0f, OIIO::ROI(), 1)) {
+    *error = out.geterror();
+    return false;
+  }
+  return true;
+}
+
+const OiioApi kApi{kOiioApiVersion, decode, write, readRgb, writeGif, resize};
 
 }  // namespace
 }  // namespace crackfx::io
