@@ -16,13 +16,18 @@ int footprint(int proxyPixels, double scale, int fullPixels) {
   return std::max(fullPixels, int(std::ceil(proxyPixels / scale - 1e-9)));
 }
 
-// `full` in the bottom-left corner of a `width` x `height` image of zeros (rows bottom first, as
-// Image has them: the padding is above and right of the picture, where canonical coordinates
-// leave the image).
+// `full` in the bottom-left corner of a `width` x `height` image, its last row and column
+// repeated beyond it (rows bottom first, as Image has them: the padding is above and right of
+// the picture), so that a proxy's partly covered last pixels show the picture's edge.
 Image padded(const Image& full, int width, int height) {
   Image out(width, height, full.channels, 0.0f);
-  const std::size_t rowFloats = std::size_t(full.width) * std::size_t(full.channels);
-  for (int y = 0; y < full.height; ++y) std::copy_n(full.row(y), rowFloats, out.row(y));
+  const std::size_t pixelFloats = std::size_t(full.channels);
+  for (int y = 0; y < height; ++y) {
+    const int fromY = std::min(y, full.height - 1);
+    for (int x = 0; x < width; ++x) {
+      std::copy_n(full.at(std::min(x, full.width - 1), fromY), pixelFloats, out.at(x, y));
+    }
+  }
   return out;
 }
 

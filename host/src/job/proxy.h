@@ -13,9 +13,9 @@ namespace crackfx::job {
 // output pixel wide, so each output pixel is the mean of the input area it covers, which keeps
 // premultiplied colour and mattes' coverage (no ringing, nothing made outside the inputs'
 // range). Where width / scale is not the input's width (a scale that does not divide it), the
-// last column covers transparent black beyond the image, as OFX has it outside an image; the
-// footprint is rounded up to whole input pixels, off from 1 / scale by less than one input
-// pixel across the image. Deterministic.
+// last column reaches past the image, where its edge pixels are repeated; the footprint is
+// rounded up to whole input pixels, off from 1 / scale by less than one input pixel across the
+// image. Deterministic.
 Status resizeForProxy(const Image& full, double scale, int width, int height, Image* out);
 
 // Parses --render-scale's text: a number with 0 < scale <= 1.
