@@ -13,6 +13,20 @@ crackfx_target_options(test_cli)
 # expression, so "integration-host" is selected by -L integration and by -L host.
 gtest_discover_tests(test_cli PROPERTIES LABELS "integration-host" DISCOVERY_TIMEOUT 60)
 
+# Proxy renders (--render-scale) through the CLI and the bundle, against full renders downscaled
+# by the host's own filter; the vase plate is drawn by crackfx_art.
+add_executable(test_proxy test_proxy.cpp cli_runner.cpp)
+target_link_libraries(test_proxy PRIVATE crackfx::host GTest::gtest_main OpenImageIO::OpenImageIO
+  OpenEXR::OpenEXR)
+target_compile_definitions(test_proxy PRIVATE
+  CRACKFX_EXE="$<TARGET_FILE:crackfx>"
+  CRACKFX_ART_EXE="$<TARGET_FILE:crackfx_art>"
+  CRACKFX_TEST_PLUGIN_DIR="${CMAKE_BINARY_DIR}/tests/testplugins"
+  CRACKFX_BUNDLE_DIR="${CRACKFX_PLUGIN_DIR}")
+add_dependencies(test_proxy crackfx CrackFX crackfx_art)
+crackfx_target_options(test_proxy)
+gtest_discover_tests(test_proxy PROPERTIES LABELS "integration-host" DISCOVERY_TIMEOUT 60)
+
 # Which part includes which: the host and the demo of the effect only crackfx::base.
 add_test(NAME parts.includes
   COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/check_parts.cmake)

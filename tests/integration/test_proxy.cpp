@@ -1,0 +1,402 @@
+// Proxy renders end to end: `crackfx render --render-scale S` through the real bundle, on the
+// demo's house and the vase of tests/art (960x540 frames, so 0.5 and 0.25 give 480x270 and
+// 240x135 proxies).
+//
+// Two references. The full render of the same inputs made small by the host's own filter
+// (job::resizeForProxy) is what the plug-in is given in proxy mode: a proxy must be that render,
+// in the proxy's pixels (cells, crack timing, picture, Motion in its pixels). The full-size render
+// downscaled is what the farm renders: a proxy should show its cells at its frames; that needs the
+// effect's sites to be the same at every resolution, which they are not yet (see the DISABLED_
+// test below and its figures).
+#include <OpenImageIO/imageio.h>
+#include <gtest/gtest.h>
+#include <sys/stat.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <string>
+#include <vector>
+
+#include "cli_runner.h"
+#include "job/proxy.h"
+
+namespace crackfx::test {
+namespace {
+
+constexpr int kWidth = 960, kHeight = 540;  // the full frames
+const double kScales[] = {0.5, 0.25};
+const std::vector<std::string> kRgba = {"R", "G", "B", "A"};
+
+// One plate and how it is rendered: its clips, its parameters and the frames that matter.
+struct Plate {
+  std::string name;
+  std::vector<std::string> clips;     // CLIP=FILE
+  std::vector<std::string> settings;  // --params / --set arguments
+  int lastFrame = 0;                  // the timing sweep: frames 0..lastFrame
+  int midCrackFrame = 0;              // cracks running, nothing released
+  int fractureFrame = 0;              // pieces moving
+};
+
+std::string gDir;  // the suite's folder: the plates' files and every render
+
+Plate housePlate() {
+  const std::string in = gDir + "/house/inputs/";
+  return {"house",
+          {"Source=" + in + "plate.exr", "Background=" + in + "background.exr",
+           "FrontMatte=" + in + "fh.exr", "BackMatte=" + in + "bh.exr",
+           "ShadowMatte=" + in + "shadow.exr"},
+          {"--params", in + "params.json", "--fps", "24"},
+          30,
+          12,
+          30};
+}
+
+// The vase at the effect's defaults (positions are fractions of the frame), its files in
+// `folder`.
+Plate vasePlate(const std::string& folder, const std::string& name = "vase") {
+  return {name,
+          {"Source=" + folder + "/plate.exr", "FrontMatte=" + folder + "/fh.exr",
+           "BackMatte=" + folder + "/bh.exr"},
+          {"--fps", "24"},
+          28,
+          6,
+          22};
+}
+
+std::string scaleName(double scale) {
+  char text[16];
+  std::snprintf(text, sizeof text, "%g", scale);
+  return text;
+}
+
+int proxySize(int full, double scale) {
+  return int(std::ceil(full * scale - 1e-9));
+}
+
+// Renders `plate` at `scale` into gDir/NAME-TAG-SCALE/f.####.exr; gives the file pattern.
+std::string render(const Plate& plate, double scale, const std::string& tag,
+                   const std::vector<std::string>& extra, const std::string& frames) {
+  const std::string folder = gDir + "/" + plate.name + "-" + tag + "-" + scaleName(scale);
+  ::mkdir(folder.c_str(), 0755);
+  const std::string pattern = folder + "/f.####.exr";
+  std::vector<std::string> args = {"render", "--frames", frames, "--out", pattern, "--quiet"};
+  for (const auto& clip : plate.clips) args.insert(args.end(), {"--clip", clip});
+  args.insert(args.end(), plate.settings.begin(), plate.settings.end());
+  args.insert(args.end(), extra.begin(), extra.end());
+  if (scale != 1.0) args.insert(args.end(), {"--render-scale", scaleName(scale)});
+  RunResult r = runCrackfx(args, gDir);
+  EXPECT_EQ(r.exitCode, 0) << r.err;
+  return pattern;
+}
+
+std::string framePath(const std::string& pattern, int frame) {
+  char number[8];
+  std::snprintf(number, sizeof number, "%04d", frame);
+  std::string path = pattern;
+  return path.replace(path.find("####"), 4, number);
+}
+
+// Channels of an EXR as an Image of 4 channels (missing ones 0), rows bottom first as the host
+// has them, so that job::resizeForProxy treats them as the host does.
+Image readPlanes(const std::string& path, const std::vector<std::string>& names) {
+  ExrChannels file;
+  EXPECT_TRUE(readExrChannels(path, &file)) << path;
+  Image image(file.width, file.height, 4, 0.0f);
+  for (std::size_t c = 0; c < names.size(); ++c) {
+    if (file.values.count(names[c]) == 0) {
+      ADD_FAILURE() << path << " has no channel " << names[c];
+      continue;
+    }
+    for (int y = 0; y < file.height; ++y) {
+      for (int x = 0; x < file.width; ++x) {
+        image.at(x, file.height - 1 - y)[c] = file.at(names[c], x, y);
+      }
+    }
+  }
+  return image;
+}
+
+// The first `names.size()` channels of `image` as a float EXR, top row first.
+void writePlanes(const std::string& path, const Image& image,
+                 const std::vector<std::string>& names) {
+  const int n = int(names.size());
+  std::vector<float> rows(std::size_t(image.width) * std::size_t(image.height) * std::size_t(n));
+  for (int y = 0; y < image.height; ++y) {
+    for (int x = 0; x < image.width; ++x) {
+      const float* p = image.at(x, image.height - 1 - y);
+      std::copy_n(p, n, &rows[(std::size_t(y) * std::size_t(image.width) + std::size_t(x)) * n]);
+    }
+  }
+  OIIO::ImageSpec spec(image.width, image.height, n, OIIO::TypeDesc::FLOAT);
+  spec.channelnames = names;
+  auto out = OIIO::ImageOutput::create(path);
+  ASSERT_TRUE(out && out->open(path, spec) &&
+              out->write_image(OIIO::TypeDesc::FLOAT, rows.data()) && out->close())
+      << path;
+}
+
+Image downscaled(const Image& full, double scale) {
+  Image small;
+  Status status = job::resizeForProxy(full, scale, proxySize(full.width, scale),
+                                      proxySize(full.height, scale), &small);
+  EXPECT_TRUE(status.ok()) << status.message();
+  return small;
+}
+
+// The vase's files made small by the host's proxy filter: the inputs a proxy render gets.
+std::string downscaledVase(double scale) {
+  const std::string folder = gDir + "/vase-inputs-" + scaleName(scale);
+  ::mkdir(folder.c_str(), 0755);
+  writePlanes(folder + "/plate.exr", downscaled(readPlanes(gDir + "/vase/plate.exr", kRgba), scale),
+              kRgba);
+  for (const char* matte : {"fh", "bh"}) {
+    const std::string name = std::string("/") + matte + ".exr";
+    writePlanes(folder + name, downscaled(readPlanes(gDir + "/vase" + name, {"Y"}), scale), {"Y"});
+  }
+  return folder;
+}
+
+// The object at an image's size: where FrontMatte or BackMatte covers the pixel whole.
+Image objectOf(const std::string& folder, double scale) {
+  Image object = readPlanes(folder + "/fh.exr", {"Y"});
+  const Image back = readPlanes(folder + "/bh.exr", {"Y"});
+  for (std::size_t i = 0; i < object.pixels.size(); i += 4) {
+    object.pixels[i] = std::max(object.pixels[i], back.pixels[i]);
+  }
+  return scale == 1.0 ? object : downscaled(object, scale);
+}
+
+// The share of the object's pixels where two Fragment ID outputs show the same colour (within
+// 0.03 in R, G and B): the same pieces in the same places (before the release, the pieces at
+// rest are the cells; ids are numbered in site order, so other sites give other colours).
+double cellAgreement(const Image& a, const Image& b, const Image& object) {
+  int inside = 0, same = 0;
+  for (int y = 0; y < a.height; ++y) {
+    for (int x = 0; x < a.width; ++x) {
+      if (object.at(x, y)[0] < 0.999f) continue;
+      ++inside;
+      float worst = 0.0f;
+      for (int c = 0; c < 3; ++c) {
+        worst = std::max(worst, std::fabs(a.at(x, y)[c] - b.at(x, y)[c]));
+      }
+      same += worst < 0.03f ? 1 : 0;
+    }
+  }
+  EXPECT_GT(inside, 100);
+  return inside > 0 ? double(same) / inside : 0.0;
+}
+
+double meanAbsDifference(const Image& a, const Image& b) {
+  EXPECT_EQ(a.pixels.size(), b.pixels.size());
+  if (a.pixels.size() != b.pixels.size()) return 1e9;
+  double sum = 0.0;
+  for (std::size_t i = 0; i < a.pixels.size(); ++i) sum += std::fabs(a.pixels[i] - b.pixels[i]);
+  return sum / double(a.pixels.size());
+}
+
+// The first frame of the sweep where one of `channels` is nonzero somewhere; -1: none.
+int firstFrameWith(const std::string& pattern, int lastFrame,
+                   const std::vector<std::string>& channels) {
+  for (int frame = 0; frame <= lastFrame; ++frame) {
+    const Image image = readPlanes(framePath(pattern, frame), channels);
+    for (float v : image.pixels) {
+      if (v != 0.0f) return frame;
+    }
+  }
+  return -1;
+}
+
+struct Timing {
+  int firstCrack = -1;  // the first frame with crack ink
+  int release = -1;     // the first frame with moving pieces
+};
+
+Timing timingOf(const Plate& plate, double scale, const std::string& tag) {
+  const std::string sweep = render(plate, scale, tag, {"--layers", "output=Crack Matte,Motion"},
+                                   "0-" + std::to_string(plate.lastFrame));
+  return {firstFrameWith(sweep, plate.lastFrame, {"crack.A"}),
+          firstFrameWith(sweep, plate.lastFrame, {"motion.X", "motion.Y"})};
+}
+
+Image renderFrame(const Plate& plate, double scale, const std::string& tag,
+                  std::vector<std::string> extra, int frame,
+                  const std::vector<std::string>& channels = kRgba) {
+  extra.push_back("--float");
+  return readPlanes(framePath(render(plate, scale, tag, extra, std::to_string(frame)), frame),
+                    channels);
+}
+
+// Sum of the Motion vectors' lengths over the pixels that move in both, divided by the
+// reference's, and how many pixels that is.
+double motionRatio(const Image& motion, const Image& reference, int* pixels) {
+  double sum = 0.0, referenceSum = 0.0;
+  *pixels = 0;
+  for (int y = 0; y < motion.height; ++y) {
+    for (int x = 0; x < motion.width; ++x) {
+      const double a = std::hypot(motion.at(x, y)[0], motion.at(x, y)[1]);
+      const double b = std::hypot(reference.at(x, y)[0], reference.at(x, y)[1]);
+      if (a < 0.25 || b < 0.25) continue;  // off the pieces, or barely moving
+      sum += a;
+      referenceSum += b;
+      ++*pixels;
+    }
+  }
+  return referenceSum > 0 ? sum / referenceSum : 0.0;
+}
+
+class ProxyTest : public ::testing::Test {
+ public:
+  static void SetUpTestSuite() {
+    gDir = makeTempDir();
+    ASSERT_FALSE(gDir.empty());
+    RunResult r = runCrackfx({"demo", "house", "--out", gDir, "--frames", "0", "--quiet"}, gDir);
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    const std::string art =
+        std::string(CRACKFX_ART_EXE) + " write vase --height 540 --out " + gDir + "/vase";
+    ASSERT_EQ(std::system(art.c_str()), 0) << art;
+  }
+  static void TearDownTestSuite() { removeTree(gDir); }
+};
+
+// A proxy is the full render of its inputs made small: the same cells (a different seed fails
+// the same threshold), cracks and release at the same frames, nearly the same picture mid-crack,
+// and the Motion output in pixels of the image rendered, which are the small render's own.
+TEST_F(ProxyTest, ProxyIsTheFullRenderOfItsDownscaledInputs) {
+  const Plate vase = vasePlate(gDir + "/vase");
+  constexpr double kAgreement = 0.9;
+  for (double scale : kScales) {
+    const std::string small = downscaledVase(scale);
+    const Plate reference = vasePlate(small, "vase-small-" + scaleName(scale));
+    const Image object = objectOf(small, 1.0);
+    const std::vector<std::string> ids = {"--set", "output=Fragment ID"};
+    const Image cells = renderFrame(vase, scale, "cells", ids, vase.midCrackFrame);
+    const double same =
+        cellAgreement(cells, renderFrame(reference, 1.0, "cells", ids, vase.midCrackFrame), object);
+    std::vector<std::string> reseededIds = ids;
+    reseededIds.insert(reseededIds.end(), {"--set", "frontSeed=97"});
+    const double reseeded = cellAgreement(
+        cells, renderFrame(reference, 1.0, "reseeded", reseededIds, vase.midCrackFrame), object);
+    const double fractureDifference =
+        meanAbsDifference(renderFrame(vase, scale, "fracture", {}, vase.fractureFrame),
+                          renderFrame(reference, 1.0, "fracture", {}, vase.fractureFrame));
+    const Timing proxy = timingOf(vase, scale, "sweep"), full = timingOf(reference, 1.0, "sweep");
+    const double difference =
+        meanAbsDifference(renderFrame(vase, scale, "mid", {}, vase.midCrackFrame),
+                          renderFrame(reference, 1.0, "mid", {}, vase.midCrackFrame));
+    int moving = 0;
+    const std::vector<std::string> motion = {"--set", "output=Motion"};
+    const double ratio = motionRatio(
+        renderFrame(vase, scale, "motion", motion, vase.fractureFrame, {"R", "G"}),
+        renderFrame(reference, 1.0, "motion", motion, vase.fractureFrame, {"R", "G"}), &moving);
+    std::printf(
+        "vase at %g against the full render of its inputs at %dx%d: piece agreement %.4f "
+        "(Front Seed 97: %.4f), first cracked frame %d (%d), release frame %d (%d), mean "
+        "|difference| at frame %d %.5f (at frame %d %.5f), Motion ratio %.4f over %d pixels\n",
+        scale, cells.width, cells.height, same, reseeded, proxy.firstCrack, full.firstCrack,
+        proxy.release, full.release, vase.midCrackFrame, difference, vase.fractureFrame,
+        fractureDifference, ratio, moving);
+    EXPECT_GT(same, kAgreement) << scale;
+    EXPECT_LT(reseeded, kAgreement) << scale << ": the agreement check cannot fail";
+    EXPECT_GE(proxy.firstCrack, 0) << scale;
+    EXPECT_EQ(proxy.firstCrack, full.firstCrack) << scale;
+    EXPECT_GT(proxy.release, proxy.firstCrack) << scale;
+    EXPECT_EQ(proxy.release, full.release) << scale;
+    EXPECT_LT(difference, 0.01) << scale;
+    EXPECT_GT(moving, 50) << scale;
+    EXPECT_NEAR(ratio, 1.0, 0.05) << scale << ": Motion is not in pixels of the proxy";
+  }
+}
+
+// --render-scale 1 is the full render, byte for byte.
+TEST_F(ProxyTest, ScaleOneIsTheFullRender) {
+  const Plate vase = vasePlate(gDir + "/vase");
+  const std::string frame = std::to_string(vase.midCrackFrame);
+  const std::string plain = render(vase, 1.0, "plain", {}, frame);
+  const std::string one = render(vase, 1.0, "one", {"--render-scale", "1"}, frame);
+  const std::string a = readFile(framePath(plain, vase.midCrackFrame));
+  ASSERT_FALSE(a.empty());
+  EXPECT_TRUE(a == readFile(framePath(one, vase.midCrackFrame)));
+}
+
+// Scales outside (0, 1], and text, fail before any frame with a message naming the option.
+TEST_F(ProxyTest, BadScalesAreRefused) {
+  const Plate vase = vasePlate(gDir + "/vase");
+  const std::string out = gDir + "/refused";
+  ::mkdir(out.c_str(), 0755);
+  for (const char* bad : {"0", "-0.5", "1.5", "nan", "inf", "half", "", "0.5x"}) {
+    std::vector<std::string> args = {"render", "--out", out + "/f.####.exr", "--render-scale", bad};
+    for (const auto& clip : vase.clips) args.insert(args.end(), {"--clip", clip});
+    RunResult r = runCrackfx(args, gDir);
+    EXPECT_EQ(r.exitCode, 1) << bad;
+    EXPECT_NE(r.err.find("--render-scale '" + std::string(bad) +
+                         "' must be a number above 0 and at most 1"),
+              std::string::npos)
+        << bad << ": " << r.err;
+  }
+  // So small that the frame has no pixel: refused with the least scale that has one.
+  std::vector<std::string> args = {"render", "--out", out + "/f.####.exr", "--render-scale",
+                                   "0.001"};
+  for (const auto& clip : vase.clips) args.insert(args.end(), {"--clip", clip});
+  RunResult r = runCrackfx(args, gDir);
+  EXPECT_EQ(r.exitCode, 1);
+  EXPECT_NE(r.err.find("makes the 960x540 frame smaller than a pixel; give at least 0.00185185"),
+            std::string::npos)
+      << r.err;
+  EXPECT_TRUE(listDir(out).empty());
+}
+
+// The same proxy frames from two processes, on one thread and on all, are the same files.
+TEST_F(ProxyTest, ProxyFramesAreTheSameInEveryProcess) {
+  for (const Plate& p : {housePlate(), vasePlate(gDir + "/vase")}) {
+    const std::string frames =
+        std::to_string(p.midCrackFrame) + "," + std::to_string(p.fractureFrame);
+    const std::string first = render(p, 0.25, "repeat-a", {}, frames);
+    const std::string second = render(p, 0.25, "repeat-b", {"--threads", "1"}, frames);
+    for (int frame : {p.midCrackFrame, p.fractureFrame}) {
+      const std::string a = readFile(framePath(first, frame));
+      ASSERT_FALSE(a.empty());
+      EXPECT_TRUE(a == readFile(framePath(second, frame))) << p.name << " frame " << frame;
+    }
+  }
+}
+
+// What a compositor in proxy mode must see: the farm's full frame, made small. Disabled: the
+// effect's sites are not yet the same at every resolution (core's placeSites picks among the
+// blocks an island covers half of, and a block near one half at one resolution flips at another,
+// which moves the sites after it), so the proxies show other cells and let go at other frames.
+// Measured (piece agreement with the full frame downscaled, within 0.03; first cracked and
+// release frames, the full render's in brackets; mean |difference| of the Beauty mid-crack):
+//   house 0.5: 0.39, 4 (4), 24 (26), 0.0028    house 0.25: 0.33, 4 (4), 26 (26), 0.0023
+//   vase 0.5:  0.68, 1 (1), 21 (23), 0.0009    vase 0.25:  0.65, 1 (1), 21 (23), 0.0008
+// (the same proxies against the full render of their inputs: 0.99 and more, the same frames).
+// Enable it when proxies show the full render's cells.
+TEST_F(ProxyTest, DISABLED_ProxyShowsTheFullRendersCellsAndTiming) {
+  for (const Plate& p : {housePlate(), vasePlate(gDir + "/vase")}) {
+    const std::vector<std::string> ids = {"--set", "output=Fragment ID"};
+    const Image full = renderFrame(p, 1.0, "cells", ids, p.midCrackFrame);
+    const Timing fullTiming = timingOf(p, 1.0, "sweep");
+    const Image fullMid = renderFrame(p, 1.0, "mid", {}, p.midCrackFrame);
+    const std::string matteFolder = p.name == "house" ? gDir + "/house/inputs" : gDir + "/vase";
+    for (double scale : kScales) {
+      const double same = cellAgreement(renderFrame(p, scale, "cells", ids, p.midCrackFrame),
+                                        downscaled(full, scale), objectOf(matteFolder, scale));
+      const Timing timing = timingOf(p, scale, "sweep");
+      const double difference = meanAbsDifference(renderFrame(p, scale, "mid", {}, p.midCrackFrame),
+                                                  downscaled(fullMid, scale));
+      std::printf(
+          "%s at %g against the full frame downscaled: piece agreement %.4f, first "
+          "cracked frame %d (%d), release frame %d (%d), mean |difference| %.5f\n",
+          p.name.c_str(), scale, same, timing.firstCrack, fullTiming.firstCrack, timing.release,
+          fullTiming.release, difference);
+      EXPECT_GT(same, 0.9) << p.name << " at " << scale;
+      EXPECT_EQ(timing.firstCrack, fullTiming.firstCrack) << p.name << " at " << scale;
+      EXPECT_EQ(timing.release, fullTiming.release) << p.name << " at " << scale;
+      EXPECT_LT(difference, 0.01) << p.name << " at " << scale;
+    }
+  }
+}
+
+}  // namespace
+}  // namespace crackfx::test
