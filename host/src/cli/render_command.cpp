@@ -86,7 +86,8 @@ void printRenderOptions() {
       "                          mean of the area it covers) and the frames are written at S\n"
       "                          times the project's size, e.g. 960x540 for 0.5 of 1920x1080.\n"
       "                          Positions in --set stay in full-size pixels; Motion (and\n"
-      "                          motion.X,Y) is in pixels of the proxy. crackfx bake ignores it\n"
+      "                          motion.X,Y) is in pixels of the proxy. crackfx bake bakes\n"
+      "                          the simulation renders at this scale read\n"
       "  --threads N             CPUs the plug-in may use (default all)\n"
       "  --tiles N               render each frame as N horizontal strips\n"
       "  --fps FPS               frame rate of the project (default 24)\n"
@@ -225,8 +226,9 @@ Status RenderSetup::open(Purpose purpose) {
   const job::profile::Scope timer("plug-in instance");
   status = host::Instance::create(*plugin_, context, project, sources, &instance_);
   if (!status.ok()) return status;
-  // A baked simulation is the full-size shot's: the bake runs at full size.
-  if (purpose == Purpose::Render && renderScale_ != 1.0) {
+  // Also for a bake: a proxy's pieces may not be the full size's, so it bakes the proxy's own
+  // simulation, the one renders at this scale read.
+  if (renderScale_ != 1.0) {
     status = instance_->setRenderScale(renderScale_, job::resizeForProxy);
     if (!status.ok()) return status;
   }
