@@ -23,7 +23,7 @@ target_compile_definitions(test_proxy PRIVATE
   CRACKFX_ART_EXE="$<TARGET_FILE:crackfx_art>"
   CRACKFX_TEST_PLUGIN_DIR="${CMAKE_BINARY_DIR}/tests/testplugins"
   CRACKFX_BUNDLE_DIR="${CRACKFX_PLUGIN_DIR}")
-add_dependencies(test_proxy crackfx CrackFX crackfx_art)
+add_dependencies(test_proxy crackfx CrackFX crackfx_art GainInvert Checkerboard)
 crackfx_target_options(test_proxy)
 gtest_discover_tests(test_proxy PROPERTIES LABELS "integration-host" DISCOVERY_TIMEOUT 60)
 

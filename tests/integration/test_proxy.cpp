@@ -309,6 +309,69 @@ TEST_F(ProxyTest, ProxyIsTheFullRenderOfItsDownscaledInputs) {
   }
 }
 
+const std::string kTestPlugins = CRACKFX_TEST_PLUGIN_DIR;
+
+// A generator at 0.5 is asked for its canonical region of definition and draws in the proxy's
+// pixels: Checkerboard's squares of 4 canonical pixels are 2 proxy pixels, its region x in
+// [0, 12) canonical is the proxy's first 6 columns, the rest transparent.
+TEST_F(ProxyTest, GeneratorDrawsCanonicalCoordinatesAtTheScale) {
+  RunResult r = runCrackfx({"render", "--plugin", kTestPlugins + "/Checkerboard.ofx.bundle",
+                            "--size", "16x8", "--set", "size=4", "--set", "extent=12", "--out",
+                            gDir + "/checker.exr", "--render-scale", "0.5", "--float"},
+                           gDir);
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  ExrImage image;
+  ASSERT_TRUE(readExr(gDir + "/checker.exr", &image));
+  ASSERT_EQ(image.width, 8);
+  ASSERT_EQ(image.height, 4);
+  for (int row = 0; row < 4; ++row) {  // row 0 at the bottom
+    for (int x = 0; x < 8; ++x) {
+      const float* p = image.at(x, 3 - row);
+      const bool inside = x < 6;
+      const bool lit = ((x / 2 + row / 2) & 1) == 0;
+      EXPECT_EQ(p[0], inside && lit ? 1.0f : 0.0f) << x << "," << row;
+      EXPECT_EQ(p[3], inside ? 1.0f : 0.0f) << x << "," << row;
+    }
+  }
+}
+
+// A filter at 0.5 gets its input at half size, each pixel the mean of the 2x2 it covers, both
+// when it renders (gain 2) and when the host copies the input for it (gain 1, an identity).
+TEST_F(ProxyTest, FilterGetsItsInputAtTheScale) {
+  std::vector<int> plate;  // 8x4 RGB, every pixel its own colour
+  for (int y = 0; y < 4; ++y) {
+    for (int x = 0; x < 8; ++x) plate.insert(plate.end(), {30 * x, 60 * y, 255 - 20 * x});
+  }
+  writePng(gDir + "/filter.png", 8, 4, 3, plate);
+  for (const char* gain : {"2", "1"}) {
+    const std::string full = gDir + "/filter-full-" + gain + ".exr";
+    const std::string half = gDir + "/filter-half-" + gain + ".exr";
+    for (const auto& [out, scale] : {std::pair{full, "1"}, std::pair{half, "0.5"}}) {
+      RunResult r =
+          runCrackfx({"render", "--plugin", kTestPlugins + "/GainInvert.ofx.bundle", "--clip",
+                      "Source=" + gDir + "/filter.png", "--set", std::string("gain=") + gain,
+                      "--out", out, "--render-scale", scale, "--float"},
+                     gDir);
+      ASSERT_EQ(r.exitCode, 0) << r.err;
+    }
+    ExrImage big, small;
+    ASSERT_TRUE(readExr(full, &big));
+    ASSERT_TRUE(readExr(half, &small));
+    ASSERT_EQ(small.width, 4);
+    ASSERT_EQ(small.height, 2);
+    for (int y = 0; y < 2; ++y) {
+      for (int x = 0; x < 4; ++x) {
+        for (int c = 0; c < 4; ++c) {
+          const double mean = (big.at(2 * x, 2 * y)[c] + big.at(2 * x + 1, 2 * y)[c] +
+                               big.at(2 * x, 2 * y + 1)[c] + big.at(2 * x + 1, 2 * y + 1)[c]) /
+                              4.0;
+          EXPECT_NEAR(small.at(x, y)[c], mean, 1e-5) << "gain " << gain << " " << x << "," << y;
+        }
+      }
+    }
+  }
+}
+
 // --render-scale 1 is the full render, byte for byte.
 TEST_F(ProxyTest, ScaleOneIsTheFullRender) {
   const Plate vase = vasePlate(gDir + "/vase");

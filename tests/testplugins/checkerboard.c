@@ -1,7 +1,8 @@
 /* Test plug-in "Checkerboard" (org.crackfx.test.Checkerboard): a Generator written on the raw
  * OpenFX C API. Draws a checkerboard or a horizontal ramp in a colour, from an origin
  * (Double2D, canonical coordinates) with a square size, at pixel centres in canonical
- * coordinates (x = (pixel x + 0.5) * the image's pixel aspect ratio). Answers
+ * coordinates (x = (pixel x + 0.5) * the image's pixel aspect ratio / the render scale, y =
+ * (pixel y + 0.5) / the render scale). Answers
  * kOfxStatReplyDefault to the region of definition, so the host's default (the project) is what
  * it fills, unless "extent" (canonical x) is set: then the region is x in [0, extent). Opaque
  * output. "centre" has a normalised default (the project's middle) for host tests. */
@@ -81,6 +82,8 @@ static OfxStatus render(OfxImageEffectHandle effect, OfxPropertySetHandle in) {
   OfxRectI window;
   gSuites.prop->propGetDouble(in, kOfxPropTime, 0, &time);
   gSuites.prop->propGetIntN(in, kOfxImageEffectPropRenderWindow, 4, &window.x1);
+  double scale[2] = {1.0, 1.0};
+  gSuites.prop->propGetDoubleN(in, kOfxImageEffectPropRenderScale, 2, scale);
 
   OfxParamSetHandle params = NULL;
   OfxParamHandle param = NULL;
@@ -111,10 +114,11 @@ static OfxStatus render(OfxImageEffectHandle effect, OfxPropertySetHandle in) {
       float* dst = testPixel(&output, x, y);
       if (!dst) continue;
       double v;
-      double canonicalX = (x + 0.5) * par;
+      double canonicalX = (x + 0.5) * par / scale[0];
+      double canonicalY = (y + 0.5) / scale[1];
       if (pattern == 0) {
         long cx = (long)floor((canonicalX - ox) / size);
-        long cy = (long)floor((y + 0.5 - oy) / size);
+        long cy = (long)floor((canonicalY - oy) / size);
         v = ((cx + cy) & 1) == 0 ? 1.0 : 0.0;
       } else {
         v = (canonicalX - rod.x1) / width;
