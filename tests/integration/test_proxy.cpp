@@ -372,6 +372,34 @@ TEST_F(ProxyTest, FilterGetsItsInputAtTheScale) {
   }
 }
 
+// --resume takes a proxy frame as finished for the same proxy only: a full-size render of the
+// shot, or another scale, renders it again.
+TEST_F(ProxyTest, ResumeTellsProxiesFromFullFrames) {
+  const Plate vase = vasePlate(gDir + "/vase");
+  const std::string frame = std::to_string(vase.midCrackFrame);
+  const std::string pattern = render(vase, 0.5, "resume", {}, frame);
+  const auto again = [&](const std::vector<std::string>& scale) {
+    std::vector<std::string> args = {"render", "--frames", frame, "--out", pattern, "--resume"};
+    for (const auto& clip : vase.clips) args.insert(args.end(), {"--clip", clip});
+    args.insert(args.end(), scale.begin(), scale.end());
+    return runCrackfx(args, gDir);
+  };
+  RunResult r = again({"--render-scale", "0.5"});
+  EXPECT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_NE(r.err.find("already finished"), std::string::npos) << r.err;
+  r = again({"--render-scale", "0.25"});
+  EXPECT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_NE(r.err.find("wrote 1 frame"), std::string::npos) << r.err;
+  ExrImage image;
+  ASSERT_TRUE(readExr(framePath(pattern, vase.midCrackFrame), &image));
+  EXPECT_EQ(image.width, 240);
+  r = again({});
+  EXPECT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_NE(r.err.find("wrote 1 frame"), std::string::npos) << r.err;
+  ASSERT_TRUE(readExr(framePath(pattern, vase.midCrackFrame), &image));
+  EXPECT_EQ(image.width, kWidth);
+}
+
 // --render-scale 1 is the full render, byte for byte.
 TEST_F(ProxyTest, ScaleOneIsTheFullRender) {
   const Plate vase = vasePlate(gDir + "/vase");
