@@ -438,13 +438,15 @@ TEST_F(ProxyTest, BadScalesAreRefused) {
   EXPECT_TRUE(listDir(out).empty());
 }
 
-// The same proxy frames from two processes, on one thread and on all, are the same files.
+// The same proxy frames from two processes, on all threads whole and on one thread in three
+// tiles, are the same files.
 TEST_F(ProxyTest, ProxyFramesAreTheSameInEveryProcess) {
   for (const Plate& p : {housePlate(), vasePlate(gDir + "/vase")}) {
     const std::string frames =
         std::to_string(p.midCrackFrame) + "," + std::to_string(p.fractureFrame);
     const std::string first = render(p, 0.25, "repeat-a", {}, frames);
-    const std::string second = render(p, 0.25, "repeat-b", {"--threads", "1"}, frames);
+    const std::string second =
+        render(p, 0.25, "repeat-b", {"--threads", "1", "--tiles", "3"}, frames);
     for (int frame : {p.midCrackFrame, p.fractureFrame}) {
       const std::string a = readFile(framePath(first, frame));
       ASSERT_FALSE(a.empty());
