@@ -24,9 +24,13 @@ if(CRACKFX_BUILD_FUZZERS)
   target_compile_options(crackfx_options INTERFACE -fsanitize=fuzzer-no-link)
 endif()
 
+# vptr is left out: CGAL's arrangements reach their faces through iterators that downcast the
+# DCEL's face to the arrangement's Face (a subclass adding no members), which the check reports
+# inside CGAL's headers on every cell diagram.
 if(CRACKFX_SANITIZE)
   target_compile_options(crackfx_options INTERFACE
-    -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+    -fsanitize=address,undefined -fno-sanitize=vptr -fno-omit-frame-pointer
+    -fno-sanitize-recover=undefined)
   target_link_options(crackfx_options INTERFACE -fsanitize=address,undefined)
 endif()
 

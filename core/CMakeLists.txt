@@ -17,10 +17,6 @@ add_library(crackfx_geometry STATIC
 target_include_directories(crackfx_geometry PUBLIC include PRIVATE src)
 target_link_libraries(crackfx_geometry PRIVATE CGAL::CGAL)
 crackfx_target_options(crackfx_geometry)
-if(CRACKFX_SANITIZE)
-  # CGAL's arrangement iterators trip UBSan's vptr check on valid code; the other checks stay on.
-  target_compile_options(crackfx_geometry PRIVATE -fno-sanitize=vptr)
-endif()
 
 add_library(crackfx_core STATIC
   src/camera.cpp

@@ -35,3 +35,7 @@ crackfx_add_fuzzer(sim_cache LIBS crackfx::core)
 target_include_directories(fuzz_sim_cache PRIVATE ${PROJECT_SOURCE_DIR}/core/src)
 crackfx_add_fuzzer(params_json LIBS crackfx::host)
 crackfx_add_fuzzer(ofx_image LIBS crackfx::plugin_glue)
+# The plug-in's entry points (entry.cpp, as the bundle exports them) under a host whose suites
+# answer from the input.
+crackfx_add_fuzzer(ofx_suites SOURCES ofx_fuzz_host.cpp ${PROJECT_SOURCE_DIR}/plugin/src/entry.cpp
+  LIBS crackfx::plugin_glue)

@@ -1,0 +1,168 @@
+// A small OFX host whose suites answer from the fuzz input: the property, parameter, image
+// effect, message, multi-thread and progress suites, as fuzz_ofx_suites hands them to the
+// plug-in. Suite calls are counted within each action; the input names the calls that go wrong
+// (action, call, how): an error status, a null handle, a short answer (OK with nothing written,
+// or a value off the default) or an odd value (NaN, huge, negative, a null string). Every other
+// call answers as an honest host would, from what the plug-in set and what the scene says.
+//
+// The host also watches the promises a plug-in makes to it: every image fetched is released
+// once, no handle is used after it was released or before it was given, and the messages posted
+// are recorded for the caller's checks.
+#pragma once
+
+#include <map>
+#include <memory>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "fuzz_check.h"
+#include "ofxImageEffect.h"
+
+namespace crackfx::fuzz {
+
+// One property: its type and elements (a host's property sets are typed).
+struct Property {
+  char type = 'i';  // 'i' int, 'd' double, 's' string, 'p' pointer
+  std::vector<int> ints;
+  std::vector<double> doubles;
+  std::vector<std::string> strings;
+  std::vector<void*> pointers;
+  int size() const;
+};
+
+struct PropertySet {
+  std::map<std::string, Property> props;
+};
+
+// How the host lays out one clip's images.
+struct ImageSpec {
+  bool connected = true;
+  OfxRectI rod{0, 0, 0, 0};     // pixel coordinates
+  OfxRectI bounds{0, 0, 0, 0};  // the pixels the host has
+  std::string depth = kOfxBitDepthFloat;
+  std::string components = kOfxImageComponentRGBA;
+  int bytesPerSample = 4;  // what the memory really holds a sample
+  int componentsCount = 4;
+  int rowPadding = 0;     // bytes after each row
+  bool bottomUp = false;  // negative rowBytes: the last row first in memory
+  double pixelAspect = 1.0;
+  bool shortRows = false;  // rowBytes says fewer bytes than a row needs
+};
+
+// An image the host hands out: its properties and its pixel memory (exactly the rows declared,
+// so a read past them is ASan's to see).
+struct HostImage {
+  PropertySet props;
+  std::string clip;  // the clip it came from
+  std::unique_ptr<unsigned char[]> memory;
+  std::size_t bytes = 0;
+  ImageSpec spec;
+  unsigned char* firstRow = nullptr;  // pixel (bounds.x1, bounds.y1)
+  std::ptrdiff_t rowBytes = 0;        // the real distance between rows (negative: bottom-up)
+};
+
+struct HostParam {
+  std::string type;
+  PropertySet props;
+};
+
+struct HostClip {
+  std::string name;
+  PropertySet props;
+  ImageSpec spec;
+};
+
+struct Effect {
+  PropertySet props;
+  std::map<std::string, HostParam> params;  // in a descriptor: defined; in an instance: copies
+  std::map<std::string, HostClip> clips;
+};
+
+struct PostedMessage {
+  std::string type;
+  std::string text;
+};
+
+class FuzzHost {
+ public:
+  FuzzHost();
+  ~FuzzHost();
+  FuzzHost(const FuzzHost&) = delete;
+  FuzzHost& operator=(const FuzzHost&) = delete;
+
+  OfxHost* ofxHost() { return &host_; }
+  // The project's size: normalised parameter defaults are scaled to it, as hosts do.
+  void setProjectSize(int width, int height) {
+    projectWidth_ = width;
+    projectHeight_ = height;
+  }
+  double projectSize(int axis) const { return axis == 0 ? projectWidth_ : projectHeight_; }
+  Effect& descriptor() { return descriptor_; }
+  Effect& instance() { return instance_; }
+  // The effect handles the plug-in is given.
+  OfxImageEffectHandle descriptorHandle() { return handleOf(&descriptor_); }
+  OfxImageEffectHandle instanceHandle() { return handleOf(&instance_); }
+  // Makes the instance from the descriptor, as a host does before CreateInstance: the clips
+  // described, laid out as `specs` says (a clip not in it is not connected).
+  void instantiate(const std::string& context, const std::map<std::string, ImageSpec>& specs);
+  // An arguments property set for one action.
+  OfxPropertySetHandle arguments(PropertySet& set);
+
+  // Call `call` (counted from 0) of action `action` (counted from 0, Load first) goes wrong
+  // as `kind` says, `value` picking the status or the odd value.
+  struct Fault {
+    int kind = 0;
+    int value = 0;
+  };
+  void addFault(int action, int call, Fault fault) { faults_[{action, call}] = fault; }
+  void beginAction() {
+    ++action_;
+    call_ = 0;
+  }
+  // The fault of the suite call being made, or null when it answers honestly.
+  const Fault* nextFault();
+
+  int imagesOutstanding() const { return int(images_.size()); }
+  // The last Output image the plug-in released, to read what it wrote (null before one).
+  const HostImage* lastOutput() const { return lastOutput_.get(); }
+  bool messageSuiteGiven() const { return messageSuiteGiven_; }
+  std::vector<PostedMessage> messages;
+  std::vector<std::string> broken;  // promises the plug-in broke, checked by the caller
+
+  // What the suite functions reach through their C entry points.
+  static FuzzHost& current();
+  PropertySet* propertySet(OfxPropertySetHandle handle, const char* suiteCall);
+  Effect* effect(OfxImageEffectHandle handle, const char* suiteCall);
+  HostClip* clip(OfxImageClipHandle handle, const char* suiteCall);
+  HostParam* param(OfxParamHandle handle, const char* suiteCall);
+  OfxPropertySetHandle makeImage(HostClip& clip, OfxTime time);
+  OfxStatus releaseImage(OfxPropertySetHandle handle);
+  const char* keep(std::string text);  // host-owned text that lives to the end of the input
+  void noteSuiteFetched(const char* name);
+
+ private:
+  static OfxImageEffectHandle handleOf(Effect* e) {
+    return reinterpret_cast<OfxImageEffectHandle>(e);
+  }
+
+  std::map<std::pair<int, int>, Fault> faults_;
+  int action_ = -1, call_ = 0;
+  OfxHost host_{};
+  PropertySet hostProps_;
+  Effect descriptor_, instance_;
+  std::vector<std::unique_ptr<PropertySet>> argumentSets_;
+  std::map<OfxPropertySetHandle, std::unique_ptr<HostImage>> images_;
+  std::set<const void*> released_;
+  std::unique_ptr<HostImage> lastOutput_;
+  std::vector<std::unique_ptr<std::string>> texts_;
+  bool messageSuiteGiven_ = false;
+  int projectWidth_ = 1, projectHeight_ = 1;
+};
+
+// Writes a deterministic picture into an image's memory: a disc on a two-tone ground (RGB),
+// the disc as alpha, over the image's bounds. Output images get it too: what the plug-in does
+// not write stays a picture, not zeros that could pass for a render.
+void paintImage(const ImageSpec& spec, void* firstRow, std::ptrdiff_t rowBytes);
+
+}  // namespace crackfx::fuzz
