@@ -48,6 +48,22 @@ OfxStatus instanceAction(const char* action, OfxImageEffectHandle effect, const 
   return kOfxStatReplyDefault;
 }
 
+// Describe and DescribeInContext may answer only OK, MissingHostFeature, Memory, Failed or
+// Fatal: an error status of the host's suites inside them (a clip it cannot define, a property
+// set it does not give) becomes Failed.
+OfxStatus describeAnswer(OfxStatus s) {
+  switch (s) {
+    case kOfxStatOK:
+    case kOfxStatErrMissingHostFeature:
+    case kOfxStatErrMemory:
+    case kOfxStatFailed:
+    case kOfxStatErrFatal:
+      return s;
+    default:
+      return kOfxStatFailed;
+  }
+}
+
 }  // namespace
 
 OfxStatus dispatchAction(const char* action, const void* handle, OfxPropertySetHandle inArgs,
@@ -60,9 +76,9 @@ OfxStatus dispatchAction(const char* action, const void* handle, OfxPropertySetH
   }
   if (suites().property == nullptr) return kOfxStatFailed;  // not loaded, or Load failed
   auto* effect = static_cast<OfxImageEffectHandle>(const_cast<void*>(handle));
-  if (is(action, kOfxActionDescribe)) return describe(effect);
+  if (is(action, kOfxActionDescribe)) return describeAnswer(describe(effect));
   if (is(action, kOfxImageEffectActionDescribeInContext)) {
-    return describeInContext(effect, Properties(inArgs));
+    return describeAnswer(describeInContext(effect, Properties(inArgs)));
   }
   if (is(action, kOfxActionCreateInstance)) return createInstance(effect);
   if (is(action, kOfxActionDestroyInstance)) return destroyInstance(effect);

@@ -33,15 +33,16 @@ const unsigned char* rowAt(const OfxPixels& px, int y) {
          std::ptrdiff_t(y - px.bounds.y1) * px.rowBytes;
 }
 
-// Sample i of a row, as a float.
+// Sample i of a row, as a float. Divided, not multiplied by a rounded reciprocal: k/255 is then
+// the float nearest to it, the very float a host gives for the same value at float depth.
 float sampleAt(const unsigned char* row, std::ptrdiff_t i, int bytes) {
   switch (bytes) {
     case 1:
-      return float(row[i]) * (1.0f / 255.0f);
+      return float(row[i]) / 255.0f;
     case 2: {
       std::uint16_t v;
       std::memcpy(&v, row + 2 * i, sizeof v);
-      return float(v) * (1.0f / 65535.0f);
+      return float(v) / 65535.0f;
     }
     default: {
       float v;
@@ -56,9 +57,10 @@ void storeSample(unsigned char* row, std::ptrdiff_t i, int bytes, float v) {
     std::memcpy(row + 4 * i, &v, sizeof v);
     return;
   }
-  const float top = bytes == 1 ? 255.0f : 65535.0f;
-  const float clamped = v > 0 ? (v < 1 ? v : 1.0f) : 0.0f;  // NaN -> 0
-  const auto q = static_cast<std::uint32_t>(clamped * top + 0.5f);
+  const double top = bytes == 1 ? 255.0 : 65535.0;
+  const double clamped = v > 0 ? (v < 1 ? v : 1.0) : 0.0;  // NaN -> 0
+  // Rounded in double: in float, v * 65535 + 0.5 is off by one near halves.
+  const auto q = static_cast<std::uint32_t>(clamped * top + 0.5);
   if (bytes == 1) {
     row[i] = static_cast<unsigned char>(q);
   } else {

@@ -56,6 +56,15 @@ add_dependencies(test_bundle_load CrackFX)
 crackfx_target_options(test_bundle_load)
 gtest_discover_tests(test_bundle_load DISCOVERY_TIMEOUT 60)
 
+# The plug-in's entry points under hosts that lay images out as real hosts do (bottom-up rows,
+# odd bounds and regions, 8 and 16 bits, pixel aspect 2, tiles): the fuzz target's host.
+add_executable(test_host_behaviours test_host_behaviours.cpp
+  ${PROJECT_SOURCE_DIR}/tests/fuzz/ofx_fuzz_host.cpp ${PROJECT_SOURCE_DIR}/plugin/src/entry.cpp)
+target_include_directories(test_host_behaviours PRIVATE ${PROJECT_SOURCE_DIR}/tests/fuzz)
+target_link_libraries(test_host_behaviours PRIVATE crackfx::plugin_glue GTest::gtest_main)
+crackfx_target_options(test_host_behaviours)
+gtest_discover_tests(test_host_behaviours PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
+
 find_program(CRACKFX_LDD ldd)
 add_test(NAME bundle_exports
   COMMAND ${CMAKE_COMMAND} -DNM=${CMAKE_NM} -DOFX=${CRACKFX_OFX_BINARY}

@@ -281,10 +281,10 @@ bool anyOf(OfxStatus s, std::initializer_list<OfxStatus> allowed) {
 
 void checkStatus(const char* action, OfxStatus s) {
   const bool create = std::strcmp(action, kOfxActionCreateInstance) == 0;
-  const bool ok = create
-                      ? anyOf(s, {kOfxStatOK, kOfxStatFailed, kOfxStatErrFatal, kOfxStatErrMemory})
-                      : anyOf(s, {kOfxStatOK, kOfxStatReplyDefault, kOfxStatFailed,
-                                  kOfxStatErrFatal, kOfxStatErrMemory, kOfxStatErrBadHandle});
+  const bool ok =
+      create ? anyOf(s, {kOfxStatOK, kOfxStatFailed, kOfxStatErrFatal, kOfxStatErrMemory})
+             : anyOf(s, {kOfxStatOK, kOfxStatReplyDefault, kOfxStatFailed, kOfxStatErrFatal,
+                         kOfxStatErrMemory, kOfxStatErrBadHandle, kOfxStatErrMissingHostFeature});
   FUZZ_CHECK(ok, std::string(action) + " answered " + std::to_string(s));
 }
 
@@ -305,13 +305,11 @@ void checkOutputFinite(const FuzzHost& host, const PropertySet& args) {
   const std::vector<int>& w = args.props.at(kOfxImageEffectPropRenderWindow).ints;
   const OfxRectI& b = out->spec.bounds;
   for (int y = std::max(w[1], b.y1); y < std::min(w[3], b.y2); ++y) {
-    const unsigned char* row = out->firstRow + std::ptrdiff_t(y - b.y1) * out->rowBytes;
     for (int x = std::max(w[0], b.x1); x < std::min(w[2], b.x2); ++x) {
       for (int c = 0; c < 4; ++c) {
-        float v;
-        std::memcpy(&v, row + (std::ptrdiff_t(x - b.x1) * 4 + c) * 4, 4);
-        FUZZ_CHECK(std::isfinite(v), "a rendered sample is not finite at " + std::to_string(x) +
-                                         "," + std::to_string(y));
+        FUZZ_CHECK(
+            std::isfinite(crackfx::fuzz::sampleAt(*out, x, y, c)),
+            "a rendered sample is not finite at " + std::to_string(x) + "," + std::to_string(y));
       }
     }
   }
@@ -324,10 +322,7 @@ class Driver {
   OfxStatus call(const char* action, OfxImageEffectHandle handle, PropertySet* in = nullptr,
                  PropertySet* out = nullptr) {
     const std::size_t messagesBefore = host_.messages.size();
-    OfxPropertySetHandle inArgs = in ? host_.arguments(*in) : nullptr;
-    OfxPropertySetHandle outArgs = out ? host_.arguments(*out) : nullptr;
-    host_.beginAction();
-    const OfxStatus s = plugin_.mainEntry(action, handle, inArgs, outArgs);
+    const OfxStatus s = crackfx::fuzz::callPlugin(host_, plugin_, action, handle, in, out);
     if (std::getenv("CRACKFX_FUZZ_TRACE") != nullptr) trace(action, s, messagesBefore);
     checkStatus(action, s);
     FUZZ_CHECK(host_.broken.empty(), std::string(action) + ": " + host_.broken.front());

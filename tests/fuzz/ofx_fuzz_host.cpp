@@ -904,8 +904,9 @@ void paintImage(const ImageSpec& spec, void* firstRow, std::ptrdiff_t rowBytes) 
     auto* row = static_cast<unsigned char*>(firstRow) + std::ptrdiff_t(y - b.y1) * rowBytes;
     for (int x = b.x1; x < b.x2; ++x) {
       const bool inside = (x - cx) * (x - cx) + (y - cy) * (y - cy) < radius * radius;
-      const double rgba[4] = {inside ? 0.8 : 0.1, inside ? 0.4 : (y < cy ? 0.3 : 0.5), 0.6,
-                              inside ? 1.0 : 0.0};
+      // Multiples of 51/255: the same values in float, 16 and 8 bits.
+      const double rgba[4] = {inside ? 0.8 : 0.2, inside ? 0.4 : (y < cy ? 0.6 : 1.0),
+                              inside ? 0.6 : 0.4, inside ? 1.0 : 0.0};
       for (int c = 0; c < spec.componentsCount; ++c) {
         const double v = spec.componentsCount == 1 ? rgba[3] : rgba[c];
         unsigned char* sample =
@@ -914,14 +915,40 @@ void paintImage(const ImageSpec& spec, void* firstRow, std::ptrdiff_t rowBytes) 
           const float f = float(v);
           std::memcpy(sample, &f, 4);
         } else if (spec.bytesPerSample == 2) {
-          const auto s = std::uint16_t(v * 65535.0);
+          const auto s = std::uint16_t(std::lround(v * 65535.0));
           std::memcpy(sample, &s, 2);
         } else {
-          *sample = static_cast<unsigned char>(v * 255.0);
+          *sample = static_cast<unsigned char>(std::lround(v * 255.0));
         }
       }
     }
   }
+}
+
+OfxStatus callPlugin(FuzzHost& host, OfxPlugin& plugin, const char* action,
+                     OfxImageEffectHandle handle, PropertySet* in, PropertySet* out) {
+  host.beginAction();
+  OfxPropertySetHandle inArgs = in != nullptr ? host.arguments(*in) : nullptr;
+  OfxPropertySetHandle outArgs = out != nullptr ? host.arguments(*out) : nullptr;
+  return plugin.mainEntry(action, handle, inArgs, outArgs);
+}
+
+double sampleAt(const HostImage& image, int x, int y, int c) {
+  const ImageSpec& spec = image.spec;
+  const unsigned char* sample =
+      image.firstRow + std::ptrdiff_t(y - spec.bounds.y1) * image.rowBytes +
+      (std::ptrdiff_t(x - spec.bounds.x1) * spec.componentsCount + c) * spec.bytesPerSample;
+  if (spec.bytesPerSample == 4) {
+    float f;
+    std::memcpy(&f, sample, 4);
+    return f;
+  }
+  if (spec.bytesPerSample == 2) {
+    std::uint16_t s;
+    std::memcpy(&s, sample, 2);
+    return s;
+  }
+  return *sample;
 }
 
 }  // namespace crackfx::fuzz

@@ -160,6 +160,16 @@ class FuzzHost {
   int projectWidth_ = 1, projectHeight_ = 1;
 };
 
+// One call of the plug-in's main entry as an action of the host (its calls counted from 0),
+// with `in` and `out` as its argument sets (null: none).
+OfxStatus callPlugin(FuzzHost& host, OfxPlugin& plugin, const char* action,
+                     OfxImageEffectHandle handle, PropertySet* in = nullptr,
+                     PropertySet* out = nullptr);
+
+// Sample `c` of pixel (x, y) (pixel coordinates, inside the bounds) as stored: 0..255 for 8
+// bits, 0..65535 for 16, the float itself for 32.
+double sampleAt(const HostImage& image, int x, int y, int c);
+
 // Writes a deterministic picture into an image's memory: a disc on a two-tone ground (RGB),
 // the disc as alpha, over the image's bounds. Output images get it too: what the plug-in does
 // not write stays a picture, not zeros that could pass for a render.
