@@ -7,6 +7,7 @@
 // CRACKFX_SOAK=N multiplies the work (cycles, rounds) for a longer soak:
 //   CRACKFX_SOAK=20 build/tests/stress/test_load
 #include <gtest/gtest.h>
+#include <malloc.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -24,6 +25,18 @@
 #include "job/render_job.h"
 #include "job/session.h"
 
+#if defined(__SANITIZE_ADDRESS__)
+#define CRACKFX_ASAN 1
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define CRACKFX_ASAN 1
+#endif
+#endif
+#ifdef CRACKFX_ASAN
+#include <sanitizer/allocator_interface.h>
+#include <sanitizer/lsan_interface.h>
+#endif
+
 namespace crackfx::job {
 namespace {
 
@@ -39,6 +52,26 @@ double residentBytes() {
   double pages = 0, resident = 0;
   statm >> pages >> resident;
   return resident * double(::sysconf(_SC_PAGESIZE));
+}
+
+// Heap bytes in use (allocated, not yet freed): ASan's count under ASan (its freed blocks wait
+// in quarantine, so resident memory grows there without a leak), glibc's otherwise.
+double heapBytesInUse() {
+#ifdef CRACKFX_ASAN
+  return double(__sanitizer_get_current_allocated_bytes());
+#else
+  return double(mallinfo2().uordblks);
+#endif
+}
+
+// Under LeakSanitizer: the number of leaks it finds now (memory no pointer reaches), reported on
+// stderr; 0 in other builds, which have no leak checker.
+int leaksNow() {
+#ifdef CRACKFX_ASAN
+  return __lsan_do_recoverable_leak_check();
+#else
+  return 0;
+#endif
 }
 
 class QuietUi : public host::HostUi {
@@ -166,12 +199,21 @@ TEST_F(LoadTest, AThousandInstanceCyclesKeepMemoryFlat) {
     ASSERT_TRUE(status.ok()) << status.message();
   };
   for (int i = 0; i < 50; ++i) cycle();  // caches and the allocator settle
-  const double before = residentBytes();
+  const double residentBefore = residentBytes(), heapBefore = heapBytesInUse();
   for (int i = 0; i < cycles; ++i) cycle();
-  const double after = residentBytes();
-  std::printf("resident memory: %.1f MiB after 50 instance cycles, %.1f MiB after %d more\n",
-              before / 1048576.0, after / 1048576.0, cycles);
-  EXPECT_LT(after - before, 16.0 * 1048576.0) << "memory grew over the instance cycles";
+  const double residentAfter = residentBytes(), heapAfter = heapBytesInUse();
+  std::printf(
+      "resident memory: %.1f MiB after 50 instance cycles, %.1f MiB after %d more; heap "
+      "in use: %.2f MiB, then %.2f MiB\n",
+      residentBefore / 1048576.0, residentAfter / 1048576.0, cycles, heapBefore / 1048576.0,
+      heapAfter / 1048576.0);
+  // A cycle that kept 1 KiB would grow the heap by 1 MiB over a thousand cycles.
+  EXPECT_LT(heapAfter - heapBefore, 1048576.0) << "the heap grew over the instance cycles";
+#ifndef CRACKFX_ASAN
+  EXPECT_LT(residentAfter - residentBefore, 16.0 * 1048576.0)
+      << "memory grew over the instance cycles";
+#endif
+  EXPECT_EQ(leaksNow(), 0) << "LeakSanitizer found leaks after the instance cycles (stderr)";
 }
 
 TEST_F(LoadTest, ConcurrentInstancesInRandomOrdersGiveTheFramesRenderedAlone) {
