@@ -71,6 +71,7 @@ OfxStatus dispatchAction(const char* action, const void* handle, OfxPropertySetH
   if (action == nullptr) return kOfxStatErrUnknown;
   if (is(action, kOfxActionLoad)) return loadSuites() ? kOfxStatOK : kOfxStatFailed;
   if (is(action, kOfxActionUnload)) {
+    destroyAllInstances();
     unloadSuites();
     return kOfxStatOK;
   }

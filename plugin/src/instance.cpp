@@ -1,6 +1,8 @@
 #include "instance.h"
 
+#include <map>
 #include <memory>
+#include <mutex>
 #include <string>
 
 #include "messages.h"
@@ -26,6 +28,19 @@ bool isInput(const ClipSpec& spec) {
   return spec.id != ClipId::Output;
 }
 
+// Every live instance by its handle. The instance data property points at the same objects
+// (hosts expect it), but a host whose property suite fails at DestroyInstance, or that hands
+// back another pointer, must not make the plug-in leak or follow a pointer it never made.
+struct Registry {
+  std::mutex mutex;
+  std::map<OfxImageEffectHandle, std::unique_ptr<Instance>> instances;
+};
+
+Registry& registry() {
+  static Registry r;
+  return r;
+}
+
 }  // namespace
 
 bool Instance::connected(ClipId id) const {
@@ -34,7 +49,16 @@ bool Instance::connected(ClipId id) const {
 }
 
 Instance* instanceOf(OfxImageEffectHandle handle) {
-  return static_cast<Instance*>(effectProperties(handle).getPointer(kOfxPropInstanceData));
+  Registry& r = registry();
+  std::lock_guard<std::mutex> lock(r.mutex);
+  auto it = r.instances.find(handle);
+  return it == r.instances.end() ? nullptr : it->second.get();
+}
+
+void destroyAllInstances() {
+  Registry& r = registry();
+  std::lock_guard<std::mutex> lock(r.mutex);
+  r.instances.clear();
 }
 
 // CreateInstance may answer only OK, Failed, ErrFatal or ErrMemory: anything else the host's
@@ -65,12 +89,23 @@ OfxStatus createInstance(OfxImageEffectHandle handle) {
     postError(handle, "the host cannot keep the effect's instance data; recreate the node");
     return kOfxStatFailed;
   }
-  instance.release();  // owned by the host's instance now; freed in destroyInstance
+  Registry& r = registry();
+  std::lock_guard<std::mutex> lock(r.mutex);
+  r.instances[handle] = std::move(instance);  // freed in destroyInstance, or at Unload
   return kOfxStatOK;
 }
 
 OfxStatus destroyInstance(OfxImageEffectHandle handle) {
-  std::unique_ptr<Instance> instance(instanceOf(handle));
+  std::unique_ptr<Instance> instance;
+  {
+    Registry& r = registry();
+    std::lock_guard<std::mutex> lock(r.mutex);
+    auto it = r.instances.find(handle);
+    if (it != r.instances.end()) {
+      instance = std::move(it->second);
+      r.instances.erase(it);
+    }
+  }
   effectProperties(handle).set(kOfxPropInstanceData, static_cast<void*>(nullptr));
   return kOfxStatOK;
 }

@@ -25,6 +25,8 @@ struct Instance {
 
 // The instance data of `handle`, or null before CreateInstance / after DestroyInstance.
 Instance* instanceOf(OfxImageEffectHandle handle);
+// Frees the instances a host never destroyed (at Unload: nothing can reach them after it).
+void destroyAllInstances();
 
 OfxStatus createInstance(OfxImageEffectHandle handle);
 OfxStatus destroyInstance(OfxImageEffectHandle handle);
