@@ -183,9 +183,13 @@ Status fetchShot(const Instance& instance, OfxTime time, const double scale[2], 
   }
   // The effect's buffers (layers, textures, samples) take at least kEffectBytesPerPixel a pixel
   // of the full-size frame: refused before they are made when the memory cannot hold them.
+  // A tiny scale makes the full frame huge, or infinite: capped (far past any memory) before it
+  // becomes an integer, so the size check below refuses it by its size.
   const double fullWidth = source->width / scale[0], fullHeight = source->height / scale[0];
-  if (Status s = checkImageSize("the frame", std::int64_t(std::ceil(fullWidth)),
-                                std::int64_t(std::ceil(fullHeight)), kEffectBytesPerPixel);
+  constexpr double kSizeCap = 1e12;
+  if (Status s = checkImageSize("the frame", std::int64_t(std::ceil(std::min(fullWidth, kSizeCap))),
+                                std::int64_t(std::ceil(std::min(fullHeight, kSizeCap))),
+                                kEffectBytesPerPixel);
       !s) {
     return s;
   }

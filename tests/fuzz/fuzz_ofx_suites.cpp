@@ -194,7 +194,11 @@ double timeVariant(Input& in) {
 }
 
 std::vector<double> scaleVariant(Input& in) {
-  switch (in.byte() % 8) {
+  switch (in.byte() % 10) {
+    case 8:
+      return {5e-324, 5e-324};  // the smallest double: the full frame would be infinite
+    case 9:
+      return {1e-7, 1e-7};
     case 4:
       return {0.5, 0.5};
     case 5:
