@@ -11,6 +11,7 @@
 //  - a render that fails tells the user why (an error message), when the host has the suite;
 //  - a render that succeeds into float RGBA wrote finite samples in the render window.
 #include <algorithm>
+#include <climits>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -214,7 +215,11 @@ std::vector<double> scaleVariant(Input& in) {
 
 OfxRectI windowVariant(Input& in, const OfxRectI& b) {
   const int w = b.x2 - b.x1, h = b.y2 - b.y1;
-  switch (in.byte() % 8) {
+  switch (in.byte() % 10) {
+    case 8:  // every int
+      return {INT_MIN, INT_MIN, INT_MAX, INT_MAX};
+    case 9:  // far out, one pixel
+      return {INT_MAX - 1, INT_MIN, INT_MAX, INT_MIN + 1};
     case 4:  // the lower half
       return {b.x1, b.y1, b.x2, b.y1 + h / 2};
     case 5:  // partly outside the image
