@@ -44,20 +44,6 @@ Shot plainShot() {
   return shot;
 }
 
-Property numbers(std::vector<double> v) {
-  Property p;
-  p.type = 'd';
-  p.doubles = std::move(v);
-  return p;
-}
-
-Property integers(std::vector<int> v) {
-  Property p;
-  p.type = 'i';
-  p.ints = std::move(v);
-  return p;
-}
-
 // What one render gave: the status, the errors posted and the output's samples as stored, RGBA
 // row by row over the plate (pixel (0, 0) first).
 struct Frame {
@@ -91,8 +77,7 @@ Frame render(const Shot& shot, double pixelAspect = 1.0, int tiles = 1) {
   EXPECT_EQ(callPlugin(host, plugin, kOfxActionLoad, nullptr), kOfxStatOK);
   EXPECT_EQ(callPlugin(host, plugin, kOfxActionDescribe, host.descriptorHandle()), kOfxStatOK);
   PropertySet context;
-  context.props[kOfxImageEffectPropContext].type = 's';
-  context.props[kOfxImageEffectPropContext].strings = {kOfxImageEffectContextGeneral};
+  context.props[kOfxImageEffectPropContext] = stringProperty({kOfxImageEffectContextGeneral});
   EXPECT_EQ(callPlugin(host, plugin, kOfxImageEffectActionDescribeInContext,
                        host.descriptorHandle(), &context),
             kOfxStatOK);
@@ -106,9 +91,9 @@ Frame render(const Shot& shot, double pixelAspect = 1.0, int tiles = 1) {
     const OfxRectI& w = shot.window;
     const int y1 = w.y1 + (w.y2 - w.y1) * t / tiles, y2 = w.y1 + (w.y2 - w.y1) * (t + 1) / tiles;
     PropertySet args;
-    args.props[kOfxPropTime] = numbers({kFrame});
-    args.props[kOfxImageEffectPropRenderScale] = numbers({1.0, 1.0});
-    args.props[kOfxImageEffectPropRenderWindow] = integers({w.x1, y1, w.x2, y2});
+    args.props[kOfxPropTime] = doubleProperty({kFrame});
+    args.props[kOfxImageEffectPropRenderScale] = doubleProperty({1.0, 1.0});
+    args.props[kOfxImageEffectPropRenderWindow] = intProperty({w.x1, y1, w.x2, y2});
     const std::size_t before = host.messages.size();
     frame.status =
         callPlugin(host, plugin, kOfxImageEffectActionRender, host.instanceHandle(), &args);

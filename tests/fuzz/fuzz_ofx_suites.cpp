@@ -28,11 +28,13 @@ extern "C" OfxPlugin* OfxGetPlugin(int nth);
 
 namespace {
 
+using crackfx::fuzz::doubleProperty;
 using crackfx::fuzz::FuzzHost;
 using crackfx::fuzz::ImageSpec;
 using crackfx::fuzz::Input;
-using crackfx::fuzz::Property;
+using crackfx::fuzz::intProperty;
 using crackfx::fuzz::PropertySet;
+using crackfx::fuzz::stringProperty;
 
 constexpr int kMaxActions = 6;
 constexpr std::size_t kActionBytes = 8, kFaultBytes = 5;
@@ -166,26 +168,6 @@ Scene readScene(Input& in) {
 }
 
 // ---- Action arguments ----------------------------------------------------------------------
-
-Property ints(std::vector<int> v) {
-  Property p;
-  p.type = 'i';
-  p.ints = std::move(v);
-  return p;
-}
-Property doubles(std::vector<double> v) {
-  Property p;
-  p.type = 'd';
-  p.doubles = std::move(v);
-  return p;
-}
-Property strings(std::vector<std::string> v) {
-  Property p;
-  p.type = 's';
-  p.strings = std::move(v);
-  return p;
-}
-
 double timeVariant(Input& in) {
   const int b = in.byte();
   if (b < 240) return b % 40;
@@ -235,13 +217,13 @@ OfxRectI windowVariant(Input& in, const OfxRectI& b) {
 
 PropertySet renderArgs(Input& in, const Scene& scene) {
   PropertySet args;
-  args.props[kOfxPropTime] = doubles({timeVariant(in)});
-  args.props[kOfxImageEffectPropRenderScale] = doubles(scaleVariant(in));
+  args.props[kOfxPropTime] = doubleProperty({timeVariant(in)});
+  args.props[kOfxImageEffectPropRenderScale] = doubleProperty(scaleVariant(in));
   const OfxRectI w = windowVariant(in, scene.specs.at("Output").bounds);
-  args.props[kOfxImageEffectPropRenderWindow] = ints({w.x1, w.y1, w.x2, w.y2});
-  args.props[kOfxImageEffectPropFieldToRender] = strings({kOfxImageFieldNone});
-  args.props[kOfxImageEffectPropSequentialRenderStatus] = ints({in.flag()});
-  args.props[kOfxImageEffectPropInteractiveRenderStatus] = ints({in.flag()});
+  args.props[kOfxImageEffectPropRenderWindow] = intProperty({w.x1, w.y1, w.x2, w.y2});
+  args.props[kOfxImageEffectPropFieldToRender] = stringProperty({kOfxImageFieldNone});
+  args.props[kOfxImageEffectPropSequentialRenderStatus] = intProperty({in.flag()});
+  args.props[kOfxImageEffectPropInteractiveRenderStatus] = intProperty({in.flag()});
   return args;
 }
 
@@ -252,30 +234,30 @@ PropertySet changedArgs(Input& in) {
                                    "OfxChangeOdd"};
   PropertySet args;
   const int which = in.byte();
-  args.props[kOfxPropType] = strings({which % 5 == 3 ? kOfxTypeClip : kOfxTypeParameter});
-  args.props[kOfxPropName] = strings({kNames[which % 8]});
-  args.props[kOfxPropChangeReason] = strings({kReasons[in.byte() % 4]});
-  args.props[kOfxPropTime] = doubles({timeVariant(in)});
-  args.props[kOfxImageEffectPropRenderScale] = doubles(scaleVariant(in));
+  args.props[kOfxPropType] = stringProperty({which % 5 == 3 ? kOfxTypeClip : kOfxTypeParameter});
+  args.props[kOfxPropName] = stringProperty({kNames[which % 8]});
+  args.props[kOfxPropChangeReason] = stringProperty({kReasons[in.byte() % 4]});
+  args.props[kOfxPropTime] = doubleProperty({timeVariant(in)});
+  args.props[kOfxImageEffectPropRenderScale] = doubleProperty(scaleVariant(in));
   return args;
 }
 
 PropertySet sequenceArgs(Input& in) {
   PropertySet args;
-  args.props[kOfxImageEffectPropFrameRange] = doubles({0.0, timeVariant(in)});
-  args.props[kOfxImageEffectPropFrameStep] = doubles({1.0});
-  args.props[kOfxPropIsInteractive] = ints({0});
-  args.props[kOfxImageEffectPropRenderScale] = doubles(scaleVariant(in));
+  args.props[kOfxImageEffectPropFrameRange] = doubleProperty({0.0, timeVariant(in)});
+  args.props[kOfxImageEffectPropFrameStep] = doubleProperty({1.0});
+  args.props[kOfxPropIsInteractive] = intProperty({0});
+  args.props[kOfxImageEffectPropRenderScale] = doubleProperty(scaleVariant(in));
   return args;
 }
 
 PropertySet regionArgs(Input& in, const Scene& scene) {
   PropertySet args;
-  args.props[kOfxPropTime] = doubles({timeVariant(in)});
-  args.props[kOfxImageEffectPropRenderScale] = doubles(scaleVariant(in));
+  args.props[kOfxPropTime] = doubleProperty({timeVariant(in)});
+  args.props[kOfxImageEffectPropRenderScale] = doubleProperty(scaleVariant(in));
   const OfxRectI w = windowVariant(in, scene.plate);
   args.props[kOfxImageEffectPropRegionOfInterest] =
-      doubles({1.0 * w.x1, 1.0 * w.y1, 1.0 * w.x2, 1.0 * w.y2});
+      doubleProperty({1.0 * w.x1, 1.0 * w.y1, 1.0 * w.x2, 1.0 * w.y2});
   return args;
 }
 
@@ -364,7 +346,7 @@ class Driver {
         break;
       case 1:
         args = regionArgs(in, scene);
-        out.props[kOfxImageEffectPropRegionOfDefinition] = doubles({0, 0, 0, 0});
+        out.props[kOfxImageEffectPropRegionOfDefinition] = doubleProperty({0, 0, 0, 0});
         call(kOfxImageEffectActionGetRegionOfDefinition, effect, &args, &out);
         break;
       case 2:
@@ -413,7 +395,7 @@ void session(FuzzHost& host, OfxPlugin& plugin, std::vector<Input>& actions, con
   const char* context =
       scene.general ? kOfxImageEffectContextGeneral : kOfxImageEffectContextFilter;
   PropertySet contextArgs;
-  contextArgs.props[kOfxImageEffectPropContext] = strings({context});
+  contextArgs.props[kOfxImageEffectPropContext] = stringProperty({context});
   if (driver.call(kOfxActionDescribe, host.descriptorHandle()) == kOfxStatOK &&
       driver.call(kOfxImageEffectActionDescribeInContext, host.descriptorHandle(), &contextArgs) ==
           kOfxStatOK) {

@@ -27,6 +27,27 @@ int Property::size() const {
   }
 }
 
+Property intProperty(std::vector<int> values) {
+  Property p;
+  p.type = 'i';
+  p.ints = std::move(values);
+  return p;
+}
+
+Property doubleProperty(std::vector<double> values) {
+  Property p;
+  p.type = 'd';
+  p.doubles = std::move(values);
+  return p;
+}
+
+Property stringProperty(std::vector<std::string> values) {
+  Property p;
+  p.type = 's';
+  p.strings = std::move(values);
+  return p;
+}
+
 namespace {
 
 FuzzHost* gHost = nullptr;
@@ -724,10 +745,10 @@ FuzzHost::FuzzHost() {
   gHost = this;
   host_.host = propsHandle(hostProps_);
   host_.fetchSuite = fetchSuite;
-  hostProps_.props[kOfxPropName] = Property{'s', {}, {}, {"org.crackfx.fuzzhost"}, {}};
-  hostProps_.props[kOfxImageEffectPropSupportsMultiResolution] = Property{'i', {0}, {}, {}, {}};
-  hostProps_.props[kOfxImageEffectPropSupportsTiles] = Property{'i', {0}, {}, {}, {}};
-  hostProps_.props[kOfxParamHostPropMaxPages] = Property{'i', {0}, {}, {}, {}};
+  hostProps_.props[kOfxPropName] = stringProperty({"org.crackfx.fuzzhost"});
+  hostProps_.props[kOfxImageEffectPropSupportsMultiResolution] = intProperty({0});
+  hostProps_.props[kOfxImageEffectPropSupportsTiles] = intProperty({0});
+  hostProps_.props[kOfxParamHostPropMaxPages] = intProperty({0});
 }
 
 FuzzHost::~FuzzHost() {
@@ -765,14 +786,13 @@ void FuzzHost::instantiate(const std::string& context,
     } else {
       clip.spec.connected = false;
     }
-    clip.props.props[kOfxImageClipPropConnected] = Property{'i', {clip.spec.connected}, {}, {}, {}};
-    clip.props.props[kOfxImageClipPropUnmappedComponents] =
-        Property{'s', {}, {}, {clip.spec.components}, {}};
-    clip.props.props[kOfxImageEffectPropFrameRate] = Property{'d', {}, {24.0}, {}, {}};
+    clip.props.props[kOfxImageClipPropConnected] = intProperty({clip.spec.connected});
+    clip.props.props[kOfxImageClipPropUnmappedComponents] = stringProperty({clip.spec.components});
+    clip.props.props[kOfxImageEffectPropFrameRate] = doubleProperty({24.0});
   }
-  instance_.props.props[kOfxImageEffectPropContext] = Property{'s', {}, {}, {context}, {}};
-  instance_.props.props[kOfxImageEffectPropFrameRate] = Property{'d', {}, {24.0}, {}, {}};
-  instance_.props.props[kOfxPropType] = Property{'s', {}, {}, {kOfxTypeImageEffectInstance}, {}};
+  instance_.props.props[kOfxImageEffectPropContext] = stringProperty({context});
+  instance_.props.props[kOfxImageEffectPropFrameRate] = doubleProperty({24.0});
+  instance_.props.props[kOfxPropType] = stringProperty({kOfxTypeImageEffectInstance});
 }
 
 OfxPropertySetHandle FuzzHost::arguments(PropertySet& set) {
@@ -866,16 +886,16 @@ OfxPropertySetHandle FuzzHost::makeImage(HostClip& clip, OfxTime) {
   paintImage(spec, first, image->rowBytes);
   auto& p = image->props.props;
   p[kOfxImagePropData] = Property{'p', {}, {}, {}, {first}};
-  p[kOfxImagePropBounds] = Property{'i', {b.x1, b.y1, b.x2, b.y2}, {}, {}, {}};
+  p[kOfxImagePropBounds] = intProperty({b.x1, b.y1, b.x2, b.y2});
   const OfxRectI& r = spec.rod;
-  p[kOfxImagePropRegionOfDefinition] = Property{'i', {r.x1, r.y1, r.x2, r.y2}, {}, {}, {}};
-  p[kOfxImagePropRowBytes] = Property{'i', {int(signedRowBytes)}, {}, {}, {}};
-  p[kOfxImageEffectPropPixelDepth] = Property{'s', {}, {}, {spec.depth}, {}};
-  p[kOfxImageEffectPropComponents] = Property{'s', {}, {}, {spec.components}, {}};
-  p[kOfxImagePropPixelAspectRatio] = Property{'d', {}, {spec.pixelAspect}, {}, {}};
-  p[kOfxImageEffectPropPreMultiplication] = Property{'s', {}, {}, {kOfxImagePreMultiplied}, {}};
-  p[kOfxImageEffectPropRenderScale] = Property{'d', {}, {1.0, 1.0}, {}, {}};
-  p[kOfxImagePropField] = Property{'s', {}, {}, {kOfxImageFieldNone}, {}};
+  p[kOfxImagePropRegionOfDefinition] = intProperty({r.x1, r.y1, r.x2, r.y2});
+  p[kOfxImagePropRowBytes] = intProperty({int(signedRowBytes)});
+  p[kOfxImageEffectPropPixelDepth] = stringProperty({spec.depth});
+  p[kOfxImageEffectPropComponents] = stringProperty({spec.components});
+  p[kOfxImagePropPixelAspectRatio] = doubleProperty({spec.pixelAspect});
+  p[kOfxImageEffectPropPreMultiplication] = stringProperty({kOfxImagePreMultiplied});
+  p[kOfxImageEffectPropRenderScale] = doubleProperty({1.0, 1.0});
+  p[kOfxImagePropField] = stringProperty({kOfxImageFieldNone});
   auto handle = reinterpret_cast<OfxPropertySetHandle>(&image->props);
   images_[handle] = std::move(image);
   released_.erase(handle);

@@ -31,6 +31,10 @@ struct Property {
   int size() const;
 };
 
+Property intProperty(std::vector<int> values);
+Property doubleProperty(std::vector<double> values);
+Property stringProperty(std::vector<std::string> values);
+
 struct PropertySet {
   std::map<std::string, Property> props;
 };
