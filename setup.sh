@@ -6,7 +6,9 @@
 #   ./setup.sh build  install what is missing and build (build/bin/crackfx, build/plugins/)
 #   ./setup.sh fuzz [SECONDS] [TARGET...]  runs the fuzz targets for as long as asked (default
 #                     600 s each; tests/fuzz/run.sh --list names them)
-#   ./setup.sh sanitize  the whole test suite built with ASan and UBSan, in build-asan/
+#   ./setup.sh sanitize  the whole test suite built with ASan, UBSan and LeakSanitizer, in
+#                     build-asan/ (the load test asks LeakSanitizer after its thousand instance
+#                     cycles too); prints how long the build and the suite took
 # demo and build compile the program and the plug-in only; test also the tests and benchmarks.
 # Environment: BUILD_DIR (default build), BUILD_TYPE (default Release), JOBS (default: all cores),
 # DEMO_OUT (default out/demo).
@@ -88,11 +90,17 @@ case "${1:-}" in
     install_missing_packages
     BUILD_DIR=${SANITIZE_BUILD_DIR:-build-asan}
     configure -DCRACKFX_BUILD_TESTS=ON -DCRACKFX_SANITIZE=ON -DCRACKFX_BUILD_BENCHMARKS=OFF
+    started=$SECONDS
     cmake --build "$BUILD_DIR" -j "$JOBS"
+    built=$SECONDS
     # Leaks inside the libraries we call are theirs (tests/fuzz/lsan.supp says which).
-    LSAN_OPTIONS="suppressions=$PWD/tests/fuzz/lsan.supp:print_suppressions=0" \
+    status=0
+    ASAN_OPTIONS="detect_leaks=1:${ASAN_OPTIONS:-}" \
+      LSAN_OPTIONS="suppressions=$PWD/tests/fuzz/lsan.supp:print_suppressions=0" \
       UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1" \
-      ctest --test-dir "$BUILD_DIR" --output-on-failure -j "$JOBS"
+      ctest --test-dir "$BUILD_DIR" --output-on-failure -j "$JOBS" || status=$?
+    echo "sanitize: build $((built - started)) s, suite $((SECONDS - built)) s"
+    exit $status
     ;;
   build)
     install_missing_packages
