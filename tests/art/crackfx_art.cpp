@@ -18,16 +18,17 @@ const char kUsage[] =
     "       crackfx_art write NAME|all --height LINES --out FOLDER [--threads N]\n"
     "\n"
     "Test plates for crackfx: cartoon objects with ink outlines, their mattes and the clean\n"
-    "background behind them, drawn in code at any height (16:9, the same picture at every\n"
-    "size).\n"
+    "background behind them, drawn in code at any height (16:9 unless the plate says otherwise,\n"
+    "the same picture at every size).\n"
     "\n"
-    "  list     one line a plate: name, matte, outlines (width at 1080 lines, where the ink\n"
-    "           lies against the matte's edge), and what is drawn\n"
+    "  list     one line a plate: name, matte, frame shape, outlines (width at 1080 lines,\n"
+    "           where the ink lies against the matte's edge), and what is drawn\n"
     "  write    writes plate.exr (RGBA), fh.exr, bh.exr (the front and back mattes),\n"
     "           shadow.exr (the painted shadow's matte, where the plate has one), clean.exr (the\n"
     "           clean background, RGBA) and facts.json into FOLDER (made if missing); with\n"
     "           'all', into FOLDER/NAME/ for every plate\n"
-    "  --height LINES   the plate's height, 16 to 8192 pixels; its width is round(LINES x 16/9)\n"
+    "  --height LINES   the plate's height, 16 to 8192 pixels; its width is round(LINES x the\n"
+    "                   plate's aspect), one more on a plate of odd width when that is even\n"
     "  --threads N      rows drawn on N threads (default 1; the same bits for any N)\n";
 
 int usageError(const std::string& message) {
@@ -54,8 +55,9 @@ int list() {
   for (const std::string& name : plateNames()) {
     Plate p;
     makePlate(name, &p);
-    std::printf("%-7s %-9s %-38s %s%s\n", name.c_str(), p.matte.c_str(), outlines(p).c_str(),
-                p.summary.c_str(), p.drawing.shadowMatte ? " (painted shadow)" : "");
+    std::printf("%-7s %-9s %-15s %-38s %s%s\n", name.c_str(), p.matte.c_str(),
+                p.sizeWords().c_str(), outlines(p).c_str(), p.summary.c_str(),
+                p.drawing.shadowMatte ? " (painted shadow)" : "");
   }
   return 0;
 }
@@ -70,6 +72,7 @@ int writeOne(const std::string& name, int height, int threads, const std::string
   if (ec) return fail("cannot make the folder '" + folder + "': " + ec.message());
   RenderOptions options;
   options.threads = threads;
+  options.width = plate.widthAt(height);
   const PlatePlanes planes = render(plate.drawing, height, options);
   std::string error;
   if (!writePlateFiles(plate, planes, folder, &error)) return fail(error);

@@ -52,6 +52,7 @@ std::string objectJson(const ObjectFacts& f, int width, int height) {
     << ", \"outline_px_at_1080\": " << number(f.outlinePxAt1080)
     << ", \"outline_px\": " << number(f.outlinePxAt1080 * height / 1080.0)
     << ", \"outline_placement\": " << quoted(placementName(f.placement))
+    << ", \"outline_colour\": " << quoted(f.inkColour)
     << ",\n     \"box\": " << boxJson(pixelsOf(f.box, width, height), width, height) << "}";
   return o.str();
 }

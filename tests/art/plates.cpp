@@ -1,8 +1,11 @@
-// The plates, one function each. Plate units: height 1, y up, the frame 16/9 wide; positions
-// are written as fractions of the frame's width (kW * f) where that reads better.
+// The plates, one function each. Plate units: height 1, y up, the frame 16/9 wide unless the
+// plate says otherwise (Plate::aspect); positions are written as fractions of the frame's width
+// (kW * f) where that reads better.
 #include "plates.h"
 
 #include <algorithm>
+#include <cmath>
+#include <cstdio>
 #include <functional>
 #include <map>
 
@@ -15,17 +18,23 @@ const V2 kTowardsLight{-0.6, 0.8};           // light from the upper left
 const double kFeather = 6 * kPx1080;         // a feathered matte's ramp
 const double kShadowFeather = 10 * kPx1080;  // a painted shadow's soft edge
 
-Rgb ink() {
-  return srgb(0x1c1614);
+constexpr std::uint32_t kInk = 0x1c1614;  // the usual dark ink, sRGB
+
+std::string hexWords(std::uint32_t hex) {
+  char text[8];
+  std::snprintf(text, sizeof text, "#%06x", unsigned(hex));
+  return text;
 }
 
 // One object as a cartoonist draws it: every fill reaches the middle line of the ink outline
 // (which lies where `placement` says against the matte's edge), tones and inner lines stay
-// within the fill, and the outline goes on last.
+// within the fill, and the outline goes on last, in `inkHex` (sRGB): inner lines too. An
+// outline of 0 px draws no line at all (the fills still reach the matte's edge).
 class Inker {
  public:
-  Inker(Plate& plate, std::string name, double outlinePx, Placement placement)
-      : plate_(plate), width_(outlinePx * kPx1080) {
+  Inker(Plate& plate, std::string name, double outlinePx, Placement placement,
+        std::uint32_t inkHex = kInk)
+      : plate_(plate), width_(outlinePx * kPx1080), ink_(srgb(inkHex)) {
     switch (placement) {
       case Placement::Straddle:
         offset_ = 0;
@@ -40,6 +49,7 @@ class Inker {
     facts_.name = std::move(name);
     facts_.outlinePxAt1080 = outlinePx;
     facts_.placement = placement;
+    facts_.inkColour = hexWords(inkHex);
   }
 
   // Inner lines: thinner than the outline, at least a 1080-line pixel, at most three.
@@ -52,7 +62,7 @@ class Inker {
   void tone(const Shape& matte, const Shape& region, const Fill& f) {
     plate_.drawing.paintObject(intersect(region, painted(matte)), f);
   }
-  void innerLine(const Shape& matte, const Shape& stroke) { tone(matte, stroke, ink()); }
+  void innerLine(const Shape& matte, const Shape& stroke) { tone(matte, stroke, ink_); }
   // An inner line along the edge of `region`, inside the object.
   void innerEdge(const Shape& matte, const Shape& region) {
     innerLine(matte, band(region, 0, innerWidth()));
@@ -61,7 +71,7 @@ class Inker {
   // done, and its facts join the plate's.
   void outline(const Shape& matte) {
     facts_.outlinePaint = plate_.drawing.objects.size();
-    plate_.drawing.paintObject(band(matte, offset_, width_), ink());
+    if (width_ > 0) plate_.drawing.paintObject(band(matte, offset_, width_), ink_);
     const double reach = std::max(offset_ + 0.5 * width_, 0.0);
     facts_.box = grow(matte.bounds(), reach);
     plate_.objects.push_back(facts_);
@@ -75,6 +85,7 @@ class Inker {
  private:
   Plate& plate_;
   double width_ = 0, offset_ = 0;
+  Rgb ink_;
   ObjectFacts facts_;
 };
 
@@ -358,17 +369,204 @@ void drawTeapot(Plate& p) {
   k.outline(pot);
 }
 
+// A point `r` from `c` at `degrees` (counter-clockwise from +x).
+V2 polar(V2 c, double r, double degrees) {
+  const double a = degrees * 3.14159265358979323846 / 180.0;
+  return {c.x + r * std::cos(a), c.y + r * std::sin(a)};
+}
+
+void drawLeaf(Plate& p) {
+  p.summary = "a green leaf with a thick dark green outline (coloured ink, not black)";
+  p.matte = "soft";
+  p.drawing.paintBackground(everywhere(), srgb(0xf3e9c6));
+  p.drawing.paintBackground(dots({0.08, 0.08}, 0.018), srgb(0xe0c48a));
+  p.background = "a textured wallpaper: pale yellow with a grid of darker dots";
+  const double cx = 0.45 * kW, cy = 0.45;
+  const Shape blade =
+      unite({ellipse({cx, cy}, 0.28, 0.14),
+             polygon({{cx + 0.20, cy + 0.09}, {cx + 0.36, cy}, {cx + 0.20, cy - 0.09}})});
+  const Shape stem = capsule({cx + 0.34, cy}, {cx + 0.44, cy - 0.06}, 0.012);
+  const Shape leaf = unite({blade, stem});
+  Inker k(p, "leaf", 8, Placement::Straddle, 0x2d5a1e);
+  k.celBody(leaf, srgb(0x6cbf4a), srgb(0x4f9a36), 0.05);
+  k.tone(leaf, stem, srgb(0x7a5a2e));
+  k.innerLine(leaf, capsule({cx - 0.26, cy}, {cx + 0.33, cy}, 0.003));
+  for (double x : {-0.12, 0.0, 0.12}) {
+    k.innerLine(leaf, capsule({cx + x, cy}, {cx + x - 0.06, cy + 0.08}, 0.002));
+    k.innerLine(leaf, capsule({cx + x, cy}, {cx + x - 0.06, cy - 0.08}, 0.002));
+  }
+  setMattes(p, leaf, leaf);
+  k.outline(leaf);
+}
+
+void drawStar(Plate& p) {
+  p.summary = "a flat orange star with no outline at all, cut by the frame's bottom edge";
+  p.matte = "hard";
+  p.aspect = 1.0;
+  p.drawing.paintBackground(everywhere(), srgb(0xc9d6e3));
+  p.drawing.paintBackground(below(0.22), srgb(0x8f9fb0));
+  p.background = "a pale wall over a darker floor, flat bands, floor line 22% up";
+  const V2 c{0.5, 0.16};
+  std::vector<V2> points;
+  for (int i = 0; i < 10; ++i) points.push_back(polar(c, i % 2 ? 0.15 : 0.34, 90 + 36 * i));
+  const Shape star = polygon(points);
+  Inker k(p, "star", 0, Placement::Straddle);
+  k.fill(star, srgb(0xf29b30));
+  k.tone(star, shadeAway(star, kTowardsLight, 0.04), srgb(0xd07418));
+  k.tone(star, circle({c.x - 0.05, c.y + 0.12}, 0.03), srgb(0xffc46a));
+  setMattes(p, star, star);
+  k.outline(star);
+}
+
+void drawBroom(Plate& p) {
+  p.summary = "a broom: a long thin handle, cut by the frame's top edge, over a straw head";
+  p.matte = "hard";
+  skyAndGround(p, 0.30, srgb(0xe8e2d4), srgb(0xb9a98e));
+  p.background = "a pale wall over a floor, flat bands, floor line 30% up";
+  const double cx = 0.55 * kW;
+  const Shape handle = box({cx, 0.66}, {0.014, 0.46}, 0.006);
+  const Shape head =
+      polygon({{cx - 0.05, 0.24}, {cx + 0.05, 0.24}, {cx + 0.13, 0.04}, {cx - 0.13, 0.04}});
+  const Shape broom = unite({handle, head, box({cx, 0.245}, {0.05, 0.018}, 0.006)});
+  Inker k(p, "broom", 3, Placement::Inside);
+  k.fill(broom, srgb(0x9b6a3c));
+  k.tone(broom, head, srgb(0xe3c26a));
+  k.tone(broom, shadeAway(head, kTowardsLight, 0.03), srgb(0xb8983f));
+  for (double x : {-0.08, -0.04, 0.0, 0.04, 0.08}) {
+    k.innerLine(broom, capsule({cx + 0.3 * x, 0.22}, {cx + x, 0.06}, 0.0015));
+  }
+  k.tone(broom, box({cx, 0.245}, {0.05, 0.018}, 0.006), srgb(0xc0392b));
+  setMattes(p, broom, broom);
+  k.outline(broom);
+}
+
+void drawPebble(Plate& p) {
+  p.summary = "a tiny grey pebble, a twentieth of the frame's height, on sand (odd width)";
+  p.matte = "feathered";
+  p.oddWidth = true;
+  p.drawing.paintBackground(everywhere(),
+                            Fill(srgb(0xe9d3a4), V2{0.0, 1.0}, srgb(0xcdae78), V2{1.7, 0.0}));
+  p.background = "sand, a diagonal gradient";
+  const V2 c{0.62 * kW, 0.30};
+  const Shape pebble = ellipse(c, 0.040, 0.022);
+  Inker k(p, "pebble", 3, Placement::Outside);
+  k.celBody(pebble, srgb(0x9a9c9e), srgb(0x6f7173), 0.012);
+  k.tone(pebble, glint({c.x - 0.012, c.y + 0.010}, {c.x + 0.002, c.y + 0.013}, 0.004),
+         srgb(0xc8cacc));
+  setMattes(p, pebble, pebble);
+  k.outline(pebble);
+}
+
+void drawRings(Plate& p) {
+  p.summary = "a life ring with a blue hoop floating in its hole: a hole in a hole, 80% high";
+  p.matte = "soft";
+  skyAndGround(p, 0.45, srgb(0xaedcf0), srgb(0x3f8fc0));
+  p.background = "sky over sea, flat bands, horizon 45% up";
+  const V2 c{0.5 * kW, 0.5};
+  const Shape outer = subtract(circle(c, 0.40), circle(c, 0.27));
+  const Shape inner = subtract(circle(c, 0.17), circle(c, 0.08));
+  const Shape rings = unite({outer, inner});
+  Inker k(p, "rings", 8, Placement::Straddle);
+  k.celBody(rings, srgb(0xf6f1e8), srgb(0xcfc6b8), 0.04);
+  for (double a : {45.0, 135.0, 225.0, 315.0}) {
+    const Shape wedge = polygon({c, polar(c, 0.6, a - 18), polar(c, 0.6, a + 18)});
+    k.tone(rings, intersect(outer, wedge), srgb(0xe0483a));
+  }
+  k.tone(rings, inner, srgb(0x2f77c0));
+  k.tone(rings, intersect(inner, shadeAway(inner, kTowardsLight, 0.03)), srgb(0x1f5690));
+  setMattes(p, rings, rings);
+  k.outline(rings);
+}
+
+void drawSnowman(Plate& p) {
+  p.summary = "a pale blue snowman drawn in light cream ink on a night sky (portrait)";
+  p.matte = "soft";
+  p.aspect = 9.0 / 16.0;
+  const double w = p.aspect;
+  p.drawing.paintBackground(everywhere(),
+                            Fill(srgb(0x141a33), V2{0, 1.0}, srgb(0x2a3558), V2{0, 0.2}));
+  p.drawing.paintBackground(below(0.16), srgb(0x3b4a6e));
+  p.background = "a dark night sky, graded, over dark snow 16% up";
+  const double cx = 0.5 * w;
+  const Shape body = unite({circle({cx, 0.30}, 0.16), circle({cx, 0.55}, 0.11)});
+  const Shape hat = unite({box({cx, 0.665}, {0.09, 0.008}), box({cx, 0.71}, {0.055, 0.045})});
+  const Shape snowman = unite({body, hat});
+  Inker k(p, "snowman", 3, Placement::Straddle, 0xfff4d6);
+  k.celBody(snowman, srgb(0xa9c4e0), srgb(0x7f9cc0), 0.04);
+  k.tone(snowman, hat, srgb(0x3a3f55));
+  k.innerEdge(snowman, hat);
+  k.innerEdge(snowman, circle({cx, 0.55}, 0.11));
+  for (double y : {0.26, 0.32, 0.38}) k.innerLine(snowman, circle({cx, y}, 0.008));
+  k.tone(snowman, polygon({{cx, 0.555}, {cx + 0.07, 0.54}, {cx, 0.535}}), srgb(0xf08a30));
+  setMattes(p, snowman, snowman);
+  k.outline(snowman);
+}
+
+void drawFence(Plate& p) {
+  p.summary = "a red bucket in front of a wooden fence whose boards have dark lines (4:3)";
+  p.matte = "hard";
+  p.aspect = 4.0 / 3.0;
+  const double w = p.aspect;
+  p.drawing.paintBackground(everywhere(), srgb(0xbfe0f2));
+  const Rgb wood = srgb(0xd9b98c), line = srgb(0x3b2a1e);
+  for (double x = 0.04; x < w; x += 0.13) {
+    const Shape board = box({x, 0.34}, {0.055, 0.30});
+    p.drawing.paintBackground(board, wood);
+    p.drawing.paintBackground(band(board, -1.5 * kPx1080, 3 * kPx1080), line);
+  }
+  for (double y : {0.18, 0.52}) {
+    const Shape rail = box({0.5 * w, y}, {w, 0.025});
+    p.drawing.paintBackground(rail, srgb(0xc9a877));
+    p.drawing.paintBackground(band(rail, -1.5 * kPx1080, 3 * kPx1080), line);
+  }
+  p.drawing.paintBackground(below(0.08), srgb(0x7fb35a));
+  p.background = "a fence of boards and rails, each edged with a dark line, over grass";
+  const double cx = 0.5 * w;
+  const Shape pail =
+      polygon({{cx - 0.12, 0.10}, {cx + 0.12, 0.10}, {cx + 0.16, 0.40}, {cx - 0.16, 0.40}});
+  const Shape rim = box({cx, 0.40}, {0.17, 0.02}, 0.01);
+  const V2 hc{cx, 0.40};
+  const Shape handle =
+      intersect(subtract(ellipse(hc, 0.15, 0.17), ellipse(hc, 0.13, 0.15)), above(0.42));
+  const Shape bucket = unite({pail, rim, handle});
+  Inker k(p, "bucket", 3, Placement::Straddle);
+  k.celBody(bucket, srgb(0xd0392b), srgb(0x9a2419), 0.04);
+  k.tone(bucket, rim, srgb(0xe8604f));
+  k.tone(bucket, handle, srgb(0x8a8f96));
+  k.innerEdge(bucket, rim);
+  setMattes(p, bucket, bucket);
+  k.outline(bucket);
+}
+
 using DrawFn = void (*)(Plate&);
 const std::map<std::string, DrawFn>& catalogue() {
   static const std::map<std::string, DrawFn> m = {
-      {"ball", drawBall}, {"bottle", drawBottle}, {"egg", drawEgg},
-      {"jug", drawJug},   {"mug", drawMug},       {"pair", drawPair},
-      {"pot", drawPot},   {"teapot", drawTeapot}, {"vase", drawVase},
+      {"ball", drawBall},       {"bottle", drawBottle}, {"broom", drawBroom},
+      {"egg", drawEgg},         {"fence", drawFence},   {"jug", drawJug},
+      {"leaf", drawLeaf},       {"mug", drawMug},       {"pair", drawPair},
+      {"pebble", drawPebble},   {"pot", drawPot},       {"rings", drawRings},
+      {"snowman", drawSnowman}, {"star", drawStar},     {"teapot", drawTeapot},
+      {"vase", drawVase},
   };
   return m;
 }
 
 }  // namespace
+
+int Plate::widthAt(int height) const {
+  const int width = int(std::lround(height * aspect));
+  return oddWidth && width % 2 == 0 ? width + 1 : width;
+}
+
+std::string Plate::sizeWords() const {
+  const std::pair<double, const char*> known[] = {
+      {16.0 / 9.0, "16:9"}, {4.0 / 3.0, "4:3"}, {1.0, "1:1"}, {9.0 / 16.0, "9:16"}};
+  std::string words = "other";
+  for (const auto& [ratio, name] : known) {
+    if (std::abs(aspect - ratio) < 1e-9) words = name;
+  }
+  return oddWidth ? words + ", odd width" : words;
+}
 
 const char* placementName(Placement p) {
   switch (p) {

@@ -20,10 +20,11 @@ const char* placementName(Placement p);  // "straddle", "inside", "outside"
 
 struct ObjectFacts {
   std::string name;
-  double outlinePxAt1080 = 0;  // the outline's width in pixels of a 1080-line plate
+  double outlinePxAt1080 = 0;  // the outline's width in pixels of a 1080-line plate (0: none)
   Placement placement = Placement::Straddle;
   Box box;  // what the object's drawing covers, ink included, plate heights (y up)
-  std::size_t outlinePaint = 0;  // the outline's index in Drawing::objects
+  std::size_t outlinePaint = 0;       // the outline's index in Drawing::objects
+  std::string inkColour = "#1c1614";  // the outline's colour, sRGB
 };
 
 struct Plate {
@@ -33,6 +34,12 @@ struct Plate {
   std::string matte;       // "soft", "hard" or "feathered"
   std::vector<ObjectFacts> objects;
   Drawing drawing;
+  double aspect = 16.0 / 9.0;  // width over height
+  bool oddWidth = false;       // the width rounded to an odd number of pixels at every height
+
+  // round(height x aspect), made odd (one more) when oddWidth asks and it is even.
+  int widthAt(int height) const;
+  std::string sizeWords() const;  // "16:9", "3:4", "16:9, odd width"...
 };
 
 const std::vector<std::string>& plateNames();

@@ -74,6 +74,16 @@ double Shape::operator()(V2 p) const {
   return distance_(p);
 }
 
+Shape dots(V2 spacing, double radius) {
+  return Shape(
+      [=](V2 p) {
+        const V2 nearest{spacing.x * std::round(p.x / spacing.x),
+                         spacing.y * std::round(p.y / spacing.y)};
+        return norm(p - nearest) - radius;
+      },
+      unboundedBox());
+}
+
 Shape everywhere() {
   return Shape([](V2) { return -kFar; }, unboundedBox());
 }

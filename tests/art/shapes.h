@@ -70,6 +70,8 @@ Shape capsule(V2 a, V2 b, double radius);
 Shape below(double y);  // the half plane under a horizontal line
 Shape above(double y);
 Shape polygon(std::vector<V2> points);  // simple, either winding
+// Discs of `radius` at every point (i x spacing.x, j x spacing.y): a wallpaper of dots.
+Shape dots(V2 spacing, double radius);
 // A turned shape (a vase, a jug) about the vertical line x = axis: `profile` gives its half
 // widths (x) at rising heights (y), bottom to top, joined by a smooth curve through them; the
 // bottom and top are flat.

@@ -27,8 +27,8 @@ void expectSameBits(const Plane& a, const Plane& b, const std::string& what) {
       << what;
 }
 
-TEST(Plates, ThereAreNineWithTheirWords) {
-  ASSERT_EQ(plateNames().size(), 9u);
+TEST(Plates, ThereAreSixteenWithTheirWords) {
+  ASSERT_EQ(plateNames().size(), 16u);
   for (const std::string& name : plateNames()) {
     const Plate p = plateNamed(name);
     EXPECT_EQ(p.name, name);
@@ -40,12 +40,23 @@ TEST(Plates, ThereAreNineWithTheirWords) {
   EXPECT_FALSE(makePlate("no such plate", &none));
 }
 
+TEST(Plates, TakeTheirWidthFromTheirAspect) {
+  EXPECT_EQ(plateNamed("vase").widthAt(512), 910);
+  EXPECT_EQ(plateNamed("fence").widthAt(512), 683);
+  EXPECT_EQ(plateNamed("snowman").widthAt(1024), 576);
+  EXPECT_EQ(plateNamed("star").widthAt(100), 100);
+  EXPECT_EQ(plateNamed("pebble").widthAt(512), 911);
+  EXPECT_EQ(plateNamed("pebble").widthAt(1024), 1821);
+  EXPECT_EQ(plateNamed("pebble").widthAt(9), 17);  // 16 is even: one more
+}
+
 TEST(Plates, AreDrawnTheSameBitsTwiceAndOnAnyNumberOfThreads) {
   for (const std::string& name : plateNames()) {
     const Plate p = plateNamed(name);
     RenderOptions one, three;
     one.samples = three.samples = 4;  // few samples: quick, and as deterministic as many
     three.threads = 3;
+    one.width = three.width = p.widthAt(72);
     const PlatePlanes a = render(p.drawing, 72, one);
     const PlatePlanes b = render(p.drawing, 72, three);
     expectSameBits(a.plate, b.plate, name + " plate");
@@ -54,6 +65,7 @@ TEST(Plates, AreDrawnTheSameBitsTwiceAndOnAnyNumberOfThreads) {
     expectSameBits(a.back, b.back, name + " bh");
     expectSameBits(a.shadow, b.shadow, name + " shadow");
     const PlatePlanes again = render(plateNamed(name).drawing, 72, one);
+    EXPECT_EQ(a.plate.width, p.widthAt(72)) << name;
     expectSameBits(a.plate, again.plate, name + " plate, drawn again");
   }
 }
@@ -68,8 +80,8 @@ TEST(Plates, AreOpaqueAndTheirObjectsLieInTheHole) {
     const Plate p = plateNamed(name);
     RenderOptions quick;
     quick.samples = 4;
+    quick.width = p.widthAt(height);
     const PlatePlanes planes = render(p.drawing, height, quick);
-    EXPECT_EQ(planes.plate.width, 455);
     EXPECT_EQ(planes.shadow.empty(), !p.drawing.shadowMatte.has_value()) << name;
     const Plane hole = holeMask(planes.front, planes.back, holeRadius(height));
     long long object = 0;
@@ -89,7 +101,7 @@ TEST(Plates, AreOpaqueAndTheirObjectsLieInTheHole) {
         ASSERT_GT(*hole.at(x, y), 0) << name << ": drawn outside the hole at " << x << "," << y;
       }
     }
-    EXPECT_GT(object, 1000) << name;
+    EXPECT_GT(object, name == "pebble" ? 50 : 1000) << name;
   }
 }
 
@@ -122,9 +134,9 @@ TEST(Plates, AtTwiceTheHeightAreTheSamePicture) {
     const Plate p = plateNamed(name);
     RenderOptions small, large;
     small.samples = 8;
-    small.width = 114;
+    small.width = int(std::lround(64 * p.aspect));  // even or odd: the larger is twice as wide
     large.samples = 4;
-    large.width = 228;
+    large.width = 2 * small.width;
     const PlatePlanes a = render(p.drawing, 64, small);
     const PlatePlanes b = render(p.drawing, 128, large);
     const Plane plate = boxDownsize2(b.plate), clean = boxDownsize2(b.clean);
@@ -155,10 +167,12 @@ struct EdgeRow {
 
 TEST(Plates, OutlinesLieWhereTheirFactsSay) {
   const EdgeRow rows[] = {
-      {"ball", 0.20, 0.20, 0.33}, {"bottle", 0.45, 0.85, 1.0},  {"egg", 0.40, 1.10, 1.25},
-      {"jug", 0.45, 0.50, 0.65},  {"mug", 0.25, 0.58, 0.70},    {"pair", 0.30, 0.30, 0.45},
-      {"pot", 0.25, 0.45, 0.60},  {"teapot", 0.19, 0.45, 0.55}, {"vase", 0.30, 0.85, 1.0},
-  };
+      {"ball", 0.20, 0.20, 0.33},  {"bottle", 0.45, 0.85, 1.0},   {"egg", 0.40, 1.10, 1.25},
+      {"jug", 0.45, 0.50, 0.65},   {"mug", 0.25, 0.58, 0.70},     {"pair", 0.30, 0.30, 0.45},
+      {"pot", 0.25, 0.45, 0.60},   {"teapot", 0.19, 0.45, 0.55},  {"vase", 0.30, 0.85, 1.0},
+      {"leaf", 0.48, 0.49, 0.58},  {"broom", 0.60, 0.92, 0.977},  {"pebble", 0.30, 1.04, 1.09},
+      {"rings", 0.50, 0.46, 0.55}, {"snowman", 0.30, 0.09, 0.20}, {"fence", 0.25, 0.50, 0.60},
+  };  // star has no outline
   const int height = 1080;
   for (const EdgeRow& r : rows) {
     Plate p = plateNamed(r.plate);
