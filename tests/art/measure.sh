@@ -56,7 +56,7 @@ render_run() {
       --layers output=Beauty,Motion --out "$run/frames/f.####.exr" --quiet
     last=$next
     moving=$("$MEASURE" phase "$run" --sweep "0-$last")
-    [ "${moving#* }" != "-1" ] && break
+    if [ "${moving#* }" != "-1" ]; then break; fi  # (a plate whose pieces never move goes on)
   done
 }
 
