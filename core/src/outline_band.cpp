@@ -13,8 +13,9 @@
 namespace crackfx::detail {
 namespace {
 
-constexpr float kInside = 0.5f;    // U at or above it: the object; below: the outside
-constexpr float kInkShare = 0.5f;  // ink is darker than this share of both sides' luma
+constexpr float kInside = 0.5f;      // U at or above it: the object; below: the outside
+constexpr float kInkShare = 0.5f;    // ink is darker than this share of both sides' luma
+constexpr float kOpenShare = 0.75f;  // background is at least this share of the luma beyond it
 constexpr int kNoPixel = -1;
 
 using Rgb = std::array<float, 3>;
@@ -135,6 +136,7 @@ struct EdgeSample {
   Brightest background, object;
   int x = 0, y = 0;       // the pixel
   bool dark = false;      // darker than both sides: ink
+  bool enclosed = false;  // in a pocket the ink and the object close off from the background
   bool mayBeInk = false;  // within the width (else only the ink's outer rim)
   bool ink = false;       // dark and connected to the edge through dark pixels
 };
@@ -226,6 +228,7 @@ Image unionOf(const Image& front, const Image& back, int threads) {
 
 constexpr int kNeighbours[8][2] = {{-1, -1}, {0, -1}, {1, -1}, {-1, 0},
                                    {1, 0},   {-1, 1}, {0, 1},  {1, 1}};
+constexpr int kSides[4][2] = {{0, -1}, {-1, 0}, {1, 0}, {0, 1}};
 
 class BandFinder {
  public:
@@ -275,6 +278,7 @@ class BandFinder {
       soft.insert(soft.end(), row.soft.begin(), row.soft.end());
     }
     markConnectedInk();
+    takeEnclosedPockets();
     Image band(m_.u.width, m_.u.height, 1);
     for (const EdgeSample& e : samples_) band.at(e.x, e.y)[0] = coverage(e.x, e.y);
     for (const auto& [x, y] : soft) band.at(x, y)[0] = coverage(x, y);
@@ -326,6 +330,69 @@ class BandFinder {
     }
   }
 
+  // Where a handle leaves the body at a sharp angle, the wedge between them narrows below the
+  // ink's width and the outline fills it; its pixels look along the line, not across it, and
+  // see no background beyond. Such pockets are found as the samples the open background does
+  // not reach: it spreads (4-connected) from the samples beside pixels beyond the band, through
+  // those not ink and at least kOpenShare as bright as where it came in (the line's antialiased
+  // rim stops it as the line does). A pocket's pixels are ink where they are darker than the
+  // object: left out, they would be background the fill carries across the rows of the hole.
+  void takeEnclosedPockets() {
+    std::vector<float> reached(samples_.size(), -1.0f);  // the luma it came in with; -1: not
+    std::vector<int> stack;
+    for (std::size_t i = 0; i < samples_.size(); ++i) {
+      const float beyond = backgroundBeside(samples_[i].x, samples_[i].y);
+      if (samples_[i].ink || beyond < 0 || samples_[i].luma < kOpenShare * beyond) continue;
+      reached[i] = beyond;
+      stack.push_back(int(i));
+    }
+    while (!stack.empty()) {
+      const int from = stack.back();
+      stack.pop_back();
+      const EdgeSample& e = samples_[std::size_t(from)];
+      for (const auto& o : kSides) {
+        const int slot = slotAt(e.x + o[0], e.y + o[1]);
+        if (slot == kNoPixel || reached[std::size_t(slot)] >= 0) continue;
+        const EdgeSample& n = samples_[std::size_t(slot)];
+        if (n.ink || n.luma < kOpenShare * reached[std::size_t(from)]) continue;
+        reached[std::size_t(slot)] = reached[std::size_t(from)];
+        stack.push_back(slot);
+      }
+    }
+    for (std::size_t i = 0; i < samples_.size(); ++i) {
+      EdgeSample& e = samples_[i];
+      if (e.ink || reached[i] >= 0 || !e.mayBeInk || e.object.luma < 0) continue;
+      if (besideReached(e, reached)) continue;  // the line's own rim: its share of ink is its own
+      if (!(e.luma < kInkShare * e.object.luma)) continue;
+      e.ink = true;
+      e.enclosed = true;
+    }
+  }
+
+  // The brightest luma of the 4-neighbours beyond the band (outside the object, no sample), its
+  // own where one is off the box; -1 where none is.
+  float backgroundBeside(int x, int y) const {
+    float beyond = -1.0f;
+    for (const auto& o : kSides) {
+      const int nx = x + o[0], ny = y + o[1];
+      if (!box_.contains(nx, ny)) {
+        beyond = std::max(beyond, lumaOf(m_.plate.at(x, y)));
+      } else if (m_.u.at(nx, ny)[0] < kInside && slotAt(nx, ny) == kNoPixel) {
+        beyond = std::max(beyond, lumaOf(m_.plate.at(nx, ny)));
+      }
+    }
+    return beyond;
+  }
+
+  bool besideReached(const EdgeSample& e, const std::vector<float>& reached) const {
+    if (backgroundBeside(e.x, e.y) >= 0) return true;
+    for (const auto& o : kSides) {
+      const int slot = slotAt(e.x + o[0], e.y + o[1]);
+      if (slot != kNoPixel && reached[std::size_t(slot)] >= 0) return true;
+    }
+    return false;
+  }
+
   bool touchesObject(int x, int y) const {
     for (const auto& o : kNeighbours) {
       const int nx = x + o[0], ny = y + o[1];
@@ -357,6 +424,7 @@ class BandFinder {
       const float bgLuma = darkestSample->background.luma;
       return lumaOf(m_.plate.at(x, y)) < kInkShare * bgLuma ? 1.0f : 0.0f;
     }
+    if (own->enclosed) return 1.0f;  // no background in the pocket to share the pixel with
     if (own->background.luma < 0) return 0.0f;
     const EdgeSample& e = *own;
     // The object's own share u (its colour: the brightest just inside) taken out first.

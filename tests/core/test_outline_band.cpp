@@ -1,6 +1,7 @@
 // The drawn outline band: ink outside the mattes found with its known width and soft rim, for
 // mattes traced at the middle, inside or outside of the line, soft or hard; a handle's hole keeps
-// its background; a painted shadow is not ink; the fill carries no ink into the hole.
+// its background; ink in a pocket between two parts is taken; a painted shadow is not ink; the
+// fill carries no ink into the hole.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -244,6 +245,26 @@ TEST(OutlineBand, TheFillCarriesNoInkIntoTheHole) {
       // the horizon's own antialiased row.
       EXPECT_LT(worstFillError(l, d), 0.06f) << "traced " << traced << " hard " << hard;
     }
+  }
+}
+
+// Where two parts meet (a handle on a body), the wedge between them narrows below the ink's
+// width: there the outline fills it, and no background lies beyond it before the object again.
+// Left out of the band, the wedge's ink would be the background the rows beside it continue.
+TEST(OutlineBand, InkInAPocketBetweenTwoPartsIsTaken) {
+  // A mug's body and its handle, a ring that leaves the body's side at a sharp angle.
+  const Distance body = [](double x, double y) {
+    return std::max(std::fabs(x - 45.3) - 25, std::fabs(y - 70.4) - 60);
+  };
+  const Distance handle = ringAt(79.3, 70.4, 22, 40);
+  const Distance mug = [=](double x, double y) { return std::min(body(x, y), handle(x, y)); };
+  for (bool hard : {false, true}) {
+    Style s;
+    s.ink = 8;
+    s.hardMatte = hard;
+    const Drawing d = draw(mug, s, 150, 145, 60);
+    const Layers l = texturedLayers(d, outlineOf(10));
+    EXPECT_LT(worstFillError(l, d), 0.06f) << "hard " << hard;
   }
 }
 
