@@ -89,14 +89,33 @@ class TimingBuilder {
     impactSeeds();
     for (std::size_t s = 0; s < out_.seeds.size(); ++s) measureSeed(int(s));
     speed_ = p_.speed > 0 ? p_.speed : autoSpeed();
+    const std::size_t impactSeedCount = out_.seeds.size();
+    crack();
+    // Auto with parts the impacts' fronts do not reach (a ring's cells cut apart by its hole):
+    // the cracks that run on to them along the outline count too, or the half would take many
+    // times Crack Time. Every time after the impacts scales as 1 / speed: one more pass at the
+    // speed that makes the whole take Crack Time.
+    const double took = out_.complete - out_.start;
+    if (p_.speed > 0 || out_.seeds.size() == impactSeedCount || !(took > p_.crackTime)) return;
+    speed_ *= took / p_.crackTime;
+    out_.seeds.resize(impactSeedCount);
+    out_.distance.resize(impactSeedCount);
+    crack();
+  }
+
+ private:
+  // From the seeds so far at speed_: the nodes' arrivals, the jumps into unreached parts, the
+  // edges' fronts, the start and the completion.
+  void crack() {
     out_.speed = speed_;
+    out_.nodeTime.assign(g_.nodes.size(), kNever);
+    out_.start = out_.complete = kNever;
     for (std::size_t s = 0; s < out_.seeds.size(); ++s) lightSeed(int(s));
     jumpToUnreachedParts();
     edgeFronts();
     summary();
   }
 
- private:
   void addSeed(CrackSeed seed) {
     for (CrackSeed& s : out_.seeds) {
       if (s.node == seed.node && s.from < 0) {  // two impacts on one vertex: the earlier wins

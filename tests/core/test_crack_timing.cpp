@@ -228,6 +228,22 @@ TEST(CrackTiming, AutoTimingIsTheSameAtAnySizeAndForAnImpactOffTheObject) {
   expectConsistentArrivals(small.cells.graph, off);
 }
 
+// A ring whose spokes the hole cuts apart: at Auto the cracks that jump on to the parts the
+// impact's fronts cannot reach count too, and the whole ring cracks through in crackTime (it
+// took three times as long when the speed was chosen from the impact's part alone).
+TEST(CrackTiming, AutoTimingCountsThePartsReachedByJumps) {
+  const Built b = build(test::ring({150, 150}, 90, 130), 300, 300, 30);
+  CrackTiming t;
+  ASSERT_TRUE(computeCrackTiming(b.cells.graph, b.islands, {impactAt({150, 260}, 0.2)}, 0,
+                                 autoParams(10, 0.35), t)
+                  .ok());
+  int jumps = 0;
+  for (const CrackSeed& s : t.seeds) jumps += s.from >= 0;
+  EXPECT_GT(jumps, 0);
+  EXPECT_NEAR(t.complete - t.start, 0.35, 1e-9);
+  expectConsistentArrivals(b.cells.graph, t);
+}
+
 TEST(CrackTiming, ValidateNamesTheParameter) {
   CrackTimingParams p;
   p.speed = -1;
