@@ -13,8 +13,11 @@
 namespace crackfx::detail {
 namespace {
 
-constexpr float kInside = 0.5f;      // U at or above it: the object; below: the outside
-constexpr float kInkShare = 0.5f;    // ink is darker than this share of both sides' luma
+constexpr float kInside = 0.5f;    // U at or above it: the object; below: the outside
+constexpr float kInkShare = 0.5f;  // ink is darker than this share of both sides' luma
+// Light ink is nearer white than this share of the lighter side's distance from white: stricter
+// than dark ink's share, as pale skies and hazes beside dark ground are common backgrounds.
+constexpr float kLightInkShare = 0.25f;
 constexpr float kOpenShare = 0.75f;  // background is at least this share of the luma beyond it
 constexpr int kNoPixel = -1;
 
@@ -112,10 +115,12 @@ Nearest nearestObjectPixel(const Image& u, const PixelRect& box, int threads) {
 }
 
 // The brightest pixel met from the edge point (fx, fy) along (dx, dy), steps first..last, while
-// `keep` accepts the pixels met (the walk stops at the first it refuses).
+// `keep` accepts the pixels met (the walk stops at the first it refuses), and the farthest.
 struct Brightest {
   float luma = -1.0f;  // -1: no pixel met
   Rgb rgb{0, 0, 0};
+  float farLuma = -1.0f;  // the last pixel met: past a light line, what lies beyond it
+  Rgb farRgb{0, 0, 0};
 };
 template <class Keep>
 Brightest brightestAlong(const Image& plate, double fx, double fy, double dx, double dy, int first,
@@ -125,7 +130,12 @@ Brightest brightestAlong(const Image& plate, double fx, double fy, double dx, do
     const int x = int(std::floor(fx + dx * s + 0.5)), y = int(std::floor(fy + dy * s + 0.5));
     if (x < 0 || y < 0 || x >= plate.width || y >= plate.height || !keep(x, y)) break;
     const float* p = plate.at(x, y);
-    if (lumaOf(p) > b.luma) b = {lumaOf(p), rgbOf(p)};
+    if (lumaOf(p) > b.luma) {
+      b.luma = lumaOf(p);
+      b.rgb = rgbOf(p);
+    }
+    b.farLuma = lumaOf(p);
+    b.farRgb = rgbOf(p);
   }
   return b;
 }
@@ -136,6 +146,7 @@ struct EdgeSample {
   Brightest background, object;
   int x = 0, y = 0;       // the pixel
   bool dark = false;      // darker than both sides: ink
+  bool light = false;     // lighter than both sides: light ink (on a dark ground)
   bool enclosed = false;  // in a pocket the ink and the object close off from the background
   bool mayBeInk = false;  // within the width (else only the ink's outer rim)
   bool ink = false;       // dark and connected to the edge through dark pixels
@@ -177,6 +188,14 @@ struct Masks {
   }
 };
 
+// Light ink: nearer white than kLightInkShare of the way from white to the lighter side (each side
+// seen at the far end of its walk, past the line). Luma above 1 counts as white.
+bool lighterThanBoth(float luma, float background, float object) {
+  if (background < 0 || object < 0) return false;
+  const float side = std::max(background, object);
+  return side < 1.0f && 1.0f - std::min(luma, 1.0f) < kLightInkShare * (1.0f - side);
+}
+
 EdgeSample sampleEdge(const Masks& m, const Nearest& n, int x, int y, double width) {
   EdgeSample e;
   e.x = x;
@@ -200,6 +219,7 @@ EdgeSample sampleEdge(const Masks& m, const Nearest& n, int x, int y, double wid
   if (e.background.luma < 0) return e;
   const float objectLuma = e.object.luma < 0 ? e.background.luma : e.object.luma;
   e.dark = e.luma < kInkShare * std::min(e.background.luma, objectLuma);
+  e.light = !e.dark && !shade && lighterThanBoth(e.luma, e.background.farLuma, e.object.farLuma);
   return e;
 }
 
@@ -301,14 +321,16 @@ class BandFinder {
     const int slot = slotAt(x, y);
     return slot == kNoPixel ? nullptr : &samples_[std::size_t(slot)];
   }
-  static bool inkCandidate(const EdgeSample* e) { return e != nullptr && e->mayBeInk && e->dark; }
+  static bool inkCandidate(const EdgeSample* e) {
+    return e != nullptr && e->mayBeInk && (e->dark || e->light);
+  }
   bool isInk(int x, int y) const {
     const EdgeSample* e = sampleAt(x, y);
     return e != nullptr && e->ink;
   }
 
-  // Marks the ink pixels reached from the object's edge through ink pixels (8-connected): a
-  // set, the same whatever order it is found in.
+  // Marks the ink pixels reached from the object's edge through ink pixels of the same kind
+  // (dark or light; 8-connected): a set, the same whatever order it is found in.
   void markConnectedInk() {
     std::vector<std::array<int, 2>> stack;
     for (EdgeSample& e : samples_) {
@@ -323,7 +345,7 @@ class BandFinder {
         const int slot = slotAt(x + o[0], y + o[1]);
         if (slot == kNoPixel) continue;
         EdgeSample& e = samples_[std::size_t(slot)];
-        if (!inkCandidate(&e) || e.ink) continue;
+        if (!inkCandidate(&e) || e.ink || e.light != sampleAt(x, y)->light) continue;
         e.ink = true;
         stack.push_back({x + o[0], y + o[1]});
       }
@@ -402,27 +424,34 @@ class BandFinder {
   }
 
   // The object's coverage of band pixel (x, y), its matte's share and its ink's: the ink's
-  // share of the colour against the darkest ink pixel around it (itself included) and the
-  // background beyond; an antialiased matte pixel as dark as the ink beside it is taken whole.
+  // share of the colour against the inkiest pixel around it (itself included: the darkest, or
+  // the lightest of light ink) and the background beyond; an antialiased matte pixel as dark
+  // (as light) as the ink beside it is taken whole.
   float coverage(int x, int y) const {
     const float u = m_.u.at(x, y)[0];
     const EdgeSample* own = sampleAt(x, y);
     if (u >= 1.0f || (u < kInside && own == nullptr)) return 0.0f;
     const float* darkest = own != nullptr && own->ink ? m_.plate.at(x, y) : nullptr;
-    const EdgeSample* darkestSample = own;
+    const EdgeSample* darkestSample = darkest != nullptr ? own : nullptr;
     for (const auto& o : kNeighbours) {
       const int nx = x + o[0], ny = y + o[1];
       if (!isInk(nx, ny)) continue;
+      const EdgeSample* n = sampleAt(nx, ny);
+      if (darkestSample != nullptr && n->light != darkestSample->light) continue;
       const float* p = m_.plate.at(nx, ny);
-      if (darkest == nullptr || lumaOf(p) < lumaOf(darkest)) {
+      const bool inkier = n->light ? lumaOf(p) > lumaOf(darkest == nullptr ? p : darkest)
+                                   : lumaOf(p) < lumaOf(darkest == nullptr ? p : darkest);
+      if (darkest == nullptr || inkier) {
         darkest = p;
-        darkestSample = sampleAt(nx, ny);
+        darkestSample = n;
       }
     }
     if (darkest == nullptr) return 0.0f;
+    const bool light = darkestSample->light;
     if (u >= kInside) {
-      const float bgLuma = darkestSample->background.luma;
-      return lumaOf(m_.plate.at(x, y)) < kInkShare * bgLuma ? 1.0f : 0.0f;
+      const float c = lumaOf(m_.plate.at(x, y));
+      if (light) return lighterThanBoth(c, darkestSample->background.farLuma, 0.0f) ? 1.0f : 0.0f;
+      return c < kInkShare * darkestSample->background.luma ? 1.0f : 0.0f;
     }
     if (own->enclosed) return 1.0f;  // no background in the pocket to share the pixel with
     if (own->background.luma < 0) return 0.0f;
@@ -433,7 +462,8 @@ class BandFinder {
     if (e.object.luma >= 0 && u > 0.0f) {
       for (int k = 0; k < 3; ++k) rest[k] = (c[k] - u * e.object.rgb[k]) / (1.0f - u);
     }
-    return u + (1.0f - u) * inkShare(rest.data(), rgbOf(darkest), e.background.rgb);
+    const Rgb& beyond = light ? e.background.farRgb : e.background.rgb;
+    return u + (1.0f - u) * inkShare(rest.data(), rgbOf(darkest), beyond);
   }
 
   const Masks& m_;

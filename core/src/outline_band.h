@@ -17,12 +17,14 @@ namespace crackfx::detail {
 // [0, 1] of the plate's pixels (0 off the band). Auto: pixels outside U (U < 0.5), within the
 // width of its edge, darker than both the background just beyond them and the object just
 // inside (sampled along the edge's normal; a pixel under the painted shadow is compared with
-// the shadow beyond it, so the shadow itself is not ink), connected to U's edge through such
-// pixels; the antialiased outer rim gets the share of ink its colour holds (c = a x ink + (1 -
-// a) x background); antialiased matte pixels (0.5 <= U < 1) beside the band that are as dark
-// are taken whole. Fixed: every pixel outside U within the width, its last pixel soft. Off:
-// an empty image. Deterministic: rows and columns are computed alone and the connected band is
-// a set, so `threads` changes no bit.
+// the shadow beyond it, so the shadow itself is not ink), or lighter than both (light ink on a
+// dark ground), connected to U's edge through such pixels of the same kind; the antialiased
+// outer rim gets the share of ink its colour holds (c = a x ink + (1 - a) x background);
+// antialiased matte pixels (0.5 <= U < 1) beside the band that are as dark (as light) are taken
+// whole; a pocket the line fills between two parts of the object (no background reaches it)
+// is taken whole where it is darker than the object. Fixed: every pixel outside U within the width,
+// its last pixel soft. Off: an empty image. Deterministic: rows and columns are computed alone and
+// the connected band is a set, so `threads` changes no bit.
 struct OutlineBand {
   Image coverage;                    // 1 channel, the plate's size; empty: no band
   std::vector<unsigned char> front;  // per pixel, row by row: 1 where the band is the front's

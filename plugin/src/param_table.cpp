@@ -200,7 +200,8 @@ std::vector<ParamDef> buildTable() {
       choice("inkOutline", "Ink Outline",
              "The ink line drawn around the object belongs to it: the pieces carry it and the "
              "hole they leave includes it. Auto: the ink just outside the mattes (darker than "
-             "both the background beyond and the object inside), up to Ink Outline Width. "
+             "both the background beyond and the object inside, or lighter than both), up "
+             "to Ink Outline Width. "
              "Fixed Width: every pixel within that width of the mattes. Off: the mattes as "
              "given. View Mattes shows it.",
              kGroupContours, Choices{"Auto", "Off", "Fixed Width"}, CRACKFX_FIELD(p.outline.mode)),

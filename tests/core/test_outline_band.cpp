@@ -1,7 +1,7 @@
 // The drawn outline band: ink outside the mattes found with its known width and soft rim, for
 // mattes traced at the middle, inside or outside of the line, soft or hard; a handle's hole keeps
-// its background; ink in a pocket between two parts is taken; a painted shadow is not ink; the
-// fill carries no ink into the hole.
+// its background; ink in a pocket between two parts is taken; light ink on a dark ground too; a
+// painted shadow is not ink; the fill carries no ink into the hole.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -46,12 +46,15 @@ struct Style {
   double traced = 0.0;  // where the matte runs: 0 the line's middle, -ink/2 inside, +ink/2 out
   bool hardMatte = false;
   Rgb body = kBody;
+  Rgb inkColour = kInk;
+  bool night = false;  // a dark sky over dark ground instead of kSky over kGround
   // A painted shadow: ground darkened to this share below the object, 0: none.
   double shadowShare = 0.0;
 };
 
 Rgb backgroundAt(double x, double y, const Style& s, double cx) {
   Rgb c = y < kHorizon ? kGround : kSky;
+  if (s.night) c = y < kHorizon ? Rgb{0.02f, 0.025f, 0.04f} : Rgb{0.01f, 0.012f, 0.03f};
   const bool shadowed =
       s.shadowShare > 0 && y < kHorizon && y > kHorizon - 12 && std::fabs(x - cx) < 30 && y >= 0;
   if (shadowed) {
@@ -76,7 +79,7 @@ Drawing draw(const Distance& sd, const Style& s, int w = 96, int h = 80, double 
         const double px = x + (k % 4 + 0.5) / 4, py = y + (k / 4 + 0.5) / 4;
         const double dist = sd(px, py);
         const Rgb bg = backgroundAt(px, py, s, cx);
-        const Rgb& c = std::fabs(dist) <= s.ink / 2 ? kInk : dist < 0 ? s.body : bg;
+        const Rgb& c = std::fabs(dist) <= s.ink / 2 ? s.inkColour : dist < 0 ? s.body : bg;
         for (int i = 0; i < 3; ++i) {
           plate[i] += c[i] / 16;
           clean[i] += bg[i] / 16;
@@ -231,6 +234,32 @@ Layers texturedLayers(const Drawing& d, const InkOutlineParams& p) {
   Layers l;
   EXPECT_TRUE(buildLayers(in, l).ok());
   return l;
+}
+
+// Light ink on a dark ground (chalk on a night sky): lighter than both sides, found the same way.
+TEST(OutlineBand, LightInkOnADarkGroundIsFound) {
+  Style s;
+  s.night = true;
+  s.body = {0.3f, 0.4f, 0.55f};
+  s.inkColour = {0.95f, 0.9f, 0.75f};
+  const Distance disc = discAt(48.3, 41.7, 22.4);
+  const Drawing d = draw(disc, s);
+  const detail::OutlineBand band = bandOf(d, outlineOf(6));
+  ASSERT_FALSE(band.coverage.empty());
+  double worst = 0;
+  int inked = 0;
+  for (int y = 0; y < 80; ++y) {
+    for (int x = 0; x < 96; ++x) {
+      if (d.matte.at(x, y)[0] >= 0.5f) continue;
+      const double expected = inkShareOf(disc, s, x, y, true);
+      worst = std::max(worst, std::fabs(band.coverage.at(x, y)[0] - expected));
+      inked += expected > 0.5 ? 1 : 0;
+    }
+  }
+  EXPECT_GT(inked, 100);
+  EXPECT_LT(worst, 0.05);
+  const Layers l = texturedLayers(d, outlineOf(6));
+  EXPECT_LT(worstFillError(l, d), 0.06f);
 }
 
 TEST(OutlineBand, TheFillCarriesNoInkIntoTheHole) {
