@@ -1,7 +1,8 @@
 // The fracture render's outputs from one pass: each equals its own single render bit for bit;
 // tiles, thread counts and a one-sample shutter change no bit of any of them; motion blur is the
-// mean of its samples; the passes composite back into the Beauty; Id, Depth and Motion match a
-// box whose answers are known; bad targets fail with a message.
+// mean of its samples; the passes composite back into the Beauty; Coverage is the Fragments
+// output of a render with its textures, black sides, no outline and no shadows; Id, Depth and
+// Motion match a box whose answers are known; bad targets fail with a message.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -16,23 +17,27 @@ namespace {
 
 constexpr int kW = 320, kH = 240;
 
-// Every output as an image of its own, window = the whole frame.
+// Every output as an image of its own, window = the whole frame: first the kAveraged that
+// motion blur averages, then those of the frame's own poses.
+constexpr int kOutputs = 8, kAveraged = 5;
 struct Outputs {
   Image beauty{kW, kH, 4}, fragments{kW, kH, 4}, shadow{kW, kH, 4}, idColour{kW, kH, 4};
+  Image coverage{kW, kH, 4};
   Image id{kW, kH, 1}, depth{kW, kH, 1}, motion{kW, kH, 2};
 
   Image* all(int i) {
-    Image* images[7] = {&beauty, &fragments, &shadow, &idColour, &id, &depth, &motion};
+    Image* images[kOutputs] = {&beauty,   &fragments, &shadow, &idColour,
+                               &coverage, &id,        &depth,  &motion};
     return images[i];
   }
-  static constexpr const char* kNames[7] = {"beauty", "fragments", "shadow", "idColour",
-                                            "id",     "depth",     "motion"};
+  static constexpr const char* kNames[kOutputs] = {"beauty",   "fragments", "shadow", "idColour",
+                                                   "coverage", "id",        "depth",  "motion"};
 
   RenderTargets targets(int only = -1) {
     RenderTargets t;
-    ImageView* views[7] = {&t.beauty, &t.fragments, &t.shadow, &t.idColour,
-                           &t.id,     &t.depth,     &t.motion};
-    for (int i = 0; i < 7; ++i) {
+    ImageView* views[kOutputs] = {&t.beauty,   &t.fragments, &t.shadow, &t.idColour,
+                                  &t.coverage, &t.id,        &t.depth,  &t.motion};
+    for (int i = 0; i < kOutputs; ++i) {
       if (only < 0 || only == i) *views[i] = ImageView::of(*all(i));
     }
     return t;
@@ -46,6 +51,7 @@ bool sameBits(const Image& a, const Image& b) {
 
 struct Fixture {
   render::TestShatter shatter = render::makeTestShatter(kW, kH, 70, 5);
+  Image coverageTexture{kW, kH, 4};  // a grey ramp across the texture's alpha
   FramePoses poses;
   RenderParams settings = render::renderParamsWithShadows();
 
@@ -56,11 +62,24 @@ struct Fixture {
         for (int c = 0; c < 4; ++c) shatter.texture.at(x, y)[c] *= 0.5f;
       }
     }
+    for (int y = 0; y < kH; ++y) {
+      for (int x = 0; x < kW; ++x) {
+        const float a = shatter.texture.at(x, y)[3];
+        float* c = coverageTexture.at(x, y);
+        c[0] = c[1] = c[2] = a * float(x) / kW;
+        c[3] = a;
+      }
+    }
     poses.poses = render::scatteredPoses(shatter.fragments, 0.6, 9);
     poses.motionEndPoses = render::scatteredPoses(shatter.fragments, 0.62, 9);
   }
+  FractureScene scene() const {
+    FractureScene s = shatter.view();
+    s.coverageTexture[0] = &coverageTexture;
+    return s;
+  }
   void render(const FramePoses& p, const RenderTargets& t, int threads = 2) const {
-    const Status s = renderFracture(shatter.view(), p, settings, {0, 0, kW, kH}, 1.0, threads, t);
+    const Status s = renderFracture(scene(), p, settings, {0, 0, kW, kH}, 1.0, threads, t);
     ASSERT_TRUE(s.ok()) << s.message();
   }
 };
@@ -89,7 +108,7 @@ TEST(RenderOutputs, EachOutputOfACombinedRenderEqualsItsSingleRender) {
   const Fixture f;
   Outputs combined;
   f.render(f.poses, combined.targets());
-  for (int i = 0; i < 7; ++i) {
+  for (int i = 0; i < kOutputs; ++i) {
     Outputs single;
     f.render(f.poses, single.targets(i));
     EXPECT_TRUE(sameBits(*combined.all(i), *single.all(i))) << Outputs::kNames[i];
@@ -102,18 +121,18 @@ TEST(RenderOutputs, TilesAndThreadsChangeNoBitOfAnyOutput) {
   f.render(f.poses, whole.targets(), 1);
   Outputs threaded;
   f.render(f.poses, threaded.targets(), 4);
-  for (int i = 0; i < 7; ++i) {
+  for (int i = 0; i < kOutputs; ++i) {
     EXPECT_TRUE(sameBits(*whole.all(i), *threaded.all(i))) << Outputs::kNames[i];
   }
   std::shared_ptr<const FractureFrame> frame;
-  ASSERT_TRUE(prepareFractureFrame(f.shatter.view(), f.poses, f.settings, frame).ok());
+  ASSERT_TRUE(prepareFractureFrame(f.scene(), f.poses, f.settings, frame).ok());
   Outputs tiled;
   const int cx = 101, cy = 77;  // off the 4-pixel packet grid
   const PixelRect tiles[4] = {{0, 0, cx, cy}, {cx, 0, kW, cy}, {0, cy, cx, kH}, {cx, cy, kW, kH}};
   for (const PixelRect& tile : tiles) {
     ASSERT_TRUE(renderFractureFrame(*frame, tile, 1.0, 3, tiled.targets()).ok());
   }
-  for (int i = 0; i < 7; ++i) {
+  for (int i = 0; i < kOutputs; ++i) {
     EXPECT_TRUE(sameBits(*whole.all(i), *tiled.all(i))) << Outputs::kNames[i];
   }
 }
@@ -126,7 +145,7 @@ TEST(RenderOutputs, OneShutterSampleIsNoMotionBlurBitForBit) {
   blurred.shutter = {f.poses.poses};
   Outputs once;
   f.render(blurred, once.targets());
-  for (int i = 0; i < 7; ++i) {
+  for (int i = 0; i < kOutputs; ++i) {
     EXPECT_TRUE(sameBits(*still.all(i), *once.all(i))) << Outputs::kNames[i];
   }
 }
@@ -145,7 +164,7 @@ TEST(RenderOutputs, MotionBlurIsTheMeanOfItsSamples) {
   blurred.shutter = {a.poses, b.poses};
   Outputs mean;
   f.render(blurred, mean.targets());
-  for (int i = 0; i < 4; ++i) {
+  for (int i = 0; i < kAveraged; ++i) {
     Image expected = *ra.all(i);
     for (std::size_t k = 0; k < expected.pixels.size(); ++k) {
       expected.pixels[k] += rb.all(i)->pixels[k];
@@ -154,8 +173,37 @@ TEST(RenderOutputs, MotionBlurIsTheMeanOfItsSamples) {
     EXPECT_TRUE(sameBits(expected, *mean.all(i))) << Outputs::kNames[i];
     EXPECT_FALSE(sameBits(*ra.all(i), *rb.all(i))) << Outputs::kNames[i];  // the test means it
   }
-  for (int i = 4; i < 7; ++i) {
+  for (int i = kAveraged; i < kOutputs; ++i) {
     EXPECT_TRUE(sameBits(*still.all(i), *mean.all(i))) << Outputs::kNames[i];
+  }
+}
+
+// The render Coverage stands for: its textures as the front faces', black sides, no outline,
+// no shadows; its Fragments output. Still and blurred (the shutter's pose sets in order).
+Image coverageByItsOwnRender(const Fixture& f, const FramePoses& poses) {
+  Fixture own;
+  own.poses = poses;
+  for (Fragment& fragment : own.shatter.fragments) {
+    std::fill(fragment.sideColour, fragment.sideColour + 3, 0.0f);
+  }
+  own.shatter.texture = f.coverageTexture;
+  own.settings.outline.enabled = false;
+  own.settings.light.shadowDarkness = 0.0;
+  Outputs o;
+  own.render(poses, o.targets(1));
+  return o.fragments;
+}
+
+TEST(RenderOutputs, CoverageIsTheFragmentsOfItsOwnRenderBitForBit) {
+  const Fixture f;
+  FramePoses blurred = f.poses;
+  blurred.shutter = {f.poses.poses, render::scatteredPoses(f.shatter.fragments, 0.64, 9)};
+  for (const FramePoses* poses : {&f.poses, static_cast<const FramePoses*>(&blurred)}) {
+    Outputs all;
+    f.render(*poses, all.targets());
+    const Image expected = coverageByItsOwnRender(f, *poses);
+    EXPECT_TRUE(sameBits(expected, all.coverage)) << poses->shutter.size() << " shutter samples";
+    EXPECT_FALSE(sameBits(expected, all.fragments));  // the test means it
   }
 }
 
@@ -202,6 +250,7 @@ struct MovingBox {
     s.camera = &camera;
     s.fragments = &fragments;
     s.texture[0] = &texture;
+    s.coverageTexture[0] = &texture;
     s.background = &background;
     Outputs o;
     const Status st = renderFracture(s, poses, render::renderParamsWithShadows(), {0, 0, kW, kH},
@@ -281,6 +330,11 @@ TEST(RenderOutputs, BadTargetsAndPosesFailWithAMessage) {
   t = {};
   t.depth = ImageView::of(small);
   EXPECT_NE(message(box.poses, t).find("Depth output image does not cover"), std::string::npos);
+  Image rgba(kW, kH, 4);
+  t = {};
+  t.coverage = ImageView::of(rgba);
+  EXPECT_NE(message(box.poses, t).find("Coverage output needs the front half coverage texture"),
+            std::string::npos);
   Image motion(kW, kH, 2);
   t = {};
   t.motion = ImageView::of(motion);

@@ -120,6 +120,9 @@ struct FractureScene {
   const Image* backgroundPatch = nullptr;
   // The same over paintedBackground.
   const Image* paintedPatch = nullptr;
+  // Optional, like `texture`: what front faces show in the Coverage output (e.g. the ink's
+  // coverage of each layer); required for every layer a fragment uses when Coverage is wanted.
+  const Image* coverageTexture[kLayerCount] = {nullptr, nullptr};
 };
 
 // The poses of one frame, one per fragment in each set (index i poses (*scene.fragments)[i]).
@@ -174,6 +177,9 @@ struct RenderTargets {
   ImageView
       motion;  // 2: screen velocity of the front-most sample's point, canonical pixels
                //    per frame (x right, y up), from FramePoses::motionEndPoses; 0 off fragments
+  ImageView coverage;  // 4: Fragments as it would be with FractureScene::coverageTexture as the
+                       //    textures, black sides, no outline and no shadows (the same bits as
+                       //    that render), from the same camera rays
 };
 
 // Renders `window` (image pixels) into the targets. `scale`: image pixels per canonical pixel

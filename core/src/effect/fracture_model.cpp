@@ -36,8 +36,6 @@ Status buildFractureModel(const scene::Scene& sc, const Image& plate, const Effe
       !s) {
     return s;
   }
-  model.inkCoverageFragments = model.fragments;
-  for (Fragment& f : model.inkCoverageFragments) std::fill(f.sideColour, f.sideColour + 3, 0.0f);
   if (!model.textures->shadowMatte.empty()) {
     model.paintedLight = shadow::estimateLight(model.camera, *model.textures, plate);
   }

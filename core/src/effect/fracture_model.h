@@ -21,8 +21,7 @@ struct FractureModel {
   Camera camera;
   std::shared_ptr<const Layers> textures;
   std::vector<Fragment> fragments;
-  std::vector<Fragment> inkCoverageFragments;  // the same with black sides: the Crack Matte's
-  shadow::PaintedLight paintedLight;           // estimated when there is a ShadowMatte
+  shadow::PaintedLight paintedLight;  // estimated when there is a ShadowMatte
 };
 
 // The model for this scene and set-up, from the cache or built (once). Thread safe.

@@ -88,9 +88,22 @@ void setBackgrounds(const Layers& l, const Image& plate, bool painted, FractureS
   }
 }
 
-Status renderAllButCrackMatte(const scene::Scene& sc, const scene::Cracks& cracks,
-                              const EffectParams& p, const FrameSetup& f, double t,
-                              const PixelRect& window, int threads, const FrameOutputs& outputs) {
+// The Crack Matte's textures: each layer's ink coverage at time t.
+void setCoverageTextures(const scene::Scene& sc, const scene::Cracks& cracks, const EffectParams& p,
+                         const FractureModel& model, double t, int threads, FractureScene& frame) {
+  for (int l = 0; l < sc.layerCount; ++l) {
+    Image& texture = coverageBuffer(l);
+    scene::crackCoverageTexture(sc, cracks, *model.textures, p.drawing, l, t, threads, texture);
+    frame.coverageTexture[l] = &texture;
+  }
+}
+
+// Every output of `outputs` in one render. The Crack Matte is the renderer's Coverage output:
+// the pieces with the ink's coverage as their textures, black sides, no ink outline and no
+// shadows, shaded from the same camera rays as the others.
+Status renderOutputs(const scene::Scene& sc, const scene::Cracks& cracks, const EffectParams& p,
+                     const FrameSetup& f, double t, const PixelRect& window, int threads,
+                     const FrameOutputs& outputs) {
   const FractureModel& model = *f.model;
   const bool depth = requested(outputs, OutputPass::Depth);
   const bool motion = requested(outputs, OutputPass::Motion);
@@ -99,6 +112,7 @@ Status renderAllButCrackMatte(const scene::Scene& sc, const scene::Cracks& crack
   targets.fragments = outputs[OutputPass::Fragments];
   targets.shadow = outputs[OutputPass::Shadow];
   targets.idColour = outputs[OutputPass::FragmentId];
+  targets.coverage = outputs[OutputPass::CrackMatte];
   Image depthImage, idImage, motionImage;
   if (depth) {
     depthImage = imageOver(window, 1);
@@ -111,7 +125,7 @@ Status renderAllButCrackMatte(const scene::Scene& sc, const scene::Cracks& crack
     targets.motion = ImageView::of(motionImage);
   }
   if (!targets.beauty.data && !targets.fragments.data && !targets.shadow.data &&
-      !targets.idColour.data && !depth && !motion) {
+      !targets.idColour.data && !targets.coverage.data && !depth && !motion) {
     return Status::success();
   }
   FractureScene frame;
@@ -129,6 +143,10 @@ Status renderAllButCrackMatte(const scene::Scene& sc, const scene::Cracks& crack
     const profile::Scope timer("cracked texture");
     frame.texture[l] = &crackedTextureAt(sc, cracks, p, model, l, t, threads);
   }
+  if (targets.coverage.data != nullptr) {
+    const profile::Scope timer("crack coverage texture");
+    setCoverageTextures(sc, cracks, p, model, t, threads, frame);
+  }
   {
     const profile::Scope timer("render fracture");
     if (Status s = renderFracture(frame, f.poses, f.render, window, sc.scale, threads, targets);
@@ -139,38 +157,9 @@ Status renderAllButCrackMatte(const scene::Scene& sc, const scene::Cracks& crack
   if (targets.shadow.data != nullptr) {
     fadeShadow(sc.layers->shadowMatte, f.fade, window, targets.shadow);
   }
+  if (targets.coverage.data != nullptr) copyRedToAllChannels(window, targets.coverage);
   if (depth) packDepth(depthImage, idImage, window, outputs[OutputPass::Depth]);
   if (motion) packMotion(motionImage, window, outputs[OutputPass::Motion]);
-  return Status::success();
-}
-
-// The Crack Matte: the pieces again, with the ink's coverage as their textures, black sides, no
-// ink outline and no shadows, so that the Fragments target holds the coverage they carry.
-Status renderCrackMatte(const scene::Scene& sc, const scene::Cracks& cracks, const EffectParams& p,
-                        const FrameSetup& f, double t, const PixelRect& window, int threads,
-                        const ImageView& out) {
-  const FractureModel& model = *f.model;
-  FractureScene frame;
-  frame.camera = &model.camera;
-  frame.fragments = &model.inkCoverageFragments;
-  setBackgrounds(*model.textures, *f.plate, false, frame);
-  for (int l = 0; l < sc.layerCount; ++l) {
-    Image& texture = coverageBuffer(l);
-    scene::crackCoverageTexture(sc, cracks, *model.textures, p.drawing, l, t, threads, texture);
-    frame.texture[l] = &texture;
-  }
-  RenderParams coverage = f.render;
-  coverage.outline.enabled = false;
-  coverage.light.shadowDarkness = 0.0;
-  FramePoses poses;
-  poses.poses = f.poses.poses;
-  poses.shutter = f.poses.shutter;
-  RenderTargets targets;
-  targets.fragments = out;
-  if (Status s = renderFracture(frame, poses, coverage, window, sc.scale, threads, targets); !s) {
-    return s;
-  }
-  copyRedToAllChannels(window, out);
   return Status::success();
 }
 
@@ -217,14 +206,8 @@ Status renderFinal(const scene::Scene& sc, const scene::Cracks& cracks, const Ef
     return s;
   }
   simTimer.reset();
-  if (Status s = renderAllButCrackMatte(sc, cracks, params, setup, t, window, threads, outputs); !s)
+  if (Status s = renderOutputs(sc, cracks, params, setup, t, window, threads, outputs); !s) {
     return s;
-  if (requested(outputs, OutputPass::CrackMatte)) {
-    if (Status s = renderCrackMatte(sc, cracks, params, setup, t, window, threads,
-                                    outputs[OutputPass::CrackMatte]);
-        !s) {
-      return s;
-    }
   }
   *rendered = true;
   return Status::success();
@@ -247,7 +230,7 @@ Status renderRestGeometry(const scene::Scene& sc, const EffectInputs& inputs,
   FrameOutputs geometry;
   geometry[OutputPass::FragmentId] = outputs[OutputPass::FragmentId];
   geometry[OutputPass::Depth] = outputs[OutputPass::Depth];
-  return renderAllButCrackMatte(sc, scene::Cracks(), params, setup, 0.0, window, threads, geometry);
+  return renderOutputs(sc, scene::Cracks(), params, setup, 0.0, window, threads, geometry);
 }
 
 Status simulationOf(const scene::Scene& sc, const scene::Cracks& cracks, const EffectInputs& inputs,

@@ -21,22 +21,44 @@ Status checkImageSize(const Image& image, const Camera& camera, double scale, co
                        " pixels, not the frame at render scale " + std::to_string(scale));
 }
 
+// A layer's texture (the frame or a window of it, one pixel of rounding beyond), if given.
+Status checkTexture(const Image* texture, const render::PosedScene& frame, double scale,
+                    const std::string& what) {
+  if (texture == nullptr) return {};
+  const int x0 = texture->x0, y0 = texture->y0;
+  const double w = frame.camera.frameWidth * scale, h = frame.camera.frameHeight * scale;
+  if (x0 < 0 || y0 < 0 || x0 + texture->width > w + 1.0 || y0 + texture->height > h + 1.0) {
+    return Status::error("fracture render: the " + what + " (" + std::to_string(texture->width) +
+                         "x" + std::to_string(texture->height) + " pixels at " +
+                         std::to_string(x0) + ", " + std::to_string(y0) +
+                         ") is not inside the frame at render scale " + std::to_string(scale));
+  }
+  return {};
+}
+
 Status checkImages(const render::PosedScene& frame, double scale) {
   if (Status s = checkImageSize(*frame.background, frame.camera, scale, "background"); !s) {
     return s;
   }
   for (int l = 0; l < kLayerCount; ++l) {
-    const std::string what = std::string(layerName(l)) + " texture";
-    const Image* texture = frame.texture[l];
-    if (texture == nullptr) continue;
-    // The frame or a window of it (one pixel of rounding beyond).
-    const int x0 = texture->x0, y0 = texture->y0;
-    const double w = frame.camera.frameWidth * scale, h = frame.camera.frameHeight * scale;
-    if (x0 < 0 || y0 < 0 || x0 + texture->width > w + 1.0 || y0 + texture->height > h + 1.0) {
-      return Status::error("fracture render: the " + what + " (" + std::to_string(texture->width) +
-                           "x" + std::to_string(texture->height) + " pixels at " +
-                           std::to_string(x0) + ", " + std::to_string(y0) +
-                           ") is not inside the frame at render scale " + std::to_string(scale));
+    const std::string layer = layerName(l);
+    if (Status s = checkTexture(frame.texture[l], frame, scale, layer + " texture"); !s) return s;
+    if (Status s =
+            checkTexture(frame.coverageTexture[l], frame, scale, layer + " coverage texture");
+        !s) {
+      return s;
+    }
+  }
+  return {};
+}
+
+// The Coverage output needs a coverage texture for every layer a fragment is of.
+Status checkCoverageTextures(const render::PosedScene& frame) {
+  for (const render::FragmentState& f : frame.fragments) {
+    if (frame.coverageTexture[f.layer] == nullptr) {
+      return Status::error("fracture render: the Coverage output needs the " +
+                           std::string(layerName(f.layer)) +
+                           " coverage texture (RGBA): give FractureScene::coverageTexture");
     }
   }
   return {};
@@ -71,7 +93,8 @@ Status checkTargets(const FractureFrame& frame, const PixelRect& window, const R
              {t.idColour, "Id colour", {4}},
              {t.id, "Id", {1}},
              {t.depth, "Depth", {1}},
-             {t.motion, "Motion", {2}}};
+             {t.motion, "Motion", {2}},
+             {t.coverage, "Coverage", {4}}};
   for (const auto& target : all) {
     if (Status s = checkTarget(target.view, window, target.name, target.channels); !s) return s;
   }
@@ -80,6 +103,7 @@ Status checkTargets(const FractureFrame& frame, const PixelRect& window, const R
         "fracture render: the Motion output needs the poses a moment later: prepare the frame "
         "with FramePoses::motionEndPoses");
   }
+  if (t.coverage.data != nullptr) return checkCoverageTextures(frame.atFrameTime);
   return {};
 }
 
@@ -108,6 +132,7 @@ void renderPoseSet(const render::PosedScene& scene, const PixelRect& window, dou
 RenderTargets averagedTargets(const RenderTargets& t) {
   RenderTargets a;
   a.beauty = t.beauty, a.fragments = t.fragments, a.shadow = t.shadow, a.idColour = t.idColour;
+  a.coverage = t.coverage;
   return a;
 }
 RenderTargets instantTargets(const RenderTargets& t) {
@@ -116,18 +141,20 @@ RenderTargets instantTargets(const RenderTargets& t) {
   return a;
 }
 
+constexpr int kAveragedTargets = 5;
+
 ImageView* targetList(RenderTargets& t, int i) {
-  ImageView* all[] = {&t.beauty, &t.fragments, &t.shadow, &t.idColour};
-  return i < 4 ? all[i] : nullptr;
+  ImageView* all[kAveragedTargets] = {&t.beauty, &t.fragments, &t.shadow, &t.idColour, &t.coverage};
+  return i < kAveragedTargets ? all[i] : nullptr;
 }
 
 // Window-sized images like the averaged targets, for the second and later shutter samples.
 struct ShutterSampleTargets {
-  Image images[4];
+  Image images[kAveragedTargets];
   RenderTargets targets;
 
   ShutterSampleTargets(RenderTargets like, const PixelRect& window) {
-    for (int i = 0; i < 4; ++i) {
+    for (int i = 0; i < kAveragedTargets; ++i) {
       const ImageView* v = targetList(like, i);
       if (v->data == nullptr) continue;
       images[i] = Image(window.width(), window.height(), v->channels);
@@ -154,7 +181,7 @@ Status renderBlurred(const FractureFrame& frame, const PixelRect& window, double
     ShutterSampleTargets sample(mean, window);
     for (int s = 1; s < n; ++s) {
       renderPoseSet(*frame.shutter[s], window, scale, threads, {sample.targets, nullptr, 1.0});
-      for (int i = 0; i < 4; ++i) {
+      for (int i = 0; i < kAveragedTargets; ++i) {
         const ImageView* sum = targetList(mean, i);
         const ImageView* add = targetList(sample.targets, i);
         if (sum->data == nullptr) continue;
@@ -165,7 +192,7 @@ Status renderBlurred(const FractureFrame& frame, const PixelRect& window, double
       }
     }
   }
-  for (int i = 0; i < 4; ++i) {
+  for (int i = 0; i < kAveragedTargets; ++i) {
     const ImageView* sum = targetList(mean, i);
     if (sum->data == nullptr) continue;
     forEachValue(*sum, window, [&](float* v, int channels, int, int) {

@@ -458,6 +458,8 @@ Status buildPosedScene(const FractureScene& input, const std::vector<Pose>& pose
   scene.camera = *input.camera;
   for (int l = 0; l < kLayerCount; ++l) {
     scene.texture[l] = validImage(input.texture[l]) ? input.texture[l] : nullptr;
+    const Image* coverage = input.coverageTexture[l];
+    scene.coverageTexture[l] = validImage(coverage) ? coverage : nullptr;
   }
   scene.background = input.background;
   scene.paintedBackground = input.backgroundFade < 1.0f ? input.paintedBackground : nullptr;

@@ -79,7 +79,8 @@ struct ShadowSetup {
 // One pose set of a frame, posed and ready to trace.
 struct PosedScene {
   Camera camera;
-  const Image* texture[kLayerCount] = {nullptr, nullptr};  // FractureScene::texture
+  const Image* texture[kLayerCount] = {nullptr, nullptr};          // FractureScene::texture
+  const Image* coverageTexture[kLayerCount] = {nullptr, nullptr};  // FractureScene's, or null
   const Image* background = nullptr;
   const Image* paintedBackground = nullptr;  // FractureScene::paintedBackground
   float backgroundFade = 1.0f;

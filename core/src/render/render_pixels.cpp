@@ -45,6 +45,10 @@ struct Context {
   float origin[3];  // the camera, for Embree
   bool shaded;      // Beauty, Fragments or Shadow wanted
   bool geometric;   // IdColour, Id, Depth or Motion wanted
+  // The front faces' textures; for the Coverage output the coverage textures, and then
+  // `coverage`: black sides, no outline, no shadows (as a render with those settings).
+  const Image* const* textures;
+  bool coverage;
 };
 
 struct Rgba {
@@ -129,6 +133,7 @@ int keyBehind(const Context& ctx, Sample s, const int* excluded, int excludedCou
 
 // The shadow band of what `key` shows through `s` (a sample behind a transparent front face).
 int bandBehind(const Context& ctx, int key, Sample s, int x, int y) {
+  if (ctx.coverage) return 0;
   const RayMask rays = shadowRaysOf(ctx.frame, ctx.centres, key, x, y);
   if (rays == 0) return 0;
   return shadowBandAt(ctx.frame, surfaceOrigin(ctx.frame, key, ctx.rays.direction(s.px, s.py)),
@@ -161,6 +166,8 @@ Shaded opaque(const float* rgb) {
   return l;
 }
 
+constexpr float kBlack[3] = {0.0f, 0.0f, 0.0f};
+
 // A front face: its layer's texture where this point was at rest (darkened where the face is in
 // shadow), over what lies behind it. Shaded through the pixel centre (so that at rest every face
 // gives the plate's own pixel), or through the face's own sample when the centre does not meet
@@ -177,7 +184,7 @@ Shaded shadeFront(const Context& ctx, const FaceGroup& g, int band, int x, int y
   Shaded out;
   Rgba& c = out.colour;
   // The origin is an integer: subtracting it changes neither the bilinear weights nor the texels.
-  const Image& texture = *ctx.frame.texture[f.layer];
+  const Image& texture = *ctx.textures[f.layer];
   sampleBilinear(texture, rest.x * ctx.rays.scale - texture.x0,
                  rest.y * ctx.rays.scale - texture.y0, c.v);
   if (band > 0) {
@@ -206,6 +213,7 @@ Shaded shadeFront(const Context& ctx, const FaceGroup& g, int band, int x, int y
 // A side or back face: its banded tone (darkened where in shadow), inked within the outline's
 // width of its edges.
 Shaded shadeSide(const Context& ctx, const FaceGroup& g, int band, int x, int y) {
+  if (ctx.coverage) return opaque(kBlack);
   float tone[3] = {g.tone[0], g.tone[1], g.tone[2]};
   if (band > 0) {
     const float keep = 1.0f - shadowOpacity(ctx, band);
@@ -507,27 +515,41 @@ void writeBackgroundRun(const Context& ctx, int x1, int x2, int y) {
   }
 }
 
-void shadeRow(const Context& ctx, const PixelRect& window, int y) {
+// The samples a render without shadows takes where `p` are the samples of one with them: the
+// same on a geometric edge (the same packet), else the centre alone; no shadow bands.
+PixelSamples unshadowed(const PixelSamples& p) {
+  PixelSamples q = p;
+  if (!q.geometricEdge) q.count = 1;
+  std::fill(q.bands, q.bands + q.count, std::uint8_t(0));
+  return q;
+}
+
+void shadePixel(const Context& ctx, const PixelSamples& p, int x, int y) {
+  Shade shade;
+  if (p.count == 1 && p.keys[0] < 0 && p.bands[0] == 0) {
+    if (!ctx.coverage) shade.beauty = backgroundAt(ctx, x, y);  // the background as is
+    shade.seenSum = 1.0f;
+  } else {
+    shade = shadeSamples(ctx, p, x, y);
+  }
+  writeShaded(ctx, shade, x, y);
+}
+
+// `coverage`: the Coverage output's context, shaded from the same samples (null when not wanted).
+void shadeRow(const Context& ctx, const Context* coverage, const PixelRect& window, int y) {
   for (int x = window.x1; x < window.x2; ++x) {
     if (ctx.shaded && !ctx.geometric && plainBackground(ctx, x, y)) {
       int end = x + 1;
       while (end < window.x2 && plainBackground(ctx, end, y)) ++end;
       writeBackgroundRun(ctx, x, end, y);
+      if (coverage != nullptr) writeBackgroundRun(*coverage, x, end, y);
       x = end - 1;
       continue;
     }
     const PixelSamples p = pixelSamples(ctx, x, y);
-    if (ctx.shaded) {
-      Shade shade;
-      if (p.count == 1 && p.keys[0] < 0 && p.bands[0] == 0) {
-        shade.beauty = backgroundAt(ctx, x, y);  // most of the frame: the background as is
-        shade.seenSum = 1.0f;
-      } else {
-        shade = shadeSamples(ctx, p, x, y);
-      }
-      writeShaded(ctx, shade, x, y);
-    }
+    if (ctx.shaded) shadePixel(ctx, p, x, y);
     if (ctx.geometric) writeGeometric(ctx, p, x, y);
+    if (coverage != nullptr) shadePixel(*coverage, unshadowed(p), x, y);
   }
 }
 
@@ -544,8 +566,28 @@ void shadeWindow(const PosedScene& frame, const CentreSamples& centres, const Pi
                      float(frame.camera.position.z)},
                     outputs.shaded(),
                     t.idColour.data != nullptr || t.id.data != nullptr || t.depth.data != nullptr ||
-                        t.motion.data != nullptr};
-  parallelFor(window.height(), threads, [&](int row) { shadeRow(ctx, window, window.y1 + row); });
+                        t.motion.data != nullptr,
+                    frame.texture,
+                    false};
+  // The Coverage output: the Fragments output of a context of its own, which shades the samples
+  // of `ctx` or, when nothing else is wanted, takes them itself.
+  Outputs coverageOutputs;
+  coverageOutputs.targets.fragments = t.coverage;
+  const Context coverage{frame,
+                         centres,
+                         coverageOutputs,
+                         ctx.rays,
+                         {ctx.origin[0], ctx.origin[1], ctx.origin[2]},
+                         true,
+                         false,
+                         frame.coverageTexture,
+                         true};
+  const bool alone = !ctx.shaded && !ctx.geometric;
+  const Context& first = alone ? coverage : ctx;
+  const Context* second = t.coverage.data != nullptr && !alone ? &coverage : nullptr;
+  if (alone && t.coverage.data == nullptr) return;
+  parallelFor(window.height(), threads,
+              [&](int row) { shadeRow(first, second, window, window.y1 + row); });
 }
 
 }  // namespace crackfx::render
