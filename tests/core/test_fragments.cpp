@@ -341,7 +341,7 @@ TEST(Fragments, BadInputGivesAClearMessage) {
   const std::vector<Cell> many(kMaxFragments + 1, cells[0]);
   const Status s = buildFragments(many, camera, defaultFragmentParams(), none, 1.0, out);
   ASSERT_FALSE(s.ok());
-  EXPECT_NE(s.message().find("site counts"), std::string::npos);
+  EXPECT_NE(s.message().find("lower Front Cell Count or Back Cell Count"), std::string::npos);
   // A cell with no area is skipped, the others kept.
   std::vector<Cell> flat = cells;
   flat[0].shape.outer = {{800, 200}, {850, 200}, {900, 200}};

@@ -309,7 +309,7 @@ TEST(Simulation, BadInputGivesAClearMessage) {
   manyReleases.angularVelocity.assign(many.size(), Vec3{});
   st = acquireTimeline(many, manyReleases, defaultSimParams(), {})->posesAt(2.0, poses);
   ASSERT_FALSE(st.ok());
-  EXPECT_NE(st.message().find("site counts"), std::string::npos);
+  EXPECT_NE(st.message().find("lower Front Cell Count or Back Cell Count"), std::string::npos);
 
   std::vector<Fragment> broken = s.fragments;
   broken[0].vertices[3].x = std::nan("");

@@ -187,7 +187,7 @@ TEST(Sites, ValidateRefusesZeroAndAbsurdCounts) {
   p.count = 0;
   EXPECT_NE(validate(p).message().find("Cell Count is 0"), std::string::npos);
   p.count = 100000;
-  EXPECT_NE(validate(p).message().find("at most 5000"), std::string::npos);
+  EXPECT_NE(validate(p).message().find("at most 900"), std::string::npos);
   p.count = 40;
   p.falloff = std::nan("");
   EXPECT_FALSE(validate(p).ok());

@@ -929,6 +929,31 @@ TEST_F(CrackfxBundleTest, MismatchedClipSizesAreReported) {
   EXPECT_NE(r.err.find("FrontMatte is 16x12 but Source is 32x24"), std::string::npos) << r.err;
 }
 
+// The largest cell counts the plug-in offers, read from its description, render: on the demo
+// house (whose concave outline cuts cells into more pieces than sites) at a small size, at the
+// first frames of the fall (simulating 1800 pieces to rest would take about a quarter minute).
+TEST_F(CrackfxBundleTest, TheLargestCellCountsAllowedRender) {
+  RunResult r = run({"describe", "org.crackfx.CartoonCrackShatter", "--json"});
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  const nlohmann::json description = nlohmann::json::parse(r.out);
+  std::map<std::string, std::string> maxima;
+  for (const auto& param : description["plugins"][0]["contexts"][0]["params"]) {
+    maxima[param["name"].get<std::string>()] = param.value("max", "");
+  }
+  ASSERT_FALSE(maxima["frontCellCount"].empty());
+  ASSERT_FALSE(maxima["backCellCount"].empty());
+  r = run({"demo", "house", "--size", "480x270", "--frames", "0", "--out", "demo", "--quiet"});
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  const std::string in = "demo/house/inputs/";
+  r = run({"render", "--clip", "Source=" + in + "plate.exr", "--clip",
+           "FrontMatte=" + in + "fh.exr", "--clip", "BackMatte=" + in + "bh.exr", "--params",
+           in + "params.json", "--fps", "24", "--set", "frontCellCount=" + maxima["frontCellCount"],
+           "--set", "backCellCount=" + maxima["backCellCount"], "--frames", "30", "--out",
+           "out/h.####.exr"});
+  EXPECT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_EQ(outputs(), std::vector<std::string>{"h.0030.exr"});
+}
+
 // ---- bad input: exit code, one clear line, nothing written ----
 
 struct BadCase {

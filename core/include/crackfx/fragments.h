@@ -78,8 +78,10 @@ struct Fragment {
 };
 
 // At most this many fragments are built, the most the simulation takes (a clear error above
-// it; the site counts set it).
+// it; the site counts set it). The house in 2000 pieces simulates to rest in about 18 s of CPU
+// time (bench_simulation), the time a shot waits before its first fracture frame.
 constexpr int kMaxFragments = 2000;
+static_assert(2 * kMaxSitesPerLayer * 11 <= kMaxFragments * 10, "room for cut cells");
 
 // Layer planes: FH where the floor row meets the ground, BH `backDepth` x object width behind it;
 // a plane moves towards the camera as far as needed for its layer's lowest back edge to stand on

@@ -250,8 +250,10 @@ Status buildFragments(const std::vector<Cell>& cells, const Camera& camera,
   }
   if (cells.size() > std::size_t(kMaxFragments)) {
     return Status::error("the object would break into " + numberText(double(cells.size())) +
-                         " fragments, more than the " + numberText(kMaxFragments) +
-                         " that can be simulated: lower the site counts");
+                         " fragments (its cells, and the pieces a concave outline cuts them "
+                         "into), more than the " +
+                         numberText(kMaxFragments) +
+                         " that can be simulated: lower Front Cell Count or Back Cell Count");
   }
   if (!(scale > 0 && std::isfinite(scale))) {
     return Status::error("the render scale is " + numberText(scale) +

@@ -162,7 +162,7 @@ Status checkSetup(const std::vector<Fragment>& fragments, const ReleaseSchedule&
   if (n > std::size_t(kMaxSimulatedFragments)) {
     return Status::error("the object has " + std::to_string(n) + " fragments, more than the " +
                          std::to_string(kMaxSimulatedFragments) +
-                         " that can be simulated: lower the site counts");
+                         " that can be simulated: lower Front Cell Count or Back Cell Count");
   }
   if (schedule.time.size() != n || schedule.linearVelocity.size() != n ||
       schedule.angularVelocity.size() != n) {
