@@ -211,7 +211,9 @@ void BM_LayerTextures(benchmark::State& state) {
 }
 
 // All seven outputs at once against Beauty alone, alternately in each iteration, by process
-// CPU time. Argument: threads.
+// CPU time. Argument: threads. Measured on the loaded 2-core machine, in rounds alternating with
+// the build before it: 1.62-2.27x Beauty (4 rounds) with the Crack Matte shaded in the main
+// pass, 2.23-2.74x when it was a render of its own.
 void BM_AllOutputsCost(benchmark::State& state) {
   const Bench& b = bench();
   const int threads = int(state.range(0));
