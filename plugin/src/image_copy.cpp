@@ -90,9 +90,13 @@ Status checkLayout(OfxPixels& px, const char* clipLabel, std::string& note) {
                        "node's bit depth and channels");
 }
 
-Status copyToImage(const OfxPixels& px, const char* clipLabel, Image& out) {
+FrameSize regionFrame(const OfxPixels& px) {
+  return {px.rod.x2, px.rod.y2};
+}
+
+Status copyToImage(const OfxPixels& px, const char* clipLabel, FrameSize frame, Image& out) {
   const std::string clip = clipLabel;
-  const int width = px.rod.x2, height = px.rod.y2;
+  const int width = frame.width, height = frame.height;
   if (width <= 0 || height <= 0) {
     return Status::error(clip + ": the image is empty; connect a clip with pixels in it");
   }
@@ -133,8 +137,8 @@ Status copyToImage(const OfxPixels& px, const char* clipLabel, Image& out) {
   return Status::success();
 }
 
-bool borrowFrameImage(const OfxPixels& px, Image& out) {
-  const int width = px.rod.x2, height = px.rod.y2;
+bool borrowFrameImage(const OfxPixels& px, FrameSize frame, Image& out) {
+  const int width = frame.width, height = frame.height;
   if (width <= 0 || height <= 0 || px.data == nullptr || px.bytesPerSample != 4) return false;
   if (px.components != 1 && px.components != 4) return false;
   if (px.bounds.x1 != 0 || px.bounds.y1 != 0 || px.bounds.x2 != width || px.bounds.y2 != height) {

@@ -32,17 +32,27 @@ int componentCount(const char* components);
 // show, with a warning in `note`; any other mismatch fails, naming `clipLabel`.
 Status checkLayout(OfxPixels& pixels, const char* clipLabel, std::string& note);
 
-// A frame image of the clip: pixel (0, 0) is the frame's bottom-left, its size is the image's
-// region of definition (x2, y2); pixels the host did not supply (outside `bounds`) are
-// transparent black. Alpha images give 1 channel, RGB and RGBA give 4 (RGB gets alpha 1); 8 and
-// 16-bit samples are scaled to [0, 1]. Fails, naming `clipLabel`, when the image has no pixels
-// or an unsupported layout.
-Status copyToImage(const OfxPixels& pixels, const char* clipLabel, Image& out);
+// The effect's frame in pixel coordinates: (0, 0) to (width, height).
+struct FrameSize {
+  int width = 0;
+  int height = 0;
+};
+
+// The frame of a host that says nothing of its project: the image's region of definition from
+// the origin to its top right.
+FrameSize regionFrame(const OfxPixels& pixels);
+
+// A frame image of the clip: the image placed in `frame` by its bounds (pixel (x, y) of the
+// host's image is pixel (x, y) of the frame); pixels the host did not supply (outside `bounds`)
+// are transparent black, the OFX rule, and pixels outside the frame are left out. Alpha images
+// give 1 channel, RGB and RGBA give 4 (RGB gets alpha 1); 8 and 16-bit samples are scaled to
+// [0, 1]. Fails, naming `clipLabel`, when the frame is empty or the layout unsupported.
+Status copyToImage(const OfxPixels& pixels, const char* clipLabel, FrameSize frame, Image& out);
 
 // The same frame image without a copy, when the host's pixels already are one: float RGBA or
-// Alpha, bounds the whole region of definition from (0, 0), rows bottom to top without padding.
-// `out` then borrows them (valid while the host's image is held); false leaves `out` alone.
-bool borrowFrameImage(const OfxPixels& pixels, Image& out);
+// Alpha, bounds exactly the frame, rows bottom to top without padding. `out` then borrows them
+// (valid while the host's image is held); false leaves `out` alone.
+bool borrowFrameImage(const OfxPixels& pixels, FrameSize frame, Image& out);
 
 // Writes `window` of `src` (4 channels, pixel (x, y) of the frame at src.at(x - origin.x, ...))
 // into an RGBA output image of any depth: float as is, 8 and 16-bit clamped to [0, 1], rounded.

@@ -1,5 +1,6 @@
 #include "instance.h"
 
+#include <cmath>
 #include <map>
 #include <memory>
 #include <mutex>
@@ -129,35 +130,64 @@ OfxStatus getClipPreferences(Instance& instance, const Properties& outArgs) {
   return kOfxStatOK;
 }
 
+bool projectExtent(const Instance& instance, OfxPointD& extent) {
+  double v[2] = {0, 0};
+  if (!effectProperties(instance.handle).getDoubles(kOfxImageEffectPropProjectExtent, v, 2)) {
+    return false;
+  }
+  if (!(std::isfinite(v[0]) && std::isfinite(v[1]) && v[0] > 0 && v[1] > 0)) return false;
+  extent = {v[0], v[1]};
+  return true;
+}
+
+namespace {
+
+// The effect's frame in canonical coordinates: the project's extent, or without one the
+// Source's region (false: neither is known, the host's default holds).
+bool canonicalFrame(const Instance& instance, OfxTime time, OfxRectD& frame) {
+  OfxPointD extent{0, 0};
+  if (projectExtent(instance, extent)) {
+    frame = {0, 0, extent.x, extent.y};
+    return true;
+  }
+  return suites().imageEffect->clipGetRegionOfDefinition(instance.clip(ClipId::Source), time,
+                                                         &frame) == kOfxStatOK;
+}
+
+void setRect(const Properties& props, const std::string& name, const OfxRectD& r) {
+  const double values[4] = {r.x1, r.y1, r.x2, r.y2};
+  props.setDoubles(name.c_str(), values, 4);
+}
+
+}  // namespace
+
+// The project's frame whatever the inputs' regions: the pieces fall anywhere in it.
 OfxStatus getRegionOfDefinition(Instance& instance, const Properties& inArgs,
                                 const Properties& outArgs) {
   if (!instance.connected(ClipId::Source)) return kOfxStatReplyDefault;
-  OfxRectD rod{0, 0, 0, 0};
-  const OfxTime time = inArgs.getDouble(kOfxPropTime);
-  // Without the Source's region the host's default (the Source's, or the inputs' union) holds.
-  if (suites().imageEffect->clipGetRegionOfDefinition(instance.clip(ClipId::Source), time, &rod) !=
-      kOfxStatOK) {
+  OfxRectD frame{0, 0, 0, 0};
+  if (!canonicalFrame(instance, inArgs.getDouble(kOfxPropTime), frame)) {
     return kOfxStatReplyDefault;
   }
-  const double values[4] = {rod.x1, rod.y1, rod.x2, rod.y2};
-  outArgs.setDoubles(kOfxImageEffectPropRegionOfDefinition, values, 4);
+  setRect(outArgs, kOfxImageEffectPropRegionOfDefinition, frame);
   return kOfxStatOK;
 }
 
-// The whole of every input: the mattes' outlines, the cells and the simulation depend on all of
-// the object, whatever part of the frame is rendered.
+// The whole frame of every input: the mattes' outlines, the cells and the simulation depend on
+// all of the object, whatever part of the frame is rendered; nothing outside the frame is used.
 OfxStatus getRegionsOfInterest(Instance& instance, const Properties& inArgs,
                                const Properties& outArgs) {
   const OfxTime time = inArgs.getDouble(kOfxPropTime);
+  OfxPointD extent{0, 0};
+  const bool project = projectExtent(instance, extent);
   for (const ClipSpec& spec : clipSpecs()) {
     if (!isInput(spec) || !instance.connected(spec.id)) continue;
-    OfxRectD rod{0, 0, 0, 0};
-    if (suites().imageEffect->clipGetRegionOfDefinition(instance.clip(spec.id), time, &rod) !=
-        kOfxStatOK) {
+    OfxRectD roi{0, 0, extent.x, extent.y};
+    if (!project && suites().imageEffect->clipGetRegionOfDefinition(instance.clip(spec.id), time,
+                                                                    &roi) != kOfxStatOK) {
       continue;
     }
-    const double values[4] = {rod.x1, rod.y1, rod.x2, rod.y2};
-    outArgs.setDoubles((kOfxImageClipPropRoIPrefix + std::string(spec.name)).c_str(), values, 4);
+    setRect(outArgs, kOfxImageClipPropRoIPrefix + std::string(spec.name), roi);
   }
   return kOfxStatOK;
 }

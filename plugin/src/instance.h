@@ -29,6 +29,10 @@ Instance* instanceOf(OfxImageEffectHandle handle);
 // Frees the instances a host never destroyed (at Unload: nothing can reach them after it).
 void destroyAllInstances();
 
+// The project's extent (kOfxImageEffectPropProjectExtent: canonical, from (0, 0)), the effect's
+// frame; false when the host gives none that is positive and finite.
+bool projectExtent(const Instance& instance, OfxPointD& extent);
+
 OfxStatus createInstance(OfxImageEffectHandle handle);
 OfxStatus destroyInstance(OfxImageEffectHandle handle);
 OfxStatus getClipPreferences(Instance& instance, const Properties& outArgs);

@@ -90,18 +90,63 @@ struct Inputs {
   }
 };
 
-Status fetchInputs(const Instance& instance, OfxTime time, Inputs& in, Diagnostics& diagnostics) {
+// The pixel aspect ratio of the plate (canonical x = pixel x x PAR / render scale).
+double pixelAspect(const Inputs& in) {
+  const FetchedImage& source = in.fetched[static_cast<std::size_t>(ClipId::Source)];
+  const double par = source.props().getDouble(kOfxImagePropPixelAspectRatio, 1.0);
+  return par > 0 && std::isfinite(par) ? par : 1.0;
+}
+
+// The effect's frame in pixels at the render scale: the project's extent (canonical, from
+// (0, 0)), x divided by the pixel aspect ratio; a part pixel counts whole, as in a host's
+// scaled images. A host that gives no extent: the plate's region from the origin.
+FrameSize effectFrame(const Instance& instance, double scale, double par, const Inputs& in) {
+  OfxPointD extent{0, 0};
+  const FetchedImage& plate = in.fetched[static_cast<std::size_t>(ClipId::Source)];
+  if (!projectExtent(instance, extent)) {
+    const OfxRectI rod = rectProperty(plate.props(), kOfxImagePropRegionOfDefinition);
+    return {rod.x2, rod.y2};
+  }
+  // Capped far past any memory before it becomes an int: the size checks then refuse it.
+  constexpr double kSideCap = 1e9;
+  const double width = std::min(extent.x * scale / par, kSideCap);
+  const double height = std::min(extent.y * scale, kSideCap);
+  return {int(std::ceil(width - 1e-6)), int(std::ceil(height - 1e-6))};
+}
+
+// A plate with no pixel in the frame renders nothing of it: a mistake, said as one.
+Status checkPlateInFrame(const OfxPixels& plate, FrameSize frame) {
+  const OfxRectI& r = plate.rod;
+  if (r.x2 > 0 && r.y2 > 0 && r.x1 < frame.width && r.y1 < frame.height) return Status::success();
+  return Status::error("Source: the plate's region (" + std::to_string(r.x1) + ", " +
+                       std::to_string(r.y1) + ") to (" + std::to_string(r.x2) + ", " +
+                       std::to_string(r.y2) + ") lies outside the project's frame (0, 0) to (" +
+                       std::to_string(frame.width) + ", " + std::to_string(frame.height) +
+                       "); move the plate into the frame or set the project's format to it");
+}
+
+// Every connected input's image, each placed in the frame by its bounds.
+Status fetchInputs(const Instance& instance, OfxTime time, double scale, Inputs& in,
+                   Diagnostics& diagnostics) {
   for (const ClipSpec& spec : clipSpecs()) {
     if (spec.id == ClipId::Output || !instance.connected(spec.id)) continue;
     const auto i = static_cast<std::size_t>(spec.id);
     OfxStatus s = in.fetched[i].fetch(instance.clip(spec.id), time);
     if (s == kOfxStatErrMemory) throw std::bad_alloc();
-    if (s != kOfxStatOK || !in.fetched[i].valid()) continue;  // no image here: as unconnected
+  }
+  if (!in.fetched[static_cast<std::size_t>(ClipId::Source)].valid()) return Status::success();
+  const FrameSize frame = effectFrame(instance, scale, pixelAspect(in), in);
+  for (const ClipSpec& spec : clipSpecs()) {
+    const auto i = static_cast<std::size_t>(spec.id);
+    if (spec.id == ClipId::Output || !in.fetched[i].valid()) continue;  // no image: unconnected
     OfxPixels pixels;
     if (Status st = describePixels(in.fetched[i], spec.label, pixels, diagnostics); !st) return st;
+    if (spec.id == ClipId::Source && frame.width > 0 && frame.height > 0) {
+      if (Status st = checkPlateInFrame(pixels, frame); !st) return st;
+    }
     in.images[i].emplace();
-    if (borrowFrameImage(pixels, *in.images[i])) continue;  // used in place, held in `fetched`
-    if (Status st = copyToImage(pixels, spec.label, *in.images[i]); !st) return st;
+    if (borrowFrameImage(pixels, frame, *in.images[i])) continue;  // in place, held in `fetched`
+    if (Status st = copyToImage(pixels, spec.label, frame, *in.images[i]); !st) return st;
   }
   return Status::success();
 }
@@ -139,13 +184,6 @@ std::string joined(const std::vector<std::string>& sentences) {
   return text;
 }
 
-// The pixel aspect ratio of the plate (canonical x = pixel x x PAR / render scale).
-double pixelAspect(const Inputs& in) {
-  const FetchedImage& source = in.fetched[static_cast<std::size_t>(ClipId::Source)];
-  const double par = source.props().getDouble(kOfxImagePropPixelAspectRatio, 1.0);
-  return par > 0 && std::isfinite(par) ? par : 1.0;
-}
-
 // The effect's inputs at one time as core takes them (the host's images are held by `in`), and
 // every parameter's value then.
 struct Shot {
@@ -157,8 +195,12 @@ struct Shot {
 
 Status fetchShot(const Instance& instance, OfxTime time, const double scale[2], Shot& shot,
                  Diagnostics& diagnostics) {
+  if (!(scale[0] > 0 && scale[0] <= 1e6 && std::isfinite(scale[1]) && scale[1] > 0)) {
+    return Status::error("the host asked for a render scale of " + std::to_string(scale[0]) +
+                         " x " + std::to_string(scale[1]) + "; render at a positive scale");
+  }
   Inputs& in = shot.in;
-  if (Status s = fetchInputs(instance, time, in, diagnostics); !s) return s;
+  if (Status s = fetchInputs(instance, time, scale[0], in, diagnostics); !s) return s;
   const Image* source = in.image(ClipId::Source);
   if (source == nullptr) {
     return Status::error("Source: no image at this frame; connect the plate to Source");
@@ -177,10 +219,6 @@ Status fetchShot(const Instance& instance, OfxTime time, const double scale[2], 
     diagnostics.warn("the host renders with different x and y scales; the x scale is used");
   }
 
-  if (!(scale[0] > 0 && scale[0] <= 1e6 && std::isfinite(scale[1]) && scale[1] > 0)) {
-    return Status::error("the host asked for a render scale of " + std::to_string(scale[0]) +
-                         " x " + std::to_string(scale[1]) + "; render at a positive scale");
-  }
   // The effect's buffers (layers, textures, samples) take at least kEffectBytesPerPixel a pixel
   // of the full-size frame: refused before they are made when the memory cannot hold them.
   // A tiny scale makes the full frame huge, or infinite: capped (far past any memory) before it

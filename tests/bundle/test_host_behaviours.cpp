@@ -1,9 +1,10 @@
 // The plug-in (its entry points, as the bundle exports them) under hosts that lay images out in
-// the ways real hosts do: rows bottom-up (negative row bytes), padded rows, bounds off the
-// origin, mattes whose region differs from the plate's, 8 and 16-bit images from a host that
-// ignores the float the plug-in asks for, pixel aspect 2, no tiles, tiles. Each gives the frame
-// an ordinary host gets (bit for bit, or exactly its 8 or 16-bit rounding) or a failed render
-// with a message naming the input and the fix; never a crash.
+// the ways real hosts do: rows bottom-up (negative row bytes), padded rows, inputs of any region
+// (a matte's bounding box, a plate's overscan, a region moved off the origin), 8 and 16-bit
+// images from a host that ignores the float the plug-in asks for, pixel aspect 2, no tiles,
+// tiles. Each gives the frame an ordinary host gets (bit for bit, or exactly its 8 or 16-bit
+// rounding, or the frame of the same pictures padded or cropped to the project's frame) or a
+// failed render with a message naming the input and the fix; never a crash.
 //
 // The host is fuzz_ofx_suites' (tests/fuzz/ofx_fuzz_host.h) with no faults.
 #include <gtest/gtest.h>
@@ -34,6 +35,7 @@ ImageSpec plainClip() {
 struct Shot {
   std::map<std::string, ImageSpec> clips;
   OfxRectI window{0, 0, kWidth, kHeight};
+  double time = kFrame;
 };
 
 Shot plainShot() {
@@ -66,14 +68,10 @@ void readOutput(const HostImage& out, const OfxRectI& window, Frame& frame) {
   }
 }
 
-// Loads the plug-in, makes a General instance of `shot`, renders the frame in `tiles` rows of
-// windows, and takes everything down again.
-Frame render(const Shot& shot, double pixelAspect = 1.0, int tiles = 1) {
-  FuzzHost host;
-  host.setProjectSize(kWidth, kHeight);
-  OfxPlugin& plugin = *OfxGetPlugin(0);
+// Loads the plug-in and makes a General instance of `shot` in a project of the plate's size.
+void start(FuzzHost& host, OfxPlugin& plugin, const Shot& shot, double pixelAspect) {
+  host.setProjectSize(int(std::lround(kWidth * pixelAspect)), kHeight);  // canonical
   plugin.setHost(host.ofxHost());
-  Frame frame;
   EXPECT_EQ(callPlugin(host, plugin, kOfxActionLoad, nullptr), kOfxStatOK);
   EXPECT_EQ(callPlugin(host, plugin, kOfxActionDescribe, host.descriptorHandle()), kOfxStatOK);
   PropertySet context;
@@ -85,13 +83,46 @@ Frame render(const Shot& shot, double pixelAspect = 1.0, int tiles = 1) {
   clips["Source"].pixelAspect = pixelAspect;
   host.instantiate(kOfxImageEffectContextGeneral, clips);
   EXPECT_EQ(callPlugin(host, plugin, kOfxActionCreateInstance, host.instanceHandle()), kOfxStatOK);
+}
+
+// Takes everything down again, checking the plug-in kept its promises to the host.
+void finish(FuzzHost& host, OfxPlugin& plugin) {
+  EXPECT_EQ(host.imagesOutstanding(), 0);
+  EXPECT_TRUE(host.broken.empty()) << host.broken.front();
+  callPlugin(host, plugin, kOfxActionDestroyInstance, host.instanceHandle());
+  callPlugin(host, plugin, kOfxActionUnload, nullptr);
+}
+
+// The output's region of definition the plug-in gives for `shot`.
+OfxRectD regionOfDefinition(const Shot& shot) {
+  FuzzHost host;
+  OfxPlugin& plugin = *OfxGetPlugin(0);
+  start(host, plugin, shot, 1.0);
+  PropertySet args, out;
+  args.props[kOfxPropTime] = doubleProperty({kFrame});
+  args.props[kOfxImageEffectPropRenderScale] = doubleProperty({1.0, 1.0});
+  out.props[kOfxImageEffectPropRegionOfDefinition] = doubleProperty({0, 0, 0, 0});
+  EXPECT_EQ(callPlugin(host, plugin, kOfxImageEffectActionGetRegionOfDefinition,
+                       host.instanceHandle(), &args, &out),
+            kOfxStatOK);
+  const std::vector<double>& r = out.props[kOfxImageEffectPropRegionOfDefinition].doubles;
+  finish(host, plugin);
+  return r.size() == 4 ? OfxRectD{r[0], r[1], r[2], r[3]} : OfxRectD{0, 0, 0, 0};
+}
+
+// Renders `shot`'s frame in `tiles` rows of windows.
+Frame render(const Shot& shot, double pixelAspect = 1.0, int tiles = 1) {
+  FuzzHost host;
+  OfxPlugin& plugin = *OfxGetPlugin(0);
+  start(host, plugin, shot, pixelAspect);
+  Frame frame;
   frame.samples.assign(std::size_t(kWidth) * kHeight * 4, 0.0);
   frame.status = kOfxStatOK;
   for (int t = 0; t < tiles && frame.status == kOfxStatOK; ++t) {
     const OfxRectI& w = shot.window;
     const int y1 = w.y1 + (w.y2 - w.y1) * t / tiles, y2 = w.y1 + (w.y2 - w.y1) * (t + 1) / tiles;
     PropertySet args;
-    args.props[kOfxPropTime] = doubleProperty({kFrame});
+    args.props[kOfxPropTime] = doubleProperty({shot.time});
     args.props[kOfxImageEffectPropRenderScale] = doubleProperty({1.0, 1.0});
     args.props[kOfxImageEffectPropRenderWindow] = intProperty({w.x1, y1, w.x2, y2});
     const std::size_t before = host.messages.size();
@@ -110,10 +141,7 @@ Frame render(const Shot& shot, double pixelAspect = 1.0, int tiles = 1) {
       }
     }
   }
-  EXPECT_EQ(host.imagesOutstanding(), 0);
-  EXPECT_TRUE(host.broken.empty()) << host.broken.front();
-  callPlugin(host, plugin, kOfxActionDestroyInstance, host.instanceHandle());
-  callPlugin(host, plugin, kOfxActionUnload, nullptr);
+  finish(host, plugin);
   return frame;
 }
 
@@ -122,10 +150,16 @@ const Frame& reference() {
   return frame;
 }
 
-void expectSameFrame(const Frame& frame) {
+void expectSameFrameAs(const Frame& frame, const Frame& expected) {
   ASSERT_EQ(frame.status, kOfxStatOK) << (frame.errors.empty() ? "" : frame.errors.front());
+  ASSERT_EQ(expected.status, kOfxStatOK)
+      << (expected.errors.empty() ? "" : expected.errors.front());
   EXPECT_TRUE(frame.errors.empty()) << frame.errors.front();
-  EXPECT_TRUE(frame.samples == reference().samples) << "the frame differs from a plain host's";
+  EXPECT_TRUE(frame.samples == expected.samples) << "the frame differs from the expected one";
+}
+
+void expectSameFrame(const Frame& frame) {
+  expectSameFrameAs(frame, reference());
 }
 
 // A refusal: a failed render whose message names `input` and says what to do.
@@ -176,55 +210,116 @@ TEST(HostBehaviours, AnOutputLargerThanTheFrameGivesTheSameFrame) {
   expectSameFrame(render(shot));
 }
 
-// The frame is (0, 0) to the region's top right: what lies left of or below the origin is the
-// host's overscan, which the effect leaves transparent black.
-TEST(HostBehaviours, BoundsOffTheOriginRenderTheFrameFromTheOrigin) {
+// The project's frame and a clip whose picture is the plain one but whose region is `region`:
+// pixels outside the region are transparent black, pixels beyond the frame are ignored, so the
+// frame is the one of the plain clip painted only inside `region`.
+void setRegion(ImageSpec& clip, const OfxRectI& region) {
+  clip.rod = region;
+  clip.bounds = region;
+  clip.picture = {0, 0, kWidth, kHeight};
+}
+
+Shot paddedShot(const char* name, const OfxRectI& region) {
   Shot shot = plainShot();
-  constexpr int dx = 7, dy = 5;
-  for (auto& [name, clip] : shot.clips) {
-    clip.rod = {-dx, -dy, kWidth - dx, kHeight - dy};
-    clip.bounds = clip.rod;
-  }
-  shot.window = shot.clips["Output"].bounds;
+  shot.clips[name] = plainClip();
+  shot.clips[name].picture = {0, 0, kWidth, kHeight};
+  shot.clips[name].painted = region;
+  return shot;
+}
+
+// A Roto's or a Keyer's matte: the bounding box of its shapes.
+TEST(HostBehaviours, AMatteSmallerThanThePlateRendersAsPaddedWithBlack) {
+  const OfxRectI box{10, 8, kWidth - 10, kHeight - 8};
+  Shot shot = plainShot();
+  setRegion(shot.clips["FrontMatte"], box);
   const Frame frame = render(shot);
-  ASSERT_EQ(frame.status, kOfxStatOK) << (frame.errors.empty() ? "" : frame.errors.front());
-  EXPECT_TRUE(frame.errors.empty());
-  int opaque = 0;
-  for (int y = 0; y < kHeight; ++y) {
-    for (int x = 0; x < kWidth; ++x) {
-      const double* p = &frame.samples[(std::size_t(y) * kWidth + std::size_t(x)) * 4];
-      const bool overscan = x < dx || y < dy;
-      for (int c = 0; c < 4; ++c) {
-        ASSERT_TRUE(std::isfinite(p[c]));
-        if (overscan) {
-          EXPECT_EQ(p[c], 0.0) << "overscan pixel " << x - dx << "," << y - dy;
-        }
-      }
-      if (p[3] == 1.0) ++opaque;
-    }
+  const Frame padded = render(paddedShot("FrontMatte", box));
+  expectSameFrameAs(frame, padded);
+  EXPECT_FALSE(padded.samples == reference().samples) << "the box does not cut the matte";
+}
+
+// A Transform's or a Crop's region: partly off the plate.
+TEST(HostBehaviours, AMatteOffsetFromThePlateRendersAsCroppedAndPadded) {
+  Shot shot = plainShot();
+  setRegion(shot.clips["BackMatte"], {3, 2, kWidth + 3, kHeight + 2});
+  expectSameFrameAs(render(shot), render(paddedShot("BackMatte", {3, 2, kWidth, kHeight})));
+}
+
+TEST(HostBehaviours, AMatteLargerThanThePlateRendersAsCropped) {
+  Shot shot = plainShot();
+  setRegion(shot.clips["FrontMatte"], {-4, -3, kWidth + 4, kHeight + 3});
+  expectSameFrame(render(shot));
+}
+
+// Overscan: the plate beyond the format is read by no one; the frame is the format's.
+TEST(HostBehaviours, APlateWithOverscanRendersTheFrameOfItsFormat) {
+  Shot shot = plainShot();
+  for (const char* name : {"Source", "FrontMatte", "BackMatte"}) {
+    setRegion(shot.clips[name], {-6, -5, kWidth + 6, kHeight + 5});
   }
+  expectSameFrame(render(shot));
+}
+
+// The Background shows where the pieces have fallen from: late in the fall.
+TEST(HostBehaviours, ABackgroundOfAnotherRegionIsPlacedInTheFrame) {
+  constexpr double kLate = 40.0;
+  const OfxRectI region{-5, 4, kWidth - 9, kHeight + 7};
+  Shot shot = plainShot();
+  shot.time = kLate;
+  setRegion(shot.clips["Background"], region);
+  Shot padded = paddedShot("Background", {0, 4, kWidth - 9, kHeight});
+  padded.time = kLate;
+  const Frame frame = render(shot);
+  expectSameFrameAs(frame, render(padded));
+  Shot whole = plainShot();
+  whole.time = kLate;
+  whole.clips["Background"] = plainClip();
+  EXPECT_FALSE(render(whole).samples == frame.samples) << "the Background's region is not used";
+}
+
+// A plate moved off the origin: placed by its bounds, the frame stays the project's (what lies
+// left of or below the origin is not in it; the frame's part the plate does not cover is
+// transparent black).
+TEST(HostBehaviours, APlateOffTheOriginIsPlacedByItsBounds) {
+  constexpr int dx = 7, dy = 5;
+  const OfxRectI region{-dx, -dy, kWidth - dx, kHeight - dy};
+  Shot shot = plainShot();
+  Shot padded = plainShot();
+  for (const char* name : {"Source", "FrontMatte", "BackMatte"}) {
+    setRegion(shot.clips[name], region);
+    padded.clips[name].picture = {0, 0, kWidth, kHeight};
+    padded.clips[name].painted = {0, 0, kWidth - dx, kHeight - dy};
+  }
+  const Frame frame = render(shot);
+  expectSameFrameAs(frame, render(padded));
+  int opaque = 0;
+  for (std::size_t i = 3; i < frame.samples.size(); i += 4) opaque += frame.samples[i] == 1.0;
   EXPECT_GT(opaque, 0) << "no object in the frame";
 }
 
-TEST(HostBehaviours, AMatteSmallerThanThePlateIsRefusedByName) {
+// The output's region is the project's frame whatever the inputs' regions: the pieces may fall
+// anywhere in it.
+TEST(HostBehaviours, TheOutputsRegionIsTheProjectsFrame) {
   Shot shot = plainShot();
-  shot.clips["FrontMatte"].rod = {10, 8, kWidth - 10, kHeight - 8};
-  shot.clips["FrontMatte"].bounds = shot.clips["FrontMatte"].rod;
-  expectRefusal(render(shot), "FrontMatte");
+  for (const char* name : {"Source", "FrontMatte", "BackMatte"}) {
+    setRegion(shot.clips[name], {5, 4, kWidth - 8, kHeight - 3});
+  }
+  const OfxRectD rod = regionOfDefinition(shot);
+  EXPECT_EQ(rod.x1, 0.0);
+  EXPECT_EQ(rod.y1, 0.0);
+  EXPECT_EQ(rod.x2, double(kWidth));
+  EXPECT_EQ(rod.y2, double(kHeight));
 }
 
-TEST(HostBehaviours, AMatteOffsetFromThePlateIsRefusedByName) {
+TEST(HostBehaviours, APlateOutsideTheFrameIsRefusedByName) {
   Shot shot = plainShot();
-  shot.clips["BackMatte"].rod = {3, 2, kWidth + 3, kHeight + 2};
-  shot.clips["BackMatte"].bounds = shot.clips["BackMatte"].rod;
-  expectRefusal(render(shot), "BackMatte");
-}
-
-TEST(HostBehaviours, AMatteLargerThanThePlateIsRefusedByName) {
-  Shot shot = plainShot();
-  shot.clips["FrontMatte"].rod = {-4, -3, kWidth + 4, kHeight + 3};
-  shot.clips["FrontMatte"].bounds = shot.clips["FrontMatte"].rod;
-  expectRefusal(render(shot), "FrontMatte");
+  setRegion(shot.clips["Source"], {kWidth + 2, 0, 2 * kWidth + 2, kHeight});
+  const Frame frame = render(shot);
+  expectRefusal(frame, "Source");
+  if (!frame.errors.empty()) {
+    EXPECT_NE(frame.errors.front().find("outside the project's frame"), std::string::npos)
+        << frame.errors.front();
+  }
 }
 
 void setDepth(ImageSpec& spec, const char* depth, int bytes) {
@@ -271,14 +366,20 @@ TEST(HostBehaviours, HalfFloatImagesAreRefusedByName) {
   expectRefusal(render(shot), "Source");
 }
 
-TEST(HostBehaviours, PixelAspectTwoRendersItsOwnFrame) {
+// Pixel aspect 2 in a project whose extent is canonical (twice the plate's pixels wide): the
+// frame is the whole plate, not its left half, and a pure function of the inputs.
+TEST(HostBehaviours, PixelAspectTwoRendersTheWholePlate) {
   const Frame frame = render(plainShot(), 2.0);
   ASSERT_EQ(frame.status, kOfxStatOK) << (frame.errors.empty() ? "" : frame.errors.front());
   EXPECT_TRUE(frame.errors.empty());
   for (double v : frame.samples) ASSERT_TRUE(std::isfinite(v));
-  // The aspect is used (the cells are laid out in square canonical pixels), and it is a pure
-  // function of the inputs: the same frame again.
-  EXPECT_FALSE(frame.samples == reference().samples);
+  int opaqueRight = 0;
+  for (int y = 0; y < kHeight; ++y) {
+    for (int x = kWidth / 2 + 2; x < kWidth; ++x) {
+      opaqueRight += frame.samples[(std::size_t(y) * kWidth + std::size_t(x)) * 4 + 3] == 1.0;
+    }
+  }
+  EXPECT_GT(opaqueRight, 0) << "nothing rendered in the plate's right half";
   EXPECT_TRUE(render(plainShot(), 2.0).samples == frame.samples);
 }
 

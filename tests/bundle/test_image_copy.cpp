@@ -47,7 +47,7 @@ struct Buffer {
 TEST(ImageCopy, RgbaFullFrameWithPaddedRows) {
   Buffer b({0, 0, 4, 3}, {0, 0, 4, 3}, 4, 3, false);
   Image out;
-  ASSERT_TRUE(copyToImage(b.px, "Source", out));
+  ASSERT_TRUE(copyToImage(b.px, "Source", regionFrame(b.px), out));
   ASSERT_EQ(out.width, 4);
   ASSERT_EQ(out.height, 3);
   ASSERT_EQ(out.channels, 4);
@@ -60,7 +60,7 @@ TEST(ImageCopy, RgbaFullFrameWithPaddedRows) {
 TEST(ImageCopy, AnAbsurdRegionOfDefinitionIsRefusedBeforeTheFrameIsMade) {
   Buffer b({0, 0, 4, 3}, {0, 0, 2147483647, 2147483647}, 4, 0, false);
   Image out;
-  Status status = copyToImage(b.px, "Source", out);
+  Status status = copyToImage(b.px, "Source", regionFrame(b.px), out);
   ASSERT_FALSE(status.ok());
   EXPECT_NE(status.message().find("Source: the host's image is 2147483647 x 2147483647 pixels"),
             std::string::npos)
@@ -78,7 +78,7 @@ TEST(ImageCopy, BoundsWithoutPixelsGiveATransparentFrameWithoutReadingData) {
   px.components = 4;
   px.rowBytes = 64;
   Image out;
-  ASSERT_TRUE(copyToImage(px, "Source", out));
+  ASSERT_TRUE(copyToImage(px, "Source", regionFrame(px), out));
   EXPECT_EQ(out.width, 4);
   EXPECT_EQ(out.at(3, 1)[3], 0.0f);
 }
@@ -89,14 +89,14 @@ TEST(ImageCopy, FrameImagesAreBorrowedOnlyWhenTheirLayoutIsAnImages) {
   for (int channels : {4, 1}) {
     Buffer b({0, 0, 4, 3}, {0, 0, 4, 3}, channels, 0, false);
     Image out;
-    ASSERT_TRUE(borrowFrameImage(b.px, out)) << channels;
+    ASSERT_TRUE(borrowFrameImage(b.px, regionFrame(b.px), out)) << channels;
     const Image& in = out;  // a borrowed image is read through const access only
     EXPECT_TRUE(in.borrowed());
     EXPECT_EQ(in.data(), b.data.data());
     EXPECT_EQ(in.channels, channels);
     EXPECT_EQ(in.at(3, 2)[0], 2030.0f);
     Image copied;
-    ASSERT_TRUE(copyToImage(b.px, "FrontMatte", copied));
+    ASSERT_TRUE(copyToImage(b.px, "FrontMatte", regionFrame(b.px), copied));
     EXPECT_EQ(copied.pixels, std::vector<float>(out.data(), out.data() + out.sampleCount()));
   }
   const Buffer padded({0, 0, 4, 3}, {0, 0, 4, 3}, 4, 1, false);
@@ -105,20 +105,20 @@ TEST(ImageCopy, FrameImagesAreBorrowedOnlyWhenTheirLayoutIsAnImages) {
   const Buffer rgb({0, 0, 4, 3}, {0, 0, 4, 3}, 3, 0, false);
   for (const Buffer* b : {&padded, &topFirst, &part, &rgb}) {
     Image out;
-    EXPECT_FALSE(borrowFrameImage(b->px, out));
+    EXPECT_FALSE(borrowFrameImage(b->px, regionFrame(b->px), out));
     EXPECT_TRUE(out.empty());
   }
   Buffer shorts({0, 0, 4, 3}, {0, 0, 4, 3}, 4, 0, false);
   shorts.px.bytesPerSample = 2;
   Image out;
-  EXPECT_FALSE(borrowFrameImage(shorts.px, out));
+  EXPECT_FALSE(borrowFrameImage(shorts.px, regionFrame(shorts.px), out));
 }
 
 TEST(ImageCopy, NegativeRowBytesAndOffsetBoundsLandInFramePixels) {
   // The host supplies only x in [2, 5), y in [1, 3) of a 6 x 4 frame, stored top row first.
   Buffer b({2, 1, 5, 3}, {0, 0, 6, 4}, 4, 0, true);
   Image out;
-  ASSERT_TRUE(copyToImage(b.px, "Source", out));
+  ASSERT_TRUE(copyToImage(b.px, "Source", regionFrame(b.px), out));
   ASSERT_EQ(out.width, 6);
   ASSERT_EQ(out.height, 4);
   EXPECT_EQ(out.at(2, 1)[0], 1020.0f);
@@ -130,7 +130,7 @@ TEST(ImageCopy, NegativeRowBytesAndOffsetBoundsLandInFramePixels) {
 TEST(ImageCopy, PixelsOutsideTheFrameAreDropped) {
   Buffer b({-2, -1, 3, 2}, {-2, -1, 3, 2}, 1, 1, false);
   Image out;
-  ASSERT_TRUE(copyToImage(b.px, "FrontMatte", out));
+  ASSERT_TRUE(copyToImage(b.px, "FrontMatte", regionFrame(b.px), out));
   ASSERT_EQ(out.width, 3);
   ASSERT_EQ(out.height, 2);
   ASSERT_EQ(out.channels, 1);
@@ -141,7 +141,7 @@ TEST(ImageCopy, PixelsOutsideTheFrameAreDropped) {
 TEST(ImageCopy, RgbGetsOpaqueAlpha) {
   Buffer b({0, 0, 2, 2}, {0, 0, 2, 2}, 3, 0, false);
   Image out;
-  ASSERT_TRUE(copyToImage(b.px, "Background", out));
+  ASSERT_TRUE(copyToImage(b.px, "Background", regionFrame(b.px), out));
   ASSERT_EQ(out.channels, 4);
   EXPECT_EQ(out.at(1, 1)[2], 1012.0f);
   EXPECT_EQ(out.at(1, 1)[3], 1.0f);
@@ -150,12 +150,12 @@ TEST(ImageCopy, RgbGetsOpaqueAlpha) {
 TEST(ImageCopy, EmptyOrStrangeImagesFailNamingTheClip) {
   Buffer b({0, 0, 2, 2}, {0, 0, 0, 0}, 4, 0, false);
   Image out;
-  Status s = copyToImage(b.px, "Back Matte", out);
+  Status s = copyToImage(b.px, "Back Matte", regionFrame(b.px), out);
   EXPECT_FALSE(s);
   EXPECT_NE(s.message().find("Back Matte"), std::string::npos);
   b.px.rod = {0, 0, 2, 2};
   b.px.components = 2;
-  s = copyToImage(b.px, "Shadow Matte", out);
+  s = copyToImage(b.px, "Shadow Matte", regionFrame(b.px), out);
   EXPECT_FALSE(s);
   EXPECT_NE(s.message().find("Shadow Matte"), std::string::npos);
 }
@@ -183,7 +183,7 @@ TEST(ImageCopy, EightAndSixteenBitSamplesBecomeUnitFloatsAndBack) {
   px.components = 4;
   px.bytesPerSample = 1;
   Image image;
-  ASSERT_TRUE(copyToImage(px, "Source", image));
+  ASSERT_TRUE(copyToImage(px, "Source", regionFrame(px), image));
   EXPECT_FLOAT_EQ(image.at(0, 0)[1], 0.2f);
   EXPECT_FLOAT_EQ(image.at(0, 0)[3], 1.0f);
   EXPECT_FLOAT_EQ(image.at(1, 0)[3], 64.0f / 255.0f);

@@ -54,7 +54,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     return 0;
   }
   crackfx::Image out;
-  const crackfx::Status copied = crackfx::ofx::copyToImage(px, "Fuzz", out);
+  const crackfx::Status copied = crackfx::ofx::copyToImage(px, "Fuzz", regionFrame(px), out);
   if (!copied.ok()) {
     FUZZ_CHECK(copied.message().find("Fuzz") == 0, copied.message());
     return 0;

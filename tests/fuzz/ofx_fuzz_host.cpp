@@ -792,6 +792,11 @@ void FuzzHost::instantiate(const std::string& context,
   }
   instance_.props.props[kOfxImageEffectPropContext] = stringProperty({context});
   instance_.props.props[kOfxImageEffectPropFrameRate] = doubleProperty({24.0});
+  // The project: its extent from the origin, as big as the project's size.
+  const Property size = doubleProperty({double(projectWidth_), double(projectHeight_)});
+  instance_.props.props[kOfxImageEffectPropProjectSize] = size;
+  instance_.props.props[kOfxImageEffectPropProjectExtent] = size;
+  instance_.props.props[kOfxImageEffectPropProjectOffset] = doubleProperty({0.0, 0.0});
   instance_.props.props[kOfxPropType] = stringProperty({kOfxTypeImageEffectInstance});
 }
 
@@ -915,11 +920,24 @@ OfxStatus FuzzHost::releaseImage(OfxPropertySetHandle handle) {
   return kOfxStatOK;
 }
 
+namespace {
+
+bool emptyRect(const OfxRectI& r) {
+  return r.x2 <= r.x1 || r.y2 <= r.y1;
+}
+
+bool paintedAt(const ImageSpec& spec, int x, int y) {
+  const OfxRectI& p = spec.painted;
+  return emptyRect(p) || (x >= p.x1 && x < p.x2 && y >= p.y1 && y < p.y2);
+}
+
+}  // namespace
+
 void paintImage(const ImageSpec& spec, void* firstRow, std::ptrdiff_t rowBytes) {
   const OfxRectI& b = spec.bounds;
-  const double cx = (spec.rod.x1 + spec.rod.x2) / 2.0, cy = (spec.rod.y1 + spec.rod.y2) / 2.0;
-  const double radius =
-      std::max(1, std::min(spec.rod.x2 - spec.rod.x1, spec.rod.y2 - spec.rod.y1)) / 3.0;
+  const OfxRectI& r = emptyRect(spec.picture) ? spec.rod : spec.picture;
+  const double cx = (r.x1 + r.x2) / 2.0, cy = (r.y1 + r.y2) / 2.0;
+  const double radius = std::max(1, std::min(r.x2 - r.x1, r.y2 - r.y1)) / 3.0;
   for (int y = b.y1; y < b.y2; ++y) {
     auto* row = static_cast<unsigned char*>(firstRow) + std::ptrdiff_t(y - b.y1) * rowBytes;
     for (int x = b.x1; x < b.x2; ++x) {
@@ -927,8 +945,9 @@ void paintImage(const ImageSpec& spec, void* firstRow, std::ptrdiff_t rowBytes) 
       // Multiples of 51/255: the same values in float, 16 and 8 bits.
       const double rgba[4] = {inside ? 0.8 : 0.2, inside ? 0.4 : (y < cy ? 0.6 : 1.0),
                               inside ? 0.6 : 0.4, inside ? 1.0 : 0.0};
+      const bool painted = paintedAt(spec, x, y);
       for (int c = 0; c < spec.componentsCount; ++c) {
-        const double v = spec.componentsCount == 1 ? rgba[3] : rgba[c];
+        const double v = !painted ? 0.0 : spec.componentsCount == 1 ? rgba[3] : rgba[c];
         unsigned char* sample =
             row + (std::ptrdiff_t(x - b.x1) * spec.componentsCount + c) * spec.bytesPerSample;
         if (spec.bytesPerSample == 4) {
@@ -950,7 +969,9 @@ OfxStatus callPlugin(FuzzHost& host, OfxPlugin& plugin, const char* action,
   host.beginAction();
   OfxPropertySetHandle inArgs = in != nullptr ? host.arguments(*in) : nullptr;
   OfxPropertySetHandle outArgs = out != nullptr ? host.arguments(*out) : nullptr;
-  return plugin.mainEntry(action, handle, inArgs, outArgs);
+  const OfxStatus status = plugin.mainEntry(action, handle, inArgs, outArgs);
+  if (out != nullptr) *out = *host.propertySet(outArgs, action);  // what the plug-in answered
+  return status;
 }
 
 double sampleAt(const HostImage& image, int x, int y, int c) {

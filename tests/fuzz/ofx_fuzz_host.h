@@ -52,6 +52,11 @@ struct ImageSpec {
   bool bottomUp = false;  // negative rowBytes: the last row first in memory
   double pixelAspect = 1.0;
   bool shortRows = false;  // rowBytes says fewer bytes than a row needs
+  // The picture is laid out in `picture` (empty: the region of definition) and painted only
+  // inside `painted` (empty: everywhere), transparent black elsewhere: the same picture in
+  // images of other regions, or padded with black.
+  OfxRectI picture{0, 0, 0, 0};
+  OfxRectI painted{0, 0, 0, 0};
 };
 
 // An image the host hands out: its properties and its pixel memory (exactly the rows declared,
@@ -165,7 +170,7 @@ class FuzzHost {
 };
 
 // One call of the plug-in's main entry as an action of the host (its calls counted from 0),
-// with `in` and `out` as its argument sets (null: none).
+// with `in` and `out` as its argument sets (null: none); `out` then holds what the plug-in set.
 OfxStatus callPlugin(FuzzHost& host, OfxPlugin& plugin, const char* action,
                      OfxImageEffectHandle handle, PropertySet* in = nullptr,
                      PropertySet* out = nullptr);
@@ -175,8 +180,9 @@ OfxStatus callPlugin(FuzzHost& host, OfxPlugin& plugin, const char* action,
 double sampleAt(const HostImage& image, int x, int y, int c);
 
 // Writes a deterministic picture into an image's memory: a disc on a two-tone ground (RGB),
-// the disc as alpha, over the image's bounds. Output images get it too: what the plug-in does
-// not write stays a picture, not zeros that could pass for a render.
+// the disc as alpha, over the image's bounds (laid out and painted as `spec` says). Output images
+// get it too: what the plug-in does not write stays a picture, not zeros that could pass for a
+// render.
 void paintImage(const ImageSpec& spec, void* firstRow, std::ptrdiff_t rowBytes);
 
 }  // namespace crackfx::fuzz
