@@ -804,6 +804,67 @@ TEST_F(CrackfxBundleTest, CrackedFramesAreTheSameBitsInTilesAndThreads) {
   EXPECT_GT(dark, 0);
 }
 
+// A one-channel float EXR matte of a 128x96 display window: 1 over the big object, 0 elsewhere,
+// stored over `data` only (x, y, width, height in the file's pixels, top row first), which may
+// reach beyond the display window; `outside` is the value stored beyond the display window.
+void writeMatteExr(const std::string& path, const OIIO::ROI& data, float outside) {
+  OIIO::ImageSpec spec(data.width(), data.height(), 1, OIIO::TypeDesc::FLOAT);
+  spec.x = data.xbegin;
+  spec.y = data.ybegin;
+  spec.full_x = 0;
+  spec.full_y = 0;
+  spec.full_width = 128;
+  spec.full_height = 96;
+  spec.channelnames = {"A"};
+  spec.alpha_channel = 0;
+  std::vector<float> values;
+  for (int y = data.ybegin; y < data.yend; ++y) {
+    for (int x = data.xbegin; x < data.xend; ++x) {
+      const bool display = x >= 0 && x < 128 && y >= 0 && y < 96;
+      const bool inside = x >= 24 && x < 104 && y >= 16 && y < 80;
+      values.push_back(!display ? outside : inside ? 1.0f : 0.0f);
+    }
+  }
+  auto out = OIIO::ImageOutput::create(path);
+  ASSERT_TRUE(out && out->open(path, spec)) << path;
+  ASSERT_TRUE(out->write_image(OIIO::TypeDesc::FLOAT, values.data()));
+  out->close();
+}
+
+// A matte autocropped to its bounding box (as Nuke writes them), or with a data window beyond
+// the display window (overscan), is placed in the display window: the frame is the full-size
+// matte's, pixel for pixel.
+TEST_F(CrackfxBundleTest, MattesOfAnyDataWindowRenderTheFullSizeMattesFrame) {
+  writeBigObject();
+  writeMatteExr(dir + "/full.exr", OIIO::ROI(0, 128, 0, 96), 0.0f);
+  writeMatteExr(dir + "/autocrop.exr", OIIO::ROI(24, 104, 16, 80), 0.0f);
+  writeMatteExr(dir + "/overscan.exr", OIIO::ROI(-12, 140, -9, 105), 1.0f);
+  writeMatteExr(dir + "/offset.exr", OIIO::ROI(20, 150, 10, 120), 1.0f);
+  {  // the files hold the windows asked for
+    auto in = OIIO::ImageInput::open(dir + "/autocrop.exr");
+    ASSERT_TRUE(in);
+    EXPECT_EQ(in->spec().x, 24);
+    EXPECT_EQ(in->spec().width, 80);
+    EXPECT_EQ(in->spec().full_width, 128);
+  }
+  auto render = [&](const std::string& matte, const std::string& out) {
+    RunResult r = run({"render", "--clip", "Source=big.png", "--clip", "FrontMatte=" + matte,
+                       "--clip", "BackMatte=" + matte, "--frames", "12", "--out", out});
+    EXPECT_EQ(r.exitCode, 0) << matte << ": " << r.err;
+    return exr(out);
+  };
+  const ExrImage full = render("full.exr", "out/full.exr");
+  ASSERT_EQ(full.width, 128);
+  ASSERT_EQ(full.height, 96);
+  for (const char* matte : {"autocrop", "overscan", "offset"}) {
+    const ExrImage image =
+        render(std::string(matte) + ".exr", std::string("out/") + matte + ".exr");
+    ASSERT_EQ(image.width, full.width) << matte;
+    ASSERT_EQ(image.height, full.height) << matte;
+    EXPECT_TRUE(image.rgba == full.rgba) << matte << " renders another frame";
+  }
+}
+
 // Offered more threads than the process may run on (here one CPU), the plug-in asks TBB for no
 // more than it allows, so TBB prints nothing on the host's stderr.
 TEST_F(CrackfxBundleTest, MoreThreadsThanCpusLeaveStderrQuiet) {
