@@ -55,6 +55,37 @@ TEST(ImageCopy, RgbaFullFrameWithPaddedRows) {
   EXPECT_EQ(out.at(0, 0)[3], 3.0f);
 }
 
+// An image of any region is placed in the frame by its bounds: pixel (x, y) of the host's image
+// is pixel (x, y) of the frame, outside its bounds the frame is transparent black, and what
+// lies beyond the frame is left out.
+TEST(ImageCopy, AnImageIsPlacedInTheFrameByItsBounds) {
+  Buffer b({-2, 1, 3, 5}, {-2, 1, 3, 5}, 4, 0, true);
+  Image out;
+  ASSERT_TRUE(copyToImage(b.px, "FrontMatte", FrameSize{4, 3}, out));
+  ASSERT_EQ(out.width, 4);
+  ASSERT_EQ(out.height, 3);
+  for (int y = 0; y < 3; ++y) {
+    for (int x = 0; x < 4; ++x) {
+      const bool supplied = x < 3 && y >= 1;
+      for (int c = 0; c < 4; ++c) {
+        EXPECT_EQ(out.at(x, y)[c], supplied ? float(1000 * y + 10 * x + c) : 0.0f)
+            << x << "," << y << " channel " << c;
+      }
+    }
+  }
+  Image borrowed;
+  EXPECT_FALSE(borrowFrameImage(b.px, FrameSize{4, 3}, borrowed));
+}
+
+// The same image is borrowed in place only in a frame its bounds cover exactly.
+TEST(ImageCopy, AnImageIsBorrowedOnlyInAFrameOfItsBounds) {
+  Buffer b({0, 0, 4, 3}, {0, 0, 4, 3}, 4, 0, false);
+  Image out;
+  EXPECT_TRUE(borrowFrameImage(b.px, FrameSize{4, 3}, out));
+  EXPECT_FALSE(borrowFrameImage(b.px, FrameSize{5, 3}, out));
+  EXPECT_FALSE(borrowFrameImage(b.px, FrameSize{4, 2}, out));
+}
+
 // A host's image whose region of definition is absurd (a few pixels of data in a frame of
 // 2^31 - 1 pixels a side): refused with its size and the memory it needs, nothing allocated.
 TEST(ImageCopy, AnAbsurdRegionOfDefinitionIsRefusedBeforeTheFrameIsMade) {
