@@ -36,6 +36,7 @@ struct Shot {
   std::map<std::string, ImageSpec> clips;
   OfxRectI window{0, 0, kWidth, kHeight};
   double time = kFrame;
+  double scale = 1.0;  // the render scale; the clips' regions are the host's at it
 };
 
 Shot plainShot() {
@@ -123,7 +124,7 @@ Frame render(const Shot& shot, double pixelAspect = 1.0, int tiles = 1) {
     const int y1 = w.y1 + (w.y2 - w.y1) * t / tiles, y2 = w.y1 + (w.y2 - w.y1) * (t + 1) / tiles;
     PropertySet args;
     args.props[kOfxPropTime] = doubleProperty({shot.time});
-    args.props[kOfxImageEffectPropRenderScale] = doubleProperty({1.0, 1.0});
+    args.props[kOfxImageEffectPropRenderScale] = doubleProperty({shot.scale, shot.scale});
     args.props[kOfxImageEffectPropRenderWindow] = intProperty({w.x1, y1, w.x2, y2});
     const std::size_t before = host.messages.size();
     frame.status =
@@ -292,6 +293,34 @@ TEST(HostBehaviours, APlateOffTheOriginIsPlacedByItsBounds) {
   }
   const Frame frame = render(shot);
   expectSameFrameAs(frame, render(padded));
+  int opaque = 0;
+  for (std::size_t i = 3; i < frame.samples.size(); i += 4) opaque += frame.samples[i] == 1.0;
+  EXPECT_GT(opaque, 0) << "no object in the frame";
+}
+
+// At a proxy scale the frame is the project's extent at the scale (here 20 x 15 pixels): a
+// plate's overscan at the scale is left out as at full size (the mattes' disc reaches past the
+// format's right edge into the overscan).
+TEST(HostBehaviours, AtAProxyScaleTheFrameIsTheProjectsAtTheScale) {
+  constexpr int w = kWidth / 2, h = kHeight / 2;
+  Shot format = plainShot();
+  format.scale = 0.5;
+  format.window = {0, 0, w, h};
+  for (auto& [name, clip] : format.clips) {
+    setRegion(clip, {0, 0, w, h});
+    clip.picture = {0, 0, w, h};
+  }
+  Shot overscan = format;
+  for (const char* name : {"Source", "FrontMatte", "BackMatte"}) {
+    setRegion(overscan.clips[name], {-3, -2, w + 6, h + 2});
+    overscan.clips[name].picture = {0, 0, w, h};
+  }
+  for (Shot* shot : {&format, &overscan}) {
+    for (const char* name : {"FrontMatte", "BackMatte"})
+      shot->clips[name].picture = {8, 0, w + 8, h};
+  }
+  const Frame frame = render(format);
+  expectSameFrameAs(render(overscan), frame);
   int opaque = 0;
   for (std::size_t i = 3; i < frame.samples.size(); i += 4) opaque += frame.samples[i] == 1.0;
   EXPECT_GT(opaque, 0) << "no object in the frame";
