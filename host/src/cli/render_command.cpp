@@ -405,7 +405,9 @@ Status RenderSetup::projectFor(
                        std::to_string(clip->height()) + " but " + referenceName + " is " +
                        std::to_string(reference->width()) + "x" +
                        std::to_string(reference->height()) +
-                       "; effects that need matching clips will fail: give images of one size");
+                       "; its region starts at the frame's bottom left (pixel 0, 0), and a plug-in "
+                       "that places inputs by their regions crops or pads it with transparent "
+                       "black: give images of one size if that is not meant");
     }
   }
   // One pixel aspect ratio for every clip (the host does not resample): --par, else the files'.
