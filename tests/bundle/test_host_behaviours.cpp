@@ -111,6 +111,29 @@ OfxRectD regionOfDefinition(const Shot& shot) {
   return r.size() == 4 ? OfxRectD{r[0], r[1], r[2], r[3]} : OfxRectD{0, 0, 0, 0};
 }
 
+// The regions of interest the plug-in gives for `shot`'s inputs, by clip name.
+std::map<std::string, std::vector<double>> regionsOfInterest(const Shot& shot) {
+  FuzzHost host;
+  OfxPlugin& plugin = *OfxGetPlugin(0);
+  start(host, plugin, shot, 1.0);
+  PropertySet args, out;
+  args.props[kOfxPropTime] = doubleProperty({kFrame});
+  args.props[kOfxImageEffectPropRenderScale] = doubleProperty({1.0, 1.0});
+  args.props[kOfxImageEffectPropRegionOfInterest] = doubleProperty({0, 0, kWidth, kHeight});
+  for (const char* name : {"Source", "FrontMatte", "BackMatte"}) {
+    out.props[kOfxImageClipPropRoIPrefix + std::string(name)] = doubleProperty({0, 0, 0, 0});
+  }
+  EXPECT_EQ(callPlugin(host, plugin, kOfxImageEffectActionGetRegionsOfInterest,
+                       host.instanceHandle(), &args, &out),
+            kOfxStatOK);
+  std::map<std::string, std::vector<double>> rois;
+  for (const char* name : {"Source", "FrontMatte", "BackMatte"}) {
+    rois[name] = out.props[kOfxImageClipPropRoIPrefix + std::string(name)].doubles;
+  }
+  finish(host, plugin);
+  return rois;
+}
+
 // Renders `shot`'s frame in `tiles` rows of windows.
 Frame render(const Shot& shot, double pixelAspect = 1.0, int tiles = 1) {
   FuzzHost host;
@@ -338,6 +361,15 @@ TEST(HostBehaviours, TheOutputsRegionIsTheProjectsFrame) {
   EXPECT_EQ(rod.y1, 0.0);
   EXPECT_EQ(rod.x2, double(kWidth));
   EXPECT_EQ(rod.y2, double(kHeight));
+}
+
+// Every input is asked for over the whole frame, and for nothing beyond it.
+TEST(HostBehaviours, TheInputsRegionsOfInterestAreTheProjectsFrame) {
+  Shot shot = plainShot();
+  setRegion(shot.clips["Source"], {-6, -5, kWidth + 6, kHeight + 5});
+  setRegion(shot.clips["FrontMatte"], {10, 8, kWidth - 10, kHeight - 8});
+  const std::vector<double> frame{0, 0, kWidth, kHeight};
+  for (const auto& [name, roi] : regionsOfInterest(shot)) EXPECT_EQ(roi, frame) << name;
 }
 
 TEST(HostBehaviours, APlateOutsideTheFrameIsRefusedByName) {
