@@ -116,6 +116,12 @@ FrameSize effectFrame(const Instance& instance, double scale, double par, const 
 
 // A plate with no pixel in the frame renders nothing of it: a mistake, said as one.
 Status checkPlateInFrame(const OfxPixels& plate, FrameSize frame) {
+  if (frame.width <= 0 || frame.height <= 0) {
+    return Status::error("Source: the frame is empty (" + std::to_string(frame.width) + " x " +
+                         std::to_string(frame.height) +
+                         " pixels: the project's extent, or without one the plate's region); "
+                         "give the project a format and the plate pixels in it");
+  }
   const OfxRectI& r = plate.rod;
   if (r.x2 > 0 && r.y2 > 0 && r.x1 < frame.width && r.y1 < frame.height) return Status::success();
   return Status::error("Source: the plate's region (" + std::to_string(r.x1) + ", " +
@@ -141,7 +147,7 @@ Status fetchInputs(const Instance& instance, OfxTime time, double scale, Inputs&
     if (spec.id == ClipId::Output || !in.fetched[i].valid()) continue;  // no image: unconnected
     OfxPixels pixels;
     if (Status st = describePixels(in.fetched[i], spec.label, pixels, diagnostics); !st) return st;
-    if (spec.id == ClipId::Source && frame.width > 0 && frame.height > 0) {
+    if (spec.id == ClipId::Source) {
       if (Status st = checkPlateInFrame(pixels, frame); !st) return st;
     }
     in.images[i].emplace();
