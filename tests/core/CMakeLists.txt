@@ -44,3 +44,10 @@ add_test(NAME SourcesAreListed COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_sources
 
 # Labels for every test of this folder (gtest_discover_tests PROPERTIES would split a list).
 set_property(DIRECTORY PROPERTY LABELS unit core)
+
+# The measure of how much of the cell layout two resolutions of one drawing share (the demo
+# house, the art vase): sites_agreement [HEIGHT...]; not a test, a tool for the figures.
+add_executable(sites_agreement sites_agreement.cpp)
+target_link_libraries(sites_agreement PRIVATE crackfx::core crackfx::demo_scenes crackfx_art_lib
+                                              Imath::Imath)
+crackfx_target_options(sites_agreement)
