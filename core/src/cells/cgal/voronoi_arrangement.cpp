@@ -22,6 +22,7 @@
 #include <CGAL/Triangulation_vertex_base_with_info_2.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <deque>
 #include <limits>
@@ -102,10 +103,24 @@ Vec2 toVec(const Epick::Point_2& p) {
   return {p.x(), p.y()};
 }
 
+// A face's circumcentre from its sites in index order: the face's own vertex order follows the
+// insertion order, which the range insert's spatial sort shuffles with a random state that
+// advances from call to call, and the rounded centre depends on the order of its three points.
+template <typename Face>
+Vec2 circumcentre(const Face& f) {
+  std::array<std::pair<int, Epick::Point_2>, 3> v;
+  for (int k = 0; k < 3; ++k) v[std::size_t(k)] = {f->vertex(k)->info(), f->vertex(k)->point()};
+  std::sort(v.begin(), v.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+  return toVec(CGAL::circumcenter(v[0].second, v[1].second, v[2].second));
+}
+
 void addVoronoi(Vec2 a, Vec2 b, int s0, int s1, const Box& box, std::vector<VoronoiSegment>& out) {
   if (!std::isfinite(a.x) || !std::isfinite(a.y) || !std::isfinite(b.x) || !std::isfinite(b.y)) {
     return;
   }
+  // Clipped from its lower-left end: the edge's direction follows the triangulation's face
+  // order, and clipping rounds differently from either end.
+  if (b.x < a.x || (b.x == a.x && b.y < a.y)) std::swap(a, b);
   if (clipToBox(a, b, box)) out.push_back({a, b, s0, s1});
 }
 
@@ -129,7 +144,7 @@ std::vector<VoronoiSegment> voronoiSegments(const Delaunay& dt, const Box& box) 
     const auto g = f->neighbor(i);
     const bool fInf = dt.is_infinite(f), gInf = dt.is_infinite(g);
     if (!fInf && !gInf) {
-      addVoronoi(toVec(dt.circumcenter(f)), toVec(dt.circumcenter(g)), sp, sq, box, out);
+      addVoronoi(circumcentre(f), circumcentre(g), sp, sq, box, out);
       continue;
     }
     // A hull edge: the ray leaves the finite face's circumcentre away from that face. In face f,
@@ -138,7 +153,7 @@ std::vector<VoronoiSegment> voronoiSegments(const Delaunay& dt, const Box& box) 
     const Vec2 from = fInf ? p : q, to = fInf ? q : p;  // the finite face is left of from -> to
     const Vec2 d = to - from;
     const Vec2 outward = Vec2{d.y, -d.x} * (reach / length(d));
-    const Vec2 c = toVec(dt.circumcenter(finite));
+    const Vec2 c = circumcentre(finite);
     addVoronoi(c, c + outward, sp, sq, box, out);
   }
   return out;
