@@ -14,6 +14,7 @@ CRACKFX=$(cd "$(dirname "$1")" && pwd)/$(basename "$1")
 ROUNDS=${2:-3}
 FRAMES=${3:-121}
 here=$(cd "$(dirname "$0")" && pwd)
+source "$here/../shot.sh"
 command -v blender >/dev/null && command -v xvfb-run >/dev/null || {
   echo "compare.sh: needs blender and xvfb-run: apt-get install blender xvfb xauth libgl1-mesa-dri" >&2
   exit 2
@@ -21,14 +22,7 @@ command -v blender >/dev/null && command -v xvfb-run >/dev/null || {
 WORK=$(mktemp -d /tmp/crackfx-blender.XXXXXX)
 trap 'rm -rf "$WORK"' EXIT
 cd "$WORK"
-"$CRACKFX" demo house --size 1920x1080 --frames 0 --out demo --quiet || exit 1
-in=demo/house/inputs
-SHOT=(--clip Source=$in/plate.exr --clip Background=$in/background.exr --clip FrontMatte=$in/fh.exr
-  --clip BackMatte=$in/bh.exr --clip ShadowMatte=$in/shadow.exr --params $in/params.json
-  --set frontCellCount=170 --set backCellCount=130 --fps 24)
-now() { date +%s.%N; }
-calc() { awk "BEGIN { printf \"%.2f\", $1 }"; }
-median() { sort -g | awk '{ v[NR] = $1 } END { print (NR % 2) ? v[(NR + 1) / 2] : (v[NR / 2] + v[NR / 2 + 1]) / 2 }'; }
+shot_inputs "$CRACKFX" || exit 1
 for round in $(seq "$ROUNDS"); do
   rm -rf c && mkdir c
   t0=$(now)

@@ -16,6 +16,7 @@ CRACKFX=$(cd "$(dirname "$1")" && pwd)/$(basename "$1")
 ROUNDS=${2:-3}
 FRAMES=0-120
 here=$(cd "$(dirname "$0")" && pwd)
+source "$here/../../bench/shot.sh"
 source "$here/cluster.sh"
 
 WORK=$(mktemp -d /tmp/crackfx-farm-measure.XXXXXX)
@@ -31,16 +32,9 @@ trap 'exit 143' TERM
 cluster_start || exit 1
 cd "$WORK"
 
-"$CRACKFX" demo house --size 1920x1080 --frames 0 --out demo --quiet || exit 1
-in=demo/house/inputs
-SHOT=(--clip Source=$in/plate.exr --clip Background=$in/background.exr --clip FrontMatte=$in/fh.exr
-  --clip BackMatte=$in/bh.exr --clip ShadowMatte=$in/shadow.exr --params $in/params.json
-  --set frontCellCount=170 --set backCellCount=130 --fps 24)
+shot_inputs "$CRACKFX" || exit 1
 
-now() { date +%s.%N; }
-calc() { awk "BEGIN { printf \"%.2f\", $1 }"; }
 load() { cut -d' ' -f1 /proc/loadavg; }
-median() { sort -g | awk '{ v[NR] = $1 } END { print (NR % 2) ? v[(NR + 1) / 2] : (v[NR / 2] + v[NR / 2 + 1]) / 2 }'; }
 # The latest modification time among the frames in folder $1, in seconds.
 last_frame() { stat -c %.9Y "$1"/h.*.exr | sort -g | tail -1; }
 
