@@ -1,6 +1,6 @@
 // The fracture render is a pure function of its inputs and each pixel's coordinates: the whole
 // frame equals the same frame rendered as tiles (cut off the packet grid), any thread count
-// gives the same bits, and two separately built frames render alike.
+// gives the same bits, and a second render in the same process gives the first one's bits.
 #include <gtest/gtest.h>
 
 #include <cstring>
@@ -87,7 +87,12 @@ TEST(RenderDeterminism, OneThreadEqualsFourBitForBit) {
   EXPECT_EQ(f.whole(1.0, 1).pixels, f.whole(1.0, 4).pixels);
 }
 
-TEST(RenderDeterminism, SeparatelyBuiltFramesRenderAlike) {
+// Catches state a render keeps or advances for the next one (a random state, a cache, a
+// scratch buffer read before it is written), which a host rendering frames in any order in
+// one process would show. Other processes are compared by the render references (tests/render:
+// each frame rendered by a fresh crackfx process against committed bits) and
+// ProxyTest.ProxyFramesAreTheSameInEveryProcess.
+TEST(RenderDeterminism, ASecondRenderInTheSameProcessGivesTheSameBits) {
   const Fixture f;
   const Image a = f.whole(1.0, 2);
   const Image b = f.whole(1.0, 2);
