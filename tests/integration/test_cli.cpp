@@ -434,7 +434,7 @@ TEST_F(CliTest, TheCompressionIsChosenByNameAndZipByDefault) {
       << r.err;
 }
 
-// ---- layers ----
+// ---- passes ----
 
 const std::string kPasses = kPlugins + "/Passes.ofx.bundle";
 const std::vector<std::string> kPassLabels = {"Beauty",      "Fragments", "Shadow", "Crack Matte",
@@ -450,7 +450,7 @@ std::vector<std::string> exrHeaderChannels(const std::string& path) {
   return out;
 }
 
-class LayersTest : public CliTest {
+class PassesTest : public CliTest {
  protected:
   void SetUp() override {
     CliTest::SetUp();
@@ -487,9 +487,9 @@ class LayersTest : public CliTest {
   }
 };
 
-// Each layer's channels are the single-output render's, bit for bit, half and float; depth and
+// Each pass's channels are the single-output render's, bit for bit, half and float; depth and
 // motion are 32-bit float even in a half file and equal the float render.
-TEST_F(LayersTest, EveryLayerIsItsSingleOutputRenderBitForBit) {
+TEST_F(PassesTest, EveryPassIsItsSingleOutputRenderBitForBit) {
   struct Expect {
     std::string label, channel;
     int component;
@@ -520,7 +520,7 @@ TEST_F(LayersTest, EveryLayerIsItsSingleOutputRenderBitForBit) {
       {"Edge Glow", "edgeglow.A", 3, false},
   };
   for (bool floatPixels : {false, true}) {
-    std::vector<std::string> args = {"--layers", "--frames", "1-2", "--out", "out/l.####.exr"};
+    std::vector<std::string> args = {"--passes", "--frames", "1-2", "--out", "out/l.####.exr"};
     if (floatPixels) args.push_back("--float");
     RunResult r = passes(args);
     ASSERT_EQ(r.exitCode, 0) << r.err;
@@ -553,9 +553,20 @@ TEST_F(LayersTest, EveryLayerIsItsSingleOutputRenderBitForBit) {
   EXPECT_FLOAT_EQ(file.at("Z", 1, 3), float(1000.123 + 1 + 0.001 * 0 + 2));
 }
 
-TEST_F(LayersTest, TheFileListsItsChannelsSortedWithDeterministicMetadata) {
-  ASSERT_EQ(passes({"--layers", "--out", "out/a.exr"}).exitCode, 0);
-  ASSERT_EQ(passes({"--layers", "--threads", "1", "--tiles", "3", "--out", "out/b.exr"}).exitCode,
+// --layers, the option's older name, renders the same file; both at once is refused.
+TEST_F(PassesTest, LayersIsTheOlderNameOfPasses) {
+  ASSERT_EQ(passes({"--passes", "output=Beauty,Shadow", "--out", "out/p.exr"}).exitCode, 0);
+  ASSERT_EQ(passes({"--layers", "output=Beauty,Shadow", "--out", "out/l.exr"}).exitCode, 0);
+  EXPECT_EQ(readFile(dir + "/out/p.exr"), readFile(dir + "/out/l.exr"));
+  const RunResult both = passes({"--passes", "--layers", "--out", "out/b.exr"});
+  EXPECT_NE(both.exitCode, 0);
+  EXPECT_NE(both.err.find("--passes and --layers are one option"), std::string::npos) << both.err;
+  EXPECT_FALSE(exists(dir + "/out/b.exr"));
+}
+
+TEST_F(PassesTest, TheFileListsItsChannelsSortedWithDeterministicMetadata) {
+  ASSERT_EQ(passes({"--passes", "--out", "out/a.exr"}).exitCode, 0);
+  ASSERT_EQ(passes({"--passes", "--threads", "1", "--tiles", "3", "--out", "out/b.exr"}).exitCode,
             0);
   EXPECT_EQ(readFile(dir + "/out/a.exr"), readFile(dir + "/out/b.exr"));
   EXPECT_EQ(outputs(), (std::vector<std::string>{"a.exr", "b.exr"}));  // no temporary files
@@ -573,7 +584,7 @@ TEST_F(LayersTest, TheFileListsItsChannelsSortedWithDeterministicMetadata) {
   EXPECT_EQ(spec.get_string_attribute("compression"), "zip");
   EXPECT_EQ(spec.get_string_attribute("crackfx:plugin"), "org.crackfx.test.Passes");
   EXPECT_EQ(spec.get_string_attribute("crackfx:param:look"), "Warm");
-  EXPECT_EQ(spec.find_attribute("crackfx:param:output"), nullptr);  // one value per layer
+  EXPECT_EQ(spec.find_attribute("crackfx:param:output"), nullptr);  // one value per pass
   EXPECT_EQ(spec.get_string_attribute("crackfx:layers"),
             "output: Beauty=R,G,B,A; Fragments=fragments.R,fragments.G,fragments.B,fragments.A; "
             "Shadow=shadow.Y; Crack Matte=crack.A; Fragment ID=id.R,id.G,id.B,id.A; "
@@ -582,20 +593,20 @@ TEST_F(LayersTest, TheFileListsItsChannelsSortedWithDeterministicMetadata) {
   EXPECT_EQ(spec.get_int_attribute("crackfx:frame"), 1);
 }
 
-TEST_F(LayersTest, SomeOptionsOrAnotherChoiceParameter) {
+TEST_F(PassesTest, SomeOptionsOrAnotherChoiceParameter) {
   // Typed out of order, rendered and listed in option order.
-  RunResult r = passes({"--layers", "output=Shadow,0", "--out", "out/s.exr"});
+  RunResult r = passes({"--passes", "output=Shadow,0", "--out", "out/s.exr"});
   ASSERT_EQ(r.exitCode, 0) << r.err;
   EXPECT_EQ(exrHeaderChannels(dir + "/out/s.exr"),
             (std::vector<std::string>{"A:half", "B:half", "G:half", "R:half", "shadow.Y:half"}));
   // Without Beauty, known labels keep their names and the first other label is R,G,B,A.
-  r = passes({"--layers=output=Depth,Edge Glow", "--out", "out/d.exr"});
+  r = passes({"--passes=output=Depth,Edge Glow", "--out", "out/d.exr"});
   ASSERT_EQ(r.exitCode, 0) << r.err;
   EXPECT_EQ(exrHeaderChannels(dir + "/out/d.exr"),
             (std::vector<std::string>{"A:half", "B:half", "G:half", "R:half", "Z:float",
                                       "piece.id:float"}));
   // Another choice: Warm is R,G,B,A, "Cool Blue" coolblue.*, both of the Beauty output.
-  r = passes({"--layers", "look", "--set", "output=Beauty", "--float", "--out", "out/k.exr"});
+  r = passes({"--passes", "look", "--set", "output=Beauty", "--float", "--out", "out/k.exr"});
   ASSERT_EQ(r.exitCode, 0) << r.err;
   ExrChannels file;
   ASSERT_TRUE(readExrChannels(dir + "/out/k.exr", &file));
@@ -609,21 +620,21 @@ TEST_F(LayersTest, SomeOptionsOrAnotherChoiceParameter) {
   EXPECT_NE(file.at("B", 2, 1), cool.at(2, 1)[2]);
 }
 
-TEST_F(LayersTest, BadLayerRequestsFailClearlyAndWriteNothing) {
+TEST_F(PassesTest, BadPassRequestsFailClearlyAndWriteNothing) {
   struct Case {
     std::vector<std::string> args;
     std::string message;
   };
   std::vector<Case> cases = {
-      {{"--layers", "outpt"}, "has no parameter 'outpt'; did you mean 'output'?"},
-      {{"--layers", "amount"},
+      {{"--passes", "outpt"}, "has no parameter 'outpt'; did you mean 'output'?"},
+      {{"--passes", "amount"},
        "parameter amount of org.crackfx.test.Passes is a double, not a "
        "choice; name a choice parameter (output, look)"},
-      {{"--layers", "output=Beauty,Shadw"}, "'Shadw' is not an option of parameter output"},
-      {{"--layers", "output=Shadow,2"}, "option 'Shadow' is given twice"},
-      {{"--layers", "output=Beauty,"}, "has an empty option"},
-      {{"--layers", "=Beauty"}, "names no parameter"},
-      {{"--layers", "--set", "output=Depth"}, "do not also set it (--set output=Depth)"},
+      {{"--passes", "output=Beauty,Shadw"}, "'Shadw' is not an option of parameter output"},
+      {{"--passes", "output=Shadow,2"}, "option 'Shadow' is given twice"},
+      {{"--passes", "output=Beauty,"}, "has an empty option"},
+      {{"--passes", "=Beauty"}, "names no parameter"},
+      {{"--passes", "--set", "output=Depth"}, "do not also set it (--set output=Depth)"},
   };
   for (const auto& c : cases) {
     std::vector<std::string> args = c.args;
@@ -633,8 +644,8 @@ TEST_F(LayersTest, BadLayerRequestsFailClearlyAndWriteNothing) {
     EXPECT_NE(r.err.find(c.message), std::string::npos) << r.err;
     EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;  // one line
   }
-  // An effect without an "output" parameter: --layers says which choices it has.
-  RunResult r = gain({"--layers", "--out", "out/x.exr"});
+  // An effect without an "output" parameter: --passes says which choices it has.
+  RunResult r = gain({"--passes", "--out", "out/x.exr"});
   EXPECT_EQ(r.exitCode, 1);
   EXPECT_NE(r.err.find("org.crackfx.test.GainInvert has no parameter 'output'"), std::string::npos)
       << r.err;
@@ -642,11 +653,11 @@ TEST_F(LayersTest, BadLayerRequestsFailClearlyAndWriteNothing) {
   EXPECT_TRUE(outputs().empty());
 }
 
-TEST_F(LayersTest, HelpDocumentsTheChannelNames) {
+TEST_F(PassesTest, HelpDocumentsTheChannelNames) {
   RunResult r = run({"render", "--help"});
   ASSERT_EQ(r.exitCode, 0);
   for (const char* text :
-       {"--layers [PARAM[=OPTIONS]]", "Shadow shadow.Y", "Depth Z, piece.id (red, green)",
+       {"--passes [PARAM[=OPTIONS]]", "Shadow shadow.Y", "Depth Z, piece.id (red, green)",
         "Crack Matte crack.A (alpha)", "motion.X,Y"}) {
     EXPECT_NE(r.out.find(text), std::string::npos) << text;
   }
@@ -899,9 +910,9 @@ TEST_F(CrackfxBundleTest, ClipsOfDifferentPixelAspectRatiosAreRefused) {
   EXPECT_TRUE(outputs().empty());
 }
 
-// Our effect's "output" choice through --layers: every pass of a shattering frame, each channel
+// Our effect's "output" choice through --passes: every pass of a shattering frame, each channel
 // the single-output render's bits (depth and motion from float renders).
-TEST_F(CrackfxBundleTest, LayersHoldEveryOutputOfTheEffect) {
+TEST_F(CrackfxBundleTest, PassesHoldEveryOutputOfTheEffect) {
   writeBigObject();
   std::vector<std::string> common = {"render",
                                      "--clip",
@@ -918,7 +929,7 @@ TEST_F(CrackfxBundleTest, LayersHoldEveryOutputOfTheEffect) {
     RunResult r = run(args);
     EXPECT_EQ(r.exitCode, 0) << r.err;
   };
-  render({"--layers", "--out", "out/layers.exr"});
+  render({"--passes", "--out", "out/layers.exr"});
   ExrChannels file;
   ASSERT_TRUE(readExrChannels(dir + "/out/layers.exr", &file));
   EXPECT_EQ(exrHeaderChannels(dir + "/out/layers.exr"),

@@ -404,13 +404,13 @@ Status splitFrames(const FarmRequest& request, const job::FarmPlan& plan, Consol
   status = (*shot)->open(RenderSetup::Purpose::Render);
   if (!status.ok()) return status;
   return job::splitFinishedFrames((*shot)->instance(), (*shot)->frames(), (*shot)->output(),
-                                  (*shot)->layers(), split);
+                                  (*shot)->passes(), split);
 }
 
 Status reportFrames(RenderSetup& shot, const SlurmJobs& jobs, Console& console) {
   job::FrameSplit split;
   Status status = job::splitFinishedFrames(shot.instance(), shot.frames(), shot.output(),
-                                           shot.layers(), &split);
+                                           shot.passes(), &split);
   if (!status.ok()) return status;
   if (split.missing.empty()) {
     console.info("all " + std::to_string(split.finished.size()) + " frames are finished");

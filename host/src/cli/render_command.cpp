@@ -36,8 +36,9 @@ const std::vector<OptionSpec> kOptions = {
     {"colorspace", true, true},     {"size", true, false},
     {"quiet", false, false},        {"verbose", false, false},
     {"help", false, false},         {"par", true, false},
-    {"layers", false, false, true}, {"resume", false, false},
-    {"compression", true, false},   {"render-scale", true, false},
+    {"passes", false, false, true}, {"resume", false, false},
+    {"layers", false, false, true}, {"compression", true, false},
+    {"render-scale", true, false},
 };
 
 void help() {
@@ -69,17 +70,18 @@ void printRenderOptions() {
       "  --float                 32-bit float channels (default half)\n"
       "  --compression NAME      EXR compression: zip (default), zips, piz, rle, none (all\n"
       "                          lossless), dwaa, dwab (lossy for half R, G, B, Y channels)\n"
-      "  --layers [PARAM[=OPTIONS]]\n"
+      "  --passes [PARAM[=OPTIONS]]\n"
       "                          one multi-channel EXR per frame: the frame is rendered once per\n"
       "                          option of the choice parameter PARAM (default output), in\n"
       "                          option order; OPTIONS (labels or indices, comma-separated)\n"
-      "                          picks some, e.g. --layers output=Beauty,Shadow. Channels:\n"
+      "                          picks some, e.g. --passes output=Beauty,Shadow. Channels:\n"
       "                          Beauty R,G,B,A; Fragments fragments.R,G,B,A; Shadow shadow.Y\n"
       "                          (red); Crack Matte crack.A (alpha); Fragment ID id.R,G,B,A;\n"
       "                          Depth Z, piece.id (red, green); Motion motion.X,Y (red,\n"
       "                          green); other labels LABEL.R,G,B,A (lower case, no spaces), or\n"
       "                          R,G,B,A for the first of them when there is no Beauty. Z,\n"
-      "                          piece.id and motion are always float\n"
+      "                          piece.id and motion are always float. --layers is its older\n"
+      "                          name and does the same\n"
       "  --render-scale S        render a proxy, as a compositor in proxy mode does: every OFX\n"
       "                          action gets render scale S (0 < S <= 1, default 1), the inputs\n"
       "                          are resized to S times their size (box filter: each pixel the\n"
@@ -192,12 +194,12 @@ Status RenderSetup::open(Purpose purpose) {
     status = plugin_->describeInContext(context, &descriptor);
     if (!status.ok()) return status;
   }
-  if (layered_) {  // before any file is read: a bad --layers fails at once
-    status = job::planLayers(descriptor->params(), plugin_->id(), layerRequest_, &layers_);
+  if (multiPass_) {  // before any file is read: a bad --passes fails at once
+    status = job::planPasses(descriptor->params(), plugin_->id(), passRequest_, &passes_);
     if (!status.ok()) return status;
     for (const auto& setting : settings_) {
-      if (setting.name == layers_.param) {
-        return Status::error("--layers renders parameter " + layers_.param +
+      if (setting.name == passes_.param) {
+        return Status::error("--passes renders parameter " + passes_.param +
                              " once per option; do not also set it (" + setting.origin + ")");
       }
     }
@@ -237,9 +239,9 @@ Status RenderSetup::open(Purpose purpose) {
 
 Status RenderSetup::render(int* written) {
   *written = 0;
-  Status status =
-      layered_ ? job::renderLayersToFiles(*instance_, frames_, output_, layers_, &console_, written)
-               : job::renderToFiles(*instance_, frames_, output_, &console_, written);
+  Status status = multiPass_ ? job::renderPassesToFiles(*instance_, frames_, output_, passes_,
+                                                        &console_, written)
+                             : job::renderToFiles(*instance_, frames_, output_, &console_, written);
   if (status.ok() && instance_->lastTiles() < output_.tiles) {
     console_.warning("plug-in " + plugin_->id() +
                      " does not render tiles; --tiles was ignored and whole frames rendered");
@@ -279,9 +281,14 @@ Status RenderSetup::parseOptions(Purpose purpose) {
   }
   status = job::parseFrameList(args_.value("frames", "1"), &frames_);
   if (!status.ok()) return status;
-  layered_ = args_.has("layers");
-  if (layered_) {
-    status = job::parseLayerRequest(args_.value("layers"), &layerRequest_);
+  if (args_.has("passes") && args_.has("layers")) {
+    return Status::error(
+        "--passes and --layers are one option (--layers is its older name): give one");
+  }
+  multiPass_ = args_.has("passes") || args_.has("layers");
+  if (multiPass_) {
+    status = job::parsePassRequest(args_.value(args_.has("passes") ? "passes" : "layers"),
+                                   &passRequest_);
     if (!status.ok()) return status;
   }
   if (args_.has("size")) {
@@ -444,7 +451,7 @@ Status renderShot(const Args& args, Console& console, int* written, std::size_t*
   if (!status.ok()) return status;
   if (args.has("resume")) {
     job::FrameSplit split;
-    status = job::splitFinishedFrames(shot.instance(), shot.frames(), shot.output(), shot.layers(),
+    status = job::splitFinishedFrames(shot.instance(), shot.frames(), shot.output(), shot.passes(),
                                       &split);
     if (!status.ok()) return status;
     *kept = split.finished.size();

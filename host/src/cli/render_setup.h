@@ -11,8 +11,8 @@
 #include "cli/args.h"
 #include "cli/console.h"
 #include "crackfx/status.h"
-#include "job/layers.h"
 #include "job/param_text.h"
+#include "job/passes.h"
 #include "job/render_job.h"
 #include "job/session.h"
 #include "ofx/instance.h"
@@ -50,7 +50,7 @@ class RenderSetup {
   const std::vector<int>& frames() const { return frames_; }
   void setFrames(std::vector<int> frames) { frames_ = std::move(frames); }
   const job::OutputOptions& output() const { return output_; }
-  const job::LayerPlan* layers() const { return layered_ ? &layers_ : nullptr; }
+  const job::PassPlan* passes() const { return multiPass_ ? &passes_ : nullptr; }
 
   // Renders frames() to their files; `written` counts the files written.
   Status render(int* written);
@@ -80,9 +80,9 @@ class RenderSetup {
   std::vector<ClipArg> clips_;
   std::map<std::string, std::string> colourSpaces_;
   std::vector<job::ParamSetting> settings_;
-  bool layered_ = false;  // --layers
-  job::LayerRequest layerRequest_;
-  job::LayerPlan layers_;
+  bool multiPass_ = false;  // --passes
+  job::PassRequest passRequest_;
+  job::PassPlan passes_;
   std::unique_ptr<io::ColourConfig> colour_;
   std::unique_ptr<job::Session> session_;
   host::Plugin* plugin_ = nullptr;

@@ -92,12 +92,12 @@ namespace {
 
 // Frames rendered but not yet written: the one being written. A sequence holds it and the frame
 // being rendered (1080p: 33 MB of float RGBA each; 91 MB of half and float channels with every
-// --layers output).
+// --passes output).
 constexpr int kPendingWrites = 1;
 
 // Frames of up to this many pixels (2K, 2048 x 1080) are written while the next one renders; a
 // larger one is written before the next renders, so that a sequence holds one frame, not two:
-// a UHD frame is 133 MB of float RGBA (600 MB with every --layers output), and with its inputs
+// a UHD frame is 133 MB of float RGBA (600 MB with every --passes output), and with its inputs
 // and the effect's buffers two of them would take a 4K render over 1 GiB.
 constexpr std::int64_t kPipelinedPixels = 2048 * 1080;
 
@@ -165,22 +165,22 @@ Status renderSequence(host::Instance& instance, const std::vector<int>& requeste
   return status.ok() ? ended : status;
 }
 
-// The channels of one --layers frame until written, each as the file stores it: a half channel
+// The channels of one --passes frame until written, each as the file stores it: a half channel
 // rounded to half at once (a quarter of its float RGBA render), a float one as a one-channel
-// image, or the RGBA render itself when the layer writes all four of its channels in float.
+// image, or the RGBA render itself when the pass writes all four of its channels in float.
 // With every output a frame holds 14 half and 4 float channels: 365 MB at 3840x2160 instead of
 // 930 MB of RGBA renders.
-struct LayerImages {
+struct PassImages {
   std::vector<std::unique_ptr<Image>> images;
   std::vector<std::unique_ptr<io::HalfSamples>> halves;
   std::vector<io::ExrChannel> channels;
 
-  void keep(const Layer& layer, Image rgba, bool floatPixels) {
-    auto isFloat = [&](const LayerChannel& c) { return floatPixels || c.alwaysFloat; };
-    const bool whole = layer.channels.size() == std::size_t(rgba.channels) &&
-                       std::all_of(layer.channels.begin(), layer.channels.end(), isFloat);
+  void keep(const Pass& pass, Image rgba, bool floatPixels) {
+    auto isFloat = [&](const PassChannel& c) { return floatPixels || c.alwaysFloat; };
+    const bool whole = pass.channels.size() == std::size_t(rgba.channels) &&
+                       std::all_of(pass.channels.begin(), pass.channels.end(), isFloat);
     if (whole) images.push_back(std::make_unique<Image>(std::move(rgba)));
-    for (const LayerChannel& c : layer.channels) {
+    for (const PassChannel& c : pass.channels) {
       io::ExrChannel channel{c.name, nullptr, 0, isFloat(c)};
       if (whole) {
         channel.image = images.back().get();
@@ -222,7 +222,7 @@ struct LayerImages {
 }  // namespace
 
 Status frameWriteOptions(const host::Instance& instance, const OutputOptions& output,
-                         const LayerPlan* plan, int frame, io::ExrWriteOptions* options) {
+                         const PassPlan* plan, int frame, io::ExrWriteOptions* options) {
   *options = io::ExrWriteOptions();
   options->floatPixels = output.floatPixels;
   options->compression = output.compression;
@@ -230,12 +230,12 @@ Status frameWriteOptions(const host::Instance& instance, const OutputOptions& ou
   options->frame = frame;
   options->pixelAspectRatio = instance.project().pixelAspectRatio;
   if (plan != nullptr) {
-    const std::string own = "crackfx:param:" + plan->param;  // one value per layer: named below
+    const std::string own = "crackfx:param:" + plan->param;  // one value per pass: named below
     options->attributes.erase(
         std::remove_if(options->attributes.begin(), options->attributes.end(),
                        [&](const auto& attribute) { return attribute.first == own; }),
         options->attributes.end());
-    options->attributes.emplace_back("crackfx:layers", describeLayers(*plan));
+    options->attributes.emplace_back("crackfx:layers", describePasses(*plan));
   }
   // A proxy is another picture of the shot: named, and so keyed apart from the full frames.
   if (instance.renderScale() != 1.0) {
@@ -273,16 +273,16 @@ Status renderToFiles(host::Instance& instance, const std::vector<int>& requested
                         });
 }
 
-Status renderLayersToFiles(host::Instance& instance, const std::vector<int>& requested,
-                           const OutputOptions& output, const LayerPlan& plan,
+Status renderPassesToFiles(host::Instance& instance, const std::vector<int>& requested,
+                           const OutputOptions& output, const PassPlan& plan,
                            FrameObserver* observer, int* written) {
   *written = 0;
   host::Param* param = instance.param(plan.param);
-  if (!param || plan.layers.empty()) {
-    return Status::error("--layers: nothing to render for parameter '" + plan.param + "'");
+  if (!param || plan.passes.empty()) {
+    return Status::error("--passes: nothing to render for parameter '" + plan.param + "'");
   }
   if (!param->curve().empty()) {
-    return Status::error("--layers renders parameter " + plan.param +
+    return Status::error("--passes renders parameter " + plan.param +
                          " once per option; give it no keys");
   }
   std::vector<std::string> slaves =
@@ -295,20 +295,20 @@ Status renderLayersToFiles(host::Instance& instance, const std::vector<int>& req
                      [&](int frame, const std::string& path, FrameWriter::Write* write) {
                        // The host sets the parameter itself, so no instance-changed action (nothing
                        // was edited); the plug-in reads the value when it renders.
-                       auto images = std::make_shared<LayerImages>();
-                       for (const Layer& layer : plan.layers) {
-                         param->setStaticValue({{double(layer.option)}, ""});
+                       auto images = std::make_shared<PassImages>();
+                       for (const Pass& pass : plan.passes) {
+                         param->setStaticValue({{double(pass.option)}, ""});
                          if (slave) {
                            if (Status s = instance.refreshClipPreferences(); !s.ok()) return s;
                          }
                          Image rgba;
                          Status s = [&] {
-                           const profile::Scope timer("render frame (" + layer.label + ")");
+                           const profile::Scope timer("render frame (" + pass.label + ")");
                            return instance.renderFrame(frame, output.tiles, &rgba);
                          }();
                          if (!s.ok())
-                           return Status::error(s.message() + " (layer " + layer.label + ")");
-                         images->keep(layer, std::move(rgba), output.floatPixels);
+                           return Status::error(s.message() + " (layer " + pass.label + ")");
+                         images->keep(pass, std::move(rgba), output.floatPixels);
                        }
                        io::ExrWriteOptions options;
                        Status s = frameWriteOptions(instance, output, &plan, frame, &options);

@@ -7,8 +7,8 @@
 
 #include "crackfx/status.h"
 #include "io/exr_write.h"
-#include "job/layers.h"
 #include "job/param_text.h"
+#include "job/passes.h"
 #include "job/shot_key.h"
 #include "ofx/instance.h"
 
@@ -31,10 +31,10 @@ struct OutputOptions {
   int tiles = 1;  // render each frame as this many horizontal strips
 };
 
-// What frame `frame`'s file carries besides its pixels: frameMetadata (less the layer parameter
+// What frame `frame`'s file carries besides its pixels: frameMetadata (less the pass parameter
 // and plus "crackfx:layers" when `plan` is given), the inputs' identity and, last, the shot key.
 Status frameWriteOptions(const host::Instance& instance, const OutputOptions& output,
-                         const LayerPlan* plan, int frame, io::ExrWriteOptions* options);
+                         const PassPlan* plan, int frame, io::ExrWriteOptions* options);
 
 // Told about each frame; the CLI shows progress with it.
 class FrameObserver {
@@ -53,11 +53,11 @@ Status checkOutput(const OutputOptions& output, const std::vector<int>& frames);
 Status renderToFiles(host::Instance& instance, const std::vector<int>& frames,
                      const OutputOptions& output, FrameObserver* observer, int* written);
 
-// The same, but each frame is rendered once per layer of `plan` (the layer parameter set to
+// The same, but each frame is rendered once per pass of `plan` (the pass parameter set to
 // that option before its render, in the plan's order) and written as one EXR whose channels
-// are the layers' (layers.h). The parameter is not keyed: it must have no keys.
-Status renderLayersToFiles(host::Instance& instance, const std::vector<int>& frames,
-                           const OutputOptions& output, const LayerPlan& plan,
+// are the passes' (passes.h). The parameter is not keyed: it must have no keys.
+Status renderPassesToFiles(host::Instance& instance, const std::vector<int>& frames,
+                           const OutputOptions& output, const PassPlan& plan,
                            FrameObserver* observer, int* written);
 
 }  // namespace crackfx::job

@@ -6,7 +6,7 @@
 namespace crackfx::job {
 
 Status splitFinishedFrames(const host::Instance& instance, const std::vector<int>& frames,
-                           const OutputOptions& output, const LayerPlan* plan, FrameSplit* split) {
+                           const OutputOptions& output, const PassPlan* plan, FrameSplit* split) {
   *split = FrameSplit();
   OutputPattern pattern;
   Status status = parseOutputPattern(output.pattern, &pattern);

@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "crackfx/status.h"
-#include "job/layers.h"
+#include "job/passes.h"
 #include "job/render_job.h"
 #include "ofx/instance.h"
 
@@ -20,9 +20,9 @@ struct FrameSplit {
   std::vector<int> missing;   // the frames still to render, in the order asked
 };
 
-// Sorts `frames` of the render `instance` + `output` (+ `plan` for --layers) into finished and
+// Sorts `frames` of the render `instance` + `output` (+ `plan` for --passes) into finished and
 // missing ones.
 Status splitFinishedFrames(const host::Instance& instance, const std::vector<int>& frames,
-                           const OutputOptions& output, const LayerPlan* plan, FrameSplit* split);
+                           const OutputOptions& output, const PassPlan* plan, FrameSplit* split);
 
 }  // namespace crackfx::job

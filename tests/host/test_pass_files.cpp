@@ -1,4 +1,4 @@
-// render --layers without a plug-in: the request text, the plan against a parameter set (choice
+// render --passes without a plug-in: the request text, the plan against a parameter set (choice
 // checks, option order, channel names) and the multi-channel EXR writer (OpenEXR's API, types
 // per channel, values, metadata, reproducible bytes, nothing left on failure).
 #include <OpenEXR/ImfChannelList.h>
@@ -14,53 +14,53 @@
 #include <iterator>
 
 #include "io/exr_layers.h"
-#include "job/layers.h"
+#include "job/passes.h"
 #include "ofx/suites.h"
 
 namespace crackfx::job {
 namespace {
 
-std::vector<std::string> names(const std::vector<LayerChannel>& channels) {
+std::vector<std::string> names(const std::vector<PassChannel>& channels) {
   std::vector<std::string> out;
   for (const auto& c : channels) out.push_back(c.name);
   return out;
 }
 
-TEST(LayerRequest, ParameterAndOptions) {
-  LayerRequest r;
-  ASSERT_TRUE(parseLayerRequest("", &r).ok());
+TEST(PassRequest, ParameterAndOptions) {
+  PassRequest r;
+  ASSERT_TRUE(parsePassRequest("", &r).ok());
   EXPECT_EQ(r.param, "output");
   EXPECT_TRUE(r.options.empty());
-  ASSERT_TRUE(parseLayerRequest("view", &r).ok());
+  ASSERT_TRUE(parsePassRequest("view", &r).ok());
   EXPECT_EQ(r.param, "view");
   EXPECT_TRUE(r.options.empty());
-  ASSERT_TRUE(parseLayerRequest("output=Beauty, Crack Matte,3", &r).ok());
+  ASSERT_TRUE(parsePassRequest("output=Beauty, Crack Matte,3", &r).ok());
   EXPECT_EQ(r.param, "output");
   EXPECT_EQ(r.options, (std::vector<std::string>{"Beauty", "Crack Matte", "3"}));
-  EXPECT_FALSE(parseLayerRequest("=Beauty", &r).ok());
-  EXPECT_FALSE(parseLayerRequest("output=", &r).ok());
-  Status status = parseLayerRequest("output=Beauty,,Shadow", &r);
+  EXPECT_FALSE(parsePassRequest("=Beauty", &r).ok());
+  EXPECT_FALSE(parsePassRequest("output=", &r).ok());
+  Status status = parsePassRequest("output=Beauty,,Shadow", &r);
   ASSERT_FALSE(status.ok());
   EXPECT_NE(status.message().find("empty option"), std::string::npos) << status.message();
 }
 
-TEST(LayerChannels, KnownLabelsHaveStandardNames) {
-  EXPECT_EQ(names(layerChannels("Beauty", 0, false)),
+TEST(PassChannels, KnownLabelsHaveStandardNames) {
+  EXPECT_EQ(names(passChannels("Beauty", 0, false)),
             (std::vector<std::string>{"R", "G", "B", "A"}));
-  EXPECT_EQ(names(layerChannels("Fragments", 1, false)),
+  EXPECT_EQ(names(passChannels("Fragments", 1, false)),
             (std::vector<std::string>{"fragments.R", "fragments.G", "fragments.B", "fragments.A"}));
-  std::vector<LayerChannel> shadow = layerChannels("Shadow", 2, false);
+  std::vector<PassChannel> shadow = passChannels("Shadow", 2, false);
   ASSERT_EQ(shadow.size(), 1u);
   EXPECT_EQ(shadow[0].name, "shadow.Y");
   EXPECT_EQ(shadow[0].component, 0);  // red
   EXPECT_FALSE(shadow[0].alwaysFloat);
-  std::vector<LayerChannel> crack = layerChannels("crack matte", 3, false);  // any case
+  std::vector<PassChannel> crack = passChannels("crack matte", 3, false);  // any case
   ASSERT_EQ(crack.size(), 1u);
   EXPECT_EQ(crack[0].name, "crack.A");
   EXPECT_EQ(crack[0].component, 3);  // alpha
-  EXPECT_EQ(names(layerChannels("Fragment ID", 4, false)),
+  EXPECT_EQ(names(passChannels("Fragment ID", 4, false)),
             (std::vector<std::string>{"id.R", "id.G", "id.B", "id.A"}));
-  std::vector<LayerChannel> depth = layerChannels("Depth", 5, false);
+  std::vector<PassChannel> depth = passChannels("Depth", 5, false);
   ASSERT_EQ(depth.size(), 2u);
   EXPECT_EQ(depth[0].name, "Z");
   EXPECT_EQ(depth[0].component, 0);
@@ -68,23 +68,22 @@ TEST(LayerChannels, KnownLabelsHaveStandardNames) {
   EXPECT_EQ(depth[1].name, "piece.id");  // the raw piece id: an exact integer, -1 for none
   EXPECT_EQ(depth[1].component, 1);
   EXPECT_TRUE(depth[1].alwaysFloat);
-  std::vector<LayerChannel> motion = layerChannels("Motion", 6, false);
+  std::vector<PassChannel> motion = passChannels("Motion", 6, false);
   ASSERT_EQ(names(motion), (std::vector<std::string>{"motion.X", "motion.Y"}));
   EXPECT_EQ(motion[1].component, 1);  // green
   EXPECT_TRUE(motion[0].alwaysFloat && motion[1].alwaysFloat);
 }
 
-TEST(LayerChannels, OtherLabelsAreLowerCaseWithoutSpaces) {
+TEST(PassChannels, OtherLabelsAreLowerCaseWithoutSpaces) {
   EXPECT_EQ(
-      names(layerChannels("Crack Graph", 2, false)),
+      names(passChannels("Crack Graph", 2, false)),
       (std::vector<std::string>{"crackgraph.R", "crackgraph.G", "crackgraph.B", "crackgraph.A"}));
-  EXPECT_EQ(layerChannels("Hard.Edge", 0, false)[0].name, "hard_edge.R");  // '.' splits layers
-  EXPECT_EQ(layerChannels("  ", 7, false)[0].name, "option7.R");
-  EXPECT_EQ(names(layerChannels("Shadow", 2, true)),
-            (std::vector<std::string>{"R", "G", "B", "A"}));
+  EXPECT_EQ(passChannels("Hard.Edge", 0, false)[0].name, "hard_edge.R");  // '.' splits passes
+  EXPECT_EQ(passChannels("  ", 7, false)[0].name, "option7.R");
+  EXPECT_EQ(names(passChannels("Shadow", 2, true)), (std::vector<std::string>{"R", "G", "B", "A"}));
 }
 
-class LayerPlanTest : public ::testing::Test {
+class PassPlanTest : public ::testing::Test {
  protected:
   void SetUp() override {
     choice("output",
@@ -99,49 +98,49 @@ class LayerPlanTest : public ::testing::Test {
     ASSERT_EQ(params.define(kOfxParamTypeChoice, name, &param), kOfxStatOK);
     param->props().setStrings(kOfxParamPropChoiceOption, options);
   }
-  Status plan(const std::string& text, LayerPlan* out) {
-    LayerRequest request;
-    Status status = parseLayerRequest(text, &request);
+  Status plan(const std::string& text, PassPlan* out) {
+    PassRequest request;
+    Status status = parsePassRequest(text, &request);
     if (!status.ok()) return status;
-    return planLayers(params, "org.example.fx", request, out);
+    return planPasses(params, "org.example.fx", request, out);
   }
   host::ParamSet params;
 };
 
-TEST_F(LayerPlanTest, EveryOptionInOptionOrder) {
-  LayerPlan p;
+TEST_F(PassPlanTest, EveryOptionInOptionOrder) {
+  PassPlan p;
   ASSERT_TRUE(plan("", &p).ok());
   EXPECT_EQ(p.param, "output");
-  ASSERT_EQ(p.layers.size(), 7u);
-  for (std::size_t i = 0; i < 7; ++i) EXPECT_EQ(p.layers[i].option, int(i));
-  EXPECT_EQ(p.layers[0].channels[0].name, "R");
-  EXPECT_EQ(p.layers[2].channels[0].name, "shadow.Y");
-  EXPECT_EQ(describeLayers(p),
+  ASSERT_EQ(p.passes.size(), 7u);
+  for (std::size_t i = 0; i < 7; ++i) EXPECT_EQ(p.passes[i].option, int(i));
+  EXPECT_EQ(p.passes[0].channels[0].name, "R");
+  EXPECT_EQ(p.passes[2].channels[0].name, "shadow.Y");
+  EXPECT_EQ(describePasses(p),
             "output: Beauty=R,G,B,A; Fragments=fragments.R,fragments.G,fragments.B,fragments.A; "
             "Shadow=shadow.Y; Crack Matte=crack.A; Fragment ID=id.R,id.G,id.B,id.A; "
             "Depth=Z,piece.id; Motion=motion.X,motion.Y");
 }
 
-TEST_F(LayerPlanTest, SomeOptionsByLabelOrIndexSorted) {
-  LayerPlan p;
+TEST_F(PassPlanTest, SomeOptionsByLabelOrIndexSorted) {
+  PassPlan p;
   ASSERT_TRUE(plan("output=motion,0,Shadow", &p).ok());
-  ASSERT_EQ(p.layers.size(), 3u);
-  EXPECT_EQ(p.layers[0].label, "Beauty");
-  EXPECT_EQ(p.layers[1].label, "Shadow");
-  EXPECT_EQ(p.layers[2].label, "Motion");
+  ASSERT_EQ(p.passes.size(), 3u);
+  EXPECT_EQ(p.passes[0].label, "Beauty");
+  EXPECT_EQ(p.passes[1].label, "Shadow");
+  EXPECT_EQ(p.passes[2].label, "Motion");
   // No Beauty: known labels keep their names; nothing else claims R,G,B,A here.
   ASSERT_TRUE(plan("output=Depth,Shadow", &p).ok());
-  EXPECT_EQ(p.layers[0].channels[0].name, "shadow.Y");
-  EXPECT_EQ(p.layers[1].channels[0].name, "Z");
+  EXPECT_EQ(p.passes[0].channels[0].name, "shadow.Y");
+  EXPECT_EQ(p.passes[1].channels[0].name, "Z");
   // Another parameter: its first option without a standard name is R,G,B,A.
   ASSERT_TRUE(plan("view", &p).ok());
-  EXPECT_EQ(names(p.layers[0].channels), (std::vector<std::string>{"R", "G", "B", "A"}));
-  EXPECT_EQ(p.layers[1].channels[0].name, "cells.R");
-  EXPECT_EQ(p.layers[2].channels[3].name, "crackgraph.A");
+  EXPECT_EQ(names(p.passes[0].channels), (std::vector<std::string>{"R", "G", "B", "A"}));
+  EXPECT_EQ(p.passes[1].channels[0].name, "cells.R");
+  EXPECT_EQ(p.passes[2].channels[3].name, "crackgraph.A");
 }
 
-TEST_F(LayerPlanTest, BadRequestsNameTheProblem) {
-  LayerPlan p;
+TEST_F(PassPlanTest, BadRequestsNameTheProblem) {
+  PassPlan p;
   Status s = plan("ouptut", &p);
   ASSERT_FALSE(s.ok());
   EXPECT_NE(s.message().find("has no parameter 'ouptut'; did you mean 'output'?"),
@@ -166,7 +165,7 @@ TEST_F(LayerPlanTest, BadRequestsNameTheProblem) {
   ASSERT_TRUE(s.ok()) << s.message();  // Glow is R,G,B,A, glow glow.*
   s = plan("twins=1", &p);
   ASSERT_TRUE(s.ok());
-  EXPECT_EQ(p.layers[0].channels[0].name, "R");
+  EXPECT_EQ(p.passes[0].channels[0].name, "R");
   host::Param* param = params.find("twins");
   param->props().setStrings(kOfxParamPropChoiceOption, {"Beauty", "Glow", "glow"});
   s = plan("twins", &p);
@@ -179,7 +178,7 @@ TEST_F(LayerPlanTest, BadRequestsNameTheProblem) {
 
 // ---- the writer ----
 
-class LayerFileTest : public ::testing::Test {
+class PassFileTest : public ::testing::Test {
  protected:
   void SetUp() override {
     char pattern[] = "/tmp/crackfx_layers_XXXXXX";
@@ -203,7 +202,7 @@ class LayerFileTest : public ::testing::Test {
   Image images[2];
 };
 
-TEST_F(LayerFileTest, ChannelsSortedTypedAndExact) {
+TEST_F(PassFileTest, ChannelsSortedTypedAndExact) {
   std::vector<io::ExrChannel> channels = {
       {"R", &images[0], 0, false},       {"G", &images[0], 1, false},
       {"B", &images[0], 2, false},       {"A", &images[0], 3, false},
@@ -255,7 +254,7 @@ TEST_F(LayerFileTest, ChannelsSortedTypedAndExact) {
 
 // A channel given already as half samples is the same file, byte for byte, as the float
 // channel the writer rounds to half itself; a half channel of another size is refused.
-TEST_F(LayerFileTest, HalfSamplesWriteTheFileTheirFloatsWould) {
+TEST_F(PassFileTest, HalfSamplesWriteTheFileTheirFloatsWould) {
   io::HalfSamples half;
   half.width = 3;
   half.height = 2;
@@ -294,8 +293,8 @@ int filesIn(const std::string& dir) {
   return n;
 }
 
-// (Files that are the same bytes in another process: test_cli's LayersTest.)
-TEST_F(LayerFileTest, NothingIsLeftOnFailure) {
+// (Files that are the same bytes in another process: test_cli's PassesTest.)
+TEST_F(PassFileTest, NothingIsLeftOnFailure) {
   std::vector<io::ExrChannel> channels = {{"R", &images[0], 0, false}, {"Z", &images[1], 0, true}};
   io::ExrWriteOptions options;
   options.attributes = {{"crackfx:plugin", "org.example.fx"}};

@@ -1,4 +1,4 @@
-#include "job/layers.h"
+#include "job/passes.h"
 
 #include <algorithm>
 #include <cctype>
@@ -9,13 +9,13 @@ namespace crackfx::job {
 namespace {
 
 // The standard channels of the passes compositors know by name (the CrackFX "output" options).
-struct KnownLayer {
+struct KnownPass {
   const char* label;  // lower case
-  std::vector<LayerChannel> channels;
+  std::vector<PassChannel> channels;
 };
 
-const std::vector<KnownLayer>& knownLayers() {
-  static const std::vector<KnownLayer> known = {
+const std::vector<KnownPass>& knownPasses() {
+  static const std::vector<KnownPass> known = {
       {"beauty", {{"R", 0, false}, {"G", 1, false}, {"B", 2, false}, {"A", 3, false}}},
       {"fragments",
        {{"fragments.R", 0, false},
@@ -33,15 +33,15 @@ const std::vector<KnownLayer>& knownLayers() {
   return known;
 }
 
-const KnownLayer* findKnown(const std::string& label) {
+const KnownPass* findKnown(const std::string& label) {
   std::string key = lower(label);
-  for (const auto& known : knownLayers()) {
+  for (const auto& known : knownPasses()) {
     if (key == known.label) return &known;
   }
   return nullptr;
 }
 
-// A label as a channel-name prefix: lower case, no white space, no '.' (the layer separator).
+// A label as a channel-name prefix: lower case, no white space, no '.' (the pass separator).
 std::string prefixOf(const std::string& label, int option) {
   std::string prefix;
   for (char c : lower(label)) {
@@ -73,25 +73,25 @@ std::string choiceNames(const host::ParamSet& params) {
 
 }  // namespace
 
-Status parseLayerRequest(const std::string& text, LayerRequest* request) {
-  *request = LayerRequest();
+Status parsePassRequest(const std::string& text, PassRequest* request) {
+  *request = PassRequest();
   request->text = text;
   std::string t = trim(text);
   if (t.empty()) return Status::success();
   auto equals = t.find('=');
   request->param = trim(t.substr(0, equals));
   if (request->param.empty()) {
-    return Status::error("--layers '" + text +
-                         "' names no parameter; write --layers PARAM or --layers "
-                         "PARAM=OPTION,OPTION (e.g. --layers output=Beauty,Shadow)");
+    return Status::error("--passes '" + text +
+                         "' names no parameter; write --passes PARAM or --passes "
+                         "PARAM=OPTION,OPTION (e.g. --passes output=Beauty,Shadow)");
   }
   if (equals == std::string::npos) return Status::success();
   for (const auto& part : split(t.substr(equals + 1))) {
     std::string option = trim(part);
     if (option.empty()) {
-      return Status::error("--layers '" + text +
+      return Status::error("--passes '" + text +
                            "' has an empty option; list options separated by commas, e.g. "
-                           "--layers " +
+                           "--passes " +
                            request->param + "=Beauty,Shadow");
     }
     request->options.push_back(option);
@@ -99,9 +99,9 @@ Status parseLayerRequest(const std::string& text, LayerRequest* request) {
   return Status::success();
 }
 
-std::vector<LayerChannel> layerChannels(const std::string& label, int option, bool rgba) {
+std::vector<PassChannel> passChannels(const std::string& label, int option, bool rgba) {
   if (rgba) return findKnown("beauty")->channels;
-  if (const KnownLayer* known = findKnown(label)) return known->channels;
+  if (const KnownPass* known = findKnown(label)) return known->channels;
   std::string prefix = prefixOf(label, option);
   return {{prefix + ".R", 0, false},
           {prefix + ".G", 1, false},
@@ -109,11 +109,11 @@ std::vector<LayerChannel> layerChannels(const std::string& label, int option, bo
           {prefix + ".A", 3, false}};
 }
 
-Status planLayers(const host::ParamSet& params, const std::string& pluginId,
-                  const LayerRequest& request, LayerPlan* plan) {
-  *plan = LayerPlan();
+Status planPasses(const host::ParamSet& params, const std::string& pluginId,
+                  const PassRequest& request, PassPlan* plan) {
+  *plan = PassPlan();
   plan->param = request.param;
-  std::string where = request.text.empty() ? "--layers" : "--layers " + request.text;
+  std::string where = request.text.empty() ? "--passes" : "--passes " + request.text;
   const host::Param* param = params.find(request.param);
   if (!param) {
     std::vector<std::string> names;
@@ -123,7 +123,7 @@ Status planLayers(const host::ParamSet& params, const std::string& pluginId,
     std::string close = closestName(request.param, names);
     return Status::error(where + ": plug-in " + pluginId + " has no parameter '" + request.param +
                          "'" + (close.empty() ? "" : "; did you mean '" + close + "'?") +
-                         " (--layers takes a choice parameter: " + choiceNames(params) + ")");
+                         " (--passes takes a choice parameter: " + choiceNames(params) + ")");
   }
   if (param->type() != kOfxParamTypeChoice) {
     return Status::error(where + ": parameter " + param->name() + " of " + pluginId + " is a " +
@@ -158,35 +158,35 @@ Status planLayers(const host::ParamSet& params, const std::string& pluginId,
   for (int option : chosen) hasBeauty = hasBeauty || lower(labels[std::size_t(option)]) == "beauty";
   bool rgbaTaken = hasBeauty;
   for (int option : chosen) {
-    Layer layer;
-    layer.option = option;
-    layer.label = labels[std::size_t(option)];
+    Pass pass;
+    pass.option = option;
+    pass.label = labels[std::size_t(option)];
     bool rgba = false;
-    if (!rgbaTaken && !findKnown(layer.label)) rgba = rgbaTaken = true;
-    layer.channels = layerChannels(layer.label, option, rgba);
-    for (const auto& other : plan->layers) {
+    if (!rgbaTaken && !findKnown(pass.label)) rgba = rgbaTaken = true;
+    pass.channels = passChannels(pass.label, option, rgba);
+    for (const auto& other : plan->passes) {
       for (const auto& a : other.channels) {
-        for (const auto& b : layer.channels) {
+        for (const auto& b : pass.channels) {
           if (a.name == b.name) {
-            return Status::error(where + ": options '" + other.label + "' and '" + layer.label +
+            return Status::error(where + ": options '" + other.label + "' and '" + pass.label +
                                  "' of parameter " + param->name() + " would both be channel " +
                                  a.name + "; render them in separate files");
           }
         }
       }
     }
-    plan->layers.push_back(std::move(layer));
+    plan->passes.push_back(std::move(pass));
   }
   return Status::success();
 }
 
-std::string describeLayers(const LayerPlan& plan) {
+std::string describePasses(const PassPlan& plan) {
   std::string text = plan.param + ":";
-  for (std::size_t i = 0; i < plan.layers.size(); ++i) {
-    const Layer& layer = plan.layers[i];
-    text += std::string(i ? "; " : " ") + layer.label + "=";
-    for (std::size_t c = 0; c < layer.channels.size(); ++c) {
-      text += (c ? "," : "") + layer.channels[c].name;
+  for (std::size_t i = 0; i < plan.passes.size(); ++i) {
+    const Pass& pass = plan.passes[i];
+    text += std::string(i ? "; " : " ") + pass.label + "=";
+    for (std::size_t c = 0; c < pass.channels.size(); ++c) {
+      text += (c ? "," : "") + pass.channels[c].name;
     }
   }
   return text;
