@@ -1,5 +1,5 @@
 // The outputs of the frame being rendered, for hosts that render a frame once per option of the
-// Output choice in a row (the crackfx CLI's --layers, a compositor showing several passes):
+// Output choice in a row (the crackfx CLI's --passes, a compositor showing several passes):
 // no output of a frame is computed twice.
 //
 // - The first output of a frame is rendered alone: a frame rendered once costs nothing extra.

@@ -24,7 +24,7 @@ const char kUsage[] =
     "       crackfx_art_measure phase RUN --sweep FIRST-LAST\n"
     "\n"
     "A RUN folder holds art/ (what `crackfx_art write` wrote) and frames/f.####.exr, rendered\n"
-    "from it with `crackfx render --layers`: at least Beauty and Motion on the sweep's frames\n"
+    "from it with `crackfx render --passes`: at least Beauty and Motion on the sweep's frames\n"
     "(up to the first whose Motion is not 0), every output on the others. run and compare\n"
     "print one row of a Markdown table (--header: its header first).\n"
     "\n"

@@ -47,13 +47,13 @@ render_run() {
   [ -f "$run/art/shadow.exr" ] && clips+=(--clip ShadowMatte="$run/art/shadow.exr")
   local full
   full=$(echo "0,$REST,$COMPARE" | tr ',' '\n' | sort -nu | paste -sd,)
-  "$CRACKFX" render "${clips[@]}" --fps 24 --frames "$full" --layers --out "$run/frames/f.####.exr" --quiet
+  "$CRACKFX" render "${clips[@]}" --fps 24 --frames "$full" --passes --out "$run/frames/f.####.exr" --quiet
   local last=0 next list moving
   while [ "$last" -lt "$SWEEP" ]; do
     next=$((last + STEP < SWEEP ? last + STEP : SWEEP))
     list=$(frames_between $((last + 1)) "$next" "$full")
     [ -n "$list" ] && "$CRACKFX" render "${clips[@]}" --fps 24 --frames "$list" \
-      --layers output=Beauty,Motion --out "$run/frames/f.####.exr" --quiet
+      --passes output=Beauty,Motion --out "$run/frames/f.####.exr" --quiet
     last=$next
     moving=$("$MEASURE" phase "$run" --sweep "0-$last")
     if [ "${moving#* }" != "-1" ]; then break; fi  # (a plate whose pieces never move goes on)

@@ -95,7 +95,7 @@ bool readExr(const std::string& path, const std::vector<std::string>& channels, 
     for (std::size_t c = 0; c < channels.size(); ++c) {
       if (header.channels().findChannel(channels[c]) == nullptr) {
         *error = "'" + path + "' has no channel '" + channels[c] +
-                 "': render it with the outputs that write it (crackfx render --layers)";
+                 "': render it with the outputs that write it (crackfx render --passes)";
         return false;
       }
       Imf::Slice slice =

@@ -214,7 +214,7 @@ struct Timing {
 };
 
 Timing timingOf(const Plate& plate, double scale, const std::string& tag) {
-  const std::string sweep = render(plate, scale, tag, {"--layers", "output=Crack Matte,Motion"},
+  const std::string sweep = render(plate, scale, tag, {"--passes", "output=Crack Matte,Motion"},
                                    "0-" + std::to_string(plate.lastFrame));
   return {firstFrameWith(sweep, plate.lastFrame, {"crack.A"}),
           firstFrameWith(sweep, plate.lastFrame, {"motion.X", "motion.Y"})};

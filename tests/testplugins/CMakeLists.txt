@@ -2,7 +2,7 @@
 #   GainInvert.ofx.bundle   (Filter/General; tiles; multithread suite; identity; failAtFrame)
 #   Checkerboard.ofx.bundle (Generator; Double2D, choice, RGB; default region of definition,
 #                            pixel aspect ratio)
-#   Passes.ofx.bundle       (Filter; an "output" choice of passes, for render --layers)
+#   Passes.ofx.bundle       (Filter; an "output" choice of passes, for render --passes)
 #   ApiVersions.ofx.bundle  (Grey, a Generator of API version 1, and a plug-in of API version 2
 #                            that the host must skip)
 # The integration tests run the crackfx CLI on them.

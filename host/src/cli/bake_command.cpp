@@ -24,7 +24,7 @@ void help() {
       "cacheFolder=DIR, a folder every render node sees). Renders of the shot then read it\n"
       "and never simulate. A shot whose simulation is already there is left as it is. The\n"
       "inputs are read at the first of --frames. Options that only shape output files (--out,\n"
-      "--float, --tiles, --layers, --resume) are accepted and ignored; --render-scale S\n"
+      "--float, --tiles, --passes, --resume) are accepted and ignored; --render-scale S\n"
       "bakes the simulation of the proxy at S, the one renders at S read.\n"
       "\n",
       stdout);
