@@ -1,9 +1,10 @@
 # The parts as the design draws them, from the code's #include lines (cmake -P, SOURCE_DIR the
 # repository): the host and the demo use of the effect only crackfx::base (crackfx/status.h,
-# image.h, profile.h, memory_limit.h and the header-only rng.h), and the host's library includes nothing of the demo. Fails naming each
+# image.h, profile.h, memory_limit.h and the header-only rng.h and key.h, with the geometry.h
+# types key.h hashes), and the host's library includes nothing of the demo. Fails naming each
 # file and line that breaks it.
 cmake_minimum_required(VERSION 3.20)
-set(base_headers status.h image.h profile.h memory_limit.h rng.h)
+set(base_headers status.h image.h profile.h memory_limit.h rng.h key.h geometry.h)
 set(problems "")
 
 function(check_includes folder forbidden_regex why)

@@ -23,6 +23,13 @@ class KeyBuilder {
   // `domain`: a different starting value for each kind of key, so two kinds never collide by
   // adding the same values.
   explicit KeyBuilder(std::uint64_t domain = 0x637261636b667821ull) : hash_(mix64(domain)) {}
+  // A key that starts from `state` itself, unmixed: the host's shot keys have always started
+  // so, and frames already written carry them.
+  static KeyBuilder fromState(std::uint64_t state) {
+    KeyBuilder key;
+    key.hash_ = state;
+    return key;
+  }
 
   // Integers (sign-extended), bools, enums, floating point numbers (every bit), fixed arrays,
   // vectors and strings (their size first), and any struct with a hashFields (found by ADL).

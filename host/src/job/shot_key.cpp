@@ -8,6 +8,7 @@
 #include <mutex>
 #include <vector>
 
+#include "crackfx/key.h"
 #include "crackfx/rng.h"
 
 #ifndef CRACKFX_VERSION
@@ -17,33 +18,16 @@
 namespace crackfx::job {
 namespace {
 
-class Hash {
- public:
-  void add(std::uint64_t v) { h_ = mix64(h_ ^ v); }
-  void add(const std::string& text) {
-    add(std::uint64_t(text.size()));
-    addBytes(text.data(), text.size());
-  }
-  void addBytes(const char* data, std::size_t n) {
-    std::size_t i = 0;
-    for (; i + 8 <= n; i += 8) {
-      std::uint64_t word;
-      std::memcpy(&word, data + i, 8);
-      add(word);
-    }
-    std::uint64_t tail = 0;
-    std::memcpy(&tail, data + i, n - i);
-    add(tail ^ (std::uint64_t(n - i) << 56));
-  }
-  std::string hex() const {
-    char text[17];
-    std::snprintf(text, sizeof text, "%016llx", static_cast<unsigned long long>(h_));
-    return text;
-  }
+// The shot's hashes: crackfx's one key builder, from the state these keys have always started at.
+KeyBuilder shotHash() {
+  return KeyBuilder::fromState(0x63726b6678736874ull);
+}
 
- private:
-  std::uint64_t h_ = 0x63726b6678736874ull;
-};
+std::string hex(const KeyBuilder& key) {
+  char text[17];
+  std::snprintf(text, sizeof text, "%016llx", static_cast<unsigned long long>(key.value()));
+  return text;
+}
 
 // True for an RGBA image whose every pixel is (m, m, m, m): the host expands a one-channel matte
 // so for a clip that takes RGBA, and both give the plug-in the same matte, so both hash as the
@@ -77,7 +61,7 @@ std::string imageHash(const std::shared_ptr<const Image>& image) {
   std::lock_guard<std::mutex> lock(mutex);
   auto found = known.find(image.get());
   if (found != known.end() && found->second.first.lock() == image) return found->second.second;
-  Hash hash;
+  KeyBuilder hash = shotHash();
   // The image's own samples are hashed in place: a copy of a 4K plate would be 133 MB more at
   // the first frame's peak.
   const bool matte = expandedMatte(*image);
@@ -89,8 +73,8 @@ std::string imageHash(const std::shared_ptr<const Image>& image) {
   for (auto it = known.begin(); it != known.end();) {
     it = it->second.first.expired() ? known.erase(it) : std::next(it);
   }
-  known[image.get()] = {image, hash.hex()};
-  return hash.hex();
+  known[image.get()] = {image, hex(hash)};
+  return hex(hash);
 }
 
 }  // namespace
@@ -108,7 +92,7 @@ Status inputAttributes(const host::Instance& instance, int frame, Attributes* ou
 
 std::string shotKey(const Attributes& attributes, int frame, double framesPerSecond,
                     bool floatPixels) {
-  Hash hash;
+  KeyBuilder hash = shotHash();
   hash.add(std::string("crackfx " CRACKFX_VERSION));
   hash.add(std::uint64_t(attributes.size()));
   for (const auto& [name, value] : attributes) {
@@ -118,7 +102,7 @@ std::string shotKey(const Attributes& attributes, int frame, double framesPerSec
   hash.add(std::uint64_t(std::int64_t(frame)));
   hash.add(bitsOf(framesPerSecond));
   hash.add(std::uint64_t(floatPixels ? 1 : 0));
-  return hash.hex();
+  return hex(hash);
 }
 
 }  // namespace crackfx::job
