@@ -162,6 +162,28 @@ TEST(OutlineBand, TheOuterRimGetsTheInkShareOfItsColour) {
   }
 }
 
+// A line 0.6 pixels wide (a 3-pixel line at 1080 lines seen at 216), traced at its middle, puts
+// no pixel outside the matte more than half ink: its antialiased matte pixels show the ink, and
+// the band still takes the ink's share of the pixels beyond them, as a wider line's band does.
+TEST(OutlineBand, ALineThinnerThanAPixelStillGivesItsShare) {
+  const Distance disc = discAt(48.3, 41.7, 22.4);
+  Style s;
+  s.ink = 0.6;
+  const Drawing d = draw(disc, s);
+  const detail::OutlineBand band = bandOf(d, outlineOf(3));
+  ASSERT_FALSE(band.coverage.empty());
+  double added = 0, inkOutside = 0;
+  for (int y = 0; y < 80; ++y) {
+    for (int x = 0; x < 96; ++x) {
+      const double u = d.matte.at(x, y)[0];
+      added += std::max(0.0, band.coverage.at(x, y)[0] - u);
+      inkOutside += std::max(0.0, inkShareOf(disc, s, x, y, true) - u);
+    }
+  }
+  ASSERT_GT(inkOutside, 30.0);  // the line's outer half: 0.3 pixels round the disc
+  EXPECT_NEAR(added, inkOutside, 0.12 * inkOutside);
+}
+
 TEST(OutlineBand, AMatteTracedOutsideTheLineHasNoBand) {
   Style s;
   s.traced = s.ink / 2 + 0.5;

@@ -446,7 +446,7 @@ class BandFinder {
         darkestSample = n;
       }
     }
-    if (darkest == nullptr) return 0.0f;
+    if (darkest == nullptr) return softInkCoverage(x, y, u, own);
     const bool light = darkestSample->light;
     if (u >= kInside) {
       const float c = lumaOf(m_.plate.at(x, y));
@@ -455,15 +455,59 @@ class BandFinder {
     }
     if (own->enclosed) return 1.0f;  // no background in the pocket to share the pixel with
     if (own->background.luma < 0) return 0.0f;
-    const EdgeSample& e = *own;
+    return outsideCoverage(x, y, u, *own, darkest,
+                           light ? own->background.farRgb : own->background.rgb);
+  }
+
+  // The coverage of band pixel (x, y) outside the matte: its matte's share u and the share of
+  // ink `ink` against the background `beyond` in the rest of its colour.
+  float outsideCoverage(int x, int y, float u, const EdgeSample& e, const float* ink,
+                        const Rgb& beyond) const {
     // The object's own share u (its colour: the brightest just inside) taken out first.
     const float* c = m_.plate.at(x, y);
     Rgb rest{c[0], c[1], c[2]};
     if (e.object.luma >= 0 && u > 0.0f) {
       for (int k = 0; k < 3; ++k) rest[k] = (c[k] - u * e.object.rgb[k]) / (1.0f - u);
     }
-    const Rgb& beyond = light ? e.background.farRgb : e.background.rgb;
-    return u + (1.0f - u) * inkShare(rest.data(), rgbOf(darkest), beyond);
+    return u + (1.0f - u) * inkShare(rest.data(), rgbOf(ink), beyond);
+  }
+
+  // The sides a pixel is dark against: a sample's brightest background and object luma (the
+  // background's where the walk inward met no object pixel); -1 where it saw no background.
+  static float darkAgainst(const EdgeSample& e) {
+    if (e.background.luma < 0) return -1.0f;
+    return std::min(e.background.luma, e.object.luma < 0 ? e.background.luma : e.object.luma);
+  }
+
+  // The darkest antialiased matte pixel (kInside <= u < 1) among the 8 neighbours of (x, y)
+  // darker than kInkShare of `side`; nullptr where none is.
+  const float* darkSoftNeighbour(int x, int y, float side) const {
+    const float* darkest = nullptr;
+    for (const auto& o : kNeighbours) {
+      const int nx = x + o[0], ny = y + o[1];
+      if (!box_.contains(nx, ny)) continue;
+      const float v = m_.u.at(nx, ny)[0];
+      if (v < kInside || v >= 1.0f) continue;
+      const float* p = m_.plate.at(nx, ny);
+      if (lumaOf(p) < kInkShare * side && (darkest == nullptr || lumaOf(p) < lumaOf(darkest))) {
+        darkest = p;
+      }
+    }
+    return darkest;
+  }
+
+  // A line a pixel or so wide leaves no pixel outside the matte dark enough to be ink (its outer
+  // half is a fraction of a pixel, blended with the background): its ink shows in the
+  // antialiased matte pixels it shares with the object. So where no ink sample lies beside a
+  // sample, a dark antialiased matte pixel beside it stands for the ink, and the sample gets the
+  // ink's share of its colour as beside found ink: the band then covers about the same share of
+  // the object whatever the line's width in pixels. The matte pixels themselves keep their
+  // coverage (taken whole they would add a share of a pixel, more of the object the fewer its
+  // lines).
+  float softInkCoverage(int x, int y, float u, const EdgeSample* own) const {
+    if (u >= kInside || own == nullptr || own->light || darkAgainst(*own) < 0) return 0.0f;
+    const float* ink = darkSoftNeighbour(x, y, darkAgainst(*own));
+    return ink == nullptr ? 0.0f : outsideCoverage(x, y, u, *own, ink, own->background.rgb);
   }
 
   const Masks& m_;
