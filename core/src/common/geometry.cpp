@@ -69,7 +69,8 @@ static double segmentDistance(Vec2 p, Vec2 a, Vec2 b) {
 static double ringDistance(const Ring& ring, Vec2 p) {
   double d = std::numeric_limits<double>::infinity();
   const std::size_t n = ring.size();
-  for (std::size_t i = 0, j = n - 1; i < n; j = i++) d = std::min(d, segmentDistance(p, ring[j], ring[i]));
+  for (std::size_t i = 0, j = n - 1; i < n; j = i++)
+    d = std::min(d, segmentDistance(p, ring[j], ring[i]));
   return d;
 }
 
