@@ -286,22 +286,6 @@ std::uint64_t inputsKey(Instance& instance, const Shot& shot, int threads, Input
   return key;
 }
 
-// The Motion output in pixels of the image rendered, as OFX hosts expect of a proxy: core gives
-// canonical pixels per frame, `scale` times which are the proxy's pixels (x in canonical units
-// at the scale: with a pixel aspect ratio other than 1, divide x by it for image pixels).
-void motionInRenderedPixels(const EffectParams& params, double scale, const PixelRect& window,
-                            const ImageView& view) {
-  if (scale == 1.0 || params.view != ViewMode::Final || params.output != OutputPass::Motion) return;
-  const PixelRect area = window.intersect(view.bounds);
-  for (int y = area.y1; y < area.y2; ++y) {
-    for (int x = area.x1; x < area.x2; ++x) {
-      float* p = view.at(x, y);
-      p[0] = float(p[0] * scale);
-      p[1] = float(p[1] * scale);
-    }
-  }
-}
-
 // Renders the render window into the output image; also reports warnings through
 // `diagnostics`.
 Status renderInto(Instance& instance, const Properties& inArgs, const OfxPixels& output,
@@ -343,10 +327,7 @@ Status renderInto(Instance& instance, const Properties& inArgs, const OfxPixels&
     view.bounds = {output.bounds.x1, output.bounds.y1, output.bounds.x2, output.bounds.y2};
     view.rowBytes = output.rowBytes;
     view.channels = 4;
-    Status rendered =
-        instance.outputs.render(frame, inputs, settings.effect, request, view, &diagnostics);
-    if (rendered) motionInRenderedPixels(settings.effect, scale[0], request.window, view);
-    return rendered;
+    return instance.outputs.render(frame, inputs, settings.effect, request, view, &diagnostics);
   }
   // An 8 or 16-bit output: render the window in float, then convert.
   const PixelRect clipped = request.window.intersect(
@@ -365,7 +346,6 @@ Status renderInto(Instance& instance, const Properties& inArgs, const OfxPixels&
       !s) {
     return s;
   }
-  motionInRenderedPixels(settings.effect, scale[0], request.window, view);
   copyFromImage(buffer, clipped.x1, clipped.y1, {clipped.x1, clipped.y1, clipped.x2, clipped.y2},
                 output);
   return Status::success();

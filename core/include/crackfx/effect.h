@@ -68,7 +68,8 @@ enum class OutputPass {
   // G: that sample's fragment id, an exact integer, -1 where it sees no piece; B: 0; A: 1.
   // Never blended (the front-most sample of the pixel centre, or of its edge samples).
   Depth,
-  // R, G: screen velocity of the front-most sample's point, canonical pixels per frame (x right,
+  // R, G: screen velocity of the front-most sample's point, pixels per frame of the image
+  // rendered (canonical pixels times the render scale, as OFX hosts expect of a proxy; x right,
   // y up), from the poses one frame later; 0 off the pieces and through the crack phase; B: 0;
   // A: 1. Not motion blurred.
   Motion,

@@ -159,7 +159,7 @@ Status renderOutputs(const scene::Scene& sc, const scene::Cracks& cracks, const 
   }
   if (targets.coverage.data != nullptr) copyRedToAllChannels(window, targets.coverage);
   if (depth) packDepth(depthImage, idImage, window, outputs[OutputPass::Depth]);
-  if (motion) packMotion(motionImage, window, outputs[OutputPass::Motion]);
+  if (motion) packMotion(motionImage, sc.scale, window, outputs[OutputPass::Motion]);
   return Status::success();
 }
 

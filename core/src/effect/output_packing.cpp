@@ -29,12 +29,13 @@ void packDepth(const Image& depth, const Image& id, const PixelRect& window, con
   });
 }
 
-void packMotion(const Image& motion, const PixelRect& window, const ImageView& out) {
+void packMotion(const Image& motion, double renderScale, const PixelRect& window,
+                const ImageView& out) {
   forPixels(window, [&](int x, int y) {
     const float* m = motion.atFrame(x, y);
     float* o = out.at(x, y);
-    o[0] = m[0];
-    o[1] = m[1];
+    o[0] = float(m[0] * renderScale);
+    o[1] = float(m[1] * renderScale);
     o[2] = 0.0f;
     o[3] = 1.0f;
   });

@@ -13,8 +13,10 @@ Image imageOver(const PixelRect& window, int channels);
 // Depth output: R depth, G fragment id, B 0, A 1.
 void packDepth(const Image& depth, const Image& id, const PixelRect& window, const ImageView& out);
 
-// Motion output: R, G canonical pixels per frame, B 0, A 1.
-void packMotion(const Image& motion, const PixelRect& window, const ImageView& out);
+// Motion output: R, G pixels per frame of the image rendered (`motion` in canonical pixels,
+// times the render scale), B 0, A 1.
+void packMotion(const Image& motion, double renderScale, const PixelRect& window,
+                const ImageView& out);
 
 // Shadow output: the painted matte faded out, the computed one (already in `out`) faded in.
 void fadeShadow(const Image& painted, float fade, const PixelRect& window, const ImageView& out);
