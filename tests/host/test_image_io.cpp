@@ -225,6 +225,34 @@ TEST_F(ImageIoTest, AlphaOnlyReadsKeepTheMatte) {
       << status.message();
 }
 
+// Finite samples that the conversion to scene-linear makes infinite are refused by name, as a
+// NaN in the file is: a huge Radiance value through the sRGB curve (OpenImageIO's path) and a
+// colour over an alpha near zero, unpremultiplied (OpenEXR's own path, for a linear file).
+TEST_F(ImageIoTest, ValuesTheConversionMakesInfiniteAreRefused) {
+  writeFile("huge.hdr", 2, 1, 3, OIIO::TypeDesc::FLOAT, {1, 1, 1, 1e35f, 1, 1});
+  writeFile("tiny_alpha.exr", 2, 1, 4, OIIO::TypeDesc::FLOAT, {1, 1, 1, 1, 1, 1, 1, 1e-40f});
+  for (const auto& [file, space, why] :
+       {std::tuple<const char*, const char*, const char*>{"huge.hdr", "sRGB",
+                                                          "the conversion from 'sRGB'"},
+        {"tiny_alpha.exr", "linear", "unpremultiplying by its alpha"}}) {
+    ReadRequest request;
+    request.path = dir + "/" + file;
+    request.what = "clip Source";
+    request.colourSpace = space;
+    ReadResult result;
+    const Status status = readImage(*colour, request, &result);
+    ASSERT_FALSE(status.ok()) << file;
+    EXPECT_NE(status.message().find("clip Source image '" + request.path +
+                                    "' has a value too large to convert (pixel x 1, y 0 from "
+                                    "the top)"),
+              std::string::npos)
+        << status.message();
+    EXPECT_NE(status.message().find(why), std::string::npos) << status.message();
+  }
+  // The Radiance file read as it is (no curve) keeps its value.
+  EXPECT_NEAR(read("huge.hdr", false, "raw").image.at(1, 0)[0] / 1e35f, 1.0, 0.01);
+}
+
 TEST_F(ImageIoTest, MattesAreRawDataAndLumaMattesGetAlpha) {
   writeFile("matte.png", 1, 1, 1, OIIO::TypeDesc::UINT8, {128 / 255.f});
   ReadResult r = read("matte.png", true);

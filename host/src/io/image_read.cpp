@@ -77,6 +77,35 @@ void toRgba(const std::vector<float>& src, int nchannels, int alphaChannel, bool
   }
 }
 
+// The message for a non-finite sample at file pixel (x, y), rows from the top. `after` says what
+// made it: nothing (the file holds it), or the conversion to scene-linear, which can overflow a
+// finite but huge value (an RGBE exponent near 255 through the sRGB curve) or a colour
+// unpremultiplied by an alpha near zero.
+std::string nonFiniteMessage(const ReadRequest& request, int x, int y, const std::string& after) {
+  const std::string where =
+      " (pixel x " + std::to_string(x) + ", y " + std::to_string(y) + " from the top)";
+  if (after.empty()) {
+    return request.what + " image '" + request.path + "' has a NaN or infinite value" + where +
+           "; clean the file, e.g. oiiotool --fixnan black";
+  }
+  return request.what + " image '" + request.path + "' has a value too large to convert" + where +
+         ": " + after + " makes it infinite; clamp the file (e.g. oiiotool --clamp:max=65504) or " +
+         "read it in another colour space";
+}
+
+// nonFiniteMessage for the first non-finite sample of `pixels` (rows top first, `channels` a
+// pixel, `width` pixels a row, the first at file position (x0, y0)); empty when all are finite.
+std::string nonFiniteSample(const ReadRequest& request, const std::vector<float>& pixels,
+                            int channels, int width, int x0, int y0, const std::string& after) {
+  for (std::size_t i = 0; i < pixels.size(); ++i) {
+    if (std::isfinite(pixels[i])) continue;
+    const std::size_t pixel = i / std::size_t(channels);
+    return nonFiniteMessage(request, x0 + int(pixel % std::size_t(width)),
+                            y0 + int(pixel / std::size_t(width)), after);
+  }
+  return {};
+}
+
 Status notAnImage(const ReadRequest& request, const std::string& why) {
   return Status::error("cannot read " + request.what + " image '" + request.path +
                        "': " + firstLine(why) + "; the file is corrupt or not an image");
@@ -308,12 +337,7 @@ Status readPlainExr(const ColourConfig& colour, const ReadRequest& request, Read
     for (int fx = 0; fx < width; ++fx, p += image.channels) {
       bool finite = !checkAlpha || std::isfinite(p[request.alphaOnly ? 0 : 3]);
       for (int c = 0; c < colourSlots; ++c) finite = finite && std::isfinite(p[c]);
-      if (!finite) {
-        return Status::error(request.what + " image '" + request.path +
-                             "' has a NaN or infinite value (pixel x " + std::to_string(left + fx) +
-                             ", y " + std::to_string(top + fy) +
-                             " from the top); clean the file, e.g. oiiotool --fixnan black");
-      }
+      if (!finite) return Status::error(nonFiniteMessage(request, left + fx, top + fy, ""));
       if (request.alphaOnly) continue;
       if (grey) p[1] = p[2] = p[0];
       if (!alpha) p[3] = request.matte ? p[0] : 1.0f;
@@ -322,6 +346,11 @@ Status readPlainExr(const ColourConfig& colour, const ReadRequest& request, Read
           for (int c = 0; c < 3; ++c) p[c] /= p[3];
         }
         for (int c = 0; c < 3; ++c) p[c] *= p[3];
+        // Unpremultiplying by an alpha near zero can overflow.
+        if (!(std::isfinite(p[0]) && std::isfinite(p[1]) && std::isfinite(p[2]))) {
+          return Status::error(
+              nonFiniteMessage(request, left + fx, top + fy, "unpremultiplying by its alpha"));
+        }
       }
     }
   }
@@ -356,16 +385,9 @@ Status readImage(const ColourConfig& colour, const ReadRequest& request, ReadRes
   if (!exr) status = decodeWithOiio(request, &file);
   if (status.ok() && !exr) status = checkDecodedSize(request, file);
   if (!status.ok()) return status;
-  for (std::size_t i = 0; i < file.pixels.size(); ++i) {
-    if (!std::isfinite(file.pixels[i])) {
-      std::size_t pixel = i / std::size_t(file.nchannels);
-      return Status::error(request.what + " image '" + request.path +
-                           "' has a NaN or infinite value (pixel x " +
-                           std::to_string(file.x + int(pixel % std::size_t(file.width))) + ", y " +
-                           std::to_string(file.y + int(pixel / std::size_t(file.width))) +
-                           " from the top); clean the file, e.g. oiiotool --fixnan black");
-    }
-  }
+  std::string problem =
+      nonFiniteSample(request, file.pixels, file.nchannels, file.width, file.x, file.y, "");
+  if (!problem.empty()) return Status::error(problem);
   float par = file.pixelAspectRatio;
   if (!std::isfinite(par) || par < 0.01f || par > 100.0f) {
     return Status::error(request.what + " image '" + request.path +
@@ -403,6 +425,9 @@ Status readImage(const ColourConfig& colour, const ReadRequest& request, ReadRes
       for (int c = 0; c < 3; ++c) p[c] *= p[3];
     }
   }
+  problem = nonFiniteSample(request, rgba, 4, file.width, file.x, file.y,
+                            "the conversion from '" + space + "' to scene-linear");
+  if (!problem.empty()) return Status::error(problem);
 
   // Place the data window in the display window, flipping to rows bottom to top.
   const int fullW = file.fullW, fullH = file.fullH;
