@@ -2,7 +2,9 @@
 // fifth of the frame, posed mid-fall. Stages: frame preparation (posing, face groups, BVHs, the
 // shadow setup), the BVH build alone, centre rays (with and without shadow bands), shading (edge
 // samples included), and the whole frame without shadows, with shadows, and with shadows and
-// every output. The argument is the thread count.
+// every output. The argument is the thread count. The ByPieces cases cut the same object into
+// about 300, 2000 and 5000 fragments: the frame's preparation, its search for the pieces that
+// may shadow each other (grid and every pair) and the whole frame on one thread.
 //
 // Goal: shadows at most double the frame's render time. BM_ShadowCost renders the frame without
 // and with shadows alternately in each iteration and reports the ratio of their process CPU
@@ -10,11 +12,16 @@
 // painted with ink cracks along its cells.
 #include <benchmark/benchmark.h>
 
+#include <cmath>
 #include <ctime>
+#include <map>
+#include <memory>
 
 #include "bench_status.h"
 #include "crackfx/render.h"
 #include "render/render_passes.h"
+#include "render/render_shade.h"
+#include "render/render_shadow.h"
 #include "render/render_test_scene.h"
 
 namespace crackfx {
@@ -29,13 +36,14 @@ RenderParams withShadows(bool on) {
 }
 
 struct BenchScene {
-  render::TestShatter shatter = render::makeTestShatter(kWidth, kHeight, 390, 11);
+  render::TestShatter shatter;
   FramePoses poses;
   Image beauty{kWidth, kHeight, 4}, fragments{kWidth, kHeight, 4}, shadow{kWidth, kHeight, 1};
   Image idColour{kWidth, kHeight, 4}, id{kWidth, kHeight, 1}, depth{kWidth, kHeight, 1};
   Image motion{kWidth, kHeight, 2};
 
-  BenchScene() {
+  explicit BenchScene(int cells = 390)
+      : shatter(render::makeTestShatter(kWidth, kHeight, cells, 11)) {
     poses.poses = render::scatteredPoses(shatter.fragments, 0.5, 3);
     poses.motionEndPoses = render::scatteredPoses(shatter.fragments, 0.51, 3);
   }
@@ -64,6 +72,14 @@ struct BenchScene {
 BenchScene& scene() {
   static BenchScene s;
   return s;
+}
+
+// The same object cut into `cells` cells (one scene per count, built on first use).
+BenchScene& sceneOf(int cells) {
+  static std::map<int, std::unique_ptr<BenchScene>> scenes;
+  std::unique_ptr<BenchScene>& s = scenes[cells];
+  if (!s) s = std::make_unique<BenchScene>(cells);
+  return *s;
 }
 
 Status prepare(bool shadows, std::shared_ptr<const FractureFrame>& frame) {
@@ -109,6 +125,55 @@ void BM_BvhBuild(benchmark::State& state) {
 }
 
 const PixelRect kWindow{0, 0, kWidth, kHeight};
+
+void pieceCounters(benchmark::State& state, const BenchScene& s) {
+  state.counters["fragments"] = double(s.shatter.fragments.size());
+}
+
+// How a frame's preparation (posing, face groups, BVHs, which pieces may shadow which) grows
+// with the piece count, shadows on. Argument: cells.
+void BM_PrepareFrameByPieces(benchmark::State& state) {
+  BenchScene& s = sceneOf(int(state.range(0)));
+  for (auto _ : state) {
+    std::shared_ptr<const FractureFrame> frame;
+    if (skipped(state, prepareFractureFrame(s.shatter.view(), s.poses, withShadows(true), frame))) {
+      break;
+    }
+    benchmark::DoNotOptimize(frame);
+  }
+  pieceCounters(state, s);
+}
+
+// Which pieces may shadow which (a frame's one search over pairs), through the grid across the
+// light (0) or by testing every pair (1), as the frame's fragments are posed. Arguments: cells,
+// every pair.
+void BM_ShadowCastersByPieces(benchmark::State& state) {
+  BenchScene& s = sceneOf(int(state.range(0)));
+  const RenderParams settings = withShadows(true);
+  std::shared_ptr<const FractureFrame> frame;
+  if (skipped(state, prepareFractureFrame(s.shatter.view(), s.poses, settings, frame))) return;
+  const Vec3 toLight = render::towardLight(settings.light);
+  const double spread = std::tan(0.5 * settings.light.softnessDegrees * 3.14159265358979 / 180);
+  std::vector<std::uint8_t> receives;
+  for (auto _ : state) {
+    std::vector<render::FragmentState> states = frame->atFrameTime.fragments;
+    render::findShadowCasters(states, toLight, spread, receives, state.range(1) != 0);
+    benchmark::DoNotOptimize(receives.data());
+  }
+  pieceCounters(state, s);
+}
+
+// The whole frame with shadows on one thread by piece count. Argument: cells.
+void BM_WholeFrameByPieces(benchmark::State& state) {
+  BenchScene& s = sceneOf(int(state.range(0)));
+  for (auto _ : state) {
+    const Status st = renderFracture(s.shatter.view(), s.poses, withShadows(true), kWindow, 1.0, 1,
+                                     s.beautyOnly());
+    if (skipped(state, st)) break;
+    benchmark::ClobberMemory();
+  }
+  pieceCounters(state, s);
+}
 
 // Arguments: threads, shadows (0/1).
 void BM_TraceCentres(benchmark::State& state) {
@@ -228,6 +293,16 @@ BENCHMARK(BM_WholeFrame)
     ->Args({2, 1})
     ->Args({2, 2})
     ->Apply(cpuTimed);
+// Cells of the test object: about 300, 2000 and 5000 fragments (the outline clips some away).
+void byPieces(benchmark::internal::Benchmark* b) {
+  cpuTimed(b->Arg(390)->Arg(2600)->Arg(6500));
+}
+BENCHMARK(BM_PrepareFrameByPieces)->Apply(byPieces);
+BENCHMARK(BM_ShadowCastersByPieces)
+    ->ArgsProduct({{390, 2600, 6500}, {0, 1}})
+    ->Unit(benchmark::kMillisecond)
+    ->MeasureProcessCPUTime();
+BENCHMARK(BM_WholeFrameByPieces)->Apply(byPieces);
 BENCHMARK(BM_ShadowCost)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 }  // namespace

@@ -9,6 +9,8 @@
 #include <cmath>
 
 #include "crackfx/render.h"
+#include "crackfx/rng.h"
+#include "render/render_shade.h"
 #include "render/render_shadow.h"
 #include "render/render_test_scene.h"
 
@@ -462,6 +464,45 @@ TEST(RenderShadows, TheIntactObjectCastsAShadowButNotOnItself) {
     }
   }
   EXPECT_GT(inside, kW * kH / 10);
+}
+
+// A heap of fragments as the renderer sees them: a pile on the ground, a cloud still falling
+// and a few far away, of mixed sizes (metres), from a fixed stream.
+std::vector<render::FragmentState> heapOfFragments(int count) {
+  std::vector<render::FragmentState> heap(static_cast<std::size_t>(count));
+  for (int i = 0; i < count; ++i) {
+    auto u = [&](int k) { return uniform01(7, kStreamDemo, 8 * i + k); };
+    render::FragmentState& f = heap[std::size_t(i)];
+    const bool falling = i % 3 == 0, far = i % 97 == 0;
+    f.centre = {6 * u(0) - 3, falling ? 4 * u(1) : 0.3 * u(1), -8 - 3 * u(2)};
+    if (far) f.centre = f.centre * 40.0;
+    f.radius = 0.02 + 0.2 * u(3) * u(3);
+  }
+  return heap;
+}
+
+// The grid that finds which fragments may shadow which is only a shortcut: for lights from
+// every side, overhead and low, hard and soft, it gives the bits testing every pair gives.
+TEST(RenderShadows, TheCasterGridFindsWhatEveryPairFinds) {
+  const double lights[][3] = {{-40, 50, 3}, {90, 10, 0}, {0, 90, 20}, {170, 30, 8}, {-120, 2, 1}};
+  for (const auto& l : lights) {
+    LightParams light;
+    light.azimuthDegrees = l[0], light.elevationDegrees = l[1], light.softnessDegrees = l[2];
+    const Vec3 toLight = render::towardLight(light);
+    const double spread = std::tan(0.5 * l[2] * kPi / 180.0) * 1.01;
+    std::vector<render::FragmentState> grid = heapOfFragments(1500), pairs = grid;
+    std::vector<std::uint8_t> gridReceives, pairReceives;
+    render::findShadowCasters(grid, toLight, spread, gridReceives);
+    render::findShadowCasters(pairs, toLight, spread, pairReceives, true);
+    EXPECT_EQ(gridReceives, pairReceives) << "light " << l[0] << ", " << l[1];
+    int receiving = 0;
+    for (std::size_t a = 0; a < grid.size(); ++a) {
+      receiving += pairReceives[a];
+      ASSERT_EQ(grid[a].shadowReach, pairs[a].shadowReach) << "fragment " << a;
+    }
+    EXPECT_GT(receiving, 100) << "the heap should shadow itself under light " << l[0];
+    EXPECT_LT(receiving, 1500) << "and not everywhere";
+  }
 }
 
 }  // namespace

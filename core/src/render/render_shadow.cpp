@@ -93,7 +93,128 @@ bool mayShadow(const FragmentState& a, const FragmentState& b, const Vec3& toLig
   return across <= (a.radius + b.radius) * 1.001 + std::max(along, 0.0) * spread + 1e-9;
 }
 
+// Whether every centre and radius is a finite number (the grid's precondition).
+bool allFinite(const std::vector<FragmentState>& fragments) {
+  return std::all_of(fragments.begin(), fragments.end(), [](const FragmentState& f) {
+    return std::isfinite(f.centre.x + f.centre.y + f.centre.z + f.radius);
+  });
+}
+
+// The fragments' centres on the plane across the light, in a uniform grid of about one
+// fragment per cell, so that the fragments that may shadow one are looked for among its
+// neighbours on that plane instead of among all (25 million pairs a frame at 5000 pieces).
+// Only a filter: mayShadow decides, so the answers are those of testing every pair.
+class CasterGrid {
+ public:
+  CasterGrid(const std::vector<FragmentState>& fragments, const Vec3& toLight, double spread)
+      : fragments_(fragments), toLight_(toLight), spread_(spread) {
+    Vec3 across = cross(toLight, {0, 1, 0});
+    axisU_ = length(across) > 1e-9 ? normalize(across) : Vec3{1, 0, 0};
+    axisV_ = normalize(cross(axisU_, toLight));
+    for (const FragmentState& f : fragments) {
+      place_.push_back({dot(f.centre, axisU_), dot(f.centre, axisV_)});
+      height_.push_back(dot(f.centre, toLight));
+      maxRadius_ = std::max(maxRadius_, f.radius);
+      maxHeight_ = std::max(maxHeight_, height_.back());
+      extent_ = std::max({extent_, std::abs(place_.back().x), std::abs(place_.back().y),
+                          std::abs(height_.back())});
+    }
+    fill();
+  }
+
+  // Calls visit(b) for every b != a that may shadow a (and for some that may not).
+  template <class Visit>
+  void forEachCandidate(std::size_t a, Visit visit) const {
+    const Vec2 p = place_[a];
+    const double r = reach(a);
+    const int i0 = column(p.x - r), i1 = column(p.x + r), j0 = row(p.y - r), j1 = row(p.y + r);
+    for (int j = j0; j <= j1; ++j) {
+      for (int i = i0; i <= i1; ++i) {
+        const std::size_t c = std::size_t(j) * columns_ + std::size_t(i);
+        for (std::size_t k = first_[c]; k < first_[c + 1]; ++k) {
+          if (members_[k] != a) visit(members_[k]);
+        }
+      }
+    }
+  }
+
+ private:
+  // Distance across the light beyond which no fragment can shadow `a` (mayShadow's bound with
+  // the largest radius and the highest fragment), widened well past floating-point rounding.
+  double reach(std::size_t a) const {
+    const double rise = std::max(maxHeight_ - height_[a], 0.0) + fragments_[a].radius + maxRadius_;
+    const double bound = (fragments_[a].radius + maxRadius_) * 1.001 + rise * spread_ + 1e-9;
+    return bound * (1 + 1e-6) + 1e-9 * (extent_ + maxRadius_);
+  }
+
+  int column(double u) const { return cellOf(u, low_.x, cellSize_.x, columns_); }
+  int row(double v) const { return cellOf(v, low_.y, cellSize_.y, rows_); }
+  static int cellOf(double x, double low, double size, std::size_t count) {
+    const double k = std::floor((x - low) / size);
+    return int(std::clamp(k, 0.0, double(count - 1)));
+  }
+
+  // Counting sort of the fragments into cells, each cell's members in index order.
+  void fill() {
+    const std::size_t n = place_.size();
+    Vec2 high = place_.empty() ? Vec2{0, 0} : place_[0];
+    low_ = high;
+    for (const Vec2& p : place_) {
+      low_ = {std::min(low_.x, p.x), std::min(low_.y, p.y)};
+      high = {std::max(high.x, p.x), std::max(high.y, p.y)};
+    }
+    const std::size_t side = std::size_t(std::ceil(std::sqrt(double(std::max<std::size_t>(n, 1)))));
+    columns_ = rows_ = side;
+    cellSize_ = {std::max((high.x - low_.x) / double(side), 1e-300),
+                 std::max((high.y - low_.y) / double(side), 1e-300)};
+    first_.assign(columns_ * rows_ + 1, 0);
+    std::vector<std::size_t> cellOfFragment(n);
+    for (std::size_t a = 0; a < n; ++a) {
+      cellOfFragment[a] =
+          std::size_t(row(place_[a].y)) * columns_ + std::size_t(column(place_[a].x));
+      ++first_[cellOfFragment[a] + 1];
+    }
+    for (std::size_t c = 0; c + 1 < first_.size(); ++c) first_[c + 1] += first_[c];
+    members_.resize(n);
+    std::vector<std::size_t> next(first_.begin(), first_.end() - 1);
+    for (std::size_t a = 0; a < n; ++a) members_[next[cellOfFragment[a]]++] = a;
+  }
+
+  const std::vector<FragmentState>& fragments_;
+  Vec3 toLight_, axisU_, axisV_;
+  double spread_;
+  std::vector<Vec2> place_;     // metres across the light
+  std::vector<double> height_;  // metres along the light
+  double maxRadius_ = 0, maxHeight_ = -1e300, extent_ = 0;
+  Vec2 low_, cellSize_;
+  std::size_t columns_ = 1, rows_ = 1;
+  std::vector<std::size_t> first_, members_;
+};
+
 }  // namespace
+
+void findShadowCasters(std::vector<FragmentState>& fragments, const Vec3& toLight, double spread,
+                       std::vector<std::uint8_t>& receives, bool everyPair) {
+  receives.assign(fragments.size(), 0);
+  auto consider = [&](std::size_t a, std::size_t b) {
+    FragmentState& f = fragments[a];
+    if (!mayShadow(f, fragments[b], toLight, spread)) return;
+    receives[a] = 1;
+    f.shadowReach = std::max(f.shadowReach, reachOf(f, fragments[b]));
+  };
+  if (everyPair || !allFinite(fragments)) {
+    for (std::size_t a = 0; a < fragments.size(); ++a) {
+      for (std::size_t b = 0; b < fragments.size(); ++b) {
+        if (b != a) consider(a, b);
+      }
+    }
+    return;
+  }
+  const CasterGrid grid(fragments, toLight, spread);
+  for (std::size_t a = 0; a < fragments.size(); ++a) {
+    grid.forEachCandidate(a, [&](std::size_t b) { consider(a, b); });
+  }
+}
 
 void prepareShadows(const std::vector<std::vector<Vec3>>& posed, PosedScene& scene) {
   const LightParams& light = scene.settings.light;
@@ -115,16 +236,11 @@ void prepareShadows(const std::vector<std::vector<Vec3>>& posed, PosedScene& sce
   }
   shadow.lowestRise = 1;
   for (const Vec3& d : shadow.rays) shadow.lowestRise = std::min(shadow.lowestRise, d.y);
-  std::vector<std::uint8_t> receives(scene.fragments.size(), 0);
   for (std::size_t a = 0; a < scene.fragments.size(); ++a) {
-    FragmentState& f = scene.fragments[a];
-    f.groundShadow = groundShadowOutline(posed[a], shadow.rays, scene.camera);
-    for (std::size_t b = 0; b < scene.fragments.size(); ++b) {
-      if (b == a || !mayShadow(f, scene.fragments[b], toLight, spread)) continue;
-      receives[a] = 1;
-      f.shadowReach = std::max(f.shadowReach, reachOf(f, scene.fragments[b]));
-    }
+    scene.fragments[a].groundShadow = groundShadowOutline(posed[a], shadow.rays, scene.camera);
   }
+  std::vector<std::uint8_t> receives;
+  findShadowCasters(scene.fragments, toLight, spread, receives);
   for (FaceGroup& g : scene.groups) {
     const FragmentState& f = scene.fragments[g.fragment];
     const bool faces = g.kind == kFaceFront ? f.moved : dot(g.normal, toLight) > 0;

@@ -15,6 +15,13 @@ namespace crackfx::render {
 // the posed vertices of each fragment (world, metres).
 void prepareShadows(const std::vector<std::vector<Vec3>>& posed, PosedScene& scene);
 
+// For each fragment, whether another may shadow it (receives[a], 0 or 1) and how far the
+// farthest of those reaches (FragmentState::shadowReach, kept if larger). Each fragment's
+// candidates come from a grid across the light (`toLight`, widened by `spread` per metre
+// along it); `everyPair` tests every pair instead, the reference: the answers are the same.
+void findShadowCasters(std::vector<FragmentState>& fragments, const Vec3& toLight, double spread,
+                       std::vector<std::uint8_t>& receives, bool everyPair = false);
+
 // Where shadow rays start: a surface point, nudged off the surface towards the camera.
 struct ShadowOrigin {
   Vec3 point;
