@@ -1,10 +1,12 @@
 // The simulation of ~300 fragments of a 1080p object (a 0.3 m cup and a 6 m house) falling onto
 // the ground: a cold run from the release to t = 5 s without a cache file, the same run to rest
 // writing the cache file, and a fresh process's path that reads the file instead; and the house
-// run to rest in 300, 2000 and 5000 pieces (the last over kMaxFragments: skipped, with why).
+// run to rest in 300, 2000 and 5000 pieces (a count over kMaxFragments is skipped, with why).
 // Measured on the 2-core machine (2 x 2.6 GHz, load average 9-11, --benchmark_min_time=0.05, one
 // iteration each; CPU time): the house in 300 pieces to t = 5 s 0.96 s, to rest (3.6 s of effect
-// time) 0.96 s; in 2000 pieces to rest 17.8 s (70 s of wall time on that load).
+// time) 0.96 s; in 2000 pieces to rest 17.8 s (70 s of wall time on that load). Again under a
+// load of 16-20: to rest in 300 pieces 1.06 s, in 2000 18.8 s, in 5000 83.7 s (757 s of wall
+// time): 2.5 times the pieces, 4.5 times the time.
 #include <benchmark/benchmark.h>
 
 #include <filesystem>

@@ -341,6 +341,10 @@ TEST(Fragments, BadInputGivesAClearMessage) {
   const std::vector<Cell> many(kMaxFragments + 1, cells[0]);
   const Status s = buildFragments(many, camera, defaultFragmentParams(), none, 1.0, out);
   ASSERT_FALSE(s.ok());
+  EXPECT_NE(s.message().find("break into " + std::to_string(kMaxFragments + 1) + " fragments"),
+            std::string::npos)
+      << s.message();
+  EXPECT_NE(s.message().find("more than the " + std::to_string(kMaxFragments)), std::string::npos);
   EXPECT_NE(s.message().find("lower Front Cell Count or Back Cell Count"), std::string::npos);
   // A cell with no area is skipped, the others kept.
   std::vector<Cell> flat = cells;

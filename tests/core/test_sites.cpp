@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <limits>
+#include <string>
 
 #include "crack_scenes.h"
 #include "crackfx/cells.h"
@@ -186,8 +187,14 @@ TEST(Sites, ValidateRefusesZeroAndAbsurdCounts) {
   SiteParams p;
   p.count = 0;
   EXPECT_NE(validate(p).message().find("Cell Count is 0"), std::string::npos);
-  p.count = 100000;
-  EXPECT_NE(validate(p).message().find("at most 900"), std::string::npos);
+  p.count = kMaxSitesPerLayer;
+  EXPECT_TRUE(validate(p).ok());
+  p.count = kMaxSitesPerLayer + 1;
+  const std::string tooMany = validate(p).message();
+  EXPECT_NE(tooMany.find("Cell Count is " + std::to_string(kMaxSitesPerLayer + 1)),
+            std::string::npos);
+  EXPECT_NE(tooMany.find("at most " + std::to_string(kMaxSitesPerLayer)), std::string::npos);
+  EXPECT_NE(tooMany.find("lower Cell Count"), std::string::npos);
   p.count = 40;
   p.falloff = std::nan("");
   EXPECT_FALSE(validate(p).ok());

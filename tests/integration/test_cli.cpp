@@ -1003,7 +1003,8 @@ TEST_F(CrackfxBundleTest, MismatchedClipSizesAreReported) {
 
 // The largest cell counts the plug-in offers, read from its description, render: on the demo
 // house (whose concave outline cuts cells into more pieces than sites) at a small size, at the
-// first frames of the fall (simulating 1800 pieces to rest would take about a quarter minute).
+// first frames of the fall (simulating 5000 pieces to rest would take about a minute and a
+// half; to frame 30 it takes about 10 s of CPU time).
 TEST_F(CrackfxBundleTest, TheLargestCellCountsAllowedRender) {
   RunResult r = run({"describe", "org.crackfx.CartoonCrackShatter", "--json"});
   ASSERT_EQ(r.exitCode, 0) << r.err;

@@ -25,10 +25,11 @@ Status validate(const SiteParams& params);
 inline void hashFields(KeyBuilder& key, const SiteParams& p) {
   key.add(p.count).add(p.distribution).add(p.falloff).add(p.seed);
 }
-// Sites per layer at most: the two layers' together stay under the most fragments a render
-// takes (kMaxFragments) with a tenth to spare for the pieces a concave outline cuts cells into
-// (the demo house at 1000 + 1000 sites breaks into 2004 fragments, at 900 + 900 it renders).
-constexpr int kMaxSitesPerLayer = 900;
+// Sites per layer at most: both layers at the most give 5000 sites, the most pieces measured
+// to simulate and render in a time a farm takes (kMaxFragments says how long), and stay under
+// the fragments a render takes with a tenth to spare for the pieces a concave outline cuts
+// cells into (the demo house at 1080p: 2833 + 2167 sites break into 5002 fragments).
+constexpr int kMaxSitesPerLayer = 2500;
 
 // Seeds inside `islands`, deterministic in (seed, layer, position in frame-height units): the
 // count shared out among islands by area (largest remainders, at least one each, so more islands

@@ -78,9 +78,12 @@ struct Fragment {
 };
 
 // At most this many fragments are built, the most the simulation takes (a clear error above
-// it; the site counts set it). The house in 2000 pieces simulates to rest in about 18 s of CPU
-// time (bench_simulation), the time a shot waits before its first fracture frame.
-constexpr int kMaxFragments = 2000;
+// it; the site counts set it): what one core of the 2-core build machine does in a time a farm
+// takes. The demo house at 1080p falls to rest in 5002 pieces in 82 s of CPU time and 0.75 GB
+// (2002 pieces: 20 s, 0.41 GB; the time grows as the count to the power 1.5), writes a
+// 56 MB cache file (11 KB a piece) and renders a frame in 0.54 s of CPU; see the README's "How
+// many pieces". Here 5000 pieces and a tenth more for the cells a concave outline cuts.
+constexpr int kMaxFragments = 5500;
 static_assert(2 * kMaxSitesPerLayer * 11 <= kMaxFragments * 10, "room for cut cells");
 
 // Layer planes: FH where the floor row meets the ground, BH `backDepth` x object width behind it;
