@@ -125,8 +125,8 @@ void BM_CrackTiming(benchmark::State& state) {
 BENCHMARK(BM_CrackTiming)->Arg(40)->Arg(300)->Arg(2000)->Unit(benchmark::kMillisecond);
 
 // One crack-phase frame at 1080p, late in the crack phase (most ink), the scene cached: includes
-// hashing the mattes to find the scene. Arguments: site count per layer, threads; 1000 per layer
-// is the most a render takes (kMaxFragments pieces over the two layers).
+// hashing the mattes to find the scene. Arguments: site count per layer, threads; the last is
+// the most a Cell Count takes (kMaxSitesPerLayer).
 void BM_CrackFrame(benchmark::State& state) {
   const EffectParams p = paramsWith(int(state.range(0)));
   Image out(kWidth, kHeight, 4);
@@ -145,6 +145,7 @@ BENCHMARK(BM_CrackFrame)
     ->Args({300, 1})
     ->Args({300, 2})
     ->Args({1000, 2})
+    ->Args({kMaxSitesPerLayer, 2})
     ->Unit(benchmark::kMillisecond);
 
 }  // namespace
