@@ -28,7 +28,7 @@ inline void hashFields(KeyBuilder& key, const SiteParams& p) {
 // Sites per layer at most: both layers at the most give 5000 sites, the most pieces measured
 // to simulate and render in a time a farm takes (kMaxFragments says how long), and stay under
 // the fragments a render takes with a tenth to spare for the pieces a concave outline cuts
-// cells into (the demo house at 1080p: 2833 + 2167 sites break into 5002 fragments).
+// cells into (the demo house at 1080p: 2500 + 2500 sites break into 5002 fragments).
 constexpr int kMaxSitesPerLayer = 2500;
 
 // Seeds inside `islands`, deterministic in (seed, layer, position in frame-height units): the

@@ -79,9 +79,9 @@ struct Fragment {
 
 // At most this many fragments are built, the most the simulation takes (a clear error above
 // it; the site counts set it): what one core of the 2-core build machine does in a time a farm
-// takes. The demo house at 1080p falls to rest in 5002 pieces in 82 s of CPU time and 0.75 GB
-// (2002 pieces: 20 s, 0.41 GB; the time grows as the count to the power 1.5), writes a
-// 56 MB cache file (11 KB a piece) and renders a frame in 0.54 s of CPU; see the README's "How
+// takes. The demo house at 1080p falls to rest in 5002 pieces in 82 to 90 s of CPU time and
+// 0.75 GB (2002 pieces: 20 s, 0.41 GB; the time grows as the count to the power 1.5), writes a
+// 55 MB cache file (11 KB a piece) and renders a frame in 0.52 s of CPU; see the README's "How
 // many pieces". Here 5000 pieces and a tenth more for the cells a concave outline cuts.
 constexpr int kMaxFragments = 5500;
 static_assert(2 * kMaxSitesPerLayer * 11 <= kMaxFragments * 10, "room for cut cells");

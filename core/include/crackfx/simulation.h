@@ -71,7 +71,7 @@ constexpr double kSimStep = 1.0 / 240.0;  // seconds
 // project's 2-core build machine (2.6 GHz, heavily loaded) a 6 m house falling to rest (about
 // 3.6 s of effect time) costs 0.96 s of CPU time in 300 pieces and 17.8 s in 2000
 // (BM_HouseColdToRestByPieces); 300 pieces to t = 5 s cost 0.96 s (BM_HouseColdTo5s). The demo
-// house's bake at 1080p: 2002 pieces 20 s, 5002 pieces 82 s (kMaxFragments).
+// house's bake at 1080p: 2002 pieces 20 s, 5002 pieces 82 to 90 s (kMaxFragments).
 constexpr int kMaxSimulatedFragments = kMaxFragments;
 
 // Release of each fragment, one entry per fragment, in the order of the fragments vector.
