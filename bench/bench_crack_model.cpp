@@ -89,7 +89,7 @@ BENCHMARK(BM_Sites)->Arg(40)->Arg(300)->Arg(2000)->Unit(benchmark::kMillisecond)
 void BM_CellsAndGraph(benchmark::State& state) {
   SiteParams p;
   p.count = int(state.range(0));
-  const std::vector<Vec2> sites = placeSites(plate().islands, plate().front.height, 0, p, {});
+  const std::vector<Site> sites = placeSites(plate().islands, plate().front.height, 0, p, {});
   for (auto _ : state) {
     LayerCells cells;
     if (skipped(state, buildCells(plate().islands, sites, 0, 0, cells))) break;

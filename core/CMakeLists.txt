@@ -39,6 +39,7 @@ add_library(crackfx_core STATIC
   src/contours/contours.cpp
   # cells/: Voronoi sites and cells
   src/cells/cells.cpp
+  src/cells/block_cover.cpp
   src/cells/sites.cpp
   # cracks/: crack timing, strokes, the crack frame
   src/cracks/crack_composite.cpp

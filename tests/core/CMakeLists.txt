@@ -45,9 +45,21 @@ add_test(NAME SourcesAreListed COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_sources
 # Labels for every test of this folder (gtest_discover_tests PROPERTIES would split a list).
 set_property(DIRECTORY PROPERTY LABELS unit core)
 
-# The measure of how much of the cell layout two resolutions of one drawing share (the demo
-# house, the art vase): sites_agreement [HEIGHT...]; not a test, a tool for the figures.
+# The cell layouts of drawings at several sizes as the effect lays them out (site_layouts), the
+# measure of how much of them two resolutions of one drawing share (the demo house, the plates
+# of tests/art): sites_agreement [--why] [HEIGHT...] [DRAWING...], a tool for the figures; and
+# the test that the same art at 512 and 1024 lines and in proxies gets the same cells.
+add_library(crackfx_site_layouts STATIC site_layouts.cpp)
+target_link_libraries(crackfx_site_layouts PUBLIC crackfx::core crackfx_art_lib Imath::Imath)
+target_include_directories(crackfx_site_layouts PUBLIC ${PROJECT_SOURCE_DIR}/core/src
+                                                       ${CMAKE_CURRENT_SOURCE_DIR})
+crackfx_target_options(crackfx_site_layouts)
 add_executable(sites_agreement sites_agreement.cpp)
-target_link_libraries(sites_agreement PRIVATE crackfx::core crackfx::demo_scenes crackfx_art_lib
-                                              Imath::Imath)
+target_link_libraries(sites_agreement PRIVATE crackfx_site_layouts crackfx::demo_scenes)
 crackfx_target_options(sites_agreement)
+add_executable(test_sites_agreement test_sites_agreement.cpp)
+target_link_libraries(test_sites_agreement PRIVATE crackfx_site_layouts GTest::gtest_main)
+crackfx_target_options(test_sites_agreement)
+gtest_discover_tests(test_sites_agreement DISCOVERY_TIMEOUT 60)
+# The effect's proxy test makes its proxies with the host's box filter.
+target_link_libraries(test_effect PRIVATE crackfx_site_layouts)

@@ -19,6 +19,7 @@ namespace crackfx::fixtures {
 inline Cell makeCell(int id, int layer, Ring outer, std::vector<Ring> holes = {}) {
   Cell c;
   c.id = id;
+  c.pieceId = std::uint32_t(id);
   c.layer = layer;
   c.site = id;
   c.shape.outer = std::move(outer);

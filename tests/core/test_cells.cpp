@@ -67,8 +67,9 @@ TEST(Cells, DiscCellsTileTheMatte) {
   expectConnectedPerIsland(b.cells.graph, 1);
   for (std::size_t k = 0; k < b.cells.cells.size(); ++k) {
     EXPECT_EQ(b.cells.cells[k].id, int(k));
-    EXPECT_EQ(b.cells.cells[k].site, int(k));                         // sorted by site
-    EXPECT_TRUE(contains(b.cells.cells[k].shape, b.cells.sites[k]));  // each site in its own cell
+    EXPECT_EQ(b.cells.cells[k].site, int(k));  // sorted by site
+    EXPECT_TRUE(
+        contains(b.cells.cells[k].shape, b.cells.sites[k].position));  // each site in its own cell
   }
 }
 
@@ -101,8 +102,8 @@ TEST(Cells, GraphEdgesSeparateTheirTwoCellsAndNodesAreShared) {
     EXPECT_TRUE(contains(b.cells.cells[e.cellLeft].shape, mid + n * 1e-3));
     EXPECT_TRUE(contains(b.cells.cells[e.cellRight].shape, mid - n * 1e-3));
     // The edge lies on the bisector of the two sites.
-    const Vec2 s0 = b.cells.sites[b.cells.cells[e.cellLeft].site];
-    const Vec2 s1 = b.cells.sites[b.cells.cells[e.cellRight].site];
+    const Vec2 s0 = b.cells.sites[b.cells.cells[e.cellLeft].site].position;
+    const Vec2 s1 = b.cells.sites[b.cells.cells[e.cellRight].site].position;
     EXPECT_NEAR(distance(mid, s0), distance(mid, s1), 1e-6);
   }
   for (std::size_t n = 0; n < g.nodes.size(); ++n) {
@@ -158,7 +159,7 @@ TEST(Cells, CollinearSitesGiveParallelCuts) {
   Polygon square;
   square.outer = {{0, 0}, {100, 0}, {100, 50}, {0, 50}};
   LayerCells out;
-  ASSERT_TRUE(buildCells({square}, {{20, 25}, {50, 25}, {80, 25}}, 1, 7, out).ok());
+  ASSERT_TRUE(buildCells({square}, sitesAt({{20, 25}, {50, 25}, {80, 25}}), 1, 7, out).ok());
   ASSERT_EQ(out.cells.size(), 3u);
   EXPECT_EQ(out.cells[0].id, 7);
   EXPECT_EQ(out.cells[0].layer, 1);
@@ -176,7 +177,7 @@ TEST(Cells, DeterministicAndBadInputsFail) {
     EXPECT_EQ(a.cells.graph.nodes[n].position, b.cells.graph.nodes[n].position);
   }
   LayerCells out;
-  EXPECT_FALSE(buildCells({}, {{1, 1}}, 0, 0, out).ok());
+  EXPECT_FALSE(buildCells({}, sitesAt({{1, 1}}), 0, 0, out).ok());
   EXPECT_FALSE(buildCells(a.islands, {}, 0, 0, out).ok());
 }
 

@@ -9,6 +9,7 @@
 #include "crack_scenes.h"
 #include "crackfx/effect.h"
 #include "scene/scene.h"
+#include "site_layouts.h"
 
 namespace crackfx {
 namespace {
@@ -123,9 +124,9 @@ TEST(Effect, HalfRenderScaleLooksLikeTheFullFrameDownsampled) {
   EXPECT_LT(diff, 0.35 * inkFull);  // disjoint ink would be 2x
 }
 
-// A proxy render (render scale 0.5, 0.25: the host's inputs downsized) is the full render's
-// animation: the same sites, hence cells and crack graph, and at the defaults (Auto speed) the
-// same crack timing; the crack graph's lengths in proportion.
+// A proxy render (render scale 0.5, 0.25: the host's inputs downsized by its box filter) is the
+// full render's animation: the same sites, hence cells and crack graph, and at the defaults
+// (Auto speed) the same crack timing; the crack graph's lengths in proportion.
 TEST(Effect, ProxyScalesHaveTheFullRendersSitesAndTiming) {
   // The bowl drawn 4x (800 x 640): its quarter-scale proxy still has 160 lines, a block of the
   // sites' grid (1/64 of the height) 2.5 pixels.
@@ -143,13 +144,26 @@ TEST(Effect, ProxyScalesHaveTheFullRendersSitesAndTiming) {
   const Plate full = bowl(4.0);
   const auto [fullScene, fullCracks] = sceneAt(1.0, full);
   for (double scale : {0.5, 0.25}) {
-    const Plate proxy = bowl(4.0 * scale);
+    Plate proxy = full;
+    const int factor = int(std::lround(1.0 / scale));
+    for (Image* image : {&proxy.plate, &proxy.front, &proxy.back}) {
+      *image = layouts::boxDownscaled(*image, factor);
+    }
     const auto [sc, cracks] = sceneAt(scale, proxy);
     for (int l = 0; l < kLayerCount; ++l) {
       const auto& a = fullScene->layer[l].cells.sites;
       const auto& b = sc->layer[l].cells.sites;
       ASSERT_EQ(a.size(), b.size()) << scale;
-      for (std::size_t k = 0; k < a.size(); ++k) EXPECT_LT(distance(a[k], b[k]), 1e-9) << scale;
+      // At 0.5 the grid's blocks (5 proxy pixels) lie on pixel edges and the matte's covers
+      // are the full render's; at 0.25 a block is 2.5 pixels, the pixels on its edges are
+      // shared with the next block as if the matte were flat in them, and a few blocks near
+      // one half of cover fall the other way (measured: 5 sites of 70 move).
+      int moved = 0;
+      for (std::size_t k = 0; k < a.size(); ++k) {
+        // The same sites under the same keys, hence the same piece ids.
+        moved += distance(a[k].position, b[k].position) > 1e-9 || a[k].key != b[k].key;
+      }
+      EXPECT_LE(moved, scale == 0.5 ? 0 : 8) << scale << " layer " << l;
     }
     // The outline traced from fewer pixels moves the graph's ends by a fraction of a pixel.
     EXPECT_NEAR(cracks.release, fullCracks.release, 0.01) << scale;

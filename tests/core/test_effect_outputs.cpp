@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <limits>
+#include <set>
 #include <vector>
 
 #include "effect_fixtures.h"
@@ -162,7 +163,8 @@ TEST(EffectOutputs, DepthHoldsMetresAndTheFragmentIdTheirPieces) {
   const std::vector<Image> out = b.renderAll(t);
   const Image& depth = out[int(OutputPass::Depth)];
   const Image& ids = out[int(OutputPass::FragmentId)];
-  const int cells = int(b.scene()->allCells().size());
+  std::set<float> pieceIds;  // the scene's pieces' ids, as the Depth output's G holds them
+  for (const Cell& c : b.scene()->allCells()) pieceIds.insert(float(c.pieceId));
   int pieces = 0, sky = 0;
   for (int y = 0; y < kBowlHeight; ++y) {
     for (int x = 0; x < kBowlWidth; ++x) {
@@ -170,7 +172,7 @@ TEST(EffectOutputs, DepthHoldsMetresAndTheFragmentIdTheirPieces) {
       const float id = d[1];
       ASSERT_EQ(id, std::round(id));
       ASSERT_GE(id, -1.0f);
-      ASSERT_LT(id, float(cells));
+      ASSERT_TRUE(id == -1.0f || pieceIds.count(id) == 1) << id;  // a piece's own id
       ASSERT_EQ(d[2], 0.0f);
       ASSERT_EQ(d[3], 1.0f);
       if (id >= 0) {
@@ -186,7 +188,7 @@ TEST(EffectOutputs, DepthHoldsMetresAndTheFragmentIdTheirPieces) {
         }
         if (inside) {
           float rgb[3];
-          fragmentIdColour(int(id), rgb);
+          fragmentIdColour(std::uint32_t(id), rgb);
           for (int c = 0; c < 3; ++c) ASSERT_NEAR(ids.at(x, y)[c], rgb[c], 1e-6);
         }
       } else if (y > 0.6 * kBowlHeight) {

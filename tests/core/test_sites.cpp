@@ -19,6 +19,12 @@ bool withinABlock(const Polygon& island, Vec2 p, double frameHeight) {
   return contains(island, p) || distanceToBoundary(island, p) < frameHeight / 64;
 }
 
+// The sites' positions.
+std::vector<Vec2> place(const std::vector<Polygon>& islands, double frameHeight, int layer,
+                        const SiteParams& params, const std::vector<Vec2>& impacts) {
+  return positionsOf(placeSites(islands, frameHeight, layer, params, impacts));
+}
+
 double nearestNeighbour(const std::vector<Vec2>& sites, std::size_t k) {
   double best = std::numeric_limits<double>::infinity();
   for (std::size_t j = 0; j < sites.size(); ++j) {
@@ -31,7 +37,7 @@ TEST(Sites, EvenGivesTheCountInsideWithBlueNoiseSpacing) {
   const auto islands = islandsOf(test::disc({150, 150}, 120), 300, 300);
   SiteParams p;
   p.count = 300;
-  const auto sites = placeSites(islands, 300, 0, p, {});
+  const auto sites = place(islands, 300, 0, p, {});
   ASSERT_EQ(sites.size(), 300u);
   const double spacing = std::sqrt(area(islands[0]) / 300);
   double minNn = 1e9, meanNn = 0;
@@ -50,11 +56,11 @@ TEST(Sites, KeyedBySeedAndLayerAndReproducible) {
   const auto islands = islandsOf(test::disc({100, 100}, 80), 200, 200);
   SiteParams p;
   p.count = 50;
-  const auto a = placeSites(islands, 200, 0, p, {});
-  EXPECT_EQ(placeSites(islands, 200, 0, p, {}), a);
-  EXPECT_NE(placeSites(islands, 200, 1, p, {}), a);
+  const auto a = place(islands, 200, 0, p, {});
+  EXPECT_EQ(place(islands, 200, 0, p, {}), a);
+  EXPECT_NE(place(islands, 200, 1, p, {}), a);
   p.seed = 2;
-  const auto b = placeSites(islands, 200, 0, p, {});
+  const auto b = place(islands, 200, 0, p, {});
   // Another seed is another pattern, not the same one jittered: most sites move by more than a
   // tenth of the spacing.
   const double spacing = std::sqrt(area(islands[0]) / 50);
@@ -74,7 +80,7 @@ TEST(Sites, CentralGathersSitesAtTheImpact) {
   p.distribution = SiteDistribution::Central;
   p.falloff = 40;
   const Vec2 impact{100, 180};
-  const auto sites = placeSites(islands, 300, 0, p, {impact});
+  const auto sites = place(islands, 300, 0, p, {impact});
   ASSERT_EQ(sites.size(), 200u);
   auto nearImpact = [&](const std::vector<Vec2>& v) {
     int n = 0;
@@ -84,7 +90,7 @@ TEST(Sites, CentralGathersSitesAtTheImpact) {
   // A disc of radius 50 is 13% of the object: an even spread puts ~26 of 200 sites there; the
   // density 2^(-d/40) puts ~21% of its mass there, and best-candidate spacing concentrates more.
   p.distribution = SiteDistribution::Even;
-  const int even = nearImpact(placeSites(islands, 300, 0, p, {impact}));
+  const int even = nearImpact(place(islands, 300, 0, p, {impact}));
   EXPECT_NEAR(even, 26, 6);
   EXPECT_GT(nearImpact(sites), 2 * even);
   // Still a minimum spacing: no two sites on top of each other.
@@ -97,7 +103,7 @@ TEST(Sites, IslandsShareTheCountByAreaWithAtLeastOneEach) {
   ASSERT_EQ(islands.size(), 2u);
   SiteParams p;
   p.count = 40;
-  const auto sites = placeSites(islands, 120, 0, p, {});
+  const auto sites = place(islands, 120, 0, p, {});
   int inBig = 0, inSmall = 0;
   for (Vec2 s : sites) {
     inBig +=
@@ -108,7 +114,7 @@ TEST(Sites, IslandsShareTheCountByAreaWithAtLeastOneEach) {
   EXPECT_EQ(inSmall, 2);  // 100/2600 of the area: 1.5 sites, rounded by largest remainder
   EXPECT_EQ(inBig + inSmall, 40);
   p.count = 1;
-  EXPECT_EQ(placeSites(islands, 120, 0, p, {}).size(), 2u);  // each island has a cell
+  EXPECT_EQ(place(islands, 120, 0, p, {}).size(), 2u);  // each island has a cell
 }
 
 TEST(Sites, ThinSliverStillGetsItsSitesOrAtLeastOne) {
@@ -116,7 +122,7 @@ TEST(Sites, ThinSliverStillGetsItsSitesOrAtLeastOne) {
   sliver.outer = {{0, 0}, {400, 300}, {399, 301}};  // a needle across a big bounding box
   SiteParams p;
   p.count = 20;
-  const auto sites = placeSites({sliver}, 300, 0, p, {});
+  const auto sites = place({sliver}, 300, 0, p, {});
   ASSERT_GE(sites.size(), 1u);
   for (Vec2 s : sites) EXPECT_TRUE(contains(sliver, s));
 }
@@ -133,7 +139,7 @@ std::vector<Vec2> sitesAt(const test::Shape& shape300, int lines, double renderS
   for (Vec2& i : impacts300) i = i * k;
   SiteParams scaled = p;
   scaled.falloff *= k;  // a length
-  std::vector<Vec2> sites = placeSites(islands, lines, 0, scaled, impacts300);
+  std::vector<Vec2> sites = place(islands, lines, 0, scaled, impacts300);
   for (Vec2& s : sites) s = s * (1 / k);
   return sites;
 }

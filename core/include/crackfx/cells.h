@@ -8,6 +8,7 @@
 
 #include "crackfx/geometry.h"
 #include "crackfx/key.h"
+#include "crackfx/site_grid.h"
 #include "crackfx/status.h"
 
 namespace crackfx {
@@ -30,22 +31,47 @@ inline void hashFields(KeyBuilder& key, const SiteParams& p) {
 // (the demo house at 1000 + 1000 sites breaks into 2004 fragments, at 900 + 900 it renders).
 constexpr int kMaxSitesPerLayer = 900;
 
+// A seed point of the cells and its key on the site grid: the block it was drawn in and which
+// of the block's candidates it is, with the layer, hashed; the same site at any resolution or
+// render scale has the same key, whatever else changes in the layout. Its cells' piece ids
+// are made from it.
+struct Site {
+  Vec2 position;  // canonical pixels
+  std::uint64_t key = 0;
+  bool operator==(const Site& o) const { return position == o.position && key == o.key; }
+};
+// Sites at `points` keyed by their index (for sites not placed by placeSites).
+std::vector<Site> sitesAt(const std::vector<Vec2>& points);
+std::vector<Vec2> positionsOf(const std::vector<Site>& sites);
+
 // Seeds inside `islands`, deterministic in (seed, layer, position in frame-height units): the
 // count shared out among islands by area (largest remainders, at least one each, so more islands
 // than the count give one site each). Blue noise by farthest-point selection among hashed
 // candidates in the blocks (1/64 of the frame height) the island covers at least half of;
 // Central gathers them around `impacts` (the enabled impact positions, canonical pixels) with
 // density halving every `falloff` pixels, never below 1/64 of the peak. `frameHeight` (canonical
-// pixels) is the unit: the same art at another resolution or render scale gets the same sites,
-// scaled, but where a block's cover is within rounding of one half. Bounded work; an island
-// smaller than a block gets one site, and sites may lie within a block of the outline.
-std::vector<Vec2> placeSites(const std::vector<Polygon>& islands, double frameHeight, int layer,
-                             const SiteParams& params, const std::vector<Vec2>& impacts);
+// pixels) is the unit. With `cover` (blockCover of the matte the islands were traced from,
+// before anything resolution-dependent is added to it), a block is inside by its cover and the
+// island it belongs to: the same art at another resolution or render scale gets the same sites,
+// scaled, but where a block's cover is within rounding of one half. Without it, by the islands'
+// own area in the block (which follows the traced outline's sub-pixel differences). Bounded
+// work; an island smaller than a block gets one site, and sites may lie within a block of the
+// outline.
+std::vector<Site> placeSites(const std::vector<Polygon>& islands, double frameHeight, int layer,
+                             const SiteParams& params, const std::vector<Vec2>& impacts,
+                             const BlockCover* cover = nullptr);
 
 // One 2D fragment: a Voronoi cell clipped to its island. A cell cut in pieces by a concave
 // contour gives one Cell per piece.
+// Piece ids (Cell::pieceId) lie in [1, kPieceIdCount): whole numbers a float holds exactly.
+constexpr std::uint32_t kPieceIdCount = 1u << 24;
+
 struct Cell {
-  int id = -1;     // global over both layers: front cells first; = fragment id
+  int id = -1;  // global over both layers: front cells first; = fragment id
+  // What names the piece in the outputs (Fragment ID colour, piece.id, its release's random
+  // burst and spin): a hash of its site's key and its rank among that site's pieces, unique in
+  // a scene (makePieceIdsUnique), so a site more or less elsewhere renames no other piece.
+  std::uint32_t pieceId = 0;
   int layer = 0;   // kFrontLayer / kBackLayer
   int island = 0;  // index into that layer's islands
   int site = 0;    // index into that layer's sites
@@ -74,7 +100,7 @@ struct CrackGraph {
 };
 
 struct LayerCells {
-  std::vector<Vec2> sites;
+  std::vector<Site> sites;
   std::vector<Cell> cells;
   CrackGraph graph;
 };
@@ -84,9 +110,15 @@ struct LayerCells {
 // the Voronoi edges inside the object, split where they cross the outline. Cells and graph come
 // from one exact arrangement, so they share every vertex bit for bit. Cell ids start at
 // `firstCellId` (the front layer's cell count for the back layer), ordered by site index, then
-// piece (lowest first); graph nodes are ordered by (island, y, x), edges by node pair, a < b.
-Status buildCells(const std::vector<Polygon>& islands, const std::vector<Vec2>& sites, int layer,
+// piece (lowest first); piece ids from the site's key and that piece rank; graph nodes are
+// ordered by (island, y, x), edges by node pair, a < b.
+Status buildCells(const std::vector<Polygon>& islands, const std::vector<Site>& sites, int layer,
                   int firstCellId, LayerCells& out);
+
+// Gives each cell of `layers` whose piece id an earlier one has (in the order of piece id,
+// layer, cell id) the next free id up, wrapping within [1, kPieceIdCount): a clash renames only
+// the pieces that clash.
+void makePieceIdsUnique(const std::vector<std::vector<Cell>*>& layers);
 
 // Connected components of the graph: returns their count, component index per node.
 int graphComponents(const CrackGraph& graph, std::vector<int>& componentOfNode);

@@ -61,11 +61,13 @@ enum class OutputPass {
   CrackMatte,
   // RGB: fragmentIdColour of each piece seen, premultiplied by its share of the pixel's
   // samples; A: the pieces' coverage. In both phases from the pieces (at rest before the first
-  // release, so a cell's colour never jumps). The raw id is the Depth output's G channel.
+  // release, so a cell's colour never jumps). The raw piece id is the Depth output's G channel.
   FragmentId,
   // R: metres along the view axis of the pixel's front-most sample (the layers' planes at rest,
   // the pieces, the virtual ground below the horizon), +infinity where it sees nothing (sky);
-  // G: that sample's fragment id, an exact integer, -1 where it sees no piece; B: 0; A: 1.
+  // G: that sample's piece id (Cell::pieceId: from its site, so the same piece at another
+  // resolution or proxy scale has the same id), an exact integer below 2^24, -1 where it sees
+  // no piece; B: 0; A: 1.
   // Never blended (the front-most sample of the pixel centre, or of its edge samples).
   Depth,
   // R, G: screen velocity of the front-most sample's point, pixels per frame of the image

@@ -64,7 +64,8 @@ enum FaceKind : std::uint8_t { kFaceFront = 0, kFaceBack = 1, kFaceSide = 2 };
 // back face, each back vertex on its front vertex's camera ray, so at rest the fragment projects
 // exactly onto its cell and no side face is seen.
 struct Fragment {
-  int id = -1;  // = cell id; creation order of the rigid bodies
+  int id = -1;                // = cell id; creation order of the rigid bodies
+  std::uint32_t pieceId = 0;  // = the cell's piece id: what names the piece in the outputs
   int layer = 0;
   Pose rest;                                  // pose at t = 0
   std::vector<Vec3> vertices;                 // body space, metres, relative to the centre of mass

@@ -5,6 +5,7 @@
 
 #include "crackfx/image.h"
 #include "crackfx/key.h"
+#include "crackfx/site_grid.h"
 #include "crackfx/status.h"
 
 namespace crackfx {
@@ -47,7 +48,10 @@ struct Layers {
   // 1 channel coverage in [0, 1], the given mattes with the outline band; matte[kBackLayer]
   // empty if no BH.
   Image matte[kLayerCount];
-  Image outline;      // 1 channel: the outline band added to them; empty if none
+  Image outline;  // 1 channel: the outline band added to them; empty if none
+  // The given mattes' covers of the site grid, before the outline band (whose sub-pixel shape
+  // follows the resolution): where the cells' sites go. siteCover[kBackLayer] empty if no BH.
+  BlockCover siteCover[kLayerCount];
   Image backVisible;  // 1 channel: BH where FH does not hide it (BH x (1 - FH))
   // Premultiplied RGBA of each layer: the plate times the layer's matte (alpha = matte x plate
   // alpha); the back half's hidden part is filled (push-pull from its visible part, or

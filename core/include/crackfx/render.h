@@ -29,6 +29,7 @@
 // the painted one): the Shadow output of a frame prepared with restPoses(fragments).
 #pragma once
 
+#include <cstdint>
 #include <memory>
 #include <string>
 #include <vector>
@@ -170,7 +171,7 @@ struct RenderTargets {
                         //    in every channel; 0 where opaque fragments hide all the ground
   ImageView idColour;   // 4: fragmentIdColour of each fragment seen, premultiplied by its share
                         //    of the pixel's samples; alpha = the fragments' geometric coverage
-  ImageView id;         // 1: Fragment::id of the pixel's front-most sample (an exact integer
+  ImageView id;         // 1: Fragment::pieceId of the pixel's front-most sample (an exact integer
                         //    in a float), -1 where it sees no fragment
   ImageView depth;      // 1: metres along the view axis of the front-most sample (the virtual
                         //    ground below the horizon), +infinity for the sky; never blended
@@ -204,8 +205,8 @@ Status renderFracture(const FractureScene& scene, const std::vector<Pose>& poses
 // Each fragment's rest pose: the intact object (for its computed shadow, see above).
 std::vector<Pose> restPoses(const std::vector<Fragment>& fragments);
 
-// The IdColour output's colour of a fragment id: a hash of the id, stable across versions,
-// scene-linear RGB in [0.1, 0.9] per channel.
-void fragmentIdColour(int id, float rgb[3]);
+// The IdColour output's colour of a piece id (Fragment::pieceId): a hash of the id, stable
+// across versions, scene-linear RGB in [0.1, 0.9] per channel.
+void fragmentIdColour(std::uint32_t pieceId, float rgb[3]);
 
 }  // namespace crackfx

@@ -3,9 +3,11 @@
 #include <algorithm>
 #include <cmath>
 #include <numeric>
+#include <set>
 #include <tuple>
 
 #include "cells/cgal/voronoi_arrangement.h"
+#include "crackfx/rng.h"
 
 namespace crackfx {
 namespace {
@@ -29,21 +31,30 @@ std::vector<int> pieceOrder(const detail::VoronoiArrangement& arr) {
   return order;
 }
 
-void emitCells(const detail::VoronoiArrangement& arr, int layer, int firstCellId,
-               std::vector<int>& cellOfPiece, std::vector<Cell>& cells) {
+// A piece's id from its site's key and its rank among the site's pieces, in [1, kPieceIdCount).
+std::uint32_t pieceIdOf(std::uint64_t siteKey, int rank) {
+  const std::uint64_t h = hashKey(siteKey, 0x7069656365ull, std::uint64_t(rank));  // "piece"
+  return std::uint32_t(1 + h % (kPieceIdCount - 1));
+}
+
+void emitCells(const detail::VoronoiArrangement& arr, const std::vector<Site>& sites, int layer,
+               int firstCellId, std::vector<int>& cellOfPiece, std::vector<Cell>& cells) {
   const std::vector<int> order = pieceOrder(arr);
   cellOfPiece.assign(arr.pieces.size(), -1);
-  for (int piece : order) {
-    const auto& p = arr.pieces[piece];
+  int rank = 0;
+  for (std::size_t k = 0; k < order.size(); ++k) {
+    const auto& p = arr.pieces[order[k]];
+    rank = k > 0 && arr.pieces[order[k - 1]].site == p.site ? rank + 1 : 0;
     Cell c;
     c.id = firstCellId + int(cells.size());
+    c.pieceId = pieceIdOf(sites[std::size_t(p.site)].key, rank);
     c.layer = layer;
     c.island = p.island;
     c.site = p.site;
     c.shape = p.shape;
     c.area = area(c.shape);
     c.centroid = centroid(c.shape);
-    cellOfPiece[piece] = c.id;
+    cellOfPiece[order[k]] = c.id;
     cells.push_back(std::move(c));
   }
 }
@@ -99,16 +110,54 @@ void emitGraph(const detail::VoronoiArrangement& arr, const std::vector<int>& ce
 
 }  // namespace
 
-Status buildCells(const std::vector<Polygon>& islands, const std::vector<Vec2>& sites, int layer,
+std::vector<Site> sitesAt(const std::vector<Vec2>& points) {
+  std::vector<Site> sites;
+  for (std::size_t k = 0; k < points.size(); ++k) {
+    sites.push_back({points[k], hashKey(0x68616e64ull, 0, k)});  // "hand"
+  }
+  return sites;
+}
+
+std::vector<Vec2> positionsOf(const std::vector<Site>& sites) {
+  std::vector<Vec2> points;
+  for (const Site& s : sites) points.push_back(s.position);
+  return points;
+}
+
+Status buildCells(const std::vector<Polygon>& islands, const std::vector<Site>& sites, int layer,
                   int firstCellId, LayerCells& out) {
   out = LayerCells();
   detail::VoronoiArrangement arr;
-  if (Status s = detail::buildVoronoiArrangement(islands, sites, arr); !s) return s;
+  if (Status s = detail::buildVoronoiArrangement(islands, positionsOf(sites), arr); !s) return s;
   out.sites = sites;
   std::vector<int> cellOfPiece;
-  emitCells(arr, layer, firstCellId, cellOfPiece, out.cells);
+  emitCells(arr, sites, layer, firstCellId, cellOfPiece, out.cells);
   emitGraph(arr, cellOfPiece, out.graph);
   return Status::success();
+}
+
+void makePieceIdsUnique(const std::vector<std::vector<Cell>*>& layers) {
+  std::vector<Cell*> cells;
+  for (std::vector<Cell>* layer : layers) {
+    for (Cell& c : *layer) cells.push_back(&c);
+  }
+  std::sort(cells.begin(), cells.end(), [](const Cell* a, const Cell* b) {
+    return std::tie(a->pieceId, a->layer, a->id) < std::tie(b->pieceId, b->layer, b->id);
+  });
+  std::set<std::uint32_t> taken;
+  for (const Cell* c : cells) taken.insert(c->pieceId);
+  std::uint32_t previous = 0;  // the id the cell before had before it was renamed
+  for (Cell* c : cells) {
+    const bool clash = c->pieceId == previous;
+    previous = c->pieceId;
+    if (!clash) continue;
+    std::uint32_t id = c->pieceId;
+    do {
+      id = id + 1 < kPieceIdCount ? id + 1 : 1;
+    } while (taken.count(id) != 0);
+    taken.insert(id);
+    c->pieceId = id;
+  }
 }
 
 int graphComponents(const CrackGraph& graph, std::vector<int>& componentOfNode) {

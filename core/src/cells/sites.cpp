@@ -13,18 +13,21 @@
 //     root of the density; ties by candidate index. A change in one place changes the picks
 //     there, not all the picks after it.
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
+#include <map>
 #include <queue>
 #include <string>
 
+#include "cells/site_trace.h"
 #include "crackfx/cells.h"
 #include "crackfx/rng.h"
 
 namespace crackfx {
 namespace {
 
-constexpr int kBlocksPerFrameHeight = 64;
+constexpr int kBlocksPerFrameHeight = kSiteBlocksPerFrameHeight;
 constexpr double kCandidatesPerSite = 10;  // the pool the selection picks from, per site
 constexpr double kMaxCandidatesPerBlock = 64;
 constexpr double kEdgeWeight = 2.0;         // an outside block counts as a site this much nearer
@@ -176,28 +179,37 @@ double clippedArea(const Ring& ring, const Box2& box) {
   return 0.5 * std::fabs(twice);
 }
 
-// The blocks of one island: which are inside (covered at least kMinInsideShare), over the
-// island's bounds grown by one block. Blocks no outline crosses are classified by their centre
-// (one scanline per row); the others by the exact area of the island in them.
+// The blocks of one island: which are inside, over the island's bounds grown by one block.
+// The island's share of a block: by its centre (one scanline per row) where no outline crosses
+// it, else the exact area of the island in it. Without a matte's cover a block is inside when
+// that share is at least kMinInsideShare; with one, when the matte covers at least that much of
+// it and the island holds more than half of what it covers (the block is the island's, not a
+// neighbour's).
 class Blocks {
  public:
-  Blocks(const Polygon& island, double frameHeight) : size_(frameHeight / kBlocksPerFrameHeight) {
+  Blocks(const Polygon& island, double frameHeight, const BlockCover* cover)
+      : size_(frameHeight / kBlocksPerFrameHeight), cover_(cover) {
     const Box2 b = bounds(island);
     i0_ = int(std::floor(b.min.x / size_)) - 1;
     j0_ = int(std::floor(b.min.y / size_)) - 1;
     nx_ = int(std::floor(b.max.x / size_)) + 2 - i0_;
     ny_ = int(std::floor(b.max.y / size_)) + 2 - j0_;
     inside_.assign(std::size_t(nx_) * ny_, 0);
+    share_.assign(inside_.size(), 0.0);
     std::vector<unsigned char> crossed(inside_.size(), 0);
     markCrossed(island.outer, crossed);
     for (const Ring& hole : island.holes) markCrossed(hole, crossed);
     for (int j = 0; j < ny_; ++j) classifyRow(island, j, crossed);
   }
   int columns() const { return nx_; }
+  // Blocks the outline crosses and their covered share (the others are wholly in or out).
+  const std::vector<std::pair<std::array<int, 2>, double>>& crossings() const { return crossings_; }
   int rows() const { return ny_; }
   bool inside(int i, int j) const {
     return i >= 0 && j >= 0 && i < nx_ && j < ny_ && inside_[std::size_t(j) * nx_ + i] != 0;
   }
+  double share(int i, int j) const { return share_[std::size_t(j) * nx_ + i]; }
+  void release(int i, int j) { inside_[std::size_t(j) * nx_ + i] = 0; }
   // Global block indices (the grid is anchored at the frame's origin).
   int globalI(int i) const { return i0_ + i; }
   int globalJ(int j) const { return j0_ + j; }
@@ -223,13 +235,22 @@ class Blocks {
     const std::vector<double> xs = rowCrossings(island, centre(0, j).y);
     for (int i = 0; i < nx_; ++i) {
       const std::size_t k = std::size_t(j) * nx_ + i;
+      double share = 0;
       if (crossed[k] != 0) {
-        inside_[k] = coveredShare(island, i, j) >= kMinInsideShare;
+        share = coveredShare(island, i, j);
+        crossings_.push_back({{globalI(i), globalJ(j)}, share});
       } else {
         const double x = centre(i, j).x;
-        inside_[k] = (std::upper_bound(xs.begin(), xs.end(), x) - xs.begin()) % 2 == 1;
+        share = (std::upper_bound(xs.begin(), xs.end(), x) - xs.begin()) % 2 == 1 ? 1.0 : 0.0;
       }
+      share_[k] = share;
+      inside_[k] = isInside(share, i, j);
     }
+  }
+  bool isInside(double share, int i, int j) const {
+    if (cover_ == nullptr) return share >= kMinInsideShare;
+    const double matte = cover_->at(globalI(i), globalJ(j));
+    return matte >= kMinInsideShare && share > 0.5 * matte;
   }
   double coveredShare(const Polygon& island, int i, int j) const {
     Box2 box;
@@ -241,15 +262,56 @@ class Blocks {
   }
 
   double size_;
+  const BlockCover* cover_;
   int i0_ = 0, j0_ = 0, nx_ = 1, ny_ = 1;
   std::vector<unsigned char> inside_;
+  std::vector<double> share_;  // the island's share of each block
+  std::vector<std::pair<std::array<int, 2>, double>> crossings_;
 };
 
+// A block that two islands both take (by the matte's cover, each holding more than half of it
+// by its traced outline, which the outline band may have grown) goes to the one holding more
+// of it, the first on a tie: a candidate is a site of one island at most.
+void settleSharedBlocks(std::vector<Blocks>& islands) {
+  std::map<std::pair<int, int>, std::pair<double, int>> best;  // block -> (share, island)
+  auto visit = [&](auto onBlock) {
+    for (std::size_t k = 0; k < islands.size(); ++k) {
+      Blocks& b = islands[k];
+      for (int j = 0; j < b.rows(); ++j) {
+        for (int i = 0; i < b.columns(); ++i) {
+          if (b.inside(i, j)) onBlock(b, int(k), i, j, std::make_pair(b.globalI(i), b.globalJ(j)));
+        }
+      }
+    }
+  };
+  visit([&](Blocks& b, int k, int i, int j, std::pair<int, int> key) {
+    auto [it, added] = best.insert({key, {b.share(i, j), k}});
+    if (!added && b.share(i, j) > it->second.first) it->second = {b.share(i, j), k};
+  });
+  visit([&](Blocks& b, int k, int i, int j, std::pair<int, int> key) {
+    if (best[key].second != k) b.release(i, j);
+  });
+}
+
 struct Candidate {
+  int blockI = 0, blockJ = 0, index = 0;  // its identity: global block, index in the block
+  std::uint64_t key = 0;                  // the same, hashed with the layer (Site::key)
   Vec2 position;
   double weight = 1;  // sqrt of the density there
   double edge = 0;    // kEdgeWeight x distance to the nearest outside block
 };
+
+std::uint64_t blockKey(int layer, int i, int j) {
+  return hashKey(std::uint64_t(layer), std::uint64_t(std::int64_t(i)),
+                 std::uint64_t(std::int64_t(j)));
+}
+
+// A site's key from its block's and its index among the block's candidates (kNoCandidate for
+// the one site of an island too small for any).
+constexpr int kNoCandidate = -1;
+std::uint64_t siteKey(std::uint64_t block, int index) {
+  return hashKey(block, 0x73697465ull, std::uint64_t(std::int64_t(index)));  // "site"
+}
 
 // The candidates of one island, block by block (rows, then columns, then index).
 std::vector<Candidate> candidates(const Blocks& blocks, int layer, int count,
@@ -268,15 +330,17 @@ std::vector<Candidate> candidates(const Blocks& blocks, int layer, int count,
       if (!blocks.inside(i, j)) continue;
       const double expectedCandidates =
           std::min(kMaxCandidatesPerBlock, perDensity * density(blocks.centre(i, j)));
-      const std::uint64_t block =
-          hashKey(std::uint64_t(layer), std::uint64_t(std::int64_t(blocks.globalI(i))),
-                  std::uint64_t(std::int64_t(blocks.globalJ(j))));
+      const std::uint64_t block = blockKey(layer, blocks.globalI(i), blocks.globalJ(j));
       for (int k = 0; k < int(std::ceil(expectedCandidates)); ++k) {
         Rng rng(params.seed, kStreamSites, hashKey(block, 0x63616e64, std::uint64_t(k)));
         const double presence = rng.next01();
         const double u = rng.next01(), v = rng.next01();
         if (k + presence >= expectedCandidates) continue;  // the last one by its fraction
         Candidate c;
+        c.blockI = blocks.globalI(i);
+        c.blockJ = blocks.globalJ(j);
+        c.index = k;
+        c.key = siteKey(block, k);
         c.position = blocks.corner(i, j) + Vec2{u * blocks.size(), v * blocks.size()};
         c.weight = std::sqrt(density(c.position));
         out.push_back(c);
@@ -308,16 +372,16 @@ void measureEdges(const Blocks& blocks, std::vector<Candidate>& pool) {
 // Farthest-point selection of up to `count` candidates, lazily: a candidate's score only falls
 // as sites are added, so a popped candidate whose fresh score still beats the best stale one
 // is the true best (ties by index).
-std::vector<Vec2> selectFarthest(const std::vector<Candidate>& pool, int count, const Box2& box,
-                                 double spacing) {
+std::vector<int> selectFarthest(const std::vector<Candidate>& pool, int count, const Box2& box,
+                                double spacing) {
   using Entry = std::pair<double, int>;  // (score, -index): the greatest is the best
   std::priority_queue<Entry> queue;
   for (std::size_t k = 0; k < pool.size(); ++k) {
     queue.push({pool[k].edge * pool[k].weight, -int(k)});
   }
   SiteGrid placed(box, std::max(spacing, 1e-3));
-  std::vector<Vec2> sites;
-  while (int(sites.size()) < count && !queue.empty()) {
+  std::vector<int> picks;
+  while (int(picks.size()) < count && !queue.empty()) {
     const Entry top = queue.top();
     queue.pop();
     const Candidate& c = pool[std::size_t(-top.second)];
@@ -326,27 +390,56 @@ std::vector<Vec2> selectFarthest(const std::vector<Candidate>& pool, int count, 
       queue.push(fresh);
       continue;
     }
-    sites.push_back(c.position);
+    picks.push_back(-top.second);
     placed.add(c.position);
   }
-  return sites;
+  return picks;
 }
 
-std::vector<Vec2> placeInIsland(const Polygon& island, int layer, int count, double frameHeight,
-                                const SiteParams& params, const Density& density) {
-  const Blocks blocks(island, frameHeight);
+void traceIsland(const Polygon& island, int count, const Blocks& blocks,
+                 const std::vector<Candidate>& pool, const std::vector<int>& picks,
+                 detail::IslandSiteTrace& t) {
+  t.count = count;
+  t.area = area(island);
+  t.blockSize = blocks.size();
+  for (int j = 0; j < blocks.rows(); ++j) {
+    for (int i = 0; i < blocks.columns(); ++i) {
+      if (blocks.inside(i, j)) t.insideBlocks.push_back({blocks.globalI(i), blocks.globalJ(j)});
+    }
+  }
+  for (const auto& [block, share] : blocks.crossings()) {
+    t.crossedBlocks.push_back(block);
+    t.cover.push_back(share);
+  }
+  for (const Candidate& c : pool) {
+    t.candidates.push_back({c.blockI, c.blockJ, c.index, c.key, c.position, c.edge});
+  }
+  t.picks = picks;
+}
+
+std::vector<Site> placeInIsland(const Polygon& island, const Blocks& blocks, int layer, int count,
+                                const SiteParams& params, const Density& density,
+                                detail::IslandSiteTrace* trace) {
   std::vector<Candidate> pool = candidates(blocks, layer, count, params, density);
   measureEdges(blocks, pool);
   Box2 box;
   box.extend(blocks.corner(0, 0));
   box.extend(blocks.corner(blocks.columns(), blocks.rows()));
   const double spacing = std::sqrt(std::max(area(island), 1e-9) / count);
-  std::vector<Vec2> sites = selectFarthest(pool, count, box, 0.7 * spacing);
-  if (sites.empty()) sites.push_back(interiorPoint(island));  // smaller than a block
+  const std::vector<int> picks = selectFarthest(pool, count, box, 0.7 * spacing);
+  if (trace != nullptr) traceIsland(island, count, blocks, pool, picks, *trace);
+  std::vector<Site> sites;
+  for (int k : picks) sites.push_back({pool[std::size_t(k)].position, pool[std::size_t(k)].key});
+  if (sites.empty()) {  // smaller than a block
+    const Vec2 p = interiorPoint(island);
+    const int i = int(std::floor(p.x / blocks.size())), j = int(std::floor(p.y / blocks.size()));
+    sites.push_back({p, siteKey(blockKey(layer, i, j), kNoCandidate)});
+  }
   // Numbered by place (bottom to top, then left to right), not by the order of the picks: two
   // picks of near-equal score may come in either order at another scale, the same two sites.
-  std::sort(sites.begin(), sites.end(),
-            [](Vec2 a, Vec2 b) { return a.y != b.y ? a.y < b.y : a.x < b.x; });
+  std::sort(sites.begin(), sites.end(), [](const Site& a, const Site& b) {
+    return a.position.y != b.position.y ? a.position.y < b.position.y : a.position.x < b.position.x;
+  });
   return sites;
 }
 
@@ -372,14 +465,29 @@ Status validate(const SiteParams& p) {
   return Status::success();
 }
 
-std::vector<Vec2> placeSites(const std::vector<Polygon>& islands, double frameHeight, int layer,
-                             const SiteParams& params, const std::vector<Vec2>& impacts) {
+std::vector<Site> placeSites(const std::vector<Polygon>& islands, double frameHeight, int layer,
+                             const SiteParams& params, const std::vector<Vec2>& impacts,
+                             const BlockCover* cover) {
+  return detail::placeSitesTraced(islands, frameHeight, layer, params, impacts, cover, nullptr);
+}
+
+std::vector<Site> detail::placeSitesTraced(const std::vector<Polygon>& islands, double frameHeight,
+                                           int layer, const SiteParams& params,
+                                           const std::vector<Vec2>& impacts,
+                                           const BlockCover* cover,
+                                           std::vector<IslandSiteTrace>* trace) {
   const Density density{params.distribution, params.falloff, impacts};
   const std::vector<int> share =
       shareByArea(islands, std::clamp(params.count, 1, kMaxSitesPerLayer));
-  std::vector<Vec2> sites;
+  if (trace != nullptr) trace->assign(islands.size(), {});
+  if (cover != nullptr && cover->empty()) cover = nullptr;
+  std::vector<Blocks> blocks;
+  for (const Polygon& island : islands) blocks.emplace_back(island, frameHeight, cover);
+  if (cover != nullptr) settleSharedBlocks(blocks);
+  std::vector<Site> sites;
   for (std::size_t k = 0; k < islands.size(); ++k) {
-    const auto island = placeInIsland(islands[k], layer, share[k], frameHeight, params, density);
+    const auto island = placeInIsland(islands[k], blocks[k], layer, share[k], params, density,
+                                      trace != nullptr ? &(*trace)[k] : nullptr);
     sites.insert(sites.end(), island.begin(), island.end());
   }
   return sites;

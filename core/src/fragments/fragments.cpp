@@ -275,6 +275,7 @@ Status buildFragments(const std::vector<Cell>& cells, const Camera& camera,
     const int layer = cell.layer == kBackLayer ? kBackLayer : kFrontLayer;
     Fragment& f = built[std::size_t(i)];
     f.id = cell.id;
+    f.pieceId = cell.pieceId;
     f.layer = layer;
     if (!buildOne(cell, camera, planes[layer], f)) return;
     const SideFaces& sides = params.sides[layer];

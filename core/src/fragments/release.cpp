@@ -73,7 +73,7 @@ const ImpactPoint* nearestImpact(const std::vector<ImpactPoint>& impacts, Vec2 p
 
 Vec3 burstVelocity(const Fragment& f, const Camera& camera, const std::vector<ImpactPoint>& impacts,
                    Vec3 objectCentre, const ReleaseParams& params) {
-  Rng rng(params.seed, kStreamBurst, std::uint64_t(std::int64_t(f.id)));
+  Rng rng(params.seed, kStreamBurst, f.pieceId);
   const Vec3 centre = f.rest.translation;
   const ImpactPoint* impact = nearestImpact(impacts, camera.project(centre));
   const Vec3 from = impact ? camera.onDepthPlane(impact->position, f.planeDepth) : objectCentre;
@@ -89,7 +89,7 @@ Vec3 burstVelocity(const Fragment& f, const Camera& camera, const std::vector<Im
 }
 
 Vec3 spinVelocity(const Fragment& f, const Camera& camera, const ReleaseParams& params) {
-  Rng rng(params.seed, kStreamSpin, std::uint64_t(std::int64_t(f.id)));
+  Rng rng(params.seed, kStreamSpin, f.pieceId);
   const Vec3 axis = randomDirection(rng, false);
   return axis *
          (params.spin * std::sqrt(kBurstGravity / camera.objectHeight) * rng.range(0.5, 1.5));

@@ -282,6 +282,7 @@ Status buildLayers(const LayerInputs& in, Layers& out) {
     }
   }
   if (in.shadowMatte != nullptr) l.shadowMatte = coverageOf(*in.shadowMatte, threads);
+  for (int layer = 0; layer < kLayerCount; ++layer) l.siteCover[layer] = blockCover(l.matte[layer]);
   addOutline(*in.plate, in.outline, threads, l);
   if (l.hasBack()) {
     l.backVisible = Image(l.width, l.height, 1);
@@ -305,7 +306,10 @@ Layers borrowMattes(const Layers& from) {
   l.width = from.width;
   l.height = from.height;
   l.scale = from.scale;
-  for (int layer = 0; layer < kLayerCount; ++layer) l.matte[layer] = borrow(from.matte[layer]);
+  for (int layer = 0; layer < kLayerCount; ++layer) {
+    l.matte[layer] = borrow(from.matte[layer]);
+    l.siteCover[layer] = from.siteCover[layer];
+  }
   l.backVisible = borrow(from.backVisible);
   l.outline = borrow(from.outline);
   l.shadowMatte = borrow(from.shadowMatte);

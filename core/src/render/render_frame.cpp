@@ -398,6 +398,7 @@ void poseFragment(const Fragment& f, const Pose& pose, const Vec3& toLight, Pose
   const Quat q = normalized(pose.rotation);
   FragmentState state;
   state.id = f.id;
+  state.pieceId = f.pieceId;
   state.layer = f.layer;
   state.toRest = multiply(normalized(f.rest.rotation), conjugate(q));
   state.translation = pose.translation;

@@ -43,7 +43,8 @@ struct Edge {
 };
 
 struct FragmentState {
-  int id = 0;  // Fragment::id
+  int id = 0;                 // Fragment::id
+  std::uint32_t pieceId = 0;  // Fragment::pieceId: what the Id outputs show
   int layer = 0;
   Quat toRest;       // rotation from the posed frame back to the rest pose
   Vec3 translation;  // posed centre of mass, metres

@@ -430,7 +430,7 @@ void writeGeometric(const Context& ctx, const PixelSamples& p, int x, int y) {
       }
       const float share = float(n) / float(count);
       float rgb[3];
-      fragmentIdColour(ctx.frame.fragments[ctx.frame.groups[p.keys[s]].fragment].id, rgb);
+      fragmentIdColour(ctx.frame.fragments[ctx.frame.groups[p.keys[s]].fragment].pieceId, rgb);
       for (int k = 0; k < 3; ++k) sum.v[k] += share * rgb[k];
       sum.v[3] += share;
     }
@@ -447,7 +447,8 @@ void writeGeometric(const Context& ctx, const PixelSamples& p, int x, int y) {
   }
   const int key = p.keys[front];
   if (t.id.data != nullptr) {
-    *t.id.at(x, y) = key >= 0 ? float(ctx.frame.fragments[ctx.frame.groups[key].fragment].id) : -1;
+    *t.id.at(x, y) =
+        key >= 0 ? float(ctx.frame.fragments[ctx.frame.groups[key].fragment].pieceId) : -1;
   }
   if (t.depth.data != nullptr) *t.depth.at(x, y) = float(nearest);
   if (t.motion.data != nullptr) {
@@ -594,9 +595,9 @@ void shadeWindow(const PosedScene& frame, const CentreSamples& centres, const Pi
 
 namespace crackfx {
 
-void fragmentIdColour(int id, float rgb[3]) {
+void fragmentIdColour(std::uint32_t pieceId, float rgb[3]) {
   // A fixed key: the colours are part of the output format, never to change.
-  const std::uint64_t h = hashKey(0x1d, 0x636f6c6f7572ull, std::uint64_t(std::int64_t(id)));
+  const std::uint64_t h = hashKey(0x1d, 0x636f6c6f7572ull, pieceId);
   for (int k = 0; k < 3; ++k) rgb[k] = 0.1f + 0.8f * float((h >> (16 * k)) & 0xffff) / 65535.0f;
 }
 

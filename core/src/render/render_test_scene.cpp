@@ -63,6 +63,7 @@ Fragment extrudeOutline(const Camera& camera, const Ring& outline, double depth,
 
   Fragment f;
   f.id = id;
+  f.pieceId = std::uint32_t(id);
   f.layer = layer;
   f.rest.translation = centre;
   for (const Vec3& v : world) f.vertices.push_back(v - centre);
@@ -146,6 +147,7 @@ std::vector<Pose> scatteredPoses(const std::vector<Fragment>& fragments, double 
 Fragment makeBox(Vec3 half, int id, int layer) {
   Fragment f;
   f.id = id;
+  f.pieceId = std::uint32_t(id);
   f.layer = layer;
   for (int i = 0; i < 8; ++i) {
     f.vertices.push_back(

@@ -21,8 +21,9 @@ Status noIsland(int layer, const ContourParams& c) {
 std::atomic<int> builtScenes{0};
 
 // One layer's outline, sites, cells and crack graph, its cell ids from 0.
-Status buildLayerGeometry(const Image& matte, double scale, int l, const EffectParams& p,
-                          const std::vector<Vec2>& impacts, LayerGeometry& g) {
+Status buildLayerGeometry(const Image& matte, const BlockCover& cover, double scale, int l,
+                          const EffectParams& p, const std::vector<Vec2>& impacts,
+                          LayerGeometry& g) {
   g.islands = traceContours(matte, scale, p.contours);
   if (g.islands.empty()) return noIsland(l, p.contours);
   if (g.islands.size() > std::size_t(kMaxSitesPerLayer)) {  // each island needs a cell
@@ -31,7 +32,8 @@ Status buildLayerGeometry(const Image& matte, double scale, int l, const EffectP
                          " separate specks: raise Minimum Island Area or clean the matte");
   }
   const double frameHeight = matte.height / scale;  // canonical: the sites' unit
-  const std::vector<Vec2> sites = placeSites(g.islands, frameHeight, l, p.sites[l], impacts);
+  const std::vector<Site> sites =
+      placeSites(g.islands, frameHeight, l, p.sites[l], impacts, &cover);
   return buildCells(g.islands, sites, l, 0, g.cells);
 }
 
@@ -71,15 +73,17 @@ Status buildScene(const std::shared_ptr<const Layers>& layers, const EffectParam
   // follow the front's, and the first failure in layer order is the one reported.
   std::vector<Status> built(std::size_t(s->layerCount), Status::success());
   parallelFor(s->layerCount, threads, [&](int l) {
-    built[std::size_t(l)] =
-        buildLayerGeometry(layers->matte[l], layers->scale, l, p, impacts, s->layer[l]);
+    built[std::size_t(l)] = buildLayerGeometry(layers->matte[l], layers->siteCover[l],
+                                               layers->scale, l, p, impacts, s->layer[l]);
   });
   for (const Status& st : built) {
     if (!st) return st;
   }
   int firstCellId = 0;
+  std::vector<std::vector<Cell>*> cells;
   for (int l = 0; l < s->layerCount; ++l) {
     LayerGeometry& g = s->layer[l];
+    cells.push_back(&g.cells.cells);
     offsetCellIds(firstCellId, g.cells);
     firstCellId += int(g.cells.cells.size());
     for (const Polygon& island : g.islands) {
@@ -88,6 +92,7 @@ Status buildScene(const std::shared_ptr<const Layers>& layers, const EffectParam
       s->objectBounds.extend(b.max);
     }
   }
+  makePieceIdsUnique(cells);
   out = std::move(s);
   return Status::success();
 }

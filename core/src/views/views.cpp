@@ -177,8 +177,8 @@ std::vector<Stroke> cellStrokes(const ViewInputs& in, int layer) {
                              lineWidth(1.6, s)));
   }
   addOutline(g.islands, s, {0.9f, 0.9f, 0.9f}, lineWidth(1.6, s), 1.0f, strokes);
-  for (Vec2 site : g.cells.sites)
-    addDot(site * s, {0.02f, 0.02f, 0.02f}, lineWidth(3.5, s), strokes);
+  for (const Site& site : g.cells.sites)
+    addDot(site.position * s, {0.02f, 0.02f, 0.02f}, lineWidth(3.5, s), strokes);
   return strokes;
 }
 
@@ -189,7 +189,7 @@ void paintCellLayer(const ViewInputs& in, int layer, const std::vector<Stroke>& 
   const float value = layer == kFrontLayer ? 0.85f : 0.45f;
   for (const Cell& c : g.cells.cells) {
     if (detail::pixelBounds(c.shape, s).intersect(overlay.rect).empty()) continue;
-    const Rgb colour = cellColour(c.id, value);
+    const Rgb colour = cellColour(int(c.pieceId), value);
     detail::fillPolygon(c.shape, s, overlay.rect, [&](int x, int y) {
       float* d = overlay.at(x, y);
       setColour(d, {colour.r * 0.7f, colour.g * 0.7f, colour.b * 0.7f});
