@@ -169,6 +169,52 @@ TEST(Cells, CollinearSitesGiveParallelCuts) {
   for (const CrackNode& n : out.graph.nodes) EXPECT_TRUE(n.onContour);
 }
 
+// A piece's id comes from its site's key, not from its place in the list: a site more
+// elsewhere (sorted first, so every other index shifts) renames no other piece.
+TEST(Cells, ASiteMoreElsewhereRenamesNoOtherPiece) {
+  Polygon square;
+  square.outer = {{0, 0}, {100, 0}, {100, 50}, {0, 50}};
+  const std::vector<Site> sites = {{{50, 25}, 11}, {{80, 25}, 12}, {{80, 45}, 13}};
+  std::vector<Site> more = sites;
+  more.insert(more.begin(), Site{{5, 5}, 10});
+  LayerCells a, b;
+  ASSERT_TRUE(buildCells({square}, sites, 0, 0, a).ok());
+  ASSERT_TRUE(buildCells({square}, more, 0, 0, b).ok());
+  ASSERT_EQ(a.cells.size(), 3u);
+  ASSERT_EQ(b.cells.size(), 4u);
+  std::set<std::uint32_t> ids;
+  for (const Cell& c : b.cells) {
+    EXPECT_GE(c.pieceId, 1u);
+    EXPECT_LT(c.pieceId, kPieceIdCount);
+    ids.insert(c.pieceId);
+  }
+  EXPECT_EQ(ids.size(), 4u);
+  for (std::size_t k = 0; k < a.cells.size(); ++k) {
+    EXPECT_EQ(b.cells[k + 1].id, a.cells[k].id + 1);             // the index shifts
+    EXPECT_EQ(b.cells[k + 1].pieceId, a.cells[k].pieceId) << k;  // the name does not
+  }
+}
+
+// Pieces whose ids clash are renamed to the next free ids up, in (id, layer, cell id) order,
+// wrapping past the last id to 1; the others keep theirs.
+TEST(Cells, ClashingPieceIdsAreRenamedToTheNextFreeOnes) {
+  const std::uint32_t last = kPieceIdCount - 1;
+  const std::uint32_t ids[] = {7, 7, last, 7, last};  // cells 0-2 in front, 3-4 at the back
+  std::vector<Cell> front(3), back(2);
+  for (int k = 0; k < 5; ++k) {
+    Cell& c = k < 3 ? front[std::size_t(k)] : back[std::size_t(k - 3)];
+    c.id = k;
+    c.layer = k < 3 ? 0 : 1;
+    c.pieceId = ids[k];
+  }
+  makePieceIdsUnique({&front, &back});
+  EXPECT_EQ(front[0].pieceId, 7u);
+  EXPECT_EQ(front[1].pieceId, 8u);
+  EXPECT_EQ(front[2].pieceId, last);
+  EXPECT_EQ(back[0].pieceId, 9u);
+  EXPECT_EQ(back[1].pieceId, 1u);
+}
+
 TEST(Cells, DeterministicAndBadInputsFail) {
   const Built a = build(test::disc({100, 100}, 80), 200, 200, 40);
   const Built b = build(test::disc({100, 100}, 80), 200, 200, 40);

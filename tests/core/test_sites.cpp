@@ -188,6 +188,67 @@ TEST(Sites, AProxyRenderGetsTheFullRendersSites) {
   }
 }
 
+// A matte's cover of the site grid is the exact mean of its pixels over each block: a block
+// half covered reads one half, an empty one 0, and the same matte box-filtered by 2 (a proxy)
+// gives the same covers, bit for bit, where blocks lie on pixel edges.
+TEST(Sites, BlockCoverIsTheMattesMeanOverEachBlock) {
+  Image matte(256, 128, 1);  // blocks of 2 pixels
+  for (int y = 0; y < 128; ++y) {
+    for (int x = 0; x < 256; ++x) matte.at(x, y)[0] = x % 4 == 0 ? 1.0f : (y < 64 ? 0.25f : 0.0f);
+  }
+  const BlockCover full = blockCover(matte);
+  ASSERT_EQ(full.rows, kSiteBlocksPerFrameHeight);
+  ASSERT_EQ(full.columns, 128);
+  EXPECT_EQ(full.at(0, 0), 0.625f);  // columns 0 (1) and 1 (0.25), rows below the middle
+  EXPECT_EQ(full.at(1, 40), 0.0f);   // columns 2 and 3, above it
+  EXPECT_EQ(full.at(0, 40), 0.5f);   // columns 0 and 1 above it
+  EXPECT_EQ(full.at(-1, 0), 0.0f);   // outside the frame
+  EXPECT_EQ(full.at(128, 0), 0.0f);
+  Image proxy(128, 64, 1);
+  for (int y = 0; y < 64; ++y) {
+    for (int x = 0; x < 128; ++x) {
+      float sum = 0;
+      for (int k = 0; k < 4; ++k) sum += matte.at(2 * x + k % 2, 2 * y + k / 2)[0];
+      proxy.at(x, y)[0] = sum / 4;
+    }
+  }
+  EXPECT_EQ(blockCover(proxy).cover, full.cover);
+}
+
+// With the matte's covers, a proxy's sites are the full matte's, whatever the outline traced
+// from fewer pixels: the vase at 600 lines and its proxies at 0.5 and 0.25, box-filtered.
+TEST(Sites, ByTheMattesCoverAProxyGetsTheFullMattesSitesAndKeys) {
+  const test::Shape shape = [](Vec2 q) { return kVase(q * 0.5); };
+  const Image full = test::matteOf(shape, 800, 600);
+  SiteParams p;
+  p.count = 60;
+  auto sitesOf = [&](const Image& matte, double scale) {
+    const auto islands = traceContours(matte, scale, defaultContourParams());
+    const BlockCover cover = blockCover(matte);
+    return placeSites(islands, 600, 0, p, {}, &cover);
+  };
+  const std::vector<Site> reference = sitesOf(full, 1.0);
+  ASSERT_EQ(reference.size(), 60u);
+  for (int factor : {2, 4}) {
+    Image small(800 / factor, 600 / factor, 1);
+    for (int y = 0; y < small.height; ++y) {
+      for (int x = 0; x < small.width; ++x) {
+        double sum = 0;
+        for (int dy = 0; dy < factor; ++dy) {
+          for (int dx = 0; dx < factor; ++dx) sum += full.at(factor * x + dx, factor * y + dy)[0];
+        }
+        small.at(x, y)[0] = float(sum / (factor * factor));
+      }
+    }
+    const std::vector<Site> proxy = sitesOf(small, 1.0 / factor);
+    ASSERT_EQ(proxy.size(), reference.size()) << factor;
+    for (std::size_t k = 0; k < proxy.size(); ++k) {
+      EXPECT_EQ(proxy[k].key, reference[k].key) << factor;
+      EXPECT_LT(distance(proxy[k].position, reference[k].position), 1e-9) << factor;
+    }
+  }
+}
+
 TEST(Sites, ValidateRefusesZeroAndAbsurdCounts) {
   SiteParams p;
   p.count = 0;
