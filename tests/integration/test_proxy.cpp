@@ -5,9 +5,8 @@
 // Two references. The full render of the same inputs made small by the host's own filter
 // (job::resizeForProxy) is what the plug-in is given in proxy mode: a proxy must be that render,
 // in the proxy's pixels (cells, crack timing, picture, Motion in its pixels). The full-size render
-// downscaled is what the farm renders: a proxy should show its cells at its frames; that needs the
-// effect's sites to be the same at every resolution, which they are not yet (see the DISABLED_
-// test below and its figures).
+// downscaled is what the farm renders: a proxy shows its cells at its frames (the last test
+// below and its figures).
 #include <OpenImageIO/imageio.h>
 #include <gtest/gtest.h>
 #include <sys/stat.h>
@@ -170,7 +169,7 @@ Image objectOf(const std::string& folder, double scale) {
 
 // The share of the object's pixels where two Fragment ID outputs show the same colour (within
 // 0.03 in R, G and B): the same pieces in the same places (before the release, the pieces at
-// rest are the cells; ids are numbered in site order, so other sites give other colours).
+// rest are the cells; a piece's id, hence its colour, comes from its site).
 double cellAgreement(const Image& a, const Image& b, const Image& object) {
   int inside = 0, same = 0;
   for (int y = 0; y < a.height; ++y) {
@@ -455,17 +454,14 @@ TEST_F(ProxyTest, ProxyFramesAreTheSameInEveryProcess) {
   }
 }
 
-// What a compositor in proxy mode must see: the farm's full frame, made small. Disabled: the
-// effect's sites are not yet the same at every resolution (core's placeSites picks among the
-// blocks an island covers half of, and a block near one half at one resolution flips at another,
-// which moves the sites after it), so the proxies show other cells and let go at other frames.
-// Measured (piece agreement with the full frame downscaled, within 0.03; first cracked and
-// release frames, the full render's in brackets; mean |difference| of the Beauty mid-crack):
-//   house 0.5: 0.39, 4 (4), 24 (26), 0.0028    house 0.25: 0.33, 4 (4), 26 (26), 0.0023
-//   vase 0.5:  0.68, 1 (1), 21 (23), 0.0009    vase 0.25:  0.65, 1 (1), 21 (23), 0.0008
-// (the same proxies against the full render of their inputs: 0.99 and more, the same frames).
-// Enable it when proxies show the full render's cells.
-TEST_F(ProxyTest, DISABLED_ProxyShowsTheFullRendersCellsAndTiming) {
+// What a compositor in proxy mode must see: the farm's full frame, made small: the same pieces
+// (sites are placed by the mattes' cover of a grid in frame heights, which a box-filtered proxy
+// shares, and pieces are named by their sites), the same first cracked and release frames and
+// the same Beauty mid-crack. Measured (piece agreement with the full frame downscaled, within
+// 0.03: below 1 where the downscaled full frame blends two pieces' colours at their border):
+//   house 0.5: 0.974, 4 (4), 26 (26), 0.00026    house 0.25: 0.947, 4 (4), 26 (26), 0.00049
+//   vase 0.5:  0.963, 1 (1), 21 (21), 0.00008    vase 0.25:  0.932, 1 (1), 21 (21), 0.00015
+TEST_F(ProxyTest, ProxyShowsTheFullRendersCellsAndTiming) {
   for (const Plate& p : {housePlate(), vasePlate(gDir + "/vase")}) {
     const std::vector<std::string> ids = {"--set", "output=Fragment ID"};
     const Image full = renderFrame(p, 1.0, "cells", ids, p.midCrackFrame);
