@@ -72,6 +72,13 @@ void BM_LayersWithTextures(benchmark::State& state) {
 }
 BENCHMARK(BM_LayersWithTextures)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond);
 
+// One matte's cover of the site grid (1080 lines: blocks of 16.875 pixels), as buildLayers
+// computes it for each layer.
+void BM_BlockCover(benchmark::State& state) {
+  for (auto _ : state) benchmark::DoNotOptimize(blockCover(plate().front));
+}
+BENCHMARK(BM_BlockCover)->Unit(benchmark::kMillisecond);
+
 void BM_Contours(benchmark::State& state) {
   for (auto _ : state) benchmark::DoNotOptimize(traceContours(plate().front, 1.0, ContourParams()));
 }
