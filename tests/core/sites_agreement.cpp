@@ -252,7 +252,10 @@ int main(int argc, char** argv) {
       return 0;
     }
     if (!arg.empty() && std::isdigit(static_cast<unsigned char>(arg[0]))) {
-      const int h = std::atoi(arg.c_str());
+      const bool digits = std::all_of(arg.begin(), arg.end(), [](char c) {
+        return std::isdigit(static_cast<unsigned char>(c));
+      });
+      const int h = digits && arg.size() < 6 ? std::atoi(arg.c_str()) : -1;
       if (h < 16 || h > 8192) {
         std::fprintf(stderr,
                      "sites_agreement: height '%s' is not a number of lines from 16 to 8192\n%s",
