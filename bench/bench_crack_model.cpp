@@ -72,6 +72,13 @@ void BM_LayersWithTextures(benchmark::State& state) {
 }
 BENCHMARK(BM_LayersWithTextures)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond);
 
+// One matte's cover of the site grid (1080 lines: blocks of 16.875 pixels), as buildLayers
+// computes it for each layer.
+void BM_BlockCover(benchmark::State& state) {
+  for (auto _ : state) benchmark::DoNotOptimize(blockCover(plate().front));
+}
+BENCHMARK(BM_BlockCover)->Unit(benchmark::kMillisecond);
+
 void BM_Contours(benchmark::State& state) {
   for (auto _ : state) benchmark::DoNotOptimize(traceContours(plate().front, 1.0, ContourParams()));
 }
@@ -89,7 +96,7 @@ BENCHMARK(BM_Sites)->Arg(40)->Arg(300)->Arg(2000)->Unit(benchmark::kMillisecond)
 void BM_CellsAndGraph(benchmark::State& state) {
   SiteParams p;
   p.count = int(state.range(0));
-  const std::vector<Vec2> sites = placeSites(plate().islands, plate().front.height, 0, p, {});
+  const std::vector<Site> sites = placeSites(plate().islands, plate().front.height, 0, p, {});
   for (auto _ : state) {
     LayerCells cells;
     if (skipped(state, buildCells(plate().islands, sites, 0, 0, cells))) break;

@@ -67,8 +67,9 @@ TEST(Cells, DiscCellsTileTheMatte) {
   expectConnectedPerIsland(b.cells.graph, 1);
   for (std::size_t k = 0; k < b.cells.cells.size(); ++k) {
     EXPECT_EQ(b.cells.cells[k].id, int(k));
-    EXPECT_EQ(b.cells.cells[k].site, int(k));                         // sorted by site
-    EXPECT_TRUE(contains(b.cells.cells[k].shape, b.cells.sites[k]));  // each site in its own cell
+    EXPECT_EQ(b.cells.cells[k].site, int(k));  // sorted by site
+    EXPECT_TRUE(
+        contains(b.cells.cells[k].shape, b.cells.sites[k].position));  // each site in its own cell
   }
 }
 
@@ -101,8 +102,8 @@ TEST(Cells, GraphEdgesSeparateTheirTwoCellsAndNodesAreShared) {
     EXPECT_TRUE(contains(b.cells.cells[e.cellLeft].shape, mid + n * 1e-3));
     EXPECT_TRUE(contains(b.cells.cells[e.cellRight].shape, mid - n * 1e-3));
     // The edge lies on the bisector of the two sites.
-    const Vec2 s0 = b.cells.sites[b.cells.cells[e.cellLeft].site];
-    const Vec2 s1 = b.cells.sites[b.cells.cells[e.cellRight].site];
+    const Vec2 s0 = b.cells.sites[b.cells.cells[e.cellLeft].site].position;
+    const Vec2 s1 = b.cells.sites[b.cells.cells[e.cellRight].site].position;
     EXPECT_NEAR(distance(mid, s0), distance(mid, s1), 1e-6);
   }
   for (std::size_t n = 0; n < g.nodes.size(); ++n) {
@@ -158,7 +159,7 @@ TEST(Cells, CollinearSitesGiveParallelCuts) {
   Polygon square;
   square.outer = {{0, 0}, {100, 0}, {100, 50}, {0, 50}};
   LayerCells out;
-  ASSERT_TRUE(buildCells({square}, {{20, 25}, {50, 25}, {80, 25}}, 1, 7, out).ok());
+  ASSERT_TRUE(buildCells({square}, sitesAt({{20, 25}, {50, 25}, {80, 25}}), 1, 7, out).ok());
   ASSERT_EQ(out.cells.size(), 3u);
   EXPECT_EQ(out.cells[0].id, 7);
   EXPECT_EQ(out.cells[0].layer, 1);
@@ -166,6 +167,52 @@ TEST(Cells, CollinearSitesGiveParallelCuts) {
   EXPECT_NEAR(out.cells[1].area, 30 * 50, 1e-9);
   EXPECT_EQ(out.graph.edges.size(), 2u);
   for (const CrackNode& n : out.graph.nodes) EXPECT_TRUE(n.onContour);
+}
+
+// A piece's id comes from its site's key, not from its place in the list: a site more
+// elsewhere (sorted first, so every other index shifts) renames no other piece.
+TEST(Cells, ASiteMoreElsewhereRenamesNoOtherPiece) {
+  Polygon square;
+  square.outer = {{0, 0}, {100, 0}, {100, 50}, {0, 50}};
+  const std::vector<Site> sites = {{{50, 25}, 11}, {{80, 25}, 12}, {{80, 45}, 13}};
+  std::vector<Site> more = sites;
+  more.insert(more.begin(), Site{{5, 5}, 10});
+  LayerCells a, b;
+  ASSERT_TRUE(buildCells({square}, sites, 0, 0, a).ok());
+  ASSERT_TRUE(buildCells({square}, more, 0, 0, b).ok());
+  ASSERT_EQ(a.cells.size(), 3u);
+  ASSERT_EQ(b.cells.size(), 4u);
+  std::set<std::uint32_t> ids;
+  for (const Cell& c : b.cells) {
+    EXPECT_GE(c.pieceId, 1u);
+    EXPECT_LT(c.pieceId, kPieceIdCount);
+    ids.insert(c.pieceId);
+  }
+  EXPECT_EQ(ids.size(), 4u);
+  for (std::size_t k = 0; k < a.cells.size(); ++k) {
+    EXPECT_EQ(b.cells[k + 1].id, a.cells[k].id + 1);             // the index shifts
+    EXPECT_EQ(b.cells[k + 1].pieceId, a.cells[k].pieceId) << k;  // the name does not
+  }
+}
+
+// Pieces whose ids clash are renamed to the next free ids up, in (id, layer, cell id) order,
+// wrapping past the last id to 1; the others keep theirs.
+TEST(Cells, ClashingPieceIdsAreRenamedToTheNextFreeOnes) {
+  const std::uint32_t last = kPieceIdCount - 1;
+  const std::uint32_t ids[] = {7, 7, last, 7, last};  // cells 0-2 in front, 3-4 at the back
+  std::vector<Cell> front(3), back(2);
+  for (int k = 0; k < 5; ++k) {
+    Cell& c = k < 3 ? front[std::size_t(k)] : back[std::size_t(k - 3)];
+    c.id = k;
+    c.layer = k < 3 ? 0 : 1;
+    c.pieceId = ids[k];
+  }
+  makePieceIdsUnique({&front, &back});
+  EXPECT_EQ(front[0].pieceId, 7u);
+  EXPECT_EQ(front[1].pieceId, 8u);
+  EXPECT_EQ(front[2].pieceId, last);
+  EXPECT_EQ(back[0].pieceId, 9u);
+  EXPECT_EQ(back[1].pieceId, 1u);
 }
 
 TEST(Cells, DeterministicAndBadInputsFail) {
@@ -176,7 +223,7 @@ TEST(Cells, DeterministicAndBadInputsFail) {
     EXPECT_EQ(a.cells.graph.nodes[n].position, b.cells.graph.nodes[n].position);
   }
   LayerCells out;
-  EXPECT_FALSE(buildCells({}, {{1, 1}}, 0, 0, out).ok());
+  EXPECT_FALSE(buildCells({}, sitesAt({{1, 1}}), 0, 0, out).ok());
   EXPECT_FALSE(buildCells(a.islands, {}, 0, 0, out).ok());
 }
 

@@ -20,6 +20,12 @@ bool withinABlock(const Polygon& island, Vec2 p, double frameHeight) {
   return contains(island, p) || distanceToBoundary(island, p) < frameHeight / 64;
 }
 
+// The sites' positions.
+std::vector<Vec2> place(const std::vector<Polygon>& islands, double frameHeight, int layer,
+                        const SiteParams& params, const std::vector<Vec2>& impacts) {
+  return positionsOf(placeSites(islands, frameHeight, layer, params, impacts));
+}
+
 double nearestNeighbour(const std::vector<Vec2>& sites, std::size_t k) {
   double best = std::numeric_limits<double>::infinity();
   for (std::size_t j = 0; j < sites.size(); ++j) {
@@ -32,7 +38,7 @@ TEST(Sites, EvenGivesTheCountInsideWithBlueNoiseSpacing) {
   const auto islands = islandsOf(test::disc({150, 150}, 120), 300, 300);
   SiteParams p;
   p.count = 300;
-  const auto sites = placeSites(islands, 300, 0, p, {});
+  const auto sites = place(islands, 300, 0, p, {});
   ASSERT_EQ(sites.size(), 300u);
   const double spacing = std::sqrt(area(islands[0]) / 300);
   double minNn = 1e9, meanNn = 0;
@@ -51,11 +57,11 @@ TEST(Sites, KeyedBySeedAndLayerAndReproducible) {
   const auto islands = islandsOf(test::disc({100, 100}, 80), 200, 200);
   SiteParams p;
   p.count = 50;
-  const auto a = placeSites(islands, 200, 0, p, {});
-  EXPECT_EQ(placeSites(islands, 200, 0, p, {}), a);
-  EXPECT_NE(placeSites(islands, 200, 1, p, {}), a);
+  const auto a = place(islands, 200, 0, p, {});
+  EXPECT_EQ(place(islands, 200, 0, p, {}), a);
+  EXPECT_NE(place(islands, 200, 1, p, {}), a);
   p.seed = 2;
-  const auto b = placeSites(islands, 200, 0, p, {});
+  const auto b = place(islands, 200, 0, p, {});
   // Another seed is another pattern, not the same one jittered: most sites move by more than a
   // tenth of the spacing.
   const double spacing = std::sqrt(area(islands[0]) / 50);
@@ -75,7 +81,7 @@ TEST(Sites, CentralGathersSitesAtTheImpact) {
   p.distribution = SiteDistribution::Central;
   p.falloff = 40;
   const Vec2 impact{100, 180};
-  const auto sites = placeSites(islands, 300, 0, p, {impact});
+  const auto sites = place(islands, 300, 0, p, {impact});
   ASSERT_EQ(sites.size(), 200u);
   auto nearImpact = [&](const std::vector<Vec2>& v) {
     int n = 0;
@@ -85,7 +91,7 @@ TEST(Sites, CentralGathersSitesAtTheImpact) {
   // A disc of radius 50 is 13% of the object: an even spread puts ~26 of 200 sites there; the
   // density 2^(-d/40) puts ~21% of its mass there, and best-candidate spacing concentrates more.
   p.distribution = SiteDistribution::Even;
-  const int even = nearImpact(placeSites(islands, 300, 0, p, {impact}));
+  const int even = nearImpact(place(islands, 300, 0, p, {impact}));
   EXPECT_NEAR(even, 26, 6);
   EXPECT_GT(nearImpact(sites), 2 * even);
   // Still a minimum spacing: no two sites on top of each other.
@@ -98,7 +104,7 @@ TEST(Sites, IslandsShareTheCountByAreaWithAtLeastOneEach) {
   ASSERT_EQ(islands.size(), 2u);
   SiteParams p;
   p.count = 40;
-  const auto sites = placeSites(islands, 120, 0, p, {});
+  const auto sites = place(islands, 120, 0, p, {});
   int inBig = 0, inSmall = 0;
   for (Vec2 s : sites) {
     inBig +=
@@ -109,7 +115,7 @@ TEST(Sites, IslandsShareTheCountByAreaWithAtLeastOneEach) {
   EXPECT_EQ(inSmall, 2);  // 100/2600 of the area: 1.5 sites, rounded by largest remainder
   EXPECT_EQ(inBig + inSmall, 40);
   p.count = 1;
-  EXPECT_EQ(placeSites(islands, 120, 0, p, {}).size(), 2u);  // each island has a cell
+  EXPECT_EQ(place(islands, 120, 0, p, {}).size(), 2u);  // each island has a cell
 }
 
 TEST(Sites, ThinSliverStillGetsItsSitesOrAtLeastOne) {
@@ -117,7 +123,7 @@ TEST(Sites, ThinSliverStillGetsItsSitesOrAtLeastOne) {
   sliver.outer = {{0, 0}, {400, 300}, {399, 301}};  // a needle across a big bounding box
   SiteParams p;
   p.count = 20;
-  const auto sites = placeSites({sliver}, 300, 0, p, {});
+  const auto sites = place({sliver}, 300, 0, p, {});
   ASSERT_GE(sites.size(), 1u);
   for (Vec2 s : sites) EXPECT_TRUE(contains(sliver, s));
 }
@@ -134,7 +140,7 @@ std::vector<Vec2> sitesAt(const test::Shape& shape300, int lines, double renderS
   for (Vec2& i : impacts300) i = i * k;
   SiteParams scaled = p;
   scaled.falloff *= k;  // a length
-  std::vector<Vec2> sites = placeSites(islands, lines, 0, scaled, impacts300);
+  std::vector<Vec2> sites = place(islands, lines, 0, scaled, impacts300);
   for (Vec2& s : sites) s = s * (1 / k);
   return sites;
 }
@@ -180,6 +186,67 @@ TEST(Sites, AProxyRenderGetsTheFullRendersSites) {
   const auto full = sitesAt(kVase, 600, 1.0, p);
   for (double scale : {0.5, 0.25}) {
     EXPECT_EQ(unmatched(sitesAt(kVase, 600, scale, p), full, 1e-6), 0) << "scale " << scale;
+  }
+}
+
+// A matte's cover of the site grid is the exact mean of its pixels over each block: a block
+// half covered reads one half, an empty one 0, and the same matte box-filtered by 2 (a proxy)
+// gives the same covers, bit for bit, where blocks lie on pixel edges.
+TEST(Sites, BlockCoverIsTheMattesMeanOverEachBlock) {
+  Image matte(256, 128, 1);  // blocks of 2 pixels
+  for (int y = 0; y < 128; ++y) {
+    for (int x = 0; x < 256; ++x) matte.at(x, y)[0] = x % 4 == 0 ? 1.0f : (y < 64 ? 0.25f : 0.0f);
+  }
+  const BlockCover full = blockCover(matte);
+  ASSERT_EQ(full.rows, kSiteBlocksPerFrameHeight);
+  ASSERT_EQ(full.columns, 128);
+  EXPECT_EQ(full.at(0, 0), 0.625f);  // columns 0 (1) and 1 (0.25), rows below the middle
+  EXPECT_EQ(full.at(1, 40), 0.0f);   // columns 2 and 3, above it
+  EXPECT_EQ(full.at(0, 40), 0.5f);   // columns 0 and 1 above it
+  EXPECT_EQ(full.at(-1, 0), 0.0f);   // outside the frame
+  EXPECT_EQ(full.at(128, 0), 0.0f);
+  Image proxy(128, 64, 1);
+  for (int y = 0; y < 64; ++y) {
+    for (int x = 0; x < 128; ++x) {
+      float sum = 0;
+      for (int k = 0; k < 4; ++k) sum += matte.at(2 * x + k % 2, 2 * y + k / 2)[0];
+      proxy.at(x, y)[0] = sum / 4;
+    }
+  }
+  EXPECT_EQ(blockCover(proxy).cover, full.cover);
+}
+
+// With the matte's covers, a proxy's sites are the full matte's, whatever the outline traced
+// from fewer pixels: the vase at 600 lines and its proxies at 0.5 and 0.25, box-filtered.
+TEST(Sites, ByTheMattesCoverAProxyGetsTheFullMattesSitesAndKeys) {
+  const test::Shape shape = [](Vec2 q) { return kVase(q * 0.5); };
+  const Image full = test::matteOf(shape, 800, 600);
+  SiteParams p;
+  p.count = 60;
+  auto sitesOf = [&](const Image& matte, double scale) {
+    const auto islands = traceContours(matte, scale, defaultContourParams());
+    const BlockCover cover = blockCover(matte);
+    return placeSites(islands, 600, 0, p, {}, &cover);
+  };
+  const std::vector<Site> reference = sitesOf(full, 1.0);
+  ASSERT_EQ(reference.size(), 60u);
+  for (int factor : {2, 4}) {
+    Image small(800 / factor, 600 / factor, 1);
+    for (int y = 0; y < small.height; ++y) {
+      for (int x = 0; x < small.width; ++x) {
+        double sum = 0;
+        for (int dy = 0; dy < factor; ++dy) {
+          for (int dx = 0; dx < factor; ++dx) sum += full.at(factor * x + dx, factor * y + dy)[0];
+        }
+        small.at(x, y)[0] = float(sum / (factor * factor));
+      }
+    }
+    const std::vector<Site> proxy = sitesOf(small, 1.0 / factor);
+    ASSERT_EQ(proxy.size(), reference.size()) << factor;
+    for (std::size_t k = 0; k < proxy.size(); ++k) {
+      EXPECT_EQ(proxy[k].key, reference[k].key) << factor;
+      EXPECT_LT(distance(proxy[k].position, reference[k].position), 1e-9) << factor;
+    }
   }
 }
 
