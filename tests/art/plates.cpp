@@ -538,6 +538,166 @@ void drawFence(Plate& p) {
   k.outline(bucket);
 }
 
+void drawPlank(Plate& p) {
+  p.summary = "a long flat plank lying low across the frame, its wood grain painted on";
+  p.matte = "hard";
+  p.drawing.paintBackground(everywhere(), srgb(0xdfe6ea));
+  p.drawing.paintBackground(below(0.20), srgb(0xa89a86));
+  p.background = "a pale wall over a floor, flat bands, floor line 20% up";
+  const double cx = 0.50 * kW, cy = 0.13;
+  const Shape plank = box({cx, cy}, {0.62, 0.045}, 0.008);
+  Inker k(p, "plank", 3, Placement::Straddle);
+  // The grain: the body graded from light to dark along its length, with darker streaks and a
+  // knot drawn in the same tone.
+  k.fill(plank, Fill(srgb(0xe0b27a), V2{cx - 0.62, cy}, srgb(0xb27c46), V2{cx + 0.62, cy}));
+  const Rgb streak = srgb(0x93602f);
+  for (int i = 0; i < 6; ++i) {
+    const double y = cy - 0.03 + 0.012 * i, x0 = cx - 0.58 + 0.09 * (i % 3);
+    k.tone(plank, capsule({x0, y}, {x0 + 0.35 + 0.05 * i, y + 0.002}, 0.0018), streak);
+    k.tone(plank, capsule({x0 + 0.55, y - 0.001}, {x0 + 0.95, y}, 0.0018), streak);
+  }
+  const Shape knot = ellipse({cx + 0.25, cy + 0.005}, 0.03, 0.013);
+  k.tone(plank, knot, srgb(0xa06a38));
+  k.innerEdge(plank, knot);
+  setMattes(p, plank, plank);
+  k.outline(plank);
+}
+
+void drawLetter(Plate& p) {
+  p.summary = "a thin red letter C, an outline only a few cells thick, with nothing inside";
+  p.matte = "hard";
+  skyAndGround(p, 0.30, srgb(0xf0e8d8), srgb(0xc4b59a));
+  p.background = "a pale wall over a floor, flat bands, floor line 30% up";
+  const V2 c{0.45 * kW, 0.50};
+  const Shape ring = subtract(circle(c, 0.30), circle(c, 0.255));
+  const Shape opening = polygon({c, polar(c, 0.6, -40), polar(c, 0.6, 40)});
+  const Shape letter = subtract(ring, opening);
+  Inker k(p, "letter", 3, Placement::Straddle);
+  k.celBody(letter, srgb(0xd8352a), srgb(0xa5241b), 0.015);
+  setMattes(p, letter, letter);
+  k.outline(letter);
+}
+
+void drawCup(Plate& p) {
+  p.summary = "a white cup and saucer in a grey outline on a white-ish wall and table";
+  p.matte = "soft";
+  p.drawing.paintBackground(everywhere(), srgb(0xf4f2ec));
+  p.drawing.paintBackground(below(0.30), srgb(0xe6e2d8));
+  p.background = "an off-white wall over an off-white table, flat bands, table edge 30% up";
+  const double cx = 0.50 * kW;
+  const Shape bowl = intersect(ellipse({cx, 0.42}, 0.19, 0.24), below(0.52));
+  const Shape saucer = ellipse({cx, 0.17}, 0.30, 0.04);
+  const V2 hc{cx + 0.20, 0.40};
+  const Shape handle = subtract(ellipse(hc, 0.08, 0.075), ellipse(hc, 0.045, 0.04));
+  const Shape cup = unite({bowl, saucer, handle});
+  Inker k(p, "cup", 3, Placement::Inside, 0x8a8a8a);
+  k.celBody(cup, srgb(0xfcfcfa), srgb(0xe4e2dc), 0.04);
+  k.innerEdge(cup, saucer);
+  k.innerEdge(cup, ellipse({cx, 0.52}, 0.19, 0.03));
+  setMattes(p, cup, cup);
+  k.outline(cup);
+}
+
+void drawCan(Plate& p) {
+  p.summary = "a tin can standing on the frame's bottom edge, its metal painted as a gradient";
+  p.matte = "soft";
+  skyAndGround(p, 0.45, srgb(0xc2d9e6), srgb(0x9f8f7a));
+  const double cx = 0.40 * kW;
+  const Shape can = box({cx, 0.27}, {0.15, 0.27}, 0.012);  // from row 0 up
+  Inker k(p, "can", 3, Placement::Inside);
+  // Brushed metal: light on the left, dark on the right, a label graded the other way.
+  k.fill(can, Fill(srgb(0xe8ecef), V2{cx - 0.15, 0}, srgb(0x6d747a), V2{cx + 0.15, 0}));
+  const Shape label = box({cx, 0.25}, {0.15, 0.13});
+  k.tone(can, label, Fill(srgb(0xd44b2a), V2{cx, 0.12}, srgb(0xf2b33a), V2{cx, 0.38}));
+  k.innerEdge(can, label);
+  for (double y : {0.45, 0.48}) k.innerLine(can, capsule({cx - 0.14, y}, {cx + 0.14, y}, 0.002));
+  setMattes(p, can, can);
+  k.outline(can);
+}
+
+// A die's body: a square with rounded corners.
+Shape die(V2 c, double half) {
+  return box(c, {half, half}, 0.25 * half);
+}
+
+void drawDice(Plate& p) {
+  p.summary = "three small dice, and a speck of ink the mattes take for a fourth object";
+  p.matte = "hard";
+  p.drawing.paintBackground(everywhere(), srgb(0x2f6b4a));
+  p.drawing.paintBackground(below(0.35), srgb(0x24573b));
+  p.background = "green felt, flat bands, table edge 35% up";
+  const double half = 0.045;
+  const V2 centres[] = {{0.34 * kW, 0.20}, {0.50 * kW, 0.28}, {0.63 * kW, 0.17}};
+  const int pips[] = {3, 5, 2};
+  std::vector<Shape> all;
+  for (int d = 0; d < 3; ++d) {
+    const V2 c = centres[d];
+    const Shape body = die(c, half);
+    Inker k(p, "die " + std::to_string(d + 1), 3, Placement::Straddle);
+    k.celBody(body, srgb(0xf6f3ec), srgb(0xcfc9bd), 0.015);
+    const double o = 0.5 * half;
+    const V2 spots[] = {{-o, o}, {o, -o}, {0, 0}, {o, o}, {-o, -o}};
+    const int order[6][5] = {{}, {2}, {0, 1}, {0, 2, 1}, {0, 3, 4, 1}, {0, 3, 2, 4, 1}};
+    for (int i = 0; i < pips[d]; ++i)
+      k.innerLine(body, circle(c + spots[order[pips[d]][i]], 0.007));
+    k.outline(body);
+    all.push_back(body);
+  }
+  // A speck on the felt that the rotoscoper's matte took in: a fourth island a few pixels wide.
+  const Shape speck = circle({0.78 * kW, 0.30}, 0.004);
+  p.drawing.paintObject(speck, srgb(kInk));
+  all.push_back(speck);
+  setMattes(p, unite(all), unite(all));
+}
+
+void drawBook(Plate& p) {
+  p.summary = "a book cut by the frame's right edge; its thin drop shadow lies inside the mattes";
+  p.matte = "soft";
+  skyAndGround(p, 0.40, srgb(0xe9dcc2), srgb(0xa67c52));
+  p.background = "a wall over a wooden table, flat bands, table edge 40% up";
+  const Shape book = box({0.92 * kW, 0.40}, {0.26, 0.19}, 0.01);
+  // The shadow, a thin strip below and left of the cover, painted darker over the table and the
+  // wall; the matte traced around book and shadow together.
+  const Shape drop = subtract(translate(book, {-0.018, -0.018}), book);
+  p.drawing.paintObject(intersect(drop, below(0.40)), srgb(0x6e4f33));
+  p.drawing.paintObject(intersect(drop, above(0.40)), srgb(0x9c9079));
+  Inker k(p, "book", 3, Placement::Straddle);
+  k.celBody(book, srgb(0x2f5fa3), srgb(0x22467a), 0.03);
+  const Shape spine = box({0.92 * kW - 0.23, 0.40}, {0.03, 0.19});
+  k.tone(book, spine, srgb(0x244c86));
+  k.innerEdge(book, spine);
+  k.tone(book, box({0.92 * kW + 0.02, 0.47}, {0.13, 0.03}), srgb(0xf0d27a));
+  const Shape both = unite({book, drop});
+  setMattes(p, both, both);
+  k.outline(book);
+}
+
+void drawBus(Plate& p) {
+  p.summary = "a yellow bus 95% of the frame's width, with windows and wheels";
+  p.matte = "feathered";
+  skyAndGround(p, 0.25, srgb(0xa8d6ee), srgb(0x8a8f94));
+  p.background = "sky over a grey road, flat bands, horizon 25% up";
+  const double cx = 0.50 * kW, half = 0.475 * kW;
+  const Shape body = box({cx, 0.36}, {half, 0.20}, 0.04);
+  std::vector<Shape> wheels;
+  for (double f : {0.17, 0.80}) wheels.push_back(circle({f * kW, 0.16}, 0.085));
+  const Shape bus = unite({body, wheels[0], wheels[1]});
+  Inker k(p, "bus", 8, Placement::Inside);
+  k.celBody(bus, srgb(0xf4c232), srgb(0xcf9b1c), 0.04);
+  for (int i = 0; i < 7; ++i) {
+    const Shape window = box({cx - half + 0.16 + 0.215 * i, 0.44}, {0.08, 0.07}, 0.01);
+    k.tone(bus, window, srgb(0xbfe3f5));
+    k.innerEdge(bus, window);
+  }
+  k.innerLine(bus, capsule({cx - half + 0.04, 0.30}, {cx + half - 0.04, 0.30}, 0.003));
+  for (const Shape& wheel : wheels) {
+    k.tone(bus, wheel, srgb(0x2b2b2e));
+    k.tone(bus, grow(wheel, -0.05), srgb(0x9a9ca0));
+  }
+  setMattes(p, bus, bus);
+  k.outline(bus);
+}
+
 using DrawFn = void (*)(Plate&);
 const std::map<std::string, DrawFn>& catalogue() {
   static const std::map<std::string, DrawFn> m = {
@@ -546,7 +706,9 @@ const std::map<std::string, DrawFn>& catalogue() {
       {"leaf", drawLeaf},       {"mug", drawMug},       {"pair", drawPair},
       {"pebble", drawPebble},   {"pot", drawPot},       {"rings", drawRings},
       {"snowman", drawSnowman}, {"star", drawStar},     {"teapot", drawTeapot},
-      {"vase", drawVase},
+      {"vase", drawVase},       {"plank", drawPlank},   {"letter", drawLetter},
+      {"cup", drawCup},         {"can", drawCan},       {"dice", drawDice},
+      {"book", drawBook},       {"bus", drawBus},
   };
   return m;
 }

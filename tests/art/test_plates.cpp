@@ -27,8 +27,8 @@ void expectSameBits(const Plane& a, const Plane& b, const std::string& what) {
       << what;
 }
 
-TEST(Plates, ThereAreSixteenWithTheirWords) {
-  ASSERT_EQ(plateNames().size(), 16u);
+TEST(Plates, ThereAreTwentyThreeWithTheirWords) {
+  ASSERT_EQ(plateNames().size(), 23u);
   for (const std::string& name : plateNames()) {
     const Plate p = plateNamed(name);
     EXPECT_EQ(p.name, name);
@@ -172,7 +172,9 @@ TEST(Plates, OutlinesLieWhereTheirFactsSay) {
       {"pot", 0.25, 0.45, 0.60},   {"teapot", 0.19, 0.45, 0.55},  {"vase", 0.30, 0.85, 1.0},
       {"leaf", 0.48, 0.49, 0.58},  {"broom", 0.60, 0.92, 0.977},  {"pebble", 0.30, 1.04, 1.09},
       {"rings", 0.50, 0.46, 0.55}, {"snowman", 0.30, 0.09, 0.20}, {"fence", 0.25, 0.50, 0.60},
-  };  // star has no outline
+      {"plank", 0.13, 0.22, 0.30}, {"letter", 0.50, 0.45, 0.52},  {"cup", 0.42, 0.65, 0.75},
+      {"can", 0.42, 0.52, 0.62},   {"dice", 0.20, 0.53, 0.585},   {"bus", 0.36, 0.0, 0.10},
+  };  // star has no outline; book's mattes reach past its outline, to its drop shadow
   const int height = 1080;
   for (const EdgeRow& r : rows) {
     Plate p = plateNamed(r.plate);
