@@ -13,6 +13,7 @@ const std::array<ClipSpec, kClipCount>& clipSpecs() {
       {ClipId::Background, "Background", "Background", true, false, true},
       {ClipId::ShadowMatte, "ShadowMatte", "Shadow Matte", true, true, true},
       {ClipId::BackTexture, "BackTexture", "Back Texture", true, false, true},
+      {ClipId::SideTexture, "SideTexture", "Side Texture", true, false, true},
       {ClipId::Output, kOfxImageEffectOutputClipName, "Output", false, false, false},
   }};
   return specs;

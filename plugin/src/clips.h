@@ -1,5 +1,6 @@
 // The effect's clips per context, and describing them to the host.
-//   General: Source, FrontMatte, BackMatte, optional Background, ShadowMatte, BackTexture.
+//   General: Source, FrontMatte, BackMatte, optional Background, ShadowMatte, BackTexture,
+//            SideTexture.
 //   Filter:  Source only; its alpha is the front matte and there is no back half.
 #pragma once
 
@@ -16,9 +17,10 @@ enum class ClipId : int {
   Background,
   ShadowMatte,
   BackTexture,
+  SideTexture,
   Output,
 };
-inline constexpr int kClipCount = 7;
+inline constexpr int kClipCount = 8;
 
 struct ClipSpec {
   ClipId id;

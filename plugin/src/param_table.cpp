@@ -169,9 +169,12 @@ constexpr const char* kHintRestSpeed =
     "Pieces moving less than this, in object heights per second (and spinning slower than Rest "
     "Spin), come to rest and stay perfectly still.";
 constexpr const char* kHintSides =
-    "The sides and backs of this half's pieces. Auto: a darker tone of each piece's own "
-    "colour. Colour: the Side Colour below for every piece (e.g. the terracotta inside of a "
-    "vase); light bands and the piece outline shade it either way.";
+    "The sides and backs of this half's pieces. Auto: the Side Texture input when it is "
+    "connected, else a darker tone of each piece's own colour. Colour: the Side Colour below "
+    "for every piece (e.g. the terracotta inside of a vase). Texture: the Side Texture input "
+    "(it must be connected), each point of a side or back coloured where it lay on the plate "
+    "before the piece moved, over the darker tone where the texture is transparent. Light "
+    "bands and the piece outline shade them all.";
 constexpr const char* kHintSideColour =
     "With Sides set to Colour: the colour of the sides and backs of this half's pieces, "
     "scene-linear RGB, as lit by the brightest light band.";
@@ -453,11 +456,13 @@ std::vector<ParamDef> buildTable() {
       animated(colour("pieceOutlineColour", "Outline Colour",
                       "Colour of the pieces' outline, scene-linear RGB.", kGroupPieceLook,
                       CRACKFX_FIELD(p.render.outline.colour))),
-      choice("frontSides", "Front Sides", kHintSides, kGroupPieceLook, Choices{"Auto", "Colour"},
+      choice("frontSides", "Front Sides", kHintSides, kGroupPieceLook,
+             Choices{"Auto", "Colour", "Texture"},
              CRACKFX_FIELD(p.fragments.sides[kFrontLayer].tone)),
       colour("frontSideColour", "Front Side Colour", kHintSideColour, kGroupPieceLook,
              CRACKFX_FIELD(p.fragments.sides[kFrontLayer].colour)),
-      choice("backSides", "Back Sides", kHintSides, kGroupPieceLook, Choices{"Auto", "Colour"},
+      choice("backSides", "Back Sides", kHintSides, kGroupPieceLook,
+             Choices{"Auto", "Colour", "Texture"},
              CRACKFX_FIELD(p.fragments.sides[kBackLayer].tone)),
       colour("backSideColour", "Back Side Colour", kHintSideColour, kGroupPieceLook,
              CRACKFX_FIELD(p.fragments.sides[kBackLayer].colour)),

@@ -220,6 +220,7 @@ Status fetchShot(const Instance& instance, OfxTime time, const double scale[2], 
   inputs.backTexture = in.image(ClipId::BackTexture);
   inputs.background = in.image(ClipId::Background);
   inputs.shadowMatte = in.image(ClipId::ShadowMatte);
+  inputs.sideTexture = in.image(ClipId::SideTexture);
   inputs.renderScale = scale[0];
   if (std::fabs(scale[0] - scale[1]) > 1e-9) {
     diagnostics.warn("the host renders with different x and y scales; the x scale is used");
@@ -250,10 +251,11 @@ Status fetchShot(const Instance& instance, OfxTime time, const double scale[2], 
 
 // The clip each image of EffectInputs comes from, in InputHashes order (Filter: the Source is
 // also the front matte).
-std::array<ClipId, 6> inputClips(bool general) {
+std::array<ClipId, InputHashes::kCount> inputClips(bool general) {
   return {ClipId::Source,     general ? ClipId::FrontMatte : ClipId::Source,
           ClipId::BackMatte,  ClipId::BackTexture,
-          ClipId::Background, ClipId::ShadowMatte};
+          ClipId::Background, ClipId::ShadowMatte,
+          ClipId::SideTexture};
 }
 
 // The host's identity of a fetched image and its layout, or "" when the host gives none.
@@ -272,8 +274,8 @@ std::string imageIdentity(const FetchedImage& image) {
 // The inputs' hash for the frame key, each image hashed only when the host gives another one
 // than last time (InputHashMemo).
 std::uint64_t inputsKey(Instance& instance, const Shot& shot, int threads, InputHashes* hashes) {
-  const std::array<ClipId, 6> clips = inputClips(instance.general);
-  std::array<std::string, 6> identities;
+  const std::array<ClipId, InputHashes::kCount> clips = inputClips(instance.general);
+  std::array<std::string, InputHashes::kCount> identities;
   InputHashes known;
   for (std::size_t i = 0; i < clips.size(); ++i) {
     identities[i] = imageIdentity(shot.in.fetched[static_cast<std::size_t>(clips[i])]);

@@ -4,6 +4,7 @@
 #include <atomic>
 #include <cmath>
 #include <cstring>
+#include <limits>
 #include <thread>
 
 #include "crack_scenes.h"
@@ -285,6 +286,68 @@ TEST(Effect, GivenInputHashesKeyTheCachesLikeTheImages) {
   ASSERT_TRUE(renderFrame(in, p, r, ImageView::of(wrong), nullptr).ok());
   EXPECT_EQ(scene::sceneBuilds(), builds + 2);
   EXPECT_EQ(wrong.pixels, plain.pixels);
+}
+
+Image flatRgba(int w, int h, float r, float g, float b) {
+  Image im(w, h, 4, 1.0f);
+  for (int i = 0; i < w * h; ++i) im.pixels[std::size_t(i) * 4] = r;
+  for (int i = 0; i < w * h; ++i) im.pixels[std::size_t(i) * 4 + 1] = g;
+  for (int i = 0; i < w * h; ++i) im.pixels[std::size_t(i) * 4 + 2] = b;
+  return im;
+}
+
+// The side texture is an input like the others: it enters the inputs' hash, and a render with
+// another texture (or none) after one with a texture shows the new one, never a cached frame
+// of the old; the same texture again gives the same bits.
+TEST(Effect, TheSideTextureKeysTheFrameAndIsNeverTakenFromAnotherRender) {
+  const Plate plate = bowl();
+  const EffectParams p = paramsFor(200, 160);
+  FrameRequest r;
+  r.time = 1.2;  // the pieces have fallen: their sides show
+  r.window = {0, 0, 200, 160};
+  const Image red = flatRgba(200, 160, 0.9f, 0.05f, 0.05f);
+  const Image blue = flatRgba(200, 160, 0.05f, 0.05f, 0.9f);
+  EffectInputs in = plate.inputs();
+  const std::uint64_t none = hashInputs(in, 1);
+  Image plain(200, 160, 4), withRed(200, 160, 4), withBlue(200, 160, 4), again(200, 160, 4);
+  ASSERT_TRUE(renderFrame(in, p, r, ImageView::of(plain), nullptr).ok());
+  in.sideTexture = &red;
+  const std::uint64_t redKey = hashInputs(in, 1);
+  ASSERT_TRUE(renderFrame(in, p, r, ImageView::of(withRed), nullptr).ok());
+  in.sideTexture = &blue;
+  EXPECT_NE(hashInputs(in, 1), redKey);
+  EXPECT_NE(redKey, none);
+  ASSERT_TRUE(renderFrame(in, p, r, ImageView::of(withBlue), nullptr).ok());
+  in.sideTexture = &red;
+  ASSERT_TRUE(renderFrame(in, p, r, ImageView::of(again), nullptr).ok());
+  EXPECT_NE(withRed.pixels, plain.pixels);
+  EXPECT_NE(withBlue.pixels, withRed.pixels);
+  EXPECT_EQ(again.pixels, withRed.pixels);
+}
+
+TEST(Effect, ASideTextureThatCannotBeUsedIsRefusedByName) {
+  const Plate plate = bowl();
+  EffectParams p = paramsFor(200, 160);
+  FrameRequest r;
+  r.time = 0.0;  // refused on every frame, not only once the sides show
+  r.window = {0, 0, 200, 160};
+  Image out(200, 160, 4);
+  EffectInputs in = plate.inputs();
+  p.fragments.sides[kFrontLayer].tone = SideTone::Texture;
+  Status s = renderFrame(in, p, r, ImageView::of(out), nullptr);
+  EXPECT_NE(s.message().find("Front Sides is Texture but the SideTexture input is not connected"),
+            std::string::npos)
+      << s.message();
+  const Image small = flatRgba(100, 80, 0.5f, 0.5f, 0.5f);
+  in.sideTexture = &small;
+  s = renderFrame(in, p, r, ImageView::of(out), nullptr);
+  EXPECT_NE(s.message().find("SideTexture is 100x80 but Source is 200x160"), std::string::npos)
+      << s.message();
+  Image notANumber = flatRgba(200, 160, 0.5f, 0.5f, 0.5f);
+  notANumber.pixels[77] = std::numeric_limits<float>::quiet_NaN();
+  in.sideTexture = &notANumber;
+  s = renderFrame(in, p, r, ImageView::of(out), nullptr);
+  EXPECT_NE(s.message().find("SideTexture has NaN"), std::string::npos) << s.message();
 }
 
 // The cracked texture covers the texture's window (the box its matte covers) and is the texture

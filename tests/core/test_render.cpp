@@ -3,6 +3,7 @@
 // the fixed sample pattern, and bad inputs fail with a message.
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 #include <limits>
 
@@ -60,11 +61,16 @@ struct Scene {
   Image background;
   RenderParams settings = noShadows();
 
+  Image sideTexture[kLayerCount];
+
   FractureScene view() const {
     FractureScene s;
     s.camera = &camera;
     s.fragments = &fragments;
-    for (int l = 0; l < kLayerCount; ++l) s.texture[l] = texture[l].empty() ? nullptr : &texture[l];
+    for (int l = 0; l < kLayerCount; ++l) {
+      s.texture[l] = texture[l].empty() ? nullptr : &texture[l];
+      s.sideTexture[l] = sideTexture[l].empty() ? nullptr : &sideTexture[l];
+    }
     s.background = &background;
     return s;
   }
@@ -214,6 +220,82 @@ TEST(Render, TurnedBoxAwayFromTheLightIsInTheDarkestBand) {
   const float k = float(1.0 - box.scene.settings.light.bandContrast);
   const float expected[4] = {side[0] * k, side[1] * k, side[2] * k, 1.0f};
   EXPECT_TRUE(samePixel(out, kW / 2, kH / 2, expected, 1e-6f));
+}
+
+// A texture whose red and green grow linearly with x and y (so its bilinear lookup is exact),
+// blue constant, alpha `alpha` (premultiplied).
+Image ramp(int w, int h, float alpha) {
+  Image im(w, h, 4);
+  for (int y = 0; y < h; ++y) {
+    for (int x = 0; x < w; ++x) {
+      float* p = im.at(x, y);
+      p[0] = alpha * float(0.004 * (x + 0.5)), p[1] = alpha * float(0.006 * (y + 0.5));
+      p[2] = alpha * 0.25f, p[3] = alpha;
+    }
+  }
+  return im;
+}
+
+// Where the centre pixel of the turned box's side was at rest, on screen: its +x face now
+// faces the camera at z = -3.7; undo the pose (the rest pose is unrotated) and project.
+Vec2 restOfCentrePixel(const TurnedBox& box) {
+  const Camera& cam = box.scene.camera;
+  const Ray ray = cam.ray({kW / 2 + 0.5, kH / 2 + 0.5});
+  const double t = (-3.7 - ray.origin.z) / ray.direction.z;
+  const Vec3 hit = ray.origin + ray.direction * t;
+  const Pose& pose = box.poses[0];
+  const Vec3 local = rotate(conjugate(pose.rotation), hit - pose.translation);
+  return cam.project(local + box.scene.fragments[0].rest.translation);
+}
+
+TEST(Render, TurnedBoxSideTakesTheSideTextureWhereItWasAtRest) {
+  TurnedBox box(0.0, 10.0);  // fully lit: the band's factor is 1
+  box.scene.sideTexture[0] = ramp(kW, kH, 1.0f);
+  const Image out = box.scene.render(box.poses);
+  const Vec2 rest = restOfCentrePixel(box);
+  ASSERT_GT(rest.x, kW / 2 + 5);  // at rest the +x face looked sideways, right of the centre
+  const float expected[4] = {float(0.004 * rest.x), float(0.006 * rest.y), 0.25f, 1.0f};
+  EXPECT_TRUE(samePixel(out, kW / 2, kH / 2, expected, 1e-4f))
+      << out.at(kW / 2, kH / 2)[0] << " " << out.at(kW / 2, kH / 2)[1] << " for " << rest.x << ", "
+      << rest.y;
+}
+
+TEST(Render, SideTextureIsLitByTheBandAndLaidOverTheToneByItsAlpha) {
+  TurnedBox box(90.0, 10.0);  // the darkest of 3 bands
+  box.scene.sideTexture[0] = ramp(kW, kH, 0.25f);
+  std::copy_n(std::array<float, 3>{0.8f, 0.4f, 0.1f}.data(), 3, box.scene.fragments[0].sideColour);
+  const Image out = box.scene.render(box.poses);
+  const Vec2 rest = restOfCentrePixel(box);
+  const float k = float(1.0 - box.scene.settings.light.bandContrast);
+  const float* side = box.scene.fragments[0].sideColour;
+  const float texture[3] = {float(0.25 * 0.004 * rest.x), float(0.25 * 0.006 * rest.y),
+                            0.25f * 0.25f};
+  float expected[4] = {0, 0, 0, 1.0f};
+  for (int c = 0; c < 3; ++c) expected[c] = texture[c] * k + 0.75f * side[c] * k;
+  EXPECT_TRUE(samePixel(out, kW / 2, kH / 2, expected, 1e-4f));
+}
+
+TEST(Render, AnOpaqueFlatSideTextureIsTheSameAsThatSideColour) {
+  TurnedBox textured(30.0, 25.0), coloured(30.0, 25.0);
+  textured.scene.settings.outline.width = 2.0;
+  coloured.scene.settings.outline.width = 2.0;
+  textured.scene.sideTexture[0] = flat(kW, kH, 0.3f, 0.6f, 0.2f);
+  std::copy_n(std::array<float, 3>{0.3f, 0.6f, 0.2f}.data(), 3,
+              coloured.scene.fragments[0].sideColour);
+  const Image a = textured.scene.render(textured.poses), b = coloured.scene.render(coloured.poses);
+  EXPECT_LT(maxDifference(a, b), 1e-6f);
+  EXPECT_GT(maxDifference(a, TurnedBox(30.0, 25.0).scene.render(textured.poses)), 0.1f);
+}
+
+TEST(Render, ASideTextureThatIsNotRgbaIsRefused) {
+  TurnedBox box(0.0, 10.0);
+  box.scene.sideTexture[0] = Image(kW, kH, 3, 0.5f);
+  Image out(kW, kH, 4);
+  const Status s = renderFracture(box.scene.view(), box.poses, box.scene.settings, out.rect(), 1.0,
+                                  1, ImageView::of(out));
+  ASSERT_FALSE(s.ok());
+  EXPECT_NE(s.message().find("front half side texture is not an RGBA image"), std::string::npos)
+      << s.message();
 }
 
 TEST(Render, BandFactorSteps) {

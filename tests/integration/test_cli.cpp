@@ -986,6 +986,64 @@ TEST_F(CrackfxBundleTest, PassesHoldEveryOutputOfTheEffect) {
   EXPECT_GT(pieces, 0);
 }
 
+// The sides and backs of the pieces take the SideTexture's colour (a flat green here) instead
+// of the darker tone of the object's yellow; the fronts and the crack frames do not change, a
+// half set to Colour ignores the texture, and Texture without the clip is refused by name.
+TEST_F(CrackfxBundleTest, SideTextureColoursTheSidesAndBacksOfThePieces) {
+  writeBigObject();
+  std::vector<int> green;
+  for (int i = 0; i < 128 * 96; ++i) green.insert(green.end(), {0, 255, 0, 255});
+  writePng(dir + "/side.png", 128, 96, 4, green);
+  auto render = [&](const std::string& out, std::vector<std::string> extra) {
+    std::vector<std::string> args = {"render",
+                                     "--clip",
+                                     "Source=big.png",
+                                     "--clip",
+                                     "FrontMatte=bigmatte.png",
+                                     "--clip",
+                                     "BackMatte=bigmatte.png",
+                                     "--frames",
+                                     "12,40",
+                                     "--out",
+                                     "out/" + out + ".####.exr"};
+    args.insert(args.end(), extra.begin(), extra.end());
+    const RunResult r = run(args);
+    EXPECT_EQ(r.exitCode, 0) << r.err;
+  };
+  const std::vector<std::string> side = {"--clip", "SideTexture=side.png"};
+  const std::vector<std::string> colour = {"--set", "frontSides=Colour", "--set",
+                                           "backSides=Colour"};
+  render("plain", {});
+  render("side", side);
+  std::vector<std::string> both = side;
+  both.insert(both.end(), colour.begin(), colour.end());
+  render("colour", colour);
+  render("colourSide", both);
+  auto same = [](const ExrImage& a, const ExrImage& b) { return a.rgba == b.rgba; };
+  EXPECT_TRUE(same(exr("out/plain.0012.exr"), exr("out/side.0012.exr")));  // cracking: no sides
+  EXPECT_TRUE(same(exr("out/colour.0040.exr"), exr("out/colourSide.0040.exr")));
+  const ExrImage plain = exr("out/plain.0040.exr"), textured = exr("out/side.0040.exr");
+  ASSERT_EQ(plain.rgba.size(), textured.rgba.size());
+  int changed = 0;
+  for (std::size_t i = 0; i < plain.rgba.size(); i += 4) {
+    if (std::equal(&plain.rgba[i], &plain.rgba[i] + 4, &textured.rgba[i])) continue;
+    ++changed;  // greener and less red than the yellow's darker tone
+    EXPECT_GE(textured.rgba[i + 1], plain.rgba[i + 1]) << "pixel " << i / 4;
+    EXPECT_LE(textured.rgba[i], plain.rgba[i]) << "pixel " << i / 4;
+  }
+  EXPECT_GT(changed, 20);
+
+  const RunResult refused =
+      run({"render", "--clip", "Source=big.png", "--clip", "FrontMatte=bigmatte.png", "--clip",
+           "BackMatte=bigmatte.png", "--set", "backSides=Texture", "--frames", "40", "--out",
+           "out/refused.exr"});
+  EXPECT_EQ(refused.exitCode, 1);
+  EXPECT_NE(refused.err.find("Back Sides is Texture but the SideTexture input is not connected"),
+            std::string::npos)
+      << refused.err;
+  EXPECT_FALSE(exists(dir + "/out/refused.exr"));
+}
+
 TEST_F(CrackfxBundleTest, MissingRequiredClipIsNamed) {
   RunResult r =
       run({"render", "--context", "general", "--clip", "Source=plate.png", "--out", "out/f.exr"});

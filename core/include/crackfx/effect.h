@@ -138,10 +138,19 @@ inline void hashFields(KeyBuilder& key, const EffectParams& p) {
 }
 
 // The content hash of each input image, in the order of EffectInputs (source, frontMatte,
-// backMatte, backTexture, background, shadowMatte), as hashInputs finds them.
+// backMatte, backTexture, background, shadowMatte, sideTexture), as hashInputs finds them.
 struct InputHashes {
-  enum Index { kSource, kFrontMatte, kBackMatte, kBackTexture, kBackground, kShadowMatte };
-  std::uint64_t image[6] = {0, 0, 0, 0, 0, 0};
+  enum Index {
+    kSource,
+    kFrontMatte,
+    kBackMatte,
+    kBackTexture,
+    kBackground,
+    kShadowMatte,
+    kSideTexture,
+    kCount
+  };
+  std::uint64_t image[kCount] = {};
 };
 
 struct EffectInputs {
@@ -151,7 +160,13 @@ struct EffectInputs {
   const Image* backTexture = nullptr;  // optional
   const Image* background = nullptr;   // optional
   const Image* shadowMatte = nullptr;  // optional
-  double renderScale = 1.0;            // image pixels per canonical pixel
+  // Optional RGBA premultiplied, the plate's size: the colour of the pieces' sides and backs
+  // for a half whose SideFaces tone is Texture (or Auto). A point of a side or a back takes
+  // the texture's colour where it lay on the plate at rest (where the camera saw it before it
+  // moved: a side point, at its front edge's place), over its Auto tone by the texture's alpha;
+  // the light bands and the outline shade it as any side. The front faces never see it.
+  const Image* sideTexture = nullptr;
+  double renderScale = 1.0;  // image pixels per canonical pixel
   // Optional: the images' hashes from hashInputs of these very images, so that the caches'
   // keys need not hash them again; null: hashed where needed.
   const InputHashes* hashes = nullptr;

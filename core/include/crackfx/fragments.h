@@ -20,8 +20,10 @@ enum class ObjectType { Hollow, Solid };  // thickness d, or 1.5 d (paper §6)
 // The colour of the sides and backs of one half's pieces (paper §6: "faces other than the
 // front one are assigned by the user"); cel bands and outlines shade it as any side.
 enum class SideTone {
-  Auto,    // a darker tone of each cell's own colour
-  Colour,  // `colour`, for every piece of the half (e.g. the terracotta inside of a vase)
+  Auto,     // the side texture when there is one (EffectInputs::sideTexture), else a darker
+            // tone of each cell's own colour
+  Colour,   // `colour`, for every piece of the half (e.g. the terracotta inside of a vase)
+  Texture,  // the side texture (required), over the darker tone where it is transparent
 };
 struct SideFaces {
   SideTone tone = SideTone::Auto;
@@ -73,7 +75,8 @@ struct Fragment {
   double volume = 0;                          // cubic metres
   double thickness = 0;                       // metres between the front and back planes
   double planeDepth = 0;  // metres: the front face lies on the vertical plane z = -planeDepth
-  // Scene-linear: a darker tone of the cell's own colour, or its half's SideFaces colour.
+  // Scene-linear: a darker tone of the cell's own colour (also under a side texture), or its
+  // half's SideFaces colour.
   float sideColour[3] = {0, 0, 0};
 };
 

@@ -123,6 +123,11 @@ struct FractureScene {
   // Optional, like `texture`: what front faces show in the Coverage output (e.g. the ink's
   // coverage of each layer); required for every layer a fragment uses when Coverage is wanted.
   const Image* coverageTexture[kLayerCount] = {nullptr, nullptr};
+  // Optional premultiplied RGBA, 4 channels, like `texture`: per layer, what its fragments'
+  // side and back faces show instead of their flat side colour. A point of such a face takes
+  // the texture where it was seen at rest (its rest position, projected: for a side, the place
+  // of its front edge), over the side colour by the texture's alpha, in the face's light band.
+  const Image* sideTexture[kLayerCount] = {nullptr, nullptr};
 };
 
 // The poses of one frame, one per fragment in each set (index i poses (*scene.fragments)[i]).

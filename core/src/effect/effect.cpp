@@ -75,6 +75,35 @@ Status checkSource(const EffectInputs& inputs) {
   return Status::success();
 }
 
+// Front or Back Sides set to Texture needs the SideTexture input, and that input must be an
+// RGBA image of the plate's size with numbers in it.
+Status checkSideTexture(const EffectInputs& inputs, const EffectParams& p) {
+  const Image* texture = inputs.sideTexture;
+  for (int l = 0; l < kLayerCount; ++l) {
+    if (p.fragments.sides[l].tone != SideTone::Texture || texture != nullptr) continue;
+    const std::string half = l == kFrontLayer ? "Front Sides" : "Back Sides";
+    return Status::error(half + " is Texture but the SideTexture input is not connected: " +
+                         "connect the sides' texture or set " + half + " to Auto or Colour");
+  }
+  if (texture == nullptr) return Status::success();
+  const Image& plate = *inputs.source;
+  if (texture->width != plate.width || texture->height != plate.height) {
+    return Status::error("SideTexture is " + std::to_string(texture->width) + "x" +
+                         std::to_string(texture->height) + " but Source is " +
+                         std::to_string(plate.width) + "x" + std::to_string(plate.height) +
+                         ": reformat SideTexture to the plate");
+  }
+  if (texture->channels != 4) {
+    return Status::error("SideTexture has " + std::to_string(texture->channels) +
+                         " channels: connect an RGBA image");
+  }
+  const auto isFinite = [](float v) { return std::isfinite(v); };
+  if (!std::all_of(texture->data(), texture->data() + texture->sampleCount(), isFinite)) {
+    return Status::error("SideTexture has NaN or infinite values: clamp or fix it upstream");
+  }
+  return Status::success();
+}
+
 Status groundView(const scene::Scene& sc, const EffectParams& p, const Image& plate,
                   const PixelRect& window, const ImageView& out) {
   Camera camera;
@@ -223,6 +252,7 @@ Status render(const EffectInputs& inputs, const EffectParams& params, const Fram
               const FrameOutputs& outputs, Diagnostics* diagnostics) {
   if (Status s = checkSource(inputs); !s) return s;
   if (Status s = validate(params); !s) return s;
+  if (Status s = checkSideTexture(inputs, params); !s) return s;
   if (Status s = checkRequest(request); !s) return s;
   const int threads = std::max(1, request.threads);
   PixelRect window = request.window;
@@ -347,8 +377,8 @@ std::uint64_t hashInputs(const EffectInputs& in, int threads, InputHashes* each,
   const profile::Scope timer("hash inputs");
   KeyBuilder key(0x696e70757473ull);
   int i = 0;  // InputHashes::Index order
-  for (const Image* image :
-       {in.source, in.frontMatte, in.backMatte, in.backTexture, in.background, in.shadowMatte}) {
+  for (const Image* image : {in.source, in.frontMatte, in.backMatte, in.backTexture, in.background,
+                             in.shadowMatte, in.sideTexture}) {
     const std::uint64_t given = known != nullptr ? known->image[i] : 0;
     const std::uint64_t one = given != 0 ? given : scene::hashInput(image, threads);
     if (each != nullptr) each->image[i] = one;

@@ -69,7 +69,17 @@ struct FrameSetup {
   FramePoses poses;
   RenderParams render;
   float fade = 1.0f;
+  const Image* sideTexture[kLayerCount] = {nullptr, nullptr};  // per layer, or null
 };
+
+// The side texture of each half whose sides take it: Texture, or Auto with one connected.
+void setSideTextures(const EffectInputs& inputs, const EffectParams& p, FrameSetup& setup) {
+  for (int l = 0; l < kLayerCount; ++l) {
+    const SideTone tone = p.fragments.sides[l].tone;
+    const bool textured = tone == SideTone::Texture || tone == SideTone::Auto;
+    setup.sideTexture[l] = textured ? inputs.sideTexture : nullptr;
+  }
+}
 
 // The layers' clean background (and with `painted`, their painted one): a fill over a rectangle
 // of the plate is the plate with that fill as its patch.
@@ -136,6 +146,7 @@ Status renderOutputs(const scene::Scene& sc, const scene::Cracks& cracks, const 
   // Only Beauty and Fragments show the textures' colours; the other outputs see their alpha,
   // which the ink leaves as it is.
   const bool colours = targets.beauty.data != nullptr || targets.fragments.data != nullptr;
+  std::copy(f.sideTexture, f.sideTexture + kLayerCount, frame.sideTexture);
   for (int l = 0; l < sc.layerCount; ++l) {
     // The texture, or the same rectangle of it with its cracks.
     frame.texture[l] = &model.textures->texture[l];
@@ -195,6 +206,7 @@ Status renderFinal(const scene::Scene& sc, const scene::Cracks& cracks, const Ef
   setup.plate = inputs.source;
   setup.fade = fadeAt(t - first, params.shadows.fadeSeconds);
   setup.render = frameRenderParams(*model, params, setup.fade, diagnostics);
+  setSideTextures(inputs, params, setup);
   const bool blurred =
       params.motionBlur.shutterDegrees > 0 &&
       (requested(outputs, OutputPass::Beauty) || requested(outputs, OutputPass::Fragments) ||

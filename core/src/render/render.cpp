@@ -48,6 +48,9 @@ Status checkImages(const render::PosedScene& frame, double scale) {
         !s) {
       return s;
     }
+    if (Status s = checkTexture(frame.sideTexture[l], frame, scale, layer + " side texture"); !s) {
+      return s;
+    }
   }
   return {};
 }

@@ -126,6 +126,12 @@ Status validateScene(const FractureScene& scene) {
                            " patch is not an RGBA window inside the " + p.name);
     }
   }
+  for (int l = 0; l < kLayerCount; ++l) {
+    if (scene.sideTexture[l] != nullptr && !validImage(scene.sideTexture[l])) {
+      return Status::error("fracture render: the " + std::string(layerName(l)) +
+                           " side texture is not an RGBA image");
+    }
+  }
   for (const Fragment& f : *scene.fragments) {
     const std::string name = "fracture render: fragment " + std::to_string(f.id);
     if (f.layer < 0 || f.layer >= kLayerCount || !validImage(scene.texture[f.layer])) {
@@ -438,7 +444,10 @@ void poseFragment(const Fragment& f, const Pose& pose, const Vec3& toLight, Pose
     g.offset = dot(g.normal, rotate(q, f.vertices[f.triangles[first][0]]) + pose.translation);
     const double band = render::bandFactor(dot(g.normal, toLight), scene.settings.light);
     for (int c = 0; c < 3; ++c) g.tone[c] = float(f.sideColour[c] * band);
-    if (g.kind == kFaceFront) restMapping(scene.camera, state, g);
+    g.light = float(band);
+    if (g.kind == kFaceFront || scene.sideTexture[f.layer] != nullptr) {
+      restMapping(scene.camera, state, g);
+    }
     scene.groups.push_back(g);
   }
   outlineEdges(f, weldVertices(f.vertices), group, int(firstTriangle.size()), vertexBase, groupBase,
@@ -460,6 +469,7 @@ Status buildPosedScene(const FractureScene& input, const std::vector<Pose>& pose
     scene.texture[l] = validImage(input.texture[l]) ? input.texture[l] : nullptr;
     const Image* coverage = input.coverageTexture[l];
     scene.coverageTexture[l] = validImage(coverage) ? coverage : nullptr;
+    scene.sideTexture[l] = validImage(input.sideTexture[l]) ? input.sideTexture[l] : nullptr;
   }
   scene.background = input.background;
   scene.paintedBackground = input.backgroundFade < 1.0f ? input.paintedBackground : nullptr;

@@ -25,9 +25,10 @@ struct FaceGroup {
   Vec3 normal;                // world, unit (zero for a degenerate face)
   double offset = 0;          // world plane: dot(normal, p) = offset, metres
   float tone[3] = {0, 0, 0};  // side and back faces: side colour in its light band
-  // Front faces: canonical screen point -> the same point of the face at rest, on screen, as a
-  // homography (the face is planar and moved rigidly). Row major; `mapped` false when the
-  // plane passes through the camera.
+  float light = 1.0f;         // side and back faces: the light band's factor (bandFactor)
+  // Front faces, and the sides and backs of a layer with a side texture: canonical screen
+  // point -> the same point of the face at rest, on screen, as a homography (the face is planar
+  // and moved rigidly). Row major; `mapped` false when the plane passes through the camera.
   double toRest[9] = {1, 0, 0, 0, 1, 0, 0, 0, 1};
   bool mapped = false;
   int edgeBegin = 0, edgeEnd = 0;  // outline edges, [begin, end) in PosedScene::edges
@@ -81,6 +82,7 @@ struct PosedScene {
   Camera camera;
   const Image* texture[kLayerCount] = {nullptr, nullptr};          // FractureScene::texture
   const Image* coverageTexture[kLayerCount] = {nullptr, nullptr};  // FractureScene's, or null
+  const Image* sideTexture[kLayerCount] = {nullptr, nullptr};      // FractureScene's, or null
   const Image* background = nullptr;
   const Image* paintedBackground = nullptr;  // FractureScene::paintedBackground
   float backgroundFade = 1.0f;

@@ -210,11 +210,25 @@ Shaded shadeFront(const Context& ctx, const FaceGroup& g, int band, int x, int y
   return out;
 }
 
+// A side or back face's colour in its light band: its tone, or with a side texture the
+// texture where the point seen through `s` was at rest, over the tone by the texture's alpha.
+void sideTone(const Context& ctx, const FaceGroup& g, Sample s, float tone[3]) {
+  std::copy(g.tone, g.tone + 3, tone);
+  const Image* texture = ctx.frame.sideTexture[ctx.frame.fragments[g.fragment].layer];
+  Vec2 rest;
+  if (texture == nullptr || !restPosition(ctx, g, s, rest)) return;
+  float c[4];
+  sampleBilinear(*texture, rest.x * ctx.rays.scale - texture->x0,
+                 rest.y * ctx.rays.scale - texture->y0, c);
+  for (int k = 0; k < 3; ++k) tone[k] = c[k] * g.light + (1.0f - c[3]) * tone[k];
+}
+
 // A side or back face: its banded tone (darkened where in shadow), inked within the outline's
 // width of its edges.
-Shaded shadeSide(const Context& ctx, const FaceGroup& g, int band, int x, int y) {
+Shaded shadeSide(const Context& ctx, const FaceGroup& g, int band, int x, int y, Sample own) {
   if (ctx.coverage) return opaque(kBlack);
-  float tone[3] = {g.tone[0], g.tone[1], g.tone[2]};
+  float tone[3];
+  sideTone(ctx, g, own, tone);
   if (band > 0) {
     const float keep = 1.0f - shadowOpacity(ctx, band);
     for (float& t : tone) t *= keep;
@@ -249,7 +263,7 @@ Shaded shadeKey(const Context& ctx, int key, int band, int x, int y, Sample cent
   if (g.kind == kFaceFront) {
     return shadeFront(ctx, g, band, x, y, centre, own, excluded, excludedCount);
   }
-  return shadeSide(ctx, g, band, x, y);
+  return shadeSide(ctx, g, band, x, y, own);
 }
 
 // The shaded outputs of one pixel, summed over its samples.
