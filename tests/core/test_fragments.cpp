@@ -207,6 +207,52 @@ TEST(Fragments, ThicknessFollowsTheObjectTypeAndLowestBackEdgeStandsOnTheGround)
   }
 }
 
+// Several objects on one floor (islands of the mattes): each stands on the ground where its own
+// lowest row meets it, the lowest where the floor row does; the others farther away, so that at
+// rest they still project onto their cells and their pieces land at their own feet.
+TEST(Fragments, EachIslandStandsOnTheGroundAtItsOwnLowestRow) {
+  std::vector<Cell> cells = fixtures::squareCells(400, 200, 3, 3, 50, kFrontLayer, 0);
+  std::vector<Cell> higher = fixtures::squareCells(1200, 330, 3, 3, 50, kFrontLayer, 9);
+  for (Cell& c : higher) c.island = 1;
+  cells.insert(cells.end(), higher.begin(), higher.end());
+  std::vector<Cell> back = fixtures::squareCells(1210, 340, 2, 2, 50, kBackLayer, 18);
+  for (Cell& c : back) c.island = 0;
+  cells.insert(cells.end(), back.begin(), back.end());
+  const Scene s = build(cells);
+  ASSERT_EQ(s.fragments.size(), cells.size());
+  double lowest[2] = {1e300, 1e300}, frontDepth[2] = {0, 0};
+  for (const Fragment& f : s.fragments) {
+    if (f.layer != kFrontLayer) continue;
+    const int island = s.cells[std::size_t(f.id)].island;
+    frontDepth[island] = f.planeDepth;
+    for (const Vec3& v : f.vertices) {
+      lowest[island] = std::min(lowest[island], transform(f.rest, v).y);
+    }
+  }
+  EXPECT_NEAR(lowest[0], 0.0, 1e-12);
+  EXPECT_NEAR(lowest[1], 0.0, 1e-12);  // it would hang in the air on the lowest island's plane
+  EXPECT_GT(frontDepth[1], frontDepth[0] * 1.1);
+  const double d = s.fragments.front().thickness;
+  for (const Fragment& f : s.fragments) {
+    if (f.layer != kBackLayer) continue;
+    EXPECT_GE(f.planeDepth, frontDepth[1] + d);  // behind its front
+  }
+}
+
+// An island above another across part of its width stands on it (a figure on its pedestal, a
+// lid on a pot): one plane for both, as for one island.
+TEST(Fragments, AnIslandOnAnotherStandsOnItsPlane) {
+  std::vector<Cell> cells = fixtures::squareCells(800, 200, 4, 2, 50, kFrontLayer, 0);
+  std::vector<Cell> figure = fixtures::squareCells(850, 320, 2, 3, 50, kFrontLayer, 8);
+  for (Cell& c : figure) c.island = 1;
+  cells.insert(cells.end(), figure.begin(), figure.end());
+  const Scene s = build(cells);
+  ASSERT_EQ(s.fragments.size(), cells.size());
+  for (const Fragment& f : s.fragments) {
+    EXPECT_NEAR(f.planeDepth, s.fragments.front().planeDepth, 1e-12) << f.id;
+  }
+}
+
 TEST(Fragments, BackHalfLiesBehindTheFrontHalfAndAboveTheGround) {
   std::vector<Cell> cells = fixtures::squareCells(800, 200, 4, 4, 50, kFrontLayer, 0);
   const std::vector<Cell> back = fixtures::squareCells(820, 300, 3, 3, 50, kBackLayer, 16);

@@ -86,13 +86,17 @@ struct Fragment {
 constexpr int kMaxFragments = 2000;
 static_assert(2 * kMaxSitesPerLayer * 11 <= kMaxFragments * 10, "room for cut cells");
 
-// Layer planes: FH where the floor row meets the ground, BH `backDepth` x object width behind it;
-// a plane moves towards the camera as far as needed for its layer's lowest back edge to stand on
-// (never under) the ground. `textures[layer]`: premultiplied RGBA layer textures in image pixels at
-// `scale` image px per canonical px (either may be null: a neutral side colour), for the side
-// colour; each covers its own rectangle of the frame (Image::rect).
-// Output in cell order; degenerate cells (no area) are skipped. Each fragment is built from its
-// cell alone, on up to `threads` threads: the result does not depend on them.
+// Layer planes, one per island of a half (Cell::island): FH where the floor row meets the
+// ground, BH `backDepth` x object width behind it; an island with no other island below it
+// across its width stands where its own lowest row meets the ground (farther than the lowest
+// island, as the ground's depth at that row), one above another stands on that one's plane (a
+// figure on its pedestal); a plane moves towards the camera as far as needed for its island's
+// lowest back edge to stand on (never under) the ground, and a BH island never reaches into a FH
+// island's slab it overlaps on the image. `textures[layer]`: premultiplied RGBA layer textures in
+// image pixels at `scale` image px per canonical px (either may be null: a neutral side colour),
+// for the side colour; each covers its own rectangle of the frame (Image::rect). Output in cell
+// order; degenerate cells (no area) are skipped. Each fragment is built from its cell alone, on up
+// to `threads` threads: the result does not depend on them.
 Status buildFragments(const std::vector<Cell>& cells, const Camera& camera,
                       const FragmentParams& params, const Image* const textures[2], double scale,
                       std::vector<Fragment>& out, int threads = 1);

@@ -27,35 +27,136 @@ struct LayerPlane {
   double thickness = 0;  // metres
 };
 
-// The lowest row of a layer's cells, +infinity when the layer has none.
-double lowestRow(const std::vector<Cell>& cells, int layer) {
-  double y = 1e300;
-  for (const Cell& c : cells) {
-    if (c.layer != layer) continue;
-    for (const Vec2& p : c.shape.outer) y = std::min(y, p.y);
+// Where one island of a layer lies on the image: its lowest row and its box, and the island
+// it stands on: itself, or the lowest of the islands below it (a figure on its pedestal).
+struct IslandExtent {
+  double lowest = 1e300;  // +infinity: no cell
+  Box2 box;
+  std::size_t standsOn = 0;
+};
+
+bool overlapAcross(const Box2& a, const Box2& b) {
+  return a.min.x <= b.max.x && b.min.x <= a.max.x;
+}
+
+// An island stands on what lies below it across some of its width (lower islands first, so a
+// stack stands on its lowest island); with nothing below, on the ground at its own lowest row.
+void findWhatIslandsStandOn(std::vector<IslandExtent>& islands) {
+  std::vector<std::size_t> order(islands.size());
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+    return islands[a].lowest < islands[b].lowest;
+  });
+  for (std::size_t k = 0; k < order.size(); ++k) {
+    IslandExtent& e = islands[order[k]];
+    e.standsOn = order[k];
+    for (std::size_t j = 0; j < k; ++j) {
+      const IslandExtent& below = islands[order[j]];
+      if (below.lowest < e.lowest && overlapAcross(below.box, e.box)) {
+        e.standsOn = below.standsOn;
+        break;  // the lowest such island: the others below stand on it or on the ground
+      }
+    }
   }
+}
+
+// The layer and the island a cell's fragment is built in (any layer but the back is the front).
+int layerOf(const Cell& c) {
+  return c.layer == kBackLayer ? kBackLayer : kFrontLayer;
+}
+std::size_t islandOf(const Cell& c) {
+  return std::size_t(std::max(0, c.island));
+}
+
+std::vector<IslandExtent> islandExtents(const std::vector<Cell>& cells, int layer) {
+  std::vector<IslandExtent> out;
+  for (const Cell& c : cells) {
+    if (layerOf(c) != layer) continue;
+    if (islandOf(c) >= out.size()) out.resize(islandOf(c) + 1);
+    IslandExtent& e = out[islandOf(c)];
+    for (const Vec2& p : c.shape.outer) {
+      e.lowest = std::min(e.lowest, p.y);
+      e.box.extend(p);
+    }
+  }
+  findWhatIslandsStandOn(out);
+  return out;
+}
+
+double lowestOf(const std::vector<IslandExtent>& islands) {
+  double y = 1e300;
+  for (const IslandExtent& e : islands) y = std::min(y, e.lowest);
   return y;
 }
 
-// Moves a planned plane forward until its layer's lowest back edge stands on the ground.
+// How much farther away than the layer's lowest island an island stands, so that several
+// objects on one floor each stand where their own lowest row meets the ground: the ground's
+// depth at that row over its depth at the layer's lowest row (1 for the lowest island, and when
+// either row is not on the ground).
+double islandDepthRatio(const Camera& camera, double lowest, double layerLowest) {
+  if (lowest >= 1e300 || layerLowest >= 1e300) return 1.0;
+  const double own = camera.groundDepthOfRow(lowest);
+  const double base = camera.groundDepthOfRow(layerLowest);
+  if (!(std::isfinite(own) && std::isfinite(base) && base > 0)) return 1.0;
+  return std::max(1.0, own / base);
+}
+
+// Moves a planned plane forward until its island's lowest back edge stands on the ground.
 double groundedDepth(const Camera& camera, double planned, double thickness, double lowest) {
   if (lowest >= 1e300) return planned;
   const double ground = camera.groundDepthOfRow(lowest);
   return std::isfinite(ground) ? std::min(planned, ground - thickness) : planned;
 }
 
+// An island standing on another takes its plane (one slab, as one island would be).
+void standOnTheirSupports(const std::vector<IslandExtent>& islands,
+                          std::vector<LayerPlane>& planes) {
+  for (std::size_t i = 0; i < islands.size(); ++i) planes[i] = planes[islands[i].standsOn];
+}
+
+bool overlap(const Box2& a, const Box2& b) {
+  return a.min.x <= b.max.x && b.min.x <= a.max.x && a.min.y <= b.max.y && b.min.y <= a.max.y;
+}
+
+// Per layer, per island (Cell::island): FH where the floor row meets the ground, BH `backDepth` x
+// object width behind it, each island farther by islandDepthRatio; a plane moves towards the
+// camera as far as needed for its island's lowest back edge to stand on the ground, and a BH
+// island never reaches into the slab of a FH island its box overlaps (of every FH island when it
+// overlaps none).
+struct LayerPlanes {
+  std::vector<LayerPlane> island[2];
+  const LayerPlane& of(const Cell& c) const { return island[layerOf(c)][islandOf(c)]; }
+};
+
 void layerPlanes(const std::vector<Cell>& cells, const Camera& camera, const FragmentParams& params,
-                 LayerPlane planes[2]) {
+                 LayerPlanes& planes) {
   const double d =
       params.thickness * camera.objectHeight * (params.type == ObjectType::Solid ? 1.5 : 1.0);
   const double width =
       (camera.objectBounds.max.x - camera.objectBounds.min.x) * camera.metresPerPixelAtObject;
-  planes[kFrontLayer] = {groundedDepth(camera, camera.floorDepth, d, lowestRow(cells, kFrontLayer)),
-                         d};
-  const double back = groundedDepth(camera, camera.floorDepth + params.backDepth * width, d,
-                                    lowestRow(cells, kBackLayer));
-  // Never into the front slab: the halves overlap on the image, so they must not in depth.
-  planes[kBackLayer] = {std::max(back, planes[kFrontLayer].depth + 1.001 * d), d};
+  const std::vector<IslandExtent> front = islandExtents(cells, kFrontLayer);
+  const std::vector<IslandExtent> back = islandExtents(cells, kBackLayer);
+  const double frontLowest = lowestOf(front), backLowest = lowestOf(back);
+  for (const IslandExtent& e : front) {
+    const double planned = camera.floorDepth * islandDepthRatio(camera, e.lowest, frontLowest);
+    planes.island[kFrontLayer].push_back({groundedDepth(camera, planned, d, e.lowest), d});
+  }
+  standOnTheirSupports(front, planes.island[kFrontLayer]);
+  for (const IslandExtent& e : back) {
+    const double planned = (camera.floorDepth + params.backDepth * width) *
+                           islandDepthRatio(camera, e.lowest, backLowest);
+    double depth = groundedDepth(camera, planned, d, e.lowest);
+    // Never into the front slab: the halves overlap on the image, so they must not in depth.
+    double frontDepth = frontLowest >= 1e300 ? camera.floorDepth : 0.0;
+    const bool overlapsAny = std::any_of(
+        front.begin(), front.end(), [&](const IslandExtent& f) { return overlap(f.box, e.box); });
+    for (std::size_t k = 0; k < front.size(); ++k) {
+      if (front[k].lowest >= 1e300 || (overlapsAny && !overlap(front[k].box, e.box))) continue;
+      frontDepth = std::max(frontDepth, planes.island[kFrontLayer][k].depth);
+    }
+    planes.island[kBackLayer].push_back({std::max(depth, frontDepth + 1.001 * d), d});
+  }
+  standOnTheirSupports(back, planes.island[kBackLayer]);
 }
 
 // A sample of the texture inside a cell: its unpremultiplied colour and coverage.
@@ -265,18 +366,18 @@ Status buildFragments(const std::vector<Cell>& cells, const Camera& camera,
       return Status::error("a cell outline is not a number: check the mattes and site settings");
     }
   }
-  LayerPlane planes[2];
+  LayerPlanes planes;
   layerPlanes(cells, camera, params, planes);
   // Each fragment from its own cell alone, then kept in cell order.
   std::vector<Fragment> built(cells.size());
   std::vector<char> kept(cells.size(), 0);
   parallelFor(int(cells.size()), threads, [&](int i) {
     const Cell& cell = cells[std::size_t(i)];
-    const int layer = cell.layer == kBackLayer ? kBackLayer : kFrontLayer;
+    const int layer = layerOf(cell);
     Fragment& f = built[std::size_t(i)];
     f.id = cell.id;
     f.layer = layer;
-    if (!buildOne(cell, camera, planes[layer], f)) return;
+    if (!buildOne(cell, camera, planes.of(cell), f)) return;
     const SideFaces& sides = params.sides[layer];
     if (sides.tone == SideTone::Colour) {
       std::copy(sides.colour, sides.colour + 3, f.sideColour);
