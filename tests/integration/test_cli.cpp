@@ -739,6 +739,21 @@ class CrackfxBundleTest : public CliTest {
     writePng(dir + "/big.png", 128, 96, 3, plate);
     writePng(dir + "/bigmatte.png", 128, 96, 1, matte);
   }
+  // `crackfx render` of the big object's frames, then `extra`.
+  static std::vector<std::string> renderBigObject(const std::string& frames,
+                                                  const std::vector<std::string>& extra) {
+    std::vector<std::string> args = {"render",
+                                     "--clip",
+                                     "Source=big.png",
+                                     "--clip",
+                                     "FrontMatte=bigmatte.png",
+                                     "--clip",
+                                     "BackMatte=bigmatte.png",
+                                     "--frames",
+                                     frames};
+    args.insert(args.end(), extra.begin(), extra.end());
+    return args;
+  }
 };
 
 TEST_F(CrackfxBundleTest, DescribesOurEffect) {
@@ -783,15 +798,7 @@ TEST_F(CrackfxBundleTest, ParametersThatDoNotAnimateRefuseKeys) {
 // A frame with cracks drawn: the same file whole, in tiles, on more threads, and re-rendered.
 TEST_F(CrackfxBundleTest, CrackedFramesAreTheSameBitsInTilesAndThreads) {
   writeBigObject();
-  std::vector<std::string> common = {"render",
-                                     "--clip",
-                                     "Source=big.png",
-                                     "--clip",
-                                     "FrontMatte=bigmatte.png",
-                                     "--clip",
-                                     "BackMatte=bigmatte.png",
-                                     "--frames",
-                                     "12"};
+  const std::vector<std::string> common = renderBigObject("12", {});
   auto render = [&](std::vector<std::string> extra) {
     std::vector<std::string> args = common;
     args.insert(args.end(), extra.begin(), extra.end());
@@ -914,15 +921,7 @@ TEST_F(CrackfxBundleTest, ClipsOfDifferentPixelAspectRatiosAreRefused) {
 // the single-output render's bits (depth and motion from float renders).
 TEST_F(CrackfxBundleTest, PassesHoldEveryOutputOfTheEffect) {
   writeBigObject();
-  std::vector<std::string> common = {"render",
-                                     "--clip",
-                                     "Source=big.png",
-                                     "--clip",
-                                     "FrontMatte=bigmatte.png",
-                                     "--clip",
-                                     "BackMatte=bigmatte.png",
-                                     "--frames",
-                                     "24"};
+  const std::vector<std::string> common = renderBigObject("24", {});
   auto render = [&](std::vector<std::string> extra) {
     std::vector<std::string> args = common;
     args.insert(args.end(), extra.begin(), extra.end());
@@ -995,19 +994,8 @@ TEST_F(CrackfxBundleTest, SideTextureColoursTheSidesAndBacksOfThePieces) {
   for (int i = 0; i < 128 * 96; ++i) green.insert(green.end(), {0, 255, 0, 255});
   writePng(dir + "/side.png", 128, 96, 4, green);
   auto render = [&](const std::string& out, std::vector<std::string> extra) {
-    std::vector<std::string> args = {"render",
-                                     "--clip",
-                                     "Source=big.png",
-                                     "--clip",
-                                     "FrontMatte=bigmatte.png",
-                                     "--clip",
-                                     "BackMatte=bigmatte.png",
-                                     "--frames",
-                                     "12,40",
-                                     "--out",
-                                     "out/" + out + ".####.exr"};
-    args.insert(args.end(), extra.begin(), extra.end());
-    const RunResult r = run(args);
+    extra.insert(extra.end(), {"--out", "out/" + out + ".####.exr"});
+    const RunResult r = run(renderBigObject("12,40", extra));
     EXPECT_EQ(r.exitCode, 0) << r.err;
   };
   const std::vector<std::string> side = {"--clip", "SideTexture=side.png"};
@@ -1034,9 +1022,7 @@ TEST_F(CrackfxBundleTest, SideTextureColoursTheSidesAndBacksOfThePieces) {
   EXPECT_GT(changed, 20);
 
   const RunResult refused =
-      run({"render", "--clip", "Source=big.png", "--clip", "FrontMatte=bigmatte.png", "--clip",
-           "BackMatte=bigmatte.png", "--set", "backSides=Texture", "--frames", "40", "--out",
-           "out/refused.exr"});
+      run(renderBigObject("40", {"--set", "backSides=Texture", "--out", "out/refused.exr"}));
   EXPECT_EQ(refused.exitCode, 1);
   EXPECT_NE(refused.err.find("Back Sides is Texture but the SideTexture input is not connected"),
             std::string::npos)
