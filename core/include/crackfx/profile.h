@@ -1,8 +1,10 @@
 // Stage timings for performance work: with CRACKFX_PROFILE=1 in the environment, each stage
 // measured with a Scope prints one line to stderr ("crackfx-profile: AREA: NAME wall W ms cpu C
-// ms"), CPU time being the whole process's (all threads). The effect's stages are in area
-// "core"; a host may time its own ("host") so that a frame's whole run is accounted for.
-// Without the variable a scope costs one load; no output, pixel or cache depends on it.
+// ms at A-B ms thread T"), CPU time being the whole process's (all threads), A-B the scope's span
+// since the process started and T the kernel's id of the thread that ran it: a timeline. The
+// effect's stages are in area "core"; a host may time its own ("host") so that a frame's whole run
+// is accounted for. Without the variable a scope costs one load; no output, pixel or cache depends
+// on it.
 #pragma once
 
 #include <string>
@@ -13,6 +15,9 @@ bool enabled();
 
 // Seconds of the process's CPU time (all threads).
 double cpuSeconds();
+
+// Seconds since the process started (to the kernel's clock tick, 10 ms).
+double sinceProcessStart();
 
 // One line, when enabled.
 void report(const char* area, const std::string& name, double wallSeconds, double cpuSeconds);

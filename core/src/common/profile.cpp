@@ -1,6 +1,8 @@
 #include "crackfx/profile.h"
 
+#include <sys/syscall.h>
 #include <time.h>
+#include <unistd.h>
 
 #include <cstdio>
 #include <cstdlib>
@@ -30,11 +32,36 @@ double cpuSeconds() {
   return seconds(CLOCK_PROCESS_CPUTIME_ID);
 }
 
+double sinceProcessStart() {
+  // The kernel's start time (/proc/self/stat field 22, clock ticks of CLOCK_BOOTTIME), read once
+  // and turned into an offset of the monotonic clock.
+  static const double startOnMonotonic = [] {
+    unsigned long long ticks = 0;
+    if (FILE* f = std::fopen("/proc/self/stat", "r")) {
+      char buf[1024] = {};
+      const std::size_t n = std::fread(buf, 1, sizeof buf - 1, f);
+      std::fclose(f);
+      buf[n] = '\0';
+      const char* p = std::strrchr(buf, ')');  // the command name may hold spaces
+      for (int field = 2; p != nullptr && field < 22; ++field) p = std::strchr(p + 1, ' ');
+      if (p != nullptr) ticks = std::strtoull(p + 1, nullptr, 10);
+    }
+    const double boot = seconds(CLOCK_BOOTTIME), mono = seconds(CLOCK_MONOTONIC);
+    return mono - (boot - double(ticks) / double(sysconf(_SC_CLK_TCK)));
+  }();
+  return seconds(CLOCK_MONOTONIC) - startOnMonotonic;
+}
+
 void report(const char* area, const std::string& name, double wallSeconds, double cpu) {
   if (!enabled()) return;
-  // One fprintf per line: lines of concurrent scopes do not interleave.
-  std::fprintf(stderr, "crackfx-profile: %s: %-22s wall %8.1f ms  cpu %8.1f ms\n", area,
-               name.c_str(), 1e3 * wallSeconds, 1e3 * cpu);
+  const double end = sinceProcessStart();
+  // One fprintf per line: lines of concurrent scopes do not interleave. "at A-B ms": the scope's
+  // span since the process started; "thread": the kernel's thread id, to tell the cores apart.
+  std::fprintf(stderr,
+               "crackfx-profile: %s: %-22s wall %8.1f ms  cpu %8.1f ms  at %7.1f-%7.1f ms  "
+               "thread %ld\n",
+               area, name.c_str(), 1e3 * wallSeconds, 1e3 * cpu, 1e3 * (end - wallSeconds),
+               1e3 * end, long(syscall(SYS_gettid)));
 }
 
 Scope::Scope(const char* name, const char* area) : area_(area) {
