@@ -64,8 +64,9 @@ struct SimRun::World {
   std::unique_ptr<btRigidBody> ground;
   std::vector<std::unique_ptr<btConvexHullShape>> parts;
   std::vector<std::unique_ptr<btCompoundShape>> shapes;
-  std::vector<btTransform> principal;  // principal frame -> body frame (Bullet's body frame is
-                                       // the principal one: its inertia is diagonal)
+  std::vector<btTransform> principal;    // principal frame -> body frame (Bullet's body frame is
+                                         // the principal one: its inertia is diagonal)
+  std::vector<btTransform> toBodyFrame;  // principal[i].inverse(), computed once per body
   std::vector<std::unique_ptr<btRigidBody>> bodies;
   std::vector<btScalar> mass;
   std::vector<btVector3> inertia;
@@ -138,6 +139,7 @@ struct SimRun::World {
     hullPoints.push_back(std::move(ground));
     shapes.emplace_back(compound);
     principal.emplace_back(toBt(g.principal));
+    toBodyFrame.push_back(principal.back().inverse());
     inertia = toBt(g.inertia * (s * s));
     return compound;
   }
@@ -147,6 +149,10 @@ struct SimRun::World {
     const btScalar friction = btScalar(std::sqrt(p.friction));        // Bullet multiplies the pair
     const btScalar restitution = btScalar(std::sqrt(p.restitution));  // likewise
     world.setGravity(btVector3(0, btScalar(-p.gravity * record.scale), 0));
+    // A static body (the ground, a piece waiting for its release or frozen) never moves while it
+    // is in the world: setMotion re-adds a body whenever it changes, which sets its box. By
+    // default Bullet recomputed every static box on every step, to the same bits.
+    world.setForceUpdateAllAabbs(false);
     world.getSolverInfo().m_splitImpulsePenetrationThreshold =
         btScalar(-kSplitImpulseDepth * thinnestIn(setup) * record.scale);
     groundContacts.registerOn(dispatcher);
@@ -183,7 +189,7 @@ struct SimRun::World {
 
   // Samples are poses of the fragment's own body frame.
   void pushSample(int i) {
-    const btTransform t = bodies[i]->getWorldTransform() * principal[i].inverse();
+    const btTransform t = bodies[i]->getWorldTransform() * toBodyFrame[i];
     const btQuaternion q = t.getRotation();
     const btVector3& o = t.getOrigin();
     record.samples[i].insert(record.samples[i].end(),
