@@ -210,6 +210,21 @@ void BM_LayerTextures(benchmark::State& state) {
   }
 }
 
+// The first fracture frame of a fresh process (every cache purged: the scene, the textures, the
+// fragments and the simulation, which runs on a thread of its own while the rest of the frame is
+// built beside it). Argument: threads. Measured on the 2-core machine under chrt -f (quiet):
+// see the figures in effect/fracture_model.h.
+void BM_ColdFractureFrame(benchmark::State& state) {
+  const Bench& b = bench();
+  const int threads = int(state.range(0));
+  const Outputs out(false);
+  for (auto _ : state) {
+    purgeCaches();
+    if (skipped(state, renderOnce(b.params, b.midFall(), threads, out))) break;
+    benchmark::ClobberMemory();
+  }
+}
+
 // All seven outputs at once against Beauty alone, alternately in each iteration, by process
 // CPU time. Argument: threads. Measured on the loaded 2-core machine, in rounds alternating with
 // the build before it: 1.62-2.27x Beauty (4 rounds) with the Crack Matte shaded in the main
@@ -245,6 +260,12 @@ BENCHMARK(BM_EffectFrame)
 BENCHMARK(BM_FrameStages)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_HashInputs)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_LayerTextures)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_ColdFractureFrame)
+    ->Arg(1)
+    ->Arg(2)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->MeasureProcessCPUTime();
 BENCHMARK(BM_AllOutputsCost)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 }  // namespace

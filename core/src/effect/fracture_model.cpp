@@ -1,5 +1,6 @@
 #include "effect/fracture_model.h"
 
+#include <algorithm>
 #include <mutex>
 #include <set>
 
@@ -96,31 +97,49 @@ void simulateAhead(const scene::Scene& sc, const scene::Cracks& cracks, const Ef
   Camera camera;
   std::vector<Fragment> bodies;
   ReleaseSchedule schedule;
-  if (!buildCamera(p.camera, sc.frameWidth, sc.frameHeight, sc.objectBounds, camera) ||
-      !buildFragments(sc.allCells(), camera, p.fragments, nullptr, sc.scale, bodies) ||
-      !releaseSchedule(sc, cracks, camera, bodies, p, schedule)) {
-    return;
+  {
+    const profile::Scope bodiesTimer("bodies ahead");
+    if (!buildCamera(p.camera, sc.frameWidth, sc.frameHeight, sc.objectBounds, camera) ||
+        !buildFragments(sc.allCells(), camera, p.fragments, nullptr, sc.scale, bodies) ||
+        !releaseSchedule(sc, cracks, camera, bodies, p, schedule)) {
+      return;
+    }
   }
+  const profile::Scope runTimer("simulation run ahead");
   std::vector<Pose> poses;
   acquireTimeline(bodies, schedule, p.sim, store)->posesAt(t, poses);
 }
 
+// What the simulation of a scene and set-up depends on.
+std::uint64_t simulationAskKey(const scene::Scene& sc, const EffectParams& p) {
+  return KeyBuilder(0x61686561640a)
+      .add(sc.key)
+      .add(p.camera)
+      .add(p.fragments)
+      .add(p.timing)
+      .add(p.impacts)
+      .add(p.release)
+      .add(p.sim)
+      .value();
+}
+
+// The simulations asked for since the caches were last purged.
+struct AskedSimulations {
+  std::mutex mutex;
+  std::set<std::uint64_t> keys;
+};
+
+AskedSimulations& askedSimulations() {
+  static AskedSimulations asked;
+  return asked;
+}
+
 // True the first time a scene and set-up ask (later frames find their model and timeline
-// built): what the simulation depends on, kept for the process's life.
+// built), and again after a purge.
 bool firstAskFor(const scene::Scene& sc, const EffectParams& p) {
-  static std::mutex mutex;
-  static std::set<std::uint64_t> asked;
-  const std::uint64_t key = KeyBuilder(0x61686561640a)
-                                .add(sc.key)
-                                .add(p.camera)
-                                .add(p.fragments)
-                                .add(p.timing)
-                                .add(p.impacts)
-                                .add(p.release)
-                                .add(p.sim)
-                                .value();
-  std::lock_guard<std::mutex> lock(mutex);
-  return asked.insert(key).second;
+  AskedSimulations& asked = askedSimulations();
+  std::lock_guard<std::mutex> lock(asked.mutex);
+  return asked.keys.insert(simulationAskKey(sc, p)).second;
 }
 }  // namespace
 
@@ -132,12 +151,19 @@ SimulationAhead::SimulationAhead(const scene::Scene& sc, const scene::Cracks& cr
   }
 }
 
+int SimulationAhead::besideThreads(int threads) const {
+  return thread_.joinable() ? std::max(1, threads - 1) : threads;
+}
+
 SimulationAhead::~SimulationAhead() {
   if (thread_.joinable()) thread_.join();
 }
 
 void purgeFractureModels() {
   fractureModels().clear();
+  AskedSimulations& asked = askedSimulations();
+  std::lock_guard<std::mutex> lock(asked.mutex);
+  asked.keys.clear();
 }
 
 }  // namespace crackfx::fracture

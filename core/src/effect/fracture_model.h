@@ -40,9 +40,12 @@ std::shared_ptr<SimTimeline> timelineOf(const FractureModel& model, const Releas
                                         std::shared_ptr<SimulationStore> store);
 
 // On the cold first fracture frame of a scene the simulation, one core's work and most of the
-// frame, runs on a thread of its own while the caller builds the textures and the fracture model
-// (which the simulation does not depend on); the frame waits for both. Nothing else changes: the
-// run and every pose are the same, whoever runs them. Joined when it goes out of scope.
+// frame, runs on a thread of its own while the caller builds the textures, the fracture model and
+// the frame's cracked textures (which the simulation does not depend on) on the other threads;
+// the frame waits for both. Nothing else changes: the run and every pose are the same, whoever
+// runs them. Joined when it goes out of scope. The house shot's cold frame 72 at 1080p (300
+// pieces, CRACKFX_PROFILE=1, 2 cores under chrt -f): the simulation starts 230 ms into the
+// process and runs 1.45-1.6 s; beside it this thread needs about 70 ms on one core.
 class SimulationAhead {
  public:
   SimulationAhead(const scene::Scene& sc, const scene::Cracks& cracks, const EffectParams& p,
@@ -50,6 +53,11 @@ class SimulationAhead {
   ~SimulationAhead();
   SimulationAhead(const SimulationAhead&) = delete;
   SimulationAhead& operator=(const SimulationAhead&) = delete;
+
+  // The threads the caller's own work should use while the simulation runs: one fewer than
+  // `threads`, so that the simulation keeps its core (on 2 cores the textures on both slowed it
+  // by their length, 70 ms of the 1080p house shot's cold frame).
+  int besideThreads(int threads) const;
 
  private:
   std::thread thread_;

@@ -38,6 +38,12 @@ bool requested(const FrameOutputs& o, OutputPass pass) {
   return o[pass].data != nullptr;
 }
 
+// Only Beauty and Fragments show the textures' colours (and so their cracks); the other outputs
+// see their alpha, which the ink leaves as it is.
+bool showsColours(const FrameOutputs& o) {
+  return requested(o, OutputPass::Beauty) || requested(o, OutputPass::Fragments);
+}
+
 // How far the painted shadow has faded out (and the computed one in), 0..1.
 float fadeAt(double sinceRelease, double fadeSeconds) {
   if (!(fadeSeconds > 0)) return 1.0f;
@@ -133,9 +139,7 @@ Status renderOutputs(const scene::Scene& sc, const scene::Cracks& cracks, const 
   frame.fragments = &model.fragments;
   setBackgrounds(*model.textures, *f.plate, true, frame);
   if (frame.paintedBackground != nullptr) frame.backgroundFade = f.fade;
-  // Only Beauty and Fragments show the textures' colours; the other outputs see their alpha,
-  // which the ink leaves as it is.
-  const bool colours = targets.beauty.data != nullptr || targets.fragments.data != nullptr;
+  const bool colours = showsColours(outputs);
   for (int l = 0; l < sc.layerCount; ++l) {
     // The texture, or the same rectangle of it with its cracks.
     frame.texture[l] = &model.textures->texture[l];
@@ -173,8 +177,9 @@ Status renderFinal(const scene::Scene& sc, const scene::Cracks& cracks, const Ef
   const double t = time.t;
   if (!(t >= releaseLowerBound(sc, cracks, params))) return Status::success();
   const SimulationAhead ahead(sc, cracks, params, t, threads, time.simulationStore);
+  const int beside = ahead.besideThreads(threads);
   std::shared_ptr<const FractureModel> model;
-  if (Status s = acquireFractureModel(sc, inputs, params, threads, model); !s) return s;
+  if (Status s = acquireFractureModel(sc, inputs, params, beside, model); !s) return s;
   ReleaseSchedule schedule;
   {
     const profile::Scope timer("release schedule");
@@ -185,6 +190,12 @@ Status renderFinal(const scene::Scene& sc, const scene::Cracks& cracks, const Ef
   }
   const double first = earliest(schedule);
   if (!(t >= first)) return Status::success();
+  if (showsColours(outputs)) {
+    // Drawn now, beside the simulation, and kept by this thread for the render below.
+    const profile::Scope timer("cracked textures");
+    for (int l = 0; l < sc.layerCount; ++l)
+      crackedTextureAt(sc, cracks, params, *model, l, t, beside);
+  }
 
   std::unique_ptr<profile::Scope> simTimer =
       std::make_unique<profile::Scope>("simulation or cache");
