@@ -14,6 +14,7 @@
 
 #include "crackfx/effect.h"
 #include "crackfx/memory_limit.h"
+#include "crackfx/profile.h"
 #include "environment.h"
 #include "image_copy.h"
 #include "messages.h"
@@ -206,7 +207,10 @@ Status fetchShot(const Instance& instance, OfxTime time, const double scale[2], 
                          " x " + std::to_string(scale[1]) + "; render at a positive scale");
   }
   Inputs& in = shot.in;
-  if (Status s = fetchInputs(instance, time, scale[0], in, diagnostics); !s) return s;
+  {
+    const profile::Scope timer("fetch input images", "plug-in");
+    if (Status s = fetchInputs(instance, time, scale[0], in, diagnostics); !s) return s;
+  }
   const Image* source = in.image(ClipId::Source);
   if (source == nullptr) {
     return Status::error("Source: no image at this frame; connect the plate to Source");
@@ -311,7 +315,10 @@ Status renderInto(Instance& instance, const Properties& inArgs, const OfxPixels&
   FrameKeyParts key;
   key.settings = settingsKey(settings, "output");
   InputHashes hashes;
-  key.inputs = inputsKey(instance, shot, request.threads, &hashes);
+  {
+    const profile::Scope timer("frame key", "plug-in");
+    key.inputs = inputsKey(instance, shot, request.threads, &hashes);
+  }
   inputs.hashes = &hashes;
   key.time = request.time;
   key.frameDuration = request.frameDuration;

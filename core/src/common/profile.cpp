@@ -53,15 +53,22 @@ double sinceProcessStart() {
 }
 
 void report(const char* area, const std::string& name, double wallSeconds, double cpu) {
+  report(area, name, wallSeconds, cpu, -1.0);
+}
+
+void report(const char* area, const std::string& name, double wallSeconds, double cpu,
+            double threadCpu) {
   if (!enabled()) return;
   const double end = sinceProcessStart();
   // One fprintf per line: lines of concurrent scopes do not interleave. "at A-B ms": the scope's
   // span since the process started; "thread": the kernel's thread id, to tell the cores apart.
+  char own[40] = "";
+  if (threadCpu >= 0) std::snprintf(own, sizeof own, " (its own %.1f ms)", 1e3 * threadCpu);
   std::fprintf(stderr,
                "crackfx-profile: %s: %-22s wall %8.1f ms  cpu %8.1f ms  at %7.1f-%7.1f ms  "
-               "thread %ld\n",
+               "thread %ld%s\n",
                area, name.c_str(), 1e3 * wallSeconds, 1e3 * cpu, 1e3 * (end - wallSeconds),
-               1e3 * end, long(syscall(SYS_gettid)));
+               1e3 * end, long(syscall(SYS_gettid)), own);
 }
 
 Scope::Scope(const char* name, const char* area) : area_(area) {
@@ -79,11 +86,13 @@ Scope::Scope(std::string name, const char* area) : area_(area) {
 void Scope::start() {
   wall_ = seconds(CLOCK_MONOTONIC);
   cpu_ = cpuSeconds();
+  threadCpu_ = seconds(CLOCK_THREAD_CPUTIME_ID);
 }
 
 Scope::~Scope() {
   if (!enabled()) return;
-  report(area_, name_, seconds(CLOCK_MONOTONIC) - wall_, cpuSeconds() - cpu_);
+  report(area_, name_, seconds(CLOCK_MONOTONIC) - wall_, cpuSeconds() - cpu_,
+         seconds(CLOCK_THREAD_CPUTIME_ID) - threadCpu_);
 }
 
 }  // namespace crackfx::profile
