@@ -212,8 +212,9 @@ void BM_LayerTextures(benchmark::State& state) {
 
 // The first fracture frame of a fresh process (every cache purged: the scene, the textures, the
 // fragments and the simulation, which runs on a thread of its own while the rest of the frame is
-// built beside it). Argument: threads. Measured on the 2-core machine under chrt -f (quiet):
-// see the figures in effect/fracture_model.h.
+// built beside it). Argument: threads. Measured on the 2-core machine under chrt -f (so as good
+// as quiet; 3 repetitions, medians): 1 thread 504 ms; 2 threads 316 ms of wall time, 479 ms of
+// CPU time.
 void BM_ColdFractureFrame(benchmark::State& state) {
   const Bench& b = bench();
   const int threads = int(state.range(0));

@@ -151,7 +151,9 @@ struct SimRun::World {
     world.setGravity(btVector3(0, btScalar(-p.gravity * record.scale), 0));
     // A static body (the ground, a piece waiting for its release or frozen) never moves while it
     // is in the world: setMotion re-adds a body whenever it changes, which sets its box. By
-    // default Bullet recomputed every static box on every step, to the same bits.
+    // default Bullet recomputed every static box on every step, to the same bits (in a bake of
+    // the 300-piece house shot the boxes' updates fell from 0.6% to 0.3% of the samples: Bullet's
+    // collision detection is 83% of the run, its solver 15%, our own code around it 1-2%).
     world.setForceUpdateAllAabbs(false);
     world.getSolverInfo().m_splitImpulsePenetrationThreshold =
         btScalar(-kSplitImpulseDepth * thinnestIn(setup) * record.scale);
