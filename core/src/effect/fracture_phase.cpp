@@ -38,6 +38,14 @@ bool requested(const FrameOutputs& o, OutputPass pass) {
   return o[pass].data != nullptr;
 }
 
+// Motion blur, when it is on, blurs every output but Depth and Motion.
+bool blurredOutputs(const EffectParams& p, const FrameOutputs& o) {
+  return p.motionBlur.shutterDegrees > 0 &&
+         (requested(o, OutputPass::Beauty) || requested(o, OutputPass::Fragments) ||
+          requested(o, OutputPass::Shadow) || requested(o, OutputPass::FragmentId) ||
+          requested(o, OutputPass::CrackMatte));
+}
+
 // Only Beauty and Fragments show the textures' colours (and so their cracks); the other outputs
 // see their alpha, which the ink leaves as it is.
 bool showsColours(const FrameOutputs& o) {
@@ -176,7 +184,11 @@ Status renderFinal(const scene::Scene& sc, const scene::Cracks& cracks, const Ef
   *rendered = false;
   const double t = time.t;
   if (!(t >= releaseLowerBound(sc, cracks, params))) return Status::success();
-  const SimulationAhead ahead(sc, cracks, params, t, threads, time.simulationStore);
+  const bool motion = requested(outputs, OutputPass::Motion);
+  const bool blurred = blurredOutputs(params, outputs);
+  // Ahead as far as the frame's poses go (a Motion output or a shutter past t need more steps).
+  const SimulationAhead ahead(sc, cracks, params, latestPoseTime(params, time, motion, blurred),
+                              threads, time.simulationStore);
   const int beside = ahead.besideThreads(threads);
   std::shared_ptr<const FractureModel> model;
   if (Status s = acquireFractureModel(sc, inputs, params, beside, model); !s) return s;
@@ -206,13 +218,7 @@ Status renderFinal(const scene::Scene& sc, const scene::Cracks& cracks, const Ef
   setup.plate = inputs.source;
   setup.fade = fadeAt(t - first, params.shadows.fadeSeconds);
   setup.render = frameRenderParams(*model, params, setup.fade, diagnostics);
-  const bool blurred =
-      params.motionBlur.shutterDegrees > 0 &&
-      (requested(outputs, OutputPass::Beauty) || requested(outputs, OutputPass::Fragments) ||
-       requested(outputs, OutputPass::Shadow) || requested(outputs, OutputPass::FragmentId) ||
-       requested(outputs, OutputPass::CrackMatte));
-  if (Status s = framePoses(*timeline, params, time, requested(outputs, OutputPass::Motion),
-                            blurred, setup.poses, diagnostics);
+  if (Status s = framePoses(*timeline, params, time, motion, blurred, setup.poses, diagnostics);
       !s) {
     return s;
   }

@@ -13,4 +13,8 @@ namespace crackfx::fracture {
 Status framePoses(SimTimeline& timeline, const EffectParams& p, const FrameTime& time, bool motion,
                   bool blurred, FramePoses& out, Diagnostics* diagnostics);
 
+// The latest time framePoses asks the timeline for, with the same `motion` and `blurred`: how far
+// a simulation run ahead for the frame must go.
+double latestPoseTime(const EffectParams& p, const FrameTime& time, bool motion, bool blurred);
+
 }  // namespace crackfx::fracture
