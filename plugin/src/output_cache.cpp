@@ -150,6 +150,9 @@ Status OutputCache::render(std::uint64_t key, const EffectInputs& inputs,
     served = frame_.served;
   }
   if (action == Action::Combine) {
+    // What the host has already it is not given again: not computed (the first frame's first
+    // output, rendered alone, is then not rendered twice).
+    combine = (combine & ~served) | bitOf(params.output);
     return renderCombined(key, combine, served, inputs, params, request, out, diagnostics);
   }
   Status status = renderFrame(inputs, params, request, out, diagnostics);

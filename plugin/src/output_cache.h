@@ -3,8 +3,8 @@
 // no output of a frame is computed twice.
 //
 // - The first output of a frame is rendered alone: a frame rendered once costs nothing extra.
-// - When the same frame comes back with another output, every output is computed in one pass
-//   (crackfx::renderFrameOutputs) and the following ones are copies.
+// - When the same frame comes back with another output, every output the host does not have
+//   yet is computed in one pass (crackfx::renderFrameOutputs) and the following ones are copies.
 // - When the previous frame was asked for several outputs, the next frame's first request
 //   computes those outputs at once (the host is going through them frame after frame), and the
 //   others of that set are copies: a host rendering N outputs a frame pays one combined render
