@@ -55,8 +55,8 @@ class SimulationAhead {
   SimulationAhead& operator=(const SimulationAhead&) = delete;
 
   // The threads the caller's own work should use while the simulation runs: one fewer than
-  // `threads`, so that the simulation keeps its core (on 2 cores the textures on both slowed it
-  // by their length, 70 ms of the 1080p house shot's cold frame).
+  // `threads`, so that the simulation keeps its core (on 2 cores the textures, 72 ms on both,
+  // shared them with it; on one beside it they take 35 ms of the 1.5 s it runs).
   int besideThreads(int threads) const;
 
  private:
