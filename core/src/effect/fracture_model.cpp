@@ -148,11 +148,12 @@ SimulationAhead::SimulationAhead(const scene::Scene& sc, const scene::Cracks& cr
                                  const std::shared_ptr<SimulationStore>& store) {
   if (threads > 1 && firstAskFor(sc, p)) {
     thread_ = std::thread([&sc, &cracks, &p, t, store] { simulateAhead(sc, cracks, p, t, store); });
+    simulates_ = store == nullptr;
   }
 }
 
 int SimulationAhead::besideThreads(int threads) const {
-  return thread_.joinable() ? std::max(1, threads - 1) : threads;
+  return simulates_ ? std::max(1, threads - 1) : threads;
 }
 
 SimulationAhead::~SimulationAhead() {

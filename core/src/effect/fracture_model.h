@@ -56,11 +56,13 @@ class SimulationAhead {
 
   // The threads the caller's own work should use while the simulation runs: one fewer than
   // `threads`, so that the simulation keeps its core (on 2 cores the textures, 72 ms on both,
-  // shared them with it; on one beside it they take 35 ms of the 1.5 s it runs).
+  // shared them with it; on one beside it they take 35 ms of the 1.5 s it runs). With a store
+  // the thread may only read a baked run, in milliseconds: then all of them.
   int besideThreads(int threads) const;
 
  private:
   std::thread thread_;
+  bool simulates_ = false;  // started, and without a store: it runs the simulation itself
 };
 
 // Drops the cached models.
