@@ -38,6 +38,20 @@ bool requested(const FrameOutputs& o, OutputPass pass) {
   return o[pass].data != nullptr;
 }
 
+// Motion blur, when it is on, blurs every output but Depth and Motion.
+bool blurredOutputs(const EffectParams& p, const FrameOutputs& o) {
+  return p.motionBlur.shutterDegrees > 0 &&
+         (requested(o, OutputPass::Beauty) || requested(o, OutputPass::Fragments) ||
+          requested(o, OutputPass::Shadow) || requested(o, OutputPass::FragmentId) ||
+          requested(o, OutputPass::CrackMatte));
+}
+
+// Only Beauty and Fragments show the textures' colours (and so their cracks); the other outputs
+// see their alpha, which the ink leaves as it is.
+bool showsColours(const FrameOutputs& o) {
+  return requested(o, OutputPass::Beauty) || requested(o, OutputPass::Fragments);
+}
+
 // How far the painted shadow has faded out (and the computed one in), 0..1.
 float fadeAt(double sinceRelease, double fadeSeconds) {
   if (!(fadeSeconds > 0)) return 1.0f;
@@ -143,9 +157,7 @@ Status renderOutputs(const scene::Scene& sc, const scene::Cracks& cracks, const 
   frame.fragments = &model.fragments;
   setBackgrounds(*model.textures, *f.plate, true, frame);
   if (frame.paintedBackground != nullptr) frame.backgroundFade = f.fade;
-  // Only Beauty and Fragments show the textures' colours; the other outputs see their alpha,
-  // which the ink leaves as it is.
-  const bool colours = targets.beauty.data != nullptr || targets.fragments.data != nullptr;
+  const bool colours = showsColours(outputs);
   std::copy(f.sideTexture, f.sideTexture + kLayerCount, frame.sideTexture);
   for (int l = 0; l < sc.layerCount; ++l) {
     // The texture, or the same rectangle of it with its cracks.
@@ -183,9 +195,14 @@ Status renderFinal(const scene::Scene& sc, const scene::Cracks& cracks, const Ef
   *rendered = false;
   const double t = time.t;
   if (!(t >= releaseLowerBound(sc, cracks, params))) return Status::success();
-  const SimulationAhead ahead(sc, cracks, params, t, threads, time.simulationStore);
+  const bool motion = requested(outputs, OutputPass::Motion);
+  const bool blurred = blurredOutputs(params, outputs);
+  // Ahead as far as the frame's poses go (a Motion output or a shutter past t need more steps).
+  const SimulationAhead ahead(sc, cracks, params, latestPoseTime(params, time, motion, blurred),
+                              threads, time.simulationStore);
+  const int beside = ahead.besideThreads(threads);
   std::shared_ptr<const FractureModel> model;
-  if (Status s = acquireFractureModel(sc, inputs, params, threads, model); !s) return s;
+  if (Status s = acquireFractureModel(sc, inputs, params, beside, model); !s) return s;
   ReleaseSchedule schedule;
   {
     const profile::Scope timer("release schedule");
@@ -196,6 +213,12 @@ Status renderFinal(const scene::Scene& sc, const scene::Cracks& cracks, const Ef
   }
   const double first = earliest(schedule);
   if (!(t >= first)) return Status::success();
+  if (showsColours(outputs)) {
+    // Drawn now, beside the simulation, and kept by this thread for the render below.
+    const profile::Scope timer("cracked textures");
+    for (int l = 0; l < sc.layerCount; ++l)
+      crackedTextureAt(sc, cracks, params, *model, l, t, beside);
+  }
 
   std::unique_ptr<profile::Scope> simTimer =
       std::make_unique<profile::Scope>("simulation or cache");
@@ -207,13 +230,7 @@ Status renderFinal(const scene::Scene& sc, const scene::Cracks& cracks, const Ef
   setup.fade = fadeAt(t - first, params.shadows.fadeSeconds);
   setup.render = frameRenderParams(*model, params, setup.fade, diagnostics);
   setSideTextures(inputs, params, setup);
-  const bool blurred =
-      params.motionBlur.shutterDegrees > 0 &&
-      (requested(outputs, OutputPass::Beauty) || requested(outputs, OutputPass::Fragments) ||
-       requested(outputs, OutputPass::Shadow) || requested(outputs, OutputPass::FragmentId) ||
-       requested(outputs, OutputPass::CrackMatte));
-  if (Status s = framePoses(*timeline, params, time, requested(outputs, OutputPass::Motion),
-                            blurred, setup.poses, diagnostics);
+  if (Status s = framePoses(*timeline, params, time, motion, blurred, setup.poses, diagnostics);
       !s) {
     return s;
   }
