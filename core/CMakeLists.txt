@@ -35,6 +35,7 @@ add_library(crackfx_core STATIC
   src/layers/painted_shadow.cpp
   src/layers/push_pull.cpp
   src/layers/row_fill.cpp
+  src/layers/texture_fill.cpp
   # contours/: mattes traced into polygons
   src/contours/contours.cpp
   # cells/: Voronoi sites and cells

@@ -25,6 +25,7 @@ set(CRACKFX_CORE_TESTS
   test_render_outputs
   test_render_shadows
   test_row_fill
+  test_texture_fill
   test_sim_cache
   test_sim_shapes
   test_simulation

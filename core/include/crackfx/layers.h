@@ -55,7 +55,8 @@ struct Layers {
   // layer is transparent black.
   Image texture[kLayerCount];
   // RGBA, clean: the Background clip, else the plate with the object and its painted shadow
-  // filled row by row from either side (detail::rowFill). It covers the frame with a Background
+  // filled: a repeating background copied from a step of its pattern away, any other row by row
+  // from either side (detail::backgroundFill). It covers the frame with a Background
   // clip or an RGB plate, else the box of the filled pixels, outside which the clean background
   // is the plate itself.
   Image background;

@@ -13,6 +13,7 @@
 #include "layers/outline_band.h"
 #include "layers/push_pull.h"
 #include "layers/row_fill.h"
+#include "layers/texture_fill.h"
 
 namespace crackfx {
 namespace {
@@ -342,7 +343,7 @@ Status buildLayerTextures(const LayerInputs& in, Layers& l) {
   auto fill = [&](bool withShadow, Image& filled) {
     const Image weight = backgroundWeight(l, withShadow, threads);
     const PixelRect roi = inPlace ? detail::unknownBox(weight, threads) : plate.rect();
-    detail::rowFill(filled, plate, weight, roi, threads);
+    detail::backgroundFill(filled, plate, weight, roi, threads);
   };
   auto backgrounds = [&] {
     {
