@@ -538,15 +538,35 @@ void drawFence(Plate& p) {
   k.outline(bucket);
 }
 
+void drawClock(Plate& p) {
+  p.summary = "a round wall clock with two hands, in front of a brick wall";
+  p.matte = "hard";
+  p.drawing.paintBackground(everywhere(), srgb(0xd8d0c2));
+  p.drawing.paintBackground(translate(bricks({0.12, 0.055}, 0.008), {0.0, 0.12}), srgb(0xb4553a));
+  p.drawing.paintBackground(below(0.12), srgb(0x8a6f55));
+  p.background = "a brick wall in running bond, pale mortar, over a brown floor 12% up";
+  const V2 c{0.55 * kW, 0.52};
+  const Shape clock = circle(c, 0.21);
+  Inker k(p, "clock", 3, Placement::Straddle);
+  k.celBody(clock, srgb(0x2f6f9f), srgb(0x22557c), 0.03);
+  const Shape face = circle(c, 0.17);
+  k.tone(clock, face, srgb(0xf6f1e4));
+  k.innerEdge(clock, face);
+  k.innerLine(clock, capsule(c, {c.x, c.y + 0.13}, 0.006));
+  k.innerLine(clock, capsule(c, {c.x + 0.08, c.y - 0.03}, 0.008));
+  setMattes(p, clock, clock);
+  k.outline(clock);
+}
+
 using DrawFn = void (*)(Plate&);
 const std::map<std::string, DrawFn>& catalogue() {
   static const std::map<std::string, DrawFn> m = {
-      {"ball", drawBall},       {"bottle", drawBottle}, {"broom", drawBroom},
-      {"egg", drawEgg},         {"fence", drawFence},   {"jug", drawJug},
-      {"leaf", drawLeaf},       {"mug", drawMug},       {"pair", drawPair},
-      {"pebble", drawPebble},   {"pot", drawPot},       {"rings", drawRings},
-      {"snowman", drawSnowman}, {"star", drawStar},     {"teapot", drawTeapot},
-      {"vase", drawVase},
+      {"ball", drawBall},     {"bottle", drawBottle},   {"broom", drawBroom},
+      {"clock", drawClock},   {"egg", drawEgg},         {"fence", drawFence},
+      {"jug", drawJug},       {"leaf", drawLeaf},       {"mug", drawMug},
+      {"pair", drawPair},     {"pebble", drawPebble},   {"pot", drawPot},
+      {"rings", drawRings},   {"snowman", drawSnowman}, {"star", drawStar},
+      {"teapot", drawTeapot}, {"vase", drawVase},
   };
   return m;
 }

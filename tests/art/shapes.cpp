@@ -84,6 +84,30 @@ Shape dots(V2 spacing, double radius) {
       unboundedBox());
 }
 
+Shape bricks(V2 size, double mortar) {
+  const V2 half{0.5 * (size.x - mortar), 0.5 * (size.y - mortar)};
+  auto boxDistance = [half](V2 q) {
+    const double qx = std::abs(q.x) - half.x, qy = std::abs(q.y) - half.y;
+    return std::hypot(std::max(qx, 0.0), std::max(qy, 0.0)) + std::min(std::max(qx, qy), 0.0);
+  };
+  return Shape(
+      [=](V2 p) {
+        // The bricks of this row and the rows beside it, the three nearest of each.
+        const double row = std::floor(p.y / size.y);
+        double d = kFar;
+        for (double r = row - 1; r <= row + 1; ++r) {
+          const double shift = std::fmod(std::abs(r), 2.0) * 0.5 * size.x;
+          const double column = std::floor((p.x - shift) / size.x);
+          for (double c = column - 1; c <= column + 1; ++c) {
+            const V2 centre{shift + (c + 0.5) * size.x, (r + 0.5) * size.y};
+            d = std::min(d, boxDistance(p - centre));
+          }
+        }
+        return d;
+      },
+      unboundedBox());
+}
+
 Shape everywhere() {
   return Shape([](V2) { return -kFar; }, unboundedBox());
 }

@@ -72,6 +72,9 @@ Shape above(double y);
 Shape polygon(std::vector<V2> points);  // simple, either winding
 // Discs of `radius` at every point (i x spacing.x, j x spacing.y): a wallpaper of dots.
 Shape dots(V2 spacing, double radius);
+// Bricks of `size` (mortar included) in running bond, rows from y = 0 up and down, each row
+// shifted half a brick from the one below; `mortar` between them.
+Shape bricks(V2 size, double mortar);
 // A turned shape (a vase, a jug) about the vertical line x = axis: `profile` gives its half
 // widths (x) at rising heights (y), bottom to top, joined by a smooth curve through them; the
 // bottom and top are flat.
