@@ -24,7 +24,8 @@ constexpr int kShortestStep = 2;             // pixels of the search's level, ei
 constexpr int kCandidates = 6;               // coarse steps refined at full resolution
 constexpr int kMultiples = 4;                // multiples of the best step tried
 constexpr double kLeastFraction = 1.0 / 32;  // pixels: a step's fraction below it is 0
-constexpr int kCoarseSamples = 2000, kFineSamples = 20000;  // pixels around the hole compared
+constexpr int kCoarseSamples = 600, kFineSamples = 4000;  // pixels around the hole compared
+constexpr int kRowSamples = 20000;                        // for the row error
 
 constexpr double kInfinite = std::numeric_limits<double>::infinity();
 
@@ -58,10 +59,15 @@ double difference(const float* a, const float* b) {
   return d;
 }
 
+// The spacing of a grid of about `most` points over `box`.
+int gridStride(const PixelRect& box, int most) {
+  const double area = double(box.width()) * double(box.height());
+  return std::max(1, int(std::ceil(std::sqrt(area / double(most)))));
+}
+
 // The usable pixels of `level` in `box` on a grid of about `most` of them, in row order.
 std::vector<Point> ringSamples(const Level& level, const PixelRect& box, int most) {
-  const double area = double(box.width()) * double(box.height());
-  const int stride = std::max(1, int(std::ceil(std::sqrt(area / double(most)))));
+  const int stride = gridStride(box, most);
   std::vector<Point> samples;
   for (int y = box.y1; y < box.y2; y += stride) {
     for (int x = box.x1; x < box.x2; x += stride) {
@@ -88,6 +94,11 @@ void cubicWeights(float t, float* w) {
 // is not usable.
 bool sampleAt(const Level& level, double x, double y, float* out) {
   const double fx = std::floor(x), fy = std::floor(y);
+  if (fx == x && fy == y) {  // a whole step: the pixel itself
+    if (!level.usableAt(int(fx), int(fy))) return false;
+    std::copy(level.at(int(fx), int(fy)), level.at(int(fx), int(fy)) + 4, out);
+    return true;
+  }
   float wx[4], wy[4];
   cubicWeights(float(x - fx), wx);
   cubicWeights(float(y - fy), wy);
@@ -149,36 +160,27 @@ double fractionalError(const Level& level, const std::vector<Point>& samples, do
   });
 }
 
-// The mean difference between each sample and the mean of its row neighbours `span` away:
-// zero on bands and on gradients, which the row fill continues exactly.
-double rowError(const Level& level, const std::vector<Point>& samples, int span) {
+// The mean difference between each known pixel of a grid over `ring` and the mean of its row
+// neighbours `span` away: zero on bands and on gradients, which the row fill continues exactly.
+double rowError(const Image& colour, const Image& weight, const PixelRect& ring, int span) {
+  auto known = [&](int x, int y) {
+    return x >= 0 && x < colour.width && isKnown(weight.at(x, y)[0]);
+  };
+  const int stride = gridStride(ring, kRowSamples);
   double sum = 0;
   std::size_t count = 0;
-  for (const Point& p : samples) {
-    if (!level.usableAt(p.x - span, p.y) || !level.usableAt(p.x + span, p.y)) continue;
-    const float* l = level.at(p.x - span, p.y);
-    const float* r = level.at(p.x + span, p.y);
-    float mid[4];
-    for (int c = 0; c < 4; ++c) mid[c] = 0.5f * (l[c] + r[c]);
-    sum += difference(level.at(p.x, p.y), mid);
-    ++count;
+  for (int y = ring.y1; y < ring.y2; y += stride) {
+    for (int x = ring.x1; x < ring.x2; x += stride) {
+      if (!known(x, y) || !known(x - span, y) || !known(x + span, y)) continue;
+      const float* l = colour.at(x - span, y);
+      const float* r = colour.at(x + span, y);
+      float mid[4];
+      for (int c = 0; c < 4; ++c) mid[c] = 0.5f * (l[c] + r[c]);
+      sum += difference(colour.at(x, y), mid);
+      ++count;
+    }
   }
   return count == 0 ? 0.0 : sum / double(count);
-}
-
-// The plate at full resolution; usable: `usable(weight row, x)` for each pixel.
-template <class Usable>
-Level fullLevel(const Image& colour, const Image& weight, int threads, const Usable& usable) {
-  Level level;
-  level.width = colour.width;
-  level.height = colour.height;
-  level.rgba = colour.data();
-  level.usable.assign(std::size_t(colour.width) * std::size_t(colour.height), 0);
-  forRows(colour.height, threads, [&](int y) {
-    std::uint8_t* row = level.usable.data() + std::size_t(y) * std::size_t(colour.width);
-    for (int x = 0; x < colour.width; ++x) row[x] = usable(weight, x, y) ? 1 : 0;
-  });
-  return level;
 }
 
 // Known pixels kDeepMargin or more from any unknown one (the frame's edge is no unknown pixel):
@@ -195,12 +197,20 @@ Level deepLevel(const Image& colour, const Image& weight, int threads) {
       if (centre >= 0) rows[std::size_t(y) * w + centre] = x - unknownAt > 2 * kDeepMargin;
     }
   });
-  return fullLevel(colour, weight, threads, [&](const Image&, int x, int y) {
-    for (int sy = std::max(0, y - kDeepMargin); sy <= std::min(h - 1, y + kDeepMargin); ++sy) {
-      if (!rows[std::size_t(sy) * w + x]) return false;
+  Level level;
+  level.width = w;
+  level.height = h;
+  level.rgba = colour.data();
+  level.usable.assign(std::size_t(w) * std::size_t(h), 0);
+  forRows(h, threads, [&](int y) {
+    const int y1 = std::max(0, y - kDeepMargin), y2 = std::min(h - 1, y + kDeepMargin);
+    for (int x = 0; x < w; ++x) {
+      bool deep = true;
+      for (int sy = y1; sy <= y2 && deep; ++sy) deep = rows[std::size_t(sy) * w + x] != 0;
+      level.usable[std::size_t(y) * w + x] = deep ? 1 : 0;
     }
-    return true;
   });
+  return level;
 }
 
 // `fine` box-filtered by `f`: a coarse pixel is usable when its f x f fine pixels all are.
@@ -391,11 +401,7 @@ TextureStep searchStep(const Image& colour, const Image& weight, const PixelRect
   const int longest = std::max(kShortestStep * f + f, int(kLongestStep * colour.height));
   if (colour.width < 4 * kShortestStep * f || colour.height < 4 * kShortestStep * f) return found;
   const PixelRect ring = grown(hole, longest, colour.width, colour.height);
-  {
-    const Level known = fullLevel(
-        colour, weight, threads, [](const Image& w, int x, int y) { return isKnown(w.row(y)[x]); });
-    found.rowError = rowError(known, ringSamples(known, ring, kFineSamples), kRowSpan * f);
-  }
+  found.rowError = rowError(colour, weight, ring, kRowSpan * f);
   if (found.rowError < kTextureLevel) return found;
 
   deep = deepLevel(colour, weight, threads);
@@ -421,6 +427,13 @@ TextureStep searchStep(const Image& colour, const Image& weight, const PixelRect
   return found;
 }
 
+// The box of the pixels of weight below 1 (unknownBox), found in `roi`, which holds them all.
+PixelRect unknownIn(const Image& weight, const PixelRect& roi, int threads) {
+  const Image window = Image::borrow(weight.row(roi.y1), weight.width, roi.height(), 1);
+  const PixelRect box = unknownBox(window, threads);
+  return {box.x1, box.y1 + roi.y1, box.x2, box.y2 + roi.y1};
+}
+
 }  // namespace
 
 TextureStep findTextureStep(const Image& colour, const Image& weight, const PixelRect& hole,
@@ -433,7 +446,7 @@ void backgroundFill(Image& dst, const Image& colour, const Image& weight, const 
                     int threads) {
   rowFill(dst, colour, weight, roi, threads);
   if (roi.empty()) return;
-  const PixelRect hole = unknownBox(weight, threads);
+  const PixelRect hole = unknownIn(weight, roi, threads);
   Level deep;
   const TextureStep step = searchStep(colour, weight, hole, threads, deep);
   if (!step.found) return;
