@@ -4,7 +4,8 @@
 // seven outputs at once, Beauty with motion blur, a crack-phase frame; the frame's stages timed
 // one by one as renderFrame runs them (scene and cracks from the cache, the cracked textures,
 // the poses, preparing the posed scene, ray tracing and shading); the plug-in's per-frame key
-// (the inputs' content hash); the layers and their textures built cold; and the cost of all
+// (the inputs' content hash); the layers and their textures built cold; the clean background's
+// fill on a gradient and on a brick wall; and the cost of all
 // outputs against Beauty alone as a CPU-time ratio within each iteration, so that a busy machine
 // slows both alike.
 //
@@ -21,6 +22,8 @@
 #include "crackfx/effect.h"
 #include "crackfx/layers.h"
 #include "crackfx/render.h"
+#include "layers/row_fill.h"
+#include "layers/texture_fill.h"
 #include "scene/scene.h"
 
 namespace crackfx {
@@ -210,6 +213,49 @@ void BM_LayerTextures(benchmark::State& state) {
   }
 }
 
+// The clean background's fill of the bench's hole (its back half's ellipse) at 1920x1080, as
+// the layers call it (over the hole's box), on the bench's plate (a gradient: the fill keeps the
+// row fill) and on a brick wall (the texture fill copies along the bricks' step). Arguments:
+// threads, plate (0: gradient, 1: bricks), fill (0: the row fill alone, 1: the background fill).
+// Measured on the loaded 2-core machine (load 16), process CPU time, median of 5, one thread:
+// gradient 3.7 ms row fill, 4.5 ms background fill (the row error that finds no texture);
+// bricks 3.9 ms row fill, 55 ms background fill (the step search about 40% of it, the copy 20%).
+struct FillPlates {
+  Image weight, gradient, bricks;
+  FillPlates() {
+    const Image& back = bench().plates.back;
+    weight = Image(kWidth, kHeight, 1, 1.0f);
+    bricks = Image(kWidth, kHeight, 4);
+    for (int y = 0; y < kHeight; ++y) {
+      for (int x = 0; x < kWidth; ++x) {
+        if (back.at(x, y)[0] > 0.0f) weight.at(x, y)[0] = 0.0f;
+        const int row = y / 59, across = (x + (row % 2) * 65) % 130;
+        const bool mortar = y % 59 < 8 || across < 8;
+        const float c[4] = {mortar ? 0.7f : 0.45f, mortar ? 0.66f : 0.12f, mortar ? 0.6f : 0.07f,
+                            1.0f};
+        std::copy(c, c + 4, bricks.at(x, y));
+      }
+    }
+    gradient = bench().plates.plate;
+  }
+};
+
+void BM_BackgroundFill(benchmark::State& state) {
+  static const FillPlates plates;
+  const int threads = int(state.range(0));
+  const Image& plate = state.range(1) == 0 ? plates.gradient : plates.bricks;
+  const PixelRect roi = detail::unknownBox(plates.weight, threads);
+  for (auto _ : state) {
+    Image filled;
+    if (state.range(2) == 0) {
+      detail::rowFill(filled, plate, plates.weight, roi, threads);
+    } else {
+      detail::backgroundFill(filled, plate, plates.weight, roi, threads);
+    }
+    benchmark::DoNotOptimize(filled.pixels.data());
+  }
+}
+
 // All seven outputs at once against Beauty alone, alternately in each iteration, by process
 // CPU time. Argument: threads. Measured on the loaded 2-core machine, in rounds alternating with
 // the build before it: 1.62-2.27x Beauty (4 rounds) with the Crack Matte shaded in the main
@@ -245,6 +291,11 @@ BENCHMARK(BM_EffectFrame)
 BENCHMARK(BM_FrameStages)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_HashInputs)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_LayerTextures)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_BackgroundFill)
+    ->ArgsProduct({{1, 2}, {0, 1}, {0, 1}})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->MeasureProcessCPUTime();
 BENCHMARK(BM_AllOutputsCost)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 }  // namespace
