@@ -17,7 +17,7 @@ expect() {
   case "$out" in *"$text"*) ;; *) fail "$* did not say '$text': $out" ;; esac
 }
 
-[ "$("$BIN/crackfx_art" list | wc -l)" -eq 17 ] || fail "crackfx_art list does not list seventeen plates"
+[ "$("$BIN/crackfx_art" list | wc -l)" -eq 18 ] || fail "crackfx_art list does not list eighteen plates"
 expect 0 "vase    soft" "$BIN/crackfx_art" list
 expect 0 "usage: crackfx_art list" "$BIN/crackfx_art" --help
 

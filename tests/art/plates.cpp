@@ -558,15 +558,39 @@ void drawClock(Plate& p) {
   k.outline(clock);
 }
 
+void drawLamp(Plate& p) {
+  p.summary = "a table lamp with a pleated shade, in front of a wallpaper of diagonal stripes";
+  p.matte = "soft";
+  p.drawing.paintBackground(everywhere(), srgb(0xe9e2f0));
+  p.drawing.paintBackground(stripes(0.06, 0.025), srgb(0xb9a6d3));
+  p.drawing.paintBackground(below(0.15), srgb(0x9c8466));
+  p.background = "a wallpaper of diagonal stripes (lilac on pale lilac) over a wooden floor 15% up";
+  const double cx = 0.36 * kW;
+  const Shape shade =
+      polygon({{cx - 0.19, 0.52}, {cx + 0.19, 0.52}, {cx + 0.11, 0.80}, {cx - 0.11, 0.80}});
+  const Shape stem = box({cx, 0.34}, {0.025, 0.18});
+  const Shape base = ellipse({cx, 0.17}, 0.13, 0.04);
+  const Shape lamp = unite({shade, stem, base});
+  Inker k(p, "lamp", 3, Placement::Straddle);
+  k.celBody(lamp, srgb(0xf2c14e), srgb(0xc99a2e), 0.04);
+  k.tone(lamp, unite({stem, base}), srgb(0x5a6270));
+  for (double x : {-0.08, 0.0, 0.08}) {
+    k.innerLine(lamp, capsule({cx + x * 1.3, 0.53}, {cx + x * 0.75, 0.79}, 0.002));
+  }
+  k.innerEdge(lamp, shade);
+  setMattes(p, lamp, lamp);
+  k.outline(lamp);
+}
+
 using DrawFn = void (*)(Plate&);
 const std::map<std::string, DrawFn>& catalogue() {
   static const std::map<std::string, DrawFn> m = {
-      {"ball", drawBall},     {"bottle", drawBottle},   {"broom", drawBroom},
-      {"clock", drawClock},   {"egg", drawEgg},         {"fence", drawFence},
-      {"jug", drawJug},       {"leaf", drawLeaf},       {"mug", drawMug},
-      {"pair", drawPair},     {"pebble", drawPebble},   {"pot", drawPot},
-      {"rings", drawRings},   {"snowman", drawSnowman}, {"star", drawStar},
-      {"teapot", drawTeapot}, {"vase", drawVase},
+      {"ball", drawBall},   {"bottle", drawBottle}, {"broom", drawBroom},
+      {"clock", drawClock}, {"egg", drawEgg},       {"fence", drawFence},
+      {"jug", drawJug},     {"lamp", drawLamp},     {"leaf", drawLeaf},
+      {"mug", drawMug},     {"pair", drawPair},     {"pebble", drawPebble},
+      {"pot", drawPot},     {"rings", drawRings},   {"snowman", drawSnowman},
+      {"star", drawStar},   {"teapot", drawTeapot}, {"vase", drawVase},
   };
   return m;
 }

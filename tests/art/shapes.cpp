@@ -84,6 +84,16 @@ Shape dots(V2 spacing, double radius) {
       unboundedBox());
 }
 
+Shape stripes(double period, double width) {
+  return Shape(
+      [=](V2 p) {
+        // Across the stripes, from the middle of the nearest one.
+        const double across = (p.x + p.y) / std::sqrt(2.0);
+        return std::abs(across - period * std::round(across / period)) - 0.5 * width;
+      },
+      unboundedBox());
+}
+
 Shape bricks(V2 size, double mortar) {
   const V2 half{0.5 * (size.x - mortar), 0.5 * (size.y - mortar)};
   auto boxDistance = [half](V2 q) {

@@ -72,6 +72,9 @@ Shape above(double y);
 Shape polygon(std::vector<V2> points);  // simple, either winding
 // Discs of `radius` at every point (i x spacing.x, j x spacing.y): a wallpaper of dots.
 Shape dots(V2 spacing, double radius);
+// Stripes `width` wide rising to the right at 45 degrees, `period` apart (across them), one
+// through the origin.
+Shape stripes(double period, double width);
 // Bricks of `size` (mortar included) in running bond, rows from y = 0 up and down, each row
 // shifted half a brick from the one below; `mortar` between them.
 Shape bricks(V2 size, double mortar);

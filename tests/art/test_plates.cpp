@@ -27,8 +27,8 @@ void expectSameBits(const Plane& a, const Plane& b, const std::string& what) {
       << what;
 }
 
-TEST(Plates, ThereAreSixteenWithTheirWords) {
-  ASSERT_EQ(plateNames().size(), 17u);
+TEST(Plates, ThereAreEighteenWithTheirWords) {
+  ASSERT_EQ(plateNames().size(), 18u);
   for (const std::string& name : plateNames()) {
     const Plate p = plateNamed(name);
     EXPECT_EQ(p.name, name);
@@ -172,7 +172,7 @@ TEST(Plates, OutlinesLieWhereTheirFactsSay) {
       {"pot", 0.25, 0.45, 0.60},   {"teapot", 0.19, 0.45, 0.55},  {"vase", 0.30, 0.85, 1.0},
       {"leaf", 0.48, 0.49, 0.58},  {"broom", 0.60, 0.92, 0.977},  {"pebble", 0.30, 1.04, 1.09},
       {"rings", 0.50, 0.46, 0.55}, {"snowman", 0.30, 0.09, 0.20}, {"fence", 0.25, 0.50, 0.60},
-      {"clock", 0.52, 0.70, 0.80},
+      {"clock", 0.52, 0.70, 0.80}, {"lamp", 0.40, 0.55, 0.64},
   };  // star has no outline
   const int height = 1080;
   for (const EdgeRow& r : rows) {
