@@ -1,11 +1,12 @@
 // The clean background's fill over a repeating background: a brick wall is rebuilt exactly behind
 // the object, the object and an antialiased outline around it are never copied, a pattern whose
-// period is not a whole number of pixels comes back close, bands and gradients keep the row fill
-// bit for bit, and threads and windows change no bit.
+// period is not a whole number of pixels comes back close, bands, gradients and noise keep the
+// row fill bit for bit, and threads and windows change no bit.
 #include <gtest/gtest.h>
 
 #include <array>
 #include <cmath>
+#include <cstdint>
 #include <cstring>
 
 #include "layers/row_fill.h"
@@ -163,6 +164,27 @@ TEST(TextureFill, BandsAndGradientsKeepTheRowFillBitForBit) {
     const Image out = filled(s, 1);
     EXPECT_EQ(std::memcmp(out.pixels.data(), rows.pixels.data(), out.pixels.size() * 4), 0);
   }
+}
+
+// Noise repeats at no step: no step predicts it as well as twice better than its rows, and the
+// row fill stays, bit for bit.
+TEST(TextureFill, ABackgroundThatDoesNotRepeatKeepsTheRowFill) {
+  auto noise = [](int x, int y) {
+    std::uint32_t h = std::uint32_t(x) * 73856093u ^ std::uint32_t(y) * 19349663u;
+    h ^= h >> 13;
+    h *= 0x5bd1e995u;
+    h ^= h >> 15;
+    const float v = 0.2f + 0.6f * float(h & 0xffffu) / 65535.0f;
+    return Rgba{v, 0.5f * v, 0.3f, 1.0f};
+  };
+  const Scene s = objectOver(200, 150, noise, 95, 70, 30);
+  const TextureStep step = findTextureStep(s.plate, s.weight, unknownBox(s.weight), 1);
+  EXPECT_GT(step.rowError, 0.05);  // textured enough to be searched
+  EXPECT_FALSE(step.found);
+  Image rows;
+  rowFill(rows, s.plate, s.weight, s.plate.rect(), 1);
+  const Image out = filled(s, 1);
+  EXPECT_EQ(std::memcmp(out.pixels.data(), rows.pixels.data(), out.pixels.size() * 4), 0);
 }
 
 // Any window holding the hole gives the same pixels there, on any number of threads.
