@@ -696,6 +696,48 @@ void drawBus(Plate& p) {
   }
   setMattes(p, bus, bus);
   k.outline(bus);
+void drawClock(Plate& p) {
+  p.summary = "a round wall clock with two hands, in front of a brick wall";
+  p.matte = "hard";
+  p.drawing.paintBackground(everywhere(), srgb(0xd8d0c2));
+  p.drawing.paintBackground(translate(bricks({0.12, 0.055}, 0.008), {0.0, 0.12}), srgb(0xb4553a));
+  p.drawing.paintBackground(below(0.12), srgb(0x8a6f55));
+  p.background = "a brick wall in running bond, pale mortar, over a brown floor 12% up";
+  const V2 c{0.55 * kW, 0.52};
+  const Shape clock = circle(c, 0.21);
+  Inker k(p, "clock", 3, Placement::Straddle);
+  k.celBody(clock, srgb(0x2f6f9f), srgb(0x22557c), 0.03);
+  const Shape face = circle(c, 0.17);
+  k.tone(clock, face, srgb(0xf6f1e4));
+  k.innerEdge(clock, face);
+  k.innerLine(clock, capsule(c, {c.x, c.y + 0.13}, 0.006));
+  k.innerLine(clock, capsule(c, {c.x + 0.08, c.y - 0.03}, 0.008));
+  setMattes(p, clock, clock);
+  k.outline(clock);
+}
+
+void drawLamp(Plate& p) {
+  p.summary = "a table lamp with a pleated shade, in front of a wallpaper of diagonal stripes";
+  p.matte = "soft";
+  p.drawing.paintBackground(everywhere(), srgb(0xe9e2f0));
+  p.drawing.paintBackground(stripes(0.06, 0.025), srgb(0xb9a6d3));
+  p.drawing.paintBackground(below(0.15), srgb(0x9c8466));
+  p.background = "a wallpaper of diagonal stripes (lilac on pale lilac) over a wooden floor 15% up";
+  const double cx = 0.36 * kW;
+  const Shape shade =
+      polygon({{cx - 0.19, 0.52}, {cx + 0.19, 0.52}, {cx + 0.11, 0.80}, {cx - 0.11, 0.80}});
+  const Shape stem = box({cx, 0.34}, {0.025, 0.18});
+  const Shape base = ellipse({cx, 0.17}, 0.13, 0.04);
+  const Shape lamp = unite({shade, stem, base});
+  Inker k(p, "lamp", 3, Placement::Straddle);
+  k.celBody(lamp, srgb(0xf2c14e), srgb(0xc99a2e), 0.04);
+  k.tone(lamp, unite({stem, base}), srgb(0x5a6270));
+  for (double x : {-0.08, 0.0, 0.08}) {
+    k.innerLine(lamp, capsule({cx + x * 1.3, 0.53}, {cx + x * 0.75, 0.79}, 0.002));
+  }
+  k.innerEdge(lamp, shade);
+  setMattes(p, lamp, lamp);
+  k.outline(lamp);
 }
 
 using DrawFn = void (*)(Plate&);
@@ -708,7 +750,8 @@ const std::map<std::string, DrawFn>& catalogue() {
       {"snowman", drawSnowman}, {"star", drawStar},     {"teapot", drawTeapot},
       {"vase", drawVase},       {"plank", drawPlank},   {"letter", drawLetter},
       {"cup", drawCup},         {"can", drawCan},       {"dice", drawDice},
-      {"book", drawBook},       {"bus", drawBus},
+      {"book", drawBook},       {"bus", drawBus},       {"clock", drawClock},
+      {"lamp", drawLamp},
   };
   return m;
 }

@@ -27,8 +27,8 @@ void expectSameBits(const Plane& a, const Plane& b, const std::string& what) {
       << what;
 }
 
-TEST(Plates, ThereAreTwentyThreeWithTheirWords) {
-  ASSERT_EQ(plateNames().size(), 23u);
+TEST(Plates, ThereAreTwentyFiveWithTheirWords) {
+  ASSERT_EQ(plateNames().size(), 25u);
   for (const std::string& name : plateNames()) {
     const Plate p = plateNamed(name);
     EXPECT_EQ(p.name, name);
@@ -174,6 +174,7 @@ TEST(Plates, OutlinesLieWhereTheirFactsSay) {
       {"rings", 0.50, 0.46, 0.55}, {"snowman", 0.30, 0.09, 0.20}, {"fence", 0.25, 0.50, 0.60},
       {"plank", 0.13, 0.22, 0.30}, {"letter", 0.50, 0.45, 0.52},  {"cup", 0.42, 0.65, 0.75},
       {"can", 0.42, 0.52, 0.62},   {"dice", 0.20, 0.53, 0.585},   {"bus", 0.36, 0.0, 0.10},
+      {"clock", 0.52, 0.70, 0.80}, {"lamp", 0.40, 0.55, 0.64},
   };  // star has no outline; book's mattes reach past its outline, to its drop shadow
   const int height = 1080;
   for (const EdgeRow& r : rows) {
