@@ -82,6 +82,7 @@ add_library(crackfx_core STATIC
   src/effect/fracture_phase.cpp
   src/effect/frame_poses.cpp
   src/effect/output_packing.cpp
+  src/effect/still_frame.cpp
   # views/: the View pictures
   src/views/ground_view.cpp
   src/views/views.cpp)

@@ -10,6 +10,7 @@
 #include "effect/fracture_model.h"
 #include "effect/frame_poses.h"
 #include "effect/output_packing.h"
+#include "effect/still_frame.h"
 
 namespace crackfx::fracture {
 namespace {
@@ -206,8 +207,17 @@ Status renderFinal(const scene::Scene& sc, const scene::Cracks& cracks, const Ef
     return s;
   }
   simTimer.reset();
-  if (Status s = renderOutputs(sc, cracks, params, setup, t, window, threads, outputs); !s) {
-    return s;
+  StillFrameInputs still{&sc, &params, {}, &setup.poses, &setup.render, setup.fade, window,
+                         &outputs};
+  for (int l = 0; l < sc.layerCount; ++l) {
+    still.inkTime[l] = std::min(t, inkSettledAt(cracks.timing[l], params.drawing));
+  }
+  const std::uint64_t key = stillFrameKey(still);
+  if (!serveStillFrame(key, model, window, outputs, threads)) {
+    if (Status s = renderOutputs(sc, cracks, params, setup, t, window, threads, outputs); !s) {
+      return s;
+    }
+    rememberRenderedFrame(key, model, window, outputs, threads);
   }
   *rendered = true;
   return Status::success();
