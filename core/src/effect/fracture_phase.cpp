@@ -207,8 +207,8 @@ Status renderFinal(const scene::Scene& sc, const scene::Cracks& cracks, const Ef
     return s;
   }
   simTimer.reset();
-  StillFrameInputs still{&sc, &params, {}, &setup.poses, &setup.render, setup.fade, window,
-                         &outputs};
+  StillFrameInputs still{&sc,           &params,    {},     &setup.poses,
+                         &setup.render, setup.fade, window, &outputs};
   for (int l = 0; l < sc.layerCount; ++l) {
     still.inkTime[l] = std::min(t, inkSettledAt(cracks.timing[l], params.drawing));
   }

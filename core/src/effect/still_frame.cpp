@@ -67,7 +67,8 @@ bool serveStillFrame(std::uint64_t key, const std::shared_ptr<const FractureMode
     if ((outputs.pass[i].data != nullptr) == k.pass[i].empty()) return false;
   }
   for (int i = 0; i < kOutputPassCount; ++i) {
-    if (outputs.pass[i].data != nullptr) copyRows(window, threads, outputs.pass[i], k.pass[i], false);
+    if (outputs.pass[i].data != nullptr)
+      copyRows(window, threads, outputs.pass[i], k.pass[i], false);
   }
   return true;
 }
