@@ -13,6 +13,8 @@
 #include <iterator>
 
 #include "io/colour.h"
+#include "io/exr_layers.h"
+#include "io/exr_repeat.h"
 #include "io/exr_write.h"
 #include "io/image_read.h"
 #include "io/temp_files.h"
@@ -423,6 +425,61 @@ TEST_F(ImageIoTest, TwoWritesAreByteIdenticalAndLeaveNoTemporaryFiles) {
   EXPECT_FALSE(a.empty());
   EXPECT_EQ(a, b);
   EXPECT_EQ(filesIn(dir), 2);
+}
+
+// Samples that ZIP cannot shrink to nothing: a ramp with a hashed wobble, over several blocks.
+Image busyImage(int w, int h, float wobble) {
+  Image image(w, h, 4);
+  for (std::size_t i = 0; i < image.pixels.size(); ++i) {
+    image.pixels[i] = float(i % 97) / 97.0f + wobble * float((i * 2654435761u) % 1000) / 1000.0f;
+  }
+  return image;
+}
+
+TEST_F(ImageIoTest, AFrameThatRepeatsTheOneBeforeIsTheFileACompressionGives) {
+  const Image a = busyImage(70, 50, 0.01f), b = busyImage(70, 50, 0.02f);
+  const Image* frames[] = {&a, &a, &b, &b, &a};
+  for (ExrCompression compression : {ExrCompression::Zip, ExrCompression::Piz}) {
+    ExrWriteOptions fresh;
+    fresh.compression = compression;
+    fresh.attributes = {{"crackfx:plugin", "x"}};
+    ExrWriteOptions copying = fresh;
+    copying.repeats = std::make_shared<ExrRepeats>();
+    for (int f = 0; f < 5; ++f) {
+      fresh.frame = copying.frame = f;
+      const std::string n = std::to_string(f);
+      ASSERT_TRUE(writeExrAtomic(dir + "/fresh" + n + ".exr", *frames[f], fresh).ok());
+      ASSERT_TRUE(writeExrAtomic(dir + "/copied" + n + ".exr", *frames[f], copying).ok());
+      EXPECT_EQ(slurp(dir + "/fresh" + n + ".exr"), slurp(dir + "/copied" + n + ".exr"))
+          << "frame " << f;
+    }
+    EXPECT_EQ(copying.repeats->copies(), 2);  // frames 1 and 3; frame 4 differs from frame 3
+    std::system(("rm -f '" + dir + "'/*.exr").c_str());
+  }
+}
+
+TEST_F(ImageIoTest, RepeatedHalfChannelsAreCopiedAndAChangedSampleIsNot) {
+  const Image rgba = busyImage(40, 33, 0.01f);
+  HalfSamples half;
+  half.width = 40, half.height = 33;
+  for (int i = 0; i < 40 * 33; ++i) half.bits.push_back(std::uint16_t(i * 7 % 30000));
+  std::vector<ExrChannel> channels = {{"A", &rgba, 3},
+                                      {"B", &rgba, 2},
+                                      {"depth.Z", &rgba, 0, true},
+                                      {"id.Y", nullptr, 0, false, &half}};
+  ExrWriteOptions copying;
+  copying.repeats = std::make_shared<ExrRepeats>();
+  ExrWriteOptions fresh;
+  ASSERT_TRUE(writeChannelsExrAtomic(dir + "/c0.exr", channels, copying).ok());
+  ASSERT_TRUE(writeChannelsExrAtomic(dir + "/c1.exr", channels, copying).ok());
+  EXPECT_EQ(copying.repeats->copies(), 1);
+  half.bits[5] ^= 1;
+  ASSERT_TRUE(writeChannelsExrAtomic(dir + "/c2.exr", channels, copying).ok());
+  ASSERT_TRUE(writeChannelsExrAtomic(dir + "/f2.exr", channels, fresh).ok());
+  EXPECT_EQ(copying.repeats->copies(), 1);
+  EXPECT_EQ(slurp(dir + "/c0.exr"), slurp(dir + "/c1.exr"));
+  EXPECT_EQ(slurp(dir + "/c2.exr"), slurp(dir + "/f2.exr"));
+  EXPECT_NE(slurp(dir + "/c1.exr"), slurp(dir + "/c2.exr"));
 }
 
 TEST_F(ImageIoTest, FailedWritesLeaveNothing) {

@@ -14,7 +14,8 @@ constexpr std::size_t kBufferBytes = std::size_t(1) << 16;
 
 }  // namespace
 
-ExrFileStream::ExrFileStream(const std::string& path) : Imf::OStream(path.c_str()) {
+ExrFileStream::ExrFileStream(const std::string& path, std::vector<char>* copy)
+    : Imf::OStream(path.c_str()), copy_(copy) {
   fd_ = ::open(path.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
   if (fd_ < 0) throw std::runtime_error(std::strerror(errno));
   buffer_.reserve(kBufferBytes);
@@ -30,6 +31,10 @@ void ExrFileStream::fail(const char* what) {
 }
 
 bool ExrFileStream::flush() {
+  if (copy_ != nullptr && !buffer_.empty()) {
+    if (copy_->size() < position_ + buffer_.size()) copy_->resize(position_ + buffer_.size());
+    std::memcpy(copy_->data() + position_, buffer_.data(), buffer_.size());
+  }
   std::size_t done = 0;
   while (done < buffer_.size()) {
     const ssize_t n =

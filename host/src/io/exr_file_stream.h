@@ -16,7 +16,9 @@ namespace crackfx::io {
 
 class ExrFileStream : public Imf::OStream {
  public:
-  explicit ExrFileStream(const std::string& path);  // creates or truncates; throws on failure
+  // Creates or truncates `path`; throws on failure. `copy` (optional): the file's bytes as they
+  // are written, for a caller that keeps the file in memory too.
+  explicit ExrFileStream(const std::string& path, std::vector<char>* copy = nullptr);
   ~ExrFileStream() override;
   ExrFileStream(const ExrFileStream&) = delete;
   ExrFileStream& operator=(const ExrFileStream&) = delete;
@@ -36,6 +38,7 @@ class ExrFileStream : public Imf::OStream {
   int fd_ = -1;
   std::vector<char> buffer_;
   uint64_t position_ = 0;  // of buffer_'s first byte in the file
+  std::vector<char>* copy_ = nullptr;
   std::string error_;
 };
 

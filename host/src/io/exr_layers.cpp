@@ -14,6 +14,7 @@
 #include <set>
 
 #include "io/exr_file_stream.h"
+#include "io/exr_repeat.h"
 #include "io/exr_threads.h"
 
 namespace crackfx::io {
@@ -73,17 +74,16 @@ static_assert(std::size(kOpenExrCompressions) == std::size_t(ExrCompression::Dwa
 // worker threads.
 constexpr int kStripRows = 64;
 
-// The frame's rows through OpenEXR into `stream`: failures come out as exceptions, except those
-// of the line offset table, written when `file` is destroyed (the stream keeps them). Float
+// The frame's rows through OpenEXR into `file`: failures come out as exceptions, except those
+// of the line offset table, written when `file` is destroyed (its stream keeps them). Float
 // channels are written straight from their images; half channels go through a strip of rows
 // converted here (round to nearest even, as OpenImageIO converts), since OpenEXR's writer does
 // not convert sample types. Rows are bottom to top in the images, top first in the file.
-void writePixels(ExrFileStream& stream, const Imf::Header& header,
+void writePixels(Imf::OutputFile& file, const Imf::Header& header,
                  const std::vector<ExrChannel>& channels,
                  const std::vector<const ExrChannel*>& halves) {
   const Imath::Box2i& box = header.dataWindow();
   const int width = box.max.x - box.min.x + 1, height = box.max.y - box.min.y + 1;
-  Imf::OutputFile file(stream, header);
 
   const std::ptrdiff_t halfPixel =
       std::ptrdiff_t(halves.size()) * std::ptrdiff_t(sizeof(Imath::half));
@@ -149,9 +149,20 @@ Status writeTo(const std::string& temp, const std::vector<ExrChannel>& channels,
     if (!channel.floatPixels && channel.half == nullptr) halves.push_back(&channel);
   }
   useEveryCoreForExr();
-  ExrFileStream stream(temp);
-  writePixels(stream, header, channels, halves);
-  return stream.close();
+  ExrRepeats* repeats = options.repeats.get();
+  const std::uint64_t key =
+      repeats != nullptr ? exrPixelsKey(channels, width, height, options.compression) : 0;
+  std::vector<char> written;
+  ExrFileStream stream(temp, repeats != nullptr ? &written : nullptr);
+  {
+    Imf::OutputFile file(stream, header);
+    if (repeats == nullptr || !repeats->copyPixels(key, file)) {
+      writePixels(file, header, channels, halves);
+    }
+  }
+  Status status = stream.close();
+  if (status.ok() && repeats != nullptr) repeats->keep(key, std::move(written));
+  return status;
 }
 
 }  // namespace

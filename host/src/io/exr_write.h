@@ -6,6 +6,7 @@
 #pragma once
 
 #include <functional>
+#include <memory>
 #include <optional>
 #include <string>
 #include <utility>
@@ -15,6 +16,8 @@
 #include "crackfx/status.h"
 
 namespace crackfx::io {
+
+class ExrRepeats;
 
 // How the pixels are compressed; all but DWAA and DWAB are lossless. DWAA and DWAB are lossy for
 // half channels named R, G, B or Y (32- and 16-line blocks), lossless for the others.
@@ -32,6 +35,9 @@ struct ExrWriteOptions {
   std::vector<std::pair<std::string, std::string>> attributes;
   std::optional<int> frame = 0;   // written as the int attribute "crackfx:frame" when set
   double pixelAspectRatio = 1.0;  // the EXR pixelAspectRatio attribute: pixel width / height
+  // A sequence's last file (io/exr_repeat.h): a frame with the same pixels copies its compressed
+  // pixel data instead of compressing them again. Null: every frame is compressed.
+  std::shared_ptr<ExrRepeats> repeats;
 };
 
 // `rgba`: 4 channels, rows bottom to top (row 0 is written last, as the bottom of the file).

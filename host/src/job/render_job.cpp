@@ -12,6 +12,7 @@
 #include <sstream>
 
 #include "io/exr_layers.h"
+#include "io/exr_repeat.h"
 #include "io/exr_write.h"
 #include "job/frame_writer.h"
 #include "job/output_pattern.h"
@@ -253,6 +254,7 @@ Status frameWriteOptions(const host::Instance& instance, const OutputOptions& ou
 
 Status renderToFiles(host::Instance& instance, const std::vector<int>& requested,
                      const OutputOptions& output, FrameObserver* observer, int* written) {
+  const auto repeats = std::make_shared<io::ExrRepeats>();
   return renderSequence(instance, requested, output, observer, written,
                         [&](int frame, const std::string& path, FrameWriter::Write* write) {
                           auto rgba = std::make_shared<Image>();
@@ -265,6 +267,7 @@ Status renderToFiles(host::Instance& instance, const std::vector<int>& requested
                           Status status =
                               frameWriteOptions(instance, output, nullptr, frame, &options);
                           if (!status.ok()) return status;
+                          options.repeats = repeats;
                           *write = [path, rgba, options = std::move(options)] {
                             const profile::Scope timer("write EXR");
                             return io::writeExrAtomic(path, *rgba, options);
@@ -290,6 +293,7 @@ Status renderPassesToFiles(host::Instance& instance, const std::vector<int>& req
   bool slave = std::find(slaves.begin(), slaves.end(), plan.param) != slaves.end();
   host::ParamValue original = param->valueAt(instance.project().firstFrame);
 
+  const auto repeats = std::make_shared<io::ExrRepeats>();
   Status status =
       renderSequence(instance, requested, output, observer, written,
                      [&](int frame, const std::string& path, FrameWriter::Write* write) {
@@ -313,6 +317,7 @@ Status renderPassesToFiles(host::Instance& instance, const std::vector<int>& req
                        io::ExrWriteOptions options;
                        Status s = frameWriteOptions(instance, output, &plan, frame, &options);
                        if (!s.ok()) return s;
+                       options.repeats = repeats;
                        *write = [path, images, options = std::move(options)] {
                          const profile::Scope timer("write EXR (layers)");
                          return io::writeChannelsExrAtomic(path, images->channels, options);

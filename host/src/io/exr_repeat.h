@@ -1,0 +1,40 @@
+// A frame whose pixels repeat the frame written before it (a shot's frames before the first
+// impact, or after the pieces have come to rest) is written with that frame's compressed pixel
+// data, copied as it is (OpenEXR's OutputFile::copyPixels), instead of compressing the same
+// samples again: the same file, for about a tenth of the CPU time of a ZIP frame.
+#pragma once
+
+#include <OpenEXR/ImfForward.h>
+
+#include <cstdint>
+#include <mutex>
+#include <vector>
+
+#include "io/exr_layers.h"
+
+namespace crackfx::io {
+
+// What a file's pixel data is made of: the frame's size, the compression, each channel's name
+// and sample type, and the samples (hashed in place).
+std::uint64_t exrPixelsKey(const std::vector<ExrChannel>& channels, int width, int height,
+                           ExrCompression compression);
+
+// The last file one sequence wrote, kept in memory (the compressed file: 0.8 MB for a 1080p
+// RGBA half ZIP frame of the house). Safe to share between threads.
+class ExrRepeats {
+ public:
+  // Writes the pixel data of the file kept under `key` into `file`, whose header must describe
+  // the same pixels; false (nothing written) when none is kept under `key`.
+  bool copyPixels(std::uint64_t key, Imf::OutputFile& file);
+  // The file just written, whose pixels have `key`.
+  void keep(std::uint64_t key, std::vector<char> file);
+  int copies();  // how many files copyPixels has written
+
+ private:
+  std::mutex mutex_;
+  int copies_ = 0;
+  std::uint64_t key_ = 0;
+  std::vector<char> file_;
+};
+
+}  // namespace crackfx::io
