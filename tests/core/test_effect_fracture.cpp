@@ -8,6 +8,7 @@
 
 #include "crack_scenes.h"
 #include "crackfx/effect.h"
+#include "effect/still_frame.h"
 #include "effect_fixtures.h"
 #include "scene/scene.h"
 #include "simulation/sim_internal.h"
@@ -158,6 +159,37 @@ TEST(EffectFracture, SettledInkIsReusedOnlyForTheSameCracks) {
   EXPECT_GT(pixelsDiffering(red, later, 0.05), 20);
   purgeCaches();
   EXPECT_TRUE(test::identical(red, f.render(t + 0.5)));
+}
+
+// At rest every frame renders the same bits: a thread keeps a frame that repeats the one it
+// rendered before and serves it to the next with the same key, bit for bit the frame a fresh
+// render gives, for the window asked; a frame with another parameter is rendered.
+TEST(EffectFracture, ARepeatedFrameAtRestIsServedAsItsOwnRender) {
+  Fixture f;
+  purgeCaches();
+  f.render(12.0);
+  f.render(13.0);  // repeats 12 s: kept
+  const std::uint64_t served = fracture::stillFramesServed();
+  const Image repeated = f.render(14.0);
+  EXPECT_EQ(fracture::stillFramesServed(), served + 1);
+  const Image tile = f.render(15.0, 1, {20, 30, 120, 100});  // another window: rendered
+  EXPECT_EQ(fracture::stillFramesServed(), served + 1);
+  EffectParams green = f.params;
+  green.render.outline.colour[1] = 0.8f;
+  std::swap(green, f.params);
+  const Image greenFrame = f.render(16.0);
+  EXPECT_EQ(fracture::stillFramesServed(), served + 1);
+  EXPECT_TRUE(test::identical(greenFrame, f.render(17.0)));  // repeats 16 s: kept
+  std::swap(green, f.params);
+  purgeCaches();
+  const Image fresh = f.render(14.0);
+  EXPECT_TRUE(test::identical(repeated, fresh));
+  EXPECT_GT(pixelsDiffering(greenFrame, fresh, 0.05), 20);
+  for (int y = 30; y < 100; ++y) {
+    for (int x = 20; x < 120; ++x) {
+      ASSERT_EQ(test::maxChannelDifference(tile, fresh, x, y), 0.0) << x << ", " << y;
+    }
+  }
 }
 
 // Inputs the effect reads in place (an OFX host's pixels) give the frame their copies give.

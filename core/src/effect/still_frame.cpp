@@ -1,5 +1,6 @@
 #include "effect/still_frame.h"
 
+#include <atomic>
 #include <cstring>
 
 #include "crackfx/key.h"
@@ -32,6 +33,14 @@ Kept& kept() {
   return k;
 }
 
+std::atomic<std::uint64_t> served{0};
+
+void forget(Kept& k) {
+  k.key = 0;
+  k.model.reset();
+  for (Image& image : k.pass) image = Image();
+}
+
 // Copies the window's rows between an output and a kept image over the window.
 void copyRows(const PixelRect& window, int threads, const ImageView& view, Image& image,
               bool toImage) {
@@ -62,6 +71,7 @@ std::uint64_t stillFrameKey(const StillFrameInputs& in) {
 bool serveStillFrame(std::uint64_t key, const std::shared_ptr<const FractureModel>& model,
                      const PixelRect& window, const FrameOutputs& outputs, int threads) {
   Kept& k = kept();
+  if (k.key != 0 && k.model.expired()) forget(k);  // its model is gone: it can never be served
   if (k.key == 0 || k.key != key || k.model.lock() != model || !(k.window == window)) return false;
   for (int i = 0; i < kOutputPassCount; ++i) {
     if ((outputs.pass[i].data != nullptr) == k.pass[i].empty()) return false;
@@ -70,6 +80,7 @@ bool serveStillFrame(std::uint64_t key, const std::shared_ptr<const FractureMode
     if (outputs.pass[i].data != nullptr)
       copyRows(window, threads, outputs.pass[i], k.pass[i], false);
   }
+  ++served;
   return true;
 }
 
@@ -79,8 +90,7 @@ void rememberRenderedFrame(std::uint64_t key, const std::shared_ptr<const Fractu
   const bool repeats = key == k.renderedKey;
   k.renderedKey = key;
   if (!repeats || key == k.key) return;
-  k.key = 0;
-  for (Image& image : k.pass) image = Image();
+  forget(k);
   if (window.empty() || std::int64_t(window.width()) * window.height() > kMaxKeptPixels) return;
   for (int i = 0; i < kOutputPassCount; ++i) {
     if (outputs.pass[i].data == nullptr) continue;
@@ -90,6 +100,10 @@ void rememberRenderedFrame(std::uint64_t key, const std::shared_ptr<const Fractu
   k.model = model;
   k.window = window;
   k.key = key;
+}
+
+std::uint64_t stillFramesServed() {
+  return served.load();
 }
 
 }  // namespace crackfx::fracture

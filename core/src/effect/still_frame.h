@@ -41,4 +41,7 @@ bool serveStillFrame(std::uint64_t key, const std::shared_ptr<const FractureMode
 void rememberRenderedFrame(std::uint64_t key, const std::shared_ptr<const FractureModel>& model,
                            const PixelRect& window, const FrameOutputs& outputs, int threads);
 
+// How many frames this process has served from kept outputs (for tests).
+std::uint64_t stillFramesServed();
+
 }  // namespace crackfx::fracture
