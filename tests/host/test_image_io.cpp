@@ -1,5 +1,6 @@
 // Reading clip images (colour conversion to scene-linear with the shipped OCIO config, alpha,
 // orientation, errors) and writing frames (EXR layout, metadata, reproducible bytes, atomic).
+#include <Imath/half.h>
 #include <OpenImageIO/imageio.h>
 #include <dirent.h>
 #include <gtest/gtest.h>
@@ -11,11 +12,13 @@
 #include <cstring>
 #include <fstream>
 #include <iterator>
+#include <limits>
 
 #include "io/colour.h"
 #include "io/exr_layers.h"
 #include "io/exr_repeat.h"
 #include "io/exr_write.h"
+#include "io/half_convert.h"
 #include "io/image_read.h"
 #include "io/temp_files.h"
 
@@ -425,6 +428,34 @@ TEST_F(ImageIoTest, TwoWritesAreByteIdenticalAndLeaveNoTemporaryFiles) {
   EXPECT_FALSE(a.empty());
   EXPECT_EQ(a, b);
   EXPECT_EQ(filesIn(dir), 2);
+}
+
+// Every 4099th float bit pattern (a prime step: every exponent, sign and low mantissa bits), and
+// the edges of half's range, convert to the bits Imath::half gives; NaNs too, wherever they sit
+// in a run of eight. (All 2^32 floats were checked once by the same comparison: 17 s.)
+TEST(HalfConversion, GivesImathsBits) {
+  std::vector<float> in;
+  for (std::uint64_t b = 0; b < (1ull << 32); b += 4099) {
+    const std::uint32_t u = std::uint32_t(b);
+    float f;
+    std::memcpy(&f, &u, sizeof f);
+    in.push_back(f);
+  }
+  for (float f : {65504.0f, 65519.99f, 65520.0f, 6.0e-8f, 2.9e-8f, 3.0e-8f, 5.96e-8f, -0.0f,
+                  std::numeric_limits<float>::infinity(), std::nanf("0x12345"), -std::nanf("")}) {
+    in.push_back(f);
+  }
+  std::vector<std::uint16_t> out(in.size());
+  for (std::size_t offset = 0; offset < 8; ++offset) {  // every place in a run of eight
+    floatsToHalves(in.data() + offset, in.size() - offset, out.data());
+    for (std::size_t i = offset; i < in.size(); ++i) {
+      ASSERT_EQ(out[i - offset], Imath::half(in[i]).bits()) << "float bits " << std::hex << [&] {
+        std::uint32_t u;
+        std::memcpy(&u, &in[i], 4);
+        return u;
+      }();
+    }
+  }
 }
 
 // Samples that ZIP cannot shrink to nothing: a ramp with a hashed wobble, over several blocks.

@@ -1,6 +1,5 @@
 #include "io/exr_layers.h"
 
-#include <Imath/half.h>
 #include <OpenEXR/ImfChannelList.h>
 #include <OpenEXR/ImfFrameBuffer.h>
 #include <OpenEXR/ImfHeader.h>
@@ -16,6 +15,7 @@
 #include "io/exr_file_stream.h"
 #include "io/exr_repeat.h"
 #include "io/exr_threads.h"
+#include "io/half_convert.h"
 
 namespace crackfx::io {
 namespace {
@@ -74,6 +74,25 @@ static_assert(std::size(kOpenExrCompressions) == std::size_t(ExrCompression::Dwa
 // worker threads.
 constexpr int kStripRows = 64;
 
+// Row `imageRow` of the half channels, pixel by pixel in the order of `halves`: an image's row
+// is converted whole, then its channels are picked from it.
+void convertHalfRow(const std::vector<const ExrChannel*>& halves, int imageRow, int width,
+                    std::vector<std::uint16_t>& scratch, std::uint16_t* out) {
+  const std::size_t n = halves.size();
+  const Image* converted = nullptr;
+  for (std::size_t h = 0; h < n; ++h) {
+    const Image& image = *halves[h]->image;
+    const std::size_t step = std::size_t(image.channels);
+    if (&image != converted) {
+      scratch.resize(std::size_t(width) * step);
+      floatsToHalves(image.row(imageRow), scratch.size(), scratch.data());
+      converted = &image;
+    }
+    const std::uint16_t* in = scratch.data() + halves[h]->component;
+    for (int x = 0; x < width; ++x) out[std::size_t(x) * n + h] = in[step * std::size_t(x)];
+  }
+}
+
 // The frame's rows through OpenEXR into `file`: failures come out as exceptions, except those
 // of the line offset table, written when `file` is destroyed (its stream keeps them). Float
 // channels are written straight from their images; half channels go through a strip of rows
@@ -86,23 +105,17 @@ void writePixels(Imf::OutputFile& file, const Imf::Header& header,
   const int width = box.max.x - box.min.x + 1, height = box.max.y - box.min.y + 1;
 
   const std::ptrdiff_t halfPixel =
-      std::ptrdiff_t(halves.size()) * std::ptrdiff_t(sizeof(Imath::half));
+      std::ptrdiff_t(halves.size()) * std::ptrdiff_t(sizeof(std::uint16_t));
   const std::ptrdiff_t halfRow = halfPixel * width;
-  std::vector<Imath::half> strip(std::size_t(halves.size()) * std::size_t(width) * kStripRows);
+  std::vector<std::uint16_t> strip(std::size_t(halves.size()) * std::size_t(width) * kStripRows);
+  std::vector<std::uint16_t> scratch;
   for (int y0 = 0; y0 < height; y0 += kStripRows) {
     const int rows = std::min(kStripRows, height - y0);
     // Slices address file row y as base + y * yStride: the strip holds rows y0 ... y0 + rows.
     char* stripBase = reinterpret_cast<char*>(strip.data()) - std::ptrdiff_t(y0) * halfRow;
     for (int r = 0; r < rows; ++r) {
-      Imath::half* out = strip.data() + std::size_t(r) * std::size_t(width) * halves.size();
-      for (std::size_t h = 0; h < halves.size(); ++h) {
-        const Image& image = *halves[h]->image;
-        const float* in = image.row(height - 1 - (y0 + r)) + halves[h]->component;
-        const std::size_t step = std::size_t(image.channels);
-        for (int x = 0; x < width; ++x) {
-          out[std::size_t(x) * halves.size() + h] = Imath::half(in[step * std::size_t(x)]);
-        }
-      }
+      std::uint16_t* out = strip.data() + std::size_t(r) * std::size_t(width) * halves.size();
+      convertHalfRow(halves, height - 1 - (y0 + r), width, scratch, out);
     }
     Imf::FrameBuffer frameBuffer;
     std::size_t h = 0;
@@ -121,8 +134,9 @@ void writePixels(Imf::OutputFile& file, const Imf::Header& header,
         frameBuffer.insert(channel.name, Imf::Slice(Imf::FLOAT, const_cast<char*>(top),
                                                     std::size_t(pixel), -pixel * width));
       } else {
-        frameBuffer.insert(channel.name, Imf::Slice(Imf::HALF, stripBase + h * sizeof(Imath::half),
-                                                    std::size_t(halfPixel), std::size_t(halfRow)));
+        frameBuffer.insert(channel.name,
+                           Imf::Slice(Imf::HALF, stripBase + h * sizeof(std::uint16_t),
+                                      std::size_t(halfPixel), std::size_t(halfRow)));
         ++h;
       }
     }

@@ -1,7 +1,5 @@
 #include "job/render_job.h"
 
-#include <Imath/half.h>
-
 #include <algorithm>
 #include <cstdint>
 #include <cstdio>
@@ -14,6 +12,7 @@
 #include "io/exr_layers.h"
 #include "io/exr_repeat.h"
 #include "io/exr_write.h"
+#include "io/half_convert.h"
 #include "job/frame_writer.h"
 #include "job/output_pattern.h"
 #include "job/profile.h"
@@ -212,9 +211,13 @@ struct PassImages {
     half.height = rgba.height;
     const std::size_t count = std::size_t(rgba.width) * std::size_t(rgba.height);
     half.bits.resize(count);
-    const float* in = rgba.data() + component;
-    for (std::size_t i = 0; i < count; ++i) {
-      half.bits[i] = Imath::half(in[i * std::size_t(rgba.channels)]).bits();
+    // Row by row: a row of the render converted whole, then the component picked from it.
+    const std::size_t width = std::size_t(rgba.width), step = std::size_t(rgba.channels);
+    std::vector<std::uint16_t> row(width * step);
+    for (int y = 0; y < rgba.height; ++y) {
+      io::floatsToHalves(rgba.row(y), row.size(), row.data());
+      std::uint16_t* out = half.bits.data() + std::size_t(y) * width;
+      for (std::size_t x = 0; x < width; ++x) out[x] = row[x * step + std::size_t(component)];
     }
     return half;
   }

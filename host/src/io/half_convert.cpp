@@ -1,0 +1,41 @@
+#include "io/half_convert.h"
+
+#include <Imath/half.h>
+#include <immintrin.h>
+
+namespace crackfx::io {
+namespace {
+
+void portable(const float* in, std::size_t count, std::uint16_t* out) {
+  for (std::size_t i = 0; i < count; ++i) out[i] = Imath::half(in[i]).bits();
+}
+
+#if defined(__x86_64__)
+__attribute__((target("avx,f16c"))) void withF16c(const float* in, std::size_t count,
+                                                  std::uint16_t* out) {
+  std::size_t i = 0;
+  for (; i + 8 <= count; i += 8) {
+    const __m256 v = _mm256_loadu_ps(in + i);
+    const __m128i h = _mm256_cvtps_ph(v, _MM_FROUND_TO_NEAREST_INT | _MM_FROUND_NO_EXC);
+    _mm_storeu_si128(reinterpret_cast<__m128i*>(out + i), h);
+    if (_mm256_movemask_ps(_mm256_cmp_ps(v, v, _CMP_UNORD_Q)) != 0) portable(in + i, 8, out + i);
+  }
+  portable(in + i, count - i, out + i);
+}
+
+bool hasF16c() {
+  static const bool has = __builtin_cpu_supports("avx") && __builtin_cpu_supports("f16c");
+  return has;
+}
+#endif
+
+}  // namespace
+
+void floatsToHalves(const float* in, std::size_t count, std::uint16_t* out) {
+#if defined(__x86_64__)
+  if (hasF16c()) return withF16c(in, count, out);
+#endif
+  portable(in, count, out);
+}
+
+}  // namespace crackfx::io
