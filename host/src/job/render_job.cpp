@@ -8,6 +8,7 @@
 #include <memory>
 #include <numeric>
 #include <sstream>
+#include <utility>
 
 #include "io/exr_layers.h"
 #include "io/exr_repeat.h"
@@ -180,6 +181,7 @@ struct PassImages {
     const bool whole = pass.channels.size() == std::size_t(rgba.channels) &&
                        std::all_of(pass.channels.begin(), pass.channels.end(), isFloat);
     if (whole) images.push_back(std::make_unique<Image>(std::move(rgba)));
+    std::vector<std::pair<io::HalfSamples*, int>> rounded;  // (samples, component)
     for (const PassChannel& c : pass.channels) {
       io::ExrChannel channel{c.name, nullptr, 0, isFloat(c)};
       if (whole) {
@@ -189,11 +191,13 @@ struct PassImages {
         images.push_back(std::make_unique<Image>(channelOf(rgba, c.component)));
         channel.image = images.back().get();
       } else {
-        halves.push_back(std::make_unique<io::HalfSamples>(halfOf(rgba, c.component)));
+        halves.push_back(std::make_unique<io::HalfSamples>());
         channel.half = halves.back().get();
+        rounded.emplace_back(halves.back().get(), c.component);
       }
       channels.push_back(channel);
     }
+    if (!rounded.empty()) roundToHalf(rgba, rounded);
   }
 
   static Image channelOf(const Image& rgba, int component) {
@@ -204,22 +208,24 @@ struct PassImages {
     return one;
   }
 
-  // Rounded as the EXR writer rounds a float channel it writes as half.
-  static io::HalfSamples halfOf(const Image& rgba, int component) {
-    io::HalfSamples half;
-    half.width = rgba.width;
-    half.height = rgba.height;
-    const std::size_t count = std::size_t(rgba.width) * std::size_t(rgba.height);
-    half.bits.resize(count);
-    // Row by row: a row of the render converted whole, then the component picked from it.
+  // Components of `rgba` rounded as the EXR writer rounds a float channel it writes as half: a
+  // row of the render converted whole, then each component picked from it.
+  static void roundToHalf(const Image& rgba,
+                          const std::vector<std::pair<io::HalfSamples*, int>>& components) {
     const std::size_t width = std::size_t(rgba.width), step = std::size_t(rgba.channels);
+    for (const auto& [half, component] : components) {
+      half->width = rgba.width;
+      half->height = rgba.height;
+      half->bits.resize(width * std::size_t(rgba.height));
+    }
     std::vector<std::uint16_t> row(width * step);
     for (int y = 0; y < rgba.height; ++y) {
       io::floatsToHalves(rgba.row(y), row.size(), row.data());
-      std::uint16_t* out = half.bits.data() + std::size_t(y) * width;
-      for (std::size_t x = 0; x < width; ++x) out[x] = row[x * step + std::size_t(component)];
+      for (const auto& [half, component] : components) {
+        std::uint16_t* out = half->bits.data() + std::size_t(y) * width;
+        for (std::size_t x = 0; x < width; ++x) out[x] = row[x * step + std::size_t(component)];
+      }
     }
-    return half;
   }
 };
 
