@@ -83,17 +83,23 @@ Status renderOnce(const EffectParams& p, double t, int threads, const Outputs& o
 }
 
 // Arguments: threads, mode (0: Beauty, 1: all seven outputs, 2: Beauty with 180-degree motion
-// blur of 5 samples, 3: a crack-phase Beauty frame).
+// blur of 5 samples, 3: a crack-phase Beauty frame, 4: a Beauty frame that repeats the one
+// before, served from the copy kept of it). Modes 0-3 render two frames a frame apart in turn:
+// a frame repeated would be served from the copy.
 void BM_EffectFrame(benchmark::State& state) {
   const Bench& b = bench();
   const int threads = int(state.range(0)), mode = int(state.range(1));
   EffectParams p = b.params;
   if (mode == 2) p.motionBlur.shutterDegrees = 180;
   const double t = mode == 3 ? 0.5 * (p.impacts[0].startTime + b.release) : b.midFall();
+  const double times[2] = {t, mode == 4 ? t : t + 1.0 / 24};
   const Outputs out(mode == 1);
-  if (skipped(state, renderOnce(p, t, threads, out))) return;  // simulation and caches warm
+  for (double at : times) {  // simulation and caches warm
+    if (skipped(state, renderOnce(p, at, threads, out))) return;
+  }
+  int i = 0;
   for (auto _ : state) {
-    if (skipped(state, renderOnce(p, t, threads, out))) break;
+    if (skipped(state, renderOnce(p, times[i++ % 2], threads, out))) break;
     benchmark::ClobberMemory();
   }
 }
@@ -239,6 +245,7 @@ BENCHMARK(BM_EffectFrame)
     ->Args({2, 1})
     ->Args({2, 2})
     ->Args({2, 3})
+    ->Args({2, 4})
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime()
     ->MeasureProcessCPUTime();

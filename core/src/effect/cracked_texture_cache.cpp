@@ -5,14 +5,6 @@
 #include "crackfx/key.h"
 
 namespace crackfx::fracture {
-
-// Per-thread buffers for the ink coverage textures: a fresh full-frame buffer costs more in
-// page faults than drawing the cracks into it.
-Image& coverageBuffer(int layer) {
-  thread_local Image buffers[kLayerCount];
-  return buffers[layer];
-}
-
 namespace {
 
 // What a cracked texture is drawn from besides the textures (compared by identity): the cells
@@ -32,22 +24,42 @@ struct CrackedTexture {
   std::weak_ptr<const Layers> textures;  // identity only: an expired one never matches
 };
 
+// What draws a kept texture: scene::crackedTexture or scene::crackCoverageTexture.
+using Draw = void (*)(const scene::Scene&, const scene::Cracks&, const Layers&,
+                      const CrackDrawParams&, int, double, int, Image&);
+
+const Image& keptTexture(CrackedTexture& c, std::uint64_t domain, Draw draw, const scene::Scene& sc,
+                         const scene::Cracks& cracks, const EffectParams& p,
+                         const FractureModel& model, int layer, double t, int threads) {
+  // The ink at any time past the settling time is the ink at that time, bit for bit.
+  const double inkTime = std::min(t, inkSettledAt(cracks.timing[layer], p.drawing));
+  const std::uint64_t key =
+      KeyBuilder(domain).add(crackedTextureKey(sc, p, layer, inkTime)).value();
+  if (c.key == key && !c.image.empty() && c.textures.lock() == model.textures) return c.image;
+  c.key = 0;
+  draw(sc, cracks, *model.textures, p.drawing, layer, inkTime, threads, c.image);
+  c.textures = model.textures;
+  c.key = key;
+  return c.image;
+}
+
 }  // namespace
 
 const Image& crackedTextureAt(const scene::Scene& sc, const scene::Cracks& cracks,
                               const EffectParams& p, const FractureModel& model, int layer,
                               double t, int threads) {
   thread_local CrackedTexture kept[kLayerCount];
-  CrackedTexture& c = kept[layer];
-  // The ink at any time past the settling time is the ink at that time, bit for bit.
-  const double inkTime = std::min(t, inkSettledAt(cracks.timing[layer], p.drawing));
-  const std::uint64_t key = crackedTextureKey(sc, p, layer, inkTime);
-  if (c.key == key && !c.image.empty() && c.textures.lock() == model.textures) return c.image;
-  c.key = 0;
-  scene::crackedTexture(sc, cracks, *model.textures, p.drawing, layer, inkTime, threads, c.image);
-  c.textures = model.textures;
-  c.key = key;
-  return c.image;
+  return keptTexture(kept[layer], 1, scene::crackedTexture, sc, cracks, p, model, layer, t,
+                     threads);
+}
+
+const Image& crackCoverageAt(const scene::Scene& sc, const scene::Cracks& cracks,
+                             const EffectParams& p, const FractureModel& model, int layer, double t,
+                             int threads) {
+  // Per thread: a fresh full-frame buffer costs more in page faults than drawing into it.
+  thread_local CrackedTexture kept[kLayerCount];
+  return keptTexture(kept[layer], 2, scene::crackCoverageTexture, sc, cracks, p, model, layer, t,
+                     threads);
 }
 
 }  // namespace crackfx::fracture

@@ -1,5 +1,6 @@
-// The textures of one fracture frame with the cracks drawn in, kept per thread: from the time a
-// layer's ink settles, a later frame of the same scene is served the texture already drawn.
+// The textures of one fracture frame with the cracks drawn in, and the ink's coverage textures
+// of the Crack Matte, kept per thread: from the time a layer's ink settles, a later frame of the
+// same scene is served the texture already drawn.
 #pragma once
 
 #include "crackfx/effect.h"
@@ -15,7 +16,10 @@ const Image& crackedTextureAt(const scene::Scene& sc, const scene::Cracks& crack
                               const EffectParams& p, const FractureModel& model, int layer,
                               double t, int threads);
 
-// This thread's buffer for layer `layer`'s ink coverage texture (scene::crackCoverageTexture).
-Image& coverageBuffer(int layer);
+// Layer `layer`'s ink coverage texture at time t (scene::crackCoverageTexture), kept the same way;
+// valid until this thread asks again for the layer's coverage.
+const Image& crackCoverageAt(const scene::Scene& sc, const scene::Cracks& cracks,
+                             const EffectParams& p, const FractureModel& model, int layer, double t,
+                             int threads);
 
 }  // namespace crackfx::fracture

@@ -93,9 +93,7 @@ void setBackgrounds(const Layers& l, const Image& plate, bool painted, FractureS
 void setCoverageTextures(const scene::Scene& sc, const scene::Cracks& cracks, const EffectParams& p,
                          const FractureModel& model, double t, int threads, FractureScene& frame) {
   for (int l = 0; l < sc.layerCount; ++l) {
-    Image& texture = coverageBuffer(l);
-    scene::crackCoverageTexture(sc, cracks, *model.textures, p.drawing, l, t, threads, texture);
-    frame.coverageTexture[l] = &texture;
+    frame.coverageTexture[l] = &crackCoverageAt(sc, cracks, p, model, l, t, threads);
   }
 }
 
