@@ -23,7 +23,7 @@ DEMO_OUT=${DEMO_OUT:-out/demo}
 # Debian 12 packages: compilers, CMake, and the libraries of docs/dependencies (see README).
 PACKAGES=(
   build-essential cmake ninja-build pkg-config ccache
-  libopenimageio-dev openimageio-tools libopenexr-dev openexr
+  libopenimageio-dev openimageio-tools libopenexr-dev openexr zlib1g-dev
   libopencolorio-dev opencolorio-tools libcgal-dev libembree-dev libbullet-dev libtbb-dev
   libgtest-dev libgmock-dev libbenchmark-dev nlohmann-json3-dev
   clang libfuzzer-14-dev libclang-rt-14-dev

@@ -19,6 +19,8 @@ endforeach()
 
 find_package(OpenEXR 3.1 CONFIG REQUIRED)
 find_package(Imath CONFIG REQUIRED)
+# zlib: the host compresses ZIP chunks of EXR frames as OpenEXR does (host/src/io/exr_zip_chunks.h).
+find_package(ZLIB REQUIRED)
 
 # OpenColorIO: Debian installs the config under /usr/share/cmake, where CMake does not look,
 # and its include directory comes out as /include.

@@ -16,7 +16,7 @@ set(CRACKFX_HOST_SOURCES
   src/io/colour.cpp src/io/executable_dir.cpp src/io/exr_layers.cpp src/io/exr_threads.cpp
   src/io/exr_write.cpp src/io/image_read.cpp src/io/oiio_loader.cpp src/io/temp_files.cpp
   src/io/exr_check.cpp src/io/exr_file_stream.cpp src/io/exr_header_check.cpp
-  src/io/exr_repeat.cpp src/io/half_convert.cpp
+  src/io/exr_repeat.cpp src/io/exr_zip_chunks.cpp src/io/half_convert.cpp
   src/job/clip_files.cpp src/job/frame_range.cpp src/job/json.cpp src/job/passes.cpp
   src/job/output_pattern.cpp src/job/param_text.cpp src/job/params_file.cpp src/job/profile.cpp src/job/render_job.cpp
   src/job/session.cpp src/job/farm_plan.cpp src/job/frame_writer.cpp src/job/resume.cpp
@@ -42,7 +42,7 @@ target_include_directories(crackfx_host_lib
   PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_link_libraries(crackfx_host_lib
   PUBLIC crackfx::openfx crackfx::base Threads::Threads
-  PRIVATE OpenColorIO::OpenColorIO OpenEXR::OpenEXR OpenEXR::OpenEXRCore Imath::Imath
+  PRIVATE OpenColorIO::OpenColorIO OpenEXR::OpenEXR OpenEXR::OpenEXRCore Imath::Imath ZLIB::ZLIB
     nlohmann_json::nlohmann_json ${CMAKE_DL_LIBS})
 target_compile_definitions(crackfx_host_lib PRIVATE
   CRACKFX_VERSION="${PROJECT_VERSION}"

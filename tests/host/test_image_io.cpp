@@ -18,6 +18,7 @@
 #include "io/exr_layers.h"
 #include "io/exr_repeat.h"
 #include "io/exr_write.h"
+#include "io/exr_zip_chunks.h"
 #include "io/half_convert.h"
 #include "io/image_read.h"
 #include "io/temp_files.h"
@@ -470,7 +471,8 @@ Image busyImage(int w, int h, float wobble) {
 TEST_F(ImageIoTest, AFrameThatRepeatsTheOneBeforeIsTheFileACompressionGives) {
   const Image a = busyImage(70, 50, 0.01f), b = busyImage(70, 50, 0.02f);
   const Image* frames[] = {&a, &a, &b, &b, &a};
-  for (ExrCompression compression : {ExrCompression::Zip, ExrCompression::Piz}) {
+  for (ExrCompression compression :
+       {ExrCompression::Zip, ExrCompression::Zips, ExrCompression::Piz, ExrCompression::None}) {
     ExrWriteOptions fresh;
     fresh.compression = compression;
     fresh.attributes = {{"crackfx:plugin", "x"}};
@@ -484,12 +486,20 @@ TEST_F(ImageIoTest, AFrameThatRepeatsTheOneBeforeIsTheFileACompressionGives) {
       EXPECT_EQ(slurp(dir + "/fresh" + n + ".exr"), slurp(dir + "/copied" + n + ".exr"))
           << "frame " << f;
     }
-    EXPECT_EQ(copying.repeats->copies(), 2);  // frames 1 and 3; frame 4 differs from frame 3
+    // Frames 1 and 3 repeat the frame before; frame 4 differs from frame 3. ZIP and ZIPS take
+    // their chunks from it (of 16 rows, or of 1), the others the whole file.
+    if (chunkedZip(compression)) {
+      const int chunks = compression == ExrCompression::Zip ? 4 : 50;
+      EXPECT_EQ(copying.repeats->reusedChunks(), 2 * chunks);
+      EXPECT_EQ(copying.repeats->copies(), 0);
+    } else {
+      EXPECT_EQ(copying.repeats->copies(), 2);
+    }
     std::system(("rm -f '" + dir + "'/*.exr").c_str());
   }
 }
 
-TEST_F(ImageIoTest, RepeatedHalfChannelsAreCopiedAndAChangedSampleIsNot) {
+TEST_F(ImageIoTest, RepeatedChunksAreCopiedAndAChangedOneIsNot) {
   const Image rgba = busyImage(40, 33, 0.01f);
   HalfSamples half;
   half.width = 40, half.height = 33;
@@ -503,11 +513,11 @@ TEST_F(ImageIoTest, RepeatedHalfChannelsAreCopiedAndAChangedSampleIsNot) {
   ExrWriteOptions fresh;
   ASSERT_TRUE(writeChannelsExrAtomic(dir + "/c0.exr", channels, copying).ok());
   ASSERT_TRUE(writeChannelsExrAtomic(dir + "/c1.exr", channels, copying).ok());
-  EXPECT_EQ(copying.repeats->copies(), 1);
-  half.bits[5] ^= 1;
+  EXPECT_EQ(copying.repeats->reusedChunks(), 3);  // 33 rows: chunks of 16, 16 and 1
+  half.bits[5] ^= 1;                              // the bottom row: the last chunk
   ASSERT_TRUE(writeChannelsExrAtomic(dir + "/c2.exr", channels, copying).ok());
   ASSERT_TRUE(writeChannelsExrAtomic(dir + "/f2.exr", channels, fresh).ok());
-  EXPECT_EQ(copying.repeats->copies(), 1);
+  EXPECT_EQ(copying.repeats->reusedChunks(), 5);
   EXPECT_EQ(slurp(dir + "/c0.exr"), slurp(dir + "/c1.exr"));
   EXPECT_EQ(slurp(dir + "/c2.exr"), slurp(dir + "/f2.exr"));
   EXPECT_NE(slurp(dir + "/c1.exr"), slurp(dir + "/c2.exr"));

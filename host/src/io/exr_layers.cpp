@@ -164,6 +164,14 @@ Status writeTo(const std::string& temp, const std::vector<ExrChannel>& channels,
   }
   useEveryCoreForExr();
   ExrRepeats* repeats = options.repeats.get();
+  if (repeats != nullptr && chunkedZip(options.compression)) {
+    ExrFileStream stream(temp);
+    {
+      Imf::OutputFile file(stream, header);
+      repeats->writeZipPixels(file, header, channels);
+    }
+    return stream.close();
+  }
   const std::uint64_t key =
       repeats != nullptr ? exrPixelsKey(channels, width, height, options.compression) : 0;
   std::vector<char> written;

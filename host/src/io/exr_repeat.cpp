@@ -25,7 +25,9 @@ std::uint64_t lane(std::uint64_t acc, std::uint64_t word) {
   return acc * kPrime1;
 }
 
-std::uint64_t hashSamples(const void* data, std::size_t bytes) {
+}  // namespace
+
+std::uint64_t sampleHash(const void* data, std::size_t bytes) {
   const auto* p = static_cast<const unsigned char*>(data);
   std::uint64_t acc[4] = {1, 2, 3, 4};
   std::size_t i = 0;
@@ -38,6 +40,8 @@ std::uint64_t hashSamples(const void* data, std::size_t bytes) {
   key.add(acc).add(bytes);
   return key.addBytes(p + i, bytes - i).value();
 }
+
+namespace {
 
 // The images the channels read, each once, in the order first read.
 std::vector<const Image*> imagesOf(const std::vector<ExrChannel>& channels) {
@@ -82,14 +86,14 @@ std::uint64_t exrPixelsKey(const std::vector<ExrChannel>& channels, int width, i
   for (const ExrChannel& c : channels) {
     key.add(c.name).add(c.floatPixels).add(c.half != nullptr);
     if (c.half != nullptr) {
-      key.add(hashSamples(c.half->bits.data(), c.half->bits.size() * sizeof(std::uint16_t)));
+      key.add(sampleHash(c.half->bits.data(), c.half->bits.size() * sizeof(std::uint16_t)));
       continue;
     }
     key.add(c.component).add(std::find(images.begin(), images.end(), c.image) - images.begin());
   }
   for (const Image* image : images) {
     key.add(image->width).add(image->height).add(image->channels);
-    key.add(hashSamples(image->data(), image->sampleCount() * sizeof(float)));
+    key.add(sampleHash(image->data(), image->sampleCount() * sizeof(float)));
   }
   return key.value();
 }
@@ -102,6 +106,23 @@ bool ExrRepeats::copyPixels(std::uint64_t key, Imf::OutputFile& file) {
   file.copyPixels(in);
   ++copies_;
   return true;
+}
+
+void ExrRepeats::writeZipPixels(Imf::OutputFile& file, const Imf::Header& header,
+                                const std::vector<ExrChannel>& channels) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  try {
+    io::writeZipPixels(file, header, channels, zip_);
+    reusedChunks_ += zip_.reused;
+  } catch (...) {
+    zip_ = ZipChunks();  // its chunks may have been moved into the failed frame's
+    throw;
+  }
+}
+
+int ExrRepeats::reusedChunks() {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return reusedChunks_;
 }
 
 int ExrRepeats::copies() {

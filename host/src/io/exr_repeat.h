@@ -11,8 +11,12 @@
 #include <vector>
 
 #include "io/exr_layers.h"
+#include "io/exr_zip_chunks.h"
 
 namespace crackfx::io {
+
+// A content hash of `bytes` bytes of samples at a few GB/s.
+std::uint64_t sampleHash(const void* data, std::size_t bytes);
 
 // What a file's pixel data is made of: the frame's size, the compression, each channel's name
 // and sample type, and the samples (hashed in place).
@@ -28,13 +32,20 @@ class ExrRepeats {
   bool copyPixels(std::uint64_t key, Imf::OutputFile& file);
   // The file just written, whose pixels have `key`.
   void keep(std::uint64_t key, std::vector<char> file);
-  int copies();  // how many files copyPixels has written
+  int copies();        // how many files copyPixels has written
+  int reusedChunks();  // how many chunks writeZipPixels has taken from the frame before
+  // ZIP or ZIPS pixel data, each chunk compressed again only when its samples are not those of
+  // the same chunk of the last frame written so (io/exr_zip_chunks.h).
+  void writeZipPixels(Imf::OutputFile& file, const Imf::Header& header,
+                      const std::vector<ExrChannel>& channels);
 
  private:
   std::mutex mutex_;
   int copies_ = 0;
   std::uint64_t key_ = 0;
   std::vector<char> file_;
+  ZipChunks zip_;
+  int reusedChunks_ = 0;
 };
 
 }  // namespace crackfx::io

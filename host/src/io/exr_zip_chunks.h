@@ -1,0 +1,36 @@
+// ZIP pixel data chunk by chunk, each chunk compressed again only when its samples changed since
+// the frame written before. A chunk (16 rows for ZIP, 1 for ZIPS) is compressed as OpenEXR's
+// ZIP compressor does it (its bytes split in two halves, a byte-difference predictor, zlib at
+// the header's ZIP level, the samples as they are when that is not smaller), so its bytes are
+// those OpenEXR would write; OpenEXR writes the file around them (OutputFile::copyPixels from
+// the chunks as a file in memory). In the house shot at 1080p 45% of the chunks of a moving
+// frame hold the samples of the frame before (the sky, the ground away from the pieces).
+#pragma once
+
+#include <OpenEXR/ImfForward.h>
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "io/exr_layers.h"
+
+namespace crackfx::io {
+
+// The stored bytes of each chunk of one frame, and what they were made from.
+struct ZipChunks {
+  std::uint64_t layout = 0;           // size, compression, level and channels
+  std::vector<std::uint64_t> hashes;  // of each chunk's samples
+  std::vector<std::string> stored;    // each chunk as the file stores it
+  int reused = 0;                     // of them, taken from the frame before
+};
+
+// Whether writeZipPixels writes this compression (ZIP and ZIPS).
+bool chunkedZip(ExrCompression compression);
+
+// Writes every row of `channels` into `file` (whose header they describe), taking from
+// `previous` the chunks whose samples it holds; `previous` becomes this frame's chunks.
+void writeZipPixels(Imf::OutputFile& file, const Imf::Header& header,
+                    const std::vector<ExrChannel>& channels, ZipChunks& previous);
+
+}  // namespace crackfx::io
