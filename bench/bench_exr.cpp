@@ -9,16 +9,19 @@
 #include <OpenEXR/ImfHeader.h>
 #include <OpenEXR/ImfInputFile.h>
 #include <benchmark/benchmark.h>
+#include <glob.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
 #include <cstdio>
 #include <cstdlib>
+#include <ctime>
 #include <memory>
 #include <string>
 #include <vector>
 
 #include "io/exr_layers.h"
+#include "io/exr_repeat.h"
 #include "io/exr_threads.h"
 
 namespace crackfx {
@@ -83,14 +86,15 @@ std::string outputPath(int compression) {
          std::to_string(::getpid()) + ".exr";
 }
 
-Status write(int compression, const std::string& path) {
-  const Frame& f = frame();
+Status write(int compression, const std::string& path, const Frame& f = frame(),
+             const std::shared_ptr<io::ExrRepeats>& repeats = nullptr) {
   std::vector<io::ExrChannel> channels;
   for (std::size_t i = 0; i < f.images.size(); ++i) {
     channels.push_back({f.names[i], &f.images[i], 0, bool(f.isFloat[i])});
   }
   io::ExrWriteOptions options;
   options.compression = io::ExrCompression(compression);
+  options.repeats = repeats;
   return io::writeChannelsExrAtomic(path, channels, options);
 }
 
@@ -139,6 +143,54 @@ void BM_ReadExr(benchmark::State& state) {
   std::remove(path.c_str());
 }
 
+double processSeconds() {
+  timespec t;
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+  return double(t.tv_sec) + 1e-9 * double(t.tv_nsec);
+}
+
+// A whole sequence written as crackfx render writes it: the frames named by the glob pattern
+// CRACKFX_BENCH_EXR_SEQUENCE (e.g. a shot's frames), in name order, each read (not timed) and
+// written with the sequence's ExrRepeats, so that a frame that repeats the one before, or ZIP
+// chunks that do, are not compressed again. Counters: the writes' process CPU time per frame
+// and for the sequence. Argument: the compression.
+void BM_WriteSequence(benchmark::State& state) {
+  const int compression = int(state.range(0));
+  const char* pattern = std::getenv("CRACKFX_BENCH_EXR_SEQUENCE");
+  if (pattern == nullptr) {
+    state.SkipWithError("set CRACKFX_BENCH_EXR_SEQUENCE to a glob of frames (quoted)");
+    return;
+  }
+  glob_t found{};
+  if (::glob(pattern, 0, nullptr, &found) != 0 || found.gl_pathc == 0) {
+    state.SkipWithError("CRACKFX_BENCH_EXR_SEQUENCE names no file");
+    return;
+  }
+  const std::string path = outputPath(compression);
+  double cpu = 0;
+  for (auto _ : state) {
+    auto repeats = std::make_shared<io::ExrRepeats>();
+    for (std::size_t i = 0; i < found.gl_pathc; ++i) {
+      Frame f;
+      Status status = readFrame(found.gl_pathv[i], f);
+      const double start = processSeconds();
+      if (status.ok()) status = write(compression, path, f, repeats);
+      cpu += processSeconds() - start;
+      if (!status.ok()) {
+        state.SkipWithError(status.message().c_str());
+        break;
+      }
+    }
+  }
+  const double n = double(state.iterations());
+  state.counters["frames"] = double(found.gl_pathc);
+  state.counters["writeCpuS"] = cpu / n;
+  state.counters["writeCpuMsPerFrame"] = 1e3 * cpu / n / double(found.gl_pathc);
+  state.SetLabel(kNames[compression]);
+  globfree(&found);
+  std::remove(path.c_str());
+}
+
 void compressions(benchmark::internal::Benchmark* b) {
   b->ArgName("compression");
   for (int c = 0; c < int(std::size(kNames)); ++c) b->Arg(c);
@@ -147,6 +199,14 @@ void compressions(benchmark::internal::Benchmark* b) {
 
 BENCHMARK(BM_WriteExr)->Apply(compressions);
 BENCHMARK(BM_ReadExr)->Apply(compressions);
+BENCHMARK(BM_WriteSequence)
+    ->ArgName("compression")
+    ->Arg(3)
+    ->Arg(0)
+    ->Arg(1)
+    ->Iterations(1)
+    ->Unit(benchmark::kSecond)
+    ->UseRealTime();
 
 }  // namespace
 }  // namespace crackfx

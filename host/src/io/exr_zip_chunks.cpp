@@ -53,8 +53,10 @@ void appendRow(const ExrChannel& c, int y, int width, int height, std::vector<fl
 }
 
 // OpenEXR's ZIP compressor on one chunk: the bytes split into their even and odd halves, each
-// byte then stored as its difference from the one before (plus 128), then zlib.
-std::string zipCompress(const std::string& raw, int level, std::string& scratch) {
+// byte then stored as its difference from the one before (plus 128), then zlib. The result has
+// the capacity of its size: a frame keeps its chunks until the next frame is written.
+std::string zipCompress(const std::string& raw, int level, std::string& scratch,
+                        std::string& zipped) {
   const std::size_t n = raw.size();
   scratch.resize(n);
   char* t1 = scratch.data();
@@ -68,13 +70,12 @@ std::string zipCompress(const std::string& raw, int level, std::string& scratch)
     t[i] = static_cast<unsigned char>(d);
   }
   uLong size = compressBound(uLong(n));
-  std::string out(size, '\0');
-  if (compress2(reinterpret_cast<Bytef*>(out.data()), &size,
+  zipped.resize(size);
+  if (compress2(reinterpret_cast<Bytef*>(zipped.data()), &size,
                 reinterpret_cast<const Bytef*>(scratch.data()), uLong(n), level) != Z_OK) {
     throw std::runtime_error("ZIP compression (zlib) failed");
   }
-  out.resize(size);
-  return out;
+  return size < n ? std::string(zipped.data(), size) : raw;
 }
 
 // An OStream into memory, for the header.
@@ -167,7 +168,7 @@ void writeZipPixels(Imf::OutputFile& file, const Imf::Header& header,
   auto work = [&](int first, int step) {
     std::vector<float> floats;
     std::vector<std::uint16_t> halves;
-    std::string raw, scratch;
+    std::string raw, scratch, zipped;
     for (int c = first; c < count; c += step) {
       raw.clear();
       for (int y = c * lines; y < std::min(height, (c + 1) * lines); ++y) {
@@ -182,8 +183,8 @@ void writeZipPixels(Imf::OutputFile& file, const Imf::Header& header,
         ++reused[std::size_t(first)];
         continue;
       }
-      std::string zipped = zipCompress(raw, level, scratch);
-      now.stored[i] = zipped.size() < raw.size() ? std::move(zipped) : raw;
+      // Stored compressed only when that is smaller, as OpenEXR stores a chunk.
+      now.stored[i] = zipCompress(raw, level, scratch, zipped);
     }
   };
   std::vector<std::exception_ptr> failed(static_cast<std::size_t>(threads));
