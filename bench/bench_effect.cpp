@@ -85,7 +85,8 @@ Status renderOnce(const EffectParams& p, double t, int threads, const Outputs& o
 // Arguments: threads, mode (0: Beauty, 1: all seven outputs, 2: Beauty with 180-degree motion
 // blur of 5 samples, 3: a crack-phase Beauty frame, 4: a Beauty frame that repeats the one
 // before, served from the copy kept of it). Modes 0-3 render two frames a frame apart in turn:
-// a frame repeated would be served from the copy.
+// a frame repeated would be served from the copy. Measured on the heavily loaded 2-core machine
+// (process CPU time): mode 0 281 ms, mode 4 18.3 ms (the copy of a 1080p Beauty frame).
 void BM_EffectFrame(benchmark::State& state) {
   const Bench& b = bench();
   const int threads = int(state.range(0)), mode = int(state.range(1));
