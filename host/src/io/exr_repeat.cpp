@@ -10,6 +10,7 @@
 #include <utility>
 
 #include "crackfx/key.h"
+#include "io/exr_memory_stream.h"
 
 namespace crackfx::io {
 namespace {
@@ -55,27 +56,6 @@ std::vector<const Image*> imagesOf(const std::vector<ExrChannel>& channels) {
   return images;
 }
 
-// A kept file, read back by OpenEXR.
-class MemoryStream : public Imf::IStream {
- public:
-  explicit MemoryStream(const std::vector<char>& bytes)
-      : Imf::IStream("the frame written before"), bytes_(bytes) {}
-  bool read(char c[], int n) override {
-    if (n < 0 || position_ + std::size_t(n) > bytes_.size()) {
-      throw std::runtime_error("the frame written before ends early");
-    }
-    std::memcpy(c, bytes_.data() + position_, std::size_t(n));
-    position_ += std::size_t(n);
-    return position_ < bytes_.size();
-  }
-  uint64_t tellg() override { return position_; }
-  void seekg(uint64_t position) override { position_ = std::size_t(position); }
-
- private:
-  const std::vector<char>& bytes_;
-  std::size_t position_ = 0;
-};
-
 }  // namespace
 
 std::uint64_t exrPixelsKey(const std::vector<ExrChannel>& channels, int width, int height,
@@ -101,7 +81,7 @@ std::uint64_t exrPixelsKey(const std::vector<ExrChannel>& channels, int width, i
 bool ExrRepeats::copyPixels(std::uint64_t key, Imf::OutputFile& file) {
   std::lock_guard<std::mutex> lock(mutex_);
   if (key != key_ || file_.empty()) return false;
-  MemoryStream stream(file_);
+  MemoryIStream stream(file_.data(), file_.size());
   Imf::InputFile in(stream);
   file.copyPixels(in);
   ++copies_;

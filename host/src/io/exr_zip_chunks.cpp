@@ -14,6 +14,7 @@
 #include <thread>
 
 #include "crackfx/key.h"
+#include "io/exr_memory_stream.h"
 #include "io/exr_repeat.h"
 #include "io/half_convert.h"
 
@@ -77,35 +78,6 @@ std::string zipCompress(const std::string& raw, int level, std::string& scratch,
   }
   return size < n ? std::string(zipped.data(), size) : raw;
 }
-
-// An OStream into memory, for the header.
-class MemoryOStream : public Imf::OStream {
- public:
-  MemoryOStream() : Imf::OStream("pixel chunks") {}
-  void write(const char c[], int n) override { bytes.append(c, std::size_t(n)); }
-  uint64_t tellp() override { return bytes.size(); }
-  void seekp(uint64_t) override { throw std::runtime_error("pixel chunks: no seeking back"); }
-  std::string bytes;
-};
-
-class MemoryIStream : public Imf::IStream {
- public:
-  explicit MemoryIStream(const std::string& bytes) : Imf::IStream("pixel chunks"), bytes_(bytes) {}
-  bool read(char c[], int n) override {
-    if (n < 0 || position_ + std::size_t(n) > bytes_.size()) {
-      throw std::runtime_error("pixel chunks: read past the end");
-    }
-    std::memcpy(c, bytes_.data() + position_, std::size_t(n));
-    position_ += std::size_t(n);
-    return position_ < bytes_.size();
-  }
-  uint64_t tellg() override { return position_; }
-  void seekg(uint64_t position) override { position_ = std::size_t(position); }
-
- private:
-  const std::string& bytes_;
-  std::size_t position_ = 0;
-};
 
 template <class T>
 void appendLittleEndian(std::string& out, T value) {
@@ -204,7 +176,7 @@ void writeZipPixels(Imf::OutputFile& file, const Imf::Header& header,
   }
   for (int n : reused) now.reused += n;
   const std::string bytes = fileOf(header, now.stored, box.min.y, lines);
-  MemoryIStream stream(bytes);
+  MemoryIStream stream(bytes.data(), bytes.size());
   Imf::InputFile in(stream);
   file.copyPixels(in);
   previous = std::move(now);
