@@ -153,7 +153,9 @@ double processSeconds() {
 // CRACKFX_BENCH_EXR_SEQUENCE (e.g. a shot's frames), in name order, each read (not timed) and
 // written with the sequence's ExrRepeats, so that a frame that repeats the one before, or ZIP
 // chunks that do, are not compressed again. Counters: the writes' process CPU time per frame
-// and for the sequence. Argument: the compression.
+// and for the sequence. Argument: the compression. Measured on the heavily loaded 2-core
+// machine, ZIP, the 121 frames of the 1080p house shot: Beauty 5.3 s (44 ms a frame, against
+// 73 ms for a frame written alone), --passes 35.0 s (289 ms a frame, against 343 ms).
 void BM_WriteSequence(benchmark::State& state) {
   const int compression = int(state.range(0));
   const char* pattern = std::getenv("CRACKFX_BENCH_EXR_SEQUENCE");
