@@ -1,5 +1,6 @@
 // Reading clip images (colour conversion to scene-linear with the shipped OCIO config, alpha,
 // orientation, errors) and writing frames (EXR layout, metadata, reproducible bytes, atomic).
+#include <Imath/half.h>
 #include <OpenImageIO/imageio.h>
 #include <dirent.h>
 #include <gtest/gtest.h>
@@ -11,9 +12,14 @@
 #include <cstring>
 #include <fstream>
 #include <iterator>
+#include <limits>
 
 #include "io/colour.h"
+#include "io/exr_layers.h"
+#include "io/exr_repeat.h"
 #include "io/exr_write.h"
+#include "io/exr_zip_chunks.h"
+#include "io/half_convert.h"
 #include "io/image_read.h"
 #include "io/temp_files.h"
 
@@ -451,6 +457,98 @@ TEST_F(ImageIoTest, TwoWritesAreByteIdenticalAndLeaveNoTemporaryFiles) {
   EXPECT_FALSE(a.empty());
   EXPECT_EQ(a, b);
   EXPECT_EQ(filesIn(dir), 2);
+}
+
+// Every 4099th float bit pattern (a prime step: every exponent, sign and low mantissa bits), and
+// the edges of half's range, convert to the bits Imath::half gives; NaNs too, wherever they sit
+// in a run of eight. (All 2^32 floats were checked once by the same comparison: 17 s.)
+TEST(HalfConversion, GivesImathsBits) {
+  std::vector<float> in;
+  for (std::uint64_t b = 0; b < (1ull << 32); b += 4099) {
+    const std::uint32_t u = std::uint32_t(b);
+    float f;
+    std::memcpy(&f, &u, sizeof f);
+    in.push_back(f);
+  }
+  for (float f : {65504.0f, 65519.99f, 65520.0f, 6.0e-8f, 2.9e-8f, 3.0e-8f, 5.96e-8f, -0.0f,
+                  std::numeric_limits<float>::infinity(), std::nanf("0x12345"), -std::nanf("")}) {
+    in.push_back(f);
+  }
+  std::vector<std::uint16_t> out(in.size());
+  for (std::size_t offset = 0; offset < 8; ++offset) {  // every place in a run of eight
+    floatsToHalves(in.data() + offset, in.size() - offset, out.data());
+    for (std::size_t i = offset; i < in.size(); ++i) {
+      ASSERT_EQ(out[i - offset], Imath::half(in[i]).bits()) << "float bits " << std::hex << [&] {
+        std::uint32_t u;
+        std::memcpy(&u, &in[i], 4);
+        return u;
+      }();
+    }
+  }
+}
+
+// Samples that ZIP cannot shrink to nothing: a ramp with a hashed wobble, over several blocks.
+Image busyImage(int w, int h, float wobble) {
+  Image image(w, h, 4);
+  for (std::size_t i = 0; i < image.pixels.size(); ++i) {
+    image.pixels[i] = float(i % 97) / 97.0f + wobble * float((i * 2654435761u) % 1000) / 1000.0f;
+  }
+  return image;
+}
+
+TEST_F(ImageIoTest, AFrameThatRepeatsTheOneBeforeIsTheFileACompressionGives) {
+  const Image a = busyImage(70, 50, 0.01f), b = busyImage(70, 50, 0.02f);
+  const Image* frames[] = {&a, &a, &b, &b, &a};
+  for (ExrCompression compression :
+       {ExrCompression::Zip, ExrCompression::Zips, ExrCompression::Piz, ExrCompression::None}) {
+    ExrWriteOptions fresh;
+    fresh.compression = compression;
+    fresh.attributes = {{"crackfx:plugin", "x"}};
+    ExrWriteOptions copying = fresh;
+    copying.repeats = std::make_shared<ExrRepeats>();
+    for (int f = 0; f < 5; ++f) {
+      fresh.frame = copying.frame = f;
+      const std::string n = std::to_string(f);
+      ASSERT_TRUE(writeExrAtomic(dir + "/fresh" + n + ".exr", *frames[f], fresh).ok());
+      ASSERT_TRUE(writeExrAtomic(dir + "/copied" + n + ".exr", *frames[f], copying).ok());
+      EXPECT_EQ(slurp(dir + "/fresh" + n + ".exr"), slurp(dir + "/copied" + n + ".exr"))
+          << "frame " << f;
+    }
+    // Frames 1 and 3 repeat the frame before; frame 4 differs from frame 3. ZIP and ZIPS take
+    // their chunks from it (of 16 rows, or of 1), the others the whole file.
+    if (chunkedZip(compression)) {
+      const int chunks = compression == ExrCompression::Zip ? 4 : 50;
+      EXPECT_EQ(copying.repeats->reusedChunks(), 2 * chunks);
+      EXPECT_EQ(copying.repeats->copies(), 0);
+    } else {
+      EXPECT_EQ(copying.repeats->copies(), 2);
+    }
+    std::system(("rm -f '" + dir + "'/*.exr").c_str());
+  }
+}
+
+TEST_F(ImageIoTest, RepeatedChunksAreCopiedAndAChangedOneIsNot) {
+  const Image rgba = busyImage(40, 33, 0.01f);
+  HalfSamples half;
+  half.width = 40, half.height = 33;
+  for (int i = 0; i < 40 * 33; ++i) half.bits.push_back(std::uint16_t(i * 7 % 30000));
+  std::vector<ExrChannel> channels = {{"A", &rgba, 3},
+                                      {"B", &rgba, 2},
+                                      {"depth.Z", &rgba, 0, true},
+                                      {"id.Y", nullptr, 0, false, &half}};
+  ExrWriteOptions copying;
+  copying.repeats = std::make_shared<ExrRepeats>();
+  ExrWriteOptions fresh;
+  ASSERT_TRUE(writeChannelsExrAtomic(dir + "/c0.exr", channels, copying).ok());
+  ASSERT_TRUE(writeChannelsExrAtomic(dir + "/c1.exr", channels, copying).ok());
+  EXPECT_EQ(copying.repeats->reusedChunks(), 3);  // 33 rows: chunks of 16, 16 and 1
+  half.bits[5] ^= 1;                              // the bottom row: the last chunk
+  ASSERT_TRUE(writeChannelsExrAtomic(dir + "/c2.exr", channels, copying).ok());
+  ASSERT_TRUE(writeChannelsExrAtomic(dir + "/f2.exr", channels, fresh).ok());
+  EXPECT_EQ(copying.repeats->reusedChunks(), 5);
+  EXPECT_EQ(slurp(dir + "/c0.exr"), slurp(dir + "/c1.exr"));
+  EXPECT_EQ(slurp(dir + "/c2.exr"), slurp(dir + "/f2.exr"));
+  EXPECT_NE(slurp(dir + "/c1.exr"), slurp(dir + "/c2.exr"));
 }
 
 TEST_F(ImageIoTest, FailedWritesLeaveNothing) {

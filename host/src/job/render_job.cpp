@@ -1,7 +1,5 @@
 #include "job/render_job.h"
 
-#include <Imath/half.h>
-
 #include <algorithm>
 #include <cstdint>
 #include <cstdio>
@@ -10,9 +8,12 @@
 #include <memory>
 #include <numeric>
 #include <sstream>
+#include <utility>
 
 #include "io/exr_layers.h"
+#include "io/exr_repeat.h"
 #include "io/exr_write.h"
+#include "io/half_convert.h"
 #include "job/frame_writer.h"
 #include "job/output_pattern.h"
 #include "job/profile.h"
@@ -180,6 +181,7 @@ struct PassImages {
     const bool whole = pass.channels.size() == std::size_t(rgba.channels) &&
                        std::all_of(pass.channels.begin(), pass.channels.end(), isFloat);
     if (whole) images.push_back(std::make_unique<Image>(std::move(rgba)));
+    std::vector<std::pair<io::HalfSamples*, int>> rounded;  // (samples, component)
     for (const PassChannel& c : pass.channels) {
       io::ExrChannel channel{c.name, nullptr, 0, isFloat(c)};
       if (whole) {
@@ -189,11 +191,13 @@ struct PassImages {
         images.push_back(std::make_unique<Image>(channelOf(rgba, c.component)));
         channel.image = images.back().get();
       } else {
-        halves.push_back(std::make_unique<io::HalfSamples>(halfOf(rgba, c.component)));
+        halves.push_back(std::make_unique<io::HalfSamples>());
         channel.half = halves.back().get();
+        rounded.emplace_back(halves.back().get(), c.component);
       }
       channels.push_back(channel);
     }
+    if (!rounded.empty()) roundToHalf(rgba, rounded);
   }
 
   static Image channelOf(const Image& rgba, int component) {
@@ -204,18 +208,24 @@ struct PassImages {
     return one;
   }
 
-  // Rounded as the EXR writer rounds a float channel it writes as half.
-  static io::HalfSamples halfOf(const Image& rgba, int component) {
-    io::HalfSamples half;
-    half.width = rgba.width;
-    half.height = rgba.height;
-    const std::size_t count = std::size_t(rgba.width) * std::size_t(rgba.height);
-    half.bits.resize(count);
-    const float* in = rgba.data() + component;
-    for (std::size_t i = 0; i < count; ++i) {
-      half.bits[i] = Imath::half(in[i * std::size_t(rgba.channels)]).bits();
+  // Components of `rgba` rounded as the EXR writer rounds a float channel it writes as half: a
+  // row of the render converted whole, then each component picked from it.
+  static void roundToHalf(const Image& rgba,
+                          const std::vector<std::pair<io::HalfSamples*, int>>& components) {
+    const std::size_t width = std::size_t(rgba.width), step = std::size_t(rgba.channels);
+    for (const auto& [half, component] : components) {
+      half->width = rgba.width;
+      half->height = rgba.height;
+      half->bits.resize(width * std::size_t(rgba.height));
     }
-    return half;
+    std::vector<std::uint16_t> row(width * step);
+    for (int y = 0; y < rgba.height; ++y) {
+      io::floatsToHalves(rgba.row(y), row.size(), row.data());
+      for (const auto& [half, component] : components) {
+        std::uint16_t* out = half->bits.data() + std::size_t(y) * width;
+        for (std::size_t x = 0; x < width; ++x) out[x] = row[x * step + std::size_t(component)];
+      }
+    }
   }
 };
 
@@ -253,6 +263,7 @@ Status frameWriteOptions(const host::Instance& instance, const OutputOptions& ou
 
 Status renderToFiles(host::Instance& instance, const std::vector<int>& requested,
                      const OutputOptions& output, FrameObserver* observer, int* written) {
+  const auto repeats = std::make_shared<io::ExrRepeats>();
   return renderSequence(instance, requested, output, observer, written,
                         [&](int frame, const std::string& path, FrameWriter::Write* write) {
                           auto rgba = std::make_shared<Image>();
@@ -265,6 +276,7 @@ Status renderToFiles(host::Instance& instance, const std::vector<int>& requested
                           Status status =
                               frameWriteOptions(instance, output, nullptr, frame, &options);
                           if (!status.ok()) return status;
+                          options.repeats = repeats;
                           *write = [path, rgba, options = std::move(options)] {
                             const profile::Scope timer("write EXR");
                             return io::writeExrAtomic(path, *rgba, options);
@@ -290,6 +302,7 @@ Status renderPassesToFiles(host::Instance& instance, const std::vector<int>& req
   bool slave = std::find(slaves.begin(), slaves.end(), plan.param) != slaves.end();
   host::ParamValue original = param->valueAt(instance.project().firstFrame);
 
+  const auto repeats = std::make_shared<io::ExrRepeats>();
   Status status =
       renderSequence(instance, requested, output, observer, written,
                      [&](int frame, const std::string& path, FrameWriter::Write* write) {
@@ -313,6 +326,7 @@ Status renderPassesToFiles(host::Instance& instance, const std::vector<int>& req
                        io::ExrWriteOptions options;
                        Status s = frameWriteOptions(instance, output, &plan, frame, &options);
                        if (!s.ok()) return s;
+                       options.repeats = repeats;
                        *write = [path, images, options = std::move(options)] {
                          const profile::Scope timer("write EXR (layers)");
                          return io::writeChannelsExrAtomic(path, images->channels, options);
