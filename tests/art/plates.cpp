@@ -696,6 +696,8 @@ void drawBus(Plate& p) {
   }
   setMattes(p, bus, bus);
   k.outline(bus);
+}
+
 void drawClock(Plate& p) {
   p.summary = "a round wall clock with two hands, in front of a brick wall";
   p.matte = "hard";
