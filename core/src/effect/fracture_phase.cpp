@@ -96,6 +96,16 @@ void setSideTextures(const EffectInputs& inputs, const EffectParams& p, FrameSet
   }
 }
 
+// The content hash of a side texture a layer takes (0 for none): the hash the host gave with
+// the inputs, else hashed here (only frames whose sides take a texture pay for it).
+std::uint64_t sideTextureHash(const EffectInputs& inputs, const Image* texture, int threads) {
+  if (texture == nullptr) return 0;
+  if (inputs.hashes != nullptr && inputs.hashes->image[InputHashes::kSideTexture] != 0) {
+    return inputs.hashes->image[InputHashes::kSideTexture];
+  }
+  return scene::hashInput(texture, threads);
+}
+
 // The layers' clean background (and with `painted`, their painted one): a fill over a rectangle
 // of the plate is the plate with that fill as its patch.
 void setBackgrounds(const Layers& l, const Image& plate, bool painted, FractureScene& frame) {
@@ -234,10 +244,17 @@ Status renderFinal(const scene::Scene& sc, const scene::Cracks& cracks, const Ef
     return s;
   }
   simTimer.reset();
-  StillFrameInputs still{&sc,           &params,    {},     &setup.poses,
-                         &setup.render, setup.fade, window, &outputs};
+  StillFrameInputs still;
+  still.scene = &sc;
+  still.params = &params;
+  still.poses = &setup.poses;
+  still.render = &setup.render;
+  still.fade = setup.fade;
+  still.window = window;
+  still.outputs = &outputs;
   for (int l = 0; l < sc.layerCount; ++l) {
     still.inkTime[l] = std::min(t, inkSettledAt(cracks.timing[l], params.drawing));
+    still.sideTexture[l] = sideTextureHash(inputs, setup.sideTexture[l], threads);
   }
   const std::uint64_t key = stillFrameKey(still);
   if (!serveStillFrame(key, model, window, outputs, threads)) {

@@ -62,7 +62,7 @@ std::uint64_t stillFrameKey(const StillFrameInputs& in) {
   addPoses(key, in.poses->motionEndPoses);
   key.add(in.poses->motionFrames).add(in.poses->shutter.size());
   for (const std::vector<Pose>& set : in.poses->shutter) addPoses(key, set);
-  key.add(*in.render).add(in.fade).add(in.scene->scale);
+  key.add(*in.render).add(in.fade).add(in.sideTexture).add(in.scene->scale);
   key.add(in.window.x1).add(in.window.y1).add(in.window.x2).add(in.window.y2);
   for (const ImageView& v : in.outputs->pass) key.add(v.data != nullptr);
   return key.value();

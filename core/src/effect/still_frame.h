@@ -16,7 +16,8 @@ namespace crackfx::fracture {
 
 // What a fracture frame's outputs depend on besides the model: the scene, the parameters, each
 // layer's ink time (its time, or the time its ink settles), the poses, the frame's render
-// parameters and shadow fade, the window, the render scale and the outputs asked for.
+// parameters and shadow fade, the side texture the sides take (an input outside the scene), the
+// window, the render scale and the outputs asked for.
 struct StillFrameInputs {
   const scene::Scene* scene = nullptr;
   const EffectParams* params = nullptr;
@@ -24,6 +25,7 @@ struct StillFrameInputs {
   const FramePoses* poses = nullptr;
   const RenderParams* render = nullptr;
   float fade = 1.0f;
+  std::uint64_t sideTexture[kLayerCount] = {0, 0};  // its content hash per layer; 0: none taken
   PixelRect window;
   const FrameOutputs* outputs = nullptr;
 };
