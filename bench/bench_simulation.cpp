@@ -6,7 +6,9 @@
 // iteration each; CPU time): the house in 300 pieces to t = 5 s 0.96 s, to rest (3.6 s of effect
 // time) 0.96 s; in 2000 pieces to rest 17.8 s (70 s of wall time on that load). Again under a
 // load of 16-20: to rest in 300 pieces 1.06 s, in 2000 18.8 s, in 5000 83.7 s (757 s of wall
-// time): 2.5 times the pieces, 4.5 times the time.
+// time): 2.5 times the pieces, 4.5 times the time. A piece of one convex part collides as a bare
+// hull, not a one-child compound: the house in 300 pieces to t = 5 s fell from 1.21-1.29 s to
+// 1.02-1.11 s of CPU time (-15%; four interleaved rounds each, load average 6.7).
 #include <benchmark/benchmark.h>
 
 #include <filesystem>

@@ -35,7 +35,7 @@ constexpr double kSplitImpulseDepth = 0.04;  // of the thinnest thickness: deepe
 // Bump whenever the simulated motion changes in a way the constants above do not show (contact
 // handling, the rest rule, the order of operations): it is part of every cache key, so files
 // written by an older build are never read as this one's.
-constexpr std::uint64_t kBehaviourVersion = 3;
+constexpr std::uint64_t kBehaviourVersion = 4;
 
 enum class BodyState : unsigned char { Waiting, Dynamic, Frozen, Never };
 
@@ -63,7 +63,7 @@ struct SimRun::World {
   btStaticPlaneShape groundShape{btVector3(0, 1, 0), 0};
   std::unique_ptr<btRigidBody> ground;
   std::vector<std::unique_ptr<btConvexHullShape>> parts;
-  std::vector<std::unique_ptr<btCompoundShape>> shapes;
+  std::vector<std::unique_ptr<btCompoundShape>> compounds;  // only for pieces of several parts
   std::vector<btTransform> principal;    // principal frame -> body frame (Bullet's body frame is
                                          // the principal one: its inertia is diagonal)
   std::vector<btTransform> toBodyFrame;  // principal[i].inverse(), computed once per body
@@ -115,33 +115,47 @@ struct SimRun::World {
     return g;
   }
 
-  // The body's collision shape: its convex parts (each a hull, inset by the margin and a gap)
-  // in a compound, in the principal frame; sets the body's inertia per kilogram.
-  btCompoundShape* makeShape(const SimSetup::Body& b, CollisionShape kind, btVector3& inertia) {
+  // One convex part (inset by the margin and a gap) as a hull in the principal frame.
+  btConvexHullShape* makeHull(const std::vector<Vec3>& part, double margin) {
+    const double s = record.scale;
+    auto* hull = new btConvexHullShape();
+    for (const Vec3& p : part) hull->addPoint(toBt(p * s), false);
+    hull->recalcLocalAabb();
+    hull->setMargin(btScalar(margin * s));
+    hull->initializePolyhedralFeatures();  // full contact manifolds between pieces: stable piles
+    parts.emplace_back(hull);
+    return hull;
+  }
+
+  // The body's collision shape, in the principal frame: a piece of one convex part collides as
+  // that bare hull (no compound: Bullet's compound algorithm and its child tree cost more per
+  // pair than the hull test itself), a piece of several as a compound of its hulls. Sets the
+  // body's inertia per kilogram.
+  btCollisionShape* makeShape(const SimSetup::Body& b, CollisionShape kind, btVector3& inertia) {
     const double margin = kMarginFraction * b.thickness;
     const BodyGeometry g =
         bodyGeometry(b.points, b.face, kind, margin + kGapFraction * b.thickness);
     const double s = record.scale;
-    auto* compound = new btCompoundShape(g.parts.size() > 1);
-    btTransform identity;
-    identity.setIdentity();
-    for (const std::vector<Vec3>& part : g.parts) {
-      auto* hull = new btConvexHullShape();
-      for (const Vec3& p : part) hull->addPoint(toBt(p * s), false);
-      hull->recalcLocalAabb();
-      hull->setMargin(btScalar(margin * s));
-      hull->initializePolyhedralFeatures();  // full contact manifolds between pieces: stable piles
-      parts.emplace_back(hull);
-      compound->addChildShape(identity, hull);
+    btCollisionShape* shape = nullptr;
+    if (g.parts.size() == 1) {
+      shape = makeHull(g.parts.front(), margin);
+    } else {
+      auto* compound = new btCompoundShape(true);
+      btTransform identity;
+      identity.setIdentity();
+      for (const std::vector<Vec3>& part : g.parts) {
+        compound->addChildShape(identity, makeHull(part, margin));
+      }
+      compounds.emplace_back(compound);
+      shape = compound;
     }
     std::vector<btVector3> ground;
     for (const Vec3& p : g.groundPoints) ground.push_back(toBt(p * s));
     hullPoints.push_back(std::move(ground));
-    shapes.emplace_back(compound);
     principal.emplace_back(toBt(g.principal));
     toBodyFrame.push_back(principal.back().inverse());
     inertia = toBt(g.inertia * (s * s));
-    return compound;
+    return shape;
   }
 
   void createBodies() {
