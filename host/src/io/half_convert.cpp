@@ -3,6 +3,10 @@
 #include <Imath/half.h>
 #include <immintrin.h>
 
+#if defined(__x86_64__)
+#include <cpuid.h>
+#endif
+
 namespace crackfx::io {
 namespace {
 
@@ -23,8 +27,21 @@ __attribute__((target("avx,f16c"))) void withF16c(const float* in, std::size_t c
   portable(in + i, count - i, out + i);
 }
 
+// F16C and AVX from CPUID leaf 1, and the system saving the YMM registers (XGETBV): asked of
+// the CPU directly, since clang's __builtin_cpu_supports does not know "f16c".
+bool cpuHasF16c() {
+  unsigned a = 0, b = 0, c = 0, d = 0;
+  if (__get_cpuid(1, &a, &b, &c, &d) == 0) return false;
+  const bool osxsave = (c & (1u << 27)) != 0, avx = (c & (1u << 28)) != 0,
+             f16c = (c & (1u << 29)) != 0;
+  if (!(osxsave && avx && f16c)) return false;
+  unsigned lo = 0, hi = 0;
+  __asm__ volatile("xgetbv" : "=a"(lo), "=d"(hi) : "c"(0));
+  return (lo & 0x6u) == 0x6u;  // XMM and YMM state
+}
+
 bool hasF16c() {
-  static const bool has = __builtin_cpu_supports("avx") && __builtin_cpu_supports("f16c");
+  static const bool has = cpuHasF16c();
   return has;
 }
 #endif
