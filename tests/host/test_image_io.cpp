@@ -14,6 +14,7 @@
 #include <iterator>
 #include <limits>
 
+#include "files_in.h"
 #include "io/colour.h"
 #include "io/exr_layers.h"
 #include "io/exr_repeat.h"
@@ -398,16 +399,7 @@ std::string slurp(const std::string& path) {
   return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
 }
 
-int filesIn(const std::string& dir) {
-  int n = 0;
-  DIR* d = ::opendir(dir.c_str());
-  while (dirent* e = ::readdir(d)) {
-    std::string name = e->d_name;
-    if (name != "." && name != "..") ++n;
-  }
-  ::closedir(d);
-  return n;
-}
+using test::filesIn;
 
 TEST_F(ImageIoTest, ExrHasRowsTopFirstHalfZipAndMetadata) {
   Image image(3, 2, 4, 0.0f);

@@ -13,6 +13,7 @@
 #include <fstream>
 #include <iterator>
 
+#include "files_in.h"
 #include "io/exr_layers.h"
 #include "job/passes.h"
 #include "ofx/suites.h"
@@ -282,16 +283,7 @@ TEST_F(PassFileTest, HalfSamplesWriteTheFileTheirFloatsWould) {
   EXPECT_NE(s.message().find("channel shadow.Y has no frame"), std::string::npos) << s.message();
 }
 
-int filesIn(const std::string& dir) {
-  int n = 0;
-  DIR* d = ::opendir(dir.c_str());
-  while (dirent* e = ::readdir(d)) {
-    std::string name = e->d_name;
-    if (name != "." && name != "..") ++n;
-  }
-  ::closedir(d);
-  return n;
-}
+using test::filesIn;
 
 // (Files that are the same bytes in another process: test_cli's PassesTest.)
 TEST_F(PassFileTest, NothingIsLeftOnFailure) {
