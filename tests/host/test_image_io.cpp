@@ -353,6 +353,31 @@ TEST_F(ImageIoTest, BadFilesGiveOneClearSentence) {
   EXPECT_NE(status.message().find("NoSuchSpace"), std::string::npos);
 }
 
+// A file cut short is refused, whatever its format: OpenImageIO's TIFF reader reports the strips
+// it could not read only in its error text and leaves them black.
+TEST_F(ImageIoTest, AFileCutShortIsRefusedNotReadWithBlackRows) {
+  std::vector<float> ramp(64 * 128 * 4);
+  for (std::size_t i = 0; i < ramp.size(); ++i) ramp[i] = float(i % 997) / 997.0f;
+  for (const char* name : {"cut.tif", "cut.png", "cut.exr"}) {
+    writeFile(name, 64, 128, 4,
+              std::string(name) == "cut.png" ? OIIO::TypeDesc::UINT8 : OIIO::TypeDesc::FLOAT, ramp);
+    const std::string path = dir + "/" + name;
+    struct stat st;
+    ASSERT_EQ(::stat(path.c_str(), &st), 0);
+    ASSERT_EQ(::truncate(path.c_str(), st.st_size / 2), 0);
+    ReadRequest request;
+    request.what = "clip Source";
+    request.path = path;
+    ReadResult result;
+    const Status status = readImage(*colour, request, &result);
+    ASSERT_FALSE(status.ok()) << name;
+    EXPECT_NE(status.message().find(std::string("'") + path + "'"), std::string::npos)
+        << status.message();
+    EXPECT_NE(status.message().find("corrupt or truncated"), std::string::npos) << status.message();
+    EXPECT_EQ(status.message().find('\n'), std::string::npos) << status.message();
+  }
+}
+
 TEST_F(ImageIoTest, PixelAspectRatioIsReadFromTheFile) {
   writeFile("square.exr", 1, 1, 3, OIIO::TypeDesc::FLOAT, {0, 0, 0});
   EXPECT_EQ(read("square.exr").pixelAspectRatio, 1.0);

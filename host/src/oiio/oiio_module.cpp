@@ -47,10 +47,12 @@ DecodeResult decode(const std::string& path, DecodedImage* out, std::string* err
   }
   out->pixels.resize(std::size_t(spec.width) * std::size_t(spec.height) *
                      std::size_t(spec.nchannels));
-  if (!input->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::FLOAT, out->pixels.data())) {
-    *error = input->geterror();
-    return DecodeResult::CannotRead;
-  }
+  // A TIFF cut short reads as success with its missing strips left black: only the reader's
+  // error text tells, so any error it holds fails the read.
+  const bool read =
+      input->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::FLOAT, out->pixels.data());
+  *error = input->geterror();
+  if (!read || !error->empty()) return DecodeResult::CannotRead;
   return DecodeResult::Ok;
 }
 
