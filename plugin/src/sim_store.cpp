@@ -3,8 +3,10 @@
 #include <unistd.h>
 
 #include <atomic>
+#include <cerrno>
 #include <chrono>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <thread>
 
@@ -56,17 +58,27 @@ Status FolderStore::save(const std::string& name, const std::vector<unsigned cha
   std::filesystem::path tmp = path;
   tmp += temporarySuffix();
   std::FILE* f = std::fopen(tmp.string().c_str(), "wb");
-  if (!f) return Status::error("cannot create a file in " + path.parent_path().string());
-  bool ok = std::fwrite(bytes.data(), 1, bytes.size(), f) == bytes.size() && std::fflush(f) == 0;
-  ok = ok && ::fsync(::fileno(f)) == 0;
-  ok = (std::fclose(f) == 0) && ok;
+  if (!f) {
+    return Status::error("cannot create a file in " + path.parent_path().string() + ": " +
+                         std::strerror(errno));
+  }
+  // The reason of the first step that fails (a full disk fails the write, the flush or the sync).
+  int error = 0;
+  auto step = [&error](bool done) {
+    if (!done && error == 0) error = errno != 0 ? errno : EIO;
+    return done;
+  };
+  bool ok = step(std::fwrite(bytes.data(), 1, bytes.size(), f) == bytes.size()) &&
+            step(std::fflush(f) == 0) && step(::fsync(::fileno(f)) == 0);
+  ok = step(std::fclose(f) == 0) && ok;
   if (ok) {
     std::filesystem::rename(tmp, path, ec);
+    if (ec) error = ec.value();
     ok = !ec;
   }
   if (ok) return Status::success();
   std::filesystem::remove(tmp, ec);
-  return Status::error("cannot write " + path.string());
+  return Status::error("cannot write " + path.string() + ": " + std::strerror(error));
 }
 
 std::shared_ptr<SimulationStore> folderStore(const std::string& folder) {

@@ -5,7 +5,9 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <cerrno>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <thread>
@@ -46,7 +48,7 @@ TEST(SimStore, SavedBytesLoadBackAndNoTemporaryFileStays) {
   EXPECT_EQ(folderStore(""), nullptr);
 }
 
-TEST(SimStore, AFolderThatCannotBeMadeFailsNamingIt) {
+TEST(SimStore, AFolderThatCannotBeMadeFailsNamingItAndWhy) {
   const TempDir dir;
   fs::create_directories(dir.path.parent_path());
   { std::ofstream(dir.path) << "a file where the folder should be"; }
@@ -54,6 +56,8 @@ TEST(SimStore, AFolderThatCannotBeMadeFailsNamingIt) {
   const Status s = store.save("run.bin", {1, 2, 3});
   ASSERT_FALSE(s.ok());
   EXPECT_NE(s.message().find((dir.path / "sub").string()), std::string::npos) << s.message();
+  EXPECT_NE(s.message().find(std::strerror(ENOTDIR)), std::string::npos)
+      << "the reason: " << s.message();
   fs::remove(dir.path);
 }
 

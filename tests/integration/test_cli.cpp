@@ -1199,7 +1199,10 @@ TEST_F(CliTest, AFailedWriteStopsTheRenderAtThatFrame) {
   ASSERT_EQ(::mkdir((dir + "/out/w.0003.exr").c_str(), 0755), 0);
   RunResult r = gain({"--set", "gain=2", "--frames", "1-5", "--out", "out/w.####.exr"});
   EXPECT_EQ(r.exitCode, 1);
-  EXPECT_NE(r.err.find("cannot write 'out/w.0003.exr'"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("cannot write 'out/w.0003.exr': Is a directory; a folder has the file's "
+                       "name: remove it or write elsewhere"),
+            std::string::npos)
+      << r.err;
   EXPECT_NE(r.err.find("stopped after 2 frames"), std::string::npos) << r.err;
   EXPECT_EQ(outputs(), (std::vector<std::string>{"w.0001.exr", "w.0002.exr", "w.0003.exr"}));
   ExrImage image;

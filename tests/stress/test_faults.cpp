@@ -207,7 +207,9 @@ TEST_F(FaultTest, AFullDiskLeavesNoPartialFrameAndNamesTheCause) {
     }
     ++failures;
     EXPECT_EQ(r.exitCode, 1) << r.err;
-    EXPECT_NE(r.err.find("No space left on device"), std::string::npos)
+    EXPECT_NE(r.err.find("No space left on device; the disk is full: free space on it or write "
+                         "elsewhere"),
+              std::string::npos)
         << "room " << room << ": " << r.err;
     EXPECT_EQ(listDir(disk), std::vector<std::string>{"filler"}) << "room " << room;
   }

@@ -25,6 +25,22 @@ void syncFile(const std::string& path) {
   }
 }
 
+// The fix for a write that failed with `error` (an errno value, 0 when none was set), after
+// the reason the system gave; empty when the reason says all there is.
+std::string writeFix(int error) {
+  switch (error) {
+    case ENOSPC:
+    case EDQUOT:
+      return "; the disk is full: free space on it or write elsewhere";
+    case EISDIR:
+      return "; a folder has the file's name: remove it or write elsewhere";
+    case EROFS:
+      return "; the disk is mounted read-only: write elsewhere";
+    default:
+      return "";
+  }
+}
+
 constexpr const char* kCompressionNames[] = {"none", "rle", "zips", "zip", "piz", "dwaa", "dwab"};
 
 }  // namespace
@@ -75,15 +91,16 @@ Status writeFileAtomically(const std::string& path,
   installTempFileCleanup();
   std::string temp = tempPathFor(path);
   int slot = registerTempFile(temp);
-  auto fail = [&](const std::string& why) {
+  auto fail = [&](const std::string& why, int error) {
     std::remove(temp.c_str());
     unregisterTempFile(slot);
-    return Status::error("cannot write '" + path + "': " + why);
+    return Status::error("cannot write '" + path + "': " + why + writeFix(error));
   };
+  errno = 0;  // what the write leaves in errno is its own failure's, not an earlier call's
   status = write(temp);
-  if (!status.ok()) return fail(status.message());
+  if (!status.ok()) return fail(status.message(), errno);
   syncFile(temp);
-  if (std::rename(temp.c_str(), path.c_str()) != 0) return fail(std::strerror(errno));
+  if (std::rename(temp.c_str(), path.c_str()) != 0) return fail(std::strerror(errno), errno);
   unregisterTempFile(slot);
   return Status::success();
 }
