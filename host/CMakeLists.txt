@@ -14,7 +14,8 @@ set(CRACKFX_HOST_SOURCES
   src/ofx/progress_suite.cpp src/ofx/property_set.cpp src/ofx/property_suite.cpp
   src/ofx/standard_props.cpp src/ofx/thread_pool.cpp
   src/io/colour.cpp src/io/executable_dir.cpp src/io/exr_layers.cpp src/io/exr_threads.cpp
-  src/io/exr_write.cpp src/io/image_read.cpp src/io/oiio_loader.cpp src/io/temp_files.cpp
+  src/io/exr_write.cpp src/io/file_problem.cpp src/io/image_read.cpp src/io/oiio_loader.cpp
+  src/io/temp_files.cpp
   src/io/exr_check.cpp src/io/exr_file_stream.cpp src/io/exr_header_check.cpp
   src/io/exr_repeat.cpp src/io/exr_zip_chunks.cpp src/io/half_convert.cpp
   src/job/clip_files.cpp src/job/frame_range.cpp src/job/json.cpp src/job/passes.cpp

@@ -40,6 +40,15 @@ TEST(FrameList, BadListsSayWhatIsWrong) {
   }
   Status reversed = parseFrameList("10-1", &out);
   EXPECT_NE(reversed.message().find("1-10"), std::string::npos) << reversed.message();
+  // A number too large is named as one, not as a missing number.
+  for (const char* huge : {"2147483647", "1-99999999999", "-1000000001-5"}) {
+    Status status = parseFrameList(huge, &out);
+    EXPECT_FALSE(status.ok()) << huge;
+    EXPECT_NE(status.message().find("is out of range: frames go from -1000000000 to 1000000000"),
+              std::string::npos)
+        << status.message();
+  }
+  EXPECT_TRUE(parseFrameList("-1000000000,1000000000", &out).ok());
 }
 
 TEST(OutputPattern, HashesAndPrintfPadFrameNumbers) {
@@ -151,6 +160,7 @@ TEST(ParamsJson, ErrorsSayWhereAndWhatWasExpected) {
        "invalid literal; last read: '\"x\": tru}' at line 2, column 10"},
       {R"({"size": {"one": 2}})", "key 'one' of size is not a frame number"},
       {R"({"size": {"1": {"2": 3}}})", "the value of size at frame 1 must be a number"},
+      {R"({"size": {}})", "size has no keys ({}); give a value, or keys by frame"},
   };
   for (const Case& c : cases) {
     std::vector<ParamSetting> got;

@@ -38,6 +38,27 @@ TEST(ParamText, IntegersAreWholeNumbers) {
   host::Param count(kOfxParamTypeInteger, "count");
   EXPECT_EQ(parse(count, "-3").numbers, std::vector<double>({-3}));
   EXPECT_NE(failure(count, "2.5").find("whole number"), std::string::npos);
+  // Beyond an int: out of the range, not "not a whole number".
+  EXPECT_NE(failure(count, "3000000000")
+                .find("value 3000000000 for parameter count is out of range; give a value from "
+                      "-2147483648 to 2147483647"),
+            std::string::npos)
+      << failure(count, "3000000000");
+  host::Param cells(kOfxParamTypeInteger, "cells");
+  cells.props().setInts(kOfxParamPropMin, {1});
+  cells.props().setInts(kOfxParamPropMax, {2500});
+  EXPECT_NE(failure(cells, "3000000000").find("give a value from 1 to 2500"), std::string::npos);
+}
+
+TEST(ParamText, ErrorsNameTheTypeWithItsArticle) {
+  host::Param count(kOfxParamTypeInteger, "count");
+  EXPECT_NE(failure(count, "1,2").find("parameter count is an integer and needs 1 number"),
+            std::string::npos)
+      << failure(count, "1,2");
+  host::Param tint(kOfxParamTypeRGB, "tint");
+  EXPECT_NE(failure(tint, "1").find("is an RGB colour"), std::string::npos);
+  host::Param centre(kOfxParamTypeDouble2D, "centre");
+  EXPECT_NE(failure(centre, "1").find("is a 2D double"), std::string::npos);
 }
 
 TEST(ParamText, BooleansAcceptCommonSpellings) {

@@ -1082,6 +1082,8 @@ struct BadCase {
 TEST_F(CliTest, BadInputsFailClearlyAndWriteNothing) {
   std::ofstream(dir + "/corrupt.png") << "not an image";
   std::ofstream(dir + "/bad.json") << "{\"gain\": }";
+  std::ofstream(dir + "/nokeys.json") << "{\"gian\": {}}";
+  ::mkdir((dir + "/folder.json").c_str(), 0755);
   std::vector<BadCase> cases = {
       {{"--clip", "Source=missing.png"},
        1,
@@ -1100,6 +1102,16 @@ TEST_F(CliTest, BadInputsFailClearlyAndWriteNothing) {
       {{"--clip", "Source=plate.png", "--frames", "5-1"}, 1, "bad frame range '5-1'"},
       {{"--clip", "Source=plate.png", "--frames", "1-3"}, 1, "has no frame number"},
       {{"--clip", "Source=plate.png", "--params", "bad.json"}, 1, "not valid JSON"},
+      {{"--clip", "Source=plate.png", "--params", "nokeys.json"}, 1, "gian has no keys ({})"},
+      {{"--clip", "Source=plate.png", "--params", "folder.json"},
+       1,
+       "the parameters file 'folder.json' is a folder; give a JSON file"},
+      {{"--clip", "Source=plate.png", "--params", "none.json"},
+       1,
+       "cannot read the parameters file 'none.json': No such file or directory; check the path"},
+      {{"--clip", "Source=plate.png", "--frames", "2147483647", "--out", "out/x.####.exr"},
+       1,
+       "frame 2147483647 is out of range"},
       {{"--clip", "Source=plate.png", "--context", "generator"}, 1, "has no context 'generator'"},
       {{"--clip", "Source=plate.png", "--colorspace", "Source=NoSuch"}, 1, "no such colour space"},
       {{"--clip", "Source=plate.png", "--effect", "org.example.Nothing"}, 1, "no OFX plug-in"},

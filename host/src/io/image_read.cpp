@@ -5,11 +5,8 @@
 #include <OpenEXR/ImfHeader.h>
 #include <OpenEXR/ImfInputFile.h>
 #include <OpenEXR/ImfTestFile.h>
-#include <sys/stat.h>
-#include <unistd.h>
 
 #include <algorithm>
-#include <cerrno>
 #include <cmath>
 #include <cstring>
 #include <exception>
@@ -20,6 +17,7 @@
 #include "io/colour.h"
 #include "io/exr_header_check.h"
 #include "io/exr_threads.h"
+#include "io/file_problem.h"
 #include "io/oiio_module.h"
 #include "job/profile.h"
 
@@ -31,23 +29,6 @@ std::string firstLine(std::string text) {
   auto newline = text.find('\n');
   if (newline != std::string::npos) text.resize(newline);
   return text.empty() ? std::string("unknown reason") : text;
-}
-
-Status fileProblem(const ReadRequest& request) {
-  struct stat st;
-  if (::stat(request.path.c_str(), &st) != 0) {
-    return Status::error("cannot read " + request.what + " image '" + request.path +
-                         "': " + std::strerror(errno) + "; check the path");
-  }
-  if (S_ISDIR(st.st_mode)) {
-    return Status::error(request.what + " image '" + request.path +
-                         "' is a folder; give an image file");
-  }
-  if (::access(request.path.c_str(), R_OK) != 0) {
-    return Status::error("cannot read " + request.what + " image '" + request.path +
-                         "': " + std::strerror(errno) + "; check its permissions");
-  }
-  return Status::success();
 }
 
 // Expands the file's channels to straight (unassociated) RGBA. Colour comes from the channels
@@ -368,7 +349,7 @@ std::string defaultColourSpace(const std::string& formatName, bool floatingPoint
 }
 
 Status readImage(const ColourConfig& colour, const ReadRequest& request, ReadResult* result) {
-  Status status = fileProblem(request);
+  Status status = fileProblem(request.what + " image", request.path, "an image file");
   if (!status.ok()) return status;
 
   std::unique_ptr<job::profile::Scope> timer =

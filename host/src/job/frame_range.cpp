@@ -15,31 +15,57 @@ Status badPart(const std::string& part, const std::string& why) {
                        "; write frames as 1-96, 1-96x2, 1,5,9 or a mix such as 1-10,20");
 }
 
+// Frame numbers beyond these are typos (and would overflow an int in the file name).
+constexpr long kFrameLimit = 1000000000L;
+
+enum class IntRead { Ok, NotANumber, OutOfRange };
+
 // Reads an optionally signed integer at text[*pos]; advances *pos.
-bool readInt(const std::string& text, std::size_t* pos, long* value) {
+IntRead readInt(const std::string& text, std::size_t* pos, long* value) {
   const char* begin = text.c_str() + *pos;
-  if (*begin != '-' && *begin != '+' && (*begin < '0' || *begin > '9')) return false;
+  if (*begin != '-' && *begin != '+' && (*begin < '0' || *begin > '9')) return IntRead::NotANumber;
   char* end = nullptr;
   errno = 0;
   long v = std::strtol(begin, &end, 10);
-  if (end == begin || errno == ERANGE || v < -1000000000L || v > 1000000000L) return false;
+  if (end == begin) return IntRead::NotANumber;
   *pos += std::size_t(end - begin);
+  if (errno == ERANGE || v < -kFrameLimit || v > kFrameLimit) return IntRead::OutOfRange;
   *value = v;
-  return true;
+  return IntRead::Ok;
+}
+
+// The error for what readInt made of `number` in `part`, or success.
+Status numberProblem(const std::string& part, const std::string& number, IntRead read,
+                     const std::string& notANumber) {
+  if (read == IntRead::Ok) return Status::success();
+  if (read == IntRead::NotANumber) return badPart(part, notANumber);
+  return badPart(part, "frame " + number + " is out of range: frames go from " +
+                           std::to_string(-kFrameLimit) + " to " + std::to_string(kFrameLimit));
+}
+
+// Reads the frame number at part[*pos] (advancing *pos) into `value`; `notANumber` says what is
+// wrong when there is none.
+Status readFrame(const std::string& part, std::size_t* pos, long* value,
+                 const std::string& notANumber) {
+  const std::size_t start = *pos;
+  const IntRead read = readInt(part, pos, value);
+  return numberProblem(part, part.substr(start, *pos - start), read, notANumber);
 }
 
 Status parsePart(const std::string& part, std::vector<long>* out) {
   if (part.empty()) return badPart(part, "an empty entry (two commas in a row?)");
   std::size_t pos = 0;
   long first = 0, last = 0, step = 1;
-  if (!readInt(part, &pos, &first)) return badPart(part, "it does not start with a frame number");
+  if (Status s = readFrame(part, &pos, &first, "it does not start with a frame number"); !s) {
+    return s;
+  }
   last = first;
   if (pos < part.size() && part[pos] == '-') {
     ++pos;
-    if (!readInt(part, &pos, &last)) return badPart(part, "no frame number after '-'");
+    if (Status s = readFrame(part, &pos, &last, "no frame number after '-'"); !s) return s;
     if (pos < part.size() && (part[pos] == 'x' || part[pos] == 'X')) {
       ++pos;
-      if (!readInt(part, &pos, &step) || step <= 0) {
+      if (readInt(part, &pos, &step) != IntRead::Ok || step <= 0) {
         return badPart(part, "the step after 'x' must be a whole number of at least 1");
       }
     }

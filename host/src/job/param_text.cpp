@@ -31,7 +31,8 @@ bool parseInt(const std::string& text, double* out) {
   char* end = nullptr;
   errno = 0;
   long v = std::strtol(t.c_str(), &end, 10);
-  if (*end != '\0' || errno == ERANGE || v < INT_MIN || v > INT_MAX) return false;
+  // A whole number beyond an int's range is still one: checkRange refuses it with the range.
+  if (*end != '\0' || errno == ERANGE) return false;
   *out = double(v);
   return true;
 }
@@ -66,10 +67,10 @@ Status checkRange(const host::Param& param, const host::ParamValue& value) {
                         : p.doubleAt(kOfxParamPropMax, int(i), DBL_MAX);
     double v = value.numbers[i];
     if (v < lo || v > hi) {
+      // An integer's bounds are an int's at most; a double's are only its own.
       std::string range =
-          (lo <= -DBL_MAX || lo <= INT_MIN ? std::string("-inf") : formatNumber(lo, integer)) +
-          " to " +
-          (hi >= DBL_MAX || hi >= INT_MAX ? std::string("inf") : formatNumber(hi, integer));
+          (!integer && lo <= -DBL_MAX ? std::string("-inf") : formatNumber(lo, integer)) + " to " +
+          (!integer && hi >= DBL_MAX ? std::string("inf") : formatNumber(hi, integer));
       return Status::error("value " + formatNumber(v, integer) + " for parameter " + param.name() +
                            " is out of range; give a value from " + range);
     }
@@ -154,12 +155,18 @@ std::string paramTypeLabel(const std::string& type) {
   return type;
 }
 
+std::string aParamType(const std::string& type) {
+  const std::string label = paramTypeLabel(type);
+  const bool an = !label.empty() && std::string("aeiouR").find(label[0]) != std::string::npos;
+  return (an ? "an " : "a ") + label;
+}
+
 Status parseParamValue(const host::Param& param, const std::string& text, host::ParamValue* value) {
   *value = host::ParamValue();
   host::ParamTypeInfo info = param.info();
   const std::string& type = param.type();
   if (info.kind == host::ValueKind::None) {
-    return Status::error("parameter " + param.name() + " is a " + paramTypeLabel(type) +
+    return Status::error("parameter " + param.name() + " is " + aParamType(type) +
                          " and has no value to set");
   }
   if (info.kind == host::ValueKind::Text) {
@@ -176,8 +183,8 @@ Status parseParamValue(const host::Param& param, const std::string& text, host::
                           : info.components == 2 ? "0.5,0.25"
                           : info.components == 3 ? "0.1,0.2,0.3"
                                                  : "0.1,0.2,0.3,1";
-    return Status::error("parameter " + param.name() + " is a " + paramTypeLabel(type) +
-                         " and needs " + std::to_string(info.components) + " number" +
+    return Status::error("parameter " + param.name() + " is " + aParamType(type) + " and needs " +
+                         std::to_string(info.components) + " number" +
                          (info.components > 1 ? "s" : "") + ", got '" + text + "'; e.g. " +
                          param.name() + "=" + example);
   }

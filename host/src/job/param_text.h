@@ -24,6 +24,8 @@ std::string lower(std::string s);
 std::string trim(const std::string& s);
 
 std::string paramTypeLabel(const std::string& ofxType);
+// The label with its article, as a sentence says it: "an integer", "an RGB colour", "a double".
+std::string aParamType(const std::string& ofxType);
 
 // The closest of `candidates` to `name` (edit distance), or "" when nothing is close.
 std::string closestName(const std::string& name, const std::vector<std::string>& candidates);

@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "io/file_problem.h"
 #include "job/json.h"
 
 namespace crackfx::job {
@@ -65,6 +66,12 @@ bool valueText(const Json& v, std::string* text) {
 
 Status keysOf(const std::string& path, const std::string& name, const Json& keys,
               std::vector<ParamSetting>* settings) {
+  // No key would set nothing, and would pass a misspelt name unchecked.
+  if (keys.empty()) {
+    return Status::error("parameters file '" + path + "': " + name +
+                         " has no keys ({}); give a value, or keys by frame as {\"" + name +
+                         "\": {\"1\": 0, \"24\": 1}}");
+  }
   for (const auto& [frameText, value] : keys.items()) {
     ParamSetting key;
     key.name = name;
@@ -131,6 +138,9 @@ Status parseParamsJson(const std::string& text, const std::string& path,
 }
 
 Status loadParamsFile(const std::string& path, std::vector<ParamSetting>* settings) {
+  if (Status problem = io::fileProblem("the parameters file", path, "a JSON file"); !problem) {
+    return problem;
+  }
   std::ifstream file(path);
   if (!file) {
     return Status::error("cannot read the parameters file '" + path + "'; check the path");

@@ -126,9 +126,9 @@ Status planPasses(const host::ParamSet& params, const std::string& pluginId,
                          " (--passes takes a choice parameter: " + choiceNames(params) + ")");
   }
   if (param->type() != kOfxParamTypeChoice) {
-    return Status::error(where + ": parameter " + param->name() + " of " + pluginId + " is a " +
-                         paramTypeLabel(param->type()) +
-                         ", not a choice; name a choice parameter (" + choiceNames(params) + ")");
+    return Status::error(where + ": parameter " + param->name() + " of " + pluginId + " is " +
+                         aParamType(param->type()) + ", not a choice; name a choice parameter (" +
+                         choiceNames(params) + ")");
   }
   std::vector<std::string> labels = param->props().strings(kOfxParamPropChoiceOption);
   if (labels.empty()) {
