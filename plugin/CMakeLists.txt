@@ -46,9 +46,13 @@ crackfx_target_options(crackfx_plugin_glue)
 add_library(CrackFX MODULE src/entry.cpp)
 target_link_libraries(CrackFX PRIVATE crackfx_plugin_glue crackfx::core crackfx::openfx)
 set(CRACKFX_EXPORTS_MAP ${CMAKE_CURRENT_SOURCE_DIR}/exports.map)
+# -z nodelete: a host's dlclose leaves the plug-in, and with it TBB, mapped. TBB starts its
+# worker threads in the background and keeps them; unmapped under them (a host that unloads
+# the plug-in just after a render that failed at once), they crash the host.
 target_link_options(CrackFX PRIVATE
   -Wl,--version-script=${CRACKFX_EXPORTS_MAP}
-  -Wl,--no-undefined)  # every symbol resolved at link time, so dlopen cannot fail on one
+  -Wl,--no-undefined  # every symbol resolved at link time, so dlopen cannot fail on one
+  -Wl,-z,nodelete)
 set_target_properties(CrackFX PROPERTIES
   PREFIX ""
   SUFFIX ".ofx"

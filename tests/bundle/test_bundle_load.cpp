@@ -55,6 +55,16 @@ TEST_F(BundleLoad, DoesNotExportOfxSetHost) {
   EXPECT_EQ(dlsym(library_, "OfxSetHost"), nullptr);
 }
 
+// A host may unload the plug-in while TBB's worker threads, started in the background by the
+// last render, still run: the plug-in (and so TBB) stays mapped after dlclose.
+TEST_F(BundleLoad, StaysLoadedAfterTheHostClosesIt) {
+  dlclose(library_);
+  library_ = nullptr;
+  void* again = dlopen(CRACKFX_OFX_PATH, RTLD_NOW | RTLD_LOCAL | RTLD_NOLOAD);
+  EXPECT_NE(again, nullptr) << CRACKFX_OFX_PATH << " was unmapped by dlclose";
+  if (again != nullptr) dlclose(again);
+}
+
 // A host that offers no suite at all: Load must fail cleanly, and later actions must not touch
 // the missing suites.
 const void* noSuite(OfxPropertySetHandle, const char*, int) {

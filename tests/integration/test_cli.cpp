@@ -17,6 +17,7 @@
 #include <fstream>
 #include <map>
 #include <nlohmann/json.hpp>
+#include <tuple>
 
 #include "cli_runner.h"
 
@@ -1035,6 +1036,40 @@ TEST_F(CrackfxBundleTest, MissingRequiredClipIsNamed) {
       run({"render", "--context", "general", "--clip", "Source=plate.png", "--out", "out/f.exr"});
   EXPECT_EQ(r.exitCode, 1);
   EXPECT_NE(r.err.find("FrontMatte"), std::string::npos) << r.err;
+  EXPECT_TRUE(outputs().empty());
+}
+
+// A render that fails at once, just after TBB started its worker threads in the background
+// (EXR inputs of this size did, 4 times in 5): the host unloads the plug-in on the way out,
+// which crashed the host (SIGSEGV) under the threads while the plug-in could be unmapped.
+TEST_F(CrackfxBundleTest, ARenderThatFailsAtOnceExitsWithItsMessage) {
+  const int w = 240, h = 136;
+  std::vector<float> plate(std::size_t(w) * h * 4), matte(std::size_t(w) * h);
+  for (int y = 0; y < h; ++y) {
+    for (int x = 0; x < w; ++x) {
+      const bool inside = x > w / 4 && x < 3 * w / 4 && y > h / 4 && y < 3 * h / 4;
+      float* p = &plate[(std::size_t(y) * w + x) * 4];
+      p[0] = inside ? 0.8f : 0.1f, p[1] = float(x) / w, p[2] = float(y) / h, p[3] = 1.0f;
+      matte[std::size_t(y) * w + x] = inside ? 1.0f : 0.0f;
+    }
+  }
+  for (const auto& [name, pixels, channels] :
+       {std::make_tuple("plate.exr", &plate, 4), std::make_tuple("fh.exr", &matte, 1)}) {
+    auto out = OIIO::ImageOutput::create(name);
+    ASSERT_TRUE(
+        out && out->open(dir + "/" + name, OIIO::ImageSpec(w, h, channels, OIIO::TypeDesc::FLOAT)));
+    ASSERT_TRUE(out->write_image(OIIO::TypeDesc::FLOAT, pixels->data()));
+    out->close();
+  }
+  for (int attempt = 0; attempt < 5; ++attempt) {
+    RunResult r = run({"render", "--clip", "Source=plate.exr", "--clip", "FrontMatte=fh.exr",
+                       "--clip", "BackMatte=fh.exr", "--set", "frontSides=Texture", "--frames",
+                       "30", "--out", "out/f.####.exr"});
+    ASSERT_EQ(r.exitCode, 1) << "attempt " << attempt << ": " << r.err;
+    EXPECT_NE(r.err.find("Front Sides is Texture but the SideTexture input is not connected"),
+              std::string::npos)
+        << r.err;
+  }
   EXPECT_TRUE(outputs().empty());
 }
 
