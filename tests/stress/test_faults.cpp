@@ -146,6 +146,29 @@ TEST_F(FaultTest, SigtermDuringTheEffectsSimulationEndsItWithinASecond) {
   EXPECT_TRUE(listDir(dir + "/out").empty());
 }
 
+// A bake stopped mid-simulation says so and leaves the Cache Folder without the shot's file.
+TEST_F(FaultTest, SigtermEndsABakeWithAMessageAndNoSimulationFile) {
+  if (!exists(std::string(CRACKFX_BUNDLE_DIR) + "/CrackFX.ofx.bundle")) {
+    FAIL() << "no CrackFX.ofx.bundle in " << CRACKFX_BUNDLE_DIR << ": build it first";
+  }
+  writeShot(480, 270);
+  pid_t pid = start({"bake", "--clip", "Source=plate.png", "--clip", "FrontMatte=fh.png", "--clip",
+                     "BackMatte=bh.png", "--set", "frontCellCount=900", "--set",
+                     "backCellCount=900", "--set", "cacheFolder=cache"});
+  int status = 0;
+  const double seconds = terminate(pid, 2.0, &status);
+  EXPECT_LT(seconds, 1.0);
+  EXPECT_TRUE(WIFSIGNALED(status) && WTERMSIG(status) == SIGTERM) << status;
+  EXPECT_NE(readFile(dir + "/stderr.txt")
+                .find("crackfx: stopped by SIGTERM; the bake did not finish (its simulation file "
+                      "is there whole or not at all)"),
+            std::string::npos)
+      << readFile(dir + "/stderr.txt");
+  for (const std::string& name : listDir(dir + "/cache")) {
+    EXPECT_EQ(name.find(".bin"), std::string::npos) << "a simulation file was left: " << name;
+  }
+}
+
 // A plate whose frame needs more than the process may use is refused by the effect before its
 // buffers are made, naming the frame's size and the memory (the limit here is set small).
 TEST_F(FaultTest, AFrameTooBigForTheMemoryIsRefusedWithItsSize) {

@@ -7,6 +7,7 @@
 #include "cli/commands.h"
 #include "cli/console.h"
 #include "cli/render_setup.h"
+#include "io/temp_files.h"
 #include "job/profile.h"
 
 namespace crackfx::cli {
@@ -32,6 +33,9 @@ void help() {
 }
 
 Status bake(const Args& args, Console& console) {
+  // Stopped, a bake ends at once and says so (its file is renamed into place whole, or not).
+  io::setStopNote("the bake did not finish (its simulation file is there whole or not at all)");
+  io::installTempFileCleanup();
   RenderSetup shot(args, console);
   Status status = shot.open(RenderSetup::Purpose::Bake);
   if (!status.ok()) return status;

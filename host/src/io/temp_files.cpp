@@ -25,22 +25,28 @@ char gPaths[kSlots][kPathMax];
 std::atomic<bool> gUsed[kSlots];
 std::mutex gRegisterMutex;
 
-// One line on stderr (write(2) is async-signal-safe), so a farm log says why the render ended.
+// What a stop leaves, said after the signal's name (setStopNote).
+std::atomic<const char*> gStopNote{
+    "the frame in progress was not written (frames already written are complete)"};
+
+// Appends `text` to `line` at `*size`, as far as it fits.
+void append(char* line, std::size_t capacity, std::size_t* size, const char* text) {
+  while (*text != '\0' && *size + 1 < capacity) line[(*size)++] = *text++;
+}
+
+// One line on stderr (write(2) is async-signal-safe), so a farm log says why the process ended.
 void sayWhy(int signal) {
-  static const char kTerm[] =
-      "crackfx: stopped by SIGTERM; the frame in progress was not "
-      "written (frames already written are complete)\n";
-  static const char kInt[] =
-      "crackfx: stopped by SIGINT; the frame in progress was not "
-      "written (frames already written are complete)\n";
-  static const char kHup[] =
-      "crackfx: stopped by SIGHUP; the frame in progress was not "
-      "written (frames already written are complete)\n";
-  const char* text = signal == SIGTERM ? kTerm : signal == SIGINT ? kInt : kHup;
-  const std::size_t size = signal == SIGTERM  ? sizeof kTerm
-                           : signal == SIGINT ? sizeof kInt
-                                              : sizeof kHup;
-  [[maybe_unused]] ssize_t ignored = ::write(2, text, size - 1);
+  char line[512];
+  std::size_t size = 0;
+  append(line, sizeof line, &size, "crackfx: stopped by ");
+  append(line, sizeof line, &size,
+         signal == SIGTERM  ? "SIGTERM"
+         : signal == SIGINT ? "SIGINT"
+                            : "SIGHUP");
+  append(line, sizeof line, &size, "; ");
+  append(line, sizeof line, &size, gStopNote.load());
+  line[size++] = '\n';
+  [[maybe_unused]] ssize_t ignored = ::write(2, line, size);
 }
 
 extern "C" void removeTempFilesAndDie(int signal) {
@@ -103,6 +109,10 @@ bool allDigits(const std::string& text) {
 }
 
 }  // namespace
+
+void setStopNote(const char* note) {
+  gStopNote.store(note);
+}
 
 void installTempFileCleanup() {
   static std::once_flag once;

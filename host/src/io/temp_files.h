@@ -19,6 +19,10 @@ namespace crackfx::io {
 
 // Installs the signal handlers once; later calls do nothing.
 void installTempFileCleanup();
+// What the handlers' line says a stop leaves, after "crackfx: stopped by SIGTERM; " (by default
+// "the frame in progress was not written (frames already written are complete)"). `note` must
+// live as long as the process.
+void setStopNote(const char* note);
 
 // Registers a temporary file; returns a slot for unregisterTempFile, or -1 when all slots are
 // taken (the file is then still written, but not removed on a signal).
