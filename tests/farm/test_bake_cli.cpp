@@ -140,6 +140,20 @@ TEST_F(BakeCliTest, FarmRefusesAShotWithoutASharedCacheOrWithMisplacedOptions) {
   r = runCrackfx({"farm", "pbs"}, dir);
   EXPECT_EQ(r.exitCode, 2);
   EXPECT_NE(r.err.find("farm needs slurm or chunks"), std::string::npos) << r.err;
+  // An output that cannot hold the shot's frames: refused here, not by every chunk on its node.
+  r = runCrackfx({"farm", "chunks", "--cache", "c", "--", "--clip", "Source=x.exr", "--frames",
+                  "1-20", "--out", "o.exr"},
+                 dir);
+  EXPECT_EQ(r.exitCode, 2);
+  EXPECT_NE(r.err.find("render options: output 'o.exr' has no frame number but 20 frames were "
+                       "asked; put #### or %04d in the file name"),
+            std::string::npos)
+      << r.err;
+  EXPECT_TRUE(r.out.empty()) << r.out;
+  r = runCrackfx({"farm", "chunks", "--cache", "c", "--", "--frames", "1-20", "--out", "o.png"},
+                 dir);
+  EXPECT_EQ(r.exitCode, 2);
+  EXPECT_NE(r.err.find("not an .exr file"), std::string::npos) << r.err;
 }
 
 }  // namespace

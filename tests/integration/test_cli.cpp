@@ -1202,6 +1202,37 @@ TEST_F(CliTest, OutputFolderProblemsAreNamed) {
   EXPECT_NE(r.err.find("is not a folder"), std::string::npos) << r.err;
 }
 
+// An --out that names an input (the same file, however spelt) is refused before any frame is
+// written: the plate stays.
+TEST_F(CliTest, AnOutputThatWouldOverwriteAnInputIsRefused) {
+  const std::string plate = readFile(dir + "/plate.png");
+  ASSERT_EQ(::symlink((dir + "/out").c_str(), (dir + "/link").c_str()), 0);
+  RunResult r = gain({"--out", "out/p.exr"});  // a frame to read back as an input
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  for (const std::string& out : {std::string("out/p.exr"), std::string("link/p.exr")}) {
+    r = run({"render", "--plugin", kGain, "--clip", "Source=out/p.exr", "--out", out});
+    EXPECT_EQ(r.exitCode, 1) << out;
+    EXPECT_NE(r.err.find("') is the file of clip Source ('out/p.exr'): the render would "
+                         "overwrite its input; choose another --out"),
+              std::string::npos)
+        << r.err;
+  }
+  ::mkdir((dir + "/seq").c_str(), 0755);
+  for (const char* name : {"seq/s.0001.png", "seq/s.0002.png"}) {
+    std::ofstream(dir + "/" + name, std::ios::binary) << plate;
+  }
+  r = run({"render", "--plugin", kGain, "--clip", "Source=seq/s.####.png", "--frames", "1-2",
+           "--out", "seq/s.####.exr"});
+  EXPECT_EQ(r.exitCode, 0) << "another file of the same name but .exr: " << r.err;
+  r = run({"render", "--plugin", kGain, "--clip", "Source=seq/s.####.exr", "--frames", "1-2",
+           "--out", "seq/s.####.exr"});
+  EXPECT_EQ(r.exitCode, 1);
+  EXPECT_NE(r.err.find("--out frame 1 ('seq/s.0001.exr') is the file of clip Source"),
+            std::string::npos)
+      << r.err;
+  EXPECT_EQ(readFile(dir + "/plate.png"), plate);
+}
+
 TEST_F(CliTest, APluginThatFailsToLoadIsReported) {
   std::string bundle = dir + "/Broken.ofx.bundle/Contents/Linux-x86-64";
   std::system(("mkdir -p '" + bundle + "'").c_str());

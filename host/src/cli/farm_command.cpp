@@ -23,6 +23,7 @@
 #include "job/json.h"
 #include "job/output_pattern.h"
 #include "job/param_text.h"
+#include "job/render_job.h"
 #include "job/resume.h"
 
 namespace crackfx::cli {
@@ -115,6 +116,9 @@ Status parseFarmRequest(int argc, char** argv, FarmRequest* request) {
   }
   status = job::parseFrameList(request->render.value("frames", "1"), &request->frames);
   if (!status.ok()) return status;
+  // Every chunk would fail on its node for an output that cannot hold the shot's frames.
+  status = job::checkOutputPattern(request->render.value("out"), request->frames);
+  if (!status.ok()) return Status::error("render options: " + status.message());
   status = intOption(request->farm, "chunk", 10, 1, 1000000, &request->chunkSize);
   if (!status.ok()) return status;
   const bool chunks = request->manager == "chunks";

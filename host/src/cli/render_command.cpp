@@ -222,6 +222,10 @@ Status RenderSetup::open(Purpose purpose) {
   if (purpose == Purpose::Render) {
     status = job::checkOutput(output_, frames_);  // fail before any work
     if (!status.ok()) return status;
+    std::vector<job::InputFile> inputs;
+    for (const auto& clip : clips_) inputs.push_back({clip.name, clip.path});
+    status = job::checkOutputSparesInputs(output_.pattern, frames_, inputs);
+    if (!status.ok()) return status;
     removeTempFilesOfDeadRenders();
   }
 

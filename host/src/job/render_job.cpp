@@ -1,5 +1,7 @@
 #include "job/render_job.h"
 
+#include <sys/stat.h>
+
 #include <algorithm>
 #include <cstdint>
 #include <cstdio>
@@ -76,15 +78,57 @@ std::vector<std::pair<std::string, std::string>> frameMetadata(const host::Insta
   return out;
 }
 
-Status checkOutput(const OutputOptions& output, const std::vector<int>& frames) {
+Status checkOutputPattern(const std::string& path, const std::vector<int>& frames) {
   OutputPattern pattern;
-  Status status = parseOutputPattern(output.pattern, &pattern);
+  Status status = parseOutputPattern(path, &pattern);
   if (!status.ok()) return status;
   if (!pattern.hasFrame && frames.size() > 1) {
-    return Status::error("output '" + output.pattern + "' has no frame number but " +
+    return Status::error("output '" + path + "' has no frame number but " +
                          std::to_string(frames.size()) +
                          " frames were asked; put #### or %04d in the file name");
   }
+  return Status::success();
+}
+
+namespace {
+
+// The file at `path`, as its device and inode; false when there is none.
+bool fileIdentity(const std::string& path, std::pair<dev_t, ino_t>* identity) {
+  struct stat st;
+  if (::stat(path.c_str(), &st) != 0 || !S_ISREG(st.st_mode)) return false;
+  *identity = {st.st_dev, st.st_ino};
+  return true;
+}
+
+}  // namespace
+
+Status checkOutputSparesInputs(const std::string& path, const std::vector<int>& frames,
+                               const std::vector<InputFile>& inputs) {
+  OutputPattern out;
+  if (!parseOutputPattern(path, &out).ok()) return Status::success();  // checkOutput says why
+  std::vector<OutputPattern> patterns(inputs.size());
+  for (std::size_t i = 0; i < inputs.size(); ++i) {
+    if (!parseFramePattern(inputs[i].path, &patterns[i]).ok()) patterns[i] = OutputPattern();
+  }
+  for (int frame : frames) {
+    const std::string written = out.hasFrame ? out.pathFor(frame) : path;
+    std::pair<dev_t, ino_t> target;
+    if (!fileIdentity(written, &target)) continue;  // a new file replaces nothing
+    for (std::size_t i = 0; i < inputs.size(); ++i) {
+      const std::string read = patterns[i].hasFrame ? patterns[i].pathFor(frame) : inputs[i].path;
+      std::pair<dev_t, ino_t> source;
+      if (fileIdentity(read, &source) && source == target) {
+        return Status::error("--out frame " + std::to_string(frame) + " ('" + written +
+                             "') is the file of clip " + inputs[i].clip + " ('" + read +
+                             "'): the render would overwrite its input; choose another --out");
+      }
+    }
+  }
+  return Status::success();
+}
+
+Status checkOutput(const OutputOptions& output, const std::vector<int>& frames) {
+  if (Status s = checkOutputPattern(output.pattern, frames); !s) return s;
   if (output.tiles < 1) return Status::error("--tiles must be at least 1");
   return io::checkWritableFolder(io::folderOf(output.pattern));
 }

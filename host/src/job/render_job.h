@@ -47,6 +47,17 @@ class FrameObserver {
 // Checks the output before any work: a pattern when there are several frames, a writable
 // folder.
 Status checkOutput(const OutputOptions& output, const std::vector<int>& frames);
+// The first of those checks alone, for a shot planned here and rendered elsewhere (a farm).
+Status checkOutputPattern(const std::string& pattern, const std::vector<int>& frames);
+
+// An input file named by a clip: a still, or a sequence pattern (####, %04d).
+struct InputFile {
+  std::string clip, path;
+};
+// Fails when a frame's output would replace an input's file (the same file, however spelt):
+// an --out that names the plate would lose it.
+Status checkOutputSparesInputs(const std::string& pattern, const std::vector<int>& frames,
+                               const std::vector<InputFile>& inputs);
 
 // Renders `frames` in order inside one Begin/EndSequenceRender and writes each as an EXR,
 // atomically. Stops at the first failure; `written` counts the frames written.
