@@ -1073,6 +1073,30 @@ TEST_F(CrackfxBundleTest, ARenderThatFailsAtOnceExitsWithItsMessage) {
   EXPECT_TRUE(outputs().empty());
 }
 
+// A submit host whose Slurm does not answer: its tools' lines of reasons become one line, with
+// what to check.
+TEST_F(CrackfxBundleTest, ASlurmThatDoesNotAnswerIsReportedInOneLineWithTheFix) {
+  ASSERT_EQ(::mkdir((dir + "/bin").c_str(), 0755), 0);
+  std::ofstream(dir + "/bin/squeue") << "#!/bin/sh\n"
+                                        "echo 'squeue: error: DNS SRV lookup failed' >&2\n"
+                                        "echo 'squeue: error: failed to fetch config' >&2\n"
+                                        "exit 1\n";
+  ASSERT_EQ(::chmod((dir + "/bin/squeue").c_str(), 0755), 0);
+  const char* path = std::getenv("PATH");
+  RunResult r = runCrackfx({"farm", "slurm", "--cache", "cache", "--", "--clip", "Source=plate.png",
+                            "--clip", "FrontMatte=fh.png", "--clip", "BackMatte=bh.png", "--frames",
+                            "1-4", "--out", "out/f.####.exr"},
+                           dir, {"PATH=" + dir + "/bin:" + (path ? path : "/usr/bin:/bin")});
+  EXPECT_EQ(r.exitCode, 1) << r.err;
+  EXPECT_NE(r.err.find("squeue failed (exit status 1): squeue: error: DNS SRV lookup failed / "
+                       "squeue: error: failed to fetch config; check that Slurm answers on this "
+                       "host (sinfo)"),
+            std::string::npos)
+      << r.err;
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+  EXPECT_TRUE(outputs().empty());
+}
+
 TEST_F(CrackfxBundleTest, MismatchedClipSizesAreReported) {
   writePng(dir + "/small.png", 16, 12, 1, std::vector<int>(16 * 12, 255));
   RunResult r = run({"render", "--clip", "Source=plate.png", "--clip", "FrontMatte=small.png",

@@ -56,13 +56,26 @@ std::string trimmed(const std::string& text) {
   return text.substr(first, text.find_last_not_of(" \t\r\n") - first + 1);
 }
 
+// Slurm's tools print a reason over several lines; an error is one line.
+std::string oneLine(const std::string& text) {
+  std::string line;
+  std::istringstream lines(text);
+  for (std::string part; std::getline(lines, part);) {
+    part = trimmed(part);
+    if (!part.empty()) line += (line.empty() ? "" : " / ") + part;
+  }
+  return line;
+}
+
 Status slurmFailed(const std::string& tool, int status, const std::string& output) {
   if (status == 127) {
     return Status::error(tool + " could not be run: run this on a Slurm submit host (with " + tool +
                          " on the PATH), or print the job scripts with --dry-run");
   }
   return Status::error(tool + " failed (exit status " + std::to_string(status) +
-                       "): " + trimmed(output));
+                       "): " + oneLine(trimmed(output)) +
+                       "; check that Slurm answers on this host (sinfo) and the farm options, "
+                       "or print the job scripts with --dry-run");
 }
 
 }  // namespace
