@@ -143,6 +143,15 @@ TEST(ParamsJson, ReadsMembersInOrderAsSetWouldTakeThem) {
 }
 
 // Every mistake names the file, where it is and what was expected.
+// A frame or a name may come again in another object: only one object holding it twice fails.
+TEST(ParamsJson, TheSameFrameInTwoParametersKeysIsNoRepeat) {
+  std::vector<ParamSetting> got;
+  const Status status =
+      parseParamsJson(R"({"a": {"1": 0, "24": 1}, "b": {"1": 2, "24": 3}})", "p.json", &got);
+  EXPECT_TRUE(status.ok()) << status.message();
+  EXPECT_EQ(got.size(), 4u);
+}
+
 TEST(ParamsJson, ErrorsSayWhereAndWhatWasExpected) {
   struct Case {
     std::string text, message;
@@ -161,6 +170,8 @@ TEST(ParamsJson, ErrorsSayWhereAndWhatWasExpected) {
       {R"({"size": {"one": 2}})", "key 'one' of size is not a frame number"},
       {R"({"size": {"1": {"2": 3}}})", "the value of size at frame 1 must be a number"},
       {R"({"size": {}})", "size has no keys ({}); give a value, or keys by frame"},
+      {R"({"gain": 1, "size": 2, "gain": 3})", "'gain' is given twice; give each parameter"},
+      {R"({"size": {"1": 2, "1": 3}})", "'1' is given twice"},
   };
   for (const Case& c : cases) {
     std::vector<ParamSetting> got;

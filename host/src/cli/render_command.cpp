@@ -305,7 +305,8 @@ Status RenderSetup::parseOptions(Purpose purpose) {
     if (!status.ok()) return status;
     const ClipArg clip{parsed.name, parsed.path};
     for (const auto& other : clips_) {
-      if (other.name == clip.name) return Status::error("clip " + clip.name + " is given twice");
+      if (other.name == clip.name)
+        return Status::error("clip " + clip.name + " is given twice; give each clip once");
     }
     clips_.push_back(clip);
   }

@@ -5,7 +5,9 @@
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
+#include <memory>
 #include <nlohmann/json.hpp>
+#include <set>
 #include <sstream>
 
 #include "io/file_problem.h"
@@ -35,6 +37,21 @@ std::string syntaxError(const std::string& text, const Json::parse_error& error)
     line += text[i] == '\n' ? 1 : 0;
   }
   return what + " at line " + std::to_string(line) + ", column " + std::to_string(col);
+}
+
+// A parser callback that keeps every value and puts in `*repeated` the first name an object
+// holds twice (the library keeps one of them, silently).
+Json::parser_callback_t repeatedNameFinder(std::string* repeated) {
+  auto names = std::make_shared<std::vector<std::set<std::string>>>();
+  return [names, repeated](int, Json::parse_event_t event, Json& parsed) {
+    if (event == Json::parse_event_t::object_start) names->emplace_back();
+    if (event == Json::parse_event_t::object_end && !names->empty()) names->pop_back();
+    if (event == Json::parse_event_t::key && !names->empty() && parsed.is_string()) {
+      const bool added = names->back().insert(parsed.get<std::string>()).second;
+      if (!added && repeated->empty()) *repeated = parsed.get<std::string>();
+    }
+    return true;
+  };
 }
 
 // A JSON value as --set would take it; false for a kind no parameter takes.
@@ -98,8 +115,9 @@ Status keysOf(const std::string& path, const std::string& name, const Json& keys
 Status parseParamsJson(const std::string& text, const std::string& path,
                        std::vector<ParamSetting>* settings) {
   Json root;
+  std::string repeated;  // the first name given twice in one object
   try {
-    root = Json::parse(text);
+    root = Json::parse(text, repeatedNameFinder(&repeated));
   } catch (const Json::parse_error& error) {
     return Status::error("parameters file '" + path +
                          "' is not valid JSON: " + syntaxError(text, error));
@@ -112,6 +130,10 @@ Status parseParamsJson(const std::string& text, const std::string& path,
   if (!root.is_object()) {
     return Status::error("parameters file '" + path +
                          "' must hold one JSON object of name: value, e.g. {\"gain\": 1.5}");
+  }
+  if (!repeated.empty()) {
+    return Status::error("parameters file '" + path + "': '" + repeated +
+                         "' is given twice; give each parameter, and each frame of its keys, once");
   }
   for (const auto& [name, value] : root.items()) {
     if (name.empty()) {
