@@ -293,9 +293,9 @@ std::uint64_t inputsKey(Instance& instance, const Shot& shot, int threads, Input
 }
 
 // Renders the render window into the output image; also reports warnings through
-// `diagnostics`.
+// `diagnostics`, and the Cache Folder it rendered with in `cacheFolder`.
 Status renderInto(Instance& instance, const Properties& inArgs, const OfxPixels& output,
-                  Diagnostics& diagnostics) {
+                  Diagnostics& diagnostics, std::string* cacheFolder) {
   const OfxTime time = inArgs.getDouble(kOfxPropTime);
   double scale[2] = {1.0, 1.0};
   inArgs.getDoubles(kOfxImageEffectPropRenderScale, scale, 2);
@@ -306,6 +306,7 @@ Status renderInto(Instance& instance, const Properties& inArgs, const OfxPixels&
   EffectInputs& inputs = shot.inputs;
   const Settings& settings = shot.settings;
   const double par = shot.par;
+  *cacheFolder = settings.cacheFolder;
 
   const double rate = frameRate(instance);
   FrameRequest request;
@@ -382,10 +383,11 @@ OfxStatus render(Instance& instance, const Properties& inArgs) {
   Status status;
   OfxPixels pixels;
   Diagnostics diagnostics;
+  std::string cacheFolder;
   if (fetched != kOfxStatOK || !output.valid()) {
     status = Status::error("Output: the host gave no image to render into; render again");
   } else if (status = outputPixels(output, pixels, diagnostics); status) {
-    status = renderInto(instance, inArgs, pixels, diagnostics);
+    status = renderInto(instance, inArgs, pixels, diagnostics, &cacheFolder);
   }
   if (!status) {
     postError(instance.handle, status.message());
@@ -395,6 +397,9 @@ OfxStatus render(Instance& instance, const Properties& inArgs) {
     postLog(instance.handle,
             "this render simulated the pieces' fall (no baked simulation of the "
             "shot in Cache Folder)");
+    if (Status kept = checkCacheFolderWritable(cacheFolder); !kept) {
+      diagnostics.warn(kept.message());
+    }
   }
   if (!diagnostics.warnings.empty()) {
     postWarning(instance.handle, joined(diagnostics.warnings));

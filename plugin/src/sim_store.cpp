@@ -81,6 +81,24 @@ Status FolderStore::save(const std::string& name, const std::vector<unsigned cha
   return Status::error("cannot write " + path.string() + ": " + std::strerror(error));
 }
 
+Status checkCacheFolderWritable(const std::string& folder) {
+  if (folder.empty()) return Status::success();
+  // The folder, or the nearest folder above it that exists (save creates the rest).
+  std::error_code ec;
+  std::filesystem::path existing = folder;
+  while (!existing.empty() && !std::filesystem::exists(existing, ec)) {
+    existing = existing.parent_path();
+  }
+  if (existing.empty()) existing = ".";
+  const bool folderThere = std::filesystem::is_directory(existing, ec);
+  if (folderThere && ::access(existing.c_str(), W_OK) == 0) return Status::success();
+  const std::string why = folderThere ? "'" + existing.string() + "' is not writable"
+                                      : "'" + existing.string() + "' is a file, not a folder";
+  return Status::error("Cache Folder '" + folder + "' cannot keep this render's simulation (" +
+                       why + "), so each new process simulates it again: choose a folder it " +
+                       "can write, or bake the shot where it can");
+}
+
 std::shared_ptr<SimulationStore> folderStore(const std::string& folder) {
   if (folder.empty()) return nullptr;
   return std::make_shared<FolderStore>(folder);

@@ -26,4 +26,8 @@ class FolderStore final : public SimulationStore {
 // The store of the Cache Folder parameter; null (memory only) for an empty folder.
 std::shared_ptr<SimulationStore> folderStore(const std::string& folder);
 
+// Success when this process can keep a simulation in `folder`: it is empty (memory only), a
+// folder it may write, or one it may create; else why not, and what to do.
+Status checkCacheFolderWritable(const std::string& folder);
+
 }  // namespace crackfx::ofx

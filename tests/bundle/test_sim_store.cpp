@@ -61,6 +61,19 @@ TEST(SimStore, AFolderThatCannotBeMadeFailsNamingItAndWhy) {
   fs::remove(dir.path);
 }
 
+TEST(SimStore, AFolderToKeepSimulationsInIsCheckedBeforeUse) {
+  const TempDir dir;
+  EXPECT_TRUE(checkCacheFolderWritable("").ok());
+  EXPECT_TRUE(checkCacheFolderWritable((dir.path / "not" / "made" / "yet").string()).ok());
+  fs::create_directories(dir.path);
+  { std::ofstream(dir.path / "file") << "x"; }
+  const Status s = checkCacheFolderWritable((dir.path / "file" / "cache").string());
+  ASSERT_FALSE(s.ok());
+  EXPECT_NE(s.message().find("'" + (dir.path / "file").string() + "' is a file, not a folder"),
+            std::string::npos)
+      << s.message();
+}
+
 struct ChildResult {
   std::uint64_t hash = 0;
   int runs = -1;

@@ -1073,6 +1073,29 @@ TEST_F(CrackfxBundleTest, ARenderThatFailsAtOnceExitsWithItsMessage) {
   EXPECT_TRUE(outputs().empty());
 }
 
+// A render that simulates, with a Cache Folder it cannot write, renders and says that the
+// simulation is not kept; with one it can write, it keeps it and says nothing.
+TEST_F(CrackfxBundleTest, ACacheFolderThatCannotKeepTheSimulationIsAWarning) {
+  writeBigObject();
+  std::ofstream(dir + "/afile") << "a file where the cache folder's parent should be";
+  std::vector<std::string> args = renderBigObject("40", {"--set", "cacheFolder=afile/cache"});
+  args.insert(args.end(), {"--out", "out/f.####.exr"});
+  RunResult r = run(args);
+  EXPECT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_NE(r.err.find("warning: Cache Folder 'afile/cache' cannot keep this render's simulation "
+                       "('afile' is a file, not a folder), so each new process simulates it "
+                       "again"),
+            std::string::npos)
+      << r.err;
+  EXPECT_EQ(outputs(), std::vector<std::string>{"f.0040.exr"});
+  args = renderBigObject("40", {"--set", "cacheFolder=cache"});
+  args.insert(args.end(), {"--out", "out/g.####.exr"});
+  r = run(args);
+  EXPECT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_EQ(r.err.find("warning"), std::string::npos) << r.err;
+  EXPECT_FALSE(listDir(dir + "/cache").empty()) << "the simulation was kept";
+}
+
 // A submit host whose Slurm does not answer: its tools' lines of reasons become one line, with
 // what to check.
 TEST_F(CrackfxBundleTest, ASlurmThatDoesNotAnswerIsReportedInOneLineWithTheFix) {
