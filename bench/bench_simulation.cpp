@@ -31,34 +31,35 @@ Scene makeScene(double objectHeight) {
   return fixtures::fallingScene(20, 15, objectHeight);
 }
 
-void coldRun(benchmark::State& state, const Scene& s, double t) {
+void coldRun(benchmark::State& state, const Scene& s, double t, int threads = 1) {
   std::vector<Pose> poses;
   for (auto _ : state) {
     purgeSimulationCache();
     auto timeline = acquireTimeline(s.fragments, s.schedule, defaultSimParams());
-    if (skipped(state, timeline->posesAt(t, poses))) break;
+    if (skipped(state, timeline->posesAt(t, poses, nullptr, threads))) break;
     benchmark::DoNotOptimize(poses.data());
     state.counters["restTime"] = timeline->restTime();
   }
   state.counters["pieces"] = double(s.fragments.size());
 }
 
-void coldRun(benchmark::State& state, double objectHeight, double t) {
-  coldRun(state, makeScene(objectHeight), t);
+void coldRun(benchmark::State& state, double objectHeight, double t, int threads = 1) {
+  coldRun(state, makeScene(objectHeight), t, threads);
 }
 
 void BM_CupColdTo5s(benchmark::State& state) {
   coldRun(state, 0.3, 5.0);
 }
+// Argument: threads for the collision detection (the poses are the same bits for any count).
 void BM_HouseColdTo5s(benchmark::State& state) {
-  coldRun(state, 6.0, 5.0);
+  coldRun(state, 6.0, 5.0, int(state.range(0)));
 }
 void BM_CupColdToRest(benchmark::State& state) {
   coldRun(state, 0.3, 60.0);
 }
 
 // A 6 m house of cols x rows cells run to rest: what a shot of that many pieces simulates
-// before its first fracture frame. Arguments: cells across, cells down.
+// before its first fracture frame. Arguments: cells across, cells down, threads.
 void BM_HouseColdToRestByPieces(benchmark::State& state) {
   const int cells = int(state.range(0) * state.range(1));
   const Scene s = fixtures::fallingScene(int(state.range(0)), int(state.range(1)), 6.0);
@@ -69,7 +70,7 @@ void BM_HouseColdToRestByPieces(benchmark::State& state) {
     state.SkipWithError(why.c_str());
     return;
   }
-  coldRun(state, s, 60.0);
+  coldRun(state, s, 60.0, int(state.range(2)));
 }
 
 std::string scratchDirectory() {
@@ -126,12 +127,15 @@ void BM_CupPosesFromMemory(benchmark::State& state) {
 }
 
 BENCHMARK(BM_CupColdTo5s)->Unit(benchmark::kMillisecond)->UseRealTime();
-BENCHMARK(BM_HouseColdTo5s)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_HouseColdTo5s)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_CupColdToRest)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_HouseColdToRestByPieces)
-    ->Args({20, 15})
-    ->Args({50, 40})
-    ->Args({100, 50})
+    ->Args({20, 15, 1})
+    ->Args({20, 15, 2})
+    ->Args({50, 40, 1})
+    ->Args({50, 40, 2})
+    ->Args({100, 50, 1})
+    ->Args({100, 50, 2})
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime()
     ->Iterations(1);

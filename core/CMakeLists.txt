@@ -60,6 +60,7 @@ add_library(crackfx_core STATIC
   src/fragments/triangulate.cpp
   # simulation/: Bullet run, cache and timeline
   src/simulation/sim_cache.cpp
+  src/simulation/sim_dispatch.cpp
   src/simulation/sim_ground.cpp
   src/simulation/sim_shapes.cpp
   src/simulation/sim_world.cpp

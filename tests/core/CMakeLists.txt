@@ -28,6 +28,7 @@ set(CRACKFX_CORE_TESTS
   test_texture_fill
   test_sim_cache
   test_sim_shapes
+  test_sim_threads
   test_simulation
   test_sites
   test_views)
@@ -38,6 +39,15 @@ foreach(test_name ${CRACKFX_CORE_TESTS})
   crackfx_target_options(${test_name})
   gtest_discover_tests(${test_name} DISCOVERY_TIMEOUT 60)
 endforeach()
+
+# The other process of test_sim_threads: the same run on the threads it is given.
+add_executable(sim_threads_child sim_threads_child.cpp)
+target_link_libraries(sim_threads_child PRIVATE crackfx::core)
+target_include_directories(sim_threads_child PRIVATE ${PROJECT_SOURCE_DIR}/core/src)
+crackfx_target_options(sim_threads_child)
+target_compile_definitions(test_sim_threads PRIVATE
+  CRACKFX_SIM_THREADS_CHILD="$<TARGET_FILE:sim_threads_child>")
+add_dependencies(test_sim_threads sim_threads_child)
 
 # Every .cpp of the code folders is named in a build list (they are listed, never globbed).
 add_test(NAME SourcesAreListed COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_sources_listed.sh

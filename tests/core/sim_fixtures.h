@@ -187,4 +187,15 @@ inline std::vector<Cell> concaveCells() {
   return cells;
 }
 
+// A pile with compound pieces and many contacts: the concave cells (rings and Ls, each piece a
+// compound of convex parts) and, touching their right side, cols x rows Voronoi-like cells over a
+// 600 x 700 px rectangle, ids following on.
+inline std::vector<Cell> concaveAndVoronoiCells(int cols, int rows) {
+  std::vector<Cell> cells = concaveCells();
+  const std::vector<Cell> convex =
+      voronoiCells(1260, 150, 600, 700, cols, rows, kFrontLayer, int(cells.size()), 5);
+  cells.insert(cells.end(), convex.begin(), convex.end());
+  return cells;
+}
+
 }  // namespace crackfx::fixtures

@@ -224,6 +224,27 @@ TEST(SimCache, RecordsNoRunWritesAreRefusedWhateverTheirChecksum) {
   EXPECT_FALSE(decodeRecord(encodeRecord(span, 7), 7, 1, back));
 }
 
+// The cache file of a pile with compound pieces, baked on one thread and on two.
+TEST(SimCache, ABakeOnTwoThreadsWritesTheFileOfABakeOnOne) {
+  const fixtures::FallingScene pile =
+      fixtures::sceneOfCells(fixtures::concaveAndVoronoiCells(12, 10), 0.3);
+  std::vector<unsigned char> files[2];
+  for (int threads : {1, 2}) {
+    purgeSimulationCache();  // each bake simulates
+    const std::uint64_t runs = simRunsStarted();
+    MemoryStore store;
+    auto timeline = acquireTimeline(pile.fragments, pile.schedule, defaultSimParams());
+    bool written = false;
+    const Status s = bakeTimeline(*timeline, store, {}, &written, threads);
+    ASSERT_TRUE(s.ok()) << s.message();
+    ASSERT_TRUE(written);
+    EXPECT_EQ(simRunsStarted(), runs + 1);
+    files[threads - 1] = store.kept.at(simCacheFileName(timeline->key()));
+  }
+  EXPECT_GT(files[0].size(), 100000u);
+  EXPECT_TRUE(files[0] == files[1]);
+}
+
 TEST(SimCache, AStoreThatCannotSaveOnlyWarns) {
   auto store = std::make_shared<MemoryStore>();
   store->failSaves = true;

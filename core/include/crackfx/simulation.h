@@ -1,5 +1,6 @@
 // Stage 7 (paper §6): the fragments as rigid bodies (Bullet) falling onto the ground plane.
-// Fixed 1/240 s steps, one thread, bodies created in fragment order, one continuous run from
+// Fixed 1/240 s steps, bodies created in fragment order (collision detection on several threads,
+// to the bits of one), one continuous run from
 // the first release: the pose at any time comes from that run's recorded transforms, so a frame
 // rendered alone equals the same frame rendered in a sequence, bit for bit. The run is never
 // restarted from saved body states (Bullet's contact caches are not body state).
@@ -105,9 +106,14 @@ class SimTimeline {
   // first release: the rest poses, without simulating. Fractional steps interpolate
   // deterministically (lerp of positions, normalised lerp of rotations). Fails only on bad input
   // (the message says which); `diagnostics` (may be null) gets a warning when the run had to be
-  // cut off at maxDuration.
-  virtual Status posesAt(double t, std::vector<Pose>& poses, Diagnostics* diagnostics) = 0;
-  Status posesAt(double t, std::vector<Pose>& poses) { return posesAt(t, poses, nullptr); }
+  // cut off at maxDuration. A call that has to simulate uses at most `threads` threads for it;
+  // the poses are the same bits for any count.
+  virtual Status posesAt(double t, std::vector<Pose>& poses, Diagnostics* diagnostics,
+                         int threads) = 0;
+  Status posesAt(double t, std::vector<Pose>& poses, Diagnostics* diagnostics) {
+    return posesAt(t, poses, diagnostics, 1);
+  }
+  Status posesAt(double t, std::vector<Pose>& poses) { return posesAt(t, poses, nullptr, 1); }
   // 64-bit hash of everything the run depends on; names the stored run.
   virtual std::uint64_t key() const = 0;
   // Seconds of effect time after which nothing moves (every piece frozen); +infinity while the
@@ -152,9 +158,10 @@ std::string simCacheFileName(std::uint64_t key);
 // `*written` is false. `progress` (may be empty) is told the fraction
 // done (0..1) after each quarter of a simulated second; returning false stops the bake, nothing
 // written.
-// `timeline` must come from acquireTimeline. Thread safe as posesAt.
+// `timeline` must come from acquireTimeline. Thread safe as posesAt; simulates on at most
+// `threads` threads (the file is the same for any count).
 Status bakeTimeline(SimTimeline& timeline, SimulationStore& store,
-                    const std::function<bool(double)>& progress, bool* written);
+                    const std::function<bool(double)>& progress, bool* written, int threads = 1);
 
 // Simulation runs started in this process so far (a render that reads a cache file starts none).
 std::uint64_t simulationRunsStarted();

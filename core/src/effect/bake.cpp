@@ -45,7 +45,7 @@ Status bake(const EffectInputs& inputs, const EffectParams& params, int threads,
     return !progress || progress(kSceneShare + (1.0 - kSceneShare) * fraction);
   };
   bool written = false;
-  if (Status s = bakeTimeline(*timeline, *store, runProgress, &written); !s) {
+  if (Status s = bakeTimeline(*timeline, *store, runProgress, &written, threads); !s) {
     return s;
   }
   result->alreadyBaked = !written;

@@ -92,7 +92,7 @@ namespace {
 // differ), so the run is the one the frame then asks for (the same key, timeline and cache file). A
 // failure is left for the frame's own path to report.
 void simulateAhead(const scene::Scene& sc, const scene::Cracks& cracks, const EffectParams& p,
-                   double t, const std::shared_ptr<SimulationStore>& store) {
+                   double t, int threads, const std::shared_ptr<SimulationStore>& store) {
   const profile::Scope timer("simulation ahead");
   Camera camera;
   std::vector<Fragment> bodies;
@@ -107,7 +107,7 @@ void simulateAhead(const scene::Scene& sc, const scene::Cracks& cracks, const Ef
   }
   const profile::Scope runTimer("simulation run ahead");
   std::vector<Pose> poses;
-  acquireTimeline(bodies, schedule, p.sim, store)->posesAt(t, poses);
+  acquireTimeline(bodies, schedule, p.sim, store)->posesAt(t, poses, nullptr, threads);
 }
 
 // What the simulation of a scene and set-up depends on.
@@ -147,7 +147,8 @@ SimulationAhead::SimulationAhead(const scene::Scene& sc, const scene::Cracks& cr
                                  const EffectParams& p, double t, int threads,
                                  const std::shared_ptr<SimulationStore>& store) {
   if (threads > 1 && firstAskFor(sc, p)) {
-    thread_ = std::thread([&sc, &cracks, &p, t, store] { simulateAhead(sc, cracks, p, t, store); });
+    thread_ = std::thread(
+        [&sc, &cracks, &p, t, threads, store] { simulateAhead(sc, cracks, p, t, threads, store); });
     simulates_ = store == nullptr;
   }
 }

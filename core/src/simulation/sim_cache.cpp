@@ -200,7 +200,8 @@ class Timeline final : public SimTimeline {
   }
 
   using SimTimeline::posesAt;
-  Status posesAt(double t, std::vector<Pose>& poses, Diagnostics* diagnostics) override {
+  Status posesAt(double t, std::vector<Pose>& poses, Diagnostics* diagnostics,
+                 int threads) override {
     if (!error_) return error_;
     if (std::isnan(t)) return Status::error("the time is not a number");
     std::lock_guard<std::mutex> lock(mutex_);
@@ -215,7 +216,7 @@ class Timeline final : public SimTimeline {
     if (std::abs(u - std::round(u)) < 1e-6) u = std::round(u);
     const std::int64_t k = std::int64_t(std::floor(u));
     const double f = u - double(k);
-    ensure(f > 0 ? k + 1 : k, diagnostics);
+    ensure(f > 0 ? k + 1 : k, diagnostics, threads);
     for (std::size_t i = 0; i < n; ++i) {
       const Pose& rest = setup_.bodies[i].rest;
       const Pose a = record_.pose(int(i), k, rest);
@@ -250,7 +251,8 @@ class Timeline final : public SimTimeline {
 
   std::size_t bytes() const { return bytes_.load(); }
 
-  Status bake(SimulationStore& store, const std::function<bool(double)>& progress, bool* written) {
+  Status bake(SimulationStore& store, const std::function<bool(double)>& progress, bool* written,
+              int threads) {
     *written = false;
     if (!error_) return error_;
     std::lock_guard<std::mutex> lock(mutex_);
@@ -261,7 +263,7 @@ class Timeline final : public SimTimeline {
     if (!record_.finished) {
       if (!run_) run_ = std::make_unique<SimRun>(setup_, record_);
       while (!record_.finished) {
-        run_->advanceTo(record_.endStep + kBakeStepsPerReport);
+        run_->advanceTo(record_.endStep + kBakeStepsPerReport, threads);
         updateBytes();
         if (progress && !progress(bakedFraction())) {
           return Status::error(
@@ -297,14 +299,14 @@ class Timeline final : public SimTimeline {
   }
 
   // Under the lock: makes states up to `step` known (the whole run when there is a store).
-  void ensure(std::int64_t step, Diagnostics* diagnostics) {
+  void ensure(std::int64_t step, Diagnostics* diagnostics, int threads) {
     if (record_.finished) return;
     // Step 0 is recorded by the run itself: without a run (or a stored one) nothing is known.
     if (run_ && record_.endStep >= step) return;
     const std::shared_ptr<SimulationStore> store = currentStore();
     if (!run_ && store && tryLoad(*store)) return;
     if (!run_) run_ = std::make_unique<SimRun>(setup_, record_);
-    run_->advanceTo(store ? std::numeric_limits<std::int64_t>::max() : step);
+    run_->advanceTo(store ? std::numeric_limits<std::int64_t>::max() : step, threads);
     if (record_.finished) {
       run_.reset();  // nothing moves any more: the Bullet world is no longer needed
       if (store) {
@@ -405,11 +407,11 @@ std::string simCacheFileName(std::uint64_t key) {
 }
 
 Status bakeTimeline(SimTimeline& timeline, SimulationStore& store,
-                    const std::function<bool(double)>& progress, bool* written) {
+                    const std::function<bool(double)>& progress, bool* written, int threads) {
   *written = false;
   auto* own = dynamic_cast<Timeline*>(&timeline);
   if (own == nullptr) return Status::error("this timeline was not made by acquireTimeline");
-  return own->bake(store, progress, written);
+  return own->bake(store, progress, written, threads);
 }
 
 std::uint64_t simulationRunsStarted() {

@@ -48,6 +48,8 @@ class GroundAlgorithm : public btCollisionAlgorithm {
     if (manifold_) manifolds.push_back(manifold_);
   }
 
+  bool hasManifold() const { return manifold_ != nullptr; }
+
  private:
   // Among the vertices level with the deepest: the deepest, then the ones adding the most area
   // (as Bullet's manifold reduction); then the others by height (ties by vertex index).
@@ -163,6 +165,11 @@ GroundContacts::GroundContacts(const GroundContactParams& settings) {
 }
 
 GroundContacts::~GroundContacts() = default;
+
+bool isGroundAlgorithmWithManifold(const btCollisionAlgorithm& algorithm) {
+  const auto* ground = dynamic_cast<const GroundAlgorithm*>(&algorithm);
+  return ground && ground->hasManifold();
+}
 
 void GroundContacts::registerOn(btCollisionDispatcher& dispatcher) {
   // Bodies are compounds of convex parts; the ground meets the whole body's points at once.

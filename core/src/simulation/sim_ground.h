@@ -33,4 +33,9 @@ class GroundContacts {
   std::vector<std::unique_ptr<CreateFunc>> funcs_;
 };
 
+// True for a hull-ground algorithm of GroundContacts that has made its manifold (in its first
+// processCollision): from then on a processCollision writes only that manifold and the
+// algorithm's own scratch, so pairs of them may run at once.
+bool isGroundAlgorithmWithManifold(const btCollisionAlgorithm& algorithm);
+
 }  // namespace crackfx

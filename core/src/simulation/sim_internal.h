@@ -67,8 +67,11 @@ class SimRun {
   ~SimRun();
   SimRun(const SimRun&) = delete;
   SimRun& operator=(const SimRun&) = delete;
-  // Steps until record.endStep >= step or the run is finished.
-  void advanceTo(std::int64_t step);
+  // Steps until record.endStep >= step or the run is finished, on at most `threads` threads (the
+  // record is the same for any count).
+  void advanceTo(std::int64_t step, int threads = 1);
+  // Collision pairs this run's steps have left to the threads (for tests).
+  std::uint64_t pairsOnThreads() const;
 
  private:
   struct World;

@@ -7,6 +7,7 @@
 #include <atomic>
 #include <cmath>
 
+#include "simulation/sim_dispatch.h"
 #include "simulation/sim_ground.h"
 #include "simulation/sim_internal.h"
 #include "simulation/sim_shapes.h"
@@ -53,7 +54,7 @@ struct SimRun::World {
   const SimSetup& setup;
   SimRecord& record;
   btDefaultCollisionConfiguration config;
-  btCollisionDispatcher dispatcher{&config};
+  ParallelDispatcher dispatcher{&config};  // the narrowphase on several threads, same bits
   bt32BitAxisSweep3 broadphase;
   btSequentialImpulseConstraintSolver solver;
   std::vector<std::vector<btVector3>> hullPoints;  // principal frame, sim units: for the ground
@@ -366,8 +367,13 @@ SimRun::SimRun(const SimSetup& setup, SimRecord& record)
 
 SimRun::~SimRun() = default;
 
-void SimRun::advanceTo(std::int64_t step) {
+void SimRun::advanceTo(std::int64_t step, int threads) {
+  world_->dispatcher.setThreads(threads);
   while (!world_->record.finished && world_->record.endStep < step) world_->step();
+}
+
+std::uint64_t SimRun::pairsOnThreads() const {
+  return world_->dispatcher.pairsOnThreads();
 }
 
 std::uint64_t simRunsStarted() {

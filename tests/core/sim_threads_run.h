@@ -1,0 +1,54 @@
+// The run test_sim_threads compares across thread counts and processes (sim_threads_child is the
+// other process): a pile of compound and convex pieces, simulated to rest as a timeline does it.
+#pragma once
+
+#include <cstdint>
+#include <limits>
+#include <vector>
+
+#include "crackfx/key.h"
+#include "sim_fixtures.h"
+#include "simulation/sim_internal.h"
+
+namespace crackfx::fixtures {
+
+// 14 concave pieces (compounds of convex parts) beside 120 convex ones, a 0.3 m object.
+inline FallingScene pileScene() {
+  return sceneOfCells(concaveAndVoronoiCells(12, 10), 0.3);
+}
+
+inline SimSetup pileSetup() {
+  const FallingScene s = pileScene();
+  SimSetup setup;
+  for (const Fragment& f : s.fragments) setup.bodies.push_back(simBody(f));
+  setup.schedule = s.schedule;
+  setup.params = defaultSimParams();
+  return setup;
+}
+
+struct ThreadedRun {
+  SimSetup setup;
+  SimRecord record;
+  std::uint64_t pairsOnThreads = 0;
+
+  ThreadedRun(SimSetup s, int threads) : setup(std::move(s)) {
+    simFrame(setup, record.origin, record.scale);
+    releaseSteps(setup.schedule, record.t0, record.releaseStep);
+    record.freezeStep.assign(setup.bodies.size(), -1);
+    record.samples.assign(setup.bodies.size(), {});
+    SimRun run(setup, record);
+    run.advanceTo(std::numeric_limits<std::int64_t>::max(), threads);
+    pairsOnThreads = run.pairsOnThreads();
+  }
+
+  std::vector<unsigned char> bytes() const { return encodeRecord(record, simKey(setup)); }
+
+  std::uint64_t recordHash() const {
+    const std::vector<unsigned char> b = bytes();
+    KeyBuilder hash;
+    hash.addBytes(b.data(), b.size());
+    return hash.value();
+  }
+};
+
+}  // namespace crackfx::fixtures
