@@ -239,7 +239,8 @@ Status renderFinal(const scene::Scene& sc, const scene::Cracks& cracks, const Ef
   setup.fade = fadeAt(t - first, params.shadows.fadeSeconds);
   setup.render = frameRenderParams(*model, params, setup.fade, diagnostics);
   setSideTextures(inputs, params, setup);
-  if (Status s = framePoses(*timeline, params, time, motion, blurred, setup.poses, diagnostics);
+  if (Status s =
+          framePoses(*timeline, params, time, motion, blurred, threads, setup.poses, diagnostics);
       !s) {
     return s;
   }

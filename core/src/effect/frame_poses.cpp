@@ -16,10 +16,12 @@ double shutterSampleTime(const EffectParams& p, const FrameTime& time, int i) {
 }  // namespace
 
 Status framePoses(SimTimeline& timeline, const EffectParams& p, const FrameTime& time, bool motion,
-                  bool blurred, FramePoses& out, Diagnostics* diagnostics) {
-  if (Status s = timeline.posesAt(time.t, out.poses, diagnostics); !s) return s;
+                  bool blurred, int threads, FramePoses& out, Diagnostics* diagnostics) {
+  if (Status s = timeline.posesAt(time.t, out.poses, diagnostics, threads); !s) return s;
   if (motion) {
-    if (Status s = timeline.posesAt(time.t + time.frameDuration, out.motionEndPoses, nullptr); !s)
+    if (Status s =
+            timeline.posesAt(time.t + time.frameDuration, out.motionEndPoses, nullptr, threads);
+        !s)
       return s;
     out.motionFrames = 1.0;
   }
@@ -28,7 +30,8 @@ Status framePoses(SimTimeline& timeline, const EffectParams& p, const FrameTime&
   out.shutter.resize(std::size_t(n));
   for (int i = 0; i < n; ++i) {
     const double ti = shutterSampleTime(p, time, i);
-    if (Status s = timeline.posesAt(ti, out.shutter[std::size_t(i)], nullptr); !s) return s;
+    if (Status s = timeline.posesAt(ti, out.shutter[std::size_t(i)], nullptr, threads); !s)
+      return s;
   }
   return Status::success();
 }

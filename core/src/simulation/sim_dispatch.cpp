@@ -1,8 +1,11 @@
 #include "simulation/sim_dispatch.h"
 
 #include <BulletCollision/CollisionDispatch/btConvexConvexAlgorithm.h>
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+#include <tbb/task_arena.h>
 
-#include "crackfx/parallel.h"
+#include "common/task_arenas.h"
 #include "simulation/sim_ground.h"
 
 namespace crackfx {
@@ -63,8 +66,22 @@ void ParallelDispatcher::dispatchAllCollisionPairs(btOverlappingPairCache* pairC
     }
   }
   pairsOnThreads_ += alone_.size();
-  parallelFor(int(alone_.size()), threads_,
-              [&](int i) { defaultNearCallback(*alone_[std::size_t(i)], *this, info); });
+  processOnThreads(info);
+}
+
+// Isolated: while a thread waits for the loop it takes no other task of the arena, which could be
+// a render asking for this simulation's lock, held by the caller.
+void ParallelDispatcher::processOnThreads(const btDispatcherInfo& info) {
+  const tbb::blocked_range<std::size_t> all(0, alone_.size());
+  sharedArena(threads_).execute([&] {
+    tbb::this_task_arena::isolate([&] {
+      tbb::parallel_for(all, [&](const tbb::blocked_range<std::size_t>& r) {
+        for (std::size_t i = r.begin(); i != r.end(); ++i) {
+          defaultNearCallback(*alone_[i], *this, info);
+        }
+      });
+    });
+  });
 }
 
 }  // namespace crackfx

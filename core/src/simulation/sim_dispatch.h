@@ -30,6 +30,7 @@ class ParallelDispatcher : public btCollisionDispatcher {
  private:
   bool walksAsBullet(btOverlappingPairCache* pairCache, const btDispatcherInfo& info) const;
   bool runsAlone(const btBroadphasePair& pair);
+  void processOnThreads(const btDispatcherInfo& info);
 
   int threads_ = 1;
   std::uint64_t pairsOnThreads_ = 0;
