@@ -29,7 +29,7 @@ inline SimSetup pileSetup() {
 struct ThreadedRun {
   SimSetup setup;
   SimRecord record;
-  std::uint64_t pairsOnThreads = 0;
+  std::uint64_t callsOnThreads = 0, partCallsOnThreads = 0;
 
   ThreadedRun(SimSetup s, int threads) : setup(std::move(s)) {
     simFrame(setup, record.origin, record.scale);
@@ -38,7 +38,8 @@ struct ThreadedRun {
     record.samples.assign(setup.bodies.size(), {});
     SimRun run(setup, record);
     run.advanceTo(std::numeric_limits<std::int64_t>::max(), threads);
-    pairsOnThreads = run.pairsOnThreads();
+    callsOnThreads = run.callsOnThreads();
+    partCallsOnThreads = run.partCallsOnThreads();
   }
 
   std::vector<unsigned char> bytes() const { return encodeRecord(record, simKey(setup)); }

@@ -1,6 +1,6 @@
 // The simulation's collision detection on several threads gives the bits of one: in one process
-// and in another, on a pile of compound pieces (whose pairs stay on the calling thread) and
-// convex ones (whose pairs go to the threads once they have their manifolds).
+// and in another, on a pile of compound pieces and convex ones, whose hull-hull and ground calls
+// (a compound's parts' too) go to the threads once they have their manifolds.
 #include <gtest/gtest.h>
 
 #include <cstdio>
@@ -45,13 +45,14 @@ TEST(SimulationThreads, ThePileHasCompoundPiecesAndComesToRest) {
   EXPECT_EQ(compoundCount(oneThread().setup), 8);  // the two rings and the six Ls
   EXPECT_TRUE(oneThread().record.finished);
   EXPECT_FALSE(oneThread().record.capped);
-  EXPECT_EQ(oneThread().pairsOnThreads, 0u) << "one thread keeps every pair on the caller";
+  EXPECT_EQ(oneThread().callsOnThreads, 0u) << "one thread keeps every call on the caller";
 }
 
 TEST(SimulationThreads, TwoThreadsGiveTheRecordOfOneBitForBit) {
   const ThreadedRun run(fixtures::pileSetup(), 2);
-  // Most of the contact work went to the threads, so the comparison says something.
-  EXPECT_GT(run.pairsOnThreads, 10000u);
+  // Contact work, the compounds' parts' too, went to the threads: the comparison says something.
+  EXPECT_GT(run.callsOnThreads, 10000u);
+  EXPECT_GT(run.partCallsOnThreads, 1000u);
   EXPECT_EQ(run.record.endStep, oneThread().record.endStep);
   EXPECT_EQ(run.record.freezeStep, oneThread().record.freezeStep);
   EXPECT_TRUE(run.bytes() == oneThread().bytes());

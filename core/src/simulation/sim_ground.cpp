@@ -15,11 +15,36 @@ class GroundAlgorithm : public btCollisionAlgorithm {
                   const GroundContactParams& settings)
       : btCollisionAlgorithm(ci), hullFirst_(hullFirst), settings_(settings) {}
   ~GroundAlgorithm() override {
+    dispatcher().runKeptCall(keptCall_);
     if (manifold_) m_dispatcher->releaseManifold(manifold_);
   }
 
   void processCollision(const btCollisionObjectWrapper* w0, const btCollisionObjectWrapper* w1,
-                        const btDispatcherInfo&, btManifoldResult* out) override {
+                        const btDispatcherInfo& info, btManifoldResult* out) override {
+    if (manifold_ && dispatcher().keep(*this, &computeNow, w0, w1, info, *out, keptCall_)) return;
+    compute(w0, w1, out);
+  }
+
+  btScalar calculateTimeOfImpact(btCollisionObject*, btCollisionObject*, const btDispatcherInfo&,
+                                 btManifoldResult*) override {
+    return 1;
+  }
+
+  void getAllContactManifolds(btManifoldArray& manifolds) override {
+    if (manifold_) manifolds.push_back(manifold_);
+  }
+
+ private:
+  ParallelDispatcher& dispatcher() { return *static_cast<ParallelDispatcher*>(m_dispatcher); }
+
+  static void computeNow(btCollisionAlgorithm& a, const btCollisionObjectWrapper* w0,
+                         const btCollisionObjectWrapper* w1, const btDispatcherInfo&,
+                         btManifoldResult* out) {
+    static_cast<GroundAlgorithm&>(a).compute(w0, w1, out);
+  }
+
+  void compute(const btCollisionObjectWrapper* w0, const btCollisionObjectWrapper* w1,
+               btManifoldResult* out) {
     const btCollisionObjectWrapper* hull = hullFirst_ ? w0 : w1;
     if (!manifold_) {
       manifold_ = m_dispatcher->getNewManifold(w0->getCollisionObject(), w1->getCollisionObject());
@@ -39,18 +64,6 @@ class GroundAlgorithm : public btCollisionAlgorithm {
     replaceContacts(w0->getCollisionObject(), w1->getCollisionObject(), local);
   }
 
-  btScalar calculateTimeOfImpact(btCollisionObject*, btCollisionObject*, const btDispatcherInfo&,
-                                 btManifoldResult*) override {
-    return 1;
-  }
-
-  void getAllContactManifolds(btManifoldArray& manifolds) override {
-    if (manifold_) manifolds.push_back(manifold_);
-  }
-
-  bool hasManifold() const { return manifold_ != nullptr; }
-
- private:
   // Among the vertices level with the deepest: the deepest, then the ones adding the most area
   // (as Bullet's manifold reduction); then the others by height (ties by vertex index).
   void chooseContacts() {
@@ -138,6 +151,7 @@ class GroundAlgorithm : public btCollisionAlgorithm {
   }
 
   btPersistentManifold* manifold_ = nullptr;
+  int keptCall_ = -1;  // the dispatcher's number of this algorithm's call while it waits
   bool hullFirst_;
   const GroundContactParams& settings_;
   std::vector<btVector3> world_;
@@ -166,12 +180,7 @@ GroundContacts::GroundContacts(const GroundContactParams& settings) {
 
 GroundContacts::~GroundContacts() = default;
 
-bool isGroundAlgorithmWithManifold(const btCollisionAlgorithm& algorithm) {
-  const auto* ground = dynamic_cast<const GroundAlgorithm*>(&algorithm);
-  return ground && ground->hasManifold();
-}
-
-void GroundContacts::registerOn(btCollisionDispatcher& dispatcher) {
+void GroundContacts::registerOn(ParallelDispatcher& dispatcher) {
   // Bodies are compounds of convex parts; the ground meets the whole body's points at once.
   for (int shape : {int(CONVEX_HULL_SHAPE_PROXYTYPE), int(COMPOUND_SHAPE_PROXYTYPE)}) {
     dispatcher.registerCollisionCreateFunc(shape, STATIC_PLANE_PROXYTYPE, funcs_[0].get());

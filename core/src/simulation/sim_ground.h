@@ -12,6 +12,8 @@
 #include <memory>
 #include <vector>
 
+#include "simulation/sim_dispatch.h"
+
 namespace crackfx {
 
 struct GroundContactParams {
@@ -21,21 +23,17 @@ struct GroundContactParams {
 };
 
 // Registers the hull-ground algorithm on `dispatcher` for both pair orders. The object must
-// outlive the dispatcher's use of it.
+// outlive the dispatcher's use of it. Once an algorithm has its manifold, its processCollision
+// writes only that manifold and its own scratch: the dispatcher may keep the call for its threads.
 class GroundContacts {
  public:
   explicit GroundContacts(const GroundContactParams& settings);
   ~GroundContacts();
-  void registerOn(btCollisionDispatcher& dispatcher);
+  void registerOn(ParallelDispatcher& dispatcher);
 
  private:
   struct CreateFunc;
   std::vector<std::unique_ptr<CreateFunc>> funcs_;
 };
-
-// True for a hull-ground algorithm of GroundContacts that has made its manifold (in its first
-// processCollision): from then on a processCollision writes only that manifold and the
-// algorithm's own scratch, so pairs of them may run at once.
-bool isGroundAlgorithmWithManifold(const btCollisionAlgorithm& algorithm);
 
 }  // namespace crackfx

@@ -70,8 +70,10 @@ class SimRun {
   // Steps until record.endStep >= step or the run is finished, on at most `threads` threads (the
   // record is the same for any count).
   void advanceTo(std::int64_t step, int threads = 1);
-  // Collision pairs this run's steps have left to the threads (for tests).
-  std::uint64_t pairsOnThreads() const;
+  // Collision calls this run's steps have left to the threads, and those that were parts of
+  // compound pieces (for tests).
+  std::uint64_t callsOnThreads() const;
+  std::uint64_t partCallsOnThreads() const;
 
  private:
   struct World;

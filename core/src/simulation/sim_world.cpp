@@ -372,8 +372,12 @@ void SimRun::advanceTo(std::int64_t step, int threads) {
   while (!world_->record.finished && world_->record.endStep < step) world_->step();
 }
 
-std::uint64_t SimRun::pairsOnThreads() const {
-  return world_->dispatcher.pairsOnThreads();
+std::uint64_t SimRun::callsOnThreads() const {
+  return world_->dispatcher.callsOnThreads();
+}
+
+std::uint64_t SimRun::partCallsOnThreads() const {
+  return world_->dispatcher.partCallsOnThreads();
 }
 
 std::uint64_t simRunsStarted() {
