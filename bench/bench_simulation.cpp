@@ -9,6 +9,13 @@
 // time): 2.5 times the pieces, 4.5 times the time. A piece of one convex part collides as a bare
 // hull, not a one-child compound: the house in 300 pieces to t = 5 s fell from 1.21-1.29 s to
 // 1.02-1.11 s of CPU time (-15%; four interleaved rounds each, load average 6.7).
+// Collision detection on two threads (the last argument; the same bits), timed at real-time
+// priority (chrt -f 1) on the same machine under a load of 13 to 19, which leaves the process
+// both cores: the house in 300 pieces to t = 5 s 1.41-1.54 s -> 0.91-0.96 s of wall time for
+// the same CPU time (1.34-1.42 s -> 1.34-1.41 s user; three interleaved rounds each); in 2000
+// pieces to rest 24.2 s -> 17.0 s of wall time (22.8 s -> 23.3 s of CPU time). What stays on
+// one thread: Bullet's solver, the walk over the pairs (a compound's parts, first contacts)
+// and the broadphase.
 #include <benchmark/benchmark.h>
 
 #include <filesystem>
