@@ -91,6 +91,7 @@ bool ParallelDispatcher::keep(btCollisionAlgorithm& algorithm, Compute compute,
   if (w0->m_parent || w1->m_parent) ++partCallsKept_;
   kept_.push_back({&algorithm,
                    &keptCall,
+                   false,
                    compute,
                    {sideOf(*w0), sideOf(*w1)},
                    {sideOf(*result.getBody0Wrap()), sideOf(*result.getBody1Wrap())},
@@ -115,6 +116,7 @@ void ParallelDispatcher::run(KeptCall& call) {
   result.setShapeIdentifiersB(call.result[1].partId, call.result[1].index);
   call.compute(*call.algorithm, &a0, &a1, *call.info, &result);
   *call.keptCall = -1;
+  call.done = true;
 }
 
 void ParallelDispatcher::runKeptCall(int& keptCall) {
@@ -138,7 +140,7 @@ void ParallelDispatcher::dispatchAllCollisionPairs(btOverlappingPairCache* pairC
 void ParallelDispatcher::runKeptCalls() {
   if (kept_.size() < kMinCallsForThreads) {
     for (KeptCall& call : kept_) {
-      if (*call.keptCall >= 0) run(call);
+      if (!call.done) run(call);
     }
     return;
   }
@@ -149,7 +151,7 @@ void ParallelDispatcher::runKeptCalls() {
     tbb::this_task_arena::isolate([&] {
       tbb::parallel_for(all, [&](const tbb::blocked_range<std::size_t>& r) {
         for (std::size_t i = r.begin(); i != r.end(); ++i) {
-          if (*kept_[i].keptCall >= 0) run(kept_[i]);
+          if (!kept_[i].done) run(kept_[i]);
         }
       });
     });

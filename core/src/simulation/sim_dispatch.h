@@ -59,6 +59,7 @@ class ParallelDispatcher : public btCollisionDispatcher {
   struct KeptCall {
     btCollisionAlgorithm* algorithm;
     int* keptCall;  // the algorithm's number of this call; -1 once run
+    bool done;      // run already (before its algorithm was freed: never read keptCall then)
     Compute compute;
     Side args[2], result[2];
     btScalar closestPointDistanceThreshold;
