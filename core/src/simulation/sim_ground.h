@@ -12,6 +12,8 @@
 #include <memory>
 #include <vector>
 
+#include "simulation/sim_dispatch.h"
+
 namespace crackfx {
 
 struct GroundContactParams {
@@ -21,12 +23,13 @@ struct GroundContactParams {
 };
 
 // Registers the hull-ground algorithm on `dispatcher` for both pair orders. The object must
-// outlive the dispatcher's use of it.
+// outlive the dispatcher's use of it. Once an algorithm has its manifold, its processCollision
+// writes only that manifold and its own scratch: the dispatcher may keep the call for its threads.
 class GroundContacts {
  public:
   explicit GroundContacts(const GroundContactParams& settings);
   ~GroundContacts();
-  void registerOn(btCollisionDispatcher& dispatcher);
+  void registerOn(ParallelDispatcher& dispatcher);
 
  private:
   struct CreateFunc;
