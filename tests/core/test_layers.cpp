@@ -356,6 +356,16 @@ TEST(Layers, BadInputsNameTheClipAndTheFix) {
   in.frontMatte = nullptr;
   EXPECT_NE(errorOf(in).find("FrontMatte is not connected"), std::string::npos);
 
+  const Image strip(3300, 100, 4, 0.5f), stripMatte(3300, 100, 1, 1.0f);
+  in = b.inputs();
+  in.plate = &strip;
+  in.frontMatte = &stripMatte;
+  in.backMatte = nullptr;
+  in.background = nullptr;
+  in.shadowMatte = nullptr;
+  EXPECT_EQ(errorOf(in).rfind("Source is 3300x100: more than 32 times wider than tall", 0), 0u)
+      << errorOf(in);
+
   const Image shadowSmall(10, 10, 1, 0.0f);
   in = b.inputs();
   in.shadowMatte = &shadowSmall;

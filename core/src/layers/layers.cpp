@@ -199,6 +199,8 @@ Image backgroundWeight(const Layers& l, bool withShadow, int threads) {
   return known;
 }
 
+constexpr int kMaxFrameAspect = 32;  // width / height
+
 Status checkInputs(const LayerInputs& in) {
   if (in.plate == nullptr || in.plate->empty()) {
     return Status::error("Source has no image: connect the plate to the Source input");
@@ -214,6 +216,14 @@ Status checkInputs(const LayerInputs& in) {
   if (plate.channels != 3 && plate.channels != 4) {
     return Status::error("Source has " + std::to_string(plate.channels) +
                          " channels: connect an RGB or RGBA plate");
+  }
+  // Cells are placed on a grid of the frame's height (site_grid.h): a strip far wider than tall
+  // would need millions of grid blocks for a few rows of pixels.
+  if (plate.width > kMaxFrameAspect * plate.height) {
+    return Status::error("Source is " + std::to_string(plate.width) + "x" +
+                         std::to_string(plate.height) + ": more than " +
+                         std::to_string(kMaxFrameAspect) +
+                         " times wider than tall; pad the plate to a taller frame or crop it");
   }
   int x = 0, y = 0;
   // The plate matters only to the textures: the crack frame passes its pixels through.
