@@ -87,7 +87,8 @@ struct Bowl {
     Image clean(kBowlWidth, kBowlHeight, 4);
     for (int y = 0; y < kBowlHeight; ++y) {
       for (int x = 0; x < kBowlWidth; ++x) {
-        std::copy_n(layers->backgroundAt(plate(), x, y), 4, clean.at(x, y));
+        std::copy_n(layers->backgroundAt(backgroundBase(plate(), inputs().background), x, y), 4,
+                    clean.at(x, y));
       }
     }
     return clean;

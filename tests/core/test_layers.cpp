@@ -249,10 +249,27 @@ TEST(Layers, WithoutShadowMatteOrBackgroundThereIsNoSeparatePaintedBackground) {
   LayerInputs in = b.inputs();
   in.background = &clean;
   ASSERT_TRUE(buildLayers(in, l).ok());
-  EXPECT_EQ(l.background.pixels, clean.pixels);
-  EXPECT_TRUE(l.background.rect() == clean.rect());
+  // An RGBA clip is read in place: the layers keep no copy of it.
+  EXPECT_TRUE(l.background.empty());
+  EXPECT_EQ(l.backgroundAt(backgroundBase(b.plate, &clean), 2, 70), clean.at(2, 70));
   ASSERT_FALSE(l.paintedBackground.empty());
   EXPECT_EQ(paintedAt(l, b.plate, 2, 70)[0], b.plate.at(2, 70)[0]);
+}
+
+TEST(Layers, AnRgbBackgroundClipBecomesAnOpaqueRgbaBackgroundOverTheFrame) {
+  const Bowl b = bowl();
+  Image clean(96, 80, 3, 0.25f);
+  clean.at(5, 7)[1] = 0.75f;
+  LayerInputs in = b.inputs();
+  in.background = &clean;
+  Layers l;
+  ASSERT_TRUE(buildLayers(in, l).ok());
+  ASSERT_TRUE(l.background.rect() == clean.rect());
+  ASSERT_EQ(l.background.channels, 4);
+  const float* p = l.backgroundAt(backgroundBase(b.plate, &clean), 5, 7);
+  EXPECT_EQ(p[0], 0.25f);
+  EXPECT_EQ(p[1], 0.75f);
+  EXPECT_EQ(p[3], 1.0f);
 }
 
 TEST(Layers, BackHalfHiddenEverywhereIsFilledFromThePlateInsideIt) {

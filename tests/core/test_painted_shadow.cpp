@@ -81,7 +81,7 @@ TEST(PaintedShadow, TheLightOfAFlatObjectsWholeShadowIsFound) {
   for (Case c : {Case{-40, 45}, Case{30, 35}, Case{150, 55}, Case{-120, 50}, Case{0, 60}}) {
     const FlatObject object(c.azimuth, c.elevation, 0.6);
     const shadow::PaintedLight light =
-        shadow::estimateLight(object.camera, object.layers, object.plate);
+        shadow::estimateLight(object.camera, object.layers, object.plate, nullptr);
     EXPECT_TRUE(light.warning.empty()) << light.warning;
     ASSERT_TRUE(light.hasDirection);
     // The shadow is sampled by pixels (azimuth found to 0.02 degrees here), and the object's
@@ -102,7 +102,7 @@ TEST(PaintedShadow, ALightRightOverheadGivesTheHighestElevation) {
   const Vec2 foot = object.camera.project({c.x, 0, c.z});
   object.layers.shadowMatte = test::matteOf(test::ellipse(foot, 50, 4), kW, kH);
   const shadow::PaintedLight light =
-      shadow::estimateLight(object.camera, object.layers, object.plate);
+      shadow::estimateLight(object.camera, object.layers, object.plate, nullptr);
   ASSERT_TRUE(light.hasDirection);
   EXPECT_EQ(light.elevationDegrees, shadow::kMaxElevation);
 }
@@ -110,14 +110,14 @@ TEST(PaintedShadow, ALightRightOverheadGivesTheHighestElevation) {
 TEST(PaintedShadow, AShadowAboveTheHorizonOrAnEmptyOneIsNotUsed) {
   FlatObject object(-40, 45, 0.5);
   object.layers.shadowMatte = test::matteOf(test::ellipse({60, 0.85 * kH}, 30, 10), kW, kH);
-  shadow::PaintedLight light = shadow::estimateLight(object.camera, object.layers, object.plate);
+  shadow::PaintedLight light = shadow::estimateLight(object.camera, object.layers, object.plate, nullptr);
   EXPECT_FALSE(light.hasDirection);
   EXPECT_FALSE(light.hasDarkness);
   EXPECT_NE(light.warning.find("does not touch the ground"), std::string::npos) << light.warning;
   EXPECT_NE(light.warning.find("Light"), std::string::npos) << light.warning;
 
   object.layers.shadowMatte = Image(kW, kH, 1);
-  light = shadow::estimateLight(object.camera, object.layers, object.plate);
+  light = shadow::estimateLight(object.camera, object.layers, object.plate, nullptr);
   EXPECT_FALSE(light.hasDirection);
   EXPECT_NE(light.warning.find("ShadowMatte is empty"), std::string::npos) << light.warning;
 }

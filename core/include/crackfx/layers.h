@@ -58,11 +58,11 @@ struct Layers {
   // BackTexture). texture[l] covers the box of the pixels its matte covers; outside it the
   // layer is transparent black.
   Image texture[kLayerCount];
-  // RGBA, clean: the Background clip, else the plate with the object and its painted shadow
-  // filled: a repeating background copied from a step of its pattern away, any other row by row
-  // from either side (detail::backgroundFill). It covers the frame with a Background
-  // clip or an RGB plate, else the box of the filled pixels, outside which the clean background
-  // is the plate itself.
+  // RGBA, clean: the plate with the object and its painted shadow filled: a repeating
+  // background copied from a step of its pattern away, any other row by row from either side
+  // (detail::backgroundFill). It covers the box of the filled pixels, outside which the clean
+  // background is the plate itself (the frame with an RGB plate). With a Background clip it is
+  // that clip: empty for an RGBA one, read in place (backgroundBase), an RGBA copy of an RGB one.
   Image background;
   // RGBA: the plate with only the object filled, its painted shadow kept: what the background
   // looks like until the painted shadow fades out; outside its rectangle it is the plate itself.
@@ -72,15 +72,22 @@ struct Layers {
 
   bool hasBack() const { return !matte[kBackLayer].empty(); }
   bool hasTextures() const { return !texture[kFrontLayer].empty(); }
-  // The clean background at frame pixel (x, y); `plate`: the Source these layers were built from.
-  const float* backgroundAt(const Image& plate, int x, int y) const {
-    return background.covers(x, y) ? background.atFrame(x, y) : plate.at(x, y);
+  // The clean background at frame pixel (x, y); `base`: backgroundBase of the inputs these
+  // layers were built from.
+  const float* backgroundAt(const Image& base, int x, int y) const {
+    return background.covers(x, y) ? background.atFrame(x, y) : base.at(x, y);
   }
   // Layer `layer`'s texture at frame pixel (x, y), or null where the layer is transparent black.
   const float* texel(int layer, int x, int y) const {
     return texture[layer].covers(x, y) ? texture[layer].atFrame(x, y) : nullptr;
   }
 };
+
+// The clean background outside Layers::background: the Background clip when one is connected
+// (the layers keep no copy of an RGBA one), else the plate (`plate`: the Source).
+inline const Image& backgroundBase(const Image& plate, const Image* backgroundClip) {
+  return backgroundClip != nullptr ? *backgroundClip : plate;
+}
 
 // Validates sizes and contents (names the clip that is wrong: other size, NaN/inf, empty matte)
 // and builds every layer image. Deterministic; pure per-pixel work, so `threads` changes no bit.

@@ -23,7 +23,7 @@ std::uint64_t fractureModelKey(const scene::Scene& sc, std::uint64_t texturesKey
       .value();
 }
 
-Status buildFractureModel(const scene::Scene& sc, const Image& plate, const EffectParams& p,
+Status buildFractureModel(const scene::Scene& sc, const EffectInputs& inputs, const EffectParams& p,
                           int threads, FractureModel& model) {
   if (Status s =
           buildCamera(p.camera, sc.frameWidth, sc.frameHeight, sc.objectBounds, model.camera);
@@ -38,7 +38,8 @@ Status buildFractureModel(const scene::Scene& sc, const Image& plate, const Effe
     return s;
   }
   if (!model.textures->shadowMatte.empty()) {
-    model.paintedLight = shadow::estimateLight(model.camera, *model.textures, plate);
+    model.paintedLight =
+        shadow::estimateLight(model.camera, *model.textures, *inputs.source, inputs.background);
   }
   return Status::success();
 }
@@ -62,7 +63,7 @@ Status acquireFractureModel(const scene::Scene& sc, const EffectInputs& inputs,
         const profile::Scope timer("camera, fragments");
         auto model = std::make_shared<FractureModel>();
         model->textures = textures;
-        Status s = buildFractureModel(sc, *inputs.source, p, threads, *model);
+        Status s = buildFractureModel(sc, inputs, p, threads, *model);
         built = std::move(model);
         return s;
       },

@@ -80,7 +80,8 @@ RenderParams frameRenderParams(const FractureModel& model, const EffectParams& p
 // Everything one fracture frame renders from, besides its targets.
 struct FrameSetup {
   const FractureModel* model = nullptr;
-  const Image* plate = nullptr;  // the Source the model's layers were built from
+  const Image* plate = nullptr;       // the Source the model's layers were built from
+  const Image* background = nullptr;  // their Background clip, or null
   FramePoses poses;
   RenderParams render;
   float fade = 1.0f;
@@ -107,19 +108,22 @@ std::uint64_t sideTextureHash(const EffectInputs& inputs, const Image* texture, 
 }
 
 // The layers' clean background (and with `painted`, their painted one): a fill over a rectangle
-// of the plate is the plate with that fill as its patch.
-void setBackgrounds(const Layers& l, const Image& plate, bool painted, FractureScene& frame) {
-  auto place = [&](const Image& fill, const Image*& base, const Image*& patch) {
+// of the plate is the plate with that fill as its patch; no clean fill, the Background clip or
+// the plate as they are (backgroundBase).
+void setBackgrounds(const Layers& l, const FrameSetup& f, bool painted, FractureScene& frame) {
+  auto place = [&](const Image& fill, const Image& under, const Image*& base, const Image*& patch) {
+    base = &under;
+    if (fill.empty()) return;
     if (fill.rect() == PixelRect{0, 0, l.width, l.height}) {
       base = &fill;  // the whole frame
       return;
     }
-    base = &plate;
     patch = &fill;
   };
-  place(l.background, frame.background, frame.backgroundPatch);
+  place(l.background, backgroundBase(*f.plate, f.background), frame.background,
+        frame.backgroundPatch);
   if (painted && !l.paintedBackground.empty()) {
-    place(l.paintedBackground, frame.paintedBackground, frame.paintedPatch);
+    place(l.paintedBackground, *f.plate, frame.paintedBackground, frame.paintedPatch);
   }
 }
 
@@ -164,7 +168,7 @@ Status renderOutputs(const scene::Scene& sc, const scene::Cracks& cracks, const 
   FractureScene frame;
   frame.camera = &model.camera;
   frame.fragments = &model.fragments;
-  setBackgrounds(*model.textures, *f.plate, true, frame);
+  setBackgrounds(*model.textures, f, true, frame);
   if (frame.paintedBackground != nullptr) frame.backgroundFade = f.fade;
   const bool colours = showsColours(outputs);
   std::copy(f.sideTexture, f.sideTexture + kLayerCount, frame.sideTexture);
@@ -236,6 +240,7 @@ Status renderFinal(const scene::Scene& sc, const scene::Cracks& cracks, const Ef
   FrameSetup setup;
   setup.model = model.get();
   setup.plate = inputs.source;
+  setup.background = inputs.background;
   setup.fade = fadeAt(t - first, params.shadows.fadeSeconds);
   setup.render = frameRenderParams(*model, params, setup.fade, diagnostics);
   setSideTextures(inputs, params, setup);
@@ -278,6 +283,7 @@ Status renderRestGeometry(const scene::Scene& sc, const EffectInputs& inputs,
   FrameSetup setup;
   setup.model = model.get();
   setup.plate = inputs.source;
+  setup.background = inputs.background;
   setup.poses.poses = restPoses(model->fragments);
   setup.render = params.render;
   setup.render.light.shadowDarkness = 0.0;  // geometric outputs trace no shadows

@@ -353,7 +353,8 @@ Status buildLayerTextures(const LayerInputs& in, Layers& l) {
     {
       const profile::Scope timer("background");
       if (in.background != nullptr) {
-        l.background = toRgba(*in.background);
+        // An RGBA clip is read in place (backgroundBase): a copy would cost a frame of RGBA.
+        if (in.background->channels != 4) l.background = toRgba(*in.background);
       } else {
         fill(true, l.background);
       }

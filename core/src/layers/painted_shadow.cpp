@@ -54,7 +54,8 @@ void addGround(const Camera& camera, Vec2 canonical, double s, ShadowSums& sums)
   sums.z += w * p.z;
 }
 
-ShadowSums sumShadow(const Camera& camera, const Layers& l, const Image& plate) {
+ShadowSums sumShadow(const Camera& camera, const Layers& l, const Image& plate,
+                     const Image& cleanBase) {
   ShadowSums sums;
   for (int y = 0; y < l.height; ++y) {
     for (int x = 0; x < l.width; ++x) {
@@ -64,7 +65,7 @@ ShadowSums sumShadow(const Camera& camera, const Layers& l, const Image& plate) 
       addGround(camera, canonicalCentre(l, x, y), s, sums);
       // plate = clean x (1 - d s): least squares on luminance, outside the object and its rim.
       const double q = s * (1.0 - grownCoverage(l, x, y));
-      const double clean = luminance(l.backgroundAt(plate, x, y));
+      const double clean = luminance(l.backgroundAt(cleanBase, x, y));
       const double painted = luminance(plate.at(x, y));
       sums.fitNumerator += q * s * clean * (clean - painted);
       sums.fitDenominator += q * (s * clean) * (s * clean);
@@ -114,10 +115,11 @@ void estimateDirection(const Camera& camera, const Layers& l, const ShadowSums& 
 
 }  // namespace
 
-PaintedLight estimateLight(const Camera& camera, const Layers& l, const Image& plate) {
+PaintedLight estimateLight(const Camera& camera, const Layers& l, const Image& plate,
+                           const Image* background) {
   PaintedLight out;
   if (l.shadowMatte.empty()) return out;
-  const ShadowSums sums = sumShadow(camera, l, plate);
+  const ShadowSums sums = sumShadow(camera, l, plate, backgroundBase(plate, background));
   if (!(sums.total > 0)) {
     out.warning =
         "ShadowMatte is empty, so the light cannot be taken from the painted shadow: the Light "

@@ -32,7 +32,9 @@ struct PaintedLight {
 };
 
 // `layers` with textures (the clean background) and a ShadowMatte, `plate` the Source at the
-// layers' size (RGBA). Deterministic: sums in a fixed order, independent of any thread count.
-PaintedLight estimateLight(const Camera& camera, const Layers& layers, const Image& plate);
+// layers' size (RGBA), `background` the Background clip they were built from (or null).
+// Deterministic: sums in a fixed order, independent of any thread count.
+PaintedLight estimateLight(const Camera& camera, const Layers& layers, const Image& plate,
+                           const Image* background);
 
 }  // namespace crackfx::shadow
