@@ -139,6 +139,7 @@ Status renderSequence(host::Instance& instance, const std::vector<int>& requeste
     step = std::gcd(step, std::abs(frames[i] - frames[i - 1]));
   status = instance.beginSequence(first, last, step > 0 ? step : 1);
   if (!status.ok()) return status;
+  const InputHashesAhead hashesAhead(instance, frames.front());
   const int count = int(frames.size());
   int done = 0;  // counted on the writer thread, read after finish()
   FrameWriter writer(kPendingWrites);

@@ -1,5 +1,9 @@
 #include "job/shot_key.h"
 
+#include <sys/resource.h>
+#include <sys/syscall.h>
+#include <unistd.h>
+
 #include <cstdio>
 #include <cstring>
 #include <iterator>
@@ -53,31 +57,59 @@ std::vector<float> matteOf(const Image& image) {
   return matte;
 }
 
-// The hash of an image's size and sample bits, remembered for as long as the image lives (a
-// still is hashed once per render, not once per frame).
-std::string imageHash(const std::shared_ptr<const Image>& image) {
-  static std::mutex mutex;
-  static std::map<const Image*, std::pair<std::weak_ptr<const Image>, std::string>> known;
-  std::lock_guard<std::mutex> lock(mutex);
-  auto found = known.find(image.get());
-  if (found != known.end() && found->second.first.lock() == image) return found->second.second;
+std::string hashOf(const Image& image) {
   KeyBuilder hash = shotHash();
   // The image's own samples are hashed in place: a copy of a 4K plate would be 133 MB more at
   // the first frame's peak.
-  const bool matte = expandedMatte(*image);
-  const std::vector<float> matteSamples = matte ? matteOf(*image) : std::vector<float>();
-  const std::vector<float>& samples = matte ? matteSamples : image->pixels;
-  const int channels = matte ? 1 : image->channels;
-  for (int v : {image->width, image->height, channels}) hash.add(std::uint64_t(v));
+  const bool matte = expandedMatte(image);
+  const std::vector<float> matteSamples = matte ? matteOf(image) : std::vector<float>();
+  const std::vector<float>& samples = matte ? matteSamples : image.pixels;
+  const int channels = matte ? 1 : image.channels;
+  for (int v : {image.width, image.height, channels}) hash.add(std::uint64_t(v));
   hash.addBytes(reinterpret_cast<const char*>(samples.data()), samples.size() * sizeof(float));
-  for (auto it = known.begin(); it != known.end();) {
-    it = it->second.first.expired() ? known.erase(it) : std::next(it);
-  }
-  known[image.get()] = {image, hex(hash)};
   return hex(hash);
 }
 
+// The hash of an image's size and sample bits, remembered for as long as the image lives (a
+// still is hashed once per render, not once per frame). Hashed outside the lock: a caller never
+// waits for another one's hash (InputHashesAhead's, at the lowest priority), at worst both
+// compute the same one.
+std::string imageHash(const std::shared_ptr<const Image>& image) {
+  static std::mutex mutex;
+  static std::map<const Image*, std::pair<std::weak_ptr<const Image>, std::string>> known;
+  {
+    std::lock_guard<std::mutex> lock(mutex);
+    auto found = known.find(image.get());
+    if (found != known.end() && found->second.first.lock() == image) return found->second.second;
+  }
+  const std::string hash = hashOf(*image);
+  std::lock_guard<std::mutex> lock(mutex);
+  for (auto it = known.begin(); it != known.end();) {
+    it = it->second.first.expired() ? known.erase(it) : std::next(it);
+  }
+  known[image.get()] = {image, hash};
+  return hash;
+}
+
 }  // namespace
+
+InputHashesAhead::InputHashesAhead(const host::Instance& instance, int frame) {
+  thread_ = std::thread([this, &instance, frame] {
+    // The lowest priority (nice 19, this thread alone): the hashes wait for idle cores.
+    setpriority(PRIO_PROCESS, pid_t(syscall(SYS_gettid)), 19);
+    for (const auto& clip : instance.clips()) {
+      if (stop_) return;
+      if (clip->isOutput() || !clip->source) continue;
+      std::shared_ptr<const Image> image;
+      if (clip->source->frame(frame, &image).ok()) imageHash(image);
+    }
+  });
+}
+
+InputHashesAhead::~InputHashesAhead() {
+  stop_ = true;
+  thread_.join();
+}
 
 Status inputAttributes(const host::Instance& instance, int frame, Attributes* out) {
   for (const auto& clip : instance.clips()) {

@@ -3,7 +3,9 @@
 // finished frame from a foreign or stale one by its content, not by its existence.
 #pragma once
 
+#include <atomic>
 #include <string>
+#include <thread>
 #include <utility>
 #include <vector>
 
@@ -22,6 +24,22 @@ inline constexpr const char* kShotKeyAttribute = "crackfx:shot";
 // and colour converted, so a file saved again with the same pixels, or the same pixels given
 // without a file, name the same input. A still's image is hashed once.
 Status inputAttributes(const host::Instance& instance, int frame, Attributes* out);
+
+// Hashes the images inputAttributes names for `frame` on a thread of its own at the lowest
+// priority, so that the first frame of a render finds them hashed: they take the cores the
+// render leaves idle (while the simulation runs on one), not the time after its render. The
+// hashes are the same whoever computes them. Stops between images when destroyed.
+class InputHashesAhead {
+ public:
+  InputHashesAhead(const host::Instance& instance, int frame);
+  ~InputHashesAhead();
+  InputHashesAhead(const InputHashesAhead&) = delete;
+  InputHashesAhead& operator=(const InputHashesAhead&) = delete;
+
+ private:
+  std::atomic<bool> stop_{false};
+  std::thread thread_;
+};
 
 // The shot key of a frame file, 16 hex digits: a hash of its attributes (plug-in identity and
 // version, context, every parameter value, the inputs' identity, in order), the frame, the
