@@ -362,6 +362,13 @@ TEST(Layers, BadInputsNameTheClipAndTheFix) {
   EXPECT_NE(errorOf(in).find("BackMatte has NaN or infinite values (first at pixel 5, 7)"),
             std::string::npos)
       << errorOf(in);
+  // Rows are searched on several threads: the first in row-major order is still the one named.
+  nan.at(60, 70)[0] = std::numeric_limits<float>::infinity();
+  nan.at(90, 7)[0] = std::numeric_limits<float>::infinity();
+  in.threads = 4;
+  EXPECT_NE(errorOf(in).find("BackMatte has NaN or infinite values (first at pixel 5, 7)"),
+            std::string::npos)
+      << errorOf(in);
 
   Image infPlate = b.plate;
   infPlate.at(1, 2)[1] = std::numeric_limits<float>::infinity();

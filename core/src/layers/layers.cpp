@@ -22,22 +22,29 @@ std::string sizeText(const Image& image) {
   return std::to_string(image.width) + "x" + std::to_string(image.height);
 }
 
-// First non-finite value of `image` in row-major order (bottom row first), if any.
-bool findNonFinite(const Image& image, int& px, int& py) {
-  for (int y = 0; y < image.height; ++y) {
+// First non-finite value of `image` in row-major order (bottom row first), if any. Each row is
+// searched on its own (on `threads`), then the first row with one is taken.
+bool findNonFinite(const Image& image, int threads, int& px, int& py) {
+  std::vector<int> firstInRow(std::size_t(image.height), -1);  // sample index, -1: none
+  detail::forRows(image.height, threads, [&](int y) {
     const float* row = image.row(y);
     for (int i = 0; i < image.width * image.channels; ++i) {
       if (!std::isfinite(row[i])) {
-        px = i / image.channels;
-        py = y;
-        return true;
+        firstInRow[std::size_t(y)] = i;
+        return;
       }
     }
+  });
+  for (int y = 0; y < image.height; ++y) {
+    if (firstInRow[std::size_t(y)] < 0) continue;
+    px = firstInRow[std::size_t(y)] / image.channels;
+    py = y;
+    return true;
   }
   return false;
 }
 
-Status checkClip(const Image& image, const char* clip, const Image& plate, bool rgba) {
+Status checkClip(const Image& image, const char* clip, const Image& plate, bool rgba, int threads) {
   if (image.empty() || image.width != plate.width || image.height != plate.height) {
     return Status::error(std::string(clip) + " is " + sizeText(image) + " but Source is " +
                          sizeText(plate) + ": give every input the plate's size (reformat " + clip +
@@ -48,7 +55,7 @@ Status checkClip(const Image& image, const char* clip, const Image& plate, bool 
                          " channels: connect an RGB or RGBA image");
   }
   int x = 0, y = 0;
-  if (findNonFinite(image, x, y)) {
+  if (findNonFinite(image, threads, x, y)) {
     return Status::error(std::string(clip) + " has NaN or infinite values (first at pixel " +
                          std::to_string(x) + ", " + std::to_string(y) +
                          "): clamp or fix it upstream");
@@ -82,8 +89,14 @@ Image coverageOf(const Image& image, int threads) {
   return m;
 }
 
-bool allZero(const Image& matte) {
-  return std::all_of(matte.pixels.begin(), matte.pixels.end(), [](float v) { return v <= 0.0f; });
+// True when no pixel is above 0 (rows searched on `threads`).
+bool allZero(const Image& matte, int threads) {
+  std::vector<char> covered(std::size_t(matte.height), 0);
+  detail::forRows(matte.height, threads, [&](int y) {
+    const float* row = matte.row(y);
+    covered[std::size_t(y)] = std::any_of(row, row + matte.width, [](float v) { return v > 0.0f; });
+  });
+  return std::none_of(covered.begin(), covered.end(), [](char c) { return c != 0; });
 }
 
 // The box of the pixels a matte covers (> 0).
@@ -217,7 +230,7 @@ Status checkInputs(const LayerInputs& in) {
   }
   int x = 0, y = 0;
   // The plate matters only to the textures: the crack frame passes its pixels through.
-  if (in.withTextures && findNonFinite(plate, x, y)) {
+  if (in.withTextures && findNonFinite(plate, std::max(1, in.threads), x, y)) {
     return Status::error("Source has NaN or infinite values (first at pixel " + std::to_string(x) +
                          ", " + std::to_string(y) + "): clamp or fix the plate upstream");
   }
@@ -231,7 +244,9 @@ Status checkInputs(const LayerInputs& in) {
         Clip{in.backTexture, "BackTexture", true}, Clip{in.background, "Background", true},
         Clip{in.shadowMatte, "ShadowMatte", false}}) {
     if (c.image == nullptr) continue;
-    if (Status s = checkClip(*c.image, c.name, plate, c.rgba); !s) return s;
+    if (Status s = checkClip(*c.image, c.name, plate, c.rgba, std::max(1, in.threads)); !s) {
+      return s;
+    }
   }
   return Status::success();
 }
@@ -269,14 +284,14 @@ Status buildLayers(const LayerInputs& in, Layers& out) {
   l.height = in.plate->height;
   l.scale = in.scale;
   l.matte[kFrontLayer] = coverageOf(*in.frontMatte, threads);
-  if (allZero(l.matte[kFrontLayer])) {
+  if (allZero(l.matte[kFrontLayer], threads)) {
     return Status::error(
         "FrontMatte is empty: it covers no pixel; connect a matte that is white over the front "
         "half of the object");
   }
   if (in.backMatte != nullptr) {
     l.matte[kBackLayer] = coverageOf(*in.backMatte, threads);
-    if (allZero(l.matte[kBackLayer])) {
+    if (allZero(l.matte[kBackLayer], threads)) {
       return Status::error(
           "BackMatte is connected but empty: paint the back half of the object into it, or "
           "disconnect BackMatte for a one-layer crack");
