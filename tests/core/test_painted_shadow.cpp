@@ -110,7 +110,8 @@ TEST(PaintedShadow, ALightRightOverheadGivesTheHighestElevation) {
 TEST(PaintedShadow, AShadowAboveTheHorizonOrAnEmptyOneIsNotUsed) {
   FlatObject object(-40, 45, 0.5);
   object.layers.shadowMatte = test::matteOf(test::ellipse({60, 0.85 * kH}, 30, 10), kW, kH);
-  shadow::PaintedLight light = shadow::estimateLight(object.camera, object.layers, object.plate, nullptr);
+  shadow::PaintedLight light =
+      shadow::estimateLight(object.camera, object.layers, object.plate, nullptr);
   EXPECT_FALSE(light.hasDirection);
   EXPECT_FALSE(light.hasDarkness);
   EXPECT_NE(light.warning.find("does not touch the ground"), std::string::npos) << light.warning;
