@@ -375,6 +375,15 @@ TEST(Layers, BadInputsNameTheClipAndTheFix) {
   in = b.inputs();
   in.plate = &infPlate;
   EXPECT_NE(errorOf(in).find("Source has NaN or infinite values"), std::string::npos);
+  // A host builds the mattes first (no textures) and the textures at the first fracture frame.
+  in.withTextures = false;
+  Layers mattes;
+  ASSERT_TRUE(buildLayers(in, mattes).ok());
+  in.withTextures = true;
+  const Status textures = buildLayerTextures(in, mattes);
+  EXPECT_EQ(textures.message().rfind("Source has NaN or infinite values (first at pixel 1, 2)", 0),
+            0u)
+      << textures.message();
 
   in = b.inputs();
   in.frontMatte = nullptr;

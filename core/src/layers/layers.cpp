@@ -214,6 +214,17 @@ Image backgroundWeight(const Layers& l, bool withShadow, int threads) {
 
 constexpr int kMaxFrameAspect = 32;  // width / height
 
+// The plate matters only to the textures (the crack frame passes its pixels through), so its
+// values are checked where the textures are built.
+Status checkPlateValues(const Image& plate, int threads) {
+  int x = 0, y = 0;
+  if (findNonFinite(plate, std::max(1, threads), x, y)) {
+    return Status::error("Source has NaN or infinite values (first at pixel " + std::to_string(x) +
+                         ", " + std::to_string(y) + "): clamp or fix the plate upstream");
+  }
+  return Status::success();
+}
+
 Status checkInputs(const LayerInputs& in) {
   if (in.plate == nullptr || in.plate->empty()) {
     return Status::error("Source has no image: connect the plate to the Source input");
@@ -238,11 +249,8 @@ Status checkInputs(const LayerInputs& in) {
                          std::to_string(kMaxFrameAspect) +
                          " times wider than tall; pad the plate to a taller frame or crop it");
   }
-  int x = 0, y = 0;
-  // The plate matters only to the textures: the crack frame passes its pixels through.
-  if (in.withTextures && findNonFinite(plate, std::max(1, in.threads), x, y)) {
-    return Status::error("Source has NaN or infinite values (first at pixel " + std::to_string(x) +
-                         ", " + std::to_string(y) + "): clamp or fix the plate upstream");
+  if (in.withTextures) {
+    if (Status s = checkPlateValues(plate, in.threads); !s) return s;
   }
   struct Clip {
     const Image* image;
@@ -347,6 +355,7 @@ Status buildLayerTextures(const LayerInputs& in, Layers& l) {
   if (in.plate == nullptr || in.plate->width != l.width || in.plate->height != l.height) {
     return Status::error("Source changed size while the layers were built: render again");
   }
+  if (Status s = checkPlateValues(*in.plate, in.threads); !s) return s;
   const int threads = std::max(1, in.threads);
   Image converted;  // only an RGB plate needs a converted copy
   if (in.plate->channels != 4) converted = toRgba(*in.plate);
