@@ -44,8 +44,13 @@ std::string outlines(const Plate& p) {
   for (const ObjectFacts& o : p.objects) {
     if (!s.empty()) s += ", ";
     char text[96];
-    std::snprintf(text, sizeof text, "%s %g px %s", o.name.c_str(), o.outlinePxAt1080,
-                  placementName(o.placement));
+    if (o.matteOffPxAt1080 == 0) {
+      std::snprintf(text, sizeof text, "%s %g px %s", o.name.c_str(), o.outlinePxAt1080,
+                    placementName(o.placement));
+    } else {
+      std::snprintf(text, sizeof text, "%s %g px %s, matte %+g px", o.name.c_str(),
+                    o.outlinePxAt1080, placementName(o.placement), o.matteOffPxAt1080);
+    }
     s += text;
   }
   return s;

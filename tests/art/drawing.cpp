@@ -223,6 +223,7 @@ Rgb Fill::at(V2 p) const {
   const V2 ab = b - a;
   const double len2 = dot(ab, ab);
   if (len2 <= 0) return from;
+  if (radial) return mix(from, to, float(std::min(dot(p - a, p - a) / len2, 1.0)));
   return mix(from, to, float(std::clamp(dot(p - a, ab) / len2, 0.0, 1.0)));
 }
 

@@ -24,12 +24,20 @@ struct Rgb {
 Rgb srgb(std::uint32_t hex);  // an sRGB-encoded 0xRRGGBB as scene-linear Rec.709
 Rgb mix(Rgb a, Rgb b, float t);
 
-// A colour, or a linear gradient from `from` (at point a) to `to` (at point b), clamped.
+// A colour, or a linear gradient from `from` (at point a) to `to` (at point b), clamped; or a
+// radial one (a vignette): `from` at the centre a to `to` at the distance |b - a| and beyond,
+// by the square of the distance (smooth at the centre, and box-filtered exactly enough).
 struct Fill {
   Rgb from, to;
   V2 a, b;
+  bool radial = false;
   Fill(Rgb c) : from(c), to(c) {}  // NOLINT: a plain colour is a fill
   Fill(Rgb c1, V2 p1, Rgb c2, V2 p2) : from(c1), to(c2), a(p1), b(p2) {}
+  static Fill around(Rgb centre, V2 c, Rgb rim, double radius) {
+    Fill f(centre, c, rim, {c.x + radius, c.y});
+    f.radial = true;
+    return f;
+  }
   Rgb at(V2 p) const;
 };
 

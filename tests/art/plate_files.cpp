@@ -53,6 +53,7 @@ std::string objectJson(const ObjectFacts& f, int width, int height) {
     << ", \"outline_px\": " << number(f.outlinePxAt1080 * height / 1080.0)
     << ", \"outline_placement\": " << quoted(placementName(f.placement))
     << ", \"outline_colour\": " << quoted(f.inkColour)
+    << ", \"matte_off_px_at_1080\": " << number(f.matteOffPxAt1080)
     << ",\n     \"box\": " << boxJson(pixelsOf(f.box, width, height), width, height) << "}";
   return o.str();
 }

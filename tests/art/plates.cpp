@@ -742,6 +742,188 @@ void drawLamp(Plate& p) {
   k.outline(lamp);
 }
 
+// A brush stroke along the edge of `s`: its middle line on the edge, its width swelling and
+// thinning between `thin` and `thick` (plate heights) as it goes round `centre`, and wobbling
+// off the edge by up to `wobble`, as an inker's brush does.
+Shape brushBand(const Shape& s, V2 centre, double thin, double thick, double wobble) {
+  auto distance = [s, centre, thin, thick, wobble](V2 p) {
+    const double a = std::atan2(p.y - centre.y, p.x - centre.x);
+    const double swell = 0.5 + 0.3 * std::sin(3 * a + 0.7) + 0.2 * std::sin(7 * a);
+    const double width = thin + (thick - thin) * std::clamp(swell, 0.0, 1.0);
+    const double off = wobble * std::sin(11 * a + 1.3);
+    return std::abs(s(p) - off) - 0.5 * width;
+  };
+  return Shape(distance, grow(s.bounds(), wobble + thick));
+}
+
+void drawPlum(Plate& p) {
+  p.summary = "a dark plum in a mid-blue outline: ink lighter than the fill, darker than the wall";
+  p.matte = "soft";
+  skyAndGround(p, 0.28, srgb(0xefe6d6), srgb(0xc9b79c));
+  p.background = "a pale wall over a floor, flat bands, floor line 28% up";
+  const V2 c{0.42 * kW, 0.34};
+  const Shape plum = unite({ellipse(c, 0.19, 0.21), circle({c.x + 0.07, c.y + 0.12}, 0.11),
+                            capsule({c.x + 0.02, c.y + 0.20}, {c.x + 0.05, c.y + 0.30}, 0.012)});
+  Inker k(p, "plum", 3, Placement::Straddle, 0x4a78c8);
+  k.celBody(plum, srgb(0x4a1f4f), srgb(0x2e1232), 0.05);
+  k.tone(plum, capsule({c.x + 0.02, c.y + 0.20}, {c.x + 0.05, c.y + 0.30}, 0.012), srgb(0x6b4a2a));
+  k.tone(plum, glint({c.x - 0.11, c.y + 0.06}, {c.x - 0.08, c.y + 0.12}, 0.015), srgb(0x8a5a92));
+  k.innerLine(plum, capsule({c.x + 0.01, c.y + 0.18}, {c.x - 0.04, c.y - 0.12}, 0.002));
+  setMattes(p, plum, plum);
+  k.outline(plum);
+}
+
+void drawCushion(Plate& p) {
+  p.summary = "a pink cushion with no outline, its edge airbrushed soft; the matte at its middle";
+  p.matte = "soft";
+  skyAndGround(p, 0.32, srgb(0xd8e4ee), srgb(0x8e8a9a));
+  p.background = "a pale blue wall over a grey floor, flat bands, floor line 32% up";
+  const V2 c{0.55 * kW, 0.26};
+  const Shape cushion = box(c, {0.27, 0.13}, 0.08);
+  const Edge airbrush{12 * kPx1080};
+  p.drawing.objects.push_back({cushion, srgb(0xe48aa6), airbrush, false});
+  p.drawing.objects.push_back(
+      {intersect(shadeAway(cushion, kTowardsLight, 0.05), grow(cushion, -0.01)), srgb(0xbd5f80),
+       airbrush, false});
+  p.drawing.objects.push_back(
+      {circle({c.x - 0.02, c.y + 0.01}, 0.02), srgb(0x9a3c5e), airbrush, false});
+  ObjectFacts facts;
+  facts.name = "cushion";
+  facts.box = grow(cushion.bounds(), airbrush.reach());
+  p.objects.push_back(facts);
+  setMattes(p, cushion, cushion);
+}
+
+void drawPear(Plate& p) {
+  p.summary = "a pear in a wobbly brush outline (1.5 to 10 px), the horizon across its middle";
+  p.matte = "soft";
+  p.drawing.paintBackground(everywhere(),
+                            Fill(srgb(0x4f8fd6), V2{0, 1.0}, srgb(0xf2d6b0), V2{0, 0.40}));
+  p.drawing.paintBackground(below(0.40), srgb(0x7aa84e));
+  p.background = "a sky graded from blue above to peach at the horizon, over grass 40% up";
+  const V2 c{0.36 * kW, 0.30};
+  const Shape pear = unite({circle(c, 0.18), circle({c.x + 0.03, c.y + 0.22}, 0.11),
+                            capsule({c.x + 0.03, c.y + 0.30}, {c.x + 0.06, c.y + 0.40}, 0.012)});
+  Inker k(p, "pear", 0, Placement::Straddle);
+  k.celBody(pear, srgb(0xcfd64a), srgb(0x9aa32e), 0.05);
+  k.tone(pear, capsule({c.x + 0.03, c.y + 0.30}, {c.x + 0.06, c.y + 0.40}, 0.012), srgb(0x6b4a2a));
+  k.tone(pear, glint({c.x - 0.10, c.y + 0.04}, {c.x - 0.07, c.y + 0.10}, 0.015), srgb(0xeff2a0));
+  // The brush line, drawn as the outline: its facts say its mean width.
+  k.outline(pear);
+  ObjectFacts& facts = p.objects.back();
+  facts.outlinePaint = p.drawing.objects.size();
+  facts.outlinePxAt1080 = 5.75;
+  p.drawing.paintObject(
+      brushBand(pear, {c.x, c.y + 0.1}, 1.5 * kPx1080, 10 * kPx1080, 1.5 * kPx1080), srgb(kInk));
+  facts.box = grow(pear.bounds(), 7 * kPx1080);
+  setMattes(p, pear, pear);
+}
+
+// A round blue tin whose matte was traced `gapPx` (at 1080 lines) off the 3 px ink line: beyond
+// its outer edge (gapPx > 0: a strip of background inside the matte) or within its inner edge
+// (gapPx < 0: the line and a strip of the fill outside the matte).
+void drawTracedOff(Plate& p, double gapPx) {
+  p.matte = "soft";
+  skyAndGround(p, 0.30, srgb(0xe6e0ec), srgb(0xa99c8a));
+  p.background = "a pale lilac wall over a floor, flat bands, floor line 30% up";
+  const V2 c{0.50 * kW, 0.33};
+  const Shape tin = unite({box(c, {0.22, 0.20}, 0.03), ellipse({c.x, c.y + 0.20}, 0.22, 0.05),
+                           box({c.x, c.y + 0.27}, {0.05, 0.025}, 0.01)});
+  Inker k(p, "tin", 3, gapPx > 0 ? Placement::Inside : Placement::Outside);
+  // The Inker lays the line against the matte it is given; this one is drawn straddling the
+  // tin's edge, so it is given the tin moved to the line's outer or inner edge.
+  const Shape drawnAgainst = grow(tin, (gapPx > 0 ? 1.5 : -1.5) * kPx1080);
+  k.celBody(drawnAgainst, srgb(0x3f7fc0), srgb(0x2c5d91), 0.04);
+  k.tone(drawnAgainst, box({c.x, c.y - 0.02}, {0.22, 0.06}), srgb(0xf0c64a));
+  k.innerEdge(drawnAgainst, box({c.x, c.y - 0.02}, {0.22, 0.06}));
+  k.innerEdge(drawnAgainst, ellipse({c.x, c.y + 0.20}, 0.22, 0.05));
+  k.outline(drawnAgainst);
+  p.objects.back().matteOffPxAt1080 = gapPx - (gapPx > 0 ? 1.5 : -1.5);
+  const Shape traced = grow(tin, gapPx * kPx1080);
+  setMattes(p, traced, traced);
+}
+
+void drawLoose(Plate& p) {
+  p.summary = "a tin whose matte was traced 4 px outside its line: background inside the matte";
+  drawTracedOff(p, 1.5 + 4);
+}
+
+void drawTight(Plate& p) {
+  p.summary = "a tin whose matte was traced 4 px inside its line: line and fill outside the matte";
+  drawTracedOff(p, -1.5 - 4);
+}
+
+void drawCheese(Plate& p) {
+  p.summary = "a wedge of cheese with two holes right through it; the horizon crosses its middle";
+  p.matte = "hard";
+  skyAndGround(p, 0.36, srgb(0x9fd0ec), srgb(0x6fae55));
+  const double x0 = 0.30 * kW;
+  const Shape wedge =
+      polygon({{x0, 0.12}, {x0 + 0.62, 0.12}, {x0 + 0.62, 0.50}, {x0 + 0.05, 0.62}, {x0, 0.56}});
+  const Shape holes =
+      unite({circle({x0 + 0.18, 0.34}, 0.06), ellipse({x0 + 0.44, 0.27}, 0.07, 0.05)});
+  const Shape cheese = subtract(wedge, holes);
+  Inker k(p, "cheese", 3, Placement::Straddle);
+  k.celBody(cheese, srgb(0xf5cf4a), srgb(0xd9a92a), 0.04);
+  k.tone(cheese, circle({x0 + 0.50, 0.44}, 0.025), srgb(0xd9a92a));
+  k.tone(cheese, circle({x0 + 0.10, 0.20}, 0.018), srgb(0xd9a92a));
+  k.innerLine(cheese, capsule({x0 + 0.01, 0.555}, {x0 + 0.615, 0.495}, 0.002));
+  setMattes(p, cheese, cheese);
+  k.outline(cheese);
+}
+
+// Cross-hatching: ink lines `spacing` apart at +45 and -45 degrees, `width` wide.
+Shape crossHatch(double spacing, double width) {
+  auto distance = [spacing, width](V2 p) {
+    auto across = [spacing](double u) { return std::abs(u - spacing * std::round(u / spacing)); };
+    const double k = 0.70710678118654752;
+    return std::min(across(k * (p.x + p.y)), across(k * (p.x - p.y))) - 0.5 * width;
+  };
+  return Shape(distance, Box{-1e9, -1e9, 1e9, 1e9});
+}
+
+void drawCrate(Plate& p) {
+  p.summary = "a wooden crate cross-hatched in ink on its shaded side, over a vignetted wall";
+  p.matte = "soft";
+  const double w = kW;
+  p.drawing.paintBackground(everywhere(),
+                            Fill::around(srgb(0xf0e4cc), {0.5 * w, 0.55}, srgb(0x8c7658), 1.05));
+  p.background = "a wall with a soft vignette: light in the middle, darker towards the corners";
+  const V2 c{0.44 * kW, 0.34};
+  const Shape crate = box(c, {0.24, 0.22}, 0.01);
+  Inker k(p, "crate", 3, Placement::Straddle);
+  k.fill(crate, srgb(0xc8914e));
+  const Shape shaded = box({c.x + 0.12, c.y}, {0.12, 0.22});
+  k.tone(crate, shaded, srgb(0xa9733a));
+  k.tone(crate, intersect(shaded, crossHatch(0.018, 1.6 * kPx1080)), srgb(kInk));
+  for (double y : {-0.11, 0.11}) k.innerLine(crate, box({c.x, c.y + y}, {0.24, 0.003}));
+  k.innerLine(crate, box({c.x, c.y}, {0.003, 0.22}));
+  setMattes(p, crate, crate);
+  k.outline(crate);
+}
+
+void drawBanner(Plate& p) {
+  p.summary = "a red banner hung across the top: it touches the frame's top and both sides";
+  p.matte = "soft";
+  p.drawing.paintBackground(everywhere(),
+                            Fill(srgb(0xe8dcc6), V2{0, 1.0}, srgb(0xcfc0a4), V2{0, 0.2}));
+  p.drawing.paintBackground(below(0.20), srgb(0x8f7a62));
+  p.background = "a wall graded darker downwards over a floor 20% up";
+  std::vector<V2> edge{{-0.1, 1.1}, {kW + 0.1, 1.1}, {kW + 0.1, 0.70}};
+  for (int i = 8; i >= 0; --i) {  // a scalloped lower edge, eight points
+    const double x = kW * i / 8.0;
+    edge.push_back({x, i % 2 ? 0.62 : 0.70});
+  }
+  edge.push_back({-0.1, 0.70});
+  const Shape banner = polygon(edge);
+  Inker k(p, "banner", 3, Placement::Straddle);
+  k.celBody(banner, srgb(0xc8342c), srgb(0x952019), 0.03);
+  k.tone(banner, box({0.5 * kW, 0.85}, {0.5 * kW + 0.1, 0.025}), srgb(0xf2c64a));
+  k.innerEdge(banner, box({0.5 * kW, 0.85}, {0.5 * kW + 0.1, 0.025}));
+  setMattes(p, banner, banner);
+  k.outline(banner);
+}
+
 using DrawFn = void (*)(Plate&);
 const std::map<std::string, DrawFn>& catalogue() {
   static const std::map<std::string, DrawFn> m = {
@@ -753,7 +935,9 @@ const std::map<std::string, DrawFn>& catalogue() {
       {"vase", drawVase},       {"plank", drawPlank},   {"letter", drawLetter},
       {"cup", drawCup},         {"can", drawCan},       {"dice", drawDice},
       {"book", drawBook},       {"bus", drawBus},       {"clock", drawClock},
-      {"lamp", drawLamp},
+      {"lamp", drawLamp},       {"plum", drawPlum},     {"cushion", drawCushion},
+      {"pear", drawPear},       {"loose", drawLoose},   {"tight", drawTight},
+      {"cheese", drawCheese},   {"crate", drawCrate},   {"banner", drawBanner},
   };
   return m;
 }

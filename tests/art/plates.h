@@ -25,6 +25,9 @@ struct ObjectFacts {
   Box box;  // what the object's drawing covers, ink included, plate heights (y up)
   std::size_t outlinePaint = 0;       // the outline's index in Drawing::objects
   std::string inkColour = "#1c1614";  // the outline's colour, sRGB
+  // How far the matte's edge lies outside the place `placement` gives it, in pixels of a
+  // 1080-line plate: a matte traced loosely (> 0: background inside it) or tightly (< 0).
+  double matteOffPxAt1080 = 0;
 };
 
 struct Plate {

@@ -27,8 +27,8 @@ void expectSameBits(const Plane& a, const Plane& b, const std::string& what) {
       << what;
 }
 
-TEST(Plates, ThereAreTwentyFiveWithTheirWords) {
-  ASSERT_EQ(plateNames().size(), 25u);
+TEST(Plates, ThereAreThirtyThreeWithTheirWords) {
+  ASSERT_EQ(plateNames().size(), 33u);
   for (const std::string& name : plateNames()) {
     const Plate p = plateNamed(name);
     EXPECT_EQ(p.name, name);
@@ -140,7 +140,9 @@ TEST(Plates, AtTwiceTheHeightAreTheSamePicture) {
     const PlatePlanes a = render(p.drawing, 64, small);
     const PlatePlanes b = render(p.drawing, 128, large);
     const Plane plate = boxDownsize2(b.plate), clean = boxDownsize2(b.clean);
-    const bool ramps = p.matte == "feathered" || p.drawing.shadowMatte.has_value();
+    const bool airbrushed = std::any_of(p.drawing.objects.begin(), p.drawing.objects.end(),
+                                        [](const Paint& paint) { return paint.edge.feather > 0; });
+    const bool ramps = p.matte == "feathered" || p.drawing.shadowMatte.has_value() || airbrushed;
     // Behind are flat bands and gradients; a gradient's clamp at its ends is not linear across
     // a pixel, hence the looser bound for the clean background.
     EXPECT_LT(largestDifference(clean, a.clean, 3), 5e-4f) << name;
@@ -167,15 +169,18 @@ struct EdgeRow {
 
 TEST(Plates, OutlinesLieWhereTheirFactsSay) {
   const EdgeRow rows[] = {
-      {"ball", 0.20, 0.20, 0.33},  {"bottle", 0.45, 0.85, 1.0},   {"egg", 0.40, 1.10, 1.25},
-      {"jug", 0.45, 0.50, 0.65},   {"mug", 0.25, 0.58, 0.70},     {"pair", 0.30, 0.30, 0.45},
-      {"pot", 0.25, 0.45, 0.60},   {"teapot", 0.19, 0.45, 0.55},  {"vase", 0.30, 0.85, 1.0},
-      {"leaf", 0.48, 0.49, 0.58},  {"broom", 0.60, 0.92, 0.977},  {"pebble", 0.30, 1.04, 1.09},
-      {"rings", 0.50, 0.46, 0.55}, {"snowman", 0.30, 0.09, 0.20}, {"fence", 0.25, 0.50, 0.60},
-      {"plank", 0.13, 0.22, 0.30}, {"letter", 0.50, 0.45, 0.52},  {"cup", 0.42, 0.65, 0.75},
-      {"can", 0.42, 0.52, 0.62},   {"dice", 0.20, 0.53, 0.585},   {"bus", 0.36, 0.0, 0.10},
-      {"clock", 0.52, 0.70, 0.80}, {"lamp", 0.40, 0.55, 0.64},
-  };  // star has no outline; book's mattes reach past its outline, to its drop shadow
+      {"ball", 0.20, 0.20, 0.33},   {"bottle", 0.45, 0.85, 1.0},   {"egg", 0.40, 1.10, 1.25},
+      {"jug", 0.45, 0.50, 0.65},    {"mug", 0.25, 0.58, 0.70},     {"pair", 0.30, 0.30, 0.45},
+      {"pot", 0.25, 0.45, 0.60},    {"teapot", 0.19, 0.45, 0.55},  {"vase", 0.30, 0.85, 1.0},
+      {"leaf", 0.48, 0.49, 0.58},   {"broom", 0.60, 0.92, 0.977},  {"pebble", 0.30, 1.04, 1.09},
+      {"rings", 0.50, 0.46, 0.55},  {"snowman", 0.30, 0.09, 0.20}, {"fence", 0.25, 0.50, 0.60},
+      {"plank", 0.13, 0.22, 0.30},  {"letter", 0.50, 0.45, 0.52},  {"cup", 0.42, 0.65, 0.75},
+      {"can", 0.42, 0.52, 0.62},    {"dice", 0.20, 0.53, 0.585},   {"bus", 0.36, 0.0, 0.10},
+      {"clock", 0.52, 0.70, 0.80},  {"lamp", 0.40, 0.55, 0.64},    {"plum", 0.30, 0.50, 0.62},
+      {"cheese", 0.45, 0.48, 0.60}, {"crate", 0.30, 0.49, 0.60},   {"loose", 0.42, 0.61, 0.72},
+      {"tight", 0.42, 0.61, 0.72},
+  };  // star and cushion have no outline, pear's brush line no one width; book's mattes reach
+      // past its outline, to its drop shadow; banner's edges run along rows and off the frame
   const int height = 1080;
   for (const EdgeRow& r : rows) {
     Plate p = plateNamed(r.plate);
@@ -204,6 +209,7 @@ TEST(Plates, OutlinesLieWhereTheirFactsSay) {
     double expected = edge;          // straddle
     if (facts.placement == Placement::Inside) expected = edge + 0.5 * inkSum;
     if (facts.placement == Placement::Outside) expected = edge - 0.5 * inkSum;
+    expected += facts.matteOffPxAt1080;  // a matte traced loosely lies further out
     // A hard matte's edge is known to half a pixel; soft and feathered ones to a few hundredths.
     const double tolerance = p.matte == "hard" ? 0.55 : 0.12;
     EXPECT_NEAR(inkCentre, expected, tolerance) << r.plate << " " << placementName(facts.placement);
