@@ -1,7 +1,8 @@
 // The drawn outline band: ink outside the mattes found with its known width and soft rim, for
 // mattes traced at the middle, inside or outside of the line, soft or hard; a handle's hole keeps
 // its background; ink in a pocket between two parts is taken; light ink on a dark ground too; a
-// painted shadow is not ink; the fill carries no ink into the hole.
+// painted shadow is not ink; the fill carries no ink into the hole; an airbrushed edge with no
+// line is taken with the object's share of each pixel.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -50,11 +51,22 @@ struct Style {
   bool night = false;  // a dark sky over dark ground instead of kSky over kGround
   // A painted shadow: ground darkened to this share below the object, 0: none.
   double shadowShare = 0.0;
+  // An airbrushed edge instead of a line (ink 0): the body fades out over this many pixels,
+  // centred on the shape's edge; 0: a sharp edge.
+  double airbrush = 0.0;
+  double horizon = kHorizon;  // rows below it are ground (a fraction: its row antialiased)
 };
 
+// The body's share of a point `dist` from the shape's edge: a smooth ramp when airbrushed.
+double bodyShare(double dist, const Style& s) {
+  if (s.airbrush <= 0) return dist < 0 ? 1.0 : 0.0;
+  const double t = std::clamp(0.5 - dist / s.airbrush, 0.0, 1.0);
+  return t * t * (3 - 2 * t);
+}
+
 Rgb backgroundAt(double x, double y, const Style& s, double cx) {
-  Rgb c = y < kHorizon ? kGround : kSky;
-  if (s.night) c = y < kHorizon ? Rgb{0.02f, 0.025f, 0.04f} : Rgb{0.01f, 0.012f, 0.03f};
+  Rgb c = y < s.horizon ? kGround : kSky;
+  if (s.night) c = y < s.horizon ? Rgb{0.02f, 0.025f, 0.04f} : Rgb{0.01f, 0.012f, 0.03f};
   const bool shadowed =
       s.shadowShare > 0 && y < kHorizon && y > kHorizon - 12 && std::fabs(x - cx) < 30 && y >= 0;
   if (shadowed) {
@@ -79,9 +91,11 @@ Drawing draw(const Distance& sd, const Style& s, int w = 96, int h = 80, double 
         const double px = x + (k % 4 + 0.5) / 4, py = y + (k / 4 + 0.5) / 4;
         const double dist = sd(px, py);
         const Rgb bg = backgroundAt(px, py, s, cx);
-        const Rgb& c = std::fabs(dist) <= s.ink / 2 ? s.inkColour : dist < 0 ? s.body : bg;
+        const double body = bodyShare(dist, s);
+        const bool ink = s.ink > 0 && std::fabs(dist) <= s.ink / 2;
         for (int i = 0; i < 3; ++i) {
-          plate[i] += c[i] / 16;
+          const double c = ink ? s.inkColour[i] : body * s.body[i] + (1 - body) * bg[i];
+          plate[i] += float(c / 16);
           clean[i] += bg[i] / 16;
         }
         inMatte += dist <= s.traced ? 1 : 0;
@@ -351,6 +365,60 @@ TEST(OutlineBand, APaintedShadowBesideTheObjectIsNotInk) {
   Drawing unshadowed = d;
   unshadowed.clean = draw(disc, Style{}).clean;
   EXPECT_LT(worstFillError(l, unshadowed), 0.06f);
+}
+
+// No line, an edge airbrushed over 8 pixels and the matte at its middle: the half of the ramp
+// outside the matte holds the body's colour. Left there, the rows would carry it across the
+// hole; the band takes it, the body's share of each pixel, and the fill leaves none of it.
+TEST(OutlineBand, AnAirbrushedEdgeIsTakenWithTheObjectsShare) {
+  const Distance disc = discAt(48.4, 38.6, 21);
+  for (bool hard : {false, true}) {
+    Style s;
+    s.ink = 0;
+    s.airbrush = 8;
+    s.hardMatte = hard;
+    const Drawing d = draw(disc, s);
+    const detail::OutlineBand band = bandOf(d, outlineOf(6));
+    ASSERT_FALSE(band.coverage.empty());
+    double worst = 0;
+    int rim = 0;
+    for (int y = 0; y < 80; ++y) {
+      for (int x = 0; x < 96; ++x) {
+        const double dist = disc(x + 0.5, y + 0.5);
+        if (d.matte.at(x, y)[0] >= 0.5f || dist > 3.5) continue;
+        double expected = 0;  // the body's share of the pixel's 16 samples
+        for (int k = 0; k < 16; ++k) {
+          expected += bodyShare(disc(x + (k % 4 + 0.5) / 4, y + (k / 4 + 0.5) / 4), s) / 16;
+        }
+        worst = std::max(worst, std::fabs(band.coverage.at(x, y)[0] - expected));
+        rim += expected > 0.1 ? 1 : 0;
+      }
+    }
+    EXPECT_GT(rim, 200) << "hard " << hard;
+    // The object's colour is estimated from the pixels inside (the ramp's inner half is a mix
+    // too), the background's from those beyond the ramp: a share, to about a seventh.
+    EXPECT_LT(worst, 0.15) << "hard " << hard;
+    EXPECT_LT(worstFillError(texturedLayers(d, outlineOf(6)), d), 0.06f) << "hard " << hard;
+    InkOutlineParams off = outlineOf(6);
+    off.mode = OutlineMode::Off;
+    EXPECT_GT(worstFillError(texturedLayers(d, off), d), 0.15f) << "hard " << hard;
+  }
+}
+
+// A band of the background beside the object, antialiased across a row (a horizon), does not
+// fade away from the object: it is not taken for a soft edge.
+TEST(OutlineBand, AnAntialiasedHorizonBesideASharpEdgeIsNotASoftEdge) {
+  Style s;
+  s.ink = 0;
+  s.horizon = kHorizon + 0.5;  // row kHorizon half ground, half sky
+  const Distance disc = discAt(48.4, kHorizon + 6.3, 21);
+  const Drawing d = draw(disc, s);
+  const detail::OutlineBand band = bandOf(d, outlineOf(6));
+  for (int x = 0; x < 96; ++x) {
+    if (disc(x + 0.5, kHorizon + 0.5) > 2.0) {
+      EXPECT_EQ(band.coverage.at(x, kHorizon)[0], 0.0f) << x;
+    }
+  }
 }
 
 TEST(OutlineBand, OffGivesTheMattesAsGiven) {

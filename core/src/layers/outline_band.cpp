@@ -19,6 +19,15 @@ constexpr float kInkShare = 0.5f;  // ink is darker than this share of both side
 // than dark ink's share, as pale skies and hazes beside dark ground are common backgrounds.
 constexpr float kLightInkShare = 0.25f;
 constexpr float kOpenShare = 0.75f;  // background is at least this share of the luma beyond it
+// A soft edge with no line (airbrushed, blurred): a pixel outside the mattes whose colour lies
+// on the way from the background beyond to the object inside, by at least kRimShare of it and
+// no further off that way than kRimOffWay of its departure from the background.
+constexpr float kRimShare = 0.02f;
+constexpr float kRimOffWay = 0.3f;
+constexpr float kRimContrast = 0.03f;  // the object and the background at least this far apart
+// Away from the object a soft edge fades: a pixel farther out holds less of the object by at
+// least this share (an antialiased band of the background beside the object does not fade).
+constexpr float kRimFade = 0.01f;
 constexpr int kNoPixel = -1;
 
 using Rgb = std::array<float, 3>;
@@ -121,11 +130,21 @@ struct Brightest {
   Rgb rgb{0, 0, 0};
   float farLuma = -1.0f;  // the last pixel met: past a light line, what lies beyond it
   Rgb farRgb{0, 0, 0};
+  Rgb unlike{0, 0, 0};  // the pixel met least like the walk's `unlike` colour, when given one
+  float edgeDarkestLuma = -1.0f;  // the darker of the first two pixels met
 };
+
+float distance2(const float* p, const Rgb& q) {
+  float sum = 0;
+  for (int k = 0; k < 3; ++k) sum += (p[k] - q[k]) * (p[k] - q[k]);
+  return sum;
+}
+
 template <class Keep>
 Brightest brightestAlong(const Image& plate, double fx, double fy, double dx, double dy, int first,
-                         int last, const Keep& keep) {
+                         int last, const Keep& keep, const Rgb* unlike = nullptr) {
   Brightest b;
+  float farthest = -1.0f;
   for (int s = first; s <= last; ++s) {
     const int x = int(std::floor(fx + dx * s + 0.5)), y = int(std::floor(fy + dy * s + 0.5));
     if (x < 0 || y < 0 || x >= plate.width || y >= plate.height || !keep(x, y)) break;
@@ -136,6 +155,13 @@ Brightest brightestAlong(const Image& plate, double fx, double fy, double dx, do
     }
     b.farLuma = lumaOf(p);
     b.farRgb = rgbOf(p);
+    if (s <= first + 1 && (b.edgeDarkestLuma < 0 || lumaOf(p) < b.edgeDarkestLuma)) {
+      b.edgeDarkestLuma = lumaOf(p);
+    }
+    if (unlike != nullptr && distance2(p, *unlike) > farthest) {
+      farthest = distance2(p, *unlike);
+      b.unlike = rgbOf(p);
+    }
   }
   return b;
 }
@@ -150,6 +176,7 @@ struct EdgeSample {
   bool enclosed = false;  // in a pocket the ink and the object close off from the background
   bool mayBeInk = false;  // within the width (else only the ink's outer rim)
   bool ink = false;       // dark and connected to the edge through dark pixels
+  float rim = 0;          // the object's share of a soft edge's pixel (0: none, or ink)
 };
 
 struct Masks {
@@ -214,8 +241,11 @@ EdgeSample sampleEdge(const Masks& m, const Nearest& n, int x, int y, double wid
                      ? m.shadowAround(x, y, reach)
                      : brightestAlong(m.plate, qx, qy, dx, dy, int(std::ceil(d)) + 1, reach,
                                       [&](int sx, int sy) { return m.u.at(sx, sy)[0] < kInside; });
-  e.object = brightestAlong(m.plate, qx, qy, -dx, -dy, 0, reach - 1,
-                            [&](int sx, int sy) { return m.u.at(sx, sy)[0] >= kInside; });
+  // Inside, also the colour least like the background beyond: a soft edge's object colour (its
+  // ramp's inner half is a mix, and a shade may lie deeper in).
+  e.object = brightestAlong(
+      m.plate, qx, qy, -dx, -dy, 0, reach - 1,
+      [&](int sx, int sy) { return m.u.at(sx, sy)[0] >= kInside; }, &e.background.farRgb);
   if (e.background.luma < 0) return e;
   const float objectLuma = e.object.luma < 0 ? e.background.luma : e.object.luma;
   e.dark = e.luma < kInkShare * std::min(e.background.luma, objectLuma);
@@ -232,6 +262,22 @@ float inkShare(const float* c, const Rgb& ink, const Rgb& bg) {
   }
   const double a = den > 1e-12 ? num / den : 0.0;
   return std::isfinite(a) ? float(std::clamp(a, 0.0, 1.0)) : 0.0f;
+}
+
+// The object's share of colour c on the way from the background `bg` to the object `object`
+// (c = a x object + (1 - a) x bg): 0 where c lies off that way, or too near the background.
+float rimShare(const float* c, const Rgb& object, const Rgb& bg) {
+  double along = 0, span = 0, departure = 0;
+  for (int k = 0; k < 3; ++k) {
+    along += double(c[k] - bg[k]) * (object[k] - bg[k]);
+    span += double(object[k] - bg[k]) * (object[k] - bg[k]);
+    departure += double(c[k] - bg[k]) * (c[k] - bg[k]);
+  }
+  if (!(span > double(kRimContrast) * kRimContrast)) return 0.0f;
+  const double a = along / span;
+  const double offWay2 = std::max(departure - a * a * span, 0.0);  // Pythagoras
+  if (!(a >= kRimShare) || offWay2 > double(kRimOffWay) * kRimOffWay * departure) return 0.0f;
+  return float(std::min(a, 1.0));
 }
 
 // The union of the mattes, and the box of its object pixels grown by `margin`.
@@ -299,6 +345,7 @@ class BandFinder {
     }
     markConnectedInk();
     takeEnclosedPockets();
+    markSoftRim();
     Image band(m_.u.width, m_.u.height, 1);
     for (const EdgeSample& e : samples_) band.at(e.x, e.y)[0] = coverage(e.x, e.y);
     for (const auto& [x, y] : soft) band.at(x, y)[0] = coverage(x, y);
@@ -391,6 +438,83 @@ class BandFinder {
     }
   }
 
+  // A soft edge with no line, where no ink lies beside: the samples whose colour holds a share
+  // of the object's (the colour inside least like the background, which is seen at the far end
+  // of the walk outward), connected to the
+  // object through such samples (8-connected: a set, whatever order it is found in).
+  void markSoftRim() {
+    std::vector<float> share(samples_.size(), 0.0f);
+    std::vector<std::array<int, 2>> stack;
+    for (std::size_t i = 0; i < samples_.size(); ++i) {
+      const EdgeSample& e = samples_[i];
+      if (e.ink || !e.mayBeInk || e.object.luma < 0 || e.background.luma < 0 ||
+          inkBeside(e.x, e.y) || lineInside(e)) {
+        continue;
+      }
+      share[i] = rimShare(m_.plate.at(e.x, e.y), e.object.unlike, e.background.farRgb);
+    }
+    // A soft edge is wider than a pixel (a rim of one pixel is the fill's: its weight leaves
+    // out a pixel round the mattes): it starts beside the object and goes on farther out.
+    for (std::size_t i = 0; i < samples_.size(); ++i) {
+      const EdgeSample& e = samples_[i];
+      if (!(share[i] > 0.0f) || !touchesObject(e.x, e.y) || !rimGoesOn(e, share[i], share))
+        continue;
+      samples_[i].rim = share[i];
+      stack.push_back({e.x, e.y});
+    }
+    while (!stack.empty()) {
+      const auto [x, y] = stack.back();
+      stack.pop_back();
+      const EdgeSample& from = *sampleAt(x, y);
+      for (const auto& o : kNeighbours) {
+        const int slot = slotAt(x + o[0], y + o[1]);
+        if (slot == kNoPixel || samples_[std::size_t(slot)].rim > 0.0f) continue;
+        if (!fadesFrom(from, samples_[std::size_t(slot)], share[std::size_t(slot)])) continue;
+        samples_[std::size_t(slot)].rim = share[std::size_t(slot)];
+        stack.push_back({x + o[0], y + o[1]});
+      }
+    }
+  }
+
+  // Whether sample `to`, of rim share `toShare`, goes on the soft edge of rim sample `from`: it
+  // holds a share of the object, less of it where it lies farther out.
+  bool fadesFrom(const EdgeSample& from, const EdgeSample& to, float toShare) const {
+    if (!(toShare > 0.0f)) return false;
+    const float dFrom = n_.distance[n_.index(from.x, from.y)];
+    const float dTo = n_.distance[n_.index(to.x, to.y)];
+    return dTo <= dFrom + 0.5f || toShare < from.rim - kRimFade;
+  }
+
+  // Whether a neighbour of sample `e` (rim share `own`) farther from the object holds a
+  // smaller share of it: the edge fades on outward.
+  bool rimGoesOn(const EdgeSample& e, float own, const std::vector<float>& share) const {
+    const float d = n_.distance[n_.index(e.x, e.y)];
+    for (const auto& o : kNeighbours) {
+      const int slot = slotAt(e.x + o[0], e.y + o[1]);
+      if (slot == kNoPixel) continue;
+      const float next = share[std::size_t(slot)];
+      const bool farther = n_.distance[n_.index(e.x + o[0], e.y + o[1])] > d + 0.5f;
+      if (farther && next > 0.0f && next < own - kRimFade) return true;
+    }
+    return false;
+  }
+
+  // A line along the matte's edge, just inside it (one of its first two pixels inward darker
+  // than both sides, or the brightest lighter than both): its rim is the ink's, not a soft
+  // edge's.
+  static bool lineInside(const EdgeSample& e) {
+    const bool dark =
+        e.object.edgeDarkestLuma < kInkShare * std::min(e.background.luma, e.object.luma);
+    return dark || lighterThanBoth(e.object.luma, e.background.farLuma, e.object.farLuma);
+  }
+
+  bool inkBeside(int x, int y) const {
+    for (const auto& o : kNeighbours) {
+      if (isInk(x + o[0], y + o[1])) return true;
+    }
+    return false;
+  }
+
   // The brightest luma of the 4-neighbours beyond the band (outside the object, no sample), its
   // own where one is off the box; -1 where none is.
   float backgroundBeside(int x, int y) const {
@@ -446,7 +570,11 @@ class BandFinder {
         darkestSample = n;
       }
     }
-    if (darkest == nullptr) return softInkCoverage(x, y, u, own);
+    if (darkest == nullptr) {
+      const float ink = softInkCoverage(x, y, u, own);
+      if (ink > 0.0f || own == nullptr || !(own->rim > 0.0f)) return ink;
+      return std::max(u, own->rim);  // a soft edge's pixel: the object's share of its colour
+    }
     const bool light = darkestSample->light;
     if (u >= kInside) {
       const float c = lumaOf(m_.plate.at(x, y));

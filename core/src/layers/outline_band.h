@@ -22,9 +22,12 @@ namespace crackfx::detail {
 // outer rim gets the share of ink its colour holds (c = a x ink + (1 - a) x background);
 // antialiased matte pixels (0.5 <= U < 1) beside the band that are as dark (as light) are taken
 // whole; a pocket the line fills between two parts of the object (no background reaches it)
-// is taken whole where it is darker than the object. Fixed: every pixel outside U within the width,
-// its last pixel soft. Off: an empty image. Deterministic: rows and columns are computed alone and
-// the connected band is a set, so `threads` changes no bit.
+// is taken whole where it is darker than the object; where no line is drawn (no ink beside, none
+// along the matte's edge inside) a soft edge wider than a pixel (airbrushed, blurred) gets the
+// object's share of each pixel whose colour lies on the way from the background beyond to the
+// object inside, connected to U's edge through such pixels fading outward. Fixed: every pixel
+// outside U within the width, its last pixel soft. Off: an empty image. Deterministic: rows and
+// columns are computed alone and the connected band is a set, so `threads` changes no bit.
 struct OutlineBand {
   Image coverage;                    // 1 channel, the plate's size; empty: no band
   std::vector<unsigned char> front;  // per pixel, row by row: 1 where the band is the front's
