@@ -203,7 +203,8 @@ std::vector<ParamDef> buildTable() {
       choice("inkOutline", "Ink Outline",
              "The ink line drawn around the object belongs to it: the pieces carry it and the "
              "hole they leave includes it. Auto: the ink just outside the mattes (darker than "
-             "both the background beyond and the object inside, or lighter than both), up "
+             "both the background beyond and the object inside, lighter than both, or the "
+             "colour of a line of another colour along the mattes' edge), up "
              "to Ink Outline Width; an object drawn with no line but a soft (airbrushed) edge, "
              "the part of that edge outside the mattes. "
              "Fixed Width: every pixel within that width of the mattes. Off: the mattes as "

@@ -1,8 +1,9 @@
 // The drawn outline band: ink outside the mattes found with its known width and soft rim, for
 // mattes traced at the middle, inside or outside of the line, soft or hard; a handle's hole keeps
 // its background; ink in a pocket between two parts is taken; light ink on a dark ground too; a
-// painted shadow is not ink; the fill carries no ink into the hole; an airbrushed edge with no
-// line is taken with the object's share of each pixel.
+// painted shadow is not ink; the fill carries no ink into the hole; a line in a colour between
+// the sides is found too; an airbrushed edge with no line is taken with the object's share of
+// each pixel.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -365,6 +366,37 @@ TEST(OutlineBand, APaintedShadowBesideTheObjectIsNotInk) {
   Drawing unshadowed = d;
   unshadowed.clean = draw(disc, Style{}).clean;
   EXPECT_LT(worstFillError(l, unshadowed), 0.06f);
+}
+
+// A line in a colour between the two sides, neither darker nor lighter than both (an orange
+// line round a dark plum, over sky and ground): it is found as the line along the matte's edge
+// inside, and the fill carries none of it into the hole. (A colour that is nearly a mix of the
+// fill and the background is taken for a soft edge: its share of the object instead.)
+TEST(OutlineBand, ALineInAColourBetweenTheSidesIsFound) {
+  const Distance disc = discAt(48.4, 38.6, 21);
+  for (bool hard : {false, true}) {
+    Style s;
+    s.ink = 6;
+    s.hardMatte = hard;
+    s.body = {0.07f, 0.014f, 0.08f};
+    s.inkColour = {0.75f, 0.3f, 0.1f};
+    const Drawing d = draw(disc, s);
+    const detail::OutlineBand band = bandOf(d, outlineOf(8));
+    int inked = 0, missed = 0;
+    for (int y = 0; y < 80; ++y) {
+      for (int x = 0; x < 96; ++x) {
+        if (d.matte.at(x, y)[0] >= 0.5f || inkShareOf(disc, s, x, y) < 0.9) continue;
+        ++inked;
+        missed += band.coverage.at(x, y)[0] < 0.9f ? 1 : 0;
+      }
+    }
+    EXPECT_GT(inked, 100) << "hard " << hard;
+    EXPECT_EQ(missed, 0) << "hard " << hard;
+    EXPECT_LT(worstFillError(texturedLayers(d, outlineOf(8)), d), 0.06f) << "hard " << hard;
+    InkOutlineParams off = outlineOf(8);
+    off.mode = OutlineMode::Off;
+    EXPECT_GT(worstFillError(texturedLayers(d, off), d), 0.3f) << "hard " << hard;
+  }
 }
 
 // No line, an edge airbrushed over 8 pixels and the matte at its middle: the half of the ramp

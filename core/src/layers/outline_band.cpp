@@ -23,6 +23,12 @@ constexpr float kOpenShare = 0.75f;  // background is at least this share of the
 // on the way from the background beyond to the object inside, by at least kRimShare of it and
 // no further off that way than kRimOffWay of its departure from the background.
 constexpr float kRimShare = 0.02f;
+// A line in a colour between the two sides (a blue line round a dark plum on a pale wall):
+// the matte's edge pixels inside are unlike both the background and the fill by kLineContrast
+// (linear RGB distance), and a pixel outside as near their colour as kSameLine of the way to
+// the background is the line's.
+constexpr float kLineContrast = 0.1f;
+constexpr float kSameLine = 0.35f;
 constexpr float kRimOffWay = 0.3f;
 constexpr float kRimContrast = 0.03f;  // the object and the background at least this far apart
 // Away from the object a soft edge fades: a pixel farther out holds less of the object by at
@@ -132,6 +138,7 @@ struct Brightest {
   Rgb farRgb{0, 0, 0};
   Rgb unlike{0, 0, 0};  // the pixel met least like the walk's `unlike` colour, when given one
   float edgeDarkestLuma = -1.0f;  // the darker of the first two pixels met
+  Rgb edgeUnlike{0, 0, 0};        // of the first two, the one least like `unlike`
 };
 
 float distance2(const float* p, const Rgb& q) {
@@ -161,6 +168,7 @@ Brightest brightestAlong(const Image& plate, double fx, double fy, double dx, do
     if (unlike != nullptr && distance2(p, *unlike) > farthest) {
       farthest = distance2(p, *unlike);
       b.unlike = rgbOf(p);
+      if (s <= first + 1) b.edgeUnlike = b.unlike;
     }
   }
   return b;
@@ -223,6 +231,45 @@ bool lighterThanBoth(float luma, float background, float object) {
   return side < 1.0f && 1.0f - std::min(luma, 1.0f) < kLightInkShare * (1.0f - side);
 }
 
+// The object's share of colour c on the way from the background `bg` to the object `object`
+// (c = a x object + (1 - a) x bg): 0 where c lies off that way, or too near the background.
+float rimShare(const float* c, const Rgb& object, const Rgb& bg) {
+  double along = 0, span = 0, departure = 0;
+  for (int k = 0; k < 3; ++k) {
+    along += double(c[k] - bg[k]) * (object[k] - bg[k]);
+    span += double(object[k] - bg[k]) * (object[k] - bg[k]);
+    departure += double(c[k] - bg[k]) * (c[k] - bg[k]);
+  }
+  if (!(span > double(kRimContrast) * kRimContrast)) return 0.0f;
+  const double a = along / span;
+  const double offWay2 = std::max(departure - a * a * span, 0.0);  // Pythagoras
+  if (!(a >= kRimShare) || offWay2 > double(kRimOffWay) * kRimOffWay * departure) return 0.0f;
+  return float(std::min(a, 1.0));
+}
+
+float distanceOf(const Rgb& a, const Rgb& b) {
+  return std::sqrt(distance2(a.data(), b));
+}
+
+// Whether colour c, outside the matte, is the line drawn along its edge in a colour neither
+// darker nor lighter than both sides (those are found by luma): the line's inner part is the
+// edge inside (of its first two pixels, the one least like the background beyond), which
+// differs from both the background and the fill deeper in.
+bool onMidToneLine(const float* c, const EdgeSample& e) {
+  if (e.object.luma < 0) return false;
+  const Rgb& line = e.object.edgeUnlike;
+  const float toBackground = distanceOf(line, e.background.farRgb);
+  if (toBackground < kLineContrast || distanceOf(line, e.object.farRgb) < kLineContrast) {
+    return false;
+  }
+  // A colour on the way from the background to the fill is a soft edge's mix, not a line.
+  if (rimShare(line.data(), e.object.farRgb, e.background.farRgb) > 0.0f) return false;
+  const float lineLuma = lumaOf(line.data());
+  const bool darkLine = lineLuma < kInkShare * std::min(e.background.luma, e.object.luma);
+  if (darkLine || lighterThanBoth(lineLuma, e.background.farLuma, e.object.farLuma)) return false;
+  return std::sqrt(distance2(c, line)) < kSameLine * toBackground;
+}
+
 EdgeSample sampleEdge(const Masks& m, const Nearest& n, int x, int y, double width) {
   EdgeSample e;
   e.x = x;
@@ -250,6 +297,11 @@ EdgeSample sampleEdge(const Masks& m, const Nearest& n, int x, int y, double wid
   const float objectLuma = e.object.luma < 0 ? e.background.luma : e.object.luma;
   e.dark = e.luma < kInkShare * std::min(e.background.luma, objectLuma);
   e.light = !e.dark && !shade && lighterThanBoth(e.luma, e.background.farLuma, e.object.farLuma);
+  if (!e.dark && !e.light && !shade && onMidToneLine(m.plate.at(x, y), e)) {
+    // Found, flooded and shared as dark ink where it is darker than the background beyond,
+    // else as light ink.
+    (e.luma < e.background.farLuma ? e.dark : e.light) = true;
+  }
   return e;
 }
 
@@ -262,22 +314,6 @@ float inkShare(const float* c, const Rgb& ink, const Rgb& bg) {
   }
   const double a = den > 1e-12 ? num / den : 0.0;
   return std::isfinite(a) ? float(std::clamp(a, 0.0, 1.0)) : 0.0f;
-}
-
-// The object's share of colour c on the way from the background `bg` to the object `object`
-// (c = a x object + (1 - a) x bg): 0 where c lies off that way, or too near the background.
-float rimShare(const float* c, const Rgb& object, const Rgb& bg) {
-  double along = 0, span = 0, departure = 0;
-  for (int k = 0; k < 3; ++k) {
-    along += double(c[k] - bg[k]) * (object[k] - bg[k]);
-    span += double(object[k] - bg[k]) * (object[k] - bg[k]);
-    departure += double(c[k] - bg[k]) * (c[k] - bg[k]);
-  }
-  if (!(span > double(kRimContrast) * kRimContrast)) return 0.0f;
-  const double a = along / span;
-  const double offWay2 = std::max(departure - a * a * span, 0.0);  // Pythagoras
-  if (!(a >= kRimShare) || offWay2 > double(kRimOffWay) * kRimOffWay * departure) return 0.0f;
-  return float(std::min(a, 1.0));
 }
 
 // The union of the mattes, and the box of its object pixels grown by `margin`.

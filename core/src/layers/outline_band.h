@@ -18,7 +18,9 @@ namespace crackfx::detail {
 // width of its edge, darker than both the background just beyond them and the object just
 // inside (sampled along the edge's normal; a pixel under the painted shadow is compared with
 // the shadow beyond it, so the shadow itself is not ink), or lighter than both (light ink on a
-// dark ground), connected to U's edge through such pixels of the same kind; the antialiased
+// dark ground), or of the colour of a line drawn along the matte's edge inside that is neither
+// (a blue line round a dark plum on a pale wall: unlike both the background and the fill, and
+// not a mix of them), connected to U's edge through such pixels of the same kind; the antialiased
 // outer rim gets the share of ink its colour holds (c = a x ink + (1 - a) x background);
 // antialiased matte pixels (0.5 <= U < 1) beside the band that are as dark (as light) are taken
 // whole; a pocket the line fills between two parts of the object (no background reaches it)
