@@ -764,7 +764,7 @@ void drawPlum(Plate& p) {
   const V2 c{0.42 * kW, 0.34};
   const Shape plum = unite({ellipse(c, 0.19, 0.21), circle({c.x + 0.07, c.y + 0.12}, 0.11),
                             capsule({c.x + 0.02, c.y + 0.20}, {c.x + 0.05, c.y + 0.30}, 0.012)});
-  Inker k(p, "plum", 3, Placement::Straddle, 0x4a78c8);
+  Inker k(p, "plum", 8, Placement::Straddle, 0x4a78c8);
   k.celBody(plum, srgb(0x4a1f4f), srgb(0x2e1232), 0.05);
   k.tone(plum, capsule({c.x + 0.02, c.y + 0.20}, {c.x + 0.05, c.y + 0.30}, 0.012), srgb(0x6b4a2a));
   k.tone(plum, glint({c.x - 0.11, c.y + 0.06}, {c.x - 0.08, c.y + 0.12}, 0.015), srgb(0x8a5a92));
