@@ -1,8 +1,11 @@
 // The clean background's row fill: bands run on across the hole, unlike sides meet halfway, a
-// thin outline at the hole's edge does not streak, known pixels keep their bits.
+// vignette bulges across it as around it, a thin outline at the hole's edge does not streak,
+// known pixels keep their bits.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <array>
+#include <cmath>
 #include <cstring>
 #include <vector>
 
@@ -78,6 +81,44 @@ TEST(RowFill, UnlikeSidesMeetHalfwayWithOnePixelEdge) {
   for (int c = 0; c < 3; ++c) {
     EXPECT_FLOAT_EQ(filled.at(10, 1)[c], 0.5f * (kSky[c] + kGrass[c])) << c;
   }
+}
+
+// A wall with a soft vignette (light in the middle, darker outward by the square of the
+// distance): along a row the background bulges across the hole, and the fill follows it from
+// the way the row runs at either side, where a straight ramp between the sides would leave the
+// middle too dark.
+TEST(RowFill, AVignetteBulgesAcrossTheHoleAsAroundIt) {
+  const int w = 120, h = 9;
+  auto vignette = [](int x, int y) {
+    const double dx = (x + 0.5 - 62.0) / 60.0, dy = (y + 0.5 - 4.5) / 60.0;
+    const float v = float(0.85 - 0.6 * (dx * dx + dy * dy));
+    return Rgba{v, 0.9f * v, 0.7f * v, 1.0f};
+  };
+  Image plate(w, h, 4);
+  for (int y = 0; y < h; ++y) {
+    for (int x = 0; x < w; ++x) paint(plate, x, y, vignette(x, y));
+  }
+  const Image filled = filledFrame(plate, holeWeight(w, h, 35, 0, 85, h), 1);
+  float worst = 0;
+  for (int y = 0; y < h; ++y) {
+    for (int x = 35; x < 85; ++x) {
+      for (int c = 0; c < 3; ++c) {
+        worst = std::max(worst, std::fabs(filled.at(x, y)[c] - vignette(x, y)[c]));
+      }
+    }
+  }
+  // A straight ramp would miss the middle by 0.6 x (25 / 60)^2 = 0.1; the sides' colours and
+  // trends are medians a few pixels out, so the curve is near it, not on it.
+  EXPECT_LT(worst, 0.025f);
+}
+
+// Beside a step (an edge of the background, a line) the row does not run on smoothly: the
+// fill between flat sides stays the straight ramp, whatever lies beyond them.
+TEST(RowFill, AStepBesideTheHoleBendsNothing) {
+  Image plate(60, 1, 4);
+  for (int x = 0; x < 60; ++x) paint(plate, x, 0, x < 15 ? kGrass : kSky);  // 7 px beyond
+  const Image filled = filledFrame(plate, holeWeight(60, 1, 22, 0, 40, 1), 1);
+  for (int x = 22; x < 40; ++x) EXPECT_TRUE(same(filled.at(x, 0), kSky)) << x;
 }
 
 TEST(RowFill, AThinOutlineAtTheEdgeOfTheHoleDoesNotStreak) {

@@ -15,6 +15,11 @@ using Rgba = std::array<float, 4>;
 
 constexpr int kSideSamples = 5;       // known pixels looked at on each side of a run
 constexpr float kAlikeSides = 0.08f;  // largest channel difference of sides that blend
+// A side's trend is used where its change over the nearer and the farther pixels agrees to
+// this share; the curve across the run strays from the straight ramp by at most kMaxBulge of
+// the sides' colour.
+constexpr float kTrendAgreement = 0.5f;
+constexpr float kMaxBulge = 0.15f;
 
 float clamped(float w) {
   return std::clamp(w, 0.0f, 1.0f);
@@ -51,6 +56,45 @@ bool alike(const Rgba& a, const Rgba& b) {
   return true;
 }
 
+// How the row runs on at a side: its change per pixel towards the run, from the side's colour
+// kSideSamples further out to `near` (the side's colour), 0 where the row has no such known
+// pixels.
+// Of medians, so a background that is flat but for grain or a stray line gives exactly 0.
+Rgba sideTrend(const float* colour, const float* weight, int width, int x, int step,
+               const Rgba& near) {
+  Rgba trend{0, 0, 0, 0}, far, farther;
+  for (int k = 0; k < 3 * kSideSamples; ++k) {  // every pixel of the three medians known
+    const int px = x + step * k;
+    if (px < 0 || px >= width || clamped(weight[px]) < 1.0f) return trend;
+  }
+  sideColour(colour, weight, width, x + step * kSideSamples, step, far);
+  sideColour(colour, weight, width, x + step * 2 * kSideSamples, step, farther);
+  for (int c = 0; c < 4; ++c) {
+    const float inner = near[c] - far[c], outer = far[c] - farther[c];
+    // A smooth change goes on alike further out; an edge or a line beside the hole does not.
+    const bool smooth = std::fabs(inner - outer) <= kTrendAgreement * std::fabs(inner);
+    trend[c] = smooth ? inner / float(kSideSamples) : 0.0f;
+  }
+  return trend;
+}
+
+bool flat(const Rgba& trend) {
+  return trend[0] == 0.0f && trend[1] == 0.0f && trend[2] == 0.0f && trend[3] == 0.0f;
+}
+
+// The fill at share s of the way across a run `span` pixels long between alike sides: the
+// cubic that leaves each side with its colour and the row's trend there (a vignette or a
+// curved gradient bulges across the hole as it does around it); a straight ramp between
+// sides that do not change.
+float acrossRun(float left, float right, float leftTrend, float rightTrend, float s, float span) {
+  const float s2 = s * s, s3 = s2 * s;
+  const float h01 = -2 * s3 + 3 * s2;  // the right side's share of the colour
+  // Trends point towards the run: the right side's slope rightward is -rightTrend.
+  const float bulge = (s3 - 2 * s2 + s) * span * leftTrend - (s3 - s2) * span * rightTrend;
+  const float most = kMaxBulge * std::max(std::fabs(left), std::fabs(right));
+  return left + (right - left) * h01 + std::clamp(bulge, -most, most);
+}
+
 // Fills the run [a, b) of a row from its sides into `out`, the RGBA row from pixel x0 on; false
 // when it has none.
 bool fillRun(const float* colour, const float* weight, int width, int a, int b, float* out,
@@ -60,6 +104,13 @@ bool fillRun(const float* colour, const float* weight, int width, int a, int b, 
   const bool hasRight = sideColour(colour, weight, width, b, +1, right);
   if (!hasLeft && !hasRight) return false;
   const bool blend = hasLeft && hasRight && alike(left, right);
+  Rgba leftTrend{0, 0, 0, 0}, rightTrend{0, 0, 0, 0};
+  if (blend) {
+    leftTrend = sideTrend(colour, weight, width, a - 1, -1, left);
+    rightTrend = sideTrend(colour, weight, width, b, +1, right);
+  }
+  const bool curved = !flat(leftTrend) || !flat(rightTrend);
+  const float span = float(b - a + 1);
   const double middle = 0.5 * (double(a) + double(b));
   for (int x = a; x < b; ++x) {
     // The share of the right side at this pixel: a ramp across the run for alike sides, else a
@@ -74,9 +125,8 @@ bool fillRun(const float* colour, const float* weight, int width, int a, int b, 
     float* o = out + std::size_t(x - x0) * 4;
     for (int k = 0; k < 4; ++k) {
       // Exactly one side's colour at either end of the ramp (alike sides are often the same).
-      const float fill = s <= 0.0f   ? left[k]
-                         : s >= 1.0f ? right[k]
-                                     : left[k] + (right[k] - left[k]) * s;
+      float fill = s <= 0.0f ? left[k] : s >= 1.0f ? right[k] : left[k] + (right[k] - left[k]) * s;
+      if (curved) fill = acrossRun(left[k], right[k], leftTrend[k], rightTrend[k], s, span);
       o[k] = c[k] * w + (1.0f - w) * fill;
     }
   }

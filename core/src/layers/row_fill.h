@@ -17,7 +17,10 @@ namespace crackfx::detail {
 // Pixels of weight 1 keep their colour exactly. In each row, a run of pixels below weight 1 is
 // filled from the known pixels on either side of it (each side the median by luma of its
 // nearest known pixels, so a thin outline at the hole's edge does not streak across): alike
-// sides are blended across the run, unlike ones meet halfway with a one-pixel edge; a run at the
+// sides are blended across the run (along the cubic that keeps the way the row runs at either
+// side, where it changes smoothly there: a vignette or a curved gradient bulges across the
+// hole as around it; a straight ramp where the sides are flat), unlike ones meet halfway with
+// a one-pixel edge; a run at the
 // frame's edge takes its one side. A pixel of weight w is colour x w + fill x (1 - w). Rows
 // without any known pixel take the push-pull fill. Each row is computed alone: the result does
 // not depend on `threads`, and a pixel's value not on `roi`.
