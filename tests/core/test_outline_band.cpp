@@ -11,6 +11,7 @@
 #include <cmath>
 #include <cstring>
 #include <functional>
+#include <string>
 
 #include "crackfx/layers.h"
 #include "layers/outline_band.h"
@@ -273,6 +274,16 @@ Layers texturedLayers(const Drawing& d, const InkOutlineParams& p) {
   return l;
 }
 
+// With the band the fill carries nothing of the object into the hole; with the outline off it
+// carries at least `without` (summed RGB): the failure the band mends.
+void expectTheBandMendsTheFill(const Drawing& d, double width, float without,
+                               const std::string& what) {
+  EXPECT_LT(worstFillError(texturedLayers(d, outlineOf(width)), d), 0.06f) << what;
+  InkOutlineParams off = outlineOf(width);
+  off.mode = OutlineMode::Off;
+  EXPECT_GT(worstFillError(texturedLayers(d, off), d), without) << what;
+}
+
 // Light ink on a dark ground (chalk on a night sky): lighter than both sides, found the same way.
 TEST(OutlineBand, LightInkOnADarkGroundIsFound) {
   Style s;
@@ -392,10 +403,7 @@ TEST(OutlineBand, ALineInAColourBetweenTheSidesIsFound) {
     }
     EXPECT_GT(inked, 100) << "hard " << hard;
     EXPECT_EQ(missed, 0) << "hard " << hard;
-    EXPECT_LT(worstFillError(texturedLayers(d, outlineOf(8)), d), 0.06f) << "hard " << hard;
-    InkOutlineParams off = outlineOf(8);
-    off.mode = OutlineMode::Off;
-    EXPECT_GT(worstFillError(texturedLayers(d, off), d), 0.3f) << "hard " << hard;
+    expectTheBandMendsTheFill(d, 8, 0.3f, hard ? "hard" : "soft");
   }
 }
 
@@ -430,10 +438,7 @@ TEST(OutlineBand, AnAirbrushedEdgeIsTakenWithTheObjectsShare) {
     // The object's colour is estimated from the pixels inside (the ramp's inner half is a mix
     // too), the background's from those beyond the ramp: a share, to about a seventh.
     EXPECT_LT(worst, 0.15) << "hard " << hard;
-    EXPECT_LT(worstFillError(texturedLayers(d, outlineOf(6)), d), 0.06f) << "hard " << hard;
-    InkOutlineParams off = outlineOf(6);
-    off.mode = OutlineMode::Off;
-    EXPECT_GT(worstFillError(texturedLayers(d, off), d), 0.15f) << "hard " << hard;
+    expectTheBandMendsTheFill(d, 6, 0.15f, hard ? "hard" : "soft");
   }
 }
 
