@@ -130,8 +130,11 @@ void explainIsland(const detail::IslandSiteTrace& a, const LayerLayout& la,
         b[0], b[1], where, la.cover.at(b[0], b[1]), lr.cover.at(b[0], b[1]), coverOf(a, b),
         coverOf(r, b));
   };
-  std::printf("    count %d (%d), area %.6f (%.6f) frame heights^2\n", a.count, r.count,
-              a.area / (ha * ha), r.area / (hr * hr));
+  std::printf(
+      "    count %d (%d), area %.6f (%.6f), held %.6f (%.6f) frame heights^2, disk radius %.5f "
+      "(%.5f) frame heights\n",
+      a.count, r.count, a.area / (ha * ha), r.area / (hr * hr), a.heldArea / (ha * ha),
+      r.heldArea / (hr * hr), a.radius / ha, r.radius / hr);
   for (const BlockKey& b : onlyIn(a.insideBlocks, r.insideBlocks)) flipped(b, "here");
   for (const BlockKey& b : onlyIn(r.insideBlocks, a.insideBlocks)) flipped(b, "in the reference");
   const auto extra = onlyIn(keysOf(a), keysOf(r)), missing = onlyIn(keysOf(r), keysOf(a));

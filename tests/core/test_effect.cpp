@@ -158,11 +158,15 @@ TEST(Effect, ProxyScalesHaveTheFullRendersSitesAndTiming) {
       // At 0.5 the grid's blocks (5 proxy pixels) lie on pixel edges and the matte's covers
       // are the full render's; at 0.25 a block is 2.5 pixels, the pixels on its edges are
       // shared with the next block as if the matte were flat in them, and a few blocks near
-      // one half of cover fall the other way (measured: 5 sites of 70 move).
+      // one half of cover fall the other way (measured: 2 sites of 70 move).
       int moved = 0;
-      for (std::size_t k = 0; k < a.size(); ++k) {
-        // The same sites under the same keys, hence the same piece ids.
-        moved += distance(a[k].position, b[k].position) > 1e-9 || a[k].key != b[k].key;
+      for (const Site& s : a) {
+        // The same site under the same key, hence the same piece id (matched by key: the
+        // sites are numbered by place, so one site moved renumbers those after it).
+        const auto same = std::find_if(b.begin(), b.end(), [&](const Site& t) {
+          return t.key == s.key && distance(t.position, s.position) < 1e-9;
+        });
+        moved += same == b.end();
       }
       EXPECT_LE(moved, scale == 0.5 ? 0 : 8) << scale << " layer " << l;
     }

@@ -18,9 +18,11 @@ struct CandidateTrace {
 };
 
 struct IslandSiteTrace {
-  int count = 0;                                 // sites asked of the island
-  double area = 0;                               // canonical pixels^2
-  double blockSize = 0;                          // canonical pixels
+  int count = 0;         // sites asked of the island
+  double area = 0;       // canonical pixels^2
+  double heldArea = 0;   // of the blocks (Blocks::held, the count's share), canonical pixels^2
+  double radius = 0;     // of the disks at density 1, canonical pixels
+  double blockSize = 0;  // canonical pixels
   std::vector<std::array<int, 2>> insideBlocks;  // global (i, j), rows then columns
   std::vector<double> cover;  // per inside-or-crossed block in `crossedBlocks`: its cover
   std::vector<std::array<int, 2>> crossedBlocks;  // blocks the outline crosses, global (i, j)

@@ -2,16 +2,20 @@
 // its pixels, so that the same drawing at another resolution or render scale gets the same sites
 // (scaled). Three parts, each in frame-height units:
 //   - blocks: a grid of kBlocksPerFrameHeight rows per frame height, anchored at the frame's
-//     origin; a block belongs to the island when the island covers at least half its area (an
-//     area average, which two resolutions of the same art agree on to ~1e-3, so a block near
-//     exactly half is rare and a flip stays local);
-//   - candidates: a few per block, at positions hashed from (seed, layer, block, index), their
-//     number following the expectedCandidates count and the density by a hashed threshold (a small
-//     change of the number adds or drops a few candidates, never reshuffles them);
-//   - selection: farthest-point (every prefix of the sites is well spread), a candidate's score
-//     being its distance to the sites placed and to the outside blocks (x2), times the square
-//     root of the density; ties by candidate index. A change in one place changes the picks
-//     there, not all the picks after it.
+//     origin; a block belongs to the island when the matte covers at least half of it. A soft
+//     matte's cover agrees between resolutions to ~1e-3, so a flip is rare; a hard (binary)
+//     matte drawn at two sizes is two mattes, and a block an edge crosses near its middle flips;
+//   - candidates: a few per block, at positions hashed from (seed, layer, block, index), as many
+//     as the disk radius asks (a hashed threshold for the last: a small change of the number adds
+//     or drops a few candidates, never reshuffles them), each with a hashed priority;
+//   - selection: disk passes (random sequential adsorption): in priority order, a candidate is
+//     kept unless a kept one lies within the disk radius or an outside block within half of it,
+//     pass after pass with smaller disks until the count is reached; farthest-point fills what a
+//     narrow island leaves short. Whether a candidate is kept depends on the candidates within a
+//     disk of it only, so a block that flips changes the sites near it, not all those after it.
+// The disk radius follows the count and the area the island holds of the blocks (the matte's
+// cover: the same for a proxy, nearly for another resolution), in steps of 2^(1/8), so that a
+// hard matte's area, a percent apart at two sizes, seldom gives two radii.
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -30,9 +34,16 @@ namespace {
 constexpr int kBlocksPerFrameHeight = kSiteBlocksPerFrameHeight;
 constexpr double kCandidatesPerSite = 10;  // the pool the selection picks from, per site
 constexpr double kMaxCandidatesPerBlock = 64;
-constexpr double kEdgeWeight = 2.0;         // an outside block counts as a site this much nearer
+constexpr double kEdgeWeight = 2.0;         // an outside block keeps a site clear by half its disk
 constexpr double kCentralFloor = 1.0 / 64;  // Central density never drops below this (of its peak)
 constexpr double kMinInsideShare = 0.5;     // of a block's area, for the block to be inside
+// Random disks of diameter r fill a plane at 0.547 of its area (random sequential adsorption's
+// jamming limit): about 0.70 / r^2 sites per unit area. A radius for the count at that packing
+// leaves the first pass a little short (finite candidates, the edge), the next ones fill it.
+constexpr double kDiskPacking = 0.70;
+constexpr double kRadiusSteps = 8;           // disk radii per octave
+constexpr double kRemainderStep = 1.0 / 32;  // of a site: islands' shares nearer are equal
+constexpr std::array<double, 6> kDiskScales = {1.0, 0.9, 0.8, 0.7, 0.6, 0.5};
 
 // Relative site density: 1 for Even; for Central, halving every `falloff` pixels away from the
 // nearest impact, with a floor so the far side of the object still gets (large) cells.
@@ -122,22 +133,21 @@ Vec2 interiorPoint(const Polygon& island) {
   return best;
 }
 
-// Sites per island, proportional to area (largest remainders), at least one each.
-std::vector<int> shareByArea(const std::vector<Polygon>& islands, int count) {
-  std::vector<double> areas;
+// Sites per island, proportional to its area (largest remainders), at least one each.
+std::vector<int> shareByArea(const std::vector<double>& areas, int count) {
   double total = 0;
-  for (const Polygon& p : islands) {
-    areas.push_back(std::max(0.0, area(p)));
-    total += areas.back();
-  }
-  std::vector<int> share(islands.size(), 0);
+  for (double a : areas) total += a;
+  std::vector<int> share(areas.size(), 0);
   std::vector<std::pair<double, int>> remainders;
   int given = 0;
-  for (std::size_t k = 0; k < islands.size(); ++k) {
-    const double exact = total > 0 ? count * areas[k] / total : double(count) / islands.size();
+  for (std::size_t k = 0; k < areas.size(); ++k) {
+    const double exact = total > 0 ? count * areas[k] / total : double(count) / areas.size();
     share[k] = int(std::floor(exact));
     given += share[k];
-    remainders.push_back({-(exact - share[k]), int(k)});  // largest remainder first, ties by id
+    // Largest remainder first, ties by id; in steps of kRemainderStep, so that islands of one
+    // size (three faces of a die) drawn at two resolutions are not told apart by rounding.
+    const double remainder = std::floor((exact - share[k]) / kRemainderStep) * kRemainderStep;
+    remainders.push_back({-remainder, int(k)});
   }
   std::sort(remainders.begin(), remainders.end());
   for (std::size_t r = 0; given < count && r < remainders.size(); ++r, ++given) {
@@ -196,6 +206,7 @@ class Blocks {
     ny_ = int(std::floor(b.max.y / size_)) + 2 - j0_;
     inside_.assign(std::size_t(nx_) * ny_, 0);
     share_.assign(inside_.size(), 0.0);
+    others_.assign(inside_.size(), 0.0);
     std::vector<unsigned char> crossed(inside_.size(), 0);
     markCrossed(island.outer, crossed);
     for (const Ring& hole : island.holes) markCrossed(hole, crossed);
@@ -209,6 +220,19 @@ class Blocks {
     return i >= 0 && j >= 0 && i < nx_ && j < ny_ && inside_[std::size_t(j) * nx_ + i] != 0;
   }
   double share(int i, int j) const { return share_[std::size_t(j) * nx_ + i]; }
+  // How much of block (i, j) is the island's, in blocks: the matte's cover, shared out by the
+  // traced shares where other islands take part of the block too; without a cover, the
+  // island's own share. A sum of these follows the art, not the blocks' inside or outside: a
+  // block that flips at another resolution moves it by its rounding only.
+  double held(int i, int j) const {
+    const std::size_t k = std::size_t(j) * nx_ + i;
+    if (cover_ == nullptr) return share_[k];
+    if (!(share_[k] > 0)) return 0.0;
+    const double matte = cover_->at(globalI(i), globalJ(j));
+    return others_[k] > 0 ? matte * share_[k] / (share_[k] + others_[k]) : matte;
+  }
+  // Other islands' shares of block (i, j), in blocks.
+  void setOthers(int i, int j, double share) { others_[std::size_t(j) * nx_ + i] = share; }
   void release(int i, int j) { inside_[std::size_t(j) * nx_ + i] = 0; }
   // Global block indices (the grid is anchored at the frame's origin).
   int globalI(int i) const { return i0_ + i; }
@@ -265,40 +289,49 @@ class Blocks {
   const BlockCover* cover_;
   int i0_ = 0, j0_ = 0, nx_ = 1, ny_ = 1;
   std::vector<unsigned char> inside_;
-  std::vector<double> share_;  // the island's share of each block
+  std::vector<double> share_;   // the island's share of each block
+  std::vector<double> others_;  // the other islands' shares of it
   std::vector<std::pair<std::array<int, 2>, double>> crossings_;
 };
 
 // A block that two islands both take (by the matte's cover, each holding more than half of it
 // by its traced outline, which the outline band may have grown) goes to the one holding more
-// of it, the first on a tie: a candidate is a site of one island at most.
+// of it, the first on a tie: a candidate is a site of one island at most. And each island
+// learns the others' shares of the blocks it takes part of, to share out the matte's cover.
 void settleSharedBlocks(std::vector<Blocks>& islands) {
   std::map<std::pair<int, int>, std::pair<double, int>> best;  // block -> (share, island)
+  std::map<std::pair<int, int>, double> total;                 // block -> all islands' shares
   auto visit = [&](auto onBlock) {
     for (std::size_t k = 0; k < islands.size(); ++k) {
       Blocks& b = islands[k];
       for (int j = 0; j < b.rows(); ++j) {
         for (int i = 0; i < b.columns(); ++i) {
-          if (b.inside(i, j)) onBlock(b, int(k), i, j, std::make_pair(b.globalI(i), b.globalJ(j)));
+          if (b.share(i, j) > 0)
+            onBlock(b, int(k), i, j, std::make_pair(b.globalI(i), b.globalJ(j)));
         }
       }
     }
   };
   visit([&](Blocks& b, int k, int i, int j, std::pair<int, int> key) {
+    total[key] += b.share(i, j);
+    if (!b.inside(i, j)) return;
     auto [it, added] = best.insert({key, {b.share(i, j), k}});
     if (!added && b.share(i, j) > it->second.first) it->second = {b.share(i, j), k};
   });
   visit([&](Blocks& b, int k, int i, int j, std::pair<int, int> key) {
-    if (best[key].second != k) b.release(i, j);
+    b.setOthers(i, j, total[key] - b.share(i, j));
+    if (b.inside(i, j) && best[key].second != k) b.release(i, j);
   });
 }
 
 struct Candidate {
   int blockI = 0, blockJ = 0, index = 0;  // its identity: global block, index in the block
   std::uint64_t key = 0;                  // the same, hashed with the layer (Site::key)
+  std::uint64_t priority = 0;             // hashed: the order the disk passes visit it in
   Vec2 position;
   double weight = 1;  // sqrt of the density there
   double edge = 0;    // kEdgeWeight x distance to the nearest outside block
+  double radius = 0;  // the disk a site here keeps clear of other sites, canonical pixels
 };
 
 std::uint64_t blockKey(int layer, int i, int j) {
@@ -313,18 +346,33 @@ std::uint64_t siteKey(std::uint64_t block, int index) {
   return hashKey(block, 0x73697465ull, std::uint64_t(std::int64_t(index)));  // "site"
 }
 
-// The candidates of one island, block by block (rows, then columns, then index).
-std::vector<Candidate> candidates(const Blocks& blocks, int layer, int count,
-                                  const SiteParams& params, const Density& density) {
+// The island's area weighted by the density, in blocks: the sum of what it holds of each block
+// (Blocks::held) times the density at the block's centre.
+double heldDensity(const Blocks& blocks, const Density& density) {
   double total = 0;
   for (int j = 0; j < blocks.rows(); ++j) {
     for (int i = 0; i < blocks.columns(); ++i) {
-      if (blocks.inside(i, j)) total += density(blocks.centre(i, j));
+      const double held = blocks.held(i, j);
+      if (held > 0) total += held * density(blocks.centre(i, j));
     }
   }
+  return total;
+}
+
+// The disk at density 1, in blocks, that random disks fill `held` blocks (heldDensity) with
+// `count` sites at; in steps of 2^(1/kRadiusSteps), so that the rounding of the held area at
+// two resolutions seldom gives two radii (and when it does, one step).
+double diskRadius(double held, int count) {
+  const double exact = std::sqrt(kDiskPacking * std::max(held, 1e-12) / count);
+  return std::exp2(std::round(std::log2(exact) * kRadiusSteps) / kRadiusSteps);
+}
+
+// The candidates of one island, block by block (rows, then columns, then index): about
+// kCandidatesPerSite per site the disks of `radius` (blocks) hold.
+std::vector<Candidate> candidates(const Blocks& blocks, int layer, double radius,
+                                  const SiteParams& params, const Density& density) {
   std::vector<Candidate> out;
-  if (!(total > 0)) return out;
-  const double perDensity = kCandidatesPerSite * count / total;
+  const double perDensity = kCandidatesPerSite * kDiskPacking / (radius * radius);
   for (int j = 0; j < blocks.rows(); ++j) {
     for (int i = 0; i < blocks.columns(); ++i) {
       if (!blocks.inside(i, j)) continue;
@@ -335,12 +383,14 @@ std::vector<Candidate> candidates(const Blocks& blocks, int layer, int count,
         Rng rng(params.seed, kStreamSites, hashKey(block, 0x63616e64, std::uint64_t(k)));
         const double presence = rng.next01();
         const double u = rng.next01(), v = rng.next01();
+        const double priority = rng.next01();
         if (k + presence >= expectedCandidates) continue;  // the last one by its fraction
         Candidate c;
         c.blockI = blocks.globalI(i);
         c.blockJ = blocks.globalJ(j);
         c.index = k;
         c.key = siteKey(block, k);
+        c.priority = std::uint64_t(priority * 9007199254740992.0);
         c.position = blocks.corner(i, j) + Vec2{u * blocks.size(), v * blocks.size()};
         c.weight = std::sqrt(density(c.position));
         out.push_back(c);
@@ -369,18 +419,95 @@ void measureEdges(const Blocks& blocks, std::vector<Candidate>& pool) {
   for (Candidate& c : pool) c.edge = kEdgeWeight * outside.nearest(c.position);
 }
 
-// Farthest-point selection of up to `count` candidates, lazily: a candidate's score only falls
-// as sites are added, so a popped candidate whose fresh score still beats the best stale one
-// is the true best (ties by index).
-std::vector<int> selectFarthest(const std::vector<Candidate>& pool, int count, const Box2& box,
-                                double spacing) {
+// Sites placed so far with the disks they keep clear, for the disk passes' test.
+class DiskGrid {
+ public:
+  DiskGrid(const Box2& box, double cell, double largest)
+      : box_(box), cell_(cell), largest_(largest) {
+    nx_ = std::max(1, int(std::ceil((box.max.x - box.min.x) / cell)) + 1);
+    ny_ = std::max(1, int(std::ceil((box.max.y - box.min.y) / cell)) + 1);
+    buckets_.resize(std::size_t(nx_) * ny_);
+  }
+  void add(Vec2 p, double radius) {
+    buckets_[index(cellX(p.x), cellY(p.y))].push_back({p, radius});
+  }
+  // Whether a site at p with disk `radius` lies within `scale` x the mean of its radius and a
+  // placed site's of that site.
+  bool crowded(Vec2 p, double radius, double scale) const {
+    const double reach = 0.5 * scale * (radius + largest_);
+    for (int j = cellY(p.y - reach); j <= cellY(p.y + reach); ++j) {
+      for (int i = cellX(p.x - reach); i <= cellX(p.x + reach); ++i) {
+        for (const auto& [q, r] : buckets_[index(i, j)]) {
+          if (distance(p, q) < 0.5 * scale * (radius + r)) return true;
+        }
+      }
+    }
+    return false;
+  }
+
+ private:
+  int cellX(double x) const { return std::clamp(int((x - box_.min.x) / cell_), 0, nx_ - 1); }
+  int cellY(double y) const { return std::clamp(int((y - box_.min.y) / cell_), 0, ny_ - 1); }
+  std::size_t index(int i, int j) const { return std::size_t(j) * nx_ + i; }
+  Box2 box_;
+  double cell_, largest_;
+  int nx_ = 1, ny_ = 1;
+  std::vector<std::vector<std::pair<Vec2, double>>> buckets_;
+};
+
+// Disk passes: the candidates in their hashed priority order, each kept unless a site kept
+// before it lies within (scale x) the mean of their radii, or the outside within half its own;
+// pass after pass with a smaller scale (kDiskScales) until `count` are kept. Whether a
+// candidate is kept depends on the candidates near it only, so a block that flips at another
+// resolution changes the sites near it, not the others.
+std::vector<int> selectByDisks(const std::vector<Candidate>& pool, int count, const Box2& box) {
+  std::vector<int> order(pool.size());
+  double largest = 0;
+  for (std::size_t k = 0; k < pool.size(); ++k) {
+    order[k] = int(k);
+    largest = std::max(largest, pool[k].radius);
+  }
+  std::sort(order.begin(), order.end(), [&](int a, int b) {
+    const Candidate &ca = pool[std::size_t(a)], &cb = pool[std::size_t(b)];
+    return ca.priority != cb.priority ? ca.priority < cb.priority : ca.key < cb.key;
+  });
+  std::vector<int> picks;
+  if (pool.empty()) return picks;
+  // Buckets a largest disk wide, never finer than 1/256 of the box (a bounded grid).
+  const double extent = std::max(box.max.x - box.min.x, box.max.y - box.min.y);
+  DiskGrid kept(box, std::max(largest, extent / 256), largest);
+  std::vector<unsigned char> taken(pool.size(), 0);
+  for (double scale : kDiskScales) {
+    for (int k : order) {
+      if (int(picks.size()) >= count) return picks;
+      const Candidate& c = pool[std::size_t(k)];
+      if (taken[std::size_t(k)] != 0 || c.edge < scale * c.radius) continue;
+      if (kept.crowded(c.position, c.radius, scale)) continue;
+      taken[std::size_t(k)] = 1;
+      picks.push_back(k);
+      kept.add(c.position, c.radius);
+    }
+  }
+  return picks;
+}
+
+// Farthest-point selection of candidates after `picks` up to `count`, lazily: a candidate's
+// score only falls as sites are added, so a popped candidate whose fresh score still beats the
+// best stale one is the true best (ties by index). For the islands the disk passes leave short
+// (too narrow for the disks).
+void fillFarthest(const std::vector<Candidate>& pool, int count, const Box2& box, double spacing,
+                  std::vector<int>& picks) {
   using Entry = std::pair<double, int>;  // (score, -index): the greatest is the best
+  SiteGrid placed(box, std::max(spacing, 1e-3));
+  std::vector<unsigned char> taken(pool.size(), 0);
+  for (int k : picks) {
+    placed.add(pool[std::size_t(k)].position);
+    taken[std::size_t(k)] = 1;
+  }
   std::priority_queue<Entry> queue;
   for (std::size_t k = 0; k < pool.size(); ++k) {
-    queue.push({pool[k].edge * pool[k].weight, -int(k)});
+    if (taken[k] == 0) queue.push({pool[k].edge * pool[k].weight, -int(k)});
   }
-  SiteGrid placed(box, std::max(spacing, 1e-3));
-  std::vector<int> picks;
   while (int(picks.size()) < count && !queue.empty()) {
     const Entry top = queue.top();
     queue.pop();
@@ -393,7 +520,6 @@ std::vector<int> selectFarthest(const std::vector<Candidate>& pool, int count, c
     picks.push_back(-top.second);
     placed.add(c.position);
   }
-  return picks;
 }
 
 void traceIsland(const Polygon& island, int count, const Blocks& blocks,
@@ -401,6 +527,8 @@ void traceIsland(const Polygon& island, int count, const Blocks& blocks,
                  detail::IslandSiteTrace& t) {
   t.count = count;
   t.area = area(island);
+  const Density even{SiteDistribution::Even, 1.0, {}};
+  t.heldArea = heldDensity(blocks, even) * blocks.size() * blocks.size();
   t.blockSize = blocks.size();
   for (int j = 0; j < blocks.rows(); ++j) {
     for (int i = 0; i < blocks.columns(); ++i) {
@@ -420,14 +548,21 @@ void traceIsland(const Polygon& island, int count, const Blocks& blocks,
 std::vector<Site> placeInIsland(const Polygon& island, const Blocks& blocks, int layer, int count,
                                 const SiteParams& params, const Density& density,
                                 detail::IslandSiteTrace* trace) {
-  std::vector<Candidate> pool = candidates(blocks, layer, count, params, density);
+  const double radiusInBlocks = diskRadius(heldDensity(blocks, density), count);
+  std::vector<Candidate> pool = candidates(blocks, layer, radiusInBlocks, params, density);
   measureEdges(blocks, pool);
+  const double radius = radiusInBlocks * blocks.size();
+  for (Candidate& c : pool) c.radius = radius / c.weight;
   Box2 box;
   box.extend(blocks.corner(0, 0));
   box.extend(blocks.corner(blocks.columns(), blocks.rows()));
+  std::vector<int> picks = selectByDisks(pool, count, box);
   const double spacing = std::sqrt(std::max(area(island), 1e-9) / count);
-  const std::vector<int> picks = selectFarthest(pool, count, box, 0.7 * spacing);
-  if (trace != nullptr) traceIsland(island, count, blocks, pool, picks, *trace);
+  fillFarthest(pool, count, box, 0.7 * spacing, picks);
+  if (trace != nullptr) {
+    traceIsland(island, count, blocks, pool, picks, *trace);
+    trace->radius = radius;
+  }
   std::vector<Site> sites;
   for (int k : picks) sites.push_back({pool[std::size_t(k)].position, pool[std::size_t(k)].key});
   if (sites.empty()) {  // smaller than a block
@@ -477,13 +612,17 @@ std::vector<Site> detail::placeSitesTraced(const std::vector<Polygon>& islands, 
                                            const BlockCover* cover,
                                            std::vector<IslandSiteTrace>* trace) {
   const Density density{params.distribution, params.falloff, impacts};
-  const std::vector<int> share =
-      shareByArea(islands, std::clamp(params.count, 1, kMaxSitesPerLayer));
   if (trace != nullptr) trace->assign(islands.size(), {});
   if (cover != nullptr && cover->empty()) cover = nullptr;
   std::vector<Blocks> blocks;
   for (const Polygon& island : islands) blocks.emplace_back(island, frameHeight, cover);
   if (cover != nullptr) settleSharedBlocks(blocks);
+  // Shared by the area each island holds of the blocks (the matte's cover where it has one),
+  // not by its traced outline, whose sub-pixel shape follows the resolution.
+  std::vector<double> areas;
+  const Density even{SiteDistribution::Even, 1.0, {}};
+  for (const Blocks& b : blocks) areas.push_back(heldDensity(b, even));
+  const std::vector<int> share = shareByArea(areas, std::clamp(params.count, 1, kMaxSitesPerLayer));
   std::vector<Site> sites;
   for (std::size_t k = 0; k < islands.size(); ++k) {
     const auto island = placeInIsland(islands[k], blocks[k], layer, share[k], params, density,
