@@ -191,6 +191,35 @@ std::string joined(const std::vector<std::string>& sentences) {
   return text;
 }
 
+// The full-size frame's pixels (the project's extent, or without one the Source's region from
+// the origin; x divided by the clip's pixel aspect ratio) must fit the effect's buffers: checked
+// from sizes alone, before any image is fetched, so a host that reads a clip's pixels when it is
+// fetched is spared reading a plate that cannot be rendered.
+Status checkFrameMemory(const Instance& instance, OfxTime time) {
+  if (!instance.connected(ClipId::Source)) return Status::success();
+  OfxPointD extent{0, 0};
+  if (!projectExtent(instance, extent)) {
+    OfxRectD rod{0, 0, 0, 0};
+    if (suites().imageEffect->clipGetRegionOfDefinition(instance.clip(ClipId::Source), time,
+                                                        &rod) != kOfxStatOK) {
+      return Status::success();  // no size known yet: the check after the fetch holds
+    }
+    extent = {rod.x2, rod.y2};
+  }
+  OfxPropertySetHandle clip = nullptr;
+  suites().imageEffect->clipGetPropertySet(instance.clip(ClipId::Source), &clip);
+  double par =
+      clip != nullptr ? Properties(clip).getDouble(kOfxImagePropPixelAspectRatio, 1.0) : 1.0;
+  if (!(par > 0 && std::isfinite(par))) par = 1.0;
+  // Capped far past any memory before it becomes an integer; a region not a number or empty is
+  // left to the checks that follow the fetch, which name it.
+  constexpr double kSizeCap = 1e12;
+  const double width = std::min(extent.x / par, kSizeCap), height = std::min(extent.y, kSizeCap);
+  if (!(width >= 1 && height >= 1)) return Status::success();
+  return checkImageSize("the frame", std::int64_t(std::ceil(width - 1e-6)),
+                        std::int64_t(std::ceil(height - 1e-6)), kEffectBytesPerPixel);
+}
+
 // The effect's inputs at one time as core takes them (the host's images are held by `in`), and
 // every parameter's value then.
 struct Shot {
@@ -366,6 +395,7 @@ Status renderInto(Instance& instance, const Properties& inArgs, const OfxPixels&
 Status withShotAt(const Instance& instance, OfxTime time, const double scale[2],
                   const std::function<Status(const EffectInputs&, const Settings&)>& use,
                   Diagnostics& diagnostics) {
+  if (Status s = checkFrameMemory(instance, time); !s) return s;
   Shot shot;
   if (Status s = fetchShot(instance, time, scale, shot, diagnostics); !s) return s;
   return use(shot.inputs, shot.settings);
@@ -377,6 +407,10 @@ int hostThreadCount() {
 
 OfxStatus render(Instance& instance, const Properties& inArgs) {
   const std::uint64_t runsBefore = simulationRunsStarted();
+  if (Status s = checkFrameMemory(instance, inArgs.getDouble(kOfxPropTime)); !s) {
+    postError(instance.handle, s.message());
+    return kOfxStatFailed;
+  }
   FetchedImage output;
   OfxStatus fetched = output.fetch(instance.clip(ClipId::Output), inArgs.getDouble(kOfxPropTime));
   if (fetched == kOfxStatErrMemory) return kOfxStatErrMemory;

@@ -11,6 +11,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <string>
 #include <vector>
 
@@ -37,6 +38,7 @@ struct Shot {
   OfxRectI window{0, 0, kWidth, kHeight};
   double time = kFrame;
   double scale = 1.0;  // the render scale; the clips' regions are the host's at it
+  int projectWidth = kWidth, projectHeight = kHeight;  // pixels (x times the plate's aspect)
 };
 
 Shot plainShot() {
@@ -53,6 +55,7 @@ struct Frame {
   OfxStatus status = kOfxStatFailed;
   std::vector<std::string> errors;
   std::vector<double> samples;
+  std::map<std::string, int> imagesFetched;  // by clip name
 };
 
 // The output's samples in `window`, as RGBA rows of the plate's size from the output's region
@@ -71,7 +74,8 @@ void readOutput(const HostImage& out, const OfxRectI& window, Frame& frame) {
 
 // Loads the plug-in and makes a General instance of `shot` in a project of the plate's size.
 void start(FuzzHost& host, OfxPlugin& plugin, const Shot& shot, double pixelAspect) {
-  host.setProjectSize(int(std::lround(kWidth * pixelAspect)), kHeight);  // canonical
+  host.setProjectSize(int(std::lround(shot.projectWidth * pixelAspect)),
+                      shot.projectHeight);  // canonical
   plugin.setHost(host.ofxHost());
   EXPECT_EQ(callPlugin(host, plugin, kOfxActionLoad, nullptr), kOfxStatOK);
   EXPECT_EQ(callPlugin(host, plugin, kOfxActionDescribe, host.descriptorHandle()), kOfxStatOK);
@@ -165,6 +169,7 @@ Frame render(const Shot& shot, double pixelAspect = 1.0, int tiles = 1) {
       }
     }
   }
+  frame.imagesFetched = host.imagesMade;
   finish(host, plugin);
   return frame;
 }
@@ -442,6 +447,26 @@ TEST(HostBehaviours, PixelAspectTwoRendersTheWholePlate) {
   }
   EXPECT_GT(opaqueRight, 0) << "nothing rendered in the plate's right half";
   EXPECT_TRUE(render(plainShot(), 2.0).samples == frame.samples);
+}
+
+// An 8K frame needs more than the 1 GiB allowed: refused by its size alone, before the host is
+// asked for any image (a host that reads files on clipGetImage never reads the plate).
+TEST(HostBehaviours, AFrameTooLargeForTheMemoryIsRefusedBeforeAnyImageIsFetched) {
+  ASSERT_GT(reference().imagesFetched.at("Source"), 0) << "the host counts no image it gives";
+  Shot shot = plainShot();
+  shot.projectWidth = 8192;
+  shot.projectHeight = 4320;
+  for (auto& [name, spec] : shot.clips) {
+    if (name != "Output") spec.rod = spec.bounds = {0, 0, shot.projectWidth, shot.projectHeight};
+  }
+  ::setenv("CRACKFX_MEMORY_LIMIT", "1G", 1);
+  const Frame frame = render(shot);
+  ::unsetenv("CRACKFX_MEMORY_LIMIT");
+  expectRefusal(frame, "the frame is 8192 x 4320 pixels");
+  ASSERT_EQ(frame.errors.size(), 1u);
+  EXPECT_NE(frame.errors.front().find("CRACKFX_MEMORY_LIMIT"), std::string::npos)
+      << frame.errors.front();
+  EXPECT_TRUE(frame.imagesFetched.empty()) << "the host was asked for images";
 }
 
 }  // namespace

@@ -875,6 +875,7 @@ OfxPropertySetHandle FuzzHost::makeImage(HostClip& clip, OfxTime) {
   const ImageSpec& spec = clip.spec;
   auto image = std::make_unique<HostImage>();
   image->clip = clip.name;
+  ++imagesMade[clip.name];
   const OfxRectI& b = spec.bounds;
   const std::int64_t width = std::max(0, b.x2 - b.x1), height = std::max(0, b.y2 - b.y1);
   const std::int64_t pixelBytes = std::int64_t(spec.componentsCount) * spec.bytesPerSample;

@@ -137,7 +137,8 @@ class FuzzHost {
   const HostImage* lastOutput() const { return lastOutput_.get(); }
   bool messageSuiteGiven() const { return messageSuiteGiven_; }
   std::vector<PostedMessage> messages;
-  std::vector<std::string> broken;  // promises the plug-in broke, checked by the caller
+  std::map<std::string, int> imagesMade;  // clipGetImage answers with an image, by clip name
+  std::vector<std::string> broken;        // promises the plug-in broke, checked by the caller
 
   // What the suite functions reach through their C entry points.
   static FuzzHost& current();
