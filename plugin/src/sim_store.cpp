@@ -17,6 +17,8 @@ namespace crackfx::ofx {
 namespace {
 
 constexpr std::uint64_t kMaxFileBytes = std::uint64_t(4) << 30;
+constexpr const char* kTempMark = ".tmp-";
+constexpr std::chrono::hours kStaleTemporaryAge{24};
 
 std::string hex16(std::uint64_t v) {
   char buf[17];
@@ -31,7 +33,32 @@ std::string temporarySuffix() {
   salt.add(std::uint64_t(std::chrono::steady_clock::now().time_since_epoch().count()));
   salt.add(std::uint64_t(std::hash<std::thread::id>()(std::this_thread::get_id())));
   salt.add(std::uint64_t(::getpid())).add(++counter);
-  return ".tmp-" + hex16(salt.value());
+  return kTempMark + hex16(salt.value());
+}
+
+// Whether `name` is one of temporarySuffix's files: NAME, the mark, 16 hex digits.
+bool isTemporaryName(const std::string& name) {
+  const std::size_t mark = name.rfind(kTempMark);
+  if (mark == std::string::npos || mark == 0) return false;
+  const std::string digits = name.substr(mark + std::strlen(kTempMark));
+  return digits.size() == 16 && digits.find_first_not_of("0123456789abcdef") == std::string::npos;
+}
+
+// A writer killed while saving (SIGKILL, a dead node) leaves its temporary file. The name
+// does not say whether its writer runs, and the folder may be shared by machines, so only files
+// unchanged for a day are taken: a live save writes, syncs and renames its file in one call.
+void removeStaleTemporaryFiles(const std::filesystem::path& folder) {
+  std::error_code ec;
+  const auto oldest = std::filesystem::file_time_type::clock::now() - kStaleTemporaryAge;
+  for (std::filesystem::directory_iterator it(folder, ec), end; !ec && it != end;
+       it.increment(ec)) {
+    std::error_code fileEc;
+    if (!isTemporaryName(it->path().filename().string()) || !it->is_regular_file(fileEc)) {
+      continue;
+    }
+    const auto written = it->last_write_time(fileEc);
+    if (!fileEc && written < oldest) std::filesystem::remove(it->path(), fileEc);
+  }
 }
 
 }  // namespace
@@ -55,6 +82,7 @@ Status FolderStore::save(const std::string& name, const std::vector<unsigned cha
   std::error_code ec;
   const std::filesystem::path path = std::filesystem::path(folder_) / name;
   std::filesystem::create_directories(path.parent_path(), ec);
+  removeStaleTemporaryFiles(path.parent_path());
   std::filesystem::path tmp = path;
   tmp += temporarySuffix();
   std::FILE* f = std::fopen(tmp.string().c_str(), "wb");

@@ -6,6 +6,7 @@
 #include <unistd.h>
 
 #include <cerrno>
+#include <chrono>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
@@ -46,6 +47,31 @@ TEST(SimStore, SavedBytesLoadBackAndNoTemporaryFileStays) {
   }
   EXPECT_FALSE(store.load("other.bin", back));
   EXPECT_EQ(folderStore(""), nullptr);
+}
+
+// A save killed outright leaves its temporary file: the next save into the folder removes it
+// once it is a day old, and leaves a live writer's (fresh) file and every file not of its form.
+TEST(SimStore, ASaveRemovesTemporaryFilesADayOldAndNothingElse) {
+  const TempDir dir;
+  fs::create_directories(dir.path);
+  const auto dayAndHourAgo = fs::file_time_type::clock::now() - std::chrono::hours(25);
+  auto make = [&](const std::string& name, bool old) {
+    std::ofstream(dir.path / name) << "partial";
+    if (old) fs::last_write_time(dir.path / name, dayAndHourAgo);
+  };
+  make("killed.bin.tmp-0123456789abcdef", true);
+  make("writing.bin.tmp-fedcba9876543210", false);
+  make("notes.tmp-0123456789abcdef0", true);  // not 16 digits: not the store's
+  make("notes.tmp-keep", true);
+  make(".tmp-0123456789abcdef", true);  // no run's name before the mark
+  make("kept.bin", true);
+  FolderStore store(dir.path.string());
+  ASSERT_TRUE(store.save("run.bin", {1, 2, 3}).ok());
+  EXPECT_FALSE(fs::exists(dir.path / "killed.bin.tmp-0123456789abcdef"));
+  for (const char* kept : {"writing.bin.tmp-fedcba9876543210", "notes.tmp-0123456789abcdef0",
+                           "notes.tmp-keep", ".tmp-0123456789abcdef", "kept.bin", "run.bin"}) {
+    EXPECT_TRUE(fs::exists(dir.path / kept)) << kept;
+  }
 }
 
 TEST(SimStore, AFolderThatCannotBeMadeFailsNamingItAndWhy) {
