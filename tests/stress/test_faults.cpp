@@ -188,6 +188,33 @@ TEST_F(FaultTest, AFrameTooBigForTheMemoryIsRefusedWithItsSize) {
   EXPECT_EQ(r.exitCode, 0) << r.err;
 }
 
+// The refusal comes from the frame's size alone, before the host reads the plate's pixels: an
+// EXR plate cut short after its header is never read (reading it fails, naming the cut).
+TEST_F(FaultTest, AFrameTooBigForTheMemoryIsRefusedBeforeThePlateIsRead) {
+  writeShot(2000, 1000);
+  RunResult exr = runCrackfx(
+      {"render", "--plugin", kGain, "--clip", "Source=plate.png", "--float", "--out", "whole.exr"},
+      dir);
+  ASSERT_EQ(exr.exitCode, 0) << exr.err;
+  const std::string whole = readFile(dir + "/whole.exr");
+  ASSERT_GT(whole.size(), 4000u);
+  std::ofstream(dir + "/cut.exr", std::ios::binary) << whole.substr(0, 2000);
+  const std::vector<std::string> render = {
+      "render", "--clip",           "Source=cut.exr", "--clip",     "FrontMatte=fh.png",
+      "--clip", "BackMatte=bh.png", "--out",          "out/big.exr"};
+  RunResult r = runCrackfx(render, dir, {"CRACKFX_MEMORY_LIMIT=100M"});
+  EXPECT_EQ(r.exitCode, 1) << r.err;
+  EXPECT_NE(r.err.find("the frame is 2000 x 1000 pixels and needs 122.1 MiB of memory"),
+            std::string::npos)
+      << r.err;
+  EXPECT_EQ(r.err.find("cut.exr"), std::string::npos) << r.err;
+  r = runCrackfx(render, dir);
+  EXPECT_EQ(r.exitCode, 1) << r.err;
+  EXPECT_NE(r.err.find("cannot read clip Source image 'cut.exr'"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("the file is corrupt or truncated"), std::string::npos) << r.err;
+  EXPECT_TRUE(listDir(dir + "/out").empty());
+}
+
 // The frame is written into a disk with less room than it needs, at many fill levels: the
 // write fails in the header, among the pixels, in the offset table or when the file closes.
 TEST_F(FaultTest, AFullDiskLeavesNoPartialFrameAndNamesTheCause) {

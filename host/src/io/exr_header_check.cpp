@@ -74,4 +74,26 @@ Status checkExrHeaders(const std::string& path, const std::string& what) {
   return status;
 }
 
+bool readExrFrameShape(const std::string& path, int* width, int* height, double* pixelAspectRatio) {
+  if (!startsLikeExr(path)) return false;
+  exr_context_initializer_t init = EXR_DEFAULT_CONTEXT_INITIALIZER;
+  init.error_handler_fn = keepError;
+  exr_context_t context = nullptr;
+  tError.clear();
+  exr_attr_box2i_t display;
+  float par = 0;
+  const bool read = exr_start_read(&context, path.c_str(), &init) == EXR_ERR_SUCCESS &&
+                    tError.empty() &&
+                    exr_get_display_window(context, 0, &display) == EXR_ERR_SUCCESS &&
+                    exr_get_pixel_aspect_ratio(context, 0, &par) == EXR_ERR_SUCCESS;
+  exr_finish(&context);
+  if (!read) return false;
+  const std::int64_t w = span(display.min.x, display.max.x), h = span(display.min.y, display.max.y);
+  if (w <= 0 || h <= 0 || w > INT32_MAX || h > INT32_MAX) return false;
+  *width = int(w);
+  *height = int(h);
+  *pixelAspectRatio = double(par);
+  return true;
+}
+
 }  // namespace crackfx::io

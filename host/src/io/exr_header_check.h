@@ -14,4 +14,8 @@ namespace crackfx::io {
 // e.g. "clip Source image 'plate.exr'".
 Status checkExrHeaders(const std::string& path, const std::string& what);
 
+// The frame an EXR declares (its first part's display window) and its pixel aspect ratio, read
+// without a pixel; false for a file that is not an EXR or whose header cannot say.
+bool readExrFrameShape(const std::string& path, int* width, int* height, double* pixelAspectRatio);
+
 }  // namespace crackfx::io

@@ -5,6 +5,7 @@
 #include <map>
 #include <mutex>
 
+#include "io/exr_header_check.h"
 #include "io/image_read.h"
 #include "job/output_pattern.h"
 
@@ -90,6 +91,66 @@ class SequenceSource : public host::ClipSource {
   std::map<int, std::shared_ptr<const Image>> frames_;
 };
 
+// The size and pixel aspect ratio every frame of a clip has.
+struct FrameShape {
+  int width = 0, height = 0;
+  double pixelAspectRatio = 1.0;
+};
+
+// A read whose image is not `shape`: the file changed since the clip was opened.
+Status checkShape(const ClipFile& file, const std::string& path, const Image& image,
+                  const FrameShape& shape) {
+  if (image.width == shape.width && image.height == shape.height) return Status::success();
+  return Status::error("clip " + file.clip + " ('" + path + "') is " + std::to_string(image.width) +
+                       "x" + std::to_string(image.height) + " but its header said " +
+                       std::to_string(shape.width) + "x" + std::to_string(shape.height) +
+                       " when it was opened; do not change a clip's file during a render");
+}
+
+// A still EXR whose pixels are read when the plug-in first fetches them: a frame refused by
+// its size (the plug-in checks it before fetching) never costs the read.
+class ExrStillSource : public host::ClipSource {
+ public:
+  ExrStillSource(const io::ColourConfig& colour, ClipFile file, FrameShape shape)
+      : colour_(colour), file_(std::move(file)), shape_(shape) {}
+
+  Status frame(double, std::shared_ptr<const Image>* image) override {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (!image_) {
+      io::ReadResult result;
+      Status status = io::readImage(colour_, requestFor(file_, file_.path), &result);
+      if (!status.ok()) return status;
+      if (Status s = checkShape(file_, file_.path, result.image, shape_); !s) return s;
+      image_ = std::make_shared<const Image>(std::move(result.image));
+    }
+    *image = image_;
+    return Status::success();
+  }
+  std::string identity(double) const override { return file_.path; }
+  int width() const override { return shape_.width; }
+  int height() const override { return shape_.height; }
+  double pixelAspectRatio() const override { return shape_.pixelAspectRatio; }
+  int channels() const override { return file_.alphaOnly ? 1 : 4; }
+
+ private:
+  const io::ColourConfig& colour_;
+  ClipFile file_;
+  FrameShape shape_;
+  std::mutex mutex_;
+  std::shared_ptr<const Image> image_;
+};
+
+// An EXR's frame shape from its header alone, when the header is sound and says a pixel aspect
+// ratio the reader takes (else the file is read now, to fail with the reader's own message).
+bool exrShape(const ClipFile& file, const std::string& path, FrameShape* shape) {
+  if (!io::checkExrHeaders(path, "clip " + file.clip + " image '" + path + "'").ok()) return false;
+  if (!io::readExrFrameShape(path, &shape->width, &shape->height, &shape->pixelAspectRatio)) {
+    return false;
+  }
+  const double par = shape->pixelAspectRatio;
+  return std::isfinite(par) && par >= 0.01 && par <= 100.0;
+}
+
 }  // namespace
 
 Status openClipFile(const io::ColourConfig& colour, const ClipFile& file, int firstFrame,
@@ -98,6 +159,16 @@ Status openClipFile(const io::ColourConfig& colour, const ClipFile& file, int fi
   Status status = parseFramePattern(file.path, &pattern);
   if (!status.ok()) return Status::error("clip " + file.clip + ": " + status.message());
   std::string path = pattern.hasFrame ? pattern.pathFor(firstFrame) : file.path;
+  FrameShape shape;
+  if (exrShape(file, path, &shape)) {
+    if (!pattern.hasFrame) {
+      *source = std::make_shared<ExrStillSource>(colour, file, shape);
+    } else {
+      *source = std::make_shared<SequenceSource>(colour, file, pattern, shape.width, shape.height,
+                                                 shape.pixelAspectRatio);
+    }
+    return Status::success();
+  }
   io::ReadResult result;
   status = io::readImage(colour, requestFor(file, path), &result);
   if (!status.ok()) return status;

@@ -23,7 +23,9 @@ struct ClipFile {
 };
 
 // Opens the file (for a sequence: the frame `firstFrame`) so that bad files fail now, before
-// any frame is rendered. `colour` must outlive the source.
+// any frame is rendered: an EXR's header is checked now and its pixels read when the plug-in
+// fetches them (a frame refused by its size is never read); other files are read now.
+// `colour` must outlive the source.
 Status openClipFile(const io::ColourConfig& colour, const ClipFile& file, int firstFrame,
                     std::shared_ptr<host::ClipSource>* source);
 
