@@ -31,13 +31,16 @@ struct ThreadedRun {
   SimRecord record;
   std::uint64_t callsOnThreads = 0, partCallsOnThreads = 0;
 
-  ThreadedRun(SimSetup s, int threads) : setup(std::move(s)) {
+  // In advances of `stepsPerAdvance` steps, as a timeline asks frame by frame (0: one advance to
+  // rest).
+  ThreadedRun(SimSetup s, int threads, std::int64_t stepsPerAdvance = 0) : setup(std::move(s)) {
     simFrame(setup, record.origin, record.scale);
     releaseSteps(setup.schedule, record.t0, record.releaseStep);
     record.freezeStep.assign(setup.bodies.size(), -1);
     record.samples.assign(setup.bodies.size(), {});
     SimRun run(setup, record);
-    run.advanceTo(std::numeric_limits<std::int64_t>::max(), threads);
+    if (stepsPerAdvance <= 0) run.advanceTo(std::numeric_limits<std::int64_t>::max(), threads);
+    while (!record.finished) run.advanceTo(record.endStep + stepsPerAdvance, threads);
     callsOnThreads = run.callsOnThreads();
     partCallsOnThreads = run.partCallsOnThreads();
   }

@@ -58,6 +58,14 @@ TEST(SimulationThreads, TwoThreadsGiveTheRecordOfOneBitForBit) {
   EXPECT_TRUE(run.bytes() == oneThread().bytes());
 }
 
+// A shot asks frame by frame: 10 steps at a time at 24 fps, each advance its own walks and
+// hand-offs to the threads. Those too give the record of one advance on one thread.
+TEST(SimulationThreads, AFramesStepsAtATimeOnTwoThreadsGiveTheRecordOfOne) {
+  const ThreadedRun run(fixtures::pileSetup(), 2, 10);
+  EXPECT_GT(run.callsOnThreads, 10000u);
+  EXPECT_TRUE(run.bytes() == oneThread().bytes());
+}
+
 TEST(SimulationThreads, AnotherProcessOnTwoThreadsGivesTheRecordOfOneHere) {
   const std::uint64_t mine = oneThread().recordHash();
   EXPECT_EQ(childRecordHash(2), mine);
