@@ -11,7 +11,13 @@ namespace crackfx {
 
 namespace {
 
-// Below this many kept calls a step's narrowphase is cheaper than waking a second thread.
+// Below this many kept calls a step's narrowphase is cheaper than waking a second thread. A
+// shot's frames after its first (10 steps each at 24 fps, the frame before being written on the
+// other core) use the threads too: they pay there as well. The house shot at 1080p in 300
+// pieces, frames 60-120, four interleaved rounds each at a load average of 7-8: the 60 warm
+// frames' simulation took 2.4-3.6 s of wall time and 0.6-0.8 s of the caller's CPU time on two
+// threads, against 3.0-4.9 s and 0.7-1.0 s on one; the whole shot (frames 0-120, three rounds,
+// load 7-10) 63.5-67.7 s and 29.4-32.6 s user on two, 62.2-66.2 s and 29.7-31.1 s on one.
 constexpr std::size_t kMinCallsForThreads = 16;
 
 // Bullet's hull-hull algorithm, whose processCollision is kept once its manifold exists. Its
