@@ -145,17 +145,42 @@ TEST(RowFill, PartialWeightsBlendThePlateWithTheFill) {
   EXPECT_TRUE(same(filled.at(6, 0), kSky));
 }
 
-TEST(RowFill, RowsWithoutAKnownPixelTakeThePushPullFill) {
+// A wall graded darker downwards, each column its own ramp, and a banner hung from the top
+// across the whole width: its rows have no known pixel, and their columns continue the wall's
+// gradient up to the frame's top (the row fill alone would have had nothing to fill them with).
+TEST(RowFill, RowsWithoutAKnownPixelGoOnDownTheirColumns) {
+  const int w = 12, h = 160, hem = 90;
+  Image plate(w, h, 4);
+  auto wall = [&](int x, int y) {
+    const float v = 0.8f - 0.002f * float(y) + 0.001f * float(x);
+    return Rgba{v, 0.9f * v, 0.7f * v, 1.0f};
+  };
+  for (int y = 0; y < h; ++y) {
+    for (int x = 0; x < w; ++x) paint(plate, x, y, y < hem ? kObject : wall(x, y));
+  }
+  const Image weight = holeWeight(w, h, 0, 0, w, hem);
+  const Image filled = filledFrame(plate, weight, 1);
+  for (int y = 0; y < hem; ++y) {
+    for (int x = 0; x < w; ++x) {
+      const Rgba expected = wall(x, y);
+      for (int c = 0; c < 4; ++c)
+        EXPECT_NEAR(filled.at(x, y)[c], expected[c], 1e-4) << x << "," << y;
+    }
+  }
+}
+
+// A column without any known pixel leaves the push-pull fill to the pixels of such rows in it.
+TEST(RowFill, ColumnsWithoutAKnownPixelTakeThePushPullFill) {
   Image plate = landscape(16, 12, 5);
-  Image weight = holeWeight(16, 12, 0, 3, 16, 8);  // rows 3..7 wholly unknown
-  for (int y = 0; y < 12; ++y) weight.at(15, y)[0] = y == 9 ? 0.5f : weight.at(15, y)[0];
+  Image weight = holeWeight(16, 12, 0, 3, 16, 8);          // rows 3..7 wholly unknown
+  for (int y = 0; y < 12; ++y) weight.at(4, y)[0] = 0.0f;  // and column 4
   const Image filled = filledFrame(plate, weight, 1);
   const Image smooth = pushPullFill(plate, weight, 1);
   for (int y = 3; y < 8; ++y) {
-    for (int x = 0; x < 16; ++x) {
-      EXPECT_EQ(std::memcmp(filled.at(x, y), smooth.at(x, y), 16), 0) << x << "," << y;
-    }
+    EXPECT_EQ(std::memcmp(filled.at(4, y), smooth.at(4, y), 16), 0) << y;
   }
+  EXPECT_TRUE(same(filled.at(9, 4), kGrass));  // down the column from the grass beside it
+  EXPECT_TRUE(same(filled.at(9, 7), kSky));
   EXPECT_TRUE(same(filled.at(3, 10), kSky));  // the other rows are the row fill's
 }
 

@@ -22,8 +22,11 @@ namespace crackfx::detail {
 // hole as around it; a straight ramp where the sides are flat), unlike ones meet halfway with
 // a one-pixel edge; a run at the
 // frame's edge takes its one side. A pixel of weight w is colour x w + fill x (1 - w). Rows
-// without any known pixel take the push-pull fill. Each row is computed alone: the result does
-// not depend on `threads`, and a pixel's value not on `roi`.
+// without any known pixel (an object across the whole frame) are filled down their columns the
+// same way, a run with one side there going on along the column's trend (a wall graded darker
+// downwards continues up behind a banner hung from the frame's top); pixels of columns without
+// any known pixel either take the push-pull fill. Each row and column is computed alone: the
+// result does not depend on `threads`, and a pixel's value not on `roi`.
 void rowFill(Image& dst, const Image& colour, const Image& weight, const PixelRect& roi,
              int threads);
 
