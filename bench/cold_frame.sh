@@ -1,0 +1,78 @@
+#!/usr/bin/env bash
+# The cold frame: a fresh `crackfx render` process rendering frame 72 of the house shot
+# (bench/shot.sh: 1920x1080, about 300 pieces, 24 fps; 3 s, two seconds into the fall) without a
+# Cache Folder, so the process reads the clips, builds the scene and simulates from the release.
+# With two builds it alternates them, A B B A A B..., so that a noisy machine weighs on both alike,
+# and prints each run and the medians and ranges of wall time, user and system CPU time and the
+# largest resident set; it also checks that both write the same bytes.
+#
+#   bench/cold_frame.sh [-n ROUNDS] [-f FRAME] CRACKFX [CRACKFX_B]
+#
+# CRACKFX_PROFILE=1 in the environment adds each run's stages (on stderr, into the run folder).
+# BENCH_PREFIX runs each render under a command, e.g. BENCH_PREFIX="chrt -f 10" (as root) to
+# keep the renders ahead of other work on a shared machine (a real-time policy also lifts the
+# nice 19 of the host's input hashing thread: the figures are a quiet machine's, roughly).
+set -eu
+rounds=5
+frame=72
+while [ $# -gt 0 ]; do
+  case "$1" in
+    -n) rounds=$2; shift 2 ;;
+    -f) frame=$2; shift 2 ;;
+    *) break ;;
+  esac
+done
+[ $# -ge 1 ] || { echo "usage: $0 [-n ROUNDS] [-f FRAME] CRACKFX [CRACKFX_B]" >&2; exit 2; }
+here=$(cd "$(dirname "$0")" && pwd)
+programs=()
+for p in "$@"; do programs+=("$(cd "$(dirname "$p")" && pwd)/$(basename "$p")"); done
+set -- "${programs[@]}"
+work=$(mktemp -d /tmp/cold-frame.XXXXXX)
+cd "$work"
+# shellcheck source=shot.sh
+. "$here/shot.sh"
+shot_inputs "$1" || { echo "the demo inputs could not be drawn with $1" >&2; exit 1; }
+builds=$#
+
+run() {  # BUILD-INDEX PROGRAM ROUND
+  out="$work/run$1"
+  mkdir -p "$out"
+  ${BENCH_PREFIX:-} /usr/bin/time -f "%e %U %S %M" -o "$out/time.$3" "$2" render "${SHOT[@]}" --frames "$frame" \
+    --out "$out/f.####.exr" --quiet 2>"$out/stderr.$3"
+  printf 'build %s round %s: %s s wall, %s s user, %s s sys, %s KB max RSS\n' "$1" "$3" \
+    $(tail -n 1 "$out/time.$3")
+  tail -n 1 "$out/time.$3" >>"$out/times"
+}
+
+# A B, B A, A B...: whichever runs first after a pause meets the machine's fresh memory.
+i=1
+while [ "$i" -le "$rounds" ]; do
+  if [ "$builds" -lt 2 ]; then
+    run A "$1" "$i"
+  elif [ $((i % 2)) -eq 1 ]; then
+    run A "$1" "$i"
+    run B "$2" "$i"
+  else
+    run B "$2" "$i"
+    run A "$1" "$i"
+  fi
+  i=$((i + 1))
+done
+
+stat() {  # FILE COLUMN
+  awk -v c="$2" '{ print $c }' "$1" | sort -g | awk '{ v[NR] = $1 } END {
+    m = (NR % 2) ? v[(NR + 1) / 2] : (v[NR / 2] + v[NR / 2 + 1]) / 2
+    printf "%s (%s-%s)", m, v[1], v[NR] }'
+}
+for b in A B; do
+  [ -f "$work/run$b/times" ] || continue
+  printf '%s: wall %s s, user %s s, sys %s s, max RSS %s KB\n' "$b" \
+    "$(stat "$work/run$b/times" 1)" "$(stat "$work/run$b/times" 2)" \
+    "$(stat "$work/run$b/times" 3)" "$(stat "$work/run$b/times" 4)"
+done
+f=$(printf 'f.%04d.exr' "$frame")
+if [ "$builds" -ge 2 ]; then
+  if cmp -s "$work/runA/$f" "$work/runB/$f"; then echo "frame $frame: the same bytes"; else
+    echo "frame $frame: the builds' frames differ"; fi
+fi
+echo "runs in $work"
