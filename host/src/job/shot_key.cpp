@@ -95,13 +95,25 @@ std::string imageHash(const std::shared_ptr<const Image>& image) {
 
 InputHashesAhead::InputHashesAhead(const host::Instance& instance, int frame) {
   thread_ = std::thread([this, &instance, frame] {
-    // The lowest priority (nice 19, this thread alone): the hashes wait for idle cores.
-    setpriority(PRIO_PROCESS, pid_t(syscall(SYS_gettid)), 19);
-    for (const auto& clip : instance.clips()) {
+    // First the images themselves, at the render's priority, from the last clip back: the
+    // render fetches them from the first on, so the two decode different files side by side
+    // and meet in the middle (a render waiting for a file this thread decodes waits for a
+    // thread of its own priority). A still is decoded once, by whichever asks first.
+    std::vector<std::shared_ptr<const Image>> images;
+    const auto& clips = instance.clips();
+    for (auto it = clips.rbegin(); it != clips.rend(); ++it) {
       if (stop_) return;
+      const auto& clip = *it;
       if (clip->isOutput() || !clip->source) continue;
       std::shared_ptr<const Image> image;
-      if (clip->source->frame(frame, &image).ok()) imageHash(image);
+      if (clip->source->frame(frame, &image).ok()) images.push_back(std::move(image));
+    }
+    // Then the hashes at the lowest priority (nice 19, this thread alone): they wait for idle
+    // cores.
+    setpriority(PRIO_PROCESS, pid_t(syscall(SYS_gettid)), 19);
+    for (const std::shared_ptr<const Image>& image : images) {
+      if (stop_) return;
+      imageHash(image);
     }
   });
 }

@@ -25,10 +25,12 @@ inline constexpr const char* kShotKeyAttribute = "crackfx:shot";
 // without a file, name the same input. A still's image is hashed once.
 Status inputAttributes(const host::Instance& instance, int frame, Attributes* out);
 
-// Hashes the images inputAttributes names for `frame` on a thread of its own at the lowest
-// priority, so that the first frame of a render finds them hashed: they take the cores the
-// render leaves idle (while the simulation runs on one), not the time after its render. The
-// hashes are the same whoever computes them. Stops between images when destroyed.
+// Decodes the images inputAttributes names for `frame` on a thread of its own, from the last
+// clip back while the render fetches them from the first (so that a cold frame's files are
+// decoded two at a time), then hashes them at the lowest priority, so that the first frame of a
+// render finds them hashed: the hashes take the cores the render leaves idle (while the
+// simulation runs on one), not the time after its render. The images and hashes are the same
+// whoever computes them. Stops between images when destroyed.
 class InputHashesAhead {
  public:
   InputHashesAhead(const host::Instance& instance, int frame);
