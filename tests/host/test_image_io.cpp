@@ -313,6 +313,32 @@ TEST_F(ImageIoTest, GreyAndAlphaFilesKeepEachPixel) {
   EXPECT_EQ(r.image.at(1, 0)[3], 1.0f);
 }
 
+// A matte painted white on black and saved as RGBA (or grey and alpha) with its alpha left at
+// 255 everywhere, as paint programs save it: its alpha would make the matte the whole frame, so
+// it is read from its colour (the first channel), by OpenImageIO's path and by OpenEXR's, alone
+// or as RGBA. A matte whose alpha varies keeps its alpha, whatever its colour; a plate keeps
+// its opaque alpha.
+TEST_F(ImageIoTest, AMatteWhoseAlphaIsOpaqueEverywhereIsReadFromItsColour) {
+  writeFile("rgba.png", 2, 1, 4, OIIO::TypeDesc::UINT8, {0, 0, 0, 1, 1, 1, 1, 1});
+  writeFile("ya.png", 2, 1, 2, OIIO::TypeDesc::UINT8, {1, 1, 128 / 255.f, 1});
+  writeFile("rgba.exr", 2, 1, 4, OIIO::TypeDesc::HALF, {0, 0, 0, 1, 1, 1, 1, 1});
+  for (const char* name : {"rgba.png", "rgba.exr"}) {
+    for (bool alphaOnly : {false, true}) {
+      const ReadResult r = read(name, true, "", alphaOnly);
+      const int a = alphaOnly ? 0 : 3;
+      EXPECT_EQ(r.image.at(0, 0)[a], 0.0f) << name << (alphaOnly ? " alone" : "");
+      EXPECT_EQ(r.image.at(1, 0)[a], 1.0f) << name << (alphaOnly ? " alone" : "");
+    }
+    EXPECT_EQ(read(name).image.at(0, 0)[3], 1.0f) << name << " as a plate";
+  }
+  EXPECT_EQ(read("ya.png", true, "", true).image.at(0, 0)[0], 1.0f);
+  EXPECT_NEAR(read("ya.png", true, "", true).image.at(1, 0)[0], 128 / 255.0, 1e-6);
+
+  writeFile("varied.png", 2, 1, 4, OIIO::TypeDesc::UINT8, {1, 1, 1, 0, 1, 1, 1, 1});
+  EXPECT_EQ(read("varied.png", true, "", true).image.at(0, 0)[0], 0.0f);
+  EXPECT_EQ(read("varied.png", true, "", true).image.at(1, 0)[0], 1.0f);
+}
+
 TEST_F(ImageIoTest, ColourSpaceOverrideAndRec709) {
   writeFile("v.png", 1, 1, 3, OIIO::TypeDesc::UINT8, {128 / 255.f, 128 / 255.f, 128 / 255.f});
   EXPECT_NEAR(read("v.png", false, "raw").image.at(0, 0)[0], 128 / 255.0, 1e-6);

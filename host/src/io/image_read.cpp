@@ -35,10 +35,10 @@ std::string firstLine(std::string text) {
 // that are not alpha: the first three of them, or one as grey. A file with no colour channel
 // (alpha only, e.g. `oiiotool in.exr --ch A`) is black with that alpha, as a compositor reads
 // it: a premultiplied holdout (Nuke shows it so; OpenEXR's RGBA reader fills missing colour
-// with 0). Alpha comes from the alpha channel; without one, a matte is a luma matte and
-// anything else is opaque.
+// with 0). Alpha comes from the alpha channel; without one (or with `matteFromColour`, see
+// opaqueMatte), a matte is its first colour channel and anything else is opaque.
 void toRgba(const std::vector<float>& src, int nchannels, int alphaChannel, bool matte,
-            std::size_t pixels, std::vector<float>* rgba) {
+            bool matteFromColour, std::size_t pixels, std::vector<float>* rgba) {
   rgba->assign(pixels * 4, 0.0f);
   int colour[3] = {-1, -1, -1};  // the file channel of R, G, B (-1: none, stays 0)
   int found = 0;
@@ -50,12 +50,24 @@ void toRgba(const std::vector<float>& src, int nchannels, int alphaChannel, bool
     const float* s = src.data() + i * std::size_t(nchannels);
     float* d = rgba->data() + i * 4;
     for (int c = 0; c < 3; ++c) d[c] = colour[c] >= 0 ? s[colour[c]] : 0.0f;
-    if (alphaChannel >= 0) {
+    if (alphaChannel >= 0 && !matteFromColour) {
       d[3] = s[alphaChannel];
     } else {
       d[3] = matte ? d[0] : 1.0f;
     }
   }
+}
+
+// True when a matte file's alpha is 1 at every pixel while it has colour channels: a matte
+// painted white on black and saved as RGBA (or grey and alpha) with its alpha left opaque, as
+// paint programs do. Its alpha says nothing (the matte would be the whole frame): the matte is
+// its colour, as a file without alpha.
+bool opaqueMatte(const std::vector<float>& src, int nchannels, int alphaChannel) {
+  if (alphaChannel < 0 || nchannels < 2) return false;
+  for (std::size_t i = std::size_t(alphaChannel); i < src.size(); i += std::size_t(nchannels)) {
+    if (!(src[i] >= 1.0f)) return false;
+  }
+  return true;
 }
 
 // The message for a non-finite sample at file pixel (x, y), rows from the top. `after` says what
@@ -310,6 +322,20 @@ Status readPlainExr(const ColourConfig& colour, const ReadRequest& request, Read
   // general path names it; then, as toRgba, grey to R, G, B and without alpha a luma matte or
   // opaque; then, as the general path does for an associated (EXR) file, unpremultiply and
   // premultiply (the conversion itself changes nothing).
+  // A matte whose alpha is opaque everywhere is read from its colour (opaqueMatte): by the
+  // general path, which has every channel.
+  if (request.matte && alpha && (rgb || grey)) {
+    const int slot = request.alphaOnly ? 0 : 3;
+    bool opaque = true;
+    for (std::size_t i = std::size_t(slot); i < image.pixels.size() && opaque;
+         i += std::size_t(image.channels)) {
+      opaque = image.pixels[i] >= 1.0f;
+    }
+    if (opaque) {
+      *handled = false;
+      return Status::success();
+    }
+  }
   const int colourSlots = request.alphaOnly ? 0 : rgb ? 3 : grey ? 1 : 0;
   const bool checkAlpha = request.alphaOnly || alpha;
   const bool convert = !request.alphaOnly && !colour.isData(space);
@@ -384,7 +410,10 @@ Status readImage(const ColourConfig& colour, const ReadRequest& request, ReadRes
 
   timer = std::make_unique<job::profile::Scope>("convert " + request.what);
   std::vector<float> rgba;
-  toRgba(file.pixels, file.nchannels, file.alphaChannel, request.matte, pixels, &rgba);
+  const bool matteFromColour =
+      request.matte && opaqueMatte(file.pixels, file.nchannels, file.alphaChannel);
+  toRgba(file.pixels, file.nchannels, file.alphaChannel, request.matte, matteFromColour, pixels,
+         &rgba);
   std::vector<float>().swap(file.pixels);
 
   bool convert = !colour.isData(space);

@@ -17,7 +17,7 @@ struct ReadRequest {
   std::string path;
   std::string what;         // how errors name the image, e.g. "clip FrontMatte"
   std::string colourSpace;  // empty: by file (see defaultColourSpace)
-  bool matte = false;       // a matte: raw data by default; without alpha, alpha = first channel
+  bool matte = false;       // a matte: raw data; alpha = first channel without alpha or when opaque
   bool alphaOnly = false;   // the result is the alpha alone (1 channel): for a matte clip
 };
 
