@@ -31,6 +31,7 @@ add_library(crackfx_core STATIC
   src/common/raster.cpp
   # layers/: stage 1: front and back halves, outline band, clean background
   src/layers/layers.cpp
+  src/layers/matte_gap.cpp
   src/layers/outline_band.cpp
   src/layers/painted_shadow.cpp
   src/layers/push_pull.cpp

@@ -15,6 +15,7 @@ set(CRACKFX_CORE_TESTS
   test_image
   test_keys
   test_layers
+  test_matte_gap
   test_outline_band
   test_painted_shadow
   test_release

@@ -45,7 +45,8 @@ struct LayerInputs {
 struct Layers {
   int width = 0, height = 0;  // image pixels, the same for every image below
   double scale = 1.0;         // image pixels per canonical pixel
-  // 1 channel coverage in [0, 1], the given mattes with the outline band; matte[kBackLayer]
+  // 1 channel coverage in [0, 1], the given mattes with the outline band, the back half with
+  // the gaps of up to 3 pixels between the halves (layers/matte_gap.h); matte[kBackLayer]
   // empty if no BH.
   Image matte[kLayerCount];
   Image outline;  // 1 channel: the outline band added to them; empty if none

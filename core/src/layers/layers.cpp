@@ -10,6 +10,7 @@
 
 #include "crackfx/parallel.h"
 #include "crackfx/profile.h"
+#include "layers/matte_gap.h"
 #include "layers/outline_band.h"
 #include "layers/push_pull.h"
 #include "layers/row_fill.h"
@@ -317,6 +318,10 @@ Status buildLayers(const LayerInputs& in, Layers& out) {
   }
   if (in.shadowMatte != nullptr) l.shadowMatte = coverageOf(*in.shadowMatte, threads);
   for (int layer = 0; layer < kLayerCount; ++layer) l.siteCover[layer] = blockCover(l.matte[layer]);
+  if (l.hasBack()) {  // after the site covers, as the outline band: its width is in pixels
+    detail::closeMatteGaps(l.matte[kFrontLayer], l.matte[kBackLayer],
+                           detail::matteGapPixels(in.scale), threads);
+  }
   addOutline(*in.plate, in.outline, threads, l);
   if (l.hasBack()) {
     l.backVisible = Image(l.width, l.height, 1);

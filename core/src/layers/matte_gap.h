@@ -1,0 +1,28 @@
+// The seam between the two halves: hand-traced mattes never meet exactly, and the pixels of the
+// object they leave between them (in neither matte) would stay on the plate after the pieces
+// fall. A gap up to a few pixels wide is closed into the back half.
+#pragma once
+
+#include "crackfx/image.h"
+
+namespace crackfx::detail {
+
+// Gaps of at most this many canonical pixels (full-size plate pixels) between the halves are
+// closed: a hand-traced seam, not two objects standing apart.
+constexpr double kMaxMatteGap = 3.0;
+
+// The widest gap closed in image pixels at `scale` (image pixels per canonical pixel): at
+// least one.
+int matteGapPixels(double scale);
+
+// Closes the gaps between `front` and `back` (1 channel coverage, the same size) of at most
+// `maxGap` pixels: a pixel lies in a gap when, along a row, a column or a diagonal, a pixel at
+// least half in one matte lies on one side of it and a pixel at least half in the other on the
+// other side, with at most `maxGap` pixels between them (this one included). Its coverage is
+// raised to the lesser coverage of the two (front + back, at most 1), the rise going to `back`,
+// which lies behind: so a gap closes whole, and where the seam meets the outline the silhouette
+// keeps its antialiased edge. Overlaps and pixels outside both mattes elsewhere are untouched.
+// Returns the number of pixels changed. Deterministic; `threads` changes no bit.
+int closeMatteGaps(const Image& front, Image& back, int maxGap, int threads);
+
+}  // namespace crackfx::detail
