@@ -926,20 +926,109 @@ void drawBanner(Plate& p) {
   k.outline(banner);
 }
 
+// How a drum's two mattes meet along the front rim of its head: the way a hand traces them.
+enum class Seam {
+  Gap,      // the front matte stops 3 px (at 1080 lines) short of the head's: the drum's side
+            // between them is in neither
+  Overlap,  // each reaches 2 px across the rim into the other: 4 px in both
+  Nested,   // the front matte is the whole drum, the back one the head inside it
+};
+
+// A drum seen from a little above: a red shell with yellow hoops, and its pale head. FrontMatte
+// is the shell, BackMatte the head (the part seen behind the front rim), traced as `seam` says.
+void drawDrum(Plate& p, Seam seam) {
+  p.matte = "soft";
+  p.drawing.paintBackground(everywhere(), srgb(0xe3dccb));
+  p.drawing.paintBackground(below(0.28), srgb(0x9c8f7e));
+  p.background = "a pale wall over a grey-brown floor, flat bands, floor line 28% up";
+  const V2 c{0.47 * kW, 0.40};
+  const double rx = 0.24, ry = 0.07;
+  const Shape head = ellipse({c.x, c.y + 0.18}, rx, ry);
+  const Shape shell = unite({box({c.x, c.y}, {rx, 0.18}), ellipse({c.x, c.y - 0.18}, rx, ry)});
+  const Shape drum = unite({head, shell});
+  const Shape side = subtract(drum, head);
+  Inker k(p, "drum", 3, Placement::Straddle);
+  k.celBody(drum, srgb(0xc8352e), srgb(0x96231d), 0.05);
+  for (double y : {c.y + 0.13, c.y - 0.23}) {
+    k.tone(drum,
+           intersect(side, subtract(ellipse({c.x, y}, rx + 0.01, ry + 0.02),
+                                    ellipse({c.x, y + 0.025}, rx + 0.01, ry + 0.02))),
+           srgb(0xf0c040));
+  }
+  k.fill(head, srgb(0xf3ead2));
+  k.tone(head, ellipse({c.x - 0.06, c.y + 0.195}, 0.08, 0.02), srgb(0xfffaea));
+  k.innerEdge(drum, head);
+  const double px = kPx1080;
+  switch (seam) {
+    case Seam::Gap:
+      setMattes(p, subtract(drum, grow(head, 3 * px)), head);
+      break;
+    case Seam::Overlap:
+      // Along the front rim only: behind the head's middle the front matte keeps off it.
+      setMattes(p, subtract(drum, unite({grow(head, -2 * px), intersect(head, above(c.y + 0.18))})),
+                intersect(grow(head, 2 * px), drum));
+      break;
+    case Seam::Nested:
+      setMattes(p, drum, head);
+      break;
+  }
+  k.outline(drum);
+}
+
+void drawSeamGap(Plate& p) {
+  p.summary = "a drum whose mattes leave a 3 px gap along the rim: its side there in neither";
+  drawDrum(p, Seam::Gap);
+}
+
+void drawSeamOverlap(Plate& p) {
+  p.summary = "a drum whose mattes overlap by 4 px along the rim: those pixels in both";
+  drawDrum(p, Seam::Overlap);
+}
+
+void drawSeamNested(Plate& p) {
+  p.summary = "a drum whose FrontMatte is the whole drum, its BackMatte the head inside it";
+  drawDrum(p, Seam::Nested);
+}
+
 using DrawFn = void (*)(Plate&);
 const std::map<std::string, DrawFn>& catalogue() {
   static const std::map<std::string, DrawFn> m = {
-      {"ball", drawBall},       {"bottle", drawBottle}, {"broom", drawBroom},
-      {"egg", drawEgg},         {"fence", drawFence},   {"jug", drawJug},
-      {"leaf", drawLeaf},       {"mug", drawMug},       {"pair", drawPair},
-      {"pebble", drawPebble},   {"pot", drawPot},       {"rings", drawRings},
-      {"snowman", drawSnowman}, {"star", drawStar},     {"teapot", drawTeapot},
-      {"vase", drawVase},       {"plank", drawPlank},   {"letter", drawLetter},
-      {"cup", drawCup},         {"can", drawCan},       {"dice", drawDice},
-      {"book", drawBook},       {"bus", drawBus},       {"clock", drawClock},
-      {"lamp", drawLamp},       {"plum", drawPlum},     {"cushion", drawCushion},
-      {"pear", drawPear},       {"loose", drawLoose},   {"tight", drawTight},
-      {"cheese", drawCheese},   {"crate", drawCrate},   {"banner", drawBanner},
+      {"ball", drawBall},
+      {"bottle", drawBottle},
+      {"broom", drawBroom},
+      {"egg", drawEgg},
+      {"fence", drawFence},
+      {"jug", drawJug},
+      {"leaf", drawLeaf},
+      {"mug", drawMug},
+      {"pair", drawPair},
+      {"pebble", drawPebble},
+      {"pot", drawPot},
+      {"rings", drawRings},
+      {"snowman", drawSnowman},
+      {"star", drawStar},
+      {"teapot", drawTeapot},
+      {"vase", drawVase},
+      {"plank", drawPlank},
+      {"letter", drawLetter},
+      {"cup", drawCup},
+      {"can", drawCan},
+      {"dice", drawDice},
+      {"book", drawBook},
+      {"bus", drawBus},
+      {"clock", drawClock},
+      {"lamp", drawLamp},
+      {"plum", drawPlum},
+      {"cushion", drawCushion},
+      {"pear", drawPear},
+      {"loose", drawLoose},
+      {"tight", drawTight},
+      {"cheese", drawCheese},
+      {"crate", drawCrate},
+      {"banner", drawBanner},
+      {"seamgap", drawSeamGap},
+      {"seamoverlap", drawSeamOverlap},
+      {"seamnested", drawSeamNested},
   };
   return m;
 }

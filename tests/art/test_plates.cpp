@@ -27,8 +27,8 @@ void expectSameBits(const Plane& a, const Plane& b, const std::string& what) {
       << what;
 }
 
-TEST(Plates, ThereAreThirtyThreeWithTheirWords) {
-  ASSERT_EQ(plateNames().size(), 33u);
+TEST(Plates, ThereAreThirtySixWithTheirWords) {
+  ASSERT_EQ(plateNames().size(), 36u);
   for (const std::string& name : plateNames()) {
     const Plate p = plateNamed(name);
     EXPECT_EQ(p.name, name);
@@ -70,9 +70,10 @@ TEST(Plates, AreDrawnTheSameBitsTwiceAndOnAnyNumberOfThreads) {
   }
 }
 
-// Opaque plates, mattes in 0..1 with the front half inside the back half, and the whole
-// drawing of the object (its ink outside the matte included) inside the hole the measures use:
-// wherever the plate is not the clean background, the mattes grown by 6 px at 512 lines cover
+// Opaque plates, mattes in 0..1 with the front half inside the back half (but on the seam
+// plates, whose mattes are traced another way: SeamPlatesTraceTheirMattesAsTheyAreSaidTo), and the
+// whole drawing of the object (its ink outside the matte included) inside the hole the measures
+// use: wherever the plate is not the clean background, the mattes grown by 6 px at 512 lines cover
 // it, or the painted shadow's matte does.
 TEST(Plates, AreOpaqueAndTheirObjectsLieInTheHole) {
   const int height = 256;
@@ -93,7 +94,9 @@ TEST(Plates, AreOpaqueAndTheirObjectsLieInTheHole) {
         ASSERT_EQ(clean[3], 1.0f);
         const float fh = *planes.front.at(x, y), bh = *planes.back.at(x, y);
         ASSERT_TRUE(fh >= 0 && fh <= 1 && bh >= 0 && bh <= 1) << name;
-        ASSERT_LE(fh, bh + 1e-6f) << name << " at " << x << "," << y;
+        if (name.rfind("seam", 0) != 0) {
+          ASSERT_LE(fh, bh + 1e-6f) << name << " at " << x << "," << y;
+        }
         const bool drawn = plate[0] != clean[0] || plate[1] != clean[1] || plate[2] != clean[2];
         const bool shadowed = !planes.shadow.empty() && *planes.shadow.at(x, y) > 0;
         if (!drawn || shadowed) continue;
@@ -178,7 +181,7 @@ TEST(Plates, OutlinesLieWhereTheirFactsSay) {
       {"can", 0.42, 0.52, 0.62},    {"dice", 0.20, 0.53, 0.585},   {"bus", 0.36, 0.0, 0.10},
       {"clock", 0.52, 0.70, 0.80},  {"lamp", 0.40, 0.55, 0.64},    {"plum", 0.30, 0.50, 0.62},
       {"cheese", 0.45, 0.48, 0.60}, {"crate", 0.30, 0.49, 0.60},   {"loose", 0.42, 0.61, 0.72},
-      {"tight", 0.42, 0.61, 0.72},
+      {"tight", 0.42, 0.61, 0.72},  {"seamgap", 0.40, 0.55, 0.70},
   };  // star and cushion have no outline, pear's brush line no one width; book's mattes reach
       // past its outline, to its drop shadow; banner's edges run along rows and off the frame
   const int height = 1080;
@@ -217,6 +220,44 @@ TEST(Plates, OutlinesLieWhereTheirFactsSay) {
     EXPECT_GE(inkSum, 0.97 * w) << r.plate;
     EXPECT_LE(inkSum, 1.35 * w) << r.plate;
   }
+}
+
+// The drum's column through its middle, at 1080 lines, across the front rim of its head (the
+// seam): the gap plate leaves 3 px of the drum in neither matte there, the overlap plate 4 px
+// in both, and the nested plate's front matte is the whole drum, its head in both.
+TEST(Plates, SeamPlatesTraceTheirMattesAsTheyAreSaidTo) {
+  const int height = 1080;
+  struct Counts {
+    int neither = 0, both = 0, frontOnly = 0, backOnly = 0;
+  };
+  auto across = [&](const std::string& name) {
+    const Plate p = plateNamed(name);
+    RenderOptions rows;
+    rows.rowFrom = int(0.45 * height);  // the rim is about 0.51 up
+    rows.rowTo = int(0.70 * height);
+    const PlatePlanes planes = render(p.drawing, height, rows);
+    const int x = int(0.47 * 16.0 / 9.0 * height);
+    Counts c;
+    for (int y = rows.rowFrom; y < rows.rowTo; ++y) {
+      const float fh = *planes.front.at(x, y), bh = *planes.back.at(x, y);
+      const bool inDrum = y < int(0.63 * height);  // below the head's back rim
+      if (inDrum && fh + bh < 0.5f) ++c.neither;
+      if (fh > 0.5f && bh > 0.5f) ++c.both;
+      if (fh > 0.5f && bh < 0.5f) ++c.frontOnly;
+      if (fh < 0.5f && bh > 0.5f) ++c.backOnly;
+    }
+    return c;
+  };
+  const Counts gap = across("seamgap");
+  EXPECT_EQ(gap.neither, 3);
+  EXPECT_EQ(gap.both, 0);
+  const Counts overlap = across("seamoverlap");
+  EXPECT_EQ(overlap.neither, 0);
+  EXPECT_EQ(overlap.both, 4);
+  const Counts nested = across("seamnested");
+  EXPECT_EQ(nested.neither, 0);
+  EXPECT_EQ(nested.backOnly, 0);
+  EXPECT_GT(nested.both, 100);  // the head, 0.14 of the height tall
 }
 
 }  // namespace
