@@ -82,11 +82,15 @@ TEST(MatteGap, WiderGapsOverlapsAndSlitsInOneMatteAreLeftAsTheyAre) {
   const Built s = build(both, both);
   EXPECT_EQ(s.front.pixels, both.pixels);
   EXPECT_EQ(s.back.pixels, both.pixels);
+  // The back half the whole object, the front half a part of it: a slit between the front
+  // part and the rest is outside the object (an arm a pixel from the body), as in the statue.
+  const Built w = build(front, both);
+  EXPECT_EQ(w.back.pixels, both.pixels);
 }
 
 // Soft mattes: each gap pixel is raised to the coverage of the halves around it, the rise in the
-// back half: inside the object to 1, on its antialiased top row to that row's coverage, and
-// nothing outside it.
+// back half (which lies behind, so the front over it covers that much): inside the object to 1,
+// on its antialiased top row to that row's coverage, and nothing outside it.
 TEST(MatteGap, AntialiasedEdgesCloseToTheCoverageAroundThem) {
   auto rows = [](int y) { return inRows(y) ? 1.0f : y == kTop ? 0.5f : 0.0f; };
   const Image front = matte([&](int x, int y) {
@@ -98,10 +102,12 @@ TEST(MatteGap, AntialiasedEdgesCloseToTheCoverageAroundThem) {
   const Built b = build(front, back);
   EXPECT_EQ(b.front.pixels, front.pixels);
   const int y = kBottom + 5;
-  EXPECT_FLOAT_EQ(b.back.at(kSeam, y)[0], 0.6f);
+  EXPECT_FLOAT_EQ(b.back.at(kSeam, y)[0], 1.0f);  // whole behind the front's edge
   EXPECT_FLOAT_EQ(b.back.at(kSeam + 1, y)[0], 1.0f);
   EXPECT_FLOAT_EQ(b.back.at(kSeam + 2, y)[0], 1.0f);
   EXPECT_FLOAT_EQ(b.back.at(kSeam + 1, kTop)[0], 0.5f);
+  const float f = b.front.at(kSeam, kTop)[0];  // 0.2: over the back, the row's 0.5
+  EXPECT_FLOAT_EQ(f + b.back.at(kSeam, kTop)[0] * (1 - f), 0.5f);
   for (int x = 0; x < kW; ++x) {
     EXPECT_EQ(b.back.at(x, kTop + 1)[0], 0.0f) << x;
     EXPECT_EQ(b.back.at(x, kBottom - 1)[0], 0.0f) << x;
@@ -121,11 +127,57 @@ TEST(MatteGap, AreClosedAlongEveryDirectionAndOnAnyNumberOfThreads) {
   }
 }
 
-TEST(MatteGap, TheWidestGapFollowsTheRenderScale) {
-  EXPECT_EQ(detail::matteGapPixels(1.0), 3);
-  EXPECT_EQ(detail::matteGapPixels(0.5), 2);
-  EXPECT_EQ(detail::matteGapPixels(0.1), 1);
-  EXPECT_EQ(detail::matteGapPixels(2.0), 6);
+// 3 pixels of the full-size plate up to 1080 lines, 3 pixels at 1080 lines above; a proxy
+// scales them.
+TEST(MatteGap, TheWidestGapFollowsThePlateAndTheRenderScale) {
+  EXPECT_EQ(detail::matteGapPixels(1.0, 512), 3);
+  EXPECT_EQ(detail::matteGapPixels(1.0, 1080), 3);
+  EXPECT_EQ(detail::matteGapPixels(1.0, 2160), 6);
+  EXPECT_EQ(detail::matteGapPixels(0.5, 540), 2);   // a 1080-line plate at half size
+  EXPECT_EQ(detail::matteGapPixels(0.5, 1080), 3);  // a 2160-line one
+  EXPECT_EQ(detail::matteGapPixels(0.1, 108), 1);
+}
+
+// The seam's antialiased edge pixel is in its matte (0.75) but not whole: the gap closes to the
+// coverage beyond it, 1, not to the edge's, and so does the edge.
+TEST(MatteGap, AGapClosesToTheCoverageBeyondAnAntialiasedEdge) {
+  const Image front = frontHalf();
+  const Image back = matte([](int x, int y) {
+    return inRows(y) ? (x > kSeam + 2 ? 1.0f : x == kSeam + 2 ? 0.75f : 0.0f) : 0.0f;
+  });
+  const Built b = build(front, back);
+  const int y = kBottom + 5;
+  EXPECT_EQ(b.back.at(kSeam, y)[0], 1.0f);
+  EXPECT_EQ(b.back.at(kSeam + 1, y)[0], 1.0f);
+  EXPECT_EQ(b.back.at(kSeam + 2, y)[0], 1.0f);  // the edge faces the gap: whole too
+}
+
+// Edges that fall inside pixels: the gap's width is the share of the pixels between the halves
+// that neither covers. 0.4 + 1 + 1 (the back edge, 0.5, in its matte) closes whole; 0.8 + 1 + 1
+// + 0.6 (the back edge, 0.4, short of half) is 3.4 pixels: two objects apart.
+TEST(MatteGap, AGapIsMeasuredByTheShareOfThePixelsItLeaves) {
+  struct Case {
+    float frontEdge, backEdge;
+    bool closes;
+  };
+  for (const Case c : {Case{0.6f, 0.5f, true}, Case{0.2f, 0.4f, false}}) {
+    const Image front = matte([&](int x, int y) {
+      return inRows(y) ? (x < kSeam ? 1.0f : x == kSeam ? c.frontEdge : 0.0f) : 0.0f;
+    });
+    const Image back = matte([&](int x, int y) {
+      return inRows(y) ? (x > kSeam + 3 ? 1.0f : x == kSeam + 3 ? c.backEdge : 0.0f) : 0.0f;
+    });
+    const Built b = build(front, back);
+    if (!c.closes) {
+      EXPECT_EQ(b.back.pixels, back.pixels);
+      continue;
+    }
+    const int y = kBottom + 7;
+    for (int x = kSeam; x <= kSeam + 3; ++x) {
+      const float f = b.front.at(x, y)[0];
+      EXPECT_FLOAT_EQ(f + b.back.at(x, y)[0] * (1 - f), 1.0f) << x;  // front over back
+    }
+  }
 }
 
 }  // namespace

@@ -320,7 +320,7 @@ Status buildLayers(const LayerInputs& in, Layers& out) {
   for (int layer = 0; layer < kLayerCount; ++layer) l.siteCover[layer] = blockCover(l.matte[layer]);
   if (l.hasBack()) {  // after the site covers, as the outline band: its width is in pixels
     detail::closeMatteGaps(l.matte[kFrontLayer], l.matte[kBackLayer],
-                           detail::matteGapPixels(in.scale), threads);
+                           detail::matteGapPixels(in.scale, l.height), threads);
   }
   addOutline(*in.plate, in.outline, threads, l);
   if (l.hasBack()) {

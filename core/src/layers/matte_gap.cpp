@@ -25,7 +25,7 @@ struct Mattes {
 };
 
 // The first pixel in either matte along (dx, dy) from (x, y), at most `reach` steps away: its
-// distance in steps and its side, or side kNone.
+// distance in steps, its side and the coverage it stands for; or side kNone.
 struct Hit {
   int steps = 0;
   int side = kNone;
@@ -35,24 +35,48 @@ Hit firstSolid(const Mattes& m, int x, int y, int dx, int dy, int reach) {
   for (int k = 1; k <= reach; ++k) {
     const int qx = x + k * dx, qy = y + k * dy;
     if (qx < 0 || qy < 0 || qx >= m.front.width || qy >= m.front.height) break;
-    if (const int side = m.side(qx, qy); side != kNone) return {k, side, m.total(qx, qy)};
+    const int side = m.side(qx, qy);
+    if (side == kNone) continue;
+    // The coverage there: that pixel's, or the next one's when it is its matte's antialiased
+    // edge and the matte goes on beyond it (a seam); at the outline both are the edge's.
+    float total = m.total(qx, qy);
+    const int nx = qx + dx, ny = qy + dy;
+    if (nx >= 0 && ny >= 0 && nx < m.front.width && ny < m.front.height) {
+      total = std::max(total, m.total(nx, ny));
+    }
+    return {k, side, total};
   }
   return {};
 }
 
+// The gap's width along (dx, dy) between the pixels `ahead` and `behind` steps away from
+// (x, y): the share of each pixel between them that neither matte covers, summed.
+float gapWidth(const Mattes& m, int x, int y, int dx, int dy, int ahead, int behind) {
+  float width = 0.0f;
+  for (int k = 1 - behind; k < ahead; ++k) width += 1.0f - m.total(x + k * dx, y + k * dy);
+  return width;
+}
+
 // The coverage a gap pixel closes to: the best over the four lines through it of the lesser
-// coverage of a front pixel on one side and a back pixel on the other; 0 when it is no gap.
+// coverage of a front pixel on one side and a back pixel on the other, at most `maxGap` apart
+// (the uncovered share of the pixels between them: a gap of 3 pixels with antialiased edges
+// spans four); 0 when it is no gap.
 float closedCoverage(const Mattes& m, int x, int y, int maxGap) {
   static const int kLines[4][2] = {{1, 0}, {0, 1}, {1, 1}, {1, -1}};
+  const int span = maxGap + 1;  // pixels between the two sides, at most
   float best = 0.0f;
   for (const auto& d : kLines) {
-    const Hit ahead = firstSolid(m, x, y, d[0], d[1], maxGap);
+    const Hit ahead = firstSolid(m, x, y, d[0], d[1], span);
     if (ahead.side == kNone) continue;
-    const Hit behind = firstSolid(m, x, y, -d[0], -d[1], maxGap + 1 - ahead.steps);
-    // One side in a matte the other is not in: a seam, not a slit in one matte (two dice
-    // a pixel apart, both in both mattes, stay apart).
-    const bool across = ahead.side != behind.side && (ahead.side | behind.side) == kBoth;
-    if (across) best = std::max(best, std::min(ahead.total, behind.total));
+    const Hit behind = firstSolid(m, x, y, -d[0], -d[1], span + 1 - ahead.steps);
+    // The front alone on one side, the back alone on the other: a seam. A slit with the back
+    // half on a side is outside the whole object it traces (a statue's arm a pixel from its
+    // body; two dice a pixel apart, both in both mattes).
+    const bool across =
+        (ahead.side | behind.side) == kBoth && ahead.side != kBoth && behind.side != kBoth;
+    if (!across) continue;
+    if (gapWidth(m, x, y, d[0], d[1], ahead.steps, behind.steps) > float(maxGap) + kLeast) continue;
+    best = std::max(best, std::min(ahead.total, behind.total));
   }
   return best;
 }
@@ -64,8 +88,10 @@ PixelRect grown(const PixelRect& r, int by, int width, int height) {
 
 }  // namespace
 
-int matteGapPixels(double scale) {
-  return std::max(1, int(std::lround(kMaxMatteGap * scale)));
+int matteGapPixels(double scale, int height) {
+  const double fullHeight = double(height) / scale;  // canonical pixels
+  const double canonical = kMaxMatteGap * std::max(1.0, fullHeight / 1080.0);
+  return std::max(1, int(std::lround(canonical * scale)));
 }
 
 int closeMatteGaps(const Image& front, Image& back, int maxGap, int threads) {
@@ -86,7 +112,9 @@ int closeMatteGaps(const Image& front, Image& back, int maxGap, int threads) {
       if (total >= 1.0f - kLeast) continue;
       const float closed = closedCoverage(m, x, y, maxGap);
       if (closed < total + kLeast) continue;
-      out[x] = std::max(out[x], closed - front.at(x, y)[0]);
+      // The back half lies behind: front over back (f + b (1 - f)) covers `closed`.
+      const float f = front.at(x, y)[0];
+      out[x] = std::max(out[x], f < 1.0f ? std::min(1.0f, (closed - f) / (1.0f - f)) : 0.0f);
       ++changed[std::size_t(row)];
     }
   });
