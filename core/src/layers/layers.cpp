@@ -319,6 +319,7 @@ Status buildLayers(const LayerInputs& in, Layers& out) {
   if (in.shadowMatte != nullptr) l.shadowMatte = coverageOf(*in.shadowMatte, threads);
   for (int layer = 0; layer < kLayerCount; ++layer) l.siteCover[layer] = blockCover(l.matte[layer]);
   if (l.hasBack()) {  // after the site covers, as the outline band: its width is in pixels
+    const profile::Scope timer("matte gaps");
     detail::closeMatteGaps(l.matte[kFrontLayer], l.matte[kBackLayer],
                            detail::matteGapPixels(in.scale, l.height), threads);
   }

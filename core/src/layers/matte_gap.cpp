@@ -1,8 +1,8 @@
 #include "layers/matte_gap.h"
 
 #include <algorithm>
-#include <atomic>
 #include <cmath>
+#include <vector>
 
 #include "layers/push_pull.h"
 
@@ -86,6 +86,26 @@ PixelRect grown(const PixelRect& r, int by, int width, int height) {
           std::min(height, r.y2 + by)};
 }
 
+// The box of the pixels whose side is `side` (rows searched on `threads`).
+PixelRect boxOfSide(const Mattes& m, int side, int threads) {
+  const int h = m.front.height, w = m.front.width;
+  std::vector<int> first(std::size_t(h), w), last(std::size_t(h), -1);
+  forRows(h, threads, [&](int y) {
+    for (int x = 0; x < w; ++x) {
+      if (m.side(x, y) != side) continue;
+      first[std::size_t(y)] = std::min(first[std::size_t(y)], x);
+      last[std::size_t(y)] = x;
+    }
+  });
+  PixelRect box{w, h, 0, 0};
+  for (int y = 0; y < h; ++y) {
+    if (last[std::size_t(y)] < 0) continue;
+    box = {std::min(box.x1, first[std::size_t(y)]), std::min(box.y1, y),
+           std::max(box.x2, last[std::size_t(y)] + 1), std::max(box.y2, y + 1)};
+  }
+  return box.empty() ? PixelRect{} : box;
+}
+
 }  // namespace
 
 int matteGapPixels(double scale, int height) {
@@ -96,10 +116,14 @@ int matteGapPixels(double scale, int height) {
 
 int closeMatteGaps(const Image& front, Image& back, int maxGap, int threads) {
   const int w = front.width, h = front.height;
-  auto covered = [](float v) { return v > 0.0f; };
-  // A gap pixel has both mattes within maxGap of it.
-  const PixelRect box = grown(boxWhere(front, threads, covered), maxGap, w, h)
-                            .intersect(grown(boxWhere(back, threads, covered), maxGap, w, h));
+  // A gap pixel has the front alone and the back alone within maxGap + 1 of it: where the
+  // back half holds the front one (most mattes), there is none, and nothing to search.
+  const int span = maxGap + 1;
+  const PixelRect frontAlone = boxOfSide(Mattes{front, back}, kFront, threads);
+  if (frontAlone.empty()) return 0;
+  const PixelRect box =
+      grown(frontAlone, span, w, h)
+          .intersect(grown(boxOfSide(Mattes{front, back}, kBack, threads), span, w, h));
   if (box.empty()) return 0;
   const Image given = back;
   const Mattes m{front, given};
