@@ -909,14 +909,14 @@ void drawBanner(Plate& p) {
                             Fill(srgb(0xe8dcc6), V2{0, 1.0}, srgb(0xcfc0a4), V2{0, 0.2}));
   p.drawing.paintBackground(below(0.20), srgb(0x8f7a62));
   p.background = "a wall graded darker downwards over a floor 20% up";
-  // Its hem below the default horizon (60% up): the floor line is taken from the mattes'
-  // bottom, and must lie below the horizon.
-  std::vector<V2> edge{{-0.1, 1.1}, {kW + 0.1, 1.1}, {kW + 0.1, 0.50}};
+  // Its hem above the default horizon (60% up): it hangs, and its pieces must fall to a floor
+  // below it.
+  std::vector<V2> edge{{-0.1, 1.1}, {kW + 0.1, 1.1}, {kW + 0.1, 0.70}};
   for (int i = 8; i >= 0; --i) {  // a scalloped lower edge, eight points
     const double x = kW * i / 8.0;
-    edge.push_back({x, i % 2 ? 0.42 : 0.50});
+    edge.push_back({x, i % 2 ? 0.62 : 0.70});
   }
-  edge.push_back({-0.1, 0.50});
+  edge.push_back({-0.1, 0.70});
   const Shape banner = polygon(edge);
   Inker k(p, "banner", 3, Placement::Straddle);
   k.celBody(banner, srgb(0xc8342c), srgb(0x952019), 0.03);

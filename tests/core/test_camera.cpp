@@ -108,13 +108,37 @@ Status tryBuild(const CameraParams& p, const Box2& b) {
   return buildCamera(p, kW, kH, b, c);
 }
 
+TEST(CameraSolve, AnObjectOnOrAboveTheHorizonHangsOverAFloorAQuarterOfTheWayUpToIt) {
+  // A banner hung from the frame's top, its hem above the horizon (60% up).
+  for (double hem : {648.0, 670.0, 900.0}) {
+    const Camera c = solve(params(648, 0.3), box(0, hem, 1920, 1080));
+    EXPECT_TRUE(c.hangs);
+    EXPECT_DOUBLE_EQ(c.floorY, 0.25 * 648);
+    EXPECT_NEAR(c.onDepthPlane({960, c.floorY}, c.floorDepth).y, 0, 1e-12);
+    // Object Height is the mattes' own height, at the depth the floor line meets the ground.
+    const double bottom = c.onDepthPlane({960, hem}, c.floorDepth).y;
+    EXPECT_NEAR(c.onDepthPlane({960, 1080}, c.floorDepth).y - bottom, 0.3, 1e-12) << hem;
+    EXPECT_GE(bottom, c.position.y - 1e-12);  // on or above eye height: it hangs
+  }
+  // One that stands keeps the floor line at its bottom, bit for bit as before.
+  EXPECT_FALSE(solve(params(648, 0.3), box(0, 647, 1920, 1080)).hangs);
+  // With no ground in the frame there is nowhere to fall to.
+  const Status s = tryBuild(params(0, 0.3), box(800, 200, 1100, 600));
+  ASSERT_FALSE(s.ok());
+  EXPECT_NE(s.message().find("hangs above the Horizon"), std::string::npos) << s.message();
+}
+
 TEST(CameraSolve, RejectsImpossibleSetUpsNamingTheHandle) {
   const Box2 b = box(800, 200, 1100, 600);
-  Status s = tryBuild(params(150, 1.0), b);
+  CameraParams byHand = params(150, 1.0);  // a floor line placed by hand above the horizon
+  byHand.floorFromMattes = false;
+  byHand.floorY = 200;
+  Status s = tryBuild(byHand, b);
   ASSERT_FALSE(s.ok());
   EXPECT_NE(s.message().find("Floor Line"), std::string::npos);
   EXPECT_NE(s.message().find("Horizon"), std::string::npos);
-  EXPECT_FALSE(tryBuild(params(200, 1.0), b).ok());  // floor on the horizon
+  byHand.horizonY = 200;
+  EXPECT_FALSE(tryBuild(byHand, b).ok());  // floor on the horizon
 
   for (double h : {0.0, -1.0, std::nan(""), std::numeric_limits<double>::infinity()}) {
     s = tryBuild(params(700, h), b);

@@ -11,11 +11,16 @@
 namespace crackfx {
 
 struct CameraParams {
-  double horizonY = 0.0;        // canonical pixels (y up): the image row of the horizon
-  bool floorFromMattes = true;  // floor line at the bottom of the mattes
-  double floorY = 0.0;          // canonical pixels: the image row where the object stands
-  double fovDegrees = 40.0;     // horizontal field of view, degrees, in (1, 170)
-  double objectHeight = 0.3;    // metres: real height of the object (the mattes' height)
+  double horizonY = 0.0;  // canonical pixels (y up): the image row of the horizon
+  // The floor line at the bottom of the mattes; when that is on or above the horizon, the
+  // object hangs (a banner, a lamp, a bird) and its pieces fall to a floor line a quarter of
+  // the way from the frame's bottom up to the horizon.
+  bool floorFromMattes = true;
+  double floorY = 0.0;       // canonical pixels: the image row where the object stands
+  double fovDegrees = 40.0;  // horizontal field of view, degrees, in (1, 170)
+  // metres: real height of the object, from where it stands (the floor line) to its top, or
+  // of its mattes when it hangs
+  double objectHeight = 0.3;
 };
 CameraParams defaultCameraParams();
 Status validate(const CameraParams& params);
@@ -41,6 +46,7 @@ struct Camera {
   double floorDepth = 0.0;    // metres: -z of the vertical plane where the floor row meets y = 0
   double objectHeight = 0.0;  // metres
   Box2 objectBounds;          // canonical pixels: bounds of all mattes
+  bool hangs = false;         // the mattes' bottom is on or above the horizon (floorFromMattes)
 
   Vec2 project(Vec3 world) const;  // canonical pixels; undefined behind the camera
   double depth(Vec3 world) const;  // distance along `forward`, metres
@@ -59,8 +65,9 @@ struct Ground {
 // `objectBounds`: bounds of all mattes, canonical pixels. The horizon handle sets the pitch, the
 // field of view the focal length, and the object's height (metres over its matte height in
 // pixels) the world scale: the camera height follows from the angles of the floor row and of the
-// object's top row. Fails when the floor line is not below the horizon, or the sizes are absurd,
-// naming the handle to move. An object whose top is above the horizon is fine (tall objects).
+// object's top row (and of its bottom row, when it hangs). Fails when a Floor Line set by hand
+// is not below the horizon, or the sizes are absurd, naming the handle to move. An object whose
+// top is above the horizon is fine (tall objects), and so is one wholly above it (it hangs).
 Status buildCamera(const CameraParams& params, int frameWidth, int frameHeight,
                    const Box2& objectBounds, Camera& camera);
 

@@ -3,7 +3,9 @@
 // and above the horizon, fix the camera height h from the object's real height H:
 //   H = h + D tan(beta),  D = h / tan(alpha)  =>  h = H tan(alpha) / (tan(alpha) + tan(beta)),
 // alpha = depression of the floor row, beta = elevation of the top row, D = distance of the
-// vertical plane where the object stands.
+// vertical plane where the object stands. An object that hangs (its bottom row, at elevation
+// gamma, on or above the horizon) is H tall itself over a floor line below it:
+//   H = D (tan(beta) - tan(gamma))  =>  h = H tan(alpha) / (tan(beta) - tan(gamma)).
 #include <cmath>
 #include <string>
 
@@ -15,6 +17,9 @@ namespace crackfx {
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
+// Where the pieces of an object that hangs fall to: this share of the way from the frame's
+// bottom up to the horizon (the floor under a banner, a hanging lamp, a bird).
+constexpr double kHangingFloorShare = 0.25;
 
 // The camera's orientation: pitched down by atan((horizon - centre) / focal) about x.
 void setOrientation(Camera& c, double horizonY) {
@@ -64,8 +69,16 @@ Status buildCamera(const CameraParams& params, int frameWidth, int frameHeight,
   if (objectBounds.empty() || !finiteBounds || !(objectBounds.max.y > objectBounds.min.y)) {
     return Status::error("the mattes have no height: paint the object into the Front Matte");
   }
-  const double floorY = params.floorFromMattes ? objectBounds.min.y : params.floorY;
-  const double topY = objectBounds.max.y;
+  const double bottomY = objectBounds.min.y, topY = objectBounds.max.y;
+  const bool hangs = params.floorFromMattes && !(bottomY < params.horizonY);
+  if (hangs && !(params.horizonY > 0)) {
+    return Status::error("the object hangs above the Horizon (row " + numberText(params.horizonY) +
+                         "), which leaves no ground in the frame for its pieces to fall to: "
+                         "move the horizon handle up into the frame");
+  }
+  const double floorY = !params.floorFromMattes ? params.floorY
+                        : hangs                 ? kHangingFloorShare * params.horizonY
+                                                : bottomY;
   if (!(floorY < params.horizonY)) {
     return Status::error("the Floor Line (row " + numberText(floorY) +
                          ") is on or above the Horizon (row " + numberText(params.horizonY) +
@@ -92,7 +105,9 @@ Status buildCamera(const CameraParams& params, int frameWidth, int frameHeight,
   }
   const double tanDepression = dFloor.y / dFloor.z;  // > 0: the floor row is below the horizon
   const double tanElevation = dTop.y / -dTop.z;      // < 0 when the top is below the horizon
-  const double height = params.objectHeight * tanDepression / (tanDepression + tanElevation);
+  const Vec3 dBottom = rowDirection(c, bottomY);
+  const double span = hangs ? tanElevation - dBottom.y / -dBottom.z : tanDepression + tanElevation;
+  const double height = params.objectHeight * tanDepression / span;
   const double floorDepth = height / tanDepression;
   if (!(std::isfinite(height) && height > 0 && std::isfinite(floorDepth))) {
     return Status::error(
@@ -107,6 +122,7 @@ Status buildCamera(const CameraParams& params, int frameWidth, int frameHeight,
   c.floorDepth = floorDepth;
   c.objectHeight = params.objectHeight;
   c.objectBounds = objectBounds;
+  c.hangs = hangs;
   camera = c;
   return Status::success();
 }
