@@ -68,6 +68,7 @@ add_library(crackfx_core STATIC
   # camera/: the camera from the ground handles
   src/camera/camera.cpp
   src/camera/camera_solve.cpp
+  src/camera/horizon_find.cpp
   # render/: the fracture renderer (Embree)
   src/render/render.cpp
   src/render/render_bvh.cpp
@@ -85,6 +86,7 @@ add_library(crackfx_core STATIC
   src/effect/fracture_phase.cpp
   src/effect/frame_poses.cpp
   src/effect/output_packing.cpp
+  src/effect/plate_horizon.cpp
   src/effect/still_frame.cpp
   # views/: the View pictures
   src/views/ground_view.cpp

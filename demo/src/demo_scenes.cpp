@@ -71,6 +71,8 @@ void Sketch::impact(int n, V2 scenePoint, double startSeconds) {
 
 void Sketch::cameraParams(double horizonY, double floorY, double fieldOfViewDegrees,
                           double objectHeightMetres) {
+  // Drawn through this camera: its horizon is the one the plate was drawn with.
+  param("horizonFromPlate", "false");
   rowParam("horizon", horizonY);
   param("floorFromMattes", "true");
   rowParam("floor", floorY);

@@ -66,7 +66,8 @@ struct DemoScene {
   //
   //   objectType                        "Hollow" | "Solid" (thickness d or 1.5 d, paper §6)
   //   impact1, impact1Position, impact1Start    the first impact (impact2... in some scenes)
-  //   horizon                           the image row of the horizon (the painter's eye level)
+  //   horizonFromPlate, horizon         "false": the image row of the horizon as given (the
+  //                                     painter's eye level), not one found in the plate
   //   floorFromMattes, floor            the object stands at the bottom of its mattes (row given)
   //   fieldOfView                       degrees, horizontal, of the camera that drew the plate
   //   objectHeight                      metres: the real height of the object (mattes' height)

@@ -318,13 +318,22 @@ std::vector<ParamDef> buildTable() {
            CRACKFX_FIELD(p.drawing.seed)),
 
       // Camera and ground (paper §6): handles the user sees on the image.
+      flag("horizonFromPlate", "Horizon From Plate",
+           "The horizon is found where a sky painted in the plate meets the ground: a level "
+           "edge across the frame above the floor line, under a sky blue band reaching the "
+           "frame's top. Where there is none (a wall over a floor, a grey sky), the Horizon "
+           "handle is used. Untick to place the horizon yourself. View Ground shows it.",
+           kGroupCamera, CRACKFX_FIELD(p.camera.horizonFromPlate)),
       pointY("horizon", "Horizon",
-             "Drag to the height of the horizon in the plate; only its height is used. Sets "
-             "the camera's tilt.",
+             "With Horizon From Plate off, or no horizon found in the plate: drag to the "
+             "height of the horizon in the plate; only its height is used. Sets the camera's "
+             "tilt.",
              kGroupCamera, CRACKFX_FIELD(YOnly{p.camera.horizonY})),
       flag("floorFromMattes", "Floor From Mattes",
-           "The object stands on the ground at the bottom of its mattes. Untick to place the "
-           "floor line yourself.",
+           "The object stands on the ground at the bottom of its mattes; one whose mattes end "
+           "on or above the horizon hangs (a banner, a lamp), and its pieces fall to a floor "
+           "line a quarter of the way up from the frame's bottom to the horizon. Untick to "
+           "place the floor line yourself.",
            kGroupCamera, CRACKFX_FIELD(p.camera.floorFromMattes)),
       pointY("floor", "Floor Line",
              "With Floor From Mattes off: drag to the height where the object touches the "
@@ -335,8 +344,9 @@ std::vector<ParamDef> buildTable() {
                   kGroupCamera, {2, 165, 10, 120}, CRACKFX_FIELD(p.camera.fovDegrees)),
              1),
       real("objectHeight", "Object Height",
-           "Real height of the object, in metres. Sets the scale of the world: small objects "
-           "fall and bounce faster on screen.",
+           "Real height of the object, in metres (from the floor line to its top; of its "
+           "mattes when it hangs). Sets the scale of the world: small objects fall and bounce "
+           "faster on screen.",
            kGroupCamera, {1e-4, 1e5, 0.05, 5}, CRACKFX_FIELD(p.camera.objectHeight)),
 
       // Thickness of the fragments (paper §6, Fig. 7).

@@ -304,7 +304,7 @@ TEST(ParamTable, CoreParameterStructsHaveNoUnmappedField) {
       {"ImpactPoint", sizeof(ImpactPoint), 32},
       {"CrackTimingParams", sizeof(CrackTimingParams), 40},
       {"CrackDrawParams", sizeof(CrackDrawParams), 80},
-      {"CameraParams", sizeof(CameraParams), 40},
+      {"CameraParams", sizeof(CameraParams), 48},
       {"SideFaces", sizeof(SideFaces), 16},
       {"FragmentParams", sizeof(FragmentParams), 56},
       {"ReleaseParams", sizeof(ReleaseParams), 40},
@@ -314,7 +314,7 @@ TEST(ParamTable, CoreParameterStructsHaveNoUnmappedField) {
       {"RenderParams", sizeof(RenderParams), 104},  // isa: from CRACKFX_EMBREE_ISA, no parameter
       {"ShadowParams", sizeof(ShadowParams), 16},
       {"MotionBlurParams", sizeof(MotionBlurParams), 16},
-      {"EffectParams", sizeof(EffectParams), 600},
+      {"EffectParams", sizeof(EffectParams), 608},
   };
   for (const Known& k : structs) {
     EXPECT_EQ(k.size, k.mapped) << k.name

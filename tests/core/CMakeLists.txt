@@ -74,3 +74,8 @@ crackfx_target_options(test_sites_agreement)
 gtest_discover_tests(test_sites_agreement DISCOVERY_TIMEOUT 60)
 # The effect's proxy test makes its proxies with the host's box filter.
 target_link_libraries(test_effect PRIVATE crackfx_site_layouts)
+# Horizon From Plate, on drawings of its own and on the plates of tests/art.
+add_executable(test_horizon test_horizon.cpp)
+target_link_libraries(test_horizon PRIVATE crackfx_site_layouts GTest::gtest_main)
+crackfx_target_options(test_horizon)
+gtest_discover_tests(test_horizon DISCOVERY_TIMEOUT 60)

@@ -115,7 +115,8 @@ TEST(Keys, EveryCrackFieldIsKeyed) {
 
 TEST(Keys, EveryCameraFragmentReleaseAndSimulationFieldIsKeyed) {
   expectEveryFieldKeyed<CameraParams>(defaultCameraParams(),
-                                      {[](auto& p) { p.horizonY = next(p.horizonY); },
+                                      {[](auto& p) { p.horizonFromPlate = !p.horizonFromPlate; },
+                                       [](auto& p) { p.horizonY = next(p.horizonY); },
                                        [](auto& p) { p.floorFromMattes = !p.floorFromMattes; },
                                        [](auto& p) { p.floorY = next(p.floorY); },
                                        [](auto& p) { p.fovDegrees = next(p.fovDegrees); },

@@ -11,6 +11,10 @@
 namespace crackfx {
 
 struct CameraParams {
+  // Find the horizon painted in the plate (where a sky meets the ground: camera/horizon_find.h);
+  // where none is found, or when off, horizonY is the horizon. The effect resolves it before
+  // the camera is built (buildCamera takes horizonY as it is).
+  bool horizonFromPlate = true;
   double horizonY = 0.0;  // canonical pixels (y up): the image row of the horizon
   // The floor line at the bottom of the mattes; when that is on or above the horizon, the
   // object hangs (a banner, a lamp, a bird) and its pieces fall to a floor line a quarter of
@@ -25,7 +29,12 @@ struct CameraParams {
 CameraParams defaultCameraParams();
 Status validate(const CameraParams& params);
 inline void hashFields(KeyBuilder& key, const CameraParams& p) {
-  key.add(p.horizonY).add(p.floorFromMattes).add(p.floorY).add(p.fovDegrees).add(p.objectHeight);
+  key.add(p.horizonFromPlate)
+      .add(p.horizonY)
+      .add(p.floorFromMattes)
+      .add(p.floorY)
+      .add(p.fovDegrees)
+      .add(p.objectHeight);
 }
 
 struct Ray {

@@ -5,6 +5,7 @@
 #include <new>
 
 #include "effect/fracture_phase.h"
+#include "effect/plate_horizon.h"
 #include "scene/scene.h"
 
 namespace crackfx {
@@ -29,8 +30,9 @@ Status bake(const EffectInputs& inputs, const EffectParams& params, int threads,
   if (Status s = scene::acquireScene(inputs, params, threads, sc); !s) return s;
   scene::Cracks cracks;
   if (Status s = scene::computeCracks(*sc, params, cracks, nullptr); !s) return s;
+  const EffectParams set = ground::withPlateHorizon(*sc, inputs, params, threads, nullptr);
   std::shared_ptr<SimTimeline> timeline;
-  if (Status s = fracture::simulationOf(*sc, cracks, inputs, params, threads, store, &timeline,
+  if (Status s = fracture::simulationOf(*sc, cracks, inputs, set, threads, store, &timeline,
                                         &result->pieces);
       !s) {
     return s;

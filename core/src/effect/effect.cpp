@@ -12,6 +12,7 @@
 #include "crackfx/key.h"
 #include "crackfx/profile.h"
 #include "effect/fracture_phase.h"
+#include "effect/plate_horizon.h"
 #include "scene/scene.h"
 #include "views/views.h"
 
@@ -267,7 +268,8 @@ Status render(const EffectInputs& inputs, const EffectParams& params, const Fram
     const profile::Scope timer("crack timing");
     if (Status s = scene::computeCracks(*sc, params, cracks, diagnostics); !s) return s;
   }
-  const FrameContext frame{sc.get(), &cracks, &inputs, &params, request.time, window, threads};
+  const EffectParams set = ground::withPlateHorizon(*sc, inputs, params, threads, diagnostics);
+  const FrameContext frame{sc.get(), &cracks, &inputs, &set, request.time, window, threads};
   if (params.view != ViewMode::Final) return artView(frame, outputs);
   return finalFrame(frame, request, outputs, diagnostics);
 }
@@ -429,6 +431,7 @@ Status validate(const MotionBlurParams& p) {
 }
 
 void purgeCaches() {
+  ground::purge();
   fracture::purge();
   purgeSimulationCache();
   scene::purge();
