@@ -122,6 +122,15 @@ TEST(HorizonFromPlate, AnEdgeBelowTheFloorLineIsNotTheHorizon) {
   EXPECT_FALSE(found(paint(512, 0.35, kSky, kGrass), 0.36).has_value());
 }
 
+TEST(HorizonFromPlate, AnEdgeWithinTheSkyIsNoHorizon) {
+  // A pale band of sky along the horizon, the horizon itself hidden by hills: the band's top
+  // edge is not the horizon. A sea under the sky is darker: its edge is.
+  EXPECT_FALSE(found(paint(512, 0.40, kSky, kPaleSky)).has_value());
+  const std::optional<double> sea = found(paint(512, 0.45, kSky, {0.25, 0.56, 0.75}));
+  ASSERT_TRUE(sea.has_value());
+  EXPECT_NEAR(*sea, 0.45, 1e-9);
+}
+
 TEST(HorizonFromPlate, ASkyPaintedInBandsGivesItsLowestEdge) {
   // A pale band of sky over the horizon: its top edge is between two blues, not the horizon.
   const std::optional<double> h =

@@ -134,6 +134,16 @@ Row rowOf(const HorizonSearch& s, const Grid& g, const std::vector<unsigned char
   return r;
 }
 
+double luma(const Rgb& c) {
+  return 0.2126 * c[0] + 0.7152 * c[1] + 0.0722 * c[2];
+}
+
+// The band under the edge continues the sky: a blue as light as the one above, as a sky
+// painted lighter towards its horizon is (a sea or a lake is darker).
+bool skyBelow(const Row& below, const Row& above) {
+  return skyBlue(below.srgb) && luma(below.linear) >= luma(above.linear);
+}
+
 bool steps(const Row& below, const Row& above) {
   return below.usable() && above.usable() && largestDifference(below.srgb, above.srgb) > kSmooth;
 }
@@ -223,6 +233,7 @@ std::vector<double> paintedHorizonCandidates(const HorizonSearch& s) {
     if (!band(rows, e.first - bandRows, e.first - 1, e.first - 1)) continue;
     if (!band(rows, e.last, e.last + bandRows - 1, e.last)) continue;
     if (largestDifference(rows[e.first - 1].srgb, rows[e.last].srgb) < kStep) continue;
+    if (skyBelow(rows[e.first - 1], rows[e.last])) continue;
     const double share = edgeHeight(rows, e) / g.height;
     if (!skyAbove(rows, e)) continue;
     out.push_back(std::round(share / kHorizonStep) * kHorizonStep * frameHeight);

@@ -3,7 +3,8 @@
 //   - a level colour edge of the background (a step between two bands, each one colour across
 //     the frame, an antialiased row or a thin ink line between them), seen on both sides of the
 //     frame (its left and right thirds) outside the object;
-//   - above the floor line (the object stands below its horizon);
+//   - above the floor line (the object stands below its horizon), and under it no blue as
+//     light as the sky over it (that is a band of the sky, lighter towards the horizon);
 //   - with a sky above it: the band reaching the frame's top is sky blue (hue 180-250 degrees,
 //     saturation at least 0.15, in sRGB), and every other step between it and the edge is
 //     between two blue bands (a sky painted in bands). A wall over a floor, a grey or a sunset
