@@ -64,6 +64,15 @@ bool insideAny(const std::vector<Polygon>& islands, Vec2 p) {
   return false;
 }
 
+// The standard deviation of the cells' areas over their mean.
+double spreadOf(const std::vector<long>& areas) {
+  if (areas.empty()) return 0;
+  double mean = 0, square = 0;
+  for (long a : areas) mean += double(a) / areas.size();
+  for (long a : areas) square += (a - mean) * (a - mean) / areas.size();
+  return mean > 0 ? std::sqrt(square) / mean : 0;
+}
+
 }  // namespace
 
 bool layoutOf(const Drawing& d, double scale, std::array<LayerLayout, 2>& out, double& phase) {
@@ -166,18 +175,23 @@ Agreement compare(const LayerLayout& a, const LayerLayout& reference) {
   }
   const double step = 1.0 / kGridLines;
   long inside = 0, sameCell = 0, sameId = 0;
+  std::vector<long> cellOf(a.sites.size(), 0), referenceCellOf(reference.sites.size(), 0);
   for (double y = box.min.y + 0.5 * step; y < box.max.y; y += step) {
     for (double x = box.min.x + 0.5 * step; x < box.max.x; x += step) {
       const Vec2 p{x, y};
       if (!insideAny(a.islands, p) || !insideAny(reference.islands, p)) continue;
       ++inside;
       const int mine = nearestIndex(a.sites, p), theirs = nearestIndex(reference.sites, p);
+      ++cellOf[std::size_t(mine)];
+      ++referenceCellOf[std::size_t(theirs)];
       sameCell += same[std::size_t(mine)] == theirs;
       sameId += a.keys[std::size_t(mine)] == reference.keys[std::size_t(theirs)];
     }
   }
   out.area = inside > 0 ? double(sameCell) / inside : 0;
   out.ids = inside > 0 ? double(sameId) / inside : 0;
+  out.spread = spreadOf(cellOf);
+  out.referenceSpread = spreadOf(referenceCellOf);
   return out;
 }
 

@@ -55,6 +55,9 @@ bool artAt(const std::string& name, int height, Drawing& out);
 struct Agreement {
   double sites = 0, area = 0, ids = 0;
   int count = 0, referenceCount = 0;
+  // How even the cells are: the standard deviation of their areas over their mean (nearest-site
+  // cells over the object), of `a`'s and of the reference's.
+  double spread = 0, referenceSpread = 0;
 };
 // How much of `reference`'s layout `a` shares (both in frame heights).
 Agreement compare(const LayerLayout& a, const LayerLayout& reference);

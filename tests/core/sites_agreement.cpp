@@ -17,6 +17,8 @@
 //             and nearest reference site are such a pair: the cells that stay where they were;
 //   ids       the share of the object whose nearest site has the same key (Site::key, which
 //             the piece ids the Fragment ID and Depth outputs show are made from) in both;
+//   spread    how even the cells are: the standard deviation of the nearest-site cells' areas
+//             over the object, over their mean;
 //   phase     the crack phase, first crack to release, in frames at 24 fps, from the effect's
 //             crack timing (scene::computeCracks) at the effect's default impact and speed.
 // Nearest-site cells ignore the clipping of cells to islands.
@@ -180,9 +182,9 @@ void explain(const char* drawing, int layer, const std::string& what, const Laye
 
 void printRow(const char* drawing, int layer, const std::string& what, const Agreement& g,
               double phase, double referencePhase) {
-  std::printf("| %s | %s | %s | %d (%d) | %.3f | %.3f | %.3f | %.2f (%.2f) |\n", drawing,
-              layer == 0 ? "front" : "back", what.c_str(), g.count, g.referenceCount, g.sites,
-              g.area, g.ids, phase, referencePhase);
+  std::printf("| %s | %s | %s | %d (%d) | %.3f | %.3f | %.3f | %.3f (%.3f) | %.2f (%.2f) |\n",
+              drawing, layer == 0 ? "front" : "back", what.c_str(), g.count, g.referenceCount,
+              g.sites, g.area, g.ids, g.spread, g.referenceSpread, phase, referencePhase);
 }
 
 // Every height against the first, drawn at that height; then proxies of the first height (its
@@ -190,8 +192,8 @@ void printRow(const char* drawing, int layer, const std::string& what, const Agr
 int run(const std::vector<int>& heights, const std::vector<std::string>& names, bool why) {
   std::printf(
       "| drawing | layer | against %d lines | sites (ref) | same sites | same cells (area) | "
-      "same ids (area) | crack phase, frames (ref) |\n"
-      "| --- | --- | --- | --- | --- | --- | --- | --- |\n",
+      "same ids (area) | cell area std/mean (ref) | crack phase, frames (ref) |\n"
+      "| --- | --- | --- | --- | --- | --- | --- | --- | --- |\n",
       heights[0]);
   for (const std::string& name : names) {
     std::vector<std::string> what;
