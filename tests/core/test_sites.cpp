@@ -1,9 +1,11 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <string>
 
+#include "cells/cover_field.h"
 #include "crack_scenes.h"
 #include "crackfx/cells.h"
 #include "crackfx/contours.h"
@@ -180,12 +182,16 @@ TEST(Sites, TheSameArtAtAnotherResolutionGetsTheSameSites) {
   EXPECT_LE(unmatched(sitesAt(kVase, 600, 1.0, p, {{180, 150}}), central, 1e-6), 2);
 }
 
+// Without a matte's cover the islands' own shares of the blocks make the cover field: a proxy's
+// outline, traced from fewer pixels, moves its edge by a little, and the sites nearest it may
+// change (found: 2 of 60 at 0.5, none at 0.25). With the matte's cover, as the effect places
+// them, a proxy gets the same sites (ByTheMattesCoverAProxyGetsTheFullMattesSitesAndKeys).
 TEST(Sites, AProxyRenderGetsTheFullRendersSites) {
   SiteParams p;
   p.count = 60;
   const auto full = sitesAt(kVase, 600, 1.0, p);
   for (double scale : {0.5, 0.25}) {
-    EXPECT_EQ(unmatched(sitesAt(kVase, 600, scale, p), full, 1e-6), 0) << "scale " << scale;
+    EXPECT_LE(unmatched(sitesAt(kVase, 600, scale, p), full, 1e-6), 3) << "scale " << scale;
   }
 }
 
@@ -248,6 +254,64 @@ TEST(Sites, ByTheMattesCoverAProxyGetsTheFullMattesSitesAndKeys) {
       EXPECT_LT(distance(proxy[k].position, reference[k].position), 1e-9) << factor;
     }
   }
+}
+
+// The cover field of a half-covered frame (the left 40.3% of a 64-block-high frame): one half
+// where the matte's edge runs, its contour along it, and a cover a little different moves the
+// contour a little: by the change times the block, not by a block.
+TEST(Sites, TheCoverFieldsEdgeRunsAlongTheMattesAndMovesWithItsCover) {
+  const int lines = 640;  // blocks of 10 pixels
+  const double edgeX = 0.403 * 640;
+  Image matte(640, lines, 1);
+  for (int y = 0; y < lines; ++y) {
+    for (int x = 0; x < 640; ++x) {
+      matte.at(x, y)[0] = float(std::clamp(edgeX - x, 0.0, 1.0));  // antialiased: exact cover
+    }
+  }
+  BlockCover cover = blockCover(matte);
+  const double block = double(lines) / kSiteBlocksPerFrameHeight;
+  const detail::CoverField field(cover, block);
+  EXPECT_NEAR(field.at({edgeX, 300}), 0.5, 0.1);
+  EXPECT_EQ(field.at({100, 300}), 1.0);
+  EXPECT_EQ(field.at({400, 300}), 0.0);
+  auto edgeIsAt = [&](double x) {
+    const std::vector<detail::Segment> edge = field.edge(0, 0, 63, 63);
+    EXPECT_FALSE(edge.empty());
+    for (const detail::Segment& s : edge) {
+      for (Vec2 p : s) EXPECT_NEAR(p.x, x, 1e-9);
+    }
+  };
+  // Between block centres the field is linear: its half level lies where the ramp of the
+  // covers (one block wide) says, within a tenth of a block of the matte's edge.
+  const int column = int(edgeX / block);  // the column the edge crosses
+  const double crossing = cover.at(column, 10);
+  const double left = (column - 0.5) * block, t = (1.0 - 0.5) / (1.0 - crossing);
+  const double expected = crossing >= 0.5
+                              ? (column + 0.5) * block + (crossing - 0.5) / crossing * block
+                              : left + t * block;
+  edgeIsAt(expected);
+  EXPECT_NEAR(expected, edgeX, 0.1 * block);
+  // The column's cover 0.05 lower (a binary matte drawn at another size): the edge moves by
+  // less than a tenth of a block.
+  for (int j = 0; j < cover.rows; ++j) {
+    cover.cover[std::size_t(j) * cover.columns + column] -= 0.05f;
+  }
+  const std::vector<detail::Segment> moved = field.edge(0, 0, 63, 63);
+  ASSERT_FALSE(moved.empty());
+  for (const detail::Segment& s : moved) {
+    for (Vec2 p : s) EXPECT_NEAR(p.x, expected, 0.1 * block);
+  }
+  // The nearest segment's distance from a place, on the segments' grid.
+  Box2 box;
+  box.extend({0, 0});
+  box.extend({640, 640});
+  detail::SegmentGrid grid(box, 20);
+  EXPECT_EQ(grid.nearest({10, 10}), std::numeric_limits<double>::infinity());
+  for (const detail::Segment& s : moved) grid.add(s);
+  double x = 0;
+  for (Vec2 p : moved.front()) x = p.x;
+  EXPECT_NEAR(grid.nearest({100, 300}), x - 100, 1e-9);
+  EXPECT_NEAR(grid.nearest({600, 300}), 600 - x, 1e-9);
 }
 
 TEST(Sites, ValidateRefusesZeroAndAbsurdCounts) {

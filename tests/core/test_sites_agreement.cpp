@@ -2,13 +2,14 @@
 // by 2 and 4), gets the same cells: the same sites, scaled, under the same keys (so the same
 // piece ids), and a crack phase within a frame of the same length, on plates of tests/art with
 // soft mattes, two islands, a hole in a hole and light ink. A hard (binary) matte drawn at two
-// sizes is two different mattes (see sites_agreement --why): the blocks its edges cross near
-// their middle flip, and only the sites near them may change.
+// sizes is two different mattes (see sites_agreement --why): only the sites near its edges may
+// change.
 #include <gtest/gtest.h>
 
 #include <array>
 #include <string>
 
+#include "plates.h"
 #include "site_layouts.h"
 
 namespace crackfx::layouts {
@@ -52,28 +53,49 @@ TEST(SitesAgreement, TheSameArtAtAnyResolutionAndProxyGetsTheSameCells) {
   }
 }
 
-// Hard mattes at 512 and 1024 lines: the same cells where no block flips (a thin letter, a long
-// plank), and where blocks flip (the mug: a row along a straight edge) the sites near them only,
-// at most 1 of 10 (found: 1 of 40 front, 3 of 30 back, 0.96 and 0.88 of the area in the same
-// cell; a selection in one global order moved 29 of 40 and 24 of 30).
-TEST(SitesAgreement, HardMattesAtTwoSizesChangeOnlyTheSitesNearTheBlocksThatFlip) {
-  struct Expected {
-    const char* plate;
-    double sites, area;  // the least shares of the same sites and the same cells, each layer
-  };
-  for (const Expected e :
-       {Expected{"letter", 1.0, 1.0}, Expected{"plank", 1.0, 1.0}, Expected{"mug", 0.9, 0.85}}) {
-    Drawing at1024, at512;
-    ASSERT_TRUE(artAt(e.plate, 1024, at1024));
-    ASSERT_TRUE(artAt(e.plate, 512, at512));
-    const Layout reference = layoutAt(at1024, 1.0), other = layoutAt(at512, 1.0);
+// Hard (binary) mattes drawn at two sizes are two mattes, up to a pixel apart along their
+// edges. The sites are the inside ones of disks laid over the island and its surroundings alike,
+// so only the candidates an edge a little elsewhere puts on its other side change, and the sites
+// near them: on every hard plate of tests/art, each layer, at least 90% of the sites and 85% of
+// the object's cells the same, 98% of the sites over all of them (found at 512 and 1024 lines:
+// 0.985 over all, the least 0.900, plank back, 3 of its 30 sites; the dice front 0.927, its
+// three dice given 13, 14, 13 of the 40 sites at one size and 14, 13, 13 at the other; at 540
+// and 1080: 0.985, the least 0.900, broom front, and 0.903, dice back). Before, with a block in
+// or out by its cover: 0.974 and 0.955 over all, the broom 0.875 and 0.65, a block that flipped
+// moving the sites around it, at 540 lines the whole column of 48 blocks its handle's edge runs
+// down).
+void expectHardMattesAgree(int large, int small) {
+  int layers = 0;
+  double sum = 0;
+  for (const std::string& name : art::plateNames()) {
+    art::Plate plate;
+    ASSERT_TRUE(art::makePlate(name, &plate));
+    if (plate.matte != "hard") continue;
+    Drawing big, other;
+    ASSERT_TRUE(artAt(name, large, big));
+    ASSERT_TRUE(artAt(name, small, other));
+    const Layout reference = layoutAt(big, 1.0), at = layoutAt(other, 1.0);
     for (int l = 0; l < 2; ++l) {
-      const Agreement g = compare(other.layers[std::size_t(l)], reference.layers[std::size_t(l)]);
-      EXPECT_EQ(g.count, g.referenceCount) << e.plate << " layer " << l;
-      EXPECT_GE(g.sites, e.sites) << e.plate << " layer " << l;
-      EXPECT_GE(g.area, e.area) << e.plate << " layer " << l;
+      const Agreement g = compare(at.layers[std::size_t(l)], reference.layers[std::size_t(l)]);
+      const std::string what = name + " at " + std::to_string(small) + " and " +
+                               std::to_string(large) + " layer " + std::to_string(l);
+      EXPECT_EQ(g.count, g.referenceCount) << what;
+      EXPECT_GE(g.sites, 0.9) << what;
+      EXPECT_GE(g.area, 0.85) << what;
+      sum += g.sites;
+      ++layers;
     }
   }
+  EXPECT_GE(layers, 20);  // the plates of tests/art with hard mattes, two layers each
+  EXPECT_GE(sum / layers, 0.98) << "the share of the same sites over every hard plate";
+}
+
+TEST(SitesAgreement, HardMattesAt512And1024GetTheSameCellsButNearTheirEdges) {
+  expectHardMattesAgree(1024, 512);
+}
+
+TEST(SitesAgreement, HardMattesAt540And1080GetTheSameCellsButNearTheirEdges) {
+  expectHardMattesAgree(1080, 540);
 }
 
 // The measure sees a difference: another seed on one layer is other cells.

@@ -48,18 +48,20 @@ std::vector<Vec2> positionsOf(const std::vector<Site>& sites);
 // Seeds inside `islands`, deterministic in (seed, layer, position in frame-height units): the
 // count shared out among islands by the area each holds of the blocks (largest remainders, at
 // least one each, so more islands than the count give one site each). Blue noise by disks kept
-// clear around each site, among hashed candidates in the blocks (1/64 of the frame height) the
-// island covers at least half of, visited in a hashed order: a site depends on the candidates
-// near it only. Central gathers them around `impacts` (the enabled impact positions, canonical
-// pixels) with density halving every `falloff` pixels, never below 1/64 of the peak.
-// `frameHeight` (canonical pixels) is the unit. With `cover` (blockCover of the matte the
-// islands were traced from, before anything resolution-dependent is added to it), a block is
-// inside by its cover and the island it belongs to: a proxy gets the same sites, scaled, and
-// another resolution too but where a block's cover is within rounding of one half (a hard
-// matte's edge across a block's middle), which changes the sites near that block. Without it,
-// by the islands' own area in the block (which follows the traced outline's sub-pixel
-// differences). Gives the count while the island has candidates enough. Bounded work; an island
-// smaller than a block gets one site, and sites may lie within a block of the outline.
+// clear around each site, among hashed candidates in the blocks (1/64 of the frame height) in
+// and around the island, visited in a hashed order; the sites are those where the cover,
+// interpolated between the blocks' centres, reaches one half (the others keep smaller disks
+// clear): a site depends on the candidates near it only, and on the edge only for those next to
+// it. Central gathers them around `impacts` (the enabled impact
+// positions, canonical pixels) with density halving every `falloff` pixels, never below 1/64 of
+// the peak. `frameHeight` (canonical pixels) is the unit. With `cover` (blockCover of the matte
+// the islands were traced from, before anything resolution-dependent is added to it), the field
+// is the matte's: a proxy gets the same sites, scaled, and another resolution too but near an
+// edge whose covers differ (a hard matte's, up to a pixel elsewhere), where the few sites that
+// close to the moved edge change. Without it, the islands' own areas in the blocks (which follow
+// the traced outline's sub-pixel differences). Gives the count while the island has candidates
+// enough. Bounded work; an island smaller than a block gets one site, and sites may lie within a
+// block of the outline.
 std::vector<Site> placeSites(const std::vector<Polygon>& islands, double frameHeight, int layer,
                              const SiteParams& params, const std::vector<Vec2>& impacts,
                              const BlockCover* cover = nullptr);

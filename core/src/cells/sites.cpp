@@ -1,18 +1,24 @@
 // Stage 3 (paper §4): seed points of the Voronoi cells, as a function of the art rather than of
 // its pixels, so that the same drawing at another resolution or render scale gets the same sites
 // (scaled). Three parts, each in frame-height units:
-//   - blocks: a grid of kBlocksPerFrameHeight rows per frame height, anchored at the frame's
-//     origin; a block belongs to the island when the matte covers at least half of it. A soft
-//     matte's cover agrees between resolutions to ~1e-3, so a flip is rare; a hard (binary)
-//     matte drawn at two sizes is two mattes, and a block an edge crosses near its middle flips;
+//   - the cover field: a grid of kBlocksPerFrameHeight rows of blocks per frame height, anchored
+//     at the frame's origin, the matte's cover of each block, interpolated between the blocks'
+//     centres (cover_field.h). The object is where the field reaches one half, its edge that
+//     level's contour. A soft matte's covers agree between resolutions to ~1e-3; a hard (binary)
+//     matte drawn at two sizes is two mattes, its covers a few hundredths apart along its edges,
+//     which moves the field's edge by a few hundredths of a block, never a whole block;
 //   - candidates: a few per block, at positions hashed from (seed, layer, block, index), as many
 //     as the disk radius asks (a hashed threshold for the last: a small change of the number adds
-//     or drops a few candidates, never reshuffles them), each with a hashed priority;
-//   - selection: disk passes (random sequential adsorption): in priority order, a candidate is
-//     kept unless a kept one lies within the disk radius or an outside block within half of it,
-//     pass after pass with smaller disks until the count is reached; farthest-point fills what a
-//     narrow island leaves short. Whether a candidate is kept depends on the candidates within a
-//     disk of it only, so a block that flips changes the sites near it, not all those after it.
+//     or drops a few candidates, never reshuffles them), each with a hashed priority, kept where
+//     the field reaches its edge level;
+//   - selection: disk passes (random sequential adsorption) over the island and its
+//     surroundings alike: in priority order, a candidate is kept unless a kept one lies within
+//     the disk radius, pass after pass with smaller disks until the count of candidates inside
+//     (where the field reaches its edge level) is kept; those are the sites, the others only
+//     blockers, with smaller disks (kOutsideDisk). Farthest-point fills what a narrow island
+//     leaves short. The disks do not depend on where the edge runs but for the candidates that
+//     an edge a little elsewhere puts on its other side, whose own disk shrinks or grows: a hard
+//     matte drawn at another size changes the sites near those only, and the last one counted.
 // The disk radius follows the count and the area the island holds of the blocks (the matte's
 // cover: the same for a proxy, nearly for another resolution), in steps of 2^(1/8), so that a
 // hard matte's area, a percent apart at two sizes, seldom gives two radii.
@@ -24,6 +30,7 @@
 #include <queue>
 #include <string>
 
+#include "cells/cover_field.h"
 #include "cells/site_trace.h"
 #include "crackfx/cells.h"
 #include "crackfx/rng.h"
@@ -34,9 +41,14 @@ namespace {
 constexpr int kBlocksPerFrameHeight = kSiteBlocksPerFrameHeight;
 constexpr double kCandidatesPerSite = 10;  // the pool the selection picks from, per site
 constexpr double kMaxCandidatesPerBlock = 64;
-constexpr double kEdgeWeight = 2.0;         // an outside block keeps a site clear by half its disk
+constexpr double kEdgeWeight = 2.0;  // the edge keeps a site clear by half its disk
+// A candidate outside the island (cover below the edge level, or another island's) takes part
+// in the disk passes as a blocker, never a site, with a disk this share of an inside one's: the
+// disks are laid over the island's surroundings as over the island, so a candidate that an edge
+// drawn a little elsewhere puts on the other side changes its own disk only, and the smaller
+// outside disks keep the sites next to the edge a little off it (cells there as big as others).
+constexpr double kOutsideDisk = 0.25;
 constexpr double kCentralFloor = 1.0 / 64;  // Central density never drops below this (of its peak)
-constexpr double kMinInsideShare = 0.5;     // of a block's area, for the block to be inside
 // Random disks of diameter r fill a plane at 0.547 of its area (random sequential adsorption's
 // jamming limit): about 0.70 / r^2 sites per unit area. A radius for the count at that packing
 // leaves the first pass a little short (finite candidates, the edge), the next ones fill it.
@@ -189,12 +201,9 @@ double clippedArea(const Ring& ring, const Box2& box) {
   return 0.5 * std::fabs(twice);
 }
 
-// The blocks of one island: which are inside, over the island's bounds grown by one block.
-// The island's share of a block: by its centre (one scanline per row) where no outline crosses
-// it, else the exact area of the island in it. Without a matte's cover a block is inside when
-// that share is at least kMinInsideShare; with one, when the matte covers at least that much of
-// it and the island holds more than half of what it covers (the block is the island's, not a
-// neighbour's).
+// The blocks of one island, over its bounds grown by one block: the island's share of each, by
+// its centre (one scanline per row) where no outline crosses it, else the exact area of the
+// island in it; and what it holds of each (held).
 class Blocks {
  public:
   Blocks(const Polygon& island, double frameHeight, const BlockCover* cover)
@@ -204,21 +213,17 @@ class Blocks {
     j0_ = int(std::floor(b.min.y / size_)) - 1;
     nx_ = int(std::floor(b.max.x / size_)) + 2 - i0_;
     ny_ = int(std::floor(b.max.y / size_)) + 2 - j0_;
-    inside_.assign(std::size_t(nx_) * ny_, 0);
-    share_.assign(inside_.size(), 0.0);
-    others_.assign(inside_.size(), 0.0);
-    std::vector<unsigned char> crossed(inside_.size(), 0);
+    share_.assign(std::size_t(nx_) * ny_, 0.0);
+    others_.assign(share_.size(), 0.0);
+    std::vector<unsigned char> crossed(share_.size(), 0);
     markCrossed(island.outer, crossed);
     for (const Ring& hole : island.holes) markCrossed(hole, crossed);
     for (int j = 0; j < ny_; ++j) classifyRow(island, j, crossed);
   }
   int columns() const { return nx_; }
+  int rows() const { return ny_; }
   // Blocks the outline crosses and their covered share (the others are wholly in or out).
   const std::vector<std::pair<std::array<int, 2>, double>>& crossings() const { return crossings_; }
-  int rows() const { return ny_; }
-  bool inside(int i, int j) const {
-    return i >= 0 && j >= 0 && i < nx_ && j < ny_ && inside_[std::size_t(j) * nx_ + i] != 0;
-  }
   double share(int i, int j) const { return share_[std::size_t(j) * nx_ + i]; }
   // How much of block (i, j) is the island's, in blocks: the matte's cover, shared out by the
   // traced shares where other islands take part of the block too; without a cover, the
@@ -233,12 +238,21 @@ class Blocks {
   }
   // Other islands' shares of block (i, j), in blocks.
   void setOthers(int i, int j, double share) { others_[std::size_t(j) * nx_ + i] = share; }
-  void release(int i, int j) { inside_[std::size_t(j) * nx_ + i] = 0; }
   // Global block indices (the grid is anchored at the frame's origin).
   int globalI(int i) const { return i0_ + i; }
   int globalJ(int j) const { return j0_ + j; }
   Vec2 corner(int i, int j) const { return {(i0_ + i) * size_, (j0_ + j) * size_}; }
   Vec2 centre(int i, int j) const { return corner(i, j) + Vec2{0.5 * size_, 0.5 * size_}; }
+  Box2 box() const {
+    Box2 b;
+    b.extend(corner(0, 0));
+    b.extend(corner(nx_, ny_));
+    return b;
+  }
+  bool holds(Vec2 p) const {
+    const Box2 b = box();
+    return p.x >= b.min.x && p.x < b.max.x && p.y >= b.min.y && p.y < b.max.y;
+  }
   double size() const { return size_; }
 
  private:
@@ -268,13 +282,7 @@ class Blocks {
         share = (std::upper_bound(xs.begin(), xs.end(), x) - xs.begin()) % 2 == 1 ? 1.0 : 0.0;
       }
       share_[k] = share;
-      inside_[k] = isInside(share, i, j);
     }
-  }
-  bool isInside(double share, int i, int j) const {
-    if (cover_ == nullptr) return share >= kMinInsideShare;
-    const double matte = cover_->at(globalI(i), globalJ(j));
-    return matte >= kMinInsideShare && share > 0.5 * matte;
   }
   double coveredShare(const Polygon& island, int i, int j) const {
     Box2 box;
@@ -288,50 +296,85 @@ class Blocks {
   double size_;
   const BlockCover* cover_;
   int i0_ = 0, j0_ = 0, nx_ = 1, ny_ = 1;
-  std::vector<unsigned char> inside_;
   std::vector<double> share_;   // the island's share of each block
   std::vector<double> others_;  // the other islands' shares of it
   std::vector<std::pair<std::array<int, 2>, double>> crossings_;
 };
 
-// A block that two islands both take (by the matte's cover, each holding more than half of it
-// by its traced outline, which the outline band may have grown) goes to the one holding more
-// of it, the first on a tie: a candidate is a site of one island at most. And each island
-// learns the others' shares of the blocks it takes part of, to share out the matte's cover.
-void settleSharedBlocks(std::vector<Blocks>& islands) {
-  std::map<std::pair<int, int>, std::pair<double, int>> best;  // block -> (share, island)
-  std::map<std::pair<int, int>, double> total;                 // block -> all islands' shares
+// Each island learns the others' shares of the blocks it takes part of, to share out the
+// matte's cover (Blocks::held). Returns every block's shares summed over the islands: the
+// islands' own cover of the grid, for placement without a matte's (blocks left of or below the
+// frame's origin left out).
+BlockCover settleSharedBlocks(std::vector<Blocks>& islands) {
+  std::map<std::pair<int, int>, double> total;  // block -> all islands' shares
   auto visit = [&](auto onBlock) {
-    for (std::size_t k = 0; k < islands.size(); ++k) {
-      Blocks& b = islands[k];
+    for (Blocks& b : islands) {
       for (int j = 0; j < b.rows(); ++j) {
         for (int i = 0; i < b.columns(); ++i) {
-          if (b.share(i, j) > 0)
-            onBlock(b, int(k), i, j, std::make_pair(b.globalI(i), b.globalJ(j)));
+          if (b.share(i, j) > 0) onBlock(b, i, j, std::make_pair(b.globalI(i), b.globalJ(j)));
         }
       }
     }
   };
-  visit([&](Blocks& b, int k, int i, int j, std::pair<int, int> key) {
-    total[key] += b.share(i, j);
-    if (!b.inside(i, j)) return;
-    auto [it, added] = best.insert({key, {b.share(i, j), k}});
-    if (!added && b.share(i, j) > it->second.first) it->second = {b.share(i, j), k};
-  });
-  visit([&](Blocks& b, int k, int i, int j, std::pair<int, int> key) {
+  visit([&](Blocks& b, int i, int j, std::pair<int, int> key) { total[key] += b.share(i, j); });
+  visit([&](Blocks& b, int i, int j, std::pair<int, int> key) {
     b.setOthers(i, j, total[key] - b.share(i, j));
-    if (b.inside(i, j) && best[key].second != k) b.release(i, j);
   });
+  BlockCover own;
+  for (const auto& [block, share] : total) {
+    own.columns = std::max(own.columns, block.first + 1);
+    own.rows = std::max(own.rows, block.second + 1);
+  }
+  own.cover.assign(std::size_t(own.columns) * std::size_t(own.rows), 0.0f);
+  for (const auto& [block, share] : total) {
+    if (block.first >= 0 && block.second >= 0) {
+      own.cover[std::size_t(block.second) * own.columns + block.first] = float(share);
+    }
+  }
+  return own;
 }
+
+// Which island of a layer a place belongs to: of the islands whose blocks hold it, the one whose
+// outline holds it, else the nearest (ties by id). With one island, that one: a place's owner
+// then never depends on the traced outline.
+class Owners {
+ public:
+  Owners(const std::vector<Polygon>& islands, const std::vector<Blocks>& blocks)
+      : islands_(islands), blocks_(blocks) {}
+  int of(Vec2 p) const {
+    if (islands_.size() == 1) return 0;
+    int near = 0, only = -1;
+    for (std::size_t k = 0; k < blocks_.size(); ++k) {
+      if (blocks_[k].holds(p)) ++near, only = int(k);
+    }
+    if (near <= 1) return only;
+    for (std::size_t k = 0; k < blocks_.size(); ++k) {
+      if (blocks_[k].holds(p) && contains(islands_[k], p)) return int(k);
+    }
+    int best = -1;
+    double bestDistance = std::numeric_limits<double>::infinity();
+    for (std::size_t k = 0; k < blocks_.size(); ++k) {
+      if (!blocks_[k].holds(p)) continue;
+      const double d = distanceToBoundary(islands_[k], p);
+      if (d < bestDistance) bestDistance = d, best = int(k);
+    }
+    return best;
+  }
+
+ private:
+  const std::vector<Polygon>& islands_;
+  const std::vector<Blocks>& blocks_;
+};
 
 struct Candidate {
   int blockI = 0, blockJ = 0, index = 0;  // its identity: global block, index in the block
   std::uint64_t key = 0;                  // the same, hashed with the layer (Site::key)
   std::uint64_t priority = 0;             // hashed: the order the disk passes visit it in
   Vec2 position;
-  double weight = 1;  // sqrt of the density there
-  double edge = 0;    // kEdgeWeight x distance to the nearest outside block
-  double radius = 0;  // the disk a site here keeps clear of other sites, canonical pixels
+  double weight = 1;   // sqrt of the density there
+  double edge = 0;     // kEdgeWeight x distance to the island's edge (edgesOf)
+  double radius = 0;   // the disk a site here keeps clear of other sites, canonical pixels
+  bool inside = true;  // a place of the island's (else a blocker only: see candidates)
 };
 
 std::uint64_t blockKey(int layer, int i, int j) {
@@ -367,18 +410,50 @@ double diskRadius(double held, int count) {
   return std::exp2(std::round(std::log2(exact) * kRadiusSteps) / kRadiusSteps);
 }
 
-// The candidates of one island, block by block (rows, then columns, then index): about
-// kCandidatesPerSite per site the disks of `radius` (blocks) hold.
-std::vector<Candidate> candidates(const Blocks& blocks, int layer, double radius,
-                                  const SiteParams& params, const Density& density) {
+// Blocks a disk of `radius` blocks reaches across, and one more.
+int reachOf(double radius) {
+  return int(std::ceil(radius)) + 1;
+}
+
+// The candidates of island `island` and its surroundings, block by block (rows, then columns,
+// then index): about kCandidatesPerSite per site the disks of `radius` (blocks) hold, at hashed
+// places in each block within reach of the island's blocks the cover reaches kEdgeCover in;
+// inside where the cover field reaches kEdgeCover and the place is the island's. A cover a
+// little different moves the candidates near the edge only from one side to the other.
+std::vector<Candidate> candidates(const Blocks& blocks, const detail::CoverField& field,
+                                  const BlockCover& cover, const Owners& owners, int island,
+                                  int layer, double radius, const SiteParams& params,
+                                  const Density& density) {
   std::vector<Candidate> out;
   const double perDensity = kCandidatesPerSite * kDiskPacking / (radius * radius);
-  for (int j = 0; j < blocks.rows(); ++j) {
-    for (int i = 0; i < blocks.columns(); ++i) {
-      if (!blocks.inside(i, j)) continue;
-      const double expectedCandidates =
-          std::min(kMaxCandidatesPerBlock, perDensity * density(blocks.centre(i, j)));
-      const std::uint64_t block = blockKey(layer, blocks.globalI(i), blocks.globalJ(j));
+  // Blocks within `reach` blocks of one of the island's blocks the cover reaches the edge level
+  // in (a prefix count of those): places a site's disk may reach. Decided by the covers alone.
+  const int reach = reachOf(radius);
+  const int w = blocks.columns() + 4 * reach, h = blocks.rows() + 4 * reach;
+  const int gi0 = blocks.globalI(0) - 2 * reach, gj0 = blocks.globalJ(0) - 2 * reach;
+  std::vector<int> counts(std::size_t(w + 1) * std::size_t(h + 1), 0);
+  auto at = [&](int i, int j) -> int& { return counts[std::size_t(j) * (w + 1) + i]; };
+  for (int j = 0; j < h; ++j) {
+    for (int i = 0; i < w; ++i) {
+      const bool ownBlock =
+          i >= 2 * reach && j >= 2 * reach && i < w - 2 * reach && j < h - 2 * reach;
+      const bool in = ownBlock && cover.at(gi0 + i, gj0 + j) >= detail::kEdgeCover;
+      at(i + 1, j + 1) = int(in) + at(i, j + 1) + at(i + 1, j) - at(i, j);
+    }
+  }
+  const double size = blocks.size();
+  for (int j = reach; j < h - reach; ++j) {
+    for (int i = reach; i < w - reach; ++i) {
+      if (at(i + reach + 1, j + reach + 1) - at(i - reach, j + reach + 1) -
+              at(i + reach + 1, j - reach) + at(i - reach, j - reach) ==
+          0) {
+        continue;
+      }
+      const int bi = gi0 + i, bj = gj0 + j;
+      const Vec2 corner{bi * size, bj * size};
+      const double expectedCandidates = std::min(
+          kMaxCandidatesPerBlock, perDensity * density(corner + Vec2{0.5 * size, 0.5 * size}));
+      const std::uint64_t block = blockKey(layer, bi, bj);
       for (int k = 0; k < int(std::ceil(expectedCandidates)); ++k) {
         Rng rng(params.seed, kStreamSites, hashKey(block, 0x63616e64, std::uint64_t(k)));
         const double presence = rng.next01();
@@ -386,13 +461,14 @@ std::vector<Candidate> candidates(const Blocks& blocks, int layer, double radius
         const double priority = rng.next01();
         if (k + presence >= expectedCandidates) continue;  // the last one by its fraction
         Candidate c;
-        c.blockI = blocks.globalI(i);
-        c.blockJ = blocks.globalJ(j);
+        c.blockI = bi;
+        c.blockJ = bj;
         c.index = k;
         c.key = siteKey(block, k);
         c.priority = std::uint64_t(priority * 9007199254740992.0);
-        c.position = blocks.corner(i, j) + Vec2{u * blocks.size(), v * blocks.size()};
+        c.position = corner + Vec2{u * size, v * size};
         c.weight = std::sqrt(density(c.position));
+        c.inside = field.at(c.position) >= detail::kEdgeCover && owners.of(c.position) == island;
         out.push_back(c);
       }
     }
@@ -400,23 +476,36 @@ std::vector<Candidate> candidates(const Blocks& blocks, int layer, double radius
   return out;
 }
 
-// Every candidate's distance to the blocks outside the island that touch an inside one.
-void measureEdges(const Blocks& blocks, std::vector<Candidate>& pool) {
-  Box2 box;
-  box.extend(blocks.corner(0, 0));
-  box.extend(blocks.corner(blocks.columns(), blocks.rows()));
-  SiteGrid outside(box, 2 * blocks.size());
-  for (int j = 0; j < blocks.rows(); ++j) {
-    for (int i = 0; i < blocks.columns(); ++i) {
-      if (blocks.inside(i, j)) continue;
-      bool touches = false;
-      for (int dj = -1; dj <= 1; ++dj) {
-        for (int di = -1; di <= 1; ++di) touches = touches || blocks.inside(i + di, j + dj);
+// The island's edge near its blocks, for the farthest-point fill's scores: the cover field's
+// contour and, with other islands, their outlines.
+detail::SegmentGrid edgesOf(const Blocks& blocks, const detail::CoverField& field,
+                            const std::vector<Polygon>& islands, int island) {
+  const Box2 box = blocks.box();
+  detail::SegmentGrid grid(box, 2 * blocks.size());
+  const int i0 = blocks.globalI(0) - 1, j0 = blocks.globalJ(0) - 1;
+  const int i1 = blocks.globalI(blocks.columns() - 1) + 1;
+  const int j1 = blocks.globalJ(blocks.rows() - 1) + 1;
+  for (const detail::Segment& s : field.edge(i0, j0, i1, j1)) grid.add(s);
+  auto addRing = [&](const Ring& ring) {
+    for (std::size_t k = 0, prev = ring.size() - 1; k < ring.size(); prev = k++) {
+      const Vec2 a = ring[prev], b = ring[k];
+      if (std::max(a.x, b.x) < box.min.x || std::min(a.x, b.x) > box.max.x ||
+          std::max(a.y, b.y) < box.min.y || std::min(a.y, b.y) > box.max.y) {
+        continue;
       }
-      if (touches) outside.add(blocks.centre(i, j));
+      grid.add({a, b});
     }
+  };
+  for (std::size_t k = 0; k < islands.size(); ++k) {
+    if (int(k) == island) continue;
+    addRing(islands[k].outer);
+    for (const Ring& hole : islands[k].holes) addRing(hole);
   }
-  for (Candidate& c : pool) c.edge = kEdgeWeight * outside.nearest(c.position);
+  return grid;
+}
+
+void measureEdges(const detail::SegmentGrid& edges, std::vector<Candidate>& pool) {
+  for (Candidate& c : pool) c.edge = kEdgeWeight * edges.nearest(c.position);
 }
 
 // Sites placed so far with the disks they keep clear, for the disk passes' test.
@@ -455,11 +544,10 @@ class DiskGrid {
   std::vector<std::vector<std::pair<Vec2, double>>> buckets_;
 };
 
-// Disk passes: the candidates in their hashed priority order, each kept unless a site kept
-// before it lies within (scale x) the mean of their radii, or the outside within half its own;
-// pass after pass with a smaller scale (kDiskScales) until `count` are kept. Whether a
-// candidate is kept depends on the candidates near it only, so a block that flips at another
-// resolution changes the sites near it, not the others.
+// Disk passes: the candidates in their hashed priority order, each kept unless one kept before
+// it lies within (scale x) the mean of their radii; pass after pass with a smaller scale
+// (kDiskScales) until `count` inside ones are kept (the picks; the outside ones kept only
+// block). Whether a candidate is kept depends on the candidates near it only.
 std::vector<int> selectByDisks(const std::vector<Candidate>& pool, int count, const Box2& box) {
   std::vector<int> order(pool.size());
   double largest = 0;
@@ -481,10 +569,10 @@ std::vector<int> selectByDisks(const std::vector<Candidate>& pool, int count, co
     for (int k : order) {
       if (int(picks.size()) >= count) return picks;
       const Candidate& c = pool[std::size_t(k)];
-      if (taken[std::size_t(k)] != 0 || c.edge < scale * c.radius) continue;
+      if (taken[std::size_t(k)] != 0) continue;
       if (kept.crowded(c.position, c.radius, scale)) continue;
       taken[std::size_t(k)] = 1;
-      picks.push_back(k);
+      if (c.inside) picks.push_back(k);
       kept.add(c.position, c.radius);
     }
   }
@@ -506,7 +594,7 @@ void fillFarthest(const std::vector<Candidate>& pool, int count, const Box2& box
   }
   std::priority_queue<Entry> queue;
   for (std::size_t k = 0; k < pool.size(); ++k) {
-    if (taken[k] == 0) queue.push({pool[k].edge * pool[k].weight, -int(k)});
+    if (taken[k] == 0 && pool[k].inside) queue.push({pool[k].edge * pool[k].weight, -int(k)});
   }
   while (int(picks.size()) < count && !queue.empty()) {
     const Entry top = queue.top();
@@ -522,7 +610,7 @@ void fillFarthest(const std::vector<Candidate>& pool, int count, const Box2& box
   }
 }
 
-void traceIsland(const Polygon& island, int count, const Blocks& blocks,
+void traceIsland(const Polygon& island, int count, const Blocks& blocks, const BlockCover& cover,
                  const std::vector<Candidate>& pool, const std::vector<int>& picks,
                  detail::IslandSiteTrace& t) {
   t.count = count;
@@ -532,7 +620,10 @@ void traceIsland(const Polygon& island, int count, const Blocks& blocks,
   t.blockSize = blocks.size();
   for (int j = 0; j < blocks.rows(); ++j) {
     for (int i = 0; i < blocks.columns(); ++i) {
-      if (blocks.inside(i, j)) t.insideBlocks.push_back({blocks.globalI(i), blocks.globalJ(j)});
+      const int gi = blocks.globalI(i), gj = blocks.globalJ(j);
+      if (blocks.share(i, j) > 0 && cover.at(gi, gj) >= detail::kEdgeCover) {
+        t.insideBlocks.push_back({gi, gj});
+      }
     }
   }
   for (const auto& [block, share] : blocks.crossings()) {
@@ -545,26 +636,33 @@ void traceIsland(const Polygon& island, int count, const Blocks& blocks,
   t.picks = picks;
 }
 
-std::vector<Site> placeInIsland(const Polygon& island, const Blocks& blocks, int layer, int count,
-                                const SiteParams& params, const Density& density,
-                                detail::IslandSiteTrace* trace) {
+// The sites of island `k` of `islands`.
+std::vector<Site> placeInIsland(const std::vector<Polygon>& islands, int k,
+                                const std::vector<Blocks>& allBlocks, const BlockCover& cover,
+                                int layer, int count, const SiteParams& params,
+                                const Density& density, detail::IslandSiteTrace* trace) {
+  const Polygon& island = islands[std::size_t(k)];
+  const Blocks& blocks = allBlocks[std::size_t(k)];
+  const detail::CoverField field(cover, blocks.size());
   const double radiusInBlocks = diskRadius(heldDensity(blocks, density), count);
-  std::vector<Candidate> pool = candidates(blocks, layer, radiusInBlocks, params, density);
-  measureEdges(blocks, pool);
+  std::vector<Candidate> pool = candidates(blocks, field, cover, Owners(islands, allBlocks), k,
+                                           layer, radiusInBlocks, params, density);
+  measureEdges(edgesOf(blocks, field, islands, k), pool);  // for fillFarthest
   const double radius = radiusInBlocks * blocks.size();
-  for (Candidate& c : pool) c.radius = radius / c.weight;
-  Box2 box;
-  box.extend(blocks.corner(0, 0));
-  box.extend(blocks.corner(blocks.columns(), blocks.rows()));
+  for (Candidate& c : pool) c.radius = radius / c.weight * (c.inside ? 1.0 : kOutsideDisk);
+  Box2 box = blocks.box();
+  const double grow = 2 * reachOf(radiusInBlocks) * blocks.size();
+  box.extend(box.min - Vec2{grow, grow});
+  box.extend(box.max + Vec2{grow, grow});
   std::vector<int> picks = selectByDisks(pool, count, box);
   const double spacing = std::sqrt(std::max(area(island), 1e-9) / count);
   fillFarthest(pool, count, box, 0.7 * spacing, picks);
   if (trace != nullptr) {
-    traceIsland(island, count, blocks, pool, picks, *trace);
+    traceIsland(island, count, blocks, cover, pool, picks, *trace);
     trace->radius = radius;
   }
   std::vector<Site> sites;
-  for (int k : picks) sites.push_back({pool[std::size_t(k)].position, pool[std::size_t(k)].key});
+  for (int p : picks) sites.push_back({pool[std::size_t(p)].position, pool[std::size_t(p)].key});
   if (sites.empty()) {  // smaller than a block
     const Vec2 p = interiorPoint(island);
     const int i = int(std::floor(p.x / blocks.size())), j = int(std::floor(p.y / blocks.size()));
@@ -616,7 +714,7 @@ std::vector<Site> detail::placeSitesTraced(const std::vector<Polygon>& islands, 
   if (cover != nullptr && cover->empty()) cover = nullptr;
   std::vector<Blocks> blocks;
   for (const Polygon& island : islands) blocks.emplace_back(island, frameHeight, cover);
-  if (cover != nullptr) settleSharedBlocks(blocks);
+  const BlockCover own = settleSharedBlocks(blocks);
   // Shared by the area each island holds of the blocks (the matte's cover where it has one),
   // not by its traced outline, whose sub-pixel shape follows the resolution.
   std::vector<double> areas;
@@ -625,8 +723,9 @@ std::vector<Site> detail::placeSitesTraced(const std::vector<Polygon>& islands, 
   const std::vector<int> share = shareByArea(areas, std::clamp(params.count, 1, kMaxSitesPerLayer));
   std::vector<Site> sites;
   for (std::size_t k = 0; k < islands.size(); ++k) {
-    const auto island = placeInIsland(islands[k], blocks[k], layer, share[k], params, density,
-                                      trace != nullptr ? &(*trace)[k] : nullptr);
+    const auto island =
+        placeInIsland(islands, int(k), blocks, cover != nullptr ? *cover : own, layer, share[k],
+                      params, density, trace != nullptr ? &(*trace)[k] : nullptr);
     sites.insert(sites.end(), island.begin(), island.end());
   }
   return sites;
