@@ -128,9 +128,11 @@ TEST(Cells, OneSiteInARingIsOneCellWithTheHole) {
   EXPECT_TRUE(b.cells.graph.edges.empty());
 }
 
+// Over 16 seeds: the sites come near the star's points, so a cell reaching across two of them
+// takes a few seeds to find.
 TEST(Cells, ConcaveStarCutsCellsIntoPieces) {
   int pieces = 0;
-  for (std::uint64_t seed = 1; seed <= 4; ++seed) {
+  for (std::uint64_t seed = 1; seed <= 16; ++seed) {
     const Built b = build(test::star({150, 150}, 45, 135), 300, 300, 12, seed);
     EXPECT_NEAR(cellAreaSum(b), test::matteArea(b.matte), 0.005 * test::matteArea(b.matte));
     expectCellsInsideIslands(b);
