@@ -459,8 +459,8 @@ TEST_F(ProxyTest, ProxyFramesAreTheSameInEveryProcess) {
 // shares, and pieces are named by their sites), the same first cracked and release frames and
 // the same Beauty mid-crack. Measured (piece agreement with the full frame downscaled, within
 // 0.03: below 1 where the downscaled full frame blends two pieces' colours at their border):
-//   house 0.5: 0.973, 4 (4), 24 (24), 0.00024    house 0.25: 0.944, 4 (4), 24 (24), 0.00049
-//   vase 0.5:  0.971, 1 (1), 21 (21), 0.00010    vase 0.25:  0.947, 1 (1), 21 (21), 0.00016
+//   house 0.5: 0.973, 4 (4), 24 (24), 0.00026    house 0.25: 0.944, 4 (4), 24 (24), 0.00052
+//   vase 0.5:  0.967, 1 (1), 21 (21), 0.00009    vase 0.25:  0.935, 1 (1), 21 (21), 0.00015
 TEST_F(ProxyTest, ProxyShowsTheFullRendersCellsAndTiming) {
   for (const Plate& p : {housePlate(), vasePlate(gDir + "/vase")}) {
     const std::vector<std::string> ids = {"--set", "output=Fragment ID"};
