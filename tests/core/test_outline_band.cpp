@@ -325,6 +325,117 @@ TEST(OutlineBand, TheFillCarriesNoInkIntoTheHole) {
   }
 }
 
+// The worst difference over the pixels not wholly in the matte between the object's share the
+// mattes and the band take (the larger of the two) and its true share of body and ink, and the
+// number of pixels of body alone outside the matte.
+struct Taken {
+  double worst = 0;
+  int bodyOutside = 0;
+};
+Taken takenAgainstDrawn(const Distance& sd, const Style& s, const Drawing& d,
+                        const detail::OutlineBand& band) {
+  Taken t;
+  for (int y = 0; y < d.plate.height; ++y) {
+    for (int x = 0; x < d.plate.width; ++x) {
+      const float u = d.matte.at(x, y)[0];
+      if (u >= 1.0f) continue;
+      const double expected = inkShareOf(sd, s, x, y, true);
+      const double taken = std::max(u, band.coverage.at(x, y)[0]);
+      t.worst = std::max(t.worst, std::fabs(taken - expected));
+      t.bodyOutside += u < 0.5f && expected > 0.99 && inkShareOf(sd, s, x, y) < 0.01 ? 1 : 0;
+    }
+  }
+  return t;
+}
+
+// A matte traced 1 to 6 pixels within the line's inner edge (at 1080 lines, with the default
+// width) leaves a strip of the body outside it, then the line: the band takes the strip and the
+// line (each pixel's share of body and ink, its outer rim with the ink's share), so the fill
+// carries neither into the hole.
+TEST(OutlineBand, AMatteTracedInsideTheLineTakesTheFillOutsideItAndTheLine) {
+  const Distance disc = discAt(48.3, 41.7, 22.4);
+  for (bool hard : {false, true}) {
+    for (double gap : {1.0, 2.5, 4.0, 6.0}) {
+      Style s;
+      s.ink = 3.0;
+      s.traced = -s.ink / 2 - gap;
+      s.hardMatte = hard;
+      const Drawing d = draw(disc, s);
+      const std::string what = "gap " + std::to_string(gap) + (hard ? " hard" : " soft");
+      const detail::OutlineBand band = bandOf(d, outlineOf(10));
+      ASSERT_FALSE(band.coverage.empty()) << what;
+      const Taken t = takenAgainstDrawn(disc, s, d, band);
+      EXPECT_GT(t.bodyOutside, gap > 2 ? 200 : 20) << what;
+      EXPECT_LT(t.worst, 0.05) << what;
+      EXPECT_LT(worstFillError(texturedLayers(d, outlineOf(10)), d), 0.06f) << what;
+    }
+  }
+}
+
+// Traced inside, a matte splits where the object narrows (two discs joined by a neck 8 px
+// thick and 3 px long, its box running on into both discs so that no seam is drawn: islands
+// 12 px apart, within the width): the neck's fill between the two islands is the object's too.
+TEST(OutlineBand, AMatteTracedInsideThatSplitsAtANeckTakesTheNeck) {
+  const Distance a = discAt(30.8, 40.2, 16), b = discAt(65.8, 40.2, 16);
+  const Distance dumbbell = [&](double x, double y) {
+    const double neck = std::max(std::fabs(y - 40.2) - 4.0, std::fabs(x - 48.3) - 8.0);
+    return std::min({a(x, y), b(x, y), neck});
+  };
+  for (bool hard : {false, true}) {
+    Style s;
+    s.ink = 3.0;
+    s.traced = -s.ink / 2 - 3.0;  // the neck's matte: 8 - 2 x 4.5 px thick, none
+    s.hardMatte = hard;
+    const Drawing d = draw(dumbbell, s);
+    ASSERT_EQ(d.matte.at(48, 40)[0], 0.0f);
+    const detail::OutlineBand band = bandOf(d, outlineOf(10));
+    ASSERT_FALSE(band.coverage.empty());
+    int neck = 0;  // pixels of body alone outside the matte between the islands, all taken
+    for (int y = 37; y < 44; ++y) {
+      for (int x = 44; x < 53; ++x) {
+        if (d.matte.at(x, y)[0] > 0.0f || inkShareOf(dumbbell, s, x, y, true) < 1.0) continue;
+        if (inkShareOf(dumbbell, s, x, y) > 0.0) continue;
+        EXPECT_EQ(band.coverage.at(x, y)[0], 1.0f) << x << "," << y << (hard ? " hard" : " soft");
+        ++neck;
+      }
+    }
+    EXPECT_GT(neck, 20);
+  }
+}
+
+// The search for ink beyond a strip of the body's colour outside the matte crosses nothing but
+// that colour (and its mix with the ink): a dark line of the background a little way out (a
+// board's edge), beyond a body drawn with no line or beyond the object's own line, is not taken.
+TEST(OutlineBand, ADarkLineOfTheBackgroundBeyondTheObjectIsNotTaken) {
+  const Distance disc = discAt(48.3, 41.7, 22.4);
+  // The background's line (a board's edge): 2 px wide, upright, 4 to 6 px beyond the disc.
+  const Distance beyond = [](double x, double) { return x - (48.3 + 22.4 + 5.0); };
+  Style line;
+  line.ink = 2.0;
+  for (double ink : {0.0, 3.0}) {
+    Style s;
+    s.ink = ink;
+    s.traced = ink > 0 ? 0.0 : -3.0;
+    Drawing d = draw(disc, s);
+    for (int y = 0; y < 80; ++y) {
+      for (int x = 0; x < 96; ++x) {
+        const double share = inkShareOf(beyond, line, x, y);
+        float* p = d.plate.at(x, y);
+        for (int c = 0; c < 3; ++c) p[c] = float(share * kInk[c] + (1 - share) * p[c]);
+      }
+    }
+    const detail::OutlineBand band = bandOf(d, outlineOf(10));
+    double worst = 0;
+    for (int y = 0; y < 80 && !band.coverage.empty(); ++y) {
+      for (int x = 0; x < 96; ++x) {
+        if (inkShareOf(disc, s, x, y, true) > 0.0) continue;  // the object's own pixels
+        worst = std::max(worst, double(band.coverage.at(x, y)[0]));
+      }
+    }
+    EXPECT_LT(worst, 0.05) << "ink " << ink;
+  }
+}
+
 // Where two parts meet (a handle on a body), the wedge between them narrows below the ink's
 // width: there the outline fills it, and no background lies beyond it before the object again.
 // Left out of the band, the wedge's ink would be the background the rows beside it continue.

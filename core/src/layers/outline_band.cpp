@@ -139,6 +139,7 @@ struct Brightest {
   Rgb unlike{0, 0, 0};  // the pixel met least like the walk's `unlike` colour, when given one
   float edgeDarkestLuma = -1.0f;  // the darker of the first two pixels met
   Rgb edgeUnlike{0, 0, 0};        // of the first two, the one least like `unlike`
+  bool refused = false;           // the walk ended at a pixel `keep` refused
 };
 
 float distance2(const float* p, const Rgb& q) {
@@ -154,7 +155,11 @@ Brightest brightestAlong(const Image& plate, double fx, double fy, double dx, do
   float farthest = -1.0f;
   for (int s = first; s <= last; ++s) {
     const int x = int(std::floor(fx + dx * s + 0.5)), y = int(std::floor(fy + dy * s + 0.5));
-    if (x < 0 || y < 0 || x >= plate.width || y >= plate.height || !keep(x, y)) break;
+    if (x < 0 || y < 0 || x >= plate.width || y >= plate.height) break;
+    if (!keep(x, y)) {
+      b.refused = true;
+      break;
+    }
     const float* p = plate.at(x, y);
     if (lumaOf(p) > b.luma) {
       b.luma = lumaOf(p);
@@ -185,6 +190,12 @@ struct EdgeSample {
   bool mayBeInk = false;  // within the width (else only the ink's outer rim)
   bool ink = false;       // dark and connected to the edge through dark pixels
   float rim = 0;          // the object's share of a soft edge's pixel (0: none, or ink)
+  // A matte traced inside the line: the object's fill outside the matte (of the colour at the
+  // matte's edge inside, neither ink nor near the background beyond), the strip of such pixels
+  // and of their mixes with the ink joined to the object, and that strip where ink lies beyond.
+  bool fill = false;
+  bool strip = false;
+  bool kept = false;
 };
 
 struct Masks {
@@ -270,6 +281,22 @@ bool onMidToneLine(const float* c, const EdgeSample& e) {
   return std::sqrt(distance2(c, line)) < kSameLine * toBackground;
 }
 
+// Whether colour c, outside the matte, is the object's own fill (a matte traced inside the
+// line): as near the colour at the matte's edge inside (of its first two pixels, the one least
+// like the background beyond) as kSameLine of the way from it to the background.
+bool onObjectFill(const float* c, const EdgeSample& e) {
+  if (e.object.luma < 0 || e.background.luma < 0) return false;
+  // A line along the matte's edge inside (a pixel of the first two darker than both sides, or
+  // lighter): the matte reaches the line, and no fill lies outside it.
+  if (e.object.edgeDarkestLuma < kInkShare * std::min(e.background.luma, e.object.luma) ||
+      lighterThanBoth(e.object.luma, e.background.farLuma, e.object.farLuma)) {
+    return false;
+  }
+  const Rgb& fill = e.object.edgeUnlike;
+  const float toBackground = distanceOf(fill, e.background.farRgb);
+  return toBackground >= kLineContrast && std::sqrt(distance2(c, fill)) < kSameLine * toBackground;
+}
+
 EdgeSample sampleEdge(const Masks& m, const Nearest& n, int x, int y, double width) {
   EdgeSample e;
   e.x = x;
@@ -302,6 +329,7 @@ EdgeSample sampleEdge(const Masks& m, const Nearest& n, int x, int y, double wid
     // else as light ink.
     (e.luma < e.background.farLuma ? e.dark : e.light) = true;
   }
+  e.fill = !e.dark && !e.light && !shade && onObjectFill(m.plate.at(x, y), e);
   return e;
 }
 
@@ -380,6 +408,7 @@ class BandFinder {
       soft.insert(soft.end(), row.soft.begin(), row.soft.end());
     }
     markConnectedInk();
+    crossFillStrips();
     takeEnclosedPockets();
     markSoftRim();
     Image band(m_.u.width, m_.u.height, 1);
@@ -399,6 +428,7 @@ class BandFinder {
     }
   }
 
+  float distanceAt(int x, int y) const { return n_.distance[n_.index(x, y)]; }
   int slotAt(int x, int y) const { return box_.contains(x, y) ? slot_[n_.index(x, y)] : kNoPixel; }
   const EdgeSample* sampleAt(int x, int y) const {
     const int slot = slotAt(x, y);
@@ -421,6 +451,12 @@ class BandFinder {
       e.ink = true;
       stack.push_back({e.x, e.y});
     }
+    floodInk(stack);
+  }
+
+  // Marks the ink candidates reached from the ink samples on `stack` through ink candidates of
+  // the same kind.
+  void floodInk(std::vector<std::array<int, 2>>& stack) {
     while (!stack.empty()) {
       const auto [x, y] = stack.back();
       stack.pop_back();
@@ -435,6 +471,131 @@ class BandFinder {
     }
   }
 
+  // A matte traced inside the line leaves a strip of the object's fill outside it, then the
+  // line: the strip is found from the fill samples beside the matte's edge through samples
+  // unlike the background (8-connected), the ink beside the strip joins the band (and the ink
+  // connected to it), and the strip is kept where ink lies beyond it. A strip with no ink beyond
+  // (a region of the background coloured like the fill, or a soft edge) is left as it was.
+  void crossFillStrips() {
+    std::vector<std::array<int, 2>> stack;
+    for (EdgeSample& e : samples_) {
+      if (!e.fill || !e.mayBeInk || !touchesObject(e.x, e.y)) continue;
+      e.strip = true;
+      stack.push_back({e.x, e.y});
+    }
+    if (stack.empty()) return;  // no fill outside the mattes: the mattes reach the line
+    while (!stack.empty()) {
+      const auto [x, y] = stack.back();
+      stack.pop_back();
+      for (const auto& o : kNeighbours) {
+        const int slot = slotAt(x + o[0], y + o[1]);
+        if (slot == kNoPixel) continue;
+        EdgeSample& e = samples_[std::size_t(slot)];
+        if (e.strip || !e.mayBeInk || inkCandidate(&e) || !joinsStrip(e, *sampleAt(x, y))) {
+          continue;
+        }
+        e.strip = true;
+        stack.push_back({x + o[0], y + o[1]});
+      }
+    }
+    for (EdgeSample& e : samples_) {
+      if (!inkCandidate(&e) || e.ink || !besideStrip(e.x, e.y)) continue;
+      e.ink = true;
+      stack.push_back({e.x, e.y});
+    }
+    floodInk(stack);
+    keepStripsBeforeInk();
+  }
+
+  // Whether sample `e` beside strip sample `from` is of the strip: of the fill, unlike the
+  // background, a mix of the fill and an ink candidate beside it (the line's antialiased inner
+  // edge), or, where its way outward meets no colour unlike the fill (a pocket between two
+  // parts), of `from`'s colour. Each test reads `e` and `from` alone: the strip is a set.
+  bool joinsStrip(const EdgeSample& e, const EdgeSample& from) const {
+    if (e.fill || unlikeBackground(e) || mixOfFillAndInk(e)) return true;
+    if (e.object.luma < 0 || e.background.luma < 0 ||
+        distanceOf(e.object.edgeUnlike, e.background.farRgb) >= kLineContrast) {
+      return false;
+    }
+    const Rgb own = rgbOf(m_.plate.at(from.x, from.y));
+    return std::sqrt(distance2(m_.plate.at(e.x, e.y), own)) < kLineContrast;
+  }
+
+  // Whether sample `e`'s colour lies on the way from the fill at the matte's edge to that of an
+  // ink candidate beside it.
+  bool mixOfFillAndInk(const EdgeSample& e) const {
+    if (e.object.luma < 0) return false;
+    const float* c = m_.plate.at(e.x, e.y);
+    for (const auto& o : kNeighbours) {
+      const EdgeSample* n = sampleAt(e.x + o[0], e.y + o[1]);
+      if (!inkCandidate(n)) continue;
+      if (rimShare(c, e.object.edgeUnlike, rgbOf(m_.plate.at(n->x, n->y))) > 0.0f) return true;
+    }
+    return false;
+  }
+
+  // Whether sample `e`'s colour is as far from the background beyond as (1 - kSameLine) of the
+  // fill's distance from it (the fill at the matte's edge): the fill's shades, its mixes with
+  // the line and with the inner lines drawn across it, not the background's.
+  bool unlikeBackground(const EdgeSample& e) const {
+    if (e.object.luma < 0 || e.background.luma < 0) return false;
+    const float* c = m_.plate.at(e.x, e.y);
+    const float toBackground = distanceOf(e.object.edgeUnlike, e.background.farRgb);
+    return toBackground >= kLineContrast &&
+           std::sqrt(distance2(c, e.background.farRgb)) > (1.0f - kSameLine) * toBackground;
+  }
+
+  bool besideStrip(int x, int y) const {
+    for (const auto& o : kNeighbours) {
+      const EdgeSample* n = sampleAt(x + o[0], y + o[1]);
+      if (n != nullptr && n->strip) return true;
+    }
+    return false;
+  }
+
+  // A strip sample is kept where ink, or a kept strip sample, lies beside it farther from the
+  // object, or where its way outward meets the object again (between two parts, as where a
+  // matte traced inside splits at a narrow neck): taken from the farthest in, each sees its
+  // final neighbours (ties by index: a set).
+  void keepStripsBeforeInk() {
+    std::vector<int> strip;
+    for (std::size_t i = 0; i < samples_.size(); ++i) {
+      if (samples_[i].strip) strip.push_back(int(i));
+    }
+    auto distanceOfSample = [&](int i) {
+      const EdgeSample& e = samples_[std::size_t(i)];
+      return distanceAt(e.x, e.y);
+    };
+    std::sort(strip.begin(), strip.end(), [&](int a, int b) {
+      const float da = distanceOfSample(a), db = distanceOfSample(b);
+      return da != db ? da > db : a < b;
+    });
+    for (const int i : strip) {
+      EdgeSample& e = samples_[std::size_t(i)];
+      const float d = distanceOfSample(i);
+      e.kept = e.background.refused;
+      for (const auto& o : kNeighbours) {
+        if (e.kept) break;
+        const int slot = slotAt(e.x + o[0], e.y + o[1]);
+        if (slot == kNoPixel || !(distanceOfSample(slot) > d)) continue;
+        const EdgeSample& n = samples_[std::size_t(slot)];
+        if (n.ink || n.kept) {
+          e.kept = true;
+          break;
+        }
+      }
+    }
+  }
+
+  // Whether a kept strip sample lies beside (x, y), nearer the object than `distance`.
+  bool keptBeside(int x, int y, float distance) const {
+    for (const auto& o : kNeighbours) {
+      const EdgeSample* n = sampleAt(x + o[0], y + o[1]);
+      if (n != nullptr && n->kept && distanceAt(n->x, n->y) < distance) return true;
+    }
+    return false;
+  }
+
   // Where a handle leaves the body at a sharp angle, the wedge between them narrows below the
   // ink's width and the outline fills it; its pixels look along the line, not across it, and
   // see no background beyond. Such pockets are found as the samples the open background does
@@ -447,7 +608,10 @@ class BandFinder {
     std::vector<int> stack;
     for (std::size_t i = 0; i < samples_.size(); ++i) {
       const float beyond = backgroundBeside(samples_[i].x, samples_[i].y);
-      if (samples_[i].ink || beyond < 0 || samples_[i].luma < kOpenShare * beyond) continue;
+      if (samples_[i].ink || samples_[i].kept || beyond < 0 ||
+          samples_[i].luma < kOpenShare * beyond) {
+        continue;
+      }
       reached[i] = beyond;
       stack.push_back(int(i));
     }
@@ -459,14 +623,14 @@ class BandFinder {
         const int slot = slotAt(e.x + o[0], e.y + o[1]);
         if (slot == kNoPixel || reached[std::size_t(slot)] >= 0) continue;
         const EdgeSample& n = samples_[std::size_t(slot)];
-        if (n.ink || n.luma < kOpenShare * reached[std::size_t(from)]) continue;
+        if (n.ink || n.kept || n.luma < kOpenShare * reached[std::size_t(from)]) continue;
         reached[std::size_t(slot)] = reached[std::size_t(from)];
         stack.push_back(slot);
       }
     }
     for (std::size_t i = 0; i < samples_.size(); ++i) {
       EdgeSample& e = samples_[i];
-      if (e.ink || reached[i] >= 0 || !e.mayBeInk || e.object.luma < 0) continue;
+      if (e.ink || e.kept || reached[i] >= 0 || !e.mayBeInk || e.object.luma < 0) continue;
       if (besideReached(e, reached)) continue;  // the line's own rim: its share of ink is its own
       if (!(e.luma < kInkShare * e.object.luma)) continue;
       e.ink = true;
@@ -483,7 +647,7 @@ class BandFinder {
     std::vector<std::array<int, 2>> stack;
     for (std::size_t i = 0; i < samples_.size(); ++i) {
       const EdgeSample& e = samples_[i];
-      if (e.ink || !e.mayBeInk || e.object.luma < 0 || e.background.luma < 0 ||
+      if (e.ink || e.kept || !e.mayBeInk || e.object.luma < 0 || e.background.luma < 0 ||
           inkBeside(e.x, e.y) || lineInside(e)) {
         continue;
       }
@@ -591,6 +755,12 @@ class BandFinder {
     const float u = m_.u.at(x, y)[0];
     const EdgeSample* own = sampleAt(x, y);
     if (u >= 1.0f || (u < kInside && own == nullptr)) return 0.0f;
+    // The fill between the matte and the line, a matte pixel beside it, and the line's inner
+    // edge beyond it (a mix of the fill and the ink): the object's whole.
+    if (own != nullptr && (own->kept || (own->ink && keptBeside(x, y, distanceAt(x, y))))) {
+      return 1.0f;
+    }
+    if (u >= kInside && keptBeside(x, y, std::numeric_limits<float>::infinity())) return 1.0f;
     const float* darkest = own != nullptr && own->ink ? m_.plate.at(x, y) : nullptr;
     const EdgeSample* darkestSample = darkest != nullptr ? own : nullptr;
     for (const auto& o : kNeighbours) {

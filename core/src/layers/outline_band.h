@@ -24,7 +24,13 @@ namespace crackfx::detail {
 // outer rim gets the share of ink its colour holds (c = a x ink + (1 - a) x background);
 // antialiased matte pixels (0.5 <= U < 1) beside the band that are as dark (as light) are taken
 // whole; a pocket the line fills between two parts of the object (no background reaches it)
-// is taken whole where it is darker than the object; where no line is drawn (no ink beside, none
+// is taken whole where it is darker than the object; a matte traced inside the line leaves a
+// strip of the object's fill outside it (the colour at the matte's edge inside, unlike the
+// background beyond), then the line: the ink beside such a strip joined to U's edge is ink too,
+// and the strip (with the line's antialiased inner edge, its mix of fill and ink, and the
+// antialiased matte pixels beside it) is taken whole where ink (or, between two parts of the
+// object, the object again) lies beyond it, a strip with no ink beyond being left out; where
+// no line is drawn (no ink beside, none
 // along the matte's edge inside) a soft edge wider than a pixel (airbrushed, blurred) gets the
 // object's share of each pixel whose colour lies on the way from the background beyond to the
 // object inside, connected to U's edge through such pixels fading outward. Fixed: every pixel
