@@ -17,7 +17,7 @@ expect() {
   case "$out" in *"$text"*) ;; *) fail "$* did not say '$text': $out" ;; esac
 }
 
-[ "$("$BIN/crackfx_art" list | wc -l)" -eq 33 ] || fail "crackfx_art list does not list thirty-three plates"
+[ "$("$BIN/crackfx_art" list | wc -l)" -eq 35 ] || fail "crackfx_art list does not list thirty-five plates"
 expect 0 "vase    soft" "$BIN/crackfx_art" list
 expect 0 "usage: crackfx_art list" "$BIN/crackfx_art" --help
 

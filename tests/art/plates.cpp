@@ -819,11 +819,11 @@ void drawPear(Plate& p) {
   setMattes(p, pear, pear);
 }
 
-// A round blue tin whose matte was traced `gapPx` (at 1080 lines) off the 3 px ink line: beyond
-// its outer edge (gapPx > 0: a strip of background inside the matte) or within its inner edge
-// (gapPx < 0: the line and a strip of the fill outside the matte).
-void drawTracedOff(Plate& p, double gapPx) {
-  p.matte = "soft";
+// A round blue tin whose matte (`kind`: soft or hard) was traced `gapPx` (at 1080 lines) off the
+// 3 px ink line: beyond its outer edge (gapPx > 0: a strip of background inside the matte) or
+// within its inner edge (gapPx < 0: the line and a strip of the fill outside the matte).
+void drawTracedOff(Plate& p, double gapPx, const char* kind = "soft") {
+  p.matte = kind;
   skyAndGround(p, 0.30, srgb(0xe6e0ec), srgb(0xa99c8a));
   p.background = "a pale lilac wall over a floor, flat bands, floor line 30% up";
   const V2 c{0.50 * kW, 0.33};
@@ -851,6 +851,16 @@ void drawLoose(Plate& p) {
 void drawTight(Plate& p) {
   p.summary = "a tin whose matte was traced 4 px inside its line: line and fill outside the matte";
   drawTracedOff(p, -1.5 - 4);
+}
+
+void drawSnug(Plate& p) {
+  p.summary = "a tin whose hard matte was traced 2 px inside its line: line and fill outside it";
+  drawTracedOff(p, -1.5 - 2, "hard");
+}
+
+void drawInset(Plate& p) {
+  p.summary = "a tin whose matte was traced 6 px inside its line: line and fill outside the matte";
+  drawTracedOff(p, -1.5 - 6);
 }
 
 void drawCheese(Plate& p) {
@@ -940,6 +950,7 @@ const std::map<std::string, DrawFn>& catalogue() {
       {"lamp", drawLamp},       {"plum", drawPlum},     {"cushion", drawCushion},
       {"pear", drawPear},       {"loose", drawLoose},   {"tight", drawTight},
       {"cheese", drawCheese},   {"crate", drawCrate},   {"banner", drawBanner},
+      {"snug", drawSnug},       {"inset", drawInset},
   };
   return m;
 }
