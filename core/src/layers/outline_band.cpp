@@ -457,15 +457,24 @@ class BandFinder {
   // Marks the ink candidates reached from the ink samples on `stack` through ink candidates of
   // the same kind.
   void floodInk(std::vector<std::array<int, 2>>& stack) {
+    flood(stack, [this](EdgeSample& e, const EdgeSample& from) {
+      if (!inkCandidate(&e) || e.ink || e.light != from.light) return false;
+      e.ink = true;
+      return true;
+    });
+  }
+
+  // Grows a region from the samples on `stack` to their 8 neighbours: `take(sample, from)`
+  // marks a neighbour and returns true when it joins, and the region grows on from it.
+  template <class Take>
+  void flood(std::vector<std::array<int, 2>>& stack, Take take) {
     while (!stack.empty()) {
       const auto [x, y] = stack.back();
       stack.pop_back();
       for (const auto& o : kNeighbours) {
         const int slot = slotAt(x + o[0], y + o[1]);
         if (slot == kNoPixel) continue;
-        EdgeSample& e = samples_[std::size_t(slot)];
-        if (!inkCandidate(&e) || e.ink || e.light != sampleAt(x, y)->light) continue;
-        e.ink = true;
+        if (!take(samples_[std::size_t(slot)], *sampleAt(x, y))) continue;
         stack.push_back({x + o[0], y + o[1]});
       }
     }
@@ -484,20 +493,11 @@ class BandFinder {
       stack.push_back({e.x, e.y});
     }
     if (stack.empty()) return;  // no fill outside the mattes: the mattes reach the line
-    while (!stack.empty()) {
-      const auto [x, y] = stack.back();
-      stack.pop_back();
-      for (const auto& o : kNeighbours) {
-        const int slot = slotAt(x + o[0], y + o[1]);
-        if (slot == kNoPixel) continue;
-        EdgeSample& e = samples_[std::size_t(slot)];
-        if (e.strip || !e.mayBeInk || inkCandidate(&e) || !joinsStrip(e, *sampleAt(x, y))) {
-          continue;
-        }
-        e.strip = true;
-        stack.push_back({x + o[0], y + o[1]});
-      }
-    }
+    flood(stack, [this](EdgeSample& e, const EdgeSample& from) {
+      if (e.strip || !e.mayBeInk || inkCandidate(&e) || !joinsStrip(e, from)) return false;
+      e.strip = true;
+      return true;
+    });
     for (EdgeSample& e : samples_) {
       if (!inkCandidate(&e) || e.ink || !besideStrip(e.x, e.y)) continue;
       e.ink = true;
