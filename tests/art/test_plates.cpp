@@ -181,8 +181,8 @@ TEST(Plates, OutlinesLieWhereTheirFactsSay) {
       {"can", 0.42, 0.52, 0.62},    {"dice", 0.20, 0.53, 0.585},   {"bus", 0.36, 0.0, 0.10},
       {"clock", 0.52, 0.70, 0.80},  {"lamp", 0.40, 0.55, 0.64},    {"plum", 0.30, 0.50, 0.62},
       {"cheese", 0.45, 0.48, 0.60}, {"crate", 0.30, 0.49, 0.60},   {"loose", 0.42, 0.61, 0.72},
-      {"tight", 0.42, 0.61, 0.72},  {"seamgap", 0.40, 0.55, 0.70},
-      {"snug", 0.42, 0.61, 0.72},    {"inset", 0.42, 0.61, 0.72},
+      {"tight", 0.42, 0.61, 0.72},  {"seamgap", 0.40, 0.55, 0.70}, {"snug", 0.42, 0.61, 0.72},
+      {"inset", 0.42, 0.61, 0.72},
   };  // star and cushion have no outline, pear's brush line no one width; book's mattes reach
       // past its outline, to its drop shadow; banner's edges run along rows and off the frame
   const int height = 1080;
