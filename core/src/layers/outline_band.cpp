@@ -545,12 +545,18 @@ class BandFinder {
            std::sqrt(distance2(c, e.background.farRgb)) > (1.0f - kSameLine) * toBackground;
   }
 
-  bool besideStrip(int x, int y) const {
+  // Whether a sample among the 8 beside (x, y) passes `test`.
+  template <class Test>
+  bool anyBeside(int x, int y, Test test) const {
     for (const auto& o : kNeighbours) {
       const EdgeSample* n = sampleAt(x + o[0], y + o[1]);
-      if (n != nullptr && n->strip) return true;
+      if (n != nullptr && test(*n)) return true;
     }
     return false;
+  }
+
+  bool besideStrip(int x, int y) const {
+    return anyBeside(x, y, [](const EdgeSample& n) { return n.strip; });
   }
 
   // A strip sample is kept where ink, or a kept strip sample, lies beside it farther from the
@@ -589,11 +595,8 @@ class BandFinder {
 
   // Whether a kept strip sample lies beside (x, y), nearer the object than `distance`.
   bool keptBeside(int x, int y, float distance) const {
-    for (const auto& o : kNeighbours) {
-      const EdgeSample* n = sampleAt(x + o[0], y + o[1]);
-      if (n != nullptr && n->kept && distanceAt(n->x, n->y) < distance) return true;
-    }
-    return false;
+    return anyBeside(
+        x, y, [&](const EdgeSample& n) { return n.kept && distanceAt(n.x, n.y) < distance; });
   }
 
   // Where a handle leaves the body at a sharp angle, the wedge between them narrows below the

@@ -58,16 +58,20 @@ void toRgba(const std::vector<float>& src, int nchannels, int alphaChannel, bool
   }
 }
 
+// Whether channel `channel` of interleaved `pixels` (`nchannels` a pixel) is 1 at every pixel.
+bool allOne(const std::vector<float>& pixels, int nchannels, int channel) {
+  for (std::size_t i = std::size_t(channel); i < pixels.size(); i += std::size_t(nchannels)) {
+    if (!(pixels[i] >= 1.0f)) return false;
+  }
+  return true;
+}
+
 // True when a matte file's alpha is 1 at every pixel while it has colour channels: a matte
 // painted white on black and saved as RGBA (or grey and alpha) with its alpha left opaque, as
 // paint programs do. Its alpha says nothing (the matte would be the whole frame): the matte is
 // its colour, as a file without alpha.
 bool opaqueMatte(const std::vector<float>& src, int nchannels, int alphaChannel) {
-  if (alphaChannel < 0 || nchannels < 2) return false;
-  for (std::size_t i = std::size_t(alphaChannel); i < src.size(); i += std::size_t(nchannels)) {
-    if (!(src[i] >= 1.0f)) return false;
-  }
-  return true;
+  return alphaChannel >= 0 && nchannels >= 2 && allOne(src, nchannels, alphaChannel);
 }
 
 // The message for a non-finite sample at file pixel (x, y), rows from the top. `after` says what
@@ -324,17 +328,10 @@ Status readPlainExr(const ColourConfig& colour, const ReadRequest& request, Read
   // premultiply (the conversion itself changes nothing).
   // A matte whose alpha is opaque everywhere is read from its colour (opaqueMatte): by the
   // general path, which has every channel.
-  if (request.matte && alpha && (rgb || grey)) {
-    const int slot = request.alphaOnly ? 0 : 3;
-    bool opaque = true;
-    for (std::size_t i = std::size_t(slot); i < image.pixels.size() && opaque;
-         i += std::size_t(image.channels)) {
-      opaque = image.pixels[i] >= 1.0f;
-    }
-    if (opaque) {
-      *handled = false;
-      return Status::success();
-    }
+  if (request.matte && alpha && (rgb || grey) &&
+      allOne(image.pixels, image.channels, request.alphaOnly ? 0 : 3)) {
+    *handled = false;
+    return Status::success();
   }
   const int colourSlots = request.alphaOnly ? 0 : rgb ? 3 : grey ? 1 : 0;
   const bool checkAlpha = request.alphaOnly || alpha;
