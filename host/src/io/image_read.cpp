@@ -16,6 +16,7 @@
 #include "crackfx/memory_limit.h"
 #include "io/colour.h"
 #include "io/exr_header_check.h"
+#include "io/exr_scanline_read.h"
 #include "io/exr_threads.h"
 #include "io/file_problem.h"
 #include "io/oiio_module.h"
@@ -239,12 +240,17 @@ Status decodeExr(const ReadRequest& request, DecodedImage* out, bool* handled) {
                    std::ptrdiff_t(data.min.x) * std::ptrdiff_t(xStride) -
                    std::ptrdiff_t(data.min.y) * std::ptrdiff_t(yStride);
     Imf::FrameBuffer frameBuffer;
+    std::vector<ExrFloatSlice> slices;
     for (std::size_t c = 0; c < names.size(); ++c) {
       frameBuffer.insert(names[c],
                          Imf::Slice(Imf::FLOAT, origin + c * sizeof(float), xStride, yStride));
+      slices.push_back({names[c], out->pixels.data() + c, std::ptrdiff_t(out->nchannels),
+                        std::ptrdiff_t(yStride / sizeof(float))});
     }
-    file->setFrameBuffer(frameBuffer);
-    file->readPixels(data.min.y, data.max.y);
+    if (!readScanlineExr(request.path, header, slices)) {
+      file->setFrameBuffer(frameBuffer);
+      file->readPixels(data.min.y, data.max.y);
+    }
   } catch (const std::exception& e) {
     *handled = true;
     return truncated(request, e.what());
@@ -305,6 +311,7 @@ Status readPlainExr(const ColourConfig& colour, const ReadRequest& request, Read
     char* origin = reinterpret_cast<char*>(image.row(height - 1)) -
                    std::ptrdiff_t(data.min.x) * xStride - std::ptrdiff_t(data.min.y) * yStride;
     Imf::FrameBuffer frameBuffer;
+    std::vector<ExrFloatSlice> slices;
     // Alpha alone: the alpha channel, else (a luma matte, as toRgba) the first one.
     const std::string alphaSource = alpha ? "A" : names.front();
     for (const std::string& name : names) {
@@ -315,9 +322,13 @@ Status readPlainExr(const ColourConfig& colour, const ReadRequest& request, Read
       }
       frameBuffer.insert(name, Imf::Slice(Imf::FLOAT, origin + slot * sizeof(float),
                                           std::size_t(xStride), std::size_t(yStride)));
+      slices.push_back(
+          {name, image.row(height - 1) + slot, channels, -std::ptrdiff_t(channels) * width});
     }
-    file->setFrameBuffer(frameBuffer);
-    file->readPixels(data.min.y, data.max.y);
+    if (!readScanlineExr(request.path, header, slices)) {
+      file->setFrameBuffer(frameBuffer);
+      file->readPixels(data.min.y, data.max.y);
+    }
   } catch (const std::exception& e) {
     *handled = true;
     return truncated(request, e.what());
