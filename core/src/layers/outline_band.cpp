@@ -8,6 +8,7 @@
 #include <utility>
 #include <vector>
 
+#include "crackfx/parallel.h"
 #include "layers/push_pull.h"
 
 namespace crackfx::detail {
@@ -59,31 +60,35 @@ struct Nearest {
 };
 
 // Column pass: the nearest object row of each pixel in its own column (the rows swept up and
-// then down, every column at once, for the cache's sake; ties go to the row below).
-std::vector<int> nearestRowInColumn(const Image& u, const PixelRect& box) {
+// then down, a block of columns at once for the cache's sake, each block on a thread of its
+// own: the columns are independent; ties go to the row below).
+std::vector<int> nearestRowInColumn(const Image& u, const PixelRect& box, int threads) {
   const int w = box.width(), h = box.height();
   std::vector<int> row(std::size_t(w) * std::size_t(h), kNoPixel);
-  std::vector<int> last(std::size_t(w), kNoPixel);
-  for (int by = 0; by < h; ++by) {
-    const float* in = u.row(box.y1 + by) + box.x1;
-    int* out = row.data() + std::size_t(by) * w;
-    for (int bx = 0; bx < w; ++bx) {
-      if (in[bx] >= kInside) last[bx] = box.y1 + by;
-      out[bx] = last[bx];
-    }
-  }
-  std::fill(last.begin(), last.end(), kNoPixel);
-  for (int by = h - 1; by >= 0; --by) {
-    const int y = box.y1 + by;
-    const float* in = u.row(y) + box.x1;
-    int* out = row.data() + std::size_t(by) * w;
-    for (int bx = 0; bx < w; ++bx) {
-      if (in[bx] >= kInside) last[bx] = y;
-      if (last[bx] != kNoPixel && (out[bx] == kNoPixel || last[bx] - y < y - out[bx])) {
-        out[bx] = last[bx];
+  constexpr int kColumnsPerBlock = 256;
+  parallelFor((w + kColumnsPerBlock - 1) / kColumnsPerBlock, threads, [&](int block) {
+    const int x1 = block * kColumnsPerBlock, x2 = std::min(w, x1 + kColumnsPerBlock);
+    std::vector<int> last(std::size_t(x2 - x1), kNoPixel);
+    for (int by = 0; by < h; ++by) {
+      const float* in = u.row(box.y1 + by) + box.x1;
+      int* out = row.data() + std::size_t(by) * w;
+      for (int bx = x1; bx < x2; ++bx) {
+        if (in[bx] >= kInside) last[bx - x1] = box.y1 + by;
+        out[bx] = last[bx - x1];
       }
     }
-  }
+    std::fill(last.begin(), last.end(), kNoPixel);
+    for (int by = h - 1; by >= 0; --by) {
+      const int y = box.y1 + by;
+      const float* in = u.row(y) + box.x1;
+      int* out = row.data() + std::size_t(by) * w;
+      for (int bx = x1; bx < x2; ++bx) {
+        int& l = last[bx - x1];
+        if (in[bx] >= kInside) l = y;
+        if (l != kNoPixel && (out[bx] == kNoPixel || l - y < y - out[bx])) out[bx] = l;
+      }
+    }
+  });
   return row;
 }
 
@@ -91,7 +96,7 @@ Nearest nearestObjectPixel(const Image& u, const PixelRect& box, int threads) {
   Nearest n;
   n.box = box;
   const int w = box.width(), h = box.height();
-  const std::vector<int> column = nearestRowInColumn(u, box);
+  const std::vector<int> column = nearestRowInColumn(u, box, threads);
   n.x.assign(std::size_t(w) * h, kNoPixel);
   n.y.assign(std::size_t(w) * h, kNoPixel);
   n.distance.assign(std::size_t(w) * h, std::numeric_limits<float>::infinity());
@@ -400,6 +405,13 @@ class BandFinder {
     slot_.assign(std::size_t(box_.width()) * box_.height(), kNoPixel);
     samples_.clear();
     std::vector<std::array<int, 2>> soft;
+    std::size_t sampleCount = 0, softCount = 0;
+    for (const Row& row : rows) {
+      sampleCount += row.samples.size();
+      softCount += row.soft.size();
+    }
+    samples_.reserve(sampleCount);
+    soft.reserve(softCount);
     for (Row& row : rows) {
       for (EdgeSample& e : row.samples) {
         slot_[n_.index(e.x, e.y)] = int(samples_.size());
@@ -411,9 +423,19 @@ class BandFinder {
     crossFillStrips();
     takeEnclosedPockets();
     markSoftRim();
+    // Each pixel's coverage reads the samples alone and is its own pixel's (the samples lie
+    // outside the matte, the soft pixels inside): blocks of them on every thread.
     Image band(m_.u.width, m_.u.height, 1);
-    for (const EdgeSample& e : samples_) band.at(e.x, e.y)[0] = coverage(e.x, e.y);
-    for (const auto& [x, y] : soft) band.at(x, y)[0] = coverage(x, y);
+    constexpr int kPixelsPerItem = 4096;
+    const std::size_t pixels = samples_.size() + soft.size();
+    parallelFor(int((pixels + kPixelsPerItem - 1) / kPixelsPerItem), threads, [&](int item) {
+      const std::size_t end = std::min(pixels, std::size_t(item + 1) * kPixelsPerItem);
+      for (std::size_t i = std::size_t(item) * kPixelsPerItem; i < end; ++i) {
+        const int x = i < samples_.size() ? samples_[i].x : soft[i - samples_.size()][0];
+        const int y = i < samples_.size() ? samples_[i].y : soft[i - samples_.size()][1];
+        band.at(x, y)[0] = coverage(x, y);
+      }
+    });
     return band;
   }
 
