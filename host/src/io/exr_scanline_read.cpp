@@ -19,6 +19,7 @@
 #include <cstdint>
 #include <cstring>
 #include <memory>
+#include <new>
 #include <system_error>
 #include <thread>
 
@@ -380,8 +381,13 @@ void decodeChunks(const Layout& layout, std::atomic<std::size_t>& next, std::ato
   for (std::size_t k = next++; k < layout.chunks.size() && !failed; k = next++) {
     const Chunk& chunk = layout.chunks[k];
     if (chunk.packed != chunk.unpacked && !scratch) {
-      scratch.reset(new unsigned char[most]);
-      raw.reset(new unsigned char[most]);
+      try {
+        scratch.reset(new unsigned char[most]);
+        raw.reset(new unsigned char[most]);
+      } catch (const std::bad_alloc&) {
+        failed = true;  // OpenEXR, reading a line at a time, may need less
+        return;
+      }
     }
     const unsigned char* samples = unpack(layout, chunk, inflater, scratch.get(), raw.get());
     if (samples == nullptr) {
@@ -392,10 +398,9 @@ void decodeChunks(const Layout& layout, std::atomic<std::size_t>& next, std::ato
   }
 }
 
-}  // namespace
-
-bool readScanlineExr(const std::string& path, const Imf::Header& header,
-                     const std::vector<ExrFloatSlice>& slices) {
+// readScanlineExr, which may run out of memory.
+bool decodeFile(const std::string& path, const Imf::Header& header,
+                const std::vector<ExrFloatSlice>& slices) {
   if (header.hasTileDescription()) return false;
   Layout layout;
   layout.compression = header.compression();
@@ -417,6 +422,7 @@ bool readScanlineExr(const std::string& path, const Imf::Header& header,
   const std::size_t threads = std::min<std::size_t>(
       layout.chunks.size(), std::max(1u, std::thread::hardware_concurrency()));
   std::vector<std::thread> helpers;
+  helpers.reserve(threads);
   try {
     for (std::size_t t = 1; t < threads; ++t) {
       helpers.emplace_back([&] { decodeChunks(layout, next, failed); });
@@ -427,6 +433,17 @@ bool readScanlineExr(const std::string& path, const Imf::Header& header,
   decodeChunks(layout, next, failed);
   for (std::thread& helper : helpers) helper.join();
   return !failed;
+}
+
+}  // namespace
+
+bool readScanlineExr(const std::string& path, const Imf::Header& header,
+                     const std::vector<ExrFloatSlice>& slices) {
+  try {
+    return decodeFile(path, header, slices);
+  } catch (const std::bad_alloc&) {
+    return false;  // the file in memory, or its chunk table: OpenEXR's to read or refuse
+  }
 }
 
 }  // namespace crackfx::io
