@@ -447,10 +447,25 @@ Status readImage(const ColourConfig& colour, const ReadRequest& request, ReadRes
                             "the conversion from '" + space + "' to scene-linear");
   if (!problem.empty()) return Status::error(problem);
 
-  // Place the data window in the display window, flipping to rows bottom to top.
+  // Place the data window in the display window, flipping to rows bottom to top: in place when
+  // they are one (every PNG, TIFF...), sparing a second frame of fresh memory.
   const int fullW = file.fullW, fullH = file.fullH;
-  result->image = Image(fullW, fullH, 4, 0.0f);
   result->colourSpace = space;
+  if (file.x == file.fullX && file.y == file.fullY && file.width == fullW && file.height == fullH) {
+    Image& image = result->image;
+    image = Image();
+    image.width = fullW;
+    image.height = fullH;
+    image.channels = 4;
+    image.pixels = std::move(rgba);
+    for (int y = 0; y < fullH / 2; ++y) {
+      std::swap_ranges(image.row(y), image.row(y) + std::size_t(fullW) * 4,
+                       image.row(fullH - 1 - y));
+    }
+    if (request.alphaOnly) result->image = matteFrom(result->image);
+    return Status::success();
+  }
+  result->image = Image(fullW, fullH, 4, 0.0f);
   for (int fy = 0; fy < file.height; ++fy) {
     int yFromTop = file.y + fy - file.fullY;
     int y = fullH - 1 - yFromTop;
