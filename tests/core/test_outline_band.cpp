@@ -630,6 +630,24 @@ TEST(OutlineBand, TheBandDoesNotDependOnTheThreadCount) {
   EXPECT_EQ(one.front, four.front);
 }
 
+// Wide enough for several blocks of columns in the column pass (256 columns) and of pixels in
+// the coverage (4096: the ring's edges give some 12000 pixels near them).
+TEST(OutlineBand, AWideBandDoesNotDependOnTheThreadCount) {
+  Style s;
+  s.ink = 3.3;
+  const Distance ring = ringAt(450.3, 200.6, 60.5, 190.2);
+  const Drawing d = draw(ring, s, 900, 400, 450.3);
+  const detail::OutlineBand one = bandOf(d, outlineOf(6), 1);
+  ASSERT_GT(std::count_if(one.coverage.pixels.begin(), one.coverage.pixels.end(),
+                          [](float v) { return v > 0.0f; }),
+            4000);
+  for (int threads : {2, 3, 8}) {
+    const detail::OutlineBand many = bandOf(d, outlineOf(6), threads);
+    EXPECT_EQ(one.coverage.pixels, many.coverage.pixels) << threads;
+    EXPECT_EQ(one.front, many.front) << threads;
+  }
+}
+
 TEST(OutlineBand, ANegativeWidthIsRefused) {
   InkOutlineParams p;
   p.width = -1;
