@@ -140,6 +140,20 @@ std::uint64_t headerEnd(const FileBytes& file) {
   }
 }
 
+// The most bytes one stored byte can become: deflate's 1032 (zlib's figure), RLE's 64 (a count
+// and a byte make at most 128 bytes); NONE stores the samples as they are.
+std::uint64_t mostExpansion(Imf::Compression compression) {
+  switch (compression) {
+    case Imf::RLE_COMPRESSION:
+      return 64;
+    case Imf::ZIPS_COMPRESSION:
+    case Imf::ZIP_COMPRESSION:
+      return 1032;
+    default:
+      return 1;
+  }
+}
+
 // Every chunk from the offset table, each where the table says, starting with its own row (the
 // data window's top `top` on) and of a size that fits the file.
 bool chunksOf(const FileBytes& file, int top, int height, int rows, Layout* layout) {
@@ -161,6 +175,10 @@ bool chunksOf(const FileBytes& file, int top, int height, int rows, Layout* layo
     chunk.packed = le32(d + offset + 4);
     chunk.unpacked = std::uint64_t(chunk.rows) * layout->rowBytes;
     if (chunk.packed > file.size - offset - 8) return false;
+    if (chunk.packed < chunk.unpacked &&
+        chunk.unpacked / mostExpansion(layout->compression) > chunk.packed) {
+      return false;  // more samples than its bytes can hold: a damaged size
+    }
     chunk.data = d + offset + 8;
     layout->chunks.push_back(chunk);
   }
