@@ -39,7 +39,8 @@ bool readFile(const std::string& path, FileBytes* file) {
   bool ok = ::fstat(fd, &info) == 0 && info.st_size > 0;
   if (ok) {
     file->size = std::uint64_t(info.st_size);
-    file->data.reset(new unsigned char[file->size]);
+    file->data.reset(new (std::nothrow) unsigned char[file->size]);
+    ok = file->data != nullptr;
   }
   std::uint64_t done = 0;
   while (ok && done < file->size) {
