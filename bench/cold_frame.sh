@@ -13,12 +13,14 @@
 # keep the renders ahead of other work on a shared machine (a real-time policy also lifts the
 # nice 19 of the host's input hashing thread: the figures are a quiet machine's, roughly).
 #
-# Measured on the 2-core build machine (load 7-11 from other work), 5 rounds A B B A..., A the
+# Measured on the 2-core build machine (load 7-14 from other work), 5 rounds A B B A..., A the
 # build before the scan-line EXR reader (OpenEXR's line-by-line reader), B with it; medians and
-# ranges. Under BENCH_PREFIX="chrt -f 10": wall 2.79 (2.45-3.60) s -> 2.66 (2.33-3.62) s, user
-# 4.34 -> 4.11 s, sys 0.15 -> 0.12 s; the five clips decoded by 270 (243-285) ms -> 148 (142-159)
-# ms into the process, the simulation starting at 395 (348-413) ms -> 281 (244-288) ms. Without
-# it the simulation started at 1634 (1454-1908) ms -> 1014 (839-1117) ms. Same bytes.
+# ranges of two series under BENCH_PREFIX="chrt -f 10": wall 2.79 (2.45-3.60) s -> 2.66
+# (2.33-3.62) s and 3.44 (3.13-3.71) s -> 3.37 (3.06-3.77) s, user 4.34 -> 4.11 s and 5.16 ->
+# 4.88 s; the five clips decoded by 270 (243-285) ms -> 148 (142-159) ms and 274 (255-299) ms ->
+# 150 (148-168) ms into the process, the simulation starting at 395 (348-413) ms -> 281
+# (244-288) ms and 388 (357-453) ms -> 286 (279-316) ms. Without chrt, at load 13, the clips
+# were decoded by 984 (927-1127) ms -> 584 (526-674) ms. Same bytes in every run.
 set -eu
 rounds=5
 frame=72
