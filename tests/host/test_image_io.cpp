@@ -594,6 +594,54 @@ TEST_F(ImageIoTest, RepeatedChunksAreCopiedAndAChangedOneIsNot) {
   EXPECT_NE(slurp(dir + "/c1.exr"), slurp(dir + "/c2.exr"));
 }
 
+// The ZIP writer of a sequence (each chunk compressed by us, the file around the chunks written
+// without OpenEXR's OutputFile) writes the bytes of OpenEXR's own writer: on odd sizes, with
+// every channel count from 1 to 6 (half and float, from an image or as half samples), in ZIP
+// and ZIPS, with short names and with a name of 32 characters (OpenEXR's long-names flag), for
+// a first frame, a repeat and a changed frame.
+TEST_F(ImageIoTest, AZipSequenceWritesTheBytesOfOpenExrsWriter) {
+  const char* names[] = {"R", "G", "A", "depth.Z", "id.Y", "B"};
+  for (const auto& [w, h] : {std::pair{1, 1}, std::pair{3, 17}, std::pair{37, 33}}) {
+    const Image a = busyImage(w, h, 0.01f), b = busyImage(w, h, 0.02f);
+    HalfSamples half;
+    half.width = w, half.height = h;
+    for (int i = 0; i < w * h; ++i) half.bits.push_back(std::uint16_t(i * 7 % 30000));
+    for (int count = 1; count <= 6; ++count) {
+      for (bool allFloat : {false, true}) {
+        for (ExrCompression compression : {ExrCompression::Zip, ExrCompression::Zips}) {
+          for (bool longName : {false, true}) {
+            ExrWriteOptions fresh;
+            fresh.compression = compression;
+            fresh.attributes = {
+                {longName ? "crackfx:param:aNameOfThirtyTwoChars" : "crackfx:x", "value"}};
+            ExrWriteOptions copying = fresh;
+            copying.repeats = std::make_shared<ExrRepeats>();
+            const Image* frames[] = {&a, &a, &b};
+            for (int f = 0; f < 3; ++f) {
+              std::vector<ExrChannel> channels;
+              for (int c = 0; c < count; ++c) {
+                const std::string name = names[c];
+                if (name == "id.Y" && !allFloat) {
+                  channels.push_back({name, nullptr, 0, false, &half});
+                } else {
+                  channels.push_back({name, frames[f], c % 4, allFloat || name == "depth.Z"});
+                }
+              }
+              fresh.frame = copying.frame = f;
+              ASSERT_TRUE(writeChannelsExrAtomic(dir + "/fresh.exr", channels, fresh).ok());
+              ASSERT_TRUE(writeChannelsExrAtomic(dir + "/chunks.exr", channels, copying).ok());
+              ASSERT_EQ(slurp(dir + "/fresh.exr"), slurp(dir + "/chunks.exr"))
+                  << w << "x" << h << ", " << count << " channels, float " << allFloat << ", ZIPS "
+                  << (compression == ExrCompression::Zips) << ", long name " << longName
+                  << ", frame " << f;
+            }
+          }
+        }
+      }
+    }
+  }
+}
+
 TEST_F(ImageIoTest, FailedWritesLeaveNothing) {
   Image image(4, 4, 4, 1.0f);
   Status status = writeExrAtomic(dir + "/no/such/folder/f.exr", image, {});

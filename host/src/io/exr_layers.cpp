@@ -166,10 +166,7 @@ Status writeTo(const std::string& temp, const std::vector<ExrChannel>& channels,
   ExrRepeats* repeats = options.repeats.get();
   if (repeats != nullptr && chunkedZip(options.compression)) {
     ExrFileStream stream(temp);
-    {
-      Imf::OutputFile file(stream, header);
-      repeats->writeZipPixels(file, header, channels);
-    }
+    repeats->writeZipFile(stream, header, channels);
     return stream.close();
   }
   const std::uint64_t key =

@@ -1,5 +1,5 @@
-// EXR streams in memory: bytes read as a file (a frame kept by ExrRepeats, or the ZIP chunks of a
-// frame laid out as a file, for OutputFile::copyPixels), and a header written into a string.
+// EXR streams in memory: bytes read as a file (a frame kept by ExrRepeats, for
+// OutputFile::copyPixels), and bytes written into a string.
 #pragma once
 
 #include <OpenEXR/ImfIO.h>
@@ -33,13 +33,13 @@ class MemoryIStream : public Imf::IStream {
   std::size_t position_ = 0;
 };
 
-// Writes append to `bytes`; no seeking back (a header needs none).
+// Writes append to `bytes`; no seeking back (a header, or a file written in order, needs none).
 class MemoryOStream : public Imf::OStream {
  public:
-  MemoryOStream() : Imf::OStream("a header in memory") {}
+  MemoryOStream() : Imf::OStream("bytes in memory") {}
   void write(const char c[], int n) override { bytes.append(c, std::size_t(n)); }
   uint64_t tellp() override { return bytes.size(); }
-  void seekp(uint64_t) override { throw std::runtime_error("a header in memory: no seeking"); }
+  void seekp(uint64_t) override { throw std::runtime_error("bytes in memory: no seeking"); }
   std::string bytes;
 };
 

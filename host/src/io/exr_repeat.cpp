@@ -88,11 +88,11 @@ bool ExrRepeats::copyPixels(std::uint64_t key, Imf::OutputFile& file) {
   return true;
 }
 
-void ExrRepeats::writeZipPixels(Imf::OutputFile& file, const Imf::Header& header,
-                                const std::vector<ExrChannel>& channels) {
+void ExrRepeats::writeZipFile(Imf::OStream& out, const Imf::Header& header,
+                              const std::vector<ExrChannel>& channels) {
   std::lock_guard<std::mutex> lock(mutex_);
   try {
-    io::writeZipPixels(file, header, channels, zip_);
+    io::writeZipFile(out, header, channels, zip_);
     reusedChunks_ += zip_.reused;
   } catch (...) {
     zip_ = ZipChunks();  // its chunks may have been moved into the failed frame's

@@ -33,11 +33,11 @@ class ExrRepeats {
   // The file just written, whose pixels have `key`.
   void keep(std::uint64_t key, std::vector<char> file);
   int copies();        // how many files copyPixels has written
-  int reusedChunks();  // how many chunks writeZipPixels has taken from the frame before
-  // ZIP or ZIPS pixel data, each chunk compressed again only when its samples are not those of
-  // the same chunk of the last frame written so (io/exr_zip_chunks.h).
-  void writeZipPixels(Imf::OutputFile& file, const Imf::Header& header,
-                      const std::vector<ExrChannel>& channels);
+  int reusedChunks();  // how many chunks writeZipFile has taken from the frame before
+  // A ZIP or ZIPS file, each chunk compressed again only when its samples are not those of the
+  // same chunk of the last frame written so (io/exr_zip_chunks.h).
+  void writeZipFile(Imf::OStream& out, const Imf::Header& header,
+                    const std::vector<ExrChannel>& channels);
 
  private:
   std::mutex mutex_;

@@ -1,11 +1,15 @@
 #include "io/exr_zip_chunks.h"
 
+#include <OpenEXR/ImfChannelList.h>
 #include <OpenEXR/ImfHeader.h>
 #include <OpenEXR/ImfIO.h>
-#include <OpenEXR/ImfInputFile.h>
-#include <OpenEXR/ImfOutputFile.h>
+#include <OpenEXR/ImfPartType.h>
 #include <OpenEXR/ImfVersion.h>
 #include <zlib.h>
+
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
 
 #include <algorithm>
 #include <cstring>
@@ -14,7 +18,6 @@
 #include <thread>
 
 #include "crackfx/key.h"
-#include "io/exr_memory_stream.h"
 #include "io/exr_repeat.h"
 #include "io/half_convert.h"
 
@@ -30,9 +33,60 @@ std::vector<const ExrChannel*> fileOrder(const std::vector<ExrChannel>& channels
   return sorted;
 }
 
+// in[4x + c] to planes[c * n + x]: four interleaved 16-bit channels of n pixels to their
+// planes, 8 pixels at a time.
+void deinterleaveFour(const std::uint16_t* in, std::size_t n, std::uint16_t* planes) {
+  std::size_t x = 0;
+#if defined(__SSE2__)
+  for (; x + 8 <= n; x += 8) {
+    const auto* p = reinterpret_cast<const __m128i*>(in + 4 * x);
+    const __m128i v0 = _mm_loadu_si128(p), v1 = _mm_loadu_si128(p + 1);
+    const __m128i v2 = _mm_loadu_si128(p + 2), v3 = _mm_loadu_si128(p + 3);
+    const __m128i t0 = _mm_unpacklo_epi16(v0, v1), t1 = _mm_unpackhi_epi16(v0, v1);
+    const __m128i t2 = _mm_unpacklo_epi16(v2, v3), t3 = _mm_unpackhi_epi16(v2, v3);
+    const __m128i u0 = _mm_unpacklo_epi16(t0, t1), u1 = _mm_unpackhi_epi16(t0, t1);
+    const __m128i u2 = _mm_unpacklo_epi16(t2, t3), u3 = _mm_unpackhi_epi16(t2, t3);
+    _mm_storeu_si128(reinterpret_cast<__m128i*>(planes + x), _mm_unpacklo_epi64(u0, u2));
+    _mm_storeu_si128(reinterpret_cast<__m128i*>(planes + n + x), _mm_unpackhi_epi64(u0, u2));
+    _mm_storeu_si128(reinterpret_cast<__m128i*>(planes + 2 * n + x), _mm_unpacklo_epi64(u1, u3));
+    _mm_storeu_si128(reinterpret_cast<__m128i*>(planes + 3 * n + x), _mm_unpackhi_epi64(u1, u3));
+  }
+#endif
+  for (; x < n; ++x) {
+    for (std::size_t c = 0; c < 4; ++c) planes[c * n + x] = in[4 * x + c];
+  }
+}
+
+// One row of an RGBA image rounded to half, each channel's samples together: the rows a chunk's
+// half channels of that image take theirs from, converted once for all four.
+struct HalfRow {
+  const Image* image = nullptr;
+  int row = -1;
+  std::vector<std::uint16_t> interleaved, planes;
+
+  const std::uint16_t* plane(const Image& of, int y, int component) {
+    const std::size_t n = std::size_t(of.width);
+    if (image != &of || row != y) {
+      interleaved.resize(4 * n);
+      planes.resize(4 * n);
+      floatsToHalves(of.row(y), 4 * n, interleaved.data());
+      deinterleaveFour(interleaved.data(), n, planes.data());
+      image = &of, row = y;
+    }
+    return planes.data() + std::size_t(component) * n;
+  }
+};
+
+// The scratch rows of one thread's chunks.
+struct RowScratch {
+  std::vector<float> floats;
+  std::vector<std::uint16_t> halves;
+  HalfRow rgba;
+};
+
 // File row y (top first) of one channel, as the file stores its samples (little-endian).
-void appendRow(const ExrChannel& c, int y, int width, int height, std::vector<float>& floats,
-               std::vector<std::uint16_t>& halves, std::string& raw) {
+void appendRow(const ExrChannel& c, int y, int width, int height, RowScratch& scratch,
+               std::string& raw) {
   const std::size_t n = std::size_t(width);
   if (c.half != nullptr) {
     const std::uint16_t* row = c.half->bits.data() + std::size_t(height - 1 - y) * n;
@@ -40,71 +94,120 @@ void appendRow(const ExrChannel& c, int y, int width, int height, std::vector<fl
     return;
   }
   const Image& image = *c.image;
+  if (!c.floatPixels && image.channels == 4) {  // each sample rounds alone: the same bits
+    const std::uint16_t* row = scratch.rgba.plane(image, height - 1 - y, c.component);
+    raw.append(reinterpret_cast<const char*>(row), n * sizeof(std::uint16_t));
+    return;
+  }
   const float* in = image.row(height - 1 - y) + c.component;
   const std::size_t step = std::size_t(image.channels);
+  std::vector<float>& floats = scratch.floats;
   floats.resize(n);
   for (std::size_t x = 0; x < n; ++x) floats[x] = in[x * step];
   if (c.floatPixels) {
     raw.append(reinterpret_cast<const char*>(floats.data()), n * sizeof(float));
     return;
   }
+  std::vector<std::uint16_t>& halves = scratch.halves;
   halves.resize(n);
   floatsToHalves(floats.data(), n, halves.data());
   raw.append(reinterpret_cast<const char*>(halves.data()), n * sizeof(std::uint16_t));
 }
 
+// Bytes 0, 2, 4... of `raw` to `even` and 1, 3, 5... to `odd`: the first step of OpenEXR's
+// ZIP compressor, 16 byte pairs at a time.
+void splitBytes(const unsigned char* raw, std::size_t n, unsigned char* even, unsigned char* odd) {
+  std::size_t i = 0;
+#if defined(__SSE2__)
+  const __m128i low = _mm_set1_epi16(0x00ff);
+  for (; i + 32 <= n; i += 32) {
+    const __m128i a = _mm_loadu_si128(reinterpret_cast<const __m128i*>(raw + i));
+    const __m128i b = _mm_loadu_si128(reinterpret_cast<const __m128i*>(raw + i + 16));
+    const __m128i e = _mm_packus_epi16(_mm_and_si128(a, low), _mm_and_si128(b, low));
+    const __m128i o = _mm_packus_epi16(_mm_srli_epi16(a, 8), _mm_srli_epi16(b, 8));
+    _mm_storeu_si128(reinterpret_cast<__m128i*>(even + i / 2), e);
+    _mm_storeu_si128(reinterpret_cast<__m128i*>(odd + i / 2), o);
+  }
+#endif
+  for (; i < n; ++i) (i % 2 == 0 ? even : odd)[i / 2] = raw[i];
+}
+
+// out[0] = in[0], out[i] = in[i] - in[i - 1] + 128 (mod 256): OpenEXR's byte predictor.
+void predict(const unsigned char* in, std::size_t n, unsigned char* out) {
+  if (n == 0) return;
+  out[0] = in[0];
+  std::size_t i = 1;
+#if defined(__SSE2__)
+  const __m128i bias = _mm_set1_epi8(char(-128));
+  for (; i + 16 <= n; i += 16) {
+    const __m128i now = _mm_loadu_si128(reinterpret_cast<const __m128i*>(in + i));
+    const __m128i before = _mm_loadu_si128(reinterpret_cast<const __m128i*>(in + i - 1));
+    _mm_storeu_si128(reinterpret_cast<__m128i*>(out + i),
+                     _mm_add_epi8(_mm_sub_epi8(now, before), bias));
+  }
+#endif
+  for (; i < n; ++i) out[i] = static_cast<unsigned char>(in[i] - in[i - 1] + 128);
+}
+
 // OpenEXR's ZIP compressor on one chunk: the bytes split into their even and odd halves, each
 // byte then stored as its difference from the one before (plus 128), then zlib. The result has
 // the capacity of its size: a frame keeps its chunks until the next frame is written.
-std::string zipCompress(const std::string& raw, int level, std::string& scratch,
-                        std::string& zipped) {
+std::string zipCompress(const std::string& raw, int level, std::string& split,
+                        std::string& predicted, std::string& zipped) {
   const std::size_t n = raw.size();
-  scratch.resize(n);
-  char* t1 = scratch.data();
-  char* t2 = scratch.data() + (n + 1) / 2;
-  for (std::size_t i = 0; i < n; ++i) *(i % 2 == 0 ? t1++ : t2++) = raw[i];
-  auto* t = reinterpret_cast<unsigned char*>(scratch.data());
-  int previous = n > 0 ? t[0] : 0;
-  for (std::size_t i = 1; i < n; ++i) {
-    const int d = int(t[i]) - previous + (128 + 256);
-    previous = t[i];
-    t[i] = static_cast<unsigned char>(d);
-  }
+  split.resize(n);
+  predicted.resize(n);
+  auto* s = reinterpret_cast<unsigned char*>(split.data());
+  splitBytes(reinterpret_cast<const unsigned char*>(raw.data()), n, s, s + (n + 1) / 2);
+  predict(s, n, reinterpret_cast<unsigned char*>(predicted.data()));
   uLong size = compressBound(uLong(n));
   zipped.resize(size);
   if (compress2(reinterpret_cast<Bytef*>(zipped.data()), &size,
-                reinterpret_cast<const Bytef*>(scratch.data()), uLong(n), level) != Z_OK) {
+                reinterpret_cast<const Bytef*>(predicted.data()), uLong(n), level) != Z_OK) {
     throw std::runtime_error("ZIP compression (zlib) failed");
   }
   return size < n ? std::string(zipped.data(), size) : raw;
 }
 
 template <class T>
-void appendLittleEndian(std::string& out, T value) {
-  out.append(reinterpret_cast<const char*>(&value), sizeof value);  // x86-64 and ARM64: LE
+void writeLittleEndian(Imf::OStream& out, T value) {
+  out.write(reinterpret_cast<const char*>(&value), int(sizeof value));  // x86-64, ARM64: LE
 }
 
-// The chunks as a single-part scan-line file (magic number, version with long names allowed,
-// the header, the line offset table, then each chunk's first row, size and bytes).
-std::string fileOf(const Imf::Header& header, const std::vector<std::string>& stored, int top,
-                   int linesPerChunk) {
-  std::string file;
-  appendLittleEndian<std::int32_t>(file, Imf::MAGIC);
-  appendLittleEndian<std::int32_t>(file, Imf::EXR_VERSION | Imf::LONG_NAMES_FLAG);
-  MemoryOStream headerBytes;
-  header.writeTo(headerBytes);
-  file += headerBytes.bytes;
-  std::uint64_t offset = file.size() + 8 * stored.size();
+// Whether OpenEXR sets the long-names flag for `header`: a name of an attribute, of its type
+// or of a channel of 32 characters or more.
+bool longNames(const Imf::Header& header) {
+  for (auto i = header.begin(); i != header.end(); ++i) {
+    if (std::strlen(i.name()) >= 32 || std::strlen(i.attribute().typeName()) >= 32) return true;
+  }
+  for (auto i = header.channels().begin(); i != header.channels().end(); ++i) {
+    if (std::strlen(i.name()) >= 32) return true;
+  }
+  return false;
+}
+
+// The file OpenEXR's OutputFile writes for a single-part scan-line `header` with these chunks
+// (copyPixels from a file of them): magic number, version, the header, the line offset table,
+// then each chunk's first row, size and bytes.
+void writeFile(Imf::OStream& out, const Imf::Header& header, const std::vector<std::string>& stored,
+               int top, int linesPerChunk) {
+  writeLittleEndian<std::int32_t>(out, Imf::MAGIC);
+  writeLittleEndian<std::int32_t>(
+      out, Imf::EXR_VERSION | (longNames(header) ? Imf::LONG_NAMES_FLAG : 0));
+  header.writeTo(out);
+  std::uint64_t offset = out.tellp() + 8 * stored.size();
+  std::vector<std::uint64_t> offsets;
+  offsets.reserve(stored.size());
   for (const std::string& chunk : stored) {
-    appendLittleEndian<std::uint64_t>(file, offset);
+    offsets.push_back(offset);
     offset += 8 + chunk.size();
   }
+  out.write(reinterpret_cast<const char*>(offsets.data()), int(8 * offsets.size()));
   for (std::size_t c = 0; c < stored.size(); ++c) {
-    appendLittleEndian<std::int32_t>(file, std::int32_t(top + int(c) * linesPerChunk));
-    appendLittleEndian<std::int32_t>(file, std::int32_t(stored[c].size()));
-    file += stored[c];
+    writeLittleEndian<std::int32_t>(out, std::int32_t(top + int(c) * linesPerChunk));
+    writeLittleEndian<std::int32_t>(out, std::int32_t(stored[c].size()));
+    out.write(stored[c].data(), int(stored[c].size()));
   }
-  return file;
 }
 
 std::uint64_t layoutOf(const std::vector<const ExrChannel*>& sorted, int width, int height,
@@ -121,8 +224,12 @@ bool chunkedZip(ExrCompression compression) {
   return compression == ExrCompression::Zip || compression == ExrCompression::Zips;
 }
 
-void writeZipPixels(Imf::OutputFile& file, const Imf::Header& header,
-                    const std::vector<ExrChannel>& channels, ZipChunks& previous) {
+void writeZipFile(Imf::OStream& out, const Imf::Header& header,
+                  const std::vector<ExrChannel>& channels, ZipChunks& previous) {
+  header.sanityCheck();  // as OutputFile checks it
+  if (header.hasType() && header.type() != Imf::SCANLINEIMAGE) {
+    throw std::invalid_argument("a ZIP frame is a scan-line image");
+  }
   const Imath::Box2i& box = header.dataWindow();
   const int width = box.max.x - box.min.x + 1, height = box.max.y - box.min.y + 1;
   const int lines = header.compression() == Imf::ZIPS_COMPRESSION ? 1 : 16;
@@ -138,14 +245,13 @@ void writeZipPixels(Imf::OutputFile& file, const Imf::Header& header,
   std::vector<int> reused(static_cast<std::size_t>(threads), 0);
   // Chunks k, k + n, k + 2n... on thread k: each chunk's bytes depend on its samples alone.
   auto work = [&](int first, int step) {
-    std::vector<float> floats;
-    std::vector<std::uint16_t> halves;
-    std::string raw, scratch, zipped;
+    RowScratch rows;
+    std::string raw, split, predicted, zipped;
     for (int c = first; c < count; c += step) {
       raw.clear();
       for (int y = c * lines; y < std::min(height, (c + 1) * lines); ++y) {
         for (const ExrChannel* channel : sorted) {
-          appendRow(*channel, y, width, height, floats, halves, raw);
+          appendRow(*channel, y, width, height, rows, raw);
         }
       }
       const std::size_t i = std::size_t(c);
@@ -156,7 +262,7 @@ void writeZipPixels(Imf::OutputFile& file, const Imf::Header& header,
         continue;
       }
       // Stored compressed only when that is smaller, as OpenEXR stores a chunk.
-      now.stored[i] = zipCompress(raw, level, scratch, zipped);
+      now.stored[i] = zipCompress(raw, level, split, predicted, zipped);
     }
   };
   std::vector<std::exception_ptr> failed(static_cast<std::size_t>(threads));
@@ -175,10 +281,7 @@ void writeZipPixels(Imf::OutputFile& file, const Imf::Header& header,
     if (e) std::rethrow_exception(e);
   }
   for (int n : reused) now.reused += n;
-  const std::string bytes = fileOf(header, now.stored, box.min.y, lines);
-  MemoryIStream stream(bytes.data(), bytes.size());
-  Imf::InputFile in(stream);
-  file.copyPixels(in);
+  writeFile(out, header, now.stored, box.min.y, lines);
   previous = std::move(now);
 }
 

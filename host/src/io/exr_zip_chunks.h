@@ -2,9 +2,10 @@
 // the frame written before. A chunk (16 rows for ZIP, 1 for ZIPS) is compressed as OpenEXR's
 // ZIP compressor does it (its bytes split in two halves, a byte-difference predictor, zlib at
 // the header's ZIP level, the samples as they are when that is not smaller), so its bytes are
-// those OpenEXR would write; OpenEXR writes the file around them (OutputFile::copyPixels from
-// the chunks as a file in memory). In the house shot at 1080p 45% of the chunks of a moving
-// frame hold the samples of the frame before (the sky, the ground away from the pieces).
+// those OpenEXR would write; the file around them is the one OpenEXR's OutputFile writes (its
+// header written by Imf::Header::writeTo), written here without copying the chunks again. In the
+// house shot at 1080p 45% of the chunks of a moving frame hold the samples of the frame before (the
+// sky, the ground away from the pieces).
 #pragma once
 
 #include <OpenEXR/ImfForward.h>
@@ -25,12 +26,13 @@ struct ZipChunks {
   int reused = 0;                     // of them, taken from the frame before
 };
 
-// Whether writeZipPixels writes this compression (ZIP and ZIPS).
+// Whether writeZipFile writes this compression (ZIP and ZIPS).
 bool chunkedZip(ExrCompression compression);
 
-// Writes every row of `channels` into `file` (whose header they describe), taking from
-// `previous` the chunks whose samples it holds; `previous` becomes this frame's chunks.
-void writeZipPixels(Imf::OutputFile& file, const Imf::Header& header,
-                    const std::vector<ExrChannel>& channels, ZipChunks& previous);
+// Writes the single-part scan-line file of `header` (ZIP or ZIPS, channels `channels`) into
+// `out` from its first byte, as OpenEXR's OutputFile writes it, taking from `previous` the
+// chunks whose samples it holds; `previous` becomes this frame's chunks.
+void writeZipFile(Imf::OStream& out, const Imf::Header& header,
+                  const std::vector<ExrChannel>& channels, ZipChunks& previous);
 
 }  // namespace crackfx::io
