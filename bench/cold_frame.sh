@@ -6,7 +6,10 @@
 # and prints each run and the medians and ranges of wall time, user and system CPU time and the
 # largest resident set; it also checks that both write the same bytes.
 #
-#   bench/cold_frame.sh [-n ROUNDS] [-f FRAME] CRACKFX [CRACKFX_B]
+#   bench/cold_frame.sh [-n ROUNDS] [-f FRAMES] [-o OPTION]... CRACKFX [CRACKFX_B]
+#
+# FRAMES may be a range: `-f 0-120` times the whole shot (README "What it costs"); `-o --passes`
+# adds a render option (here: every output into each file). Every frame written is compared.
 #
 # CRACKFX_PROFILE=1 in the environment adds each run's stages (on stderr, into the run folder).
 # BENCH_PREFIX runs each render under a command, e.g. BENCH_PREFIX="chrt -f 10" (as root) to
@@ -15,14 +18,16 @@
 set -eu
 rounds=5
 frame=72
+extra=()
 while [ $# -gt 0 ]; do
   case "$1" in
     -n) rounds=$2; shift 2 ;;
     -f) frame=$2; shift 2 ;;
+    -o) extra+=("$2"); shift 2 ;;
     *) break ;;
   esac
 done
-[ $# -ge 1 ] || { echo "usage: $0 [-n ROUNDS] [-f FRAME] CRACKFX [CRACKFX_B]" >&2; exit 2; }
+[ $# -ge 1 ] || { echo "usage: $0 [-n ROUNDS] [-f FRAMES] [-o OPTION]... CRACKFX [CRACKFX_B]" >&2; exit 2; }
 here=$(cd "$(dirname "$0")" && pwd)
 programs=()
 for p in "$@"; do programs+=("$(cd "$(dirname "$p")" && pwd)/$(basename "$p")"); done
@@ -37,7 +42,7 @@ builds=$#
 run() {  # BUILD-INDEX PROGRAM ROUND
   out="$work/run$1"
   mkdir -p "$out"
-  ${BENCH_PREFIX:-} /usr/bin/time -f "%e %U %S %M" -o "$out/time.$3" "$2" render "${SHOT[@]}" --frames "$frame" \
+  ${BENCH_PREFIX:-} /usr/bin/time -f "%e %U %S %M" -o "$out/time.$3" "$2" render "${SHOT[@]}" ${extra[@]+"${extra[@]}"} --frames "$frame" \
     --out "$out/f.####.exr" --quiet 2>"$out/stderr.$3"
   printf 'build %s round %s: %s s wall, %s s user, %s s sys, %s KB max RSS\n' "$1" "$3" \
     $(tail -n 1 "$out/time.$3")
@@ -70,9 +75,11 @@ for b in A B; do
     "$(stat "$work/run$b/times" 1)" "$(stat "$work/run$b/times" 2)" \
     "$(stat "$work/run$b/times" 3)" "$(stat "$work/run$b/times" 4)"
 done
-f=$(printf 'f.%04d.exr' "$frame")
 if [ "$builds" -ge 2 ]; then
-  if cmp -s "$work/runA/$f" "$work/runB/$f"; then echo "frame $frame: the same bytes"; else
-    echo "frame $frame: the builds' frames differ"; fi
+  differ=0
+  for f in "$work"/runA/f.*.exr; do
+    cmp -s "$f" "$work/runB/$(basename "$f")" || { echo "$(basename "$f"): the builds' frames differ"; differ=1; }
+  done
+  [ "$differ" -eq 1 ] || echo "frames $frame: the same bytes"
 fi
 echo "runs in $work"
