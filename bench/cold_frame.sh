@@ -6,10 +6,11 @@
 # and prints each run and the medians and ranges of wall time, user and system CPU time and the
 # largest resident set; it also checks that both write the same bytes.
 #
-#   bench/cold_frame.sh [-n ROUNDS] [-f FRAMES] [-o OPTION]... CRACKFX [CRACKFX_B]
+#   bench/cold_frame.sh [-n ROUNDS] [-f FRAMES] [-s SIZE] [-o OPTION]... CRACKFX [CRACKFX_B]
 #
 # FRAMES may be a range: `-f 0-120` times the whole shot (README "What it costs"); `-o --passes`
-# adds a render option (here: every output into each file). Every frame written is compared.
+# adds a render option (here: every output into each file); `-s 3840x2160` draws the demo's
+# inputs at that size (default 1920x1080). Every frame written is compared.
 #
 # CRACKFX_PROFILE=1 in the environment adds each run's stages (on stderr, into the run folder).
 # BENCH_PREFIX runs each render under a command, e.g. BENCH_PREFIX="chrt -f 10" (as root) to
@@ -19,15 +20,17 @@ set -eu
 rounds=5
 frame=72
 extra=()
+size=1920x1080
 while [ $# -gt 0 ]; do
   case "$1" in
     -n) rounds=$2; shift 2 ;;
     -f) frame=$2; shift 2 ;;
     -o) extra+=("$2"); shift 2 ;;
+    -s) size=$2; shift 2 ;;
     *) break ;;
   esac
 done
-[ $# -ge 1 ] || { echo "usage: $0 [-n ROUNDS] [-f FRAMES] [-o OPTION]... CRACKFX [CRACKFX_B]" >&2; exit 2; }
+[ $# -ge 1 ] || { echo "usage: $0 [-n ROUNDS] [-f FRAMES] [-s SIZE] [-o OPTION]... CRACKFX [CRACKFX_B]" >&2; exit 2; }
 here=$(cd "$(dirname "$0")" && pwd)
 programs=()
 for p in "$@"; do programs+=("$(cd "$(dirname "$p")" && pwd)/$(basename "$p")"); done
@@ -36,7 +39,7 @@ work=$(mktemp -d /tmp/cold-frame.XXXXXX)
 cd "$work"
 # shellcheck source=shot.sh
 . "$here/shot.sh"
-shot_inputs "$1" || { echo "the demo inputs could not be drawn with $1" >&2; exit 1; }
+shot_inputs "$1" "$size" || { echo "the demo inputs could not be drawn with $1" >&2; exit 1; }
 builds=$#
 
 run() {  # BUILD-INDEX PROGRAM ROUND
