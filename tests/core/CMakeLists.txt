@@ -13,6 +13,7 @@ set(CRACKFX_CORE_TESTS
   test_effect_shadows
   test_fragments
   test_image
+  test_inverted_matte
   test_keys
   test_layers
   test_matte_gap

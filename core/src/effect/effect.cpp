@@ -12,6 +12,7 @@
 #include "crackfx/key.h"
 #include "crackfx/profile.h"
 #include "effect/fracture_phase.h"
+#include "effect/inverted_matte.h"
 #include "effect/plate_horizon.h"
 #include "scene/scene.h"
 #include "views/views.h"
@@ -263,6 +264,7 @@ Status render(const EffectInputs& inputs, const EffectParams& params, const Fram
   if (Status s = checkOutputs(outputs, window); !s) return s;
   std::shared_ptr<const scene::Scene> sc;
   if (Status s = scene::acquireScene(inputs, params, threads, sc); !s) return s;
+  warnInvertedMattes(*sc, diagnostics);
   scene::Cracks cracks;
   {
     const profile::Scope timer("crack timing");
