@@ -289,14 +289,17 @@ void Instance::postMessage(const std::string& type, const std::string& text) {
 }
 
 void Instance::setPersistentMessage(const std::string& type, const std::string& text) {
+  bool show = false;
   {
     std::lock_guard<std::mutex> lock(messageMutex_);
     persistentType_ = type;
     persistent_ = text;
-    // Warnings and notes show at once; errors wait for the action's result (flushMessages).
+    // Warnings and notes show at once, each once per instance; errors wait for the action's
+    // result (flushMessages).
     persistentShown_ = type != kOfxMessageError;
+    show = type != kOfxMessageError && shownPersistent_.emplace(type, text).second;
   }
-  if (type != kOfxMessageError) plugin()->host().ui().message(plugin()->id(), type, text);
+  if (show) plugin()->host().ui().message(plugin()->id(), type, text);
 }
 
 void Instance::clearPersistentMessage() {

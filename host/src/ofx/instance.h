@@ -7,6 +7,7 @@
 #include <map>
 #include <memory>
 #include <mutex>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -150,6 +151,9 @@ class Instance : public Effect {
   bool persistentShown_ = true;
   std::string persistent_;
   std::string persistentType_;
+  // The warnings and notes shown already: a plug-in that sets the same one on every frame of a
+  // render (a compositor shows it once, beside the node) is shown it once.
+  std::set<std::pair<std::string, std::string>> shownPersistent_;
 };
 
 }  // namespace crackfx::host
