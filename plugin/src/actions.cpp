@@ -38,11 +38,11 @@ OfxStatus instanceAction(const char* action, OfxImageEffectHandle effect, const 
     return kOfxStatOK;
   }
   if (is(action, kOfxActionInstanceChanged)) return instanceChanged(*instance, in);
-  // Nothing to prepare or tidy: every frame is independent of the others.
-  if (is(action, kOfxImageEffectActionBeginSequenceRender) ||
-      is(action, kOfxImageEffectActionEndSequenceRender)) {
-    return kOfxStatOK;
+  // Every frame is independent of the others: a sequence only checks that its frames fit.
+  if (is(action, kOfxImageEffectActionBeginSequenceRender)) {
+    return beginSequenceRender(*instance, in);
   }
+  if (is(action, kOfxImageEffectActionEndSequenceRender)) return kOfxStatOK;
   // IsIdentity is not answered, so the host always renders: core does not promise any frame
   // equals its input. Unknown actions: the host's default.
   return kOfxStatReplyDefault;

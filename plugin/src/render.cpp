@@ -405,6 +405,15 @@ int hostThreadCount() {
   return hostThreads();
 }
 
+OfxStatus beginSequenceRender(Instance& instance, const Properties& inArgs) {
+  const double first = inArgs.getDouble(kOfxImageEffectPropFrameRange, 0.0);
+  if (Status s = checkFrameMemory(instance, first); !s) {
+    postError(instance.handle, s.message());
+    return kOfxStatFailed;
+  }
+  return kOfxStatOK;
+}
+
 OfxStatus render(Instance& instance, const Properties& inArgs) {
   const std::uint64_t runsBefore = simulationRunsStarted();
   if (Status s = checkFrameMemory(instance, inArgs.getDouble(kOfxPropTime)); !s) {

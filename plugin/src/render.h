@@ -13,6 +13,11 @@ namespace crackfx::ofx {
 
 OfxStatus render(Instance& instance, const Properties& inArgs);
 
+// kOfxImageEffectActionBeginSequenceRender: refuses a frame too big for the memory (as Render
+// does) before the host has made an output image of the frame's size, so a render of a huge
+// plate fails at once with its size and the memory it needs.
+OfxStatus beginSequenceRender(Instance& instance, const Properties& inArgs);
+
 // Fetches the inputs and every parameter's value at `time` and render `scale`, as a render then
 // reads them, and calls `use` with them; the host's images are released when it returns. For the
 // actions other than Render in which a plug-in may fetch images (InstanceChanged on a user edit).
