@@ -502,10 +502,17 @@ TEST_F(ImageIoTest, TwoWritesAreByteIdenticalAndLeaveNoTemporaryFiles) {
   EXPECT_EQ(filesIn(dir), 2);
 }
 
+// Imath's half bits for `f`, but a finite float too big for a half: the largest half, +-65504.
+std::uint16_t expectedHalf(float f) {
+  const std::uint16_t bits = Imath::half(f).bits();
+  return overHalfRange(f) ? std::uint16_t((bits & 0x8000) | 0x7bff) : bits;
+}
+
 // Every 4099th float bit pattern (a prime step: every exponent, sign and low mantissa bits), and
-// the edges of half's range, convert to the bits Imath::half gives; NaNs too, wherever they sit
-// in a run of eight. (All 2^32 floats were checked once by the same comparison: 17 s.)
-TEST(HalfConversion, GivesImathsBits) {
+// the edges of half's range, convert to the bits Imath::half gives, but finite floats too big
+// for a half, which become +-65504; NaNs too, wherever they sit in a run of eight. (All 2^32
+// floats were checked once by the same comparison: 17 s.)
+TEST(HalfConversion, GivesImathsBitsButKeepsBigFloatsFinite) {
   std::vector<float> in;
   for (std::uint64_t b = 0; b < (1ull << 32); b += 4099) {
     const std::uint32_t u = std::uint32_t(b);
@@ -521,13 +528,30 @@ TEST(HalfConversion, GivesImathsBits) {
   for (std::size_t offset = 0; offset < 8; ++offset) {  // every place in a run of eight
     floatsToHalves(in.data() + offset, in.size() - offset, out.data());
     for (std::size_t i = offset; i < in.size(); ++i) {
-      ASSERT_EQ(out[i - offset], Imath::half(in[i]).bits()) << "float bits " << std::hex << [&] {
+      ASSERT_EQ(out[i - offset], expectedHalf(in[i])) << "float bits " << std::hex << [&] {
         std::uint32_t u;
         std::memcpy(&u, &in[i], 4);
         return u;
       }();
     }
   }
+}
+
+// A very bright pixel or a far Depth is written as the largest half, not as an infinity that
+// would spread through a blur or a grade; infinities stay, and the first such value is found.
+TEST(HalfConversion, AFloatTooBigForAHalfBecomes65504AndInfinityStays) {
+  const float inf = std::numeric_limits<float>::infinity();
+  // Nine values: eight through the CPU's conversion where it has one, the last alone.
+  const std::vector<float> in = {1.0f, 65504.0f, 65519.0f, 65520.0f, 1e5f, -3e38f, inf, -inf, 7e4f};
+  std::vector<std::uint16_t> out(in.size());
+  floatsToHalves(in.data(), in.size(), out.data());
+  const std::vector<std::uint16_t> want = {0x3c00, 0x7bff, 0x7bff, 0x7bff, 0x7bff,
+                                           0xfbff, 0x7c00, 0xfc00, 0x7bff};
+  EXPECT_EQ(out, want);
+  EXPECT_EQ(firstOverHalfRange(in.data(), in.size()), 3u);
+  EXPECT_EQ(firstOverHalfRange(in.data() + 1, 4, 2), 1u);  // 65504, 65520, -3e38, -inf
+  const std::vector<float> small = {0.0f, -65504.0f, inf, std::nanf("")};
+  EXPECT_EQ(firstOverHalfRange(small.data(), small.size()), small.size());
 }
 
 // Samples that ZIP cannot shrink to nothing: a ramp with a hashed wobble, over several blocks.

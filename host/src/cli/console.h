@@ -26,10 +26,10 @@ class Console : public host::HostUi, public job::FrameObserver {
   // FrameObserver
   void frameStarted(int index, int count, int frame) override;
   void frameWritten(int index, int count, int frame, const std::string& path) override;
+  void warning(const std::string& text) override;  // "crackfx: warning: text", unless quiet
 
   void error(const std::string& text);  // "crackfx: error: text"
-  void warning(const std::string& text);
-  void info(const std::string& text);  // unless quiet
+  void info(const std::string& text);   // unless quiet
   double elapsedSeconds() const;
   bool isTerminal() const { return terminal_; }
 

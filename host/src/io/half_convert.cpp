@@ -3,6 +3,8 @@
 #include <Imath/half.h>
 #include <immintrin.h>
 
+#include <algorithm>
+
 #if defined(__x86_64__)
 #include <cpuid.h>
 #endif
@@ -10,8 +12,13 @@
 namespace crackfx::io {
 namespace {
 
+constexpr std::uint16_t kHalfMaxBits = 0x7bff, kHalfInfinityBits = 0x7c00, kSignBit = 0x8000;
+
 void portable(const float* in, std::size_t count, std::uint16_t* out) {
-  for (std::size_t i = 0; i < count; ++i) out[i] = Imath::half(in[i]).bits();
+  for (std::size_t i = 0; i < count; ++i) {
+    out[i] = Imath::half(in[i]).bits();
+    if (overHalfRange(in[i])) out[i] = std::uint16_t((out[i] & kSignBit) | kHalfMaxBits);
+  }
 }
 
 #if defined(__x86_64__)
@@ -22,7 +29,14 @@ __attribute__((target("avx,f16c"))) void withF16c(const float* in, std::size_t c
     const __m256 v = _mm256_loadu_ps(in + i);
     const __m128i h = _mm256_cvtps_ph(v, _MM_FROUND_TO_NEAREST_INT | _MM_FROUND_NO_EXC);
     _mm_storeu_si128(reinterpret_cast<__m128i*>(out + i), h);
-    if (_mm256_movemask_ps(_mm256_cmp_ps(v, v, _CMP_UNORD_Q)) != 0) portable(in + i, 8, out + i);
+    // NaNs, and infinities that may have been finite floats too big: the few such go through
+    // the portable conversion, which quiets NaNs as Imath does and keeps big floats finite.
+    const __m128i magnitude = _mm_and_si128(h, _mm_set1_epi16(0x7fff));
+    const bool infinite =
+        _mm_movemask_epi8(_mm_cmpeq_epi16(magnitude, _mm_set1_epi16(kHalfInfinityBits))) != 0;
+    if (infinite || _mm256_movemask_ps(_mm256_cmp_ps(v, v, _CMP_UNORD_Q)) != 0) {
+      portable(in + i, 8, out + i);
+    }
   }
   portable(in + i, count - i, out + i);
 }
@@ -47,6 +61,20 @@ bool hasF16c() {
 #endif
 
 }  // namespace
+
+std::size_t firstOverHalfRange(const float* in, std::size_t count, std::size_t stride) {
+  constexpr std::size_t kBlock = 4096;  // a branch-free test per block, then its first
+  for (std::size_t start = 0; start < count; start += kBlock) {
+    const std::size_t end = std::min(count, start + kBlock);
+    bool any = false;
+    for (std::size_t i = start; i < end; ++i) any |= overHalfRange(in[i * stride]);
+    if (!any) continue;
+    for (std::size_t i = start; i < end; ++i) {
+      if (overHalfRange(in[i * stride])) return i;
+    }
+  }
+  return count;
+}
 
 void floatsToHalves(const float* in, std::size_t count, std::uint16_t* out) {
 #if defined(__x86_64__)

@@ -2,7 +2,9 @@
 // as OpenImageIO converts), eight at a time with the CPU's F16C instructions where it has them
 // (x86-64 since 2012): every float that is not a NaN converts to the same bits, checked over all
 // 2^32 of them; NaNs, which F16C and Imath quiet differently, go through Imath. About ten times
-// faster than Imath's portable conversion.
+// faster than Imath's portable conversion. But one: a finite float too big for a half (65520
+// and over, which both round to infinity) becomes the largest half, +-65504, so that a very
+// bright pixel or a far Depth stays a number; an infinity stays infinite.
 #pragma once
 
 #include <cstddef>
@@ -10,6 +12,19 @@
 
 namespace crackfx::io {
 
+// The largest finite half float.
+constexpr float kHalfMax = 65504.0f;
+
 void floatsToHalves(const float* in, std::size_t count, std::uint16_t* out);
+
+// True when `v` is finite but too big for a half: floatsToHalves makes it +-65504.
+inline bool overHalfRange(float v) {
+  const float a = v < 0 ? -v : v;
+  return a >= 65520.0f && a <= 3.4028235e38f;  // NaN is neither
+}
+
+// The index of the first of `count` floats, `stride` apart, that is overHalfRange; `count` when
+// none is.
+std::size_t firstOverHalfRange(const float* in, std::size_t count, std::size_t stride = 1);
 
 }  // namespace crackfx::io

@@ -274,6 +274,42 @@ struct PassImages {
   }
 };
 
+// Half channels hold values up to 65504: a finite value over it (a very bright plate or
+// Background, a Depth in big units) is written as 65504 (io/half_convert.h). Said once a render,
+// at the first frame that has one.
+class HalfRangeWarning {
+ public:
+  explicit HalfRangeWarning(FrameObserver* observer) : observer_(observer) {}
+
+  // `channels`: the name each component of `rgba` is written under, empty for a component not
+  // written as half. `layer`: the pass's label, or empty.
+  void check(const Image& rgba, int frame, const std::string& layer,
+             const std::vector<std::string>& channels) {
+    if (observer_ == nullptr || warned_) return;
+    const std::size_t pixels = std::size_t(rgba.width) * std::size_t(rgba.height);
+    for (std::size_t c = 0; c < channels.size() && int(c) < rgba.channels; ++c) {
+      if (channels[c].empty()) continue;
+      const std::size_t at = io::firstOverHalfRange(rgba.data() + c, pixels, 4);
+      if (at == pixels) continue;
+      warned_ = true;
+      const int x = int(at % std::size_t(rgba.width)), y = int(at / std::size_t(rgba.width));
+      char value[32];
+      std::snprintf(value, sizeof value, "%g", double(rgba.data()[at * 4 + c]));
+      observer_->warning("frame " + std::to_string(frame) + " has " + value + " in channel " +
+                         channels[c] + (layer.empty() ? "" : " (layer " + layer + ")") +
+                         " at pixel x " + std::to_string(x) + ", y " +
+                         std::to_string(rgba.height - 1 - y) +
+                         " from the top, more than a half float holds: such values are written "
+                         "as 65504; render with --float to keep them");
+      return;
+    }
+  }
+
+ private:
+  FrameObserver* observer_;
+  bool warned_ = false;
+};
+
 }  // namespace
 
 Status frameWriteOptions(const host::Instance& instance, const OutputOptions& output,
@@ -309,6 +345,7 @@ Status frameWriteOptions(const host::Instance& instance, const OutputOptions& ou
 Status renderToFiles(host::Instance& instance, const std::vector<int>& requested,
                      const OutputOptions& output, FrameObserver* observer, int* written) {
   const auto repeats = std::make_shared<io::ExrRepeats>();
+  HalfRangeWarning halfRange(output.floatPixels ? nullptr : observer);
   return renderSequence(instance, requested, output, observer, written,
                         [&](int frame, const std::string& path, FrameWriter::Write* write) {
                           auto rgba = std::make_shared<Image>();
@@ -317,6 +354,7 @@ Status renderToFiles(host::Instance& instance, const std::vector<int>& requested
                             Status status = instance.renderFrame(frame, output.tiles, rgba.get());
                             if (!status.ok()) return status;
                           }
+                          halfRange.check(*rgba, frame, "", {"R", "G", "B", "A"});
                           io::ExrWriteOptions options;
                           Status status =
                               frameWriteOptions(instance, output, nullptr, frame, &options);
@@ -348,6 +386,7 @@ Status renderPassesToFiles(host::Instance& instance, const std::vector<int>& req
   host::ParamValue original = param->valueAt(instance.project().firstFrame);
 
   const auto repeats = std::make_shared<io::ExrRepeats>();
+  HalfRangeWarning halfRange(observer);
   Status status =
       renderSequence(instance, requested, output, observer, written,
                      [&](int frame, const std::string& path, FrameWriter::Write* write) {
@@ -366,6 +405,13 @@ Status renderPassesToFiles(host::Instance& instance, const std::vector<int>& req
                          }();
                          if (!s.ok())
                            return Status::error(s.message() + " (layer " + pass.label + ")");
+                         std::vector<std::string> halfChannels(4);
+                         for (const PassChannel& c : pass.channels) {
+                           if (!output.floatPixels && !c.alwaysFloat) {
+                             halfChannels[std::size_t(c.component)] = c.name;
+                           }
+                         }
+                         halfRange.check(rgba, frame, pass.label, halfChannels);
                          images->keep(pass, std::move(rgba), output.floatPixels);
                        }
                        io::ExrWriteOptions options;

@@ -42,6 +42,8 @@ class FrameObserver {
   virtual ~FrameObserver() = default;
   virtual void frameStarted(int index, int count, int frame) {}
   virtual void frameWritten(int index, int count, int frame, const std::string& path) {}
+  // Something the user should know about the frames written (a value a half cannot hold).
+  virtual void warning(const std::string& text) {}
 };
 
 // Checks the output before any work: a pattern when there are several frames, a writable
