@@ -11,6 +11,7 @@
 #include "cli/console.h"
 #include "cli/render_setup.h"
 #include "io/colour.h"
+#include "io/exr_header_check.h"
 #include "io/exr_write.h"
 #include "io/temp_files.h"
 #include "job/clip_files.h"
@@ -420,6 +421,14 @@ Status RenderSetup::projectFor(
                        "; its region starts at the frame's bottom left (pixel 0, 0), and a plug-in "
                        "that places inputs by their regions crops or pads it with transparent "
                        "black: give images of one size if that is not meant");
+    }
+  }
+  for (const ClipArg& clip : clips_) {
+    std::string windows;
+    if (io::exrDataOutsideDisplay(clip.path, &windows)) {
+      console_.warning("clip " + clip.name + " image '" + clip.path + "' has its pixels outside " +
+                       "its display window (" + windows + "): it reads as transparent black; " +
+                       "fix the file's windows (e.g. oiiotool --origin +0+0)");
     }
   }
   // One pixel aspect ratio for every clip (the host does not resample): --par, else the files'.

@@ -96,4 +96,28 @@ bool readExrFrameShape(const std::string& path, int* width, int* height, double*
   return true;
 }
 
+bool exrDataOutsideDisplay(const std::string& path, std::string* windows) {
+  if (!startsLikeExr(path)) return false;
+  exr_context_initializer_t init = EXR_DEFAULT_CONTEXT_INITIALIZER;
+  init.error_handler_fn = keepError;
+  exr_context_t context = nullptr;
+  tError.clear();
+  exr_attr_box2i_t display, data;
+  const bool read = exr_start_read(&context, path.c_str(), &init) == EXR_ERR_SUCCESS &&
+                    tError.empty() &&
+                    exr_get_display_window(context, 0, &display) == EXR_ERR_SUCCESS &&
+                    exr_get_data_window(context, 0, &data) == EXR_ERR_SUCCESS;
+  exr_finish(&context);
+  if (!read) return false;
+  const bool outside = data.max.x < display.min.x || data.min.x > display.max.x ||
+                       data.max.y < display.min.y || data.min.y > display.max.y;
+  if (!outside) return false;
+  auto box = [](const exr_attr_box2i_t& b) {
+    return "(" + std::to_string(b.min.x) + ", " + std::to_string(b.min.y) + ")-(" +
+           std::to_string(b.max.x) + ", " + std::to_string(b.max.y) + ")";
+  };
+  *windows = "data window " + box(data) + ", display window " + box(display);
+  return true;
+}
+
 }  // namespace crackfx::io

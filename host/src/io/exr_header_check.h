@@ -18,4 +18,9 @@ Status checkExrHeaders(const std::string& path, const std::string& what);
 // without a pixel; false for a file that is not an EXR or whose header cannot say.
 bool readExrFrameShape(const std::string& path, int* width, int* height, double* pixelAspectRatio);
 
+// True for an EXR whose first part's data window lies wholly outside its display window: none
+// of its pixels is in the picture, which reads as transparent black. `windows` says both, as
+// "data window (x1, y1)-(x2, y2), display window (...)".
+bool exrDataOutsideDisplay(const std::string& path, std::string* windows);
+
 }  // namespace crackfx::io

@@ -78,6 +78,10 @@ Status checkWritableFolder(const std::string& folder) {
     return Status::error("output folder '" + folder + "' is not a folder; choose another --out");
   }
   if (::access(folder.c_str(), W_OK) != 0) {
+    if (errno == EROFS) {
+      return Status::error("output folder '" + folder +
+                           "' is on a read-only file system; choose another --out");
+    }
     return Status::error("output folder '" + folder +
                          "' is not writable; fix its permissions or choose another --out");
   }
