@@ -27,6 +27,24 @@ add_dependencies(test_proxy crackfx CrackFX crackfx_art GainInvert Checkerboard)
 crackfx_target_options(test_proxy)
 gtest_discover_tests(test_proxy PROPERTIES LABELS "integration-host" DISCOVERY_TIMEOUT 60)
 
+# User mistakes through the CLI: each said once, naming the thing and the fix.
+add_executable(test_user_mistakes test_user_mistakes.cpp cli_runner.cpp)
+target_link_libraries(test_user_mistakes PRIVATE crackfx::host GTest::gtest_main
+  OpenImageIO::OpenImageIO OpenEXR::OpenEXR)
+target_compile_definitions(test_user_mistakes PRIVATE
+  CRACKFX_EXE="$<TARGET_FILE:crackfx>"
+  CRACKFX_TEST_PLUGIN_DIR="${CMAKE_BINARY_DIR}/tests/testplugins"
+  CRACKFX_BUNDLE_DIR="${CRACKFX_PLUGIN_DIR}")
+add_dependencies(test_user_mistakes crackfx CrackFX Checkerboard)
+crackfx_target_options(test_user_mistakes)
+gtest_discover_tests(test_user_mistakes PROPERTIES LABELS "integration-host" DISCOVERY_TIMEOUT 60)
+
+# The user mistakes of tests/cli/user_mistakes.sh, as a shell session (about a minute).
+add_test(NAME cli.user_mistakes
+  COMMAND sh ${PROJECT_SOURCE_DIR}/tests/cli/user_mistakes.sh $<TARGET_FILE:crackfx>
+             ${CMAKE_CURRENT_BINARY_DIR}/user_mistakes)
+set_tests_properties(cli.user_mistakes PROPERTIES LABELS "integration-host" TIMEOUT 300)
+
 # Which part includes which: the host and the demo of the effect only crackfx::base.
 add_test(NAME parts.includes
   COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/check_parts.cmake)
