@@ -554,6 +554,24 @@ TEST(HalfConversion, AFloatTooBigForAHalfBecomes65504AndInfinityStays) {
   EXPECT_EQ(firstOverHalfRange(small.data(), small.size()), small.size());
 }
 
+// The first such value is found wherever it lies: in a block of 4096 or the next, on a vector
+// lane or in the tail, whatever surrounds it (infinities and NaNs are never taken for it).
+TEST(HalfConversion, TheFirstFloatTooBigForAHalfIsFoundAnywhere) {
+  const float inf = std::numeric_limits<float>::infinity();
+  for (std::size_t count : {1u, 3u, 4u, 7u, 4096u, 4099u, 9001u}) {
+    std::vector<float> in(count);
+    for (std::size_t i = 0; i < count; ++i) in[i] = i % 3 == 0 ? inf : i % 3 == 1 ? 6e4f : -1.0f;
+    if (count > 2) in[2] = std::nanf("");
+    EXPECT_EQ(firstOverHalfRange(in.data(), count), count) << count;
+    for (std::size_t at : {std::size_t(0), count / 2, count - 1}) {
+      std::vector<float> hit = in;
+      hit[at] = at % 2 == 0 ? 65520.0f : -2e38f;
+      if (at + 1 < count) hit[count - 1] = 1e6f;  // a later one does not count
+      EXPECT_EQ(firstOverHalfRange(hit.data(), count), at) << count << " " << at;
+    }
+  }
+}
+
 // Samples that ZIP cannot shrink to nothing: a ramp with a hashed wobble, over several blocks.
 Image busyImage(int w, int h, float wobble) {
   Image image(w, h, 4);

@@ -63,11 +63,28 @@ bool hasF16c() {
 }  // namespace
 
 std::size_t firstOverHalfRange(const float* in, std::size_t count, std::size_t stride) {
-  constexpr std::size_t kBlock = 4096;  // a branch-free test per block, then its first
+  // A branch-free test per block (vectorised when the floats are next to each other), then
+  // the block's first.
+  constexpr std::size_t kBlock = 4096;
   for (std::size_t start = 0; start < count; start += kBlock) {
     const std::size_t end = std::min(count, start + kBlock);
     bool any = false;
-    for (std::size_t i = start; i < end; ++i) any |= overHalfRange(in[i * stride]);
+    if (stride == 1) {
+      std::size_t i = start;
+#if defined(__SSE2__)
+      const __m128 magnitude = _mm_castsi128_ps(_mm_set1_epi32(0x7fffffff));
+      const __m128 low = _mm_set1_ps(65520.0f), high = _mm_set1_ps(3.4028235e38f);
+      __m128 over = _mm_setzero_ps();
+      for (; i + 4 <= end; i += 4) {
+        const __m128 a = _mm_and_ps(_mm_loadu_ps(in + i), magnitude);  // NaN compares false
+        over = _mm_or_ps(over, _mm_and_ps(_mm_cmpge_ps(a, low), _mm_cmple_ps(a, high)));
+      }
+      any = _mm_movemask_ps(over) != 0;
+#endif
+      for (; i < end; ++i) any |= overHalfRange(in[i]);
+    } else {
+      for (std::size_t i = start; i < end; ++i) any |= overHalfRange(in[i * stride]);
+    }
     if (!any) continue;
     for (std::size_t i = start; i < end; ++i) {
       if (overHalfRange(in[i * stride])) return i;

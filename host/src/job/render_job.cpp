@@ -286,23 +286,33 @@ class HalfRangeWarning {
   void check(const Image& rgba, int frame, const std::string& layer,
              const std::vector<std::string>& channels) {
     if (observer_ == nullptr || warned_) return;
+    // One pass over the samples in memory order (vectorised); when a hit is in a channel not
+    // written as half (a float Depth), channel by channel.
+    const std::size_t n = std::size_t(rgba.channels);
     const std::size_t pixels = std::size_t(rgba.width) * std::size_t(rgba.height);
-    for (std::size_t c = 0; c < channels.size() && int(c) < rgba.channels; ++c) {
-      if (channels[c].empty()) continue;
-      const std::size_t at = io::firstOverHalfRange(rgba.data() + c, pixels, 4);
-      if (at == pixels) continue;
-      warned_ = true;
-      const int x = int(at % std::size_t(rgba.width)), y = int(at / std::size_t(rgba.width));
-      char value[32];
-      std::snprintf(value, sizeof value, "%g", double(rgba.data()[at * 4 + c]));
-      observer_->warning("frame " + std::to_string(frame) + " has " + value + " in channel " +
-                         channels[c] + (layer.empty() ? "" : " (layer " + layer + ")") +
-                         " at pixel x " + std::to_string(x) + ", y " +
-                         std::to_string(rgba.height - 1 - y) +
-                         " from the top, more than a half float holds: such values are written "
-                         "as 65504; render with --float to keep them");
-      return;
+    const float* data = rgba.data();
+    const auto half = [&](std::size_t c) { return c < channels.size() && !channels[c].empty(); };
+    std::size_t at = io::firstOverHalfRange(data, pixels * n);
+    if (at < pixels * n && !half(at % n)) {
+      at = pixels * n;
+      for (std::size_t c = 0; c < n; ++c) {
+        if (!half(c)) continue;
+        const std::size_t p = io::firstOverHalfRange(data + c, pixels, n);
+        if (p < pixels && p * n + c < at) at = p * n + c;
+      }
     }
+    if (at >= pixels * n) return;
+    warned_ = true;
+    const std::size_t c = at % n, pixel = at / n;
+    const int x = int(pixel % std::size_t(rgba.width)), y = int(pixel / std::size_t(rgba.width));
+    char value[32];
+    std::snprintf(value, sizeof value, "%g", double(data[at]));
+    observer_->warning("frame " + std::to_string(frame) + " has " + value + " in channel " +
+                       channels[c] + (layer.empty() ? "" : " (layer " + layer + ")") +
+                       " at pixel x " + std::to_string(x) + ", y " +
+                       std::to_string(rgba.height - 1 - y) +
+                       " from the top, more than a half float holds: such values are written "
+                       "as 65504; render with --float to keep them");
   }
 
  private:
