@@ -1000,6 +1000,110 @@ void drawSeamNested(Plate& p) {
   drawDrum(p, Seam::Nested);
 }
 
+// A parcel drawn in a sketchy line: the 4 px outline broken into dashes (gaps of about 14 px
+// at 1080 lines where the pen lifted), two strokes overshooting the corners by 6 px.
+void drawSketch(Plate& p) {
+  p.summary = "a parcel in a sketchy, broken outline: gaps where the pen lifted, corners overshot";
+  p.matte = "soft";
+  skyAndGround(p, 0.30, srgb(0xeee6d6), srgb(0xb3a38a));
+  p.background = "a pale wall over a floor, flat bands, floor line 30% up";
+  const V2 c{0.52 * kW, 0.36};
+  const Shape parcel = polygon({{c.x - 0.26, c.y - 0.22},
+                                {c.x + 0.25, c.y - 0.24},
+                                {c.x + 0.27, c.y + 0.20},
+                                {c.x - 0.24, c.y + 0.23}});
+  Inker k(p, "parcel", 0, Placement::Straddle);  // the line drawn below, broken
+  k.celBody(parcel, srgb(0xc99a5e), srgb(0xa67a43), 0.05);
+  k.tone(parcel, box({c.x, c.y}, {0.3, 0.03}), srgb(0xe8d9b0));
+  k.innerLine(parcel, capsule({c.x - 0.20, c.y + 0.12}, {c.x - 0.05, c.y + 0.13}, 0.0015));
+  k.outline(parcel);
+  ObjectFacts& facts = p.objects.back();
+  facts.outlinePaint = p.drawing.objects.size();
+  facts.outlinePxAt1080 = 4;
+  const double w = 4 * kPx1080, over = 6 * kPx1080;
+  p.drawing.paintObject(intersect(band(parcel, 0, w), stripes(0.05, 0.037)), srgb(kInk));
+  p.drawing.paintObject(
+      capsule({c.x - 0.26 - over, c.y - 0.22}, {c.x - 0.10, c.y - 0.2265}, 0.5 * w), srgb(kInk));
+  p.drawing.paintObject(
+      capsule({c.x + 0.27, c.y + 0.20}, {c.x + 0.2695, c.y + 0.20 + over}, 0.5 * w), srgb(kInk));
+  facts.box = grow(parcel.bounds(), over + w);
+  setMattes(p, parcel, parcel);
+}
+
+// A tomato in a very thick line (20 px at 1080 lines), cut by the frame's left edge.
+void drawTomato(Plate& p) {
+  p.summary = "a tomato in a very thick outline (20 px), cut by the frame's left edge";
+  p.matte = "soft";
+  skyAndGround(p, 0.35, srgb(0xdfe9d8), srgb(0x9c8a70));
+  p.background = "a pale green wall over a floor, flat bands, floor line 35% up";
+  const V2 c{0.08 * kW, 0.38};
+  // Circles: their distances are exact, and a line this thick drawn along an ellipse's
+  // (a bound) would reach further out than its width.
+  const Shape tomato = unite({circle(c, 0.25), circle({c.x + 0.02, c.y + 0.26}, 0.05)});
+  Inker k(p, "tomato", 20, Placement::Straddle);
+  k.celBody(tomato, srgb(0xd93a2b), srgb(0xa8261b), 0.06);
+  k.tone(tomato, circle({c.x + 0.02, c.y + 0.26}, 0.05), srgb(0x4f8a2a));
+  k.tone(tomato, glint({c.x + 0.05, c.y + 0.10}, {c.x + 0.12, c.y + 0.13}, 0.02), srgb(0xf08a78));
+  setMattes(p, tomato, tomato);
+  k.outline(tomato);
+}
+
+// A road sign on a pole 8 px wide (at 1080 lines), standing on the frame's bottom edge; 2:1.
+void drawSign(Plate& p) {
+  p.summary = "a road sign on a pole 8 px wide, standing on the frame's bottom edge (2:1)";
+  p.matte = "soft";
+  p.aspect = 2.0;
+  skyAndGround(p, 0.40, srgb(0xa9d4ee), srgb(0x8fb96a));
+  p.background = "sky over grass, flat bands, horizon 40% up";
+  const double cx = 0.62 * 2.0;
+  const Shape pole = box({cx, 0.25}, {4 * kPx1080, 0.30});
+  const Shape disc = circle({cx, 0.68}, 0.14);
+  const Shape sign = unite({pole, disc});
+  Inker k(p, "sign", 2, Placement::Straddle);
+  k.fill(sign, srgb(0x9aa0a6));
+  k.tone(sign, disc, srgb(0xd8322a));
+  k.tone(sign, box({cx, 0.68}, {0.095, 0.025}), srgb(0xf6f2ea));
+  k.innerEdge(sign, box({cx, 0.68}, {0.095, 0.025}));
+  setMattes(p, sign, sign);
+  k.outline(sign);
+}
+
+// A coin 30 px high at 1080 lines (14 at 512): the smallest object a user might crack.
+void drawCoin(Plate& p) {
+  p.summary = "a tiny gold coin, 30 px high at 1080 lines, on a table";
+  p.matte = "soft";
+  skyAndGround(p, 0.45, srgb(0xe4dccb), srgb(0x8a6242));
+  p.background = "a wall over a brown table, flat bands, table edge 45% up";
+  const V2 c{0.40 * kW, 0.25};
+  const Shape coin = circle(c, 15 * kPx1080);
+  Inker k(p, "coin", 3, Placement::Straddle);
+  k.celBody(coin, srgb(0xe7b935), srgb(0xb98a1c), 0.005);
+  setMattes(p, coin, coin);
+  k.outline(coin);
+}
+
+// A horseshoe magnet, a concave U, its mattes feathered over 10 px (at 1080 lines): softer
+// than its 3 px line, so that the matte's ramp reaches past the ink into the background.
+void drawMagnet(Plate& p) {
+  p.summary = "a U-shaped magnet whose mattes are feathered over 10 px, softer than its line";
+  p.matte = "feathered";
+  skyAndGround(p, 0.28, srgb(0xd6dde8), srgb(0x7e8796));
+  p.background = "a pale blue-grey wall over a grey floor, flat bands, floor line 28% up";
+  const V2 c{0.45 * kW, 0.55};
+  const Shape arch = intersect(subtract(circle(c, 0.22), circle(c, 0.11)), above(c.y));
+  const Shape left = box({c.x - 0.165, c.y - 0.16}, {0.055, 0.16});
+  const Shape right = box({c.x + 0.165, c.y - 0.16}, {0.055, 0.16});
+  const Shape magnet = unite({arch, left, right});
+  Inker k(p, "magnet", 3, Placement::Straddle);
+  k.celBody(magnet, srgb(0xd42f2f), srgb(0xa01f1f), 0.04);
+  const Shape tips = below(c.y - 0.22);
+  k.tone(magnet, tips, srgb(0xc9ced6));
+  k.innerEdge(magnet, tips);
+  const Matte feathered{magnet, Matte::Kind::Feathered, 10 * kPx1080};
+  p.drawing.front = p.drawing.back = feathered;
+  k.outline(magnet);
+}
+
 using DrawFn = void (*)(Plate&);
 const std::map<std::string, DrawFn>& catalogue() {
   static const std::map<std::string, DrawFn> m = {
@@ -1041,6 +1145,11 @@ const std::map<std::string, DrawFn>& catalogue() {
       {"seamnested", drawSeamNested},
       {"snug", drawSnug},
       {"inset", drawInset},
+      {"sketch", drawSketch},
+      {"tomato", drawTomato},
+      {"sign", drawSign},
+      {"coin", drawCoin},
+      {"magnet", drawMagnet},
   };
   return m;
 }
@@ -1054,7 +1163,7 @@ int Plate::widthAt(int height) const {
 
 std::string Plate::sizeWords() const {
   const std::pair<double, const char*> known[] = {
-      {16.0 / 9.0, "16:9"}, {4.0 / 3.0, "4:3"}, {1.0, "1:1"}, {9.0 / 16.0, "9:16"}};
+      {16.0 / 9.0, "16:9"}, {4.0 / 3.0, "4:3"}, {1.0, "1:1"}, {9.0 / 16.0, "9:16"}, {2.0, "2:1"}};
   std::string words = "other";
   for (const auto& [ratio, name] : known) {
     if (std::abs(aspect - ratio) < 1e-9) words = name;

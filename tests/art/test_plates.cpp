@@ -27,8 +27,8 @@ void expectSameBits(const Plane& a, const Plane& b, const std::string& what) {
       << what;
 }
 
-TEST(Plates, ThereAreThirtyEightWithTheirWords) {
-  ASSERT_EQ(plateNames().size(), 38u);
+TEST(Plates, ThereAreFortyThreeWithTheirWords) {
+  ASSERT_EQ(plateNames().size(), 43u);
   for (const std::string& name : plateNames()) {
     const Plate p = plateNamed(name);
     EXPECT_EQ(p.name, name);
@@ -104,7 +104,7 @@ TEST(Plates, AreOpaqueAndTheirObjectsLieInTheHole) {
         ASSERT_GT(*hole.at(x, y), 0) << name << ": drawn outside the hole at " << x << "," << y;
       }
     }
-    EXPECT_GT(object, name == "pebble" ? 50 : 1000) << name;
+    EXPECT_GT(object, name == "pebble" || name == "coin" ? 50 : 1000) << name;
   }
 }
 
@@ -182,9 +182,11 @@ TEST(Plates, OutlinesLieWhereTheirFactsSay) {
       {"clock", 0.52, 0.70, 0.80},  {"lamp", 0.40, 0.55, 0.64},    {"plum", 0.30, 0.50, 0.62},
       {"cheese", 0.45, 0.48, 0.60}, {"crate", 0.30, 0.49, 0.60},   {"loose", 0.42, 0.61, 0.72},
       {"tight", 0.42, 0.61, 0.72},  {"seamgap", 0.40, 0.55, 0.70}, {"snug", 0.42, 0.61, 0.72},
-      {"inset", 0.42, 0.61, 0.72},
-  };  // star and cushion have no outline, pear's brush line no one width; book's mattes reach
-      // past its outline, to its drop shadow; banner's edges run along rows and off the frame
+      {"inset", 0.42, 0.61, 0.72},  {"magnet", 0.45, 0.53, 0.64},  {"coin", 0.25, 0.69, 0.711},
+      {"sign", 0.25, 1.225, 1.24},
+  };  // star and cushion have no outline, pear's brush line no one width, sketch's line is
+      // broken; book's mattes reach past its outline, to its drop shadow; banner's edges run
+      // along rows and off the frame, tomato's left edge off it
   const int height = 1080;
   for (const EdgeRow& r : rows) {
     Plate p = plateNamed(r.plate);
