@@ -9,7 +9,7 @@ const std::array<ClipSpec, kClipCount>& clipSpecs() {
   static const std::array<ClipSpec, kClipCount> specs = {{
       {ClipId::Source, kOfxImageEffectSimpleSourceClipName, "Source", false, false, false},
       {ClipId::FrontMatte, "FrontMatte", "Front Matte", false, true, true},
-      {ClipId::BackMatte, "BackMatte", "Back Matte", false, true, true},
+      {ClipId::BackMatte, "BackMatte", "Back Matte", true, true, true},
       {ClipId::Background, "Background", "Background", true, false, true},
       {ClipId::ShadowMatte, "ShadowMatte", "Shadow Matte", true, true, true},
       {ClipId::BackTexture, "BackTexture", "Back Texture", true, false, true},

@@ -1,6 +1,6 @@
 // The effect's clips per context, and describing them to the host.
-//   General: Source, FrontMatte, BackMatte, optional Background, ShadowMatte, BackTexture,
-//            SideTexture.
+//   General: Source, FrontMatte, optional BackMatte (without it a one-layer crack), Background,
+//            ShadowMatte, BackTexture, SideTexture.
 //   Filter:  Source only; its alpha is the front matte and there is no back half.
 #pragma once
 

@@ -1031,6 +1031,23 @@ TEST_F(CrackfxBundleTest, SideTextureColoursTheSidesAndBacksOfThePieces) {
   EXPECT_FALSE(exists(dir + "/out/refused.exr"));
 }
 
+// A flat object has no back half: FrontMatte alone cracks one layer, as the refusal of an empty
+// BackMatte advises ("disconnect BackMatte for a one-layer crack").
+TEST_F(CrackfxBundleTest, AFrontMatteAloneCracksOneLayer) {
+  writeBigObject();
+  const RunResult r =
+      run({"render", "--clip", "Source=big.png", "--clip", "FrontMatte=bigmatte.png", "--frames",
+           "1,40", "--out", "out/f.####.exr"});
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  const ExrImage before = exr("out/f.0001.exr"), after = exr("out/f.0040.exr");
+  ASSERT_EQ(before.rgba.size(), after.rgba.size());
+  int changed = 0;
+  for (std::size_t i = 0; i < before.rgba.size(); i += 4) {
+    changed += !std::equal(&before.rgba[i], &before.rgba[i] + 4, &after.rgba[i]);
+  }
+  EXPECT_GT(changed, 500);  // the object (80x64) has shattered by frame 40
+}
+
 TEST_F(CrackfxBundleTest, MissingRequiredClipIsNamed) {
   RunResult r =
       run({"render", "--context", "general", "--clip", "Source=plate.png", "--out", "out/f.exr"});
