@@ -155,6 +155,32 @@ TEST(OutlineBand, AHardLineOfKnownWidthIsFoundExactly) {
   }
 }
 
+// An object cut by the frame's left edge in a thick line: where the line runs off the frame,
+// the way out from the matte leaves the frame within the ink, and the background is found
+// along the frame's edge instead. Every pixel of ink outside the matte is in the band (found
+// without it: the rows where the line meets the edge slantwise, whose ink the fill then drew
+// across the hole).
+TEST(OutlineBand, AThickLineRunningOffTheFrameIsTakenToTheFramesEdge) {
+  for (double cy : {40.0, 37.3}) {
+    const Distance disc = discAt(4.0, cy, 26.0);
+    Style s;
+    s.ink = 10;
+    s.hardMatte = true;
+    const Drawing d = draw(disc, s);
+    const detail::OutlineBand band = bandOf(d, outlineOf(6));
+    ASSERT_FALSE(band.coverage.empty());
+    int inked = 0;
+    for (int y = 0; y < 80; ++y) {
+      for (int x = 0; x < 96; ++x) {
+        if (d.matte.at(x, y)[0] > 0 || inkShareOf(disc, s, x, y) < 1.0) continue;
+        ++inked;
+        EXPECT_GT(band.coverage.at(x, y)[0], 0.99f) << x << "," << y << " (cy " << cy << ")";
+      }
+    }
+    EXPECT_GT(inked, 100);
+  }
+}
+
 TEST(OutlineBand, TheOuterRimGetsTheInkShareOfItsColour) {
   const Distance disc = discAt(48.3, 41.7, 22.4);
   for (double traced : {0.0, -1.5}) {

@@ -140,6 +140,8 @@ struct Brightest {
   float edgeDarkestLuma = -1.0f;  // the darker of the first two pixels met
   Rgb edgeUnlike{0, 0, 0};        // of the first two, the one least like `unlike`
   bool refused = false;           // the walk ended at a pixel `keep` refused
+  bool offFrame = false;          // the walk ran off the frame
+  bool offFrameX = false;         // through its left or right edge (else its top or bottom)
 };
 
 float distance2(const float* p, const Rgb& q) {
@@ -155,7 +157,11 @@ Brightest brightestAlong(const Image& plate, double fx, double fy, double dx, do
   float farthest = -1.0f;
   for (int s = first; s <= last; ++s) {
     const int x = int(std::floor(fx + dx * s + 0.5)), y = int(std::floor(fy + dy * s + 0.5));
-    if (x < 0 || y < 0 || x >= plate.width || y >= plate.height) break;
+    if (x < 0 || y < 0 || x >= plate.width || y >= plate.height) {
+      b.offFrame = true;
+      b.offFrameX = x < 0 || x >= plate.width;
+      break;
+    }
     if (!keep(x, y)) {
       b.refused = true;
       break;
@@ -320,6 +326,15 @@ EdgeSample sampleEdge(const Masks& m, const Nearest& n, int x, int y, double wid
   e.object = brightestAlong(
       m.plate, qx, qy, -dx, -dy, 0, reach - 1,
       [&](int sx, int sy) { return m.u.at(sx, sy)[0] >= kInside; }, &e.background.farRgb);
+  if (e.background.offFrame && !shade && !(e.luma < kInkShare * e.background.luma)) {
+    // A line running off the frame (an object cut by its edge): the way out leaves the frame
+    // within the ink, so the background is looked for along the frame's edge instead.
+    const bool alongY = e.background.offFrameX;
+    const Brightest along = brightestAlong(
+        m.plate, x, y, alongY ? 0.0 : (dx < 0 ? -1.0 : 1.0), alongY ? (dy < 0 ? -1.0 : 1.0) : 0.0,
+        1, reach, [&](int sx, int sy) { return m.u.at(sx, sy)[0] < kInside; });
+    if (along.luma > e.background.luma) e.background = along;
+  }
   if (e.background.luma < 0) return e;
   const float objectLuma = e.object.luma < 0 ? e.background.luma : e.object.luma;
   e.dark = e.luma < kInkShare * std::min(e.background.luma, objectLuma);
