@@ -142,8 +142,7 @@ ImpactPoint& impact(EffectParams& p, int i) {
 
 constexpr const char* kHintSiteCount =
     "How many pieces this half of the object breaks into (all its islands together). More "
-    "pieces: finer cracks and smaller fragments. A small object takes fewer: its pieces stay at "
-    "least 18 pixels across at 1080 lines (a coin 30 pixels high breaks in two).";
+    "pieces: finer cracks and smaller fragments.";
 constexpr const char* kHintDistribution =
     "Even: pieces of similar size everywhere. Central: small pieces near the impact points, "
     "larger ones further away.";

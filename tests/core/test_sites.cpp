@@ -130,28 +130,6 @@ TEST(Sites, ThinSliverStillGetsItsSitesOrAtLeastOne) {
   for (Vec2 s : sites) EXPECT_TRUE(contains(sliver, s));
 }
 
-// At the defaults' 40 sites a coin 30 px high (at 1080 lines) broke into cells 4 px wide, all
-// crack ink: a layer takes no more sites than disks kSmallestPiecePx1080 wide pack into it
-// (0.70 / d^2 per unit area), whatever the resolution, and a large object all it asks for.
-TEST(Sites, ASmallObjectBreaksIntoPiecesNoSmallerThanTheSmallestAtAnyResolution) {
-  SiteParams p;
-  p.count = 40;
-  for (int lines : {540, 1080, 2160}) {
-    const double k = lines / 1080.0;
-    auto count = [&](double radiusAt1080) {
-      const auto islands =
-          islandsOf(test::disc({0.25 * lines, 0.5 * lines}, radiusAt1080 * k), lines / 2, lines);
-      return place(islands, lines, 0, p, {}).size();
-    };
-    const double d = kSmallestPiecePx1080;
-    auto most = [&](double r) { return std::lround(0.70 * 3.14159265 * r * r / (d * d)); };
-    EXPECT_EQ(count(16), 2u) << lines;  // a coin 32 px high: 804 px^2, 1.7 disks
-    EXPECT_EQ(most(16), 2);
-    EXPECT_EQ(count(40), std::size_t(most(40))) << lines;  // a pebble: 11 of 40
-    EXPECT_EQ(count(150), 40u) << lines;                   // a pot: all 40
-  }
-}
-
 // Sites of `shape` drawn on a frame `lines` tall (the shape given on a 300-line frame), in
 // 300-line canonical pixels; `renderScale`: traced from a proxy matte of that scale.
 std::vector<Vec2> sitesAt(const test::Shape& shape300, int lines, double renderScale,

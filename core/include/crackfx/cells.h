@@ -16,7 +16,7 @@ namespace crackfx {
 enum class SiteDistribution { Even, Central };
 
 struct SiteParams {
-  int count = 40;  // sites per layer (all islands together), fewer on a small object (below)
+  int count = 40;  // sites per layer (all islands together)
   SiteDistribution distribution = SiteDistribution::Even;
   double falloff = 150.0;  // canonical pixels: Central density halves at this distance from impacts
   std::uint64_t seed = 1;
@@ -31,12 +31,6 @@ inline void hashFields(KeyBuilder& key, const SiteParams& p) {
 // the fragments a render takes with a tenth to spare for the pieces a concave outline cuts
 // cells into (the demo house at 1080p: 2500 + 2500 sites break into 5002 fragments).
 constexpr int kMaxSitesPerLayer = 2500;
-// The smallest piece, as the spacing of its sites in pixels at 1080 lines (three times the
-// default cracks' widest line, 6 px): a layer takes no more sites than disks this wide pack into
-// its area (at least one), so a small object (a coin 30 px high) breaks into a few pieces the
-// cracks leave some colour on, not forty the ink covers. Follows the art: the same at any
-// resolution or render scale.
-constexpr double kSmallestPiecePx1080 = 18.0;
 
 // A seed point of the cells and its key on the site grid: the block it was drawn in and which
 // of the block's candidates it is, with the layer, hashed; the same site at any resolution or

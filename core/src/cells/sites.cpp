@@ -145,14 +145,6 @@ Vec2 interiorPoint(const Polygon& island) {
   return best;
 }
 
-// The count asked for, or fewer on a small object: no more than disks kSmallestPiecePx1080 wide
-// pack into the `held` blocks (kDiskPacking), at least one.
-int countForArea(int count, double held) {
-  const double disk = kSmallestPiecePx1080 * kBlocksPerFrameHeight / 1080.0;  // in blocks
-  const double most = std::max(1.0, std::round(kDiskPacking * held / (disk * disk)));
-  return int(std::min(double(std::clamp(count, 1, kMaxSitesPerLayer)), most));
-}
-
 // Sites per island, proportional to its area (largest remainders), at least one each.
 std::vector<int> shareByArea(const std::vector<double>& areas, int count) {
   double total = 0;
@@ -727,12 +719,8 @@ std::vector<Site> detail::placeSitesTraced(const std::vector<Polygon>& islands, 
   // not by its traced outline, whose sub-pixel shape follows the resolution.
   std::vector<double> areas;
   const Density even{SiteDistribution::Even, 1.0, {}};
-  double held = 0;
-  for (const Blocks& b : blocks) {
-    areas.push_back(heldDensity(b, even));
-    held += areas.back();
-  }
-  const std::vector<int> share = shareByArea(areas, countForArea(params.count, held));
+  for (const Blocks& b : blocks) areas.push_back(heldDensity(b, even));
+  const std::vector<int> share = shareByArea(areas, std::clamp(params.count, 1, kMaxSitesPerLayer));
   std::vector<Site> sites;
   for (std::size_t k = 0; k < islands.size(); ++k) {
     const auto island =
