@@ -14,6 +14,7 @@
 #include "effect/fracture_phase.h"
 #include "effect/inverted_matte.h"
 #include "effect/plate_horizon.h"
+#include "effect/small_pieces.h"
 #include "scene/scene.h"
 #include "views/views.h"
 
@@ -265,6 +266,7 @@ Status render(const EffectInputs& inputs, const EffectParams& params, const Fram
   std::shared_ptr<const scene::Scene> sc;
   if (Status s = scene::acquireScene(inputs, params, threads, sc); !s) return s;
   warnInvertedMattes(*sc, diagnostics);
+  warnSmallPieces(*sc, params, diagnostics);
   scene::Cracks cracks;
   {
     const profile::Scope timer("crack timing");
