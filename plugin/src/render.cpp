@@ -185,9 +185,10 @@ int hostThreads() {
   return int(std::max<std::size_t>(1, std::min<std::size_t>(cpus, usable)));
 }
 
+// The warnings of a frame as one message, each its own clause.
 std::string joined(const std::vector<std::string>& sentences) {
   std::string text;
-  for (const std::string& s : sentences) text += (text.empty() ? "" : " ") + s;
+  for (const std::string& s : sentences) text += (text.empty() ? "" : "; ") + s;
   return text;
 }
 
