@@ -243,7 +243,12 @@ Status fetchShot(const Instance& instance, OfxTime time, const double scale[2], 
   }
   const Image* source = in.image(ClipId::Source);
   if (source == nullptr) {
-    return Status::error("Source: no image at this frame; connect the plate to Source");
+    // Connected but without an image: the host could not give one (a file it cannot read, a
+    // frame outside the clip's range); it says why, or its own log does.
+    return Status::error(instance.connected(ClipId::Source)
+                             ? "Source: the host gave no image at this frame although the clip "
+                               "is connected; check what feeds it at this frame"
+                             : "Source: no image at this frame; connect the plate to Source");
   }
 
   EffectInputs& inputs = shot.inputs;
