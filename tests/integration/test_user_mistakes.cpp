@@ -7,6 +7,7 @@
 #include <sys/stat.h>
 
 #include <cmath>
+#include <cstdio>
 
 #include "cli_runner.h"
 
@@ -194,6 +195,31 @@ TEST_F(UserMistakeTest, AnInvertedMatteIsSaidWithItsClipAndTheFix) {
   EXPECT_NE(r.err.find("FrontMatte covers 100% of the frame's border"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("invert it"), std::string::npos) << r.err;
   EXPECT_EQ(r.err.find("BackMatte covers"), std::string::npos) << r.err;
+}
+
+// A plate file cut short is said as such, and the plug-in's words that follow do not send the
+// user to connect a clip that is connected.
+TEST_F(UserMistakeTest, ATruncatedPlateIsSaidAsSuchWithoutAskingToConnectIt) {
+  writeShot();
+  const float grey[4] = {0.5f, 0.5f, 0.5f, 1.0f};
+  writeExr(dir + "/whole.exr", 96, 64, grey);
+  std::FILE* in = std::fopen((dir + "/whole.exr").c_str(), "rb");
+  ASSERT_NE(in, nullptr);
+  std::vector<char> bytes(1 << 16);
+  bytes.resize(std::fread(bytes.data(), 1, bytes.size(), in));
+  std::fclose(in);
+  ASSERT_GT(bytes.size(), 600u);
+  std::FILE* out = std::fopen((dir + "/cut.exr").c_str(), "wb");
+  ASSERT_NE(out, nullptr);
+  std::fwrite(bytes.data(), 1, bytes.size() - bytes.size() / 4, out);  // its last chunks
+  std::fclose(out);
+  RunResult r = render({"--clip", "Source=cut.exr", "--out", "out/c.####.exr", "--frames", "1"});
+  EXPECT_EQ(r.exitCode, 1) << r.err;
+  EXPECT_NE(r.err.find("clip Source image 'cut.exr'"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("the file is corrupt or truncated"), std::string::npos) << r.err;
+  EXPECT_EQ(r.err.find("connect the plate"), std::string::npos) << r.err;
+  EXPECT_EQ(r.err.find(".;"), std::string::npos) << r.err;
+  EXPECT_TRUE(listDir(dir + "/out").empty());
 }
 
 }  // namespace

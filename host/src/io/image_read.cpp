@@ -25,10 +25,12 @@
 namespace crackfx::io {
 namespace {
 
-// OIIO errors can span lines; a one-line message keeps the first.
+// OIIO errors can span lines; a one-line message keeps the first, without the full stop a
+// library may end it with (the message goes on after it).
 std::string firstLine(std::string text) {
   auto newline = text.find('\n');
   if (newline != std::string::npos) text.resize(newline);
+  while (!text.empty() && (text.back() == '.' || text.back() == ' ')) text.pop_back();
   return text.empty() ? std::string("unknown reason") : text;
 }
 
