@@ -222,5 +222,26 @@ TEST_F(UserMistakeTest, ATruncatedPlateIsSaidAsSuchWithoutAskingToConnectIt) {
   EXPECT_TRUE(listDir(dir + "/out").empty());
 }
 
+// In the Filter context the front matte is the plate's alpha: an inverted one is said by that
+// name, not as a FrontMatte clip the user never connected.
+TEST_F(UserMistakeTest, AnInvertedAlphaInTheFilterContextIsSaidAsTheSourcesAlpha) {
+  std::vector<int> plate;
+  for (int y = 0; y < 64; ++y) {
+    for (int x = 0; x < 96; ++x) {
+      const double dx = x - 48.0, dy = y - 40.0;
+      const bool inside = dx * dx + dy * dy < 14.0 * 14.0;
+      plate.insert(plate.end(), {150, 90, 40, inside ? 0 : 255});
+    }
+  }
+  writePng(dir + "/rgba.png", 96, 64, 4, plate);
+  RunResult r = runCrackfx({"render", "--plugin", kBundle, "--context", "filter", "--clip",
+                            "Source=rgba.png", "--set", "frontCellCount=6", "--out", "out/f.exr"},
+                           dir);
+  EXPECT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_NE(r.err.find("Source's alpha covers 100% of the frame's border"), std::string::npos)
+      << r.err;
+  EXPECT_EQ(r.err.find("FrontMatte covers"), std::string::npos) << r.err;
+}
+
 }  // namespace
 }  // namespace crackfx::test

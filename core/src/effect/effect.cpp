@@ -265,7 +265,9 @@ Status render(const EffectInputs& inputs, const EffectParams& params, const Fram
   if (Status s = checkOutputs(outputs, window); !s) return s;
   std::shared_ptr<const scene::Scene> sc;
   if (Status s = scene::acquireScene(inputs, params, threads, sc); !s) return s;
-  warnInvertedMattes(*sc, diagnostics);
+  // The Filter context's front matte is the plate's own alpha.
+  warnInvertedMattes(*sc, diagnostics,
+                     inputs.frontMatte == inputs.source ? "Source's alpha" : "FrontMatte");
   warnSmallPieces(*sc, params, diagnostics);
   scene::Cracks cracks;
   {

@@ -59,9 +59,10 @@ std::string invertedMatteWarning(const Image& matte, const std::string& clip) {
          "oiiotool --invert) so that it is white over the object";
 }
 
-void warnInvertedMattes(const scene::Scene& scene, Diagnostics* diagnostics) {
+void warnInvertedMattes(const scene::Scene& scene, Diagnostics* diagnostics,
+                        const std::string& frontClip) {
   if (diagnostics == nullptr || !scene.layers) return;
-  const char* clips[kLayerCount] = {"FrontMatte", "BackMatte"};
+  const std::string clips[kLayerCount] = {frontClip, "BackMatte"};
   for (int layer = 0; layer < kLayerCount; ++layer) {
     std::string w = invertedMatteWarning(scene.layers->matte[layer], clips[layer]);
     if (!w.empty()) diagnostics->warn(std::move(w));

@@ -17,7 +17,10 @@ namespace crackfx {
 // frame is not.
 std::string invertedMatteWarning(const Image& matte, const std::string& clip);
 
-// invertedMatteWarning for the scene's FrontMatte and BackMatte, into `diagnostics` (may be null).
-void warnInvertedMattes(const scene::Scene& scene, Diagnostics* diagnostics);
+// invertedMatteWarning for the scene's FrontMatte and BackMatte, into `diagnostics` (may be
+// null); `frontClip` names where the front matte came from (the Filter context: "Source's
+// alpha").
+void warnInvertedMattes(const scene::Scene& scene, Diagnostics* diagnostics,
+                        const std::string& frontClip = "FrontMatte");
 
 }  // namespace crackfx
