@@ -28,6 +28,7 @@ PACKAGES=(
   libgtest-dev libgmock-dev libbenchmark-dev nlohmann-json3-dev
   clang libfuzzer-14-dev libclang-rt-14-dev
   slurmctld slurmd slurm-client munge  # the render farm tests (tests/farm/) run a Slurm cluster
+  python3  # tests/cli/user_mistakes.sh writes its broken PNG and EXR files with it
 )
 
 install_missing_packages() {
