@@ -362,12 +362,18 @@ bool bandDiffers(const CentreSamples& c, int x, int y, int dx, int dy) {
   return c.band(x + dx, y + dy) != c.band(x, y);
 }
 
-PixelSamples pixelSamples(const Context& ctx, int x, int y) {
-  const CentreSamples& c = ctx.centres;
+// The pixel's centre alone.
+PixelSamples centreSample(const CentreSamples& c, int x, int y) {
   PixelSamples p;
   p.at[0] = {x + 0.5, y + 0.5};
   p.keys[0] = c.key(x, y);
   p.bands[0] = std::uint8_t(c.band(x, y));
+  return p;
+}
+
+PixelSamples pixelSamples(const Context& ctx, int x, int y) {
+  const CentreSamples& c = ctx.centres;
+  PixelSamples p = centreSample(c, x, y);
   const int n = ctx.frame.settings.edgeSamples;
   if (n == 0) return p;
   p.geometricEdge = differs(c, x, y, -1, 0) || differs(c, x, y, 1, 0) || differs(c, x, y, 0, -1) ||
@@ -530,30 +536,6 @@ void writeBackgroundRun(const Context& ctx, int x1, int x2, int y) {
   }
 }
 
-// The geometric outputs of the plain background pixels [x1, x2) of row y: what writeGeometric
-// writes for each of them (its centre alone, which sees no fragment).
-void writeGeometricBackgroundRun(const Context& ctx, int x1, int x2, int y) {
-  const RenderTargets& t = ctx.outputs.targets;
-  if (t.idColour.data != nullptr) {
-    std::fill(t.idColour.at(x1, y), t.idColour.at(x1, y) + std::size_t(x2 - x1) * 4, 0.0f);
-  }
-  if (t.id.data == nullptr && t.depth.data == nullptr && t.motion.data == nullptr) return;
-  for (int x = x1; x < x2; ++x) {
-    if (t.id.data != nullptr) *t.id.at(x, y) = -1;
-    if (t.depth.data != nullptr) {
-      const Vec3 d = ctx.rays.direction(x + 0.5, y + 0.5);
-      double nearest = std::numeric_limits<double>::infinity();
-      const double depth = keyDepth(ctx.frame, ctx.centres.key(x, y), d);
-      if (depth < nearest) nearest = depth;
-      *t.depth.at(x, y) = float(nearest);
-    }
-    if (t.motion.data != nullptr) {
-      float* m = t.motion.at(x, y);
-      m[0] = m[1] = 0.0f;
-    }
-  }
-}
-
 // The samples a render without shadows takes where `p` are the samples of one with them: the
 // same on a geometric edge (the same packet), else the centre alone; no shadow bands.
 PixelSamples unshadowed(const PixelSamples& p) {
@@ -581,7 +563,9 @@ void shadeRow(const Context& ctx, const Context* coverage, const PixelRect& wind
       int end = x + 1;
       while (end < window.x2 && plainBackground(ctx, end, y)) ++end;
       if (ctx.shaded) writeBackgroundRun(ctx, x, end, y);
-      if (ctx.geometric) writeGeometricBackgroundRun(ctx, x, end, y);
+      if (ctx.geometric) {
+        for (int u = x; u < end; ++u) writeGeometric(ctx, centreSample(ctx.centres, u, y), u, y);
+      }
       if (coverage != nullptr) writeBackgroundRun(*coverage, x, end, y);
       x = end - 1;
       continue;

@@ -27,6 +27,15 @@ extern "C" void keepError(exr_const_context_t, exr_result_t, const char* message
   if (tError.empty() && message != nullptr) tError = message;
 }
 
+// Opens the file's header with the core library; false when it cannot, or complains on the way
+// (the core reads on past some damage, reporting it). `context` is finished by the caller.
+bool startRead(const std::string& path, exr_context_t* context) {
+  exr_context_initializer_t init = EXR_DEFAULT_CONTEXT_INITIALIZER;
+  init.error_handler_fn = keepError;
+  tError.clear();
+  return exr_start_read(context, path.c_str(), &init) == EXR_ERR_SUCCESS && tError.empty();
+}
+
 std::int64_t span(int low, int high) {
   return std::int64_t(high) - std::int64_t(low) + 1;
 }
@@ -56,12 +65,8 @@ Status checkWindows(exr_context_t context, int parts, const std::string& what) {
 
 Status checkExrHeaders(const std::string& path, const std::string& what) {
   if (!startsLikeExr(path)) return Status::success();
-  exr_context_initializer_t init = EXR_DEFAULT_CONTEXT_INITIALIZER;
-  init.error_handler_fn = keepError;
   exr_context_t context = nullptr;
-  tError.clear();
-  // The core reads on past some damage, reporting it: a file it complains about is refused.
-  if (exr_start_read(&context, path.c_str(), &init) != EXR_ERR_SUCCESS || !tError.empty()) {
+  if (!startRead(path, &context)) {  // a file the core complains about is refused
     exr_finish(&context);
     const std::string why = tError.empty() ? std::string("its header is damaged") : tError;
     return Status::error("cannot read " + what + ": " + why + "; the file is corrupt or truncated");
@@ -76,14 +81,10 @@ Status checkExrHeaders(const std::string& path, const std::string& what) {
 
 bool readExrFrameShape(const std::string& path, int* width, int* height, double* pixelAspectRatio) {
   if (!startsLikeExr(path)) return false;
-  exr_context_initializer_t init = EXR_DEFAULT_CONTEXT_INITIALIZER;
-  init.error_handler_fn = keepError;
   exr_context_t context = nullptr;
-  tError.clear();
   exr_attr_box2i_t display;
   float par = 0;
-  const bool read = exr_start_read(&context, path.c_str(), &init) == EXR_ERR_SUCCESS &&
-                    tError.empty() &&
+  const bool read = startRead(path, &context) &&
                     exr_get_display_window(context, 0, &display) == EXR_ERR_SUCCESS &&
                     exr_get_pixel_aspect_ratio(context, 0, &par) == EXR_ERR_SUCCESS;
   exr_finish(&context);
@@ -98,13 +99,9 @@ bool readExrFrameShape(const std::string& path, int* width, int* height, double*
 
 bool exrDataOutsideDisplay(const std::string& path, std::string* windows) {
   if (!startsLikeExr(path)) return false;
-  exr_context_initializer_t init = EXR_DEFAULT_CONTEXT_INITIALIZER;
-  init.error_handler_fn = keepError;
   exr_context_t context = nullptr;
-  tError.clear();
   exr_attr_box2i_t display, data;
-  const bool read = exr_start_read(&context, path.c_str(), &init) == EXR_ERR_SUCCESS &&
-                    tError.empty() &&
+  const bool read = startRead(path, &context) &&
                     exr_get_display_window(context, 0, &display) == EXR_ERR_SUCCESS &&
                     exr_get_data_window(context, 0, &data) == EXR_ERR_SUCCESS;
   exr_finish(&context);

@@ -73,7 +73,7 @@ std::size_t firstOverHalfRange(const float* in, std::size_t count, std::size_t s
       std::size_t i = start;
 #if defined(__SSE2__)
       const __m128 magnitude = _mm_castsi128_ps(_mm_set1_epi32(0x7fffffff));
-      const __m128 low = _mm_set1_ps(65520.0f), high = _mm_set1_ps(3.4028235e38f);
+      const __m128 low = _mm_set1_ps(kHalfOverflow), high = _mm_set1_ps(kFloatMax);
       __m128 over = _mm_setzero_ps();
       for (; i + 4 <= end; i += 4) {
         const __m128 a = _mm_and_ps(_mm_loadu_ps(in + i), magnitude);  // NaN compares false

@@ -12,15 +12,17 @@
 
 namespace crackfx::io {
 
-// The largest finite half float.
-constexpr float kHalfMax = 65504.0f;
+// The smallest float that rounds to a half infinity (the largest finite half is 65504), and
+// the largest finite float.
+constexpr float kHalfOverflow = 65520.0f;
+constexpr float kFloatMax = 3.4028235e38f;
 
 void floatsToHalves(const float* in, std::size_t count, std::uint16_t* out);
 
 // True when `v` is finite but too big for a half: floatsToHalves makes it +-65504.
 inline bool overHalfRange(float v) {
   const float a = v < 0 ? -v : v;
-  return a >= 65520.0f && a <= 3.4028235e38f;  // NaN is neither
+  return a >= kHalfOverflow && a <= kFloatMax;  // NaN is neither
 }
 
 // The index of the first of `count` floats, `stride` apart, that is overHalfRange; `count` when
