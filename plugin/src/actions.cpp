@@ -38,11 +38,12 @@ OfxStatus instanceAction(const char* action, OfxImageEffectHandle effect, const 
     return kOfxStatOK;
   }
   if (is(action, kOfxActionInstanceChanged)) return instanceChanged(*instance, in);
-  // Every frame is independent of the others: a sequence only checks that its frames fit.
+  // Every frame is independent of the others: a sequence checks that its frames fit, and its
+  // range lets the simulation run ahead while the frames before the release render.
   if (is(action, kOfxImageEffectActionBeginSequenceRender)) {
     return beginSequenceRender(*instance, in);
   }
-  if (is(action, kOfxImageEffectActionEndSequenceRender)) return kOfxStatOK;
+  if (is(action, kOfxImageEffectActionEndSequenceRender)) return endSequenceRender(*instance);
   // IsIdentity is not answered, so the host always renders: core does not promise any frame
   // equals its input. Unknown actions: the host's default.
   return kOfxStatReplyDefault;

@@ -2,6 +2,8 @@
 #pragma once
 
 #include <array>
+#include <atomic>
+#include <limits>
 
 #include "clips.h"
 #include "ofxImageEffect.h"
@@ -18,6 +20,11 @@ struct Instance {
   ParamHandles params;
   OutputCache outputs;  // the last frame's outputs, for a host going through the Output options
   InputHashMemo inputHashes;  // the content hash of each clip's last image
+  // The host's frame range of the sequence being rendered (BeginSequenceRender to
+  // EndSequenceRender); NaN outside one. A frame rendered within it lets the simulation run
+  // ahead to its last frame (FrameRequest::sequenceEnd).
+  std::atomic<double> sequenceFirst{std::numeric_limits<double>::quiet_NaN()};
+  std::atomic<double> sequenceLast{std::numeric_limits<double>::quiet_NaN()};
 
   OfxImageClipHandle clip(ClipId id) const { return clips[static_cast<std::size_t>(id)]; }
   // In this context and connected to something.

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstdint>
 #include <functional>
+#include <limits>
 #include <new>
 #include <optional>
 #include <string>
@@ -350,6 +351,9 @@ Status renderInto(Instance& instance, const Properties& inArgs, const OfxPixels&
   request.window = {window.x1, window.y1, window.x2, window.y2};
   request.threads = hostThreads();
   request.simulationStore = folderStore(settings.cacheFolder);
+  if (time >= instance.sequenceFirst && time < instance.sequenceLast) {
+    request.sequenceEnd = effectSeconds(instance.sequenceLast, settings.startFrame, rate);
+  }
   FrameKeyParts key;
   key.settings = settingsKey(settings, "output");
   InputHashes hashes;
@@ -417,6 +421,18 @@ OfxStatus beginSequenceRender(Instance& instance, const Properties& inArgs) {
     postError(instance.handle, s.message());
     return kOfxStatFailed;
   }
+  double range[2] = {0.0, 0.0};
+  const bool sound = inArgs.getDoubles(kOfxImageEffectPropFrameRange, range, 2) &&
+                     std::isfinite(range[0]) && std::isfinite(range[1]) && range[0] <= range[1];
+  const double none = std::numeric_limits<double>::quiet_NaN();
+  instance.sequenceFirst = sound ? range[0] : none;
+  instance.sequenceLast = sound ? range[1] : none;
+  return kOfxStatOK;
+}
+
+OfxStatus endSequenceRender(Instance& instance) {
+  instance.sequenceFirst = std::numeric_limits<double>::quiet_NaN();
+  instance.sequenceLast = std::numeric_limits<double>::quiet_NaN();
   return kOfxStatOK;
 }
 

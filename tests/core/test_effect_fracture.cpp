@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <vector>
 
 #include "crack_scenes.h"
@@ -20,12 +21,14 @@ struct Fixture {
   test::Plates plates = test::bowlPlates();
   EffectParams params = defaultEffectParams(200, 160);
 
-  Image render(double t, int threads = 1, PixelRect window = {0, 0, 200, 160}) {
+  Image render(double t, int threads = 1, PixelRect window = {0, 0, 200, 160},
+               double sequenceEnd = std::numeric_limits<double>::quiet_NaN()) {
     Image out(200, 160, 4, -1.0f);
     FrameRequest request;
     request.time = t;
     request.window = window;
     request.threads = threads;
+    request.sequenceEnd = sequenceEnd;
     const EffectInputs in = plates.inputs();
     const Status s = renderFrame(in, params, request, ImageView::of(out), nullptr);
     EXPECT_TRUE(s.ok()) << s.message();
@@ -143,6 +146,30 @@ TEST(EffectFracture, AColdFrameSimulatedAheadIsTheFrameOfOneThread) {
   const Image ahead = f.render(t, 2);
   EXPECT_EQ(simRunsStarted(), runs + 1) << "the frame did not use the run started ahead";
   EXPECT_TRUE(test::identical(ahead, alone));
+}
+
+// The frames of a sequence before the release start the simulation running ahead to the
+// sequence's end; the falling frames then find it made: one run, and the frames of renders
+// that never ran ahead, bit for bit.
+TEST(EffectFracture, ASequenceRunningItsSimulationAheadRendersTheSameFrames) {
+  Fixture f;
+  const double release = f.cracksThrough() + f.params.release.delay;
+  const double times[4] = {release - 0.2, release - 0.1, release + 0.3, release + 1.5};
+  purgeCaches();
+  std::vector<Image> alone;
+  for (double t : times) alone.push_back(f.render(t, 2));
+  purgeCaches();
+  const std::uint64_t runs = simRunsStarted();
+  const double end = release + 1.5;
+  EXPECT_TRUE(test::identical(f.render(times[0], 2, {0, 0, 200, 160}, end), alone[0]));
+  for (int i = 1; i < 4; ++i) {
+    EXPECT_TRUE(test::identical(f.render(times[i], 2, {0, 0, 200, 160}, end), alone[i]))
+        << "frame " << i;
+  }
+  EXPECT_EQ(simRunsStarted(), runs + 1);
+  // One thread: no run ahead, the same frames.
+  purgeCaches();
+  EXPECT_TRUE(test::identical(f.render(times[3], 1, {0, 0, 200, 160}, end), alone[3]));
 }
 
 // Once the ink has settled, a thread reuses the cracked textures it drew for a later frame; the

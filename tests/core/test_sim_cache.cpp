@@ -1,5 +1,7 @@
 #include <gtest/gtest.h>
 
+#include <chrono>
+#include <cmath>
 #include <cstring>
 #include <map>
 #include <mutex>
@@ -268,6 +270,117 @@ TEST(SimCache, ATimelineMadeWithoutAStoreSavesToTheFirstOneGiven) {
   EXPECT_EQ(memoryOnly.get(), withStore.get());
   posesAt(store, 3.0);
   EXPECT_EQ(store->kept.count(runName()), 1u);
+}
+
+// Waits (up to a minute) for a timeline's run to reach rest without anyone asking for poses.
+bool restsByItself(const SimTimeline& timeline) {
+  for (int i = 0; i < 6000 && !std::isfinite(timeline.restTime()); ++i) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  return std::isfinite(timeline.restTime());
+}
+
+const std::vector<double>& askedTimes() {
+  static const std::vector<double> times = {0.5, 1.2, 1.7, 2.0 + 1.0 / 3, 9.0};
+  return times;
+}
+
+// A run ahead (the frames of a sequence before the release) simulates by itself; frames asking
+// while it runs, and after, get the poses of a run that was only asked.
+TEST(SimCache, ARunAheadGivesThePosesOfARunThatWasOnlyAsked) {
+  purgeSimulationCache();
+  std::vector<std::uint64_t> asked;
+  for (double t : askedTimes()) asked.push_back(poseHash(posesAt(nullptr, t)));
+
+  purgeSimulationCache();
+  const std::uint64_t runs = simRunsStarted();
+  auto timeline = acquireTimeline(scene().fragments, scene().schedule, defaultSimParams());
+  timeline->runAheadTo(1.7);
+  std::vector<Pose> poses;
+  ASSERT_TRUE(timeline->posesAt(1.2, poses, nullptr, 2).ok());  // while it runs
+  EXPECT_EQ(poseHash(poses), asked[1]);
+  timeline->runAheadTo(1e9);
+  ASSERT_TRUE(restsByItself(*timeline));
+  for (std::size_t i = 0; i < askedTimes().size(); ++i) {
+    ASSERT_TRUE(timeline->posesAt(askedTimes()[i], poses).ok());
+    EXPECT_EQ(poseHash(poses), asked[i]) << askedTimes()[i];
+  }
+  EXPECT_EQ(simRunsStarted(), runs + 1);
+}
+
+// Many frames asking on several threads while the run goes ahead: each waits its turn and
+// gets the bits of the run that was only asked.
+TEST(SimCache, FramesAskingWhileTheRunGoesAheadGetTheSameBits) {
+  purgeSimulationCache();
+  std::vector<std::uint64_t> asked;
+  for (double t : askedTimes()) asked.push_back(poseHash(posesAt(nullptr, t)));
+  purgeSimulationCache();
+  auto timeline = acquireTimeline(scene().fragments, scene().schedule, defaultSimParams());
+  timeline->runAheadTo(1e9);
+  std::vector<std::uint64_t> got[2];
+  std::vector<std::thread> frames;
+  for (int f = 0; f < 2; ++f) {
+    frames.emplace_back([&, f] {
+      for (double t : askedTimes()) {
+        std::vector<Pose> poses;
+        EXPECT_TRUE(timeline->posesAt(t, poses, nullptr, 1 + f).ok());
+        got[f].push_back(poseHash(poses));
+      }
+    });
+  }
+  for (std::thread& t : frames) t.join();
+  EXPECT_EQ(got[0], asked);
+  EXPECT_EQ(got[1], asked);
+}
+
+// A timeline dropped (a purge, the last frame holding it gone) while its run goes ahead stops
+// it and is freed; a new one runs again to the same bits.
+TEST(SimCache, ATimelineDroppedWhileItRunsAheadStopsTheRun) {
+  const fixtures::FallingScene pile =
+      fixtures::sceneOfCells(fixtures::concaveAndVoronoiCells(12, 10), 0.3);
+  purgeSimulationCache();
+  std::vector<Pose> asked;
+  ASSERT_TRUE(
+      acquireTimeline(pile.fragments, pile.schedule, defaultSimParams())->posesAt(2.0, asked).ok());
+  for (int round = 0; round < 3; ++round) {
+    purgeSimulationCache();
+    auto timeline = acquireTimeline(pile.fragments, pile.schedule, defaultSimParams());
+    timeline->runAheadTo(1e9);
+    std::this_thread::sleep_for(std::chrono::milliseconds(20 * round));
+    purgeSimulationCache();
+    timeline.reset();  // joins the run ahead: a hang here fails the test by its time-out
+  }
+  std::vector<Pose> again;
+  ASSERT_TRUE(
+      acquireTimeline(pile.fragments, pile.schedule, defaultSimParams())->posesAt(2.0, again).ok());
+  EXPECT_EQ(poseHash(again), poseHash(asked));
+}
+
+// With a store, a run ahead that reaches rest saves it; a save that fails is told to the next
+// frame that asks, once.
+TEST(SimCache, ARunAheadSavesItsRunAndTellsTheNextFrameOfAFailedSave) {
+  auto store = std::make_shared<MemoryStore>();
+  purgeSimulationCache();
+  auto timeline = acquireTimeline(scene().fragments, scene().schedule, defaultSimParams(), store);
+  timeline->runAheadTo(1e9);
+  ASSERT_TRUE(restsByItself(*timeline));
+  EXPECT_EQ(store->kept.count(runName()), 1u);
+
+  auto full = std::make_shared<MemoryStore>();
+  full->failSaves = true;
+  purgeSimulationCache();
+  timeline = acquireTimeline(scene().fragments, scene().schedule, defaultSimParams(), full);
+  timeline->runAheadTo(1e9);
+  ASSERT_TRUE(restsByItself(*timeline));
+  std::vector<Pose> poses;
+  Diagnostics first, second;
+  ASSERT_TRUE(timeline->posesAt(3.0, poses, &first).ok());
+  ASSERT_TRUE(timeline->posesAt(3.5, poses, &second).ok());
+  ASSERT_EQ(first.warnings.size(), 1u);
+  EXPECT_NE(first.warnings[0].find("the simulation cache could not be saved (the store is full)"),
+            std::string::npos)
+      << first.warnings[0];
+  EXPECT_TRUE(second.warnings.empty());
 }
 
 }  // namespace

@@ -8,6 +8,7 @@
 #pragma once
 
 #include <cstdint>
+#include <limits>
 #include <memory>
 #include <string>
 #include <vector>
@@ -184,6 +185,11 @@ struct FrameRequest {
   // Optional: where whole simulation runs are kept between processes (SimulationStore); null:
   // memory only. Changes no bit of any frame.
   std::shared_ptr<SimulationStore> simulationStore;
+  // Optional: seconds of effect time of the last frame of the sequence this frame is rendered
+  // in (a host's BeginSequenceRender range), NaN when none is known. While the frames before the
+  // pieces' release render, the simulation runs ahead to it on a core of its own. Changes no
+  // bit of any frame.
+  double sequenceEnd = std::numeric_limits<double>::quiet_NaN();
 };
 
 // Renders `request.window` of `params.output` (or of the view) into `out` (4 channels, bounds

@@ -119,6 +119,11 @@ class SimTimeline {
   // Seconds of effect time after which nothing moves (every piece frozen); +infinity while the
   // run has not reached that point yet, -infinity when nothing is ever released.
   virtual double restTime() const = 0;
+  // Simulates up to time t (or until every piece rests) on a thread of the timeline's own, a
+  // step at a time and on one core, so that the frames of a sequence rendering meanwhile find
+  // their poses made; a posesAt call that comes in goes first. Returns at once. Changes no bit
+  // of any pose. Does nothing when the run has gone that far or cannot start.
+  virtual void runAheadTo(double t) { (void)t; }
 };
 
 // Where whole runs are kept between processes and render nodes (a farm's shared Cache Folder):

@@ -179,7 +179,8 @@ Status crackPhase(const FrameContext& f, const FrameOutputs& o) {
 Status finalFrame(const FrameContext& f, const FrameRequest& request, const FrameOutputs& o,
                   Diagnostics* diagnostics) {
   bool fractured = false;
-  const fracture::FrameTime time{f.t, request.frameDuration, request.simulationStore};
+  const fracture::FrameTime time{f.t, request.frameDuration, request.simulationStore,
+                                 request.sequenceEnd};
   if (Status s = fracture::renderFinal(*f.scene, *f.cracks, *f.inputs, *f.params, time, f.window,
                                        f.threads, o, diagnostics, &fractured);
       !s) {

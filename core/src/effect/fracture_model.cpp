@@ -1,6 +1,8 @@
 #include "effect/fracture_model.h"
 
 #include <algorithm>
+#include <cmath>
+#include <map>
 #include <mutex>
 #include <set>
 
@@ -88,27 +90,34 @@ std::shared_ptr<SimTimeline> timelineOf(const FractureModel& model, const Releas
 
 namespace {
 
-// Runs the simulation of a scene up to time t, from fragments built without textures: their
-// bodies are the fracture model's (only the side colours, which the simulation does not see,
-// differ), so the run is the one the frame then asks for (the same key, timeline and cache file). A
-// failure is left for the frame's own path to report.
-void simulateAhead(const scene::Scene& sc, const scene::Cracks& cracks, const EffectParams& p,
-                   double t, int threads, const std::shared_ptr<SimulationStore>& store) {
-  const profile::Scope timer("simulation ahead");
+// The timeline of a scene from fragments built without textures: their bodies are the fracture
+// model's (only the side colours, which the simulation does not see, differ), so the run is the
+// one the frames then ask for (the same key, timeline and cache file). Null on a failure, which
+// is left for the frame's own path to report.
+std::shared_ptr<SimTimeline> timelineAhead(const scene::Scene& sc, const scene::Cracks& cracks,
+                                           const EffectParams& p,
+                                           const std::shared_ptr<SimulationStore>& store) {
+  const profile::Scope bodiesTimer("bodies ahead");
   Camera camera;
   std::vector<Fragment> bodies;
   ReleaseSchedule schedule;
-  {
-    const profile::Scope bodiesTimer("bodies ahead");
-    if (!buildCamera(p.camera, sc.frameWidth, sc.frameHeight, sc.objectBounds, camera) ||
-        !buildFragments(sc.allCells(), camera, p.fragments, nullptr, sc.scale, bodies) ||
-        !releaseSchedule(sc, cracks, camera, bodies, p, schedule)) {
-      return;
-    }
+  if (!buildCamera(p.camera, sc.frameWidth, sc.frameHeight, sc.objectBounds, camera) ||
+      !buildFragments(sc.allCells(), camera, p.fragments, nullptr, sc.scale, bodies) ||
+      !releaseSchedule(sc, cracks, camera, bodies, p, schedule)) {
+    return nullptr;
   }
+  return acquireTimeline(bodies, schedule, p.sim, store);
+}
+
+// Runs the simulation of a scene up to time t.
+void simulateAhead(const scene::Scene& sc, const scene::Cracks& cracks, const EffectParams& p,
+                   double t, int threads, const std::shared_ptr<SimulationStore>& store) {
+  const profile::Scope timer("simulation ahead");
+  const std::shared_ptr<SimTimeline> timeline = timelineAhead(sc, cracks, p, store);
+  if (!timeline) return;
   const profile::Scope runTimer("simulation run ahead");
   std::vector<Pose> poses;
-  acquireTimeline(bodies, schedule, p.sim, store)->posesAt(t, poses, nullptr, threads);
+  timeline->posesAt(t, poses, nullptr, threads);
 }
 
 // What the simulation of a scene and set-up depends on.
@@ -124,10 +133,12 @@ std::uint64_t simulationAskKey(const scene::Scene& sc, const EffectParams& p) {
       .value();
 }
 
-// The simulations asked for since the caches were last purged.
+// The simulations asked for since the caches were last purged, and how far each was asked to
+// run ahead.
 struct AskedSimulations {
   std::mutex mutex;
   std::set<std::uint64_t> keys;
+  std::map<std::uint64_t, double> ahead;
 };
 
 AskedSimulations& askedSimulations() {
@@ -167,6 +178,22 @@ void purgeFractureModels() {
   AskedSimulations& asked = askedSimulations();
   std::lock_guard<std::mutex> lock(asked.mutex);
   asked.keys.clear();
+  asked.ahead.clear();
+}
+
+void runSimulationAhead(const scene::Scene& sc, const scene::Cracks& cracks, const EffectParams& p,
+                        double until, int threads, const std::shared_ptr<SimulationStore>& store) {
+  if (threads < 2 || !std::isfinite(until)) return;
+  {
+    AskedSimulations& asked = askedSimulations();
+    std::lock_guard<std::mutex> lock(asked.mutex);
+    const auto [at, added] = asked.ahead.emplace(simulationAskKey(sc, p), until);
+    if (!added && at->second >= until) return;
+    at->second = until;
+  }
+  if (const std::shared_ptr<SimTimeline> timeline = timelineAhead(sc, cracks, p, store)) {
+    timeline->runAheadTo(until);
+  }
 }
 
 }  // namespace crackfx::fracture

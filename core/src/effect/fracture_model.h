@@ -65,6 +65,13 @@ class SimulationAhead {
   bool simulates_ = false;  // started, and without a store: it runs the simulation itself
 };
 
+// In a sequence that goes on into the fracture phase, the frames before the first release (2D,
+// quick) leave a core idle: the simulation runs ahead on it up to `until`, the time of the
+// sequence's last poses (SimTimeline::runAheadTo), so that the first falling frames do not wait
+// for it. Started once for a scene, set-up and `until`; only when `threads` > 1. Changes no bit.
+void runSimulationAhead(const scene::Scene& sc, const scene::Cracks& cracks, const EffectParams& p,
+                        double until, int threads, const std::shared_ptr<SimulationStore>& store);
+
 // Drops the cached models.
 void purgeFractureModels();
 

@@ -207,9 +207,19 @@ Status renderFinal(const scene::Scene& sc, const scene::Cracks& cracks, const Ef
                    bool* rendered) {
   *rendered = false;
   const double t = time.t;
-  if (!(t >= releaseLowerBound(sc, cracks, params))) return Status::success();
   const bool motion = requested(outputs, OutputPass::Motion);
   const bool blurred = blurredOutputs(params, outputs);
+  // How far the sequence's poses go, if it goes on after this frame.
+  FrameTime last = time;
+  last.t = time.sequenceEnd;
+  const double until = time.sequenceEnd > t ? latestPoseTime(params, last, motion, blurred)
+                                            : std::numeric_limits<double>::quiet_NaN();
+  const double lower = releaseLowerBound(sc, cracks, params);
+  if (!(t >= lower)) {
+    if (until >= lower)
+      runSimulationAhead(sc, cracks, params, until, threads, time.simulationStore);
+    return Status::success();
+  }
   // Ahead as far as the frame's poses go (a Motion output or a shutter past t need more steps).
   const SimulationAhead ahead(sc, cracks, params, latestPoseTime(params, time, motion, blurred),
                               threads, time.simulationStore);
@@ -237,6 +247,7 @@ Status renderFinal(const scene::Scene& sc, const scene::Cracks& cracks, const Ef
       std::make_unique<profile::Scope>("simulation or cache");
   std::shared_ptr<SimTimeline> timeline =
       timelineOf(*model, schedule, params, time.simulationStore);
+  if (threads > 1 && until > t) timeline->runAheadTo(until);
   FrameSetup setup;
   setup.model = model.get();
   setup.plate = inputs.source;

@@ -4,6 +4,7 @@
 // draws it), whose Fragment ID and Depth outputs come from here too (the intact object).
 #pragma once
 
+#include <limits>
 #include <memory>
 
 #include "crackfx/effect.h"
@@ -12,9 +13,10 @@
 namespace crackfx::fracture {
 
 struct FrameTime {
-  double t = 0;                                      // seconds of effect time
-  double frameDuration = 1.0 / 24;                   // seconds per frame
-  std::shared_ptr<SimulationStore> simulationStore;  // FrameRequest::simulationStore
+  double t = 0;                                                   // seconds of effect time
+  double frameDuration = 1.0 / 24;                                // seconds per frame
+  std::shared_ptr<SimulationStore> simulationStore;               // FrameRequest::simulationStore
+  double sequenceEnd = std::numeric_limits<double>::quiet_NaN();  // FrameRequest::sequenceEnd
 };
 
 // Renders `window` of every output wanted in `outputs` (views with data) at time.t and sets

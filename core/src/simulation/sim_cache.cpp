@@ -4,10 +4,13 @@
 #include <algorithm>
 #include <atomic>
 #include <cmath>
+#include <condition_variable>
 #include <cstdio>
 #include <cstring>
 #include <map>
 #include <mutex>
+#include <system_error>
+#include <thread>
 
 #include "common/build_cache.h"
 #include "common/number_text.h"
@@ -199,12 +202,26 @@ class Timeline final : public SimTimeline {
     updateBytes();
   }
 
+  ~Timeline() override {
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      stopAhead_ = true;
+    }
+    aheadTurn_.notify_all();
+    if (ahead_.joinable()) ahead_.join();
+  }
+
   using SimTimeline::posesAt;
   Status posesAt(double t, std::vector<Pose>& poses, Diagnostics* diagnostics,
                  int threads) override {
     if (!error_) return error_;
     if (std::isnan(t)) return Status::error("the time is not a number");
+    FirstInLine first(*this);
     std::lock_guard<std::mutex> lock(mutex_);
+    if (diagnostics && !aheadProblem_.empty()) {
+      diagnostics->warn(aheadProblem_);
+      aheadProblem_.clear();
+    }
     const std::size_t n = setup_.bodies.size();
     poses.resize(n);
     if (!std::isfinite(record_.t0) || t < record_.t0) {
@@ -235,6 +252,23 @@ class Timeline final : public SimTimeline {
   }
 
   std::uint64_t key() const override { return key_; }
+
+  void runAheadTo(double t) override {
+    if (!error_ || !std::isfinite(t)) return;
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (record_.finished || !std::isfinite(record_.t0) || t < record_.t0) return;
+    const std::int64_t step = std::int64_t(std::ceil(std::min((t - record_.t0) / kSimStep, 1e15)));
+    if (run_ && record_.endStep >= step) return;
+    aheadTo_ = std::max(aheadTo_, step);
+    if (aheadRunning_ || stopAhead_) return;
+    if (ahead_.joinable()) ahead_.join();  // a run ahead that has ended: it needs no lock
+    try {
+      ahead_ = std::thread([this] { runAhead(); });
+      aheadRunning_ = true;
+    } catch (const std::system_error&) {
+      // No thread to be had: the frames simulate as they come, as without a run ahead.
+    }
+  }
 
   double restTime() const override {
     std::lock_guard<std::mutex> lock(mutex_);
@@ -304,21 +338,63 @@ class Timeline final : public SimTimeline {
     // Step 0 is recorded by the run itself: without a run (or a stored one) nothing is known.
     if (run_ && record_.endStep >= step) return;
     const std::shared_ptr<SimulationStore> store = currentStore();
+    advance(store, store ? std::numeric_limits<std::int64_t>::max() : step, threads, diagnostics);
+  }
+
+  // Under the lock: states up to `step` known, from the store when it holds the run.
+  void advance(const std::shared_ptr<SimulationStore>& store, std::int64_t step, int threads,
+               Diagnostics* diagnostics) {
     if (!run_ && store && tryLoad(*store)) return;
     if (!run_) run_ = std::make_unique<SimRun>(setup_, record_);
-    run_->advanceTo(store ? std::numeric_limits<std::int64_t>::max() : step, threads);
+    run_->advanceTo(step, threads);
     if (record_.finished) {
       run_.reset();  // nothing moves any more: the Bullet world is no longer needed
       if (store) {
         const Status saved = store->save(cacheFileName(key_), encodeRecord(record_, key_));
-        if (!saved && diagnostics) {
-          diagnostics->warn("the simulation cache could not be saved (" + saved.message() +
-                            "): frames still render, each new process simulates again");
+        if (!saved) {
+          const std::string problem = "the simulation cache could not be saved (" +
+                                      saved.message() +
+                                      "): frames still render, each new process simulates again";
+          if (diagnostics) {
+            diagnostics->warn(problem);
+          } else {
+            aheadProblem_ = problem;  // for the next frame that asks
+          }
         }
       }
     }
     updateBytes();
   }
+
+  // The run ahead's thread: one step at a time up to aheadTo_, waiting whenever a posesAt call
+  // is in line for the lock (that frame may need more steps at once, on more threads).
+  void runAhead() {
+    std::unique_lock<std::mutex> lock(mutex_);
+    for (;;) {
+      aheadTurn_.wait(lock, [this] { return inLine_.load() == 0 || stopAhead_; });
+      if (stopAhead_ || record_.finished || (run_ && record_.endStep >= aheadTo_)) break;
+      advance(currentStore(), run_ ? record_.endStep + 1 : 0, 1, nullptr);
+    }
+    aheadRunning_ = false;
+  }
+
+  // A posesAt call waiting for the lock, or holding it: the run ahead lets it go first.
+  class FirstInLine {
+   public:
+    explicit FirstInLine(Timeline& t) : t_(t) { ++t_.inLine_; }
+    ~FirstInLine() {
+      {
+        std::lock_guard<std::mutex> lock(t_.mutex_);
+        --t_.inLine_;
+      }
+      t_.aheadTurn_.notify_all();
+    }
+    FirstInLine(const FirstInLine&) = delete;
+    FirstInLine& operator=(const FirstInLine&) = delete;
+
+   private:
+    Timeline& t_;
+  };
 
   std::shared_ptr<SimulationStore> currentStore() const {
     std::lock_guard<std::mutex> lock(storeMutex_);
@@ -353,6 +429,14 @@ class Timeline final : public SimTimeline {
   SimRecord record_;
   std::unique_ptr<SimRun> run_;
   std::atomic<std::size_t> bytes_{0};
+  // The run ahead (runAheadTo); its flags, target and problem under mutex_.
+  std::thread ahead_;
+  std::condition_variable aheadTurn_;
+  std::atomic<int> inLine_{0};
+  std::int64_t aheadTo_ = -1;
+  bool aheadRunning_ = false;
+  bool stopAhead_ = false;
+  std::string aheadProblem_;  // a cache save that failed on the run ahead, for the next frame
 };
 
 // The live timelines, least recently used dropped beyond a count or a memory budget.
