@@ -261,6 +261,13 @@ class Timeline final : public SimTimeline {
     if (run_ && record_.endStep >= step) return;
     aheadTo_ = std::max(aheadTo_, step);
     if (aheadRunning_ || stopAhead_) return;
+    // The run is started (or read from the store) here, in the render that asks, so that the
+    // render that set a simulation going knows it did (simulationRunsStarted).
+    if (!run_) {
+      const std::string problem = advance(currentStore(), 0, 1);
+      if (!problem.empty()) aheadProblem_ = problem;
+      if (record_.finished) return;
+    }
     if (ahead_.joinable()) ahead_.join();  // a run ahead that has ended: it needs no lock
     try {
       ahead_ = std::thread([this] { runAhead(); });
@@ -338,32 +345,31 @@ class Timeline final : public SimTimeline {
     // Step 0 is recorded by the run itself: without a run (or a stored one) nothing is known.
     if (run_ && record_.endStep >= step) return;
     const std::shared_ptr<SimulationStore> store = currentStore();
-    advance(store, store ? std::numeric_limits<std::int64_t>::max() : step, threads, diagnostics);
+    const std::string problem =
+        advance(store, store ? std::numeric_limits<std::int64_t>::max() : step, threads);
+    if (!problem.empty() && diagnostics) diagnostics->warn(problem);
   }
 
-  // Under the lock: states up to `step` known, from the store when it holds the run.
-  void advance(const std::shared_ptr<SimulationStore>& store, std::int64_t step, int threads,
-               Diagnostics* diagnostics) {
-    if (!run_ && store && tryLoad(*store)) return;
+  // Under the lock: states up to `step` known, from the store when it holds the run (a new run
+  // started otherwise); returns what went wrong saving the run once it rests, if anything.
+  std::string advance(const std::shared_ptr<SimulationStore>& store, std::int64_t step,
+                      int threads) {
+    if (!run_ && store && tryLoad(*store)) return "";
     if (!run_) run_ = std::make_unique<SimRun>(setup_, record_);
     run_->advanceTo(step, threads);
+    std::string problem;
     if (record_.finished) {
       run_.reset();  // nothing moves any more: the Bullet world is no longer needed
       if (store) {
         const Status saved = store->save(cacheFileName(key_), encodeRecord(record_, key_));
         if (!saved) {
-          const std::string problem = "the simulation cache could not be saved (" +
-                                      saved.message() +
-                                      "): frames still render, each new process simulates again";
-          if (diagnostics) {
-            diagnostics->warn(problem);
-          } else {
-            aheadProblem_ = problem;  // for the next frame that asks
-          }
+          problem = "the simulation cache could not be saved (" + saved.message() +
+                    "): frames still render, each new process simulates again";
         }
       }
     }
     updateBytes();
+    return problem;
   }
 
   // The run ahead's thread: one step at a time up to aheadTo_, waiting whenever a posesAt call
@@ -373,7 +379,8 @@ class Timeline final : public SimTimeline {
     for (;;) {
       aheadTurn_.wait(lock, [this] { return inLine_.load() == 0 || stopAhead_; });
       if (stopAhead_ || record_.finished || (run_ && record_.endStep >= aheadTo_)) break;
-      advance(currentStore(), run_ ? record_.endStep + 1 : 0, 1, nullptr);
+      const std::string problem = advance(currentStore(), record_.endStep + 1, 1);
+      if (!problem.empty()) aheadProblem_ = problem;  // for the next frame that asks
     }
     aheadRunning_ = false;
   }
