@@ -356,13 +356,14 @@ TEST(SimCache, ATimelineDroppedWhileItRunsAheadStopsTheRun) {
   EXPECT_EQ(poseHash(again), poseHash(asked));
 }
 
-// With a store, a run ahead that reaches rest saves it; a save that fails is told to the next
+// With a store (which keeps whole runs only) a run ahead goes on to rest, however short the
+// sequence, and saves it, as a frame's request would; a save that fails is told to the next
 // frame that asks, once.
 TEST(SimCache, ARunAheadSavesItsRunAndTellsTheNextFrameOfAFailedSave) {
   auto store = std::make_shared<MemoryStore>();
   purgeSimulationCache();
   auto timeline = acquireTimeline(scene().fragments, scene().schedule, defaultSimParams(), store);
-  timeline->runAheadTo(1e9);
+  timeline->runAheadTo(1.2);
   ASSERT_TRUE(restsByItself(*timeline));
   EXPECT_EQ(store->kept.count(runName()), 1u);
 

@@ -258,7 +258,7 @@ class Timeline final : public SimTimeline {
     std::lock_guard<std::mutex> lock(mutex_);
     if (record_.finished || !std::isfinite(record_.t0) || t < record_.t0) return;
     const std::int64_t step = std::int64_t(std::ceil(std::min((t - record_.t0) / kSimStep, 1e15)));
-    if (run_ && record_.endStep >= step) return;
+    if (run_ && record_.endStep >= step && !currentStore()) return;
     aheadTo_ = std::max(aheadTo_, step);
     if (aheadRunning_ || stopAhead_) return;
     // The run is started (or read from the store) here, in the render that asks, so that the
@@ -372,14 +372,17 @@ class Timeline final : public SimTimeline {
     return problem;
   }
 
-  // The run ahead's thread: one step at a time up to aheadTo_, waiting whenever a posesAt call
-  // is in line for the lock (that frame may need more steps at once, on more threads).
+  // The run ahead's thread: one step at a time up to aheadTo_ (to rest with a store, which
+  // keeps whole runs only, as a frame's request would), waiting whenever a posesAt call is in
+  // line for the lock (that frame may need more steps at once, on more threads).
   void runAhead() {
     std::unique_lock<std::mutex> lock(mutex_);
     for (;;) {
       aheadTurn_.wait(lock, [this] { return inLine_.load() == 0 || stopAhead_; });
-      if (stopAhead_ || record_.finished || (run_ && record_.endStep >= aheadTo_)) break;
-      const std::string problem = advance(currentStore(), record_.endStep + 1, 1);
+      const std::shared_ptr<SimulationStore> store = currentStore();
+      const std::int64_t target = store ? std::numeric_limits<std::int64_t>::max() : aheadTo_;
+      if (stopAhead_ || record_.finished || (run_ && record_.endStep >= target)) break;
+      const std::string problem = advance(store, record_.endStep + 1, 1);
       if (!problem.empty()) aheadProblem_ = problem;  // for the next frame that asks
     }
     aheadRunning_ = false;
