@@ -433,6 +433,7 @@ OfxStatus beginSequenceRender(Instance& instance, const Properties& inArgs) {
 OfxStatus endSequenceRender(Instance& instance) {
   instance.sequenceFirst = std::numeric_limits<double>::quiet_NaN();
   instance.sequenceLast = std::numeric_limits<double>::quiet_NaN();
+  endSequence();
   return kOfxStatOK;
 }
 

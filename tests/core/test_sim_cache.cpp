@@ -356,6 +356,33 @@ TEST(SimCache, ATimelineDroppedWhileItRunsAheadStopsTheRun) {
   EXPECT_EQ(poseHash(again), poseHash(asked));
 }
 
+// The end of a sequence stops every run ahead at once (a render cancelled early leaves no core
+// busy); what it simulated is kept, and a later run ahead goes on from there to the same bits.
+TEST(SimCache, StoppedRunsAheadStepNoMoreAndGoOnWhenAskedAgain) {
+  const fixtures::FallingScene pile =
+      fixtures::sceneOfCells(fixtures::concaveAndVoronoiCells(12, 10), 0.3);
+  purgeSimulationCache();
+  std::vector<Pose> asked;
+  ASSERT_TRUE(
+      acquireTimeline(pile.fragments, pile.schedule, defaultSimParams())->posesAt(3.0, asked).ok());
+  purgeSimulationCache();
+  auto timeline = acquireTimeline(pile.fragments, pile.schedule, defaultSimParams());
+  timeline->runAheadTo(1e9);  // a run to rest of some tens of milliseconds
+  stopRunsAhead();
+  const double stoppedAt = timeline->knownUntil();
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));
+  EXPECT_EQ(timeline->knownUntil(), stoppedAt);
+  EXPECT_FALSE(std::isfinite(timeline->restTime()));
+  const std::uint64_t runs = simRunsStarted();
+  timeline->runAheadTo(1e9);
+  ASSERT_TRUE(restsByItself(*timeline));
+  EXPECT_EQ(timeline->knownUntil(), kNever);
+  std::vector<Pose> poses;
+  ASSERT_TRUE(timeline->posesAt(3.0, poses).ok());
+  EXPECT_EQ(poseHash(poses), poseHash(asked));
+  EXPECT_EQ(simRunsStarted(), runs);  // the same run, gone on
+}
+
 // With a store (which keeps whole runs only) a run ahead goes on to rest, however short the
 // sequence, and saves it, as a frame's request would; a save that fails is told to the next
 // frame that asks, once.

@@ -221,6 +221,11 @@ Status renderFrameOutputs(const EffectInputs& inputs, const EffectParams& params
 std::uint64_t hashInputs(const EffectInputs& inputs, int threads, InputHashes* each = nullptr,
                          const InputHashes* known = nullptr);
 
+// The host has ended a sequence of frames (OFX kOfxImageEffectActionEndSequenceRender): the
+// simulations running ahead for it stop before their next step, so that a render cancelled
+// early leaves no core busy (FrameRequest::sequenceEnd). Their steps are kept.
+void endSequence();
+
 // Drops every in-memory cache (scene and simulation). For tests and for hosts under memory
 // pressure (OFX kOfxActionPurgeCaches).
 void purgeCaches();

@@ -124,6 +124,9 @@ class SimTimeline {
   // their poses made; a posesAt call that comes in goes first. Returns at once. Changes no bit
   // of any pose. Does nothing when the run has gone that far or cannot start.
   virtual void runAheadTo(double t) { (void)t; }
+  // Seconds of effect time up to which the poses are known without simulating: the end of the
+  // run so far (+infinity once it rests; -infinity before it starts).
+  virtual double knownUntil() const = 0;
 };
 
 // Where whole runs are kept between processes and render nodes (a farm's shared Cache Folder):
@@ -154,6 +157,11 @@ std::shared_ptr<SimTimeline> acquireTimeline(const std::vector<Fragment>& fragme
 
 // Drops the in-memory timelines (ones still held elsewhere live on until released).
 void purgeSimulationCache();
+
+// Stops every run ahead (SimTimeline::runAheadTo) before its next step; what they simulated is
+// kept, and frames simulate on from there as they ask. When this returns no run ahead steps
+// until runAheadTo is called again.
+void stopRunsAhead();
 
 // The name of a timeline's cache file in a cache folder: "crackfx-sim-<16 hex digits of key>.bin".
 std::string simCacheFileName(std::uint64_t key);

@@ -11,6 +11,7 @@
 #include "common/number_text.h"
 #include "crackfx/key.h"
 #include "crackfx/profile.h"
+#include "effect/fracture_model.h"
 #include "effect/fracture_phase.h"
 #include "effect/inverted_matte.h"
 #include "effect/plate_horizon.h"
@@ -435,6 +436,11 @@ Status validate(const MotionBlurParams& p) {
                          ": set it between 1 and 16");
   }
   return Status::success();
+}
+
+void endSequence() {
+  fracture::forgetSimulationsAhead();
+  stopRunsAhead();
 }
 
 void purgeCaches() {

@@ -181,6 +181,12 @@ void purgeFractureModels() {
   asked.ahead.clear();
 }
 
+void forgetSimulationsAhead() {
+  AskedSimulations& asked = askedSimulations();
+  std::lock_guard<std::mutex> lock(asked.mutex);
+  asked.ahead.clear();
+}
+
 void runSimulationAhead(const scene::Scene& sc, const scene::Cracks& cracks, const EffectParams& p,
                         double until, int threads, const std::shared_ptr<SimulationStore>& store) {
   if (threads < 2 || !std::isfinite(until)) return;

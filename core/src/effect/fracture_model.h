@@ -72,6 +72,9 @@ class SimulationAhead {
 void runSimulationAhead(const scene::Scene& sc, const scene::Cracks& cracks, const EffectParams& p,
                         double until, int threads, const std::shared_ptr<SimulationStore>& store);
 
+// Forgets which simulations were asked to run ahead, so that the next sequence asks again.
+void forgetSimulationsAhead();
+
 // Drops the cached models.
 void purgeFractureModels();
 

@@ -9,6 +9,7 @@
 #include <cstring>
 #include <map>
 #include <mutex>
+#include <set>
 #include <system_error>
 #include <thread>
 
@@ -194,15 +195,38 @@ Status checkSetup(const std::vector<Fragment>& fragments, const ReleaseSchedule&
   return Status::success();
 }
 
+class Timeline;
+
+// Every timeline alive, for stopRunsAhead (each adds itself when made, removes itself when
+// destroyed; the lock is taken before a timeline's own, never after).
+struct RunsAhead {
+  std::mutex mutex;
+  std::set<Timeline*> timelines;
+};
+
+// Never destroyed: timelines live in static caches, destroyed at exit in any order with it.
+RunsAhead& runsAhead() {
+  static RunsAhead* const all = new RunsAhead;
+  return *all;
+}
+
 class Timeline final : public SimTimeline {
  public:
   Timeline(SimSetup setup, std::uint64_t key, Status error, std::shared_ptr<SimulationStore> store)
       : setup_(std::move(setup)), key_(key), error_(std::move(error)), store_(std::move(store)) {
     initRecord(setup_, record_);
     updateBytes();
+    RunsAhead& all = runsAhead();
+    std::lock_guard<std::mutex> lock(all.mutex);
+    all.timelines.insert(this);
   }
 
   ~Timeline() override {
+    {
+      RunsAhead& all = runsAhead();
+      std::lock_guard<std::mutex> lock(all.mutex);
+      all.timelines.erase(this);
+    }
     {
       std::lock_guard<std::mutex> lock(mutex_);
       stopAhead_ = true;
@@ -253,6 +277,13 @@ class Timeline final : public SimTimeline {
 
   std::uint64_t key() const override { return key_; }
 
+  double knownUntil() const override {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (record_.finished) return kNever;
+    if (!run_ || !std::isfinite(record_.t0)) return -kNever;
+    return record_.t0 + double(record_.endStep) * kSimStep;
+  }
+
   void runAheadTo(double t) override {
     if (!error_ || !std::isfinite(t)) return;
     std::lock_guard<std::mutex> lock(mutex_);
@@ -260,6 +291,7 @@ class Timeline final : public SimTimeline {
     const std::int64_t step = std::int64_t(std::ceil(std::min((t - record_.t0) / kSimStep, 1e15)));
     if (run_ && record_.endStep >= step && !currentStore()) return;
     aheadTo_ = std::max(aheadTo_, step);
+    aheadStopped_ = false;
     if (aheadRunning_ || stopAhead_) return;
     // The run is started (or read from the store) here, in the render that asks, so that the
     // render that set a simulation going knows it did (simulationRunsStarted).
@@ -339,12 +371,16 @@ class Timeline final : public SimTimeline {
     return record_.finished ? 1.0 : std::min(1.0, std::max(time, rested));
   }
 
-  // Under the lock: makes states up to `step` known (the whole run when there is a store).
+  // Under the lock: stops the run ahead before its next step (the steps made are kept).
+  void stopRunAhead() { aheadStopped_ = true; }
+
+  // Under the lock: makes states up to `step` known (the whole run when there is a store: a
+  // run ahead's steps do not spare a frame that, running it to rest and saving it).
   void ensure(std::int64_t step, Diagnostics* diagnostics, int threads) {
     if (record_.finished) return;
-    // Step 0 is recorded by the run itself: without a run (or a stored one) nothing is known.
-    if (run_ && record_.endStep >= step) return;
     const std::shared_ptr<SimulationStore> store = currentStore();
+    // Step 0 is recorded by the run itself: without a run (or a stored one) nothing is known.
+    if (run_ && record_.endStep >= step && !store) return;
     const std::string problem =
         advance(store, store ? std::numeric_limits<std::int64_t>::max() : step, threads);
     if (!problem.empty() && diagnostics) diagnostics->warn(problem);
@@ -381,13 +417,22 @@ class Timeline final : public SimTimeline {
       aheadTurn_.wait(lock, [this] { return inLine_.load() == 0 || stopAhead_; });
       const std::shared_ptr<SimulationStore> store = currentStore();
       const std::int64_t target = store ? std::numeric_limits<std::int64_t>::max() : aheadTo_;
-      if (stopAhead_ || record_.finished || (run_ && record_.endStep >= target)) break;
+      if (stopAhead_ || aheadStopped_ || record_.finished || (run_ && record_.endStep >= target))
+        break;
       const std::string problem = advance(store, record_.endStep + 1, 1);
       if (!problem.empty()) aheadProblem_ = problem;  // for the next frame that asks
     }
     aheadRunning_ = false;
   }
 
+ public:
+  // Stops the run ahead before its next step.
+  void stopAhead() {
+    std::lock_guard<std::mutex> lock(mutex_);
+    stopRunAhead();
+  }
+
+ private:
   // A posesAt call waiting for the lock, or holding it: the run ahead lets it go first.
   class FirstInLine {
    public:
@@ -445,8 +490,9 @@ class Timeline final : public SimTimeline {
   std::atomic<int> inLine_{0};
   std::int64_t aheadTo_ = -1;
   bool aheadRunning_ = false;
-  bool stopAhead_ = false;
-  std::string aheadProblem_;  // a cache save that failed on the run ahead, for the next frame
+  bool stopAhead_ = false;     // the timeline is going
+  bool aheadStopped_ = false;  // stopRunsAhead: until the next runAheadTo
+  std::string aheadProblem_;   // a cache save that failed on the run ahead, for the next frame
 };
 
 // The live timelines, least recently used dropped beyond a count or a memory budget.
@@ -595,6 +641,12 @@ std::shared_ptr<SimTimeline> acquireTimeline(const std::vector<Fragment>& fragme
 
 void purgeSimulationCache() {
   timelines().clear();
+}
+
+void stopRunsAhead() {
+  RunsAhead& all = runsAhead();
+  std::lock_guard<std::mutex> lock(all.mutex);
+  for (Timeline* t : all.timelines) t->stopAhead();
 }
 
 }  // namespace crackfx
