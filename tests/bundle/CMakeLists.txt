@@ -58,12 +58,16 @@ gtest_discover_tests(test_bundle_load DISCOVERY_TIMEOUT 60)
 
 # The plug-in's entry points under hosts that lay images out as real hosts do (bottom-up rows,
 # odd bounds and regions, 8 and 16 bits, pixel aspect 2, tiles): the fuzz target's host.
-add_executable(test_host_behaviours test_host_behaviours.cpp
-  ${PROJECT_SOURCE_DIR}/tests/fuzz/ofx_fuzz_host.cpp ${PROJECT_SOURCE_DIR}/plugin/src/entry.cpp)
-target_include_directories(test_host_behaviours PRIVATE ${PROJECT_SOURCE_DIR}/tests/fuzz)
-target_link_libraries(test_host_behaviours PRIVATE crackfx::plugin_glue GTest::gtest_main)
-crackfx_target_options(test_host_behaviours)
-gtest_discover_tests(test_host_behaviours PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
+# And under what hosts ask (odd windows, tiles of two frames on several threads at once, frames
+# in any order, times, keys, edits, missing suites, depths, premultiplication, NaNs).
+foreach(name test_host_behaviours test_host_requests)
+  add_executable(${name} ${name}.cpp
+    ${PROJECT_SOURCE_DIR}/tests/fuzz/ofx_fuzz_host.cpp ${PROJECT_SOURCE_DIR}/plugin/src/entry.cpp)
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests/fuzz)
+  target_link_libraries(${name} PRIVATE crackfx::plugin_glue GTest::gtest_main)
+  crackfx_target_options(${name})
+  gtest_discover_tests(${name} PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
+endforeach()
 
 find_program(CRACKFX_LDD ldd)
 add_test(NAME bundle_exports

@@ -6,7 +6,7 @@
 // rounding, or the frame of the same pictures padded or cropped to the project's frame) or a
 // failed render with a message naming the input and the fix; never a crash.
 //
-// The host is fuzz_ofx_suites' (tests/fuzz/ofx_fuzz_host.h) with no faults.
+// The host is fuzz_ofx_suites' (tests/fuzz/ofx_fuzz_host.h) with no faults (host_shot.h).
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -15,88 +15,10 @@
 #include <string>
 #include <vector>
 
-#include "ofx_fuzz_host.h"
-
-extern "C" OfxPlugin* OfxGetPlugin(int nth);
+#include "host_shot.h"
 
 namespace crackfx::fuzz {
 namespace {
-
-constexpr int kWidth = 40, kHeight = 30;
-constexpr double kFrame = 12.0;  // the crack is drawn and the pieces start to fall
-
-// An ordinary host's clip: float RGBA over the whole plate, rows upward without padding.
-ImageSpec plainClip() {
-  ImageSpec spec;
-  spec.rod = {0, 0, kWidth, kHeight};
-  spec.bounds = spec.rod;
-  return spec;
-}
-
-struct Shot {
-  std::map<std::string, ImageSpec> clips;
-  OfxRectI window{0, 0, kWidth, kHeight};
-  double time = kFrame;
-  double scale = 1.0;  // the render scale; the clips' regions are the host's at it
-  int projectWidth = kWidth, projectHeight = kHeight;  // pixels (x times the plate's aspect)
-};
-
-Shot plainShot() {
-  Shot shot;
-  for (const char* name : {"Source", "FrontMatte", "BackMatte", "Output"}) {
-    shot.clips[name] = plainClip();
-  }
-  return shot;
-}
-
-// What one render gave: the status, the errors posted and the output's samples as stored, RGBA
-// row by row over the plate (pixel (0, 0) first).
-struct Frame {
-  OfxStatus status = kOfxStatFailed;
-  std::vector<std::string> errors;
-  std::vector<double> samples;
-  std::map<std::string, int> imagesFetched;  // by clip name
-};
-
-// The output's samples in `window`, as RGBA rows of the plate's size from the output's region
-// origin.
-void readOutput(const HostImage& out, const OfxRectI& window, Frame& frame) {
-  frame.samples.assign(std::size_t(kWidth) * kHeight * 4, 0.0);
-  const OfxRectI& b = out.spec.bounds;
-  const OfxRectI& r = out.spec.rod;
-  for (int y = std::max({b.y1, window.y1, r.y1}); y < std::min({b.y2, window.y2, r.y2}); ++y) {
-    for (int x = std::max({b.x1, window.x1, r.x1}); x < std::min({b.x2, window.x2, r.x2}); ++x) {
-      const std::size_t at = (std::size_t(y - r.y1) * kWidth + std::size_t(x - r.x1)) * 4;
-      for (int c = 0; c < 4; ++c) frame.samples[at + std::size_t(c)] = sampleAt(out, x, y, c);
-    }
-  }
-}
-
-// Loads the plug-in and makes a General instance of `shot` in a project of the plate's size.
-void start(FuzzHost& host, OfxPlugin& plugin, const Shot& shot, double pixelAspect) {
-  host.setProjectSize(int(std::lround(shot.projectWidth * pixelAspect)),
-                      shot.projectHeight);  // canonical
-  plugin.setHost(host.ofxHost());
-  EXPECT_EQ(callPlugin(host, plugin, kOfxActionLoad, nullptr), kOfxStatOK);
-  EXPECT_EQ(callPlugin(host, plugin, kOfxActionDescribe, host.descriptorHandle()), kOfxStatOK);
-  PropertySet context;
-  context.props[kOfxImageEffectPropContext] = stringProperty({kOfxImageEffectContextGeneral});
-  EXPECT_EQ(callPlugin(host, plugin, kOfxImageEffectActionDescribeInContext,
-                       host.descriptorHandle(), &context),
-            kOfxStatOK);
-  std::map<std::string, ImageSpec> clips = shot.clips;
-  clips["Source"].pixelAspect = pixelAspect;
-  host.instantiate(kOfxImageEffectContextGeneral, clips);
-  EXPECT_EQ(callPlugin(host, plugin, kOfxActionCreateInstance, host.instanceHandle()), kOfxStatOK);
-}
-
-// Takes everything down again, checking the plug-in kept its promises to the host.
-void finish(FuzzHost& host, OfxPlugin& plugin) {
-  EXPECT_EQ(host.imagesOutstanding(), 0);
-  EXPECT_TRUE(host.broken.empty()) << host.broken.front();
-  callPlugin(host, plugin, kOfxActionDestroyInstance, host.instanceHandle());
-  callPlugin(host, plugin, kOfxActionUnload, nullptr);
-}
 
 // The output's region of definition the plug-in gives for `shot`.
 OfxRectD regionOfDefinition(const Shot& shot) {
@@ -138,64 +60,13 @@ std::map<std::string, std::vector<double>> regionsOfInterest(const Shot& shot) {
   return rois;
 }
 
-// Renders `shot`'s frame in `tiles` rows of windows.
-Frame render(const Shot& shot, double pixelAspect = 1.0, int tiles = 1) {
-  FuzzHost host;
-  OfxPlugin& plugin = *OfxGetPlugin(0);
-  start(host, plugin, shot, pixelAspect);
-  Frame frame;
-  frame.samples.assign(std::size_t(kWidth) * kHeight * 4, 0.0);
-  frame.status = kOfxStatOK;
-  for (int t = 0; t < tiles && frame.status == kOfxStatOK; ++t) {
-    const OfxRectI& w = shot.window;
-    const int y1 = w.y1 + (w.y2 - w.y1) * t / tiles, y2 = w.y1 + (w.y2 - w.y1) * (t + 1) / tiles;
-    PropertySet args;
-    args.props[kOfxPropTime] = doubleProperty({shot.time});
-    args.props[kOfxImageEffectPropRenderScale] = doubleProperty({shot.scale, shot.scale});
-    args.props[kOfxImageEffectPropRenderWindow] = intProperty({w.x1, y1, w.x2, y2});
-    const std::size_t before = host.messages.size();
-    frame.status =
-        callPlugin(host, plugin, kOfxImageEffectActionRender, host.instanceHandle(), &args);
-    for (std::size_t i = before; i < host.messages.size(); ++i) {
-      if (host.messages[i].type == kOfxMessageError) frame.errors.push_back(host.messages[i].text);
-    }
-    if (frame.status == kOfxStatOK && host.lastOutput() != nullptr) {
-      Frame tile;
-      readOutput(*host.lastOutput(), {w.x1, y1, w.x2, y2}, tile);
-      const int row1 = y1 - w.y1, row2 = y2 - w.y1;
-      for (std::size_t i = std::size_t(row1) * kWidth * 4; i < std::size_t(row2) * kWidth * 4;
-           ++i) {
-        frame.samples[i] = tile.samples[i];
-      }
-    }
-  }
-  frame.imagesFetched = host.imagesMade;
-  finish(host, plugin);
-  return frame;
-}
-
 const Frame& reference() {
   static const Frame frame = render(plainShot());
   return frame;
 }
 
-void expectSameFrameAs(const Frame& frame, const Frame& expected) {
-  ASSERT_EQ(frame.status, kOfxStatOK) << (frame.errors.empty() ? "" : frame.errors.front());
-  ASSERT_EQ(expected.status, kOfxStatOK)
-      << (expected.errors.empty() ? "" : expected.errors.front());
-  EXPECT_TRUE(frame.errors.empty()) << frame.errors.front();
-  EXPECT_TRUE(frame.samples == expected.samples) << "the frame differs from the expected one";
-}
-
 void expectSameFrame(const Frame& frame) {
   expectSameFrameAs(frame, reference());
-}
-
-// A refusal: a failed render whose message names `input` and says what to do.
-void expectRefusal(const Frame& frame, const std::string& input) {
-  EXPECT_EQ(frame.status, kOfxStatFailed);
-  ASSERT_EQ(frame.errors.size(), 1u);
-  EXPECT_NE(frame.errors.front().find(input), std::string::npos) << frame.errors.front();
 }
 
 TEST(HostBehaviours, APlainHostGetsAFrameWithTheCrack) {

@@ -6,6 +6,8 @@
 #include <cstdio>
 #include <cstring>
 #include <limits>
+#include <mutex>
+#include <thread>
 
 #include "ofxMessage.h"
 #include "ofxMultiThread.h"
@@ -51,6 +53,16 @@ Property stringProperty(std::vector<std::string> values) {
 namespace {
 
 FuzzHost* gHost = nullptr;
+
+// Held through every suite call: a plug-in that renders on several threads at once calls the
+// host from all of them (the host's state is then changed by one call at a time).
+std::recursive_mutex& hostMutex() {
+  static std::recursive_mutex mutex;
+  return mutex;
+}
+struct HostLock {
+  std::lock_guard<std::recursive_mutex> guard{hostMutex()};
+};
 
 // What one suite call answers, from one byte of the input.
 enum class Fault { None, Status, Null, Short, Odd };
@@ -147,6 +159,7 @@ void putAt(std::vector<T>& values, int index, const T& value) {
 }
 
 OfxStatus propSetPointer(OfxPropertySetHandle h, const char* name, int index, void* value) {
+  const HostLock lock;
   OfxStatus s;
   if (Property* p = propertyToSet(h, name, 'p', index, s, "propSetPointer")) {
     putAt(p->pointers, index, value);
@@ -154,6 +167,7 @@ OfxStatus propSetPointer(OfxPropertySetHandle h, const char* name, int index, vo
   return s;
 }
 OfxStatus propSetString(OfxPropertySetHandle h, const char* name, int index, const char* value) {
+  const HostLock lock;
   if (value == nullptr) {
     FuzzHost::current().broken.push_back(std::string("propSetString of a null string: ") +
                                          (name ? name : "(null)"));
@@ -166,6 +180,7 @@ OfxStatus propSetString(OfxPropertySetHandle h, const char* name, int index, con
   return s;
 }
 OfxStatus propSetDouble(OfxPropertySetHandle h, const char* name, int index, double value) {
+  const HostLock lock;
   OfxStatus s;
   if (Property* p = propertyToSet(h, name, 'd', index, s, "propSetDouble")) {
     putAt(p->doubles, index, value);
@@ -173,6 +188,7 @@ OfxStatus propSetDouble(OfxPropertySetHandle h, const char* name, int index, dou
   return s;
 }
 OfxStatus propSetInt(OfxPropertySetHandle h, const char* name, int index, int value) {
+  const HostLock lock;
   OfxStatus s;
   if (Property* p = propertyToSet(h, name, 'i', index, s, "propSetInt")) {
     putAt(p->ints, index, value);
@@ -180,6 +196,7 @@ OfxStatus propSetInt(OfxPropertySetHandle h, const char* name, int index, int va
   return s;
 }
 OfxStatus propSetPointerN(OfxPropertySetHandle h, const char* name, int count, void* const* v) {
+  const HostLock lock;
   for (int i = 0; i < count; ++i) {
     if (OfxStatus s = propSetPointer(h, name, i, v[i]); s != kOfxStatOK) return s;
   }
@@ -193,12 +210,14 @@ OfxStatus propSetStringN(OfxPropertySetHandle h, const char* name, int count,
   return kOfxStatOK;
 }
 OfxStatus propSetDoubleN(OfxPropertySetHandle h, const char* name, int count, const double* v) {
+  const HostLock lock;
   for (int i = 0; i < count; ++i) {
     if (OfxStatus s = propSetDouble(h, name, i, v[i]); s != kOfxStatOK) return s;
   }
   return kOfxStatOK;
 }
 OfxStatus propSetIntN(OfxPropertySetHandle h, const char* name, int count, const int* v) {
+  const HostLock lock;
   for (int i = 0; i < count; ++i) {
     if (OfxStatus s = propSetInt(h, name, i, v[i]); s != kOfxStatOK) return s;
   }
@@ -207,6 +226,7 @@ OfxStatus propSetIntN(OfxPropertySetHandle h, const char* name, int count, const
 
 // The honest answer's status: the property exists, has this type and this element.
 OfxStatus readable(const Property* p, char type, int index) {
+  const HostLock lock;
   if (p == nullptr) return kOfxStatErrUnknown;
   if (p->type != type) return kOfxStatErrValue;
   if (index < 0 || index >= p->size()) return kOfxStatErrBadIndex;
@@ -235,23 +255,27 @@ OfxStatus get(OfxPropertySetHandle h, const char* name, int index, T* value, cha
 }
 
 OfxStatus propGetPointer(OfxPropertySetHandle h, const char* name, int index, void** value) {
+  const HostLock lock;
   return get(
       h, name, index, value, 'p', "propGetPointer",
       [](const Property& p, std::size_t i) { return p.pointers[i]; },
       [](int) -> void* { return nullptr; });
 }
 OfxStatus propGetString(OfxPropertySetHandle h, const char* name, int index, char** value) {
+  const HostLock lock;
   return get(
       h, name, index, value, 's', "propGetString",
       [](const Property& p, std::size_t i) { return const_cast<char*>(p.strings[i].c_str()); },
       [](int which) { return const_cast<char*>(oddString(which)); });
 }
 OfxStatus propGetDouble(OfxPropertySetHandle h, const char* name, int index, double* value) {
+  const HostLock lock;
   return get(
       h, name, index, value, 'd', "propGetDouble",
       [](const Property& p, std::size_t i) { return p.doubles[i]; }, oddDouble);
 }
 OfxStatus propGetInt(OfxPropertySetHandle h, const char* name, int index, int* value) {
+  const HostLock lock;
   return get(
       h, name, index, value, 'i', "propGetInt",
       [](const Property& p, std::size_t i) { return p.ints[i]; }, oddInt);
@@ -260,25 +284,31 @@ OfxStatus propGetInt(OfxPropertySetHandle h, const char* name, int index, int* v
 // N getters: element by element, so a fault may leave the array half written (a short answer).
 template <class T, class One>
 OfxStatus getN(OfxPropertySetHandle h, const char* name, int count, T* values, One one) {
+  const HostLock lock;
   for (int i = 0; i < count; ++i) {
     if (OfxStatus s = one(h, name, i, values + i); s != kOfxStatOK) return s;
   }
   return kOfxStatOK;
 }
 OfxStatus propGetPointerN(OfxPropertySetHandle h, const char* name, int count, void** v) {
+  const HostLock lock;
   return getN(h, name, count, v, propGetPointer);
 }
 OfxStatus propGetStringN(OfxPropertySetHandle h, const char* name, int count, char** v) {
+  const HostLock lock;
   return getN(h, name, count, v, propGetString);
 }
 OfxStatus propGetDoubleN(OfxPropertySetHandle h, const char* name, int count, double* v) {
+  const HostLock lock;
   return getN(h, name, count, v, propGetDouble);
 }
 OfxStatus propGetIntN(OfxPropertySetHandle h, const char* name, int count, int* v) {
+  const HostLock lock;
   return getN(h, name, count, v, propGetInt);
 }
 
 OfxStatus propReset(OfxPropertySetHandle h, const char* name) {
+  const HostLock lock;
   Property* p = findProperty(h, name, "propReset");
   if (p == nullptr) return kOfxStatErrUnknown;
   Property reset;
@@ -288,6 +318,7 @@ OfxStatus propReset(OfxPropertySetHandle h, const char* name) {
 }
 
 OfxStatus propGetDimension(OfxPropertySetHandle h, const char* name, int* count) {
+  const HostLock lock;
   const Property* p = findProperty(h, name, "propGetDimension");
   const Answer a = answer();
   if (a.kind == Fault::Status) return errorStatus(a.which);
@@ -327,6 +358,7 @@ OfxPropertySuiteV1 makePropertySuite() {
 
 template <class H>
 OfxStatus handOut(H* out, H value) {
+  const HostLock lock;
   if (out == nullptr) return kOfxStatErrBadHandle;
   const Answer a = answer();
   if (a.kind == Fault::Status) {
@@ -344,6 +376,7 @@ OfxPropertySetHandle propsHandle(PropertySet& set) {
 // ---- Image effect suite --------------------------------------------------------------------
 
 OfxStatus getPropertySet(OfxImageEffectHandle h, OfxPropertySetHandle* out) {
+  const HostLock lock;
   Effect* e = FuzzHost::current().effect(h, "getPropertySet");
   if (e == nullptr) return kOfxStatErrBadHandle;
   return handOut(out, propsHandle(e->props));
@@ -351,12 +384,14 @@ OfxStatus getPropertySet(OfxImageEffectHandle h, OfxPropertySetHandle* out) {
 
 // A parameter set is the effect itself here (its parameters are the effect's).
 OfxStatus getParamSet(OfxImageEffectHandle h, OfxParamSetHandle* out) {
+  const HostLock lock;
   Effect* e = FuzzHost::current().effect(h, "getParamSet");
   if (e == nullptr) return kOfxStatErrBadHandle;
   return handOut(out, reinterpret_cast<OfxParamSetHandle>(e));
 }
 
 OfxStatus clipDefine(OfxImageEffectHandle h, const char* name, OfxPropertySetHandle* out) {
+  const HostLock lock;
   Effect* e = FuzzHost::current().effect(h, "clipDefine");
   if (e == nullptr || name == nullptr) return kOfxStatErrBadHandle;
   HostClip& clip = e->clips[name];
@@ -366,6 +401,7 @@ OfxStatus clipDefine(OfxImageEffectHandle h, const char* name, OfxPropertySetHan
 
 OfxStatus clipGetHandle(OfxImageEffectHandle h, const char* name, OfxImageClipHandle* clip,
                         OfxPropertySetHandle* props) {
+  const HostLock lock;
   Effect* e = FuzzHost::current().effect(h, "clipGetHandle");
   if (e == nullptr || name == nullptr || clip == nullptr) return kOfxStatErrBadHandle;
   auto it = e->clips.find(name);
@@ -375,6 +411,7 @@ OfxStatus clipGetHandle(OfxImageEffectHandle h, const char* name, OfxImageClipHa
 }
 
 OfxStatus clipGetPropertySet(OfxImageClipHandle h, OfxPropertySetHandle* out) {
+  const HostLock lock;
   HostClip* clip = FuzzHost::current().clip(h, "clipGetPropertySet");
   if (clip == nullptr) return kOfxStatErrBadHandle;
   return handOut(out, propsHandle(clip->props));
@@ -382,6 +419,7 @@ OfxStatus clipGetPropertySet(OfxImageClipHandle h, OfxPropertySetHandle* out) {
 
 OfxStatus clipGetImage(OfxImageClipHandle h, OfxTime time, const OfxRectD*,
                        OfxPropertySetHandle* out) {
+  const HostLock lock;
   FuzzHost& host = FuzzHost::current();
   HostClip* clip = host.clip(h, "clipGetImage");
   if (clip == nullptr || out == nullptr) return kOfxStatErrBadHandle;
@@ -395,10 +433,12 @@ OfxStatus clipGetImage(OfxImageClipHandle h, OfxTime time, const OfxRectD*,
 }
 
 OfxStatus clipReleaseImage(OfxPropertySetHandle h) {
+  const HostLock lock;
   return FuzzHost::current().releaseImage(h);
 }
 
 OfxStatus clipGetRegionOfDefinition(OfxImageClipHandle h, OfxTime, OfxRectD* bounds) {
+  const HostLock lock;
   HostClip* clip = FuzzHost::current().clip(h, "clipGetRegionOfDefinition");
   if (clip == nullptr || bounds == nullptr) return kOfxStatErrBadHandle;
   const Answer a = answer();
@@ -415,16 +455,20 @@ OfxStatus clipGetRegionOfDefinition(OfxImageClipHandle h, OfxTime, OfxRectD* bou
 }
 
 int abortRender(OfxImageEffectHandle) {
+  const HostLock lock;
   return answer().kind == Fault::Status ? 1 : 0;
 }
 
 OfxStatus imageMemoryAlloc(OfxImageEffectHandle, size_t, OfxImageMemoryHandle*) {
+  const HostLock lock;
   return kOfxStatErrMemory;
 }
 OfxStatus imageMemoryOther(OfxImageMemoryHandle) {
+  const HostLock lock;
   return kOfxStatErrBadHandle;
 }
 OfxStatus imageMemoryLock(OfxImageMemoryHandle, void**) {
+  const HostLock lock;
   return kOfxStatErrBadHandle;
 }
 
@@ -454,6 +498,7 @@ Effect* effectOfParamSet(OfxParamSetHandle h, const char* call) {
 
 OfxStatus paramDefine(OfxParamSetHandle h, const char* type, const char* name,
                       OfxPropertySetHandle* props) {
+  const HostLock lock;
   Effect* e = effectOfParamSet(h, "paramDefine");
   if (e == nullptr || type == nullptr || name == nullptr) return kOfxStatErrBadHandle;
   if (e->params.count(name) != 0) return kOfxStatErrExists;
@@ -467,6 +512,7 @@ OfxStatus paramDefine(OfxParamSetHandle h, const char* type, const char* name,
 
 OfxStatus paramGetHandle(OfxParamSetHandle h, const char* name, OfxParamHandle* param,
                          OfxPropertySetHandle* props) {
+  const HostLock lock;
   Effect* e = effectOfParamSet(h, "paramGetHandle");
   if (e == nullptr || name == nullptr || param == nullptr) return kOfxStatErrBadHandle;
   auto it = e->params.find(name);
@@ -476,12 +522,14 @@ OfxStatus paramGetHandle(OfxParamSetHandle h, const char* name, OfxParamHandle* 
 }
 
 OfxStatus paramSetGetPropertySet(OfxParamSetHandle h, OfxPropertySetHandle* out) {
+  const HostLock lock;
   Effect* e = effectOfParamSet(h, "paramSetGetPropertySet");
   if (e == nullptr) return kOfxStatErrBadHandle;
   return handOut(out, propsHandle(e->props));
 }
 
 OfxStatus paramGetPropertySet(OfxParamHandle h, OfxPropertySetHandle* out) {
+  const HostLock lock;
   HostParam* p = FuzzHost::current().param(h, "paramGetPropertySet");
   if (p == nullptr) return kOfxStatErrBadHandle;
   return handOut(out, propsHandle(p->props));
@@ -531,7 +579,21 @@ double fuzzElement(const HostParam& p, int i, const Answer& a) {
   return holdsInts(p.type) ? base + step % 8 : base * (1.0 + step / 64.0) + step / 16.0;
 }
 
-OfxStatus writeValue(const HostParam& p, va_list args) {
+// The value a user keyed (linear between keys, held before the first and after the last), or
+// the default the plug-in described.
+double keyedElement(const HostParam& p, int i, OfxTime time) {
+  if (p.keys.empty()) return defaultElement(p, i);
+  auto after = p.keys.lower_bound(time);
+  if (after == p.keys.begin()) return after->second.at(std::size_t(i));
+  if (after == p.keys.end()) return std::prev(after)->second.at(std::size_t(i));
+  const auto before = std::prev(after);
+  const double u = (time - before->first) / (after->first - before->first);
+  const double a = before->second.at(std::size_t(i)), b = after->second.at(std::size_t(i));
+  return a + (b - a) * u;
+}
+
+OfxStatus writeValue(const HostParam& p, OfxTime time, va_list args) {
+  const HostLock lock;
   const Answer a = answer();
   if (a.kind == Fault::Status) return errorStatus(a.which);
   const bool odd = a.kind == Fault::Odd || a.kind == Fault::Short;
@@ -545,7 +607,7 @@ OfxStatus writeValue(const HostParam& p, va_list args) {
   }
   if (!holdsInts(p.type) && !holdsDoubles(p.type)) return kOfxStatErrUnsupported;
   for (int i = 0; i < dimensionOf(p.type); ++i) {
-    const double v = odd ? fuzzElement(p, i, a) : defaultElement(p, i);
+    const double v = odd ? fuzzElement(p, i, a) : keyedElement(p, i, time);
     if (holdsInts(p.type)) {
       int* out = va_arg(args, int*);
       if (out == nullptr) return kOfxStatErrBadHandle;
@@ -560,58 +622,71 @@ OfxStatus writeValue(const HostParam& p, va_list args) {
 }
 
 OfxStatus paramGetValue(OfxParamHandle h, ...) {
+  const HostLock lock;
   HostParam* p = FuzzHost::current().param(h, "paramGetValue");
   if (p == nullptr) return kOfxStatErrBadHandle;
   va_list args;
   va_start(args, h);
-  const OfxStatus s = writeValue(*p, args);
+  const OfxStatus s = writeValue(*p, 0.0, args);
   va_end(args);
   return s;
 }
 
 OfxStatus paramGetValueAtTime(OfxParamHandle h, OfxTime time, ...) {
+  const HostLock lock;
   HostParam* p = FuzzHost::current().param(h, "paramGetValueAtTime");
   if (p == nullptr) return kOfxStatErrBadHandle;
   va_list args;
   va_start(args, time);
-  const OfxStatus s = writeValue(*p, args);
+  const OfxStatus s = writeValue(*p, time, args);
   va_end(args);
   return s;
 }
 
 OfxStatus paramUnsupported(OfxParamHandle, OfxTime, ...) {
+  const HostLock lock;
   return kOfxStatErrUnsupported;
 }
 OfxStatus paramIntegralUnsupported(OfxParamHandle, OfxTime, OfxTime, ...) {
+  const HostLock lock;
   return kOfxStatErrUnsupported;
 }
 OfxStatus paramSetUnsupported(OfxParamHandle, ...) {
+  const HostLock lock;
   return kOfxStatErrUnsupported;
 }
 OfxStatus paramGetNumKeys(OfxParamHandle, unsigned int* n) {
+  const HostLock lock;
   if (n != nullptr) *n = 0;
   return kOfxStatOK;
 }
 OfxStatus paramGetKeyTime(OfxParamHandle, unsigned int, OfxTime*) {
+  const HostLock lock;
   return kOfxStatErrBadIndex;
 }
 OfxStatus paramGetKeyIndex(OfxParamHandle, OfxTime, int, int* index) {
+  const HostLock lock;
   if (index != nullptr) *index = -1;
   return kOfxStatFailed;
 }
 OfxStatus paramDeleteKey(OfxParamHandle, OfxTime) {
+  const HostLock lock;
   return kOfxStatErrBadIndex;
 }
 OfxStatus paramDeleteAllKeys(OfxParamHandle) {
+  const HostLock lock;
   return kOfxStatOK;
 }
 OfxStatus paramCopy(OfxParamHandle, OfxParamHandle, OfxTime, const OfxRangeD*) {
+  const HostLock lock;
   return kOfxStatErrUnsupported;
 }
 OfxStatus paramEditBegin(OfxParamSetHandle, const char*) {
+  const HostLock lock;
   return kOfxStatOK;
 }
 OfxStatus paramEditEnd(OfxParamSetHandle) {
+  const HostLock lock;
   return kOfxStatOK;
 }
 
@@ -641,6 +716,7 @@ OfxParameterSuiteV1 makeParameterSuite() {
 // ---- Message, multi-thread and progress suites ---------------------------------------------
 
 OfxStatus record(const char* type, const char* format, va_list args) {
+  const HostLock lock;
   FuzzHost& host = FuzzHost::current();
   if (format == nullptr) {
     host.broken.push_back("a message with a null format");
@@ -654,6 +730,7 @@ OfxStatus record(const char* type, const char* format, va_list args) {
 }
 
 OfxStatus message(void*, const char* type, const char*, const char* format, ...) {
+  const HostLock lock;
   va_list args;
   va_start(args, format);
   const OfxStatus s = record(type, format, args);
@@ -662,10 +739,12 @@ OfxStatus message(void*, const char* type, const char*, const char* format, ...)
 }
 
 OfxStatus clearPersistentMessage(void*) {
+  const HostLock lock;
   return kOfxStatOK;
 }
 
 OfxStatus numCpus(unsigned int* n) {
+  const HostLock lock;
   const Answer a = answer();
   if (a.kind == Fault::Status) return errorStatus(a.which);
   *n = a.kind == Fault::Odd ? unsigned(oddInt(a.which)) : a.kind == Fault::Null ? 0u : 1u;
@@ -677,30 +756,37 @@ OfxStatus runSerially(OfxThreadFunctionV1 func, unsigned int n, void* arg) {
   return kOfxStatOK;
 }
 OfxStatus threadIndex(unsigned int* i) {
+  const HostLock lock;
   *i = 0;
   return kOfxStatOK;
 }
 int isSpawnedThread() {
+  const HostLock lock;
   return 0;
 }
 OfxStatus mutexCreate(OfxMutexHandle* m, int) {
+  const HostLock lock;
   *m = nullptr;
   return kOfxStatErrUnsupported;
 }
 OfxStatus mutexOther(const OfxMutexHandle) {
+  const HostLock lock;
   return kOfxStatErrBadHandle;
 }
 
 OfxStatus progressStart(void*, const char*) {
+  const HostLock lock;
   return answer().kind == Fault::Status ? kOfxStatFailed : kOfxStatOK;
 }
 OfxStatus progressUpdate(void*, double) {
+  const HostLock lock;
   const Answer a = answer();
   return a.kind == Fault::None  ? kOfxStatOK
          : a.kind == Fault::Odd ? kOfxStatReplyNo
                                 : kOfxStatFailed;
 }
 OfxStatus progressEnd(void*) {
+  const HostLock lock;
   return kOfxStatOK;
 }
 
@@ -722,6 +808,7 @@ const Suites& allSuites() {
 }
 
 const void* fetchSuite(OfxPropertySetHandle, const char* name, int version) {
+  const HostLock lock;
   const Suites& s = allSuites();
   const void* suite = nullptr;
   const std::string n = name != nullptr ? name : "";
@@ -733,6 +820,7 @@ const void* fetchSuite(OfxPropertySetHandle, const char* name, int version) {
   if (n == kOfxMultiThreadSuite && version == 1) suite = &s.multiThread;
   if (n == kOfxProgressSuite && version == 1) suite = &s.progress;
   if (suite == nullptr || answer().kind != Fault::None) return nullptr;
+  if (FuzzHost::current().withholds(n, version)) return nullptr;
   FuzzHost::current().noteSuiteFetched(name);
   return suite;
 }
@@ -802,7 +890,9 @@ void FuzzHost::instantiate(const std::string& context,
 
 OfxPropertySetHandle FuzzHost::arguments(PropertySet& set) {
   argumentSets_.push_back(std::make_unique<PropertySet>(set));
-  return propsHandle(*argumentSets_.back());
+  OfxPropertySetHandle handle = propsHandle(*argumentSets_.back());
+  released_.erase(handle);  // it may sit where a released image was
+  return handle;
 }
 
 namespace {
@@ -899,7 +989,7 @@ OfxPropertySetHandle FuzzHost::makeImage(HostClip& clip, OfxTime) {
   p[kOfxImageEffectPropPixelDepth] = stringProperty({spec.depth});
   p[kOfxImageEffectPropComponents] = stringProperty({spec.components});
   p[kOfxImagePropPixelAspectRatio] = doubleProperty({spec.pixelAspect});
-  p[kOfxImageEffectPropPreMultiplication] = stringProperty({kOfxImagePreMultiplied});
+  p[kOfxImageEffectPropPreMultiplication] = stringProperty({spec.premultiplication});
   p[kOfxImageEffectPropRenderScale] = doubleProperty({1.0, 1.0});
   p[kOfxImagePropField] = stringProperty({kOfxImageFieldNone});
   auto handle = reinterpret_cast<OfxPropertySetHandle>(&image->props);
@@ -915,7 +1005,9 @@ OfxStatus FuzzHost::releaseImage(OfxPropertySetHandle handle) {
                                                   : "a release of an image the host never gave");
     return kOfxStatErrBadHandle;
   }
-  if (it->second->clip == kOfxImageEffectOutputClipName) lastOutput_ = std::move(it->second);
+  if (it->second->clip == kOfxImageEffectOutputClipName) {
+    lastOutputs_[std::this_thread::get_id()] = std::move(it->second);
+  }
   images_.erase(it);
   released_.insert(handle);
   return kOfxStatOK;
@@ -925,6 +1017,10 @@ namespace {
 
 bool emptyRect(const OfxRectI& r) {
   return r.x2 <= r.x1 || r.y2 <= r.y1;
+}
+
+bool inRect(const OfxRectI& r, int x, int y) {
+  return x >= r.x1 && x < r.x2 && y >= r.y1 && y < r.y2;
 }
 
 bool paintedAt(const ImageSpec& spec, int x, int y) {
@@ -947,8 +1043,11 @@ void paintImage(const ImageSpec& spec, void* firstRow, std::ptrdiff_t rowBytes) 
       const double rgba[4] = {inside ? 0.8 : 0.2, inside ? 0.4 : (y < cy ? 0.6 : 1.0),
                               inside ? 0.6 : 0.4, inside ? 1.0 : 0.0};
       const bool painted = paintedAt(spec, x, y);
+      const bool nan = inRect(spec.nanPixels, x, y);
       for (int c = 0; c < spec.componentsCount; ++c) {
-        const double v = !painted ? 0.0 : spec.componentsCount == 1 ? rgba[3] : rgba[c];
+        double v = !painted ? 0.0 : spec.componentsCount == 1 ? rgba[3] : rgba[c];
+        if (spec.premultipliedPixels && c < 3 && spec.componentsCount == 4) v *= rgba[3];
+        if (nan) v = std::numeric_limits<double>::quiet_NaN();
         unsigned char* sample =
             row + (std::ptrdiff_t(x - b.x1) * spec.componentsCount + c) * spec.bytesPerSample;
         if (spec.bytesPerSample == 4) {
@@ -967,12 +1066,29 @@ void paintImage(const ImageSpec& spec, void* firstRow, std::ptrdiff_t rowBytes) 
 
 OfxStatus callPlugin(FuzzHost& host, OfxPlugin& plugin, const char* action,
                      OfxImageEffectHandle handle, PropertySet* in, PropertySet* out) {
-  host.beginAction();
-  OfxPropertySetHandle inArgs = in != nullptr ? host.arguments(*in) : nullptr;
-  OfxPropertySetHandle outArgs = out != nullptr ? host.arguments(*out) : nullptr;
+  OfxPropertySetHandle inArgs = nullptr, outArgs = nullptr;
+  {
+    const HostLock lock;
+    host.beginAction();
+    inArgs = in != nullptr ? host.arguments(*in) : nullptr;
+    outArgs = out != nullptr ? host.arguments(*out) : nullptr;
+  }
   const OfxStatus status = plugin.mainEntry(action, handle, inArgs, outArgs);
-  if (out != nullptr) *out = *host.propertySet(outArgs, action);  // what the plug-in answered
+  if (out != nullptr) {
+    const HostLock lock;
+    *out = *host.propertySet(outArgs, action);  // what the plug-in answered
+  }
   return status;
+}
+
+const HostImage* FuzzHost::lastOutput() const {
+  const HostLock lock;
+  auto it = lastOutputs_.find(std::this_thread::get_id());
+  return it == lastOutputs_.end() ? nullptr : it->second.get();
+}
+
+bool FuzzHost::withholds(const std::string& suite, int version) const {
+  return withheld_.count({suite, version}) != 0;
 }
 
 double sampleAt(const HostImage& image, int x, int y, int c) {

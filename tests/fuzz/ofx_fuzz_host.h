@@ -14,6 +14,7 @@
 #include <memory>
 #include <set>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "fuzz_check.h"
@@ -57,6 +58,11 @@ struct ImageSpec {
   // images of other regions, or padded with black.
   OfxRectI picture{0, 0, 0, 0};
   OfxRectI painted{0, 0, 0, 0};
+  // What the image says of its colours (kOfxImageEffectPropPreMultiplication), and whether the
+  // picture's colours are painted multiplied by its alpha (RGBA only).
+  std::string premultiplication = kOfxImagePreMultiplied;
+  bool premultipliedPixels = false;
+  OfxRectI nanPixels{0, 0, 0, 0};  // every sample NaN inside (a broken render upstream)
 };
 
 // An image the host hands out: its properties and its pixel memory (exactly the rows declared,
@@ -74,6 +80,8 @@ struct HostImage {
 struct HostParam {
   std::string type;
   PropertySet props;
+  // The user's keys (time -> every element, canonical); none: the described default.
+  std::map<double, std::vector<double>> keys;
 };
 
 struct HostClip {
@@ -133,8 +141,12 @@ class FuzzHost {
   const Fault* nextFault();
 
   int imagesOutstanding() const { return int(images_.size()); }
-  // The last Output image the plug-in released, to read what it wrote (null before one).
-  const HostImage* lastOutput() const { return lastOutput_.get(); }
+  // The last Output image the plug-in released on the calling thread, to read what it wrote
+  // (null before one).
+  const HostImage* lastOutput() const;
+  // A host without suite `name` at `version`: fetchSuite answers null for it.
+  void withhold(const std::string& name, int version) { withheld_.insert({name, version}); }
+  bool withholds(const std::string& name, int version) const;
   bool messageSuiteGiven() const { return messageSuiteGiven_; }
   std::vector<PostedMessage> messages;
   std::map<std::string, int> imagesMade;  // clipGetImage answers with an image, by clip name
@@ -164,7 +176,8 @@ class FuzzHost {
   std::vector<std::unique_ptr<PropertySet>> argumentSets_;
   std::map<OfxPropertySetHandle, std::unique_ptr<HostImage>> images_;
   std::set<const void*> released_;
-  std::unique_ptr<HostImage> lastOutput_;
+  std::map<std::thread::id, std::unique_ptr<HostImage>> lastOutputs_;
+  std::set<std::pair<std::string, int>> withheld_;
   std::vector<std::unique_ptr<std::string>> texts_;
   bool messageSuiteGiven_ = false;
   int projectWidth_ = 1, projectHeight_ = 1;

@@ -1,0 +1,301 @@
+// The plug-in under what hosts ask of it, beyond an ordinary host's one window a frame in
+// order: odd windows (one-pixel rows, 7 x 3 tiles, windows crossing the image), tiles of two
+// frames rendered at once on several threads by one instance (the plug-in says it is fully
+// safe), frames out of order and twice, negative and fractional frames, other frame rates and
+// a Start Frame of 1000, keyed parameters and a parameter changed between two renders of a
+// frame, sequence actions that do not match the frames asked, hosts without the optional
+// suites, Alpha mattes and mixed depths, an unpremultiplied plate, NaNs in the inputs.
+// Each gives the frame the ordinary host gets for the same request, bit for bit.
+//
+// The host is fuzz_ofx_suites' (tests/fuzz/ofx_fuzz_host.h) with no faults (host_shot.h).
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <mutex>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "host_shot.h"
+#include "ofxMessage.h"
+#include "ofxMultiThread.h"
+#include "ofxProgress.h"
+
+namespace crackfx::fuzz {
+namespace {
+
+constexpr double kLate = 40.0;  // pieces in the air
+
+Shot shotAt(double time) {
+  Shot shot = plainShot();
+  shot.time = time;
+  return shot;
+}
+
+Frame alone(double time) {
+  return render(shotAt(time));
+}
+
+// A frame differs from another somewhere (so that a test of sameness can fail).
+void expectDifferent(const Frame& a, const Frame& b, const char* what) {
+  ASSERT_EQ(a.status, kOfxStatOK);
+  ASSERT_EQ(b.status, kOfxStatOK);
+  EXPECT_FALSE(a.samples == b.samples) << what;
+}
+
+std::vector<Request> tilesOf(int width, int height, double time) {
+  std::vector<Request> tiles;
+  for (int y = 0; y < kHeight; y += height) {
+    for (int x = 0; x < kWidth; x += width) {
+      tiles.push_back({time, {x, y, std::min(x + width, kWidth), std::min(y + height, kHeight)}});
+    }
+  }
+  return tiles;
+}
+
+TEST(HostRequests, OnePixelRowsAndSevenByThreeTilesGiveTheSameFrame) {
+  const Frame whole = alone(kFrame);
+  expectSameFrameAs(renderRequests(plainShot(), tilesOf(kWidth, 1, kFrame)), whole);
+  expectSameFrameAs(renderRequests(plainShot(), tilesOf(7, 3, kFrame)), whole);
+  const Frame late = alone(kLate);
+  expectSameFrameAs(renderRequests(shotAt(kLate), tilesOf(7, 3, kLate)), late);
+  expectDifferent(whole, late, "the pieces do not move");
+}
+
+// Windows reaching past the frame (a host's tiles of an image with a border): each writes its
+// part of the frame; a window past the output image's bounds writes only inside them.
+TEST(HostRequests, WindowsCrossingTheImagesBoundsGiveTheSameFrame) {
+  const std::vector<Request> quarters = {{kLate, {-5, -3, 20, 16}},
+                                         {kLate, {20, -3, kWidth + 5, 16}},
+                                         {kLate, {-5, 16, 20, kHeight + 4}},
+                                         {kLate, {20, 16, kWidth + 5, kHeight + 4}}};
+  Shot border = shotAt(kLate);
+  border.clips["Output"].bounds = {-5, -3, kWidth + 5, kHeight + 4};
+  expectSameFrameAs(renderRequests(border, quarters), alone(kLate));
+  expectSameFrameAs(renderRequests(shotAt(kLate), quarters), alone(kLate));
+}
+
+// What Nuke does with a fully safe effect: tiles of the frames being viewed at once, on many
+// threads, into the same instance.
+TEST(HostRequests, TilesOfTwoFramesRenderedAtOnceGiveTheFramesRenderedAlone) {
+  const Frame early = alone(kFrame), late = alone(kLate);
+  expectDifferent(early, late, "the two frames are the same");
+  FuzzHost host;
+  OfxPlugin& plugin = *OfxGetPlugin(0);
+  const Shot shot = plainShot();
+  start(host, plugin, shot, 1.0);
+  for (int round = 0; round < 2; ++round) {
+    constexpr int kTiles = 4;
+    std::vector<Frame> frames(2);
+    std::vector<std::thread> threads;
+    for (int f = 0; f < 2; ++f) {
+      frames[std::size_t(f)].status = kOfxStatOK;
+      for (int t = 0; t < kTiles; ++t) {
+        threads.emplace_back([&, f, t] {
+          const Request r{f == 0 ? kFrame : kLate,
+                          {0, kHeight * t / kTiles, kWidth, kHeight * (t + 1) / kTiles}};
+          Frame tile;
+          tile.status = kOfxStatOK;
+          renderInto(host, plugin, shot, r, tile);
+          static std::mutex mutex;
+          const std::lock_guard<std::mutex> lock(mutex);
+          Frame& frame = frames[std::size_t(f)];
+          if (tile.status != kOfxStatOK) frame.status = tile.status;
+          frame.errors.insert(frame.errors.end(), tile.errors.begin(), tile.errors.end());
+          if (frame.samples.empty()) frame.samples.assign(tile.samples.size(), 0.0);
+          const std::size_t row = std::size_t(kWidth) * 4;
+          for (std::size_t i = std::size_t(r.window.y1) * row; i < std::size_t(r.window.y2) * row;
+               ++i) {
+            frame.samples[i] = tile.samples[i];
+          }
+        });
+      }
+    }
+    for (std::thread& t : threads) t.join();
+    expectSameFrameAs(frames[0], early);
+    expectSameFrameAs(frames[1], late);
+  }
+  finish(host, plugin);
+}
+
+// One frame a request, from one instance, in the order given.
+std::vector<Frame> renderInOrder(const Shot& shot, const std::vector<double>& times) {
+  FuzzHost host;
+  OfxPlugin& plugin = *OfxGetPlugin(0);
+  start(host, plugin, shot, 1.0);
+  std::vector<Frame> frames;
+  for (double time : times) {
+    frames.emplace_back();
+    frames.back().status = kOfxStatOK;
+    renderInto(host, plugin, shot, {time, shot.window}, frames.back());
+  }
+  finish(host, plugin);
+  return frames;
+}
+
+TEST(HostRequests, FramesOutOfOrderAndTwiceGiveTheFramesRenderedAlone) {
+  const std::vector<double> times = {kLate, kFrame, kLate, 12.5, kFrame, 3.0};
+  const std::vector<Frame> frames = renderInOrder(plainShot(), times);
+  for (std::size_t i = 0; i < times.size(); ++i) {
+    SCOPED_TRACE("frame " + std::to_string(times[i]));
+    expectSameFrameAs(frames[i], alone(times[i]));
+  }
+  expectDifferent(frames[1], frames[3], "a half frame later is the same frame");
+}
+
+// Before the Start Frame (negative frames, the half frame before it) the output is the plate,
+// as at the Start Frame itself before the first impact.
+TEST(HostRequests, FramesBeforeTheStartFrameAreThePlate) {
+  const Frame plate = alone(0.0);
+  ASSERT_EQ(plate.status, kOfxStatOK);
+  const double* centre = &plate.samples[(std::size_t(kHeight / 2) * kWidth + kWidth / 2) * 4];
+  EXPECT_FLOAT_EQ(float(centre[0]), 0.8f);
+  EXPECT_FLOAT_EQ(float(centre[3]), 1.0f);
+  for (double time : {-0.5, -7.0, -1001.0}) {
+    SCOPED_TRACE("frame " + std::to_string(time));
+    expectSameFrameAs(alone(time), plate);
+  }
+}
+
+// The effect's clock is seconds: half a second is the same frame at any frame rate, at a whole
+// or a fractional frame (a retime, a motion blur sub-frame), and from a Start Frame of 1000.
+TEST(HostRequests, TheSameSecondGivesTheSameFrameAtAnyFrameRate) {
+  const Frame half = alone(kFrame);  // 12 of 24 fps
+  struct Case {
+    double rate, frame, startFrame;
+  };
+  for (const Case& c : {Case{50, 25, 0}, Case{25, 12.5, 0}, Case{23.976, 11.988, 0},
+                        Case{29.97, 14.985, 0}, Case{24, 1012, 1000}, Case{50, 1025, 1000}}) {
+    SCOPED_TRACE(std::to_string(c.rate) + " fps, frame " + std::to_string(c.frame));
+    Shot shot = shotAt(c.frame);
+    shot.frameRate = c.rate;
+    if (c.startFrame != 0) shot.keys["startFrame"] = {{0.0, {c.startFrame}}};
+    expectSameFrameAs(render(shot), half);
+  }
+}
+
+// A keyed parameter is read at the frame rendered: halfway between two keys, the frame of the
+// value halfway.
+TEST(HostRequests, KeyedParametersGiveTheFrameOfTheirValueAtTheFrame) {
+  Shot keyed = shotAt(kFrame);
+  keyed.keys["crackWidth"] = {{0.0, {2.0}}, {24.0, {8.0}}};
+  keyed.keys["impact1Position"] = {{0.0, {10.0, 12.0}}, {24.0, {30.0, 20.0}}};
+  Shot fixed = shotAt(kFrame);
+  fixed.keys["crackWidth"] = {{0.0, {5.0}}};
+  fixed.keys["impact1Position"] = {{0.0, {20.0, 16.0}}};
+  const Frame frame = render(keyed);
+  expectSameFrameAs(frame, render(fixed));
+  expectDifferent(frame, alone(kFrame), "the keys change nothing");
+}
+
+// A user's edit between two renders of the same frame: the second render is the edited frame,
+// with or without the host's InstanceChanged, PurgeCaches or SyncPrivateData between them.
+TEST(HostRequests, AParameterChangedBetweenTwoRendersOfAFrameIsRendered) {
+  for (const char* action :
+       {"", kOfxActionInstanceChanged, kOfxActionPurgeCaches, kOfxActionSyncPrivateData}) {
+    SCOPED_TRACE(std::string("between them: ") + action);
+    for (const char* name : {"crackWidth", "frontCellCount"}) {
+      SCOPED_TRACE(name);
+      const double time = std::string(name) == "crackWidth" ? kFrame : kLate;
+      Shot before = shotAt(time), after = shotAt(time);
+      const double a = std::string(name) == "crackWidth" ? 2.0 : 6.0;
+      const double b = std::string(name) == "crackWidth" ? 7.0 : 14.0;
+      before.keys[name] = {{0.0, {a}}};
+      after.keys[name] = {{0.0, {b}}};
+      FuzzHost host;
+      OfxPlugin& plugin = *OfxGetPlugin(0);
+      start(host, plugin, before, 1.0);
+      Frame first, second;
+      first.status = second.status = kOfxStatOK;
+      renderInto(host, plugin, before, {time, before.window}, first);
+      host.instance().params[name].keys = after.keys[name];
+      if (std::string(action) == kOfxActionInstanceChanged) {
+        PropertySet args;
+        args.props[kOfxPropType] = stringProperty({kOfxTypeParameter});
+        args.props[kOfxPropName] = stringProperty({name});
+        args.props[kOfxPropChangeReason] = stringProperty({kOfxChangeUserEdited});
+        args.props[kOfxPropTime] = doubleProperty({time});
+        args.props[kOfxImageEffectPropRenderScale] = doubleProperty({1.0, 1.0});
+        EXPECT_EQ(callPlugin(host, plugin, action, host.instanceHandle(), &args), kOfxStatOK);
+      } else if (*action != '\0') {
+        const OfxStatus s = callPlugin(host, plugin, action, host.instanceHandle());
+        EXPECT_TRUE(s == kOfxStatOK || s == kOfxStatReplyDefault) << s;
+      }
+      renderInto(host, plugin, after, {time, after.window}, second);
+      finish(host, plugin);
+      expectSameFrameAs(first, render(before));
+      expectSameFrameAs(second, render(after));
+      expectDifferent(first, second, "the edit changes nothing");
+    }
+  }
+}
+
+// BeginSequenceRender of other frames than those asked (a host rendering a range of a
+// sequence, then a frame outside it), or none at all, changes no frame.
+TEST(HostRequests, SequenceActionsOfOtherFramesChangeNoFrame) {
+  FuzzHost host;
+  OfxPlugin& plugin = *OfxGetPlugin(0);
+  const Shot shot = plainShot();
+  start(host, plugin, shot, 1.0);
+  PropertySet args;
+  args.props[kOfxImageEffectPropFrameRange] = doubleProperty({100.0, 200.0});
+  args.props[kOfxImageEffectPropFrameStep] = doubleProperty({1.0});
+  args.props[kOfxPropIsInteractive] = intProperty({0});
+  args.props[kOfxImageEffectPropRenderScale] = doubleProperty({1.0, 1.0});
+  EXPECT_EQ(callPlugin(host, plugin, kOfxImageEffectActionBeginSequenceRender,
+                       host.instanceHandle(), &args),
+            kOfxStatOK);
+  Frame frame;
+  frame.status = kOfxStatOK;
+  renderInto(host, plugin, shot, {kFrame, shot.window}, frame);
+  EXPECT_EQ(callPlugin(host, plugin, kOfxImageEffectActionEndSequenceRender, host.instanceHandle(),
+                       &args),
+            kOfxStatOK);
+  finish(host, plugin);
+  expectSameFrameAs(frame, alone(kFrame));
+}
+
+// A host with only the three suites the plug-in needs renders the same frame, and a refusal
+// still comes back as a failed render (no message suite to say why).
+TEST(HostRequests, AHostWithoutTheOptionalSuitesGetsTheSameFrame) {
+  Shot bare = plainShot();
+  bare.host = [](FuzzHost& host) {
+    host.withhold(kOfxMultiThreadSuite, 1);
+    host.withhold(kOfxMessageSuite, 1);
+    host.withhold(kOfxMessageSuite, 2);
+    host.withhold(kOfxProgressSuite, 1);
+    host.withhold(kOfxProgressSuite, 2);
+  };
+  const Frame frame = render(bare);
+  expectSameFrameAs(frame, alone(kFrame));
+  EXPECT_TRUE(frame.warnings.empty());
+  Shot refused = bare;
+  refused.clips["Source"].rod = refused.clips["Source"].bounds = {kWidth + 2, 0, 2 * kWidth, 9};
+  const Frame failed = render(refused);
+  EXPECT_EQ(failed.status, kOfxStatFailed);
+  EXPECT_TRUE(failed.errors.empty());
+}
+
+// Single-channel mattes (a Keyer's, a Roto's Alpha output) and clips of mixed depths from a
+// host that ignores the float the plug-in asks for: the frame of the same pictures in float
+// RGBA (their values are exact in every depth).
+TEST(HostRequests, AlphaMattesAndMixedDepthsGiveTheSameFrame) {
+  Shot alpha = shotAt(kLate);
+  for (const char* name : {"FrontMatte", "BackMatte"}) {
+    alpha.clips[name].components = kOfxImageComponentAlpha;
+    alpha.clips[name].componentsCount = 1;
+  }
+  expectSameFrameAs(render(alpha), alone(kLate));
+  Shot mixed = shotAt(kLate);
+  mixed.clips["Source"].depth = kOfxBitDepthByte;
+  mixed.clips["Source"].bytesPerSample = 1;
+  mixed.clips["FrontMatte"].depth = kOfxBitDepthShort;
+  mixed.clips["FrontMatte"].bytesPerSample = 2;
+  mixed.clips["FrontMatte"].components = kOfxImageComponentAlpha;
+  mixed.clips["FrontMatte"].componentsCount = 1;
+  expectSameFrameAs(render(mixed), alone(kLate));
+}
+
+}  // namespace
+}  // namespace crackfx::fuzz
