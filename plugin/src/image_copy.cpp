@@ -69,6 +69,12 @@ void storeSample(unsigned char* row, std::ptrdiff_t i, int bytes, float v) {
   }
 }
 
+void premultiplyRow(float* rgba, int pixels) {
+  for (float* p = rgba; p != rgba + std::ptrdiff_t(pixels) * 4; p += 4) {
+    for (int c = 0; c < 3; ++c) p[c] *= p[3];
+  }
+}
+
 }  // namespace
 
 Status checkLayout(OfxPixels& px, const char* clipLabel, std::string& note) {
@@ -126,13 +132,15 @@ Status copyToImage(const OfxPixels& px, const char* clipLabel, FrameSize frame, 
     if (px.bytesPerSample == 4 && n == channels) {  // the common case: a plain copy
       std::memcpy(dst, row + std::ptrdiff_t(x1 - px.bounds.x1) * n * 4,
                   std::size_t(std::max(0, x2 - x1)) * std::size_t(channels) * sizeof(float));
-      continue;
+    } else {
+      for (int x = x1; x < x2; ++x) {
+        const std::ptrdiff_t i = std::ptrdiff_t(x - px.bounds.x1) * n;
+        float* p = dst + std::ptrdiff_t(x - x1) * channels;
+        for (int c = 0; c < n; ++c) p[c] = sampleAt(row, i + c, px.bytesPerSample);
+        if (n == 3) p[3] = 1.0f;
+      }
     }
-    for (int x = x1; x < x2; ++x, dst += channels) {
-      const std::ptrdiff_t i = std::ptrdiff_t(x - px.bounds.x1) * n;
-      for (int c = 0; c < n; ++c) dst[c] = sampleAt(row, i + c, px.bytesPerSample);
-      if (n == 3) dst[3] = 1.0f;
-    }
+    if (px.unpremultiplied && n == 4) premultiplyRow(dst, x2 - x1);
   }
   return Status::success();
 }
@@ -140,6 +148,7 @@ Status copyToImage(const OfxPixels& px, const char* clipLabel, FrameSize frame, 
 bool borrowFrameImage(const OfxPixels& px, FrameSize frame, Image& out) {
   const int width = frame.width, height = frame.height;
   if (width <= 0 || height <= 0 || px.data == nullptr || px.bytesPerSample != 4) return false;
+  if (px.unpremultiplied && px.components == 4) return false;
   if (px.components != 1 && px.components != 4) return false;
   if (px.bounds.x1 != 0 || px.bounds.y1 != 0 || px.bounds.x2 != width || px.bounds.y2 != height) {
     return false;

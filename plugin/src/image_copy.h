@@ -18,6 +18,8 @@ struct OfxPixels {
   std::ptrdiff_t rowBytes = 0;  // kOfxImagePropRowBytes, may be negative
   int components = 0;           // 1 (Alpha), 3 (RGB) or 4 (RGBA)
   int bytesPerSample = 4;       // 1 (kOfxBitDepthByte), 2 (Short) or 4 (Float)
+  // kOfxImageUnPreMultiplied: RGB not yet multiplied by A (RGBA images only)
+  bool unpremultiplied = false;
 };
 
 // Bytes per sample of a kOfxBitDepth* string; 0 if unknown (or Half, which we do not take).
@@ -46,11 +48,13 @@ FrameSize regionFrame(const OfxPixels& pixels);
 // host's image is pixel (x, y) of the frame); pixels the host did not supply (outside `bounds`)
 // are transparent black, the OFX rule, and pixels outside the frame are left out. Alpha images
 // give 1 channel, RGB and RGBA give 4 (RGB gets alpha 1); 8 and 16-bit samples are scaled to
-// [0, 1]. Fails, naming `clipLabel`, when the frame is empty or the layout unsupported.
+// [0, 1]; unpremultiplied RGBA is premultiplied (the effect works on premultiplied colours).
+// Fails, naming `clipLabel`, when the frame is empty or the layout unsupported.
 Status copyToImage(const OfxPixels& pixels, const char* clipLabel, FrameSize frame, Image& out);
 
 // The same frame image without a copy, when the host's pixels already are one: float RGBA or
-// Alpha, bounds exactly the frame, rows bottom to top without padding. `out` then borrows them
+// Alpha, premultiplied, bounds exactly the frame, rows bottom to top without padding. `out`
+// then borrows them
 // (valid while the host's image is held); false leaves `out` alone.
 bool borrowFrameImage(const OfxPixels& pixels, FrameSize frame, Image& out);
 

@@ -73,6 +73,8 @@ Status describePixels(const FetchedImage& image, const char* clipLabel, OfxPixel
   out.rod = rectProperty(props, kOfxImagePropRegionOfDefinition);
   out.rowBytes = props.getInt(kOfxImagePropRowBytes);
   out.components = componentCount(props.getString(kOfxImageEffectPropComponents).c_str());
+  out.unpremultiplied =
+      props.getString(kOfxImageEffectPropPreMultiplication) == kOfxImageUnPreMultiplied;
   std::string note;
   if (Status s = checkLayout(out, clipLabel, note); !s) return s;
   if (!note.empty()) diagnostics.warn(note);

@@ -297,5 +297,17 @@ TEST(HostRequests, AlphaMattesAndMixedDepthsGiveTheSameFrame) {
   expectSameFrameAs(render(mixed), alone(kLate));
 }
 
+// A plate the host says is unpremultiplied (a Read of a straight-alpha PNG) is the same
+// picture as its premultiplied form: the same frame.
+TEST(HostRequests, AnUnpremultipliedPlateGivesTheFrameOfItsPremultipliedForm) {
+  for (double time : {0.0, kLate}) {
+    SCOPED_TRACE("frame " + std::to_string(time));
+    Shot premultiplied = shotAt(time), straight = shotAt(time);
+    premultiplied.clips["Source"].premultipliedPixels = true;
+    straight.clips["Source"].premultiplication = kOfxImageUnPreMultiplied;
+    expectSameFrameAs(render(straight), render(premultiplied));
+  }
+}
+
 }  // namespace
 }  // namespace crackfx::fuzz
