@@ -17,6 +17,7 @@
 #include <thread>
 #include <vector>
 
+#include "crackfx/effect.h"
 #include "host_shot.h"
 #include "ofxMessage.h"
 #include "ofxMultiThread.h"
@@ -306,6 +307,29 @@ TEST(HostRequests, AnUnpremultipliedPlateGivesTheFrameOfItsPremultipliedForm) {
     premultiplied.clips["Source"].premultipliedPixels = true;
     straight.clips["Source"].premultiplication = kOfxImageUnPreMultiplied;
     expectSameFrameAs(render(straight), render(premultiplied));
+  }
+}
+
+// NaNs in an input (a broken render upstream): refused, naming the input, never a crash, a
+// hang or NaNs passed on; whether or not the caches hold the mattes of the frame already (a
+// user connecting a Background to a shot that rendered without one).
+TEST(HostRequests, NaNsInTheInputsAreRefusedByName) {
+  for (const bool warm : {false, true}) {
+    for (const char* name : {"Source", "FrontMatte", "BackMatte", "Background", "ShadowMatte",
+                             "BackTexture", "SideTexture"}) {
+      SCOPED_TRACE(std::string(name) + (warm ? ", after a frame of the same mattes" : ""));
+      if (warm) {
+        ASSERT_EQ(alone(kLate).status, kOfxStatOK);
+      } else {
+        purgeCaches();
+      }
+      Shot nan = shotAt(kLate);
+      nan.clips[name] = plainClip();
+      nan.clips[name].nanPixels = {14, 10, 18, 13};
+      const Frame frame = render(nan);
+      expectRefusal(frame, std::string(name) + " has NaN or infinite values");
+      for (double v : frame.samples) ASSERT_TRUE(std::isfinite(v));
+    }
   }
 }
 

@@ -6,6 +6,7 @@
 #include <cstring>
 #include <string>
 #include <thread>
+#include <utility>
 #include <vector>
 
 #include "crackfx/parallel.h"
@@ -363,6 +364,13 @@ Status buildLayerTextures(const LayerInputs& in, Layers& l) {
   }
   if (Status s = checkPlateValues(*in.plate, in.threads); !s) return s;
   const int threads = std::max(1, in.threads);
+  // Checked again here: the layers these textures are added to may come from a cache whose key
+  // leaves out the clips only the textures read.
+  for (const auto& [image, name] :
+       {std::pair{in.backTexture, "BackTexture"}, std::pair{in.background, "Background"}}) {
+    if (image == nullptr) continue;
+    if (Status s = checkClip(*image, name, *in.plate, true, threads); !s) return s;
+  }
   Image converted;  // only an RGB plate needs a converted copy
   if (in.plate->channels != 4) converted = toRgba(*in.plate);
   const Image& plate = in.plate->channels == 4 ? *in.plate : converted;
