@@ -120,6 +120,60 @@ TEST(HostRequests, TilesOfTwoFramesRenderedAtOnceGiveTheFramesRenderedAlone) {
   finish(host, plugin);
 }
 
+// A shot at proxy scale 0.5: every clip (the project at the scale) half the plate's size.
+Shot halfScale(double time) {
+  Shot shot = shotAt(time);
+  shot.scale = 0.5;
+  shot.window = {0, 0, kWidth / 2, kHeight / 2};
+  for (auto& [name, clip] : shot.clips) {
+    clip.rod = clip.bounds = clip.picture = {0, 0, kWidth / 2, kHeight / 2};
+  }
+  return shot;
+}
+
+// A viewer toggling proxy mode in the middle of a sequence: one instance asked for frames at
+// scale 1, then 0.5, then 1 again; each is the frame a fresh instance gives at its scale.
+TEST(HostRequests, ARenderScaleChangingBetweenFramesGivesEachFrameAtItsScale) {
+  const std::vector<Shot> shots = {shotAt(kFrame), halfScale(kFrame), halfScale(kLate),
+                                   shotAt(kLate), shotAt(kFrame)};
+  FuzzHost host;
+  OfxPlugin& plugin = *OfxGetPlugin(0);
+  start(host, plugin, shots.front(), 1.0);
+  std::vector<Frame> frames;
+  for (const Shot& shot : shots) {
+    for (const auto& [name, clip] : shot.clips) host.instance().clips[name].spec = clip;
+    frames.emplace_back();
+    frames.back().status = kOfxStatOK;
+    renderInto(host, plugin, shot, {shot.time, shot.window}, frames.back());
+  }
+  finish(host, plugin);
+  for (std::size_t i = 0; i < shots.size(); ++i) {
+    SCOPED_TRACE("request " + std::to_string(i));
+    expectSameFrameAs(frames[i], render(shots[i]));
+  }
+  expectDifferent(frames[0], frames[1], "the proxy is the full-size frame");
+}
+
+// Pixel aspect ratios of real formats (DV's 0.9, 4:3 anamorphic 1.33): the whole plate, the
+// same frame every time.
+TEST(HostRequests, PixelAspectRatiosOfRealFormatsRenderTheWholePlate) {
+  for (double par : {0.9, 1.33, 2.0}) {
+    SCOPED_TRACE("pixel aspect " + std::to_string(par));
+    const Frame frame = render(shotAt(kLate), par);
+    ASSERT_EQ(frame.status, kOfxStatOK) << (frame.errors.empty() ? "" : frame.errors.front());
+    int opaqueLeft = 0, opaqueRight = 0;
+    for (int y = 0; y < kHeight; ++y) {
+      for (int x = 0; x < kWidth; ++x) {
+        const bool opaque = frame.samples[(std::size_t(y) * kWidth + std::size_t(x)) * 4 + 3] > 0;
+        (x < kWidth / 2 ? opaqueLeft : opaqueRight) += opaque;
+      }
+    }
+    EXPECT_GT(opaqueLeft, 0);
+    EXPECT_GT(opaqueRight, 0);
+    expectSameFrameAs(render(shotAt(kLate), par), frame);
+  }
+}
+
 // One frame a request, from one instance, in the order given.
 std::vector<Frame> renderInOrder(const Shot& shot, const std::vector<double>& times) {
   FuzzHost host;
