@@ -46,6 +46,8 @@ struct Shot {
   std::map<std::string, std::map<double, std::vector<double>>> keys;
   // Called before Load: what the host is (the suites it lacks).
   std::function<void(FuzzHost&)> host;
+  // The Output image of each Render is the render window's size (Nuke's), not the clip's.
+  bool outputIsTheWindow = false;
 };
 
 inline Shot plainShot() {
@@ -127,6 +129,8 @@ inline void renderInto(FuzzHost& host, OfxPlugin& plugin, const Shot& shot, cons
   args.props[kOfxImageEffectPropRenderWindow] =
       intProperty({r.window.x1, r.window.y1, r.window.x2, r.window.y2});
   args.props[kOfxImageEffectPropFieldToRender] = stringProperty({kOfxImageFieldNone});
+  if (shot.outputIsTheWindow)
+    host.instance().clips[kOfxImageEffectOutputClipName].spec.bounds = r.window;
   const std::size_t before = host.messages.size();
   const OfxStatus status =
       callPlugin(host, plugin, kOfxImageEffectActionRender, host.instanceHandle(), &args);

@@ -55,13 +55,21 @@ std::vector<Request> tilesOf(int width, int height, double time) {
   return tiles;
 }
 
+// One-pixel rows and columns, 7 x 3 tiles; also into output images only as big as the window,
+// as Nuke hands them out.
 TEST(HostRequests, OnePixelRowsAndSevenByThreeTilesGiveTheSameFrame) {
-  const Frame whole = alone(kFrame);
-  expectSameFrameAs(renderRequests(plainShot(), tilesOf(kWidth, 1, kFrame)), whole);
-  expectSameFrameAs(renderRequests(plainShot(), tilesOf(7, 3, kFrame)), whole);
-  const Frame late = alone(kLate);
-  expectSameFrameAs(renderRequests(shotAt(kLate), tilesOf(7, 3, kLate)), late);
-  expectDifferent(whole, late, "the pieces do not move");
+  for (const bool windowSized : {false, true}) {
+    SCOPED_TRACE(windowSized ? "output images of the window's size" : "output images of the frame");
+    Shot early = shotAt(kFrame), late = shotAt(kLate);
+    early.outputIsTheWindow = late.outputIsTheWindow = windowSized;
+    const Frame whole = alone(kFrame);
+    expectSameFrameAs(renderRequests(early, tilesOf(kWidth, 1, kFrame)), whole);
+    expectSameFrameAs(renderRequests(early, tilesOf(7, 3, kFrame)), whole);
+    const Frame fallen = alone(kLate);
+    expectSameFrameAs(renderRequests(late, tilesOf(7, 3, kLate)), fallen);
+    expectSameFrameAs(renderRequests(late, tilesOf(1, kHeight, kLate)), fallen);  // columns
+    expectDifferent(whole, fallen, "the pieces do not move");
+  }
 }
 
 // Windows reaching past the frame (a host's tiles of an image with a border): each writes its
@@ -75,6 +83,9 @@ TEST(HostRequests, WindowsCrossingTheImagesBoundsGiveTheSameFrame) {
   border.clips["Output"].bounds = {-5, -3, kWidth + 5, kHeight + 4};
   expectSameFrameAs(renderRequests(border, quarters), alone(kLate));
   expectSameFrameAs(renderRequests(shotAt(kLate), quarters), alone(kLate));
+  Shot windowSized = shotAt(kLate);
+  windowSized.outputIsTheWindow = true;
+  expectSameFrameAs(renderRequests(windowSized, quarters), alone(kLate));
 }
 
 // What Nuke does with a fully safe effect: tiles of the frames being viewed at once, on many
