@@ -46,6 +46,9 @@ struct Shot {
   std::map<std::string, std::map<double, std::vector<double>>> keys;
   // Called before Load: what the host is (the suites it lacks).
   std::function<void(FuzzHost&)> host;
+  // Called after the host made the instance, before CreateInstance: what it says of it.
+  std::function<void(FuzzHost&)> instance;
+  std::string context = kOfxImageEffectContextGeneral;
   // The Output image of each Render is the render window's size (Nuke's), not the clip's.
   bool outputIsTheWindow = false;
 };
@@ -84,7 +87,8 @@ inline void readOutput(const HostImage& out, const OfxRectI& window, Frame& fram
   }
 }
 
-// Loads the plug-in and makes a General instance of `shot` in a project of the plate's size.
+// Loads the plug-in and makes an instance of `shot` (General unless it says) in a project of
+// the plate's size.
 inline void start(FuzzHost& host, OfxPlugin& plugin, const Shot& shot, double pixelAspect) {
   host.setProjectSize(int(std::lround(shot.projectWidth * pixelAspect)),
                       shot.projectHeight);  // canonical
@@ -93,13 +97,13 @@ inline void start(FuzzHost& host, OfxPlugin& plugin, const Shot& shot, double pi
   EXPECT_EQ(callPlugin(host, plugin, kOfxActionLoad, nullptr), kOfxStatOK);
   EXPECT_EQ(callPlugin(host, plugin, kOfxActionDescribe, host.descriptorHandle()), kOfxStatOK);
   PropertySet context;
-  context.props[kOfxImageEffectPropContext] = stringProperty({kOfxImageEffectContextGeneral});
+  context.props[kOfxImageEffectPropContext] = stringProperty({shot.context});
   EXPECT_EQ(callPlugin(host, plugin, kOfxImageEffectActionDescribeInContext,
                        host.descriptorHandle(), &context),
             kOfxStatOK);
   std::map<std::string, ImageSpec> clips = shot.clips;
   clips["Source"].pixelAspect = pixelAspect;
-  host.instantiate(kOfxImageEffectContextGeneral, clips);
+  host.instantiate(shot.context, clips);
   host.instance().props.props[kOfxImageEffectPropFrameRate] = doubleProperty({shot.frameRate});
   for (auto& [name, clip] : host.instance().clips) {
     clip.props.props[kOfxImageEffectPropFrameRate] = doubleProperty({shot.frameRate});
@@ -108,6 +112,7 @@ inline void start(FuzzHost& host, OfxPlugin& plugin, const Shot& shot, double pi
     ASSERT_EQ(host.instance().params.count(name), 1u) << "no parameter " << name;
     host.instance().params[name].keys = keys;
   }
+  if (shot.instance) shot.instance(host);
   EXPECT_EQ(callPlugin(host, plugin, kOfxActionCreateInstance, host.instanceHandle()), kOfxStatOK);
 }
 

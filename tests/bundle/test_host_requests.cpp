@@ -185,6 +185,59 @@ TEST(HostRequests, PixelAspectRatiosOfRealFormatsRenderTheWholePlate) {
   }
 }
 
+// Hosts that offer only the Filter context (its Source's alpha is the front matte, there is no
+// back half): the frame of the General context with the Source as its front matte alone.
+TEST(HostRequests, TheFilterContextIsTheGeneralOneWithTheSourceAsFrontMatte) {
+  Shot filter = shotAt(kLate);
+  filter.context = kOfxImageEffectContextFilter;
+  filter.clips.erase("FrontMatte");
+  filter.clips.erase("BackMatte");
+  Shot general = shotAt(kLate);
+  general.clips.erase("BackMatte");
+  const Frame frame = render(filter);
+  expectSameFrameAs(frame, render(general));
+  expectDifferent(frame, alone(kLate), "the back half changes nothing");
+}
+
+// A host that says nothing of its project (no extent, size or offset): the frame is the
+// Source's region, as the project's would be.
+TEST(HostRequests, AHostWithoutAProjectGetsTheFrameOfTheSourcesRegion) {
+  Shot shot = shotAt(kLate);
+  shot.instance = [](FuzzHost& host) {
+    for (const char* p : {kOfxImageEffectPropProjectExtent, kOfxImageEffectPropProjectSize,
+                          kOfxImageEffectPropProjectOffset}) {
+      host.instance().props.props.erase(p);
+    }
+  };
+  expectSameFrameAs(render(shot), alone(kLate));
+}
+
+// An optional clip disconnected and connected again between renders of one instance (a user
+// at work in a compositor): each render is the frame of what is connected then.
+TEST(HostRequests, AClipDisconnectedAndReconnectedGivesTheFrameOfWhatIsConnected) {
+  Shot with = shotAt(kLate);
+  with.clips["Background"] = plainClip();
+  with.clips["Background"].picture = {6, 4, kWidth + 6, kHeight + 4};
+  const Shot without = shotAt(kLate);
+  FuzzHost host;
+  OfxPlugin& plugin = *OfxGetPlugin(0);
+  start(host, plugin, with, 1.0);
+  std::vector<Frame> frames(3);
+  for (std::size_t i = 0; i < frames.size(); ++i) {
+    HostClip& background = host.instance().clips["Background"];
+    background.spec.connected = i != 1;
+    background.props.props[kOfxImageClipPropConnected] = intProperty({i != 1});
+    frames[i].status = kOfxStatOK;
+    renderInto(host, plugin, with, {kLate, with.window}, frames[i]);
+  }
+  finish(host, plugin);
+  const Frame connected = render(with);
+  expectSameFrameAs(frames[0], connected);
+  expectSameFrameAs(frames[1], render(without));
+  expectSameFrameAs(frames[2], connected);
+  expectDifferent(frames[0], frames[1], "the Background changes nothing");
+}
+
 // One frame a request, from one instance, in the order given.
 std::vector<Frame> renderInOrder(const Shot& shot, const std::vector<double>& times) {
   FuzzHost host;
