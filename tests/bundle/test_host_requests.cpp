@@ -88,6 +88,16 @@ TEST(HostRequests, WindowsCrossingTheImagesBoundsGiveTheSameFrame) {
   expectSameFrameAs(renderRequests(windowSized, quarters), alone(kLate));
 }
 
+// Empty windows (a host's zero-height strip, a tile wholly outside the output) render nothing
+// and fail nothing; the frame's other tiles are as ever.
+TEST(HostRequests, EmptyWindowsRenderNothing) {
+  std::vector<Request> requests = tilesOf(kWidth, 10, kLate);
+  requests.insert(requests.begin() + 1, {{kLate, {10, 10, 10, 20}},
+                                         {kLate, {20, 5, 20, 5}},
+                                         {kLate, {kWidth + 10, 0, kWidth + 20, 10}}});
+  expectSameFrameAs(renderRequests(shotAt(kLate), requests), alone(kLate));
+}
+
 // What Nuke does with a fully safe effect: tiles of the frames being viewed at once, on many
 // threads, into the same instance.
 TEST(HostRequests, TilesOfTwoFramesRenderedAtOnceGiveTheFramesRenderedAlone) {
