@@ -235,6 +235,38 @@ TEST(ImageCopy, EightAndSixteenBitSamplesBecomeUnitFloatsAndBack) {
   EXPECT_EQ(shorts[3], 65535);
 }
 
+// An unpremultiplied image (the host says so) is premultiplied as it is read, at any depth, and
+// never borrowed; its alpha is left as it is, and so is an Alpha image's.
+TEST(ImageCopy, UnpremultipliedImagesArePremultipliedAsTheyAreRead) {
+  Buffer floats({0, 0, 4, 3}, {0, 0, 4, 3}, 4, 0, false);
+  floats.px.unpremultiplied = true;
+  Image borrowed;
+  EXPECT_FALSE(borrowFrameImage(floats.px, regionFrame(floats.px), borrowed));
+  Image image;
+  ASSERT_TRUE(copyToImage(floats.px, "Source", regionFrame(floats.px), image));
+  EXPECT_EQ(image.at(3, 2)[1], 2031.0f * 2033.0f);
+  EXPECT_EQ(image.at(3, 2)[3], 2033.0f);
+
+  const unsigned char bytes[8] = {255, 102, 51, 51, 200, 100, 50, 0};
+  OfxPixels px;
+  px.data = bytes;
+  px.bounds = px.rod = {0, 0, 2, 1};
+  px.rowBytes = 8;
+  px.components = 4;
+  px.bytesPerSample = 1;
+  px.unpremultiplied = true;
+  ASSERT_TRUE(copyToImage(px, "Background", regionFrame(px), image));
+  EXPECT_EQ(image.at(0, 0)[0], 1.0f * (51.0f / 255.0f));
+  EXPECT_EQ(image.at(0, 0)[1], (102.0f / 255.0f) * (51.0f / 255.0f));
+  EXPECT_EQ(image.at(0, 0)[3], 51.0f / 255.0f);
+  for (int c = 0; c < 4; ++c) EXPECT_EQ(image.at(1, 0)[c], 0.0f) << c;
+
+  Buffer alpha({0, 0, 4, 3}, {0, 0, 4, 3}, 1, 0, false);
+  alpha.px.unpremultiplied = true;
+  ASSERT_TRUE(copyToImage(alpha.px, "FrontMatte", regionFrame(alpha.px), image));
+  EXPECT_EQ(image.at(3, 2)[0], 2030.0f);
+}
+
 TEST(ImageCopy, RowsTooShortForTheSaidDepthAreReadAtTheDepthTheyShowOrRefused) {
   OfxPixels px;
   px.bounds = px.rod = {0, 0, 720, 576};
