@@ -6,6 +6,7 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <cstdio>
 #include <functional>
 #include <new>
 #include <optional>
@@ -230,6 +231,7 @@ struct Shot {
   EffectInputs inputs;
   Settings settings;
   double par = 1.0;  // the plate's pixel aspect ratio
+  OfxTime time = 0;  // the time the images were fetched at
 };
 
 Status fetchShot(const Instance& instance, OfxTime time, const double scale[2], Shot& shot,
@@ -239,6 +241,7 @@ Status fetchShot(const Instance& instance, OfxTime time, const double scale[2], 
                          " x " + std::to_string(scale[1]) + "; render at a positive scale");
   }
   Inputs& in = shot.in;
+  shot.time = time;
   {
     const profile::Scope timer("fetch input images", "plug-in");
     if (Status s = fetchInputs(instance, time, scale[0], in, diagnostics); !s) return s;
@@ -299,17 +302,23 @@ std::array<ClipId, InputHashes::kCount> inputClips(bool general) {
           ClipId::SideTexture};
 }
 
-// The host's identity of a fetched image and its layout, or "" when the host gives none.
-std::string imageIdentity(const FetchedImage& image) {
+// The host's identity of an image fetched at `time`, with its layout, or "" when the host gives
+// none. The time is part of it: a host whose identifier names the clip rather than the image
+// (the same at every frame) must not make one frame's hash stand for another's.
+std::string imageIdentity(const FetchedImage& image, OfxTime time) {
   if (!image.valid()) return "";
   const Properties props = image.props();
   const std::string id = props.getString(kOfxImagePropUniqueIdentifier);
   if (id.empty()) return "";
   const OfxRectI b = rectProperty(props, kOfxImagePropBounds);
-  return id + "|" + std::to_string(b.x1) + "," + std::to_string(b.y1) + "," + std::to_string(b.x2) +
-         "," + std::to_string(b.y2) + "|" + std::to_string(props.getInt(kOfxImagePropRowBytes)) +
-         "|" + props.getString(kOfxImageEffectPropPixelDepth) + "|" +
-         props.getString(kOfxImageEffectPropComponents);
+  char at[32];
+  std::snprintf(at, sizeof at, "%a", time);  // every bit of the time
+  return id + "|" + at + "|" + std::to_string(b.x1) + "," + std::to_string(b.y1) + "," +
+         std::to_string(b.x2) + "," + std::to_string(b.y2) + "|" +
+         std::to_string(props.getInt(kOfxImagePropRowBytes)) + "|" +
+         props.getString(kOfxImageEffectPropPixelDepth) + "|" +
+         props.getString(kOfxImageEffectPropComponents) + "|" +
+         props.getString(kOfxImageEffectPropPreMultiplication);
 }
 
 // The inputs' hash for the frame key, each image hashed only when the host gives another one
@@ -319,7 +328,7 @@ std::uint64_t inputsKey(Instance& instance, const Shot& shot, int threads, Input
   std::array<std::string, InputHashes::kCount> identities;
   InputHashes known;
   for (std::size_t i = 0; i < clips.size(); ++i) {
-    identities[i] = imageIdentity(shot.in.fetched[static_cast<std::size_t>(clips[i])]);
+    identities[i] = imageIdentity(shot.in.fetched[static_cast<std::size_t>(clips[i])], shot.time);
     known.image[i] = instance.inputHashes.known(int(clips[i]), identities[i]);
   }
   const std::uint64_t key = hashInputs(shot.inputs, threads, hashes, &known);

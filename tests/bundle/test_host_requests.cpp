@@ -273,6 +273,25 @@ TEST(HostRequests, FramesOutOfOrderAndTwiceGiveTheFramesRenderedAlone) {
   expectDifferent(frames[1], frames[3], "a half frame later is the same frame");
 }
 
+// A moving plate from a host whose image identifier labels the clip, not the image (the same
+// identifier at every frame): each frame is the frame of its own plate, whatever came before.
+TEST(HostRequests, AMovingPlateGivesEachFrameItsOwnPlateWhateverTheHostsIdentifier) {
+  for (const char* identifier : {"", "the Source clip"}) {
+    SCOPED_TRACE(std::string("identifier: '") + identifier + "'");
+    Shot moving = plainShot();
+    moving.clips["Source"].shiftPerFrame = 1;
+    moving.clips["Source"].uniqueIdentifier = identifier;
+    const std::vector<double> times = {kFrame, 13.0, kLate, 41.0, kFrame};
+    const std::vector<Frame> frames = renderInOrder(moving, times);
+    for (std::size_t i = 0; i < times.size(); ++i) {
+      SCOPED_TRACE("frame " + std::to_string(times[i]));
+      Shot alone = moving;
+      alone.time = times[i];
+      expectSameFrameAs(frames[i], render(alone));
+    }
+  }
+}
+
 // Before the Start Frame (negative frames, the half frame before it) the output is the plate,
 // as at the Start Frame itself before the first impact.
 TEST(HostRequests, FramesBeforeTheStartFrameAreThePlate) {

@@ -961,7 +961,7 @@ HostParam* FuzzHost::param(OfxParamHandle handle, const char* call) {
   return nullptr;
 }
 
-OfxPropertySetHandle FuzzHost::makeImage(HostClip& clip, OfxTime) {
+OfxPropertySetHandle FuzzHost::makeImage(HostClip& clip, OfxTime time) {
   const ImageSpec& spec = clip.spec;
   auto image = std::make_unique<HostImage>();
   image->clip = clip.name;
@@ -979,7 +979,15 @@ OfxPropertySetHandle FuzzHost::makeImage(HostClip& clip, OfxTime) {
   image->spec = spec;
   image->firstRow = first;
   image->rowBytes = spec.bottomUp ? -rowBytes : rowBytes;
-  paintImage(spec, first, image->rowBytes);
+  ImageSpec at = spec;  // the picture at `time`
+  if (spec.shiftPerFrame != 0) {
+    const OfxRectI& p = spec.picture;
+    at.picture = p.x2 <= p.x1 || p.y2 <= p.y1 ? spec.rod : p;
+    const int dx = spec.shiftPerFrame * int(std::floor(time));
+    at.picture.x1 += dx;
+    at.picture.x2 += dx;
+  }
+  paintImage(at, first, image->rowBytes);
   auto& p = image->props.props;
   p[kOfxImagePropData] = Property{'p', {}, {}, {}, {first}};
   p[kOfxImagePropBounds] = intProperty({b.x1, b.y1, b.x2, b.y2});
@@ -992,6 +1000,9 @@ OfxPropertySetHandle FuzzHost::makeImage(HostClip& clip, OfxTime) {
   p[kOfxImageEffectPropPreMultiplication] = stringProperty({spec.premultiplication});
   p[kOfxImageEffectPropRenderScale] = doubleProperty({1.0, 1.0});
   p[kOfxImagePropField] = stringProperty({kOfxImageFieldNone});
+  if (!spec.uniqueIdentifier.empty()) {
+    p[kOfxImagePropUniqueIdentifier] = stringProperty({spec.uniqueIdentifier});
+  }
   auto handle = reinterpret_cast<OfxPropertySetHandle>(&image->props);
   images_[handle] = std::move(image);
   released_.erase(handle);

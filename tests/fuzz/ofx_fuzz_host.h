@@ -63,6 +63,9 @@ struct ImageSpec {
   std::string premultiplication = kOfxImagePreMultiplied;
   bool premultipliedPixels = false;
   OfxRectI nanPixels{0, 0, 0, 0};  // every sample NaN inside (a broken render upstream)
+  int shiftPerFrame = 0;  // the picture moves right so many pixels a frame (a moving plate)
+  // kOfxImagePropUniqueIdentifier of every image (empty: none given), whatever its time.
+  std::string uniqueIdentifier;
 };
 
 // An image the host hands out: its properties and its pixel memory (exactly the rows declared,
