@@ -141,21 +141,36 @@ TEST(HostRequests, TilesOfTwoFramesRenderedAtOnceGiveTheFramesRenderedAlone) {
   finish(host, plugin);
 }
 
-// A shot at proxy scale 0.5: every clip (the project at the scale) half the plate's size.
-Shot halfScale(double time) {
+// A shot at any proxy scale: every clip the project's size at the scale, a part pixel whole.
+Shot atScale(double time, double scale) {
   Shot shot = shotAt(time);
-  shot.scale = 0.5;
-  shot.window = {0, 0, kWidth / 2, kHeight / 2};
-  for (auto& [name, clip] : shot.clips) {
-    clip.rod = clip.bounds = clip.picture = {0, 0, kWidth / 2, kHeight / 2};
-  }
+  shot.scale = scale;
+  const int w = int(std::ceil(kWidth * scale - 1e-9)), h = int(std::ceil(kHeight * scale - 1e-9));
+  shot.window = {0, 0, w, h};
+  for (auto& [name, clip] : shot.clips) clip.rod = clip.bounds = clip.picture = {0, 0, w, h};
   return shot;
+}
+
+// Proxy scales that are not powers of two (a third, 0.333, 0.3) and a quarter: a frame with the
+// object in it, the same in tiles, without a warning.
+TEST(HostRequests, ProxyScalesThatAreNotPowersOfTwoRenderTheirFrame) {
+  for (double scale : {0.25, 1.0 / 3.0, 0.333, 0.3}) {
+    SCOPED_TRACE("scale " + std::to_string(scale));
+    const Shot shot = atScale(kLate, scale);
+    const Frame frame = render(shot);
+    ASSERT_EQ(frame.status, kOfxStatOK) << (frame.errors.empty() ? "" : frame.errors.front());
+    EXPECT_TRUE(frame.warnings.empty()) << frame.warnings.front();
+    int opaque = 0;
+    for (std::size_t i = 3; i < frame.samples.size(); i += 4) opaque += frame.samples[i] > 0.5;
+    EXPECT_GT(opaque, 0) << "no object in the frame";
+    expectSameFrameAs(render(shot, 1.0, 3), frame);
+  }
 }
 
 // A viewer toggling proxy mode in the middle of a sequence: one instance asked for frames at
 // scale 1, then 0.5, then 1 again; each is the frame a fresh instance gives at its scale.
 TEST(HostRequests, ARenderScaleChangingBetweenFramesGivesEachFrameAtItsScale) {
-  const std::vector<Shot> shots = {shotAt(kFrame), halfScale(kFrame), halfScale(kLate),
+  const std::vector<Shot> shots = {shotAt(kFrame), atScale(kFrame, 0.5), atScale(kLate, 0.5),
                                    shotAt(kLate), shotAt(kFrame)};
   FuzzHost host;
   OfxPlugin& plugin = *OfxGetPlugin(0);
