@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
+#include <cstdlib>
 #include <functional>
 #include <limits>
 #include <new>
@@ -15,6 +16,7 @@
 #include <vector>
 
 #include "crackfx/effect.h"
+#include "crackfx/key.h"
 #include "crackfx/memory_limit.h"
 #include "crackfx/profile.h"
 #include "environment.h"
@@ -232,7 +234,6 @@ struct Shot {
   EffectInputs inputs;
   Settings settings;
   double par = 1.0;  // the plate's pixel aspect ratio
-  OfxTime time = 0;  // the time the images were fetched at
 };
 
 Status fetchShot(const Instance& instance, OfxTime time, const double scale[2], Shot& shot,
@@ -242,7 +243,6 @@ Status fetchShot(const Instance& instance, OfxTime time, const double scale[2], 
                          " x " + std::to_string(scale[1]) + "; render at a positive scale");
   }
   Inputs& in = shot.in;
-  shot.time = time;
   {
     const profile::Scope timer("fetch input images", "plug-in");
     if (Status s = fetchInputs(instance, time, scale[0], in, diagnostics); !s) return s;
@@ -303,18 +303,44 @@ std::array<ClipId, InputHashes::kCount> inputClips(bool general) {
           ClipId::SideTexture};
 }
 
-// The host's identity of an image fetched at `time`, with its layout, or "" when the host gives
-// none. The time is part of it: a host whose identifier names the clip rather than the image
-// (the same at every frame) must not make one frame's hash stand for another's.
-std::string imageIdentity(const FetchedImage& image, OfxTime time) {
+// A hash of about 4096 pixels spread evenly over an image, row after row (on a 1080p frame one
+// in 507, on every other row). Empty when the layout is not one to read.
+std::string sampledPixels(const Properties& props) {
+  const auto* data = static_cast<const unsigned char*>(props.getPointer(kOfxImagePropData));
+  const OfxRectI b = rectProperty(props, kOfxImagePropBounds);
+  const long long rowBytes = props.getInt(kOfxImagePropRowBytes);
+  const long long width = static_cast<long long>(b.x2) - b.x1;
+  const long long height = static_cast<long long>(b.y2) - b.y1;
+  const long long sample = depthBytes(props.getString(kOfxImageEffectPropPixelDepth).c_str()) *
+                           componentCount(props.getString(kOfxImageEffectPropComponents).c_str());
+  if (data == nullptr || width <= 0 || height <= 0 || sample <= 0 ||
+      std::llabs(rowBytes) < width * sample) {
+    return "";
+  }
+  KeyBuilder h(0x706978656c73);
+  const long long stride = (width * height / 4096) | 1;
+  for (long long i = 0; i < width * height; i += stride) {
+    h.addBytes(data + (i / width) * rowBytes + (i % width) * sample, std::size_t(sample));
+  }
+  char text[24];
+  std::snprintf(text, sizeof text, "%016llx", static_cast<unsigned long long>(h.value()));
+  return text;
+}
+
+// The host's identity of a fetched image and its layout, or "" when the host gives none. A
+// host's identifier should change whenever the image does (it is what it is for); a hash of
+// some of its pixels is added, so that a host whose identifier names the clip rather than the
+// image (the same at every frame) does not make one frame's plate stand for another's when the
+// picture moves. The whole image is hashed again whenever this changes.
+std::string imageIdentity(const FetchedImage& image) {
   if (!image.valid()) return "";
   const Properties props = image.props();
   const std::string id = props.getString(kOfxImagePropUniqueIdentifier);
   if (id.empty()) return "";
+  const std::string pixels = sampledPixels(props);
+  if (pixels.empty()) return "";
   const OfxRectI b = rectProperty(props, kOfxImagePropBounds);
-  char at[32];
-  std::snprintf(at, sizeof at, "%a", time);  // every bit of the time
-  return id + "|" + at + "|" + std::to_string(b.x1) + "," + std::to_string(b.y1) + "," +
+  return id + "|" + pixels + "|" + std::to_string(b.x1) + "," + std::to_string(b.y1) + "," +
          std::to_string(b.x2) + "," + std::to_string(b.y2) + "|" +
          std::to_string(props.getInt(kOfxImagePropRowBytes)) + "|" +
          props.getString(kOfxImageEffectPropPixelDepth) + "|" +
@@ -329,7 +355,7 @@ std::uint64_t inputsKey(Instance& instance, const Shot& shot, int threads, Input
   std::array<std::string, InputHashes::kCount> identities;
   InputHashes known;
   for (std::size_t i = 0; i < clips.size(); ++i) {
-    identities[i] = imageIdentity(shot.in.fetched[static_cast<std::size_t>(clips[i])], shot.time);
+    identities[i] = imageIdentity(shot.in.fetched[static_cast<std::size_t>(clips[i])]);
     known.image[i] = instance.inputHashes.known(int(clips[i]), identities[i]);
   }
   const std::uint64_t key = hashInputs(shot.inputs, threads, hashes, &known);
