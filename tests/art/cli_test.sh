@@ -17,7 +17,7 @@ expect() {
   case "$out" in *"$text"*) ;; *) fail "$* did not say '$text': $out" ;; esac
 }
 
-[ "$("$BIN/crackfx_art" list | wc -l)" -eq 43 ] || fail "crackfx_art list does not list forty-three plates"
+[ "$("$BIN/crackfx_art" list | wc -l)" -eq 47 ] || fail "crackfx_art list does not list forty-seven plates"
 expect 0 "vase    soft" "$BIN/crackfx_art" list
 expect 0 "usage: crackfx_art list" "$BIN/crackfx_art" --help
 

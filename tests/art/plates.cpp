@@ -1104,6 +1104,105 @@ void drawMagnet(Plate& p) {
   k.outline(magnet);
 }
 
+void drawSpeckle(Plate& p) {
+  p.summary = "a jar keyed badly: pinholes in its mattes, specks over the frame, a stray blob";
+  p.matte = "soft";
+  skyAndGround(p, 0.30, srgb(0xdfe6d4), srgb(0xb08d63));
+  p.background = "a pale wall over a wooden floor, flat bands, floor line 30% up";
+  const double cx = 0.45 * kW;
+  const Shape jar =
+      unite({box({cx, 0.36}, {0.17, 0.24}, 0.05), box({cx, 0.63}, {0.13, 0.035}, 0.01)});
+  Inker k(p, "jar", 3, Placement::Straddle);
+  k.celBody(jar, srgb(0xd9a441), srgb(0xb07f28), 0.04);
+  const Shape label = box({cx, 0.34}, {0.17, 0.08});
+  k.tone(jar, label, srgb(0xf3ecd8));
+  k.innerEdge(jar, label);
+  k.tone(jar, glint({cx - 0.12, 0.45}, {cx - 0.12, 0.52}, 0.012), srgb(0xf0cf84));
+  // The key, as a keyer leaves it: pinholes 1 to 3 px wide (at 1080 lines) across the jar, well
+  // inside its line; specks of that size over the frame around it; a blob 26 px wide in the
+  // wall's far corner, where nothing is drawn.
+  const Shape pinholes =
+      intersect(specks(0.025, 0.6 * kPx1080, 1.6 * kPx1080, 0.5, 7), grow(jar, -0.02));
+  const Shape salt =
+      subtract(specks(0.035, 0.6 * kPx1080, 1.6 * kPx1080, 0.35, 11), grow(jar, 0.02));
+  const Shape blob = circle({0.92 * kW, 0.86}, 13 * kPx1080);
+  const Shape keyed = unite({subtract(jar, pinholes), salt, blob});
+  setMattes(p, keyed, keyed);
+  k.outline(jar);
+}
+
+void drawNight(Plate& p) {
+  p.summary = "a dark red postbox at night: every value of the plate below 0.07 (a dark plate)";
+  p.matte = "soft";
+  skyAndGround(p, 0.40, srgb(0x0c1222), srgb(0x17130e));
+  p.background = "a night sky over dark ground, flat bands, horizon 40% up";
+  const double cx = 0.55 * kW;
+  const Shape post = unite({box({cx, 0.33}, {0.12, 0.27}, 0.02), ellipse({cx, 0.60}, 0.12, 0.06)});
+  Inker k(p, "postbox", 3, Placement::Straddle, 0x030303);
+  k.celBody(post, srgb(0x4a1210), srgb(0x300a09), 0.035);
+  const Shape slot = box({cx, 0.50}, {0.06, 0.008}, 0.004);
+  k.tone(post, slot, srgb(0x080707));
+  const Shape plaque = box({cx, 0.36}, {0.06, 0.04}, 0.006);
+  k.tone(post, plaque, srgb(0x26262c));
+  k.innerEdge(post, plaque);
+  k.innerEdge(post, above(0.56));
+  setMattes(p, post, post);
+  k.outline(post);
+}
+
+void drawGlare(Plate& p) {
+  p.summary =
+      "a beach ball in glaring sun: sky, sand and ball over 1 (an HDR plate), a glint of 12";
+  p.matte = "soft";
+  p.drawing.paintBackground(everywhere(), Rgb{2.4f, 2.9f, 3.4f});
+  p.drawing.paintBackground(below(0.35), Rgb{2.2f, 1.8f, 1.1f});
+  p.background = "a sky over sand, both over 1 (3.4 and 2.2 at their brightest), horizon 35% up";
+  const V2 c{0.60 * kW, 0.28};
+  const Shape ball = circle(c, 0.20);
+  Inker k(p, "ball", 3, Placement::Straddle);
+  k.fill(ball, Rgb{1.8f, 1.8f, 1.7f});
+  const Shape left = intersect(ball, ellipse({c.x - 0.26, c.y}, 0.19, 0.32));
+  const Shape right = intersect(ball, ellipse({c.x + 0.26, c.y}, 0.19, 0.32));
+  k.tone(ball, left, Rgb{1.6f, 0.25f, 0.2f});
+  k.tone(ball, right, Rgb{0.3f, 0.6f, 1.9f});
+  k.tone(ball, shadeAway(ball, kTowardsLight, 0.05), Rgb{0.9f, 0.9f, 1.0f});
+  k.innerEdge(ball, left);
+  k.innerEdge(ball, right);
+  k.tone(ball, glint({c.x - 0.09, c.y + 0.10}, {c.x - 0.05, c.y + 0.13}, 0.015),
+         Rgb{12.0f, 12.0f, 11.0f});
+  setMattes(p, ball, ball);
+  k.outline(ball);
+}
+
+void drawTelly(Plate& p) {
+  p.summary = "a television set over 95% of the frame, its screen, knobs and grille in inner lines";
+  p.matte = "soft";
+  skyAndGround(p, 0.20, srgb(0xe4d8c4), srgb(0x9b7653));
+  p.background = "a wall over a floor, flat bands, floor line 20% up";
+  const V2 c{0.50 * kW, 0.50};
+  const double side =
+      0.4873;  // of each side's half: 97.5% of the width and height, 95% of the area
+  const Shape set = box(c, {side * kW, side}, 0.06);
+  Inker k(p, "television", 3, Placement::Straddle);
+  k.celBody(set, srgb(0x8c5a34), srgb(0x6b4226), 0.04);
+  const Shape screen = box({c.x - 0.20, 0.52}, {0.52, 0.38}, 0.08);
+  k.tone(set, screen,
+         Fill(srgb(0x7fa3a8), V2{c.x - 0.70, 0.90}, srgb(0x3c5a60), V2{c.x + 0.30, 0.15}));
+  k.innerEdge(set, screen);
+  for (double y : {0.74, 0.54}) {
+    const Shape knob = circle({c.x + 0.62, y}, 0.07);
+    k.tone(set, knob, srgb(0xd8c9a8));
+    k.innerEdge(set, knob);
+    k.innerLine(set, capsule({c.x + 0.62, y}, {c.x + 0.62, y + 0.05}, 0.004));
+  }
+  for (int i = 0; i < 6; ++i) {
+    const double y = 0.16 + 0.035 * i;
+    k.innerLine(set, capsule({c.x + 0.50, y}, {c.x + 0.74, y}, 0.003));
+  }
+  setMattes(p, set, set);
+  k.outline(set);
+}
+
 using DrawFn = void (*)(Plate&);
 const std::map<std::string, DrawFn>& catalogue() {
   static const std::map<std::string, DrawFn> m = {
@@ -1150,6 +1249,10 @@ const std::map<std::string, DrawFn>& catalogue() {
       {"sign", drawSign},
       {"coin", drawCoin},
       {"magnet", drawMagnet},
+      {"speckle", drawSpeckle},
+      {"night", drawNight},
+      {"glare", drawGlare},
+      {"telly", drawTelly},
   };
   return m;
 }

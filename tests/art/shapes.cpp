@@ -1,6 +1,7 @@
 #include "shapes.h"
 
 #include <algorithm>
+#include <cstdint>
 #include <limits>
 #include <utility>
 
@@ -80,6 +81,44 @@ Shape dots(V2 spacing, double radius) {
         const V2 nearest{spacing.x * std::round(p.x / spacing.x),
                          spacing.y * std::round(p.y / spacing.y)};
         return norm(p - nearest) - radius;
+      },
+      unboundedBox());
+}
+
+namespace {
+
+// A hash of (seed, i, j, k) to [0, 1): the specks' places and sizes.
+double unitHash(unsigned seed, std::int64_t i, std::int64_t j, unsigned k) {
+  std::uint64_t h = seed * 0x9e3779b97f4a7c15ull ^ std::uint64_t(i) * 0xbf58476d1ce4e5b9ull ^
+                    std::uint64_t(j) * 0x94d049bb133111ebull ^ k * 0xd6e8feb86659fd93ull;
+  h ^= h >> 31;
+  h *= 0x7fb5d329728ea185ull;
+  h ^= h >> 27;
+  h *= 0x81dadef4bc2dd44dull;
+  h ^= h >> 33;
+  return double(h >> 11) * 0x1.0p-53;
+}
+
+}  // namespace
+
+Shape specks(double cell, double rMin, double rMax, double share, unsigned seed) {
+  return Shape(
+      [=](V2 p) {
+        // A disc outside the 3 x 3 squares around p's lies at least a square's width from it,
+        // so the nearest of those nine, bounded by cell - rMax, is the distance to the nearest.
+        const std::int64_t ci = std::int64_t(std::floor(p.x / cell));
+        const std::int64_t cj = std::int64_t(std::floor(p.y / cell));
+        double d = cell - rMax;
+        for (std::int64_t i = ci - 1; i <= ci + 1; ++i) {
+          for (std::int64_t j = cj - 1; j <= cj + 1; ++j) {
+            if (unitHash(seed, i, j, 0) >= share) continue;
+            const double r = rMin + (rMax - rMin) * unitHash(seed, i, j, 3);
+            const V2 c{(double(i) + 0.2 + 0.6 * unitHash(seed, i, j, 1)) * cell,
+                       (double(j) + 0.2 + 0.6 * unitHash(seed, i, j, 2)) * cell};
+            d = std::min(d, norm(p - c) - r);
+          }
+        }
+        return d;
       },
       unboundedBox());
 }

@@ -72,6 +72,11 @@ Shape above(double y);
 Shape polygon(std::vector<V2> points);  // simple, either winding
 // Discs of `radius` at every point (i x spacing.x, j x spacing.y): a wallpaper of dots.
 Shape dots(V2 spacing, double radius);
+// Scattered discs, as a bad key's specks or pinholes: the plane cut into squares `cell` wide
+// (from the origin), each holding one disc with probability `share`, at a place in it and of a
+// radius from rMin to rMax (at most cell / 4) drawn from a hash of (seed, its square): the
+// same scatter at any resolution.
+Shape specks(double cell, double rMin, double rMax, double share, unsigned seed);
 // Stripes `width` wide rising to the right at 45 degrees, `period` apart (across them), one
 // through the origin.
 Shape stripes(double period, double width);

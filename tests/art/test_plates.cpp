@@ -27,8 +27,8 @@ void expectSameBits(const Plane& a, const Plane& b, const std::string& what) {
       << what;
 }
 
-TEST(Plates, ThereAreFortyThreeWithTheirWords) {
-  ASSERT_EQ(plateNames().size(), 43u);
+TEST(Plates, ThereAreFortySevenWithTheirWords) {
+  ASSERT_EQ(plateNames().size(), 47u);
   for (const std::string& name : plateNames()) {
     const Plate p = plateNamed(name);
     EXPECT_EQ(p.name, name);
@@ -264,4 +264,39 @@ TEST(Plates, SeamPlatesTraceTheirMattesAsTheyAreSaidTo) {
 }
 
 }  // namespace
+// The badly keyed jar's mattes hold pinholes inside it and specks around it (rows across its
+// middle at 1080 lines); the dark plate stays under 0.07 and the bright one goes over 1.
+TEST(Plates, KeyedDarkAndBrightPlatesAreWhatTheySay) {
+  RenderOptions strip;
+  strip.rowFrom = 300;
+  strip.rowTo = 420;
+  const PlatePlanes speckle = render(plateNamed("speckle").drawing, 1080, strip);
+  const double cx = 0.45 * 16.0 / 9.0 * 1080;  // the jar's middle column, its body +-0.17 high
+  int pinholes = 0, specks = 0;
+  for (int y = strip.rowFrom; y < strip.rowTo; ++y) {
+    for (int x = 0; x < speckle.front.width; ++x) {
+      const float m = *speckle.front.at(x, y);
+      const double off = std::abs(x + 0.5 - cx) / 1080;
+      if (off < 0.14 && m < 0.5f) ++pinholes;
+      if (off > 0.20 && m > 0.5f) ++specks;
+    }
+  }
+  EXPECT_GT(pinholes, 10);
+  EXPECT_GT(specks, 10);
+  RenderOptions quick;
+  quick.samples = 2;
+  for (const char* name : {"night", "glare"}) {
+    const PlatePlanes planes = render(plateNamed(name).drawing, 128, quick);
+    float largest = 0;
+    for (std::size_t i = 0; i < planes.plate.pixelCount(); ++i) {
+      for (int c = 0; c < 3; ++c) largest = std::max(largest, planes.plate.samples[i * 4 + c]);
+    }
+    if (std::string(name) == "night") {
+      EXPECT_LT(largest, 0.07f);
+    } else {
+      EXPECT_GT(largest, 3.0f);
+    }
+  }
+}
+
 }  // namespace crackfx::art
