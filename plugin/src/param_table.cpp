@@ -197,7 +197,8 @@ std::vector<ParamDef> buildTable() {
            kGroupContours, {0, 20, 0, 5}, CRACKFX_FIELD(p.contours.simplifyTolerance)),
       area(real("outlineMinArea", "Minimum Island Area",
                 "Islands and holes of the matte smaller than this area, in square pixels at 1080 "
-                "lines, are ignored (specks, dust).",
+                "lines, are ignored (specks, dust); such a hole (a keyer's pinhole) is filled, so "
+                "the pieces show nothing through it.",
                 kGroupContours, {0, 1e8, 0, 1000}, CRACKFX_FIELD(p.contours.minArea))),
 
       choice("inkOutline", "Ink Outline",

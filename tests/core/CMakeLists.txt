@@ -20,6 +20,7 @@ set(CRACKFX_CORE_TESTS
   test_matte_gap
   test_outline_band
   test_painted_shadow
+  test_pinholes
   test_release
   test_render
   test_render_builders

@@ -337,6 +337,34 @@ std::string errorOf(const LayerInputs& in) {
   return s.ok() ? std::string("ok") : s.message();
 }
 
+// A matte of integer code values stored as floats (0 to 255: an 8-bit file converted without
+// scaling) is refused, naming the clip and the divisor; values a grade or a Plus merge leaves a
+// little past 0 and 1 are clamped, as before.
+TEST(Layers, AMatteOfCodeValuesIsRefusedWithTheDivisor) {
+  const Bowl b = bowl();
+  Image coded = b.front, graded = b.back;
+  for (float& v : coded.pixels) v *= 255.0f;
+  for (float& v : graded.pixels) v = v * 1.05f - 0.02f;
+  LayerInputs in = b.inputs();
+  in.frontMatte = &coded;
+  const std::string e = errorOf(in);
+  EXPECT_EQ(e.rfind("FrontMatte has values up to 255 (first at pixel ", 0), 0u) << e;
+  EXPECT_NE(e.find("integer code values (0 to 255)"), std::string::npos) << e;
+  EXPECT_NE(e.find("divide FrontMatte by 255"), std::string::npos) << e;
+  in = b.inputs();
+  in.backMatte = &graded;
+  EXPECT_EQ(errorOf(in), "ok");
+  Image sixteen = b.back;
+  for (float& v : sixteen.pixels) v *= 65535.0f;
+  in.backMatte = &sixteen;
+  EXPECT_NE(errorOf(in).find("BackMatte has values up to 65535"), std::string::npos) << errorOf(in);
+  EXPECT_NE(errorOf(in).find("divide BackMatte by 65535"), std::string::npos) << errorOf(in);
+  Image summed = b.back;  // three rotos merged with a Plus: 3 where they overlap
+  for (float& v : summed.pixels) v *= 3.0f;
+  in.backMatte = &summed;
+  EXPECT_EQ(errorOf(in), "ok");
+}
+
 TEST(Layers, BadInputsNameTheClipAndTheFix) {
   const Bowl b = bowl();
   LayerInputs in = b.inputs();

@@ -40,6 +40,12 @@ struct LayerInputs {
   int threads = 1;                     // worker threads; the result never depends on it
   bool withTextures = true;  // false: mattes and backVisible only, all the crack phase needs
   InkOutlineParams outline;  // the plate's drawn outline added to the mattes
+  // Holes of the mattes under `pinholeThreshold` (the outline's Matte Threshold) smaller than
+  // `pinholeArea` (canonical pixels^2: Minimum Island Area, which the outline drops too) are
+  // filled (layers/pinholes.h): a bad key's pinholes; so are the faint dips under full cover
+  // (under 1) of that size enclosed by full cover. 0: none are.
+  double pinholeArea = 0.0;
+  float pinholeThreshold = 0.5f;
 };
 
 struct Layers {

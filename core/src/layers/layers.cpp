@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <cstdio>
 #include <cstring>
 #include <string>
 #include <thread>
@@ -12,6 +13,7 @@
 #include "crackfx/profile.h"
 #include "layers/matte_gap.h"
 #include "layers/outline_band.h"
+#include "layers/pinholes.h"
 #include "layers/push_pull.h"
 #include "layers/row_fill.h"
 #include "layers/texture_fill.h"
@@ -45,6 +47,57 @@ bool findNonFinite(const Image& image, int threads, int& px, int& py) {
   return false;
 }
 
+// A matte runs from 0 to 1 (a grade may push it a little past either end, and mattes merged with
+// a Plus add up where they overlap; such values are clamped). Values far over 1 are integer code
+// values stored as floats (0 to 255 from an 8-bit file converted without scaling).
+constexpr float kMaxMatteValue = 8.0f;
+
+// The largest value of the matte's channel (matteChannel) and its first pixel, in row-major order
+// from the bottom row.
+float largestMatteValue(const Image& image, int threads, int& px, int& py) {
+  const int channel = matteChannel(image);
+  std::vector<float> largest(std::size_t(image.height), 0.0f);
+  std::vector<int> at(std::size_t(image.height), 0);
+  detail::forRows(image.height, threads, [&](int y) {
+    const float* row = image.row(y) + channel;
+    for (int x = 0; x < image.width; ++x) {
+      const float v = row[std::size_t(x) * std::size_t(image.channels)];
+      if (v > largest[std::size_t(y)]) {
+        largest[std::size_t(y)] = v;
+        at[std::size_t(y)] = x;
+      }
+    }
+  });
+  float best = 0.0f;
+  for (int y = 0; y < image.height; ++y) {
+    if (largest[std::size_t(y)] <= best) continue;
+    best = largest[std::size_t(y)];
+    px = at[std::size_t(y)];
+    py = y;
+  }
+  return best;
+}
+
+std::string codeValueText(float v) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.6g", double(v));
+  return text;
+}
+
+Status checkMatteRange(const Image& image, const char* clip, int threads) {
+  int x = 0, y = 0;
+  const float largest = largestMatteValue(image, threads, x, y);
+  if (!(largest > kMaxMatteValue)) return Status::success();
+  const int scale = largest <= 255.5f ? 255 : largest <= 1023.5f ? 1023 : 65535;
+  return Status::error(
+      std::string(clip) + " has values up to " + codeValueText(largest) + " (first at pixel " +
+      std::to_string(x) + ", " + std::to_string(y) +
+      ") where a matte runs from 0 to 1: they look like integer code values (0 to " +
+      std::to_string(scale) + ") stored as floats; divide " + clip + " by " +
+      std::to_string(scale) + " (a Multiply node by 1/" + std::to_string(scale) +
+      "; oiiotool FILE --mulc " + codeValueText(1.0f / float(scale)) + " -o FILE)");
+}
+
 Status checkClip(const Image& image, const char* clip, const Image& plate, bool rgba, int threads) {
   if (image.empty() || image.width != plate.width || image.height != plate.height) {
     return Status::error(std::string(clip) + " is " + sizeText(image) + " but Source is " +
@@ -61,7 +114,7 @@ Status checkClip(const Image& image, const char* clip, const Image& plate, bool 
                          std::to_string(x) + ", " + std::to_string(y) +
                          "): clamp or fix it upstream");
   }
-  return Status::success();
+  return rgba ? Status::success() : checkMatteRange(image, clip, threads);
 }
 
 // RGBA copy (RGB gets alpha 1), so every texture below has four channels.
@@ -317,6 +370,16 @@ Status buildLayers(const LayerInputs& in, Layers& out) {
     }
   }
   if (in.shadowMatte != nullptr) l.shadowMatte = coverageOf(*in.shadowMatte, threads);
+  if (in.pinholeArea > 0) {
+    const profile::Scope timer("pinholes");
+    const double pixels = in.pinholeArea * in.scale * in.scale;
+    // Those under the threshold with their rims, then the faint ones left inside full cover
+    // (under a pixel wide at a proxy scale, a pinhole never falls to the threshold).
+    for (Image& m : l.matte) {
+      detail::fillPinholes(m, in.pinholeThreshold, pixels);
+      detail::fillPinholes(m, 1.0f, pixels);
+    }
+  }
   for (int layer = 0; layer < kLayerCount; ++layer) l.siteCover[layer] = blockCover(l.matte[layer]);
   if (l.hasBack()) {  // after the site covers, as the outline band: its width is in pixels
     const profile::Scope timer("matte gaps");

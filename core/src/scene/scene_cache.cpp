@@ -22,9 +22,11 @@ detail::BuildCache<const Scene>& sceneCache() {
 }
 
 LayerInputs layerInputs(const EffectInputs& in, int threads, bool textures,
-                        const InkOutlineParams& outline = {}) {
+                        const MatteParams& mattes = {}) {
   LayerInputs l;
-  l.outline = outline;
+  l.outline = mattes.outline;
+  l.pinholeArea = mattes.pinholeArea;
+  l.pinholeThreshold = mattes.pinholeThreshold;
   l.plate = in.source;
   l.frontMatte = in.frontMatte;
   l.backMatte = in.backMatte;
@@ -44,7 +46,7 @@ Status acquireScene(const EffectInputs& inputs, const EffectParams& params, int 
   std::uint64_t mattesKey = 0;
   {
     const profile::Scope timer("hash mattes");
-    mattesKey = mattesKeyOf(inputs, params.outline, threads);
+    mattesKey = mattesKeyOf(inputs, matteParamsOf(params), threads);
   }
   std::shared_ptr<const Layers> layers;
   Status s = matteCache().get(
@@ -52,7 +54,7 @@ Status acquireScene(const EffectInputs& inputs, const EffectParams& params, int 
       [&](std::shared_ptr<const Layers>& out) {
         const profile::Scope timer("mattes (layers)");
         auto l = std::make_shared<Layers>();
-        Status st = buildLayers(layerInputs(inputs, threads, false, params.outline), *l);
+        Status st = buildLayers(layerInputs(inputs, threads, false, matteParamsOf(params)), *l);
         out = std::move(l);
         return st;
       },

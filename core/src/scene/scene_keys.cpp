@@ -20,8 +20,18 @@ bool anyCentral(const EffectParams& p) {
 
 }  // namespace
 
-std::uint64_t mattesKeyOf(const EffectInputs& in, const InkOutlineParams& outline, int threads) {
+MatteParams matteParamsOf(const EffectParams& p) {
+  MatteParams m;
+  m.outline = p.outline;
+  m.pinholeArea = p.contours.minArea;
+  m.pinholeThreshold = float(p.contours.threshold);
+  return m;
+}
+
+std::uint64_t mattesKeyOf(const EffectInputs& in, const MatteParams& mattes, int threads) {
   KeyBuilder k(0x6d6174746573);
+  const InkOutlineParams& outline = mattes.outline;
+  k.add(mattes.pinholeArea).add(mattes.pinholeThreshold);
   // The outline band is found in the plate: with it, the mattes depend on the Source too.
   if (outline.mode != OutlineMode::Off) {
     k.add(int(outline.mode)).add(outline.width);

@@ -8,9 +8,18 @@
 
 namespace crackfx::scene {
 
-// What the mattes layer set depends on: the matte clips, the plate's size, the scale, and the
-// outline band's parameters and the plate when it is on.
-std::uint64_t mattesKeyOf(const EffectInputs& in, const InkOutlineParams& outline, int threads);
+// The parameters the mattes layer set is built with: the outline band's, and the pinholes filled
+// (Minimum Island Area and Matte Threshold, which the outline drops such holes by).
+struct MatteParams {
+  InkOutlineParams outline;
+  double pinholeArea = 0.0;  // canonical pixels^2
+  float pinholeThreshold = 0.5f;
+};
+MatteParams matteParamsOf(const EffectParams& p);
+
+// What the mattes layer set depends on: the matte clips, the plate's size, the scale, the
+// pinholes' parameters, and the outline band's parameters and the plate when it is on.
+std::uint64_t mattesKeyOf(const EffectInputs& in, const MatteParams& mattes, int threads);
 
 // What the cells depend on: the mattes, the contour and site parameters, and (for Central sites)
 // the impact positions.
