@@ -35,6 +35,7 @@ set(CRACKFX_CORE_TESTS
   test_sim_threads
   test_simulation
   test_sites
+  test_swapped_halves
   test_views)
 foreach(test_name ${CRACKFX_CORE_TESTS})
   add_executable(${test_name} ${test_name}.cpp)

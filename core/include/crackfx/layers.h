@@ -76,6 +76,12 @@ struct Layers {
   // Empty when it would equal the clean background (no Background clip and no ShadowMatte).
   Image paintedBackground;
   Image shadowMatte;  // 1 channel, empty without a ShadowMatte
+  // The given mattes' areas and the part of each beyond the other (pixels, coverage summed; a
+  // pixel's part beyond is its coverage over the other's),
+  // before the outline band and the gaps closed: all 0 without a back half.
+  struct Overlap {
+    double front = 0, back = 0, frontAlone = 0, backAlone = 0;
+  } overlap;
 
   bool hasBack() const { return !matte[kBackLayer].empty(); }
   bool hasTextures() const { return !texture[kFrontLayer].empty(); }

@@ -158,6 +158,31 @@ PixelRect coveredBox(const Image& matte, int threads) {
   return detail::boxWhere(matte, threads, [](float v) { return v > 0.0f; });
 }
 
+// The areas of the given mattes and of the part of each beyond the other (its coverage over the
+// other's: 0 along an antialiased edge the two share).
+Layers::Overlap overlapOf(const Image& front, const Image& back, int threads) {
+  std::vector<Layers::Overlap> rows(std::size_t(front.height));
+  detail::forRows(front.height, threads, [&](int y) {
+    const float* f = front.row(y);
+    const float* b = back.row(y);
+    Layers::Overlap& o = rows[std::size_t(y)];
+    for (int x = 0; x < front.width; ++x) {
+      o.front += f[x];
+      o.back += b[x];
+      o.frontAlone += std::max(f[x] - b[x], 0.0f);
+      o.backAlone += std::max(b[x] - f[x], 0.0f);
+    }
+  });
+  Layers::Overlap sum;
+  for (const Layers::Overlap& o : rows) {  // in row order: the same sums on any thread count
+    sum.front += o.front;
+    sum.back += o.back;
+    sum.frontAlone += o.frontAlone;
+    sum.backAlone += o.backAlone;
+  }
+  return sum;
+}
+
 // The plate times the matte over `window`.
 Image multiply(const Image& rgba, const Image& matte, const PixelRect& window, int threads) {
   Image out(window, 4);
@@ -381,6 +406,7 @@ Status buildLayers(const LayerInputs& in, Layers& out) {
     }
   }
   for (int layer = 0; layer < kLayerCount; ++layer) l.siteCover[layer] = blockCover(l.matte[layer]);
+  if (l.hasBack()) l.overlap = overlapOf(l.matte[kFrontLayer], l.matte[kBackLayer], threads);
   if (l.hasBack()) {  // after the site covers, as the outline band: its width is in pixels
     const profile::Scope timer("matte gaps");
     detail::closeMatteGaps(l.matte[kFrontLayer], l.matte[kBackLayer],
@@ -416,6 +442,7 @@ Layers borrowMattes(const Layers& from) {
   l.backVisible = borrow(from.backVisible);
   l.outline = borrow(from.outline);
   l.shadowMatte = borrow(from.shadowMatte);
+  l.overlap = from.overlap;
   return l;
 }
 
