@@ -34,6 +34,7 @@ add_library(crackfx_core STATIC
   src/layers/matte_gap.cpp
   src/layers/outline_band.cpp
   src/layers/painted_shadow.cpp
+  src/layers/pinholes.cpp
   src/layers/push_pull.cpp
   src/layers/row_fill.cpp
   src/layers/texture_fill.cpp
@@ -87,6 +88,7 @@ add_library(crackfx_core STATIC
   src/effect/fracture_phase.cpp
   src/effect/frame_poses.cpp
   src/effect/inverted_matte.cpp
+  src/effect/swapped_halves.cpp
   src/effect/small_pieces.cpp
   src/effect/output_packing.cpp
   src/effect/plate_horizon.cpp

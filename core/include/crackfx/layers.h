@@ -40,6 +40,12 @@ struct LayerInputs {
   int threads = 1;                     // worker threads; the result never depends on it
   bool withTextures = true;  // false: mattes and backVisible only, all the crack phase needs
   InkOutlineParams outline;  // the plate's drawn outline added to the mattes
+  // Holes of the mattes under `pinholeThreshold` (the outline's Matte Threshold) smaller than
+  // `pinholeArea` (canonical pixels^2: Minimum Island Area, which the outline drops too) are
+  // filled (layers/pinholes.h): a bad key's pinholes; so are the faint dips under full cover
+  // (under 1) of that size enclosed by full cover. 0: none are.
+  double pinholeArea = 0.0;
+  float pinholeThreshold = 0.5f;
 };
 
 struct Layers {
@@ -70,6 +76,12 @@ struct Layers {
   // Empty when it would equal the clean background (no Background clip and no ShadowMatte).
   Image paintedBackground;
   Image shadowMatte;  // 1 channel, empty without a ShadowMatte
+  // The given mattes' areas and the part of each beyond the other (pixels, coverage summed; a
+  // pixel's part beyond is its coverage over the other's),
+  // before the outline band and the gaps closed: all 0 without a back half.
+  struct Overlap {
+    double front = 0, back = 0, frontAlone = 0, backAlone = 0;
+  } overlap;
 
   bool hasBack() const { return !matte[kBackLayer].empty(); }
   bool hasTextures() const { return !texture[kFrontLayer].empty(); }
