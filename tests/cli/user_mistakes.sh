@@ -84,6 +84,9 @@ run() {
   esac
   if [ -n "$word" ] && ! grep -q -- "$word" "$id.err"; then ok=no; fi
   if grep -q -i 'terminate\|abort\|segmentation\|bad_alloc\|std::' "$id.err"; then ok=no; fi
+  # Each problem is said once: no message twice, whether the host or the plug-in says it.
+  if [ -n "$(sed -E 's/^crackfx: ([^ :]+ )?(error|warning|message|log): //' "$id.err" |
+    sort | uniq -d)" ]; then ok=no; fi
   if [ "$dir" != - ] && [ -n "$(find "$dir" -name '.*tmp-*' 2>/dev/null)" ]; then ok=no; fi
   [ $ok = yes ] || failures=$((failures + 1))
   printf '%-28s %-4s %3d %5dms  %s\n' "$id" "$ok" "$got" "$ms" "$(head -c 300 "$id.err" | head -n 1)"

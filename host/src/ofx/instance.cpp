@@ -4,6 +4,7 @@
 
 #include <cfloat>
 #include <cmath>
+#include <cstring>
 
 #include "ofx/debug.h"
 #include "ofx/host.h"
@@ -262,20 +263,31 @@ OfxStatus Instance::callAction(const char* action, PropertySet* in, PropertySet*
     hostError_.clear();
   }
   OfxStatus result = plugin()->call(action, handle(), in, out);
-  if (succeeded(result)) flushMessages();
+  // A render that did without an image the host could not give fails by it (renderWindow):
+  // that error is kept for it, not shown here as well.
+  if (succeeded(result)) flushMessages(std::strcmp(action, kOfxImageEffectActionRender) != 0);
   return result;
+}
+
+std::string Instance::takeHostError() {
+  std::lock_guard<std::mutex> lock(messageMutex_);
+  std::string text;
+  text.swap(hostError_);
+  return text;
 }
 
 // Errors a plug-in posts during an action are held until the action's result is known: a
 // failure reports them in its one error line; a success shows them as they came.
-void Instance::flushMessages() {
+void Instance::flushMessages(bool withHostError) {
   std::vector<std::string> errors;
   {
     std::lock_guard<std::mutex> lock(messageMutex_);
     errors.swap(pendingErrors_);
     // A clip image the host could not give, which the plug-in then did without.
-    if (!hostError_.empty()) errors.push_back(hostError_);
-    hostError_.clear();
+    if (withHostError && !hostError_.empty()) {
+      errors.push_back(hostError_);
+      hostError_.clear();
+    }
     if (!persistentShown_ && !persistent_.empty()) errors.push_back(persistent_);
     persistentShown_ = true;
   }

@@ -120,8 +120,9 @@ class Instance : public Effect {
   void releaseLeakedImages(double time);
   Status actionFailed(const std::string& what, OfxStatus status);
   OfxStatus callAction(const char* action, PropertySet* in, PropertySet* out);
-  void flushMessages();
+  void flushMessages(bool withHostError);
   void noteHostError(const std::string& text);
+  std::string takeHostError();  // and forgets it
   void defineSequenceArgs(PropertySet& args, double first, double last, double step) const;
 
   // An input frame at the render scale, kept while its source says it is the same.

@@ -260,6 +260,9 @@ Status Instance::renderWindow(double time, const PixelRect& strip) {
   in.defineInt(kOfxImageEffectPropOpenGLEnabled, 1, {0});
   OfxStatus result = callAction(kOfxImageEffectActionRender, &in, nullptr);
   if (!succeeded(result)) return actionFailed("render frame " + frameName(time), result);
+  // A connected clip whose image the host could not give (a file it cannot read) fails the
+  // frame, even when the plug-in renders without it: that is not the frame asked for.
+  if (std::string why = takeHostError(); !why.empty()) return Status::error(why);
   return Status::success();
 }
 
