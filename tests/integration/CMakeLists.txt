@@ -45,6 +45,12 @@ add_test(NAME cli.user_mistakes
              ${CMAKE_CURRENT_BINARY_DIR}/user_mistakes)
 set_tests_properties(cli.user_mistakes PROPERTIES LABELS "integration-host" TIMEOUT 300)
 
+# Every example of the commands' --help, run as printed (a few seconds).
+add_test(NAME cli.help_examples
+  COMMAND sh ${PROJECT_SOURCE_DIR}/tests/cli/help_examples.sh $<TARGET_FILE:crackfx>
+             ${CMAKE_CURRENT_BINARY_DIR}/help_examples)
+set_tests_properties(cli.help_examples PROPERTIES LABELS "integration-host" TIMEOUT 120)
+
 # Which part includes which: the host and the demo of the effect only crackfx::base.
 add_test(NAME parts.includes
   COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/check_parts.cmake)

@@ -30,6 +30,12 @@ void help() {
       "\n",
       stdout);
   printRenderOptions();
+  std::fputs(
+      "\n"
+      "example:\n"
+      "  crackfx bake --clip Source=plate.exr --clip FrontMatte=fh.exr --clip BackMatte=bh.exr \\\n"
+      "      --set cacheFolder=/shared/cache\n",
+      stdout);
 }
 
 Status bake(const Args& args, Console& console) {

@@ -39,11 +39,12 @@ const std::vector<OptionSpec> kFarmOptions = {
 
 void help() {
   std::fputs(
-      "usage: crackfx farm slurm  [farm options] -- [render] RENDER-OPTIONS\n"
-      "       crackfx farm chunks [farm options] -- [render] RENDER-OPTIONS\n"
+      "usage: crackfx farm slurm  [farm options] -- render RENDER-OPTIONS\n"
+      "       crackfx farm chunks [farm options] -- render RENDER-OPTIONS\n"
       "\n"
       "A shot on a render farm. RENDER-OPTIONS are those of a `crackfx render` command line\n"
-      "(--clip, --set, --params, --frames, --out, ...). The shot is split into chunks of\n"
+      "(--clip, --set, --params, --frames, --out, ...; the word render after -- may be left\n"
+      "out). The shot is split into chunks of\n"
       "frames; its simulation is baked once (`crackfx bake`) into a cache folder every node\n"
       "sees, then each chunk is rendered with `crackfx render --frames CHUNK --resume`.\n"
       "\n"
@@ -70,7 +71,15 @@ void help() {
       "  --dry-run            (slurm) print the sbatch commands and job scripts, submit nothing\n"
       "  --wait               (slurm) wait until the jobs have ended, then check the frames:\n"
       "                       exit 0 only when every frame is finished\n"
-      "  --quiet              only errors\n",
+      "  --quiet              only errors\n"
+      "\n"
+      "examples:\n"
+      "  crackfx farm chunks --chunk 10 --cache /shared/cache -- \\\n"
+      "      render --clip Source=plate.exr --clip FrontMatte=fh.exr --clip BackMatte=bh.exr \\\n"
+      "      --frames 1-240 --out /shared/shot/shot.####.exr\n"
+      "  crackfx farm slurm --chunk 10 --max-running 8 --cache /shared/cache -- \\\n"
+      "      render --clip Source=plate.exr --clip FrontMatte=fh.exr --clip BackMatte=bh.exr \\\n"
+      "      --frames 1-240 --out /shared/shot/shot.####.exr\n",
       stdout);
 }
 
@@ -99,9 +108,9 @@ Status parseFarmRequest(int argc, char** argv, FarmRequest* request) {
     request->renderWords.erase(request->renderWords.begin());
   }
   if (request->renderWords.empty()) {
-    return Status::error("no render options: give them after --, e.g. crackfx farm " +
-                         request->manager +
-                         " --chunk 10 -- --clip Source=plate.exr ... --out out/shot.####.exr");
+    return Status::error(
+        "no render options: give them after --, e.g. crackfx farm " + request->manager +
+        " --chunk 10 -- render --clip Source=plate.exr ... --out out/shot.####.exr");
   }
   std::vector<char*> words = {argv[0]};
   for (auto& word : request->renderWords) words.push_back(word.data());
@@ -499,9 +508,10 @@ int runFarmCommand(int argc, char** argv) {
     return 0;
   }
   if (request.manager != "slurm" && request.manager != "chunks") {
-    std::fprintf(stderr,
-                 "crackfx: error: farm needs slurm or chunks, e.g. crackfx farm slurm --chunk 10 "
-                 "-- --clip Source=plate.exr ... --out out/shot.####.exr (crackfx farm --help)\n");
+    std::fprintf(
+        stderr,
+        "crackfx: error: farm needs slurm or chunks, e.g. crackfx farm slurm --chunk 10 "
+        "-- render --clip Source=plate.exr ... --out out/shot.####.exr (crackfx farm --help)\n");
     return 2;
   }
   Status status = parseFarmRequest(argc, argv, &request);
@@ -533,7 +543,8 @@ int runFarmCommand(int argc, char** argv) {
 }
 
 Command farmCommand() {
-  return {"farm", "  crackfx farm slurm|chunks [farm options] -- [render options]", runFarmCommand};
+  return {"farm", "  crackfx farm slurm|chunks [farm options] -- render [render options]",
+          runFarmCommand};
 }
 
 }  // namespace crackfx::cli

@@ -50,6 +50,14 @@ void help() {
       "\n",
       stdout);
   printRenderOptions();
+  std::fputs(
+      "\n"
+      "example:\n"
+      "  crackfx render --clip Source=plate.exr --clip FrontMatte=fh.exr --clip BackMatte=bh.exr "
+      "\\\n"
+      "      --set impact1Position=960,620 --set crackWidth@1=2 --set crackWidth@48=6 \\\n"
+      "      --frames 1-96 --out out/shot.####.exr\n",
+      stdout);
 }
 
 }  // namespace
@@ -61,11 +69,13 @@ void printRenderOptions() {
       "  --set NAME=VALUE        a parameter value; NAME@FRAME=VALUE sets a key at FRAME\n"
       "                          (keys interpolate linearly; booleans, choices, strings step).\n"
       "                          Choices take the option label or index; booleans true/false/1/0;\n"
-      "                          2D/3D/colours comma-separated numbers: --set center=960,540\n"
-      "  --params FILE.json      parameter values, e.g. {\"gain\": 1.5, \"center\": [960, 540],\n"
-      "                          \"mode\": \"Checker\", \"size\": {\"1\": 10, \"24\": 50}} (an "
-      "object\n"
-      "                          of FRAME: VALUE keys animates); --set wins over the file\n"
+      "                          2D/3D/colours comma-separated numbers: --set "
+      "impact1Position=960,620\n"
+      "  --params FILE.json      parameter values, e.g. {\"frontCellCount\": 40,\n"
+      "                          \"impact1Position\": [960, 620], \"output\": \"Beauty\",\n"
+      "                          \"crackWidth\": {\"1\": 2, \"48\": 6}} (an object of FRAME: "
+      "VALUE\n"
+      "                          keys animates); --set wins over the file\n"
       "  --frames LIST           frames to render: 1-96, 1-96x2, 1,5,9 or a mix (default 1)\n"
       "  --out PATH              output EXR: out/shot.####.exr or out/shot.%04d.exr\n"
       "  --float                 32-bit float channels (default half)\n"
