@@ -114,6 +114,8 @@ run key-bad-frame '!0' "crackWidth" - -- r $shot --set crackWidth@x=2 --out o/a.
 run frames-backwards '!0' "10-1" - -- r $shot --frames 10-1 --out o/a.####.exr
 run frames-letters '!0' "a-b" - -- r $shot --frames a-b --out o/a.####.exr
 run frames-billion '!0' "1000000" - -- r $shot --frames 1-1000000000 --out o/a.####.exr
+run frames-million 1 "more than the 100000" - -- r $shot --frames 1-1000000 --out o/a.####.exr
+run farm-frames-million 2 "more than the 100000" - -- "$cfx" farm chunks --cache c -- render $shot --frames 1-1000000 --out o/farm.####.exr
 run frames-empty '!0' "frame range" - -- r $shot --frames "" --out o/a.####.exr
 run frames-step-zero '!0' "x0" - -- r $shot --frames 1-10x0 --out o/a.####.exr
 run out-no-pattern 1 "####" - -- r $shot --frames 0-2 --out o/a.exr

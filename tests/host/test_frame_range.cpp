@@ -51,6 +51,25 @@ TEST(FrameList, BadListsSayWhatIsWrong) {
   EXPECT_TRUE(parseFrameList("-1000000000,1000000000", &out).ok());
 }
 
+// A range with a zero too many is refused before any work, naming its count and the limit;
+// the limit itself (over an hour at 24 fps) is accepted.
+TEST(FrameList, MoreThanAHundredThousandFramesAreRefusedWithTheirCount) {
+  std::vector<int> out;
+  EXPECT_TRUE(parseFrameList("1-100000", &out).ok());
+  EXPECT_EQ(out.size(), 100000u);
+  Status million = parseFrameList("1-1000000", &out);
+  EXPECT_FALSE(million.ok());
+  EXPECT_NE(million.message().find("'1-1000000': 1000000 frames, more than the 100000"),
+            std::string::npos)
+      << million.message();
+  EXPECT_NE(million.message().find("check the range"), std::string::npos) << million.message();
+  Status together = parseFrameList("1-60000,100001-160000", &out);
+  EXPECT_FALSE(together.ok());
+  EXPECT_NE(together.message().find("with the frames before it 120000 frames"), std::string::npos)
+      << together.message();
+  EXPECT_TRUE(parseFrameList("1-1000000x10", &out).ok());  // every tenth: 100000 frames
+}
+
 TEST(OutputPattern, HashesAndPrintfPadFrameNumbers) {
   OutputPattern p;
   ASSERT_TRUE(parseOutputPattern("out/shot.####.exr", &p).ok());

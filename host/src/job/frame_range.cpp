@@ -7,8 +7,10 @@
 namespace crackfx::job {
 namespace {
 
-// Far more frames than any shot; a typo such as 1-1000000000 fails instead of eating memory.
-constexpr long kMaxFrames = 1000000;
+// Over an hour at 24 fps, more than any shot: a range with a zero too many (1-1000000 for
+// 1-100000... or for 1-1000) fails at once instead of rendering for days, or of submitting a
+// hundred thousand farm tasks.
+constexpr long kMaxFrames = 100000;
 
 Status badPart(const std::string& part, const std::string& why) {
   return Status::error("bad frame range '" + part + "': " + why +
@@ -75,8 +77,14 @@ Status parsePart(const std::string& part, std::vector<long>* out) {
     return badPart(part, "it ends before it starts (write " + std::to_string(last) + "-" +
                              std::to_string(first) + ")");
   }
-  if ((last - first) / step + 1 + long(out->size()) > kMaxFrames) {
-    return badPart(part, "more than " + std::to_string(kMaxFrames) + " frames");
+  const long count = (last - first) / step + 1 + long(out->size());
+  if (count > kMaxFrames) {
+    return Status::error("bad frame range '" + part + "': " +
+                         (out->empty() ? std::to_string(count)
+                                       : "with the frames before it " + std::to_string(count)) +
+                         " frames, more than the " + std::to_string(kMaxFrames) +
+                         " (over an hour at 24 fps) one command renders; check the range, or "
+                         "split it across several commands");
   }
   for (long f = first; f <= last; f += step) out->push_back(f);
   return Status::success();

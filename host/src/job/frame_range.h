@@ -10,7 +10,8 @@
 namespace crackfx::job {
 
 // Parses `text` into frames in the order given, each frame once (a repeat is dropped).
-// Fails with a message naming the bad part and the expected shape.
+// Fails with a message naming the bad part and the expected shape; a list of more than 100000
+// frames (over an hour at 24 fps) is refused as a typo.
 Status parseFrameList(const std::string& text, std::vector<int>* frames);
 
 }  // namespace crackfx::job
