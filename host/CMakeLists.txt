@@ -18,7 +18,7 @@ set(CRACKFX_HOST_SOURCES
   src/io/temp_files.cpp
   src/io/exr_check.cpp src/io/exr_file_stream.cpp src/io/exr_header_check.cpp
   src/io/exr_repeat.cpp src/io/exr_scanline_read.cpp src/io/exr_zip_chunks.cpp
-  src/io/half_convert.cpp
+  src/io/half_convert.cpp src/io/cpus.cpp
   src/job/clip_files.cpp src/job/frame_range.cpp src/job/json.cpp src/job/passes.cpp
   src/job/output_pattern.cpp src/job/param_text.cpp src/job/params_file.cpp src/job/profile.cpp src/job/render_job.cpp
   src/job/session.cpp src/job/farm_plan.cpp src/job/frame_writer.cpp src/job/resume.cpp

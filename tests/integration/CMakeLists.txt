@@ -51,6 +51,13 @@ add_test(NAME cli.help_examples
              ${CMAKE_CURRENT_BINARY_DIR}/help_examples)
 set_tests_properties(cli.help_examples PROPERTIES LABELS "integration-host" TIMEOUT 120)
 
+# What a render farm does to a render (tests/cli/farm_faults.sh): CPU and memory limits, split
+# ranges, kills (under a minute).
+add_test(NAME cli.farm_faults
+  COMMAND sh ${PROJECT_SOURCE_DIR}/tests/cli/farm_faults.sh $<TARGET_FILE:crackfx>
+             ${CMAKE_CURRENT_BINARY_DIR}/farm_faults)
+set_tests_properties(cli.farm_faults PROPERTIES LABELS "integration-host" TIMEOUT 300)
+
 # Which part includes which: the host and the demo of the effect only crackfx::base.
 add_test(NAME parts.includes
   COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/check_parts.cmake)

@@ -11,6 +11,7 @@
 #include "cli/console.h"
 #include "cli/render_setup.h"
 #include "io/colour.h"
+#include "io/cpus.h"
 #include "io/exr_header_check.h"
 #include "io/exr_write.h"
 #include "io/temp_files.h"
@@ -102,7 +103,9 @@ void printRenderOptions() {
       "                          Positions in --set stay in full-size pixels; Motion (and\n"
       "                          motion.X,Y) is in pixels of the proxy. crackfx bake bakes\n"
       "                          the simulation renders at this scale read\n"
-      "  --threads N             CPUs the plug-in may use (default all)\n"
+      "  --threads N             CPUs the plug-in may use (default, and at most: all this\n"
+      "                          process may run on, its CPU affinity, cgroup quota or\n"
+      "                          $SLURM_CPUS_PER_TASK)\n"
       "  --tiles N               render each frame as N horizontal strips\n"
       "  --fps FPS               frame rate of the project (default 24)\n"
       "  --size WxH              project size when no clip gives one (default 1920x1080)\n"
@@ -162,10 +165,17 @@ Status parseSize(const std::string& text, int* w, int* h) {
 
 namespace {
 
-// Which copy of the effect renders, and what the plug-in search passed over.
+std::string counted(int n, const std::string& noun) {
+  return std::to_string(n) + " " + noun + (n == 1 ? "" : "s");
+}
+
+// Which copy of the effect renders, on how many threads, and what the plug-in search passed
+// over.
 void reportPlugin(Console& console, job::Session& session, const host::Plugin& plugin) {
   console.info("rendering " + plugin.id() + " " + plugin.version() + " from '" +
-               plugin.bundlePath() + "'");
+               plugin.bundlePath() + "' on " + counted(session.host().threads(), "thread") +
+               " (this process may use " + counted(io::usableCpus().cpus, "CPU") + ", by " +
+               io::usableCpus().reason + ")");
   for (const auto& problem : session.library().problems()) console.warning(problem);
   for (const auto& copy : session.library().ignoredCopies()) console.info(copy);
 }

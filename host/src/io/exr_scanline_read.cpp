@@ -23,6 +23,8 @@
 #include <system_error>
 #include <thread>
 
+#include "io/cpus.h"
+
 namespace crackfx::io {
 namespace {
 
@@ -438,8 +440,8 @@ bool decodeFile(const std::string& path, const Imf::Header& header,
   }
   std::atomic<std::size_t> next{0};
   std::atomic<bool> failed{false};
-  const std::size_t threads = std::min<std::size_t>(
-      layout.chunks.size(), std::max(1u, std::thread::hardware_concurrency()));
+  const std::size_t threads =
+      std::min<std::size_t>(layout.chunks.size(), std::size_t(usableCpus().cpus));
   std::vector<std::thread> helpers;
   helpers.reserve(threads);
   try {

@@ -6,13 +6,13 @@
 #include <mutex>
 #include <thread>
 
+#include "io/cpus.h"
+
 namespace crackfx::io {
 
 void useEveryCoreForExr() {
   static std::once_flag once;
-  std::call_once(once, [] {
-    Imf::setGlobalThreadCount(int(std::max(1u, std::thread::hardware_concurrency())));
-  });
+  std::call_once(once, [] { Imf::setGlobalThreadCount(usableCpus().cpus); });
 }
 
 }  // namespace crackfx::io

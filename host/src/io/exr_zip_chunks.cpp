@@ -18,6 +18,7 @@
 #include <thread>
 
 #include "crackfx/key.h"
+#include "io/cpus.h"
 #include "io/exr_repeat.h"
 #include "io/half_convert.h"
 
@@ -241,7 +242,7 @@ void writeZipFile(Imf::OStream& out, const Imf::Header& header,
   const int count = (height + lines - 1) / lines;
   now.hashes.resize(std::size_t(count));
   now.stored.resize(std::size_t(count));
-  const int threads = int(std::clamp(std::thread::hardware_concurrency(), 1u, 8u));
+  const int threads = std::clamp(usableCpus().cpus, 1, 8);
   std::vector<int> reused(static_cast<std::size_t>(threads), 0);
   // Chunks k, k + n, k + 2n... on thread k: each chunk's bytes depend on its samples alone.
   auto work = [&](int first, int step) {

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <thread>
 
+#include "io/cpus.h"
 #include "job/param_text.h"
 #include "ofx/effect.h"
 
@@ -15,8 +16,10 @@ Session::~Session() {
 
 Status Session::open(const SessionOptions& options, std::unique_ptr<Session>* out) {
   std::unique_ptr<Session> session(new Session());
-  int threads = options.threads > 0 ? options.threads
-                                    : int(std::max(1u, std::thread::hardware_concurrency()));
+  // Never more threads than the CPUs this process may run on (io/cpus.h): more only share
+  // those CPUs, and the frames are the same bits on any count.
+  const int usable = io::usableCpus().cpus;
+  const int threads = options.threads > 0 ? std::min(options.threads, usable) : usable;
   session->host_ = std::make_unique<host::HostRuntime>(options.ui, threads);
   session->library_ = std::make_unique<host::PluginLibrary>(*session->host_);
   for (const auto& path : options.pluginPaths) {

@@ -27,7 +27,7 @@ namespace crackfx::job {
 constexpr const char* kCrackfxEffectId = "org.crackfx.CartoonCrackShatter";
 
 struct SessionOptions {
-  int threads = 0;                       // CPUs plug-ins may use; 0: all of them
+  int threads = 0;  // CPUs plug-ins may use; 0 (or more than it has): all this process may use
   std::vector<std::string> pluginPaths;  // bundles or folders, searched first (--plugin)
   bool standardPaths = true;             // then OFX_PLUGIN_PATH, /usr/OFX/Plugins, ../plugins
   std::string exeDir;                    // the folder of the crackfx executable

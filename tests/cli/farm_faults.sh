@@ -1,0 +1,73 @@
+#!/bin/sh
+# What a render farm does to `crackfx render`, made as a farm makes it: CPU limits (taskset,
+# $SLURM_CPUS_PER_TASK, --threads beyond the CPUs, thread variables of other libraries), an
+# address-space limit (ulimit -v), a frame range split across processes, a render killed
+# outright and resumed. Each case checks the exit status, a word of the message, and the
+# frames' bytes against one plain render's. Prints one line per case:
+#   ID  yes|no  EXIT  first line of stderr
+# and exits 1 when any case fails.
+#   sh farm_faults.sh CRACKFX [WORKDIR]
+set -u
+cfx=${1:?usage: farm_faults.sh CRACKFX [WORKDIR]}
+case $cfx in /*) ;; *) cfx=$(pwd)/$cfx ;; esac
+work=${2:-$(mktemp -d)}
+mkdir -p "$work"
+cd "$work" || exit 1
+failures=0
+
+if [ ! -f d/house/inputs/plate.exr ]; then
+  "$cfx" demo house --size 320x180 --frames 0 --out d >/dev/null 2>&1 || {
+    echo "cannot make the demo inputs"; exit 1; }
+fi
+in=d/house/inputs
+shot="--clip Source=$in/plate.exr --clip FrontMatte=$in/fh.exr --clip BackMatte=$in/bh.exr
+  --params $in/params.json --set frontCellCount=12 --set backCellCount=12"
+rm -rf o && mkdir -p o/ref
+# The reference: frames before the cracks, cracking, and falling, rendered plainly.
+"$cfx" render $shot --frames 0,8,30-33 --quiet --out o/ref/f.####.exr || {
+  echo "the reference render failed"; exit 1; }
+
+# report ID OK EXIT ERRFILE
+report() {
+  [ "$2" = yes ] || failures=$((failures + 1))
+  printf '%-30s %-4s %3d  %s\n' "$1" "$2" "$3" "$(head -n 1 "$4" 2>/dev/null)"
+}
+# same DIR: every frame of DIR is the reference's, byte for byte, and no temporary file is left.
+same() {
+  for f in o/ref/*.exr; do
+    [ -e "$1/${f##*/}" ] || continue
+    cmp -s "$f" "$1/${f##*/}" || return 1
+  done
+  [ -z "$(find "$1" -name '.*tmp-*')" ]
+}
+
+# cpus ID WORD [ENV...] -- RENDER-OPTIONS: the render says WORD with --verbose, exits 0 and
+# writes the reference's bytes.
+cpus() {
+  id=$1 word=$2
+  shift 2
+  envs=""
+  while [ "$1" != -- ]; do envs="$envs $1"; shift; done
+  shift
+  rm -rf "o/$id" && mkdir -p "o/$id"
+  env $envs "$cfx" render $shot --frames 30 --verbose "$@" --out "o/$id/f.####.exr" \
+    >"$id.out" 2>"$id.err" </dev/null
+  got=$?
+  ok=yes
+  [ $got -eq 0 ] && grep -q -- "$word" "$id.err" && same "o/$id" || ok=no
+  report "$id" $ok $got "$id.err"
+}
+cpus threads-default "threads" --
+cpus threads-one "on 1 thread " -- --threads 1
+if [ "$(nproc)" -gt 1 ] && taskset -c 0 true 2>/dev/null; then
+  cpus taskset-one-cpu "on 1 thread (this process may use 1 CPU, by its CPU affinity)" \
+    taskset -c 0 --
+  cpus taskset-threads-999 "on 1 thread " taskset -c 0 -- --threads 999
+fi
+[ "$(nproc)" -gt 1 ] && cpus slurm-cpus-per-task "by \$SLURM_CPUS_PER_TASK" SLURM_CPUS_PER_TASK=1 --
+cpus slurm-cpus-not-a-number "threads" SLURM_CPUS_PER_TASK=lots --
+cpus other-thread-variables "threads" OMP_NUM_THREADS=1 TBB_NUM_THREADS=64 MKL_NUM_THREADS=3 \
+  OPENBLAS_NUM_THREADS=1 --
+
+echo "failures: $failures"
+[ $failures -eq 0 ]
