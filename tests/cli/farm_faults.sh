@@ -69,5 +69,23 @@ cpus slurm-cpus-not-a-number "threads" SLURM_CPUS_PER_TASK=lots --
 cpus other-thread-variables "threads" OMP_NUM_THREADS=1 TBB_NUM_THREADS=64 MKL_NUM_THREADS=3 \
   OPENBLAS_NUM_THREADS=1 --
 
+# An address-space limit (ulimit -v) too small for the threads' reservations: refused at once
+# in words, not an abort, a crash or a hang at exit; a limit that holds the frame renders the
+# same bytes.
+limited() {
+  id=$1 limit=$2 want=$3 word=$4
+  rm -rf "o/$id" && mkdir -p "o/$id"
+  timeout 120 sh -c "ulimit -v $limit && exec \"\$0\" \"\$@\"" "$cfx" render $shot --frames 30 \
+    --out "o/$id/f.####.exr" >"$id.out" 2>"$id.err" </dev/null
+  got=$?
+  ok=yes
+  [ $got -eq "$want" ] && grep -q -- "$word" "$id.err" && same "o/$id" || ok=no
+  grep -q -i 'terminate\|abort\|segmentation\|bad_alloc\|std::' "$id.err" && ok=no
+  report "$id" $ok $got "$id.err"
+}
+limited ulimit-v-300m 300000 1 "address-space limit (ulimit -v 300000, in KiB)"
+limited ulimit-v-100m 100000 1 "raise it"
+limited ulimit-v-1g 1048576 0 "wrote 1 frame"
+
 echo "failures: $failures"
 [ $failures -eq 0 ]

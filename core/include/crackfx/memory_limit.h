@@ -14,9 +14,11 @@ namespace crackfx {
 // The most pixels an image may have: pixel counts are plain ints in places.
 constexpr std::int64_t kMaxImagePixels = 2147483647;
 
-// Bytes this process may allocate: the least of the machine's physical memory, the address
-// space and data size limits (ulimit -v, -d), the cgroup's memory.max, and CRACKFX_MEMORY_LIMIT
-// when it is set (bytes, or a number with K, M, G or T: "8G").
+// Bytes this process may allocate: the least of the machine's physical memory, what the
+// address-space limit (ulimit -v) leaves of it beyond what is mapped already, the data size
+// limit (ulimit -d), the memory limit of the process's cgroup or one above it (v2 memory.max,
+// v1 memory.limit_in_bytes), and CRACKFX_MEMORY_LIMIT when it is set (bytes, or a number with
+// K, M, G or T: "8G").
 std::uint64_t usableMemoryBytes();
 
 // "53.6 GiB", "512 MiB": for messages.

@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
+#include <string>
 
 namespace crackfx {
 namespace {
@@ -24,11 +25,48 @@ std::uint64_t resourceLimit(int resource) {
   return std::uint64_t(limit.rlim_cur);
 }
 
-// cgroup v2 (a container's or a batch job's limit): "max" or a number of bytes.
-std::uint64_t cgroupLimit() {
-  std::ifstream file("/sys/fs/cgroup/memory.max");
+// The address space this process has mapped already (libraries, every thread's stack and
+// malloc arena, reserved whether used or not), from /proc/self/statm; 0 when unknown.
+std::uint64_t addressSpaceInUse() {
+  std::ifstream statm("/proc/self/statm");
+  unsigned long long pages = 0;
+  const long pageSize = ::sysconf(_SC_PAGESIZE);
+  return statm >> pages && pageSize > 0 ? std::uint64_t(pages) * std::uint64_t(pageSize) : 0;
+}
+
+// What an address-space limit (ulimit -v) leaves: the limit less what is mapped already.
+std::uint64_t addressSpaceLeft() {
+  const std::uint64_t limit = resourceLimit(RLIMIT_AS);
+  if (limit == UINT64_MAX) return UINT64_MAX;
+  const std::uint64_t used = addressSpaceInUse();
+  return used < limit ? limit - used : 0;
+}
+
+std::uint64_t bytesIn(const std::string& path) {
+  std::ifstream file(path);
   unsigned long long bytes = 0;
-  return file >> bytes ? std::uint64_t(bytes) : UINT64_MAX;
+  return file >> bytes && bytes > 0 ? std::uint64_t(bytes) : UINT64_MAX;  // "max": none
+}
+
+// The memory limit of this process's cgroup and the groups above it (a container's, a batch
+// job's: Slurm's --mem), cgroup v2's memory.max or v1's memory.limit_in_bytes.
+std::uint64_t cgroupLimit() {
+  std::uint64_t least = bytesIn("/sys/fs/cgroup/memory.max");  // a container's own root
+  std::ifstream self("/proc/self/cgroup");
+  for (std::string line; std::getline(self, line);) {
+    const std::size_t a = line.find(':'), b = line.find(':', a + 1);
+    if (a == std::string::npos || b == std::string::npos) continue;
+    const std::string controllers = line.substr(a + 1, b - a - 1);
+    const bool v1 = (',' + controllers + ',').find(",memory,") != std::string::npos;
+    if (!controllers.empty() && !v1) continue;
+    const std::string root = v1 ? "/sys/fs/cgroup/" + controllers : "/sys/fs/cgroup";
+    const std::string file = v1 ? "/memory.limit_in_bytes" : "/memory.max";
+    for (std::string path = line.substr(b + 1); !path.empty() && path != "/";
+         path = path.substr(0, path.rfind('/'))) {
+      least = std::min(least, bytesIn(root + path + file));
+    }
+  }
+  return least;
 }
 
 // "8G", "512M", "1000000": bytes; UINT64_MAX when unset or unreadable.
@@ -51,8 +89,8 @@ std::uint64_t environmentLimit() {
 }  // namespace
 
 std::uint64_t usableMemoryBytes() {
-  return std::min({physicalMemory(), resourceLimit(RLIMIT_AS), resourceLimit(RLIMIT_DATA),
-                   cgroupLimit(), environmentLimit()});
+  return std::min({physicalMemory(), addressSpaceLeft(), resourceLimit(RLIMIT_DATA), cgroupLimit(),
+                   environmentLimit()});
 }
 
 std::string memoryText(double bytes) {

@@ -1,6 +1,9 @@
 // `crackfx render`: one effect, its clips from files, parameters from --set and --params,
 // frames to EXR files (the shot itself is built by RenderSetup, render_setup.h).
+#include <sys/resource.h>
+
 #include <algorithm>
+#include <cstdint>
 #include <cstdio>
 #include <map>
 #include <thread>
@@ -182,6 +185,35 @@ void reportPlugin(Console& console, job::Session& session, const host::Plugin& p
 
 }  // namespace
 
+namespace {
+
+// Every thread reserves address space it may never touch (its stack, its malloc arena, TBB's
+// and Embree's pools, however few threads --threads asks for): under an address-space limit
+// (ulimit -v) only a little above what is used, a thread that cannot start aborts the process,
+// crashes it or hangs it at exit. Measured on 2 CPUs: a 320x180 frame needs about 450 MiB, a
+// 1920x1080 one 600 MiB. Refused below this, at once and in words; the frame's own memory is
+// checked by the effect against what the limit leaves.
+Status checkAddressSpace(int cpus) {
+  struct rlimit limit;
+  if (::getrlimit(RLIMIT_AS, &limit) != 0 || limit.rlim_cur == RLIM_INFINITY) {
+    return Status::success();
+  }
+  const std::uint64_t mib = 1024 * 1024;
+  const std::uint64_t needed = (512 + 128 * std::uint64_t(cpus)) * mib;
+  if (std::uint64_t(limit.rlim_cur) >= needed) return Status::success();
+  return Status::error(
+      "the address-space limit (ulimit -v " + std::to_string(limit.rlim_cur / 1024) +
+      ", in KiB) is less than the " + std::to_string(needed / mib) + " MiB crackfx needs on " +
+      std::to_string(cpus) + (cpus == 1 ? " CPU" : " CPUs") +
+      " before a frame's own memory (threads reserve address space they do not use); raise it "
+      "(ulimit -v " +
+      std::to_string(std::max<std::uint64_t>(needed / 1024, 1048576)) +
+      " renders a 1920x1080 frame), or limit the memory used instead, with a cgroup (Slurm's "
+      "--mem) or CRACKFX_MEMORY_LIMIT");
+}
+
+}  // namespace
+
 RenderSetup::RenderSetup(const Args& args, Console& console) : args_(args), console_(console) {}
 
 RenderSetup::~RenderSetup() {
@@ -190,6 +222,8 @@ RenderSetup::~RenderSetup() {
 
 Status RenderSetup::open(Purpose purpose) {
   Status status = parseOptions(purpose);
+  if (!status.ok()) return status;
+  status = checkAddressSpace(io::usableCpus().cpus);
   if (!status.ok()) return status;
   job::SessionOptions options;
   options.threads = threads_;

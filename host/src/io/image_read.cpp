@@ -11,6 +11,7 @@
 #include <cstring>
 #include <exception>
 #include <memory>
+#include <new>
 #include <optional>
 
 #include "crackfx/memory_limit.h"
@@ -114,6 +115,13 @@ Status notAnImage(const ReadRequest& request, const std::string& why) {
 Status truncated(const ReadRequest& request, const std::string& why) {
   return Status::error("cannot read " + request.what + " image '" + request.path +
                        "': " + firstLine(why) + "; the file is corrupt or truncated");
+}
+
+// The memory ran out while the file was read: said as that, not as a damaged file.
+Status outOfMemory(const ReadRequest& request) {
+  return Status::error("cannot read " + request.what + " image '" + request.path +
+                       "': out of memory; give the render more memory (ulimit -v, the cgroup's "
+                       "limit) or run fewer renders at once on this machine");
 }
 
 // The image a read makes must fit: `bytesPerPixel` over width x height (file pixels), checked
@@ -253,6 +261,9 @@ Status decodeExr(const ReadRequest& request, DecodedImage* out, bool* handled) {
       file->setFrameBuffer(frameBuffer);
       file->readPixels(data.min.y, data.max.y);
     }
+  } catch (const std::bad_alloc&) {
+    *handled = true;
+    return outOfMemory(request);
   } catch (const std::exception& e) {
     *handled = true;
     return truncated(request, e.what());
@@ -331,6 +342,9 @@ Status readPlainExr(const ColourConfig& colour, const ReadRequest& request, Read
       file->setFrameBuffer(frameBuffer);
       file->readPixels(data.min.y, data.max.y);
     }
+  } catch (const std::bad_alloc&) {
+    *handled = true;
+    return outOfMemory(request);
   } catch (const std::exception& e) {
     *handled = true;
     return truncated(request, e.what());
