@@ -23,7 +23,7 @@ if [ ! -f d/house/inputs/plate.exr ]; then
     echo "cannot make the demo inputs"; exit 1; }
 fi
 in=d/house/inputs
-mkdir -p f o
+mkdir -p f o "o/a shot"
 python3 - "$in" f <<'PY'
 import struct, sys, zlib
 src, dst = sys.argv[1], sys.argv[2]
@@ -123,6 +123,9 @@ run out-missing-folder 1 "mkdir -p o/new/deeper" o -- r $shot --frames 0 --out o
 run out-not-exr '!0' "" - -- r $shot --frames 0 --out o/a.####.png
 run out-is-input 1 "Source" - -- r $shot --frames 0 --out $in/plate.exr
 run out-is-folder 1 "folder" - -- r $shot --frames 0 --out f/folder.exr
+long=$(printf '%0235d' 0)
+run out-name-too-long 1 "choose a shorter --out" o -- r $shot --frames 0 --out o/$long.####.exr
+run out-name-spaces-unicode 0 "wrote 1 frame" o -- r $shot --frames 0 --out "o/a shot/ünï ✓.####.exr"
 run threads-zero '!0' "--threads" - -- r $shot --threads 0 --out o/a.exr
 run threads-letters '!0' "--threads" - -- r $shot --threads many --out o/a.exr
 run scale-zero '!0' "--render-scale" - -- r $shot --render-scale 0 --out o/a.exr

@@ -1,8 +1,10 @@
 #include "job/render_job.h"
 
 #include <sys/stat.h>
+#include <unistd.h>
 
 #include <algorithm>
+#include <climits>
 #include <cstdint>
 #include <cstdio>
 #include <fstream>
@@ -16,6 +18,7 @@
 #include "io/exr_repeat.h"
 #include "io/exr_write.h"
 #include "io/half_convert.h"
+#include "io/temp_files.h"
 #include "job/frame_writer.h"
 #include "job/output_pattern.h"
 #include "job/profile.h"
@@ -127,10 +130,42 @@ Status checkOutputSparesInputs(const std::string& path, const std::vector<int>& 
   return Status::success();
 }
 
+namespace {
+
+// A frame's file name, and the longer name of the temporary file it is written through, must
+// fit the file system (usually 255 bytes a name, 4096 a path): checked before any work, not
+// met as "File name too long" when the first frame is written.
+Status checkNameLengths(const OutputPattern& pattern, const std::vector<int>& frames) {
+  if (frames.empty()) return Status::success();
+  const std::string folder = io::folderOf(pattern.pathFor(frames.front()));
+  long nameMax = ::pathconf(folder.c_str(), _PC_NAME_MAX);
+  if (nameMax <= 0) nameMax = 255;
+  const auto [least, most] = std::minmax_element(frames.begin(), frames.end());
+  for (int frame : {*least, *most}) {  // the widest frame numbers
+    const std::string path = pattern.pathFor(frame);
+    const std::string temp = io::tempPathFor(path);
+    const std::string name = temp.substr(temp.rfind('/') + 1);
+    if (long(name.size()) <= nameMax && temp.size() < PATH_MAX) continue;
+    return Status::error("output '" + path +
+                         "' is too long for the file system: it is written through the "
+                         "temporary file '" +
+                         name + "' (" + std::to_string(name.size()) +
+                         " bytes in a name of at most " + std::to_string(nameMax) + ", " +
+                         std::to_string(temp.size()) + " in a path of at most " +
+                         std::to_string(PATH_MAX - 1) + "); choose a shorter --out");
+  }
+  return Status::success();
+}
+
+}  // namespace
+
 Status checkOutput(const OutputOptions& output, const std::vector<int>& frames) {
   if (Status s = checkOutputPattern(output.pattern, frames); !s) return s;
   if (output.tiles < 1) return Status::error("--tiles must be at least 1");
-  return io::checkWritableFolder(io::folderOf(output.pattern));
+  if (Status s = io::checkWritableFolder(io::folderOf(output.pattern)); !s) return s;
+  OutputPattern pattern;
+  if (Status s = parseOutputPattern(output.pattern, &pattern); !s) return s;
+  return checkNameLengths(pattern, frames);
 }
 
 namespace {
