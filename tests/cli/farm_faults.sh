@@ -69,6 +69,37 @@ cpus slurm-cpus-not-a-number "threads" SLURM_CPUS_PER_TASK=lots --
 cpus other-thread-variables "threads" OMP_NUM_THREADS=1 TBB_NUM_THREADS=64 MKL_NUM_THREADS=3 \
   OPENBLAS_NUM_THREADS=1 --
 
+# Frames are created as every program creates files, 0666 less the umask; an odd time zone or
+# locale (comma decimals, when de_DE can be made) changes no byte and no number's reading.
+for mask in 002 022 077; do
+  rm -rf "o/umask$mask" && mkdir -p "o/umask$mask"
+  (umask $mask && "$cfx" render $shot --frames 30 --quiet --out "o/umask$mask/f.####.exr") \
+    2>"umask$mask.err"
+  got=$?
+  want=$(printf '%o' $((0666 & ~0$mask)))
+  mode=$(stat -c %a "o/umask$mask/f.0030.exr" 2>/dev/null)
+  ok=yes
+  [ $got -eq 0 ] && [ "$mode" = "$want" ] && same "o/umask$mask" || ok=no
+  echo "mode $mode, umask $mask wants $want" >>"umask$mask.err"
+  report "umask-$mask" $ok $got "umask$mask.err"
+done
+rm -rf o/tz && mkdir -p o/tz
+TZ=Pacific/Kiritimati "$cfx" render $shot --frames 30,31 --quiet --out o/tz/f.####.exr 2>tz.err
+got=$?
+ok=yes && [ $got -eq 0 ] && same o/tz || ok=no
+report tz-odd $ok $got tz.err
+mkdir -p "$work/locale"
+if localedef -i de_DE -f UTF-8 "$work/locale/de_DE.UTF-8" 2>/dev/null ||
+  [ -d "$work/locale/de_DE.UTF-8" ]; then
+  rm -rf o/de && mkdir -p o/de
+  LOCPATH=$work/locale LC_ALL=de_DE.UTF-8 "$cfx" render $shot --set crackWidth=2.5 --fps 24.0 \
+    --frames 30 --quiet --out o/de/f.####.exr 2>de.err
+  got=$?
+  "$cfx" render $shot --set crackWidth=2.5 --frames 30 --quiet --out o/de/c.####.exr 2>>de.err
+  ok=yes && [ $got -eq 0 ] && cmp -s o/de/f.0030.exr o/de/c.0030.exr || ok=no
+  report locale-comma-decimals $ok $got de.err
+fi
+
 # An address-space limit (ulimit -v) too small for the threads' reservations: refused at once
 # in words, not an abort, a crash or a hang at exit; a limit that holds the frame renders the
 # same bytes.

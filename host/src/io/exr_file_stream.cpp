@@ -16,7 +16,9 @@ constexpr std::size_t kBufferBytes = std::size_t(1) << 16;
 
 ExrFileStream::ExrFileStream(const std::string& path, std::vector<char>* copy)
     : Imf::OStream(path.c_str()), copy_(copy) {
-  fd_ = ::open(path.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+  // 0666 less the umask, as every program creates files: a farm's umask 002 makes frames its
+  // group may replace (a requeued task of another user), 077 keeps them private.
+  fd_ = ::open(path.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0666);
   if (fd_ < 0) throw std::runtime_error(std::strerror(errno));
   buffer_.reserve(kBufferBytes);
 }
