@@ -69,6 +69,44 @@ cpus slurm-cpus-not-a-number "threads" SLURM_CPUS_PER_TASK=lots --
 cpus other-thread-variables "threads" OMP_NUM_THREADS=1 TBB_NUM_THREADS=64 MKL_NUM_THREADS=3 \
   OPENBLAS_NUM_THREADS=1 --
 
+# Two nodes rendering halves of a range into one folder and one Cache Folder at once: the
+# frames of one plain render, byte for byte.
+# (The reference names the same Cache Folder: its value is in every frame's header.)
+rm -rf o/split o/splitref c/split && mkdir -p o/split o/splitref c/split
+"$cfx" render $shot --set cacheFolder=c/split --frames 0,8,30-33 --quiet \
+  --out o/splitref/f.####.exr 2>split0.err
+rm -f c/split/*
+"$cfx" render $shot --set cacheFolder=c/split --frames 30,31 --quiet --out o/split/f.####.exr \
+  2>split1.err &
+p1=$!
+"$cfx" render $shot --set cacheFolder=c/split --frames 33,32,8,0 --quiet \
+  --out o/split/f.####.exr 2>split2.err
+s2=$?
+wait $p1
+s1=$?
+ok=yes
+for f in o/splitref/*.exr; do cmp -s "$f" "o/split/${f##*/}" || ok=no; done
+[ $s1 -eq 0 ] && [ $s2 -eq 0 ] && [ "$(ls o/split | wc -l)" -eq 6 ] || ok=no
+[ -z "$(find o/split c/split -name '.*tmp-*')" ] || ok=no
+report split-range-one-cache $ok $s1 split1.err
+
+# A render killed outright (SIGKILL: a dead node) mid-sequence, then resumed: every frame whole
+# and the plain render's, no temporary file left.
+rm -rf o/kill && mkdir -p o/kill
+"$cfx" render $shot --frames 30-33,0,8,34-200 --out o/kill/f.####.exr >/dev/null 2>&1 &
+pid=$!
+sleep 1
+kill -9 $pid 2>/dev/null
+wait $pid 2>/dev/null
+before=$(ls o/kill | wc -l)
+"$cfx" render $shot --frames 30-33,0,8,34-200 --resume --out o/kill/f.####.exr 2>kill.err
+got=$?
+echo "$before frames before the kill" >>kill.err
+ok=yes
+[ $got -eq 0 ] && same o/kill && [ "$before" -lt 173 ] && [ "$(ls o/kill | wc -l)" -eq 173 ] || ok=no
+for f in o/kill/*.exr; do oiiotool --stats "$f" >/dev/null 2>&1 || ok=no; done
+report kill-9-then-resume $ok $got kill.err
+
 # Frames are created as every program creates files, 0666 less the umask; an odd time zone or
 # locale (comma decimals, when de_DE can be made) changes no byte and no number's reading.
 for mask in 002 022 077; do
