@@ -23,7 +23,7 @@ if [ ! -f d/house/inputs/plate.exr ]; then
     echo "cannot make the demo inputs"; exit 1; }
 fi
 in=d/house/inputs
-mkdir -p f o
+mkdir -p f o "o/a shot"
 python3 - "$in" f <<'PY'
 import struct, sys, zlib
 src, dst = sys.argv[1], sys.argv[2]
@@ -84,6 +84,9 @@ run() {
   esac
   if [ -n "$word" ] && ! grep -q -- "$word" "$id.err"; then ok=no; fi
   if grep -q -i 'terminate\|abort\|segmentation\|bad_alloc\|std::' "$id.err"; then ok=no; fi
+  # Each problem is said once: no message twice, whether the host or the plug-in says it.
+  if [ -n "$(sed -E 's/^crackfx: ([^ :]+ )?(error|warning|message|log): //' "$id.err" |
+    sort | uniq -d)" ]; then ok=no; fi
   if [ "$dir" != - ] && [ -n "$(find "$dir" -name '.*tmp-*' 2>/dev/null)" ]; then ok=no; fi
   [ $ok = yes ] || failures=$((failures + 1))
   printf '%-28s %-4s %3d %5dms  %s\n' "$id" "$ok" "$got" "$ms" "$(head -c 300 "$id.err" | head -n 1)"
@@ -111,6 +114,8 @@ run key-bad-frame '!0' "crackWidth" - -- r $shot --set crackWidth@x=2 --out o/a.
 run frames-backwards '!0' "10-1" - -- r $shot --frames 10-1 --out o/a.####.exr
 run frames-letters '!0' "a-b" - -- r $shot --frames a-b --out o/a.####.exr
 run frames-billion '!0' "1000000" - -- r $shot --frames 1-1000000000 --out o/a.####.exr
+run frames-million 1 "more than the 100000" - -- r $shot --frames 1-1000000 --out o/a.####.exr
+run farm-frames-million 2 "more than the 100000" - -- "$cfx" farm chunks --cache c -- render $shot --frames 1-1000000 --out o/farm.####.exr
 run frames-empty '!0' "frame range" - -- r $shot --frames "" --out o/a.####.exr
 run frames-step-zero '!0' "x0" - -- r $shot --frames 1-10x0 --out o/a.####.exr
 run out-no-pattern 1 "####" - -- r $shot --frames 0-2 --out o/a.exr
@@ -118,6 +123,9 @@ run out-missing-folder 1 "mkdir -p o/new/deeper" o -- r $shot --frames 0 --out o
 run out-not-exr '!0' "" - -- r $shot --frames 0 --out o/a.####.png
 run out-is-input 1 "Source" - -- r $shot --frames 0 --out $in/plate.exr
 run out-is-folder 1 "folder" - -- r $shot --frames 0 --out f/folder.exr
+long=$(printf '%0235d' 0)
+run out-name-too-long 1 "choose a shorter --out" o -- r $shot --frames 0 --out o/$long.####.exr
+run out-name-spaces-unicode 0 "wrote 1 frame" o -- r $shot --frames 0 --out "o/a shot/ünï ✓.####.exr"
 run threads-zero '!0' "--threads" - -- r $shot --threads 0 --out o/a.exr
 run threads-letters '!0' "--threads" - -- r $shot --threads many --out o/a.exr
 run scale-zero '!0' "--render-scale" - -- r $shot --render-scale 0 --out o/a.exr

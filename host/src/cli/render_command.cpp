@@ -1,6 +1,9 @@
 // `crackfx render`: one effect, its clips from files, parameters from --set and --params,
 // frames to EXR files (the shot itself is built by RenderSetup, render_setup.h).
+#include <sys/resource.h>
+
 #include <algorithm>
+#include <cstdint>
 #include <cstdio>
 #include <map>
 #include <thread>
@@ -11,6 +14,7 @@
 #include "cli/console.h"
 #include "cli/render_setup.h"
 #include "io/colour.h"
+#include "io/cpus.h"
 #include "io/exr_header_check.h"
 #include "io/exr_write.h"
 #include "io/temp_files.h"
@@ -50,6 +54,14 @@ void help() {
       "\n",
       stdout);
   printRenderOptions();
+  std::fputs(
+      "\n"
+      "example:\n"
+      "  crackfx render --clip Source=plate.exr --clip FrontMatte=fh.exr --clip BackMatte=bh.exr "
+      "\\\n"
+      "      --set impact1Position=960,620 --set crackWidth@1=2 --set crackWidth@48=6 \\\n"
+      "      --frames 1-96 --out out/shot.####.exr\n",
+      stdout);
 }
 
 }  // namespace
@@ -61,12 +73,15 @@ void printRenderOptions() {
       "  --set NAME=VALUE        a parameter value; NAME@FRAME=VALUE sets a key at FRAME\n"
       "                          (keys interpolate linearly; booleans, choices, strings step).\n"
       "                          Choices take the option label or index; booleans true/false/1/0;\n"
-      "                          2D/3D/colours comma-separated numbers: --set center=960,540\n"
-      "  --params FILE.json      parameter values, e.g. {\"gain\": 1.5, \"center\": [960, 540],\n"
-      "                          \"mode\": \"Checker\", \"size\": {\"1\": 10, \"24\": 50}} (an "
-      "object\n"
-      "                          of FRAME: VALUE keys animates); --set wins over the file\n"
-      "  --frames LIST           frames to render: 1-96, 1-96x2, 1,5,9 or a mix (default 1)\n"
+      "                          2D/3D/colours comma-separated numbers: --set "
+      "impact1Position=960,620\n"
+      "  --params FILE.json      parameter values, e.g. {\"frontCellCount\": 40,\n"
+      "                          \"impact1Position\": [960, 620], \"output\": \"Beauty\",\n"
+      "                          \"crackWidth\": {\"1\": 2, \"48\": 6}} (an object of FRAME: "
+      "VALUE\n"
+      "                          keys animates); --set wins over the file\n"
+      "  --frames LIST           frames to render: 1-96, 1-96x2, 1,5,9 or a mix (default 1;\n"
+      "                          at most 100000 frames)\n"
       "  --out PATH              output EXR: out/shot.####.exr or out/shot.%04d.exr\n"
       "  --float                 32-bit float channels (default half)\n"
       "  --compression NAME      EXR compression: zip (default), zips, piz, rle, none (all\n"
@@ -91,7 +106,9 @@ void printRenderOptions() {
       "                          Positions in --set stay in full-size pixels; Motion (and\n"
       "                          motion.X,Y) is in pixels of the proxy. crackfx bake bakes\n"
       "                          the simulation renders at this scale read\n"
-      "  --threads N             CPUs the plug-in may use (default all)\n"
+      "  --threads N             CPUs the plug-in may use (default, and at most: all this\n"
+      "                          process may run on, its CPU affinity, cgroup quota or\n"
+      "                          $SLURM_CPUS_PER_TASK)\n"
       "  --tiles N               render each frame as N horizontal strips\n"
       "  --fps FPS               frame rate of the project (default 24)\n"
       "  --size WxH              project size when no clip gives one (default 1920x1080)\n"
@@ -151,12 +168,48 @@ Status parseSize(const std::string& text, int* w, int* h) {
 
 namespace {
 
-// Which copy of the effect renders, and what the plug-in search passed over.
+std::string counted(int n, const std::string& noun) {
+  return std::to_string(n) + " " + noun + (n == 1 ? "" : "s");
+}
+
+// Which copy of the effect renders, on how many threads, and what the plug-in search passed
+// over.
 void reportPlugin(Console& console, job::Session& session, const host::Plugin& plugin) {
   console.info("rendering " + plugin.id() + " " + plugin.version() + " from '" +
-               plugin.bundlePath() + "'");
+               plugin.bundlePath() + "' on " + counted(session.host().threads(), "thread") +
+               " (this process may use " + counted(io::usableCpus().cpus, "CPU") + ", by " +
+               io::usableCpus().reason + ")");
   for (const auto& problem : session.library().problems()) console.warning(problem);
   for (const auto& copy : session.library().ignoredCopies()) console.info(copy);
+}
+
+}  // namespace
+
+namespace {
+
+// Every thread reserves address space it may never touch (its stack, its malloc arena, TBB's
+// and Embree's pools, however few threads --threads asks for): under an address-space limit
+// (ulimit -v) only a little above what is used, a thread that cannot start aborts the process,
+// crashes it or hangs it at exit. Measured on 2 CPUs: a 320x180 frame needs about 450 MiB, a
+// 1920x1080 one 600 MiB. Refused below this, at once and in words; the frame's own memory is
+// checked by the effect against what the limit leaves.
+Status checkAddressSpace(int cpus) {
+  struct rlimit limit;
+  if (::getrlimit(RLIMIT_AS, &limit) != 0 || limit.rlim_cur == RLIM_INFINITY) {
+    return Status::success();
+  }
+  const std::uint64_t mib = 1024 * 1024;
+  const std::uint64_t needed = (512 + 128 * std::uint64_t(cpus)) * mib;
+  if (std::uint64_t(limit.rlim_cur) >= needed) return Status::success();
+  return Status::error(
+      "the address-space limit (ulimit -v " + std::to_string(limit.rlim_cur / 1024) +
+      ", in KiB) is less than the " + std::to_string(needed / mib) + " MiB crackfx needs on " +
+      std::to_string(cpus) + (cpus == 1 ? " CPU" : " CPUs") +
+      " before a frame's own memory (threads reserve address space they do not use); raise it "
+      "(ulimit -v " +
+      std::to_string(std::max<std::uint64_t>(needed / 1024, 1048576)) +
+      " renders a 1920x1080 frame), or limit the memory used instead, with a cgroup (Slurm's "
+      "--mem) or CRACKFX_MEMORY_LIMIT");
 }
 
 }  // namespace
@@ -169,6 +222,8 @@ RenderSetup::~RenderSetup() {
 
 Status RenderSetup::open(Purpose purpose) {
   Status status = parseOptions(purpose);
+  if (!status.ok()) return status;
+  status = checkAddressSpace(io::usableCpus().cpus);
   if (!status.ok()) return status;
   job::SessionOptions options;
   options.threads = threads_;
