@@ -333,40 +333,43 @@ TEST(SimCache, FramesAskingWhileTheRunGoesAheadGetTheSameBits) {
   EXPECT_EQ(got[1], asked);
 }
 
+// A pile with compound pieces, and its poses at t from a fresh run that was only asked.
+const fixtures::FallingScene& pile() {
+  static const fixtures::FallingScene p =
+      fixtures::sceneOfCells(fixtures::concaveAndVoronoiCells(12, 10), 0.3);
+  return p;
+}
+
+std::uint64_t pileAskedAt(double t) {
+  purgeSimulationCache();
+  std::vector<Pose> poses;
+  EXPECT_TRUE(acquireTimeline(pile().fragments, pile().schedule, defaultSimParams())
+                  ->posesAt(t, poses)
+                  .ok());
+  return poseHash(poses);
+}
+
 // A timeline dropped (a purge, the last frame holding it gone) while its run goes ahead stops
 // it and is freed; a new one runs again to the same bits.
 TEST(SimCache, ATimelineDroppedWhileItRunsAheadStopsTheRun) {
-  const fixtures::FallingScene pile =
-      fixtures::sceneOfCells(fixtures::concaveAndVoronoiCells(12, 10), 0.3);
-  purgeSimulationCache();
-  std::vector<Pose> asked;
-  ASSERT_TRUE(
-      acquireTimeline(pile.fragments, pile.schedule, defaultSimParams())->posesAt(2.0, asked).ok());
+  const std::uint64_t asked = pileAskedAt(2.0);
   for (int round = 0; round < 3; ++round) {
     purgeSimulationCache();
-    auto timeline = acquireTimeline(pile.fragments, pile.schedule, defaultSimParams());
+    auto timeline = acquireTimeline(pile().fragments, pile().schedule, defaultSimParams());
     timeline->runAheadTo(1e9);
     std::this_thread::sleep_for(std::chrono::milliseconds(20 * round));
     purgeSimulationCache();
     timeline.reset();  // joins the run ahead: a hang here fails the test by its time-out
   }
-  std::vector<Pose> again;
-  ASSERT_TRUE(
-      acquireTimeline(pile.fragments, pile.schedule, defaultSimParams())->posesAt(2.0, again).ok());
-  EXPECT_EQ(poseHash(again), poseHash(asked));
+  EXPECT_EQ(pileAskedAt(2.0), asked);
 }
 
 // The end of a sequence stops every run ahead at once (a render cancelled early leaves no core
 // busy); what it simulated is kept, and a later run ahead goes on from there to the same bits.
 TEST(SimCache, StoppedRunsAheadStepNoMoreAndGoOnWhenAskedAgain) {
-  const fixtures::FallingScene pile =
-      fixtures::sceneOfCells(fixtures::concaveAndVoronoiCells(12, 10), 0.3);
+  const std::uint64_t asked = pileAskedAt(3.0);
   purgeSimulationCache();
-  std::vector<Pose> asked;
-  ASSERT_TRUE(
-      acquireTimeline(pile.fragments, pile.schedule, defaultSimParams())->posesAt(3.0, asked).ok());
-  purgeSimulationCache();
-  auto timeline = acquireTimeline(pile.fragments, pile.schedule, defaultSimParams());
+  auto timeline = acquireTimeline(pile().fragments, pile().schedule, defaultSimParams());
   timeline->runAheadTo(1e9);  // a run to rest of some tens of milliseconds
   stopRunsAhead();
   const double stoppedAt = timeline->knownUntil();
@@ -379,7 +382,7 @@ TEST(SimCache, StoppedRunsAheadStepNoMoreAndGoOnWhenAskedAgain) {
   EXPECT_EQ(timeline->knownUntil(), kNever);
   std::vector<Pose> poses;
   ASSERT_TRUE(timeline->posesAt(3.0, poses).ok());
-  EXPECT_EQ(poseHash(poses), poseHash(asked));
+  EXPECT_EQ(poseHash(poses), asked);
   EXPECT_EQ(simRunsStarted(), runs);  // the same run, gone on
 }
 
