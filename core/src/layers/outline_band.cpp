@@ -494,7 +494,7 @@ class BandFinder {
   // Marks the ink candidates reached from the ink samples on `stack` through ink candidates of
   // the same kind.
   void floodInk(std::vector<std::array<int, 2>>& stack) {
-    flood(stack, [this](EdgeSample& e, const EdgeSample& from) {
+    flood(stack, [](EdgeSample& e, const EdgeSample& from) {
       if (!inkCandidate(&e) || e.ink || e.light != from.light) return false;
       e.ink = true;
       return true;

@@ -29,7 +29,6 @@ constexpr std::uint32_t kEndianMark = 0x01020304u;
 constexpr std::size_t kHeaderBytes = 48;
 constexpr std::size_t kMaxCachedTimelines = 16;
 constexpr std::size_t kMaxCachedBytes = std::size_t(1) << 30;
-constexpr std::uint64_t kMaxFileBytes = std::uint64_t(4) << 30;
 constexpr std::uint64_t kChecksumDomain = 0x243f6a8885a308d3ull;
 
 class Writer {
