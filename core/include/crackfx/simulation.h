@@ -159,8 +159,8 @@ std::shared_ptr<SimTimeline> acquireTimeline(const std::vector<Fragment>& fragme
 void purgeSimulationCache();
 
 // Stops every run ahead (SimTimeline::runAheadTo) before its next step; what they simulated is
-// kept, and frames simulate on from there as they ask. When this returns no run ahead steps
-// until runAheadTo is called again.
+// kept, and frames simulate on from there as they ask. When this returns, no run ahead takes
+// another step after the one it may be in, until runAheadTo is called again.
 void stopRunsAhead();
 
 // The name of a timeline's cache file in a cache folder: "crackfx-sim-<16 hex digits of key>.bin".

@@ -227,6 +227,7 @@ class Timeline final : public SimTimeline {
       all.timelines.erase(this);
     }
     {
+      const FirstInLine first(*this);  // the run ahead lets go of the lock after its step
       std::lock_guard<std::mutex> lock(mutex_);
       stopAhead_ = true;
     }
@@ -239,7 +240,7 @@ class Timeline final : public SimTimeline {
                  int threads) override {
     if (!error_) return error_;
     if (std::isnan(t)) return Status::error("the time is not a number");
-    FirstInLine first(*this);
+    const FirstInLine first(*this);
     std::lock_guard<std::mutex> lock(mutex_);
     if (diagnostics && !aheadProblem_.empty()) {
       diagnostics->warn(aheadProblem_);
@@ -277,6 +278,7 @@ class Timeline final : public SimTimeline {
   std::uint64_t key() const override { return key_; }
 
   double knownUntil() const override {
+    const FirstInLine first(*this);
     std::lock_guard<std::mutex> lock(mutex_);
     if (record_.finished) return kNever;
     if (!run_ || !std::isfinite(record_.t0)) return -kNever;
@@ -285,6 +287,7 @@ class Timeline final : public SimTimeline {
 
   void runAheadTo(double t) override {
     if (!error_ || !std::isfinite(t)) return;
+    const FirstInLine first(*this);
     std::lock_guard<std::mutex> lock(mutex_);
     if (record_.finished || !std::isfinite(record_.t0) || t < record_.t0) return;
     const std::int64_t step = std::int64_t(std::ceil(std::min((t - record_.t0) / kSimStep, 1e15)));
@@ -309,6 +312,7 @@ class Timeline final : public SimTimeline {
   }
 
   double restTime() const override {
+    const FirstInLine first(*this);
     std::lock_guard<std::mutex> lock(mutex_);
     if (!record_.finished) return kNever;
     return std::isfinite(record_.t0) ? record_.t0 + double(record_.endStep) * kSimStep : -kNever;
@@ -327,6 +331,7 @@ class Timeline final : public SimTimeline {
               int threads) {
     *written = false;
     if (!error_) return error_;
+    const FirstInLine first(*this);
     std::lock_guard<std::mutex> lock(mutex_);
     if (tryLoad(store)) {
       run_.reset();
@@ -369,9 +374,6 @@ class Timeline final : public SimTimeline {
     const double rested = released > 0 ? double(frozen) / double(released) : 0.0;
     return record_.finished ? 1.0 : std::min(1.0, std::max(time, rested));
   }
-
-  // Under the lock: stops the run ahead before its next step (the steps made are kept).
-  void stopRunAhead() { aheadStopped_ = true; }
 
   // Under the lock: makes states up to `step` known (the whole run when there is a store: a
   // run ahead's steps do not spare a frame that, running it to rest and saving it).
@@ -425,17 +427,17 @@ class Timeline final : public SimTimeline {
   }
 
  public:
-  // Stops the run ahead before its next step.
-  void stopAhead() {
-    std::lock_guard<std::mutex> lock(mutex_);
-    stopRunAhead();
-  }
+  // Stops the run ahead before its next step (the steps made are kept). Takes no lock: a frame
+  // or a bake holding this timeline's lock for a whole run to rest does not hold up the caller.
+  void stopAhead() { aheadStopped_ = true; }
 
  private:
-  // A posesAt call waiting for the lock, or holding it: the run ahead lets it go first.
+  // A caller waiting for the lock, or holding it: the run ahead, which keeps the lock from one
+  // step to the next, lets it go after its step and waits until no one is in line. Every
+  // taker of the lock but the run ahead comes in line first.
   class FirstInLine {
    public:
-    explicit FirstInLine(Timeline& t) : t_(t) { ++t_.inLine_; }
+    explicit FirstInLine(const Timeline& t) : t_(t) { ++t_.inLine_; }
     ~FirstInLine() {
       {
         std::lock_guard<std::mutex> lock(t_.mutex_);
@@ -447,7 +449,7 @@ class Timeline final : public SimTimeline {
     FirstInLine& operator=(const FirstInLine&) = delete;
 
    private:
-    Timeline& t_;
+    const Timeline& t_;
   };
 
   std::shared_ptr<SimulationStore> currentStore() const {
@@ -485,13 +487,13 @@ class Timeline final : public SimTimeline {
   std::atomic<std::size_t> bytes_{0};
   // The run ahead (runAheadTo); its flags, target and problem under mutex_.
   std::thread ahead_;
-  std::condition_variable aheadTurn_;
-  std::atomic<int> inLine_{0};
+  mutable std::condition_variable aheadTurn_;
+  mutable std::atomic<int> inLine_{0};
   std::int64_t aheadTo_ = -1;
   bool aheadRunning_ = false;
-  bool stopAhead_ = false;     // the timeline is going
-  bool aheadStopped_ = false;  // stopRunsAhead: until the next runAheadTo
-  std::string aheadProblem_;   // a cache save that failed on the run ahead, for the next frame
+  bool stopAhead_ = false;                 // the timeline is going
+  std::atomic<bool> aheadStopped_{false};  // stopRunsAhead: until the next runAheadTo
+  std::string aheadProblem_;  // a cache save that failed on the run ahead, for the next frame
 };
 
 // The live timelines, least recently used dropped beyond a count or a memory budget.
