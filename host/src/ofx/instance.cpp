@@ -348,8 +348,9 @@ Status Instance::actionFailed(const std::string& what, OfxStatus status) {
   } else if (!said.empty()) {
     message += ": " + said;
   } else if (status == kOfxStatErrMemory) {
-    message += ": it ran out of memory; give the render more (ulimit -v and -d, the cgroup's "
-               "limit), or run fewer renders at once on this machine";
+    message +=
+        ": it ran out of memory; give the render more (ulimit -v and -d, the cgroup's "
+        "limit), or run fewer renders at once on this machine";
   } else {
     message += std::string(" (") + statusName(status) + ", no message)";
   }
