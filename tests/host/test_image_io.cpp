@@ -544,10 +544,19 @@ TEST(HalfConversion, AFloatTooBigForAHalfBecomes65504AndInfinityStays) {
   // Nine values: eight through the CPU's conversion where it has one, the last alone.
   const std::vector<float> in = {1.0f, 65504.0f, 65519.0f, 65520.0f, 1e5f, -3e38f, inf, -inf, 7e4f};
   std::vector<std::uint16_t> out(in.size());
-  floatsToHalves(in.data(), in.size(), out.data());
+  EXPECT_TRUE(floatsToHalves(in.data(), in.size(), out.data()));
   const std::vector<std::uint16_t> want = {0x3c00, 0x7bff, 0x7bff, 0x7bff, 0x7bff,
                                            0xfbff, 0x7c00, 0xfc00, 0x7bff};
   EXPECT_EQ(out, want);
+  // Whether some float was too big is told, on a vector lane or in the tail alone; 65519 rounds
+  // to 65504 and infinities and NaNs stay what they are, so none of them counts.
+  EXPECT_FALSE(floatsToHalves(in.data(), 3, out.data()));
+  EXPECT_TRUE(floatsToHalves(in.data() + 3, 1, out.data()));
+  EXPECT_TRUE(floatsToHalves(in.data() + 1, 8, out.data()));  // 7e4 on the last of eight lanes
+  const std::vector<float> inRange = {0.5f,  -65504.0f,     65519.0f, inf,     -inf,
+                                      1e-9f, std::nanf(""), 3.0f,     65000.0f};
+  EXPECT_FALSE(floatsToHalves(inRange.data(), inRange.size(), out.data()));
+  EXPECT_FALSE(floatsToHalves(inRange.data() + 1, 8, out.data()));
   EXPECT_EQ(firstOverHalfRange(in.data(), in.size()), 3u);
   EXPECT_EQ(firstOverHalfRange(in.data() + 1, 4, 2), 1u);  // 65504, 65520, -3e38, -inf
   const std::vector<float> small = {0.0f, -65504.0f, inf, std::nanf("")};

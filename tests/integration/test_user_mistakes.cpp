@@ -129,6 +129,35 @@ TEST_F(UserMistakeTest, AValueOverTheHalfRangeIsWrittenAs65504AndSaidOnce) {
   EXPECT_EQ(full.at(0, 0)[0], 1e5f);
 }
 
+// With every output in each file (--passes) the warning is the same, once for all the layers
+// and frames, and names the first such sample of the first layer that has one: one pixel of
+// the plate's G, away from the corners and the vector lanes' edges.
+TEST_F(UserMistakeTest, AValueOverTheHalfRangeInOneLayerIsSaidOnceWithItsPlace) {
+  writeShot();
+  const int w = 96, h = 64, hotX = 37, hotTop = 20;
+  OIIO::ImageSpec spec(w, h, 4, OIIO::TypeDesc::FLOAT);
+  auto out = OIIO::ImageOutput::create(dir + "/hot.exr");
+  ASSERT_TRUE(out && out->open(dir + "/hot.exr", spec));
+  std::vector<float> row(std::size_t(w) * 4);
+  for (int y = 0; y < h; ++y) {  // OIIO's rows run top to bottom
+    for (int x = 0; x < w; ++x) {
+      const float pixel[4] = {0.5f, x == hotX && y == hotTop ? 7e4f : 0.25f, 0.125f, 1.0f};
+      std::copy(pixel, pixel + 4, row.begin() + std::ptrdiff_t(x) * 4);
+    }
+    ASSERT_TRUE(out->write_scanline(y, 0, OIIO::TypeDesc::FLOAT, row.data()));
+  }
+  out->close();
+  RunResult r = render(
+      {"--clip", "Source=hot.exr", "--passes", "--frames", "0-1", "--out", "out/p.####.exr"});
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_EQ(count(r.err, "more than a half float holds"), 1) << r.err;
+  EXPECT_NE(r.err.find("frame 0 has 70000 in channel G (layer Beauty) at pixel x 37, y 20 from "
+                       "the top"),
+            std::string::npos)
+      << r.err;
+  EXPECT_EQ(listDir(dir + "/out").size(), 2u);
+}
+
 // A frame bigger than the memory is refused with its size by the host before it makes the
 // frame's image: a generator asked for 30000 x 30000 pixels (14 GB of RGBA float).
 TEST_F(UserMistakeTest, AFrameTooBigForTheHostIsRefusedWithItsSizeNotAborted) {

@@ -52,6 +52,10 @@ struct Image {
   // `samples`: w x h pixels of c channels, rows bottom to top, no padding; they must outlive
   // the image and every image moved from it. Only ever read.
   static Image borrow(const float* samples, int w, int h, int c);
+  // Makes this an owning w x h image of c channels at the frame's origin with every sample
+  // `fill`, in the memory it owns already when that is big enough: an image handed from frame to
+  // frame is filled in place, without fresh pages for the kernel to fault in and zero.
+  void refill(int w, int h, int c, float fill = 0.0f);
   bool borrowed() const { return borrowed_ != nullptr; }
 
   // Every sample, w x h x c floats (read-only for a borrowed image).

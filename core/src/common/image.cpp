@@ -40,6 +40,15 @@ Image Image::borrow(const float* samples, int w, int h, int c) {
   return image;
 }
 
+void Image::refill(int w, int h, int c, float fill) {
+  borrowed_ = nullptr;
+  width = w;
+  height = h;
+  channels = c;
+  x0 = y0 = 0;
+  pixels.assign(sampleCount(), fill);
+}
+
 Image matteFrom(const Image& image) {
   Image matte(image.rect(), 1);
   const int channel = matteChannel(image);

@@ -486,6 +486,29 @@ void writeGeometric(const Context& ctx, const PixelSamples& p, int x, int y) {
   }
 }
 
+// writeGeometric for a run of plain background pixels (their centres alone, each seeing the
+// ground or the sky): the same values, without a sample set per pixel.
+void writeGeometricBackground(const Context& ctx, int x1, int x2, int y) {
+  const RenderTargets& t = ctx.outputs.targets;
+  if (t.idColour.data != nullptr) {
+    std::fill(t.idColour.at(x1, y), t.idColour.at(x1, y) + std::size_t(x2 - x1) * 4, 0.0f);
+  }
+  for (int x = x1; x < x2; ++x) {
+    if (t.id.data != nullptr) *t.id.at(x, y) = -1.0f;
+    if (t.depth.data != nullptr) {
+      const Vec3 d = ctx.rays.direction(x + 0.5, y + 0.5);
+      const double depth = keyDepth(ctx.frame, ctx.centres.key(x, y), d);
+      *t.depth.at(x, y) = float(depth < std::numeric_limits<double>::infinity()
+                                    ? depth
+                                    : std::numeric_limits<double>::infinity());
+    }
+    if (t.motion.data != nullptr) {
+      float* m = t.motion.at(x, y);
+      m[0] = m[1] = 0.0f;
+    }
+  }
+}
+
 // Whether pixel (x, y) shows the background as it is: its centre sees the ground or the sky
 // unshadowed, and it takes no edge samples (pixelSamples would give that centre alone).
 bool plainBackground(const Context& ctx, int x, int y) {
@@ -563,9 +586,7 @@ void shadeRow(const Context& ctx, const Context* coverage, const PixelRect& wind
       int end = x + 1;
       while (end < window.x2 && plainBackground(ctx, end, y)) ++end;
       if (ctx.shaded) writeBackgroundRun(ctx, x, end, y);
-      if (ctx.geometric) {
-        for (int u = x; u < end; ++u) writeGeometric(ctx, centreSample(ctx.centres, u, y), u, y);
-      }
+      if (ctx.geometric) writeGeometricBackground(ctx, x, end, y);
       if (coverage != nullptr) writeBackgroundRun(*coverage, x, end, y);
       x = end - 1;
       continue;

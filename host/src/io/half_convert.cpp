@@ -14,16 +14,22 @@ namespace {
 
 constexpr std::uint16_t kHalfMaxBits = 0x7bff, kHalfInfinityBits = 0x7c00, kSignBit = 0x8000;
 
-void portable(const float* in, std::size_t count, std::uint16_t* out) {
+bool portable(const float* in, std::size_t count, std::uint16_t* out) {
+  bool over = false;
   for (std::size_t i = 0; i < count; ++i) {
     out[i] = Imath::half(in[i]).bits();
-    if (overHalfRange(in[i])) out[i] = std::uint16_t((out[i] & kSignBit) | kHalfMaxBits);
+    if (overHalfRange(in[i])) {
+      out[i] = std::uint16_t((out[i] & kSignBit) | kHalfMaxBits);
+      over = true;
+    }
   }
+  return over;
 }
 
 #if defined(__x86_64__)
-__attribute__((target("avx,f16c"))) void withF16c(const float* in, std::size_t count,
+__attribute__((target("avx,f16c"))) bool withF16c(const float* in, std::size_t count,
                                                   std::uint16_t* out) {
+  bool over = false;
   std::size_t i = 0;
   for (; i + 8 <= count; i += 8) {
     const __m256 v = _mm256_loadu_ps(in + i);
@@ -35,10 +41,10 @@ __attribute__((target("avx,f16c"))) void withF16c(const float* in, std::size_t c
     const bool infinite =
         _mm_movemask_epi8(_mm_cmpeq_epi16(magnitude, _mm_set1_epi16(kHalfInfinityBits))) != 0;
     if (infinite || _mm256_movemask_ps(_mm256_cmp_ps(v, v, _CMP_UNORD_Q)) != 0) {
-      portable(in + i, 8, out + i);
+      over |= portable(in + i, 8, out + i);
     }
   }
-  portable(in + i, count - i, out + i);
+  return portable(in + i, count - i, out + i) || over;
 }
 
 // F16C and AVX from CPUID leaf 1, and the system saving the YMM registers (XGETBV): asked of
@@ -93,11 +99,11 @@ std::size_t firstOverHalfRange(const float* in, std::size_t count, std::size_t s
   return count;
 }
 
-void floatsToHalves(const float* in, std::size_t count, std::uint16_t* out) {
+bool floatsToHalves(const float* in, std::size_t count, std::uint16_t* out) {
 #if defined(__x86_64__)
   if (hasF16c()) return withF16c(in, count, out);
 #endif
-  portable(in, count, out);
+  return portable(in, count, out);
 }
 
 }  // namespace crackfx::io

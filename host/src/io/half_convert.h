@@ -17,7 +17,8 @@ namespace crackfx::io {
 constexpr float kHalfOverflow = 65520.0f;
 constexpr float kFloatMax = 3.4028235e38f;
 
-void floatsToHalves(const float* in, std::size_t count, std::uint16_t* out);
+// Returns true when some of the floats were overHalfRange (so made +-65504).
+bool floatsToHalves(const float* in, std::size_t count, std::uint16_t* out);
 
 // True when `v` is finite but too big for a half: floatsToHalves makes it +-65504.
 inline bool overHalfRange(float v) {

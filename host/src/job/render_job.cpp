@@ -10,6 +10,7 @@
 #include <fstream>
 #include <functional>
 #include <memory>
+#include <mutex>
 #include <numeric>
 #include <sstream>
 #include <utility>
@@ -246,6 +247,43 @@ Status renderSequence(host::Instance& instance, const std::vector<int>& requeste
   return status.ok() ? ended : status;
 }
 
+// What a sequence renders into, handed round: a frame's images come back once written, for a
+// later frame to render into. Their pages are the process's already, where a fresh 1080p RGBA
+// float frame is 33 MB for the kernel to fault in and zero (and the host zero-fills it again).
+// It holds at most the frames the writer holds, and what a render writes into used memory is
+// what it writes into fresh (Instance::renderFrame fills its image first).
+template <typename T>
+class Pool : public std::enable_shared_from_this<Pool<T>> {
+ public:
+  std::shared_ptr<T> take() {
+    std::unique_ptr<T> item;
+    {
+      const std::lock_guard<std::mutex> lock(mutex_);
+      if (!free_.empty()) {
+        item = std::move(free_.back());
+        free_.pop_back();
+      }
+    }
+    if (!item) item = std::make_unique<T>();
+    std::weak_ptr<Pool> pool = this->weak_from_this();
+    return std::shared_ptr<T>(item.release(), [pool](T* used) {
+      std::unique_ptr<T> back(used);
+      if (auto owner = pool.lock()) owner->give(std::move(back));
+    });
+  }
+
+ private:
+  static constexpr std::size_t kMaxFree = 4;
+
+  void give(std::unique_ptr<T> item) {
+    const std::lock_guard<std::mutex> lock(mutex_);
+    if (free_.size() < kMaxFree) free_.push_back(std::move(item));
+  }
+
+  std::mutex mutex_;
+  std::vector<std::unique_ptr<T>> free_;
+};
+
 // The channels of one --passes frame until written, each as the file stores it: a half channel
 // rounded to half at once (a quarter of its float RGBA render), a float one as a one-channel
 // image, or the RGBA render itself when the pass writes all four of its channels in float.
@@ -256,11 +294,19 @@ struct PassImages {
   std::vector<std::unique_ptr<io::HalfSamples>> halves;
   std::vector<io::ExrChannel> channels;
 
-  void keep(const Pass& pass, Image rgba, bool floatPixels) {
+  // Keeps the channels `pass` writes from `rgba` (swapping memory with it when the pass writes
+  // it whole). With `findOver`, returns the first sample of a channel rounded to half that is
+  // over the half range (io::overHalfRange), as an index into the samples of `rgba`; kNone when
+  // there is none or it was not looked for.
+  static constexpr std::size_t kNone = SIZE_MAX;
+  std::size_t keep(const Pass& pass, Image& rgba, bool floatPixels, bool findOver) {
     auto isFloat = [&](const PassChannel& c) { return floatPixels || c.alwaysFloat; };
     const bool whole = pass.channels.size() == std::size_t(rgba.channels) &&
                        std::all_of(pass.channels.begin(), pass.channels.end(), isFloat);
-    if (whole) images.push_back(std::make_unique<Image>(std::move(rgba)));
+    if (whole) {
+      images.push_back(std::make_unique<Image>());
+      std::swap(*images.back(), rgba);
+    }
     std::vector<std::pair<io::HalfSamples*, int>> rounded;  // (samples, component)
     for (const PassChannel& c : pass.channels) {
       io::ExrChannel channel{c.name, nullptr, 0, isFloat(c)};
@@ -277,7 +323,7 @@ struct PassImages {
       }
       channels.push_back(channel);
     }
-    if (!rounded.empty()) roundToHalf(rgba, rounded);
+    return rounded.empty() ? kNone : roundToHalf(rgba, rounded, findOver);
   }
 
   static Image channelOf(const Image& rgba, int component) {
@@ -288,24 +334,35 @@ struct PassImages {
     return one;
   }
 
-  // Components of `rgba` rounded as the EXR writer rounds a float channel it writes as half: a
-  // row of the render converted whole, then each component picked from it.
-  static void roundToHalf(const Image& rgba,
-                          const std::vector<std::pair<io::HalfSamples*, int>>& components) {
+  // Components of `rgba` rounded as the EXR writer rounds a float channel it writes as half (each
+  // sample alone, so the bits do not depend on how they are grouped): row by row, each component
+  // gathered into a row of its own and rounded, which tells whether the row has samples over the
+  // half range (see keep).
+  static std::size_t roundToHalf(const Image& rgba,
+                                 const std::vector<std::pair<io::HalfSamples*, int>>& components,
+                                 bool findOver) {
     const std::size_t width = std::size_t(rgba.width), step = std::size_t(rgba.channels);
     for (const auto& [half, component] : components) {
       half->width = rgba.width;
       half->height = rgba.height;
       half->bits.resize(width * std::size_t(rgba.height));
     }
-    std::vector<std::uint16_t> row(width * step);
+    std::size_t over = kNone;
+    std::vector<float> row(width);
     for (int y = 0; y < rgba.height; ++y) {
-      io::floatsToHalves(rgba.row(y), row.size(), row.data());
+      const float* in = rgba.row(y);
       for (const auto& [half, component] : components) {
-        std::uint16_t* out = half->bits.data() + std::size_t(y) * width;
-        for (std::size_t x = 0; x < width; ++x) out[x] = row[x * step + std::size_t(component)];
+        const std::size_t c = std::size_t(component);
+        for (std::size_t x = 0; x < width; ++x) row[x] = in[x * step + c];
+        const bool rowOver =
+            io::floatsToHalves(row.data(), width, half->bits.data() + std::size_t(y) * width);
+        if (!findOver || !rowOver) continue;
+        const std::size_t x = io::firstOverHalfRange(row.data(), width);
+        if (x < width) over = std::min(over, (std::size_t(y) * width + x) * step + c);
       }
+      if (over != kNone) findOver = false;  // a later row's samples all come after it
     }
+    return over;
   }
 };
 
@@ -336,16 +393,23 @@ class HalfRangeWarning {
         if (p < pixels && p * n + c < at) at = p * n + c;
       }
     }
-    if (at >= pixels * n) return;
+    if (at < pixels * n) say(rgba, at, data[at], frame, layer, channels[at % n]);
+  }
+
+  // Whether a sample over the half range is still to be told (a pass looks for it itself).
+  bool pending() const { return observer_ != nullptr && !warned_; }
+
+  // Tells of sample `at` of an image of `rgba`'s size (`value`, in channel `channel`).
+  void say(const Image& rgba, std::size_t at, float value, int frame, const std::string& layer,
+           const std::string& channel) {
     warned_ = true;
-    const std::size_t c = at % n, pixel = at / n;
+    const std::size_t pixel = at / std::size_t(rgba.channels);
     const int x = int(pixel % std::size_t(rgba.width)), y = int(pixel / std::size_t(rgba.width));
-    char value[32];
-    std::snprintf(value, sizeof value, "%g", double(data[at]));
-    observer_->warning("frame " + std::to_string(frame) + " has " + value + " in channel " +
-                       channels[c] + (layer.empty() ? "" : " (layer " + layer + ")") +
-                       " at pixel x " + std::to_string(x) + ", y " +
-                       std::to_string(rgba.height - 1 - y) +
+    char text[32];
+    std::snprintf(text, sizeof text, "%g", double(value));
+    observer_->warning("frame " + std::to_string(frame) + " has " + text + " in channel " +
+                       channel + (layer.empty() ? "" : " (layer " + layer + ")") + " at pixel x " +
+                       std::to_string(x) + ", y " + std::to_string(rgba.height - 1 - y) +
                        " from the top, more than a half float holds: such values are written "
                        "as 65504; render with --float to keep them");
   }
@@ -390,10 +454,11 @@ Status frameWriteOptions(const host::Instance& instance, const OutputOptions& ou
 Status renderToFiles(host::Instance& instance, const std::vector<int>& requested,
                      const OutputOptions& output, FrameObserver* observer, int* written) {
   const auto repeats = std::make_shared<io::ExrRepeats>();
+  const auto pool = std::make_shared<Pool<Image>>();
   HalfRangeWarning halfRange(output.floatPixels ? nullptr : observer);
   return renderSequence(instance, requested, output, observer, written,
                         [&](int frame, const std::string& path, FrameWriter::Write* write) {
-                          auto rgba = std::make_shared<Image>();
+                          std::shared_ptr<Image> rgba = pool->take();
                           {
                             const profile::Scope timer("render frame");
                             Status status = instance.renderFrame(frame, output.tiles, rgba.get());
@@ -432,43 +497,44 @@ Status renderPassesToFiles(host::Instance& instance, const std::vector<int>& req
 
   const auto repeats = std::make_shared<io::ExrRepeats>();
   HalfRangeWarning halfRange(observer);
-  Status status =
-      renderSequence(instance, requested, output, observer, written,
-                     [&](int frame, const std::string& path, FrameWriter::Write* write) {
-                       // The host sets the parameter itself, so no instance-changed action (nothing
-                       // was edited); the plug-in reads the value when it renders.
-                       auto images = std::make_shared<PassImages>();
-                       for (const Pass& pass : plan.passes) {
-                         param->setStaticValue({{double(pass.option)}, ""});
-                         if (slave) {
-                           if (Status s = instance.refreshClipPreferences(); !s.ok()) return s;
-                         }
-                         Image rgba;
-                         Status s = [&] {
-                           const profile::Scope timer("render frame (" + pass.label + ")");
-                           return instance.renderFrame(frame, output.tiles, &rgba);
-                         }();
-                         if (!s.ok())
-                           return Status::error(s.message() + " (layer " + pass.label + ")");
-                         std::vector<std::string> halfChannels(4);
-                         for (const PassChannel& c : pass.channels) {
-                           if (!output.floatPixels && !c.alwaysFloat) {
-                             halfChannels[std::size_t(c.component)] = c.name;
-                           }
-                         }
-                         halfRange.check(rgba, frame, pass.label, halfChannels);
-                         images->keep(pass, std::move(rgba), output.floatPixels);
-                       }
-                       io::ExrWriteOptions options;
-                       Status s = frameWriteOptions(instance, output, &plan, frame, &options);
-                       if (!s.ok()) return s;
-                       options.repeats = repeats;
-                       *write = [path, images, options = std::move(options)] {
-                         const profile::Scope timer("write EXR (layers)");
-                         return io::writeChannelsExrAtomic(path, images->channels, options);
-                       };
-                       return Status::success();
-                     });
+  Image rgba;  // each pass's render, in the same memory from pass to pass and frame to frame
+  Status status = renderSequence(
+      instance, requested, output, observer, written,
+      [&](int frame, const std::string& path, FrameWriter::Write* write) {
+        // The host sets the parameter itself, so no instance-changed action (nothing
+        // was edited); the plug-in reads the value when it renders.
+        auto images = std::make_shared<PassImages>();
+        for (const Pass& pass : plan.passes) {
+          param->setStaticValue({{double(pass.option)}, ""});
+          if (slave) {
+            if (Status s = instance.refreshClipPreferences(); !s.ok()) return s;
+          }
+          Status s = [&] {
+            const profile::Scope timer("render frame (" + pass.label + ")");
+            return instance.renderFrame(frame, output.tiles, &rgba);
+          }();
+          if (!s.ok()) return Status::error(s.message() + " (layer " + pass.label + ")");
+          // A pass with a half channel leaves `rgba` as it rendered it.
+          const std::size_t at = images->keep(pass, rgba, output.floatPixels, halfRange.pending());
+          if (at != PassImages::kNone) {
+            const int component = int(at % std::size_t(rgba.channels));
+            for (const PassChannel& c : pass.channels) {
+              if (c.component != component) continue;
+              halfRange.say(rgba, at, rgba.data()[at], frame, pass.label, c.name);
+              break;
+            }
+          }
+        }
+        io::ExrWriteOptions options;
+        Status s = frameWriteOptions(instance, output, &plan, frame, &options);
+        if (!s.ok()) return s;
+        options.repeats = repeats;
+        *write = [path, images, options = std::move(options)] {
+          const profile::Scope timer("write EXR (layers)");
+          return io::writeChannelsExrAtomic(path, images->channels, options);
+        };
+        return Status::success();
+      });
   param->setStaticValue(original);
   if (slave && status.ok()) status = instance.refreshClipPreferences();
   return status;

@@ -74,7 +74,7 @@ class Instance : public Effect {
   // Renders the frame at `time` as `tiles` horizontal strips (1: whole; ignored by plug-ins
   // that do not support tiles). `out`: the project's size at the render scale, RGBA
   // premultiplied, row 0 bottom; pixels outside the effect's region of definition are
-  // transparent black.
+  // transparent black. Its memory is used again when it is big enough (Image::refill).
   Status renderFrame(double time, int tiles, Image* out);
   // True when the last renderFrame copied an input (kOfxImageEffectActionIsIdentity).
   bool lastFrameWasIdentity() const { return lastIdentity_; }

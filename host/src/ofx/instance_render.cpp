@@ -127,13 +127,14 @@ OfxStatus Instance::clipRegionOfDefinition(Clip* c, double time, OfxRectD* rod) 
 Status Instance::renderFrame(double time, int tiles, Image* out) {
   time_ = time;
   lastIdentity_ = false;
-  // The frame's RGBA float image, checked before it is made (and zero-filled): a frame too big
-  // for the memory is refused with its size, not met by bad_alloc halfway through the fill.
+  // The frame's RGBA float image, checked before it is made (and zero-filled, in the memory
+  // `out` holds when it is big enough): a frame too big for the memory is refused with its
+  // size, not met by bad_alloc halfway through the fill.
   const int width = scaledSize(project_.width), height = scaledSize(project_.height);
   if (Status s = checkImageSize("frame " + frameName(time), width, height, 4 * sizeof(float)); !s) {
     return s;
   }
-  *out = Image(width, height, 4, 0.0f);
+  out->refill(width, height, 4, 0.0f);
   OfxRectD rod;
   Status status = regionOfDefinition(time, &rod);
   if (!status.ok()) return status;
