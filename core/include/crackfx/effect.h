@@ -170,6 +170,12 @@ struct EffectInputs {
   // the light bands and the outline shade it as any side. The front faces never see it.
   const Image* sideTexture = nullptr;
   double renderScale = 1.0;  // image pixels per canonical pixel
+  // Optional: the frame in canonical pixels (an OFX project's size, x over the pixel aspect
+  // ratio), on which the cells, the camera and the lengths are laid out, so that any proxy
+  // scale gives the full frame's cells; a proxy's images, whole pixels, may be a part pixel
+  // larger (1080 lines at 0.333: 360 rows, 1081 lines over the scale). 0: the source's size
+  // over renderScale.
+  double frameWidth = 0.0, frameHeight = 0.0;
   // Optional: the images' hashes from hashInputs of these very images, so that the caches'
   // keys need not hash them again; null: hashed where needed.
   const InputHashes* hashes = nullptr;

@@ -37,7 +37,10 @@ struct LayerInputs {
   const Image* background = nullptr;   // optional RGBA: the clean background
   const Image* shadowMatte = nullptr;  // optional: the painted shadow, any channels
   double scale = 1.0;                  // image pixels per canonical pixel (OFX render scale)
-  int threads = 1;                     // worker threads; the result never depends on it
+  // The frame in canonical pixels (EffectInputs::frameWidth, frameHeight); 0: the plate's size
+  // over `scale`.
+  double frameWidth = 0.0, frameHeight = 0.0;
+  int threads = 1;           // worker threads; the result never depends on it
   bool withTextures = true;  // false: mattes and backVisible only, all the crack phase needs
   InkOutlineParams outline;  // the plate's drawn outline added to the mattes
   // Holes of the mattes under `pinholeThreshold` (the outline's Matte Threshold) smaller than
@@ -49,8 +52,9 @@ struct LayerInputs {
 };
 
 struct Layers {
-  int width = 0, height = 0;  // image pixels, the same for every image below
-  double scale = 1.0;         // image pixels per canonical pixel
+  int width = 0, height = 0;                   // image pixels, the same for every image below
+  double scale = 1.0;                          // image pixels per canonical pixel
+  double frameWidth = 0.0, frameHeight = 0.0;  // canonical pixels (LayerInputs', resolved)
   // 1 channel coverage in [0, 1], the given mattes with the outline band, the back half with
   // the gaps of up to 3 pixels between the halves (layers/matte_gap.h); matte[kBackLayer]
   // empty if no BH.

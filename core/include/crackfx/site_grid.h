@@ -26,5 +26,10 @@ struct BlockCover {
 // site grid: an area average of the pixels, so the same art at another resolution, or a proxy
 // of it box-filtered by the host, gives the same covers up to float rounding.
 BlockCover blockCover(const Image& matte);
+// The same over a frame `frameRows` image pixels high (its canonical height x the render
+// scale), which a proxy's matte, whole pixels high, may not be exactly: 1080 lines at a scale
+// of 0.333 are 359.64 rows of a 360-row matte. blockCover(matte) is blockCover(matte,
+// matte.height).
+BlockCover blockCover(const Image& matte, double frameRows);
 
 }  // namespace crackfx

@@ -227,14 +227,15 @@ std::vector<double> paintedHorizonCandidates(const HorizonSearch& s) {
 
   const int bandRows = std::max(3, int(std::lround(kBand * g.height)));
   const int maxTransition = std::max(2, int(std::lround(kMaxTransition * g.height)));
-  const double frameHeight = g.height / s.scale;  // canonical pixels
+  const double frameHeight = s.frameHeight > 0 ? s.frameHeight : g.height / s.scale;  // canonical
+  const double frameRows = frameHeight * s.scale;  // image pixels: g.height at a whole size
   for (const Edge& e : edgesOf(rows)) {
     if (e.last - e.first > maxTransition) continue;
     if (!band(rows, e.first - bandRows, e.first - 1, e.first - 1)) continue;
     if (!band(rows, e.last, e.last + bandRows - 1, e.last)) continue;
     if (largestDifference(rows[e.first - 1].srgb, rows[e.last].srgb) < kStep) continue;
     if (skyBelow(rows[e.first - 1], rows[e.last])) continue;
-    const double share = edgeHeight(rows, e) / g.height;
+    const double share = edgeHeight(rows, e) / frameRows;
     if (!skyAbove(rows, e)) continue;
     out.push_back(std::round(share / kHorizonStep) * kHorizonStep * frameHeight);
   }

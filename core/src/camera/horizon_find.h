@@ -28,6 +28,7 @@ struct HorizonSearch {
   const Image* plate = nullptr;     // premultiplied RGBA, image pixels
   std::vector<const Image*> masks;  // the mattes with the ink outline, the painted shadow
   double scale = 1.0;               // image pixels per canonical pixel
+  double frameHeight = 0.0;         // canonical pixels (Layers::frameHeight); 0: plate's / scale
   double floorRow = 0.0;            // canonical pixels, y up: the horizon must be above it
   int threads = 1;
 };

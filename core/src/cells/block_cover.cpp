@@ -31,9 +31,13 @@ void splitPixel(int p, double size, int blocks, Add add) {
 }  // namespace
 
 BlockCover blockCover(const Image& matte) {
+  return blockCover(matte, double(matte.height));
+}
+
+BlockCover blockCover(const Image& matte, double frameRows) {
   BlockCover out;
-  if (matte.empty() || matte.channels < 1) return out;
-  const double size = double(matte.height) / kSiteBlocksPerFrameHeight;  // pixels a block side
+  if (matte.empty() || matte.channels < 1 || !(frameRows > 0)) return out;
+  const double size = frameRows / kSiteBlocksPerFrameHeight;  // pixels a block side
   out.rows = kSiteBlocksPerFrameHeight;
   out.columns = int(std::ceil((matte.x0 + matte.width) / size));
   std::vector<double> sums(std::size_t(out.columns) * out.rows, 0.0);

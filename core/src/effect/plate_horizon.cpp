@@ -39,6 +39,7 @@ Candidates search(const scene::Scene& sc, const EffectInputs& in, int threads) {
         for (int l = 0; l < sc.layerCount; ++l) q.masks.push_back(&sc.layers->matte[l]);
         if (!sc.layers->shadowMatte.empty()) q.masks.push_back(&sc.layers->shadowMatte);
         q.scale = sc.scale;
+        q.frameHeight = sc.layers->frameHeight;
         q.threads = threads;
         built = std::make_shared<const Candidates>(detail::paintedHorizonCandidates(q));
         return Status::success();

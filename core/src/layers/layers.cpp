@@ -381,6 +381,8 @@ Status buildLayers(const LayerInputs& in, Layers& out) {
   l.width = in.plate->width;
   l.height = in.plate->height;
   l.scale = in.scale;
+  l.frameWidth = in.frameWidth > 0 ? in.frameWidth : l.width / in.scale;
+  l.frameHeight = in.frameHeight > 0 ? in.frameHeight : l.height / in.scale;
   l.matte[kFrontLayer] = coverageOf(*in.frontMatte, threads);
   if (allZero(l.matte[kFrontLayer], threads)) {
     return Status::error(
@@ -406,7 +408,9 @@ Status buildLayers(const LayerInputs& in, Layers& out) {
       detail::fillPinholes(m, 1.0f, pixels);
     }
   }
-  for (int layer = 0; layer < kLayerCount; ++layer) l.siteCover[layer] = blockCover(l.matte[layer]);
+  for (int layer = 0; layer < kLayerCount; ++layer) {
+    l.siteCover[layer] = blockCover(l.matte[layer], l.frameHeight * in.scale);
+  }
   if (l.hasBack()) l.overlap = overlapOf(l.matte[kFrontLayer], l.matte[kBackLayer], threads);
   if (l.hasBack()) {  // after the site covers, as the outline band: its width is in pixels
     const profile::Scope timer("matte gaps");
@@ -436,6 +440,8 @@ Layers borrowMattes(const Layers& from) {
   l.width = from.width;
   l.height = from.height;
   l.scale = from.scale;
+  l.frameWidth = from.frameWidth;
+  l.frameHeight = from.frameHeight;
   for (int layer = 0; layer < kLayerCount; ++layer) {
     l.matte[layer] = borrow(from.matte[layer]);
     l.siteCover[layer] = from.siteCover[layer];

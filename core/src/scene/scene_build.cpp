@@ -21,9 +21,9 @@ Status noIsland(int layer, const ContourParams& c) {
 std::atomic<int> builtScenes{0};
 
 // One layer's outline, sites, cells and crack graph, its cell ids from 0.
-Status buildLayerGeometry(const Image& matte, const BlockCover& cover, double scale, int l,
-                          const EffectParams& p, const std::vector<Vec2>& impacts,
-                          LayerGeometry& g) {
+Status buildLayerGeometry(const Image& matte, const BlockCover& cover, double scale,
+                          double frameHeight, int l, const EffectParams& p,
+                          const std::vector<Vec2>& impacts, LayerGeometry& g) {
   g.islands = traceContours(matte, scale, p.contours);
   if (g.islands.empty()) return noIsland(l, p.contours);
   if (g.islands.size() > std::size_t(kMaxSitesPerLayer)) {  // each island needs a cell
@@ -31,7 +31,6 @@ Status buildLayerGeometry(const Image& matte, const BlockCover& cover, double sc
                          std::to_string(g.islands.size()) +
                          " separate specks: raise Minimum Island Area or clean the matte");
   }
-  const double frameHeight = matte.height / scale;  // canonical: the sites' unit
   const std::vector<Site> sites =
       placeSites(g.islands, frameHeight, l, p.sites[l], impacts, &cover);
   return buildCells(g.islands, sites, l, 0, g.cells);
@@ -64,8 +63,8 @@ Status buildScene(const std::shared_ptr<const Layers>& layers, const EffectParam
   s->layers = layers;
   s->layerCount = layers->hasBack() ? 2 : 1;
   s->scale = layers->scale;
-  s->frameWidth = int(std::lround(layers->width / layers->scale));
-  s->frameHeight = int(std::lround(layers->height / layers->scale));
+  s->frameWidth = int(std::lround(layers->frameWidth));
+  s->frameHeight = int(std::lround(layers->frameHeight));
   s->key = key;
   s->mattesKey = mattesKey;
   const std::vector<Vec2> impacts = impactPositions(p);
@@ -73,8 +72,9 @@ Status buildScene(const std::shared_ptr<const Layers>& layers, const EffectParam
   // follow the front's, and the first failure in layer order is the one reported.
   std::vector<Status> built(std::size_t(s->layerCount), Status::success());
   parallelFor(s->layerCount, threads, [&](int l) {
-    built[std::size_t(l)] = buildLayerGeometry(layers->matte[l], layers->siteCover[l],
-                                               layers->scale, l, p, impacts, s->layer[l]);
+    built[std::size_t(l)] =
+        buildLayerGeometry(layers->matte[l], layers->siteCover[l], layers->scale,
+                           layers->frameHeight, l, p, impacts, s->layer[l]);
   });
   for (const Status& st : built) {
     if (!st) return st;

@@ -34,6 +34,8 @@ LayerInputs layerInputs(const EffectInputs& in, int threads, bool textures,
   l.background = in.background;
   l.shadowMatte = in.shadowMatte;
   l.scale = in.renderScale;
+  l.frameWidth = in.frameWidth;
+  l.frameHeight = in.frameHeight;
   l.threads = threads;
   l.withTextures = textures;
   return l;

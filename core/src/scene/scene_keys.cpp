@@ -41,6 +41,7 @@ std::uint64_t mattesKeyOf(const EffectInputs& in, const MatteParams& mattes, int
   k.add(imageHash(in, InputHashes::kBackMatte, in.backMatte, threads));
   k.add(imageHash(in, InputHashes::kShadowMatte, in.shadowMatte, threads)).add(in.renderScale);
   if (in.source != nullptr) k.add(in.source->width).add(in.source->height).add(in.source->channels);
+  if (in.frameWidth > 0 || in.frameHeight > 0) k.add(in.frameWidth).add(in.frameHeight);
   return k.value();
 }
 
