@@ -386,6 +386,48 @@ TEST(SimCache, StoppedRunsAheadStepNoMoreAndGoOnWhenAskedAgain) {
   EXPECT_EQ(simRunsStarted(), runs);  // the same run, gone on
 }
 
+// Two sequences (two instances in a host, or a viewer's beside a render) asking one timeline
+// to run ahead: the end of one leaves the run going for the other, to the same bits; a run
+// ahead only the ended sequence asked for stops.
+TEST(SimCache, TheEndOfOneSequenceStopsOnlyTheRunsAheadItAskedFor) {
+  const std::uint64_t asked = pileAskedAt(3.0);
+  purgeSimulationCache();
+  auto shared = acquireTimeline(pile().fragments, pile().schedule, defaultSimParams());
+  auto alone = acquireTimeline(scene().fragments, scene().schedule, defaultSimParams());
+  shared->runAheadTo(1e9, 1);
+  shared->runAheadTo(1e9, 2);
+  alone->runAheadTo(1e9, 1);
+  stopRunsAhead(1);
+  const double stoppedAt = alone->knownUntil();
+  ASSERT_TRUE(restsByItself(*shared));  // sequence 2's run goes on to rest
+  EXPECT_EQ(alone->knownUntil(), stoppedAt);
+  EXPECT_FALSE(std::isfinite(alone->restTime()));
+  std::vector<Pose> poses;
+  ASSERT_TRUE(shared->posesAt(3.0, poses).ok());
+  EXPECT_EQ(poseHash(poses), asked);
+}
+
+// A frame cancelled while it simulates (the host's abort) stops between steps and fails with
+// cancelledStatus(); the steps made are kept, and the frame asked again has the bits of a run
+// never cancelled.
+TEST(SimCache, ACancelledRequestStopsBetweenStepsAndTheRunGoesOnToTheSameBits) {
+  const std::uint64_t asked = pileAskedAt(3.0);
+  for (int cancelAt : {1, 2, 3}) {
+    SCOPED_TRACE("cancelled at ask " + std::to_string(cancelAt));
+    purgeSimulationCache();
+    auto timeline = acquireTimeline(pile().fragments, pile().schedule, defaultSimParams());
+    int asks = 0;
+    std::vector<Pose> poses;
+    const Status s = timeline->posesAt(3.0, poses, nullptr, 1, [&] { return ++asks >= cancelAt; });
+    ASSERT_FALSE(s.ok());
+    EXPECT_EQ(s.message(), cancelledStatus().message());
+    EXPECT_EQ(asks, cancelAt);
+    EXPECT_LT(timeline->knownUntil(), 3.0);
+    ASSERT_TRUE(timeline->posesAt(3.0, poses).ok());
+    EXPECT_EQ(poseHash(poses), asked);
+  }
+}
+
 // With a store (which keeps whole runs only) a run ahead goes on to rest, however short the
 // sequence, and saves it, as a frame's request would; a save that fails is told to the next
 // frame that asks, once.

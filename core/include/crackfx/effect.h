@@ -196,6 +196,14 @@ struct FrameRequest {
   // pieces' release render, the simulation runs ahead to it on a core of its own. Changes no
   // bit of any frame.
   double sequenceEnd = std::numeric_limits<double>::quiet_NaN();
+  // Optional: the caller's id of that sequence (0: none), so that endSequence(id) stops only
+  // the runs ahead this sequence asked for and not another's rendering beside it.
+  std::uint64_t sequence = 0;
+  // Optional: asked between the frame's stages and between simulation steps; once it says true
+  // the render fails with cancelledStatus() and the output's pixels are undefined. Nothing
+  // half-done is kept: a later render of the frame gives the same bits (the simulation steps
+  // made are exact and kept). Empty: never asked.
+  CancelCheck cancelled;
 };
 
 // Renders `request.window` of `params.output` (or of the view) into `out` (4 channels, bounds
@@ -228,9 +236,10 @@ std::uint64_t hashInputs(const EffectInputs& inputs, int threads, InputHashes* e
                          const InputHashes* known = nullptr);
 
 // The host has ended a sequence of frames (OFX kOfxImageEffectActionEndSequenceRender): the
-// simulations running ahead for it stop before their next step, so that a render cancelled
-// early leaves no core busy (FrameRequest::sequenceEnd). Their steps are kept.
-void endSequence();
+// simulations running ahead for it (FrameRequest::sequence) stop before their next step, so that
+// a render cancelled early leaves no core busy (FrameRequest::sequenceEnd); runs ahead that
+// another sequence asked for go on. Their steps are kept. 0: every sequence's.
+void endSequence(std::uint64_t sequence = 0);
 
 // Drops every in-memory cache (scene and simulation). For tests and for hosts under memory
 // pressure (OFX kOfxActionPurgeCaches).

@@ -108,8 +108,13 @@ class SimTimeline {
   // (the message says which); `diagnostics` (may be null) gets a warning when the run had to be
   // cut off at maxDuration. A call that has to simulate uses at most `threads` threads for it;
   // the poses are the same bits for any count.
-  virtual Status posesAt(double t, std::vector<Pose>& poses, Diagnostics* diagnostics,
-                         int threads) = 0;
+  // `cancel` is asked between steps of a run (every 60 steps, a quarter of a simulated
+  // second): true stops it with cancelledStatus(), the steps made kept.
+  virtual Status posesAt(double t, std::vector<Pose>& poses, Diagnostics* diagnostics, int threads,
+                         const CancelCheck& cancel) = 0;
+  Status posesAt(double t, std::vector<Pose>& poses, Diagnostics* diagnostics, int threads) {
+    return posesAt(t, poses, diagnostics, threads, CancelCheck());
+  }
   Status posesAt(double t, std::vector<Pose>& poses, Diagnostics* diagnostics) {
     return posesAt(t, poses, diagnostics, 1);
   }
@@ -123,7 +128,13 @@ class SimTimeline {
   // step at a time and on one core, so that the frames of a sequence rendering meanwhile find
   // their poses made; a posesAt call that comes in goes first. Returns at once. Changes no bit
   // of any pose. Does nothing when the run has gone that far or cannot start.
-  virtual void runAheadTo(double t) { (void)t; }
+  // `sequence`: the caller's id of the sequence asking (FrameRequest::sequence), for
+  // stopRunsAhead(sequence); the run goes on while any sequence that asked has not stopped it.
+  virtual void runAheadTo(double t, std::uint64_t sequence) {
+    (void)t;
+    (void)sequence;
+  }
+  void runAheadTo(double t) { runAheadTo(t, 0); }
   // Seconds of effect time up to which the poses are known without simulating: the end of the
   // run so far (+infinity once it rests; -infinity before it starts).
   virtual double knownUntil() const = 0;
@@ -162,6 +173,9 @@ void purgeSimulationCache();
 // kept, and frames simulate on from there as they ask. When this returns, no run ahead takes
 // another step after the one it may be in, until runAheadTo is called again.
 void stopRunsAhead();
+// The same for the runs ahead `sequence` asked for only: a run another sequence also asked for
+// goes on to that one's time.
+void stopRunsAhead(std::uint64_t sequence);
 
 // The name of a timeline's cache file in a cache folder: "crackfx-sim-<16 hex digits of key>.bin".
 std::string simCacheFileName(std::uint64_t key);

@@ -3,6 +3,7 @@
 // in words a compositor understands. Invariants (programming errors) are asserts instead.
 #pragma once
 
+#include <functional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -31,5 +32,16 @@ struct Diagnostics {
   std::vector<std::string> warnings;
   void warn(std::string message) { warnings.push_back(std::move(message)); }
 };
+
+// A caller's way to stop a render early (an OFX host's abort: the user scrubbed or changed a
+// parameter): asked between a frame's stages and between simulation steps; true stops the
+// render with cancelledStatus(). Empty: never asked, nothing to pay.
+using CancelCheck = std::function<bool()>;
+inline bool isCancelled(const CancelCheck& cancel) {
+  return cancel && cancel();
+}
+inline Status cancelledStatus() {
+  return Status::error("the render was cancelled before it finished");
+}
 
 }  // namespace crackfx

@@ -181,8 +181,12 @@ Status crackPhase(const FrameContext& f, const FrameOutputs& o) {
 Status finalFrame(const FrameContext& f, const FrameRequest& request, const FrameOutputs& o,
                   Diagnostics* diagnostics) {
   bool fractured = false;
-  const fracture::FrameTime time{f.t, request.frameDuration, request.simulationStore,
-                                 request.sequenceEnd};
+  const fracture::FrameTime time{f.t,
+                                 request.frameDuration,
+                                 request.simulationStore,
+                                 request.sequenceEnd,
+                                 request.sequence,
+                                 request.cancelled};
   if (Status s = fracture::renderFinal(*f.scene, *f.cracks, *f.inputs, *f.params, time, f.window,
                                        f.threads, o, diagnostics, &fractured);
       !s) {
@@ -268,6 +272,7 @@ Status render(const EffectInputs& inputs, const EffectParams& params, const Fram
   if (Status s = checkOutputs(outputs, window); !s) return s;
   std::shared_ptr<const scene::Scene> sc;
   if (Status s = scene::acquireScene(inputs, params, threads, sc); !s) return s;
+  if (isCancelled(request.cancelled)) return cancelledStatus();
   // The Filter context's front matte is the plate's own alpha.
   warnInvertedMattes(*sc, diagnostics,
                      inputs.frontMatte == inputs.source ? "Source's alpha" : "FrontMatte");
@@ -279,6 +284,7 @@ Status render(const EffectInputs& inputs, const EffectParams& params, const Fram
     if (Status s = scene::computeCracks(*sc, params, cracks, diagnostics); !s) return s;
   }
   const EffectParams set = ground::withPlateHorizon(*sc, inputs, params, threads, diagnostics);
+  if (isCancelled(request.cancelled)) return cancelledStatus();
   const FrameContext frame{sc.get(), &cracks, &inputs, &set, request.time, window, threads};
   if (params.view != ViewMode::Final) return artView(frame, outputs);
   return finalFrame(frame, request, outputs, diagnostics);
@@ -440,9 +446,13 @@ Status validate(const MotionBlurParams& p) {
   return Status::success();
 }
 
-void endSequence() {
-  fracture::forgetSimulationsAhead();
-  stopRunsAhead();
+void endSequence(std::uint64_t sequence) {
+  fracture::forgetSimulationsAhead(sequence);
+  if (sequence == 0) {
+    stopRunsAhead();
+  } else {
+    stopRunsAhead(sequence);
+  }
 }
 
 void purgeCaches() {

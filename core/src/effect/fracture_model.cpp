@@ -2,9 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iterator>
 #include <map>
 #include <mutex>
 #include <set>
+#include <utility>
 
 #include "common/build_cache.h"
 #include "crackfx/key.h"
@@ -111,13 +113,14 @@ std::shared_ptr<SimTimeline> timelineAhead(const scene::Scene& sc, const scene::
 
 // Runs the simulation of a scene up to time t.
 void simulateAhead(const scene::Scene& sc, const scene::Cracks& cracks, const EffectParams& p,
-                   double t, int threads, const std::shared_ptr<SimulationStore>& store) {
+                   double t, int threads, const std::shared_ptr<SimulationStore>& store,
+                   const CancelCheck& cancel) {
   const profile::Scope timer("simulation ahead");
   const std::shared_ptr<SimTimeline> timeline = timelineAhead(sc, cracks, p, store);
   if (!timeline) return;
   const profile::Scope runTimer("simulation run ahead");
   std::vector<Pose> poses;
-  timeline->posesAt(t, poses, nullptr, threads);
+  timeline->posesAt(t, poses, nullptr, threads, cancel);
 }
 
 // What the simulation of a scene and set-up depends on.
@@ -138,7 +141,7 @@ std::uint64_t simulationAskKey(const scene::Scene& sc, const EffectParams& p) {
 struct AskedSimulations {
   std::mutex mutex;
   std::set<std::uint64_t> keys;
-  std::map<std::uint64_t, double> ahead;
+  std::map<std::pair<std::uint64_t, std::uint64_t>, double> ahead;  // by (ask key, sequence)
 };
 
 AskedSimulations& askedSimulations() {
@@ -157,10 +160,12 @@ bool firstAskFor(const scene::Scene& sc, const EffectParams& p) {
 
 SimulationAhead::SimulationAhead(const scene::Scene& sc, const scene::Cracks& cracks,
                                  const EffectParams& p, double t, int threads,
-                                 const std::shared_ptr<SimulationStore>& store) {
+                                 const std::shared_ptr<SimulationStore>& store,
+                                 const CancelCheck& cancel) {
   if (threads > 1 && firstAskFor(sc, p)) {
-    thread_ = std::thread(
-        [&sc, &cracks, &p, t, threads, store] { simulateAhead(sc, cracks, p, t, threads, store); });
+    thread_ = std::thread([&sc, &cracks, &p, t, threads, store, &cancel] {
+      simulateAhead(sc, cracks, p, t, threads, store, cancel);
+    });
     simulates_ = store == nullptr;
   }
 }
@@ -181,24 +186,28 @@ void purgeFractureModels() {
   asked.ahead.clear();
 }
 
-void forgetSimulationsAhead() {
+void forgetSimulationsAhead(std::uint64_t sequence) {
   AskedSimulations& asked = askedSimulations();
   std::lock_guard<std::mutex> lock(asked.mutex);
-  asked.ahead.clear();
+  for (auto it = asked.ahead.begin(); it != asked.ahead.end();) {
+    it = sequence == 0 || it->first.second == sequence ? asked.ahead.erase(it) : std::next(it);
+  }
 }
 
 void runSimulationAhead(const scene::Scene& sc, const scene::Cracks& cracks, const EffectParams& p,
-                        double until, int threads, const std::shared_ptr<SimulationStore>& store) {
+                        double until, int threads, const std::shared_ptr<SimulationStore>& store,
+                        std::uint64_t sequence) {
   if (threads < 2 || !std::isfinite(until)) return;
   {
     AskedSimulations& asked = askedSimulations();
     std::lock_guard<std::mutex> lock(asked.mutex);
-    const auto [at, added] = asked.ahead.emplace(simulationAskKey(sc, p), until);
+    const auto [at, added] =
+        asked.ahead.emplace(std::make_pair(simulationAskKey(sc, p), sequence), until);
     if (!added && at->second >= until) return;
     at->second = until;
   }
   if (const std::shared_ptr<SimTimeline> timeline = timelineAhead(sc, cracks, p, store)) {
-    timeline->runAheadTo(until);
+    timeline->runAheadTo(until, sequence);
   }
 }
 

@@ -48,8 +48,10 @@ std::shared_ptr<SimTimeline> timelineOf(const FractureModel& model, const Releas
 // process and runs 1.45-1.6 s; beside it this thread needs about 70 ms on one core.
 class SimulationAhead {
  public:
+  // `cancel` (the frame's FrameRequest::cancelled) stops the run between steps.
   SimulationAhead(const scene::Scene& sc, const scene::Cracks& cracks, const EffectParams& p,
-                  double t, int threads, const std::shared_ptr<SimulationStore>& store);
+                  double t, int threads, const std::shared_ptr<SimulationStore>& store,
+                  const CancelCheck& cancel);
   ~SimulationAhead();
   SimulationAhead(const SimulationAhead&) = delete;
   SimulationAhead& operator=(const SimulationAhead&) = delete;
@@ -68,12 +70,15 @@ class SimulationAhead {
 // In a sequence that goes on into the fracture phase, the frames before the first release (2D,
 // quick) leave a core idle: the simulation runs ahead on it up to `until`, the time of the
 // sequence's last poses (SimTimeline::runAheadTo), so that the first falling frames do not wait
-// for it. Started once for a scene, set-up and `until`; only when `threads` > 1. Changes no bit.
+// for it. Started once for a scene, set-up, `until` and `sequence` (FrameRequest::sequence);
+// only when `threads` > 1. Changes no bit.
 void runSimulationAhead(const scene::Scene& sc, const scene::Cracks& cracks, const EffectParams& p,
-                        double until, int threads, const std::shared_ptr<SimulationStore>& store);
+                        double until, int threads, const std::shared_ptr<SimulationStore>& store,
+                        std::uint64_t sequence);
 
-// Forgets which simulations were asked to run ahead, so that the next sequence asks again.
-void forgetSimulationsAhead();
+// Forgets which simulations `sequence` asked to run ahead (0: every sequence), so that its next
+// sequence asks again.
+void forgetSimulationsAhead(std::uint64_t sequence);
 
 // Drops the cached models.
 void purgeFractureModels();

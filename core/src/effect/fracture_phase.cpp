@@ -217,15 +217,16 @@ Status renderFinal(const scene::Scene& sc, const scene::Cracks& cracks, const Ef
   const double lower = releaseLowerBound(sc, cracks, params);
   if (!(t >= lower)) {
     if (until >= lower)
-      runSimulationAhead(sc, cracks, params, until, threads, time.simulationStore);
+      runSimulationAhead(sc, cracks, params, until, threads, time.simulationStore, time.sequence);
     return Status::success();
   }
   // Ahead as far as the frame's poses go (a Motion output or a shutter past t need more steps).
   const SimulationAhead ahead(sc, cracks, params, latestPoseTime(params, time, motion, blurred),
-                              threads, time.simulationStore);
+                              threads, time.simulationStore, time.cancelled);
   const int beside = ahead.besideThreads(threads);
   std::shared_ptr<const FractureModel> model;
   if (Status s = acquireFractureModel(sc, inputs, params, beside, model); !s) return s;
+  if (isCancelled(time.cancelled)) return cancelledStatus();
   ReleaseSchedule schedule;
   {
     const profile::Scope timer("release schedule");
@@ -247,7 +248,7 @@ Status renderFinal(const scene::Scene& sc, const scene::Cracks& cracks, const Ef
       std::make_unique<profile::Scope>("simulation or cache");
   std::shared_ptr<SimTimeline> timeline =
       timelineOf(*model, schedule, params, time.simulationStore);
-  if (threads > 1 && until > t) timeline->runAheadTo(until);
+  if (threads > 1 && until > t) timeline->runAheadTo(until, time.sequence);
   FrameSetup setup;
   setup.model = model.get();
   setup.plate = inputs.source;
@@ -261,6 +262,7 @@ Status renderFinal(const scene::Scene& sc, const scene::Cracks& cracks, const Ef
     return s;
   }
   simTimer.reset();
+  if (isCancelled(time.cancelled)) return cancelledStatus();
   StillFrameInputs still;
   still.scene = &sc;
   still.params = &params;

@@ -17,6 +17,8 @@ struct FrameTime {
   double frameDuration = 1.0 / 24;                                // seconds per frame
   std::shared_ptr<SimulationStore> simulationStore;               // FrameRequest::simulationStore
   double sequenceEnd = std::numeric_limits<double>::quiet_NaN();  // FrameRequest::sequenceEnd
+  std::uint64_t sequence = 0;                                     // FrameRequest::sequence
+  CancelCheck cancelled;                                          // FrameRequest::cancelled
 };
 
 // Renders `window` of every output wanted in `outputs` (views with data) at time.t and sets

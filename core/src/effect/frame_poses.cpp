@@ -17,10 +17,11 @@ double shutterSampleTime(const EffectParams& p, const FrameTime& time, int i) {
 
 Status framePoses(SimTimeline& timeline, const EffectParams& p, const FrameTime& time, bool motion,
                   bool blurred, int threads, FramePoses& out, Diagnostics* diagnostics) {
-  if (Status s = timeline.posesAt(time.t, out.poses, diagnostics, threads); !s) return s;
+  if (Status s = timeline.posesAt(time.t, out.poses, diagnostics, threads, time.cancelled); !s)
+    return s;
   if (motion) {
-    if (Status s =
-            timeline.posesAt(time.t + time.frameDuration, out.motionEndPoses, nullptr, threads);
+    if (Status s = timeline.posesAt(time.t + time.frameDuration, out.motionEndPoses, nullptr,
+                                    threads, time.cancelled);
         !s)
       return s;
     out.motionFrames = 1.0;
@@ -30,7 +31,9 @@ Status framePoses(SimTimeline& timeline, const EffectParams& p, const FrameTime&
   out.shutter.resize(std::size_t(n));
   for (int i = 0; i < n; ++i) {
     const double ti = shutterSampleTime(p, time, i);
-    if (Status s = timeline.posesAt(ti, out.shutter[std::size_t(i)], nullptr, threads); !s)
+    if (Status s =
+            timeline.posesAt(ti, out.shutter[std::size_t(i)], nullptr, threads, time.cancelled);
+        !s)
       return s;
   }
   return Status::success();

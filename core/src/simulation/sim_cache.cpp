@@ -236,8 +236,9 @@ class Timeline final : public SimTimeline {
   }
 
   using SimTimeline::posesAt;
-  Status posesAt(double t, std::vector<Pose>& poses, Diagnostics* diagnostics,
-                 int threads) override {
+  using SimTimeline::runAheadTo;
+  Status posesAt(double t, std::vector<Pose>& poses, Diagnostics* diagnostics, int threads,
+                 const CancelCheck& cancel) override {
     if (!error_) return error_;
     if (std::isnan(t)) return Status::error("the time is not a number");
     const FirstInLine first(*this);
@@ -257,7 +258,7 @@ class Timeline final : public SimTimeline {
     if (std::abs(u - std::round(u)) < 1e-6) u = std::round(u);
     const std::int64_t k = std::int64_t(std::floor(u));
     const double f = u - double(k);
-    ensure(f > 0 ? k + 1 : k, diagnostics, threads);
+    if (!ensure(f > 0 ? k + 1 : k, diagnostics, threads, cancel)) return cancelledStatus();
     for (std::size_t i = 0; i < n; ++i) {
       const Pose& rest = setup_.bodies[i].rest;
       const Pose a = record_.pose(int(i), k, rest);
@@ -285,20 +286,23 @@ class Timeline final : public SimTimeline {
     return record_.t0 + double(record_.endStep) * kSimStep;
   }
 
-  void runAheadTo(double t) override {
+  void runAheadTo(double t, std::uint64_t sequence) override {
     if (!error_ || !std::isfinite(t)) return;
     const FirstInLine first(*this);
     std::lock_guard<std::mutex> lock(mutex_);
     if (record_.finished || !std::isfinite(record_.t0) || t < record_.t0) return;
     const std::int64_t step = std::int64_t(std::ceil(std::min((t - record_.t0) / kSimStep, 1e15)));
     if (run_ && record_.endStep >= step && !currentStore()) return;
-    aheadTo_ = std::max(aheadTo_, step);
-    aheadStopped_ = false;
+    {
+      std::lock_guard<std::mutex> asked(aheadMutex_);
+      std::int64_t& to = aheadFor_.emplace(sequence, step).first->second;
+      to = std::max(to, step);
+    }
     if (aheadRunning_ || stopAhead_) return;
     // The run is started (or read from the store) here, in the render that asks, so that the
     // render that set a simulation going knows it did (simulationRunsStarted).
     if (!run_) {
-      const std::string problem = advance(currentStore(), 0, 1);
+      const std::string problem = advance(currentStore(), 0, 1, CancelCheck());
       if (!problem.empty()) aheadProblem_ = problem;
       if (record_.finished) return;
     }
@@ -376,24 +380,41 @@ class Timeline final : public SimTimeline {
   }
 
   // Under the lock: makes states up to `step` known (the whole run when there is a store: a
-  // run ahead's steps do not spare a frame that, running it to rest and saving it).
-  void ensure(std::int64_t step, Diagnostics* diagnostics, int threads) {
-    if (record_.finished) return;
+  // run ahead's steps do not spare a frame that, running it to rest and saving it). False:
+  // `cancel` stopped it first (the steps made are kept).
+  bool ensure(std::int64_t step, Diagnostics* diagnostics, int threads, const CancelCheck& cancel) {
+    if (record_.finished) return true;
     const std::shared_ptr<SimulationStore> store = currentStore();
     // Step 0 is recorded by the run itself: without a run (or a stored one) nothing is known.
-    if (run_ && record_.endStep >= step && !store) return;
+    if (run_ && record_.endStep >= step && !store) return true;
+    bool cancelled = false;
     const std::string problem =
-        advance(store, store ? std::numeric_limits<std::int64_t>::max() : step, threads);
+        advance(store, store ? std::numeric_limits<std::int64_t>::max() : step, threads, cancel,
+                &cancelled);
     if (!problem.empty() && diagnostics) diagnostics->warn(problem);
+    return !cancelled;
   }
 
   // Under the lock: states up to `step` known, from the store when it holds the run (a new run
   // started otherwise); returns what went wrong saving the run once it rests, if anything.
-  std::string advance(const std::shared_ptr<SimulationStore>& store, std::int64_t step,
-                      int threads) {
+  // With `cancel`, a quarter of a simulated second at a time, asking it before each (true: the
+  // steps made are kept, `*cancelled` set, nothing saved).
+  std::string advance(const std::shared_ptr<SimulationStore>& store, std::int64_t step, int threads,
+                      const CancelCheck& cancel, bool* cancelled = nullptr) {
     if (!run_ && store && tryLoad(*store)) return "";
     if (!run_) run_ = std::make_unique<SimRun>(setup_, record_);
-    run_->advanceTo(step, threads);
+    if (!cancel) {
+      run_->advanceTo(step, threads);
+    } else {
+      while (!record_.finished && record_.endStep < step) {
+        if (cancel()) {
+          if (cancelled != nullptr) *cancelled = true;
+          updateBytes();
+          return "";
+        }
+        run_->advanceTo(std::min(step, record_.endStep + kBakeStepsPerReport), threads);
+      }
+    }
     std::string problem;
     if (record_.finished) {
       run_.reset();  // nothing moves any more: the Bullet world is no longer needed
@@ -409,7 +430,15 @@ class Timeline final : public SimTimeline {
     return problem;
   }
 
-  // The run ahead's thread: one step at a time up to aheadTo_ (to rest with a store, which
+  // The step the sequences that asked for a run ahead want it to reach; -1 when none does.
+  std::int64_t aheadTarget() const {
+    std::lock_guard<std::mutex> asked(aheadMutex_);
+    std::int64_t to = -1;
+    for (const auto& [sequence, step] : aheadFor_) to = std::max(to, step);
+    return to;
+  }
+
+  // The run ahead's thread: one step at a time up to aheadTarget() (to rest with a store, which
   // keeps whole runs only, as a frame's request would), waiting whenever a posesAt call is in
   // line for the lock (that frame may need more steps at once, on more threads).
   void runAhead() {
@@ -417,19 +446,28 @@ class Timeline final : public SimTimeline {
     for (;;) {
       aheadTurn_.wait(lock, [this] { return inLine_.load() == 0 || stopAhead_; });
       const std::shared_ptr<SimulationStore> store = currentStore();
-      const std::int64_t target = store ? std::numeric_limits<std::int64_t>::max() : aheadTo_;
-      if (stopAhead_ || aheadStopped_ || record_.finished || (run_ && record_.endStep >= target))
+      const std::int64_t wanted = aheadTarget();
+      const std::int64_t target = store ? std::numeric_limits<std::int64_t>::max() : wanted;
+      if (stopAhead_ || wanted < 0 || record_.finished || (run_ && record_.endStep >= target))
         break;
-      const std::string problem = advance(store, record_.endStep + 1, 1);
+      const std::string problem = advance(store, record_.endStep + 1, 1, CancelCheck());
       if (!problem.empty()) aheadProblem_ = problem;  // for the next frame that asks
     }
     aheadRunning_ = false;
   }
 
  public:
-  // Stops the run ahead before its next step (the steps made are kept). Takes no lock: a frame
-  // or a bake holding this timeline's lock for a whole run to rest does not hold up the caller.
-  void stopAhead() { aheadStopped_ = true; }
+  // Stops the run ahead for `sequence` (every sequence's when `all`) before its next step, unless
+  // another sequence still wants it (the steps made are kept). Takes not the timeline's lock: a
+  // frame or a bake holding it for a whole run to rest does not hold up the caller.
+  void stopAhead(std::uint64_t sequence, bool all) {
+    std::lock_guard<std::mutex> asked(aheadMutex_);
+    if (all) {
+      aheadFor_.clear();
+    } else {
+      aheadFor_.erase(sequence);
+    }
+  }
 
  private:
   // A caller waiting for the lock, or holding it: the run ahead, which keeps the lock from one
@@ -489,10 +527,12 @@ class Timeline final : public SimTimeline {
   std::thread ahead_;
   mutable std::condition_variable aheadTurn_;
   mutable std::atomic<int> inLine_{0};
-  std::int64_t aheadTo_ = -1;
   bool aheadRunning_ = false;
-  bool stopAhead_ = false;                 // the timeline is going
-  std::atomic<bool> aheadStopped_{false};  // stopRunsAhead: until the next runAheadTo
+  bool stopAhead_ = false;  // the timeline is going
+  // The step each sequence asked the run ahead to reach, until stopRunsAhead; under
+  // aheadMutex_, which is taken after mutex_ (or alone), never before.
+  mutable std::mutex aheadMutex_;
+  std::map<std::uint64_t, std::int64_t> aheadFor_;
   std::string aheadProblem_;  // a cache save that failed on the run ahead, for the next frame
 };
 
@@ -647,7 +687,13 @@ void purgeSimulationCache() {
 void stopRunsAhead() {
   RunsAhead& all = runsAhead();
   std::lock_guard<std::mutex> lock(all.mutex);
-  for (Timeline* t : all.timelines) t->stopAhead();
+  for (Timeline* t : all.timelines) t->stopAhead(0, true);
+}
+
+void stopRunsAhead(std::uint64_t sequence) {
+  RunsAhead& all = runsAhead();
+  std::lock_guard<std::mutex> lock(all.mutex);
+  for (Timeline* t : all.timelines) t->stopAhead(sequence, false);
 }
 
 }  // namespace crackfx
