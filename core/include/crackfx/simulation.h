@@ -108,7 +108,7 @@ class SimTimeline {
   // (the message says which); `diagnostics` (may be null) gets a warning when the run had to be
   // cut off at maxDuration. A call that has to simulate uses at most `threads` threads for it;
   // the poses are the same bits for any count.
-  // `cancel` is asked between steps of a run (every 60 steps, a quarter of a simulated
+  // `cancel` is asked between steps of a run (every 4 steps, a sixtieth of a simulated
   // second): true stops it with cancelledStatus(), the steps made kept.
   virtual Status posesAt(double t, std::vector<Pose>& poses, Diagnostics* diagnostics, int threads,
                          const CancelCheck& cancel) = 0;

@@ -365,6 +365,9 @@ class Timeline final : public SimTimeline {
 
  private:
   static constexpr std::int64_t kBakeStepsPerReport = 60;  // a quarter of a simulated second
+  // A sixtieth of a simulated second, some tens of milliseconds of a heavy run's steps: a
+  // host's abort is seen that soon, at the cost of one call of it.
+  static constexpr std::int64_t kStepsPerCancelCheck = 4;
 
   // Under the lock: how far a run is, by the larger of the time simulated against maxDuration
   // and the share of released pieces that are frozen.
@@ -397,7 +400,7 @@ class Timeline final : public SimTimeline {
 
   // Under the lock: states up to `step` known, from the store when it holds the run (a new run
   // started otherwise); returns what went wrong saving the run once it rests, if anything.
-  // With `cancel`, a quarter of a simulated second at a time, asking it before each (true: the
+  // With `cancel`, kStepsPerCancelCheck steps at a time, asking it before each (true: the
   // steps made are kept, `*cancelled` set, nothing saved).
   std::string advance(const std::shared_ptr<SimulationStore>& store, std::int64_t step, int threads,
                       const CancelCheck& cancel, bool* cancelled = nullptr) {
@@ -412,7 +415,7 @@ class Timeline final : public SimTimeline {
           updateBytes();
           return "";
         }
-        run_->advanceTo(std::min(step, record_.endStep + kBakeStepsPerReport), threads);
+        run_->advanceTo(std::min(step, record_.endStep + kStepsPerCancelCheck), threads);
       }
     }
     std::string problem;
