@@ -1,6 +1,7 @@
 #include "actions.h"
 
 #include <cstring>
+#include <mutex>
 
 #include "bake.h"
 #include "crackfx/effect.h"
@@ -43,7 +44,7 @@ OfxStatus instanceAction(const char* action, OfxImageEffectHandle effect, const 
   if (is(action, kOfxImageEffectActionBeginSequenceRender)) {
     return beginSequenceRender(*instance, in);
   }
-  if (is(action, kOfxImageEffectActionEndSequenceRender)) return endSequenceRender(*instance);
+  if (is(action, kOfxImageEffectActionEndSequenceRender)) return endSequenceRender(*instance, in);
   // IsIdentity is not answered, so the host always renders: core does not promise any frame
   // equals its input. Unknown actions: the host's default.
   return kOfxStatReplyDefault;
@@ -65,17 +66,55 @@ OfxStatus describeAnswer(OfxStatus s) {
   }
 }
 
+// A host may load the binary more than once (one file reached through two bundles' paths, or
+// loaded again while loaded): its loads are counted, and only the last Unload frees the
+// instances and forgets the suites; the suites are fetched at its first Load, so that render
+// threads never see them change. A Load after setHost gave another host starts afresh.
+struct Loads {
+  std::mutex mutex;
+  int count = 0;
+  const OfxHost* host = nullptr;  // the host the suites came from
+};
+
+Loads& loads() {
+  static Loads l;
+  return l;
+}
+
+OfxStatus load() {
+  Loads& l = loads();
+  std::lock_guard<std::mutex> lock(l.mutex);
+  if (l.count > 0 && l.host == suites().host) {
+    ++l.count;
+    return kOfxStatOK;
+  }
+  l.count = 0;
+  if (!loadSuites()) return kOfxStatFailed;
+  l.host = suites().host;
+  l.count = 1;
+  return kOfxStatOK;
+}
+
+OfxStatus unload() {
+  Loads& l = loads();
+  std::lock_guard<std::mutex> lock(l.mutex);
+  if (l.count > 1) {
+    --l.count;
+    return kOfxStatOK;
+  }
+  l.count = 0;
+  destroyAllInstances();
+  unloadSuites();
+  return kOfxStatOK;
+}
+
 }  // namespace
 
 OfxStatus dispatchAction(const char* action, const void* handle, OfxPropertySetHandle inArgs,
                          OfxPropertySetHandle outArgs) {
   if (action == nullptr) return kOfxStatErrUnknown;
-  if (is(action, kOfxActionLoad)) return loadSuites() ? kOfxStatOK : kOfxStatFailed;
-  if (is(action, kOfxActionUnload)) {
-    destroyAllInstances();
-    unloadSuites();
-    return kOfxStatOK;
-  }
+  if (is(action, kOfxActionLoad)) return load();
+  if (is(action, kOfxActionUnload)) return unload();
   if (suites().property == nullptr) return kOfxStatFailed;  // not loaded, or Load failed
   auto* effect = static_cast<OfxImageEffectHandle>(const_cast<void*>(handle));
   if (is(action, kOfxActionDescribe)) return describeAnswer(describe(effect));

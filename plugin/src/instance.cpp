@@ -7,6 +7,7 @@
 #include <string>
 
 #include "messages.h"
+#include "render.h"
 #include "suites.h"
 
 namespace crackfx::ofx {
@@ -107,6 +108,8 @@ OfxStatus destroyInstance(OfxImageEffectHandle handle) {
       r.instances.erase(it);
     }
   }
+  // Its sequences end with it: a simulation running ahead for them would keep a core busy.
+  if (instance) endSequences(*instance);
   effectProperties(handle).set(kOfxPropInstanceData, static_cast<void*>(nullptr));
   return kOfxStatOK;
 }

@@ -2,8 +2,11 @@
 #pragma once
 
 #include <array>
-#include <atomic>
-#include <limits>
+#include <cstdint>
+#include <mutex>
+#include <set>
+#include <string>
+#include <vector>
 
 #include "clips.h"
 #include "ofxImageEffect.h"
@@ -13,6 +16,13 @@
 
 namespace crackfx::ofx {
 
+// A sequence the host has begun (BeginSequenceRender) and not ended yet.
+struct OpenSequence {
+  double first = 0, last = 0;  // the host's frame range
+  bool interactive = false;    // kOfxPropIsInteractive
+  std::uint64_t id = 0;        // FrameRequest::sequence: never 0, never given twice
+};
+
 struct Instance {
   OfxImageEffectHandle handle = nullptr;
   bool general = false;                                // General context; else Filter
@@ -20,11 +30,15 @@ struct Instance {
   ParamHandles params;
   OutputCache outputs;  // the last frame's outputs, for a host going through the Output options
   InputHashMemo inputHashes;  // the content hash of each clip's last image
-  // The host's frame range of the sequence being rendered (BeginSequenceRender to
-  // EndSequenceRender); NaN outside one. A frame rendered within it lets the simulation run
-  // ahead to its last frame (FrameRequest::sequenceEnd).
-  std::atomic<double> sequenceFirst{std::numeric_limits<double>::quiet_NaN()};
-  std::atomic<double> sequenceLast{std::numeric_limits<double>::quiet_NaN()};
+  // The sequences being rendered (BeginSequenceRender to EndSequenceRender: a host may render
+  // an interactive one beside a sequence on another thread). A frame rendered within one lets
+  // the simulation run ahead to its last frame (FrameRequest::sequenceEnd), for it alone.
+  std::mutex sequencesMutex;
+  std::vector<OpenSequence> sequences;
+  // The warnings shown so far, on a host whose messages are transient (message suite v1 only):
+  // each is shown once, then logged.
+  std::mutex warnedMutex;
+  std::set<std::string> warned;
 
   OfxImageClipHandle clip(ClipId id) const { return clips[static_cast<std::size_t>(id)]; }
   // In this context and connected to something.

@@ -38,6 +38,10 @@ void postLog(OfxImageEffectHandle instance, const std::string& text) {
     s.messageV1->message(instance, kOfxMessageLog, "", "%s", text.c_str());
 }
 
+bool persistentMessages() {
+  return suites().messageV2 != nullptr;
+}
+
 void clearMessage(OfxImageEffectHandle instance) {
   const HostSuites& s = suites();
   if (s.messageV2 != nullptr && instance != nullptr) s.messageV2->clearPersistentMessage(instance);

@@ -15,6 +15,9 @@ void postMessage(OfxImageEffectHandle instance, const std::string& text);
 // A line for the host's log (kOfxMessageLog: a host shows it when asked to, e.g. crackfx
 // --verbose).
 void postLog(OfxImageEffectHandle instance, const std::string& text);
+// The host keeps messages on the instance (message suite v2); false: each message is a
+// transient one (v1), a dialog in most hosts.
+bool persistentMessages();
 // Clears a persistent message posted earlier (no-op on hosts without v2).
 void clearMessage(OfxImageEffectHandle instance);
 

@@ -4,12 +4,14 @@
 
 #include <algorithm>
 #include <array>
+#include <atomic>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
 #include <functional>
 #include <limits>
+#include <mutex>
 #include <new>
 #include <optional>
 #include <string>
@@ -198,6 +200,25 @@ std::string joined(const std::vector<std::string>& sentences) {
   return text;
 }
 
+// A frame's warnings: a persistent message on the instance (message suite v2), replaced by
+// each frame's. A host with only v1 shows every message as a dialog: there each warning is
+// shown once per instance and, at later frames, written to the host's log.
+void warn(Instance& instance, const std::vector<std::string>& warnings) {
+  if (persistentMessages()) {
+    postWarning(instance.handle, joined(warnings));
+    return;
+  }
+  std::vector<std::string> fresh, repeated;
+  {
+    std::lock_guard<std::mutex> lock(instance.warnedMutex);
+    for (const std::string& w : warnings) {
+      (instance.warned.insert(w).second ? fresh : repeated).push_back(w);
+    }
+  }
+  if (!fresh.empty()) postWarning(instance.handle, joined(fresh));
+  if (!repeated.empty()) postLog(instance.handle, "warning: " + joined(repeated));
+}
+
 // The full-size frame's pixels (the project's extent, or without one the Source's region from
 // the origin; x divided by the clip's pixel aspect ratio) must fit the effect's buffers: checked
 // from sizes alone, before any image is fetched, so a host that reads a clip's pixels when it is
@@ -236,6 +257,15 @@ struct Shot {
   double par = 1.0;  // the plate's pixel aspect ratio
 };
 
+// The plate has no alpha of its own: the host gave RGB, or RGBA made from an RGB clip.
+bool sourceHasNoAlpha(const Instance& instance, const Image& source) {
+  if (source.channels == 3) return true;
+  OfxPropertySetHandle clip = nullptr;
+  suites().imageEffect->clipGetPropertySet(instance.clip(ClipId::Source), &clip);
+  return clip != nullptr &&
+         Properties(clip).getString(kOfxImageClipPropUnmappedComponents) == kOfxImageComponentRGB;
+}
+
 Status fetchShot(const Instance& instance, OfxTime time, const double scale[2], Shot& shot,
                  Diagnostics& diagnostics) {
   if (!(scale[0] > 0 && scale[0] <= 1e6 && std::isfinite(scale[1]) && scale[1] > 0)) {
@@ -259,7 +289,15 @@ Status fetchShot(const Instance& instance, OfxTime time, const double scale[2], 
 
   EffectInputs& inputs = shot.inputs;
   inputs.source = source;
-  // Filter context: the plate's alpha is the front matte and there is no back half.
+  // Filter context: the plate's alpha is the front matte and there is no back half. An RGB
+  // plate has none (its red channel, or the host's alpha of 1 everywhere, would make a shape
+  // of the picture or the whole frame the object): refused, saying how to give one.
+  if (!instance.general && sourceHasNoAlpha(instance, *source)) {
+    return Status::error(
+        "Source is RGB, without alpha: in the Filter context the plate's alpha is the front "
+        "matte; give the plate an alpha (a premultiplied RGBA plate), or use the effect in the "
+        "General context and connect the matte to FrontMatte");
+  }
   inputs.frontMatte = instance.general ? in.image(ClipId::FrontMatte) : source;
   inputs.backMatte = in.image(ClipId::BackMatte);
   inputs.backTexture = in.image(ClipId::BackTexture);
@@ -284,8 +322,17 @@ Status fetchShot(const Instance& instance, OfxTime time, const double scale[2], 
     return s;
   }
   shot.par = pixelAspect(in);
-  const int frameWidth = int(std::lround(fullWidth));
-  const int frameHeight = int(std::lround(fullHeight));
+  // The frame in canonical pixels: the project's (x over the pixel aspect ratio), whatever the
+  // proxy scale; a proxy's images are whole pixels, a part pixel more than the frame at the
+  // scale (1080 lines at 0.333: 360 rows, 1081 lines over the scale). Without a project: the
+  // plate's size over the scale.
+  if (OfxPointD extent{0, 0}; projectExtent(instance, extent)) {
+    inputs.frameWidth = extent.x / shot.par;
+    inputs.frameHeight = extent.y;
+  }
+  const int frameWidth = int(std::lround(inputs.frameWidth > 0 ? inputs.frameWidth : fullWidth));
+  const int frameHeight =
+      int(std::lround(inputs.frameHeight > 0 ? inputs.frameHeight : fullHeight));
   if (Status s = readSettings(instance.params, time, frameWidth, frameHeight, shot.par,
                               shot.settings, diagnostics);
       !s) {
@@ -365,6 +412,27 @@ std::uint64_t inputsKey(Instance& instance, const Shot& shot, int threads, Input
   return key;
 }
 
+// The host's abort (kOfxImageEffectSuite abort) as core asks it, between a frame's stages and
+// simulation steps: a compositor cancels a render when the user scrubs or edits a parameter.
+CancelCheck hostAbort(OfxImageEffectHandle handle) {
+  const OfxImageEffectSuiteV1* effect = suites().imageEffect;
+  if (effect == nullptr || effect->abort == nullptr) return {};
+  return [effect, handle] { return effect->abort(handle) != 0; };
+}
+
+// The open sequence a frame at `time` is rendered in (the one going furthest), if any.
+bool sequenceOf(Instance& instance, OfxTime time, OpenSequence& out) {
+  std::lock_guard<std::mutex> lock(instance.sequencesMutex);
+  bool found = false;
+  for (const OpenSequence& s : instance.sequences) {
+    if (time >= s.first && time < s.last && (!found || s.last > out.last)) {
+      out = s;
+      found = true;
+    }
+  }
+  return found;
+}
+
 // Renders the render window into the output image; also reports warnings through
 // `diagnostics`, and the Cache Folder it rendered with in `cacheFolder`.
 Status renderInto(Instance& instance, const Properties& inArgs, const OfxPixels& output,
@@ -380,16 +448,19 @@ Status renderInto(Instance& instance, const Properties& inArgs, const OfxPixels&
   const Settings& settings = shot.settings;
   const double par = shot.par;
   *cacheFolder = settings.cacheFolder;
+  FrameRequest request;
+  request.cancelled = hostAbort(instance.handle);
+  if (isCancelled(request.cancelled)) return cancelledStatus();
 
   const double rate = frameRate(instance);
-  FrameRequest request;
   request.time = effectSeconds(time, settings.startFrame, rate);
   request.frameDuration = 1.0 / rate;
   request.window = {window.x1, window.y1, window.x2, window.y2};
   request.threads = hostThreads();
   request.simulationStore = folderStore(settings.cacheFolder);
-  if (time >= instance.sequenceFirst && time < instance.sequenceLast) {
-    request.sequenceEnd = effectSeconds(instance.sequenceLast, settings.startFrame, rate);
+  if (OpenSequence sequence; sequenceOf(instance, time, sequence)) {
+    request.sequenceEnd = effectSeconds(sequence.last, settings.startFrame, rate);
+    request.sequence = sequence.id;
   }
   FrameKeyParts key;
   key.settings = settingsKey(settings, "output");
@@ -461,17 +532,52 @@ OfxStatus beginSequenceRender(Instance& instance, const Properties& inArgs) {
   double range[2] = {0.0, 0.0};
   const bool sound = inArgs.getDoubles(kOfxImageEffectPropFrameRange, range, 2) &&
                      std::isfinite(range[0]) && std::isfinite(range[1]) && range[0] <= range[1];
-  const double none = std::numeric_limits<double>::quiet_NaN();
-  instance.sequenceFirst = sound ? range[0] : none;
-  instance.sequenceLast = sound ? range[1] : none;
+  if (!sound) return kOfxStatOK;  // no range: nothing to run ahead to
+  static std::atomic<std::uint64_t> lastId{0};
+  OpenSequence sequence;
+  sequence.first = range[0];
+  sequence.last = range[1];
+  sequence.interactive = inArgs.getInt(kOfxPropIsInteractive, 0) != 0;
+  sequence.id = ++lastId;
+  std::lock_guard<std::mutex> lock(instance.sequencesMutex);
+  instance.sequences.push_back(sequence);
   return kOfxStatOK;
 }
 
-OfxStatus endSequenceRender(Instance& instance) {
-  instance.sequenceFirst = std::numeric_limits<double>::quiet_NaN();
-  instance.sequenceLast = std::numeric_limits<double>::quiet_NaN();
-  endSequence();
+// EndSequenceRender's arguments repeat BeginSequenceRender's: the sequence ended is the last
+// begun with the same range and interactivity (a host that gives none: the last begun). Only
+// its runs ahead stop; another instance's, or another sequence's of this one, go on.
+OfxStatus endSequenceRender(Instance& instance, const Properties& inArgs) {
+  double range[2] = {0.0, 0.0};
+  const bool given = inArgs.getDoubles(kOfxImageEffectPropFrameRange, range, 2);
+  const bool interactive = inArgs.getInt(kOfxPropIsInteractive, 0) != 0;
+  std::uint64_t id = 0;
+  {
+    std::lock_guard<std::mutex> lock(instance.sequencesMutex);
+    std::vector<OpenSequence>& open = instance.sequences;
+    auto ended = open.end();
+    for (auto it = open.begin(); it != open.end(); ++it) {
+      if (!given ||
+          (it->first == range[0] && it->last == range[1] && it->interactive == interactive)) {
+        ended = it;
+      }
+    }
+    if (ended == open.end() && !open.empty()) ended = open.end() - 1;
+    if (ended == open.end()) return kOfxStatOK;
+    id = ended->id;
+    open.erase(ended);
+  }
+  endSequence(id);
   return kOfxStatOK;
+}
+
+void endSequences(Instance& instance) {
+  std::vector<OpenSequence> open;
+  {
+    std::lock_guard<std::mutex> lock(instance.sequencesMutex);
+    open.swap(instance.sequences);
+  }
+  for (const OpenSequence& s : open) endSequence(s.id);
 }
 
 OfxStatus render(Instance& instance, const Properties& inArgs) {
@@ -493,7 +599,8 @@ OfxStatus render(Instance& instance, const Properties& inArgs) {
     status = renderInto(instance, inArgs, pixels, diagnostics, &cacheFolder);
   }
   if (!status) {
-    postError(instance.handle, status.message());
+    // Cancelled by the host: it asked for it and throws the image away; nothing to tell.
+    if (!isCancelled(hostAbort(instance.handle))) postError(instance.handle, status.message());
     return kOfxStatFailed;
   }
   if (simulationRunsStarted() > runsBefore) {
@@ -505,7 +612,7 @@ OfxStatus render(Instance& instance, const Properties& inArgs) {
     }
   }
   if (!diagnostics.warnings.empty()) {
-    postWarning(instance.handle, joined(diagnostics.warnings));
+    warn(instance, diagnostics.warnings);
   } else {
     clearMessage(instance.handle);
   }

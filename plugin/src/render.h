@@ -17,7 +17,9 @@ OfxStatus render(Instance& instance, const Properties& inArgs);
 // does) before the host has made an output image of the frame's size, so a render of a huge
 // plate fails at once with its size and the memory it needs.
 OfxStatus beginSequenceRender(Instance& instance, const Properties& inArgs);
-OfxStatus endSequenceRender(Instance& instance);
+OfxStatus endSequenceRender(Instance& instance, const Properties& inArgs);
+// Ends every sequence of an instance the host destroys: their runs ahead stop.
+void endSequences(Instance& instance);
 
 // Fetches the inputs and every parameter's value at `time` and render `scale`, as a render then
 // reads them, and calls `use` with them; the host's images are released when it returns. For the

@@ -60,7 +60,7 @@ gtest_discover_tests(test_bundle_load DISCOVERY_TIMEOUT 60)
 # odd bounds and regions, 8 and 16 bits, pixel aspect 2, tiles): the fuzz target's host.
 # And under what hosts ask (odd windows, tiles of two frames on several threads at once, frames
 # in any order, times, keys, edits, missing suites, depths, premultiplication, NaNs).
-foreach(name test_host_behaviours test_host_requests)
+foreach(name test_host_behaviours test_host_requests test_host_sessions)
   add_executable(${name} ${name}.cpp
     ${PROJECT_SOURCE_DIR}/tests/fuzz/ofx_fuzz_host.cpp ${PROJECT_SOURCE_DIR}/plugin/src/entry.cpp)
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests/fuzz)

@@ -456,7 +456,10 @@ OfxStatus clipGetRegionOfDefinition(OfxImageClipHandle h, OfxTime, OfxRectD* bou
 
 int abortRender(OfxImageEffectHandle) {
   const HostLock lock;
-  return answer().kind == Fault::Status ? 1 : 0;
+  const bool fault = answer().kind == Fault::Status;
+  FuzzHost& host = FuzzHost::current();
+  ++host.abortCalls;
+  return fault || (host.abortRender && host.abortRender(host.abortCalls)) ? 1 : 0;
 }
 
 OfxStatus imageMemoryAlloc(OfxImageEffectHandle, size_t, OfxImageMemoryHandle*) {

@@ -10,6 +10,7 @@
 // are recorded for the caller's checks.
 #pragma once
 
+#include <functional>
 #include <map>
 #include <memory>
 #include <set>
@@ -151,6 +152,10 @@ class FuzzHost {
   void withhold(const std::string& name, int version) { withheld_.insert({name, version}); }
   bool withholds(const std::string& name, int version) const;
   bool messageSuiteGiven() const { return messageSuiteGiven_; }
+  // What the image effect suite's abort answers besides a fault: a host cancelling renders
+  // (called under the host's lock, with the number of abort calls made so far, from 1).
+  std::function<bool(int)> abortRender;
+  int abortCalls = 0;
   std::vector<PostedMessage> messages;
   std::map<std::string, int> imagesMade;  // clipGetImage answers with an image, by clip name
   std::vector<std::string> broken;        // promises the plug-in broke, checked by the caller
