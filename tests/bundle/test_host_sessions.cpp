@@ -8,7 +8,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
+#include <mutex>
 #include <string>
+#include <thread>
 #include <tuple>
 #include <vector>
 
@@ -120,6 +123,59 @@ TEST(HostSessions, AnInteractiveSequenceEndedBesideARenderLeavesTheRendersOpen) 
             kOfxStatOK);
   finish(host, plugin);
   expectSameFrameAs(frame, render(shotAt(kFrame)));
+}
+
+// A sequence rendering on one thread while a viewer renders frames on another, each in a
+// one-frame interactive sequence of its own (begun and ended around it): every frame is the
+// frame rendered alone, and at the end no sequence is left open.
+TEST(HostSessions, AViewersFramesBesideASequenceOnAnotherThreadAreTheFramesRenderedAlone) {
+  const std::vector<double> sequenceTimes = {10, 20, 30, kLate}, viewerTimes = {12, 25, kLate};
+  std::map<double, Frame> alone;
+  for (double t : sequenceTimes) alone[t] = render(shotAt(t));
+  for (double t : viewerTimes) alone[t] = render(shotAt(t));
+  const Shot shot = plainShot();
+  FuzzHost host;
+  OfxPlugin& plugin = *OfxGetPlugin(0);
+  start(host, plugin, shot, 1.0);
+  purge(host, plugin);
+  const OfxImageEffectHandle handle = host.instanceHandle();
+  std::map<double, Frame> sequenceFrames, viewerFrames;
+  std::thread sequence([&] {
+    PropertySet args = sequenceArgs(0, 60, false);
+    EXPECT_EQ(callPlugin(host, plugin, kOfxImageEffectActionBeginSequenceRender, handle, &args),
+              kOfxStatOK);
+    for (double t : sequenceTimes) {
+      Frame& frame = sequenceFrames[t];
+      frame.status = kOfxStatOK;
+      renderInto(host, plugin, shot, {t, shot.window}, frame);
+    }
+    EXPECT_EQ(callPlugin(host, plugin, kOfxImageEffectActionEndSequenceRender, handle, &args),
+              kOfxStatOK);
+  });
+  std::thread viewer([&] {
+    for (double t : viewerTimes) {
+      PropertySet args = sequenceArgs(t, t, true);
+      EXPECT_EQ(callPlugin(host, plugin, kOfxImageEffectActionBeginSequenceRender, handle, &args),
+                kOfxStatOK);
+      Frame& frame = viewerFrames[t];
+      frame.status = kOfxStatOK;
+      renderInto(host, plugin, shot, {t, shot.window}, frame);
+      EXPECT_EQ(callPlugin(host, plugin, kOfxImageEffectActionEndSequenceRender, handle, &args),
+                kOfxStatOK);
+    }
+  });
+  sequence.join();
+  viewer.join();
+  EXPECT_TRUE(openSequences(host).empty());
+  finish(host, plugin);
+  for (auto& [t, frame] : sequenceFrames) {
+    SCOPED_TRACE("sequence frame " + std::to_string(t));
+    expectSameFrameAs(frame, alone[t]);
+  }
+  for (auto& [t, frame] : viewerFrames) {
+    SCOPED_TRACE("viewer frame " + std::to_string(t));
+    expectSameFrameAs(frame, alone[t]);
+  }
 }
 
 // What the plug-in hands core of a shot at `scale` of a `width` x `height` project (every clip
