@@ -21,8 +21,9 @@ bool is(const char* action, const char* name) {
 // Actions on a live instance.
 OfxStatus instanceAction(const char* action, OfxImageEffectHandle effect, const Properties& in,
                          const Properties& out) {
-  Instance* instance = instanceOf(effect);
-  if (instance == nullptr) return kOfxStatErrBadHandle;
+  const std::shared_ptr<Instance> held = instanceOf(effect);  // to the action's end
+  if (held == nullptr) return kOfxStatErrBadHandle;
+  Instance* instance = held.get();
   if (is(action, kOfxImageEffectActionRender)) return render(*instance, in);
   if (is(action, kOfxImageEffectActionGetRegionOfDefinition)) {
     return getRegionOfDefinition(*instance, in, out);

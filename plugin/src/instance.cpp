@@ -35,7 +35,7 @@ bool isInput(const ClipSpec& spec) {
 // back another pointer, must not make the plug-in leak or follow a pointer it never made.
 struct Registry {
   std::mutex mutex;
-  std::map<OfxImageEffectHandle, std::unique_ptr<Instance>> instances;
+  std::map<OfxImageEffectHandle, std::shared_ptr<Instance>> instances;
 };
 
 Registry& registry() {
@@ -50,11 +50,11 @@ bool Instance::connected(ClipId id) const {
   return c != nullptr && clipProperties(c).getInt(kOfxImageClipPropConnected, 0) != 0;
 }
 
-Instance* instanceOf(OfxImageEffectHandle handle) {
+std::shared_ptr<Instance> instanceOf(OfxImageEffectHandle handle) {
   Registry& r = registry();
   std::lock_guard<std::mutex> lock(r.mutex);
   auto it = r.instances.find(handle);
-  return it == r.instances.end() ? nullptr : it->second.get();
+  return it == r.instances.end() ? nullptr : it->second;
 }
 
 void destroyAllInstances() {
@@ -66,7 +66,7 @@ void destroyAllInstances() {
 // CreateInstance may answer only OK, Failed, ErrFatal or ErrMemory: anything else the host's
 // suites report becomes Failed, with a message saying what was missing.
 OfxStatus createInstance(OfxImageEffectHandle handle) {
-  auto instance = std::make_unique<Instance>();
+  auto instance = std::make_shared<Instance>();
   instance->handle = handle;
   const Properties props = effectProperties(handle);
   instance->general = props.getString(kOfxImageEffectPropContext) == kOfxImageEffectContextGeneral;
@@ -98,7 +98,7 @@ OfxStatus createInstance(OfxImageEffectHandle handle) {
 }
 
 OfxStatus destroyInstance(OfxImageEffectHandle handle) {
-  std::unique_ptr<Instance> instance;
+  std::shared_ptr<Instance> instance;
   {
     Registry& r = registry();
     std::lock_guard<std::mutex> lock(r.mutex);
@@ -108,8 +108,12 @@ OfxStatus destroyInstance(OfxImageEffectHandle handle) {
       r.instances.erase(it);
     }
   }
-  // Its sequences end with it: a simulation running ahead for them would keep a core busy.
-  if (instance) endSequences(*instance);
+  // Its sequences end with it: a simulation running ahead for them would keep a core busy. A
+  // render still running stops (Instance::destroyed); the last holder frees the instance.
+  if (instance) {
+    instance->destroyed = true;
+    endSequences(*instance);
+  }
   effectProperties(handle).set(kOfxPropInstanceData, static_cast<void*>(nullptr));
   return kOfxStatOK;
 }

@@ -2,7 +2,9 @@
 #pragma once
 
 #include <array>
+#include <atomic>
 #include <cstdint>
+#include <memory>
 #include <mutex>
 #include <set>
 #include <string>
@@ -39,14 +41,19 @@ struct Instance {
   // each is shown once, then logged.
   std::mutex warnedMutex;
   std::set<std::string> warned;
+  // DestroyInstance came while an action still held the instance (a host deleting a node whose
+  // frame renders on another thread): that render stops at its next cancel check and tells
+  // the host nothing more.
+  std::atomic<bool> destroyed{false};
 
   OfxImageClipHandle clip(ClipId id) const { return clips[static_cast<std::size_t>(id)]; }
   // In this context and connected to something.
   bool connected(ClipId id) const;
 };
 
-// The instance data of `handle`, or null before CreateInstance / after DestroyInstance.
-Instance* instanceOf(OfxImageEffectHandle handle);
+// The instance data of `handle`, or null before CreateInstance / after DestroyInstance. An
+// action holds it to its end, so that a DestroyInstance meanwhile frees it only then.
+std::shared_ptr<Instance> instanceOf(OfxImageEffectHandle handle);
 // Frees the instances a host never destroyed (at Unload: nothing can reach them after it).
 void destroyAllInstances();
 

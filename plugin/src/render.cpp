@@ -414,10 +414,15 @@ std::uint64_t inputsKey(Instance& instance, const Shot& shot, int threads, Input
 
 // The host's abort (kOfxImageEffectSuite abort) as core asks it, between a frame's stages and
 // simulation steps: a compositor cancels a render when the user scrubs or edits a parameter.
-CancelCheck hostAbort(OfxImageEffectHandle handle) {
+// An instance the host destroyed meanwhile is cancelled too (its handle is not asked again).
+CancelCheck hostAbort(const Instance& instance) {
   const OfxImageEffectSuiteV1* effect = suites().imageEffect;
-  if (effect == nullptr || effect->abort == nullptr) return {};
-  return [effect, handle] { return effect->abort(handle) != 0; };
+  if (effect == nullptr || effect->abort == nullptr) {
+    return [&instance] { return instance.destroyed.load(); };
+  }
+  return [effect, &instance] {
+    return instance.destroyed.load() || effect->abort(instance.handle) != 0;
+  };
 }
 
 // The open sequence a frame at `time` is rendered in (the one going furthest), if any.
@@ -449,7 +454,7 @@ Status renderInto(Instance& instance, const Properties& inArgs, const OfxPixels&
   const double par = shot.par;
   *cacheFolder = settings.cacheFolder;
   FrameRequest request;
-  request.cancelled = hostAbort(instance.handle);
+  request.cancelled = hostAbort(instance);
   if (isCancelled(request.cancelled)) return cancelledStatus();
 
   const double rate = frameRate(instance);
@@ -600,9 +605,10 @@ OfxStatus render(Instance& instance, const Properties& inArgs) {
   }
   if (!status) {
     // Cancelled by the host: it asked for it and throws the image away; nothing to tell.
-    if (!isCancelled(hostAbort(instance.handle))) postError(instance.handle, status.message());
+    if (!isCancelled(hostAbort(instance))) postError(instance.handle, status.message());
     return kOfxStatFailed;
   }
+  if (instance.destroyed) return kOfxStatFailed;  // its messages have no instance to go to
   if (simulationRunsStarted() > runsBefore) {
     postLog(instance.handle,
             "this render simulated the pieces' fall (no baked simulation of the "

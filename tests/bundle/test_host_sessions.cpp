@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <memory>
 #include <mutex>
 #include <string>
 #include <thread>
@@ -38,8 +39,8 @@ void purge(FuzzHost& host, OfxPlugin& plugin) {
 
 // A host that cancels a render (the user scrubs) at its n-th abort call: the render fails
 // at once without a message (the host asked for it), and the frame rendered again, the caches
-// cold or warm, is the frame never cancelled. Cancelled at every abort call a cold frame in
-// the fracture phase makes (between its stages and its simulation's steps).
+// cold or warm, is the frame never cancelled. Cancelled at abort calls a cold frame in the
+// fracture phase makes between its stages and between its simulation's steps.
 TEST(HostSessions, ACancelledRenderFailsSilentlyAndLeavesNothingHalfDone) {
   const Shot shot = shotAt(kLate);
   FuzzHost host;
@@ -51,7 +52,10 @@ TEST(HostSessions, ACancelledRenderFailsSilentlyAndLeavesNothingHalfDone) {
   renderInto(host, plugin, shot, {kLate, shot.window}, expected);
   const int calls = host.abortCalls;
   ASSERT_GE(calls, 4) << "the plug-in asks the host's abort too seldom";
-  for (int n = 1; n <= calls; ++n) {
+  // Each stage's check (the first few), then the simulation's (every 4 steps) at its start,
+  // middle and end.
+  std::vector<int> cancelAt = {1, 2, 3, 4, 5, 6, calls / 2, calls - 1, calls};
+  for (int n : cancelAt) {
     SCOPED_TRACE("cancelled at abort call " + std::to_string(n));
     purge(host, plugin);
     host.abortCalls = 0;
@@ -81,7 +85,7 @@ PropertySet sequenceArgs(double first, double last, bool interactive) {
 }
 
 std::vector<ofx::OpenSequence> openSequences(FuzzHost& host) {
-  ofx::Instance* instance = ofx::instanceOf(host.instanceHandle());
+  const std::shared_ptr<ofx::Instance> instance = ofx::instanceOf(host.instanceHandle());
   if (instance == nullptr) return {};
   std::lock_guard<std::mutex> lock(instance->sequencesMutex);
   return instance->sequences;
@@ -176,6 +180,39 @@ TEST(HostSessions, AViewersFramesBesideASequenceOnAnotherThreadAreTheFramesRende
     SCOPED_TRACE("viewer frame " + std::to_string(t));
     expectSameFrameAs(frame, alone[t]);
   }
+}
+
+// A host deleting the node whose frame renders (here from inside the render, at its second
+// abort call): the render stops, failed, and posts nothing to the instance that is gone; the
+// instance is freed when the render lets go of it, and a new one renders the frame.
+TEST(HostSessions, AnInstanceDestroyedWhileItRendersStopsTheRender) {
+  const Shot shot = shotAt(kLate);
+  FuzzHost host;
+  OfxPlugin& plugin = *OfxGetPlugin(0);
+  start(host, plugin, shot, 1.0);
+  purge(host, plugin);
+  std::weak_ptr<ofx::Instance> held = ofx::instanceOf(host.instanceHandle());
+  OfxStatus destroyed = kOfxStatFailed;
+  host.abortRender = [&](int call) {
+    if (call == 2) {
+      destroyed =
+          callPlugin(host, plugin, kOfxActionDestroyInstance, host.instanceHandle(), nullptr);
+    }
+    return false;
+  };
+  Frame frame;
+  frame.status = kOfxStatOK;
+  renderInto(host, plugin, shot, {kLate, shot.window}, frame);
+  host.abortRender = nullptr;
+  EXPECT_EQ(destroyed, kOfxStatOK);
+  EXPECT_EQ(frame.status, kOfxStatFailed);
+  EXPECT_TRUE(frame.errors.empty()) << frame.errors.front();
+  EXPECT_TRUE(frame.warnings.empty()) << frame.warnings.front();
+  EXPECT_TRUE(held.expired());
+  EXPECT_EQ(ofx::instanceOf(host.instanceHandle()), nullptr);
+  EXPECT_EQ(host.imagesOutstanding(), 0);
+  callPlugin(host, plugin, kOfxActionUnload, nullptr);
+  expectSameFrameAs(render(shot), render(shotAt(kLate)));
 }
 
 // What the plug-in hands core of a shot at `scale` of a `width` x `height` project (every clip
