@@ -170,6 +170,12 @@ struct EffectInputs {
   // the light bands and the outline shade it as any side. The front faces never see it.
   const Image* sideTexture = nullptr;
   double renderScale = 1.0;  // image pixels per canonical pixel
+  // Optional: the frame in canonical pixels (an OFX project's size, x over the pixel aspect
+  // ratio), on which the cells, the camera and the lengths are laid out, so that any proxy
+  // scale gives the full frame's cells; a proxy's images, whole pixels, may be a part pixel
+  // larger (1080 lines at 0.333: 360 rows, 1081 lines over the scale). 0: the source's size
+  // over renderScale.
+  double frameWidth = 0.0, frameHeight = 0.0;
   // Optional: the images' hashes from hashInputs of these very images, so that the caches'
   // keys need not hash them again; null: hashed where needed.
   const InputHashes* hashes = nullptr;
@@ -190,6 +196,14 @@ struct FrameRequest {
   // pieces' release render, the simulation runs ahead to it on a core of its own. Changes no
   // bit of any frame.
   double sequenceEnd = std::numeric_limits<double>::quiet_NaN();
+  // Optional: the caller's id of that sequence (0: none), so that endSequence(id) stops only
+  // the runs ahead this sequence asked for and not another's rendering beside it.
+  std::uint64_t sequence = 0;
+  // Optional: asked between the frame's stages and between simulation steps; once it says true
+  // the render fails with cancelledStatus() and the output's pixels are undefined. Nothing
+  // half-done is kept: a later render of the frame gives the same bits (the simulation steps
+  // made are exact and kept). Empty: never asked.
+  CancelCheck cancelled;
 };
 
 // Renders `request.window` of `params.output` (or of the view) into `out` (4 channels, bounds
@@ -222,9 +236,10 @@ std::uint64_t hashInputs(const EffectInputs& inputs, int threads, InputHashes* e
                          const InputHashes* known = nullptr);
 
 // The host has ended a sequence of frames (OFX kOfxImageEffectActionEndSequenceRender): the
-// simulations running ahead for it stop before their next step, so that a render cancelled
-// early leaves no core busy (FrameRequest::sequenceEnd). Their steps are kept.
-void endSequence();
+// simulations running ahead for it (FrameRequest::sequence) stop before their next step, so that
+// a render cancelled early leaves no core busy (FrameRequest::sequenceEnd); runs ahead that
+// another sequence asked for go on. Their steps are kept. 0: every sequence's.
+void endSequence(std::uint64_t sequence = 0);
 
 // Drops every in-memory cache (scene and simulation). For tests and for hosts under memory
 // pressure (OFX kOfxActionPurgeCaches).
