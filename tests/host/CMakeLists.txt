@@ -2,7 +2,7 @@
 # name below, from NAME.cpp. test_session_api also loads the GainInvert test plug-in in process.
 set(CRACKFX_HOST_TESTS
   test_exr_scanline_read test_frame_range test_frame_writer test_image_io test_image_limits
-  test_pass_files
+  test_pass_files test_pipeline_files
   test_param_animation test_temp_files
   test_param_text test_pixels test_property_set test_session_api test_suites)
 foreach(test_name ${CRACKFX_HOST_TESTS})
@@ -16,7 +16,7 @@ foreach(test_name ${CRACKFX_HOST_TESTS})
   # expression, so "unit-host" is selected by -L unit and by -L host.
   gtest_discover_tests(${test_name} PROPERTIES LABELS "unit-host" DISCOVERY_TIMEOUT 60)
 endforeach()
-foreach(test_name test_pass_files test_exr_scanline_read)
+foreach(test_name test_pass_files test_exr_scanline_read test_pipeline_files)
   if(TARGET ${test_name})
     target_link_libraries(${test_name} PRIVATE OpenEXR::OpenEXR Imath::Imath)
   endif()

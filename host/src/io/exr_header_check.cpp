@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <cstdio>
 #include <cstring>
+#include <vector>
 
 #include "crackfx/memory_limit.h"
 
@@ -61,6 +62,19 @@ Status checkWindows(exr_context_t context, int parts, const std::string& what) {
   return Status::success();
 }
 
+// The part crackfx reads, the first, must be a flat image: a deep part holds a list of samples
+// a pixel, which no flat reader takes.
+Status checkFirstPartFlat(exr_context_t context, const std::string& what, const std::string& path) {
+  exr_storage_t storage = EXR_STORAGE_SCANLINE;
+  if (exr_get_storage(context, 0, &storage) != EXR_ERR_SUCCESS) return Status::success();
+  if (storage != EXR_STORAGE_DEEP_SCANLINE && storage != EXR_STORAGE_DEEP_TILED) {
+    return Status::success();
+  }
+  return Status::error(what + " is a deep EXR (a list of samples a pixel), which crackfx does " +
+                       "not read; give it flattened (oiiotool '" + path +
+                       "' --flatten -o flat.exr, or a DeepToImage node)");
+}
+
 }  // namespace
 
 Status checkExrHeaders(const std::string& path, const std::string& what) {
@@ -75,6 +89,7 @@ Status checkExrHeaders(const std::string& path, const std::string& what) {
   Status status = exr_get_count(context, &parts) == EXR_ERR_SUCCESS
                       ? checkWindows(context, parts, what)
                       : Status::error("cannot read " + what + ": it has no parts");
+  if (status.ok()) status = checkFirstPartFlat(context, what, path);
   exr_finish(&context);
   return status;
 }
@@ -114,6 +129,32 @@ bool exrDataOutsideDisplay(const std::string& path, std::string* windows) {
            std::to_string(b.max.x) + ", " + std::to_string(b.max.y) + ")";
   };
   *windows = "data window " + box(data) + ", display window " + box(display);
+  return true;
+}
+
+}  // namespace crackfx::io
+
+namespace crackfx::io {
+
+bool exrPartsNote(const std::string& path, std::string* note) {
+  if (!startsLikeExr(path)) return false;
+  exr_context_t context = nullptr;
+  int parts = 0;
+  std::vector<std::string> names;
+  if (startRead(path, &context) && exr_get_count(context, &parts) == EXR_ERR_SUCCESS) {
+    for (int part = 0; part < parts; ++part) {
+      const char* name = nullptr;
+      const bool named = exr_get_name(context, part, &name) == EXR_ERR_SUCCESS && name && *name;
+      names.push_back(named ? "'" + std::string(name) + "'" : "part " + std::to_string(part));
+    }
+  }
+  exr_finish(&context);
+  if (names.size() < 2) return false;
+  std::string list;
+  for (std::size_t i = 1; i < names.size() && i <= 4; ++i) list += ", " + names[i];
+  if (names.size() > 5) list += ", ...";
+  *note = "has " + std::to_string(names.size()) + " parts: only the first, " + names[0] +
+          ", is read (not " + list.substr(2) + ")";
   return true;
 }
 

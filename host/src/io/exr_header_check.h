@@ -23,4 +23,9 @@ bool readExrFrameShape(const std::string& path, int* width, int* height, double*
 // "data window (x1, y1)-(x2, y2), display window (...)".
 bool exrDataOutsideDisplay(const std::string& path, std::string* windows);
 
+// True for an EXR of several parts (Nuke's and renderers' multi-part files: one part a layer or
+// a view): only the first is read, and `note` says which and names the others, as "has 3 parts:
+// only the first, 'beauty', is read (not 'diffuse', 'depth')".
+bool exrPartsNote(const std::string& path, std::string* note);
+
 }  // namespace crackfx::io

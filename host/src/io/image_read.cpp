@@ -4,6 +4,7 @@
 #include <OpenEXR/ImfFrameBuffer.h>
 #include <OpenEXR/ImfHeader.h>
 #include <OpenEXR/ImfInputFile.h>
+#include <OpenEXR/ImfRgbaFile.h>
 #include <OpenEXR/ImfTestFile.h>
 
 #include <algorithm>
@@ -152,8 +153,7 @@ Status decodeWithOiio(const ReadRequest& request, DecodedImage* out) {
   std::string error;
   const OiioApi* oiio = oiioApi(&error);
   if (oiio == nullptr) {
-    return Status::error("cannot read " + request.what + " image '" + request.path + "': " + error +
-                         "; reinstall crackfx");
+    return Status::error("cannot read " + request.what + " image '" + request.path + "': " + error);
   }
   out->maxPixelBytes = double(usableMemoryBytes());
   switch (oiio->decode(request.path, out, &error)) {
@@ -204,6 +204,56 @@ bool openPlainExr(const std::string& path, std::optional<Imf::InputFile>& file,
   return plainExrChannels(file->header().channels(), &names);
 }
 
+// Whether an EXR stores its colour as luminance and chroma (Y, RY, BY, the chroma at half
+// resolution: OpenEXR's RgbaOutputFile with WRITE_YC, some cameras' and players' files).
+bool luminanceChroma(const Imf::ChannelList& list) {
+  return list.findChannel("RY") != nullptr && list.findChannel("BY") != nullptr;
+}
+
+// A luminance-chroma EXR through OpenEXR's RGBA interface, which rebuilds R, G, B (at full
+// resolution, by the file's chromaticities) and keeps A.
+Status decodeLuminanceChroma(const ReadRequest& request, DecodedImage* out) {
+  Imf::RgbaInputFile file(request.path.c_str());
+  const Imath::Box2i& data = file.dataWindow();
+  const Imath::Box2i& display = file.displayWindow();
+  const std::int64_t width = std::int64_t(data.max.x) - data.min.x + 1;
+  const std::int64_t height = std::int64_t(data.max.y) - data.min.y + 1;
+  const std::int64_t fullW = std::int64_t(display.max.x) - display.min.x + 1;
+  const std::int64_t fullH = std::int64_t(display.max.y) - display.min.y + 1;
+  if (width <= 0 || height <= 0 || fullW <= 0 || fullH <= 0) return notFlat(request);
+  if (Status s = checkSize(request, fullW, fullH, 16.0); !s) return s;
+  if (Status s = checkSize(request, width, height, 24.0); !s) return s;
+  out->width = int(width);
+  out->height = int(height);
+  out->x = data.min.x;
+  out->y = data.min.y;
+  out->fullX = display.min.x;
+  out->fullY = display.min.y;
+  out->fullW = int(fullW);
+  out->fullH = int(fullH);
+  const bool alpha = (file.channels() & Imf::WRITE_A) != 0;
+  out->nchannels = alpha ? 4 : 3;
+  out->alphaChannel = alpha ? 3 : -1;
+  if (Status s = checkDecodedSize(request, *out); !s) return s;
+  if (!file.isComplete()) return truncated(request, "some pixels are missing");
+  out->pixelAspectRatio = file.pixelAspectRatio();
+  out->floatingPoint = true;
+  out->formatName = "openexr";
+  std::vector<Imf::Rgba> rgba(std::size_t(width) * std::size_t(height));
+  file.setFrameBuffer(rgba.data() - data.min.x - std::ptrdiff_t(data.min.y) * width, 1,
+                      std::size_t(width));
+  file.readPixels(data.min.y, data.max.y);
+  out->pixels.resize(rgba.size() * std::size_t(out->nchannels));
+  float* d = out->pixels.data();
+  for (const Imf::Rgba& p : rgba) {
+    *d++ = float(p.r);
+    *d++ = float(p.g);
+    *d++ = float(p.b);
+    if (alpha) *d++ = float(p.a);
+  }
+  return Status::success();
+}
+
 // An ordinary single-part EXR with OpenEXR's own reader (the same samples as OpenImageIO's:
 // half and float to float are exact); `*handled` false leaves the file to OpenImageIO.
 Status decodeExr(const ReadRequest& request, DecodedImage* out, bool* handled) {
@@ -211,7 +261,11 @@ Status decodeExr(const ReadRequest& request, DecodedImage* out, bool* handled) {
   try {
     std::optional<Imf::InputFile> file;
     std::vector<std::string> names;
-    if (!openPlainExr(request.path, file, names)) return Status::success();
+    if (!openPlainExr(request.path, file, names)) {
+      if (!file || !luminanceChroma(file->header().channels())) return Status::success();
+      *handled = true;
+      return decodeLuminanceChroma(request, out);
+    }
     *handled = true;
     const Imf::Header& header = file->header();
     const Imath::Box2i& data = header.dataWindow();
@@ -416,9 +470,6 @@ Status readImage(const ColourConfig& colour, const ReadRequest& request, ReadRes
   if (!exr) status = decodeWithOiio(request, &file);
   if (status.ok() && !exr) status = checkDecodedSize(request, file);
   if (!status.ok()) return status;
-  std::string problem =
-      nonFiniteSample(request, file.pixels, file.nchannels, file.width, file.x, file.y, "");
-  if (!problem.empty()) return Status::error(problem);
   float par = file.pixelAspectRatio;
   if (!std::isfinite(par) || par < 0.01f || par > 100.0f) {
     return Status::error(request.what + " image '" + request.path +
@@ -439,6 +490,10 @@ Status readImage(const ColourConfig& colour, const ReadRequest& request, ReadRes
   toRgba(file.pixels, file.nchannels, file.alphaChannel, request.matte, matteFromColour, pixels,
          &rgba);
   std::vector<float>().swap(file.pixels);
+  // Only the channels read are checked: a renderer's depth (Z) is infinite where no surface is,
+  // and the other layers of a file are not the image.
+  std::string problem = nonFiniteSample(request, rgba, 4, file.width, file.x, file.y, "");
+  if (!problem.empty()) return Status::error(problem);
 
   bool convert = !colour.isData(space);
   if (convert && !straight) {  // associated file data: unpremultiply, convert, premultiply
@@ -495,6 +550,19 @@ Status readImage(const ColourConfig& colour, const ReadRequest& request, ReadRes
   }
   if (request.alphaOnly) result->image = matteFrom(result->image);
   return Status::success();
+}
+
+bool imagesBeyondTheFirst(const std::string& path, std::string* note) {
+  if (exrPartsNote(path, note)) return true;
+  if (!fileProblem("image", path, "an image file").ok() || Imf::isOpenExrFile(path.c_str())) {
+    return false;
+  }
+  const OiioApi* oiio = oiioApi(nullptr);
+  const int count = oiio != nullptr ? oiio->subimages(path) : 0;
+  if (count < 2) return false;
+  *note = "has " + std::to_string(count) + (count == 1000 ? " or more" : "") +
+          " subimages (pages): only the first is read";
+  return true;
 }
 
 }  // namespace crackfx::io

@@ -33,4 +33,9 @@ std::string defaultColourSpace(const std::string& formatName, bool floatingPoint
 
 Status readImage(const ColourConfig& colour, const ReadRequest& request, ReadResult* result);
 
+// True when the file at `path` holds more images than the one readImage reads (the first): an
+// EXR's other parts, a TIFF's other pages. `note` says so in words that follow the file's name,
+// e.g. "has 2 parts: only the first, 'beauty', is read (not 'depth')".
+bool imagesBeyondTheFirst(const std::string& path, std::string* note);
+
 }  // namespace crackfx::io

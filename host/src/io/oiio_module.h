@@ -60,12 +60,16 @@ struct OiioApi {
   // each pixel the mean of the source area under it. The same bytes on every run.
   bool (*resize)(const float* src, int srcWidth, int srcHeight, int channels, float* dst,
                  int dstWidth, int dstHeight, std::string* error);
+  // How many subimages a file holds (a TIFF's pages, a multi-part file's parts), at most 1000;
+  // 0 when it cannot be opened. `decode` reads the first.
+  int (*subimages)(const std::string& path);
 };
 
-constexpr int kOiioApiVersion = 3;
+constexpr int kOiioApiVersion = 4;
 
-// The module's interface, loaded on the first call; null with `error` saying why (the module
-// is missing or from another build).
+// The module's interface, loaded on the first call; null with `error` saying why and the fix
+// (the module is missing or from another build: reinstall; the memory limit leaves too little
+// to map its libraries: raise it).
 const OiioApi* oiioApi(std::string* error);
 
 }  // namespace crackfx::io

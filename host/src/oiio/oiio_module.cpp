@@ -136,7 +136,18 @@ bool resize(const float* src, int srcWidth, int srcHeight, int channels, float* 
   return true;
 }
 
-const OiioApi kApi{kOiioApiVersion, decode, write, readRgb, writeGif, resize};
+int subimages(const std::string& path) {
+  auto input = OIIO::ImageInput::open(path);
+  if (!input) {
+    OIIO::geterror();  // cleared: the read that follows says why
+    return 0;
+  }
+  int count = 1;
+  while (count < 1000 && input->seek_subimage(count, 0)) ++count;
+  return count;
+}
+
+const OiioApi kApi{kOiioApiVersion, decode, write, readRgb, writeGif, resize, subimages};
 
 }  // namespace
 }  // namespace crackfx::io
