@@ -37,7 +37,7 @@ Status moduleFor(const std::string& path, const io::OiioApi** oiio) {
   std::string error;
   *oiio = io::oiioApi(&error);
   if (*oiio != nullptr) return Status::success();
-  return Status::error("could not write '" + path + "': " + error + "; reinstall crackfx");
+  return Status::error("could not write '" + path + "': " + error);
 }
 
 // Writes one image whose first row in memory is `firstRow` and rows are `rowStride` bytes apart
