@@ -25,7 +25,7 @@ set(CRACKFX_HOST_SOURCES
   src/job/shot_key.cpp src/job/proxy.cpp
   src/cli/args.cpp src/cli/commands.cpp src/cli/console.cpp src/cli/describe_command.cpp
   src/cli/render_command.cpp src/cli/bake_command.cpp src/cli/farm_command.cpp
-  src/cli/slurm_client.cpp)
+  src/cli/slurm_client.cpp src/cli/process_limits.cpp)
 
 # The OCIO config ships beside the executable (bin/ocio/ in the build tree, share/crackfx/ocio/
 # once installed; the program looks in both) and is also compiled in, so a copied binary still

@@ -9,9 +9,11 @@
 
 #include "cli/args.h"
 #include "cli/console.h"
+#include "cli/process_limits.h"
 #include "demo_inputs.h"
 #include "demo_render.h"
 #include "demo_scenes.h"
+#include "io/cpus.h"
 #include "io/executable_dir.h"
 #include "job/frame_range.h"
 #include "picture_files.h"
@@ -220,13 +222,15 @@ Status runScene(job::Session& session, const DemoOptions& o, const std::string& 
 
 Status runDemo(const DemoOptions& o, cli::Console& console, std::vector<std::string>* done,
                int* frames) {
+  Status status = cli::checkProcessLimits({io::usableCpus().cpus, o.width, o.height, true});
+  if (!status.ok()) return status;
   job::SessionOptions options;
   options.threads = o.threads;
   options.pluginPaths = o.plugins;
   options.exeDir = cli::executableDir();
   options.ui = &console;
   std::unique_ptr<job::Session> session;
-  Status status = job::Session::open(options, &session);
+  status = job::Session::open(options, &session);
   if (!status.ok()) return status;
   for (std::size_t i = 0; i < o.scenes.size(); ++i) {
     const std::string& name = o.scenes[i];

@@ -1,6 +1,7 @@
 #include "cli/commands.h"
 
 #include <cstdio>
+#include <new>
 
 #ifndef CRACKFX_VERSION
 #define CRACKFX_VERSION "0.0.0"
@@ -39,7 +40,17 @@ int runCommand(int argc, char** argv, const std::vector<Command>& commands) {
   }
   const std::string name = argv[1];
   for (const Command& command : commands) {
-    if (command.name == name) return command.run(argc - 1, argv + 1);
+    if (command.name != name) continue;
+    // The last resort of a command whose memory ran out where no message was made for it.
+    try {
+      return command.run(argc - 1, argv + 1);
+    } catch (const std::bad_alloc&) {
+      std::fputs(
+          "crackfx: error: out of memory; give crackfx more (raise ulimit -v and "
+          "ulimit -d, the cgroup's limit), or run fewer programs at once on this machine\n",
+          stderr);
+      return 1;
+    }
   }
   if (name == "--version" || name == "version") {
     std::printf("crackfx %s\n", CRACKFX_VERSION);

@@ -1,8 +1,9 @@
 // `crackfx render`: one effect, its clips from files, parameters from --set and --params,
 // frames to EXR files (the shot itself is built by RenderSetup, render_setup.h).
-#include <sys/resource.h>
 
 #include <algorithm>
+#include <cctype>
+#include <cmath>
 #include <cstdint>
 #include <cstdio>
 #include <map>
@@ -12,11 +13,13 @@
 #include "cli/args.h"
 #include "cli/commands.h"
 #include "cli/console.h"
+#include "cli/process_limits.h"
 #include "cli/render_setup.h"
 #include "io/colour.h"
 #include "io/cpus.h"
 #include "io/exr_header_check.h"
 #include "io/exr_write.h"
+#include "io/image_read.h"
 #include "io/temp_files.h"
 #include "job/clip_files.h"
 #include "job/frame_range.h"
@@ -68,8 +71,10 @@ void help() {
 
 void printRenderOptions() {
   std::fputs(
-      "  --clip NAME=FILE        an input clip; FILE is any image OpenImageIO reads, or a\n"
-      "                          sequence such as plate.####.png (repeat for each clip)\n"
+      "  --clip NAME=FILE        an input clip; FILE is any image OpenImageIO reads (of a\n"
+      "                          file of several parts or pages, the first; not a deep\n"
+      "                          EXR), or a sequence such as plate.####.png (repeat for\n"
+      "                          each clip)\n"
       "  --set NAME=VALUE        a parameter value; NAME@FRAME=VALUE sets a key at FRAME\n"
       "                          (keys interpolate linearly; booleans, choices, strings step).\n"
       "                          Choices take the option label or index; booleans true/false/1/0;\n"
@@ -185,35 +190,6 @@ void reportPlugin(Console& console, job::Session& session, const host::Plugin& p
 
 }  // namespace
 
-namespace {
-
-// Every thread reserves address space it may never touch (its stack, its malloc arena, TBB's
-// and Embree's pools, however few threads --threads asks for): under an address-space limit
-// (ulimit -v) only a little above what is used, a thread that cannot start aborts the process,
-// crashes it or hangs it at exit. Measured on 2 CPUs: a 320x180 frame needs about 450 MiB, a
-// 1920x1080 one 600 MiB. Refused below this, at once and in words; the frame's own memory is
-// checked by the effect against what the limit leaves.
-Status checkAddressSpace(int cpus) {
-  struct rlimit limit;
-  if (::getrlimit(RLIMIT_AS, &limit) != 0 || limit.rlim_cur == RLIM_INFINITY) {
-    return Status::success();
-  }
-  const std::uint64_t mib = 1024 * 1024;
-  const std::uint64_t needed = (512 + 128 * std::uint64_t(cpus)) * mib;
-  if (std::uint64_t(limit.rlim_cur) >= needed) return Status::success();
-  return Status::error(
-      "the address-space limit (ulimit -v " + std::to_string(limit.rlim_cur / 1024) +
-      ", in KiB) is less than the " + std::to_string(needed / mib) + " MiB crackfx needs on " +
-      std::to_string(cpus) + (cpus == 1 ? " CPU" : " CPUs") +
-      " before a frame's own memory (threads reserve address space they do not use); raise it "
-      "(ulimit -v " +
-      std::to_string(std::max<std::uint64_t>(needed / 1024, 1048576)) +
-      " renders a 1920x1080 frame), or limit the memory used instead, with a cgroup (Slurm's "
-      "--mem) or CRACKFX_MEMORY_LIMIT");
-}
-
-}  // namespace
-
 RenderSetup::RenderSetup(const Args& args, Console& console) : args_(args), console_(console) {}
 
 RenderSetup::~RenderSetup() {
@@ -223,7 +199,7 @@ RenderSetup::~RenderSetup() {
 Status RenderSetup::open(Purpose purpose) {
   Status status = parseOptions(purpose);
   if (!status.ok()) return status;
-  status = checkAddressSpace(io::usableCpus().cpus);
+  status = checkProcessLimits({io::usableCpus().cpus, 0, 0, false});
   if (!status.ok()) return status;
   job::SessionOptions options;
   options.threads = threads_;
@@ -274,6 +250,9 @@ Status RenderSetup::open(Purpose purpose) {
 
   host::ProjectSettings project;
   status = projectFor(sources, &project);
+  if (!status.ok()) return status;
+  status = checkProcessLimits({io::usableCpus().cpus, int(std::ceil(project.width * renderScale_)),
+                               int(std::ceil(project.height * renderScale_)), loadsImageModule()});
   if (!status.ok()) return status;
   if (purpose == Purpose::Render) {
     status = job::checkOutput(output_, frames_);  // fail before any work
@@ -451,6 +430,18 @@ Status RenderSetup::openClips(const host::Effect& descriptor,
   return spaceProblem;
 }
 
+// A clip file that is not an EXR, or a proxy's resize, loads OpenImageIO's module.
+bool RenderSetup::loadsImageModule() const {
+  if (renderScale_ != 1.0) return true;
+  for (const ClipArg& clip : clips_) {
+    const std::size_t dot = clip.path.rfind('.');
+    std::string extension = dot == std::string::npos ? "" : clip.path.substr(dot + 1);
+    for (char& c : extension) c = char(std::tolower(static_cast<unsigned char>(c)));
+    if (extension != "exr" && extension != "sxr") return true;
+  }
+  return false;
+}
+
 Status RenderSetup::projectFor(
     const std::map<std::string, std::shared_ptr<host::ClipSource>>& sources,
     host::ProjectSettings* project) {
@@ -484,6 +475,12 @@ Status RenderSetup::projectFor(
       console_.warning("clip " + clip.name + " image '" + clip.path + "' has its pixels outside " +
                        "its display window (" + windows + "): it reads as transparent black; " +
                        "fix the file's windows (e.g. oiiotool --origin +0+0)");
+    }
+    std::string note;
+    if (io::imagesBeyondTheFirst(clip.path, &note)) {
+      console_.warning("clip " + clip.name + " image '" + clip.path + "' " + note +
+                       "; to render another, give it alone (oiiotool '" + clip.path +
+                       "' --subimage N -o FILE)");
     }
   }
   // One pixel aspect ratio for every clip (the host does not resample): --par, else the files'.

@@ -65,6 +65,7 @@ class RenderSetup {
   void removeTempFilesOfDeadRenders();
   Status openClips(const host::Effect& descriptor,
                    std::map<std::string, std::shared_ptr<host::ClipSource>>* sources);
+  bool loadsImageModule() const;
   Status projectFor(const std::map<std::string, std::shared_ptr<host::ClipSource>>& sources,
                     host::ProjectSettings* project);
 
