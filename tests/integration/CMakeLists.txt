@@ -58,6 +58,13 @@ add_test(NAME cli.farm_faults
              ${CMAKE_CURRENT_BINARY_DIR}/farm_faults)
 set_tests_properties(cli.farm_faults PROPERTIES LABELS "integration-host" TIMEOUT 300)
 
+# The files and machines a pipeline brings (tests/cli/pipeline_files.sh): EXRs as Nuke and
+# renderers write them, 16-bit, CMYK and multi-page files, ulimit -v and -d (about 20 s).
+add_test(NAME cli.pipeline_files
+  COMMAND sh ${PROJECT_SOURCE_DIR}/tests/cli/pipeline_files.sh $<TARGET_FILE:crackfx>
+             ${CMAKE_CURRENT_BINARY_DIR}/pipeline_files)
+set_tests_properties(cli.pipeline_files PROPERTIES LABELS "integration-host" TIMEOUT 300)
+
 # Which part includes which: the host and the demo of the effect only crackfx::base.
 add_test(NAME parts.includes
   COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/check_parts.cmake)
