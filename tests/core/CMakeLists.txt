@@ -1,6 +1,7 @@
 # Unit tests of crackfx::core: one executable per test file, so each stage builds and runs on its
 # own (cmake --build build --target test_cells).
 set(CRACKFX_CORE_TESTS
+  test_build_cache
   test_camera
   test_camera_model
   test_cells

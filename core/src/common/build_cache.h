@@ -15,6 +15,7 @@
 #include <map>
 #include <memory>
 #include <mutex>
+#include <new>
 #include <string>
 
 #include "crackfx/status.h"
@@ -77,6 +78,10 @@ class BuildCache {
     Result r;
     try {
       r.status = build(r.value);
+    } catch (const std::bad_alloc&) {  // the process's limit, not a fault of the build
+      r.status = Status::error("ran out of memory while building " + what_ +
+                               "; give the render more (ulimit -v and -d, the cgroup's limit), "
+                               "or run fewer renders at once on this machine");
     } catch (const std::exception& e) {
       r.status = Status::error("internal error while building " + what_ + ": " + e.what());
     } catch (...) {
