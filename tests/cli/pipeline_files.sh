@@ -102,7 +102,9 @@ run plate-half-infinite 1 "NaN or infinite" -- "$cfx" render $(clips v/plate_hal
 # little once OpenImageIO's libraries are mapped (a PNG clip, the demo's pictures): refused at
 # once, where a frame of falling pieces hung at exit once written (and the demo aborted on
 # std::bad_alloc). A data-size limit below what the threads and the frame take aborted the
-# process (std::system_error) or hung it at exit.
+# process (std::system_error) or hung it at exit: at 100000 KiB here, and at 400000 KiB for a
+# frame of the house's own 1920x1080 inputs (these 320x180 ones padded to 1920x1080 render at
+# that limit, so the refusal asks for some margin).
 png="--clip Source=$in/plate.png --clip FrontMatte=$in/fh.png --clip BackMatte=$in/bh.png"
 run png-ulimit-v 1 "ulimit -v" -- sh -c "ulimit -v 850000 && exec $cfx render $png $falling --out o/pv.####.exr"
 run demo-ulimit-v 1 "ulimit -v" -- sh -c "ulimit -v 400000 && exec $cfx demo house --size 320x180 --frames 0 --out o/dv"
