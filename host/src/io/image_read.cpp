@@ -8,9 +8,11 @@
 #include <OpenEXR/ImfTestFile.h>
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstring>
 #include <exception>
+#include <iterator>
 #include <memory>
 #include <new>
 #include <optional>
@@ -555,6 +557,14 @@ Status readImage(const ColourConfig& colour, const ReadRequest& request, ReadRes
 bool imagesBeyondTheFirst(const std::string& path, std::string* note) {
   if (exrPartsNote(path, note)) return true;
   if (!fileProblem("image", path, "an image file").ok() || Imf::isOpenExrFile(path.c_str())) {
+    return false;
+  }
+  // Only formats that hold several images are opened to count them (the open costs ~10 ms).
+  const std::size_t dot = path.rfind('.');
+  std::string extension = dot == std::string::npos ? "" : path.substr(dot + 1);
+  for (char& c : extension) c = char(std::tolower(static_cast<unsigned char>(c)));
+  const char* several[] = {"tif", "tiff", "tx", "psd", "gif", "ico", "dds", "heic", "heif"};
+  if (std::find(std::begin(several), std::end(several), extension) == std::end(several)) {
     return false;
   }
   const OiioApi* oiio = oiioApi(nullptr);

@@ -34,7 +34,8 @@ std::string defaultColourSpace(const std::string& formatName, bool floatingPoint
 Status readImage(const ColourConfig& colour, const ReadRequest& request, ReadResult* result);
 
 // True when the file at `path` holds more images than the one readImage reads (the first): an
-// EXR's other parts, a TIFF's other pages. `note` says so in words that follow the file's name,
+// EXR's other parts, the other pages of a TIFF, PSD, GIF... (formats that cannot hold several,
+// PNG, JPEG, DPX..., are not opened). `note` says so in words that follow the file's name,
 // e.g. "has 2 parts: only the first, 'beauty', is read (not 'depth')".
 bool imagesBeyondTheFirst(const std::string& path, std::string* note);
 
