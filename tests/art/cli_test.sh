@@ -17,7 +17,7 @@ expect() {
   case "$out" in *"$text"*) ;; *) fail "$* did not say '$text': $out" ;; esac
 }
 
-[ "$("$BIN/crackfx_art" list | wc -l)" -eq 47 ] || fail "crackfx_art list does not list forty-seven plates"
+[ "$("$BIN/crackfx_art" list | wc -l)" -eq 52 ] || fail "crackfx_art list does not list fifty-two plates"
 expect 0 "vase    soft" "$BIN/crackfx_art" list
 expect 0 "usage: crackfx_art list" "$BIN/crackfx_art" --help
 

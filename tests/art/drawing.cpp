@@ -12,19 +12,34 @@ float srgbToLinear(double c) {
 }
 
 // Every region of a drawing in one list, so that a point's distances are measured once and
-// shared by the colours and the mattes: paints (background, shadow, objects), then the front,
-// back and shadow mattes. A region is either sharp (a hard paint or a soft matte: its edge is
-// a step, found by sampling) or measured at pixel centres only (a feathered ramp, smooth enough
-// to need no samples, or a hard matte, which is binary by its centre).
+// shared by the colours and the mattes: paints (background, shadow, objects, over), then the
+// front, back and shadow mattes, then the see-through part of the first two when there is one. A
+// region is either sharp (a hard paint or a soft matte: its edge is a step, found by sampling) or
+// measured at pixel centres only (a feathered ramp, smooth enough to need no samples, or a hard
+// matte, which is binary by its centre).
 class Regions {
  public:
   explicit Regions(const Drawing& d) : drawing_(d) {
-    for (const auto* list : {&d.background, &d.shadow, &d.objects}) {
+    for (const auto* list : {&d.background, &d.shadow, &d.objects, &d.over}) {
       for (const Paint& p : *list) add(p.region, p.edge.feather > 0, p.edge.reach());
     }
-    for (const Matte* m : {&d.front, &d.back}) addMatte(*m);
-    if (d.shadowMatte) addMatte(*d.shadowMatte);
+    front_.region = addMatte(d.front);
+    back_.region = addMatte(d.back);
+    if (d.shadowMatte) shadow_.region = addMatte(*d.shadowMatte);
+    if (d.seeThrough) {
+      front_.seeThrough = back_.seeThrough = size();
+      add(d.seeThrough->region, d.front.kind == Matte::Kind::Hard, 0.0);
+    }
   }
+
+  // Where a matte's distances lie among the regions: its region's, and its see-through part's
+  // (-1: none).
+  struct MatteIndex {
+    int region = -1, seeThrough = -1;
+  };
+  MatteIndex front() const { return front_; }
+  MatteIndex back() const { return back_; }
+  MatteIndex shadow() const { return shadow_; }
 
   int size() const { return int(shapes_.size()); }
   const Drawing& drawing() const { return drawing_; }
@@ -61,12 +76,14 @@ class Regions {
     atCentres_.push_back(atCentres);
     reach_.push_back(reach);
   }
-  void addMatte(const Matte& m) {
+  int addMatte(const Matte& m) {
     add(m.region, m.kind != Matte::Kind::Soft,
         m.kind == Matte::Kind::Feathered ? 0.5 * m.feather : 0.0);
+    return size() - 1;
   }
 
   const Drawing& drawing_;
+  MatteIndex front_, back_, shadow_;
   std::vector<const Shape*> shapes_;
   std::vector<bool> atCentres_;
   std::vector<double> reach_;
@@ -89,9 +106,16 @@ void paintOver(double c[3], const Paint& paint, double distance, V2 p) {
   }
 }
 
-double matteAt(const Matte& m, double distance) {
-  if (m.kind == Matte::Kind::Feathered) return Edge{m.feather}.coverage(distance);
-  return distance < 0 ? 1.0 : 0.0;
+// A see-through part's factor at distances d (1 outside it, or where the matte has none).
+double seeThroughAt(const Drawing& dr, int seeThrough, const double* d) {
+  return seeThrough >= 0 && d[seeThrough] < 0 ? double(dr.seeThrough->value) : 1.0;
+}
+
+double matteAt(const Drawing& dr, const Matte& m, Regions::MatteIndex index, const double* d) {
+  const double r = d[index.region];
+  const double base =
+      m.kind == Matte::Kind::Feathered ? Edge{m.feather}.coverage(r) : (r < 0 ? 1.0 : 0.0);
+  return base * seeThroughAt(dr, index.seeThrough, d);
 }
 
 // Adds what the point p gives, `weight` times.
@@ -103,13 +127,17 @@ void addSample(const Regions& regions, const double* d, V2 p, double weight, Sum
   double plate[3] = {clean[0], clean[1], clean[2]};
   for (const Paint& paint : dr.shadow) paintOver(plate, paint, d[i++], p);
   for (const Paint& paint : dr.objects) paintOver(plate, paint, d[i++], p);
+  for (const Paint& paint : dr.over) {
+    paintOver(clean, paint, d[i], p);
+    paintOver(plate, paint, d[i++], p);
+  }
   for (int k = 0; k < 3; ++k) {
     sum.clean[k] += weight * clean[k];
     sum.plate[k] += weight * plate[k];
   }
-  sum.front += weight * matteAt(dr.front, d[i++]);
-  sum.back += weight * matteAt(dr.back, d[i++]);
-  if (dr.shadowMatte) sum.shadow += weight * matteAt(*dr.shadowMatte, d[i]);
+  sum.front += weight * matteAt(dr, dr.front, regions.front(), d);
+  sum.back += weight * matteAt(dr, dr.back, regions.back(), d);
+  if (dr.shadowMatte) sum.shadow += weight * matteAt(dr, *dr.shadowMatte, regions.shadow(), d);
 }
 
 constexpr int kBlock = 16;  // pixels a side
@@ -157,9 +185,10 @@ void addCell(const Regions& regions, const Grid& g, int x, int y, int i0, int j0
 void writePixel(const Regions& regions, const Sum& sum, double n, const double* centreD, int x,
                 int y, PlatePlanes& out) {
   const Drawing& dr = regions.drawing();
-  const std::size_t frontIndex = dr.background.size() + dr.shadow.size() + dr.objects.size();
-  auto matte = [&](const Matte& m, double summed, std::size_t index) {
-    if (m.kind == Matte::Kind::Hard) return centreD[index] < 0 ? 1.0f : 0.0f;
+  auto matte = [&](const Matte& m, double summed, Regions::MatteIndex index) {
+    if (m.kind == Matte::Kind::Hard) {
+      return centreD[index.region] < 0 ? float(seeThroughAt(dr, index.seeThrough, centreD)) : 0.0f;
+    }
     return float(summed / n);
   };
   float* plate = out.plate.at(x, y);
@@ -169,9 +198,9 @@ void writePixel(const Regions& regions, const Sum& sum, double n, const double* 
     clean[k] = float(sum.clean[k] / n);
   }
   plate[3] = clean[3] = 1.0f;
-  *out.front.at(x, y) = matte(dr.front, sum.front, frontIndex);
-  *out.back.at(x, y) = matte(dr.back, sum.back, frontIndex + 1);
-  if (dr.shadowMatte) *out.shadow.at(x, y) = matte(*dr.shadowMatte, sum.shadow, frontIndex + 2);
+  *out.front.at(x, y) = matte(dr.front, sum.front, regions.front());
+  *out.back.at(x, y) = matte(dr.back, sum.back, regions.back());
+  if (dr.shadowMatte) *out.shadow.at(x, y) = matte(*dr.shadowMatte, sum.shadow, regions.shadow());
 }
 
 // A block of pixels: every region measured at the block's centre; only those that may change

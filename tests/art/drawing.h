@@ -65,12 +65,22 @@ struct Matte {
   double feather = 0;  // plate heights, Feathered only
 };
 
+// A see-through part of the object (glass, as a keyer gives it): the front and back mattes
+// times `value` inside `region`, a sharp region (box-filtered, or by the pixel's centre on a
+// hard matte).
+struct SeeThrough {
+  Shape region;
+  float value = 1;
+};
+
 struct Drawing {
   std::vector<Paint> background;  // the clean background, in painting order
   std::vector<Paint> shadow;      // the painted shadow, over the background (may be empty)
   std::vector<Paint> objects;     // the objects, over both
+  std::vector<Paint> over;        // over everything, the clean background too (a scan's grain)
   Matte front, back;
   std::optional<Matte> shadowMatte;
+  std::optional<SeeThrough> seeThrough;
 
   // Painting helpers: `region` over the background, the shadow or the objects.
   void paintBackground(const Shape& region, const Fill& fill) {

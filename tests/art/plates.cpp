@@ -1203,6 +1203,147 @@ void drawTelly(Plate& p) {
   k.outline(set);
 }
 
+// Three apples on a table in a 2.39:1 scope frame, each its own island in the mattes, one
+// further back on the table than the others.
+void drawApples(Plate& p) {
+  p.summary = "three apples on a table, each its own island in the mattes (2.39:1 scope)";
+  p.matte = "soft";
+  p.aspect = 2.39;
+  skyAndGround(p, 0.42, srgb(0xeadfc8), srgb(0x9c6b45));
+  p.background = "a wall over a wooden table, flat bands, table edge 42% up";
+  const V2 at[] = {{0.24 * 2.39, 0.16}, {0.50 * 2.39, 0.28}, {0.77 * 2.39, 0.12}};
+  const double sizes[] = {1.0, 0.85, 1.1};
+  std::vector<Shape> all;
+  for (int i = 0; i < 3; ++i) {
+    const V2 a{at[i].x, at[i].y + 0.11 * sizes[i]};
+    const double r = 0.11 * sizes[i];
+    const Shape leaf = ellipse({a.x + 0.6 * r, a.y + 1.35 * r}, 0.4 * r, 0.16 * r);
+    const Shape stalk = capsule({a.x, a.y + 0.7 * r}, {a.x + 0.12 * r, a.y + 1.45 * r}, 0.07 * r);
+    const Shape apple = unite({circle({a.x - 0.45 * r, a.y}, r), circle({a.x + 0.45 * r, a.y}, r),
+                               circle({a.x, a.y - 0.35 * r}, 0.9 * r), stalk, leaf});
+    Inker k(p, "apple " + std::to_string(i + 1), 3, Placement::Straddle);
+    k.celBody(apple, srgb(i == 1 ? 0x7fb83a : 0xc9352b), srgb(i == 1 ? 0x5a8a22 : 0x8f2219),
+              0.4 * r);
+    k.tone(apple, leaf, srgb(0x4f9a38));
+    k.tone(apple, stalk, srgb(0x6b4424));
+    k.tone(apple, glint({a.x - 0.8 * r, a.y + 0.25 * r}, {a.x - 0.55 * r, a.y + 0.6 * r}, 0.12 * r),
+           srgb(i == 1 ? 0xc6e48a : 0xef8a7c));
+    k.outline(apple);
+    all.push_back(apple);
+  }
+  setMattes(p, unite(all), unite(all));
+}
+
+// A drinking glass whose body lets the striped wall show through: the keyer's mattes are 0.5
+// over the body and 1 on its rim, its base and its line (a semi-transparent object).
+void drawGlass(Plate& p) {
+  p.summary = "a drinking glass the wall shows through, its mattes 0.5 over the body (glass)";
+  p.matte = "soft";
+  p.drawing.paintBackground(everywhere(), srgb(0xe8dcc0));
+  p.drawing.paintBackground(stripes(0.10, 0.035), srgb(0xb8d0a0));
+  p.drawing.paintBackground(below(0.30), srgb(0x8a6a4a));
+  p.background = "a wallpaper of green diagonal stripes over a wooden table, table edge 30% up";
+  const double cx = 0.50 * kW;
+  const Shape body =
+      polygon({{cx - 0.13, 0.14}, {cx + 0.13, 0.14}, {cx + 0.18, 0.70}, {cx - 0.18, 0.70}});
+  const Shape base = box({cx, 0.16}, {0.13, 0.035}, 0.01);
+  const Shape rim = ellipse({cx, 0.70}, 0.18, 0.035);
+  const Shape glass = unite({body, base, rim});
+  Inker k(p, "glass", 3, Placement::Straddle);
+  // The body tints what lies behind it; the rim, the base and two streaks of light are opaque.
+  p.drawing.objects.push_back({k.painted(glass), srgb(0xc8e4ec), Edge{}, true});
+  k.tone(glass, base, srgb(0xa9cdd8));
+  k.innerEdge(glass, base);
+  k.innerLine(glass, band(rim, 0, k.innerWidth()));
+  const Shape streaks = unite({capsule({cx - 0.12, 0.26}, {cx - 0.145, 0.60}, 0.012),
+                               capsule({cx + 0.10, 0.30}, {cx + 0.115, 0.45}, 0.007)});
+  k.tone(glass, streaks, srgb(0xf8fbfc));
+  setMattes(p, glass, glass);
+  p.drawing.seeThrough =
+      SeeThrough{subtract(grow(body, -0.01), unite({grow(base, 0.01), grow(rim, 0.01)})), 0.5f};
+  k.outline(glass);
+}
+
+// A toaster on an SD frame (720 x 576, 5:4, square pixels), grain over everything: dark
+// specks of paper and scanner dust over the plate and the clean background alike.
+void drawGrain(Plate& p) {
+  p.summary = "a toaster on a scanned page: paper grain and dust over everything (SD 5:4)";
+  p.matte = "soft";
+  p.aspect = 1.25;
+  skyAndGround(p, 0.34, srgb(0xd9e4ea), srgb(0xc4a47a));
+  p.background = "a pale wall over a table, flat bands, table edge 34% up, grain over all";
+  const double cx = 0.50 * 1.25;
+  const Shape bodyShape = box({cx, 0.36}, {0.28, 0.19}, 0.07);
+  const Shape feet = unite(
+      {box({cx - 0.20, 0.16}, {0.035, 0.02}, 0.008), box({cx + 0.20, 0.16}, {0.035, 0.02}, 0.008)});
+  const Shape lever = box({cx + 0.31, 0.44}, {0.035, 0.018}, 0.008);
+  const Shape toaster = unite({bodyShape, feet, lever});
+  Inker k(p, "toaster", 3, Placement::Straddle);
+  k.celBody(toaster, srgb(0xc8ccd2), srgb(0x9ea4ad), 0.05);
+  for (double dx : {-0.10, 0.10}) {
+    const Shape slot = box({cx + dx, 0.53}, {0.08, 0.012}, 0.006);
+    k.tone(toaster, slot, srgb(0x2a2624));
+  }
+  k.tone(toaster, feet, srgb(0x2a2624));
+  k.tone(toaster, glint({cx - 0.22, 0.30}, {cx - 0.22, 0.45}, 0.012), srgb(0xf2f4f6));
+  setMattes(p, toaster, toaster);
+  k.outline(toaster);
+  // The grain: fine specks 0.4 to 1 px (at 1080 lines) darkening the paper, sparser dust up
+  // to 2 px darker still.
+  p.drawing.over.push_back(
+      {specks(0.004, 0.4 * kPx1080, 1.0 * kPx1080, 0.7, 23), srgb(0xd0d0d0), Edge{}, true});
+  p.drawing.over.push_back(
+      {specks(0.02, 1.0 * kPx1080, 2.0 * kPx1080, 0.4, 29), srgb(0x8c8c8c), Edge{}, true});
+}
+
+// A white milk carton tilted 30 degrees, resting on one corner, on a saturated background.
+void drawTilted(Plate& p) {
+  p.summary = "a white milk carton tilted 30 degrees on a saturated teal wall and red floor";
+  p.matte = "soft";
+  skyAndGround(p, 0.30, srgb(0x1f8a8c), srgb(0xc23a2c));
+  p.background = "a saturated teal wall over a red floor, flat bands, floor line 30% up";
+  const V2 foot{0.46 * kW, 0.20};  // the corner it rests on
+  const Shape upright = unite({box({foot.x + 0.12, foot.y + 0.25}, {0.12, 0.25}, 0.01),
+                               polygon({{foot.x, foot.y + 0.49},
+                                        {foot.x + 0.24, foot.y + 0.49},
+                                        {foot.x + 0.17, foot.y + 0.60},
+                                        {foot.x + 0.07, foot.y + 0.60}}),
+                               box({foot.x + 0.12, foot.y + 0.615}, {0.06, 0.025}, 0.005)});
+  const Shape label = box({foot.x + 0.12, foot.y + 0.22}, {0.12, 0.08});
+  const Shape carton = rotate(upright, foot, 30);
+  Inker k(p, "carton", 3, Placement::Straddle);
+  k.celBody(carton, srgb(0xf7f6f0), srgb(0xd4d6d8), 0.04);
+  k.tone(carton, rotate(label, foot, 30), srgb(0x3a6fc4));
+  k.innerEdge(carton, rotate(label, foot, 30));
+  const Shape fold = capsule({foot.x, foot.y + 0.49}, {foot.x + 0.24, foot.y + 0.49}, 0.002);
+  k.innerLine(carton, rotate(fold, foot, 30));
+  setMattes(p, carton, carton);
+  k.outline(carton);
+}
+
+// A ring doughnut sitting low, its bottom 2% above the frame's bottom edge: the background
+// shows through its hole, and its pile lands below the frame.
+void drawDonut(Plate& p) {
+  p.summary = "a ring doughnut sitting low, 2% above the frame's bottom edge; a hole right through";
+  p.matte = "soft";
+  skyAndGround(p, 0.40, srgb(0xf2d7e0), srgb(0x8fb0c9));
+  p.background = "a pink wall over a blue table, flat bands, table edge 40% up";
+  const V2 c{0.42 * kW, 0.02 + 0.17};
+  const Shape donut = subtract(ellipse(c, 0.30, 0.17), ellipse({c.x, c.y + 0.01}, 0.09, 0.045));
+  Inker k(p, "doughnut", 3, Placement::Straddle);
+  k.celBody(donut, srgb(0xd99a52), srgb(0xb0733a), 0.04);
+  const Shape icing = intersect(ellipse({c.x, c.y + 0.03}, 0.27, 0.13), donut);
+  k.tone(donut, icing, srgb(0xf4a6c4));
+  k.innerEdge(donut, icing);
+  for (int i = 0; i < 9; ++i) {
+    const double a = 20.0 + 40.0 * i;
+    const V2 at = polar({c.x, c.y + 0.03}, 0.19, a);
+    k.innerLine(donut, capsule(at, {at.x + 0.015, at.y + 0.006}, 0.004));
+  }
+  setMattes(p, donut, donut);
+  k.outline(donut);
+}
+
 using DrawFn = void (*)(Plate&);
 const std::map<std::string, DrawFn>& catalogue() {
   static const std::map<std::string, DrawFn> m = {
@@ -1253,6 +1394,11 @@ const std::map<std::string, DrawFn>& catalogue() {
       {"night", drawNight},
       {"glare", drawGlare},
       {"telly", drawTelly},
+      {"apples", drawApples},
+      {"glass", drawGlass},
+      {"grain", drawGrain},
+      {"tilted", drawTilted},
+      {"donut", drawDonut},
   };
   return m;
 }
@@ -1266,7 +1412,8 @@ int Plate::widthAt(int height) const {
 
 std::string Plate::sizeWords() const {
   const std::pair<double, const char*> known[] = {
-      {16.0 / 9.0, "16:9"}, {4.0 / 3.0, "4:3"}, {1.0, "1:1"}, {9.0 / 16.0, "9:16"}, {2.0, "2:1"}};
+      {16.0 / 9.0, "16:9"}, {4.0 / 3.0, "4:3"}, {1.0, "1:1"}, {9.0 / 16.0, "9:16"},
+      {2.0, "2:1"},         {2.39, "2.39:1"},   {1.25, "5:4"}};
   std::string words = "other";
   for (const auto& [ratio, name] : known) {
     if (std::abs(aspect - ratio) < 1e-9) words = name;

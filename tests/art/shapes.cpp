@@ -272,6 +272,21 @@ Shape translate(const Shape& s, V2 by) {
                {b.x1 + by.x, b.y1 + by.y, b.x2 + by.x, b.y2 + by.y});
 }
 
+Shape rotate(const Shape& s, V2 centre, double degrees) {
+  const double a = degrees * 3.14159265358979323846 / 180.0, c = std::cos(a), n = std::sin(a);
+  auto turn = [=](V2 p, double sine) {
+    const V2 d = p - centre;
+    return V2{centre.x + c * d.x - sine * d.y, centre.y + sine * d.x + c * d.y};
+  };
+  const Box b = s.bounds();
+  Box turned;  // empty: grown by each turned corner
+  for (V2 corner : {V2{b.x1, b.y1}, V2{b.x2, b.y1}, V2{b.x1, b.y2}, V2{b.x2, b.y2}}) {
+    const V2 q = turn(corner, n);
+    turned = unite(turned, Box{q.x, q.y, q.x, q.y});
+  }
+  return Shape([=](V2 p) { return s(turn(p, -n)); }, turned);
+}
+
 Shape grow(const Shape& s, double r) {
   return Shape([=](V2 p) { return s(p) - r; }, grow(s.bounds(), std::max(r, 0.0)));
 }

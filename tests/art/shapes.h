@@ -93,6 +93,8 @@ Shape unite(const std::vector<Shape>& parts);
 Shape intersect(const Shape& a, const Shape& b);
 Shape subtract(const Shape& a, const Shape& b);
 Shape translate(const Shape& s, V2 by);
+// The shape turned about `centre` by `degrees`, anticlockwise (distances are kept).
+Shape rotate(const Shape& s, V2 centre, double degrees);
 Shape grow(const Shape& s, double r);  // r < 0 shrinks
 // The band of width `width` whose middle line lies `offset` outside the shape's edge (an ink
 // line drawn along the edge: offset 0 straddles it, -width/2 lies inside, +width/2 outside).

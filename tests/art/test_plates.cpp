@@ -27,8 +27,8 @@ void expectSameBits(const Plane& a, const Plane& b, const std::string& what) {
       << what;
 }
 
-TEST(Plates, ThereAreFortySevenWithTheirWords) {
-  ASSERT_EQ(plateNames().size(), 47u);
+TEST(Plates, ThereAreFiftyTwoWithTheirWords) {
+  ASSERT_EQ(plateNames().size(), 52u);
   for (const std::string& name : plateNames()) {
     const Plate p = plateNamed(name);
     EXPECT_EQ(p.name, name);
@@ -47,7 +47,9 @@ TEST(Plates, TakeTheirWidthFromTheirAspect) {
   EXPECT_EQ(plateNamed("star").widthAt(100), 100);
   EXPECT_EQ(plateNamed("pebble").widthAt(512), 911);
   EXPECT_EQ(plateNamed("pebble").widthAt(1024), 1821);
-  EXPECT_EQ(plateNamed("pebble").widthAt(9), 17);  // 16 is even: one more
+  EXPECT_EQ(plateNamed("pebble").widthAt(9), 17);       // 16 is even: one more
+  EXPECT_EQ(plateNamed("grain").widthAt(576), 720);     // SD
+  EXPECT_EQ(plateNamed("apples").widthAt(1080), 2581);  // scope, 2.39:1
 }
 
 TEST(Plates, AreDrawnTheSameBitsTwiceAndOnAnyNumberOfThreads) {
@@ -183,10 +185,12 @@ TEST(Plates, OutlinesLieWhereTheirFactsSay) {
       {"cheese", 0.45, 0.48, 0.60}, {"crate", 0.30, 0.49, 0.60},   {"loose", 0.42, 0.61, 0.72},
       {"tight", 0.42, 0.61, 0.72},  {"seamgap", 0.40, 0.55, 0.70}, {"snug", 0.42, 0.61, 0.72},
       {"inset", 0.42, 0.61, 0.72},  {"magnet", 0.45, 0.53, 0.64},  {"coin", 0.25, 0.69, 0.711},
-      {"sign", 0.25, 1.225, 1.24},
+      {"sign", 0.25, 1.225, 1.24},  {"apples", 0.27, 0.38, 0.45},  {"tilted", 0.40, 0.66, 0.74},
+      {"donut", 0.19, 0.41, 0.48},
   };  // star and cushion have no outline, pear's brush line no one width, sketch's line is
       // broken; book's mattes reach past its outline, to its drop shadow; banner's edges run
-      // along rows and off the frame, tomato's left edge off it
+      // along rows and off the frame, tomato's left edge off it; grain's specks darken the line
+      // and glass's matte falls to one half 11 px inside it
   const int height = 1080;
   for (const EdgeRow& r : rows) {
     Plate p = plateNamed(r.plate);
@@ -297,6 +301,37 @@ TEST(Plates, KeyedDarkAndBrightPlatesAreWhatTheySay) {
       EXPECT_GT(largest, 3.0f);
     }
   }
+}
+
+// The glass's mattes are one half over its body and whole on its rim, where the wall shows
+// through the plate; the scanned page's grain lies over the clean background as over the plate.
+TEST(Plates, GlassIsHalfInItsMattesAndGrainIsOverEverything) {
+  const int height = 512;
+  auto row = [&](const char* name, double up) {  // one row of the plate, `up` of its height
+    RenderOptions one;
+    one.rowFrom = int(up * height);
+    one.rowTo = one.rowFrom + 1;
+    const Plate p = plateNamed(name);
+    one.width = p.widthAt(height);
+    return render(p.drawing, height, one);
+  };
+  const int cx = int(0.50 * 16.0 / 9.0 * height);
+  const PlatePlanes body = row("glass", 0.45), base = row("glass", 0.16), rim = row("glass", 0.70);
+  EXPECT_FLOAT_EQ(*body.front.at(cx, int(0.45 * height)), 0.5f);
+  EXPECT_FLOAT_EQ(*body.back.at(cx, int(0.45 * height)), 0.5f);
+  EXPECT_FLOAT_EQ(*base.front.at(cx, int(0.16 * height)), 1.0f);
+  EXPECT_FLOAT_EQ(*rim.front.at(cx, int(0.70 * height)), 1.0f);
+  const PlatePlanes grain = row("grain", 0.85);  // the wall, above the toaster
+  const int y = int(0.85 * height);
+  float paper = 0;  // the wall's own green, between the specks
+  for (int x = 0; x < grain.clean.width; ++x) paper = std::max(paper, grain.clean.at(x, y)[1]);
+  int darkened = 0, apart = 0;
+  for (int x = 0; x < grain.clean.width; ++x) {
+    darkened += grain.clean.at(x, y)[1] < 0.98f * paper;
+    apart += std::memcmp(grain.plate.at(x, y), grain.clean.at(x, y), 3 * sizeof(float)) != 0;
+  }
+  EXPECT_GT(darkened, grain.clean.width / 20);  // specks across the row
+  EXPECT_EQ(apart, 0);  // the plate is its clean background there, grain and all
 }
 
 }  // namespace crackfx::art
