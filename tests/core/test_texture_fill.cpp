@@ -148,6 +148,41 @@ TEST(TextureFill, APatternOfFractionalPeriodComesBackClose) {
   EXPECT_GT(rowsError / hole, 5 * error / hole);
 }
 
+// Diagonal stripes on a wall over a flat floor, an object across the floor line: the stripes
+// repeat along themselves, a step that slants down across the floor line, yet no wall pixel of
+// the hole takes the floor's colour (and no floor pixel the wall's).
+TEST(TextureFill, ASlantedStepCopiesNoFloorIntoTheWall) {
+  const Rgba floor = {0.25f, 0.14f, 0.07f, 1.0f}, cream = {0.80f, 0.72f, 0.52f, 1.0f},
+             green = {0.48f, 0.63f, 0.35f, 1.0f};
+  constexpr int kFloorRow = 90;  // rows from it on are floor
+  auto wall = [&](int x, int y) {
+    if (y >= kFloorRow) return floor;
+    return std::fmod((x + y + 1.0) / 17.3, 1.0) < 0.35 ? green : cream;
+  };
+  const Scene s = objectOver(240, 150, wall, 120, 85, 32);
+  const TextureStep step = findTextureStep(s.plate, s.weight, unknownBox(s.weight), 1);
+  ASSERT_TRUE(step.found);
+  EXPECT_NE(step.dy, 0.0);  // the step runs along the stripes, across the floor line
+  const Image out = filled(s, 1);
+  int wallHole = 0, floorInWall = 0, wallInFloor = 0;
+  for (int y = 0; y < 150; ++y) {
+    for (int x = 0; x < 240; ++x) {
+      if (s.weight.at(x, y)[0] > 0.0f) continue;
+      const bool isFloor = std::fabs(out.at(x, y)[0] - floor[0]) < 0.05f &&
+                           std::fabs(out.at(x, y)[1] - floor[1]) < 0.05f;
+      if (y < kFloorRow) {
+        ++wallHole;
+        floorInWall += isFloor;
+      } else {
+        wallInFloor += !isFloor;
+      }
+    }
+  }
+  EXPECT_GT(wallHole, 1500);
+  EXPECT_EQ(floorInWall, 0);
+  EXPECT_EQ(wallInFloor, 0);
+}
+
 // Sky, a horizon line and grass; a diagonal gradient: the row fill's exact answers stay.
 TEST(TextureFill, BandsAndGradientsKeepTheRowFillBitForBit) {
   auto landscape = [](int, int y) {

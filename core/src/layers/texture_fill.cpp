@@ -26,6 +26,8 @@ constexpr int kMultiples = 4;                // multiples of the best step tried
 constexpr double kLeastFraction = 1.0 / 32;  // pixels: a step's fraction below it is 0
 constexpr int kCoarseSamples = 600, kFineSamples = 4000;  // pixels around the hole compared
 constexpr int kRowSamples = 20000;                        // for the row error
+constexpr double kBandTolerance = 0.25;  // summed RGBA: a copy this much further from the row
+                                         // fill than the nearest is of another band
 
 constexpr double kInfinite = std::numeric_limits<double>::infinity();
 
@@ -373,18 +375,37 @@ void refineFraction(const Level& deep, const std::vector<Point>& samples, const 
   found.stepError = error;
 }
 
-// The colour copied into (x, y): the nearest usable one k steps away, k = 1, -1, 2, -2...
-bool stepSource(const Level& deep, int x, int y, double dx, double dy, float* out) {
-  for (int k = 1;; ++k) {
-    bool inside = false;
-    for (int sign : {1, -1}) {
+// The colour copied into (x, y), `rowFilled` the row fill there: the nearest usable pixel k
+// steps away (k = 1, -1, 2, -2...), unless the nearest the other way is nearer the row fill by
+// more than kBandTolerance. A step slanted along the pattern (diagonal stripes) may cross from
+// the wall into the floor below it: the floor's pixel is far from the wall's row fill, and the
+// wall's pixel the other way, past the hole, is copied.
+bool stepSource(const Level& deep, int x, int y, double dx, double dy, const float* rowFilled,
+                float* out) {
+  float found[2][4];
+  int order[2], count = 0;  // the ways with a usable pixel, nearest first
+  bool has[2] = {false, false}, left[2] = {false, false};  // each way: found; past the frame
+  for (int k = 1; count < 2 && !(left[0] && left[1]); ++k) {
+    for (int way = 0; way < 2; ++way) {
+      if (left[way] || has[way]) continue;
+      const double sign = way == 0 ? 1.0 : -1.0;
       const double px = x + sign * k * dx, py = y + sign * k * dy;
-      if (!deep.inside(int(std::floor(px)), int(std::floor(py)))) continue;
-      inside = true;
-      if (sampleAt(deep, px, py, out)) return true;
+      if (!deep.inside(int(std::floor(px)), int(std::floor(py)))) {
+        left[way] = true;
+      } else if (sampleAt(deep, px, py, found[way])) {
+        has[way] = true;
+        order[count++] = way;
+      }
     }
-    if (!inside) return false;
   }
+  if (count == 0) return false;
+  int pick = order[0];
+  if (count == 2 && difference(found[order[1]], rowFilled) + kBandTolerance <
+                        difference(found[order[0]], rowFilled)) {
+    pick = order[1];
+  }
+  std::copy(found[pick], found[pick] + 4, out);
+  return true;
 }
 
 }  // namespace
@@ -456,10 +477,14 @@ void backgroundFill(Image& dst, const Image& colour, const Image& weight, const 
     for (int x = roi.x1; x < roi.x2; ++x) {
       if (isKnown(w[x])) continue;
       float s[4];
-      if (!stepSource(deep, x, y, step.dx, step.dy, s)) continue;
+      float* o = dst.at(x - roi.x1, wy);
+      // The row fill of the pixel's background share: the fill as rowFill left it, less the
+      // plate's known share (a pixel of weight w is colour x w + fill x (1 - w)).
       const float keep = std::clamp(w[x], 0.0f, 1.0f);
       const float* c = colour.at(x, y);
-      float* o = dst.at(x - roi.x1, wy);
+      float rowFilled[4];
+      for (int k = 0; k < 4; ++k) rowFilled[k] = (o[k] - c[k] * keep) / (1.0f - keep);
+      if (!stepSource(deep, x, y, step.dx, step.dy, rowFilled, s)) continue;
       for (int k = 0; k < 4; ++k) o[k] = c[k] * keep + (1.0f - keep) * s[k];
     }
   });
