@@ -88,6 +88,7 @@ add_library(crackfx_core STATIC
   src/effect/fracture_phase.cpp
   src/effect/frame_poses.cpp
   src/effect/inverted_matte.cpp
+  src/effect/see_through.cpp
   src/effect/swapped_halves.cpp
   src/effect/small_pieces.cpp
   src/effect/output_packing.cpp

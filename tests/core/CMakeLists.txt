@@ -14,6 +14,7 @@ set(CRACKFX_CORE_TESTS
   test_fragments
   test_image
   test_inverted_matte
+  test_see_through
   test_small_pieces
   test_keys
   test_layers

@@ -15,6 +15,7 @@
 #include "effect/fracture_phase.h"
 #include "effect/inverted_matte.h"
 #include "effect/plate_horizon.h"
+#include "effect/see_through.h"
 #include "effect/small_pieces.h"
 #include "effect/swapped_halves.h"
 #include "scene/scene.h"
@@ -271,6 +272,8 @@ Status render(const EffectInputs& inputs, const EffectParams& params, const Fram
   // The Filter context's front matte is the plate's own alpha.
   warnInvertedMattes(*sc, diagnostics,
                      inputs.frontMatte == inputs.source ? "Source's alpha" : "FrontMatte");
+  warnSeeThroughMattes(*sc, diagnostics,
+                       inputs.frontMatte == inputs.source ? "Source's alpha" : "FrontMatte");
   warnSwappedHalves(*sc, diagnostics);
   warnSmallPieces(*sc, params, diagnostics);
   scene::Cracks cracks;
