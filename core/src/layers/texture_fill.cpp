@@ -376,18 +376,21 @@ void refineFraction(const Level& deep, const std::vector<Point>& samples, const 
 }
 
 // The colour copied into (x, y), `rowFilled` the row fill there: the nearest usable pixel k
-// steps away (k = 1, -1, 2, -2...), unless the nearest the other way is nearer the row fill by
-// more than kBandTolerance. A step slanted along the pattern (diagonal stripes) may cross from
-// the wall into the floor below it: the floor's pixel is far from the wall's row fill, and the
-// wall's pixel the other way, past the hole, is copied.
+// steps away (k = 1, -1, 2, -2...), unless the step changes rows (by a pixel or more: a
+// fraction is a pattern's drift) and the nearest the other way is nearer the row fill by more
+// than kBandTolerance. A step slanted along the pattern
+// (diagonal stripes) may cross from the wall into the floor below it: the floor's pixel is far
+// from the wall's row fill, and the wall's pixel the other way, past the hole, is copied. A step
+// along the rows stays in the pixel's own band, and copies as it finds.
 bool stepSource(const Level& deep, int x, int y, double dx, double dy, const float* rowFilled,
                 float* out) {
   float found[2][4];
   int order[2], count = 0;  // the ways with a usable pixel, nearest first
   bool has[2] = {false, false}, left[2] = {false, false};  // each way: found; past the frame
-  for (int k = 1; count < 2 && !(left[0] && left[1]); ++k) {
+  const int wanted = std::fabs(dy) >= 1.0 ? 2 : 1;         // along the rows: the nearest alone
+  for (int k = 1; count < wanted && !(left[0] && left[1]); ++k) {
     for (int way = 0; way < 2; ++way) {
-      if (left[way] || has[way]) continue;
+      if (left[way] || has[way] || count == wanted) continue;
       const double sign = way == 0 ? 1.0 : -1.0;
       const double px = x + sign * k * dx, py = y + sign * k * dy;
       if (!deep.inside(int(std::floor(px)), int(std::floor(py)))) {
