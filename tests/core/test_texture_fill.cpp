@@ -183,6 +183,28 @@ TEST(TextureFill, ASlantedStepCopiesNoFloorIntoTheWall) {
   EXPECT_EQ(wallInFloor, 0);
 }
 
+// The object cut by the frame's top edge, the stripes' step slanting off the frame one way from
+// the hole's top rows: the fill ends, and every hole pixel takes the wall's colours.
+TEST(TextureFill, ASlantedStepThatLeavesTheFrameOneWayStillFills) {
+  const Rgba cream = {0.80f, 0.72f, 0.52f, 1.0f}, green = {0.48f, 0.63f, 0.35f, 1.0f};
+  auto wall = [&](int x, int y) {
+    return std::fmod((x + y + 1.0) / 17.3, 1.0) < 0.35 ? green : cream;
+  };
+  const Scene s = objectOver(240, 150, wall, 120, 10, 32);
+  const Image out = filled(s, 1);
+  int hole = 0, walled = 0;
+  for (int y = 0; y < 150; ++y) {
+    for (int x = 0; x < 240; ++x) {
+      if (s.weight.at(x, y)[0] > 0.0f) continue;
+      ++hole;
+      const float* o = out.at(x, y);
+      walled += (std::fabs(o[1] - cream[1]) < 0.1f || std::fabs(o[1] - green[1]) < 0.1f);
+    }
+  }
+  EXPECT_GT(hole, 1000);
+  EXPECT_EQ(walled, hole);
+}
+
 // Sky, a horizon line and grass; a diagonal gradient: the row fill's exact answers stay.
 TEST(TextureFill, BandsAndGradientsKeepTheRowFillBitForBit) {
   auto landscape = [](int, int y) {

@@ -388,7 +388,7 @@ bool stepSource(const Level& deep, int x, int y, double dx, double dy, const flo
   int order[2], count = 0;  // the ways with a usable pixel, nearest first
   bool has[2] = {false, false}, left[2] = {false, false};  // each way: found; past the frame
   const int wanted = std::fabs(dy) >= 1.0 ? 2 : 1;         // along the rows: the nearest alone
-  for (int k = 1; count < wanted && !(left[0] && left[1]); ++k) {
+  for (int k = 1; count < wanted && !((has[0] || left[0]) && (has[1] || left[1])); ++k) {
     for (int way = 0; way < 2; ++way) {
       if (left[way] || has[way] || count == wanted) continue;
       const double sign = way == 0 ? 1.0 : -1.0;
