@@ -28,7 +28,9 @@ TextureStep findTextureStep(const Image& colour, const Image& weight, const Pixe
 // rowFill's contract (same arguments, same result outside the hole and on backgrounds that do
 // not repeat), with a repeating background continued into the hole: each pixel of weight below
 // 1 takes the nearest pixel k steps away (k = 1, -1, 2, -2...) that lies two pixels or more
-// from any unknown one, so the object, its outline and its shadow are never copied (bilinear
+// from any unknown one (for a step that changes rows, the nearest the other way instead when
+// that is much nearer the row fill: slanted stripes on a wall copy no floor into it), so the
+// object, its outline and its shadow are never copied (bilinear
 // between four such pixels for a step of a fraction of a pixel). A pixel no
 // step reaches keeps the row fill. Every value depends on the frame's inputs alone: not on
 // `threads`, and not on `roi`.
