@@ -1,8 +1,9 @@
 #!/bin/sh
 # The files and machines a pipeline brings to `crackfx render` and `crackfx demo`, made as a
 # pipeline makes them (oiiotool, OpenEXR's own tools): EXRs with a bounding box, overscan, a
-# display window off the origin, tiles, MIP levels, several parts, layer-prefixed channels, a depth channel infinite where no surface is, lossy compressions; 16-bit, CMYK,
-# DPX and multi-page files; limits a farm sets (ulimit -v, ulimit -d). Each case checks the
+# display window off the origin, tiles, MIP levels, several parts, layer-prefixed channels, a
+# depth channel infinite where no surface is, lossy compressions; 16-bit, CMYK, DPX and
+# multi-page files; limits a farm sets (ulimit -v, ulimit -d). Each case checks the
 # exit status, a word of the message, no crash text and, for a file that should read as
 # another, that the plug-in got the same image (the input hash in the frame's header). Prints
 # one line per case:
