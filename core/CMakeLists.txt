@@ -34,6 +34,7 @@ add_library(crackfx_core STATIC
   src/layers/matte_gap.cpp
   src/layers/outline_band.cpp
   src/layers/painted_shadow.cpp
+  src/layers/partial_cover.cpp
   src/layers/pinholes.cpp
   src/layers/push_pull.cpp
   src/layers/row_fill.cpp

@@ -86,6 +86,9 @@ struct Layers {
   struct Overlap {
     double front = 0, back = 0, frontAlone = 0, backAlone = 0;
   } overlap;
+  // Per layer, the share of matte[layer]'s pixels of 0.1 and over on a plateau of partial cover
+  // (a keyer's glass or smoke: detail::partialCoverShare), said by effect/see_through.h.
+  double partialCover[kLayerCount] = {0, 0};
 
   bool hasBack() const { return !matte[kBackLayer].empty(); }
   bool hasTextures() const { return !texture[kFrontLayer].empty(); }

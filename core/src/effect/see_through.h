@@ -12,13 +12,14 @@
 
 namespace crackfx {
 
-// The warning for `matte` (a coverage image of the frame, 0 to 1) named `clip`, or empty: when
-// at least 5% of its pixels of 0.1 and over lie on a plateau of partial cover, between 0.1 and
-// 0.9 with each of their four neighbours within 0.01 of them (an antialiased or feathered edge
-// changes faster than that).
+// The warning for a matte named `clip` of which `share` of the pixels of 0.1 and over lie on a
+// plateau of partial cover (detail::partialCoverShare), or empty: when it is 5% or more.
+std::string seeThroughWarning(double share, const std::string& clip);
+// The same for `matte` (a coverage image of the frame, 0 to 1).
 std::string seeThroughWarning(const Image& matte, const std::string& clip);
 
-// seeThroughWarning for the scene's FrontMatte and BackMatte, into `diagnostics` (may be null);
+// seeThroughWarning for the scene's FrontMatte and BackMatte (their shares measured with the
+// layers), into `diagnostics` (may be null);
 // `frontClip` names where the front matte came from.
 void warnSeeThroughMattes(const scene::Scene& scene, Diagnostics* diagnostics,
                           const std::string& frontClip = "FrontMatte");

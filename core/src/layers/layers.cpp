@@ -14,6 +14,7 @@
 #include "crackfx/profile.h"
 #include "layers/matte_gap.h"
 #include "layers/outline_band.h"
+#include "layers/partial_cover.h"
 #include "layers/pinholes.h"
 #include "layers/push_pull.h"
 #include "layers/row_fill.h"
@@ -427,6 +428,9 @@ Status buildLayers(const LayerInputs& in, Layers& out) {
       for (int x = 0; x < l.width; ++x) visible[x] = back[x] * (1.0f - front[x]);
     });
   }
+  for (int layer = 0; layer < kLayerCount; ++layer) {
+    l.partialCover[layer] = detail::partialCoverShare(l.matte[layer]);
+  }
   out = std::move(l);
   return in.withTextures ? buildLayerTextures(in, out) : Status::success();
 }
@@ -450,6 +454,7 @@ Layers borrowMattes(const Layers& from) {
   l.outline = borrow(from.outline);
   l.shadowMatte = borrow(from.shadowMatte);
   l.overlap = from.overlap;
+  std::copy(from.partialCover, from.partialCover + kLayerCount, l.partialCover);
   return l;
 }
 
