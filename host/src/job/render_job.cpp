@@ -247,16 +247,15 @@ Status renderSequence(host::Instance& instance, const std::vector<int>& requeste
   return status.ok() ? ended : status;
 }
 
-// What a sequence renders into, handed round: a frame's images come back once written, for a
-// later frame to render into. Their pages are the process's already, where a fresh 1080p RGBA
-// float frame is 33 MB for the kernel to fault in and zero (and the host zero-fills it again).
-// It holds at most the frames the writer holds, and what a render writes into used memory is
-// what it writes into fresh (Instance::renderFrame fills its image first).
-template <typename T>
-class Pool : public std::enable_shared_from_this<Pool<T>> {
+// Frame images handed round a sequence: a frame's image comes back once written, for a later
+// frame to render into. Its pages are the process's already, where a fresh 1080p RGBA float
+// frame is 33 MB for the kernel to fault in and zero (and the host zero-fills it again). It
+// holds at most the frames the writer holds, and what a render writes into a used image is
+// what it writes into a fresh one (Instance::renderFrame fills its image first).
+class ImagePool : public std::enable_shared_from_this<ImagePool> {
  public:
-  std::shared_ptr<T> take() {
-    std::unique_ptr<T> item;
+  std::shared_ptr<Image> take() {
+    std::unique_ptr<Image> item;
     {
       const std::lock_guard<std::mutex> lock(mutex_);
       if (!free_.empty()) {
@@ -264,10 +263,10 @@ class Pool : public std::enable_shared_from_this<Pool<T>> {
         free_.pop_back();
       }
     }
-    if (!item) item = std::make_unique<T>();
-    std::weak_ptr<Pool> pool = this->weak_from_this();
-    return std::shared_ptr<T>(item.release(), [pool](T* used) {
-      std::unique_ptr<T> back(used);
+    if (!item) item = std::make_unique<Image>();
+    std::weak_ptr<ImagePool> pool = weak_from_this();
+    return std::shared_ptr<Image>(item.release(), [pool](Image* used) {
+      std::unique_ptr<Image> back(used);
       if (auto owner = pool.lock()) owner->give(std::move(back));
     });
   }
@@ -275,13 +274,13 @@ class Pool : public std::enable_shared_from_this<Pool<T>> {
  private:
   static constexpr std::size_t kMaxFree = 4;
 
-  void give(std::unique_ptr<T> item) {
+  void give(std::unique_ptr<Image> item) {
     const std::lock_guard<std::mutex> lock(mutex_);
     if (free_.size() < kMaxFree) free_.push_back(std::move(item));
   }
 
   std::mutex mutex_;
-  std::vector<std::unique_ptr<T>> free_;
+  std::vector<std::unique_ptr<Image>> free_;
 };
 
 // The channels of one --passes frame until written, each as the file stores it: a half channel
@@ -454,7 +453,7 @@ Status frameWriteOptions(const host::Instance& instance, const OutputOptions& ou
 Status renderToFiles(host::Instance& instance, const std::vector<int>& requested,
                      const OutputOptions& output, FrameObserver* observer, int* written) {
   const auto repeats = std::make_shared<io::ExrRepeats>();
-  const auto pool = std::make_shared<Pool<Image>>();
+  const auto pool = std::make_shared<ImagePool>();
   HalfRangeWarning halfRange(output.floatPixels ? nullptr : observer);
   return renderSequence(instance, requested, output, observer, written,
                         [&](int frame, const std::string& path, FrameWriter::Write* write) {
