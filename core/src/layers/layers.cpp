@@ -403,11 +403,12 @@ Status buildLayers(const LayerInputs& in, Layers& out) {
     const profile::Scope timer("pinholes");
     const double pixels = in.pinholeArea * in.scale * in.scale;
     // Those under the threshold with their rims, then the faint ones left inside full cover
-    // (under a pixel wide at a proxy scale, a pinhole never falls to the threshold).
-    for (Image& m : l.matte) {
-      detail::fillPinholes(m, in.pinholeThreshold, pixels);
-      detail::fillPinholes(m, 1.0f, pixels);
-    }
+    // (under a pixel wide at a proxy scale, a pinhole never falls to the threshold). The two
+    // mattes are filled side by side: each is its own flood, on the cold frame's path.
+    parallelFor(kLayerCount, threads, [&](int layer) {
+      detail::fillPinholes(l.matte[layer], in.pinholeThreshold, pixels);
+      detail::fillPinholes(l.matte[layer], 1.0f, pixels);
+    });
   }
   for (int layer = 0; layer < kLayerCount; ++layer) {
     l.siteCover[layer] = blockCover(l.matte[layer], l.frameHeight * in.scale);
