@@ -509,17 +509,32 @@ void writeGeometricBackground(const Context& ctx, int x1, int x2, int y) {
   }
 }
 
-// Whether pixel (x, y) shows the background as it is: its centre sees the ground or the sky
-// unshadowed, and it takes no edge samples (pixelSamples would give that centre alone).
-bool plainBackground(const Context& ctx, int x, int y) {
+// Where the run of pixels from (x, y) that show the background as it is ends (x when (x, y) is
+// not one of them), at most x2: a plain pixel's centre sees the ground or the sky unshadowed, and
+// it takes no edge samples (pixelSamples would give that centre alone). Read along the row of
+// the centre samples, the rows above and below a stride away.
+int plainBackgroundEnd(const Context& ctx, int x, int x2, int y) {
   const CentreSamples& c = ctx.centres;
-  const int key = c.key(x, y);
-  if (key >= 0 || c.band(x, y) != 0) return false;
-  if (ctx.frame.settings.edgeSamples == 0) return true;
-  return c.key(x - 1, y) == key && c.key(x + 1, y) == key && c.key(x, y - 1) == key &&
-         c.key(x, y + 1) == key &&
-         (!c.shadows || (c.band(x - 1, y) == 0 && c.band(x + 1, y) == 0 && c.band(x, y - 1) == 0 &&
-                         c.band(x, y + 1) == 0));
+  const std::ptrdiff_t stride = c.apron.width();
+  const std::size_t at = c.index(x, y);
+  const int* keys = c.keys.get() + at;
+  const std::uint16_t* shade = c.shadows ? c.shade.get() + at : nullptr;
+  const bool edges = ctx.frame.settings.edgeSamples != 0;
+  constexpr std::uint16_t kBanded = 1u << CentreSamples::kBandShift;  // band 1 and over
+  int n = 0;
+  for (; x + n < x2; ++n) {
+    const int* k = keys + n;
+    const int key = *k;
+    if (key >= 0 || (shade != nullptr && shade[n] >= kBanded)) break;
+    if (!edges) continue;
+    if (k[-1] != key || k[1] != key || k[-stride] != key || k[stride] != key) break;
+    if (shade == nullptr) continue;
+    const std::uint16_t* s = shade + n;
+    if (s[-1] >= kBanded || s[1] >= kBanded || s[-stride] >= kBanded || s[stride] >= kBanded) {
+      break;
+    }
+  }
+  return x + n;
 }
 
 // The shaded outputs of the plain background pixels [x1, x2) of row y: what shadeRow writes for
@@ -582,9 +597,8 @@ void shadePixel(const Context& ctx, const PixelSamples& p, int x, int y) {
 // `coverage`: the Coverage output's context, shaded from the same samples (null when not wanted).
 void shadeRow(const Context& ctx, const Context* coverage, const PixelRect& window, int y) {
   for (int x = window.x1; x < window.x2; ++x) {
-    if ((ctx.shaded || ctx.geometric) && plainBackground(ctx, x, y)) {
-      int end = x + 1;
-      while (end < window.x2 && plainBackground(ctx, end, y)) ++end;
+    const int end = ctx.shaded || ctx.geometric ? plainBackgroundEnd(ctx, x, window.x2, y) : x;
+    if (end > x) {
       if (ctx.shaded) writeBackgroundRun(ctx, x, end, y);
       if (ctx.geometric) writeGeometricBackground(ctx, x, end, y);
       if (coverage != nullptr) writeBackgroundRun(*coverage, x, end, y);

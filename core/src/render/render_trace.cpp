@@ -109,11 +109,10 @@ void traceBlock(const PosedScene& frame, const PixelRays& rays, int x0, int y0, 
 
 // The blocked directions of the 16 pixels of a block whose keys are known: one packet per
 // light direction over the pixels that cast shadow rays (always the whole block, whatever the
-// window).
+// window); `todo` gets the rays each pixel casts.
 void shadeBlock(const PosedScene& frame, const PixelRays& rays, const CentreSamples& c, int x0,
-                int y0, const int* keys, RayMask* blocked) {
+                int y0, const int* keys, RayMask* todo, RayMask* blocked) {
   ShadowOrigin origins[kBlock * kBlock];
-  RayMask todo[kBlock * kBlock];
   bool any = false;
   for (int i = 0; i < kBlock * kBlock; ++i) {
     const int x = x0 + i % kBlock, y = y0 + i / kBlock;
@@ -138,15 +137,14 @@ void traceBlockRow(const PosedScene& frame, double scale, int by, CentreSamples&
         keys[i] = backgroundKey(rays, x0 + i % kBlock, y0 + i / kBlock);
       }
     }
-    RayMask blocked[kBlock * kBlock] = {};
-    if (c.shadows) shadeBlock(frame, rays, c, x0, y0, keys, blocked);
+    RayMask cast[kBlock * kBlock] = {}, blocked[kBlock * kBlock] = {};
+    if (c.shadows) shadeBlock(frame, rays, c, x0, y0, keys, cast, blocked);
     for (int i = 0; i < kBlock * kBlock; ++i) {
       const int x = x0 + i % kBlock, y = y0 + i / kBlock;
       if (!a.contains(x, y)) continue;
       c.keys[c.index(x, y)] = keys[i];
       if (!c.shadows) continue;
-      const RayMask cast = shadowRaysOf(frame, c, keys[i], x, y);
-      const int band = cast != 0 ? bandOf(frame.shadow, cast, blocked[i]) : 0;
+      const int band = cast[i] != 0 ? bandOf(frame.shadow, cast[i], blocked[i]) : 0;
       c.shade[c.index(x, y)] = std::uint16_t(band << CentreSamples::kBandShift | blocked[i]);
     }
   }
