@@ -2,13 +2,15 @@
 #include <cmath>
 #include <string>
 
+#include "common/build_cache.h"
 #include "common/number_text.h"
+#include "crackfx/key.h"
 #include "scene/scene.h"
 
 namespace crackfx::scene {
+namespace {
 
-Status computeCracks(const Scene& scene, const EffectParams& p, Cracks& out,
-                     Diagnostics* diagnostics) {
+Status buildCracks(const Scene& scene, const EffectParams& p, Cracks& out) {
   out = Cracks();
   const LayerGeometry& front = scene.layer[kFrontLayer];
   if (Status s = computeCrackTiming(front.cells.graph, front.islands, p.impacts, 0.0, p.timing,
@@ -40,7 +42,14 @@ Status computeCracks(const Scene& scene, const EffectParams& p, Cracks& out,
   for (int l = 0; l < scene.layerCount; ++l) {
     out.paths[l] = buildCrackPaths(scene.layer[l].cells.graph, p.drawing, l);
   }
-  if (diagnostics == nullptr) return Status::success();
+  return Status::success();
+}
+
+// Each enabled impact outside every layer's islands.
+void warnImpactsOutside(const Scene& scene, const EffectParams& p, const Cracks& out,
+                        Diagnostics* diagnostics) {
+  if (diagnostics == nullptr) return;
+  const LayerGeometry& front = scene.layer[kFrontLayer];
   for (std::size_t i = 0; i < p.impacts.size(); ++i) {
     if (!p.impacts[i].enabled) continue;
     bool inside = false;
@@ -61,6 +70,38 @@ Status computeCracks(const Scene& scene, const EffectParams& p, Cracks& out,
                       ") is outside the object: the crack starts from the nearest crack vertex" +
                       where + "; move the impact onto the object");
   }
+}
+
+// A shot's frames share their crack state (2-3 ms a 300-piece frame on the render's thread).
+detail::BuildCache<const Cracks>& crackCache() {
+  static detail::BuildCache<const Cracks> cache("the crack timing", 8);
+  return cache;
+}
+
+}  // namespace
+
+Status computeCracks(const Scene& scene, const EffectParams& p, Cracks& out,
+                     Diagnostics* diagnostics) {
+  if (Status s = buildCracks(scene, p, out); !s) return s;
+  warnImpactsOutside(scene, p, out, diagnostics);
+  return Status::success();
+}
+
+Status acquireCracks(const Scene& scene, const EffectParams& p, std::shared_ptr<const Cracks>& out,
+                     Diagnostics* diagnostics) {
+  KeyBuilder key(0x637261636b73ull);  // "cracks"
+  key.add(scene.key).add(scene.layerCount).add(p.impacts).add(p.timing).add(p.drawing);
+  Status s = crackCache().get(
+      key.value(),
+      [&](std::shared_ptr<const Cracks>& built) {
+        auto cracks = std::make_shared<Cracks>();
+        if (Status b = buildCracks(scene, p, *cracks); !b) return b;
+        built = std::move(cracks);
+        return Status::success();
+      },
+      out);
+  if (!s) return s;
+  warnImpactsOutside(scene, p, *out, diagnostics);
   return Status::success();
 }
 

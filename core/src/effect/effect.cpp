@@ -281,14 +281,14 @@ Status render(const EffectInputs& inputs, const EffectParams& params, const Fram
                        inputs.frontMatte == inputs.source ? "Source's alpha" : "FrontMatte");
   warnSwappedHalves(*sc, diagnostics);
   warnSmallPieces(*sc, params, diagnostics);
-  scene::Cracks cracks;
+  std::shared_ptr<const scene::Cracks> cracks;
   {
     const profile::Scope timer("crack timing");
-    if (Status s = scene::computeCracks(*sc, params, cracks, diagnostics); !s) return s;
+    if (Status s = scene::acquireCracks(*sc, params, cracks, diagnostics); !s) return s;
   }
   const EffectParams set = ground::withPlateHorizon(*sc, inputs, params, threads, diagnostics);
   if (isCancelled(request.cancelled)) return cancelledStatus();
-  const FrameContext frame{sc.get(), &cracks, &inputs, &set, request.time, window, threads};
+  const FrameContext frame{sc.get(), cracks.get(), &inputs, &set, request.time, window, threads};
   if (params.view != ViewMode::Final) return artView(frame, outputs);
   return finalFrame(frame, request, outputs, diagnostics);
 }

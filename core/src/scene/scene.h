@@ -53,6 +53,10 @@ Status acquireScene(const EffectInputs& inputs, const EffectParams& params, int 
 // Timing and zig paths; warns (when `diagnostics` is given) about impacts outside the object.
 Status computeCracks(const Scene& scene, const EffectParams& params, Cracks& cracks,
                      Diagnostics* diagnostics);
+// The same, shared by the frames of a scene and parameters: from the cache or computed (once).
+// Thread safe.
+Status acquireCracks(const Scene& scene, const EffectParams& params,
+                     std::shared_ptr<const Cracks>& cracks, Diagnostics* diagnostics);
 
 // The layers with textures and clean background (built on first use and cached). `key`
 // (optional): the key of what they were built from (the mattes, the plate, BackTexture and
