@@ -158,6 +158,39 @@ TEST_F(UserMistakeTest, AValueOverTheHalfRangeInOneLayerIsSaidOnceWithItsPlace) 
   EXPECT_EQ(listDir(dir + "/out").size(), 2u);
 }
 
+// Beauty's warning comes from the writer, which rounds every sample to half: the same place is
+// named whichever path writes the file (ZIP chunk by chunk, OpenEXR's own writer for the others),
+// and the file holds 65504 there.
+TEST_F(UserMistakeTest, AValueOverTheHalfRangeInBeautyIsNamedWithItsPlaceByEveryWriter) {
+  writeShot();
+  const int w = 96, h = 64, hotX = 61, hotTop = 43;
+  OIIO::ImageSpec spec(w, h, 4, OIIO::TypeDesc::FLOAT);
+  auto out = OIIO::ImageOutput::create(dir + "/hot.exr");
+  ASSERT_TRUE(out && out->open(dir + "/hot.exr", spec));
+  std::vector<float> row(std::size_t(w) * 4);
+  for (int y = 0; y < h; ++y) {  // OIIO's rows run top to bottom
+    for (int x = 0; x < w; ++x) {
+      const float pixel[4] = {0.5f, 0.25f, x == hotX && y == hotTop ? -8e4f : 0.125f, 1.0f};
+      std::copy(pixel, pixel + 4, row.begin() + std::ptrdiff_t(x) * 4);
+    }
+    ASSERT_TRUE(out->write_scanline(y, 0, OIIO::TypeDesc::FLOAT, row.data()));
+  }
+  out->close();
+  for (const char* compression : {"zip", "zips", "piz", "none"}) {
+    const std::string file = std::string("out/") + compression + ".####.exr";
+    RunResult r = render({"--clip", "Source=hot.exr", "--compression", compression, "--frames",
+                          "0-2", "--out", file});
+    ASSERT_EQ(r.exitCode, 0) << compression << ": " << r.err;
+    EXPECT_EQ(count(r.err, "more than a half float holds"), 1) << compression << ": " << r.err;
+    EXPECT_NE(r.err.find("frame 0 has -80000 in channel B at pixel x 61, y 43 from the top"),
+              std::string::npos)
+        << compression << ": " << r.err;
+    ExrImage half;
+    ASSERT_TRUE(readExr(dir + "/out/" + compression + ".0001.exr", &half)) << compression;
+    EXPECT_EQ(half.at(hotX, hotTop)[2], -65504.0f) << compression;
+  }
+}
+
 // A frame bigger than the memory is refused with its size by the host before it makes the
 // frame's image: a generator asked for 30000 x 30000 pixels (14 GB of RGBA float).
 TEST_F(UserMistakeTest, AFrameTooBigForTheHostIsRefusedWithItsSizeNotAborted) {

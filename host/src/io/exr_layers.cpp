@@ -75,22 +75,25 @@ static_assert(std::size(kOpenExrCompressions) == std::size_t(ExrCompression::Dwa
 constexpr int kStripRows = 64;
 
 // Row `imageRow` of the half channels, pixel by pixel in the order of `halves`: an image's row
-// is converted whole, then its channels are picked from it.
-void convertHalfRow(const std::vector<const ExrChannel*>& halves, int imageRow, int width,
+// is converted whole, then its channels are picked from it. True when a sample of a row
+// converted was over the half range (maybe one of a component not written as half).
+bool convertHalfRow(const std::vector<const ExrChannel*>& halves, int imageRow, int width,
                     std::vector<std::uint16_t>& scratch, std::uint16_t* out) {
   const std::size_t n = halves.size();
   const Image* converted = nullptr;
+  bool clamped = false;
   for (std::size_t h = 0; h < n; ++h) {
     const Image& image = *halves[h]->image;
     const std::size_t step = std::size_t(image.channels);
     if (&image != converted) {
       scratch.resize(std::size_t(width) * step);
-      floatsToHalves(image.row(imageRow), scratch.size(), scratch.data());
+      clamped = floatsToHalves(image.row(imageRow), scratch.size(), scratch.data()) || clamped;
       converted = &image;
     }
     const std::uint16_t* in = scratch.data() + halves[h]->component;
     for (int x = 0; x < width; ++x) out[std::size_t(x) * n + h] = in[step * std::size_t(x)];
   }
+  return clamped;
 }
 
 // The frame's rows through OpenEXR into `file`: failures come out as exceptions, except those
@@ -98,9 +101,10 @@ void convertHalfRow(const std::vector<const ExrChannel*>& halves, int imageRow, 
 // channels are written straight from their images; half channels go through a strip of rows
 // converted here (round to nearest even, as OpenImageIO converts), since OpenEXR's writer does
 // not convert sample types. Rows are bottom to top in the images, top first in the file.
-void writePixels(Imf::OutputFile& file, const Imf::Header& header,
+bool writePixels(Imf::OutputFile& file, const Imf::Header& header,
                  const std::vector<ExrChannel>& channels,
                  const std::vector<const ExrChannel*>& halves) {
+  bool clamped = false;
   const Imath::Box2i& box = header.dataWindow();
   const int width = box.max.x - box.min.x + 1, height = box.max.y - box.min.y + 1;
 
@@ -115,7 +119,7 @@ void writePixels(Imf::OutputFile& file, const Imf::Header& header,
     char* stripBase = reinterpret_cast<char*>(strip.data()) - std::ptrdiff_t(y0) * halfRow;
     for (int r = 0; r < rows; ++r) {
       std::uint16_t* out = strip.data() + std::size_t(r) * std::size_t(width) * halves.size();
-      convertHalfRow(halves, height - 1 - (y0 + r), width, scratch, out);
+      clamped = convertHalfRow(halves, height - 1 - (y0 + r), width, scratch, out) || clamped;
     }
     Imf::FrameBuffer frameBuffer;
     std::size_t h = 0;
@@ -143,6 +147,7 @@ void writePixels(Imf::OutputFile& file, const Imf::Header& header,
     file.setFrameBuffer(frameBuffer);
     file.writePixels(rows);
   }
+  return clamped;
 }
 
 // The header, then the rows into a stream that reports every failure, closed and checked.
@@ -166,7 +171,8 @@ Status writeTo(const std::string& temp, const std::vector<ExrChannel>& channels,
   ExrRepeats* repeats = options.repeats.get();
   if (repeats != nullptr && chunkedZip(options.compression)) {
     ExrFileStream stream(temp);
-    repeats->writeZipFile(stream, header, channels);
+    const bool clamped = repeats->writeZipFile(stream, header, channels);
+    if (options.overHalfRange != nullptr) *options.overHalfRange = clamped;
     return stream.close();
   }
   const std::uint64_t key =
@@ -176,7 +182,8 @@ Status writeTo(const std::string& temp, const std::vector<ExrChannel>& channels,
   {
     Imf::OutputFile file(stream, header);
     if (repeats == nullptr || !repeats->copyPixels(key, file)) {
-      writePixels(file, header, channels, halves);
+      const bool clamped = writePixels(file, header, channels, halves);
+      if (options.overHalfRange != nullptr) *options.overHalfRange = clamped;
     }
   }
   Status status = stream.close();

@@ -88,12 +88,13 @@ bool ExrRepeats::copyPixels(std::uint64_t key, Imf::OutputFile& file) {
   return true;
 }
 
-void ExrRepeats::writeZipFile(Imf::OStream& out, const Imf::Header& header,
+bool ExrRepeats::writeZipFile(Imf::OStream& out, const Imf::Header& header,
                               const std::vector<ExrChannel>& channels) {
   std::lock_guard<std::mutex> lock(mutex_);
   try {
     io::writeZipFile(out, header, channels, zip_);
     reusedChunks_ += zip_.reused;
+    return zip_.clamped;
   } catch (...) {
     zip_ = ZipChunks();  // its chunks may have been moved into the failed frame's
     throw;

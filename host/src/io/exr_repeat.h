@@ -35,8 +35,9 @@ class ExrRepeats {
   int copies();        // how many files copyPixels has written
   int reusedChunks();  // how many chunks writeZipFile has taken from the frame before
   // A ZIP or ZIPS file, each chunk compressed again only when its samples are not those of the
-  // same chunk of the last frame written so (io/exr_zip_chunks.h).
-  void writeZipFile(Imf::OStream& out, const Imf::Header& header,
+  // same chunk of the last frame written so (io/exr_zip_chunks.h). True when a sample written as
+  // half was over the half range.
+  bool writeZipFile(Imf::OStream& out, const Imf::Header& header,
                     const std::vector<ExrChannel>& channels);
 
  private:

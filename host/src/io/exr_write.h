@@ -38,6 +38,10 @@ struct ExrWriteOptions {
   // A sequence's last file (io/exr_repeat.h): a frame with the same pixels copies its compressed
   // pixel data instead of compressing them again. Null: every frame is compressed.
   std::shared_ptr<ExrRepeats> repeats;
+  // When given: set to whether a sample rounded to half was over the half range (written as
+  // +-65504; maybe one of a component not written as half: look for it to be sure); left as it
+  // is when the pixels were copied from the last file, which had the same samples.
+  bool* overHalfRange = nullptr;
 };
 
 // `rgba`: 4 channels, rows bottom to top (row 0 is written last, as the bottom of the file).

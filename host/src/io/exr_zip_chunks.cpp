@@ -64,13 +64,14 @@ struct HalfRow {
   const Image* image = nullptr;
   int row = -1;
   std::vector<std::uint16_t> interleaved, planes;
+  bool clamped = false;  // a sample converted was over the half range
 
   const std::uint16_t* plane(const Image& of, int y, int component) {
     const std::size_t n = std::size_t(of.width);
     if (image != &of || row != y) {
       interleaved.resize(4 * n);
       planes.resize(4 * n);
-      floatsToHalves(of.row(y), 4 * n, interleaved.data());
+      clamped = floatsToHalves(of.row(y), 4 * n, interleaved.data()) || clamped;
       deinterleaveFour(interleaved.data(), n, planes.data());
       image = &of, row = y;
     }
@@ -83,6 +84,9 @@ struct RowScratch {
   std::vector<float> floats;
   std::vector<std::uint16_t> halves;
   HalfRow rgba;
+  bool clamped = false;  // a sample of the other half rows was over the half range
+
+  bool anyClamped() const { return clamped || rgba.clamped; }
 };
 
 // File row y (top first) of one channel, as the file stores its samples (little-endian).
@@ -111,7 +115,7 @@ void appendRow(const ExrChannel& c, int y, int width, int height, RowScratch& sc
   }
   std::vector<std::uint16_t>& halves = scratch.halves;
   halves.resize(n);
-  floatsToHalves(floats.data(), n, halves.data());
+  scratch.clamped = floatsToHalves(floats.data(), n, halves.data()) || scratch.clamped;
   raw.append(reinterpret_cast<const char*>(halves.data()), n * sizeof(std::uint16_t));
 }
 
@@ -244,6 +248,7 @@ void writeZipFile(Imf::OStream& out, const Imf::Header& header,
   now.stored.resize(std::size_t(count));
   const int threads = std::clamp(usableCpus().cpus, 1, 8);
   std::vector<int> reused(static_cast<std::size_t>(threads), 0);
+  std::vector<char> clamped(static_cast<std::size_t>(threads), 0);
   // Chunks k, k + n, k + 2n... on thread k: each chunk's bytes depend on its samples alone.
   auto work = [&](int first, int step) {
     RowScratch rows;
@@ -265,6 +270,7 @@ void writeZipFile(Imf::OStream& out, const Imf::Header& header,
       // Stored compressed only when that is smaller, as OpenEXR stores a chunk.
       now.stored[i] = zipCompress(raw, level, split, predicted, zipped);
     }
+    clamped[std::size_t(first)] = rows.anyClamped();
   };
   std::vector<std::exception_ptr> failed(static_cast<std::size_t>(threads));
   auto guarded = [&](int k) {
@@ -282,6 +288,7 @@ void writeZipFile(Imf::OStream& out, const Imf::Header& header,
     if (e) std::rethrow_exception(e);
   }
   for (int n : reused) now.reused += n;
+  now.clamped = std::find(clamped.begin(), clamped.end(), 1) != clamped.end();
   writeFile(out, header, now.stored, box.min.y, lines);
   previous = std::move(now);
 }

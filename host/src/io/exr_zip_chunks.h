@@ -24,6 +24,7 @@ struct ZipChunks {
   std::vector<std::uint64_t> hashes;  // of each chunk's samples
   std::vector<std::string> stored;    // each chunk as the file stores it
   int reused = 0;                     // of them, taken from the frame before
+  bool clamped = false;               // a half sample was over the half range (written 65504)
 };
 
 // Whether writeZipFile writes this compression (ZIP and ZIPS).
@@ -31,7 +32,8 @@ bool chunkedZip(ExrCompression compression);
 
 // Writes the single-part scan-line file of `header` (ZIP or ZIPS, channels `channels`) into
 // `out` from its first byte, as OpenEXR's OutputFile writes it, taking from `previous` the
-// chunks whose samples it holds; `previous` becomes this frame's chunks.
+// chunks whose samples it holds; `previous` becomes this frame's chunks (every sample converted,
+// so its `clamped` tells of the whole frame).
 void writeZipFile(Imf::OStream& out, const Imf::Header& header,
                   const std::vector<ExrChannel>& channels, ZipChunks& previous);
 

@@ -455,26 +455,34 @@ Status renderToFiles(host::Instance& instance, const std::vector<int>& requested
   const auto repeats = std::make_shared<io::ExrRepeats>();
   const auto pool = std::make_shared<ImagePool>();
   HalfRangeWarning halfRange(output.floatPixels ? nullptr : observer);
-  return renderSequence(instance, requested, output, observer, written,
-                        [&](int frame, const std::string& path, FrameWriter::Write* write) {
-                          std::shared_ptr<Image> rgba = pool->take();
-                          {
-                            const profile::Scope timer("render frame");
-                            Status status = instance.renderFrame(frame, output.tiles, rgba.get());
-                            if (!status.ok()) return status;
-                          }
-                          halfRange.check(*rgba, frame, "", {"R", "G", "B", "A"});
-                          io::ExrWriteOptions options;
-                          Status status =
-                              frameWriteOptions(instance, output, nullptr, frame, &options);
-                          if (!status.ok()) return status;
-                          options.repeats = repeats;
-                          *write = [path, rgba, options = std::move(options)] {
-                            const profile::Scope timer("write EXR");
-                            return io::writeExrAtomic(path, *rgba, options);
-                          };
-                          return Status::success();
-                        });
+  return renderSequence(
+      instance, requested, output, observer, written,
+      [&](int frame, const std::string& path, FrameWriter::Write* write) {
+        std::shared_ptr<Image> rgba = pool->take();
+        {
+          const profile::Scope timer("render frame");
+          Status status = instance.renderFrame(frame, output.tiles, rgba.get());
+          if (!status.ok()) return status;
+        }
+        io::ExrWriteOptions options;
+        Status status = frameWriteOptions(instance, output, nullptr, frame, &options);
+        if (!status.ok()) return status;
+        options.repeats = repeats;
+        // The writer rounds every sample to half: it says whether one was over the range, and
+        // only then are the samples searched (the writes run in frame order, so the first such
+        // frame is the one named).
+        *write = [path, rgba, options = std::move(options), frame, &halfRange]() mutable {
+          const profile::Scope timer("write EXR");
+          bool over = false;
+          options.overHalfRange = halfRange.pending() ? &over : nullptr;
+          Status wrote = io::writeExrAtomic(path, *rgba, options);
+          if (wrote.ok() && over) {
+            halfRange.check(*rgba, frame, "", {"R", "G", "B", "A"});
+          }
+          return wrote;
+        };
+        return Status::success();
+      });
 }
 
 Status renderPassesToFiles(host::Instance& instance, const std::vector<int>& requested,
