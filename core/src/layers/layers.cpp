@@ -410,9 +410,9 @@ Status buildLayers(const LayerInputs& in, Layers& out) {
       detail::fillPinholes(l.matte[layer], 1.0f, pixels);
     });
   }
-  for (int layer = 0; layer < kLayerCount; ++layer) {
+  parallelFor(kLayerCount, threads, [&](int layer) {
     l.siteCover[layer] = blockCover(l.matte[layer], l.frameHeight * in.scale);
-  }
+  });
   if (l.hasBack()) l.overlap = overlapOf(l.matte[kFrontLayer], l.matte[kBackLayer], threads);
   if (l.hasBack()) {  // after the site covers, as the outline band: its width is in pixels
     const profile::Scope timer("matte gaps");
@@ -429,9 +429,9 @@ Status buildLayers(const LayerInputs& in, Layers& out) {
       for (int x = 0; x < l.width; ++x) visible[x] = back[x] * (1.0f - front[x]);
     });
   }
-  for (int layer = 0; layer < kLayerCount; ++layer) {
+  parallelFor(kLayerCount, threads, [&](int layer) {
     l.partialCover[layer] = detail::partialCoverShare(l.matte[layer]);
-  }
+  });
   out = std::move(l);
   return in.withTextures ? buildLayerTextures(in, out) : Status::success();
 }
