@@ -34,30 +34,6 @@ std::vector<const ExrChannel*> fileOrder(const std::vector<ExrChannel>& channels
   return sorted;
 }
 
-// in[4x + c] to planes[c * n + x]: four interleaved 16-bit channels of n pixels to their
-// planes, 8 pixels at a time.
-void deinterleaveFour(const std::uint16_t* in, std::size_t n, std::uint16_t* planes) {
-  std::size_t x = 0;
-#if defined(__SSE2__)
-  for (; x + 8 <= n; x += 8) {
-    const auto* p = reinterpret_cast<const __m128i*>(in + 4 * x);
-    const __m128i v0 = _mm_loadu_si128(p), v1 = _mm_loadu_si128(p + 1);
-    const __m128i v2 = _mm_loadu_si128(p + 2), v3 = _mm_loadu_si128(p + 3);
-    const __m128i t0 = _mm_unpacklo_epi16(v0, v1), t1 = _mm_unpackhi_epi16(v0, v1);
-    const __m128i t2 = _mm_unpacklo_epi16(v2, v3), t3 = _mm_unpackhi_epi16(v2, v3);
-    const __m128i u0 = _mm_unpacklo_epi16(t0, t1), u1 = _mm_unpackhi_epi16(t0, t1);
-    const __m128i u2 = _mm_unpacklo_epi16(t2, t3), u3 = _mm_unpackhi_epi16(t2, t3);
-    _mm_storeu_si128(reinterpret_cast<__m128i*>(planes + x), _mm_unpacklo_epi64(u0, u2));
-    _mm_storeu_si128(reinterpret_cast<__m128i*>(planes + n + x), _mm_unpackhi_epi64(u0, u2));
-    _mm_storeu_si128(reinterpret_cast<__m128i*>(planes + 2 * n + x), _mm_unpacklo_epi64(u1, u3));
-    _mm_storeu_si128(reinterpret_cast<__m128i*>(planes + 3 * n + x), _mm_unpackhi_epi64(u1, u3));
-  }
-#endif
-  for (; x < n; ++x) {
-    for (std::size_t c = 0; c < 4; ++c) planes[c * n + x] = in[4 * x + c];
-  }
-}
-
 // One row of an RGBA image rounded to half, each channel's samples together: the rows a chunk's
 // half channels of that image take theirs from, converted once for all four.
 struct HalfRow {

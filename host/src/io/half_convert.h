@@ -26,6 +26,10 @@ inline bool overHalfRange(float v) {
   return a >= kHalfOverflow && a <= kFloatMax;  // NaN is neither
 }
 
+// in[4x + c] to planes[c * n + x]: four interleaved 16-bit channels of n pixels to their planes
+// (an RGBA row rounded to half, its channels apart), 8 pixels at a time.
+void deinterleaveFour(const std::uint16_t* in, std::size_t n, std::uint16_t* planes);
+
 // The index of the first of `count` floats, `stride` apart, that is overHalfRange; `count` when
 // none is.
 std::size_t firstOverHalfRange(const float* in, std::size_t count, std::size_t stride = 1);

@@ -334,9 +334,10 @@ struct PassImages {
   }
 
   // Components of `rgba` rounded as the EXR writer rounds a float channel it writes as half (each
-  // sample alone, so the bits do not depend on how they are grouped): row by row, each component
-  // gathered into a row of its own and rounded, which tells whether the row has samples over the
-  // half range (see keep).
+  // sample alone, so the bits do not depend on how they are grouped): row by row, an RGBA row
+  // rounded whole and taken apart when the pass keeps two or more of its components, else each
+  // component gathered into a row of its own and rounded; the rounding tells whether the row has
+  // samples over the half range (see keep).
   static std::size_t roundToHalf(const Image& rgba,
                                  const std::vector<std::pair<io::HalfSamples*, int>>& components,
                                  bool findOver) {
@@ -347,6 +348,23 @@ struct PassImages {
       half->bits.resize(width * std::size_t(rgba.height));
     }
     std::size_t over = kNone;
+    if (step == 4 && components.size() >= 2) {
+      std::vector<std::uint16_t> interleaved(4 * width), planes(4 * width);
+      for (int y = 0; y < rgba.height; ++y) {
+        const float* in = rgba.row(y);
+        const bool rowOver = io::floatsToHalves(in, 4 * width, interleaved.data());
+        io::deinterleaveFour(interleaved.data(), width, planes.data());
+        for (const auto& [half, component] : components) {
+          std::copy_n(planes.data() + std::size_t(component) * width, width,
+                      half->bits.data() + std::size_t(y) * width);
+          if (!findOver || !rowOver) continue;  // over the range maybe in a component not kept
+          const std::size_t x = io::firstOverHalfRange(in + component, width, 4);
+          if (x < width) over = std::min(over, (std::size_t(y) * width + x) * 4 + component);
+        }
+        if (over != kNone) findOver = false;  // a later row's samples all come after it
+      }
+      return over;
+    }
     std::vector<float> row(width);
     for (int y = 0; y < rgba.height; ++y) {
       const float* in = rgba.row(y);
