@@ -319,9 +319,39 @@ TEST(Effect, ImpactOutsideTheObjectIsSnappedWithAWarning) {
   ASSERT_EQ(d.warnings.size(), 1u);
   EXPECT_NE(d.warnings[0].find("Impact 1 at (190, 10) is outside the object"), std::string::npos)
       << d.warnings[0];
+  Diagnostics again;  // the frames after the first share its crack state: each still says so
+  EXPECT_EQ(errorOf(plate, p, &again), "ok");
+  EXPECT_EQ(again.warnings, d.warnings);
   Diagnostics none;
   EXPECT_EQ(errorOf(plate, paramsFor(200, 160), &none), "ok");
   EXPECT_TRUE(none.warnings.empty());
+}
+
+// The crack state is shared by every frame of a scene and its impacts, timing and drawing: the
+// same object for the same parameters, the state computeCracks gives, another one when an impact
+// moves.
+TEST(Effect, FramesShareTheCrackStateOfTheirSceneAndParameters) {
+  const Plate plate = bowl();
+  EffectParams p = paramsFor(200, 160);
+  const EffectInputs in = plate.inputs();
+  std::shared_ptr<const scene::Scene> sc;
+  ASSERT_TRUE(scene::acquireScene(in, p, 1, sc).ok());
+  std::shared_ptr<const scene::Cracks> first, second, moved;
+  ASSERT_TRUE(scene::acquireCracks(*sc, p, first, nullptr).ok());
+  ASSERT_TRUE(scene::acquireCracks(*sc, p, second, nullptr).ok());
+  EXPECT_EQ(first.get(), second.get());
+  scene::Cracks computed;
+  ASSERT_TRUE(scene::computeCracks(*sc, p, computed, nullptr).ok());
+  EXPECT_EQ(first->start, computed.start);
+  EXPECT_EQ(first->release, computed.release);
+  for (int l = 0; l < sc->layerCount; ++l) {
+    EXPECT_EQ(first->timing[l].nodeTime, computed.timing[l].nodeTime) << l;
+    EXPECT_EQ(first->paths[l].size(), computed.paths[l].size()) << l;
+  }
+  p.impacts[0].position.x += 12;
+  ASSERT_TRUE(scene::acquireCracks(*sc, p, moved, nullptr).ok());
+  EXPECT_NE(moved.get(), first.get());
+  EXPECT_NE(moved->timing[kFrontLayer].nodeTime, first->timing[kFrontLayer].nodeTime);
 }
 
 TEST(Effect, ConcurrentRendersOfOneSceneBuildItOnceAndAgree) {
