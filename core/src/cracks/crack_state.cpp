@@ -105,4 +105,8 @@ Status acquireCracks(const Scene& scene, const EffectParams& p, std::shared_ptr<
   return Status::success();
 }
 
+void purgeCracks() {
+  crackCache().clear();
+}
+
 }  // namespace crackfx::scene

@@ -105,8 +105,10 @@ inline void inkAtop(float* px, const float ink[3], float a) {
   for (int k = 0; k < 3; ++k) px[k] = px[k] * keep + ink[k] * a;
 }
 
-// Drops every cached scene, layer set and texture set.
+// Drops every cached scene, layer set, texture set and crack state.
 void purge();
+// Drops the crack states acquireCracks keeps.
+void purgeCracks();
 
 // Number of scenes built so far in this process (to check that caching works).
 int sceneBuilds();

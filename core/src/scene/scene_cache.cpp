@@ -96,6 +96,7 @@ Status acquireTextures(const Scene& scene, const EffectInputs& inputs, int threa
 }
 
 void purge() {
+  purgeCracks();
   sceneCache().clear();
   textureCache().clear();
   matteCache().clear();
