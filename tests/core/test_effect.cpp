@@ -346,12 +346,32 @@ TEST(Effect, FramesShareTheCrackStateOfTheirSceneAndParameters) {
   EXPECT_EQ(first->release, computed.release);
   for (int l = 0; l < sc->layerCount; ++l) {
     EXPECT_EQ(first->timing[l].nodeTime, computed.timing[l].nodeTime) << l;
-    EXPECT_EQ(first->paths[l].size(), computed.paths[l].size()) << l;
+    ASSERT_EQ(first->paths[l].size(), computed.paths[l].size()) << l;
+    for (std::size_t i = 0; i < computed.paths[l].size(); ++i) {
+      EXPECT_EQ(first->paths[l][i].points, computed.paths[l][i].points) << l << " " << i;
+    }
   }
-  p.impacts[0].position.x += 12;
-  ASSERT_TRUE(scene::acquireCracks(*sc, p, moved, nullptr).ok());
+  // Each of what the state is made from gives another one: an impact's place, the crack speed,
+  // the zig paths' seed.
+  EffectParams at = p;
+  at.impacts[0].position.x += 12;
+  ASSERT_TRUE(scene::acquireCracks(*sc, at, moved, nullptr).ok());
   EXPECT_NE(moved.get(), first.get());
   EXPECT_NE(moved->timing[kFrontLayer].nodeTime, first->timing[kFrontLayer].nodeTime);
+  EffectParams faster = p;
+  faster.timing.speed = 900.0;
+  ASSERT_TRUE(scene::acquireCracks(*sc, faster, moved, nullptr).ok());
+  EXPECT_NE(moved.get(), first.get());
+  EXPECT_NE(moved->timing[kFrontLayer].nodeTime, first->timing[kFrontLayer].nodeTime);
+  EffectParams seeded = p;
+  seeded.drawing.seed += 1;
+  ASSERT_TRUE(scene::acquireCracks(*sc, seeded, moved, nullptr).ok());
+  EXPECT_NE(moved.get(), first.get());
+  bool zigged = false;
+  for (std::size_t i = 0; i < first->paths[kFrontLayer].size(); ++i) {
+    zigged = zigged || moved->paths[kFrontLayer][i].points != first->paths[kFrontLayer][i].points;
+  }
+  EXPECT_TRUE(zigged);
 }
 
 TEST(Effect, ConcurrentRendersOfOneSceneBuildItOnceAndAgree) {

@@ -89,6 +89,12 @@ Status computeCracks(const Scene& scene, const EffectParams& p, Cracks& out,
 
 Status acquireCracks(const Scene& scene, const EffectParams& p, std::shared_ptr<const Cracks>& out,
                      Diagnostics* diagnostics) {
+  if (scene.key == 0) {  // not a cached scene: nothing names its geometry
+    auto cracks = std::make_shared<Cracks>();
+    if (Status s = computeCracks(scene, p, *cracks, diagnostics); !s) return s;
+    out = std::move(cracks);
+    return Status::success();
+  }
   KeyBuilder key(0x637261636b73ull);  // "cracks"
   key.add(scene.key).add(scene.layerCount).add(p.impacts).add(p.timing).add(p.drawing);
   Status s = crackCache().get(

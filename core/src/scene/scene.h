@@ -1,5 +1,6 @@
 // The time-independent scene of the crack model (layers, contours, sites, cells, crack graph),
-// built once per distinct input and cached, and the cheap per-frame crack state (timing, paths).
+// built once per distinct input and cached, and the crack state (timing, paths), shared by the
+// frames of a scene and its parameters.
 // What the fracture stages need from the crack model is here: the layers and their textures,
 // the cells and graphs, the timing per layer, the release time, and each layer's texture with
 // its cracks drawn at time t.
@@ -37,7 +38,7 @@ struct Scene {
 };
 
 // The crack state for one set of impact and timing parameters: a pure function of the scene and
-// the parameters, cheap enough to compute for every frame.
+// the parameters (2-3 ms for 300 pieces), computed once for the frames that share them.
 struct Cracks {
   CrackTiming timing[kLayerCount];
   std::vector<CrackPath> paths[kLayerCount];
@@ -53,8 +54,8 @@ Status acquireScene(const EffectInputs& inputs, const EffectParams& params, int 
 // Timing and zig paths; warns (when `diagnostics` is given) about impacts outside the object.
 Status computeCracks(const Scene& scene, const EffectParams& params, Cracks& cracks,
                      Diagnostics* diagnostics);
-// The same, shared by the frames of a scene and parameters: from the cache or computed (once).
-// Thread safe.
+// The same, shared by the frames of a scene and parameters: from the cache or computed (once;
+// every time for a scene not from acquireScene, whose key is 0). Thread safe.
 Status acquireCracks(const Scene& scene, const EffectParams& params,
                      std::shared_ptr<const Cracks>& cracks, Diagnostics* diagnostics);
 

@@ -100,7 +100,8 @@ bool convertHalfRow(const std::vector<const ExrChannel*>& halves, int imageRow, 
 // of the line offset table, written when `file` is destroyed (its stream keeps them). Float
 // channels are written straight from their images; half channels go through a strip of rows
 // converted here (round to nearest even, as OpenImageIO converts), since OpenEXR's writer does
-// not convert sample types. Rows are bottom to top in the images, top first in the file.
+// not convert sample types. Rows are bottom to top in the images, top first in the file. True
+// when a sample rounded to half was over the half range (convertHalfRow).
 bool writePixels(Imf::OutputFile& file, const Imf::Header& header,
                  const std::vector<ExrChannel>& channels,
                  const std::vector<const ExrChannel*>& halves) {

@@ -40,7 +40,8 @@ struct ExrWriteOptions {
   std::shared_ptr<ExrRepeats> repeats;
   // When given: set to whether a sample rounded to half was over the half range (written as
   // +-65504; maybe one of a component not written as half: look for it to be sure); left as it
-  // is when the pixels were copied from the last file, which had the same samples.
+  // is when the pixels were copied from the last file, which had the same samples, and when the
+  // write fails.
   bool* overHalfRange = nullptr;
 };
 

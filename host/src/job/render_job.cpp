@@ -487,8 +487,9 @@ Status renderToFiles(host::Instance& instance, const std::vector<int>& requested
         if (!status.ok()) return status;
         options.repeats = repeats;
         // The writer rounds every sample to half: it says whether one was over the range, and
-        // only then are the samples searched (the writes run in frame order, so the first such
-        // frame is the one named).
+        // only then are the samples searched (the writes run one at a time in the order the
+        // frames render, so the first such frame written is the one named; a frame whose write
+        // fails stops the render with that error instead).
         *write = [path, rgba, options = std::move(options), frame, &halfRange]() mutable {
           const profile::Scope timer("write EXR");
           bool over = false;
