@@ -89,7 +89,10 @@ Status renderOnce(const EffectParams& p, double t, int threads, const Outputs& o
 // blur of 5 samples, 3: a crack-phase Beauty frame, 4: a Beauty frame that repeats the one
 // before, served from the copy kept of it). Modes 0-3 render two frames a frame apart in turn:
 // a frame repeated would be served from the copy. Measured on the heavily loaded 2-core machine
-// (process CPU time): mode 0 281 ms, mode 4 18.3 ms (the copy of a 1080p Beauty frame).
+// (process CPU time): mode 0 281 ms, mode 4 18.3 ms (the copy of a 1080p Beauty frame). Again
+// with nothing else running (one run of the whole binary, wall / CPU): mode 0 99.8 / 190 ms,
+// 1 177 / 308 ms, 2 672 / 1238 ms, 3 17.2 / 33.6 ms, 4 12.1 / 23.4 ms; one thread, mode 0,
+// 129 ms.
 void BM_EffectFrame(benchmark::State& state) {
   const Bench& b = bench();
   const int threads = int(state.range(0)), mode = int(state.range(1));
@@ -224,7 +227,8 @@ void BM_LayerTextures(benchmark::State& state) {
 // fragments and the simulation, which runs on a thread of its own while the rest of the frame is
 // built beside it). Argument: threads. Measured on the 2-core machine under chrt -f (so as good
 // as quiet; 3 repetitions, medians): 1 thread 504 ms; 2 threads 316 ms of wall time, 479 ms of
-// CPU time.
+// CPU time. Again with nothing else running (one run, no chrt): 1 thread 934 ms; 2 threads
+// 543 ms of wall time, 957 ms of CPU time (this machine's speed wanders by half within an hour).
 void BM_ColdFractureFrame(benchmark::State& state) {
   const Bench& b = bench();
   const int threads = int(state.range(0));
@@ -282,7 +286,9 @@ void BM_BackgroundFill(benchmark::State& state) {
 // All seven outputs at once against Beauty alone, alternately in each iteration, by process
 // CPU time. Argument: threads. Measured on the loaded 2-core machine, in rounds alternating with
 // the build before it: 1.62-2.27x Beauty (4 rounds) with the Crack Matte shaded in the main
-// pass, 2.23-2.74x when it was a render of its own.
+// pass, 2.23-2.74x when it was a render of its own. Again with nothing else running: all seven
+// 177 ms against Beauty's 99.8 ms of wall time in BM_EffectFrame (1.78x), 308 against 190 ms of
+// CPU time (1.62x).
 void BM_AllOutputsCost(benchmark::State& state) {
   const Bench& b = bench();
   const int threads = int(state.range(0));

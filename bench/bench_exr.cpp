@@ -155,7 +155,9 @@ double processSeconds() {
 // chunks that do, are not compressed again. Counters: the writes' process CPU time per frame
 // and for the sequence. Argument: the compression. Measured on the heavily loaded 2-core
 // machine, ZIP, the 121 frames of the 1080p house shot: Beauty 5.3 s (44 ms a frame, against
-// 73 ms for a frame written alone), --passes 35.0 s (289 ms a frame, against 343 ms).
+// 73 ms for a frame written alone), --passes 35.0 s (289 ms a frame, against 343 ms). Again
+// with nothing else running, Beauty: ZIP 11.4 s of write CPU (93.8 ms a frame), none 6.2 s
+// (50.9 ms), RLE 8.0 s (66.4 ms), each file synced to disk.
 void BM_WriteSequence(benchmark::State& state) {
   const int compression = int(state.range(0));
   const char* pattern = std::getenv("CRACKFX_BENCH_EXR_SEQUENCE");

@@ -15,7 +15,9 @@
 // the same CPU time (1.34-1.42 s -> 1.34-1.41 s user; three interleaved rounds each); in 2000
 // pieces to rest 24.2 s -> 17.0 s of wall time (22.8 s -> 23.3 s of CPU time). What stays on
 // one thread: Bullet's solver, the walk over the pairs (a compound's parts, first contacts)
-// and the broadphase.
+// and the broadphase. Again with nothing else running (one run of the whole binary): the house
+// in 300 pieces to t = 5 s 1.95 s on one thread, 1.28 s on two; to rest in 300 pieces 1.86 s /
+// 1.05 s, in 2000 20.1 s / 16.2 s, in 5000 96.6 s / 73.1 s.
 #include <benchmark/benchmark.h>
 
 #include <filesystem>
