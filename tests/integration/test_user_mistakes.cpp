@@ -129,24 +129,31 @@ TEST_F(UserMistakeTest, AValueOverTheHalfRangeIsWrittenAs65504AndSaidOnce) {
   EXPECT_EQ(full.at(0, 0)[0], 1e5f);
 }
 
+// A 96x64 float RGBA plate of (0.5, 0.25, 0.125, 1) but for one sample: `channel` of pixel
+// (x, yFromTop) is `value`.
+bool writeHotPlate(const std::string& path, int hotX, int hotTop, int channel, float value) {
+  const int w = 96, h = 64;
+  OIIO::ImageSpec spec(w, h, 4, OIIO::TypeDesc::FLOAT);
+  auto out = OIIO::ImageOutput::create(path);
+  if (!out || !out->open(path, spec)) return false;
+  std::vector<float> row(std::size_t(w) * 4);
+  for (int y = 0; y < h; ++y) {  // OIIO's rows run top to bottom
+    for (int x = 0; x < w; ++x) {
+      float pixel[4] = {0.5f, 0.25f, 0.125f, 1.0f};
+      if (x == hotX && y == hotTop) pixel[channel] = value;
+      std::copy(pixel, pixel + 4, row.begin() + std::ptrdiff_t(x) * 4);
+    }
+    if (!out->write_scanline(y, 0, OIIO::TypeDesc::FLOAT, row.data())) return false;
+  }
+  return out->close();
+}
+
 // With every output in each file (--passes) the warning is the same, once for all the layers
 // and frames, and names the first such sample of the first layer that has one: one pixel of
 // the plate's G, away from the corners and the vector lanes' edges.
 TEST_F(UserMistakeTest, AValueOverTheHalfRangeInOneLayerIsSaidOnceWithItsPlace) {
   writeShot();
-  const int w = 96, h = 64, hotX = 37, hotTop = 20;
-  OIIO::ImageSpec spec(w, h, 4, OIIO::TypeDesc::FLOAT);
-  auto out = OIIO::ImageOutput::create(dir + "/hot.exr");
-  ASSERT_TRUE(out && out->open(dir + "/hot.exr", spec));
-  std::vector<float> row(std::size_t(w) * 4);
-  for (int y = 0; y < h; ++y) {  // OIIO's rows run top to bottom
-    for (int x = 0; x < w; ++x) {
-      const float pixel[4] = {0.5f, x == hotX && y == hotTop ? 7e4f : 0.25f, 0.125f, 1.0f};
-      std::copy(pixel, pixel + 4, row.begin() + std::ptrdiff_t(x) * 4);
-    }
-    ASSERT_TRUE(out->write_scanline(y, 0, OIIO::TypeDesc::FLOAT, row.data()));
-  }
-  out->close();
+  ASSERT_TRUE(writeHotPlate(dir + "/hot.exr", 37, 20, 1, 7e4f));
   RunResult r = render(
       {"--clip", "Source=hot.exr", "--passes", "--frames", "0-1", "--out", "out/p.####.exr"});
   ASSERT_EQ(r.exitCode, 0) << r.err;
@@ -163,19 +170,8 @@ TEST_F(UserMistakeTest, AValueOverTheHalfRangeInOneLayerIsSaidOnceWithItsPlace) 
 // and the file holds 65504 there.
 TEST_F(UserMistakeTest, AValueOverTheHalfRangeInBeautyIsNamedWithItsPlaceByEveryWriter) {
   writeShot();
-  const int w = 96, h = 64, hotX = 61, hotTop = 43;
-  OIIO::ImageSpec spec(w, h, 4, OIIO::TypeDesc::FLOAT);
-  auto out = OIIO::ImageOutput::create(dir + "/hot.exr");
-  ASSERT_TRUE(out && out->open(dir + "/hot.exr", spec));
-  std::vector<float> row(std::size_t(w) * 4);
-  for (int y = 0; y < h; ++y) {  // OIIO's rows run top to bottom
-    for (int x = 0; x < w; ++x) {
-      const float pixel[4] = {0.5f, 0.25f, x == hotX && y == hotTop ? -8e4f : 0.125f, 1.0f};
-      std::copy(pixel, pixel + 4, row.begin() + std::ptrdiff_t(x) * 4);
-    }
-    ASSERT_TRUE(out->write_scanline(y, 0, OIIO::TypeDesc::FLOAT, row.data()));
-  }
-  out->close();
+  const int hotX = 61, hotTop = 43;
+  ASSERT_TRUE(writeHotPlate(dir + "/hot.exr", hotX, hotTop, 2, -8e4f));
   for (const char* compression : {"zip", "zips", "piz", "none"}) {
     const std::string file = std::string("out/") + compression + ".####.exr";
     RunResult r = render({"--clip", "Source=hot.exr", "--compression", compression, "--frames",
