@@ -61,6 +61,15 @@ inline Shot plainShot() {
   return shot;
 }
 
+constexpr double kLate = 40.0;  // a frame of the plain shot with its pieces in the air
+
+// The plain shot at `time`.
+inline Shot shotAt(double time) {
+  Shot shot = plainShot();
+  shot.time = time;
+  return shot;
+}
+
 // What one render gave: the status, the errors posted and the output's samples as stored, RGBA
 // row by row over the plate (pixel (0, 0) first).
 struct Frame {

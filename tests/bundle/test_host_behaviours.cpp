@@ -162,17 +162,14 @@ TEST(HostBehaviours, APlateWithOverscanRendersTheFrameOfItsFormat) {
 
 // The Background shows where the pieces have fallen from: late in the fall.
 TEST(HostBehaviours, ABackgroundOfAnotherRegionIsPlacedInTheFrame) {
-  constexpr double kLate = 40.0;
   const OfxRectI region{-5, 4, kWidth - 9, kHeight + 7};
-  Shot shot = plainShot();
-  shot.time = kLate;
+  Shot shot = shotAt(kLate);
   setRegion(shot.clips["Background"], region);
   Shot padded = paddedShot("Background", {0, 4, kWidth - 9, kHeight});
   padded.time = kLate;
   const Frame frame = render(shot);
   expectSameFrameAs(frame, render(padded));
-  Shot whole = plainShot();
-  whole.time = kLate;
+  Shot whole = shotAt(kLate);
   whole.clips["Background"] = plainClip();
   EXPECT_FALSE(render(whole).samples == frame.samples) << "the Background's region is not used";
 }

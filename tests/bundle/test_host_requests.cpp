@@ -26,14 +26,6 @@
 namespace crackfx::fuzz {
 namespace {
 
-constexpr double kLate = 40.0;  // pieces in the air
-
-Shot shotAt(double time) {
-  Shot shot = plainShot();
-  shot.time = time;
-  return shot;
-}
-
 Frame alone(double time) {
   return render(shotAt(time));
 }

@@ -25,14 +25,6 @@
 namespace crackfx::fuzz {
 namespace {
 
-constexpr double kLate = 40.0;  // pieces in the air
-
-Shot shotAt(double time) {
-  Shot shot = plainShot();
-  shot.time = time;
-  return shot;
-}
-
 void purge(FuzzHost& host, OfxPlugin& plugin) {
   EXPECT_EQ(callPlugin(host, plugin, kOfxActionPurgeCaches, host.instanceHandle()), kOfxStatOK);
 }

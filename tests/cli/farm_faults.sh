@@ -8,18 +8,8 @@
 # and exits 1 when any case fails.
 #   sh farm_faults.sh CRACKFX [WORKDIR]
 set -u
-cfx=${1:?usage: farm_faults.sh CRACKFX [WORKDIR]}
-case $cfx in /*) ;; *) cfx=$(pwd)/$cfx ;; esac
-work=${2:-$(mktemp -d)}
-mkdir -p "$work"
-cd "$work" || exit 1
-failures=0
-
-if [ ! -f d/house/inputs/plate.exr ]; then
-  "$cfx" demo house --size 320x180 --frames 0 --out d >/dev/null 2>&1 || {
-    echo "cannot make the demo inputs"; exit 1; }
-fi
-in=d/house/inputs
+. "$(dirname "$0")/case_setup.sh"
+case_setup farm_faults.sh "$@"
 shot="--clip Source=$in/plate.exr --clip FrontMatte=$in/fh.exr --clip BackMatte=$in/bh.exr
   --params $in/params.json --set frontCellCount=12 --set backCellCount=12"
 rm -rf o && mkdir -p o/ref

@@ -11,18 +11,8 @@
 # and exits 1 when any case fails.
 #   sh pipeline_files.sh CRACKFX [WORKDIR]
 set -u
-cfx=${1:?usage: pipeline_files.sh CRACKFX [WORKDIR]}
-case $cfx in /*) ;; *) cfx=$(pwd)/$cfx ;; esac
-work=${2:-$(mktemp -d)}
-mkdir -p "$work"
-cd "$work" || exit 1
-failures=0
-
-if [ ! -f d/house/inputs/plate.exr ]; then
-  "$cfx" demo house --size 320x180 --frames 0 --out d >/dev/null 2>&1 || {
-    echo "cannot make the demo inputs"; exit 1; }
-fi
-in=d/house/inputs
+. "$(dirname "$0")/case_setup.sh"
+case_setup pipeline_files.sh "$@"
 rm -rf o v && mkdir -p o v
 q() { oiiotool "$@" >/dev/null 2>&1 || { echo "cannot make a file: oiiotool $*"; exit 1; }; }
 q $in/fh.exr --trim -o v/fh_bbox.exr

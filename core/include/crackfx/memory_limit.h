@@ -21,6 +21,10 @@ constexpr std::int64_t kMaxImagePixels = 2147483647;
 // K, M, G or T: "8G").
 std::uint64_t usableMemoryBytes();
 
+// The soft limit of a resource (RLIMIT_AS for ulimit -v, RLIMIT_DATA for ulimit -d) in bytes;
+// UINT64_MAX when there is none.
+std::uint64_t resourceLimit(int resource);
+
 // "53.6 GiB", "512 MiB": for messages.
 std::string memoryText(double bytes);
 

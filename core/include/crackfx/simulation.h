@@ -169,13 +169,11 @@ std::shared_ptr<SimTimeline> acquireTimeline(const std::vector<Fragment>& fragme
 // Drops the in-memory timelines (ones still held elsewhere live on until released).
 void purgeSimulationCache();
 
-// Stops every run ahead (SimTimeline::runAheadTo) before its next step; what they simulated is
-// kept, and frames simulate on from there as they ask. When this returns, no run ahead takes
-// another step after the one it may be in, until runAheadTo is called again.
-void stopRunsAhead();
-// The same for the runs ahead `sequence` asked for only: a run another sequence also asked for
-// goes on to that one's time.
-void stopRunsAhead(std::uint64_t sequence);
+// Stops the runs ahead (SimTimeline::runAheadTo) `sequence` asked for, every one for 0, before
+// their next step; what they simulated is kept, and frames simulate on from there as they ask.
+// A run another sequence also asked for goes on to that one's time. When this returns, no run
+// stopped takes another step after the one it may be in, until runAheadTo is called again.
+void stopRunsAhead(std::uint64_t sequence = 0);
 
 // The name of a timeline's cache file in a cache folder: "crackfx-sim-<16 hex digits of key>.bin".
 std::string simCacheFileName(std::uint64_t key);

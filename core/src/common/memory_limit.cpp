@@ -19,12 +19,6 @@ std::uint64_t physicalMemory() {
   return std::uint64_t(pages) * std::uint64_t(pageSize);
 }
 
-std::uint64_t resourceLimit(int resource) {
-  struct rlimit limit;
-  if (::getrlimit(resource, &limit) != 0 || limit.rlim_cur == RLIM_INFINITY) return UINT64_MAX;
-  return std::uint64_t(limit.rlim_cur);
-}
-
 // The address space this process has mapped already (libraries, every thread's stack and
 // malloc arena, reserved whether used or not), from /proc/self/statm; 0 when unknown.
 std::uint64_t addressSpaceInUse() {
@@ -87,6 +81,12 @@ std::uint64_t environmentLimit() {
 }
 
 }  // namespace
+
+std::uint64_t resourceLimit(int resource) {
+  struct rlimit limit;
+  if (::getrlimit(resource, &limit) != 0 || limit.rlim_cur == RLIM_INFINITY) return UINT64_MAX;
+  return std::uint64_t(limit.rlim_cur);
+}
 
 std::uint64_t usableMemoryBytes() {
   return std::min({physicalMemory(), addressSpaceLeft(), resourceLimit(RLIMIT_DATA), cgroupLimit(),

@@ -451,11 +451,7 @@ Status validate(const MotionBlurParams& p) {
 
 void endSequence(std::uint64_t sequence) {
   fracture::forgetSimulationsAhead(sequence);
-  if (sequence == 0) {
-    stopRunsAhead();
-  } else {
-    stopRunsAhead(sequence);
-  }
+  stopRunsAhead(sequence);
 }
 
 void purgeCaches() {

@@ -3,6 +3,8 @@
 #include <cmath>
 #include <cstdint>
 
+#include "common/number_text.h"
+
 namespace crackfx {
 namespace {
 
@@ -37,11 +39,10 @@ double uncovered(const Image& m) {
   return double(off) / (double(m.width) * double(m.height));
 }
 
+// Tenths, but a whole number without its ".0".
 std::string percent(double share) {
   const double p = std::round(share * 1000.0) / 10.0;
-  char text[32];
-  std::snprintf(text, sizeof text, p == std::round(p) ? "%.0f%%" : "%.1f%%", p);
-  return text;
+  return percentText(share, p == std::round(p) ? 0 : 1);
 }
 
 }  // namespace

@@ -1,8 +1,6 @@
 #include "effect/see_through.h"
 
-#include <cmath>
-#include <cstdio>
-
+#include "common/number_text.h"
 #include "layers/partial_cover.h"
 
 namespace crackfx {
@@ -10,17 +8,11 @@ namespace {
 
 constexpr double kPlateauShare = 0.05;  // of the pixels of 0.1 and over
 
-std::string percent(double share) {
-  char text[32];
-  std::snprintf(text, sizeof text, "%.0f%%", std::round(share * 100.0));
-  return text;
-}
-
 }  // namespace
 
 std::string seeThroughWarning(double share, const std::string& clip) {
   if (!(share >= kPlateauShare)) return "";
-  return clip + " is partly transparent over " + percent(share) +
+  return clip + " is partly transparent over " + percentText(share, 0) +
          " of the object (flat between 0.1 and 0.9, as a keyer gives glass or smoke); the "
          "object is traced where its matte is over one half, so those parts are cut at random "
          "or left out of the pieces; make " +

@@ -1,7 +1,6 @@
 #include "effect/swapped_halves.h"
 
-#include <cmath>
-#include <cstdio>
+#include "common/number_text.h"
 
 namespace crackfx {
 namespace {
@@ -9,18 +8,13 @@ namespace {
 constexpr double kBackShows = 1e-3;    // of the back matte's area: the back half shows
 constexpr double kFrontLarger = 1e-2;  // of the front matte's area: more than the same matte
 
-std::string percent(double share) {
-  char text[32];
-  std::snprintf(text, sizeof text, "%.1f%%", std::round(share * 1000.0) / 10.0);
-  return text;
-}
-
 }  // namespace
 
 std::string swappedHalvesWarning(const Layers::Overlap& o) {
   if (!(o.back > 0) || !(o.front > 0)) return "";
   if (o.backAlone > kBackShows * o.back || o.frontAlone < kFrontLarger * o.front) return "";
-  return "BackMatte lies inside FrontMatte (FrontMatte reaches " + percent(o.frontAlone / o.front) +
+  return "BackMatte lies inside FrontMatte (FrontMatte reaches " +
+         percentText(o.frontAlone / o.front, 1) +
          " beyond it), so the back half shows nowhere: the halves look swapped; BackMatte is the "
          "whole object as seen from behind the front half, FrontMatte the part that faces the "
          "viewer: connect each to the other input (or disconnect BackMatte for a flat object)";

@@ -460,12 +460,12 @@ class Timeline final : public SimTimeline {
   }
 
  public:
-  // Stops the run ahead for `sequence` (every sequence's when `all`) before its next step, unless
+  // Stops the run ahead for `sequence` (every sequence's for 0) before its next step, unless
   // another sequence still wants it (the steps made are kept). Takes not the timeline's lock: a
   // frame or a bake holding it for a whole run to rest does not hold up the caller.
-  void stopAhead(std::uint64_t sequence, bool all) {
+  void stopAhead(std::uint64_t sequence) {
     std::lock_guard<std::mutex> asked(aheadMutex_);
-    if (all) {
+    if (sequence == 0) {
       aheadFor_.clear();
     } else {
       aheadFor_.erase(sequence);
@@ -687,16 +687,10 @@ void purgeSimulationCache() {
   timelines().clear();
 }
 
-void stopRunsAhead() {
-  RunsAhead& all = runsAhead();
-  std::lock_guard<std::mutex> lock(all.mutex);
-  for (Timeline* t : all.timelines) t->stopAhead(0, true);
-}
-
 void stopRunsAhead(std::uint64_t sequence) {
   RunsAhead& all = runsAhead();
   std::lock_guard<std::mutex> lock(all.mutex);
-  for (Timeline* t : all.timelines) t->stopAhead(sequence, false);
+  for (Timeline* t : all.timelines) t->stopAhead(sequence);
 }
 
 }  // namespace crackfx

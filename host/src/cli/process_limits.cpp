@@ -6,17 +6,12 @@
 #include <cstdint>
 #include <string>
 
+#include "crackfx/memory_limit.h"
+
 namespace crackfx::cli {
 namespace {
 
 constexpr std::uint64_t kMiB = 1024 * 1024;
-
-// The soft limit of `resource` in bytes; 0 when there is none.
-std::uint64_t softLimit(int resource) {
-  struct rlimit limit;
-  if (::getrlimit(resource, &limit) != 0 || limit.rlim_cur == RLIM_INFINITY) return 0;
-  return std::uint64_t(limit.rlim_cur);
-}
 
 std::string cpusText(int cpus) {
   return std::to_string(cpus) + (cpus == 1 ? " CPU" : " CPUs");
@@ -30,10 +25,10 @@ std::string cpusText(int cpus) {
 // at exit at 830 MiB and renders at 980 MiB. Refused below this, at once and in words; the
 // frame's own memory is checked by the effect against what the limit leaves.
 Status checkAddressSpace(const ProcessNeeds& needs) {
-  const std::uint64_t limit = softLimit(RLIMIT_AS);
+  const std::uint64_t limit = resourceLimit(RLIMIT_AS);
   const std::uint64_t needed =
       (512 + 128 * std::uint64_t(needs.cpus) + (needs.imageModule ? 256 : 0)) * kMiB;
-  if (limit == 0 || limit >= needed) return Status::success();
+  if (limit >= needed) return Status::success();
   return Status::error(
       "the address-space limit (ulimit -v " + std::to_string(limit / 1024) +
       ", in KiB) is less than the " + std::to_string(needed / kMiB) + " MiB crackfx needs on " +
@@ -55,11 +50,11 @@ Status checkAddressSpace(const ProcessNeeds& needs) {
 // pixel of the frame.
 Status checkDataSize(const ProcessNeeds& needs) {
   const int cpus = needs.cpus, width = needs.frameWidth, height = needs.frameHeight;
-  const std::uint64_t limit = softLimit(RLIMIT_DATA);
+  const std::uint64_t limit = resourceLimit(RLIMIT_DATA);
   const std::uint64_t pixels =
       std::uint64_t(std::max(width, 0)) * std::uint64_t(std::max(height, 0));
   const std::uint64_t needed = (192 + 32 * std::uint64_t(cpus)) * kMiB + 128 * pixels;
-  if (limit == 0 || limit >= needed) return Status::success();
+  if (limit >= needed) return Status::success();
   const std::string frame =
       pixels == 0 ? " before a frame's own memory"
                   : " for a " + std::to_string(width) + "x" + std::to_string(height) + " frame";

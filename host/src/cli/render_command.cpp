@@ -434,9 +434,7 @@ Status RenderSetup::openClips(const host::Effect& descriptor,
 bool RenderSetup::loadsImageModule() const {
   if (renderScale_ != 1.0) return true;
   for (const ClipArg& clip : clips_) {
-    const std::size_t dot = clip.path.rfind('.');
-    std::string extension = dot == std::string::npos ? "" : clip.path.substr(dot + 1);
-    for (char& c : extension) c = char(std::tolower(static_cast<unsigned char>(c)));
+    const std::string extension = io::lowerExtension(clip.path);
     if (extension != "exr" && extension != "sxr") return true;
   }
   return false;

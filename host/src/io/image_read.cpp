@@ -150,6 +150,20 @@ Status notFlat(const ReadRequest& request) {
                        "' is not a 2D image; give a flat image file");
 }
 
+// An EXR's data window, and its display window of fullW x fullH, into `out` (every side
+// checked by checkSize first, so that it fits an int).
+void setExrWindows(const Imath::Box2i& data, const Imath::Box2i& display, std::int64_t fullW,
+                   std::int64_t fullH, DecodedImage* out) {
+  out->width = int(std::int64_t(data.max.x) - data.min.x + 1);
+  out->height = int(std::int64_t(data.max.y) - data.min.y + 1);
+  out->x = data.min.x;
+  out->y = data.min.y;
+  out->fullX = display.min.x;
+  out->fullY = display.min.y;
+  out->fullW = int(fullW);
+  out->fullH = int(fullH);
+}
+
 // Any format OpenImageIO reads, through its module.
 Status decodeWithOiio(const ReadRequest& request, DecodedImage* out) {
   std::string error;
@@ -225,14 +239,7 @@ Status decodeLuminanceChroma(const ReadRequest& request, DecodedImage* out) {
   if (width <= 0 || height <= 0 || fullW <= 0 || fullH <= 0) return notFlat(request);
   if (Status s = checkSize(request, fullW, fullH, 16.0); !s) return s;
   if (Status s = checkSize(request, width, height, 24.0); !s) return s;
-  out->width = int(width);
-  out->height = int(height);
-  out->x = data.min.x;
-  out->y = data.min.y;
-  out->fullX = display.min.x;
-  out->fullY = display.min.y;
-  out->fullW = int(fullW);
-  out->fullH = int(fullH);
+  setExrWindows(data, display, fullW, fullH, out);
   const bool alpha = (file.channels() & Imf::WRITE_A) != 0;
   out->nchannels = alpha ? 4 : 3;
   out->alphaChannel = alpha ? 3 : -1;
@@ -283,15 +290,8 @@ Status decodeExr(const ReadRequest& request, DecodedImage* out, bool* handled) {
     // Each within kMaxImagePixels, so every side fits an int.
     if (Status s = checkSize(request, fullW, fullH, 16.0); !s) return s;
     if (Status s = checkSize(request, width, height, 16.0); !s) return s;
-    out->width = int(width);
-    out->height = int(height);
+    setExrWindows(data, display, fullW, fullH, out);
     out->nchannels = int(names.size());
-    out->x = data.min.x;
-    out->y = data.min.y;
-    out->fullX = display.min.x;
-    out->fullY = display.min.y;
-    out->fullW = int(fullW);
-    out->fullH = int(fullH);
     if (Status s = checkDecodedSize(request, *out); !s) return s;
     if (!file->isComplete()) return truncated(request, "some pixels are missing");
     out->alphaChannel = names.back() == "A" ? out->nchannels - 1 : -1;
@@ -554,15 +554,20 @@ Status readImage(const ColourConfig& colour, const ReadRequest& request, ReadRes
   return Status::success();
 }
 
+std::string lowerExtension(const std::string& path) {
+  const std::size_t dot = path.rfind('.');
+  std::string extension = dot == std::string::npos ? "" : path.substr(dot + 1);
+  for (char& c : extension) c = char(std::tolower(static_cast<unsigned char>(c)));
+  return extension;
+}
+
 bool imagesBeyondTheFirst(const std::string& path, std::string* note) {
   if (exrPartsNote(path, note)) return true;
   if (!fileProblem("image", path, "an image file").ok() || Imf::isOpenExrFile(path.c_str())) {
     return false;
   }
   // Only formats that hold several images are opened to count them (the open costs ~10 ms).
-  const std::size_t dot = path.rfind('.');
-  std::string extension = dot == std::string::npos ? "" : path.substr(dot + 1);
-  for (char& c : extension) c = char(std::tolower(static_cast<unsigned char>(c)));
+  const std::string extension = lowerExtension(path);
   const char* several[] = {"tif", "tiff", "tx", "psd", "gif", "ico", "dds", "heic", "heif"};
   if (std::find(std::begin(several), std::end(several), extension) == std::end(several)) {
     return false;

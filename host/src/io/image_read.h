@@ -33,6 +33,9 @@ std::string defaultColourSpace(const std::string& formatName, bool floatingPoint
 
 Status readImage(const ColourConfig& colour, const ReadRequest& request, ReadResult* result);
 
+// The part of `path` after its last '.', in lower case ("exr", "tif"); empty without a '.'.
+std::string lowerExtension(const std::string& path);
+
 // True when the file at `path` holds more images than the one readImage reads (the first): an
 // EXR's other parts, the other pages of a TIFF, PSD, GIF... (formats that cannot hold several,
 // PNG, JPEG, DPX..., are not opened). `note` says so in words that follow the file's name,
