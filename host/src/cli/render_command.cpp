@@ -199,7 +199,9 @@ RenderSetup::~RenderSetup() {
 Status RenderSetup::open(Purpose purpose) {
   Status status = parseOptions(purpose);
   if (!status.ok()) return status;
-  status = checkProcessLimits({io::usableCpus().cpus, 0, 0, false});
+  // Before any clip is opened: opening one starts reader threads and may load OpenImageIO's
+  // module, either of which fails outright under too low an address-space limit.
+  status = checkProcessLimits({io::usableCpus().cpus, 0, 0, loadsImageModule()});
   if (!status.ok()) return status;
   job::SessionOptions options;
   options.threads = threads_;
